@@ -1,0 +1,102 @@
+//! Numeric evaluation of expressions to `f64` for a given symbol assignment.
+//!
+//! Used by tests (every transformation is checked against direct evaluation), by the
+//! derivation's numeric checks (structural rank of the mass matrix), and by tools.
+//! Evaluation walks the reachable nodes in id order, which is a topological order.
+
+use crate::expr::{ExprId, Func1, Func2, Graph, Node, SymId};
+
+/// `f(x)` for a unary function, with the conventions generated code uses:
+/// `sign(0) = 0`, `ln` of a negative number is NaN.
+pub fn apply_fn1(func: Func1, x: f64) -> f64 {
+    match func {
+        Func1::Sin => x.sin(),
+        Func1::Cos => x.cos(),
+        Func1::Tan => x.tan(),
+        Func1::Atan => x.atan(),
+        Func1::Exp => x.exp(),
+        Func1::Ln => x.ln(),
+        Func1::Abs => x.abs(),
+        Func1::Tanh => x.tanh(),
+        Func1::Sign => sign(x),
+    }
+}
+
+/// `sign(x)`: -1, 0 or 1 (NaN for NaN), unlike `f64::signum` which gives 1 at +0.
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        x * 0.0
+    }
+}
+
+/// `f(a, b)` for a binary function.
+pub fn apply_fn2(func: Func2, a: f64, b: f64) -> f64 {
+    match func {
+        Func2::Atan2 => a.atan2(b),
+        Func2::Min => a.min(b),
+        Func2::Max => a.max(b),
+    }
+}
+
+/// `base^exponent`, with integer exponents through `powi` (as generated code does).
+pub fn apply_pow(base: f64, exponent: f64) -> f64 {
+    if exponent == 0.5 {
+        base.sqrt()
+    } else if exponent.fract() == 0.0 && exponent.abs() <= 64.0 {
+        base.powi(exponent as i32)
+    } else {
+        base.powf(exponent)
+    }
+}
+
+impl Graph {
+    /// Value of one expression; `value_of` gives the value of each symbol.
+    pub fn eval(&self, id: ExprId, value_of: impl Fn(SymId) -> f64) -> f64 {
+        self.eval_many(&[id], value_of)[0]
+    }
+
+    /// Values of many expressions at once, sharing common subexpressions.
+    pub fn eval_many(&self, ids: &[ExprId], value_of: impl Fn(SymId) -> f64) -> Vec<f64> {
+        let Some(max) = ids.iter().max() else {
+            return Vec::new();
+        };
+        let seen = self.reachable(ids);
+        let mut values = vec![f64::NAN; max.index() + 1];
+        for index in 0..=max.index() {
+            if seen[index] {
+                values[index] = self.eval_node(ExprId(index as u32), &values, &value_of);
+            }
+        }
+        ids.iter().map(|id| values[id.index()]).collect()
+    }
+
+    /// Value of one node given the values of its children in `values`.
+    pub(crate) fn eval_node(
+        &self,
+        id: ExprId,
+        values: &[f64],
+        value_of: &impl Fn(SymId) -> f64,
+    ) -> f64 {
+        let v = |c: &ExprId| values[c.index()];
+        match self.node(id) {
+            Node::Const(c) => c.to_f64(),
+            Node::Sym(s) => value_of(*s),
+            Node::Add(xs) => xs.iter().map(v).sum(),
+            Node::Mul(xs) => xs.iter().map(v).product(),
+            Node::Pow(b, e) => apply_pow(v(b), v(e)),
+            Node::Fn1(f, x) => apply_fn1(*f, v(x)),
+            Node::Fn2(f, a, b) => apply_fn2(*f, v(a), v(b)),
+            Node::Select(cmp, [l, r, t, e]) => {
+                if cmp.holds(v(l), v(r)) {
+                    v(t)
+                } else {
+                    v(e)
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,39 @@
+//! Canonical construction: equal expressions get equal ids.
+
+use model_dsl::{Graph, SymKind};
+
+#[test]
+fn commutative_and_collected_forms_share_one_id() {
+    let mut g = Graph::new();
+    let x = g.symbol("x", SymKind::Coord);
+    let y = g.symbol("y", SymKind::Coord);
+    assert_eq!(g.add2(x, y), g.add2(y, x));
+    assert_eq!(g.mul2(x, x), g.powi(x, 2));
+    let two = g.int(2);
+    assert_eq!(g.mul2(two, x), g.add2(x, x));
+    let s = g.sin(x);
+    let c = g.cos(x);
+    let s2 = g.powi(s, 2);
+    let c2 = g.powi(c, 2);
+    let ys2 = g.mul2(y, s2);
+    let yc2 = g.mul2(y, c2);
+    assert_eq!(g.add2(ys2, yc2), y);
+    let diff = g.sub(x, x);
+    assert!(g.is_zero(diff));
+    let half = g.constant(0.5);
+    let hx = g.mul2(half, x);
+    assert_eq!(g.add2(hx, hx), x);
+}
+
+#[test]
+fn derivative_of_product_and_chain() {
+    let mut g = Graph::new();
+    let x = g.symbol("x", SymKind::Coord);
+    let xs = g.find_symbol("x").unwrap();
+    let s = g.sin(x);
+    let f = g.mul2(x, s);
+    let df = g.derivative(f, xs);
+    let c = g.cos(x);
+    let xc = g.mul2(x, c);
+    assert_eq!(df, g.add2(s, xc));
+}

@@ -1,0 +1,3 @@
+//! Integration tests of the symbolic engine.
+
+mod canonical;

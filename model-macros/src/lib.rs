@@ -1,0 +1,1 @@
+//! The `model!` procedural macro (work in progress: see ARCHITECTURE.md).
