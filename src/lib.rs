@@ -1,3 +1,7 @@
 //! Support shared by the workspace-wide integration tests (`tests/`) and criterion
-//! benches (`benches/`): independent, hand-written reference implementations that the
-//! derived models are checked and timed against.
+//! benches (`benches/`): derivation helpers and independent, hand-written reference
+//! implementations that the derived models are checked and timed against.
+
+pub mod derived;
+pub mod rng;
+pub mod text;

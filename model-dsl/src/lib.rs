@@ -10,10 +10,13 @@
 //! - [`num`]: exact rational / float constants;
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
+pub mod algebra;
 pub mod diag;
 pub mod diff;
 pub mod eval;
 pub mod expr;
+pub mod ir;
+pub mod mechanics;
 pub mod num;
 pub mod simplify;
 

@@ -1,0 +1,353 @@
+//! The model IR: a plain data model of a declared vehicle (or any multibody model),
+//! filled by the `model!` macro and buildable directly by tests and tools.
+//!
+//! Nothing here is an equation of motion: the IR says what exists (parameters, inputs,
+//! coordinates and speeds, frames, bodies, points, springs, dampers, loads, outputs) and
+//! [`crate::mechanics`] derives the equations from it. Expressions are small syntax trees
+//! ([`Expr`]) with optional [`SpanId`]s, so that every diagnostic can point at the DSL text
+//! it came from. Index sets (`corner in [fl, fr, rl, rr]`) are expanded by
+//! [`Model::expand`] before derivation.
+
+mod build;
+mod expand;
+mod parse;
+
+pub use parse::parse_expr;
+
+use crate::diag::SpanId;
+use crate::expr::Cmp;
+
+/// Binary operators of [`ExprKind::Binary`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+}
+
+/// An expression of the DSL, before name resolution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub span: Option<SpanId>,
+}
+
+/// The forms an [`Expr`] takes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExprKind {
+    Num(f64),
+    /// A parameter, input, coordinate, speed, `let`, function argument, or `t`.
+    Name(String),
+    /// `name[index]`: a member of an indexed item; `index` is an index-set variable
+    /// (`corner`) or a member (`fl`).
+    Index(String, String),
+    Neg(Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    /// A builtin (`sin`, `atan2`, `min`, `der`, `pos_z`, ...), a DSL `fn`, or
+    /// `sum(set, expr)` over an index set.
+    Call(String, Vec<Expr>),
+    /// `if lhs <cmp> rhs { then } else { otherwise }`.
+    If {
+        cmp: Cmp,
+        lhs: Box<Expr>,
+        rhs: Box<Expr>,
+        then: Box<Expr>,
+        otherwise: Box<Expr>,
+    },
+}
+
+impl Expr {
+    pub fn new(kind: ExprKind, span: Option<SpanId>) -> Expr {
+        Expr { kind, span }
+    }
+
+    pub fn num(value: f64) -> Expr {
+        Expr::new(ExprKind::Num(value), None)
+    }
+
+    pub fn name(name: &str) -> Expr {
+        Expr::new(ExprKind::Name(name.to_owned()), None)
+    }
+
+    /// The same expression located at `span`.
+    pub fn at(mut self, span: Option<SpanId>) -> Expr {
+        self.span = span;
+        self
+    }
+
+    /// Calls `visit` on this expression and every subexpression, parents first.
+    pub fn walk(&self, visit: &mut impl FnMut(&Expr)) {
+        visit(self);
+        match &self.kind {
+            ExprKind::Num(_) | ExprKind::Name(_) | ExprKind::Index(..) => {}
+            ExprKind::Neg(x) => x.walk(visit),
+            ExprKind::Binary(_, a, b) => {
+                a.walk(visit);
+                b.walk(visit);
+            }
+            ExprKind::Call(_, args) => args.iter().for_each(|a| a.walk(visit)),
+            ExprKind::If {
+                lhs,
+                rhs,
+                then,
+                otherwise,
+                ..
+            } => {
+                for x in [lhs, rhs, then, otherwise] {
+                    x.walk(visit);
+                }
+            }
+        }
+    }
+}
+
+/// A three-component vector of expressions, in some frame.
+pub type Vec3 = [Expr; 3];
+
+/// A coordinate axis of a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+impl Axis {
+    pub fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+}
+
+/// Where the name and location of a declaration are kept.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Decl {
+    pub name: String,
+    pub doc: String,
+    pub span: Option<SpanId>,
+    /// The index set this declaration ranges over (`corner`), if any.
+    pub over: Option<String>,
+}
+
+impl Decl {
+    pub fn new(name: &str) -> Decl {
+        Decl {
+            name: name.to_owned(),
+            doc: String::new(),
+            span: None,
+            over: None,
+        }
+    }
+}
+
+/// An index set: `corner in [fl, fr, rl, rr]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IndexSet {
+    pub name: String,
+    pub members: Vec<String>,
+    pub span: Option<SpanId>,
+}
+
+/// A value given once, or once per member of the declaration's index set.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    One(Expr),
+    PerMember(Vec<Expr>),
+}
+
+/// `param ks: N/m = 2.0e4;`
+#[derive(Clone, Debug, PartialEq)]
+pub struct Param {
+    pub decl: Decl,
+    /// Unit text, e.g. `N*s/m`.
+    pub unit: String,
+    /// Default value (a number, or per member).
+    pub default: Value,
+}
+
+/// `input zr: m;`
+#[derive(Clone, Debug, PartialEq)]
+pub struct Input {
+    pub decl: Decl,
+    pub unit: String,
+}
+
+/// How a coordinate's rate is given.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CoordRate {
+    /// The coordinate gets its own speed `{name}_dot` with `q̇ = u` (the default).
+    OwnSpeed,
+    /// `q̇ = W(q) u` written as an expression of declared speeds.
+    Expr(Expr),
+}
+
+/// `coord zs: m;`
+#[derive(Clone, Debug, PartialEq)]
+pub struct Coord {
+    pub decl: Decl,
+    pub unit: String,
+    pub rate: CoordRate,
+}
+
+/// `speed vx: m/s;` (a generalized speed that is not simply a coordinate's rate).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Speed {
+    pub decl: Decl,
+    pub unit: String,
+}
+
+/// One elementary rotation of a frame relative to its parent.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rotation {
+    pub axis: Axis,
+    pub angle: Expr,
+}
+
+/// How a frame moves relative to its parent.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FrameMotion {
+    /// Origin at `origin` (parent coordinates), then rotated by `rotations` in order
+    /// (body-fixed sequence: `v_parent = R1 R2 ... v_frame`).
+    Relative {
+        origin: Vec3,
+        rotations: Vec<Rotation>,
+    },
+    /// A frame moving in the parent's x-y plane with body-fixed speeds: declares the
+    /// coordinates `x, y, yaw` (m, m, rad) and speeds `vx, vy, yaw_rate` (m/s, m/s,
+    /// rad/s) with `ẋ = vx cos yaw − vy sin yaw`, `ẏ = vx sin yaw + vy cos yaw`,
+    /// `yaw' = yaw_rate`.
+    Planar {
+        x: Decl,
+        y: Decl,
+        yaw: Decl,
+        vx: Decl,
+        vy: Decl,
+        yaw_rate: Decl,
+    },
+}
+
+/// `frame body in vehicle { ... }`. The ground frame is called `ground` and is implicit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    pub decl: Decl,
+    pub parent: String,
+    pub motion: FrameMotion,
+}
+
+/// A point fixed in a frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    pub decl: Decl,
+    pub frame: String,
+    pub position: Vec3,
+}
+
+/// A rigid body fixed in a frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    pub decl: Decl,
+    pub frame: String,
+    pub mass: Expr,
+    /// Mass centre in frame coordinates.
+    pub at: Vec3,
+    /// Inertia tensor about the mass centre, in frame coordinates (rows).
+    pub inertia: Option<[Vec3; 3]>,
+}
+
+/// The force law of a spring, damper or general two-point element.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Law {
+    /// Linear spring: tension `k · stretch`.
+    Stiffness(Expr),
+    /// Linear damper: tension `c · d(stretch)/dt`.
+    Damping(Expr),
+    /// Any tension law; may use the names `stretch` and `stretch_rate`.
+    Force(Expr),
+}
+
+/// A spring, damper or general element acting along a scalar stretch by virtual work:
+/// generalized force `Q_r = −tension · ∂ṡ/∂u_r`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Element {
+    pub decl: Decl,
+    pub stretch: Expr,
+    pub law: Law,
+}
+
+/// An applied force or torque.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LoadKind {
+    /// A force vector (components in `frame`) acting at `point`.
+    Force { point: String },
+    /// A torque vector (components in `frame`) acting on the bodies of frame `on`.
+    Torque { on: String },
+}
+
+/// `force tire_fl at contact_fl in wheel_fl = [fx, fy, 0];`
+#[derive(Clone, Debug, PartialEq)]
+pub struct Load {
+    pub decl: Decl,
+    pub kind: LoadKind,
+    /// The frame the components are given in.
+    pub frame: String,
+    pub vector: Vec3,
+}
+
+/// A `let` intermediate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Let {
+    pub decl: Decl,
+    pub value: Value,
+}
+
+/// A pure function `fn name(arg: unit, ...) -> unit { let ...; result }`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Function {
+    pub decl: Decl,
+    pub args: Vec<(String, String)>,
+    pub result_unit: String,
+    pub lets: Vec<(String, Expr)>,
+    pub body: Expr,
+}
+
+/// An output `y = g(x, ẋ, inputs, p)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Output {
+    pub decl: Decl,
+    pub value: Expr,
+}
+
+/// Gravity: acceleration `g` along `-z` of the ground frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gravity {
+    pub g: Expr,
+    pub span: Option<SpanId>,
+}
+
+/// A declared model.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Model {
+    pub name: String,
+    pub doc: String,
+    pub index_sets: Vec<IndexSet>,
+    pub params: Vec<Param>,
+    pub inputs: Vec<Input>,
+    pub coords: Vec<Coord>,
+    pub speeds: Vec<Speed>,
+    pub frames: Vec<Frame>,
+    pub points: Vec<Point>,
+    pub bodies: Vec<Body>,
+    pub elements: Vec<Element>,
+    pub loads: Vec<Load>,
+    pub gravity: Option<Gravity>,
+    pub lets: Vec<Let>,
+    pub functions: Vec<Function>,
+    pub outputs: Vec<Output>,
+    /// `assume small(phi, theta)`: names with their spans.
+    pub small: Vec<(String, Option<SpanId>)>,
+}

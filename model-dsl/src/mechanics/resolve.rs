@@ -1,0 +1,823 @@
+//! Name resolution: an expanded [`ir::Model`] becomes a [`System`] whose expressions are
+//! nodes of one [`Graph`]. Unknown and duplicate names, wrong arities, and misuse of
+//! `der` and `pos_*` are reported here, each at the expression or declaration concerned.
+
+use std::collections::{BTreeSet, HashMap};
+
+use super::vector::{Mat3, Vec3, VectorOps};
+use super::{
+    BodyData, Coordinate, ElementData, ElementLaw, FrameData, FrameId, GenSpeed, LoadData,
+    LoadTarget, OutputData, Parameter, PointData, Scalar, System,
+};
+use crate::diag::{Diagnostic, SpanId};
+use crate::expr::{ExprId, Func1, Func2, Graph, SymId, SymKind};
+use crate::ir::{self, BinOp, CoordRate, Decl, Expr, ExprKind, FrameMotion, Law, LoadKind, Value};
+
+/// Names generated code and the resolver reserve.
+const RESERVED: [&str; 4] = ["t", "ground", "stretch", "stretch_rate"];
+
+/// What a scalar name refers to.
+#[derive(Clone, Copy, Debug)]
+enum Binding {
+    Symbol(ExprId),
+    Let(usize),
+}
+
+/// Resolution state of a `let`.
+#[derive(Clone, Copy, Debug)]
+enum LetState {
+    Pending,
+    InProgress,
+    Done(ExprId),
+}
+
+struct Resolver<'m> {
+    model: &'m ir::Model,
+    graph: Graph,
+    globals: HashMap<String, Binding>,
+    lets: Vec<LetState>,
+    functions: HashMap<&'m str, &'m ir::Function>,
+    frames: Vec<FrameData>,
+    frame_index: HashMap<String, FrameId>,
+    points: Vec<PointData>,
+    point_index: HashMap<String, usize>,
+    coords: Vec<Coordinate>,
+    speeds: Vec<GenSpeed>,
+    used: BTreeSet<String>,
+    errors: Vec<Diagnostic>,
+}
+
+impl System {
+    /// Resolves a model (index sets are expanded first). Errors are returned together;
+    /// unused parameters and inputs are listed in [`System::unused`].
+    pub fn from_model(model: &ir::Model) -> Result<System, Vec<Diagnostic>> {
+        let expanded = model.expand()?;
+        Resolver::new(&expanded).run()
+    }
+}
+
+impl<'m> Resolver<'m> {
+    fn new(model: &'m ir::Model) -> Resolver<'m> {
+        Resolver {
+            model,
+            graph: Graph::new(),
+            globals: HashMap::new(),
+            lets: vec![LetState::Pending; model.lets.len()],
+            functions: HashMap::new(),
+            frames: Vec::new(),
+            frame_index: HashMap::new(),
+            points: Vec::new(),
+            point_index: HashMap::new(),
+            coords: Vec::new(),
+            speeds: Vec::new(),
+            used: BTreeSet::new(),
+            errors: Vec::new(),
+        }
+    }
+
+    fn run(mut self) -> Result<System, Vec<Diagnostic>> {
+        let time = self.graph.symbol_id("t", SymKind::Time);
+        let params = self.declare_params();
+        let inputs = self.declare_scalars(&self.model.inputs.iter().map(|i| (&i.decl, &i.unit)).collect::<Vec<_>>(), SymKind::Input);
+        self.declare_coordinates();
+        self.declare_lets_and_functions();
+        self.resolve_coordinate_rates();
+        self.resolve_frames();
+        self.resolve_points();
+        self.mark_small();
+        let bodies = self.resolve_bodies();
+        let elements = self.resolve_elements();
+        let loads = self.resolve_loads();
+        let gravity = self.model.gravity.as_ref().map(|g| self.lower(&g.g));
+        let outputs = self.resolve_outputs();
+        if !self.errors.is_empty() {
+            return Err(self.errors);
+        }
+        let unused = params
+            .iter()
+            .map(|p| &p.scalar)
+            .chain(inputs.iter())
+            .filter(|s| !self.used.contains(&s.name))
+            .map(|s| (s.name.clone(), s.span))
+            .collect();
+        Ok(System {
+            name: self.model.name.clone(),
+            doc: self.model.doc.clone(),
+            graph: self.graph,
+            time,
+            params,
+            inputs,
+            coords: self.coords,
+            speeds: self.speeds,
+            frames: self.frames,
+            points: self.points,
+            bodies,
+            elements,
+            loads,
+            gravity,
+            outputs,
+            unused,
+        })
+    }
+
+    // ----- declarations -------------------------------------------------------------
+
+    fn bind(&mut self, decl: &Decl, binding: Binding) {
+        if RESERVED.contains(&decl.name.as_str()) || builtin_arity(&decl.name).is_some() {
+            self.errors.push(
+                Diagnostic::error(format!("`{}` is a reserved name; choose another", decl.name))
+                    .at(decl.span),
+            );
+        } else if self.globals.insert(decl.name.clone(), binding).is_some() {
+            self.errors.push(
+                Diagnostic::error(format!("`{}` is declared more than once", decl.name)).at(decl.span),
+            );
+        }
+    }
+
+    fn declare(&mut self, decl: &Decl, unit: &str, kind: SymKind) -> Scalar {
+        let sym = self.graph.symbol_id(&decl.name, kind);
+        let expr = self.graph.sym(sym);
+        self.bind(decl, Binding::Symbol(expr));
+        Scalar {
+            name: decl.name.clone(),
+            sym,
+            unit: unit.to_owned(),
+            doc: decl.doc.clone(),
+            span: decl.span,
+        }
+    }
+
+    fn declare_scalars(&mut self, decls: &[(&Decl, &String)], kind: SymKind) -> Vec<Scalar> {
+        decls.iter().map(|(d, u)| self.declare(d, u, kind)).collect()
+    }
+
+    fn declare_params(&mut self) -> Vec<Parameter> {
+        let mut res = Vec::new();
+        for p in &self.model.params {
+            let scalar = self.declare(&p.decl, &p.unit, SymKind::Param);
+            let default = match &p.default {
+                Value::One(e) => constant_value(e),
+                Value::PerMember(_) => None,
+            };
+            let default = default.unwrap_or_else(|| {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "the default of parameter `{}` must be a number",
+                        p.decl.name
+                    ))
+                    .at(p.decl.span),
+                );
+                0.0
+            });
+            res.push(Parameter { scalar, default });
+        }
+        res
+    }
+
+    fn declare_speed(&mut self, decl: &Decl, unit: &str, of_coord: Option<usize>) {
+        let scalar = self.declare(decl, unit, SymKind::Speed);
+        let rate_sym = self.graph.symbol_id(&format!("{}'", decl.name), SymKind::SpeedRate);
+        self.speeds.push(GenSpeed {
+            scalar,
+            rate_sym,
+            of_coord,
+        });
+    }
+
+    /// Coordinates, their own speeds, explicit speeds and the planar frames' coordinates.
+    /// Rates written as expressions are resolved later, once every name is known.
+    fn declare_coordinates(&mut self) {
+        let placeholder = self.graph.int(0);
+        for c in &self.model.coords {
+            let scalar = self.declare(&c.decl, &c.unit, SymKind::Coord);
+            let index = self.coords.len();
+            self.coords.push(Coordinate {
+                scalar,
+                rate: placeholder,
+                small: false,
+            });
+            if c.rate == CoordRate::OwnSpeed {
+                let speed = Decl {
+                    name: format!("{}_dot", c.decl.name),
+                    ..c.decl.clone()
+                };
+                self.declare_speed(&speed, &format!("{}/s", c.unit), Some(index));
+            }
+        }
+        for s in &self.model.speeds {
+            self.declare_speed(&s.decl, &s.unit, None);
+        }
+        for f in &self.model.frames {
+            if let FrameMotion::Planar {
+                x,
+                y,
+                yaw,
+                vx,
+                vy,
+                yaw_rate,
+            } = &f.motion
+            {
+                for (decl, unit) in [(x, "m"), (y, "m"), (yaw, "rad")] {
+                    let scalar = self.declare(decl, unit, SymKind::Coord);
+                    self.coords.push(Coordinate {
+                        scalar,
+                        rate: placeholder,
+                        small: false,
+                    });
+                }
+                for (decl, unit) in [(vx, "m/s"), (vy, "m/s"), (yaw_rate, "rad/s")] {
+                    self.declare_speed(decl, unit, None);
+                }
+            }
+        }
+    }
+
+    fn declare_lets_and_functions(&mut self) {
+        for (i, l) in self.model.lets.iter().enumerate() {
+            self.bind(&l.decl, Binding::Let(i));
+        }
+        for f in &self.model.functions {
+            if builtin_arity(&f.decl.name).is_some() || self.functions.insert(&f.decl.name, f).is_some() {
+                self.errors.push(
+                    Diagnostic::error(format!("function `{}` is declared more than once or shadows a builtin", f.decl.name))
+                        .at(f.decl.span),
+                );
+            }
+        }
+    }
+
+    fn resolve_coordinate_rates(&mut self) {
+        let declared: Vec<(usize, &CoordRate)> = self.model.coords.iter().map(|c| &c.rate).enumerate().collect();
+        for (index, rate) in declared {
+            let expr = match rate {
+                CoordRate::OwnSpeed => {
+                    let speed = self.speeds.iter().find(|s| s.of_coord == Some(index));
+                    match speed {
+                        Some(s) => self.graph.sym(s.scalar.sym),
+                        None => self.graph.int(0),
+                    }
+                }
+                CoordRate::Expr(e) => self.lower(e),
+            };
+            self.coords[index].rate = expr;
+        }
+        // planar frames: Ẋ = vx cos ψ − vy sin ψ, Ẏ = vx sin ψ + vy cos ψ, ψ̇ = r
+        let mut coord_index = self.model.coords.len();
+        let mut speed_index = self.speeds.iter().filter(|s| s.of_coord.is_some()).count() + self.model.speeds.len();
+        for f in &self.model.frames {
+            if let FrameMotion::Planar { .. } = f.motion {
+                let yaw = self.graph.sym(self.coords[coord_index + 2].scalar.sym);
+                let [vx, vy, r] = [0, 1, 2].map(|k| self.graph.sym(self.speeds[speed_index + k].scalar.sym));
+                let rot = self.graph.rotation(ir::Axis::Z, yaw);
+                let zero = self.graph.int(0);
+                let velocity = self.graph.mat_vec(&rot, &[vx, vy, zero]);
+                self.coords[coord_index].rate = velocity[0];
+                self.coords[coord_index + 1].rate = velocity[1];
+                self.coords[coord_index + 2].rate = r;
+                coord_index += 3;
+                speed_index += 3;
+            }
+        }
+    }
+
+    fn mark_small(&mut self) {
+        for (name, span) in &self.model.small {
+            match self.coords.iter_mut().find(|c| &c.scalar.name == name) {
+                Some(c) => c.small = true,
+                None => self.errors.push(
+                    Diagnostic::error(format!(
+                        "`{name}` is not a coordinate; `assume small(...)` takes angle coordinates"
+                    ))
+                    .at(*span),
+                ),
+            }
+        }
+    }
+
+    // ----- geometry -----------------------------------------------------------------
+
+    fn frame_ref(&mut self, name: &str, span: Option<SpanId>) -> FrameId {
+        if name == "ground" {
+            return FrameId::GROUND;
+        }
+        match self.frame_index.get(name) {
+            Some(&f) => f,
+            None => {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "unknown frame `{name}`; frames must be declared before they are used"
+                    ))
+                    .at(span),
+                );
+                FrameId::GROUND
+            }
+        }
+    }
+
+    fn lower3(&mut self, v: &ir::Vec3) -> Vec3 {
+        [self.lower(&v[0]), self.lower(&v[1]), self.lower(&v[2])]
+    }
+
+    fn resolve_frames(&mut self) {
+        let zero = self.graph.zero3();
+        let identity = self.graph.identity3();
+        self.frames.push(FrameData {
+            name: "ground".to_owned(),
+            parent: None,
+            origin: zero,
+            rotation: identity,
+            omega_rel: zero,
+            origin_velocity: None,
+            span: None,
+        });
+        self.frame_index.insert("ground".to_owned(), FrameId::GROUND);
+        let mut planar_coord = self.model.coords.len();
+        let mut planar_speed = self.speeds.len() - 3 * self.planar_count();
+        for f in &self.model.frames {
+            let parent = self.frame_ref(&f.parent, f.decl.span);
+            let data = match &f.motion {
+                FrameMotion::Relative { origin, rotations } => {
+                    let origin = self.lower3(origin);
+                    let mut rotation: Mat3 = identity;
+                    let mut omega_rel: Vec3 = zero;
+                    let coordinate_rates: Vec<(SymId, ExprId)> =
+                        self.coords.iter().map(|c| (c.scalar.sym, c.rate)).collect();
+                    for r in rotations {
+                        let angle = self.lower(&r.angle);
+                        let step = self.graph.rotation(r.axis, angle);
+                        rotation = self.graph.mat_mul(&rotation, &step);
+                        // ω_new = stepᵀ ω_old + θ̇ e_axis (in the new frame)
+                        let step_t = super::vector::transpose(&step);
+                        omega_rel = self.graph.mat_vec(&step_t, &omega_rel);
+                        let angle_rate = self.graph.total_derivative(angle, &coordinate_rates);
+                        let k = r.axis.index();
+                        omega_rel[k] = self.graph.add2(omega_rel[k], angle_rate);
+                    }
+                    FrameData {
+                        name: f.decl.name.clone(),
+                        parent: Some(parent),
+                        origin,
+                        rotation,
+                        omega_rel,
+                        origin_velocity: None,
+                        span: f.decl.span,
+                    }
+                }
+                FrameMotion::Planar { .. } => {
+                    let [x, y, yaw] = [0, 1, 2].map(|k| self.graph.sym(self.coords[planar_coord + k].scalar.sym));
+                    let [vx, vy, r] = [0, 1, 2].map(|k| self.graph.sym(self.speeds[planar_speed + k].scalar.sym));
+                    planar_coord += 3;
+                    planar_speed += 3;
+                    let z = self.graph.int(0);
+                    FrameData {
+                        name: f.decl.name.clone(),
+                        parent: Some(parent),
+                        origin: [x, y, z],
+                        rotation: self.graph.rotation(ir::Axis::Z, yaw),
+                        omega_rel: [z, z, r],
+                        origin_velocity: Some([vx, vy, z]),
+                        span: f.decl.span,
+                    }
+                }
+            };
+            if self
+                .frame_index
+                .insert(f.decl.name.clone(), FrameId(self.frames.len()))
+                .is_some()
+            {
+                self.errors.push(
+                    Diagnostic::error(format!("frame `{}` is declared more than once", f.decl.name))
+                        .at(f.decl.span),
+                );
+            }
+            self.frames.push(data);
+        }
+    }
+
+    fn planar_count(&self) -> usize {
+        self.model
+            .frames
+            .iter()
+            .filter(|f| matches!(f.motion, FrameMotion::Planar { .. }))
+            .count()
+    }
+
+    fn resolve_points(&mut self) {
+        for p in &self.model.points {
+            let frame = self.frame_ref(&p.frame, p.decl.span);
+            let position = self.lower3(&p.position);
+            if self.point_index.insert(p.decl.name.clone(), self.points.len()).is_some() {
+                self.errors.push(
+                    Diagnostic::error(format!("point `{}` is declared more than once", p.decl.name))
+                        .at(p.decl.span),
+                );
+            }
+            self.points.push(PointData {
+                name: p.decl.name.clone(),
+                frame,
+                position,
+                span: p.decl.span,
+            });
+        }
+    }
+
+    fn resolve_bodies(&mut self) -> Vec<BodyData> {
+        let mut names = BTreeSet::new();
+        let mut res = Vec::new();
+        for b in &self.model.bodies {
+            if !names.insert(b.decl.name.clone()) {
+                self.errors.push(
+                    Diagnostic::error(format!("body `{}` is declared more than once", b.decl.name))
+                        .at(b.decl.span),
+                );
+            }
+            let frame = self.frame_ref(&b.frame, b.decl.span);
+            let mass = self.lower(&b.mass);
+            let at = self.lower3(&b.at);
+            let inertia = match &b.inertia {
+                Some(rows) => [self.lower3(&rows[0]), self.lower3(&rows[1]), self.lower3(&rows[2])],
+                None => {
+                    let zero = self.graph.zero3();
+                    [zero; 3]
+                }
+            };
+            res.push(BodyData {
+                name: b.decl.name.clone(),
+                frame,
+                mass,
+                at,
+                inertia,
+                span: b.decl.span,
+            });
+        }
+        res
+    }
+
+    fn resolve_elements(&mut self) -> Vec<ElementData> {
+        let rates: Vec<(SymId, ExprId)> = self.coords.iter().map(|c| (c.scalar.sym, c.rate)).collect();
+        let mut res = Vec::new();
+        for e in &self.model.elements {
+            let stretch = self.lower(&e.stretch);
+            let stretch_rate = self.graph.total_derivative(stretch, &rates);
+            let (tension, law) = match &e.law {
+                Law::Stiffness(k) => {
+                    let k = self.lower(k);
+                    (self.graph.mul2(k, stretch), ElementLaw::Stiffness(k))
+                }
+                Law::Damping(c) => {
+                    let c = self.lower(c);
+                    (self.graph.mul2(c, stretch_rate), ElementLaw::Damping(c))
+                }
+                Law::Force(f) => {
+                    let locals = HashMap::from([
+                        ("stretch".to_owned(), stretch),
+                        ("stretch_rate".to_owned(), stretch_rate),
+                    ]);
+                    (self.lower_in(f, &locals), ElementLaw::General)
+                }
+            };
+            res.push(ElementData {
+                name: e.decl.name.clone(),
+                stretch,
+                stretch_rate,
+                tension,
+                law,
+                span: e.decl.span,
+            });
+        }
+        res
+    }
+
+    fn resolve_loads(&mut self) -> Vec<LoadData> {
+        let mut res = Vec::new();
+        for l in &self.model.loads {
+            let target = match &l.kind {
+                LoadKind::Force { point } => match self.point_index.get(point) {
+                    Some(&p) => LoadTarget::Point(p),
+                    None => {
+                        self.errors.push(
+                            Diagnostic::error(format!("unknown point `{point}` in load `{}`", l.decl.name))
+                                .at(l.decl.span),
+                        );
+                        LoadTarget::Frame(FrameId::GROUND)
+                    }
+                },
+                LoadKind::Torque { on } => LoadTarget::Frame(self.frame_ref(on, l.decl.span)),
+            };
+            let frame = self.frame_ref(&l.frame, l.decl.span);
+            let vector = self.lower3(&l.vector);
+            res.push(LoadData {
+                name: l.decl.name.clone(),
+                target,
+                frame,
+                vector,
+                span: l.decl.span,
+            });
+        }
+        res
+    }
+
+    fn resolve_outputs(&mut self) -> Vec<OutputData> {
+        let mut names = BTreeSet::new();
+        let mut res = Vec::new();
+        for o in &self.model.outputs {
+            if !names.insert(o.decl.name.clone()) {
+                self.errors.push(
+                    Diagnostic::error(format!("output `{}` is declared more than once", o.decl.name))
+                        .at(o.decl.span),
+                );
+            }
+            let value = self.lower(&o.value);
+            res.push(OutputData {
+                name: o.decl.name.clone(),
+                value,
+                doc: o.decl.doc.clone(),
+                span: o.decl.span,
+            });
+        }
+        res
+    }
+
+    // ----- expressions --------------------------------------------------------------
+
+    fn lower(&mut self, e: &Expr) -> ExprId {
+        self.lower_in(e, &HashMap::new())
+    }
+
+    fn lower_in(&mut self, e: &Expr, locals: &HashMap<String, ExprId>) -> ExprId {
+        match &e.kind {
+            ExprKind::Num(x) => self.graph.constant(*x),
+            ExprKind::Name(name) => self.name(name, e.span, locals),
+            ExprKind::Index(name, index) => {
+                self.errors.push(
+                    Diagnostic::error(format!("`{name}[{index}]` is not inside an item over an index set"))
+                        .at(e.span),
+                );
+                self.graph.int(0)
+            }
+            ExprKind::Neg(x) => {
+                let x = self.lower_in(x, locals);
+                self.graph.neg(x)
+            }
+            ExprKind::Binary(op, a, b) => {
+                let (a, b) = (self.lower_in(a, locals), self.lower_in(b, locals));
+                match op {
+                    BinOp::Add => self.graph.add2(a, b),
+                    BinOp::Sub => self.graph.sub(a, b),
+                    BinOp::Mul => self.graph.mul2(a, b),
+                    BinOp::Div => self.graph.div(a, b),
+                    BinOp::Pow => self.graph.pow(a, b),
+                }
+            }
+            ExprKind::Call(f, args) => self.call(f, args, e.span, locals),
+            ExprKind::If {
+                cmp,
+                lhs,
+                rhs,
+                then,
+                otherwise,
+            } => {
+                let [l, r, t, o] = [lhs, rhs, then, otherwise].map(|x| self.lower_in(x, locals));
+                self.graph.select(*cmp, l, r, t, o)
+            }
+        }
+    }
+
+    fn name(&mut self, name: &str, span: Option<SpanId>, locals: &HashMap<String, ExprId>) -> ExprId {
+        if let Some(&x) = locals.get(name) {
+            return x;
+        }
+        if name == "t" {
+            let t = self.graph.find_symbol("t").expect("time is declared first");
+            return self.graph.sym(t);
+        }
+        match self.globals.get(name).copied() {
+            Some(Binding::Symbol(x)) => {
+                self.used.insert(name.to_owned());
+                x
+            }
+            Some(Binding::Let(i)) => self.let_value(i, span),
+            None => {
+                let hint = match self.closest_name(name) {
+                    Some(c) => format!("; did you mean `{c}`?"),
+                    None => String::new(),
+                };
+                self.errors
+                    .push(Diagnostic::error(format!("unknown name `{name}`{hint}")).at(span));
+                self.graph.int(0)
+            }
+        }
+    }
+
+    fn closest_name(&self, name: &str) -> Option<&str> {
+        let mut candidates: Vec<&str> = self.globals.keys().map(String::as_str).collect();
+        candidates.sort();
+        candidates
+            .into_iter()
+            .map(|c| (edit_distance(name, c), c))
+            .filter(|&(d, c)| d <= 2 && d < c.len())
+            .min()
+            .map(|(_, c)| c)
+    }
+
+    fn let_value(&mut self, index: usize, span: Option<SpanId>) -> ExprId {
+        match self.lets[index] {
+            LetState::Done(x) => x,
+            LetState::InProgress => {
+                let name = &self.model.lets[index].decl.name;
+                self.errors.push(
+                    Diagnostic::error(format!("`{name}` is defined in terms of itself")).at(span),
+                );
+                self.graph.int(0)
+            }
+            LetState::Pending => {
+                self.lets[index] = LetState::InProgress;
+                let decl = &self.model.lets[index];
+                self.used.insert(decl.decl.name.clone());
+                let value = match &decl.value {
+                    Value::One(e) => self.lower(e),
+                    Value::PerMember(_) => self.graph.int(0),
+                };
+                self.lets[index] = LetState::Done(value);
+                value
+            }
+        }
+    }
+
+    fn call(&mut self, f: &str, args: &[Expr], span: Option<SpanId>, locals: &HashMap<String, ExprId>) -> ExprId {
+        if let Some(arity) = builtin_arity(f) {
+            if !arity.contains(&args.len()) {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "`{f}` takes {} argument(s), found {}",
+                        describe_arity(arity),
+                        args.len()
+                    ))
+                    .at(span),
+                );
+                return self.graph.int(0);
+            }
+            return match f {
+                "der" => self.der(&args[0]),
+                "pos_x" | "pos_y" | "pos_z" => self.position(f, args, span),
+                _ => {
+                    let lowered: Vec<ExprId> = args.iter().map(|a| self.lower_in(a, locals)).collect();
+                    self.builtin(f, &lowered)
+                }
+            };
+        }
+        let Some(function) = self.functions.get(f).copied() else {
+            self.errors
+                .push(Diagnostic::error(format!("unknown function `{f}`")).at(span));
+            return self.graph.int(0);
+        };
+        if function.args.len() != args.len() {
+            self.errors.push(
+                Diagnostic::error(format!(
+                    "`{f}` takes {} argument(s), found {}",
+                    function.args.len(),
+                    args.len()
+                ))
+                .at(span),
+            );
+            return self.graph.int(0);
+        }
+        let mut inner: HashMap<String, ExprId> = HashMap::new();
+        for ((name, _unit), a) in function.args.iter().zip(args) {
+            let value = self.lower_in(a, locals);
+            inner.insert(name.clone(), value);
+        }
+        for (name, value) in &function.lets {
+            let value = self.lower_in(value, &inner);
+            inner.insert(name.clone(), value);
+        }
+        self.lower_in(&function.body, &inner)
+    }
+
+    fn builtin(&mut self, f: &str, a: &[ExprId]) -> ExprId {
+        let g = &mut self.graph;
+        let unary = |g: &mut Graph, func| g.fn1(func, a[0]);
+        match f {
+            "sin" => unary(g, Func1::Sin),
+            "cos" => unary(g, Func1::Cos),
+            "tan" => unary(g, Func1::Tan),
+            "atan" => unary(g, Func1::Atan),
+            "exp" => unary(g, Func1::Exp),
+            "ln" => unary(g, Func1::Ln),
+            "abs" => unary(g, Func1::Abs),
+            "tanh" => unary(g, Func1::Tanh),
+            "sign" => unary(g, Func1::Sign),
+            "sqrt" => g.sqrt(a[0]),
+            "atan2" => g.fn2(Func2::Atan2, a[0], a[1]),
+            "min" => g.fn2(Func2::Min, a[0], a[1]),
+            "max" => g.fn2(Func2::Max, a[0], a[1]),
+            _ => g.int(0),
+        }
+    }
+
+    /// `der(q)` is the coordinate's rate `W(q) u`; `der(u)` is the speed's rate symbol.
+    fn der(&mut self, arg: &Expr) -> ExprId {
+        if let ExprKind::Name(name) = &arg.kind {
+            if let Some(c) = self.coords.iter().find(|c| &c.scalar.name == name) {
+                self.used.insert(name.clone());
+                return c.rate;
+            }
+            if let Some(s) = self.speeds.iter().find(|s| &s.scalar.name == name) {
+                self.used.insert(name.clone());
+                return self.graph.sym(s.rate_sym);
+            }
+        }
+        self.errors.push(
+            Diagnostic::error("`der` takes the name of a coordinate or a speed").at(arg.span),
+        );
+        self.graph.int(0)
+    }
+
+    /// `pos_z(point)` (ground coordinates) or `pos_z(point, frame)`.
+    fn position(&mut self, f: &str, args: &[Expr], span: Option<SpanId>) -> ExprId {
+        let axis = match f {
+            "pos_x" => 0,
+            "pos_y" => 1,
+            _ => 2,
+        };
+        let name_of = |e: &Expr| match &e.kind {
+            ExprKind::Name(n) => Some(n.clone()),
+            _ => None,
+        };
+        let Some(point) = name_of(&args[0]).and_then(|n| self.point_index.get(&n).copied()) else {
+            self.errors.push(
+                Diagnostic::error(format!("`{f}` takes the name of a declared point")).at(args[0].span.or(span)),
+            );
+            return self.graph.int(0);
+        };
+        let frame = match args.get(1) {
+            Some(a) => match name_of(a) {
+                Some(name) => self.frame_ref(&name, a.span),
+                None => {
+                    self.errors
+                        .push(Diagnostic::error(format!("`{f}` takes a frame name as its second argument")).at(a.span));
+                    FrameId::GROUND
+                }
+            },
+            None => FrameId::GROUND,
+        };
+        let p = self.points[point].clone();
+        let position = super::kinematics::position_in(&mut self.graph, &self.frames, p.frame, &p.position, frame);
+        position[axis]
+    }
+}
+
+/// Builtin functions and how many arguments they take.
+fn builtin_arity(f: &str) -> Option<std::ops::RangeInclusive<usize>> {
+    match f {
+        "sin" | "cos" | "tan" | "atan" | "exp" | "ln" | "abs" | "tanh" | "sign" | "sqrt"
+        | "der" => Some(1..=1),
+        "atan2" | "min" | "max" => Some(2..=2),
+        "pos_x" | "pos_y" | "pos_z" => Some(1..=2),
+        _ => None,
+    }
+}
+
+fn describe_arity(r: std::ops::RangeInclusive<usize>) -> String {
+    if r.start() == r.end() {
+        r.start().to_string()
+    } else {
+        format!("{} or {}", r.start(), r.end())
+    }
+}
+
+/// The value of a constant expression (`-2.5e3`, `1/3`), if it is one.
+pub(crate) fn constant_value(e: &Expr) -> Option<f64> {
+    match &e.kind {
+        ExprKind::Num(x) => Some(*x),
+        ExprKind::Neg(x) => constant_value(x).map(|v| -v),
+        ExprKind::Binary(op, a, b) => {
+            let (a, b) = (constant_value(a)?, constant_value(b)?);
+            Some(match op {
+                BinOp::Add => a + b,
+                BinOp::Sub => a - b,
+                BinOp::Mul => a * b,
+                BinOp::Div => a / b,
+                BinOp::Pow => a.powf(b),
+            })
+        }
+        _ => None,
+    }
+}
+
+/// Levenshtein distance, for "did you mean" hints.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut previous = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let substitution = previous + usize::from(ca != cb);
+            previous = row[j + 1];
+            row[j + 1] = substitution.min(row[j] + 1).min(previous + 1);
+        }
+    }
+    row[b.len()]
+}
