@@ -3,5 +3,6 @@
 //! implementations that the derived models are checked and timed against.
 
 pub mod derived;
+pub mod reference;
 pub mod rng;
 pub mod text;

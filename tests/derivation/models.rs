@@ -67,3 +67,94 @@ pub fn half_car() -> Model {
         .spring("tire_r", e("zur - zrr"), e("kt"));
     m
 }
+
+/// 7-DOF ride model: heave, pitch and roll of a sprung body on four corners, each with
+/// an unsprung mass on a tire spring. Parameters are the HMMWV wheel rates of §4.
+pub fn ride7() -> Model {
+    let p = vehicle_dynamics::reference::Ride7Params::default();
+    let mut m = Model::new("Ride7");
+    m.index_set("corner", &["fl", "fr", "rl", "rr"])
+        .param("ms", "kg", p.ms)
+        .param("ixx", "kg*m^2", p.ixx)
+        .param("iyy", "kg*m^2", p.iyy)
+        .param("muf", "kg", p.muf)
+        .param("mur", "kg", p.mur)
+        .param("a", "m", p.a)
+        .param("b", "m", p.b)
+        .param("tf", "m", p.tf)
+        .param("tr", "m", p.tr)
+        .param("ksf", "N/m", p.ksf)
+        .param("ksr", "N/m", p.ksr)
+        .param("csf", "N*s/m", p.csf)
+        .param("csr", "N*s/m", p.csr)
+        .param("kt", "N/m", p.kt)
+        .input("zr[corner]", "m")
+        .coord("zs", "m")
+        .coord("theta", "rad")
+        .coord("phi", "rad")
+        .coord("zu[corner]", "m")
+        .assume_small("theta")
+        .assume_small("phi")
+        .let_per_member("x[corner]", vec![e("a"), e("a"), e("-b"), e("-b")])
+        .let_per_member("y[corner]", vec![e("tf/2"), e("-tf/2"), e("tr/2"), e("-tr/2")])
+        .let_per_member("mu[corner]", vec![e("muf"), e("muf"), e("mur"), e("mur")])
+        .let_per_member("ks[corner]", vec![e("ksf"), e("ksf"), e("ksr"), e("ksr")])
+        .let_per_member("cs[corner]", vec![e("csf"), e("csf"), e("csr"), e("csr")])
+        .frame("body", "ground", v("0", "0", "zs"), vec![(Axis::X, e("phi")), (Axis::Y, e("theta"))])
+        .point("top[corner]", "body", v("x[corner]", "y[corner]", "0"))
+        .body("sprung", "body", e("ms"), v("0", "0", "0"), Some(v("ixx", "iyy", "0")))
+        .body("wheel[corner]", "ground", e("mu[corner]"), v("x[corner]", "y[corner]", "zu[corner]"), None)
+        .spring("susp[corner]", e("pos_z(top[corner]) - zu[corner]"), e("ks[corner]"))
+        .damper("damp[corner]", e("pos_z(top[corner]) - zu[corner]"), e("cs[corner]"))
+        .spring("tire[corner]", e("zu[corner] - zr[corner]"), e("kt"));
+    m
+}
+
+/// A rigid body moving in the plane with body-fixed speeds `vx, vy, r`, pushed by
+/// input forces and a yaw moment at its mass centre.
+pub fn planar_body() -> Model {
+    let mut m = Model::new("PlanarBody");
+    m.param("m", "kg", 1500.0)
+        .param("iz", "kg*m^2", 2500.0)
+        .input("fx", "N")
+        .input("fy", "N")
+        .input("mz", "N*m")
+        .planar_frame("vehicle", "ground", ["x", "y", "psi"], ["vx", "vy", "r"])
+        .point("cg", "vehicle", v("0", "0", "0"))
+        .body("chassis", "vehicle", e("m"), v("0", "0", "0"), Some(v("0", "0", "iz")))
+        .force("push", "cg", "vehicle", v("fx", "fy", "0"))
+        .torque("yaw_moment", "vehicle", "vehicle", v("0", "0", "mz"));
+    m
+}
+
+/// A simple pendulum swinging in the x-z plane.
+pub fn pendulum() -> Model {
+    let mut m = Model::new("Pendulum");
+    m.param("m", "kg", 2.0)
+        .param("l", "m", 0.8)
+        .param("g", "m/s^2", 9.81)
+        .coord("theta", "rad")
+        .frame("arm", "ground", v("0", "0", "0"), vec![(Axis::Y, e("theta"))])
+        .body("bob", "arm", e("m"), v("0", "0", "-l"), None)
+        .gravity(e("g"));
+    m
+}
+
+/// A double pendulum with absolute angles: the second arm hangs from the first bob.
+pub fn double_pendulum() -> Model {
+    let mut m = Model::new("DoublePendulum");
+    m.param("m1", "kg", 2.0)
+        .param("m2", "kg", 1.5)
+        .param("l1", "m", 0.8)
+        .param("l2", "m", 0.6)
+        .param("g", "m/s^2", 9.81)
+        .coord("th1", "rad")
+        .coord("th2", "rad")
+        .frame("arm1", "ground", v("0", "0", "0"), vec![(Axis::Y, e("th1"))])
+        .point("elbow", "arm1", v("0", "0", "-l1"))
+        .frame("arm2", "ground", v("pos_x(elbow)", "0", "pos_z(elbow)"), vec![(Axis::Y, e("th2"))])
+        .body("bob1", "arm1", e("m1"), v("0", "0", "-l1"), None)
+        .body("bob2", "arm2", e("m2"), v("0", "0", "-l2"), None)
+        .gravity(e("g"));
+    m
+}

@@ -169,6 +169,25 @@ impl Model {
         self
     }
 
+    /// `index name in [members]`.
+    pub fn index_set(&mut self, name: &str, members: &[&str]) -> &mut Model {
+        self.index_sets.push(super::IndexSet {
+            name: name.to_owned(),
+            members: members.iter().map(|m| (*m).to_owned()).collect(),
+            span: None,
+        });
+        self
+    }
+
+    /// `let name[set] = [v1, v2, ...]`: one value per member.
+    pub fn let_per_member(&mut self, name: &str, values: Vec<Expr>) -> &mut Model {
+        self.lets.push(Let {
+            decl: Decl::new(name),
+            value: Value::PerMember(values),
+        });
+        self
+    }
+
     pub fn let_value(&mut self, name: &str, value: Expr) -> &mut Model {
         self.lets.push(Let {
             decl: Decl::new(name),

@@ -135,12 +135,17 @@ pub struct Decl {
 }
 
 impl Decl {
+    /// A declaration called `name`; `"zu[corner]"` declares `zu` over the set `corner`.
     pub fn new(name: &str) -> Decl {
+        let (name, over) = match name.strip_suffix(']').and_then(|n| n.split_once('[')) {
+            Some((base, set)) => (base, Some(set.to_owned())),
+            None => (name, None),
+        };
         Decl {
             name: name.to_owned(),
             doc: String::new(),
             span: None,
-            over: None,
+            over,
         }
     }
 }

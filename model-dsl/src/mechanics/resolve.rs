@@ -39,7 +39,8 @@ struct Resolver<'m> {
     functions: HashMap<&'m str, &'m ir::Function>,
     frames: Vec<FrameData>,
     frame_index: HashMap<String, FrameId>,
-    points: Vec<PointData>,
+    /// Points, resolved on first use (a frame's origin may sit on an earlier frame's point).
+    points: Vec<Option<PointData>>,
     point_index: HashMap<String, usize>,
     coords: Vec<Coordinate>,
     speeds: Vec<GenSpeed>,
@@ -82,6 +83,7 @@ impl<'m> Resolver<'m> {
         self.declare_coordinates();
         self.declare_lets_and_functions();
         self.resolve_coordinate_rates();
+        self.declare_points();
         self.resolve_frames();
         self.resolve_points();
         self.mark_small();
@@ -110,7 +112,7 @@ impl<'m> Resolver<'m> {
             coords: self.coords,
             speeds: self.speeds,
             frames: self.frames,
-            points: self.points,
+            points: self.points.into_iter().flatten().collect(),
             bodies,
             elements,
             loads,
@@ -403,23 +405,40 @@ impl<'m> Resolver<'m> {
             .count()
     }
 
-    fn resolve_points(&mut self) {
-        for p in &self.model.points {
-            let frame = self.frame_ref(&p.frame, p.decl.span);
-            let position = self.lower3(&p.position);
-            if self.point_index.insert(p.decl.name.clone(), self.points.len()).is_some() {
+    fn declare_points(&mut self) {
+        for (index, p) in self.model.points.iter().enumerate() {
+            if self.point_index.insert(p.decl.name.clone(), index).is_some() {
                 self.errors.push(
                     Diagnostic::error(format!("point `{}` is declared more than once", p.decl.name))
                         .at(p.decl.span),
                 );
             }
-            self.points.push(PointData {
-                name: p.decl.name.clone(),
-                frame,
-                position,
-                span: p.decl.span,
-            });
         }
+        self.points = vec![None; self.model.points.len()];
+    }
+
+    fn resolve_points(&mut self) {
+        for index in 0..self.model.points.len() {
+            self.point(index);
+        }
+    }
+
+    /// The resolved point `index` (resolving it now if needed).
+    fn point(&mut self, index: usize) -> PointData {
+        if let Some(p) = &self.points[index] {
+            return p.clone();
+        }
+        let p = &self.model.points[index];
+        let frame = self.frame_ref(&p.frame, p.decl.span);
+        let position = self.lower3(&p.position);
+        let data = PointData {
+            name: p.decl.name.clone(),
+            frame,
+            position,
+            span: p.decl.span,
+        };
+        self.points[index] = Some(data.clone());
+        data
     }
 
     fn resolve_bodies(&mut self) -> Vec<BodyData> {
@@ -762,7 +781,7 @@ impl<'m> Resolver<'m> {
             },
             None => FrameId::GROUND,
         };
-        let p = self.points[point].clone();
+        let p = self.point(point);
         let position = super::kinematics::position_in(&mut self.graph, &self.frames, p.frame, &p.position, frame);
         position[axis]
     }
