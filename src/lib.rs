@@ -3,6 +3,7 @@
 //! implementations that the derived models are checked and timed against.
 
 pub mod derived;
+pub mod dual;
 pub mod reference;
 pub mod rng;
 pub mod text;

@@ -192,6 +192,13 @@ impl Graph {
         self.nodes.is_empty()
     }
 
+    /// The id of the node at arena position `index` (ids are dense, in creation order,
+    /// so `0..len()` is a topological order).
+    pub fn id_at(&self, index: usize) -> ExprId {
+        assert!(index < self.nodes.len(), "no node at {index}");
+        ExprId(index as u32)
+    }
+
     /// The node behind an id.
     pub fn node(&self, id: ExprId) -> &Node {
         &self.nodes[id.index()]

@@ -2,5 +2,6 @@
 //! exactly by Kane's method and by Lagrange's equations, and every Jacobian entry
 //! against finite differences and dual numbers.
 
+mod jacobians;
 mod models;
 mod textbook;
