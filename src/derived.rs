@@ -4,17 +4,11 @@
 use std::collections::HashMap;
 
 use model_dsl::ir::Model;
-use model_dsl::mechanics::{kane, lagrange, Equations, StateSpace, System};
+use model_dsl::mechanics::{Equations, StateSpace, System};
+pub use model_dsl::Method;
 use model_dsl::{ExprId, SymId};
 
 use crate::rng::Rng;
-
-/// Which derivation to run.
-#[derive(Clone, Copy, Debug)]
-pub enum Method {
-    Kane,
-    Lagrange,
-}
 
 /// A derived model and its state-space form.
 pub struct Derived {
@@ -26,23 +20,21 @@ pub struct Derived {
 impl Derived {
     /// Resolves and derives `model`; panics with the diagnostics if it fails.
     pub fn new(model: &Model, method: Method) -> Derived {
-        let mut system = System::from_model(model).unwrap_or_else(|d| panic!("{d:?}"));
-        let equations = match method {
-            Method::Kane => kane::kane(&mut system),
-            Method::Lagrange => lagrange::lagrange(&mut system),
-        }
-        .unwrap_or_else(|d| panic!("{d:?}"));
-        let state_space = StateSpace::new(&mut system, &equations).unwrap_or_else(|d| panic!("{d}"));
+        let derivation = model_dsl::derive(model, method).unwrap_or_else(|d| panic!("{d:?}"));
         Derived {
-            system,
-            equations,
-            state_space,
+            system: derivation.system,
+            equations: derivation.equations,
+            state_space: derivation.state_space,
         }
     }
 
     /// Index of a state by symbol name (`zs`, `zs_dot`).
     pub fn state_index(&self, name: &str) -> usize {
-        let sym = self.system.graph.find_symbol(name).unwrap_or_else(|| panic!("no symbol `{name}`"));
+        let sym = self
+            .system
+            .graph
+            .find_symbol(name)
+            .unwrap_or_else(|| panic!("no symbol `{name}`"));
         self.state_space
             .states
             .iter()
@@ -58,8 +50,20 @@ impl Derived {
             .iter()
             .map(|p| (p.scalar.sym, p.default))
             .collect();
-        values.extend(self.state_space.states.iter().copied().zip(x.iter().copied()));
-        values.extend(self.state_space.inputs.iter().copied().zip(inputs.iter().copied()));
+        values.extend(
+            self.state_space
+                .states
+                .iter()
+                .copied()
+                .zip(x.iter().copied()),
+        );
+        values.extend(
+            self.state_space
+                .inputs
+                .iter()
+                .copied()
+                .zip(inputs.iter().copied()),
+        );
         values.insert(self.system.time, 0.0);
         values
     }
@@ -68,9 +72,9 @@ impl Derived {
     pub fn eval(&self, exprs: &[ExprId], x: &[f64], inputs: &[f64]) -> Vec<f64> {
         let values = self.assignment(x, inputs);
         self.system.graph.eval_many(exprs, |s| {
-            *values
-                .get(&s)
-                .unwrap_or_else(|| panic!("no value for `{}`", self.system.graph.symbol_info(s).name))
+            *values.get(&s).unwrap_or_else(|| {
+                panic!("no value for `{}`", self.system.graph.symbol_info(s).name)
+            })
         })
     }
 
@@ -99,12 +103,16 @@ impl Derived {
 
     /// A random state with every component in `[-scale, scale]`.
     pub fn random_state(&self, rng: &mut Rng, scale: f64) -> Vec<f64> {
-        (0..self.state_space.states.len()).map(|_| rng.uniform(-scale, scale)).collect()
+        (0..self.state_space.states.len())
+            .map(|_| rng.uniform(-scale, scale))
+            .collect()
     }
 
     /// Random inputs in `[-scale, scale]`.
     pub fn random_inputs(&self, rng: &mut Rng, scale: f64) -> Vec<f64> {
-        (0..self.state_space.inputs.len()).map(|_| rng.uniform(-scale, scale)).collect()
+        (0..self.state_space.inputs.len())
+            .map(|_| rng.uniform(-scale, scale))
+            .collect()
     }
 }
 

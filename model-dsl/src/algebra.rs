@@ -34,7 +34,10 @@ impl Graph {
                     let base = memo[base];
                     let n = self.as_const(memo[exponent]).and_then(|c| c.as_int());
                     match n {
-                        Some(n) if (2..=MAX_EXPANDED_POWER).contains(&n) && matches!(self.node(base), Node::Add(_)) => {
+                        Some(n)
+                            if (2..=MAX_EXPANDED_POWER).contains(&n)
+                                && matches!(self.node(base), Node::Add(_)) =>
+                        {
                             let factors = vec![base; n as usize];
                             self.distribute(&factors)
                         }

@@ -11,6 +11,8 @@
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
 pub mod algebra;
+pub mod check;
+pub mod derive;
 pub mod diag;
 pub mod diff;
 pub mod eval;
@@ -20,6 +22,7 @@ pub mod mechanics;
 pub mod num;
 pub mod simplify;
 
-pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
+pub use derive::{derive, Derivation, Method};
 pub use diag::{Diagnostic, Severity, SpanId};
+pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
 pub use num::Num;

@@ -100,7 +100,7 @@ impl Num {
         matches!(self, Num::Rational(..))
     }
 
-    pub fn add(self, other: Num) -> Num {
+    fn sum(self, other: Num) -> Num {
         if let (Num::Rational(a, b), Num::Rational(c, d)) = (self, other) {
             let exact = a
                 .checked_mul(d)
@@ -114,7 +114,7 @@ impl Num {
         Num::from_f64(self.to_f64() + other.to_f64())
     }
 
-    pub fn mul(self, other: Num) -> Num {
+    fn product(self, other: Num) -> Num {
         if let (Num::Rational(a, b), Num::Rational(c, d)) = (self, other) {
             if let Some((n, den)) = a.checked_mul(c).zip(b.checked_mul(d)) {
                 return Num::rational(n, den);
@@ -123,7 +123,7 @@ impl Num {
         Num::from_f64(self.to_f64() * other.to_f64())
     }
 
-    pub fn neg(self) -> Num {
+    fn negated(self) -> Num {
         match self {
             Num::Rational(n, d) => match n.checked_neg() {
                 Some(nn) => Num::Rational(nn, d),
@@ -172,6 +172,27 @@ impl Num {
     }
 }
 
+impl std::ops::Add for Num {
+    type Output = Num;
+    fn add(self, other: Num) -> Num {
+        self.sum(other)
+    }
+}
+
+impl std::ops::Mul for Num {
+    type Output = Num;
+    fn mul(self, other: Num) -> Num {
+        self.product(other)
+    }
+}
+
+impl std::ops::Neg for Num {
+    type Output = Num;
+    fn neg(self) -> Num {
+        self.negated()
+    }
+}
+
 impl PartialEq for Num {
     fn eq(&self, other: &Num) -> bool {
         self.key() == other.key()
@@ -204,7 +225,7 @@ mod tests {
     fn rationals_stay_exact_and_reduced() {
         let half = Num::rational(2, 4);
         assert_eq!(half, Num::Rational(1, 2));
-        assert_eq!(half.add(half), Num::int(1));
+        assert_eq!(half + half, Num::int(1));
         assert_eq!(Num::rational(3, -6), Num::Rational(-1, 2));
         assert_eq!(Num::rational(2, 3).powi(-2), Num::Rational(9, 4));
         assert_eq!(Num::from_f64(0.25), Num::Rational(1, 4));
@@ -216,7 +237,7 @@ mod tests {
     #[test]
     fn overflow_falls_back_to_float() {
         let big = Num::int(i64::MAX);
-        assert!(matches!(big.mul(big), Num::Float(_)));
-        assert_eq!(big.add(big).to_f64(), 2.0 * i64::MAX as f64);
+        assert!(matches!(big * big, Num::Float(_)));
+        assert_eq!((big + big).to_f64(), 2.0 * i64::MAX as f64);
     }
 }

@@ -36,12 +36,12 @@ impl Graph {
         let mut pending: Vec<ExprId> = terms.iter().rev().copied().collect();
         while let Some(term) = pending.pop() {
             match self.node(term) {
-                Node::Const(c) => constant = constant.add(*c),
+                Node::Const(c) => constant = constant + *c,
                 Node::Add(xs) => pending.extend(xs.iter().rev().copied()),
                 _ => {
                     let (c, rest) = self.split_coefficient(term);
                     let entry = coefficients.entry(rest).or_insert(Num::int(0));
-                    *entry = entry.add(c);
+                    *entry = *entry + c;
                 }
             }
         }
@@ -90,7 +90,7 @@ impl Graph {
         let mut pending: Vec<ExprId> = factors.iter().rev().copied().collect();
         while let Some(factor) = pending.pop() {
             match self.node(factor) {
-                Node::Const(c) => coefficient = coefficient.mul(*c),
+                Node::Const(c) => coefficient = coefficient * *c,
                 Node::Mul(xs) => pending.extend(xs.iter().rev().copied()),
                 Node::Pow(base, exponent) => {
                     exponents.entry(*base).or_default().push(*exponent);
@@ -109,11 +109,11 @@ impl Graph {
             let exponent = self.add(&exps);
             let power = self.pow(base, exponent);
             match self.node(power).clone() {
-                Node::Const(c) => coefficient = coefficient.mul(c),
+                Node::Const(c) => coefficient = coefficient * c,
                 Node::Mul(xs) => {
                     for x in xs.iter().copied() {
                         match self.as_const(x) {
-                            Some(c) => coefficient = coefficient.mul(c),
+                            Some(c) => coefficient = coefficient * c,
                             None => operands.push(x),
                         }
                     }
@@ -472,10 +472,10 @@ impl Graph {
             factors.remove(pos);
             let common = self.mul(&factors);
             match self.as_const(common) {
-                Some(k) => *constant = constant.add(k.mul(c)),
+                Some(k) => *constant = *constant + k * c,
                 None => {
                     let entry = coefficients.entry(common).or_insert(Num::int(0));
-                    *entry = entry.add(c);
+                    *entry = *entry + c;
                 }
             }
         }
@@ -499,7 +499,7 @@ impl Graph {
             Func1::Cos | Func1::Exp if zero => self.int(1),
             Func1::Ln if c.is_one() && c.is_exact() => self.int(0),
             Func1::Abs if c.is_exact() => {
-                let value = if c.is_negative() { c.neg() } else { c };
+                let value = if c.is_negative() { -c } else { c };
                 self.num(value)
             }
             Func1::Sign => {

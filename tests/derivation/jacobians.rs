@@ -37,7 +37,10 @@ fn fd_column(d: &Derived, x: &[f64], u: &[f64], index: usize, of_state: bool) ->
         d.rhs(&x, &u)
     };
     let (plus, minus) = (shifted(h), shifted(-h));
-    plus.iter().zip(&minus).map(|(p, m)| (p - m) / (2.0 * h)).collect()
+    plus.iter()
+        .zip(&minus)
+        .map(|(p, m)| (p - m) / (2.0 * h))
+        .collect()
 }
 
 fn check_model(d: &Derived, seed: u64) {
@@ -56,16 +59,38 @@ fn check_model(d: &Derived, seed: u64) {
                 // duals: the same derivative to rounding; differences: O(h²) ≈ 1e-11 relative
                 // to the size of ẋ, with a 1e-6 budget that also covers the rounding of
                 // (f(x+h) − f(x−h)) / 2h ≈ eps·|f|/h ≈ 4e-11 |f|.
-                assert!((jx[i][j] - dual[i]).abs() <= 1e-9 * (1.0 + dual[i].abs()), "{}: J[{i}][{j}] {} vs dual {}", d.system.name, jx[i][j], dual[i]);
-                assert!((jx[i][j] - fd[i]).abs() <= 1e-6 * (scale + fd[i].abs()), "{}: J[{i}][{j}] {} vs fd {}", d.system.name, jx[i][j], fd[i]);
+                assert!(
+                    (jx[i][j] - dual[i]).abs() <= 1e-9 * (1.0 + dual[i].abs()),
+                    "{}: J[{i}][{j}] {} vs dual {}",
+                    d.system.name,
+                    jx[i][j],
+                    dual[i]
+                );
+                assert!(
+                    (jx[i][j] - fd[i]).abs() <= 1e-6 * (scale + fd[i].abs()),
+                    "{}: J[{i}][{j}] {} vs fd {}",
+                    d.system.name,
+                    jx[i][j],
+                    fd[i]
+                );
             }
         }
         for (k, &sym) in d.state_space.inputs.iter().enumerate() {
             let dual = dual_column(d, &x, &u, sym);
             let fd = fd_column(d, &x, &u, k, false);
             for i in 0..n {
-                assert!((ju[i][k] - dual[i]).abs() <= 1e-9 * (1.0 + dual[i].abs()), "{}: Ju[{i}][{k}]", d.system.name);
-                assert!((ju[i][k] - fd[i]).abs() <= 1e-6 * (scale + fd[i].abs()), "{}: Ju[{i}][{k}] {} vs fd {}", d.system.name, ju[i][k], fd[i]);
+                assert!(
+                    (ju[i][k] - dual[i]).abs() <= 1e-9 * (1.0 + dual[i].abs()),
+                    "{}: Ju[{i}][{k}]",
+                    d.system.name
+                );
+                assert!(
+                    (ju[i][k] - fd[i]).abs() <= 1e-6 * (scale + fd[i].abs()),
+                    "{}: Ju[{i}][{k}] {} vs fd {}",
+                    d.system.name,
+                    ju[i][k],
+                    fd[i]
+                );
             }
         }
     }

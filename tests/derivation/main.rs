@@ -2,6 +2,7 @@
 //! exactly by Kane's method and by Lagrange's equations, and every Jacobian entry
 //! against finite differences and dual numbers.
 
+mod checks;
 mod jacobians;
 mod models;
 mod textbook;

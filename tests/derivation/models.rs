@@ -53,10 +53,21 @@ pub fn half_car() -> Model {
         .coord("zuf", "m")
         .coord("zur", "m")
         .assume_small("theta")
-        .frame("body", "ground", v("0", "0", "zs"), vec![(Axis::Y, e("theta"))])
+        .frame(
+            "body",
+            "ground",
+            v("0", "0", "zs"),
+            vec![(Axis::Y, e("theta"))],
+        )
         .point("front", "body", v("a", "0", "0"))
         .point("rear", "body", v("-b", "0", "0"))
-        .body("sprung", "body", e("ms"), v("0", "0", "0"), Some(v("0", "iyy", "0")))
+        .body(
+            "sprung",
+            "body",
+            e("ms"),
+            v("0", "0", "0"),
+            Some(v("0", "iyy", "0")),
+        )
         .body("wheel_f", "ground", e("muf"), v("a", "0", "zuf"), None)
         .body("wheel_r", "ground", e("mur"), v("-b", "0", "zur"), None)
         .spring("susp_f", e("pos_z(front) - zuf"), e("ksf"))
@@ -96,16 +107,44 @@ pub fn ride7() -> Model {
         .assume_small("theta")
         .assume_small("phi")
         .let_per_member("x[corner]", vec![e("a"), e("a"), e("-b"), e("-b")])
-        .let_per_member("y[corner]", vec![e("tf/2"), e("-tf/2"), e("tr/2"), e("-tr/2")])
+        .let_per_member(
+            "y[corner]",
+            vec![e("tf/2"), e("-tf/2"), e("tr/2"), e("-tr/2")],
+        )
         .let_per_member("mu[corner]", vec![e("muf"), e("muf"), e("mur"), e("mur")])
         .let_per_member("ks[corner]", vec![e("ksf"), e("ksf"), e("ksr"), e("ksr")])
         .let_per_member("cs[corner]", vec![e("csf"), e("csf"), e("csr"), e("csr")])
-        .frame("body", "ground", v("0", "0", "zs"), vec![(Axis::X, e("phi")), (Axis::Y, e("theta"))])
+        .frame(
+            "body",
+            "ground",
+            v("0", "0", "zs"),
+            vec![(Axis::X, e("phi")), (Axis::Y, e("theta"))],
+        )
         .point("top[corner]", "body", v("x[corner]", "y[corner]", "0"))
-        .body("sprung", "body", e("ms"), v("0", "0", "0"), Some(v("ixx", "iyy", "0")))
-        .body("wheel[corner]", "ground", e("mu[corner]"), v("x[corner]", "y[corner]", "zu[corner]"), None)
-        .spring("susp[corner]", e("pos_z(top[corner]) - zu[corner]"), e("ks[corner]"))
-        .damper("damp[corner]", e("pos_z(top[corner]) - zu[corner]"), e("cs[corner]"))
+        .body(
+            "sprung",
+            "body",
+            e("ms"),
+            v("0", "0", "0"),
+            Some(v("ixx", "iyy", "0")),
+        )
+        .body(
+            "wheel[corner]",
+            "ground",
+            e("mu[corner]"),
+            v("x[corner]", "y[corner]", "zu[corner]"),
+            None,
+        )
+        .spring(
+            "susp[corner]",
+            e("pos_z(top[corner]) - zu[corner]"),
+            e("ks[corner]"),
+        )
+        .damper(
+            "damp[corner]",
+            e("pos_z(top[corner]) - zu[corner]"),
+            e("cs[corner]"),
+        )
         .spring("tire[corner]", e("zu[corner] - zr[corner]"), e("kt"));
     m
 }
@@ -121,7 +160,13 @@ pub fn planar_body() -> Model {
         .input("mz", "N*m")
         .planar_frame("vehicle", "ground", ["x", "y", "psi"], ["vx", "vy", "r"])
         .point("cg", "vehicle", v("0", "0", "0"))
-        .body("chassis", "vehicle", e("m"), v("0", "0", "0"), Some(v("0", "0", "iz")))
+        .body(
+            "chassis",
+            "vehicle",
+            e("m"),
+            v("0", "0", "0"),
+            Some(v("0", "0", "iz")),
+        )
         .force("push", "cg", "vehicle", v("fx", "fy", "0"))
         .torque("yaw_moment", "vehicle", "vehicle", v("0", "0", "mz"));
     m
@@ -134,7 +179,12 @@ pub fn pendulum() -> Model {
         .param("l", "m", 0.8)
         .param("g", "m/s^2", 9.81)
         .coord("theta", "rad")
-        .frame("arm", "ground", v("0", "0", "0"), vec![(Axis::Y, e("theta"))])
+        .frame(
+            "arm",
+            "ground",
+            v("0", "0", "0"),
+            vec![(Axis::Y, e("theta"))],
+        )
         .body("bob", "arm", e("m"), v("0", "0", "-l"), None)
         .gravity(e("g"));
     m
@@ -150,9 +200,19 @@ pub fn double_pendulum() -> Model {
         .param("g", "m/s^2", 9.81)
         .coord("th1", "rad")
         .coord("th2", "rad")
-        .frame("arm1", "ground", v("0", "0", "0"), vec![(Axis::Y, e("th1"))])
+        .frame(
+            "arm1",
+            "ground",
+            v("0", "0", "0"),
+            vec![(Axis::Y, e("th1"))],
+        )
         .point("elbow", "arm1", v("0", "0", "-l1"))
-        .frame("arm2", "ground", v("pos_x(elbow)", "0", "pos_z(elbow)"), vec![(Axis::Y, e("th2"))])
+        .frame(
+            "arm2",
+            "ground",
+            v("pos_x(elbow)", "0", "pos_z(elbow)"),
+            vec![(Axis::Y, e("th2"))],
+        )
         .body("bob1", "arm1", e("m1"), v("0", "0", "-l1"), None)
         .body("bob2", "arm2", e("m2"), v("0", "0", "-l2"), None)
         .gravity(e("g"));

@@ -31,7 +31,11 @@ fn quarter_car_derives_the_seed_equations_2_1_and_2_2() {
     for method in [Method::Kane, Method::Lagrange] {
         let mut d = Derived::new(&models::quarter_car(), method);
         assert_rate(&mut d, "zs", "zs_dot");
-        assert_rate(&mut d, "zs_dot", "(-ks*(zs - zu) - cs*(zs_dot - zu_dot))/ms");
+        assert_rate(
+            &mut d,
+            "zs_dot",
+            "(-ks*(zs - zu) - cs*(zs_dot - zu_dot))/ms",
+        );
         assert_rate(
             &mut d,
             "zu_dot",
@@ -48,9 +52,21 @@ fn half_car_derives_the_seed_equations_2_3_to_2_6() {
         let f_front = "(ksf*(zuf - (zs - a*theta)) + csf*(zuf_dot - (zs_dot - a*theta_dot)))";
         let f_rear = "(ksr*(zur - (zs + b*theta)) + csr*(zur_dot - (zs_dot + b*theta_dot)))";
         assert_rate(&mut d, "zs_dot", &format!("({f_front} + {f_rear})/ms"));
-        assert_rate(&mut d, "theta_dot", &format!("(-a*{f_front} + b*{f_rear})/iyy"));
-        assert_rate(&mut d, "zuf_dot", &format!("(kt*(zrf - zuf) - {f_front})/muf"));
-        assert_rate(&mut d, "zur_dot", &format!("(kt*(zrr - zur) - {f_rear})/mur"));
+        assert_rate(
+            &mut d,
+            "theta_dot",
+            &format!("(-a*{f_front} + b*{f_rear})/iyy"),
+        );
+        assert_rate(
+            &mut d,
+            "zuf_dot",
+            &format!("(kt*(zrf - zuf) - {f_front})/muf"),
+        );
+        assert_rate(
+            &mut d,
+            "zur_dot",
+            &format!("(kt*(zrr - zur) - {f_rear})/mur"),
+        );
     }
 }
 
@@ -59,8 +75,20 @@ fn ride7_matches_the_hand_written_ride_equations() {
     use vehicle_dynamics::reference::{ride7_rhs, Ride7Params};
     let d = Derived::new(&models::ride7(), Method::Kane);
     let names = [
-        "zs", "theta", "phi", "zu_fl", "zu_fr", "zu_rl", "zu_rr", "zs_dot", "theta_dot", "phi_dot",
-        "zu_fl_dot", "zu_fr_dot", "zu_rl_dot", "zu_rr_dot",
+        "zs",
+        "theta",
+        "phi",
+        "zu_fl",
+        "zu_fr",
+        "zu_rl",
+        "zu_rr",
+        "zs_dot",
+        "theta_dot",
+        "phi_dot",
+        "zu_fl_dot",
+        "zu_fr_dot",
+        "zu_rl_dot",
+        "zu_rr_dot",
     ];
     let order: Vec<usize> = names.iter().map(|n| d.state_index(n)).collect();
     let inputs: Vec<usize> = ["zr_fl", "zr_fr", "zr_rl", "zr_rr"]
@@ -85,7 +113,13 @@ fn ride7_matches_the_hand_written_ride_equations() {
         let derived = d.rhs(&x, &u);
         let expected = ride7_rhs(&Ride7Params::default(), &x_ref, &zr);
         for (k, &i) in order.iter().enumerate() {
-            assert!(close(derived[i], expected[k], 1e-12), "{}: {} vs {}", names[k], derived[i], expected[k]);
+            assert!(
+                close(derived[i], expected[k], 1e-12),
+                "{}: {} vs {}",
+                names[k],
+                derived[i],
+                expected[k]
+            );
         }
     }
 }
@@ -134,15 +168,29 @@ fn double_pendulum_matches_the_textbook() {
             let alpha1 = (b1 * a22 - a12 * b2) / det;
             let alpha2 = (a11 * b2 - a21 * b1) / det;
             let rhs = d.rhs(&x, &[]);
-            assert!(close(rhs[idx[2]], alpha1, 1e-12), "{method:?}: {} vs {alpha1}", rhs[idx[2]]);
-            assert!(close(rhs[idx[3]], alpha2, 1e-12), "{method:?}: {} vs {alpha2}", rhs[idx[3]]);
+            assert!(
+                close(rhs[idx[2]], alpha1, 1e-12),
+                "{method:?}: {} vs {alpha1}",
+                rhs[idx[2]]
+            );
+            assert!(
+                close(rhs[idx[3]], alpha2, 1e-12),
+                "{method:?}: {} vs {alpha2}",
+                rhs[idx[3]]
+            );
         }
     }
 }
 
 #[test]
 fn kane_and_lagrange_agree_wherever_both_apply() {
-    for model in [models::quarter_car(), models::half_car(), models::ride7(), models::pendulum(), models::double_pendulum()] {
+    for model in [
+        models::quarter_car(),
+        models::half_car(),
+        models::ride7(),
+        models::pendulum(),
+        models::double_pendulum(),
+    ] {
         let kane = Derived::new(&model, Method::Kane);
         let lagrange = Derived::new(&model, Method::Lagrange);
         let mut rng = Rng::new(5);
@@ -151,7 +199,11 @@ fn kane_and_lagrange_agree_wherever_both_apply() {
             let u = kane.random_inputs(&mut rng, 0.05);
             let (a, b) = (kane.rhs(&x, &u), lagrange.rhs(&x, &u));
             for (i, (p, q)) in a.iter().zip(&b).enumerate() {
-                assert!(close(*p, *q, 1e-12), "{}: state {i}: {p} vs {q}", model.name);
+                assert!(
+                    close(*p, *q, 1e-12),
+                    "{}: state {i}: {p} vs {q}",
+                    model.name
+                );
             }
         }
     }

@@ -61,7 +61,13 @@ impl Model {
     }
 
     /// A frame at `origin` in `parent`, rotated by `rotations` in order.
-    pub fn frame(&mut self, name: &str, parent: &str, origin: Vec3, rotations: Vec<(Axis, Expr)>) -> &mut Model {
+    pub fn frame(
+        &mut self,
+        name: &str,
+        parent: &str,
+        origin: Vec3,
+        rotations: Vec<(Axis, Expr)>,
+    ) -> &mut Model {
         self.frames.push(Frame {
             decl: Decl::new(name),
             parent: parent.to_owned(),
@@ -77,7 +83,13 @@ impl Model {
     }
 
     /// A planar frame with coordinates `[x, y, yaw]` and speeds `[vx, vy, yaw_rate]`.
-    pub fn planar_frame(&mut self, name: &str, parent: &str, coords: [&str; 3], speeds: [&str; 3]) -> &mut Model {
+    pub fn planar_frame(
+        &mut self,
+        name: &str,
+        parent: &str,
+        coords: [&str; 3],
+        speeds: [&str; 3],
+    ) -> &mut Model {
         let [x, y, yaw] = coords.map(Decl::new);
         let [vx, vy, yaw_rate] = speeds.map(Decl::new);
         self.frames.push(Frame {
@@ -105,10 +117,21 @@ impl Model {
     }
 
     /// A body with a diagonal inertia tensor (`None`: a point mass).
-    pub fn body(&mut self, name: &str, frame: &str, mass: Expr, at: Vec3, inertia: Option<Vec3>) -> &mut Model {
+    pub fn body(
+        &mut self,
+        name: &str,
+        frame: &str,
+        mass: Expr,
+        at: Vec3,
+        inertia: Option<Vec3>,
+    ) -> &mut Model {
         let inertia = inertia.map(|[ixx, iyy, izz]| {
             let zero = || Expr::num(0.0);
-            [[ixx, zero(), zero()], [zero(), iyy, zero()], [zero(), zero(), izz]]
+            [
+                [ixx, zero(), zero()],
+                [zero(), iyy, zero()],
+                [zero(), zero(), izz],
+            ]
         });
         self.bodies.push(Body {
             decl: Decl::new(name),

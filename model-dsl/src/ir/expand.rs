@@ -100,10 +100,13 @@ impl Model {
                 frame: ex.reference(&body.frame, b),
                 mass: ex.expr(&body.mass, b),
                 at: ex.vec3(&body.at, b),
-                inertia: body
-                    .inertia
-                    .as_ref()
-                    .map(|rows| [ex.vec3(&rows[0], b), ex.vec3(&rows[1], b), ex.vec3(&rows[2], b)]),
+                inertia: body.inertia.as_ref().map(|rows| {
+                    [
+                        ex.vec3(&rows[0], b),
+                        ex.vec3(&rows[1], b),
+                        ex.vec3(&rows[2], b),
+                    ]
+                }),
             }),
             elements: ex.each(&self.elements, |ex, e, b| Element {
                 decl: ex.decl(&e.decl, b),
@@ -228,7 +231,9 @@ impl<'m> Expander<'m> {
     /// A frame or point reference: `wheel[corner]` or a plain name.
     fn reference(&mut self, name: &str, binding: &Binding<'_>) -> String {
         match name.strip_suffix(']').and_then(|n| n.split_once('[')) {
-            Some((base, index)) => format!("{base}_{}", binding.get(index).copied().unwrap_or(index)),
+            Some((base, index)) => {
+                format!("{base}_{}", binding.get(index).copied().unwrap_or(index))
+            }
             None => name.to_owned(),
         }
     }
@@ -262,7 +267,11 @@ impl<'m> Expander<'m> {
     }
 
     fn vec3(&mut self, v: &[Expr; 3], binding: &Binding<'_>) -> [Expr; 3] {
-        [self.expr(&v[0], binding), self.expr(&v[1], binding), self.expr(&v[2], binding)]
+        [
+            self.expr(&v[0], binding),
+            self.expr(&v[1], binding),
+            self.expr(&v[2], binding),
+        ]
     }
 
     fn expr(&mut self, e: &Expr, binding: &Binding<'_>) -> Expr {
@@ -278,6 +287,7 @@ impl<'m> Expander<'m> {
                         Diagnostic::error(format!("`{name}` is not indexed; remove `[{index}]`"))
                             .at(e.span),
                     );
+                    return Expr::new(ExprKind::Name(name.clone()), e.span);
                 }
                 match member {
                     Some(m) => ExprKind::Name(format!("{name}_{m}")),
@@ -299,9 +309,10 @@ impl<'m> Expander<'m> {
                 Box::new(self.expr(b, binding)),
             ),
             ExprKind::Call(f, args) if f == "sum" => return self.sum(e, args, binding),
-            ExprKind::Call(f, args) => {
-                ExprKind::Call(f.clone(), args.iter().map(|a| self.expr(a, binding)).collect())
-            }
+            ExprKind::Call(f, args) => ExprKind::Call(
+                f.clone(),
+                args.iter().map(|a| self.expr(a, binding)).collect(),
+            ),
             ExprKind::If {
                 cmp,
                 lhs,
@@ -328,8 +339,10 @@ impl<'m> Expander<'m> {
             }, _] => set.as_str(),
             _ => {
                 self.errors.push(
-                    Diagnostic::error("`sum` takes an index set and an expression: `sum(corner, f[corner])`")
-                        .at(call.span),
+                    Diagnostic::error(
+                        "`sum` takes an index set and an expression: `sum(corner, f[corner])`",
+                    )
+                    .at(call.span),
                 );
                 return Expr::num(0.0);
             }

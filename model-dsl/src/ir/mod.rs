@@ -214,6 +214,9 @@ pub struct Rotation {
 }
 
 /// How a frame moves relative to its parent.
+// The planar variant names six declarations; frames are few and built once, so boxing
+// them would only add noise.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum FrameMotion {
     /// Origin at `origin` (parent coordinates), then rotated by `rotations` in order

@@ -60,7 +60,13 @@ fn tokenize(text: &str) -> Result<Vec<Token>, Diagnostic> {
                 let d = bytes[i] as char;
                 let exponent_sign =
                     (d == '-' || d == '+') && matches!(bytes[i - 1] as char, 'e' | 'E');
-                if d.is_ascii_digit() || d == '.' || d == 'e' || d == 'E' || d == '_' || exponent_sign {
+                if d.is_ascii_digit()
+                    || d == '.'
+                    || d == 'e'
+                    || d == 'E'
+                    || d == '_'
+                    || exponent_sign
+                {
                     i += 1;
                 } else {
                     break;
@@ -113,7 +119,9 @@ impl Parser {
             Ok(())
         } else {
             let found = self.peek().map_or("the end".to_owned(), Token::text);
-            Err(Diagnostic::error(format!("expected `{punct}`, found `{found}`")))
+            Err(Diagnostic::error(format!(
+                "expected `{punct}`, found `{found}`"
+            )))
         }
     }
 
@@ -211,11 +219,16 @@ impl Parser {
 
     fn if_expr(&mut self) -> Result<Expr, Diagnostic> {
         let lhs = self.expr()?;
-        let cmp = [("<=", Cmp::Le), (">=", Cmp::Ge), ("<", Cmp::Lt), (">", Cmp::Gt)]
-            .into_iter()
-            .find(|(p, _)| self.eat(p))
-            .map(|(_, c)| c)
-            .ok_or_else(|| Diagnostic::error("expected a comparison (`<`, `<=`, `>`, `>=`)"))?;
+        let cmp = [
+            ("<=", Cmp::Le),
+            (">=", Cmp::Ge),
+            ("<", Cmp::Lt),
+            (">", Cmp::Gt),
+        ]
+        .into_iter()
+        .find(|(p, _)| self.eat(p))
+        .map(|(_, c)| c)
+        .ok_or_else(|| Diagnostic::error("expected a comparison (`<`, `<=`, `>`, `>=`)"))?;
         let rhs = self.expr()?;
         self.expect("{")?;
         let then = self.expr()?;
@@ -262,8 +275,17 @@ mod tests {
 
     #[test]
     fn errors_name_the_problem() {
-        assert!(parse_expr("a +").unwrap_err().message.contains("expected an expression"));
-        assert!(parse_expr("a b").unwrap_err().message.contains("unexpected `b`"));
-        assert!(parse_expr("f(a").unwrap_err().message.contains("expected `,`"));
+        assert!(parse_expr("a +")
+            .unwrap_err()
+            .message
+            .contains("expected an expression"));
+        assert!(parse_expr("a b")
+            .unwrap_err()
+            .message
+            .contains("unexpected `b`"));
+        assert!(parse_expr("f(a")
+            .unwrap_err()
+            .message
+            .contains("expected `,`"));
     }
 }

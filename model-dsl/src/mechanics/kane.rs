@@ -68,7 +68,10 @@ pub fn kane_residuals(sys: &mut System) -> Vec<ExprId> {
         let (frame, velocity) = match load.target {
             LoadTarget::Point(p) => {
                 let point = &sys.points[p];
-                (point.frame, kin.point_velocity(g, point.frame, &point.position))
+                (
+                    point.frame,
+                    kin.point_velocity(g, point.frame, &point.position),
+                )
             }
             LoadTarget::Frame(f) => (f, kin.omega[f.0]),
         };
@@ -80,7 +83,12 @@ pub fn kane_residuals(sys: &mut System) -> Vec<ExprId> {
         let g = &mut sys.graph;
         let minus_t = g.neg(element.tension);
         let zero = g.int(0);
-        add_power(g, &[minus_t, zero, zero], &[element.stretch_rate, zero, zero], &mut terms);
+        add_power(
+            g,
+            &[minus_t, zero, zero],
+            &[element.stretch_rate, zero, zero],
+            &mut terms,
+        );
     }
     terms.iter().map(|t| sys.graph.add(t)).collect()
 }

@@ -11,7 +11,12 @@ use super::{FrameData, FrameId, System};
 use crate::expr::{ExprId, Graph, SymId};
 
 /// `R` with `v_ancestor = R v_frame`, walking up the frame tree.
-pub fn rotation_to_ancestor(graph: &mut Graph, frames: &[FrameData], frame: FrameId, ancestor: FrameId) -> Mat3 {
+pub fn rotation_to_ancestor(
+    graph: &mut Graph,
+    frames: &[FrameData],
+    frame: FrameId,
+    ancestor: FrameId,
+) -> Mat3 {
     let mut res = graph.identity3();
     let mut current = frame;
     while current != ancestor {
@@ -46,7 +51,12 @@ pub fn common_ancestor(frames: &[FrameData], a: FrameId, b: FrameId) -> FrameId 
 
 /// `R` with `v_to = R v_from`, through the lowest common ancestor (so that rotations the
 /// two frames share, such as the vehicle's yaw, never appear).
-pub fn rotation_between(graph: &mut Graph, frames: &[FrameData], from: FrameId, to: FrameId) -> Mat3 {
+pub fn rotation_between(
+    graph: &mut Graph,
+    frames: &[FrameData],
+    from: FrameId,
+    to: FrameId,
+) -> Mat3 {
     let ancestor = common_ancestor(frames, from, to);
     let up = rotation_to_ancestor(graph, frames, from, ancestor);
     let down = rotation_to_ancestor(graph, frames, to, ancestor);
@@ -137,14 +147,25 @@ impl Kinematics {
         let velocity = match f.origin_velocity {
             Some(v) => v,
             None => {
-                let in_parent = self.point_velocity_with(g, &self.omega[parent.0], &self.origin_velocity[parent.0], &f.origin);
+                let in_parent = self.point_velocity_with(
+                    g,
+                    &self.omega[parent.0],
+                    &self.origin_velocity[parent.0],
+                    &f.origin,
+                );
                 g.mat_vec(&to_frame, &in_parent)
             }
         };
         (omega, velocity)
     }
 
-    fn point_velocity_with(&self, g: &mut Graph, omega: &Vec3, origin_velocity: &Vec3, position: &Vec3) -> Vec3 {
+    fn point_velocity_with(
+        &self,
+        g: &mut Graph,
+        omega: &Vec3,
+        origin_velocity: &Vec3,
+        position: &Vec3,
+    ) -> Vec3 {
         let rotating = g.cross3(omega, position);
         let relative = g.total_derivative3(position, &self.coordinate_rates);
         let sum = g.add3(origin_velocity, &rotating);
@@ -154,7 +175,12 @@ impl Kinematics {
     /// Velocity of the point at `position` (fixed or moving in `frame`), in `frame`'s
     /// coordinates: `v_O + ω × r + ṙ`.
     pub fn point_velocity(&self, g: &mut Graph, frame: FrameId, position: &Vec3) -> Vec3 {
-        self.point_velocity_with(g, &self.omega[frame.0], &self.origin_velocity[frame.0], position)
+        self.point_velocity_with(
+            g,
+            &self.omega[frame.0],
+            &self.origin_velocity[frame.0],
+            position,
+        )
     }
 
     /// Acceleration of a point whose velocity in `frame` coordinates is `velocity`:

@@ -76,23 +76,23 @@ pub fn lagrange(sys: &mut System) -> Result<Equations, Vec<Diagnostic>> {
         }
     }
     for load in &sys.loads {
-        let (virtual_displacement, frame): (Box<dyn Fn(&mut Graph, SymId, SymId) -> Vec3>, FrameId) = match load.target {
+        let to_ground = rotation_between(g, &frames, load.frame, FrameId::GROUND);
+        let vector = g.mat_vec(&to_ground, &load.vector);
+        // virtual work: force · ∂p/∂q for a point, torque · ∂ω/∂q̇ for a frame
+        let (lever, wrt): (Vec3, &[SymId]) = match load.target {
             LoadTarget::Point(index) => {
-                let point = sys.points[index].clone();
+                let point = &sys.points[index];
                 let p = position_in(g, &frames, point.frame, &point.position, FrameId::GROUND);
-                (Box::new(move |g: &mut Graph, qi, _| g.derivative3(&p, qi)), FrameId::GROUND)
+                (p, &q)
             }
             LoadTarget::Frame(f) => {
                 let omega = body_angular_velocity(g, &frames, f, &kin.coordinate_rates);
                 let to_ground = rotation_to_ancestor(g, &frames, f, FrameId::GROUND);
-                let omega_ground = g.mat_vec(&to_ground, &omega);
-                (Box::new(move |g: &mut Graph, _, ui| g.derivative3(&omega_ground, ui)), FrameId::GROUND)
+                (g.mat_vec(&to_ground, &omega), &q_dot)
             }
         };
-        let to_ground = rotation_between(g, &frames, load.frame, frame);
-        let vector = g.mat_vec(&to_ground, &load.vector);
-        for (i, (&qi, &ui)) in q.iter().zip(&q_dot).enumerate() {
-            let d = virtual_displacement(g, qi, ui);
+        for (i, &s) in wrt.iter().enumerate() {
+            let d = g.derivative3(&lever, s);
             generalized[i].push(g.dot3(&vector, &d));
         }
     }
@@ -115,7 +115,12 @@ pub fn lagrange(sys: &mut System) -> Result<Equations, Vec<Diagnostic>> {
 }
 
 /// `ω` of a frame in its own coordinates from `[ω]× = Rᵀ Ṙ` (R: frame → ground).
-fn body_angular_velocity(g: &mut Graph, frames: &[super::FrameData], frame: FrameId, rates: &[(SymId, ExprId)]) -> Vec3 {
+fn body_angular_velocity(
+    g: &mut Graph,
+    frames: &[super::FrameData],
+    frame: FrameId,
+    rates: &[(SymId, ExprId)],
+) -> Vec3 {
     let rotation = rotation_to_ancestor(g, frames, frame, FrameId::GROUND);
     let rate = rotation.map(|row| g.total_derivative3(&row, rates));
     let w = g.mat_mul(&transpose(&rotation), &rate);

@@ -18,7 +18,6 @@ pub mod vector;
 
 pub use state_space::StateSpace;
 
-
 use crate::diag::SpanId;
 use crate::expr::{ExprId, Graph, SymId};
 use vector::{Mat3, Vec3};
@@ -212,14 +211,18 @@ pub struct Equations {
 
 /// Truncates residuals `E_r = F_r + F_r*` to the declared small-angle order and splits
 /// them into `M u̇ = F` (`M_rs = −∂E_r/∂u̇_s`, `F_r = E_r|_{u̇=0}`).
-fn assemble(sys: &mut System, residuals: Vec<ExprId>) -> Result<Equations, Vec<crate::diag::Diagnostic>> {
+fn assemble(
+    sys: &mut System,
+    residuals: Vec<ExprId>,
+) -> Result<Equations, Vec<crate::diag::Diagnostic>> {
     let small = small_angle::small_symbols(sys);
     let residuals = small_angle::first_order(&mut sys.graph, &residuals, &small);
     let kinematics: Vec<ExprId> = sys.coords.iter().map(|c| c.rate).collect();
     let kinematics = small_angle::first_order(&mut sys.graph, &kinematics, &small);
     let rates = sys.speed_rate_syms();
     let zero = sys.graph.int(0);
-    let at_rest: std::collections::HashMap<SymId, ExprId> = rates.iter().map(|&s| (s, zero)).collect();
+    let at_rest: std::collections::HashMap<SymId, ExprId> =
+        rates.iter().map(|&s| (s, zero)).collect();
     let mut mass_matrix = Vec::with_capacity(residuals.len());
     let mut errors = Vec::new();
     for (r, &e) in residuals.iter().enumerate() {

@@ -46,6 +46,9 @@ struct Resolver<'m> {
     speeds: Vec<GenSpeed>,
     used: BTreeSet<String>,
     errors: Vec<Diagnostic>,
+    /// Span of the innermost located expression or declaration being lowered, for
+    /// errors in subexpressions that carry no span of their own.
+    context: Option<SpanId>,
 }
 
 impl System {
@@ -73,13 +76,22 @@ impl<'m> Resolver<'m> {
             speeds: Vec::new(),
             used: BTreeSet::new(),
             errors: Vec::new(),
+            context: None,
         }
     }
 
     fn run(mut self) -> Result<System, Vec<Diagnostic>> {
         let time = self.graph.symbol_id("t", SymKind::Time);
         let params = self.declare_params();
-        let inputs = self.declare_scalars(&self.model.inputs.iter().map(|i| (&i.decl, &i.unit)).collect::<Vec<_>>(), SymKind::Input);
+        let inputs = self.declare_scalars(
+            &self
+                .model
+                .inputs
+                .iter()
+                .map(|i| (&i.decl, &i.unit))
+                .collect::<Vec<_>>(),
+            SymKind::Input,
+        );
         self.declare_coordinates();
         self.declare_lets_and_functions();
         self.resolve_coordinate_rates();
@@ -90,7 +102,10 @@ impl<'m> Resolver<'m> {
         let bodies = self.resolve_bodies();
         let elements = self.resolve_elements();
         let loads = self.resolve_loads();
-        let gravity = self.model.gravity.as_ref().map(|g| self.lower(&g.g));
+        let gravity = self.model.gravity.as_ref().map(|g| {
+            self.context = g.span;
+            self.lower(&g.g)
+        });
         let outputs = self.resolve_outputs();
         if !self.errors.is_empty() {
             return Err(self.errors);
@@ -127,12 +142,16 @@ impl<'m> Resolver<'m> {
     fn bind(&mut self, decl: &Decl, binding: Binding) {
         if RESERVED.contains(&decl.name.as_str()) || builtin_arity(&decl.name).is_some() {
             self.errors.push(
-                Diagnostic::error(format!("`{}` is a reserved name; choose another", decl.name))
-                    .at(decl.span),
+                Diagnostic::error(format!(
+                    "`{}` is a reserved name; choose another",
+                    decl.name
+                ))
+                .at(decl.span),
             );
         } else if self.globals.insert(decl.name.clone(), binding).is_some() {
             self.errors.push(
-                Diagnostic::error(format!("`{}` is declared more than once", decl.name)).at(decl.span),
+                Diagnostic::error(format!("`{}` is declared more than once", decl.name))
+                    .at(decl.span),
             );
         }
     }
@@ -151,7 +170,10 @@ impl<'m> Resolver<'m> {
     }
 
     fn declare_scalars(&mut self, decls: &[(&Decl, &String)], kind: SymKind) -> Vec<Scalar> {
-        decls.iter().map(|(d, u)| self.declare(d, u, kind)).collect()
+        decls
+            .iter()
+            .map(|(d, u)| self.declare(d, u, kind))
+            .collect()
     }
 
     fn declare_params(&mut self) -> Vec<Parameter> {
@@ -179,7 +201,9 @@ impl<'m> Resolver<'m> {
 
     fn declare_speed(&mut self, decl: &Decl, unit: &str, of_coord: Option<usize>) {
         let scalar = self.declare(decl, unit, SymKind::Speed);
-        let rate_sym = self.graph.symbol_id(&format!("{}'", decl.name), SymKind::SpeedRate);
+        let rate_sym = self
+            .graph
+            .symbol_id(&format!("{}'", decl.name), SymKind::SpeedRate);
         self.speeds.push(GenSpeed {
             scalar,
             rate_sym,
@@ -240,17 +264,28 @@ impl<'m> Resolver<'m> {
             self.bind(&l.decl, Binding::Let(i));
         }
         for f in &self.model.functions {
-            if builtin_arity(&f.decl.name).is_some() || self.functions.insert(&f.decl.name, f).is_some() {
+            if builtin_arity(&f.decl.name).is_some()
+                || self.functions.insert(&f.decl.name, f).is_some()
+            {
                 self.errors.push(
-                    Diagnostic::error(format!("function `{}` is declared more than once or shadows a builtin", f.decl.name))
-                        .at(f.decl.span),
+                    Diagnostic::error(format!(
+                        "function `{}` is declared more than once or shadows a builtin",
+                        f.decl.name
+                    ))
+                    .at(f.decl.span),
                 );
             }
         }
     }
 
     fn resolve_coordinate_rates(&mut self) {
-        let declared: Vec<(usize, &CoordRate)> = self.model.coords.iter().map(|c| &c.rate).enumerate().collect();
+        let declared: Vec<(usize, &CoordRate)> = self
+            .model
+            .coords
+            .iter()
+            .map(|c| &c.rate)
+            .enumerate()
+            .collect();
         for (index, rate) in declared {
             let expr = match rate {
                 CoordRate::OwnSpeed => {
@@ -266,11 +301,13 @@ impl<'m> Resolver<'m> {
         }
         // planar frames: Ẋ = vx cos ψ − vy sin ψ, Ẏ = vx sin ψ + vy cos ψ, ψ̇ = r
         let mut coord_index = self.model.coords.len();
-        let mut speed_index = self.speeds.iter().filter(|s| s.of_coord.is_some()).count() + self.model.speeds.len();
+        let mut speed_index =
+            self.speeds.iter().filter(|s| s.of_coord.is_some()).count() + self.model.speeds.len();
         for f in &self.model.frames {
             if let FrameMotion::Planar { .. } = f.motion {
                 let yaw = self.graph.sym(self.coords[coord_index + 2].scalar.sym);
-                let [vx, vy, r] = [0, 1, 2].map(|k| self.graph.sym(self.speeds[speed_index + k].scalar.sym));
+                let [vx, vy, r] =
+                    [0, 1, 2].map(|k| self.graph.sym(self.speeds[speed_index + k].scalar.sym));
                 let rot = self.graph.rotation(ir::Axis::Z, yaw);
                 let zero = self.graph.int(0);
                 let velocity = self.graph.mat_vec(&rot, &[vx, vy, zero]);
@@ -284,6 +321,7 @@ impl<'m> Resolver<'m> {
     }
 
     fn mark_small(&mut self) {
+        self.context = None;
         for (name, span) in &self.model.small {
             match self.coords.iter_mut().find(|c| &c.scalar.name == name) {
                 Some(c) => c.small = true,
@@ -333,10 +371,12 @@ impl<'m> Resolver<'m> {
             origin_velocity: None,
             span: None,
         });
-        self.frame_index.insert("ground".to_owned(), FrameId::GROUND);
+        self.frame_index
+            .insert("ground".to_owned(), FrameId::GROUND);
         let mut planar_coord = self.model.coords.len();
         let mut planar_speed = self.speeds.len() - 3 * self.planar_count();
         for f in &self.model.frames {
+            self.context = f.decl.span;
             let parent = self.frame_ref(&f.parent, f.decl.span);
             let data = match &f.motion {
                 FrameMotion::Relative { origin, rotations } => {
@@ -367,8 +407,10 @@ impl<'m> Resolver<'m> {
                     }
                 }
                 FrameMotion::Planar { .. } => {
-                    let [x, y, yaw] = [0, 1, 2].map(|k| self.graph.sym(self.coords[planar_coord + k].scalar.sym));
-                    let [vx, vy, r] = [0, 1, 2].map(|k| self.graph.sym(self.speeds[planar_speed + k].scalar.sym));
+                    let [x, y, yaw] =
+                        [0, 1, 2].map(|k| self.graph.sym(self.coords[planar_coord + k].scalar.sym));
+                    let [vx, vy, r] =
+                        [0, 1, 2].map(|k| self.graph.sym(self.speeds[planar_speed + k].scalar.sym));
                     planar_coord += 3;
                     planar_speed += 3;
                     let z = self.graph.int(0);
@@ -389,8 +431,11 @@ impl<'m> Resolver<'m> {
                 .is_some()
             {
                 self.errors.push(
-                    Diagnostic::error(format!("frame `{}` is declared more than once", f.decl.name))
-                        .at(f.decl.span),
+                    Diagnostic::error(format!(
+                        "frame `{}` is declared more than once",
+                        f.decl.name
+                    ))
+                    .at(f.decl.span),
                 );
             }
             self.frames.push(data);
@@ -407,10 +452,17 @@ impl<'m> Resolver<'m> {
 
     fn declare_points(&mut self) {
         for (index, p) in self.model.points.iter().enumerate() {
-            if self.point_index.insert(p.decl.name.clone(), index).is_some() {
+            if self
+                .point_index
+                .insert(p.decl.name.clone(), index)
+                .is_some()
+            {
                 self.errors.push(
-                    Diagnostic::error(format!("point `{}` is declared more than once", p.decl.name))
-                        .at(p.decl.span),
+                    Diagnostic::error(format!(
+                        "point `{}` is declared more than once",
+                        p.decl.name
+                    ))
+                    .at(p.decl.span),
                 );
             }
         }
@@ -418,6 +470,7 @@ impl<'m> Resolver<'m> {
     }
 
     fn resolve_points(&mut self) {
+        self.context = None;
         for index in 0..self.model.points.len() {
             self.point(index);
         }
@@ -429,6 +482,7 @@ impl<'m> Resolver<'m> {
             return p.clone();
         }
         let p = &self.model.points[index];
+        let outer = std::mem::replace(&mut self.context, p.decl.span);
         let frame = self.frame_ref(&p.frame, p.decl.span);
         let position = self.lower3(&p.position);
         let data = PointData {
@@ -438,10 +492,12 @@ impl<'m> Resolver<'m> {
             span: p.decl.span,
         };
         self.points[index] = Some(data.clone());
+        self.context = outer;
         data
     }
 
     fn resolve_bodies(&mut self) -> Vec<BodyData> {
+        self.context = None;
         let mut names = BTreeSet::new();
         let mut res = Vec::new();
         for b in &self.model.bodies {
@@ -451,11 +507,16 @@ impl<'m> Resolver<'m> {
                         .at(b.decl.span),
                 );
             }
+            self.context = b.decl.span;
             let frame = self.frame_ref(&b.frame, b.decl.span);
             let mass = self.lower(&b.mass);
             let at = self.lower3(&b.at);
             let inertia = match &b.inertia {
-                Some(rows) => [self.lower3(&rows[0]), self.lower3(&rows[1]), self.lower3(&rows[2])],
+                Some(rows) => [
+                    self.lower3(&rows[0]),
+                    self.lower3(&rows[1]),
+                    self.lower3(&rows[2]),
+                ],
                 None => {
                     let zero = self.graph.zero3();
                     [zero; 3]
@@ -474,9 +535,12 @@ impl<'m> Resolver<'m> {
     }
 
     fn resolve_elements(&mut self) -> Vec<ElementData> {
-        let rates: Vec<(SymId, ExprId)> = self.coords.iter().map(|c| (c.scalar.sym, c.rate)).collect();
+        self.context = None;
+        let rates: Vec<(SymId, ExprId)> =
+            self.coords.iter().map(|c| (c.scalar.sym, c.rate)).collect();
         let mut res = Vec::new();
         for e in &self.model.elements {
+            self.context = e.decl.span;
             let stretch = self.lower(&e.stretch);
             let stretch_rate = self.graph.total_derivative(stretch, &rates);
             let (tension, law) = match &e.law {
@@ -509,15 +573,20 @@ impl<'m> Resolver<'m> {
     }
 
     fn resolve_loads(&mut self) -> Vec<LoadData> {
+        self.context = None;
         let mut res = Vec::new();
         for l in &self.model.loads {
+            self.context = l.decl.span;
             let target = match &l.kind {
                 LoadKind::Force { point } => match self.point_index.get(point) {
                     Some(&p) => LoadTarget::Point(p),
                     None => {
                         self.errors.push(
-                            Diagnostic::error(format!("unknown point `{point}` in load `{}`", l.decl.name))
-                                .at(l.decl.span),
+                            Diagnostic::error(format!(
+                                "unknown point `{point}` in load `{}`",
+                                l.decl.name
+                            ))
+                            .at(l.decl.span),
                         );
                         LoadTarget::Frame(FrameId::GROUND)
                     }
@@ -538,15 +607,20 @@ impl<'m> Resolver<'m> {
     }
 
     fn resolve_outputs(&mut self) -> Vec<OutputData> {
+        self.context = None;
         let mut names = BTreeSet::new();
         let mut res = Vec::new();
         for o in &self.model.outputs {
             if !names.insert(o.decl.name.clone()) {
                 self.errors.push(
-                    Diagnostic::error(format!("output `{}` is declared more than once", o.decl.name))
-                        .at(o.decl.span),
+                    Diagnostic::error(format!(
+                        "output `{}` is declared more than once",
+                        o.decl.name
+                    ))
+                    .at(o.decl.span),
                 );
             }
+            self.context = o.decl.span;
             let value = self.lower(&o.value);
             res.push(OutputData {
                 name: o.decl.name.clone(),
@@ -565,13 +639,27 @@ impl<'m> Resolver<'m> {
     }
 
     fn lower_in(&mut self, e: &Expr, locals: &HashMap<String, ExprId>) -> ExprId {
+        let outer = self.context;
+        self.context = e.span.or(outer);
+        let res = self.lower_kind(e, locals);
+        self.context = outer;
+        res
+    }
+
+    /// Records an error at `span`, or at the expression being lowered.
+    fn error(&mut self, message: String, span: Option<SpanId>) {
+        self.errors
+            .push(Diagnostic::error(message).at(span.or(self.context)));
+    }
+
+    fn lower_kind(&mut self, e: &Expr, locals: &HashMap<String, ExprId>) -> ExprId {
         match &e.kind {
             ExprKind::Num(x) => self.graph.constant(*x),
             ExprKind::Name(name) => self.name(name, e.span, locals),
             ExprKind::Index(name, index) => {
-                self.errors.push(
-                    Diagnostic::error(format!("`{name}[{index}]` is not inside an item over an index set"))
-                        .at(e.span),
+                self.error(
+                    format!("`{name}[{index}]` is not inside an item over an index set"),
+                    e.span,
                 );
                 self.graph.int(0)
             }
@@ -603,7 +691,12 @@ impl<'m> Resolver<'m> {
         }
     }
 
-    fn name(&mut self, name: &str, span: Option<SpanId>, locals: &HashMap<String, ExprId>) -> ExprId {
+    fn name(
+        &mut self,
+        name: &str,
+        span: Option<SpanId>,
+        locals: &HashMap<String, ExprId>,
+    ) -> ExprId {
         if let Some(&x) = locals.get(name) {
             return x;
         }
@@ -622,8 +715,7 @@ impl<'m> Resolver<'m> {
                     Some(c) => format!("; did you mean `{c}`?"),
                     None => String::new(),
                 };
-                self.errors
-                    .push(Diagnostic::error(format!("unknown name `{name}`{hint}")).at(span));
+                self.error(format!("unknown name `{name}`{hint}"), span);
                 self.graph.int(0)
             }
         }
@@ -645,35 +737,41 @@ impl<'m> Resolver<'m> {
             LetState::Done(x) => x,
             LetState::InProgress => {
                 let name = &self.model.lets[index].decl.name;
-                self.errors.push(
-                    Diagnostic::error(format!("`{name}` is defined in terms of itself")).at(span),
-                );
+                self.error(format!("`{name}` is defined in terms of itself"), span);
                 self.graph.int(0)
             }
             LetState::Pending => {
                 self.lets[index] = LetState::InProgress;
                 let decl = &self.model.lets[index];
+                let outer = std::mem::replace(&mut self.context, decl.decl.span);
                 self.used.insert(decl.decl.name.clone());
                 let value = match &decl.value {
                     Value::One(e) => self.lower(e),
                     Value::PerMember(_) => self.graph.int(0),
                 };
                 self.lets[index] = LetState::Done(value);
+                self.context = outer;
                 value
             }
         }
     }
 
-    fn call(&mut self, f: &str, args: &[Expr], span: Option<SpanId>, locals: &HashMap<String, ExprId>) -> ExprId {
+    fn call(
+        &mut self,
+        f: &str,
+        args: &[Expr],
+        span: Option<SpanId>,
+        locals: &HashMap<String, ExprId>,
+    ) -> ExprId {
         if let Some(arity) = builtin_arity(f) {
             if !arity.contains(&args.len()) {
-                self.errors.push(
-                    Diagnostic::error(format!(
+                self.error(
+                    format!(
                         "`{f}` takes {} argument(s), found {}",
                         describe_arity(arity),
                         args.len()
-                    ))
-                    .at(span),
+                    ),
+                    span,
                 );
                 return self.graph.int(0);
             }
@@ -681,24 +779,24 @@ impl<'m> Resolver<'m> {
                 "der" => self.der(&args[0]),
                 "pos_x" | "pos_y" | "pos_z" => self.position(f, args, span),
                 _ => {
-                    let lowered: Vec<ExprId> = args.iter().map(|a| self.lower_in(a, locals)).collect();
+                    let lowered: Vec<ExprId> =
+                        args.iter().map(|a| self.lower_in(a, locals)).collect();
                     self.builtin(f, &lowered)
                 }
             };
         }
         let Some(function) = self.functions.get(f).copied() else {
-            self.errors
-                .push(Diagnostic::error(format!("unknown function `{f}`")).at(span));
+            self.error(format!("unknown function `{f}`"), span);
             return self.graph.int(0);
         };
         if function.args.len() != args.len() {
-            self.errors.push(
-                Diagnostic::error(format!(
+            self.error(
+                format!(
                     "`{f}` takes {} argument(s), found {}",
                     function.args.len(),
                     args.len()
-                ))
-                .at(span),
+                ),
+                span,
             );
             return self.graph.int(0);
         }
@@ -747,8 +845,9 @@ impl<'m> Resolver<'m> {
                 return self.graph.sym(s.rate_sym);
             }
         }
-        self.errors.push(
-            Diagnostic::error("`der` takes the name of a coordinate or a speed").at(arg.span),
+        self.error(
+            "`der` takes the name of a coordinate or a speed".to_owned(),
+            arg.span,
         );
         self.graph.int(0)
     }
@@ -765,8 +864,9 @@ impl<'m> Resolver<'m> {
             _ => None,
         };
         let Some(point) = name_of(&args[0]).and_then(|n| self.point_index.get(&n).copied()) else {
-            self.errors.push(
-                Diagnostic::error(format!("`{f}` takes the name of a declared point")).at(args[0].span.or(span)),
+            self.error(
+                format!("`{f}` takes the name of a declared point"),
+                args[0].span.or(span),
             );
             return self.graph.int(0);
         };
@@ -774,15 +874,23 @@ impl<'m> Resolver<'m> {
             Some(a) => match name_of(a) {
                 Some(name) => self.frame_ref(&name, a.span),
                 None => {
-                    self.errors
-                        .push(Diagnostic::error(format!("`{f}` takes a frame name as its second argument")).at(a.span));
+                    self.error(
+                        format!("`{f}` takes a frame name as its second argument"),
+                        a.span,
+                    );
                     FrameId::GROUND
                 }
             },
             None => FrameId::GROUND,
         };
         let p = self.point(point);
-        let position = super::kinematics::position_in(&mut self.graph, &self.frames, p.frame, &p.position, frame);
+        let position = super::kinematics::position_in(
+            &mut self.graph,
+            &self.frames,
+            p.frame,
+            &p.position,
+            frame,
+        );
         position[axis]
     }
 }

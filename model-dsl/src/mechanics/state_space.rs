@@ -69,7 +69,11 @@ impl StateSpace {
         let mut rhs = eq.kinematics.clone();
         rhs.extend(&accelerations);
         let column = |g: &mut Graph, wrt: SymId| -> Vec<ExprId> {
-            let mut res: Vec<ExprId> = eq.kinematics.iter().map(|&w| g.derivative(w, wrt)).collect();
+            let mut res: Vec<ExprId> = eq
+                .kinematics
+                .iter()
+                .map(|&w| g.derivative(w, wrt))
+                .collect();
             let load: Vec<ExprId> = (0..n_speeds)
                 .map(|r| {
                     let df = g.derivative(eq.forcing[r], wrt);
@@ -164,7 +168,11 @@ fn factorise_blocks(sys: &mut System, mass: &[Vec<ExprId>]) -> Result<Vec<MassBl
         .collect()
 }
 
-fn factorise(sys: &mut System, mass: &[Vec<ExprId>], speeds: Vec<usize>) -> Result<MassBlock, Diagnostic> {
+fn factorise(
+    sys: &mut System,
+    mass: &[Vec<ExprId>],
+    speeds: Vec<usize>,
+) -> Result<MassBlock, Diagnostic> {
     let g = &mut sys.graph;
     let k = speeds.len();
     let mut upper: Vec<Vec<ExprId>> = speeds
