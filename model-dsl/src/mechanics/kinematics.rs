@@ -119,14 +119,24 @@ impl Kinematics {
     pub fn new(sys: &mut System) -> Kinematics {
         let coordinate_rates = sys.coordinate_rates();
         let state_rates = sys.state_rates();
+        Kinematics::from_frames(&mut sys.graph, &sys.frames, coordinate_rates, state_rates)
+    }
+
+    /// Kinematics of `frames` (parents before children) with the given rates.
+    pub fn from_frames(
+        graph: &mut Graph,
+        frames: &[FrameData],
+        coordinate_rates: Vec<(SymId, ExprId)>,
+        state_rates: Vec<(SymId, ExprId)>,
+    ) -> Kinematics {
         let mut kin = Kinematics {
             omega: Vec::new(),
             origin_velocity: Vec::new(),
             coordinate_rates,
             state_rates,
         };
-        for index in 0..sys.frames.len() {
-            let (omega, velocity) = kin.frame_motion(sys, FrameId(index));
+        for frame in frames {
+            let (omega, velocity) = kin.frame_motion(graph, frame);
             kin.omega.push(omega);
             kin.origin_velocity.push(velocity);
         }
@@ -134,9 +144,7 @@ impl Kinematics {
     }
 
     /// ω and the origin velocity of `frame`, from its parent's (already computed).
-    fn frame_motion(&self, sys: &mut System, frame: FrameId) -> (Vec3, Vec3) {
-        let f = sys.frames[frame.0].clone();
-        let g = &mut sys.graph;
+    fn frame_motion(&self, g: &mut Graph, f: &FrameData) -> (Vec3, Vec3) {
         let Some(parent) = f.parent else {
             let zero = g.zero3();
             return (zero, zero);

@@ -46,6 +46,10 @@ struct Resolver<'m> {
     speeds: Vec<GenSpeed>,
     used: BTreeSet<String>,
     errors: Vec<Diagnostic>,
+    /// Velocities of the frames, built on first use of `vel_*` (after the frames).
+    kinematics: Option<super::kinematics::Kinematics>,
+    /// Whether every frame is resolved (velocities need the whole frame tree).
+    frames_resolved: bool,
     /// Span of the innermost located expression or declaration being lowered, for
     /// errors in subexpressions that carry no span of their own.
     context: Option<SpanId>,
@@ -77,6 +81,8 @@ impl<'m> Resolver<'m> {
             used: BTreeSet::new(),
             errors: Vec::new(),
             context: None,
+            kinematics: None,
+            frames_resolved: false,
         }
     }
 
@@ -97,6 +103,7 @@ impl<'m> Resolver<'m> {
         self.resolve_coordinate_rates();
         self.declare_points();
         self.resolve_frames();
+        self.frames_resolved = true;
         self.resolve_points();
         self.mark_small();
         let bodies = self.resolve_bodies();
@@ -778,6 +785,7 @@ impl<'m> Resolver<'m> {
             return match f {
                 "der" => self.der(&args[0]),
                 "pos_x" | "pos_y" | "pos_z" => self.position(f, args, span),
+                "vel_x" | "vel_y" | "vel_z" => self.velocity(f, args, span),
                 _ => {
                     let lowered: Vec<ExprId> =
                         args.iter().map(|a| self.lower_in(a, locals)).collect();
@@ -854,11 +862,57 @@ impl<'m> Resolver<'m> {
 
     /// `pos_z(point)` (ground coordinates) or `pos_z(point, frame)`.
     fn position(&mut self, f: &str, args: &[Expr], span: Option<SpanId>) -> ExprId {
-        let axis = match f {
-            "pos_x" => 0,
-            "pos_y" => 1,
-            _ => 2,
+        let Some((point, frame)) = self.point_and_frame(f, args, span) else {
+            return self.graph.int(0);
         };
+        let position = super::kinematics::position_in(
+            &mut self.graph,
+            &self.frames,
+            point.frame,
+            &point.position,
+            frame,
+        );
+        position[axis_of(f)]
+    }
+
+    /// `vel_x(point, frame)`: velocity of a point (relative to the ground) in the
+    /// coordinates of `frame`, linear in the speeds.
+    fn velocity(&mut self, f: &str, args: &[Expr], span: Option<SpanId>) -> ExprId {
+        let Some((point, frame)) = self.point_and_frame(f, args, span) else {
+            return self.graph.int(0);
+        };
+        if !self.frames_resolved {
+            self.error(format!("`{f}` cannot be used in frame declarations"), span);
+            return self.graph.int(0);
+        }
+        if self.kinematics.is_none() {
+            let coordinate_rates: Vec<(SymId, ExprId)> =
+                self.coords.iter().map(|c| (c.scalar.sym, c.rate)).collect();
+            let kin = super::kinematics::Kinematics::from_frames(
+                &mut self.graph,
+                &self.frames,
+                coordinate_rates,
+                Vec::new(),
+            );
+            self.kinematics = Some(kin);
+        }
+        let Some(kin) = &self.kinematics else {
+            return self.graph.int(0);
+        };
+        let g = &mut self.graph;
+        let in_own_frame = kin.point_velocity(g, point.frame, &point.position);
+        let rotation = super::kinematics::rotation_between(g, &self.frames, point.frame, frame);
+        g.mat_vec(&rotation, &in_own_frame)[axis_of(f)]
+    }
+
+    /// The point (first argument) and frame (second argument, ground by default) of a
+    /// `pos_*` or `vel_*` call.
+    fn point_and_frame(
+        &mut self,
+        f: &str,
+        args: &[Expr],
+        span: Option<SpanId>,
+    ) -> Option<(PointData, FrameId)> {
         let name_of = |e: &Expr| match &e.kind {
             ExprKind::Name(n) => Some(n.clone()),
             _ => None,
@@ -868,7 +922,7 @@ impl<'m> Resolver<'m> {
                 format!("`{f}` takes the name of a declared point"),
                 args[0].span.or(span),
             );
-            return self.graph.int(0);
+            return None;
         };
         let frame = match args.get(1) {
             Some(a) => match name_of(a) {
@@ -883,15 +937,23 @@ impl<'m> Resolver<'m> {
             },
             None => FrameId::GROUND,
         };
-        let p = self.point(point);
-        let position = super::kinematics::position_in(
-            &mut self.graph,
-            &self.frames,
-            p.frame,
-            &p.position,
-            frame,
-        );
-        position[axis]
+        if frame.0 >= self.frames.len() {
+            self.error(
+                format!("`{f}` cannot be used before the frames are declared"),
+                span,
+            );
+            return None;
+        }
+        Some((self.point(point), frame))
+    }
+}
+
+/// The component `pos_x`/`vel_x` (0), `_y` (1) or `_z` (2) asks for.
+fn axis_of(f: &str) -> usize {
+    match f.as_bytes().last() {
+        Some(b'x') => 0,
+        Some(b'y') => 1,
+        _ => 2,
     }
 }
 
@@ -902,6 +964,7 @@ fn builtin_arity(f: &str) -> Option<std::ops::RangeInclusive<usize>> {
         | "der" => Some(1..=1),
         "atan2" | "min" | "max" => Some(2..=2),
         "pos_x" | "pos_y" | "pos_z" => Some(1..=2),
+        "vel_x" | "vel_y" | "vel_z" => Some(2..=2),
         _ => None,
     }
 }
