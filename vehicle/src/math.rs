@@ -79,3 +79,41 @@ pub fn min(a: f64, b: f64) -> f64 {
 pub fn max(a: f64, b: f64) -> f64 {
     libm::fmax(a, b)
 }
+
+/// `x^n` by repeated squaring, as `f64::powi` (which needs `std`).
+#[inline]
+pub fn powi(x: f64, n: i32) -> f64 {
+    let mut base = if n < 0 { 1.0 / x } else { x };
+    let mut exponent = n.unsigned_abs();
+    let mut res = 1.0;
+    while exponent > 0 {
+        if exponent & 1 == 1 {
+            res *= base;
+        }
+        base *= base;
+        exponent >>= 1;
+    }
+    res
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn powi_matches_std() {
+        for n in -7..=9 {
+            for x in [0.3, -1.7, 2.0, 10.0] {
+                let expected = f64::powi(x, n);
+                assert!((powi(x, n) - expected).abs() <= 1e-14 * expected.abs(), "{x}^{n}");
+            }
+        }
+    }
+
+    #[test]
+    fn sign_is_zero_at_zero() {
+        assert_eq!(sign(0.0), 0.0);
+        assert_eq!(sign(-3.0), -1.0);
+        assert!(sign(f64::NAN).is_nan());
+    }
+}
