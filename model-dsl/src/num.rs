@@ -26,6 +26,11 @@ fn gcd(mut a: i64, mut b: i64) -> i64 {
     a.abs()
 }
 
+#[allow(
+    clippy::should_implement_trait,
+    reason = "`add`, `mul`, `neg` are exact-with-fallback arithmetic called by name \
+              (`Num::mul` as a fold step), not operator overloads"
+)]
 impl Num {
     /// The integer `n` as an exact constant.
     pub const fn int(n: i64) -> Num {
