@@ -42,10 +42,13 @@ pub fn apply_fn2(func: Func2, a: f64, b: f64) -> f64 {
     }
 }
 
-/// `base^exponent`, with integer exponents through `powi` (as generated code does).
+/// `base^exponent` as generated code computes it: `sqrt` for `1/2`, `1 / sqrt` for
+/// `-1/2`, integer exponents through `powi`, `powf` otherwise.
 pub fn apply_pow(base: f64, exponent: f64) -> f64 {
     if exponent == 0.5 {
         base.sqrt()
+    } else if exponent == -0.5 {
+        1.0 / base.sqrt()
     } else if exponent.fract() == 0.0 && exponent.abs() <= 64.0 {
         base.powi(exponent as i32)
     } else {
