@@ -7,9 +7,11 @@
 //! - [`simplify`]: canonicalising constructors (`add`, `mul`, `pow`, `sin`, ...);
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
 //! - [`eval`]: numeric evaluation;
+//! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
 //! - [`num`]: exact rational / float constants;
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
+pub mod cse;
 pub mod diag;
 pub mod diff;
 pub mod eval;
@@ -17,6 +19,7 @@ pub mod expr;
 pub mod num;
 pub mod simplify;
 
-pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
+pub use cse::{Lowered, OpCount, Output, Schedule, Temporary};
 pub use diag::{Diagnostic, Severity, SpanId};
+pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
 pub use num::Num;

@@ -1,0 +1,173 @@
+//! Property: a [`Schedule`] computes its outputs exactly like direct evaluation of the
+//! graph, bit for bit, for random expression trees and their derivatives.
+//!
+//! Evaluating a schedule runs the lowered operations the generated code performs
+//! (temporaries in order, then outputs), so this checks the choice of temporaries, the
+//! inlining and every rewrite of the lowering (`x^2` as `x * x`, subtraction of negative
+//! terms, reordered first operands).
+
+use model_dsl::{Cmp, ExprId, Func1, Func2, Graph, Num, Schedule, SymId, SymKind};
+use proptest::prelude::*;
+
+/// Symbols the random expressions use.
+const SYMBOLS: [&str; 4] = ["x", "y", "z", "w"];
+
+/// A random expression, built through the canonical constructors.
+#[derive(Clone, Debug)]
+enum Tree {
+    Sym(usize),
+    Rational(i64, i64),
+    Float(f64),
+    Add(Box<Tree>, Box<Tree>),
+    Sub(Box<Tree>, Box<Tree>),
+    Mul(Box<Tree>, Box<Tree>),
+    Div(Box<Tree>, Box<Tree>),
+    Neg(Box<Tree>),
+    Powi(Box<Tree>, i64),
+    Sqrt(Box<Tree>),
+    Pow(Box<Tree>, Box<Tree>),
+    Fn1(Func1, Box<Tree>),
+    Fn2(Func2, Box<Tree>, Box<Tree>),
+    Select(Cmp, Box<[Tree; 4]>),
+}
+
+impl Tree {
+    fn build(&self, g: &mut Graph) -> ExprId {
+        match self {
+            Tree::Sym(i) => g.symbol(SYMBOLS[*i], SymKind::Coord),
+            Tree::Rational(n, d) => g.num(Num::rational(*n, *d)),
+            Tree::Float(x) => g.constant(*x),
+            Tree::Add(a, b) => binary(g, a, b, Graph::add2),
+            Tree::Sub(a, b) => binary(g, a, b, Graph::sub),
+            Tree::Mul(a, b) => binary(g, a, b, Graph::mul2),
+            Tree::Div(a, b) => binary(g, a, b, Graph::div),
+            Tree::Neg(a) => {
+                let a = a.build(g);
+                g.neg(a)
+            }
+            Tree::Powi(a, n) => {
+                let a = a.build(g);
+                g.powi(a, *n)
+            }
+            Tree::Sqrt(a) => {
+                let a = a.build(g);
+                g.sqrt(a)
+            }
+            Tree::Pow(a, b) => binary(g, a, b, Graph::pow),
+            Tree::Fn1(f, a) => {
+                let a = a.build(g);
+                g.fn1(*f, a)
+            }
+            Tree::Fn2(f, a, b) => {
+                let (a, b) = (a.build(g), b.build(g));
+                g.fn2(*f, a, b)
+            }
+            Tree::Select(cmp, operands) => {
+                let [l, r, t, e] = operands.each_ref().map(|o| o.build(g));
+                g.select(*cmp, l, r, t, e)
+            }
+        }
+    }
+}
+
+fn binary(
+    g: &mut Graph,
+    a: &Tree,
+    b: &Tree,
+    op: fn(&mut Graph, ExprId, ExprId) -> ExprId,
+) -> ExprId {
+    let (a, b) = (a.build(g), b.build(g));
+    op(g, a, b)
+}
+
+fn leaf() -> impl Strategy<Value = Tree> {
+    prop_oneof![
+        3 => (0..SYMBOLS.len()).prop_map(Tree::Sym),
+        1 => (-4i64..=4, 1i64..=4).prop_map(|(n, d)| Tree::Rational(n, d)),
+        1 => (-3.0f64..3.0).prop_map(Tree::Float),
+    ]
+}
+
+/// Trees of depth at most 6.
+fn tree() -> impl Strategy<Value = Tree> {
+    leaf().prop_recursive(6, 128, 3, |inner| {
+        let boxed = || inner.clone().prop_map(Box::new);
+        let func1 = prop::sample::select(Func1::ALL.to_vec());
+        let func2 = prop::sample::select(vec![Func2::Atan2, Func2::Min, Func2::Max]);
+        let cmp = prop::sample::select(vec![Cmp::Lt, Cmp::Le, Cmp::Gt, Cmp::Ge]);
+        prop_oneof![
+            (boxed(), boxed()).prop_map(|(a, b)| Tree::Add(a, b)),
+            (boxed(), boxed()).prop_map(|(a, b)| Tree::Sub(a, b)),
+            (boxed(), boxed()).prop_map(|(a, b)| Tree::Mul(a, b)),
+            (boxed(), boxed()).prop_map(|(a, b)| Tree::Div(a, b)),
+            boxed().prop_map(Tree::Neg),
+            (boxed(), -5i64..=5).prop_map(|(a, n)| Tree::Powi(a, n)),
+            boxed().prop_map(Tree::Sqrt),
+            (boxed(), boxed()).prop_map(|(a, b)| Tree::Pow(a, b)),
+            (func1, boxed()).prop_map(|(f, a)| Tree::Fn1(f, a)),
+            (func2, boxed(), boxed()).prop_map(|(f, a, b)| Tree::Fn2(f, a, b)),
+            (
+                cmp,
+                [inner.clone(), inner.clone(), inner.clone(), inner.clone()]
+            )
+                .prop_map(|(c, operands)| Tree::Select(c, Box::new(operands))),
+        ]
+    })
+}
+
+/// Equal as bits, or both NaN.
+fn same_value(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+/// The outputs of a test case: the trees, and the derivatives of the first one with
+/// respect to every symbol (derivatives share much with their expression).
+fn outputs(g: &mut Graph, trees: &[Tree]) -> Vec<ExprId> {
+    let mut roots: Vec<ExprId> = trees.iter().map(|t| t.build(g)).collect();
+    for name in SYMBOLS {
+        let sym: SymId = g.symbol_id(name, SymKind::Coord);
+        roots.push(g.derivative(roots[0], sym));
+    }
+    roots
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn schedule_evaluates_like_the_graph(
+        trees in prop::collection::vec(tree(), 1..4),
+        values in prop::array::uniform4(-2.5f64..2.5),
+    ) {
+        let mut g = Graph::new();
+        let roots = outputs(&mut g, &trees);
+        let value_of = |s: SymId| {
+            let name = &g.symbol_info(s).name;
+            values[SYMBOLS.iter().position(|n| n == name).unwrap()]
+        };
+        let schedule = Schedule::from_roots(&g, &roots);
+        let scheduled = schedule.eval(value_of);
+        let direct = g.eval_many(&roots, value_of);
+        for (i, (s, d)) in scheduled.iter().zip(&direct).enumerate() {
+            prop_assert!(same_value(*s, *d), "output {i}: schedule {s:?}, graph {d:?}");
+        }
+    }
+
+    #[test]
+    fn schedules_are_deterministic_and_never_cost_more_than_the_trees(
+        trees in prop::collection::vec(tree(), 1..4),
+    ) {
+        let mut g = Graph::new();
+        let roots = outputs(&mut g, &trees);
+        let schedule = Schedule::from_roots(&g, &roots);
+        prop_assert_eq!(&schedule, &Schedule::from_roots(&g.clone(), &roots));
+        let nodes: Vec<ExprId> = schedule.temporaries().iter().map(|t| t.node).collect();
+        prop_assert!(nodes.windows(2).all(|w| w[0] < w[1]), "temporaries in id order");
+        for node in nodes {
+            prop_assert!(g.as_const(node).is_none() && g.as_symbol(node).is_none());
+        }
+        let ops = schedule.op_count();
+        let tree_nodes: u64 = roots.iter().map(|&r| g.tree_size(r)).sum();
+        prop_assert!(ops.total() <= tree_nodes, "{ops} for {tree_nodes} tree nodes");
+    }
+}
