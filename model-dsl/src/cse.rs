@@ -5,7 +5,8 @@
 //! a count, not a search: a node reachable from the outputs becomes a temporary when the
 //! emitted code refers to it more than once, or when inlining it would nest expressions
 //! deeper than [`MAX_INLINE_DEPTH`]; every other node is inlined into its only parent.
-//! Symbols and constants are never temporaries, and unreachable nodes are dropped.
+//! Symbols and constants are never temporaries, nor are negations `-x` (a sum subtracts
+//! `x` for free), and unreachable nodes are dropped.
 //!
 //! Each scheduled expression is stored [`Lowered`]: as the exact sequence of operations
 //! the generated code performs (`x^2` as `x * x`, `x^-1` as `1.0 / x`, a term with a
@@ -394,31 +395,46 @@ fn is_leaf(node: &Node) -> bool {
     matches!(node, Node::Const(_) | Node::Sym(_))
 }
 
+/// Whether `node` is `-x` (`x * -1`), which a sum subtracts for free.
+fn is_negation(graph: &Graph, id: ExprId) -> bool {
+    let minus_one = |f: &ExprId| graph.as_const(*f).is_some_and(|c| c.neg().is_one());
+    matches!(graph.node(id), Node::Mul(factors) if factors.len() == 2 && factors.iter().any(minus_one))
+}
+
 /// The nodes to name, in id order: those the emitted code uses more than once and those
-/// that would nest too deep when inlined.
+/// that would nest too deep when inlined. A negation `-x` is not named for being
+/// shared (each use is a subtraction or a sign flip): its uses count as uses of `x`.
 fn temporary_nodes(graph: &Graph, roots: &[ExprId]) -> Vec<ExprId> {
     let Some(max) = roots.iter().max() else {
         return Vec::new();
     };
     let reachable = graph.reachable(roots);
+    let live: Vec<ExprId> = (0..=max.index())
+        .filter(|&i| reachable[i])
+        .map(|i| ExprId(i as u32))
+        .collect();
     let mut uses = vec![0u32; max.index() + 1];
     for root in roots {
         uses[root.index()] += 1;
     }
-    let live = (0..=max.index())
-        .filter(|&i| reachable[i])
-        .map(|i| ExprId(i as u32));
-    for id in live.clone() {
-        for_each_emitted_operand(graph, id, |child| uses[child.index()] += 1);
+    // Parents before children, so that a negation's own count is final when passed on.
+    for &id in live.iter().rev() {
+        let weight = if is_negation(graph, id) {
+            uses[id.index()]
+        } else {
+            1
+        };
+        for_each_emitted_operand(graph, id, |child| uses[child.index()] += weight);
     }
     let mut inline_depth = vec![0u32; max.index() + 1];
     let mut temporaries = Vec::new();
-    for id in live.filter(|&id| !is_leaf(graph.node(id))) {
+    for &id in live.iter().filter(|&&id| !is_leaf(graph.node(id))) {
         let mut depth = 1;
         graph.for_each_child(id, |child| {
             depth = depth.max(inline_depth[child.index()] + 1)
         });
-        if uses[id.index()] > 1 || depth > MAX_INLINE_DEPTH {
+        let shared = uses[id.index()] > 1 && !is_negation(graph, id);
+        if shared || depth > MAX_INLINE_DEPTH {
             temporaries.push(id);
         } else {
             inline_depth[id.index()] = depth;
