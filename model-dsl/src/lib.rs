@@ -8,9 +8,11 @@
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
 //! - [`eval`]: numeric evaluation;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
+//! - [`codegen`]: Rust tokens of a schedule;
 //! - [`num`]: exact rational / float constants;
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
+pub mod codegen;
 pub mod cse;
 pub mod diag;
 pub mod diff;
@@ -19,6 +21,7 @@ pub mod expr;
 pub mod num;
 pub mod simplify;
 
+pub use codegen::{emit, to_pretty_string};
 pub use cse::{Lowered, OpCount, Output, Schedule, Temporary};
 pub use diag::{Diagnostic, Severity, SpanId};
 pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};

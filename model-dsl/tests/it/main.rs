@@ -1,4 +1,6 @@
 //! Integration tests of the symbolic engine.
 
 mod canonical;
+mod codegen_compiled;
+mod codegen_snapshots;
 mod schedule_properties;
