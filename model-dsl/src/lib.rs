@@ -9,6 +9,7 @@
 //! - [`eval`]: numeric evaluation;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
 //! - [`codegen`]: Rust tokens of a schedule;
+//! - [`print`]: text, LaTeX and Markdown for people;
 //! - [`num`]: exact rational / float constants;
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
@@ -19,6 +20,7 @@ pub mod diff;
 pub mod eval;
 pub mod expr;
 pub mod num;
+pub mod print;
 pub mod simplify;
 
 pub use codegen::{emit, to_pretty_string};
@@ -26,3 +28,4 @@ pub use cse::{Lowered, OpCount, Output, Schedule, Temporary};
 pub use diag::{Diagnostic, Severity, SpanId};
 pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
 pub use num::Num;
+pub use print::{to_latex, to_markdown, to_text, Equation};

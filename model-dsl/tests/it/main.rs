@@ -3,4 +3,5 @@
 mod canonical;
 mod codegen_compiled;
 mod codegen_snapshots;
+mod printing;
 mod schedule_properties;
