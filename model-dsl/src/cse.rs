@@ -27,9 +27,9 @@ use crate::eval::{apply_fn1, apply_fn2, apply_pow};
 use crate::expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId};
 use crate::num::Num;
 
-/// Deepest nesting of inlined operations in one emitted expression; a node that would
-/// nest deeper is named instead, which keeps expressions readable and bounds the
-/// recursion of every consumer (printing, `rustc`).
+/// Deepest nesting of inlined operations under the top operation of one emitted
+/// expression; a node that would nest deeper is named instead, which keeps expressions
+/// readable and bounds the recursion of every consumer (printing, `rustc`).
 pub const MAX_INLINE_DEPTH: u32 = 12;
 
 /// Longest symbol name copied into a temporary's name hint.

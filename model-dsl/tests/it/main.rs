@@ -5,3 +5,4 @@ mod codegen_compiled;
 mod codegen_snapshots;
 mod printing;
 mod schedule_properties;
+mod schedule_sharing;

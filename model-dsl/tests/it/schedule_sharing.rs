@@ -1,0 +1,132 @@
+//! Schedules of larger expressions: sharing pays (the lateral force and yaw moment of
+//! four tires and their Jacobian cost far fewer operations as a schedule than as the
+//! trees a naive printer writes), the same model gives the same schedule, and deep
+//! expressions are cut into temporaries.
+
+use model_dsl::cse::MAX_INLINE_DEPTH;
+use model_dsl::{emit, ExprId, Graph, Lowered, Schedule, SymId, SymKind};
+use quote::quote;
+
+/// `(lateral force, yaw moment)` of four corners with a saturating tire law:
+/// `slip = atan((vy + x r) / (vx - y r)) - steer`, `fz = fz0 ± k vx r` (load transfer),
+/// `force = mu fz tanh(c slip / (mu fz))`.
+fn four_tires(g: &mut Graph) -> (ExprId, ExprId) {
+    let [vx, vy, r] = ["vx", "vy", "r"].map(|n| g.symbol(n, SymKind::Speed));
+    let delta = g.symbol("delta", SymKind::Input);
+    let [mu, c, fz0, k, a, b, w] =
+        ["mu", "c", "fz0", "k", "a", "b", "w"].map(|n| g.symbol(n, SymKind::Param));
+    let zero = g.int(0);
+    let minus_b = g.neg(b);
+    let minus_w = g.neg(w);
+    let corners = [
+        (a, w, delta),
+        (a, minus_w, delta),
+        (minus_b, w, zero),
+        (minus_b, minus_w, zero),
+    ];
+    let transfer = g.mul(&[k, vx, r]);
+    let (mut forces, mut moments) = (Vec::new(), Vec::new());
+    for (x, y, steer) in corners {
+        let xr = g.mul2(x, r);
+        let yr = g.mul2(y, r);
+        let lateral = g.add2(vy, xr);
+        let longitudinal = g.sub(vx, yr);
+        let ratio = g.div(lateral, longitudinal);
+        let angle = g.atan(ratio);
+        let slip = g.sub(angle, steer);
+        let side_transfer = g.mul2(y, transfer);
+        let scaled_transfer = g.div(side_transfer, w);
+        let fz = g.add2(fz0, scaled_transfer);
+        let peak = g.mul2(mu, fz);
+        let stiffness_slip = g.mul2(c, slip);
+        let normalised = g.div(stiffness_slip, peak);
+        let saturation = g.tanh(normalised);
+        let force = g.mul2(peak, saturation);
+        let cos = g.cos(steer);
+        let sin = g.sin(steer);
+        let fy = g.mul2(force, cos);
+        let arm_x = g.mul2(x, fy);
+        let fx_like = g.mul2(force, sin);
+        let arm_y = g.mul2(y, fx_like);
+        forces.push(fy);
+        moments.push(g.sub(arm_x, arm_y));
+    }
+    (g.add(&forces), g.add(&moments))
+}
+
+/// The forces, moments and their Jacobian with respect to six symbols.
+fn four_tires_with_jacobian(g: &mut Graph) -> Vec<ExprId> {
+    let (fy, mz) = four_tires(g);
+    let wrt: Vec<SymId> = ["vx", "vy", "r", "delta", "mu", "c"]
+        .map(|n| g.find_symbol(n).expect("declared"))
+        .to_vec();
+    let jacobian = g.jacobian(&[fy, mz], &wrt);
+    let mut roots = vec![fy, mz];
+    roots.extend(jacobian.into_iter().flatten());
+    roots
+}
+
+#[test]
+fn jacobian_of_four_tires_schedules_into_a_fraction_of_the_tree() {
+    let mut g = Graph::new();
+    let roots = four_tires_with_jacobian(&mut g);
+    let schedule = Schedule::from_roots(&g, &roots);
+    let ops = schedule.op_count();
+    let tree_nodes: u64 = roots.iter().map(|&r| g.tree_size(r)).sum();
+    // Measured; a change here is a change of the canonical forms or of the scheduler.
+    assert_eq!(roots.len(), 14);
+    assert_eq!(schedule.temporaries().len(), 43);
+    assert_eq!(
+        ops.to_string(),
+        "636 ops: 116 add/sub, 492 mul, 13 div, 5 neg, 0 select, 10 calls \
+         (atan 4, cos 1, sin 1, tanh 4)"
+    );
+    assert_eq!(tree_nodes, 6778);
+    assert!(10 * ops.total() < tree_nodes, "sharing saves at least 90%");
+    assert_eq!(
+        ops.calls["tanh"], 4,
+        "one tanh per tire, shared by all 14 outputs"
+    );
+}
+
+#[test]
+fn the_same_model_gives_the_same_schedule_and_names() {
+    let build = || {
+        let mut g = Graph::new();
+        let roots = four_tires_with_jacobian(&mut g);
+        Schedule::from_roots(&g, &roots)
+    };
+    let (first, second) = (build(), build());
+    assert_eq!(first, second);
+    let names: Vec<&str> = first.temporaries()[..4]
+        .iter()
+        .map(|t| t.name.as_str())
+        .collect();
+    assert_eq!(names, ["t0", "t1", "t2_inv", "t3"]);
+}
+
+#[test]
+fn deep_chains_are_cut_into_temporaries() {
+    let mut g = Graph::new();
+    let x = g.symbol("x", SymKind::Coord);
+    let mut chain = x;
+    for _ in 0..10_000 {
+        chain = g.sin(chain);
+    }
+    let schedule = Schedule::from_roots(&g, &[chain]);
+    assert_eq!(
+        schedule.temporaries().len(),
+        10_000 / (MAX_INLINE_DEPTH as usize + 1),
+        "sin(...) of 12 inlined levels, then a name"
+    );
+    assert!(matches!(schedule.temporaries()[0].value, Lowered::Call(..)));
+    let value = schedule.eval(|_| 0.5);
+    assert_eq!(value, g.eval_many(&[chain], |_| 0.5));
+    let code = emit(
+        &schedule,
+        &quote!(m),
+        |_| quote!(x),
+        |_, _, v| quote!(out = #v;),
+    );
+    assert!(model_dsl::to_pretty_string(&code).is_ok());
+}
