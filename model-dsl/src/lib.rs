@@ -7,11 +7,16 @@
 //! - [`simplify`]: canonicalising constructors (`add`, `mul`, `pow`, `sin`, ...);
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
 //! - [`eval`]: numeric evaluation;
+//! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
+//! - [`codegen`]: Rust tokens of a schedule;
+//! - [`print`]: text, LaTeX and Markdown for people;
 //! - [`num`]: exact rational / float constants;
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
 pub mod algebra;
 pub mod check;
+pub mod codegen;
+pub mod cse;
 pub mod derive;
 pub mod diag;
 pub mod diff;
@@ -20,9 +25,13 @@ pub mod expr;
 pub mod ir;
 pub mod mechanics;
 pub mod num;
+pub mod print;
 pub mod simplify;
 
+pub use codegen::{emit, to_pretty_string};
+pub use cse::{Lowered, OpCount, Output, Schedule, Temporary};
 pub use derive::{derive, Derivation, Method};
 pub use diag::{Diagnostic, Severity, SpanId};
 pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
 pub use num::Num;
+pub use print::{to_latex, to_markdown, to_text, Equation};

@@ -105,7 +105,10 @@ mod tests {
         for n in -7..=9 {
             for x in [0.3, -1.7, 2.0, 10.0] {
                 let expected = f64::powi(x, n);
-                assert!((powi(x, n) - expected).abs() <= 1e-14 * expected.abs(), "{x}^{n}");
+                assert!(
+                    (powi(x, n) - expected).abs() <= 1e-14 * expected.abs(),
+                    "{x}^{n}"
+                );
             }
         }
     }
