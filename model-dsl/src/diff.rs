@@ -24,21 +24,13 @@ impl Graph {
         if let Some(&d) = self.derivative_memo.get(&(expr, wrt)) {
             return d;
         }
-        let seen = self.reachable(&[expr]);
-        let mut local: HashMap<ExprId, ExprId> = HashMap::new();
-        for index in (0..=expr.index()).filter(|&i| seen[i]) {
-            let id = ExprId(index as u32);
-            let d = match self.derivative_memo.get(&(id, wrt)) {
-                Some(&d) => d,
-                None => {
-                    let d = self.derivative_node(id, wrt, &local);
-                    self.derivative_memo.insert((id, wrt), d);
-                    d
-                }
-            };
-            local.insert(id, d);
+        let memo = &self.derivative_memo;
+        let pending = self.postorder(&[expr], |id| memo.contains_key(&(id, wrt)));
+        for id in pending {
+            let d = self.derivative_node(id, wrt);
+            self.derivative_memo.insert((id, wrt), d);
         }
-        local[&expr]
+        self.derivative_memo[&(expr, wrt)]
     }
 
     /// `[∂ outputs[i] / ∂ wrt[j]]`, row-major.
@@ -62,8 +54,13 @@ impl Graph {
         self.add(&terms)
     }
 
-    fn derivative_node(&mut self, id: ExprId, wrt: SymId, d: &HashMap<ExprId, ExprId>) -> ExprId {
+    /// The derivative of one node whose children are already differentiated.
+    fn derivative_node(&mut self, id: ExprId, wrt: SymId) -> ExprId {
         let node = self.node(id).clone();
+        let mut d: HashMap<ExprId, ExprId> = HashMap::new();
+        self.for_each_child(id, |c| {
+            d.insert(c, self.derivative_memo[&(c, wrt)]);
+        });
         let mut children_zero = true;
         self.for_each_child(id, |c| children_zero &= self.is_zero(d[&c]));
         match node {

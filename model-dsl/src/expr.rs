@@ -321,6 +321,28 @@ impl Graph {
         self.as_const(id).is_some_and(Num::is_one)
     }
 
+    /// The nodes reachable from `roots` that `skip` does not exclude, children before
+    /// parents (ascending ids). The search stops at skipped nodes, so its cost is the size
+    /// of the part of the graph not yet processed, not of the whole arena.
+    pub fn postorder(&self, roots: &[ExprId], skip: impl Fn(ExprId) -> bool) -> Vec<ExprId> {
+        let mut seen: std::collections::HashSet<ExprId> = std::collections::HashSet::new();
+        let mut stack: Vec<ExprId> = roots.iter().copied().filter(|&r| !skip(r)).collect();
+        let mut res = Vec::new();
+        while let Some(id) = stack.pop() {
+            if !seen.insert(id) {
+                continue;
+            }
+            res.push(id);
+            self.for_each_child(id, |c| {
+                if !seen.contains(&c) && !skip(c) {
+                    stack.push(c);
+                }
+            });
+        }
+        res.sort_unstable();
+        res
+    }
+
     /// Marks every node reachable from `roots` (a dense bitmap over the arena).
     pub fn reachable(&self, roots: &[ExprId]) -> Vec<bool> {
         let mut seen = vec![false; self.nodes.len()];

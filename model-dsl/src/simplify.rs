@@ -342,12 +342,7 @@ impl Graph {
         map: &HashMap<SymId, ExprId>,
         memo: &mut HashMap<ExprId, ExprId>,
     ) -> ExprId {
-        let seen = self.reachable(&[root]);
-        for index in (0..=root.index()).filter(|&i| seen[i]) {
-            let id = ExprId(index as u32);
-            if memo.contains_key(&id) {
-                continue;
-            }
+        for id in self.postorder(&[root], |id| memo.contains_key(&id)) {
             let node = self.node(id).clone();
             let new = match node {
                 Node::Sym(s) => map.get(&s).copied().unwrap_or(id),
