@@ -22,6 +22,7 @@ pub mod diag;
 pub mod diff;
 pub mod eval;
 pub mod expr;
+pub mod generate;
 pub mod ir;
 pub mod mechanics;
 pub mod num;

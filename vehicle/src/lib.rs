@@ -5,8 +5,20 @@
 //! With `default-features = false` the crate is `no_std` and allocation-free.
 #![cfg_attr(not(feature = "std"), no_std)]
 
+// generated code names this crate `::vehicle`, also inside it
+extern crate self as vehicle;
+
 pub mod math;
 pub mod model;
+mod params_macro;
 
 pub use model::Model;
+pub use model_macros::model;
 pub use nalgebra;
+
+/// Re-exports generated code relies on; not part of the public API.
+#[doc(hidden)]
+pub mod __private {
+    #[cfg(feature = "std")]
+    pub use serde;
+}

@@ -1,0 +1,545 @@
+//! The Rust items of a derived model: a params struct, index constants, names and
+//! units, the derived equations as Markdown/LaTeX constants, and an `impl Model` whose
+//! `rhs`, Jacobians and outputs are straight-line schedules.
+//!
+//! This is the last stage of the pipeline and the whole of what `model!` emits; it is
+//! an ordinary function so that its output can be snapshot-tested without the macro.
+//! Items refer to the runtime crate through [`Runtime::path`] (`::vehicle`), which
+//! provides `Model`, `nalgebra`, `math` (elementary functions without `std`) and the
+//! `model_params!` helper (adds serde derives when its `std` feature is on).
+//! Output is deterministic: same derivation, byte-identical tokens.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::codegen::{emit, float_literal};
+use crate::cse::Schedule;
+use crate::derive::Derivation;
+use crate::expr::{ExprId, SymId, SymKind};
+use crate::print::{to_latex, to_markdown, Equation};
+
+/// Where the generated code finds its runtime support.
+#[derive(Clone, Debug)]
+pub struct Runtime {
+    /// Path of the runtime crate, e.g. `::vehicle`.
+    pub path: TokenStream,
+}
+
+/// What the generated items are called and documented with.
+#[derive(Clone, Debug)]
+pub struct Surface {
+    /// The model struct's name.
+    pub ident: Ident,
+    /// Its visibility (`pub`).
+    pub vis: TokenStream,
+    /// Its attributes (doc comments of the model).
+    pub attrs: TokenStream,
+}
+
+/// Size and cost figures of the generated functions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figures {
+    pub rhs: String,
+    pub jacobian_x: String,
+    pub jacobian_u: String,
+    pub outputs: String,
+}
+
+/// The items of a derived model.
+pub fn model_items(d: &Derivation, surface: &Surface, runtime: &Runtime) -> TokenStream {
+    Generator::new(d, surface, runtime).items()
+}
+
+/// Operation counts of the generated functions (also embedded as a constant).
+pub fn figures(d: &Derivation) -> Figures {
+    let schedules = Schedules::new(d);
+    Figures {
+        rhs: schedules.rhs.op_count().to_string(),
+        jacobian_x: schedules.jacobian_x.op_count().to_string(),
+        jacobian_u: schedules.jacobian_u.op_count().to_string(),
+        outputs: schedules.outputs.op_count().to_string(),
+    }
+}
+
+/// The schedules of the four generated functions.
+struct Schedules {
+    rhs: Schedule,
+    jacobian_x: Schedule,
+    jacobian_u: Schedule,
+    outputs: Schedule,
+    /// `(row, column)` of each scheduled `jacobian_x` output.
+    jacobian_x_entries: Vec<(usize, usize)>,
+    jacobian_u_entries: Vec<(usize, usize)>,
+}
+
+impl Schedules {
+    fn new(d: &Derivation) -> Schedules {
+        let g = &d.system.graph;
+        let ss = &d.state_space;
+        let names = state_names(d);
+        let rhs = Schedule::new(g, names.iter().zip(&ss.rhs).map(|(n, &e)| (format!("d_{n}"), e)));
+        let (jacobian_x, jacobian_x_entries) = sparse_schedule(d, &ss.jacobian_x, "dx");
+        let (jacobian_u, jacobian_u_entries) = sparse_schedule(d, &ss.jacobian_u, "du");
+        let outputs = Schedule::new(
+            g,
+            d.system.outputs.iter().zip(&ss.outputs).map(|(o, &e)| (o.name.clone(), e)),
+        );
+        Schedules {
+            rhs,
+            jacobian_x,
+            jacobian_u,
+            outputs,
+            jacobian_x_entries,
+            jacobian_u_entries,
+        }
+    }
+}
+
+/// A schedule of the non-zero entries of a matrix of expressions.
+fn sparse_schedule(d: &Derivation, matrix: &[Vec<ExprId>], tag: &str) -> (Schedule, Vec<(usize, usize)>) {
+    let g = &d.system.graph;
+    let mut entries = Vec::new();
+    let mut outputs = Vec::new();
+    for (i, row) in matrix.iter().enumerate() {
+        for (j, &e) in row.iter().enumerate() {
+            if !g.is_zero(e) {
+                entries.push((i, j));
+                outputs.push((format!("{tag}_{i}_{j}"), e));
+            }
+        }
+    }
+    (Schedule::new(g, outputs), entries)
+}
+
+/// Names of the states: coordinates, then speeds.
+fn state_names(d: &Derivation) -> Vec<String> {
+    d.system
+        .coords
+        .iter()
+        .map(|c| c.scalar.name.clone())
+        .chain(d.system.speeds.iter().map(|s| s.scalar.name.clone()))
+        .collect()
+}
+
+fn state_units(d: &Derivation) -> Vec<String> {
+    d.system
+        .coords
+        .iter()
+        .map(|c| c.scalar.unit.clone())
+        .chain(d.system.speeds.iter().map(|s| s.scalar.unit.clone()))
+        .collect()
+}
+
+/// `IDX_ZS_DOT`-style constant names, made unique when two names differ only in case.
+fn constant_names(prefix: &str, names: &[String]) -> Vec<Ident> {
+    let mut seen = BTreeSet::new();
+    names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| {
+            let mut name = format!("{prefix}_{}", n.to_uppercase());
+            if !seen.insert(name.clone()) {
+                name = format!("{name}_{i}");
+                seen.insert(name.clone());
+            }
+            Ident::new(&name, Span::call_site())
+        })
+        .collect()
+}
+
+fn string_array(items: &[String]) -> TokenStream {
+    let literals = items.iter().map(|s| Literal::string(s));
+    quote! { [#(#literals),*] }
+}
+
+struct Generator<'a> {
+    d: &'a Derivation,
+    surface: &'a Surface,
+    runtime: &'a Runtime,
+    schedules: Schedules,
+    /// Local variable name of each symbol read by generated code.
+    locals: BTreeMap<SymId, Ident>,
+    n_states: usize,
+    n_inputs: usize,
+    n_outputs: usize,
+}
+
+impl<'a> Generator<'a> {
+    fn new(d: &'a Derivation, surface: &'a Surface, runtime: &'a Runtime) -> Generator<'a> {
+        let schedules = Schedules::new(d);
+        let temporaries: BTreeSet<&str> = [&schedules.rhs, &schedules.jacobian_x, &schedules.jacobian_u, &schedules.outputs]
+            .iter()
+            .flat_map(|s| s.temporaries().iter().map(|t| t.name.as_str()))
+            .collect();
+        let reserved = ["p", "x", "u", "t", "res", "jac", "self"];
+        let locals = d
+            .system
+            .graph
+            .symbols()
+            .map(|(sym, info)| {
+                let clash = temporaries.contains(info.name.as_str()) || reserved.contains(&info.name.as_str());
+                let name = if info.kind == SymKind::Time {
+                    "t".to_owned()
+                } else if clash {
+                    format!("{}_", info.name)
+                } else {
+                    info.name.clone()
+                };
+                (sym, Ident::new(&name.replace('\'', "_rate"), Span::call_site()))
+            })
+            .collect();
+        Generator {
+            d,
+            surface,
+            runtime,
+            n_states: d.state_space.states.len(),
+            n_inputs: d.state_space.inputs.len(),
+            n_outputs: d.system.outputs.len(),
+            schedules,
+            locals,
+        }
+    }
+
+    fn items(&self) -> TokenStream {
+        let params = self.params_struct();
+        let model = self.model_struct();
+        let inherent = self.inherent_impl();
+        let model_impl = self.model_impl();
+        quote! { #params #model #inherent #model_impl }
+    }
+
+    fn params_ident(&self) -> Ident {
+        format_ident!("{}Params", self.surface.ident)
+    }
+
+    fn params_struct(&self) -> TokenStream {
+        let rt = &self.runtime.path;
+        let vis = &self.surface.vis;
+        let name = self.params_ident();
+        let model = &self.surface.ident;
+        let doc = format!("Parameters of [`{model}`], one field per `param` of the model; `Default` gives the declared values.");
+        let fields = self.d.system.params.iter().map(|p| {
+            let field = Ident::new(&p.scalar.name, Span::call_site());
+            let doc = field_doc(&p.scalar.doc, &p.scalar.unit, p.default);
+            quote! { #[doc = #doc] pub #field: f64 }
+        });
+        let defaults = self.d.system.params.iter().map(|p| {
+            let field = Ident::new(&p.scalar.name, Span::call_site());
+            let value = float_literal(p.default);
+            quote! { #field: #value }
+        });
+        let names: Vec<String> = self.d.system.params.iter().map(|p| p.scalar.name.clone()).collect();
+        let n_params = names.len();
+        let getters = names.iter().map(|n| {
+            let field = Ident::new(n, Span::call_site());
+            quote! { #n => Some(self.#field) }
+        });
+        let setters = names.iter().map(|n| {
+            let field = Ident::new(n, Span::call_site());
+            quote! { #n => { self.#field = value; true } }
+        });
+        let values = names.iter().map(|n| Ident::new(n, Span::call_site()));
+        let name_array = string_array(&names);
+        let units = string_array(&self.d.system.params.iter().map(|p| p.scalar.unit.clone()).collect::<Vec<_>>());
+        quote! {
+            #rt::model_params! {
+                #[doc = #doc]
+                #[allow(non_snake_case)]
+                #vis struct #name { #(#fields,)* }
+            }
+
+            impl ::core::default::Default for #name {
+                fn default() -> Self {
+                    Self { #(#defaults,)* }
+                }
+            }
+
+            #[allow(non_snake_case)]
+            impl #name {
+                /// Names of the parameters, in declaration order.
+                pub const NAMES: [&'static str; #n_params] = #name_array;
+                /// Units of the parameters, in declaration order.
+                pub const UNITS: [&'static str; #n_params] = #units;
+
+                /// The value of parameter `name`, if the model has it.
+                pub fn get(&self, name: &str) -> ::core::option::Option<f64> {
+                    match name {
+                        #(#getters,)*
+                        _ => None,
+                    }
+                }
+
+                /// Sets parameter `name`; `false` if the model has no such parameter.
+                pub fn set(&mut self, name: &str, value: f64) -> bool {
+                    match name {
+                        #(#setters,)*
+                        _ => false,
+                    }
+                }
+
+                /// All values, in the order of [`Self::NAMES`].
+                pub fn values(&self) -> [f64; #n_params] {
+                    [#(self.#values),*]
+                }
+            }
+        }
+    }
+
+    fn model_struct(&self) -> TokenStream {
+        let attrs = &self.surface.attrs;
+        let vis = &self.surface.vis;
+        let name = &self.surface.ident;
+        let params = self.params_ident();
+        quote! {
+            #attrs
+            #[derive(Clone, Debug, Default, PartialEq)]
+            #vis struct #name {
+                /// The parameters the model is evaluated with.
+                pub params: #params,
+            }
+        }
+    }
+
+    fn inherent_impl(&self) -> TokenStream {
+        let name = &self.surface.ident;
+        let params = self.params_ident();
+        let states = state_names(self.d);
+        let state_consts = constant_names("IDX", &states);
+        let state_docs = states.iter().map(|s| format!("Index of state `{s}` in the state vector."));
+        let state_index = 0..states.len();
+        let inputs: Vec<String> = self.d.system.inputs.iter().map(|i| i.name.clone()).collect();
+        let input_consts = constant_names("IN", &inputs);
+        let input_docs = inputs.iter().map(|s| format!("Index of input `{s}` in the input vector."));
+        let input_index = 0..inputs.len();
+        let outputs: Vec<String> = self.d.system.outputs.iter().map(|o| o.name.clone()).collect();
+        let output_consts = constant_names("OUT", &outputs);
+        let output_docs = outputs.iter().map(|s| format!("Index of output `{s}` in the output vector."));
+        let output_index = 0..outputs.len();
+        let (nx, nu, ny) = (self.n_states, self.n_inputs, self.n_outputs);
+        let (markdown, latex) = self.equation_texts();
+        let figures = format!(
+            "rhs: {}\njacobian_x: {}\njacobian_u: {}\noutputs: {}",
+            self.schedules.rhs.op_count(),
+            self.schedules.jacobian_x.op_count(),
+            self.schedules.jacobian_u.op_count(),
+            self.schedules.outputs.op_count()
+        );
+        quote! {
+            impl #name {
+                /// Number of states.
+                pub const NX: usize = #nx;
+                /// Number of inputs.
+                pub const NU: usize = #nu;
+                /// Number of outputs.
+                pub const NY: usize = #ny;
+                #(#[doc = #state_docs] pub const #state_consts: usize = #state_index;)*
+                #(#[doc = #input_docs] pub const #input_consts: usize = #input_index;)*
+                #(#[doc = #output_docs] pub const #output_consts: usize = #output_index;)*
+                /// The derived equations of motion `M(q) u̇ = F`, one per speed, as Markdown
+                /// with LaTeX blocks.
+                pub const EQUATIONS_MARKDOWN: &'static str = #markdown;
+                /// The derived equations of motion as LaTeX, one `align` row per speed.
+                pub const EQUATIONS_LATEX: &'static str = #latex;
+                /// Operation counts of the generated functions after common-subexpression
+                /// elimination.
+                pub const OPERATION_COUNTS: &'static str = #figures;
+
+                /// The model with the given parameters.
+                pub const fn new(params: #params) -> Self {
+                    Self { params }
+                }
+            }
+        }
+    }
+
+    /// The derived equations `Σ_s M_rs u̇_s = F_r`, one per speed `u_r`, as Markdown
+    /// (bold label, display block) and as LaTeX `align` rows.
+    fn equation_texts(&self) -> (String, String) {
+        let sys = &self.d.system;
+        let eq = &self.d.equations;
+        let mut graph = sys.graph.clone();
+        let mut rows = Vec::new();
+        for (r, speed) in sys.speeds.iter().enumerate() {
+            let terms: Vec<ExprId> = sys
+                .speeds
+                .iter()
+                .enumerate()
+                .map(|(s, other)| {
+                    let rate = graph.sym(other.rate_sym);
+                    graph.mul2(eq.mass_matrix[r][s], rate)
+                })
+                .collect();
+            let lhs = graph.add(&terms);
+            rows.push((format!("equation of `{}`", speed.scalar.name), lhs, eq.forcing[r]));
+        }
+        let equations: Vec<Equation<'_>> = rows
+            .iter()
+            .map(|(label, lhs, rhs)| Equation {
+                label,
+                lhs: *lhs,
+                rhs: *rhs,
+            })
+            .collect();
+        let markdown = to_markdown(&graph, &equations);
+        let latex_rows: Vec<String> = rows
+            .iter()
+            .map(|(_, lhs, rhs)| format!("{} &= {}", to_latex(&graph, *lhs), to_latex(&graph, *rhs)))
+            .collect();
+        let latex = format!("\\begin{{align}}\n{}\n\\end{{align}}", latex_rows.join(" \\\\\n"));
+        (markdown, latex)
+    }
+
+    fn model_impl(&self) -> TokenStream {
+        let rt = &self.runtime.path;
+        let name = &self.surface.ident;
+        let params = self.params_ident();
+        let (nx, nu, ny) = (self.n_states, self.n_inputs, self.n_outputs);
+        let model_name = name.to_string();
+        let state_names = string_array(&state_names(self.d));
+        let state_units = string_array(&state_units(self.d));
+        let input_names = string_array(&self.d.system.inputs.iter().map(|i| i.name.clone()).collect::<Vec<_>>());
+        let input_units = string_array(&self.d.system.inputs.iter().map(|i| i.unit.clone()).collect::<Vec<_>>());
+        let output_names = string_array(&self.d.system.outputs.iter().map(|o| o.name.clone()).collect::<Vec<_>>());
+        let sparsity = self.schedules.jacobian_x_entries.iter().map(|(i, j)| quote! { (#i, #j) });
+        let vector = quote! { #rt::nalgebra::SVector };
+        let matrix = quote! { #rt::nalgebra::SMatrix };
+        let rhs = self.function_body(&self.schedules.rhs, |i| {
+            let i = Literal::usize_unsuffixed(i);
+            quote! { res[#i] }
+        });
+        let jacobian_x = self.function_body(&self.schedules.jacobian_x, |k| {
+            let (i, j) = self.schedules.jacobian_x_entries[k];
+            quote! { res[(#i, #j)] }
+        });
+        let jacobian_u = self.function_body(&self.schedules.jacobian_u, |k| {
+            let (i, j) = self.schedules.jacobian_u_entries[k];
+            quote! { res[(#i, #j)] }
+        });
+        let outputs = self.function_body(&self.schedules.outputs, |i| {
+            let i = Literal::usize_unsuffixed(i);
+            quote! { res[#i] }
+        });
+        let doc = |what: &str, s: &Schedule| {
+            format!(
+                "{what} of [`{model_name}`]: {} temporaries, {}.",
+                s.temporaries().len(),
+                s.op_count()
+            )
+        };
+        let rhs_doc = doc("Right-hand side `ẋ = f(t, x, u)`", &self.schedules.rhs);
+        let jx_doc = doc("Exact Jacobian `∂f/∂x`", &self.schedules.jacobian_x);
+        let ju_doc = doc("Exact Jacobian `∂f/∂u`", &self.schedules.jacobian_u);
+        let out_doc = doc("Outputs `y = g(t, x, u)`", &self.schedules.outputs);
+        let (t_rhs, x_rhs, u_rhs) = self.argument_names(&self.schedules.rhs);
+        let (t_jx, x_jx, u_jx) = self.argument_names(&self.schedules.jacobian_x);
+        let (t_ju, x_ju, u_ju) = self.argument_names(&self.schedules.jacobian_u);
+        let (t_out, x_out, u_out) = self.argument_names(&self.schedules.outputs);
+        quote! {
+            #[automatically_derived]
+            #[allow(non_snake_case, unused_parens, clippy::all)]
+            impl #rt::Model<#nx, #nu, #ny> for #name {
+                type Params = #params;
+                const NAME: &'static str = #model_name;
+                const STATE_NAMES: [&'static str; #nx] = #state_names;
+                const STATE_UNITS: [&'static str; #nx] = #state_units;
+                const INPUT_NAMES: [&'static str; #nu] = #input_names;
+                const INPUT_UNITS: [&'static str; #nu] = #input_units;
+                const OUTPUT_NAMES: [&'static str; #ny] = #output_names;
+                const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity),*];
+
+                #[inline]
+                fn params(&self) -> &#params {
+                    &self.params
+                }
+
+                #[doc = #rhs_doc]
+                #[inline]
+                fn rhs(&self, #t_rhs: f64, #x_rhs: &#vector<f64, #nx>, #u_rhs: &#vector<f64, #nu>) -> #vector<f64, #nx> {
+                    let mut res = #vector::<f64, #nx>::zeros();
+                    #rhs
+                    res
+                }
+
+                #[doc = #jx_doc]
+                #[inline]
+                fn jacobian_x(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nx> {
+                    let mut res = #matrix::<f64, #nx, #nx>::zeros();
+                    #jacobian_x
+                    res
+                }
+
+                #[doc = #ju_doc]
+                #[inline]
+                fn jacobian_u(&self, #t_ju: f64, #x_ju: &#vector<f64, #nx>, #u_ju: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nu> {
+                    let mut res = #matrix::<f64, #nx, #nu>::zeros();
+                    #jacobian_u
+                    res
+                }
+
+                #[doc = #out_doc]
+                #[inline]
+                fn outputs(&self, #t_out: f64, #x_out: &#vector<f64, #nx>, #u_out: &#vector<f64, #nu>) -> #vector<f64, #ny> {
+                    let mut res = #vector::<f64, #ny>::zeros();
+                    #outputs
+                    res
+                }
+            }
+        }
+    }
+
+    /// `t`, `x`, `u` or `_t`, `_x`, `_u` depending on what a schedule reads.
+    fn argument_names(&self, schedule: &Schedule) -> (Ident, Ident, Ident) {
+        let used = self.used_symbols(schedule);
+        let graph = &self.d.system.graph;
+        let kinds: BTreeSet<SymKind> = used.iter().map(|&s| graph.symbol_info(s).kind).collect();
+        let pick = |name: &str, used: bool| Ident::new(&if used { name.to_owned() } else { format!("_{name}") }, Span::call_site());
+        (
+            pick("t", kinds.contains(&SymKind::Time)),
+            pick("x", kinds.contains(&SymKind::Coord) || kinds.contains(&SymKind::Speed)),
+            pick("u", kinds.contains(&SymKind::Input)),
+        )
+    }
+
+    fn used_symbols(&self, schedule: &Schedule) -> BTreeSet<SymId> {
+        let roots: Vec<ExprId> = schedule.outputs().iter().map(|o| o.root).collect();
+        self.d.system.graph.free_symbols(&roots).into_iter().collect()
+    }
+
+    /// Named locals for the symbols a schedule reads, then the schedule writing `target`.
+    fn function_body(&self, schedule: &Schedule, target: impl Fn(usize) -> TokenStream) -> TokenStream {
+        let rt = &self.runtime.path;
+        let math = quote! { #rt::math };
+        let ss = &self.d.state_space;
+        let mut reads = TokenStream::new();
+        for sym in self.used_symbols(schedule) {
+            let local = &self.locals[&sym];
+            let read = if let Some(i) = ss.states.iter().position(|&s| s == sym) {
+                quote! { x[#i] }
+            } else if let Some(i) = ss.inputs.iter().position(|&s| s == sym) {
+                quote! { u[#i] }
+            } else if self.d.system.params.iter().any(|p| p.scalar.sym == sym) {
+                let field = Ident::new(&self.d.system.graph.symbol_info(sym).name, Span::call_site());
+                quote! { self.params.#field }
+            } else {
+                continue;
+            };
+            reads.extend(quote! { let #local: f64 = #read; });
+        }
+        let body = emit(schedule, &math, |s| {
+            let local = &self.locals[&s];
+            quote! { #local }
+        }, |i, _, value| {
+            let target = target(i);
+            quote! { #target = #value; }
+        });
+        quote! { #reads #body }
+    }
+}
+
+fn field_doc(doc: &str, unit: &str, default: f64) -> String {
+    let doc = doc.trim();
+    let sep = if doc.is_empty() { "" } else { " " };
+    format!("{doc}{sep}[{unit}, default {default}]")
+}
