@@ -26,10 +26,7 @@ impl Graph {
         }
         let seen = self.reachable(&[expr]);
         let mut local: HashMap<ExprId, ExprId> = HashMap::new();
-        for index in 0..=expr.index() {
-            if !seen[index] {
-                continue;
-            }
+        for index in (0..=expr.index()).filter(|&i| seen[i]) {
             let id = ExprId(index as u32);
             let d = match self.derivative_memo.get(&(id, wrt)) {
                 Some(&d) => d,

@@ -26,6 +26,9 @@ fn gcd(mut a: i64, mut b: i64) -> i64 {
     a.abs()
 }
 
+// `add`, `mul` and `neg` are named methods rather than `std::ops` impls, so that the few
+// places that fold constants say so explicitly.
+#[allow(clippy::should_implement_trait)]
 impl Num {
     /// The integer `n` as an exact constant.
     pub const fn int(n: i64) -> Num {

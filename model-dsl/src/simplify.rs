@@ -343,10 +343,7 @@ impl Graph {
         memo: &mut HashMap<ExprId, ExprId>,
     ) -> ExprId {
         let seen = self.reachable(&[root]);
-        for index in 0..=root.index() {
-            if !seen[index] {
-                continue;
-            }
+        for index in (0..=root.index()).filter(|&i| seen[i]) {
             let id = ExprId(index as u32);
             if memo.contains_key(&id) {
                 continue;
