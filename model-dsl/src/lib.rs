@@ -16,7 +16,9 @@ pub mod eval;
 pub mod expr;
 pub mod num;
 pub mod simplify;
+pub mod units;
 
-pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
 pub use diag::{Diagnostic, Severity, SpanId};
+pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
 pub use num::Num;
+pub use units::{dimension, Dim};
