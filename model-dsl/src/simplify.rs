@@ -121,6 +121,12 @@ impl Graph {
                 _ => operands.push(power),
             }
         }
+        if self.has_repeated_base(&operands) {
+            // A collected power expanded (`sqrt(x y)^2 = x y`, `((x^2)^(1/2))^2 = x^2`)
+            // into factors whose bases are already present: multiply again to collect.
+            operands.push(self.num(coefficient));
+            return self.mul(&operands);
+        }
         if operands.is_empty() {
             return self.num(coefficient);
         }
@@ -139,8 +145,20 @@ impl Graph {
             operands.push(self.num(coefficient));
         }
         operands.sort();
-        operands.dedup();
         self.intern(Node::Mul(operands.into_boxed_slice()))
+    }
+
+    /// Whether two factors have the same base, in the sense [`Graph::mul`] collects.
+    fn has_repeated_base(&self, factors: &[ExprId]) -> bool {
+        let mut bases: Vec<ExprId> = factors
+            .iter()
+            .map(|&f| match self.node(f) {
+                Node::Pow(base, _) => *base,
+                _ => f,
+            })
+            .collect();
+        bases.sort();
+        bases.windows(2).any(|pair| pair[0] == pair[1])
     }
 
     /// `a * b`.

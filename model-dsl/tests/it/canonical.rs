@@ -37,3 +37,24 @@ fn derivative_of_product_and_chain() {
     let xc = g.mul2(x, c);
     assert_eq!(df, g.add2(s, xc));
 }
+
+#[test]
+fn expanded_powers_keep_every_factor() {
+    // sqrt(k m)^2 k = k^2 m: the collected sqrt(k m)^2 expands into k m, whose k must
+    // still meet the other k (it used to be dropped as a duplicate operand).
+    let mut g = Graph::new();
+    let k = g.symbol("k", SymKind::Param);
+    let m = g.symbol("m", SymKind::Param);
+    let km = g.mul2(k, m);
+    let root = g.sqrt(km);
+    let product = g.mul(&[root, root, k]);
+    let k2 = g.powi(k, 2);
+    assert_eq!(product, g.mul2(k2, m));
+    // ((m^2)^(1/2) m)^2 = m^4: both factors collect to m^2.
+    let m2 = g.powi(m, 2);
+    let abs_m = g.sqrt(m2);
+    let a = g.mul2(abs_m, m);
+    let m4 = g.powi(m, 4);
+    assert_eq!(g.mul2(a, a), m4);
+    assert_eq!(g.powi(a, 2), m4);
+}
