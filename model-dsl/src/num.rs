@@ -144,7 +144,8 @@ impl Num {
         }
     }
 
-    /// `self^exp` for an integer exponent, exact where the result stays in `i64`.
+    /// `self^exp` for an integer exponent, exact where the result stays in `i64`, and
+    /// otherwise rounded exactly as evaluation rounds it ([`crate::eval::apply_pow`]).
     pub fn powi(self, exp: i64) -> Num {
         if let Num::Rational(n, d) = self {
             if exp.unsigned_abs() <= 64 && (n != 0 || exp >= 0) {
@@ -158,7 +159,7 @@ impl Num {
                 }
             }
         }
-        Num::from_f64(self.to_f64().powf(exp as f64))
+        Num::from_f64(crate::eval::apply_pow(self.to_f64(), exp as f64))
     }
 
     /// Total order used to sort constants deterministically.

@@ -535,11 +535,14 @@ impl Graph {
     }
 }
 
-/// Folds `b^e` for constants where the result is exact, or where both are inexact.
+/// Folds `b^e` for constants where the result is exact, or where either is inexact
+/// (rounded as evaluation rounds it). An exact base to an integer power always folds,
+/// to a double if the rational overflows (as [`Num::mul`] does, so that `c c = c^2`),
+/// except where that is infinite: `0^-1` stays a power.
 fn fold_power(b: Num, e: Num) -> Option<Num> {
     if let Some(n) = e.as_int() {
         let res = b.powi(n);
-        return (res.is_exact() || !b.is_exact()).then_some(res);
+        return (!b.is_exact() || res.to_f64().is_finite()).then_some(res);
     }
     if let (Num::Rational(bn, bd), Num::Rational(1, 2)) = (b, e) {
         let root = |v: i64| -> Option<i64> {
@@ -553,5 +556,6 @@ fn fold_power(b: Num, e: Num) -> Option<Num> {
         }
         return None;
     }
-    (!b.is_exact() || !e.is_exact()).then(|| Num::Float(b.to_f64().powf(e.to_f64())))
+    (!b.is_exact() || !e.is_exact())
+        .then(|| Num::from_f64(crate::eval::apply_pow(b.to_f64(), e.to_f64())))
 }

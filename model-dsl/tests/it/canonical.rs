@@ -58,3 +58,33 @@ fn expanded_powers_keep_every_factor() {
     assert_eq!(g.mul2(a, a), m4);
     assert_eq!(g.powi(a, 2), m4);
 }
+
+#[test]
+fn overflowing_constant_powers_fold_like_products() {
+    // 4^-27 = 2^-54 is exact; its square overflows i64 and becomes a double both ways.
+    let mut g = Graph::new();
+    let four = g.int(4);
+    let tiny = g.powi(four, -27);
+    assert!(g.as_const(tiny).is_some_and(|c| c.is_exact()));
+    let squared = g.powi(tiny, 2);
+    assert_eq!(
+        g.as_const(squared).map(|c| c.to_f64()),
+        Some(2f64.powi(-108))
+    );
+    assert_eq!(g.mul2(tiny, tiny), squared);
+    // Division by an exact zero is not folded to infinity.
+    let zero = g.int(0);
+    let inverse = g.powi(zero, -1);
+    assert!(g.as_const(inverse).is_none());
+}
+
+#[test]
+fn folded_float_powers_round_like_evaluation() {
+    // Folding c^2 for an inexact c must give c*c, as `powi` in evaluation does.
+    let mut g = Graph::new();
+    let value = 0.5f64.powf(1.5f64.tanh()).tanh();
+    let c = g.constant(value);
+    assert_eq!(g.mul2(c, c), g.powi(c, 2));
+    let root = g.sqrt(c);
+    assert_eq!(g.as_const(root).map(|r| r.to_f64()), Some(value.sqrt()));
+}
