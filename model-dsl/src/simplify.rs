@@ -121,6 +121,10 @@ impl Graph {
                 _ => operands.push(power),
             }
         }
+        // Again: a collected power can fold to 0, `((0^(-1/2))^(-1/2))^2 = 0^(1/2)`.
+        if coefficient.is_zero() {
+            return self.int(0);
+        }
         if self.has_repeated_base(&operands) {
             // A collected power expanded (`sqrt(x y)^2 = x y`, `((x^2)^(1/2))^2 = x^2`)
             // into factors whose bases are already present: multiply again to collect.

@@ -88,3 +88,17 @@ fn folded_float_powers_round_like_evaluation() {
     let root = g.sqrt(c);
     assert_eq!(g.as_const(root).map(|r| r.to_f64()), Some(value.sqrt()));
 }
+
+#[test]
+fn a_product_whose_collected_power_is_zero_is_zero() {
+    // (0^(-1/2))^(-1/2) stays a power, but its square collects to 0^(1/2) = 0.
+    let mut g = Graph::new();
+    let x = g.symbol("x", SymKind::Coord);
+    let zero = g.int(0);
+    let minus_half = g.constant(-0.5);
+    let inner = g.pow(zero, minus_half);
+    let outer = g.pow(inner, minus_half);
+    let a = g.mul2(outer, x);
+    let square = g.mul2(a, a);
+    assert!(g.is_zero(square));
+}
