@@ -103,13 +103,16 @@ impl Num {
         matches!(self, Num::Rational(..))
     }
 
+    /// `self + other` over the least common denominator, so that `x + x` stays exact
+    /// exactly when `2 x` does.
     pub fn add(self, other: Num) -> Num {
         if let (Num::Rational(a, b), Num::Rational(c, d)) = (self, other) {
+            let g = gcd(b, d);
             let exact = a
-                .checked_mul(d)
-                .zip(c.checked_mul(b))
+                .checked_mul(d / g)
+                .zip(c.checked_mul(b / g))
                 .and_then(|(x, y)| x.checked_add(y))
-                .zip(b.checked_mul(d));
+                .zip((b / g).checked_mul(d));
             if let Some((n, den)) = exact {
                 return Num::rational(n, den);
             }
@@ -215,6 +218,18 @@ mod tests {
         assert_eq!(Num::from_f64(3.0), Num::int(3));
         assert_eq!(Num::from_f64(0.1), Num::Rational(1, 10));
         assert!(matches!(Num::from_f64(std::f64::consts::PI), Num::Float(_)));
+    }
+
+    #[test]
+    fn sums_use_the_least_common_denominator() {
+        let tiny = Num::rational(1, 1 << 54);
+        assert_eq!(tiny.add(tiny), Num::rational(1, 1 << 53));
+        assert_eq!(tiny.add(tiny), Num::int(2).mul(tiny));
+        let third = Num::rational(1, 3 << 40);
+        assert_eq!(
+            third.add(Num::rational(1, 6 << 40)),
+            Num::rational(1, 2 << 40)
+        );
     }
 
     #[test]
