@@ -12,7 +12,8 @@
 //! - `d min(a, b) = da` where `a <= b`, else `db` (ties take the first operand by id);
 //! - `d max(a, b) = da` where `a >= b`, else `db`;
 //! - `d select(l < r, t, e) = select(l < r, dt, de)`: the derivative of the branch taken,
-//!   i.e. the one-sided derivative from the side the comparison selects.
+//!   i.e. the one-sided derivative from the side the comparison selects;
+//! - `d 0^e = 0`: zero to a variable power is piecewise constant (0, 1 or infinite).
 
 use std::collections::HashMap;
 
@@ -91,6 +92,7 @@ impl Graph {
                 }
                 self.add(&terms)
             }
+            Node::Pow(base, _) if self.is_zero(base) => self.int(0),
             Node::Pow(base, exponent) => {
                 let (db, de) = (d[&base], d[&exponent]);
                 if self.is_zero(de) {
@@ -100,8 +102,11 @@ impl Graph {
                     let power = self.pow(base, e_minus_one);
                     self.mul(&[exponent, power, db])
                 } else {
-                    // b^e (de ln b + e db / b)
-                    let ln_base = self.ln(base);
+                    // b^e (de ln|b| + e db / b). Where b < 0, b^e is real only at integer
+                    // e, so the de term can only matter where de = 0 (a piecewise constant
+                    // exponent); ln|b| makes it vanish there instead of giving NaN.
+                    let abs_base = self.abs(base);
+                    let ln_base = self.ln(abs_base);
                     let first = self.mul2(de, ln_base);
                     let ratio = self.div(db, base);
                     let second = self.mul2(exponent, ratio);

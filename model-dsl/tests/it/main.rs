@@ -1,3 +1,4 @@
 //! Integration tests of the symbolic engine.
 
 mod canonical;
+mod derivative_rules;
