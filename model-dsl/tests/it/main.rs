@@ -2,3 +2,4 @@
 
 mod canonical;
 mod derivative_rules;
+mod properties;
