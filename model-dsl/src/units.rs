@@ -454,17 +454,16 @@ impl Checker<'_> {
 
     fn function(&self, func: Func1, x: ExprId) -> Result<Unit, Diagnostic> {
         let dim = self.units[x.index()].dim();
-        let (fits, wanted) = match func {
-            Func1::Abs | Func1::Sign => (true, ""),
+        let unmet = match func {
+            Func1::Abs | Func1::Sign => None,
             Func1::Sin | Func1::Cos | Func1::Tan => {
-                (dim.is_dimensionless(), "an angle or a plain number")
+                (!dim.is_dimensionless()).then_some("an angle or a plain number")
             }
-            Func1::Atan | Func1::Exp | Func1::Ln | Func1::Tanh => (
-                dim == Dim::ONE,
-                "a plain number (only sin, cos and tan take angles)",
-            ),
+            Func1::Atan | Func1::Exp | Func1::Ln | Func1::Tanh => {
+                (dim != Dim::ONE).then_some("a plain number (only sin, cos and tan take angles)")
+            }
         };
-        if !fits {
+        if let Some(wanted) = unmet {
             return Err(Diagnostic::error(format!(
                 "{} of {} `{}` ({dim}): the argument must be {wanted}",
                 func.name(),
