@@ -170,10 +170,13 @@ impl Num {
         self.to_f64().total_cmp(&other.to_f64())
     }
 
-    /// Key for hashing and equality: exact rationals compare by value, floats by bits.
+    /// Key for hashing and equality: exact rationals compare by value, floats by bits,
+    /// except that every NaN is one constant (IEEE arithmetic picks an operand's sign and
+    /// payload, so `nan_a + nan_b` and `nan_b + nan_a` differ in bits).
     fn key(self) -> (u8, i64, i64) {
         match self {
             Num::Rational(n, d) => (0, n, d),
+            Num::Float(x) if x.is_nan() => (2, 0, 0),
             Num::Float(x) => (1, x.to_bits() as i64, 0),
         }
     }
@@ -230,6 +233,13 @@ mod tests {
             third.add(Num::rational(1, 6 << 40)),
             Num::rational(1, 2 << 40)
         );
+    }
+
+    #[test]
+    fn every_nan_is_one_constant() {
+        let nan = Num::from_f64((-1f64).ln());
+        assert_eq!(nan, Num::from_f64(nan.to_f64().abs()));
+        assert_eq!(nan, Num::Float(-f64::NAN));
     }
 
     #[test]

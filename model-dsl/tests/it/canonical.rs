@@ -102,3 +102,13 @@ fn a_product_whose_collected_power_is_zero_is_zero() {
     let square = g.mul2(a, a);
     assert!(g.is_zero(square));
 }
+
+#[test]
+fn sums_of_nan_constants_commute() {
+    // ln(-1) and |ln(-1)| are NaNs of opposite sign; a sum keeps one operand's NaN.
+    let mut g = Graph::new();
+    let minus_one = g.int(-1);
+    let a = g.ln(minus_one);
+    let b = g.abs(a);
+    assert_eq!(g.add2(a, b), g.add2(b, a));
+}
