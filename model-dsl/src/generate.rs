@@ -79,12 +79,22 @@ impl Schedules {
         let g = &d.system.graph;
         let ss = &d.state_space;
         let names = state_names(d);
-        let rhs = Schedule::new(g, names.iter().zip(&ss.rhs).map(|(n, &e)| (format!("d_{n}"), e)));
+        let rhs = Schedule::new(
+            g,
+            names
+                .iter()
+                .zip(&ss.rhs)
+                .map(|(n, &e)| (format!("d_{n}"), e)),
+        );
         let (jacobian_x, jacobian_x_entries) = sparse_schedule(d, &ss.jacobian_x, "dx");
         let (jacobian_u, jacobian_u_entries) = sparse_schedule(d, &ss.jacobian_u, "du");
         let outputs = Schedule::new(
             g,
-            d.system.outputs.iter().zip(&ss.outputs).map(|(o, &e)| (o.name.clone(), e)),
+            d.system
+                .outputs
+                .iter()
+                .zip(&ss.outputs)
+                .map(|(o, &e)| (o.name.clone(), e)),
         );
         Schedules {
             rhs,
@@ -98,7 +108,11 @@ impl Schedules {
 }
 
 /// A schedule of the non-zero entries of a matrix of expressions.
-fn sparse_schedule(d: &Derivation, matrix: &[Vec<ExprId>], tag: &str) -> (Schedule, Vec<(usize, usize)>) {
+fn sparse_schedule(
+    d: &Derivation,
+    matrix: &[Vec<ExprId>],
+    tag: &str,
+) -> (Schedule, Vec<(usize, usize)>) {
     let g = &d.system.graph;
     let mut entries = Vec::new();
     let mut outputs = Vec::new();
@@ -169,17 +183,23 @@ struct Generator<'a> {
 impl<'a> Generator<'a> {
     fn new(d: &'a Derivation, surface: &'a Surface, runtime: &'a Runtime) -> Generator<'a> {
         let schedules = Schedules::new(d);
-        let temporaries: BTreeSet<&str> = [&schedules.rhs, &schedules.jacobian_x, &schedules.jacobian_u, &schedules.outputs]
-            .iter()
-            .flat_map(|s| s.temporaries().iter().map(|t| t.name.as_str()))
-            .collect();
+        let temporaries: BTreeSet<&str> = [
+            &schedules.rhs,
+            &schedules.jacobian_x,
+            &schedules.jacobian_u,
+            &schedules.outputs,
+        ]
+        .iter()
+        .flat_map(|s| s.temporaries().iter().map(|t| t.name.as_str()))
+        .collect();
         let reserved = ["p", "x", "u", "t", "res", "jac", "self"];
         let locals = d
             .system
             .graph
             .symbols()
             .map(|(sym, info)| {
-                let clash = temporaries.contains(info.name.as_str()) || reserved.contains(&info.name.as_str());
+                let clash = temporaries.contains(info.name.as_str())
+                    || reserved.contains(&info.name.as_str());
                 let name = if info.kind == SymKind::Time {
                     "t".to_owned()
                 } else if clash {
@@ -187,7 +207,10 @@ impl<'a> Generator<'a> {
                 } else {
                     info.name.clone()
                 };
-                (sym, Ident::new(&name.replace('\'', "_rate"), Span::call_site()))
+                (
+                    sym,
+                    Ident::new(&name.replace('\'', "_rate"), Span::call_site()),
+                )
             })
             .collect();
         Generator {
@@ -230,7 +253,13 @@ impl<'a> Generator<'a> {
             let value = float_literal(p.default);
             quote! { #field: #value }
         });
-        let names: Vec<String> = self.d.system.params.iter().map(|p| p.scalar.name.clone()).collect();
+        let names: Vec<String> = self
+            .d
+            .system
+            .params
+            .iter()
+            .map(|p| p.scalar.name.clone())
+            .collect();
         let n_params = names.len();
         let getters = names.iter().map(|n| {
             let field = Ident::new(n, Span::call_site());
@@ -242,7 +271,15 @@ impl<'a> Generator<'a> {
         });
         let values = names.iter().map(|n| Ident::new(n, Span::call_site()));
         let name_array = string_array(&names);
-        let units = string_array(&self.d.system.params.iter().map(|p| p.scalar.unit.clone()).collect::<Vec<_>>());
+        let units = string_array(
+            &self
+                .d
+                .system
+                .params
+                .iter()
+                .map(|p| p.scalar.unit.clone())
+                .collect::<Vec<_>>(),
+        );
         quote! {
             #rt::model_params! {
                 #[doc = #doc]
@@ -307,15 +344,33 @@ impl<'a> Generator<'a> {
         let params = self.params_ident();
         let states = state_names(self.d);
         let state_consts = constant_names("IDX", &states);
-        let state_docs = states.iter().map(|s| format!("Index of state `{s}` in the state vector."));
+        let state_docs = states
+            .iter()
+            .map(|s| format!("Index of state `{s}` in the state vector."));
         let state_index = 0..states.len();
-        let inputs: Vec<String> = self.d.system.inputs.iter().map(|i| i.name.clone()).collect();
+        let inputs: Vec<String> = self
+            .d
+            .system
+            .inputs
+            .iter()
+            .map(|i| i.name.clone())
+            .collect();
         let input_consts = constant_names("IN", &inputs);
-        let input_docs = inputs.iter().map(|s| format!("Index of input `{s}` in the input vector."));
+        let input_docs = inputs
+            .iter()
+            .map(|s| format!("Index of input `{s}` in the input vector."));
         let input_index = 0..inputs.len();
-        let outputs: Vec<String> = self.d.system.outputs.iter().map(|o| o.name.clone()).collect();
+        let outputs: Vec<String> = self
+            .d
+            .system
+            .outputs
+            .iter()
+            .map(|o| o.name.clone())
+            .collect();
         let output_consts = constant_names("OUT", &outputs);
-        let output_docs = outputs.iter().map(|s| format!("Index of output `{s}` in the output vector."));
+        let output_docs = outputs
+            .iter()
+            .map(|s| format!("Index of output `{s}` in the output vector."));
         let output_index = 0..outputs.len();
         let (nx, nu, ny) = (self.n_states, self.n_inputs, self.n_outputs);
         let (markdown, latex) = self.equation_texts();
@@ -372,7 +427,11 @@ impl<'a> Generator<'a> {
                 })
                 .collect();
             let lhs = graph.add(&terms);
-            rows.push((format!("equation of `{}`", speed.scalar.name), lhs, eq.forcing[r]));
+            rows.push((
+                format!("equation of `{}`", speed.scalar.name),
+                lhs,
+                eq.forcing[r],
+            ));
         }
         let equations: Vec<Equation<'_>> = rows
             .iter()
@@ -385,9 +444,14 @@ impl<'a> Generator<'a> {
         let markdown = to_markdown(&graph, &equations);
         let latex_rows: Vec<String> = rows
             .iter()
-            .map(|(_, lhs, rhs)| format!("{} &= {}", to_latex(&graph, *lhs), to_latex(&graph, *rhs)))
+            .map(|(_, lhs, rhs)| {
+                format!("{} &= {}", to_latex(&graph, *lhs), to_latex(&graph, *rhs))
+            })
             .collect();
-        let latex = format!("\\begin{{align}}\n{}\n\\end{{align}}", latex_rows.join(" \\\\\n"));
+        let latex = format!(
+            "\\begin{{align}}\n{}\n\\end{{align}}",
+            latex_rows.join(" \\\\\n")
+        );
         (markdown, latex)
     }
 
@@ -399,10 +463,38 @@ impl<'a> Generator<'a> {
         let model_name = name.to_string();
         let state_names = string_array(&state_names(self.d));
         let state_units = string_array(&state_units(self.d));
-        let input_names = string_array(&self.d.system.inputs.iter().map(|i| i.name.clone()).collect::<Vec<_>>());
-        let input_units = string_array(&self.d.system.inputs.iter().map(|i| i.unit.clone()).collect::<Vec<_>>());
-        let output_names = string_array(&self.d.system.outputs.iter().map(|o| o.name.clone()).collect::<Vec<_>>());
-        let sparsity = self.schedules.jacobian_x_entries.iter().map(|(i, j)| quote! { (#i, #j) });
+        let input_names = string_array(
+            &self
+                .d
+                .system
+                .inputs
+                .iter()
+                .map(|i| i.name.clone())
+                .collect::<Vec<_>>(),
+        );
+        let input_units = string_array(
+            &self
+                .d
+                .system
+                .inputs
+                .iter()
+                .map(|i| i.unit.clone())
+                .collect::<Vec<_>>(),
+        );
+        let output_names = string_array(
+            &self
+                .d
+                .system
+                .outputs
+                .iter()
+                .map(|o| o.name.clone())
+                .collect::<Vec<_>>(),
+        );
+        let sparsity = self
+            .schedules
+            .jacobian_x_entries
+            .iter()
+            .map(|(i, j)| quote! { (#i, #j) });
         let vector = quote! { #rt::nalgebra::SVector };
         let matrix = quote! { #rt::nalgebra::SMatrix };
         let rhs = self.function_body(&self.schedules.rhs, |i| {
@@ -494,21 +586,42 @@ impl<'a> Generator<'a> {
         let used = self.used_symbols(schedule);
         let graph = &self.d.system.graph;
         let kinds: BTreeSet<SymKind> = used.iter().map(|&s| graph.symbol_info(s).kind).collect();
-        let pick = |name: &str, used: bool| Ident::new(&if used { name.to_owned() } else { format!("_{name}") }, Span::call_site());
+        let pick = |name: &str, used: bool| {
+            Ident::new(
+                &if used {
+                    name.to_owned()
+                } else {
+                    format!("_{name}")
+                },
+                Span::call_site(),
+            )
+        };
         (
             pick("t", kinds.contains(&SymKind::Time)),
-            pick("x", kinds.contains(&SymKind::Coord) || kinds.contains(&SymKind::Speed)),
+            pick(
+                "x",
+                kinds.contains(&SymKind::Coord) || kinds.contains(&SymKind::Speed),
+            ),
             pick("u", kinds.contains(&SymKind::Input)),
         )
     }
 
     fn used_symbols(&self, schedule: &Schedule) -> BTreeSet<SymId> {
         let roots: Vec<ExprId> = schedule.outputs().iter().map(|o| o.root).collect();
-        self.d.system.graph.free_symbols(&roots).into_iter().collect()
+        self.d
+            .system
+            .graph
+            .free_symbols(&roots)
+            .into_iter()
+            .collect()
     }
 
     /// Named locals for the symbols a schedule reads, then the schedule writing `target`.
-    fn function_body(&self, schedule: &Schedule, target: impl Fn(usize) -> TokenStream) -> TokenStream {
+    fn function_body(
+        &self,
+        schedule: &Schedule,
+        target: impl Fn(usize) -> TokenStream,
+    ) -> TokenStream {
         let rt = &self.runtime.path;
         let math = quote! { #rt::math };
         let ss = &self.d.state_space;
@@ -520,20 +633,28 @@ impl<'a> Generator<'a> {
             } else if let Some(i) = ss.inputs.iter().position(|&s| s == sym) {
                 quote! { u[#i] }
             } else if self.d.system.params.iter().any(|p| p.scalar.sym == sym) {
-                let field = Ident::new(&self.d.system.graph.symbol_info(sym).name, Span::call_site());
+                let field = Ident::new(
+                    &self.d.system.graph.symbol_info(sym).name,
+                    Span::call_site(),
+                );
                 quote! { self.params.#field }
             } else {
                 continue;
             };
             reads.extend(quote! { let #local: f64 = #read; });
         }
-        let body = emit(schedule, &math, |s| {
-            let local = &self.locals[&s];
-            quote! { #local }
-        }, |i, _, value| {
-            let target = target(i);
-            quote! { #target = #value; }
-        });
+        let body = emit(
+            schedule,
+            &math,
+            |s| {
+                let local = &self.locals[&s];
+                quote! { #local }
+            },
+            |i, _, value| {
+                let target = target(i);
+                quote! { #target = #value; }
+            },
+        );
         quote! { #reads #body }
     }
 }

@@ -28,6 +28,7 @@ pub mod mechanics;
 pub mod num;
 pub mod print;
 pub mod simplify;
+pub mod units;
 
 pub use codegen::{emit, to_pretty_string};
 pub use cse::{Lowered, OpCount, Output, Schedule, Temporary};
@@ -36,3 +37,4 @@ pub use diag::{Diagnostic, Severity, SpanId};
 pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};
 pub use num::Num;
 pub use print::{to_latex, to_markdown, to_text, Equation};
+pub use units::{dimension, Dim};

@@ -100,13 +100,16 @@ impl Num {
         matches!(self, Num::Rational(..))
     }
 
+    /// `self + other` over the least common denominator, so that `x + x` stays exact
+    /// exactly when `2 x` does.
     fn sum(self, other: Num) -> Num {
         if let (Num::Rational(a, b), Num::Rational(c, d)) = (self, other) {
+            let g = gcd(b, d);
             let exact = a
-                .checked_mul(d)
-                .zip(c.checked_mul(b))
+                .checked_mul(d / g)
+                .zip(c.checked_mul(b / g))
                 .and_then(|(x, y)| x.checked_add(y))
-                .zip(b.checked_mul(d));
+                .zip((b / g).checked_mul(d));
             if let Some((n, den)) = exact {
                 return Num::rational(n, den);
             }
@@ -141,7 +144,8 @@ impl Num {
         }
     }
 
-    /// `self^exp` for an integer exponent, exact where the result stays in `i64`.
+    /// `self^exp` for an integer exponent, exact where the result stays in `i64`, and
+    /// otherwise rounded exactly as evaluation rounds it ([`crate::eval::apply_pow`]).
     pub fn powi(self, exp: i64) -> Num {
         if let Num::Rational(n, d) = self {
             if exp.unsigned_abs() <= 64 && (n != 0 || exp >= 0) {
@@ -155,7 +159,7 @@ impl Num {
                 }
             }
         }
-        Num::from_f64(self.to_f64().powf(exp as f64))
+        Num::from_f64(crate::eval::apply_pow(self.to_f64(), exp as f64))
     }
 
     /// Total order used to sort constants deterministically.
@@ -163,10 +167,13 @@ impl Num {
         self.to_f64().total_cmp(&other.to_f64())
     }
 
-    /// Key for hashing and equality: exact rationals compare by value, floats by bits.
+    /// Key for hashing and equality: exact rationals compare by value, floats by bits,
+    /// except that every NaN is one constant (IEEE arithmetic picks an operand's sign and
+    /// payload, so `nan_a + nan_b` and `nan_b + nan_a` differ in bits).
     fn key(self) -> (u8, i64, i64) {
         match self {
             Num::Rational(n, d) => (0, n, d),
+            Num::Float(x) if x.is_nan() => (2, 0, 0),
             Num::Float(x) => (1, x.to_bits() as i64, 0),
         }
     }
@@ -232,6 +239,22 @@ mod tests {
         assert_eq!(Num::from_f64(3.0), Num::int(3));
         assert_eq!(Num::from_f64(0.1), Num::Rational(1, 10));
         assert!(matches!(Num::from_f64(std::f64::consts::PI), Num::Float(_)));
+    }
+
+    #[test]
+    fn sums_use_the_least_common_denominator() {
+        let tiny = Num::rational(1, 1 << 54);
+        assert_eq!(tiny + tiny, Num::rational(1, 1 << 53));
+        assert_eq!(tiny + tiny, Num::int(2) * tiny);
+        let third = Num::rational(1, 3 << 40);
+        assert_eq!(third + Num::rational(1, 6 << 40), Num::rational(1, 2 << 40));
+    }
+
+    #[test]
+    fn every_nan_is_one_constant() {
+        let nan = Num::from_f64((-1f64).ln());
+        assert_eq!(nan, Num::from_f64(nan.to_f64().abs()));
+        assert_eq!(nan, Num::Float(-f64::NAN));
     }
 
     #[test]

@@ -121,6 +121,16 @@ impl Graph {
                 _ => operands.push(power),
             }
         }
+        // Again: a collected power can fold to 0, `((0^(-1/2))^(-1/2))^2 = 0^(1/2)`.
+        if coefficient.is_zero() {
+            return self.int(0);
+        }
+        if self.has_repeated_base(&operands) {
+            // A collected power expanded (`sqrt(x y)^2 = x y`, `((x^2)^(1/2))^2 = x^2`)
+            // into factors whose bases are already present: multiply again to collect.
+            operands.push(self.num(coefficient));
+            return self.mul(&operands);
+        }
         if operands.is_empty() {
             return self.num(coefficient);
         }
@@ -139,8 +149,20 @@ impl Graph {
             operands.push(self.num(coefficient));
         }
         operands.sort();
-        operands.dedup();
         self.intern(Node::Mul(operands.into_boxed_slice()))
+    }
+
+    /// Whether two factors have the same base, in the sense [`Graph::mul`] collects.
+    fn has_repeated_base(&self, factors: &[ExprId]) -> bool {
+        let mut bases: Vec<ExprId> = factors
+            .iter()
+            .map(|&f| match self.node(f) {
+                Node::Pow(base, _) => *base,
+                _ => f,
+            })
+            .collect();
+        bases.sort();
+        bases.windows(2).any(|pair| pair[0] == pair[1])
     }
 
     /// `a * b`.
@@ -512,11 +534,14 @@ impl Graph {
     }
 }
 
-/// Folds `b^e` for constants where the result is exact, or where both are inexact.
+/// Folds `b^e` for constants where the result is exact, or where either is inexact
+/// (rounded as evaluation rounds it). An exact base to an integer power always folds,
+/// to a double if the rational overflows (as [`Num::mul`] does, so that `c c = c^2`),
+/// except where that is infinite: `0^-1` stays a power.
 fn fold_power(b: Num, e: Num) -> Option<Num> {
     if let Some(n) = e.as_int() {
         let res = b.powi(n);
-        return (res.is_exact() || !b.is_exact()).then_some(res);
+        return (!b.is_exact() || res.to_f64().is_finite()).then_some(res);
     }
     if let (Num::Rational(bn, bd), Num::Rational(1, 2)) = (b, e) {
         let root = |v: i64| -> Option<i64> {
@@ -530,5 +555,6 @@ fn fold_power(b: Num, e: Num) -> Option<Num> {
         }
         return None;
     }
-    (!b.is_exact() || !e.is_exact()).then(|| Num::Float(b.to_f64().powf(e.to_f64())))
+    (!b.is_exact() || !e.is_exact())
+        .then(|| Num::from_f64(crate::eval::apply_pow(b.to_f64(), e.to_f64())))
 }

@@ -3,6 +3,8 @@
 mod canonical;
 mod codegen_compiled;
 mod codegen_snapshots;
+mod derivative_rules;
 mod printing;
+mod properties;
 mod schedule_properties;
 mod schedule_sharing;
