@@ -4,9 +4,12 @@
 //! ([`crate::mechanics::System::from_model`]); the rules here need the resolved model or
 //! its equations. Each rule says why it exists.
 
-use crate::diag::Diagnostic;
-use crate::expr::SymKind;
-use crate::mechanics::{ElementLaw, Equations, System};
+use std::collections::HashMap;
+
+use crate::diag::{Diagnostic, SpanId};
+use crate::expr::{ExprId, SymId, SymKind};
+use crate::mechanics::{ElementLaw, Equations, LoadTarget, System};
+use crate::units::{dimension, display, Dim};
 
 /// Every check that needs only the resolved model.
 pub fn check_system(sys: &System) -> Vec<Diagnostic> {
@@ -15,6 +18,7 @@ pub fn check_system(sys: &System) -> Vec<Diagnostic> {
     res.extend(check_small_angles(sys));
     res.extend(check_kinematics(sys));
     res.extend(check_damper_inputs(sys));
+    res.extend(check_units(sys));
     res
 }
 
@@ -109,4 +113,171 @@ fn check_inertia(sys: &System, eq: &Equations) -> Vec<Diagnostic> {
             .at(s.scalar.span)
         })
         .collect()
+}
+
+/// Declared units, parsed, for every symbol of the model (speed rates: speed unit / s;
+/// `fn` arguments: their declared units). Unparsable unit texts are reported.
+fn symbol_dims(sys: &System, errors: &mut Vec<Diagnostic>) -> HashMap<SymId, Dim> {
+    let mut dims = HashMap::new();
+    let mut declare = |sym: SymId, unit: &str, name: &str, span: Option<SpanId>, errors: &mut Vec<Diagnostic>| match Dim::parse(unit) {
+        Ok(d) => {
+            dims.insert(sym, d);
+        }
+        Err(e) => errors.push(Diagnostic::error(format!("unit of `{name}`: {}", e.message)).at(span)),
+    };
+    for p in &sys.params {
+        declare(p.scalar.sym, &p.scalar.unit, &p.scalar.name, p.scalar.span, errors);
+    }
+    for i in &sys.inputs {
+        declare(i.sym, &i.unit, &i.name, i.span, errors);
+    }
+    for c in &sys.coords {
+        declare(c.scalar.sym, &c.scalar.unit, &c.scalar.name, c.scalar.span, errors);
+    }
+    for s in &sys.speeds {
+        declare(s.scalar.sym, &s.scalar.unit, &s.scalar.name, s.scalar.span, errors);
+        declare(s.rate_sym, &format!("{}/s", s.scalar.unit), &s.scalar.name, s.scalar.span, errors);
+    }
+    for f in &sys.functions {
+        for (sym, unit) in &f.args {
+            declare(*sym, unit, &f.name, f.span, errors);
+        }
+    }
+    dims.insert(sys.time, Dim::S);
+    dims
+}
+
+/// Units of every term: a spring force in N, a torque in N·m, a stretch consistent with
+/// its stiffness, a mass in kg, positions in m, rotation angles in rad, rates in the
+/// coordinate's unit per second, `fn` bodies in their declared unit. Mixing m and rad in
+/// one sum, or taking the sine of a length, is the kind of slip this catches.
+fn check_units(sys: &System) -> Vec<Diagnostic> {
+    let mut errors = Vec::new();
+    let dims = symbol_dims(sys, &mut errors);
+    if !errors.is_empty() {
+        return errors;
+    }
+    let mut units = Units { sys, dims, errors };
+    for c in &sys.coords {
+        let expected = format!("{}/s", c.scalar.unit);
+        units.expect(c.rate, &expected, &format!("the rate of coordinate `{}`", c.scalar.name), c.scalar.span);
+    }
+    for b in &sys.bodies {
+        let what = format!("body `{}`", b.name);
+        units.expect(b.mass, "kg", &format!("the mass of {what}"), b.span);
+        for &p in &b.at {
+            units.expect(p, "m", &format!("the position of {what}"), b.span);
+        }
+        for &i in b.inertia.iter().flatten() {
+            units.expect(i, "kg*m^2", &format!("the inertia of {what}"), b.span);
+        }
+    }
+    for p in &sys.points {
+        for &x in &p.position {
+            units.expect(x, "m", &format!("the position of point `{}`", p.name), p.span);
+        }
+    }
+    for f in sys.frames.iter().skip(1) {
+        for &x in &f.origin {
+            units.expect(x, "m", &format!("the origin of frame `{}`", f.name), f.span);
+        }
+    }
+    for e in &sys.elements {
+        units.element(e.name.as_str(), e.stretch, e.tension, e.law, e.span);
+    }
+    for l in &sys.loads {
+        let (kind, unit) = match l.target {
+            LoadTarget::Point(_) => ("force", "N"),
+            LoadTarget::Frame(_) => ("torque", "N*m"),
+        };
+        for &x in &l.vector {
+            units.expect(x, unit, &format!("{kind} `{}`", l.name), l.span);
+        }
+    }
+    if let Some(g) = sys.gravity {
+        units.expect(g, "m/s^2", "gravity", None);
+    }
+    for o in &sys.outputs {
+        units.dim(o.value, &format!("output `{}`", o.name), o.span);
+    }
+    for f in &sys.functions {
+        units.expect(f.body, &f.result_unit, &format!("the result of `fn {}`", f.name), f.span);
+    }
+    units.errors
+}
+
+struct Units<'s> {
+    sys: &'s System,
+    dims: HashMap<SymId, Dim>,
+    errors: Vec<Diagnostic>,
+}
+
+impl Units<'_> {
+    /// The dimension of `expr`, or an error about `what`.
+    fn dim(&mut self, expr: ExprId, what: &str, span: Option<SpanId>) -> Option<Dim> {
+        match dimension(&self.sys.graph, expr, |s| self.dims.get(&s).copied()) {
+            Ok(d) => Some(d),
+            Err(e) => {
+                self.errors.push(Diagnostic::error(format!("in {what}: {}", e.message)).at(span));
+                None
+            }
+        }
+    }
+
+    /// Checks that `expr` has the unit `expected` (a unit text).
+    fn expect(&mut self, expr: ExprId, expected: &str, what: &str, span: Option<SpanId>) {
+        let Ok(want) = Dim::parse(expected) else {
+            return;
+        };
+        if let Some(found) = self.dim(expr, what, span) {
+            if !found.is_compatible(want) && !self.sys.graph.is_zero(expr) {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "{what} has unit {found} but must be {want}: `{}`",
+                        display(&self.sys.graph, expr)
+                    ))
+                    .at(span),
+                );
+            }
+        }
+    }
+
+    /// A spring or damper: the stretch must check, and coefficient × stretch (or its
+    /// rate) must be a force or, for an angular stretch, a torque.
+    fn element(&mut self, name: &str, stretch: ExprId, tension: ExprId, law: ElementLaw, span: Option<SpanId>) {
+        let Some(stretch_dim) = self.dim(stretch, &format!("the stretch of `{name}`"), span) else {
+            return;
+        };
+        // a force along a length or a torque about an angle does work in N·m
+        let work = Dim::N.checked_mul(Dim::M).unwrap_or(Dim::N);
+        let expected = work.checked_div(stretch_dim).unwrap_or(Dim::N);
+        let (coefficient, word, rate) = match law {
+            ElementLaw::Stiffness(k) => (Some(k), "stiffness", ""),
+            ElementLaw::Damping(c) => (Some(c), "damping", " rate"),
+            ElementLaw::General => (None, "", ""),
+        };
+        let graph = &self.sys.graph;
+        let Some(found) = self.dim(tension, &format!("the force of `{name}`"), span) else {
+            return;
+        };
+        if found.is_compatible(expected) || graph.is_zero(tension) {
+            return;
+        }
+        let message = match coefficient {
+            Some(k) => {
+                let k_dim = dimension(graph, k, |s| self.dims.get(&s).copied()).map(|d| d.to_string()).unwrap_or_default();
+                format!(
+                    "{word} `{}` of `{name}` has unit {k_dim} but the stretch{rate} `{}` is in {stretch_dim}{}: their product must be {expected}",
+                    display(graph, k),
+                    display(graph, stretch),
+                    if rate.is_empty() { "" } else { "/s" },
+                )
+            }
+            None => format!(
+                "the force of `{name}` has unit {found} but its stretch `{}` is in {stretch_dim}, so it must be {expected}",
+                display(graph, stretch)
+            ),
+        };
+        self.errors.push(Diagnostic::error(message).at(span));
+    }
 }

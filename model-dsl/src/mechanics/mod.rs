@@ -151,6 +151,18 @@ pub struct OutputData {
     pub span: Option<SpanId>,
 }
 
+/// A `fn` of the model with its body built once over symbols standing for its
+/// arguments, so that its units can be checked where it is declared.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FunctionData {
+    pub name: String,
+    /// Argument symbols and their declared units.
+    pub args: Vec<(SymId, String)>,
+    pub body: ExprId,
+    pub result_unit: String,
+    pub span: Option<SpanId>,
+}
+
 /// A resolved model: everything is an expression in one [`Graph`].
 #[derive(Clone, Debug)]
 pub struct System {
@@ -170,6 +182,7 @@ pub struct System {
     /// Gravitational acceleration along `-z` of the ground.
     pub gravity: Option<ExprId>,
     pub outputs: Vec<OutputData>,
+    pub functions: Vec<FunctionData>,
     /// Declarations that were resolved but never used (for warnings).
     pub unused: Vec<(String, Option<SpanId>)>,
 }

@@ -6,8 +6,8 @@ use std::collections::{BTreeSet, HashMap};
 
 use super::vector::{Mat3, Vec3, VectorOps};
 use super::{
-    BodyData, Coordinate, ElementData, ElementLaw, FrameData, FrameId, GenSpeed, LoadData,
-    LoadTarget, OutputData, Parameter, PointData, Scalar, System,
+    BodyData, Coordinate, ElementData, ElementLaw, FrameData, FrameId, FunctionData, GenSpeed,
+    LoadData, LoadTarget, OutputData, Parameter, PointData, Scalar, System,
 };
 use crate::diag::{Diagnostic, SpanId};
 use crate::expr::{ExprId, Func1, Func2, Graph, SymId, SymKind};
@@ -114,7 +114,15 @@ impl<'m> Resolver<'m> {
             self.lower(&g.g)
         });
         let outputs = self.resolve_outputs();
+        let functions = self.resolve_function_bodies();
         if !self.errors.is_empty() {
+            // an error in a `fn` body is found once per call: report it once
+            let mut seen = Vec::new();
+            self.errors.retain(|e| {
+                let new = !seen.contains(e);
+                seen.push(e.clone());
+                new
+            });
             return Err(self.errors);
         }
         let unused = params
@@ -140,6 +148,7 @@ impl<'m> Resolver<'m> {
             loads,
             gravity,
             outputs,
+            functions,
             unused,
         })
     }
@@ -636,6 +645,38 @@ impl<'m> Resolver<'m> {
                 span: o.decl.span,
             });
         }
+        res
+    }
+
+    /// Each `fn` body over symbols for its arguments (named `fn::arg`), for unit checks.
+    fn resolve_function_bodies(&mut self) -> Vec<FunctionData> {
+        let mut res = Vec::new();
+        let used = self.used.clone();
+        for f in &self.model.functions {
+            self.context = f.decl.span;
+            let mut locals = HashMap::new();
+            let mut args = Vec::new();
+            for (name, unit) in &f.args {
+                let sym = self.graph.symbol_id(&format!("{}::{name}", f.decl.name), SymKind::Intermediate);
+                locals.insert(name.clone(), self.graph.sym(sym));
+                args.push((sym, unit.clone()));
+            }
+            for (name, value) in &f.lets {
+                let value = self.lower_in(value, &locals);
+                locals.insert(name.clone(), value);
+            }
+            let body = self.lower_in(&f.body, &locals);
+            res.push(FunctionData {
+                name: f.decl.name.clone(),
+                args,
+                body,
+                result_unit: f.result_unit.clone(),
+                span: f.decl.span,
+            });
+        }
+        // a function body by itself does not make a parameter used
+        self.used = used;
+        self.context = None;
         res
     }
 
