@@ -1,1 +1,177 @@
-//! The `model!` procedural macro (work in progress: see ARCHITECTURE.md).
+//! The `model!` procedural macro: a vehicle (or any multibody system) declared as
+//! parameters, coordinates, frames, bodies, springs, dampers and loads; `model-dsl`
+//! derives its equations of motion.
+//!
+//! This crate parses the macro input ([`ast`]), lowers it into the model IR
+//! ([`model_dsl::ir::Model`], [`lower`]) with a [`SpanId`](model_dsl::diag::SpanId) on
+//! every declaration and expression, and maps the diagnostics of `model-dsl` back to
+//! compile errors at the tokens they concern ([`spans`]).
+//!
+//! # Example
+//!
+//! ```rust
+//! model_macros::model! {
+//!     /// A four-wheel vehicle: planar motion with body-fixed speeds, heave, pitch and
+//!     /// roll of the body on its suspension, and the hop of each wheel.
+//!     pub Vehicle {
+//!         index corner in [fl, fr, rl, rr];
+//!
+//!         /// Sprung mass.
+//!         param ms: kg = 1500.0;
+//!         param ixx: kg*m^2 = 500.0;
+//!         param iyy: kg*m^2 = 2500.0;
+//!         param izz: kg*m^2 = 2800.0;
+//!         param mu[corner]: kg = [40.0, 40.0, 45.0, 45.0];
+//!         param x[corner]: m = [1.2, 1.2, -1.5, -1.5];
+//!         param y[corner]: m = [0.8, -0.8, 0.8, -0.8];
+//!         param ks: N/m = 2.0e4;
+//!         param cs: N*s/m = 1.5e3;
+//!         param kt: N/m = 2.0e5;
+//!         /// Static load of each tyre.
+//!         param fz0[corner]: N = [4000.0, 4000.0, 3500.0, 3500.0];
+//!         param cy: N/rad = 6.0e4;
+//!         param g: m/s^2 = 9.81;
+//!
+//!         /// Road height under each wheel.
+//!         input zr[corner]: m;
+//!         input steer: rad;
+//!         input fx[corner]: N;
+//!         input mz: N*m;
+//!
+//!         speed vx: m/s;
+//!         speed vy: m/s;
+//!         speed r: rad/s;
+//!         coord xg: m, rate: vx * psi.cos() - vy * psi.sin();
+//!         coord yg: m, rate: vx * psi.sin() + vy * psi.cos();
+//!         coord psi: rad, rate: r;
+//!         coord zs: m;
+//!         coord theta: rad;
+//!         coord phi: rad;
+//!         coord zu[corner]: m;
+//!         assume small(theta, phi);
+//!
+//!         frame vehicle in ground { at: [xg, yg, 0], rotate: [z(psi)] }
+//!         frame chassis in vehicle { at: [0, 0, zs], rotate: [x(phi), y(theta)] }
+//!         point top[corner] in chassis at [x[corner], y[corner], 0];
+//!         point contact[corner] in vehicle at [x[corner], y[corner], zu[corner]];
+//!         body sprung in chassis { mass: ms, inertia: [ixx, iyy, izz] }
+//!         body wheel[corner] in vehicle { mass: mu[corner], at: [x[corner], y[corner], zu[corner]] }
+//!
+//!         spring susp[corner] { k: ks, stretch: pos_z(top[corner], vehicle) - zu[corner] }
+//!         damper damp[corner] { c: cs, stretch: pos_z(top[corner], vehicle) - zu[corner] }
+//!         /// The tyre pushes the wheel up but never pulls it down.
+//!         spring tire[corner] {
+//!             stretch: zu[corner] - zr[corner],
+//!             force: if stretch < 0.0 { kt * stretch } else { 0.0 },
+//!         }
+//!
+//!         let fz[corner] = fz0[corner] + kt * (zr[corner] - zu[corner]);
+//!         let delta[corner] = [steer, steer, 0.0, 0.0];
+//!         let alpha[corner] = delta[corner] - (vy + x[corner] * r) / vx;
+//!         /// Lateral tyre force, saturating at 0.9 times the load.
+//!         fn lateral(alpha: rad, fz: N) -> N {
+//!             let peak = 0.9 * fz;
+//!             peak * (cy * alpha / peak).tanh()
+//!         }
+//!         force tyre[corner] at contact[corner] in vehicle =
+//!             [fx[corner], lateral(alpha[corner], fz[corner]), 0];
+//!         torque yaw_moment on vehicle in vehicle = [0, 0, mz];
+//!         gravity g;
+//!
+//!         output lateral_accel = der(vy) + vx * r;
+//!         output load[corner] = fz[corner];
+//!         output roll = phi;
+//!     }
+//! }
+//! ```
+//!
+//! # Grammar
+//!
+//! ```text
+//! model     := outer-attr* visibility IDENT '{' item* '}'
+//! item      := '///'* ( index | param | input | coord | speed | assume | frame | point
+//!                     | body | spring | damper | force | torque | gravity | let | fn
+//!                     | output )
+//!
+//! index     := 'index' IDENT 'in' '[' IDENT,* ']' ';'
+//! param     := 'param'  decl ':' unit '=' value ';'
+//! input     := 'input'  decl ':' unit ';'
+//! coord     := 'coord'  decl ':' unit (',' 'rate' ':' expr)? ';'
+//! speed     := 'speed'  decl ':' unit ';'
+//! assume    := 'assume' 'small' '(' IDENT,* ')' ';'
+//! frame     := 'frame'  decl 'in' ref '{' field,* '}'
+//!                  fields: 'at' ':' vec3, 'rotate' ':' '[' rotation,* ']'
+//!                      or: 'planar' ':' '[' IDENT, IDENT, IDENT ']',
+//!                          'speeds' ':' '[' IDENT, IDENT, IDENT ']'
+//! rotation  := ('x' | 'y' | 'z') '(' expr ')'
+//! point     := 'point'  decl 'in' ref 'at' vec3 ';'
+//! body      := 'body'   decl 'in' ref '{' field,* '}'
+//!                  fields: 'mass' ':' expr, 'at' ':' vec3 (optional),
+//!                          'inertia' ':' (vec3 | '[' vec3, vec3, vec3 ']') (optional)
+//! spring    := 'spring' decl '{' field,* '}'
+//!                  fields: 'stretch' ':' expr, and 'k' ':' expr or 'force' ':' expr
+//! damper    := 'damper' decl '{' field,* '}'
+//!                  fields: 'stretch' ':' expr, and 'c' ':' expr or 'force' ':' expr
+//! force     := 'force'  decl 'at' ref 'in' ref '=' vec3 ';'
+//! torque    := 'torque' decl 'on' ref 'in' ref '=' vec3 ';'
+//! gravity   := 'gravity' expr ';'
+//! let       := 'let' decl '=' value ';'
+//! fn        := 'fn' IDENT '(' (IDENT ':' unit),* ')' '->' unit
+//!                  '{' ('let' IDENT '=' expr ';')* expr '}'
+//! output    := 'output' decl '=' expr ';'
+//!
+//! decl      := IDENT ('[' IDENT ']')?       the index names the item's index set
+//! ref       := IDENT ('[' IDENT ']')?       the index is an index variable or a member
+//! value     := expr | '[' expr,* ']'        one value, or one per member of the set
+//! vec3      := '[' expr ',' expr ',' expr ']'
+//! unit      := factor (('*' | '/') factor)*
+//! factor    := ('1' | IDENT | '(' unit ')') ('^' '-'? INTEGER)?
+//! ```
+//!
+//! Items ending in `}` may be followed by a `;`. Fields are separated by commas and may
+//! come in any order; `at` of a frame and a body defaults to `[0, 0, 0]`, `rotate` to no
+//! rotation and `inertia` to none (a point mass). Only doc comments may precede an item,
+//! and only items that declare a name keep them. Units are kept as written without
+//! spaces (`N*s/m`, `kg*m^2`).
+//!
+//! Expressions (`expr`) are Rust expressions restricted to numbers, names, `name[index]`,
+//! unary `-`, `+ - * /`, parentheses, calls `f(args)` (the builtins `sin cos tan atan exp
+//! ln abs tanh sign sqrt atan2 min max der pos_x pos_y pos_z sum`, `pow(x, y)`, and the
+//! model's `fn`s), the methods `x.sin()`, `x.cos()`, `x.tan()`, `x.atan()`, `x.exp()`,
+//! `x.ln()`, `x.abs()`, `x.tanh()`, `x.signum()`, `x.sqrt()`, `y.atan2(x)`, `a.min(b)`,
+//! `a.max(b)`, `x.powi(n)` and `x.powf(y)`, and `if a < b { e1 } else { e2 }` (with `<`,
+//! `<=`, `>`, `>=`; `else` required, `else if` allowed). `^` is rejected: in Rust it is
+//! XOR and binds weaker than `*`.
+
+mod ast;
+mod expr;
+mod kw;
+mod lower;
+mod spans;
+#[cfg(test)]
+mod tests;
+
+use model_dsl::mechanics::System;
+use proc_macro2::TokenStream;
+
+use lower::{parse_model, Parsed};
+use spans::to_syn_error;
+
+/// Declares a model; see the crate documentation for the language.
+#[proc_macro]
+pub fn model(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
+    parse_model(input.into())
+        .and_then(check)
+        .unwrap_or_else(syn::Error::into_compile_error)
+        .into()
+}
+
+/// Resolves the parsed model, so that its errors become compile errors. The code
+/// generation is still to come: a valid model expands to nothing.
+fn check(parsed: Parsed) -> syn::Result<TokenStream> {
+    let diags = System::from_model(&parsed.model).err().unwrap_or_default();
+    match to_syn_error(&diags, &parsed.spans, parsed.ident.span()) {
+        Some(error) => Err(error),
+        None => Ok(TokenStream::new()),
+    }
+}
