@@ -1001,7 +1001,9 @@ impl Parse for OutputDef {
 
 /// Parses a `T`, or fails at the next token with `message`.
 fn expect<T: Parse>(input: ParseStream, message: &str) -> Result<T> {
-    input.parse().map_err(|_| input.error(message))
+    // A failed parse may have moved the cursor: report where `T` was expected.
+    let here = input.fork();
+    input.parse().map_err(|_| here.error(message))
 }
 
 /// The `;` that ends an item.

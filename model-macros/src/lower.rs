@@ -20,7 +20,11 @@ use crate::expr::lower_expr;
 use crate::spans::SpanTable;
 
 /// A parsed `model!` input.
-#[expect(dead_code, reason = "`attrs` and `vis` are for the code generation")]
+#[derive(Debug)]
+#[cfg_attr(
+    not(test),
+    expect(dead_code, reason = "`attrs` and `vis` are for the code generation")
+)]
 pub(crate) struct Parsed {
     /// The attributes before the model's name (its doc comments among them).
     pub attrs: Vec<syn::Attribute>,
