@@ -37,11 +37,15 @@ struct Resolver<'m> {
     globals: HashMap<String, Binding>,
     lets: Vec<LetState>,
     functions: HashMap<&'m str, &'m ir::Function>,
+    /// The functions being expanded, to report recursion instead of overflowing the stack.
+    calling: Vec<String>,
     frames: Vec<FrameData>,
     frame_index: HashMap<String, FrameId>,
     /// Points, resolved on first use (a frame's origin may sit on an earlier frame's point).
     points: Vec<Option<PointData>>,
     point_index: HashMap<String, usize>,
+    /// The points being resolved, to report a point placed relative to itself.
+    resolving_points: BTreeSet<usize>,
     coords: Vec<Coordinate>,
     speeds: Vec<GenSpeed>,
     used: BTreeSet<String>,
@@ -65,10 +69,12 @@ impl<'m> Resolver<'m> {
             globals: HashMap::new(),
             lets: vec![LetState::Pending; model.lets.len()],
             functions: HashMap::new(),
+            calling: Vec::new(),
             frames: Vec::new(),
             frame_index: HashMap::new(),
             points: Vec::new(),
             point_index: HashMap::new(),
+            resolving_points: BTreeSet::new(),
             coords: Vec::new(),
             speeds: Vec::new(),
             used: BTreeSet::new(),
@@ -429,8 +435,25 @@ impl<'m> Resolver<'m> {
             return p.clone();
         }
         let p = &self.model.points[index];
+        if !self.resolving_points.insert(index) {
+            self.errors.push(
+                Diagnostic::error(format!(
+                    "the position of point `{}` depends on itself; place it without `pos_*` of itself",
+                    p.decl.name
+                ))
+                .at(p.decl.span),
+            );
+            let origin = self.graph.zero3();
+            return PointData {
+                name: p.decl.name.clone(),
+                frame: FrameId::GROUND,
+                position: origin,
+                span: p.decl.span,
+            };
+        }
         let frame = self.frame_ref(&p.frame, p.decl.span);
         let position = self.lower3(&p.position);
+        self.resolving_points.remove(&index);
         let data = PointData {
             name: p.decl.name.clone(),
             frame,
@@ -702,16 +725,26 @@ impl<'m> Resolver<'m> {
             );
             return self.graph.int(0);
         }
+        if self.calling.iter().any(|c| c == f) {
+            self.errors.push(
+                Diagnostic::error(format!("`{f}` calls itself; a model function cannot be recursive"))
+                    .at(span),
+            );
+            return self.graph.int(0);
+        }
         let mut inner: HashMap<String, ExprId> = HashMap::new();
         for ((name, _unit), a) in function.args.iter().zip(args) {
             let value = self.lower_in(a, locals);
             inner.insert(name.clone(), value);
         }
+        self.calling.push(f.to_owned());
         for (name, value) in &function.lets {
             let value = self.lower_in(value, &inner);
             inner.insert(name.clone(), value);
         }
-        self.lower_in(&function.body, &inner)
+        let value = self.lower_in(&function.body, &inner);
+        self.calling.pop();
+        value
     }
 
     fn builtin(&mut self, f: &str, a: &[ExprId]) -> ExprId {

@@ -501,3 +501,28 @@ fn resolution_errors_point_at_their_tokens() {
         assert_eq!(*position, position_of(source, at));
     }
 }
+
+#[test]
+fn recursive_functions_and_points_are_errors() {
+    let cases = [
+        (
+            "M { param a: 1 = 1.0; fn f(x: 1) -> 1 { g(x) } fn g(x: 1) -> 1 { 2.0 * f(x) } output y = f(a); }",
+            "f(x) }",
+            "`f` calls itself; a model function cannot be recursive",
+        ),
+        (
+            "M { point p in ground at [pos_x(q), 0, 0]; point q in ground at [pos_x(p), 0, 0]; }",
+            "p in",
+            "the position of point `p` depends on itself",
+        ),
+    ];
+    for (source, at, message) in cases {
+        let parsed = parse_ok(source);
+        let diags = System::from_model(&parsed.model).expect_err("a cycle");
+        let error = to_syn_error(&diags, &parsed.spans, Span::call_site()).expect("errors");
+        let errors = located(error);
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        assert!(errors[0].0.starts_with(message), "{errors:?}");
+        assert_eq!(errors[0].1, position_of(source, at));
+    }
+}
