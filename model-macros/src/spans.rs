@@ -2,6 +2,8 @@
 //! [`SpanId`]s, and the [`SpanTable`] maps them back to the `Span`s of the tokens, so
 //! that diagnostics of `model-dsl` become compile errors at the right tokens.
 
+use std::collections::HashSet;
+
 use model_dsl::diag::{Diagnostic, SpanId};
 use proc_macro2::Span;
 
@@ -29,15 +31,18 @@ impl SpanTable {
 }
 
 /// One compile error combining every error of `diags`, each at its span (or at
-/// `fallback` when it has none); `None` if there are no errors. Warnings are left out.
+/// `fallback` when it has none); `None` if there are no errors. Warnings are left out,
+/// and so are repeats: an item over an index set is checked once per member, and its
+/// errors would otherwise appear once per member at the same tokens.
 pub(crate) fn to_syn_error(
     diags: &[Diagnostic],
     spans: &SpanTable,
     fallback: Span,
 ) -> Option<syn::Error> {
+    let mut seen = HashSet::new();
     diags
         .iter()
-        .filter(|d| d.is_error())
+        .filter(|d| d.is_error() && seen.insert((&d.message, d.span)))
         .map(|d| {
             let span = d.span.and_then(|id| spans.get(id)).unwrap_or(fallback);
             syn::Error::new(span, &d.message)
@@ -63,13 +68,14 @@ mod tests {
     }
 
     #[test]
-    fn errors_are_combined_and_warnings_left_out() {
+    fn errors_are_combined_and_warnings_and_repeats_left_out() {
         let mut spans = SpanTable::default();
         let id = spans.insert(Span::call_site());
         let diags = [
             Diagnostic::error("unknown name `kss`").at(Some(id)),
             Diagnostic::warning("parameter `cs` is never used"),
             Diagnostic::error("unknown frame `chassis`"),
+            Diagnostic::error("unknown name `kss`").at(Some(id)),
             Diagnostic::error("located in another table").at(Some(SpanId(7))),
         ];
         let error = to_syn_error(&diags, &spans, Span::call_site()).expect("three errors");

@@ -445,7 +445,7 @@ fn doc_comments_and_attributes() {
     assert_error(
         "M {\n/// Gravity of the earth\ngravity g; }",
         "/// Gravity",
-        "`gravity` declares nothing a doc comment could describe; use `//` for a comment here",
+        "a doc comment on `gravity` is not kept anywhere; use `//` for a comment here",
     );
 }
 
@@ -525,4 +525,17 @@ fn recursive_functions_and_points_are_errors() {
         assert!(errors[0].0.starts_with(message), "{errors:?}");
         assert_eq!(errors[0].1, position_of(source, at));
     }
+}
+
+#[test]
+fn an_error_in_an_indexed_item_is_reported_once() {
+    let source =
+        "M { index corner in [fl, fr]; coord zu[corner]: m; output y[corner] = zu[corner] * kss; }";
+    let parsed = parse_ok(source);
+    let diags = System::from_model(&parsed.model).expect_err("an unknown name");
+    assert_eq!(diags.len(), 2, "one per member: {diags:?}");
+    let error = to_syn_error(&diags, &parsed.spans, Span::call_site()).expect("an error");
+    let errors = located(error);
+    assert_eq!(errors.len(), 1, "{errors:?}");
+    assert_eq!(errors[0].1, position_of(source, "kss"));
 }
