@@ -1,9 +1,11 @@
 //! The example of the language's specification and the example of the crate
-//! documentation parse into the IR they describe; the documented one resolves.
+//! documentation parse into the IR they describe; the documented one resolves and
+//! derives.
 
 use model_dsl::ir::{Axis, BinOp, CoordRate, ExprKind, FrameMotion, Law, LoadKind, Value};
 use model_dsl::mechanics::System;
 use model_dsl::Cmp;
+use vehicle_dynamics::derived::{Derived, Method};
 
 use super::ir_parts::unlocated;
 use super::sources::SPECIFICATION;
@@ -185,4 +187,13 @@ fn units_are_normalised() {
         units,
         ["N*s/m", "kg*m^2", "m/s^2", "N*m/rad", "1", "1/s", "kg/(m*s)", "s^-1"]
     );
+}
+
+#[test]
+fn documented_example_derives_equations_of_motion() {
+    let parsed = parse_model(invocation_input(&documented_example())).expect("parses");
+    let derived = Derived::new(&parsed.model, Method::Kane);
+    // xg, yg, psi, zs, theta, phi and four wheel hops; vx, vy, r and seven own speeds.
+    assert_eq!(derived.equations.kinematics.len(), 10);
+    assert_eq!(derived.equations.mass_matrix.len(), 10);
 }
