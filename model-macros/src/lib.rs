@@ -130,9 +130,10 @@
 //!
 //! Items ending in `}` may be followed by a `;`. Fields are separated by commas and may
 //! come in any order; `at` of a frame and a body defaults to `[0, 0, 0]`, `rotate` to no
-//! rotation and `inertia` to none (a point mass). Only doc comments may precede an item,
-//! and only items that declare a name keep them. Units are kept as written without
-//! spaces (`N*s/m`, `kg*m^2`).
+//! rotation and `inertia` to none (a point mass). `gravity` is given at most once. Only
+//! doc comments may precede an item, and `index`, `assume` and `gravity` take none (the
+//! IR has no place for them). Units are kept as written without spaces (`N*s/m`,
+//! `kg*m^2`); their names are not checked here.
 //!
 //! Expressions (`expr`) are Rust expressions restricted to numbers, names, `name[index]`,
 //! unary `-`, `+ - * /`, parentheses, calls `f(args)` (the builtins `sin cos tan atan exp

@@ -41,6 +41,7 @@ pub(crate) fn parse_model(tokens: TokenStream) -> syn::Result<Parsed> {
     Lowering::default().model(def)
 }
 
+/// The spans recorded and the errors found so far.
 #[derive(Default)]
 struct Lowering {
     spans: SpanTable,
@@ -79,15 +80,24 @@ impl Lowering {
             ItemKind::Coord(def) => model.coords.push(self.coord(def, doc)),
             ItemKind::Speed(def) => model.speeds.push(self.speed(def, doc)),
             ItemKind::Assume(def) => {
-                let small = def.small.iter().map(|name| self.located(name));
-                model.small.extend(small.collect::<Vec<_>>());
+                for name in &def.small {
+                    model.small.push(self.located(name));
+                }
             }
             ItemKind::Frame(def) => model.frames.push(self.frame(def, doc)),
             ItemKind::Point(def) => model.points.push(self.point(def, doc)),
             ItemKind::Body(def) => model.bodies.push(self.body(def, doc)),
             ItemKind::Element(def) => model.elements.push(self.element(def, doc)),
             ItemKind::Load(def) => model.loads.push(self.load(def, doc)),
-            ItemKind::Gravity(def) => model.gravity = Some(self.gravity(def)),
+            ItemKind::Gravity(def) => {
+                if model.gravity.is_some() {
+                    self.fail(syn::Error::new(
+                        def.span,
+                        "gravity is given twice; keep one `gravity` item",
+                    ));
+                }
+                model.gravity = Some(self.gravity(def));
+            }
             ItemKind::Let(def) => model.lets.push(self.let_item(def, doc)),
             ItemKind::Fn(def) => model.functions.push(self.function(def, doc)),
             ItemKind::Output(def) => model.outputs.push(self.output(def, doc)),

@@ -461,6 +461,15 @@ fn the_model_itself() {
 }
 
 #[test]
+fn gravity_is_given_once() {
+    assert_error(
+        "M { gravity g; gravity 9.81; }",
+        "gravity 9.81",
+        "gravity is given twice; keep one `gravity` item",
+    );
+}
+
+#[test]
 fn per_member_values_need_an_index_set() {
     assert_error(
         "M { let x = [a, b]; }",
