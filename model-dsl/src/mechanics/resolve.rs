@@ -727,8 +727,10 @@ impl<'m> Resolver<'m> {
         }
         if self.calling.iter().any(|c| c == f) {
             self.errors.push(
-                Diagnostic::error(format!("`{f}` calls itself; a model function cannot be recursive"))
-                    .at(span),
+                Diagnostic::error(format!(
+                    "`{f}` calls itself; a model function cannot be recursive"
+                ))
+                .at(span),
             );
             return self.graph.int(0);
         }
