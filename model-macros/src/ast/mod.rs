@@ -76,7 +76,7 @@ impl Parse for Item {
         let doc = item_doc(&attrs)?;
         let keyword = input.fork().parse::<Ident>().ok();
         let kind: ItemKind = input.parse()?;
-        if !doc.is_empty() && !kind.keeps_doc() {
+        if !attrs.is_empty() && !kind.keeps_doc() {
             let keyword = keyword.map_or_else(String::new, |k| k.to_string());
             return Err(Error::new(
                 attrs[0].span(),
