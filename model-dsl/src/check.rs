@@ -119,24 +119,52 @@ fn check_inertia(sys: &System, eq: &Equations) -> Vec<Diagnostic> {
 /// `fn` arguments: their declared units). Unparsable unit texts are reported.
 fn symbol_dims(sys: &System, errors: &mut Vec<Diagnostic>) -> HashMap<SymId, Dim> {
     let mut dims = HashMap::new();
-    let mut declare = |sym: SymId, unit: &str, name: &str, span: Option<SpanId>, errors: &mut Vec<Diagnostic>| match Dim::parse(unit) {
-        Ok(d) => {
-            dims.insert(sym, d);
-        }
-        Err(e) => errors.push(Diagnostic::error(format!("unit of `{name}`: {}", e.message)).at(span)),
-    };
+    let mut declare =
+        |sym: SymId, unit: &str, name: &str, span: Option<SpanId>, errors: &mut Vec<Diagnostic>| {
+            match Dim::parse(unit) {
+                Ok(d) => {
+                    dims.insert(sym, d);
+                }
+                Err(e) => errors
+                    .push(Diagnostic::error(format!("unit of `{name}`: {}", e.message)).at(span)),
+            }
+        };
     for p in &sys.params {
-        declare(p.scalar.sym, &p.scalar.unit, &p.scalar.name, p.scalar.span, errors);
+        declare(
+            p.scalar.sym,
+            &p.scalar.unit,
+            &p.scalar.name,
+            p.scalar.span,
+            errors,
+        );
     }
     for i in &sys.inputs {
         declare(i.sym, &i.unit, &i.name, i.span, errors);
     }
     for c in &sys.coords {
-        declare(c.scalar.sym, &c.scalar.unit, &c.scalar.name, c.scalar.span, errors);
+        declare(
+            c.scalar.sym,
+            &c.scalar.unit,
+            &c.scalar.name,
+            c.scalar.span,
+            errors,
+        );
     }
     for s in &sys.speeds {
-        declare(s.scalar.sym, &s.scalar.unit, &s.scalar.name, s.scalar.span, errors);
-        declare(s.rate_sym, &format!("{}/s", s.scalar.unit), &s.scalar.name, s.scalar.span, errors);
+        declare(
+            s.scalar.sym,
+            &s.scalar.unit,
+            &s.scalar.name,
+            s.scalar.span,
+            errors,
+        );
+        declare(
+            s.rate_sym,
+            &format!("{}/s", s.scalar.unit),
+            &s.scalar.name,
+            s.scalar.span,
+            errors,
+        );
     }
     for f in &sys.functions {
         for (sym, unit) in &f.args {
@@ -160,7 +188,12 @@ fn check_units(sys: &System) -> Vec<Diagnostic> {
     let mut units = Units { sys, dims, errors };
     for c in &sys.coords {
         let expected = format!("{}/s", c.scalar.unit);
-        units.expect(c.rate, &expected, &format!("the rate of coordinate `{}`", c.scalar.name), c.scalar.span);
+        units.expect(
+            c.rate,
+            &expected,
+            &format!("the rate of coordinate `{}`", c.scalar.name),
+            c.scalar.span,
+        );
     }
     for b in &sys.bodies {
         let what = format!("body `{}`", b.name);
@@ -174,7 +207,12 @@ fn check_units(sys: &System) -> Vec<Diagnostic> {
     }
     for p in &sys.points {
         for &x in &p.position {
-            units.expect(x, "m", &format!("the position of point `{}`", p.name), p.span);
+            units.expect(
+                x,
+                "m",
+                &format!("the position of point `{}`", p.name),
+                p.span,
+            );
         }
     }
     for f in sys.frames.iter().skip(1) {
@@ -201,7 +239,12 @@ fn check_units(sys: &System) -> Vec<Diagnostic> {
         units.dim(o.value, &format!("output `{}`", o.name), o.span);
     }
     for f in &sys.functions {
-        units.expect(f.body, &f.result_unit, &format!("the result of `fn {}`", f.name), f.span);
+        units.expect(
+            f.body,
+            &f.result_unit,
+            &format!("the result of `fn {}`", f.name),
+            f.span,
+        );
     }
     units.errors
 }
@@ -218,7 +261,8 @@ impl Units<'_> {
         match dimension(&self.sys.graph, expr, |s| self.dims.get(&s).copied()) {
             Ok(d) => Some(d),
             Err(e) => {
-                self.errors.push(Diagnostic::error(format!("in {what}: {}", e.message)).at(span));
+                self.errors
+                    .push(Diagnostic::error(format!("in {what}: {}", e.message)).at(span));
                 None
             }
         }
@@ -244,7 +288,14 @@ impl Units<'_> {
 
     /// A spring or damper: the stretch must check, and coefficient × stretch (or its
     /// rate) must be a force or, for an angular stretch, a torque.
-    fn element(&mut self, name: &str, stretch: ExprId, tension: ExprId, law: ElementLaw, span: Option<SpanId>) {
+    fn element(
+        &mut self,
+        name: &str,
+        stretch: ExprId,
+        tension: ExprId,
+        law: ElementLaw,
+        span: Option<SpanId>,
+    ) {
         let Some(stretch_dim) = self.dim(stretch, &format!("the stretch of `{name}`"), span) else {
             return;
         };

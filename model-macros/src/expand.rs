@@ -7,7 +7,7 @@ use model_dsl::{Diagnostic, Method, Severity};
 use proc_macro2::{Span, TokenStream};
 use quote::{quote, quote_spanned, ToTokens};
 
-use crate::ast::{parse_model, to_syn_error, Parsed, SpanTable};
+use model_syntax::{parse_model, to_syn_error, Parsed, SpanTable};
 
 /// The whole expansion of `model! { ... }`.
 pub(crate) fn expand_model(input: TokenStream) -> TokenStream {
@@ -54,7 +54,10 @@ fn warnings(diagnostics: &[Diagnostic], spans: &SpanTable) -> TokenStream {
         .iter()
         .filter(|d| d.severity == Severity::Warning)
         .map(|d| {
-            let span = d.span.and_then(|s| spans.get(s)).unwrap_or_else(Span::call_site);
+            let span = d
+                .span
+                .and_then(|s| spans.get(s))
+                .unwrap_or_else(Span::call_site);
             let note = &d.message;
             let name = quote_spanned! {span=> model_warning };
             quote! {
