@@ -38,10 +38,20 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
     fn rhs(&self, t: f64, x: &SVector<f64, NX>, u: &SVector<f64, NU>) -> SVector<f64, NX>;
 
     /// `∂f/∂x`, exact.
-    fn jacobian_x(&self, t: f64, x: &SVector<f64, NX>, u: &SVector<f64, NU>) -> SMatrix<f64, NX, NX>;
+    fn jacobian_x(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+    ) -> SMatrix<f64, NX, NX>;
 
     /// `∂f/∂u`, exact.
-    fn jacobian_u(&self, t: f64, x: &SVector<f64, NX>, u: &SVector<f64, NU>) -> SMatrix<f64, NX, NU>;
+    fn jacobian_u(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+    ) -> SMatrix<f64, NX, NU>;
 
     /// `y = g(t, x, u)` (outputs may use `ẋ`, which is computed inside).
     fn outputs(&self, t: f64, x: &SVector<f64, NX>, u: &SVector<f64, NU>) -> SVector<f64, NY>;
