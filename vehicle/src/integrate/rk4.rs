@@ -1,0 +1,80 @@
+//! The classic fixed-step Runge–Kutta method of order 4: four evaluations of `f` per
+//! step, no error estimate. It is what the source study's Simulink model used, and the
+//! reference other methods are compared with at small steps.
+
+use nalgebra::SVector;
+
+use super::step_control::fit_to_stop;
+use super::{IntegrationError, Integrator, Ode, Stats};
+
+/// One RK4 step of size `dt` from `(t, x)`.
+///
+/// For a model with inputs, pass [`Driven::new(&model, &inputs)`](super::Driven::new);
+/// the inputs are evaluated at each stage, so a closure of `t` gives them as functions
+/// of time and a constant vector holds them over the step.
+pub fn rk4_step<S: Ode<NX>, const NX: usize>(
+    ode: &S,
+    t: f64,
+    x: &SVector<f64, NX>,
+    dt: f64,
+) -> SVector<f64, NX> {
+    let half = 0.5 * dt;
+    let k1 = ode.rhs(t, x);
+    let k2 = ode.rhs(t + half, &(x + k1 * half));
+    let k3 = ode.rhs(t + half, &(x + k2 * half));
+    let k4 = ode.rhs(t + dt, &(x + k3 * dt));
+    x + (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0)
+}
+
+/// RK4 with a fixed step, as an [`Integrator`]. Steps are shortened only to end on
+/// output times and input updates.
+#[derive(Clone, Copy, Debug)]
+pub struct Rk4 {
+    dt: f64,
+    stats: Stats,
+}
+
+impl Rk4 {
+    /// RK4 with step `dt`.
+    ///
+    /// # Panics
+    /// If `dt` is not positive and finite.
+    pub fn new(dt: f64) -> Self {
+        assert!(
+            dt > 0.0 && dt.is_finite(),
+            "RK4 step must be positive, got {dt}"
+        );
+        Self {
+            dt,
+            stats: Stats::default(),
+        }
+    }
+}
+
+impl<const NX: usize> Integrator<NX> for Rk4 {
+    const DENSE_OUTPUT: bool = false;
+
+    fn step<S: Ode<NX>>(
+        &mut self,
+        ode: &S,
+        t: f64,
+        x: &SVector<f64, NX>,
+        t_stop: f64,
+    ) -> Result<(f64, SVector<f64, NX>), IntegrationError<NX>> {
+        let (step, t_end) = fit_to_stop(self.dt, t, t_stop);
+        let x_end = rk4_step(ode, t, x, step);
+        self.stats.rhs_evaluations += 4;
+        self.stats.accepted_steps += 1;
+        Ok((t_end, x_end))
+    }
+
+    fn interpolate(&self, _t: f64) -> Option<SVector<f64, NX>> {
+        None
+    }
+
+    fn restart(&mut self) {}
+
+    fn stats(&self) -> Stats {
+        self.stats
+    }
+}
