@@ -1,9 +1,11 @@
 //! Integration tests of the `vehicle` crate: integrators on hand-written models with
-//! known solutions, and the simulation driver.
+//! known solutions, the simulation driver, the manoeuvre inputs and the speed hold.
 
 mod convergence;
+mod maneuvers;
 mod models;
 mod simulation;
+mod speed_hold;
 mod stiff;
 mod van_der_pol;
 

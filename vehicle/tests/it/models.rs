@@ -1,5 +1,5 @@
 //! Small models written by hand against the `Model` trait, with known solutions or
-//! known behaviour, for the integrator tests.
+//! known behaviour, for the integrator and manoeuvre tests.
 
 use vehicle::nalgebra::{Matrix2, SMatrix, SVector, Vector1, Vector2};
 use vehicle::Model;
@@ -213,6 +213,90 @@ impl Model<1, 1, 0> for Integrator1 {
     }
 
     fn outputs(&self, _t: f64, _x: &Vector1<f64>, _u: &Vector1<f64>) -> SVector<f64, 0> {
+        SVector::zeros()
+    }
+}
+
+/// Lateral position and speed under a lateral acceleration proportional to the
+/// handwheel angle: `ẏ = v`, `v̇ = gain · δ_sw`.
+pub struct LateralPointMass {
+    /// Lateral acceleration per handwheel degree, m/s² per degree.
+    pub gain: f64,
+}
+
+impl Model<2, 1, 0> for LateralPointMass {
+    type Params = Self;
+    const NAME: &'static str = "LateralPointMass";
+    const STATE_NAMES: [&'static str; 2] = ["y", "vy"];
+    const STATE_UNITS: [&'static str; 2] = ["m", "m/s"];
+    const INPUT_NAMES: [&'static str; 1] = ["handwheel"];
+    const INPUT_UNITS: [&'static str; 1] = ["deg"];
+    const OUTPUT_NAMES: [&'static str; 0] = [];
+    const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 1)];
+
+    fn params(&self) -> &Self {
+        self
+    }
+
+    fn rhs(&self, _t: f64, x: &Vector2<f64>, u: &Vector1<f64>) -> Vector2<f64> {
+        Vector2::new(x[1], self.gain * u[0])
+    }
+
+    fn jacobian_x(&self, _t: f64, _x: &Vector2<f64>, _u: &Vector1<f64>) -> Matrix2<f64> {
+        Matrix2::new(0.0, 1.0, 0.0, 0.0)
+    }
+
+    fn jacobian_u(&self, _t: f64, _x: &Vector2<f64>, _u: &Vector1<f64>) -> SMatrix<f64, 2, 1> {
+        SMatrix::<f64, 2, 1>::new(0.0, self.gain)
+    }
+
+    fn outputs(&self, _t: f64, _x: &Vector2<f64>, _u: &Vector1<f64>) -> SVector<f64, 0> {
+        SVector::zeros()
+    }
+}
+
+/// A vehicle's longitudinal speed as a first-order plant driven by four wheel torques:
+/// `m v̇ = ΣTᵢ / r − c v`.
+pub struct LongitudinalPlant {
+    pub mass_kg: f64,
+    pub wheel_radius_m: f64,
+    pub drag_n_per_mps: f64,
+}
+
+impl LongitudinalPlant {
+    /// The total wheel torque that holds `speed_mps` against the drag.
+    pub fn holding_torque_nm(&self, speed_mps: f64) -> f64 {
+        self.drag_n_per_mps * speed_mps * self.wheel_radius_m
+    }
+}
+
+impl Model<1, 4, 0> for LongitudinalPlant {
+    type Params = Self;
+    const NAME: &'static str = "LongitudinalPlant";
+    const STATE_NAMES: [&'static str; 1] = ["vx"];
+    const STATE_UNITS: [&'static str; 1] = ["m/s"];
+    const INPUT_NAMES: [&'static str; 4] = ["t_fl", "t_fr", "t_rl", "t_rr"];
+    const INPUT_UNITS: [&'static str; 4] = ["N*m", "N*m", "N*m", "N*m"];
+    const OUTPUT_NAMES: [&'static str; 0] = [];
+    const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 0)];
+
+    fn params(&self) -> &Self {
+        self
+    }
+
+    fn rhs(&self, _t: f64, x: &Vector1<f64>, u: &SVector<f64, 4>) -> Vector1<f64> {
+        Vector1::new((u.sum() / self.wheel_radius_m - self.drag_n_per_mps * x[0]) / self.mass_kg)
+    }
+
+    fn jacobian_x(&self, _t: f64, _x: &Vector1<f64>, _u: &SVector<f64, 4>) -> SMatrix<f64, 1, 1> {
+        SMatrix::<f64, 1, 1>::new(-self.drag_n_per_mps / self.mass_kg)
+    }
+
+    fn jacobian_u(&self, _t: f64, _x: &Vector1<f64>, _u: &SVector<f64, 4>) -> SMatrix<f64, 1, 4> {
+        SMatrix::repeat(1.0 / (self.wheel_radius_m * self.mass_kg))
+    }
+
+    fn outputs(&self, _t: f64, _x: &Vector1<f64>, _u: &SVector<f64, 4>) -> SVector<f64, 0> {
         SVector::zeros()
     }
 }

@@ -1,0 +1,27 @@
+//! Driver inputs for the handling manoeuvres of the model reference (§5): handwheel
+//! angle profiles as functions of time, and a PI speed hold for the drive torques.
+//!
+//! Angles are handwheel angles in degrees, ISO sign (positive turns left); divide by the
+//! steering ratio for the road-wheel angle. The profiles are continuous in time (the step
+//! steer for a positive ramp time), so an integrator never has to step over a jump.
+
+mod double_lane_change;
+mod slalom;
+mod speed_hold;
+mod step_steer;
+
+pub use double_lane_change::DoubleLaneChange;
+pub use slalom::Slalom;
+pub use speed_hold::SpeedHold;
+pub use step_steer::StepSteer;
+
+/// A handwheel angle as a function of time.
+pub trait HandwheelProfile {
+    /// The handwheel angle at `t` seconds, in degrees.
+    fn handwheel_deg(&self, t: f64) -> f64;
+
+    /// The handwheel angle at `t` seconds, in radians.
+    fn handwheel_rad(&self, t: f64) -> f64 {
+        self.handwheel_deg(t).to_radians()
+    }
+}
