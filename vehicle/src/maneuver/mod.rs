@@ -9,11 +9,17 @@ mod double_lane_change;
 mod slalom;
 mod speed_hold;
 mod step_steer;
+mod table;
+#[cfg(feature = "std")]
+mod table_csv;
 
 pub use double_lane_change::DoubleLaneChange;
 pub use slalom::Slalom;
 pub use speed_hold::SpeedHold;
 pub use step_steer::StepSteer;
+pub use table::{HandwheelTable, SampleProblem, TableError, TableSample};
+#[cfg(feature = "std")]
+pub use table_csv::{LineProblem, TableFileError};
 
 /// A handwheel angle as a function of time.
 pub trait HandwheelProfile {

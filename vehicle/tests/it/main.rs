@@ -7,6 +7,7 @@ mod models;
 mod simulation;
 mod speed_hold;
 mod stiff;
+mod table;
 mod van_der_pol;
 
 use vehicle::integrate::{simulate, Inputs, IntegrationError, Integrator, Span};
