@@ -57,7 +57,7 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
-/// The order of the embedded error estimate plus one, for the step-size controller.
+/// The embedded 4th-order solution's local error is `O(h⁵)`.
 const ERROR_ORDER: i32 = 5;
 
 /// Where the last accepted step started and ended; its stages stay in `stages`.

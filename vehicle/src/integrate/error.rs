@@ -47,7 +47,8 @@ impl<const NX: usize> fmt::Display for IntegrationError<NX> {
             Self::StepSizeTooSmall { t, step, state } => {
                 write!(
                     f,
-                    "the step size fell to {step} s at t = {t} s; the last accepted state is "
+                    "the step size fell to {step} s at t = {t} s (the model may leave its domain \
+                     there, or be too stiff for an explicit method); the last accepted state is "
                 )?;
                 write_state(f, state)
             }

@@ -61,7 +61,8 @@ impl Span {
 
 /// Integrates `model` driven by `inputs` from `x0` over `span` with `integrator`.
 ///
-/// `on_sample(t, x, u)` receives every output sample, including `t0` and `t1`.
+/// `on_sample(t, x, u)` receives every output sample, including `t0` and `t1`; at an
+/// instant where the inputs update, `u` is the updated value.
 /// `diverged(t, x)` is asked after every step; when it answers `true`, or when a step
 /// produces a NaN or infinite state, the simulation stops with the time and the state.
 /// Returns the state at `t1`.
@@ -94,18 +95,13 @@ where
     on_sample(t, &x, &inputs.at(t, &x));
     let mut next_sample = 1;
     while t < span.t1 {
-        // An update that failed to reschedule itself later must not stall the loop.
-        let next_update = inputs.next_update();
-        let hard_stop = if next_update > t + slack {
-            span.t1.min(next_update)
-        } else {
-            span.t1
-        };
-        let stop = if G::DENSE_OUTPUT {
-            hard_stop
-        } else {
-            hard_stop.min(span.sample_time(next_sample))
-        };
+        let stop = step_stop(
+            span,
+            inputs.next_update(),
+            t,
+            span.sample_time(next_sample),
+            G::DENSE_OUTPUT,
+        );
         let (t_end, x_end) = integrator.step(&Driven::new(model, &*inputs), t, &x, stop)?;
         check_state(t_end, &x_end, &diverged)?;
         while span.sample_time(next_sample) < t_end - slack {
@@ -126,6 +122,22 @@ where
         }
     }
     Ok(x)
+}
+
+/// Where the next step must end at the latest: `t1`, the next input update, and without
+/// dense output the next sample.
+fn step_stop(span: &Span, next_update: f64, t: f64, next_sample: f64, dense_output: bool) -> f64 {
+    // An update that failed to reschedule itself later must not stall the loop.
+    let hard_stop = if next_update > t + span.slack() {
+        span.t1.min(next_update)
+    } else {
+        span.t1
+    };
+    if dense_output {
+        hard_stop
+    } else {
+        hard_stop.min(next_sample)
+    }
 }
 
 /// The error for a state that is not finite or that `diverged` flags.

@@ -77,7 +77,7 @@ const MAX_FACTOR: f64 = 10.0;
 const MIN_PREVIOUS_ERROR: f64 = 1e-4;
 
 /// The PI controller `h_new = h · safety · err^(−α) · err_prev^β` with
-/// `α = 0.7/k`, `β = 0.4/k` for an error estimate of order `k`.
+/// `α = 0.7/k`, `β = 0.4/k`, where the error estimate is `O(hᵏ)`.
 #[derive(Clone, Copy, Debug)]
 struct PiController {
     alpha: f64,
@@ -128,6 +128,7 @@ pub(crate) struct AdaptiveSteps {
 }
 
 impl AdaptiveSteps {
+    /// Steps meeting `tolerances` for a method whose error estimate is `O(h^error_order)`.
     pub(crate) fn new(tolerances: Tolerances, error_order: i32) -> Self {
         Self {
             tolerances,
