@@ -1,11 +1,13 @@
 //! ROS34PW2 (Rang & Angermann 2005, *BIT* 45:761–787): a linearly implicit
 //! Rosenbrock–W method with 4 stages, order 3 and an embedded order-2 solution, for
-//! stiff problems such as tyre slip at low speed.
+//! stiff problems such as tire slip at low speed.
 //!
 //! Why this method:
 //! - **L-stable and stiffly accurate**: its stability function vanishes at infinity, so
 //!   the fast modes of a stiff model (eigenvalues far left in the plane) are damped out
-//!   in one step instead of ringing, and the propagated solution is the last stage.
+//!   in one step instead of ringing; the weights `b` are the last row of `A + Γ`, which
+//!   keeps the solution accurate where the fast modes have settled onto their slow
+//!   manifold.
 //! - **A W-method**: order 3 holds for *any* matrix in place of `∂f/∂x`. That matters
 //!   here twice. Models give `∂f/∂x` at fixed inputs, while a controller makes `u`
 //!   depend on `x`; and time-varying inputs make `f` depend on `t`, whose derivative
