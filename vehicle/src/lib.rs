@@ -1,6 +1,7 @@
 //! `vehicle`: the crate users depend on. It holds the [`Model`] trait that `model!`
-//! implements, the math functions generated code calls ([`math`]), and (in progress)
-//! integrators, the HMMWV models, manoeuvres and the `hmmwv` program.
+//! implements, the math functions generated code calls ([`math`]), the integrators and
+//! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), and (in
+//! progress) the HMMWV models and the `hmmwv` program.
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free.
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -8,6 +9,8 @@
 // generated code names this crate `::vehicle`, also inside it
 extern crate self as vehicle;
 
+pub mod integrate;
+pub mod maneuver;
 pub mod math;
 pub mod model;
 mod params_macro;
