@@ -207,10 +207,7 @@ impl<'a> Generator<'a> {
                 } else {
                     info.name.clone()
                 };
-                (
-                    sym,
-                    Ident::new(&name.replace('\'', "_rate"), Span::call_site()),
-                )
+                (sym, Ident::new(&identifier(&name), Span::call_site()))
             })
             .collect();
         Generator {
@@ -657,6 +654,25 @@ impl<'a> Generator<'a> {
         );
         quote! { #reads #body }
     }
+}
+
+/// `name` as a Rust identifier: `vx'` → `vx_rate`, `f::arg` → `f__arg`.
+fn identifier(name: &str) -> String {
+    let replaced = name.replace('\'', "_rate");
+    let mut res: String = replaced
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if res.chars().next().is_none_or(|c| c.is_ascii_digit()) {
+        res.insert(0, '_');
+    }
+    res
 }
 
 fn field_doc(doc: &str, unit: &str, default: f64) -> String {

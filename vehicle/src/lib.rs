@@ -9,6 +9,7 @@
 // generated code names this crate `::vehicle`, also inside it
 extern crate self as vehicle;
 
+pub mod hmmwv;
 pub mod integrate;
 pub mod maneuver;
 pub mod math;

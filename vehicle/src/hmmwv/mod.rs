@@ -1,0 +1,7 @@
+//! The HMMWV (M998) 14-DOF ride and handling models of the source study, declared with
+//! `model!` from the parameters, tire and equations of
+//! `shared/reference/model-reference.md`.
+
+mod published;
+
+pub use published::{Hmmwv14Published, Hmmwv14PublishedParams};
