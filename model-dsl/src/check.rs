@@ -80,10 +80,7 @@ fn check_kinematics(sys: &System) -> Vec<Diagnostic> {
 fn check_damper_inputs(sys: &System) -> Vec<Diagnostic> {
     let inputs: Vec<_> = sys.inputs.iter().map(|i| (i.sym, &i.name)).collect();
     let mut res = Vec::new();
-    for e in &sys.elements {
-        if matches!(e.law, ElementLaw::Stiffness(_)) {
-            continue;
-        }
+    for e in sys.elements.iter().filter(|e| e.uses_rate) {
         for (sym, name) in &inputs {
             if sys.graph.depends_on(e.stretch, *sym) {
                 res.push(

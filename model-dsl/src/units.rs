@@ -439,7 +439,7 @@ impl Checker<'_> {
         }
         for (part, role) in [(base, "base"), (exponent, "exponent")] {
             let dim = self.units[part.index()].dim();
-            if dim != Dim::ONE {
+            if !dim.is_dimensionless() {
                 return Err(Diagnostic::error(format!(
                     "the {role} `{}` of `{}` is {} ({dim}); a power with a variable or \
                      irrational exponent needs a plain-number base and exponent",
@@ -459,8 +459,9 @@ impl Checker<'_> {
             Func1::Sin | Func1::Cos | Func1::Tan => {
                 (!dim.is_dimensionless()).then_some("an angle or a plain number")
             }
+            // radians are a plain number in SI: `tanh(c α / F)` with `c` in N/rad is fine
             Func1::Atan | Func1::Exp | Func1::Ln | Func1::Tanh => {
-                (dim != Dim::ONE).then_some("a plain number (only sin, cos and tan take angles)")
+                (!dim.is_dimensionless()).then_some("a plain number")
             }
         };
         if let Some(wanted) = unmet {
@@ -899,7 +900,7 @@ mod tests {
     }
 
     #[test]
-    fn exp_ln_tanh_atan_take_plain_numbers_only() {
+    fn exp_ln_tanh_atan_take_plain_numbers_and_radians() {
         let mut u = Units::new(&[("x", "m"), ("l", "m"), ("phi", "rad")]);
         let (x, l, phi) = (u.sym("x"), u.sym("l"), u.sym("phi"));
         let ratio = u.graph.div(x, l);
@@ -911,9 +912,9 @@ mod tests {
                 Dim::ONE
             };
             assert_eq!(u.check(ok), Ok(want), "{func:?}");
+            // radians are a plain number in SI (`tanh(c α / F)` with `c` in N/rad)
             let of_angle = u.graph.fn1(func, phi);
-            let message = u.error(of_angle);
-            assert!(message.contains("of an angle `phi` (rad)"), "{message}");
+            assert!(u.check(of_angle).is_ok(), "{func:?} of an angle");
             let of_length = u.graph.fn1(func, x);
             assert!(u.error(of_length).contains("of a length `x` (m)"));
         }
@@ -963,10 +964,15 @@ mod tests {
             message.starts_with("the base `x` of `x^n` is a length (m)"),
             "{message}"
         );
-        let bad_exponent = u.graph.pow(n, phi);
+        let angle_exponent = u.graph.pow(n, phi);
+        assert!(
+            u.check(angle_exponent).is_ok(),
+            "radians are a plain number"
+        );
+        let bad_exponent = u.graph.pow(n, l);
         let message = u.error(bad_exponent);
         assert!(
-            message.starts_with("the exponent `phi` of `n^phi` is an angle"),
+            message.starts_with("the exponent `l` of `n^l` is a length"),
             "{message}"
         );
         let pi = u.graph.constant(std::f64::consts::PI);

@@ -121,6 +121,9 @@ pub struct ElementData {
     /// Tension (positive resists extension).
     pub tension: ExprId,
     pub law: ElementLaw,
+    /// Whether the force law uses the stretch rate (a damper, or a law naming
+    /// `stretch_rate`).
+    pub uses_rate: bool,
     pub span: Option<SpanId>,
 }
 

@@ -599,12 +599,22 @@ impl<'m> Resolver<'m> {
                     (self.lower_in(f, &locals), ElementLaw::General)
                 }
             };
+            let uses_rate = match &e.law {
+                Law::Stiffness(_) => false,
+                Law::Damping(_) => true,
+                Law::Force(f) => {
+                    let mut named = false;
+                    f.walk(&mut |x| named |= x.kind == ExprKind::Name("stretch_rate".to_owned()));
+                    named
+                }
+            };
             res.push(ElementData {
                 name: e.decl.name.clone(),
                 stretch,
                 stretch_rate,
                 tension,
                 law,
+                uses_rate,
                 span: e.decl.span,
             });
         }
@@ -677,6 +687,9 @@ impl<'m> Resolver<'m> {
         let used = self.used.clone();
         for f in &self.model.functions {
             self.context = f.decl.span;
+            // a function the model calls has had its body's errors reported at the call
+            let reported = self.used.contains(&f.decl.name);
+            let errors_before = self.errors.len();
             let mut locals = HashMap::new();
             let mut args = Vec::new();
             for (name, unit) in &f.args {
@@ -691,6 +704,9 @@ impl<'m> Resolver<'m> {
                 locals.insert(name.clone(), value);
             }
             let body = self.lower_in(&f.body, &locals);
+            if reported {
+                self.errors.truncate(errors_before);
+            }
             res.push(FunctionData {
                 name: f.decl.name.clone(),
                 args,
@@ -889,6 +905,7 @@ impl<'m> Resolver<'m> {
             inner.insert(name.clone(), value);
         }
         self.calling.push(f.to_owned());
+        self.used.insert(f.to_owned());
         for (name, value) in &function.lets {
             let value = self.lower_in(value, &inner);
             inner.insert(name.clone(), value);

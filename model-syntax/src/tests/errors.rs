@@ -542,7 +542,8 @@ fn an_error_in_an_indexed_item_is_reported_once() {
         "M { index corner in [fl, fr]; coord zu[corner]: m; output y[corner] = zu[corner] * kss; }";
     let parsed = parse_ok(source);
     let diags = System::from_model(&parsed.model).expect_err("an unknown name");
-    assert_eq!(diags.len(), 2, "one per member: {diags:?}");
+    // the resolver reports an error in an expression copied per member once
+    assert_eq!(diags.len(), 1, "{diags:?}");
     let error = to_syn_error(&diags, &parsed.spans, Span::call_site()).expect("an error");
     let errors = located(error);
     assert_eq!(errors.len(), 1, "{errors:?}");

@@ -12,9 +12,9 @@ use super::sources::SPECIFICATION;
 use super::{invocation_input, parse_ok};
 use crate::lower::parse_model;
 
-/// The `model! { ... }` example of the crate documentation (`lib.rs`).
+/// The `model! { ... }` example of the language documentation (`model-macros`' `lib.rs`).
 fn documented_example() -> String {
-    let lib = include_str!("../lib.rs");
+    let lib = include_str!("../../../model-macros/src/lib.rs");
     let docs: Vec<&str> = lib
         .lines()
         .filter_map(|line| line.strip_prefix("//!"))
@@ -22,7 +22,7 @@ fn documented_example() -> String {
         .collect();
     let start = docs
         .iter()
-        .position(|l| *l == "```rust")
+        .position(|l| *l == "```rust,ignore")
         .expect("a rust example")
         + 1;
     let length = docs[start..]
