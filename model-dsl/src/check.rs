@@ -271,7 +271,9 @@ impl Units<'_> {
             return;
         };
         if let Some(found) = self.dim(expr, what, span) {
-            if !found.is_compatible(want) && !self.sys.graph.is_zero(expr) {
+            // a bare number takes the unit its place asks for (`at: [0, 0, 1.2]`)
+            let literal = self.sys.graph.as_const(expr).is_some();
+            if !found.is_compatible(want) && !literal {
                 self.errors.push(
                     Diagnostic::error(format!(
                         "{what} has unit {found} but must be {want}: `{}`",
@@ -308,7 +310,7 @@ impl Units<'_> {
         let Some(found) = self.dim(tension, &format!("the force of `{name}`"), span) else {
             return;
         };
-        if found.is_compatible(expected) || graph.is_zero(tension) {
+        if found.is_compatible(expected) || graph.as_const(tension).is_some() {
             return;
         }
         let message = match coefficient {

@@ -317,17 +317,19 @@ impl<'a> UnitParser<'a> {
     }
 }
 
-/// The unit of a node while checking: the constant 0 fits every unit.
+/// The unit of a node while checking. A number written without a unit (`0.05` in
+/// `stretch - 0.05`, `0` in a vector) adopts the unit of what it is added to, compared
+/// with or selected against, as in Modelica; in a product it is a plain number.
 #[derive(Clone, Copy)]
 enum Unit {
-    Zero,
+    Literal,
     Of(Dim),
 }
 
 impl Unit {
     fn dim(self) -> Dim {
         match self {
-            Unit::Zero => Dim::ONE,
+            Unit::Literal => Dim::ONE,
             Unit::Of(dim) => dim,
         }
     }
@@ -336,7 +338,8 @@ impl Unit {
 /// The unit of `expr`, given the units of its symbols; an error names the first
 /// subexpression (in id order, so the innermost) whose units do not fit.
 ///
-/// The constant 0 fits every unit; an expression that is 0 is reported as a plain number.
+/// A number written without a unit fits every unit in sums, comparisons and branches;
+/// an expression that is just a number is reported as a plain number.
 pub fn dimension(
     graph: &Graph,
     expr: ExprId,
@@ -346,7 +349,7 @@ pub fn dimension(
     // Entries of unreachable nodes stay at the placeholder and are never read.
     let mut checker = Checker {
         graph,
-        units: vec![Unit::Zero; expr.index() + 1],
+        units: vec![Unit::Literal; expr.index() + 1],
     };
     for index in (0..=expr.index()).filter(|&i| seen[i]) {
         let id = ExprId(index as u32);
@@ -368,8 +371,7 @@ impl Checker<'_> {
         dim_of: &impl Fn(SymId) -> Option<Dim>,
     ) -> Result<Unit, Diagnostic> {
         match self.graph.node(id) {
-            Node::Const(c) if c.is_zero() => Ok(Unit::Zero),
-            Node::Const(_) => Ok(Unit::Of(Dim::ONE)),
+            Node::Const(_) => Ok(Unit::Literal),
             Node::Sym(s) => dim_of(*s).map(Unit::Of).ok_or_else(|| {
                 let name = &self.graph.symbol_info(*s).name;
                 Diagnostic::error(format!("unknown unit of `{name}`"))
@@ -394,7 +396,7 @@ impl Checker<'_> {
 
     fn sum(&self, terms: &[ExprId]) -> Result<Unit, Diagnostic> {
         let mut first: Option<(ExprId, Dim)> = None;
-        let mut total = Unit::Zero;
+        let mut total = Unit::Literal;
         for &term in terms {
             let Unit::Of(dim) = self.units[term.index()] else {
                 continue;
@@ -407,7 +409,7 @@ impl Checker<'_> {
                 Some(_) => {}
             }
             total = Unit::Of(match total {
-                Unit::Zero => dim,
+                Unit::Literal => dim,
                 Unit::Of(sum) => sum.merge(dim),
             });
         }
@@ -483,7 +485,7 @@ impl Checker<'_> {
     /// The common unit of two operands that must be compatible.
     fn common(&self, what: &str, a: ExprId, b: ExprId) -> Result<Unit, Diagnostic> {
         match (self.units[a.index()], self.units[b.index()]) {
-            (Unit::Zero, other) | (other, Unit::Zero) => Ok(other),
+            (Unit::Literal, other) | (other, Unit::Literal) => Ok(other),
             (Unit::Of(x), Unit::Of(y)) if x.is_compatible(y) => Ok(Unit::Of(x.merge(y))),
             _ => Err(self.mismatch(what, a, b)),
         }
@@ -1014,7 +1016,7 @@ mod tests {
     }
 
     #[test]
-    fn constants_are_plain_numbers_and_zero_fits_anything() {
+    fn numbers_without_units_adopt_the_unit_of_their_sum() {
         let mut u = Units::new(&[("x", "m"), ("n", "1")]);
         let (x, n) = (u.sym("x"), u.sym("n"));
         let zero = u.graph.int(0);
@@ -1023,8 +1025,19 @@ mod tests {
         let one = u.graph.int(1);
         let shifted = u.graph.add2(n, one);
         assert_eq!(u.check(shifted), Ok(Dim::ONE));
-        let bad = u.graph.add2(x, one);
-        assert!(u.error(bad).contains("mixes m and 1"));
+        // Modelica's convention: `x - 0.05` reads as 0.05 in the unit of x
+        let offset = u.graph.add2(x, one);
+        assert_eq!(u.check(offset), Ok(Dim::M));
+        // in a product a number is a plain number: 2 x is still a length
+        let two = u.graph.int(2);
+        let doubled = u.graph.mul2(two, x);
+        assert_eq!(u.check(doubled), Ok(Dim::M));
+        let bad = u.graph.add2(doubled, n);
+        let message = u.error(bad);
+        assert!(
+            message.contains("mixes 1 and m") || message.contains("mixes m and 1"),
+            "{message}"
+        );
     }
 
     #[test]

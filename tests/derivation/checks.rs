@@ -198,12 +198,13 @@ fn index_set_errors() {
 #[test]
 fn load_nonlinear_in_accelerations() {
     let mut m = quarter_car();
+    m.param("aref", "m/s^2", 1.0);
     m.point("hub", "ground", v("0", "0", "zu"));
     m.force(
         "odd",
         "hub",
         "ground",
-        v("0", "0", "der(zs_dot)*der(zs_dot)"),
+        v("0", "0", "ms*der(zs_dot)*der(zs_dot)/aref"),
     );
     single(&m, Severity::Error, "is not linear in the accelerations");
 }

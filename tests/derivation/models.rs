@@ -160,7 +160,10 @@ pub fn planar_body() -> Model {
         .input("mz", "N*m")
         .planar_frame("vehicle", "ground", ["x", "y", "psi"], ["vx", "vy", "r"])
         .point("cg", "vehicle", v("0", "0", "0"))
-        .point("corner", "vehicle", v("1.2", "-0.8", "0.3"))
+        .param("cx", "m", 1.2)
+        .param("cy", "m", 0.8)
+        .param("cz", "m", 0.3)
+        .point("corner", "vehicle", v("cx", "-cy", "cz"))
         .output("corner_vx", e("vel_x(corner, vehicle)"))
         .output("corner_vy", e("vel_y(corner, vehicle)"))
         .body(

@@ -134,8 +134,8 @@ fn planar_body_with_body_fixed_speeds() {
     assert_rate(&mut d, "vy", "fy/m - vx*r");
     assert_rate(&mut d, "r", "mz/iz");
     let outputs = d.state_space.outputs.clone();
-    let expected_vx = expr(&mut d.system.graph, "vx + 0.8*r");
-    let expected_vy = expr(&mut d.system.graph, "vy + 1.2*r");
+    let expected_vx = expr(&mut d.system.graph, "vx + cy*r");
+    let expected_vy = expr(&mut d.system.graph, "vy + cx*r");
     assert_eq!(
         outputs,
         vec![expected_vx, expected_vy],

@@ -106,7 +106,10 @@ PlanarBody {
     input mz: N*m;
     frame vehicle in ground { planar: [x, y, psi], speeds: [vx, vy, r] }
     point cg in vehicle at [0, 0, 0];
-    point corner in vehicle at [1.2, -0.8, 0.3];
+    param cx: m = 1.2;
+    param cy: m = 0.8;
+    param cz: m = 0.3;
+    point corner in vehicle at [cx, -cy, cz];
     body chassis in vehicle { mass: m, at: [0, 0, 0], inertia: [0, 0, iz] }
     force push at cg in vehicle = [fx, fy, 0];
     torque yaw_moment on vehicle in vehicle = [0, 0, mz];
