@@ -2,6 +2,8 @@
 //! `model!` from the parameters, tire and equations of
 //! `shared/reference/model-reference.md`.
 
+mod coupled;
 mod published;
 
+pub use coupled::{Hmmwv14, Hmmwv14Params};
 pub use published::{Hmmwv14Published, Hmmwv14PublishedParams};
