@@ -1,6 +1,9 @@
 //! The two HMMWV variants against each other: the consistent derivation (`Hmmwv14`)
 //! reduces to the published form (`Hmmwv14Published`) where the coupling terms it keeps
-//! vanish, and differs from it where they do not.
+//! vanish, and differs from it where they do not; and the consistent derivation with
+//! body-fixed speeds agrees with Kane and Lagrange in inertial coordinates.
+
+mod inertial;
 
 use vehicle::hmmwv::{Hmmwv14, Hmmwv14Published};
 use vehicle::nalgebra::SVector;

@@ -15,21 +15,27 @@ use crate::expr::{ExprId, Graph, SymId};
 
 /// Derives `M(q) u̇ = F` by Lagrange's equations.
 pub fn lagrange(sys: &mut System) -> Result<Equations, Vec<Diagnostic>> {
-    let q_dot: Vec<SymId> = (0..sys.coords.len())
-        .map(|i| {
-            sys.speeds
-                .iter()
-                .find(|s| s.of_coord == Some(i))
-                .map(|s| s.scalar.sym)
+    // q̇ = u: a coordinate's own speed, or a declared speed that is its whole rate
+    let q_dot: Vec<SymId> = sys
+        .coords
+        .iter()
+        .map(|c| {
+            sys.graph
+                .as_symbol(c.rate)
+                .filter(|&s| sys.speeds.iter().any(|u| u.scalar.sym == s))
                 .ok_or_else(|| {
                     vec![Diagnostic::error(format!(
-                        "Lagrange's equations need every speed to be a coordinate rate; `{}` has none",
-                        sys.coords[i].scalar.name
+                        "Lagrange's equations need every coordinate's rate to be a speed; `{}` has `{}`",
+                        c.scalar.name,
+                        crate::print::to_text(&sys.graph, c.rate)
                     ))]
                 })
         })
         .collect::<Result<_, _>>()?;
-    if sys.speeds.len() != q_dot.len() {
+    let mut distinct = q_dot.clone();
+    distinct.sort();
+    distinct.dedup();
+    if sys.speeds.len() != q_dot.len() || distinct.len() != q_dot.len() {
         return Err(vec![Diagnostic::error(
             "Lagrange's equations need exactly one speed per coordinate",
         )]);
@@ -111,7 +117,19 @@ pub fn lagrange(sys: &mut System) -> Result<Equations, Vec<Diagnostic>> {
         let gains = g.add2(q_i, dt_dq);
         residuals.push(g.sub(gains, losses));
     }
-    super::assemble(sys, residuals)
+    // one equation per speed, in the speeds' order (coordinates may list them otherwise)
+    let by_speed: Vec<ExprId> = sys
+        .speeds
+        .iter()
+        .map(|s| {
+            let i = q_dot
+                .iter()
+                .position(|&u| u == s.scalar.sym)
+                .unwrap_or_default();
+            residuals[i]
+        })
+        .collect();
+    super::assemble(sys, by_speed)
 }
 
 /// `ω` of a frame in its own coordinates from `[ω]× = Rᵀ Ṙ` (R: frame → ground).
