@@ -138,6 +138,20 @@ impl Neg for Dual {
     }
 }
 
+/// Arithmetic with plain numbers (constants) on the right.
+macro_rules! with_constant {
+    ($($op:ident $method:ident),*) => {$(
+        impl $op<f64> for Dual {
+            type Output = Dual;
+            fn $method(self, o: f64) -> Dual {
+                self.$method(Dual::constant(o))
+            }
+        }
+    )*};
+}
+
+with_constant!(Add add, Sub sub, Mul mul, Div div);
+
 /// Evaluates `roots` over dual numbers (`value_of` seeds each symbol).
 pub fn eval_dual(graph: &Graph, roots: &[ExprId], value_of: impl Fn(SymId) -> Dual) -> Vec<Dual> {
     let Some(max) = roots.iter().max() else {

@@ -1,6 +1,11 @@
 //! Independent hand-written implementations of the reference equations
 //! (`shared/reference/model-reference.md`), written straight from the formulas, with no
 //! symbolic engine involved: what derived models are compared with and timed against.
+//! [`hmmwv`] is the published 14-DOF HMMWV model, generic over [`scalar::Scalar`] so it
+//! also gives exact derivatives through dual numbers.
+
+pub mod hmmwv;
+pub mod scalar;
 
 /// Parameters of the 7-DOF ride model (§2.1 without the handling coupling).
 #[derive(Clone, Copy, Debug)]

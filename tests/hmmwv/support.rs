@@ -1,0 +1,246 @@
+//! Shared test support: the generated model and its parameters, the mapping between its
+//! state/input order and the hand-written reference's (by name), states built from
+//! named values, random states in physically sensible ranges, and the input glue for
+//! simulations (handwheel profile plus a sampled PI speed hold).
+
+use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
+use vehicle::integrate::{Inputs, SampleClock};
+use vehicle::maneuver::SpeedHold;
+use vehicle::nalgebra::SVector;
+use vehicle::Model;
+use vehicle_dynamics::reference::hmmwv::{self as reference, HmmwvParams};
+use vehicle_dynamics::rng::Rng;
+
+pub const NX: usize = 28;
+pub const NU: usize = 13;
+pub const NY: usize = 13;
+
+pub type State = SVector<f64, NX>;
+pub type Input = SVector<f64, NU>;
+pub type Output = SVector<f64, NY>;
+pub type Hmmwv = Hmmwv14Published;
+
+/// The generated model's state names.
+pub fn state_names() -> [&'static str; NX] {
+    <Hmmwv as Model<NX, NU, NY>>::STATE_NAMES
+}
+
+fn input_names() -> [&'static str; NU] {
+    <Hmmwv as Model<NX, NU, NY>>::INPUT_NAMES
+}
+
+/// Index of `name` among `names`; panics with the name when it is missing.
+fn position(names: &[&str], name: &str) -> usize {
+    names
+        .iter()
+        .position(|n| *n == name)
+        .unwrap_or_else(|| panic!("no `{name}` among {names:?}"))
+}
+
+/// Index of state `name` in the generated model's state vector.
+pub fn state_index(name: &str) -> usize {
+    position(&state_names(), name)
+}
+
+/// Index of output `name` in the generated model's output vector.
+pub fn output_index(name: &str) -> usize {
+    position(&<Hmmwv as Model<NX, NU, NY>>::OUTPUT_NAMES, name)
+}
+
+/// `model_of_reference_state[k]`: where the reference's state `k` sits in the model's.
+pub fn state_map() -> [usize; NX] {
+    reference::STATE_NAMES.map(state_index)
+}
+
+/// `model_of_reference_input[k]`: where the reference's input `k` sits in the model's.
+pub fn input_map() -> [usize; NU] {
+    reference::INPUT_NAMES.map(|name| position(&input_names(), name))
+}
+
+/// The reference's parameters, read from the generated model's parameter struct.
+pub fn reference_params(p: &Hmmwv14PublishedParams) -> HmmwvParams {
+    HmmwvParams {
+        ms: p.ms,
+        muf: p.muf,
+        mur: p.mur,
+        ixx: p.ixx,
+        iyy: p.iyy,
+        izz: p.izz,
+        a: p.a,
+        b: p.b,
+        tf: p.tf,
+        tr: p.tr,
+        hs: p.hs,
+        hrcf: p.hrcf,
+        hrcr: p.hrcr,
+        ksf: p.ksf,
+        ksr: p.ksr,
+        csf: p.csf,
+        csr: p.csr,
+        karb: p.karb,
+        kt: p.kt,
+        re: p.re,
+        iw: p.iw,
+        steering_ratio: p.steering_ratio,
+        g: p.g,
+        roll_gravity: p.roll_gravity,
+        link_forces: p.link_forces,
+        frr: p.frr,
+        drag: p.drag,
+        calspan_a0: p.calspan_a0,
+        calspan_a1: p.calspan_a1,
+        calspan_a2: p.calspan_a2,
+        calspan_cs_fz: p.calspan_cs_fz,
+        mu0: p.mu0,
+        calspan_c1: p.calspan_c1,
+        calspan_c2: p.calspan_c2,
+        calspan_c3: p.calspan_c3,
+        calspan_c4: p.calspan_c4,
+        calspan_kmu: p.calspan_kmu,
+        slip_max: p.slip_max,
+        speed_guard: p.speed_guard,
+        force_guard: p.force_guard,
+        spin_guard: p.spin_guard,
+    }
+}
+
+/// A model state from `(name, value)` pairs, zero elsewhere.
+pub fn state(values: &[(&str, f64)]) -> State {
+    let mut x = State::zeros();
+    for (name, value) in values {
+        x[state_index(name)] = *value;
+    }
+    x
+}
+
+/// Straight running at `speed` with free-rolling wheels: `ω = v/R_e`, and `v_x` taken
+/// as `ω R_e` so that the slip is exactly zero in floating point.
+pub fn free_rolling(model: &Hmmwv, speed: f64) -> State {
+    let re = model.params.re;
+    let omega = speed / re;
+    let mut x = state(&[("vx", omega * re)]);
+    for corner in ["fl", "fr", "rl", "rr"] {
+        x[state_index(&format!("omega_{corner}"))] = omega;
+    }
+    x
+}
+
+/// A model input vector with handwheel angle `handwheel` (rad) and all else zero.
+pub fn steer(handwheel: f64) -> Input {
+    let mut u = Input::zeros();
+    u[Hmmwv::IN_HANDWHEEL] = handwheel;
+    u
+}
+
+/// A random model state and input (reference order mapped to the model's): v_x 5–40
+/// m/s, v_y ±2, r ±0.5, body ±0.03 m or rad, ride velocities ±0.3, wheel speeds within ±10 % of v_x/R_e,
+/// handwheel ±90°, drive and brake torques up to 1 kN·m, wheel and road heights
+/// ±8 mm and ±4 mm (tire load within ±5 kN of static: the wheels stay on the ground).
+pub fn random_state_and_input(rng: &mut Rng, re: f64) -> (State, Input) {
+    let mut reference_x = [0.0; NX];
+    let mut reference_u = [0.0; NU];
+    for k in 0..3 {
+        reference_x[k] = rng.uniform(-0.03, 0.03);
+    }
+    for k in 3..7 {
+        reference_x[k] = rng.uniform(-0.008, 0.008);
+    }
+    for k in 7..14 {
+        reference_x[k] = rng.uniform(-0.3, 0.3);
+    }
+    let vx = rng.uniform(5.0, 40.0);
+    let planar = [
+        rng.uniform(-100.0, 100.0),
+        rng.uniform(-100.0, 100.0),
+        rng.uniform(-3.0, 3.0),
+        vx,
+        rng.uniform(-2.0, 2.0),
+        rng.uniform(-0.5, 0.5),
+    ];
+    reference_x[14..20].copy_from_slice(&planar);
+    for k in 20..24 {
+        reference_x[k] = rng.uniform(-10.0, 10.0);
+        reference_x[k + 4] = vx / re * rng.uniform(0.9, 1.1);
+    }
+    reference_u[0] = rng.uniform(-90.0, 90.0).to_radians();
+    for k in 1..9 {
+        reference_u[k] = rng.uniform(0.0, 1000.0);
+    }
+    for k in 9..13 {
+        reference_u[k] = rng.uniform(-0.004, 0.004);
+    }
+    (to_model_state(&reference_x), to_model_input(&reference_u))
+}
+
+/// A reference-order state as a model state.
+pub fn to_model_state(reference_x: &[f64; NX]) -> State {
+    let mut x = State::zeros();
+    for (k, &m) in state_map().iter().enumerate() {
+        x[m] = reference_x[k];
+    }
+    x
+}
+
+fn to_model_input(reference_u: &[f64; NU]) -> Input {
+    let mut u = Input::zeros();
+    for (k, &m) in input_map().iter().enumerate() {
+        u[m] = reference_u[k];
+    }
+    u
+}
+
+/// A model state in the reference's order.
+pub fn to_reference_state(x: &State) -> [f64; NX] {
+    state_map().map(|m| x[m])
+}
+
+/// A model input in the reference's order.
+pub fn to_reference_input(u: &Input) -> [f64; NU] {
+    input_map().map(|m| u[m])
+}
+
+/// Inputs of a constant-speed manoeuvre: a handwheel angle (rad) as a function of time
+/// and a PI speed hold sampled every `period` seconds, its torque split over the wheels.
+pub struct HeldSpeed<F> {
+    handwheel: F,
+    hold: SpeedHold,
+    clock: SampleClock,
+}
+
+/// Sample period of the speed hold.
+const HOLD_PERIOD: f64 = 0.01;
+
+impl<F: Fn(f64) -> f64> HeldSpeed<F> {
+    /// Holds `speed` (m/s) while steering by `handwheel(t)`.
+    pub fn new(speed: f64, handwheel: F) -> Self {
+        Self {
+            handwheel,
+            hold: SpeedHold::new(4000.0, 4000.0, speed).with_torque_limits_nm(-8000.0, 8000.0),
+            clock: SampleClock::new(0.0, HOLD_PERIOD),
+        }
+    }
+}
+
+impl<F: Fn(f64) -> f64> Inputs<NX, NU> for HeldSpeed<F> {
+    fn at(&self, t: f64, _x: &State) -> Input {
+        let mut u = steer((self.handwheel)(t));
+        for (k, torque) in self.hold.wheel_torques_nm().iter().enumerate() {
+            u[Hmmwv::IN_DRIVE_FL + k] = *torque;
+        }
+        u
+    }
+
+    fn next_update(&self) -> f64 {
+        self.clock.next_tick()
+    }
+
+    fn update(&mut self, _t: f64, x: &State) {
+        self.hold.update(x[Hmmwv::IDX_VX], self.clock.period());
+        self.clock.advance();
+    }
+}
+
+/// The model's outputs at `(x, u)`.
+pub fn outputs(model: &Hmmwv, x: &State, u: &Input) -> Output {
+    model.outputs(0.0, x, u)
+}
