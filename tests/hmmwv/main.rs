@@ -4,4 +4,6 @@
 
 mod agreement;
 mod derivatives;
+mod eigen;
+mod statics;
 mod support;
