@@ -5,5 +5,6 @@
 mod agreement;
 mod derivatives;
 mod eigen;
+mod handling;
 mod statics;
 mod support;

@@ -4,7 +4,7 @@
 //! simulations (handwheel profile plus a sampled PI speed hold).
 
 use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
-use vehicle::integrate::{Inputs, SampleClock};
+use vehicle::integrate::{simulate, DormandPrince54, Inputs, SampleClock, Span, Tolerances};
 use vehicle::maneuver::SpeedHold;
 use vehicle::nalgebra::SVector;
 use vehicle::Model;
@@ -243,4 +243,34 @@ impl<F: Fn(f64) -> f64> Inputs<NX, NU> for HeldSpeed<F> {
 /// The model's outputs at `(x, u)`.
 pub fn outputs(model: &Hmmwv, x: &State, u: &Input) -> Output {
     model.outputs(0.0, x, u)
+}
+
+/// Simulates `duration` seconds from free rolling at `speed` with the speed held and
+/// the handwheel at `handwheel(t)`, with Dormand–Prince 5(4); `on_sample(t, x, y)` sees
+/// every `sample_interval`. Returns the final state.
+pub fn run_at_held_speed(
+    model: &Hmmwv,
+    speed: f64,
+    handwheel: impl Fn(f64) -> f64,
+    duration: f64,
+    sample_interval: f64,
+    mut on_sample: impl FnMut(f64, &State, &Output),
+) -> State {
+    let mut inputs = HeldSpeed::new(speed, handwheel);
+    let span = Span {
+        t0: 0.0,
+        t1: duration,
+        sample_interval,
+    };
+    let mut integrator = DormandPrince54::new(Tolerances::new(1e-8, 1e-10));
+    simulate(
+        &mut integrator,
+        model,
+        &mut inputs,
+        free_rolling(model, speed),
+        &span,
+        |_, _| false,
+        |t, x, u| on_sample(t, x, &outputs(model, x, u)),
+    )
+    .expect("the simulation runs")
 }
