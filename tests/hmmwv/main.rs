@@ -3,8 +3,10 @@
 //! equations, its derivatives, and the sanity checks of the model reference §6.
 
 mod agreement;
+mod calspan;
 mod derivatives;
 mod eigen;
 mod handling;
+mod manoeuvres;
 mod statics;
 mod support;
