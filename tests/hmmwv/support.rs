@@ -42,11 +42,6 @@ pub fn state_index(name: &str) -> usize {
     position(&state_names(), name)
 }
 
-/// Index of output `name` in the generated model's output vector.
-pub fn output_index(name: &str) -> usize {
-    position(&<Hmmwv as Model<NX, NU, NY>>::OUTPUT_NAMES, name)
-}
-
 /// `model_of_reference_state[k]`: where the reference's state `k` sits in the model's.
 pub fn state_map() -> [usize; NX] {
     reference::STATE_NAMES.map(state_index)
