@@ -5,7 +5,9 @@ use std::f64::consts::PI;
 
 use vehicle::integrate::{simulate, DormandPrince54, Span, Tolerances};
 
-use crate::support::{free_rolling, outputs, run_at_held_speed, Hmmwv, Input, State};
+use crate::support::{
+    free_rolling, outputs, reference_params, run_at_held_speed, Hmmwv, Input, Output, State,
+};
 
 /// A handwheel ramp from 0 to `angle` (rad) over 0.2 s, then held.
 fn ramp_to(angle: f64) -> impl Fn(f64) -> f64 {
@@ -13,12 +15,7 @@ fn ramp_to(angle: f64) -> impl Fn(f64) -> f64 {
 }
 
 /// The state and outputs at the end of `duration` seconds of a held steer at `speed`.
-fn steady_state(
-    model: &Hmmwv,
-    speed: f64,
-    handwheel: f64,
-    duration: f64,
-) -> (State, crate::support::Output) {
+fn steady_state(model: &Hmmwv, speed: f64, handwheel: f64, duration: f64) -> (State, Output) {
     let mut last = None;
     run_at_held_speed(
         model,
@@ -49,6 +46,67 @@ fn steady_cornering_has_lateral_acceleration_v_squared_over_r() {
         (ay - speed * speed / radius).abs() < 5e-3 * ay,
         "a_y {ay} vs V²/R {}",
         speed * speed / radius
+    );
+}
+
+/// Steady roll angle at lateral acceleration `ay` with the suspension springs and the
+/// tire springs in series: each axle rolls on its tires by
+/// `φ_u,i = (K_φs,i (φ − φ_u,i) + m_s,i a_y h_rc,i)/K_φt` (`K_φt = k_t t²/2`), and the body
+/// balances `m_s h_φ (a_y + g φ) = Σ K_φs,i (φ − φ_u,i)`.
+fn roll_with_tire_compliance(model: &Hmmwv, ay: f64) -> f64 {
+    let p = reference_params(&model.params);
+    let axles = [
+        (
+            p.ksf * p.tf * p.tf / 2.0,
+            p.kt * p.tf * p.tf / 2.0,
+            p.ms * p.b / p.wheelbase(),
+            p.hrcf,
+        ),
+        (
+            p.ksr * p.tr * p.tr / 2.0,
+            p.kt * p.tr * p.tr / 2.0,
+            p.ms * p.a / p.wheelbase(),
+            p.hrcr,
+        ),
+    ];
+    let mut stiffness = -p.ms * p.g * p.roll_arm() * p.roll_gravity;
+    let mut moment = p.ms * p.roll_arm() * ay;
+    for (spring, tire, sprung_mass, roll_centre) in axles {
+        stiffness += spring * tire / (spring + tire);
+        moment += spring * sprung_mass * ay * roll_centre * p.link_forces / (spring + tire);
+    }
+    moment / stiffness
+}
+
+/// §6.5's roll gradient (2.44 °/g) takes the tires as rigid; the published model's
+/// linear tire springs roll the axles too, which raises the gradient to 3.14 °/g. The
+/// steady roll matches that series-spring prediction, and the total lateral load
+/// transfer moment is `m_s a_y h_s + m_s g h_φ φ` (the handling body carries the
+/// unsprung masses at the CG, so they add no transfer of their own).
+#[test]
+fn steady_roll_and_load_transfer_follow_the_springs_in_series() {
+    let model = Hmmwv::default();
+    let (x, y) = steady_state(&model, 50.0 / 3.6, 36f64.to_radians(), 8.0);
+    let ay = y[Hmmwv::OUT_LATERAL_ACCEL];
+    let phi = x[Hmmwv::IDX_PHI];
+    let expected = roll_with_tire_compliance(&model, ay);
+    assert!(
+        (phi / expected - 1.0).abs() < 0.01,
+        "roll {phi} vs {expected}"
+    );
+    let gradient = phi.to_degrees() / (ay / model.params.g);
+    assert!(
+        (3.12..3.16).contains(&gradient),
+        "roll gradient {gradient} °/g"
+    );
+
+    let p = reference_params(&model.params);
+    let transfer = (y[Hmmwv::OUT_TIRE_LOAD_FR] - y[Hmmwv::OUT_TIRE_LOAD_FL]) * p.tf / 2.0
+        + (y[Hmmwv::OUT_TIRE_LOAD_RR] - y[Hmmwv::OUT_TIRE_LOAD_RL]) * p.tr / 2.0;
+    let expected_transfer = p.ms * ay * p.hs + p.ms * p.g * p.roll_arm() * phi;
+    assert!(
+        (transfer / expected_transfer - 1.0).abs() < 0.01,
+        "load transfer moment {transfer} vs {expected_transfer}"
     );
 }
 

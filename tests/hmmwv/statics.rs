@@ -4,7 +4,9 @@
 use vehicle::integrate::{simulate, Rk4, Span};
 use vehicle::Model;
 
-use crate::support::{free_rolling, outputs, state_index, Hmmwv, Input, State, NU, NX, NY};
+use crate::support::{
+    free_rolling, outputs, run_at_held_speed, state_index, Hmmwv, Input, State, NU, NX, NY,
+};
 
 /// Index of the first tire-load output (fl, fr, rl, rr follow).
 const TIRE_LOAD_FL: usize = Hmmwv::OUT_TIRE_LOAD_FL;
@@ -87,4 +89,28 @@ fn roll_pitch_and_speed_do_not_drift_at_constant_speed_over_60_s() {
     assert_eq!(end[Hmmwv::IDX_VX], x0[Hmmwv::IDX_VX]);
     assert_eq!(end[Hmmwv::IDX_VY], 0.0);
     assert_eq!(end[Hmmwv::IDX_R], 0.0);
+}
+
+/// With rolling resistance on (0.015), the speed hold keeps the speed, and at steady
+/// running the pitch returns to zero (`Σ F_x = 0` ⇒ `a_x = 0`).
+#[test]
+fn speed_hold_keeps_speed_against_rolling_resistance() {
+    let mut model = Hmmwv::default();
+    model.params.frr = 0.015;
+    let end = run_at_held_speed(&model, 25.0, |_| 0.0, 20.0, 1.0, |_, _, _| {});
+    assert!(
+        (end[Hmmwv::IDX_VX] - 25.0).abs() < 1e-3,
+        "speed {}",
+        end[Hmmwv::IDX_VX]
+    );
+    assert!(
+        end[Hmmwv::IDX_THETA].abs() < 1e-5,
+        "pitch {}",
+        end[Hmmwv::IDX_THETA]
+    );
+    assert!(
+        end[Hmmwv::IDX_PHI].abs() < 1e-12,
+        "roll {}",
+        end[Hmmwv::IDX_PHI]
+    );
 }
