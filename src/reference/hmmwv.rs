@@ -33,7 +33,7 @@ pub const STATE_NAMES: [&str; NX] = [
     "zu_fl",
     "zu_fr",
     "zu_rl",
-    "zu_rr", // ride positions
+    "zu_rr",
     "zs_dot",
     "theta_dot",
     "phi_dot",
@@ -46,7 +46,7 @@ pub const STATE_NAMES: [&str; NX] = [
     "psi",
     "vx",
     "vy",
-    "r", // planar
+    "r",
     "spin_fl",
     "spin_fr",
     "spin_rl",
@@ -318,13 +318,14 @@ pub fn calspan<T: Scalar>(p: &HmmwvParams, slip: &TireSlip<T>, fz: T) -> TireFor
     }
 }
 
-/// The named pieces of a state vector in [`STATE_NAMES`] order.
+/// The per-corner pieces of a state vector (fl, fr, rl, rr).
 struct Corners<T> {
     zu: [T; 4],
     zu_dot: [T; 4],
     omega: [T; 4],
 }
 
+/// The per-corner states of `x`: wheel heights, their rates and wheel speeds.
 fn corners<T: Scalar>(x: &[T; NX]) -> Corners<T> {
     let four = |offset: usize| [x[offset], x[offset + 1], x[offset + 2], x[offset + 3]];
     Corners {

@@ -16,22 +16,31 @@ use crate::support::{
 /// Random states per test.
 const SAMPLES: usize = 20;
 
-/// Column `column` of `∂f/∂x` (`of_input = false`) or `∂f/∂u`, in model order, by dual
-/// numbers through the reference.
-fn dual_column(model: &Hmmwv, x: &State, u: &Input, column: usize, of_input: bool) -> State {
+/// The variable a Jacobian column is the derivative by.
+#[derive(Clone, Copy)]
+enum By {
+    /// State `k` in model order.
+    State(usize),
+    /// Input `k` in model order.
+    Input(usize),
+}
+
+/// The column of `∂f/∂x` or `∂f/∂u` for `by`, in model order, by dual numbers through
+/// the reference.
+fn dual_column(model: &Hmmwv, x: &State, u: &Input, by: By) -> State {
     let p = reference_params(&model.params);
     let (states, inputs) = (state_map(), input_map());
-    let seeded = |index: usize, value: f64, is_input: bool| {
-        if is_input == of_input && index == column {
+    let seeded = |value: f64, seed: bool| {
+        if seed {
             Dual::variable(value)
         } else {
             Dual::constant(value)
         }
     };
     let dual_x: [Dual; reference::NX] =
-        std::array::from_fn(|k| seeded(states[k], x[states[k]], false));
+        std::array::from_fn(|k| seeded(x[states[k]], matches!(by, By::State(m) if m == states[k])));
     let dual_u: [Dual; reference::NU] =
-        std::array::from_fn(|k| seeded(inputs[k], u[inputs[k]], true));
+        std::array::from_fn(|k| seeded(u[inputs[k]], matches!(by, By::Input(m) if m == inputs[k])));
     let dx = reference::rhs(&p, &dual_x, &dual_u);
     let mut result = State::zeros();
     for (k, &m) in states.iter().enumerate() {
@@ -40,20 +49,16 @@ fn dual_column(model: &Hmmwv, x: &State, u: &Input, column: usize, of_input: boo
     result
 }
 
-/// Central difference of `rhs` in state (`of_input = false`) or input `column`.
-fn finite_difference(model: &Hmmwv, x: &State, u: &Input, column: usize, of_input: bool) -> State {
+/// Central difference of `rhs` by `by`, with a step relative to the variable's size.
+fn finite_difference(model: &Hmmwv, x: &State, u: &Input, by: By) -> State {
     let (mut xp, mut xm, mut up, mut um) = (*x, *x, *u, *u);
-    let h = if of_input {
-        let h = 1e-6 * u[column].abs().max(1e-3);
-        up[column] += h;
-        um[column] -= h;
-        h
-    } else {
-        let h = 1e-6 * x[column].abs().max(1e-3);
-        xp[column] += h;
-        xm[column] -= h;
-        h
+    let (plus, minus, value) = match by {
+        By::State(k) => (&mut xp[k], &mut xm[k], x[k]),
+        By::Input(k) => (&mut up[k], &mut um[k], u[k]),
     };
+    let h = 1e-6 * value.abs().max(1e-3);
+    *plus += h;
+    *minus -= h;
     (model.rhs(0.0, &xp, &up) - model.rhs(0.0, &xm, &um)) / (2.0 * h)
 }
 
@@ -86,7 +91,7 @@ fn jacobian_x_matches_dual_numbers_through_the_reference() {
     for_random_points(31, |model, x, u| {
         let jac = <Hmmwv as Model<NX, NU, NY>>::jacobian_x(model, 0.0, x, u);
         for column in 0..NX {
-            let dual = dual_column(model, x, u, column, false);
+            let dual = dual_column(model, x, u, By::State(column));
             assert!(
                 (0..NX).all(|row| close(jac[(row, column)], dual[row], 1e-9)),
                 "∂f/∂{}: exact {} vs dual {}",
@@ -103,7 +108,7 @@ fn jacobian_u_matches_dual_numbers_through_the_reference() {
     for_random_points(32, |model, x, u| {
         let jac = <Hmmwv as Model<NX, NU, NY>>::jacobian_u(model, 0.0, x, u);
         for column in 0..NU {
-            let dual = dual_column(model, x, u, column, true);
+            let dual = dual_column(model, x, u, By::Input(column));
             assert!(
                 (0..NX).all(|row| close(jac[(row, column)], dual[row], 1e-9)),
                 "∂f/∂u{column}: exact {} vs dual {}",
@@ -121,12 +126,12 @@ fn jacobians_match_central_differences_of_rhs() {
         let jac_u = <Hmmwv as Model<NX, NU, NY>>::jacobian_u(model, 0.0, x, u);
         for column in 0..NX {
             let exact: State = jac_x.column(column).into();
-            let fd = finite_difference(model, x, u, column, false);
+            let fd = finite_difference(model, x, u, By::State(column));
             assert_column(&exact, &fd, 1e-5, &format!("∂f/∂{}", state_names()[column]));
         }
         for column in 0..NU {
             let exact: State = jac_u.column(column).into();
-            let fd = finite_difference(model, x, u, column, true);
+            let fd = finite_difference(model, x, u, By::Input(column));
             assert_column(&exact, &fd, 1e-5, &format!("∂f/∂u{column}"));
         }
     });

@@ -13,8 +13,8 @@ use vehicle::Model;
 
 use crate::support::{free_rolling, state_index, Hmmwv, Input, NU, NX, NY};
 
-/// `K̃` rows/columns `rows` (ride acceleration of the state named `<name>_dot` per
-/// position `<name>`).
+/// The block of `K̃` for the ride positions `names`: row `<name>_dot`'s acceleration,
+/// negated, per position column.
 fn stiffness_over_mass(model: &Hmmwv, names: &[&str]) -> Vec<Vec<f64>> {
     let x = free_rolling(model, 20.0);
     let jac: SMatrix<f64, NX, NX> =
