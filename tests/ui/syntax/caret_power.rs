@@ -1,0 +1,14 @@
+//! `^` is XOR in Rust, not a power.
+
+vehicle::model! {
+    pub M {
+        param m: kg = 1.0;
+        param k: N/m = 1.0;
+        coord z: m;
+        body b in ground { mass: m, at: [0, 0, z] }
+        spring s { k: k, stretch: z }
+        output y = z ^ 2;
+    }
+}
+
+fn main() {}
