@@ -21,11 +21,32 @@ impl Derived {
     /// Resolves and derives `model`; panics with the diagnostics if it fails.
     pub fn new(model: &Model, method: Method) -> Derived {
         let derivation = model_dsl::derive(model, method).unwrap_or_else(|d| panic!("{d:?}"));
+        Derived::from_derivation(derivation)
+    }
+
+    /// The parts of a finished derivation (e.g. of a model found in Rust source).
+    pub fn from_derivation(derivation: model_dsl::Derivation) -> Derived {
         Derived {
             system: derivation.system,
             equations: derivation.equations,
             state_space: derivation.state_space,
         }
+    }
+
+    /// Names of the states, in state-vector order.
+    pub fn state_names(&self) -> Vec<String> {
+        self.names(&self.state_space.states)
+    }
+
+    /// Names of the inputs, in input-vector order.
+    pub fn input_names(&self) -> Vec<String> {
+        self.names(&self.state_space.inputs)
+    }
+
+    fn names(&self, syms: &[SymId]) -> Vec<String> {
+        syms.iter()
+            .map(|&s| self.system.graph.symbol_info(s).name.clone())
+            .collect()
     }
 
     /// Index of a state by symbol name (`zs`, `zs_dot`).
@@ -99,6 +120,11 @@ impl Derived {
             .iter()
             .map(|row| self.eval(row, x, inputs))
             .collect()
+    }
+
+    /// The outputs at a state.
+    pub fn outputs(&self, x: &[f64], inputs: &[f64]) -> Vec<f64> {
+        self.eval(&self.state_space.outputs, x, inputs)
     }
 
     /// A random state with every component in `[-scale, scale]`.

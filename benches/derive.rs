@@ -1,0 +1,57 @@
+//! What `model!` costs at compile time for the largest model, the 28-state HMMWV
+//! published form: (a) parsing its source and deriving it (resolution, Kane's method,
+//! small-angle truncation, state space), (b) the same plus generating the tokens of its
+//! items (`model_items`: CSE schedules of `rhs`, Jacobians and outputs, and the code).
+//! The operation counts of the generated functions after CSE are printed once.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use model_dsl::generate::{figures, model_items, Runtime, Surface};
+use model_dsl::{Derivation, Method};
+use quote::quote;
+
+const SOURCE: &str = include_str!("../vehicle/src/hmmwv/published.rs");
+const NAME: &str = "Hmmwv14Published";
+
+/// Parses the model out of its source file and derives it.
+fn parse_and_derive() -> Derivation {
+    let parsed = model_syntax::find_model(black_box(SOURCE), NAME).expect("the model parses");
+    model_dsl::derive(&parsed.model, Method::Kane).expect("the model derives")
+}
+
+/// Parses, derives and generates the model's items, as the macro does.
+fn expand() -> proc_macro2::TokenStream {
+    let derivation = parse_and_derive();
+    let surface = Surface {
+        ident: quote::format_ident!("{}", NAME),
+        vis: quote!(pub),
+        attrs: quote!(),
+    };
+    let runtime = Runtime {
+        path: quote!(::vehicle),
+    };
+    model_items(&derivation, &surface, &runtime)
+}
+
+fn derive(c: &mut Criterion) {
+    let counts = figures(&parse_and_derive());
+    eprintln!("{NAME} after CSE:");
+    eprintln!("  rhs:        {}", counts.rhs);
+    eprintln!("  jacobian_x: {}", counts.jacobian_x);
+    eprintln!("  jacobian_u: {}", counts.jacobian_u);
+    eprintln!("  outputs:    {}", counts.outputs);
+    c.bench_function("hmmwv parse + derive", |b| b.iter(parse_and_derive));
+    c.bench_function("hmmwv parse + derive + generate", |b| b.iter(expand));
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(5));
+    targets = derive
+}
+criterion_main!(benches);

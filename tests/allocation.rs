@@ -1,0 +1,100 @@
+//! Generated models never allocate: a counting global allocator (a wrapper around
+//! `System`) sees no allocation while `rhs`, the Jacobians and the outputs of the
+//! quarter car and of the 28-state HMMWV model run. In its own test binary because the
+//! global allocator is the whole binary's.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::hint::black_box;
+use std::cell::Cell;
+
+use vehicle::hmmwv::Hmmwv14Published;
+use vehicle::nalgebra::SVector;
+use vehicle::Model;
+
+/// `System`, counting the allocations (and reallocations) of each thread.
+struct Counting;
+
+thread_local! {
+    /// Allocations made by this thread: other threads (the test harness's) do not count.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    ALLOCATIONS.with(|n| n.set(n.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+// SAFETY: every call is forwarded unchanged to `System`.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        unsafe { System.alloc_zeroed(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+vehicle::model! {
+    /// Two-mass quarter car.
+    pub QuarterCar {
+        param ms: kg = 400.0;
+        param mu: kg = 40.0;
+        param ks: N/m = 2.0e4;
+        param cs: N*s/m = 1.5e3;
+        param kt: N/m = 2.0e5;
+        input zr: m;
+        coord zs: m;
+        coord zu: m;
+        body sprung in ground { mass: ms, at: [0, 0, zs] }
+        body wheel in ground { mass: mu, at: [0, 0, zu] }
+        spring suspension { k: ks, stretch: zs - zu }
+        damper suspension_damper { c: cs, stretch: zs - zu }
+        spring tire { k: kt, stretch: zu - zr }
+        output body_accel = der(zs_dot);
+    }
+}
+
+/// Allocations made by the four functions of `model` at a fixed state.
+fn allocations_of<M, const NX: usize, const NU: usize, const NY: usize>(model: &M) -> usize
+where
+    M: Model<NX, NU, NY>,
+{
+    let x = SVector::<f64, NX>::from_fn(|i, _| 0.01 * (i as f64 + 1.0));
+    let u = SVector::<f64, NU>::from_fn(|i, _| 0.1 * (i as f64 + 1.0));
+    let before = allocations();
+    black_box(model.rhs(0.0, black_box(&x), black_box(&u)));
+    black_box(model.jacobian_x(0.0, black_box(&x), black_box(&u)));
+    black_box(model.jacobian_u(0.0, black_box(&x), black_box(&u)));
+    black_box(model.outputs(0.0, black_box(&x), black_box(&u)));
+    allocations() - before
+}
+
+#[test]
+fn generated_models_do_not_allocate() {
+    let quarter_car = QuarterCar::default();
+    let hmmwv = Hmmwv14Published::default();
+    // The counter must see allocations at all.
+    let before = allocations();
+    black_box(vec![1u8; 16]);
+    assert!(allocations() > before);
+    assert_eq!(allocations_of(&quarter_car), 0, "quarter car");
+    assert_eq!(allocations_of(&hmmwv), 0, "HMMWV");
+}
