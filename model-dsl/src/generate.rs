@@ -239,7 +239,7 @@ impl<'a> Generator<'a> {
         let vis = &self.surface.vis;
         let name = self.params_ident();
         let model = &self.surface.ident;
-        let doc = format!("Parameters of [`{model}`], one field per `param` of the model; `Default` gives the declared values.");
+        let doc = format!(" Parameters of [`{model}`], one field per `param` of the model; `Default` gives the declared values.");
         let fields = self.d.system.params.iter().map(|p| {
             let field = Ident::new(&p.scalar.name, Span::call_site());
             let doc = field_doc(&p.scalar.doc, &p.scalar.unit, p.default);
@@ -257,7 +257,7 @@ impl<'a> Generator<'a> {
             .iter()
             .map(|p| p.scalar.name.clone())
             .collect();
-        let n_params = names.len();
+        let n_params = Literal::usize_unsuffixed(names.len());
         let getters = names.iter().map(|n| {
             let field = Ident::new(n, Span::call_site());
             quote! { #n => Some(self.#field) }
@@ -343,8 +343,8 @@ impl<'a> Generator<'a> {
         let state_consts = constant_names("IDX", &states);
         let state_docs = states
             .iter()
-            .map(|s| format!("Index of state `{s}` in the state vector."));
-        let state_index = 0..states.len();
+            .map(|s| format!(" Index of state `{s}` in the state vector."));
+        let state_index = (0..states.len()).map(Literal::usize_unsuffixed);
         let inputs: Vec<String> = self
             .d
             .system
@@ -355,8 +355,8 @@ impl<'a> Generator<'a> {
         let input_consts = constant_names("IN", &inputs);
         let input_docs = inputs
             .iter()
-            .map(|s| format!("Index of input `{s}` in the input vector."));
-        let input_index = 0..inputs.len();
+            .map(|s| format!(" Index of input `{s}` in the input vector."));
+        let input_index = (0..inputs.len()).map(Literal::usize_unsuffixed);
         let outputs: Vec<String> = self
             .d
             .system
@@ -367,9 +367,9 @@ impl<'a> Generator<'a> {
         let output_consts = constant_names("OUT", &outputs);
         let output_docs = outputs
             .iter()
-            .map(|s| format!("Index of output `{s}` in the output vector."));
-        let output_index = 0..outputs.len();
-        let (nx, nu, ny) = (self.n_states, self.n_inputs, self.n_outputs);
+            .map(|s| format!(" Index of output `{s}` in the output vector."));
+        let output_index = (0..outputs.len()).map(Literal::usize_unsuffixed);
+        let (nx, nu, ny) = self.sizes();
         let (markdown, latex) = self.equation_texts();
         let figures = format!(
             "rhs: {}\njacobian_x: {}\njacobian_u: {}\noutputs: {}",
@@ -456,7 +456,7 @@ impl<'a> Generator<'a> {
         let rt = &self.runtime.path;
         let name = &self.surface.ident;
         let params = self.params_ident();
-        let (nx, nu, ny) = (self.n_states, self.n_inputs, self.n_outputs);
+        let (nx, nu, ny) = self.sizes();
         let model_name = name.to_string();
         let state_names = string_array(&state_names(self.d));
         let state_units = string_array(&state_units(self.d));
@@ -491,7 +491,7 @@ impl<'a> Generator<'a> {
             .schedules
             .jacobian_x_entries
             .iter()
-            .map(|(i, j)| quote! { (#i, #j) });
+            .map(|&(i, j)| matrix_index(i, j));
         let vector = quote! { #rt::nalgebra::SVector };
         let matrix = quote! { #rt::nalgebra::SMatrix };
         let rhs = self.function_body(&self.schedules.rhs, |i| {
@@ -500,11 +500,13 @@ impl<'a> Generator<'a> {
         });
         let jacobian_x = self.function_body(&self.schedules.jacobian_x, |k| {
             let (i, j) = self.schedules.jacobian_x_entries[k];
-            quote! { res[(#i, #j)] }
+            let index = matrix_index(i, j);
+            quote! { res[#index] }
         });
         let jacobian_u = self.function_body(&self.schedules.jacobian_u, |k| {
             let (i, j) = self.schedules.jacobian_u_entries[k];
-            quote! { res[(#i, #j)] }
+            let index = matrix_index(i, j);
+            quote! { res[#index] }
         });
         let outputs = self.function_body(&self.schedules.outputs, |i| {
             let i = Literal::usize_unsuffixed(i);
@@ -512,7 +514,7 @@ impl<'a> Generator<'a> {
         });
         let doc = |what: &str, s: &Schedule| {
             format!(
-                "{what} of [`{model_name}`]: {} temporaries, {}.",
+                " {what} of [`{model_name}`]: {} temporaries, {}.",
                 s.temporaries().len(),
                 s.op_count()
             )
@@ -578,6 +580,15 @@ impl<'a> Generator<'a> {
         }
     }
 
+    /// The state, input and output counts as unsuffixed literals.
+    fn sizes(&self) -> (Literal, Literal, Literal) {
+        (
+            Literal::usize_unsuffixed(self.n_states),
+            Literal::usize_unsuffixed(self.n_inputs),
+            Literal::usize_unsuffixed(self.n_outputs),
+        )
+    }
+
     /// `t`, `x`, `u` or `_t`, `_x`, `_u` depending on what a schedule reads.
     fn argument_names(&self, schedule: &Schedule) -> (Ident, Ident, Ident) {
         let used = self.used_symbols(schedule);
@@ -626,8 +637,10 @@ impl<'a> Generator<'a> {
         for sym in self.used_symbols(schedule) {
             let local = &self.locals[&sym];
             let read = if let Some(i) = ss.states.iter().position(|&s| s == sym) {
+                let i = Literal::usize_unsuffixed(i);
                 quote! { x[#i] }
             } else if let Some(i) = ss.inputs.iter().position(|&s| s == sym) {
+                let i = Literal::usize_unsuffixed(i);
                 quote! { u[#i] }
             } else if self.d.system.params.iter().any(|p| p.scalar.sym == sym) {
                 let field = Ident::new(
@@ -675,8 +688,14 @@ fn identifier(name: &str) -> String {
     res
 }
 
+/// `(i, j)` with unsuffixed literals.
+fn matrix_index(i: usize, j: usize) -> TokenStream {
+    let (i, j) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
+    quote! { (#i, #j) }
+}
+
 fn field_doc(doc: &str, unit: &str, default: f64) -> String {
     let doc = doc.trim();
     let sep = if doc.is_empty() { "" } else { " " };
-    format!("{doc}{sep}[{unit}, default {default}]")
+    format!(" {doc}{sep}[{unit}, default {default}]")
 }
