@@ -8,7 +8,7 @@ use std::collections::HashMap;
 
 use crate::diag::{Diagnostic, SpanId};
 use crate::expr::{ExprId, SymId, SymKind};
-use crate::mechanics::{ElementLaw, Equations, LoadTarget, System};
+use crate::mechanics::{ElementData, ElementLaw, Equations, LoadTarget, System};
 use crate::units::{dimension, display, Dim};
 
 /// Every check that needs only the resolved model.
@@ -50,7 +50,7 @@ fn check_small_angles(sys: &System) -> Vec<Diagnostic> {
                 "`assume small` needs an angle, but `{}` has unit {}; declare it in rad or drop the assumption",
                 c.scalar.name, c.scalar.unit
             ))
-            .at(c.scalar.span)
+            .at(c.small_span.or(c.scalar.span))
         })
         .collect()
 }
@@ -88,7 +88,7 @@ fn check_damper_inputs(sys: &System) -> Vec<Diagnostic> {
                         "the stretch of `{}` depends on input `{name}`, whose rate is unknown; a damper needs the rate of its stretch",
                         e.name
                     ))
-                    .at(e.span),
+                    .at(e.stretch_span),
                 );
             }
         }
@@ -218,22 +218,22 @@ fn check_units(sys: &System) -> Vec<Diagnostic> {
         }
     }
     for e in &sys.elements {
-        units.element(e.name.as_str(), e.stretch, e.tension, e.law, e.span);
+        units.element(e);
     }
     for l in &sys.loads {
         let (kind, unit) = match l.target {
             LoadTarget::Point(_) => ("force", "N"),
             LoadTarget::Frame(_) => ("torque", "N*m"),
         };
-        for &x in &l.vector {
-            units.expect(x, unit, &format!("{kind} `{}`", l.name), l.span);
+        for (&x, &span) in l.vector.iter().zip(&l.vector_spans) {
+            units.expect(x, unit, &format!("{kind} `{}`", l.name), span);
         }
     }
     if let Some(g) = sys.gravity {
         units.expect(g, "m/s^2", "gravity", None);
     }
     for o in &sys.outputs {
-        units.dim(o.value, &format!("output `{}`", o.name), o.span);
+        units.dim(o.value, &format!("output `{}`", o.name), o.value_span);
     }
     for f in &sys.functions {
         units.expect(
@@ -287,15 +287,11 @@ impl Units<'_> {
 
     /// A spring or damper: the stretch must check, and coefficient × stretch (or its
     /// rate) must be a force or, for an angular stretch, a torque.
-    fn element(
-        &mut self,
-        name: &str,
-        stretch: ExprId,
-        tension: ExprId,
-        law: ElementLaw,
-        span: Option<SpanId>,
-    ) {
-        let Some(stretch_dim) = self.dim(stretch, &format!("the stretch of `{name}`"), span) else {
+    fn element(&mut self, e: &ElementData) {
+        let (name, stretch, tension, law) = (e.name.as_str(), e.stretch, e.tension, e.law);
+        let span = e.law_span;
+        let Some(stretch_dim) = self.dim(stretch, &format!("the stretch of `{name}`"), e.stretch_span)
+        else {
             return;
         };
         // a force along a length or a torque about an angle does work in N·m

@@ -155,7 +155,10 @@ impl ExprLowering<'_> {
         let lhs = self.expr(&binary.left)?;
         let rhs = self.expr(&binary.right)?;
         let kind = ExprKind::Binary(op, Box::new(lhs), Box::new(rhs));
-        Ok(self.node(kind, binary.span()))
+        // at the operator: stable proc macros cannot join spans, so a whole-expression
+        // span would be its first token, and a unit error "cannot add `f0` (N) and `z`
+        // (m)" would point at `f0` rather than at the `+`
+        Ok(self.node(kind, binary.op.span()))
     }
 
     /// `f(args)`; `pow(x, y)` is a power.
@@ -189,7 +192,8 @@ impl ExprLowering<'_> {
             ));
         }
         let method = call.method.to_string();
-        let span = call.span();
+        // at the method name, not the receiver (`z.sin()` is located at `sin`)
+        let span = call.method.span();
         let receiver = self.expr(&call.receiver)?;
         let mut args = self.exprs(call.args.iter())?;
         if let Some(&(_, builtin)) = UNARY_METHODS.iter().find(|(m, _)| *m == method) {

@@ -125,6 +125,7 @@ impl Lowering {
             doc,
             span: self.span(name.ident.span()),
             over: name.index.as_ref().map(ToString::to_string),
+            refs: Vec::new(),
         }
     }
 
@@ -136,15 +137,20 @@ impl Lowering {
             doc: String::new(),
             span,
             over: None,
+            refs: Vec::new(),
         }
     }
 
-    /// A reference to a frame or point: `wheel` or `wheel[corner]`, as the IR spells it.
-    fn reference(name: &IndexedName) -> String {
-        match &name.index {
+    /// A reference to a frame or point: `wheel` or `wheel[corner]`, as the IR spells it;
+    /// where it is written is recorded in the declaration of the item that names it.
+    fn reference(&mut self, decl: &mut Decl, name: &IndexedName) -> String {
+        let text = match &name.index {
             Some(index) => format!("{}[{index}]", name.ident),
             None => name.ident.to_string(),
-        }
+        };
+        let span = self.span(name.ident.span());
+        decl.refs.push((text.clone(), span));
+        text
     }
 
     /// The IR expression of `expr`; on error a located zero, the error kept for later.
@@ -236,7 +242,8 @@ impl Lowering {
     }
 
     fn frame(&mut self, def: FrameDef, doc: String) -> Frame {
-        let decl = self.decl(&def.name, doc);
+        let mut decl = self.decl(&def.name, doc);
+        let parent = self.reference(&mut decl, &def.parent);
         let motion = match &def.motion {
             FrameMotionDef::Relative { at, rotate } => FrameMotion::Relative {
                 origin: match at {
@@ -266,21 +273,24 @@ impl Lowering {
         };
         Frame {
             decl,
-            parent: Self::reference(&def.parent),
+            parent,
             motion,
         }
     }
 
     fn point(&mut self, def: PointDef, doc: String) -> Point {
+        let mut decl = self.decl(&def.name, doc);
+        let frame = self.reference(&mut decl, &def.frame);
         Point {
-            decl: self.decl(&def.name, doc),
-            frame: Self::reference(&def.frame),
+            decl,
+            frame,
             position: self.vec3(&def.at),
         }
     }
 
     fn body(&mut self, def: BodyDef, doc: String) -> Body {
-        let decl = self.decl(&def.name, doc);
+        let mut decl = self.decl(&def.name, doc);
+        let frame = self.reference(&mut decl, &def.frame);
         let at = match &def.at {
             Some(at) => self.vec3(at),
             None => self.zeros(def.name.ident.span()),
@@ -288,7 +298,7 @@ impl Lowering {
         let inertia = def.inertia.as_ref().map(|inertia| self.inertia(inertia));
         Body {
             decl,
-            frame: Self::reference(&def.frame),
+            frame,
             mass: self.expr(&def.mass),
             at,
             inertia,
@@ -327,17 +337,20 @@ impl Lowering {
     }
 
     fn load(&mut self, def: LoadDef, doc: String) -> Load {
-        Load {
-            decl: self.decl(&def.name, doc),
-            kind: match &def.target {
-                LoadTargetDef::Point(point) => LoadKind::Force {
-                    point: Self::reference(point),
-                },
-                LoadTargetDef::Frame(frame) => LoadKind::Torque {
-                    on: Self::reference(frame),
-                },
+        let mut decl = self.decl(&def.name, doc);
+        let kind = match &def.target {
+            LoadTargetDef::Point(point) => LoadKind::Force {
+                point: self.reference(&mut decl, point),
             },
-            frame: Self::reference(&def.frame),
+            LoadTargetDef::Frame(frame) => LoadKind::Torque {
+                on: self.reference(&mut decl, frame),
+            },
+        };
+        let frame = self.reference(&mut decl, &def.frame);
+        Load {
+            decl,
+            kind,
+            frame,
             vector: self.vec3(&def.vector),
         }
     }
@@ -363,6 +376,7 @@ impl Lowering {
                 doc,
                 span,
                 over: None,
+                refs: Vec::new(),
             },
             args: def
                 .args

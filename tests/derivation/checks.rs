@@ -150,7 +150,7 @@ fn unknown_frame() {
 fn wrong_arity_and_unknown_function() {
     let mut m = quarter_car();
     m.elements[0].stretch = e("atan2(zs) - zu");
-    single(&m, Severity::Error, "`atan2` takes 2 argument(s), found 1");
+    single(&m, Severity::Error, "`atan2` takes 2 arguments, found 1");
     let mut m = quarter_car();
     m.elements[0].stretch = e("squash(zs) - zu");
     single(&m, Severity::Error, "unknown function `squash`");

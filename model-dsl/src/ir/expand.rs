@@ -220,11 +220,17 @@ impl<'m> Expander<'m> {
             Some(member) => format!("{}_{member}", decl.name),
             None => decl.name.clone(),
         };
+        let refs = decl
+            .refs
+            .iter()
+            .map(|(r, span)| (self.reference(r, binding), *span))
+            .collect();
         Decl {
             name,
             doc: decl.doc.clone(),
             span: decl.span,
             over: None,
+            refs,
         }
     }
 

@@ -132,6 +132,9 @@ pub struct Decl {
     pub span: Option<SpanId>,
     /// The index set this declaration ranges over (`corner`), if any.
     pub over: Option<String>,
+    /// Where the frames and points the item names (`in chassis`, `at contact[corner]`)
+    /// are written, so that an unknown one is reported at its name.
+    pub refs: Vec<(String, Option<SpanId>)>,
 }
 
 impl Decl {
@@ -146,7 +149,17 @@ impl Decl {
             doc: String::new(),
             span: None,
             over,
+            refs: Vec::new(),
         }
+    }
+
+    /// Where the reference `name` is written in this item, else where the item is.
+    pub fn ref_span(&self, name: &str) -> Option<SpanId> {
+        self.refs
+            .iter()
+            .find(|(r, _)| r == name)
+            .and_then(|(_, span)| *span)
+            .or(self.span)
     }
 }
 

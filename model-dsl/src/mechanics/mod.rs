@@ -54,6 +54,8 @@ pub struct Coordinate {
     pub rate: ExprId,
     /// Declared small by `assume small(...)`.
     pub small: bool,
+    /// Where it was named in `assume small(...)`.
+    pub small_span: Option<SpanId>,
 }
 
 /// A generalized speed and the symbol of its time derivative.
@@ -125,6 +127,9 @@ pub struct ElementData {
     /// `stretch_rate`).
     pub uses_rate: bool,
     pub span: Option<SpanId>,
+    /// Where the stretch and the law (`k`, `c` or `force`) are written.
+    pub stretch_span: Option<SpanId>,
+    pub law_span: Option<SpanId>,
 }
 
 /// Where an applied load acts.
@@ -143,6 +148,8 @@ pub struct LoadData {
     pub frame: FrameId,
     pub vector: Vec3,
     pub span: Option<SpanId>,
+    /// Where each component is written.
+    pub vector_spans: [Option<SpanId>; 3],
 }
 
 /// A named output expression (may contain speed-rate symbols).
@@ -152,6 +159,8 @@ pub struct OutputData {
     pub value: ExprId,
     pub doc: String,
     pub span: Option<SpanId>,
+    /// Where the value is written.
+    pub value_span: Option<SpanId>,
 }
 
 /// A `fn` of the model with its body built once over symbols standing for its

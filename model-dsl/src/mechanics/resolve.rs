@@ -244,6 +244,7 @@ impl<'m> Resolver<'m> {
                 scalar,
                 rate: placeholder,
                 small: false,
+                small_span: None,
             });
             if c.rate == CoordRate::OwnSpeed {
                 let speed = Decl {
@@ -272,6 +273,7 @@ impl<'m> Resolver<'m> {
                         scalar,
                         rate: placeholder,
                         small: false,
+                        small_span: None,
                     });
                 }
                 for (decl, unit) in [(vx, "m/s"), (vy, "m/s"), (yaw_rate, "rad/s")] {
@@ -346,7 +348,10 @@ impl<'m> Resolver<'m> {
         self.context = None;
         for (name, span) in &self.model.small {
             match self.coords.iter_mut().find(|c| &c.scalar.name == name) {
-                Some(c) => c.small = true,
+                Some(c) => {
+                    c.small = true;
+                    c.small_span = *span;
+                }
                 None => self.errors.push(
                     Diagnostic::error(format!(
                         "`{name}` is not a coordinate; `assume small(...)` takes angle coordinates"
@@ -399,7 +404,7 @@ impl<'m> Resolver<'m> {
         let mut planar_speed = self.speeds.len() - 3 * self.planar_count();
         for f in &self.model.frames {
             self.context = f.decl.span;
-            let parent = self.frame_ref(&f.parent, f.decl.span);
+            let parent = self.frame_ref(&f.parent, f.decl.ref_span(&f.parent));
             let data = match &f.motion {
                 FrameMotion::Relative { origin, rotations } => {
                     let origin = self.lower3(origin);
@@ -521,7 +526,7 @@ impl<'m> Resolver<'m> {
             };
         }
         let outer = std::mem::replace(&mut self.context, p.decl.span);
-        let frame = self.frame_ref(&p.frame, p.decl.span);
+        let frame = self.frame_ref(&p.frame, p.decl.ref_span(&p.frame));
         let position = self.lower3(&p.position);
         self.resolving_points.remove(&index);
         let data = PointData {
@@ -547,7 +552,7 @@ impl<'m> Resolver<'m> {
                 );
             }
             self.context = b.decl.span;
-            let frame = self.frame_ref(&b.frame, b.decl.span);
+            let frame = self.frame_ref(&b.frame, b.decl.ref_span(&b.frame));
             let mass = self.lower(&b.mass);
             let at = self.lower3(&b.at);
             let inertia = match &b.inertia {
@@ -616,6 +621,11 @@ impl<'m> Resolver<'m> {
                 law,
                 uses_rate,
                 span: e.decl.span,
+                stretch_span: e.stretch.span.or(e.decl.span),
+                law_span: match &e.law {
+                    Law::Stiffness(x) | Law::Damping(x) | Law::Force(x) => x.span,
+                }
+                .or(e.decl.span),
             });
         }
         res
@@ -635,14 +645,14 @@ impl<'m> Resolver<'m> {
                                 "unknown point `{point}` in load `{}`",
                                 l.decl.name
                             ))
-                            .at(l.decl.span),
+                            .at(l.decl.ref_span(point)),
                         );
                         LoadTarget::Frame(FrameId::GROUND)
                     }
                 },
-                LoadKind::Torque { on } => LoadTarget::Frame(self.frame_ref(on, l.decl.span)),
+                LoadKind::Torque { on } => LoadTarget::Frame(self.frame_ref(on, l.decl.ref_span(on))),
             };
-            let frame = self.frame_ref(&l.frame, l.decl.span);
+            let frame = self.frame_ref(&l.frame, l.decl.ref_span(&l.frame));
             let vector = self.lower3(&l.vector);
             res.push(LoadData {
                 name: l.decl.name.clone(),
@@ -650,6 +660,7 @@ impl<'m> Resolver<'m> {
                 frame,
                 vector,
                 span: l.decl.span,
+                vector_spans: [0, 1, 2].map(|i| l.vector[i].span.or(l.decl.span)),
             });
         }
         res
@@ -676,6 +687,7 @@ impl<'m> Resolver<'m> {
                 value,
                 doc: o.decl.doc.clone(),
                 span: o.decl.span,
+                value_span: o.value.span.or(o.decl.span),
             });
         }
         res
@@ -810,6 +822,22 @@ impl<'m> Resolver<'m> {
         }
     }
 
+    /// The builtin or model `fn` closest to the unknown function `name`.
+    fn closest_function(&self, name: &str) -> Option<String> {
+        let mut candidates: Vec<&str> = BUILTINS
+            .iter()
+            .copied()
+            .chain(self.functions.keys().copied())
+            .collect();
+        candidates.sort();
+        candidates
+            .into_iter()
+            .map(|c| (edit_distance(name, c), c))
+            .filter(|&(d, c)| d <= 2 && d < c.len())
+            .min()
+            .map(|(_, c)| c.to_owned())
+    }
+
     fn closest_name(&self, name: &str) -> Option<&str> {
         let mut candidates: Vec<&str> = self.globals.keys().map(String::as_str).collect();
         candidates.sort();
@@ -856,7 +884,7 @@ impl<'m> Resolver<'m> {
             if !arity.contains(&args.len()) {
                 self.error(
                     format!(
-                        "`{f}` takes {} argument(s), found {}",
+                        "`{f}` takes {}, found {}",
                         describe_arity(arity),
                         args.len()
                     ),
@@ -876,14 +904,18 @@ impl<'m> Resolver<'m> {
             };
         }
         let Some(function) = self.functions.get(f).copied() else {
-            self.error(format!("unknown function `{f}`"), span);
+            let hint = match self.closest_function(f) {
+                Some(c) => format!("did you mean `{c}`?"),
+                None => "call a builtin or a `fn` of the model".to_owned(),
+            };
+            self.error(format!("unknown function `{f}`; {hint}"), span);
             return self.graph.int(0);
         };
         if function.args.len() != args.len() {
             self.error(
                 format!(
-                    "`{f}` takes {} argument(s), found {}",
-                    function.args.len(),
+                    "`{f}` takes {}, found {}",
+                    describe_arity(function.args.len()..=function.args.len()),
                     args.len()
                 ),
                 span,
@@ -1053,6 +1085,12 @@ fn axis_of(f: &str) -> usize {
 }
 
 /// Builtin functions and how many arguments they take.
+/// The functions [`builtin_arity`] knows.
+const BUILTINS: [&str; 20] = [
+    "sin", "cos", "tan", "atan", "exp", "ln", "abs", "tanh", "sign", "sqrt", "der", "atan2",
+    "min", "max", "pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z",
+];
+
 fn builtin_arity(f: &str) -> Option<std::ops::RangeInclusive<usize>> {
     match f {
         "sin" | "cos" | "tan" | "atan" | "exp" | "ln" | "abs" | "tanh" | "sign" | "sqrt"
@@ -1064,12 +1102,15 @@ fn builtin_arity(f: &str) -> Option<std::ops::RangeInclusive<usize>> {
     }
 }
 
+/// `1 argument`, `2 arguments`, `1 or 2 arguments`.
 fn describe_arity(r: std::ops::RangeInclusive<usize>) -> String {
-    if r.start() == r.end() {
+    let count = if r.start() == r.end() {
         r.start().to_string()
     } else {
         format!("{} or {}", r.start(), r.end())
-    }
+    };
+    let noun = if count == "1" { "argument" } else { "arguments" };
+    format!("{count} {noun}")
 }
 
 /// The value of a constant expression (`-2.5e3`, `1/3`), if it is one.

@@ -501,7 +501,7 @@ fn resolution_errors_point_at_their_tokens() {
         ("unknown name `zss`; did you mean `zs`?", "zss"),
         (
             "unknown frame `chassis`; frames must be declared before they are used",
-            "b in",
+            "chassis",
         ),
     ];
     assert_eq!(errors.len(), expected.len(), "{errors:?}");

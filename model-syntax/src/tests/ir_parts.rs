@@ -133,12 +133,13 @@ fn each_node(expr: &mut Expr, visit: &mut impl FnMut(&mut Expr)) {
     }
 }
 
-/// The model without locations and doc comments.
+/// The model without locations (reference locations included) and doc comments.
 pub(super) fn without_spans_and_docs(mut model: Model) -> Model {
     model.doc.clear();
     let parts = Parts::of(&mut model);
     for decl in parts.decls {
         decl.span = None;
+        decl.refs.clear();
         decl.doc.clear();
     }
     for expr in parts.exprs {
