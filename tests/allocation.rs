@@ -4,8 +4,8 @@
 //! global allocator is the whole binary's.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::hint::black_box;
 use std::cell::Cell;
+use std::hint::black_box;
 
 use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::nalgebra::SVector;

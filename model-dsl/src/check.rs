@@ -290,7 +290,8 @@ impl Units<'_> {
     fn element(&mut self, e: &ElementData) {
         let (name, stretch, tension, law) = (e.name.as_str(), e.stretch, e.tension, e.law);
         let span = e.law_span;
-        let Some(stretch_dim) = self.dim(stretch, &format!("the stretch of `{name}`"), e.stretch_span)
+        let Some(stretch_dim) =
+            self.dim(stretch, &format!("the stretch of `{name}`"), e.stretch_span)
         else {
             return;
         };

@@ -20,8 +20,8 @@ const TOLERANCE: f64 = 1e-12;
 /// The run-time derivation of the `model!` declaring `name` in `source`.
 fn runtime_derivation(source: &str, name: &str) -> Derived {
     let parsed = model_syntax::find_model(source, name).unwrap_or_else(|e| panic!("{name}: {e}"));
-    let derivation = model_dsl::derive(&parsed.model, Method::Kane)
-        .unwrap_or_else(|d| panic!("{name}: {d:?}"));
+    let derivation =
+        model_dsl::derive(&parsed.model, Method::Kane).unwrap_or_else(|d| panic!("{name}: {d:?}"));
     Derived::from_derivation(derivation)
 }
 
@@ -29,7 +29,10 @@ fn runtime_derivation(source: &str, name: &str) -> Derived {
 fn assert_all_close(what: &str, generated: &[f64], runtime: &[f64]) {
     assert_eq!(generated.len(), runtime.len(), "{what}: lengths");
     for (k, (&a, &b)) in generated.iter().zip(runtime).enumerate() {
-        assert!(close(a, b, TOLERANCE), "{what}[{k}]: generated {a}, run time {b}");
+        assert!(
+            close(a, b, TOLERANCE),
+            "{what}[{k}]: generated {a}, run time {b}"
+        );
     }
 }
 

@@ -650,7 +650,9 @@ impl<'m> Resolver<'m> {
                         LoadTarget::Frame(FrameId::GROUND)
                     }
                 },
-                LoadKind::Torque { on } => LoadTarget::Frame(self.frame_ref(on, l.decl.ref_span(on))),
+                LoadKind::Torque { on } => {
+                    LoadTarget::Frame(self.frame_ref(on, l.decl.ref_span(on)))
+                }
             };
             let frame = self.frame_ref(&l.frame, l.decl.ref_span(&l.frame));
             let vector = self.lower3(&l.vector);
@@ -1084,13 +1086,13 @@ fn axis_of(f: &str) -> usize {
     }
 }
 
-/// Builtin functions and how many arguments they take.
 /// The functions [`builtin_arity`] knows.
 const BUILTINS: [&str; 20] = [
-    "sin", "cos", "tan", "atan", "exp", "ln", "abs", "tanh", "sign", "sqrt", "der", "atan2",
-    "min", "max", "pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z",
+    "sin", "cos", "tan", "atan", "exp", "ln", "abs", "tanh", "sign", "sqrt", "der", "atan2", "min",
+    "max", "pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z",
 ];
 
+/// Builtin functions and how many arguments they take.
 fn builtin_arity(f: &str) -> Option<std::ops::RangeInclusive<usize>> {
     match f {
         "sin" | "cos" | "tan" | "atan" | "exp" | "ln" | "abs" | "tanh" | "sign" | "sqrt"
@@ -1109,7 +1111,11 @@ fn describe_arity(r: std::ops::RangeInclusive<usize>) -> String {
     } else {
         format!("{} or {}", r.start(), r.end())
     };
-    let noun = if count == "1" { "argument" } else { "arguments" };
+    let noun = if count == "1" {
+        "argument"
+    } else {
+        "arguments"
+    };
     format!("{count} {noun}")
 }
 
