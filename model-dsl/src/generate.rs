@@ -633,26 +633,35 @@ impl<'a> Generator<'a> {
         let rt = &self.runtime.path;
         let math = quote! { #rt::math };
         let ss = &self.d.state_space;
-        let mut reads = TokenStream::new();
+        // parameters in declaration order, then states and inputs in vector order
+        let mut reads: Vec<((u8, usize), TokenStream)> = Vec::new();
         for sym in self.used_symbols(schedule) {
             let local = &self.locals[&sym];
-            let read = if let Some(i) = ss.states.iter().position(|&s| s == sym) {
-                let i = Literal::usize_unsuffixed(i);
-                quote! { x[#i] }
+            let (key, read) = if let Some(i) = ss.states.iter().position(|&s| s == sym) {
+                let index = Literal::usize_unsuffixed(i);
+                ((1, i), quote! { x[#index] })
             } else if let Some(i) = ss.inputs.iter().position(|&s| s == sym) {
-                let i = Literal::usize_unsuffixed(i);
-                quote! { u[#i] }
-            } else if self.d.system.params.iter().any(|p| p.scalar.sym == sym) {
+                let index = Literal::usize_unsuffixed(i);
+                ((2, i), quote! { u[#index] })
+            } else if let Some(i) = self
+                .d
+                .system
+                .params
+                .iter()
+                .position(|p| p.scalar.sym == sym)
+            {
                 let field = Ident::new(
                     &self.d.system.graph.symbol_info(sym).name,
                     Span::call_site(),
                 );
-                quote! { self.params.#field }
+                ((0, i), quote! { self.params.#field })
             } else {
                 continue;
             };
-            reads.extend(quote! { let #local: f64 = #read; });
+            reads.push((key, quote! { let #local: f64 = #read; }));
         }
+        reads.sort_by_key(|(key, _)| *key);
+        let reads: TokenStream = reads.into_iter().map(|(_, read)| read).collect();
         let body = emit(
             schedule,
             &math,
