@@ -72,15 +72,17 @@ fn warnings(diagnostics: &[Diagnostic], spans: &SpanTable) -> TokenStream {
         .collect()
 }
 
-/// The public surface of a model that failed to derive: the struct and its params, so
-/// code naming them reports no further errors.
+/// The public surface of a model that failed to derive: the struct and its params with
+/// the derives of the real ones, so code naming or constructing them (`M::default()`)
+/// reports no further errors.
 fn stub(parsed: &Parsed) -> TokenStream {
     let vis = &parsed.vis;
     let ident = &parsed.ident;
     let params = quote::format_ident!("{}Params", ident);
     quote! {
+        #[derive(Clone, Debug, Default, PartialEq)]
         #vis struct #ident { pub params: #params }
-        #[derive(Default)]
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
         #vis struct #params {}
     }
 }

@@ -1,4 +1,5 @@
-//! A misspelt name is an error at the name, with the closest declared name suggested.
+//! A misspelt name is an error at the name, with the closest declared name suggested;
+//! code using the model's struct reports nothing more (the macro emits a stub of it).
 
 vehicle::model! {
     pub M {
@@ -10,4 +11,7 @@ vehicle::model! {
     }
 }
 
-fn main() {}
+fn main() {
+    let model = M::default();
+    let _params: MParams = model.params;
+}
