@@ -11,13 +11,15 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use model_dsl::generate::{figures, model_items, Runtime, Surface};
 use model_dsl::{Derivation, Method};
 use quote::quote;
+use vehicle::hmmwv::Hmmwv14Published;
+use vehicle::Model;
 
-const SOURCE: &str = include_str!("../vehicle/src/hmmwv/published.rs");
 const NAME: &str = "Hmmwv14Published";
 
-/// Parses the model out of its source file and derives it.
+/// Parses the model's declaration and derives it.
 fn parse_and_derive() -> Derivation {
-    let parsed = model_syntax::find_model(black_box(SOURCE), NAME).expect("the model parses");
+    let source = <Hmmwv14Published as Model<28, 13, 13>>::SOURCE;
+    let parsed = model_syntax::parse_model_text(black_box(source)).expect("the model parses");
     model_dsl::derive(&parsed.model, Method::Kane).expect("the model derives")
 }
 
@@ -28,6 +30,7 @@ fn expand() -> proc_macro2::TokenStream {
         ident: quote::format_ident!("{}", NAME),
         vis: quote!(pub),
         attrs: quote!(),
+        source: String::new(),
     };
     let runtime = Runtime {
         path: quote!(::vehicle),

@@ -36,6 +36,8 @@ pub struct Surface {
     pub vis: TokenStream,
     /// Its attributes (doc comments of the model).
     pub attrs: TokenStream,
+    /// The declaration as text, kept as `Model::SOURCE`.
+    pub source: String,
 }
 
 /// Size and cost figures of the generated functions.
@@ -458,6 +460,7 @@ impl<'a> Generator<'a> {
         let params = self.params_ident();
         let (nx, nu, ny) = self.sizes();
         let model_name = name.to_string();
+        let source = &self.surface.source;
         let state_names = string_array(&state_names(self.d));
         let state_units = string_array(&state_units(self.d));
         let input_names = string_array(
@@ -533,6 +536,7 @@ impl<'a> Generator<'a> {
             impl #rt::Model<#nx, #nu, #ny> for #name {
                 type Params = #params;
                 const NAME: &'static str = #model_name;
+                const SOURCE: &'static str = #source;
                 const STATE_NAMES: [&'static str; #nx] = #state_names;
                 const STATE_UNITS: [&'static str; #nx] = #state_units;
                 const INPUT_NAMES: [&'static str; #nu] = #input_names;

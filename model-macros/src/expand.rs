@@ -11,13 +11,14 @@ use model_syntax::{parse_model, to_syn_error, Parsed, SpanTable};
 
 /// The whole expansion of `model! { ... }`.
 pub(crate) fn expand_model(input: TokenStream) -> TokenStream {
+    let source = input.to_string();
     let parsed = match parse_model(input) {
         Ok(parsed) => parsed,
         Err(error) => return error.to_compile_error(),
     };
     match model_dsl::derive(&parsed.model, Method::Kane) {
         Ok(derivation) => {
-            let items = model_items(&derivation, &surface(&parsed), &runtime());
+            let items = model_items(&derivation, &surface(&parsed, source), &runtime());
             let warnings = warnings(&derivation.warnings, &parsed.spans);
             quote! { #items #warnings }
         }
@@ -38,12 +39,13 @@ fn runtime() -> Runtime {
     }
 }
 
-fn surface(parsed: &Parsed) -> Surface {
+fn surface(parsed: &Parsed, source: String) -> Surface {
     let attrs = &parsed.attrs;
     Surface {
         ident: parsed.ident.clone(),
         vis: parsed.vis.to_token_stream(),
         attrs: quote! { #(#attrs)* },
+        source,
     }
 }
 

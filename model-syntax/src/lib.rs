@@ -5,7 +5,7 @@
 //!
 //! An ordinary library (a proc-macro crate can export nothing but macros), so that the
 //! parser can be tested and fuzzed as a function, and tools and benches can derive a
-//! model declared in Rust source at run time ([`find_model`]). The language itself is
+//! model that was compiled by the macro again at run time ([`parse_model_text`]). The language itself is
 //! documented in the `model-macros` crate.
 
 mod ast;
@@ -19,29 +19,10 @@ mod tests;
 pub use lower::{parse_model, Parsed};
 pub use spans::{to_syn_error, SpanTable};
 
-/// Finds the `model! { ... }` invocation declaring `name` in a Rust source file and
-/// parses it, so that a model compiled by the macro can also be derived at run time.
-pub fn find_model(source: &str, name: &str) -> syn::Result<Parsed> {
-    let file = syn::parse_file(source)?;
-    for item in file.items {
-        if let syn::Item::Macro(m) = item {
-            let is_model = m
-                .mac
-                .path
-                .segments
-                .last()
-                .is_some_and(|s| s.ident == "model");
-            if !is_model {
-                continue;
-            }
-            let parsed = parse_model(m.mac.tokens.clone())?;
-            if parsed.ident == name {
-                return Ok(parsed);
-            }
-        }
-    }
-    Err(syn::Error::new(
-        proc_macro2::Span::call_site(),
-        format!("no `model!` declaring `{name}` in this source"),
-    ))
+/// Parses a model declaration given as text (the contents of a `model! { ... }`, as a
+/// generated model keeps them in `Model::SOURCE`), so that a compiled model can also be
+/// derived at run time. Spans are those of the text, not of a source file.
+pub fn parse_model_text(text: &str) -> syn::Result<Parsed> {
+    let tokens: proc_macro2::TokenStream = text.parse()?;
+    parse_model(tokens)
 }

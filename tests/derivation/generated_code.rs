@@ -17,6 +17,7 @@ fn quarter_car_items() {
         ident: format_ident!("QuarterCar"),
         vis: quote!(pub),
         attrs: quote!(#[doc = " Two-mass quarter car."]),
+        source: "QuarterCar { ... }".to_owned(),
     };
     let runtime = Runtime {
         path: quote!(::vehicle),

@@ -1,6 +1,6 @@
 //! Generated code agrees with the run-time derivation of the same source: each model is
-//! compiled by `model!` and also found in its source file with `find_model`, derived at
-//! run time and evaluated numerically; `rhs`, both Jacobians and the outputs agree at
+//! compiled by `model!`, and its declaration (`Model::SOURCE`) is parsed, derived at run
+//! time and evaluated numerically; `rhs`, both Jacobians and the outputs agree at
 //! random states and inputs, and the states and inputs are in the same order.
 
 use vehicle::hmmwv::Hmmwv14Published;
@@ -11,15 +11,12 @@ use vehicle_dynamics::rng::Rng;
 
 use crate::models::{HalfCar, QuarterCar, Ride7};
 
-const MODELS: &str = include_str!("models.rs");
-const HMMWV: &str = include_str!("../../vehicle/src/hmmwv/published.rs");
-
 /// Relative tolerance of the comparison (`close` scales by `max(1, |a|, |b|)`).
 const TOLERANCE: f64 = 1e-12;
 
-/// The run-time derivation of the `model!` declaring `name` in `source`.
+/// The run-time derivation of a model's declaration.
 fn runtime_derivation(source: &str, name: &str) -> Derived {
-    let parsed = model_syntax::find_model(source, name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let parsed = model_syntax::parse_model_text(source).unwrap_or_else(|e| panic!("{name}: {e}"));
     let derivation =
         model_dsl::derive(&parsed.model, Method::Kane).unwrap_or_else(|d| panic!("{name}: {d:?}"));
     Derived::from_derivation(derivation)
@@ -38,14 +35,11 @@ fn assert_all_close(what: &str, generated: &[f64], runtime: &[f64]) {
 
 /// Compares `model` with the run-time derivation of its source at `samples` random
 /// states and inputs in `[-scale, scale]`.
-fn assert_agrees<M, const NX: usize, const NU: usize, const NY: usize>(
-    model: &M,
-    source: &str,
-    scale: f64,
-) where
+fn assert_agrees<M, const NX: usize, const NU: usize, const NY: usize>(model: &M, scale: f64)
+where
     M: Model<NX, NU, NY>,
 {
-    let derived = runtime_derivation(source, M::NAME);
+    let derived = runtime_derivation(M::SOURCE, M::NAME);
     assert_eq!(derived.state_names(), M::STATE_NAMES, "{} states", M::NAME);
     assert_eq!(derived.input_names(), M::INPUT_NAMES, "{} inputs", M::NAME);
     let output_names: Vec<&str> = derived
@@ -102,20 +96,20 @@ fn quarter_car_rhs_is_the_textbook_one() {
 
 #[test]
 fn quarter_car_agrees_with_its_runtime_derivation() {
-    assert_agrees(&QuarterCar::default(), MODELS, 0.1);
+    assert_agrees(&QuarterCar::default(), 0.1);
 }
 
 #[test]
 fn half_car_agrees_with_its_runtime_derivation() {
-    assert_agrees(&HalfCar::default(), MODELS, 0.1);
+    assert_agrees(&HalfCar::default(), 0.1);
 }
 
 #[test]
 fn ride7_agrees_with_its_runtime_derivation() {
-    assert_agrees(&Ride7::default(), MODELS, 0.1);
+    assert_agrees(&Ride7::default(), 0.1);
 }
 
 #[test]
 fn hmmwv_published_agrees_with_its_runtime_derivation() {
-    assert_agrees(&Hmmwv14Published::default(), HMMWV, 1.0);
+    assert_agrees(&Hmmwv14Published::default(), 1.0);
 }

@@ -14,8 +14,7 @@ use vehicle_dynamics::rng::Rng;
 /// `Hmmwv14`'s declarations with the planar frame replaced by a frame at `(xg, yg, 0)`
 /// rotated by `psi` about z, and `vx`, `vy`, `r` defined from the inertial rates.
 fn inertial_model() -> Model {
-    let source = include_str!("../../vehicle/src/hmmwv/coupled.rs");
-    let mut model = model_syntax::find_model(source, "Hmmwv14")
+    let mut model = model_syntax::parse_model_text(Hmmwv14::SOURCE)
         .expect("the model")
         .model;
     let vehicle = model

@@ -18,6 +18,10 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
 
     /// The model's name as declared.
     const NAME: &'static str;
+    /// The declaration the model was generated from (the `model!` input as text), so
+    /// that tools and tests can derive it again at run time
+    /// (`model_syntax::parse_model_text`); empty for a model written by hand.
+    const SOURCE: &'static str = "";
     /// Names of the states, `x = (q, u)`.
     const STATE_NAMES: [&'static str; NX];
     /// Units of the states.
