@@ -277,6 +277,15 @@ impl<'a> Generator<'a> {
                 .map(|p| p.scalar.unit.clone())
                 .collect::<Vec<_>>(),
         );
+        let docs = string_array(
+            &self
+                .d
+                .system
+                .params
+                .iter()
+                .map(|p| p.scalar.doc.trim().to_owned())
+                .collect::<Vec<_>>(),
+        );
         quote! {
             #rt::model_params! {
                 #[doc = #doc]
@@ -296,6 +305,8 @@ impl<'a> Generator<'a> {
                 pub const NAMES: [&'static str; #n_params] = #name_array;
                 /// Units of the parameters, in declaration order.
                 pub const UNITS: [&'static str; #n_params] = #units;
+                /// Doc comments of the parameters (meaning and source), in declaration order.
+                pub const DOCS: [&'static str; #n_params] = #docs;
 
                 /// The value of parameter `name`, if the model has it.
                 pub fn get(&self, name: &str) -> ::core::option::Option<f64> {

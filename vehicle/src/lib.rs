@@ -1,7 +1,7 @@
 //! `vehicle`: the crate users depend on. It holds the [`Model`] trait that `model!`
 //! implements, the math functions generated code calls ([`math`]), the integrators and
-//! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), and (in
-//! progress) the HMMWV models and the `hmmwv` program.
+//! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), the HMMWV models ([`hmmwv`]) and
+//! what the `hmmwv` program runs them with ([`sim`]).
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free.
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -15,6 +15,7 @@ pub mod maneuver;
 pub mod math;
 pub mod model;
 mod params_macro;
+pub mod sim;
 
 pub use model::Model;
 pub use model_macros::model;

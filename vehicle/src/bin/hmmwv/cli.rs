@@ -1,0 +1,167 @@
+//! The command line, as clap derive types.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::models::ModelChoice;
+
+/// The 14-DOF HMMWV ride and handling model.
+#[derive(Debug, Parser)]
+#[command(name = "hmmwv", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Runs the study's manoeuvres, writes CSV and PNG per run and compares peaks and
+    /// steady values with the expected bands of the model reference (§5.4).
+    Validate(ValidateArgs),
+    /// Runs one manoeuvre and writes its CSV (and a PNG beside it).
+    Run(RunArgs),
+    /// Prints the default parameter file (TOML) with units, sources and ranges.
+    Params(ModelArgs),
+    /// Prints the derived equations of motion and the operation counts.
+    Eom(EomArgs),
+    /// Prints the eigenvalues of the model linearised at straight running.
+    Linearize(LinearizeArgs),
+}
+
+/// Which model, with which parameters.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// Model variant.
+    #[arg(long, value_enum, default_value_t = ModelChoice::Published)]
+    pub model: ModelChoice,
+}
+
+#[derive(Debug, Args)]
+pub struct ParamsFileArgs {
+    /// Parameter file (TOML, as `hmmwv params` prints); defaults otherwise.
+    #[arg(long, value_name = "FILE.toml")]
+    pub params: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct ValidateArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// Directory for the CSV and PNG files.
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    pub out: PathBuf,
+    /// Integrator.
+    #[arg(long, value_enum, default_value_t = IntegratorChoice::Rk4)]
+    pub integrator: IntegratorChoice,
+}
+
+/// The manoeuvres `run` knows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Manoeuvre {
+    /// Ramp to a held handwheel angle from t = 1 s over 0.2 s (§5.1).
+    StepSteer,
+    /// Open-loop double lane change, T = 2.5 s, 1 s dwell (§5.2).
+    DoubleLaneChange,
+    /// Sinusoidal slalom through cones 18 m apart, 5 cycles (§5.3).
+    Slalom,
+    /// Handwheel angle from a CSV file `time_s,handwheel_deg`.
+    SteerFile,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorChoice {
+    /// Fixed-step RK4 (step --dt).
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4), rtol 1e-6.
+    Dp54,
+    /// Adaptive implicit ROS34PW2, rtol 1e-5.
+    Implicit,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SpeedControlChoice {
+    /// PI speed hold on the drive torque.
+    Hold,
+    /// No drive torque.
+    Coast,
+}
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The manoeuvre.
+    #[arg(value_enum)]
+    pub manoeuvre: Manoeuvre,
+    /// Initial (and held) speed, km/h [default: 120, slalom 50].
+    #[arg(long, value_name = "KMH", value_parser = positive)]
+    pub speed: Option<f64>,
+    /// Handwheel amplitude, degrees, ISO sign (left positive) [default: step -90,
+    /// lane change 30, slalom 60].
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub handwheel_deg: Option<f64>,
+    /// Handwheel CSV file for `steer-file`.
+    #[arg(long, value_name = "FILE")]
+    pub steer_file: Option<PathBuf>,
+    /// Simulated time, s [default: 10, slalom 15, steer file: its last time + 1 s].
+    #[arg(long, value_name = "S", value_parser = positive)]
+    pub duration: Option<f64>,
+    /// RK4 step, s.
+    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = positive)]
+    pub dt: f64,
+    /// Time between CSV rows, s.
+    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = positive)]
+    pub sample: f64,
+    /// Integrator.
+    #[arg(long, value_enum, default_value_t = IntegratorChoice::Rk4)]
+    pub integrator: IntegratorChoice,
+    /// Speed control.
+    #[arg(long, value_enum, default_value_t = SpeedControlChoice::Hold)]
+    pub speed_control: SpeedControlChoice,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// CSV output file [default: out/MANOEUVRE.csv]; the PNG goes beside it.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// Largest |sideslip| before the run counts as diverged, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = positive)]
+    pub max_sideslip_deg: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum EquationFormat {
+    Markdown,
+    Latex,
+}
+
+#[derive(Debug, Args)]
+pub struct EomArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = EquationFormat::Markdown)]
+    pub format: EquationFormat,
+}
+
+#[derive(Debug, Args)]
+pub struct LinearizeArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// Straight-running speed, km/h.
+    #[arg(long, value_name = "KMH", value_parser = positive)]
+    pub speed: f64,
+}
+
+/// A finite positive number.
+fn positive(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
+        Ok(value) => Err(format!("{value} is not a finite positive number")),
+        Err(error) => Err(format!("`{text}` is not a number: {error}")),
+    }
+}

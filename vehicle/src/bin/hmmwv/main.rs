@@ -1,0 +1,41 @@
+//! `hmmwv`: runs the 14-DOF HMMWV model through the study's manoeuvres.
+//!
+//! - `hmmwv validate` runs the study and compares it with the expected bands;
+//! - `hmmwv run MANOEUVRE` runs one manoeuvre and writes CSV and PNG;
+//! - `hmmwv params` prints the parameter file, `--params FILE` reads one back;
+//! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes.
+//!
+//! Exit codes: 0 success, 1 a run diverged or a file could not be written, 2 bad
+//! arguments or a bad input file.
+
+mod cli;
+mod failure;
+mod inspect;
+mod models;
+mod output;
+mod run_command;
+mod validate;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use cli::{Cli, Command};
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Validate(args) => validate::validate(&args),
+        Command::Run(args) => run_command::run(&args),
+        Command::Params(args) => inspect::params(&args),
+        Command::Eom(args) => inspect::eom(&args),
+        Command::Linearize(args) => inspect::linearize(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("error: {failure}");
+            failure.exit_code()
+        }
+    }
+}

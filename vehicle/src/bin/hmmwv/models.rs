@@ -1,0 +1,44 @@
+//! The model variants the program offers, and reading their parameters.
+
+use std::fs;
+use std::path::Path;
+
+use clap::ValueEnum;
+use vehicle::sim::{params_from_toml, VehicleModel};
+
+use crate::failure::Failure;
+
+/// A model variant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ModelChoice {
+    /// The published (Ahmad/Hudha) form, reference §2.
+    Published,
+}
+
+/// Evaluates `$body` with the type alias `$model` naming the chosen model type.
+macro_rules! with_model {
+    ($choice:expr, $model:ident => $body:expr) => {
+        match $choice {
+            $crate::models::ModelChoice::Published => {
+                type $model = ::vehicle::hmmwv::Hmmwv14Published;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_model;
+
+/// The model with the parameters of `file`, or the defaults.
+pub fn load_model<M: VehicleModel>(file: Option<&Path>) -> Result<M, Failure> {
+    let params = match file {
+        None => M::Set::default(),
+        Some(path) => {
+            let text = fs::read_to_string(path).map_err(|error| {
+                Failure::BadInput(format!("cannot read `{}`: {error}", path.display()))
+            })?;
+            params_from_toml::<M::Set>(&text)
+                .map_err(|error| Failure::BadInput(format!("{}: {error}", path.display())))?
+        }
+    };
+    Ok(M::with_params(params))
+}

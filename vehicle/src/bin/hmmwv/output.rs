@@ -1,0 +1,79 @@
+//! Running a manoeuvre and writing what it produced: the CSV file, the PNG beside it,
+//! and a summary of the state when the run stopped early.
+
+use std::fs;
+use std::path::Path;
+
+use vehicle::integrate::IntegrationError;
+use vehicle::maneuver::HandwheelProfile;
+use vehicle::sim::{
+    plot_png, run, straight_running_state, write_csv_file, DriverInputs, RunOutcome, RunSettings,
+    SpeedControl, VehicleModel, NX,
+};
+
+use crate::failure::Failure;
+
+/// A manoeuvre to run: steering, speed and speed control.
+pub struct Manoeuvre<'a> {
+    /// Handwheel profile.
+    pub steering: &'a dyn HandwheelProfile,
+    /// Initial (and held) speed, m/s.
+    pub speed_mps: f64,
+    /// Whether the speed is held (else coasting).
+    pub hold_speed: bool,
+}
+
+/// Runs `manoeuvre` on `model`, writes the CSV to `csv_path` and the PNG beside it
+/// (titled `title`), and returns the outcome; a divergence is in the outcome, not an
+/// error, since the files are written either way.
+pub fn run_and_write<M: VehicleModel>(
+    model: &M,
+    manoeuvre: &Manoeuvre<'_>,
+    settings: &RunSettings,
+    csv_path: &Path,
+    title: &str,
+) -> Result<RunOutcome, Failure> {
+    let speed = if manoeuvre.hold_speed {
+        SpeedControl::hold(manoeuvre.speed_mps, 0.0)
+    } else {
+        SpeedControl::Coast
+    };
+    let mut driver = DriverInputs::<M>::new(manoeuvre.steering, speed);
+    let x0 = straight_running_state(model, manoeuvre.speed_mps);
+    let outcome = run(model, &mut driver, x0, settings);
+    if let Some(parent) = csv_path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        fs::create_dir_all(parent).map_err(|error| {
+            Failure::Output(format!("cannot create `{}`: {error}", parent.display()))
+        })?;
+    }
+    write_csv_file(&outcome.trajectory, csv_path).map_err(|error| {
+        Failure::Output(format!("cannot write `{}`: {error}", csv_path.display()))
+    })?;
+    let png_path = csv_path.with_extension("png");
+    plot_png(&outcome.trajectory, title, &png_path)
+        .map_err(|error| Failure::Output(format!("`{}`: {error}", png_path.display())))?;
+    Ok(outcome)
+}
+
+/// Why a run stopped, with the time and the named states.
+pub fn stop_summary<M: VehicleModel>(error: &IntegrationError<NX>) -> String {
+    let (t, state) = match error {
+        IntegrationError::NonFiniteState { t, state }
+        | IntegrationError::Diverged { t, state }
+        | IntegrationError::StepSizeTooSmall { t, state, .. }
+        | IntegrationError::SingularIterationMatrix { t, state, .. } => (*t, state),
+        IntegrationError::InvalidSpan { .. } => return error.to_string(),
+    };
+    let reason = match error {
+        IntegrationError::NonFiniteState { .. } => "the state became non-finite",
+        IntegrationError::Diverged { .. } => "the sideslip exceeded its limit",
+        IntegrationError::StepSizeTooSmall { .. } => "the step size collapsed",
+        _ => "the iteration matrix became singular",
+    };
+    let states: Vec<String> = M::STATE_NAMES
+        .iter()
+        .zip(state.iter())
+        .map(|(name, value)| format!("{name}={value:.4}"))
+        .collect();
+    format!("{reason} at t = {t:.4} s; state: {}", states.join(" "))
+}

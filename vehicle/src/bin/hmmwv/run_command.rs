@@ -1,0 +1,167 @@
+//! `hmmwv run`: one manoeuvre with the options of the command line.
+
+use std::path::PathBuf;
+
+use vehicle::maneuver::{
+    DoubleLaneChange, HandwheelProfile, HandwheelTable, Slalom, StepSteer, TableSample,
+};
+use vehicle::sim::{Method, RunSettings, VehicleModel};
+
+use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
+use crate::failure::Failure;
+use crate::models::{load_model, with_model};
+use crate::output::{self, run_and_write, stop_summary};
+
+/// The slalom's cone spacing, m (§5.3).
+const CONE_SPACING_M: f64 = 18.0;
+/// Straight running after the last sample of a steer file, s.
+const STEER_FILE_TAIL_S: f64 = 1.0;
+
+/// The handwheel profile chosen on the command line.
+enum Steering {
+    Step(StepSteer),
+    LaneChange(DoubleLaneChange),
+    Slalom(Slalom),
+    Table(HandwheelTable<Vec<TableSample>>),
+}
+
+impl Steering {
+    fn profile(&self) -> &dyn HandwheelProfile {
+        match self {
+            Self::Step(step) => step,
+            Self::LaneChange(lane_change) => lane_change,
+            Self::Slalom(slalom) => slalom,
+            Self::Table(table) => table,
+        }
+    }
+
+    /// How long the manoeuvre runs when `--duration` is not given, s.
+    fn default_duration_s(&self) -> f64 {
+        match self {
+            Self::Step(_) | Self::LaneChange(_) => 10.0,
+            Self::Slalom(slalom) => slalom.end_s() + 1.0,
+            Self::Table(table) => {
+                table.samples().last().map_or(0.0, |s| s.time_s) + STEER_FILE_TAIL_S
+            }
+        }
+    }
+}
+
+fn steering(args: &RunArgs, speed_mps: f64) -> Result<Steering, Failure> {
+    let amplitude = args.handwheel_deg;
+    if args.steer_file.is_some() && args.manoeuvre != Manoeuvre::SteerFile {
+        return Err(Failure::BadInput(
+            "--steer-file is only used by the `steer-file` manoeuvre".into(),
+        ));
+    }
+    Ok(match args.manoeuvre {
+        Manoeuvre::StepSteer => Steering::Step(StepSteer {
+            amplitude_deg: amplitude.unwrap_or(-90.0),
+            ..StepSteer::default()
+        }),
+        Manoeuvre::DoubleLaneChange => Steering::LaneChange(DoubleLaneChange {
+            amplitude_deg: amplitude.unwrap_or(30.0),
+            ..DoubleLaneChange::default()
+        }),
+        Manoeuvre::Slalom => Steering::Slalom(Slalom::for_cone_spacing(
+            amplitude.unwrap_or(60.0),
+            speed_mps,
+            CONE_SPACING_M,
+        )),
+        Manoeuvre::SteerFile => {
+            if amplitude.is_some() {
+                return Err(Failure::BadInput(
+                    "--handwheel-deg does not apply to `steer-file`; the file gives the angle"
+                        .into(),
+                ));
+            }
+            let path = args
+                .steer_file
+                .as_ref()
+                .ok_or_else(|| Failure::BadInput("`steer-file` needs --steer-file FILE".into()))?;
+            let table = HandwheelTable::from_csv_file(path)
+                .map_err(|error| Failure::BadInput(format!("{}: {error}", path.display())))?;
+            Steering::Table(table)
+        }
+    })
+}
+
+/// The integration method of a command-line choice (`dt` for RK4).
+pub fn method(choice: IntegratorChoice, dt: f64) -> Method {
+    match choice {
+        IntegratorChoice::Rk4 => Method::Rk4 { dt },
+        IntegratorChoice::Dp54 => Method::DP54_DEFAULT,
+        IntegratorChoice::Implicit => Method::IMPLICIT_DEFAULT,
+    }
+}
+
+fn manoeuvre_name(manoeuvre: Manoeuvre) -> &'static str {
+    match manoeuvre {
+        Manoeuvre::StepSteer => "step-steer",
+        Manoeuvre::DoubleLaneChange => "double-lane-change",
+        Manoeuvre::Slalom => "slalom",
+        Manoeuvre::SteerFile => "steer-file",
+    }
+}
+
+/// Runs `hmmwv run`.
+pub fn run(args: &RunArgs) -> Result<(), Failure> {
+    with_model!(args.model.model, M => run_model::<M>(args))
+}
+
+fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
+    let model: M = load_model(args.params.params.as_deref())?;
+    let default_speed_kmh = if args.manoeuvre == Manoeuvre::Slalom {
+        50.0
+    } else {
+        120.0
+    };
+    let speed_kmh = args.speed.unwrap_or(default_speed_kmh);
+    let steering = steering(args, speed_kmh / 3.6)?;
+    let settings = RunSettings {
+        method: method(args.integrator, args.dt),
+        duration_s: args
+            .duration
+            .unwrap_or_else(|| steering.default_duration_s()),
+        sample_s: args.sample,
+        max_sideslip_rad: args.max_sideslip_deg.to_radians(),
+    };
+    let name = manoeuvre_name(args.manoeuvre);
+    let csv_path = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}.csv")));
+    let manoeuvre = output::Manoeuvre {
+        steering: steering.profile(),
+        speed_mps: speed_kmh / 3.6,
+        hold_speed: args.speed_control == SpeedControlChoice::Hold,
+    };
+    let title = format!("{} {name}, {speed_kmh} km/h", M::NAME);
+    let outcome = run_and_write(&model, &manoeuvre, &settings, &csv_path, &title)?;
+    let samples = outcome.trajectory.samples();
+    let peak = |value: fn(&vehicle::sim::Sample) -> f64| {
+        samples
+            .iter()
+            .map(value)
+            .max_by(|a, b| a.abs().total_cmp(&b.abs()))
+            .unwrap_or(f64::NAN)
+    };
+    println!(
+        "{name}: {} samples to {} (and .png); peak a_y {:.3} g, roll {:.2} deg, yaw rate {:.2} deg/s; final vx {:.2} m/s",
+        samples.len(),
+        csv_path.display(),
+        peak(|s| s.lateral_accel_g),
+        peak(|s| s.roll_deg),
+        peak(|s| s.yaw_rate_deg_s),
+        samples.last().map_or(f64::NAN, |s| s.vx_mps),
+    );
+    match &outcome.error {
+        None => Ok(()),
+        Some(error) => Err(Failure::Diverged(format!(
+            "the run stopped early: {}; the {} samples recorded are in {}",
+            stop_summary::<M>(error),
+            samples.len(),
+            csv_path.display()
+        ))),
+    }
+}

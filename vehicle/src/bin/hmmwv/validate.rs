@@ -1,0 +1,89 @@
+//! `hmmwv validate`: the study's runs, their CSV and PNG files, and the table of
+//! measured peaks and steady values beside the expected bands.
+
+use std::time::Instant;
+
+use vehicle::sim::{evaluate, BandResult, RunSettings, VehicleModel, STUDY_BANDS, STUDY_RUNS};
+
+use crate::cli::ValidateArgs;
+use crate::failure::Failure;
+use crate::models::{load_model, with_model};
+use crate::output::{run_and_write, stop_summary, Manoeuvre};
+use crate::run_command::method;
+
+/// RK4 step of the study, s.
+const STUDY_DT_S: f64 = 1e-3;
+/// Time between CSV rows, s.
+const SAMPLE_S: f64 = 0.01;
+/// The divergence limit on |sideslip|, degrees.
+const MAX_SIDESLIP_DEG: f64 = 30.0;
+
+/// Runs `hmmwv validate`.
+pub fn validate(args: &ValidateArgs) -> Result<(), Failure> {
+    with_model!(args.model.model, M => validate_model::<M>(args))
+}
+
+fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
+    let model: M = load_model(args.params.params.as_deref())?;
+    let started = Instant::now();
+    let mut results: Vec<BandResult> = Vec::new();
+    for study_run in &STUDY_RUNS {
+        let settings = RunSettings {
+            method: method(args.integrator, STUDY_DT_S),
+            duration_s: study_run.duration_s,
+            sample_s: SAMPLE_S,
+            max_sideslip_rad: MAX_SIDESLIP_DEG.to_radians(),
+        };
+        let manoeuvre = Manoeuvre {
+            steering: study_run.steering.profile(),
+            speed_mps: study_run.speed_mps(),
+            hold_speed: true,
+        };
+        let csv_path = args.out.join(format!("{}.csv", study_run.name));
+        let title = format!("{} {}", M::NAME, study_run.title);
+        let outcome = run_and_write(&model, &manoeuvre, &settings, &csv_path, &title)?;
+        if let Some(error) = &outcome.error {
+            println!("{}: {}", study_run.name, stop_summary::<M>(error));
+        }
+        let diverged = outcome.error.is_some();
+        results.extend(
+            STUDY_BANDS
+                .iter()
+                .filter(|band| band.run == study_run.name)
+                .map(|band| evaluate(band, &outcome.trajectory, diverged)),
+        );
+    }
+    print_table(&results);
+    let passed = results.iter().filter(|result| result.pass).count();
+    println!(
+        "{passed} of {} rows in their bands; {} runs in {:.1} s; files in {}",
+        results.len(),
+        STUDY_RUNS.len(),
+        started.elapsed().as_secs_f64(),
+        args.out.display()
+    );
+    Ok(())
+}
+
+fn print_table(results: &[BandResult]) {
+    println!(
+        "{:<20} {:<17} {:<7} {:>9}  {:<15} {:<26} result",
+        "run", "quantity", "measure", "value", "expected |x|", "basis"
+    );
+    for result in results {
+        let band = &result.band;
+        let value = result
+            .value
+            .map_or_else(|| "diverged".to_owned(), |value| format!("{value:.3}"));
+        println!(
+            "{:<20} {:<17} {:<7} {:>9}  {:<15} {:<26} {}",
+            band.run,
+            band.quantity.label(),
+            format!("{:?}", band.measure).to_lowercase(),
+            value,
+            format!("{}-{}", band.low, band.high),
+            band.basis,
+            if result.pass { "pass" } else { "FAIL" }
+        );
+    }
+}

@@ -1,0 +1,98 @@
+//! The driver of a manoeuvre: a handwheel profile and a speed control, as the model's
+//! [`Inputs`]. The speed hold is a sampled PI controller (every
+//! [`SPEED_HOLD_PERIOD_S`]) whose total drive torque is split equally over the four
+//! wheels; coasting leaves the drive torques at zero. Brakes and road heights are zero.
+
+use core::marker::PhantomData;
+
+use nalgebra::SVector;
+
+use super::{VehicleModel, NU, NX};
+use crate::integrate::{Inputs, SampleClock};
+use crate::maneuver::{HandwheelProfile, SpeedHold};
+
+/// Sample period of the speed hold, s.
+pub const SPEED_HOLD_PERIOD_S: f64 = 0.01;
+
+/// Proportional gain of the speed hold, N·m per m/s (time constant ≈ 0.4 s for the
+/// HMMWV's 2.6 t on 0.454 m wheels).
+const HOLD_KP: f64 = 3000.0;
+/// Integral gain of the speed hold, N·m per m.
+const HOLD_KI: f64 = 1500.0;
+/// Torque limit of the speed hold, N·m in total (4 × 4000 N·m, the brake limit of
+/// reference §4, also used for driving).
+const HOLD_MAX_TORQUE_NM: f64 = 16_000.0;
+
+/// How the drive torques are chosen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpeedControl {
+    /// A PI speed hold, sampled on a clock.
+    Hold { hold: SpeedHold, clock: SampleClock },
+    /// No drive torque.
+    Coast,
+}
+
+impl SpeedControl {
+    /// The study's speed hold towards `speed_mps`, first sampled at `t0`.
+    pub fn hold(speed_mps: f64, t0: f64) -> Self {
+        let hold = SpeedHold::new(HOLD_KP, HOLD_KI, speed_mps)
+            .with_torque_limits_nm(-HOLD_MAX_TORQUE_NM, HOLD_MAX_TORQUE_NM);
+        Self::Hold {
+            hold,
+            clock: SampleClock::new(t0, SPEED_HOLD_PERIOD_S),
+        }
+    }
+}
+
+/// A handwheel profile with a speed control: the inputs of model `M`.
+pub struct DriverInputs<'a, M> {
+    steering: &'a dyn HandwheelProfile,
+    speed: SpeedControl,
+    model: PhantomData<fn() -> M>,
+}
+
+impl<'a, M: VehicleModel> DriverInputs<'a, M> {
+    /// The driver that steers by `steering` and controls speed by `speed`.
+    pub fn new(steering: &'a dyn HandwheelProfile, speed: SpeedControl) -> Self {
+        Self {
+            steering,
+            speed,
+            model: PhantomData,
+        }
+    }
+
+    /// The total drive torque now applied, N·m.
+    pub fn total_drive_torque_nm(&self) -> f64 {
+        match &self.speed {
+            SpeedControl::Hold { hold, .. } => hold.total_torque_nm(),
+            SpeedControl::Coast => 0.0,
+        }
+    }
+}
+
+impl<M: VehicleModel> Inputs<NX, NU> for DriverInputs<'_, M> {
+    fn at(&self, t: f64, _x: &SVector<f64, NX>) -> SVector<f64, NU> {
+        let mut u = SVector::zeros();
+        u[M::IN_HANDWHEEL] = self.steering.handwheel_rad(t);
+        if let SpeedControl::Hold { hold, .. } = &self.speed {
+            for (index, torque) in M::IN_DRIVE.into_iter().zip(hold.wheel_torques_nm()) {
+                u[index] = torque;
+            }
+        }
+        u
+    }
+
+    fn next_update(&self) -> f64 {
+        match &self.speed {
+            SpeedControl::Hold { clock, .. } => clock.next_tick(),
+            SpeedControl::Coast => f64::INFINITY,
+        }
+    }
+
+    fn update(&mut self, _t: f64, x: &SVector<f64, NX>) {
+        if let SpeedControl::Hold { hold, clock } = &mut self.speed {
+            hold.update(x[M::IDX_VX], clock.period());
+            clock.advance();
+        }
+    }
+}

@@ -1,0 +1,49 @@
+//! Running the HMMWV models through the study's manoeuvres: the straight-running start,
+//! the driver (a handwheel profile plus speed control), the recorded trajectory, the
+//! integrator choice with divergence detection, the study's runs and their expected
+//! bands, and (behind `std`) CSV, PNG and TOML parameter files and the linearisation.
+//!
+//! Everything is generic over [`VehicleModel`], the few index constants a 28-state,
+//! 13-input HMMWV model must name, so a second model variant needs one `impl`.
+
+mod bands;
+mod driver;
+mod param_ranges;
+mod straight;
+mod study;
+mod vehicle_model;
+
+#[cfg(feature = "std")]
+mod csv_out;
+#[cfg(feature = "std")]
+mod linearize;
+#[cfg(feature = "std")]
+mod params_file;
+#[cfg(feature = "std")]
+mod plot;
+#[cfg(feature = "std")]
+mod run;
+#[cfg(feature = "std")]
+mod trajectory;
+
+pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
+pub use driver::{DriverInputs, SpeedControl, SPEED_HOLD_PERIOD_S};
+pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
+pub use straight::straight_running_state;
+pub use study::{StudyRun, StudySteering, STUDY_RUNS};
+pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
+
+#[cfg(feature = "std")]
+pub use bands::{evaluate, BandResult};
+#[cfg(feature = "std")]
+pub use csv_out::{write_csv, write_csv_file, CSV_HEADER};
+#[cfg(feature = "std")]
+pub use linearize::{linearize, Mode};
+#[cfg(feature = "std")]
+pub use params_file::{params_from_toml, params_to_toml, ParamsError};
+#[cfg(feature = "std")]
+pub use plot::{plot_png, PlotError};
+#[cfg(feature = "std")]
+pub use run::{run, Method, RunOutcome, RunSettings};
+#[cfg(feature = "std")]
+pub use trajectory::{Sample, Trajectory};

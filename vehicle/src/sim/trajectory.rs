@@ -1,0 +1,94 @@
+//! A recorded run: per output sample the time, state, inputs and outputs, and the
+//! derived channels the CSV file, the plots and the bands use (ISO 8855 signs, degrees
+//! and g).
+
+use nalgebra::SVector;
+
+use super::{VehicleModel, NU, NX, NY};
+
+/// Standard gravity used to express accelerations in g, m/s².
+pub const STANDARD_GRAVITY: f64 = 9.81;
+
+/// One output sample of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub time_s: f64,
+    /// Handwheel angle, degrees (left positive).
+    pub handwheel_deg: f64,
+    /// Road-wheel steer angle, degrees.
+    pub road_wheel_deg: f64,
+    /// Longitudinal speed, m/s.
+    pub vx_mps: f64,
+    /// Lateral speed, m/s (left positive).
+    pub vy_mps: f64,
+    /// Lateral acceleration at the CG, `(v̇_y + v_x r)/g`.
+    pub lateral_accel_g: f64,
+    /// Yaw rate, degrees per second (left positive).
+    pub yaw_rate_deg_s: f64,
+    /// Roll angle, degrees (right side down positive).
+    pub roll_deg: f64,
+    /// Pitch angle, degrees (nose down positive).
+    pub pitch_deg: f64,
+    /// Sideslip at the CG, degrees.
+    pub sideslip_deg: f64,
+    /// Global X, m.
+    pub x_m: f64,
+    /// Global Y, m.
+    pub y_m: f64,
+    /// Tire normal loads fl, fr, rl, rr, N.
+    pub tire_load_n: [f64; 4],
+    /// The full state.
+    pub state: SVector<f64, NX>,
+    /// The inputs.
+    pub inputs: SVector<f64, NU>,
+    /// The model's outputs.
+    pub outputs: SVector<f64, NY>,
+}
+
+impl Sample {
+    /// The sample of model `M` at `time_s`.
+    pub fn new<M: VehicleModel>(
+        time_s: f64,
+        state: SVector<f64, NX>,
+        inputs: SVector<f64, NU>,
+        outputs: SVector<f64, NY>,
+    ) -> Self {
+        Self {
+            time_s,
+            handwheel_deg: inputs[M::IN_HANDWHEEL].to_degrees(),
+            road_wheel_deg: outputs[M::OUT_ROAD_WHEEL_ANGLE].to_degrees(),
+            vx_mps: state[M::IDX_VX],
+            vy_mps: state[M::IDX_VY],
+            lateral_accel_g: outputs[M::OUT_LATERAL_ACCEL] / STANDARD_GRAVITY,
+            yaw_rate_deg_s: outputs[M::OUT_YAW_RATE].to_degrees(),
+            roll_deg: outputs[M::OUT_ROLL].to_degrees(),
+            pitch_deg: outputs[M::OUT_PITCH].to_degrees(),
+            sideslip_deg: outputs[M::OUT_SIDESLIP].to_degrees(),
+            x_m: state[M::IDX_XG],
+            y_m: state[M::IDX_YG],
+            tire_load_n: M::OUT_TIRE_LOAD.map(|index| outputs[index]),
+            state,
+            inputs,
+            outputs,
+        }
+    }
+}
+
+/// The samples of a run, in time order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trajectory {
+    samples: Vec<Sample>,
+}
+
+impl Trajectory {
+    /// Appends a sample.
+    pub fn push(&mut self, sample: Sample) {
+        self.samples.push(sample);
+    }
+
+    /// The samples.
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+}
