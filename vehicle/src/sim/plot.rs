@@ -84,6 +84,7 @@ pub fn plot_png(trajectory: &Trajectory, title: &str, path: &Path) -> Result<(),
         let margin = 0.05 * (high - low).max(1e-3);
         let mut chart = ChartBuilder::on(area)
             .margin(10)
+            .margin_right(30)
             .x_label_area_size(35)
             .y_label_area_size(70)
             .build_cartesian_2d(0.0..t_end, (low - margin)..(high + margin))

@@ -95,7 +95,7 @@ pub struct RunArgs {
     #[arg(value_enum)]
     pub manoeuvre: Manoeuvre,
     /// Initial (and held) speed, km/h [default: 120, slalom 50].
-    #[arg(long, value_name = "KMH", value_parser = positive)]
+    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Handwheel amplitude, degrees, ISO sign (left positive) [default: step -90,
     /// lane change 30, slalom 60].
@@ -105,13 +105,13 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE")]
     pub steer_file: Option<PathBuf>,
     /// Simulated time, s [default: 10, slalom 15, steer file: its last time + 1 s].
-    #[arg(long, value_name = "S", value_parser = positive)]
+    #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// RK4 step, s.
-    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = positive)]
+    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = positive, allow_negative_numbers = true)]
     pub dt: f64,
     /// Time between CSV rows, s.
-    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = positive)]
+    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = positive, allow_negative_numbers = true)]
     pub sample: f64,
     /// Integrator.
     #[arg(long, value_enum, default_value_t = IntegratorChoice::Rk4)]
@@ -127,7 +127,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
     /// Largest |sideslip| before the run counts as diverged, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = positive)]
+    #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = positive, allow_negative_numbers = true)]
     pub max_sideslip_deg: f64,
 }
 
@@ -153,7 +153,7 @@ pub struct LinearizeArgs {
     #[command(flatten)]
     pub params: ParamsFileArgs,
     /// Straight-running speed, km/h.
-    #[arg(long, value_name = "KMH", value_parser = positive)]
+    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
     pub speed: f64,
 }
 

@@ -1,0 +1,246 @@
+//! The `hmmwv` program as a user runs it: every subcommand, the CSV header, the
+//! parameter file round trip, and exit code 2 with a message naming the problem for bad
+//! arguments and bad files (1 for a diverged run, whose CSV is kept).
+
+use std::fs;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn hmmwv(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hmmwv"))
+        .args(args)
+        .output()
+        .expect("the hmmwv binary runs")
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// A fresh directory for one test's files.
+fn scratch(test: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli")
+        .join(test);
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).expect("scratch directory");
+    dir
+}
+
+fn path_str(path: &std::path::Path) -> &str {
+    path.to_str().expect("UTF-8 path")
+}
+
+const HEADER: &str = "time_s,handwheel_deg,road_wheel_deg,vx_mps,vy_mps,lateral_accel_g,\
+yaw_rate_deg_s,roll_deg,pitch_deg,sideslip_deg,x_m,y_m,fz_fl_n,fz_fr_n,fz_rl_n,fz_rr_n";
+
+#[test]
+fn run_step_steer_writes_the_csv_with_the_specified_header_and_a_png() {
+    let dir = scratch("step");
+    let csv = dir.join("step.csv");
+    let output = hmmwv(&[
+        "run",
+        "step-steer",
+        "--duration",
+        "2",
+        "--out",
+        path_str(&csv),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = fs::read_to_string(&csv).expect("CSV written");
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(HEADER));
+    assert_eq!(lines.count(), 201, "2 s at the default 10 ms sample");
+    assert!(dir.join("step.png").exists());
+}
+
+#[test]
+fn the_other_manoeuvres_and_integrators_run() {
+    let dir = scratch("manoeuvres");
+    let steer = dir.join("steer.csv");
+    fs::write(&steer, "time_s,handwheel_deg\n0,0\n0.5,10\n1,0\n").expect("steer file");
+    let runs: [&[&str]; 3] = [
+        &[
+            "double-lane-change",
+            "--duration",
+            "1",
+            "--integrator",
+            "dp54",
+        ],
+        &[
+            "slalom",
+            "--duration",
+            "1",
+            "--integrator",
+            "implicit",
+            "--speed-control",
+            "coast",
+        ],
+        &[
+            "steer-file",
+            "--steer-file",
+            path_str(&steer),
+            "--speed",
+            "60",
+        ],
+    ];
+    for (index, run) in runs.iter().enumerate() {
+        let csv = dir.join(format!("run{index}.csv"));
+        let mut args = vec!["run"];
+        args.extend_from_slice(run);
+        args.extend_from_slice(&["--out", path_str(&csv)]);
+        let output = hmmwv(&args);
+        assert!(output.status.success(), "{run:?}: {}", stderr(&output));
+        assert!(fs::read_to_string(&csv).expect("CSV").starts_with(HEADER));
+    }
+}
+
+#[test]
+fn validate_writes_every_run_and_prints_the_band_table() {
+    let dir = scratch("validate");
+    let output = hmmwv(&["validate", "--out", path_str(&dir)]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let table = stdout(&output);
+    for run in ["step-90deg-120kmh", "double-lane-change", "slalom"] {
+        assert!(table.contains(run), "{table}");
+        assert!(dir.join(format!("{run}.csv")).exists());
+        assert!(dir.join(format!("{run}.png")).exists());
+    }
+    assert!(table.contains("rows in their bands"), "{table}");
+}
+
+#[test]
+fn eom_prints_the_equations_and_operation_counts() {
+    for format in ["markdown", "latex"] {
+        let output = hmmwv(&["eom", "--format", format]);
+        assert!(output.status.success(), "{}", stderr(&output));
+        let text = stdout(&output);
+        assert!(
+            text.contains("rhs:") && text.contains("jacobian_x:"),
+            "{text}"
+        );
+    }
+    assert!(stdout(&hmmwv(&["eom", "--format", "latex"])).contains("\\"));
+}
+
+#[test]
+fn linearize_prints_the_ride_modes() {
+    let output = hmmwv(&["linearize", "--speed", "50"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    for mode in ["heave", "roll", "pitch", "wheel hop"] {
+        assert!(text.contains(mode), "{text}");
+    }
+}
+
+#[test]
+fn the_printed_parameter_file_reads_back() {
+    let dir = scratch("params");
+    let output = hmmwv(&["params"]);
+    assert!(output.status.success());
+    let text = stdout(&output);
+    assert!(
+        text.contains("# unit: kg; allowed: (0, inf)\nms = 2086.5"),
+        "{text}"
+    );
+    let file = dir.join("params.toml");
+    fs::write(&file, &text).expect("params file");
+    let output = hmmwv(&["linearize", "--speed", "50", "--params", path_str(&file)]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert_eq!(
+        stdout(&output),
+        stdout(&hmmwv(&["linearize", "--speed", "50"]))
+    );
+}
+
+/// Runs `linearize` with the default parameter file edited by `edit`; returns stderr
+/// after checking exit code 2.
+fn refused_params(test: &str, edit: impl Fn(String) -> String) -> String {
+    let dir = scratch(test);
+    let file = dir.join("params.toml");
+    fs::write(&file, edit(stdout(&hmmwv(&["params"])))).expect("params file");
+    let output = hmmwv(&["linearize", "--speed", "50", "--params", path_str(&file)]);
+    assert_eq!(output.status.code(), Some(2), "{}", stderr(&output));
+    stderr(&output)
+}
+
+#[test]
+fn bad_parameter_files_are_refused_naming_the_field() {
+    let unknown = refused_params("unknown", |text| text + "wheel_count = 4\n");
+    assert!(
+        unknown.contains("unknown parameter `wheel_count`"),
+        "{unknown}"
+    );
+    let negative = refused_params("negative", |text| text.replace("ms = 2086.5", "ms = -1.0"));
+    assert!(
+        negative.contains("`ms`") && negative.contains("(0, inf)"),
+        "{negative}"
+    );
+    let nan = refused_params("nan", |text| text.replace("kt = 411121.0", "kt = nan"));
+    assert!(nan.contains("`kt`") && nan.contains("NaN"), "{nan}");
+    let missing = refused_params("missing", |text| text.replace("re = 0.454\n", ""));
+    assert!(missing.contains("`re` is missing"), "{missing}");
+    let radius = refused_params("radius", |text| text.replace("re = 0.454", "re = 0.0"));
+    assert!(radius.contains("`re`"), "{radius}");
+    let syntax = refused_params("syntax", |text| text + "this is not toml\n");
+    assert!(syntax.contains("TOML"), "{syntax}");
+}
+
+#[test]
+fn bad_arguments_exit_2_naming_the_problem() {
+    let cases: [(&[&str], &str); 5] = [
+        (&["run", "warp-drive"], "warp-drive"),
+        (&["run", "step-steer", "--speed", "-5"], "--speed"),
+        (&["run", "step-steer", "--integrator", "euler"], "euler"),
+        (&["run", "step-steer", "--model", "coupled2"], "coupled2"),
+        (&["run", "steer-file"], "--steer-file"),
+    ];
+    for (args, named) in cases {
+        let output = hmmwv(args);
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        assert!(
+            stderr(&output).contains(named),
+            "{args:?}: {}",
+            stderr(&output)
+        );
+    }
+}
+
+#[test]
+fn a_bad_steer_file_exits_2_with_its_line() {
+    let dir = scratch("steer");
+    let steer = dir.join("steer.csv");
+    fs::write(&steer, "time_s,handwheel_deg\n0,0\n0,5\n").expect("steer file");
+    let output = hmmwv(&["run", "steer-file", "--steer-file", path_str(&steer)]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("line 3"), "{}", stderr(&output));
+}
+
+#[test]
+fn a_diverged_run_exits_1_with_time_and_state_and_keeps_its_csv() {
+    let dir = scratch("diverged");
+    let csv = dir.join("spin.csv");
+    let output = hmmwv(&[
+        "run",
+        "step-steer",
+        "--duration",
+        "3",
+        "--max-sideslip-deg",
+        "0.5",
+        "--out",
+        path_str(&csv),
+    ]);
+    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+    let message = stderr(&output);
+    assert!(
+        message.contains("sideslip") && message.contains("t = 1."),
+        "{message}"
+    );
+    assert!(message.contains("vx="), "{message}");
+    let rows = fs::read_to_string(&csv).expect("CSV kept").lines().count();
+    assert!(rows > 100 && rows < 301, "{rows} rows");
+}
