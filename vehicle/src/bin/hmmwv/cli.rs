@@ -17,7 +17,8 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Runs the study's manoeuvres, writes CSV and PNG per run and compares peaks and
-    /// steady values with the expected bands of the model reference (§5.4).
+    /// steady values with the expected bands of the model reference (§5.4). The table is
+    /// the report: the exit code is 0 whether or not every row passes.
     Validate(ValidateArgs),
     /// Runs one manoeuvre and writes its CSV (and a PNG beside it).
     Run(RunArgs),

@@ -10,23 +10,30 @@ use crate::models::{load_model, with_model};
 
 /// Runs `hmmwv params`.
 pub fn params(args: &ModelArgs) -> Result<(), Failure> {
-    with_model!(args.model, M => {
-        print!("{}", params_to_toml(&<M as VehicleModel>::Set::default(), <M as vehicle::Model<28, 13, 13>>::NAME));
-        Ok(())
-    })
+    with_model!(args.model, M => print_params::<M>())
+}
+
+fn print_params<M: VehicleModel>() -> Result<(), Failure> {
+    print!("{}", params_to_toml(&M::Set::default(), M::NAME));
+    Ok(())
 }
 
 /// Runs `hmmwv eom`.
 pub fn eom(args: &EomArgs) -> Result<(), Failure> {
-    with_model!(args.model.model, M => {
-        let equations = match args.format {
-            EquationFormat::Markdown => <M as VehicleModel>::EQUATIONS_MARKDOWN,
-            EquationFormat::Latex => <M as VehicleModel>::EQUATIONS_LATEX,
-        };
-        println!("{equations}");
-        println!("\nOperation counts after common-subexpression elimination:\n{}", <M as VehicleModel>::OPERATION_COUNTS);
-        Ok(())
-    })
+    with_model!(args.model.model, M => print_equations::<M>(args.format))
+}
+
+fn print_equations<M: VehicleModel>(format: EquationFormat) -> Result<(), Failure> {
+    let equations = match format {
+        EquationFormat::Markdown => M::EQUATIONS_MARKDOWN,
+        EquationFormat::Latex => M::EQUATIONS_LATEX,
+    };
+    println!("{equations}");
+    println!(
+        "\nOperation counts after common-subexpression elimination:\n{}",
+        M::OPERATION_COUNTS
+    );
+    Ok(())
 }
 
 /// Runs `hmmwv linearize`.

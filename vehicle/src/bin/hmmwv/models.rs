@@ -1,4 +1,6 @@
-//! The model variants the program offers, and reading their parameters.
+//! The model variants the program offers, and reading their parameters. A new variant
+//! is one `ModelChoice` variant and one arm of `with_model!`, given an `impl
+//! VehicleModel` for it (`vehicle::sim`).
 
 use std::fs;
 use std::path::Path;

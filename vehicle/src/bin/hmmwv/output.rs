@@ -13,8 +13,8 @@ use vehicle::sim::{
 
 use crate::failure::Failure;
 
-/// A manoeuvre to run: steering, speed and speed control.
-pub struct Manoeuvre<'a> {
+/// What to run: steering, speed and speed control.
+pub struct Setup<'a> {
     /// Handwheel profile.
     pub steering: &'a dyn HandwheelProfile,
     /// Initial (and held) speed, m/s.
@@ -23,23 +23,23 @@ pub struct Manoeuvre<'a> {
     pub hold_speed: bool,
 }
 
-/// Runs `manoeuvre` on `model`, writes the CSV to `csv_path` and the PNG beside it
+/// Runs `setup` on `model`, writes the CSV to `csv_path` and the PNG beside it
 /// (titled `title`), and returns the outcome; a divergence is in the outcome, not an
 /// error, since the files are written either way.
 pub fn run_and_write<M: VehicleModel>(
     model: &M,
-    manoeuvre: &Manoeuvre<'_>,
+    setup: &Setup<'_>,
     settings: &RunSettings,
     csv_path: &Path,
     title: &str,
 ) -> Result<RunOutcome, Failure> {
-    let speed = if manoeuvre.hold_speed {
-        SpeedControl::hold(manoeuvre.speed_mps, 0.0)
+    let speed = if setup.hold_speed {
+        SpeedControl::hold(setup.speed_mps, 0.0)
     } else {
         SpeedControl::Coast
     };
-    let mut driver = DriverInputs::<M>::new(manoeuvre.steering, speed);
-    let x0 = straight_running_state(model, manoeuvre.speed_mps);
+    let mut driver = DriverInputs::<M>::new(setup.steering, speed);
+    let x0 = straight_running_state(model, setup.speed_mps);
     let outcome = run(model, &mut driver, x0, settings);
     if let Some(parent) = csv_path.parent().filter(|p| !p.as_os_str().is_empty()) {
         fs::create_dir_all(parent).map_err(|error| {

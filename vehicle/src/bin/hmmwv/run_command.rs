@@ -10,7 +10,7 @@ use vehicle::sim::{Method, RunSettings, VehicleModel};
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::{self, run_and_write, stop_summary};
+use crate::output::{run_and_write, stop_summary, Setup};
 
 /// The slalom's cone spacing, m (§5.3).
 const CONE_SPACING_M: f64 = 18.0;
@@ -131,13 +131,13 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}.csv")));
-    let manoeuvre = output::Manoeuvre {
+    let setup = Setup {
         steering: steering.profile(),
         speed_mps: speed_kmh / 3.6,
         hold_speed: args.speed_control == SpeedControlChoice::Hold,
     };
     let title = format!("{} {name}, {speed_kmh} km/h", M::NAME);
-    let outcome = run_and_write(&model, &manoeuvre, &settings, &csv_path, &title)?;
+    let outcome = run_and_write(&model, &setup, &settings, &csv_path, &title)?;
     let samples = outcome.trajectory.samples();
     let peak = |value: fn(&vehicle::sim::Sample) -> f64| {
         samples

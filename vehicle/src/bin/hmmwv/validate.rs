@@ -8,7 +8,7 @@ use vehicle::sim::{evaluate, BandResult, RunSettings, VehicleModel, STUDY_BANDS,
 use crate::cli::ValidateArgs;
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::{run_and_write, stop_summary, Manoeuvre};
+use crate::output::{run_and_write, stop_summary, Setup};
 use crate::run_command::method;
 
 /// RK4 step of the study, s.
@@ -34,14 +34,14 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
             sample_s: SAMPLE_S,
             max_sideslip_rad: MAX_SIDESLIP_DEG.to_radians(),
         };
-        let manoeuvre = Manoeuvre {
+        let setup = Setup {
             steering: study_run.steering.profile(),
             speed_mps: study_run.speed_mps(),
             hold_speed: true,
         };
         let csv_path = args.out.join(format!("{}.csv", study_run.name));
         let title = format!("{} {}", M::NAME, study_run.title);
-        let outcome = run_and_write(&model, &manoeuvre, &settings, &csv_path, &title)?;
+        let outcome = run_and_write(&model, &setup, &settings, &csv_path, &title)?;
         if let Some(error) = &outcome.error {
             println!("{}: {}", study_run.name, stop_summary::<M>(error));
         }
