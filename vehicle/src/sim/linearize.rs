@@ -15,17 +15,19 @@ pub struct Mode {
     pub frequency_hz: f64,
     /// Damping ratio `−Re λ/|λ|` (1 for a real negative eigenvalue; NaN at zero).
     pub damping_ratio: f64,
-    /// Name of the state with the largest eigenvector component.
-    pub dominant_state: &'static str,
+    /// Name of the state with the largest eigenvector component; `None` for a zero
+    /// eigenvalue (a pure integrator such as a position or wheel angle), whose
+    /// eigenvectors are not unique.
+    pub dominant_state: Option<&'static str>,
 }
 
 impl Mode {
     /// A readable name for the dominant state.
     pub fn label(&self) -> &'static str {
-        if self.frequency_hz * core::f64::consts::TAU < ZERO_EIGENVALUE {
+        let Some(state) = self.dominant_state else {
             return "integrator";
-        }
-        let state = self.dominant_state.trim_end_matches("_dot");
+        };
+        let state = state.trim_end_matches("_dot");
         match state {
             "zs" => "heave",
             "theta" => "pitch",
@@ -72,7 +74,8 @@ fn mode_of<M: VehicleModel>(jacobian: &SMatrix<f64, NX, NX>, lambda: Complex<f64
         eigenvalue: lambda,
         frequency_hz: magnitude / core::f64::consts::TAU,
         damping_ratio,
-        dominant_state: M::STATE_NAMES[dominant_component(jacobian, lambda)],
+        dominant_state: (magnitude >= ZERO_EIGENVALUE)
+            .then(|| M::STATE_NAMES[dominant_component(jacobian, lambda)]),
     }
 }
 

@@ -62,7 +62,7 @@ fn print_modes<M: VehicleModel>(args: &LinearizeArgs) -> Result<(), Failure> {
             mode.frequency_hz,
             mode.damping_ratio,
             mode.label(),
-            mode.dominant_state
+            mode.dominant_state.unwrap_or("-")
         );
     }
     Ok(())

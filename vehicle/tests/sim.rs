@@ -1,0 +1,89 @@
+//! The simulation support through the library API: straight running is an equilibrium
+//! (reference §6.1–6.2), the parameter file round-trips, and the linearisation finds the
+//! ride modes of §6.3.
+
+use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
+use vehicle::maneuver::StepSteer;
+use vehicle::sim::{
+    linearize, params_from_toml, params_to_toml, run, straight_running_state, DriverInputs, Method,
+    ParamsError, RunSettings, SpeedControl,
+};
+
+type Model = Hmmwv14Published;
+
+#[test]
+fn straight_running_stays_at_equilibrium_while_coasting() {
+    let model = Model::default();
+    let straight = StepSteer {
+        amplitude_deg: 0.0,
+        ..StepSteer::default()
+    };
+    let mut driver = DriverInputs::<Model>::new(&straight, SpeedControl::Coast);
+    let settings = RunSettings {
+        method: Method::DP54_DEFAULT,
+        duration_s: 5.0,
+        sample_s: 0.1,
+        max_sideslip_rad: 0.5,
+    };
+    let outcome = run(
+        &model,
+        &mut driver,
+        straight_running_state(&model, 20.0),
+        &settings,
+    );
+    assert!(outcome.error.is_none());
+    let last = outcome.trajectory.samples().last().expect("samples");
+    assert!((last.vx_mps - 20.0).abs() < 1e-9, "{}", last.vx_mps);
+    assert!(last.roll_deg.abs() < 1e-9 && last.pitch_deg.abs() < 1e-9);
+    assert!((last.x_m - 100.0).abs() < 1e-6, "{}", last.x_m);
+    let total_load: f64 = last.tire_load_n.iter().sum();
+    let p = &model.params;
+    let weight = (p.ms + 2.0 * p.muf + 2.0 * p.mur) * p.g;
+    assert!((total_load - weight).abs() < 1e-6 * weight);
+}
+
+#[test]
+fn the_parameter_file_round_trips_and_refuses_out_of_range_values() {
+    let mut params = Hmmwv14PublishedParams::default();
+    params.mu0 = 0.7;
+    let text = params_to_toml(&params, "test");
+    assert_eq!(
+        params_from_toml::<Hmmwv14PublishedParams>(&text),
+        Ok(params)
+    );
+    let bad = text.replace("slip_max = 0.99", "slip_max = 1.0");
+    match params_from_toml::<Hmmwv14PublishedParams>(&bad) {
+        Err(ParamsError::OutOfRange { name, .. }) => assert_eq!(name, "slip_max"),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn the_linearisation_finds_the_ride_modes_of_the_reference() {
+    let modes = linearize(&Model::default(), 50.0 / 3.6);
+    // §6.3: coupled heave/pitch 1.39 / 2.46 Hz, roll 2.00 Hz (suspension only; the
+    // tires in series lower it slightly), all damped near 0.4.
+    for (label, frequency_hz) in [("heave", 1.39), ("pitch", 2.46), ("roll", 2.00)] {
+        let mode = modes
+            .iter()
+            .find(|mode| mode.label() == label)
+            .unwrap_or_else(|| panic!("no {label} mode in {modes:?}"));
+        assert!(
+            (mode.frequency_hz - frequency_hz).abs() < 0.02 * frequency_hz,
+            "{label}: {} Hz",
+            mode.frequency_hz
+        );
+        assert!(
+            (0.35..0.5).contains(&mode.damping_ratio),
+            "{label}: {}",
+            mode.damping_ratio
+        );
+    }
+    assert_eq!(
+        modes
+            .iter()
+            .filter(|mode| mode.label() == "wheel hop")
+            .count(),
+        4
+    );
+}
