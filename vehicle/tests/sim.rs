@@ -44,8 +44,10 @@ fn straight_running_stays_at_equilibrium_while_coasting() {
 
 #[test]
 fn the_parameter_file_round_trips_and_refuses_out_of_range_values() {
-    let mut params = Hmmwv14PublishedParams::default();
-    params.mu0 = 0.7;
+    let params = Hmmwv14PublishedParams {
+        mu0: 0.7,
+        ..Hmmwv14PublishedParams::default()
+    };
     let text = params_to_toml(&params, "test");
     assert_eq!(
         params_from_toml::<Hmmwv14PublishedParams>(&text),
