@@ -78,15 +78,15 @@ fn the_slalom_lands_in_its_bands() {
 }
 
 #[test]
-fn the_saturated_step_settles_in_its_yaw_rate_band() {
-    assert_in_bands("step-90deg-120kmh", &[YawRateDegS]);
+fn the_saturated_step_settles_in_its_a_y_and_yaw_rate_bands() {
+    assert_in_bands("step-90deg-120kmh", &[LateralAccelG, YawRateDegS]);
 }
 
 #[test]
-#[ignore = "misses: steady a_y 0.747 g just under 0.75 (Calspan friction falls by K_mu with slip), \
-            roll 2.35 deg over 2.2 (the band's roll gradient leaves out tire compliance)"]
-fn the_saturated_step_lands_in_its_a_y_and_roll_bands() {
-    assert_in_bands("step-90deg-120kmh", &[LateralAccelG, RollDeg]);
+#[ignore = "misses: steady roll 2.36 deg over 2.2; the band's roll gradient (2.44 deg/g) \
+            leaves out the tires' deflection, which the model's body roll includes"]
+fn the_saturated_step_lands_in_its_roll_band() {
+    assert_in_bands("step-90deg-120kmh", &[RollDeg]);
 }
 
 #[test]

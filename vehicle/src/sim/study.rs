@@ -64,7 +64,9 @@ pub const STUDY_RUNS: [StudyRun; 5] = [
         title: "step 90 deg right, 120 km/h",
         speed_kmh: 120.0,
         steering: step(-90.0),
-        duration_s: 10.0,
+        // Saturated, the yaw rate rings with a period of about 2 s for some 15 s
+        // before it settles; 30 s gives a steady last second.
+        duration_s: 30.0,
     },
     StudyRun {
         name: "step-90deg-50kmh",
