@@ -192,10 +192,8 @@ mod evaluation {
             .iter()
             .map(|sample| (sample.time_s, quantity_of(sample, band.quantity)));
         let value = match band.measure {
-            _ if diverged && band.measure == Measure::Steady => None,
-            Measure::Peak => values
-                .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
-                .map(|v| v.1),
+            // A diverged run never reached the steady state the band describes.
+            Measure::Steady if diverged => None,
             Measure::Steady => {
                 let end = trajectory.samples().last().map_or(0.0, |s| s.time_s);
                 let window: Vec<f64> = values
@@ -204,6 +202,9 @@ mod evaluation {
                     .collect();
                 (!window.is_empty()).then(|| window.iter().sum::<f64>() / window.len() as f64)
             }
+            Measure::Peak => values
+                .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                .map(|(_, v)| v),
         };
         let pass = match value {
             Some(value) if !diverged => (band.low..=band.high).contains(&value.abs()),
