@@ -6,9 +6,10 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::models::ModelChoice;
 
-/// The 14-DOF HMMWV ride and handling model.
+/// The 14-DOF HMMWV ride and handling model: study manoeuvres, parameters, equations
+/// and modes.
 #[derive(Debug, Parser)]
-#[command(name = "hmmwv", version, about)]
+#[command(name = "hmmwv", version)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
