@@ -384,6 +384,7 @@ impl<'a> Generator<'a> {
         let output_index = (0..outputs.len()).map(Literal::usize_unsuffixed);
         let (nx, nu, ny) = self.sizes();
         let (markdown, latex) = self.equation_texts();
+        let model_doc = self.d.system.doc.trim();
         let figures = format!(
             "rhs: {}\njacobian_x: {}\njacobian_u: {}\noutputs: {}",
             self.schedules.rhs.op_count(),
@@ -402,6 +403,8 @@ impl<'a> Generator<'a> {
                 #(#[doc = #state_docs] pub const #state_consts: usize = #state_index;)*
                 #(#[doc = #input_docs] pub const #input_consts: usize = #input_index;)*
                 #(#[doc = #output_docs] pub const #output_consts: usize = #output_index;)*
+                /// The model's documentation as declared (its doc comment).
+                pub const DOC: &'static str = #model_doc;
                 /// The derived equations of motion `M(q) u̇ = F`, one per speed, as Markdown
                 /// with LaTeX blocks.
                 pub const EQUATIONS_MARKDOWN: &'static str = #markdown;

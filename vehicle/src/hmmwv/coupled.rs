@@ -4,28 +4,31 @@
 //! body and the springs carry their static preloads. Same parameters, inputs, tire law
 //! and outputs as [`super::Hmmwv14Published`].
 //!
-//! Coupling terms this derivation keeps and the published equations drop (all first
-//! order in the small roll and pitch, as `assume small` declares):
-//! - roll and pitch accelerations in the handling equations: `m_s h_φ φ̈` in the lateral
-//!   equation, `m_s h_s θ̈` in the longitudinal one;
-//! - the parallel-axis inertia of rolling about the roll axis and pitching about the
-//!   ground: `I_xx + m_s h_φ²`, `I_yy + m_s h_s²`;
-//! - gravity through the geometry: the destabilising `m_s g h_φ φ` in roll (the
-//!   published `roll_gravity` term, here always on) and `m_s g h_s θ` in pitch;
-//! - the unsprung masses at their corners instead of at the CG: their share of the yaw
-//!   inertia and of the static load split (understeer gradient 4.6e-5 instead of
-//!   3.24e-4 rad/(m/s²), §6.6), and their first moment `Σ m_u x_i` coupling yaw and
-//!   lateral motion;
-//! - gyroscopic and centrifugal terms of the rotating sprung body: `(I_yy − I_zz) θ̇ r`,
-//!   `m_s h_φ φ r²` and the like.
-//!
-//! Where these vanish (CG on the roll and pitch axes, `m_uf a = m_ur b`, no roll or pitch
-//! motion) the two models have the same right-hand side; the tests check that.
+//! The coupling terms it keeps are listed in the model's documentation ([`Hmmwv14`],
+//! also printed by `hmmwv eom --model coupled`).
 
 hmmwv_model! {
     /// HMMWV (M998) 14-DOF ride and handling model, derived consistently from its bodies
     /// (Kane's method): ride and handling coupled through the geometry of the sprung
     /// body, the unsprung masses and gravity, plus the roll-centre link forces.
+    ///
+    /// Coupling terms this derivation keeps and the published equations drop (all first
+    /// order in the small roll and pitch, as `assume small` declares):
+    /// - roll and pitch accelerations in the handling equations: `m_s h_φ φ̈` in the lateral
+    ///   equation, `m_s h_s θ̈` in the longitudinal one;
+    /// - the parallel-axis inertia of rolling about the roll axis and pitching about the
+    ///   ground: `I_xx + m_s h_φ²`, `I_yy + m_s h_s²`;
+    /// - gravity through the geometry: the destabilising `m_s g h_φ φ` in roll (the
+    ///   published `roll_gravity` term, here always on) and `m_s g h_s θ` in pitch;
+    /// - the unsprung masses at their corners instead of at the CG: their share of the yaw
+    ///   inertia and of the static load split (understeer gradient 4.6e-5 instead of
+    ///   3.24e-4 rad/(m/s²), §6.6), and their first moment `Σ m_u x_i` coupling yaw and
+    ///   lateral motion;
+    /// - gyroscopic and centrifugal terms of the rotating sprung body: `(I_yy − I_zz) θ̇ r`,
+    ///   `m_s h_φ φ r²` and the like.
+    ///
+    /// Where these vanish (CG on the roll and pitch axes, `m_uf a = m_ur b`, no roll or pitch
+    /// motion) the two models have the same right-hand side; the tests check that.
     Hmmwv14 {
         let hrc = hs - hphi;
         /// Static suspension force per corner (compression), so that the springs hold the

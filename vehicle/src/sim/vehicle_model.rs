@@ -3,7 +3,7 @@
 //! set (names, units, docs, get/set). Both 14-DOF variants have the same 28 states,
 //! 13 inputs and 13 outputs, so the sizes are fixed here.
 
-use crate::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
+use crate::hmmwv::{Hmmwv14, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams};
 use crate::Model;
 
 /// States of a 14-DOF HMMWV model.
@@ -62,6 +62,8 @@ pub trait VehicleModel: Model<NX, NU, NY> + Sized {
     /// Tire normal loads, fl, fr, rl, rr.
     const OUT_TIRE_LOAD: [usize; 4];
 
+    /// The model's documentation (what it is, what its derivation keeps).
+    const DOC: &'static str;
     /// The derived equations of motion, Markdown.
     const EQUATIONS_MARKDOWN: &'static str;
     /// The derived equations of motion, LaTeX.
@@ -123,6 +125,7 @@ macro_rules! hmmwv_vehicle_model {
                 $model::OUT_TIRE_LOAD_RR,
             ];
 
+            const DOC: &'static str = $model::DOC;
             const EQUATIONS_MARKDOWN: &'static str = $model::EQUATIONS_MARKDOWN;
             const EQUATIONS_LATEX: &'static str = $model::EQUATIONS_LATEX;
             const OPERATION_COUNTS: &'static str = $model::OPERATION_COUNTS;
@@ -138,3 +141,4 @@ macro_rules! hmmwv_vehicle_model {
 }
 
 hmmwv_vehicle_model!(Hmmwv14Published, Hmmwv14PublishedParams);
+hmmwv_vehicle_model!(Hmmwv14, Hmmwv14Params);

@@ -28,6 +28,7 @@ fn print_equations<M: VehicleModel>(format: EquationFormat) -> Result<(), Failur
         EquationFormat::Markdown => M::EQUATIONS_MARKDOWN,
         EquationFormat::Latex => M::EQUATIONS_LATEX,
     };
+    println!("{}\n", M::DOC);
     println!("{equations}");
     println!(
         "\nOperation counts after common-subexpression elimination:\n{}",

@@ -15,6 +15,9 @@ use crate::failure::Failure;
 pub enum ModelChoice {
     /// The published (Ahmad/Hudha) form, reference §2.
     Published,
+    /// The consistent derivation from the bodies, with the couplings the published
+    /// form drops.
+    Coupled,
 }
 
 /// Evaluates `$body` with the type alias `$model` naming the chosen model type.
@@ -23,6 +26,10 @@ macro_rules! with_model {
         match $choice {
             $crate::models::ModelChoice::Published => {
                 type $model = ::vehicle::hmmwv::Hmmwv14Published;
+                $body
+            }
+            $crate::models::ModelChoice::Coupled => {
+                type $model = ::vehicle::hmmwv::Hmmwv14;
                 $body
             }
         }
