@@ -556,8 +556,15 @@ fn greek(word: &str) -> Option<String> {
 
 /// A symbol name in LaTeX: `z_s` -> `z_{s}`, `zu_fl` -> `z_{u,fl}`, `phi` -> `\phi`,
 /// `delta_fl` -> `\delta_{fl}`, `fz0` -> `f_{z0}`, `phi_dot` -> `\dot{\phi}`, and
-/// longer words upright (`mass` -> `\mathrm{mass}`).
+/// longer words upright (`mass` -> `\mathrm{mass}`). The rate of a speed (`zs_dot'`,
+/// `vx'`) is one dot more: `\ddot{z}_{s}`, `\dot{v}_{x}`.
 fn latex_symbol(name: &str) -> String {
+    if let Some(speed) = name.strip_suffix('\'') {
+        return match speed.strip_suffix("_dot") {
+            Some(coordinate) => latex_symbol(&format!("{coordinate}_ddot")),
+            None => format!("\\dot{{{}}}", latex_symbol(speed)),
+        };
+    }
     let mut parts: Vec<&str> = name.split('_').filter(|p| !p.is_empty()).collect();
     let accent = match parts.last() {
         Some(&"dot") if parts.len() > 1 => Some("\\dot"),

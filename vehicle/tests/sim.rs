@@ -1,13 +1,15 @@
 //! The simulation support through the library API: straight running is an equilibrium
-//! (reference §6.1–6.2), the parameter file round-trips, and the linearisation finds the
-//! ride modes of §6.3.
+//! (reference §6.1–6.2), the parameter file round-trips, the linearisation finds the
+//! ride modes of §6.3, and the tire choices give the cornering stiffness they should.
 
 use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
 use vehicle::maneuver::StepSteer;
+use vehicle::nalgebra::SVector;
 use vehicle::sim::{
     linearize, params_from_toml, params_to_toml, run, straight_running_state, DriverInputs, Method,
-    ParamsError, RunSettings, SpeedControl,
+    ParamsError, RunSettings, SpeedControl, TireChoice,
 };
+use vehicle::Model as _;
 
 type Model = Hmmwv14Published;
 
@@ -87,5 +89,45 @@ fn the_linearisation_finds_the_ride_modes_of_the_reference() {
             .filter(|mode| mode.label() == "wheel hop")
             .count(),
         4
+    );
+}
+
+/// The lateral acceleration the instant a small road-wheel steer is applied in straight
+/// running: the two front tires' `2 C_α tan δ` over the total mass.
+fn initial_lateral_accel(tire: TireChoice) -> f64 {
+    let mut model = Model::default();
+    tire.apply(&mut model.params);
+    let x = straight_running_state(&model, 20.0);
+    let mut u = SVector::<f64, 13>::zeros();
+    u[Model::IN_HANDWHEEL] = (0.2f64 * model.params.steering_ratio).to_radians();
+    model.outputs(0.0, &x, &u)[Model::OUT_LATERAL_ACCEL]
+}
+
+#[test]
+fn tire_choices_give_their_cornering_stiffness() {
+    let p = Hmmwv14PublishedParams::default();
+    let mt = p.ms + 2.0 * p.muf + 2.0 * p.mur;
+    let fz0 = p.ms * p.g * p.b / (2.0 * (p.a + p.b)) + p.muf * p.g;
+    let expected = |a0: f64, a1: f64, a2: f64| {
+        let c_alpha = a0 + a1 * fz0 - a1 / a2 * fz0 * fz0;
+        2.0 * c_alpha * 0.2f64.to_radians().tan() / mt
+    };
+    // §3.1: 39.6 kN/rad per front tire with the HMMWV set, 27.3 kN/rad with the thesis set
+    let hmmwv = expected(0.0, 6.39, 123_800.0);
+    let thesis = expected(4066.0, 12.9, 9022.0);
+    for (tire, want) in [
+        (TireChoice::CalspanHmmwv, hmmwv),
+        (TireChoice::CalspanThesis, thesis),
+        (TireChoice::Dugoff, hmmwv),
+    ] {
+        let got = initial_lateral_accel(tire);
+        assert!(
+            (got - want).abs() < 0.01 * want,
+            "{tire:?}: {got} vs {want}"
+        );
+    }
+    assert!(
+        thesis < 0.72 * hmmwv,
+        "the passenger-car tire is much softer"
     );
 }

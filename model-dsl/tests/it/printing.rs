@@ -132,6 +132,8 @@ fn latex_names_of_symbols() {
         ("Fz0", "F_{z0}"),
         ("phi_dot", r"\dot{\phi}"),
         ("zs_ddot", r"\ddot{z}_{s}"),
+        ("zs_dot'", r"\ddot{z}_{s}"),
+        ("r'", r"\dot{r}"),
         ("mass_rear", r"\mathrm{mass}_{\mathrm{rear}}"),
         ("g", "g"),
     ];

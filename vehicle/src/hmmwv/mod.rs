@@ -92,6 +92,8 @@ macro_rules! hmmwv_model {
                 param calspan_kmu: 1 = 0.124;
                 /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.
                 param slip_max: 1 = 0.99;
+                /// Tire law: 0 Calspan (§3.1, default), 1 Dugoff (§3.2, same C_α(F_z), C_s(F_z)).
+                param tire_law: 1 = 0.0;
                 /// Speed scale of the smooth guards at standstill [E].
                 param speed_guard: m/s = 0.1;
                 /// Force scale of the smooth guards at zero slip and lift-off [E].
@@ -149,9 +151,39 @@ macro_rules! hmmwv_model {
                 let fz_raw[corner] = fz0[corner] + kt * (road[corner] - zu[corner]);
                 /// Tire normal load, smoothly clipped at lift-off.
                 let fz[corner] = 0.5 * (fz_raw[corner] + (fz_raw[corner].powi(2) + force_guard.powi(2)).sqrt());
-                let fx[corner] = -calspan_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner]);
-                let fy[corner] = calspan_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner]);
+                /// Longitudinal tire force, traction positive (the laws give braking force).
+                let fx[corner] = if tire_law < 0.5 {
+                    -calspan_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                } else {
+                    -dugoff_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                };
+                /// Lateral tire force.
+                let fy[corner] = if tire_law < 0.5 {
+                    calspan_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                } else {
+                    dugoff_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                };
 
+                /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))
+                /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.
+                fn dugoff_saturation(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> 1 {
+                    let lambda = mu0 * fz
+                        / (2.0 * (1.0 + slip_theory)
+                            * ((calspan_cs_fz * fz * slip).powi(2)
+                                + (cornering_stiffness(fz) * tan_alpha).powi(2)
+                                + force_guard.powi(2))
+                                .sqrt());
+                    if lambda < 1.0 { lambda * (2.0 - lambda) } else { 1.0 }
+                }
+                /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).
+                fn dugoff_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> N {
+                    calspan_cs_fz * fz * slip_theory * dugoff_saturation(tan_alpha, slip, slip_theory, fz)
+                }
+                /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).
+                fn dugoff_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> N {
+                    cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory)
+                        * dugoff_saturation(tan_alpha, slip, slip_theory, fz)
+                }
                 /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).
                 fn cornering_stiffness(fz: N) -> N/rad {
                     calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2)

@@ -11,6 +11,7 @@ mod driver;
 mod param_ranges;
 mod straight;
 mod study;
+mod tire;
 mod vehicle_model;
 
 #[cfg(feature = "std")]
@@ -31,6 +32,7 @@ pub use driver::{DriverInputs, SpeedControl, SPEED_HOLD_PERIOD_S};
 pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
 pub use straight::straight_running_state;
 pub use study::{StudyRun, StudySteering, STUDY_RUNS};
+pub use tire::TireChoice;
 pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 
 #[cfg(feature = "std")]

@@ -4,6 +4,8 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use vehicle::sim::TireChoice;
+
 use crate::models::ModelChoice;
 
 /// The 14-DOF HMMWV ride and handling model: study manoeuvres, parameters, equations
@@ -44,6 +46,9 @@ pub struct ParamsFileArgs {
     /// Parameter file (TOML, as `hmmwv params` prints); defaults otherwise.
     #[arg(long, value_name = "FILE.toml")]
     pub params: Option<PathBuf>,
+    /// Tire law and coefficient set (applied over the parameter file).
+    #[arg(long, value_enum)]
+    pub tire: Option<TireChoice>,
 }
 
 #[derive(Debug, Args)]

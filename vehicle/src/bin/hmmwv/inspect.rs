@@ -43,7 +43,7 @@ pub fn linearize(args: &LinearizeArgs) -> Result<(), Failure> {
 }
 
 fn print_modes<M: VehicleModel>(args: &LinearizeArgs) -> Result<(), Failure> {
-    let model: M = load_model(args.params.params.as_deref())?;
+    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
     let modes = modes_of(&model, args.speed / 3.6);
     println!(
         "{} linearised at straight running, {} km/h: {} eigenvalues (one per conjugate pair)",

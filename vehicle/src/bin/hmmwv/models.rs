@@ -6,7 +6,7 @@ use std::fs;
 use std::path::Path;
 
 use clap::ValueEnum;
-use vehicle::sim::{params_from_toml, VehicleModel};
+use vehicle::sim::{params_from_toml, TireChoice, VehicleModel};
 
 use crate::failure::Failure;
 
@@ -37,9 +37,12 @@ macro_rules! with_model {
 }
 pub(crate) use with_model;
 
-/// The model with the parameters of `file`, or the defaults.
-pub fn load_model<M: VehicleModel>(file: Option<&Path>) -> Result<M, Failure> {
-    let params = match file {
+/// The model with the parameters of `file` (or the defaults) and the chosen tire.
+pub fn load_model<M: VehicleModel>(
+    file: Option<&Path>,
+    tire: Option<TireChoice>,
+) -> Result<M, Failure> {
+    let mut params = match file {
         None => M::Set::default(),
         Some(path) => {
             let text = fs::read_to_string(path).map_err(|error| {
@@ -49,5 +52,8 @@ pub fn load_model<M: VehicleModel>(file: Option<&Path>) -> Result<M, Failure> {
                 .map_err(|error| Failure::BadInput(format!("{}: {error}", path.display())))?
         }
     };
+    if let Some(tire) = tire {
+        tire.apply(&mut params);
+    }
     Ok(M::with_params(params))
 }

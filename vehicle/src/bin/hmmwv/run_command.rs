@@ -110,7 +110,7 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
 }
 
 fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
-    let model: M = load_model(args.params.params.as_deref())?;
+    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
     let default_speed_kmh = if args.manoeuvre == Manoeuvre::Slalom {
         50.0
     } else {

@@ -24,7 +24,7 @@ pub fn validate(args: &ValidateArgs) -> Result<(), Failure> {
 }
 
 fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
-    let model: M = load_model(args.params.params.as_deref())?;
+    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
     let started = Instant::now();
     let mut results: Vec<BandResult> = Vec::new();
     for study_run in &STUDY_RUNS {
