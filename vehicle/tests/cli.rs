@@ -100,11 +100,43 @@ fn the_other_manoeuvres_and_integrators_run() {
 }
 
 #[test]
-fn validate_writes_every_run_and_prints_the_band_table() {
-    let dir = scratch("validate");
-    let output = hmmwv(&["validate", "--out", path_str(&dir)]);
+fn iso_lane_change_reports_each_lane() {
+    let dir = scratch("iso-lane-change");
+    let csv = dir.join("iso.csv");
+    let output = hmmwv(&[
+        "run",
+        "iso-lane-change",
+        "--speed",
+        "50",
+        "--out",
+        path_str(&csv),
+    ]);
     assert!(output.status.success(), "{}", stderr(&output));
+    let report = stdout(&output);
+    for lane in ["entry lane", "offset lane", "exit lane"] {
+        let line = report
+            .lines()
+            .find(|line| line.contains(lane))
+            .unwrap_or_else(|| panic!("{lane} missing: {report}"));
+        assert!(line.ends_with("clean"), "{line}");
+    }
+    assert!(fs::read_to_string(&csv).expect("CSV").starts_with(HEADER));
+}
+
+#[test]
+fn validate_writes_every_run_and_prints_the_band_table_and_strict_gates_on_it() {
+    let dir = scratch("validate");
+    let output = hmmwv(&["validate", "--strict", "--out", path_str(&dir)]);
     let table = stdout(&output);
+    // --strict: exit code 1 exactly when a row is outside its band.
+    let misses = table.lines().filter(|line| line.ends_with("FAIL")).count();
+    let expected_code = if misses == 0 { 0 } else { 1 };
+    assert_eq!(
+        output.status.code(),
+        Some(expected_code),
+        "{table}{}",
+        stderr(&output)
+    );
     for run in ["step-90deg-120kmh", "double-lane-change", "slalom"] {
         assert!(table.contains(run), "{table}");
         assert!(dir.join(format!("{run}.csv")).exists());
@@ -192,12 +224,20 @@ fn bad_parameter_files_are_refused_naming_the_field() {
 
 #[test]
 fn bad_arguments_exit_2_naming_the_problem() {
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 7] = [
         (&["run", "warp-drive"], "warp-drive"),
         (&["run", "step-steer", "--speed", "-5"], "--speed"),
         (&["run", "step-steer", "--integrator", "euler"], "euler"),
         (&["run", "step-steer", "--model", "coupled2"], "coupled2"),
         (&["run", "steer-file"], "--steer-file"),
+        (
+            &["run", "step-steer", "--course-scale", "2"],
+            "iso-lane-change",
+        ),
+        (
+            &["run", "iso-lane-change", "--preview-s", "0"],
+            "--preview-s",
+        ),
     ];
     for (args, named) in cases {
         let output = hmmwv(args);

@@ -1,13 +1,17 @@
 //! The simulation support through the library API: straight running is an equilibrium
 //! (reference §6.1–6.2), the parameter file round-trips, the linearisation finds the
-//! ride modes of §6.3, and the tire choices give the cornering stiffness they should.
+//! ride modes of §6.3, the tire choices give the cornering stiffness they should, and the
+//! path-following driver drives the ISO 3888-1 course where it is drivable.
 
 use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
-use vehicle::maneuver::StepSteer;
+use vehicle::maneuver::{
+    IsoLaneChangeCourse, PurePursuit, StepSteer, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
+};
 use vehicle::nalgebra::SVector;
 use vehicle::sim::{
-    linearize, params_from_toml, params_to_toml, run, straight_running_state, DriverInputs, Method,
-    ParamsError, RunSettings, SpeedControl, TireChoice,
+    lane_excursions, linearize, params_from_toml, params_to_toml, run, straight_running_state,
+    DriverInputs, Method, ParamsError, RunSettings, SpeedControl, Steering, TireChoice,
+    VehicleModel as _,
 };
 use vehicle::Model as _;
 
@@ -130,4 +134,48 @@ fn tire_choices_give_their_cornering_stiffness() {
         thesis < 0.72 * hmmwv,
         "the passenger-car tire is much softer"
     );
+}
+
+/// Runs the ISO 3888-1 course at `speed_kmh` with the default path-following driver and
+/// returns the largest excursion outside each lane's cones.
+fn iso_lane_change_excursions(speed_kmh: f64) -> [f64; 3] {
+    let model = Model::default();
+    let course = IsoLaneChangeCourse::default();
+    let driver = PurePursuit::new(
+        course,
+        model.steering_geometry(),
+        DEFAULT_PREVIEW_S,
+        DEFAULT_PREDICTION_S,
+    );
+    let speed_mps = speed_kmh / 3.6;
+    let mut inputs = DriverInputs::<Model>::with_steering(
+        Steering::Pose(&driver),
+        SpeedControl::hold(speed_mps, 0.0),
+    );
+    let settings = RunSettings {
+        method: Method::RK4_DEFAULT,
+        duration_s: (course.end_m() + 10.0) / speed_mps,
+        sample_s: 0.01,
+        max_sideslip_rad: 0.5,
+    };
+    let outcome = run(
+        &model,
+        &mut inputs,
+        straight_running_state(&model, speed_mps),
+        &settings,
+    );
+    assert!(outcome.error.is_none(), "{:?}", outcome.error);
+    lane_excursions(&model, &course, &outcome.trajectory).map(|lane| {
+        assert!(lane.reached);
+        lane.max_excursion_m
+    })
+}
+
+#[test]
+fn the_path_following_driver_clears_the_iso_course_at_50_kmh_but_not_at_120() {
+    assert_eq!(iso_lane_change_excursions(50.0), [0.0; 3]);
+    // At 120 km/h the 30 m transition needs about 2 g (reference §5.2): the vehicle,
+    // limited near μ₀ g, runs wide of the offset lane.
+    let [entry, offset, _] = iso_lane_change_excursions(120.0);
+    assert!(offset > 0.5 && offset > 3.0 * entry, "{entry} {offset}");
 }

@@ -1,4 +1,5 @@
-//! The driver of a manoeuvre: a handwheel profile and a speed control, as the model's
+//! The driver of a manoeuvre: a steering (a handwheel profile in time, or a
+//! path-following driver that steers from the pose) and a speed control, as the model's
 //! [`Inputs`]. The speed hold is a sampled PI controller (every
 //! [`SPEED_HOLD_PERIOD_S`]) whose total drive torque is split equally over the four
 //! wheels; coasting leaves the drive torques at zero. Brakes and road heights are zero.
@@ -9,7 +10,7 @@ use nalgebra::SVector;
 
 use super::{VehicleModel, NU, NX};
 use crate::integrate::{Inputs, SampleClock};
-use crate::maneuver::{HandwheelProfile, SpeedHold};
+use crate::maneuver::{HandwheelProfile, Pose, PoseSteering, SpeedHold};
 
 /// Sample period of the speed hold, s.
 pub const SPEED_HOLD_PERIOD_S: f64 = 0.01;
@@ -44,16 +45,31 @@ impl SpeedControl {
     }
 }
 
-/// A handwheel profile with a speed control: the inputs of model `M`.
+/// How the handwheel angle is chosen.
+#[derive(Clone, Copy)]
+pub enum Steering<'a> {
+    /// Open loop: a handwheel angle as a function of time.
+    Profile(&'a dyn HandwheelProfile),
+    /// Closed loop: a handwheel angle from the vehicle's pose, continuously.
+    Pose(&'a dyn PoseSteering),
+}
+
+/// A steering with a speed control: the inputs of model `M`.
 pub struct DriverInputs<'a, M> {
-    steering: &'a dyn HandwheelProfile,
+    steering: Steering<'a>,
     speed: SpeedControl,
     model: PhantomData<fn() -> M>,
 }
 
 impl<'a, M: VehicleModel> DriverInputs<'a, M> {
-    /// The driver that steers by `steering` and controls speed by `speed`.
+    /// The driver that steers by the handwheel profile `steering` and controls speed by
+    /// `speed`.
     pub fn new(steering: &'a dyn HandwheelProfile, speed: SpeedControl) -> Self {
+        Self::with_steering(Steering::Profile(steering), speed)
+    }
+
+    /// The driver that steers by `steering` and controls speed by `speed`.
+    pub fn with_steering(steering: Steering<'a>, speed: SpeedControl) -> Self {
         Self {
             steering,
             speed,
@@ -71,9 +87,19 @@ impl<'a, M: VehicleModel> DriverInputs<'a, M> {
 }
 
 impl<M: VehicleModel> Inputs<NX, NU> for DriverInputs<'_, M> {
-    fn at(&self, t: f64, _x: &SVector<f64, NX>) -> SVector<f64, NU> {
+    fn at(&self, t: f64, x: &SVector<f64, NX>) -> SVector<f64, NU> {
         let mut u = SVector::zeros();
-        u[M::IN_HANDWHEEL] = self.steering.handwheel_rad(t);
+        u[M::IN_HANDWHEEL] = match self.steering {
+            Steering::Profile(profile) => profile.handwheel_rad(t),
+            Steering::Pose(driver) => driver.handwheel_rad(&Pose {
+                x_m: x[M::IDX_XG],
+                y_m: x[M::IDX_YG],
+                heading_rad: x[M::IDX_PSI],
+                speed_mps: x[M::IDX_VX],
+                lateral_speed_mps: x[M::IDX_VY],
+                yaw_rate_rps: x[M::IDX_R],
+            }),
+        };
         if let SpeedControl::Hold { hold, .. } = &self.speed {
             for (index, torque) in M::IN_DRIVE.into_iter().zip(hold.wheel_torques_nm()) {
                 u[index] = torque;

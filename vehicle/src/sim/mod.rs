@@ -15,6 +15,8 @@ mod tire;
 mod vehicle_model;
 
 #[cfg(feature = "std")]
+mod course_check;
+#[cfg(feature = "std")]
 mod csv_out;
 #[cfg(feature = "std")]
 mod linearize;
@@ -28,7 +30,7 @@ mod run;
 mod trajectory;
 
 pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
-pub use driver::{DriverInputs, SpeedControl, SPEED_HOLD_PERIOD_S};
+pub use driver::{DriverInputs, SpeedControl, Steering, SPEED_HOLD_PERIOD_S};
 pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
 pub use straight::straight_running_state;
 pub use study::{StudyRun, StudySteering, STUDY_RUNS};
@@ -37,6 +39,8 @@ pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 
 #[cfg(feature = "std")]
 pub use bands::{evaluate, BandResult};
+#[cfg(feature = "std")]
+pub use course_check::{lane_excursions, LaneExcursion};
 #[cfg(feature = "std")]
 pub use csv_out::{write_csv, write_csv_file, CSV_HEADER};
 #[cfg(feature = "std")]

@@ -1,7 +1,9 @@
 //! Integration tests of the `vehicle` crate: integrators on hand-written models with
-//! known solutions, the simulation driver, the manoeuvre inputs and the speed hold.
+//! known solutions, the simulation driver, the manoeuvre inputs, the lane course and its
+//! driver, and the speed hold.
 
 mod convergence;
+mod course;
 mod maneuvers;
 mod models;
 mod simulation;

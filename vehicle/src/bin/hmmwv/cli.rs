@@ -21,7 +21,7 @@ pub struct Cli {
 pub enum Command {
     /// Runs the study's manoeuvres, writes CSV and PNG per run and compares peaks and
     /// steady values with the expected bands of the model reference (§5.4). The table is
-    /// the report: the exit code is 0 whether or not every row passes.
+    /// the report: the exit code is 0 whether or not every row passes, unless --strict.
     Validate(ValidateArgs),
     /// Runs one manoeuvre and writes its CSV (and a PNG beside it).
     Run(RunArgs),
@@ -63,6 +63,10 @@ pub struct ValidateArgs {
     /// Integrator.
     #[arg(long, value_enum, default_value_t = IntegratorChoice::Rk4)]
     pub integrator: IntegratorChoice,
+    /// Exit with code 1 when a row is outside its band (for scripts that gate on the
+    /// bands; the known misses are explained in the README).
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// The manoeuvres `run` knows.
@@ -76,6 +80,9 @@ pub enum Manoeuvre {
     Slalom,
     /// Handwheel angle from a CSV file `time_s,handwheel_deg`.
     SteerFile,
+    /// The ISO 3888-1 double-lane-change course (cones 50 m ahead), driven by a
+    /// pure-pursuit driver; reports how far the vehicle left each lane.
+    IsoLaneChange,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -111,6 +118,15 @@ pub struct RunArgs {
     /// Handwheel CSV file for `steer-file`.
     #[arg(long, value_name = "FILE")]
     pub steer_file: Option<PathBuf>,
+    /// Preview time of the path-following driver of `iso-lane-change`, s [default: 0.2].
+    #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
+    pub preview_s: Option<f64>,
+    /// How far ahead that driver predicts its own pose, s [default: 0.7].
+    #[arg(long, value_name = "S", value_parser = non_negative, allow_negative_numbers = true)]
+    pub prediction_s: Option<f64>,
+    /// Factor on every section length of the `iso-lane-change` course [default: 1].
+    #[arg(long, value_name = "K", value_parser = positive, allow_negative_numbers = true)]
+    pub course_scale: Option<f64>,
     /// Simulated time, s [default: 10, slalom 15, steer file: its last time + 1 s].
     #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
     pub duration: Option<f64>,
@@ -169,6 +185,15 @@ fn positive(text: &str) -> Result<f64, String> {
     match text.parse::<f64>() {
         Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
         Ok(value) => Err(format!("{value} is not a finite positive number")),
+        Err(error) => Err(format!("`{text}` is not a number: {error}")),
+    }
+}
+
+/// A finite number, zero or more.
+fn non_negative(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(value) if value.is_finite() && value >= 0.0 => Ok(value),
+        Ok(value) => Err(format!("{value} is not a finite number >= 0")),
         Err(error) => Err(format!("`{text}` is not a number: {error}")),
     }
 }

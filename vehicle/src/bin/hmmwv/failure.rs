@@ -12,6 +12,8 @@ pub enum Failure {
     Diverged(String),
     /// An output could not be written (exit code 1).
     Output(String),
+    /// `validate --strict`: a result lies outside its expected band (exit code 1).
+    OutOfBand(String),
 }
 
 impl Failure {
@@ -19,7 +21,7 @@ impl Failure {
     pub fn exit_code(&self) -> ExitCode {
         match self {
             Self::BadInput(_) => ExitCode::from(2),
-            Self::Diverged(_) | Self::Output(_) => ExitCode::from(1),
+            Self::Diverged(_) | Self::Output(_) | Self::OutOfBand(_) => ExitCode::from(1),
         }
     }
 }
@@ -27,9 +29,10 @@ impl Failure {
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::BadInput(message) | Self::Diverged(message) | Self::Output(message) => {
-                f.write_str(message)
-            }
+            Self::BadInput(message)
+            | Self::Diverged(message)
+            | Self::Output(message)
+            | Self::OutOfBand(message) => f.write_str(message),
         }
     }
 }

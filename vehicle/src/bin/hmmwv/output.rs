@@ -5,18 +5,17 @@ use std::fs;
 use std::path::Path;
 
 use vehicle::integrate::IntegrationError;
-use vehicle::maneuver::HandwheelProfile;
 use vehicle::sim::{
     plot_png, run, straight_running_state, write_csv_file, DriverInputs, RunOutcome, RunSettings,
-    SpeedControl, VehicleModel, NX,
+    SpeedControl, Steering, VehicleModel, NX,
 };
 
 use crate::failure::Failure;
 
 /// What to run: steering, speed and speed control.
 pub struct Setup<'a> {
-    /// Handwheel profile.
-    pub steering: &'a dyn HandwheelProfile,
+    /// How the handwheel is steered.
+    pub steering: Steering<'a>,
     /// Initial (and held) speed, m/s.
     pub speed_mps: f64,
     /// Whether the speed is held (else coasting).
@@ -38,7 +37,7 @@ pub fn run_and_write<M: VehicleModel>(
     } else {
         SpeedControl::Coast
     };
-    let mut driver = DriverInputs::<M>::new(setup.steering, speed);
+    let mut driver = DriverInputs::<M>::with_steering(setup.steering, speed);
     let x0 = straight_running_state(model, setup.speed_mps);
     let outcome = run(model, &mut driver, x0, settings);
     if let Some(parent) = csv_path.parent().filter(|p| !p.as_os_str().is_empty()) {

@@ -3,9 +3,10 @@
 use std::path::PathBuf;
 
 use vehicle::maneuver::{
-    DoubleLaneChange, HandwheelProfile, HandwheelTable, Slalom, StepSteer, TableSample,
+    DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
+    TableSample, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
-use vehicle::sim::{Method, RunSettings, VehicleModel};
+use vehicle::sim::{lane_excursions, Method, RunOutcome, RunSettings, VehicleModel};
 
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
 use crate::failure::Failure;
@@ -16,44 +17,74 @@ use crate::output::{run_and_write, stop_summary, Setup};
 const CONE_SPACING_M: f64 = 18.0;
 /// Straight running after the last sample of a steer file, s.
 const STEER_FILE_TAIL_S: f64 = 1.0;
+/// Straight running after the exit lane of the ISO course, m.
+const COURSE_RUN_OUT_M: f64 = 30.0;
 
-/// The handwheel profile chosen on the command line.
+/// The steering chosen on the command line.
 enum Steering {
     Step(StepSteer),
     LaneChange(DoubleLaneChange),
     Slalom(Slalom),
     Table(HandwheelTable<Vec<TableSample>>),
+    Course(PurePursuit<IsoLaneChangeCourse>),
 }
 
 impl Steering {
-    fn profile(&self) -> &dyn HandwheelProfile {
+    fn driver_steering(&self) -> vehicle::sim::Steering<'_> {
+        use vehicle::sim::Steering::{Pose, Profile};
         match self {
-            Self::Step(step) => step,
-            Self::LaneChange(lane_change) => lane_change,
-            Self::Slalom(slalom) => slalom,
-            Self::Table(table) => table,
+            Self::Step(step) => Profile(step),
+            Self::LaneChange(lane_change) => Profile(lane_change),
+            Self::Slalom(slalom) => Profile(slalom),
+            Self::Table(table) => Profile(table),
+            Self::Course(driver) => Pose(driver),
         }
     }
 
-    /// How long the manoeuvre runs when `--duration` is not given, s.
-    fn default_duration_s(&self) -> f64 {
+    /// How long the manoeuvre runs at `speed_mps` when `--duration` is not given, s.
+    fn default_duration_s(&self, speed_mps: f64) -> f64 {
         match self {
             Self::Step(_) | Self::LaneChange(_) => 10.0,
             Self::Slalom(slalom) => slalom.end_s() + 1.0,
             Self::Table(table) => {
                 table.samples().last().map_or(0.0, |s| s.time_s) + STEER_FILE_TAIL_S
             }
+            Self::Course(driver) => (driver.path.end_m() + COURSE_RUN_OUT_M) / speed_mps,
         }
     }
 }
 
-fn steering(args: &RunArgs, speed_mps: f64) -> Result<Steering, Failure> {
-    let amplitude = args.handwheel_deg;
-    if args.steer_file.is_some() && args.manoeuvre != Manoeuvre::SteerFile {
-        return Err(Failure::BadInput(
-            "--steer-file is only used by the `steer-file` manoeuvre".into(),
-        ));
+/// Refuses `flag` unless the manoeuvre is `only_for`.
+fn only_for(args: &RunArgs, given: bool, flag: &str, only_for: Manoeuvre) -> Result<(), Failure> {
+    if given && args.manoeuvre != only_for {
+        return Err(Failure::BadInput(format!(
+            "{flag} is only used by the `{}` manoeuvre",
+            manoeuvre_name(only_for)
+        )));
     }
+    Ok(())
+}
+
+fn steering<M: VehicleModel>(
+    args: &RunArgs,
+    model: &M,
+    speed_mps: f64,
+) -> Result<Steering, Failure> {
+    let amplitude = args.handwheel_deg;
+    only_for(
+        args,
+        args.steer_file.is_some(),
+        "--steer-file",
+        Manoeuvre::SteerFile,
+    )?;
+    let course_flag =
+        args.preview_s.is_some() || args.prediction_s.is_some() || args.course_scale.is_some();
+    only_for(
+        args,
+        course_flag,
+        "--preview-s/--prediction-s/--course-scale",
+        Manoeuvre::IsoLaneChange,
+    )?;
     Ok(match args.manoeuvre {
         Manoeuvre::StepSteer => Steering::Step(StepSteer {
             amplitude_deg: amplitude.unwrap_or(-90.0),
@@ -83,6 +114,23 @@ fn steering(args: &RunArgs, speed_mps: f64) -> Result<Steering, Failure> {
                 .map_err(|error| Failure::BadInput(format!("{}: {error}", path.display())))?;
             Steering::Table(table)
         }
+        Manoeuvre::IsoLaneChange => {
+            if amplitude.is_some() {
+                return Err(Failure::BadInput(
+                    "--handwheel-deg does not apply to `iso-lane-change`; the driver steers".into(),
+                ));
+            }
+            let course = IsoLaneChangeCourse {
+                length_scale: args.course_scale.unwrap_or(1.0),
+                ..IsoLaneChangeCourse::default()
+            };
+            Steering::Course(PurePursuit::new(
+                course,
+                model.steering_geometry(),
+                args.preview_s.unwrap_or(DEFAULT_PREVIEW_S),
+                args.prediction_s.unwrap_or(DEFAULT_PREDICTION_S),
+            ))
+        }
     })
 }
 
@@ -101,6 +149,7 @@ fn manoeuvre_name(manoeuvre: Manoeuvre) -> &'static str {
         Manoeuvre::DoubleLaneChange => "double-lane-change",
         Manoeuvre::Slalom => "slalom",
         Manoeuvre::SteerFile => "steer-file",
+        Manoeuvre::IsoLaneChange => "iso-lane-change",
     }
 }
 
@@ -117,12 +166,12 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         120.0
     };
     let speed_kmh = args.speed.unwrap_or(default_speed_kmh);
-    let steering = steering(args, speed_kmh / 3.6)?;
+    let steering = steering(args, &model, speed_kmh / 3.6)?;
     let settings = RunSettings {
         method: method(args.integrator, args.dt),
         duration_s: args
             .duration
-            .unwrap_or_else(|| steering.default_duration_s()),
+            .unwrap_or_else(|| steering.default_duration_s(speed_kmh / 3.6)),
         sample_s: args.sample,
         max_sideslip_rad: args.max_sideslip_deg.to_radians(),
     };
@@ -132,7 +181,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}.csv")));
     let setup = Setup {
-        steering: steering.profile(),
+        steering: steering.driver_steering(),
         speed_mps: speed_kmh / 3.6,
         hold_speed: args.speed_control == SpeedControlChoice::Hold,
     };
@@ -155,6 +204,9 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         peak(|s| s.yaw_rate_deg_s),
         samples.last().map_or(f64::NAN, |s| s.vx_mps),
     );
+    if let Steering::Course(driver) = &steering {
+        print_lane_excursions(&model, &driver.path, &outcome);
+    }
     match &outcome.error {
         None => Ok(()),
         Some(error) => Err(Failure::Diverged(format!(
@@ -163,5 +215,28 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
             samples.len(),
             csv_path.display()
         ))),
+    }
+}
+
+/// Prints how far the vehicle's footprint left each lane of `course`.
+fn print_lane_excursions<M: VehicleModel>(
+    model: &M,
+    course: &IsoLaneChangeCourse,
+    outcome: &RunOutcome,
+) {
+    let names = ["entry", "offset", "exit"];
+    for (name, lane) in names
+        .iter()
+        .zip(lane_excursions(model, course, &outcome.trajectory))
+    {
+        let verdict = match (lane.reached, lane.max_excursion_m > 0.0) {
+            (false, _) => "not reached".to_owned(),
+            (true, false) => "clean".to_owned(),
+            (true, true) => format!("cones struck, {:.2} m outside", lane.max_excursion_m),
+        };
+        println!(
+            "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {verdict}",
+            lane.lane.start_m, lane.lane.end_m, lane.lane.width_m
+        );
     }
 }

@@ -3,7 +3,9 @@
 
 use std::time::Instant;
 
-use vehicle::sim::{evaluate, BandResult, RunSettings, VehicleModel, STUDY_BANDS, STUDY_RUNS};
+use vehicle::sim::{
+    evaluate, BandResult, RunSettings, Steering, VehicleModel, STUDY_BANDS, STUDY_RUNS,
+};
 
 use crate::cli::ValidateArgs;
 use crate::failure::Failure;
@@ -35,7 +37,7 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
             max_sideslip_rad: MAX_SIDESLIP_DEG.to_radians(),
         };
         let setup = Setup {
-            steering: study_run.steering.profile(),
+            steering: Steering::Profile(study_run.steering.profile()),
             speed_mps: study_run.speed_mps(),
             hold_speed: true,
         };
@@ -62,6 +64,13 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
         started.elapsed().as_secs_f64(),
         args.out.display()
     );
+    if args.strict && passed < results.len() {
+        return Err(Failure::OutOfBand(format!(
+            "--strict: {} of {} rows are outside their bands",
+            results.len() - passed,
+            results.len()
+        )));
+    }
     Ok(())
 }
 

@@ -1,0 +1,57 @@
+//! Whether a run stayed inside the cones of a lane course: the vehicle's footprint
+//! (the rectangle of its axles and overall width) is placed at every recorded sample,
+//! and each lane keeps the farthest any footprint corner lay outside its cone lines.
+
+use super::{Trajectory, VehicleModel};
+use crate::maneuver::{IsoLaneChangeCourse, Lane};
+use crate::math;
+
+/// How far the footprint left one lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LaneExcursion {
+    /// The lane.
+    pub lane: Lane,
+    /// The largest distance of a footprint corner outside the cone lines while it was
+    /// alongside the lane, m (0: clean).
+    pub max_excursion_m: f64,
+    /// Whether any footprint corner was alongside the lane at a sample (false when the
+    /// run ended before the lane).
+    pub reached: bool,
+}
+
+/// The lanes of `course` with how far `trajectory` of `model` left each.
+pub fn lane_excursions<M: VehicleModel>(
+    model: &M,
+    course: &IsoLaneChangeCourse,
+    trajectory: &Trajectory,
+) -> [LaneExcursion; 3] {
+    let geometry = model.steering_geometry();
+    let rear = -geometry.cg_to_rear_axle_m;
+    let front = geometry.wheelbase_m + rear;
+    let half_width = 0.5 * course.vehicle_width_m;
+    let corners = [
+        (front, half_width),
+        (front, -half_width),
+        (rear, half_width),
+        (rear, -half_width),
+    ];
+    let mut excursions = course.lanes().map(|lane| LaneExcursion {
+        lane,
+        max_excursion_m: 0.0,
+        reached: false,
+    });
+    for sample in trajectory.samples() {
+        let psi = sample.state[M::IDX_PSI];
+        let (sin_psi, cos_psi) = (math::sin(psi), math::cos(psi));
+        for (along, across) in corners {
+            let x = sample.x_m + along * cos_psi - across * sin_psi;
+            let y = sample.y_m + along * sin_psi + across * cos_psi;
+            for excursion in excursions.iter_mut().filter(|e| e.lane.spans(x)) {
+                excursion.reached = true;
+                excursion.max_excursion_m =
+                    excursion.max_excursion_m.max(excursion.lane.excursion_m(y));
+            }
+        }
+    }
+    excursions
+}
