@@ -3,8 +3,9 @@
 //! arguments and bad files (1 for a diverged run, whose CSV is kept).
 
 use std::fs;
+use std::io::Read;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
 
 fn hmmwv(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_hmmwv"))
@@ -157,6 +158,29 @@ fn eom_prints_the_equations_and_operation_counts() {
         );
     }
     assert!(stdout(&hmmwv(&["eom", "--format", "latex"])).contains("\\"));
+}
+
+#[test]
+fn a_reader_that_stops_early_ends_eom_quietly() {
+    // The equations (some 700 kB) outgrow the pipe's buffer, so the writer meets the
+    // closed pipe.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hmmwv"))
+        .arg("eom")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the hmmwv binary runs");
+    let mut first = [0_u8; 16];
+    child
+        .stdout
+        .take()
+        .expect("piped stdout")
+        .read_exact(&mut first)
+        .expect("the first bytes");
+    // The pipe's reading end is closed here, like `hmmwv eom | head -c 16`.
+    let output = child.wait_with_output().expect("hmmwv ends");
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(stderr(&output).is_empty(), "{}", stderr(&output));
 }
 
 #[test]

@@ -2,6 +2,8 @@
 //! parameter file), `eom` (the derived equations) and `linearize` (the modes at
 //! straight running).
 
+use std::io::{ErrorKind, Write};
+
 use vehicle::sim::{linearize as modes_of, params_to_toml, VehicleModel};
 
 use crate::cli::{EomArgs, EquationFormat, LinearizeArgs, ModelArgs};
@@ -14,8 +16,18 @@ pub fn params(args: &ModelArgs) -> Result<(), Failure> {
 }
 
 fn print_params<M: VehicleModel>() -> Result<(), Failure> {
-    print!("{}", params_to_toml(&M::Set::default(), M::NAME));
-    Ok(())
+    emit(&params_to_toml(&M::Set::default(), M::NAME))
+}
+
+/// Writes `text` to standard output; a reader that stops early (`| head`) is not an
+/// error, so the long outputs of `params` and `eom` end quietly there.
+fn emit(text: &str) -> Result<(), Failure> {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(error) if error.kind() != ErrorKind::BrokenPipe => Err(Failure::Output(format!(
+            "cannot write to standard output: {error}"
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// Runs `hmmwv eom`.
@@ -28,13 +40,11 @@ fn print_equations<M: VehicleModel>(format: EquationFormat) -> Result<(), Failur
         EquationFormat::Markdown => M::EQUATIONS_MARKDOWN,
         EquationFormat::Latex => M::EQUATIONS_LATEX,
     };
-    println!("{}\n", M::DOC);
-    println!("{equations}");
-    println!(
-        "\nOperation counts after common-subexpression elimination:\n{}",
+    emit(&format!(
+        "{}\n\n{equations}\n\nOperation counts after common-subexpression elimination:\n{}\n",
+        M::DOC,
         M::OPERATION_COUNTS
-    );
-    Ok(())
+    ))
 }
 
 /// Runs `hmmwv linearize`.
