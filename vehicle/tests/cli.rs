@@ -122,6 +122,7 @@ fn iso_lane_change_reports_each_lane() {
         assert!(line.ends_with("clean"), "{line}");
     }
     assert!(fs::read_to_string(&csv).expect("CSV").starts_with(HEADER));
+    assert!(dir.join("iso.course.png").exists(), "{report}");
 }
 
 #[test]

@@ -17,6 +17,8 @@ mod vehicle_model;
 #[cfg(feature = "std")]
 mod course_check;
 #[cfg(feature = "std")]
+mod course_plot;
+#[cfg(feature = "std")]
 mod csv_out;
 #[cfg(feature = "std")]
 mod linearize;
@@ -41,6 +43,8 @@ pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 pub use bands::{evaluate, BandResult};
 #[cfg(feature = "std")]
 pub use course_check::{lane_excursions, LaneExcursion};
+#[cfg(feature = "std")]
+pub use course_plot::plot_course_png;
 #[cfg(feature = "std")]
 pub use csv_out::{write_csv, write_csv_file, CSV_HEADER};
 #[cfg(feature = "std")]

@@ -14,7 +14,7 @@ use super::{Sample, Trajectory};
 /// DejaVu Sans reduced to ASCII, `°`, `·` and `−` (Bitstream Vera licence, see
 /// `assets/DejaVuSans-LICENSE.txt`).
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
-const FONT_NAME: &str = "sans-serif";
+pub(super) const FONT_NAME: &str = "sans-serif";
 
 /// Picture size, pixels.
 const SIZE: (u32, u32) = (1000, 900);
@@ -31,11 +31,11 @@ impl fmt::Display for PlotError {
 
 impl std::error::Error for PlotError {}
 
-fn plot_error(error: impl fmt::Display) -> PlotError {
+pub(super) fn plot_error(error: impl fmt::Display) -> PlotError {
     PlotError(error.to_string())
 }
 
-fn register_embedded_font() {
+pub(super) fn register_embedded_font() {
     static REGISTER: Once = Once::new();
     REGISTER.call_once(|| {
         // The font is a constant known to parse, so registering it cannot fail.

@@ -6,7 +6,9 @@ use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
     TableSample, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
-use vehicle::sim::{lane_excursions, Method, RunOutcome, RunSettings, VehicleModel};
+use vehicle::sim::{
+    lane_excursions, plot_course_png, Method, RunOutcome, RunSettings, VehicleModel,
+};
 
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
 use crate::failure::Failure;
@@ -205,6 +207,10 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         samples.last().map_or(f64::NAN, |s| s.vx_mps),
     );
     if let Steering::Course(driver) = &steering {
+        let plan_path = csv_path.with_extension("course.png");
+        plot_course_png(&outcome.trajectory, &driver.path, &title, &plan_path)
+            .map_err(|error| Failure::Output(format!("`{}`: {error}", plan_path.display())))?;
+        println!("  plan view of the course: {}", plan_path.display());
         print_lane_excursions(&model, &driver.path, &outcome);
     }
     match &outcome.error {
