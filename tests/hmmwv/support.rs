@@ -13,7 +13,7 @@ use vehicle_dynamics::rng::Rng;
 
 pub const NX: usize = 28;
 pub const NU: usize = 13;
-pub const NY: usize = 13;
+pub const NY: usize = 19;
 
 pub type State = SVector<f64, NX>;
 pub type Input = SVector<f64, NU>;

@@ -1,7 +1,8 @@
 //! `vehicle`: the crate users depend on. It holds the [`Model`] trait that `model!`
 //! implements, the math functions generated code calls ([`math`]), the integrators and
-//! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), the HMMWV models ([`hmmwv`]) and
-//! what the `hmmwv` program runs them with ([`sim`]).
+//! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), the HMMWV models ([`hmmwv`]),
+//! road profiles ([`road`]), ride-signal processing ([`signal`]) and what the `hmmwv`
+//! program runs them with ([`sim`]).
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free.
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -15,6 +16,8 @@ pub mod maneuver;
 pub mod math;
 pub mod model;
 mod params_macro;
+pub mod road;
+pub mod signal;
 pub mod sim;
 
 pub use model::Model;

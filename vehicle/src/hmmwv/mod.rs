@@ -9,8 +9,9 @@
 
 /// Declares an HMMWV variant: the shared declarations of this module around the variant's
 /// own structure, which must declare the planar `frame vehicle` (speeds `vx, vy, r`),
-/// the steered `frame wheel[corner]` with its `point contact[corner]`, and the spinning
-/// `frame hub[corner]`.
+/// the steered `frame wheel[corner]` with its `point contact[corner]`, the spinning
+/// `frame hub[corner]` and the suspension's upper mounts `point top[corner]` on the
+/// sprung body.
 macro_rules! hmmwv_model {
     ($(#[$attr:meta])* $name:ident { $($structure:tt)* }) => {
         $crate::model! {
@@ -250,6 +251,12 @@ macro_rules! hmmwv_model {
                 /// Tire normal loads.
                 output tire_load[corner] = fz[corner];
                 output body_vertical_accel = der(zs_dot);
+                /// Pitch acceleration of the sprung body.
+                output pitch_accel = der(theta_dot);
+                /// Roll acceleration of the sprung body.
+                output roll_accel = der(phi_dot);
+                /// Suspension stretch at each corner (extension positive).
+                output suspension_travel[corner] = pos_z(top[corner]) - zu[corner];
             }
         }
     };

@@ -1,13 +1,14 @@
 //! The driver of a manoeuvre: a handwheel profile and a speed control, as the model's
 //! [`Inputs`]. The speed hold is a sampled PI controller (every
 //! [`SPEED_HOLD_PERIOD_S`]) whose total drive torque is split equally over the four
-//! wheels; coasting leaves the drive torques at zero. Brakes and road heights are zero.
+//! wheels; coasting leaves the drive torques at zero. Brakes are zero; road heights come
+//! from an optional [`RoadFeed`] (zero without one).
 
 use core::marker::PhantomData;
 
 use nalgebra::SVector;
 
-use super::{VehicleModel, NU, NX};
+use super::{RoadFeed, VehicleModel, NU, NX};
 use crate::integrate::{Inputs, SampleClock};
 use crate::maneuver::{HandwheelProfile, SpeedHold};
 
@@ -48,6 +49,7 @@ impl SpeedControl {
 pub struct DriverInputs<'a, M> {
     steering: &'a dyn HandwheelProfile,
     speed: SpeedControl,
+    road: Option<RoadFeed<'a>>,
     model: PhantomData<fn() -> M>,
 }
 
@@ -57,7 +59,16 @@ impl<'a, M: VehicleModel> DriverInputs<'a, M> {
         Self {
             steering,
             speed,
+            road: None,
             model: PhantomData,
+        }
+    }
+
+    /// The same driver on `road`.
+    pub fn with_road(self, road: RoadFeed<'a>) -> Self {
+        Self {
+            road: Some(road),
+            ..self
         }
     }
 
@@ -71,9 +82,14 @@ impl<'a, M: VehicleModel> DriverInputs<'a, M> {
 }
 
 impl<M: VehicleModel> Inputs<NX, NU> for DriverInputs<'_, M> {
-    fn at(&self, t: f64, _x: &SVector<f64, NX>) -> SVector<f64, NU> {
+    fn at(&self, t: f64, x: &SVector<f64, NX>) -> SVector<f64, NU> {
         let mut u = SVector::zeros();
         u[M::IN_HANDWHEEL] = self.steering.handwheel_rad(t);
+        if let Some(road) = &self.road {
+            for (index, height) in M::IN_ROAD.into_iter().zip(road.heights_m(x[M::IDX_XG])) {
+                u[index] = height;
+            }
+        }
         if let SpeedControl::Hold { hold, .. } = &self.speed {
             for (index, torque) in M::IN_DRIVE.into_iter().zip(hold.wheel_torques_nm()) {
                 u[index] = torque;

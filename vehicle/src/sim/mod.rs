@@ -9,11 +9,14 @@
 mod bands;
 mod driver;
 mod param_ranges;
+mod road_feed;
 mod straight;
 mod study;
 mod tire;
 mod vehicle_model;
 
+#[cfg(feature = "std")]
+mod comfort;
 #[cfg(feature = "std")]
 mod csv_out;
 #[cfg(feature = "std")]
@@ -23,6 +26,8 @@ mod params_file;
 #[cfg(feature = "std")]
 mod plot;
 #[cfg(feature = "std")]
+mod ride;
+#[cfg(feature = "std")]
 mod run;
 #[cfg(feature = "std")]
 mod trajectory;
@@ -30,6 +35,7 @@ mod trajectory;
 pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
 pub use driver::{DriverInputs, SpeedControl, SPEED_HOLD_PERIOD_S};
 pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
+pub use road_feed::RoadFeed;
 pub use straight::straight_running_state;
 pub use study::{StudyRun, StudySteering, STUDY_RUNS};
 pub use tire::TireChoice;
@@ -38,6 +44,8 @@ pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 #[cfg(feature = "std")]
 pub use bands::{evaluate, BandResult};
 #[cfg(feature = "std")]
+pub use comfort::{RideMetrics, WHEEL_LIFT_LOAD_N};
+#[cfg(feature = "std")]
 pub use csv_out::{write_csv, write_csv_file, CSV_HEADER};
 #[cfg(feature = "std")]
 pub use linearize::{linearize, Mode};
@@ -45,6 +53,8 @@ pub use linearize::{linearize, Mode};
 pub use params_file::{params_from_toml, params_to_toml, ParamsError};
 #[cfg(feature = "std")]
 pub use plot::{plot_png, PlotError};
+#[cfg(feature = "std")]
+pub use ride::{ride, RideSettings};
 #[cfg(feature = "std")]
 pub use run::{run, Method, RunOutcome, RunSettings};
 #[cfg(feature = "std")]
