@@ -62,7 +62,7 @@ impl Weighting {
         let (step, w_step) = match self.step {
             Some((f5, q5, f6, q6)) => {
                 let (w5, w6) = (TAU * f5, TAU * f6);
-                let gain = (w5 / w6).powi(2);
+                let gain = (w5 / w6) * (w5 / w6);
                 (
                     (
                         [gain, gain / (q5 * w5), gain / (w5 * w5)],
@@ -89,7 +89,8 @@ impl Weighting {
             .map(|((b, a), _)| {
                 let num = Complex::new(b[0], 0.0) + s * b[1] + s * s * b[2];
                 let den = Complex::new(a[0], 0.0) + s * a[1] + s * s * a[2];
-                (num / den).norm()
+                let ratio = num / den;
+                libm::hypot(ratio.re, ratio.im)
             })
             .product()
     }
@@ -168,5 +169,8 @@ pub fn rms(values: &[f64]) -> f64 {
 
 /// Vibration dose value `(∫ a⁴ dt)^¼` of samples `values` taken every `dt_s`, m/s^1.75.
 pub fn vibration_dose_value(values: &[f64], dt_s: f64) -> f64 {
-    libm::pow(values.iter().map(|v| v.powi(4)).sum::<f64>() * dt_s, 0.25)
+    libm::pow(
+        values.iter().map(|v| (v * v) * (v * v)).sum::<f64>() * dt_s,
+        0.25,
+    )
 }

@@ -1,7 +1,8 @@
 //! Running the HMMWV models through the study's manoeuvres: the straight-running start,
 //! the driver (a handwheel profile plus speed control), the recorded trajectory, the
 //! integrator choice with divergence detection, the study's runs and their expected
-//! bands, and (behind `std`) CSV, PNG and TOML parameter files and the linearisation.
+//! bands, the road under the corners, and (behind `std`) CSV, PNG and TOML parameter
+//! files, the linearisation, and ride runs with their comfort metrics.
 //!
 //! Everything is generic over [`VehicleModel`], the few index constants a 28-state,
 //! 13-input HMMWV model must name, so a second model variant needs one `impl`.
@@ -27,6 +28,10 @@ mod params_file;
 mod plot;
 #[cfg(feature = "std")]
 mod ride;
+#[cfg(feature = "std")]
+mod ride_csv;
+#[cfg(feature = "std")]
+mod ride_plot;
 #[cfg(feature = "std")]
 mod run;
 #[cfg(feature = "std")]
@@ -55,6 +60,10 @@ pub use params_file::{params_from_toml, params_to_toml, ParamsError};
 pub use plot::{plot_png, PlotError};
 #[cfg(feature = "std")]
 pub use ride::{ride, RideSettings};
+#[cfg(feature = "std")]
+pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
+#[cfg(feature = "std")]
+pub use ride_plot::{plot_psd_png, plot_ride_png};
 #[cfg(feature = "std")]
 pub use run::{run, Method, RunOutcome, RunSettings};
 #[cfg(feature = "std")]

@@ -1,6 +1,6 @@
 //! One PNG per run: roll angle, lateral acceleration and yaw rate against time, in
-//! three panels. Text is drawn with an embedded subset of DejaVu Sans (ASCII and °), so
-//! no system fonts are needed.
+//! three panels (other runs choose their own panels). Text is drawn with an embedded
+//! subset of DejaVu Sans (ASCII and °), so no system fonts are needed.
 
 use std::fmt;
 use std::path::Path;
@@ -14,10 +14,10 @@ use super::{Sample, Trajectory};
 /// DejaVu Sans reduced to ASCII, `°`, `·` and `−` (Bitstream Vera licence, see
 /// `assets/DejaVuSans-LICENSE.txt`).
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
-const FONT_NAME: &str = "sans-serif";
+pub(super) const FONT_NAME: &str = "sans-serif";
 
 /// Picture size, pixels.
-const SIZE: (u32, u32) = (1000, 900);
+pub(super) const SIZE: (u32, u32) = (1000, 900);
 
 /// Why a plot could not be drawn.
 #[derive(Debug)]
@@ -31,11 +31,11 @@ impl fmt::Display for PlotError {
 
 impl std::error::Error for PlotError {}
 
-fn plot_error(error: impl fmt::Display) -> PlotError {
+pub(super) fn plot_error(error: impl fmt::Display) -> PlotError {
     PlotError(error.to_string())
 }
 
-fn register_embedded_font() {
+pub(super) fn register_embedded_font() {
     static REGISTER: Once = Once::new();
     REGISTER.call_once(|| {
         // The font is a constant known to parse, so registering it cannot fail.
@@ -44,10 +44,10 @@ fn register_embedded_font() {
 }
 
 /// One panel: a channel of the samples with its axis label.
-struct Panel {
-    label: &'static str,
-    value: fn(&Sample) -> f64,
-    colour: RGBColor,
+pub(super) struct Panel {
+    pub label: &'static str,
+    pub value: fn(&Sample) -> f64,
+    pub colour: RGBColor,
 }
 
 const PANELS: [Panel; 3] = [
@@ -70,13 +70,24 @@ const PANELS: [Panel; 3] = [
 
 /// Draws the three panels of `trajectory` under `title` into the PNG at `path`.
 pub fn plot_png(trajectory: &Trajectory, title: &str, path: &Path) -> Result<(), PlotError> {
+    plot_panels(trajectory, title, path, &PANELS)
+}
+
+/// Draws `panels` of `trajectory`, one above the other, under `title` into the PNG at
+/// `path`.
+pub(super) fn plot_panels(
+    trajectory: &Trajectory,
+    title: &str,
+    path: &Path,
+    panels: &[Panel],
+) -> Result<(), PlotError> {
     register_embedded_font();
     let samples = trajectory.samples();
     let t_end = samples.last().map_or(1.0, |s| s.time_s).max(1e-3);
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
     let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
-    for (area, panel) in root.split_evenly((3, 1)).iter().zip(&PANELS) {
+    for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
         let (low, high) = samples
             .iter()
             .map(panel.value)

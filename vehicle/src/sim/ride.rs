@@ -1,17 +1,37 @@
 //! A ride run: the model driven straight ahead at a held speed over a road, each corner
-//! on its track ([`RoadFeed`]), from straight running on a flat road at `t = 0` with the
-//! CG at distance 0 (so the front axle starts at `a`, the rear at `−b`).
+//! on its track ([`RoadFeed`]), from straight running at `t = 0` with the CG at
+//! distance 0 (so the front axle starts at `a`, the rear at `−b`). The road is faded in
+//! smoothly over the [`FADE_IN_M`] ahead of the front axle's start, so that every run
+//! starts at its static equilibrium (a random road is not flat where the tires start).
 
 use super::{
     run, straight_running_state, DriverInputs, Method, RoadFeed, RunOutcome, RunSettings,
     SpeedControl, VehicleModel,
 };
 use crate::maneuver::HandwheelProfile;
-use crate::road::RoadProfile;
+use crate::road::{RoadProfile, Track};
 
 /// Largest |sideslip| of a ride run before it counts as diverged, rad (a straight run
 /// that yaws this far has left the ride study).
 const RIDE_MAX_SIDESLIP_RAD: f64 = 0.5;
+
+/// Length over which the road is faded in, m.
+pub const FADE_IN_M: f64 = 10.0;
+
+/// A road scaled by a smooth ramp (`(1 − cos)/2`) from 0 at `start_m` to 1 at
+/// `start_m + FADE_IN_M`.
+struct FadeIn<'a> {
+    road: &'a dyn RoadProfile,
+    start_m: f64,
+}
+
+impl RoadProfile for FadeIn<'_> {
+    fn height_m(&self, track: Track, distance_m: f64) -> f64 {
+        let fraction = ((distance_m - self.start_m) / FADE_IN_M).clamp(0.0, 1.0);
+        let ramp = 0.5 * (1.0 - (core::f64::consts::PI * fraction).cos());
+        ramp * self.road.height_m(track, distance_m)
+    }
+}
 
 /// The handwheel held straight ahead.
 struct StraightAhead;
@@ -53,7 +73,12 @@ pub fn ride<M: VehicleModel>(
     road: &dyn RoadProfile,
     settings: &RideSettings,
 ) -> RunOutcome {
-    let feed = RoadFeed::new(road, model.corner_offsets_m());
+    let offsets = model.corner_offsets_m();
+    let faded = FadeIn {
+        road,
+        start_m: offsets.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    };
+    let feed = RoadFeed::new(&faded, offsets);
     let speed = SpeedControl::hold(settings.speed_mps, 0.0);
     let mut driver = DriverInputs::<M>::new(&StraightAhead, speed).with_road(feed);
     let run_settings = RunSettings {

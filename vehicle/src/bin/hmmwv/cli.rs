@@ -31,6 +31,9 @@ pub enum Command {
     Eom(EomArgs),
     /// Prints the eigenvalues of the model linearised at straight running.
     Linearize(LinearizeArgs),
+    /// Drives straight over a road at a held speed: CSV, PNG plots and ride metrics
+    /// (ISO 2631-1 weighted RMS, VDV, travel, dynamic tire load, wheel lift).
+    Ride(crate::ride_command::RideArgs),
 }
 
 /// Which model, with which parameters.

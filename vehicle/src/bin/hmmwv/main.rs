@@ -3,7 +3,8 @@
 //! - `hmmwv validate` runs the study and compares it with the expected bands;
 //! - `hmmwv run MANOEUVRE` runs one manoeuvre and writes CSV and PNG;
 //! - `hmmwv params` prints the parameter file, `--params FILE` reads one back;
-//! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes.
+//! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes;
+//! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics.
 //!
 //! Exit codes: 0 success, 1 a run diverged or a file could not be written, 2 bad
 //! arguments or a bad input file.
@@ -13,6 +14,8 @@ mod failure;
 mod inspect;
 mod models;
 mod output;
+mod ride_command;
+mod road_spec;
 mod run_command;
 mod validate;
 
@@ -30,6 +33,7 @@ fn main() -> ExitCode {
         Command::Params(args) => inspect::params(&args),
         Command::Eom(args) => inspect::eom(&args),
         Command::Linearize(args) => inspect::linearize(&args),
+        Command::Ride(args) => ride_command::ride_command(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

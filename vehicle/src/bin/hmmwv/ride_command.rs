@@ -1,0 +1,213 @@
+//! `hmmwv ride`: a ride study — the model driven straight ahead at a held speed over a
+//! road (`--road`, see [`crate::road_spec`]) — writing `ride.csv`, `ride.png` (time
+//! histories) and `ride-psd.png` (PSD of the body vertical acceleration) into `--out`,
+//! and printing the ride metrics.
+
+use std::fs;
+use std::ops::RangeInclusive;
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
+use vehicle::signal::welch_psd;
+use vehicle::sim::{
+    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, Method, RideMetrics, RideSettings,
+    VehicleModel,
+};
+
+use crate::cli::{ModelArgs, ParamsFileArgs};
+use crate::failure::Failure;
+use crate::models::{load_model, with_model};
+use crate::output::stop_summary;
+use crate::road_spec::{parse_road, RoadSpec, EVENT_START_M, ROAD_FORMS};
+
+/// Allowed speeds, km/h.
+const SPEED_RANGE_KMH: RangeInclusive<f64> = 1.0..=150.0;
+/// Allowed durations, s.
+const DURATION_RANGE_S: RangeInclusive<f64> = 0.1..=600.0;
+/// Allowed RK4 steps, s.
+const DT_RANGE_S: RangeInclusive<f64> = 1e-5..=2e-3;
+/// Default duration on a random road or a profile file, s.
+const DEFAULT_DURATION_S: f64 = 10.0;
+/// After a single event, the run goes on this long once the rear axle has passed it, s.
+const SETTLE_TIME_S: f64 = 3.0;
+/// Welch segment of the acceleration PSD, samples (4.1 s at 500 samples/s).
+const PSD_SEGMENT: usize = 2048;
+
+#[derive(Debug, Args)]
+pub struct RideArgs {
+    /// The road: bump:H,L | half-sine:H,L | pothole:D,L | step:H (metres; events start
+    /// 10 m ahead) | iso8608:A..H | file:PATH (CSV `distance_m,left_m,right_m`).
+    #[arg(long, value_name = "ROAD")]
+    pub road: String,
+    /// Held speed, km/h (1 to 150).
+    #[arg(long, value_name = "KMH", allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Simulated time, s (0.1 to 600) [default: events until 3 s after the rear axle
+    /// has passed, otherwise 10].
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Seed of the ISO 8608 road.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub seed: u64,
+    /// Left/right coherence of the ISO 8608 road, 0 (independent tracks) to 1 (equal).
+    #[arg(
+        long,
+        value_name = "R",
+        default_value_t = 0.5,
+        allow_negative_numbers = true
+    )]
+    pub coherence: f64,
+    /// RK4 step, s (1e-5 to 2e-3).
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 1e-3,
+        allow_negative_numbers = true
+    )]
+    pub dt: f64,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// Directory for ride.csv, ride.png and ride-psd.png.
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    pub out: PathBuf,
+}
+
+fn in_range(
+    name: &str,
+    value: f64,
+    range: &RangeInclusive<f64>,
+    unit: &str,
+) -> Result<f64, Failure> {
+    if range.contains(&value) {
+        Ok(value)
+    } else {
+        Err(Failure::BadInput(format!(
+            "{name} {value} is outside {}..={} {unit}",
+            range.start(),
+            range.end()
+        )))
+    }
+}
+
+/// Runs `hmmwv ride`.
+pub fn ride_command(args: &RideArgs) -> Result<(), Failure> {
+    with_model!(args.model.model, M => ride_model::<M>(args))
+}
+
+fn ride_model<M: VehicleModel>(args: &RideArgs) -> Result<(), Failure> {
+    let speed_kmh = in_range("--speed", args.speed, &SPEED_RANGE_KMH, "km/h")?;
+    let dt = in_range("--dt", args.dt, &DT_RANGE_S, "s")?;
+    let coherence = in_range("--coherence", args.coherence, &(0.0..=1.0), "")?;
+    let spec = parse_road(&args.road).map_err(Failure::BadInput)?;
+    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
+    let speed_mps = speed_kmh / 3.6;
+    let rear_offset = -model.corner_offsets_m()[2];
+    let default_duration = match &spec {
+        RoadSpec::Event(event) => {
+            (EVENT_START_M + event.length_m + rear_offset) / speed_mps + SETTLE_TIME_S
+        }
+        RoadSpec::Random(_) | RoadSpec::File(_) => DEFAULT_DURATION_S,
+    };
+    let duration = match args.duration {
+        Some(duration) => in_range("--duration", duration, &DURATION_RANGE_S, "s")?,
+        None => default_duration.min(*DURATION_RANGE_S.end()),
+    };
+    let road: Box<dyn RoadProfile> = match &spec {
+        RoadSpec::Event(event) => Box::new(*event),
+        RoadSpec::Random(class) => Box::new(RandomRoad::generate(
+            *class,
+            speed_mps * duration + 2.0 * rear_offset,
+            coherence,
+            args.seed,
+        )),
+        RoadSpec::File(path) => Box::new(ProfileTable::from_csv_file(path).map_err(|error| {
+            Failure::BadInput(format!(
+                "--road file `{}`: {error} ({ROAD_FORMS})",
+                path.display()
+            ))
+        })?),
+    };
+    let settings = RideSettings {
+        method: Method::Rk4 { dt },
+        ..RideSettings::new(speed_mps, duration)
+    };
+    let outcome = ride(&model, road.as_ref(), &settings);
+    let title = format!("{} ride, {}, {speed_kmh} km/h", M::NAME, args.road);
+    write_outputs::<M>(&outcome.trajectory, &args.out, &title)?;
+    print_metrics(
+        &RideMetrics::of::<M>(&outcome.trajectory),
+        &title,
+        &args.out,
+    );
+    match &outcome.error {
+        None => Ok(()),
+        Some(error) => Err(Failure::Diverged(format!(
+            "the ride run stopped early: {}; what was recorded is in {}",
+            stop_summary::<M>(error),
+            args.out.display()
+        ))),
+    }
+}
+
+fn write_outputs<M: VehicleModel>(
+    trajectory: &vehicle::sim::Trajectory,
+    out: &Path,
+    title: &str,
+) -> Result<(), Failure> {
+    let output_error = |path: &Path, error: &dyn std::fmt::Display| {
+        Failure::Output(format!("cannot write `{}`: {error}", path.display()))
+    };
+    fs::create_dir_all(out).map_err(|error| output_error(out, &error))?;
+    let csv_path = out.join("ride.csv");
+    write_ride_csv_file::<M>(trajectory, &csv_path).map_err(|e| output_error(&csv_path, &e))?;
+    let png_path = out.join("ride.png");
+    plot_ride_png::<M>(trajectory, title, &png_path).map_err(|e| output_error(&png_path, &e))?;
+    let samples = trajectory.samples();
+    if let [first, second, ..] = samples {
+        let accel: Vec<f64> = samples
+            .iter()
+            .map(|s| s.outputs[M::OUT_BODY_ACCEL[0]])
+            .collect();
+        let psd = welch_psd(&accel, 1.0 / (second.time_s - first.time_s), PSD_SEGMENT);
+        let psd_path = out.join("ride-psd.png");
+        plot_psd_png(&psd, title, &psd_path).map_err(|e| output_error(&psd_path, &e))?;
+    }
+    Ok(())
+}
+
+fn print_metrics(metrics: &RideMetrics, title: &str, out: &Path) {
+    println!(
+        "{title}: ride.csv, ride.png, ride-psd.png in {}",
+        out.display()
+    );
+    println!(
+        "body vertical acceleration: RMS {:.3} m/s^2, peak {:.3} m/s^2",
+        metrics.vertical_accel_rms, metrics.vertical_accel_peak
+    );
+    println!(
+        "ISO 2631-1 weighted RMS: a_wz (Wk) {:.3} m/s^2, a_wx (Wd) {:.3} m/s^2, a_wy (Wd) {:.3} m/s^2; VDV_z {:.3} m/s^1.75",
+        metrics.weighted_rms_z, metrics.weighted_rms_x, metrics.weighted_rms_y, metrics.vdv_z
+    );
+    println!(
+        "{:<7} {:>18} {:>20} {:>22} {:>14}",
+        "corner",
+        "max extension [mm]",
+        "max compression [mm]",
+        "dynamic load coeff.",
+        "wheel lift [s]"
+    );
+    for (corner, name) in ["fl", "fr", "rl", "rr"].iter().enumerate() {
+        let (extension, compression) = metrics.travel_peak_m[corner];
+        println!(
+            "{:<7} {:>18.1} {:>20.1} {:>22.4} {:>14.3}",
+            name,
+            1e3 * extension,
+            1e3 * compression,
+            metrics.dynamic_load_coefficient[corner],
+            metrics.wheel_lift_s[corner]
+        );
+    }
+}

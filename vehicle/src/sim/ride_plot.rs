@@ -1,0 +1,112 @@
+//! The PNGs of a ride run: time histories (body vertical and pitch acceleration, front
+//! left suspension travel and tire load) and the PSD of the body vertical acceleration
+//! on log–log axes.
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+use super::plot::{plot_error, plot_panels, register_embedded_font, Panel, FONT_NAME, SIZE};
+use super::{PlotError, Sample, Trajectory, VehicleModel};
+use crate::signal::Psd;
+
+/// Frequency band shown in the PSD plot, Hz (the ISO 2631-1 band is 0.5–80 Hz).
+const PSD_BAND_HZ: (f64, f64) = (0.2, 100.0);
+
+fn vertical_accel<M: VehicleModel>(sample: &Sample) -> f64 {
+    sample.outputs[M::OUT_BODY_ACCEL[0]]
+}
+
+fn pitch_accel<M: VehicleModel>(sample: &Sample) -> f64 {
+    sample.outputs[M::OUT_BODY_ACCEL[1]]
+}
+
+fn travel_fl_mm<M: VehicleModel>(sample: &Sample) -> f64 {
+    1e3 * sample.outputs[M::OUT_SUSPENSION_TRAVEL[0]]
+}
+
+fn tire_load_fl_kn(sample: &Sample) -> f64 {
+    1e-3 * sample.tire_load_n[0]
+}
+
+/// Draws the time histories of the ride run `trajectory` of model `M` into `path`.
+pub fn plot_ride_png<M: VehicleModel>(
+    trajectory: &Trajectory,
+    title: &str,
+    path: &Path,
+) -> Result<(), PlotError> {
+    let panels = [
+        Panel {
+            label: "body vertical accel. [m/s^2]",
+            value: vertical_accel::<M>,
+            colour: RGBColor(31, 119, 180),
+        },
+        Panel {
+            label: "pitch accel. [rad/s^2]",
+            value: pitch_accel::<M>,
+            colour: RGBColor(214, 39, 40),
+        },
+        Panel {
+            label: "travel fl [mm]",
+            value: travel_fl_mm::<M>,
+            colour: RGBColor(44, 160, 44),
+        },
+        Panel {
+            label: "tire load fl [kN]",
+            value: tire_load_fl_kn,
+            colour: RGBColor(148, 103, 189),
+        },
+    ];
+    plot_panels(trajectory, title, path, &panels)
+}
+
+/// Draws `psd` (m²/s⁴ per Hz against Hz) on log–log axes under `title` into `path`.
+pub fn plot_psd_png(psd: &Psd, title: &str, path: &Path) -> Result<(), PlotError> {
+    register_embedded_font();
+    let points: Vec<(f64, f64)> = psd
+        .frequency
+        .iter()
+        .zip(&psd.density)
+        .filter(|(f, d)| (PSD_BAND_HZ.0..=PSD_BAND_HZ.1).contains(*f) && **d > 0.0)
+        .map(|(&f, &d)| (f, d))
+        .collect();
+    let (low, high) = points
+        .iter()
+        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), &(_, d)| {
+            (lo.min(d), hi.max(d))
+        });
+    let (low, high) = if points.is_empty() {
+        (1e-6, 1.0)
+    } else {
+        (low * 0.5, high * 2.0)
+    };
+    let root = BitMapBackend::new(path, (SIZE.0, SIZE.1 / 2)).into_drawing_area();
+    root.fill(&WHITE).map_err(plot_error)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, (FONT_NAME, 22))
+        .margin(10)
+        .margin_right(30)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(
+            (PSD_BAND_HZ.0..PSD_BAND_HZ.1).log_scale(),
+            (low..high).log_scale(),
+        )
+        .map_err(plot_error)?;
+    chart
+        .configure_mesh()
+        .x_desc("frequency [Hz]")
+        .y_desc("PSD of body vertical accel. [(m/s^2)^2/Hz]")
+        .y_label_formatter(&|value| format!("{value:.0e}"))
+        .label_style((FONT_NAME, 14))
+        .axis_desc_style((FONT_NAME, 16))
+        .draw()
+        .map_err(plot_error)?;
+    chart
+        .draw_series(LineSeries::new(
+            points,
+            RGBColor(31, 119, 180).stroke_width(2),
+        ))
+        .map_err(plot_error)?;
+    root.present().map_err(plot_error)
+}
