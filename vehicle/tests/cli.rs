@@ -244,3 +244,93 @@ fn a_diverged_run_exits_1_with_time_and_state_and_keeps_its_csv() {
     let rows = fs::read_to_string(&csv).expect("CSV kept").lines().count();
     assert!(rows > 100 && rows < 301, "{rows} rows");
 }
+
+#[test]
+fn ride_over_a_bump_writes_the_ride_csv_and_both_plots_and_prints_the_metrics() {
+    let dir = scratch("ride");
+    let output = hmmwv(&[
+        "ride",
+        "--road",
+        "bump:0.05,3",
+        "--speed",
+        "30",
+        "--duration",
+        "3",
+        "--out",
+        path_str(&dir),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = fs::read_to_string(dir.join("ride.csv")).expect("ride CSV written");
+    let header = text.lines().next().expect("header");
+    assert!(header.starts_with("time_s,distance_m,body_vertical_accel_mps2,pitch_accel_radps2"));
+    assert!(header.ends_with("travel_rr_m,fz_fl_n,fz_fr_n,fz_rl_n,fz_rr_n"));
+    assert_eq!(text.lines().count(), 1 + 1501, "3 s every 2 ms");
+    assert!(dir.join("ride.png").exists() && dir.join("ride-psd.png").exists());
+    let printed = stdout(&output);
+    for metric in ["a_wz (Wk)", "VDV_z", "dynamic load coeff.", "wheel lift"] {
+        assert!(
+            printed.contains(metric),
+            "{metric} missing from:\n{printed}"
+        );
+    }
+}
+
+#[test]
+fn ride_on_a_random_road_is_reproducible_from_its_seed() {
+    let run = |name: &str, seed: &str| {
+        let dir = scratch(name);
+        let args = [
+            "ride",
+            "--road",
+            "iso8608:C",
+            "--speed",
+            "50",
+            "--duration",
+            "1",
+        ];
+        let output = hmmwv(&[&args[..], &["--seed", seed, "--out", path_str(&dir)]].concat());
+        assert!(output.status.success(), "{}", stderr(&output));
+        fs::read_to_string(dir.join("ride.csv")).expect("ride CSV written")
+    };
+    assert_eq!(run("ride-seed-a", "7"), run("ride-seed-b", "7"));
+    assert_ne!(run("ride-seed-a", "7"), run("ride-seed-c", "8"));
+}
+
+#[test]
+fn ride_refuses_bad_arguments_naming_the_argument_and_its_range() {
+    let dir = scratch("ride-bad");
+    for (args, expected) in [
+        (
+            vec!["--road", "bump:0.9,2", "--speed", "30"],
+            "height 0.9 m is outside",
+        ),
+        (
+            vec!["--road", "iso8608:Q", "--speed", "30"],
+            "not one of A..H",
+        ),
+        (
+            vec!["--road", "gravel", "--speed", "30"],
+            "expected one of bump:H,L",
+        ),
+        (
+            vec!["--road", "bump:0.1,2", "--speed", "400"],
+            "--speed 400 is outside 1..=150 km/h",
+        ),
+        (
+            vec!["--road", "iso8608:C", "--speed", "30", "--coherence", "2"],
+            "--coherence 2",
+        ),
+        (
+            vec!["--road", "file:/nonexistent.csv", "--speed", "30"],
+            "cannot open",
+        ),
+    ] {
+        let output = hmmwv(&[&["ride"][..], &args, &["--out", path_str(&dir)]].concat());
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        assert!(
+            stderr(&output).contains(expected),
+            "{args:?}: {}",
+            stderr(&output)
+        );
+    }
+}

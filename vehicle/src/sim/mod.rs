@@ -9,6 +9,7 @@
 
 mod bands;
 mod driver;
+mod frequency_response;
 mod param_ranges;
 mod road_feed;
 mod straight;
@@ -39,6 +40,7 @@ mod trajectory;
 
 pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
 pub use driver::{DriverInputs, SpeedControl, SPEED_HOLD_PERIOD_S};
+pub use frequency_response::StateSpace;
 pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
 pub use road_feed::RoadFeed;
 pub use straight::straight_running_state;

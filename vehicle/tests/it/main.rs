@@ -1,9 +1,11 @@
 //! Integration tests of the `vehicle` crate: integrators on hand-written models with
-//! known solutions, the simulation driver, the manoeuvre inputs and the speed hold.
+//! known solutions, the simulation driver, the manoeuvre inputs, the speed hold, and
+//! ride analysis (roads, ISO 2631-1 weighting, a bump run).
 
 mod convergence;
 mod maneuvers;
 mod models;
+mod ride;
 mod simulation;
 mod speed_hold;
 mod stiff;

@@ -1,0 +1,85 @@
+//! The frequency response of a model linearised about a state: `A = ∂f/∂x` and
+//! `B = ∂f/∂u` from the model's exact Jacobians, `C = ∂y/∂x` and `D = ∂y/∂u` by central
+//! differences of the outputs (the model generates no output Jacobians), and
+//! `H(jω) = C (jωI − A)⁻¹ B + D` for one input and one output.
+
+use nalgebra::{Complex, Const, DimMin, SMatrix, SVector};
+
+use crate::Model;
+
+/// Relative step of the central differences of the outputs.
+const OUTPUT_STEP: f64 = 1e-6;
+
+/// A linearised model `ẋ = A x + B u`, `y = C x + D u` (deviations from the point).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StateSpace<const NX: usize, const NU: usize, const NY: usize> {
+    /// `∂f/∂x`.
+    pub a: SMatrix<f64, NX, NX>,
+    /// `∂f/∂u`.
+    pub b: SMatrix<f64, NX, NU>,
+    /// `∂y/∂x`.
+    pub c: SMatrix<f64, NY, NX>,
+    /// `∂y/∂u`.
+    pub d: SMatrix<f64, NY, NU>,
+}
+
+/// The central-difference derivative of the outputs along one coordinate of `point`.
+fn output_column<const N: usize, const NY: usize>(
+    point: &SVector<f64, N>,
+    index: usize,
+    outputs: impl Fn(&SVector<f64, N>) -> SVector<f64, NY>,
+) -> SVector<f64, NY> {
+    let h = OUTPUT_STEP * (1.0 + point[index].abs());
+    let (mut plus, mut minus) = (*point, *point);
+    plus[index] += h;
+    minus[index] -= h;
+    (outputs(&plus) - outputs(&minus)) / (2.0 * h)
+}
+
+impl<const NX: usize, const NU: usize, const NY: usize> StateSpace<NX, NU, NY>
+where
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+{
+    /// `model` linearised at state `x` and inputs `u` (time 0).
+    pub fn of<M: Model<NX, NU, NY>>(model: &M, x: &SVector<f64, NX>, u: &SVector<f64, NU>) -> Self {
+        let mut c = SMatrix::<f64, NY, NX>::zeros();
+        for column in 0..NX {
+            c.set_column(
+                column,
+                &output_column(x, column, |x| model.outputs(0.0, x, u)),
+            );
+        }
+        let mut d = SMatrix::<f64, NY, NU>::zeros();
+        for column in 0..NU {
+            d.set_column(
+                column,
+                &output_column(u, column, |u| model.outputs(0.0, x, u)),
+            );
+        }
+        Self {
+            a: model.jacobian_x(0.0, x, u),
+            b: model.jacobian_u(0.0, x, u),
+            c,
+            d,
+        }
+    }
+
+    /// `H(j2πf)` from input `input` to output `output`; `None` if `j2πf` is an
+    /// eigenvalue of `A`.
+    pub fn response(&self, output: usize, input: usize, frequency_hz: f64) -> Option<Complex<f64>> {
+        let omega = core::f64::consts::TAU * frequency_hz;
+        let to_complex = |value: &f64| Complex::new(*value, 0.0);
+        let mut shifted: SMatrix<Complex<f64>, NX, NX> = self.a.map(|value| -to_complex(&value));
+        for k in 0..NX {
+            shifted[(k, k)] += Complex::new(0.0, omega);
+        }
+        let mut x: SVector<Complex<f64>, NX> = self.b.column(input).map(|value| to_complex(&value));
+        if !shifted.lu().solve_mut(&mut x) {
+            return None;
+        }
+        let response = (0..NX)
+            .map(|k| x[k] * self.c[(output, k)])
+            .fold(to_complex(&self.d[(output, input)]), |sum, term| sum + term);
+        Some(response)
+    }
+}
