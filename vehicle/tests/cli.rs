@@ -334,3 +334,21 @@ fn ride_refuses_bad_arguments_naming_the_argument_and_its_range() {
         );
     }
 }
+
+#[test]
+fn linearize_prints_the_transmissibility_table_and_draws_its_plot() {
+    let dir = scratch("transmissibility");
+    let png = dir.join("transmissibility.png");
+    let output = hmmwv(&["linearize", "--speed", "60", "--plot", path_str(&png)]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let printed = stdout(&output);
+    assert!(printed.contains("Ride transmissibility"), "{printed}");
+    let rows = printed
+        .lines()
+        .skip_while(|line| !line.trim_start().starts_with("f [Hz]"))
+        .skip(1)
+        .take_while(|line| line.split_whitespace().count() == 9)
+        .count();
+    assert_eq!(rows, 19, "one-third octaves 0.5 to 31.5 Hz:\n{printed}");
+    assert!(png.exists());
+}

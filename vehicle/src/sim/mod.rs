@@ -37,6 +37,8 @@ mod ride_plot;
 mod run;
 #[cfg(feature = "std")]
 mod trajectory;
+#[cfg(feature = "std")]
+mod transmissibility;
 
 pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
 pub use driver::{DriverInputs, SpeedControl, SPEED_HOLD_PERIOD_S};
@@ -65,8 +67,10 @@ pub use ride::{ride, RideSettings};
 #[cfg(feature = "std")]
 pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
 #[cfg(feature = "std")]
-pub use ride_plot::{plot_psd_png, plot_ride_png};
+pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
 #[cfg(feature = "std")]
 pub use run::{run, Method, RunOutcome, RunSettings};
 #[cfg(feature = "std")]
 pub use trajectory::{Sample, Trajectory};
+#[cfg(feature = "std")]
+pub use transmissibility::{transmissibility, Transmissibility};

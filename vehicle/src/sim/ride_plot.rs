@@ -1,13 +1,13 @@
 //! The PNGs of a ride run: time histories (body vertical and pitch acceleration, front
 //! left suspension travel and tire load) and the PSD of the body vertical acceleration
-//! on log–log axes.
+//! on log–log axes; and the transmissibility plot of `hmmwv linearize`.
 
 use std::path::Path;
 
 use plotters::prelude::*;
 
 use super::plot::{plot_error, plot_panels, register_embedded_font, Panel, FONT_NAME, SIZE};
-use super::{PlotError, Sample, Trajectory, VehicleModel};
+use super::{PlotError, Sample, Trajectory, Transmissibility, VehicleModel};
 use crate::signal::Psd;
 
 /// Frequency band shown in the PSD plot, Hz (the ISO 2631-1 band is 0.5–80 Hz).
@@ -108,5 +108,90 @@ pub fn plot_psd_png(psd: &Psd, title: &str, path: &Path) -> Result<(), PlotError
             RGBColor(31, 119, 180).stroke_width(2),
         ))
         .map_err(plot_error)?;
+    root.present().map_err(plot_error)
+}
+
+/// Colours of the corners fl, fr, rl, rr.
+const CORNER_COLOURS: [RGBColor; 4] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+];
+
+/// Draws the body-acceleration and tire-load gains of `gains` per corner on log–log
+/// axes, one panel each, under `title` into `path`.
+pub fn plot_transmissibility_png(
+    gains: &Transmissibility,
+    title: &str,
+    path: &Path,
+) -> Result<(), PlotError> {
+    register_embedded_font();
+    let root = BitMapBackend::new(path, SIZE).into_drawing_area();
+    root.fill(&WHITE).map_err(plot_error)?;
+    let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
+    let panels = [
+        ("body vertical accel. / road [(m/s^2)/m]", &gains.body_accel),
+        ("tire load / road [N/m]", &gains.tire_load),
+    ];
+    let f_low = gains.frequency_hz.first().copied().unwrap_or(0.1);
+    let f_high = gains
+        .frequency_hz
+        .last()
+        .copied()
+        .unwrap_or(100.0)
+        .max(f_low * 2.0);
+    for (area, (label, series)) in root.split_evenly((2, 1)).iter().zip(panels) {
+        let values = series
+            .iter()
+            .flatten()
+            .filter(|v| v.is_finite() && **v > 0.0);
+        let (low, high) = values.fold((f64::INFINITY, 0.0_f64), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+        let (low, high) = if high > 0.0 {
+            (low * 0.5, high * 2.0)
+        } else {
+            (1e-3, 1.0)
+        };
+        let mut chart = ChartBuilder::on(area)
+            .margin(10)
+            .margin_right(30)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d((f_low..f_high).log_scale(), (low..high).log_scale())
+            .map_err(plot_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("frequency [Hz]")
+            .y_desc(label)
+            .y_label_formatter(&|value| format!("{value:.0e}"))
+            .label_style((FONT_NAME, 14))
+            .axis_desc_style((FONT_NAME, 16))
+            .draw()
+            .map_err(plot_error)?;
+        for ((corner, gain), colour) in ["fl", "fr", "rl", "rr"]
+            .iter()
+            .zip(series)
+            .zip(CORNER_COLOURS)
+        {
+            chart
+                .draw_series(LineSeries::new(
+                    gains.frequency_hz.iter().copied().zip(gain.iter().copied()),
+                    colour.stroke_width(2),
+                ))
+                .map_err(plot_error)?
+                .label(*corner)
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .label_font((FONT_NAME, 14))
+            .background_style(WHITE)
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_error)?;
+    }
     root.present().map_err(plot_error)
 }

@@ -238,3 +238,26 @@ fn a_bump_at_30_kmh_is_felt_by_the_rear_axle_a_wheelbase_later_and_settles_witho
         assert!(last.outputs[index].abs() < 1e-3, "{}", last.outputs[index]);
     }
 }
+
+#[test]
+fn hmmwv_transmissibility_is_symmetric_and_tends_to_the_tire_rate_above_wheel_hop() {
+    let model = Hmmwv14Published::default();
+    let gains = vehicle::sim::transmissibility(&model, 60.0 / 3.6, &[1.0, 10.0, 300.0]);
+    for row in 0..3 {
+        let left_right = |gain: &[Vec<f64>; 4], front: usize| {
+            (gain[front][row] / gain[front + 1][row] - 1.0).abs()
+        };
+        assert!(left_right(&gains.body_accel, 0) < 1e-6 && left_right(&gains.body_accel, 2) < 1e-6);
+        assert!(left_right(&gains.tire_load, 0) < 1e-6 && left_right(&gains.tire_load, 2) < 1e-6);
+    }
+    // Far above wheel hop the wheel stands still: the load follows the road through k_t.
+    for corner in 0..4 {
+        let high = gains.tire_load[corner][2];
+        assert!(
+            (high / model.params.kt - 1.0).abs() < 0.02,
+            "corner {corner}: {high} N/m"
+        );
+    }
+    // Wheel hop (~10 Hz) transmits far more to the body than 1 Hz does per metre of road.
+    assert!(gains.body_accel[0][1] > 5.0 * gains.body_accel[0][0]);
+}

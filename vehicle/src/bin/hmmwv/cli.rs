@@ -165,6 +165,10 @@ pub struct LinearizeArgs {
     /// Straight-running speed, km/h.
     #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
     pub speed: f64,
+    /// Also draw the ride transmissibility (road to body acceleration and tire load,
+    /// per corner) into this PNG.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
 }
 
 /// A finite positive number.

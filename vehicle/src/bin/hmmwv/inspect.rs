@@ -1,8 +1,11 @@
 //! The commands that look at a model without running a manoeuvre: `params` (the
 //! parameter file), `eom` (the derived equations) and `linearize` (the modes at
-//! straight running).
+//! straight running and the ride transmissibility from the road inputs).
 
-use vehicle::sim::{linearize as modes_of, params_to_toml, VehicleModel};
+use vehicle::sim::{
+    linearize as modes_of, params_to_toml, plot_transmissibility_png, transmissibility,
+    VehicleModel,
+};
 
 use crate::cli::{EomArgs, EquationFormat, LinearizeArgs, ModelArgs};
 use crate::failure::Failure;
@@ -65,6 +68,48 @@ fn print_modes<M: VehicleModel>(args: &LinearizeArgs) -> Result<(), Failure> {
             mode.label(),
             mode.dominant_state.unwrap_or("-")
         );
+    }
+    print_transmissibility(&model, args)
+}
+
+/// Frequencies of the transmissibility table: one-third-octave centres 0.5 to 31.5 Hz.
+fn table_frequencies_hz() -> Vec<f64> {
+    (-3..=15)
+        .map(|k| 10_f64.powf(f64::from(k) / 10.0))
+        .collect()
+}
+
+/// Points of the transmissibility plot, log-spaced from 0.3 to 50 Hz.
+const PLOT_POINTS: i32 = 400;
+
+fn print_transmissibility<M: VehicleModel>(model: &M, args: &LinearizeArgs) -> Result<(), Failure> {
+    let speed_mps = args.speed / 3.6;
+    let table = transmissibility(model, speed_mps, &table_frequencies_hz());
+    println!(
+        "\nRide transmissibility from the road height under each corner: body vertical \
+         acceleration [(m/s^2)/m] and that corner's tire load [kN/m]"
+    );
+    println!(
+        "{:>8} {:>9} {:>9} {:>9} {:>9}   {:>9} {:>9} {:>9} {:>9}",
+        "f [Hz]", "az/fl", "az/fr", "az/rl", "az/rr", "Fz_fl", "Fz_fr", "Fz_rl", "Fz_rr"
+    );
+    for (row, f) in table.frequency_hz.iter().enumerate() {
+        let accel = table.body_accel.each_ref().map(|gains| gains[row]);
+        let load = table.tire_load.each_ref().map(|gains| 1e-3 * gains[row]);
+        println!(
+            "{f:>8.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2}   {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
+            accel[0], accel[1], accel[2], accel[3], load[0], load[1], load[2], load[3]
+        );
+    }
+    if let Some(path) = &args.plot {
+        let frequencies: Vec<f64> = (0..PLOT_POINTS)
+            .map(|k| 0.3 * (50.0_f64 / 0.3).powf(f64::from(k) / f64::from(PLOT_POINTS - 1)))
+            .collect();
+        let curves = transmissibility(model, speed_mps, &frequencies);
+        let title = format!("{} ride transmissibility, {} km/h", M::NAME, args.speed);
+        plot_transmissibility_png(&curves, &title, path)
+            .map_err(|error| Failure::Output(format!("`{}`: {error}", path.display())))?;
+        println!("transmissibility plot: {}", path.display());
     }
     Ok(())
 }
