@@ -11,7 +11,9 @@
 /// own structure, which must declare the planar `frame vehicle` (speeds `vx, vy, r`),
 /// the steered `frame wheel[corner]` with its `point contact[corner]`, the spinning
 /// `frame hub[corner]` and the suspension's upper mounts `point top[corner]` on the
-/// sprung body.
+/// sprung body. Exported so that variants can be declared outside this crate (most
+/// easily through [`hmmwv_published_model!`](crate::hmmwv_published_model)).
+#[macro_export]
 macro_rules! hmmwv_model {
     ($(#[$attr:meta])* $name:ident { $($structure:tt)* }) => {
         $crate::model! {
