@@ -6,6 +6,8 @@ use std::fmt;
 use std::path::Path;
 use std::sync::Once;
 
+use plotters::chart::MeshStyle;
+use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
@@ -41,6 +43,24 @@ pub(super) fn register_embedded_font() {
         // The font is a constant known to parse, so registering it cannot fail.
         let _ = register_font(FONT_NAME, FontStyle::Normal, FONT);
     });
+}
+
+/// The axis descriptions of a chart's mesh in the embedded font at the sizes every plot
+/// uses.
+pub(super) fn described<'m, 'a, 'b, X, Y, DB>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    x_desc: &str,
+    y_desc: &str,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged + ValueFormatter<X::ValueType>,
+    Y: Ranged + ValueFormatter<Y::ValueType>,
+    DB: DrawingBackend,
+{
+    mesh.x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style((FONT_NAME, 14))
+        .axis_desc_style((FONT_NAME, 16))
 }
 
 /// One panel: a channel of the samples with its axis label.
@@ -100,12 +120,7 @@ pub(super) fn plot_panels(
             .y_label_area_size(70)
             .build_cartesian_2d(0.0..t_end, (low - margin)..(high + margin))
             .map_err(plot_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("time [s]")
-            .y_desc(panel.label)
-            .label_style((FONT_NAME, 14))
-            .axis_desc_style((FONT_NAME, 16))
+        described(&mut chart.configure_mesh(), "time [s]", panel.label)
             .draw()
             .map_err(plot_error)?;
         chart

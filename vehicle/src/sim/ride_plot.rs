@@ -6,12 +6,19 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::plot::{plot_error, plot_panels, register_embedded_font, Panel, FONT_NAME, SIZE};
+use super::plot::{
+    described, plot_error, plot_panels, register_embedded_font, Panel, FONT_NAME, SIZE,
+};
 use super::{PlotError, Sample, Trajectory, Transmissibility, VehicleModel};
 use crate::signal::Psd;
 
 /// Frequency band shown in the PSD plot, Hz (the ISO 2631-1 band is 0.5–80 Hz).
 const PSD_BAND_HZ: (f64, f64) = (0.2, 100.0);
+
+/// Log-axis labels as powers of ten.
+fn exponent(value: &f64) -> String {
+    format!("{value:.0e}")
+}
 
 fn vertical_accel<M: VehicleModel>(sample: &Sample) -> f64 {
     sample.outputs[M::OUT_BODY_ACCEL[0]]
@@ -93,15 +100,13 @@ pub fn plot_psd_png(psd: &Psd, title: &str, path: &Path) -> Result<(), PlotError
             (low..high).log_scale(),
         )
         .map_err(plot_error)?;
-    chart
-        .configure_mesh()
-        .x_desc("frequency [Hz]")
-        .y_desc("PSD of body vertical accel. [(m/s^2)^2/Hz]")
-        .y_label_formatter(&|value| format!("{value:.0e}"))
-        .label_style((FONT_NAME, 14))
-        .axis_desc_style((FONT_NAME, 16))
-        .draw()
-        .map_err(plot_error)?;
+    described(
+        chart.configure_mesh().y_label_formatter(&exponent),
+        "frequency [Hz]",
+        "PSD of body vertical accel. [(m/s^2)^2/Hz]",
+    )
+    .draw()
+    .map_err(plot_error)?;
     chart
         .draw_series(LineSeries::new(
             points,
@@ -161,15 +166,13 @@ pub fn plot_transmissibility_png(
             .y_label_area_size(80)
             .build_cartesian_2d((f_low..f_high).log_scale(), (low..high).log_scale())
             .map_err(plot_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("frequency [Hz]")
-            .y_desc(label)
-            .y_label_formatter(&|value| format!("{value:.0e}"))
-            .label_style((FONT_NAME, 14))
-            .axis_desc_style((FONT_NAME, 16))
-            .draw()
-            .map_err(plot_error)?;
+        described(
+            chart.configure_mesh().y_label_formatter(&exponent),
+            "frequency [Hz]",
+            label,
+        )
+        .draw()
+        .map_err(plot_error)?;
         for ((corner, gain), colour) in ["fl", "fr", "rl", "rr"]
             .iter()
             .zip(series)
