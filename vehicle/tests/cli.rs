@@ -264,7 +264,7 @@ fn ride_over_a_bump_writes_the_ride_csv_and_both_plots_and_prints_the_metrics() 
     let header = text.lines().next().expect("header");
     assert!(header.starts_with("time_s,distance_m,body_vertical_accel_mps2,pitch_accel_radps2"));
     assert!(header.ends_with("travel_rr_m,fz_fl_n,fz_fr_n,fz_rl_n,fz_rr_n"));
-    assert_eq!(text.lines().count(), 1 + 1501, "3 s every 2 ms");
+    assert_eq!(text.lines().count(), 1 + 3001, "3 s every 1 ms");
     assert!(dir.join("ride.png").exists() && dir.join("ride-psd.png").exists());
     let printed = stdout(&output);
     for metric in ["a_wz (Wk)", "VDV_z", "dynamic load coeff.", "wheel lift"] {

@@ -51,18 +51,19 @@ pub struct RideSettings {
     pub duration_s: f64,
     /// The integrator.
     pub method: Method,
-    /// Time between recorded samples, s (ISO 2631 weighting needs ≥ 250 samples/s).
+    /// Time between recorded samples, s (at 1000 samples/s the ISO 2631 filters are
+    /// within 0.5 % of the standard's weighting to 45 Hz and 1.4 % at 80 Hz).
     pub sample_s: f64,
 }
 
 impl RideSettings {
-    /// RK4 at 1 ms, samples every 2 ms.
+    /// RK4 at 1 ms, a sample every step.
     pub fn new(speed_mps: f64, duration_s: f64) -> Self {
         Self {
             speed_mps,
             duration_s,
             method: Method::RK4_DEFAULT,
-            sample_s: 2e-3,
+            sample_s: 1e-3,
         }
     }
 }

@@ -33,9 +33,9 @@ fn fit_log_log(psd: &Psd, band: (f64, f64)) -> (f64, f64) {
 #[test]
 fn iso8608_roads_reproduce_their_class_level_at_n0_and_waviness_two() {
     for class in [Iso8608Class::A, Iso8608Class::D, Iso8608Class::H] {
-        let road = RandomRoad::generate(class, 20_000.0, 0.5, 2026);
+        let road = RandomRoad::generate(class, 5_000.0, 0.5, 2026);
         for track in [Track::Left, Track::Right] {
-            let psd = welch_psd(road.samples_m(track), 1.0 / road.spacing_m(), 8192);
+            let psd = welch_psd(road.samples_m(track), 1.0 / road.spacing_m(), 4096);
             let (level, slope) = fit_log_log(&psd, (0.02, 2.0));
             let relative = level / class.gd_n0_m3() - 1.0;
             assert!(
@@ -77,7 +77,7 @@ fn a_seed_gives_the_same_road_and_another_seed_another_road() {
 fn coherence_one_gives_equal_tracks_and_zero_uncorrelated_ones() {
     let equal = RandomRoad::generate(Iso8608Class::C, 2_000.0, 1.0, 5);
     assert_eq!(equal.samples_m(Track::Left), equal.samples_m(Track::Right));
-    let independent = RandomRoad::generate(Iso8608Class::C, 20_000.0, 0.0, 5);
+    let independent = RandomRoad::generate(Iso8608Class::C, 5_000.0, 0.0, 5);
     let (left, right) = (
         independent.samples_m(Track::Left),
         independent.samples_m(Track::Right),
@@ -224,7 +224,7 @@ fn a_bump_at_30_kmh_is_felt_by_the_rear_axle_a_wheelbase_later_and_settles_witho
         .all(|s| s.tire_load_n.iter().all(|&load| load > 1000.0)));
     assert!(metrics.vertical_accel_peak > 1.0, "{metrics:?}");
     // Settled: the last second is quiet against the peak, the suspension back at static.
-    let tail: Vec<f64> = samples[samples.len() - 500..]
+    let tail: Vec<f64> = samples[samples.len() - 1000..]
         .iter()
         .map(|s| s.outputs[Model::OUT_BODY_ACCEL[0]])
         .collect();

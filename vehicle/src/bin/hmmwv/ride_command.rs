@@ -31,8 +31,8 @@ const DT_RANGE_S: RangeInclusive<f64> = 1e-5..=2e-3;
 const DEFAULT_DURATION_S: f64 = 10.0;
 /// After a single event, the run goes on this long once the rear axle has passed it, s.
 const SETTLE_TIME_S: f64 = 3.0;
-/// Welch segment of the acceleration PSD, samples (4.1 s at 500 samples/s).
-const PSD_SEGMENT: usize = 2048;
+/// Welch segment of the acceleration PSD, samples (4.1 s at 1000 samples/s).
+const PSD_SEGMENT: usize = 4096;
 
 #[derive(Debug, Args)]
 pub struct RideArgs {
