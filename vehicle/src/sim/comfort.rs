@@ -8,7 +8,7 @@ use super::{Sample, Trajectory, VehicleModel};
 use crate::signal::{rms, vibration_dose_value, Weighting, WeightingFilter};
 
 /// A tire counts as lifted below this load, N (the model's smooth clip at lift-off
-/// gives 0.5 N at zero tire deflection load).
+/// gives 0.5 N where the tire spring's own load reaches zero).
 pub const WHEEL_LIFT_LOAD_N: f64 = 1.0;
 
 /// The metrics of one ride run.

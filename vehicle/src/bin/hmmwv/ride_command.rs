@@ -84,10 +84,10 @@ fn in_range(
     if range.contains(&value) {
         Ok(value)
     } else {
+        let allowed = format!("{}..={} {unit}", range.start(), range.end());
         Err(Failure::BadInput(format!(
-            "{name} {value} is outside {}..={} {unit}",
-            range.start(),
-            range.end()
+            "{name} {value} is outside {}",
+            allowed.trim_end()
         )))
     }
 }
