@@ -2,13 +2,14 @@
 //! path-following driver that steers from the pose) and a speed control, as the model's
 //! [`Inputs`]. The speed hold is a sampled PI controller (every
 //! [`SPEED_HOLD_PERIOD_S`]) whose total drive torque is split equally over the four
-//! wheels; coasting leaves the drive torques at zero. Brakes and road heights are zero.
+//! wheels; coasting leaves the drive torques at zero. Brakes are zero; road heights come
+//! from an optional [`RoadFeed`] (zero without one).
 
 use core::marker::PhantomData;
 
 use nalgebra::SVector;
 
-use super::{VehicleModel, NU, NX};
+use super::{RoadFeed, VehicleModel, NU, NX};
 use crate::integrate::{Inputs, SampleClock};
 use crate::maneuver::{HandwheelProfile, Pose, PoseSteering, SpeedHold};
 
@@ -58,6 +59,7 @@ pub enum Steering<'a> {
 pub struct DriverInputs<'a, M> {
     steering: Steering<'a>,
     speed: SpeedControl,
+    road: Option<RoadFeed<'a>>,
     model: PhantomData<fn() -> M>,
 }
 
@@ -73,7 +75,16 @@ impl<'a, M: VehicleModel> DriverInputs<'a, M> {
         Self {
             steering,
             speed,
+            road: None,
             model: PhantomData,
+        }
+    }
+
+    /// The same driver on `road`.
+    pub fn with_road(self, road: RoadFeed<'a>) -> Self {
+        Self {
+            road: Some(road),
+            ..self
         }
     }
 
@@ -100,6 +111,11 @@ impl<M: VehicleModel> Inputs<NX, NU> for DriverInputs<'_, M> {
                 yaw_rate_rps: x[M::IDX_R],
             }),
         };
+        if let Some(road) = &self.road {
+            for (index, height) in M::IN_ROAD.into_iter().zip(road.heights_m(x[M::IDX_XG])) {
+                u[index] = height;
+            }
+        }
         if let SpeedControl::Hold { hold, .. } = &self.speed {
             for (index, torque) in M::IN_DRIVE.into_iter().zip(hold.wheel_torques_nm()) {
                 u[index] = torque;

@@ -1,11 +1,13 @@
 //! One PNG per run: roll angle, lateral acceleration and yaw rate against time, in
-//! three panels. Text is drawn with an embedded subset of DejaVu Sans (ASCII and °), so
-//! no system fonts are needed.
+//! three panels (other runs choose their own panels). Text is drawn with an embedded
+//! subset of DejaVu Sans (ASCII and °), so no system fonts are needed.
 
 use std::fmt;
 use std::path::Path;
 use std::sync::Once;
 
+use plotters::chart::MeshStyle;
+use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
@@ -17,7 +19,7 @@ const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
 pub(super) const FONT_NAME: &str = "sans-serif";
 
 /// Picture size, pixels.
-const SIZE: (u32, u32) = (1000, 900);
+pub(super) const SIZE: (u32, u32) = (1000, 900);
 
 /// Why a plot could not be drawn.
 #[derive(Debug)]
@@ -43,11 +45,29 @@ pub(super) fn register_embedded_font() {
     });
 }
 
+/// The axis descriptions of a chart's mesh in the embedded font at the sizes every plot
+/// uses.
+pub(super) fn described<'m, 'a, 'b, X, Y, DB>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    x_desc: &str,
+    y_desc: &str,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged + ValueFormatter<X::ValueType>,
+    Y: Ranged + ValueFormatter<Y::ValueType>,
+    DB: DrawingBackend,
+{
+    mesh.x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style((FONT_NAME, 14))
+        .axis_desc_style((FONT_NAME, 16))
+}
+
 /// One panel: a channel of the samples with its axis label.
-struct Panel {
-    label: &'static str,
-    value: fn(&Sample) -> f64,
-    colour: RGBColor,
+pub(super) struct Panel {
+    pub label: &'static str,
+    pub value: fn(&Sample) -> f64,
+    pub colour: RGBColor,
 }
 
 const PANELS: [Panel; 3] = [
@@ -70,13 +90,24 @@ const PANELS: [Panel; 3] = [
 
 /// Draws the three panels of `trajectory` under `title` into the PNG at `path`.
 pub fn plot_png(trajectory: &Trajectory, title: &str, path: &Path) -> Result<(), PlotError> {
+    plot_panels(trajectory, title, path, &PANELS)
+}
+
+/// Draws `panels` of `trajectory`, one above the other, under `title` into the PNG at
+/// `path`.
+pub(super) fn plot_panels(
+    trajectory: &Trajectory,
+    title: &str,
+    path: &Path,
+    panels: &[Panel],
+) -> Result<(), PlotError> {
     register_embedded_font();
     let samples = trajectory.samples();
     let t_end = samples.last().map_or(1.0, |s| s.time_s).max(1e-3);
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
     let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
-    for (area, panel) in root.split_evenly((3, 1)).iter().zip(&PANELS) {
+    for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
         let (low, high) = samples
             .iter()
             .map(panel.value)
@@ -89,12 +120,7 @@ pub fn plot_png(trajectory: &Trajectory, title: &str, path: &Path) -> Result<(),
             .y_label_area_size(70)
             .build_cartesian_2d(0.0..t_end, (low - margin)..(high + margin))
             .map_err(plot_error)?;
-        chart
-            .configure_mesh()
-            .x_desc("time [s]")
-            .y_desc(panel.label)
-            .label_style((FONT_NAME, 14))
-            .axis_desc_style((FONT_NAME, 16))
+        described(&mut chart.configure_mesh(), "time [s]", panel.label)
             .draw()
             .map_err(plot_error)?;
         chart

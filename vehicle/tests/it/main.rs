@@ -1,11 +1,12 @@
 //! Integration tests of the `vehicle` crate: integrators on hand-written models with
 //! known solutions, the simulation driver, the manoeuvre inputs, the lane course and its
-//! driver, and the speed hold.
+//! driver, the speed hold, and ride analysis (roads, ISO 2631-1 weighting, a bump run).
 
 mod convergence;
 mod course;
 mod maneuvers;
 mod models;
+mod ride;
 mod simulation;
 mod speed_hold;
 mod stiff;

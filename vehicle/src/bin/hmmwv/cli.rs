@@ -31,6 +31,9 @@ pub enum Command {
     Eom(EomArgs),
     /// Prints the eigenvalues of the model linearised at straight running.
     Linearize(LinearizeArgs),
+    /// Drives straight over a road at a held speed: CSV, PNG plots and ride metrics
+    /// (ISO 2631-1 weighted RMS, VDV, travel, dynamic tire load, wheel lift).
+    Ride(crate::ride_command::RideArgs),
 }
 
 /// Which model, with which parameters.
@@ -178,6 +181,10 @@ pub struct LinearizeArgs {
     /// Straight-running speed, km/h.
     #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
     pub speed: f64,
+    /// Also draw the ride transmissibility (road to body acceleration and tire load,
+    /// per corner) into this PNG.
+    #[arg(long, value_name = "FILE.png")]
+    pub plot: Option<PathBuf>,
 }
 
 /// A finite positive number.
