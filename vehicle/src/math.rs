@@ -1,61 +1,41 @@
-//! Elementary functions for generated code, through `libm` so that models build
-//! without `std`. Every function is `#[inline]` and follows the conventions of
+//! Elementary functions for generated code: the `std` methods (the platform's math
+//! library) with the `std` feature, `libm` without it so that models build without
+//! `std`. Every function is `#[inline]` and follows the conventions of
 //! `model_dsl::eval` (the run-time evaluator the derivations are tested with):
 //! `sign(0) = 0`, `min`/`max` return the other operand when one is NaN.
 
-#[inline]
-pub fn sin(x: f64) -> f64 {
-    libm::sin(x)
+/// Defines each function as the `std` method with the `std` feature (the platform's
+/// math library, `sqrt` as an instruction) and as the `libm` function without it.
+macro_rules! elementary {
+    ($($name:ident($($arg:ident),+) = std $method:ident, libm $libm:ident;)+) => {$(
+        #[inline]
+        pub fn $name($($arg: f64),+) -> f64 {
+            #[cfg(feature = "std")]
+            {
+                f64::$method($($arg),+)
+            }
+            #[cfg(not(feature = "std"))]
+            {
+                libm::$libm($($arg),+)
+            }
+        }
+    )+};
 }
 
-#[inline]
-pub fn cos(x: f64) -> f64 {
-    libm::cos(x)
-}
-
-#[inline]
-pub fn tan(x: f64) -> f64 {
-    libm::tan(x)
-}
-
-#[inline]
-pub fn atan(x: f64) -> f64 {
-    libm::atan(x)
-}
-
-#[inline]
-pub fn atan2(y: f64, x: f64) -> f64 {
-    libm::atan2(y, x)
-}
-
-#[inline]
-pub fn exp(x: f64) -> f64 {
-    libm::exp(x)
-}
-
-#[inline]
-pub fn ln(x: f64) -> f64 {
-    libm::log(x)
-}
-
-#[inline]
-pub fn sqrt(x: f64) -> f64 {
-    libm::sqrt(x)
-}
-
-#[inline]
-pub fn pow(x: f64, y: f64) -> f64 {
-    libm::pow(x, y)
-}
-
-#[inline]
-pub fn tanh(x: f64) -> f64 {
-    libm::tanh(x)
-}
-
-#[inline]
-pub fn abs(x: f64) -> f64 {
-    libm::fabs(x)
+elementary! {
+    sin(x) = std sin, libm sin;
+    cos(x) = std cos, libm cos;
+    tan(x) = std tan, libm tan;
+    atan(x) = std atan, libm atan;
+    atan2(y, x) = std atan2, libm atan2;
+    exp(x) = std exp, libm exp;
+    ln(x) = std ln, libm log;
+    sqrt(x) = std sqrt, libm sqrt;
+    pow(x, y) = std powf, libm pow;
+    tanh(x) = std tanh, libm tanh;
+    abs(x) = std abs, libm fabs;
+    min(a, b) = std min, libm fmin;
+    max(a, b) = std max, libm fmax;
 }
 
 /// `-1`, `0` or `1` (`NaN` for `NaN`).
@@ -70,19 +50,23 @@ pub fn sign(x: f64) -> f64 {
     }
 }
 
+/// `x^n`: `f64::powi` with `std`, [`powi_by_squaring`] without.
 #[inline]
-pub fn min(a: f64, b: f64) -> f64 {
-    libm::fmin(a, b)
-}
-
-#[inline]
-pub fn max(a: f64, b: f64) -> f64 {
-    libm::fmax(a, b)
+pub fn powi(x: f64, n: i32) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        f64::powi(x, n)
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        powi_by_squaring(x, n)
+    }
 }
 
 /// `x^n` by repeated squaring, as `f64::powi` (which needs `std`).
+#[cfg(any(not(feature = "std"), test))]
 #[inline]
-pub fn powi(x: f64, n: i32) -> f64 {
+fn powi_by_squaring(x: f64, n: i32) -> f64 {
     let mut base = if n < 0 { 1.0 / x } else { x };
     let mut exponent = n.unsigned_abs();
     let mut res = 1.0;
@@ -101,12 +85,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn powi_matches_std() {
+    fn powi_by_squaring_matches_std() {
         for n in -7..=9 {
             for x in [0.3, -1.7, 2.0, 10.0] {
                 let expected = f64::powi(x, n);
                 assert!(
-                    (powi(x, n) - expected).abs() <= 1e-14 * expected.abs(),
+                    (powi_by_squaring(x, n) - expected).abs() <= 1e-14 * expected.abs(),
                     "{x}^{n}"
                 );
             }
