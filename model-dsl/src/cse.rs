@@ -23,7 +23,7 @@
 use std::collections::BTreeMap;
 use std::fmt;
 
-use crate::eval::{apply_fn1, apply_fn2, apply_pow};
+use crate::eval::{apply_fn1, apply_fn2, apply_pow, half_power_whole};
 use crate::expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId};
 use crate::num::Num;
 
@@ -345,6 +345,9 @@ enum PowerForm {
     Repeated { count: u32, reciprocal: bool },
     /// `sqrt(x)`, or `1.0 / sqrt(x)`.
     Sqrt { reciprocal: bool },
+    /// `x * ... * x * sqrt(x)` (`whole` copies of the base), under `1.0 / ...` if
+    /// `reciprocal`; the `sqrt(x)` is the graph's `x^(1/2)` when that is scheduled.
+    HalfPower { whole: u32, reciprocal: bool },
     /// `powi(x, n)`.
     Powi(i32),
     /// `pow(x, e)`.
@@ -355,6 +358,12 @@ impl PowerForm {
     fn of(exponent: f64) -> PowerForm {
         if exponent.abs() == 0.5 {
             return PowerForm::Sqrt {
+                reciprocal: exponent < 0.0,
+            };
+        }
+        if let Some(whole) = half_power_whole(exponent) {
+            return PowerForm::HalfPower {
+                whole,
                 reciprocal: exponent < 0.0,
             };
         }
@@ -383,10 +392,32 @@ impl PowerForm {
     }
 }
 
-/// Calls `visit` once per reference the emitted code of `id` makes to each child.
-fn for_each_emitted_operand(graph: &Graph, id: ExprId, mut visit: impl FnMut(ExprId)) {
+/// The graph's `base^(1/2)` when it exists with an id below `before` (so it is computed
+/// first), for a half-integer power of `base` to reuse.
+fn square_root_node(graph: &Graph, base: ExprId, before: ExprId) -> Option<ExprId> {
+    let half = graph.lookup(&Node::Const(Num::rational(1, 2)))?;
+    graph
+        .lookup(&Node::Pow(base, half))
+        .filter(|&root| root < before)
+}
+
+/// Calls `visit` once per reference the emitted code of `id` makes to each child (and
+/// to the square root a half-integer power reuses, when `reachable` from the roots).
+fn for_each_emitted_operand(
+    graph: &Graph,
+    reachable: &[bool],
+    id: ExprId,
+    mut visit: impl FnMut(ExprId),
+) {
     match PowerForm::of_node(graph, id) {
         Some((base, PowerForm::Repeated { count, .. })) => (0..count).for_each(|_| visit(base)),
+        Some((base, PowerForm::HalfPower { whole, .. })) => {
+            (0..whole).for_each(|_| visit(base));
+            match square_root_node(graph, base, id).filter(|root| reachable[root.index()]) {
+                Some(root) => visit(root),
+                None => visit(base),
+            }
+        }
         _ => graph.for_each_child(id, visit),
     }
 }
@@ -424,7 +455,7 @@ fn temporary_nodes(graph: &Graph, roots: &[ExprId]) -> Vec<ExprId> {
         } else {
             1
         };
-        for_each_emitted_operand(graph, id, |child| uses[child.index()] += weight);
+        for_each_emitted_operand(graph, &reachable, id, |child| uses[child.index()] += weight);
     }
     let mut inline_depth = vec![0u32; max.index() + 1];
     let mut temporaries = Vec::new();
@@ -516,7 +547,7 @@ impl Lowering<'_> {
             Node::Add(terms) => self.sum(terms),
             Node::Mul(factors) => self.product(factors, false),
             Node::Pow(base, exponent) => match self.graph.as_const(*exponent) {
-                Some(e) => self.power(*base, e),
+                Some(e) => self.power(id, *base, e),
                 None => Lowered::Call(
                     MathFn::Pow,
                     vec![self.operand(*base), self.operand(*exponent)],
@@ -606,8 +637,8 @@ impl Lowering<'_> {
         }
     }
 
-    /// `base ^ exponent` for a constant exponent.
-    fn power(&self, base: ExprId, exponent: Num) -> Lowered {
+    /// `base ^ exponent` (node `id`) for a constant exponent.
+    fn power(&self, id: ExprId, base: ExprId, exponent: Num) -> Lowered {
         let base_value = self.operand(base);
         let (value, reciprocal) = match PowerForm::of(exponent.to_f64()) {
             PowerForm::Repeated { count, reciprocal } => {
@@ -619,6 +650,17 @@ impl Lowering<'_> {
             }
             PowerForm::Sqrt { reciprocal } => {
                 (Lowered::Call(MathFn::Sqrt, vec![base_value]), reciprocal)
+            }
+            PowerForm::HalfPower { whole, reciprocal } => {
+                let scheduled_root = square_root_node(self.graph, base, id)
+                    .and_then(|root| self.temporary_of[root.index()]);
+                let root = match scheduled_root {
+                    Some(index) => Lowered::Temp(index),
+                    None => Lowered::Call(MathFn::Sqrt, vec![base_value.clone()]),
+                };
+                let mut factors = vec![base_value; whole as usize];
+                factors.push(root);
+                (Lowered::Product(factors), reciprocal)
             }
             PowerForm::Powi(n) => (Lowered::Powi(Box::new(base_value), n), false),
             PowerForm::Pow => {

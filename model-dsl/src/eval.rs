@@ -49,10 +49,34 @@ pub fn apply_pow(base: f64, exponent: f64) -> f64 {
         base.sqrt()
     } else if exponent == -0.5 {
         1.0 / base.sqrt()
+    } else if let Some(whole) = half_power_whole(exponent) {
+        half_power(base, whole, exponent < 0.0)
     } else if exponent.fract() == 0.0 && exponent.abs() <= 64.0 {
         base.powi(exponent as i32)
     } else {
         base.powf(exponent)
+    }
+}
+
+/// `k` when `|exponent| = k + 1/2` with `k` in `1..=3`: the powers computed as
+/// [`half_power`] rather than by `powf` (`σ^{3/2}` of a tire law, its derivatives).
+pub(crate) fn half_power_whole(exponent: f64) -> Option<u32> {
+    let whole = exponent.abs() - 0.5;
+    (whole.fract() == 0.0 && (1.0..=3.0).contains(&whole)).then_some(whole as u32)
+}
+
+/// `x^(k + 1/2)` as `x * ... * x * sqrt(x)` (`k` copies of `x`, left to right), or one
+/// over that if `reciprocal`: a multiplication and a square root instead of a `powf`.
+pub(crate) fn half_power(base: f64, whole: u32, reciprocal: bool) -> f64 {
+    let mut value = base;
+    for _ in 1..whole {
+        value *= base;
+    }
+    value *= base.sqrt();
+    if reciprocal {
+        1.0 / value
+    } else {
+        value
     }
 }
 

@@ -225,6 +225,11 @@ impl Graph {
         res
     }
 
+    /// The id of `node` if the arena holds it (nothing is added).
+    pub(crate) fn lookup(&self, node: &Node) -> Option<ExprId> {
+        self.index.get(node).copied()
+    }
+
     /// Interns a node that is already canonical. Only `simplify` calls this.
     pub(crate) fn intern(&mut self, node: Node) -> ExprId {
         if let Some(&id) = self.index.get(&node) {

@@ -1,7 +1,7 @@
 //! Schedules of larger expressions: sharing pays (the lateral force and yaw moment of
 //! four tires and their Jacobian cost far fewer operations as a schedule than as the
-//! trees a naive printer writes), the same model gives the same schedule, and deep
-//! expressions are cut into temporaries.
+//! trees a naive printer writes), the same model gives the same schedule, deep
+//! expressions are cut into temporaries; half-integer powers reuse square roots.
 
 use model_dsl::cse::MAX_INLINE_DEPTH;
 use model_dsl::{emit, ExprId, Graph, Lowered, Schedule, SymId, SymKind};
@@ -129,4 +129,45 @@ fn deep_chains_are_cut_into_temporaries() {
         |_, _, v| quote!(out = #v;),
     );
     assert!(model_dsl::to_pretty_string(&code).is_ok());
+}
+
+#[test]
+fn half_integer_powers_reuse_the_square_root_instead_of_pow() {
+    let mut g = Graph::new();
+    let [x, y] = ["x", "y"].map(|n| g.symbol(n, SymKind::Coord));
+    let base = g.add2(x, y);
+    let root = g.sqrt(base);
+    let three_halves = g.constant(1.5);
+    let power = g.pow(base, three_halves);
+    let minus_three_halves = g.constant(-1.5);
+    let inverse_power = g.pow(base, minus_three_halves);
+    let roots = [root, power, inverse_power];
+    let schedule = Schedule::from_roots(&g, &roots);
+    let counts = schedule.op_count();
+    assert_eq!(counts.calls.get("pow"), None, "{counts}");
+    assert_eq!(
+        counts.calls.get("sqrt"),
+        Some(&1),
+        "one square root: {counts}"
+    );
+    let value_of = |s: SymId| {
+        if g.symbol_info(s).name == "x" {
+            1.7
+        } else {
+            0.6
+        }
+    };
+    let scheduled = schedule.eval(value_of);
+    assert_eq!(
+        scheduled,
+        g.eval_many(&roots, value_of),
+        "bitwise as evaluation"
+    );
+    let exact = [2.3f64.sqrt(), 2.3f64.powf(1.5), 2.3f64.powf(-1.5)];
+    for (value, exact) in scheduled.iter().zip(exact) {
+        assert!(
+            (value - exact).abs() <= 4.0 * f64::EPSILON * exact,
+            "{value} vs {exact}"
+        );
+    }
 }
