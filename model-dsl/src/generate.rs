@@ -15,7 +15,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::codegen::{emit, float_literal};
-use crate::cse::Schedule;
+use crate::cse::{OpCount, Schedule};
 use crate::derive::Derivation;
 use crate::expr::{ExprId, SymId, SymKind};
 use crate::print::{to_latex, to_markdown, Equation};
@@ -43,10 +43,10 @@ pub struct Surface {
 /// Size and cost figures of the generated functions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figures {
-    pub rhs: String,
-    pub jacobian_x: String,
-    pub jacobian_u: String,
-    pub outputs: String,
+    pub rhs: OpCount,
+    pub jacobian_x: OpCount,
+    pub jacobian_u: OpCount,
+    pub outputs: OpCount,
 }
 
 /// The items of a derived model.
@@ -58,10 +58,10 @@ pub fn model_items(d: &Derivation, surface: &Surface, runtime: &Runtime) -> Toke
 pub fn figures(d: &Derivation) -> Figures {
     let schedules = Schedules::new(d);
     Figures {
-        rhs: schedules.rhs.op_count().to_string(),
-        jacobian_x: schedules.jacobian_x.op_count().to_string(),
-        jacobian_u: schedules.jacobian_u.op_count().to_string(),
-        outputs: schedules.outputs.op_count().to_string(),
+        rhs: schedules.rhs.op_count(),
+        jacobian_x: schedules.jacobian_x.op_count(),
+        jacobian_u: schedules.jacobian_u.op_count(),
+        outputs: schedules.outputs.op_count(),
     }
 }
 

@@ -1,0 +1,108 @@
+//! The structural facts behind the generated HMMWV's speed (its allocation-freedom is
+//! `tests/allocation.rs`): the generated `jacobian_x` writes exactly the entries of its
+//! sparsity pattern (an entry known to be zero is never computed, it stays the zero the
+//! matrix starts as), and the operation counts after common-subexpression elimination
+//! stay below committed bounds, so that an engine change that loses sharing fails here
+//! before it shows in a benchmark.
+
+use std::collections::BTreeSet;
+use std::sync::OnceLock;
+
+use model_dsl::generate::{figures, model_items, Runtime, Surface};
+use model_dsl::{Derivation, Method};
+use quote::quote;
+use vehicle::hmmwv::Hmmwv14Published;
+use vehicle::Model;
+
+const NX: usize = 28;
+type Hmmwv = Hmmwv14Published;
+
+/// Committed upper bounds of the operation counts (calls included) per function.
+const RHS_BOUND: u64 = 1180;
+const JACOBIAN_X_BOUND: u64 = 6800;
+const JACOBIAN_U_BOUND: u64 = 2700;
+const OUTPUTS_BOUND: u64 = 800;
+
+/// The run-time derivation of the published HMMWV's declaration, shared by the tests.
+fn derivation() -> &'static Derivation {
+    static DERIVATION: OnceLock<Derivation> = OnceLock::new();
+    DERIVATION.get_or_init(|| {
+        let source = <Hmmwv as Model<NX, 13, 13>>::SOURCE;
+        let parsed = model_syntax::parse_model_text(source).expect("the model parses");
+        model_dsl::derive(&parsed.model, Method::Kane).expect("the model derives")
+    })
+}
+
+/// The generated code of the model, pretty-printed.
+fn generated_code() -> String {
+    let surface = Surface {
+        ident: quote::format_ident!("Hmmwv14Published"),
+        vis: quote!(pub),
+        attrs: quote!(),
+        source: String::new(),
+    };
+    let runtime = Runtime {
+        path: quote!(::vehicle),
+    };
+    let items = model_items(derivation(), &surface, &runtime);
+    model_dsl::to_pretty_string(&items).expect("the generated code is valid Rust")
+}
+
+/// The `(row, column)` entries that the body of function `name` in `code` assigns.
+fn assigned_entries(code: &str, name: &str) -> BTreeSet<(usize, usize)> {
+    let signature = format!("fn {name}(");
+    let mut lines = code
+        .lines()
+        .skip_while(|line| !line.trim().starts_with(&signature));
+    let first = lines
+        .next()
+        .unwrap_or_else(|| panic!("no `fn {name}` in the generated code"));
+    // the body ends where the next item at the same indentation starts
+    let indent = &first[..first.len() - first.trim_start().len()];
+    let next_item = format!("{indent}fn ");
+    lines
+        .take_while(|line| !line.starts_with(&next_item))
+        .filter_map(|line| line.trim().strip_prefix("res[("))
+        .map(|rest| {
+            let index = rest.split(")]").next().expect("an index");
+            let (row, column) = index.split_once(", ").expect("a (row, column) pair");
+            (
+                row.parse().expect("a row"),
+                column.parse().expect("a column"),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn jacobian_x_computes_exactly_its_sparsity_pattern() {
+    let code = generated_code();
+    let assigned = assigned_entries(&code, "jacobian_x");
+    let pattern: BTreeSet<(usize, usize)> = <Hmmwv as Model<NX, 13, 13>>::JACOBIAN_X_SPARSITY
+        .iter()
+        .copied()
+        .collect();
+    assert_eq!(assigned, pattern, "assigned entries against the pattern");
+    assert!(
+        pattern.len() < NX * NX / 2,
+        "the pattern is sparse: {} of {} entries",
+        pattern.len(),
+        NX * NX
+    );
+}
+
+#[test]
+fn operation_counts_stay_below_their_bounds() {
+    let counts = figures(derivation());
+    for (function, count, bound) in [
+        ("rhs", &counts.rhs, RHS_BOUND),
+        ("jacobian_x", &counts.jacobian_x, JACOBIAN_X_BOUND),
+        ("jacobian_u", &counts.jacobian_u, JACOBIAN_U_BOUND),
+        ("outputs", &counts.outputs, OUTPUTS_BOUND),
+    ] {
+        assert!(
+            count.total() <= bound,
+            "{function}: {count} (bound {bound})"
+        );
+    }
+}
