@@ -2,9 +2,11 @@
 //! (`shared/reference/model-reference.md`), written straight from the formulas, with no
 //! symbolic engine involved: what derived models are compared with and timed against.
 //! [`hmmwv`] is the published 14-DOF HMMWV model, generic over [`scalar::Scalar`] so it
-//! also gives exact derivatives through dual numbers.
+//! also gives exact derivatives through dual numbers; [`model_order`] maps the generated
+//! model's parameters, states and inputs onto it.
 
 pub mod hmmwv;
+pub mod model_order;
 pub mod scalar;
 
 /// Parameters of the 7-DOF ride model (§2.1 without the handling coupling).

@@ -7,7 +7,7 @@ use nalgebra::SVector;
 use super::trajectory::{Sample, Trajectory};
 use super::{DriverInputs, VehicleModel, NX};
 use crate::integrate::{
-    simulate, DormandPrince54, IntegrationError, Integrator, Rk4, Ros34pw2, Span, Tolerances,
+    simulate, DormandPrince54, IntegrationError, Integrator, Rk4, Ros34pw2, Span, Stats, Tolerances,
 };
 
 /// An integration method with its settings.
@@ -56,6 +56,8 @@ pub struct RunOutcome {
     pub trajectory: Trajectory,
     /// The error that stopped the run early.
     pub error: Option<IntegrationError<NX>>,
+    /// The integrator's work (steps, right-hand-side and Jacobian evaluations).
+    pub stats: Stats,
 }
 
 /// Runs `model` from `x0` driven by `driver` as `settings` say.
@@ -109,5 +111,6 @@ fn run_with<G: Integrator<NX>, M: VehicleModel>(
     RunOutcome {
         trajectory,
         error: result.err(),
+        stats: integrator.stats(),
     }
 }
