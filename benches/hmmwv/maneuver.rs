@@ -1,6 +1,7 @@
 //! The whole 10 s double lane change at 120 km/h, as `hmmwv run double-lane-change`
-//! runs it (speed held, samples every 10 ms), with RK4 at 1 ms (the default),
-//! adaptive Dormand–Prince 5(4) and implicit ROS34PW2 at their default tolerances.
+//! runs it (speed held, samples every 10 ms), with RK4 at 1 ms (the default) and at
+//! 10 ms (the speed hold's period, the longest step the driver allows), adaptive
+//! Dormand–Prince 5(4) and implicit ROS34PW2 at their default tolerances.
 //!
 //! Printed before timing, per integrator: steps, right-hand-side evaluations per step,
 //! Jacobian evaluations, and the largest yaw-rate difference from a converged solution
@@ -17,8 +18,9 @@ use crate::setting::{double_lane_change, simulate};
 const CONVERGED: Method = Method::Rk4 { dt: 1e-4 };
 
 /// The integrators timed, with their names.
-const METHODS: [(&str, Method); 3] = [
+const METHODS: [(&str, Method); 4] = [
     ("rk4 1 ms (default)", Method::RK4_DEFAULT),
+    ("rk4 10 ms", Method::Rk4 { dt: 1e-2 }),
     ("dp54 adaptive", Method::DP54_DEFAULT),
     ("ros34pw2 implicit", Method::IMPLICIT_DEFAULT),
 ];

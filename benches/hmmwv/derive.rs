@@ -5,9 +5,8 @@
 //! The operation counts of the generated functions after CSE are printed once.
 
 use std::hint::black_box;
-use std::time::Duration;
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::Criterion;
 use model_dsl::generate::{figures, model_items, Runtime, Surface};
 use model_dsl::{Derivation, Method};
 use quote::quote;
@@ -38,23 +37,15 @@ fn expand() -> proc_macro2::TokenStream {
     model_items(&derivation, &surface, &runtime)
 }
 
-fn derive(c: &mut Criterion) {
+pub fn bench(c: &mut Criterion) {
     let counts = figures(&parse_and_derive());
     eprintln!("{NAME} after CSE:");
     eprintln!("  rhs:        {}", counts.rhs);
     eprintln!("  jacobian_x: {}", counts.jacobian_x);
     eprintln!("  jacobian_u: {}", counts.jacobian_u);
     eprintln!("  outputs:    {}", counts.outputs);
-    c.bench_function("hmmwv parse + derive", |b| b.iter(parse_and_derive));
-    c.bench_function("hmmwv parse + derive + generate", |b| b.iter(expand));
+    let mut group = c.benchmark_group("derive");
+    group.bench_function("parse + derive", |b| b.iter(parse_and_derive));
+    group.bench_function("parse + derive + generate", |b| b.iter(expand));
+    group.finish();
 }
-
-criterion_group! {
-    name = benches;
-    config = Criterion::default()
-        .sample_size(10)
-        .warm_up_time(Duration::from_secs(1))
-        .measurement_time(Duration::from_secs(10));
-    targets = derive
-}
-criterion_main!(benches);
