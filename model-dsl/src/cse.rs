@@ -395,20 +395,21 @@ impl PowerForm {
 /// The graph's `base^(1/2)` when it exists with an id below `before` (so it is computed
 /// first), for a half-integer power of `base` to reuse.
 fn square_root_node(graph: &Graph, base: ExprId, before: ExprId) -> Option<ExprId> {
-    let half = graph.lookup(&Node::Const(Num::rational(1, 2)))?;
-    graph
-        .lookup(&Node::Pow(base, half))
-        .filter(|&root| root < before)
+    graph.earlier_power(base, Num::rational(1, 2), before)
 }
 
 /// Calls `visit` once per reference the emitted code of `id` makes to each child (and
-/// to the square root a half-integer power reuses, when `reachable` from the roots).
+/// to the square root or reciprocal a power reuses, when `reachable` from the roots).
 fn for_each_emitted_operand(
     graph: &Graph,
     reachable: &[bool],
     id: ExprId,
     mut visit: impl FnMut(ExprId),
 ) {
+    if let Some((reciprocal, count)) = graph.shared_reciprocal_power(id, |e| reachable[e.index()]) {
+        (0..count).for_each(|_| visit(reciprocal));
+        return;
+    }
     match PowerForm::of_node(graph, id) {
         Some((base, PowerForm::Repeated { count, .. })) => (0..count).for_each(|_| visit(base)),
         Some((base, PowerForm::HalfPower { whole, .. })) => {
@@ -639,6 +640,11 @@ impl Lowering<'_> {
 
     /// `base ^ exponent` (node `id`) for a constant exponent.
     fn power(&self, id: ExprId, base: ExprId, exponent: Num) -> Lowered {
+        // a reachable reciprocal is used at least twice, hence scheduled
+        let scheduled = |e: ExprId| self.temporary_of[e.index()].is_some();
+        if let Some((reciprocal, count)) = self.graph.shared_reciprocal_power(id, scheduled) {
+            return Lowered::Product(vec![self.operand(reciprocal); count as usize]);
+        }
         let base_value = self.operand(base);
         let (value, reciprocal) = match PowerForm::of(exponent.to_f64()) {
             PowerForm::Repeated { count, reciprocal } => {

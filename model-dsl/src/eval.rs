@@ -5,6 +5,7 @@
 //! Evaluation walks the reachable nodes in id order, which is a topological order.
 
 use crate::expr::{ExprId, Func1, Func2, Graph, Node, SymId};
+use crate::num::Num;
 
 /// `f(x)` for a unary function, with the conventions generated code uses:
 /// `sign(0) = 0`, `ln` of a negative number is NaN.
@@ -95,10 +96,51 @@ impl Graph {
         let mut values = vec![f64::NAN; max.index() + 1];
         for index in 0..=max.index() {
             if seen[index] {
-                values[index] = self.eval_node(ExprId(index as u32), &values, &value_of);
+                let id = ExprId(index as u32);
+                values[index] = match self.shared_reciprocal_power(id, |e| seen[e.index()]) {
+                    Some((reciprocal, count)) => {
+                        let r = values[reciprocal.index()];
+                        (1..count).fold(r, |product, _| product * r)
+                    }
+                    None => self.eval_node(id, &values, &value_of),
+                };
             }
         }
         ids.iter().map(|id| values[id.index()]).collect()
+    }
+
+    /// The node `base^exponent` if the arena holds it with an id below `before` (so
+    /// that it is computed first).
+    pub(crate) fn earlier_power(
+        &self,
+        base: ExprId,
+        exponent: Num,
+        before: ExprId,
+    ) -> Option<ExprId> {
+        let exponent = self.lookup(&Node::Const(exponent))?;
+        self.lookup(&Node::Pow(base, exponent))
+            .filter(|&power| power < before)
+    }
+
+    /// `(1/x, n)` when `id` is `x^-n` (`n` = 2 or 3) and `1/x` is an earlier node that
+    /// `live` marks: such a power is computed as `(1/x) * (1/x) ...`, reusing the
+    /// reciprocal instead of dividing again (`live`: the nodes being computed). Evaluation and schedules both follow this
+    /// rule, so they agree bitwise.
+    pub(crate) fn shared_reciprocal_power(
+        &self,
+        id: ExprId,
+        live: impl Fn(ExprId) -> bool,
+    ) -> Option<(ExprId, u32)> {
+        let Node::Pow(base, exponent) = self.node(id) else {
+            return None;
+        };
+        let count = match self.as_const(*exponent)?.as_int()? {
+            -2 => 2,
+            -3 => 3,
+            _ => return None,
+        };
+        let reciprocal = self.earlier_power(*base, Num::int(-1), id)?;
+        live(reciprocal).then_some((reciprocal, count))
     }
 
     /// Value of one node given the values of its children in `values`.

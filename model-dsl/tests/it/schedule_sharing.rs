@@ -1,7 +1,8 @@
 //! Schedules of larger expressions: sharing pays (the lateral force and yaw moment of
 //! four tires and their Jacobian cost far fewer operations as a schedule than as the
 //! trees a naive printer writes), the same model gives the same schedule, deep
-//! expressions are cut into temporaries; half-integer powers reuse square roots.
+//! expressions are cut into temporaries; half-integer and reciprocal powers reuse square
+//! roots and reciprocals.
 
 use model_dsl::cse::MAX_INLINE_DEPTH;
 use model_dsl::{emit, ExprId, Graph, Lowered, Schedule, SymId, SymKind};
@@ -75,10 +76,10 @@ fn jacobian_of_four_tires_schedules_into_a_fraction_of_the_tree() {
     let tree_nodes: u64 = roots.iter().map(|&r| g.tree_size(r)).sum();
     // Measured; a change here is a change of the canonical forms or of the scheduler.
     assert_eq!(roots.len(), 14);
-    assert_eq!(schedule.temporaries().len(), 43);
+    assert_eq!(schedule.temporaries().len(), 41);
     assert_eq!(
         ops.to_string(),
-        "636 ops: 116 add/sub, 492 mul, 13 div, 5 neg, 0 select, 10 calls \
+        "632 ops: 116 add/sub, 492 mul, 9 div, 5 neg, 0 select, 10 calls \
          (atan 4, cos 1, sin 1, tanh 4)"
     );
     assert_eq!(tree_nodes, 6778);
@@ -102,7 +103,7 @@ fn the_same_model_gives_the_same_schedule_and_names() {
         .iter()
         .map(|t| t.name.as_str())
         .collect();
-    assert_eq!(names, ["t0", "t1", "t2_inv", "t3"]);
+    assert_eq!(names, ["t0", "t1_inv", "t2", "t3"]);
 }
 
 #[test]
@@ -170,4 +171,44 @@ fn half_integer_powers_reuse_the_square_root_instead_of_pow() {
             "{value} vs {exact}"
         );
     }
+}
+
+#[test]
+fn reciprocal_powers_reuse_the_reciprocal_instead_of_dividing_again() {
+    let mut g = Graph::new();
+    let [x, y] = ["x", "y"].map(|n| g.symbol(n, SymKind::Coord));
+    let base = g.add2(x, y);
+    let powers: Vec<ExprId> = [-1, -2, -3].map(|n| g.powi(base, n)).into();
+    let scaled = g.mul2(y, powers[2]);
+    let roots = [powers[0], powers[1], scaled];
+    let schedule = Schedule::from_roots(&g, &roots);
+    let counts = schedule.op_count();
+    assert_eq!(
+        counts.divs, 1,
+        "one division for x^-1, x^-2, x^-3: {counts}"
+    );
+    let value_of = |s: SymId| {
+        if g.symbol_info(s).name == "x" {
+            1.7
+        } else {
+            0.6
+        }
+    };
+    let scheduled = schedule.eval(value_of);
+    assert_eq!(
+        scheduled,
+        g.eval_many(&roots, value_of),
+        "bitwise as evaluation"
+    );
+    let exact = [1.0 / 2.3, 1.0 / (2.3f64 * 2.3), 0.6 / (2.3f64 * 2.3 * 2.3)];
+    for (value, exact) in scheduled.iter().zip(exact) {
+        assert!(
+            (value - exact).abs() <= 4.0 * f64::EPSILON * exact,
+            "{value} vs {exact}"
+        );
+    }
+    // without x^-1 among the roots, x^-2 keeps its single division
+    let alone = Schedule::from_roots(&g, &[powers[1]]);
+    assert_eq!(alone.op_count().divs, 1);
+    assert_eq!(alone.eval(value_of), g.eval_many(&[powers[1]], value_of));
 }
