@@ -17,11 +17,13 @@ use vehicle::Model;
 const NX: usize = 28;
 type Hmmwv = Hmmwv14Published;
 
-/// Committed upper bounds of the operation counts (calls included) per function.
-const RHS_BOUND: u64 = 1180;
-const JACOBIAN_X_BOUND: u64 = 6800;
-const JACOBIAN_U_BOUND: u64 = 2700;
-const OUTPUTS_BOUND: u64 = 800;
+/// Committed upper bounds of the operation counts (calls included) per function, a
+/// little above the counts reached (rhs 1131, jacobian_x 6542, jacobian_u 2562,
+/// outputs 766).
+const RHS_BOUND: u64 = 1160;
+const JACOBIAN_X_BOUND: u64 = 6700;
+const JACOBIAN_U_BOUND: u64 = 2650;
+const OUTPUTS_BOUND: u64 = 790;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {
