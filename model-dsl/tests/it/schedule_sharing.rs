@@ -132,6 +132,31 @@ fn deep_chains_are_cut_into_temporaries() {
     assert!(model_dsl::to_pretty_string(&code).is_ok());
 }
 
+/// At `x = 1.7`, `y = 0.6`: `schedule` (of `roots`) evaluates bitwise like the graph
+/// and within 4 ulp of `exact`.
+#[track_caller]
+fn assert_evaluates_to(g: &Graph, schedule: &Schedule, roots: &[ExprId], exact: &[f64]) {
+    let value_of = |s: SymId| {
+        if g.symbol_info(s).name == "x" {
+            1.7
+        } else {
+            0.6
+        }
+    };
+    let scheduled = schedule.eval(value_of);
+    assert_eq!(
+        scheduled,
+        g.eval_many(roots, value_of),
+        "bitwise as evaluation"
+    );
+    for (value, exact) in scheduled.iter().zip(exact) {
+        assert!(
+            (value - exact).abs() <= 4.0 * f64::EPSILON * exact,
+            "{value} vs {exact}"
+        );
+    }
+}
+
 #[test]
 fn half_integer_powers_reuse_the_square_root_instead_of_pow() {
     let mut g = Graph::new();
@@ -151,26 +176,8 @@ fn half_integer_powers_reuse_the_square_root_instead_of_pow() {
         Some(&1),
         "one square root: {counts}"
     );
-    let value_of = |s: SymId| {
-        if g.symbol_info(s).name == "x" {
-            1.7
-        } else {
-            0.6
-        }
-    };
-    let scheduled = schedule.eval(value_of);
-    assert_eq!(
-        scheduled,
-        g.eval_many(&roots, value_of),
-        "bitwise as evaluation"
-    );
     let exact = [2.3f64.sqrt(), 2.3f64.powf(1.5), 2.3f64.powf(-1.5)];
-    for (value, exact) in scheduled.iter().zip(exact) {
-        assert!(
-            (value - exact).abs() <= 4.0 * f64::EPSILON * exact,
-            "{value} vs {exact}"
-        );
-    }
+    assert_evaluates_to(&g, &schedule, &roots, &exact);
 }
 
 #[test]
@@ -187,28 +194,10 @@ fn reciprocal_powers_reuse_the_reciprocal_instead_of_dividing_again() {
         counts.divs, 1,
         "one division for x^-1, x^-2, x^-3: {counts}"
     );
-    let value_of = |s: SymId| {
-        if g.symbol_info(s).name == "x" {
-            1.7
-        } else {
-            0.6
-        }
-    };
-    let scheduled = schedule.eval(value_of);
-    assert_eq!(
-        scheduled,
-        g.eval_many(&roots, value_of),
-        "bitwise as evaluation"
-    );
     let exact = [1.0 / 2.3, 1.0 / (2.3f64 * 2.3), 0.6 / (2.3f64 * 2.3 * 2.3)];
-    for (value, exact) in scheduled.iter().zip(exact) {
-        assert!(
-            (value - exact).abs() <= 4.0 * f64::EPSILON * exact,
-            "{value} vs {exact}"
-        );
-    }
+    assert_evaluates_to(&g, &schedule, &roots, &exact);
     // without x^-1 among the roots, x^-2 keeps its single division
     let alone = Schedule::from_roots(&g, &[powers[1]]);
     assert_eq!(alone.op_count().divs, 1);
-    assert_eq!(alone.eval(value_of), g.eval_many(&[powers[1]], value_of));
+    assert_evaluates_to(&g, &alone, &[powers[1]], &exact[1..2]);
 }
