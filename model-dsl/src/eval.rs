@@ -5,6 +5,7 @@
 //! Evaluation walks the reachable nodes in id order, which is a topological order.
 
 use crate::expr::{ExprId, Func1, Func2, Graph, Node, SymId};
+use crate::num::Num;
 
 /// `f(x)` for a unary function, with the conventions generated code uses:
 /// `sign(0) = 0`, `ln` of a negative number is NaN.
@@ -49,10 +50,34 @@ pub fn apply_pow(base: f64, exponent: f64) -> f64 {
         base.sqrt()
     } else if exponent == -0.5 {
         1.0 / base.sqrt()
+    } else if let Some(whole) = half_power_whole(exponent) {
+        half_power(base, whole, exponent < 0.0)
     } else if exponent.fract() == 0.0 && exponent.abs() <= 64.0 {
         base.powi(exponent as i32)
     } else {
         base.powf(exponent)
+    }
+}
+
+/// `k` when `|exponent| = k + 1/2` with `k` in `1..=3`: the powers computed as
+/// [`half_power`] rather than by `powf` (`σ^{3/2}` of a tire law, its derivatives).
+pub(crate) fn half_power_whole(exponent: f64) -> Option<u32> {
+    let whole = exponent.abs() - 0.5;
+    (whole.fract() == 0.0 && (1.0..=3.0).contains(&whole)).then_some(whole as u32)
+}
+
+/// `x^(k + 1/2)` as `x * ... * x * sqrt(x)` (`k` copies of `x`, left to right), or one
+/// over that if `reciprocal`: a multiplication and a square root instead of a `powf`.
+pub(crate) fn half_power(base: f64, whole: u32, reciprocal: bool) -> f64 {
+    let mut value = base;
+    for _ in 1..whole {
+        value *= base;
+    }
+    value *= base.sqrt();
+    if reciprocal {
+        1.0 / value
+    } else {
+        value
     }
 }
 
@@ -71,10 +96,51 @@ impl Graph {
         let mut values = vec![f64::NAN; max.index() + 1];
         for index in 0..=max.index() {
             if seen[index] {
-                values[index] = self.eval_node(ExprId(index as u32), &values, &value_of);
+                let id = ExprId(index as u32);
+                values[index] = match self.shared_reciprocal_power(id, |e| seen[e.index()]) {
+                    Some((reciprocal, count)) => {
+                        let r = values[reciprocal.index()];
+                        (1..count).fold(r, |product, _| product * r)
+                    }
+                    None => self.eval_node(id, &values, &value_of),
+                };
             }
         }
         ids.iter().map(|id| values[id.index()]).collect()
+    }
+
+    /// The node `base^exponent` if the arena holds it with an id below `before` (so
+    /// that it is computed first).
+    pub(crate) fn earlier_power(
+        &self,
+        base: ExprId,
+        exponent: Num,
+        before: ExprId,
+    ) -> Option<ExprId> {
+        let exponent = self.lookup(&Node::Const(exponent))?;
+        self.lookup(&Node::Pow(base, exponent))
+            .filter(|&power| power < before)
+    }
+
+    /// `(1/x, n)` when `id` is `x^-n` (`n` = 2 or 3) and `1/x` is an earlier node that
+    /// `live` marks: such a power is computed as `(1/x) * (1/x) ...`, reusing the
+    /// reciprocal instead of dividing again (`live`: the nodes being computed). Evaluation and schedules both follow this
+    /// rule, so they agree bitwise.
+    pub(crate) fn shared_reciprocal_power(
+        &self,
+        id: ExprId,
+        live: impl Fn(ExprId) -> bool,
+    ) -> Option<(ExprId, u32)> {
+        let Node::Pow(base, exponent) = self.node(id) else {
+            return None;
+        };
+        let count = match self.as_const(*exponent)?.as_int()? {
+            -2 => 2,
+            -3 => 3,
+            _ => return None,
+        };
+        let reciprocal = self.earlier_power(*base, Num::int(-1), id)?;
+        live(reciprocal).then_some((reciprocal, count))
     }
 
     /// Value of one node given the values of its children in `values`.
