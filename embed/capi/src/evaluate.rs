@@ -1,0 +1,170 @@
+//! The model's functions for C: `ẋ = f(t, x, u)`, the exact `∂f/∂x` (dense, row-major)
+//! and its sparsity pattern, the outputs, and one RK4 step with the inputs held.
+
+use vehicle::integrate::{rk4_step, Driven};
+use vehicle::nalgebra::SVector;
+use vehicle::Model;
+
+use crate::status::{guarded, input_array, output_slice, reference, HmmwvStatus};
+use crate::{HmmwvModel, HMMWV_NU, HMMWV_NX, HMMWV_NY};
+
+type State = SVector<f64, HMMWV_NX>;
+type Input = SVector<f64, HMMWV_NU>;
+
+/// The checked model, state and inputs of a call.
+///
+/// # Safety
+/// As for the exported functions: null or valid pointers with the given lengths.
+unsafe fn arguments<'a>(
+    model: *const HmmwvModel,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+) -> Result<(&'a HmmwvModel, State, Input), HmmwvStatus> {
+    let handle = reference(model)?;
+    let state = State::from(input_array::<HMMWV_NX>(x, nx)?);
+    let inputs = Input::from(input_array::<HMMWV_NU>(u, nu)?);
+    Ok((handle, state, inputs))
+}
+
+/// Writes `ẋ = f(t, x, u)` to `xdot` (`HMMWV_NX` values).
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_rhs(
+    model: *const HmmwvModel,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    xdot: *mut f64,
+    nxdot: usize,
+) -> HmmwvStatus {
+    guarded(|| {
+        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
+        let out = output_slice(xdot, nxdot, HMMWV_NX)?;
+        out.copy_from_slice(handle.model.rhs(t, &state, &inputs).as_slice());
+        Ok(())
+    })
+}
+
+/// Writes `∂f/∂x` to `jac` (`HMMWV_NX * HMMWV_NX` values), row-major: entry `(i, j)`,
+/// `∂ẋ_i/∂x_j`, at `jac[i * HMMWV_NX + j]`.
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_jacobian_x(
+    model: *const HmmwvModel,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    jac: *mut f64,
+    njac: usize,
+) -> HmmwvStatus {
+    guarded(|| {
+        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
+        let out = output_slice(jac, njac, HMMWV_NX * HMMWV_NX)?;
+        // nalgebra stores column-major; the transpose's storage is the row-major order
+        out.copy_from_slice(
+            handle
+                .model
+                .jacobian_x(t, &state, &inputs)
+                .transpose()
+                .as_slice(),
+        );
+        Ok(())
+    })
+}
+
+/// The number of structurally non-zero entries of `∂f/∂x`.
+#[no_mangle]
+pub extern "C" fn hmmwv_jacobian_x_nonzeros() -> usize {
+    <vehicle::hmmwv::Hmmwv14Published as Model<HMMWV_NX, HMMWV_NU, HMMWV_NY>>::JACOBIAN_X_SPARSITY
+        .len()
+}
+
+/// Writes the row and column of every structurally non-zero entry of `∂f/∂x`, in
+/// row-major order, to `rows` and `cols` (`hmmwv_jacobian_x_nonzeros()` values each).
+///
+/// # Safety
+/// `rows` and `cols` must be null or point to `n` writable `size_t`s each.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_jacobian_x_sparsity(
+    rows: *mut usize,
+    cols: *mut usize,
+    n: usize,
+) -> HmmwvStatus {
+    guarded(|| {
+        let pattern = <vehicle::hmmwv::Hmmwv14Published as Model<
+            HMMWV_NX,
+            HMMWV_NU,
+            HMMWV_NY,
+        >>::JACOBIAN_X_SPARSITY;
+        let rows = output_slice(rows, n, pattern.len())?;
+        let cols = output_slice(cols, n, pattern.len())?;
+        for (k, &(row, col)) in pattern.iter().enumerate() {
+            rows[k] = row;
+            cols[k] = col;
+        }
+        Ok(())
+    })
+}
+
+/// Writes the outputs `y = g(t, x, u)` to `y` (`HMMWV_NY` values).
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_outputs(
+    model: *const HmmwvModel,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    y: *mut f64,
+    ny: usize,
+) -> HmmwvStatus {
+    guarded(|| {
+        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
+        let out = output_slice(y, ny, HMMWV_NY)?;
+        out.copy_from_slice(handle.model.outputs(t, &state, &inputs).as_slice());
+        Ok(())
+    })
+}
+
+/// One classic RK4 step of size `dt` from `(t, x)` with the inputs `u` held over the
+/// step; writes the new state to `x_next` (`HMMWV_NX` values; it may be `x` itself, which
+/// is read completely before anything is written).
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_rk4_step(
+    model: *const HmmwvModel,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    dt: f64,
+    x_next: *mut f64,
+    nx_next: usize,
+) -> HmmwvStatus {
+    guarded(|| {
+        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
+        if !dt.is_finite() {
+            return Err(HmmwvStatus::NotFinite);
+        }
+        let next = rk4_step(&Driven::new(&handle.model, &inputs), t, &state, dt);
+        let out = output_slice(x_next, nx_next, HMMWV_NX)?;
+        out.copy_from_slice(next.as_slice());
+        Ok(())
+    })
+}

@@ -1,0 +1,101 @@
+//! The model handle C code holds: creation with the default parameters, release, and
+//! reading and setting parameters by their declared names.
+
+use std::ffi::{c_char, CStr};
+
+use vehicle::hmmwv::Hmmwv14Published;
+
+use crate::status::{guarded, output_slice, reference, HmmwvStatus};
+
+/// An HMMWV model (published form) with its parameters; opaque to C.
+pub struct HmmwvModel {
+    pub(crate) model: Hmmwv14Published,
+}
+
+/// Creates a model with the default parameters and stores it in `*out`; free it with
+/// `hmmwv_free`.
+///
+/// # Safety
+/// `out` must be null or point to writable storage for a pointer.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_new(out: *mut *mut HmmwvModel) -> HmmwvStatus {
+    guarded(|| {
+        let slot = output_slice(out, 1, 1)?;
+        slot[0] = Box::into_raw(Box::new(HmmwvModel {
+            model: Hmmwv14Published::default(),
+        }));
+        Ok(())
+    })
+}
+
+/// Releases a model made by `hmmwv_new`; null is ignored.
+///
+/// # Safety
+/// `model` must be null or a pointer from `hmmwv_new` not yet freed.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_free(model: *mut HmmwvModel) {
+    if !model.is_null() {
+        drop(Box::from_raw(model));
+    }
+}
+
+/// The parameter name `name` as UTF-8.
+///
+/// # Safety
+/// A non-null `name` must be a NUL-terminated string.
+unsafe fn parameter_name<'a>(name: *const c_char) -> Result<&'a str, HmmwvStatus> {
+    if name.is_null() {
+        return Err(HmmwvStatus::NullPointer);
+    }
+    CStr::from_ptr(name)
+        .to_str()
+        .map_err(|_| HmmwvStatus::UnknownParameter)
+}
+
+/// Sets parameter `name` (as declared, e.g. `"ms"`) to the finite `value`.
+///
+/// # Safety
+/// `model` must be null or from `hmmwv_new`; `name` null or NUL-terminated.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_set_param(
+    model: *mut HmmwvModel,
+    name: *const c_char,
+    value: f64,
+) -> HmmwvStatus {
+    guarded(|| {
+        let handle = model.as_mut().ok_or(HmmwvStatus::NullPointer)?;
+        let name = parameter_name(name)?;
+        if !value.is_finite() {
+            return Err(HmmwvStatus::NotFinite);
+        }
+        if handle.model.params.set(name, value) {
+            Ok(())
+        } else {
+            Err(HmmwvStatus::UnknownParameter)
+        }
+    })
+}
+
+/// Stores the value of parameter `name` in `*value`.
+///
+/// # Safety
+/// `model` must be null or from `hmmwv_new`; `name` null or NUL-terminated; `value`
+/// null or writable.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_get_param(
+    model: *const HmmwvModel,
+    name: *const c_char,
+    value: *mut f64,
+) -> HmmwvStatus {
+    guarded(|| {
+        let handle = reference(model)?;
+        let name = parameter_name(name)?;
+        let slot = output_slice(value, 1, 1)?;
+        slot[0] = handle
+            .model
+            .params
+            .get(name)
+            .ok_or(HmmwvStatus::UnknownParameter)?;
+        Ok(())
+    })
+}

@@ -1,0 +1,127 @@
+/* C client of hmmwv-capi, compiled and run by tests/c_api.rs: checks the error codes
+ * for null pointers, wrong lengths and unknown names, then runs a 2 s handwheel step
+ * (-90 degrees at t = 0, 120 km/h, coasting) with RK4 at 1 ms and prints the final
+ * state, one value per line, for the Rust side to compare. Exit code 1 on any failed
+ * check. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "hmmwv.h"
+
+static int failures = 0;
+
+static void expect(int condition, const char *what) {
+    if (!condition) {
+        fprintf(stderr, "check failed: %s\n", what);
+        failures++;
+    }
+}
+
+/* Index of `name` in table `table`, or -1. */
+static long find(uint32_t table, const char *name) {
+    for (size_t i = 0; i < hmmwv_name_count(table); i++) {
+        if (strcmp(hmmwv_name(table, i), name) == 0) {
+            return (long)i;
+        }
+    }
+    return -1;
+}
+
+static void check_errors(HmmwvModel *model) {
+    double x[HMMWV_NX] = {0};
+    double u[HMMWV_NU] = {0};
+    double out[HMMWV_NX];
+    double jac[HMMWV_NX * HMMWV_NX];
+    double value = 0.0;
+    expect(hmmwv_new(NULL) == HMMWV_STATUS_NULL_POINTER, "hmmwv_new(NULL)");
+    expect(hmmwv_rhs(NULL, 0.0, x, HMMWV_NX, u, HMMWV_NU, out, HMMWV_NX) == HMMWV_STATUS_NULL_POINTER,
+           "rhs with a null model");
+    expect(hmmwv_rhs(model, 0.0, NULL, HMMWV_NX, u, HMMWV_NU, out, HMMWV_NX) == HMMWV_STATUS_NULL_POINTER,
+           "rhs with a null state");
+    expect(hmmwv_rhs(model, 0.0, x, HMMWV_NX - 1, u, HMMWV_NU, out, HMMWV_NX) == HMMWV_STATUS_WRONG_LENGTH,
+           "rhs with a short state");
+    expect(hmmwv_outputs(model, 0.0, x, HMMWV_NX, u, HMMWV_NU + 1, out, HMMWV_NY) == HMMWV_STATUS_WRONG_LENGTH,
+           "outputs with a long input");
+    expect(hmmwv_jacobian_x(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, jac, HMMWV_NX) == HMMWV_STATUS_WRONG_LENGTH,
+           "jacobian into a short buffer");
+    expect(hmmwv_rk4_step(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, NAN, out, HMMWV_NX) == HMMWV_STATUS_NOT_FINITE,
+           "rk4 step with a NaN step");
+    expect(hmmwv_set_param(model, "no_such_param", 1.0) == HMMWV_STATUS_UNKNOWN_PARAMETER,
+           "set an unknown parameter");
+    expect(hmmwv_set_param(model, "ms", INFINITY) == HMMWV_STATUS_NOT_FINITE, "set ms to infinity");
+    expect(hmmwv_get_param(model, NULL, &value) == HMMWV_STATUS_NULL_POINTER, "get with a null name");
+    expect(hmmwv_name(HMMWV_STATE_NAMES, HMMWV_NX) == NULL, "state name past the end");
+    expect(hmmwv_name(99, 0) == NULL, "name from an unknown table");
+    expect(hmmwv_name_count(HMMWV_STATE_NAMES) == HMMWV_NX, "state name count");
+    expect(hmmwv_name_count(HMMWV_STATE_UNITS) == HMMWV_NX, "state unit count");
+    expect(hmmwv_name_count(HMMWV_INPUT_NAMES) == HMMWV_NU, "input name count");
+    expect(hmmwv_name_count(HMMWV_OUTPUT_NAMES) == HMMWV_NY, "output name count");
+    expect(hmmwv_set_param(model, "ms", 2000.0) == HMMWV_STATUS_OK, "set ms");
+    expect(hmmwv_get_param(model, "ms", &value) == HMMWV_STATUS_OK && value == 2000.0, "get ms back");
+    expect(hmmwv_set_param(model, "ms", 2086.5) == HMMWV_STATUS_OK, "restore ms");
+}
+
+static void check_sparsity(HmmwvModel *model, const double *x, const double *u) {
+    size_t n = hmmwv_jacobian_x_nonzeros();
+    size_t rows[HMMWV_NX * HMMWV_NX];
+    size_t cols[HMMWV_NX * HMMWV_NX];
+    double jac[HMMWV_NX * HMMWV_NX];
+    int structural[HMMWV_NX * HMMWV_NX] = {0};
+    expect(n > 0 && n <= HMMWV_NX * HMMWV_NX, "non-zero count in range");
+    expect(hmmwv_jacobian_x_sparsity(rows, cols, n + 1) == HMMWV_STATUS_WRONG_LENGTH, "sparsity, wrong length");
+    expect(hmmwv_jacobian_x_sparsity(rows, cols, n) == HMMWV_STATUS_OK, "sparsity");
+    expect(hmmwv_jacobian_x(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, jac, HMMWV_NX * HMMWV_NX) == HMMWV_STATUS_OK,
+           "jacobian");
+    for (size_t k = 0; k < n; k++) {
+        structural[rows[k] * HMMWV_NX + cols[k]] = 1;
+    }
+    for (size_t k = 0; k < HMMWV_NX * HMMWV_NX; k++) {
+        if (!structural[k] && jac[k] != 0.0) {
+            fprintf(stderr, "jacobian entry (%zu, %zu) = %g outside the sparsity pattern\n", k / HMMWV_NX,
+                    k % HMMWV_NX, jac[k]);
+            failures++;
+        }
+    }
+}
+
+int main(void) {
+    HmmwvModel *model = NULL;
+    double x[HMMWV_NX] = {0};
+    double u[HMMWV_NU] = {0};
+    double re = 0.0;
+    const double speed = 120.0 / 3.6;
+    const double dt = 1e-3;
+    const char *wheels[4] = {"omega_fl", "omega_fr", "omega_rl", "omega_rr"};
+    long vx = find(HMMWV_STATE_NAMES, "vx");
+    long handwheel = find(HMMWV_INPUT_NAMES, "handwheel");
+
+    if (hmmwv_new(&model) != HMMWV_STATUS_OK || vx < 0 || handwheel < 0) {
+        fprintf(stderr, "setup failed\n");
+        return 1;
+    }
+    check_errors(model);
+    expect(hmmwv_get_param(model, "re", &re) == HMMWV_STATUS_OK, "get re");
+    x[vx] = speed;
+    for (int w = 0; w < 4; w++) {
+        long index = find(HMMWV_STATE_NAMES, wheels[w]);
+        expect(index >= 0, wheels[w]);
+        if (index >= 0) {
+            x[index] = speed / re;
+        }
+    }
+    u[handwheel] = -90.0 * 3.14159265358979323846 / 180.0;
+    check_sparsity(model, x, u);
+
+    for (int k = 0; k < 2000; k++) {
+        if (hmmwv_rk4_step(model, k * dt, x, HMMWV_NX, u, HMMWV_NU, dt, x, HMMWV_NX) != HMMWV_STATUS_OK) {
+            fprintf(stderr, "step %d failed\n", k);
+            return 1;
+        }
+    }
+    for (size_t i = 0; i < HMMWV_NX; i++) {
+        printf("%.17g\n", x[i]);
+    }
+    hmmwv_free(model);
+    return failures == 0 ? 0 : 1;
+}
