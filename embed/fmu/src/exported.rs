@@ -1,0 +1,72 @@
+//! The model this FMU exports, what FMI needs of it beyond the [`Model`] trait (its
+//! parameter table), the internal step of Co-Simulation, and the GUID that ties the
+//! binary to its description.
+
+use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
+use vehicle::Model;
+
+/// The exported model.
+pub type Exported = Hmmwv14Published;
+/// States of the exported model.
+pub const NX: usize = Hmmwv14Published::NX;
+/// Inputs of the exported model.
+pub const NU: usize = Hmmwv14Published::NU;
+/// Outputs of the exported model.
+pub const NY: usize = Hmmwv14Published::NY;
+/// Parameters of the exported model.
+pub const NP: usize = Hmmwv14PublishedParams::NAMES.len();
+
+/// The FMU's model identifier: the name of its shared library.
+pub const MODEL_IDENTIFIER: &str = <Exported as Model<NX, NU, NY>>::NAME;
+
+/// Largest internal RK4 step of Co-Simulation, s; a communication step is split into
+/// the fewest equal steps no longer than this.
+pub const CO_SIMULATION_MAX_STEP: f64 = 1e-3;
+
+/// Parameter names, in value-reference order.
+pub const PARAM_NAMES: [&str; NP] = Hmmwv14PublishedParams::NAMES;
+/// Parameter units.
+pub const PARAM_UNITS: [&str; NP] = Hmmwv14PublishedParams::UNITS;
+/// Parameter descriptions.
+pub const PARAM_DOCS: [&str; NP] = Hmmwv14PublishedParams::DOCS;
+
+/// The parameter values of `model`, in value-reference order.
+pub fn param_values(model: &Exported) -> [f64; NP] {
+    model.params.values()
+}
+
+/// Sets parameter `index` of `model`.
+pub fn set_param(model: &mut Exported, index: usize, value: f64) {
+    // the name comes from the model's own table, so `set` always finds it
+    model.params.set(PARAM_NAMES[index], value);
+}
+
+/// FNV-1a of `bytes`, 64 bits, at compile time.
+const fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
+    let mut hash = seed;
+    let mut i = 0;
+    while i < bytes.len() {
+        hash ^= bytes[i] as u64;
+        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    hash
+}
+
+const SOURCE: &str = <Exported as Model<NX, NU, NY>>::SOURCE;
+const GUID_HIGH: u64 = fnv1a(SOURCE.as_bytes(), 0xcbf2_9ce4_8422_2325);
+const GUID_LOW: u64 = fnv1a(SOURCE.as_bytes(), GUID_HIGH);
+
+/// The GUID in `modelDescription.xml`, checked by `fmi2Instantiate`: a hash of the
+/// model's declaration, so a binary and a description of different models do not load
+/// together.
+pub fn guid() -> String {
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        GUID_HIGH >> 32,
+        (GUID_HIGH >> 16) & 0xffff,
+        GUID_HIGH & 0xffff,
+        GUID_LOW >> 48,
+        GUID_LOW & 0xffff_ffff_ffff
+    )
+}
