@@ -5,27 +5,40 @@ use vehicle::integrate::{rk4_step, Driven};
 use vehicle::nalgebra::SVector;
 use vehicle::Model;
 
+use vehicle::hmmwv::Hmmwv14Published;
+
 use crate::status::{guarded, input_array, output_slice, reference, HmmwvStatus};
 use crate::{HmmwvModel, HMMWV_NU, HMMWV_NX, HMMWV_NY};
 
 type State = SVector<f64, HMMWV_NX>;
 type Input = SVector<f64, HMMWV_NU>;
 
-/// The checked model, state and inputs of a call.
+/// Checks the model, state and inputs of a call and the output array (`n_out` values
+/// declared, `needed` required), then lets `evaluate` fill the output.
 ///
 /// # Safety
 /// As for the exported functions: null or valid pointers with the given lengths.
-unsafe fn arguments<'a>(
+// the pointer-length pairs of the C signatures, passed through unchanged
+#[allow(clippy::too_many_arguments)]
+unsafe fn evaluate_into(
     model: *const HmmwvModel,
     x: *const f64,
     nx: usize,
     u: *const f64,
     nu: usize,
-) -> Result<(&'a HmmwvModel, State, Input), HmmwvStatus> {
-    let handle = reference(model)?;
-    let state = State::from(input_array::<HMMWV_NX>(x, nx)?);
-    let inputs = Input::from(input_array::<HMMWV_NU>(u, nu)?);
-    Ok((handle, state, inputs))
+    out: *mut f64,
+    n_out: usize,
+    needed: usize,
+    evaluate: impl FnOnce(&Hmmwv14Published, &State, &Input, &mut [f64]) -> Result<(), HmmwvStatus>,
+) -> HmmwvStatus {
+    guarded(|| {
+        let handle = reference(model)?;
+        let state = State::from(input_array::<HMMWV_NX>(x, nx)?);
+        let inputs = Input::from(input_array::<HMMWV_NU>(u, nu)?);
+        // the inputs are copied first, so `out` may alias `x`
+        let out = output_slice(out, n_out, needed)?;
+        evaluate(&handle.model, &state, &inputs, out)
+    })
 }
 
 /// Writes `ẋ = f(t, x, u)` to `xdot` (`HMMWV_NX` values).
@@ -43,12 +56,20 @@ pub unsafe extern "C" fn hmmwv_rhs(
     xdot: *mut f64,
     nxdot: usize,
 ) -> HmmwvStatus {
-    guarded(|| {
-        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
-        let out = output_slice(xdot, nxdot, HMMWV_NX)?;
-        out.copy_from_slice(handle.model.rhs(t, &state, &inputs).as_slice());
-        Ok(())
-    })
+    evaluate_into(
+        model,
+        x,
+        nx,
+        u,
+        nu,
+        xdot,
+        nxdot,
+        HMMWV_NX,
+        |m, x, u, out| {
+            out.copy_from_slice(m.rhs(t, x, u).as_slice());
+            Ok(())
+        },
+    )
 }
 
 /// Writes `∂f/∂x` to `jac` (`HMMWV_NX * HMMWV_NX` values), row-major: entry `(i, j)`,
@@ -67,26 +88,27 @@ pub unsafe extern "C" fn hmmwv_jacobian_x(
     jac: *mut f64,
     njac: usize,
 ) -> HmmwvStatus {
-    guarded(|| {
-        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
-        let out = output_slice(jac, njac, HMMWV_NX * HMMWV_NX)?;
-        // nalgebra stores column-major; the transpose's storage is the row-major order
-        out.copy_from_slice(
-            handle
-                .model
-                .jacobian_x(t, &state, &inputs)
-                .transpose()
-                .as_slice(),
-        );
-        Ok(())
-    })
+    evaluate_into(
+        model,
+        x,
+        nx,
+        u,
+        nu,
+        jac,
+        njac,
+        HMMWV_NX * HMMWV_NX,
+        |m, x, u, out| {
+            // nalgebra stores column-major; the transpose's storage is the row-major order
+            out.copy_from_slice(m.jacobian_x(t, x, u).transpose().as_slice());
+            Ok(())
+        },
+    )
 }
 
 /// The number of structurally non-zero entries of `∂f/∂x`.
 #[no_mangle]
 pub extern "C" fn hmmwv_jacobian_x_nonzeros() -> usize {
-    <vehicle::hmmwv::Hmmwv14Published as Model<HMMWV_NX, HMMWV_NU, HMMWV_NY>>::JACOBIAN_X_SPARSITY
-        .len()
+    <Hmmwv14Published as Model<HMMWV_NX, HMMWV_NU, HMMWV_NY>>::JACOBIAN_X_SPARSITY.len()
 }
 
 /// Writes the row and column of every structurally non-zero entry of `∂f/∂x`, in
@@ -101,11 +123,8 @@ pub unsafe extern "C" fn hmmwv_jacobian_x_sparsity(
     n: usize,
 ) -> HmmwvStatus {
     guarded(|| {
-        let pattern = <vehicle::hmmwv::Hmmwv14Published as Model<
-            HMMWV_NX,
-            HMMWV_NU,
-            HMMWV_NY,
-        >>::JACOBIAN_X_SPARSITY;
+        let pattern =
+            <Hmmwv14Published as Model<HMMWV_NX, HMMWV_NU, HMMWV_NY>>::JACOBIAN_X_SPARSITY;
         let rows = output_slice(rows, n, pattern.len())?;
         let cols = output_slice(cols, n, pattern.len())?;
         for (k, &(row, col)) in pattern.iter().enumerate() {
@@ -131,10 +150,8 @@ pub unsafe extern "C" fn hmmwv_outputs(
     y: *mut f64,
     ny: usize,
 ) -> HmmwvStatus {
-    guarded(|| {
-        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
-        let out = output_slice(y, ny, HMMWV_NY)?;
-        out.copy_from_slice(handle.model.outputs(t, &state, &inputs).as_slice());
+    evaluate_into(model, x, nx, u, nu, y, ny, HMMWV_NY, |m, x, u, out| {
+        out.copy_from_slice(m.outputs(t, x, u).as_slice());
         Ok(())
     })
 }
@@ -157,14 +174,21 @@ pub unsafe extern "C" fn hmmwv_rk4_step(
     x_next: *mut f64,
     nx_next: usize,
 ) -> HmmwvStatus {
-    guarded(|| {
-        let (handle, state, inputs) = arguments(model, x, nx, u, nu)?;
-        if !dt.is_finite() {
-            return Err(HmmwvStatus::NotFinite);
-        }
-        let next = rk4_step(&Driven::new(&handle.model, &inputs), t, &state, dt);
-        let out = output_slice(x_next, nx_next, HMMWV_NX)?;
-        out.copy_from_slice(next.as_slice());
-        Ok(())
-    })
+    evaluate_into(
+        model,
+        x,
+        nx,
+        u,
+        nu,
+        x_next,
+        nx_next,
+        HMMWV_NX,
+        |m, x, u, out| {
+            if !dt.is_finite() {
+                return Err(HmmwvStatus::NotFinite);
+            }
+            out.copy_from_slice(rk4_step(&Driven::new(m, u), t, x, dt).as_slice());
+            Ok(())
+        },
+    )
 }
