@@ -68,13 +68,20 @@ pub fn model_description() -> Result<String, String> {
 fn write_document(xml: &mut Xml) -> io::Result<()> {
     xml.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let guid = guid();
-    let description = Exported::DOC.lines().next().unwrap_or(MODEL_IDENTIFIER);
+    // the first paragraph of the model's documentation
+    let description = Exported::DOC
+        .split("\n\n")
+        .next()
+        .unwrap_or(MODEL_IDENTIFIER)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
     xml.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
             ("modelName", MODEL_IDENTIFIER),
             ("guid", guid.as_str()),
-            ("description", description),
+            ("description", description.as_str()),
             ("generationTool", "hmmwv-fmu (vehicle-dynamics workspace)"),
             ("variableNamingConvention", "flat"),
             ("numberOfEventIndicators", "0"),
