@@ -1,5 +1,6 @@
 /* C client of hmmwv-capi, compiled and run by tests/c_api.rs: checks the error codes
- * for null pointers, wrong lengths and unknown names, then runs a 2 s handwheel step
+ * for null pointers, wrong lengths and unknown names, the Jacobian's row-major layout
+ * and sparsity pattern against central differences of the rhs, then runs a 2 s handwheel step
  * (-90 degrees at t = 0, 120 km/h, coasting) with RK4 at 1 ms and prints the final
  * state, one value per line, for the Rust side to compare. Exit code 1 on any failed
  * check. */
@@ -81,6 +82,25 @@ static void check_sparsity(HmmwvModel *model, const double *x, const double *u) 
             fprintf(stderr, "jacobian entry (%zu, %zu) = %g outside the sparsity pattern\n", k / HMMWV_NX,
                     k % HMMWV_NX, jac[k]);
             failures++;
+        }
+    }
+    /* row-major: column j of the Jacobian is the central difference of rhs along x_j */
+    for (size_t j = 0; j < HMMWV_NX; j++) {
+        double up[HMMWV_NX], down[HMMWV_NX], f_up[HMMWV_NX], f_down[HMMWV_NX];
+        double h = 1e-6 * (fabs(x[j]) > 1.0 ? fabs(x[j]) : 1.0);
+        memcpy(up, x, sizeof up);
+        memcpy(down, x, sizeof down);
+        up[j] += h;
+        down[j] -= h;
+        hmmwv_rhs(model, 0.0, up, HMMWV_NX, u, HMMWV_NU, f_up, HMMWV_NX);
+        hmmwv_rhs(model, 0.0, down, HMMWV_NX, u, HMMWV_NU, f_down, HMMWV_NX);
+        for (size_t i = 0; i < HMMWV_NX; i++) {
+            double numeric = (f_up[i] - f_down[i]) / (2.0 * h);
+            double exact = jac[i * HMMWV_NX + j];
+            if (fabs(numeric - exact) > 1e-5 * (fabs(exact) > 1.0 ? fabs(exact) : 1.0)) {
+                fprintf(stderr, "jacobian (%zu, %zu) = %.9g, central difference %.9g\n", i, j, exact, numeric);
+                failures++;
+            }
         }
     }
 }

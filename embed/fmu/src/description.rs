@@ -36,8 +36,8 @@ pub fn variable_name(variable: Variable) -> String {
     }
 }
 
-/// The unit of a variable, `None` for dimensionless or unknown (outputs carry no unit
-/// in the model, derivatives are not given one).
+/// The unit of a variable (`1` for a dimensionless one), `None` where the model gives
+/// none: outputs carry no unit in the model, and derivatives are not given one.
 fn variable_unit(variable: Variable) -> Option<&'static str> {
     let unit = match variable {
         Variable::Param(i) => PARAM_UNITS[i],
@@ -45,7 +45,7 @@ fn variable_unit(variable: Variable) -> Option<&'static str> {
         Variable::Input(i) => INPUT_UNITS[i],
         Variable::Derivative(_) | Variable::Output(_) => return None,
     };
-    (unit != "1" && !unit.is_empty()).then_some(unit)
+    (!unit.is_empty()).then_some(unit)
 }
 
 /// The description as XML text.

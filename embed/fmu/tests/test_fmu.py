@@ -9,7 +9,8 @@ same step through FMPy's input signal (constant, every input given), so both sid
 exactly the same input. Checks, each an assertion that exits non-zero on failure:
 
 1. `fmpy.read_model_description(validate=True)` and FMPy's `validate_fmu` accept the
-   FMU; every parameter is a tunable parameter with a start value, every state has its
+   FMU; every parameter is a tunable parameter with a start value and a unit, every
+   state has its
    derivative, the derivatives list their dependencies.
 2. The step steer through Model Exchange (FMPy's CVode) and through Co-Simulation (the
    FMU's internal RK4) matches the native run: yaw rate, roll angle and the velocities
@@ -63,7 +64,7 @@ def check_description(fmu):
     params = [v for v in md.modelVariables if v.causality == "parameter"]
     assert len(params) > 40, f"only {len(params)} parameters"
     for v in params:
-        assert v.variability == "tunable" and v.start is not None, v.name
+        assert v.variability == "tunable" and v.start is not None and v.unit, v.name
     states = [v for v in md.modelVariables if v.name.startswith("der(")]
     assert len(md.derivatives) == len(states) == 28
     for unknown in md.derivatives:
@@ -146,9 +147,8 @@ class Log:
     def __init__(self):
         self.messages = []
         self.callbacks = fmi2CallbackFunctions()
+        # the other callbacks stay null: the FMU does not use them
         self.callbacks.logger = fmi2CallbackLoggerTYPE(self.log)
-        self.callbacks.allocateMemory = self.callbacks.allocateMemory.__class__()
-        self.callbacks.freeMemory = self.callbacks.freeMemory.__class__()
 
     def log(self, _env, _name, status, _category, message):
         self.messages.append((status, message.decode()))
