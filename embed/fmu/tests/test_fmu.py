@@ -25,7 +25,7 @@ exactly the same input. Checks, each an assertion that exits non-zero on failure
 import math
 import shutil
 import sys
-from ctypes import c_double, c_int
+from ctypes import c_double, c_int, c_void_p
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
@@ -255,7 +255,7 @@ def check_directional_derivatives(md, unzipped, native):
     expect_error(log, fmu.setReal, [reference(md, "ms")], [float("nan")], fragment="not finite")
     # a Co-Simulation function on a Model Exchange instance, called through the library
     before = len(log.messages)
-    status = fmu.dll.fmi2DoStep(fmu.component, c_double(0.0), c_double(0.01), c_int(0))
+    status = fmu.dll.fmi2DoStep(c_void_p(fmu.component), c_double(0.0), c_double(0.01), c_int(0))
     assert status == fmi2Error, f"fmi2DoStep on a Model Exchange instance returned {status}"
     assert any("belongs to CoSimulation" in text for _, text in log.messages[before:]), log.messages[before:]
     # still usable, and unchanged by the refused calls
