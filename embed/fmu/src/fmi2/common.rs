@@ -6,7 +6,7 @@
 use std::ffi::{c_char, CStr, CString};
 
 use super::types::*;
-use super::{array, array_mut, call, static_text, Component};
+use super::{array, array_mut, call, log, static_text, Component};
 use crate::exported::guid;
 use crate::instance::{Instance, Interface, Mode};
 
@@ -48,15 +48,12 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     })
 }
 
-/// Logs a refused instantiation through the importer's logger, without an instance.
-unsafe fn refuse(functions: &Fmi2CallbackFunctions, name: &CStr, message: &str) {
-    let component = Component {
-        name: name.to_owned(),
-        logger: functions.logger,
-        environment: functions.component_environment,
-        instance: Instance::new(Interface::ModelExchange),
-    };
-    component.log(
+/// Logs a refused instantiation through the importer's logger.
+fn refuse(functions: &Fmi2CallbackFunctions, name: &CStr, message: &str) {
+    log(
+        functions.logger,
+        functions.component_environment,
+        name,
         Fmi2Status::Error,
         "logStatusError",
         &format!("fmi2Instantiate: {message}"),

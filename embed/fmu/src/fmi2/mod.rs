@@ -12,7 +12,7 @@ pub mod common;
 pub mod model_exchange;
 pub mod types;
 
-use std::ffi::{c_char, CString};
+use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::instance::{Instance, Outcome};
@@ -29,21 +29,40 @@ pub struct Component {
 impl Component {
     /// Logs `message` with `status` through the importer's logger, if it gave one.
     fn log(&self, status: Fmi2Status, category: &str, message: &str) {
-        let Some(logger) = self.logger else { return };
-        // the message is a printf format for the importer: escape `%`
-        let text = CString::new(message.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
-        let category = CString::new(category).unwrap_or_default();
-        // SAFETY: the logger is the importer's, called with NUL-terminated strings that
-        // outlive the call and a format without conversions
-        unsafe {
-            logger(
-                self.environment,
-                self.name.as_ptr(),
-                status,
-                category.as_ptr(),
-                text.as_ptr(),
-            );
-        }
+        log(
+            self.logger,
+            self.environment,
+            &self.name,
+            status,
+            category,
+            message,
+        );
+    }
+}
+
+/// Calls the importer's `logger` (if any) for instance `name`.
+fn log(
+    logger: Fmi2CallbackLogger,
+    environment: Fmi2ComponentEnvironment,
+    name: &CStr,
+    status: Fmi2Status,
+    category: &str,
+    message: &str,
+) {
+    let Some(logger) = logger else { return };
+    // the message is a printf format for the importer: escape `%`
+    let text = CString::new(message.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+    let category = CString::new(category).unwrap_or_default();
+    // SAFETY: the logger is the importer's, called with NUL-terminated strings that
+    // outlive the call and a format without conversions
+    unsafe {
+        logger(
+            environment,
+            name.as_ptr(),
+            status,
+            category.as_ptr(),
+            text.as_ptr(),
+        );
     }
 }
 
