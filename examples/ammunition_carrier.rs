@@ -34,7 +34,7 @@ fn roll_gradient_deg_per_g(model: &Hmmwv14Published) -> f64 {
     let mut driver =
         DriverInputs::<Hmmwv14Published>::new(&steer, SpeedControl::hold(SPEED_MPS, 0.0));
     let settings = RunSettings {
-        method: Method::RK4_DEFAULT,
+        method: Method::RK4_STUDY,
         duration_s: 6.0,
         sample_s: 0.1,
         max_sideslip_rad: 0.5,

@@ -61,7 +61,7 @@ fn run_all(models: &[Hmmwv]) -> f64 {
     models
         .par_iter()
         .map(|model| {
-            let outcome = simulate(model, &STEP, Method::RK4_DEFAULT);
+            let outcome = simulate(model, &STEP, Method::RK4_STUDY);
             outcome
                 .trajectory
                 .samples()

@@ -41,11 +41,7 @@ pub fn simulate(model: &Hmmwv, study_run: &StudyRun, method: Method) -> RunOutco
 
 /// The state and input of the default double lane change at [`EVALUATION_TIME_S`].
 pub fn evaluation_point() -> (State, Input) {
-    let outcome = simulate(
-        &Hmmwv::default(),
-        &double_lane_change(),
-        Method::RK4_DEFAULT,
-    );
+    let outcome = simulate(&Hmmwv::default(), &double_lane_change(), Method::RK4_STUDY);
     let sample = outcome
         .trajectory
         .samples()

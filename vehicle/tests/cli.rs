@@ -57,6 +57,12 @@ fn run_step_steer_writes_the_csv_with_the_specified_header_and_a_png() {
     assert_eq!(lines.next(), Some(HEADER));
     assert_eq!(lines.count(), 201, "2 s at the default 10 ms sample");
     assert!(dir.join("step.png").exists());
+    // The default RK4 step at 120 km/h (the wheel spins allow the speed hold's period).
+    assert!(
+        stdout(&output).contains("integrator: RK4, step 10 ms"),
+        "{}",
+        stdout(&output)
+    );
 }
 
 #[test]

@@ -153,7 +153,7 @@ fn iso_lane_change_excursions(speed_kmh: f64) -> [f64; 3] {
         SpeedControl::hold(speed_mps, 0.0),
     );
     let settings = RunSettings {
-        method: Method::RK4_DEFAULT,
+        method: Method::RK4_STUDY,
         duration_s: (course.end_m() + 10.0) / speed_mps,
         sample_s: 0.01,
         max_sideslip_rad: 0.5,

@@ -1,6 +1,6 @@
 //! The study's manoeuvres against the expected bands of reference §5.4 (RK4 at 1 ms,
-//! the study's setting), the agreement of RK4, Dormand–Prince and ROS34PW2, and the
-//! checks behind the rows that miss their band.
+//! the study's setting), the agreement of RK4, Dormand–Prince and ROS34PW2, the default
+//! RK4 step of `hmmwv run`, and the checks behind the rows that miss their band.
 //!
 //! Rows that miss their band (reported as FAIL by `hmmwv validate`; the bands are not
 //! widened) are not asserted as bands: what explains them is asserted instead — the
@@ -10,8 +10,9 @@
 use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::maneuver::StepSteer;
 use vehicle::sim::{
-    evaluate, run, straight_running_state, BandResult, DriverInputs, Method, Quantity, RunOutcome,
-    RunSettings, SpeedControl, StudyRun, StudySteering, STUDY_BANDS, STUDY_RUNS,
+    default_rk4_step, evaluate, linearize, run, straight_running_state, BandResult, DriverInputs,
+    Method, Quantity, RunOutcome, RunSettings, SpeedControl, StudyRun, StudySteering,
+    RK4_STABILITY_MARGIN, STUDY_BANDS, STUDY_RUNS,
 };
 
 type Model = Hmmwv14Published;
@@ -42,7 +43,7 @@ fn simulate(study_run: &StudyRun, method: Method, duration_s: f64) -> RunOutcome
 /// The band rows of run `name` for `quantities`, measured on an RK4 1 ms run.
 fn rows(name: &str, quantities: &[Quantity]) -> Vec<BandResult> {
     let study_run = study_run(name);
-    let outcome = simulate(&study_run, Method::RK4_DEFAULT, study_run.duration_s);
+    let outcome = simulate(&study_run, Method::RK4_STUDY, study_run.duration_s);
     let diverged = outcome.error.is_some();
     STUDY_BANDS
         .iter()
@@ -110,7 +111,7 @@ fn the_suspension_roll_of_the_linear_step_is_the_bands_roll() {
     // The 50 km/h band (1.2 deg) is m_s a_y h_phi / (K_phi - m_s g h_phi): the roll of
     // the body relative to the axles. Removing the axles' roll from the tires'
     // deflection brings the model's roll into the band.
-    let outcome = simulate(&study_run("step-90deg-50kmh"), Method::RK4_DEFAULT, 10.0);
+    let outcome = simulate(&study_run("step-90deg-50kmh"), Method::RK4_STUDY, 10.0);
     assert!(outcome.error.is_none());
     let p = Model::default().params;
     let suspension_roll_deg = steady(&outcome, |s| {
@@ -140,7 +141,7 @@ fn the_small_steer_yaw_gain_at_120_kmh_is_the_published_forms() {
         }),
         ..study_run("step-20deg-120kmh")
     };
-    let outcome = simulate(&small, Method::RK4_DEFAULT, 8.0);
+    let outcome = simulate(&small, Method::RK4_STUDY, 8.0);
     assert!(outcome.error.is_none());
     let gain = steady(&outcome, |s| s.yaw_rate_deg_s / s.road_wheel_deg);
     assert!((gain - 8.92).abs() < 0.02 * 8.92, "gain {gain} 1/s");
@@ -151,7 +152,7 @@ fn rk4_dormand_prince_and_ros34pw2_agree_on_the_lane_change() {
     // The first pulse and the dwell: 4 s covers the largest a_y and roll.
     let lane_change = study_run("double-lane-change");
     let runs: Vec<RunOutcome> = [
-        Method::RK4_DEFAULT,
+        Method::RK4_STUDY,
         Method::DP54_DEFAULT,
         Method::IMPLICIT_DEFAULT,
     ]
@@ -179,5 +180,40 @@ fn rk4_dormand_prince_and_ros34pw2_agree_on_the_lane_change() {
         );
         eprintln!("worst difference: {a_y:.2e} g, {roll:.2e} deg, {yaw:.2e} deg/s");
         assert!(a_y < 1e-5 && roll < 1e-5 && yaw < 1e-4);
+    }
+}
+
+#[test]
+fn the_default_rk4_step_follows_the_speed_and_keeps_the_yaw_rate_within_0_1_percent() {
+    let model = Model::default();
+    // The stiffest modes are the wheel spins, |λ| ≈ 116 1/s at 120 km/h and 274 1/s at
+    // 50 km/h: the speed hold's 10 ms, and half of it.
+    for (name, expected_dt) in [("double-lane-change", 1e-2), ("slalom", 5e-3)] {
+        let study_run = study_run(name);
+        let dt = default_rk4_step(&model, study_run.speed_mps());
+        assert_eq!(dt, expected_dt, "{name}");
+        let stiffest = linearize(&model, study_run.speed_mps())
+            .iter()
+            .map(|mode| mode.eigenvalue.norm())
+            .fold(0.0, f64::max);
+        assert!(
+            dt * stiffest <= RK4_STABILITY_MARGIN && 2.0 * dt * stiffest > RK4_STABILITY_MARGIN
+        );
+        // Against RK4 at 1 ms, which is within 1e-10 of the peak of RK4 at 0.1 ms here.
+        let default = simulate(&study_run, Method::Rk4 { dt }, 6.0);
+        let fine = simulate(&study_run, Method::RK4_STUDY, 6.0);
+        assert!(default.error.is_none());
+        let (samples, exact) = (default.trajectory.samples(), fine.trajectory.samples());
+        assert_eq!(samples.len(), exact.len());
+        let peak = exact
+            .iter()
+            .map(|s| s.yaw_rate_deg_s.abs())
+            .fold(0.0, f64::max);
+        let worst = samples
+            .iter()
+            .zip(exact)
+            .map(|(a, b)| (a.yaw_rate_deg_s - b.yaw_rate_deg_s).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-3 * peak, "{name}: {worst} deg/s of {peak}");
     }
 }

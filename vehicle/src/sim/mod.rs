@@ -40,6 +40,8 @@ mod ride_plot;
 #[cfg(feature = "std")]
 mod run;
 #[cfg(feature = "std")]
+mod step_choice;
+#[cfg(feature = "std")]
 mod trajectory;
 #[cfg(feature = "std")]
 mod transmissibility;
@@ -78,6 +80,8 @@ pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
 pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
 #[cfg(feature = "std")]
 pub use run::{run, Method, RunOutcome, RunSettings};
+#[cfg(feature = "std")]
+pub use step_choice::{default_rk4_step, RK4_STABILITY_MARGIN};
 #[cfg(feature = "std")]
 pub use trajectory::{Sample, Trajectory};
 #[cfg(feature = "std")]

@@ -62,7 +62,7 @@ impl RideSettings {
         Self {
             speed_mps,
             duration_s,
-            method: Method::RK4_DEFAULT,
+            method: Method::RK4_STUDY,
             sample_s: 1e-3,
         }
     }

@@ -2,6 +2,8 @@
 //! [`Trajectory`] at a sample interval, and stopping on divergence (a non-finite state,
 //! or a sideslip beyond a limit) with what was recorded so far.
 
+use core::fmt;
+
 use nalgebra::SVector;
 
 use super::trajectory::{Sample, Trajectory};
@@ -22,8 +24,9 @@ pub enum Method {
 }
 
 impl Method {
-    /// RK4 at 1 ms.
-    pub const RK4_DEFAULT: Self = Self::Rk4 { dt: 1e-3 };
+    /// RK4 at 1 ms, the study's step (`hmmwv validate`); `hmmwv run` takes
+    /// [`default_rk4_step`](super::default_rk4_step) unless given `--dt`.
+    pub const RK4_STUDY: Self = Self::Rk4 { dt: 1e-3 };
     /// Dormand–Prince with rtol 1e-6, atol 1e-8.
     pub const DP54_DEFAULT: Self = Self::DormandPrince54 {
         rtol: 1e-6,
@@ -34,6 +37,18 @@ impl Method {
         rtol: 1e-5,
         atol: 1e-7,
     };
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::Rk4 { dt } => write!(f, "RK4, step {} ms", dt * 1e3),
+            Self::DormandPrince54 { rtol, atol } => {
+                write!(f, "Dormand-Prince 5(4), rtol {rtol:e}, atol {atol:e}")
+            }
+            Self::Ros34pw2 { rtol, atol } => write!(f, "ROS34PW2, rtol {rtol:e}, atol {atol:e}"),
+        }
+    }
 }
 
 /// How a run is integrated and recorded.

@@ -133,9 +133,10 @@ pub struct RunArgs {
     /// Simulated time, s [default: 10, slalom 15, steer file: its last time + 1 s].
     #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// RK4 step, s.
-    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = positive, allow_negative_numbers = true)]
-    pub dt: f64,
+    /// RK4 step, s [default: the speed hold's 10 ms, halved until the stiffest mode at
+    /// the starting speed has |lambda|*dt <= 1.4: 10 ms at 120 km/h, 5 ms at 50 km/h].
+    #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
     /// Time between CSV rows, s.
     #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = positive, allow_negative_numbers = true)]
     pub sample: f64,

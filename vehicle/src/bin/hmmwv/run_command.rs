@@ -7,7 +7,8 @@ use vehicle::maneuver::{
     TableSample, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
 use vehicle::sim::{
-    lane_excursions, plot_course_png, Method, RunOutcome, RunSettings, VehicleModel,
+    default_rk4_step, lane_excursions, plot_course_png, Method, RunOutcome, RunSettings,
+    VehicleModel,
 };
 
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
@@ -169,8 +170,11 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
     };
     let speed_kmh = args.speed.unwrap_or(default_speed_kmh);
     let steering = steering(args, &model, speed_kmh / 3.6)?;
+    let dt = args
+        .dt
+        .unwrap_or_else(|| default_rk4_step(&model, speed_kmh / 3.6));
     let settings = RunSettings {
-        method: method(args.integrator, args.dt),
+        method: method(args.integrator, dt),
         duration_s: args
             .duration
             .unwrap_or_else(|| steering.default_duration_s(speed_kmh / 3.6)),
@@ -206,6 +210,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         peak(|s| s.yaw_rate_deg_s),
         samples.last().map_or(f64::NAN, |s| s.vx_mps),
     );
+    println!("  integrator: {}", settings.method);
     if let Steering::Course(driver) = &steering {
         let plan_path = csv_path.with_extension("course.png");
         plot_course_png(&outcome.trajectory, &driver.path, &title, &plan_path)
