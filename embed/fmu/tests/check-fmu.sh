@@ -17,7 +17,7 @@ target/debug/hmmwv-fmu --out "$out"
 # native run: a -45 degree handwheel step held from t = 0, coasting from 120 km/h, RK4 at 1 ms
 printf 'time_s,handwheel_deg\n0,-45\n3,-45\n' > "$out/steer.csv"
 target/debug/hmmwv run steer-file --steer-file "$out/steer.csv" --speed 120 \
-    --speed-control coast --duration 3 --out "$out/native.csv"
+    --speed-control coast --duration 3 --dt 0.001 --out "$out/native.csv"
 
 if ! "$venv/bin/python" -c "import fmpy" 2>/dev/null; then
     python3 -m venv "$venv"
