@@ -52,25 +52,7 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-vehicle::model! {
-    /// Two-mass quarter car.
-    pub QuarterCar {
-        param ms: kg = 400.0;
-        param mu: kg = 40.0;
-        param ks: N/m = 2.0e4;
-        param cs: N*s/m = 1.5e3;
-        param kt: N/m = 2.0e5;
-        input zr: m;
-        coord zs: m;
-        coord zu: m;
-        body sprung in ground { mass: ms, at: [0, 0, zs] }
-        body wheel in ground { mass: mu, at: [0, 0, zu] }
-        spring suspension { k: ks, stretch: zs - zu }
-        damper suspension_damper { c: cs, stretch: zs - zu }
-        spring tire { k: kt, stretch: zu - zr }
-        output body_accel = der(zs_dot);
-    }
-}
+include!("models/quarter_car.rs");
 
 /// Allocations made by the four functions of `model` at a fixed state.
 fn allocations_of<M, const NX: usize, const NU: usize, const NY: usize>(model: &M) -> usize

@@ -25,16 +25,11 @@ pub fn lane_excursions<M: VehicleModel>(
     course: &IsoLaneChangeCourse,
     trajectory: &Trajectory,
 ) -> [LaneExcursion; 3] {
-    let geometry = model.steering_geometry();
-    let rear = -geometry.cg_to_rear_axle_m;
-    let front = geometry.wheelbase_m + rear;
+    // fl, fr, rl, rr: each axle's distance ahead of the CG, left and right edges.
     let half_width = 0.5 * course.vehicle_width_m;
-    let corners = [
-        (front, half_width),
-        (front, -half_width),
-        (rear, half_width),
-        (rear, -half_width),
-    ];
+    let along = model.corner_offsets_m();
+    let across = [half_width, -half_width, half_width, -half_width];
+    let corners: [(f64, f64); 4] = core::array::from_fn(|corner| (along[corner], across[corner]));
     let mut excursions = course.lanes().map(|lane| LaneExcursion {
         lane,
         max_excursion_m: 0.0,

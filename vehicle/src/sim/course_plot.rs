@@ -6,7 +6,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::plot::{plot_error, register_embedded_font, FONT_NAME};
+use super::plot::{described, plot_error, register_embedded_font, FONT_NAME};
 use super::{PlotError, Trajectory};
 use crate::maneuver::{IsoLaneChangeCourse, Path as _};
 
@@ -45,12 +45,7 @@ pub fn plot_course_png(
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..x_end, (y_low - 0.5)..(y_high + 0.5))
         .map_err(plot_error)?;
-    chart
-        .configure_mesh()
-        .x_desc("X [m]")
-        .y_desc("Y [m]")
-        .label_style((FONT_NAME, 14))
-        .axis_desc_style((FONT_NAME, 16))
+    described(&mut chart.configure_mesh(), "X [m]", "Y [m]")
         .draw()
         .map_err(plot_error)?;
     let steps = (x_end / CENTRELINE_STEP_M).ceil() as usize;
