@@ -73,7 +73,7 @@ fn simulated_yaw_gain(model: &Bicycle, speed: f64) -> f64 {
 
 /// The textbook steady yaw-rate gain at `speed` m/s, 1/s.
 fn textbook_yaw_gain(model: &Bicycle, speed: f64) -> f64 {
-    let p = &model.params;
+    let p = model.params();
     let wheelbase = p.a + p.b;
     let understeer = p.m * (p.b / p.cf - p.a / p.cr) / wheelbase;
     speed / (wheelbase + understeer * speed * speed)

@@ -102,7 +102,7 @@ fn straight_running() -> SVector<f64, NX> {
 /// (`k_t t²/2`), the axle also rolled by the roll-centre load transfer, and the body
 /// balancing `m_s h_φ (a_y + g φ)`.
 fn predicted_roll(model: &HmmwvActive, ay: f64) -> f64 {
-    let p = &model.params;
+    let p = model.params();
     let wheelbase = p.a + p.b;
     let roll_arm = p.hs - (p.b * p.hrcf + p.a * p.hrcr) / wheelbase;
     let axles = [

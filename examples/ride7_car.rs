@@ -46,7 +46,7 @@ const DT_S: f64 = 1e-3;
 /// `W_k`-weighted RMS (m/s²) and VDV (m/s^1.75) of the body vertical acceleration at
 /// `speed` m/s on a road of `class` (seed 1, left/right coherence 0.5).
 fn comfort(model: &Ride7, class: Iso8608Class, speed: f64) -> (f64, f64) {
-    let p = &model.params;
+    let p = model.params();
     let road = RandomRoad::generate(class, speed * DURATION_S + 2.0 * p.b, 0.5, 1);
     let feed = RoadFeed::new(&road, [p.a, p.a, -p.b, -p.b]);
     let mut inputs =

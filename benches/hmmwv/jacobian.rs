@@ -82,7 +82,7 @@ fn dual_jacobian<const C: usize>(
 
 pub fn bench(c: &mut Criterion) {
     let model = Hmmwv::default();
-    let p = reference_params(&model.params);
+    let p = reference_params(model.params());
     let (x, u) = evaluation_point();
     let (x_ref, u_ref) = (to_reference_state(&x), to_reference_input(&u));
 

@@ -483,7 +483,9 @@ fn temporary_name(graph: &Graph, index: usize, node: ExprId) -> String {
     }
 }
 
-fn name_hint(graph: &Graph, node: ExprId) -> Option<String> {
+/// What `node` computes, as a short identifier part (`sqrt_vx`, `inv_tf`), where one is
+/// cheap to give.
+pub(crate) fn name_hint(graph: &Graph, node: ExprId) -> Option<String> {
     let (what, argument) = match graph.node(node) {
         Node::Fn1(f, x) => (f.name(), Some(*x)),
         Node::Fn2(f, _, _) => (f.name(), None),

@@ -52,6 +52,9 @@ pub enum SymKind {
     Time,
     /// A named intermediate or a free symbol of a function body.
     Intermediate,
+    /// A parameter-only subexpression that generated code computes once per parameter
+    /// set ([`crate::invariants`]).
+    Invariant,
 }
 
 /// A named symbol.

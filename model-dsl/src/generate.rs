@@ -17,7 +17,8 @@ use quote::{format_ident, quote};
 use crate::codegen::{emit, float_literal};
 use crate::cse::{OpCount, Schedule};
 use crate::derive::Derivation;
-use crate::expr::{ExprId, SymId, SymKind};
+use crate::expr::{ExprId, Graph, SymId, SymKind};
+use crate::invariants;
 use crate::print::{to_latex, to_markdown, Equation};
 
 /// Where the generated code finds its runtime support.
@@ -65,8 +66,72 @@ pub fn figures(d: &Derivation) -> Figures {
     }
 }
 
-/// The schedules of the four generated functions.
+/// The expressions the generated functions evaluate: the derivation's, rewritten for
+/// evaluation (parameter invariants hoisted, [`crate::invariants`]), in a graph of
+/// their own. Substituting the invariants' definitions back gives the derivation's
+/// expressions node for node; tests check that, and that the generated code evaluates
+/// these.
+#[derive(Clone, Debug)]
+pub struct Emitted {
+    /// The derivation's graph with the [`SymKind::Invariant`] symbols added.
+    pub graph: Graph,
+    /// Each invariant symbol and its definition (parameters only).
+    pub invariants: Vec<(SymId, ExprId)>,
+    /// `ẋ`, one per state.
+    pub rhs: Vec<ExprId>,
+    /// The entries of `∂ẋ/∂x` that are not identically zero, row-major, with their
+    /// `(row, column)`.
+    pub jacobian_x: Vec<((usize, usize), ExprId)>,
+    /// Same for `∂ẋ/∂u`.
+    pub jacobian_u: Vec<((usize, usize), ExprId)>,
+    /// The outputs, in declaration order.
+    pub outputs: Vec<ExprId>,
+}
+
+/// The expressions the generated functions of `d` evaluate.
+pub fn emitted(d: &Derivation) -> Emitted {
+    let mut graph = d.system.graph.clone();
+    let ss = &d.state_space;
+    let jacobian_x = non_zero_entries(&graph, &ss.jacobian_x);
+    let jacobian_u = non_zero_entries(&graph, &ss.jacobian_u);
+    let roots_of = |entries: &[((usize, usize), ExprId)]| -> Vec<ExprId> {
+        entries.iter().map(|&(_, e)| e).collect()
+    };
+    let groups = [
+        ss.rhs.clone(),
+        roots_of(&jacobian_x),
+        roots_of(&jacobian_u),
+        ss.outputs.clone(),
+    ];
+    let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
+    let (hoisted, invariants) =
+        invariants::hoist(&mut graph, &groups.concat(), |s| params.contains(&s));
+    let mut rest = hoisted.as_slice();
+    let [rhs, jacobian_x_roots, jacobian_u_roots, outputs] = groups.map(|group| {
+        let (roots, tail) = rest.split_at(group.len());
+        rest = tail;
+        roots.to_vec()
+    });
+    let with_entries = |entries: Vec<((usize, usize), ExprId)>, roots: Vec<ExprId>| {
+        entries.into_iter().map(|(ij, _)| ij).zip(roots).collect()
+    };
+    Emitted {
+        graph,
+        invariants: invariants.definitions,
+        rhs,
+        jacobian_x: with_entries(jacobian_x, jacobian_x_roots),
+        jacobian_u: with_entries(jacobian_u, jacobian_u_roots),
+        outputs,
+    }
+}
+
+/// The schedules of the four generated functions and of the parameter cache they read.
 struct Schedules {
+    /// The graph of the [`Emitted`] expressions; the schedules' roots live here.
+    graph: Graph,
+    /// The parameter-only subexpressions, one output per invariant symbol (named as
+    /// the symbol), computed when the parameters are set.
+    invariants: Schedule,
     rhs: Schedule,
     jacobian_x: Schedule,
     jacobian_u: Schedule,
@@ -78,55 +143,63 @@ struct Schedules {
 
 impl Schedules {
     fn new(d: &Derivation) -> Schedules {
-        let g = &d.system.graph;
-        let ss = &d.state_space;
-        let names = state_names(d);
-        let rhs = Schedule::new(
-            g,
-            names
-                .iter()
-                .zip(&ss.rhs)
-                .map(|(n, &e)| (format!("d_{n}"), e)),
-        );
-        let (jacobian_x, jacobian_x_entries) = sparse_schedule(d, &ss.jacobian_x, "dx");
-        let (jacobian_u, jacobian_u_entries) = sparse_schedule(d, &ss.jacobian_u, "du");
-        let outputs = Schedule::new(
-            g,
-            d.system
-                .outputs
-                .iter()
-                .zip(&ss.outputs)
-                .map(|(o, &e)| (o.name.clone(), e)),
-        );
-        Schedules {
+        let Emitted {
+            graph,
+            invariants,
             rhs,
             jacobian_x,
             jacobian_u,
             outputs,
-            jacobian_x_entries,
-            jacobian_u_entries,
+        } = emitted(d);
+        let names = state_names(d);
+        let invariants = Schedule::new(
+            &graph,
+            invariants
+                .iter()
+                .map(|&(sym, definition)| (graph.symbol_info(sym).name.clone(), definition)),
+        );
+        let rhs = Schedule::new(
+            &graph,
+            names.iter().zip(rhs).map(|(n, e)| (format!("d_{n}"), e)),
+        );
+        let outputs = Schedule::new(
+            &graph,
+            d.system
+                .outputs
+                .iter()
+                .zip(outputs)
+                .map(|(o, e)| (o.name.clone(), e)),
+        );
+        Schedules {
+            invariants,
+            rhs,
+            jacobian_x: entry_schedule(&graph, &jacobian_x, "dx"),
+            jacobian_u: entry_schedule(&graph, &jacobian_u, "du"),
+            outputs,
+            jacobian_x_entries: jacobian_x.iter().map(|&(ij, _)| ij).collect(),
+            jacobian_u_entries: jacobian_u.iter().map(|&(ij, _)| ij).collect(),
+            graph,
         }
     }
 }
 
-/// A schedule of the non-zero entries of a matrix of expressions.
-fn sparse_schedule(
-    d: &Derivation,
-    matrix: &[Vec<ExprId>],
-    tag: &str,
-) -> (Schedule, Vec<(usize, usize)>) {
-    let g = &d.system.graph;
-    let mut entries = Vec::new();
-    let mut outputs = Vec::new();
-    for (i, row) in matrix.iter().enumerate() {
-        for (j, &e) in row.iter().enumerate() {
-            if !g.is_zero(e) {
-                entries.push((i, j));
-                outputs.push((format!("{tag}_{i}_{j}"), e));
-            }
-        }
-    }
-    (Schedule::new(g, outputs), entries)
+/// The entries of `matrix` that are not identically zero, row-major, with their
+/// `(row, column)`.
+fn non_zero_entries(graph: &Graph, matrix: &[Vec<ExprId>]) -> Vec<((usize, usize), ExprId)> {
+    matrix
+        .iter()
+        .enumerate()
+        .flat_map(|(i, row)| row.iter().enumerate().map(move |(j, &e)| ((i, j), e)))
+        .filter(|&(_, e)| !graph.is_zero(e))
+        .collect()
+}
+
+/// A schedule of matrix entries, named `{tag}_{row}_{column}`.
+fn entry_schedule(graph: &Graph, entries: &[((usize, usize), ExprId)], tag: &str) -> Schedule {
+    let named = entries
+        .iter()
+        .map(|&((i, j), root)| (format!("{tag}_{i}_{j}"), root));
+    Schedule::new(graph, named)
 }
 
 /// Names of the states: coordinates, then speeds.
@@ -186,6 +259,7 @@ impl<'a> Generator<'a> {
     fn new(d: &'a Derivation, surface: &'a Surface, runtime: &'a Runtime) -> Generator<'a> {
         let schedules = Schedules::new(d);
         let temporaries: BTreeSet<&str> = [
+            &schedules.invariants,
             &schedules.rhs,
             &schedules.jacobian_x,
             &schedules.jacobian_u,
@@ -195,8 +269,7 @@ impl<'a> Generator<'a> {
         .flat_map(|s| s.temporaries().iter().map(|t| t.name.as_str()))
         .collect();
         let reserved = ["p", "x", "u", "t", "res", "jac", "self"];
-        let locals = d
-            .system
+        let locals = schedules
             .graph
             .symbols()
             .map(|(sym, info)| {
@@ -227,9 +300,10 @@ impl<'a> Generator<'a> {
     fn items(&self) -> TokenStream {
         let params = self.params_struct();
         let model = self.model_struct();
+        let invariants = self.invariants_struct();
         let inherent = self.inherent_impl();
         let model_impl = self.model_impl();
-        quote! { #params #model #inherent #model_impl }
+        quote! { #params #model #invariants #inherent #model_impl }
     }
 
     fn params_ident(&self) -> Ident {
@@ -334,17 +408,74 @@ impl<'a> Generator<'a> {
         }
     }
 
+    fn invariants_ident(&self) -> Ident {
+        format_ident!("{}Invariants", self.surface.ident)
+    }
+
     fn model_struct(&self) -> TokenStream {
         let attrs = &self.surface.attrs;
         let vis = &self.surface.vis;
         let name = &self.surface.ident;
         let params = self.params_ident();
+        let invariants = self.invariants_ident();
         quote! {
             #attrs
-            #[derive(Clone, Debug, Default, PartialEq)]
+            #[derive(Clone, Debug, PartialEq)]
             #vis struct #name {
                 /// The parameters the model is evaluated with.
-                pub params: #params,
+                params: #params,
+                /// The parameter-only subexpressions of `params`, kept current by `new`,
+                /// `set_params`, `update_params` and `set_param`.
+                invariants: #invariants,
+            }
+
+            impl ::core::default::Default for #name {
+                /// The model with the declared parameter values.
+                fn default() -> Self {
+                    Self::new(::core::default::Default::default())
+                }
+            }
+        }
+    }
+
+    /// The cache of parameter-only subexpressions: a struct with one field per
+    /// invariant symbol and the function computing them from the parameters.
+    fn invariants_struct(&self) -> TokenStream {
+        let name = self.invariants_ident();
+        let model = &self.surface.ident;
+        let params = self.params_ident();
+        let schedule = &self.schedules.invariants;
+        let fields: Vec<Ident> = schedule
+            .outputs()
+            .iter()
+            .map(|o| {
+                let sym = self.schedules.graph.find_symbol(&o.name);
+                self.locals[&sym.expect("an invariant's output is named as its symbol")].clone()
+            })
+            .collect();
+        let doc = format!(
+            " The parameter-only subexpressions of [`{model}`]'s functions, computed once per parameter set: {}.",
+            schedule.op_count()
+        );
+        let body = self.body_reading(schedule, &quote! { params }, |i| {
+            let field = &fields[i];
+            quote! { let #field: f64 }
+        });
+        quote! {
+            #[doc = #doc]
+            #[derive(Clone, Debug, PartialEq)]
+            #[allow(non_snake_case)]
+            struct #name {
+                #(#fields: f64,)*
+            }
+
+            #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
+            impl #name {
+                /// The invariants of `params`.
+                fn of(params: &#params) -> Self {
+                    #body
+                    Self { #(#fields),* }
+                }
             }
         }
     }
@@ -352,6 +483,7 @@ impl<'a> Generator<'a> {
     fn inherent_impl(&self) -> TokenStream {
         let name = &self.surface.ident;
         let params = self.params_ident();
+        let invariants = self.invariants_ident();
         let states = state_names(self.d);
         let state_consts = constant_names("IDX", &states);
         let state_docs = states
@@ -386,7 +518,8 @@ impl<'a> Generator<'a> {
         let (markdown, latex) = self.equation_texts();
         let model_doc = self.d.system.doc.trim();
         let figures = format!(
-            "rhs: {}\njacobian_x: {}\njacobian_u: {}\noutputs: {}",
+            "parameter invariants (once per parameter set): {}\nrhs: {}\njacobian_x: {}\njacobian_u: {}\noutputs: {}",
+            self.schedules.invariants.op_count(),
             self.schedules.rhs.op_count(),
             self.schedules.jacobian_x.op_count(),
             self.schedules.jacobian_u.op_count(),
@@ -415,8 +548,35 @@ impl<'a> Generator<'a> {
                 pub const OPERATION_COUNTS: &'static str = #figures;
 
                 /// The model with the given parameters.
-                pub const fn new(params: #params) -> Self {
-                    Self { params }
+                pub fn new(params: #params) -> Self {
+                    let invariants = #invariants::of(&params);
+                    Self { params, invariants }
+                }
+
+                /// The parameters in use.
+                pub fn params(&self) -> &#params {
+                    &self.params
+                }
+
+                /// Replaces the parameters.
+                pub fn set_params(&mut self, params: #params) {
+                    *self = Self::new(params);
+                }
+
+                /// Changes the parameters in place, e.g. `model.update_params(|p| p.m = 2.0)`.
+                pub fn update_params(&mut self, change: impl ::core::ops::FnOnce(&mut #params)) {
+                    change(&mut self.params);
+                    self.invariants = #invariants::of(&self.params);
+                }
+
+                /// Sets parameter `name`; `false` (and nothing changes) if the model has no
+                /// such parameter.
+                pub fn set_param(&mut self, name: &str, value: f64) -> bool {
+                    let known = self.params.set(name, value);
+                    if known {
+                        self.invariants = #invariants::of(&self.params);
+                    }
+                    known
                 }
             }
         }
@@ -610,7 +770,7 @@ impl<'a> Generator<'a> {
     /// `t`, `x`, `u` or `_t`, `_x`, `_u` depending on what a schedule reads.
     fn argument_names(&self, schedule: &Schedule) -> (Ident, Ident, Ident) {
         let used = self.used_symbols(schedule);
-        let graph = &self.d.system.graph;
+        let graph = &self.schedules.graph;
         let kinds: BTreeSet<SymKind> = used.iter().map(|&s| graph.symbol_info(s).kind).collect();
         let pick = |name: &str, used: bool| {
             Ident::new(
@@ -634,8 +794,7 @@ impl<'a> Generator<'a> {
 
     fn used_symbols(&self, schedule: &Schedule) -> BTreeSet<SymId> {
         let roots: Vec<ExprId> = schedule.outputs().iter().map(|o| o.root).collect();
-        self.d
-            .system
+        self.schedules
             .graph
             .free_symbols(&roots)
             .into_iter()
@@ -643,9 +802,20 @@ impl<'a> Generator<'a> {
     }
 
     /// Named locals for the symbols a schedule reads, then the schedule writing `target`.
+    /// Parameters are read from `self.params`, invariants from `self.invariants`.
     fn function_body(
         &self,
         schedule: &Schedule,
+        target: impl Fn(usize) -> TokenStream,
+    ) -> TokenStream {
+        self.body_reading(schedule, &quote! { self.params }, target)
+    }
+
+    /// [`Self::function_body`] with the parameters read from `params`.
+    fn body_reading(
+        &self,
+        schedule: &Schedule,
+        params: &TokenStream,
         target: impl Fn(usize) -> TokenStream,
     ) -> TokenStream {
         let rt = &self.runtime.path;
@@ -669,10 +839,16 @@ impl<'a> Generator<'a> {
                 .position(|p| p.scalar.sym == sym)
             {
                 let field = Ident::new(
-                    &self.d.system.graph.symbol_info(sym).name,
+                    &self.schedules.graph.symbol_info(sym).name,
                     Span::call_site(),
                 );
-                ((0, i), quote! { self.params.#field })
+                ((0, i), quote! { #params.#field })
+            } else if self.schedules.graph.symbol_info(sym).kind == SymKind::Invariant {
+                let field = &self.locals[&sym];
+                (
+                    (0, self.d.system.params.len() + sym.index()),
+                    quote! { self.invariants.#field },
+                )
             } else {
                 continue;
             };

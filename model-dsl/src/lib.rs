@@ -7,6 +7,7 @@
 //! - [`simplify`]: canonicalising constructors (`add`, `mul`, `pow`, `sin`, ...);
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
 //! - [`eval`]: numeric evaluation;
+//! - [`invariants`]: parameter-only subexpressions hoisted into a per-parameter-set cache;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
 //! - [`codegen`]: Rust tokens of a schedule;
 //! - [`print`]: text, LaTeX and Markdown for people;
@@ -23,6 +24,7 @@ pub mod diff;
 pub mod eval;
 pub mod expr;
 pub mod generate;
+pub mod invariants;
 pub mod ir;
 pub mod mechanics;
 pub mod num;

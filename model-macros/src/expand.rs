@@ -83,7 +83,12 @@ fn stub(parsed: &Parsed) -> TokenStream {
     let params = quote::format_ident!("{}Params", ident);
     quote! {
         #[derive(Clone, Debug, Default, PartialEq)]
-        #vis struct #ident { pub params: #params }
+        #vis struct #ident { params: #params }
+        #[allow(dead_code)]
+        impl #ident {
+            #vis fn new(params: #params) -> Self { Self { params } }
+            #vis fn params(&self) -> &#params { &self.params }
+        }
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
         #vis struct #params {}
     }

@@ -88,7 +88,7 @@ fn quarter_car_simulated_transmissibility_matches_the_linearised_frequency_respo
 #[test]
 fn ride7_over_a_bump_at_30_kmh_dissipates_the_work_the_road_does() {
     let model = Ride7::default();
-    let p = &model.params;
+    let p = model.params();
     let bump = RoadEvent {
         shape: EventShape::Cosine,
         height_m: 0.05,

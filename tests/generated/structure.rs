@@ -18,13 +18,13 @@ use vehicle::Model;
 type Hmmwv = Hmmwv14Published;
 
 /// Committed upper bounds of the operation counts (calls included) per function, a
-/// little above the counts reached (rhs 1131, jacobian_x 6542, jacobian_u 2562,
-/// outputs 920 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
-/// suspension travel per corner).
-const RHS_BOUND: u64 = 1160;
-const JACOBIAN_X_BOUND: u64 = 6700;
-const JACOBIAN_U_BOUND: u64 = 2650;
-const OUTPUTS_BOUND: u64 = 950;
+/// little above the counts reached (rhs 859, jacobian_x 5338, jacobian_u 2109,
+/// outputs 732 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
+/// suspension travel per corner), parameter invariants hoisted into the cache.
+const RHS_BOUND: u64 = 880;
+const JACOBIAN_X_BOUND: u64 = 5450;
+const JACOBIAN_U_BOUND: u64 = 2150;
+const OUTPUTS_BOUND: u64 = 750;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {

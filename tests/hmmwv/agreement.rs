@@ -18,7 +18,7 @@ pub fn close(a: f64, b: f64, tol: f64) -> bool {
 
 #[test]
 fn declared_parameters_are_those_of_the_reference_document() {
-    let declared = reference_params(&Hmmwv::default().params);
+    let declared = reference_params(Hmmwv::default().params());
     assert_eq!(declared, HmmwvParams::default());
 }
 
@@ -32,17 +32,21 @@ fn rhs_equals_the_hand_written_reference_at_random_states() {
 #[test]
 fn rhs_equals_the_reference_with_the_optional_terms_switched() {
     let mut model = Hmmwv::default();
-    model.params.karb = 15_000.0;
-    model.params.frr = 0.015;
-    model.params.drag = 1.8;
+    model.update_params(|p| {
+        p.karb = 15_000.0;
+        p.frr = 0.015;
+        p.drag = 1.8;
+    });
     assert_rhs_agrees(&model, 15);
-    model.params.roll_gravity = 0.0;
-    model.params.link_forces = 0.0;
+    model.update_params(|p| {
+        p.roll_gravity = 0.0;
+        p.link_forces = 0.0;
+    });
     assert_rhs_agrees(&model, 16);
 }
 
 fn assert_rhs_agrees(model: &Hmmwv, seed: u64) {
-    let p = reference_params(&model.params);
+    let p = reference_params(model.params());
     let mut rng = Rng::new(seed);
     for sample in 0..SAMPLES {
         let (x, u) = random_state_and_input(&mut rng, p.re);

@@ -13,7 +13,7 @@ const SPEED: f64 = 20.0;
 
 /// Sum over the four tires of `per_tire(F_z)` at the static loads.
 fn sum_over_static_loads(model: &Hmmwv, per_tire: impl Fn(f64) -> f64) -> f64 {
-    reference_params(&model.params)
+    reference_params(model.params())
         .static_loads()
         .iter()
         .map(|&fz| per_tire(fz))
@@ -23,7 +23,7 @@ fn sum_over_static_loads(model: &Hmmwv, per_tire: impl Fn(f64) -> f64) -> f64 {
 /// `(ΣF_x, ΣF_y)` in straight running at `SPEED` with side slip `tan α` and braking slip
 /// `slip` on every tire.
 fn total_tire_forces(model: &Hmmwv, tan_alpha: f64, slip: f64) -> (f64, f64) {
-    let p = &model.params;
+    let p = model.params();
     let guarded_speed = SPEED.hypot(p.speed_guard);
     let omega = (SPEED - slip * guarded_speed) / p.re;
     let x = state(&[
@@ -45,7 +45,7 @@ fn total_tire_forces(model: &Hmmwv, tan_alpha: f64, slip: f64) -> (f64, f64) {
 #[test]
 fn small_slip_angle_gives_cornering_stiffness_times_tan_alpha() {
     let model = Hmmwv::default();
-    let p = reference_params(&model.params);
+    let p = reference_params(model.params());
     let tan_alpha = 0.5f64.to_radians().tan();
     let (_, fy) = total_tire_forces(&model, tan_alpha, 0.0);
     let linear = sum_over_static_loads(&model, |fz| p.cornering_stiffness(fz) * tan_alpha);
@@ -59,7 +59,7 @@ fn small_slip_angle_gives_cornering_stiffness_times_tan_alpha() {
 #[test]
 fn small_braking_slip_gives_slip_stiffness_times_slip() {
     let model = Hmmwv::default();
-    let p = reference_params(&model.params);
+    let p = reference_params(model.params());
     let (fx, _) = total_tire_forces(&model, 0.0, 0.01);
     let linear = sum_over_static_loads(&model, |fz| p.slip_stiffness(fz) * 0.01);
     assert!(
@@ -74,7 +74,7 @@ fn large_slip_angle_saturates_at_the_reduced_friction() {
     let model = Hmmwv::default();
     let alpha = 60f64.to_radians();
     let (_, fy) = total_tire_forces(&model, alpha.tan(), 0.0);
-    let p = &model.params;
+    let p = model.params();
     let reduced = sum_over_static_loads(&model, |fz| {
         p.mu0 * (1.0 - p.calspan_kmu * alpha.sin()) * fz
     });
@@ -90,7 +90,7 @@ fn large_slip_angle_saturates_at_the_reduced_friction() {
 fn locked_wheel_slip_saturates_at_the_sliding_friction() {
     let model = Hmmwv::default();
     let (fx, _) = total_tire_forces(&model, 0.0, 0.99);
-    let p = &model.params;
+    let p = model.params();
     let sliding = sum_over_static_loads(&model, |fz| p.mu0 * (1.0 - p.calspan_kmu * 0.99) * fz);
     assert!(
         (-fx / sliding - 1.0).abs() < 0.02,
@@ -101,7 +101,7 @@ fn locked_wheel_slip_saturates_at_the_sliding_friction() {
 
 #[test]
 fn the_resultant_never_exceeds_mu_fz() {
-    let p = reference_params(&Hmmwv::default().params);
+    let p = reference_params(Hmmwv::default().params());
     let mut rng = Rng::new(67);
     for _ in 0..2000 {
         let speed = rng.uniform(1.0, 40.0);

@@ -28,7 +28,7 @@ enum By {
 /// The column of `∂f/∂x` or `∂f/∂u` for `by`, in model order, by dual numbers through
 /// the reference.
 fn dual_column(model: &Hmmwv, x: &State, u: &Input, by: By) -> State {
-    let p = reference_params(&model.params);
+    let p = reference_params(model.params());
     let (states, inputs) = (state_map(), input_map());
     let seeded = |value: f64, seed: bool| {
         if seed {
@@ -81,7 +81,7 @@ fn for_random_points(seed: u64, mut check: impl FnMut(&Hmmwv, &State, &Input)) {
     let model = Hmmwv::default();
     let mut rng = Rng::new(seed);
     for _ in 0..SAMPLES {
-        let (x, u) = random_state_and_input(&mut rng, model.params.re);
+        let (x, u) = random_state_and_input(&mut rng, model.params().re);
         check(&model, &x, &u);
     }
 }

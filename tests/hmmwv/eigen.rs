@@ -69,7 +69,7 @@ fn heave_and_pitch_coupled_frequencies_are_1_39_and_2_46_hz() {
 fn roll_frequency_is_2_00_hz_with_the_gravity_moment_and_2_04_without() {
     let mut model = Hmmwv::default();
     assert_within_one_percent(body_frequencies(&model).1, 2.00, "roll with m_s g h_φ φ");
-    model.params.roll_gravity = 0.0;
+    model.update_params(|p| p.roll_gravity = 0.0);
     assert_within_one_percent(body_frequencies(&model).1, 2.04, "roll without m_s g h_φ φ");
 }
 

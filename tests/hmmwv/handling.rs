@@ -54,7 +54,7 @@ fn steady_cornering_has_lateral_acceleration_v_squared_over_r() {
 /// `φ_u,i = (K_φs,i (φ − φ_u,i) + m_s,i a_y h_rc,i)/K_φt` (`K_φt = k_t t²/2`), and the body
 /// balances `m_s h_φ (a_y + g φ) = Σ K_φs,i (φ − φ_u,i)`.
 fn roll_with_tire_compliance(model: &Hmmwv, ay: f64) -> f64 {
-    let p = reference_params(&model.params);
+    let p = reference_params(model.params());
     let axles = [
         (
             p.ksf * p.tf * p.tf / 2.0,
@@ -94,13 +94,13 @@ fn steady_roll_and_load_transfer_follow_the_springs_in_series() {
         (phi / expected - 1.0).abs() < 0.01,
         "roll {phi} vs {expected}"
     );
-    let gradient = phi.to_degrees() / (ay / model.params.g);
+    let gradient = phi.to_degrees() / (ay / model.params().g);
     assert!(
         (3.12..3.16).contains(&gradient),
         "roll gradient {gradient} °/g"
     );
 
-    let p = reference_params(&model.params);
+    let p = reference_params(model.params());
     let transfer = (y[Hmmwv::OUT_TIRE_LOAD_FR] - y[Hmmwv::OUT_TIRE_LOAD_FL]) * p.tf / 2.0
         + (y[Hmmwv::OUT_TIRE_LOAD_RR] - y[Hmmwv::OUT_TIRE_LOAD_RL]) * p.tr / 2.0;
     let expected_transfer = p.ms * ay * p.hs + p.ms * p.g * p.roll_arm() * phi;
@@ -117,7 +117,7 @@ fn yaw_rate_gain(speed_kmh: f64) -> f64 {
     let (x, _) = steady_state(
         &model,
         speed_kmh / 3.6,
-        delta * model.params.steering_ratio,
+        delta * model.params().steering_ratio,
         6.0,
     );
     x[Hmmwv::IDX_R] / delta

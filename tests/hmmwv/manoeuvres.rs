@@ -26,7 +26,7 @@ fn peaks(speed: f64, profile: &impl HandwheelProfile, duration: f64) -> Peaks {
         for k in 0..4 {
             peaks.min_tire_load = peaks.min_tire_load.min(y[Hmmwv::OUT_TIRE_LOAD_FL + k]);
         }
-        let ay_g = y[Hmmwv::OUT_LATERAL_ACCEL].abs() / model.params.g;
+        let ay_g = y[Hmmwv::OUT_LATERAL_ACCEL].abs() / model.params().g;
         peaks.lateral_accel_g = peaks.lateral_accel_g.max(ay_g);
         peaks.roll_deg = peaks.roll_deg.max(x[Hmmwv::IDX_PHI].abs().to_degrees());
         peaks.yaw_rate_deg_s = peaks.yaw_rate_deg_s.max(x[Hmmwv::IDX_R].abs().to_degrees());

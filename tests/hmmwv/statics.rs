@@ -22,7 +22,7 @@ fn static_tire_loads_are_6541_and_6223_newtons() {
     for rear in &loads[2..] {
         assert!((rear - 6223.0).abs() < 1.0, "rear load {rear}");
     }
-    let p = &model.params;
+    let p = model.params();
     let weight = (p.ms + 2.0 * p.muf + 2.0 * p.mur) * p.g;
     assert!((loads.iter().sum::<f64>() - weight).abs() < 1e-3 * weight);
     // §6.1 rounds m_t to 2602 kg: 25 527 N; the exact parameters give 25 528.6 N.
@@ -96,7 +96,7 @@ fn roll_pitch_and_speed_do_not_drift_at_constant_speed_over_60_s() {
 #[test]
 fn speed_hold_keeps_speed_against_rolling_resistance() {
     let mut model = Hmmwv::default();
-    model.params.frr = 0.015;
+    model.update_params(|p| p.frr = 0.015);
     let end = run_at_held_speed(&model, 25.0, |_| 0.0, 20.0, 1.0, |_, _, _| {});
     assert!(
         (end[Hmmwv::IDX_VX] - 25.0).abs() < 1e-3,

@@ -28,7 +28,7 @@ pub fn state(values: &[(&str, f64)]) -> State {
 /// Straight running at `speed` with free-rolling wheels: `ω = v/R_e`, and `v_x` taken
 /// as `ω R_e` so that the slip is exactly zero in floating point.
 pub fn free_rolling(model: &Hmmwv, speed: f64) -> State {
-    let re = model.params.re;
+    let re = model.params().re;
     let omega = speed / re;
     let mut x = state(&[("vx", omega * re)]);
     for corner in ["fl", "fr", "rl", "rr"] {

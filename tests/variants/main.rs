@@ -27,8 +27,8 @@ const VANISHING: [(&str, f64); 8] = [
 fn variants(settings: &[(&str, f64)]) -> (Hmmwv14, Hmmwv14Published) {
     let (mut coupled, mut published) = (Hmmwv14::default(), Hmmwv14Published::default());
     for &(name, value) in settings {
-        assert!(coupled.params.set(name, value), "{name}");
-        assert!(published.params.set(name, value), "{name}");
+        assert!(coupled.set_param(name, value), "{name}");
+        assert!(published.set_param(name, value), "{name}");
     }
     (coupled, published)
 }

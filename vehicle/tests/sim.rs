@@ -43,7 +43,7 @@ fn straight_running_stays_at_equilibrium_while_coasting() {
     assert!(last.roll_deg.abs() < 1e-9 && last.pitch_deg.abs() < 1e-9);
     assert!((last.x_m - 100.0).abs() < 1e-6, "{}", last.x_m);
     let total_load: f64 = last.tire_load_n.iter().sum();
-    let p = &model.params;
+    let p = model.params();
     let weight = (p.ms + 2.0 * p.muf + 2.0 * p.mur) * p.g;
     assert!((total_load - weight).abs() < 1e-6 * weight);
 }
@@ -100,10 +100,10 @@ fn the_linearisation_finds_the_ride_modes_of_the_reference() {
 /// running: the two front tires' `2 C_α tan δ` over the total mass.
 fn initial_lateral_accel(tire: TireChoice) -> f64 {
     let mut model = Model::default();
-    tire.apply(&mut model.params);
+    model.update_params(|p| tire.apply(p));
     let x = straight_running_state(&model, 20.0);
     let mut u = SVector::<f64, 13>::zeros();
-    u[Model::IN_HANDWHEEL] = (0.2f64 * model.params.steering_ratio).to_radians();
+    u[Model::IN_HANDWHEEL] = (0.2f64 * model.params().steering_ratio).to_radians();
     model.outputs(0.0, &x, &u)[Model::OUT_LATERAL_ACCEL]
 }
 

@@ -113,7 +113,7 @@ fn the_suspension_roll_of_the_linear_step_is_the_bands_roll() {
     // deflection brings the model's roll into the band.
     let outcome = simulate(&study_run("step-90deg-50kmh"), Method::RK4_STUDY, 10.0);
     assert!(outcome.error.is_none());
-    let p = Model::default().params;
+    let p = *Model::default().params();
     let suspension_roll_deg = steady(&outcome, |s| {
         let x = &s.state;
         let axle_roll = 0.5

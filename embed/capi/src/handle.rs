@@ -68,7 +68,7 @@ pub unsafe extern "C" fn hmmwv_set_param(
         if !value.is_finite() {
             return Err(HmmwvStatus::NotFinite);
         }
-        if handle.model.params.set(name, value) {
+        if handle.model.set_param(name, value) {
             Ok(())
         } else {
             Err(HmmwvStatus::UnknownParameter)
@@ -93,7 +93,7 @@ pub unsafe extern "C" fn hmmwv_get_param(
         let slot = output_slice(value, 1, 1)?;
         slot[0] = handle
             .model
-            .params
+            .params()
             .get(name)
             .ok_or(HmmwvStatus::UnknownParameter)?;
         Ok(())

@@ -63,7 +63,7 @@ fn rust_step_steer() -> SVector<f64, { Hmmwv14Published::NX }> {
         Hmmwv14Published::IDX_OMEGA_RL,
         Hmmwv14Published::IDX_OMEGA_RR,
     ] {
-        x[index] = speed / model.params.re;
+        x[index] = speed / model.params().re;
     }
     let mut u = SVector::<f64, { Hmmwv14Published::NU }>::zeros();
     u[Hmmwv14Published::IN_HANDWHEEL] = -90.0 * std::f64::consts::PI / 180.0;

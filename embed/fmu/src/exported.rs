@@ -32,13 +32,13 @@ pub const PARAM_DOCS: [&str; NP] = Hmmwv14PublishedParams::DOCS;
 
 /// The parameter values of `model`, in value-reference order.
 pub fn param_values(model: &Exported) -> [f64; NP] {
-    model.params.values()
+    model.params().values()
 }
 
 /// Sets parameter `index` of `model`.
 pub fn set_param(model: &mut Exported, index: usize, value: f64) {
     // the name comes from the model's own table, so `set` always finds it
-    model.params.set(PARAM_NAMES[index], value);
+    model.set_param(PARAM_NAMES[index], value);
 }
 
 /// FNV-1a of `bytes`, 64 bits, at compile time.

@@ -35,7 +35,7 @@ impl FixedRateHmmwv {
         let model = Hmmwv14Published::default();
         let mut state = SVector::zeros();
         state[Hmmwv14Published::IDX_VX] = speed_mps;
-        let spin = speed_mps / model.params.re;
+        let spin = speed_mps / model.params().re;
         for index in [
             Hmmwv14Published::IDX_OMEGA_FL,
             Hmmwv14Published::IDX_OMEGA_FR,

@@ -4,6 +4,7 @@ mod canonical;
 mod codegen_compiled;
 mod codegen_snapshots;
 mod derivative_rules;
+mod invariant_hoisting;
 mod printing;
 mod properties;
 mod schedule_properties;

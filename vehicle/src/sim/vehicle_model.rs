@@ -171,17 +171,17 @@ macro_rules! hmmwv_vehicle_model {
                 $model::new(params)
             }
             fn rolling_radius(&self) -> f64 {
-                self.params.re
+                self.params().re
             }
             fn steering_geometry(&self) -> SteeringGeometry {
                 SteeringGeometry {
-                    wheelbase_m: self.params.a + self.params.b,
-                    cg_to_rear_axle_m: self.params.b,
-                    steering_ratio: self.params.steering_ratio,
+                    wheelbase_m: self.params().a + self.params().b,
+                    cg_to_rear_axle_m: self.params().b,
+                    steering_ratio: self.params().steering_ratio,
                 }
             }
             fn corner_offsets_m(&self) -> [f64; 4] {
-                let (a, b) = (self.params.a, self.params.b);
+                let (a, b) = (self.params().a, self.params().b);
                 [a, a, -b, -b]
             }
         }

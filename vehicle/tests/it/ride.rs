@@ -211,7 +211,7 @@ fn a_bump_at_30_kmh_is_felt_by_the_rear_axle_a_wheelbase_later_and_settles_witho
             .expect("the corner reaches the bump")
             .time_s
     };
-    let wheelbase = model.params.a + model.params.b;
+    let wheelbase = model.params().a + model.params().b;
     let delay = first_on_bump(2) - first_on_bump(0);
     assert!(
         (delay - wheelbase / speed).abs() <= settings.sample_s + 1e-9,
@@ -254,7 +254,7 @@ fn hmmwv_transmissibility_is_symmetric_and_tends_to_the_tire_rate_above_wheel_ho
     for corner in 0..4 {
         let high = gains.tire_load[corner][2];
         assert!(
-            (high / model.params.kt - 1.0).abs() < 0.02,
+            (high / model.params().kt - 1.0).abs() < 0.02,
             "corner {corner}: {high} N/m"
         );
     }
