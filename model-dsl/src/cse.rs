@@ -9,7 +9,8 @@
 //! `x` for free), and unreachable nodes are dropped.
 //!
 //! Each scheduled expression is stored [`Lowered`]: as the exact sequence of operations
-//! the generated code performs (`x^2` as `x * x`, `x^-1` as `1.0 / x`, a term with a
+//! the generated code performs (`x^2` as `x * x`, `x^-1` as `1.0 / x`, `x^(-1/2)` as
+//! `1.0 / sqrt(x)` reusing a scheduled `sqrt(x)`, a term with a
 //! negative coefficient as a subtraction). [`crate::codegen`] prints that form,
 //! [`Schedule::op_count`] counts it and [`Schedule::eval`] computes it, so the numbers a
 //! test gets from `eval` are those of the emitted code. The lowering only reorders or
@@ -343,7 +344,8 @@ impl fmt::Display for OpCount {
 enum PowerForm {
     /// `x * x` (`count` copies of the base), under `1.0 / ...` if `reciprocal`.
     Repeated { count: u32, reciprocal: bool },
-    /// `sqrt(x)`, or `1.0 / sqrt(x)`.
+    /// `sqrt(x)`, or `1.0 / sqrt(x)`; the reciprocal divides by the graph's `x^(1/2)`
+    /// when that is scheduled (bitwise the same).
     Sqrt { reciprocal: bool },
     /// `x * ... * x * sqrt(x)` (`whole` copies of the base), under `1.0 / ...` if
     /// `reciprocal`; the `sqrt(x)` is the graph's `x^(1/2)` when that is scheduled.
@@ -414,6 +416,12 @@ fn for_each_emitted_operand(
         Some((base, PowerForm::Repeated { count, .. })) => (0..count).for_each(|_| visit(base)),
         Some((base, PowerForm::HalfPower { whole, .. })) => {
             (0..whole).for_each(|_| visit(base));
+            match square_root_node(graph, base, id).filter(|root| reachable[root.index()]) {
+                Some(root) => visit(root),
+                None => visit(base),
+            }
+        }
+        Some((base, PowerForm::Sqrt { reciprocal: true })) => {
             match square_root_node(graph, base, id).filter(|root| reachable[root.index()]) {
                 Some(root) => visit(root),
                 None => visit(base),
@@ -657,7 +665,14 @@ impl Lowering<'_> {
                 (value, reciprocal)
             }
             PowerForm::Sqrt { reciprocal } => {
-                (Lowered::Call(MathFn::Sqrt, vec![base_value]), reciprocal)
+                let scheduled_root = reciprocal
+                    .then(|| square_root_node(self.graph, base, id))
+                    .flatten()
+                    .and_then(|root| self.temporary_of[root.index()]);
+                match scheduled_root {
+                    Some(index) => (Lowered::Temp(index), true),
+                    None => (Lowered::Call(MathFn::Sqrt, vec![base_value]), reciprocal),
+                }
             }
             PowerForm::HalfPower { whole, reciprocal } => {
                 let scheduled_root = square_root_node(self.graph, base, id)
