@@ -123,9 +123,11 @@ impl Graph {
     }
 
     /// `(1/x, n)` when `id` is `x^-n` (`n` = 2 or 3) and `1/x` is an earlier node that
-    /// `live` marks: such a power is computed as `(1/x) * (1/x) ...`, reusing the
-    /// reciprocal instead of dividing again (`live`: the nodes being computed). Evaluation and schedules both follow this
-    /// rule, so they agree bitwise.
+    /// `live` marks, or `(x^(-1/2), 2k + 1)` when `id` is `x^(-k-1/2)` (`k` = 1..=3) and
+    /// `x^(-1/2)` is: such a power is computed as the product of `n` copies of that
+    /// reciprocal (or reciprocal root) instead of dividing again (`live`: the nodes
+    /// being computed). Evaluation and schedules both follow this rule, so they agree
+    /// bitwise.
     pub(crate) fn shared_reciprocal_power(
         &self,
         id: ExprId,
@@ -134,12 +136,18 @@ impl Graph {
         let Node::Pow(base, exponent) = self.node(id) else {
             return None;
         };
-        let count = match self.as_const(*exponent)?.as_int()? {
-            -2 => 2,
-            -3 => 3,
-            _ => return None,
+        let exponent = self.as_const(*exponent)?;
+        let (factor, count) = match exponent.as_int() {
+            Some(-2) => (Num::int(-1), 2),
+            Some(-3) => (Num::int(-1), 3),
+            Some(_) => return None,
+            None => {
+                let e = exponent.to_f64();
+                let whole = half_power_whole(e).filter(|_| e < 0.0)?;
+                (Num::rational(-1, 2), 2 * whole + 1)
+            }
         };
-        let reciprocal = self.earlier_power(*base, Num::int(-1), id)?;
+        let reciprocal = self.earlier_power(*base, factor, id)?;
         live(reciprocal).then_some((reciprocal, count))
     }
 

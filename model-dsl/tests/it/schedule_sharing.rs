@@ -201,3 +201,26 @@ fn reciprocal_powers_reuse_the_reciprocal_instead_of_dividing_again() {
     assert_eq!(alone.op_count().divs, 1);
     assert_evaluates_to(&g, &alone, &[powers[1]], &exact[1..2]);
 }
+
+#[test]
+fn reciprocal_roots_reuse_the_square_root_and_each_other() {
+    let mut g = Graph::new();
+    let [x, y] = ["x", "y"].map(|n| g.symbol(n, SymKind::Coord));
+    let base = g.add2(x, y);
+    let half = g.num(model_dsl::Num::rational(1, 2));
+    let [minus_half, minus_three_halves] =
+        [(-1, 2), (-3, 2)].map(|(n, d)| g.num(model_dsl::Num::rational(n, d)));
+    let root = g.pow(base, half);
+    let reciprocal_root = g.pow(base, minus_half);
+    let derivative = g.pow(base, minus_three_halves);
+    let roots = [root, reciprocal_root, derivative];
+    let counts = Schedule::from_roots(&g, &roots).op_count();
+    assert_eq!(
+        (counts.calls.get("sqrt").copied(), counts.divs, counts.muls),
+        (Some(1), 1, 2),
+        "sqrt(x), 1/sqrt(x) and x^(-3/2) from one root and one division: {counts}"
+    );
+    let schedule = Schedule::from_roots(&g, &roots);
+    let r = 1.0 / 2.3f64.sqrt();
+    assert_evaluates_to(&g, &schedule, &roots, &[2.3f64.sqrt(), r, r * r * r]);
+}
