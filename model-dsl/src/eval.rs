@@ -122,7 +122,7 @@ impl Graph {
             .filter(|&power| power < before)
     }
 
-    /// `(1/x, n)` when `id` is `x^-n` (`n` = 2 or 3) and `1/x` is an earlier node that
+    /// `(1/x, n)` when `id` is `x^-n` (`n` = 2..=4) and `1/x` is an earlier node that
     /// `live` marks, or `(x^(-1/2), 2k + 1)` when `id` is `x^(-k-1/2)` (`k` = 1..=3) and
     /// `x^(-1/2)` is: such a power is computed as the product of `n` copies of that
     /// reciprocal (or reciprocal root) instead of dividing again (`live`: the nodes
@@ -138,8 +138,7 @@ impl Graph {
         };
         let exponent = self.as_const(*exponent)?;
         let (factor, count) = match exponent.as_int() {
-            Some(-2) => (Num::int(-1), 2),
-            Some(-3) => (Num::int(-1), 3),
+            Some(n @ -4..=-2) => (Num::int(-1), n.unsigned_abs() as u32),
             Some(_) => return None,
             None => {
                 let e = exponent.to_f64();
