@@ -10,9 +10,9 @@
 //!
 //! Each scheduled expression is stored [`Lowered`]: as the exact sequence of operations
 //! the generated code performs (`x^2` as `x * x`, `x^-1` as `1.0 / x`, `x^(-1/2)` as
-//! `1.0 / sqrt(x)` reusing a scheduled `sqrt(x)`, `x^-2`..`x^-4` and `x^(-3/2)` as products of a
-//! scheduled `1/x` or `1/sqrt(x)`, a term with a
-//! negative coefficient as a subtraction). [`crate::codegen`] prints that form,
+//! `1.0 / sqrt(x)` reusing a scheduled `sqrt(x)`, `x^-2`..`x^-4` as products of a
+//! scheduled `1/x`, `x^-1` and `x^(-3/2)` as products of a scheduled `1/sqrt(x)`, a term
+//! with a negative coefficient as a subtraction). [`crate::codegen`] prints that form,
 //! [`Schedule::op_count`] counts it and [`Schedule::eval`] computes it, so the numbers a
 //! test gets from `eval` are those of the emitted code. The lowering only reorders or
 //! re-signs operations where IEEE arithmetic gives bitwise the same result (swapping the

@@ -123,8 +123,8 @@ impl Graph {
     }
 
     /// `(1/x, n)` when `id` is `x^-n` (`n` = 2..=4) and `1/x` is an earlier node that
-    /// `live` marks, or `(x^(-1/2), 2k + 1)` when `id` is `x^(-k-1/2)` (`k` = 1..=3) and
-    /// `x^(-1/2)` is: such a power is computed as the product of `n` copies of that
+    /// `live` marks, or `(x^(-1/2), m)` when `id` is `x^-1` (`m` = 2) or `x^(-k-1/2)`
+    /// (`m` = 2k + 1, `k` = 1..=3) and `x^(-1/2)` is: such a power is computed as the product of `n` copies of that
     /// reciprocal (or reciprocal root) instead of dividing again (`live`: the nodes
     /// being computed). Evaluation and schedules both follow this rule, so they agree
     /// bitwise.
@@ -138,6 +138,7 @@ impl Graph {
         };
         let exponent = self.as_const(*exponent)?;
         let (factor, count) = match exponent.as_int() {
+            Some(-1) => (Num::rational(-1, 2), 2),
             Some(n @ -4..=-2) => (Num::int(-1), n.unsigned_abs() as u32),
             Some(_) => return None,
             None => {
