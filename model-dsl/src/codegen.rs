@@ -19,10 +19,11 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
-use crate::cse::{Lowered, Output, Schedule, SignedTerm};
+use crate::cse::{Branch, Lowered, Output, Schedule, SignedTerm, Step};
 use crate::expr::{Cmp, SymId};
 
-/// The statements computing `schedule`: `let tN: f64 = ...;` for each temporary, then
+/// The statements computing `schedule`: its body (`let tN: f64 = ...;` for each
+/// temporary, `let (tA, tB) = if ... { ... } else { ... };` for each block), then
 /// `output(index, output, value)` for each output, where `value` is an unparenthesised
 /// expression (wrap it in parentheses to use it as an operand).
 pub fn emit(
@@ -41,11 +42,7 @@ pub fn emit(
         temporaries: &temporaries,
         symbol,
     };
-    let mut tokens = TokenStream::new();
-    for (name, temporary) in temporaries.iter().zip(schedule.temporaries()) {
-        let value = printer.expr(&temporary.value);
-        tokens.extend(quote! { let #name: f64 = #value; });
-    }
+    let mut tokens = printer.steps(schedule, schedule.body());
     for (index, out) in schedule.outputs().iter().enumerate() {
         let value = printer.expr(&out.value);
         tokens.extend(output(index, out, value));
@@ -92,6 +89,61 @@ struct Printer<'a, F> {
 }
 
 impl<F: FnMut(SymId) -> TokenStream> Printer<'_, F> {
+    /// `let name: f64 = value;` per temporary; a block binds its results as a tuple
+    /// (or as one `f64`), each side ending in the results' values on that side.
+    fn steps(&mut self, schedule: &Schedule, steps: &[Step]) -> TokenStream {
+        let mut tokens = TokenStream::new();
+        for step in steps {
+            match step {
+                Step::Let(i) => {
+                    let name = &self.temporaries[*i];
+                    let value = self.expr(&schedule.temporaries()[*i].value);
+                    tokens.extend(quote! { let #name: f64 = #value; });
+                }
+                Step::Branch(branch) => tokens.extend(self.branch(schedule, branch)),
+            }
+        }
+        tokens
+    }
+
+    fn branch(&mut self, schedule: &Schedule, branch: &Branch) -> TokenStream {
+        let (lhs, rhs) = (self.operand(&branch.lhs), self.operand(&branch.rhs));
+        let cmp = comparison(branch.cmp);
+        let then = self.steps(schedule, &branch.then);
+        let otherwise = self.steps(schedule, &branch.otherwise);
+        let names: Vec<Ident> = branch
+            .results
+            .iter()
+            .map(|r| self.temporaries[r.temporary].clone())
+            .collect();
+        let then_values: Vec<TokenStream> =
+            branch.results.iter().map(|r| self.expr(&r.then)).collect();
+        let otherwise_values: Vec<TokenStream> = branch
+            .results
+            .iter()
+            .map(|r| self.expr(&r.otherwise))
+            .collect();
+        if let ([name], [then_value], [otherwise_value]) =
+            (&names[..], &then_values[..], &otherwise_values[..])
+        {
+            quote! {
+                let #name: f64 = if #lhs #cmp #rhs {
+                    #then #then_value
+                } else {
+                    #otherwise #otherwise_value
+                };
+            }
+        } else {
+            quote! {
+                let (#(#names),*) = if #lhs #cmp #rhs {
+                    #then (#(#then_values),*)
+                } else {
+                    #otherwise (#(#otherwise_values),*)
+                };
+            }
+        }
+    }
+
     /// `value` as an expression, without outer parentheses.
     fn expr(&mut self, value: &Lowered) -> TokenStream {
         let math = self.math;

@@ -31,7 +31,7 @@ pub mod simplify;
 pub mod units;
 
 pub use codegen::{emit, to_pretty_string};
-pub use cse::{Lowered, OpCount, Output, Schedule, Temporary};
+pub use cse::{Branch, BranchResult, Costs, Lowered, OpCount, Output, Schedule, Step, Temporary};
 pub use derive::{derive, Derivation, Method};
 pub use diag::{Diagnostic, Severity, SpanId};
 pub use expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId, SymKind, Symbol};

@@ -80,7 +80,7 @@ fn quarter_car_code() {
         write_output,
     );
     let pretty = to_pretty_string(&code).expect("generated code is valid Rust");
-    insta::assert_snapshot!(format!("// {}\n{pretty}", schedule.op_count()));
+    insta::assert_snapshot!(format!("// {}\n{pretty}", schedule.costs()));
 }
 
 /// The single output of `expr` as pretty-printed code, without the wrapper.
