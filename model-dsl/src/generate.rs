@@ -40,9 +40,25 @@ pub struct Surface {
     pub source: String,
 }
 
-/// Size and cost figures of the generated functions.
+/// Size and cost figures of the generated functions: the operations each is written
+/// with ([`Schedule::op_count`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figures {
+    pub rhs: OpCount,
+    pub jacobian_x: OpCount,
+    pub jacobian_u: OpCount,
+    pub outputs: OpCount,
+    /// The operations each performs on every call, outside every branch
+    /// ([`Schedule::unconditional_op_count`]).
+    pub unconditional: FunctionCounts,
+    /// The operations of each one's most expensive call
+    /// ([`Schedule::longest_path_op_count`]).
+    pub longest_path: FunctionCounts,
+}
+
+/// One count per generated function.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FunctionCounts {
     pub rhs: OpCount,
     pub jacobian_x: OpCount,
     pub jacobian_u: OpCount,
@@ -57,11 +73,19 @@ pub fn model_items(d: &Derivation, surface: &Surface, runtime: &Runtime) -> Toke
 /// Operation counts of the generated functions (also embedded as a constant).
 pub fn figures(d: &Derivation) -> Figures {
     let schedules = Schedules::new(d);
+    let counts = |count: fn(&Schedule) -> OpCount| FunctionCounts {
+        rhs: count(&schedules.rhs),
+        jacobian_x: count(&schedules.jacobian_x),
+        jacobian_u: count(&schedules.jacobian_u),
+        outputs: count(&schedules.outputs),
+    };
     Figures {
         rhs: schedules.rhs.op_count(),
         jacobian_x: schedules.jacobian_x.op_count(),
         jacobian_u: schedules.jacobian_u.op_count(),
         outputs: schedules.outputs.op_count(),
+        unconditional: counts(Schedule::unconditional_op_count),
+        longest_path: counts(Schedule::longest_path_op_count),
     }
 }
 
@@ -387,10 +411,10 @@ impl<'a> Generator<'a> {
         let model_doc = self.d.system.doc.trim();
         let figures = format!(
             "rhs: {}\njacobian_x: {}\njacobian_u: {}\noutputs: {}",
-            self.schedules.rhs.op_count(),
-            self.schedules.jacobian_x.op_count(),
-            self.schedules.jacobian_u.op_count(),
-            self.schedules.outputs.op_count()
+            self.schedules.rhs.costs(),
+            self.schedules.jacobian_x.costs(),
+            self.schedules.jacobian_u.costs(),
+            self.schedules.outputs.costs()
         );
         quote! {
             impl #name {
@@ -411,7 +435,8 @@ impl<'a> Generator<'a> {
                 /// The derived equations of motion as LaTeX, one `align` row per speed.
                 pub const EQUATIONS_LATEX: &'static str = #latex;
                 /// Operation counts of the generated functions after common-subexpression
-                /// elimination.
+                /// elimination: the operations written, and where the code branches, how
+                /// many every call performs and how many the most expensive call does.
                 pub const OPERATION_COUNTS: &'static str = #figures;
 
                 /// The model with the given parameters.
@@ -533,7 +558,7 @@ impl<'a> Generator<'a> {
             format!(
                 " {what} of [`{model_name}`]: {} temporaries, {}.",
                 s.temporaries().len(),
-                s.op_count()
+                s.costs()
             )
         };
         let rhs_doc = doc("Right-hand side `ẋ = f(t, x, u)`", &self.schedules.rhs);
