@@ -1,8 +1,9 @@
 //! Generated code compiled and run: expressions chosen for precedence hazards
 //! (subtracted sums, nested divisions, negative constants, a `select` inside a
-//! product, every function) are generated into `generated/precedence.rs`, which this
-//! test binary compiles, and the compiled function must return bit for bit what
-//! [`Graph::eval_many`] returns.
+//! product, selects of one condition computed in one `if` block, every function) are
+//! generated into `generated/precedence.rs`, which this test binary compiles, and the
+//! compiled function must return bit for bit what [`Graph::eval_many`] returns (the
+//! points take both sides of each condition).
 //!
 //! The checked-in file must be what the generator writes today: after a change of the
 //! code generator, regenerate it with
@@ -133,6 +134,19 @@ fn hazards(g: &mut Graph) -> Vec<ExprId> {
         let tiny_b = g.mul2(tiny, b);
         g.add(&[a_tenth, third, tiny_b])
     };
+    let lazy = {
+        // selects of one condition (another than `branch`'s, which stays inlined) whose
+        // sides square or cube a value of their own
+        let p = g.add2(b, c);
+        let p2 = g.powi(p, 2);
+        let q = g.sub(c, a);
+        let q3 = g.powi(q, 3);
+        let first = g.select(Cmp::Gt, c, a, p2, q3);
+        let p2c = g.mul2(p2, c);
+        let q3b = g.add2(q3, b);
+        let second = g.select(Cmp::Gt, c, a, p2c, q3b);
+        g.sub(first, second)
+    };
     vec![
         nested_difference,
         nested_division,
@@ -144,6 +158,7 @@ fn hazards(g: &mut Graph) -> Vec<ExprId> {
         decay,
         powers,
         constants,
+        lazy,
     ]
 }
 

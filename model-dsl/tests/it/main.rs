@@ -6,5 +6,6 @@ mod codegen_snapshots;
 mod derivative_rules;
 mod printing;
 mod properties;
+mod schedule_branches;
 mod schedule_properties;
 mod schedule_sharing;

@@ -1,10 +1,13 @@
 //! Property: a [`Schedule`] computes its outputs exactly like direct evaluation of the
-//! graph, bit for bit, for random expression trees and their derivatives.
+//! graph, bit for bit, for random expression trees and their derivatives, and for
+//! selects of one condition that the schedule groups into `if` blocks (either side
+//! taken, depending on the random values).
 //!
 //! Evaluating a schedule runs the lowered operations the generated code performs
-//! (temporaries in order, then outputs), so this checks the choice of temporaries, the
-//! inlining and every rewrite of the lowering (`x^2` as `x * x`, subtraction of negative
-//! terms, reordered first operands).
+//! (the body's statements, only the side of a block its condition selects, then the
+//! outputs; reading a temporary outside its block panics), so this checks the choice of
+//! temporaries, their placement in blocks, the inlining and every rewrite of the
+//! lowering (`x^2` as `x * x`, subtraction of negative terms, reordered first operands).
 
 use model_dsl::{Cmp, ExprId, Func1, Func2, Graph, Num, Schedule, SymId, SymKind};
 use proptest::prelude::*;
@@ -131,8 +134,101 @@ fn outputs(g: &mut Graph, trees: &[Tree]) -> Vec<ExprId> {
     roots
 }
 
+/// Selects of one random condition `lhs <cmp> rhs`, one per `(then, otherwise)` pair:
+/// the first sides add `s^2` and the second multiply by `u^3` (`s`, `u` random trees, so
+/// temporaries that only one side needs are common), the first pair's first side holds a
+/// select of a second condition with a square of its own, and a product and a sum of
+/// the selects are outputs too (their consumers outside the block).
+fn grouped_selects(g: &mut Graph, case: &GroupedCase) -> Vec<ExprId> {
+    let (cmp, lhs, rhs) = &case.condition;
+    let (lhs, rhs) = (lhs.build(g), rhs.build(g));
+    let (s, u) = (case.shared.0.build(g), case.shared.1.build(g));
+    let s2 = g.powi(s, 2);
+    let u3 = g.powi(u, 3);
+    let (inner_cmp, inner_lhs, inner_rhs, inner_then) = &case.inner;
+    let inner = {
+        let (l, r, t) = (inner_lhs.build(g), inner_rhs.build(g), inner_then.build(g));
+        let square = g.powi(t, 2);
+        g.select(*inner_cmp, l, r, square, t)
+    };
+    let mut selects = Vec::new();
+    for (i, (then, otherwise)) in case.sides.iter().enumerate() {
+        let mut then = then.build(g);
+        if i == 0 {
+            then = g.mul2(then, inner);
+        }
+        let then = g.add2(then, s2);
+        let otherwise = otherwise.build(g);
+        let otherwise = g.mul2(otherwise, u3);
+        selects.push(g.select(*cmp, lhs, rhs, then, otherwise));
+    }
+    let product = g.mul(&selects);
+    let sum = g.add(&selects);
+    let mut roots = selects;
+    roots.extend([product, sum]);
+    roots
+}
+
+#[derive(Clone, Debug)]
+struct GroupedCase {
+    condition: (Cmp, Tree, Tree),
+    sides: Vec<(Tree, Tree)>,
+    shared: (Tree, Tree),
+    inner: (Cmp, Tree, Tree, Tree),
+}
+
+fn cmp() -> impl Strategy<Value = Cmp> {
+    prop::sample::select(vec![Cmp::Lt, Cmp::Le, Cmp::Gt, Cmp::Ge])
+}
+
+fn grouped_case() -> impl Strategy<Value = GroupedCase> {
+    (
+        (cmp(), tree(), tree()),
+        prop::collection::vec((tree(), tree()), 1..4),
+        (tree(), tree()),
+        (cmp(), tree(), tree(), tree()),
+    )
+        .prop_map(|(condition, sides, shared, inner)| GroupedCase {
+            condition,
+            sides,
+            shared,
+            inner,
+        })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn grouped_selects_evaluate_like_the_graph(
+        case in grouped_case(),
+        values in prop::array::uniform4(-2.5f64..2.5),
+    ) {
+        let mut g = Graph::new();
+        let mut roots = grouped_selects(&mut g, &case);
+        // derivatives: selects of the same condition again, with sides of their own
+        for name in SYMBOLS {
+            let sym: SymId = g.symbol_id(name, SymKind::Coord);
+            roots.push(g.derivative(roots[0], sym));
+        }
+        let value_of = |s: SymId| {
+            let name = &g.symbol_info(s).name;
+            values[SYMBOLS.iter().position(|n| n == name).unwrap()]
+        };
+        let schedule = Schedule::from_roots(&g, &roots);
+        let scheduled = schedule.eval(value_of);
+        let direct = g.eval_many(&roots, value_of);
+        for (i, (s, d)) in scheduled.iter().zip(&direct).enumerate() {
+            prop_assert!(same_value(*s, *d), "output {i}: schedule {s:?}, graph {d:?}");
+        }
+        prop_assert_eq!(&schedule, &Schedule::from_roots(&g.clone(), &roots));
+        let costs = schedule.costs();
+        prop_assert!(
+            costs.unconditional.total() <= costs.longest_path.total()
+                && costs.longest_path.total() <= costs.total.total(),
+            "{}", costs
+        );
+    }
 
     #[test]
     fn schedule_evaluates_like_the_graph(
@@ -169,5 +265,13 @@ proptest! {
         let ops = schedule.op_count();
         let tree_nodes: u64 = roots.iter().map(|&r| g.tree_size(r)).sum();
         prop_assert!(ops.total() <= tree_nodes, "{ops} for {tree_nodes} tree nodes");
+        let (unconditional, longest) = (
+            schedule.unconditional_op_count().total(),
+            schedule.longest_path_op_count().total(),
+        );
+        prop_assert!(
+            unconditional <= longest && longest <= ops.total(),
+            "{unconditional} unconditional, {longest} on the longest path, {ops}"
+        );
     }
 }
