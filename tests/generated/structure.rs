@@ -2,8 +2,9 @@
 //! `tests/allocation.rs`): the generated `jacobian_x` writes exactly the entries of its
 //! sparsity pattern (an entry known to be zero is never computed, it stays the zero the
 //! matrix starts as), and the operation counts after common-subexpression elimination
-//! stay below committed bounds, so that an engine change that loses sharing fails here
-//! before it shows in a benchmark.
+//! (written, and done on every call) stay below committed bounds, so that an engine
+//! change that loses sharing or computes both tire laws again fails here before it
+//! shows in a benchmark.
 
 use std::collections::BTreeSet;
 use std::sync::OnceLock;
@@ -18,13 +19,24 @@ use vehicle::Model;
 type Hmmwv = Hmmwv14Published;
 
 /// Committed upper bounds of the operation counts (calls included) per function, a
-/// little above the counts reached (rhs 1131, jacobian_x 6542, jacobian_u 2562,
-/// outputs 920 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
-/// suspension travel per corner).
+/// little above the counts reached (rhs 1124, jacobian_x 6483, jacobian_u 2541,
+/// outputs 913 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
+/// suspension travel per corner). These are the operations the code is written with,
+/// both sides of every `tire_law` branch included: a loss of sharing makes the code
+/// longer whichever side a call takes, so it shows here.
 const RHS_BOUND: u64 = 1160;
 const JACOBIAN_X_BOUND: u64 = 6700;
 const JACOBIAN_U_BOUND: u64 = 2650;
 const OUTPUTS_BOUND: u64 = 950;
+
+/// Committed upper bounds of the operations every call performs, outside every branch
+/// (reached: rhs 688, jacobian_x 1535, jacobian_u 763, outputs 477). The tire laws are
+/// computed only on the side of `tire_law < 0.5` a call takes; a schedule that computed
+/// a law's temporaries before the branch again (rhs about 1130) fails here.
+const RHS_UNCONDITIONAL_BOUND: u64 = 710;
+const JACOBIAN_X_UNCONDITIONAL_BOUND: u64 = 1600;
+const JACOBIAN_U_UNCONDITIONAL_BOUND: u64 = 800;
+const OUTPUTS_UNCONDITIONAL_BOUND: u64 = 500;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {
@@ -97,11 +109,32 @@ fn jacobian_x_computes_exactly_its_sparsity_pattern() {
 #[test]
 fn operation_counts_stay_below_their_bounds() {
     let counts = figures(derivation());
+    let unconditional = &counts.unconditional;
     for (function, count, bound) in [
         ("rhs", &counts.rhs, RHS_BOUND),
         ("jacobian_x", &counts.jacobian_x, JACOBIAN_X_BOUND),
         ("jacobian_u", &counts.jacobian_u, JACOBIAN_U_BOUND),
         ("outputs", &counts.outputs, OUTPUTS_BOUND),
+        (
+            "rhs unconditionally",
+            &unconditional.rhs,
+            RHS_UNCONDITIONAL_BOUND,
+        ),
+        (
+            "jacobian_x unconditionally",
+            &unconditional.jacobian_x,
+            JACOBIAN_X_UNCONDITIONAL_BOUND,
+        ),
+        (
+            "jacobian_u unconditionally",
+            &unconditional.jacobian_u,
+            JACOBIAN_U_UNCONDITIONAL_BOUND,
+        ),
+        (
+            "outputs unconditionally",
+            &unconditional.outputs,
+            OUTPUTS_UNCONDITIONAL_BOUND,
+        ),
     ] {
         assert!(
             count.total() <= bound,
