@@ -1,5 +1,6 @@
-//! Lowering of a [`Schedule`] to Rust tokens: one `let` per temporary, then one
-//! caller-written statement per output.
+//! Lowering of a [`Schedule`] to Rust tokens: its body (one `let` per temporary, one
+//! `let (..) = if .. { .. } else { .. };` per block of selects, the temporaries of a
+//! side inside it), then one caller-written statement per output.
 //!
 //! The caller decides everything that depends on where the code goes:
 //! - how a symbol is read (`p.ms`, `x[IDX_ZS]`), through a closure;
@@ -11,7 +12,8 @@
 //!   `powi` by repeated squaring as `f64::powi`, `pow` as [`crate::eval::apply_pow`]).
 //!
 //! The code is the [`Lowered`] form of the schedule printed as is, so it performs the
-//! operations [`Schedule::eval`] performs, in the same order. Every compound operand is
+//! operations [`Schedule::eval`] performs, in the same order (a block binds one result
+//! as `f64`, several as an untyped tuple: each element is an `f64` expression). Every compound operand is
 //! parenthesised (`a - (2.0 * b)`, `(-2.0) * x`); chains of one operator are written
 //! flat (`a + b - c` is `(a + b) - c` in Rust too). Constants are printed with the
 //! shortest digits that read back as the same `f64`.

@@ -1,5 +1,6 @@
 //! Common-subexpression scheduling: from output expressions of a [`Graph`] to a
-//! straight-line program, a [`Schedule`] of named temporaries followed by the outputs.
+//! program without loops, a [`Schedule`]: a body of named temporaries (`let`s and `if`
+//! blocks) followed by the outputs.
 //!
 //! The DAG already shares every repeated subexpression (hash-consing), so scheduling is
 //! a count, not a search: a node reachable from the outputs becomes a temporary when the
@@ -8,17 +9,36 @@
 //! Symbols and constants are never temporaries, nor are negations `-x` (a sum subtracts
 //! `x` for free), and unreachable nodes are dropped.
 //!
+//! Selects are lazy. The selects with one condition (same [`Cmp`], same `lhs` and `rhs`
+//! nodes) become one `if` block binding them all, `let (a, b) = if lhs < rhs { ..; (a1,
+//! b1) } else { ..; (a2, b2) };`, and a temporary whose every use (transitively, from
+//! the outputs) lies under one side of that condition is computed inside that side; what
+//! both sides or anything else uses stays outside, before the block. The same rule
+//! applies inside a side, so a select used on one side only forms its own block there.
+//! A condition gets a block only if some temporary would be computed inside it (its
+//! selects are then named, even if used once); others stay ordinary, possibly inlined,
+//! `if` expressions. Selects of one condition share a block unless one depends on
+//! another through something outside the block; a later block of the same condition
+//! takes it then. Blocks and temporaries are ordered topologically, by node id where
+//! dependencies allow, each block as early as its inputs allow.
+//!
 //! Each scheduled expression is stored [`Lowered`]: as the exact sequence of operations
 //! the generated code performs (`x^2` as `x * x`, `x^-1` as `1.0 / x`, a term with a
 //! negative coefficient as a subtraction). [`crate::codegen`] prints that form,
-//! [`Schedule::op_count`] counts it and [`Schedule::eval`] computes it, so the numbers a
-//! test gets from `eval` are those of the emitted code. The lowering only reorders or
+//! [`Schedule::op_count`] counts it (every operation written, both sides of a branch;
+//! [`Schedule::unconditional_op_count`] and [`Schedule::longest_path_op_count`] count
+//! what every call and the most expensive call perform) and [`Schedule::eval`] computes
+//! it, running only the side of a block its condition selects, so the numbers a test
+//! gets from `eval` are those of the emitted code. The lowering only reorders or
 //! re-signs operations where IEEE arithmetic gives bitwise the same result (swapping the
 //! two operands of the first `+` or `*` of a chain, `a + (-2 b) = a - 2 b`,
-//! `(-1 a) b = -(a b)`), so a schedule evaluates exactly like [`Graph::eval_many`].
+//! `(-1 a) b = -(a b)`), and evaluation has no side effects, so computing a value inside
+//! a branch or before it gives the same bits: a schedule evaluates exactly like
+//! [`Graph::eval_many`].
 //!
-//! Everything is ordered by node id (a topological order), never by hash-map iteration,
-//! so the same graph and outputs always give the same schedule and the same names.
+//! Nothing is ordered by hash-map iteration (node ids, sorted maps), so the same graph
+//! and outputs always give the same schedule and the same names. Temporaries are
+//! numbered in node-id order, wherever the body computes them.
 
 use std::cmp::Reverse;
 use std::collections::{BTreeMap, BTreeSet, BinaryHeap};
