@@ -2,8 +2,9 @@
 //! `tests/allocation.rs`): the generated `jacobian_x` writes exactly the entries of its
 //! sparsity pattern (an entry known to be zero is never computed, it stays the zero the
 //! matrix starts as), and the operation counts after common-subexpression elimination
-//! stay below committed bounds, so that an engine change that loses sharing fails here
-//! before it shows in a benchmark.
+//! (written, and done on every call) stay below committed bounds, so that an engine
+//! change that loses sharing or computes both tire laws again fails here before it
+//! shows in a benchmark.
 
 use std::collections::BTreeSet;
 use std::sync::OnceLock;
@@ -20,11 +21,23 @@ type Hmmwv = Hmmwv14Published;
 /// Committed upper bounds of the operation counts (calls included) per function, a
 /// little above the counts reached (rhs 859, jacobian_x 5338, jacobian_u 2109,
 /// outputs 732 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
-/// suspension travel per corner), parameter invariants hoisted into the cache.
+/// suspension travel per corner), parameter invariants hoisted into the cache. These
+/// are the operations the code is written with, both sides of every `tire_law` branch
+/// included: a loss of sharing makes the code longer whichever side a call takes, so it
+/// shows here.
 const RHS_BOUND: u64 = 880;
 const JACOBIAN_X_BOUND: u64 = 5450;
 const JACOBIAN_U_BOUND: u64 = 2150;
 const OUTPUTS_BOUND: u64 = 750;
+
+/// Committed upper bounds of the operations every call performs, outside every branch
+/// (reached: rhs 452, jacobian_x 837, jacobian_u 480, outputs 325). The tire laws are
+/// computed only on the side of `tire_law < 0.5` a call takes; a schedule that computed
+/// a law's temporaries before the branch again (rhs about 850) fails here.
+const RHS_UNCONDITIONAL_BOUND: u64 = 470;
+const JACOBIAN_X_UNCONDITIONAL_BOUND: u64 = 870;
+const JACOBIAN_U_UNCONDITIONAL_BOUND: u64 = 500;
+const OUTPUTS_UNCONDITIONAL_BOUND: u64 = 340;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {
@@ -97,11 +110,32 @@ fn jacobian_x_computes_exactly_its_sparsity_pattern() {
 #[test]
 fn operation_counts_stay_below_their_bounds() {
     let counts = figures(derivation());
+    let unconditional = &counts.unconditional;
     for (function, count, bound) in [
         ("rhs", &counts.rhs, RHS_BOUND),
         ("jacobian_x", &counts.jacobian_x, JACOBIAN_X_BOUND),
         ("jacobian_u", &counts.jacobian_u, JACOBIAN_U_BOUND),
         ("outputs", &counts.outputs, OUTPUTS_BOUND),
+        (
+            "rhs unconditionally",
+            &unconditional.rhs,
+            RHS_UNCONDITIONAL_BOUND,
+        ),
+        (
+            "jacobian_x unconditionally",
+            &unconditional.jacobian_x,
+            JACOBIAN_X_UNCONDITIONAL_BOUND,
+        ),
+        (
+            "jacobian_u unconditionally",
+            &unconditional.jacobian_u,
+            JACOBIAN_U_UNCONDITIONAL_BOUND,
+        ),
+        (
+            "outputs unconditionally",
+            &unconditional.outputs,
+            OUTPUTS_UNCONDITIONAL_BOUND,
+        ),
     ] {
         assert!(
             count.total() <= bound,

@@ -7,5 +7,6 @@ mod derivative_rules;
 mod invariant_hoisting;
 mod printing;
 mod properties;
+mod schedule_branches;
 mod schedule_properties;
 mod schedule_sharing;
