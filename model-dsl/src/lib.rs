@@ -7,6 +7,7 @@
 //! - [`simplify`]: canonicalising constructors (`add`, `mul`, `pow`, `sin`, ...);
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
 //! - [`eval`]: numeric evaluation;
+//! - [`factor_sharing`]: products sharing their common factor pairs, for scheduling;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
 //! - [`codegen`]: Rust tokens of a schedule;
 //! - [`print`]: text, LaTeX and Markdown for people;
@@ -22,6 +23,7 @@ pub mod diag;
 pub mod diff;
 pub mod eval;
 pub mod expr;
+pub mod factor_sharing;
 pub mod generate;
 pub mod ir;
 pub mod mechanics;

@@ -4,6 +4,7 @@ mod canonical;
 mod codegen_compiled;
 mod codegen_snapshots;
 mod derivative_rules;
+mod factor_sharing;
 mod printing;
 mod properties;
 mod schedule_properties;

@@ -10,11 +10,11 @@ use model_dsl::{Cmp, ExprId, Func1, Func2, Graph, Num, Schedule, SymId, SymKind}
 use proptest::prelude::*;
 
 /// Symbols the random expressions use.
-const SYMBOLS: [&str; 4] = ["x", "y", "z", "w"];
+pub(crate) const SYMBOLS: [&str; 4] = ["x", "y", "z", "w"];
 
 /// A random expression, built through the canonical constructors.
 #[derive(Clone, Debug)]
-enum Tree {
+pub(crate) enum Tree {
     Sym(usize),
     Rational(i64, i64),
     Float(f64),
@@ -32,7 +32,7 @@ enum Tree {
 }
 
 impl Tree {
-    fn build(&self, g: &mut Graph) -> ExprId {
+    pub(crate) fn build(&self, g: &mut Graph) -> ExprId {
         match self {
             Tree::Sym(i) => g.symbol(SYMBOLS[*i], SymKind::Coord),
             Tree::Rational(n, d) => g.num(Num::rational(*n, *d)),
@@ -89,7 +89,7 @@ fn leaf() -> impl Strategy<Value = Tree> {
 }
 
 /// Trees of depth at most 6.
-fn tree() -> impl Strategy<Value = Tree> {
+pub(crate) fn tree() -> impl Strategy<Value = Tree> {
     leaf().prop_recursive(6, 128, 3, |inner| {
         let boxed = || inner.clone().prop_map(Box::new);
         let func1 = prop::sample::select(Func1::ALL.to_vec());
@@ -116,13 +116,13 @@ fn tree() -> impl Strategy<Value = Tree> {
 }
 
 /// Equal as bits, or both NaN.
-fn same_value(a: f64, b: f64) -> bool {
+pub(crate) fn same_value(a: f64, b: f64) -> bool {
     a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
 }
 
 /// The outputs of a test case: the trees, and the derivatives of the first one with
 /// respect to every symbol (derivatives share much with their expression).
-fn outputs(g: &mut Graph, trees: &[Tree]) -> Vec<ExprId> {
+pub(crate) fn outputs(g: &mut Graph, trees: &[Tree]) -> Vec<ExprId> {
     let mut roots: Vec<ExprId> = trees.iter().map(|t| t.build(g)).collect();
     for name in SYMBOLS {
         let sym: SymId = g.symbol_id(name, SymKind::Coord);
