@@ -17,7 +17,8 @@ use quote::{format_ident, quote};
 use crate::codegen::{emit, float_literal};
 use crate::cse::{OpCount, Schedule};
 use crate::derive::Derivation;
-use crate::expr::{ExprId, SymId, SymKind};
+use crate::expr::{ExprId, Graph, SymId, SymKind};
+use crate::factor_sharing::share_products;
 use crate::print::{to_latex, to_markdown, Equation};
 
 /// Where the generated code finds its runtime support.
@@ -67,6 +68,9 @@ pub fn figures(d: &Derivation) -> Figures {
 
 /// The schedules of the four generated functions.
 struct Schedules {
+    /// The derivation's graph with the rewritten roots of the schedules
+    /// ([`share_products`]), which the schedules' nodes refer to.
+    graph: Graph,
     rhs: Schedule,
     jacobian_x: Schedule,
     jacobian_u: Schedule,
@@ -78,19 +82,20 @@ struct Schedules {
 
 impl Schedules {
     fn new(d: &Derivation) -> Schedules {
-        let g = &d.system.graph;
+        let mut graph = d.system.graph.clone();
+        let g = &mut graph;
         let ss = &d.state_space;
         let names = state_names(d);
-        let rhs = Schedule::new(
+        let rhs = shared_schedule(
             g,
             names
                 .iter()
                 .zip(&ss.rhs)
                 .map(|(n, &e)| (format!("d_{n}"), e)),
         );
-        let (jacobian_x, jacobian_x_entries) = sparse_schedule(d, &ss.jacobian_x, "dx");
-        let (jacobian_u, jacobian_u_entries) = sparse_schedule(d, &ss.jacobian_u, "du");
-        let outputs = Schedule::new(
+        let (jacobian_x, jacobian_x_entries) = sparse_schedule(g, &ss.jacobian_x, "dx");
+        let (jacobian_u, jacobian_u_entries) = sparse_schedule(g, &ss.jacobian_u, "du");
+        let outputs = shared_schedule(
             g,
             d.system
                 .outputs
@@ -99,6 +104,7 @@ impl Schedules {
                 .map(|(o, &e)| (o.name.clone(), e)),
         );
         Schedules {
+            graph,
             rhs,
             jacobian_x,
             jacobian_u,
@@ -109,13 +115,22 @@ impl Schedules {
     }
 }
 
+/// The schedule of the named `outputs` after [`share_products`] on their roots.
+fn shared_schedule(
+    graph: &mut Graph,
+    outputs: impl IntoIterator<Item = (String, ExprId)>,
+) -> Schedule {
+    let (names, roots): (Vec<String>, Vec<ExprId>) = outputs.into_iter().unzip();
+    let roots = share_products(graph, &roots);
+    Schedule::new(graph, names.into_iter().zip(roots))
+}
+
 /// A schedule of the non-zero entries of a matrix of expressions.
 fn sparse_schedule(
-    d: &Derivation,
+    g: &mut Graph,
     matrix: &[Vec<ExprId>],
     tag: &str,
 ) -> (Schedule, Vec<(usize, usize)>) {
-    let g = &d.system.graph;
     let mut entries = Vec::new();
     let mut outputs = Vec::new();
     for (i, row) in matrix.iter().enumerate() {
@@ -126,7 +141,7 @@ fn sparse_schedule(
             }
         }
     }
-    (Schedule::new(g, outputs), entries)
+    (shared_schedule(g, outputs), entries)
 }
 
 /// Names of the states: coordinates, then speeds.
@@ -634,8 +649,7 @@ impl<'a> Generator<'a> {
 
     fn used_symbols(&self, schedule: &Schedule) -> BTreeSet<SymId> {
         let roots: Vec<ExprId> = schedule.outputs().iter().map(|o| o.root).collect();
-        self.d
-            .system
+        self.schedules
             .graph
             .free_symbols(&roots)
             .into_iter()

@@ -18,13 +18,14 @@ use vehicle::Model;
 type Hmmwv = Hmmwv14Published;
 
 /// Committed upper bounds of the operation counts (calls included) per function, a
-/// little above the counts reached (rhs 1131, jacobian_x 6542, jacobian_u 2562,
-/// outputs 920 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
-/// suspension travel per corner).
-const RHS_BOUND: u64 = 1160;
-const JACOBIAN_X_BOUND: u64 = 6700;
-const JACOBIAN_U_BOUND: u64 = 2650;
-const OUTPUTS_BOUND: u64 = 950;
+/// little above the counts reached (rhs 911, jacobian_x 3453, jacobian_u 1616,
+/// outputs 773 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
+/// suspension travel per corner). Most of the Jacobians' sharing is that of factor
+/// pairs (`model_dsl::factor_sharing`): without it, jacobian_x costs 6542.
+const RHS_BOUND: u64 = 940;
+const JACOBIAN_X_BOUND: u64 = 3550;
+const JACOBIAN_U_BOUND: u64 = 1660;
+const OUTPUTS_BOUND: u64 = 800;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {
