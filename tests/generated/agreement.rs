@@ -11,8 +11,12 @@ use vehicle_dynamics::rng::Rng;
 
 use crate::models::{HalfCar, QuarterCar, Ride7};
 
-/// Relative tolerance of the comparison (`close` scales by `max(1, |a|, |b|)`).
-const TOLERANCE: f64 = 1e-12;
+/// Relative tolerance of the comparison (`close` scales by `max(1, |a|, |b|)`). Not
+/// bitwise: generated code computes shared factor pairs and common factors of sums once
+/// (`model_dsl::factor_sharing`), so it rounds differently from the run-time graph, and
+/// Jacobian entries that cancel amplify that (the HMMWV's `jacobian_x` differs by up to
+/// 4.4e-11 over 200 random states at this scale; everything else stays below 4e-12).
+const TOLERANCE: f64 = 1e-10;
 
 /// The run-time derivation of a model's declaration.
 fn runtime_derivation(source: &str, name: &str) -> Derived {
