@@ -1,5 +1,6 @@
-//! Factor sharing: a rewrite of the roots of a schedule in which factor pairs that many
-//! products have in common are multiplied once.
+//! Factor sharing: rewrites of the roots of a schedule in which factor pairs that many
+//! products have in common are multiplied once, and factors that terms of a sum have in
+//! common multiply their sum.
 //!
 //! The canonical [`Graph::mul`] flattens products into one `Mul` node with sorted
 //! factors, so no node is a part of a product: `a b c d` and `a b c e` share nothing,
@@ -17,17 +18,28 @@
 //! Numeric coefficients are left out of the pairing and stay factors of the product they
 //! were in, so their lowering (`-x`, `a - 2 b`, see [`crate::cse`]) is unchanged.
 //!
-//! The rewritten nodes are **not canonical**: a `Mul` may have a `Mul` factor (the shared
-//! pair), and the factors of a rewritten product are no longer those the constructors
-//! would choose. They are interned directly, bypassing the flattening constructors, and
-//! only [`crate::cse::Schedule`] and code generation may see them: building on them
-//! with the canonical constructors would flatten them again (and other passes assume
-//! canonical form). Nodes that contain no rewritten product keep their ids.
+//! [`share_sum_factors`], run after it, is the same idea for sums: terms with a factor in
+//! common are added before they are multiplied by it, `f x + f y = f (x + y)` (greedily
+//! by the factor most terms of the sum have, then again inside), where the products are
+//! computed for that sum alone. Code generation applies both, products first: pairs
+//! shared across many products save more than a factor taken out of one sum, and taking
+//! factors out first would split the products whose cofactors the pairs share
+//! (measured on the HMMWV's `jacobian_x`: products then sums 3196 operations, products
+//! alone 3453, sums then products 3602).
 //!
-//! The rewrite re-associates products, `a b c = (a b) c`, which is exact in real
-//! arithmetic but not in floating point: the rewritten roots evaluate to the originals
-//! up to rounding (a few ulp per product), not bitwise. A schedule of the rewritten
-//! roots still evaluates bitwise like [`Graph::eval_many`] of the rewritten roots.
+//! The rewritten nodes are **not canonical**: a `Mul` may have a `Mul` factor (a shared
+//! pair, `f (x + y)` with a negative sign), the factors of a rewritten product are no
+//! longer those the constructors would choose, and the terms of a rewritten sum keep
+//! their places rather than their id order. They are interned directly, bypassing the
+//! constructors, and only [`crate::cse::Schedule`] and code generation may see them:
+//! building on them with the canonical constructors would flatten them again, and other
+//! passes assume canonical form. Nodes that contain nothing rewritten keep their ids.
+//!
+//! The rewrites re-associate products, `a b c = (a b) c`, and distribute, `f x + f y =
+//! f (x + y)`, which is exact in real arithmetic but not in floating point: the
+//! rewritten roots evaluate to the originals up to rounding (a few ulp per operation,
+//! more where a sum cancels), not bitwise. A schedule of the rewritten roots still
+//! evaluates bitwise like [`Graph::eval_many`] of the rewritten roots.
 
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
@@ -266,5 +278,162 @@ fn map_children(node: &Node, mut child: impl FnMut(ExprId) -> ExprId) -> Node {
         Node::Fn1(f, x) => Node::Fn1(*f, child(*x)),
         Node::Fn2(f, a, b) => Node::Fn2(*f, child(*a), child(*b)),
         Node::Select(cmp, xs) => Node::Select(*cmp, xs.map(child)),
+    }
+}
+
+/// Roots equivalent to `roots` (up to rounding) in which the terms of a sum that have a
+/// factor in common are summed before they are multiplied by it: `f x + f y + z` is
+/// `f (x + y) + z`, greedily by the factor most terms have, then again inside.
+///
+/// Only products computed for this sum alone are taken apart (a term the emitted code
+/// needs elsewhere is computed anyway); numeric coefficients stay with their terms. Like
+/// [`share_products`], the result is for scheduling only.
+pub fn share_sum_factors(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
+    let Some(max) = roots.iter().max() else {
+        return Vec::new();
+    };
+    let reachable = graph.reachable(roots);
+    let mut uses = vec![0u32; max.index() + 1];
+    for root in roots {
+        uses[root.index()] += 1;
+    }
+    for index in 0..=max.index() {
+        if reachable[index] {
+            graph.for_each_child(ExprId(index as u32), |c| uses[c.index()] += 1);
+        }
+    }
+    let mut mapped: Vec<ExprId> = (0..=max.index()).map(|i| ExprId(i as u32)).collect();
+    for index in 0..=max.index() {
+        if !reachable[index] {
+            continue;
+        }
+        let id = ExprId(index as u32);
+        let node = graph.node(id).clone();
+        let new = match &node {
+            Node::Const(_) | Node::Sym(_) => id,
+            Node::Add(terms) => {
+                // a term is taken apart if this sum is its only use
+                let terms: Vec<(ExprId, bool)> = terms
+                    .iter()
+                    .map(|&t| (mapped[t.index()], uses[t.index()] == 1))
+                    .collect();
+                factor_sum(graph, terms, &uses)
+            }
+            _ => {
+                let new_node = map_children(&node, |c| mapped[c.index()]);
+                if new_node == node {
+                    id
+                } else {
+                    graph.intern(new_node)
+                }
+            }
+        };
+        mapped[index] = new;
+    }
+    roots.iter().map(|r| mapped[r.index()]).collect()
+}
+
+/// The sum of `terms` with common factors taken out of the terms marked free (products
+/// computed for this sum only).
+fn factor_sum(graph: &mut Graph, mut terms: Vec<(ExprId, bool)>, uses: &[u32]) -> ExprId {
+    while let Some(common) = most_common_factor(graph, &terms) {
+        let mut rests = Vec::new();
+        let mut position = None;
+        let mut kept = Vec::with_capacity(terms.len());
+        for &(term, free) in &terms {
+            let factors = match graph.node(term) {
+                Node::Mul(factors) if free && factors.contains(&common) => factors.clone(),
+                _ => {
+                    kept.push((term, free));
+                    continue;
+                }
+            };
+            position.get_or_insert(kept.len());
+            let rest: Vec<ExprId> = factors.iter().copied().filter(|&f| f != common).collect();
+            let rest = match rest.len() {
+                1 => rest[0],
+                _ => graph.intern(Node::Mul(rest.into_boxed_slice())),
+            };
+            rests.push(rest);
+        }
+        // `-(f x) - (f y)` is `-(f (x + y))`, not `f (-x - y)`: an all-negative sum
+        // costs a negation, a negated term in a sum is a subtraction
+        let negated = rests.iter().all(|&rest| is_negative(graph, rest));
+        if negated {
+            for rest in &mut rests {
+                *rest = negate(graph, *rest);
+            }
+        }
+        // a rest the roots compute anyway (it has another use) stays whole
+        let rests = rests
+            .into_iter()
+            .map(|rest| (rest, uses.get(rest.index()).is_none_or(|&n| n == 0)))
+            .collect();
+        let inner = factor_sum(graph, rests, uses);
+        let mut factors = vec![common, inner];
+        if negated {
+            factors.push(graph.int(-1));
+        }
+        factors.sort_unstable();
+        let product = graph.intern(Node::Mul(factors.into_boxed_slice()));
+        kept.insert(position.unwrap_or(kept.len()), (product, false));
+        terms = kept;
+    }
+    match terms.len() {
+        1 => terms[0].0,
+        _ => graph.intern(Node::Add(terms.iter().map(|&(t, _)| t).collect())),
+    }
+}
+
+/// The non-constant factor that the most free product terms have (at least two; ties:
+/// the smaller id).
+fn most_common_factor(graph: &Graph, terms: &[(ExprId, bool)]) -> Option<ExprId> {
+    let mut counts: HashMap<ExprId, u32> = HashMap::new();
+    for &(term, free) in terms {
+        if let (Node::Mul(factors), true) = (graph.node(term), free) {
+            for &f in factors.iter() {
+                if graph.as_const(f).is_none() {
+                    *counts.entry(f).or_insert(0) += 1;
+                }
+            }
+        }
+    }
+    counts
+        .into_iter()
+        .filter(|&(_, n)| n >= 2)
+        .max_by_key(|&(f, n)| (n, Reverse(f)))
+        .map(|(f, _)| f)
+}
+
+/// Whether `term` is a negative constant or a product with a negative coefficient.
+fn is_negative(graph: &Graph, term: ExprId) -> bool {
+    let negative = |t: ExprId| graph.as_const(t).is_some_and(|c| c.is_negative());
+    match graph.node(term) {
+        Node::Mul(factors) => factors.iter().any(|&f| negative(f)),
+        _ => negative(term),
+    }
+}
+
+/// `-term` for a term of [`is_negative`]: its coefficient negated (dropped where it
+/// becomes one).
+fn negate(graph: &mut Graph, term: ExprId) -> ExprId {
+    if let Some(c) = graph.as_const(term) {
+        return graph.num(-c);
+    }
+    let Node::Mul(factors) = graph.node(term).clone() else {
+        unreachable!("a negative term is a constant or a product");
+    };
+    let mut negated = Vec::with_capacity(factors.len());
+    for &f in factors.iter() {
+        match graph.as_const(f) {
+            Some(c) if (-c).is_one() => {}
+            Some(c) => negated.push(graph.num(-c)),
+            None => negated.push(f),
+        }
+    }
+    negated.sort_unstable();
+    match negated.len() {
+        1 => negated[0],
+        _ => graph.intern(Node::Mul(negated.into_boxed_slice())),
     }
 }

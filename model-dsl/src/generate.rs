@@ -122,6 +122,7 @@ fn shared_schedule(
 ) -> Schedule {
     let (names, roots): (Vec<String>, Vec<ExprId>) = outputs.into_iter().unzip();
     let roots = share_products(graph, &roots);
+    let roots = crate::factor_sharing::share_sum_factors(graph, &roots);
     Schedule::new(graph, names.into_iter().zip(roots))
 }
 

@@ -18,14 +18,15 @@ use vehicle::Model;
 type Hmmwv = Hmmwv14Published;
 
 /// Committed upper bounds of the operation counts (calls included) per function, a
-/// little above the counts reached (rhs 911, jacobian_x 3453, jacobian_u 1616,
-/// outputs 773 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
+/// little above the counts reached (rhs 889, jacobian_x 3196, jacobian_u 1534,
+/// outputs 748 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
 /// suspension travel per corner). Most of the Jacobians' sharing is that of factor
-/// pairs (`model_dsl::factor_sharing`): without it, jacobian_x costs 6542.
-const RHS_BOUND: u64 = 940;
-const JACOBIAN_X_BOUND: u64 = 3550;
-const JACOBIAN_U_BOUND: u64 = 1660;
-const OUTPUTS_BOUND: u64 = 800;
+/// pairs and common factors of sums (`model_dsl::factor_sharing`): without them,
+/// jacobian_x costs 6542, with shared pairs alone 3453.
+const RHS_BOUND: u64 = 915;
+const JACOBIAN_X_BOUND: u64 = 3290;
+const JACOBIAN_U_BOUND: u64 = 1580;
+const OUTPUTS_BOUND: u64 = 770;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {

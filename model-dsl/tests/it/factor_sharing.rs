@@ -3,7 +3,7 @@
 //! graph, the rewrite is deterministic, and the derivatives of long products cost far
 //! fewer multiplications with it.
 
-use model_dsl::factor_sharing::share_products;
+use model_dsl::factor_sharing::{share_products, share_sum_factors};
 use model_dsl::{emit, to_pretty_string, ExprId, Graph, Node, Schedule, SymId, SymKind};
 use proptest::prelude::*;
 use quote::quote;
@@ -89,6 +89,30 @@ fn close(original: f64, rewritten: f64) -> bool {
     (original - rewritten).abs() <= TOLERANCE * original.abs().max(1.0)
 }
 
+/// Both rewrites, products then sums as code generation applies them, on `roots` at
+/// `values`: each evaluates like the originals within [`TOLERANCE`], and the schedule
+/// of each evaluates bitwise like the graph.
+fn check_rewrites(g: &mut Graph, roots: &[ExprId], values: &[f64; 4]) -> Result<(), TestCaseError> {
+    let products = share_products(g, roots);
+    let sums = share_sum_factors(g, &products);
+    let value_of = valuation(g, values);
+    let original = g.eval_many(roots, &value_of);
+    for (what, shared) in [("products", &products), ("sums", &sums)] {
+        let rewritten = g.eval_many(shared, &value_of);
+        for (i, (o, r)) in original.iter().zip(&rewritten).enumerate() {
+            prop_assert!(close(*o, *r), "{what}: root {i}: {o:?} rewritten to {r:?}");
+        }
+        let scheduled = Schedule::from_roots(g, shared).eval(&value_of);
+        for (i, (s, r)) in scheduled.iter().zip(&rewritten).enumerate() {
+            prop_assert!(
+                same_value(*s, *r),
+                "{what}: root {i}: schedule {s:?}, graph {r:?}"
+            );
+        }
+    }
+    Ok(())
+}
+
 /// Operation counts of `roots` scheduled as they are and after [`share_products`].
 fn muls_before_and_after(g: &mut Graph, roots: &[ExprId]) -> (u64, u64) {
     let before = Schedule::from_roots(g, roots).op_count().muls;
@@ -107,17 +131,7 @@ proptest! {
     ) {
         let mut g = Graph::new();
         let roots = product_outputs(&mut g, &sums);
-        let shared = share_products(&mut g, &roots);
-        let value_of = valuation(&g, &values);
-        let original = g.eval_many(&roots, &value_of);
-        let rewritten = g.eval_many(&shared, &value_of);
-        for (i, (o, r)) in original.iter().zip(&rewritten).enumerate() {
-            prop_assert!(close(*o, *r), "root {i}: {o:?} rewritten to {r:?}");
-        }
-        let scheduled = Schedule::from_roots(&g, &shared).eval(&value_of);
-        for (i, (s, r)) in scheduled.iter().zip(&rewritten).enumerate() {
-            prop_assert!(same_value(*s, *r), "root {i}: schedule {s:?}, graph {r:?}");
-        }
+        check_rewrites(&mut g, &roots, &values)?;
     }
 
     #[test]
@@ -127,17 +141,7 @@ proptest! {
     ) {
         let mut g = Graph::new();
         let roots = outputs(&mut g, &trees);
-        let shared = share_products(&mut g, &roots);
-        let value_of = valuation(&g, &values);
-        let original = g.eval_many(&roots, &value_of);
-        let rewritten = g.eval_many(&shared, &value_of);
-        for (i, (o, r)) in original.iter().zip(&rewritten).enumerate() {
-            prop_assert!(close(*o, *r), "root {i}: {o:?} rewritten to {r:?}");
-        }
-        let scheduled = Schedule::from_roots(&g, &shared).eval(&value_of);
-        for (i, (s, r)) in scheduled.iter().zip(&rewritten).enumerate() {
-            prop_assert!(same_value(*s, *r), "root {i}: schedule {s:?}, graph {r:?}");
-        }
+        check_rewrites(&mut g, &roots, &values)?;
     }
 
     #[test]
@@ -147,19 +151,24 @@ proptest! {
             let roots = product_outputs(&mut g, &sums);
             let before = Schedule::from_roots(&g, &roots).op_count();
             let shared = share_products(&mut g, &roots);
-            let schedule = Schedule::from_roots(&g, &shared);
-            (before, shared, schedule)
+            let products = Schedule::from_roots(&g, &shared);
+            let summed = share_sum_factors(&mut g, &shared);
+            let sums = Schedule::from_roots(&g, &summed);
+            (before, (shared, products), (summed, sums))
         };
-        let (before, shared, schedule) = run();
-        let (_, again, same) = run();
-        prop_assert_eq!(&shared, &again);
-        prop_assert_eq!(&schedule, &same);
-        let after = schedule.op_count();
+        let (before, products, sums) = run();
+        let (_, products_again, sums_again) = run();
+        prop_assert_eq!(&products, &products_again);
+        prop_assert_eq!(&sums, &sums_again);
+        let after = products.1.op_count();
         prop_assert!(after.muls <= before.muls, "{after} after, {before} before");
         // negations may move (`-(x z)` shared as a temporary becomes `-t` where used,
         // `t = x z` shared with other products); everything else stays
         let others = |c: &model_dsl::OpCount| c.total() - c.muls - c.negs;
         prop_assert_eq!(others(&after), others(&before));
+        let summed = sums.1.op_count();
+        prop_assert!(summed.total() <= after.total(), "{summed} after sums, {after} before");
+        prop_assert!(summed.muls <= after.muls, "{summed} after sums, {after} before");
     }
 }
 
@@ -258,4 +267,47 @@ fn coefficients_keep_their_lowering() {
         "let t0: f64 = a * b; out = e - (c * t0) + (0.5 * d * t0);"
     );
     assert_eq!(schedule.op_count().muls, 4);
+}
+
+/// The code of `roots` after both rewrites, without the wrapper.
+fn shared_code(g: &mut Graph, roots: &[ExprId]) -> String {
+    let products = share_products(g, roots);
+    let sums = share_sum_factors(g, &products);
+    let schedule = Schedule::from_roots(g, &sums);
+    let symbol = |s| {
+        let name = proc_macro2::Ident::new(&g.symbol_info(s).name, proc_macro2::Span::call_site());
+        quote!(#name)
+    };
+    let code = emit(&schedule, &quote!(m), symbol, |_, _, v| quote!(out = #v;));
+    let pretty = to_pretty_string(&code).expect("valid Rust");
+    let body: Vec<&str> = pretty.lines().map(str::trim).collect();
+    body[1..body.len() - 1].join(" ")
+}
+
+/// `f x + f y + z` sums before it multiplies; so does `-(f x) - (f y)`, negated as a
+/// whole; a product the code needs elsewhere is not taken apart.
+#[test]
+fn sums_multiply_their_common_factor_once() {
+    let mut g = Graph::new();
+    let [f, x, y, z] = ["f", "x", "y", "z"].map(|n| g.symbol(n, SymKind::Coord));
+    let fx = g.mul2(f, x);
+    let fy = g.mul2(f, y);
+    let sum = g.add(&[fx, fy, z]);
+    assert_eq!(shared_code(&mut g, &[sum]), "out = z + (f * (x + y));");
+    let minus_fx = g.neg(fx);
+    let minus_fy = g.neg(fy);
+    let negative = g.add(&[minus_fx, minus_fy]);
+    assert_eq!(shared_code(&mut g, &[negative]), "out = -(f * (x + y));");
+    let two = g.int(2);
+    let twice_fy = g.mul(&[two, f, y]);
+    let mixed = g.add(&[minus_fx, twice_fy, z]);
+    assert_eq!(
+        shared_code(&mut g, &[mixed]),
+        "out = z + (f * ((2.0 * y) - x));"
+    );
+    let sin = g.sin(fx);
+    assert_eq!(
+        shared_code(&mut g, &[sum, sin]),
+        "let t0: f64 = f * x; out = z + t0 + (f * y); out = m::sin(t0);"
+    );
 }
