@@ -6,7 +6,9 @@
 //! - children always have smaller ids than their parents, so increasing id order is a
 //!   valid evaluation order (egg's `RecExpr` rule);
 //! - nodes are only created through the canonicalising constructors of
-//!   [`crate::simplify`], so `a + b` and `b + a` are the same id.
+//!   [`crate::simplify`], so `a + b` and `b + a` are the same id; the one exception is
+//!   [`crate::factor_sharing`], whose nested products and factored sums only scheduling
+//!   and code generation see.
 
 use std::collections::HashMap;
 use std::fmt;
@@ -230,7 +232,8 @@ impl Graph {
         self.index.get(node).copied()
     }
 
-    /// Interns a node that is already canonical. Only `simplify` calls this.
+    /// Interns a node that is already canonical. Only `simplify` calls this, and
+    /// `factor_sharing` for the non-canonical nodes it builds for scheduling.
     pub(crate) fn intern(&mut self, node: Node) -> ExprId {
         if let Some(&id) = self.index.get(&node) {
             return id;
