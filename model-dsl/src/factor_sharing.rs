@@ -42,7 +42,9 @@
 //! evaluates bitwise like [`Graph::eval_many`] of the rewritten roots.
 
 use std::cmp::Reverse;
+use std::collections::hash_map::Entry;
 use std::collections::{BinaryHeap, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::expr::{ExprId, Graph, Node};
 
@@ -64,7 +66,7 @@ pub fn share_products(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
     };
     let base = u32::try_from(graph.len()).expect("expression arena overflow");
     let reachable = graph.reachable(roots);
-    let mut products = Products::default();
+    let mut found = Vec::new();
     for index in 0..=max.index() {
         if !reachable[index] {
             continue;
@@ -77,12 +79,58 @@ pub fn share_products(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
                 .map(|f| f.0)
                 .collect();
             if factors.len() >= 2 {
-                products.add(id, factors);
+                found.push((id, factors));
             }
         }
     }
+    let mut products = Products::default();
+    let pairs: usize = found.iter().map(|(_, f)| f.len() * (f.len() - 1) / 2).sum();
+    products.pairs_in.reserve(pairs);
+    products.product_of.reserve(found.len());
+    for (id, factors) in found {
+        products.add(id, factors);
+    }
     products.share(base);
     products.rebuild(graph, &reachable, max.index(), base, roots)
+}
+
+/// A hash map keyed by small integers, with FxHash's multiply-rotate instead of SipHash:
+/// the pass hashes every factor pair of every product (about 10⁵ per HMMWV function),
+/// and the keys are ids, not input an adversary chooses.
+type IdMap<K, V> = HashMap<K, V, BuildHasherDefault<IdHasher>>;
+
+#[derive(Default)]
+struct IdHasher(u64);
+
+impl Hasher for IdHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        bytes.iter().for_each(|&b| self.add(u64::from(b)));
+    }
+
+    fn write_u32(&mut self, n: u32) {
+        self.add(u64::from(n));
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+impl IdHasher {
+    fn add(&mut self, n: u64) {
+        self.0 = (self.0.rotate_left(5) ^ n).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+/// The products that contain a pair.
+struct Occurrences {
+    /// How many products contain both factors now.
+    count: u32,
+    /// The products that contained both when they were counted (a later replacement
+    /// may have removed one of them: checked where used). Most pairs occur once, so the
+    /// first is kept apart from the allocated rest.
+    first: u32,
+    more: Vec<u32>,
 }
 
 /// The factor sets of the products and the state of the greedy pairing.
@@ -93,12 +141,9 @@ struct Products {
     /// The current non-constant factors of each product (unordered).
     factors: Vec<Vec<Factor>>,
     /// The index in `nodes` of each product node.
-    product_of: HashMap<ExprId, usize>,
-    /// Number of products that contain both factors of a pair.
-    counts: HashMap<Pair, u32>,
-    /// The products that contained both factors of a pair when it was counted (a later
-    /// replacement may have removed one of them: checked where used).
-    occurrences: HashMap<Pair, Vec<u32>>,
+    product_of: IdMap<ExprId, usize>,
+    /// The products of each pair.
+    pairs_in: IdMap<Pair, Occurrences>,
     /// The components of each shared pair, in creation order.
     pairs: Vec<Pair>,
 }
@@ -126,28 +171,44 @@ impl Products {
 
     /// One more product, `product`, contains the pair `key`.
     fn count(&mut self, key: Pair, product: u32) {
-        *self.counts.entry(key).or_insert(0) += 1;
-        self.occurrences.entry(key).or_default().push(product);
+        match self.pairs_in.entry(key) {
+            Entry::Occupied(mut entry) => {
+                let occurrences = entry.get_mut();
+                occurrences.count += 1;
+                occurrences.more.push(product);
+            }
+            Entry::Vacant(entry) => {
+                entry.insert(Occurrences {
+                    count: 1,
+                    first: product,
+                    more: Vec::new(),
+                });
+            }
+        }
     }
 
-    /// One product fewer contains the pair `key` (its occurrence list is cleaned lazily).
+    /// One product fewer contains the pair `key` (its occurrences are cleaned lazily).
     fn uncount(&mut self, key: Pair) {
-        if let Some(count) = self.counts.get_mut(&key) {
-            *count -= 1;
+        if let Some(occurrences) = self.pairs_in.get_mut(&key) {
+            occurrences.count -= 1;
         }
+    }
+
+    fn count_of(&self, key: Pair) -> u32 {
+        self.pairs_in.get(&key).map_or(0, |o| o.count)
     }
 
     /// The greedy pairing: the most frequent pair first (ties: smaller ids), while one
     /// occurs in two products or more.
     fn share(&mut self, base: u32) {
         let mut heap: BinaryHeap<(u32, Reverse<Pair>)> = self
-            .counts
+            .pairs_in
             .iter()
-            .filter(|&(_, &count)| count >= 2)
-            .map(|(&key, &count)| (count, Reverse(key)))
+            .filter(|(_, o)| o.count >= 2)
+            .map(|(&key, o)| (o.count, Reverse(key)))
             .collect();
         while let Some((count, Reverse(key))) = heap.pop() {
-            let current = self.counts.get(&key).copied().unwrap_or(0);
+            let current = self.count_of(key);
             if current != count {
                 // stale: the pair lost occurrences since it was pushed
                 if current >= 2 {
@@ -158,8 +219,11 @@ impl Products {
             let shared = base + self.pairs.len() as u32;
             self.pairs.push(key);
             let (a, b) = key;
+            let Some(occurrences) = self.pairs_in.remove(&key) else {
+                continue;
+            };
             let mut touched: Vec<Factor> = Vec::new();
-            for product in self.occurrences.remove(&key).unwrap_or_default() {
+            for product in std::iter::once(occurrences.first).chain(occurrences.more) {
                 let factors = &mut self.factors[product as usize];
                 if !(factors.contains(&a) && factors.contains(&b)) {
                     continue;
@@ -174,12 +238,11 @@ impl Products {
                     touched.push(other);
                 }
             }
-            self.counts.remove(&key);
             touched.sort_unstable();
             touched.dedup();
             for other in touched {
                 let new = (other, shared);
-                let count = self.counts[&new];
+                let count = self.count_of(new);
                 if count >= 2 {
                     heap.push((count, Reverse(new)));
                 }
@@ -388,7 +451,7 @@ fn factor_sum(graph: &mut Graph, mut terms: Vec<(ExprId, bool)>, uses: &[u32]) -
 /// The non-constant factor that the most free product terms have (at least two; ties:
 /// the smaller id).
 fn most_common_factor(graph: &Graph, terms: &[(ExprId, bool)]) -> Option<ExprId> {
-    let mut counts: HashMap<ExprId, u32> = HashMap::new();
+    let mut counts: IdMap<ExprId, u32> = IdMap::default();
     for &(term, free) in terms {
         if let (Node::Mul(factors), true) = (graph.node(term), free) {
             for &f in factors.iter() {
