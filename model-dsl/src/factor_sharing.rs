@@ -10,7 +10,7 @@
 //! `Mul` nodes reachable from the roots: it repeatedly takes the pair of factors that
 //! occurs in the most products (at least two), builds `Mul[a, b]` once, and replaces the
 //! pair by that node in every product that contains both; pair counts are kept up to
-//! date incrementally (a replacement in a product of `k` factors touches `2 (k - 2)`
+//! date incrementally (a replacement in a product of `k` factors touches `3 (k - 2)`
 //! counts) and the next pair comes from a max-heap with lazy deletion, so the pass costs
 //! about the sum of `k²` over the products, not a recount per step. Ties go to the pair
 //! with the smaller ids, so the result is deterministic.
@@ -95,8 +95,8 @@ pub fn share_products(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
 }
 
 /// A hash map keyed by small integers, with FxHash's multiply-rotate instead of SipHash:
-/// the pass hashes every factor pair of every product (about 10⁵ per HMMWV function),
-/// and the keys are ids, not input an adversary chooses.
+/// the pass hashes every factor pair of every product (16 000 pairs in the HMMWV's
+/// `jacobian_x`, several times each), and the keys are ids, not adversarial input.
 type IdMap<K, V> = HashMap<K, V, BuildHasherDefault<IdHasher>>;
 
 #[derive(Default)]
