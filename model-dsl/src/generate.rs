@@ -18,6 +18,7 @@ use crate::codegen::{emit, float_literal};
 use crate::cse::{OpCount, Schedule};
 use crate::derive::Derivation;
 use crate::expr::{ExprId, Graph, SymId, SymKind};
+use crate::factor_sharing::{share_products, share_sum_factors};
 use crate::invariants;
 use crate::print::{to_latex, to_markdown, Equation};
 
@@ -168,7 +169,7 @@ struct Schedules {
 impl Schedules {
     fn new(d: &Derivation) -> Schedules {
         let Emitted {
-            graph,
+            mut graph,
             invariants,
             rhs,
             jacobian_x,
@@ -182,12 +183,12 @@ impl Schedules {
                 .iter()
                 .map(|&(sym, definition)| (graph.symbol_info(sym).name.clone(), definition)),
         );
-        let rhs = Schedule::new(
-            &graph,
+        let rhs = shared_schedule(
+            &mut graph,
             names.iter().zip(rhs).map(|(n, e)| (format!("d_{n}"), e)),
         );
-        let outputs = Schedule::new(
-            &graph,
+        let outputs = shared_schedule(
+            &mut graph,
             d.system
                 .outputs
                 .iter()
@@ -197,8 +198,8 @@ impl Schedules {
         Schedules {
             invariants,
             rhs,
-            jacobian_x: entry_schedule(&graph, &jacobian_x, "dx"),
-            jacobian_u: entry_schedule(&graph, &jacobian_u, "du"),
+            jacobian_x: entry_schedule(&mut graph, &jacobian_x, "dx"),
+            jacobian_u: entry_schedule(&mut graph, &jacobian_u, "du"),
             outputs,
             jacobian_x_entries: jacobian_x.iter().map(|&(ij, _)| ij).collect(),
             jacobian_u_entries: jacobian_u.iter().map(|&(ij, _)| ij).collect(),
@@ -218,12 +219,25 @@ fn non_zero_entries(graph: &Graph, matrix: &[Vec<ExprId>]) -> Vec<((usize, usize
         .collect()
 }
 
-/// A schedule of matrix entries, named `{tag}_{row}_{column}`.
-fn entry_schedule(graph: &Graph, entries: &[((usize, usize), ExprId)], tag: &str) -> Schedule {
+/// A schedule of matrix entries, named `{tag}_{row}_{column}`, after
+/// [`shared_schedule`]'s rewrites.
+fn entry_schedule(graph: &mut Graph, entries: &[((usize, usize), ExprId)], tag: &str) -> Schedule {
     let named = entries
         .iter()
         .map(|&((i, j), root)| (format!("{tag}_{i}_{j}"), root));
-    Schedule::new(graph, named)
+    shared_schedule(graph, named)
+}
+
+/// The schedule of the named `outputs` after [`share_products`] and
+/// [`share_sum_factors`] on their roots (in `graph`, which gains their nodes).
+fn shared_schedule(
+    graph: &mut Graph,
+    outputs: impl IntoIterator<Item = (String, ExprId)>,
+) -> Schedule {
+    let (names, roots): (Vec<String>, Vec<ExprId>) = outputs.into_iter().unzip();
+    let roots = share_products(graph, &roots);
+    let roots = share_sum_factors(graph, &roots);
+    Schedule::new(graph, names.into_iter().zip(roots))
 }
 
 /// Names of the states: coordinates, then speeds.

@@ -8,6 +8,7 @@
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
 //! - [`eval`]: numeric evaluation;
 //! - [`invariants`]: parameter-only subexpressions hoisted into a per-parameter-set cache;
+//! - [`factor_sharing`]: products sharing their common factor pairs, for scheduling;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
 //! - [`codegen`]: Rust tokens of a schedule;
 //! - [`print`]: text, LaTeX and Markdown for people;
@@ -23,6 +24,7 @@ pub mod diag;
 pub mod diff;
 pub mod eval;
 pub mod expr;
+pub mod factor_sharing;
 pub mod generate;
 pub mod invariants;
 pub mod ir;

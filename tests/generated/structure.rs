@@ -19,25 +19,29 @@ use vehicle::Model;
 type Hmmwv = Hmmwv14Published;
 
 /// Committed upper bounds of the operation counts (calls included) per function, a
-/// little above the counts reached (rhs 859, jacobian_x 5338, jacobian_u 2109,
-/// outputs 732 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
+/// little above the counts reached (rhs 730, jacobian_x 2738, jacobian_u 1365,
+/// outputs 614 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
 /// suspension travel per corner), parameter invariants hoisted into the cache. These
 /// are the operations the code is written with, both sides of every `tire_law` branch
 /// included: a loss of sharing makes the code longer whichever side a call takes, so it
-/// shows here.
-const RHS_BOUND: u64 = 880;
-const JACOBIAN_X_BOUND: u64 = 5450;
-const JACOBIAN_U_BOUND: u64 = 2150;
-const OUTPUTS_BOUND: u64 = 750;
+/// shows here. Most of the Jacobians' sharing is that of factor pairs and common
+/// factors of sums (`model_dsl::factor_sharing`): without them, jacobian_x is 5258.
+const RHS_BOUND: u64 = 750;
+const JACOBIAN_X_BOUND: u64 = 2820;
+const JACOBIAN_U_BOUND: u64 = 1400;
+const OUTPUTS_BOUND: u64 = 630;
 
 /// Committed upper bounds of the operations every call performs, outside every branch
-/// (reached: rhs 452, jacobian_x 837, jacobian_u 480, outputs 325). The tire laws are
+/// (reached: rhs 438, jacobian_x 800, jacobian_u 500, outputs 322). The tire laws are
 /// computed only on the side of `tire_law < 0.5` a call takes; a schedule that computed
-/// a law's temporaries before the branch again (rhs about 850) fails here.
-const RHS_UNCONDITIONAL_BOUND: u64 = 470;
-const JACOBIAN_X_UNCONDITIONAL_BOUND: u64 = 870;
-const JACOBIAN_U_UNCONDITIONAL_BOUND: u64 = 500;
-const OUTPUTS_UNCONDITIONAL_BOUND: u64 = 340;
+/// a law's temporaries before the branch again (rhs about 850) fails here. (A factor
+/// pair that products on both sides share is computed before the branch: jacobian_u
+/// does 20 more operations outside its branches than without factor sharing, and 500
+/// fewer on its longest path.)
+const RHS_UNCONDITIONAL_BOUND: u64 = 455;
+const JACOBIAN_X_UNCONDITIONAL_BOUND: u64 = 830;
+const JACOBIAN_U_UNCONDITIONAL_BOUND: u64 = 515;
+const OUTPUTS_UNCONDITIONAL_BOUND: u64 = 335;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {
