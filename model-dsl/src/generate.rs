@@ -91,17 +91,9 @@ pub fn figures(d: &Derivation) -> Figures {
     }
 }
 
-/// The expressions the generated functions evaluate: the derivation's, rewritten for
-/// evaluation (parameter invariants hoisted, [`crate::invariants`]), in a graph of
-/// their own. Substituting the invariants' definitions back gives the derivation's
-/// expressions node for node; tests check that, and that the generated code evaluates
-/// these.
+/// The roots of the four generated functions in one graph.
 #[derive(Clone, Debug)]
-pub struct Emitted {
-    /// The derivation's graph with the [`SymKind::Invariant`] symbols added.
-    pub graph: Graph,
-    /// Each invariant symbol and its definition (parameters only).
-    pub invariants: Vec<(SymId, ExprId)>,
+pub struct FunctionRoots {
     /// `ẋ`, one per state.
     pub rhs: Vec<ExprId>,
     /// The entries of `∂ẋ/∂x` that are not identically zero, row-major, with their
@@ -113,40 +105,100 @@ pub struct Emitted {
     pub outputs: Vec<ExprId>,
 }
 
+impl FunctionRoots {
+    /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, in that order (the order
+    /// [`Self::map`] visits them).
+    fn all(&self) -> Vec<ExprId> {
+        let entries =
+            |e: &[((usize, usize), ExprId)]| e.iter().map(|&(_, r)| r).collect::<Vec<_>>();
+        [
+            self.rhs.clone(),
+            entries(&self.jacobian_x),
+            entries(&self.jacobian_u),
+            self.outputs.clone(),
+        ]
+        .concat()
+    }
+
+    /// The same functions with each one's roots rewritten by `rewrite` (one call per
+    /// function in [`Self::all`]'s order, so that sharing never crosses functions).
+    fn map(&self, mut rewrite: impl FnMut(&[ExprId]) -> Vec<ExprId>) -> FunctionRoots {
+        let rhs = rewrite(&self.rhs);
+        let jacobian_x = map_entries(&self.jacobian_x, &mut rewrite);
+        let jacobian_u = map_entries(&self.jacobian_u, &mut rewrite);
+        let outputs = rewrite(&self.outputs);
+        FunctionRoots {
+            rhs,
+            jacobian_x,
+            jacobian_u,
+            outputs,
+        }
+    }
+}
+
+/// Matrix entries with their roots rewritten by one call of `rewrite`.
+fn map_entries(
+    entries: &[((usize, usize), ExprId)],
+    rewrite: &mut impl FnMut(&[ExprId]) -> Vec<ExprId>,
+) -> Vec<((usize, usize), ExprId)> {
+    let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
+    entries
+        .iter()
+        .map(|&(ij, _)| ij)
+        .zip(rewrite(&roots))
+        .collect()
+}
+
+/// The expressions the generated functions evaluate, in a graph of their own: the
+/// derivation's with the parameter invariants hoisted ([`crate::invariants`]), then
+/// with shared factors ([`crate::factor_sharing`]). Tests check both steps: putting
+/// the invariants' definitions back into [`Emitted::hoisted`] gives the derivation's
+/// expressions node for node, and the generated code evaluates [`Emitted::shared`].
+#[derive(Clone, Debug)]
+pub struct Emitted {
+    /// The derivation's graph with the invariant symbols and the sharing's nodes added.
+    pub graph: Graph,
+    /// Each invariant symbol and its definition (parameters only).
+    pub invariants: Vec<(SymId, ExprId)>,
+    /// The derivation's expressions with the invariants hoisted.
+    pub hoisted: FunctionRoots,
+    /// [`Self::hoisted`] with the frequent factor pairs of products and the common
+    /// factors of sums computed once, per function: what the code evaluates. Equal to
+    /// the hoisted expressions up to the rounding of the regrouping.
+    pub shared: FunctionRoots,
+}
+
 /// The expressions the generated functions of `d` evaluate.
 pub fn emitted(d: &Derivation) -> Emitted {
     let mut graph = d.system.graph.clone();
     let ss = &d.state_space;
     let jacobian_x = non_zero_entries(&graph, &ss.jacobian_x);
     let jacobian_u = non_zero_entries(&graph, &ss.jacobian_u);
-    let roots_of = |entries: &[((usize, usize), ExprId)]| -> Vec<ExprId> {
-        entries.iter().map(|&(_, e)| e).collect()
+    let derived = FunctionRoots {
+        rhs: ss.rhs.clone(),
+        jacobian_x,
+        jacobian_u,
+        outputs: ss.outputs.clone(),
     };
-    let groups = [
-        ss.rhs.clone(),
-        roots_of(&jacobian_x),
-        roots_of(&jacobian_u),
-        ss.outputs.clone(),
-    ];
+    // one hoisting for all functions, so that they read one cache
     let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
-    let (hoisted, invariants) =
-        invariants::hoist(&mut graph, &groups.concat(), |s| params.contains(&s));
-    let mut rest = hoisted.as_slice();
-    let [rhs, jacobian_x_roots, jacobian_u_roots, outputs] = groups.map(|group| {
-        let (roots, tail) = rest.split_at(group.len());
+    let (all_hoisted, invariants) =
+        invariants::hoist(&mut graph, &derived.all(), |s| params.contains(&s));
+    let mut rest = all_hoisted.as_slice();
+    let hoisted = derived.map(|roots| {
+        let (these, tail) = rest.split_at(roots.len());
         rest = tail;
-        roots.to_vec()
+        these.to_vec()
     });
-    let with_entries = |entries: Vec<((usize, usize), ExprId)>, roots: Vec<ExprId>| {
-        entries.into_iter().map(|(ij, _)| ij).zip(roots).collect()
-    };
+    let shared = hoisted.map(|roots| {
+        let products = share_products(&mut graph, roots);
+        share_sum_factors(&mut graph, &products)
+    });
     Emitted {
         graph,
         invariants: invariants.definitions,
-        rhs,
-        jacobian_x: with_entries(jacobian_x, jacobian_x_roots),
-        jacobian_u: with_entries(jacobian_u, jacobian_u_roots),
-        outputs,
+        hoisted,
+        shared,
     }
 }
 
@@ -169,12 +221,10 @@ struct Schedules {
 impl Schedules {
     fn new(d: &Derivation) -> Schedules {
         let Emitted {
-            mut graph,
+            graph,
             invariants,
-            rhs,
-            jacobian_x,
-            jacobian_u,
-            outputs,
+            shared,
+            ..
         } = emitted(d);
         let names = state_names(d);
         let invariants = Schedule::new(
@@ -183,26 +233,29 @@ impl Schedules {
                 .iter()
                 .map(|&(sym, definition)| (graph.symbol_info(sym).name.clone(), definition)),
         );
-        let rhs = shared_schedule(
-            &mut graph,
-            names.iter().zip(rhs).map(|(n, e)| (format!("d_{n}"), e)),
+        let rhs = Schedule::new(
+            &graph,
+            names
+                .iter()
+                .zip(&shared.rhs)
+                .map(|(n, &e)| (format!("d_{n}"), e)),
         );
-        let outputs = shared_schedule(
-            &mut graph,
+        let outputs = Schedule::new(
+            &graph,
             d.system
                 .outputs
                 .iter()
-                .zip(outputs)
-                .map(|(o, e)| (o.name.clone(), e)),
+                .zip(&shared.outputs)
+                .map(|(o, &e)| (o.name.clone(), e)),
         );
         Schedules {
             invariants,
             rhs,
-            jacobian_x: entry_schedule(&mut graph, &jacobian_x, "dx"),
-            jacobian_u: entry_schedule(&mut graph, &jacobian_u, "du"),
+            jacobian_x: entry_schedule(&graph, &shared.jacobian_x, "dx"),
+            jacobian_u: entry_schedule(&graph, &shared.jacobian_u, "du"),
             outputs,
-            jacobian_x_entries: jacobian_x.iter().map(|&(ij, _)| ij).collect(),
-            jacobian_u_entries: jacobian_u.iter().map(|&(ij, _)| ij).collect(),
+            jacobian_x_entries: shared.jacobian_x.iter().map(|&(ij, _)| ij).collect(),
+            jacobian_u_entries: shared.jacobian_u.iter().map(|&(ij, _)| ij).collect(),
             graph,
         }
     }
@@ -219,25 +272,12 @@ fn non_zero_entries(graph: &Graph, matrix: &[Vec<ExprId>]) -> Vec<((usize, usize
         .collect()
 }
 
-/// A schedule of matrix entries, named `{tag}_{row}_{column}`, after
-/// [`shared_schedule`]'s rewrites.
-fn entry_schedule(graph: &mut Graph, entries: &[((usize, usize), ExprId)], tag: &str) -> Schedule {
+/// A schedule of matrix entries, named `{tag}_{row}_{column}`.
+fn entry_schedule(graph: &Graph, entries: &[((usize, usize), ExprId)], tag: &str) -> Schedule {
     let named = entries
         .iter()
         .map(|&((i, j), root)| (format!("{tag}_{i}_{j}"), root));
-    shared_schedule(graph, named)
-}
-
-/// The schedule of the named `outputs` after [`share_products`] and
-/// [`share_sum_factors`] on their roots (in `graph`, which gains their nodes).
-fn shared_schedule(
-    graph: &mut Graph,
-    outputs: impl IntoIterator<Item = (String, ExprId)>,
-) -> Schedule {
-    let (names, roots): (Vec<String>, Vec<ExprId>) = outputs.into_iter().unzip();
-    let roots = share_products(graph, &roots);
-    let roots = share_sum_factors(graph, &roots);
-    Schedule::new(graph, names.into_iter().zip(roots))
+    Schedule::new(graph, named)
 }
 
 /// Names of the states: coordinates, then speeds.

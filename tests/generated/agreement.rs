@@ -1,9 +1,14 @@
 //! Generated code agrees with the run-time derivation of the same source: each model is
 //! compiled by `model!`, and its declaration (`Model::SOURCE`) is parsed and derived at
-//! run time. The expressions the generated code evaluates (`generate::emitted`: the
-//! derivation's, with parameter invariants hoisted) are the derivation's once the
-//! invariants are put back, node for node; and `rhs`, both Jacobians and the outputs
-//! of the compiled code equal those expressions evaluated at random states and inputs.
+//! run time. Three steps are checked:
+//! - the derivation's expressions with the parameter invariants hoisted
+//!   (`generate::emitted`'s `hoisted`) are the derivation's once the invariants are put
+//!   back, node for node;
+//! - sharing factors (`shared`, what the code evaluates) changes their values by
+//!   rounding only, at random states and inputs;
+//! - the compiled `rhs`, Jacobians and outputs equal the `shared` expressions evaluated
+//!   at those states, to rounding of the last bits.
+//!
 //! States and inputs are in the same order.
 
 use std::collections::HashMap;
@@ -11,19 +16,23 @@ use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::nalgebra::SVector;
 use vehicle::Model;
 
-use model_dsl::generate::Emitted;
+use model_dsl::generate::{Emitted, FunctionRoots};
 use model_dsl::{Derivation, ExprId, SymId};
 use vehicle_dynamics::derived::{close, Derived, Method};
 use vehicle_dynamics::rng::Rng;
 
 use crate::models::{HalfCar, QuarterCar, Ride7};
 
-/// Relative tolerance of the comparison (`close` scales by `max(1, |a|, |b|)`). Not
-/// bitwise: generated code computes shared factor pairs and common factors of sums once
-/// (`model_dsl::factor_sharing`), so it rounds differently from the run-time graph, and
+/// Relative tolerance between the compiled code and the expressions it evaluates
+/// (`close` scales by `max(1, |a|, |b|)`).
+const TOLERANCE: f64 = 1e-12;
+
+/// Relative tolerance between the expressions with shared factors and without. Not
+/// bitwise: computing a shared factor pair or a common factor of a sum once regroups
+/// products and sums (`model_dsl::factor_sharing`), which rounds differently, and
 /// Jacobian entries that cancel amplify that (the HMMWV's `jacobian_x` differs by up to
 /// 2.9e-11 over 200 random states at this scale; everything else stays below 4e-13).
-const TOLERANCE: f64 = 1e-10;
+const REGROUPING_TOLERANCE: f64 = 1e-10;
 
 /// The run-time derivation of a model's declaration.
 fn runtime_derivation(source: &str, name: &str) -> Derivation {
@@ -31,29 +40,19 @@ fn runtime_derivation(source: &str, name: &str) -> Derivation {
     model_dsl::derive(&parsed.model, Method::Kane).unwrap_or_else(|d| panic!("{name}: {d:?}"))
 }
 
-#[track_caller]
-fn assert_all_close(what: &str, generated: &[f64], runtime: &[f64]) {
-    assert_eq!(generated.len(), runtime.len(), "{what}: lengths");
-    for (k, (&a, &b)) in generated.iter().zip(runtime).enumerate() {
-        assert!(
-            close(a, b, TOLERANCE),
-            "{what}[{k}]: generated {a}, run time {b}"
-        );
-    }
-}
-
-/// The emitted expressions with the invariants' definitions put back are the
+/// The hoisted expressions with the invariants' definitions put back are the
 /// derivation's own, node for node (hoisting only names subexpressions).
-fn assert_emitted_is_the_derivation(name: &str, derivation: &Derivation, emitted: &Emitted) {
+fn assert_hoisted_is_the_derivation(name: &str, derivation: &Derivation, emitted: &Emitted) {
     let mut graph = emitted.graph.clone();
     let definitions: HashMap<SymId, ExprId> = emitted.invariants.iter().copied().collect();
     let mut put_back = |roots: &[ExprId]| graph.substitute(roots, &definitions);
     let ss = &derivation.state_space;
-    assert_eq!(put_back(&emitted.rhs), ss.rhs, "{name} rhs");
-    assert_eq!(put_back(&emitted.outputs), ss.outputs, "{name} outputs");
+    let hoisted = &emitted.hoisted;
+    assert_eq!(put_back(&hoisted.rhs), ss.rhs, "{name} rhs");
+    assert_eq!(put_back(&hoisted.outputs), ss.outputs, "{name} outputs");
     for (matrix, entries, what) in [
-        (&ss.jacobian_x, &emitted.jacobian_x, "jacobian_x"),
-        (&ss.jacobian_u, &emitted.jacobian_u, "jacobian_u"),
+        (&ss.jacobian_x, &hoisted.jacobian_x, "jacobian_x"),
+        (&ss.jacobian_u, &hoisted.jacobian_u, "jacobian_u"),
     ] {
         let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
         for (&((i, j), _), back) in entries.iter().zip(put_back(&roots)) {
@@ -72,55 +71,107 @@ fn assert_emitted_is_the_derivation(name: &str, derivation: &Derivation, emitted
     }
 }
 
-/// Evaluates the emitted expressions: the invariants from the declared parameter
-/// values, then the roots.
-struct EmittedValues<'a> {
-    emitted: &'a Emitted,
-    derived: &'a Derived,
+/// The four functions' values at one state, Jacobians dense and row-major.
+struct Values {
+    rhs: Vec<f64>,
+    outputs: Vec<f64>,
+    jacobian_x: Vec<Vec<f64>>,
+    jacobian_u: Vec<Vec<f64>>,
 }
 
-impl EmittedValues<'_> {
-    fn eval(&self, roots: &[ExprId], x: &[f64], inputs: &[f64]) -> Vec<f64> {
-        let graph = &self.emitted.graph;
-        let mut values = self.derived.assignment(x, inputs);
-        let definitions: Vec<ExprId> = self.emitted.invariants.iter().map(|&(_, d)| d).collect();
-        let cached = graph.eval_many(&definitions, |s| values[&s]);
-        values.extend(self.emitted.invariants.iter().map(|&(s, _)| s).zip(cached));
-        graph.eval_many(roots, |s| values[&s])
-    }
-
-    /// A dense matrix from the emitted non-zero entries.
-    fn matrix(
-        &self,
-        entries: &[((usize, usize), ExprId)],
-        shape: (usize, usize),
-        x: &[f64],
-        inputs: &[f64],
-    ) -> Vec<Vec<f64>> {
-        let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
-        let mut res = vec![vec![0.0; shape.1]; shape.0];
-        for (&((i, j), _), v) in entries.iter().zip(self.eval(&roots, x, inputs)) {
-            res[i][j] = v;
+impl Values {
+    /// What the compiled `model` computes.
+    fn compiled<M, const NX: usize, const NU: usize, const NY: usize>(
+        model: &M,
+        xs: &[f64],
+        us: &[f64],
+    ) -> Values
+    where
+        M: Model<NX, NU, NY>,
+    {
+        let x = SVector::<f64, NX>::from_column_slice(xs);
+        let u = SVector::<f64, NU>::from_column_slice(us);
+        let rows = |m: &dyn Fn(usize) -> Vec<f64>, n: usize| (0..n).map(m).collect();
+        let jx = model.jacobian_x(0.0, &x, &u);
+        let ju = model.jacobian_u(0.0, &x, &u);
+        Values {
+            rhs: model.rhs(0.0, &x, &u).as_slice().to_vec(),
+            outputs: model.outputs(0.0, &x, &u).as_slice().to_vec(),
+            jacobian_x: rows(&|i| jx.row(i).iter().copied().collect(), NX),
+            jacobian_u: rows(&|i| ju.row(i).iter().copied().collect(), NX),
         }
-        res
+    }
+
+    /// `functions` of `emitted` evaluated with the declared parameter values: the
+    /// invariants first, then the roots.
+    fn evaluated(
+        emitted: &Emitted,
+        functions: &FunctionRoots,
+        derived: &Derived,
+        xs: &[f64],
+        us: &[f64],
+    ) -> Values {
+        let graph = &emitted.graph;
+        let mut values = derived.assignment(xs, us);
+        let definitions: Vec<ExprId> = emitted.invariants.iter().map(|&(_, d)| d).collect();
+        let cached = graph.eval_many(&definitions, |s| values[&s]);
+        values.extend(emitted.invariants.iter().map(|&(s, _)| s).zip(cached));
+        let eval = |roots: &[ExprId]| graph.eval_many(roots, |s| values[&s]);
+        let dense = |entries: &[((usize, usize), ExprId)], columns: usize| {
+            let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
+            let mut res = vec![vec![0.0; columns]; xs.len()];
+            for (&((i, j), _), v) in entries.iter().zip(eval(&roots)) {
+                res[i][j] = v;
+            }
+            res
+        };
+        Values {
+            rhs: eval(&functions.rhs),
+            outputs: eval(&functions.outputs),
+            jacobian_x: dense(&functions.jacobian_x, xs.len()),
+            jacobian_u: dense(&functions.jacobian_u, us.len()),
+        }
+    }
+
+    /// Every value of `self` is within `tolerance` of `other`'s.
+    #[track_caller]
+    fn assert_close_to(&self, other: &Values, tolerance: f64, what: &str) {
+        let pairs = [
+            ("rhs", &self.rhs, &other.rhs),
+            ("outputs", &self.outputs, &other.outputs),
+        ]
+        .into_iter()
+        .chain(
+            self.jacobian_x
+                .iter()
+                .zip(&other.jacobian_x)
+                .map(|(a, b)| ("jacobian_x", a, b)),
+        )
+        .chain(
+            self.jacobian_u
+                .iter()
+                .zip(&other.jacobian_u)
+                .map(|(a, b)| ("jacobian_u", a, b)),
+        );
+        for (function, a, b) in pairs {
+            assert_eq!(a.len(), b.len(), "{what} {function}: lengths");
+            for (k, (&a, &b)) in a.iter().zip(b).enumerate() {
+                assert!(close(a, b, tolerance), "{what} {function}[{k}]: {a} vs {b}");
+            }
+        }
     }
 }
 
-/// Compares `model` with the run-time derivation of its source: the expressions its
-/// code evaluates are the derivation's (symbolically), and the code computes them, at
-/// 20 random states and inputs in `[-scale, scale]`.
+/// Compares `model` with the run-time derivation of its source (the three steps of
+/// the module documentation), at 20 random states and inputs in `[-scale, scale]`.
 fn assert_agrees<M, const NX: usize, const NU: usize, const NY: usize>(model: &M, scale: f64)
 where
     M: Model<NX, NU, NY>,
 {
     let derivation = runtime_derivation(M::SOURCE, M::NAME);
     let emitted = model_dsl::generate::emitted(&derivation);
-    assert_emitted_is_the_derivation(M::NAME, &derivation, &emitted);
+    assert_hoisted_is_the_derivation(M::NAME, &derivation, &emitted);
     let derived = Derived::from_derivation(derivation);
-    let values = EmittedValues {
-        emitted: &emitted,
-        derived: &derived,
-    };
     assert_eq!(derived.state_names(), M::STATE_NAMES, "{} states", M::NAME);
     assert_eq!(derived.input_names(), M::INPUT_NAMES, "{} inputs", M::NAME);
     let output_names: Vec<&str> = derived
@@ -134,37 +185,19 @@ where
     for sample in 0..20 {
         let xs = derived.random_state(&mut rng, scale);
         let us = derived.random_inputs(&mut rng, scale);
-        let x = SVector::<f64, NX>::from_column_slice(&xs);
-        let u = SVector::<f64, NU>::from_column_slice(&us);
-        let what = |f: &str| format!("{} sample {sample} {f}", M::NAME);
-        assert_all_close(
-            &what("rhs"),
-            model.rhs(0.0, &x, &u).as_slice(),
-            &values.eval(&emitted.rhs, &xs, &us),
+        let what = format!("{} sample {sample}", M::NAME);
+        let shared = Values::evaluated(&emitted, &emitted.shared, &derived, &xs, &us);
+        let hoisted = Values::evaluated(&emitted, &emitted.hoisted, &derived, &xs, &us);
+        shared.assert_close_to(
+            &hoisted,
+            REGROUPING_TOLERANCE,
+            &format!("{what} shared vs hoisted"),
         );
-        assert_all_close(
-            &what("outputs"),
-            model.outputs(0.0, &x, &u).as_slice(),
-            &values.eval(&emitted.outputs, &xs, &us),
+        Values::compiled(model, &xs, &us).assert_close_to(
+            &shared,
+            TOLERANCE,
+            &format!("{what} compiled vs shared"),
         );
-        let jx = model.jacobian_x(0.0, &x, &u);
-        for (i, row) in values
-            .matrix(&emitted.jacobian_x, (NX, NX), &xs, &us)
-            .iter()
-            .enumerate()
-        {
-            let generated: Vec<f64> = jx.row(i).iter().copied().collect();
-            assert_all_close(&what(&format!("jacobian_x row {i}")), &generated, row);
-        }
-        let ju = model.jacobian_u(0.0, &x, &u);
-        for (i, row) in values
-            .matrix(&emitted.jacobian_u, (NX, NU), &xs, &us)
-            .iter()
-            .enumerate()
-        {
-            let generated: Vec<f64> = ju.row(i).iter().copied().collect();
-            assert_all_close(&what(&format!("jacobian_u row {i}")), &generated, row);
-        }
     }
 }
 
