@@ -666,9 +666,17 @@ impl PowerForm {
 }
 
 /// The graph's `base^(1/2)` when it exists with an id below `before` (so it is computed
-/// first), for a half-integer power of `base` to reuse.
+/// first), for a half-integer power of `base` or its reciprocal root to reuse.
 fn square_root_node(graph: &Graph, base: ExprId, before: ExprId) -> Option<ExprId> {
     graph.earlier_power(base, Num::rational(1, 2), before)
+}
+
+/// What the emitted code of power `id` reads for `sqrt(base)`: the reachable square
+/// root node it reuses, else `base` (it calls `sqrt` itself).
+fn emitted_root(graph: &Graph, reachable: &[bool], base: ExprId, id: ExprId) -> ExprId {
+    square_root_node(graph, base, id)
+        .filter(|root| reachable[root.index()])
+        .unwrap_or(base)
 }
 
 /// Calls `visit` once per reference the emitted code of `id` makes to each child (and
@@ -687,16 +695,10 @@ fn for_each_emitted_operand(
         Some((base, PowerForm::Repeated { count, .. })) => (0..count).for_each(|_| visit(base)),
         Some((base, PowerForm::HalfPower { whole, .. })) => {
             (0..whole).for_each(|_| visit(base));
-            match square_root_node(graph, base, id).filter(|root| reachable[root.index()]) {
-                Some(root) => visit(root),
-                None => visit(base),
-            }
+            visit(emitted_root(graph, reachable, base, id));
         }
         Some((base, PowerForm::Sqrt { reciprocal: true })) => {
-            match square_root_node(graph, base, id).filter(|root| reachable[root.index()]) {
-                Some(root) => visit(root),
-                None => visit(base),
-            }
+            visit(emitted_root(graph, reachable, base, id))
         }
         _ => graph.for_each_child(id, visit),
     }
@@ -929,6 +931,16 @@ impl Lowering<'_> {
         }
     }
 
+    /// `sqrt(base)` for power `id`: the scheduled square root it reuses, else a call.
+    fn root(&self, id: ExprId, base: ExprId, base_value: Lowered) -> Lowered {
+        match square_root_node(self.graph, base, id)
+            .and_then(|root| self.temporary_of[root.index()])
+        {
+            Some(index) => Lowered::Temp(index),
+            None => Lowered::Call(MathFn::Sqrt, vec![base_value]),
+        }
+    }
+
     /// `base ^ exponent` (node `id`) for a constant exponent.
     fn power(&self, id: ExprId, base: ExprId, exponent: Num) -> Lowered {
         // a reachable reciprocal is used at least twice, hence scheduled
@@ -945,23 +957,10 @@ impl Lowering<'_> {
                 };
                 (value, reciprocal)
             }
-            PowerForm::Sqrt { reciprocal } => {
-                let scheduled_root = reciprocal
-                    .then(|| square_root_node(self.graph, base, id))
-                    .flatten()
-                    .and_then(|root| self.temporary_of[root.index()]);
-                match scheduled_root {
-                    Some(index) => (Lowered::Temp(index), true),
-                    None => (Lowered::Call(MathFn::Sqrt, vec![base_value]), reciprocal),
-                }
-            }
+            // `x^(1/2)` itself finds no earlier root, so it calls `sqrt`
+            PowerForm::Sqrt { reciprocal } => (self.root(id, base, base_value), reciprocal),
             PowerForm::HalfPower { whole, reciprocal } => {
-                let scheduled_root = square_root_node(self.graph, base, id)
-                    .and_then(|root| self.temporary_of[root.index()]);
-                let root = match scheduled_root {
-                    Some(index) => Lowered::Temp(index),
-                    None => Lowered::Call(MathFn::Sqrt, vec![base_value.clone()]),
-                };
+                let root = self.root(id, base, base_value.clone());
                 let mut factors = vec![base_value; whole as usize];
                 factors.push(root);
                 (Lowered::Product(factors), reciprocal)

@@ -255,15 +255,8 @@ fn coefficients_keep_their_lowering() {
     };
     assert_eq!(terms.len(), 3);
     let schedule = Schedule::from_roots(&g, &shared);
-    let symbol = |s| {
-        let name = proc_macro2::Ident::new(&g.symbol_info(s).name, proc_macro2::Span::call_site());
-        quote!(#name)
-    };
-    let code = emit(&schedule, &quote!(m), symbol, |_, _, v| quote!(out = #v;));
-    let pretty = to_pretty_string(&code).expect("valid Rust");
-    let body: Vec<&str> = pretty.lines().map(str::trim).collect();
     assert_eq!(
-        body[1..body.len() - 1].join(" "),
+        code(&g, &schedule),
         "let t0: f64 = a * b; out = e - (c * t0) + (0.5 * d * t0);"
     );
     assert_eq!(schedule.op_count().muls, 4);
@@ -273,12 +266,16 @@ fn coefficients_keep_their_lowering() {
 fn shared_code(g: &mut Graph, roots: &[ExprId]) -> String {
     let products = share_products(g, roots);
     let sums = share_sum_factors(g, &products);
-    let schedule = Schedule::from_roots(g, &sums);
+    code(g, &Schedule::from_roots(g, &sums))
+}
+
+/// The emitted statements of `schedule` on one line, without the wrapper.
+fn code(g: &Graph, schedule: &Schedule) -> String {
     let symbol = |s| {
         let name = proc_macro2::Ident::new(&g.symbol_info(s).name, proc_macro2::Span::call_site());
         quote!(#name)
     };
-    let code = emit(&schedule, &quote!(m), symbol, |_, _, v| quote!(out = #v;));
+    let code = emit(schedule, &quote!(m), symbol, |_, _, v| quote!(out = #v;));
     let pretty = to_pretty_string(&code).expect("valid Rust");
     let body: Vec<&str> = pretty.lines().map(str::trim).collect();
     body[1..body.len() - 1].join(" ")

@@ -126,12 +126,40 @@ pub(crate) fn same_value(a: f64, b: f64) -> bool {
 /// The outputs of a test case: the trees, and the derivatives of the first one with
 /// respect to every symbol (derivatives share much with their expression).
 pub(crate) fn outputs(g: &mut Graph, trees: &[Tree]) -> Vec<ExprId> {
-    let mut roots: Vec<ExprId> = trees.iter().map(|t| t.build(g)).collect();
+    let roots: Vec<ExprId> = trees.iter().map(|t| t.build(g)).collect();
+    with_derivatives(g, roots)
+}
+
+/// `roots` followed by the derivatives of the first one with respect to every symbol.
+fn with_derivatives(g: &mut Graph, mut roots: Vec<ExprId>) -> Vec<ExprId> {
     for name in SYMBOLS {
         let sym: SymId = g.symbol_id(name, SymKind::Coord);
         roots.push(g.derivative(roots[0], sym));
     }
     roots
+}
+
+/// The schedule of `roots`, after checking that it evaluates bit for bit like the graph
+/// at `values` (of [`SYMBOLS`], in order).
+fn schedule_evaluating_like_the_graph(
+    g: &Graph,
+    roots: &[ExprId],
+    values: &[f64; 4],
+) -> Result<Schedule, TestCaseError> {
+    let value_of = |s: SymId| {
+        let name = &g.symbol_info(s).name;
+        values[SYMBOLS.iter().position(|n| n == name).unwrap()]
+    };
+    let schedule = Schedule::from_roots(g, roots);
+    let scheduled = schedule.eval(value_of);
+    let direct = g.eval_many(roots, value_of);
+    for (i, (s, d)) in scheduled.iter().zip(&direct).enumerate() {
+        prop_assert!(
+            same_value(*s, *d),
+            "output {i}: schedule {s:?}, graph {d:?}"
+        );
+    }
+    Ok(schedule)
 }
 
 /// Selects of one random condition `lhs <cmp> rhs`, one per `(then, otherwise)` pair:
@@ -205,22 +233,10 @@ proptest! {
         values in prop::array::uniform4(-2.5f64..2.5),
     ) {
         let mut g = Graph::new();
-        let mut roots = grouped_selects(&mut g, &case);
+        let selects = grouped_selects(&mut g, &case);
         // derivatives: selects of the same condition again, with sides of their own
-        for name in SYMBOLS {
-            let sym: SymId = g.symbol_id(name, SymKind::Coord);
-            roots.push(g.derivative(roots[0], sym));
-        }
-        let value_of = |s: SymId| {
-            let name = &g.symbol_info(s).name;
-            values[SYMBOLS.iter().position(|n| n == name).unwrap()]
-        };
-        let schedule = Schedule::from_roots(&g, &roots);
-        let scheduled = schedule.eval(value_of);
-        let direct = g.eval_many(&roots, value_of);
-        for (i, (s, d)) in scheduled.iter().zip(&direct).enumerate() {
-            prop_assert!(same_value(*s, *d), "output {i}: schedule {s:?}, graph {d:?}");
-        }
+        let roots = with_derivatives(&mut g, selects);
+        let schedule = schedule_evaluating_like_the_graph(&g, &roots, &values)?;
         prop_assert_eq!(&schedule, &Schedule::from_roots(&g.clone(), &roots));
         let costs = schedule.costs();
         prop_assert!(
@@ -237,16 +253,7 @@ proptest! {
     ) {
         let mut g = Graph::new();
         let roots = outputs(&mut g, &trees);
-        let value_of = |s: SymId| {
-            let name = &g.symbol_info(s).name;
-            values[SYMBOLS.iter().position(|n| n == name).unwrap()]
-        };
-        let schedule = Schedule::from_roots(&g, &roots);
-        let scheduled = schedule.eval(value_of);
-        let direct = g.eval_many(&roots, value_of);
-        for (i, (s, d)) in scheduled.iter().zip(&direct).enumerate() {
-            prop_assert!(same_value(*s, *d), "output {i}: schedule {s:?}, graph {d:?}");
-        }
+        schedule_evaluating_like_the_graph(&g, &roots, &values)?;
     }
 
     #[test]
