@@ -22,6 +22,20 @@ pub fn check_system(sys: &System) -> Vec<Diagnostic> {
     res
 }
 
+/// The unit of each output, from the dimension of its expression (`1` where it cannot
+/// be found, which [`check_system`] reports as an error).
+pub fn output_units(sys: &System) -> Vec<String> {
+    let mut errors = Vec::new();
+    let dims = symbol_dims(sys, &mut errors);
+    sys.outputs
+        .iter()
+        .map(|o| {
+            dimension(&sys.graph, o.value, |s| dims.get(&s).copied())
+                .map_or_else(|_| "1".to_owned(), |d| d.to_string())
+        })
+        .collect()
+}
+
 /// Every check that needs the equations of motion.
 pub fn check_equations(sys: &System, eq: &Equations) -> Vec<Diagnostic> {
     check_inertia(sys, eq)

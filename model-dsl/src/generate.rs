@@ -14,12 +14,14 @@ use std::collections::{BTreeMap, BTreeSet};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
+use crate::check::output_units;
 use crate::codegen::{emit, float_literal};
 use crate::cse::{OpCount, Schedule};
 use crate::derive::Derivation;
 use crate::expr::{ExprId, Graph, SymId, SymKind};
 use crate::factor_sharing::{share_products, share_sum_factors};
 use crate::invariants;
+use crate::mechanics::Parameter;
 use crate::print::{to_latex, to_markdown, Equation};
 
 /// Where the generated code finds its runtime support.
@@ -103,11 +105,15 @@ pub struct FunctionRoots {
     pub jacobian_u: Vec<((usize, usize), ExprId)>,
     /// The outputs, in declaration order.
     pub outputs: Vec<ExprId>,
+    /// The entries of `∂y/∂x` that are not identically zero, row-major.
+    pub output_jacobian_x: Vec<((usize, usize), ExprId)>,
+    /// Same for `∂y/∂u`.
+    pub output_jacobian_u: Vec<((usize, usize), ExprId)>,
 }
 
 impl FunctionRoots {
-    /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, in that order (the order
-    /// [`Self::map`] visits them).
+    /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, `output_jacobian_x`,
+    /// `output_jacobian_u`, in that order (the order [`Self::map`] visits them).
     fn all(&self) -> Vec<ExprId> {
         let entries =
             |e: &[((usize, usize), ExprId)]| e.iter().map(|&(_, r)| r).collect::<Vec<_>>();
@@ -116,6 +122,8 @@ impl FunctionRoots {
             entries(&self.jacobian_x),
             entries(&self.jacobian_u),
             self.outputs.clone(),
+            entries(&self.output_jacobian_x),
+            entries(&self.output_jacobian_u),
         ]
         .concat()
     }
@@ -127,11 +135,15 @@ impl FunctionRoots {
         let jacobian_x = map_entries(&self.jacobian_x, &mut rewrite);
         let jacobian_u = map_entries(&self.jacobian_u, &mut rewrite);
         let outputs = rewrite(&self.outputs);
+        let output_jacobian_x = map_entries(&self.output_jacobian_x, &mut rewrite);
+        let output_jacobian_u = map_entries(&self.output_jacobian_u, &mut rewrite);
         FunctionRoots {
             rhs,
             jacobian_x,
             jacobian_u,
             outputs,
+            output_jacobian_x,
+            output_jacobian_u,
         }
     }
 }
@@ -179,6 +191,8 @@ pub fn emitted(d: &Derivation) -> Emitted {
         jacobian_x,
         jacobian_u,
         outputs: ss.outputs.clone(),
+        output_jacobian_x: non_zero_entries(&graph, &ss.output_jacobian_x),
+        output_jacobian_u: non_zero_entries(&graph, &ss.output_jacobian_u),
     };
     // one hoisting for all functions, so that they read one cache
     let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
@@ -213,9 +227,13 @@ struct Schedules {
     jacobian_x: Schedule,
     jacobian_u: Schedule,
     outputs: Schedule,
+    output_jacobian_x: Schedule,
+    output_jacobian_u: Schedule,
     /// `(row, column)` of each scheduled `jacobian_x` output.
     jacobian_x_entries: Vec<(usize, usize)>,
     jacobian_u_entries: Vec<(usize, usize)>,
+    output_jacobian_x_entries: Vec<(usize, usize)>,
+    output_jacobian_u_entries: Vec<(usize, usize)>,
 }
 
 impl Schedules {
@@ -254,8 +272,12 @@ impl Schedules {
             jacobian_x: entry_schedule(&graph, &shared.jacobian_x, "dx"),
             jacobian_u: entry_schedule(&graph, &shared.jacobian_u, "du"),
             outputs,
+            output_jacobian_x: entry_schedule(&graph, &shared.output_jacobian_x, "dy_dx"),
+            output_jacobian_u: entry_schedule(&graph, &shared.output_jacobian_u, "dy_du"),
             jacobian_x_entries: shared.jacobian_x.iter().map(|&(ij, _)| ij).collect(),
             jacobian_u_entries: shared.jacobian_u.iter().map(|&(ij, _)| ij).collect(),
+            output_jacobian_x_entries: shared.output_jacobian_x.iter().map(|&(ij, _)| ij).collect(),
+            output_jacobian_u_entries: shared.output_jacobian_u.iter().map(|&(ij, _)| ij).collect(),
             graph,
         }
     }
@@ -287,6 +309,20 @@ fn state_names(d: &Derivation) -> Vec<String> {
         .iter()
         .map(|c| c.scalar.name.clone())
         .chain(d.system.speeds.iter().map(|s| s.scalar.name.clone()))
+        .collect()
+}
+
+fn state_docs(d: &Derivation) -> Vec<String> {
+    d.system
+        .coords
+        .iter()
+        .map(|c| c.scalar.doc.trim().to_owned())
+        .chain(
+            d.system
+                .speeds
+                .iter()
+                .map(|s| s.scalar.doc.trim().to_owned()),
+        )
         .collect()
 }
 
@@ -342,6 +378,8 @@ impl<'a> Generator<'a> {
             &schedules.jacobian_x,
             &schedules.jacobian_u,
             &schedules.outputs,
+            &schedules.output_jacobian_x,
+            &schedules.output_jacobian_u,
         ]
         .iter()
         .flat_map(|s| s.temporaries().iter().map(|t| t.name.as_str()))
@@ -416,10 +454,12 @@ impl<'a> Generator<'a> {
             let field = Ident::new(n, Span::call_site());
             quote! { #n => Some(self.#field) }
         });
-        let setters = names.iter().map(|n| {
+        let setters = names.iter().enumerate().map(|(i, n)| {
             let field = Ident::new(n, Span::call_site());
-            quote! { #n => { self.#field = value; true } }
+            let i = Literal::usize_unsuffixed(i);
+            quote! { #n => { Self::TABLE[#i].check(value)?; self.#field = value; Ok(()) } }
         });
+        let table = self.d.system.params.iter().map(|p| self.param_info(p));
         let values = names.iter().map(|n| Ident::new(n, Span::call_site()));
         let name_array = string_array(&names);
         let units = string_array(
@@ -461,6 +501,9 @@ impl<'a> Generator<'a> {
                 pub const UNITS: [&'static str; #n_params] = #units;
                 /// Doc comments of the parameters (meaning and source), in declaration order.
                 pub const DOCS: [&'static str; #n_params] = #docs;
+                /// The parameter table: names, units, docs, defaults, allowed ranges and
+                /// choices, in declaration order; [`Self::set`] checks values against it.
+                pub const TABLE: &'static [#rt::meta::ParamInfo] = &[#(#table),*];
 
                 /// The value of parameter `name`, if the model has it.
                 pub fn get(&self, name: &str) -> ::core::option::Option<f64> {
@@ -470,18 +513,55 @@ impl<'a> Generator<'a> {
                     }
                 }
 
-                /// Sets parameter `name`; `false` if the model has no such parameter.
-                pub fn set(&mut self, name: &str, value: f64) -> bool {
+                /// Sets parameter `name` if [`Self::TABLE`] allows `value`; otherwise
+                /// nothing changes and the error says why.
+                pub fn set(&mut self, name: &str, value: f64) -> ::core::result::Result<(), #rt::meta::ParamError> {
                     match name {
                         #(#setters,)*
-                        _ => false,
+                        _ => Err(#rt::meta::ParamError::Unknown),
                     }
+                }
+
+                /// `Ok` if every value is allowed by [`Self::TABLE`]; otherwise the first
+                /// refusal, in declaration order.
+                pub fn check(&self) -> ::core::result::Result<(), #rt::meta::ParamError> {
+                    let values = self.values();
+                    for (info, &value) in Self::TABLE.iter().zip(values.iter()) {
+                        info.check(value)?;
+                    }
+                    Ok(())
                 }
 
                 /// All values, in the order of [`Self::NAMES`].
                 pub fn values(&self) -> [f64; #n_params] {
                     [#(self.#values),*]
                 }
+            }
+        }
+    }
+
+    /// The parameter table's row of `p` (`vehicle::meta::ParamInfo`).
+    fn param_info(&self, p: &Parameter) -> TokenStream {
+        let rt = &self.runtime.path;
+        let name = &p.scalar.name;
+        let unit = &p.scalar.unit;
+        let doc = p.scalar.doc.trim();
+        let default = float_literal(p.default);
+        let range = if p.min == f64::NEG_INFINITY && p.max == f64::INFINITY {
+            quote! { #rt::meta::Range::FINITE }
+        } else {
+            let (min, max) = (float_literal(p.min), float_literal(p.max));
+            quote! { #rt::meta::Range { min: #min, max: #max } }
+        };
+        let choices = p.choices.iter().map(|c| Literal::string(c));
+        quote! {
+            #rt::meta::ParamInfo {
+                name: #name,
+                unit: #unit,
+                doc: #doc,
+                default: #default,
+                range: #range,
+                choices: &[#(#choices),*],
             }
         }
     }
@@ -559,6 +639,7 @@ impl<'a> Generator<'a> {
     }
 
     fn inherent_impl(&self) -> TokenStream {
+        let rt = &self.runtime.path;
         let name = &self.surface.ident;
         let params = self.params_ident();
         let invariants = self.invariants_ident();
@@ -592,6 +673,26 @@ impl<'a> Generator<'a> {
             .iter()
             .map(|s| format!(" Index of output `{s}` in the output vector."));
         let output_index = (0..outputs.len()).map(Literal::usize_unsuffixed);
+        let groups: TokenStream = [
+            ("IDX", "state", &states),
+            ("IN", "input", &inputs),
+            ("OUT", "output", &outputs),
+        ]
+        .into_iter()
+        .flat_map(|(prefix, what, names)| {
+            index_groups(&self.d.system.index_sets, names)
+                .into_iter()
+                .map(move |(base, set, indices)| {
+                    let ident = format_ident!("{prefix}_{}", identifier(&base).to_uppercase());
+                    let doc = format!(
+                        " Indices of the {what}s `{base}[{set}]`, in the order of `{set}`."
+                    );
+                    let n = Literal::usize_unsuffixed(indices.len());
+                    let indices = indices.into_iter().map(Literal::usize_unsuffixed);
+                    quote! { #[doc = #doc] pub const #ident: [usize; #n] = [#(#indices),*]; }
+                })
+        })
+        .collect();
         let (nx, nu, ny) = self.sizes();
         let (markdown, latex) = self.equation_texts();
         let model_doc = self.d.system.doc.trim();
@@ -614,6 +715,7 @@ impl<'a> Generator<'a> {
                 #(#[doc = #state_docs] pub const #state_consts: usize = #state_index;)*
                 #(#[doc = #input_docs] pub const #input_consts: usize = #input_index;)*
                 #(#[doc = #output_docs] pub const #output_consts: usize = #output_index;)*
+                #groups
                 /// The model's documentation as declared (its doc comment).
                 pub const DOC: &'static str = #model_doc;
                 /// The derived equations of motion `M(q) u̇ = F`, one per speed, as Markdown
@@ -648,14 +750,13 @@ impl<'a> Generator<'a> {
                     self.invariants = #invariants::of(&self.params);
                 }
 
-                /// Sets parameter `name`; `false` (and nothing changes) if the model has no
-                /// such parameter.
-                pub fn set_param(&mut self, name: &str, value: f64) -> bool {
-                    let known = self.params.set(name, value);
-                    if known {
-                        self.invariants = #invariants::of(&self.params);
-                    }
-                    known
+                /// Sets parameter `name` if its row of the parameter table allows `value`
+                /// (finite, inside its range, one of its choices); otherwise nothing
+                /// changes and the error names the parameter and what it allows.
+                pub fn set_param(&mut self, name: &str, value: f64) -> ::core::result::Result<(), #rt::meta::ParamError> {
+                    self.params.set(name, value)?;
+                    self.invariants = #invariants::of(&self.params);
+                    Ok(())
                 }
             }
         }
@@ -743,11 +844,34 @@ impl<'a> Generator<'a> {
                 .map(|o| o.name.clone())
                 .collect::<Vec<_>>(),
         );
-        let sparsity = self
-            .schedules
-            .jacobian_x_entries
-            .iter()
-            .map(|&(i, j)| matrix_index(i, j));
+        let state_docs = string_array(&state_docs(self.d));
+        let input_docs = string_array(
+            &self
+                .d
+                .system
+                .inputs
+                .iter()
+                .map(|i| i.doc.trim().to_owned())
+                .collect::<Vec<_>>(),
+        );
+        let output_units = string_array(&output_units(&self.d.system));
+        let output_docs = string_array(
+            &self
+                .d
+                .system
+                .outputs
+                .iter()
+                .map(|o| o.doc.trim().to_owned())
+                .collect::<Vec<_>>(),
+        );
+        let generator_version = env!("CARGO_PKG_VERSION");
+        let sparsity_of = |entries: &[(usize, usize)]| -> Vec<TokenStream> {
+            entries.iter().map(|&(i, j)| matrix_index(i, j)).collect()
+        };
+        let sparsity = sparsity_of(&self.schedules.jacobian_x_entries);
+        let sparsity_u = sparsity_of(&self.schedules.jacobian_u_entries);
+        let sparsity_yx = sparsity_of(&self.schedules.output_jacobian_x_entries);
+        let sparsity_yu = sparsity_of(&self.schedules.output_jacobian_u_entries);
         let vector = quote! { #rt::nalgebra::SVector };
         let matrix = quote! { #rt::nalgebra::SMatrix };
         let rhs = self.function_body(&self.schedules.rhs, |i| {
@@ -768,6 +892,16 @@ impl<'a> Generator<'a> {
             let i = Literal::usize_unsuffixed(i);
             quote! { res[#i] }
         });
+        let output_jacobian_x = self.function_body(&self.schedules.output_jacobian_x, |k| {
+            let (i, j) = self.schedules.output_jacobian_x_entries[k];
+            let index = matrix_index(i, j);
+            quote! { res[#index] }
+        });
+        let output_jacobian_u = self.function_body(&self.schedules.output_jacobian_u, |k| {
+            let (i, j) = self.schedules.output_jacobian_u_entries[k];
+            let index = matrix_index(i, j);
+            quote! { res[#index] }
+        });
         let doc = |what: &str, s: &Schedule| {
             format!(
                 " {what} of [`{model_name}`]: {} temporaries, {}.",
@@ -779,6 +913,16 @@ impl<'a> Generator<'a> {
         let jx_doc = doc("Exact Jacobian `∂f/∂x`", &self.schedules.jacobian_x);
         let ju_doc = doc("Exact Jacobian `∂f/∂u`", &self.schedules.jacobian_u);
         let out_doc = doc("Outputs `y = g(t, x, u)`", &self.schedules.outputs);
+        let yx_doc = doc(
+            "Exact output Jacobian `∂g/∂x`",
+            &self.schedules.output_jacobian_x,
+        );
+        let yu_doc = doc(
+            "Exact output Jacobian `∂g/∂u`",
+            &self.schedules.output_jacobian_u,
+        );
+        let (t_yx, x_yx, u_yx) = self.argument_names(&self.schedules.output_jacobian_x);
+        let (t_yu, x_yu, u_yu) = self.argument_names(&self.schedules.output_jacobian_u);
         let (t_rhs, x_rhs, u_rhs) = self.argument_names(&self.schedules.rhs);
         let (t_jx, x_jx, u_jx) = self.argument_names(&self.schedules.jacobian_x);
         let (t_ju, x_ju, u_ju) = self.argument_names(&self.schedules.jacobian_u);
@@ -794,12 +938,29 @@ impl<'a> Generator<'a> {
                 const STATE_UNITS: [&'static str; #nx] = #state_units;
                 const INPUT_NAMES: [&'static str; #nu] = #input_names;
                 const INPUT_UNITS: [&'static str; #nu] = #input_units;
+                const GENERATOR_VERSION: &'static str = #generator_version;
+                const STATE_DOCS: [&'static str; #nx] = #state_docs;
+                const INPUT_DOCS: [&'static str; #nu] = #input_docs;
                 const OUTPUT_NAMES: [&'static str; #ny] = #output_names;
+                const OUTPUT_UNITS: [&'static str; #ny] = #output_units;
+                const OUTPUT_DOCS: [&'static str; #ny] = #output_docs;
+                const PARAMS: &'static [#rt::meta::ParamInfo] = #params::TABLE;
                 const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity),*];
+                const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_u),*];
+                const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yx),*];
+                const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yu),*];
 
                 #[inline]
                 fn params(&self) -> &#params {
                     &self.params
+                }
+
+                fn param(&self, name: &str) -> ::core::option::Option<f64> {
+                    self.params.get(name)
+                }
+
+                fn set_param(&mut self, name: &str, value: f64) -> ::core::result::Result<(), #rt::meta::ParamError> {
+                    #name::set_param(self, name, value)
                 }
 
                 #[doc = #rhs_doc]
@@ -833,7 +994,23 @@ impl<'a> Generator<'a> {
                     #outputs
                     res
                 }
+
+                #[doc = #yx_doc]
+                fn output_jacobian_x(&self, #t_yx: f64, #x_yx: &#vector<f64, #nx>, #u_yx: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nx> {
+                    let mut res = #matrix::<f64, #ny, #nx>::zeros();
+                    #output_jacobian_x
+                    res
+                }
+
+                #[doc = #yu_doc]
+                fn output_jacobian_u(&self, #t_yu: f64, #x_yu: &#vector<f64, #nx>, #u_yu: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nu> {
+                    let mut res = #matrix::<f64, #ny, #nu>::zeros();
+                    #output_jacobian_u
+                    res
+                }
             }
+
+            #rt::__dyn_model!(#name, #nx, #nu, #ny);
         }
     }
 
@@ -949,6 +1126,45 @@ impl<'a> Generator<'a> {
         );
         quote! { #reads #body }
     }
+}
+
+/// The indexed declarations among `names` (expanded names such as `zu_fl`, or
+/// `zu_fl_dot` for the speed of an indexed coordinate): each base name whose members
+/// are all present, with its set and the index of each member in `names`, in order of
+/// first appearance. A base that is itself one of `names` is left out, so that the
+/// group's constant never collides with a scalar's.
+fn index_groups(
+    sets: &[(String, Vec<String>)],
+    names: &[String],
+) -> Vec<(String, String, Vec<usize>)> {
+    let position = |name: &str| names.iter().position(|n| n == name);
+    let mut res: Vec<(String, String, Vec<usize>)> = Vec::new();
+    for name in names {
+        for (set, members) in sets {
+            let Some(first) = members.first() else {
+                continue;
+            };
+            let candidates = [
+                name.strip_suffix(&format!("_{first}"))
+                    .map(|stem| (stem.to_owned(), None)),
+                name.strip_suffix(&format!("_{first}_dot"))
+                    .map(|stem| (format!("{stem}_dot"), Some(stem.to_owned()))),
+            ];
+            for (base, speed_of) in candidates.into_iter().flatten() {
+                let member_name = |m: &str| match &speed_of {
+                    Some(stem) => format!("{stem}_{m}_dot"),
+                    None => format!("{base}_{m}"),
+                };
+                let indices: Option<Vec<usize>> =
+                    members.iter().map(|m| position(&member_name(m))).collect();
+                let taken = res.iter().any(|(b, _, _)| *b == base);
+                if let (Some(indices), false, None) = (indices, taken, position(&base)) {
+                    res.push((base, set.clone(), indices));
+                }
+            }
+        }
+    }
+    res
 }
 
 /// `name` as a Rust identifier: `vx'` → `vx_rate`, `f::arg` → `f__arg`.

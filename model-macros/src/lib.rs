@@ -96,7 +96,9 @@
 //!                     | output )
 //!
 //! index     := 'index' IDENT 'in' '[' IDENT,* ']' ';'
-//! param     := 'param'  decl ':' unit '=' value ';'
+//! param     := 'param'  decl ':' unit '=' value ('in' range)? ';'
+//!            | 'param'  decl ':' 'choice' '{' IDENT,+ '}' '=' IDENT ';'
+//! range     := number '..' number | number '..' | '..' number     both ends included
 //! input     := 'input'  decl ':' unit ';'
 //! coord     := 'coord'  decl ':' unit (',' 'rate' ':' expr)? ';'
 //! speed     := 'speed'  decl ':' unit ';'
@@ -129,6 +131,16 @@
 //! unit      := factor (('*' | '/') factor)*
 //! factor    := ('1' | IDENT | '(' unit ')') ('^' '-'? INTEGER)?
 //! ```
+//!
+//! A parameter's range is the only table of allowed values: the generated
+//! `set_param` (and the CLI, C ABI and FMU through it) refuses a value outside it, NaN
+//! and infinity, and the declared value must lie inside it. `lo..hi` includes both ends
+//! (`..=` is refused, so that nobody reads `..` as half-open); a parameter without a
+//! range takes any finite value. A `choice` parameter (`param law: choice { calspan,
+//! dugoff } = calspan;`) holds the index of the chosen name (`0`, `1`, ...): expressions
+//! read it as that number (`if law < 0.5 { .. } else { .. }`), and only whole indices of
+//! its names are accepted. An indexed coordinate `x[set]` has the speeds `x_dot[set]`
+//! (`x_dot[front]` is the state `x_front_dot`).
 //!
 //! Items ending in `}` may be followed by a `;`. Fields are separated by commas and may
 //! come in any order; `at` of a frame and a body defaults to `[0, 0, 0]`, `rotate` to no

@@ -23,6 +23,7 @@ syn::custom_keyword!(output);
 
 // Words inside items.
 syn::custom_keyword!(small);
+syn::custom_keyword!(choice);
 syn::custom_keyword!(rate);
 syn::custom_keyword!(at);
 syn::custom_keyword!(on);

@@ -6,7 +6,8 @@
 use model_dsl::diag::SpanId;
 use model_dsl::ir::{
     Body, Coord, CoordRate, Decl, Element, Expr, Frame, FrameMotion, Function, Gravity, IndexSet,
-    Input, Law, Let, Load, LoadKind, Model, Output, Param, Point, Rotation, Speed, Value, Vec3,
+    Input, Law, Let, Load, LoadKind, Model, Output, Param, ParamRange, Point, Rotation, Speed,
+    Value, Vec3,
 };
 use proc_macro2::{Span, TokenStream};
 use syn::spanned::Spanned;
@@ -14,7 +15,7 @@ use syn::spanned::Spanned;
 use crate::ast::{
     doc_line, BodyDef, CoordDef, ElementDef, FnDef, FrameDef, FrameMotionDef, GravityDef, IndexDef,
     IndexedName, InertiaDef, InputDef, ItemKind, LawDef, LetDef, LoadDef, LoadTargetDef, ModelDef,
-    OutputDef, ParamDef, PointDef, SpeedDef, ValueDef, Vec3Def,
+    OutputDef, ParamDef, ParamKind, PointDef, SpeedDef, ValueDef, Vec3Def,
 };
 use crate::expr::lower_expr;
 use crate::spans::SpanTable;
@@ -208,11 +209,70 @@ impl Lowering {
 
     fn param(&mut self, def: ParamDef, doc: String) -> Param {
         let decl = self.decl(&def.name, doc);
-        let default = self.value(&def.default, &decl);
-        Param {
-            decl,
-            unit: def.unit.text,
-            default,
+        let range = def.range.as_ref().map(|r| ParamRange {
+            min: r.min.as_ref().map(|e| self.expr(e)),
+            max: r.max.as_ref().map(|e| self.expr(e)),
+            span: self.span(r.span),
+        });
+        match def.kind {
+            ParamKind::Number(unit) => Param {
+                default: self.value(&def.default, &decl),
+                decl,
+                unit: unit.text,
+                range,
+                choices: Vec::new(),
+            },
+            ParamKind::Choice(choices) => {
+                let names: Vec<String> = choices.iter().map(ToString::to_string).collect();
+                if let Some(r) = &def.range {
+                    self.fail(syn::Error::new(
+                        r.span,
+                        "a choice takes one of its names; it has no range",
+                    ));
+                }
+                if names.is_empty() {
+                    self.fail(syn::Error::new(
+                        def.name.ident.span(),
+                        "name at least one choice: `choice { calspan, dugoff }`",
+                    ));
+                }
+                let default = self.choice_default(&def.default, &names);
+                Param {
+                    decl,
+                    unit: "1".to_owned(),
+                    default,
+                    range: None,
+                    choices: names,
+                }
+            }
+        }
+    }
+
+    /// The default of a choice parameter: the index of the name it gives.
+    fn choice_default(&mut self, default: &ValueDef, names: &[String]) -> Value {
+        let span = match default {
+            ValueDef::One(e) => e.span(),
+            ValueDef::PerMember { span, .. } => *span,
+        };
+        let chosen = match default {
+            ValueDef::One(e) => match &**e {
+                syn::Expr::Path(p) => p.path.get_ident().map(ToString::to_string),
+                _ => None,
+            },
+            ValueDef::PerMember { .. } => None,
+        };
+        match chosen.and_then(|c| names.iter().position(|n| *n == c)) {
+            Some(index) => Value::One(Expr::num(index as f64).at(self.span(span))),
+            None => {
+                self.fail(syn::Error::new(
+                    span,
+                    format!(
+                        "the default must be one of the choices: {}",
+                        names.join(", ")
+                    ),
+                ));
+                Value::One(self.zero(span))
+            }
         }
     }
 

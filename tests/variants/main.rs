@@ -5,32 +5,30 @@
 
 mod inertial;
 
-use vehicle::hmmwv::{Hmmwv14, Hmmwv14Published};
+use vehicle::hmmwv::{Hmmwv14, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams};
 use vehicle::nalgebra::SVector;
 use vehicle::Model;
 use vehicle_dynamics::rng::Rng;
 
 /// Parameters under which every extra coupling of the consistent derivation vanishes:
 /// CG on the roll and pitch axes (all heights zero), unsprung masses whose first moment
-/// about the CG is zero (`a = b`, equal masses), equal tracks.
-const VANISHING: [(&str, f64); 8] = [
-    ("hs", 0.0),
-    ("hrcf", 0.0),
-    ("hrcr", 0.0),
-    ("a", 1.689),
-    ("b", 1.689),
-    ("muf", 129.0),
-    ("mur", 129.0),
-    ("tr", 1.82),
-];
-
-fn variants(settings: &[(&str, f64)]) -> (Hmmwv14, Hmmwv14Published) {
-    let (mut coupled, mut published) = (Hmmwv14::default(), Hmmwv14Published::default());
-    for &(name, value) in settings {
-        assert!(coupled.set_param(name, value), "{name}");
-        assert!(published.set_param(name, value), "{name}");
-    }
-    (coupled, published)
+/// about the CG is zero (`a = b`, equal masses), equal tracks. A CG at ground height is
+/// outside the declared range of `hs` (a mathematical limit, not a vehicle), so the
+/// parameter structs are built directly rather than through `set_param`.
+macro_rules! vanishing {
+    ($params:ident) => {
+        $params {
+            hs: 0.0,
+            hrcf: 0.0,
+            hrcr: 0.0,
+            a: 1.689,
+            b: 1.689,
+            muf: 129.0,
+            mur: 129.0,
+            tr: 1.82,
+            ..$params::default()
+        }
+    };
 }
 
 /// A random driving state: speeds of a vehicle at 5–35 m/s, small ride motion.
@@ -72,7 +70,10 @@ fn random_inputs(rng: &mut Rng) -> SVector<f64, 13> {
 
 #[test]
 fn the_variants_agree_where_the_extra_couplings_vanish() {
-    let (coupled, published) = variants(&VANISHING);
+    let (coupled, published) = (
+        Hmmwv14::new(vanishing!(Hmmwv14Params)),
+        Hmmwv14Published::new(vanishing!(Hmmwv14PublishedParams)),
+    );
     let mut rng = Rng::new(21);
     for _ in 0..100 {
         let x = random_state(&mut rng, true);
@@ -94,7 +95,7 @@ fn the_variants_agree_where_the_extra_couplings_vanish() {
 #[test]
 fn the_kept_couplings_change_the_response() {
     // with the real geometry, a rolling body accelerates the handling states
-    let (coupled, published) = variants(&[]);
+    let (coupled, published) = (Hmmwv14::default(), Hmmwv14Published::default());
     let mut rng = Rng::new(4);
     let x = random_state(&mut rng, false);
     let u = random_inputs(&mut rng);

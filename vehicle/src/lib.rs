@@ -1,5 +1,6 @@
 //! `vehicle`: the crate users depend on. It holds the [`Model`] trait that `model!`
-//! implements, the math functions generated code calls ([`math`]), the integrators and
+//! implements, with the parameter table it carries ([`meta`]) and its object-safe view
+//! ([`DynModel`]), the math functions generated code calls ([`math`]), the integrators and
 //! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), the HMMWV models ([`hmmwv`]),
 //! road profiles ([`road`]), ride-signal processing ([`signal`]) and what the `hmmwv`
 //! program runs them with ([`sim`]).
@@ -10,16 +11,21 @@
 // generated code names this crate `::vehicle`, also inside it
 extern crate self as vehicle;
 
+#[cfg(feature = "std")]
+pub mod batch;
+pub mod dyn_model;
 pub mod hmmwv;
 pub mod integrate;
 pub mod maneuver;
 pub mod math;
+pub mod meta;
 pub mod model;
 mod params_macro;
 pub mod road;
 pub mod signal;
 pub mod sim;
 
+pub use dyn_model::{DynModel, SizeError};
 pub use model::Model;
 pub use model_macros::model;
 pub use nalgebra;

@@ -8,6 +8,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::meta::{ParamError, ParamInfo};
+
 /// A model `ẋ = f(t, x, u)`, `y = g(t, x, u)` with exact Jacobians.
 ///
 /// `NX` states, `NU` inputs, `NY` outputs. Implementations never allocate and never
@@ -22,21 +24,61 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
     /// that tools and tests can derive it again at run time
     /// (`model_syntax::parse_model_text`); empty for a model written by hand.
     const SOURCE: &'static str = "";
+    /// A hash of [`Self::SOURCE`] (64-bit FNV-1a), so that a binary, a description file
+    /// or a result can name the declaration it came from.
+    const SOURCE_HASH: u64 = crate::meta::source_hash(Self::SOURCE);
+    /// The version of the generator that wrote the model.
+    const GENERATOR_VERSION: &'static str = "";
     /// Names of the states, `x = (q, u)`.
     const STATE_NAMES: [&'static str; NX];
     /// Units of the states.
     const STATE_UNITS: [&'static str; NX];
+    /// Doc comments of the states (of the coordinate or speed they are); empty for a
+    /// model written by hand that does not give them.
+    const STATE_DOCS: [&'static str; NX] = [""; NX];
     /// Names of the inputs.
     const INPUT_NAMES: [&'static str; NU];
     /// Units of the inputs.
     const INPUT_UNITS: [&'static str; NU];
+    /// Doc comments of the inputs.
+    const INPUT_DOCS: [&'static str; NU] = [""; NU];
     /// Names of the outputs.
     const OUTPUT_NAMES: [&'static str; NY];
+    /// Units of the outputs, from the dimension of each output's expression (empty for
+    /// a model written by hand that does not give them).
+    const OUTPUT_UNITS: [&'static str; NY] = [""; NY];
+    /// Doc comments of the outputs.
+    const OUTPUT_DOCS: [&'static str; NY] = [""; NY];
+    /// The parameter table, in declaration order: names, units, docs, defaults, ranges
+    /// and choices. The only table of allowed values: [`Self::set_param`] checks it.
+    /// Empty for a model written by hand without named parameters.
+    const PARAMS: &'static [ParamInfo] = &[];
     /// Non-zero entries `(row, column)` of `∂ẋ/∂x`, row-major.
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)];
+    /// Non-zero entries of `∂ẋ/∂u`, row-major.
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)];
+    /// Non-zero entries of `∂y/∂x`, row-major.
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)];
+    /// Non-zero entries of `∂y/∂u`, row-major.
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)];
 
     /// The parameters in use.
     fn params(&self) -> &Self::Params;
+
+    /// The value of parameter `name`, if the model has it (a model without named
+    /// parameters has none).
+    fn param(&self, name: &str) -> Option<f64> {
+        let _ = name;
+        None
+    }
+
+    /// Sets parameter `name` to `value` if [`Self::PARAMS`] allows it (finite, inside
+    /// its range, one of its choices); otherwise nothing changes. A model without named
+    /// parameters knows no name.
+    fn set_param(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        let _ = (name, value);
+        Err(ParamError::Unknown)
+    }
 
     /// `ẋ = f(t, x, u)`.
     fn rhs(&self, t: f64, x: &SVector<f64, NX>, u: &SVector<f64, NU>) -> SVector<f64, NX>;
@@ -59,4 +101,20 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
 
     /// `y = g(t, x, u)` (outputs may use `ẋ`, which is computed inside).
     fn outputs(&self, t: f64, x: &SVector<f64, NX>, u: &SVector<f64, NU>) -> SVector<f64, NY>;
+
+    /// `∂g/∂x`, exact (through `ẋ` where an output uses it).
+    fn output_jacobian_x(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+    ) -> SMatrix<f64, NY, NX>;
+
+    /// `∂g/∂u`, exact: the direct feedthrough.
+    fn output_jacobian_u(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+    ) -> SMatrix<f64, NY, NU>;
 }

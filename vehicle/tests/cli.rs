@@ -207,7 +207,7 @@ fn the_printed_parameter_file_reads_back() {
     assert!(output.status.success());
     let text = stdout(&output);
     assert!(
-        text.contains("# unit: kg; allowed: (0, inf)\nms = 2086.5"),
+        text.contains("# unit: kg; allowed: [500, 10000]\nms = 2086.5"),
         "{text}"
     );
     let file = dir.join("params.toml");
@@ -240,7 +240,7 @@ fn bad_parameter_files_are_refused_naming_the_field() {
     );
     let negative = refused_params("negative", |text| text.replace("ms = 2086.5", "ms = -1.0"));
     assert!(
-        negative.contains("`ms`") && negative.contains("(0, inf)"),
+        negative.contains("`ms`") && negative.contains("[500, 10000] kg"),
         "{negative}"
     );
     let nan = refused_params("nan", |text| text.replace("kt = 411121.0", "kt = nan"));

@@ -61,7 +61,7 @@ fn the_parameter_file_round_trips_and_refuses_out_of_range_values() {
     );
     let bad = text.replace("slip_max = 0.99", "slip_max = 1.0");
     match params_from_toml::<Hmmwv14PublishedParams>(&bad) {
-        Err(ParamsError::OutOfRange { name, .. }) => assert_eq!(name, "slip_max"),
+        Err(ParamsError::Refused { name, .. }) => assert_eq!(name, "slip_max"),
         other => panic!("{other:?}"),
     }
 }
@@ -100,7 +100,7 @@ fn the_linearisation_finds_the_ride_modes_of_the_reference() {
 /// running: the two front tires' `2 C_α tan δ` over the total mass.
 fn initial_lateral_accel(tire: TireChoice) -> f64 {
     let mut model = Model::default();
-    model.update_params(|p| tire.apply(p));
+    model.update_params(|p| tire.apply(p).expect("the tire sets are inside the ranges"));
     let x = straight_running_state(&model, 20.0);
     let mut u = SVector::<f64, 13>::zeros();
     u[Model::IN_HANDWHEEL] = (0.2f64 * model.params().steering_ratio).to_radians();

@@ -87,6 +87,11 @@ typedef enum HmmwvStatus {
    * An internal error; no output was written. Never expected.
    */
   HMMWV_STATUS_PANIC = 5,
+  /**
+   * A parameter value outside the range the model declares (or not one of a choice
+   * parameter's indices); the parameter is unchanged.
+   */
+  HMMWV_STATUS_OUT_OF_RANGE = 6,
 } HmmwvStatus;
 
 /**
@@ -194,7 +199,9 @@ enum HmmwvStatus hmmwv_new(struct HmmwvModel **out);
 void hmmwv_free(struct HmmwvModel *model);
 
 /**
- * Sets parameter `name` (as declared, e.g. `"ms"`) to the finite `value`.
+ * Sets parameter `name` (as declared, e.g. `"ms"`) to `value` if the model's parameter
+ * table allows it: `HMMWV_STATUS_NOT_FINITE` for NaN or infinity,
+ * `HMMWV_STATUS_OUT_OF_RANGE` outside the declared range.
  *
  * # Safety
  * `model` must be null or from `hmmwv_new`; `name` null or NUL-terminated.

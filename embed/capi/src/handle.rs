@@ -4,6 +4,7 @@
 use std::ffi::{c_char, CStr};
 
 use vehicle::hmmwv::Hmmwv14Published;
+use vehicle::meta::ParamError;
 
 use crate::status::{guarded, output_slice, reference, HmmwvStatus};
 
@@ -52,7 +53,9 @@ unsafe fn parameter_name<'a>(name: *const c_char) -> Result<&'a str, HmmwvStatus
         .map_err(|_| HmmwvStatus::UnknownParameter)
 }
 
-/// Sets parameter `name` (as declared, e.g. `"ms"`) to the finite `value`.
+/// Sets parameter `name` (as declared, e.g. `"ms"`) to `value` if the model's parameter
+/// table allows it: `HMMWV_STATUS_NOT_FINITE` for NaN or infinity,
+/// `HMMWV_STATUS_OUT_OF_RANGE` outside the declared range.
 ///
 /// # Safety
 /// `model` must be null or from `hmmwv_new`; `name` null or NUL-terminated.
@@ -65,14 +68,14 @@ pub unsafe extern "C" fn hmmwv_set_param(
     guarded(|| {
         let handle = model.as_mut().ok_or(HmmwvStatus::NullPointer)?;
         let name = parameter_name(name)?;
-        if !value.is_finite() {
-            return Err(HmmwvStatus::NotFinite);
-        }
-        if handle.model.set_param(name, value) {
-            Ok(())
-        } else {
-            Err(HmmwvStatus::UnknownParameter)
-        }
+        handle
+            .model
+            .set_param(name, value)
+            .map_err(|error| match error {
+                ParamError::Unknown => HmmwvStatus::UnknownParameter,
+                ParamError::NotFinite { .. } => HmmwvStatus::NotFinite,
+                _ => HmmwvStatus::OutOfRange,
+            })
     })
 }
 

@@ -20,6 +20,9 @@ pub enum HmmwvStatus {
     NotFinite = 4,
     /// An internal error; no output was written. Never expected.
     Panic = 5,
+    /// A parameter value outside the range the model declares (or not one of a choice
+    /// parameter's indices); the parameter is unchanged.
+    OutOfRange = 6,
 }
 
 /// Runs `body` and returns its status; a panic inside becomes [`HmmwvStatus::Panic`].

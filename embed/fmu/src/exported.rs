@@ -35,27 +35,17 @@ pub fn param_values(model: &Exported) -> [f64; NP] {
     model.params().values()
 }
 
-/// Sets parameter `index` of `model`.
+/// Sets parameter `index` of `model` to a value `Instance::check_settable` has checked
+/// against the parameter table, so the table accepts it.
 pub fn set_param(model: &mut Exported, index: usize, value: f64) {
-    // the name comes from the model's own table, so `set` always finds it
-    model.set_param(PARAM_NAMES[index], value);
-}
-
-/// FNV-1a of `bytes`, 64 bits, at compile time.
-const fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
-    let mut hash = seed;
-    let mut i = 0;
-    while i < bytes.len() {
-        hash ^= bytes[i] as u64;
-        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
-        i += 1;
-    }
-    hash
+    // the name and the value come from the model's own table; a refusal leaves the
+    // parameter unchanged, as the table's check has already reported it
+    let _ = model.set_param(PARAM_NAMES[index], value);
 }
 
 const SOURCE: &str = <Exported as Model<NX, NU, NY>>::SOURCE;
-const GUID_HIGH: u64 = fnv1a(SOURCE.as_bytes(), 0xcbf2_9ce4_8422_2325);
-const GUID_LOW: u64 = fnv1a(SOURCE.as_bytes(), GUID_HIGH);
+const GUID_HIGH: u64 = <Exported as Model<NX, NU, NY>>::SOURCE_HASH;
+const GUID_LOW: u64 = vehicle::meta::fnv1a(SOURCE.as_bytes(), GUID_HIGH);
 
 /// The GUID in `modelDescription.xml`, checked by `fmi2Instantiate`: a hash of the
 /// model's declaration, so a binary and a description of different models do not load

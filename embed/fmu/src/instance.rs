@@ -188,6 +188,12 @@ impl Instance {
                 self.mode
             ));
         }
+        if let Variable::Param(i) = variable {
+            // the model's parameter table: finite, inside the declared range, a choice
+            return <Exported as Model<NX, NU, NY>>::PARAMS[i]
+                .check(value)
+                .map_err(|error| error.to_string());
+        }
         if !value.is_finite() {
             return Err(format!("value {value} for `{name}` is not finite"));
         }

@@ -20,7 +20,36 @@ impl Model {
             decl: Decl::new(name),
             unit: unit.to_owned(),
             default: Value::One(Expr::num(default)),
+            range: None,
+            choices: Vec::new(),
         });
+        self
+    }
+
+    /// A parameter whose values must lie in `[min, max]`.
+    pub fn ranged_param(
+        &mut self,
+        name: &str,
+        unit: &str,
+        default: f64,
+        min: f64,
+        max: f64,
+    ) -> &mut Model {
+        self.param(name, unit, default);
+        let param = self.params.last_mut().expect("just pushed");
+        param.range = Some(super::ParamRange {
+            min: Some(Expr::num(min)),
+            max: Some(Expr::num(max)),
+            span: None,
+        });
+        self
+    }
+
+    /// A choice parameter: its value is the index of one of `choices`.
+    pub fn choice_param(&mut self, name: &str, choices: &[&str], default: usize) -> &mut Model {
+        self.param(name, "1", default as f64);
+        let param = self.params.last_mut().expect("just pushed");
+        param.choices = choices.iter().map(|&c| c.to_owned()).collect();
         self
     }
 

@@ -17,6 +17,9 @@ struct Expander<'m> {
     sets: HashMap<&'m str, &'m [String]>,
     /// Name of every indexed declaration → its index set.
     indexed: HashMap<String, &'m str>,
+    /// The own speed `x_dot` of every indexed coordinate `x` → `x`: its members are
+    /// `x_{member}_dot`, the speeds of the members `x_{member}`.
+    own_speeds: HashMap<String, String>,
     errors: Vec<Diagnostic>,
 }
 
@@ -31,6 +34,7 @@ impl Model {
                 .map(|s| (s.name.as_str(), s.members.as_slice()))
                 .collect(),
             indexed: HashMap::new(),
+            own_speeds: HashMap::new(),
             errors: Vec::new(),
         };
         ex.collect_indexed(self);
@@ -42,6 +46,8 @@ impl Model {
                 decl: ex.decl(&p.decl, b),
                 unit: p.unit.clone(),
                 default: Value::One(ex.value(&p.default, &p.decl, b)),
+                range: p.range.clone(),
+                choices: p.choices.clone(),
             }),
             inputs: ex.each(&self.inputs, |ex, i, b| Input {
                 decl: ex.decl(&i.decl, b),
@@ -181,7 +187,9 @@ impl<'m> Expander<'m> {
         model.lets.iter().for_each(|x| add(&x.decl));
         for coord in &model.coords {
             if let (Some(set), CoordRate::OwnSpeed) = (coord.decl.over.as_deref(), &coord.rate) {
-                self.indexed.insert(format!("{}_dot", coord.decl.name), set);
+                let speed = format!("{}_dot", coord.decl.name);
+                self.indexed.insert(speed.clone(), set);
+                self.own_speeds.insert(speed, coord.decl.name.clone());
             }
         }
     }
@@ -296,7 +304,10 @@ impl<'m> Expander<'m> {
                     return Expr::new(ExprKind::Name(name.clone()), e.span);
                 }
                 match member {
-                    Some(m) => ExprKind::Name(format!("{name}_{m}")),
+                    Some(m) => ExprKind::Name(match self.own_speeds.get(name) {
+                        Some(coord) => format!("{coord}_{m}_dot"),
+                        None => format!("{name}_{m}"),
+                    }),
                     None => {
                         self.errors.push(
                             Diagnostic::error(format!(

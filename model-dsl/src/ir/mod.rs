@@ -178,14 +178,28 @@ pub enum Value {
     PerMember(Vec<Expr>),
 }
 
-/// `param ks: N/m = 2.0e4;`
+/// `param ks: N/m = 2.0e4 in 1.0e3..1.0e6;`
 #[derive(Clone, Debug, PartialEq)]
 pub struct Param {
     pub decl: Decl,
-    /// Unit text, e.g. `N*s/m`.
+    /// Unit text, e.g. `N*s/m` (`1` for a choice).
     pub unit: String,
     /// Default value (a number, or per member).
     pub default: Value,
+    /// The allowed values (`in lo..hi`, both ends included); every finite value when
+    /// `None`.
+    pub range: Option<ParamRange>,
+    /// A choice parameter's names (`choice { calspan, dugoff }`); its value is the index.
+    /// Empty for a numeric parameter.
+    pub choices: Vec<String>,
+}
+
+/// `lo..hi`, `lo..` or `..hi`: the allowed values of a parameter, both ends included.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamRange {
+    pub min: Option<Expr>,
+    pub max: Option<Expr>,
+    pub span: Option<SpanId>,
 }
 
 /// `input zr: m;`

@@ -40,11 +40,17 @@ pub struct Scalar {
     pub span: Option<SpanId>,
 }
 
-/// A parameter and its default value.
+/// A parameter, its default value and its allowed values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Parameter {
     pub scalar: Scalar,
     pub default: f64,
+    /// Smallest allowed value (`-inf` when not declared).
+    pub min: f64,
+    /// Largest allowed value (`inf` when not declared).
+    pub max: f64,
+    /// A choice parameter's names; its value is the index. Empty for a number.
+    pub choices: Vec<String>,
 }
 
 /// A generalized coordinate with its kinematic equation `q̇ = W(q) u`.
@@ -180,6 +186,8 @@ pub struct FunctionData {
 pub struct System {
     pub name: String,
     pub doc: String,
+    /// The declared index sets and their members, in declaration order.
+    pub index_sets: Vec<(String, Vec<String>)>,
     pub graph: Graph,
     pub time: SymId,
     pub params: Vec<Parameter>,

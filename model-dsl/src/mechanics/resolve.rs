@@ -64,7 +64,13 @@ impl System {
     /// unused parameters and inputs are listed in [`System::unused`].
     pub fn from_model(model: &ir::Model) -> Result<System, Vec<Diagnostic>> {
         let expanded = model.expand()?;
-        Resolver::new(&expanded).run()
+        let mut system = Resolver::new(&expanded).run()?;
+        system.index_sets = model
+            .index_sets
+            .iter()
+            .map(|set| (set.name.clone(), set.members.clone()))
+            .collect();
+        Ok(system)
     }
 }
 
@@ -141,6 +147,7 @@ impl<'m> Resolver<'m> {
         Ok(System {
             name: self.model.name.clone(),
             doc: self.model.doc.clone(),
+            index_sets: Vec::new(),
             graph: self.graph,
             time,
             params,
@@ -216,9 +223,59 @@ impl<'m> Resolver<'m> {
                 );
                 0.0
             });
-            res.push(Parameter { scalar, default });
+            let (min, max) = self.param_range(p, default);
+            res.push(Parameter {
+                scalar,
+                default,
+                min,
+                max,
+                choices: p.choices.clone(),
+            });
         }
         res
+    }
+
+    /// The closed range of `p` (a choice's is its indices), checked to hold its default.
+    fn param_range(&mut self, p: &crate::ir::Param, default: f64) -> (f64, f64) {
+        if !p.choices.is_empty() {
+            return (0.0, (p.choices.len() - 1) as f64);
+        }
+        let Some(range) = &p.range else {
+            return (f64::NEG_INFINITY, f64::INFINITY);
+        };
+        let mut bound = |e: &Option<crate::ir::Expr>, unbounded: f64| match e {
+            None => unbounded,
+            Some(e) => constant_value(e).unwrap_or_else(|| {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "the range of parameter `{}` must be given by numbers",
+                        p.decl.name
+                    ))
+                    .at(e.span.or(range.span)),
+                );
+                unbounded
+            }),
+        };
+        let min = bound(&range.min, f64::NEG_INFINITY);
+        let max = bound(&range.max, f64::INFINITY);
+        if min > max {
+            self.errors.push(
+                Diagnostic::error(format!(
+                    "the range of parameter `{}` is empty: {min} is above {max}",
+                    p.decl.name
+                ))
+                .at(range.span),
+            );
+        } else if !(min..=max).contains(&default) {
+            self.errors.push(
+                Diagnostic::error(format!(
+                    "the default {default} of parameter `{}` is outside its range {min}..{max}",
+                    p.decl.name
+                ))
+                .at(range.span),
+            );
+        }
+        (min, max)
     }
 
     fn declare_speed(&mut self, decl: &Decl, unit: &str, of_coord: Option<usize>) {

@@ -41,6 +41,8 @@ pub struct StateSpace {
     pub outputs: Vec<ExprId>,
     /// `∂y_i/∂x_j`.
     pub output_jacobian_x: Vec<Vec<ExprId>>,
+    /// `∂y_i/∂input_k`: the direct feedthrough.
+    pub output_jacobian_u: Vec<Vec<ExprId>>,
     /// The coupled blocks of the mass matrix.
     pub blocks: Vec<MassBlock>,
 }
@@ -96,6 +98,7 @@ impl StateSpace {
         let outputs: Vec<ExprId> = sys.outputs.iter().map(|o| o.value).collect();
         let outputs = g.substitute(&outputs, &rates);
         let output_jacobian_x = g.jacobian(&outputs, &states);
+        let output_jacobian_u = g.jacobian(&outputs, &inputs);
         Ok(StateSpace {
             jacobian_x: transpose(&columns_x, rhs.len()),
             jacobian_u: transpose(&columns_u, rhs.len()),
@@ -104,6 +107,7 @@ impl StateSpace {
             rhs,
             outputs,
             output_jacobian_x,
+            output_jacobian_u,
             blocks,
         })
     }

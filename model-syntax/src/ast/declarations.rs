@@ -41,29 +41,97 @@ impl Parse for IndexDef {
     }
 }
 
-/// `param ms: kg = 400.0;`, `param x[corner]: m = [1.2, 1.2, -1.5, -1.5];`
+/// `param ms: kg = 400.0;`, `param ms: kg = 2086.5 in 500.0..8000.0;`,
+/// `param x[corner]: m = [1.2, 1.2, -1.5, -1.5];`,
+/// `param law: choice { calspan, dugoff } = calspan;`
 pub(crate) struct ParamDef {
     pub name: IndexedName,
-    pub unit: Unit,
+    pub kind: ParamKind,
     pub default: ValueDef,
+    /// `in lo..hi`: the allowed values, both ends included.
+    pub range: Option<RangeDef>,
 }
+
+/// What a parameter's values are.
+pub(crate) enum ParamKind {
+    /// A number with a unit.
+    Number(Unit),
+    /// One of the named choices (its value is the index).
+    Choice(Vec<Ident>),
+}
+
+/// `lo..hi`, `lo..` or `..hi` after `in`.
+pub(crate) struct RangeDef {
+    pub span: Span,
+    pub min: Option<Expr>,
+    pub max: Option<Expr>,
+}
+
+const RANGE_HINT: &str =
+    "give the allowed values as a range that includes both ends: `in 500.0..8000.0`";
 
 impl Parse for ParamDef {
     fn parse(input: ParseStream) -> Result<Self> {
         input.parse::<kw::param>()?;
         let name = input.parse()?;
-        let unit = unit_annotation(input, "param")?;
+        let kind = if input.peek(Token![:]) && input.peek2(kw::choice) {
+            input.parse::<Token![:]>()?;
+            input.parse::<kw::choice>()?;
+            if !input.peek(token::Brace) {
+                return Err(input.error(
+                    "list the choices in braces: `param law: choice { calspan, dugoff } = calspan;`",
+                ));
+            }
+            let content;
+            braced!(content in input);
+            let choices = Punctuated::<Ident, Token![,]>::parse_terminated(&content)?;
+            ParamKind::Choice(choices.into_iter().collect())
+        } else {
+            ParamKind::Number(unit_annotation(input, "param")?)
+        };
         expect::<Token![=]>(
             input,
             "give the parameter a default value: `param ms: kg = 400.0;`",
         )?;
         let default = input.parse()?;
+        let range = if input.peek(Token![in]) {
+            input.parse::<Token![in]>()?;
+            Some(range_def(input)?)
+        } else {
+            None
+        };
         end_item(input, "param")?;
         Ok(ParamDef {
             name,
-            unit,
+            kind,
             default,
+            range,
         })
+    }
+}
+
+/// The range after `in`: Rust's range syntax, read as a closed interval.
+fn range_def(input: ParseStream) -> Result<RangeDef> {
+    let here = input.fork();
+    let expr: Expr = input.parse().map_err(|_| here.error(RANGE_HINT))?;
+    match expr {
+        Expr::Range(range) => {
+            if matches!(range.limits, syn::RangeLimits::Closed(_)) {
+                return Err(syn::Error::new_spanned(
+                    &range,
+                    "write the range as `lo..hi`: a parameter's range always includes both ends",
+                ));
+            }
+            if range.start.is_none() && range.end.is_none() {
+                return Err(syn::Error::new_spanned(&range, RANGE_HINT));
+            }
+            Ok(RangeDef {
+                span: syn::spanned::Spanned::span(&range),
+                min: range.start.map(|e| *e),
+                max: range.end.map(|e| *e),
+            })
+        }
+        other => Err(syn::Error::new_spanned(other, RANGE_HINT)),
     }
 }
 

@@ -14,7 +14,7 @@ use syn::{braced, token, Attribute, Error, Expr, Ident, Result, Token, Visibilit
 
 pub(crate) use declarations::{
     AssumeDef, CoordDef, FnDef, GravityDef, IndexDef, InputDef, LetDef, OutputDef, ParamDef,
-    SpeedDef,
+    ParamKind, SpeedDef,
 };
 pub(crate) use mechanics::{
     BodyDef, ElementDef, FrameDef, FrameMotionDef, InertiaDef, LawDef, LoadDef, LoadTargetDef,

@@ -22,87 +22,87 @@ macro_rules! hmmwv_model {
                 index corner in [fl, fr, rl, rr];
 
                 /// Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.
-                param ms: kg = 2086.5;
+                param ms: kg = 2086.5 in 500.0..10000.0;
                 /// Unsprung mass per front corner [P] SBEL LF `dof24.h`.
-                param muf: kg = 127.9;
+                param muf: kg = 127.9 in 10.0..500.0;
                 /// Unsprung mass per rear corner [P] SBEL LF `dof24.h`.
-                param mur: kg = 130.0;
+                param mur: kg = 130.0 in 10.0..500.0;
                 /// Sprung roll inertia about the CG [P] Chrono.
-                param ixx: kg*m^2 = 1078.5;
+                param ixx: kg*m^2 = 1078.5 in 100.0..10000.0;
                 /// Sprung pitch inertia about the CG [P] Chrono.
-                param iyy: kg*m^2 = 2955.7;
+                param iyy: kg*m^2 = 2955.7 in 200.0..20000.0;
                 /// Whole-vehicle yaw inertia [P] SBEL LF.
-                param izz: kg*m^2 = 4519.0;
+                param izz: kg*m^2 = 4519.0 in 500.0..30000.0;
                 /// CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.
-                param a: m = 1.633;
+                param a: m = 1.633 in 0.3..3.0;
                 /// CG to rear axle [D] wheelbase 3.378 m − a.
-                param b: m = 1.745;
+                param b: m = 1.745 in 0.3..3.0;
                 /// Front track [P] SBEL LF.
-                param tf: m = 1.82;
+                param tf: m = 1.82 in 1.0..3.0;
                 /// Rear track [P] SBEL LF.
-                param tr: m = 1.82;
+                param tr: m = 1.82 in 1.0..3.0;
                 /// Sprung CG height above ground [P] SBEL LF.
-                param hs: m = 0.713;
+                param hs: m = 0.713 in 0.2..2.0;
                 /// Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.
-                param hrcf: m = 0.334;
+                param hrcf: m = 0.334 in 0.0..1.5;
                 /// Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.
-                param hrcr: m = 0.386;
+                param hrcr: m = 0.386 in 0.0..1.5;
                 /// Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.
-                param ksf: N/m = 33400.0;
+                param ksf: N/m = 33400.0 in 1000.0..1000000.0;
                 /// Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.
-                param ksr: N/m = 73800.0;
+                param ksr: N/m = 73800.0 in 1000.0..1000000.0;
                 /// Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².
-                param csf: N*s/m = 3500.0;
+                param csf: N*s/m = 3500.0 in 0.0..100000.0;
                 /// Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².
-                param csr: N*s/m = 4960.0;
+                param csr: N*s/m = 4960.0 in 0.0..100000.0;
                 /// Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).
-                param karb: N*m/rad = 0.0;
+                param karb: N*m/rad = 0.0 in 0.0..1000000.0;
                 /// Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.
-                param kt: N/m = 411121.0;
+                param kt: N/m = 411121.0 in 10000.0..5000000.0;
                 /// Effective rolling radius [D] R0 − Fz0/kt.
-                param re: m = 0.454;
+                param re: m = 0.454 in 0.1..1.5;
                 /// Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.
-                param iw: kg*m^2 = 6.69;
+                param iw: kg*m^2 = 6.69 in 0.1..100.0;
                 /// Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.
-                param steering_ratio: 1 = 18.0;
+                param steering_ratio: 1 = 18.0 in 1.0..50.0;
                 /// Gravitational acceleration.
-                param g: m/s^2 = 9.81;
+                param g: m/s^2 = 9.81 in 1.0..20.0;
                 /// 1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).
-                param link_forces: 1 = 1.0;
+                param link_forces: 1 = 1.0 in 0.0..1.0;
                 /// Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.
-                param frr: 1 = 0.0;
+                param frr: 1 = 0.0 in 0.0..0.1;
                 /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.
-                param drag: kg/m = 0.0;
+                param drag: kg/m = 0.0 in 0.0..10.0;
                 /// Calspan cornering-stiffness constant A0 [D] HMMWV set.
-                param calspan_a0: N/rad = 0.0;
+                param calspan_a0: N/rad = 0.0 in 0.0..100000.0;
                 /// Calspan cornering-stiffness slope A1 [D] HMMWV set.
-                param calspan_a1: 1/rad = 6.39;
+                param calspan_a1: 1/rad = 6.39 in 0.0..100.0;
                 /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.
-                param calspan_a2: N = 123800.0;
+                param calspan_a2: N = 123800.0 in 1000.0..1000000.0;
                 /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.
-                param calspan_cs_fz: 1 = 18.6;
+                param calspan_cs_fz: 1 = 18.6 in 0.1..100.0;
                 /// Nominal road friction μ0 [P] Ahmad.
-                param mu0: 1 = 0.85;
+                param mu0: 1 = 0.85 in 0.05..1.5;
                 /// Calspan saturation shape C1 [P].
-                param calspan_c1: 1 = 1.0;
+                param calspan_c1: 1 = 1.0 in 0.0..10.0;
                 /// Calspan saturation shape C2 [P].
-                param calspan_c2: 1 = 0.34;
+                param calspan_c2: 1 = 0.34 in 0.0..10.0;
                 /// Calspan saturation shape C3 [P].
-                param calspan_c3: 1 = 0.57;
+                param calspan_c3: 1 = 0.57 in 0.0..10.0;
                 /// Calspan saturation shape C4 [P].
-                param calspan_c4: 1 = 0.32;
+                param calspan_c4: 1 = 0.32 in 0.0..10.0;
                 /// Friction reduction with slip K_μ [P].
-                param calspan_kmu: 1 = 0.124;
+                param calspan_kmu: 1 = 0.124 in 0.0..1.0;
                 /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.
-                param slip_max: 1 = 0.99;
-                /// Tire law: 0 Calspan (§3.1, default), 1 Dugoff (§3.2, same C_α(F_z), C_s(F_z)).
-                param tire_law: 1 = 0.0;
+                param slip_max: 1 = 0.99 in 0.5..0.999;
+                /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).
+                param tire_law: choice { calspan, dugoff } = calspan;
                 /// Speed scale of the smooth guards at standstill [E].
-                param speed_guard: m/s = 0.1;
+                param speed_guard: m/s = 0.1 in 0.001..1.0;
                 /// Force scale of the smooth guards at zero slip and lift-off [E].
-                param force_guard: N = 1.0;
+                param force_guard: N = 1.0 in 0.001..100.0;
                 /// Wheel speed scale of the smooth sign of the brake torque [E].
-                param spin_guard: rad/s = 0.5;
+                param spin_guard: rad/s = 0.5 in 0.001..10.0;
 
                 /// Handwheel angle, ISO sign (left turn positive).
                 input handwheel: rad;

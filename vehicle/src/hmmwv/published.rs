@@ -21,7 +21,7 @@ macro_rules! hmmwv_published_model {
             $(#[$attr])*
             $name {
                 /// 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).
-                param roll_gravity: 1 = 1.0;
+                param roll_gravity: 1 = 1.0 in 0.0..1.0;
                 let mt = ms + 2.0 * muf + 2.0 * mur;
 
                 // ----- handling: the whole vehicle as one body in the planar vehicle frame -----

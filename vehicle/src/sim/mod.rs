@@ -10,7 +10,6 @@
 mod bands;
 mod driver;
 mod frequency_response;
-mod param_ranges;
 mod road_feed;
 mod straight;
 mod study;
@@ -49,7 +48,6 @@ mod transmissibility;
 pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
 pub use driver::{DriverInputs, SpeedControl, Steering, SPEED_HOLD_PERIOD_S};
 pub use frequency_response::StateSpace;
-pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
 pub use road_feed::RoadFeed;
 pub use straight::straight_running_state;
 pub use study::{StudyRun, StudySteering, STUDY_RUNS};

@@ -1,12 +1,13 @@
 //! Parameter files: TOML with one `name = value` line per parameter, each preceded by
 //! a comment with its meaning, source, unit and allowed range. Reading one back is
-//! strict: every parameter must be present, finite and inside its range
-//! ([`PARAM_RANGES`](super::PARAM_RANGES)), and unknown names are refused.
+//! strict: every parameter must be present, finite and allowed by the model's
+//! parameter table ([`ParamSet::TABLE`]), and unknown names are refused.
 
 use std::fmt;
 use std::fmt::Write as _;
 
-use super::{range_of, ParamRange, ParamSet};
+use super::ParamSet;
+use crate::meta::ParamError;
 
 /// Why a parameter file was refused.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,11 +20,11 @@ pub enum ParamsError {
     Missing { name: &'static str },
     /// A value that is not a number.
     NotANumber { name: String },
-    /// A value that is not finite or outside the allowed range.
-    OutOfRange {
+    /// A value the parameter table refuses (not finite, outside the range, not a
+    /// choice).
+    Refused {
         name: &'static str,
-        value: f64,
-        range: ParamRange,
+        error: ParamError,
     },
 }
 
@@ -34,10 +35,7 @@ impl fmt::Display for ParamsError {
             Self::Unknown { name } => write!(f, "unknown parameter `{name}`"),
             Self::Missing { name } => write!(f, "parameter `{name}` is missing"),
             Self::NotANumber { name } => write!(f, "parameter `{name}` is not a number"),
-            Self::OutOfRange { name, value, range } => write!(
-                f,
-                "parameter `{name}` = {value} is out of range; allowed: finite values in {range}"
-            ),
+            Self::Refused { error, .. } => write!(f, "parameter {error}"),
         }
     }
 }
@@ -51,12 +49,23 @@ pub fn params_to_toml<P: ParamSet>(params: &P, model_name: &str) -> String {
          # Tags: [P] published, [D] derived, [E] estimate (shared/reference/model-reference.md).\n\
          # Every parameter must be given; values must be finite and in the range shown.\n"
     );
-    for ((name, unit), doc) in P::NAMES.iter().zip(P::UNITS).zip(P::DOCS) {
+    for info in P::TABLE {
+        let (name, unit, doc) = (info.name, info.unit, info.doc);
         let value = params.get(name).unwrap_or(f64::NAN);
+        let allowed = if info.is_choice() {
+            let named: Vec<String> = info
+                .choices
+                .iter()
+                .enumerate()
+                .map(|(i, c)| format!("{i} = {c}"))
+                .collect();
+            named.join(", ")
+        } else {
+            info.range.to_string()
+        };
         let _ = write!(
             text,
-            "\n# {doc}\n# unit: {unit}; allowed: {}\n{name} = {value:?}\n",
-            range_of(name)
+            "\n# {doc}\n# unit: {unit}; allowed: {allowed}\n{name} = {value:?}\n"
         );
     }
     text
@@ -79,15 +88,9 @@ pub fn params_from_toml<P: ParamSet>(text: &str) -> Result<P, ParamsError> {
             toml::Value::Integer(number) => *number as f64,
             _ => return Err(ParamsError::NotANumber { name: key.clone() }),
         };
-        let range = range_of(name);
-        if !range.contains(number) {
-            return Err(ParamsError::OutOfRange {
-                name,
-                value: number,
-                range,
-            });
-        }
-        params.set(name, number);
+        params
+            .set(name, number)
+            .map_err(|error| ParamsError::Refused { name, error })?;
     }
     if let Some(&name) = P::NAMES.iter().find(|name| !table.contains_key(**name)) {
         return Err(ParamsError::Missing { name });

@@ -4,6 +4,7 @@
 //! parameter values, so it also works through a parameter file.
 
 use super::ParamSet;
+use crate::meta::ParamError;
 
 /// A tire law and its coefficients.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,16 +35,18 @@ const THESIS_SET: [(&str, f64); 4] = [
 ];
 
 impl TireChoice {
-    /// Sets the tire law and its coefficients in `params`.
-    pub fn apply<P: ParamSet>(self, params: &mut P) {
+    /// Sets the tire law and its coefficients in `params`; an error if the model's
+    /// parameter table refuses one of them (a variant with narrower ranges).
+    pub fn apply<P: ParamSet>(self, params: &mut P) -> Result<(), ParamError> {
         let (law, set) = match self {
             TireChoice::CalspanHmmwv => (0.0, HMMWV_SET),
             TireChoice::CalspanThesis => (0.0, THESIS_SET),
             TireChoice::Dugoff => (1.0, HMMWV_SET),
         };
-        params.set("tire_law", law);
+        params.set("tire_law", law)?;
         for (name, value) in set {
-            params.set(name, value);
+            params.set(name, value)?;
         }
+        Ok(())
     }
 }

@@ -5,6 +5,7 @@
 
 use crate::hmmwv::{Hmmwv14, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams};
 use crate::maneuver::SteeringGeometry;
+use crate::meta::{ParamError, ParamInfo};
 use crate::Model;
 
 /// States of a 14-DOF HMMWV model.
@@ -15,19 +16,17 @@ pub const NU: usize = 13;
 /// tire load ×4, body vertical, pitch and roll acceleration, suspension travel ×4.
 pub const NY: usize = 19;
 
-/// A model's parameter struct as the program sees it: named `f64` fields with units and
-/// doc strings.
+/// A model's parameter struct as the program sees it: named `f64` fields with their
+/// table of units, docs and allowed values.
 pub trait ParamSet: Clone + Default {
     /// Field names, in declaration order.
     const NAMES: &'static [&'static str];
-    /// Units of the fields.
-    const UNITS: &'static [&'static str];
-    /// Doc strings of the fields (meaning and source).
-    const DOCS: &'static [&'static str];
+    /// The parameter table (names, units, docs, ranges, choices).
+    const TABLE: &'static [ParamInfo];
     /// The value of field `name`.
     fn get(&self, name: &str) -> Option<f64>;
-    /// Sets field `name`; `false` if there is no such field.
-    fn set(&mut self, name: &str, value: f64) -> bool;
+    /// Sets field `name` if the table allows the value.
+    fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError>;
 }
 
 /// An HMMWV 14-DOF model: a [`Model`] with the index constants the simulation uses.
@@ -100,12 +99,11 @@ macro_rules! hmmwv_vehicle_model {
     ($model:ident, $params:ident) => {
         impl ParamSet for $params {
             const NAMES: &'static [&'static str] = &$params::NAMES;
-            const UNITS: &'static [&'static str] = &$params::UNITS;
-            const DOCS: &'static [&'static str] = &$params::DOCS;
+            const TABLE: &'static [ParamInfo] = $params::TABLE;
             fn get(&self, name: &str) -> Option<f64> {
                 $params::get(self, name)
             }
-            fn set(&mut self, name: &str, value: f64) -> bool {
+            fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
                 $params::set(self, name, value)
             }
         }

@@ -2,6 +2,7 @@
 //! known solutions, the simulation driver, the manoeuvre inputs, the lane course and its
 //! driver, the speed hold, and ride analysis (roads, ISO 2631-1 weighting, a bump run).
 
+mod batch;
 mod convergence;
 mod course;
 mod maneuvers;

@@ -35,6 +35,9 @@ impl Model<2, 0, 0> for HarmonicOscillator {
     const INPUT_UNITS: [&'static str; 0] = [];
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 1), (1, 0)];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -54,6 +57,24 @@ impl Model<2, 0, 0> for HarmonicOscillator {
 
     fn outputs(&self, _t: f64, _x: &Vector2<f64>, _u: &SVector<f64, 0>) -> SVector<f64, 0> {
         SVector::zeros()
+    }
+
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 2> {
+        SMatrix::zeros()
+    }
+
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 0> {
+        SMatrix::zeros()
     }
 }
 
@@ -85,6 +106,9 @@ impl Model<2, 0, 0> for StiffLinear {
     const INPUT_UNITS: [&'static str; 0] = [];
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 0), (0, 1), (1, 0), (1, 1)];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -105,6 +129,24 @@ impl Model<2, 0, 0> for StiffLinear {
     fn outputs(&self, _t: f64, _x: &Vector2<f64>, _u: &SVector<f64, 0>) -> SVector<f64, 0> {
         SVector::zeros()
     }
+
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 2> {
+        SMatrix::zeros()
+    }
+
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 0> {
+        SMatrix::zeros()
+    }
 }
 
 /// Van der Pol: `ẍ − μ(1 − x²)ẋ + x = 0`.
@@ -121,6 +163,9 @@ impl Model<2, 0, 0> for VanDerPol {
     const INPUT_UNITS: [&'static str; 0] = [];
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 1), (1, 0), (1, 1)];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -146,6 +191,24 @@ impl Model<2, 0, 0> for VanDerPol {
     fn outputs(&self, _t: f64, _x: &Vector2<f64>, _u: &SVector<f64, 0>) -> SVector<f64, 0> {
         SVector::zeros()
     }
+
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 2> {
+        SMatrix::zeros()
+    }
+
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 0> {
+        SMatrix::zeros()
+    }
 }
 
 /// `ṡ = −1`, `ẏ = √s`: the model leaves its domain (`√` of a negative number is NaN)
@@ -161,6 +224,9 @@ impl Model<2, 0, 0> for DomainExit {
     const INPUT_UNITS: [&'static str; 0] = [];
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(1, 0)];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -181,6 +247,24 @@ impl Model<2, 0, 0> for DomainExit {
     fn outputs(&self, _t: f64, _x: &Vector2<f64>, _u: &SVector<f64, 0>) -> SVector<f64, 0> {
         SVector::zeros()
     }
+
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 2> {
+        SMatrix::zeros()
+    }
+
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 0>,
+    ) -> SMatrix<f64, 0, 0> {
+        SMatrix::zeros()
+    }
 }
 
 /// `ẋ = u`: with `u = cos t` from 0 the solution is `sin t`.
@@ -195,6 +279,9 @@ impl Model<1, 1, 0> for Integrator1 {
     const INPUT_UNITS: [&'static str; 1] = ["1/s"];
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[(0, 0)];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -215,6 +302,24 @@ impl Model<1, 1, 0> for Integrator1 {
     fn outputs(&self, _t: f64, _x: &Vector1<f64>, _u: &Vector1<f64>) -> SVector<f64, 0> {
         SVector::zeros()
     }
+
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 1>,
+        _u: &SVector<f64, 1>,
+    ) -> SMatrix<f64, 0, 1> {
+        SMatrix::zeros()
+    }
+
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 1>,
+        _u: &SVector<f64, 1>,
+    ) -> SMatrix<f64, 0, 1> {
+        SMatrix::zeros()
+    }
 }
 
 /// Lateral position and speed under a lateral acceleration proportional to the
@@ -233,6 +338,9 @@ impl Model<2, 1, 0> for LateralPointMass {
     const INPUT_UNITS: [&'static str; 1] = ["deg"];
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 1)];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[(1, 0)];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -252,6 +360,24 @@ impl Model<2, 1, 0> for LateralPointMass {
 
     fn outputs(&self, _t: f64, _x: &Vector2<f64>, _u: &Vector1<f64>) -> SVector<f64, 0> {
         SVector::zeros()
+    }
+
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 1>,
+    ) -> SMatrix<f64, 0, 2> {
+        SMatrix::zeros()
+    }
+
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 2>,
+        _u: &SVector<f64, 1>,
+    ) -> SMatrix<f64, 0, 1> {
+        SMatrix::zeros()
     }
 }
 
@@ -279,6 +405,9 @@ impl Model<1, 4, 0> for LongitudinalPlant {
     const INPUT_UNITS: [&'static str; 4] = ["N*m", "N*m", "N*m", "N*m"];
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 0)];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[(0, 0), (0, 1), (0, 2), (0, 3)];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -298,5 +427,23 @@ impl Model<1, 4, 0> for LongitudinalPlant {
 
     fn outputs(&self, _t: f64, _x: &Vector1<f64>, _u: &SVector<f64, 4>) -> SVector<f64, 0> {
         SVector::zeros()
+    }
+
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 1>,
+        _u: &SVector<f64, 4>,
+    ) -> SMatrix<f64, 0, 1> {
+        SMatrix::zeros()
+    }
+
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, 1>,
+        _u: &SVector<f64, 4>,
+    ) -> SMatrix<f64, 0, 4> {
+        SMatrix::zeros()
     }
 }

@@ -53,7 +53,8 @@ pub fn load_model<M: VehicleModel>(
         }
     };
     if let Some(tire) = tire {
-        tire.apply(&mut params);
+        tire.apply(&mut params)
+            .map_err(|error| Failure::BadInput(format!("--tire: {error}")))?;
     }
     Ok(M::with_params(params))
 }
