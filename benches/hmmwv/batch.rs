@@ -1,11 +1,10 @@
 //! Throughput of parameter studies: 1,000 variants of a 1 s step steer (90° at 120 km/h,
 //! from 0.1 s over 0.2 s), the suspension spring and damper rates swept over ±30 % on a
-//! 25 × 40 grid, run in parallel with rayon on 1 and on 2 threads. With 1 s per
-//! variant, criterion's element rate is vehicle-seconds simulated per wall second.
+//! 25 × 40 grid, run by `vehicle::batch` on 1 and on 2 threads. With 1 s per variant,
+//! criterion's element rate is vehicle-seconds simulated per wall second.
 
 use criterion::{Criterion, Throughput};
-use rayon::prelude::*;
-use rayon::ThreadPoolBuilder;
+use vehicle::batch::Batch;
 use vehicle::hmmwv::Hmmwv14PublishedParams;
 use vehicle::maneuver::StepSteer;
 use vehicle::sim::{Method, StudyRun, StudySteering};
@@ -57,19 +56,17 @@ fn variants() -> Vec<Hmmwv> {
 }
 
 /// The largest |yaw rate| over all variants, deg/s (so no run can be optimised away).
-fn run_all(models: &[Hmmwv]) -> f64 {
-    models
-        .par_iter()
-        .map(|model| {
-            let outcome = simulate(model, &STEP, Method::RK4_STUDY);
-            outcome
-                .trajectory
-                .samples()
-                .iter()
-                .map(|s| s.yaw_rate_deg_s.abs())
-                .fold(0.0, f64::max)
-        })
-        .reduce(|| 0.0, f64::max)
+fn run_all(batch: &Batch, models: &[Hmmwv]) -> f64 {
+    let peaks = batch.map(models, |model| {
+        let outcome = simulate(model, &STEP, Method::RK4_STUDY);
+        outcome
+            .trajectory
+            .samples()
+            .iter()
+            .map(|s| s.yaw_rate_deg_s.abs())
+            .fold(0.0, f64::max)
+    });
+    peaks.into_iter().fold(0.0, f64::max)
 }
 
 pub fn bench(c: &mut Criterion) {
@@ -77,12 +74,9 @@ pub fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("batch 1000 step steers");
     group.throughput(Throughput::Elements(VARIANTS as u64));
     for threads in [1, 2] {
-        let pool = ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a thread pool");
+        let batch = Batch::with_threads(threads).expect("the batch's threads start");
         group.bench_function(format!("{threads} thread(s)"), |b| {
-            b.iter(|| pool.install(|| run_all(&models)))
+            b.iter(|| run_all(&batch, &models))
         });
     }
     group.finish();

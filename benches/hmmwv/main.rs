@@ -6,7 +6,8 @@
 //!   the generated `rhs` and against dual numbers through the hand-written `rhs`;
 //! - [`maneuver`]: the 10 s double lane change at 120 km/h with RK4 at 1 ms, adaptive
 //!   Dormand–Prince and implicit ROS34PW2 (real-time factor, work per step, accuracy);
-//! - [`batch`]: 1,000 step-steer parameter variants on 1 and 2 rayon threads;
+//! - [`batch`]: 1,000 step-steer parameter variants through `vehicle::batch` on 1 and 2
+//!   threads;
 //! - [`derive`]: what the macro's derivation of the model costs, and its operation counts.
 //!
 //! One bench binary for all of them: each bench binary costs a thin-LTO link in CI's

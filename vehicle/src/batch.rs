@@ -8,6 +8,7 @@
 //! benches and bindings to other languages use this one runner.
 
 use std::fmt;
+use std::sync::Arc;
 
 use rayon::prelude::*;
 
@@ -17,10 +18,11 @@ use crate::Model;
 /// One parameter set: values by parameter name, applied over a base model.
 pub type ParamOverrides = Vec<(String, f64)>;
 
-/// How many threads a batch runs on.
+/// Where a batch runs: rayon's global pool, or a pool of its own with a set number of
+/// threads (started once, used by every [`Batch::map`]).
 #[derive(Clone, Debug, Default)]
 pub struct Batch {
-    threads: Option<usize>,
+    pool: Option<Arc<rayon::ThreadPool>>,
 }
 
 /// Why a batch could not run; no job has run.
@@ -72,29 +74,27 @@ impl Batch {
         if threads == 0 {
             return Err(BatchError::NoThreads);
         }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|error| BatchError::ThreadPool(error.to_string()))?;
         Ok(Self {
-            threads: Some(threads),
+            pool: Some(Arc::new(pool)),
         })
     }
 
     /// `job` applied to every item of `jobs`, in parallel; the results are in the
     /// order of `jobs`.
-    pub fn map<J, R, F>(&self, jobs: &[J], job: F) -> Result<Vec<R>, BatchError>
+    pub fn map<J, R, F>(&self, jobs: &[J], job: F) -> Vec<R>
     where
         J: Sync,
         R: Send,
         F: Fn(&J) -> R + Sync,
     {
         let run = || jobs.par_iter().map(&job).collect();
-        match self.threads {
-            None => Ok(run()),
-            Some(threads) => {
-                let pool = rayon::ThreadPoolBuilder::new()
-                    .num_threads(threads)
-                    .build()
-                    .map_err(|error| BatchError::ThreadPool(error.to_string()))?;
-                Ok(pool.install(run))
-            }
+        match &self.pool {
+            None => run(),
+            Some(pool) => pool.install(run),
         }
     }
 }

@@ -48,9 +48,9 @@ fn results_come_in_job_order_on_any_number_of_threads() {
     let serial: Vec<f64> = models.iter().map(heave).collect();
     for threads in [1, 2, 3] {
         let batch = Batch::with_threads(threads).unwrap();
-        assert_eq!(batch.map(&models, heave).unwrap(), serial, "{threads}");
+        assert_eq!(batch.map(&models, heave), serial, "{threads}");
     }
-    assert_eq!(Batch::new().map(&models, heave).unwrap(), serial);
+    assert_eq!(Batch::new().map(&models, heave), serial);
     assert!(serial.windows(2).all(|w| w[1] < w[0]), "{serial:?}");
     assert_eq!(Batch::with_threads(0).unwrap_err(), BatchError::NoThreads);
 }
