@@ -80,13 +80,24 @@ typedef enum HmmwvStatus {
    */
   HMMWV_STATUS_UNKNOWN_PARAMETER = 3,
   /**
-   * A value that must be finite was not (a parameter value, a time step).
+   * A value that must be finite was not (a parameter value, a time, a time step, a
+   * state or an input).
    */
   HMMWV_STATUS_NOT_FINITE = 4,
   /**
    * An internal error; no output was written. Never expected.
    */
   HMMWV_STATUS_PANIC = 5,
+  /**
+   * A finite value outside what is allowed: a parameter outside its declared range
+   * (`hmmwv_param_range`), a time step that is not positive.
+   */
+  HMMWV_STATUS_OUT_OF_RANGE = 6,
+  /**
+   * The computation gave a non-finite result (e.g. a time step far too large for the
+   * model); no output was written.
+   */
+  HMMWV_STATUS_NON_FINITE_RESULT = 7,
 } HmmwvStatus;
 
 /**
@@ -162,6 +173,11 @@ enum HmmwvStatus hmmwv_outputs(const struct HmmwvModel *model,
  * One classic RK4 step of size `dt` from `(t, x)` with the inputs `u` held over the
  * step; writes the new state to `x_next` (`HMMWV_NX` values; it may be `x` itself, which
  * is read completely before anything is written).
+ *
+ * `t`, `x` and `u` must be finite and `dt` finite and positive
+ * (`HMMWV_STATUS_NOT_FINITE`, `HMMWV_STATUS_OUT_OF_RANGE`); a step whose result is not
+ * finite (a `dt` far beyond the model's fastest modes, say) returns
+ * `HMMWV_STATUS_NON_FINITE_RESULT`. Nothing is written unless the status is OK.
  *
  * # Safety
  * Each pointer must be null or point to the number of `double`s its length says.

@@ -7,7 +7,7 @@ use vehicle::Model;
 
 use vehicle::hmmwv::Hmmwv14Published;
 
-use crate::status::{guarded, input_array, output_slice, reference, HmmwvStatus};
+use crate::status::{finite, guarded, input_array, output_slice, reference, HmmwvStatus};
 use crate::{HmmwvModel, HMMWV_NU, HMMWV_NX, HMMWV_NY};
 
 type State = SVector<f64, HMMWV_NX>;
@@ -160,6 +160,11 @@ pub unsafe extern "C" fn hmmwv_outputs(
 /// step; writes the new state to `x_next` (`HMMWV_NX` values; it may be `x` itself, which
 /// is read completely before anything is written).
 ///
+/// `t`, `x` and `u` must be finite and `dt` finite and positive
+/// (`HMMWV_STATUS_NOT_FINITE`, `HMMWV_STATUS_OUT_OF_RANGE`); a step whose result is not
+/// finite (a `dt` far beyond the model's fastest modes, say) returns
+/// `HMMWV_STATUS_NON_FINITE_RESULT`. Nothing is written unless the status is OK.
+///
 /// # Safety
 /// Each pointer must be null or point to the number of `double`s its length says.
 #[no_mangle]
@@ -184,10 +189,15 @@ pub unsafe extern "C" fn hmmwv_rk4_step(
         nx_next,
         HMMWV_NX,
         |m, x, u, out| {
-            if !dt.is_finite() {
-                return Err(HmmwvStatus::NotFinite);
+            finite(&[t, dt])?;
+            finite(x.as_slice())?;
+            finite(u.as_slice())?;
+            if dt <= 0.0 {
+                return Err(HmmwvStatus::OutOfRange);
             }
-            out.copy_from_slice(rk4_step(&Driven::new(m, u), t, x, dt).as_slice());
+            let next = rk4_step(&Driven::new(m, u), t, x, dt);
+            finite(next.as_slice()).map_err(|_| HmmwvStatus::NonFiniteResult)?;
+            out.copy_from_slice(next.as_slice());
             Ok(())
         },
     )

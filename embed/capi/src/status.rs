@@ -16,10 +16,17 @@ pub enum HmmwvStatus {
     WrongLength = 2,
     /// No parameter has that name (or the name is not UTF-8).
     UnknownParameter = 3,
-    /// A value that must be finite was not (a parameter value, a time step).
+    /// A value that must be finite was not (a parameter value, a time, a time step, a
+    /// state or an input).
     NotFinite = 4,
     /// An internal error; no output was written. Never expected.
     Panic = 5,
+    /// A finite value outside what is allowed: a parameter outside its declared range
+    /// (`hmmwv_param_range`), a time step that is not positive.
+    OutOfRange = 6,
+    /// The computation gave a non-finite result (e.g. a time step far too large for the
+    /// model); no output was written.
+    NonFiniteResult = 7,
 }
 
 /// Runs `body` and returns its status; a panic inside becomes [`HmmwvStatus::Panic`].
@@ -57,6 +64,15 @@ pub unsafe fn input_array<const N: usize>(
     let mut values = [0.0; N];
     values.copy_from_slice(std::slice::from_raw_parts(ptr, N));
     Ok(values)
+}
+
+/// `Ok` if every one of `values` is finite, else [`HmmwvStatus::NotFinite`].
+pub fn finite(values: &[f64]) -> Result<(), HmmwvStatus> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(HmmwvStatus::NotFinite)
+    }
 }
 
 /// The `N` writable values at `ptr` (declared by the caller to hold `len`), or an error

@@ -1,5 +1,6 @@
 /* C client of hmmwv-capi, compiled and run by tests/c_api.rs: checks the error codes
- * for null pointers, wrong lengths and unknown names, the Jacobian's row-major layout
+ * for null pointers, wrong lengths, unknown names, parameters outside their ranges and
+ * time steps that are not positive or too large, the Jacobian's row-major layout
  * and sparsity pattern against central differences of the rhs, then runs a 2 s handwheel step
  * (-90 degrees at t = 0, 120 km/h, coasting) with RK4 at 1 ms and prints the final
  * state, one value per line, for the Rust side to compare. Exit code 1 on any failed
@@ -48,6 +49,15 @@ static void check_errors(HmmwvModel *model) {
            "jacobian into a short buffer");
     expect(hmmwv_rk4_step(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, NAN, out, HMMWV_NX) == HMMWV_STATUS_NOT_FINITE,
            "rk4 step with a NaN step");
+    expect(hmmwv_rk4_step(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, INFINITY, out, HMMWV_NX) ==
+               HMMWV_STATUS_NOT_FINITE,
+           "rk4 step with an infinite step");
+    expect(hmmwv_rk4_step(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, -1e-3, out, HMMWV_NX) == HMMWV_STATUS_OUT_OF_RANGE,
+           "rk4 step with a negative step");
+    expect(hmmwv_rk4_step(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, 0.0, out, HMMWV_NX) == HMMWV_STATUS_OUT_OF_RANGE,
+           "rk4 step with a zero step");
+    expect(hmmwv_rk4_step(model, NAN, x, HMMWV_NX, u, HMMWV_NU, 1e-3, out, HMMWV_NX) == HMMWV_STATUS_NOT_FINITE,
+           "rk4 step at a NaN time");
     expect(hmmwv_set_param(model, "no_such_param", 1.0) == HMMWV_STATUS_UNKNOWN_PARAMETER,
            "set an unknown parameter");
     expect(hmmwv_set_param(model, "ms", INFINITY) == HMMWV_STATUS_NOT_FINITE, "set ms to infinity");
@@ -61,6 +71,27 @@ static void check_errors(HmmwvModel *model) {
     expect(hmmwv_set_param(model, "ms", 2000.0) == HMMWV_STATUS_OK, "set ms");
     expect(hmmwv_get_param(model, "ms", &value) == HMMWV_STATUS_OK && value == 2000.0, "get ms back");
     expect(hmmwv_set_param(model, "ms", 2086.5) == HMMWV_STATUS_OK, "restore ms");
+}
+
+/* A step far too large for the model from the moving state `x`: an error status, and
+ * neither the output array nor `x` (stepped in place) is touched. */
+static void check_huge_step(HmmwvModel *model, const double *x, const double *u) {
+    double before[HMMWV_NX], in_place[HMMWV_NX], out[HMMWV_NX];
+    memcpy(before, x, sizeof before);
+    memcpy(in_place, x, sizeof in_place);
+    for (size_t i = 0; i < HMMWV_NX; i++) {
+        out[i] = 42.0;
+    }
+    expect(hmmwv_rk4_step(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, 1e300, out, HMMWV_NX) ==
+               HMMWV_STATUS_NON_FINITE_RESULT,
+           "rk4 step of 1e300 s");
+    expect(hmmwv_rk4_step(model, 0.0, in_place, HMMWV_NX, u, HMMWV_NU, 1e300, in_place, HMMWV_NX) ==
+               HMMWV_STATUS_NON_FINITE_RESULT,
+           "rk4 step of 1e300 s in place");
+    for (size_t i = 0; i < HMMWV_NX; i++) {
+        expect(out[i] == 42.0, "output untouched by a failed step");
+        expect(in_place[i] == before[i], "state untouched by a failed step in place");
+    }
 }
 
 static void check_sparsity(HmmwvModel *model, const double *x, const double *u) {
@@ -132,6 +163,7 @@ int main(void) {
     }
     u[handwheel] = -90.0 * 3.14159265358979323846 / 180.0;
     check_sparsity(model, x, u);
+    check_huge_step(model, x, u);
 
     for (int k = 0; k < 2000; k++) {
         if (hmmwv_rk4_step(model, k * dt, x, HMMWV_NX, u, HMMWV_NU, dt, x, HMMWV_NX) != HMMWV_STATUS_OK) {
