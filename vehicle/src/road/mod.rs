@@ -16,7 +16,7 @@ pub use event::{EventShape, RoadEvent, Tracks};
 #[cfg(feature = "std")]
 pub use iso8608::{Iso8608Class, RandomRoad, ISO8608_N0, ISO8608_N_MAX, ISO8608_N_MIN};
 #[cfg(feature = "std")]
-pub use table::{ProfileError, ProfileTable};
+pub use table::{ProfileError, ProfileTable, PROFILE_HEIGHT_LIMIT_M};
 
 /// One wheel track of a road.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,6 +1,7 @@
 //! A measured road profile: a CSV file `distance_m,left_m,right_m` (header, then one row
-//! per point, distances strictly increasing, `#` lines are comments), interpolated
-//! linearly between points and held at its first and last heights beyond them.
+//! per point, distances strictly increasing, `#` lines are comments, heights within
+//! ±[`PROFILE_HEIGHT_LIMIT_M`]), interpolated linearly between points and held at its
+//! first and last heights beyond them.
 
 use std::fmt;
 use std::fs::File;
@@ -11,6 +12,10 @@ use super::{RoadProfile, Track};
 
 /// The header a profile file must start with.
 const COLUMNS: [&str; 3] = ["distance_m", "left_m", "right_m"];
+
+/// Largest |height| a profile file may give, m: a road surface a metre above or below
+/// the reference is a cliff or a data error (a file in millimetres, say), not a road.
+pub const PROFILE_HEIGHT_LIMIT_M: f64 = 1.0;
 
 /// Why a profile file does not give a profile.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,6 +113,17 @@ impl ProfileTable {
                     })?;
             }
             let [distance, left, right] = values;
+            for (height, column) in [(left, COLUMNS[1]), (right, COLUMNS[2])] {
+                if height.abs() > PROFILE_HEIGHT_LIMIT_M {
+                    return Err(error(
+                        line,
+                        format!(
+                            "{column} {height} is outside ±{PROFILE_HEIGHT_LIMIT_M} m \
+                             (heights are in metres)"
+                        ),
+                    ));
+                }
+            }
             if let Some(&previous) = table.distance_m.last() {
                 if distance <= previous {
                     return Err(error(
@@ -126,6 +142,11 @@ impl ProfileTable {
             return Err(error(0, "the file has no points after its header"));
         }
         Ok(table)
+    }
+
+    /// The distance of the first point, m.
+    pub fn start_m(&self) -> f64 {
+        self.distance_m.first().copied().unwrap_or(0.0)
     }
 
     /// The distance of the last point, m.

@@ -59,7 +59,10 @@ pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 #[cfg(feature = "std")]
 pub use bands::{evaluate, BandResult};
 #[cfg(feature = "std")]
-pub use comfort::{RideMetrics, WHEEL_LIFT_LOAD_N};
+pub use comfort::{
+    RideChannels, RideMetrics, CORNERS, LIFT_FRACTION_LIMIT, SUSTAINED_LIFT_S, TRAVEL_LIMIT_M,
+    WHEEL_LIFT_LOAD_N,
+};
 #[cfg(feature = "std")]
 pub use course_check::{lane_excursions, LaneExcursion};
 #[cfg(feature = "std")]

@@ -90,7 +90,7 @@ pub enum Manoeuvre {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum IntegratorChoice {
-    /// Fixed-step RK4 (step --dt).
+    /// Fixed-step RK4.
     Rk4,
     /// Adaptive Dormand-Prince 5(4), rtol 1e-6.
     Dp54,

@@ -2,8 +2,6 @@
 //! parameter file), `eom` (the derived equations) and `linearize` (the modes at
 //! straight running and the ride transmissibility from the road inputs).
 
-use std::io::{ErrorKind, Write};
-
 use vehicle::sim::{
     linearize as modes_of, params_to_toml, plot_transmissibility_png, transmissibility,
     VehicleModel,
@@ -12,6 +10,7 @@ use vehicle::sim::{
 use crate::cli::{EomArgs, EquationFormat, LinearizeArgs, ModelArgs};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
+use crate::output::{outln, write_stdout};
 
 /// Runs `hmmwv params`.
 pub fn params(args: &ModelArgs) -> Result<(), Failure> {
@@ -22,15 +21,10 @@ fn print_params<M: VehicleModel>() -> Result<(), Failure> {
     emit(&params_to_toml(&M::Set::default(), M::NAME))
 }
 
-/// Writes `text` to standard output; a reader that stops early (`| head`) is not an
-/// error, so the long outputs of `params` and `eom` end quietly there.
+/// Writes `text` to standard output ([`write_stdout`]: quietly nothing once the reader
+/// has gone).
 fn emit(text: &str) -> Result<(), Failure> {
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Err(error) if error.kind() != ErrorKind::BrokenPipe => Err(Failure::Output(format!(
-            "cannot write to standard output: {error}"
-        ))),
-        _ => Ok(()),
-    }
+    write_stdout(format_args!("{text}"))
 }
 
 /// Runs `hmmwv eom`.
@@ -56,20 +50,27 @@ pub fn linearize(args: &LinearizeArgs) -> Result<(), Failure> {
 }
 
 fn print_modes<M: VehicleModel>(args: &LinearizeArgs) -> Result<(), Failure> {
+    if let Some(path) = &args.plot {
+        check_png_path(path)?;
+    }
     let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
     let modes = modes_of(&model, args.speed / 3.6);
-    println!(
+    outln!(
         "{} linearised at straight running, {} km/h: {} eigenvalues (one per conjugate pair)",
         M::NAME,
         args.speed,
         modes.len()
-    );
-    println!(
+    )?;
+    outln!(
         "{:>12} {:>12} {:>10} {:>8}  {:<14} dominant state",
-        "Re [1/s]", "Im [1/s]", "f [Hz]", "zeta", "mode"
-    );
+        "Re [1/s]",
+        "Im [1/s]",
+        "f [Hz]",
+        "zeta",
+        "mode"
+    )?;
     for mode in &modes {
-        println!(
+        outln!(
             "{:>12.4} {:>12.4} {:>10.4} {:>8.4}  {:<14} {}",
             mode.eigenvalue.re,
             mode.eigenvalue.im,
@@ -77,9 +78,24 @@ fn print_modes<M: VehicleModel>(args: &LinearizeArgs) -> Result<(), Failure> {
             mode.damping_ratio,
             mode.label(),
             mode.dominant_state.unwrap_or("-")
-        );
+        )?;
     }
     print_transmissibility(&model, args)
+}
+
+/// Refuses a `--plot` path that does not name a PNG file, before any work is done.
+fn check_png_path(path: &std::path::Path) -> Result<(), Failure> {
+    let is_png = path
+        .extension()
+        .is_some_and(|extension| extension.eq_ignore_ascii_case("png"));
+    if is_png {
+        Ok(())
+    } else {
+        Err(Failure::BadInput(format!(
+            "--plot `{}`: the plot is drawn as PNG; give a path ending in .png",
+            path.display()
+        )))
+    }
 }
 
 /// Frequencies of the transmissibility table: one-third-octave centres 0.5 to 31.5 Hz.
@@ -95,21 +111,36 @@ const PLOT_POINTS: i32 = 400;
 fn print_transmissibility<M: VehicleModel>(model: &M, args: &LinearizeArgs) -> Result<(), Failure> {
     let speed_mps = args.speed / 3.6;
     let table = transmissibility(model, speed_mps, &table_frequencies_hz());
-    println!(
+    outln!(
         "\nRide transmissibility from the road height under each corner: body vertical \
          acceleration [(m/s^2)/m] and that corner's tire load [kN/m]"
-    );
-    println!(
+    )?;
+    outln!(
         "{:>8} {:>9} {:>9} {:>9} {:>9}   {:>9} {:>9} {:>9} {:>9}",
-        "f [Hz]", "az/fl", "az/fr", "az/rl", "az/rr", "Fz_fl", "Fz_fr", "Fz_rl", "Fz_rr"
-    );
+        "f [Hz]",
+        "az/fl",
+        "az/fr",
+        "az/rl",
+        "az/rr",
+        "Fz_fl",
+        "Fz_fr",
+        "Fz_rl",
+        "Fz_rr"
+    )?;
     for (row, f) in table.frequency_hz.iter().enumerate() {
         let accel = table.body_accel.each_ref().map(|gains| gains[row]);
         let load = table.tire_load.each_ref().map(|gains| 1e-3 * gains[row]);
-        println!(
+        outln!(
             "{f:>8.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2}   {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
-            accel[0], accel[1], accel[2], accel[3], load[0], load[1], load[2], load[3]
-        );
+            accel[0],
+            accel[1],
+            accel[2],
+            accel[3],
+            load[0],
+            load[1],
+            load[2],
+            load[3]
+        )?;
     }
     if let Some(path) = &args.plot {
         let frequencies: Vec<f64> = (0..PLOT_POINTS)
@@ -119,7 +150,7 @@ fn print_transmissibility<M: VehicleModel>(model: &M, args: &LinearizeArgs) -> R
         let title = format!("{} ride transmissibility, {} km/h", M::NAME, args.speed);
         plot_transmissibility_png(&curves, &title, path)
             .map_err(|error| Failure::Output(format!("`{}`: {error}", path.display())))?;
-        println!("transmissibility plot: {}", path.display());
+        outln!("transmissibility plot: {}", path.display())?;
     }
     Ok(())
 }

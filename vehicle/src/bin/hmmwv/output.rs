@@ -1,7 +1,10 @@
-//! Running a manoeuvre and writing what it produced: the CSV file, the PNG beside it,
-//! and a summary of the state when the run stopped early.
+//! What the commands write: lines on standard output ([`outln!`], which ends quietly
+//! when the reader has gone), output directories, running a manoeuvre into its CSV file
+//! and the PNG beside it, and a summary of the state when the run stopped early.
 
+use std::fmt;
 use std::fs;
+use std::io::{ErrorKind, Write};
 use std::path::Path;
 
 use vehicle::integrate::IntegrationError;
@@ -11,6 +14,42 @@ use vehicle::sim::{
 };
 
 use crate::failure::Failure;
+
+/// `println!` for the commands: writes one line to standard output through
+/// [`write_stdout`] and evaluates to its `Result<(), Failure>`, so `outln!(...)?` ends
+/// the command on a write error.
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::output::write_stdout(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+pub(crate) use outln;
+
+/// Writes `text` to standard output. A reader that has gone (`| head -1`, a closed
+/// pipe) is not an error: the write is dropped, and so is every later one, so the
+/// command finishes its files and ends with its own exit code, silently. Any other
+/// write error fails the command.
+pub fn write_stdout(text: fmt::Arguments<'_>) -> Result<(), Failure> {
+    match std::io::stdout().lock().write_fmt(text) {
+        Err(error) if error.kind() != ErrorKind::BrokenPipe => Err(Failure::Output(format!(
+            "cannot write to standard output: {error}"
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// Creates the output directory `dir` (named by the option `option`) if it does not
+/// exist; an existing file there is bad input, not an I/O failure.
+pub fn output_dir(option: &str, dir: &Path) -> Result<(), Failure> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(Failure::BadInput(format!(
+            "{option} `{}` is an existing file, not a directory: give a directory for the outputs",
+            dir.display()
+        )));
+    }
+    fs::create_dir_all(dir)
+        .map_err(|error| Failure::Output(format!("cannot create `{}`: {error}", dir.display())))
+}
 
 /// What to run: steering, speed and speed control.
 pub struct Setup<'a> {

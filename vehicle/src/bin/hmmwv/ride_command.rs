@@ -1,9 +1,9 @@
 //! `hmmwv ride`: a ride study — the model driven straight ahead at a held speed over a
 //! road (`--road`, see [`crate::road_spec`]) — writing `ride.csv`, `ride.png` (time
 //! histories) and `ride-psd.png` (PSD of the body vertical acceleration) into `--out`,
-//! and printing the ride metrics.
+//! printing the ride metrics, and warning on standard error when the run left the
+//! model's validity (too much suspension travel, a wheel off the ground too long).
 
-use std::fs;
 use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 
@@ -11,14 +11,14 @@ use clap::Args;
 use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
 use vehicle::signal::welch_psd;
 use vehicle::sim::{
-    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, Method, RideMetrics, RideSettings,
-    VehicleModel,
+    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, Method, RideChannels, RideMetrics,
+    RideSettings, CORNERS,
 };
 
 use crate::cli::{ModelArgs, ParamsFileArgs};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::stop_summary;
+use crate::output::{outln, output_dir, stop_summary};
 use crate::road_spec::{parse_road, RoadSpec, EVENT_START_M, ROAD_FORMS};
 
 /// Allowed speeds, km/h.
@@ -33,6 +33,10 @@ const DEFAULT_DURATION_S: f64 = 10.0;
 const SETTLE_TIME_S: f64 = 3.0;
 /// Welch segment of the acceleration PSD, samples (4.1 s at 1000 samples/s).
 const PSD_SEGMENT: usize = 4096;
+/// Seed of the ISO 8608 road when `--seed` is not given.
+const DEFAULT_SEED: u64 = 1;
+/// Left/right coherence of the ISO 8608 road when `--coherence` is not given.
+const DEFAULT_COHERENCE: f64 = 0.5;
 
 #[derive(Debug, Args)]
 pub struct RideArgs {
@@ -47,17 +51,13 @@ pub struct RideArgs {
     /// has passed, otherwise 10].
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// Seed of the ISO 8608 road.
-    #[arg(long, value_name = "N", default_value_t = 1)]
-    pub seed: u64,
-    /// Left/right coherence of the ISO 8608 road, 0 (independent tracks) to 1 (equal).
-    #[arg(
-        long,
-        value_name = "R",
-        default_value_t = 0.5,
-        allow_negative_numbers = true
-    )]
-    pub coherence: f64,
+    /// Seed of the ISO 8608 road, 0 to 2^64-1 [default: 1]; iso8608 roads only.
+    #[arg(long, value_name = "N", value_parser = seed, allow_negative_numbers = true)]
+    pub seed: Option<u64>,
+    /// Left/right coherence of the ISO 8608 road, 0 (independent tracks) to 1 (equal)
+    /// [default: 0.5]; iso8608 roads only.
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    pub coherence: Option<f64>,
     /// RK4 step, s (1e-5 to 2e-3).
     #[arg(
         long,
@@ -73,6 +73,13 @@ pub struct RideArgs {
     /// Directory for ride.csv, ride.png and ride-psd.png.
     #[arg(long, value_name = "DIR", default_value = "out")]
     pub out: PathBuf,
+}
+
+/// A road seed: an integer from 0 to 2^64-1.
+fn seed(text: &str) -> Result<u64, String> {
+    text.trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a seed: an integer from 0 to {}", u64::MAX))
 }
 
 fn in_range(
@@ -97,11 +104,58 @@ pub fn ride_command(args: &RideArgs) -> Result<(), Failure> {
     with_model!(args.model.model, M => ride_model::<M>(args))
 }
 
-fn ride_model<M: VehicleModel>(args: &RideArgs) -> Result<(), Failure> {
+/// Refuses `--seed` and `--coherence` for a road they do not shape.
+fn random_road_options_apply(args: &RideArgs, spec: &RoadSpec) -> Result<(), Failure> {
+    if matches!(spec, RoadSpec::Random(_)) {
+        return Ok(());
+    }
+    let given = [
+        ("--seed", args.seed.is_some()),
+        ("--coherence", args.coherence.is_some()),
+    ];
+    match given.iter().find(|(_, given)| *given) {
+        Some((option, _)) => Err(Failure::BadInput(format!(
+            "{option} shapes only iso8608 roads; `--road {}` does not use it",
+            args.road
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// Refuses a profile that lies wholly ahead of where the front axle gets to or behind
+/// where the rear axle starts: the run would see one constant height.
+fn check_profile_reach(
+    path: &Path,
+    table: &ProfileTable,
+    rear_start_m: f64,
+    front_end_m: f64,
+) -> Result<(), Failure> {
+    let (start, end) = (table.start_m(), table.end_m());
+    let problem = if start > front_end_m {
+        format!("starts at {start} m, beyond the {front_end_m:.1} m the front axle reaches")
+    } else if end < rear_start_m {
+        format!("ends at {end} m, before the rear axle's start at {rear_start_m:.1} m")
+    } else {
+        return Ok(());
+    };
+    Err(Failure::BadInput(format!(
+        "--road file `{}` {problem}: the run would see a constant height (drive longer with \
+         --duration, or shift the profile's distances)",
+        path.display()
+    )))
+}
+
+fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
     let speed_kmh = in_range("--speed", args.speed, &SPEED_RANGE_KMH, "km/h")?;
     let dt = in_range("--dt", args.dt, &DT_RANGE_S, "s")?;
-    let coherence = in_range("--coherence", args.coherence, &(0.0..=1.0), "")?;
+    let coherence = in_range(
+        "--coherence",
+        args.coherence.unwrap_or(DEFAULT_COHERENCE),
+        &(0.0..=1.0),
+        "",
+    )?;
     let spec = parse_road(&args.road).map_err(Failure::BadInput)?;
+    random_road_options_apply(args, &spec)?;
     let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
     let speed_mps = speed_kmh / 3.6;
     let rear_offset = -model.corner_offsets_m()[2];
@@ -115,21 +169,32 @@ fn ride_model<M: VehicleModel>(args: &RideArgs) -> Result<(), Failure> {
         Some(duration) => in_range("--duration", duration, &DURATION_RANGE_S, "s")?,
         None => default_duration.min(*DURATION_RANGE_S.end()),
     };
+    let front_offset = model.corner_offsets_m()[0];
     let road: Box<dyn RoadProfile> = match &spec {
         RoadSpec::Event(event) => Box::new(*event),
         RoadSpec::Random(class) => Box::new(RandomRoad::generate(
             *class,
             speed_mps * duration + 2.0 * rear_offset,
             coherence,
-            args.seed,
+            args.seed.unwrap_or(DEFAULT_SEED),
         )),
-        RoadSpec::File(path) => Box::new(ProfileTable::from_csv_file(path).map_err(|error| {
-            Failure::BadInput(format!(
-                "--road file `{}`: {error} ({ROAD_FORMS})",
-                path.display()
-            ))
-        })?),
+        RoadSpec::File(path) => {
+            let table = ProfileTable::from_csv_file(path).map_err(|error| {
+                Failure::BadInput(format!(
+                    "--road file `{}`: {error} ({ROAD_FORMS})",
+                    path.display()
+                ))
+            })?;
+            check_profile_reach(
+                path,
+                &table,
+                -rear_offset,
+                front_offset + speed_mps * duration,
+            )?;
+            Box::new(table)
+        }
     };
+    output_dir("--out", &args.out)?;
     let settings = RideSettings {
         method: Method::Rk4 { dt },
         ..RideSettings::new(speed_mps, duration)
@@ -137,11 +202,11 @@ fn ride_model<M: VehicleModel>(args: &RideArgs) -> Result<(), Failure> {
     let outcome = ride(&model, road.as_ref(), &settings);
     let title = format!("{} ride, {}, {speed_kmh} km/h", M::NAME, args.road);
     write_outputs::<M>(&outcome.trajectory, &args.out, &title)?;
-    print_metrics(
-        &RideMetrics::of::<M>(&outcome.trajectory),
-        &title,
-        &args.out,
-    );
+    let metrics = RideMetrics::of::<M>(&outcome.trajectory);
+    print_metrics(&metrics, &title, &args.out)?;
+    for warning in metrics.validity_warnings() {
+        eprintln!("warning: outside the model's validity: {warning}");
+    }
     match &outcome.error {
         None => Ok(()),
         Some(error) => Err(Failure::Diverged(format!(
@@ -152,7 +217,7 @@ fn ride_model<M: VehicleModel>(args: &RideArgs) -> Result<(), Failure> {
     }
 }
 
-fn write_outputs<M: VehicleModel>(
+fn write_outputs<M: RideChannels>(
     trajectory: &vehicle::sim::Trajectory,
     out: &Path,
     title: &str,
@@ -160,7 +225,6 @@ fn write_outputs<M: VehicleModel>(
     let output_error = |path: &Path, error: &dyn std::fmt::Display| {
         Failure::Output(format!("cannot write `{}`: {error}", path.display()))
     };
-    fs::create_dir_all(out).map_err(|error| output_error(out, &error))?;
     let csv_path = out.join("ride.csv");
     write_ride_csv_file::<M>(trajectory, &csv_path).map_err(|e| output_error(&csv_path, &e))?;
     let png_path = out.join("ride.png");
@@ -178,36 +242,46 @@ fn write_outputs<M: VehicleModel>(
     Ok(())
 }
 
-fn print_metrics(metrics: &RideMetrics, title: &str, out: &Path) {
-    println!(
+/// `value` in m/s² with three decimals, or `n/a` for a channel the model lacks.
+fn acceleration(value: Option<f64>) -> String {
+    value.map_or_else(|| "n/a".to_owned(), |value| format!("{value:.3} m/s^2"))
+}
+
+fn print_metrics(metrics: &RideMetrics, title: &str, out: &Path) -> Result<(), Failure> {
+    outln!(
         "{title}: ride.csv, ride.png, ride-psd.png in {}",
         out.display()
-    );
-    println!(
+    )?;
+    outln!(
         "body vertical acceleration: RMS {:.3} m/s^2, peak {:.3} m/s^2",
-        metrics.vertical_accel_rms, metrics.vertical_accel_peak
-    );
-    println!(
-        "ISO 2631-1 weighted RMS: a_wz (Wk) {:.3} m/s^2, a_wx (Wd) {:.3} m/s^2, a_wy (Wd) {:.3} m/s^2; VDV_z {:.3} m/s^1.75",
-        metrics.weighted_rms_z, metrics.weighted_rms_x, metrics.weighted_rms_y, metrics.vdv_z
-    );
-    println!(
+        metrics.vertical_accel_rms,
+        metrics.vertical_accel_peak
+    )?;
+    outln!(
+        "ISO 2631-1 weighted RMS: a_wz (Wk) {:.3} m/s^2, a_wx (Wd) {}, a_wy (Wd) {}; VDV_z {:.3} m/s^1.75",
+        metrics.weighted_rms_z,
+        acceleration(metrics.weighted_rms_x),
+        acceleration(metrics.weighted_rms_y),
+        metrics.vdv_z
+    )?;
+    outln!(
         "{:<7} {:>18} {:>20} {:>22} {:>14}",
         "corner",
         "max extension [mm]",
         "max compression [mm]",
         "dynamic load coeff.",
         "wheel lift [s]"
-    );
-    for (corner, name) in ["fl", "fr", "rl", "rr"].iter().enumerate() {
+    )?;
+    for (corner, name) in CORNERS.iter().enumerate() {
         let (extension, compression) = metrics.travel_peak_m[corner];
-        println!(
+        outln!(
             "{:<7} {:>18.1} {:>20.1} {:>22.4} {:>14.3}",
             name,
             1e3 * extension,
             1e3 * compression,
             metrics.dynamic_load_coefficient[corner],
             metrics.wheel_lift_s[corner]
-        );
+        )?;
     }
+    Ok(())
 }

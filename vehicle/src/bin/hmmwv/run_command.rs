@@ -14,7 +14,7 @@ use vehicle::sim::{
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::{run_and_write, stop_summary, Setup};
+use crate::output::{outln, run_and_write, stop_summary, Setup};
 
 /// The slalom's cone spacing, m (§5.3).
 const CONE_SPACING_M: f64 = 18.0;
@@ -201,7 +201,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
             .max_by(|a, b| a.abs().total_cmp(&b.abs()))
             .unwrap_or(f64::NAN)
     };
-    println!(
+    outln!(
         "{name}: {} samples to {} (and .png); peak a_y {:.3} g, roll {:.2} deg, yaw rate {:.2} deg/s; final vx {:.2} m/s",
         samples.len(),
         csv_path.display(),
@@ -209,14 +209,14 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         peak(|s| s.roll_deg),
         peak(|s| s.yaw_rate_deg_s),
         samples.last().map_or(f64::NAN, |s| s.vx_mps),
-    );
-    println!("  integrator: {}", settings.method);
+    )?;
+    outln!("  integrator: {}", settings.method)?;
     if let Steering::Course(driver) = &steering {
         let plan_path = csv_path.with_extension("course.png");
         plot_course_png(&outcome.trajectory, &driver.path, &title, &plan_path)
             .map_err(|error| Failure::Output(format!("`{}`: {error}", plan_path.display())))?;
-        println!("  plan view of the course: {}", plan_path.display());
-        print_lane_excursions(&model, &driver.path, &outcome);
+        outln!("  plan view of the course: {}", plan_path.display())?;
+        print_lane_excursions(&model, &driver.path, &outcome)?;
     }
     match &outcome.error {
         None => Ok(()),
@@ -234,7 +234,7 @@ fn print_lane_excursions<M: VehicleModel>(
     model: &M,
     course: &IsoLaneChangeCourse,
     outcome: &RunOutcome,
-) {
+) -> Result<(), Failure> {
     let names = ["entry", "offset", "exit"];
     for (name, lane) in names
         .iter()
@@ -245,9 +245,12 @@ fn print_lane_excursions<M: VehicleModel>(
             (true, false) => "clean".to_owned(),
             (true, true) => format!("cones struck, {:.2} m outside", lane.max_excursion_m),
         };
-        println!(
+        outln!(
             "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {verdict}",
-            lane.lane.start_m, lane.lane.end_m, lane.lane.width_m
-        );
+            lane.lane.start_m,
+            lane.lane.end_m,
+            lane.lane.width_m
+        )?;
     }
+    Ok(())
 }

@@ -10,7 +10,7 @@ use vehicle::sim::{
 use crate::cli::ValidateArgs;
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::{run_and_write, stop_summary, Setup};
+use crate::output::{outln, output_dir, run_and_write, stop_summary, Setup};
 use crate::run_command::method;
 
 /// RK4 step of the study, s.
@@ -27,6 +27,7 @@ pub fn validate(args: &ValidateArgs) -> Result<(), Failure> {
 
 fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
     let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
+    output_dir("--out", &args.out)?;
     let started = Instant::now();
     let mut results: Vec<BandResult> = Vec::new();
     for study_run in &STUDY_RUNS {
@@ -45,7 +46,7 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
         let title = format!("{} {}", M::NAME, study_run.title);
         let outcome = run_and_write(&model, &setup, &settings, &csv_path, &title)?;
         if let Some(error) = &outcome.error {
-            println!("{}: {}", study_run.name, stop_summary::<M>(error));
+            outln!("{}: {}", study_run.name, stop_summary::<M>(error))?;
         }
         let diverged = outcome.error.is_some();
         results.extend(
@@ -55,15 +56,15 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
                 .map(|band| evaluate(band, &outcome.trajectory, diverged)),
         );
     }
-    print_table(&results);
+    print_table(&results)?;
     let passed = results.iter().filter(|result| result.pass).count();
-    println!(
+    outln!(
         "{passed} of {} rows in their bands; {} runs in {:.1} s; files in {}",
         results.len(),
         STUDY_RUNS.len(),
         started.elapsed().as_secs_f64(),
         args.out.display()
-    );
+    )?;
     if args.strict && passed < results.len() {
         return Err(Failure::OutOfBand(format!(
             "--strict: {} of {} rows are outside their bands",
@@ -74,17 +75,22 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-fn print_table(results: &[BandResult]) {
-    println!(
+fn print_table(results: &[BandResult]) -> Result<(), Failure> {
+    outln!(
         "{:<20} {:<17} {:<7} {:>9}  {:<15} {:<26} result",
-        "run", "quantity", "measure", "value", "expected |x|", "basis"
-    );
+        "run",
+        "quantity",
+        "measure",
+        "value",
+        "expected |x|",
+        "basis"
+    )?;
     for result in results {
         let band = &result.band;
         let value = result
             .value
             .map_or_else(|| "diverged".to_owned(), |value| format!("{value:.3}"));
-        println!(
+        outln!(
             "{:<20} {:<17} {:<7} {:>9}  {:<15} {:<26} {}",
             band.run,
             band.quantity.label(),
@@ -93,6 +99,7 @@ fn print_table(results: &[BandResult]) {
             format!("{}-{}", band.low, band.high),
             band.basis,
             if result.pass { "pass" } else { "FAIL" }
-        );
+        )?;
     }
+    Ok(())
 }
