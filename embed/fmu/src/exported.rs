@@ -23,6 +23,11 @@ pub const MODEL_IDENTIFIER: &str = <Exported as Model<NX, NU, NY>>::NAME;
 /// the fewest equal steps no longer than this.
 pub const CO_SIMULATION_MAX_STEP: f64 = 1e-3;
 
+/// Most internal RK4 steps one `fmi2DoStep` takes (a communication step of up to
+/// 1000 s; about a second of computation in a release build): a longer step is
+/// refused rather than left to block the importer.
+pub const CO_SIMULATION_MAX_SUBSTEPS: u64 = 1_000_000;
+
 /// Parameter names, in value-reference order.
 pub const PARAM_NAMES: [&str; NP] = Hmmwv14PublishedParams::NAMES;
 /// Parameter units.

@@ -8,7 +8,10 @@ use vehicle::integrate::{rk4_step, Driven};
 use vehicle::nalgebra::{SMatrix, SVector};
 use vehicle::Model;
 
-use crate::exported::{param_values, set_param, Exported, CO_SIMULATION_MAX_STEP, NU, NX, NY};
+use crate::exported::{
+    param_values, set_param, Exported, CO_SIMULATION_MAX_STEP, CO_SIMULATION_MAX_SUBSTEPS, NU, NX,
+    NY,
+};
 use crate::layout::Variable;
 
 /// The result of a call: the reason it was refused or failed.
@@ -259,7 +262,9 @@ impl Instance {
     }
 
     /// Co-Simulation step from `current` over `step` with the inputs held: the fewest
-    /// equal RK4 steps no longer than [`CO_SIMULATION_MAX_STEP`].
+    /// equal RK4 steps no longer than [`CO_SIMULATION_MAX_STEP`]. A step that would need
+    /// more than [`CO_SIMULATION_MAX_SUBSTEPS`] of them is refused before any work, and
+    /// so is a step whose end state is not finite; either leaves the instance as it was.
     pub fn do_step(&mut self, current: f64, step: f64) -> Outcome {
         self.require_interface("fmi2DoStep", Interface::CoSimulation)?;
         self.require("fmi2DoStep", &[Mode::StepComplete])?;
@@ -275,21 +280,28 @@ impl Instance {
             ));
         }
         let substeps = (step / CO_SIMULATION_MAX_STEP - 1e-9).ceil().max(1.0);
+        if substeps > CO_SIMULATION_MAX_SUBSTEPS as f64 {
+            return Err(format!(
+                "communication step {step} s would take {substeps:e} internal RK4 steps of at \
+                 most {CO_SIMULATION_MAX_STEP} s; one fmi2DoStep takes at most \
+                 {CO_SIMULATION_MAX_SUBSTEPS} ({} s): split the step",
+                CO_SIMULATION_MAX_SUBSTEPS as f64 * CO_SIMULATION_MAX_STEP
+            ));
+        }
         let dt = step / substeps;
         let mut x = self.x;
         for k in 0..substeps as u64 {
-            x = rk4_step(
-                &Driven::new(&self.model, &self.u),
-                current + k as f64 * dt,
-                &x,
-                dt,
-            );
-        }
-        if let Some(bad) = x.iter().position(|v| !v.is_finite()) {
-            return Err(format!(
-                "state {bad} is not finite at the end of the step to t = {}",
-                current + step
-            ));
+            let t = current + k as f64 * dt;
+            x = rk4_step(&Driven::new(&self.model, &self.u), t, &x, dt);
+            if let Some(bad) = x.iter().position(|v| !v.is_finite()) {
+                return Err(format!(
+                    "state `{}` became non-finite at t = {} in the step to t = {}; the \
+                     instance stays at t = {current}",
+                    <Exported as Model<NX, NU, NY>>::STATE_NAMES[bad],
+                    t + dt,
+                    current + step
+                ));
+            }
         }
         self.x = x;
         self.time = current + step;

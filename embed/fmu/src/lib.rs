@@ -8,7 +8,8 @@
 //!
 //! Modules: [`exported`] (which model, its parameter table, the GUID), [`layout`]
 //! (value references of parameters, states, derivatives, inputs, outputs),
-//! [`description`] (`modelDescription.xml`), [`package`] (the zip), [`instance`] (one
+//! [`description`] (`modelDescription.xml`), [`library`] (the check that a shared library
+//! is an FMU library), [`package`] (the zip), [`instance`] (one
 //! FMU instance: FMI state machine, values, evaluation, logging), [`fmi2`] (the C
 //! functions).
 
@@ -17,4 +18,5 @@ pub mod exported;
 pub mod fmi2;
 pub mod instance;
 pub mod layout;
+pub mod library;
 pub mod package;

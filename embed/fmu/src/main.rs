@@ -2,12 +2,17 @@
 //! cargo built beside this program (`libhmmwv_fmu.so` in the same `target/<profile>`
 //! directory; `cargo build -p hmmwv-fmu` builds both), or from `--library FILE`.
 //!
-//! Exit codes: 0 written, 1 a file could not be read or written, 2 bad arguments.
+//! The library must be an x86-64 ELF shared object exporting the FMI 2.0 functions
+//! ([`hmmwv_fmu::library`]); anything else is refused before a file is written.
+//!
+//! Exit codes: 0 written, 1 a file could not be read or written, 2 bad arguments (a
+//! library that is not an FMU library among them).
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::Parser;
+use hmmwv_fmu::package::PackageError;
 
 /// Writes the FMI 2.0 FMU (Model Exchange and Co-Simulation) of the published HMMWV
 /// model.
@@ -23,9 +28,9 @@ struct Cli {
 }
 
 /// `libhmmwv_fmu.so` in the directory of the running program.
-fn library_beside_program() -> Result<PathBuf, String> {
-    let program =
-        std::env::current_exe().map_err(|error| format!("cannot locate this program: {error}"))?;
+fn library_beside_program() -> Result<PathBuf, PackageError> {
+    let program = std::env::current_exe()
+        .map_err(|error| PackageError::Io(format!("cannot locate this program: {error}")))?;
     Ok(program
         .parent()
         .unwrap_or(Path::new("."))
@@ -43,9 +48,12 @@ fn main() -> ExitCode {
             println!("{}", path.display());
             ExitCode::SUCCESS
         }
-        Err(message) => {
-            eprintln!("error: {message}");
-            ExitCode::FAILURE
+        Err(error) => {
+            eprintln!("error: {error}");
+            match error {
+                PackageError::NotAnFmuLibrary(_) => ExitCode::from(2),
+                PackageError::Io(_) => ExitCode::FAILURE,
+            }
         }
     }
 }

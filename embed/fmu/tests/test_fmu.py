@@ -20,11 +20,15 @@ exactly the same input. Checks, each an assertion that exits non-zero on failure
 4. Malformed calls (unknown value references, setting an output, calls in the wrong
    state or of the wrong interface) return fmi2Error and log a message, and the
    instance still works afterwards.
+5. Hostile calls: an fmi2DoStep of 1e9 s (beyond the bounded internal RK4) and a step
+   whose state would become non-finite return fmi2Error at once with a logged reason
+   and leave the instance where it was.
 """
 
 import math
 import shutil
 import sys
+import time
 from ctypes import c_double, c_int, c_void_p
 
 import numpy as np
@@ -275,8 +279,27 @@ def check_co_simulation_errors(md, unzipped):
     slave.exitInitializationMode()
     expect_error(log, slave.doStep, 0.5, 0.01, fragment="is not the instance's time")
     expect_error(log, slave.doStep, 0.0, -0.01, fragment="not positive")
+    started = time.monotonic()
+    expect_error(log, slave.doStep, 0.0, 1e9, fragment="internal RK4 steps")
+    assert time.monotonic() - started < 5.0, "the refused 1e9 s step computed first"
+    assert slave.getRealStatus(2) == 0.0, "the refused step moved the time"
     slave.doStep(0.0, 0.01)
     assert abs(slave.getRealStatus(2) - 0.01) < 1e-15
+    slave.terminate()
+    slave.freeInstance()
+
+
+def check_non_finite_step(md, unzipped):
+    """A state that overflows within the step: refused, the instance kept at its time."""
+    log = Log()
+    slave = model_instance(md, unzipped, log, FMU2Slave)
+    slave.setupExperiment(startTime=0.0)
+    slave.setReal([reference(md, "vx")], [1e200])
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    expect_error(log, slave.doStep, 0.0, 0.01, fragment="became non-finite")
+    assert slave.getRealStatus(2) == 0.0
+    assert slave.getReal([reference(md, "vx")])[0] == 1e200
     slave.terminate()
     slave.freeInstance()
 
@@ -303,6 +326,7 @@ def main(fmu, native_csv):
     try:
         check_directional_derivatives(md, unzipped, native)
         check_co_simulation_errors(md, unzipped)
+        check_non_finite_step(md, unzipped)
         check_wrong_guid(md, unzipped)
     finally:
         shutil.rmtree(unzipped, ignore_errors=True)
