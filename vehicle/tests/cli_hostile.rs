@@ -360,13 +360,13 @@ fn a_road_profile_out_of_the_vehicles_reach_is_refused() {
     assert!(reached.status.success(), "{}", stderr(&reached));
 }
 
-/// The README's `hmmwv` command lines that use a file under `examples/data/`, as
-/// argument lists (the comment after `#` dropped).
-fn readme_commands_using_sample_data() -> Vec<Vec<String>> {
+/// The arguments of the README's `hmmwv` command lines that `select` picks (the program
+/// name and the comment after `#` dropped).
+fn readme_commands(select: impl Fn(&str) -> bool) -> Vec<Vec<String>> {
     let readme = fs::read_to_string(repository().join("README.md")).expect("README.md");
     readme
         .lines()
-        .filter(|line| line.starts_with("hmmwv ") && line.contains("examples/data/"))
+        .filter(|line| line.starts_with("hmmwv ") && select(line))
         .map(|line| {
             let command = line.split('#').next().unwrap_or_default();
             command
@@ -380,7 +380,7 @@ fn readme_commands_using_sample_data() -> Vec<Vec<String>> {
 
 #[test]
 fn the_readme_commands_with_the_shipped_sample_files_work() {
-    let commands = readme_commands_using_sample_data();
+    let commands = readme_commands(|line| line.contains("examples/data/"));
     assert!(
         commands.len() >= 2,
         "the README uses the sample steer file and road profile: {commands:?}"
@@ -423,21 +423,16 @@ fn the_readme_commands_with_the_shipped_sample_files_work() {
 
 #[test]
 fn the_readme_step_steer_with_the_thesis_tires_runs_through() {
-    let readme = fs::read_to_string(repository().join("README.md")).expect("README.md");
-    let line = readme
-        .lines()
-        .find(|line| line.starts_with("hmmwv run step-steer") && line.contains("calspan-thesis"))
-        .expect("the README shows the thesis tire set");
+    let commands = readme_commands(|line| {
+        line.starts_with("hmmwv run step-steer") && line.contains("calspan-thesis")
+    });
+    let [command] = commands.as_slice() else {
+        panic!("the README shows one step steer with the thesis tire set: {commands:?}");
+    };
     let dir = scratch("readme-thesis");
     let csv = dir.join("step.csv");
-    let mut args: Vec<&str> = line
-        .split('#')
-        .next()
-        .unwrap_or_default()
-        .split_whitespace()
-        .skip(1)
-        .collect();
+    let mut args: Vec<&str> = command.iter().map(String::as_str).collect();
     args.extend(["--out", path_str(&csv)]);
     let output = hmmwv(&args);
-    assert!(output.status.success(), "{line}: {}", stderr(&output));
+    assert!(output.status.success(), "{args:?}: {}", stderr(&output));
 }
