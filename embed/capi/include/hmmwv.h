@@ -174,10 +174,10 @@ enum HmmwvStatus hmmwv_outputs(const struct HmmwvModel *model,
  * step; writes the new state to `x_next` (`HMMWV_NX` values; it may be `x` itself, which
  * is read completely before anything is written).
  *
- * `t`, `x` and `u` must be finite and `dt` finite and positive
- * (`HMMWV_STATUS_NOT_FINITE`, `HMMWV_STATUS_OUT_OF_RANGE`); a step whose result is not
- * finite (a `dt` far beyond the model's fastest modes, say) returns
- * `HMMWV_STATUS_NON_FINITE_RESULT`. Nothing is written unless the status is OK.
+ * `dt` must be finite (`HMMWV_STATUS_NOT_FINITE`) and positive
+ * (`HMMWV_STATUS_OUT_OF_RANGE`); a step whose result is not finite (a `dt` far beyond
+ * the model's fastest modes, say) returns `HMMWV_STATUS_NON_FINITE_RESULT`. Nothing is
+ * written unless the status is OK.
  *
  * # Safety
  * Each pointer must be null or point to the number of `double`s its length says.

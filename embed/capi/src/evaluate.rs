@@ -1,5 +1,8 @@
 //! The model's functions for C: `ẋ = f(t, x, u)`, the exact `∂f/∂x` (dense, row-major)
 //! and its sparsity pattern, the outputs, and one RK4 step with the inputs held.
+//!
+//! Each refuses a non-finite `t`, `x` or `u` (`HMMWV_STATUS_NOT_FINITE`) and a result
+//! that is not finite (`HMMWV_STATUS_NON_FINITE_RESULT`), writing nothing then.
 
 use vehicle::integrate::{rk4_step, Driven};
 use vehicle::nalgebra::SVector;
@@ -13,8 +16,9 @@ use crate::{HmmwvModel, HMMWV_NU, HMMWV_NX, HMMWV_NY};
 type State = SVector<f64, HMMWV_NX>;
 type Input = SVector<f64, HMMWV_NU>;
 
-/// Checks the model, state and inputs of a call and the output array (`n_out` values
-/// declared, `needed` required), then lets `evaluate` fill the output.
+/// Checks the model, time, state and inputs of a call and the output array (`n_out`
+/// values declared, `needed` required), then lets `evaluate` fill the output (through
+/// [`write_finite`]).
 ///
 /// # Safety
 /// As for the exported functions: null or valid pointers with the given lengths.
@@ -22,6 +26,7 @@ type Input = SVector<f64, HMMWV_NU>;
 #[allow(clippy::too_many_arguments)]
 unsafe fn evaluate_into(
     model: *const HmmwvModel,
+    t: f64,
     x: *const f64,
     nx: usize,
     u: *const f64,
@@ -35,10 +40,20 @@ unsafe fn evaluate_into(
         let handle = reference(model)?;
         let state = State::from(input_array::<HMMWV_NX>(x, nx)?);
         let inputs = Input::from(input_array::<HMMWV_NU>(u, nu)?);
+        finite(&[t])?;
+        finite(state.as_slice())?;
+        finite(inputs.as_slice())?;
         // the inputs are copied first, so `out` may alias `x`
         let out = output_slice(out, n_out, needed)?;
         evaluate(&handle.model, &state, &inputs, out)
     })
+}
+
+/// Copies `values` to `out` if every one is finite; otherwise writes nothing.
+fn write_finite(out: &mut [f64], values: &[f64]) -> Result<(), HmmwvStatus> {
+    finite(values).map_err(|_| HmmwvStatus::NonFiniteResult)?;
+    out.copy_from_slice(values);
+    Ok(())
 }
 
 /// Writes `ẋ = f(t, x, u)` to `xdot` (`HMMWV_NX` values).
@@ -58,6 +73,7 @@ pub unsafe extern "C" fn hmmwv_rhs(
 ) -> HmmwvStatus {
     evaluate_into(
         model,
+        t,
         x,
         nx,
         u,
@@ -65,10 +81,7 @@ pub unsafe extern "C" fn hmmwv_rhs(
         xdot,
         nxdot,
         HMMWV_NX,
-        |m, x, u, out| {
-            out.copy_from_slice(m.rhs(t, x, u).as_slice());
-            Ok(())
-        },
+        |m, x, u, out| write_finite(out, m.rhs(t, x, u).as_slice()),
     )
 }
 
@@ -90,6 +103,7 @@ pub unsafe extern "C" fn hmmwv_jacobian_x(
 ) -> HmmwvStatus {
     evaluate_into(
         model,
+        t,
         x,
         nx,
         u,
@@ -99,8 +113,7 @@ pub unsafe extern "C" fn hmmwv_jacobian_x(
         HMMWV_NX * HMMWV_NX,
         |m, x, u, out| {
             // nalgebra stores column-major; the transpose's storage is the row-major order
-            out.copy_from_slice(m.jacobian_x(t, x, u).transpose().as_slice());
-            Ok(())
+            write_finite(out, m.jacobian_x(t, x, u).transpose().as_slice())
         },
     )
 }
@@ -150,9 +163,8 @@ pub unsafe extern "C" fn hmmwv_outputs(
     y: *mut f64,
     ny: usize,
 ) -> HmmwvStatus {
-    evaluate_into(model, x, nx, u, nu, y, ny, HMMWV_NY, |m, x, u, out| {
-        out.copy_from_slice(m.outputs(t, x, u).as_slice());
-        Ok(())
+    evaluate_into(model, t, x, nx, u, nu, y, ny, HMMWV_NY, |m, x, u, out| {
+        write_finite(out, m.outputs(t, x, u).as_slice())
     })
 }
 
@@ -160,10 +172,10 @@ pub unsafe extern "C" fn hmmwv_outputs(
 /// step; writes the new state to `x_next` (`HMMWV_NX` values; it may be `x` itself, which
 /// is read completely before anything is written).
 ///
-/// `t`, `x` and `u` must be finite and `dt` finite and positive
-/// (`HMMWV_STATUS_NOT_FINITE`, `HMMWV_STATUS_OUT_OF_RANGE`); a step whose result is not
-/// finite (a `dt` far beyond the model's fastest modes, say) returns
-/// `HMMWV_STATUS_NON_FINITE_RESULT`. Nothing is written unless the status is OK.
+/// `dt` must be finite (`HMMWV_STATUS_NOT_FINITE`) and positive
+/// (`HMMWV_STATUS_OUT_OF_RANGE`); a step whose result is not finite (a `dt` far beyond
+/// the model's fastest modes, say) returns `HMMWV_STATUS_NON_FINITE_RESULT`. Nothing is
+/// written unless the status is OK.
 ///
 /// # Safety
 /// Each pointer must be null or point to the number of `double`s its length says.
@@ -181,6 +193,7 @@ pub unsafe extern "C" fn hmmwv_rk4_step(
 ) -> HmmwvStatus {
     evaluate_into(
         model,
+        t,
         x,
         nx,
         u,
@@ -189,16 +202,11 @@ pub unsafe extern "C" fn hmmwv_rk4_step(
         nx_next,
         HMMWV_NX,
         |m, x, u, out| {
-            finite(&[t, dt])?;
-            finite(x.as_slice())?;
-            finite(u.as_slice())?;
+            finite(&[dt])?;
             if dt <= 0.0 {
                 return Err(HmmwvStatus::OutOfRange);
             }
-            let next = rk4_step(&Driven::new(m, u), t, x, dt);
-            finite(next.as_slice()).map_err(|_| HmmwvStatus::NonFiniteResult)?;
-            out.copy_from_slice(next.as_slice());
-            Ok(())
+            write_finite(out, rk4_step(&Driven::new(m, u), t, x, dt).as_slice())
         },
     )
 }

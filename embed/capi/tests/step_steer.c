@@ -58,6 +58,17 @@ static void check_errors(HmmwvModel *model) {
            "rk4 step with a zero step");
     expect(hmmwv_rk4_step(model, NAN, x, HMMWV_NX, u, HMMWV_NU, 1e-3, out, HMMWV_NX) == HMMWV_STATUS_NOT_FINITE,
            "rk4 step at a NaN time");
+    x[0] = NAN;
+    expect(hmmwv_rhs(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, out, HMMWV_NX) == HMMWV_STATUS_NOT_FINITE,
+           "rhs of a NaN state");
+    x[0] = 0.0;
+    u[0] = INFINITY;
+    expect(hmmwv_outputs(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, out, HMMWV_NY) == HMMWV_STATUS_NOT_FINITE,
+           "outputs of an infinite input");
+    expect(hmmwv_jacobian_x(model, 0.0, x, HMMWV_NX, u, HMMWV_NU, jac, HMMWV_NX * HMMWV_NX) ==
+               HMMWV_STATUS_NOT_FINITE,
+           "jacobian of an infinite input");
+    u[0] = 0.0;
     expect(hmmwv_set_param(model, "no_such_param", 1.0) == HMMWV_STATUS_UNKNOWN_PARAMETER,
            "set an unknown parameter");
     expect(hmmwv_set_param(model, "ms", INFINITY) == HMMWV_STATUS_NOT_FINITE, "set ms to infinity");
@@ -73,8 +84,9 @@ static void check_errors(HmmwvModel *model) {
     expect(hmmwv_set_param(model, "ms", 2086.5) == HMMWV_STATUS_OK, "restore ms");
 }
 
-/* A step far too large for the model from the moving state `x`: an error status, and
- * neither the output array nor `x` (stepped in place) is touched. */
+/* A step far too large for the model from the moving state `x`, and derivatives that
+ * overflow: an error status, and neither the output array nor `x` (stepped in place)
+ * is touched. */
 static void check_huge_step(HmmwvModel *model, const double *x, const double *u) {
     double before[HMMWV_NX], in_place[HMMWV_NX], out[HMMWV_NX];
     memcpy(before, x, sizeof before);
@@ -91,6 +103,15 @@ static void check_huge_step(HmmwvModel *model, const double *x, const double *u)
     for (size_t i = 0; i < HMMWV_NX; i++) {
         expect(out[i] == 42.0, "output untouched by a failed step");
         expect(in_place[i] == before[i], "state untouched by a failed step in place");
+    }
+    /* a finite state whose derivatives overflow */
+    for (size_t i = 0; i < HMMWV_NX; i++) {
+        in_place[i] = 1e200;
+    }
+    expect(hmmwv_rhs(model, 0.0, in_place, HMMWV_NX, u, HMMWV_NU, out, HMMWV_NX) == HMMWV_STATUS_NON_FINITE_RESULT,
+           "rhs that overflows");
+    for (size_t i = 0; i < HMMWV_NX; i++) {
+        expect(out[i] == 42.0, "output untouched by a failed rhs");
     }
 }
 
