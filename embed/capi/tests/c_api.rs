@@ -1,4 +1,4 @@
-//! The C ABI from C: the committed header is what cbindgen generates from the sources,
+//! The C ABI from C: the committed header is what the library produces,
 //! and a C program (`tests/step_steer.c`), compiled with the machine's `cc` against the
 //! static library, checks the error codes and runs a 2 s step steer whose final state
 //! must equal the same run in Rust to 1e-12.
@@ -22,23 +22,10 @@ fn deps_dir() -> PathBuf {
         .to_path_buf()
 }
 
-fn generated_header() -> String {
-    let config = cbindgen::Config::from_file(Path::new(CRATE_DIR).join("cbindgen.toml"))
-        .expect("cbindgen.toml");
-    let mut text = Vec::new();
-    cbindgen::Builder::new()
-        .with_crate(CRATE_DIR)
-        .with_config(config)
-        .generate()
-        .expect("cbindgen generates the header")
-        .write(&mut text);
-    String::from_utf8(text).expect("header is UTF-8")
-}
-
 #[test]
-fn committed_header_is_what_cbindgen_generates() {
+fn committed_header_is_what_the_library_produces() {
     let path = Path::new(CRATE_DIR).join("include/hmmwv.h");
-    let generated = generated_header();
+    let generated = hmmwv_capi::c_header();
     if std::env::var_os("UPDATE_HEADER").is_some() {
         std::fs::write(&path, &generated).expect("write include/hmmwv.h");
     }

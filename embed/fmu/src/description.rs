@@ -1,49 +1,62 @@
-//! `modelDescription.xml` (FMI 2.0) of the exported model: every parameter as a tunable
-//! parameter with unit, description and start value, the states with their
-//! derivatives, the inputs and outputs, the units used, and the model structure with
-//! the dependencies of each derivative from the Jacobian's sparsity pattern.
+//! `modelDescription.xml` (FMI 2.0) of any model: every parameter as a tunable
+//! parameter with unit, description, start value and declared range (a choice parameter
+//! as an enumeration of its names), the states with their derivatives, the inputs and
+//! outputs, the units used with display units (deg for rad, km/h for m/s), and the model
+//! structure with the dependencies of each derivative and output from the sparsity of
+//! `∂f/∂x`, `∂f/∂u`, `∂y/∂x` and `∂y/∂u`. The generator's version and the declaration's
+//! hash are in `generationTool` and the GUID.
 
 use std::collections::BTreeSet;
 use std::io;
 
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
-use vehicle::Model;
+use vehicle::meta::ParamInfo;
+use vehicle::DynModel;
 
-use crate::exported::{
-    guid, param_values, Exported, CO_SIMULATION_MAX_STEP, MODEL_IDENTIFIER, NP, NU, NX, NY,
-    PARAM_DOCS, PARAM_NAMES, PARAM_UNITS,
-};
-use crate::layout::{self, Variable};
+use crate::layout::{Layout, Variable};
+use crate::model::{guid, MAX_INTERNAL_STEP};
 
 type Xml = Writer<Vec<u8>>;
 
-const STATE_NAMES: [&str; NX] = <Exported as Model<NX, NU, NY>>::STATE_NAMES;
-const STATE_UNITS: [&str; NX] = <Exported as Model<NX, NU, NY>>::STATE_UNITS;
-const INPUT_NAMES: [&str; NU] = <Exported as Model<NX, NU, NY>>::INPUT_NAMES;
-const INPUT_UNITS: [&str; NU] = <Exported as Model<NX, NU, NY>>::INPUT_UNITS;
-const OUTPUT_NAMES: [&str; NY] = <Exported as Model<NX, NU, NY>>::OUTPUT_NAMES;
-const SPARSITY: &[(usize, usize)] = <Exported as Model<NX, NU, NY>>::JACOBIAN_X_SPARSITY;
+/// Display units for a unit the model uses: `(unit, display unit, factor)` with
+/// `display = factor · value` (FMI 2.0 `DisplayUnit`).
+pub const DISPLAY_UNITS: [(&str, &str, f64); 4] = [
+    ("rad", "deg", 180.0 / std::f64::consts::PI),
+    ("rad/s", "deg/s", 180.0 / std::f64::consts::PI),
+    ("m/s", "km/h", 3.6),
+    ("Pa", "bar", 1e-5),
+];
+
+fn display_unit(unit: &str) -> Option<(&'static str, f64)> {
+    DISPLAY_UNITS
+        .iter()
+        .find(|(name, _, _)| *name == unit)
+        .map(|&(_, display, factor)| (display, factor))
+}
 
 /// The name of a variable in the description (`der(x)` for the derivative of `x`).
-pub fn variable_name(variable: Variable) -> String {
+pub fn variable_name(model: &dyn DynModel, variable: Variable) -> String {
     match variable {
-        Variable::Param(i) => PARAM_NAMES[i].to_owned(),
-        Variable::State(i) => STATE_NAMES[i].to_owned(),
-        Variable::Derivative(i) => format!("der({})", STATE_NAMES[i]),
-        Variable::Input(i) => INPUT_NAMES[i].to_owned(),
-        Variable::Output(i) => OUTPUT_NAMES[i].to_owned(),
+        Variable::Param(i) => model.param_table()[i].name.to_owned(),
+        Variable::State(i) => model.state_names()[i].to_owned(),
+        Variable::Derivative(i) => format!("der({})", model.state_names()[i]),
+        Variable::Input(i) => model.input_names()[i].to_owned(),
+        Variable::Output(i) => model.output_names()[i].to_owned(),
     }
 }
 
-/// The unit of a variable (`1` for a dimensionless one), `None` where the model gives
-/// none: outputs carry no unit in the model, and derivatives are not given one.
-fn variable_unit(variable: Variable) -> Option<&'static str> {
+/// The unit of a variable, `None` where the model gives none (or for a choice).
+fn variable_unit(model: &dyn DynModel, variable: Variable) -> Option<&'static str> {
     let unit = match variable {
-        Variable::Param(i) => PARAM_UNITS[i],
-        Variable::State(i) => STATE_UNITS[i],
-        Variable::Input(i) => INPUT_UNITS[i],
-        Variable::Derivative(_) | Variable::Output(_) => return None,
+        Variable::Param(i) if model.param_table()[i].is_choice() => return None,
+        Variable::Param(i) => model.param_table()[i].unit,
+        Variable::State(i) => model.state_units()[i],
+        Variable::Input(i) => model.input_units()[i],
+        Variable::Output(i) => model.output_units()[i],
+        // a derivative's unit would be the state's per second, which the model does
+        // not name
+        Variable::Derivative(_) => return None,
     };
     (!unit.is_empty()).then_some(unit)
 }
@@ -52,60 +65,67 @@ fn variable_unit(variable: Variable) -> Option<&'static str> {
 ///
 /// # Errors
 /// When two variables would have the same name.
-pub fn model_description() -> Result<String, String> {
+pub fn model_description(model: &dyn DynModel) -> Result<String, String> {
+    let layout = Layout::of(model);
     let mut names = BTreeSet::new();
-    for variable in layout::all() {
-        let name = variable_name(variable);
+    for variable in layout.all() {
+        let name = variable_name(model, variable);
         if !names.insert(name.clone()) {
             return Err(format!("two FMU variables would be named `{name}`"));
         }
     }
     let mut xml = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_document(&mut xml).map_err(|error| format!("writing XML: {error}"))?;
+    write_document(&mut xml, model, layout).map_err(|error| format!("writing XML: {error}"))?;
     String::from_utf8(xml.into_inner()).map_err(|error| error.to_string())
 }
 
-fn write_document(xml: &mut Xml) -> io::Result<()> {
+fn write_document(xml: &mut Xml, model: &dyn DynModel, layout: Layout) -> io::Result<()> {
     xml.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let guid = guid();
-    // the first paragraph of the model's documentation
-    let description = Exported::DOC
-        .split("\n\n")
-        .next()
-        .unwrap_or(MODEL_IDENTIFIER)
-        .split_whitespace()
-        .collect::<Vec<_>>()
-        .join(" ");
+    let guid = guid(model);
+    let tool = format!(
+        "model-fmu {} (model! generator {}, declaration hash {:016x})",
+        env!("CARGO_PKG_VERSION"),
+        model.generator_version(),
+        model.source_hash()
+    );
+    let description = format!(
+        "{} ({} states, {} inputs, {} outputs)",
+        model.name(),
+        layout.nx,
+        layout.nu,
+        layout.ny
+    );
     xml.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
+            ("modelName", model.name()),
             ("guid", guid.as_str()),
             ("description", description.as_str()),
-            ("generationTool", "hmmwv-fmu (vehicle-dynamics workspace)"),
+            ("generationTool", tool.as_str()),
             ("variableNamingConvention", "flat"),
             ("numberOfEventIndicators", "0"),
         ])
         .write_inner_content(|xml| {
-            write_interfaces(xml)?;
-            write_units(xml)?;
+            write_interfaces(xml, model.name())?;
+            write_units(xml, model, layout)?;
+            write_types(xml, model)?;
             write_log_categories(xml)?;
             xml.create_element("DefaultExperiment")
                 .with_attributes([
                     ("startTime", "0"),
                     ("stopTime", "10"),
-                    ("stepSize", &CO_SIMULATION_MAX_STEP.to_string()[..]),
+                    ("stepSize", number(MAX_INTERNAL_STEP).as_str()),
                 ])
                 .write_empty()?;
-            write_variables(xml)?;
-            write_structure(xml)
+            write_variables(xml, model, layout)?;
+            write_structure(xml, model, layout)
         })?;
     Ok(())
 }
 
-fn write_interfaces(xml: &mut Xml) -> io::Result<()> {
+fn write_interfaces(xml: &mut Xml, identifier: &str) -> io::Result<()> {
     let common = [
-        ("modelIdentifier", MODEL_IDENTIFIER),
+        ("modelIdentifier", identifier),
         ("providesDirectionalDerivative", "true"),
         ("canGetAndSetFMUstate", "false"),
         ("canSerializeFMUstate", "false"),
@@ -122,14 +142,72 @@ fn write_interfaces(xml: &mut Xml) -> io::Result<()> {
     Ok(())
 }
 
-fn write_units(xml: &mut Xml) -> io::Result<()> {
-    let units: BTreeSet<&str> = layout::all().filter_map(variable_unit).collect();
+fn write_units(xml: &mut Xml, model: &dyn DynModel, layout: Layout) -> io::Result<()> {
+    let units: BTreeSet<&str> = layout
+        .all()
+        .filter_map(|variable| variable_unit(model, variable))
+        .collect();
     xml.create_element("UnitDefinitions")
         .write_inner_content(|xml| {
             for unit in units {
-                xml.create_element("Unit")
-                    .with_attribute(("name", unit))
-                    .write_empty()?;
+                let element = xml.create_element("Unit").with_attribute(("name", unit));
+                match display_unit(unit) {
+                    None => {
+                        element.write_empty()?;
+                    }
+                    Some((display, factor)) => {
+                        element.write_inner_content(|xml| {
+                            xml.create_element("DisplayUnit")
+                                .with_attributes([
+                                    ("name", display),
+                                    ("factor", number(factor).as_str()),
+                                ])
+                                .write_empty()?;
+                            Ok(())
+                        })?;
+                    }
+                }
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The name of the enumeration type of choice parameter `param`.
+fn choice_type(param: &ParamInfo) -> String {
+    format!("{}_choice", param.name)
+}
+
+/// One enumeration type per choice parameter, its items valued by their index.
+fn write_types(xml: &mut Xml, model: &dyn DynModel) -> io::Result<()> {
+    let choices: Vec<&ParamInfo> = model
+        .param_table()
+        .iter()
+        .filter(|p| p.is_choice())
+        .collect();
+    if choices.is_empty() {
+        return Ok(());
+    }
+    xml.create_element("TypeDefinitions")
+        .write_inner_content(|xml| {
+            for param in choices {
+                xml.create_element("SimpleType")
+                    .with_attribute(("name", choice_type(param).as_str()))
+                    .write_inner_content(|xml| {
+                        xml.create_element("Enumeration")
+                            .write_inner_content(|xml| {
+                                for (value, item) in param.choices.iter().enumerate() {
+                                    xml.create_element("Item")
+                                        .with_attributes([
+                                            ("name", *item),
+                                            ("value", value.to_string().as_str()),
+                                        ])
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                        Ok(())
+                    })?;
             }
             Ok(())
         })?;
@@ -139,13 +217,7 @@ fn write_units(xml: &mut Xml) -> io::Result<()> {
 fn write_log_categories(xml: &mut Xml) -> io::Result<()> {
     xml.create_element("LogCategories")
         .write_inner_content(|xml| {
-            for (name, description) in [
-                (
-                    "logStatusError",
-                    "Calls that return fmi2Error, with the reason",
-                ),
-                ("logAll", "Everything the FMU logs"),
-            ] {
+            for (name, description) in crate::fmi2::LOG_CATEGORIES {
                 xml.create_element("Category")
                     .with_attributes([("name", name), ("description", description)])
                     .write_empty()?;
@@ -155,12 +227,11 @@ fn write_log_categories(xml: &mut Xml) -> io::Result<()> {
     Ok(())
 }
 
-fn write_variables(xml: &mut Xml) -> io::Result<()> {
-    let starts = param_values(&Exported::default());
+fn write_variables(xml: &mut Xml, model: &dyn DynModel, layout: Layout) -> io::Result<()> {
     xml.create_element("ModelVariables")
         .write_inner_content(|xml| {
-            for variable in layout::all() {
-                write_variable(xml, variable, &starts)?;
+            for variable in layout.all() {
+                write_variable(xml, model, layout, variable)?;
             }
             Ok(())
         })?;
@@ -172,20 +243,49 @@ fn number(value: f64) -> String {
     format!("{value:?}")
 }
 
-fn write_variable(xml: &mut Xml, variable: Variable, starts: &[f64; NP]) -> io::Result<()> {
-    let name = variable_name(variable);
-    let reference = variable.reference().to_string();
+/// `doc`, or `fallback` when the model documents nothing.
+fn or<'a>(doc: &'a str, fallback: &'a str) -> &'a str {
+    if doc.trim().is_empty() {
+        fallback
+    } else {
+        doc.trim()
+    }
+}
+
+fn write_variable(
+    xml: &mut Xml,
+    model: &dyn DynModel,
+    layout: Layout,
+    variable: Variable,
+) -> io::Result<()> {
+    let name = variable_name(model, variable);
+    let reference = layout.reference(variable).to_string();
     let (causality, variability, initial, description) = match variable {
-        Variable::Param(i) => ("parameter", "tunable", Some("exact"), PARAM_DOCS[i]),
-        Variable::State(_) => ("local", "continuous", Some("exact"), "state"),
+        Variable::Param(i) => (
+            "parameter",
+            "tunable",
+            Some("exact"),
+            or(model.param_table()[i].doc, "parameter"),
+        ),
+        Variable::State(i) => (
+            "local",
+            "continuous",
+            Some("exact"),
+            or(model.state_docs()[i], "state"),
+        ),
         Variable::Derivative(_) => (
             "local",
             "continuous",
             Some("calculated"),
             "state derivative",
         ),
-        Variable::Input(_) => ("input", "continuous", None, "input"),
-        Variable::Output(_) => ("output", "continuous", Some("calculated"), "output"),
+        Variable::Input(i) => ("input", "continuous", None, or(model.input_docs()[i], "input")),
+        Variable::Output(i) => (
+            "output",
+            "continuous",
+            Some("calculated"),
+            or(model.output_docs()[i], "output"),
+        ),
     };
     let mut element = xml.create_element("ScalarVariable").with_attributes([
         ("name", name.as_str()),
@@ -198,39 +298,76 @@ fn write_variable(xml: &mut Xml, variable: Variable, starts: &[f64; NP]) -> io::
         element = element.with_attribute(("initial", initial));
     }
     element.write_inner_content(|xml| {
-        let mut real = xml.create_element("Real");
-        let start = match variable {
-            Variable::Param(i) => Some(number(starts[i])),
-            Variable::State(_) | Variable::Input(_) => Some(number(0.0)),
-            Variable::Derivative(_) | Variable::Output(_) => None,
-        };
-        if let Some(start) = &start {
-            real = real.with_attribute(("start", start.as_str()));
+        if let Variable::Param(i) = variable {
+            let param = &model.param_table()[i];
+            if param.is_choice() {
+                // an enumeration, read and set through fmi2GetInteger/fmi2SetInteger
+                let start = (param.default as i64).to_string();
+                xml.create_element("Enumeration")
+                    .with_attributes([
+                        ("declaredType", choice_type(param).as_str()),
+                        ("start", start.as_str()),
+                    ])
+                    .write_empty()?;
+                return Ok(());
+            }
         }
-        if let Some(unit) = variable_unit(variable) {
-            real = real.with_attribute(("unit", unit));
+        let mut attributes: Vec<(&str, String)> = Vec::new();
+        match variable {
+            Variable::Param(i) => {
+                let param = &model.param_table()[i];
+                attributes.push(("start", number(param.default)));
+                if param.range.min.is_finite() {
+                    attributes.push(("min", number(param.range.min)));
+                }
+                if param.range.max.is_finite() {
+                    attributes.push(("max", number(param.range.max)));
+                }
+            }
+            // the declared defaults: the model declares no start state, so zero
+            Variable::State(_) | Variable::Input(_) => attributes.push(("start", number(0.0))),
+            Variable::Derivative(_) | Variable::Output(_) => {}
+        }
+        if let Some(unit) = variable_unit(model, variable) {
+            attributes.push(("unit", unit.to_owned()));
+            if let Some((display, _)) = display_unit(unit) {
+                attributes.push(("displayUnit", display.to_owned()));
+            }
         }
         if let Variable::Derivative(i) = variable {
-            let state = Variable::State(i).index().to_string();
-            real = real.with_attribute(("derivative", state.as_str()));
+            attributes.push((
+                "derivative",
+                layout.index(Variable::State(i)).to_string(),
+            ));
         }
-        real.write_empty()?;
+        xml.create_element("Real")
+            .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))
+            .write_empty()?;
         Ok(())
     })?;
     Ok(())
 }
 
-/// Indices of the knowns each derivative depends on: the states of its row of the
-/// Jacobian's sparsity pattern, and every input (the generated code has no sparsity
-/// pattern of `∂f/∂u`, so the inputs are listed conservatively).
-fn derivative_dependencies() -> Vec<String> {
-    let mut rows: Vec<Vec<usize>> = vec![Vec::new(); NX];
-    for &(row, col) in SPARSITY {
-        rows[row].push(Variable::State(col).index());
+/// For each of `rows` rows, the indices of the states and inputs it depends on: the
+/// columns of its entries in `by_state` and `by_input` (sparsity patterns).
+fn dependencies(
+    layout: Layout,
+    rows: usize,
+    by_state: &[(usize, usize)],
+    by_input: &[(usize, usize)],
+) -> Vec<String> {
+    let mut depends: Vec<Vec<usize>> = vec![Vec::new(); rows];
+    for &(row, col) in by_state {
+        depends[row].push(layout.index(Variable::State(col)));
     }
-    rows.into_iter()
+    for &(row, col) in by_input {
+        depends[row].push(layout.index(Variable::Input(col)));
+    }
+    depends
+        .into_iter()
         .map(|mut row| {
-            row.extend((0..NU).map(|i| Variable::Input(i).index()));
+            row.sort_unstable();
+            row.dedup();
             row.iter()
                 .map(usize::to_string)
                 .collect::<Vec<_>>()
@@ -239,47 +376,71 @@ fn derivative_dependencies() -> Vec<String> {
         .collect()
 }
 
-fn write_structure(xml: &mut Xml) -> io::Result<()> {
-    let dependencies = derivative_dependencies();
+fn write_unknowns(
+    xml: &mut Xml,
+    element: &str,
+    layout: Layout,
+    unknowns: impl Iterator<Item = (Variable, Option<String>)>,
+) -> io::Result<()> {
+    xml.create_element(element).write_inner_content(|xml| {
+        for (variable, depends_on) in unknowns {
+            let index = layout.index(variable).to_string();
+            let mut unknown = xml
+                .create_element("Unknown")
+                .with_attribute(("index", index.as_str()));
+            if let Some(depends_on) = &depends_on {
+                unknown = unknown.with_attribute(("dependencies", depends_on.as_str()));
+            }
+            unknown.write_empty()?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_structure(xml: &mut Xml, model: &dyn DynModel, layout: Layout) -> io::Result<()> {
+    let outputs = dependencies(
+        layout,
+        layout.ny,
+        model.output_jacobian_x_sparsity(),
+        model.output_jacobian_u_sparsity(),
+    );
+    let derivatives = dependencies(
+        layout,
+        layout.nx,
+        model.jacobian_x_sparsity(),
+        model.jacobian_u_sparsity(),
+    );
     xml.create_element("ModelStructure")
         .write_inner_content(|xml| {
-            xml.create_element("Outputs").write_inner_content(|xml| {
-                for i in 0..NY {
-                    let index = Variable::Output(i).index().to_string();
-                    xml.create_element("Unknown")
-                        .with_attribute(("index", index.as_str()))
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-            xml.create_element("Derivatives")
-                .write_inner_content(|xml| {
-                    for (i, depends_on) in dependencies.iter().enumerate() {
-                        let index = Variable::Derivative(i).index().to_string();
-                        xml.create_element("Unknown")
-                            .with_attributes([
-                                ("index", index.as_str()),
-                                ("dependencies", depends_on.as_str()),
-                            ])
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
+            write_unknowns(
+                xml,
+                "Outputs",
+                layout,
+                outputs
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, d)| (Variable::Output(i), Some(d))),
+            )?;
+            write_unknowns(
+                xml,
+                "Derivatives",
+                layout,
+                derivatives
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, d)| (Variable::Derivative(i), Some(d))),
+            )?;
             // derivatives and outputs are calculated at initialisation; in index order
-            xml.create_element("InitialUnknowns")
-                .write_inner_content(|xml| {
-                    let unknowns = (0..NX)
-                        .map(Variable::Derivative)
-                        .chain((0..NY).map(Variable::Output));
-                    for variable in unknowns {
-                        let index = variable.index().to_string();
-                        xml.create_element("Unknown")
-                            .with_attribute(("index", index.as_str()))
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
-            Ok(())
+            write_unknowns(
+                xml,
+                "InitialUnknowns",
+                layout,
+                (0..layout.nx)
+                    .map(Variable::Derivative)
+                    .chain((0..layout.ny).map(Variable::Output))
+                    .map(|v| (v, None)),
+            )
         })?;
     Ok(())
 }

@@ -1,7 +1,8 @@
 //! The check the packager makes of the shared library it zips: an ELF shared object for
 //! the FMU's platform (x86-64, 64-bit: `binaries/linux64`) whose dynamic symbol table
-//! defines every function of FMI 2.0 for Model Exchange and Co-Simulation. It reads the
-//! file with the `object` crate and runs none of it.
+//! defines every function of FMI 2.0 for Model Exchange and Co-Simulation and the
+//! description function of `model_fmu::export!`. It reads the file with the `object`
+//! crate and runs none of it.
 
 use object::{Architecture, BinaryFormat, Object, ObjectKind, ObjectSymbol};
 
@@ -65,7 +66,7 @@ pub const FMI2_FUNCTIONS: [&str; 44] = [
 pub fn check_fmu_library(bytes: &[u8]) -> Result<(), String> {
     let file = object::File::parse(bytes).map_err(|error| {
         format!(
-            "it is not an ELF shared library ({error}); build it with `cargo build -p hmmwv-fmu`"
+            "it is not an ELF shared library ({error}); build the cdylib crate that invokes `model_fmu::export!`"
         )
     })?;
     if file.format() != BinaryFormat::Elf || file.kind() != ObjectKind::Dynamic {
@@ -89,14 +90,16 @@ pub fn check_fmu_library(bytes: &[u8]) -> Result<(), String> {
     let missing: Vec<&str> = FMI2_FUNCTIONS
         .iter()
         .copied()
+        .chain([crate::DESCRIPTION_FUNCTION])
         .filter(|function| !defined.contains(function))
         .collect();
     match missing.as_slice() {
         [] => Ok(()),
         _ => Err(format!(
-            "its dynamic symbol table lacks {} of the {} FMI 2.0 functions ({}{}): it is not an FMU library",
+            "its dynamic symbol table lacks {} of the {} FMI 2.0 functions and {} ({}{}): it is not an FMU library made by model_fmu::export!",
             missing.len(),
             FMI2_FUNCTIONS.len(),
+            crate::DESCRIPTION_FUNCTION,
             missing[..missing.len().min(3)].join(", "),
             if missing.len() > 3 { ", ..." } else { "" }
         )),

@@ -1,17 +1,24 @@
-//! Writes the `.fmu`: a zip archive with `modelDescription.xml` and the shared library
-//! as `binaries/linux64/<modelIdentifier>.so`, both deflated, once the library has
-//! passed [`check_fmu_library`].
+//! Writes the `.fmu` of a built FMU library: a zip archive with the
+//! `modelDescription.xml` the library itself returns ([`DESCRIPTION_FUNCTION`]) and the
+//! library as `binaries/linux64/<modelIdentifier>.so`, both deflated, once the library
+//! has passed [`check_fmu_library`].
+//!
+//! The description is asked of the library by loading it (`libloading`, a `dlopen`):
+//! the description cannot be written without running the model's code, and asking the
+//! very file that is zipped is what keeps the two from disagreeing.
 
+use std::ffi::{c_char, CStr};
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use quick_xml::events::Event;
+use quick_xml::Reader;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-use crate::description::model_description;
-use crate::exported::MODEL_IDENTIFIER;
 use crate::library::check_fmu_library;
+use crate::DESCRIPTION_FUNCTION;
 
 /// Why no `.fmu` was written.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -31,7 +38,62 @@ impl std::fmt::Display for PackageError {
 }
 
 /// The platform directory of the binary inside the FMU (FMI 2.0 names).
-const PLATFORM: &str = "linux64";
+pub const PLATFORM: &str = "linux64";
+
+/// The description the library at `library` returns.
+///
+/// # Errors
+/// When it cannot be loaded, lacks [`DESCRIPTION_FUNCTION`] or returns null or text
+/// that is not UTF-8.
+pub fn library_description(library: &Path) -> Result<String, PackageError> {
+    let refuse = |reason: String| {
+        PackageError::NotAnFmuLibrary(format!("--library {}: {reason}", library.display()))
+    };
+    // SAFETY: the file passed `check_fmu_library`, so it is a shared library built for
+    // this platform with the FMI functions; loading runs its initialisers, which a
+    // library built by `model_fmu::export!` does not have beyond Rust's own
+    let loaded = unsafe { libloading::Library::new(library) }
+        .map_err(|error| refuse(format!("cannot be loaded: {error}")))?;
+    // SAFETY: `export!` defines the function with exactly this signature
+    let text = unsafe {
+        let describe = loaded
+            .get::<unsafe extern "C" fn() -> *const c_char>(DESCRIPTION_FUNCTION.as_bytes())
+            .map_err(|error| refuse(format!("no {DESCRIPTION_FUNCTION}: {error}")))?;
+        let pointer = describe();
+        if pointer.is_null() {
+            return Err(refuse(format!(
+                "{DESCRIPTION_FUNCTION} returned no description"
+            )));
+        }
+        CStr::from_ptr(pointer).to_str().map(str::to_owned)
+    };
+    text.map_err(|error| refuse(format!("its description is not UTF-8: {error}")))
+}
+
+/// The `modelIdentifier` of a description.
+///
+/// # Errors
+/// When the description has none.
+pub fn model_identifier(description: &str) -> Result<String, String> {
+    let mut reader = Reader::from_str(description);
+    loop {
+        match reader.read_event() {
+            Ok(Event::Empty(element) | Event::Start(element))
+                if element.name().0 == "ModelExchange" =>
+            {
+                let identifier = element
+                    .try_get_attribute("modelIdentifier")
+                    .map_err(|error| error.to_string())?
+                    .ok_or("ModelExchange has no modelIdentifier")?;
+                // an identifier (a Rust type name): nothing to unescape
+                return Ok(identifier.value.into_owned());
+            }
+            Ok(Event::Eof) => return Err("the description has no ModelExchange".to_owned()),
+            Ok(_) => {}
+            Err(error) => return Err(format!("the description is not XML: {error}")),
+        }
+    }
+}
 
 /// Writes `<out_dir>/<modelIdentifier>.fmu` with the shared library at `library`;
 /// returns the path written.
@@ -43,18 +105,21 @@ const PLATFORM: &str = "linux64";
 pub fn write_fmu(out_dir: &Path, library: &Path) -> Result<PathBuf, PackageError> {
     let binary = std::fs::read(library).map_err(|error| {
         PackageError::Io(format!(
-            "cannot read the FMU library {}: {error} (build it with `cargo build -p hmmwv-fmu`)",
+            "cannot read the FMU library {}: {error}",
             library.display()
         ))
     })?;
     check_fmu_library(&binary).map_err(|reason| {
         PackageError::NotAnFmuLibrary(format!("--library {}: {reason}", library.display()))
     })?;
-    let description = model_description().map_err(PackageError::Io)?;
+    let description = library_description(library)?;
+    let identifier = model_identifier(&description).map_err(|reason| {
+        PackageError::NotAnFmuLibrary(format!("--library {}: {reason}", library.display()))
+    })?;
     std::fs::create_dir_all(out_dir).map_err(|error| {
         PackageError::Io(format!("cannot create {}: {error}", out_dir.display()))
     })?;
-    let path = out_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    let path = out_dir.join(format!("{identifier}.fmu"));
     let file = File::create(&path)
         .map_err(|error| PackageError::Io(format!("cannot create {}: {error}", path.display())))?;
     let write_error = |error: &dyn std::fmt::Display| {
@@ -64,7 +129,7 @@ pub fn write_fmu(out_dir: &Path, library: &Path) -> Result<PathBuf, PackageError
     let options = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
     let entries = [
         ("modelDescription.xml".to_owned(), description.into_bytes()),
-        (format!("binaries/{PLATFORM}/{MODEL_IDENTIFIER}.so"), binary),
+        (format!("binaries/{PLATFORM}/{identifier}.so"), binary),
     ];
     for (name, bytes) in entries {
         archive

@@ -26,6 +26,50 @@ pub fn rk4_step<S: Ode<NX>, const NX: usize>(
     x + (k1 + (k2 + k3) * 2.0 + k4) * (dt / 6.0)
 }
 
+/// [`rk4_step`] for a [`DynModel`](crate::DynModel) on slices, with the inputs `u` held
+/// over the step: the same stages in the same order of operations, so both give the
+/// same state. `work` holds the stages (`5 · nx` values); the new state goes to `out`
+/// (`nx` values).
+///
+/// # Errors
+/// A [`SizeError`] for a slice of the wrong length; nothing is written to `out` then.
+pub fn rk4_step_dyn(
+    model: &dyn crate::DynModel,
+    t: f64,
+    x: &[f64],
+    u: &[f64],
+    dt: f64,
+    out: &mut [f64],
+    work: &mut [f64],
+) -> Result<(), crate::SizeError> {
+    let nx = model.nx();
+    crate::dyn_model::check_len("x", x, nx)?;
+    crate::dyn_model::check_len("out", out, nx)?;
+    crate::dyn_model::check_len("work", work, 5 * nx)?;
+    let half = 0.5 * dt;
+    let (k1, rest) = work.split_at_mut(nx);
+    let (k2, rest) = rest.split_at_mut(nx);
+    let (k3, rest) = rest.split_at_mut(nx);
+    let (k4, stage) = rest.split_at_mut(nx);
+    model.rhs_into(t, x, u, k1)?;
+    for i in 0..nx {
+        stage[i] = x[i] + k1[i] * half;
+    }
+    model.rhs_into(t + half, stage, u, k2)?;
+    for i in 0..nx {
+        stage[i] = x[i] + k2[i] * half;
+    }
+    model.rhs_into(t + half, stage, u, k3)?;
+    for i in 0..nx {
+        stage[i] = x[i] + k3[i] * dt;
+    }
+    model.rhs_into(t + dt, stage, u, k4)?;
+    for i in 0..nx {
+        out[i] = x[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * (dt / 6.0);
+    }
+    Ok(())
+}
+
 /// RK4 with a fixed step, as an [`Integrator`]. Steps are shortened only to end on
 /// output times and input updates.
 #[derive(Clone, Copy, Debug)]

@@ -15,8 +15,7 @@ fn require_status(instance: &Instance, function: &str) -> Outcome {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
     _nvr: usize,
@@ -30,8 +29,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
     _nvr: usize,
@@ -45,8 +43,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep(
     c: Fmi2Component,
     current_communication_point: Fmi2Real,
     communication_step_size: Fmi2Real,
@@ -59,8 +56,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+pub unsafe fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     call(c, "fmi2CancelStep", |_| {
         Err("fmi2DoStep never returns fmi2Pending, so there is no step to cancel".to_owned())
     })
@@ -68,8 +64,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `value` null or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
     _value: *mut Fmi2Status,
@@ -84,8 +79,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `value` null or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
     value: *mut Fmi2Real,
@@ -102,8 +96,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
     _value: *mut Fmi2Integer,
@@ -115,8 +108,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `value` null or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
     value: *mut Fmi2Boolean,
@@ -134,8 +126,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus(
     c: Fmi2Component,
     kind: Fmi2StatusKind,
     _value: *mut Fmi2String,

@@ -1,46 +1,44 @@
-//! The FMI 2.0 functions common to Model Exchange and Co-Simulation. Only `Real`
-//! variables exist; the Integer, Boolean and String accessors accept empty requests and
+//! The FMI 2.0 functions common to Model Exchange and Co-Simulation. Choice parameters
+//! are `Enumeration` variables, read and set as integers (their index); every other
+//! variable is `Real`. The Boolean and String accessors accept empty requests and
 //! refuse others. FMU states are not supported (`canGetAndSetFMUstate="false"`): those
 //! functions log and return `fmi2Error`.
 
 use std::ffi::{c_char, CStr, CString};
 
 use super::types::*;
-use super::{array, array_mut, call, log, static_text, Component};
-use crate::exported::guid;
+use super::{array, array_mut, call, call_and_log, log, static_text, Component, LOG_CATEGORIES};
 use crate::instance::{Instance, Interface, Mode};
+use crate::model::{guid, NewModel};
 
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform() -> *const c_char {
     static_text(c"default")
 }
 
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion() -> *const c_char {
     static_text(c"2.0")
 }
 
-/// The log categories of the description.
-const CATEGORIES: [&str; 2] = ["logStatusError", "logAll"];
-
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `categories` null or `n_categories` strings.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging(
     c: Fmi2Component,
-    _logging_on: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
     n_categories: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
+    if let Some(component) = c.cast::<Component>().as_mut() {
+        component.logging_on = logging_on != 0;
+    }
     call(c, "fmi2SetDebugLogging", |_| {
         for &category in array(categories, n_categories, "categories")? {
             if category.is_null() {
                 return Err("a category is null".to_owned());
             }
             let name = CStr::from_ptr(category).to_string_lossy();
-            if !CATEGORIES.contains(&name.as_ref()) {
+            if !LOG_CATEGORIES.iter().any(|(known, _)| *known == name) {
                 return Err(format!(
-                    "unknown log category `{name}` (known: {CATEGORIES:?})"
+                    "unknown log category `{name}` (known: logStatusError, logAll)"
                 ));
             }
         }
@@ -60,17 +58,21 @@ fn refuse(functions: &Fmi2CallbackFunctions, name: &CStr, message: &str) {
     );
 }
 
+/// `fmi2Instantiate` of the model `new_model` makes.
+///
 /// # Safety
 /// Strings null or NUL-terminated; `functions` null or a valid callback table.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Instantiate(
+// the C function's arguments, and the model
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi2Instantiate(
+    new_model: NewModel,
     instance_name: Fmi2String,
     fmu_type: Fmi2Type,
     fmu_guid: Fmi2String,
     _fmu_resource_location: Fmi2String,
     functions: *const Fmi2CallbackFunctions,
     _visible: Fmi2Boolean,
-    _logging_on: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
     let outcome = std::panic::catch_unwind(|| {
         let functions = functions.as_ref()?;
@@ -78,7 +80,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return None;
         }
         let name = CStr::from_ptr(instance_name);
-        let expected = guid();
+        let expected = guid(new_model().as_ref());
         let given = (!fmu_guid.is_null()).then(|| CStr::from_ptr(fmu_guid).to_string_lossy());
         if given.as_deref() != Some(expected.as_str()) {
             refuse(
@@ -98,9 +100,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         Some(Box::into_raw(Box::new(Component {
             name: CString::from(name),
+            logging_on: logging_on != 0,
             logger: functions.logger,
             environment: functions.component_environment,
-            instance: Instance::new(interface),
+            instance: Instance::new(interface, new_model),
         })))
     });
     match outcome {
@@ -111,8 +114,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`, not yet freed.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+pub unsafe fn fmi2FreeInstance(c: Fmi2Component) {
     if !c.is_null() {
         drop(Box::from_raw(c.cast::<Component>()));
     }
@@ -120,8 +122,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment(
     c: Fmi2Component,
     _tolerance_defined: Fmi2Boolean,
     _tolerance: Fmi2Real,
@@ -137,8 +138,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+pub unsafe fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
     call(c, "fmi2EnterInitializationMode", |instance| {
         instance.require("fmi2EnterInitializationMode", &[Mode::Instantiated])?;
         instance.enter(Mode::Initialization);
@@ -148,22 +148,16 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2St
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    call(c, "fmi2ExitInitializationMode", |instance| {
+pub unsafe fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    call_and_log(c, "fmi2ExitInitializationMode", |instance| {
         instance.require("fmi2ExitInitializationMode", &[Mode::Initialization])?;
-        instance.enter(match instance.interface {
-            Interface::ModelExchange => Mode::Event,
-            Interface::CoSimulation => Mode::StepComplete,
-        });
-        Ok(())
+        instance.exit_initialization()
     })
 }
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+pub unsafe fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
     call(c, "fmi2Terminate", |instance| {
         instance.require(
             "fmi2Terminate",
@@ -176,8 +170,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+pub unsafe fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     call(c, "fmi2Reset", |instance| {
         instance.reset();
         Ok(())
@@ -186,8 +179,7 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; arrays null or of `nvr` elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -202,8 +194,7 @@ pub unsafe extern "C" fn fmi2GetReal(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; arrays null or of `nvr` elements.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -227,20 +218,22 @@ fn no_variables_of(type_name: &str, nvr: usize) -> crate::instance::Outcome {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger(
     c: Fmi2Component,
-    _vr: *const Fmi2ValueReference,
+    vr: *const Fmi2ValueReference,
     nvr: usize,
-    _value: *mut Fmi2Integer,
+    value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    call(c, "fmi2GetInteger", |_| no_variables_of("Integer", nvr))
+    call(c, "fmi2GetInteger", |instance| {
+        let references = array(vr, nvr, "vr")?;
+        let values = array_mut(value, nvr, "value")?;
+        instance.get_choices(references, values)
+    })
 }
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -251,8 +244,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -263,20 +255,22 @@ pub unsafe extern "C" fn fmi2GetString(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger(
     c: Fmi2Component,
-    _vr: *const Fmi2ValueReference,
+    vr: *const Fmi2ValueReference,
     nvr: usize,
-    _value: *const Fmi2Integer,
+    value: *const Fmi2Integer,
 ) -> Fmi2Status {
-    call(c, "fmi2SetInteger", |_| no_variables_of("Integer", nvr))
+    call(c, "fmi2SetInteger", |instance| {
+        let references = array(vr, nvr, "vr")?;
+        let values = array(value, nvr, "value")?;
+        instance.set_choices(references, values)
+    })
 }
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -287,8 +281,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString(
     c: Fmi2Component,
     _vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -304,8 +297,7 @@ fn no_fmu_state(_: &mut Instance) -> crate::instance::Outcome {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
+pub unsafe fn fmi2GetFMUstate(
     c: Fmi2Component,
     _state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
@@ -314,15 +306,13 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, _state: Fmi2FmuState) -> Fmi2Status {
+pub unsafe fn fmi2SetFMUstate(c: Fmi2Component, _state: Fmi2FmuState) -> Fmi2Status {
     call(c, "fmi2SetFMUstate", no_fmu_state)
 }
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
+pub unsafe fn fmi2FreeFMUstate(
     c: Fmi2Component,
     _state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
@@ -331,8 +321,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize(
     c: Fmi2Component,
     _state: Fmi2FmuState,
     _size: *mut usize,
@@ -342,8 +331,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate(
     c: Fmi2Component,
     _state: Fmi2FmuState,
     _bytes: *mut Fmi2Byte,
@@ -354,8 +342,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate(
     c: Fmi2Component,
     _bytes: *const Fmi2Byte,
     _size: usize,
@@ -366,8 +353,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; arrays null or of the given lengths.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
     v_unknown_ref: *const Fmi2ValueReference,
     n_unknown: usize,

@@ -1,14 +1,20 @@
-//! The FMI 2.0 C functions (`fmi2Functions.h`), one file per group: [`common`] (version,
-//! instantiation, initialisation, values, directional derivatives, FMU state),
-//! [`model_exchange`] and [`co_simulation`].
+//! The bodies of the FMI 2.0 C functions (`fmi2Functions.h`), for any model, one file
+//! per group: [`common`] (version, instantiation, initialisation, values, directional
+//! derivatives, FMU state), [`model_exchange`] and [`co_simulation`]. Each has the C
+//! function's name and signature; [`export!`](crate::export) defines the `#[no_mangle]`
+//! C functions of a model's library as calls of these (`fmi2Instantiate` also passes how
+//! to make the model).
 //!
 //! Every function that takes an `fmi2Component` goes through [`call`]: a null component
 //! is `fmi2Error`; the body runs under `catch_unwind`, so nothing unwinds into the
 //! importer; a refused call is logged through the importer's logger with the reason
 //! and returns `fmi2Error`, leaving the instance as it was.
 
+#[allow(non_snake_case)] // the C functions' names
 pub mod co_simulation;
+#[allow(non_snake_case)] // the C functions' names
 pub mod common;
+#[allow(non_snake_case)] // the C functions' names
 pub mod model_exchange;
 pub mod types;
 
@@ -21,6 +27,8 @@ use types::{Fmi2CallbackLogger, Fmi2Component, Fmi2ComponentEnvironment, Fmi2Sta
 /// What `fmi2Component` points to: the instance and how to reach the importer's logger.
 pub struct Component {
     name: CString,
+    /// Whether the importer asked for the `logAll` messages (`loggingOn`).
+    logging_on: bool,
     logger: Fmi2CallbackLogger,
     environment: Fmi2ComponentEnvironment,
     instance: Instance,
@@ -64,6 +72,41 @@ fn log(
             text.as_ptr(),
         );
     }
+}
+
+/// The log categories of the description, with what each logs.
+pub const LOG_CATEGORIES: [(&str, &str); 2] = [
+    (
+        "logStatusError",
+        "Calls that return fmi2Error, with the reason",
+    ),
+    (
+        "logAll",
+        "Everything the FMU logs, such as the internal step Co-Simulation chooses",
+    ),
+];
+
+/// Runs `body` on the instance behind `c`, as [`call`], and logs the message it
+/// returns under `logAll` when the importer turned logging on.
+///
+/// # Safety
+/// `c` must be null or a component from `fmi2Instantiate` not yet freed.
+unsafe fn call_and_log(
+    c: Fmi2Component,
+    function: &str,
+    body: impl FnOnce(&mut Instance) -> Outcome<String>,
+) -> Fmi2Status {
+    let mut message = None;
+    let status = call(c, function, |instance| {
+        message = Some(body(instance)?);
+        Ok(())
+    });
+    if let (Some(component), Some(message)) = (c.cast::<Component>().as_ref(), message) {
+        if component.logging_on {
+            component.log(Fmi2Status::Ok, "logAll", &format!("{function}: {message}"));
+        }
+    }
+    status
 }
 
 /// Runs `body` on the instance behind `c`; see the module documentation.

@@ -4,7 +4,6 @@
 
 use super::types::*;
 use super::{array, array_mut, call, require_count};
-use crate::exported::NX;
 use crate::instance::{Instance, Interface, Mode, Outcome};
 
 /// Refuses `function` unless the instance is Model Exchange and in one of `allowed`.
@@ -23,8 +22,7 @@ const EVALUATING: &[Mode] = &[
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
+pub unsafe fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
     call(c, "fmi2EnterEventMode", |instance| {
         require(
             instance,
@@ -38,8 +36,7 @@ pub unsafe extern "C" fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `event_info` null or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2NewDiscreteStates(
+pub unsafe fn fmi2NewDiscreteStates(
     c: Fmi2Component,
     event_info: *mut Fmi2EventInfo,
 ) -> Fmi2Status {
@@ -60,8 +57,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
+pub unsafe fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
     call(c, "fmi2EnterContinuousTimeMode", |instance| {
         require(instance, "fmi2EnterContinuousTimeMode", &[Mode::Event])?;
         instance.enter(Mode::ContinuousTime);
@@ -71,8 +67,7 @@ pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2St
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; the flags null or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+pub unsafe fn fmi2CompletedIntegratorStep(
     c: Fmi2Component,
     _no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
     enter_event_mode: *mut Fmi2Boolean,
@@ -92,8 +87,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2Status {
+pub unsafe fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2Status {
     call(c, "fmi2SetTime", |instance| {
         require(
             instance,
@@ -106,40 +100,37 @@ pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: Fmi2Real) -> Fmi2St
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `x` null or `nx` values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetContinuousStates(
+pub unsafe fn fmi2SetContinuousStates(
     c: Fmi2Component,
     x: *const Fmi2Real,
     nx: usize,
 ) -> Fmi2Status {
     call(c, "fmi2SetContinuousStates", |instance| {
         require(instance, "fmi2SetContinuousStates", &[Mode::ContinuousTime])?;
-        require_count("fmi2SetContinuousStates", nx, NX)?;
+        require_count("fmi2SetContinuousStates", nx, instance.layout().nx)?;
         instance.set_states(array(x, nx, "x")?)
     })
 }
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `derivatives` null or `nx` writable values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetDerivatives(
+pub unsafe fn fmi2GetDerivatives(
     c: Fmi2Component,
     derivatives: *mut Fmi2Real,
     nx: usize,
 ) -> Fmi2Status {
     call(c, "fmi2GetDerivatives", |instance| {
         require(instance, "fmi2GetDerivatives", EVALUATING)?;
-        require_count("fmi2GetDerivatives", nx, NX)?;
+        require_count("fmi2GetDerivatives", nx, instance.layout().nx)?;
         let out = array_mut(derivatives, nx, "derivatives")?;
-        out.copy_from_slice(instance.derivatives().as_slice());
+        out.copy_from_slice(&instance.derivatives()?);
         Ok(())
     })
 }
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetEventIndicators(
+pub unsafe fn fmi2GetEventIndicators(
     c: Fmi2Component,
     _event_indicators: *mut Fmi2Real,
     ni: usize,
@@ -152,24 +143,22 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `x` null or `nx` writable values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetContinuousStates(
+pub unsafe fn fmi2GetContinuousStates(
     c: Fmi2Component,
     x: *mut Fmi2Real,
     nx: usize,
 ) -> Fmi2Status {
     call(c, "fmi2GetContinuousStates", |instance| {
         require(instance, "fmi2GetContinuousStates", EVALUATING)?;
-        require_count("fmi2GetContinuousStates", nx, NX)?;
-        array_mut(x, nx, "x")?.copy_from_slice(instance.states().as_slice());
+        require_count("fmi2GetContinuousStates", nx, instance.layout().nx)?;
+        array_mut(x, nx, "x")?.copy_from_slice(instance.states());
         Ok(())
     })
 }
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `x_nominal` null or `nx` writable values.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+pub unsafe fn fmi2GetNominalsOfContinuousStates(
     c: Fmi2Component,
     x_nominal: *mut Fmi2Real,
     nx: usize,
@@ -179,7 +168,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
             "fmi2GetNominalsOfContinuousStates",
             Interface::ModelExchange,
         )?;
-        require_count("fmi2GetNominalsOfContinuousStates", nx, NX)?;
+        require_count("fmi2GetNominalsOfContinuousStates", nx, instance.layout().nx)?;
         array_mut(x_nominal, nx, "x_nominal")?.fill(1.0);
         Ok(())
     })

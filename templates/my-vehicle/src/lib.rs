@@ -1,0 +1,13 @@
+//! `my-vehicle`: a vehicle model of your own (`src/model.rs`) as an FMI 2.0 FMU library
+//! and a C library, each from one line.
+//!
+//! ```text
+//! cargo build --release
+//! fmu-package --library target/release/libmy_vehicle.so --out .   # MyQuarterCar.fmu
+//! c-header --library target/release/libmy_vehicle.so --prefix my_vehicle --out my_vehicle.h
+//! ```
+
+include!("model.rs");
+
+model_fmu::export!(MyQuarterCar);
+model_capi::export!(MyQuarterCar, "my_vehicle");
