@@ -279,7 +279,12 @@ fn write_variable(
             Some("calculated"),
             "state derivative",
         ),
-        Variable::Input(i) => ("input", "continuous", None, or(model.input_docs()[i], "input")),
+        Variable::Input(i) => (
+            "input",
+            "continuous",
+            None,
+            or(model.input_docs()[i], "input"),
+        ),
         Variable::Output(i) => (
             "output",
             "continuous",
@@ -335,10 +340,7 @@ fn write_variable(
             }
         }
         if let Variable::Derivative(i) = variable {
-            attributes.push((
-                "derivative",
-                layout.index(Variable::State(i)).to_string(),
-            ));
+            attributes.push(("derivative", layout.index(Variable::State(i)).to_string()));
         }
         xml.create_element("Real")
             .with_attributes(attributes.iter().map(|(k, v)| (*k, v.as_str())))

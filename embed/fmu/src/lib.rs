@@ -82,14 +82,36 @@ macro_rules! export {
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2Boolean, n_categories: usize, categories: *const Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: Fmi2Component,
+                logging_on: Fmi2Boolean,
+                n_categories: usize,
+                categories: *const Fmi2String,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SetDebugLogging(c, logging_on, n_categories, categories)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(instance_name: Fmi2String, fmu_type: Fmi2Type, fmu_guid: Fmi2String, fmu_resource_location: Fmi2String, functions: *const Fmi2CallbackFunctions, visible: Fmi2Boolean, logging_on: Fmi2Boolean) -> Fmi2Component {
-                $crate::fmi2::common::fmi2Instantiate(__new_model, instance_name, fmu_type, fmu_guid, fmu_resource_location, functions, visible, logging_on)
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instance_name: Fmi2String,
+                fmu_type: Fmi2Type,
+                fmu_guid: Fmi2String,
+                fmu_resource_location: Fmi2String,
+                functions: *const Fmi2CallbackFunctions,
+                visible: Fmi2Boolean,
+                logging_on: Fmi2Boolean,
+            ) -> Fmi2Component {
+                $crate::fmi2::common::fmi2Instantiate(
+                    __new_model,
+                    instance_name,
+                    fmu_type,
+                    fmu_guid,
+                    fmu_resource_location,
+                    functions,
+                    visible,
+                    logging_on,
+                )
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
@@ -100,8 +122,22 @@ macro_rules! export {
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: Fmi2Component, tolerance_defined: Fmi2Boolean, tolerance: Fmi2Real, start_time: Fmi2Real, stop_time_defined: Fmi2Boolean, stop_time: Fmi2Real) -> Fmi2Status {
-                $crate::fmi2::common::fmi2SetupExperiment(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time)
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: Fmi2Component,
+                tolerance_defined: Fmi2Boolean,
+                tolerance: Fmi2Real,
+                start_time: Fmi2Real,
+                stop_time_defined: Fmi2Boolean,
+                stop_time: Fmi2Real,
+            ) -> Fmi2Status {
+                $crate::fmi2::common::fmi2SetupExperiment(
+                    c,
+                    tolerance_defined,
+                    tolerance,
+                    start_time,
+                    stop_time_defined,
+                    stop_time,
+                )
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
@@ -130,92 +166,171 @@ macro_rules! export {
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Real) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *mut Fmi2Real,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2GetReal(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Real) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *const Fmi2Real,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SetReal(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Integer) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *mut Fmi2Integer,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2GetInteger(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2Boolean) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2GetBoolean(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *mut Fmi2String,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2GetString(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Integer) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *const Fmi2Integer,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SetInteger(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2Boolean) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *const Fmi2Boolean,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SetBoolean(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, value: *const Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                value: *const Fmi2String,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SetString(c, vr, nvr, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: Fmi2Component,
+                state: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2GetFMUstate(c, state)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: Fmi2Component,
+                state: Fmi2FmuState,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SetFMUstate(c, state)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: Fmi2Component,
+                state: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2FreeFMUstate(c, state)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: Fmi2Component,
+                state: Fmi2FmuState,
+                size: *mut usize,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SerializedFMUstateSize(c, state, size)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: Fmi2Component,
+                state: Fmi2FmuState,
+                bytes: *mut Fmi2Byte,
+                size: usize,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2SerializeFMUstate(c, state, bytes, size)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: Fmi2Component,
+                bytes: *const Fmi2Byte,
+                size: usize,
+                state: *mut Fmi2FmuState,
+            ) -> Fmi2Status {
                 $crate::fmi2::common::fmi2DeSerializeFMUstate(c, bytes, size, state)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: Fmi2Component, v_unknown_ref: *const Fmi2ValueReference, n_unknown: usize, v_known_ref: *const Fmi2ValueReference, n_known: usize, dv_known: *const Fmi2Real, dv_unknown: *mut Fmi2Real) -> Fmi2Status {
-                $crate::fmi2::common::fmi2GetDirectionalDerivative(c, v_unknown_ref, n_unknown, v_known_ref, n_known, dv_known, dv_unknown)
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: Fmi2Component,
+                v_unknown_ref: *const Fmi2ValueReference,
+                n_unknown: usize,
+                v_known_ref: *const Fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const Fmi2Real,
+                dv_unknown: *mut Fmi2Real,
+            ) -> Fmi2Status {
+                $crate::fmi2::common::fmi2GetDirectionalDerivative(
+                    c,
+                    v_unknown_ref,
+                    n_unknown,
+                    v_known_ref,
+                    n_known,
+                    dv_known,
+                    dv_unknown,
+                )
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
@@ -226,7 +341,10 @@ macro_rules! export {
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: Fmi2Component, event_info: *mut Fmi2EventInfo) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: Fmi2Component,
+                event_info: *mut Fmi2EventInfo,
+            ) -> Fmi2Status {
                 $crate::fmi2::model_exchange::fmi2NewDiscreteStates(c, event_info)
             }
             /// # Safety
@@ -238,8 +356,18 @@ macro_rules! export {
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(c: Fmi2Component, no_set_fmu_state_prior_to_current_point: Fmi2Boolean, enter_event_mode: *mut Fmi2Boolean, terminate_simulation: *mut Fmi2Boolean) -> Fmi2Status {
-                $crate::fmi2::model_exchange::fmi2CompletedIntegratorStep(c, no_set_fmu_state_prior_to_current_point, enter_event_mode, terminate_simulation)
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: Fmi2Component,
+                no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+                enter_event_mode: *mut Fmi2Boolean,
+                terminate_simulation: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
+                $crate::fmi2::model_exchange::fmi2CompletedIntegratorStep(
+                    c,
+                    no_set_fmu_state_prior_to_current_point,
+                    enter_event_mode,
+                    terminate_simulation,
+                )
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
@@ -250,50 +378,92 @@ macro_rules! export {
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(c: Fmi2Component, x: *const Fmi2Real, nx: usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: Fmi2Component,
+                x: *const Fmi2Real,
+                nx: usize,
+            ) -> Fmi2Status {
                 $crate::fmi2::model_exchange::fmi2SetContinuousStates(c, x, nx)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDerivatives(c: Fmi2Component, derivatives: *mut Fmi2Real, nx: usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: Fmi2Component,
+                derivatives: *mut Fmi2Real,
+                nx: usize,
+            ) -> Fmi2Status {
                 $crate::fmi2::model_exchange::fmi2GetDerivatives(c, derivatives, nx)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(c: Fmi2Component, event_indicators: *mut Fmi2Real, ni: usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: Fmi2Component,
+                event_indicators: *mut Fmi2Real,
+                ni: usize,
+            ) -> Fmi2Status {
                 $crate::fmi2::model_exchange::fmi2GetEventIndicators(c, event_indicators, ni)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: Fmi2Component, x: *mut Fmi2Real, nx: usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: Fmi2Component,
+                x: *mut Fmi2Real,
+                nx: usize,
+            ) -> Fmi2Status {
                 $crate::fmi2::model_exchange::fmi2GetContinuousStates(c, x, nx)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: Fmi2Component, x_nominal: *mut Fmi2Real, nx: usize) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: Fmi2Component,
+                x_nominal: *mut Fmi2Real,
+                nx: usize,
+            ) -> Fmi2Status {
                 $crate::fmi2::model_exchange::fmi2GetNominalsOfContinuousStates(c, x_nominal, nx)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, order: *const Fmi2Integer, value: *const Fmi2Real) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                order: *const Fmi2Integer,
+                value: *const Fmi2Real,
+            ) -> Fmi2Status {
                 $crate::fmi2::co_simulation::fmi2SetRealInputDerivatives(c, vr, nvr, order, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: Fmi2Component, vr: *const Fmi2ValueReference, nvr: usize, order: *const Fmi2Integer, value: *mut Fmi2Real) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: Fmi2Component,
+                vr: *const Fmi2ValueReference,
+                nvr: usize,
+                order: *const Fmi2Integer,
+                value: *mut Fmi2Real,
+            ) -> Fmi2Status {
                 $crate::fmi2::co_simulation::fmi2GetRealOutputDerivatives(c, vr, nvr, order, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(c: Fmi2Component, current_communication_point: Fmi2Real, communication_step_size: Fmi2Real, no_set_fmu_state_prior_to_current_point: Fmi2Boolean) -> Fmi2Status {
-                $crate::fmi2::co_simulation::fmi2DoStep(c, current_communication_point, communication_step_size, no_set_fmu_state_prior_to_current_point)
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: Fmi2Component,
+                current_communication_point: Fmi2Real,
+                communication_step_size: Fmi2Real,
+                no_set_fmu_state_prior_to_current_point: Fmi2Boolean,
+            ) -> Fmi2Status {
+                $crate::fmi2::co_simulation::fmi2DoStep(
+                    c,
+                    current_communication_point,
+                    communication_step_size,
+                    no_set_fmu_state_prior_to_current_point,
+                )
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
@@ -304,31 +474,51 @@ macro_rules! export {
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Status) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: Fmi2Component,
+                kind: Fmi2StatusKind,
+                value: *mut Fmi2Status,
+            ) -> Fmi2Status {
                 $crate::fmi2::co_simulation::fmi2GetStatus(c, kind, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Real) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: Fmi2Component,
+                kind: Fmi2StatusKind,
+                value: *mut Fmi2Real,
+            ) -> Fmi2Status {
                 $crate::fmi2::co_simulation::fmi2GetRealStatus(c, kind, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Integer) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: Fmi2Component,
+                kind: Fmi2StatusKind,
+                value: *mut Fmi2Integer,
+            ) -> Fmi2Status {
                 $crate::fmi2::co_simulation::fmi2GetIntegerStatus(c, kind, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Boolean) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: Fmi2Component,
+                kind: Fmi2StatusKind,
+                value: *mut Fmi2Boolean,
+            ) -> Fmi2Status {
                 $crate::fmi2::co_simulation::fmi2GetBooleanStatus(c, kind, value)
             }
             /// # Safety
             /// The arguments FMI 2.0 specifies for this function.
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2String) -> Fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: Fmi2Component,
+                kind: Fmi2StatusKind,
+                value: *mut Fmi2String,
+            ) -> Fmi2Status {
                 $crate::fmi2::co_simulation::fmi2GetStringStatus(c, kind, value)
             }
         };

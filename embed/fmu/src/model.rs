@@ -65,7 +65,10 @@ pub fn stiffest_mode(model: &dyn DynModel, t: f64, x: &[f64], u: &[f64]) -> Resu
         ));
     }
     let eigenvalues = DMatrix::from_row_slice(nx, nx, &jacobian).complex_eigenvalues();
-    Ok(eigenvalues.iter().map(|l| l.norm_sqr().sqrt()).fold(0.0, f64::max))
+    Ok(eigenvalues
+        .iter()
+        .map(|l| l.norm_sqr().sqrt())
+        .fold(0.0, f64::max))
 }
 
 /// The internal RK4 step for the stiffest mode `lambda` (1/s):

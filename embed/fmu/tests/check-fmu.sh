@@ -1,26 +1,50 @@
 #!/usr/bin/env bash
-# Packages the HMMWV FMU and checks it with FMPy (a real FMI 2.0 importer) against the
-# native simulation. Run from anywhere; .ci/run calls it. Writes into target/fmu-check/
-# and keeps FMPy in the virtual environment target/fmpy-venv/ (created on first use).
+# Every exported model's FMU checked with FMPy (a real FMI 2.0 importer) and its C
+# library tested from C, all against native reference runs, in one Python process: the
+# published HMMWV (hmmwv-fmu, hmmwv-capi), the coupled HMMWV, the bicycle, the 7-DOF ride
+# car (embed/models/*) and the template's model (templates/my-vehicle, built with this
+# workspace's target directory so that its dependencies are not built twice).
+# Run from anywhere; .ci/run calls it. Writes into target/fmu-check/ and keeps FMPy in
+# the virtual environment target/fmpy-venv/ (created on first use).
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-
+root=$PWD
 out=target/fmu-check
 venv=target/fmpy-venv
 fmpy_version=0.3.32
+bin=target/debug
 
-# the FMU library (libhmmwv_fmu.so), its packager and the native program
-cargo build -p hmmwv-fmu -p vehicle --lib --bins
+# One dev-profile build, shared with the test step's artifacts: the libraries, the
+# packager, the header writer and the reference runs.
+cargo build -p hmmwv-fmu -p hmmwv-capi -p hmmwv14-embed -p bicycle-embed -p ride7-embed \
+    -p model-fmu -p model-capi -p embed-check
+CARGO_TARGET_DIR="$root/target" cargo build --manifest-path templates/my-vehicle/Cargo.toml --lib
+
+rm -rf "$out"
 mkdir -p "$out"
-target/debug/hmmwv-fmu --out "$out"
+"$bin/embed-reference" --out "$out"
 
-# native run: a -45 degree handwheel step held from t = 0, coasting from 120 km/h, RK4 at 1 ms
-printf 'time_s,handwheel_deg\n0,-45\n3,-45\n' > "$out/steer.csv"
-target/debug/hmmwv run steer-file --steer-file "$out/steer.csv" --speed 120 \
-    --speed-control coast --duration 3 --dt 0.001 --out "$out/native.csv"
+cases=()
+# library for the FMU, library for C, C prefix, C type prefix
+while read -r fmu_lib c_lib prefix camel; do
+    fmu=$("$bin/fmu-package" --library "$bin/lib$fmu_lib.so" --out "$out")
+    "$bin/c-header" --library "$bin/lib$c_lib.so" --prefix "$prefix" --out "$out/$prefix.h"
+    upper=$(echo "$prefix" | tr '[:lower:]' '[:upper:]')
+    cc -std=c99 -Wall -Wextra -Werror -pedantic -I "$out" \
+        -DMODEL_HEADER="\"$prefix.h\"" -DPREFIX="$prefix" -DUPPER="$upper" -DCAMEL="$camel" \
+        embed/model-capi/tests/any_model.c "$bin/lib$c_lib.a" -lm -lpthread -ldl \
+        -o "$out/$prefix-c-check"
+    cases+=("$fmu:$out/$prefix-c-check")
+done <<'MODELS'
+hmmwv_fmu hmmwv_capi hmmwv Hmmwv
+hmmwv14_embed hmmwv14_embed hmmwv14 Hmmwv14
+bicycle_embed bicycle_embed bicycle Bicycle
+ride7_embed ride7_embed ride7 Ride7
+my_vehicle my_vehicle my_vehicle MyVehicle
+MODELS
 
 if ! "$venv/bin/python" -c "import fmpy" 2>/dev/null; then
     python3 -m venv "$venv"
     "$venv/bin/pip" install --quiet --disable-pip-version-check "fmpy==$fmpy_version"
 fi
-"$venv/bin/python" embed/fmu/tests/test_fmu.py "$out/Hmmwv14Published.fmu" "$out/native.csv"
+"$venv/bin/python" embed/fmu/tests/test_fmu.py "$out" "${cases[@]}"

@@ -1,148 +1,68 @@
-"""The HMMWV FMU through FMPy, a real FMI 2.0 importer.
+"""Every exported model's FMU through FMPy (a real FMI 2.0 importer) and its C library
+through any_model.c, against the native reference runs of `embed-reference`.
 
-Run by .ci/run as
-    python test_fmu.py FMU NATIVE_CSV
-where NATIVE_CSV is the native simulation of a handwheel step applied at t = 0 and
-held, coasting from straight running (`hmmwv run steer-file --speed-control coast`
-with a constant steer file: RK4 at 1 ms, a CSV row every 10 ms). The FMU gets the
-same step through FMPy's input signal (constant, every input given), so both sides see
-exactly the same input. Checks, each an assertion that exits non-zero on failure:
+Run by check-fmu.sh as
+    python test_fmu.py REFERENCE_DIR FMU:C_PROGRAM [FMU:C_PROGRAM ...]
+where REFERENCE_DIR holds `<Model>.csv` (time, states, outputs and inputs by name, a
+row every interval; RK4 with the inputs held) and `<Model>.json` (the internal step).
+For each model, each an assertion that exits non-zero on failure:
 
-1. `fmpy.read_model_description(validate=True)` and FMPy's `validate_fmu` accept the
-   FMU; every parameter is a tunable parameter with a start value and a unit, every
-   state has its
-   derivative, the derivatives list their dependencies.
-2. The step steer through Model Exchange (FMPy's CVode) and through Co-Simulation (the
-   FMU's internal RK4) matches the native run: yaw rate, roll angle and the velocities
-   within TOLERANCE_ME / TOLERANCE_CS of the native signal's largest magnitude.
-3. `fmi2GetDirectionalDerivative` equals central finite differences of
-   `fmi2GetDerivatives` for every state column and the handwheel input.
-4. Malformed calls (unknown value references, setting an output, calls in the wrong
-   state or of the wrong interface) return fmi2Error and log a message, and the
-   instance still works afterwards.
-5. Hostile calls: an fmi2DoStep of 1e9 s (beyond the bounded internal RK4) and a step
-   whose state would become non-finite return fmi2Error at once with a logged reason
-   and leave the instance where it was.
+1. FMPy's `validate_fmu` and `read_model_description(validate=True)` accept the FMU;
+   its states, outputs and inputs are the reference's columns; every parameter is
+   tunable with a start value inside its declared min/max; choice parameters are
+   enumerations; every derivative and output lists its dependencies; rad and m/s have
+   display units; the generation tool names the declaration hash the GUID carries.
+2. Model Exchange (FMPy's CVode) and Co-Simulation (the FMU's RK4 at the step it
+   chooses from the stiffest mode, logged) match the reference in every state and
+   output: within TOLERANCE_ME / TOLERANCE_CS of each signal's largest magnitude.
+3. `fmi2GetDirectionalDerivative` equals central differences of the derivatives and
+   outputs for every state and input, at the reference's final state.
+4. Malformed and hostile calls (unknown value references, setting an output or a state
+   at the wrong time, parameters beyond their range or NaN, a choice out of its items,
+   a 1e9 s communication step, a wrong GUID) return fmi2Error with a logged reason and
+   leave the instance usable.
+5. The C program's error-code checks pass and its RK4 run from the reference's start
+   ends at the reference's final state.
 """
 
+import json
 import math
+import os
 import shutil
+import subprocess
 import sys
 import time
-from ctypes import c_double, c_int, c_void_p
+from ctypes import byref, c_double, c_int, c_void_p
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (
-    FMU2Model,
-    FMU2Slave,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-    fmi2Error,
-)
+from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Error
 from fmpy.validation import validate_fmu
 
-# Largest difference to the native run, as a fraction of the native signal's largest
-# magnitude. Model Exchange differs by CVode's error (rtol 1e-8; measured 1.4e-7 for
-# roll) and RK4's; Co-Simulation runs the same RK4 at the same 1 ms steps as the native
-# run, so only rounding differs (measured 4e-14).
+# Largest difference to the reference, as a fraction of the signal's largest magnitude
+# (plus ABSOLUTE for signals that stay near zero). Model Exchange differs by CVode's
+# error (rtol 1e-9) and the reference RK4's; Co-Simulation runs the same RK4 at the
+# same steps, so only rounding differs.
 TOLERANCE_ME = 1e-5
 TOLERANCE_CS = 1e-10
+ABSOLUTE = 1e-12
 # Directional derivatives against central differences, relative to the column's size.
 TOLERANCE_JACOBIAN = 1e-5
-
-COMPARED = {
-    # FMU output or state: (native CSV column, factor from the FMU's SI value)
-    "yaw_rate": ("yaw_rate_deg_s", 180.0 / math.pi),
-    "roll": ("roll_deg", 180.0 / math.pi),
-    "vx": ("vx_mps", 1.0),
-    "vy": ("vy_mps", 1.0),
-}
+# The C library's RK4 run against the reference's final state (same arithmetic).
+TOLERANCE_C = 1e-10
 
 
-def check_description(fmu):
-    problems = validate_fmu(fmu)
-    assert not problems, f"FMPy finds problems: {problems}"
-    md = read_model_description(fmu, validate=True)
-    params = [v for v in md.modelVariables if v.causality == "parameter"]
-    assert len(params) > 40, f"only {len(params)} parameters"
-    for v in params:
-        assert v.variability == "tunable" and v.start is not None and v.unit, v.name
-    states = [v for v in md.modelVariables if v.name.startswith("der(")]
-    assert len(md.derivatives) == len(states) == 28
-    for unknown in md.derivatives:
-        assert unknown.variable.derivative is not None
-        assert unknown.dependencies is not None
-    # der(xg) depends on the states it is computed from, not on every state
-    der_xg = next(u for u in md.derivatives if u.variable.name == "der(xg)")
-    assert {d.name for d in der_xg.dependencies} >= {"vx", "vy", "psi"}
-    assert len([d for d in der_xg.dependencies if d.causality != "input"]) < 28
-    assert md.modelExchange.providesDirectionalDerivative
-    assert md.coSimulation.providesDirectionalDerivative
-    return md
+class Reference:
+    def __init__(self, directory, name):
+        self.rows = np.genfromtxt(os.path.join(directory, f"{name}.csv"), delimiter=",", names=True)
+        with open(os.path.join(directory, f"{name}.json")) as f:
+            self.info = json.load(f)
+        self.columns = list(self.rows.dtype.names)
+        assert len(self.rows) > 100, f"{name}: reference run too short"
 
-
-def read_native(path):
-    native = np.genfromtxt(path, delimiter=",", names=True)
-    assert len(native) > 100, "native run too short"
-    return native
-
-
-def start_values(md, native):
-    """Straight running at the native run's speed, wheels rolling freely."""
-    re = next(float(v.start) for v in md.modelVariables if v.name == "re")
-    vx = float(native["vx_mps"][0])
-    values = {"vx": vx}
-    for corner in ("fl", "fr", "rl", "rr"):
-        values[f"omega_{corner}"] = vx / re
-    return values
-
-
-def step_angle(native):
-    """The native run's handwheel angle, rad, checked to be one held step."""
-    handwheel = native["handwheel_deg"]
-    assert np.all(handwheel == handwheel[0]) and handwheel[0] != 0.0, "native run is not a held step"
-    return math.radians(float(handwheel[0]))
-
-
-def input_signal(md, native):
-    """Every input of the FMU over the run: the handwheel step, zero torques and road."""
-    names = [v.name for v in md.modelVariables if v.causality == "input"]
-    signal = np.zeros(2, dtype=[("time", np.float64)] + [(name, np.float64) for name in names])
-    signal["time"] = [native["time_s"][0], native["time_s"][-1]]
-    signal["handwheel"] = step_angle(native)
-    return signal
-
-
-def compare(result, native, tolerance, label):
-    worst = 0.0
-    for name, (column, factor) in COMPARED.items():
-        fmu = np.interp(native["time_s"], result["time"], result[name]) * factor
-        reference = native[column]
-        scale = np.max(np.abs(reference))
-        assert scale > 0.0, f"native {column} is zero: nothing to compare"
-        error = np.max(np.abs(fmu - reference)) / scale
-        worst = max(worst, error)
-        print(f"{label}: {name} vs {column}: largest difference {error:.2e} of max |{column}| = {scale:.4g}")
-        assert error <= tolerance, f"{label}: {name} differs from the native run by {error:.2e} > {tolerance}"
-    return worst
-
-
-def simulate(fmu, md, native, fmi_type):
-    stop = float(native["time_s"][-1])
-    options = dict(
-        fmi_type=fmi_type,
-        start_time=0.0,
-        stop_time=stop,
-        start_values=start_values(md, native),
-        input=input_signal(md, native),
-        output=list(COMPARED),
-        output_interval=1e-2,
-    )
-    if fmi_type == "ModelExchange":
-        options.update(solver="CVode", relative_tolerance=1e-8)
-    return simulate_fmu(fmu, **options)
+    def column(self, name):
+        return self.rows[name]
 
 
 class Log:
@@ -151,7 +71,6 @@ class Log:
     def __init__(self):
         self.messages = []
         self.callbacks = fmi2CallbackFunctions()
-        # the other callbacks stay null: the FMU does not use them
         self.callbacks.logger = fmi2CallbackLoggerTYPE(self.log)
 
     def log(self, _env, _name, status, _category, message):
@@ -173,110 +92,222 @@ def expect_error(log, call, *args, fragment):
     )
 
 
-def reference(md, name):
-    return next(v.valueReference for v in md.modelVariables if v.name == name)
+class Model:
+    """What the checks need of one FMU's description."""
+
+    def __init__(self, fmu, reference):
+        problems = validate_fmu(fmu)
+        assert not problems, f"FMPy finds problems: {problems}"
+        self.fmu = fmu
+        self.md = read_model_description(fmu, validate=True)
+        self.reference = reference
+        variables = self.md.modelVariables
+        self.states = [u.variable.derivative.name for u in self.md.derivatives]
+        self.outputs = [u.variable.name for u in self.md.outputs]
+        self.inputs = [v.name for v in variables if v.causality == "input"]
+        self.params = [v for v in variables if v.causality == "parameter"]
+        self.by_name = {v.name: v for v in variables}
+        self.name = self.md.modelName
+
+    def ref(self, name):
+        return self.by_name[name].valueReference
 
 
-def model_instance(md, unzipped, log, cls):
-    instance = cls(
-        guid=md.guid,
-        unzipDirectory=unzipped,
-        modelIdentifier=md.modelExchange.modelIdentifier,
-        instanceName="check",
+def check_description(model):
+    md = model.md
+    assert model.reference.columns == ["time"] + model.states + model.outputs + model.inputs, (
+        f"{model.name}: FMU variables {model.states + model.outputs + model.inputs} "
+        f"are not the reference's columns {model.reference.columns}"
     )
-    instance.instantiate(callbacks=log.callbacks)
-    return instance
+    ranged = 0
+    for v in model.params:
+        assert v.variability == "tunable" and v.start is not None, v.name
+        if v.type == "Enumeration":
+            items = [int(item.value) for item in v.declaredType.items]
+            assert items == list(range(len(items))) and int(v.start) in items, v.name
+        else:
+            start = float(v.start)
+            if v.min is not None:
+                ranged += 1
+                assert float(v.min) <= start, v.name
+            if v.max is not None:
+                assert start <= float(v.max), v.name
+    for unknown in md.derivatives + md.outputs:
+        assert unknown.dependencies is not None, unknown.variable.name
+    units = {unit.name: unit for unit in md.unitDefinitions}
+    for unit, display in [("rad", "deg"), ("m/s", "km/h")]:
+        if unit in units:
+            assert [d.name for d in units[unit].displayUnits] == [display], unit
+    declaration_hash = md.guid[1:9] + md.guid[10:14] + md.guid[15:19]
+    assert f"declaration hash {declaration_hash}" in md.generationTool, md.generationTool
+    assert md.modelExchange.providesDirectionalDerivative
+    assert md.coSimulation.providesDirectionalDerivative
+    print(f"{model.name}: description valid ({len(model.states)} states, {len(model.params)} "
+          f"parameters, {ranged} with declared ranges)")
 
 
-def check_directional_derivatives(md, unzipped, native):
+def start_values(model):
+    """The reference's start: its first row's non-zero states."""
+    first = model.reference.rows[0]
+    return {name: float(first[name]) for name in model.states if first[name] != 0.0}
+
+
+def input_signal(model):
+    rows = model.reference.rows
+    signal = np.zeros(2, dtype=[("time", np.float64)] + [(name, np.float64) for name in model.inputs])
+    signal["time"] = [rows["time"][0], rows["time"][-1]]
+    for name in model.inputs:
+        assert np.all(rows[name] == rows[name][0]), f"{model.name}: input {name} is not held"
+        signal[name] = rows[name][0]
+    return signal
+
+
+def compare(model, result, tolerance, label):
+    rows = model.reference.rows
+    worst, worst_name = 0.0, None
+    for name in model.states + model.outputs:
+        fmu = np.interp(rows["time"], result["time"], result[name])
+        reference = rows[name]
+        scale = np.max(np.abs(reference))
+        error = np.max(np.abs(fmu - reference))
+        allowed = tolerance * scale + ABSOLUTE
+        if error / max(scale, ABSOLUTE) > worst:
+            worst, worst_name = error / max(scale, ABSOLUTE), name
+        assert error <= allowed, (
+            f"{model.name} {label}: {name} differs from the reference by {error:.3e} > {allowed:.3e}"
+        )
+    moving = [n for n in model.states if np.ptp(rows[n]) > 0.0]
+    assert moving, f"{model.name}: nothing moves in the reference run"
+    print(f"{model.name} {label}: every state and output within {worst:.1e} of its range (largest: {worst_name})")
+
+
+def simulate(model, fmi_type):
+    rows = model.reference.rows
+    options = dict(
+        fmi_type=fmi_type,
+        start_time=0.0,
+        stop_time=float(rows["time"][-1]),
+        start_values=start_values(model),
+        input=input_signal(model),
+        output=model.states + model.outputs,
+        output_interval=model.reference.info["interval"],
+    )
+    if fmi_type == "ModelExchange":
+        options.update(solver="CVode", relative_tolerance=1e-9)
+    return simulate_fmu(model.fmu, **options)
+
+
+def instance(model, unzipped, log, cls, logging=False):
+    fmu = cls(guid=model.md.guid, unzipDirectory=unzipped,
+              modelIdentifier=model.md.modelExchange.modelIdentifier, instanceName="check")
+    fmu.instantiate(callbacks=log.callbacks, loggingOn=logging)
+    return fmu
+
+
+def check_directional_derivatives(model, unzipped):
     log = Log()
-    fmu = model_instance(md, unzipped, log, FMU2Model)
+    fmu = instance(model, unzipped, log, FMU2Model)
     fmu.setupExperiment(startTime=0.0)
-    starts = start_values(md, native)
-    steer = step_angle(native)
-    fmu.setReal([reference(md, n) for n in starts], list(starts.values()))
-    fmu.setReal([reference(md, "handwheel")], [steer])
-    # a state off straight running, so that the couplings are non-zero
-    fmu.setReal([reference(md, "vy"), reference(md, "r"), reference(md, "phi")], [0.5, -0.2, 0.01])
+    last = model.reference.rows[-1]
+    fmu.setReal([model.ref(n) for n in model.inputs], [float(last[n]) for n in model.inputs])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     fmu.newDiscreteStates()
     fmu.enterContinuousTimeMode()
-    nx = len(md.derivatives)
-    derivative_refs = [u.variable.valueReference for u in md.derivatives]
-    state_refs = [u.variable.derivative.valueReference for u in md.derivatives]
-    x0 = (c_double * nx)()
-    fmu.getContinuousStates(x0, nx)
-    x0 = np.array(x0)
+    nx = len(model.states)
+    x0 = np.array([float(last[n]) for n in model.states])
+    fmu.setContinuousStates((c_double * nx)(*x0), nx)
+    unknowns = [u.variable.valueReference for u in model.md.derivatives] + [model.ref(n) for n in model.outputs]
+    output_refs = [model.ref(n) for n in model.outputs]
 
-    def rhs(x):
+    def evaluate(x):
         fmu.setContinuousStates((c_double * nx)(*x), nx)
         dx = (c_double * nx)()
         fmu.getDerivatives(dx, nx)
-        return np.array(dx)
+        return np.concatenate([np.array(dx), np.array(fmu.getReal(output_refs))])
 
     worst = 0.0
-    nonzero_columns = 0
-    for j in range(nx):
-        h = 1e-6 * max(1.0, abs(x0[j]))
-        up, down = x0.copy(), x0.copy()
-        up[j] += h
-        down[j] -= h
-        numeric = (rhs(up) - rhs(down)) / (2 * h)
-        fmu.setContinuousStates((c_double * nx)(*x0), nx)
-        exact = np.array(fmu.getDirectionalDerivative(derivative_refs, [state_refs[j]], [1.0]))
-        scale = max(1.0, np.max(np.abs(numeric)))
-        error = np.max(np.abs(exact - numeric)) / scale
+    nonzero = 0
+    knowns = [(n, model.ref(n), "state") for n in model.states] + [(n, model.ref(n), "input") for n in model.inputs]
+    for j, (name, known, kind) in enumerate(knowns):
+        if kind == "state":
+            h = 1e-6 * max(1.0, abs(x0[j]))
+            up, down = x0.copy(), x0.copy()
+            up[j] += h
+            down[j] -= h
+            numeric = (evaluate(up) - evaluate(down)) / (2 * h)
+            fmu.setContinuousStates((c_double * nx)(*x0), nx)
+        else:
+            value = float(last[name])
+            h = 1e-6 * max(1.0, abs(value))
+            fmu.setReal([known], [value + h])
+            up = evaluate(x0)
+            fmu.setReal([known], [value - h])
+            down = evaluate(x0)
+            fmu.setReal([known], [value])
+            numeric = (up - down) / (2 * h)
+            fmu.setContinuousStates((c_double * nx)(*x0), nx)
+        exact = np.array(fmu.getDirectionalDerivative(unknowns, [known], [1.0]))
+        error = np.max(np.abs(exact - numeric)) / max(1.0, np.max(np.abs(numeric)))
         worst = max(worst, error)
-        nonzero_columns += np.any(exact != 0.0)
-        assert error <= TOLERANCE_JACOBIAN, f"column {j}: directional derivative off by {error:.2e}"
-    assert nonzero_columns > nx // 2, "directional derivatives are mostly zero"
-    # an input direction: the handwheel
-    u_ref = reference(md, "handwheel")
-    h = 1e-6
-    fmu.setReal([u_ref], [steer + h])
-    up = rhs(x0)
-    fmu.setReal([u_ref], [steer - h])
-    down = rhs(x0)
-    fmu.setReal([u_ref], [steer])
-    numeric = (up - down) / (2 * h)
-    exact = np.array(fmu.getDirectionalDerivative(derivative_refs, [u_ref], [1.0]))
-    assert np.max(np.abs(numeric)) > 0.0
-    error = np.max(np.abs(exact - numeric)) / max(1.0, np.max(np.abs(numeric)))
-    assert error <= TOLERANCE_JACOBIAN, f"handwheel column off by {error:.2e}"
-    print(f"directional derivatives: largest difference to central differences {max(worst, error):.2e}")
+        nonzero += np.any(exact != 0.0)
+        assert error <= TOLERANCE_JACOBIAN, f"{model.name}: column {name}: directional derivative off by {error:.2e}"
+    assert nonzero > len(knowns) // 2, f"{model.name}: directional derivatives are mostly zero"
+    print(f"{model.name}: directional derivatives of derivatives and outputs within {worst:.1e} "
+          f"of central differences")
 
     # malformed calls on the Model Exchange instance
+    first_param = model.params[0]
     expect_error(log, fmu.getReal, [10_000], fragment="no variable has value reference 10000")
-    expect_error(log, fmu.setReal, [reference(md, "yaw_rate")], [1.0], fragment="calculated")
-    expect_error(log, fmu.setReal, [reference(md, "vx")], [1.0], fragment="cannot be set in ContinuousTime")
-    expect_error(log, fmu.getDirectionalDerivative, [derivative_refs[0]], [reference(md, "ms")], [1.0],
+    expect_error(log, fmu.setReal, [output_refs[0]], [1.0], fragment="calculated")
+    expect_error(log, fmu.setReal, [model.ref(model.states[0])], [1.0], fragment="cannot be set in ContinuousTime")
+    expect_error(log, fmu.getDirectionalDerivative, [unknowns[0]], [first_param.valueReference], [1.0],
                  fragment="is not a known")
-    expect_error(log, fmu.getDirectionalDerivative, [reference(md, "roll")], [state_refs[0]], [1.0],
-                 fragment="state derivatives only")
+    expect_error(log, fmu.getDirectionalDerivative, [model.ref(model.states[0])], [model.ref(model.states[0])],
+                 [1.0], fragment="state derivatives and outputs")
     expect_error(log, fmu.enterInitializationMode, fragment="not allowed in ContinuousTime")
     expect_error(log, fmu.getFMUstate, fragment="not supported")
-    expect_error(log, fmu.setReal, [reference(md, "ms")], [float("nan")], fragment="not finite")
-    # a Co-Simulation function on a Model Exchange instance, called through the library
+    real_params = [v for v in model.params if v.type == "Real"]
+    expect_error(log, fmu.setReal, [real_params[0].valueReference], [float("nan")], fragment="finite")
+    for v in real_params:
+        if v.min is not None:
+            below = float(v.min) - abs(float(v.min)) - 1.0
+            expect_error(log, fmu.setReal, [v.valueReference], [below], fragment="outside its range")
+            assert fmu.getReal([v.valueReference])[0] == float(v.start), "a refused value changed the parameter"
+    for v in model.params:
+        if v.type == "Enumeration":
+            items = v.declaredType.items
+            fmu.setInteger([v.valueReference], [int(items[-1].value)])
+            assert fmu.getInteger([v.valueReference])[0] == int(items[-1].value)
+            expect_error(log, fmu.setInteger, [v.valueReference], [len(items)], fragment=v.name)
+            fmu.setInteger([v.valueReference], [int(v.start)])
     before = len(log.messages)
     status = fmu.dll.fmi2DoStep(c_void_p(fmu.component), c_double(0.0), c_double(0.01), c_int(0))
     assert status == fmi2Error, f"fmi2DoStep on a Model Exchange instance returned {status}"
     assert any("belongs to CoSimulation" in text for _, text in log.messages[before:]), log.messages[before:]
-    # still usable, and unchanged by the refused calls
-    assert np.array_equal(rhs(x0), rhs(x0))
-    assert fmu.getReal([reference(md, "ms")])[0] == 2086.5
+    assert np.array_equal(evaluate(x0), evaluate(x0))
     fmu.terminate()
     fmu.freeInstance()
 
 
-def check_co_simulation_errors(md, unzipped):
+def check_co_simulation(model, unzipped):
     log = Log()
-    slave = model_instance(md, unzipped, log, FMU2Slave)
+    slave = instance(model, unzipped, log, FMU2Slave, logging=True)
     expect_error(log, slave.doStep, 0.0, 0.01, fragment="not allowed in Instantiated")
-    expect_error(log, slave.getReal, [0], fragment="not allowed in Instantiated")
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
+    # the reference's start, from which the step is chosen
+    starts = start_values(model)
+    first = model.reference.rows[0]
+    slave.setReal([model.ref(n) for n in starts], list(starts.values()))
+    slave.setReal([model.ref(n) for n in model.inputs], [float(first[n]) for n in model.inputs])
     slave.exitInitializationMode()
+    chosen = [text for _, text in log.messages if "Co-Simulation steps with RK4 at" in text]
+    assert chosen, f"{model.name}: the internal step was not logged: {log.messages}"
+    step = float(chosen[0].split("RK4 at ")[1].split(" s")[0])
+    interval = model.reference.info["interval"]
+    reference_step = model.reference.info["internal_step"]
+    assert abs(interval / math.ceil(interval / step - 1e-9) - reference_step) < 1e-15, (step, reference_step)
     expect_error(log, slave.doStep, 0.5, 0.01, fragment="is not the instance's time")
     expect_error(log, slave.doStep, 0.0, -0.01, fragment="not positive")
     started = time.monotonic()
@@ -287,53 +318,62 @@ def check_co_simulation_errors(md, unzipped):
     assert abs(slave.getRealStatus(2) - 0.01) < 1e-15
     slave.terminate()
     slave.freeInstance()
-
-
-def check_non_finite_step(md, unzipped):
-    """A state that overflows within the step: refused, the instance kept at its time."""
+    # a wrong GUID is refused with a logged reason
     log = Log()
-    slave = model_instance(md, unzipped, log, FMU2Slave)
-    slave.setupExperiment(startTime=0.0)
-    slave.setReal([reference(md, "vx")], [1e200])
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    expect_error(log, slave.doStep, 0.0, 0.01, fragment="became non-finite")
-    assert slave.getRealStatus(2) == 0.0
-    assert slave.getReal([reference(md, "vx")])[0] == 1e200
-    slave.terminate()
-    slave.freeInstance()
-
-
-def check_wrong_guid(md, unzipped):
-    log = Log()
-    fmu = FMU2Model(guid="{not-this-fmu}", unzipDirectory=unzipped,
-                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="wrong")
+    wrong = FMU2Model(guid="{not-this-fmu}", unzipDirectory=unzipped,
+                      modelIdentifier=model.md.modelExchange.modelIdentifier, instanceName="wrong")
     try:
-        fmu.instantiate(callbacks=log.callbacks)
+        wrong.instantiate(callbacks=log.callbacks)
     except Exception as error:
         assert "instantiate" in str(error)
     else:
         raise AssertionError("instantiation with a wrong GUID succeeded")
     assert any("GUID" in text for _, text in log.messages), log.messages
+    print(f"{model.name}: Co-Simulation internal step {step:.3e} s (stiffest mode "
+          f"{model.reference.info['stiffest_mode']:.4g} 1/s); hostile calls refused")
 
 
-def main(fmu, native_csv):
-    md = check_description(fmu)
-    native = read_native(native_csv)
-    me = compare(simulate(fmu, md, native, "ModelExchange"), native, TOLERANCE_ME, "ME/CVode")
-    cs = compare(simulate(fmu, md, native, "CoSimulation"), native, TOLERANCE_CS, "CS/RK4")
-    unzipped = extract(fmu)
-    try:
-        check_directional_derivatives(md, unzipped, native)
-        check_co_simulation_errors(md, unzipped)
-        check_non_finite_step(md, unzipped)
-        check_wrong_guid(md, unzipped)
-    finally:
-        shutil.rmtree(unzipped, ignore_errors=True)
-    print(f"FMU checks passed (ME {me:.1e}, CS {cs:.1e} of the signals' range)")
+def check_c_library(model, program):
+    rows = model.reference.rows
+    dt = model.reference.info["internal_step"]
+    substeps = round(model.reference.info["interval"] / dt)
+    steps = (len(rows) - 1) * substeps
+    first, last = rows[0], rows[-1]
+    stdin = " ".join(repr(float(first[n])) for n in model.states) + "\n"
+    stdin += " ".join(repr(float(first[n])) for n in model.inputs) + "\n"
+    stdin += f"{dt!r} {steps}\n"
+    run = subprocess.run([program], input=stdin, capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, f"{model.name}: the C program failed its checks:\n{run.stderr}"
+    final = [float(line) for line in run.stdout.split()]
+    assert len(final) == len(model.states)
+    worst = 0.0
+    for name, value in zip(model.states, final):
+        scale = max(np.max(np.abs(rows[name])), 1.0)
+        error = abs(value - float(last[name])) / scale
+        worst = max(worst, error)
+        assert error <= TOLERANCE_C, f"{model.name}: C run's {name} = {value} vs reference {last[name]}"
+    print(f"{model.name}: C library checks passed, its RK4 run ends within {worst:.1e} of the reference")
+
+
+def main(reference_dir, cases):
+    for case in cases:
+        fmu, program = case.split(":")
+        name = os.path.basename(fmu)[: -len(".fmu")]
+        model = Model(fmu, Reference(reference_dir, name))
+        check_description(model)
+        compare(model, simulate(model, "ModelExchange"), TOLERANCE_ME, "ME/CVode")
+        compare(model, simulate(model, "CoSimulation"), TOLERANCE_CS, "CS/RK4")
+        unzipped = extract(fmu)
+        try:
+            check_directional_derivatives(model, unzipped)
+            check_co_simulation(model, unzipped)
+        finally:
+            shutil.rmtree(unzipped, ignore_errors=True)
+        check_c_library(model, program)
+    print(f"FMU and C library checks passed for {len(cases)} models")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: test_fmu.py FMU NATIVE_CSV")
-    main(sys.argv[1], sys.argv[2])
+    if len(sys.argv) < 3:
+        sys.exit("usage: test_fmu.py REFERENCE_DIR FMU:C_PROGRAM [FMU:C_PROGRAM ...]")
+    main(sys.argv[1], sys.argv[2:])

@@ -127,11 +127,18 @@ fn co_simulation_steps_at_the_stiffest_modes_time_scale_not_a_fixed_step() {
     let instance = stepping_instance();
     let model = Hmmwv14Published::default();
     let mut x = vec![0.0; model.nx()];
-    x[model.state_names().iter().position(|&s| s == "vx").expect("vx")] = 20.0;
+    x[model
+        .state_names()
+        .iter()
+        .position(|&s| s == "vx")
+        .expect("vx")] = 20.0;
     let lambda = model_fmu::model::stiffest_mode(&model, 0.0, &x, &vec![0.0; model.nu()])
         .expect("finite Jacobian");
     assert!(lambda > 10.0, "the HMMWV has fast modes: |λ| = {lambda}");
-    assert_eq!(instance.internal_step(), model_fmu::model::internal_step(lambda));
+    assert_eq!(
+        instance.internal_step(),
+        model_fmu::model::internal_step(lambda)
+    );
     assert!(instance.internal_step() < model_fmu::model::MAX_INTERNAL_STEP);
 }
 

@@ -104,10 +104,17 @@ fn write_header(
             "/** Table of {doc}, for `{prefix}_name` and `{prefix}_name_count`. */\n#define {upper}_{name} {number}\n"
         )?;
     }
-    writeln!(h, "/** The result of every function. */\ntypedef enum {camel}Status {{")?;
+    writeln!(
+        h,
+        "/** The result of every function. */\ntypedef enum {camel}Status {{"
+    )?;
     for (status, name, doc) in Status::ALL {
         let doc = fill(doc, prefix, camel, upper);
-        writeln!(h, "    /** {doc} */\n    {upper}_STATUS_{name} = {},", status as i32)?;
+        writeln!(
+            h,
+            "    /** {doc} */\n    {upper}_STATUS_{name} = {},",
+            status as i32
+        )?;
     }
     writeln!(h, "}} {camel}Status;\n")?;
     writeln!(
@@ -128,7 +135,10 @@ fn write_header(
             fill(params, prefix, camel, upper)
         )?;
     }
-    writeln!(h, "#ifdef __cplusplus\n}}\n#endif\n\n#endif /* {upper}_H */")
+    writeln!(
+        h,
+        "#ifdef __cplusplus\n}}\n#endif\n\n#endif /* {upper}_H */"
+    )
 }
 
 #[cfg(test)]

@@ -50,9 +50,9 @@ macro_rules! export {
         #[doc(hidden)]
         mod __model_capi {
             use super::*;
+            use ::core::ffi::c_char;
             use $crate::__vehicle::DynModel;
             use $crate::{Handle, Status};
-            use ::core::ffi::c_char;
 
             fn new_model() -> ::std::boxed::Box<dyn DynModel> {
                 ::std::boxed::Box::new(<$model as ::core::default::Default>::default())

@@ -16,7 +16,10 @@ pub const TABLES: [(&str, &str); 8] = [
     ("INPUT_NAMES", "input names (`u`)"),
     ("INPUT_UNITS", "input units"),
     ("OUTPUT_NAMES", "output names (`y`)"),
-    ("PARAM_NAMES", "parameter names, as `<prefix>_set_param` takes them"),
+    (
+        "PARAM_NAMES",
+        "parameter names, as `<prefix>_set_param` takes them",
+    ),
     ("PARAM_UNITS", "parameter units"),
     ("OUTPUT_UNITS", "output units"),
 ];
@@ -61,7 +64,7 @@ pub fn name_count(model: &'static dyn DynModel, cache: &'static Tables, table: u
     std::panic::catch_unwind(AssertUnwindSafe(|| {
         tables(model, cache).get(table as usize).map_or(0, Vec::len)
     }))
-        .unwrap_or(0)
+    .unwrap_or(0)
 }
 
 /// `<prefix>_name`: entry `index` of table `table` as a NUL-terminated string owned

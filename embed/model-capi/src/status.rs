@@ -91,10 +91,7 @@ pub unsafe fn reference<'a, T>(ptr: *const T) -> Result<&'a T, Status> {
 ///
 /// # Safety
 /// A non-null `ptr` must point to `len` readable `f64`s.
-pub unsafe fn input_array<const N: usize>(
-    ptr: *const f64,
-    len: usize,
-) -> Result<[f64; N], Status> {
+pub unsafe fn input_array<const N: usize>(ptr: *const f64, len: usize) -> Result<[f64; N], Status> {
     if ptr.is_null() {
         return Err(Status::NullPointer);
     }

@@ -297,10 +297,7 @@ fn no_fmu_state(_: &mut Instance) -> crate::instance::Outcome {
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-pub unsafe fn fmi2GetFMUstate(
-    c: Fmi2Component,
-    _state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+pub unsafe fn fmi2GetFMUstate(c: Fmi2Component, _state: *mut Fmi2FmuState) -> Fmi2Status {
     call(c, "fmi2GetFMUstate", no_fmu_state)
 }
 
@@ -312,10 +309,7 @@ pub unsafe fn fmi2SetFMUstate(c: Fmi2Component, _state: Fmi2FmuState) -> Fmi2Sta
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`.
-pub unsafe fn fmi2FreeFMUstate(
-    c: Fmi2Component,
-    _state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+pub unsafe fn fmi2FreeFMUstate(c: Fmi2Component, _state: *mut Fmi2FmuState) -> Fmi2Status {
     call(c, "fmi2FreeFMUstate", no_fmu_state)
 }
 

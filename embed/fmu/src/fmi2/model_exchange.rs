@@ -143,11 +143,7 @@ pub unsafe fn fmi2GetEventIndicators(
 
 /// # Safety
 /// `c` null or from `fmi2Instantiate`; `x` null or `nx` writable values.
-pub unsafe fn fmi2GetContinuousStates(
-    c: Fmi2Component,
-    x: *mut Fmi2Real,
-    nx: usize,
-) -> Fmi2Status {
+pub unsafe fn fmi2GetContinuousStates(c: Fmi2Component, x: *mut Fmi2Real, nx: usize) -> Fmi2Status {
     call(c, "fmi2GetContinuousStates", |instance| {
         require(instance, "fmi2GetContinuousStates", EVALUATING)?;
         require_count("fmi2GetContinuousStates", nx, instance.layout().nx)?;
@@ -168,7 +164,11 @@ pub unsafe fn fmi2GetNominalsOfContinuousStates(
             "fmi2GetNominalsOfContinuousStates",
             Interface::ModelExchange,
         )?;
-        require_count("fmi2GetNominalsOfContinuousStates", nx, instance.layout().nx)?;
+        require_count(
+            "fmi2GetNominalsOfContinuousStates",
+            nx,
+            instance.layout().nx,
+        )?;
         array_mut(x_nominal, nx, "x_nominal")?.fill(1.0);
         Ok(())
     })
