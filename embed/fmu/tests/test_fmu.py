@@ -318,6 +318,7 @@ def check_co_simulation(model, unzipped):
     assert abs(slave.getRealStatus(2) - 0.01) < 1e-15
     slave.terminate()
     slave.freeInstance()
+    refused = check_overflowing_step(model, unzipped)
     # a wrong GUID is refused with a logged reason
     log = Log()
     wrong = FMU2Model(guid="{not-this-fmu}", unzipDirectory=unzipped,
@@ -331,6 +332,40 @@ def check_co_simulation(model, unzipped):
     assert any("GUID" in text for _, text in log.messages), log.messages
     print(f"{model.name}: Co-Simulation internal step {step:.3e} s (stiffest mode "
           f"{model.reference.info['stiffest_mode']:.4g} 1/s); hostile calls refused")
+    return refused
+
+
+def check_overflowing_step(model, unzipped):
+    """Every state at 1e300: initialisation is refused when the Jacobian is not finite
+    there (no internal step can be chosen); otherwise a step either ends finite or is
+    refused naming the state, the instance kept at its time and state; never non-finite
+    values with fmi2OK. Returns whether it was refused."""
+    log = Log()
+    refs = [model.ref(n) for n in model.states]
+    slave = instance(model, unzipped, log, FMU2Slave)
+    slave.setupExperiment(startTime=0.0)
+    slave.setReal(refs, [1e300] * len(refs))
+    slave.enterInitializationMode()
+    try:
+        slave.exitInitializationMode()
+    except FMICallException:
+        # the Jacobian at that state is not finite: refused before any step
+        assert any("not finite" in text for _, text in log.messages), log.messages
+        slave.freeInstance()
+        return True
+    try:
+        slave.doStep(0.0, 0.01)
+    except FMICallException:
+        assert any("became non-finite" in text for _, text in log.messages), log.messages
+        assert slave.getRealStatus(2) == 0.0
+        assert slave.getReal(refs) == [1e300] * len(refs)
+        refused = True
+    else:
+        assert all(math.isfinite(v) for v in slave.getReal(refs)), "fmi2OK with a non-finite state"
+        refused = False
+    slave.terminate()
+    slave.freeInstance()
+    return refused
 
 
 def check_c_library(model, program):
@@ -356,6 +391,7 @@ def check_c_library(model, program):
 
 
 def main(reference_dir, cases):
+    overflow_refused = 0
     for case in cases:
         fmu, program = case.split(":")
         name = os.path.basename(fmu)[: -len(".fmu")]
@@ -366,11 +402,13 @@ def main(reference_dir, cases):
         unzipped = extract(fmu)
         try:
             check_directional_derivatives(model, unzipped)
-            check_co_simulation(model, unzipped)
+            overflow_refused += check_co_simulation(model, unzipped)
         finally:
             shutil.rmtree(unzipped, ignore_errors=True)
         check_c_library(model, program)
-    print(f"FMU and C library checks passed for {len(cases)} models")
+    assert overflow_refused > 0, "no model's overflowing step was refused: the check checks nothing"
+    print(f"FMU and C library checks passed for {len(cases)} models "
+          f"(an overflowing step refused by {overflow_refused})")
 
 
 if __name__ == "__main__":
