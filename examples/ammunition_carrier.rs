@@ -6,12 +6,12 @@
 //!
 //! `cargo run --release --example ammunition_carrier`
 
+use vehicle::hmmwv::study::{
+    run, straight_running_state, DriverInputs, RunSettings, SpeedControl, VehicleModel,
+};
 use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::maneuver::StepSteer;
-use vehicle::sim::{
-    params_from_toml, run, straight_running_state, DriverInputs, Method, RunSettings, SpeedControl,
-    VehicleModel,
-};
+use vehicle::sim::{params_from_toml, Method};
 
 /// The carrier's parameter file.
 const CARRIER_PARAMS: &str = include_str!("ammunition_carrier.toml");

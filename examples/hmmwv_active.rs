@@ -11,9 +11,9 @@
 //!
 //! `cargo run --release --example hmmwv_active`
 
+use vehicle::hmmwv::study::straight_running_state;
 use vehicle::integrate::{simulate, Rk4, Span};
 use vehicle::nalgebra::SVector;
-use vehicle::sim::straight_running_state;
 use vehicle::Model;
 
 vehicle::hmmwv_published_model! {

@@ -6,9 +6,10 @@
 use criterion::{Criterion, Throughput};
 use rayon::prelude::*;
 use rayon::ThreadPoolBuilder;
+use vehicle::hmmwv::study::{StudyRun, StudySteering};
 use vehicle::hmmwv::Hmmwv14PublishedParams;
 use vehicle::maneuver::StepSteer;
-use vehicle::sim::{Method, StudyRun, StudySteering};
+use vehicle::sim::Method;
 use vehicle_dynamics::reference::model_order::Hmmwv;
 
 use crate::setting::simulate;

@@ -10,7 +10,8 @@
 //! iteration is the wall time of 10 simulated seconds.
 
 use criterion::Criterion;
-use vehicle::sim::{default_rk4_step, Method, RunOutcome};
+use vehicle::hmmwv::study::{default_rk4_step, RunOutcome};
+use vehicle::sim::Method;
 use vehicle_dynamics::reference::model_order::Hmmwv;
 
 use crate::setting::{double_lane_change, simulate};

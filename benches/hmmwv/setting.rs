@@ -2,10 +2,11 @@
 //! double lane change at 120 km/h as `hmmwv run double-lane-change` runs it by default,
 //! and a realistic mid-manoeuvre state and input taken from it.
 
-use vehicle::sim::{
-    run, straight_running_state, DriverInputs, Method, RunOutcome, RunSettings, SpeedControl,
-    StudyRun, STUDY_RUNS,
+use vehicle::hmmwv::study::{
+    run, straight_running_state, DriverInputs, RunOutcome, RunSettings, SpeedControl, StudyRun,
+    STUDY_RUNS,
 };
+use vehicle::sim::Method;
 use vehicle_dynamics::reference::model_order::{Hmmwv, Input, State};
 
 /// Time of the double lane change the benches evaluate the model at: in the first lane

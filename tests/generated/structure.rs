@@ -12,8 +12,8 @@ use std::sync::OnceLock;
 use model_dsl::generate::{figures, model_items, Runtime, Surface};
 use model_dsl::{Derivation, Method};
 use quote::quote;
+use vehicle::hmmwv::study::{NU, NX, NY};
 use vehicle::hmmwv::Hmmwv14Published;
-use vehicle::sim::{NU, NX, NY};
 use vehicle::Model;
 
 type Hmmwv = Hmmwv14Published;

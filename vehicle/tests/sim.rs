@@ -3,16 +3,16 @@
 //! ride modes of §6.3, the tire choices give the cornering stiffness they should, and the
 //! path-following driver drives the ISO 3888-1 course where it is drivable.
 
+use vehicle::hmmwv::study::{
+    lane_excursions, linearize, run, straight_running_state, DriverInputs, RunSettings,
+    SpeedControl, Steering, TireChoice, VehicleModel as _,
+};
 use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
 use vehicle::maneuver::{
     IsoLaneChangeCourse, PurePursuit, StepSteer, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
 use vehicle::nalgebra::SVector;
-use vehicle::sim::{
-    lane_excursions, linearize, params_from_toml, params_to_toml, run, straight_running_state,
-    DriverInputs, Method, ParamsError, RunSettings, SpeedControl, Steering, TireChoice,
-    VehicleModel as _,
-};
+use vehicle::sim::{params_from_toml, params_to_toml, Method, ParamsError};
 use vehicle::Model as _;
 
 type Model = Hmmwv14Published;

@@ -7,13 +7,14 @@
 //! suspension-only roll of a step is the band's roll, and the small-steer yaw gain is the
 //! published form's.
 
+use vehicle::hmmwv::study::{
+    default_rk4_step, evaluate, linearize, run, straight_running_state, BandResult, DriverInputs,
+    Quantity, RunOutcome, RunSettings, SpeedControl, StudyRun, StudySteering, RK4_STABILITY_MARGIN,
+    STUDY_BANDS, STUDY_RUNS,
+};
 use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::maneuver::StepSteer;
-use vehicle::sim::{
-    default_rk4_step, evaluate, linearize, run, straight_running_state, BandResult, DriverInputs,
-    Method, Quantity, RunOutcome, RunSettings, SpeedControl, StudyRun, StudySteering,
-    RK4_STABILITY_MARGIN, STUDY_BANDS, STUDY_RUNS,
-};
+use vehicle::sim::Method;
 
 type Model = Hmmwv14Published;
 
@@ -95,7 +96,7 @@ fn the_step_at_120_kmh_with_20_deg_lands_in_its_roll_band() {
 }
 
 /// Steady value of `value(x)` over the last second of a held step.
-fn steady(outcome: &RunOutcome, value: impl Fn(&vehicle::sim::Sample) -> f64) -> f64 {
+fn steady(outcome: &RunOutcome, value: impl Fn(&vehicle::hmmwv::study::Sample) -> f64) -> f64 {
     let samples = outcome.trajectory.samples();
     let end = samples.last().expect("samples").time_s;
     let window: Vec<f64> = samples
@@ -164,7 +165,7 @@ fn rk4_dormand_prince_and_ros34pw2_agree_on_the_lane_change() {
         assert!(other.error.is_none());
         let samples = other.trajectory.samples();
         assert_eq!(samples.len(), reference.len());
-        let worst = |value: fn(&vehicle::sim::Sample) -> f64| {
+        let worst = |value: fn(&vehicle::hmmwv::study::Sample) -> f64| {
             reference
                 .iter()
                 .zip(samples)

@@ -266,6 +266,7 @@ macro_rules! hmmwv_model {
 
 mod coupled;
 mod published;
+pub mod study;
 
 pub use coupled::{Hmmwv14, Hmmwv14Params};
 pub use published::{Hmmwv14Published, Hmmwv14PublishedParams};

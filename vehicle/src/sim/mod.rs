@@ -1,88 +1,22 @@
-//! Running the HMMWV models through the study's manoeuvres: the straight-running start,
-//! the driver (a handwheel profile plus speed control), the recorded trajectory, the
-//! integrator choice with divergence detection, the study's runs and their expected
-//! bands, the road under the corners, and (behind `std`) CSV, PNG and TOML parameter
-//! files, the linearisation, and ride runs with their comfort metrics.
-//!
-//! Everything is generic over [`VehicleModel`], the few index constants a 28-state,
-//! 13-input HMMWV model must name, so a second model variant needs one `impl`.
+//! What runs any generated model: the integration methods, the parameter set as tools
+//! see it, parameter files, the road under a four-corner vehicle, and the frequency
+//! response of a linearised model. Nothing here names a particular model; what the
+//! HMMWV study adds on top lives in [`crate::hmmwv::study`].
 
-mod bands;
-mod driver;
 mod frequency_response;
+mod method;
 mod param_ranges;
+mod param_set;
 mod road_feed;
-mod straight;
-mod study;
-mod tire;
-mod vehicle_model;
 
-#[cfg(feature = "std")]
-mod comfort;
-#[cfg(feature = "std")]
-mod course_check;
-#[cfg(feature = "std")]
-mod course_plot;
-#[cfg(feature = "std")]
-mod csv_out;
-#[cfg(feature = "std")]
-mod linearize;
 #[cfg(feature = "std")]
 mod params_file;
-#[cfg(feature = "std")]
-mod plot;
-#[cfg(feature = "std")]
-mod ride;
-#[cfg(feature = "std")]
-mod ride_csv;
-#[cfg(feature = "std")]
-mod ride_plot;
-#[cfg(feature = "std")]
-mod run;
-#[cfg(feature = "std")]
-mod step_choice;
-#[cfg(feature = "std")]
-mod trajectory;
-#[cfg(feature = "std")]
-mod transmissibility;
 
-pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
-pub use driver::{DriverInputs, SpeedControl, Steering, SPEED_HOLD_PERIOD_S};
 pub use frequency_response::StateSpace;
+pub use method::Method;
 pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
+pub use param_set::ParamSet;
 pub use road_feed::RoadFeed;
-pub use straight::straight_running_state;
-pub use study::{StudyRun, StudySteering, STUDY_RUNS};
-pub use tire::TireChoice;
-pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 
-#[cfg(feature = "std")]
-pub use bands::{evaluate, BandResult};
-#[cfg(feature = "std")]
-pub use comfort::{RideMetrics, WHEEL_LIFT_LOAD_N};
-#[cfg(feature = "std")]
-pub use course_check::{lane_excursions, LaneExcursion};
-#[cfg(feature = "std")]
-pub use course_plot::plot_course_png;
-#[cfg(feature = "std")]
-pub use csv_out::{write_csv, write_csv_file, CSV_HEADER};
-#[cfg(feature = "std")]
-pub use linearize::{linearize, Mode};
 #[cfg(feature = "std")]
 pub use params_file::{params_from_toml, params_to_toml, ParamsError};
-#[cfg(feature = "std")]
-pub use plot::{plot_png, PlotError};
-#[cfg(feature = "std")]
-pub use ride::{ride, RideSettings};
-#[cfg(feature = "std")]
-pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
-#[cfg(feature = "std")]
-pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
-#[cfg(feature = "std")]
-pub use run::{run, Method, RunOutcome, RunSettings};
-#[cfg(feature = "std")]
-pub use step_choice::{default_rk4_step, RK4_STABILITY_MARGIN};
-#[cfg(feature = "std")]
-pub use trajectory::{Sample, Trajectory};
-#[cfg(feature = "std")]
-pub use transmissibility::{transmissibility, Transmissibility};

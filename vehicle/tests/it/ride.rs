@@ -3,13 +3,13 @@
 //! weighting factors on sampled sines, the road events and profile files give the
 //! heights they describe, and the HMMWV over a bump at 30 km/h.
 
+use vehicle::hmmwv::study::{ride, RideMetrics, RideSettings, VehicleModel};
 use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::road::{
     EventShape, Iso8608Class, ProfileTable, RandomRoad, RoadEvent, RoadProfile, Track, Tracks,
     ISO8608_N0,
 };
 use vehicle::signal::{rms, welch_psd, Psd, Weighting, WeightingFilter};
-use vehicle::sim::{ride, RideMetrics, RideSettings, VehicleModel};
 
 /// Least-squares line through `ln G` against `ln(n / n0)` over `band`: the level at
 /// `n0` and the slope.
@@ -242,7 +242,7 @@ fn a_bump_at_30_kmh_is_felt_by_the_rear_axle_a_wheelbase_later_and_settles_witho
 #[test]
 fn hmmwv_transmissibility_is_symmetric_and_tends_to_the_tire_rate_above_wheel_hop() {
     let model = Hmmwv14Published::default();
-    let gains = vehicle::sim::transmissibility(&model, 60.0 / 3.6, &[1.0, 10.0, 300.0]);
+    let gains = vehicle::hmmwv::study::transmissibility(&model, 60.0 / 3.6, &[1.0, 10.0, 300.0]);
     for row in 0..3 {
         let left_right = |gain: &[Vec<f64>; 4], front: usize| {
             (gain[front][row] / gain[front + 1][row] - 1.0).abs()

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use vehicle::sim::TireChoice;
+use vehicle::hmmwv::study::TireChoice;
 
 use crate::models::ModelChoice;
 

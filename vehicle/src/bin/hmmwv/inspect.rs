@@ -4,10 +4,10 @@
 
 use std::io::{ErrorKind, Write};
 
-use vehicle::sim::{
-    linearize as modes_of, params_to_toml, plot_transmissibility_png, transmissibility,
-    VehicleModel,
+use vehicle::hmmwv::study::{
+    linearize as modes_of, plot_transmissibility_png, transmissibility, VehicleModel,
 };
+use vehicle::sim::params_to_toml;
 
 use crate::cli::{EomArgs, EquationFormat, LinearizeArgs, ModelArgs};
 use crate::failure::Failure;

@@ -6,7 +6,8 @@ use std::fs;
 use std::path::Path;
 
 use clap::ValueEnum;
-use vehicle::sim::{params_from_toml, TireChoice, VehicleModel};
+use vehicle::hmmwv::study::{TireChoice, VehicleModel};
+use vehicle::sim::params_from_toml;
 
 use crate::failure::Failure;
 

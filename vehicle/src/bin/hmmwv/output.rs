@@ -4,11 +4,11 @@
 use std::fs;
 use std::path::Path;
 
-use vehicle::integrate::IntegrationError;
-use vehicle::sim::{
+use vehicle::hmmwv::study::{
     plot_png, run, straight_running_state, write_csv_file, DriverInputs, RunOutcome, RunSettings,
     SpeedControl, Steering, VehicleModel, NX,
 };
+use vehicle::integrate::IntegrationError;
 
 use crate::failure::Failure;
 

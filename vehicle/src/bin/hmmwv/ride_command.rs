@@ -8,12 +8,12 @@ use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use vehicle::hmmwv::study::{
+    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, RideMetrics, RideSettings, VehicleModel,
+};
 use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
 use vehicle::signal::welch_psd;
-use vehicle::sim::{
-    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, Method, RideMetrics, RideSettings,
-    VehicleModel,
-};
+use vehicle::sim::Method;
 
 use crate::cli::{ModelArgs, ParamsFileArgs};
 use crate::failure::Failure;
@@ -153,7 +153,7 @@ fn ride_model<M: VehicleModel>(args: &RideArgs) -> Result<(), Failure> {
 }
 
 fn write_outputs<M: VehicleModel>(
-    trajectory: &vehicle::sim::Trajectory,
+    trajectory: &vehicle::hmmwv::study::Trajectory,
     out: &Path,
     title: &str,
 ) -> Result<(), Failure> {

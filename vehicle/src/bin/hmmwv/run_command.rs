@@ -2,14 +2,14 @@
 
 use std::path::PathBuf;
 
+use vehicle::hmmwv::study::{
+    default_rk4_step, lane_excursions, plot_course_png, RunOutcome, RunSettings, VehicleModel,
+};
 use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
     TableSample, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
-use vehicle::sim::{
-    default_rk4_step, lane_excursions, plot_course_png, Method, RunOutcome, RunSettings,
-    VehicleModel,
-};
+use vehicle::sim::Method;
 
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
 use crate::failure::Failure;
@@ -33,8 +33,8 @@ enum Steering {
 }
 
 impl Steering {
-    fn driver_steering(&self) -> vehicle::sim::Steering<'_> {
-        use vehicle::sim::Steering::{Pose, Profile};
+    fn driver_steering(&self) -> vehicle::hmmwv::study::Steering<'_> {
+        use vehicle::hmmwv::study::Steering::{Pose, Profile};
         match self {
             Self::Step(step) => Profile(step),
             Self::LaneChange(lane_change) => Profile(lane_change),
@@ -194,7 +194,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
     let title = format!("{} {name}, {speed_kmh} km/h", M::NAME);
     let outcome = run_and_write(&model, &setup, &settings, &csv_path, &title)?;
     let samples = outcome.trajectory.samples();
-    let peak = |value: fn(&vehicle::sim::Sample) -> f64| {
+    let peak = |value: fn(&vehicle::hmmwv::study::Sample) -> f64| {
         samples
             .iter()
             .map(value)

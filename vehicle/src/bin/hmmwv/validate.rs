@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use vehicle::sim::{
+use vehicle::hmmwv::study::{
     evaluate, BandResult, RunSettings, Steering, VehicleModel, STUDY_BANDS, STUDY_RUNS,
 };
 

@@ -15,7 +15,7 @@ use super::{Sample, Trajectory};
 
 /// DejaVu Sans reduced to ASCII, `°`, `·` and `−` (Bitstream Vera licence, see
 /// `assets/DejaVuSans-LICENSE.txt`).
-const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
+const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans-subset.ttf");
 pub(super) const FONT_NAME: &str = "sans-serif";
 
 /// Picture size, pixels.

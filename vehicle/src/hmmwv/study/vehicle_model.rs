@@ -3,6 +3,7 @@
 //! set (names, units, docs, get/set). Both 14-DOF variants have the same 28 states,
 //! 13 inputs and 13 outputs, so the sizes are fixed here.
 
+use super::ParamSet;
 use crate::hmmwv::{Hmmwv14, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams};
 use crate::maneuver::SteeringGeometry;
 use crate::Model;
@@ -14,21 +15,6 @@ pub const NU: usize = 13;
 /// Outputs: handwheel and road-wheel angle, a_y, a_x, yaw rate, roll, pitch, sideslip,
 /// tire load ×4, body vertical, pitch and roll acceleration, suspension travel ×4.
 pub const NY: usize = 19;
-
-/// A model's parameter struct as the program sees it: named `f64` fields with units and
-/// doc strings.
-pub trait ParamSet: Clone + Default {
-    /// Field names, in declaration order.
-    const NAMES: &'static [&'static str];
-    /// Units of the fields.
-    const UNITS: &'static [&'static str];
-    /// Doc strings of the fields (meaning and source).
-    const DOCS: &'static [&'static str];
-    /// The value of field `name`.
-    fn get(&self, name: &str) -> Option<f64>;
-    /// Sets field `name`; `false` if there is no such field.
-    fn set(&mut self, name: &str, value: f64) -> bool;
-}
 
 /// An HMMWV 14-DOF model: a [`Model`] with the index constants the simulation uses.
 pub trait VehicleModel: Model<NX, NU, NY> + Sized {

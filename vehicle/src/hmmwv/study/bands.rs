@@ -161,7 +161,7 @@ pub use evaluation::{evaluate, BandResult};
 #[cfg(feature = "std")]
 mod evaluation {
     use super::{Band, Measure, Quantity};
-    use crate::sim::{Sample, Trajectory};
+    use crate::hmmwv::study::{Sample, Trajectory};
 
     /// The length of the window a steady value is averaged over, s.
     const STEADY_WINDOW_S: f64 = 1.0;
