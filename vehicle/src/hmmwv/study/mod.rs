@@ -77,6 +77,6 @@ pub use trajectory::{Sample, Trajectory};
 #[cfg(feature = "std")]
 pub use transmissibility::{transmissibility, Transmissibility};
 
-use crate::sim::{ParamSet, RoadFeed};
 #[cfg(feature = "std")]
 use crate::sim::{Method, StateSpace};
+use crate::sim::{ParamSet, RoadFeed};
