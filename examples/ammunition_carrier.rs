@@ -20,8 +20,12 @@ const SPEED_MPS: f64 = 50.0 / 3.6;
 
 /// The carrier model.
 fn carrier() -> Hmmwv14Published {
-    let params = params_from_toml(CARRIER_PARAMS).expect("the example's parameter file is valid");
-    Hmmwv14Published::with_params(params)
+    let read = params_from_toml(
+        CARRIER_PARAMS,
+        <Hmmwv14Published as vehicle::Model<28, 13, 19>>::NAME,
+    )
+    .expect("the example's parameter file is valid");
+    Hmmwv14Published::with_params(read.params)
 }
 
 /// Steady roll over steady lateral acceleration after a 40° handwheel step at 50 km/h,

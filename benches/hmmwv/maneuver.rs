@@ -21,7 +21,7 @@ const CONVERGED: Method = Method::Rk4 { dt: 1e-4 };
 
 /// The integrators timed, with their names: first the default of `hmmwv run`.
 fn methods(model: &Hmmwv, speed_mps: f64) -> [(String, Method); 4] {
-    let dt = default_rk4_step(model, speed_mps);
+    let dt = default_rk4_step(model, speed_mps).expect("the default model's modes");
     [
         (format!("rk4 {} ms (default)", dt * 1e3), Method::Rk4 { dt }),
         ("rk4 1 ms (the study's)".to_owned(), Method::RK4_STUDY),

@@ -1,8 +1,9 @@
 //! `vehicle`: the crate users depend on. It holds the [`Model`] trait that `model!`
 //! implements, the math functions generated code calls ([`math`]), the integrators and
 //! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), the HMMWV models ([`hmmwv`]),
-//! road profiles ([`road`]), ride-signal processing ([`signal`]) and what the `hmmwv`
-//! program runs them with ([`sim`]).
+//! road profiles ([`road`]), ride-signal processing ([`signal`]), the generic run path,
+//! CSV and linearisation for any model ([`sim`]) and the command-line building blocks
+//! ([`cli`]).
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free.
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -10,6 +11,8 @@
 // generated code names this crate `::vehicle`, also inside it
 extern crate self as vehicle;
 
+#[cfg(feature = "std")]
+pub mod cli;
 pub mod hmmwv;
 pub mod integrate;
 pub mod maneuver;

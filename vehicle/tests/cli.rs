@@ -245,8 +245,6 @@ fn bad_parameter_files_are_refused_naming_the_field() {
     );
     let nan = refused_params("nan", |text| text.replace("kt = 411121.0", "kt = nan"));
     assert!(nan.contains("`kt`") && nan.contains("NaN"), "{nan}");
-    let missing = refused_params("missing", |text| text.replace("re = 0.454\n", ""));
-    assert!(missing.contains("`re` is missing"), "{missing}");
     let radius = refused_params("radius", |text| text.replace("re = 0.454", "re = 0.0"));
     assert!(radius.contains("`re`"), "{radius}");
     let syntax = refused_params("syntax", |text| text + "this is not toml\n");

@@ -99,7 +99,7 @@ fn a_run_matches_an_independent_integration() {
     for k in 0..2000 {
         x = rk4_step(&ode, f64::from(k) * 1e-3, &x, 1e-3);
     }
-    let last = recorder.samples().last().copied().cloned().unwrap();
+    let last = recorder.samples().last().cloned().unwrap();
     assert_eq!(last.time_s, 2.0);
     assert!((last.state - x).amax() < 1e-9, "{} vs {}", last.state, x);
     // the outputs are the model's: body acceleration = zs_ddot of the hand equations

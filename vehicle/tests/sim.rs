@@ -4,7 +4,7 @@
 //! path-following driver drives the ISO 3888-1 course where it is drivable.
 
 use vehicle::hmmwv::study::{
-    lane_excursions, linearize, run, straight_running_state, DriverInputs, RunSettings,
+    lane_excursions, linearize, mode_label, run, straight_running_state, DriverInputs, RunSettings,
     SpeedControl, Steering, TireChoice, VehicleModel as _,
 };
 use vehicle::hmmwv::{Hmmwv14Published, Hmmwv14PublishedParams};
@@ -12,7 +12,7 @@ use vehicle::maneuver::{
     IsoLaneChangeCourse, PurePursuit, StepSteer, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
 use vehicle::nalgebra::SVector;
-use vehicle::sim::{params_from_toml, params_to_toml, Method, ParamsError};
+use vehicle::sim::{params_from_toml, params_to_toml, Method, ModeKind, ParamProblem};
 use vehicle::Model as _;
 
 type Model = Hmmwv14Published;
@@ -55,42 +55,73 @@ fn the_parameter_file_round_trips_and_refuses_out_of_range_values() {
         ..Hmmwv14PublishedParams::default()
     };
     let text = params_to_toml(&params, "test");
-    assert_eq!(
-        params_from_toml::<Hmmwv14PublishedParams>(&text),
-        Ok(params)
-    );
-    let bad = text.replace("slip_max = 0.99", "slip_max = 1.0");
-    match params_from_toml::<Hmmwv14PublishedParams>(&bad) {
-        Err(ParamsError::OutOfRange { name, .. }) => assert_eq!(name, "slip_max"),
-        other => panic!("{other:?}"),
+    let read = params_from_toml::<Hmmwv14PublishedParams>(&text, "test").expect("reads back");
+    assert_eq!(read.params, params);
+    assert!(read.defaulted().is_empty());
+    let bad = text
+        .replace("slip_max = 0.99", "slip_max = 1.0")
+        .replace("ms = 2086.5", "ms = -1.0")
+        + "wheel_count = 4\n";
+    let error = params_from_toml::<Hmmwv14PublishedParams>(&bad, "test").unwrap_err();
+    // every problem, in file order
+    let names: Vec<String> = error
+        .problems
+        .iter()
+        .map(|problem| match problem {
+            ParamProblem::OutOfRange { name, .. } => (*name).to_owned(),
+            ParamProblem::Unknown { name } => name.clone(),
+            other => panic!("{other:?}"),
+        })
+        .collect();
+    assert_eq!(names.len(), 3, "{names:?}");
+    for name in ["ms", "slip_max", "wheel_count"] {
+        assert!(names.iter().any(|found| found == name), "{names:?}");
     }
+    // a partial file sets what it names and leaves the rest at the defaults
+    let partial = params_from_toml::<Hmmwv14PublishedParams>("ms = 2500.0\n", "test").unwrap();
+    assert_eq!(partial.params.ms, 2500.0);
+    assert_eq!(partial.given, ["ms"]);
+    assert_eq!(partial.params.kt, Hmmwv14PublishedParams::default().kt);
+    assert!(partial.defaulted().contains(&"kt"));
+    // another model's file is named as a mismatch
+    let other = params_from_toml::<Hmmwv14PublishedParams>(&text, "Hmmwv14").unwrap_err();
+    assert!(
+        other
+            .to_string()
+            .contains("written for model `test`, not `Hmmwv14`"),
+        "{other}"
+    );
 }
 
 #[test]
 fn the_linearisation_finds_the_ride_modes_of_the_reference() {
-    let modes = linearize(&Model::default(), 50.0 / 3.6);
+    let modes = linearize(&Model::default(), 50.0 / 3.6).expect("modes");
+    // every eigenvalue once: the pairs count twice
+    let total: usize = modes.iter().map(|mode| mode.multiplicity()).sum();
+    assert_eq!(total, 28);
+    assert!(modes
+        .iter()
+        .filter(|mode| mode.kind != ModeKind::Pair)
+        .all(|mode| mode.natural_frequency_hz().is_none() && mode.damping_ratio().is_none()));
     // §6.3: coupled heave/pitch 1.39 / 2.46 Hz, roll 2.00 Hz (suspension only; the
     // tires in series lower it slightly), all damped near 0.4.
     for (label, frequency_hz) in [("heave", 1.39), ("pitch", 2.46), ("roll", 2.00)] {
         let mode = modes
             .iter()
-            .find(|mode| mode.label() == label)
+            .find(|mode| mode_label(mode) == label)
             .unwrap_or_else(|| panic!("no {label} mode in {modes:?}"));
+        let found = mode.natural_frequency_hz().expect("an oscillatory mode");
         assert!(
-            (mode.frequency_hz - frequency_hz).abs() < 0.02 * frequency_hz,
-            "{label}: {} Hz",
-            mode.frequency_hz
+            (found - frequency_hz).abs() < 0.02 * frequency_hz,
+            "{label}: {found} Hz"
         );
-        assert!(
-            (0.35..0.5).contains(&mode.damping_ratio),
-            "{label}: {}",
-            mode.damping_ratio
-        );
+        let damping = mode.damping_ratio().expect("an oscillatory mode");
+        assert!((0.35..0.5).contains(&damping), "{label}: {damping}");
     }
     assert_eq!(
         modes
             .iter()
-            .filter(|mode| mode.label() == "wheel hop")
+            .filter(|mode| mode_label(mode) == "wheel hop")
             .count(),
         4
     );
@@ -100,7 +131,9 @@ fn the_linearisation_finds_the_ride_modes_of_the_reference() {
 /// running: the two front tires' `2 C_α tan δ` over the total mass.
 fn initial_lateral_accel(tire: TireChoice) -> f64 {
     let mut model = Model::default();
-    model.update_params(|p| tire.apply(p));
+    model.update_params(|p| {
+        tire.apply(p);
+    });
     let x = straight_running_state(&model, 20.0);
     let mut u = SVector::<f64, 13>::zeros();
     u[Model::IN_HANDWHEEL] = (0.2f64 * model.params().steering_ratio).to_radians();

@@ -191,9 +191,10 @@ fn the_default_rk4_step_follows_the_speed_and_keeps_the_yaw_rate_within_0_1_perc
     // 50 km/h: the speed hold's 10 ms, and half of it.
     for (name, expected_dt) in [("double-lane-change", 1e-2), ("slalom", 5e-3)] {
         let study_run = study_run(name);
-        let dt = default_rk4_step(&model, study_run.speed_mps());
+        let dt = default_rk4_step(&model, study_run.speed_mps()).expect("modes");
         assert_eq!(dt, expected_dt, "{name}");
         let stiffest = linearize(&model, study_run.speed_mps())
+            .expect("modes")
             .iter()
             .map(|mode| mode.eigenvalue.norm())
             .fold(0.0, f64::max);

@@ -47,9 +47,9 @@ pub use modes::{modal_table, modes, Mode, ModeKind, ModesError, MAX_SCHUR_ITERAT
 #[cfg(feature = "std")]
 pub use number_text::{value_text, write_value, SampleTimes};
 #[cfg(feature = "std")]
-pub use params_file::{params_from_toml, params_to_toml, ParamsError};
+pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError, ParamsRead};
 #[cfg(feature = "std")]
-pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef};
+pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef, Thinned};
 #[cfg(feature = "std")]
 pub use run::{
     describe_stop, error_time, run, DivergenceTest, NamedState, RunEnd, RunReport, RunSpec,

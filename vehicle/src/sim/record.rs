@@ -181,24 +181,24 @@ pub struct Recorded<const NX: usize, const NU: usize, const NY: usize> {
     pub outputs: SVector<f64, NY>,
 }
 
-/// Keeps samples in memory, at most `capacity` of them and the last: when full it drops every other
-/// sample kept and from then on keeps every second one offered (then every fourth, ...),
-/// so a run of any length is kept evenly thinned in bounded memory. The first sample is
-/// always kept; the last one offered is kept too.
+/// Values kept in bounded memory: at most `capacity` of them and the last one offered.
+/// When full it drops every other value kept and from then on keeps every second one
+/// offered (then every fourth, ...), so a sequence of any length is kept evenly thinned.
+/// The first value is always kept.
 #[derive(Clone, Debug)]
-pub struct MemoryRecorder<const NX: usize, const NU: usize, const NY: usize> {
-    samples: Vec<Recorded<NX, NU, NY>>,
+pub struct Thinned<T> {
+    kept: Vec<T>,
     capacity: usize,
     stride: u64,
     offered: u64,
-    last: Option<Recorded<NX, NU, NY>>,
+    last: Option<T>,
 }
 
-impl<const NX: usize, const NU: usize, const NY: usize> MemoryRecorder<NX, NU, NY> {
-    /// A recorder that keeps at most `capacity` samples (at least 2).
+impl<T: Clone> Thinned<T> {
+    /// Room for `capacity` values (at least 2) and the last.
     pub fn with_capacity(capacity: usize) -> Self {
         Self {
-            samples: Vec::new(),
+            kept: Vec::new(),
             capacity: capacity.max(2),
             stride: 1,
             offered: 0,
@@ -206,20 +206,75 @@ impl<const NX: usize, const NU: usize, const NY: usize> MemoryRecorder<NX, NU, N
         }
     }
 
-    /// The samples kept, in time order, with the last one offered at the end.
-    pub fn samples(&self) -> Vec<&Recorded<NX, NU, NY>> {
-        let mut samples: Vec<&Recorded<NX, NU, NY>> = self.samples.iter().collect();
-        if let Some(last) = &self.last {
-            if samples.last().is_none_or(|kept| kept.time_s < last.time_s) {
-                samples.push(last);
+    /// Offers the next value.
+    pub fn push(&mut self, value: T) {
+        if self.offered.is_multiple_of(self.stride) {
+            if self.kept.len() == self.capacity {
+                let kept = std::mem::take(&mut self.kept);
+                self.kept = kept.into_iter().step_by(2).collect();
+                self.stride *= 2;
+            }
+            if self.offered.is_multiple_of(self.stride) {
+                self.kept.push(value.clone());
             }
         }
-        samples
+        self.offered += 1;
+        self.last = Some(value);
     }
 
-    /// Every how many offered samples one is kept now.
+    /// The values kept, in order, ending with the last one offered.
+    pub fn into_vec(self) -> Vec<T> {
+        let offered = self.offered;
+        let stride = self.stride;
+        let mut kept = self.kept;
+        if let Some(last) = self.last {
+            // the last one offered is already kept when its index is on the stride
+            if !(offered - 1).is_multiple_of(stride) {
+                kept.push(last);
+            }
+        }
+        kept
+    }
+
+    /// The values kept, in order, ending with the last one offered.
+    pub fn to_vec(&self) -> Vec<T> {
+        self.clone().into_vec()
+    }
+
+    /// Every how many offered values one is kept now.
     pub fn stride(&self) -> u64 {
         self.stride
+    }
+
+    /// How many values were offered.
+    pub fn offered(&self) -> u64 {
+        self.offered
+    }
+}
+
+/// Keeps a run's samples in memory, thinned evenly into a bound ([`Thinned`]): for
+/// tests and plots of runs of any length.
+#[derive(Clone, Debug)]
+pub struct MemoryRecorder<const NX: usize, const NU: usize, const NY: usize> {
+    samples: Thinned<Recorded<NX, NU, NY>>,
+}
+
+impl<const NX: usize, const NU: usize, const NY: usize> MemoryRecorder<NX, NU, NY> {
+    /// A recorder that keeps at most `capacity` samples and the last.
+    pub fn with_capacity(capacity: usize) -> Self {
+        Self {
+            samples: Thinned::with_capacity(capacity),
+        }
+    }
+
+    /// The samples kept, in time order, ending with the last one recorded.
+    pub fn samples(&self) -> Vec<Recorded<NX, NU, NY>> {
+        self.samples.to_vec()
+    }
+
+    /// Every how many samples one is kept now.
+    pub fn stride(&self) -> u64 {
+        self.samples.stride()
     }
 }
 
@@ -227,24 +282,12 @@ impl<const NX: usize, const NU: usize, const NY: usize> Recorder<NX, NU, NY>
     for MemoryRecorder<NX, NU, NY>
 {
     fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
-        let owned = Recorded {
+        self.samples.push(Recorded {
             time_s: sample.time_s,
             state: *sample.state,
             inputs: *sample.inputs,
             outputs: *sample.outputs,
-        };
-        if self.offered.is_multiple_of(self.stride) {
-            if self.samples.len() == self.capacity {
-                let kept = std::mem::take(&mut self.samples);
-                self.samples = kept.into_iter().step_by(2).collect();
-                self.stride *= 2;
-            }
-            if self.offered.is_multiple_of(self.stride) {
-                self.samples.push(owned.clone());
-            }
-        }
-        self.last = Some(owned);
-        self.offered += 1;
+        });
         Ok(())
     }
 }

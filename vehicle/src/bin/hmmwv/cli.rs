@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use vehicle::cli::OptionRange;
 use vehicle::hmmwv::study::TireChoice;
 
 use crate::models::ModelChoice;
@@ -25,8 +26,9 @@ pub enum Command {
     Validate(ValidateArgs),
     /// Runs one manoeuvre and writes its CSV (and a PNG beside it).
     Run(RunArgs),
-    /// Prints the default parameter file (TOML) with units, sources and ranges.
-    Params(ModelArgs),
+    /// Prints the parameter file (TOML) with units, sources and ranges: the defaults, or
+    /// the values of --params/--tire/--set.
+    Params(ParamsArgs),
     /// Prints the derived equations of motion and the operation counts.
     Eom(EomArgs),
     /// Prints the eigenvalues of the model linearised at straight running.
@@ -45,6 +47,14 @@ pub struct ModelArgs {
 }
 
 #[derive(Debug, Args)]
+pub struct ParamsArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+}
+
+#[derive(Debug, Args)]
 pub struct ParamsFileArgs {
     /// Parameter file (TOML, as `hmmwv params` prints); defaults otherwise.
     #[arg(long, value_name = "FILE.toml")]
@@ -52,7 +62,30 @@ pub struct ParamsFileArgs {
     /// Tire law and coefficient set (applied over the parameter file).
     #[arg(long, value_enum)]
     pub tire: Option<TireChoice>,
+    /// Sets one parameter over the file and the tire choice (repeatable); the value
+    /// must lie in the parameter's range (`hmmwv params` shows them).
+    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    pub set: Vec<String>,
 }
+
+/// Speeds of `run` and `linearize`, km/h.
+pub const SPEED_KMH: OptionRange = OptionRange::new(1.0, 200.0, "km/h");
+/// Handwheel amplitudes, degrees (the HMMWV's steering has 3.5 turns lock to lock).
+pub const HANDWHEEL_DEG: OptionRange = OptionRange::new(-720.0, 720.0, "deg");
+/// Simulated times, s.
+pub const DURATION_S: OptionRange = OptionRange::new(0.01, 3600.0, "s");
+/// RK4 steps, s.
+pub const DT_S: OptionRange = OptionRange::new(1e-5, 0.01, "s");
+/// Times between CSV rows, s.
+pub const SAMPLE_S: OptionRange = OptionRange::new(1e-4, 1.0, "s");
+/// Preview time of the path-following driver, s.
+pub const PREVIEW_S: OptionRange = OptionRange::new(0.01, 2.0, "s");
+/// Prediction time of the path-following driver, s.
+pub const PREDICTION_S: OptionRange = OptionRange::new(0.0, 2.0, "s");
+/// Factor on the ISO course's section lengths.
+pub const COURSE_SCALE: OptionRange = OptionRange::new(0.5, 4.0, "");
+/// Sideslip limit of the divergence test, degrees.
+pub const MAX_SIDESLIP_DEG: OptionRange = OptionRange::new(0.1, 90.0, "deg");
 
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
@@ -111,34 +144,39 @@ pub struct RunArgs {
     /// The manoeuvre.
     #[arg(value_enum)]
     pub manoeuvre: Manoeuvre,
-    /// Initial (and held) speed, km/h [default: 120, slalom 50].
-    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    /// Initial (and held) speed, km/h, 1 to 200 [default: 120, slalom 50].
+    #[arg(long, value_name = "KMH", value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Handwheel amplitude, degrees, ISO sign (left positive) [default: step -90,
-    /// lane change 30, slalom 60].
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    /// lane change 30, slalom 60]; -720 to 720.
+    #[arg(long, value_name = "DEG", value_parser = |s: &str| HANDWHEEL_DEG.parse(s), allow_negative_numbers = true)]
     pub handwheel_deg: Option<f64>,
     /// Handwheel CSV file for `steer-file`.
     #[arg(long, value_name = "FILE")]
     pub steer_file: Option<PathBuf>,
-    /// Preview time of the path-following driver of `iso-lane-change`, s [default: 0.2].
-    #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
+    /// Preview time of the path-following driver of `iso-lane-change`, s, 0.01 to 2
+    /// [default: 0.2].
+    #[arg(long, value_name = "S", value_parser = |s: &str| PREVIEW_S.parse(s), allow_negative_numbers = true)]
     pub preview_s: Option<f64>,
-    /// How far ahead that driver predicts its own pose, s [default: 0.7].
-    #[arg(long, value_name = "S", value_parser = non_negative, allow_negative_numbers = true)]
+    /// How far ahead that driver predicts its own pose, s, 0 to 2 [default: 0.7].
+    #[arg(long, value_name = "S", value_parser = |s: &str| PREDICTION_S.parse(s), allow_negative_numbers = true)]
     pub prediction_s: Option<f64>,
-    /// Factor on every section length of the `iso-lane-change` course [default: 1].
-    #[arg(long, value_name = "K", value_parser = positive, allow_negative_numbers = true)]
+    /// Factor on every section length of the `iso-lane-change` course, 0.5 to 4
+    /// [default: 1].
+    #[arg(long, value_name = "K", value_parser = |s: &str| COURSE_SCALE.parse(s), allow_negative_numbers = true)]
     pub course_scale: Option<f64>,
-    /// Simulated time, s [default: 10, slalom 15, steer file: its last time + 1 s].
-    #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
+    /// Simulated time, s, 0.01 to 3600 [default: 10, slalom 15, steer file: its last
+    /// time + 1 s].
+    #[arg(long, value_name = "S", value_parser = |s: &str| DURATION_S.parse(s), allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// RK4 step, s [default: the speed hold's 10 ms, halved until the stiffest mode at
-    /// the starting speed has |lambda|*dt <= 1.4: 10 ms at 120 km/h, 5 ms at 50 km/h].
-    #[arg(long, value_name = "S", value_parser = positive, allow_negative_numbers = true)]
+    /// RK4 step, s, 1e-5 to 0.01, at most --sample (a step ends on every CSV row and
+    /// every 10 ms update of the speed hold) [default: 10 ms, halved until the stiffest
+    /// mode at the starting speed has |lambda|*dt <= 1.4: 10 ms at 120 km/h, 5 ms at
+    /// 50 km/h]. Only for `--integrator rk4`.
+    #[arg(long, value_name = "S", value_parser = |s: &str| DT_S.parse(s), allow_negative_numbers = true)]
     pub dt: Option<f64>,
-    /// Time between CSV rows, s.
-    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = positive, allow_negative_numbers = true)]
+    /// Time between CSV rows, s, 1e-4 to 1.
+    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = |s: &str| SAMPLE_S.parse(s), allow_negative_numbers = true)]
     pub sample: f64,
     /// Integrator.
     #[arg(long, value_enum, default_value_t = IntegratorChoice::Rk4)]
@@ -150,11 +188,12 @@ pub struct RunArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub params: ParamsFileArgs,
-    /// CSV output file [default: out/MANOEUVRE.csv]; the PNG goes beside it.
+    /// CSV output file, ending in `.csv` [default: out/MANOEUVRE.csv]; the manifest
+    /// (NAME.run.toml) and the PNG (NAME.png) go beside it.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
-    /// Largest |sideslip| before the run counts as diverged, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = positive, allow_negative_numbers = true)]
+    /// Largest |sideslip| before the run counts as diverged, degrees, 0.1 to 90.
+    #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = |s: &str| MAX_SIDESLIP_DEG.parse(s), allow_negative_numbers = true)]
     pub max_sideslip_deg: f64,
 }
 
@@ -179,29 +218,11 @@ pub struct LinearizeArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub params: ParamsFileArgs,
-    /// Straight-running speed, km/h.
-    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    /// Straight-running speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
     pub speed: f64,
     /// Also draw the ride transmissibility (road to body acceleration and tire load,
     /// per corner) into this PNG.
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
-}
-
-/// A finite positive number.
-fn positive(text: &str) -> Result<f64, String> {
-    match text.parse::<f64>() {
-        Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
-        Ok(value) => Err(format!("{value} is not a finite positive number")),
-        Err(error) => Err(format!("`{text}` is not a number: {error}")),
-    }
-}
-
-/// A finite number, zero or more.
-fn non_negative(text: &str) -> Result<f64, String> {
-    match text.parse::<f64>() {
-        Ok(value) if value.is_finite() && value >= 0.0 => Ok(value),
-        Ok(value) => Err(format!("{value} is not a finite number >= 0")),
-        Err(error) => Err(format!("`{text}` is not a number: {error}")),
-    }
 }

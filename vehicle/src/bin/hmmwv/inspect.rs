@@ -1,32 +1,30 @@
 //! The commands that look at a model without running a manoeuvre: `params` (the
-//! parameter file), `eom` (the derived equations) and `linearize` (the modes at
-//! straight running and the ride transmissibility from the road inputs).
+//! parameter file) and `eom` (the derived equations).
 
 use std::io::{ErrorKind, Write};
 
-use vehicle::hmmwv::study::{
-    linearize as modes_of, plot_transmissibility_png, transmissibility, VehicleModel,
-};
+use vehicle::hmmwv::study::VehicleModel;
 use vehicle::sim::params_to_toml;
 
-use crate::cli::{EomArgs, EquationFormat, LinearizeArgs, ModelArgs};
+use crate::cli::{EomArgs, EquationFormat, ParamsArgs};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
 
 /// Runs `hmmwv params`.
-pub fn params(args: &ModelArgs) -> Result<(), Failure> {
-    with_model!(args.model, M => print_params::<M>())
+pub fn params(args: &ParamsArgs) -> Result<(), Failure> {
+    with_model!(args.model.model, M => print_params::<M>(args))
 }
 
-fn print_params<M: VehicleModel>() -> Result<(), Failure> {
-    emit(&params_to_toml(&M::Set::default(), M::NAME))
+fn print_params<M: VehicleModel>(args: &ParamsArgs) -> Result<(), Failure> {
+    let loaded = load_model::<M>(&args.params)?;
+    emit(&params_to_toml(&loaded.params, M::NAME))
 }
 
 /// Writes `text` to standard output; a reader that stops early (`| head`) is not an
 /// error, so the long outputs of `params` and `eom` end quietly there.
 fn emit(text: &str) -> Result<(), Failure> {
     match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Err(error) if error.kind() != ErrorKind::BrokenPipe => Err(Failure::Output(format!(
+        Err(error) if error.kind() != ErrorKind::BrokenPipe => Err(Failure::Io(format!(
             "cannot write to standard output: {error}"
         ))),
         _ => Ok(()),
@@ -48,78 +46,4 @@ fn print_equations<M: VehicleModel>(format: EquationFormat) -> Result<(), Failur
         M::DOC,
         M::OPERATION_COUNTS
     ))
-}
-
-/// Runs `hmmwv linearize`.
-pub fn linearize(args: &LinearizeArgs) -> Result<(), Failure> {
-    with_model!(args.model.model, M => print_modes::<M>(args))
-}
-
-fn print_modes<M: VehicleModel>(args: &LinearizeArgs) -> Result<(), Failure> {
-    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
-    let modes = modes_of(&model, args.speed / 3.6);
-    println!(
-        "{} linearised at straight running, {} km/h: {} eigenvalues (one per conjugate pair)",
-        M::NAME,
-        args.speed,
-        modes.len()
-    );
-    println!(
-        "{:>12} {:>12} {:>10} {:>8}  {:<14} dominant state",
-        "Re [1/s]", "Im [1/s]", "f [Hz]", "zeta", "mode"
-    );
-    for mode in &modes {
-        println!(
-            "{:>12.4} {:>12.4} {:>10.4} {:>8.4}  {:<14} {}",
-            mode.eigenvalue.re,
-            mode.eigenvalue.im,
-            mode.frequency_hz,
-            mode.damping_ratio,
-            mode.label(),
-            mode.dominant_state.unwrap_or("-")
-        );
-    }
-    print_transmissibility(&model, args)
-}
-
-/// Frequencies of the transmissibility table: one-third-octave centres 0.5 to 31.5 Hz.
-fn table_frequencies_hz() -> Vec<f64> {
-    (-3..=15)
-        .map(|k| 10_f64.powf(f64::from(k) / 10.0))
-        .collect()
-}
-
-/// Points of the transmissibility plot, log-spaced from 0.3 to 50 Hz.
-const PLOT_POINTS: i32 = 400;
-
-fn print_transmissibility<M: VehicleModel>(model: &M, args: &LinearizeArgs) -> Result<(), Failure> {
-    let speed_mps = args.speed / 3.6;
-    let table = transmissibility(model, speed_mps, &table_frequencies_hz());
-    println!(
-        "\nRide transmissibility from the road height under each corner: body vertical \
-         acceleration [(m/s^2)/m] and that corner's tire load [kN/m]"
-    );
-    println!(
-        "{:>8} {:>9} {:>9} {:>9} {:>9}   {:>9} {:>9} {:>9} {:>9}",
-        "f [Hz]", "az/fl", "az/fr", "az/rl", "az/rr", "Fz_fl", "Fz_fr", "Fz_rl", "Fz_rr"
-    );
-    for (row, f) in table.frequency_hz.iter().enumerate() {
-        let accel = table.body_accel.each_ref().map(|gains| gains[row]);
-        let load = table.tire_load.each_ref().map(|gains| 1e-3 * gains[row]);
-        println!(
-            "{f:>8.2} {:>9.2} {:>9.2} {:>9.2} {:>9.2}   {:>9.1} {:>9.1} {:>9.1} {:>9.1}",
-            accel[0], accel[1], accel[2], accel[3], load[0], load[1], load[2], load[3]
-        );
-    }
-    if let Some(path) = &args.plot {
-        let frequencies: Vec<f64> = (0..PLOT_POINTS)
-            .map(|k| 0.3 * (50.0_f64 / 0.3).powf(f64::from(k) / f64::from(PLOT_POINTS - 1)))
-            .collect();
-        let curves = transmissibility(model, speed_mps, &frequencies);
-        let title = format!("{} ride transmissibility, {} km/h", M::NAME, args.speed);
-        plot_transmissibility_png(&curves, &title, path)
-            .map_err(|error| Failure::Output(format!("`{}`: {error}", path.display())))?;
-        println!("transmissibility plot: {}", path.display());
-    }
-    Ok(())
 }

@@ -6,14 +6,18 @@
 //! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes;
 //! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics.
 //!
-//! Exit codes: 0 success, 1 a run diverged or a file could not be written, 2 bad
-//! arguments or a bad input file.
+//! Exit codes: 0 success (also when standard output is closed by its reader), 1 a run
+//! diverged or `validate --strict` found a row outside its band, 2 bad arguments or a
+//! bad input file, 3 an output could not be written, 130 stopped by Ctrl-C (what was
+//! recorded is written, the manifest says `interrupted`).
 
 mod cli;
 mod failure;
 mod inspect;
+mod linearize_command;
 mod models;
 mod output;
+mod recording;
 mod ride_command;
 mod road_spec;
 mod run_command;
@@ -32,14 +36,11 @@ fn main() -> ExitCode {
         Command::Run(args) => run_command::run(&args),
         Command::Params(args) => inspect::params(&args),
         Command::Eom(args) => inspect::eom(&args),
-        Command::Linearize(args) => inspect::linearize(&args),
+        Command::Linearize(args) => linearize_command::linearize(&args),
         Command::Ride(args) => ride_command::ride_command(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(failure) => {
-            eprintln!("error: {failure}");
-            failure.exit_code()
-        }
+        Err(failure) => failure.report(),
     }
 }

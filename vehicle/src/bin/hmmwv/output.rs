@@ -1,58 +1,8 @@
-//! Running a manoeuvre and writing what it produced: the CSV file, the PNG beside it,
-//! and a summary of the state when the run stopped early.
+//! A summary of the state when a run stopped early (the runs themselves are written by
+//! `recording`).
 
-use std::fs;
-use std::path::Path;
-
-use vehicle::hmmwv::study::{
-    plot_png, run, straight_running_state, write_csv_file, DriverInputs, RunOutcome, RunSettings,
-    SpeedControl, Steering, VehicleModel, NX,
-};
+use vehicle::hmmwv::study::{VehicleModel, NX};
 use vehicle::integrate::IntegrationError;
-
-use crate::failure::Failure;
-
-/// What to run: steering, speed and speed control.
-pub struct Setup<'a> {
-    /// How the handwheel is steered.
-    pub steering: Steering<'a>,
-    /// Initial (and held) speed, m/s.
-    pub speed_mps: f64,
-    /// Whether the speed is held (else coasting).
-    pub hold_speed: bool,
-}
-
-/// Runs `setup` on `model`, writes the CSV to `csv_path` and the PNG beside it
-/// (titled `title`), and returns the outcome; a divergence is in the outcome, not an
-/// error, since the files are written either way.
-pub fn run_and_write<M: VehicleModel>(
-    model: &M,
-    setup: &Setup<'_>,
-    settings: &RunSettings,
-    csv_path: &Path,
-    title: &str,
-) -> Result<RunOutcome, Failure> {
-    let speed = if setup.hold_speed {
-        SpeedControl::hold(setup.speed_mps, 0.0)
-    } else {
-        SpeedControl::Coast
-    };
-    let mut driver = DriverInputs::<M>::with_steering(setup.steering, speed);
-    let x0 = straight_running_state(model, setup.speed_mps);
-    let outcome = run(model, &mut driver, x0, settings);
-    if let Some(parent) = csv_path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        fs::create_dir_all(parent).map_err(|error| {
-            Failure::Output(format!("cannot create `{}`: {error}", parent.display()))
-        })?;
-    }
-    write_csv_file(&outcome.trajectory, csv_path).map_err(|error| {
-        Failure::Output(format!("cannot write `{}`: {error}", csv_path.display()))
-    })?;
-    let png_path = csv_path.with_extension("png");
-    plot_png(&outcome.trajectory, title, &png_path)
-        .map_err(|error| Failure::Output(format!("`{}`: {error}", png_path.display())))?;
-    Ok(outcome)
-}
 
 /// Why a run stopped, with the time and the named states.
 pub fn stop_summary<M: VehicleModel>(error: &IntegrationError<NX>) -> String {

@@ -102,7 +102,7 @@ fn ride_model<M: VehicleModel>(args: &RideArgs) -> Result<(), Failure> {
     let dt = in_range("--dt", args.dt, &DT_RANGE_S, "s")?;
     let coherence = in_range("--coherence", args.coherence, &(0.0..=1.0), "")?;
     let spec = parse_road(&args.road).map_err(Failure::BadInput)?;
-    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
+    let model: M = load_model::<M>(&args.params)?.model;
     let speed_mps = speed_kmh / 3.6;
     let rear_offset = -model.corner_offsets_m()[2];
     let default_duration = match &spec {
@@ -158,7 +158,7 @@ fn write_outputs<M: VehicleModel>(
     title: &str,
 ) -> Result<(), Failure> {
     let output_error = |path: &Path, error: &dyn std::fmt::Display| {
-        Failure::Output(format!("cannot write `{}`: {error}", path.display()))
+        Failure::Io(format!("cannot write `{}`: {error}", path.display()))
     };
     fs::create_dir_all(out).map_err(|error| output_error(out, &error))?;
     let csv_path = out.join("ride.csv");

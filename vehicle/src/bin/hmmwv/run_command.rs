@@ -1,20 +1,25 @@
-//! `hmmwv run`: one manoeuvre with the options of the command line.
+//! `hmmwv run`: one manoeuvre with the options of the command line, on the generic
+//! run path: options checked against their stated ranges and against each other
+//! before anything runs, output paths checked, the CSV streamed, the manifest beside
+//! it, and the step actually taken reported.
 
 use std::path::PathBuf;
 
+use vehicle::cli::{println, OutputPaths};
 use vehicle::hmmwv::study::{
-    default_rk4_step, lane_excursions, plot_course_png, RunOutcome, RunSettings, VehicleModel,
+    default_rk4_step, lane_excursions, plot_course_png, RunSettings, Trajectory, VehicleModel, NX,
+    SPEED_HOLD_PERIOD_S,
 };
 use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
     TableSample, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
-use vehicle::sim::Method;
+use vehicle::sim::{value_text, Method, RunReport};
 
-use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice};
+use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice, DURATION_S};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::{run_and_write, stop_summary, Setup};
+use crate::recording::{run_and_write, Setup};
 
 /// The slalom's cone spacing, m (§5.3).
 const CONE_SPACING_M: f64 = 18.0;
@@ -115,6 +120,13 @@ fn steering<M: VehicleModel>(
                 .ok_or_else(|| Failure::BadInput("`steer-file` needs --steer-file FILE".into()))?;
             let table = HandwheelTable::from_csv_file(path)
                 .map_err(|error| Failure::BadInput(format!("{}: {error}", path.display())))?;
+            let last = table.samples().last().map_or(0.0, |s| s.time_s);
+            if last < 0.0 {
+                return Err(Failure::BadInput(format!(
+                    "{}: every time is negative (the last is {last} s); the run starts at 0 s",
+                    path.display()
+                )));
+            }
             Steering::Table(table)
         }
         Manoeuvre::IsoLaneChange => {
@@ -156,28 +168,106 @@ fn manoeuvre_name(manoeuvre: Manoeuvre) -> &'static str {
     }
 }
 
+/// Most CSV rows a run may write (`--duration / --sample`).
+const MAX_ROWS: f64 = 2e6;
+
 /// Runs `hmmwv run`.
 pub fn run(args: &RunArgs) -> Result<(), Failure> {
     with_model!(args.model.model, M => run_model::<M>(args))
 }
 
+/// The step of `--dt`, refused where it does not apply or would be cut short.
+fn rk4_step<M: VehicleModel>(args: &RunArgs, model: &M, speed_mps: f64) -> Result<f64, Failure> {
+    let Some(dt) = args.dt else {
+        let dt = default_rk4_step(model, speed_mps)
+            .map_err(|error| Failure::BadInput(format!("choosing the RK4 step: {error}")))?;
+        return Ok(dt.min(args.sample));
+    };
+    if args.integrator != IntegratorChoice::Rk4 {
+        return Err(Failure::BadInput(format!(
+            "--dt applies to --integrator rk4 only; `{}` chooses its own steps from its tolerances",
+            integrator_name(args.integrator)
+        )));
+    }
+    if dt > args.sample {
+        return Err(Failure::BadInput(format!(
+            "--dt {dt} s is longer than --sample {} s: a step ends on every CSV row, so it \
+             would be cut to {} s; use --dt <= --sample",
+            args.sample, args.sample
+        )));
+    }
+    if args.speed_control == SpeedControlChoice::Hold && dt > SPEED_HOLD_PERIOD_S {
+        return Err(Failure::BadInput(format!(
+            "--dt {dt} s is longer than the speed hold's {SPEED_HOLD_PERIOD_S} s period: a \
+             step ends on every update; use --dt <= {SPEED_HOLD_PERIOD_S}"
+        )));
+    }
+    Ok(dt)
+}
+
+fn integrator_name(choice: IntegratorChoice) -> &'static str {
+    match choice {
+        IntegratorChoice::Rk4 => "rk4",
+        IntegratorChoice::Dp54 => "dp54",
+        IntegratorChoice::Implicit => "implicit",
+    }
+}
+
+/// The duration: `--duration` or the manoeuvre's own, in the stated range, and not so
+/// long for `--sample` that the CSV would have more than [`MAX_ROWS`] rows.
+fn duration_s(args: &RunArgs, steering: &Steering, speed_mps: f64) -> Result<f64, Failure> {
+    let duration = match args.duration {
+        Some(duration) => duration,
+        None => {
+            let default = steering.default_duration_s(speed_mps);
+            DURATION_S.check(default).map_err(|problem| {
+                Failure::BadInput(format!(
+                    "the manoeuvre's own duration: {problem}; give --duration"
+                ))
+            })?
+        }
+    };
+    let rows = duration / args.sample;
+    if rows > MAX_ROWS {
+        return Err(Failure::BadInput(format!(
+            "--duration {duration} s at --sample {} s would write {rows:.3e} CSV rows; at most \
+             {MAX_ROWS:e} (raise --sample)",
+            args.sample
+        )));
+    }
+    Ok(duration)
+}
+
+/// The steps the run took, as the summary says it.
+fn steps_text(method: &Method, report: &RunReport<NX>) -> String {
+    let (smallest, largest) = (report.steps.smallest_s, report.steps.largest_s);
+    let ms = |seconds: f64| format!("{} ms", value_text(seconds * 1e3));
+    let taken = if (largest - smallest).abs() <= 1e-9 * largest {
+        format!("every step {}", ms(largest))
+    } else {
+        format!("steps from {} to {}", ms(smallest), ms(largest))
+    };
+    format!(
+        "{method}; {taken} ({} steps, {} rejected)",
+        report.stats.accepted_steps, report.stats.rejected_steps
+    )
+}
+
 fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
-    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
+    let loaded = load_model::<M>(&args.params)?;
+    let model = &loaded.model;
     let default_speed_kmh = if args.manoeuvre == Manoeuvre::Slalom {
         50.0
     } else {
         120.0
     };
     let speed_kmh = args.speed.unwrap_or(default_speed_kmh);
-    let steering = steering(args, &model, speed_kmh / 3.6)?;
-    let dt = args
-        .dt
-        .unwrap_or_else(|| default_rk4_step(&model, speed_kmh / 3.6));
+    let speed_mps = speed_kmh / 3.6;
+    let steering = steering(args, model, speed_mps)?;
+    let dt = rk4_step(args, model, speed_mps)?;
     let settings = RunSettings {
         method: method(args.integrator, dt),
-        duration_s: args
-            .duration
-            .unwrap_or_else(|| steering.default_duration_s(speed_kmh / 3.6)),
+        duration_s: duration_s(args, &steering, speed_mps)?,
         sample_s: args.sample,
         max_sideslip_rad: args.max_sideslip_deg.to_radians(),
     };
@@ -186,46 +276,56 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}.csv")));
+    let paths = OutputPaths::for_csv("--out", &csv_path)?;
     let setup = Setup {
         steering: steering.driver_steering(),
-        speed_mps: speed_kmh / 3.6,
+        speed_mps,
         hold_speed: args.speed_control == SpeedControlChoice::Hold,
     };
     let title = format!("{} {name}, {speed_kmh} km/h", M::NAME);
-    let outcome = run_and_write(&model, &setup, &settings, &csv_path, &title)?;
-    let samples = outcome.trajectory.samples();
-    let peak = |value: fn(&vehicle::hmmwv::study::Sample) -> f64| {
-        samples
-            .iter()
-            .map(value)
-            .max_by(|a, b| a.abs().total_cmp(&b.abs()))
-            .unwrap_or(f64::NAN)
-    };
-    println!(
-        "{name}: {} samples to {} (and .png); peak a_y {:.3} g, roll {:.2} deg, yaw rate {:.2} deg/s; final vx {:.2} m/s",
-        samples.len(),
-        csv_path.display(),
-        peak(|s| s.lateral_accel_g),
-        peak(|s| s.roll_deg),
-        peak(|s| s.yaw_rate_deg_s),
-        samples.last().map_or(f64::NAN, |s| s.vx_mps),
-    );
-    println!("  integrator: {}", settings.method);
-    if let Steering::Course(driver) = &steering {
-        let plan_path = csv_path.with_extension("course.png");
-        plot_course_png(&outcome.trajectory, &driver.path, &title, &plan_path)
-            .map_err(|error| Failure::Output(format!("`{}`: {error}", plan_path.display())))?;
-        println!("  plan view of the course: {}", plan_path.display());
-        print_lane_excursions(&model, &driver.path, &outcome);
+    let mut manifest = loaded.manifest(&paths.csv, settings.duration_s, settings.sample_s);
+    for (key, value) in [
+        ("manoeuvre", name.to_owned()),
+        ("speed_kmh", speed_kmh.to_string()),
+        (
+            "speed_control",
+            format!("{:?}", args.speed_control).to_lowercase(),
+        ),
+        ("max_sideslip_deg", args.max_sideslip_deg.to_string()),
+    ] {
+        manifest.settings.insert(key.to_owned(), value);
     }
-    match &outcome.error {
+    let written = run_and_write(model, &setup, &settings, &paths, &title, manifest)?;
+    let peaks = written.peaks;
+    println(format_args!(
+        "{name}: {} samples to {} (manifest {}, plot {}); peak a_y {:.3} g, roll {:.2} deg, \
+         yaw rate {:.2} deg/s; final vx {:.2} m/s",
+        written.report.samples,
+        paths.csv.display(),
+        paths.manifest.display(),
+        paths.plot.display(),
+        peaks.lateral_accel_g,
+        peaks.roll_deg,
+        peaks.yaw_rate_deg_s,
+        peaks.final_vx_mps,
+    ))?;
+    println(format_args!(
+        "  integrator: {}",
+        steps_text(&settings.method, &written.report)
+    ))?;
+    if let Steering::Course(driver) = &steering {
+        let plan_path = paths.plot_named("course");
+        plot_course_png(&written.trajectory, &driver.path, &title, &plan_path)
+            .map_err(|error| Failure::Io(format!("`{}`: {error}", plan_path.display())))?;
+        println(format_args!(
+            "  plan view of the course: {}",
+            plan_path.display()
+        ))?;
+        print_lane_excursions(model, &driver.path, &written.trajectory)?;
+    }
+    match written.failure::<M>(&paths.csv.display().to_string()) {
         None => Ok(()),
-        Some(error) => Err(Failure::Diverged(format!(
-            "the run stopped early: {}; the {} samples recorded are in {}",
-            stop_summary::<M>(error),
-            samples.len(),
-            csv_path.display()
-        ))),
+        Some(failure) => Err(failure),
     }
 }
 
@@ -233,21 +333,19 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
 fn print_lane_excursions<M: VehicleModel>(
     model: &M,
     course: &IsoLaneChangeCourse,
-    outcome: &RunOutcome,
-) {
+    trajectory: &Trajectory,
+) -> Result<(), Failure> {
     let names = ["entry", "offset", "exit"];
-    for (name, lane) in names
-        .iter()
-        .zip(lane_excursions(model, course, &outcome.trajectory))
-    {
+    for (name, lane) in names.iter().zip(lane_excursions(model, course, trajectory)) {
         let verdict = match (lane.reached, lane.max_excursion_m > 0.0) {
             (false, _) => "not reached".to_owned(),
             (true, false) => "clean".to_owned(),
             (true, true) => format!("cones struck, {:.2} m outside", lane.max_excursion_m),
         };
-        println!(
+        println(format_args!(
             "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {verdict}",
             lane.lane.start_m, lane.lane.end_m, lane.lane.width_m
-        );
+        ))?;
     }
+    Ok(())
 }

@@ -7,10 +7,14 @@ use vehicle::hmmwv::study::{
     evaluate, BandResult, RunSettings, Steering, VehicleModel, STUDY_BANDS, STUDY_RUNS,
 };
 
+use vehicle::cli::OutputPaths;
+use vehicle::sim::RunEnd;
+
 use crate::cli::ValidateArgs;
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::{run_and_write, stop_summary, Setup};
+use crate::output::stop_summary;
+use crate::recording::{run_and_write, Setup};
 use crate::run_command::method;
 
 /// RK4 step of the study, s.
@@ -26,7 +30,8 @@ pub fn validate(args: &ValidateArgs) -> Result<(), Failure> {
 }
 
 fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
-    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
+    let loaded = load_model::<M>(&args.params)?;
+    let model = &loaded.model;
     let started = Instant::now();
     let mut results: Vec<BandResult> = Vec::new();
     for study_run in &STUDY_RUNS {
@@ -43,11 +48,24 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
         };
         let csv_path = args.out.join(format!("{}.csv", study_run.name));
         let title = format!("{} {}", M::NAME, study_run.title);
-        let outcome = run_and_write(&model, &setup, &settings, &csv_path, &title)?;
-        if let Some(error) = &outcome.error {
-            println!("{}: {}", study_run.name, stop_summary::<M>(error));
+        let paths = OutputPaths::for_csv("--out", &csv_path)?;
+        let mut manifest = loaded.manifest(&paths.csv, settings.duration_s, settings.sample_s);
+        manifest
+            .settings
+            .insert("study_run".to_owned(), study_run.name.to_owned());
+        let outcome = run_and_write(model, &setup, &settings, &paths, &title, manifest)?;
+        match &outcome.report.end {
+            RunEnd::Completed { .. } => {}
+            RunEnd::Diverged(error) => {
+                println!("{}: {}", study_run.name, stop_summary::<M>(error));
+            }
+            RunEnd::Interrupted { .. } | RunEnd::RecorderFailed(_) => {
+                if let Some(failure) = outcome.failure::<M>(&paths.csv.display().to_string()) {
+                    return Err(failure);
+                }
+            }
         }
-        let diverged = outcome.error.is_some();
+        let diverged = !outcome.report.completed();
         results.extend(
             STUDY_BANDS
                 .iter()
@@ -65,7 +83,7 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
         args.out.display()
     );
     if args.strict && passed < results.len() {
-        return Err(Failure::OutOfBand(format!(
+        return Err(Failure::Unmet(format!(
             "--strict: {} of {} rows are outside their bands",
             results.len() - passed,
             results.len()

@@ -1,11 +1,14 @@
-//! Writing a [`Trajectory`] as CSV: a header row, then one row per sample, in ISO 8855
-//! signs, degrees and g.
+//! The HMMWV study's CSV: a header row, then one row per sample, in ISO 8855 signs,
+//! degrees and g (the study's display units; the generic CSV of
+//! [`crate::sim::CsvRecorder`] has every state, input and output in SI). Rows are
+//! streamed as the run goes ([`HmmwvCsvRecorder`]); times are `k·Δt` in decimal and no
+//! value is written as `-0`.
 
-use std::fs::File;
+use core::marker::PhantomData;
 use std::io;
-use std::path::Path;
 
-use super::Trajectory;
+use super::{Sample, Trajectory, VehicleModel, NU, NX, NY};
+use crate::sim::{write_value, Recorder, SampleRef, SampleTimes};
 
 /// The header row.
 pub const CSV_HEADER: [&str; 16] = [
@@ -27,14 +30,50 @@ pub const CSV_HEADER: [&str; 16] = [
     "fz_rr_n",
 ];
 
-/// Writes `trajectory` as CSV to `writer`.
-pub fn write_csv(trajectory: &Trajectory, writer: impl io::Write) -> Result<(), csv::Error> {
-    let mut csv_writer = csv::Writer::from_writer(writer);
-    csv_writer.write_record(CSV_HEADER)?;
-    for sample in trajectory.samples() {
+/// Streams the samples of a run of model `M` as the study's CSV rows to a writer.
+pub struct HmmwvCsvRecorder<W: io::Write, M> {
+    writer: W,
+    times: SampleTimes,
+    interval_s: f64,
+    header_written: bool,
+    row: String,
+    model: PhantomData<fn() -> M>,
+}
+
+impl<W: io::Write, M: VehicleModel> HmmwvCsvRecorder<W, M> {
+    /// A recorder of samples every `sample_s` into `writer`.
+    pub fn new(writer: W, sample_s: f64) -> Self {
+        Self {
+            writer,
+            times: SampleTimes::new(sample_s),
+            interval_s: sample_s,
+            header_written: false,
+            row: String::new(),
+            model: PhantomData,
+        }
+    }
+
+    /// Writes the header now (it is written before the first row otherwise).
+    pub fn write_header(&mut self) -> io::Result<()> {
+        if !self.header_written {
+            self.header_written = true;
+            self.writer.write_all(CSV_HEADER.join(",").as_bytes())?;
+            self.writer.write_all(b"\n")?;
+        }
+        Ok(())
+    }
+
+    /// Writes one row: sample `index` of the run.
+    fn write_row(&mut self, index: u64, sample: &Sample) -> io::Result<()> {
+        self.write_header()?;
+        self.row.clear();
+        if sample.time_s == index as f64 * self.interval_s {
+            self.row.push_str(&self.times.text(index));
+        } else {
+            write_value(&mut self.row, sample.time_s);
+        }
         let [fl, fr, rl, rr] = sample.tire_load_n;
-        let row = [
-            sample.time_s,
+        for value in [
             sample.handwheel_deg,
             sample.road_wheel_deg,
             sample.vx_mps,
@@ -50,14 +89,37 @@ pub fn write_csv(trajectory: &Trajectory, writer: impl io::Write) -> Result<(), 
             fr,
             rl,
             rr,
-        ];
-        csv_writer.write_record(row.iter().map(|value| value.to_string()))?;
+        ] {
+            self.row.push(',');
+            write_value(&mut self.row, value);
+        }
+        self.row.push('\n');
+        self.writer.write_all(self.row.as_bytes())
     }
-    csv_writer.flush()?;
-    Ok(())
+
+    /// Writes a whole recorded trajectory sampled every `sample_s`.
+    pub fn write_trajectory(&mut self, trajectory: &Trajectory) -> io::Result<()> {
+        for (index, sample) in trajectory.samples().iter().enumerate() {
+            self.write_row(index as u64, sample)?;
+        }
+        self.write_header()?;
+        self.writer.flush()
+    }
 }
 
-/// Writes `trajectory` as CSV to the file at `path`.
-pub fn write_csv_file(trajectory: &Trajectory, path: &Path) -> Result<(), csv::Error> {
-    write_csv(trajectory, io::BufWriter::new(File::create(path)?))
+impl<W: io::Write, M: VehicleModel> Recorder<NX, NU, NY> for HmmwvCsvRecorder<W, M> {
+    fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
+        let row = Sample::new::<M>(
+            sample.time_s,
+            *sample.state,
+            *sample.inputs,
+            *sample.outputs,
+        );
+        self.write_row(sample.index, &row)
+    }
+
+    fn finish(&mut self) -> io::Result<()> {
+        self.write_header()?;
+        self.writer.flush()
+    }
 }

@@ -57,9 +57,9 @@ pub use course_check::{lane_excursions, LaneExcursion};
 #[cfg(feature = "std")]
 pub use course_plot::plot_course_png;
 #[cfg(feature = "std")]
-pub use csv_out::{write_csv, write_csv_file, CSV_HEADER};
+pub use csv_out::{HmmwvCsvRecorder, CSV_HEADER};
 #[cfg(feature = "std")]
-pub use linearize::{linearize, Mode};
+pub use linearize::{linearize, mode_label};
 #[cfg(feature = "std")]
 pub use plot::{plot_png, PlotError};
 #[cfg(feature = "std")]
@@ -69,11 +69,11 @@ pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
 #[cfg(feature = "std")]
 pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
 #[cfg(feature = "std")]
-pub use run::{run, RunOutcome, RunSettings};
+pub use run::{run, run_recorded, RunOutcome, RunSettings};
 #[cfg(feature = "std")]
 pub use step_choice::{default_rk4_step, RK4_STABILITY_MARGIN};
 #[cfg(feature = "std")]
-pub use trajectory::{Sample, Trajectory};
+pub use trajectory::{Sample, Trajectory, TrajectoryRecorder};
 #[cfg(feature = "std")]
 pub use transmissibility::{transmissibility, Transmissibility};
 

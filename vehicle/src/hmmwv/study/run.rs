@@ -1,15 +1,17 @@
-//! Running a model with a driver over a time span with a chosen integrator, recording a
-//! [`Trajectory`] at a sample interval, and stopping on divergence (a non-finite state,
-//! or a sideslip beyond a limit) with what was recorded so far.
+//! Running an HMMWV model with a driver on the generic run path ([`crate::sim::run`]):
+//! the study's settings (integrator, duration, sample interval, a sideslip limit as the
+//! divergence test), either recorded in memory as a [`Trajectory`] ([`run`], for the
+//! study's fixed-length runs and tests) or streamed to any [`Recorder`]
+//! ([`run_recorded`], for runs of any length).
+
+use std::sync::atomic::AtomicBool;
 
 use nalgebra::SVector;
 
-use super::trajectory::{Sample, Trajectory};
-use super::{DriverInputs, Method, VehicleModel, NX};
-
-use crate::integrate::{
-    simulate, DormandPrince54, IntegrationError, Integrator, Rk4, Ros34pw2, Span, Stats, Tolerances,
-};
+use super::trajectory::{Trajectory, TrajectoryRecorder};
+use super::{DriverInputs, Method, VehicleModel, NU, NX, NY};
+use crate::integrate::{IntegrationError, Stats};
+use crate::sim::{self, Recorder, RunEnd, RunReport, RunSpec, RunSpecError, Stops};
 
 /// How a run is integrated and recorded.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,57 +37,61 @@ pub struct RunOutcome {
     pub stats: Stats,
 }
 
-/// Runs `model` from `x0` driven by `driver` as `settings` say.
+/// Runs `model` from `x0` driven by `driver` as `settings` say, keeping every sample.
 pub fn run<M: VehicleModel>(
     model: &M,
     driver: &mut DriverInputs<'_, M>,
     x0: SVector<f64, NX>,
     settings: &RunSettings,
 ) -> RunOutcome {
-    match settings.method {
-        Method::Rk4 { dt } => run_with(&mut Rk4::new(dt), model, driver, x0, settings),
-        Method::DormandPrince54 { rtol, atol } => {
-            let mut dopri = DormandPrince54::new(Tolerances::new(rtol, atol));
-            run_with(&mut dopri, model, driver, x0, settings)
+    let mut recorder = TrajectoryRecorder::<M>::unbounded();
+    let (error, stats) = match run_recorded(model, driver, x0, settings, None, &mut recorder) {
+        Ok(report) => {
+            let error = match report.end {
+                RunEnd::Diverged(error) => Some(error),
+                RunEnd::Completed { .. }
+                | RunEnd::Interrupted { .. }
+                | RunEnd::RecorderFailed(_) => None,
+            };
+            (error, report.stats)
         }
-        Method::Ros34pw2 { rtol, atol } => {
-            let mut ros = Ros34pw2::adaptive(Tolerances::new(rtol, atol));
-            run_with(&mut ros, model, driver, x0, settings)
-        }
+        Err(_) => (
+            Some(IntegrationError::InvalidSpan {
+                t0: 0.0,
+                t1: settings.duration_s,
+                sample_interval: settings.sample_s,
+            }),
+            Stats::default(),
+        ),
+    };
+    RunOutcome {
+        trajectory: recorder.into_trajectory(),
+        error,
+        stats,
     }
 }
 
-fn run_with<G: Integrator<NX>, M: VehicleModel>(
-    integrator: &mut G,
+/// Runs `model` from `x0` driven by `driver` as `settings` say, streaming every sample
+/// to `recorder`; `cancel` stops it after the current step.
+pub fn run_recorded<M: VehicleModel, R: Recorder<NX, NU, NY>>(
     model: &M,
     driver: &mut DriverInputs<'_, M>,
     x0: SVector<f64, NX>,
     settings: &RunSettings,
-) -> RunOutcome {
-    let span = Span {
-        t0: 0.0,
-        t1: settings.duration_s,
-        sample_interval: settings.sample_s,
+    cancel: Option<&AtomicBool>,
+    recorder: &mut R,
+) -> Result<RunReport<NX>, RunSpecError> {
+    let spec = RunSpec {
+        method: settings.method,
+        duration_s: settings.duration_s,
+        sample_s: settings.sample_s,
     };
-    let mut trajectory = Trajectory::default();
     let sideslip_exceeded = |_t: f64, x: &SVector<f64, NX>| {
         libm::atan2(x[M::IDX_VY], x[M::IDX_VX]).abs() > settings.max_sideslip_rad
     };
-    let result = simulate(
-        integrator,
-        model,
-        driver,
-        x0,
-        &span,
-        sideslip_exceeded,
-        |t, x, u| {
-            let y = model.outputs(t, x, u);
-            trajectory.push(Sample::new::<M>(t, *x, *u, y));
-        },
-    );
-    RunOutcome {
-        trajectory,
-        error: result.err(),
-        stats: integrator.stats(),
-    }
+    let stops = Stops {
+        diverged: Some(&sideslip_exceeded),
+        cancel,
+    };
+    sim::run(model, driver, x0, &spec, stops, recorder)
 }

@@ -7,6 +7,7 @@
 //! shorter in town. Steps that divide the speed hold's period land on its ticks.
 
 use super::{linearize, VehicleModel, SPEED_HOLD_PERIOD_S};
+use crate::sim::ModesError;
 
 /// Largest `|λ|·dt` allowed for the stiffest mode: half of RK4's limit on the negative
 /// real axis (2.785), because cornering loads the outer wheels and the wheel-spin
@@ -17,8 +18,8 @@ pub const RK4_STABILITY_MARGIN: f64 = 1.4;
 const MIN_STEP_S: f64 = 1e-4;
 
 /// The RK4 step for a run of `model` starting straight at `speed_mps`, s.
-pub fn default_rk4_step<M: VehicleModel>(model: &M, speed_mps: f64) -> f64 {
-    let stiffest = linearize(model, speed_mps)
+pub fn default_rk4_step<M: VehicleModel>(model: &M, speed_mps: f64) -> Result<f64, ModesError> {
+    let stiffest = linearize(model, speed_mps)?
         .iter()
         .map(|mode| mode.eigenvalue.norm())
         .fold(0.0, f64::max);
@@ -26,5 +27,5 @@ pub fn default_rk4_step<M: VehicleModel>(model: &M, speed_mps: f64) -> f64 {
     while dt * stiffest > RK4_STABILITY_MARGIN && dt > MIN_STEP_S {
         dt *= 0.5;
     }
-    dt
+    Ok(dt)
 }

@@ -34,16 +34,18 @@ const THESIS_SET: [(&str, f64); 4] = [
 ];
 
 impl TireChoice {
-    /// Sets the tire law and its coefficients in `params`.
-    pub fn apply<P: ParamSet>(self, params: &mut P) {
+    /// Sets the tire law and its coefficients in `params`; returns what it set.
+    pub fn apply<P: ParamSet>(self, params: &mut P) -> [(&'static str, f64); 5] {
         let (law, set) = match self {
             TireChoice::CalspanHmmwv => (0.0, HMMWV_SET),
             TireChoice::CalspanThesis => (0.0, THESIS_SET),
             TireChoice::Dugoff => (1.0, HMMWV_SET),
         };
-        params.set("tire_law", law);
-        for (name, value) in set {
+        let [a, b, c, d] = set;
+        let values = [("tire_law", law), a, b, c, d];
+        for (name, value) in values {
             params.set(name, value);
         }
+        values
     }
 }

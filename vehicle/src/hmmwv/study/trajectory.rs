@@ -2,9 +2,13 @@
 //! derived channels the CSV file, the plots and the bands use (ISO 8855 signs, degrees
 //! and g).
 
+use core::marker::PhantomData;
+use std::io;
+
 use nalgebra::SVector;
 
 use super::{VehicleModel, NU, NX, NY};
+use crate::sim::{Recorder, SampleRef, Thinned};
 
 /// Standard gravity used to express accelerations in g, m/s².
 pub const STANDARD_GRAVITY: f64 = 9.81;
@@ -75,6 +79,47 @@ impl Sample {
     }
 }
 
+/// Records the samples of a run of model `M` as a [`Trajectory`], evenly thinned into
+/// a bound if it has one ([`Thinned`]).
+pub struct TrajectoryRecorder<M> {
+    samples: Thinned<Sample>,
+    model: PhantomData<fn() -> M>,
+}
+
+impl<M: VehicleModel> TrajectoryRecorder<M> {
+    /// Keeps at most `capacity` samples and the last.
+    pub fn with_capacity(capacity: usize) -> Self {
+        Self {
+            samples: Thinned::with_capacity(capacity),
+            model: PhantomData,
+        }
+    }
+
+    /// Keeps every sample (for runs of a known, short length).
+    pub fn unbounded() -> Self {
+        Self::with_capacity(usize::MAX)
+    }
+
+    /// The trajectory recorded.
+    pub fn into_trajectory(self) -> Trajectory {
+        Trajectory {
+            samples: self.samples.into_vec(),
+        }
+    }
+}
+
+impl<M: VehicleModel> Recorder<NX, NU, NY> for TrajectoryRecorder<M> {
+    fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
+        self.samples.push(Sample::new::<M>(
+            sample.time_s,
+            *sample.state,
+            *sample.inputs,
+            *sample.outputs,
+        ));
+        Ok(())
+    }
+}
+
 /// The samples of a run, in time order.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Trajectory {
@@ -82,11 +127,6 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// Appends a sample.
-    pub fn push(&mut self, sample: Sample) {
-        self.samples.push(sample);
-    }
-
     /// The samples.
     pub fn samples(&self) -> &[Sample] {
         &self.samples
