@@ -241,7 +241,8 @@ fn duration_s(args: &RunArgs, steering: &Steering, speed_mps: f64) -> Result<f64
 /// The steps the run took, as the summary says it.
 fn steps_text(method: &Method, report: &RunReport<NX>) -> String {
     let (smallest, largest) = (report.steps.smallest_s, report.steps.largest_s);
-    let ms = |seconds: f64| format!("{} ms", value_text(seconds * 1e3));
+    // to a nanosecond: the steps' own rounding is not news
+    let ms = |seconds: f64| format!("{} ms", value_text((seconds * 1e6).round() / 1e3));
     let taken = if (largest - smallest).abs() <= 1e-9 * largest {
         format!("every step {}", ms(largest))
     } else {
