@@ -116,8 +116,8 @@ fn the_csv_has_the_models_names_units_and_clean_times() {
         ["zs[m]", "zu[m]", "zs_dot[m/s]", "zu_dot[m/s]"]
     );
     assert_eq!(header[5], "zr[m]");
-    assert!(header[6].starts_with("body_accel["), "{}", header[6]);
-    assert!(header[7].starts_with("tire_deflection["), "{}", header[7]);
+    assert!(header[6].starts_with("body_accel"), "{}", header[6]);
+    assert!(header[7].starts_with("tire_deflection"), "{}", header[7]);
 
     let model = QuarterCar::default();
     let spec = RunSpec {

@@ -1,8 +1,20 @@
-//! The command line of a model: the pieces every program built on the generic layer
-//! shares (the `hmmwv` program among them): failures and their exit codes, printing
+//! The command line of any model: [`main`] gives a user's binary `run`, `linearize`,
+//! `equilibrium` and `eom` in one line:
+//!
+//! ```ignore
+//! fn main() -> std::process::ExitCode {
+//!     vehicle::cli::main(MyModel::default())
+//! }
+//! ```
+//!
+//! and the pieces every program built on the generic layer shares (the `hmmwv`
+//! program among them): failures and their exit codes (2 bad input naming the field and
+//! the range, 1 diverged, 3 I/O, 130 Ctrl-C, 0 for a closed standard output), printing
 //! that ends quietly when the reader closes standard output, stated ranges of numeric
 //! options, output paths checked before a run, and Ctrl-C.
 
+mod args;
+mod commands;
 mod failure;
 mod interrupt;
 mod outputs;
@@ -12,3 +24,68 @@ pub use failure::{print, println, Failure};
 pub use interrupt::ctrl_c_flag;
 pub use outputs::OutputPaths;
 pub use ranges::OptionRange;
+
+pub use args::GenericCli;
+
+use std::ffi::OsString;
+use std::process::ExitCode;
+
+use clap::{CommandFactory, FromArgMatches};
+use nalgebra::{Const, DimMin};
+
+use crate::Model;
+
+/// The command line of `model`: parses the process's arguments, runs the command and
+/// returns the exit code (usage errors exit 2 with clap's message).
+pub fn main<M, const NX: usize, const NU: usize, const NY: usize>(model: M) -> ExitCode
+where
+    M: Model<NX, NU, NY>,
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+{
+    match main_with_args(&model, std::env::args_os()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => failure.report(),
+    }
+}
+
+/// [`main`] with the arguments given (the first is the program name), returning the
+/// failure instead of reporting it: for tests and for programs that add their own
+/// commands.
+pub fn main_with_args<M, I, T, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    args: I,
+) -> Result<(), Failure>
+where
+    M: Model<NX, NU, NY>,
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let command = GenericCli::command().name(M::NAME).about(format!(
+        "Runs, linearises and inspects the {} model",
+        M::NAME
+    ));
+    let matches = match command.try_get_matches_from(args) {
+        Ok(matches) => matches,
+        Err(error) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                error.kind(),
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion
+            ) {
+                return print(error.render());
+            }
+            let message = error.render().to_string();
+            let message = message.trim_end();
+            return Err(Failure::BadInput(
+                message
+                    .strip_prefix("error: ")
+                    .unwrap_or(message)
+                    .to_owned(),
+            ));
+        }
+    };
+    let cli = GenericCli::from_arg_matches(&matches)
+        .map_err(|error| Failure::BadInput(error.to_string()))?;
+    commands::execute(model, M::NAME, &cli)
+}

@@ -26,6 +26,8 @@ mod number_text;
 #[cfg(feature = "std")]
 mod params_file;
 #[cfg(feature = "std")]
+pub(crate) mod plot;
+#[cfg(feature = "std")]
 mod record;
 #[cfg(feature = "std")]
 mod run;
@@ -48,6 +50,8 @@ pub use modes::{modal_table, modes, Mode, ModeKind, ModesError, MAX_SCHUR_ITERAT
 pub use number_text::{value_text, write_value, SampleTimes};
 #[cfg(feature = "std")]
 pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError, ParamsRead};
+#[cfg(feature = "std")]
+pub use plot::{plot_signals, PlotError};
 #[cfg(feature = "std")]
 pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef, Thinned};
 #[cfg(feature = "std")]

@@ -55,15 +55,18 @@ where
 }
 
 /// The CSV header of model `M`: `time[s]`, then every state, input and output as
-/// `name[unit]` in the model's SI units (`r[rad/s]`, `zs[m]`; `[1]` for a
-/// dimensionless one).
+/// `name[unit]` in the model's SI units (`r[rad/s]`, `zs[m]`, `[1]` for a
+/// dimensionless one; a bare name where the model declares no unit).
 pub fn csv_header<M, const NX: usize, const NU: usize, const NY: usize>() -> Vec<String>
 where
     M: Model<NX, NU, NY>,
 {
     let column = |name: &str, unit: &str| {
-        let unit = if unit.is_empty() { "1" } else { unit };
-        format!("{name}[{unit}]")
+        if unit.is_empty() {
+            name.to_owned()
+        } else {
+            format!("{name}[{unit}]")
+        }
     };
     core::iter::once(column("time", "s"))
         .chain(

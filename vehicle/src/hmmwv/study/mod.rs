@@ -61,7 +61,7 @@ pub use csv_out::{HmmwvCsvRecorder, CSV_HEADER};
 #[cfg(feature = "std")]
 pub use linearize::{linearize, mode_label};
 #[cfg(feature = "std")]
-pub use plot::{plot_png, PlotError};
+pub use plot::plot_png;
 #[cfg(feature = "std")]
 pub use ride::{ride, RideSettings};
 #[cfg(feature = "std")]
@@ -78,5 +78,5 @@ pub use trajectory::{Sample, Trajectory, TrajectoryRecorder};
 pub use transmissibility::{transmissibility, Transmissibility};
 
 #[cfg(feature = "std")]
-use crate::sim::{Method, StateSpace};
+use crate::sim::{Method, PlotError, StateSpace};
 use crate::sim::{ParamSet, RoadFeed};

@@ -1,67 +1,14 @@
-//! One PNG per run: roll angle, lateral acceleration and yaw rate against time, in
-//! three panels (other runs choose their own panels). Text is drawn with an embedded
-//! subset of DejaVu Sans (ASCII and °), so no system fonts are needed.
+//! One PNG per study run: roll angle, lateral acceleration and yaw rate against time,
+//! in three panels, in the study's display units (other runs choose their own panels),
+//! on the drawing helpers of [`crate::sim::plot`].
 
-use std::fmt;
 use std::path::Path;
-use std::sync::Once;
 
-use plotters::chart::MeshStyle;
-use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
-use plotters::style::{register_font, FontStyle};
 
 use super::{Sample, Trajectory};
-
-/// DejaVu Sans reduced to ASCII, `°`, `·` and `−` (Bitstream Vera licence, see
-/// `assets/DejaVuSans-LICENSE.txt`).
-const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans-subset.ttf");
-pub(super) const FONT_NAME: &str = "sans-serif";
-
-/// Picture size, pixels.
-pub(super) const SIZE: (u32, u32) = (1000, 900);
-
-/// Why a plot could not be drawn.
-#[derive(Debug)]
-pub struct PlotError(String);
-
-impl fmt::Display for PlotError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "cannot draw the plot: {}", self.0)
-    }
-}
-
-impl std::error::Error for PlotError {}
-
-pub(super) fn plot_error(error: impl fmt::Display) -> PlotError {
-    PlotError(error.to_string())
-}
-
-pub(super) fn register_embedded_font() {
-    static REGISTER: Once = Once::new();
-    REGISTER.call_once(|| {
-        // The font is a constant known to parse, so registering it cannot fail.
-        let _ = register_font(FONT_NAME, FontStyle::Normal, FONT);
-    });
-}
-
-/// The axis descriptions of a chart's mesh in the embedded font at the sizes every plot
-/// uses.
-pub(super) fn described<'m, 'a, 'b, X, Y, DB>(
-    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
-    x_desc: &str,
-    y_desc: &str,
-) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
-where
-    X: Ranged + ValueFormatter<X::ValueType>,
-    Y: Ranged + ValueFormatter<Y::ValueType>,
-    DB: DrawingBackend,
-{
-    mesh.x_desc(x_desc)
-        .y_desc(y_desc)
-        .label_style((FONT_NAME, 14))
-        .axis_desc_style((FONT_NAME, 16))
-}
+pub(super) use crate::sim::plot::{described, plot_error, register_embedded_font, FONT_NAME, SIZE};
+use crate::sim::PlotError;
 
 /// One panel: a channel of the samples with its axis label.
 pub(super) struct Panel {

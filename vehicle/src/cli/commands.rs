@@ -1,0 +1,370 @@
+//! The generic commands for any `M: Model<NX, NU, NY>`: `run` (inputs from constants
+//! or a table, initial state from the equilibrium, streamed CSV, manifest, optional
+//! plot), `linearize` (the modal table at the equilibrium), `equilibrium` and `eom`.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::fs::File;
+use std::io::BufWriter;
+
+use nalgebra::{Const, DimMin, SVector};
+
+use super::args::{
+    GenericCli, GenericCommand, InitialState, InputArgs, IntegratorChoice, PointArgs, RunArgs,
+    MAX_ROWS,
+};
+use super::{ctrl_c_flag, println, Failure, OutputPaths};
+use crate::sim::{
+    describe_stop, equilibrium, modal_table, modes, plot_signals, run, source_hash, value_text,
+    CsvRecorder, EquilibriumTolerance, InputTable, Manifest, MemoryRecorder, Method, RunEnd,
+    RunSpec, RunStatus, StateSpace, Stops,
+};
+use crate::Model;
+
+/// Samples kept in memory for a plot.
+const PLOT_SAMPLES: usize = 20_000;
+
+/// `seconds` to a nanosecond, for the summary (the manifest has the exact steps).
+fn rounded_ns(seconds: f64) -> f64 {
+    (seconds * 1e9).round() / 1e9
+}
+
+/// Runs the command `cli` names on `model`.
+pub fn execute<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    program: &str,
+    cli: &GenericCli,
+) -> Result<(), Failure>
+where
+    M: Model<NX, NU, NY>,
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+{
+    match &cli.command {
+        GenericCommand::Run(args) => run_command(model, program, args),
+        GenericCommand::Linearize(args) => linearize_command(model, args),
+        GenericCommand::Equilibrium(args) => equilibrium_command(model, args),
+        GenericCommand::Eom => eom_command(model),
+    }
+}
+
+/// The constant inputs of `--input name=value`, each name checked against the model.
+fn constant_inputs<M, const NX: usize, const NU: usize, const NY: usize>(
+    args: &InputArgs,
+) -> Result<SVector<f64, NU>, Failure>
+where
+    M: Model<NX, NU, NY>,
+{
+    let mut u = SVector::zeros();
+    for text in &args.inputs {
+        let (name, value) = text
+            .split_once('=')
+            .ok_or_else(|| Failure::BadInput(format!("--input `{text}`: expected NAME=VALUE")))?;
+        let name = name.trim();
+        let index = M::INPUT_NAMES
+            .iter()
+            .position(|input| *input == name)
+            .ok_or_else(|| {
+                Failure::BadInput(format!(
+                    "--input: `{name}` is not an input of {}; its inputs are {}",
+                    M::NAME,
+                    M::INPUT_NAMES.join(", ")
+                ))
+            })?;
+        let value: f64 = value
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| {
+                Failure::BadInput(format!(
+                    "--input {name}: `{}` is not a finite number [{}]",
+                    value.trim(),
+                    M::INPUT_UNITS[index]
+                ))
+            })?;
+        u[index] = value;
+    }
+    Ok(u)
+}
+
+/// The static equilibrium at `u`, from zero.
+fn equilibrium_at<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    u: &SVector<f64, NU>,
+) -> Result<SVector<f64, NX>, Failure>
+where
+    M: Model<NX, NU, NY>,
+{
+    equilibrium(model, u, SVector::zeros(), EquilibriumTolerance::default())
+        .map_err(|error| Failure::BadInput(error.to_string()))
+}
+
+fn method(args: &RunArgs) -> Result<Method, Failure> {
+    if args.integrator == IntegratorChoice::Rk4 {
+        if args.rtol.is_some() || args.atol.is_some() {
+            return Err(Failure::BadInput(
+                "--rtol/--atol apply to --integrator dp54 and implicit; rk4 takes --dt".into(),
+            ));
+        }
+        let dt = args.dt.unwrap_or(1e-3_f64.min(args.sample));
+        if dt > args.sample {
+            return Err(Failure::BadInput(format!(
+                "--dt {dt} s is longer than --sample {} s: a step ends on every CSV row; use --dt <= --sample",
+                args.sample
+            )));
+        }
+        return Ok(Method::Rk4 { dt });
+    }
+    if args.dt.is_some() {
+        return Err(Failure::BadInput(
+            "--dt applies to --integrator rk4 only; dp54 and implicit choose their steps from --rtol/--atol".into(),
+        ));
+    }
+    let (rtol, atol) = (args.rtol.unwrap_or(1e-6), args.atol.unwrap_or(1e-8));
+    Ok(match args.integrator {
+        IntegratorChoice::Dp54 => Method::DormandPrince54 { rtol, atol },
+        _ => Method::Ros34pw2 { rtol, atol },
+    })
+}
+
+/// A plotted signal: its column label and where to read it in a sample.
+fn signal_index<M, const NX: usize, const NU: usize, const NY: usize>(
+    name: &str,
+) -> Result<(usize, usize), Failure>
+where
+    M: Model<NX, NU, NY>,
+{
+    let find = |names: &[&str]| names.iter().position(|n| *n == name);
+    if let Some(i) = find(&M::STATE_NAMES) {
+        Ok((0, i))
+    } else if let Some(i) = find(&M::INPUT_NAMES) {
+        Ok((1, i))
+    } else if let Some(i) = find(&M::OUTPUT_NAMES) {
+        Ok((2, i))
+    } else {
+        Err(Failure::BadInput(format!(
+            "--plot: `{name}` is not a state, input or output of {}",
+            M::NAME
+        )))
+    }
+}
+
+fn run_command<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    program: &str,
+    args: &RunArgs,
+) -> Result<(), Failure>
+where
+    M: Model<NX, NU, NY>,
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+{
+    let base = constant_inputs::<M, NX, NU, NY>(&args.inputs)?;
+    let table = match &args.table {
+        None => None,
+        Some(path) => Some(InputTable::from_csv_file::<M, NX, NY>(path, base).map_err(
+            |error| Failure::BadInput(format!("--inputs `{}`: {error}", path.display())),
+        )?),
+    };
+    let duration = match (args.duration, &table) {
+        (Some(duration), _) => duration,
+        (None, Some(table)) => {
+            super::args::DURATION_S
+                .check(table.last_time_s())
+                .map_err(|problem| {
+                    Failure::BadInput(format!(
+                        "the input table's last time: {problem}; give --duration"
+                    ))
+                })?
+        }
+        (None, None) => 10.0,
+    };
+    if duration / args.sample > MAX_ROWS {
+        return Err(Failure::BadInput(format!(
+            "--duration {duration} s at --sample {} s would write more than {MAX_ROWS:e} rows; raise --sample",
+            args.sample
+        )));
+    }
+    let method = method(args)?;
+    let plotted = args
+        .plot
+        .iter()
+        .map(|name| signal_index::<M, NX, NU, NY>(name).map(|index| (name.clone(), index)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let paths = OutputPaths::for_csv("--out", &args.out)?;
+    let u0 = table.as_ref().map_or(base, |table| table.at_time(0.0));
+    let x0 = match args.initial {
+        InitialState::Equilibrium => equilibrium_at(model, &u0)?,
+        InitialState::Zero => SVector::zeros(),
+    };
+    let spec = RunSpec {
+        method,
+        duration_s: duration,
+        sample_s: args.sample,
+    };
+    let mut manifest = Manifest {
+        program: program.to_owned(),
+        version: env!("CARGO_PKG_VERSION").to_owned(),
+        command_line: std::env::args().collect(),
+        model: M::NAME.to_owned(),
+        model_source_hash: source_hash::<M, NX, NU, NY>(),
+        parameter_file: None,
+        parameter_overrides: BTreeMap::new(),
+        parameters_defaulted: Vec::new(),
+        integrator: method.to_string(),
+        requested_step_s: match method {
+            Method::Rk4 { dt } => Some(dt),
+            _ => None,
+        },
+        steps: None,
+        duration_s: duration,
+        sample_s: args.sample,
+        seed: None,
+        csv: paths.csv.clone(),
+        settings: BTreeMap::from([(
+            "initial_state".to_owned(),
+            format!("{:?}", args.initial).to_lowercase(),
+        )]),
+        status: RunStatus::Incomplete,
+        samples: 0,
+        end_time_s: None,
+        stop_reason: None,
+    };
+    let io_error = |path: &std::path::Path, error: &dyn std::fmt::Display| {
+        Failure::Io(format!("cannot write `{}`: {error}", path.display()))
+    };
+    manifest
+        .write(&paths.manifest)
+        .map_err(|e| io_error(&paths.manifest, &e))?;
+    let file = File::create(&paths.csv).map_err(|e| io_error(&paths.csv, &e))?;
+    let mut csv = CsvRecorder::new::<M, NX, NU, NY>(BufWriter::new(file), args.sample);
+    csv.write_header().map_err(|e| io_error(&paths.csv, &e))?;
+    let mut recorders = (
+        csv,
+        MemoryRecorder::<NX, NU, NY>::with_capacity(PLOT_SAMPLES),
+    );
+    let stops = Stops {
+        diverged: None,
+        cancel: ctrl_c_flag(),
+    };
+    let report = match table {
+        Some(mut table) => run(model, &mut table, x0, &spec, stops, &mut recorders),
+        None => run(model, &mut base.clone(), x0, &spec, stops, &mut recorders),
+    }
+    .map_err(|error| Failure::BadInput(error.to_string()))?;
+    let stop = match &report.end {
+        RunEnd::Completed { .. } => None,
+        RunEnd::Diverged(error) => Some(describe_stop::<M, NX, NU, NY>(error)),
+        RunEnd::Interrupted { t } => Some(format!("interrupted (Ctrl-C) at t = {t} s")),
+        RunEnd::RecorderFailed(error) => Some(format!("the CSV could not be written: {error}")),
+    };
+    manifest.record_end(&report, stop.clone());
+    manifest
+        .write(&paths.manifest)
+        .map_err(|e| io_error(&paths.manifest, &e))?;
+    if !plotted.is_empty() {
+        let samples = recorders.1.samples();
+        let signals: Vec<(String, Vec<(f64, f64)>)> = plotted
+            .iter()
+            .map(|(name, (kind, index))| {
+                let points = samples
+                    .iter()
+                    .map(|s| {
+                        let value = match kind {
+                            0 => s.state[*index],
+                            1 => s.inputs[*index],
+                            _ => s.outputs[*index],
+                        };
+                        (s.time_s, value)
+                    })
+                    .collect();
+                (name.clone(), points)
+            })
+            .collect();
+        plot_signals(&signals, &format!("{} run", M::NAME), &paths.plot)
+            .map_err(|e| io_error(&paths.plot, &e))?;
+    }
+    println(format_args!(
+        "{}: {} samples to {} (manifest {}); {method}; steps {} to {} s",
+        M::NAME,
+        report.samples,
+        paths.csv.display(),
+        paths.manifest.display(),
+        value_text(rounded_ns(report.steps.smallest_s)),
+        value_text(rounded_ns(report.steps.largest_s)),
+    ))?;
+    let written = paths.csv.display().to_string();
+    match report.end {
+        RunEnd::Completed { .. } => Ok(()),
+        RunEnd::Diverged(_) => Err(Failure::Diverged(format!(
+            "the run stopped early: {}; the {} samples recorded are in {written}",
+            stop.unwrap_or_default(),
+            report.samples
+        ))),
+        RunEnd::Interrupted { t } => Err(Failure::Interrupted(format!(
+            "interrupted at t = {t} s; the {} samples recorded are in {written}",
+            report.samples
+        ))),
+        RunEnd::RecorderFailed(error) => Err(io_error(&paths.csv, &error)),
+    }
+}
+
+fn linearize_command<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    args: &PointArgs,
+) -> Result<(), Failure>
+where
+    M: Model<NX, NU, NY>,
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+{
+    let u = constant_inputs::<M, NX, NU, NY>(&args.inputs)?;
+    let x = equilibrium_at(model, &u)?;
+    let linear = StateSpace::of(model, &x, &u);
+    let found =
+        modes::<M, NX, NU, NY>(&linear.a).map_err(|error| Failure::BadInput(error.to_string()))?;
+    println(format_args!(
+        "{} linearised at its static equilibrium: {}",
+        M::NAME,
+        modal_table(&found, |_| "-")
+    ))
+}
+
+fn equilibrium_command<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    args: &PointArgs,
+) -> Result<(), Failure>
+where
+    M: Model<NX, NU, NY>,
+{
+    let u = constant_inputs::<M, NX, NU, NY>(&args.inputs)?;
+    let x = equilibrium_at(model, &u)?;
+    let mut text = format!("# static equilibrium of {}\n", M::NAME);
+    for ((name, unit), value) in M::STATE_NAMES.iter().zip(M::STATE_UNITS).zip(x.iter()) {
+        let _ = writeln!(text, "{name} = {}  # {unit}", value_text(*value));
+    }
+    println(text.trim_end())
+}
+
+fn eom_command<M, const NX: usize, const NU: usize, const NY: usize>(
+    _model: &M,
+) -> Result<(), Failure>
+where
+    M: Model<NX, NU, NY>,
+{
+    let mut text = format!("# {}\n\n", M::NAME);
+    let mut table = |title: &str, names: &[&str], units: &[&str]| {
+        let _ = writeln!(text, "{title}:");
+        for (name, unit) in names.iter().zip(units) {
+            let _ = writeln!(text, "  {name} [{unit}]");
+        }
+    };
+    table("states", &M::STATE_NAMES, &M::STATE_UNITS);
+    table("inputs", &M::INPUT_NAMES, &M::INPUT_UNITS);
+    let _ = writeln!(text, "outputs:");
+    for name in M::OUTPUT_NAMES {
+        let _ = writeln!(text, "  {name}");
+    }
+    if !M::SOURCE.is_empty() {
+        let _ = write!(text, "\ndeclaration:\n{}\n", M::SOURCE);
+    }
+    println(text.trim_end())
+}
