@@ -418,7 +418,10 @@ fn set_works_on_every_command_and_is_range_checked() {
         path_str(&dir.join("ride")),
     ]);
     assert!(ride.status.success(), "{}", stderr(&ride));
-    refused(&["params", "--set", "ms=-1"], &["ms", "out of range"]);
+    refused(
+        &["params", "--set", "ms=-1"],
+        &["--set", "`ms`", "[500, 10000] kg"],
+    );
     refused(
         &["run", "step-steer", "--set", "wheels=4"],
         &["unknown parameter `wheels`"],
@@ -429,7 +432,7 @@ fn set_works_on_every_command_and_is_range_checked() {
     );
     refused(
         &["linearize", "--speed", "50", "--set", "ms=heavy"],
-        &["ms", "not a number"],
+        &["--set", "`ms`", "must be a number"],
     );
 }
 

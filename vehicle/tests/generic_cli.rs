@@ -11,7 +11,7 @@ use vehicle::cli::{main_with_args, Failure};
 vehicle::model! {
     /// Two-mass quarter car on a road input, with gravity.
     pub QuarterCar {
-        param ms: kg = 400.0;
+        param ms: kg = 400.0 in 100.0..2000.0;
         param mu: kg = 40.0;
         param ks: N/m = 2.0e4;
         param cs: N*s/m = 1.5e3;
@@ -167,6 +167,69 @@ fn bad_options_are_refused_naming_them() {
     bad_input(&["run", "--out", "x.png"], &["--out", ".csv"]);
     bad_input(&["run", "--duration", "1e6", "--sample", "1e-6"], &["rows"]);
     bad_input(&["fly"], &["fly"]);
+}
+
+#[test]
+fn parameters_come_from_partial_files_and_set_checked_by_the_models_table() {
+    let dir = scratch("params");
+    let file = dir.join("heavy.toml");
+    fs::write(&file, "ms = 800.0\n").unwrap();
+    let csv = dir.join("p.csv");
+    cli(&[
+        "run",
+        "--params",
+        file.to_str().unwrap(),
+        "--set",
+        "kt=250000",
+        "--duration",
+        "0.1",
+        "--out",
+        csv.to_str().unwrap(),
+    ])
+    .expect("runs");
+    let manifest: toml::Table = fs::read_to_string(dir.join("p.run.toml"))
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(
+        manifest["parameter_overrides"]["kt"].as_float(),
+        Some(250000.0)
+    );
+    let defaulted: Vec<&str> = manifest["parameters_defaulted"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert_eq!(defaulted, ["mu", "ks", "cs", "g"]);
+    // the heavier body sits lower: zs at equilibrium is -(ms+mu) g/kt - ms g/ks
+    let text = fs::read_to_string(&csv).unwrap();
+    let zs: f64 = text
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    let expected = -(800.0 + 40.0) * 9.81 / 250000.0 - 800.0 * 9.81 / 2.0e4;
+    assert!((zs - expected).abs() < 1e-12, "{zs} vs {expected}");
+    bad_input(
+        &["run", "--set", "ms=5000"],
+        &["--set", "`ms`", "[100, 2000]"],
+    );
+    bad_input(
+        &["linearize", "--set", "wheels=4"],
+        &["--set", "unknown parameter `wheels`"],
+    );
+    let bad = dir.join("bad.toml");
+    fs::write(&bad, "ms = 5000.0\nwheels = 4\n").unwrap();
+    bad_input(
+        &["equilibrium", "--params", bad.to_str().unwrap()],
+        &["2 problems", "`ms`", "`wheels`"],
+    );
+    cli(&["params", "--set", "ms=500"]).expect("params");
 }
 
 #[test]

@@ -50,25 +50,32 @@ fn straight_running_stays_at_equilibrium_while_coasting() {
 
 #[test]
 fn the_parameter_file_round_trips_and_refuses_out_of_range_values() {
-    let params = Hmmwv14PublishedParams {
+    let model = Model::new(Hmmwv14PublishedParams {
         mu0: 0.7,
         ..Hmmwv14PublishedParams::default()
-    };
-    let text = params_to_toml(&params, "test");
-    let read = params_from_toml::<Hmmwv14PublishedParams>(&text, "test").expect("reads back");
-    assert_eq!(read.params, params);
-    assert!(read.defaulted().is_empty());
+    });
+    let text = params_to_toml(&model);
+    let mut read = Model::default();
+    let given = params_from_toml(&mut read, &text).expect("reads back");
+    assert_eq!(read.params(), model.params());
+    assert_eq!(given.len(), Model::PARAMS.len());
     let bad = text
         .replace("slip_max = 0.99", "slip_max = 1.0")
         .replace("ms = 2086.5", "ms = -1.0")
         + "wheel_count = 4\n";
-    let error = params_from_toml::<Hmmwv14PublishedParams>(&bad, "test").unwrap_err();
+    let mut untouched = Model::default();
+    let error = params_from_toml(&mut untouched, &bad).unwrap_err();
+    assert_eq!(
+        untouched.params(),
+        Model::default().params(),
+        "nothing set on an error"
+    );
     // every problem, in file order
     let names: Vec<String> = error
         .problems
         .iter()
         .map(|problem| match problem {
-            ParamProblem::OutOfRange { name, .. } => (*name).to_owned(),
+            ParamProblem::Refused { name, .. } => (*name).to_owned(),
             ParamProblem::Unknown { name } => name.clone(),
             other => panic!("{other:?}"),
         })
@@ -78,17 +85,19 @@ fn the_parameter_file_round_trips_and_refuses_out_of_range_values() {
         assert!(names.iter().any(|found| found == name), "{names:?}");
     }
     // a partial file sets what it names and leaves the rest at the defaults
-    let partial = params_from_toml::<Hmmwv14PublishedParams>("ms = 2500.0\n", "test").unwrap();
-    assert_eq!(partial.params.ms, 2500.0);
-    assert_eq!(partial.given, ["ms"]);
-    assert_eq!(partial.params.kt, Hmmwv14PublishedParams::default().kt);
-    assert!(partial.defaulted().contains(&"kt"));
+    let mut partial = Model::default();
+    let given = params_from_toml(&mut partial, "ms = 2500.0\ntire_law = \"dugoff\"\n").unwrap();
+    assert_eq!(partial.params().ms, 2500.0);
+    assert_eq!(partial.params().tire_law, 1.0);
+    assert_eq!(given, ["ms", "tire_law"]);
+    assert_eq!(partial.params().kt, Hmmwv14PublishedParams::default().kt);
     // another model's file is named as a mismatch
-    let other = params_from_toml::<Hmmwv14PublishedParams>(&text, "Hmmwv14").unwrap_err();
+    let coupled = params_to_toml(&vehicle::hmmwv::Hmmwv14::default());
+    let other = params_from_toml(&mut Model::default(), &coupled).unwrap_err();
     assert!(
         other
             .to_string()
-            .contains("written for model `test`, not `Hmmwv14`"),
+            .contains("written for model `Hmmwv14`, not `Hmmwv14Published`"),
         "{other}"
     );
 }
@@ -132,7 +141,7 @@ fn the_linearisation_finds_the_ride_modes_of_the_reference() {
 fn initial_lateral_accel(tire: TireChoice) -> f64 {
     let mut model = Model::default();
     model.update_params(|p| {
-        tire.apply(p);
+        tire.apply(p).expect("the tire sets are inside the ranges");
     });
     let x = straight_running_state(&model, 20.0);
     let mut u = SVector::<f64, 13>::zeros();

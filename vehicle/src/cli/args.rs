@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use super::OptionRange;
+use super::{OptionRange, ParamArgs};
 
 /// Simulated times, s.
 pub const DURATION_S: OptionRange = OptionRange::new(1e-6, 1e6, "s");
@@ -37,6 +37,9 @@ pub enum GenericCommand {
     Equilibrium(PointArgs),
     /// Prints the states, inputs and outputs with their units, and the declaration.
     Eom,
+    /// Prints the parameter file (TOML) of every parameter with unit, doc and allowed
+    /// values: the defaults, or those of --params/--set.
+    Params(ParamArgs),
 }
 
 /// Constant inputs, `name=value` in the model's units (repeatable); the others are 0.
@@ -68,6 +71,8 @@ pub enum InitialState {
 
 #[derive(Debug, Args)]
 pub struct RunArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
     #[command(flatten)]
     pub inputs: InputArgs,
     /// Inputs from a CSV table: `time[s]` then columns named by the model's inputs
@@ -108,6 +113,8 @@ pub struct RunArgs {
 
 #[derive(Debug, Args)]
 pub struct PointArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
     #[command(flatten)]
     pub inputs: InputArgs,
 }

@@ -2,7 +2,6 @@
 //! or a table, initial state from the equilibrium, streamed CSV, manifest, optional
 //! plot), `linearize` (the modal table at the equilibrium), `equilibrium` and `eom`.
 
-use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::fs::File;
 use std::io::BufWriter;
@@ -13,11 +12,11 @@ use super::args::{
     GenericCli, GenericCommand, InitialState, InputArgs, IntegratorChoice, PointArgs, RunArgs,
     MAX_ROWS,
 };
-use super::{ctrl_c_flag, println, Failure, OutputPaths};
+use super::{ctrl_c_flag, load_params, println, Failure, Loaded, OutputPaths, ParamArgs};
 use crate::sim::{
-    describe_stop, equilibrium, modal_table, modes, plot_signals, run, source_hash, value_text,
-    CsvRecorder, EquilibriumTolerance, InputTable, Manifest, MemoryRecorder, Method, RunEnd,
-    RunSpec, RunStatus, StateSpace, Stops,
+    describe_stop, equilibrium, modal_table, modes, params_to_toml, plot_signals, run, value_text,
+    CsvRecorder, EquilibriumTolerance, InputTable, MemoryRecorder, Method, RunEnd, RunSpec,
+    StateSpace, Stops,
 };
 use crate::Model;
 
@@ -36,14 +35,16 @@ pub fn execute<M, const NX: usize, const NU: usize, const NY: usize>(
     cli: &GenericCli,
 ) -> Result<(), Failure>
 where
-    M: Model<NX, NU, NY>,
+    M: Model<NX, NU, NY> + Clone,
     Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
 {
+    let load = |args: &ParamArgs| load_params(model.clone(), args, "", &[]);
     match &cli.command {
-        GenericCommand::Run(args) => run_command(model, program, args),
-        GenericCommand::Linearize(args) => linearize_command(model, args),
-        GenericCommand::Equilibrium(args) => equilibrium_command(model, args),
+        GenericCommand::Run(args) => run_command(&load(&args.params)?, program, args),
+        GenericCommand::Linearize(args) => linearize_command(&load(&args.params)?.model, args),
+        GenericCommand::Equilibrium(args) => equilibrium_command(&load(&args.params)?.model, args),
         GenericCommand::Eom => eom_command(model),
+        GenericCommand::Params(args) => println(params_to_toml(&load(args)?.model).trim_end()),
     }
 }
 
@@ -150,7 +151,7 @@ where
 }
 
 fn run_command<M, const NX: usize, const NU: usize, const NY: usize>(
-    model: &M,
+    loaded: &Loaded<M>,
     program: &str,
     args: &RunArgs,
 ) -> Result<(), Failure>
@@ -158,6 +159,7 @@ where
     M: Model<NX, NU, NY>,
     Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
 {
+    let model = &loaded.model;
     let base = constant_inputs::<M, NX, NU, NY>(&args.inputs)?;
     let table = match &args.table {
         None => None,
@@ -201,34 +203,16 @@ where
         duration_s: duration,
         sample_s: args.sample,
     };
-    let mut manifest = Manifest {
-        program: program.to_owned(),
-        version: env!("CARGO_PKG_VERSION").to_owned(),
-        command_line: std::env::args().collect(),
-        model: M::NAME.to_owned(),
-        model_source_hash: source_hash::<M, NX, NU, NY>(),
-        parameter_file: None,
-        parameter_overrides: BTreeMap::new(),
-        parameters_defaulted: Vec::new(),
-        integrator: method.to_string(),
-        requested_step_s: match method {
-            Method::Rk4 { dt } => Some(dt),
-            _ => None,
-        },
-        steps: None,
-        duration_s: duration,
-        sample_s: args.sample,
-        seed: None,
-        csv: paths.csv.clone(),
-        settings: BTreeMap::from([(
-            "initial_state".to_owned(),
-            format!("{:?}", args.initial).to_lowercase(),
-        )]),
-        status: RunStatus::Incomplete,
-        samples: 0,
-        end_time_s: None,
-        stop_reason: None,
+    let mut manifest = loaded.manifest::<NX, NU, NY>(program, &paths.csv, duration, args.sample);
+    manifest.integrator = method.to_string();
+    manifest.requested_step_s = match method {
+        Method::Rk4 { dt } => Some(dt),
+        _ => None,
     };
+    manifest.settings.insert(
+        "initial_state".to_owned(),
+        format!("{:?}", args.initial).to_lowercase(),
+    );
     let io_error = |path: &std::path::Path, error: &dyn std::fmt::Display| {
         Failure::Io(format!("cannot write `{}`: {error}", path.display()))
     };
@@ -359,10 +343,7 @@ where
     };
     table("states", &M::STATE_NAMES, &M::STATE_UNITS);
     table("inputs", &M::INPUT_NAMES, &M::INPUT_UNITS);
-    let _ = writeln!(text, "outputs:");
-    for name in M::OUTPUT_NAMES {
-        let _ = writeln!(text, "  {name}");
-    }
+    table("outputs", &M::OUTPUT_NAMES, &M::OUTPUT_UNITS);
     if !M::SOURCE.is_empty() {
         let _ = write!(text, "\ndeclaration:\n{}\n", M::SOURCE);
     }

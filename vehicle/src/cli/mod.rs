@@ -1,5 +1,6 @@
 //! The command line of any model: [`main`] gives a user's binary `run`, `linearize`,
-//! `equilibrium` and `eom` in one line:
+//! `equilibrium`, `params` and `eom` (each with `--params FILE` and `--set NAME=VALUE`
+//! where they use parameters) in one line:
 //!
 //! ```ignore
 //! fn main() -> std::process::ExitCode {
@@ -18,11 +19,13 @@ mod commands;
 mod failure;
 mod interrupt;
 mod outputs;
+mod params;
 mod ranges;
 
 pub use failure::{print, println, Failure};
 pub use interrupt::ctrl_c_flag;
 pub use outputs::OutputPaths;
+pub use params::{load_params, Loaded, ParamArgs};
 pub use ranges::OptionRange;
 
 pub use args::GenericCli;
@@ -39,7 +42,7 @@ use crate::Model;
 /// returns the exit code (usage errors exit 2 with clap's message).
 pub fn main<M, const NX: usize, const NU: usize, const NY: usize>(model: M) -> ExitCode
 where
-    M: Model<NX, NU, NY>,
+    M: Model<NX, NU, NY> + Clone,
     Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
 {
     match main_with_args(&model, std::env::args_os()) {
@@ -56,7 +59,7 @@ pub fn main_with_args<M, I, T, const NX: usize, const NU: usize, const NY: usize
     args: I,
 ) -> Result<(), Failure>
 where
-    M: Model<NX, NU, NY>,
+    M: Model<NX, NU, NY> + Clone,
     Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,

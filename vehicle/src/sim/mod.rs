@@ -9,8 +9,6 @@
 
 mod frequency_response;
 mod method;
-mod param_ranges;
-mod param_set;
 mod road_feed;
 
 #[cfg(feature = "std")]
@@ -34,8 +32,6 @@ mod run;
 
 pub use frequency_response::StateSpace;
 pub use method::Method;
-pub use param_ranges::{range_of, ParamRange, PARAM_RANGES};
-pub use param_set::ParamSet;
 pub use road_feed::RoadFeed;
 
 #[cfg(feature = "std")]
@@ -49,7 +45,7 @@ pub use modes::{modal_table, modes, Mode, ModeKind, ModesError, MAX_SCHUR_ITERAT
 #[cfg(feature = "std")]
 pub use number_text::{value_text, write_value, SampleTimes};
 #[cfg(feature = "std")]
-pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError, ParamsRead};
+pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError};
 #[cfg(feature = "std")]
 pub use plot::{plot_signals, PlotError};
 #[cfg(feature = "std")]
@@ -59,27 +55,3 @@ pub use run::{
     describe_stop, error_time, run, DivergenceTest, NamedState, RunEnd, RunReport, RunSpec,
     RunSpecError, StepsTaken, Stops,
 };
-
-/// The units of model `M`'s outputs (empty until the model declares them).
-#[cfg(feature = "std")]
-#[allow(clippy::extra_unused_type_parameters)]
-fn output_units<M, const NX: usize, const NU: usize, const NY: usize>() -> [&'static str; NY]
-where
-    M: crate::Model<NX, NU, NY>,
-{
-    [""; NY]
-}
-
-/// The hash of model `M`'s declaration (64-bit FNV-1a of its source text), hexadecimal.
-#[cfg(feature = "std")]
-pub fn source_hash<M, const NX: usize, const NU: usize, const NY: usize>() -> String
-where
-    M: crate::Model<NX, NU, NY>,
-{
-    let hash = M::SOURCE
-        .bytes()
-        .fold(0xcbf2_9ce4_8422_2325_u64, |hash, byte| {
-            (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3)
-        });
-    format!("{hash:016x}")
-}

@@ -1,16 +1,18 @@
-//! Parameter files: TOML with one `name = value` line per parameter, each preceded by
-//! a comment with its meaning, source, unit and allowed range, after a first line
-//! `# model: NAME` naming the model the file was written for. Files may be partial:
-//! parameters a file does not name keep their defaults, and the reader says which
-//! ones it set. Reading reports every problem of a file at once: TOML syntax, names the
-//! model does not have (with the mismatch named when the file was written for another
-//! model), values that are not numbers, not finite or outside their range
-//! ([`PARAM_RANGES`](super::PARAM_RANGES)).
+//! Parameter files of any model: TOML with one `name = value` line per parameter, each
+//! preceded by a comment with its meaning, source, unit and allowed values from the
+//! model's parameter table ([`Model::PARAMS`]), after a first line `# model: NAME`
+//! naming the model the file was written for. A choice may be given by name
+//! (`tire_law = "dugoff"`) or index. Files may be partial: parameters a file does not
+//! name keep their values, and the reader says which ones it set. Reading reports every
+//! problem of a file at once: TOML syntax, names the model does not have (with the
+//! mismatch named when the file was written for another model), values that are not
+//! numbers and values the table refuses.
 
 use std::fmt;
 use std::fmt::Write as _;
 
-use super::{range_of, ParamRange, ParamSet};
+use crate::meta::{ParamError, ParamInfo};
+use crate::Model;
 
 /// One problem of a parameter file.
 #[derive(Clone, Debug, PartialEq)]
@@ -21,13 +23,13 @@ pub enum ParamProblem {
     OtherModel { file_model: String, model: String },
     /// A name the model has no parameter for.
     Unknown { name: String },
-    /// A value that is not a number.
+    /// A value that is not a number (or a choice's name).
     NotANumber { name: String },
-    /// A value that is not finite or outside the allowed range.
-    OutOfRange {
+    /// A value the parameter table refuses (not finite, outside the range, not a
+    /// choice).
+    Refused {
         name: &'static str,
-        value: f64,
-        range: ParamRange,
+        error: ParamError,
     },
 }
 
@@ -41,10 +43,7 @@ impl fmt::Display for ParamProblem {
             ),
             Self::Unknown { name } => write!(f, "unknown parameter `{name}`"),
             Self::NotANumber { name } => write!(f, "parameter `{name}` is not a number"),
-            Self::OutOfRange { name, value, range } => write!(
-                f,
-                "parameter `{name}` = {value} is out of range; allowed: finite values in {range}"
-            ),
+            Self::Refused { error, .. } => write!(f, "parameter {error}"),
         }
     }
 }
@@ -69,64 +68,69 @@ impl fmt::Display for ParamsError {
 
 impl std::error::Error for ParamsError {}
 
-/// A parameter file read: the parameters, and the names the file set.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamsRead<P> {
-    /// The parameters: the file's values over the defaults.
-    pub params: P,
-    /// The parameters the file set, in declaration order.
-    pub given: Vec<&'static str>,
-}
-
-impl<P: ParamSet> ParamsRead<P> {
-    /// The parameters the file did not set (left at their defaults).
-    pub fn defaulted(&self) -> Vec<&'static str> {
-        P::NAMES
-            .iter()
-            .copied()
-            .filter(|name| !self.given.contains(name))
-            .collect()
-    }
-}
-
 /// The first line of a parameter file: `# model: NAME`.
 const MODEL_LINE: &str = "# model: ";
 
-/// `params` as a parameter file for model `model_name`.
-pub fn params_to_toml<P: ParamSet>(params: &P, model_name: &str) -> String {
+/// What a parameter may take, as the file's comment says it.
+fn allowed(info: &ParamInfo) -> String {
+    if info.is_choice() {
+        let named: Vec<String> = info
+            .choices
+            .iter()
+            .enumerate()
+            .map(|(i, c)| format!("{i} = {c}"))
+            .collect();
+        named.join(", ")
+    } else {
+        info.range.to_string()
+    }
+}
+
+/// The parameters of `model` as a parameter file.
+pub fn params_to_toml<M, const NX: usize, const NU: usize, const NY: usize>(model: &M) -> String
+where
+    M: Model<NX, NU, NY>,
+{
+    let name = M::NAME;
     let mut text = format!(
-        "{MODEL_LINE}{model_name}\n\
-         # Parameters of the {model_name} model, SI units.\n\
-         # Tags: [P] published, [D] derived, [E] estimate (shared/reference/model-reference.md).\n\
-         # A file may set only some parameters: the others keep these defaults.\n"
+        "{MODEL_LINE}{name}\n\
+         # Parameters of the {name} model, SI units.\n\
+         # A file may set only some parameters: the others keep their defaults.\n"
     );
-    for ((name, unit), doc) in P::NAMES.iter().zip(P::UNITS).zip(P::DOCS) {
-        let value = params.get(name).unwrap_or(f64::NAN);
+    for info in M::PARAMS {
+        let value = model.param(info.name).unwrap_or(f64::NAN);
         let _ = write!(
             text,
-            "\n# {doc}\n# unit: {unit}; allowed: {}\n{name} = {value:?}\n",
-            range_of(name)
+            "\n# {}\n# unit: {}; allowed: {}\n{} = {value:?}\n",
+            info.doc,
+            info.unit,
+            allowed(info),
+            info.name
         );
     }
     text
 }
 
-/// Reads a (possibly partial) parameter file of model `model_name` over the defaults.
-pub fn params_from_toml<P: ParamSet>(
+/// Reads a (possibly partial) parameter file into `model`; returns the names it set,
+/// in declaration order. On an error nothing is set.
+pub fn params_from_toml<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &mut M,
     text: &str,
-    model_name: &str,
-) -> Result<ParamsRead<P>, ParamsError> {
+) -> Result<Vec<&'static str>, ParamsError>
+where
+    M: Model<NX, NU, NY> + Clone,
+{
     let mut problems = Vec::new();
     if let Some(file_model) = text
         .lines()
         .next()
         .and_then(|line| line.strip_prefix(MODEL_LINE))
         .map(str::trim)
-        .filter(|file_model| *file_model != model_name)
+        .filter(|file_model| *file_model != M::NAME)
     {
         problems.push(ParamProblem::OtherModel {
             file_model: file_model.to_owned(),
-            model: model_name.to_owned(),
+            model: M::NAME.to_owned(),
         });
     }
     let table: toml::Table = match text.parse() {
@@ -139,36 +143,34 @@ pub fn params_from_toml<P: ParamSet>(
             return Err(ParamsError { problems });
         }
     };
-    let mut params = P::default();
+    let mut updated = model.clone();
     let mut given = Vec::new();
     for (key, value) in &table {
-        let Some(&name) = P::NAMES.iter().find(|name| **name == key.as_str()) else {
+        let Some(info) = M::PARAMS.iter().find(|info| info.name == key.as_str()) else {
             problems.push(ParamProblem::Unknown { name: key.clone() });
             continue;
         };
         let number = match value {
-            toml::Value::Float(number) => *number,
-            toml::Value::Integer(number) => *number as f64,
+            toml::Value::Float(number) => Ok(*number),
+            toml::Value::Integer(number) => Ok(*number as f64),
+            toml::Value::String(choice) => info.parse_value(choice),
             _ => {
                 problems.push(ParamProblem::NotANumber { name: key.clone() });
                 continue;
             }
         };
-        let range = range_of(name);
-        if !range.contains(number) {
-            problems.push(ParamProblem::OutOfRange {
-                name,
-                value: number,
-                range,
-            });
-            continue;
+        match number.and_then(|number| updated.set_param(info.name, number)) {
+            Ok(()) => given.push(info.name),
+            Err(error) => problems.push(ParamProblem::Refused {
+                name: info.name,
+                error,
+            }),
         }
-        params.set(name, number);
-        given.push(name);
     }
     if problems.is_empty() {
-        given.sort_by_key(|name| P::NAMES.iter().position(|n| n == name));
-        Ok(ParamsRead { params, given })
+        given.sort_by_key(|name| M::PARAMS.iter().position(|info| info.name == *name));
+        *model = updated;
+        Ok(given)
     } else {
         Err(ParamsError { problems })
     }

@@ -84,7 +84,7 @@ where
         .chain(
             M::OUTPUT_NAMES
                 .iter()
-                .zip(super::output_units::<M, NX, NU, NY>())
+                .zip(M::OUTPUT_UNITS)
                 .map(|(name, unit)| column(name, unit)),
         )
         .collect()

@@ -56,16 +56,11 @@ pub struct ParamsArgs {
 
 #[derive(Debug, Args)]
 pub struct ParamsFileArgs {
-    /// Parameter file (TOML, as `hmmwv params` prints); defaults otherwise.
-    #[arg(long, value_name = "FILE.toml")]
-    pub params: Option<PathBuf>,
-    /// Tire law and coefficient set (applied over the parameter file).
+    #[command(flatten)]
+    pub file: vehicle::cli::ParamArgs,
+    /// Tire law and coefficient set (applied over the parameter file, before --set).
     #[arg(long, value_enum)]
     pub tire: Option<TireChoice>,
-    /// Sets one parameter over the file and the tire choice (repeatable); the value
-    /// must lie in the parameter's range (`hmmwv params` shows them).
-    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
-    pub set: Vec<String>,
 }
 
 /// Speeds of `run` and `linearize`, km/h.

@@ -17,7 +17,7 @@ pub fn params(args: &ParamsArgs) -> Result<(), Failure> {
 
 fn print_params<M: VehicleModel>(args: &ParamsArgs) -> Result<(), Failure> {
     let loaded = load_model::<M>(&args.params)?;
-    emit(&params_to_toml(&loaded.params, M::NAME))
+    emit(&params_to_toml(&loaded.model))
 }
 
 /// Writes `text` to standard output; a reader that stops early (`| head`) is not an

@@ -284,7 +284,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         hold_speed: args.speed_control == SpeedControlChoice::Hold,
     };
     let title = format!("{} {name}, {speed_kmh} km/h", M::NAME);
-    let mut manifest = loaded.manifest(&paths.csv, settings.duration_s, settings.sample_s);
+    let mut manifest = loaded.manifest("hmmwv", &paths.csv, settings.duration_s, settings.sample_s);
     for (key, value) in [
         ("manoeuvre", name.to_owned()),
         ("speed_kmh", speed_kmh.to_string()),

@@ -49,7 +49,8 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
         let csv_path = args.out.join(format!("{}.csv", study_run.name));
         let title = format!("{} {}", M::NAME, study_run.title);
         let paths = OutputPaths::for_csv("--out", &csv_path)?;
-        let mut manifest = loaded.manifest(&paths.csv, settings.duration_s, settings.sample_s);
+        let mut manifest =
+            loaded.manifest("hmmwv", &paths.csv, settings.duration_s, settings.sample_s);
         manifest
             .settings
             .insert("study_run".to_owned(), study_run.name.to_owned());

@@ -46,7 +46,7 @@ pub use driver::{DriverInputs, SpeedControl, Steering, SPEED_HOLD_PERIOD_S};
 pub use runs::{StudyRun, StudySteering, STUDY_RUNS};
 pub use straight::straight_running_state;
 pub use tire::TireChoice;
-pub use vehicle_model::{VehicleModel, NU, NX, NY};
+pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 
 #[cfg(feature = "std")]
 pub use bands::{evaluate, BandResult};
@@ -77,6 +77,6 @@ pub use trajectory::{Sample, Trajectory, TrajectoryRecorder};
 #[cfg(feature = "std")]
 pub use transmissibility::{transmissibility, Transmissibility};
 
+use crate::sim::RoadFeed;
 #[cfg(feature = "std")]
 use crate::sim::{Method, PlotError, StateSpace};
-use crate::sim::{ParamSet, RoadFeed};

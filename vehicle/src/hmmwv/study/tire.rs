@@ -4,6 +4,7 @@
 //! parameter values, so it also works through a parameter file.
 
 use super::ParamSet;
+use crate::meta::ParamError;
 
 /// A tire law and its coefficients.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,18 +35,28 @@ const THESIS_SET: [(&str, f64); 4] = [
 ];
 
 impl TireChoice {
-    /// Sets the tire law and its coefficients in `params`; returns what it set.
-    pub fn apply<P: ParamSet>(self, params: &mut P) -> [(&'static str, f64); 5] {
+    /// Sets the tire law and its coefficients in `params` and returns what it set; an
+    /// error if the model's parameter table refuses one of them (a variant with
+    /// narrower ranges).
+    pub fn apply<P: ParamSet>(
+        self,
+        params: &mut P,
+    ) -> Result<[(&'static str, f64); 5], ParamError> {
+        let values = self.values();
+        for (name, value) in values {
+            params.set(name, value)?;
+        }
+        Ok(values)
+    }
+
+    /// The parameter values of the choice: the tire law and its coefficients.
+    pub fn values(self) -> [(&'static str, f64); 5] {
         let (law, set) = match self {
             TireChoice::CalspanHmmwv => (0.0, HMMWV_SET),
             TireChoice::CalspanThesis => (0.0, THESIS_SET),
             TireChoice::Dugoff => (1.0, HMMWV_SET),
         };
         let [a, b, c, d] = set;
-        let values = [("tire_law", law), a, b, c, d];
-        for (name, value) in values {
-            params.set(name, value);
-        }
-        values
+        [("tire_law", law), a, b, c, d]
     }
 }

@@ -3,9 +3,9 @@
 //! set (names, units, docs, get/set). Both 14-DOF variants have the same 28 states,
 //! 13 inputs and 13 outputs, so the sizes are fixed here.
 
-use super::ParamSet;
 use crate::hmmwv::{Hmmwv14, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams};
 use crate::maneuver::SteeringGeometry;
+use crate::meta::{ParamError, ParamInfo};
 use crate::Model;
 
 /// States of a 14-DOF HMMWV model.
@@ -16,8 +16,21 @@ pub const NU: usize = 13;
 /// tire load ×4, body vertical, pitch and roll acceleration, suspension travel ×4.
 pub const NY: usize = 19;
 
+/// A model's parameter struct as the program sees it: named `f64` fields with their
+/// table of units, docs and allowed values.
+pub trait ParamSet: Clone + Default {
+    /// Field names, in declaration order.
+    const NAMES: &'static [&'static str];
+    /// The parameter table (names, units, docs, ranges, choices).
+    const TABLE: &'static [ParamInfo];
+    /// The value of field `name`.
+    fn get(&self, name: &str) -> Option<f64>;
+    /// Sets field `name` if the table allows the value.
+    fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError>;
+}
+
 /// An HMMWV 14-DOF model: a [`Model`] with the index constants the simulation uses.
-pub trait VehicleModel: Model<NX, NU, NY> + Sized {
+pub trait VehicleModel: Model<NX, NU, NY> + Clone + Sized {
     /// The parameter struct (the model's `Params`).
     type Set: ParamSet;
     /// Longitudinal speed `v_x` (body frame).
@@ -86,12 +99,11 @@ macro_rules! hmmwv_vehicle_model {
     ($model:ident, $params:ident) => {
         impl ParamSet for $params {
             const NAMES: &'static [&'static str] = &$params::NAMES;
-            const UNITS: &'static [&'static str] = &$params::UNITS;
-            const DOCS: &'static [&'static str] = &$params::DOCS;
+            const TABLE: &'static [ParamInfo] = $params::TABLE;
             fn get(&self, name: &str) -> Option<f64> {
                 $params::get(self, name)
             }
-            fn set(&mut self, name: &str, value: f64) -> bool {
+            fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
                 $params::set(self, name, value)
             }
         }
