@@ -1,12 +1,14 @@
 //! How a command fails, and the exit code each kind of failure gives: 2 for bad input
 //! (an argument or input file; the message names the field and what is allowed), 1 for
 //! a run that diverged (what was recorded is kept) or a check the user asked for that
-//! failed, 3 for an I/O failure, 130 for a run stopped by Ctrl-C, and 0 without a
-//! message when standard output was closed by its reader (`| head`).
+//! failed, 3 for an I/O failure, 130 for a run stopped by Ctrl-C. Standard output
+//! closed by its reader (`| head`) is not a failure: [`print`] drops the text, the
+//! command finishes its files and ends with its own code.
 
 use std::fmt;
 use std::io;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A failed command.
 #[derive(Debug)]
@@ -21,15 +23,12 @@ pub enum Failure {
     Io(String),
     /// Ctrl-C stopped the run; what was recorded has been written (exit code 130).
     Interrupted(String),
-    /// Standard output was closed by its reader: stop quietly (exit code 0).
-    StdoutClosed,
 }
 
 impl Failure {
     /// The process exit code.
     pub fn exit_code(&self) -> ExitCode {
         ExitCode::from(match self {
-            Self::StdoutClosed => 0,
             Self::Diverged(_) | Self::Unmet(_) => 1,
             Self::BadInput(_) => 2,
             Self::Io(_) => 3,
@@ -37,21 +36,9 @@ impl Failure {
         })
     }
 
-    /// The failure of writing to standard output: quiet if the reader went away.
-    pub fn stdout(error: io::Error) -> Self {
-        if error.kind() == io::ErrorKind::BrokenPipe {
-            Self::StdoutClosed
-        } else {
-            Self::Io(format!("cannot write to standard output: {error}"))
-        }
-    }
-
-    /// Reports the failure on standard error (nothing for a closed standard output)
-    /// and gives the exit code.
+    /// Reports the failure on standard error and gives the exit code.
     pub fn report(&self) -> ExitCode {
-        if !matches!(self, Self::StdoutClosed) {
-            eprintln!("error: {self}");
-        }
+        eprintln!("error: {self}");
         self.exit_code()
     }
 }
@@ -64,19 +51,35 @@ impl fmt::Display for Failure {
             | Self::Unmet(message)
             | Self::Io(message)
             | Self::Interrupted(message) => f.write_str(message),
-            Self::StdoutClosed => f.write_str("standard output was closed"),
         }
     }
 }
 
 impl std::error::Error for Failure {}
 
-/// Writes to standard output; a closed one becomes [`Failure::StdoutClosed`].
+/// Set once standard output's reader has gone.
+static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
+
+/// Writes to standard output. A reader that has gone (`| head -1`) is not an error:
+/// the text is dropped, and so is every later text, so the command finishes its
+/// files and ends with its own exit code, silently. Any other write error is an I/O
+/// failure.
 pub fn print(text: impl fmt::Display) -> Result<(), Failure> {
     use io::Write as _;
+    if STDOUT_CLOSED.load(Ordering::Relaxed) {
+        return Ok(());
+    }
     let mut stdout = io::stdout().lock();
-    write!(stdout, "{text}").map_err(Failure::stdout)?;
-    stdout.flush().map_err(Failure::stdout)
+    match write!(stdout, "{text}").and_then(|()| stdout.flush()) {
+        Err(error) if error.kind() == io::ErrorKind::BrokenPipe => {
+            STDOUT_CLOSED.store(true, Ordering::Relaxed);
+            Ok(())
+        }
+        Err(error) => Err(Failure::Io(format!(
+            "cannot write to standard output: {error}"
+        ))),
+        Ok(()) => Ok(()),
+    }
 }
 
 /// [`print`] with a newline.

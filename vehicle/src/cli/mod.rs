@@ -10,8 +10,8 @@
 //!
 //! and the pieces every program built on the generic layer shares (the `hmmwv`
 //! program among them): failures and their exit codes (2 bad input naming the field and
-//! the range, 1 diverged, 3 I/O, 130 Ctrl-C, 0 for a closed standard output), printing
-//! that ends quietly when the reader closes standard output, stated ranges of numeric
+//! the range, 1 diverged, 3 I/O, 130 Ctrl-C), printing that goes quiet when the reader
+//! closes standard output, stated ranges of numeric
 //! options, output paths checked before a run, and Ctrl-C.
 
 mod args;

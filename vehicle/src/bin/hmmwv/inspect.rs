@@ -1,14 +1,13 @@
 //! The commands that look at a model without running a manoeuvre: `params` (the
 //! parameter file) and `eom` (the derived equations).
 
-use std::io::{ErrorKind, Write};
-
 use vehicle::hmmwv::study::VehicleModel;
 use vehicle::sim::params_to_toml;
 
 use crate::cli::{EomArgs, EquationFormat, ParamsArgs};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
+use crate::output::write_stdout;
 
 /// Runs `hmmwv params`.
 pub fn params(args: &ParamsArgs) -> Result<(), Failure> {
@@ -20,15 +19,10 @@ fn print_params<M: VehicleModel>(args: &ParamsArgs) -> Result<(), Failure> {
     emit(&params_to_toml(&loaded.model))
 }
 
-/// Writes `text` to standard output; a reader that stops early (`| head`) is not an
-/// error, so the long outputs of `params` and `eom` end quietly there.
+/// Writes `text` to standard output ([`write_stdout`]: quietly nothing once the reader
+/// has gone).
 fn emit(text: &str) -> Result<(), Failure> {
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Err(error) if error.kind() != ErrorKind::BrokenPipe => Err(Failure::Io(format!(
-            "cannot write to standard output: {error}"
-        ))),
-        _ => Ok(()),
-    }
+    write_stdout(format_args!("{text}"))
 }
 
 /// Runs `hmmwv eom`.

@@ -13,7 +13,7 @@ use vehicle::sim::RunEnd;
 use crate::cli::ValidateArgs;
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::stop_summary;
+use crate::output::{outln, output_dir, stop_summary};
 use crate::recording::{run_and_write, Setup};
 use crate::run_command::method;
 
@@ -32,6 +32,7 @@ pub fn validate(args: &ValidateArgs) -> Result<(), Failure> {
 fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
     let loaded = load_model::<M>(&args.params)?;
     let model = &loaded.model;
+    output_dir("--out", &args.out)?;
     let started = Instant::now();
     let mut results: Vec<BandResult> = Vec::new();
     for study_run in &STUDY_RUNS {
@@ -58,7 +59,7 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
         match &outcome.report.end {
             RunEnd::Completed { .. } => {}
             RunEnd::Diverged(error) => {
-                println!("{}: {}", study_run.name, stop_summary::<M>(error));
+                outln!("{}: {}", study_run.name, stop_summary::<M>(error))?;
             }
             RunEnd::Interrupted { .. } | RunEnd::RecorderFailed(_) => {
                 if let Some(failure) = outcome.failure::<M>(&paths.csv.display().to_string()) {
@@ -74,15 +75,15 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
                 .map(|band| evaluate(band, &outcome.trajectory, diverged)),
         );
     }
-    print_table(&results);
+    print_table(&results)?;
     let passed = results.iter().filter(|result| result.pass).count();
-    println!(
+    outln!(
         "{passed} of {} rows in their bands; {} runs in {:.1} s; files in {}",
         results.len(),
         STUDY_RUNS.len(),
         started.elapsed().as_secs_f64(),
         args.out.display()
-    );
+    )?;
     if args.strict && passed < results.len() {
         return Err(Failure::Unmet(format!(
             "--strict: {} of {} rows are outside their bands",
@@ -93,17 +94,22 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-fn print_table(results: &[BandResult]) {
-    println!(
+fn print_table(results: &[BandResult]) -> Result<(), Failure> {
+    outln!(
         "{:<20} {:<17} {:<7} {:>9}  {:<15} {:<26} result",
-        "run", "quantity", "measure", "value", "expected |x|", "basis"
-    );
+        "run",
+        "quantity",
+        "measure",
+        "value",
+        "expected |x|",
+        "basis"
+    )?;
     for result in results {
         let band = &result.band;
         let value = result
             .value
             .map_or_else(|| "diverged".to_owned(), |value| format!("{value:.3}"));
-        println!(
+        outln!(
             "{:<20} {:<17} {:<7} {:>9}  {:<15} {:<26} {}",
             band.run,
             band.quantity.label(),
@@ -112,6 +118,7 @@ fn print_table(results: &[BandResult]) {
             format!("{}-{}", band.low, band.high),
             band.basis,
             if result.pass { "pass" } else { "FAIL" }
-        );
+        )?;
     }
+    Ok(())
 }
