@@ -236,6 +236,31 @@ fn parameters_come_from_partial_files_and_set_checked_by_the_models_table() {
 fn linearize_equilibrium_and_eom_run() {
     cli(&["linearize"]).expect("linearize");
     cli(&["linearize", "--input", "zr=0.05"]).expect("linearize on a raised road");
+    cli(&[
+        "linearize",
+        "--state",
+        "zs=0.01",
+        "--response",
+        "zr:body_accel",
+    ])
+    .expect("linearize at a given point with a response table");
+    bad_input(
+        &["linearize", "--state", "zq=1"],
+        &["--state", "zq", "zs_dot"],
+    );
+    bad_input(
+        &["linearize", "--response", "zr:zs"],
+        &["--response", "`zs` is not an output"],
+    );
+    bad_input(
+        &["linearize", "--response", "zr"],
+        &["--response", "INPUT:OUTPUT"],
+    );
+    bad_input(
+        &["equilibrium", "--response", "zr:body_accel"],
+        &["--response", "linearize"],
+    );
+    cli(&["equilibrium", "--state", "zs=-0.2"]).expect("equilibrium from a guess");
     cli(&["equilibrium"]).expect("equilibrium");
     cli(&["eom"]).expect("eom");
     cli(&["--help"]).expect("help is not an error");

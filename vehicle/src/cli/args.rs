@@ -117,4 +117,13 @@ pub struct PointArgs {
     pub params: ParamArgs,
     #[command(flatten)]
     pub inputs: InputArgs,
+    /// A state value, NAME=VALUE in the model's unit (repeatable). `linearize` then
+    /// linearises at this point (unnamed states 0) instead of the equilibrium;
+    /// `equilibrium` starts its Newton iteration there.
+    #[arg(long = "state", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    pub states: Vec<String>,
+    /// `linearize`: also print the gain |H(j2πf)| from an input to an output at the
+    /// third-octave frequencies 0.5 to 31.5 Hz (repeatable).
+    #[arg(long, value_name = "INPUT:OUTPUT")]
+    pub response: Vec<String>,
 }

@@ -48,6 +48,43 @@ where
     }
 }
 
+/// The vector of `option NAME=VALUE` arguments over `names` (the others 0): `kind`
+/// says what the names are, for the message.
+fn named_values<const N: usize>(
+    option: &str,
+    kind: &str,
+    names: &[&str; N],
+    units: &[&str; N],
+    texts: &[String],
+) -> Result<SVector<f64, N>, Failure> {
+    let mut values = SVector::zeros();
+    for text in texts {
+        let (name, value) = text
+            .split_once('=')
+            .ok_or_else(|| Failure::BadInput(format!("{option} `{text}`: expected NAME=VALUE")))?;
+        let name = name.trim();
+        let index = names.iter().position(|n| *n == name).ok_or_else(|| {
+            Failure::BadInput(format!(
+                "{option}: `{name}` is not {kind} of the model; they are {}",
+                names.join(", ")
+            ))
+        })?;
+        values[index] = value
+            .trim()
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| {
+                Failure::BadInput(format!(
+                    "{option} {name}: `{}` is not a finite number [{}]",
+                    value.trim(),
+                    units[index]
+                ))
+            })?;
+    }
+    Ok(values)
+}
+
 /// The constant inputs of `--input name=value`, each name checked against the model.
 fn constant_inputs<M, const NX: usize, const NU: usize, const NY: usize>(
     args: &InputArgs,
@@ -55,48 +92,102 @@ fn constant_inputs<M, const NX: usize, const NU: usize, const NY: usize>(
 where
     M: Model<NX, NU, NY>,
 {
-    let mut u = SVector::zeros();
-    for text in &args.inputs {
-        let (name, value) = text
-            .split_once('=')
-            .ok_or_else(|| Failure::BadInput(format!("--input `{text}`: expected NAME=VALUE")))?;
-        let name = name.trim();
-        let index = M::INPUT_NAMES
-            .iter()
-            .position(|input| *input == name)
-            .ok_or_else(|| {
-                Failure::BadInput(format!(
-                    "--input: `{name}` is not an input of {}; its inputs are {}",
-                    M::NAME,
-                    M::INPUT_NAMES.join(", ")
-                ))
-            })?;
-        let value: f64 = value
-            .trim()
-            .parse()
-            .ok()
-            .filter(|v: &f64| v.is_finite())
-            .ok_or_else(|| {
-                Failure::BadInput(format!(
-                    "--input {name}: `{}` is not a finite number [{}]",
-                    value.trim(),
-                    M::INPUT_UNITS[index]
-                ))
-            })?;
-        u[index] = value;
-    }
-    Ok(u)
+    named_values(
+        "--input",
+        "an input",
+        &M::INPUT_NAMES,
+        &M::INPUT_UNITS,
+        &args.inputs,
+    )
 }
 
-/// The static equilibrium at `u`, from zero.
-fn equilibrium_at<M, const NX: usize, const NU: usize, const NY: usize>(
-    model: &M,
-    u: &SVector<f64, NU>,
+/// The third-octave centres 0.5 to 31.5 Hz of the response tables.
+fn response_frequencies_hz() -> Vec<f64> {
+    (-3..=15)
+        .map(|k| 10_f64.powf(f64::from(k) / 10.0))
+        .collect()
+}
+
+/// The gain table of `--response INPUT:OUTPUT`.
+fn response_table<M, const NX: usize, const NU: usize, const NY: usize>(
+    linear: &StateSpace<NX, NU, NY>,
+    text: &str,
+) -> Result<String, Failure>
+where
+    M: Model<NX, NU, NY>,
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+{
+    let (input, output) = text
+        .split_once(':')
+        .ok_or_else(|| Failure::BadInput(format!("--response `{text}`: expected INPUT:OUTPUT")))?;
+    let (input, output) = (input.trim(), output.trim());
+    let i = M::INPUT_NAMES
+        .iter()
+        .position(|n| *n == input)
+        .ok_or_else(|| {
+            Failure::BadInput(format!(
+                "--response: `{input}` is not an input of {}",
+                M::NAME
+            ))
+        })?;
+    let o = M::OUTPUT_NAMES
+        .iter()
+        .position(|n| *n == output)
+        .ok_or_else(|| {
+            Failure::BadInput(format!(
+                "--response: `{output}` is not an output of {}",
+                M::NAME
+            ))
+        })?;
+    let unit = |u: &str| {
+        if u.is_empty() {
+            "1".to_owned()
+        } else {
+            u.to_owned()
+        }
+    };
+    let mut table = format!(
+        "|{output}/{input}| [({})/({})]\n{:>8} {:>14}\n",
+        unit(M::OUTPUT_UNITS[o]),
+        unit(M::INPUT_UNITS[i]),
+        "f [Hz]",
+        "gain"
+    );
+    for f in response_frequencies_hz() {
+        let gain = linear
+            .response(o, i, f)
+            .map_or_else(|| "resonant".to_owned(), |h| format!("{:.6e}", h.norm()));
+        let _ = writeln!(table, "{f:>8.2} {gain:>14}");
+    }
+    Ok(table)
+}
+
+/// The state of `--state name=value` (the others 0).
+fn given_state<M, const NX: usize, const NU: usize, const NY: usize>(
+    args: &PointArgs,
 ) -> Result<SVector<f64, NX>, Failure>
 where
     M: Model<NX, NU, NY>,
 {
-    equilibrium(model, u, SVector::zeros(), EquilibriumTolerance::default())
+    named_values(
+        "--state",
+        "a state",
+        &M::STATE_NAMES,
+        &M::STATE_UNITS,
+        &args.states,
+    )
+}
+
+/// The static equilibrium at `u`, from `guess`.
+fn equilibrium_at<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    u: &SVector<f64, NU>,
+    guess: SVector<f64, NX>,
+) -> Result<SVector<f64, NX>, Failure>
+where
+    M: Model<NX, NU, NY>,
+{
+    equilibrium(model, u, guess, EquilibriumTolerance::default())
         .map_err(|error| Failure::BadInput(error.to_string()))
 }
 
@@ -195,7 +286,7 @@ where
     let paths = OutputPaths::for_csv("--out", &args.out)?;
     let u0 = table.as_ref().map_or(base, |table| table.at_time(0.0));
     let x0 = match args.initial {
-        InitialState::Equilibrium => equilibrium_at(model, &u0)?,
+        InitialState::Equilibrium => equilibrium_at(model, &u0, SVector::zeros())?,
         InitialState::Zero => SVector::zeros(),
     };
     let spec = RunSpec {
@@ -301,15 +392,26 @@ where
     Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
 {
     let u = constant_inputs::<M, NX, NU, NY>(&args.inputs)?;
-    let x = equilibrium_at(model, &u)?;
+    let (x, point) = if args.states.is_empty() {
+        (
+            equilibrium_at(model, &u, SVector::zeros())?,
+            "its static equilibrium",
+        )
+    } else {
+        (given_state::<M, NX, NU, NY>(args)?, "the given state")
+    };
     let linear = StateSpace::of(model, &x, &u);
     let found =
         modes::<M, NX, NU, NY>(&linear.a).map_err(|error| Failure::BadInput(error.to_string()))?;
     println(format_args!(
-        "{} linearised at its static equilibrium: {}",
+        "{} linearised at {point}: {}",
         M::NAME,
         modal_table(&found, |_| "-")
-    ))
+    ))?;
+    for text in &args.response {
+        println(response_table::<M, NX, NU, NY>(&linear, text)?)?;
+    }
+    Ok(())
 }
 
 fn equilibrium_command<M, const NX: usize, const NU: usize, const NY: usize>(
@@ -319,8 +421,13 @@ fn equilibrium_command<M, const NX: usize, const NU: usize, const NY: usize>(
 where
     M: Model<NX, NU, NY>,
 {
+    if !args.response.is_empty() {
+        return Err(Failure::BadInput(
+            "--response applies to `linearize` only".into(),
+        ));
+    }
     let u = constant_inputs::<M, NX, NU, NY>(&args.inputs)?;
-    let x = equilibrium_at(model, &u)?;
+    let x = equilibrium_at(model, &u, given_state::<M, NX, NU, NY>(args)?)?;
     let mut text = format!("# static equilibrium of {}\n", M::NAME);
     for ((name, unit), value) in M::STATE_NAMES.iter().zip(M::STATE_UNITS).zip(x.iter()) {
         let _ = writeln!(text, "{name} = {}  # {unit}", value_text(*value));
