@@ -519,3 +519,61 @@ fn ctrl_c_flushes_the_csv_marks_the_manifest_and_exits_130() {
     assert_eq!(text.lines().count() as i64, samples + 1);
     assert!(text.ends_with('\n'));
 }
+
+#[test]
+fn both_hmmwv_forms_run_through_the_generic_command_line() {
+    let dir = scratch("generic");
+    for model in ["published", "coupled"] {
+        let csv = dir.join(format!("{model}.csv"));
+        let output = hmmwv(&[
+            "generic",
+            "--model",
+            model,
+            "run",
+            "--input",
+            "handwheel=0.05",
+            "--duration",
+            "0.2",
+            "--initial",
+            "zero",
+            "--out",
+            path_str(&csv),
+        ]);
+        assert!(output.status.success(), "{model}: {}", stderr(&output));
+        let text = fs::read_to_string(&csv).expect("CSV");
+        let header = text.lines().next().expect("header");
+        // every state, input and output in SI with its declared unit
+        assert!(
+            header.starts_with("time[s],zs[m],theta[rad],phi[rad]"),
+            "{header}"
+        );
+        for column in ["r[rad/s]", "handwheel[rad]", "lateral_accel[m/s^2]"] {
+            assert!(
+                header.split(',').any(|c| c == column),
+                "{column} in {header}"
+            );
+        }
+        assert_eq!(header.split(',').count(), 1 + 28 + 13 + 19);
+        assert_eq!(text.lines().count(), 22);
+        let manifest: toml::Table = fs::read_to_string(dir.join(format!("{model}.run.toml")))
+            .expect("manifest")
+            .parse()
+            .expect("TOML");
+        assert_eq!(manifest["status"].as_str(), Some("complete"));
+    }
+    let output = hmmwv(&["generic", "linearize"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(
+        stdout(&output).contains("28 eigenvalues"),
+        "{}",
+        stdout(&output)
+    );
+    refused(
+        &["generic", "run", "--input", "thrust=1"],
+        &["--input", "thrust", "handwheel"],
+    );
+    refused(
+        &["generic", "run", "--set", "ms=1"],
+        &["--set", "`ms`", "[500, 10000] kg"],
+    );
+}

@@ -36,6 +36,23 @@ pub enum Command {
     /// Drives straight over a road at a held speed: CSV, PNG plots and ride metrics
     /// (ISO 2631-1 weighted RMS, VDV, travel, dynamic tire load, wheel lift).
     Ride(crate::ride_command::RideArgs),
+    /// The generic command line of the chosen model (`vehicle::cli`): `run` with
+    /// constant or table inputs and every state, input and output in SI, `linearize`,
+    /// `equilibrium`, `params`, `eom`; e.g. `hmmwv generic run --input handwheel=0.1`.
+    Generic(GenericArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct GenericArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The generic command and its options (`hmmwv generic help` lists them).
+    #[arg(
+        trailing_var_arg = true,
+        allow_hyphen_values = true,
+        value_name = "COMMAND"
+    )]
+    pub command: Vec<std::ffi::OsString>,
 }
 
 /// Which model, with which parameters.

@@ -4,7 +4,8 @@
 //! - `hmmwv run MANOEUVRE` runs one manoeuvre and writes CSV and PNG;
 //! - `hmmwv params` prints the parameter file, `--params FILE` reads one back;
 //! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes;
-//! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics.
+//! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics;
+//! - `hmmwv generic COMMAND` is the generic command line of `vehicle::cli` on the model.
 //!
 //! Exit codes: 0 success (also when standard output is closed by its reader), 1 a run
 //! diverged or `validate --strict` found a row outside its band, 2 bad arguments or a
@@ -29,6 +30,13 @@ use clap::Parser;
 
 use cli::{Cli, Command};
 
+/// Runs `hmmwv generic`: the generic command line on the chosen model.
+fn generic(args: &cli::GenericArgs) -> Result<(), failure::Failure> {
+    let command = std::iter::once(std::ffi::OsString::from("hmmwv generic"))
+        .chain(args.command.iter().cloned());
+    models::with_model!(args.model.model, M => vehicle::cli::main_with_args(&M::default(), command))
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -38,6 +46,7 @@ fn main() -> ExitCode {
         Command::Eom(args) => inspect::eom(&args),
         Command::Linearize(args) => linearize_command::linearize(&args),
         Command::Ride(args) => ride_command::ride_command(&args),
+        Command::Generic(args) => generic(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
