@@ -3,8 +3,6 @@
 //! plot), `linearize` (the modal table at the equilibrium), `equilibrium` and `eom`.
 
 use std::fmt::Write as _;
-use std::fs::File;
-use std::io::BufWriter;
 
 use nalgebra::{Const, DimMin, SVector};
 
@@ -12,11 +10,11 @@ use super::args::{
     GenericCli, GenericCommand, InitialState, InputArgs, IntegratorChoice, PointArgs, RunArgs,
     MAX_ROWS,
 };
-use super::{ctrl_c_flag, load_params, println, Failure, Loaded, OutputPaths, ParamArgs};
+use super::{load_params, println, run_to_files, Failure, Loaded, OutputPaths, ParamArgs};
 use crate::sim::{
-    describe_stop, equilibrium, modal_table, modes, params_to_toml, plot_signals, run, value_text,
+    describe_stop, equilibrium, modal_table, modes, params_to_toml, plot_signals, value_text,
     CsvRecorder, EquilibriumTolerance, InputTable, MemoryRecorder, Method, RunEnd, RunSpec,
-    StateSpace, Stops,
+    StateSpace,
 };
 use crate::Model;
 
@@ -295,49 +293,42 @@ where
         sample_s: args.sample,
     };
     let mut manifest = loaded.manifest::<NX, NU, NY>(program, &paths.csv, duration, args.sample);
-    manifest.integrator = method.to_string();
-    manifest.requested_step_s = match method {
-        Method::Rk4 { dt } => Some(dt),
-        _ => None,
-    };
     manifest.settings.insert(
         "initial_state".to_owned(),
         format!("{:?}", args.initial).to_lowercase(),
     );
-    let io_error = |path: &std::path::Path, error: &dyn std::fmt::Display| {
-        Failure::Io(format!("cannot write `{}`: {error}", path.display()))
-    };
-    manifest
-        .write(&paths.manifest)
-        .map_err(|e| io_error(&paths.manifest, &e))?;
-    let file = File::create(&paths.csv).map_err(|e| io_error(&paths.csv, &e))?;
-    let mut csv = CsvRecorder::new::<M, NX, NU, NY>(BufWriter::new(file), args.sample);
-    csv.write_header().map_err(|e| io_error(&paths.csv, &e))?;
-    let mut recorders = (
-        csv,
-        MemoryRecorder::<NX, NU, NY>::with_capacity(PLOT_SAMPLES),
-    );
-    let stops = Stops {
-        diverged: None,
-        cancel: ctrl_c_flag(),
-    };
-    let report = match table {
-        Some(mut table) => run(model, &mut table, x0, &spec, stops, &mut recorders),
-        None => run(model, &mut base.clone(), x0, &spec, stops, &mut recorders),
-    }
-    .map_err(|error| Failure::BadInput(error.to_string()))?;
-    let stop = match &report.end {
-        RunEnd::Completed { .. } => None,
-        RunEnd::Diverged(error) => Some(describe_stop::<M, NX, NU, NY>(error)),
-        RunEnd::Interrupted { t } => Some(format!("interrupted (Ctrl-C) at t = {t} s")),
-        RunEnd::RecorderFailed(error) => Some(format!("the CSV could not be written: {error}")),
-    };
-    manifest.record_end(&report, stop.clone());
-    manifest
-        .write(&paths.manifest)
-        .map_err(|e| io_error(&paths.manifest, &e))?;
-    if !plotted.is_empty() {
-        let samples = recorders.1.samples();
+    let mut kept = MemoryRecorder::<NX, NU, NY>::with_capacity(PLOT_SAMPLES);
+    let csv = |file| CsvRecorder::new::<M, NX, NU, NY>(file, args.sample);
+    let describe = |error: &_| describe_stop::<M, NX, NU, NY>(error);
+    let finished = match table {
+        Some(mut table) => run_to_files(
+            model,
+            &mut table,
+            x0,
+            &spec,
+            None,
+            &paths,
+            &mut manifest,
+            csv,
+            &mut kept,
+            describe,
+        ),
+        None => run_to_files(
+            model,
+            &mut base.clone(),
+            x0,
+            &spec,
+            None,
+            &paths,
+            &mut manifest,
+            csv,
+            &mut kept,
+            describe,
+        ),
+    }?;
+    let report = &finished.report;
+    if !plotted.is_empty() && !matches!(report.end, RunEnd::RecorderFailed(_)) {
+        let samples = kept.samples();
         let signals: Vec<(String, Vec<(f64, f64)>)> = plotted
             .iter()
             .map(|(name, (kind, index))| {
@@ -355,8 +346,9 @@ where
                 (name.clone(), points)
             })
             .collect();
-        plot_signals(&signals, &format!("{} run", M::NAME), &paths.plot)
-            .map_err(|e| io_error(&paths.plot, &e))?;
+        plot_signals(&signals, &format!("{} run", M::NAME), &paths.plot).map_err(|error| {
+            Failure::Io(format!("cannot write `{}`: {error}", paths.plot.display()))
+        })?;
     }
     println(format_args!(
         "{}: {} samples to {} (manifest {}); {method}; steps {} to {} s",
@@ -367,20 +359,7 @@ where
         value_text(rounded_ns(report.steps.smallest_s)),
         value_text(rounded_ns(report.steps.largest_s)),
     ))?;
-    let written = paths.csv.display().to_string();
-    match report.end {
-        RunEnd::Completed { .. } => Ok(()),
-        RunEnd::Diverged(_) => Err(Failure::Diverged(format!(
-            "the run stopped early: {}; the {} samples recorded are in {written}",
-            stop.unwrap_or_default(),
-            report.samples
-        ))),
-        RunEnd::Interrupted { t } => Err(Failure::Interrupted(format!(
-            "interrupted at t = {t} s; the {} samples recorded are in {written}",
-            report.samples
-        ))),
-        RunEnd::RecorderFailed(error) => Err(io_error(&paths.csv, &error)),
-    }
+    finished.failure(&paths.csv).map_or(Ok(()), Err)
 }
 
 fn linearize_command<M, const NX: usize, const NU: usize, const NY: usize>(

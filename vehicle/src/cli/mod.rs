@@ -21,12 +21,14 @@ mod interrupt;
 mod outputs;
 mod params;
 mod ranges;
+mod run_files;
 
 pub use failure::{print, println, Failure};
 pub use interrupt::ctrl_c_flag;
 pub use outputs::OutputPaths;
 pub use params::{load_params, Loaded, ParamArgs};
 pub use ranges::OptionRange;
+pub use run_files::{run_to_files, Finished};
 
 pub use args::GenericCli;
 

@@ -28,6 +28,12 @@ pub struct SampleRef<'a, const NX: usize, const NU: usize, const NY: usize> {
 
 /// Receives the samples of a run in time order.
 pub trait Recorder<const NX: usize, const NU: usize, const NY: usize> {
+    /// Called once before the first sample (a CSV writes its header); an error stops
+    /// the run before it starts.
+    fn start(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+
     /// Records one sample; an error stops the run.
     fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()>;
 
@@ -42,6 +48,11 @@ where
     A: Recorder<NX, NU, NY>,
     B: Recorder<NX, NU, NY>,
 {
+    fn start(&mut self) -> io::Result<()> {
+        self.0.start()?;
+        self.1.start()
+    }
+
     fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
         self.0.record(sample)?;
         self.1.record(sample)
@@ -51,6 +62,23 @@ where
         let first = self.0.finish();
         self.1.finish()?;
         first
+    }
+}
+
+impl<R, const NX: usize, const NU: usize, const NY: usize> Recorder<NX, NU, NY> for &mut R
+where
+    R: Recorder<NX, NU, NY>,
+{
+    fn start(&mut self) -> io::Result<()> {
+        (**self).start()
+    }
+
+    fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
+        (**self).record(sample)
+    }
+
+    fn finish(&mut self) -> io::Result<()> {
+        (**self).finish()
     }
 }
 
@@ -121,9 +149,8 @@ impl<W: io::Write> CsvRecorder<W> {
         }
     }
 
-    /// Writes the header now (it is written before the first row otherwise), so that a
-    /// run that stops at once still leaves a readable file.
-    pub fn write_header(&mut self) -> io::Result<()> {
+    /// Writes the header unless it is written already.
+    fn write_header(&mut self) -> io::Result<()> {
         if !self.header_written {
             self.header_written = true;
             self.writer.write_all(self.header.join(",").as_bytes())?;
@@ -142,6 +169,10 @@ impl<W: io::Write> CsvRecorder<W> {
 impl<W: io::Write, const NX: usize, const NU: usize, const NY: usize> Recorder<NX, NU, NY>
     for CsvRecorder<W>
 {
+    fn start(&mut self) -> io::Result<()> {
+        self.write_header()
+    }
+
     fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
         self.write_header()?;
         self.row.clear();

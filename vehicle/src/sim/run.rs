@@ -144,7 +144,8 @@ impl<const NX: usize> RunReport<NX> {
 /// model size satisfies it.
 ///
 /// Runs `model` driven by `inputs` from `x0` as `spec` says, recording into
-/// `recorder` (whose [`finish`](Recorder::finish) is called however the run ends);
+/// `recorder` (whose [`start`](Recorder::start) is called first and
+/// [`finish`](Recorder::finish) however the run ends);
 /// refuses a spec that [`RunSpec::check`] refuses, before anything is recorded.
 pub fn run<M, I, R, const NX: usize, const NU: usize, const NY: usize>(
     model: &M,
@@ -217,6 +218,15 @@ where
         }
         stops.diverged.is_some_and(|test| test(t, x))
     };
+    if let Err(error) = recorder.start() {
+        return RunReport {
+            end: RunEnd::RecorderFailed(error),
+            samples: 0,
+            last_sample_s: f64::NAN,
+            stats: Stats::default(),
+            steps: measured.steps,
+        };
+    }
     let result = simulate(
         &mut measured,
         model,

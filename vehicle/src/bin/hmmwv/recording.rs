@@ -4,15 +4,16 @@
 //! `incomplete` before the run, rewritten with how it ended). Ctrl-C stops the run with
 //! everything written so far flushed.
 
-use std::fs::File;
-use std::io::{self, BufWriter};
+use std::io;
 
-use vehicle::cli::{ctrl_c_flag, OutputPaths};
+use vehicle::cli::{run_to_files, Finished, OutputPaths};
 use vehicle::hmmwv::study::{
-    plot_png, run_recorded, straight_running_state, DriverInputs, HmmwvCsvRecorder, RunSettings,
-    Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder, VehicleModel, NU, NX, NY,
+    plot_png, sideslip_exceeded, straight_running_state, DriverInputs, HmmwvCsvRecorder,
+    RunSettings, Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder, VehicleModel, NU,
+    NX, NY,
 };
-use vehicle::sim::{Manifest, Method, Recorder, RunEnd, RunReport, SampleRef};
+use vehicle::nalgebra::SVector;
+use vehicle::sim::{Manifest, Recorder, RunEnd, SampleRef};
 
 use crate::failure::Failure;
 use crate::output::stop_summary;
@@ -75,40 +76,18 @@ impl<M: VehicleModel> Recorder<NX, NU, NY> for PeakRecorder<M> {
 
 /// What a written run produced.
 pub struct Written {
-    /// How it ended, its samples and steps.
-    pub report: RunReport<NX>,
+    /// How it ended, its samples, steps and stop reason.
+    pub finished: Finished<NX>,
     /// The samples kept in memory (all of them for runs up to [`KEPT_SAMPLES`]).
     pub trajectory: Trajectory,
     /// Peaks over every sample.
     pub peaks: Peaks,
 }
 
-impl Written {
-    /// The run's failure, if it did not complete: diverged (exit 1), interrupted
-    /// (exit 130); `what` says where the samples are.
-    pub fn failure<M: VehicleModel>(&self, what: &str) -> Option<Failure> {
-        match &self.report.end {
-            RunEnd::Completed { .. } => None,
-            RunEnd::Diverged(error) => Some(Failure::Diverged(format!(
-                "the run stopped early: {}; the {} samples recorded are in {what}",
-                stop_summary::<M>(error),
-                self.report.samples
-            ))),
-            RunEnd::Interrupted { t } => Some(Failure::Interrupted(format!(
-                "interrupted at t = {t} s; the {} samples recorded are in {what}",
-                self.report.samples
-            ))),
-            RunEnd::RecorderFailed(error) => {
-                Some(Failure::Io(format!("cannot write {what}: {error}")))
-            }
-        }
-    }
-}
-
-/// Runs `setup` on `model`, streaming the CSV to `paths.csv`, then draws the PNG and
-/// completes `manifest`. A divergence or an interruption is in the result, not an
-/// error, since the files are written either way; an output that cannot be written is
-/// an error (exit 3).
+/// Runs `setup` on `model`, streaming the CSV to `paths.csv` with `manifest` beside it
+/// (`vehicle::cli::run_to_files`), then draws the PNG. A divergence or an interruption
+/// is in the result, not an error, since the files are written either way; an output
+/// that cannot be written is an error (exit 3).
 pub fn run_and_write<M: VehicleModel>(
     model: &M,
     setup: &Setup<'_>,
@@ -124,62 +103,41 @@ pub fn run_and_write<M: VehicleModel>(
     };
     let mut driver = DriverInputs::<M>::with_steering(setup.steering, speed);
     let x0 = straight_running_state(model, setup.speed_mps);
-    let io_error = |path: &std::path::Path, error: &dyn std::fmt::Display| {
-        Failure::Io(format!("cannot write `{}`: {error}", path.display()))
-    };
-    manifest.integrator = settings.method.to_string();
-    manifest.requested_step_s = match settings.method {
-        Method::Rk4 { dt } => Some(dt),
-        _ => None,
-    };
-    manifest
-        .write(&paths.manifest)
-        .map_err(|error| io_error(&paths.manifest, &error))?;
-    let file = File::create(&paths.csv).map_err(|error| io_error(&paths.csv, &error))?;
-    let mut csv = HmmwvCsvRecorder::<_, M>::new(BufWriter::new(file), settings.sample_s);
-    csv.write_header()
-        .map_err(|error| io_error(&paths.csv, &error))?;
-    let mut recorders = (
-        csv,
-        (
-            TrajectoryRecorder::<M>::with_capacity(KEPT_SAMPLES),
-            PeakRecorder::<M> {
-                peaks: Peaks {
-                    lateral_accel_g: f64::NAN,
-                    roll_deg: f64::NAN,
-                    yaw_rate_deg_s: f64::NAN,
-                    final_vx_mps: f64::NAN,
-                },
-                model: std::marker::PhantomData,
+    let mut kept = (
+        TrajectoryRecorder::<M>::with_capacity(KEPT_SAMPLES),
+        PeakRecorder::<M> {
+            peaks: Peaks {
+                lateral_accel_g: f64::NAN,
+                roll_deg: f64::NAN,
+                yaw_rate_deg_s: f64::NAN,
+                final_vx_mps: f64::NAN,
             },
-        ),
+            model: std::marker::PhantomData,
+        },
     );
-    let report = run_recorded(
+    let diverged =
+        |_t: f64, x: &SVector<f64, NX>| sideslip_exceeded::<M>(settings.max_sideslip_rad, x);
+    let finished = run_to_files(
         model,
         &mut driver,
         x0,
-        settings,
-        ctrl_c_flag(),
-        &mut recorders,
-    )
-    .map_err(|error| Failure::BadInput(error.to_string()))?;
-    let (_, (trajectory, peaks)) = recorders;
+        &settings.spec(),
+        Some(&diverged),
+        paths,
+        &mut manifest,
+        |file| HmmwvCsvRecorder::<_, M>::new(file, settings.sample_s),
+        &mut kept,
+        |error| stop_summary::<M>(error),
+    )?;
+    let (trajectory, peaks) = kept;
     let trajectory = trajectory.into_trajectory();
-    let stop_reason = match &report.end {
-        RunEnd::Diverged(error) => Some(stop_summary::<M>(error)),
-        RunEnd::Interrupted { t } => Some(format!("interrupted (Ctrl-C) at t = {t} s")),
-        RunEnd::RecorderFailed(error) => Some(format!("the CSV could not be written: {error}")),
-        RunEnd::Completed { .. } => None,
-    };
-    manifest.record_end(&report, stop_reason);
-    manifest
-        .write(&paths.manifest)
-        .map_err(|error| io_error(&paths.manifest, &error))?;
-    if !matches!(report.end, RunEnd::RecorderFailed(_)) {
-        plot_png(&trajectory, title, &paths.plot).map_err(|error| io_error(&paths.plot, &error))?;
+    if !matches!(finished.report.end, RunEnd::RecorderFailed(_)) {
+        plot_png(&trajectory, title, &paths.plot).map_err(|error| {
+            Failure::Io(format!("cannot write `{}`: {error}", paths.plot.display()))
+        })?;
     }
     Ok(Written {
-        report,
+        finished,
         trajectory,
         peaks: peaks.peaks,
     })

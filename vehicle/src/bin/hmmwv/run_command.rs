@@ -301,7 +301,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
     println(format_args!(
         "{name}: {} samples to {} (manifest {}, plot {}); peak a_y {:.3} g, roll {:.2} deg, \
          yaw rate {:.2} deg/s; final vx {:.2} m/s",
-        written.report.samples,
+        written.finished.report.samples,
         paths.csv.display(),
         paths.manifest.display(),
         paths.plot.display(),
@@ -312,7 +312,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
     ))?;
     println(format_args!(
         "  integrator: {}",
-        steps_text(&settings.method, &written.report)
+        steps_text(&settings.method, &written.finished.report)
     ))?;
     if let Steering::Course(driver) = &steering {
         let plan_path = paths.plot_named("course");
@@ -324,10 +324,7 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         ))?;
         print_lane_excursions(model, &driver.path, &written.trajectory)?;
     }
-    match written.failure::<M>(&paths.csv.display().to_string()) {
-        None => Ok(()),
-        Some(failure) => Err(failure),
-    }
+    written.finished.failure(&paths.csv).map_or(Ok(()), Err)
 }
 
 /// Prints how far the vehicle's footprint left each lane of `course`.

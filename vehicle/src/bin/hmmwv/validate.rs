@@ -13,7 +13,7 @@ use vehicle::sim::RunEnd;
 use crate::cli::ValidateArgs;
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::output::{outln, output_dir, stop_summary};
+use crate::output::{outln, output_dir};
 use crate::recording::{run_and_write, Setup};
 use crate::run_command::method;
 
@@ -56,18 +56,16 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
             .settings
             .insert("study_run".to_owned(), study_run.name.to_owned());
         let outcome = run_and_write(model, &setup, &settings, &paths, &title, manifest)?;
-        match &outcome.report.end {
-            RunEnd::Completed { .. } => {}
-            RunEnd::Diverged(error) => {
-                outln!("{}: {}", study_run.name, stop_summary::<M>(error))?;
+        let finished = &outcome.finished;
+        match (&finished.report.end, finished.failure(&paths.csv)) {
+            (RunEnd::Diverged(_), _) => {
+                let reason = finished.stop_reason.as_deref().unwrap_or_default();
+                outln!("{}: {reason}", study_run.name)?;
             }
-            RunEnd::Interrupted { .. } | RunEnd::RecorderFailed(_) => {
-                if let Some(failure) = outcome.failure::<M>(&paths.csv.display().to_string()) {
-                    return Err(failure);
-                }
-            }
+            (_, Some(failure)) => return Err(failure),
+            (_, None) => {}
         }
-        let diverged = !outcome.report.completed();
+        let diverged = !finished.report.completed();
         results.extend(
             STUDY_BANDS
                 .iter()

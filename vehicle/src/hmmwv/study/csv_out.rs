@@ -7,7 +7,7 @@
 use core::marker::PhantomData;
 use std::io;
 
-use super::{Sample, Trajectory, VehicleModel, NU, NX, NY};
+use super::{Sample, VehicleModel, NU, NX, NY};
 use crate::sim::{write_value, Recorder, SampleRef, SampleTimes};
 
 /// The header row.
@@ -53,8 +53,8 @@ impl<W: io::Write, M: VehicleModel> HmmwvCsvRecorder<W, M> {
         }
     }
 
-    /// Writes the header now (it is written before the first row otherwise).
-    pub fn write_header(&mut self) -> io::Result<()> {
+    /// Writes the header unless it is written already.
+    fn write_header(&mut self) -> io::Result<()> {
         if !self.header_written {
             self.header_written = true;
             self.writer.write_all(CSV_HEADER.join(",").as_bytes())?;
@@ -96,18 +96,13 @@ impl<W: io::Write, M: VehicleModel> HmmwvCsvRecorder<W, M> {
         self.row.push('\n');
         self.writer.write_all(self.row.as_bytes())
     }
-
-    /// Writes a whole recorded trajectory sampled every `sample_s`.
-    pub fn write_trajectory(&mut self, trajectory: &Trajectory) -> io::Result<()> {
-        for (index, sample) in trajectory.samples().iter().enumerate() {
-            self.write_row(index as u64, sample)?;
-        }
-        self.write_header()?;
-        self.writer.flush()
-    }
 }
 
 impl<W: io::Write, M: VehicleModel> Recorder<NX, NU, NY> for HmmwvCsvRecorder<W, M> {
+    fn start(&mut self) -> io::Result<()> {
+        self.write_header()
+    }
+
     fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
         let row = Sample::new::<M>(
             sample.time_s,

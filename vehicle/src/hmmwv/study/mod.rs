@@ -72,7 +72,7 @@ pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
 #[cfg(feature = "std")]
 pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
 #[cfg(feature = "std")]
-pub use run::{run, run_recorded, RunOutcome, RunSettings};
+pub use run::{run, run_recorded, sideslip_exceeded, RunOutcome, RunSettings};
 #[cfg(feature = "std")]
 pub use step_choice::{default_rk4_step, RK4_STABILITY_MARGIN};
 #[cfg(feature = "std")]

@@ -26,6 +26,23 @@ pub struct RunSettings {
     pub max_sideslip_rad: f64,
 }
 
+impl RunSettings {
+    /// The generic run's spec of these settings.
+    pub fn spec(&self) -> RunSpec {
+        RunSpec {
+            method: self.method,
+            duration_s: self.duration_s,
+            sample_s: self.sample_s,
+        }
+    }
+}
+
+/// Whether state `x` of model `M` has a sideslip beyond `max_rad`: the study's
+/// divergence test.
+pub fn sideslip_exceeded<M: VehicleModel>(max_rad: f64, x: &SVector<f64, NX>) -> bool {
+    libm::atan2(x[M::IDX_VY], x[M::IDX_VX]).abs() > max_rad
+}
+
 /// What a run produced: the samples recorded, and why it stopped early, if it did.
 #[derive(Clone, Debug)]
 pub struct RunOutcome {
@@ -81,17 +98,11 @@ pub fn run_recorded<M: VehicleModel, R: Recorder<NX, NU, NY>>(
     cancel: Option<&AtomicBool>,
     recorder: &mut R,
 ) -> Result<RunReport<NX>, RunSpecError> {
-    let spec = RunSpec {
-        method: settings.method,
-        duration_s: settings.duration_s,
-        sample_s: settings.sample_s,
-    };
-    let sideslip_exceeded = |_t: f64, x: &SVector<f64, NX>| {
-        libm::atan2(x[M::IDX_VY], x[M::IDX_VX]).abs() > settings.max_sideslip_rad
-    };
+    let diverged =
+        |_t: f64, x: &SVector<f64, NX>| sideslip_exceeded::<M>(settings.max_sideslip_rad, x);
     let stops = Stops {
-        diverged: Some(&sideslip_exceeded),
+        diverged: Some(&diverged),
         cancel,
     };
-    sim::run(model, driver, x0, &spec, stops, recorder)
+    sim::run(model, driver, x0, &settings.spec(), stops, recorder)
 }
