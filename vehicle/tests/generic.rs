@@ -9,9 +9,9 @@ use std::sync::atomic::AtomicBool;
 use vehicle::integrate::rk4_step;
 use vehicle::nalgebra::{SMatrix, SVector, Vector1};
 use vehicle::sim::{
-    csv_header, equilibrium, modal_table, modes, run, CsvRecorder, EquilibriumTolerance,
-    InputTable, InputTableError, MemoryRecorder, Method, ModeKind, RunEnd, RunSpec, StateSpace,
-    Stops,
+    csv_header, equilibrium, modal_table, modes, run, CsvRecorder, EquilibriumError,
+    EquilibriumTolerance, InputTable, InputTableError, MemoryRecorder, Method, ModeKind, RunEnd,
+    RunSpec, StateSpace, Stops,
 };
 use vehicle::Model;
 
@@ -52,6 +52,18 @@ fn by_hand(x: &SVector<f64, 4>, zr: f64) -> SVector<f64, 4> {
         (-suspension - p.ms * p.g) / p.ms,
         (suspension - tire - p.mu * p.g) / p.mu,
     ])
+}
+
+vehicle::model! {
+    /// A mass pushed along x by a force: no static equilibrium unless the force is 0.
+    pub PushedMass {
+        param m: kg = 10.0;
+        input push: N;
+        coord x: m;
+        body mass in ground { mass: m, at: [x, 0, 0] }
+        point centre in ground at [x, 0, 0];
+        force thrust at centre in ground = [push, 0, 0];
+    }
 }
 
 struct ByHand<F: Fn(f64) -> f64>(F);
@@ -219,6 +231,43 @@ fn the_static_equilibrium_balances_gravity_with_the_springs() {
     );
     assert!(x[2].abs() < 1e-12 && x[3].abs() < 1e-12);
     assert!(model.rhs(0.0, &x, &Vector1::new(0.0)).amax() < 1e-9);
+}
+
+#[test]
+fn a_model_without_an_equilibrium_is_a_clear_bounded_error() {
+    let model = PushedMass::default();
+    // no force: every position is an equilibrium, and the guess's is kept
+    let x = equilibrium(
+        &model,
+        &Vector1::new(0.0),
+        SVector::from([3.0, 0.0]),
+        EquilibriumTolerance::default(),
+    )
+    .unwrap();
+    assert_eq!(x, SVector::from([3.0, 0.0]));
+    // a constant force: x_dot_dot = push / m never vanishes
+    let error = equilibrium(
+        &model,
+        &Vector1::new(5.0),
+        SVector::zeros(),
+        EquilibriumTolerance::default(),
+    )
+    .unwrap_err();
+    match &error {
+        EquilibriumError::NoConvergence {
+            derivative_of,
+            residual,
+            ..
+        } => {
+            assert_eq!(*derivative_of, PushedMass::STATE_NAMES[1]);
+            assert!((residual - 0.5).abs() < 1e-12, "{residual}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(
+        error.to_string().contains("give an initial state"),
+        "{error}"
+    );
 }
 
 #[test]
