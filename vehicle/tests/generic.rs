@@ -434,3 +434,70 @@ fn real_and_zero_modes_have_no_frequency() {
     bad[(3, 0)] = f64::NAN;
     assert!(modes::<QuarterCar, 4, 1, 2>(&bad).is_err());
 }
+
+#[test]
+fn extreme_jacobians_end_in_bounded_time() {
+    // entries spanning 300 orders of magnitude: the bounded Schur iteration gives modes
+    // or an error, never a hang
+    let mut a = SMatrix::<f64, 4, 4>::zeros();
+    for (k, value) in [1e150, -1e-150, 3e100, -7e-120, 1e-300, 2e200]
+        .iter()
+        .enumerate()
+    {
+        a[(k % 4, (k * 3 + 1) % 4)] = *value;
+    }
+    a[(3, 3)] = -1e100;
+    match modes::<QuarterCar, 4, 1, 2>(&a) {
+        Ok(found) => assert_eq!(found.iter().map(|m| m.multiplicity()).sum::<usize>(), 4),
+        Err(error) => assert!(error.to_string().contains("did not converge"), "{error}"),
+    }
+}
+
+/// A writer whose disk is full after `room` bytes.
+struct FullDisk {
+    room: usize,
+}
+
+impl std::io::Write for FullDisk {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if buf.len() > self.room {
+            return Err(std::io::Error::other("no space left on device"));
+        }
+        self.room -= buf.len();
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+#[test]
+fn a_recorder_that_cannot_write_stops_the_run_with_the_error() {
+    let model = QuarterCar::default();
+    let spec = RunSpec {
+        method: Method::Rk4 { dt: 1e-3 },
+        duration_s: 10.0,
+        sample_s: 0.01,
+    };
+    let mut recorder = CsvRecorder::new::<QuarterCar, 4, 1, 2>(FullDisk { room: 2000 }, 0.01);
+    let report = run(
+        &model,
+        &mut Vector1::new(0.0),
+        SVector::zeros(),
+        &spec,
+        Stops::default(),
+        &mut recorder,
+    )
+    .unwrap();
+    match &report.end {
+        RunEnd::RecorderFailed(error) => assert!(error.to_string().contains("no space")),
+        other => panic!("{other:?}"),
+    }
+    // it stopped at once, not after simulating the remaining 10 s
+    assert!(report.samples < 30, "{}", report.samples);
+    assert!(
+        report.stats.accepted_steps < 300,
+        "{}",
+        report.stats.accepted_steps
+    );
+}
