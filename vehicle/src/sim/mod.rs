@@ -1,89 +1,57 @@
-//! Running the HMMWV models through the study's manoeuvres: the straight-running start,
-//! the driver (a handwheel profile plus speed control), the recorded trajectory, the
-//! integrator choice with divergence detection, the study's runs and their expected
-//! bands, the road under the corners, and (behind `std`) CSV, PNG and TOML parameter
-//! files, the linearisation, and ride runs with their comfort metrics.
-//!
-//! Everything is generic over [`VehicleModel`], the few index constants a 28-state,
-//! 13-input HMMWV model must name, so a second model variant needs one `impl`.
+//! The generic layer after the derivation: what runs, records and linearises any
+//! `M: Model<NX, NU, NY>`. [`run`] integrates a model driven by [`Inputs`](crate::integrate::Inputs)
+//! (a closure, constants or an [`InputTable`] of named columns) from a given state or
+//! its [`equilibrium`], with a chosen [`Method`], streaming samples to a [`Recorder`]
+//! ([`CsvRecorder`] with the model's names and SI units, a bounded [`MemoryRecorder`]);
+//! a [`Manifest`] records what produced a CSV. [`StateSpace`] and [`modes`] linearise
+//! and classify every eigenvalue. Nothing here names a particular model; what the HMMWV
+//! study adds on top lives in [`crate::hmmwv::study`].
 
-mod bands;
-mod driver;
 mod frequency_response;
+mod method;
 mod road_feed;
-mod straight;
-mod study;
-mod tire;
-mod vehicle_model;
 
 #[cfg(feature = "std")]
-mod comfort;
+mod equilibrium;
 #[cfg(feature = "std")]
-mod course_check;
+mod input_table;
 #[cfg(feature = "std")]
-mod course_plot;
+mod manifest;
 #[cfg(feature = "std")]
-mod csv_out;
+mod modes;
 #[cfg(feature = "std")]
-mod linearize;
+mod number_text;
 #[cfg(feature = "std")]
 mod params_file;
 #[cfg(feature = "std")]
-mod plot;
+pub(crate) mod plot;
 #[cfg(feature = "std")]
-mod ride;
-#[cfg(feature = "std")]
-mod ride_csv;
-#[cfg(feature = "std")]
-mod ride_plot;
+mod record;
 #[cfg(feature = "std")]
 mod run;
-#[cfg(feature = "std")]
-mod step_choice;
-#[cfg(feature = "std")]
-mod trajectory;
-#[cfg(feature = "std")]
-mod transmissibility;
 
-pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
-pub use driver::{DriverInputs, SpeedControl, Steering, SPEED_HOLD_PERIOD_S};
 pub use frequency_response::StateSpace;
+pub use method::Method;
 pub use road_feed::RoadFeed;
-pub use straight::straight_running_state;
-pub use study::{StudyRun, StudySteering, STUDY_RUNS};
-pub use tire::TireChoice;
-pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 
 #[cfg(feature = "std")]
-pub use bands::{evaluate, BandResult};
+pub use equilibrium::{equilibrium, EquilibriumError, EquilibriumTolerance, MAX_NEWTON_ITERATIONS};
 #[cfg(feature = "std")]
-pub use comfort::{
-    RideChannels, RideMetrics, CORNERS, LIFT_FRACTION_LIMIT, SUSTAINED_LIFT_S, TRAVEL_LIMIT_M,
-    WHEEL_LIFT_LOAD_N,
+pub use input_table::{InputTable, InputTableError};
+#[cfg(feature = "std")]
+pub use manifest::{manifest_path, Manifest, RunStatus, StepRecord};
+#[cfg(feature = "std")]
+pub use modes::{modal_table, modes, Mode, ModeKind, ModesError, MAX_SCHUR_ITERATIONS};
+#[cfg(feature = "std")]
+pub use number_text::{value_text, write_value, SampleTimes};
+#[cfg(feature = "std")]
+pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError};
+#[cfg(feature = "std")]
+pub use plot::{plot_signals, PlotError};
+#[cfg(feature = "std")]
+pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef, Thinned};
+#[cfg(feature = "std")]
+pub use run::{
+    describe_stop, error_time, run, DivergenceTest, NamedState, RunEnd, RunReport, RunSpec,
+    RunSpecError, StepsTaken, Stops,
 };
-#[cfg(feature = "std")]
-pub use course_check::{lane_excursions, LaneExcursion};
-#[cfg(feature = "std")]
-pub use course_plot::plot_course_png;
-#[cfg(feature = "std")]
-pub use csv_out::{write_csv, write_csv_file, CSV_HEADER};
-#[cfg(feature = "std")]
-pub use linearize::{linearize, Mode};
-#[cfg(feature = "std")]
-pub use params_file::{params_from_toml, params_to_toml, ParamsError};
-#[cfg(feature = "std")]
-pub use plot::{plot_png, PlotError};
-#[cfg(feature = "std")]
-pub use ride::{ride, RideSettings};
-#[cfg(feature = "std")]
-pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
-#[cfg(feature = "std")]
-pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
-#[cfg(feature = "std")]
-pub use run::{run, Method, RunOutcome, RunSettings};
-#[cfg(feature = "std")]
-pub use step_choice::{default_rk4_step, RK4_STABILITY_MARGIN};
-#[cfg(feature = "std")]
-pub use trajectory::{Sample, Trajectory};
-#[cfg(feature = "std")]
-pub use transmissibility::{transmissibility, Transmissibility};

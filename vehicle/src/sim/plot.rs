@@ -1,6 +1,6 @@
-//! One PNG per run: roll angle, lateral acceleration and yaw rate against time, in
-//! three panels (other runs choose their own panels). Text is drawn with an embedded
-//! subset of DejaVu Sans (ASCII and °), so no system fonts are needed.
+//! PNG plots of chosen signals against time, one panel per signal, and the drawing
+//! helpers every plot shares. Text is drawn with an embedded subset of DejaVu Sans
+//! (ASCII and °), so no system fonts are needed.
 
 use std::fmt;
 use std::path::Path;
@@ -11,15 +11,22 @@ use plotters::coord::ranged1d::{Ranged, ValueFormatter};
 use plotters::prelude::*;
 use plotters::style::{register_font, FontStyle};
 
-use super::{Sample, Trajectory};
-
 /// DejaVu Sans reduced to ASCII, `°`, `·` and `−` (Bitstream Vera licence, see
 /// `assets/DejaVuSans-LICENSE.txt`).
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
-pub(super) const FONT_NAME: &str = "sans-serif";
+/// The embedded font's family name.
+pub(crate) const FONT_NAME: &str = "sans-serif";
 
 /// Picture size, pixels.
-pub(super) const SIZE: (u32, u32) = (1000, 900);
+pub(crate) const SIZE: (u32, u32) = (1000, 900);
+
+/// Line colours of successive panels.
+const COLOURS: [RGBColor; 4] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+];
 
 /// Why a plot could not be drawn.
 #[derive(Debug)]
@@ -33,11 +40,11 @@ impl fmt::Display for PlotError {
 
 impl std::error::Error for PlotError {}
 
-pub(super) fn plot_error(error: impl fmt::Display) -> PlotError {
+pub(crate) fn plot_error(error: impl fmt::Display) -> PlotError {
     PlotError(error.to_string())
 }
 
-pub(super) fn register_embedded_font() {
+pub(crate) fn register_embedded_font() {
     static REGISTER: Once = Once::new();
     REGISTER.call_once(|| {
         // The font is a constant known to parse, so registering it cannot fail.
@@ -47,7 +54,7 @@ pub(super) fn register_embedded_font() {
 
 /// The axis descriptions of a chart's mesh in the embedded font at the sizes every plot
 /// uses.
-pub(super) fn described<'m, 'a, 'b, X, Y, DB>(
+pub(crate) fn described<'m, 'a, 'b, X, Y, DB>(
     mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
     x_desc: &str,
     y_desc: &str,
@@ -63,54 +70,27 @@ where
         .axis_desc_style((FONT_NAME, 16))
 }
 
-/// One panel: a channel of the samples with its axis label.
-pub(super) struct Panel {
-    pub label: &'static str,
-    pub value: fn(&Sample) -> f64,
-    pub colour: RGBColor,
-}
-
-const PANELS: [Panel; 3] = [
-    Panel {
-        label: "roll [deg]",
-        value: |sample| sample.roll_deg,
-        colour: RGBColor(31, 119, 180),
-    },
-    Panel {
-        label: "lateral acceleration [g]",
-        value: |sample| sample.lateral_accel_g,
-        colour: RGBColor(214, 39, 40),
-    },
-    Panel {
-        label: "yaw rate [deg/s]",
-        value: |sample| sample.yaw_rate_deg_s,
-        colour: RGBColor(44, 160, 44),
-    },
-];
-
-/// Draws the three panels of `trajectory` under `title` into the PNG at `path`.
-pub fn plot_png(trajectory: &Trajectory, title: &str, path: &Path) -> Result<(), PlotError> {
-    plot_panels(trajectory, title, path, &PANELS)
-}
-
-/// Draws `panels` of `trajectory`, one above the other, under `title` into the PNG at
-/// `path`.
-pub(super) fn plot_panels(
-    trajectory: &Trajectory,
+/// Draws each signal (a label and its `(time, value)` points) in a panel of its own,
+/// one above the other, under `title` into the PNG at `path`.
+pub fn plot_signals(
+    signals: &[(String, Vec<(f64, f64)>)],
     title: &str,
     path: &Path,
-    panels: &[Panel],
 ) -> Result<(), PlotError> {
     register_embedded_font();
-    let samples = trajectory.samples();
-    let t_end = samples.last().map_or(1.0, |s| s.time_s).max(1e-3);
+    let t_end = signals
+        .iter()
+        .filter_map(|(_, points)| points.last().map(|p| p.0))
+        .fold(1e-3, f64::max);
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
     let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
-    for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
-        let (low, high) = samples
+    let areas = root.split_evenly((signals.len().max(1), 1));
+    for (panel, ((label, points), area)) in signals.iter().zip(&areas).enumerate() {
+        let (low, high) = points
             .iter()
-            .map(panel.value)
+            .map(|p| p.1)
+            .filter(|v| v.is_finite())
             .fold((0.0_f64, 0.0_f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
         let margin = 0.05 * (high - low).max(1e-3);
         let mut chart = ChartBuilder::on(area)
@@ -120,13 +100,13 @@ pub(super) fn plot_panels(
             .y_label_area_size(70)
             .build_cartesian_2d(0.0..t_end, (low - margin)..(high + margin))
             .map_err(plot_error)?;
-        described(&mut chart.configure_mesh(), "time [s]", panel.label)
+        described(&mut chart.configure_mesh(), "time [s]", label)
             .draw()
             .map_err(plot_error)?;
         chart
             .draw_series(LineSeries::new(
-                samples.iter().map(|s| (s.time_s, (panel.value)(s))),
-                panel.colour.stroke_width(2),
+                points.iter().copied().filter(|p| p.1.is_finite()),
+                COLOURS[panel % COLOURS.len()].stroke_width(2),
             ))
             .map_err(plot_error)?;
     }
