@@ -3,17 +3,18 @@
 //! the hitch by the articulation angle, linear tires on all three axles, ranged
 //! parameters, and a lateral-acceleration output that feeds the steer input through.
 //!
-//! The program drives a slow steady turn and compares the articulation angle with the
-//! kinematics of a trailer whose axle rolls without side slip: with the car's rear
+//! The program is the model's command line (`vehicle::cli`). Its test drives a slow
+//! steady turn through the generic run path and compares the articulation angle with
+//! the kinematics of a trailer whose axle rolls without side slip: with the car's rear
 //! axle also rolling without slip, the trailer axle's lateral speed
 //! `−sin θ · R + cos θ · (b − h) − l_t` (per unit yaw rate) vanishes, where `R` is the
 //! car's turn radius at its CG, `h` the hitch's distance behind the CG and `l_t` the
 //! trailer axle's behind the hitch. The test checks they agree.
 //!
-//! `cargo run --release --example car_trailer`
+//! `cargo run --release --example car_trailer -- run --initial given --state vx=15
+//! --input delta=0.02 --duration 20 --out out/trailer.csv --plot theta,r`
 
-use vehicle::integrate::{simulate, Rk4, Span};
-use vehicle::nalgebra::SVector;
+use std::process::ExitCode;
 
 vehicle::model! {
     /// Single-track car with a single-axle trailer on a ball hitch, linear tires.
@@ -75,64 +76,59 @@ vehicle::model! {
     }
 }
 
-/// Steer angle of the slow turn, rad.
-const STEER_RAD: f64 = 0.08;
-/// Speed of the slow turn, m/s.
-const SPEED_MPS: f64 = 1.0;
-
-/// `(θ, R)` after a held steer at walking pace: the articulation angle and the car's
-/// turn radius at its CG, `R = v_x / r`.
-fn slow_turn(model: &CarTrailer) -> (f64, f64) {
-    let mut x0 = SVector::<f64, 8>::zeros();
-    x0[CarTrailer::IDX_VX] = SPEED_MPS;
-    let mut steer = |_t: f64, _: &SVector<f64, 8>| SVector::<f64, 1>::new(STEER_RAD);
-    let span = Span {
-        t0: 0.0,
-        t1: 120.0,
-        sample_interval: 120.0,
-    };
-    let mut last = x0;
-    simulate(
-        &mut Rk4::new(0.01),
-        model,
-        &mut steer,
-        x0,
-        &span,
-        |_, _| false,
-        |_, x, _| last = *x,
-    )
-    .expect("a slow turn stays finite");
-    (
-        last[CarTrailer::IDX_THETA],
-        last[CarTrailer::IDX_VX] / last[CarTrailer::IDX_R],
-    )
-}
-
-/// The articulation angle of a trailer whose axle rolls without side slip, on a turn of
-/// radius `radius` at the car's CG: the root of `−sin θ R + cos θ (b − h) − l_t` near 0.
-fn kinematic_articulation(model: &CarTrailer, radius: f64) -> f64 {
-    let p = model.params();
-    let (offset, lt) = (p.b - p.h, p.lt);
-    // R sin θ − (b − h) cos θ = −l_t  ⇔  ρ sin(θ − φ) = −l_t
-    let rho = radius.hypot(offset);
-    let phi = offset.atan2(radius);
-    phi + (-lt / rho).asin()
-}
-
-fn main() {
-    let model = CarTrailer::default();
-    let (theta, radius) = slow_turn(&model);
-    println!(
-        "slow turn: R = {radius:.2} m, articulation {:.3} deg (kinematic {:.3} deg)",
-        theta.to_degrees(),
-        kinematic_articulation(&model, radius).to_degrees()
-    );
+fn main() -> ExitCode {
+    vehicle::cli::main(CarTrailer::default())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use vehicle::nalgebra::SVector;
+    use vehicle::sim::{run, MemoryRecorder, Method, RunSpec, Stops};
     use vehicle::Model;
+
+    /// Steer angle of the slow turn, rad.
+    const STEER_RAD: f64 = 0.08;
+    /// Speed of the slow turn, m/s.
+    const SPEED_MPS: f64 = 1.0;
+
+    /// `(θ, R)` after a held steer at walking pace: the articulation angle and the car's
+    /// turn radius at its CG, `R = v_x / r`.
+    fn slow_turn(model: &CarTrailer) -> (f64, f64) {
+        let mut x0 = SVector::<f64, 8>::zeros();
+        x0[CarTrailer::IDX_VX] = SPEED_MPS;
+        let mut steer = SVector::<f64, 1>::new(STEER_RAD);
+        let spec = RunSpec {
+            method: Method::Rk4 { dt: 0.01 },
+            duration_s: 120.0,
+            sample_s: 120.0,
+        };
+        let mut last = MemoryRecorder::with_capacity(1);
+        let report = run(model, &mut steer, x0, &spec, Stops::default(), &mut last)
+            .expect("a valid run spec");
+        assert!(
+            report.completed(),
+            "a slow turn stays finite: {:?}",
+            report.end
+        );
+        let samples = last.samples();
+        let end = &samples.last().expect("the last sample").state;
+        (
+            end[CarTrailer::IDX_THETA],
+            end[CarTrailer::IDX_VX] / end[CarTrailer::IDX_R],
+        )
+    }
+
+    /// The articulation angle of a trailer whose axle rolls without side slip, on a turn of
+    /// radius `radius` at the car's CG: the root of `−sin θ R + cos θ (b − h) − l_t` near 0.
+    fn kinematic_articulation(model: &CarTrailer, radius: f64) -> f64 {
+        let p = model.params();
+        let (offset, lt) = (p.b - p.h, p.lt);
+        // R sin θ − (b − h) cos θ = −l_t  ⇔  ρ sin(θ − φ) = −l_t
+        let rho = radius.hypot(offset);
+        let phi = offset.atan2(radius);
+        phi + (-lt / rho).asin()
+    }
 
     #[test]
     fn the_slow_turn_articulation_follows_the_trailer_kinematics() {

@@ -12,9 +12,8 @@
 //! `cargo run --release --example hmmwv_active`
 
 use vehicle::hmmwv::study::straight_running_state;
-use vehicle::integrate::{simulate, Rk4, Span};
 use vehicle::nalgebra::SVector;
-use vehicle::Model;
+use vehicle::sim::{run as run_model, MemoryRecorder, Method, RunSpec, Stops};
 
 vehicle::hmmwv_published_model! {
     /// HMMWV 14-DOF (published form) with four active suspension actuators.
@@ -53,42 +52,33 @@ fn run(
         let mut u = SVector::<f64, NU>::zeros();
         u[HmmwvActive::IN_HANDWHEEL] = handwheel * (t / 0.2).min(1.0);
         let torque = 0.25 * SPEED_GAIN * (SPEED_MPS - x[HmmwvActive::IDX_VX]);
-        for index in [
-            HmmwvActive::IN_DRIVE_FL,
-            HmmwvActive::IN_DRIVE_FR,
-            HmmwvActive::IN_DRIVE_RL,
-            HmmwvActive::IN_DRIVE_RR,
-        ] {
+        for index in HmmwvActive::IN_DRIVE {
             u[index] = torque;
         }
-        let actuators = [
-            HmmwvActive::IN_ACTIVE_FL,
-            HmmwvActive::IN_ACTIVE_FR,
-            HmmwvActive::IN_ACTIVE_RL,
-            HmmwvActive::IN_ACTIVE_RR,
-        ];
-        for (index, force) in actuators.into_iter().zip(active) {
+        for (index, force) in HmmwvActive::IN_ACTIVE.into_iter().zip(active) {
             u[index] = force;
         }
         u
     };
-    let span = Span {
-        t0: 0.0,
-        t1: duration,
-        sample_interval: duration,
+    let spec = RunSpec {
+        method: Method::Rk4 { dt: 1e-3 },
+        duration_s: duration,
+        sample_s: duration,
     };
-    let mut last = None;
-    simulate(
-        &mut Rk4::new(1e-3),
+    let mut last = MemoryRecorder::with_capacity(1);
+    let report = run_model(
         model,
         &mut { inputs },
         straight_running(),
-        &span,
-        |_, _| false,
-        |t, x, u| last = Some((*x, model.outputs(t, x, u))),
+        &spec,
+        Stops::default(),
+        &mut last,
     )
-    .expect("the run stays finite");
-    last.expect("a sample at the end")
+    .expect("a valid run spec");
+    assert!(report.completed(), "the run stays finite: {:?}", report.end);
+    let samples = last.samples();
+    let end = samples.last().expect("a sample at the end");
+    (end.state, end.outputs)
 }
 
 /// Straight running at 50 km/h: the published model's start state (the variant has the
@@ -148,12 +138,7 @@ fn steady_turn(karb: f64) -> (f64, f64, f64) {
 /// Suspension travel per corner after holding every actuator at `force` N, m.
 fn actuator_lift(force: f64) -> [f64; 4] {
     let (_, y) = run(&with_bar(0.0), 0.0, [force; 4], 6.0);
-    [
-        y[HmmwvActive::OUT_SUSPENSION_TRAVEL_FL],
-        y[HmmwvActive::OUT_SUSPENSION_TRAVEL_FR],
-        y[HmmwvActive::OUT_SUSPENSION_TRAVEL_RL],
-        y[HmmwvActive::OUT_SUSPENSION_TRAVEL_RR],
-    ]
+    HmmwvActive::OUT_SUSPENSION_TRAVEL.map(|index| y[index])
 }
 
 fn main() {
@@ -174,6 +159,7 @@ fn main() {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use vehicle::Model;
 
     #[test]
     fn the_anti_roll_bar_reduces_steady_roll_at_0_4_g_by_what_its_stiffness_predicts() {

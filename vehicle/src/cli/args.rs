@@ -63,8 +63,11 @@ pub enum IntegratorChoice {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum InitialState {
-    /// The static equilibrium at the inputs at t = 0 (Newton on the exact Jacobian).
+    /// The static equilibrium at the inputs at t = 0 (Newton on the exact Jacobian,
+    /// starting from the --state values).
     Equilibrium,
+    /// The --state values, the other states zero (a moving start: `--state vx=20`).
+    Given,
     /// Every state zero.
     Zero,
 }
@@ -102,6 +105,11 @@ pub struct RunArgs {
     /// Initial state.
     #[arg(long, value_enum, default_value_t = InitialState::Equilibrium)]
     pub initial: InitialState,
+    /// A state value at t = 0, NAME=VALUE in the model's unit (repeatable): the initial
+    /// state with `--initial given`, the equilibrium's starting guess with
+    /// `--initial equilibrium`.
+    #[arg(long = "state", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    pub states: Vec<String>,
     /// CSV output file, ending in `.csv`; the manifest goes beside it.
     #[arg(long, value_name = "FILE.csv", default_value = "out/run.csv")]
     pub out: PathBuf,

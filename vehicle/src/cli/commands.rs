@@ -285,8 +285,21 @@ where
         .collect::<Result<Vec<_>, _>>()?;
     let paths = OutputPaths::for_csv("--out", &args.out)?;
     let u0 = table.as_ref().map_or(base, |table| table.at_time(0.0));
+    let given = named_values(
+        "--state",
+        "a state",
+        &M::STATE_NAMES,
+        &M::STATE_UNITS,
+        &args.states,
+    )?;
     let x0 = match args.initial {
-        InitialState::Equilibrium => equilibrium_at(model, &u0, SVector::zeros())?,
+        InitialState::Equilibrium => equilibrium_at(model, &u0, given)?,
+        InitialState::Given => given,
+        InitialState::Zero if !args.states.is_empty() => {
+            return Err(Failure::BadInput(
+                "--state does not apply to --initial zero; use --initial given".into(),
+            ))
+        }
         InitialState::Zero => SVector::zeros(),
     };
     let spec = RunSpec {
