@@ -2,8 +2,9 @@
 //! implements, with the parameter table it carries ([`meta`]) and its object-safe view
 //! ([`DynModel`]), the math functions generated code calls ([`math`]), the integrators and
 //! simulation driver ([`integrate`]), the manoeuvre inputs ([`maneuver`]), the HMMWV models ([`hmmwv`]),
-//! road profiles ([`road`]), ride-signal processing ([`signal`]) and what the `hmmwv`
-//! program runs them with ([`sim`]).
+//! road profiles ([`road`]), ride-signal processing ([`signal`]), the generic run path,
+//! CSV and linearisation for any model ([`sim`]) and the command-line building blocks
+//! ([`cli`]).
 //!
 //! With `default-features = false` the crate is `no_std` and allocation-free.
 #![cfg_attr(not(feature = "std"), no_std)]
@@ -13,6 +14,8 @@ extern crate self as vehicle;
 
 #[cfg(feature = "std")]
 pub mod batch;
+#[cfg(feature = "std")]
+pub mod cli;
 pub mod dyn_model;
 pub mod hmmwv;
 pub mod integrate;

@@ -4,16 +4,21 @@
 //! - `hmmwv run MANOEUVRE` runs one manoeuvre and writes CSV and PNG;
 //! - `hmmwv params` prints the parameter file, `--params FILE` reads one back;
 //! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes;
-//! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics.
+//! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics;
+//! - `hmmwv generic COMMAND` is the generic command line of `vehicle::cli` on the model.
 //!
-//! Exit codes: 0 success, 1 a run diverged or a file could not be written, 2 bad
-//! arguments or a bad input file.
+//! Exit codes: 0 success (also when standard output is closed by its reader), 1 a run
+//! diverged or `validate --strict` found a row outside its band, 2 bad arguments or a
+//! bad input file, 3 an output could not be written, 130 stopped by Ctrl-C (what was
+//! recorded is written, the manifest says `interrupted`).
 
 mod cli;
 mod failure;
 mod inspect;
+mod linearize_command;
 mod models;
 mod output;
+mod recording;
 mod ride_command;
 mod road_spec;
 mod run_command;
@@ -25,6 +30,13 @@ use clap::Parser;
 
 use cli::{Cli, Command};
 
+/// Runs `hmmwv generic`: the generic command line on the chosen model.
+fn generic(args: &cli::GenericArgs) -> Result<(), failure::Failure> {
+    let command = std::iter::once(std::ffi::OsString::from("hmmwv generic"))
+        .chain(args.command.iter().cloned());
+    models::with_model!(args.model.model, M => vehicle::cli::main_with_args(&M::default(), command))
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -32,14 +44,12 @@ fn main() -> ExitCode {
         Command::Run(args) => run_command::run(&args),
         Command::Params(args) => inspect::params(&args),
         Command::Eom(args) => inspect::eom(&args),
-        Command::Linearize(args) => inspect::linearize(&args),
+        Command::Linearize(args) => linearize_command::linearize(&args),
         Command::Ride(args) => ride_command::ride_command(&args),
+        Command::Generic(args) => generic(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(failure) => {
-            eprintln!("error: {failure}");
-            failure.exit_code()
-        }
+        Err(failure) => failure.report(),
     }
 }

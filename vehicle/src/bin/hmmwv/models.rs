@@ -1,13 +1,14 @@
-//! The model variants the program offers, and reading their parameters. A new variant
-//! is one `ModelChoice` variant and one arm of `with_model!`, given an `impl
-//! VehicleModel` for it (`vehicle::sim`).
-
-use std::fs;
-use std::path::Path;
+//! The model variants the program offers, and reading their parameters: a (possibly
+//! partial) parameter file, a tire choice over it, then `--set name=value` overrides,
+//! each value checked by the model's parameter table. A new variant is one
+//! `ModelChoice` variant and one arm of `with_model!`, given an `impl VehicleModel` for
+//! it (`vehicle::hmmwv::study`).
 
 use clap::ValueEnum;
-use vehicle::sim::{params_from_toml, TireChoice, VehicleModel};
+use vehicle::cli::{load_params, Loaded};
+use vehicle::hmmwv::study::VehicleModel;
 
+use crate::cli::ParamsFileArgs;
 use crate::failure::Failure;
 
 /// A model variant.
@@ -37,24 +38,14 @@ macro_rules! with_model {
 }
 pub(crate) use with_model;
 
-/// The model with the parameters of `file` (or the defaults) and the chosen tire.
-pub fn load_model<M: VehicleModel>(
-    file: Option<&Path>,
-    tire: Option<TireChoice>,
-) -> Result<M, Failure> {
-    let mut params = match file {
-        None => M::Set::default(),
-        Some(path) => {
-            let text = fs::read_to_string(path).map_err(|error| {
-                Failure::BadInput(format!("cannot read `{}`: {error}", path.display()))
-            })?;
-            params_from_toml::<M::Set>(&text)
-                .map_err(|error| Failure::BadInput(format!("{}: {error}", path.display())))?
-        }
-    };
-    if let Some(tire) = tire {
-        tire.apply(&mut params)
-            .map_err(|error| Failure::BadInput(format!("--tire: {error}")))?;
-    }
-    Ok(M::with_params(params))
+/// The model with the parameters of the file (or the defaults), the chosen tire and
+/// the `--set` overrides.
+pub fn load_model<M: VehicleModel>(args: &ParamsFileArgs) -> Result<Loaded<M>, Failure> {
+    let tire = args.tire.map(|tire| tire.values());
+    load_params(
+        M::with_params(Default::default()),
+        &args.file,
+        "--tire",
+        tire.as_ref().map_or(&[], |values| values.as_slice()),
+    )
 }

@@ -30,7 +30,7 @@ pub trait ParamSet: Clone + Default {
 }
 
 /// An HMMWV 14-DOF model: a [`Model`] with the index constants the simulation uses.
-pub trait VehicleModel: Model<NX, NU, NY> + Sized {
+pub trait VehicleModel: Model<NX, NU, NY> + Clone + Sized {
     /// The parameter struct (the model's `Params`).
     type Set: ParamSet;
     /// Longitudinal speed `v_x` (body frame).
