@@ -3,7 +3,8 @@
 # library tested from C, all against native reference runs, in one Python process: the
 # published HMMWV (hmmwv-fmu, hmmwv-capi), the coupled HMMWV, the bicycle, the 7-DOF ride
 # car (embed/models/*) and the template's model (templates/my-vehicle, built with this
-# workspace's target directory so that its dependencies are not built twice).
+# workspace's target directory so that its registry dependencies are not built twice;
+# its command line's run is compared with the reference too).
 # Run from anywhere; .ci/run calls it. Writes into target/fmu-check/ and keeps FMPy in
 # the virtual environment target/fmpy-venv/ (created on first use).
 set -euo pipefail
@@ -18,11 +19,15 @@ bin=target/debug
 # packager, the header writer and the reference runs.
 cargo build -p hmmwv-fmu -p hmmwv-capi -p hmmwv14-embed -p bicycle-embed -p ride7-embed \
     -p model-fmu -p model-capi -p embed-check
-CARGO_TARGET_DIR="$root/target" cargo build --manifest-path templates/my-vehicle/Cargo.toml --lib
+CARGO_TARGET_DIR="$root/target" cargo build --manifest-path templates/my-vehicle/Cargo.toml
 
 rm -rf "$out"
 mkdir -p "$out"
 "$bin/embed-reference" --out "$out"
+# the template's model through its generic command line, RK4 at the reference's step
+step=$(sed 's/.*"internal_step": \([^,]*\),.*/\1/' "$out/MyQuarterCar.json")
+"$bin/my-vehicle" run --initial zero --input zr=0.05 --duration 2 --sample 0.01 \
+    --integrator rk4 --dt "$step" --out "$out/my-vehicle-run.csv"
 
 cases=()
 # library for the FMU, library for C, C prefix, C type prefix
@@ -34,7 +39,9 @@ while read -r fmu_lib c_lib prefix camel; do
         -DMODEL_HEADER="\"$prefix.h\"" -DPREFIX="$prefix" -DUPPER="$upper" -DCAMEL="$camel" \
         embed/model-capi/tests/any_model.c "$bin/lib$c_lib.a" -lm -lpthread -ldl \
         -o "$out/$prefix-c-check"
-    cases+=("$fmu:$out/$prefix-c-check")
+    case="$fmu:$out/$prefix-c-check"
+    [ "$prefix" = my_vehicle ] && case="$case:$out/my-vehicle-run.csv"
+    cases+=("$case")
 done <<'MODELS'
 hmmwv_fmu hmmwv_capi hmmwv Hmmwv
 hmmwv14_embed hmmwv14_embed hmmwv14 Hmmwv14

@@ -2,7 +2,7 @@
 through any_model.c, against the native reference runs of `embed-reference`.
 
 Run by check-fmu.sh as
-    python test_fmu.py REFERENCE_DIR FMU:C_PROGRAM [FMU:C_PROGRAM ...]
+    python test_fmu.py REFERENCE_DIR FMU:C_PROGRAM[:CLI_CSV] ...
 where REFERENCE_DIR holds `<Model>.csv` (time, states, outputs and inputs by name, a
 row every interval; RK4 with the inputs held) and `<Model>.json` (the internal step).
 For each model, each an assertion that exits non-zero on failure:
@@ -23,8 +23,11 @@ For each model, each an assertion that exits non-zero on failure:
    leave the instance usable.
 5. The C program's error-code checks pass and its RK4 run from the reference's start
    ends at the reference's final state.
+6. Where given, the CSV of the model's own command line (`vehicle::cli` `run`, RK4 at
+   the reference's step) matches the reference in every state and output.
 """
 
+import csv
 import json
 import math
 import os
@@ -390,10 +393,29 @@ def check_c_library(model, program):
     print(f"{model.name}: C library checks passed, its RK4 run ends within {worst:.1e} of the reference")
 
 
+def check_cli_run(model, path):
+    """The `run` CSV of the model's command line (`name[unit]` headers) against the
+    reference, row by row."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    names = [column.split("[")[0] for column in rows[0]]
+    values = np.array([[float(v) for v in row] for row in rows[1:]])
+    reference = model.reference.rows
+    assert len(values) == len(reference), f"{path}: {len(values)} rows, the reference has {len(reference)}"
+    worst = 0.0
+    for name in model.states + model.outputs:
+        column = values[:, names.index(name)]
+        scale = np.max(np.abs(reference[name]))
+        error = np.max(np.abs(column - reference[name]))
+        assert error <= TOLERANCE_CS * scale + ABSOLUTE, f"{model.name} command line: {name} off by {error:.3e}"
+        worst = max(worst, error / max(scale, ABSOLUTE))
+    print(f"{model.name}: its command line's run matches the reference within {worst:.1e}")
+
+
 def main(reference_dir, cases):
     overflow_refused = 0
     for case in cases:
-        fmu, program = case.split(":")
+        fmu, program, *cli_run = case.split(":")
         name = os.path.basename(fmu)[: -len(".fmu")]
         model = Model(fmu, Reference(reference_dir, name))
         check_description(model)
@@ -406,6 +428,8 @@ def main(reference_dir, cases):
         finally:
             shutil.rmtree(unzipped, ignore_errors=True)
         check_c_library(model, program)
+        for path in cli_run:
+            check_cli_run(model, path)
     assert overflow_refused > 0, "no model's overflowing step was refused: the check checks nothing"
     print(f"FMU and C library checks passed for {len(cases)} models "
           f"(an overflowing step refused by {overflow_refused})")
