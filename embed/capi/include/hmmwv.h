@@ -89,8 +89,9 @@ typedef enum HmmwvStatus {
    */
   HMMWV_STATUS_PANIC = 5,
   /**
-   * A finite value outside what is allowed: a parameter outside its declared range
-   * (`hmmwv_param_range`), a time step that is not positive.
+   * A finite value outside what is allowed: a parameter outside the range the model
+   * declares (or not one of a choice parameter's indices; the parameter is unchanged),
+   * a time step that is not positive.
    */
   HMMWV_STATUS_OUT_OF_RANGE = 6,
   /**
@@ -210,7 +211,9 @@ enum HmmwvStatus hmmwv_new(struct HmmwvModel **out);
 void hmmwv_free(struct HmmwvModel *model);
 
 /**
- * Sets parameter `name` (as declared, e.g. `"ms"`) to the finite `value`.
+ * Sets parameter `name` (as declared, e.g. `"ms"`) to `value` if the model's parameter
+ * table allows it: `HMMWV_STATUS_NOT_FINITE` for NaN or infinity,
+ * `HMMWV_STATUS_OUT_OF_RANGE` outside the declared range.
  *
  * # Safety
  * `model` must be null or from `hmmwv_new`; `name` null or NUL-terminated.
@@ -225,6 +228,16 @@ enum HmmwvStatus hmmwv_set_param(struct HmmwvModel *model, const char *name, dou
  * null or writable.
  */
 enum HmmwvStatus hmmwv_get_param(const struct HmmwvModel *model, const char *name, double *value);
+
+/**
+ * Stores the smallest and largest value parameter `name` allows in `*min` and `*max`
+ * (both included; `-INFINITY`/`INFINITY` for an open end), as `hmmwv_set_param`
+ * checks them. A choice parameter's range spans its indices `0, 1, ...`.
+ *
+ * # Safety
+ * `name` null or NUL-terminated; `min` and `max` null or writable.
+ */
+enum HmmwvStatus hmmwv_param_range(const char *name, double *min, double *max);
 
 /**
  * The number of entries of table `table` (`HMMWV_STATE_NAMES`, ...), 0 for an unknown

@@ -1,11 +1,15 @@
-//! The model handle C code holds: creation with the default parameters, release, and
-//! reading and setting parameters by their declared names.
+//! The model handle C code holds: creation with the default parameters, release,
+//! reading and setting parameters by their declared names, and each parameter's allowed
+//! range (the model's generated parameter table, which `hmmwv_set_param` enforces).
 
 use std::ffi::{c_char, CStr};
 
 use vehicle::hmmwv::Hmmwv14Published;
+use vehicle::meta::ParamError;
+use vehicle::Model;
 
 use crate::status::{guarded, output_slice, reference, HmmwvStatus};
+use crate::{HMMWV_NU, HMMWV_NX, HMMWV_NY};
 
 /// An HMMWV model (published form) with its parameters; opaque to C.
 pub struct HmmwvModel {
@@ -52,7 +56,9 @@ unsafe fn parameter_name<'a>(name: *const c_char) -> Result<&'a str, HmmwvStatus
         .map_err(|_| HmmwvStatus::UnknownParameter)
 }
 
-/// Sets parameter `name` (as declared, e.g. `"ms"`) to the finite `value`.
+/// Sets parameter `name` (as declared, e.g. `"ms"`) to `value` if the model's parameter
+/// table allows it: `HMMWV_STATUS_NOT_FINITE` for NaN or infinity,
+/// `HMMWV_STATUS_OUT_OF_RANGE` outside the declared range.
 ///
 /// # Safety
 /// `model` must be null or from `hmmwv_new`; `name` null or NUL-terminated.
@@ -65,14 +71,14 @@ pub unsafe extern "C" fn hmmwv_set_param(
     guarded(|| {
         let handle = model.as_mut().ok_or(HmmwvStatus::NullPointer)?;
         let name = parameter_name(name)?;
-        if !value.is_finite() {
-            return Err(HmmwvStatus::NotFinite);
-        }
-        if handle.model.set_param(name, value) {
-            Ok(())
-        } else {
-            Err(HmmwvStatus::UnknownParameter)
-        }
+        handle
+            .model
+            .set_param(name, value)
+            .map_err(|error| match error {
+                ParamError::Unknown => HmmwvStatus::UnknownParameter,
+                ParamError::NotFinite { .. } => HmmwvStatus::NotFinite,
+                _ => HmmwvStatus::OutOfRange,
+            })
     })
 }
 
@@ -96,6 +102,32 @@ pub unsafe extern "C" fn hmmwv_get_param(
             .params()
             .get(name)
             .ok_or(HmmwvStatus::UnknownParameter)?;
+        Ok(())
+    })
+}
+
+/// Stores the smallest and largest value parameter `name` allows in `*min` and `*max`
+/// (both included; `-INFINITY`/`INFINITY` for an open end), as `hmmwv_set_param`
+/// checks them. A choice parameter's range spans its indices `0, 1, ...`.
+///
+/// # Safety
+/// `name` null or NUL-terminated; `min` and `max` null or writable.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_param_range(
+    name: *const c_char,
+    min: *mut f64,
+    max: *mut f64,
+) -> HmmwvStatus {
+    guarded(|| {
+        let name = parameter_name(name)?;
+        let min = output_slice(min, 1, 1)?;
+        let max = output_slice(max, 1, 1)?;
+        let info = <Hmmwv14Published as Model<HMMWV_NX, HMMWV_NU, HMMWV_NY>>::PARAMS
+            .iter()
+            .find(|info| info.name == name)
+            .ok_or(HmmwvStatus::UnknownParameter)?;
+        min[0] = info.range.min;
+        max[0] = info.range.max;
         Ok(())
     })
 }

@@ -30,6 +30,31 @@ static long find(uint32_t table, const char *name) {
     return -1;
 }
 
+/* Parameters outside the model's declared ranges are refused with their own status and
+ * leave the value as it was; the range hmmwv_param_range reports is the one enforced. */
+static void check_ranges(HmmwvModel *model) {
+    double value = 0.0, low = 0.0, high = 0.0;
+    const char *names[3] = {"ms", "kt", "steering_ratio"};
+    expect(hmmwv_set_param(model, "ms", -2000.0) == HMMWV_STATUS_OUT_OF_RANGE, "set ms to -2000");
+    expect(hmmwv_set_param(model, "kt", 0.0) == HMMWV_STATUS_OUT_OF_RANGE, "set kt to 0");
+    expect(hmmwv_set_param(model, "tire_law", 0.5) == HMMWV_STATUS_OUT_OF_RANGE, "tire_law between its choices");
+    expect(hmmwv_get_param(model, "ms", &value) == HMMWV_STATUS_OK && value == 2086.5, "ms kept after a refusal");
+    expect(hmmwv_param_range("no_such_param", &low, &high) == HMMWV_STATUS_UNKNOWN_PARAMETER, "range of no parameter");
+    expect(hmmwv_param_range("ms", NULL, &high) == HMMWV_STATUS_NULL_POINTER, "range into null");
+    for (int i = 0; i < 3; i++) {
+        double original = 0.0;
+        expect(hmmwv_param_range(names[i], &low, &high) == HMMWV_STATUS_OK, names[i]);
+        expect(hmmwv_get_param(model, names[i], &original) == HMMWV_STATUS_OK, names[i]);
+        expect(isfinite(low) && isfinite(high) && low <= original && original <= high, "default inside its range");
+        expect(hmmwv_set_param(model, names[i], low) == HMMWV_STATUS_OK, "the range's low end is allowed");
+        expect(hmmwv_set_param(model, names[i], high) == HMMWV_STATUS_OK, "the range's high end is allowed");
+        expect(hmmwv_set_param(model, names[i], high * 1.01) == HMMWV_STATUS_OUT_OF_RANGE, "just above the range");
+        expect(hmmwv_set_param(model, names[i], low * 0.99) == HMMWV_STATUS_OUT_OF_RANGE, "just below the range");
+        expect(hmmwv_set_param(model, names[i], original) == HMMWV_STATUS_OK, "restore");
+    }
+    expect(hmmwv_param_range("ms", &low, &high) == HMMWV_STATUS_OK && low > -2000.0, "ms range excludes -2000");
+}
+
 static void check_errors(HmmwvModel *model) {
     double x[HMMWV_NX] = {0};
     double u[HMMWV_NU] = {0};
@@ -72,6 +97,7 @@ static void check_errors(HmmwvModel *model) {
     expect(hmmwv_set_param(model, "no_such_param", 1.0) == HMMWV_STATUS_UNKNOWN_PARAMETER,
            "set an unknown parameter");
     expect(hmmwv_set_param(model, "ms", INFINITY) == HMMWV_STATUS_NOT_FINITE, "set ms to infinity");
+    check_ranges(model);
     expect(hmmwv_get_param(model, NULL, &value) == HMMWV_STATUS_NULL_POINTER, "get with a null name");
     expect(hmmwv_name(HMMWV_STATE_NAMES, HMMWV_NX) == NULL, "state name past the end");
     expect(hmmwv_name(99, 0) == NULL, "name from an unknown table");

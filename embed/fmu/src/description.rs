@@ -1,5 +1,6 @@
 //! `modelDescription.xml` (FMI 2.0) of the exported model: every parameter as a tunable
-//! parameter with unit, description and start value, the states with their
+//! parameter with unit, description, start value and the `min`/`max` of its declared
+//! range, the states with their
 //! derivatives, the inputs and outputs, the units used, and the model structure with
 //! the dependencies of each derivative from the Jacobian's sparsity pattern.
 
@@ -209,6 +210,15 @@ fn write_variable(xml: &mut Xml, variable: Variable, starts: &[f64; NP]) -> io::
         }
         if let Some(unit) = variable_unit(variable) {
             real = real.with_attribute(("unit", unit));
+        }
+        if let Variable::Param(i) = variable {
+            // the range fmi2SetReal enforces, where it has an end
+            let range = <Exported as Model<NX, NU, NY>>::PARAMS[i].range;
+            for (attribute, bound) in [("min", range.min), ("max", range.max)] {
+                if bound.is_finite() {
+                    real = real.with_attribute((attribute, number(bound).as_str()));
+                }
+            }
         }
         if let Variable::Derivative(i) = variable {
             let state = Variable::State(i).index().to_string();

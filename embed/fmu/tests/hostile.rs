@@ -1,5 +1,6 @@
 //! The FMU given hostile calls, in Rust against the library itself: a Co-Simulation step
-//! far too long for the bounded internal RK4, a step whose state becomes non-finite, and
+//! far too long for the bounded internal RK4, a step whose state becomes non-finite,
+//! parameters outside their declared ranges (and the description's `min`/`max`), and
 //! the packager given files that are not an FMU library (README.md, a shared library
 //! without the FMI functions) beside the library cargo built.
 
@@ -74,6 +75,60 @@ fn a_step_whose_state_becomes_non_finite_is_refused_naming_the_state() {
     assert_eq!(instance.time(), 0.0);
     assert_eq!(instance.states(), &before);
     assert!(PARAM_NAMES.contains(&"ms"));
+}
+
+#[test]
+fn a_parameter_outside_its_range_is_refused_naming_it_and_the_range() {
+    let mut instance = Instance::new(Interface::CoSimulation);
+    let ms = PARAM_NAMES
+        .iter()
+        .position(|&name| name == "ms")
+        .expect("ms");
+    let kt = PARAM_NAMES
+        .iter()
+        .position(|&name| name == "kt")
+        .expect("kt");
+    let refs = [
+        Variable::Param(ms).reference(),
+        Variable::Param(kt).reference(),
+    ];
+    let info = &<vehicle::hmmwv::Hmmwv14Published as vehicle::Model<28, 13, 19>>::PARAMS[ms];
+    assert_eq!(info.name, "ms", "the FMU's parameter order is the table's");
+    let mut values = [0.0; 2];
+    instance.enter(Mode::Initialization);
+    instance.get_real(&refs, &mut values).expect("readable");
+    let before = values;
+    let refusal = instance
+        .set_real(&refs, &[-2000.0, before[1]])
+        .expect_err("ms = -2000 is refused");
+    assert!(refusal.contains("`ms`"), "{refusal}");
+    assert!(refusal.contains(&info.range.to_string()), "{refusal}");
+    // kt = 0 with a valid ms: refused, and neither is set (all are checked first)
+    let refusal = instance
+        .set_real(&refs, &[2100.0, 0.0])
+        .expect_err("kt = 0 is refused");
+    assert!(refusal.contains("`kt`"), "{refusal}");
+    instance.get_real(&refs, &mut values).expect("readable");
+    assert_eq!(values, before);
+    instance
+        .set_real(&refs, &[info.range.max, before[1]])
+        .expect("the range's end is allowed");
+}
+
+#[test]
+fn the_description_gives_each_parameter_its_range() {
+    let xml = hmmwv_fmu::description::model_description().expect("description");
+    let at = xml.find("name=\"ms\"").expect("ms in the description");
+    let element = &xml[at..at + xml[at..].find("</ScalarVariable>").expect("closed")];
+    let info = &<vehicle::hmmwv::Hmmwv14Published as vehicle::Model<28, 13, 19>>::PARAMS
+        .iter()
+        .find(|info| info.name == "ms")
+        .expect("ms");
+    assert!(
+        element.contains(&format!("min=\"{:?}\"", info.range.min))
+            && element.contains(&format!("max=\"{:?}\"", info.range.max)),
+        "{element}"
+    );
 }
 
 /// `target/<profile>/deps`, where cargo puts the library's cdylib for the tests.
