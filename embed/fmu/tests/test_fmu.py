@@ -257,7 +257,7 @@ def check_directional_derivatives(md, unzipped, native):
                  fragment="state derivatives only")
     expect_error(log, fmu.enterInitializationMode, fragment="not allowed in ContinuousTime")
     expect_error(log, fmu.getFMUstate, fragment="not supported")
-    expect_error(log, fmu.setReal, [reference(md, "ms")], [float("nan")], fragment="not finite")
+    expect_error(log, fmu.setReal, [reference(md, "ms")], [float("nan")], fragment="`ms` = NaN is not a finite number")
     ms = next(v for v in md.modelVariables if v.name == "ms")
     assert ms.min is not None and ms.max is not None and float(ms.min) > 0.0, "ms has no range"
     expect_error(log, fmu.setReal, [reference(md, "ms")], [-2000.0],
