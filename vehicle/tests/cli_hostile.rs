@@ -113,6 +113,27 @@ fn a_closed_stdout_ends_every_printing_command_quietly_with_exit_0() {
 }
 
 #[test]
+fn a_stdout_that_cannot_be_written_fails_the_command_naming_it() {
+    let full = fs::File::create("/dev/full").expect("/dev/full");
+    let output = Command::new(env!("CARGO_BIN_EXE_hmmwv"))
+        .args(["linearize", "--speed", "60"])
+        .stdout(full)
+        .output()
+        .expect("the hmmwv binary runs");
+    // an I/O failure, not success and not a panic (101)
+    assert!(
+        !output.status.success() && output.status.code() != Some(101),
+        "{:?}",
+        output.status
+    );
+    assert!(
+        stderr(&output).contains("cannot write to standard output"),
+        "{}",
+        stderr(&output)
+    );
+}
+
+#[test]
 fn linearize_refuses_a_plot_path_that_is_not_png_before_any_work() {
     let dir = scratch("plot-extension");
     for name in ["tr.jpg", "tr"] {
