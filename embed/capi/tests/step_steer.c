@@ -30,15 +30,10 @@ static long find(uint32_t table, const char *name) {
     return -1;
 }
 
-/* Parameters outside the model's declared ranges are refused with their own status and
- * leave the value as it was; the range hmmwv_param_range reports is the one enforced. */
+/* The range hmmwv_param_range reports is the one hmmwv_set_param enforces. */
 static void check_ranges(HmmwvModel *model) {
-    double value = 0.0, low = 0.0, high = 0.0;
+    double low = 0.0, high = 0.0;
     const char *names[3] = {"ms", "kt", "steering_ratio"};
-    expect(hmmwv_set_param(model, "ms", -2000.0) == HMMWV_STATUS_OUT_OF_RANGE, "set ms to -2000");
-    expect(hmmwv_set_param(model, "kt", 0.0) == HMMWV_STATUS_OUT_OF_RANGE, "set kt to 0");
-    expect(hmmwv_set_param(model, "tire_law", 0.5) == HMMWV_STATUS_OUT_OF_RANGE, "tire_law between its choices");
-    expect(hmmwv_get_param(model, "ms", &value) == HMMWV_STATUS_OK && value == 2086.5, "ms kept after a refusal");
     expect(hmmwv_param_range("no_such_param", &low, &high) == HMMWV_STATUS_UNKNOWN_PARAMETER, "range of no parameter");
     expect(hmmwv_param_range("ms", NULL, &high) == HMMWV_STATUS_NULL_POINTER, "range into null");
     for (int i = 0; i < 3; i++) {
@@ -97,6 +92,11 @@ static void check_errors(HmmwvModel *model) {
     expect(hmmwv_set_param(model, "no_such_param", 1.0) == HMMWV_STATUS_UNKNOWN_PARAMETER,
            "set an unknown parameter");
     expect(hmmwv_set_param(model, "ms", INFINITY) == HMMWV_STATUS_NOT_FINITE, "set ms to infinity");
+    expect(hmmwv_set_param(model, "ms", -2000.0) == HMMWV_STATUS_OUT_OF_RANGE, "set ms to -2000 kg");
+    expect(hmmwv_set_param(model, "kt", 0.0) == HMMWV_STATUS_OUT_OF_RANGE, "set kt to 0");
+    expect(hmmwv_set_param(model, "tire_law", 0.3) == HMMWV_STATUS_OUT_OF_RANGE, "set tire_law to 0.3");
+    expect(hmmwv_get_param(model, "ms", &value) == HMMWV_STATUS_OK && value == 2086.5,
+           "a refused value leaves ms as it was");
     check_ranges(model);
     expect(hmmwv_get_param(model, NULL, &value) == HMMWV_STATUS_NULL_POINTER, "get with a null name");
     expect(hmmwv_name(HMMWV_STATE_NAMES, HMMWV_NX) == NULL, "state name past the end");

@@ -1,7 +1,7 @@
-//! The FMU given hostile calls, in Rust against the library itself: a Co-Simulation step
-//! far too long for the bounded internal RK4, a step whose state becomes non-finite,
-//! parameters outside their declared ranges (and the description's `min`/`max`), and
-//! the packager given files that are not an FMU library (README.md, a shared library
+//! The FMU given hostile calls, in Rust against the library itself: parameter values the
+//! model's table refuses (and the description's `min`/`max` of each), a Co-Simulation
+//! step far too long for the bounded internal RK4, a step whose state becomes
+//! non-finite, and the packager given files that are not an FMU library (README.md, a shared library
 //! without the FMI functions) beside the library cargo built.
 
 use std::path::{Path, PathBuf};
@@ -29,6 +29,36 @@ fn state_reference(name: &str) -> u32 {
         .position(|&state| state == name)
         .expect("a state of the model");
     Variable::State(index).reference()
+}
+
+#[test]
+fn parameters_outside_their_declared_ranges_are_refused_and_nothing_changes() {
+    let mut instance = Instance::new(Interface::ModelExchange);
+    let param = |name: &str| {
+        let index = PARAM_NAMES.iter().position(|&p| p == name).expect(name);
+        Variable::Param(index).reference()
+    };
+    for (name, value, expected) in [
+        (
+            "ms",
+            -2000.0,
+            "`ms` = -2000 is outside its range [500, 10000] kg",
+        ),
+        ("kt", 0.0, "`kt` = 0 is outside its range"),
+        ("tire_law", 0.3, "`tire_law` must be one of calspan, dugoff"),
+    ] {
+        let refused = instance
+            .set_real(&[param("ksf"), param(name)], &[40_000.0, value])
+            .expect_err(name);
+        assert!(refused.contains(expected), "{refused}");
+    }
+    // a refused call sets none of its values, the allowed one included
+    instance.enter(Mode::Initialization);
+    let mut values = [0.0];
+    instance
+        .get_real(&[param("ksf")], &mut values)
+        .expect("parameters readable");
+    assert_eq!(values[0], 33_400.0);
 }
 
 #[test]
@@ -78,52 +108,17 @@ fn a_step_whose_state_becomes_non_finite_is_refused_naming_the_state() {
 }
 
 #[test]
-fn a_parameter_outside_its_range_is_refused_naming_it_and_the_range() {
-    let mut instance = Instance::new(Interface::CoSimulation);
-    let ms = PARAM_NAMES
-        .iter()
-        .position(|&name| name == "ms")
-        .expect("ms");
-    let kt = PARAM_NAMES
-        .iter()
-        .position(|&name| name == "kt")
-        .expect("kt");
-    let refs = [
-        Variable::Param(ms).reference(),
-        Variable::Param(kt).reference(),
-    ];
-    let info = &<vehicle::hmmwv::Hmmwv14Published as vehicle::Model<28, 13, 19>>::PARAMS[ms];
-    assert_eq!(info.name, "ms", "the FMU's parameter order is the table's");
-    let mut values = [0.0; 2];
-    instance.enter(Mode::Initialization);
-    instance.get_real(&refs, &mut values).expect("readable");
-    let before = values;
-    let refusal = instance
-        .set_real(&refs, &[-2000.0, before[1]])
-        .expect_err("ms = -2000 is refused");
-    assert!(refusal.contains("`ms`"), "{refusal}");
-    assert!(refusal.contains(&info.range.to_string()), "{refusal}");
-    // kt = 0 with a valid ms: refused, and neither is set (all are checked first)
-    let refusal = instance
-        .set_real(&refs, &[2100.0, 0.0])
-        .expect_err("kt = 0 is refused");
-    assert!(refusal.contains("`kt`"), "{refusal}");
-    instance.get_real(&refs, &mut values).expect("readable");
-    assert_eq!(values, before);
-    instance
-        .set_real(&refs, &[info.range.max, before[1]])
-        .expect("the range's end is allowed");
-}
-
-#[test]
 fn the_description_gives_each_parameter_its_range() {
+    let table = <vehicle::hmmwv::Hmmwv14Published as vehicle::Model<28, 13, 19>>::PARAMS;
+    let names: Vec<&str> = table.iter().map(|info| info.name).collect();
+    assert_eq!(
+        names, PARAM_NAMES,
+        "value references follow the table's order"
+    );
     let xml = hmmwv_fmu::description::model_description().expect("description");
     let at = xml.find("name=\"ms\"").expect("ms in the description");
     let element = &xml[at..at + xml[at..].find("</ScalarVariable>").expect("closed")];
-    let info = &<vehicle::hmmwv::Hmmwv14Published as vehicle::Model<28, 13, 19>>::PARAMS
-        .iter()
-        .find(|info| info.name == "ms")
-        .expect("ms");
+    let info = table.iter().find(|info| info.name == "ms").expect("ms");
     assert!(
         element.contains(&format!("min=\"{:?}\"", info.range.min))
             && element.contains(&format!("max=\"{:?}\"", info.range.max)),
