@@ -129,8 +129,8 @@ impl Instance {
             .iter()
             .any(|v| matches!(v, Variable::Derivative(_)));
         let needs_outputs = variables.iter().any(|v| matches!(v, Variable::Output(_)));
-        let derivatives = needs_rhs.then(|| self.derivatives());
-        let outputs = needs_outputs.then(|| self.outputs());
+        let derivatives = needs_rhs.then(|| self.derivatives()).transpose()?;
+        let outputs = needs_outputs.then(|| self.outputs()).transpose()?;
         let params = param_values(&self.model);
         for (value, variable) in values.iter_mut().zip(variables) {
             *value = match variable {
@@ -217,9 +217,12 @@ impl Instance {
         Ok(())
     }
 
-    /// `ẋ = f(t, x, u)`.
-    pub fn derivatives(&self) -> SVector<f64, NX> {
-        self.model.rhs(self.time, &self.x, &self.u)
+    /// `ẋ = f(t, x, u)`, refused when a component is not finite (a state far outside
+    /// the model's range), naming it.
+    pub fn derivatives(&self) -> Outcome<SVector<f64, NX>> {
+        let derivatives = self.model.rhs(self.time, &self.x, &self.u);
+        finite(&derivatives, "the derivative of", &Exported::STATE_NAMES)?;
+        Ok(derivatives)
     }
 
     /// `Σ_j ∂v_i/∂k_j · dk_j` for derivatives `unknowns` and states or inputs `knowns`,
@@ -319,9 +322,22 @@ impl Instance {
         *self = Self::new(self.interface);
     }
 
-    /// The outputs `y = g(t, x, u)`.
-    pub fn outputs(&self) -> SVector<f64, NY> {
-        self.model.outputs(self.time, &self.x, &self.u)
+    /// The outputs `y = g(t, x, u)`, refused when one is not finite, naming it.
+    pub fn outputs(&self) -> Outcome<SVector<f64, NY>> {
+        let outputs = self.model.outputs(self.time, &self.x, &self.u);
+        finite(&outputs, "output", &Exported::OUTPUT_NAMES)?;
+        Ok(outputs)
+    }
+}
+
+/// Refuses `values` if one is not finite: "`what` `name` is not finite at this state".
+fn finite<const N: usize>(values: &SVector<f64, N>, what: &str, names: &[&str; N]) -> Outcome {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(bad) => Err(format!(
+            "{what} `{}` is {} at this state and time",
+            names[bad], values[bad]
+        )),
     }
 }
 

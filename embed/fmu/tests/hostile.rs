@@ -1,7 +1,7 @@
 //! The FMU given hostile calls, in Rust against the library itself: parameter values the
 //! model's table refuses (and the description's `min`/`max` of each), a Co-Simulation
 //! step far too long for the bounded internal RK4, a step whose state becomes
-//! non-finite, and the packager given files that are not an FMU library (README.md, a shared library
+//! non-finite, derivatives and outputs that overflow, and the packager given files that are not an FMU library (README.md, a shared library
 //! without the FMI functions) beside the library cargo built.
 
 use std::path::{Path, PathBuf};
@@ -124,6 +124,28 @@ fn the_description_gives_each_parameter_its_range() {
             && element.contains(&format!("max=\"{:?}\"", info.range.max)),
         "{element}"
     );
+}
+
+#[test]
+fn non_finite_derivatives_and_outputs_are_refused_naming_them() {
+    let mut instance = Instance::new(Interface::ModelExchange);
+    instance
+        .set_real(&[state_reference("vx")], &[1e200])
+        .expect("finite, so settable");
+    instance.enter(Mode::Initialization);
+    let refusal = instance.derivatives().expect_err("overflows");
+    assert!(refusal.contains("derivative of `"), "{refusal}");
+    let der = Variable::Derivative(0).reference();
+    let mut value = [0.0];
+    let refusal = instance
+        .get_real(&[der], &mut value)
+        .expect_err("a derivative that overflows is not handed out");
+    assert!(
+        refusal.contains("is inf") || refusal.contains("is NaN"),
+        "{refusal}"
+    );
+    assert_eq!(value, [0.0], "nothing written");
+    assert!(instance.outputs().is_err());
 }
 
 /// `target/<profile>/deps`, where cargo puts the library's cdylib for the tests.

@@ -21,9 +21,10 @@ exactly the same input. Checks, each an assertion that exits non-zero on failure
    state or of the wrong interface) return fmi2Error and log a message, and the
    instance still works afterwards.
 5. Hostile calls: an fmi2DoStep of 1e9 s (beyond the bounded internal RK4), a step
-   whose state would become non-finite and parameters outside their declared ranges
-   (`ms = -2000`, `kt = 0`; the description gives each range as min/max) return
-   fmi2Error at once with a logged reason and leave the instance where it was.
+   whose state would become non-finite, derivatives that overflow, and parameters
+   outside their declared ranges (`ms = -2000`, `kt = 0`; the description gives each
+   range as min/max) return fmi2Error at once with a logged reason and leave the
+   instance where it was.
 """
 
 import math
@@ -306,6 +307,7 @@ def check_non_finite_step(md, unzipped):
     expect_error(log, slave.doStep, 0.0, 0.01, fragment="became non-finite")
     assert slave.getRealStatus(2) == 0.0
     assert slave.getReal([reference(md, "vx")])[0] == 1e200
+    expect_error(log, slave.getReal, [reference(md, "der(vx)")], fragment="at this state and time")
     slave.terminate()
     slave.freeInstance()
 

@@ -131,7 +131,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
         require(instance, "fmi2GetDerivatives", EVALUATING)?;
         require_count("fmi2GetDerivatives", nx, NX)?;
         let out = array_mut(derivatives, nx, "derivatives")?;
-        out.copy_from_slice(instance.derivatives().as_slice());
+        out.copy_from_slice(instance.derivatives()?.as_slice());
         Ok(())
     })
 }
