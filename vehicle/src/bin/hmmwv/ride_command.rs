@@ -8,12 +8,13 @@ use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
-use vehicle::signal::welch_psd;
-use vehicle::sim::{
-    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, Method, RideChannels, RideMetrics,
+use vehicle::hmmwv::study::{
+    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, RideChannels, RideMetrics,
     RideSettings, CORNERS,
 };
+use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
+use vehicle::signal::welch_psd;
+use vehicle::sim::Method;
 
 use crate::cli::{ModelArgs, ParamsFileArgs};
 use crate::failure::Failure;
@@ -156,7 +157,7 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
     )?;
     let spec = parse_road(&args.road).map_err(Failure::BadInput)?;
     random_road_options_apply(args, &spec)?;
-    let model: M = load_model(args.params.params.as_deref(), args.params.tire)?;
+    let model: M = load_model::<M>(&args.params)?.model;
     let speed_mps = speed_kmh / 3.6;
     let rear_offset = -model.corner_offsets_m()[2];
     let default_duration = match &spec {
@@ -218,12 +219,12 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
 }
 
 fn write_outputs<M: RideChannels>(
-    trajectory: &vehicle::sim::Trajectory,
+    trajectory: &vehicle::hmmwv::study::Trajectory,
     out: &Path,
     title: &str,
 ) -> Result<(), Failure> {
     let output_error = |path: &Path, error: &dyn std::fmt::Display| {
-        Failure::Output(format!("cannot write `{}`: {error}", path.display()))
+        Failure::Io(format!("cannot write `{}`: {error}", path.display()))
     };
     let csv_path = out.join("ride.csv");
     write_ride_csv_file::<M>(trajectory, &csv_path).map_err(|e| output_error(&csv_path, &e))?;
