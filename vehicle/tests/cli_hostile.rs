@@ -120,12 +120,8 @@ fn a_stdout_that_cannot_be_written_fails_the_command_naming_it() {
         .stdout(full)
         .output()
         .expect("the hmmwv binary runs");
-    // an I/O failure, not success and not a panic (101)
-    assert!(
-        !output.status.success() && output.status.code() != Some(101),
-        "{:?}",
-        output.status
-    );
+    // an I/O failure (exit 3), not success and not a panic (101)
+    assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
     assert!(
         stderr(&output).contains("cannot write to standard output"),
         "{}",
