@@ -316,6 +316,54 @@ fn a_ride_beyond_the_model_warns_on_stderr_and_exits_0() {
     assert!(stderr(&output).is_empty(), "{}", stderr(&output));
 }
 
+#[test]
+fn a_long_ride_streams_every_sample_to_the_csv_and_still_plots() {
+    // 30 s at 1 kHz: more samples than the plots keep, all of them in the CSV
+    let dir = scratch("ride-long");
+    let output = hmmwv(&[
+        "ride",
+        "--road",
+        "iso8608:B",
+        "--speed",
+        "40",
+        "--duration",
+        "30",
+        "--out",
+        path_str(&dir),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = fs::read_to_string(dir.join("ride.csv")).expect("ride CSV");
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 30_001);
+    assert_eq!(
+        rows[12_345].split(',').next(),
+        Some("12.345"),
+        "times are k·Δt"
+    );
+    assert_eq!(
+        rows.last().and_then(|row| row.split(',').next()),
+        Some("30")
+    );
+    assert!(dir.join("ride.png").exists() && dir.join("ride-psd.png").exists());
+    // the printed RMS is that of the CSV's column, every sample counted
+    let column: Vec<f64> = rows
+        .iter()
+        .map(|row| {
+            row.split(',')
+                .nth(2)
+                .and_then(|v| v.parse().ok())
+                .expect("a number")
+        })
+        .collect();
+    let rms = (column.iter().map(|a| a * a).sum::<f64>() / column.len() as f64).sqrt();
+    let printed = format!("RMS {rms:.3} m/s^2");
+    assert!(
+        stdout(&output).contains(&printed),
+        "{printed}: {}",
+        stdout(&output)
+    );
+}
+
 /// `hmmwv ride` over a profile file with `body` after the header.
 fn ride_over_profile(test: &str, body: &str) -> Output {
     let dir = scratch(test);

@@ -2,19 +2,24 @@
 //! road (`--road`, see [`crate::road_spec`]) — writing `ride.csv`, `ride.png` (time
 //! histories) and `ride-psd.png` (PSD of the body vertical acceleration) into `--out`,
 //! printing the ride metrics, and warning on standard error when the run left the
-//! model's validity (too much suspension travel, a wheel off the ground too long).
+//! model's validity (too much suspension travel, a wheel off the ground too long). The
+//! CSV and the metrics are computed as the run goes; the plots get an evenly thinned
+//! copy of the samples, so memory is flat in the run's duration (but for the body
+//! vertical acceleration the PSD needs: 8 bytes a sample).
 
+use std::fs::File;
+use std::io::BufWriter;
 use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
 use vehicle::hmmwv::study::{
-    plot_psd_png, plot_ride_png, ride, write_ride_csv_file, RideChannels, RideMetrics,
-    RideSettings, CORNERS,
+    plot_psd_png, plot_ride_png, ride_recorded, RideChannels, RideCsvRecorder, RideMeter,
+    RideMetrics, RideSettings, TrajectoryRecorder, CORNERS,
 };
 use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
 use vehicle::signal::welch_psd;
-use vehicle::sim::Method;
+use vehicle::sim::{Method, RunEnd};
 
 use crate::cli::{ModelArgs, ParamsFileArgs};
 use crate::failure::Failure;
@@ -34,6 +39,8 @@ const DEFAULT_DURATION_S: f64 = 10.0;
 const SETTLE_TIME_S: f64 = 3.0;
 /// Welch segment of the acceleration PSD, samples (4.1 s at 1000 samples/s).
 const PSD_SEGMENT: usize = 4096;
+/// Most samples the time-history plot gets (evenly thinned beyond).
+const PLOT_SAMPLES: usize = 20_000;
 /// Seed of the ISO 8608 road when `--seed` is not given.
 const DEFAULT_SEED: u64 = 1;
 /// Left/right coherence of the ISO 8608 road when `--coherence` is not given.
@@ -200,47 +207,46 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
         method: Method::Rk4 { dt },
         ..RideSettings::new(speed_mps, duration)
     };
-    let outcome = ride(&model, road.as_ref(), &settings);
     let title = format!("{} ride, {}, {speed_kmh} km/h", M::NAME, args.road);
-    write_outputs::<M>(&outcome.trajectory, &args.out, &title)?;
-    let metrics = RideMetrics::of::<M>(&outcome.trajectory);
+    let io_error = |path: &Path, error: &dyn std::fmt::Display| {
+        Failure::Io(format!("cannot write `{}`: {error}", path.display()))
+    };
+    let csv_path = args.out.join("ride.csv");
+    let file = File::create(&csv_path).map_err(|e| io_error(&csv_path, &e))?;
+    let mut csv = RideCsvRecorder::<_, M>::new(BufWriter::new(file), settings.sample_s);
+    let mut meter = RideMeter::<M>::new(settings.sample_s);
+    let mut plotted = TrajectoryRecorder::<M>::with_capacity(PLOT_SAMPLES);
+    let report = ride_recorded(
+        &model,
+        road.as_ref(),
+        &settings,
+        &mut (&mut csv, (&mut meter, &mut plotted)),
+    )
+    .map_err(|error| Failure::BadInput(error.to_string()))?;
+    if let RunEnd::RecorderFailed(error) = &report.end {
+        return Err(io_error(&csv_path, error));
+    }
+    let trajectory = plotted.into_trajectory();
+    let png_path = args.out.join("ride.png");
+    plot_ride_png::<M>(&trajectory, &title, &png_path).map_err(|e| io_error(&png_path, &e))?;
+    if meter.vertical_accel().len() > 1 {
+        let psd = welch_psd(meter.vertical_accel(), 1.0 / settings.sample_s, PSD_SEGMENT);
+        let psd_path = args.out.join("ride-psd.png");
+        plot_psd_png(&psd, &title, &psd_path).map_err(|e| io_error(&psd_path, &e))?;
+    }
+    let metrics = meter.metrics();
     print_metrics(&metrics, &title, &args.out)?;
     for warning in metrics.validity_warnings() {
         eprintln!("warning: outside the model's validity: {warning}");
     }
-    match &outcome.error {
-        None => Ok(()),
-        Some(error) => Err(Failure::Diverged(format!(
+    match &report.end {
+        RunEnd::Diverged(error) => Err(Failure::Diverged(format!(
             "the ride run stopped early: {}; what was recorded is in {}",
             stop_summary::<M>(error),
             args.out.display()
         ))),
+        _ => Ok(()),
     }
-}
-
-fn write_outputs<M: RideChannels>(
-    trajectory: &vehicle::hmmwv::study::Trajectory,
-    out: &Path,
-    title: &str,
-) -> Result<(), Failure> {
-    let output_error = |path: &Path, error: &dyn std::fmt::Display| {
-        Failure::Io(format!("cannot write `{}`: {error}", path.display()))
-    };
-    let csv_path = out.join("ride.csv");
-    write_ride_csv_file::<M>(trajectory, &csv_path).map_err(|e| output_error(&csv_path, &e))?;
-    let png_path = out.join("ride.png");
-    plot_ride_png::<M>(trajectory, title, &png_path).map_err(|e| output_error(&png_path, &e))?;
-    let samples = trajectory.samples();
-    if let [first, second, ..] = samples {
-        let accel: Vec<f64> = samples
-            .iter()
-            .map(|s| s.outputs[M::OUT_BODY_ACCEL[0]])
-            .collect();
-        let psd = welch_psd(&accel, 1.0 / (second.time_s - first.time_s), PSD_SEGMENT);
-        let psd_path = out.join("ride-psd.png");
-        plot_psd_png(&psd, title, &psd_path).map_err(|e| output_error(&psd_path, &e))?;
-    }
-    Ok(())
 }
 
 /// `value` in m/s² with three decimals, or `n/a` for a channel the model lacks.

@@ -4,12 +4,19 @@
 //! dynamic tire load coefficient and the wheel-lift time per corner; and the checks that
 //! a run stayed where the model is valid (travel within [`TRAVEL_LIMIT_M`], no wheel
 //! off the ground for [`SUSTAINED_LIFT_S`] at a stretch or [`LIFT_FRACTION_LIMIT`] of
-//! the run). Static values are those of the first
-//! sample (a ride run starts at equilibrium).
+//! the run). Static values are those of the first sample (a ride run starts at
+//! equilibrium). [`RideMeter`] computes them as the samples arrive, so a run's memory
+//! is flat in its duration but for the vertical acceleration kept for its PSD.
 
-use super::{Sample, Trajectory, VehicleModel};
+use core::marker::PhantomData;
+use std::io;
+
+use nalgebra::SVector;
+
+use super::{Trajectory, VehicleModel, NU, NX, NY};
 use crate::hmmwv::{Hmmwv14, Hmmwv14Published};
-use crate::signal::{rms, vibration_dose_value, Weighting, WeightingFilter};
+use crate::signal::{Weighting, WeightingFilter};
+use crate::sim::{Recorder, SampleRef};
 
 /// A tire counts as lifted below this load, N (the model's smooth clip at lift-off
 /// gives 0.5 N where the tire spring's own load reaches zero).
@@ -86,61 +93,11 @@ impl RideMetrics {
             [first, second, ..] => second.time_s - first.time_s,
             _ => 0.0,
         };
-        let channel =
-            |value: &dyn Fn(&Sample) -> f64| -> Vec<f64> { samples.iter().map(value).collect() };
-        let weighted = |index: usize, weighting: &Weighting| -> Vec<f64> {
-            let mut filter = WeightingFilter::new(weighting, 1.0 / dt);
-            samples
-                .iter()
-                .map(|s| filter.step(s.outputs[index]))
-                .collect()
-        };
-        let vertical = channel(&|s| s.outputs[M::OUT_BODY_ACCEL[0]]);
-        let weighted_z = weighted(M::OUT_BODY_ACCEL[0], &Weighting::WK);
-        let start = |index: usize| samples.first().map_or(0.0, |s| s.outputs[index]);
-        let travel = |corner: usize, direction: f64| {
-            let index = M::OUT_SUSPENSION_TRAVEL[corner];
-            let static_travel = start(index);
-            samples
-                .iter()
-                .map(|s| direction * (s.outputs[index] - static_travel))
-                .fold(0.0_f64, f64::max)
-        };
-        let load_coefficient = |corner: usize| {
-            let index = M::OUT_TIRE_LOAD[corner];
-            let static_load = start(index);
-            rms(&channel(&|s| s.outputs[index] - static_load)) / static_load
-        };
-        let is_lifted =
-            |corner: usize, s: &Sample| s.outputs[M::OUT_TIRE_LOAD[corner]] < WHEEL_LIFT_LOAD_N;
-        let lifted =
-            |corner: usize| samples.iter().filter(|s| is_lifted(corner, s)).count() as f64 * dt;
-        let longest_lift = |corner: usize| {
-            let (longest, _) = samples
-                .iter()
-                .fold((0_usize, 0_usize), |(longest, run), s| {
-                    let run = if is_lifted(corner, s) { run + 1 } else { 0 };
-                    (longest.max(run), run)
-                });
-            longest as f64 * dt
-        };
-        let horizontal =
-            |index: usize| M::HORIZONTAL_ACCEL.then(|| rms(&weighted(index, &Weighting::WD)));
-        Self {
-            vertical_accel_rms: rms(&vertical),
-            vertical_accel_peak: vertical.iter().fold(0.0, |peak, a| a.abs().max(peak)),
-            weighted_rms_z: rms(&weighted_z),
-            weighted_rms_x: horizontal(M::OUT_LONGITUDINAL_ACCEL),
-            weighted_rms_y: horizontal(M::OUT_LATERAL_ACCEL),
-            vdv_z: vibration_dose_value(&weighted_z, dt),
-            travel_peak_m: core::array::from_fn(|corner| {
-                (travel(corner, 1.0), travel(corner, -1.0))
-            }),
-            dynamic_load_coefficient: core::array::from_fn(load_coefficient),
-            wheel_lift_s: core::array::from_fn(lifted),
-            longest_lift_s: core::array::from_fn(longest_lift),
-            duration_s: samples.len() as f64 * dt,
+        let mut meter = RideMeter::<M>::new(dt);
+        for sample in samples {
+            meter.add(&sample.outputs);
         }
+        meter.metrics()
     }
 
     /// How the run left the model's validity, one sentence per corner and reason; empty
@@ -175,3 +132,128 @@ impl RideMetrics {
 
 /// The corner names, in the order of the per-corner arrays.
 pub const CORNERS: [&str; 4] = ["fl", "fr", "rl", "rr"];
+
+/// The ride metrics of a run of model `M`, accumulated sample by sample (a
+/// [`Recorder`]); it keeps only running sums, the filters' states and the body vertical
+/// acceleration (8 bytes a sample, for its PSD).
+pub struct RideMeter<M> {
+    dt: f64,
+    samples: u64,
+    /// Static suspension travel and tire load per corner: the first sample's.
+    statics: Option<([f64; 4], [f64; 4])>,
+    vertical: Vec<f64>,
+    vertical_squares: f64,
+    vertical_peak: f64,
+    filter_z: WeightingFilter,
+    weighted_z_squares: f64,
+    weighted_z_fourth_powers: f64,
+    filter_x: WeightingFilter,
+    weighted_x_squares: f64,
+    filter_y: WeightingFilter,
+    weighted_y_squares: f64,
+    travel_peak_m: [(f64, f64); 4],
+    load_variation_squares: [f64; 4],
+    lifted: [u64; 4],
+    lift_run: [u64; 4],
+    longest_lift: [u64; 4],
+    model: PhantomData<fn() -> M>,
+}
+
+impl<M: RideChannels> RideMeter<M> {
+    /// A meter for samples `dt` seconds apart.
+    pub fn new(dt: f64) -> Self {
+        let rate = 1.0 / dt;
+        Self {
+            dt,
+            samples: 0,
+            statics: None,
+            vertical: Vec::new(),
+            vertical_squares: 0.0,
+            vertical_peak: 0.0,
+            filter_z: WeightingFilter::new(&Weighting::WK, rate),
+            weighted_z_squares: 0.0,
+            weighted_z_fourth_powers: 0.0,
+            filter_x: WeightingFilter::new(&Weighting::WD, rate),
+            weighted_x_squares: 0.0,
+            filter_y: WeightingFilter::new(&Weighting::WD, rate),
+            weighted_y_squares: 0.0,
+            travel_peak_m: [(0.0, 0.0); 4],
+            load_variation_squares: [0.0; 4],
+            lifted: [0; 4],
+            lift_run: [0; 4],
+            longest_lift: [0; 4],
+            model: PhantomData,
+        }
+    }
+
+    /// Adds the sample with outputs `y`.
+    pub fn add(&mut self, y: &SVector<f64, NY>) {
+        let travel = M::OUT_SUSPENSION_TRAVEL.map(|index| y[index]);
+        let load = M::OUT_TIRE_LOAD.map(|index| y[index]);
+        let (static_travel, static_load) = *self.statics.get_or_insert((travel, load));
+        self.samples += 1;
+        let vertical = y[M::OUT_BODY_ACCEL[0]];
+        self.vertical.push(vertical);
+        self.vertical_squares += vertical * vertical;
+        self.vertical_peak = vertical.abs().max(self.vertical_peak);
+        let z = self.filter_z.step(vertical);
+        self.weighted_z_squares += z * z;
+        self.weighted_z_fourth_powers += (z * z) * (z * z);
+        if M::HORIZONTAL_ACCEL {
+            let x = self.filter_x.step(y[M::OUT_LONGITUDINAL_ACCEL]);
+            let y = self.filter_y.step(y[M::OUT_LATERAL_ACCEL]);
+            self.weighted_x_squares += x * x;
+            self.weighted_y_squares += y * y;
+        }
+        for corner in 0..4 {
+            let stretch = travel[corner] - static_travel[corner];
+            let (extension, compression) = &mut self.travel_peak_m[corner];
+            *extension = extension.max(stretch);
+            *compression = compression.max(-stretch);
+            let variation = load[corner] - static_load[corner];
+            self.load_variation_squares[corner] += variation * variation;
+            if load[corner] < WHEEL_LIFT_LOAD_N {
+                self.lifted[corner] += 1;
+                self.lift_run[corner] += 1;
+                self.longest_lift[corner] = self.longest_lift[corner].max(self.lift_run[corner]);
+            } else {
+                self.lift_run[corner] = 0;
+            }
+        }
+    }
+
+    /// The body vertical acceleration of every sample so far, m/s².
+    pub fn vertical_accel(&self) -> &[f64] {
+        &self.vertical
+    }
+
+    /// The metrics of the samples so far.
+    pub fn metrics(&self) -> RideMetrics {
+        let n = self.samples.max(1) as f64;
+        let rms = |squares: f64| (squares / n).sqrt();
+        let (_, static_load) = self.statics.unwrap_or(([0.0; 4], [0.0; 4]));
+        let seconds = |count: u64| count as f64 * self.dt;
+        RideMetrics {
+            vertical_accel_rms: rms(self.vertical_squares),
+            vertical_accel_peak: self.vertical_peak,
+            weighted_rms_z: rms(self.weighted_z_squares),
+            weighted_rms_x: M::HORIZONTAL_ACCEL.then(|| rms(self.weighted_x_squares)),
+            weighted_rms_y: M::HORIZONTAL_ACCEL.then(|| rms(self.weighted_y_squares)),
+            vdv_z: (self.weighted_z_fourth_powers * self.dt).powf(0.25),
+            travel_peak_m: self.travel_peak_m,
+            dynamic_load_coefficient: core::array::from_fn(|corner| {
+                rms(self.load_variation_squares[corner]) / static_load[corner]
+            }),
+            wheel_lift_s: self.lifted.map(seconds),
+            longest_lift_s: self.longest_lift.map(seconds),
+            duration_s: seconds(self.samples),
+        }
+    }
+}
+
+impl<M: RideChannels> Recorder<NX, NU, NY> for RideMeter<M> {
+    fn record(&mut self, sample: &SampleRef<'_, NX, NU, NY>) -> io::Result<()> {
+        self.add(sample.outputs);
+        Ok(())
+    }
+}

@@ -52,8 +52,8 @@ pub use vehicle_model::{ParamSet, VehicleModel, NU, NX, NY};
 pub use bands::{evaluate, BandResult};
 #[cfg(feature = "std")]
 pub use comfort::{
-    RideChannels, RideMetrics, CORNERS, LIFT_FRACTION_LIMIT, SUSTAINED_LIFT_S, TRAVEL_LIMIT_M,
-    WHEEL_LIFT_LOAD_N,
+    RideChannels, RideMeter, RideMetrics, CORNERS, LIFT_FRACTION_LIMIT, SUSTAINED_LIFT_S,
+    TRAVEL_LIMIT_M, WHEEL_LIFT_LOAD_N,
 };
 #[cfg(feature = "std")]
 pub use course_check::{lane_excursions, LaneExcursion};
@@ -66,9 +66,9 @@ pub use linearize::{linearize, mode_label};
 #[cfg(feature = "std")]
 pub use plot::plot_png;
 #[cfg(feature = "std")]
-pub use ride::{ride, RideSettings};
+pub use ride::{ride, ride_recorded, RideSettings};
 #[cfg(feature = "std")]
-pub use ride_csv::{write_ride_csv, write_ride_csv_file, RIDE_CSV_HEADER};
+pub use ride_csv::{RideCsvRecorder, RIDE_CSV_HEADER};
 #[cfg(feature = "std")]
 pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
 #[cfg(feature = "std")]

@@ -4,12 +4,15 @@
 //! smoothly over the [`FADE_IN_M`] ahead of the front axle's start, so that every run
 //! starts at its static equilibrium (a random road is not flat where the tires start).
 
+use nalgebra::SVector;
+
 use super::{
-    run, straight_running_state, DriverInputs, Method, RoadFeed, RunOutcome, RunSettings,
-    SpeedControl, VehicleModel,
+    run, run_recorded, straight_running_state, DriverInputs, Method, RunOutcome, RunSettings,
+    SpeedControl, VehicleModel, NU, NX, NY,
 };
 use crate::maneuver::HandwheelProfile;
 use crate::road::{RoadProfile, Track};
+use crate::sim::{Recorder, RoadFeed, RunReport, RunSpecError};
 
 /// Largest |sideslip| of a ride run before it counts as diverged, rad (a straight run
 /// that yaws this far has left the ride study).
@@ -68,12 +71,41 @@ impl RideSettings {
     }
 }
 
-/// Runs `model` over `road` as `settings` say.
+/// Runs `model` over `road` as `settings` say, keeping every sample.
 pub fn ride<M: VehicleModel>(
     model: &M,
     road: &dyn RoadProfile,
     settings: &RideSettings,
 ) -> RunOutcome {
+    with_ride_driver(model, road, settings, |driver, x0, run_settings| {
+        run(model, driver, x0, run_settings)
+    })
+}
+
+/// Runs `model` over `road` as `settings` say, streaming every sample to `recorder`.
+///
+/// # Errors
+/// Settings the run path refuses (a duration or sample interval not finite and
+/// positive).
+pub fn ride_recorded<M: VehicleModel, R: Recorder<NX, NU, NY>>(
+    model: &M,
+    road: &dyn RoadProfile,
+    settings: &RideSettings,
+    recorder: &mut R,
+) -> Result<RunReport<NX>, RunSpecError> {
+    with_ride_driver(model, road, settings, |driver, x0, run_settings| {
+        run_recorded(model, driver, x0, run_settings, None, recorder)
+    })
+}
+
+/// Calls `body` with the ride's driver (straight ahead, speed held, the road faded in
+/// under each corner), its start and the run's settings.
+fn with_ride_driver<M: VehicleModel, T>(
+    model: &M,
+    road: &dyn RoadProfile,
+    settings: &RideSettings,
+    body: impl FnOnce(&mut DriverInputs<'_, M>, SVector<f64, NX>, &RunSettings) -> T,
+) -> T {
     let offsets = model.corner_offsets_m();
     let faded = FadeIn {
         road,
@@ -89,5 +121,5 @@ pub fn ride<M: VehicleModel>(
         max_sideslip_rad: RIDE_MAX_SIDESLIP_RAD,
     };
     let x0 = straight_running_state(model, settings.speed_mps);
-    run(model, &mut driver, x0, &run_settings)
+    body(&mut driver, x0, &run_settings)
 }
