@@ -20,9 +20,11 @@ exactly the same input. Checks, each an assertion that exits non-zero on failure
 4. Malformed calls (unknown value references, setting an output, calls in the wrong
    state or of the wrong interface) return fmi2Error and log a message, and the
    instance still works afterwards.
-5. Hostile calls: an fmi2DoStep of 1e9 s (beyond the bounded internal RK4) and a step
-   whose state would become non-finite return fmi2Error at once with a logged reason
-   and leave the instance where it was.
+5. Hostile calls: an fmi2DoStep of 1e9 s (beyond the bounded internal RK4), a step
+   whose state would become non-finite, derivatives that overflow, and parameters
+   outside their declared ranges (`ms = -2000`, `kt = 0`; the description gives each
+   range as min/max) return fmi2Error at once with a logged reason and leave the
+   instance where it was.
 """
 
 import math
@@ -256,7 +258,12 @@ def check_directional_derivatives(md, unzipped, native):
                  fragment="state derivatives only")
     expect_error(log, fmu.enterInitializationMode, fragment="not allowed in ContinuousTime")
     expect_error(log, fmu.getFMUstate, fragment="not supported")
-    expect_error(log, fmu.setReal, [reference(md, "ms")], [float("nan")], fragment="not finite")
+    expect_error(log, fmu.setReal, [reference(md, "ms")], [float("nan")], fragment="`ms` = NaN is not a finite number")
+    ms = next(v for v in md.modelVariables if v.name == "ms")
+    assert ms.min is not None and ms.max is not None and float(ms.min) > 0.0, "ms has no range"
+    expect_error(log, fmu.setReal, [reference(md, "ms")], [-2000.0],
+                 fragment=f"`ms` = -2000 is outside its range [{float(ms.min):g}, {float(ms.max):g}]")
+    expect_error(log, fmu.setReal, [reference(md, "kt")], [0.0], fragment="`kt` = 0 is outside its range")
     # a Co-Simulation function on a Model Exchange instance, called through the library
     before = len(log.messages)
     status = fmu.dll.fmi2DoStep(c_void_p(fmu.component), c_double(0.0), c_double(0.01), c_int(0))
@@ -300,6 +307,7 @@ def check_non_finite_step(md, unzipped):
     expect_error(log, slave.doStep, 0.0, 0.01, fragment="became non-finite")
     assert slave.getRealStatus(2) == 0.0
     assert slave.getReal([reference(md, "vx")])[0] == 1e200
+    expect_error(log, slave.getReal, [reference(md, "der(vx)")], fragment="at this state and time")
     slave.terminate()
     slave.freeInstance()
 
