@@ -143,6 +143,24 @@ mod tests {
     }
 
     #[test]
+    fn at_90_km_h_the_trailer_sways_in_a_damped_mode_and_pose_and_speed_are_zero_modes() {
+        use vehicle::sim::{modes, ModeKind};
+        let model = CarTrailer::default();
+        let mut x = SVector::<f64, 8>::zeros();
+        x[CarTrailer::IDX_VX] = 25.0;
+        let a = model.jacobian_x(0.0, &x, &SVector::zeros());
+        let modes = modes::<CarTrailer, 8, 1, 3>(&a).expect("the modes");
+        let zero = modes.iter().filter(|m| m.kind == ModeKind::Zero).count();
+        // the pose (xg, yg, psi) and the speed, which no drive or drag force holds
+        assert_eq!(zero, 4, "{modes:?}");
+        let sway = modes
+            .iter()
+            .find(|m| m.kind == ModeKind::Pair && m.dominant_state == Some("theta_dot"))
+            .expect("a sway mode");
+        assert!(sway.eigenvalue.re < 0.0, "{sway:?}");
+    }
+
+    #[test]
     fn the_lateral_acceleration_feeds_the_steer_through() {
         let model = CarTrailer::default();
         let mut x = SVector::<f64, 8>::zeros();

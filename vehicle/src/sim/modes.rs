@@ -18,10 +18,13 @@ use crate::Model;
 /// QR iterations of the Schur decomposition at most.
 pub const MAX_SCHUR_ITERATIONS: usize = 10_000;
 /// Eigenvalues below this magnitude relative to the largest entry of `A` (and absolutely
-/// below 1e-9 1/s for a zero `A`) count as zero.
-const ZERO_RELATIVE: f64 = 1e-10;
-/// An eigenvalue whose imaginary part is below this fraction of its magnitude is real.
-const REAL_RELATIVE: f64 = 1e-9;
+/// below 1e-9 1/s for a zero `A`) count as zero. About √ε: the positions and heading of
+/// a moving vehicle form defective zero eigenvalues (heading feeds the positions), which
+/// a backward-stable decomposition returns only to `√ε · ‖A‖`.
+const ZERO_RELATIVE: f64 = 1e-8;
+/// An eigenvalue whose imaginary part is below this fraction of its magnitude is real
+/// (a defective real pair splits by about √ε as well).
+const REAL_RELATIVE: f64 = 1e-8;
 
 /// What kind of mode an eigenvalue is.
 #[derive(Clone, Copy, Debug, PartialEq)]
