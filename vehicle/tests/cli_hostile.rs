@@ -113,6 +113,23 @@ fn a_closed_stdout_ends_every_printing_command_quietly_with_exit_0() {
 }
 
 #[test]
+fn a_stdout_that_cannot_be_written_fails_the_command_naming_it() {
+    let full = fs::File::create("/dev/full").expect("/dev/full");
+    let output = Command::new(env!("CARGO_BIN_EXE_hmmwv"))
+        .args(["linearize", "--speed", "60"])
+        .stdout(full)
+        .output()
+        .expect("the hmmwv binary runs");
+    // an I/O failure (exit 3), not success and not a panic (101)
+    assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("cannot write to standard output"),
+        "{}",
+        stderr(&output)
+    );
+}
+
+#[test]
 fn linearize_refuses_a_plot_path_that_is_not_png_before_any_work() {
     let dir = scratch("plot-extension");
     for name in ["tr.jpg", "tr"] {
@@ -297,6 +314,54 @@ fn a_ride_beyond_the_model_warns_on_stderr_and_exits_0() {
     ]);
     assert!(output.status.success(), "{}", stderr(&output));
     assert!(stderr(&output).is_empty(), "{}", stderr(&output));
+}
+
+#[test]
+fn a_long_ride_streams_every_sample_to_the_csv_and_still_plots() {
+    // 30 s at 1 kHz: more samples than the plots keep, all of them in the CSV
+    let dir = scratch("ride-long");
+    let output = hmmwv(&[
+        "ride",
+        "--road",
+        "iso8608:B",
+        "--speed",
+        "40",
+        "--duration",
+        "30",
+        "--out",
+        path_str(&dir),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = fs::read_to_string(dir.join("ride.csv")).expect("ride CSV");
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 30_001);
+    assert_eq!(
+        rows[12_345].split(',').next(),
+        Some("12.345"),
+        "times are k·Δt"
+    );
+    assert_eq!(
+        rows.last().and_then(|row| row.split(',').next()),
+        Some("30")
+    );
+    assert!(dir.join("ride.png").exists() && dir.join("ride-psd.png").exists());
+    // the printed RMS is that of the CSV's column, every sample counted
+    let column: Vec<f64> = rows
+        .iter()
+        .map(|row| {
+            row.split(',')
+                .nth(2)
+                .and_then(|v| v.parse().ok())
+                .expect("a number")
+        })
+        .collect();
+    let rms = (column.iter().map(|a| a * a).sum::<f64>() / column.len() as f64).sqrt();
+    let printed = format!("RMS {rms:.3} m/s^2");
+    assert!(
+        stdout(&output).contains(&printed),
+        "{printed}: {}",
+        stdout(&output)
+    );
 }
 
 /// `hmmwv ride` over a profile file with `body` after the header.

@@ -56,7 +56,7 @@ typedef enum HmmwvStatus {
     HMMWV_STATUS_NOT_FINITE = 4,
     /** An internal error; no output was written. Never expected. */
     HMMWV_STATUS_PANIC = 5,
-    /** A finite value outside what is allowed: a parameter outside its declared range (or not one of a choice parameter's indices), a time step that is not positive. */
+    /** A finite value outside what is allowed: a parameter outside the range the model declares (or not one of a choice parameter's indices; the parameter is unchanged), a time step that is not positive. */
     HMMWV_STATUS_OUT_OF_RANGE = 6,
     /** The computation gave a non-finite result (e.g. a time step far too large for the model); no output was written. */
     HMMWV_STATUS_NON_FINITE_RESULT = 7,
@@ -81,7 +81,7 @@ HmmwvStatus hmmwv_set_param(HmmwvModel *model, const char *name, double value);
 /** Stores the value of parameter `name` in `*value`. */
 HmmwvStatus hmmwv_get_param(const HmmwvModel *model, const char *name, double *value);
 
-/** Stores the declared range of parameter `name` in `*min` and `*max` (infinite for a parameter declared without one). */
+/** Stores the smallest and largest value parameter `name` allows in `*min` and `*max` (both included; `-INFINITY`/`INFINITY` for an open end), as `hmmwv_set_param` checks them. A choice parameter's range spans its indices `0, 1, ...`. */
 HmmwvStatus hmmwv_param_range(const char *name, double *min, double *max);
 
 /** Writes `xdot = f(t, x, u)` (`HMMWV_NX` values). */

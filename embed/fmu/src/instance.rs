@@ -290,21 +290,24 @@ impl Instance {
         Ok(())
     }
 
-    /// `ẋ = f(t, x, u)`.
+    /// `ẋ = f(t, x, u)`, refused when a component is not finite (a state far outside
+    /// the model's range), naming it.
     pub fn derivatives(&self) -> Outcome<Vec<f64>> {
         let mut out = vec![0.0; self.layout.nx];
         self.model
             .rhs_into(self.time, &self.x, &self.u, &mut out)
             .map_err(|error| error.to_string())?;
+        finite(&out, "the derivative of", self.model.state_names())?;
         Ok(out)
     }
 
-    /// The outputs `y = g(t, x, u)`.
+    /// The outputs `y = g(t, x, u)`, refused when one is not finite, naming it.
     pub fn outputs(&self) -> Outcome<Vec<f64>> {
         let mut out = vec![0.0; self.layout.ny];
         self.model
             .outputs_into(self.time, &self.x, &self.u, &mut out)
             .map_err(|error| error.to_string())?;
+        finite(&out, "output", self.model.output_names())?;
         Ok(out)
     }
 
@@ -438,5 +441,16 @@ impl Instance {
                     .ok_or_else(|| format!("no variable has value reference {vr}"))
             })
             .collect()
+    }
+}
+
+/// Refuses `values` if one is not finite: "`what` `name` is inf at this state and time".
+fn finite(values: &[f64], what: &str, names: &[&str]) -> Outcome {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(bad) => Err(format!(
+            "{what} `{}` is {} at this state and time",
+            names[bad], values[bad]
+        )),
     }
 }

@@ -271,11 +271,13 @@ def check_directional_derivatives(model, unzipped):
     expect_error(log, fmu.enterInitializationMode, fragment="not allowed in ContinuousTime")
     expect_error(log, fmu.getFMUstate, fragment="not supported")
     real_params = [v for v in model.params if v.type == "Real"]
-    expect_error(log, fmu.setReal, [real_params[0].valueReference], [float("nan")], fragment="finite")
+    expect_error(log, fmu.setReal, [real_params[0].valueReference], [float("nan")],
+                 fragment=f"`{real_params[0].name}` = NaN is not a finite number")
     for v in real_params:
         if v.min is not None:
             below = float(v.min) - abs(float(v.min)) - 1.0
-            expect_error(log, fmu.setReal, [v.valueReference], [below], fragment="outside its range")
+            expect_error(log, fmu.setReal, [v.valueReference], [below],
+                         fragment=f"`{v.name}` = {below:g} is outside its range [")
             assert fmu.getReal([v.valueReference])[0] == float(v.start), "a refused value changed the parameter"
     for v in model.params:
         if v.type == "Enumeration":
@@ -362,6 +364,14 @@ def check_overflowing_step(model, unzipped):
         assert any("became non-finite" in text for _, text in log.messages), log.messages
         assert slave.getRealStatus(2) == 0.0
         assert slave.getReal(refs) == [1e300] * len(refs)
+        # derivatives that are not finite there are not handed out
+        derivative_refs = [u.variable.valueReference for u in model.md.derivatives]
+        try:
+            values = slave.getReal(derivative_refs)
+        except FMICallException:
+            assert any("at this state and time" in text for _, text in log.messages), log.messages
+        else:
+            assert all(math.isfinite(v) for v in values), "fmi2OK with a non-finite derivative"
         refused = True
     else:
         assert all(math.isfinite(v) for v in slave.getReal(refs)), "fmi2OK with a non-finite state"

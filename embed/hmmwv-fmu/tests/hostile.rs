@@ -1,6 +1,8 @@
 //! The HMMWV's FMU given hostile calls, in Rust against the instance the library's
 //! functions drive: parameter values the model's table refuses, a Co-Simulation step
-//! far too long for the bounded internal RK4, a step whose state becomes non-finite;
+//! far too long for the bounded internal RK4, a step whose state becomes non-finite,
+//! derivatives and outputs that overflow (and the description's `min`/`max` of each
+//! parameter);
 //! and the library cargo built for this crate, packaged with the description it
 //! returns itself.
 
@@ -120,6 +122,46 @@ fn a_step_whose_state_becomes_non_finite_is_refused_naming_the_state() {
     assert!(refusal.contains("stays at t = 0"), "{refusal}");
     assert_eq!(instance.time(), 0.0);
     assert_eq!(instance.states(), before);
+}
+
+#[test]
+fn the_description_gives_each_parameter_its_range() {
+    let model = Hmmwv14Published::default();
+    let xml = model_fmu::description::model_description(&model).expect("description");
+    let at = xml.find("name=\"ms\"").expect("ms in the description");
+    let element = &xml[at..at + xml[at..].find("</ScalarVariable>").expect("closed")];
+    let info = model
+        .param_table()
+        .iter()
+        .find(|info| info.name == "ms")
+        .expect("ms");
+    assert!(
+        element.contains(&format!("min=\"{:?}\"", info.range.min))
+            && element.contains(&format!("max=\"{:?}\"", info.range.max)),
+        "{element}"
+    );
+}
+
+#[test]
+fn non_finite_derivatives_and_outputs_are_refused_naming_them() {
+    let mut instance = Instance::new(Interface::ModelExchange, new_model);
+    instance
+        .set_real(&[state_reference("vx")], &[1e200])
+        .expect("finite, so settable");
+    instance.enter(Mode::Initialization);
+    let refusal = instance.derivatives().expect_err("overflows");
+    assert!(refusal.contains("derivative of `"), "{refusal}");
+    let der = layout().reference(Variable::Derivative(0));
+    let mut value = [0.0];
+    let refusal = instance
+        .get_real(&[der], &mut value)
+        .expect_err("a derivative that overflows is not handed out");
+    assert!(
+        refusal.contains("is inf") || refusal.contains("is NaN"),
+        "{refusal}"
+    );
+    assert_eq!(value, [0.0], "nothing written");
+    assert!(instance.outputs().is_err());
 }
 
 #[test]

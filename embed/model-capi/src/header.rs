@@ -19,7 +19,7 @@ pub const FUNCTIONS: [(&str, &str, &str, &str); 14] = [
     ("void", "free", "Model *model", "Releases a model made by `<prefix>_new`; null is ignored."),
     ("Status", "set_param", "Model *model, const char *name, double value", "Sets parameter `name` (as declared) to `value` if the model's parameter table allows it: `NOT_FINITE` for NaN or infinity, `OUT_OF_RANGE` outside the declared range (or not a choice's index)."),
     ("Status", "get_param", "const Model *model, const char *name, double *value", "Stores the value of parameter `name` in `*value`."),
-    ("Status", "param_range", "const char *name, double *min, double *max", "Stores the declared range of parameter `name` in `*min` and `*max` (infinite for a parameter declared without one)."),
+    ("Status", "param_range", "const char *name, double *min, double *max", "Stores the smallest and largest value parameter `name` allows in `*min` and `*max` (both included; `-INFINITY`/`INFINITY` for an open end), as `<prefix>_set_param` checks them. A choice parameter's range spans its indices `0, 1, ...`."),
     ("Status", "rhs", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *xdot, size_t nxdot", "Writes `xdot = f(t, x, u)` (`NX` values)."),
     ("Status", "jacobian_x", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac", "Writes `df/dx` (`NX * NX` values), row-major: entry `(i, j)` at `jac[i * NX + j]`."),
     ("size_t", "jacobian_x_nonzeros", "void", "The number of structurally non-zero entries of `df/dx`."),
