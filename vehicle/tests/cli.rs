@@ -4,37 +4,10 @@
 
 use std::fs;
 use std::io::Read;
-use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 
-fn hmmwv(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hmmwv"))
-        .args(args)
-        .output()
-        .expect("the hmmwv binary runs")
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-/// A fresh directory for one test's files.
-fn scratch(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli")
-        .join(test);
-    let _ = fs::remove_dir_all(&dir);
-    fs::create_dir_all(&dir).expect("scratch directory");
-    dir
-}
-
-fn path_str(path: &std::path::Path) -> &str {
-    path.to_str().expect("UTF-8 path")
-}
+mod support;
+use support::{hmmwv, path_str, scratch, stderr, stdout};
 
 const HEADER: &str = "time_s,handwheel_deg,road_wheel_deg,vx_mps,vy_mps,lateral_accel_g,\
 yaw_rate_deg_s,roll_deg,pitch_deg,sideslip_deg,x_m,y_m,fz_fl_n,fz_fr_n,fz_rl_n,fz_rr_n";

@@ -9,34 +9,8 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-fn hmmwv(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hmmwv"))
-        .args(args)
-        .output()
-        .expect("the hmmwv binary runs")
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-/// A fresh directory for one test's files.
-fn scratch(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli_hostile")
-        .join(test);
-    let _ = fs::remove_dir_all(&dir);
-    fs::create_dir_all(&dir).expect("scratch directory");
-    dir
-}
-
-fn path_str(path: &Path) -> &str {
-    path.to_str().expect("UTF-8 path")
-}
+mod support;
+use support::{hmmwv, path_str, scratch, stderr, stdout};
 
 /// The repository's root (the workspace), where the README and `examples/` are.
 fn repository() -> PathBuf {

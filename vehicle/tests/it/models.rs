@@ -4,6 +4,32 @@
 use vehicle::nalgebra::{Matrix2, SMatrix, SVector, Vector1, Vector2};
 use vehicle::Model;
 
+/// The output sparsities and Jacobians of a model without outputs.
+macro_rules! without_outputs {
+    ($nx:literal, $nu:literal) => {
+        const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
+        const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
+
+        fn output_jacobian_x(
+            &self,
+            _t: f64,
+            _x: &SVector<f64, $nx>,
+            _u: &SVector<f64, $nu>,
+        ) -> SMatrix<f64, 0, $nx> {
+            SMatrix::zeros()
+        }
+
+        fn output_jacobian_u(
+            &self,
+            _t: f64,
+            _x: &SVector<f64, $nx>,
+            _u: &SVector<f64, $nu>,
+        ) -> SMatrix<f64, 0, $nu> {
+            SMatrix::zeros()
+        }
+    };
+}
+
 /// `q̈ = −ω² q`; from `(1, 0)` the solution is `(cos ωt, −ω sin ωt)`.
 ///
 /// `jacobian_offset` is added to the exact Jacobian, to test that the Rosenbrock–W
@@ -36,8 +62,6 @@ impl Model<2, 0, 0> for HarmonicOscillator {
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 1), (1, 0)];
     const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -59,23 +83,7 @@ impl Model<2, 0, 0> for HarmonicOscillator {
         SVector::zeros()
     }
 
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 2> {
-        SMatrix::zeros()
-    }
-
-    fn output_jacobian_u(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 0> {
-        SMatrix::zeros()
-    }
+    without_outputs!(2, 0);
 }
 
 /// `ẋ = A x` with eigenvalues `−1` (mode `[1, 1]`) and `−10⁴` (mode `[1, −1]`).
@@ -107,8 +115,6 @@ impl Model<2, 0, 0> for StiffLinear {
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 0), (0, 1), (1, 0), (1, 1)];
     const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -130,23 +136,7 @@ impl Model<2, 0, 0> for StiffLinear {
         SVector::zeros()
     }
 
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 2> {
-        SMatrix::zeros()
-    }
-
-    fn output_jacobian_u(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 0> {
-        SMatrix::zeros()
-    }
+    without_outputs!(2, 0);
 }
 
 /// Van der Pol: `ẍ − μ(1 − x²)ẋ + x = 0`.
@@ -164,8 +154,6 @@ impl Model<2, 0, 0> for VanDerPol {
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 1), (1, 0), (1, 1)];
     const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -192,23 +180,7 @@ impl Model<2, 0, 0> for VanDerPol {
         SVector::zeros()
     }
 
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 2> {
-        SMatrix::zeros()
-    }
-
-    fn output_jacobian_u(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 0> {
-        SMatrix::zeros()
-    }
+    without_outputs!(2, 0);
 }
 
 /// `ṡ = −1`, `ẏ = √s`: the model leaves its domain (`√` of a negative number is NaN)
@@ -225,8 +197,6 @@ impl Model<2, 0, 0> for DomainExit {
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(1, 0)];
     const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -248,23 +218,7 @@ impl Model<2, 0, 0> for DomainExit {
         SVector::zeros()
     }
 
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 2> {
-        SMatrix::zeros()
-    }
-
-    fn output_jacobian_u(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 0>,
-    ) -> SMatrix<f64, 0, 0> {
-        SMatrix::zeros()
-    }
+    without_outputs!(2, 0);
 }
 
 /// `ẋ = u`: with `u = cos t` from 0 the solution is `sin t`.
@@ -280,8 +234,6 @@ impl Model<1, 1, 0> for Integrator1 {
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
     const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[(0, 0)];
-    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -303,23 +255,7 @@ impl Model<1, 1, 0> for Integrator1 {
         SVector::zeros()
     }
 
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 1>,
-        _u: &SVector<f64, 1>,
-    ) -> SMatrix<f64, 0, 1> {
-        SMatrix::zeros()
-    }
-
-    fn output_jacobian_u(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 1>,
-        _u: &SVector<f64, 1>,
-    ) -> SMatrix<f64, 0, 1> {
-        SMatrix::zeros()
-    }
+    without_outputs!(1, 1);
 }
 
 /// Lateral position and speed under a lateral acceleration proportional to the
@@ -339,8 +275,6 @@ impl Model<2, 1, 0> for LateralPointMass {
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 1)];
     const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[(1, 0)];
-    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -362,23 +296,7 @@ impl Model<2, 1, 0> for LateralPointMass {
         SVector::zeros()
     }
 
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 1>,
-    ) -> SMatrix<f64, 0, 2> {
-        SMatrix::zeros()
-    }
-
-    fn output_jacobian_u(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 2>,
-        _u: &SVector<f64, 1>,
-    ) -> SMatrix<f64, 0, 1> {
-        SMatrix::zeros()
-    }
+    without_outputs!(2, 1);
 }
 
 /// A vehicle's longitudinal speed as a first-order plant driven by four wheel torques:
@@ -406,8 +324,6 @@ impl Model<1, 4, 0> for LongitudinalPlant {
     const OUTPUT_NAMES: [&'static str; 0] = [];
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[(0, 0)];
     const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[(0, 0), (0, 1), (0, 2), (0, 3)];
-    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[];
-    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[];
 
     fn params(&self) -> &Self {
         self
@@ -429,21 +345,5 @@ impl Model<1, 4, 0> for LongitudinalPlant {
         SVector::zeros()
     }
 
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 1>,
-        _u: &SVector<f64, 4>,
-    ) -> SMatrix<f64, 0, 1> {
-        SMatrix::zeros()
-    }
-
-    fn output_jacobian_u(
-        &self,
-        _t: f64,
-        _x: &SVector<f64, 1>,
-        _u: &SVector<f64, 4>,
-    ) -> SMatrix<f64, 0, 4> {
-        SMatrix::zeros()
-    }
+    without_outputs!(1, 4);
 }
