@@ -162,7 +162,7 @@ where
 
 /// The state of `--state name=value` (the others 0).
 fn given_state<M, const NX: usize, const NU: usize, const NY: usize>(
-    args: &PointArgs,
+    states: &[String],
 ) -> Result<SVector<f64, NX>, Failure>
 where
     M: Model<NX, NU, NY>,
@@ -172,7 +172,7 @@ where
         "a state",
         &M::STATE_NAMES,
         &M::STATE_UNITS,
-        &args.states,
+        states,
     )
 }
 
@@ -283,13 +283,7 @@ where
         .collect::<Result<Vec<_>, _>>()?;
     let paths = OutputPaths::for_csv("--out", &args.out)?;
     let u0 = table.as_ref().map_or(base, |table| table.at_time(0.0));
-    let given = named_values(
-        "--state",
-        "a state",
-        &M::STATE_NAMES,
-        &M::STATE_UNITS,
-        &args.states,
-    )?;
+    let given = given_state::<M, NX, NU, NY>(&args.states)?;
     let x0 = match args.initial {
         InitialState::Equilibrium => equilibrium_at(model, &u0, given)?,
         InitialState::Given => given,
@@ -390,7 +384,10 @@ where
             "its static equilibrium",
         )
     } else {
-        (given_state::<M, NX, NU, NY>(args)?, "the given state")
+        (
+            given_state::<M, NX, NU, NY>(&args.states)?,
+            "the given state",
+        )
     };
     let linear = StateSpace::of(model, &x, &u);
     let found =
@@ -419,7 +416,7 @@ where
         ));
     }
     let u = constant_inputs::<M, NX, NU, NY>(&args.inputs)?;
-    let x = equilibrium_at(model, &u, given_state::<M, NX, NU, NY>(args)?)?;
+    let x = equilibrium_at(model, &u, given_state::<M, NX, NU, NY>(&args.states)?)?;
     let mut text = format!("# static equilibrium of {}\n", M::NAME);
     for ((name, unit), value) in M::STATE_NAMES.iter().zip(M::STATE_UNITS).zip(x.iter()) {
         let _ = writeln!(text, "{name} = {}  # {unit}", value_text(*value));
