@@ -12,6 +12,8 @@
 
 use std::process::ExitCode;
 
+use vehicle::handling::{Handling, Roles, Signal, Steer, SteerRatio};
+
 vehicle::model! {
     /// Planar single-track vehicle with linear tires.
     pub Bicycle {
@@ -43,7 +45,27 @@ vehicle::model! {
 
         /// Lateral acceleration at the CG.
         output lateral_accel = der(vy) + vx * r;
+        /// Vehicle sideslip angle at the CG.
+        output sideslip = vy.atan2(vx);
     }
+}
+
+/// The handling roles: the road-wheel steer, `vx`, the CG's lateral acceleration, the
+/// yaw rate and the sideslip; no drive, so trim holds the speed.
+impl Handling<6, 1, 2> for Bicycle {
+    const ROLES: Roles = Roles {
+        steer: Steer {
+            input: Bicycle::IN_DELTA,
+            ratio: SteerRatio::Fixed(1.0),
+        },
+        speed: Bicycle::IDX_VX,
+        lateral_accel: Signal::Output(Bicycle::OUT_LATERAL_ACCEL),
+        yaw_rate: Signal::State(Bicycle::IDX_R),
+        sideslip: Some(Signal::Output(Bicycle::OUT_SIDESLIP)),
+        roll: None,
+        wheel_loads: &[],
+        drive: &[],
+    };
 }
 
 fn main() -> ExitCode {
@@ -88,9 +110,55 @@ mod tests {
     /// The textbook steady yaw-rate gain at `speed` m/s, 1/s.
     fn textbook_yaw_gain(model: &Bicycle, speed: f64) -> f64 {
         let p = model.params();
+        speed / (p.a + p.b + textbook_understeer(model) * speed * speed)
+    }
+
+    /// The textbook understeer gradient `K = m (b/C_f − a/C_r) / L`, rad per m/s².
+    fn textbook_understeer(model: &Bicycle) -> f64 {
+        let p = model.params();
+        p.m * (p.b / p.cf - p.a / p.cr) / (p.a + p.b)
+    }
+
+    #[test]
+    fn trimmed_steer_is_the_textbook_ackermann_plus_understeer() {
+        use vehicle::handling::{trim, TrimSpec, TrimTarget};
+        let model = Bicycle::default();
+        let p = model.params();
         let wheelbase = p.a + p.b;
-        let understeer = p.m * (p.b / p.cf - p.a / p.cr) / wheelbase;
-        speed / (wheelbase + understeer * speed * speed)
+        for (speed, lateral_accel) in [(20.0, 2.0), (30.0, -3.0), (15.0, 1.0)] {
+            let spec = TrimSpec {
+                speed,
+                target: TrimTarget::LateralAccel(lateral_accel),
+            };
+            let found = trim(
+                &model,
+                &spec,
+                model.straight_running(speed),
+                SVector::zeros(),
+            )
+            .expect("the bicycle trims");
+            let radius = speed * speed / lateral_accel;
+            let textbook = wheelbase / radius + textbook_understeer(&model) * lateral_accel;
+            assert!(
+                (found.road_wheel_angle / textbook - 1.0).abs() < 0.01,
+                "{speed} m/s, {lateral_accel} m/s²: {} vs {textbook}",
+                found.road_wheel_angle
+            );
+            assert!(found.speed_rate.is_some(), "no drive: the speed is held");
+            // The same turn given by its radius trims to the same steer.
+            let by_radius = TrimSpec {
+                speed,
+                target: TrimTarget::Radius(speed / found.state[Bicycle::IDX_R]),
+            };
+            let again = trim(
+                &model,
+                &by_radius,
+                model.straight_running(speed),
+                SVector::zeros(),
+            )
+            .expect("the bicycle trims to a radius");
+            assert!((again.steer - found.steer).abs() < 1e-9 * found.steer.abs().max(1.0));
+        }
     }
 
     #[test]

@@ -17,6 +17,8 @@ pub mod batch;
 #[cfg(feature = "std")]
 pub mod cli;
 pub mod dyn_model;
+#[cfg(feature = "std")]
+pub mod handling;
 pub mod hmmwv;
 pub mod integrate;
 pub mod maneuver;

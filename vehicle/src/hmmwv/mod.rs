@@ -266,6 +266,8 @@ macro_rules! hmmwv_model {
 
 mod coupled;
 mod published;
+#[cfg(feature = "std")]
+mod roles;
 pub mod study;
 
 pub use coupled::{Hmmwv14, Hmmwv14Params};

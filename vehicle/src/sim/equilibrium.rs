@@ -154,9 +154,15 @@ fn least_norm_step<const NX: usize>(
 ) -> Option<SVector<f64, NX>> {
     // Dynamic sizes: the decomposition needs no dimension bounds on the caller.
     let dynamic = DMatrix::from_column_slice(NX, NX, jacobian.as_slice());
-    let svd = SVD::try_new(dynamic, true, true, f64::EPSILON, MAX_SVD_ITERATIONS)?;
-    let largest = svd.singular_values.max();
-    let rhs = DVector::from_column_slice(f.as_slice());
-    let step = svd.solve(&rhs, RANK_TOLERANCE * largest).ok()?;
+    let step = least_norm_solve(dynamic, &DVector::from_column_slice(f.as_slice()))?;
     Some(SVector::from_column_slice(step.as_slice()))
+}
+
+/// The least-norm least-squares solution `s` of `J s = f` for any shape of `J`,
+/// singular values below [`RANK_TOLERANCE`] of the largest dropped; `None` if the SVD
+/// does not converge. Shared with trim (`crate::handling`).
+pub(crate) fn least_norm_solve(jacobian: DMatrix<f64>, f: &DVector<f64>) -> Option<DVector<f64>> {
+    let svd = SVD::try_new(jacobian, true, true, f64::EPSILON, MAX_SVD_ITERATIONS)?;
+    let largest = svd.singular_values.max();
+    svd.solve(f, RANK_TOLERANCE * largest).ok()
 }

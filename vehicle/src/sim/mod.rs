@@ -35,6 +35,8 @@ pub use method::Method;
 pub use road_feed::RoadFeed;
 
 #[cfg(feature = "std")]
+pub(crate) use equilibrium::least_norm_solve;
+#[cfg(feature = "std")]
 pub use equilibrium::{equilibrium, EquilibriumError, EquilibriumTolerance, MAX_NEWTON_ITERATIONS};
 #[cfg(feature = "std")]
 pub use input_table::{InputTable, InputTableError};

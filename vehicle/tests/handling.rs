@@ -1,0 +1,112 @@
+//! The handling procedures on the HMMWV through the library API: steady cornering trim
+//! at 0.3 g and 80 km/h converges, and a run started from it stays in the turn.
+
+use vehicle::handling::{states_that_matter, trim, Handling, TrimError, TrimSpec, TrimTarget};
+use vehicle::hmmwv::study::{NU, NX, NY};
+use vehicle::hmmwv::Hmmwv14Published;
+use vehicle::nalgebra::SVector;
+use vehicle::sim::{run, MemoryRecorder, Method, RunSpec, Stops};
+use vehicle::Model;
+
+type Hmmwv = Hmmwv14Published;
+
+const G: f64 = 9.81;
+const SPEED: f64 = 80.0 / 3.6;
+
+fn trim_at(
+    model: &Hmmwv,
+    lateral_accel: f64,
+) -> Result<vehicle::handling::Trim<NX, NU>, TrimError> {
+    let spec = TrimSpec {
+        speed: SPEED,
+        target: TrimTarget::LateralAccel(lateral_accel),
+    };
+    trim(
+        model,
+        &spec,
+        model.straight_running(SPEED),
+        SVector::zeros(),
+    )
+}
+
+#[test]
+fn the_free_states_are_positions_heading_and_wheel_angles() {
+    let matter = states_that_matter::<Hmmwv, NX, NU, NY>();
+    let free: Vec<&str> = (0..NX)
+        .filter(|&i| !matter[i])
+        .map(|i| Hmmwv::STATE_NAMES[i])
+        .collect();
+    let mut expected = vec!["xg", "yg", "psi"];
+    expected.extend(Hmmwv::IDX_SPIN.map(|i| Hmmwv::STATE_NAMES[i]));
+    let mut free_sorted = free.clone();
+    free_sorted.sort_unstable();
+    expected.sort_unstable();
+    assert_eq!(free_sorted, expected);
+}
+
+#[test]
+fn trim_at_0_3_g_and_80_kmh_converges_and_a_run_from_it_stays_steady() {
+    let model = Hmmwv::default();
+    let found = trim_at(&model, 0.3 * G).expect("the HMMWV trims at 0.3 g");
+    let ay = found.read(&model, Hmmwv::ROLES.lateral_accel);
+    assert!((ay - 0.3 * G).abs() < 1e-6, "a_y = {ay}");
+    assert!(found.state[Hmmwv::IDX_VX] == SPEED);
+    assert!(found.road_wheel_angle > 0.0, "a left turn steers left");
+    assert!(
+        found.drive_torque > 0.0,
+        "holding speed in a turn takes drive torque"
+    );
+    assert!(
+        found.state[Hmmwv::IDX_PHI] > 0.0,
+        "the body rolls out of the left turn (ISO: positive)"
+    );
+    let rates = model.rhs(0.0, &found.state, &found.input);
+    let matter = states_that_matter::<Hmmwv, NX, NU, NY>();
+    for i in (0..NX).filter(|&i| matter[i]) {
+        assert!(
+            rates[i].abs() < 1e-8,
+            "{}' = {}",
+            Hmmwv::STATE_NAMES[i],
+            rates[i]
+        );
+    }
+
+    let spec = RunSpec {
+        method: Method::Rk4 { dt: 1e-3 },
+        duration_s: 2.0,
+        sample_s: 2.0,
+    };
+    let mut last = MemoryRecorder::with_capacity(1);
+    let mut inputs = found.input;
+    let report = run(
+        &model,
+        &mut inputs,
+        found.state,
+        &spec,
+        Stops::default(),
+        &mut last,
+    )
+    .expect("a valid run spec");
+    assert!(report.completed(), "{:?}", report.end);
+    let end = last.samples().last().expect("the last sample").clone();
+    for (name, index) in [
+        ("vx", Hmmwv::IDX_VX),
+        ("vy", Hmmwv::IDX_VY),
+        ("r", Hmmwv::IDX_R),
+        ("phi", Hmmwv::IDX_PHI),
+    ] {
+        let drift = (end.state[index] - found.state[index]).abs();
+        assert!(
+            drift < 1e-6 * found.state[index].abs().max(1.0),
+            "{name} drifted by {drift}"
+        );
+    }
+}
+
+#[test]
+fn trim_beyond_the_grip_limit_is_a_clear_error() {
+    let model = Hmmwv::default();
+    let error = trim_at(&model, 1.5 * G).expect_err("no steady turn at 1.5 g on μ = 0.85");
+    let text = error.to_string();
+    assert!(text.starts_with("no trim"), "{text}");
+}
