@@ -31,6 +31,8 @@ vehicle::model! {
         param cr: N/rad = 100000.0;
         /// Front wheel steer angle.
         input delta: rad;
+        /// Drive force at the rear contact (what holds the speed in a turn).
+        input drive: N;
 
         frame vehicle in ground { planar: [xg, yg, psi], speeds: [vx, vy, r] }
         body chassis in vehicle { mass: m, inertia: [0, 0, iz] }
@@ -41,7 +43,7 @@ vehicle::model! {
         let alpha_f = -vel_y(front_contact, front_wheel) / vel_x(front_contact, front_wheel);
         let alpha_r = -vel_y(rear_contact, vehicle) / vx;
         force front_tire at front_contact in front_wheel = [0, cf * alpha_f, 0];
-        force rear_tire at rear_contact in vehicle = [0, cr * alpha_r, 0];
+        force rear_tire at rear_contact in vehicle = [drive, cr * alpha_r, 0];
 
         /// Lateral acceleration at the CG.
         output lateral_accel = der(vy) + vx * r;
@@ -51,8 +53,8 @@ vehicle::model! {
 }
 
 /// The handling roles: the road-wheel steer, `vx`, the CG's lateral acceleration, the
-/// yaw rate and the sideslip; no drive, so trim holds the speed.
-impl Handling<6, 1, 2> for Bicycle {
+/// yaw rate, the sideslip and the rear drive force.
+impl Handling<6, 2, 2> for Bicycle {
     const ROLES: Roles = Roles {
         steer: Steer {
             input: Bicycle::IN_DELTA,
@@ -64,8 +66,12 @@ impl Handling<6, 1, 2> for Bicycle {
         sideslip: Some(Signal::Output(Bicycle::OUT_SIDESLIP)),
         roll: None,
         wheel_loads: &[],
-        drive: &[],
+        drive: &[(Bicycle::IN_DRIVE, 1.0)],
     };
+
+    fn wheelbase(&self) -> f64 {
+        self.params().a + self.params().b
+    }
 }
 
 fn main() -> ExitCode {
@@ -78,6 +84,7 @@ mod tests {
     use vehicle::batch::Batch;
     use vehicle::nalgebra::SVector;
     use vehicle::sim::{run, MemoryRecorder, Method, RunSpec, Stops};
+    use vehicle::Model as _;
 
     /// The steer step, rad.
     const STEER_RAD: f64 = 0.01;
@@ -87,8 +94,9 @@ mod tests {
     fn simulated_yaw_gain(model: &Bicycle, speed: f64) -> f64 {
         let mut x0 = SVector::<f64, 6>::zeros();
         x0[Bicycle::IDX_VX] = speed;
-        let mut steer =
-            |t: f64, _: &SVector<f64, 6>| SVector::<f64, 1>::new(STEER_RAD * (t / 0.1).min(1.0));
+        let mut steer = |t: f64, _: &SVector<f64, 6>| {
+            SVector::<f64, 2>::new(STEER_RAD * (t / 0.1).min(1.0), 0.0)
+        };
         let spec = RunSpec {
             method: Method::Rk4 { dt: 1e-3 },
             duration_s: 6.0,
@@ -144,7 +152,10 @@ mod tests {
                 "{speed} m/s, {lateral_accel} m/s²: {} vs {textbook}",
                 found.road_wheel_angle
             );
-            assert!(found.speed_rate.is_some(), "no drive: the speed is held");
+            assert!(
+                found.drive_torque > 0.0,
+                "holding speed in a turn takes drive"
+            );
             // The same turn given by its radius trims to the same steer.
             let by_radius = TrimSpec {
                 speed,
@@ -159,6 +170,46 @@ mod tests {
             .expect("the bicycle trims to a radius");
             assert!((again.steer - found.steer).abs() < 1e-9 * found.steer.abs().max(1.0));
         }
+    }
+
+    #[test]
+    fn iso_4138_understeer_gradient_is_the_textbook_formula() {
+        use vehicle::handling::{steady_state_circle, CircleSpec, STANDARD_GRAVITY};
+        let model = Bicycle::default();
+        let spec = CircleSpec {
+            speed: 20.0,
+            step: 0.05 * STANDARD_GRAVITY,
+            max_lateral_accel: 0.5 * STANDARD_GRAVITY,
+        };
+        let circle = steady_state_circle(&model, &spec).expect("the bicycle circles");
+        let textbook = textbook_understeer(&model);
+        assert!(
+            (circle.understeer_gradient / textbook - 1.0).abs() < 0.01,
+            "{} vs {textbook}",
+            circle.understeer_gradient
+        );
+        assert!(
+            circle.limit_lateral_accel >= spec.max_lateral_accel,
+            "linear tires have no limit"
+        );
+        // The steer gradient is the understeer gradient plus the kinematic L/V².
+        let p = model.params();
+        let kinematic = (p.a + p.b) / (spec.speed * spec.speed);
+        assert!((circle.steer_gradient - kinematic - circle.understeer_gradient).abs() < 1e-12);
+        let report = circle.report(Bicycle::NAME, &spec);
+        let dir = std::env::temp_dir().join("bicycle-iso4138");
+        let [csv, toml, png] = report.write(&dir.join("circle.csv")).expect("the files");
+        assert_eq!(
+            std::fs::read_to_string(&csv)
+                .expect("the CSV")
+                .lines()
+                .count(),
+            circle.points.len() + 1
+        );
+        assert!(std::fs::read_to_string(&toml)
+            .expect("the TOML")
+            .contains("[understeer_gradient]"));
+        assert!(std::fs::metadata(&png).expect("the PNG").len() > 0);
     }
 
     #[test]

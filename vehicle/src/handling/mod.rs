@@ -1,9 +1,20 @@
 //! Handling procedures for any model whose signals are mapped to [`Roles`]: steady
-//! cornering [`trim`] and the standard tests built on it.
+//! cornering [`trim`] and the standard tests built on it, each handing back a
+//! [`Report`] (metrics, table, plot) written as CSV, TOML and PNG side by side.
+//!
+//! - [`steady_state_circle`]: ISO 4138 steady-state circular driving (constant speed,
+//!   from trim): understeer, sideslip and roll gradients, limit lateral acceleration.
 
+mod iso4138;
+mod report;
 mod roles;
 mod trim;
 
+pub use iso4138::{
+    steady_state_circle, Circle, CircleError, CirclePoint, CircleSpec, LINEAR_RANGE_G, MAX_POINTS,
+    STANDARD_GRAVITY,
+};
+pub use report::{Metric, Report, WriteError};
 pub use roles::{Handling, Roles, Signal, Steer, SteerRatio};
 pub use trim::{
     states_that_matter, trim, Trim, TrimError, TrimSpec, TrimTarget, MAX_TRIM_ITERATIONS,

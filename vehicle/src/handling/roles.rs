@@ -132,6 +132,9 @@ pub trait Handling<const NX: usize, const NU: usize, const NY: usize>: Model<NX,
         x
     }
 
+    /// The wheelbase, m (the kinematic steer of a turn of radius `R` is `L/R`).
+    fn wheelbase(&self) -> f64;
+
     /// Input per road-wheel angle (the steering ratio).
     fn steer_ratio(&self) -> f64 {
         match Self::ROLES.steer.ratio {

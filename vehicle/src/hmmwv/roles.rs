@@ -35,6 +35,10 @@ macro_rules! hmmwv_roles {
                 ],
             };
 
+            fn wheelbase(&self) -> f64 {
+                self.params().a + self.params().b
+            }
+
             fn straight_running(&self, speed: f64) -> SVector<f64, NX> {
                 straight_running_state(self, speed)
             }

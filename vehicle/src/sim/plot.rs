@@ -77,10 +77,21 @@ pub fn plot_signals(
     title: &str,
     path: &Path,
 ) -> Result<(), PlotError> {
+    plot_panels(signals, "time [s]", title, path)
+}
+
+/// [`plot_signals`] against any non-negative abscissa described by `x_label` (e.g. a
+/// lateral acceleration in a steady-state circle).
+pub fn plot_panels(
+    signals: &[(String, Vec<(f64, f64)>)],
+    x_label: &str,
+    title: &str,
+    path: &Path,
+) -> Result<(), PlotError> {
     register_embedded_font();
     let t_end = signals
         .iter()
-        .filter_map(|(_, points)| points.last().map(|p| p.0))
+        .flat_map(|(_, points)| points.iter().map(|p| p.0))
         .fold(1e-3, f64::max);
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
@@ -100,7 +111,7 @@ pub fn plot_signals(
             .y_label_area_size(70)
             .build_cartesian_2d(0.0..t_end, (low - margin)..(high + margin))
             .map_err(plot_error)?;
-        described(&mut chart.configure_mesh(), "time [s]", label)
+        described(&mut chart.configure_mesh(), x_label, label)
             .draw()
             .map_err(plot_error)?;
         chart
