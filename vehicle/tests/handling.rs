@@ -10,7 +10,7 @@ use vehicle::Model;
 
 type Hmmwv = Hmmwv14Published;
 
-const G: f64 = 9.81;
+const G: f64 = vehicle::handling::STANDARD_GRAVITY;
 const SPEED: f64 = 80.0 / 3.6;
 
 fn trim_at(
@@ -109,4 +109,85 @@ fn trim_beyond_the_grip_limit_is_a_clear_error() {
     let error = trim_at(&model, 1.5 * G).expect_err("no steady turn at 1.5 g on μ = 0.85");
     let text = error.to_string();
     assert!(text.starts_with("no trim"), "{text}");
+}
+
+#[test]
+fn iso_4138_on_the_hmmwv_understeers_rolls_out_and_ends_below_the_friction_limit() {
+    use vehicle::handling::{steady_state_circle, CircleSpec, STANDARD_GRAVITY};
+    let model = Hmmwv::default();
+    let spec = CircleSpec {
+        speed: SPEED,
+        step: 0.05 * STANDARD_GRAVITY,
+        max_lateral_accel: 1.2 * STANDARD_GRAVITY,
+    };
+    let circle = steady_state_circle(&model, &spec).expect("the HMMWV circles");
+    assert!(
+        circle.understeer_gradient > 0.0,
+        "{}",
+        circle.understeer_gradient
+    );
+    assert!(circle.roll_gradient > 0.0, "{}", circle.roll_gradient);
+    assert!(
+        circle.sideslip_gradient < 0.0,
+        "{}",
+        circle.sideslip_gradient
+    );
+    let limit_g = circle.limit_lateral_accel / STANDARD_GRAVITY;
+    let mu = model.params().mu0;
+    assert!(limit_g > 0.4 && limit_g < mu, "limit {limit_g} g, μ = {mu}");
+    assert!(
+        circle.limit_reason.contains("no trim"),
+        "{}",
+        circle.limit_reason
+    );
+}
+
+fn hmmwv(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_hmmwv"))
+        .args(args)
+        .output()
+        .expect("the hmmwv binary runs")
+}
+
+#[test]
+fn the_trim_command_prints_the_turn_and_refuses_what_it_cannot_trim() {
+    let dir = std::env::temp_dir().join("hmmwv-trim-command");
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let toml = dir.join("trim.toml");
+    let toml_arg = toml.display().to_string();
+    let ok = hmmwv(&[
+        "trim",
+        "--speed",
+        "80",
+        "--lateral-accel-g",
+        "0.3",
+        "--out",
+        &toml_arg,
+    ]);
+    assert_eq!(
+        ok.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let text = String::from_utf8_lossy(&ok.stdout);
+    for key in ["steer_deg", "drive", "roll_deg", "tire_load_rr"] {
+        assert!(text.contains(key), "{key} in {text}");
+    }
+    let written = std::fs::read_to_string(&toml).expect("the TOML");
+    let parsed: toml::Table = written.parse().expect("valid TOML");
+    let ay = parsed["lateral_accel"]["value"]
+        .as_float()
+        .expect("a number");
+    assert!((ay - 0.3 * G).abs() < 1e-6, "{ay}");
+
+    let beyond = hmmwv(&["trim", "--speed", "80", "--lateral-accel-g", "1.2"]);
+    assert_eq!(beyond.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&beyond.stderr).contains("no trim"));
+
+    let bad = hmmwv(&["trim", "--speed", "80", "--lateral-accel-g", "3"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("[-1.5, 1.5] g"));
+    let neither = hmmwv(&["trim", "--speed", "80"]);
+    assert_eq!(neither.status.code(), Some(2));
 }

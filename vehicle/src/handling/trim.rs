@@ -18,6 +18,7 @@ use core::fmt;
 
 use nalgebra::{DMatrix, DVector, SVector};
 
+use super::report::Metric;
 use super::roles::{Handling, Signal};
 use crate::sim::least_norm_solve;
 
@@ -418,5 +419,104 @@ where
                 ),
             },
         }
+    }
+}
+
+impl<const NX: usize, const NU: usize> Trim<NX, NU> {
+    /// The trim's metrics (SI; angles also in degrees): the turn, the steer and drive,
+    /// sideslip, roll and wheel loads as the roles give them, the iterations taken.
+    pub fn metrics<M: Handling<NX, NU, NY>, const NY: usize>(&self, model: &M) -> Vec<Metric> {
+        let roles = M::ROLES;
+        let metric = |name, unit, value: f64, note: String| Metric {
+            name,
+            unit,
+            value,
+            note,
+        };
+        let lateral_accel = self.read(model, roles.lateral_accel);
+        let yaw_rate = self.read(model, roles.yaw_rate);
+        let speed = self.state[roles.speed];
+        let steer_name = M::INPUT_NAMES[roles.steer.input];
+        let mut metrics = vec![
+            metric(
+                "speed",
+                "m/s",
+                speed,
+                format!("`{}`", M::STATE_NAMES[roles.speed]),
+            ),
+            metric(
+                "lateral_accel",
+                "m/s^2",
+                lateral_accel,
+                format!("`{}`", roles.lateral_accel.name::<NX, NU, NY, M>()),
+            ),
+            metric(
+                "yaw_rate",
+                "rad/s",
+                yaw_rate,
+                format!("`{}`", roles.yaw_rate.name::<NX, NU, NY, M>()),
+            ),
+            metric("radius", "m", speed / yaw_rate, "v_x / r".to_owned()),
+            metric("steer", "rad", self.steer, format!("input `{steer_name}`")),
+            metric(
+                "steer_deg",
+                "deg",
+                self.steer.to_degrees(),
+                format!("input `{steer_name}`"),
+            ),
+            metric(
+                "road_wheel_angle_deg",
+                "deg",
+                self.road_wheel_angle.to_degrees(),
+                "steer / steering ratio".to_owned(),
+            ),
+        ];
+        let drive_unit = roles
+            .drive
+            .first()
+            .map_or("", |&(input, _)| M::INPUT_UNITS[input]);
+        metrics.push(metric(
+            "drive",
+            drive_unit,
+            self.drive_torque,
+            if roles.drive.is_empty() {
+                "no drive input: the speed is held by assumption".to_owned()
+            } else {
+                "total over the drive inputs, holding the speed".to_owned()
+            },
+        ));
+        if let Some(rate) = self.speed_rate {
+            metrics.push(metric(
+                "speed_rate",
+                "m/s^2",
+                rate,
+                "the speed's rate the held speed leaves".to_owned(),
+            ));
+        }
+        for (name, signal) in [("sideslip_deg", roles.sideslip), ("roll_deg", roles.roll)] {
+            if let Some(signal) = signal {
+                metrics.push(metric(
+                    name,
+                    "deg",
+                    self.read(model, signal).to_degrees(),
+                    format!("`{}`", signal.name::<NX, NU, NY, M>()),
+                ));
+            }
+        }
+        for &signal in roles.wheel_loads {
+            metrics.push(metric(
+                signal.name::<NX, NU, NY, M>(),
+                "N",
+                self.read(model, signal),
+                "wheel load".to_owned(),
+            ));
+        }
+        metrics.push(metric(
+            "iterations",
+            "",
+            self.iterations as f64,
+            "Newton iterations".to_owned(),
+        ));
+        metrics
     }
 }

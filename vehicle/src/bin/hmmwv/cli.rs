@@ -40,6 +40,76 @@ pub enum Command {
     /// constant or table inputs and every state, input and output in SI, `linearize`,
     /// `equilibrium`, `params`, `eom`; e.g. `hmmwv generic run --input handwheel=0.1`.
     Generic(GenericArgs),
+    /// Steady cornering trim at a speed and a lateral acceleration or radius (Newton on
+    /// the exact Jacobians): steer, drive torque, sideslip, roll, wheel loads. The
+    /// static equilibrium is `hmmwv generic equilibrium`.
+    Trim(TrimArgs),
+    /// A standard handling test: metrics printed and written to CSV/TOML beside a PNG.
+    Test(TestArgs),
+}
+
+/// Lateral accelerations of `trim`, g.
+pub const LATERAL_ACCEL_G: OptionRange = OptionRange::new(-1.5, 1.5, "g");
+/// Turn radii of `trim`, m (negative: a right turn).
+pub const RADIUS_M: OptionRange = OptionRange::new(-100000.0, 100000.0, "m");
+/// Lateral-acceleration steps of `test iso4138`, g.
+pub const STEP_G: OptionRange = OptionRange::new(0.005, 0.05, "g");
+/// Highest lateral acceleration tried by `test iso4138`, g.
+pub const MAX_G: OptionRange = OptionRange::new(0.4, 1.5, "g");
+
+#[derive(Debug, Args)]
+pub struct TrimArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// Speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Lateral acceleration, g, -1.5 to 1.5 (left turn positive).
+    #[arg(long, value_name = "G", value_parser = |s: &str| LATERAL_ACCEL_G.parse(s), allow_negative_numbers = true, conflicts_with = "radius", required_unless_present = "radius")]
+    pub lateral_accel_g: Option<f64>,
+    /// Turn radius, m, non-zero, -100000 to 100000 (left turn positive).
+    #[arg(long, value_name = "M", value_parser = |s: &str| RADIUS_M.parse(s).and_then(|r| if r == 0.0 { Err("the radius is non-zero".to_owned()) } else { Ok(r) }), allow_negative_numbers = true)]
+    pub radius: Option<f64>,
+    /// Also write the trim's metrics to this TOML file.
+    #[arg(long, value_name = "FILE.toml")]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct TestArgs {
+    #[command(subcommand)]
+    pub test: TestName,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum TestName {
+    /// ISO 4138 steady-state circular driving, constant speed, from trim point by point:
+    /// understeer, sideslip and roll gradients over 0.1-0.4 g, limit lateral
+    /// acceleration (where trim stops converging).
+    Iso4138(Iso4138Args),
+}
+
+#[derive(Debug, Args)]
+pub struct Iso4138Args {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// Speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Lateral-acceleration step between points, g, 0.005 to 0.05.
+    #[arg(long, value_name = "G", default_value_t = 0.02, value_parser = |s: &str| STEP_G.parse(s), allow_negative_numbers = true)]
+    pub step_g: f64,
+    /// Highest lateral acceleration tried, g, 0.4 to 1.5.
+    #[arg(long, value_name = "G", default_value_t = 1.2, value_parser = |s: &str| MAX_G.parse(s), allow_negative_numbers = true)]
+    pub max_g: f64,
+    /// The curve's CSV, ending in `.csv`; the metrics (NAME.toml) and the plot
+    /// (NAME.png) go beside it.
+    #[arg(long, value_name = "FILE.csv", default_value = "out/iso4138.csv")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]

@@ -5,7 +5,9 @@
 //! - `hmmwv params` prints the parameter file, `--params FILE` reads one back;
 //! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes;
 //! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics;
-//! - `hmmwv generic COMMAND` is the generic command line of `vehicle::cli` on the model.
+//! - `hmmwv generic COMMAND` is the generic command line of `vehicle::cli` on the model;
+//! - `hmmwv trim` finds a steady turn, `hmmwv test iso4138` runs a standard handling test
+//!   (`vehicle::handling`).
 //!
 //! Exit codes: 0 success (also when standard output is closed by its reader), 1 a run
 //! diverged or `validate --strict` found a row outside its band, 2 bad arguments or a
@@ -14,6 +16,7 @@
 
 mod cli;
 mod failure;
+mod handling_command;
 mod inspect;
 mod linearize_command;
 mod models;
@@ -47,6 +50,8 @@ fn main() -> ExitCode {
         Command::Linearize(args) => linearize_command::linearize(&args),
         Command::Ride(args) => ride_command::ride_command(&args),
         Command::Generic(args) => generic(&args),
+        Command::Trim(args) => handling_command::trim_command(&args),
+        Command::Test(args) => handling_command::test_command(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
