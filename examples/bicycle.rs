@@ -212,6 +212,88 @@ mod tests {
         assert!(std::fs::metadata(&png).expect("the PNG").len() > 0);
     }
 
+    /// The yaw-rate and lateral-acceleration responses of the model linearised at
+    /// straight running (`StateSpace`, exact A, B, C, D) to the input history `u(t)` of
+    /// the step, by RK4 at `dt`: time and the two responses.
+    fn linear_step(
+        model: &Bicycle,
+        step: &vehicle::handling::StepSteer<6, 2>,
+        speed: f64,
+        dt: f64,
+    ) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        use vehicle::sim::StateSpace;
+        let x0 = model.straight_running(speed);
+        let u0 = SVector::<f64, 2>::zeros();
+        let linear = StateSpace::of(model, &x0, &u0);
+        let (t_start, ramp) = (step.t50 - 0.5 * step.ramp, step.ramp);
+        let du = step.trim.input;
+        let input = |t: f64| du * ((t - t_start) / ramp).clamp(0.0, 1.0);
+        let f = |t: f64, x: &SVector<f64, 6>| linear.a * x + linear.b * input(t);
+        let mut x = SVector::<f64, 6>::zeros();
+        let (mut times, mut yaw, mut ay) = (vec![], vec![], vec![]);
+        let end = step.samples.last().expect("samples")[0];
+        let n = (end / dt).round() as usize;
+        for k in 0..=n {
+            let t = k as f64 * dt;
+            let y = linear.c * x + linear.d * input(t);
+            times.push(t);
+            yaw.push(x[Bicycle::IDX_R]);
+            ay.push(y[Bicycle::OUT_LATERAL_ACCEL]);
+            let k1 = f(t, &x);
+            let k2 = f(t + dt / 2.0, &(x + k1 * (dt / 2.0)));
+            let k3 = f(t + dt / 2.0, &(x + k2 * (dt / 2.0)));
+            let k4 = f(t + dt, &(x + k3 * dt));
+            x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        }
+        (times, yaw, ay)
+    }
+
+    #[test]
+    fn iso_7401_step_steer_matches_the_linear_bicycle() {
+        use vehicle::handling::{step_response, step_steer, StepSteerSpec};
+        let model = Bicycle::default();
+        let speed = 80.0 / 3.6;
+        let spec = StepSteerSpec {
+            speed,
+            lateral_accel: 4.0,
+            steer_rate: 200_f64.to_radians(),
+            start: 0.2,
+            duration: 3.0,
+            dt: 1e-3,
+        };
+        let step = step_steer(&model, &spec).expect("the step runs");
+        // Steady yaw-rate gain at the run's end against the textbook gain.
+        let end = step.samples.last().expect("samples");
+        let gain = end[2] / step.steer_amplitude;
+        let textbook = textbook_yaw_gain(&model, speed);
+        assert!((gain / textbook - 1.0).abs() < 0.01, "{gain} vs {textbook}");
+        // Response times against the linear model's response to the same input.
+        let (times, yaw, ay) = linear_step(&model, &step, speed, spec.dt);
+        for (name, measured, linear, initial) in [
+            ("yaw rate", step.yaw_rate, &yaw, 0.0),
+            ("lateral acceleration", step.lateral_accel, &ay, 0.0),
+        ] {
+            let reference = step_response(&times, linear, step.t50, initial, measured.steady);
+            assert!(
+                (measured.response_time / reference.response_time - 1.0).abs() < 0.01,
+                "{name}: {} vs linear {}",
+                measured.response_time,
+                reference.response_time
+            );
+            assert!(
+                (measured.overshoot - reference.overshoot).abs() < 0.01,
+                "{name} overshoot: {} vs linear {}",
+                measured.overshoot,
+                reference.overshoot
+            );
+        }
+        let report = step.report(Bicycle::NAME, &spec);
+        assert_eq!(
+            report.metric("yaw_rate_response_time"),
+            Some(step.yaw_rate.response_time)
+        );
+    }
+
     #[test]
     fn steady_yaw_rate_gain_is_the_textbook_understeer_formula() {
         let model = Bicycle::default();

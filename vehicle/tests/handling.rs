@@ -191,3 +191,79 @@ fn the_trim_command_prints_the_turn_and_refuses_what_it_cannot_trim() {
     let neither = hmmwv(&["trim", "--speed", "80"]);
     assert_eq!(neither.status.code(), Some(2));
 }
+
+#[test]
+fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
+    let dir = std::env::temp_dir().join("hmmwv-test-commands");
+    for (test, extra) in [
+        ("iso4138", &["--step-g", "0.05"][..]),
+        ("iso7401", &["--duration", "2"][..]),
+    ] {
+        let csv = dir.join(format!("{test}.csv"));
+        let csv_arg = csv.display().to_string();
+        let mut args = vec!["test", test, "--out", &csv_arg];
+        args.extend_from_slice(extra);
+        let out = hmmwv(&args);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{test}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let metrics: toml::Table = std::fs::read_to_string(csv.with_extension("toml"))
+            .expect("the metrics")
+            .parse()
+            .expect("valid TOML");
+        let key = if test == "iso4138" {
+            "understeer_gradient"
+        } else {
+            "yaw_rate_response_time"
+        };
+        let value = metrics[key]["value"].as_float().expect("a number");
+        assert!(value.is_finite() && value > 0.0, "{test}: {key} = {value}");
+        let rows = std::fs::read_to_string(&csv)
+            .expect("the CSV")
+            .lines()
+            .count();
+        assert!(rows > 10, "{test}: {rows} rows");
+        assert!(
+            std::fs::metadata(csv.with_extension("png"))
+                .expect("the PNG")
+                .len()
+                > 0
+        );
+    }
+    let slow = hmmwv(&["test", "iso7401", "--steer-rate-deg-s", "100"]);
+    assert_eq!(slow.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&slow.stderr).contains("[200, 2000] deg/s"));
+}
+
+#[test]
+fn iso_7401_on_the_hmmwv_ends_in_its_trim() {
+    use vehicle::handling::{step_steer, StepSteerSpec};
+    let model = Hmmwv::default();
+    let spec = StepSteerSpec {
+        speed: SPEED,
+        lateral_accel: 4.0,
+        steer_rate: 400_f64.to_radians(),
+        start: 0.2,
+        duration: 3.0,
+        dt: 2e-3,
+    };
+    let step = step_steer(&model, &spec).expect("the step runs");
+    assert!((step.lateral_accel.steady - 4.0).abs() < 1e-6);
+    let ramp_deg_s = step.steer_amplitude.abs().to_degrees() / step.ramp;
+    assert!((ramp_deg_s - 400.0).abs() < 1e-6, "{ramp_deg_s}");
+    let end = step.samples.last().expect("samples");
+    assert!(
+        (end[2] / step.yaw_rate.steady - 1.0).abs() < 0.02,
+        "yaw rate {} settles near the trim's {}",
+        end[2],
+        step.yaw_rate.steady
+    );
+    assert!(step.yaw_rate.response_time > 0.0 && step.yaw_rate.response_time < 1.0);
+    assert!(
+        step.lateral_accel.response_time > step.yaw_rate.response_time,
+        "a_y lags r"
+    );
+}

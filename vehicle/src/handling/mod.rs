@@ -3,9 +3,12 @@
 //! [`Report`] (metrics, table, plot) written as CSV, TOML and PNG side by side.
 //!
 //! - [`steady_state_circle`]: ISO 4138 steady-state circular driving (constant speed,
-//!   from trim): understeer, sideslip and roll gradients, limit lateral acceleration.
+//!   from trim): understeer, sideslip and roll gradients, limit lateral acceleration;
+//! - [`step_steer`]: ISO 7401 step steer to a trimmed steady lateral acceleration:
+//!   response and peak times and overshoot of yaw rate and lateral acceleration.
 
 mod iso4138;
+mod iso7401;
 mod report;
 mod roles;
 mod trim;
@@ -13,6 +16,9 @@ mod trim;
 pub use iso4138::{
     steady_state_circle, Circle, CircleError, CirclePoint, CircleSpec, LINEAR_RANGE_G, MAX_POINTS,
     STANDARD_GRAVITY,
+};
+pub use iso7401::{
+    step_response, step_steer, StepResponse, StepSteer, StepSteerError, StepSteerSpec, MAX_STEPS,
 };
 pub use report::{Metric, Report, WriteError};
 pub use roles::{Handling, Roles, Signal, Steer, SteerRatio};

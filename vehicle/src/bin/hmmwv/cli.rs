@@ -89,6 +89,44 @@ pub enum TestName {
     /// understeer, sideslip and roll gradients over 0.1-0.4 g, limit lateral
     /// acceleration (where trim stops converging).
     Iso4138(Iso4138Args),
+    /// ISO 7401 step steer from straight running to the handwheel angle that trims to a
+    /// steady lateral acceleration: response time (50 % steer to 90 % response), peak
+    /// response time and overshoot of yaw rate and lateral acceleration.
+    Iso7401(Iso7401Args),
+}
+
+/// Steady lateral accelerations of `test iso7401`, m/s².
+pub const STEP_LATERAL_ACCEL: OptionRange = OptionRange::new(0.5, 8.0, "m/s^2");
+/// Handwheel rates of `test iso7401` (ISO 7401: at least 200 deg/s), deg/s.
+pub const STEER_RATE_DEG_S: OptionRange = OptionRange::new(200.0, 2000.0, "deg/s");
+/// Times simulated after the step, s.
+pub const STEP_DURATION_S: OptionRange = OptionRange::new(0.5, 30.0, "s");
+
+#[derive(Debug, Args)]
+pub struct Iso7401Args {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// Speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Steady lateral acceleration the handwheel amplitude trims to, m/s², 0.5 to 8.
+    #[arg(long, value_name = "MPS2", default_value_t = 4.0, value_parser = |s: &str| STEP_LATERAL_ACCEL.parse(s), allow_negative_numbers = true)]
+    pub lateral_accel: f64,
+    /// Handwheel rate of the step, deg/s, 200 to 2000.
+    #[arg(long, value_name = "DEG_S", default_value_t = 400.0, value_parser = |s: &str| STEER_RATE_DEG_S.parse(s), allow_negative_numbers = true)]
+    pub steer_rate_deg_s: f64,
+    /// Time simulated after the step starts, s, 0.5 to 30.
+    #[arg(long, value_name = "S", default_value_t = 4.0, value_parser = |s: &str| STEP_DURATION_S.parse(s), allow_negative_numbers = true)]
+    pub duration: f64,
+    /// RK4 step and sample interval, s, 1e-5 to 0.01.
+    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = |s: &str| DT_S.parse(s), allow_negative_numbers = true)]
+    pub dt: f64,
+    /// The time history's CSV, ending in `.csv`; the metrics (NAME.toml) and the plot
+    /// (NAME.png) go beside it.
+    #[arg(long, value_name = "FILE.csv", default_value = "out/iso7401.csv")]
+    pub out: PathBuf,
 }
 
 #[derive(Debug, Args)]

@@ -1,15 +1,16 @@
-//! `hmmwv trim` and `hmmwv test NAME`: the generic handling procedures of
+//! `hmmwv trim` and `hmmwv test NAME` (`iso4138`, `iso7401`): the generic handling procedures of
 //! `vehicle::handling` on the chosen HMMWV variant (its roles are declared in
 //! `vehicle::hmmwv`), metrics printed and written as CSV/TOML/PNG side by side.
 
 use vehicle::cli::{println, Failure, OutputPaths};
 use vehicle::handling::{
-    steady_state_circle, trim, CircleSpec, Handling, Report, TrimSpec, TrimTarget, STANDARD_GRAVITY,
+    steady_state_circle, step_steer, trim, CircleSpec, Handling, Report, StepSteerError,
+    StepSteerSpec, TrimSpec, TrimTarget, STANDARD_GRAVITY,
 };
 use vehicle::hmmwv::study::{VehicleModel, NU, NX, NY};
 use vehicle::nalgebra::SVector;
 
-use crate::cli::{Iso4138Args, TestArgs, TestName, TrimArgs};
+use crate::cli::{Iso4138Args, Iso7401Args, TestArgs, TestName, TrimArgs};
 use crate::models::{load_model, with_model};
 
 /// Runs `hmmwv trim`.
@@ -64,6 +65,7 @@ fn trim_of<M: VehicleModel + Handling<NX, NU, NY>>(args: &TrimArgs) -> Result<()
 pub fn test_command(args: &TestArgs) -> Result<(), Failure> {
     match &args.test {
         TestName::Iso4138(test) => with_model!(test.model.model, M => iso4138::<M>(test)),
+        TestName::Iso7401(test) => with_model!(test.model.model, M => iso7401::<M>(test)),
     }
 }
 
@@ -79,6 +81,27 @@ fn iso4138<M: VehicleModel + Handling<NX, NU, NY>>(args: &Iso4138Args) -> Result
         steady_state_circle(&model, &spec).map_err(|error| Failure::Unmet(error.to_string()))?;
     write_report(&circle.report(M::NAME, &spec), &paths)
 }
+
+fn iso7401<M: VehicleModel + Handling<NX, NU, NY>>(args: &Iso7401Args) -> Result<(), Failure> {
+    let model: M = load_model::<M>(&args.params)?.model;
+    let paths = OutputPaths::for_csv("--out", &args.out)?;
+    let spec = StepSteerSpec {
+        speed: args.speed / 3.6,
+        lateral_accel: args.lateral_accel,
+        steer_rate: args.steer_rate_deg_s.to_radians(),
+        start: STEP_START_S,
+        duration: args.duration,
+        dt: args.dt,
+    };
+    let step = step_steer(&model, &spec).map_err(|error| match error {
+        StepSteerError::Run(_) => Failure::Diverged(error.to_string()),
+        _ => Failure::Unmet(error.to_string()),
+    })?;
+    write_report(&step.report(M::NAME, &spec), &paths)
+}
+
+/// Straight running before the step, s.
+const STEP_START_S: f64 = 0.5;
 
 /// Prints `report` and writes its CSV, TOML and PNG.
 fn write_report(report: &Report, paths: &OutputPaths) -> Result<(), Failure> {
