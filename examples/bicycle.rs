@@ -295,6 +295,61 @@ mod tests {
     }
 
     #[test]
+    fn sine_with_dwell_is_linear_in_amplitude_and_its_displacement_is_the_position() {
+        use vehicle::handling::{sine_dwell, sine_with_dwell, SineDwellSpec};
+        let model = Bicycle::default();
+        let speed = 80.0 / 3.6;
+        let spec = SineDwellSpec {
+            speed,
+            multiples: vec![0.1, 0.2, 1.5],
+            gvwr_kg: 2000.0,
+            dt: 2e-3,
+        };
+        let test = sine_dwell(&model, &spec).expect("the test runs");
+        let first = test.runs[0];
+        assert!(test.runs.iter().all(|run| run.completed));
+        // Small amplitudes, where the bicycle is linear (small heading, slip and speed
+        // change): the ratios do not depend on the amplitude, the displacement is
+        // proportional to it.
+        let second = test.runs[1];
+        assert!((second.yaw_rate_ratio_1_00 - first.yaw_rate_ratio_1_00).abs() < 1e-5);
+        assert!((second.yaw_rate_ratio_1_75 - first.yaw_rate_ratio_1_75).abs() < 1e-5);
+        let scaled = first.lateral_displacement * second.multiple / first.multiple;
+        assert!((second.lateral_displacement / scaled - 1.0).abs() < 1e-3);
+        // The peak is the second one: against the first half-wave's direction.
+        assert!(first.peak_yaw_rate < 0.0 && first.amplitude > 0.0);
+        // The displacement from the roles (yaw rate, sideslip, speed) is the model's
+        // own ground position `yg` 1.07 s after the beginning of steer.
+        let checked = test.runs[2];
+        let amplitude = checked.amplitude;
+        let mut steer = |t: f64, _: &SVector<f64, 6>| {
+            SVector::<f64, 2>::new(amplitude * sine_with_dwell(t), 0.0)
+        };
+        let run_spec = RunSpec {
+            method: Method::Rk4 { dt: 1e-3 },
+            duration_s: 1.07,
+            sample_s: 1.07,
+        };
+        let mut last = MemoryRecorder::with_capacity(1);
+        run(
+            &model,
+            &mut steer,
+            model.straight_running(speed),
+            &run_spec,
+            Stops::default(),
+            &mut last,
+        )
+        .expect("a valid run spec");
+        let yg = last.samples().last().expect("the last sample").state[Bicycle::IDX_YG];
+        assert!(
+            (checked.lateral_displacement / yg - 1.0).abs() < 0.01,
+            "{} vs yg {yg}",
+            checked.lateral_displacement
+        );
+        assert!(test.displacement_limit == 1.83, "GVWR up to 3500 kg");
+    }
+
+    #[test]
     fn steady_yaw_rate_gain_is_the_textbook_understeer_formula() {
         let model = Bicycle::default();
         let speeds = [10.0, 20.0, 35.0];

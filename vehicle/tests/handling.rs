@@ -198,6 +198,7 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
     for (test, extra) in [
         ("iso4138", &["--step-g", "0.05"][..]),
         ("iso7401", &["--duration", "2"][..]),
+        ("sine-dwell", &["--multiples", "1.5,5"][..]),
     ] {
         let csv = dir.join(format!("{test}.csv"));
         let csv_arg = csv.display().to_string();
@@ -214,10 +215,10 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
             .expect("the metrics")
             .parse()
             .expect("valid TOML");
-        let key = if test == "iso4138" {
-            "understeer_gradient"
-        } else {
-            "yaw_rate_response_time"
+        let (key, fewest_rows) = match test {
+            "iso4138" => ("understeer_gradient", 10),
+            "iso7401" => ("yaw_rate_response_time", 10),
+            _ => ("reference_steer", 3),
         };
         let value = metrics[key]["value"].as_float().expect("a number");
         assert!(value.is_finite() && value > 0.0, "{test}: {key} = {value}");
@@ -225,7 +226,7 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
             .expect("the CSV")
             .lines()
             .count();
-        assert!(rows > 10, "{test}: {rows} rows");
+        assert!(rows >= fewest_rows, "{test}: {rows} rows");
         assert!(
             std::fs::metadata(csv.with_extension("png"))
                 .expect("the PNG")
@@ -233,9 +234,35 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
                 > 0
         );
     }
+    let none = hmmwv(&["test", "sine-dwell", "--multiples", "0"]);
+    assert_eq!(none.status.code(), Some(2));
     let slow = hmmwv(&["test", "iso7401", "--steer-rate-deg-s", "100"]);
     assert_eq!(slow.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&slow.stderr).contains("[200, 2000] deg/s"));
+}
+
+#[test]
+fn sine_with_dwell_on_the_hmmwv_references_the_0_3_g_trim_and_meets_the_ratios_at_small_amplitude()
+{
+    use vehicle::handling::{sine_dwell, SineDwellSpec};
+    let model = Hmmwv::default();
+    let spec = SineDwellSpec {
+        speed: SPEED,
+        multiples: vec![1.5],
+        gvwr_kg: 4000.0,
+        dt: 2e-3,
+    };
+    let test = sine_dwell(&model, &spec).expect("the test runs");
+    let reference = trim_at(&model, 0.3 * G).expect("the 0.3 g trim");
+    assert!((test.reference_steer - reference.steer).abs() < 1e-9);
+    assert_eq!(test.displacement_limit, 1.52, "GVWR above 3500 kg");
+    let run = test.runs[0];
+    assert!(run.completed && run.peak_yaw_rate < 0.0);
+    assert!(
+        run.yaw_rate_ratio_1_00 < 0.35 && run.yaw_rate_ratio_1_75 < 0.20,
+        "{run:?}"
+    );
+    assert!(run.lateral_displacement > 0.0);
 }
 
 #[test]

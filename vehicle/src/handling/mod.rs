@@ -5,12 +5,15 @@
 //! - [`steady_state_circle`]: ISO 4138 steady-state circular driving (constant speed,
 //!   from trim): understeer, sideslip and roll gradients, limit lateral acceleration;
 //! - [`step_steer`]: ISO 7401 step steer to a trimmed steady lateral acceleration:
-//!   response and peak times and overshoot of yaw rate and lateral acceleration.
+//!   response and peak times and overshoot of yaw rate and lateral acceleration;
+//! - [`sine_dwell`]: sine with dwell (FMVSS 126 / UN R13-H): yaw-rate ratios and
+//!   lateral displacement against their limits.
 
 mod iso4138;
 mod iso7401;
 mod report;
 mod roles;
+mod sine_dwell;
 mod trim;
 
 pub use iso4138::{
@@ -22,6 +25,10 @@ pub use iso7401::{
 };
 pub use report::{Metric, Report, WriteError};
 pub use roles::{Handling, Roles, Signal, Steer, SteerRatio};
+pub use sine_dwell::{
+    sine_dwell, sine_with_dwell, steer_duration, SineDwell, SineDwellError, SineDwellRun,
+    SineDwellSpec, DWELL_S, FREQUENCY_HZ, LATERAL_DISPLACEMENT_LIMITS_M, YAW_RATE_RATIO_LIMITS,
+};
 pub use trim::{
     states_that_matter, trim, Trim, TrimError, TrimSpec, TrimTarget, MAX_TRIM_ITERATIONS,
     TRIM_TOLERANCE,

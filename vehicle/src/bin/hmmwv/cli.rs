@@ -93,6 +93,43 @@ pub enum TestName {
     /// steady lateral acceleration: response time (50 % steer to 90 % response), peak
     /// response time and overshoot of yaw rate and lateral acceleration.
     Iso7401(Iso7401Args),
+    /// Sine with dwell (FMVSS 126 / UN R13-H): 0.7 Hz, 500 ms dwell, amplitudes as
+    /// multiples of the handwheel angle of the 0.3 g trim; yaw-rate ratios 1.0 s and
+    /// 1.75 s after completion of steer (limits 35 % and 20 %) and lateral displacement
+    /// 1.07 s after the beginning of steer. The table is the report: exit 0 whether or
+    /// not the criteria are met.
+    SineDwell(SineDwellArgs),
+}
+
+/// Amplitude multiples of `test sine-dwell`.
+pub const MULTIPLE: OptionRange = OptionRange::new(0.1, 10.0, "");
+/// Gross vehicle weight ratings, kg.
+pub const GVWR_KG: OptionRange = OptionRange::new(100.0, 50000.0, "kg");
+
+#[derive(Debug, Args)]
+pub struct SineDwellArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    /// Speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Amplitudes as multiples of the 0.3 g handwheel angle, comma-separated, each 0.1
+    /// to 10 [default: 1.5 to 6.5 in steps of 0.5].
+    #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = |s: &str| MULTIPLE.parse(s))]
+    pub multiples: Vec<f64>,
+    /// Gross vehicle weight rating, kg, 100 to 50000 (the displacement limit is 1.83 m
+    /// up to 3500 kg, 1.52 m above) [default: 3493, the M998's 7700 lb].
+    #[arg(long, value_name = "KG", default_value_t = 3493.0, value_parser = |s: &str| GVWR_KG.parse(s), allow_negative_numbers = true)]
+    pub gvwr_kg: f64,
+    /// RK4 step and sample interval, s, 1e-5 to 0.01.
+    #[arg(long, value_name = "S", default_value_t = 2e-3, value_parser = |s: &str| DT_S.parse(s), allow_negative_numbers = true)]
+    pub dt: f64,
+    /// The table's CSV (a row per amplitude), ending in `.csv`; the metrics
+    /// (NAME.toml) and the plot (NAME.png) go beside it.
+    #[arg(long, value_name = "FILE.csv", default_value = "out/sine-dwell.csv")]
+    pub out: PathBuf,
 }
 
 /// Steady lateral accelerations of `test iso7401`, m/s².

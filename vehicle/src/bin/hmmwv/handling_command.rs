@@ -1,16 +1,16 @@
-//! `hmmwv trim` and `hmmwv test NAME` (`iso4138`, `iso7401`): the generic handling procedures of
+//! `hmmwv trim` and `hmmwv test NAME` (`iso4138`, `iso7401`, `sine-dwell`): the generic handling procedures of
 //! `vehicle::handling` on the chosen HMMWV variant (its roles are declared in
 //! `vehicle::hmmwv`), metrics printed and written as CSV/TOML/PNG side by side.
 
 use vehicle::cli::{println, Failure, OutputPaths};
 use vehicle::handling::{
-    steady_state_circle, step_steer, trim, CircleSpec, Handling, Report, StepSteerError,
-    StepSteerSpec, TrimSpec, TrimTarget, STANDARD_GRAVITY,
+    sine_dwell, steady_state_circle, step_steer, trim, CircleSpec, Handling, Report, SineDwellSpec,
+    StepSteerError, StepSteerSpec, TrimSpec, TrimTarget, STANDARD_GRAVITY,
 };
 use vehicle::hmmwv::study::{VehicleModel, NU, NX, NY};
 use vehicle::nalgebra::SVector;
 
-use crate::cli::{Iso4138Args, Iso7401Args, TestArgs, TestName, TrimArgs};
+use crate::cli::{Iso4138Args, Iso7401Args, SineDwellArgs, TestArgs, TestName, TrimArgs};
 use crate::models::{load_model, with_model};
 
 /// Runs `hmmwv trim`.
@@ -66,6 +66,7 @@ pub fn test_command(args: &TestArgs) -> Result<(), Failure> {
     match &args.test {
         TestName::Iso4138(test) => with_model!(test.model.model, M => iso4138::<M>(test)),
         TestName::Iso7401(test) => with_model!(test.model.model, M => iso7401::<M>(test)),
+        TestName::SineDwell(test) => with_model!(test.model.model, M => sine_dwell_of::<M>(test)),
     }
 }
 
@@ -98,6 +99,26 @@ fn iso7401<M: VehicleModel + Handling<NX, NU, NY>>(args: &Iso7401Args) -> Result
         _ => Failure::Unmet(error.to_string()),
     })?;
     write_report(&step.report(M::NAME, &spec), &paths)
+}
+
+fn sine_dwell_of<M: VehicleModel + Handling<NX, NU, NY>>(
+    args: &SineDwellArgs,
+) -> Result<(), Failure> {
+    let model: M = load_model::<M>(&args.params)?.model;
+    let paths = OutputPaths::for_csv("--out", &args.out)?;
+    let multiples = if args.multiples.is_empty() {
+        (3..=13).map(|k| 0.5 * f64::from(k)).collect()
+    } else {
+        args.multiples.clone()
+    };
+    let spec = SineDwellSpec {
+        speed: args.speed / 3.6,
+        multiples,
+        gvwr_kg: args.gvwr_kg,
+        dt: args.dt,
+    };
+    let test = sine_dwell(&model, &spec).map_err(|error| Failure::Unmet(error.to_string()))?;
+    write_report(&test.report(M::NAME, &spec), &paths)
 }
 
 /// Straight running before the step, s.
