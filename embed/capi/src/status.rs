@@ -21,8 +21,9 @@ pub enum HmmwvStatus {
     NotFinite = 4,
     /// An internal error; no output was written. Never expected.
     Panic = 5,
-    /// A finite value outside what is allowed: a parameter outside its declared range
-    /// (or not one of a choice parameter's indices), a time step that is not positive.
+    /// A finite value outside what is allowed: a parameter outside the range the model
+    /// declares (or not one of a choice parameter's indices; the parameter is unchanged),
+    /// a time step that is not positive.
     OutOfRange = 6,
     /// The computation gave a non-finite result (e.g. a time step far too large for the
     /// model); no output was written.
