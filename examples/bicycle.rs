@@ -2,13 +2,18 @@
 //! ground plane with body-fixed speeds `vx, vy, r`, a steered front wheel frame, and
 //! linear tires whose slip angles come from the derived contact-point velocities.
 //!
-//! The program is the model's command line (`vehicle::cli`): `run`, `linearize`,
-//! `equilibrium`, `params`, `eom`. Its test runs held steers at several speeds through
-//! the generic run path as one batch and checks the steady yaw-rate gain against the
-//! textbook `r/δ = u / (L + K u²)` with understeer gradient `K = m (b/C_f − a/C_r) / L`.
+//! The program is the model's command line with its handling roles
+//! (`vehicle::cli::handling`): `run`, `linearize`, `equilibrium`, `params`, `eom`,
+//! `trim` and `test iso4138|iso7401|sine-dwell`. Its tests run held steers at several
+//! speeds through the generic run path as one batch and check the steady yaw-rate gain
+//! against the textbook `r/δ = u / (L + K u²)` with understeer gradient
+//! `K = m (b/C_f − a/C_r) / L`, and check the handling tests against the same formulas
+//! and the model's exact linearisation.
 //!
 //! `cargo run --release --example bicycle -- run --initial given --state vx=20
 //! --input delta=0.01 --duration 6 --out out/bicycle.csv --plot r,vy`
+//!
+//! `cargo run --release --example bicycle -- test iso4138 --out out/bicycle-iso4138.csv`
 
 use std::process::ExitCode;
 
@@ -75,7 +80,7 @@ impl Handling<6, 2, 2> for Bicycle {
 }
 
 fn main() -> ExitCode {
-    vehicle::cli::main(Bicycle::default())
+    vehicle::cli::handling::main(Bicycle::default())
 }
 
 #[cfg(test)]
@@ -347,6 +352,60 @@ mod tests {
             checked.lateral_displacement
         );
         assert!(test.displacement_limit == 1.83, "GVWR up to 3500 kg");
+    }
+
+    #[test]
+    fn the_handling_commands_run_on_the_bicycle() {
+        let dir = std::env::temp_dir().join("bicycle-handling-cli");
+        let csv = dir.join("step.csv");
+        let args = |rest: &[&str]| {
+            std::iter::once("bicycle".to_owned())
+                .chain(rest.iter().map(|a| a.to_string()))
+                .collect::<Vec<_>>()
+        };
+        let model = Bicycle::default();
+        let csv_arg = csv.display().to_string();
+        vehicle::cli::handling::main_with_args(
+            &model,
+            args(&[
+                "test",
+                "--set",
+                "m=1600",
+                "iso7401",
+                "--duration",
+                "2",
+                "--out",
+                &csv_arg,
+            ]),
+        )
+        .expect("the step steer runs");
+        let metrics = std::fs::read_to_string(csv.with_extension("toml")).expect("the metrics");
+        let gain: f64 = metrics
+            .split("[yaw_rate_gain]\nvalue = ")
+            .nth(1)
+            .and_then(|rest| rest.lines().next())
+            .and_then(|value| value.parse().ok())
+            .expect("the yaw-rate gain in the metrics");
+        let mut heavier = Bicycle::default();
+        heavier.set_param("m", 1600.0).expect("an allowed mass");
+        let textbook = textbook_yaw_gain(&heavier, 80.0 / 3.6);
+        assert!(
+            (gain / textbook - 1.0).abs() < 0.01,
+            "--set reaches the test: {gain} vs {textbook}"
+        );
+        vehicle::cli::handling::main_with_args(
+            &model,
+            args(&["trim", "--speed", "72", "--radius", "100"]),
+        )
+        .expect("the trim");
+        let refused = vehicle::cli::handling::main_with_args(
+            &model,
+            args(&["trim", "--speed", "0", "--radius", "100"]),
+        )
+        .expect_err("a speed of 0 is refused");
+        assert!(refused.to_string().contains("[1, 200] km/h"), "{refused}");
+        // The generic commands are still there.
+        vehicle::cli::handling::main_with_args(&model, args(&["eom"])).expect("eom");
     }
 
     #[test]

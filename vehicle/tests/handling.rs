@@ -198,7 +198,10 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
     for (test, extra) in [
         ("iso4138", &["--step-g", "0.05"][..]),
         ("iso7401", &["--duration", "2"][..]),
-        ("sine-dwell", &["--multiples", "1.5,5"][..]),
+        (
+            "sine-dwell",
+            &["--multiples", "1.5,5", "--gvwr-kg", "3493"][..],
+        ),
     ] {
         let csv = dir.join(format!("{test}.csv"));
         let csv_arg = csv.display().to_string();
@@ -234,7 +237,14 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
                 > 0
         );
     }
-    let none = hmmwv(&["test", "sine-dwell", "--multiples", "0"]);
+    let none = hmmwv(&[
+        "test",
+        "sine-dwell",
+        "--multiples",
+        "0",
+        "--gvwr-kg",
+        "3493",
+    ]);
     assert_eq!(none.status.code(), Some(2));
     let slow = hmmwv(&["test", "iso7401", "--steer-rate-deg-s", "100"]);
     assert_eq!(slow.status.code(), Some(2));

@@ -12,11 +12,13 @@
 //! program among them): failures and their exit codes (2 bad input naming the field and
 //! the range, 1 diverged, 3 I/O, 130 Ctrl-C), printing that goes quiet when the reader
 //! closes standard output, stated ranges of numeric
-//! options, output paths checked before a run, and Ctrl-C.
+//! options, output paths checked before a run, and Ctrl-C. [`handling::main`] adds
+//! `trim` and the handling tests for a model with roles.
 
 mod args;
 mod commands;
 mod failure;
+pub mod handling;
 mod interrupt;
 mod outputs;
 mod params;
@@ -24,6 +26,7 @@ mod ranges;
 mod run_files;
 
 pub use failure::{print, println, Failure};
+pub use handling::{TestCommand, TrimOptions};
 pub use interrupt::ctrl_c_flag;
 pub use outputs::OutputPaths;
 pub use params::{load_params, Loaded, ParamArgs};
@@ -70,27 +73,40 @@ where
         "Runs, linearises and inspects the {} model",
         M::NAME
     ));
-    let matches = match command.try_get_matches_from(args) {
-        Ok(matches) => matches,
+    let Some(matches) = parse(command, args)? else {
+        return Ok(());
+    };
+    let cli = GenericCli::from_arg_matches(&matches)
+        .map_err(|error| Failure::BadInput(error.to_string()))?;
+    commands::execute(model, M::NAME, &cli)
+}
+
+/// Parses `args` with `command`: `None` after printing help or the version, clap's
+/// message as a bad input otherwise.
+fn parse<I, T>(command: clap::Command, args: I) -> Result<Option<clap::ArgMatches>, Failure>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    match command.try_get_matches_from(args) {
+        Ok(matches) => Ok(Some(matches)),
         Err(error) => {
             use clap::error::ErrorKind;
             if matches!(
                 error.kind(),
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion
             ) {
-                return print(error.render());
+                print(error.render())?;
+                return Ok(None);
             }
             let message = error.render().to_string();
             let message = message.trim_end();
-            return Err(Failure::BadInput(
+            Err(Failure::BadInput(
                 message
                     .strip_prefix("error: ")
                     .unwrap_or(message)
                     .to_owned(),
-            ));
+            ))
         }
-    };
-    let cli = GenericCli::from_arg_matches(&matches)
-        .map_err(|error| Failure::BadInput(error.to_string()))?;
-    commands::execute(model, M::NAME, &cli)
+    }
 }

@@ -44,18 +44,10 @@ pub enum Command {
     /// the exact Jacobians): steer, drive torque, sideslip, roll, wheel loads. The
     /// static equilibrium is `hmmwv generic equilibrium`.
     Trim(TrimArgs),
-    /// A standard handling test: metrics printed and written to CSV/TOML beside a PNG.
+    /// A standard handling test: metrics printed and written to CSV/TOML beside a PNG
+    /// (`--model`, `--params`, `--tire`, `--set` go before the test's name).
     Test(TestArgs),
 }
-
-/// Lateral accelerations of `trim`, g.
-pub const LATERAL_ACCEL_G: OptionRange = OptionRange::new(-1.5, 1.5, "g");
-/// Turn radii of `trim`, m (negative: a right turn).
-pub const RADIUS_M: OptionRange = OptionRange::new(-100000.0, 100000.0, "m");
-/// Lateral-acceleration steps of `test iso4138`, g.
-pub const STEP_G: OptionRange = OptionRange::new(0.005, 0.05, "g");
-/// Highest lateral acceleration tried by `test iso4138`, g.
-pub const MAX_G: OptionRange = OptionRange::new(0.4, 1.5, "g");
 
 #[derive(Debug, Args)]
 pub struct TrimArgs {
@@ -63,128 +55,19 @@ pub struct TrimArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub params: ParamsFileArgs,
-    /// Speed, km/h, 1 to 200.
-    #[arg(long, value_name = "KMH", value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Lateral acceleration, g, -1.5 to 1.5 (left turn positive).
-    #[arg(long, value_name = "G", value_parser = |s: &str| LATERAL_ACCEL_G.parse(s), allow_negative_numbers = true, conflicts_with = "radius", required_unless_present = "radius")]
-    pub lateral_accel_g: Option<f64>,
-    /// Turn radius, m, non-zero, -100000 to 100000 (left turn positive).
-    #[arg(long, value_name = "M", value_parser = |s: &str| RADIUS_M.parse(s).and_then(|r| if r == 0.0 { Err("the radius is non-zero".to_owned()) } else { Ok(r) }), allow_negative_numbers = true)]
-    pub radius: Option<f64>,
-    /// Also write the trim's metrics to this TOML file.
-    #[arg(long, value_name = "FILE.toml")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub options: vehicle::cli::TrimOptions,
 }
 
+/// `hmmwv test [MODEL AND PARAMETER OPTIONS] NAME [TEST OPTIONS]`.
 #[derive(Debug, Args)]
 pub struct TestArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
     #[command(subcommand)]
-    pub test: TestName,
-}
-
-#[derive(Debug, Subcommand)]
-pub enum TestName {
-    /// ISO 4138 steady-state circular driving, constant speed, from trim point by point:
-    /// understeer, sideslip and roll gradients over 0.1-0.4 g, limit lateral
-    /// acceleration (where trim stops converging).
-    Iso4138(Iso4138Args),
-    /// ISO 7401 step steer from straight running to the handwheel angle that trims to a
-    /// steady lateral acceleration: response time (50 % steer to 90 % response), peak
-    /// response time and overshoot of yaw rate and lateral acceleration.
-    Iso7401(Iso7401Args),
-    /// Sine with dwell (FMVSS 126 / UN R13-H): 0.7 Hz, 500 ms dwell, amplitudes as
-    /// multiples of the handwheel angle of the 0.3 g trim; yaw-rate ratios 1.0 s and
-    /// 1.75 s after completion of steer (limits 35 % and 20 %) and lateral displacement
-    /// 1.07 s after the beginning of steer. The table is the report: exit 0 whether or
-    /// not the criteria are met.
-    SineDwell(SineDwellArgs),
-}
-
-/// Amplitude multiples of `test sine-dwell`.
-pub const MULTIPLE: OptionRange = OptionRange::new(0.1, 10.0, "");
-/// Gross vehicle weight ratings, kg.
-pub const GVWR_KG: OptionRange = OptionRange::new(100.0, 50000.0, "kg");
-
-#[derive(Debug, Args)]
-pub struct SineDwellArgs {
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub params: ParamsFileArgs,
-    /// Speed, km/h, 1 to 200.
-    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Amplitudes as multiples of the 0.3 g handwheel angle, comma-separated, each 0.1
-    /// to 10 [default: 1.5 to 6.5 in steps of 0.5].
-    #[arg(long, value_name = "LIST", value_delimiter = ',', value_parser = |s: &str| MULTIPLE.parse(s))]
-    pub multiples: Vec<f64>,
-    /// Gross vehicle weight rating, kg, 100 to 50000 (the displacement limit is 1.83 m
-    /// up to 3500 kg, 1.52 m above) [default: 3493, the M998's 7700 lb].
-    #[arg(long, value_name = "KG", default_value_t = 3493.0, value_parser = |s: &str| GVWR_KG.parse(s), allow_negative_numbers = true)]
-    pub gvwr_kg: f64,
-    /// RK4 step and sample interval, s, 1e-5 to 0.01.
-    #[arg(long, value_name = "S", default_value_t = 2e-3, value_parser = |s: &str| DT_S.parse(s), allow_negative_numbers = true)]
-    pub dt: f64,
-    /// The table's CSV (a row per amplitude), ending in `.csv`; the metrics
-    /// (NAME.toml) and the plot (NAME.png) go beside it.
-    #[arg(long, value_name = "FILE.csv", default_value = "out/sine-dwell.csv")]
-    pub out: PathBuf,
-}
-
-/// Steady lateral accelerations of `test iso7401`, m/s².
-pub const STEP_LATERAL_ACCEL: OptionRange = OptionRange::new(0.5, 8.0, "m/s^2");
-/// Handwheel rates of `test iso7401` (ISO 7401: at least 200 deg/s), deg/s.
-pub const STEER_RATE_DEG_S: OptionRange = OptionRange::new(200.0, 2000.0, "deg/s");
-/// Times simulated after the step, s.
-pub const STEP_DURATION_S: OptionRange = OptionRange::new(0.5, 30.0, "s");
-
-#[derive(Debug, Args)]
-pub struct Iso7401Args {
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub params: ParamsFileArgs,
-    /// Speed, km/h, 1 to 200.
-    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Steady lateral acceleration the handwheel amplitude trims to, m/s², 0.5 to 8.
-    #[arg(long, value_name = "MPS2", default_value_t = 4.0, value_parser = |s: &str| STEP_LATERAL_ACCEL.parse(s), allow_negative_numbers = true)]
-    pub lateral_accel: f64,
-    /// Handwheel rate of the step, deg/s, 200 to 2000.
-    #[arg(long, value_name = "DEG_S", default_value_t = 400.0, value_parser = |s: &str| STEER_RATE_DEG_S.parse(s), allow_negative_numbers = true)]
-    pub steer_rate_deg_s: f64,
-    /// Time simulated after the step starts, s, 0.5 to 30.
-    #[arg(long, value_name = "S", default_value_t = 4.0, value_parser = |s: &str| STEP_DURATION_S.parse(s), allow_negative_numbers = true)]
-    pub duration: f64,
-    /// RK4 step and sample interval, s, 1e-5 to 0.01.
-    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = |s: &str| DT_S.parse(s), allow_negative_numbers = true)]
-    pub dt: f64,
-    /// The time history's CSV, ending in `.csv`; the metrics (NAME.toml) and the plot
-    /// (NAME.png) go beside it.
-    #[arg(long, value_name = "FILE.csv", default_value = "out/iso7401.csv")]
-    pub out: PathBuf,
-}
-
-#[derive(Debug, Args)]
-pub struct Iso4138Args {
-    #[command(flatten)]
-    pub model: ModelArgs,
-    #[command(flatten)]
-    pub params: ParamsFileArgs,
-    /// Speed, km/h, 1 to 200.
-    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
-    pub speed: f64,
-    /// Lateral-acceleration step between points, g, 0.005 to 0.05.
-    #[arg(long, value_name = "G", default_value_t = 0.02, value_parser = |s: &str| STEP_G.parse(s), allow_negative_numbers = true)]
-    pub step_g: f64,
-    /// Highest lateral acceleration tried, g, 0.4 to 1.5.
-    #[arg(long, value_name = "G", default_value_t = 1.2, value_parser = |s: &str| MAX_G.parse(s), allow_negative_numbers = true)]
-    pub max_g: f64,
-    /// The curve's CSV, ending in `.csv`; the metrics (NAME.toml) and the plot
-    /// (NAME.png) go beside it.
-    #[arg(long, value_name = "FILE.csv", default_value = "out/iso4138.csv")]
-    pub out: PathBuf,
+    pub test: vehicle::cli::TestCommand,
 }
 
 #[derive(Debug, Args)]

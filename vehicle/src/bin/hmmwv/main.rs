@@ -6,7 +6,7 @@
 //! - `hmmwv eom` prints the derived equations, `hmmwv linearize` the modes;
 //! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics;
 //! - `hmmwv generic COMMAND` is the generic command line of `vehicle::cli` on the model;
-//! - `hmmwv trim` finds a steady turn, `hmmwv test iso4138` runs a standard handling test
+//! - `hmmwv trim` finds a steady turn, `hmmwv test NAME` runs a standard handling test
 //!   (`vehicle::handling`).
 //!
 //! Exit codes: 0 success (also when standard output is closed by its reader), 1 a run
@@ -50,8 +50,8 @@ fn main() -> ExitCode {
         Command::Linearize(args) => linearize_command::linearize(&args),
         Command::Ride(args) => ride_command::ride_command(&args),
         Command::Generic(args) => generic(&args),
-        Command::Trim(args) => handling_command::trim_command(&args),
-        Command::Test(args) => handling_command::test_command(&args),
+        Command::Trim(args) => handling_command::trim(&args),
+        Command::Test(args) => handling_command::test(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
