@@ -71,6 +71,7 @@ impl Handling<6, 2, 2> for Bicycle {
         sideslip: Some(Signal::Output(Bicycle::OUT_SIDESLIP)),
         roll: None,
         wheel_loads: &[],
+        axles: &[],
         drive: &[(Bicycle::IN_DRIVE, 1.0)],
     };
 
@@ -406,6 +407,21 @@ mod tests {
         assert!(refused.to_string().contains("[1, 200] km/h"), "{refused}");
         // The generic commands are still there.
         vehicle::cli::handling::main_with_args(&model, args(&["eom"])).expect("eom");
+    }
+
+    #[test]
+    fn the_fishhook_without_roll_or_wheel_loads_dwells_the_fixed_time() {
+        use vehicle::handling::{fishhook, FishhookSpec, FIXED_DWELL_S};
+        let spec = FishhookSpec {
+            speed: 20.0,
+            multiple: 2.0,
+            steer_rate: 720_f64.to_radians(),
+            dt: 2e-3,
+        };
+        let test = fishhook(&Bicycle::default(), &spec).expect("the fishhook runs");
+        assert_eq!(test.dwell, FIXED_DWELL_S);
+        assert!(test.static_stability_factor.is_nan() && test.peak_roll.is_nan());
+        assert!(test.peak_load_transfer.is_empty() && test.first_wheel_lift.is_none());
     }
 
     #[test]

@@ -221,6 +221,7 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
         let (key, fewest_rows) = match test {
             "iso4138" => ("understeer_gradient", 10),
             "iso7401" => ("yaw_rate_response_time", 10),
+            "fishhook" => ("static_stability_factor", 10),
             _ => ("reference_steer", 3),
         };
         let value = metrics[key]["value"].as_float().expect("a number");
@@ -303,4 +304,61 @@ fn iso_7401_on_the_hmmwv_ends_in_its_trim() {
         step.lateral_accel.response_time > step.yaw_rate.response_time,
         "a_y lags r"
     );
+}
+
+#[test]
+fn the_static_stability_factor_is_the_hand_calculation() {
+    use vehicle::handling::static_stability_factor;
+    // Track 1.82 m; CG of the 2086.5 kg sprung mass at 0.713 m and of the four
+    // unsprung masses (2 × 127.9 + 2 × 130.0 kg) at the wheel centres, 0.454 m.
+    let unsprung = 2.0 * 127.9 + 2.0 * 130.0;
+    let height = (2086.5 * 0.713 + unsprung * 0.454) / (2086.5 + unsprung);
+    let hand = 1.82 / (2.0 * height);
+    let model = Hmmwv::default();
+    let ssf = static_stability_factor(&model).expect("the HMMWV has a track and CG height");
+    assert!((ssf - hand).abs() < 1e-12, "{ssf} vs {hand}");
+    assert!((ssf - 1.375).abs() < 1e-3, "{ssf}");
+}
+
+#[test]
+fn the_fishhook_stays_on_its_wheels_at_the_default_cg_and_reports_lift_with_a_raised_one() {
+    use vehicle::handling::{fishhook, FishhookSpec};
+    let spec = FishhookSpec {
+        speed: 72.0 / 3.6,
+        multiple: 6.5,
+        steer_rate: 720_f64.to_radians(),
+        dt: 2e-3,
+    };
+    let model = Hmmwv::default();
+    let test = fishhook(&model, &spec).expect("the fishhook runs");
+    assert_eq!(test.end, Ok(()));
+    assert!(test.first_wheel_lift.is_none() && test.two_wheel_lift.is_none());
+    assert_eq!(test.peak_load_transfer.len(), 2);
+    assert!(test
+        .peak_load_transfer
+        .iter()
+        .all(|&ltr| ltr > 0.2 && ltr < 1.0));
+    assert!(test.dwell > 0.0 && test.dwell < 2.0);
+    let at_72 = TrimSpec {
+        speed: spec.speed,
+        target: TrimTarget::LateralAccel(0.3 * G),
+    };
+    let reference = trim(
+        &model,
+        &at_72,
+        model.straight_running(spec.speed),
+        SVector::zeros(),
+    )
+    .expect("the 0.3 g trim at 72 km/h");
+    assert!((test.amplitude - 6.5 * reference.steer).abs() < 1e-9);
+
+    let mut raised = Hmmwv::default();
+    raised.set_param("hs", 1.5).expect("an allowed CG height");
+    raised.set_param("mu0", 1.3).expect("an allowed friction");
+    let tipping = fishhook(&raised, &spec).expect("the fishhook runs");
+    let lift = tipping.first_wheel_lift.expect("a wheel lifts");
+    let two = tipping.two_wheel_lift.expect("both wheels of a side lift");
+    assert!(lift <= two);
+    let report = tipping.report(Hmmwv::NAME, &spec, 2);
+    assert_eq!(report.metric("valid"), Some(0.0));
 }

@@ -1,5 +1,5 @@
 //! The handling commands of any model with roles (`vehicle::handling`): `trim` and
-//! `test NAME` (`iso4138`, `iso7401`, `sine-dwell`) as clap types with stated ranges,
+//! `test NAME` (`iso4138`, `iso7401`, `sine-dwell`, `fishhook`) as clap types with stated ranges,
 //! and the commands, which print the metrics and write them as CSV/TOML beside a PNG.
 //! [`main`] is a model's generic command line with these commands added; a program
 //! with its own (the `hmmwv` program) flattens [`TrimOptions`] and [`TestCommand`].
@@ -14,8 +14,9 @@ use nalgebra::{Const, DimMin, SVector};
 use super::args::{GenericCli, GenericCommand};
 use super::{load_params, println, Failure, OptionRange, OutputPaths, ParamArgs};
 use crate::handling::{
-    sine_dwell, steady_state_circle, step_steer, trim, CircleSpec, Handling, Report, SineDwellSpec,
-    StepSteerError, StepSteerSpec, TrimSpec, TrimTarget, STANDARD_GRAVITY,
+    fishhook, sine_dwell, steady_state_circle, step_steer, trim, CircleSpec, FishhookSpec,
+    Handling, Report, SineDwellSpec, StepSteerError, StepSteerSpec, TrimSpec, TrimTarget,
+    STANDARD_GRAVITY,
 };
 
 /// Speeds of the handling commands, km/h.
@@ -66,6 +67,36 @@ pub enum TestCommand {
     /// 1.07 s after the beginning of steer. The table is the report: exit 0 whether or
     /// not the criteria are met.
     SineDwell(SineDwellOptions),
+    /// NHTSA fishhook: steer to a multiple of the 0.3 g trim's steer at a stated rate,
+    /// dwell until the roll rate changes sign, counter-steer and hold 3 s: load transfer
+    /// per axle, wheel lift, beside the static stability factor t/(2h). The report says
+    /// when a run leaves the model's validity (a wheel lifts).
+    Fishhook(FishhookOptions),
+}
+
+/// Steer rates of `test fishhook`, deg/s.
+pub const FISHHOOK_RATE_DEG_S: OptionRange = OptionRange::new(100.0, 2000.0, "deg/s");
+
+/// The options of `test fishhook`.
+#[derive(Debug, Args)]
+pub struct FishhookOptions {
+    /// Speed, km/h, 1 to 200 (NHTSA: 56 to 80).
+    #[arg(long, value_name = "KMH", default_value_t = 72.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Amplitude as a multiple of the 0.3 g trim's steer, 0.1 to 10 (NHTSA: 6.5).
+    #[arg(long, value_name = "K", default_value_t = 6.5, value_parser = |s: &str| MULTIPLE.parse(s), allow_negative_numbers = true)]
+    pub multiple: f64,
+    /// Steer input rate (the handwheel's, for a model steered by one), deg/s, 100 to
+    /// 2000 (NHTSA: 720).
+    #[arg(long, value_name = "DEG_S", default_value_t = 720.0, value_parser = |s: &str| FISHHOOK_RATE_DEG_S.parse(s), allow_negative_numbers = true)]
+    pub steer_rate_deg_s: f64,
+    /// RK4 step and sample interval, s, 1e-5 to 0.01.
+    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = |s: &str| STEP_DT_S.parse(s), allow_negative_numbers = true)]
+    pub dt: f64,
+    /// The time history's CSV, ending in `.csv`; the metrics (NAME.toml) and the plot
+    /// (NAME.png) go beside it.
+    #[arg(long, value_name = "FILE.csv", default_value = "out/fishhook.csv")]
+    pub out: PathBuf,
 }
 
 /// Amplitude multiples of `test sine-dwell`.
@@ -254,6 +285,17 @@ where
             };
             let result = sine_dwell(model, &spec).map_err(|e| unmet(&e))?;
             write_report(&result.report(M::NAME, &spec), &paths)
+        }
+        TestCommand::Fishhook(options) => {
+            let paths = OutputPaths::for_csv("--out", &options.out)?;
+            let spec = FishhookSpec {
+                speed: options.speed / 3.6,
+                multiple: options.multiple,
+                steer_rate: options.steer_rate_deg_s.to_radians(),
+                dt: options.dt,
+            };
+            let result = fishhook(model, &spec).map_err(|e| unmet(&e))?;
+            write_report(&result.report(M::NAME, &spec, M::ROLES.axles.len()), &paths)
         }
     }
 }

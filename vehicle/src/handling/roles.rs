@@ -113,6 +113,9 @@ pub struct Roles {
     pub roll: Option<Signal>,
     /// The tire normal loads, N (empty if the model has none).
     pub wheel_loads: &'static [Signal],
+    /// The axles as (left, right) indices into `wheel_loads` (for load transfer and
+    /// wheel lift; empty if the model has no wheel loads).
+    pub axles: &'static [(usize, usize)],
     /// The drive-torque inputs and the share of the total each one takes (the shares
     /// sum to 1); empty if the model has no drive, and then trim holds the speed
     /// without solving for the force that would.
@@ -134,6 +137,12 @@ pub trait Handling<const NX: usize, const NU: usize, const NY: usize>: Model<NX,
 
     /// The wheelbase, m (the kinematic steer of a turn of radius `R` is `L/R`).
     fn wheelbase(&self) -> f64;
+
+    /// The track and the whole vehicle's CG height above ground, m, for the static
+    /// stability factor `t / (2 h)`; `None` for a model without them.
+    fn track_and_cg_height(&self) -> Option<(f64, f64)> {
+        None
+    }
 
     /// Input per road-wheel angle (the steering ratio).
     fn steer_ratio(&self) -> f64 {

@@ -1,6 +1,7 @@
 //! The HMMWV variants' signal roles for the handling procedures: the handwheel through
 //! the `steering_ratio` parameter, `v_x`, the declared outputs, and the drive torque
-//! split equally over the four wheels; straight running as the trim's starting guess.
+//! split equally over the four wheels, the axles' wheel loads; straight running as the
+//! trim's starting guess, the track and CG height of the static stability factor.
 
 use nalgebra::SVector;
 
@@ -27,6 +28,7 @@ macro_rules! hmmwv_roles {
                     Signal::Output(<$model>::OUT_TIRE_LOAD[2]),
                     Signal::Output(<$model>::OUT_TIRE_LOAD[3]),
                 ],
+                axles: &[(0, 1), (2, 3)],
                 drive: &[
                     (<$model>::IN_DRIVE[0], 0.25),
                     (<$model>::IN_DRIVE[1], 0.25),
@@ -37,6 +39,15 @@ macro_rules! hmmwv_roles {
 
             fn wheelbase(&self) -> f64 {
                 self.params().a + self.params().b
+            }
+
+            /// The mean track, and the CG of the sprung mass at `hs` with the unsprung
+            /// masses at the wheel centres (`re` above ground).
+            fn track_and_cg_height(&self) -> Option<(f64, f64)> {
+                let p = self.params();
+                let unsprung = 2.0 * (p.muf + p.mur);
+                let height = (p.ms * p.hs + unsprung * p.re) / (p.ms + unsprung);
+                Some((0.5 * (p.tf + p.tr), height))
             }
 
             fn straight_running(&self, speed: f64) -> SVector<f64, NX> {
