@@ -1,5 +1,8 @@
-//! The handling procedures on the HMMWV through the library API: steady cornering trim
-//! at 0.3 g and 80 km/h converges, and a run started from it stays in the turn.
+//! The handling procedures on the HMMWV through the library API and the `hmmwv trim`
+//! and `hmmwv test` commands: steady cornering trim at 0.3 g and 80 km/h converges and
+//! a run started from it stays in the turn; the ISO 4138 circle, the ISO 7401 step, the
+//! sine with dwell and the fishhook give their metrics; the static stability factor is
+//! the hand calculation; a model without a drive trims at a held speed.
 
 use vehicle::handling::{states_that_matter, trim, Handling, TrimError, TrimSpec, TrimTarget};
 use vehicle::hmmwv::study::{NU, NX, NY};
@@ -361,4 +364,75 @@ fn the_fishhook_stays_on_its_wheels_at_the_default_cg_and_reports_lift_with_a_ra
     assert!(lift <= two);
     let report = tipping.report(Hmmwv::NAME, &spec, 2);
     assert_eq!(report.metric("valid"), Some(0.0));
+}
+
+vehicle::model! {
+    /// A single-track vehicle without a drive input (the speed is held by assumption).
+    pub Coasting {
+        param m: kg = 1500.0;
+        param iz: kg*m^2 = 2500.0;
+        param a: m = 1.2;
+        param b: m = 1.6;
+        param cf: N/rad = 80000.0;
+        param cr: N/rad = 100000.0;
+        input delta: rad;
+        frame vehicle in ground { planar: [xg, yg, psi], speeds: [vx, vy, r] }
+        body chassis in vehicle { mass: m, inertia: [0, 0, iz] }
+        frame front_wheel in vehicle { at: [a, 0, 0], rotate: [z(delta)] }
+        point front_contact in front_wheel at [0, 0, 0];
+        point rear_contact in vehicle at [-b, 0, 0];
+        let alpha_f = -vel_y(front_contact, front_wheel) / vel_x(front_contact, front_wheel);
+        let alpha_r = -vel_y(rear_contact, vehicle) / vx;
+        force front_tire at front_contact in front_wheel = [0, cf * alpha_f, 0];
+        force rear_tire at rear_contact in vehicle = [0, cr * alpha_r, 0];
+        output lateral_accel = der(vy) + vx * r;
+    }
+}
+
+impl Handling<6, 1, 1> for Coasting {
+    const ROLES: vehicle::handling::Roles = vehicle::handling::Roles {
+        steer: vehicle::handling::Steer {
+            input: Coasting::IN_DELTA,
+            ratio: vehicle::handling::SteerRatio::Fixed(1.0),
+        },
+        speed: Coasting::IDX_VX,
+        lateral_accel: vehicle::handling::Signal::Output(Coasting::OUT_LATERAL_ACCEL),
+        yaw_rate: vehicle::handling::Signal::State(Coasting::IDX_R),
+        sideslip: None,
+        roll: None,
+        wheel_loads: &[],
+        axles: &[],
+        drive: &[],
+    };
+
+    fn wheelbase(&self) -> f64 {
+        self.params().a + self.params().b
+    }
+}
+
+#[test]
+fn a_model_without_drive_trims_at_a_held_speed_and_reports_the_speed_rate() {
+    let model = Coasting::default();
+    let spec = TrimSpec {
+        speed: 20.0,
+        target: TrimTarget::LateralAccel(2.0),
+    };
+    let found = trim(
+        &model,
+        &spec,
+        model.straight_running(20.0),
+        SVector::zeros(),
+    )
+    .expect("trim at a held speed");
+    assert_eq!(found.drive_torque, 0.0);
+    let rate = found.speed_rate.expect("the speed's rate is reported");
+    // The front tire's force tilted by the steer slows the car: v̇_x = r v_y − F_f sin δ / m < 0.
+    let rates = model.rhs(0.0, &found.state, &found.input);
+    assert_eq!(rate, rates[Coasting::IDX_VX]);
+    assert!(rate < 0.0, "{rate}");
+    // The held-speed trim is the same turn as with a drive: δ = L/R + K a_y.
+    let p = model.params();
+    let understeer = p.m * (p.b / p.cf - p.a / p.cr) / (p.a + p.b);
+    let textbook = (p.a + p.b) * 2.0 / 400.0 + understeer * 2.0;
+    assert!((found.road_wheel_angle / textbook - 1.0).abs() < 0.01);
 }
