@@ -425,6 +425,38 @@ mod tests {
     }
 
     #[test]
+    fn iso_7401_frequency_response_is_the_textbook_transfer_function() {
+        use vehicle::handling::{frequency_response, FrequencySpec};
+        use vehicle::nalgebra::Complex;
+        let model = Bicycle::default();
+        let u = 80.0 / 3.6;
+        let spec = FrequencySpec {
+            speed: u,
+            min_hz: 0.05,
+            max_hz: 3.0,
+            points: 12,
+        };
+        let response = frequency_response(&model, &spec).expect("the response");
+        // r/δ = (b1 s + b0) / (s² + a1 s + a0) of the linear two-degree-of-freedom bicycle.
+        let p = model.params();
+        let (m, iz, a, b, cf, cr) = (p.m, p.iz, p.a, p.b, p.cf, p.cr);
+        let l = a + b;
+        let a1 = (cf + cr) / (m * u) + (a * a * cf + b * b * cr) / (iz * u);
+        let a0 = cf * cr * l * l / (m * iz * u * u) + (b * cr - a * cf) / iz;
+        let (b1, b0) = (a * cf / iz, cf * cr * l / (m * iz * u));
+        for (f, h) in response.frequency_hz.iter().zip(&response.yaw_rate) {
+            let s = Complex::new(0.0, std::f64::consts::TAU * f);
+            let textbook = (s * b1 + b0) / (s * s + s * a1 + a0);
+            assert!(
+                (h - textbook).norm() < 0.01 * textbook.norm(),
+                "{f} Hz: {h} vs {textbook}"
+            );
+        }
+        let low = response.yaw_rate[0].norm();
+        assert!((low / textbook_yaw_gain(&model, u) - 1.0).abs() < 0.01);
+    }
+
+    #[test]
     fn steady_yaw_rate_gain_is_the_textbook_understeer_formula() {
         let model = Bicycle::default();
         let speeds = [10.0, 20.0, 35.0];

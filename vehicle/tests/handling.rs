@@ -225,6 +225,7 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
             "iso4138" => ("understeer_gradient", 10),
             "iso7401" => ("yaw_rate_response_time", 10),
             "fishhook" => ("static_stability_factor", 10),
+            "iso7401-frequency" => ("yaw_rate_gain_low", 21),
             _ => ("reference_steer", 3),
         };
         let value = metrics[key]["value"].as_float().expect("a number");

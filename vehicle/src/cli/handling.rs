@@ -1,5 +1,6 @@
 //! The handling commands of any model with roles (`vehicle::handling`): `trim` and
-//! `test NAME` (`iso4138`, `iso7401`, `sine-dwell`, `fishhook`) as clap types with stated ranges,
+//! `test NAME` (`iso4138`, `iso7401`, `iso7401-frequency`, `sine-dwell`,
+//! `fishhook`) as clap types with stated ranges,
 //! and the commands, which print the metrics and write them as CSV/TOML beside a PNG.
 //! [`main`] is a model's generic command line with these commands added; a program
 //! with its own (the `hmmwv` program) flattens [`TrimOptions`] and [`TestCommand`].
@@ -14,9 +15,9 @@ use nalgebra::{Const, DimMin, SVector};
 use super::args::{GenericCli, GenericCommand};
 use super::{load_params, println, Failure, OptionRange, OutputPaths, ParamArgs};
 use crate::handling::{
-    fishhook, sine_dwell, steady_state_circle, step_steer, trim, CircleSpec, FishhookSpec,
-    Handling, Report, SineDwellSpec, StepSteerError, StepSteerSpec, TrimSpec, TrimTarget,
-    STANDARD_GRAVITY,
+    fishhook, frequency_response, sine_dwell, steady_state_circle, step_steer, trim, CircleSpec,
+    FishhookSpec, FrequencyError, FrequencySpec, Handling, Report, SineDwellSpec, StepSteerError,
+    StepSteerSpec, TrimSpec, TrimTarget, STANDARD_GRAVITY,
 };
 
 /// Speeds of the handling commands, km/h.
@@ -72,6 +73,40 @@ pub enum TestCommand {
     /// per axle, wheel lift, beside the static stability factor t/(2h). The report says
     /// when a run leaves the model's validity (a wheel lifts).
     Fishhook(FishhookOptions),
+    /// ISO 7401 frequency response of the model linearised at straight running (exact
+    /// Jacobians): yaw-rate and lateral-acceleration gain and phase per steer input,
+    /// log-spaced, with the Bode plot.
+    Iso7401Frequency(FrequencyOptions),
+}
+
+/// Frequencies of `test iso7401-frequency`, Hz.
+pub const FREQUENCY_HZ: OptionRange = OptionRange::new(0.001, 100.0, "Hz");
+/// Points of `test iso7401-frequency`.
+pub const FREQUENCY_POINTS: OptionRange = OptionRange::new(2.0, 10000.0, "");
+
+/// The options of `test iso7401-frequency`.
+#[derive(Debug, Args)]
+pub struct FrequencyOptions {
+    /// Speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Lowest frequency, Hz, 0.001 to 100.
+    #[arg(long, value_name = "HZ", default_value_t = 0.05, value_parser = |s: &str| FREQUENCY_HZ.parse(s), allow_negative_numbers = true)]
+    pub min_hz: f64,
+    /// Highest frequency, Hz, 0.001 to 100 (above --min-hz).
+    #[arg(long, value_name = "HZ", default_value_t = 4.0, value_parser = |s: &str| FREQUENCY_HZ.parse(s), allow_negative_numbers = true)]
+    pub max_hz: f64,
+    /// Number of log-spaced frequencies, 2 to 10000.
+    #[arg(long, value_name = "N", default_value_t = 200, value_parser = |s: &str| FREQUENCY_POINTS.parse(s).and_then(|n| if n.fract() == 0.0 { Ok(n as usize) } else { Err(format!("{n} is not a whole number")) }))]
+    pub points: usize,
+    /// The table's CSV, ending in `.csv`; the metrics (NAME.toml) and the Bode plot
+    /// (NAME.png) go beside it.
+    #[arg(
+        long,
+        value_name = "FILE.csv",
+        default_value = "out/iso7401-frequency.csv"
+    )]
+    pub out: PathBuf,
 }
 
 /// Steer rates of `test fishhook`, deg/s.
@@ -285,6 +320,20 @@ where
             };
             let result = sine_dwell(model, &spec).map_err(|e| unmet(&e))?;
             write_report(&result.report(M::NAME, &spec), &paths)
+        }
+        TestCommand::Iso7401Frequency(options) => {
+            let paths = OutputPaths::for_csv("--out", &options.out)?;
+            let spec = FrequencySpec {
+                speed: options.speed / 3.6,
+                min_hz: options.min_hz,
+                max_hz: options.max_hz,
+                points: options.points,
+            };
+            let response = frequency_response(model, &spec).map_err(|error| match error {
+                FrequencyError::BadRange(_) => Failure::BadInput(error.to_string()),
+                FrequencyError::Trim(_) => unmet(&error),
+            })?;
+            write_report(&response.report(M::NAME, &spec), &paths)
         }
         TestCommand::Fishhook(options) => {
             let paths = OutputPaths::for_csv("--out", &options.out)?;

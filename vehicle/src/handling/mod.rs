@@ -6,12 +6,14 @@
 //!   from trim): understeer, sideslip and roll gradients, limit lateral acceleration;
 //! - [`step_steer`]: ISO 7401 step steer to a trimmed steady lateral acceleration:
 //!   response and peak times and overshoot of yaw rate and lateral acceleration;
+//! - [`frequency_response`]: ISO 7401 frequency response of the exact linearisation;
 //! - [`sine_dwell`]: sine with dwell (FMVSS 126 / UN R13-H): yaw-rate ratios and
 //!   lateral displacement against their limits;
 //! - [`fishhook`]: the NHTSA fishhook with roll-rate-timed dwell: load transfer per
 //!   axle, wheel lift, beside the [`static_stability_factor`].
 
 mod fishhook;
+mod frequency;
 mod iso4138;
 mod iso7401;
 mod report;
@@ -22,6 +24,9 @@ mod trim;
 pub use fishhook::{
     fishhook, static_stability_factor, Fishhook, FishhookError, FishhookSpec, FIXED_DWELL_S,
     HOLD_S, LIFT_FRACTION,
+};
+pub use frequency::{
+    frequency_response, FrequencyError, FrequencyResponse, FrequencySpec, MAX_FREQUENCIES,
 };
 pub use iso4138::{
     steady_state_circle, Circle, CircleError, CirclePoint, CircleSpec, LINEAR_RANGE_G, MAX_POINTS,

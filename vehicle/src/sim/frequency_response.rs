@@ -36,6 +36,32 @@ where
     /// `H(j2πf)` from input `input` to output `output`; `None` if `j2πf` is an
     /// eigenvalue of `A`.
     pub fn response(&self, output: usize, input: usize, frequency_hz: f64) -> Option<Complex<f64>> {
+        let x = self.state_responses(input, frequency_hz)?;
+        let response = (0..NX)
+            .map(|k| x[k] * self.c[(output, k)])
+            .fold(Complex::new(self.d[(output, input)], 0.0), |sum, term| {
+                sum + term
+            });
+        Some(response)
+    }
+
+    /// `H(j2πf)` from input `input` to state `state`; `None` if `j2πf` is an eigenvalue
+    /// of `A`.
+    pub fn state_response(
+        &self,
+        state: usize,
+        input: usize,
+        frequency_hz: f64,
+    ) -> Option<Complex<f64>> {
+        Some(self.state_responses(input, frequency_hz)?[state])
+    }
+
+    /// `(j2πf I − A)⁻¹ B` for input `input`.
+    fn state_responses(
+        &self,
+        input: usize,
+        frequency_hz: f64,
+    ) -> Option<SVector<Complex<f64>, NX>> {
         let omega = core::f64::consts::TAU * frequency_hz;
         let to_complex = |value: &f64| Complex::new(*value, 0.0);
         let mut shifted: SMatrix<Complex<f64>, NX, NX> = self.a.map(|value| -to_complex(&value));
@@ -43,12 +69,6 @@ where
             shifted[(k, k)] += Complex::new(0.0, omega);
         }
         let mut x: SVector<Complex<f64>, NX> = self.b.column(input).map(|value| to_complex(&value));
-        if !shifted.lu().solve_mut(&mut x) {
-            return None;
-        }
-        let response = (0..NX)
-            .map(|k| x[k] * self.c[(output, k)])
-            .fold(to_complex(&self.d[(output, input)]), |sum, term| sum + term);
-        Some(response)
+        shifted.lu().solve_mut(&mut x).then_some(x)
     }
 }
