@@ -417,6 +417,7 @@ mod tests {
             multiple: 2.0,
             steer_rate: 720_f64.to_radians(),
             dt: 2e-3,
+            counter_steer: true,
         };
         let test = fishhook(&Bicycle::default(), &spec).expect("the fishhook runs");
         assert_eq!(test.dwell, FIXED_DWELL_S);

@@ -226,6 +226,7 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
             "iso7401" => ("yaw_rate_response_time", 10),
             "fishhook" => ("static_stability_factor", 10),
             "iso7401-frequency" => ("yaw_rate_gain_low", 21),
+            "j-turn" => ("peak_load_transfer_rear", 10),
             _ => ("reference_steer", 3),
         };
         let value = metrics[key]["value"].as_float().expect("a number");
@@ -332,6 +333,7 @@ fn the_fishhook_stays_on_its_wheels_at_the_default_cg_and_reports_lift_with_a_ra
         multiple: 6.5,
         steer_rate: 720_f64.to_radians(),
         dt: 2e-3,
+        counter_steer: true,
     };
     let model = Hmmwv::default();
     let test = fishhook(&model, &spec).expect("the fishhook runs");
@@ -365,6 +367,15 @@ fn the_fishhook_stays_on_its_wheels_at_the_default_cg_and_reports_lift_with_a_ra
     assert!(lift <= two);
     let report = tipping.report(Hmmwv::NAME, &spec, 2);
     assert_eq!(report.metric("valid"), Some(0.0));
+
+    // The J-turn holds the first steer: the steer never reverses.
+    let j_turn = FishhookSpec {
+        counter_steer: false,
+        ..spec
+    };
+    let held = fishhook(&model, &j_turn).expect("the J-turn runs");
+    assert!(held.samples.iter().all(|row| row[1] >= 0.0));
+    assert!(held.samples.last().expect("samples")[1] == held.amplitude);
 }
 
 vehicle::model! {

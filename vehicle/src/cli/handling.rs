@@ -1,6 +1,6 @@
 //! The handling commands of any model with roles (`vehicle::handling`): `trim` and
 //! `test NAME` (`iso4138`, `iso7401`, `iso7401-frequency`, `sine-dwell`,
-//! `fishhook`) as clap types with stated ranges,
+//! `fishhook`, `j-turn`) as clap types with stated ranges,
 //! and the commands, which print the metrics and write them as CSV/TOML beside a PNG.
 //! [`main`] is a model's generic command line with these commands added; a program
 //! with its own (the `hmmwv` program) flattens [`TrimOptions`] and [`TestCommand`].
@@ -73,10 +73,34 @@ pub enum TestCommand {
     /// per axle, wheel lift, beside the static stability factor t/(2h). The report says
     /// when a run leaves the model's validity (a wheel lifts).
     Fishhook(FishhookOptions),
+    /// NHTSA J-turn: steer to a multiple of the 0.3 g trim's steer at a stated rate and
+    /// hold it 3 s; the fishhook's metrics.
+    JTurn(JTurnOptions),
     /// ISO 7401 frequency response of the model linearised at straight running (exact
     /// Jacobians): yaw-rate and lateral-acceleration gain and phase per steer input,
     /// log-spaced, with the Bode plot.
     Iso7401Frequency(FrequencyOptions),
+}
+
+/// The options of `test j-turn`.
+#[derive(Debug, Args)]
+pub struct JTurnOptions {
+    /// Speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", default_value_t = 72.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Amplitude as a multiple of the 0.3 g trim's steer, 0.1 to 10 [default: 8].
+    #[arg(long, value_name = "K", default_value_t = 8.0, value_parser = |s: &str| MULTIPLE.parse(s), allow_negative_numbers = true)]
+    pub multiple: f64,
+    /// Steer input rate, deg/s, 100 to 2000 [default: 1000].
+    #[arg(long, value_name = "DEG_S", default_value_t = 1000.0, value_parser = |s: &str| FISHHOOK_RATE_DEG_S.parse(s), allow_negative_numbers = true)]
+    pub steer_rate_deg_s: f64,
+    /// RK4 step and sample interval, s, 1e-5 to 0.01.
+    #[arg(long, value_name = "S", default_value_t = 1e-3, value_parser = |s: &str| STEP_DT_S.parse(s), allow_negative_numbers = true)]
+    pub dt: f64,
+    /// The time history's CSV, ending in `.csv`; the metrics (NAME.toml) and the plot
+    /// (NAME.png) go beside it.
+    #[arg(long, value_name = "FILE.csv", default_value = "out/j-turn.csv")]
+    pub out: PathBuf,
 }
 
 /// Frequencies of `test iso7401-frequency`, Hz.
@@ -342,6 +366,19 @@ where
                 multiple: options.multiple,
                 steer_rate: options.steer_rate_deg_s.to_radians(),
                 dt: options.dt,
+                counter_steer: true,
+            };
+            let result = fishhook(model, &spec).map_err(|e| unmet(&e))?;
+            write_report(&result.report(M::NAME, &spec, M::ROLES.axles.len()), &paths)
+        }
+        TestCommand::JTurn(options) => {
+            let paths = OutputPaths::for_csv("--out", &options.out)?;
+            let spec = FishhookSpec {
+                speed: options.speed / 3.6,
+                multiple: options.multiple,
+                steer_rate: options.steer_rate_deg_s.to_radians(),
+                dt: options.dt,
+                counter_steer: false,
             };
             let result = fishhook(model, &spec).map_err(|e| unmet(&e))?;
             write_report(&result.report(M::NAME, &spec, M::ROLES.axles.len()), &paths)

@@ -1,4 +1,5 @@
-//! The NHTSA fishhook for any model with roles, with the static stability factor:
+//! The NHTSA fishhook (and, without its counter-steer, the J-turn) for any model with
+//! roles, with the static stability factor:
 //! from straight running, the steer ramps at a stated rate (720 °/s of handwheel in
 //! the standard) to `A` = a multiple (6.5) of the steer of the 0.3 g trim, dwells
 //! there until the roll rate changes sign (found by a first run holding `A`; a fixed
@@ -43,6 +44,9 @@ pub struct FishhookSpec {
     pub steer_rate: f64,
     /// RK4 step and sample interval, s.
     pub dt: f64,
+    /// The fishhook's counter-steer after the dwell; without it, a J-turn (the first
+    /// steer held for 3 s).
+    pub counter_steer: bool,
 }
 
 /// The test's result.
@@ -53,7 +57,7 @@ pub struct Fishhook {
     pub static_stability_factor: f64,
     /// The steer amplitude, steer input unit.
     pub amplitude: f64,
-    /// The dwell at the first steer, s.
+    /// The dwell at the first steer (the J-turn: its hold), s.
     pub dwell: f64,
     /// Whether the run reached its end; if not, why not.
     pub end: Result<(), String>,
@@ -163,6 +167,7 @@ where
     // The dwell: from reaching A to the roll rate's sign change (the roll's first
     // extremum) while A is held.
     let dwell = match roles.roll {
+        _ if !spec.counter_steer => HOLD_S,
         Some(roll) => {
             let held = simulate(model, spec, &straight, MAX_DWELL_S + ramp, |t| {
                 steer_at(t, amplitude, spec.steer_rate, f64::INFINITY)
@@ -177,9 +182,13 @@ where
         }
         None => FIXED_DWELL_S,
     };
-    let duration = ramp + dwell + 2.0 * ramp + HOLD_S;
+    let (duration, held) = if spec.counter_steer {
+        (ramp + dwell + 2.0 * ramp + HOLD_S, dwell)
+    } else {
+        (ramp + HOLD_S, f64::INFINITY)
+    };
     let (samples, end) = simulate(model, spec, &straight, duration, |t| {
-        steer_at(t, amplitude, spec.steer_rate, dwell)
+        steer_at(t, amplitude, spec.steer_rate, held)
     });
     let static_loads: Vec<f64> = roles
         .wheel_loads
@@ -338,7 +347,11 @@ impl Fishhook {
                 "dwell",
                 "s",
                 self.dwell,
-                "at the first steer, until the roll rate changes sign".to_owned(),
+                if spec.counter_steer {
+                    "at the first steer, until the roll rate changes sign".to_owned()
+                } else {
+                    "the J-turn's hold of the first steer".to_owned()
+                },
             ),
             metric(
                 "peak_roll_deg",
@@ -389,7 +402,12 @@ impl Fishhook {
         }
         Report {
             title: format!(
-                "{model_name}: fishhook, {:.1} km/h, {} x the 0.3 g steer",
+                "{model_name}: {}, {:.1} km/h, {} x the 0.3 g steer",
+                if spec.counter_steer {
+                    "fishhook"
+                } else {
+                    "J-turn"
+                },
                 spec.speed * 3.6,
                 spec.multiple
             ),
