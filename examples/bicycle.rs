@@ -202,7 +202,7 @@ mod tests {
         let p = model.params();
         let kinematic = (p.a + p.b) / (spec.speed * spec.speed);
         assert!((circle.steer_gradient - kinematic - circle.understeer_gradient).abs() < 1e-12);
-        let report = circle.report(Bicycle::NAME, &spec);
+        let report = circle.report(Bicycle::NAME, spec.speed);
         let dir = std::env::temp_dir().join("bicycle-iso4138");
         let [csv, toml, png] = report.write(&dir.join("circle.csv")).expect("the files");
         assert_eq!(
@@ -455,6 +455,28 @@ mod tests {
         }
         let low = response.yaw_rate[0].norm();
         assert!((low / textbook_yaw_gain(&model, u) - 1.0).abs() < 0.01);
+    }
+
+    #[test]
+    fn iso_4138_ramp_steer_understeer_gradient_is_the_textbook_formula() {
+        use vehicle::handling::{ramp_steer_circle, RampSteerSpec};
+        let model = Bicycle::default();
+        // 0.5 °/s of road-wheel angle to 3°: about 0.5 g at 20 m/s, quasi-steady.
+        let spec = RampSteerSpec {
+            speed: 20.0,
+            steer_rate: 0.5_f64.to_radians(),
+            max_steer: 3_f64.to_radians(),
+            dt: 2e-3,
+        };
+        let circle = ramp_steer_circle(&model, &spec).expect("the ramp runs");
+        let textbook = textbook_understeer(&model);
+        assert!(
+            (circle.understeer_gradient / textbook - 1.0).abs() < 0.01,
+            "{} vs {textbook}",
+            circle.understeer_gradient
+        );
+        // The speed hold keeps the speed.
+        assert!(circle.points.iter().all(|p| p.drive >= 0.0));
     }
 
     #[test]

@@ -227,6 +227,7 @@ fn the_test_commands_write_metrics_curve_and_plot_side_by_side() {
             "fishhook" => ("static_stability_factor", 10),
             "iso7401-frequency" => ("yaw_rate_gain_low", 21),
             "j-turn" => ("peak_load_transfer_rear", 10),
+            "iso4138-ramp" => ("understeer_gradient", 10),
             _ => ("reference_steer", 3),
         };
         let value = metrics[key]["value"].as_float().expect("a number");

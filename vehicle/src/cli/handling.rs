@@ -1,5 +1,5 @@
 //! The handling commands of any model with roles (`vehicle::handling`): `trim` and
-//! `test NAME` (`iso4138`, `iso7401`, `iso7401-frequency`, `sine-dwell`,
+//! `test NAME` (`iso4138`, `iso4138-ramp`, `iso7401`, `iso7401-frequency`, `sine-dwell`,
 //! `fishhook`, `j-turn`) as clap types with stated ranges,
 //! and the commands, which print the metrics and write them as CSV/TOML beside a PNG.
 //! [`main`] is a model's generic command line with these commands added; a program
@@ -15,9 +15,9 @@ use nalgebra::{Const, DimMin, SVector};
 use super::args::{GenericCli, GenericCommand};
 use super::{load_params, println, Failure, OptionRange, OutputPaths, ParamArgs};
 use crate::handling::{
-    fishhook, frequency_response, sine_dwell, steady_state_circle, step_steer, trim, CircleSpec,
-    FishhookSpec, FrequencyError, FrequencySpec, Handling, Report, SineDwellSpec, StepSteerError,
-    StepSteerSpec, TrimSpec, TrimTarget, STANDARD_GRAVITY,
+    fishhook, frequency_response, ramp_steer_circle, sine_dwell, steady_state_circle, step_steer,
+    trim, CircleSpec, FishhookSpec, FrequencyError, FrequencySpec, Handling, RampSteerSpec, Report,
+    SineDwellSpec, StepSteerError, StepSteerSpec, TrimSpec, TrimTarget, STANDARD_GRAVITY,
 };
 
 /// Speeds of the handling commands, km/h.
@@ -58,6 +58,10 @@ pub enum TestCommand {
     /// understeer, sideslip and roll gradients over 0.1-0.4 g, limit lateral
     /// acceleration (where trim stops converging).
     Iso4138(Iso4138Options),
+    /// ISO 4138 constant-speed, varied-steer method: a slow steer ramp at a stated rate,
+    /// the speed held by a proportional drive; the same gradients over 0.1-0.4 g and the
+    /// peak lateral acceleration as the limit.
+    Iso4138Ramp(RampOptions),
     /// ISO 7401 step steer from straight running to the steer angle that trims to a
     /// steady lateral acceleration: response time (50 % steer to 90 % response), peak
     /// response time and overshoot of yaw rate and lateral acceleration.
@@ -80,6 +84,32 @@ pub enum TestCommand {
     /// Jacobians): yaw-rate and lateral-acceleration gain and phase per steer input,
     /// log-spaced, with the Bode plot.
     Iso7401Frequency(FrequencyOptions),
+}
+
+/// Steer input rates of `test iso4138-ramp`, deg/s.
+pub const RAMP_RATE_DEG_S: OptionRange = OptionRange::new(0.01, 100.0, "deg/s");
+/// Steer input angles the ramp of `test iso4138-ramp` ends at, deg.
+pub const RAMP_END_DEG: OptionRange = OptionRange::new(0.1, 1000.0, "deg");
+
+/// The options of `test iso4138-ramp`.
+#[derive(Debug, Args)]
+pub struct RampOptions {
+    /// Speed, km/h, 1 to 200.
+    #[arg(long, value_name = "KMH", default_value_t = 80.0, value_parser = |s: &str| SPEED_KMH.parse(s), allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Steer input rate, deg/s, 0.01 to 100 [default: 10, for a handwheel].
+    #[arg(long, value_name = "DEG_S", default_value_t = 10.0, value_parser = |s: &str| RAMP_RATE_DEG_S.parse(s), allow_negative_numbers = true)]
+    pub steer_rate_deg_s: f64,
+    /// Steer input angle the ramp ends at, deg, 0.1 to 1000 [default: 180].
+    #[arg(long, value_name = "DEG", default_value_t = 180.0, value_parser = |s: &str| RAMP_END_DEG.parse(s), allow_negative_numbers = true)]
+    pub max_steer_deg: f64,
+    /// RK4 step and sample interval, s, 1e-5 to 0.01.
+    #[arg(long, value_name = "S", default_value_t = 2e-3, value_parser = |s: &str| STEP_DT_S.parse(s), allow_negative_numbers = true)]
+    pub dt: f64,
+    /// The curve's CSV, ending in `.csv`; the metrics (NAME.toml) and the plot
+    /// (NAME.png) go beside it.
+    #[arg(long, value_name = "FILE.csv", default_value = "out/iso4138-ramp.csv")]
+    pub out: PathBuf,
 }
 
 /// The options of `test j-turn`.
@@ -311,7 +341,18 @@ where
                 max_lateral_accel: options.max_g * STANDARD_GRAVITY,
             };
             let circle = steady_state_circle(model, &spec).map_err(|e| unmet(&e))?;
-            write_report(&circle.report(M::NAME, &spec), &paths)
+            write_report(&circle.report(M::NAME, spec.speed), &paths)
+        }
+        TestCommand::Iso4138Ramp(options) => {
+            let paths = OutputPaths::for_csv("--out", &options.out)?;
+            let spec = RampSteerSpec {
+                speed: options.speed / 3.6,
+                steer_rate: options.steer_rate_deg_s.to_radians(),
+                max_steer: options.max_steer_deg.to_radians(),
+                dt: options.dt,
+            };
+            let circle = ramp_steer_circle(model, &spec).map_err(|e| unmet(&e))?;
+            write_report(&circle.report(M::NAME, spec.speed), &paths)
         }
         TestCommand::Iso7401(options) => {
             let paths = OutputPaths::for_csv("--out", &options.out)?;

@@ -1,7 +1,9 @@
-//! ISO 4138 steady-state circular driving, constant-speed method, from trim: the
-//! steady turn at one speed point by point in lateral acceleration (each trim starting
-//! from the one before), up to the lateral acceleration where trim stops converging
-//! (the limit, found by bisection). Gradients are least-squares slopes over the linear
+//! ISO 4138 steady-state circular driving, constant-speed method, two ways: from trim,
+//! the steady turn at one speed point by point in lateral acceleration (each trim
+//! starting from the one before), up to the lateral acceleration where trim stops
+//! converging (the limit, found by bisection); and the varied-steer method, a slow
+//! steer ramp at a stated rate with the speed held, up to the peak lateral
+//! acceleration. Gradients are least-squares slopes over the linear
 //! range 0.1–0.4 g (g = 9.80665 m/s²): the steer angle gradient, the understeer
 //! gradient `K = dδ/da_y − L/V²` (road-wheel angle), the sideslip and roll gradients.
 
@@ -9,7 +11,10 @@ use core::fmt;
 
 use super::report::{Metric, Report};
 use super::roles::Handling;
+use super::roles::Signal;
 use super::trim::{trim, Trim, TrimError, TrimSpec, TrimTarget};
+use crate::sim::{run, MemoryRecorder, Method, Recorded, RunEnd, RunSpec, Stops};
+use nalgebra::{Const, DimMin};
 
 /// Standard gravity, m/s².
 pub const STANDARD_GRAVITY: f64 = 9.80665;
@@ -63,9 +68,11 @@ pub struct Circle {
     pub roll_gradient: f64,
     /// The highest lateral acceleration trimmed, m/s².
     pub limit_lateral_accel: f64,
-    /// Why trim stopped there (the error just above the limit), or that the highest
-    /// lateral acceleration tried was reached.
+    /// Why the curve ends there (trim: the error just above the limit, or that the
+    /// highest lateral acceleration tried was reached).
     pub limit_reason: String,
+    /// How the curve was obtained.
+    pub method: String,
 }
 
 /// Why the test gave no result.
@@ -171,6 +178,25 @@ where
         limit_reason = format!("above it: {error}");
     }
     let limit = points.last().map_or(0.0, |p| p.lateral_accel);
+    fitted(
+        points,
+        limit,
+        limit_reason,
+        model.wheelbase(),
+        spec.speed,
+        "from trim, point by point".to_owned(),
+    )
+}
+
+/// The gradients fitted over the linear range of `points` (those up to the limit).
+fn fitted(
+    points: Vec<CirclePoint>,
+    limit: f64,
+    limit_reason: String,
+    wheelbase: f64,
+    speed: f64,
+    method: String,
+) -> Result<Circle, CircleError> {
     let (low, high) = (
         LINEAR_RANGE_G.0 * STANDARD_GRAVITY,
         LINEAR_RANGE_G.1 * STANDARD_GRAVITY,
@@ -190,13 +216,179 @@ where
     let road_wheel_gradient = slope(|p| p.road_wheel_angle);
     Ok(Circle {
         steer_gradient: slope(|p| p.steer),
-        understeer_gradient: road_wheel_gradient - model.wheelbase() / (spec.speed * spec.speed),
+        understeer_gradient: road_wheel_gradient - wheelbase / (speed * speed),
         sideslip_gradient: slope(|p| p.sideslip),
         roll_gradient: slope(|p| p.roll),
         limit_lateral_accel: limit,
         limit_reason,
+        method,
         points,
     })
+}
+
+/// The conditions of the ramp-steer (constant speed, varied steer) method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RampSteerSpec {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Steer rate, steer input unit per second (slow: the turn stays quasi-steady).
+    pub steer_rate: f64,
+    /// The steer the ramp ends at, steer input unit.
+    pub max_steer: f64,
+    /// RK4 step and sample interval, s.
+    pub dt: f64,
+}
+
+/// The speed hold's rate, 1/s: the drive is `T₀ + k (V − v_x) / (∂v̇_x/∂T)`.
+pub const SPEED_HOLD_RATE: f64 = 5.0;
+/// Straight running before the ramp, s.
+const RAMP_START_S: f64 = 0.5;
+/// Steps of the ramp run at most.
+const MAX_RAMP_STEPS: f64 = 1e6;
+
+/// The ISO 4138 constant-speed, varied-steer method: from straight running the steer
+/// ramps at `spec.steer_rate` to `spec.max_steer`, the speed held by a proportional
+/// drive (rate [`SPEED_HOLD_RATE`], on the sensitivity of `v̇_x` to the drive at
+/// straight running); the curve is the run's samples up to the peak lateral
+/// acceleration (the limit), fitted like [`steady_state_circle`]. A model without a
+/// drive coasts (its speed falls). A run that diverges (spins) ends the curve.
+pub fn ramp_steer_circle<M, const NX: usize, const NU: usize, const NY: usize>(
+    model: &M,
+    spec: &RampSteerSpec,
+) -> Result<Circle, CircleError>
+where
+    M: Handling<NX, NU, NY>,
+    Const<NX>: DimMin<Const<NX>, Output = Const<NX>>,
+{
+    for (field, value) in [
+        ("speed", spec.speed),
+        ("steer rate", spec.steer_rate),
+        ("max steer", spec.max_steer),
+        ("dt", spec.dt),
+    ] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(CircleError::BadSpec {
+                field,
+                value,
+                allowed: "finite and positive".to_owned(),
+            });
+        }
+    }
+    let duration = RAMP_START_S + spec.max_steer / spec.steer_rate;
+    if duration / spec.dt > MAX_RAMP_STEPS {
+        return Err(CircleError::BadSpec {
+            field: "steer rate",
+            value: spec.steer_rate,
+            allowed: format!("fast enough for {MAX_RAMP_STEPS} steps of dt at most"),
+        });
+    }
+    let straight = trim(
+        model,
+        &TrimSpec {
+            speed: spec.speed,
+            target: TrimTarget::LateralAccel(0.0),
+        },
+        model.straight_running(spec.speed),
+        nalgebra::SVector::zeros(),
+    )
+    .map_err(|error| CircleError::LinearRangeNotReached {
+        limit: 0.0,
+        reason: error.to_string(),
+    })?;
+    let roles = M::ROLES;
+    let b = model.jacobian_u(0.0, &straight.state, &straight.input);
+    let sensitivity: f64 = roles
+        .drive
+        .iter()
+        .map(|&(input, share)| share * b[(roles.speed, input)])
+        .sum();
+    let gain = if sensitivity != 0.0 {
+        SPEED_HOLD_RATE / sensitivity
+    } else {
+        0.0
+    };
+    let (u0, steer, rate, speed) = (
+        straight.input,
+        roles.steer.input,
+        spec.steer_rate,
+        spec.speed,
+    );
+    let total0 = straight.drive_torque;
+    let mut inputs = move |t: f64, x: &nalgebra::SVector<f64, NX>| {
+        let mut u = u0;
+        u[steer] += rate * (t - RAMP_START_S).max(0.0);
+        let total = total0 + gain * (speed - x[roles.speed]);
+        for &(input, share) in roles.drive {
+            u[input] = share * total;
+        }
+        u
+    };
+    let run_spec = RunSpec {
+        method: Method::Rk4 { dt: spec.dt },
+        duration_s: duration,
+        sample_s: spec.dt,
+    };
+    let mut recorder = MemoryRecorder::with_capacity(2000);
+    let report = run(
+        model,
+        &mut inputs,
+        straight.state,
+        &run_spec,
+        Stops::default(),
+        &mut recorder,
+    )
+    .map_err(|error| CircleError::BadSpec {
+        field: "dt",
+        value: spec.dt,
+        allowed: error.to_string(),
+    })?;
+    let ratio = model.steer_ratio();
+    let read = |signal: Option<Signal>, s: &Recorded<NX, NU, NY>| {
+        signal.map_or(f64::NAN, |signal| signal.sampled(&s.state, &s.outputs))
+    };
+    let all: Vec<CirclePoint> = recorder
+        .samples()
+        .iter()
+        .filter(|s| s.time_s >= RAMP_START_S)
+        .map(|s| CirclePoint {
+            lateral_accel: roles.lateral_accel.sampled(&s.state, &s.outputs),
+            steer: s.inputs[steer],
+            road_wheel_angle: s.inputs[steer] / ratio,
+            sideslip: read(roles.sideslip, s),
+            roll: read(roles.roll, s),
+            drive: roles.drive.iter().map(|&(input, _)| s.inputs[input]).sum(),
+        })
+        .collect();
+    let peak = all
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.lateral_accel.total_cmp(&b.1.lateral_accel))
+        .map_or(0, |(k, _)| k);
+    let recorded = all.len();
+    let points: Vec<CirclePoint> = all.into_iter().take(peak + 1).collect();
+    let limit = points.last().map_or(0.0, |p| p.lateral_accel);
+    let limit_reason = match report.end {
+        RunEnd::Completed { .. } if peak + 1 < recorded => {
+            "the peak of the ramp: more steer gave less lateral acceleration".to_owned()
+        }
+        RunEnd::Completed { .. } => format!("the ramp's end at {} (steer input)", spec.max_steer),
+        RunEnd::Diverged(error) => format!(
+            "the run diverged: {}",
+            crate::sim::describe_stop::<M, NX, NU, NY>(&error)
+        ),
+        other => format!("the run stopped: {other:?}"),
+    };
+    fitted(
+        points,
+        limit,
+        limit_reason,
+        model.wheelbase(),
+        spec.speed,
+        format!(
+            "ramp steer at {:.3} deg/s of steer input, speed held",
+            spec.steer_rate.to_degrees()
+        ),
+    )
 }
 
 fn check(spec: &CircleSpec) -> Result<(), CircleError> {
@@ -273,7 +465,7 @@ fn slope(points: impl Iterator<Item = (f64, f64)> + Clone) -> f64 {
 impl Circle {
     /// The report: metrics (SI, and the gradients also per g in degrees), the curve,
     /// and the plot of steer, sideslip and roll against lateral acceleration in g.
-    pub fn report(&self, model_name: &str, spec: &CircleSpec) -> Report {
+    pub fn report(&self, model_name: &str, speed: f64) -> Report {
         let per_g = STANDARD_GRAVITY.to_degrees();
         let metric = |name, unit, value: f64, note: &str| Metric {
             name,
@@ -286,7 +478,7 @@ impl Circle {
             LINEAR_RANGE_G.0, LINEAR_RANGE_G.1
         );
         let metrics = vec![
-            metric("speed", "m/s", spec.speed, "held"),
+            metric("speed", "m/s", speed, "held"),
             metric(
                 "understeer_gradient",
                 "rad/(m/s^2)",
@@ -322,7 +514,10 @@ impl Circle {
                 "limit_lateral_accel",
                 "m/s^2",
                 self.limit_lateral_accel,
-                &format!("highest steady turn trimmed; {}", self.limit_reason),
+                &format!(
+                    "highest lateral acceleration of the curve; {}",
+                    self.limit_reason
+                ),
             ),
             metric(
                 "limit_lateral_accel_g",
@@ -365,8 +560,9 @@ impl Circle {
         .to_vec();
         Report {
             title: format!(
-                "{model_name}: ISO 4138 steady-state circle, {:.1} km/h",
-                spec.speed * 3.6
+                "{model_name}: ISO 4138 steady-state circle, {:.1} km/h, {}",
+                speed * 3.6,
+                self.method
             ),
             metrics,
             columns,

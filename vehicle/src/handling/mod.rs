@@ -3,7 +3,8 @@
 //! [`Report`] (metrics, table, plot) written as CSV, TOML and PNG side by side.
 //!
 //! - [`steady_state_circle`]: ISO 4138 steady-state circular driving (constant speed,
-//!   from trim): understeer, sideslip and roll gradients, limit lateral acceleration;
+//!   from trim; [`ramp_steer_circle`], the slow ramp steer): understeer, sideslip and
+//!   roll gradients, limit lateral acceleration;
 //! - [`step_steer`]: ISO 7401 step steer to a trimmed steady lateral acceleration:
 //!   response and peak times and overshoot of yaw rate and lateral acceleration;
 //! - [`frequency_response`]: ISO 7401 frequency response of the exact linearisation;
@@ -29,8 +30,8 @@ pub use frequency::{
     frequency_response, FrequencyError, FrequencyResponse, FrequencySpec, MAX_FREQUENCIES,
 };
 pub use iso4138::{
-    steady_state_circle, Circle, CircleError, CirclePoint, CircleSpec, LINEAR_RANGE_G, MAX_POINTS,
-    STANDARD_GRAVITY,
+    ramp_steer_circle, steady_state_circle, Circle, CircleError, CirclePoint, CircleSpec,
+    RampSteerSpec, LINEAR_RANGE_G, MAX_POINTS, SPEED_HOLD_RATE, STANDARD_GRAVITY,
 };
 pub use iso7401::{
     step_response, step_steer, StepResponse, StepSteer, StepSteerError, StepSteerSpec, MAX_STEPS,
