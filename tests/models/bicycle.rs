@@ -18,6 +18,8 @@ vehicle::model! {
         param cr: N/rad = 100000.0;
         /// Front wheel steer angle.
         input delta: rad;
+        /// Drive force at the rear contact (what holds the speed in a turn).
+        input drive: N;
 
         frame vehicle in ground { planar: [xg, yg, psi], speeds: [vx, vy, r] }
         body chassis in vehicle { mass: m, inertia: [0, 0, iz] }
@@ -28,9 +30,11 @@ vehicle::model! {
         let alpha_f = -vel_y(front_contact, front_wheel) / vel_x(front_contact, front_wheel);
         let alpha_r = -vel_y(rear_contact, vehicle) / vx;
         force front_tire at front_contact in front_wheel = [0, cf * alpha_f, 0];
-        force rear_tire at rear_contact in vehicle = [0, cr * alpha_r, 0];
+        force rear_tire at rear_contact in vehicle = [drive, cr * alpha_r, 0];
 
         /// Lateral acceleration at the CG.
         output lateral_accel = der(vy) + vx * r;
+        /// Vehicle sideslip angle at the CG.
+        output sideslip = vy.atan2(vx);
     }
 }

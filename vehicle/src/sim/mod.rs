@@ -35,6 +35,8 @@ pub use method::Method;
 pub use road_feed::RoadFeed;
 
 #[cfg(feature = "std")]
+pub(crate) use equilibrium::least_norm_solve;
+#[cfg(feature = "std")]
 pub use equilibrium::{equilibrium, EquilibriumError, EquilibriumTolerance, MAX_NEWTON_ITERATIONS};
 #[cfg(feature = "std")]
 pub use input_table::{InputTable, InputTableError};
@@ -47,7 +49,7 @@ pub use number_text::{value_text, write_value, SampleTimes};
 #[cfg(feature = "std")]
 pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError};
 #[cfg(feature = "std")]
-pub use plot::{plot_signals, PlotError};
+pub use plot::{plot_panels, plot_signals, PlotError};
 #[cfg(feature = "std")]
 pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef, Thinned};
 #[cfg(feature = "std")]
