@@ -10,6 +10,7 @@
 //! - [`invariants`]: parameter-only subexpressions hoisted into a per-parameter-set cache;
 //! - [`factor_sharing`]: products sharing their common factor pairs, for scheduling;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
+//! - [`emitted`]: the roots and schedules of the generated functions, their counts;
 //! - [`codegen`]: Rust tokens of a schedule;
 //! - [`print`]: text, LaTeX and Markdown for people;
 //! - [`num`]: exact rational / float constants;
@@ -22,6 +23,7 @@ pub mod cse;
 pub mod derive;
 pub mod diag;
 pub mod diff;
+pub mod emitted;
 pub mod eval;
 pub mod expr;
 pub mod factor_sharing;
