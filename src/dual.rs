@@ -72,8 +72,8 @@ impl Dual {
 
     pub fn powf(self, e: Dual) -> Dual {
         if e.eps == 0.0 {
-            let value = model_dsl::eval::apply_pow(self.re, e.re);
-            let slope = e.re * model_dsl::eval::apply_pow(self.re, e.re - 1.0);
+            let value = self.re.powf(e.re);
+            let slope = e.re * self.re.powf(e.re - 1.0);
             return self.chain(value, slope);
         }
         (e * self.ln()).exp()

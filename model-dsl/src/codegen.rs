@@ -9,7 +9,7 @@
 //!   that generated code needs no `std`. The module must provide, for `f64`:
 //!   `sin cos tan atan exp ln abs tanh sign sqrt` (one argument), `atan2 min max pow`
 //!   (two), and `powi(x, n: i32)`, with the conventions of [`crate::eval`] (`sign(0) = 0`,
-//!   `powi` by repeated squaring as `f64::powi`, `pow` as [`crate::eval::apply_pow`]).
+//!   `powi` as `f64::powi`, `pow` as `f64::powf`).
 //!
 //! The code is the [`Lowered`] form of the schedule printed as is, so it performs the
 //! operations [`Schedule::eval`] performs, in the same order (a block binds one result

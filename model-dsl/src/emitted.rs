@@ -167,24 +167,26 @@ pub fn emitted(d: &Derivation) -> Emitted {
     }
 }
 
-/// The schedules of the four generated functions and of the parameter cache they read.
-pub(crate) struct Schedules {
+/// The schedules of the four generated functions and of the parameter cache they read:
+/// what the generated code computes, operation for operation ([`Schedule::eval`]).
+pub struct Schedules {
     /// The graph of the [`Emitted`] expressions; the schedules' roots live here.
-    pub(crate) graph: Graph,
+    pub graph: Graph,
     /// The parameter-only subexpressions, one output per invariant symbol (named as
     /// the symbol), computed when the parameters are set.
-    pub(crate) invariants: Schedule,
-    pub(crate) rhs: Schedule,
-    pub(crate) jacobian_x: Schedule,
-    pub(crate) jacobian_u: Schedule,
-    pub(crate) outputs: Schedule,
+    pub invariants: Schedule,
+    pub rhs: Schedule,
+    pub jacobian_x: Schedule,
+    pub jacobian_u: Schedule,
+    pub outputs: Schedule,
     /// `(row, column)` of each scheduled `jacobian_x` output.
-    pub(crate) jacobian_x_entries: Vec<(usize, usize)>,
-    pub(crate) jacobian_u_entries: Vec<(usize, usize)>,
+    pub jacobian_x_entries: Vec<(usize, usize)>,
+    pub jacobian_u_entries: Vec<(usize, usize)>,
 }
 
 impl Schedules {
-    pub(crate) fn new(d: &Derivation) -> Schedules {
+    /// The schedules of `d`'s generated functions.
+    pub fn new(d: &Derivation) -> Schedules {
         let Emitted {
             graph,
             invariants,

@@ -3,9 +3,13 @@
 //! Used by tests (every transformation is checked against direct evaluation), by the
 //! derivation's numeric checks (structural rank of the mass matrix), and by tools.
 //! Evaluation walks the reachable nodes in id order, which is a topological order.
+//!
+//! It is plain real arithmetic rounded once per node (`x^e` is `powf`): it does not
+//! follow how generated code computes a node ([`crate::cse`]'s lowering does, and
+//! [`crate::cse::Schedule::eval`] evaluates that). The two agree to rounding, which
+//! [`Graph::disagreement`] checks against [`Graph::rounding_scale`].
 
 use crate::expr::{ExprId, Func1, Func2, Graph, Node, SymId};
-use crate::num::Num;
 
 /// `f(x)` for a unary function, with the conventions generated code uses:
 /// `sign(0) = 0`, `ln` of a negative number is NaN.
@@ -43,43 +47,9 @@ pub fn apply_fn2(func: Func2, a: f64, b: f64) -> f64 {
     }
 }
 
-/// `base^exponent` as generated code computes it: `sqrt` for `1/2`, `1 / sqrt` for
-/// `-1/2`, integer exponents through `powi`, `powf` otherwise.
-pub fn apply_pow(base: f64, exponent: f64) -> f64 {
-    if exponent == 0.5 {
-        base.sqrt()
-    } else if exponent == -0.5 {
-        1.0 / base.sqrt()
-    } else if let Some(whole) = half_power_whole(exponent) {
-        half_power(base, whole, exponent < 0.0)
-    } else if exponent.fract() == 0.0 && exponent.abs() <= 64.0 {
-        base.powi(exponent as i32)
-    } else {
-        base.powf(exponent)
-    }
-}
-
-/// `k` when `|exponent| = k + 1/2` with `k` in `1..=3`: the powers computed as
-/// [`half_power`] rather than by `powf` (`σ^{3/2}` of a tire law, its derivatives).
-pub(crate) fn half_power_whole(exponent: f64) -> Option<u32> {
-    let whole = exponent.abs() - 0.5;
-    (whole.fract() == 0.0 && (1.0..=3.0).contains(&whole)).then_some(whole as u32)
-}
-
-/// `x^(k + 1/2)` as `x * ... * x * sqrt(x)` (`k` copies of `x`, left to right), or one
-/// over that if `reciprocal`: a multiplication and a square root instead of a `powf`.
-pub(crate) fn half_power(base: f64, whole: u32, reciprocal: bool) -> f64 {
-    let mut value = base;
-    for _ in 1..whole {
-        value *= base;
-    }
-    value *= base.sqrt();
-    if reciprocal {
-        1.0 / value
-    } else {
-        value
-    }
-}
+/// Relative agreement of [`Graph::eval`] and a schedule's evaluation of the same
+/// roots, as a multiple of the roots' [`Graph::rounding_scale`] (about 4500 ulp of it).
+pub const AGREEMENT: f64 = 1e-12;
 
 impl Graph {
     /// Value of one expression; `value_of` gives the value of each symbol.
@@ -97,58 +67,127 @@ impl Graph {
         for index in 0..=max.index() {
             if seen[index] {
                 let id = ExprId(index as u32);
-                values[index] = match self.shared_reciprocal_power(id, |e| seen[e.index()]) {
-                    Some((reciprocal, count)) => {
-                        let r = values[reciprocal.index()];
-                        (1..count).fold(r, |product, _| product * r)
-                    }
-                    None => self.eval_node(id, &values, &value_of),
-                };
+                values[index] = self.eval_node(id, &values, &value_of);
             }
         }
         ids.iter().map(|id| values[id.index()]).collect()
     }
 
-    /// The node `base^exponent` if the arena holds it with an id below `before` (so
-    /// that it is computed first).
-    pub(crate) fn earlier_power(
-        &self,
-        base: ExprId,
-        exponent: Num,
-        before: ExprId,
-    ) -> Option<ExprId> {
-        let exponent = self.lookup(&Node::Const(exponent))?;
-        self.lookup(&Node::Pow(base, exponent))
-            .filter(|&power| power < before)
+    /// The scale of the rounding error of evaluating `ids` in any order of operations:
+    /// the value of each root with every operand of a sum or product replaced by its
+    /// absolute value, so that cancellation does not hide the rounding of the terms. A
+    /// function or power adds its slope times the scale of its argument to its own
+    /// magnitude (`|f(x)| + |f'(x)| m(x)`), and a select takes the side the graph's
+    /// values select.
+    pub fn rounding_scale(&self, ids: &[ExprId], value_of: impl Fn(SymId) -> f64) -> Vec<f64> {
+        let Some(max) = ids.iter().max() else {
+            return Vec::new();
+        };
+        let seen = self.reachable(ids);
+        let mut values = vec![f64::NAN; max.index() + 1];
+        let mut scales = vec![f64::NAN; max.index() + 1];
+        for index in (0..=max.index()).filter(|&i| seen[i]) {
+            let id = ExprId(index as u32);
+            values[index] = self.eval_node(id, &values, &value_of);
+            scales[index] = self.node_scale(id, &values, &scales);
+        }
+        ids.iter().map(|id| scales[id.index()]).collect()
     }
 
-    /// `(1/x, n)` when `id` is `x^-n` (`n` = 2..=4) and `1/x` is an earlier node that
-    /// `live` marks, or `(x^(-1/2), m)` when `id` is `x^-1` (`m` = 2) or `x^(-k-1/2)`
-    /// (`m` = 2k + 1, `k` = 1..=3) and `x^(-1/2)` is: such a power is computed as the product of `n` copies of that
-    /// reciprocal (or reciprocal root) instead of dividing again (`live`: the nodes
-    /// being computed). Evaluation and schedules both follow this rule, so they agree
-    /// bitwise.
-    pub(crate) fn shared_reciprocal_power(
-        &self,
-        id: ExprId,
-        live: impl Fn(ExprId) -> bool,
-    ) -> Option<(ExprId, u32)> {
-        let Node::Pow(base, exponent) = self.node(id) else {
-            return None;
-        };
-        let exponent = self.as_const(*exponent)?;
-        let (factor, count) = match exponent.as_int() {
-            Some(-1) => (Num::rational(-1, 2), 2),
-            Some(n @ -4..=-2) => (Num::int(-1), n.unsigned_abs() as u32),
-            Some(_) => return None,
-            None => {
-                let e = exponent.to_f64();
-                let whole = half_power_whole(e).filter(|_| e < 0.0)?;
-                (Num::rational(-1, 2), 2 * whole + 1)
+    /// [`Self::rounding_scale`] of one node given its children's values and scales.
+    fn node_scale(&self, id: ExprId, values: &[f64], scales: &[f64]) -> f64 {
+        let v = |c: &ExprId| values[c.index()];
+        let m = |c: &ExprId| scales[c.index()];
+        let value = values[id.index()].abs();
+        // a slope times an exact argument's scale adds nothing (also where it is infinite)
+        let spread = |slope: f64, scale: f64| if scale == 0.0 { 0.0 } else { slope * scale };
+        match self.node(id) {
+            Node::Const(_) | Node::Sym(_) => value,
+            Node::Add(xs) => xs.iter().map(m).sum(),
+            // an infinite factor makes the product's rounding unbounded, even beside a zero
+            Node::Mul(xs) if xs.iter().any(|x| m(x).is_infinite()) => f64::INFINITY,
+            Node::Mul(xs) => xs.iter().map(m).product(),
+            Node::Pow(b, e) => {
+                let (base, exponent) = (v(b), v(e));
+                let slope = match exponent {
+                    0.0 => 0.0,
+                    _ => (exponent * base.powf(exponent - 1.0)).abs(),
+                };
+                let through_exponent = match self.node(*e) {
+                    Node::Const(_) => 0.0,
+                    _ if value == 0.0 => 0.0,
+                    _ => spread((value * base.abs().ln()).abs(), m(e)),
+                };
+                value + spread(slope, m(b)) + through_exponent
             }
+            Node::Fn1(f, x) => {
+                let x_value = v(x);
+                let slope = match f {
+                    Func1::Sin => x_value.cos().abs(),
+                    Func1::Cos => x_value.sin().abs(),
+                    Func1::Tan => 1.0 + x_value.tan().powi(2),
+                    Func1::Atan => 1.0 / (1.0 + x_value * x_value),
+                    Func1::Exp => x_value.exp(),
+                    Func1::Ln => 1.0 / x_value.abs(),
+                    Func1::Abs => 1.0,
+                    Func1::Tanh => 1.0 - x_value.tanh().powi(2),
+                    Func1::Sign => 0.0,
+                };
+                value + spread(slope, m(x))
+            }
+            Node::Fn2(Func2::Atan2, y, x) => {
+                let (y_value, x_value) = (v(y), v(x));
+                let slope = 1.0 / (x_value * x_value + y_value * y_value);
+                value + spread(slope, x_value.abs() * m(y) + y_value.abs() * m(x))
+            }
+            Node::Fn2(_, a, b) => m(a).max(m(b)),
+            Node::Select(cmp, [l, r, t, e]) => {
+                if cmp.holds(v(l), v(r)) {
+                    m(t)
+                } else {
+                    m(e)
+                }
+            }
+        }
+    }
+
+    /// Where `scheduled` (a schedule's values of `roots`) and this graph's evaluation of
+    /// `roots` disagree by more than rounding: the first root whose values differ by more
+    /// than [`AGREEMENT`] times its [`Self::rounding_scale`], or where exactly one is NaN.
+    /// A scheduled NaN is accepted where some node the roots reach evaluates to NaN:
+    /// there the real value is undefined, and the lowering may read it (`x^-1` as the
+    /// square of a shared `x^(-1/2)`) where the graph does not.
+    pub fn disagreement(
+        &self,
+        roots: &[ExprId],
+        value_of: impl Fn(SymId) -> f64,
+        scheduled: &[f64],
+    ) -> Option<String> {
+        let direct = self.eval_many(roots, &value_of);
+        let scales = self.rounding_scale(roots, &value_of);
+        let undefined_somewhere = || {
+            let seen = self.reachable(roots);
+            let every: Vec<ExprId> = (0..seen.len())
+                .filter(|&i| seen[i])
+                .map(|i| ExprId(i as u32))
+                .collect();
+            self.eval_many(&every, &value_of).iter().any(|v| v.is_nan())
         };
-        let reciprocal = self.earlier_power(*base, factor, id)?;
-        live(reciprocal).then_some((reciprocal, count))
+        for (i, ((&s, &d), &scale)) in scheduled.iter().zip(&direct).zip(&scales).enumerate() {
+            let agrees = if s == d || (s.is_nan() && d.is_nan()) {
+                true
+            } else if s.is_nan() {
+                undefined_somewhere()
+            } else {
+                (s - d).abs() <= AGREEMENT * scale
+            };
+            if !agrees {
+                return Some(format!(
+                    "root {i}: schedule {s:?}, graph {d:?}, rounding scale {scale:?}"
+                ));
+            }
+        }
+        None
     }
 
     /// Value of one node given the values of its children in `values`.
@@ -164,7 +203,7 @@ impl Graph {
             Node::Sym(s) => value_of(*s),
             Node::Add(xs) => xs.iter().map(v).sum(),
             Node::Mul(xs) => xs.iter().map(v).product(),
-            Node::Pow(b, e) => apply_pow(v(b), v(e)),
+            Node::Pow(b, e) => v(b).powf(v(e)),
             Node::Fn1(f, x) => apply_fn1(*f, v(x)),
             Node::Fn2(f, a, b) => apply_fn2(*f, v(a), v(b)),
             Node::Select(cmp, [l, r, t, e]) => {

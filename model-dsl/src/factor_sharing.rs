@@ -38,8 +38,7 @@
 //! The rewrites re-associate products, `a b c = (a b) c`, and distribute, `f x + f y =
 //! f (x + y)`, which is exact in real arithmetic but not in floating point: the
 //! rewritten roots evaluate to the originals up to rounding (a few ulp per operation,
-//! more where a sum cancels), not bitwise. A schedule of the rewritten roots still
-//! evaluates bitwise like [`Graph::eval_many`] of the rewritten roots.
+//! more where a sum cancels), not bitwise.
 
 use std::cmp::Reverse;
 use std::collections::hash_map::Entry;

@@ -145,7 +145,8 @@ impl Num {
     }
 
     /// `self^exp` for an integer exponent, exact where the result stays in `i64`, and
-    /// otherwise rounded exactly as evaluation rounds it ([`crate::eval::apply_pow`]).
+    /// otherwise the double `powi` (`powf` beyond `i32`) rounds it to (a folded constant: generated code
+    /// prints it, it does not compute it).
     pub fn powi(self, exp: i64) -> Num {
         if let Num::Rational(n, d) = self {
             if exp.unsigned_abs() <= 64 && (n != 0 || exp >= 0) {
@@ -159,7 +160,10 @@ impl Num {
                 }
             }
         }
-        Num::from_f64(crate::eval::apply_pow(self.to_f64(), exp as f64))
+        match i32::try_from(exp) {
+            Ok(n) => Num::from_f64(self.to_f64().powi(n)),
+            Err(_) => Num::from_f64(self.to_f64().powf(exp as f64)),
+        }
     }
 
     /// Total order used to sort constants deterministically.

@@ -555,6 +555,5 @@ fn fold_power(b: Num, e: Num) -> Option<Num> {
         }
         return None;
     }
-    (!b.is_exact() || !e.is_exact())
-        .then(|| Num::from_f64(crate::eval::apply_pow(b.to_f64(), e.to_f64())))
+    (!b.is_exact() || !e.is_exact()).then(|| Num::from_f64(b.to_f64().powf(e.to_f64())))
 }

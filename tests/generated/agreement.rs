@@ -1,13 +1,15 @@
 //! Generated code agrees with the run-time derivation of the same source: each model is
 //! compiled by `model!`, and its declaration (`Model::SOURCE`) is parsed and derived at
-//! run time. Three steps are checked:
+//! run time. Four steps are checked:
 //! - the derivation's expressions with the parameter invariants hoisted
 //!   (`generate::emitted`'s `hoisted`) are the derivation's once the invariants are put
 //!   back, node for node;
 //! - sharing factors (`shared`, what the code evaluates) changes their values by
 //!   rounding only, at random states and inputs;
-//! - the compiled `rhs`, Jacobians and outputs equal the `shared` expressions evaluated
-//!   at those states, to rounding of the last bits.
+//! - the schedules of the shared expressions (`emitted::Schedules`, evaluated as the
+//!   generated code computes them) agree with plain evaluation of their roots to
+//!   rounding (`Graph::disagreement`: within 1e-12 of each root's rounding scale);
+//! - the compiled `rhs`, Jacobians and outputs equal the schedules' values bit for bit.
 //!
 //! States and inputs are in the same order.
 
@@ -16,16 +18,13 @@ use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::nalgebra::SVector;
 use vehicle::Model;
 
+use model_dsl::emitted::Schedules;
 use model_dsl::generate::{Emitted, FunctionRoots};
-use model_dsl::{Derivation, ExprId, SymId};
+use model_dsl::{Derivation, ExprId, Schedule, SymId};
 use vehicle_dynamics::derived::{close, Derived, Method};
 use vehicle_dynamics::rng::Rng;
 
 use crate::models::{HalfCar, QuarterCar, Ride7};
-
-/// Relative tolerance between the compiled code and the expressions it evaluates
-/// (`close` scales by `max(1, |a|, |b|)`).
-const TOLERANCE: f64 = 1e-12;
 
 /// Relative tolerance between the expressions with shared factors and without. Not
 /// bitwise: computing a shared factor pair or a common factor of a sum once regroups
@@ -133,33 +132,107 @@ impl Values {
         }
     }
 
-    /// Every value of `self` is within `tolerance` of `other`'s.
+    /// What the `schedules` compute: the invariants' schedule first, then the functions'
+    /// (each checked against plain evaluation of its roots, to rounding).
+    fn scheduled(schedules: &Schedules, derived: &Derived, xs: &[f64], us: &[f64]) -> Values {
+        let graph = &schedules.graph;
+        let mut values = derived.assignment(xs, us);
+        let cache = run(graph, &schedules.invariants, &values, "invariants");
+        for (output, value) in schedules.invariants.outputs().iter().zip(cache) {
+            let sym = graph
+                .find_symbol(&output.name)
+                .expect("named as its symbol");
+            values.insert(sym, value);
+        }
+        let dense = |schedule: &Schedule, entries: &[(usize, usize)], columns: usize, what| {
+            let mut res = vec![vec![0.0; columns]; xs.len()];
+            for (&(i, j), v) in entries.iter().zip(run(graph, schedule, &values, what)) {
+                res[i][j] = v;
+            }
+            res
+        };
+        Values {
+            rhs: run(graph, &schedules.rhs, &values, "rhs"),
+            outputs: run(graph, &schedules.outputs, &values, "outputs"),
+            jacobian_x: dense(
+                &schedules.jacobian_x,
+                &schedules.jacobian_x_entries,
+                xs.len(),
+                "jacobian_x",
+            ),
+            jacobian_u: dense(
+                &schedules.jacobian_u,
+                &schedules.jacobian_u_entries,
+                us.len(),
+                "jacobian_u",
+            ),
+        }
+    }
+
+    /// Every value of `self` is bitwise `other`'s (or both NaN).
     #[track_caller]
-    fn assert_close_to(&self, other: &Values, tolerance: f64, what: &str) {
-        let pairs = [
-            ("rhs", &self.rhs, &other.rhs),
-            ("outputs", &self.outputs, &other.outputs),
+    fn assert_bitwise(&self, other: &Values, what: &str) {
+        for (function, a, b) in self.pairs(other) {
+            for (k, (&a, &b)) in a.iter().zip(b).enumerate() {
+                let same = a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                assert!(same, "{what} {function}[{k}]: {a:?} vs {b:?}");
+            }
+        }
+    }
+
+    /// The rows of both, function by function, checked for equal lengths.
+    fn pairs<'a>(&'a self, other: &'a Values) -> Vec<(&'static str, &'a [f64], &'a [f64])> {
+        let pairs: Vec<(&str, &[f64], &[f64])> = [
+            ("rhs", &self.rhs[..], &other.rhs[..]),
+            ("outputs", &self.outputs[..], &other.outputs[..]),
         ]
         .into_iter()
         .chain(
             self.jacobian_x
                 .iter()
                 .zip(&other.jacobian_x)
-                .map(|(a, b)| ("jacobian_x", a, b)),
+                .map(|(a, b)| ("jacobian_x", &a[..], &b[..])),
         )
         .chain(
             self.jacobian_u
                 .iter()
                 .zip(&other.jacobian_u)
-                .map(|(a, b)| ("jacobian_u", a, b)),
-        );
-        for (function, a, b) in pairs {
-            assert_eq!(a.len(), b.len(), "{what} {function}: lengths");
+                .map(|(a, b)| ("jacobian_u", &a[..], &b[..])),
+        )
+        .collect();
+        for (function, a, b) in &pairs {
+            assert_eq!(a.len(), b.len(), "{function}: lengths");
+        }
+        pairs
+    }
+
+    /// Every value of `self` is within `tolerance` of `other`'s.
+    #[track_caller]
+    fn assert_close_to(&self, other: &Values, tolerance: f64, what: &str) {
+        for (function, a, b) in self.pairs(other) {
             for (k, (&a, &b)) in a.iter().zip(b).enumerate() {
                 assert!(close(a, b, tolerance), "{what} {function}[{k}]: {a} vs {b}");
             }
         }
     }
+}
+
+/// `schedule` evaluated at `values`, after checking that plain evaluation of its roots
+/// agrees to rounding.
+#[track_caller]
+fn run(
+    graph: &model_dsl::Graph,
+    schedule: &Schedule,
+    values: &HashMap<SymId, f64>,
+    what: &str,
+) -> Vec<f64> {
+    let value_of = |s: SymId| values[&s];
+    let scheduled = schedule.eval(value_of);
+    let roots: Vec<ExprId> = schedule.outputs().iter().map(|o| o.root).collect();
+    if let Some(wrong) = graph.disagreement(&roots, value_of, &scheduled) {
+        panic!("{what}: schedule vs graph: {wrong}");
+    }
+    scheduled
 }
 
 /// Compares `model` with the run-time derivation of its source (the three steps of
@@ -171,6 +244,7 @@ where
     let derivation = runtime_derivation(M::SOURCE, M::NAME);
     let emitted = model_dsl::generate::emitted(&derivation);
     assert_hoisted_is_the_derivation(M::NAME, &derivation, &emitted);
+    let schedules = Schedules::new(&derivation);
     let derived = Derived::from_derivation(derivation);
     assert_eq!(derived.state_names(), M::STATE_NAMES, "{} states", M::NAME);
     assert_eq!(derived.input_names(), M::INPUT_NAMES, "{} inputs", M::NAME);
@@ -193,11 +267,9 @@ where
             REGROUPING_TOLERANCE,
             &format!("{what} shared vs hoisted"),
         );
-        Values::compiled(model, &xs, &us).assert_close_to(
-            &shared,
-            TOLERANCE,
-            &format!("{what} compiled vs shared"),
-        );
+        let scheduled = Values::scheduled(&schedules, &derived, &xs, &us);
+        Values::compiled(model, &xs, &us)
+            .assert_bitwise(&scheduled, &format!("{what} compiled vs scheduled"));
     }
 }
 

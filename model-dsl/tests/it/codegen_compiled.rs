@@ -1,16 +1,17 @@
 //! Generated code compiled and run: expressions chosen for precedence hazards
 //! (subtracted sums, nested divisions, negative constants, a `select` inside a
 //! product, selects of one condition computed in one `if` block, every function) are
-//! generated into `generated/precedence.rs`, which this test binary compiles, and the
-//! compiled function must return bit for bit what [`Graph::eval_many`] returns (the
-//! points take both sides of each condition).
+//! generated into `generated/precedence.rs`, which this test binary compiles. The
+//! compiled function must return bit for bit what [`Schedule::eval`] returns, and that
+//! must agree with [`Graph::eval_many`] to rounding (the points take both sides of each
+//! condition).
 //!
 //! The checked-in file must be what the generator writes today: after a change of the
 //! code generator, regenerate it with
 //! `UPDATE_GENERATED=1 cargo test -p model-dsl --test it codegen_compiled` and review the diff.
 
-use model_dsl::eval::{apply_fn1, apply_fn2, apply_pow};
-use model_dsl::{emit, Cmp, ExprId, Func1, Func2, Graph, Num, Schedule, SymKind};
+use model_dsl::eval::{apply_fn1, apply_fn2};
+use model_dsl::{emit, Cmp, ExprId, Func1, Func2, Graph, Num, Schedule, SymId, SymKind};
 use proc_macro2::{Ident, Literal, Span};
 use quote::quote;
 
@@ -52,7 +53,7 @@ mod math {
         x.sqrt()
     }
     pub fn pow(x: f64, y: f64) -> f64 {
-        apply_pow(x, y)
+        x.powf(y)
     }
     pub fn powi(x: f64, n: i32) -> f64 {
         x.powi(n)
@@ -215,16 +216,21 @@ fn compiled_code_computes_what_eval_computes() {
         [1.1, 1.3, -0.6],
         [0.0, 2.0, 1.0],
     ];
+    let schedule = Schedule::from_roots(&g, &roots);
     for [a, b, c] in points {
-        let direct = g.eval_many(&roots, |s| [a, b, c][s.index()]);
+        let value_of = |s: SymId| [a, b, c][s.index()];
+        let scheduled = schedule.eval(value_of);
         let compiled = generated::outputs(a, b, c);
-        for (i, (d, x)) in direct.iter().zip(&compiled).enumerate() {
+        for (i, (d, x)) in scheduled.iter().zip(&compiled).enumerate() {
             let same = d.to_bits() == x.to_bits() || (d.is_nan() && x.is_nan());
             assert!(
                 same,
-                "output {i} at {:?}: eval {d:?}, compiled {x:?}",
+                "output {i} at {:?}: schedule {d:?}, compiled {x:?}",
                 [a, b, c]
             );
+        }
+        if let Some(wrong) = g.disagreement(&roots, value_of, &scheduled) {
+            panic!("at {:?}: {wrong}", [a, b, c]);
         }
     }
 }

@@ -91,7 +91,7 @@ fn close(original: f64, rewritten: f64) -> bool {
 
 /// Both rewrites, products then sums as code generation applies them, on `roots` at
 /// `values`: each evaluates like the originals within [`TOLERANCE`], and the schedule
-/// of each evaluates bitwise like the graph.
+/// of each like the graph to rounding.
 fn check_rewrites(g: &mut Graph, roots: &[ExprId], values: &[f64; 4]) -> Result<(), TestCaseError> {
     let products = share_products(g, roots);
     let sums = share_sum_factors(g, &products);
@@ -103,11 +103,8 @@ fn check_rewrites(g: &mut Graph, roots: &[ExprId], values: &[f64; 4]) -> Result<
             prop_assert!(close(*o, *r), "{what}: root {i}: {o:?} rewritten to {r:?}");
         }
         let scheduled = Schedule::from_roots(g, shared).eval(&value_of);
-        for (i, (s, r)) in scheduled.iter().zip(&rewritten).enumerate() {
-            prop_assert!(
-                same_value(*s, *r),
-                "{what}: root {i}: schedule {s:?}, graph {r:?}"
-            );
+        if let Some(wrong) = g.disagreement(shared, &value_of, &scheduled) {
+            prop_assert!(false, "{what}: {wrong}");
         }
     }
     Ok(())

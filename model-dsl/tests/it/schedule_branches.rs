@@ -1,7 +1,6 @@
 //! Lazy selects: the selects of one condition form one `if` block, a temporary only one
 //! side needs is computed inside that side, what both sides or the rest need stays
-//! outside, and the schedule evaluates (and the emitted code computes) bitwise like the
-//! graph on either side.
+//! outside, and the schedule evaluates like the graph, to rounding, on either side.
 
 use model_dsl::{emit, to_pretty_string, Cmp, ExprId, Graph, Schedule, Step, SymId, SymKind};
 use quote::quote;
@@ -71,9 +70,10 @@ fn computed(schedule: &Schedule, steps: &[Step]) -> Vec<String> {
     names
 }
 
-/// `schedule` evaluates bitwise like the graph at `x = 0.8`, `y = -1.3` and each `law`.
+/// `schedule` evaluates like the graph, to rounding, at `x = 0.8`, `y = -1.3` and each
+/// `law`.
 #[track_caller]
-fn assert_both_sides_evaluate_like_the_graph(g: &Graph, schedule: &Schedule, roots: &[ExprId]) {
+fn assert_both_sides_agree_with_the_graph(g: &Graph, schedule: &Schedule, roots: &[ExprId]) {
     for law in [0.0, 1.0] {
         let value_of = |s: SymId| match g.symbol_info(s).name.as_str() {
             "x" => 0.8,
@@ -81,17 +81,7 @@ fn assert_both_sides_evaluate_like_the_graph(g: &Graph, schedule: &Schedule, roo
             "law" => law,
             _ => 0.3,
         };
-        let scheduled: Vec<u64> = schedule
-            .eval(value_of)
-            .iter()
-            .map(|v| v.to_bits())
-            .collect();
-        let direct: Vec<u64> = g
-            .eval_many(roots, value_of)
-            .iter()
-            .map(|v| v.to_bits())
-            .collect();
-        assert_eq!(scheduled, direct, "law = {law}");
+        assert_agrees(g, schedule, roots, value_of);
     }
 }
 
@@ -126,7 +116,7 @@ fn selects_of_one_condition_share_a_block_with_their_one_sided_temporaries() {
         "{costs}"
     );
     assert_eq!(costs.total.selects, 1, "one comparison for both selects");
-    assert_both_sides_evaluate_like_the_graph(&g, &schedule, &roots);
+    assert_both_sides_agree_with_the_graph(&g, &schedule, &roots);
 }
 
 #[test]
@@ -189,7 +179,7 @@ fn selects_that_depend_on_each_other_through_the_rest_get_separate_blocks() {
             "z" => 0.7,
             _ => -0.4,
         };
-        assert_eq!(schedule.eval(value_of), g.eval_many(&roots, value_of));
+        assert_agrees(&g, &schedule, &roots, value_of);
     }
 }
 
@@ -223,7 +213,7 @@ fn a_select_inside_a_side_forms_its_own_block_there() {
         [0.5, 0.2, 0.3, 0.4],
     ] {
         let value_of = |s: SymId| values[s.index()];
-        assert_eq!(schedule.eval(value_of), g.eval_many(&roots, value_of));
+        assert_agrees(&g, &schedule, &roots, value_of);
     }
 }
 
@@ -237,4 +227,17 @@ fn selects_without_one_sided_temporaries_stay_inlined() {
     let schedule = Schedule::from_roots(&g, &[product]);
     assert!(branches(&schedule).is_empty());
     assert_eq!(schedule.temporaries().len(), 1, "only x - y is named");
+}
+
+/// `schedule` (of `roots`) evaluates like the graph to rounding.
+#[track_caller]
+fn assert_agrees(
+    g: &Graph,
+    schedule: &Schedule,
+    roots: &[ExprId],
+    value_of: impl Fn(SymId) -> f64,
+) {
+    if let Some(wrong) = g.disagreement(roots, &value_of, &schedule.eval(&value_of)) {
+        panic!("{wrong}");
+    }
 }

@@ -1,5 +1,5 @@
-//! Property: a [`Schedule`] computes its outputs exactly like direct evaluation of the
-//! graph, bit for bit, for random expression trees and their derivatives, and for
+//! Property: a [`Schedule`] computes its outputs like direct evaluation of the graph, to
+//! rounding ([`Graph::disagreement`]), for random expression trees and their derivatives, and for
 //! selects of one condition that the schedule groups into `if` blocks (either side
 //! taken, depending on the random values).
 //!
@@ -139,9 +139,9 @@ fn with_derivatives(g: &mut Graph, mut roots: Vec<ExprId>) -> Vec<ExprId> {
     roots
 }
 
-/// The schedule of `roots`, after checking that it evaluates bit for bit like the graph
+/// The schedule of `roots`, after checking that it evaluates like the graph to rounding
 /// at `values` (of [`SYMBOLS`], in order).
-fn schedule_evaluating_like_the_graph(
+fn schedule_agreeing_with_the_graph(
     g: &Graph,
     roots: &[ExprId],
     values: &[f64; 4],
@@ -152,12 +152,8 @@ fn schedule_evaluating_like_the_graph(
     };
     let schedule = Schedule::from_roots(g, roots);
     let scheduled = schedule.eval(value_of);
-    let direct = g.eval_many(roots, value_of);
-    for (i, (s, d)) in scheduled.iter().zip(&direct).enumerate() {
-        prop_assert!(
-            same_value(*s, *d),
-            "output {i}: schedule {s:?}, graph {d:?}"
-        );
+    if let Some(wrong) = g.disagreement(roots, value_of, &scheduled) {
+        prop_assert!(false, "{wrong}");
     }
     Ok(schedule)
 }
@@ -236,7 +232,7 @@ proptest! {
         let selects = grouped_selects(&mut g, &case);
         // derivatives: selects of the same condition again, with sides of their own
         let roots = with_derivatives(&mut g, selects);
-        let schedule = schedule_evaluating_like_the_graph(&g, &roots, &values)?;
+        let schedule = schedule_agreeing_with_the_graph(&g, &roots, &values)?;
         prop_assert_eq!(&schedule, &Schedule::from_roots(&g.clone(), &roots));
         let costs = schedule.costs();
         prop_assert!(
@@ -253,7 +249,7 @@ proptest! {
     ) {
         let mut g = Graph::new();
         let roots = outputs(&mut g, &trees);
-        schedule_evaluating_like_the_graph(&g, &roots, &values)?;
+        schedule_agreeing_with_the_graph(&g, &roots, &values)?;
     }
 
     #[test]

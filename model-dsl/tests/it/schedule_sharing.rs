@@ -122,7 +122,7 @@ fn deep_chains_are_cut_into_temporaries() {
     );
     assert!(matches!(schedule.temporaries()[0].value, Lowered::Call(..)));
     let value = schedule.eval(|_| 0.5);
-    assert_eq!(value, g.eval_many(&[chain], |_| 0.5));
+    assert_eq!(g.disagreement(&[chain], |_| 0.5, &value), None);
     let code = emit(
         &schedule,
         &quote!(m),
@@ -132,8 +132,8 @@ fn deep_chains_are_cut_into_temporaries() {
     assert!(model_dsl::to_pretty_string(&code).is_ok());
 }
 
-/// At `x = 1.7`, `y = 0.6`: `schedule` (of `roots`) evaluates bitwise like the graph
-/// and within 4 ulp of `exact`.
+/// At `x = 1.7`, `y = 0.6`: `schedule` (of `roots`) evaluates like the graph to
+/// rounding and within 4 ulp of `exact`.
 #[track_caller]
 fn assert_evaluates_to(g: &Graph, schedule: &Schedule, roots: &[ExprId], exact: &[f64]) {
     let value_of = |s: SymId| {
@@ -144,11 +144,7 @@ fn assert_evaluates_to(g: &Graph, schedule: &Schedule, roots: &[ExprId], exact: 
         }
     };
     let scheduled = schedule.eval(value_of);
-    assert_eq!(
-        scheduled,
-        g.eval_many(roots, value_of),
-        "bitwise as evaluation"
-    );
+    assert_eq!(g.disagreement(roots, value_of, &scheduled), None);
     for (value, exact) in scheduled.iter().zip(exact) {
         assert!(
             (value - exact).abs() <= 4.0 * f64::EPSILON * exact,
