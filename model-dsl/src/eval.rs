@@ -216,3 +216,46 @@ impl Graph {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::expr::{Graph, SymKind};
+
+    #[test]
+    fn the_rounding_scale_survives_cancellation() {
+        let mut g = Graph::new();
+        let [x, y, w] = ["x", "y", "w"].map(|n| g.symbol(n, SymKind::Coord));
+        let sum = g.add2(x, y);
+        let cancelled = g.sub(sum, w);
+        let y_sym = g.as_symbol(y).unwrap();
+        let value_of = |s: crate::expr::SymId| if s == y_sym { 1e-3 } else { 1e8 };
+        let [scale] = g.rounding_scale(&[cancelled], value_of)[..] else {
+            unreachable!()
+        };
+        assert_eq!(scale, 2e8 + 1e-3, "|x| + |y| + |-w|");
+        // the value is 1e-3 with an error of up to an ulp of 1e8: accepted
+        let rounded = (1e8 + 1e-3) - 1e8;
+        assert_eq!(g.disagreement(&[cancelled], value_of, &[rounded]), None);
+        // a relative error of 1e-9 of the scale is not
+        let wrong = 1e-3 + 1e-9 * scale;
+        assert!(g.disagreement(&[cancelled], value_of, &[wrong]).is_some());
+        // nor is a NaN where nothing is undefined
+        assert!(g
+            .disagreement(&[cancelled], value_of, &[f64::NAN])
+            .is_some());
+    }
+
+    #[test]
+    fn a_scheduled_nan_is_accepted_only_where_the_graph_is_undefined() {
+        let mut g = Graph::new();
+        let x = g.symbol("x", SymKind::Coord);
+        let root = g.sqrt(x);
+        let inverse = g.powi(x, -1);
+        // at x = -2, sqrt(x) is NaN: x^-1 may read it (as the square of 1/sqrt(x))
+        assert_eq!(
+            g.disagreement(&[inverse, root], |_| -2.0, &[f64::NAN, f64::NAN]),
+            None
+        );
+        assert!(g.disagreement(&[inverse], |_| -2.0, &[f64::NAN]).is_some());
+    }
+}
