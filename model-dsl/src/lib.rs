@@ -3,6 +3,7 @@
 //! An ordinary library, so that every step of a derivation can be tested, printed and
 //! reused at run time:
 //!
+//! - [`builtins`]: the one table of the language's builtin functions;
 //! - [`expr`]: the hash-consed expression DAG ([`Graph`], [`ExprId`], symbols);
 //! - [`simplify`]: canonicalising constructors (`add`, `mul`, `pow`, `sin`, ...);
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
@@ -17,6 +18,7 @@
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
 pub mod algebra;
+pub mod builtins;
 pub mod check;
 pub mod codegen;
 pub mod cse;

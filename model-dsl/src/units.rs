@@ -23,8 +23,9 @@
 use std::fmt;
 use std::str::FromStr;
 
+use crate::builtins::{self, UnitsRule};
 use crate::diag::Diagnostic;
-use crate::expr::{ExprId, Func1, Func2, Graph, Node, SymId};
+use crate::expr::{ExprId, Func1, Graph, Node, SymId};
 use crate::num::Num;
 
 /// Symbols of the SI base units, in the order of [`Dim`]'s exponents.
@@ -380,12 +381,12 @@ impl Checker<'_> {
             Node::Mul(factors) => self.product(id, factors),
             Node::Pow(base, exponent) => self.power(id, *base, *exponent),
             Node::Fn1(func, x) => self.function(*func, *x),
-            Node::Fn2(Func2::Atan2, y, x) => {
-                self.common("cannot take atan2 of", *y, *x)?;
-                Ok(Unit::Of(Dim::RAD))
-            }
             Node::Fn2(func, a, b) => {
-                self.common(&format!("cannot take {} of", func.name()), *a, *b)
+                let common = self.common(&format!("cannot take {} of", func.name()), *a, *b)?;
+                match builtins::of_fn2(*func).units {
+                    UnitsRule::CompatibleToAngle => Ok(Unit::Of(Dim::RAD)),
+                    _ => Ok(common),
+                }
             }
             Node::Select(_, [lhs, rhs, then, otherwise]) => {
                 self.common("cannot compare", *lhs, *rhs)?;
@@ -456,15 +457,16 @@ impl Checker<'_> {
 
     fn function(&self, func: Func1, x: ExprId) -> Result<Unit, Diagnostic> {
         let dim = self.units[x.index()].dim();
-        let unmet = match func {
-            Func1::Abs | Func1::Sign => None,
-            Func1::Sin | Func1::Cos | Func1::Tan => {
+        let rule = builtins::of_fn1(func).units;
+        let unmet = match rule {
+            UnitsRule::AngleToPlain => {
                 (!dim.is_dimensionless()).then_some("an angle or a plain number")
             }
             // radians are a plain number in SI: `tanh(c α / F)` with `c` in N/rad is fine
-            Func1::Atan | Func1::Exp | Func1::Ln | Func1::Tanh => {
+            UnitsRule::PlainToPlain | UnitsRule::PlainToAngle => {
                 (!dim.is_dimensionless()).then_some("a plain number")
             }
+            _ => None,
         };
         if let Some(wanted) = unmet {
             return Err(Diagnostic::error(format!(
@@ -474,9 +476,9 @@ impl Checker<'_> {
                 display(self.graph, x),
             )));
         }
-        let result = match func {
-            Func1::Abs => dim,
-            Func1::Atan => Dim::RAD,
+        let result = match rule {
+            UnitsRule::Same => dim,
+            UnitsRule::PlainToAngle => Dim::RAD,
             _ => Dim::ONE,
         };
         Ok(Unit::Of(result))

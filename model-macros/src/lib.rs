@@ -138,13 +138,38 @@
 //! `kg*m^2`); their names are not checked here.
 //!
 //! Expressions (`expr`) are Rust expressions restricted to numbers, names, `name[index]`,
-//! unary `-`, `+ - * /`, parentheses, calls `f(args)` (the builtins `sin cos tan atan exp
-//! ln abs tanh sign sqrt atan2 min max der pos_x pos_y pos_z sum`, `pow(x, y)`, and the
-//! model's `fn`s), the methods `x.sin()`, `x.cos()`, `x.tan()`, `x.atan()`, `x.exp()`,
-//! `x.ln()`, `x.abs()`, `x.tanh()`, `x.signum()`, `x.sqrt()`, `y.atan2(x)`, `a.min(b)`,
-//! `a.max(b)`, `x.powi(n)` and `x.powf(y)`, and `if a < b { e1 } else { e2 }` (with `<`,
-//! `<=`, `>`, `>=`; `else` required, `else if` allowed). `^` is rejected: in Rust it is
-//! XOR and binds weaker than `*`.
+//! unary `-`, `+ - * /`, parentheses, calls `f(args)` of the builtins below and of the
+//! model's `fn`s, the builtins' methods (the receiver is the first argument: `y.atan2(x)`,
+//! `x.powi(n)`), and `if a < b { e1 } else { e2 }` (with `<`, `<=`, `>`, `>=`; `else`
+//! required, `else if` allowed). `^` is rejected: in Rust it is XOR and binds weaker
+//! than `*`.
+//!
+//! Builtins ("plain" is a number without unit; radians count as plain):
+//!
+//! | builtin | method | arguments | units | meaning |
+//! |---|---|---|---|---|
+//! | `sin` | `.sin()` | 1 | angle or plain → plain | sine |
+//! | `cos` | `.cos()` | 1 | angle or plain → plain | cosine |
+//! | `tan` | `.tan()` | 1 | angle or plain → plain | tangent |
+//! | `atan` | `.atan()` | 1 | plain → rad | arc tangent |
+//! | `exp` | `.exp()` | 1 | plain → plain | exponential |
+//! | `ln` | `.ln()` | 1 | plain → plain | natural logarithm |
+//! | `abs` | `.abs()` | 1 | any → same | absolute value |
+//! | `tanh` | `.tanh()` | 1 | plain → plain | hyperbolic tangent |
+//! | `sign` | `.signum()` | 1 | any → plain | -1, 0 or 1 (`sign(0) = 0`) |
+//! | `sqrt` | `.sqrt()` | 1 | exponents halved (exact) | square root, the power `x^(1/2)` |
+//! | `atan2` | `.atan2()` | 2 | compatible pair → rad | angle of the point `(x, y)`: `atan2(y, x)` |
+//! | `min` | `.min()` | 2 | compatible pair → common | the smaller of two values |
+//! | `max` | `.max()` | 2 | compatible pair → common | the larger of two values |
+//! | `pow` | `.powi()`, `.powf()` | 2 | rational exponent scales the unit; else plain | power `x^y` |
+//! | `der` |  | 1 | unit of `q` per s | `der(q)`: the time derivative of a coordinate or a speed |
+//! | `pos_x` |  | 1 or 2 | m | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
+//! | `pos_y` |  | 1 or 2 | m | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
+//! | `pos_z` |  | 1 or 2 | m | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
+//! | `vel_x` |  | 2 | m/s | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
+//! | `vel_y` |  | 2 | m/s | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
+//! | `vel_z` |  | 2 | m/s | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
+//! | `sum` |  | 2 | common unit of the terms | `sum(set, expr)`: `expr` added over the members of an index set |
 
 mod expand;
 
@@ -152,4 +177,31 @@ mod expand;
 #[proc_macro]
 pub fn model(input: proc_macro::TokenStream) -> proc_macro::TokenStream {
     expand::expand_model(input.into()).into()
+}
+
+#[cfg(test)]
+mod tests {
+    /// The crate documentation (the language reference) without its `//!` markers.
+    fn reference() -> String {
+        include_str!("lib.rs")
+            .lines()
+            .filter_map(|l| l.strip_prefix("//!"))
+            .map(|l| l.strip_prefix(' ').unwrap_or(l))
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
+    #[test]
+    fn the_reference_lists_every_builtin() {
+        let table = model_dsl::builtins::reference_table();
+        assert!(
+            reference().contains(table.trim_end()),
+            "the language reference's table of builtins is stale; it should read:\n{}",
+            table
+                .lines()
+                .map(|l| format!("//! {l}"))
+                .collect::<Vec<_>>()
+                .join("\n")
+        );
+    }
 }

@@ -4,6 +4,7 @@
 //! (`x.sin()`, `x.powi(2)`, `y.atan2(x)`) and `if a < b { .. } else { .. }`. Anything
 //! else is an error at the offending token that says what to write instead.
 
+use model_dsl::builtins::{self, Kind, BUILTINS};
 use model_dsl::ir::{BinOp, Expr, ExprKind};
 use model_dsl::Cmp;
 use proc_macro2::Span;
@@ -20,26 +21,6 @@ const CARET: &str = "`^` is XOR in Rust and binds weaker than `*`, so it cannot 
 /// What the expression language has, for errors about what it does not have.
 const LANGUAGE: &str = "write numbers, names, `name[index]`, `+ - * /`, calls like `sin(x)` \
     or `x.powi(2)`, and `if a < b { .. } else { .. }`";
-
-/// `f64` methods without arguments and the builtins they become.
-const UNARY_METHODS: [(&str, &str); 10] = [
-    ("sin", "sin"),
-    ("cos", "cos"),
-    ("tan", "tan"),
-    ("atan", "atan"),
-    ("exp", "exp"),
-    ("ln", "ln"),
-    ("abs", "abs"),
-    ("tanh", "tanh"),
-    ("signum", "sign"),
-    ("sqrt", "sqrt"),
-];
-
-/// `f64` methods with one argument that are builtins of two arguments.
-const BINARY_METHODS: [&str; 3] = ["atan2", "min", "max"];
-
-/// `f64` methods that are powers.
-const POWER_METHODS: [&str; 2] = ["powi", "powf"];
 
 /// Converts `expr`, recording the span of every node in `spans`.
 pub(crate) fn lower_expr(expr: &syn::Expr, spans: &mut SpanTable) -> Result<Expr> {
@@ -171,7 +152,7 @@ impl ExprLowering<'_> {
         };
         let name = single_name(path)?.to_string();
         let args = self.exprs(call.args.iter())?;
-        if name == "pow" {
+        if builtins::find(&name).is_some_and(|b| b.kind == Kind::Pow) {
             let [base, exponent] = <[Expr; 2]>::try_from(args).map_err(|_| {
                 Error::new(
                     call.span(),
@@ -196,21 +177,17 @@ impl ExprLowering<'_> {
         let span = call.method.span();
         let receiver = self.expr(&call.receiver)?;
         let mut args = self.exprs(call.args.iter())?;
-        if let Some(&(_, builtin)) = UNARY_METHODS.iter().find(|(m, _)| *m == method) {
-            method_arity(call, 0)?;
-            return Ok(self.node(ExprKind::Call(builtin.to_owned(), vec![receiver]), span));
-        }
-        if BINARY_METHODS.contains(&method.as_str()) {
-            method_arity(call, 1)?;
-            args.insert(0, receiver);
-            return Ok(self.node(ExprKind::Call(method, args), span));
-        }
-        if POWER_METHODS.contains(&method.as_str()) {
-            method_arity(call, 1)?;
+        let Some(builtin) = builtins::by_method(&method) else {
+            return Err(unknown_method(&call.method));
+        };
+        // the receiver is the first argument
+        method_arity(call, builtin.arity.0 - 1)?;
+        if builtin.kind == Kind::Pow {
             let exponent = args.remove(0);
             return Ok(self.power(receiver, exponent, span));
         }
-        Err(unknown_method(&call.method))
+        args.insert(0, receiver);
+        Ok(self.node(ExprKind::Call(builtin.name.to_owned(), args), span))
     }
 
     fn power(&mut self, base: Expr, exponent: Expr, span: Span) -> Expr {
@@ -380,11 +357,9 @@ fn method_arity(call: &syn::ExprMethodCall, count: usize) -> Result<()> {
 }
 
 fn unknown_method(method: &syn::Ident) -> Error {
-    let known: Vec<String> = UNARY_METHODS
+    let known: Vec<String> = BUILTINS
         .iter()
-        .map(|(m, _)| *m)
-        .chain(BINARY_METHODS)
-        .chain(POWER_METHODS)
+        .flat_map(|b| b.methods)
         .map(|m| format!("`.{m}()`"))
         .collect();
     Error::new(

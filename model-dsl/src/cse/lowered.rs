@@ -1,6 +1,7 @@
 //! [`Lowered`]: a scheduled expression as the exact operations emitted code performs,
 //! and its evaluation.
 
+use crate::builtins;
 use crate::eval::{apply_fn1, apply_fn2};
 use crate::expr::{Cmp, Func1, Func2, SymId};
 use crate::num::Num;
@@ -20,8 +21,8 @@ impl MathFn {
     /// Name of the function in the math module (and in operation counts).
     pub fn name(self) -> &'static str {
         match self {
-            MathFn::Fn1(f) => f.name(),
-            MathFn::Fn2(f) => f.name(),
+            MathFn::Fn1(f) => builtins::of_fn1(f).name,
+            MathFn::Fn2(f) => builtins::of_fn2(f).name,
             MathFn::Sqrt => "sqrt",
             MathFn::Pow => "pow",
         }

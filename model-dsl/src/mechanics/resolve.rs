@@ -9,8 +9,9 @@ use super::{
     BodyData, Coordinate, ElementData, ElementLaw, FrameData, FrameId, FunctionData, GenSpeed,
     LoadData, LoadTarget, OutputData, Parameter, PointData, Scalar, System,
 };
+use crate::builtins::{self, Kind, BUILTINS};
 use crate::diag::{Diagnostic, SpanId};
-use crate::expr::{ExprId, Func1, Func2, Graph, SymId, SymKind};
+use crate::expr::{ExprId, Graph, SymId, SymKind};
 use crate::ir::{self, BinOp, CoordRate, Decl, Expr, ExprKind, FrameMotion, Law, LoadKind, Value};
 
 /// Names generated code and the resolver reserve.
@@ -162,7 +163,7 @@ impl<'m> Resolver<'m> {
     // ----- declarations -------------------------------------------------------------
 
     fn bind(&mut self, decl: &Decl, binding: Binding) {
-        if RESERVED.contains(&decl.name.as_str()) || builtin_arity(&decl.name).is_some() {
+        if RESERVED.contains(&decl.name.as_str()) || builtins::find(&decl.name).is_some() {
             self.errors.push(
                 Diagnostic::error(format!(
                     "`{}` is a reserved name; choose another",
@@ -288,7 +289,7 @@ impl<'m> Resolver<'m> {
             self.bind(&l.decl, Binding::Let(i));
         }
         for f in &self.model.functions {
-            if builtin_arity(&f.decl.name).is_some()
+            if builtins::find(&f.decl.name).is_some()
                 || self.functions.insert(&f.decl.name, f).is_some()
             {
                 self.errors.push(
@@ -828,7 +829,7 @@ impl<'m> Resolver<'m> {
     fn closest_function(&self, name: &str) -> Option<String> {
         let mut candidates: Vec<&str> = BUILTINS
             .iter()
-            .copied()
+            .map(|b| b.name)
             .chain(self.functions.keys().copied())
             .collect();
         candidates.sort();
@@ -882,7 +883,8 @@ impl<'m> Resolver<'m> {
         span: Option<SpanId>,
         locals: &HashMap<String, ExprId>,
     ) -> ExprId {
-        if let Some(arity) = builtin_arity(f) {
+        if let Some(builtin) = builtins::find(f) {
+            let arity = builtin.arity.0..=builtin.arity.1;
             if !arity.contains(&args.len()) {
                 self.error(
                     format!(
@@ -894,14 +896,22 @@ impl<'m> Resolver<'m> {
                 );
                 return self.graph.int(0);
             }
-            return match f {
-                "der" => self.der(&args[0]),
-                "pos_x" | "pos_y" | "pos_z" => self.position(f, args, span),
-                "vel_x" | "vel_y" | "vel_z" => self.velocity(f, args, span),
-                _ => {
+            return match builtin.kind {
+                Kind::Der => self.der(&args[0]),
+                Kind::Position(axis) => self.position(f, axis, args, span),
+                Kind::Velocity(axis) => self.velocity(f, axis, args, span),
+                Kind::Sum => {
+                    // `ir::expand` unrolls every `sum` of an index set
+                    self.error(
+                        "`sum` takes an index set declared with `index`".to_owned(),
+                        span,
+                    );
+                    self.graph.int(0)
+                }
+                kind => {
                     let lowered: Vec<ExprId> =
                         args.iter().map(|a| self.lower_in(a, locals)).collect();
-                    self.builtin(f, &lowered)
+                    self.builtin(kind, &lowered)
                 }
             };
         }
@@ -949,24 +959,15 @@ impl<'m> Resolver<'m> {
         value
     }
 
-    fn builtin(&mut self, f: &str, a: &[ExprId]) -> ExprId {
+    /// The node of a builtin function of `a` (those that read their arguments' values).
+    fn builtin(&mut self, kind: Kind, a: &[ExprId]) -> ExprId {
         let g = &mut self.graph;
-        let unary = |g: &mut Graph, func| g.fn1(func, a[0]);
-        match f {
-            "sin" => unary(g, Func1::Sin),
-            "cos" => unary(g, Func1::Cos),
-            "tan" => unary(g, Func1::Tan),
-            "atan" => unary(g, Func1::Atan),
-            "exp" => unary(g, Func1::Exp),
-            "ln" => unary(g, Func1::Ln),
-            "abs" => unary(g, Func1::Abs),
-            "tanh" => unary(g, Func1::Tanh),
-            "sign" => unary(g, Func1::Sign),
-            "sqrt" => g.sqrt(a[0]),
-            "atan2" => g.fn2(Func2::Atan2, a[0], a[1]),
-            "min" => g.fn2(Func2::Min, a[0], a[1]),
-            "max" => g.fn2(Func2::Max, a[0], a[1]),
-            _ => g.int(0),
+        match kind {
+            Kind::Fn1(func) => g.fn1(func, a[0]),
+            Kind::Fn2(func) => g.fn2(func, a[0], a[1]),
+            Kind::Sqrt => g.sqrt(a[0]),
+            Kind::Pow => g.pow(a[0], a[1]),
+            Kind::Der | Kind::Position(_) | Kind::Velocity(_) | Kind::Sum => g.int(0),
         }
     }
 
@@ -990,7 +991,7 @@ impl<'m> Resolver<'m> {
     }
 
     /// `pos_z(point)` (ground coordinates) or `pos_z(point, frame)`.
-    fn position(&mut self, f: &str, args: &[Expr], span: Option<SpanId>) -> ExprId {
+    fn position(&mut self, f: &str, axis: usize, args: &[Expr], span: Option<SpanId>) -> ExprId {
         let Some((point, frame)) = self.point_and_frame(f, args, span) else {
             return self.graph.int(0);
         };
@@ -1001,12 +1002,12 @@ impl<'m> Resolver<'m> {
             &point.position,
             frame,
         );
-        position[axis_of(f)]
+        position[axis]
     }
 
     /// `vel_x(point, frame)`: velocity of a point (relative to the ground) in the
     /// coordinates of `frame`, linear in the speeds.
-    fn velocity(&mut self, f: &str, args: &[Expr], span: Option<SpanId>) -> ExprId {
+    fn velocity(&mut self, f: &str, axis: usize, args: &[Expr], span: Option<SpanId>) -> ExprId {
         let Some((point, frame)) = self.point_and_frame(f, args, span) else {
             return self.graph.int(0);
         };
@@ -1031,7 +1032,7 @@ impl<'m> Resolver<'m> {
         let g = &mut self.graph;
         let in_own_frame = kin.point_velocity(g, point.frame, &point.position);
         let rotation = super::kinematics::rotation_between(g, &self.frames, point.frame, frame);
-        g.mat_vec(&rotation, &in_own_frame)[axis_of(f)]
+        g.mat_vec(&rotation, &in_own_frame)[axis]
     }
 
     /// The point (first argument) and frame (second argument, ground by default) of a
@@ -1074,33 +1075,6 @@ impl<'m> Resolver<'m> {
             return None;
         }
         Some((self.point(point), frame))
-    }
-}
-
-/// The component `pos_x`/`vel_x` (0), `_y` (1) or `_z` (2) asks for.
-fn axis_of(f: &str) -> usize {
-    match f.as_bytes().last() {
-        Some(b'x') => 0,
-        Some(b'y') => 1,
-        _ => 2,
-    }
-}
-
-/// The functions [`builtin_arity`] knows.
-const BUILTINS: [&str; 20] = [
-    "sin", "cos", "tan", "atan", "exp", "ln", "abs", "tanh", "sign", "sqrt", "der", "atan2", "min",
-    "max", "pos_x", "pos_y", "pos_z", "vel_x", "vel_y", "vel_z",
-];
-
-/// Builtin functions and how many arguments they take.
-fn builtin_arity(f: &str) -> Option<std::ops::RangeInclusive<usize>> {
-    match f {
-        "sin" | "cos" | "tan" | "atan" | "exp" | "ln" | "abs" | "tanh" | "sign" | "sqrt"
-        | "der" => Some(1..=1),
-        "atan2" | "min" | "max" => Some(2..=2),
-        "pos_x" | "pos_y" | "pos_z" => Some(1..=2),
-        "vel_x" | "vel_y" | "vel_z" => Some(2..=2),
-        _ => None,
     }
 }
 
