@@ -154,30 +154,40 @@ impl Graph {
     /// Where `scheduled` (a schedule's values of `roots`) and this graph's evaluation of
     /// `roots` disagree by more than rounding: the first root whose values differ by more
     /// than [`AGREEMENT`] times its [`Self::rounding_scale`], or where exactly one is NaN.
-    /// A scheduled NaN is accepted where some node the roots reach evaluates to NaN:
-    /// there the real value is undefined, and the lowering may read it (`x^-1` as the
-    /// square of a shared `x^(-1/2)`) where the graph does not.
+    /// Only real arithmetic is compared: a root that reaches an infinite or NaN node (a
+    /// division by zero, a root of a negative number) may differ, since IEEE special
+    /// cases differ between equivalent operations (`powf(-inf, 0.5)` is `inf`,
+    /// `sqrt(-inf)` NaN); and a scheduled NaN is accepted where some node the roots
+    /// reach is NaN, which the lowering may read where the graph does not (`x^-1` as the
+    /// square of a shared `x^(-1/2)`).
     pub fn disagreement(
         &self,
         roots: &[ExprId],
         value_of: impl Fn(SymId) -> f64,
         scheduled: &[f64],
     ) -> Option<String> {
-        let direct = self.eval_many(roots, &value_of);
+        let max = roots.iter().max()?;
+        let seen = self.reachable(roots);
+        let mut values = vec![f64::NAN; max.index() + 1];
+        // whether every node under each one (itself included) is finite
+        let mut real = vec![false; max.index() + 1];
+        for index in (0..=max.index()).filter(|&i| seen[i]) {
+            let id = ExprId(index as u32);
+            values[index] = self.eval_node(id, &values, &value_of);
+            let mut finite = values[index].is_finite();
+            self.for_each_child(id, |c| finite &= real[c.index()]);
+            real[index] = finite;
+        }
+        let any_nan = (0..=max.index()).any(|i| seen[i] && values[i].is_nan());
         let scales = self.rounding_scale(roots, &value_of);
-        let undefined_somewhere = || {
-            let seen = self.reachable(roots);
-            let every: Vec<ExprId> = (0..seen.len())
-                .filter(|&i| seen[i])
-                .map(|i| ExprId(i as u32))
-                .collect();
-            self.eval_many(&every, &value_of).iter().any(|v| v.is_nan())
-        };
-        for (i, ((&s, &d), &scale)) in scheduled.iter().zip(&direct).zip(&scales).enumerate() {
-            let agrees = if s == d || (s.is_nan() && d.is_nan()) {
+        for (i, (&root, (&s, &scale))) in
+            roots.iter().zip(scheduled.iter().zip(&scales)).enumerate()
+        {
+            let d = values[root.index()];
+            let agrees = if s == d || (s.is_nan() && d.is_nan()) || !real[root.index()] {
                 true
             } else if s.is_nan() {
-                undefined_somewhere()
+                any_nan
             } else {
                 (s - d).abs() <= AGREEMENT * scale
             };
