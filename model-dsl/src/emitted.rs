@@ -4,12 +4,12 @@
 //! the schedules of those roots and of the parameter cache ([`Schedules`]), and their
 //! operation counts ([`Figures`]). [`crate::generate`] turns them into items.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 
 use crate::cse::{OpCount, Schedule};
 use crate::derive::Derivation;
 use crate::expr::{ExprId, Graph, SymId};
-use crate::factor_sharing::{share_products, share_sum_factors};
+use crate::factor_sharing::{share_products_traced, share_sum_factors_traced};
 use crate::invariants;
 
 /// Size and cost figures of the generated functions: the operations each is written
@@ -131,6 +131,10 @@ pub struct Emitted {
     /// factors of sums computed once, per function: what the code evaluates. Equal to
     /// the hoisted expressions up to the rounding of the regrouping.
     pub shared: FunctionRoots,
+    /// The DSL's name of each node that is a `let` value or a `fn` result
+    /// ([`crate::mechanics::System::names`]; the first name of a node wins), and of
+    /// what hoisting and sharing rewrote each into.
+    pub names: HashMap<ExprId, String>,
 }
 
 /// The expressions the generated functions of `d` evaluate.
@@ -147,8 +151,17 @@ pub fn emitted(d: &Derivation) -> Emitted {
     };
     // one hoisting for all functions, so that they read one cache
     let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
+    // the first name of a node wins
+    let mut names: HashMap<ExprId, String> = HashMap::new();
+    for (name, e) in d.system.names.iter().rev() {
+        names.insert(*e, name.clone());
+    }
     let (all_hoisted, invariants) =
-        invariants::hoist(&mut graph, &derived.all(), |s| params.contains(&s));
+        invariants::hoist_named(&mut graph, &derived.all(), |s| params.contains(&s), &names);
+    carry_names(
+        &mut names,
+        invariants.image.iter().map(|(&old, &new)| (old, new)),
+    );
     let mut rest = all_hoisted.as_slice();
     let hoisted = derived.map(|roots| {
         let (these, tail) = rest.split_at(roots.len());
@@ -156,14 +169,34 @@ pub fn emitted(d: &Derivation) -> Emitted {
         these.to_vec()
     });
     let shared = hoisted.map(|roots| {
-        let products = share_products(&mut graph, roots);
-        share_sum_factors(&mut graph, &products)
+        let products = share_products_traced(&mut graph, roots);
+        let sums = share_sum_factors_traced(&mut graph, &products.roots);
+        for image in [&products.image, &sums.image] {
+            let moved = image
+                .iter()
+                .enumerate()
+                .map(|(i, &new)| (ExprId(i as u32), new));
+            carry_names(&mut names, moved);
+        }
+        sums.roots
     });
     Emitted {
         graph,
         invariants: invariants.definitions,
         hoisted,
         shared,
+        names,
+    }
+}
+
+/// Names the rewrite `new` of each named `old` node after it, unless it has a name.
+fn carry_names(names: &mut HashMap<ExprId, String>, moves: impl Iterator<Item = (ExprId, ExprId)>) {
+    let carried: Vec<(ExprId, String)> = moves
+        .filter(|(old, new)| old != new && !names.contains_key(new))
+        .filter_map(|(old, new)| names.get(&old).map(|n| (new, n.clone())))
+        .collect();
+    for (new, name) in carried {
+        names.entry(new).or_insert(name);
     }
 }
 
@@ -191,35 +224,39 @@ impl Schedules {
             graph,
             invariants,
             shared,
+            names: dsl_names,
             ..
         } = emitted(d);
         let names = state_names(d);
-        let invariants = Schedule::new(
+        let invariants = Schedule::with_names(
             &graph,
             invariants
                 .iter()
                 .map(|&(sym, definition)| (graph.symbol_info(sym).name.clone(), definition)),
+            &dsl_names,
         );
-        let rhs = Schedule::new(
+        let rhs = Schedule::with_names(
             &graph,
             names
                 .iter()
                 .zip(&shared.rhs)
                 .map(|(n, &e)| (format!("d_{n}"), e)),
+            &dsl_names,
         );
-        let outputs = Schedule::new(
+        let outputs = Schedule::with_names(
             &graph,
             d.system
                 .outputs
                 .iter()
                 .zip(&shared.outputs)
                 .map(|(o, &e)| (o.name.clone(), e)),
+            &dsl_names,
         );
         Schedules {
             invariants,
             rhs,
-            jacobian_x: entry_schedule(&graph, &shared.jacobian_x, "dx"),
-            jacobian_u: entry_schedule(&graph, &shared.jacobian_u, "du"),
+            jacobian_x: entry_schedule(&graph, &shared.jacobian_x, "dx", &dsl_names),
+            jacobian_u: entry_schedule(&graph, &shared.jacobian_u, "du", &dsl_names),
             outputs,
             jacobian_x_entries: shared.jacobian_x.iter().map(|&(ij, _)| ij).collect(),
             jacobian_u_entries: shared.jacobian_u.iter().map(|&(ij, _)| ij).collect(),
@@ -240,11 +277,16 @@ fn non_zero_entries(graph: &Graph, matrix: &[Vec<ExprId>]) -> Vec<((usize, usize
 }
 
 /// A schedule of matrix entries, named `{tag}_{row}_{column}`.
-fn entry_schedule(graph: &Graph, entries: &[((usize, usize), ExprId)], tag: &str) -> Schedule {
+fn entry_schedule(
+    graph: &Graph,
+    entries: &[((usize, usize), ExprId)],
+    tag: &str,
+    names: &HashMap<ExprId, String>,
+) -> Schedule {
     let named = entries
         .iter()
         .map(|&((i, j), root)| (format!("{tag}_{i}_{j}"), root));
-    Schedule::new(graph, named)
+    Schedule::with_names(graph, named, names)
 }
 
 /// Names of the states: coordinates, then speeds.

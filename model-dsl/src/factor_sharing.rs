@@ -60,8 +60,22 @@ type Pair = (Factor, Factor);
 ///
 /// The result is for scheduling only: its products are not canonical.
 pub fn share_products(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
+    share_products_traced(graph, roots).roots
+}
+
+/// Roots rewritten by a pass, with what each node below them became.
+#[derive(Clone, Debug, Default)]
+pub struct Rewritten {
+    pub roots: Vec<ExprId>,
+    /// `image[i]` is the rewrite of node `i` (for every node up to the largest root
+    /// that the roots reach; the others map to themselves).
+    pub image: Vec<ExprId>,
+}
+
+/// [`share_products`] with the image of every node.
+pub fn share_products_traced(graph: &mut Graph, roots: &[ExprId]) -> Rewritten {
     let Some(max) = roots.iter().max() else {
-        return Vec::new();
+        return Rewritten::default();
     };
     let base = u32::try_from(graph.len()).expect("expression arena overflow");
     let reachable = graph.reachable(roots);
@@ -258,7 +272,7 @@ impl Products {
         max: usize,
         base: u32,
         roots: &[ExprId],
-    ) -> Vec<ExprId> {
+    ) -> Rewritten {
         let mut mapped: Vec<ExprId> = (0..=max).map(|i| ExprId(i as u32)).collect();
         let mut shared: Vec<Option<ExprId>> = vec![None; self.pairs.len()];
         for index in 0..=max {
@@ -300,7 +314,10 @@ impl Products {
             };
             mapped[index] = new;
         }
-        roots.iter().map(|r| mapped[r.index()]).collect()
+        Rewritten {
+            roots: roots.iter().map(|r| mapped[r.index()]).collect(),
+            image: mapped,
+        }
     }
 
     /// The node of a factor: a mapped original node, or a shared pair (built on first
@@ -351,8 +368,13 @@ fn map_children(node: &Node, mut child: impl FnMut(ExprId) -> ExprId) -> Node {
 /// needs elsewhere is computed anyway); numeric coefficients stay with their terms. Like
 /// [`share_products`], the result is for scheduling only.
 pub fn share_sum_factors(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
+    share_sum_factors_traced(graph, roots).roots
+}
+
+/// [`share_sum_factors`] with the image of every node.
+pub fn share_sum_factors_traced(graph: &mut Graph, roots: &[ExprId]) -> Rewritten {
     let Some(max) = roots.iter().max() else {
-        return Vec::new();
+        return Rewritten::default();
     };
     let reachable = graph.reachable(roots);
     let mut uses = vec![0u32; max.index() + 1];
@@ -392,7 +414,10 @@ pub fn share_sum_factors(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
         };
         mapped[index] = new;
     }
-    roots.iter().map(|r| mapped[r.index()]).collect()
+    Rewritten {
+        roots: roots.iter().map(|r| mapped[r.index()]).collect(),
+        image: mapped,
+    }
 }
 
 /// The sum of `terms` with common factors taken out of the terms marked free (products

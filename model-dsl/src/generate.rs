@@ -19,7 +19,7 @@ use crate::cse::Schedule;
 use crate::derive::Derivation;
 use crate::emitted::{state_names, Schedules};
 use crate::expr::{ExprId, SymId, SymKind};
-use crate::print::{to_latex, to_markdown, Equation};
+use crate::print::{named_subexpressions, to_latex, to_markdown, to_text, Equation};
 
 pub use crate::emitted::{emitted, figures, Emitted, Figures, FunctionCounts, FunctionRoots};
 
@@ -293,6 +293,10 @@ impl<'a> Generator<'a> {
             " The parameter-only subexpressions of [`{model}`]'s functions, computed once per parameter set: {}.",
             schedule.op_count()
         );
+        let definitions = schedule
+            .outputs()
+            .iter()
+            .map(|o| format!(" `{}`", to_text(&self.schedules.graph, o.root)));
         let body = self.body_reading(schedule, &quote! { params }, |i| {
             let field = &fields[i];
             quote! { let #field: f64 }
@@ -302,7 +306,7 @@ impl<'a> Generator<'a> {
             #[derive(Clone, Debug, PartialEq)]
             #[allow(non_snake_case)]
             struct #name {
-                #(#fields: f64,)*
+                #(#[doc = #definitions] #fields: f64,)*
             }
 
             #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
@@ -420,13 +424,15 @@ impl<'a> Generator<'a> {
     }
 
     /// The derived equations `Σ_s M_rs u̇_s = F_r`, one per speed `u_r`, as Markdown
-    /// (bold label, display block) and as LaTeX `align` rows.
+    /// (bold label, display block) and as LaTeX `align` rows, each after the
+    /// definitions of the model's `let`s and `fn` results they read
+    /// ([`named_subexpressions`]).
     fn equation_texts(&self) -> (String, String) {
         let sys = &self.d.system;
         let eq = &self.d.equations;
         let mut graph = sys.graph.clone();
-        let mut rows = Vec::new();
-        for (r, speed) in sys.speeds.iter().enumerate() {
+        let mut sides = Vec::new();
+        for (r, _) in sys.speeds.iter().enumerate() {
             let terms: Vec<ExprId> = sys
                 .speeds
                 .iter()
@@ -437,26 +443,33 @@ impl<'a> Generator<'a> {
                 })
                 .collect();
             let lhs = graph.add(&terms);
-            rows.push((
-                format!("equation of `{}`", speed.scalar.name),
-                lhs,
-                eq.forcing[r],
-            ));
+            sides.extend([lhs, eq.forcing[r]]);
         }
-        let equations: Vec<Equation<'_>> = rows
+        let (sides, definitions) = named_subexpressions(&mut graph, &sides, &sys.names);
+        let mut labels: Vec<String> = definitions
             .iter()
-            .map(|(label, lhs, rhs)| Equation {
-                label,
-                lhs: *lhs,
-                rhs: *rhs,
+            .map(|(name, _)| format!("`{name}`"))
+            .collect();
+        let mut rows: Vec<(ExprId, ExprId)> = definitions
+            .iter()
+            .map(|(name, value)| {
+                let sym = graph.find_symbol(name).expect("a definition's symbol");
+                (graph.sym(sym), *value)
             })
+            .collect();
+        for (speed, pair) in sys.speeds.iter().zip(sides.chunks(2)) {
+            labels.push(format!("equation of `{}`", speed.scalar.name));
+            rows.push((pair[0], pair[1]));
+        }
+        let equations: Vec<Equation<'_>> = labels
+            .iter()
+            .zip(&rows)
+            .map(|(label, &(lhs, rhs))| Equation { label, lhs, rhs })
             .collect();
         let markdown = to_markdown(&graph, &equations);
         let latex_rows: Vec<String> = rows
             .iter()
-            .map(|(_, lhs, rhs)| {
-                format!("{} &= {}", to_latex(&graph, *lhs), to_latex(&graph, *rhs))
-            })
+            .map(|&(lhs, rhs)| format!("{} &= {}", to_latex(&graph, lhs), to_latex(&graph, rhs)))
             .collect();
         let latex = format!(
             "\\begin{{align}}\n{}\n\\end{{align}}",

@@ -24,7 +24,7 @@
 
 use std::collections::HashMap;
 
-use crate::cse::name_hint;
+use crate::cse::{identifier_part, name_hint};
 use crate::expr::{ExprId, Graph, Node, SymId, SymKind};
 
 /// The hoisted subexpressions of some roots.
@@ -33,6 +33,9 @@ pub struct Invariants {
     /// Each symbol standing for a hoisted subexpression, with its definition (an
     /// expression of parameters only), in order of creation.
     pub definitions: Vec<(SymId, ExprId)>,
+    /// What each node of the roots became: a varying node rebuilt over the symbols, a
+    /// hoisted one its symbol.
+    pub image: HashMap<ExprId, ExprId>,
 }
 
 /// The roots with their parameter-only subexpressions replaced by [`SymKind::Invariant`]
@@ -42,6 +45,17 @@ pub fn hoist(
     graph: &mut Graph,
     roots: &[ExprId],
     is_parameter: impl Fn(SymId) -> bool,
+) -> (Vec<ExprId>, Invariants) {
+    hoist_named(graph, roots, is_parameter, &HashMap::new())
+}
+
+/// [`hoist`], naming the symbol of a hoisted node `k{n}_{name}` after its DSL name in
+/// `names` where it has one (`k3_fz0_fl`), else after what it computes (`k4_inv`).
+pub fn hoist_named(
+    graph: &mut Graph,
+    roots: &[ExprId],
+    is_parameter: impl Fn(SymId) -> bool,
+    names: &HashMap<ExprId, String>,
 ) -> (Vec<ExprId>, Invariants) {
     let order = graph.postorder(roots, |_| false);
     let mut invariant: HashMap<ExprId, bool> = HashMap::with_capacity(order.len());
@@ -63,6 +77,7 @@ pub fn hoist(
         symbol_of: HashMap::new(),
         rebuilt: HashMap::new(),
         invariants: Invariants::default(),
+        names,
     };
     for &id in &order {
         if !hoisting.invariant[&id] {
@@ -71,7 +86,10 @@ pub fn hoist(
         }
     }
     let roots = roots.iter().map(|&r| hoisting.operand(r)).collect();
-    (roots, hoisting.invariants)
+    let mut invariants = hoisting.invariants;
+    invariants.image = hoisting.rebuilt;
+    invariants.image.extend(hoisting.symbol_of);
+    (roots, invariants)
 }
 
 struct Hoisting<'g> {
@@ -82,6 +100,7 @@ struct Hoisting<'g> {
     /// Varying nodes as rebuilt over the hoisted symbols.
     rebuilt: HashMap<ExprId, ExprId>,
     invariants: Invariants,
+    names: &'g HashMap<ExprId, String>,
 }
 
 impl Hoisting<'_> {
@@ -113,7 +132,11 @@ impl Hoisting<'_> {
         if let Some(&s) = self.symbol_of.get(&id) {
             return s;
         }
-        let hint = name_hint(self.graph, id).map_or(String::new(), |h| format!("_{h}"));
+        let hint = match self.names.get(&id) {
+            Some(name) => Some(identifier_part(name)),
+            None => name_hint(self.graph, id),
+        }
+        .map_or(String::new(), |h| format!("_{h}"));
         let mut n = self.invariants.definitions.len();
         let name = loop {
             let name = format!("k{n}{hint}");

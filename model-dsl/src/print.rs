@@ -10,9 +10,13 @@
 //! In the text, `^` is a power (Rust-like, but for reading, not for `rustc`).
 //!
 //! Nodes are rendered bottom-up in id order, so deep expressions cost no recursion, and
-//! a node's text is dropped once its last parent is rendered.
+//! a node's text is dropped once its last parent is rendered. [`named_subexpressions`]
+//! keeps the tree small where the model names its parts: each `let` value and `fn`
+//! result becomes a symbol with a definition of its own.
 
-use crate::expr::{Cmp, ExprId, Func1, Func2, Graph, Node};
+use std::collections::HashMap;
+
+use crate::expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymKind};
 use crate::num::Num;
 
 /// Longest decimal form (in characters) printed for an exact fraction such as `7/20`;
@@ -31,6 +35,88 @@ pub fn to_text(graph: &Graph, expr: ExprId) -> String {
 /// `expr` as LaTeX math: `\frac{x^{2}}{2 a}`, `\sin\left(\phi\right)`, `z_{u,fl}`.
 pub fn to_latex(graph: &Graph, expr: ExprId) -> String {
     render(graph, expr, &Latex)
+}
+
+/// `roots` with every subexpression that `names` names (the first name of a node wins;
+/// not symbols and constants) replaced by a symbol of that name, and the definitions of the names the
+/// result reads, each in terms of the earlier ones, in dependency order. A name given
+/// to several different nodes (a `fn`'s local `let`, once per call) is numbered
+/// (`lambda_1`, `lambda_2`, ...); a name taken by a symbol of the graph gets a `_def`
+/// suffix. The rewrite goes through the canonical constructors, so it is for display.
+pub fn named_subexpressions(
+    graph: &mut Graph,
+    roots: &[ExprId],
+    names: &[(String, ExprId)],
+) -> (Vec<ExprId>, Vec<(String, ExprId)>) {
+    let reachable = graph.reachable(roots);
+    let is_named = |graph: &Graph, e: ExprId| {
+        e.index() < reachable.len()
+            && reachable[e.index()]
+            && !matches!(graph.node(e), Node::Const(_) | Node::Sym(_))
+    };
+    // the first name of a node wins
+    let mut name_of: HashMap<ExprId, &str> = HashMap::new();
+    for (name, e) in names.iter().rev() {
+        if is_named(graph, *e) {
+            name_of.insert(*e, name);
+        }
+    }
+    let mut named: Vec<ExprId> = name_of.keys().copied().collect();
+    named.sort();
+    let mut uses: HashMap<&str, usize> = HashMap::new();
+    for e in &named {
+        *uses.entry(name_of[e]).or_insert(0) += 1;
+    }
+    let mut numbered: HashMap<&str, usize> = HashMap::new();
+    let mut symbol_of: HashMap<ExprId, (String, ExprId)> = HashMap::new();
+    for &e in &named {
+        let base = name_of[&e];
+        let mut display = match uses[base] {
+            1 => base.to_owned(),
+            _ => {
+                let n = numbered.entry(base).or_insert(0);
+                *n += 1;
+                format!("{base}_{n}")
+            }
+        };
+        if graph.find_symbol(&display).is_some() {
+            display.push_str("_def");
+        }
+        let sym = graph.symbol_id(&display, SymKind::Intermediate);
+        symbol_of.insert(e, (display, graph.sym(sym)));
+    }
+    // inner: a node with its children read through the names; outer: what a parent reads
+    let mut inner: HashMap<ExprId, ExprId> = HashMap::new();
+    let mut outer: HashMap<ExprId, ExprId> = HashMap::new();
+    for id in graph.postorder(roots, |_| false) {
+        let node = graph.node(id).clone();
+        let rebuilt = graph.rebuild(&node, |c| outer[&c]);
+        inner.insert(id, rebuilt);
+        let read = symbol_of.get(&id).map_or(rebuilt, |(_, s)| *s);
+        outer.insert(id, read);
+    }
+    let new_roots: Vec<ExprId> = roots.iter().map(|r| outer[r]).collect();
+    // the definitions the roots read, directly or through other definitions
+    let by_symbol: HashMap<ExprId, ExprId> = symbol_of.iter().map(|(&e, (_, s))| (*s, e)).collect();
+    let mut wanted: Vec<ExprId> = Vec::new();
+    let mut stack: Vec<ExprId> = new_roots.clone();
+    let mut seen: std::collections::HashSet<ExprId> = std::collections::HashSet::new();
+    while let Some(e) = stack.pop() {
+        for id in graph.postorder(&[e], |_| false) {
+            if let Some(&original) = by_symbol.get(&id) {
+                if seen.insert(original) {
+                    wanted.push(original);
+                    stack.push(inner[&original]);
+                }
+            }
+        }
+    }
+    wanted.sort();
+    let definitions = wanted
+        .into_iter()
+        .map(|e| (symbol_of[&e].0.clone(), inner[&e]))
+        .collect();
+    (new_roots, definitions)
 }
 
 /// A labelled equation `lhs = rhs`.

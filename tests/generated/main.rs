@@ -5,6 +5,7 @@
 //! operation counts).
 
 mod agreement;
+mod expansion;
 mod models;
 mod ride;
 mod structure;

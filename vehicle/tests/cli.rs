@@ -164,7 +164,14 @@ fn eom_prints_the_equations_and_operation_counts() {
             "{text}"
         );
     }
-    assert!(stdout(&hmmwv(&["eom", "--format", "latex"])).contains("\\"));
+    let latex = stdout(&hmmwv(&["eom", "--format", "latex"]));
+    assert!(
+        latex.starts_with("\\documentclass") && latex.trim_end().ends_with("\\end{document}"),
+        "a complete document"
+    );
+    // the tire loads are named subexpressions, not expanded at every use (730 KB)
+    assert!(latex.contains("f_{z,fl} &="), "fz_fl defined once");
+    assert!(latex.len() < 200_000, "{} bytes", latex.len());
 }
 
 #[test]

@@ -50,7 +50,9 @@ mod placement;
 
 pub use count::{Costs, OpCount};
 pub use lowered::{Lowered, MathFn, SignedTerm};
-pub(crate) use naming::name_hint;
+pub(crate) use naming::{identifier_part, name_hint};
+
+use std::collections::HashMap;
 
 use crate::expr::{Cmp, ExprId, Graph, SymId};
 use placement::{select_key, Program};
@@ -130,6 +132,16 @@ impl Schedule {
         graph: &Graph,
         outputs: impl IntoIterator<Item = (S, ExprId)>,
     ) -> Schedule {
+        Schedule::with_names(graph, outputs, &HashMap::new())
+    }
+
+    /// [`Schedule::new`], with a temporary named `t{n}_{name}` after the DSL name
+    /// `names` gives its node (`t67_fz_fl`), where it has one.
+    pub fn with_names<S: Into<String>>(
+        graph: &Graph,
+        outputs: impl IntoIterator<Item = (S, ExprId)>,
+        names: &HashMap<ExprId, String>,
+    ) -> Schedule {
         let outputs: Vec<(String, ExprId)> = outputs
             .into_iter()
             .map(|(name, root)| (name.into(), root))
@@ -138,7 +150,7 @@ impl Schedule {
         // with a temporary that only one side needs. Then with only their selects named
         // (the others stay inlined where they are used once).
         let every_select = |id: ExprId| select_key(graph, id).is_some();
-        let trial = Program::new(graph, &outputs, every_select);
+        let trial = Program::new(graph, &outputs, names, every_select);
         let keys = trial.keys_worth_a_block();
         // without such conditions and with every select named anyway, no block forms
         // and the trial is the schedule
@@ -146,7 +158,7 @@ impl Schedule {
             trial
         } else {
             let grouped = |id: ExprId| select_key(graph, id).is_some_and(|k| keys.contains(&k));
-            Program::new(graph, &outputs, grouped)
+            Program::new(graph, &outputs, names, grouped)
         };
         let body = program.body();
         Schedule {

@@ -1,5 +1,7 @@
 //! Which nodes of a schedule become named temporaries, and their names.
 
+use std::collections::HashMap;
+
 use crate::expr::{ExprId, Graph, Node};
 
 use super::lowering::{for_each_emitted_operand, PowerForm};
@@ -70,9 +72,19 @@ pub(super) fn temporary_nodes(
     (temporaries, named_any)
 }
 
-/// `t{index}`, with a hint of what the node computes where one is cheap to give.
-pub(super) fn temporary_name(graph: &Graph, index: usize, node: ExprId) -> String {
-    match name_hint(graph, node) {
+/// `t{index}`, with the node's DSL name in `names` (`t67_fz_fl`), or else a hint of what
+/// it computes where one is cheap to give (`t3_sqrt_vx`).
+pub(super) fn temporary_name(
+    graph: &Graph,
+    names: &HashMap<ExprId, String>,
+    index: usize,
+    node: ExprId,
+) -> String {
+    let named = names
+        .get(&node)
+        .map(|n| identifier_part(n))
+        .filter(|n| !n.is_empty());
+    match named.or_else(|| name_hint(graph, node)) {
         Some(hint) => format!("t{index}_{hint}"),
         None => format!("t{index}"),
     }
@@ -102,7 +114,7 @@ pub(crate) fn name_hint(graph: &Graph, node: ExprId) -> Option<String> {
 }
 
 /// `name` reduced to lower-case ASCII letters, digits and underscores, and shortened.
-fn identifier_part(name: &str) -> String {
+pub(crate) fn identifier_part(name: &str) -> String {
     name.chars()
         .filter(|c| c.is_ascii_alphanumeric() || *c == '_')
         .map(|c| c.to_ascii_lowercase())

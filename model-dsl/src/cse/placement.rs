@@ -2,7 +2,7 @@
 //! innermost branch side enclosing every use) and the topological order of the body.
 
 use std::cmp::Reverse;
-use std::collections::{BTreeMap, BTreeSet, BinaryHeap};
+use std::collections::{BTreeMap, BTreeSet, BinaryHeap, HashMap};
 
 use crate::expr::{Cmp, ExprId, Graph, Node};
 
@@ -99,10 +99,12 @@ pub(super) struct Program {
 
 impl Program {
     /// The temporaries of `outputs` and their contexts, with the selects for which
-    /// `grouped` holds named and grouped by condition.
+    /// `grouped` holds named and grouped by condition, the temporaries named after
+    /// `names` where they have one.
     pub(super) fn new(
         graph: &Graph,
         outputs: &[(String, ExprId)],
+        names: &HashMap<ExprId, String>,
         grouped: impl Fn(ExprId) -> bool,
     ) -> Program {
         let roots: Vec<ExprId> = outputs.iter().map(|&(_, root)| root).collect();
@@ -115,7 +117,7 @@ impl Program {
         for (index, &node) in nodes.iter().enumerate() {
             temporaries.push(Temporary {
                 node,
-                name: temporary_name(graph, index, node),
+                name: temporary_name(graph, names, index, node),
                 value: lowering.definition(node),
             });
             lowering.temporary_of[node.index()] = Some(index);

@@ -197,6 +197,10 @@ pub struct System {
     pub functions: Vec<FunctionData>,
     /// Declarations that were resolved but never used (for warnings).
     pub unused: Vec<(String, Option<SpanId>)>,
+    /// The DSL's names of subexpressions, preferred first: each model `let`'s value
+    /// (`fz_fl`), then each `fn` call's result and local `let`s, in resolution order.
+    /// Generated code names its temporaries after them, `eom` its definitions.
+    pub names: Vec<(String, ExprId)>,
 }
 
 impl System {

@@ -50,6 +50,10 @@ struct Resolver<'m> {
     coords: Vec<Coordinate>,
     speeds: Vec<GenSpeed>,
     used: BTreeSet<String>,
+    /// The DSL name of each model `let` value, then of each `fn` result and `fn`-local
+    /// `let`, for [`System::names`].
+    names: Vec<(String, ExprId)>,
+    function_names: Vec<(String, ExprId)>,
     errors: Vec<Diagnostic>,
     /// Velocities of the frames, built on first use of `vel_*` (after the frames).
     kinematics: Option<super::kinematics::Kinematics>,
@@ -86,6 +90,8 @@ impl<'m> Resolver<'m> {
             coords: Vec::new(),
             speeds: Vec::new(),
             used: BTreeSet::new(),
+            names: Vec::new(),
+            function_names: Vec::new(),
             errors: Vec::new(),
             context: None,
             kinematics: None,
@@ -157,6 +163,7 @@ impl<'m> Resolver<'m> {
             outputs,
             functions,
             unused,
+            names: self.names.into_iter().chain(self.function_names).collect(),
         })
     }
 
@@ -870,6 +877,7 @@ impl<'m> Resolver<'m> {
                     Value::PerMember(_) => self.graph.int(0),
                 };
                 self.lets[index] = LetState::Done(value);
+                self.names.push((decl.decl.name.clone(), value));
                 self.context = outer;
                 value
             }
@@ -952,9 +960,11 @@ impl<'m> Resolver<'m> {
         self.used.insert(f.to_owned());
         for (name, value) in &function.lets {
             let value = self.lower_in(value, &inner);
+            self.function_names.push((name.clone(), value));
             inner.insert(name.clone(), value);
         }
         let value = self.lower_in(&function.body, &inner);
+        self.function_names.push((f.to_owned(), value));
         self.calling.pop();
         value
     }

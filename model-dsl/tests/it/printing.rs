@@ -181,3 +181,37 @@ fn deep_expressions_print_without_recursion() {
     let expected = format!("{}x{}", "sin(".repeat(depth), ")".repeat(depth));
     assert!(to_text(&g, expr) == expected);
 }
+
+#[test]
+fn named_subexpressions_are_defined_once_and_read_by_name() {
+    let mut g = Graph::new();
+    let [x, y] = ["x", "y"].map(|n| g.symbol(n, SymKind::Coord));
+    let sum = g.add2(x, y);
+    let square = g.powi(sum, 2);
+    let sine = g.sin(sum);
+    let root = g.add2(square, sine);
+    let product = g.mul2(x, y);
+    let other = g.cos(product);
+    // `s` names two different nodes (like a `fn`'s local `let` in two calls); `x` is a
+    // symbol, never a definition
+    let names = [
+        ("s".to_owned(), sum),
+        ("s".to_owned(), product),
+        ("x_alias".to_owned(), x),
+    ];
+    let (roots, definitions) =
+        model_dsl::print::named_subexpressions(&mut g, &[root, other], &names);
+    let shown: Vec<(String, String)> = definitions
+        .iter()
+        .map(|(n, e)| (n.clone(), model_dsl::to_text(&g, *e)))
+        .collect();
+    assert_eq!(
+        shown,
+        [
+            ("s_1".to_owned(), "x + y".to_owned()),
+            ("s_2".to_owned(), "x * y".to_owned())
+        ]
+    );
+    assert_eq!(model_dsl::to_text(&g, roots[0]), "s_1^2 + sin(s_1)");
+    assert_eq!(model_dsl::to_text(&g, roots[1]), "cos(s_2)");
+}

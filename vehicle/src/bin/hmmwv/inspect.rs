@@ -39,15 +39,46 @@ pub fn eom(args: &EomArgs) -> Result<(), Failure> {
 }
 
 fn print_equations<M: VehicleModel>(format: EquationFormat) -> Result<(), Failure> {
-    let equations = match format {
-        EquationFormat::Markdown => M::EQUATIONS_MARKDOWN,
-        EquationFormat::Latex => M::EQUATIONS_LATEX,
+    emit(&match format {
+        EquationFormat::Markdown => format!(
+            "{}\n\n{}\n\nOperation counts after common-subexpression elimination:\n{}\n",
+            M::DOC,
+            M::EQUATIONS_MARKDOWN,
+            M::OPERATION_COUNTS
+        ),
+        EquationFormat::Latex => {
+            latex_document(M::NAME, M::DOC, M::EQUATIONS_LATEX, M::OPERATION_COUNTS)
+        }
+    })
+}
+
+/// A LaTeX document (only `amsmath`, so that a minimal TeX installation compiles it;
+/// rows may break across pages) with the model's name as title, its documentation,
+/// the equations and the operation counts.
+fn latex_document(name: &str, doc: &str, equations: &str, counts: &str) -> String {
+    let escape = |text: &str| {
+        text.chars().fold(String::new(), |mut out, c| {
+            match c {
+                '\\' => out.push_str("\\textbackslash{}"),
+                '&' | '%' | '$' | '#' | '_' | '{' | '}' => {
+                    out.push('\\');
+                    out.push(c);
+                }
+                '~' => out.push_str("\\textasciitilde{}"),
+                '^' => out.push_str("\\textasciicircum{}"),
+                '`' => out.push('\''),
+                _ => out.push(c),
+            }
+            out
+        })
     };
-    emit(&format!(
-        "{}\n\n{equations}\n\nOperation counts after common-subexpression elimination:\n{}\n",
-        M::DOC,
-        M::OPERATION_COUNTS
-    ))
+    format!(
+        "\\documentclass{{article}}\n\\usepackage{{amsmath}}\n\\allowdisplaybreaks\n\\title{{{}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n{}\n\n{}\n\nOperation counts after common-subexpression elimination:\n\\begin{{verbatim}}\n{}\n\\end{{verbatim}}\n\\end{{document}}\n",
+        escape(name),
+        escape(doc),
+        equations,
+        counts
+    )
 }
 
 /// Runs `hmmwv linearize`.
