@@ -56,7 +56,7 @@ pub fn figures(d: &Derivation) -> Figures {
     }
 }
 
-/// The roots of the four generated functions in one graph.
+/// The roots of the six generated functions in one graph.
 #[derive(Clone, Debug)]
 pub struct FunctionRoots {
     /// `ẋ`, one per state.
@@ -68,11 +68,15 @@ pub struct FunctionRoots {
     pub jacobian_u: Vec<((usize, usize), ExprId)>,
     /// The outputs, in declaration order.
     pub outputs: Vec<ExprId>,
+    /// The entries of `∂y/∂x` that are not identically zero, row-major.
+    pub output_jacobian_x: Vec<((usize, usize), ExprId)>,
+    /// Same for `∂y/∂u`.
+    pub output_jacobian_u: Vec<((usize, usize), ExprId)>,
 }
 
 impl FunctionRoots {
-    /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, in that order (the order
-    /// [`Self::map`] visits them).
+    /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, `output_jacobian_x`,
+    /// `output_jacobian_u`, in that order (the order [`Self::map`] visits them).
     fn all(&self) -> Vec<ExprId> {
         let entries =
             |e: &[((usize, usize), ExprId)]| e.iter().map(|&(_, r)| r).collect::<Vec<_>>();
@@ -81,6 +85,8 @@ impl FunctionRoots {
             entries(&self.jacobian_x),
             entries(&self.jacobian_u),
             self.outputs.clone(),
+            entries(&self.output_jacobian_x),
+            entries(&self.output_jacobian_u),
         ]
         .concat()
     }
@@ -92,11 +98,15 @@ impl FunctionRoots {
         let jacobian_x = map_entries(&self.jacobian_x, &mut rewrite);
         let jacobian_u = map_entries(&self.jacobian_u, &mut rewrite);
         let outputs = rewrite(&self.outputs);
+        let output_jacobian_x = map_entries(&self.output_jacobian_x, &mut rewrite);
+        let output_jacobian_u = map_entries(&self.output_jacobian_u, &mut rewrite);
         FunctionRoots {
             rhs,
             jacobian_x,
             jacobian_u,
             outputs,
+            output_jacobian_x,
+            output_jacobian_u,
         }
     }
 }
@@ -148,6 +158,8 @@ pub fn emitted(d: &Derivation) -> Emitted {
         jacobian_x,
         jacobian_u,
         outputs: ss.outputs.clone(),
+        output_jacobian_x: non_zero_entries(&graph, &ss.output_jacobian_x),
+        output_jacobian_u: non_zero_entries(&graph, &ss.output_jacobian_u),
     };
     // one hoisting for all functions, so that they read one cache
     let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
@@ -200,7 +212,7 @@ fn carry_names(names: &mut HashMap<ExprId, String>, moves: impl Iterator<Item = 
     }
 }
 
-/// The schedules of the four generated functions and of the parameter cache they read:
+/// The schedules of the six generated functions and of the parameter cache they read:
 /// what the generated code computes, operation for operation ([`Schedule::eval`]).
 pub struct Schedules {
     /// The graph of the [`Emitted`] expressions; the schedules' roots live here.
@@ -212,9 +224,13 @@ pub struct Schedules {
     pub jacobian_x: Schedule,
     pub jacobian_u: Schedule,
     pub outputs: Schedule,
+    pub output_jacobian_x: Schedule,
+    pub output_jacobian_u: Schedule,
     /// `(row, column)` of each scheduled `jacobian_x` output.
     pub jacobian_x_entries: Vec<(usize, usize)>,
     pub jacobian_u_entries: Vec<(usize, usize)>,
+    pub output_jacobian_x_entries: Vec<(usize, usize)>,
+    pub output_jacobian_u_entries: Vec<(usize, usize)>,
 }
 
 impl Schedules {
@@ -258,8 +274,22 @@ impl Schedules {
             jacobian_x: entry_schedule(&graph, &shared.jacobian_x, "dx", &dsl_names),
             jacobian_u: entry_schedule(&graph, &shared.jacobian_u, "du", &dsl_names),
             outputs,
+            output_jacobian_x: entry_schedule(
+                &graph,
+                &shared.output_jacobian_x,
+                "dy_dx",
+                &dsl_names,
+            ),
+            output_jacobian_u: entry_schedule(
+                &graph,
+                &shared.output_jacobian_u,
+                "dy_du",
+                &dsl_names,
+            ),
             jacobian_x_entries: shared.jacobian_x.iter().map(|&(ij, _)| ij).collect(),
             jacobian_u_entries: shared.jacobian_u.iter().map(|&(ij, _)| ij).collect(),
+            output_jacobian_x_entries: shared.output_jacobian_x.iter().map(|&(ij, _)| ij).collect(),
+            output_jacobian_u_entries: shared.output_jacobian_u.iter().map(|&(ij, _)| ij).collect(),
             graph,
         }
     }

@@ -6,6 +6,7 @@
 
 mod agreement;
 mod expansion;
+mod metadata;
 mod models;
 mod ride;
 mod structure;

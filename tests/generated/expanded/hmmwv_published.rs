@@ -67,7 +67,7 @@
     #[doc =
     " Largest braking slip ratio (locked-wheel clip) [P] 0.99. [1, default 0.99]"] pub
     slip_max : f64, #[doc =
-    " Tire law: 0 Calspan (§3.1, default), 1 Dugoff (§3.2, same C_α(F_z), C_s(F_z)). [1, default 0]"]
+    " Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)). [1, default 0]"]
     pub tire_law : f64, #[doc =
     " Speed scale of the smooth guards at standstill [E]. [m/s, default 0.1]"] pub
     speed_guard : f64, #[doc =
@@ -257,11 +257,477 @@ impl Hmmwv14PublishedParams {
         "Calspan saturation shape C4 [P].",
         "Friction reduction with slip K_μ [P].",
         "Largest braking slip ratio (locked-wheel clip) [P] 0.99.",
-        "Tire law: 0 Calspan (§3.1, default), 1 Dugoff (§3.2, same C_α(F_z), C_s(F_z)).",
+        "Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).",
         "Speed scale of the smooth guards at standstill [E].",
         "Force scale of the smooth guards at zero slip and lift-off [E].",
         "Wheel speed scale of the smooth sign of the brake torque [E].",
         "1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).",
+    ];
+    /// The parameter table: names, units, docs, defaults, allowed ranges and
+    /// choices, in declaration order; [`Self::set`] checks values against it.
+    pub const TABLE: &'static [::vehicle::meta::ParamInfo] = &[
+        ::vehicle::meta::ParamInfo {
+            name: "ms",
+            unit: "kg",
+            doc: "Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.",
+            default: 2086.5,
+            range: ::vehicle::meta::Range {
+                min: 500.0,
+                max: 10000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "muf",
+            unit: "kg",
+            doc: "Unsprung mass per front corner [P] SBEL LF `dof24.h`.",
+            default: 127.9,
+            range: ::vehicle::meta::Range {
+                min: 10.0,
+                max: 500.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "mur",
+            unit: "kg",
+            doc: "Unsprung mass per rear corner [P] SBEL LF `dof24.h`.",
+            default: 130.0,
+            range: ::vehicle::meta::Range {
+                min: 10.0,
+                max: 500.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "ixx",
+            unit: "kg*m^2",
+            doc: "Sprung roll inertia about the CG [P] Chrono.",
+            default: 1078.5,
+            range: ::vehicle::meta::Range {
+                min: 100.0,
+                max: 10000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "iyy",
+            unit: "kg*m^2",
+            doc: "Sprung pitch inertia about the CG [P] Chrono.",
+            default: 2955.7,
+            range: ::vehicle::meta::Range {
+                min: 200.0,
+                max: 20000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "izz",
+            unit: "kg*m^2",
+            doc: "Whole-vehicle yaw inertia [P] SBEL LF.",
+            default: 4519.0,
+            range: ::vehicle::meta::Range {
+                min: 500.0,
+                max: 30000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "a",
+            unit: "m",
+            doc: "CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.",
+            default: 1.633,
+            range: ::vehicle::meta::Range {
+                min: 0.3,
+                max: 3.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "b",
+            unit: "m",
+            doc: "CG to rear axle [D] wheelbase 3.378 m − a.",
+            default: 1.745,
+            range: ::vehicle::meta::Range {
+                min: 0.3,
+                max: 3.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "tf",
+            unit: "m",
+            doc: "Front track [P] SBEL LF.",
+            default: 1.82,
+            range: ::vehicle::meta::Range {
+                min: 1.0,
+                max: 3.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "tr",
+            unit: "m",
+            doc: "Rear track [P] SBEL LF.",
+            default: 1.82,
+            range: ::vehicle::meta::Range {
+                min: 1.0,
+                max: 3.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "hs",
+            unit: "m",
+            doc: "Sprung CG height above ground [P] SBEL LF.",
+            default: 0.713,
+            range: ::vehicle::meta::Range {
+                min: 0.2,
+                max: 2.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "hrcf",
+            unit: "m",
+            doc: "Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.",
+            default: 0.334,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 1.5,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "hrcr",
+            unit: "m",
+            doc: "Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.",
+            default: 0.386,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 1.5,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "ksf",
+            unit: "N/m",
+            doc: "Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.",
+            default: 33400.0,
+            range: ::vehicle::meta::Range {
+                min: 1000.0,
+                max: 1000000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "ksr",
+            unit: "N/m",
+            doc: "Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.",
+            default: 73800.0,
+            range: ::vehicle::meta::Range {
+                min: 1000.0,
+                max: 1000000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "csf",
+            unit: "N*s/m",
+            doc: "Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².",
+            default: 3500.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 100000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "csr",
+            unit: "N*s/m",
+            doc: "Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².",
+            default: 4960.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 100000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "karb",
+            unit: "N*m/rad",
+            doc: "Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).",
+            default: 0.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 1000000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "kt",
+            unit: "N/m",
+            doc: "Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.",
+            default: 411121.0,
+            range: ::vehicle::meta::Range {
+                min: 10000.0,
+                max: 5000000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "re",
+            unit: "m",
+            doc: "Effective rolling radius [D] R0 − Fz0/kt.",
+            default: 0.454,
+            range: ::vehicle::meta::Range {
+                min: 0.1,
+                max: 1.5,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "iw",
+            unit: "kg*m^2",
+            doc: "Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.",
+            default: 6.69,
+            range: ::vehicle::meta::Range {
+                min: 0.1,
+                max: 100.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "steering_ratio",
+            unit: "1",
+            doc: "Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.",
+            default: 18.0,
+            range: ::vehicle::meta::Range {
+                min: 1.0,
+                max: 50.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "g",
+            unit: "m/s^2",
+            doc: "Gravitational acceleration.",
+            default: 9.81,
+            range: ::vehicle::meta::Range {
+                min: 1.0,
+                max: 20.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "link_forces",
+            unit: "1",
+            doc: "1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).",
+            default: 1.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 1.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "frr",
+            unit: "1",
+            doc: "Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.",
+            default: 0.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 0.1,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "drag",
+            unit: "kg/m",
+            doc: "Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.",
+            default: 0.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 10.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_a0",
+            unit: "N/rad",
+            doc: "Calspan cornering-stiffness constant A0 [D] HMMWV set.",
+            default: 0.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 100000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_a1",
+            unit: "1/rad",
+            doc: "Calspan cornering-stiffness slope A1 [D] HMMWV set.",
+            default: 6.39,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 100.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_a2",
+            unit: "N",
+            doc: "Calspan cornering-stiffness curvature A2 [D] HMMWV set.",
+            default: 123800.0,
+            range: ::vehicle::meta::Range {
+                min: 1000.0,
+                max: 1000000.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_cs_fz",
+            unit: "1",
+            doc: "Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.",
+            default: 18.6,
+            range: ::vehicle::meta::Range {
+                min: 0.1,
+                max: 100.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "mu0",
+            unit: "1",
+            doc: "Nominal road friction μ0 [P] Ahmad.",
+            default: 0.85,
+            range: ::vehicle::meta::Range {
+                min: 0.05,
+                max: 1.5,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_c1",
+            unit: "1",
+            doc: "Calspan saturation shape C1 [P].",
+            default: 1.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 10.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_c2",
+            unit: "1",
+            doc: "Calspan saturation shape C2 [P].",
+            default: 0.34,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 10.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_c3",
+            unit: "1",
+            doc: "Calspan saturation shape C3 [P].",
+            default: 0.57,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 10.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_c4",
+            unit: "1",
+            doc: "Calspan saturation shape C4 [P].",
+            default: 0.32,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 10.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "calspan_kmu",
+            unit: "1",
+            doc: "Friction reduction with slip K_μ [P].",
+            default: 0.124,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 1.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "slip_max",
+            unit: "1",
+            doc: "Largest braking slip ratio (locked-wheel clip) [P] 0.99.",
+            default: 0.99,
+            range: ::vehicle::meta::Range {
+                min: 0.5,
+                max: 0.999,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "tire_law",
+            unit: "1",
+            doc: "Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).",
+            default: 0.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 1.0,
+            },
+            choices: &["calspan", "dugoff"],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "speed_guard",
+            unit: "m/s",
+            doc: "Speed scale of the smooth guards at standstill [E].",
+            default: 0.1,
+            range: ::vehicle::meta::Range {
+                min: 0.001,
+                max: 1.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "force_guard",
+            unit: "N",
+            doc: "Force scale of the smooth guards at zero slip and lift-off [E].",
+            default: 1.0,
+            range: ::vehicle::meta::Range {
+                min: 0.001,
+                max: 100.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "spin_guard",
+            unit: "rad/s",
+            doc: "Wheel speed scale of the smooth sign of the brake torque [E].",
+            default: 0.5,
+            range: ::vehicle::meta::Range {
+                min: 0.001,
+                max: 10.0,
+            },
+            choices: &[],
+        },
+        ::vehicle::meta::ParamInfo {
+            name: "roll_gravity",
+            unit: "1",
+            doc: "1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).",
+            default: 1.0,
+            range: ::vehicle::meta::Range {
+                min: 0.0,
+                max: 1.0,
+            },
+            choices: &[],
+        },
     ];
     /// The value of parameter `name`, if the model has it.
     pub fn get(&self, name: &str) -> ::core::option::Option<f64> {
@@ -311,179 +777,235 @@ impl Hmmwv14PublishedParams {
             _ => None,
         }
     }
-    /// Sets parameter `name`; `false` if the model has no such parameter.
-    pub fn set(&mut self, name: &str, value: f64) -> bool {
+    /// Sets parameter `name` if [`Self::TABLE`] allows `value`; otherwise
+    /// nothing changes and the error says why.
+    pub fn set(
+        &mut self,
+        name: &str,
+        value: f64,
+    ) -> ::core::result::Result<(), ::vehicle::meta::ParamError> {
         match name {
             "ms" => {
+                Self::TABLE[0].check(value)?;
                 self.ms = value;
-                true
+                Ok(())
             }
             "muf" => {
+                Self::TABLE[1].check(value)?;
                 self.muf = value;
-                true
+                Ok(())
             }
             "mur" => {
+                Self::TABLE[2].check(value)?;
                 self.mur = value;
-                true
+                Ok(())
             }
             "ixx" => {
+                Self::TABLE[3].check(value)?;
                 self.ixx = value;
-                true
+                Ok(())
             }
             "iyy" => {
+                Self::TABLE[4].check(value)?;
                 self.iyy = value;
-                true
+                Ok(())
             }
             "izz" => {
+                Self::TABLE[5].check(value)?;
                 self.izz = value;
-                true
+                Ok(())
             }
             "a" => {
+                Self::TABLE[6].check(value)?;
                 self.a = value;
-                true
+                Ok(())
             }
             "b" => {
+                Self::TABLE[7].check(value)?;
                 self.b = value;
-                true
+                Ok(())
             }
             "tf" => {
+                Self::TABLE[8].check(value)?;
                 self.tf = value;
-                true
+                Ok(())
             }
             "tr" => {
+                Self::TABLE[9].check(value)?;
                 self.tr = value;
-                true
+                Ok(())
             }
             "hs" => {
+                Self::TABLE[10].check(value)?;
                 self.hs = value;
-                true
+                Ok(())
             }
             "hrcf" => {
+                Self::TABLE[11].check(value)?;
                 self.hrcf = value;
-                true
+                Ok(())
             }
             "hrcr" => {
+                Self::TABLE[12].check(value)?;
                 self.hrcr = value;
-                true
+                Ok(())
             }
             "ksf" => {
+                Self::TABLE[13].check(value)?;
                 self.ksf = value;
-                true
+                Ok(())
             }
             "ksr" => {
+                Self::TABLE[14].check(value)?;
                 self.ksr = value;
-                true
+                Ok(())
             }
             "csf" => {
+                Self::TABLE[15].check(value)?;
                 self.csf = value;
-                true
+                Ok(())
             }
             "csr" => {
+                Self::TABLE[16].check(value)?;
                 self.csr = value;
-                true
+                Ok(())
             }
             "karb" => {
+                Self::TABLE[17].check(value)?;
                 self.karb = value;
-                true
+                Ok(())
             }
             "kt" => {
+                Self::TABLE[18].check(value)?;
                 self.kt = value;
-                true
+                Ok(())
             }
             "re" => {
+                Self::TABLE[19].check(value)?;
                 self.re = value;
-                true
+                Ok(())
             }
             "iw" => {
+                Self::TABLE[20].check(value)?;
                 self.iw = value;
-                true
+                Ok(())
             }
             "steering_ratio" => {
+                Self::TABLE[21].check(value)?;
                 self.steering_ratio = value;
-                true
+                Ok(())
             }
             "g" => {
+                Self::TABLE[22].check(value)?;
                 self.g = value;
-                true
+                Ok(())
             }
             "link_forces" => {
+                Self::TABLE[23].check(value)?;
                 self.link_forces = value;
-                true
+                Ok(())
             }
             "frr" => {
+                Self::TABLE[24].check(value)?;
                 self.frr = value;
-                true
+                Ok(())
             }
             "drag" => {
+                Self::TABLE[25].check(value)?;
                 self.drag = value;
-                true
+                Ok(())
             }
             "calspan_a0" => {
+                Self::TABLE[26].check(value)?;
                 self.calspan_a0 = value;
-                true
+                Ok(())
             }
             "calspan_a1" => {
+                Self::TABLE[27].check(value)?;
                 self.calspan_a1 = value;
-                true
+                Ok(())
             }
             "calspan_a2" => {
+                Self::TABLE[28].check(value)?;
                 self.calspan_a2 = value;
-                true
+                Ok(())
             }
             "calspan_cs_fz" => {
+                Self::TABLE[29].check(value)?;
                 self.calspan_cs_fz = value;
-                true
+                Ok(())
             }
             "mu0" => {
+                Self::TABLE[30].check(value)?;
                 self.mu0 = value;
-                true
+                Ok(())
             }
             "calspan_c1" => {
+                Self::TABLE[31].check(value)?;
                 self.calspan_c1 = value;
-                true
+                Ok(())
             }
             "calspan_c2" => {
+                Self::TABLE[32].check(value)?;
                 self.calspan_c2 = value;
-                true
+                Ok(())
             }
             "calspan_c3" => {
+                Self::TABLE[33].check(value)?;
                 self.calspan_c3 = value;
-                true
+                Ok(())
             }
             "calspan_c4" => {
+                Self::TABLE[34].check(value)?;
                 self.calspan_c4 = value;
-                true
+                Ok(())
             }
             "calspan_kmu" => {
+                Self::TABLE[35].check(value)?;
                 self.calspan_kmu = value;
-                true
+                Ok(())
             }
             "slip_max" => {
+                Self::TABLE[36].check(value)?;
                 self.slip_max = value;
-                true
+                Ok(())
             }
             "tire_law" => {
+                Self::TABLE[37].check(value)?;
                 self.tire_law = value;
-                true
+                Ok(())
             }
             "speed_guard" => {
+                Self::TABLE[38].check(value)?;
                 self.speed_guard = value;
-                true
+                Ok(())
             }
             "force_guard" => {
+                Self::TABLE[39].check(value)?;
                 self.force_guard = value;
-                true
+                Ok(())
             }
             "spin_guard" => {
+                Self::TABLE[40].check(value)?;
                 self.spin_guard = value;
-                true
+                Ok(())
             }
             "roll_gravity" => {
+                Self::TABLE[41].check(value)?;
                 self.roll_gravity = value;
-                true
+                Ok(())
             }
-            _ => false,
+            _ => Err(::vehicle::meta::ParamError::Unknown),
         }
+    }
+    /// `Ok` if every value is allowed by [`Self::TABLE`]; otherwise the first
+    /// refusal, in declaration order.
+    pub fn check(&self) -> ::core::result::Result<(), ::vehicle::meta::ParamError> {
+        let values = self.values();
+        for (info, &value) in Self::TABLE.iter().zip(values.iter()) {
+            info.check(value)?;
+        }
+        Ok(())
     }
     /// All values, in the order of [`Self::NAMES`].
     pub fn values(&self) -> [f64; 42] {
@@ -1345,6 +1867,24 @@ impl Hmmwv14Published {
     pub const OUT_SUSPENSION_TRAVEL_RL: usize = 17;
     /// Index of output `suspension_travel_rr` in the output vector.
     pub const OUT_SUSPENSION_TRAVEL_RR: usize = 18;
+    /// Indices of the states `zu[corner]`, in the order of `corner`.
+    pub const IDX_ZU: [usize; 4] = [3, 4, 5, 6];
+    /// Indices of the states `spin[corner]`, in the order of `corner`.
+    pub const IDX_SPIN: [usize; 4] = [7, 8, 9, 10];
+    /// Indices of the states `zu_dot[corner]`, in the order of `corner`.
+    pub const IDX_ZU_DOT: [usize; 4] = [17, 18, 19, 20];
+    /// Indices of the states `omega[corner]`, in the order of `corner`.
+    pub const IDX_OMEGA: [usize; 4] = [21, 22, 23, 24];
+    /// Indices of the inputs `drive[corner]`, in the order of `corner`.
+    pub const IN_DRIVE: [usize; 4] = [1, 2, 3, 4];
+    /// Indices of the inputs `brake[corner]`, in the order of `corner`.
+    pub const IN_BRAKE: [usize; 4] = [5, 6, 7, 8];
+    /// Indices of the inputs `road[corner]`, in the order of `corner`.
+    pub const IN_ROAD: [usize; 4] = [9, 10, 11, 12];
+    /// Indices of the outputs `tire_load[corner]`, in the order of `corner`.
+    pub const OUT_TIRE_LOAD: [usize; 4] = [8, 9, 10, 11];
+    /// Indices of the outputs `suspension_travel[corner]`, in the order of `corner`.
+    pub const OUT_SUSPENSION_TRAVEL: [usize; 4] = [15, 16, 17, 18];
     /// The model's documentation as declared (its doc comment).
     pub const DOC: &'static str = "HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\nride and handling coupled only through the inertial roll and pitch moments,\nthe roll-centre link forces and the tire normal loads.";
     /// The derived equations of motion `M(q) u̇ = F`, one per speed, as Markdown
@@ -1377,14 +1917,17 @@ impl Hmmwv14Published {
         change(&mut self.params);
         self.invariants = Hmmwv14PublishedInvariants::of(&self.params);
     }
-    /// Sets parameter `name`; `false` (and nothing changes) if the model has no
-    /// such parameter.
-    pub fn set_param(&mut self, name: &str, value: f64) -> bool {
-        let known = self.params.set(name, value);
-        if known {
-            self.invariants = Hmmwv14PublishedInvariants::of(&self.params);
-        }
-        known
+    /// Sets parameter `name` if its row of the parameter table allows `value`
+    /// (finite, inside its range, one of its choices); otherwise nothing
+    /// changes and the error names the parameter and what it allows.
+    pub fn set_param(
+        &mut self,
+        name: &str,
+        value: f64,
+    ) -> ::core::result::Result<(), ::vehicle::meta::ParamError> {
+        self.params.set(name, value)?;
+        self.invariants = Hmmwv14PublishedInvariants::of(&self.params);
+        Ok(())
     }
 }
 #[automatically_derived]
@@ -1392,7 +1935,7 @@ impl Hmmwv14Published {
 impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
     type Params = Hmmwv14PublishedParams;
     const NAME: &'static str = "Hmmwv14Published";
-    const SOURCE: &'static str = "#[doc =\nr\" HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\"]\n#[doc =\nr\" ride and handling coupled only through the inertial roll and pitch moments,\"]\n#[doc = r\" the roll-centre link forces and the tire normal loads.\"] pub\nHmmwv14Published\n{\n    index corner in [fl, fr, rl, rr];\n    /// Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.\n    param ms : kg = 2086.5;\n    /// Unsprung mass per front corner [P] SBEL LF `dof24.h`.\n    param muf : kg = 127.9;\n    /// Unsprung mass per rear corner [P] SBEL LF `dof24.h`.\n    param mur : kg = 130.0; /// Sprung roll inertia about the CG [P] Chrono.\n    param ixx : kg * m ^ 2 = 1078.5;\n    /// Sprung pitch inertia about the CG [P] Chrono.\n    param iyy : kg * m ^ 2 = 2955.7;\n    /// Whole-vehicle yaw inertia [P] SBEL LF.\n    param izz : kg * m ^ 2 = 4519.0;\n    /// CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.\n    param a : m = 1.633; /// CG to rear axle [D] wheelbase 3.378 m − a.\n    param b : m = 1.745; /// Front track [P] SBEL LF.\n    param tf : m = 1.82; /// Rear track [P] SBEL LF.\n    param tr : m = 1.82; /// Sprung CG height above ground [P] SBEL LF.\n    param hs : m = 0.713;\n    /// Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.\n    param hrcf : m = 0.334;\n    /// Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.\n    param hrcr : m = 0.386;\n    /// Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.\n    param ksf : N / m = 33400.0;\n    /// Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.\n    param ksr : N / m = 73800.0;\n    /// Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csf : N * s / m = 3500.0;\n    /// Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csr : N * s / m = 4960.0;\n    /// Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).\n    param karb : N * m / rad = 0.0;\n    /// Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.\n    param kt : N / m = 411121.0;\n    /// Effective rolling radius [D] R0 − Fz0/kt.\n    param re : m = 0.454;\n    /// Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.\n    param iw : kg * m ^ 2 = 6.69;\n    /// Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.\n    param steering_ratio : 1 = 18.0; /// Gravitational acceleration.\n    param g : m / s ^ 2 = 9.81;\n    /// 1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).\n    param link_forces : 1 = 1.0;\n    /// Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.\n    param frr : 1 = 0.0;\n    /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.\n    param drag : kg / m = 0.0;\n    /// Calspan cornering-stiffness constant A0 [D] HMMWV set.\n    param calspan_a0 : N / rad = 0.0;\n    /// Calspan cornering-stiffness slope A1 [D] HMMWV set.\n    param calspan_a1 : 1 / rad = 6.39;\n    /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.\n    param calspan_a2 : N = 123800.0;\n    /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.\n    param calspan_cs_fz : 1 = 18.6; /// Nominal road friction μ0 [P] Ahmad.\n    param mu0 : 1 = 0.85; /// Calspan saturation shape C1 [P].\n    param calspan_c1 : 1 = 1.0; /// Calspan saturation shape C2 [P].\n    param calspan_c2 : 1 = 0.34; /// Calspan saturation shape C3 [P].\n    param calspan_c3 : 1 = 0.57; /// Calspan saturation shape C4 [P].\n    param calspan_c4 : 1 = 0.32; /// Friction reduction with slip K_μ [P].\n    param calspan_kmu : 1 = 0.124;\n    /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.\n    param slip_max : 1 = 0.99;\n    /// Tire law: 0 Calspan (§3.1, default), 1 Dugoff (§3.2, same C_α(F_z), C_s(F_z)).\n    param tire_law : 1 = 0.0;\n    /// Speed scale of the smooth guards at standstill [E].\n    param speed_guard : m / s = 0.1;\n    /// Force scale of the smooth guards at zero slip and lift-off [E].\n    param force_guard : N = 1.0;\n    /// Wheel speed scale of the smooth sign of the brake torque [E].\n    param spin_guard : rad / s = 0.5;\n    /// Handwheel angle, ISO sign (left turn positive).\n    input handwheel : rad; /// Drive torque at each wheel.\n    input drive [corner] : N * m;\n    /// Brake torque at each wheel (acts against the wheel's rotation).\n    input brake [corner] : N * m; /// Road height under each tire.\n    input road [corner] : m; coord zs : m; coord theta : rad; coord phi : rad;\n    coord zu [corner] : m; speed omega [corner] : rad / s; coord spin [corner]\n    : rad, rate : omega [corner]; assume small(theta, phi); let wheelbase = a\n    + b; let hphi = hs - (b * hrcf + a * hrcr) / wheelbase; let x [corner] =\n    [a, a, - b, - b]; let y [corner] =\n    [tf / 2.0, - tf / 2.0, tr / 2.0, - tr / 2.0]; let mu [corner] =\n    [muf, muf, mur, mur]; let ks [corner] = [ksf, ksf, ksr, ksr]; let cs\n    [corner] = [csf, csf, csr, csr]; let fz0 [corner] =\n    [ms * g * b / (2.0 * wheelbase) + muf * g, ms * g * b / (2.0 * wheelbase)\n    + muf * g, ms * g * a / (2.0 * wheelbase) + mur * g, ms * g * a /\n    (2.0 * wheelbase) + mur * g,]; let delta = handwheel / steering_ratio; let\n    steer [corner] = [delta, delta, 0.0, 0.0];\n    #[doc =\n    r\" 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).\"]\n    param roll_gravity : 1 = 1.0; let mt = ms + 2.0 * muf + 2.0 * mur; frame\n    vehicle in ground { planar : [xg, yg, psi], speeds : [vx, vy, r] } body\n    handling in vehicle { mass : mt, inertia : [0.0, 0.0, izz] } frame wheel\n    [corner] in vehicle\n    { at : [x [corner], y [corner], 0.0], rotate : [z(steer [corner])] } point\n    contact [corner] in wheel [corner] at [0.0, 0.0, 0.0]; frame hub [corner]\n    in wheel [corner] { rotate : [y(spin [corner])] } body rotor [corner] in\n    hub [corner] { mass : 0.0, inertia : [0.0, iw, 0.0] } frame body in ground\n    { at : [0.0, 0.0, zs], rotate : [x(phi), y(theta)] } point top [corner] in\n    body at [x [corner], y [corner], 0.0]; body sprung in body\n    { mass : ms, inertia : [ixx, iyy, 0.0] } point axle [corner] in ground at\n    [x [corner], y [corner], zu [corner]]; body unsprung [corner] in ground\n    { mass : mu [corner], at : [x [corner], y [corner], zu [corner]] } spring\n    suspension [corner]\n    { k : ks [corner], stretch : pos_z(top [corner]) - zu [corner] } damper\n    shock [corner]\n    { c : cs [corner], stretch : pos_z(top [corner]) - zu [corner] } spring\n    tire_spring [corner] { k : kt, stretch : zu [corner] - road [corner] }\n    spring anti_roll_bar { k : karb, stretch : phi - (zu_fl - zu_fr) / tf }\n    let ax = der(vx) - vy * r; let ay = der(vy) + vx * r;\n    #[doc =\n    r\" Roll moment m_s h_φ (a_y + g φ) and pitch moment −m_s h_θ a_x (h_θ = h_s).\"]\n    torque inertial_moments on body in body =\n    [ms * hphi * (ay + roll_gravity * g * phi), - ms * hs * ax, 0.0]; let link\n    [corner] =\n    [ms * b / wheelbase * ay * hrcf / tf, - ms * b / wheelbase * ay * hrcf /\n    tf, ms * a / wheelbase * ay * hrcr / tr, - ms * a / wheelbase * ay * hrcr\n    / tr,]; #[doc = r\" Roll-centre link forces J on the wheels (§2.1).\"]\n    force link_force [corner] at axle [corner] in ground =\n    [0.0, 0.0, link_forces * link [corner]]; let vwx [corner] =\n    vel_x(contact [corner], wheel [corner]); let vwy [corner] =\n    vel_y(contact [corner], wheel [corner]); let speed_abs [corner] =\n    (vwx [corner].powi(2) + speed_guard.powi(2)).sqrt(); let rolling [corner]\n    = omega [corner] * re; let rolling_pos [corner] = 0.5 *\n    (rolling [corner] +\n    (rolling [corner].powi(2) + speed_guard.powi(2)).sqrt());\n    /// tan α = tan(δ − atan(w/u)) = −v_wy / v_wx (§2.3), guarded at standstill.\n    let tan_alpha [corner] = - vwy [corner] / speed_abs [corner];\n    /// Braking slip ratio S (§2.3), clipped at locking.\n    let slip [corner] =\n    ((vwx [corner] - rolling [corner]) / speed_abs [corner]).min(slip_max);\n    /// Theoretical slip S/(1 − S) in its traction-safe form (§2.3).\n    let slip_theory [corner] = (vwx [corner] - rolling [corner]) / rolling_pos\n    [corner]; let fz_raw [corner] = fz0 [corner] + kt *\n    (road [corner] - zu [corner]);\n    /// Tire normal load, smoothly clipped at lift-off.\n    let fz [corner] = 0.5 *\n    (fz_raw [corner] +\n    (fz_raw [corner].powi(2) + force_guard.powi(2)).sqrt());\n    /// Longitudinal tire force, traction positive (the laws give braking force).\n    let fx [corner] = if tire_law < 0.5\n    {\n        -\n        calspan_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        -\n        dugoff_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    }; /// Lateral tire force.\n    let fy [corner] = if tire_law < 0.5\n    {\n        calspan_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        dugoff_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    };\n    /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))\n    /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.\n    fn dugoff_saturation(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) ->\n    1\n    {\n        let lambda = mu0 * fz /\n        (2.0 * (1.0 + slip_theory) *\n        ((calspan_cs_fz * fz * slip).powi(2) +\n        (cornering_stiffness(fz) * tan_alpha).powi(2) +\n        force_guard.powi(2)).sqrt()); if lambda < 1.0\n        { lambda * (2.0 - lambda) } else { 1.0 }\n    }\n    /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).\n    fn dugoff_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_cs_fz * fz * slip_theory *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    } /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).\n    fn dugoff_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory) *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    }\n    /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).\n    fn cornering_stiffness(fz : N) -> N / rad\n    { calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2) }\n    /// Calspan saturation function f(σ) (§3.1 eq. 10).\n    fn saturation(sigma : 1) -> 1\n    {\n        (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 /\n        3.141592653589793 * sigma) /\n        (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4\n        * sigma + 1.0)\n    }\n    /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).\n    fn total_slip(tan_alpha : 1, slip : 1) -> 1\n    {\n        ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) +\n        0.000001).sqrt()\n    }\n    /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.\n    fn calspan_scale(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> 1\n    {\n        let c_alpha = cornering_stiffness(fz); let c_slip = calspan_cs_fz *\n        fz; let sigma = 3.141592653589793 / 4.0 *\n        ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) +\n        force_guard.powi(2)).sqrt() / (mu0 * fz); let c_slip_mod = c_slip +\n        (c_alpha - c_slip) * total_slip(tan_alpha, slip); let mu = mu0 *\n        (1.0 - calspan_kmu * total_slip(tan_alpha, slip)); mu * fz *\n        saturation(sigma) /\n        ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) +\n        force_guard.powi(2)).sqrt()\n    } /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).\n    fn calspan_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        cornering_stiffness(fz) * tan_alpha\n    } /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).\n    fn calspan_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        let c_slip = calspan_cs_fz * fz; let c_alpha =\n        cornering_stiffness(fz);\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip\n    } /// Tire forces at the contact patches, in the (steered) wheel frames.\n    force tire [corner] at contact [corner] in wheel [corner] =\n    [fx [corner], fy [corner], 0.0];\n    /// Drive and brake torques on the wheel, and the moment of the tire's\n    /// longitudinal force about the axle (the contact patch is `re` below it).\n    torque wheel_torque [corner] on hub [corner] in hub [corner] =\n    [0.0, drive [corner] - brake [corner] *\n    (omega [corner] / spin_guard).tanh() - re * fx [corner] - frr * re * fz\n    [corner] * (omega [corner] / spin_guard).tanh(), 0.0,]; point cg in\n    vehicle at [0.0, 0.0, 0.0]; /// Aerodynamic drag (off by default).\n    force air_drag at cg in vehicle =\n    [- drag * vx * (vx.powi(2) + speed_guard.powi(2)).sqrt(), 0.0, 0.0];\n    /// Handwheel angle.\n    output handwheel_angle = handwheel; /// Road-wheel steer angle δ.\n    output road_wheel_angle = delta;\n    /// Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.\n    output lateral_accel = der(vy) + vx * r;\n    /// Longitudinal acceleration at the CG, a_x = v\u{307}_x − v_y r.\n    output longitudinal_accel = der(vx) - vy * r; output yaw_rate = r; output\n    roll = phi; output pitch = theta; /// Vehicle sideslip angle at the CG.\n    output sideslip = vy.atan2(vx); /// Tire normal loads.\n    output tire_load [corner] = fz [corner]; output body_vertical_accel =\n    der(zs_dot); /// Pitch acceleration of the sprung body.\n    output pitch_accel = der(theta_dot);\n    /// Roll acceleration of the sprung body.\n    output roll_accel = der(phi_dot);\n    /// Suspension stretch at each corner (extension positive).\n    output suspension_travel [corner] = pos_z(top [corner]) - zu [corner];\n}";
+    const SOURCE: &'static str = "#[doc =\nr\" HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\"]\n#[doc =\nr\" ride and handling coupled only through the inertial roll and pitch moments,\"]\n#[doc = r\" the roll-centre link forces and the tire normal loads.\"] pub\nHmmwv14Published\n{\n    index corner in [fl, fr, rl, rr];\n    /// Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.\n    param ms : kg = 2086.5 in 500.0 .. 10000.0;\n    /// Unsprung mass per front corner [P] SBEL LF `dof24.h`.\n    param muf : kg = 127.9 in 10.0 .. 500.0;\n    /// Unsprung mass per rear corner [P] SBEL LF `dof24.h`.\n    param mur : kg = 130.0 in 10.0 .. 500.0;\n    /// Sprung roll inertia about the CG [P] Chrono.\n    param ixx : kg * m ^ 2 = 1078.5 in 100.0 .. 10000.0;\n    /// Sprung pitch inertia about the CG [P] Chrono.\n    param iyy : kg * m ^ 2 = 2955.7 in 200.0 .. 20000.0;\n    /// Whole-vehicle yaw inertia [P] SBEL LF.\n    param izz : kg * m ^ 2 = 4519.0 in 500.0 .. 30000.0;\n    /// CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.\n    param a : m = 1.633 in 0.3 .. 3.0;\n    /// CG to rear axle [D] wheelbase 3.378 m − a.\n    param b : m = 1.745 in 0.3 .. 3.0; /// Front track [P] SBEL LF.\n    param tf : m = 1.82 in 1.0 .. 3.0; /// Rear track [P] SBEL LF.\n    param tr : m = 1.82 in 1.0 .. 3.0;\n    /// Sprung CG height above ground [P] SBEL LF.\n    param hs : m = 0.713 in 0.2 .. 2.0;\n    /// Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.\n    param hrcf : m = 0.334 in 0.0 .. 1.5;\n    /// Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.\n    param hrcr : m = 0.386 in 0.0 .. 1.5;\n    /// Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.\n    param ksf : N / m = 33400.0 in 1000.0 .. 1000000.0;\n    /// Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.\n    param ksr : N / m = 73800.0 in 1000.0 .. 1000000.0;\n    /// Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csf : N * s / m = 3500.0 in 0.0 .. 100000.0;\n    /// Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csr : N * s / m = 4960.0 in 0.0 .. 100000.0;\n    /// Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).\n    param karb : N * m / rad = 0.0 in 0.0 .. 1000000.0;\n    /// Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.\n    param kt : N / m = 411121.0 in 10000.0 .. 5000000.0;\n    /// Effective rolling radius [D] R0 − Fz0/kt.\n    param re : m = 0.454 in 0.1 .. 1.5;\n    /// Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.\n    param iw : kg * m ^ 2 = 6.69 in 0.1 .. 100.0;\n    /// Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.\n    param steering_ratio : 1 = 18.0 in 1.0 .. 50.0;\n    /// Gravitational acceleration.\n    param g : m / s ^ 2 = 9.81 in 1.0 .. 20.0;\n    /// 1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).\n    param link_forces : 1 = 1.0 in 0.0 .. 1.0;\n    /// Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.\n    param frr : 1 = 0.0 in 0.0 .. 0.1;\n    /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.\n    param drag : kg / m = 0.0 in 0.0 .. 10.0;\n    /// Calspan cornering-stiffness constant A0 [D] HMMWV set.\n    param calspan_a0 : N / rad = 0.0 in 0.0 .. 100000.0;\n    /// Calspan cornering-stiffness slope A1 [D] HMMWV set.\n    param calspan_a1 : 1 / rad = 6.39 in 0.0 .. 100.0;\n    /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.\n    param calspan_a2 : N = 123800.0 in 1000.0 .. 1000000.0;\n    /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.\n    param calspan_cs_fz : 1 = 18.6 in 0.1 .. 100.0;\n    /// Nominal road friction μ0 [P] Ahmad.\n    param mu0 : 1 = 0.85 in 0.05 .. 1.5; /// Calspan saturation shape C1 [P].\n    param calspan_c1 : 1 = 1.0 in 0.0 .. 10.0;\n    /// Calspan saturation shape C2 [P].\n    param calspan_c2 : 1 = 0.34 in 0.0 .. 10.0;\n    /// Calspan saturation shape C3 [P].\n    param calspan_c3 : 1 = 0.57 in 0.0 .. 10.0;\n    /// Calspan saturation shape C4 [P].\n    param calspan_c4 : 1 = 0.32 in 0.0 .. 10.0;\n    /// Friction reduction with slip K_μ [P].\n    param calspan_kmu : 1 = 0.124 in 0.0 .. 1.0;\n    /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.\n    param slip_max : 1 = 0.99 in 0.5 .. 0.999;\n    /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).\n    param tire_law : choice { calspan, dugoff } = calspan;\n    /// Speed scale of the smooth guards at standstill [E].\n    param speed_guard : m / s = 0.1 in 0.001 .. 1.0;\n    /// Force scale of the smooth guards at zero slip and lift-off [E].\n    param force_guard : N = 1.0 in 0.001 .. 100.0;\n    /// Wheel speed scale of the smooth sign of the brake torque [E].\n    param spin_guard : rad / s = 0.5 in 0.001 .. 10.0;\n    /// Handwheel angle, ISO sign (left turn positive).\n    input handwheel : rad; /// Drive torque at each wheel.\n    input drive [corner] : N * m;\n    /// Brake torque at each wheel (acts against the wheel's rotation).\n    input brake [corner] : N * m; /// Road height under each tire.\n    input road [corner] : m; coord zs : m; coord theta : rad; coord phi : rad;\n    coord zu [corner] : m; speed omega [corner] : rad / s; coord spin [corner]\n    : rad, rate : omega [corner]; assume small(theta, phi); let wheelbase = a\n    + b; let hphi = hs - (b * hrcf + a * hrcr) / wheelbase; let x [corner] =\n    [a, a, - b, - b]; let y [corner] =\n    [tf / 2.0, - tf / 2.0, tr / 2.0, - tr / 2.0]; let mu [corner] =\n    [muf, muf, mur, mur]; let ks [corner] = [ksf, ksf, ksr, ksr]; let cs\n    [corner] = [csf, csf, csr, csr]; let fz0 [corner] =\n    [ms * g * b / (2.0 * wheelbase) + muf * g, ms * g * b / (2.0 * wheelbase)\n    + muf * g, ms * g * a / (2.0 * wheelbase) + mur * g, ms * g * a /\n    (2.0 * wheelbase) + mur * g,]; let delta = handwheel / steering_ratio; let\n    steer [corner] = [delta, delta, 0.0, 0.0];\n    #[doc =\n    r\" 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).\"]\n    param roll_gravity : 1 = 1.0 in 0.0 .. 1.0; let mt = ms + 2.0 * muf + 2.0\n    * mur; frame vehicle in ground\n    { planar : [xg, yg, psi], speeds : [vx, vy, r] } body handling in vehicle\n    { mass : mt, inertia : [0.0, 0.0, izz] } frame wheel [corner] in vehicle\n    { at : [x [corner], y [corner], 0.0], rotate : [z(steer [corner])] } point\n    contact [corner] in wheel [corner] at [0.0, 0.0, 0.0]; frame hub [corner]\n    in wheel [corner] { rotate : [y(spin [corner])] } body rotor [corner] in\n    hub [corner] { mass : 0.0, inertia : [0.0, iw, 0.0] } frame body in ground\n    { at : [0.0, 0.0, zs], rotate : [x(phi), y(theta)] } point top [corner] in\n    body at [x [corner], y [corner], 0.0]; body sprung in body\n    { mass : ms, inertia : [ixx, iyy, 0.0] } point axle [corner] in ground at\n    [x [corner], y [corner], zu [corner]]; body unsprung [corner] in ground\n    { mass : mu [corner], at : [x [corner], y [corner], zu [corner]] } spring\n    suspension [corner]\n    { k : ks [corner], stretch : pos_z(top [corner]) - zu [corner] } damper\n    shock [corner]\n    { c : cs [corner], stretch : pos_z(top [corner]) - zu [corner] } spring\n    tire_spring [corner] { k : kt, stretch : zu [corner] - road [corner] }\n    spring anti_roll_bar { k : karb, stretch : phi - (zu_fl - zu_fr) / tf }\n    let ax = der(vx) - vy * r; let ay = der(vy) + vx * r;\n    #[doc =\n    r\" Roll moment m_s h_φ (a_y + g φ) and pitch moment −m_s h_θ a_x (h_θ = h_s).\"]\n    torque inertial_moments on body in body =\n    [ms * hphi * (ay + roll_gravity * g * phi), - ms * hs * ax, 0.0]; let link\n    [corner] =\n    [ms * b / wheelbase * ay * hrcf / tf, - ms * b / wheelbase * ay * hrcf /\n    tf, ms * a / wheelbase * ay * hrcr / tr, - ms * a / wheelbase * ay * hrcr\n    / tr,]; #[doc = r\" Roll-centre link forces J on the wheels (§2.1).\"]\n    force link_force [corner] at axle [corner] in ground =\n    [0.0, 0.0, link_forces * link [corner]]; let vwx [corner] =\n    vel_x(contact [corner], wheel [corner]); let vwy [corner] =\n    vel_y(contact [corner], wheel [corner]); let speed_abs [corner] =\n    (vwx [corner].powi(2) + speed_guard.powi(2)).sqrt(); let rolling [corner]\n    = omega [corner] * re; let rolling_pos [corner] = 0.5 *\n    (rolling [corner] +\n    (rolling [corner].powi(2) + speed_guard.powi(2)).sqrt());\n    /// tan α = tan(δ − atan(w/u)) = −v_wy / v_wx (§2.3), guarded at standstill.\n    let tan_alpha [corner] = - vwy [corner] / speed_abs [corner];\n    /// Braking slip ratio S (§2.3), clipped at locking.\n    let slip [corner] =\n    ((vwx [corner] - rolling [corner]) / speed_abs [corner]).min(slip_max);\n    /// Theoretical slip S/(1 − S) in its traction-safe form (§2.3).\n    let slip_theory [corner] = (vwx [corner] - rolling [corner]) / rolling_pos\n    [corner]; let fz_raw [corner] = fz0 [corner] + kt *\n    (road [corner] - zu [corner]);\n    /// Tire normal load, smoothly clipped at lift-off.\n    let fz [corner] = 0.5 *\n    (fz_raw [corner] +\n    (fz_raw [corner].powi(2) + force_guard.powi(2)).sqrt());\n    /// Longitudinal tire force, traction positive (the laws give braking force).\n    let fx [corner] = if tire_law < 0.5\n    {\n        -\n        calspan_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        -\n        dugoff_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    }; /// Lateral tire force.\n    let fy [corner] = if tire_law < 0.5\n    {\n        calspan_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        dugoff_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    };\n    /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))\n    /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.\n    fn dugoff_saturation(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) ->\n    1\n    {\n        let lambda = mu0 * fz /\n        (2.0 * (1.0 + slip_theory) *\n        ((calspan_cs_fz * fz * slip).powi(2) +\n        (cornering_stiffness(fz) * tan_alpha).powi(2) +\n        force_guard.powi(2)).sqrt()); if lambda < 1.0\n        { lambda * (2.0 - lambda) } else { 1.0 }\n    }\n    /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).\n    fn dugoff_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_cs_fz * fz * slip_theory *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    } /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).\n    fn dugoff_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory) *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    }\n    /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).\n    fn cornering_stiffness(fz : N) -> N / rad\n    { calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2) }\n    /// Calspan saturation function f(σ) (§3.1 eq. 10).\n    fn saturation(sigma : 1) -> 1\n    {\n        (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 /\n        3.141592653589793 * sigma) /\n        (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4\n        * sigma + 1.0)\n    }\n    /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).\n    fn total_slip(tan_alpha : 1, slip : 1) -> 1\n    {\n        ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) +\n        0.000001).sqrt()\n    }\n    /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.\n    fn calspan_scale(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> 1\n    {\n        let c_alpha = cornering_stiffness(fz); let c_slip = calspan_cs_fz *\n        fz; let sigma = 3.141592653589793 / 4.0 *\n        ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) +\n        force_guard.powi(2)).sqrt() / (mu0 * fz); let c_slip_mod = c_slip +\n        (c_alpha - c_slip) * total_slip(tan_alpha, slip); let mu = mu0 *\n        (1.0 - calspan_kmu * total_slip(tan_alpha, slip)); mu * fz *\n        saturation(sigma) /\n        ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) +\n        force_guard.powi(2)).sqrt()\n    } /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).\n    fn calspan_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        cornering_stiffness(fz) * tan_alpha\n    } /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).\n    fn calspan_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        let c_slip = calspan_cs_fz * fz; let c_alpha =\n        cornering_stiffness(fz);\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip\n    } /// Tire forces at the contact patches, in the (steered) wheel frames.\n    force tire [corner] at contact [corner] in wheel [corner] =\n    [fx [corner], fy [corner], 0.0];\n    /// Drive and brake torques on the wheel, and the moment of the tire's\n    /// longitudinal force about the axle (the contact patch is `re` below it).\n    torque wheel_torque [corner] on hub [corner] in hub [corner] =\n    [0.0, drive [corner] - brake [corner] *\n    (omega [corner] / spin_guard).tanh() - re * fx [corner] - frr * re * fz\n    [corner] * (omega [corner] / spin_guard).tanh(), 0.0,]; point cg in\n    vehicle at [0.0, 0.0, 0.0]; /// Aerodynamic drag (off by default).\n    force air_drag at cg in vehicle =\n    [- drag * vx * (vx.powi(2) + speed_guard.powi(2)).sqrt(), 0.0, 0.0];\n    /// Handwheel angle.\n    output handwheel_angle = handwheel; /// Road-wheel steer angle δ.\n    output road_wheel_angle = delta;\n    /// Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.\n    output lateral_accel = der(vy) + vx * r;\n    /// Longitudinal acceleration at the CG, a_x = v\u{307}_x − v_y r.\n    output longitudinal_accel = der(vx) - vy * r; output yaw_rate = r; output\n    roll = phi; output pitch = theta; /// Vehicle sideslip angle at the CG.\n    output sideslip = vy.atan2(vx); /// Tire normal loads.\n    output tire_load [corner] = fz [corner]; output body_vertical_accel =\n    der(zs_dot); /// Pitch acceleration of the sprung body.\n    output pitch_accel = der(theta_dot);\n    /// Roll acceleration of the sprung body.\n    output roll_accel = der(phi_dot);\n    /// Suspension stretch at each corner (extension positive).\n    output suspension_travel [corner] = pos_z(top [corner]) - zu [corner];\n}";
     const STATE_NAMES: [&'static str; 28] = [
         "zs",
         "theta",
@@ -1483,6 +2026,52 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         "m",
         "m",
     ];
+    const GENERATOR_VERSION: &'static str = "0.0.0";
+    const STATE_DOCS: [&'static str; 28] = [
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+    ];
+    const INPUT_DOCS: [&'static str; 13] = [
+        "Handwheel angle, ISO sign (left turn positive).",
+        "Drive torque at each wheel.",
+        "Drive torque at each wheel.",
+        "Drive torque at each wheel.",
+        "Drive torque at each wheel.",
+        "Brake torque at each wheel (acts against the wheel's rotation).",
+        "Brake torque at each wheel (acts against the wheel's rotation).",
+        "Brake torque at each wheel (acts against the wheel's rotation).",
+        "Brake torque at each wheel (acts against the wheel's rotation).",
+        "Road height under each tire.",
+        "Road height under each tire.",
+        "Road height under each tire.",
+        "Road height under each tire.",
+    ];
     const OUTPUT_NAMES: [&'static str; 19] = [
         "handwheel_angle",
         "road_wheel_angle",
@@ -1504,6 +2093,49 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         "suspension_travel_rl",
         "suspension_travel_rr",
     ];
+    const OUTPUT_UNITS: [&'static str; 19] = [
+        "rad",
+        "rad",
+        "m/s^2",
+        "m/s^2",
+        "rad/s",
+        "rad",
+        "rad",
+        "rad",
+        "N",
+        "N",
+        "N",
+        "N",
+        "m/s^2",
+        "rad/s^2",
+        "rad/s^2",
+        "m",
+        "m",
+        "m",
+        "m",
+    ];
+    const OUTPUT_DOCS: [&'static str; 19] = [
+        "Handwheel angle.",
+        "Road-wheel steer angle δ.",
+        "Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.",
+        "Longitudinal acceleration at the CG, a_x = v\u{307}_x − v_y r.",
+        "",
+        "",
+        "",
+        "Vehicle sideslip angle at the CG.",
+        "Tire normal loads.",
+        "Tire normal loads.",
+        "Tire normal loads.",
+        "Tire normal loads.",
+        "",
+        "Pitch acceleration of the sprung body.",
+        "Roll acceleration of the sprung body.",
+        "Suspension stretch at each corner (extension positive).",
+        "Suspension stretch at each corner (extension positive).",
+        "Suspension stretch at each corner (extension positive).",
+        "Suspension stretch at each corner (extension positive).",
+    ];
+    const PARAMS: &'static [::vehicle::meta::ParamInfo] = Hmmwv14PublishedParams::TABLE;
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[
         (0, 14),
         (1, 15),
@@ -1697,9 +2329,205 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         (27, 26),
         (27, 27),
     ];
+    const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[
+        (15, 0),
+        (15, 9),
+        (15, 10),
+        (15, 11),
+        (15, 12),
+        (16, 0),
+        (16, 9),
+        (16, 10),
+        (16, 11),
+        (16, 12),
+        (17, 0),
+        (17, 9),
+        (17, 10),
+        (17, 11),
+        (17, 12),
+        (18, 0),
+        (18, 9),
+        (18, 10),
+        (18, 11),
+        (18, 12),
+        (19, 0),
+        (19, 9),
+        (19, 10),
+        (19, 11),
+        (19, 12),
+        (20, 0),
+        (20, 9),
+        (20, 10),
+        (20, 11),
+        (20, 12),
+        (21, 0),
+        (21, 1),
+        (21, 5),
+        (21, 9),
+        (22, 0),
+        (22, 2),
+        (22, 6),
+        (22, 10),
+        (23, 3),
+        (23, 7),
+        (23, 11),
+        (24, 4),
+        (24, 8),
+        (24, 12),
+        (25, 0),
+        (25, 9),
+        (25, 10),
+        (25, 11),
+        (25, 12),
+        (26, 0),
+        (26, 9),
+        (26, 10),
+        (26, 11),
+        (26, 12),
+        (27, 0),
+        (27, 9),
+        (27, 10),
+        (27, 11),
+        (27, 12),
+    ];
+    const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[
+        (2, 3),
+        (2, 4),
+        (2, 5),
+        (2, 6),
+        (2, 21),
+        (2, 22),
+        (2, 23),
+        (2, 24),
+        (2, 25),
+        (2, 26),
+        (2, 27),
+        (3, 3),
+        (3, 4),
+        (3, 5),
+        (3, 6),
+        (3, 21),
+        (3, 22),
+        (3, 23),
+        (3, 24),
+        (3, 25),
+        (3, 26),
+        (3, 27),
+        (4, 27),
+        (5, 2),
+        (6, 1),
+        (7, 25),
+        (7, 26),
+        (8, 3),
+        (9, 4),
+        (10, 5),
+        (11, 6),
+        (12, 0),
+        (12, 1),
+        (12, 3),
+        (12, 4),
+        (12, 5),
+        (12, 6),
+        (12, 14),
+        (12, 15),
+        (12, 17),
+        (12, 18),
+        (12, 19),
+        (12, 20),
+        (13, 0),
+        (13, 1),
+        (13, 3),
+        (13, 4),
+        (13, 5),
+        (13, 6),
+        (13, 14),
+        (13, 15),
+        (13, 17),
+        (13, 18),
+        (13, 19),
+        (13, 20),
+        (13, 21),
+        (13, 22),
+        (13, 23),
+        (13, 24),
+        (13, 25),
+        (13, 26),
+        (13, 27),
+        (14, 2),
+        (14, 3),
+        (14, 4),
+        (14, 5),
+        (14, 6),
+        (14, 16),
+        (14, 17),
+        (14, 18),
+        (14, 19),
+        (14, 20),
+        (14, 21),
+        (14, 22),
+        (14, 23),
+        (14, 24),
+        (14, 25),
+        (14, 26),
+        (14, 27),
+        (15, 0),
+        (15, 1),
+        (15, 2),
+        (15, 3),
+        (16, 0),
+        (16, 1),
+        (16, 2),
+        (16, 4),
+        (17, 0),
+        (17, 1),
+        (17, 2),
+        (17, 5),
+        (18, 0),
+        (18, 1),
+        (18, 2),
+        (18, 6),
+    ];
+    const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[
+        (0, 0),
+        (1, 0),
+        (2, 0),
+        (2, 9),
+        (2, 10),
+        (2, 11),
+        (2, 12),
+        (3, 0),
+        (3, 9),
+        (3, 10),
+        (3, 11),
+        (3, 12),
+        (8, 9),
+        (9, 10),
+        (10, 11),
+        (11, 12),
+        (13, 0),
+        (13, 9),
+        (13, 10),
+        (13, 11),
+        (13, 12),
+        (14, 0),
+        (14, 9),
+        (14, 10),
+        (14, 11),
+        (14, 12),
+    ];
     #[inline]
     fn params(&self) -> &Hmmwv14PublishedParams {
         &self.params
+    }
+    fn param(&self, name: &str) -> ::core::option::Option<f64> {
+        self.params.get(name)
+    }
+    fn set_param(
+        &mut self,
+        name: &str,
+        value: f64,
+    ) -> ::core::result::Result<(), ::vehicle::meta::ParamError> {
+        Hmmwv14Published::set_param(self, name, value)
     }
     /// Right-hand side `ẋ = f(t, x, u)` of [`Hmmwv14Published`]: 184 temporaries, 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path.
     #[inline]
@@ -5045,4 +5873,2129 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[18] = zs + t169 - zu_rr + (t0_sin_phi * k4_y_rr);
         res
     }
+    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 858 temporaries, 2509 ops: 733 add/sub, 1625 mul, 52 div, 51 neg, 9 select, 39 calls (cos 3, min 4, sin 3, sqrt 29); 571 unconditional, 1914 on the longest path.
+    fn output_jacobian_x(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 28> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 28>::zeros();
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let tr: f64 = self.params.tr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
+        let k6_sq_re: f64 = self.invariants.k6_sq_re;
+        let k7: f64 = self.invariants.k7;
+        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
+        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
+        let k10: f64 = self.invariants.k10;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
+        let k14: f64 = self.invariants.k14;
+        let k15: f64 = self.invariants.k15;
+        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k26: f64 = self.invariants.k26;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k43: f64 = self.invariants.k43;
+        let k44: f64 = self.invariants.k44;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k49: f64 = self.invariants.k49;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k62: f64 = self.invariants.k62;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k67: f64 = self.invariants.k67;
+        let k68: f64 = self.invariants.k68;
+        let k69: f64 = self.invariants.k69;
+        let k70: f64 = self.invariants.k70;
+        let k71: f64 = self.invariants.k71;
+        let k72: f64 = self.invariants.k72;
+        let k73: f64 = self.invariants.k73;
+        let k74: f64 = self.invariants.k74;
+        let k79: f64 = self.invariants.k79;
+        let k80: f64 = self.invariants.k80;
+        let k81: f64 = self.invariants.k81;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k84: f64 = self.invariants.k84;
+        let k85: f64 = self.invariants.k85;
+        let k87: f64 = self.invariants.k87;
+        let k88: f64 = self.invariants.k88;
+        let k89: f64 = self.invariants.k89;
+        let k90: f64 = self.invariants.k90;
+        let k91: f64 = self.invariants.k91;
+        let k92: f64 = self.invariants.k92;
+        let k94: f64 = self.invariants.k94;
+        let k95: f64 = self.invariants.k95;
+        let k96: f64 = self.invariants.k96;
+        let k97: f64 = self.invariants.k97;
+        let k98: f64 = self.invariants.k98;
+        let k99: f64 = self.invariants.k99;
+        let k100: f64 = self.invariants.k100;
+        let k101: f64 = self.invariants.k101;
+        let k102: f64 = self.invariants.k102;
+        let k103: f64 = self.invariants.k103;
+        let k107: f64 = self.invariants.k107;
+        let k108: f64 = self.invariants.k108;
+        let k109: f64 = self.invariants.k109;
+        let k110: f64 = self.invariants.k110;
+        let k111: f64 = self.invariants.k111;
+        let k112: f64 = self.invariants.k112;
+        let k113: f64 = self.invariants.k113;
+        let k114: f64 = self.invariants.k114;
+        let k115: f64 = self.invariants.k115;
+        let k116: f64 = self.invariants.k116;
+        let k117: f64 = self.invariants.k117;
+        let k118: f64 = self.invariants.k118;
+        let k119: f64 = self.invariants.k119;
+        let k120: f64 = self.invariants.k120;
+        let k121: f64 = self.invariants.k121;
+        let k122: f64 = self.invariants.k122;
+        let k123: f64 = self.invariants.k123;
+        let k124: f64 = self.invariants.k124;
+        let k125: f64 = self.invariants.k125;
+        let k126: f64 = self.invariants.k126;
+        let theta: f64 = x[1];
+        let phi: f64 = x[2];
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let t0_cos_phi: f64 = ::vehicle::math::cos(phi);
+        let t1: f64 = ::vehicle::math::sin(phi) * ::vehicle::math::sin(theta);
+        let t2: f64 = t0_cos_phi * ::vehicle::math::cos(theta);
+        let t3: f64 = vy + (a * r);
+        let t4: f64 = tr * r;
+        let t5: f64 = road_fl - zu_fl;
+        let t6: f64 = road_fr - zu_fr;
+        let t7: f64 = (b * r) - vy;
+        let t8: f64 = road_rl - zu_rl;
+        let t9_sq: f64 = t7 * t7;
+        let t10: f64 = road_rr - zu_rr;
+        let t11_sq_vx: f64 = vx * vx;
+        let t12: f64 = 2.0 * vx;
+        let t13: f64 = t4 + t12;
+        let t14_inv: f64 = 1.0 / (t11_sq_vx + (vy * vy));
+        let t15_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t16_cos: f64 = ::vehicle::math::cos(t15_delta);
+        let t17_sin: f64 = ::vehicle::math::sin(t15_delta);
+        let t18: f64 = vx + (r * k2_y_fr);
+        let t19: f64 = t16_cos * t18;
+        let t20: f64 = t3 * t17_sin;
+        let t21_vwx_fl: f64 = t19 + t20;
+        let t22: f64 = vx + (r * k1_y_fl);
+        let t23: f64 = t16_cos * t22;
+        let t24_vwx_fr: f64 = t20 + t23;
+        let t25: f64 = r * k3_y_rl;
+        let t26: f64 = r * k4_y_rr;
+        let t27_vwx_rl: f64 = vx + t26;
+        let t28_vwx_rr: f64 = vx + t25;
+        let t29: f64 = -(t3 * t16_cos);
+        let t30: f64 = (t17_sin * t18) + t29;
+        let t31_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t21_vwx_fl * t21_vwx_fl) + k5_sq_speed_guard);
+        let t32: f64 = t19 - (re * omega_fl) + t20;
+        let t33: f64 = t31_rsqrt * t32;
+        let t34_slip_fl: f64 = ::vehicle::math::min(slip_max, t33);
+        let t35_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+        );
+        let t36_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t35_sqrt));
+        let t38_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
+        let t39_sqrt: f64 = ::vehicle::math::sqrt(
+            (t38_fz_raw_fl * t38_fz_raw_fl) + k9_sq_force_guard,
+        );
+        let t40_fz_fl: f64 = (t5 * k10) + (0.5 * t39_sqrt) + k11;
+        let t41_c_slip: f64 = calspan_cs_fz * t40_fz_fl;
+        let t42: f64 = calspan_a1 * t40_fz_fl;
+        let t43_sq: f64 = t40_fz_fl * t40_fz_fl;
+        let t44: f64 = -(t43_sq * k12);
+        let t45_cornering_stiffness: f64 = calspan_a0 + t42 + t44;
+        let t46_sq: f64 = t30 * t30;
+        let t47_inv: f64 = t31_rsqrt * t31_rsqrt;
+        let t48_sq: f64 = t45_cornering_stiffness * t45_cornering_stiffness;
+        let t50_inv: f64 = t36_inv * t36_inv;
+        let t52: f64 = t46_sq * t47_inv;
+        let t53_sq: f64 = t34_slip_fl * t34_slip_fl;
+        let t61: f64 = (t17_sin * t22) + t29;
+        let t62_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t24_vwx_fr * t24_vwx_fr));
+        let t63: f64 = t20 - (re * omega_fr) + t23;
+        let t64: f64 = t62_rsqrt * t63;
+        let t65_slip_fr: f64 = ::vehicle::math::min(slip_max, t64);
+        let t66_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+        );
+        let t67_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t66_sqrt));
+        let t69_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
+        let t70_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t69_fz_raw_fr * t69_fz_raw_fr),
+        );
+        let t71_fz_fr: f64 = k11 + (t6 * k10) + (0.5 * t70_sqrt);
+        let t72_c_slip: f64 = calspan_cs_fz * t71_fz_fr;
+        let t73: f64 = calspan_a1 * t71_fz_fr;
+        let t74_sq: f64 = t71_fz_fr * t71_fz_fr;
+        let t75: f64 = -(k12 * t74_sq);
+        let t76_cornering_stiffness: f64 = calspan_a0 + t73 + t75;
+        let t77_sq: f64 = t61 * t61;
+        let t78_inv: f64 = t62_rsqrt * t62_rsqrt;
+        let t79_sq: f64 = t76_cornering_stiffness * t76_cornering_stiffness;
+        let t81_inv: f64 = t67_inv * t67_inv;
+        let t83: f64 = t77_sq * t78_inv;
+        let t84_sq: f64 = t65_slip_fr * t65_slip_fr;
+        let t92_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t27_vwx_rl * t27_vwx_rl));
+        let t93: f64 = vx - (re * omega_rl) + t26;
+        let t94: f64 = t92_rsqrt * t93;
+        let t95_slip_rl: f64 = ::vehicle::math::min(slip_max, t94);
+        let t96_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+        );
+        let t97_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t96_sqrt));
+        let t99_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
+        let t100_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t99_fz_raw_rl * t99_fz_raw_rl),
+        );
+        let t101_fz_rl: f64 = (t8 * k10) + (0.5 * t100_sqrt) + k20;
+        let t103: f64 = calspan_a1 * t101_fz_rl;
+        let t104_sq: f64 = t101_fz_rl * t101_fz_rl;
+        let t105: f64 = -(k12 * t104_sq);
+        let t106_cornering_stiffness: f64 = calspan_a0 + t103 + t105;
+        let t107_inv: f64 = t92_rsqrt * t92_rsqrt;
+        let t108_sq: f64 = t106_cornering_stiffness * t106_cornering_stiffness;
+        let t110_inv: f64 = t97_inv * t97_inv;
+        let t112: f64 = t9_sq * t107_inv;
+        let t113_sq: f64 = t95_slip_rl * t95_slip_rl;
+        let t121_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_rr * t28_vwx_rr));
+        let t122: f64 = vx - (re * omega_rr) + t25;
+        let t123: f64 = t121_rsqrt * t122;
+        let t124_slip_rr: f64 = ::vehicle::math::min(slip_max, t123);
+        let t125_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+        );
+        let t126_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t125_sqrt));
+        let t128_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
+        let t129_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t128_fz_raw_rr * t128_fz_raw_rr),
+        );
+        let t130_fz_rr: f64 = k20 + (t10 * k10) + (0.5 * t129_sqrt);
+        let t132: f64 = calspan_a1 * t130_fz_rr;
+        let t133_sq: f64 = t130_fz_rr * t130_fz_rr;
+        let t134: f64 = -(k12 * t133_sq);
+        let t135_cornering_stiffness: f64 = calspan_a0 + t132 + t134;
+        let t136_inv: f64 = t121_rsqrt * t121_rsqrt;
+        let t137_sq: f64 = t135_cornering_stiffness * t135_cornering_stiffness;
+        let t139_inv: f64 = t126_inv * t126_inv;
+        let t141: f64 = t9_sq * t136_inv;
+        let t142_sq: f64 = t124_slip_rr * t124_slip_rr;
+        let t150_sqrt: f64 = ::vehicle::math::sqrt(t11_sq_vx + k5_sq_speed_guard);
+        let t151: f64 = a * t17_sin;
+        let t152: f64 = (t16_cos * k2_y_fr) + t151;
+        let t153: f64 = t151 + (t16_cos * k1_y_fl);
+        let t154: f64 = k62 + (t38_fz_raw_fl * (1.0 / t39_sqrt) * k62);
+        let t155: f64 = calspan_cs_fz * t154;
+        let t156: f64 = calspan_a1 * t154;
+        let t157: f64 = k62 + (t69_fz_raw_fr * k62 * (1.0 / t70_sqrt));
+        let t158: f64 = calspan_cs_fz * t157;
+        let t159: f64 = calspan_a1 * t157;
+        let t160: f64 = k62 + (t99_fz_raw_rl * k62 * (1.0 / t100_sqrt));
+        let t162: f64 = calspan_a1 * t160;
+        let t163: f64 = k62 + (t128_fz_raw_rr * k62 * (1.0 / t129_sqrt));
+        let t165: f64 = calspan_a1 * t163;
+        let t167: f64 = k7 + (omega_fl * (1.0 / t35_sqrt) * k79);
+        let t170: f64 = k7 + (omega_fr * k79 * (1.0 / t66_sqrt));
+        let t173: f64 = k7 + (omega_rl * k79 * (1.0 / t96_sqrt));
+        let t176: f64 = k7 + (omega_rr * k79 * (1.0 / t125_sqrt));
+        let t178_pow: f64 = t92_rsqrt * t92_rsqrt * t92_rsqrt;
+        let t179_pow: f64 = t121_rsqrt * t121_rsqrt * t121_rsqrt;
+        let t180: f64 = r * k49;
+        let t181: f64 = (2.0 * vy) + (r * k94);
+        let t182: f64 = -(a * t16_cos);
+        let t183: f64 = (t17_sin * k2_y_fr) + t182;
+        let t184: f64 = (t17_sin * k1_y_fl) + t182;
+        let t185: f64 = t48_sq * t52;
+        let t191: f64 = t79_sq * t83;
+        let t192: f64 = k13_sq_calspan_cs_fz * t74_sq;
+        let t199: f64 = k13_sq_calspan_cs_fz * t104_sq;
+        let t204: f64 = k13_sq_calspan_cs_fz * t133_sq;
+        let t209: f64 = t12 - t4;
+        let t241: f64 = t107_inv * t108_sq;
+        let t242: f64 = t9_sq * t241;
+        let t261: f64 = t136_inv * t137_sq;
+        let t262: f64 = t9_sq * t261;
+        let t281: f64 = t40_fz_fl * t154;
+        let t282: f64 = k63 * t281;
+        let t283: f64 = t156 + t282;
+        let t284: f64 = 2.0 * t45_cornering_stiffness * t52 * t283;
+        let t285: f64 = k64 * t281;
+        let t321: f64 = t30 * t45_cornering_stiffness;
+        let t322: f64 = t31_rsqrt * t321;
+        let t323: f64 = (t30 * t31_rsqrt) * t283;
+        let t329: f64 = t71_fz_fr * t157;
+        let t330: f64 = k63 * t329;
+        let t331: f64 = t159 + t330;
+        let t332: f64 = 2.0 * t76_cornering_stiffness * t83 * t331;
+        let t333: f64 = k64 * t329;
+        let t369: f64 = t61 * t76_cornering_stiffness;
+        let t370: f64 = t62_rsqrt * t369;
+        let t371: f64 = (t61 * t62_rsqrt) * t331;
+        let t377: f64 = t101_fz_rl * t160;
+        let t378: f64 = k63 * t377;
+        let t379: f64 = t162 + t378;
+        let t380: f64 = 2.0 * t106_cornering_stiffness * t112 * t379;
+        let t381: f64 = k64 * t377;
+        let t417: f64 = t7 * t106_cornering_stiffness;
+        let t418: f64 = t92_rsqrt * t417;
+        let t419: f64 = (t7 * t92_rsqrt) * t379;
+        let t425: f64 = t130_fz_rr * t163;
+        let t426: f64 = k63 * t425;
+        let t427: f64 = t165 + t426;
+        let t428: f64 = 2.0 * t135_cornering_stiffness * t141 * t427;
+        let t429: f64 = k64 * t425;
+        let t465: f64 = t7 * t135_cornering_stiffness;
+        let t466: f64 = t121_rsqrt * t465;
+        let t467: f64 = (t7 * t121_rsqrt) * t427;
+        let t473: f64 = t32 * t50_inv;
+        let t491: f64 = t63 * t81_inv;
+        let t507: f64 = t93 * t110_inv;
+        let t526: f64 = t122 * t139_inv;
+        let t545: f64 = t21_vwx_fl * (t31_rsqrt * t31_rsqrt * t31_rsqrt);
+        let (t166_select, t743_select, t780_select, t816_select) = if slip_max <= t33 {
+            (0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t742: f64 = t31_rsqrt - (t32 * t545);
+            (-(re * t31_rsqrt), t16_cos * t742, t17_sin * t742, t152 * t742)
+        };
+        let t546: f64 = t30 * t47_inv;
+        let t547: f64 = t48_sq * t546;
+        let t548: f64 = 2.0 * t17_sin * t547;
+        let t549: f64 = (t47_inv * t47_inv) * (t21_vwx_fl * t46_sq);
+        let t550: f64 = t48_sq * t549;
+        let t551: f64 = (-2.0) * t16_cos * t550;
+        let t552: f64 = t43_sq * k64;
+        let t565: f64 = t24_vwx_fr * (t62_rsqrt * t62_rsqrt * t62_rsqrt);
+        let (t169_select, t753_select, t788_select, t817_select) = if slip_max <= t64 {
+            (0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t752: f64 = t62_rsqrt - (t63 * t565);
+            (-(re * t62_rsqrt), t16_cos * t752, t17_sin * t752, t153 * t752)
+        };
+        let t566: f64 = t61 * t78_inv;
+        let t567: f64 = t79_sq * t566;
+        let t568: f64 = 2.0 * t17_sin * t567;
+        let t569: f64 = (t78_inv * t78_inv) * (t24_vwx_fr * t77_sq);
+        let t570: f64 = t79_sq * t569;
+        let t571: f64 = (-2.0) * t16_cos * t570;
+        let t572: f64 = t74_sq * k64;
+        let t587: f64 = t9_sq * (t107_inv * t107_inv);
+        let t588: f64 = t209 * t587;
+        let t589: f64 = -(t108_sq * t588);
+        let t605: f64 = t9_sq * (t136_inv * t136_inv);
+        let t606: f64 = t13 * t605;
+        let t607: f64 = -(t137_sq * t606);
+        let t621: f64 = t31_rsqrt * t45_cornering_stiffness;
+        let t623: f64 = t321 * t545;
+        let t627: f64 = t62_rsqrt * t76_cornering_stiffness;
+        let t629: f64 = t369 * t565;
+        let t633: f64 = t178_pow * t417;
+        let t634: f64 = t209 * t633;
+        let t637: f64 = t179_pow * t465;
+        let t638: f64 = t13 * t637;
+        let t641: f64 = (-2.0) * t16_cos * t547;
+        let t642: f64 = (-2.0) * t17_sin * t550;
+        let t647: f64 = (-2.0) * t16_cos * t567;
+        let t648: f64 = (-2.0) * t17_sin * t570;
+        let t653: f64 = t181 * t241;
+        let t655: f64 = t181 * t261;
+        let t657: f64 = t92_rsqrt * t106_cornering_stiffness;
+        let t659: f64 = t121_rsqrt * t135_cornering_stiffness;
+        let t661: f64 = (-2.0) * t152 * t550;
+        let t663: f64 = (-2.0) * t153 * t570;
+        let t665: f64 = k3_y_rl * t27_vwx_rl;
+        let (t172_select, t586_select, t666_select) = if slip_max <= t94 {
+            (0.0, 0.0, 0.0)
+        } else {
+            let t585: f64 = t93 * t178_pow;
+            (
+                -(re * t92_rsqrt),
+                t92_rsqrt - (0.5 * t209 * t585),
+                (t585 * t665) + (k4_y_rr * t92_rsqrt),
+            )
+        };
+        let t511: f64 = t95_slip_rl * t172_select;
+        let t591: f64 = t95_slip_rl * t586_select;
+        let t667: f64 = t7 * k96;
+        let t668: f64 = t241 * t667;
+        let t669: f64 = t587 * (tr * t27_vwx_rl);
+        let t670: f64 = t108_sq * t669;
+        let t673: f64 = t95_slip_rl * t666_select;
+        let t679: f64 = k4_y_rr * t28_vwx_rr;
+        let (t175_select, t604_select, t680_select) = if slip_max <= t123 {
+            (0.0, 0.0, 0.0)
+        } else {
+            let t603: f64 = t122 * t179_pow;
+            (
+                -(re * t121_rsqrt),
+                t121_rsqrt - (0.5 * t13 * t603),
+                (t603 * t679) + (k3_y_rl * t121_rsqrt),
+            )
+        };
+        let t530: f64 = t124_slip_rr * t175_select;
+        let t609: f64 = t124_slip_rr * t604_select;
+        let t681: f64 = t261 * t667;
+        let t682: f64 = t605 * (tr * t28_vwx_rr);
+        let t683: f64 = -(t137_sq * t682);
+        let t686: f64 = t124_slip_rr * t680_select;
+        let t826: f64 = a * t1;
+        let t827: f64 = -(a * t2);
+        let t828: f64 = -(b * t1);
+        let t829: f64 = b * t2;
+        let t830: f64 = 2.0 * t183 * t547;
+        let t834: f64 = 2.0 * t184 * t567;
+        let (
+            t696_select,
+            t697_select,
+            t704_select,
+            t705_select,
+            t712_select,
+            t713_select,
+            t718_select,
+            t719_select,
+            t722_select,
+            t723_select,
+            t730_select,
+            t731_select,
+            t736_select,
+            t737_select,
+            t740_select,
+            t741_select,
+            t751_select,
+            t761_select,
+            t765_select,
+            t769_select,
+            t771_select,
+            t773_select,
+            t777_select,
+            t778_select,
+            t787_select,
+            t795_select,
+            t801_select,
+            t807_select,
+            t808_select,
+            t809_select,
+            t813_select,
+            t814_select,
+            t820_select,
+            t823_select,
+            t824_select,
+            t825_select,
+            t844_select,
+            t851_select,
+            t852_select,
+            t853_select,
+        ) = if tire_law < 0.5 {
+            let t49_sq: f64 = t32 * t32;
+            let t51_inv: f64 = 1.0 / t40_fz_fl;
+            let t54: f64 = t52 + t53_sq;
+            let t55_inv: f64 = 1.0 / (1.0 + t52);
+            let t56_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t54 * t55_inv));
+            let t57: f64 = 1.0 - (calspan_kmu * t56_total_slip);
+            let t58_inv: f64 = t51_inv * t51_inv * t51_inv;
+            let t59_inv: f64 = t51_inv * t51_inv;
+            let t80_sq: f64 = t63 * t63;
+            let t82_inv: f64 = 1.0 / t71_fz_fr;
+            let t85: f64 = t83 + t84_sq;
+            let t86_inv: f64 = 1.0 / (1.0 + t83);
+            let t87_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t85 * t86_inv));
+            let t88: f64 = 1.0 - (calspan_kmu * t87_total_slip);
+            let t89_inv: f64 = t82_inv * t82_inv * t82_inv;
+            let t90_inv: f64 = t82_inv * t82_inv;
+            let t102_c_slip: f64 = calspan_cs_fz * t101_fz_rl;
+            let t109_sq: f64 = t93 * t93;
+            let t111_inv: f64 = 1.0 / t101_fz_rl;
+            let t114: f64 = t112 + t113_sq;
+            let t115_inv: f64 = 1.0 / (1.0 + t112);
+            let t116_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t114 * t115_inv));
+            let t117: f64 = 1.0 - (calspan_kmu * t116_total_slip);
+            let t118_inv: f64 = t111_inv * t111_inv * t111_inv;
+            let t119_inv: f64 = t111_inv * t111_inv;
+            let t131_c_slip: f64 = calspan_cs_fz * t130_fz_rr;
+            let t138_sq: f64 = t122 * t122;
+            let t140_inv: f64 = 1.0 / t130_fz_rr;
+            let t143: f64 = t141 + t142_sq;
+            let t144_inv: f64 = 1.0 / (1.0 + t141);
+            let t145_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t143 * t144_inv));
+            let t146: f64 = 1.0 - (calspan_kmu * t145_total_slip);
+            let t147_inv: f64 = t140_inv * t140_inv * t140_inv;
+            let t148_inv: f64 = t140_inv * t140_inv;
+            let t161: f64 = calspan_cs_fz * t160;
+            let t164: f64 = calspan_cs_fz * t163;
+            let t168_rsqrt: f64 = 1.0 / t56_total_slip;
+            let t171_rsqrt: f64 = 1.0 / t87_total_slip;
+            let t174_rsqrt: f64 = 1.0 / t116_total_slip;
+            let t177_rsqrt: f64 = 1.0 / t145_total_slip;
+            let t186: f64 = calspan_a0 + t42 + t44 - t41_c_slip;
+            let t187_c_slip_mod: f64 = t41_c_slip + (t56_total_slip * t186);
+            let t188_sq: f64 = t187_c_slip_mod * t187_c_slip_mod;
+            let t189_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t185 + (t53_sq * t188_sq));
+            let t193: f64 = calspan_a0 + t73 + t75 - t72_c_slip;
+            let t194_c_slip_mod: f64 = t72_c_slip + (t87_total_slip * t193);
+            let t195_sq: f64 = t194_c_slip_mod * t194_c_slip_mod;
+            let t196_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t191 + (t84_sq * t195_sq));
+            let t200: f64 = calspan_a0 + t103 + t105 - t102_c_slip;
+            let t201_c_slip_mod: f64 = t102_c_slip + (t116_total_slip * t200);
+            let t202_sq: f64 = t201_c_slip_mod * t201_c_slip_mod;
+            let t205: f64 = calspan_a0 + t132 + t134 - t131_c_slip;
+            let t206_c_slip_mod: f64 = t131_c_slip + (t145_total_slip * t205);
+            let t207_sq: f64 = t206_c_slip_mod * t206_c_slip_mod;
+            let t210: f64 = t43_sq * t49_sq;
+            let t211: f64 = k9_sq_force_guard + t185
+                + (t50_inv * k13_sq_calspan_cs_fz * t210);
+            let t212_sqrt: f64 = ::vehicle::math::sqrt(t211);
+            let t213_pow: f64 = t211 * t212_sqrt;
+            let t214: f64 = t58_inv * k14 * t213_pow;
+            let t215: f64 = t59_inv * k15;
+            let t216: f64 = t51_inv * t212_sqrt;
+            let t217: f64 = t214 + (t211 * t215) + (k16_inv_mu0 * t216);
+            let t218: f64 = t59_inv * k17;
+            let t219_inv: f64 = 1.0 / (1.0 + t214 + (t211 * t218) + (k18 * t216));
+            let t226: f64 = t80_sq * t81_inv;
+            let t227: f64 = k9_sq_force_guard + t191 + (t192 * t226);
+            let t228_sqrt: f64 = ::vehicle::math::sqrt(t227);
+            let t229_pow: f64 = t227 * t228_sqrt;
+            let t230: f64 = k14 * t89_inv * t229_pow;
+            let t231: f64 = k15 * t90_inv;
+            let t232: f64 = k16_inv_mu0 * t228_sqrt;
+            let t233: f64 = t230 + (t227 * t231) + (t82_inv * t232);
+            let t234: f64 = k17 * t90_inv;
+            let t235_inv: f64 = 1.0
+                / (1.0 + t230 + (t227 * t234) + (k18 * t82_inv * t228_sqrt));
+            let t243: f64 = t109_sq * t110_inv;
+            let t244: f64 = k9_sq_force_guard + t242 + (t199 * t243);
+            let t245_sqrt: f64 = ::vehicle::math::sqrt(t244);
+            let t246_pow: f64 = t244 * t245_sqrt;
+            let t247: f64 = k14 * t118_inv * t246_pow;
+            let t248: f64 = k15 * t119_inv;
+            let t249: f64 = k16_inv_mu0 * t245_sqrt;
+            let t250: f64 = t247 + (t244 * t248) + (t111_inv * t249);
+            let t251: f64 = k17 * t119_inv;
+            let t252_inv: f64 = 1.0
+                / (1.0 + t247 + (t244 * t251) + (k18 * t111_inv * t245_sqrt));
+            let t253_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t242 + (t113_sq * t202_sq));
+            let t263: f64 = t138_sq * t139_inv;
+            let t264: f64 = k9_sq_force_guard + t262 + (t204 * t263);
+            let t265_sqrt: f64 = ::vehicle::math::sqrt(t264);
+            let t266_pow: f64 = t264 * t265_sqrt;
+            let t267: f64 = k14 * t147_inv * t266_pow;
+            let t268: f64 = k15 * t148_inv;
+            let t269: f64 = k16_inv_mu0 * t265_sqrt;
+            let t270: f64 = t267 + (t264 * t268) + (t140_inv * t269);
+            let t271: f64 = k17 * t148_inv;
+            let t272_inv: f64 = 1.0
+                / (1.0 + t267 + (t264 * t271) + (k18 * t140_inv * t265_sqrt));
+            let t273_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t262 + (t142_sq * t207_sq));
+            let t286: f64 = t284 + (t49_sq * t50_inv * t285);
+            let t287: f64 = t155 + (t56_total_slip * (t156 + t282 - t155));
+            let t288: f64 = k65 * (t58_inv * t212_sqrt);
+            let t289: f64 = t286 * t288;
+            let t290: f64 = t154 * (t51_inv * t51_inv * t51_inv * t51_inv) * k66
+                * t213_pow;
+            let t291: f64 = t154 * (t58_inv * t211);
+            let t292: f64 = t51_inv * (1.0 / t212_sqrt);
+            let t293: f64 = t154 * (t59_inv * t212_sqrt);
+            let t294: f64 = t53_sq * t187_c_slip_mod;
+            let t295: f64 = t284 + (2.0 * t287 * t294);
+            let t296: f64 = t34_slip_fl * t187_c_slip_mod;
+            let t297: f64 = t217 * t219_inv;
+            let t298: f64 = (t154 * t189_rsqrt) * (t297 * (mu0 * t57));
+            let t299: f64 = t40_fz_fl * t57;
+            let t300: f64 = t189_rsqrt * t299;
+            let t301: f64 = mu0 * t300;
+            let t302: f64 = t297 * t301;
+            let t303: f64 = t219_inv * t301;
+            let t304: f64 = t296 * t303;
+            let t305: f64 = t301 * (t217 * (t219_inv * t219_inv));
+            let t306: f64 = t296 * t305;
+            let t307: f64 = t297 * ((t189_rsqrt * t189_rsqrt * t189_rsqrt) * t299);
+            let t308: f64 = t307 * (k72 * t296);
+            let t324: f64 = t303 * t322;
+            let t325: f64 = t305 * t322;
+            let t326: f64 = t307 * (k73 * t322);
+            let t334: f64 = t332 + (t226 * t333);
+            let t335: f64 = t158 + (t87_total_slip * (t159 + t330 - t158));
+            let t336: f64 = k65 * (t89_inv * t228_sqrt);
+            let t337: f64 = t334 * t336;
+            let t338: f64 = k66 * t157 * (t82_inv * t82_inv * t82_inv * t82_inv)
+                * t229_pow;
+            let t339: f64 = t157 * (t89_inv * t227);
+            let t340: f64 = t82_inv * (1.0 / t228_sqrt);
+            let t341: f64 = t90_inv * t157;
+            let t342: f64 = t84_sq * t194_c_slip_mod;
+            let t343: f64 = t332 + (2.0 * t335 * t342);
+            let t344: f64 = t65_slip_fr * t194_c_slip_mod;
+            let t345: f64 = t233 * t235_inv;
+            let t346: f64 = (t157 * t196_rsqrt) * (t345 * (mu0 * t88));
+            let t347: f64 = t71_fz_fr * t88;
+            let t348: f64 = t196_rsqrt * t347;
+            let t349: f64 = mu0 * t348;
+            let t350: f64 = t345 * t349;
+            let t351: f64 = t235_inv * t349;
+            let t352: f64 = t344 * t351;
+            let t353: f64 = t349 * (t233 * (t235_inv * t235_inv));
+            let t354: f64 = t344 * t353;
+            let t355: f64 = t345 * ((t196_rsqrt * t196_rsqrt * t196_rsqrt) * t347);
+            let t356: f64 = t355 * (k72 * t344);
+            let t372: f64 = t351 * t370;
+            let t373: f64 = t353 * t370;
+            let t374: f64 = t355 * (k73 * t370);
+            let t382: f64 = t380 + (t243 * t381);
+            let t383: f64 = t161 + (t116_total_slip * (t162 + t378 - t161));
+            let t384: f64 = k65 * (t118_inv * t245_sqrt);
+            let t385: f64 = t382 * t384;
+            let t386: f64 = k66 * t160 * (t111_inv * t111_inv * t111_inv * t111_inv)
+                * t246_pow;
+            let t387: f64 = t160 * (t118_inv * t244);
+            let t388: f64 = t111_inv * (1.0 / t245_sqrt);
+            let t389: f64 = t119_inv * t160;
+            let t390: f64 = t113_sq * t201_c_slip_mod;
+            let t391: f64 = t380 + (2.0 * t383 * t390);
+            let t392: f64 = t95_slip_rl * t201_c_slip_mod;
+            let t393: f64 = t250 * t252_inv;
+            let t394: f64 = (t160 * t253_rsqrt) * (t393 * (mu0 * t117));
+            let t395: f64 = t101_fz_rl * t117;
+            let t396: f64 = t253_rsqrt * t395;
+            let t397: f64 = mu0 * t396;
+            let t398: f64 = t393 * t397;
+            let t399: f64 = t252_inv * t397;
+            let t400: f64 = t392 * t399;
+            let t401: f64 = t397 * (t250 * (t252_inv * t252_inv));
+            let t402: f64 = t392 * t401;
+            let t403: f64 = t393 * ((t253_rsqrt * t253_rsqrt * t253_rsqrt) * t395);
+            let t404: f64 = t403 * (k72 * t392);
+            let t420: f64 = t399 * t418;
+            let t421: f64 = t401 * t418;
+            let t422: f64 = t403 * (k73 * t418);
+            let t430: f64 = t428 + (t263 * t429);
+            let t431: f64 = t164 + (t145_total_slip * (t165 + t426 - t164));
+            let t432: f64 = k65 * (t147_inv * t265_sqrt);
+            let t433: f64 = t430 * t432;
+            let t434: f64 = k66 * t163 * (t140_inv * t140_inv * t140_inv * t140_inv)
+                * t266_pow;
+            let t435: f64 = t163 * (t147_inv * t264);
+            let t436: f64 = t140_inv * (1.0 / t265_sqrt);
+            let t437: f64 = t148_inv * t163;
+            let t438: f64 = t142_sq * t206_c_slip_mod;
+            let t439: f64 = t428 + (2.0 * t431 * t438);
+            let t440: f64 = t124_slip_rr * t206_c_slip_mod;
+            let t441: f64 = t270 * t272_inv;
+            let t442: f64 = (t163 * t273_rsqrt) * (t441 * (mu0 * t146));
+            let t443: f64 = t130_fz_rr * t146;
+            let t444: f64 = t273_rsqrt * t443;
+            let t445: f64 = mu0 * t444;
+            let t446: f64 = t441 * t445;
+            let t447: f64 = t272_inv * t445;
+            let t448: f64 = t440 * t447;
+            let t449: f64 = t445 * (t270 * (t272_inv * t272_inv));
+            let t450: f64 = t440 * t449;
+            let t451: f64 = t441 * ((t273_rsqrt * t273_rsqrt * t273_rsqrt) * t443);
+            let t452: f64 = t451 * (k72 * t440);
+            let t468: f64 = t447 * t466;
+            let t469: f64 = t449 * t466;
+            let t470: f64 = t451 * (k73 * t466);
+            let t474: f64 = (t43_sq * k80 * t473)
+                + (t167 * (t36_inv * t36_inv * t36_inv) * k81 * t210);
+            let t475: f64 = t288 * t474;
+            let t476: f64 = t34_slip_fl * t188_sq;
+            let t477: f64 = t168_rsqrt * t186;
+            let t478: f64 = t55_inv * t166_select;
+            let t479: f64 = t477 * t478;
+            let t480: f64 = (2.0 * t166_select * t476)
+                + (2.0 * (t34_slip_fl * t34_slip_fl * t34_slip_fl) * t187_c_slip_mod
+                    * t479);
+            let t481: f64 = t187_c_slip_mod * t302;
+            let t482: f64 = t168_rsqrt * t297;
+            let t483: f64 = t482 * (t40_fz_fl * t189_rsqrt);
+            let t484: f64 = k82 * t478;
+            let t490: f64 = t322 * t483;
+            let t492: f64 = t65_slip_fr * t195_sq;
+            let t493: f64 = t171_rsqrt * t193;
+            let t494: f64 = t86_inv * t169_select;
+            let t495: f64 = t493 * t494;
+            let t496: f64 = (2.0 * t169_select * t492)
+                + (2.0 * (t65_slip_fr * t65_slip_fr * t65_slip_fr) * t194_c_slip_mod
+                    * t495);
+            let t497: f64 = t194_c_slip_mod * t350;
+            let t498: f64 = t171_rsqrt * t345;
+            let t499: f64 = t498 * (t71_fz_fr * t196_rsqrt);
+            let t500: f64 = k82 * t494;
+            let t506: f64 = t370 * t499;
+            let t508: f64 = t104_sq * t507;
+            let t509: f64 = (k80 * t508)
+                + (t104_sq * t109_sq * k81 * t173 * (t97_inv * t97_inv * t97_inv));
+            let t510: f64 = t384 * t509;
+            let t512: f64 = t174_rsqrt * t200;
+            let t513: f64 = t115_inv * t172_select;
+            let t514: f64 = (2.0 * t202_sq * t511)
+                + (2.0 * (t95_slip_rl * t95_slip_rl * t95_slip_rl) * t201_c_slip_mod
+                    * t512 * t513);
+            let t515: f64 = t201_c_slip_mod * t398;
+            let t516: f64 = t174_rsqrt * t393;
+            let t517: f64 = t200 * t516;
+            let t518: f64 = t516 * (t101_fz_rl * t253_rsqrt);
+            let t525: f64 = t418 * t518;
+            let t527: f64 = t133_sq * t526;
+            let t528: f64 = (k80 * t527)
+                + (t133_sq * t138_sq * k81 * t176 * (t126_inv * t126_inv * t126_inv));
+            let t529: f64 = t432 * t528;
+            let t531: f64 = t177_rsqrt * t205;
+            let t532: f64 = t144_inv * t175_select;
+            let t533: f64 = (2.0 * t207_sq * t530)
+                + (2.0 * (t124_slip_rr * t124_slip_rr * t124_slip_rr) * t206_c_slip_mod
+                    * t531 * t532);
+            let t534: f64 = t206_c_slip_mod * t446;
+            let t535: f64 = t177_rsqrt * t441;
+            let t536: f64 = t205 * t535;
+            let t537: f64 = t535 * (t130_fz_rr * t273_rsqrt);
+            let t544: f64 = t466 * t537;
+            let t553: f64 = t473 * t552;
+            let t554: f64 = t548 + t551 + (t16_cos * t553);
+            let t555: f64 = 2.0 * t17_sin * t546;
+            let t556: f64 = (-2.0) * t16_cos * t549;
+            let t557: f64 = t54 * (t55_inv * t55_inv);
+            let t558: f64 = t288 * t554;
+            let t559: f64 = t294 * t477;
+            let t573: f64 = t491 * t572;
+            let t574: f64 = t568 + t571 + (t16_cos * t573);
+            let t575: f64 = 2.0 * t17_sin * t566;
+            let t576: f64 = (-2.0) * t16_cos * t569;
+            let t577: f64 = t85 * (t86_inv * t86_inv);
+            let t578: f64 = t336 * t574;
+            let t579: f64 = t342 * t493;
+            let t590: f64 = t589 + (t110_inv * t199 * (t12 - t4 + (omega_rl * k83)));
+            let t592: f64 = t114 * (t115_inv * t115_inv);
+            let t593: f64 = (t115_inv * ((2.0 * t591) - t588)) + (t588 * t592);
+            let t594: f64 = t384 * t590;
+            let t595: f64 = t390 * t512;
+            let t596: f64 = t589 + (2.0 * t202_sq * t591) + (t593 * t595);
+            let t597: f64 = k73 * t396;
+            let t608: f64 = t607 + (t139_inv * (t4 + t12 + (omega_rr * k83)) * t204);
+            let t610: f64 = t143 * (t144_inv * t144_inv);
+            let t611: f64 = (t144_inv * ((2.0 * t609) - t606)) + (t606 * t610);
+            let t612: f64 = t432 * t608;
+            let t613: f64 = t438 * t531;
+            let t614: f64 = t607 + (2.0 * t207_sq * t609) + (t611 * t613);
+            let t615: f64 = k73 * t444;
+            let t622: f64 = t302 * t621;
+            let t624: f64 = t302 * t623;
+            let t625: f64 = k92 * t490;
+            let t628: f64 = t350 * t627;
+            let t630: f64 = t350 * t629;
+            let t631: f64 = k92 * t506;
+            let t635: f64 = k92 * t525;
+            let t639: f64 = k92 * t544;
+            let t643: f64 = t641 + t642 + (t17_sin * t553);
+            let t644: f64 = (-2.0) * t16_cos * t546;
+            let t645: f64 = (-2.0) * t17_sin * t549;
+            let t646: f64 = t288 * t643;
+            let t649: f64 = t647 + t648 + (t17_sin * t573);
+            let t650: f64 = (-2.0) * t16_cos * t566;
+            let t651: f64 = (-2.0) * t17_sin * t569;
+            let t652: f64 = t336 * t649;
+            let t654: f64 = t384 * t653;
+            let t656: f64 = t432 * t655;
+            let t662: f64 = (-2.0) * t152 * t549;
+            let t664: f64 = (-2.0) * t153 * t569;
+            let t671: f64 = t668 + t670 - (k97 * t508);
+            let t672: f64 = t107_inv * t667;
+            let t674: f64 = (t115_inv * (t672 + t669 + (2.0 * t673)))
+                - (t592 * (t672 + t669));
+            let t675: f64 = t384 * t671;
+            let t676: f64 = t668 + t670 + (2.0 * t202_sq * t673) + (t595 * t674);
+            let t684: f64 = t681 + t683 + (k97 * t527);
+            let t685: f64 = t136_inv * t667;
+            let t687: f64 = (t144_inv * (t685 - t682 + (2.0 * t686)))
+                - (t610 * (t685 - t682));
+            let t688: f64 = t432 * t684;
+            let t689: f64 = t681 + t683 + (2.0 * t207_sq * t686) + (t613 * t687);
+            let t692: f64 = t215 + (k68 * t292);
+            let t693: f64 = t289 + t290 + (t286 * t692) + (k67 * t291)
+                - (k16_inv_mu0 * t293);
+            let t694: f64 = t218 + (k70 * t292);
+            let t695: f64 = t289 + t290 + (t286 * t694) + (k69 * t291) + (k71 * t293);
+            let t700: f64 = t231 + (k68 * t340);
+            let t701: f64 = t337 + t338 + (t334 * t700) + (k67 * t339) - (t232 * t341);
+            let t702: f64 = t234 + (k70 * t340);
+            let t703: f64 = t337 + t338 + (t334 * t702) + (k69 * t339)
+                + (k71 * t228_sqrt * t341);
+            let t708: f64 = t248 + (k68 * t388);
+            let t709: f64 = t385 + t386 + (t382 * t708) + (k67 * t387) - (t249 * t389);
+            let t710: f64 = t251 + (k70 * t388);
+            let t711: f64 = t385 + t386 + (t382 * t710) + (k69 * t387)
+                + (k71 * t245_sqrt * t389);
+            let t714: f64 = t268 + (k68 * t436);
+            let t715: f64 = t433 + t434 + (t430 * t714) + (k67 * t435) - (t269 * t437);
+            let t716: f64 = t271 + (k70 * t436);
+            let t717: f64 = t433 + t434 + (t430 * t716) + (k69 * t435)
+                + (k71 * t265_sqrt * t437);
+            let t720: f64 = t475 + (t474 * t692);
+            let t721: f64 = t475 + (t474 * t694);
+            let t726: f64 = t74_sq
+                * ((k80 * t491) + (t80_sq * k81 * t170 * (t67_inv * t67_inv * t67_inv)));
+            let t727: f64 = t336 * t726;
+            let t728: f64 = t727 + (t700 * t726);
+            let t729: f64 = t727 + (t702 * t726);
+            let t734: f64 = t510 + (t509 * t708);
+            let t735: f64 = t510 + (t509 * t710);
+            let t738: f64 = t529 + (t528 * t714);
+            let t739: f64 = t529 + (t528 * t716);
+            let t744: f64 = (t55_inv * (t555 + t556 + (2.0 * t34_slip_fl * t743_select)))
+                - ((t555 + t556) * t557);
+            let t745: f64 = t558 + (t554 * t692);
+            let t746: f64 = t558 + (t554 * t694);
+            let t747: f64 = t548 + t551 + (2.0 * t476 * t743_select) + (t744 * t559);
+            let t748: f64 = ((k73 * t300) * (t482 * (t34_slip_fl * t186)))
+                + (t483 * (k89 * t296));
+            let t754: f64 = (t86_inv * (t575 + t576 + (2.0 * t65_slip_fr * t753_select)))
+                - ((t575 + t576) * t577);
+            let t755: f64 = t578 + (t574 * t700);
+            let t756: f64 = t578 + (t574 * t702);
+            let t757: f64 = t568 + t571 + (2.0 * t492 * t753_select) + (t754 * t579);
+            let t758: f64 = ((k73 * t348) * (t498 * (t65_slip_fr * t193)))
+                + (t499 * (k89 * t344));
+            let t762: f64 = t594 + (t590 * t708);
+            let t763: f64 = t594 + (t590 * t710);
+            let t764: f64 = (t597 * (t95_slip_rl * t517)) + (t518 * (k89 * t392));
+            let t766: f64 = t612 + (t608 * t714);
+            let t767: f64 = t612 + (t608 * t716);
+            let t768: f64 = (t615 * (t124_slip_rr * t536)) + (t537 * (k89 * t440));
+            let t781: f64 = (t55_inv * (t644 + t645 + (2.0 * t34_slip_fl * t780_select)))
+                - (t557 * (t644 + t645));
+            let t782: f64 = t646 + (t643 * t692);
+            let t783: f64 = t646 + (t643 * t694);
+            let t784: f64 = t641 + t642 + (2.0 * t476 * t780_select) + (t559 * t781);
+            let t789: f64 = (t86_inv * (t650 + t651 + (2.0 * t65_slip_fr * t788_select)))
+                - (t577 * (t650 + t651));
+            let t790: f64 = t652 + (t649 * t700);
+            let t791: f64 = t652 + (t649 * t702);
+            let t792: f64 = t647 + t648 + (2.0 * t492 * t788_select) + (t579 * t789);
+            let t796: f64 = (t107_inv * t181) * (t115_inv - t592);
+            let t797: f64 = t654 + (t653 * t708);
+            let t798: f64 = t654 + (t653 * t710);
+            let t799: f64 = t653 + (t595 * t796);
+            let t802: f64 = (t136_inv * t181) * (t144_inv - t610);
+            let t803: f64 = t656 + (t655 * t714);
+            let t804: f64 = t656 + (t655 * t716);
+            let t805: f64 = t655 + (t613 * t802);
+            let t818: f64 = t675 + (t671 * t708);
+            let t819: f64 = t675 + (t671 * t710);
+            let t821: f64 = t688 + (t684 * t714);
+            let t822: f64 = t688 + (t684 * t716);
+            let t831: f64 = t830 + t661 + (t152 * t553);
+            let t832: f64 = 2.0 * t183 * t546;
+            let t833: f64 = t288 * t831;
+            let t835: f64 = t834 + t663 + (t153 * t573);
+            let t836: f64 = 2.0 * t184 * t566;
+            let t837: f64 = t336 * t835;
+            let t838: f64 = (t55_inv * (t832 + t662 + (2.0 * t34_slip_fl * t816_select)))
+                - (t557 * (t832 + t662));
+            let t839: f64 = t833 + (t692 * t831);
+            let t840: f64 = t833 + (t694 * t831);
+            let t841: f64 = t830 + t661 + (2.0 * t476 * t816_select) + (t559 * t838);
+            let t845: f64 = (t86_inv * (t836 + t664 + (2.0 * t65_slip_fr * t817_select)))
+                - (t577 * (t836 + t664));
+            let t846: f64 = t837 + (t700 * t835);
+            let t847: f64 = t837 + (t702 * t835);
+            let t848: f64 = t834 + t663 + (2.0 * t492 * t817_select) + (t579 * t845);
+            (
+                -(t296 * t298) - (t34_slip_fl * t287 * t302) - (t693 * t304)
+                    + (t695 * t306) + (t295 * t308),
+                (t298 * t322) + (t302 * t323) + (t693 * t324) - (t695 * t325)
+                    + (t295 * t326),
+                -(t344 * t346) - (t65_slip_fr * t335 * t350) - (t701 * t352)
+                    + (t703 * t354) + (t343 * t356),
+                (t346 * t370) + (t350 * t371) + (t701 * t372) - (t703 * t373)
+                    + (t343 * t374),
+                -(t392 * t394) - (t95_slip_rl * t383 * t398) - (t709 * t400)
+                    + (t711 * t402) + (t391 * t404),
+                (t394 * t418) + (t398 * t419) + (t709 * t420) - (t711 * t421)
+                    + (t391 * t422),
+                -(t440 * t442) - (t124_slip_rr * t431 * t446) - (t715 * t448)
+                    + (t717 * t450) + (t439 * t452),
+                (t442 * t466) + (t446 * t467) + (t715 * t468) - (t717 * t469)
+                    + (t439 * t470),
+                -(t166_select * t481) - (t53_sq * t302 * t479) + (t294 * t483 * t484)
+                    - (t304 * t720) + (t306 * t721) + (t308 * t480),
+                (t324 * t720) - (t34_slip_fl * t484 * t490) - (t325 * t721)
+                    + (t326 * t480),
+                -(t169_select * t497) - (t84_sq * t350 * t495) + (t342 * t499 * t500)
+                    - (t352 * t728) + (t354 * t729) + (t356 * t496),
+                (t372 * t728) - (t65_slip_fr * t500 * t506) - (t373 * t729)
+                    + (t374 * t496),
+                (t513 * ((k82 * t390 * t518) - (t113_sq * t397 * t517)))
+                    - (t172_select * t515) - (t400 * t734) + (t402 * t735)
+                    + (t404 * t514),
+                (t420 * t734) - (t115_inv * k82 * t511 * t525) - (t421 * t735)
+                    + (t422 * t514),
+                (t532 * ((k82 * t438 * t537) - (t142_sq * t445 * t536)))
+                    - (t175_select * t534) - (t448 * t738) + (t450 * t739)
+                    + (t452 * t533),
+                (t468 * t738) - (t144_inv * k82 * t530 * t544) - (t469 * t739)
+                    + (t470 * t533),
+                (t744 * t748) - (t481 * t743_select) - (t304 * t745) + (t306 * t746)
+                    + (t308 * t747),
+                (t754 * t758) - (t497 * t753_select) - (t352 * t755) + (t354 * t756)
+                    + (t356 * t757),
+                (t593 * t764) - (t515 * t586_select) - (t400 * t762) + (t402 * t763)
+                    + (t404 * t596),
+                (t611 * t768) - (t534 * t604_select) - (t448 * t766) + (t450 * t767)
+                    + (t452 * t614),
+                (t17_sin * t622) - (t16_cos * t624) + (t744 * t625) + (t324 * t745)
+                    - (t325 * t746) + (t326 * t747),
+                (t17_sin * t628) - (t16_cos * t630) + (t754 * t631) + (t372 * t755)
+                    - (t373 * t756) + (t374 * t757),
+                (t393 * t597 * t634) + (t593 * t635) + (t420 * t762) - (t421 * t763)
+                    + (t422 * t596),
+                (t441 * t615 * t638) + (t611 * t639) + (t468 * t766) - (t469 * t767)
+                    + (t470 * t614),
+                (t748 * t781) - (t481 * t780_select) - (t304 * t782) + (t306 * t783)
+                    + (t308 * t784),
+                (t758 * t789) - (t497 * t788_select) - (t352 * t790) + (t354 * t791)
+                    + (t356 * t792),
+                (t764 * t796) - (t400 * t797) + (t402 * t798) + (t404 * t799),
+                (t768 * t802) - (t448 * t803) + (t450 * t804) + (t452 * t805),
+                -(t16_cos * t622) - (t17_sin * t624) + (t625 * t781) + (t324 * t782)
+                    - (t325 * t783) + (t326 * t784),
+                -(t16_cos * t628) - (t17_sin * t630) + (t631 * t789) + (t372 * t790)
+                    - (t373 * t791) + (t374 * t792),
+                (t635 * t796) - (t398 * t657) + (t420 * t797) - (t421 * t798)
+                    + (t422 * t799),
+                (t639 * t802) - (t446 * t659) + (t468 * t803) - (t469 * t804)
+                    + (t470 * t805),
+                (t674 * t764) - (t515 * t666_select) - (t400 * t818) + (t402 * t819)
+                    + (t404 * t676),
+                (t687 * t768) - (t534 * t680_select) - (t448 * t821) + (t450 * t822)
+                    + (t452 * t689),
+                ((t393 * t396) * ((k101 * t657) + (t27_vwx_rl * k102 * t633)))
+                    + (t635 * t674) + (t420 * t818) - (t421 * t819) + (t422 * t676),
+                ((t441 * t444) * ((k101 * t659) + (t28_vwx_rr * k103 * t637)))
+                    + (t639 * t687) + (t468 * t821) - (t469 * t822) + (t470 * t689),
+                (t748 * t838) - (t481 * t816_select) - (t304 * t839) + (t306 * t840)
+                    + (t308 * t841),
+                (t758 * t845) - (t497 * t817_select) - (t352 * t846) + (t354 * t847)
+                    + (t356 * t848),
+                (t183 * t622) - (t152 * t624) + (t625 * t838) + (t324 * t839)
+                    - (t325 * t840) + (t326 * t841),
+                (t184 * t628) - (t153 * t630) + (t631 * t845) + (t372 * t846)
+                    - (t373 * t847) + (t374 * t848),
+            )
+        } else {
+            let t37_slip_theory_fl: f64 = t32 * t36_inv;
+            let t60: f64 = 1.0 + t37_slip_theory_fl;
+            let t68_slip_theory_fr: f64 = t63 * t67_inv;
+            let t91: f64 = 1.0 + t68_slip_theory_fr;
+            let t98_slip_theory_rl: f64 = t93 * t97_inv;
+            let t120: f64 = 1.0 + t98_slip_theory_rl;
+            let t127_slip_theory_rr: f64 = t122 * t126_inv;
+            let t149: f64 = 1.0 + t127_slip_theory_rr;
+            let t190_inv: f64 = 1.0 / (2.0 + (2.0 * t37_slip_theory_fl));
+            let t197_inv: f64 = 1.0 / (2.0 + (2.0 * t68_slip_theory_fr));
+            let t198_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t191 + (t84_sq * t192));
+            let t203_inv: f64 = 1.0 / (2.0 + (2.0 * t98_slip_theory_rl));
+            let t208_inv: f64 = 1.0 / (2.0 + (2.0 * t127_slip_theory_rr));
+            let t220_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t185 + (t43_sq * k13_sq_calspan_cs_fz * t53_sq),
+                );
+            let t221: f64 = t40_fz_fl * t190_inv;
+            let t222: f64 = mu0 * t220_rsqrt;
+            let t223_lambda: f64 = t221 * t222;
+            let t236: f64 = t71_fz_fr * t197_inv;
+            let t237: f64 = mu0 * t198_rsqrt;
+            let t238_lambda: f64 = t236 * t237;
+            let t254: f64 = k9_sq_force_guard + t242 + (t113_sq * t199);
+            let t255_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t254);
+            let t256: f64 = t101_fz_rl * t203_inv;
+            let t257: f64 = mu0 * t255_rsqrt;
+            let t258_lambda: f64 = t256 * t257;
+            let t274: f64 = k9_sq_force_guard + t262 + (t142_sq * t204);
+            let t275_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t274);
+            let t276: f64 = t130_fz_rr * t208_inv;
+            let t277: f64 = mu0 * t275_rsqrt;
+            let t278_lambda: f64 = t276 * t277;
+            let t318: f64 = t36_inv * t40_fz_fl;
+            let t319: f64 = calspan_cs_fz * t318;
+            let t320: f64 = t32 * t319;
+            let t328: f64 = t60 * t322;
+            let t366: f64 = t67_inv * t71_fz_fr;
+            let t367: f64 = calspan_cs_fz * t366;
+            let t368: f64 = t63 * t367;
+            let t376: f64 = t91 * t370;
+            let t413: f64 = calspan_cs_fz * t93;
+            let t415: f64 = t97_inv * t101_fz_rl;
+            let t416: f64 = t413 * t415;
+            let t424: f64 = t120 * t418;
+            let t461: f64 = calspan_cs_fz * t122;
+            let t463: f64 = t126_inv * t130_fz_rr;
+            let t464: f64 = t461 * t463;
+            let t472: f64 = t149 * t466;
+            let t485: f64 = t167 * t473;
+            let (
+                t225_dugoff_saturation,
+                t316_select,
+                t489_select,
+                t750_select,
+                t786_select,
+                t843_select,
+            ) = if t223_lambda < 1.0 {
+                let t224: f64 = 2.0 - t223_lambda;
+                let t309: f64 = t284 + (t53_sq * t285);
+                let t310_pow: f64 = t220_rsqrt * t220_rsqrt * t220_rsqrt;
+                let t311: f64 = t154 * t190_inv;
+                let t312: f64 = t221 * t310_pow;
+                let t313: f64 = k72 * t312;
+                let t314: f64 = t222 * t224;
+                let t315: f64 = t312 * (k73 * t224);
+                let t486_inv: f64 = t190_inv * t190_inv;
+                let t487: f64 = t486_inv
+                    * (t40_fz_fl * ((t36_inv * k83) - (2.0 * t485)));
+                let t488: f64 = ((t40_fz_fl * t40_fz_fl * t40_fz_fl) * k84)
+                    * ((t34_slip_fl * t190_inv) * (t166_select * t310_pow));
+                let t560: f64 = t34_slip_fl * t552;
+                let t561: f64 = t318 * (t220_rsqrt * t486_inv);
+                let t562: f64 = k90 * t561;
+                let t563: f64 = t561 * (k91 * t224);
+                let t749: f64 = t548 + t551 + (t743_select * t560);
+                let t785: f64 = t641 + t642 + (t560 * t780_select);
+                let t842: f64 = t830 + t661 + (t560 * t816_select);
+                (
+                    t223_lambda * t224,
+                    (t311 * t314) + (t309 * t315)
+                        + (t223_lambda * ((t309 * t313) - (t222 * t311))),
+                    -(t314 * t487) - (t224 * t488)
+                        + (t223_lambda * ((t222 * t487) + t488)),
+                    (t16_cos * t563) + (t315 * t749)
+                        + (t223_lambda * ((t16_cos * t562) + (t313 * t749))),
+                    (t17_sin * t563) + (t315 * t785)
+                        + (t223_lambda * ((t17_sin * t562) + (t313 * t785))),
+                    (t152 * t563) + (t315 * t842)
+                        + (t223_lambda * ((t152 * t562) + (t313 * t842))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t317: f64 = t36_inv * t225_dugoff_saturation;
+            let t327: f64 = t60 * t225_dugoff_saturation;
+            let t501: f64 = t170 * t491;
+            let (
+                t240_dugoff_saturation,
+                t364_select,
+                t505_select,
+                t760_select,
+                t794_select,
+                t850_select,
+            ) = if t238_lambda < 1.0 {
+                let t239: f64 = 2.0 - t238_lambda;
+                let t357: f64 = t332 + (t84_sq * t333);
+                let t358_pow: f64 = t198_rsqrt * t198_rsqrt * t198_rsqrt;
+                let t359: f64 = t157 * t197_inv;
+                let t360: f64 = t236 * t358_pow;
+                let t361: f64 = k72 * t360;
+                let t362: f64 = t237 * t239;
+                let t363: f64 = t360 * (k73 * t239);
+                let t502_inv: f64 = t197_inv * t197_inv;
+                let t503: f64 = t502_inv
+                    * (t71_fz_fr * ((t67_inv * k83) - (2.0 * t501)));
+                let t504: f64 = (t169_select * (t71_fz_fr * t71_fz_fr * t71_fz_fr))
+                    * ((t65_slip_fr * t197_inv) * (k84 * t358_pow));
+                let t580: f64 = t65_slip_fr * t572;
+                let t581: f64 = t366 * (t198_rsqrt * t502_inv);
+                let t582: f64 = k90 * t581;
+                let t583: f64 = t581 * (k91 * t239);
+                let t759: f64 = t568 + t571 + (t753_select * t580);
+                let t793: f64 = t647 + t648 + (t580 * t788_select);
+                let t849: f64 = t834 + t663 + (t580 * t817_select);
+                (
+                    t238_lambda * t239,
+                    (t359 * t362) + (t357 * t363)
+                        + (t238_lambda * ((t357 * t361) - (t237 * t359))),
+                    -(t362 * t503) - (t239 * t504)
+                        + (t238_lambda * ((t237 * t503) + t504)),
+                    (t16_cos * t583) + (t363 * t759)
+                        + (t238_lambda * ((t16_cos * t582) + (t361 * t759))),
+                    (t17_sin * t583) + (t363 * t793)
+                        + (t238_lambda * ((t17_sin * t582) + (t361 * t793))),
+                    (t153 * t583) + (t363 * t849)
+                        + (t238_lambda * ((t153 * t582) + (t361 * t849))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t365: f64 = t67_inv * t240_dugoff_saturation;
+            let t375: f64 = t91 * t240_dugoff_saturation;
+            let t519: f64 = t173 * t507;
+            let (
+                t260_dugoff_saturation,
+                t412_select,
+                t523_select,
+                t602_select,
+                t678_select,
+                t800_select,
+            ) = if t258_lambda < 1.0 {
+                let t259: f64 = 2.0 - t258_lambda;
+                let t405: f64 = t380 + (t113_sq * t381);
+                let t406_pow: f64 = t255_rsqrt * t255_rsqrt * t255_rsqrt;
+                let t407: f64 = t160 * t257;
+                let t408: f64 = t256 * t406_pow;
+                let t409: f64 = k72 * t408;
+                let t410: f64 = t203_inv * t259;
+                let t411: f64 = t408 * (k73 * t259);
+                let t520_inv: f64 = t203_inv * t203_inv;
+                let t521: f64 = (t101_fz_rl * ((t97_inv * k83) - (2.0 * t519)))
+                    * (t257 * t520_inv);
+                let t522: f64 = (k84 * t406_pow)
+                    * ((t101_fz_rl * t101_fz_rl * t101_fz_rl) * t511);
+                let t598: f64 = t104_sq * k64;
+                let t599: f64 = t589 + (t591 * t598);
+                let t600: f64 = t415 * (t255_rsqrt * t520_inv);
+                let t601: f64 = t259 * t600;
+                let t677: f64 = t668 + t670 + (t598 * t673);
+                (
+                    t258_lambda * t259,
+                    (t407 * t410) + (t405 * t411)
+                        + (t258_lambda * ((t405 * t409) - (t203_inv * t407))),
+                    -(t259 * t521) - (t410 * t522)
+                        + (t258_lambda * (t521 + (t203_inv * t522))),
+                    (k91 * t601) + (t411 * t599)
+                        + (t258_lambda * ((k90 * t600) + (t409 * t599))),
+                    (k98 * t601) + (t411 * t677)
+                        + (t258_lambda * ((t409 * t677) - (k98 * t600))),
+                    t653 * (t411 + (t104_sq * k95 * t520_inv * (1.0 / (t254 * t254)))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t414: f64 = t97_inv * t260_dugoff_saturation;
+            let t423: f64 = t120 * t260_dugoff_saturation;
+            let t524: f64 = t260_dugoff_saturation * t415;
+            let t538: f64 = t176 * t526;
+            let (
+                t280_dugoff_saturation,
+                t460_select,
+                t542_select,
+                t620_select,
+                t691_select,
+                t806_select,
+            ) = if t278_lambda < 1.0 {
+                let t279: f64 = 2.0 - t278_lambda;
+                let t453: f64 = t428 + (t142_sq * t429);
+                let t454_pow: f64 = t275_rsqrt * t275_rsqrt * t275_rsqrt;
+                let t455: f64 = t163 * t277;
+                let t456: f64 = t276 * t454_pow;
+                let t457: f64 = k72 * t456;
+                let t458: f64 = t208_inv * t279;
+                let t459: f64 = t456 * (k73 * t279);
+                let t539_inv: f64 = t208_inv * t208_inv;
+                let t540: f64 = (t130_fz_rr * ((t126_inv * k83) - (2.0 * t538)))
+                    * (t277 * t539_inv);
+                let t541: f64 = (k84 * t454_pow)
+                    * ((t130_fz_rr * t130_fz_rr * t130_fz_rr) * t530);
+                let t616: f64 = t133_sq * k64;
+                let t617: f64 = t607 + (t609 * t616);
+                let t618: f64 = t463 * (t275_rsqrt * t539_inv);
+                let t619: f64 = t279 * t618;
+                let t690: f64 = t681 + t683 + (t616 * t686);
+                (
+                    t278_lambda * t279,
+                    (t455 * t458) + (t453 * t459)
+                        + (t278_lambda * ((t453 * t457) - (t208_inv * t455))),
+                    -(t279 * t540) - (t458 * t541)
+                        + (t278_lambda * (t540 + (t208_inv * t541))),
+                    (k91 * t619) + (t459 * t617)
+                        + (t278_lambda * ((k90 * t618) + (t457 * t617))),
+                    (t459 * t690) - (k98 * t619)
+                        + (t278_lambda * ((k98 * t618) + (t457 * t690))),
+                    t655 * (t459 + (t133_sq * k95 * t539_inv * (1.0 / (t274 * t274)))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t462: f64 = t126_inv * t280_dugoff_saturation;
+            let t471: f64 = t149 * t280_dugoff_saturation;
+            let t543: f64 = t280_dugoff_saturation * t463;
+            let t564: f64 = t225_dugoff_saturation * t319;
+            let t584: f64 = t240_dugoff_saturation * t367;
+            let t626: f64 = t327 * t621;
+            let t632: f64 = t375 * t627;
+            let t636: f64 = t414 * t418;
+            let t640: f64 = t462 * t466;
+            let t658: f64 = t423 * t657;
+            let t660: f64 = t471 * t659;
+            let t770: f64 = (t317 * t322) - (t327 * t623);
+            let t772: f64 = (t365 * t370) - (t375 * t629);
+            (
+                -(t32 * t155 * t317) - (t316_select * t320),
+                (t323 * t327) + (t316_select * t328),
+                -(t63 * t158 * t365) - (t364_select * t368),
+                (t371 * t375) + (t364_select * t376),
+                -(t160 * t413 * t414) - (t412_select * t416),
+                (t419 * t423) + (t412_select * t424),
+                -(t163 * t461 * t462) - (t460_select * t464),
+                (t467 * t471) + (t460_select * t472),
+                (t225_dugoff_saturation * ((k85 * t318) + (t41_c_slip * t485)))
+                    - (t320 * t489_select),
+                (t225_dugoff_saturation * t322 * (-(re * t36_inv) - t485))
+                    + (t328 * t489_select),
+                (t240_dugoff_saturation * ((k85 * t366) + (t72_c_slip * t501)))
+                    - (t368 * t505_select),
+                (t240_dugoff_saturation * t370 * (-(re * t67_inv) - t501))
+                    + (t376 * t505_select),
+                (k85 * t524)
+                    + (t101_fz_rl * t110_inv * t173 * t260_dugoff_saturation * t413)
+                    - (t416 * t523_select),
+                (t260_dugoff_saturation * t418 * (-(re * t97_inv) - t519))
+                    + (t424 * t523_select),
+                (k85 * t543)
+                    + (t130_fz_rr * t139_inv * t176 * t280_dugoff_saturation * t461)
+                    - (t464 * t542_select),
+                (t280_dugoff_saturation * t466 * (-(re * t126_inv) - t538))
+                    + (t472 * t542_select),
+                -(t16_cos * t564) - (t320 * t750_select),
+                -(t16_cos * t584) - (t368 * t760_select),
+                -(calspan_cs_fz * t524) - (t416 * t602_select),
+                -(calspan_cs_fz * t543) - (t464 * t620_select),
+                (t17_sin * t626) + (t16_cos * t770) + (t328 * t750_select),
+                (t17_sin * t632) + (t16_cos * t772) + (t376 * t760_select),
+                t636 - (0.5 * t423 * t634) + (t424 * t602_select),
+                t640 - (0.5 * t471 * t638) + (t472 * t620_select),
+                -(t17_sin * t564) - (t320 * t786_select),
+                -(t17_sin * t584) - (t368 * t794_select),
+                -(t416 * t800_select),
+                -(t464 * t806_select),
+                (t17_sin * t770) - (t16_cos * t626) + (t328 * t786_select),
+                (t17_sin * t772) - (t16_cos * t632) + (t376 * t794_select),
+                (t424 * t800_select) - t658,
+                (t472 * t806_select) - t660,
+                (k99 * t524) - (t416 * t678_select),
+                (k100 * t543) - (t464 * t691_select),
+                (b * t658) + (t423 * t633 * t665) + (k4_y_rr * t636)
+                    + (t424 * t678_select),
+                (b * t660) + (t471 * t637 * t679) + (k3_y_rl * t640)
+                    + (t472 * t691_select),
+                -(t152 * t564) - (t320 * t843_select),
+                -(t153 * t584) - (t368 * t850_select),
+                (t183 * t626) + (t152 * t770) + (t328 * t843_select),
+                (t184 * t632) + (t153 * t772) + (t376 * t850_select),
+            )
+        };
+        let t698: f64 = (t16_cos * t696_select) - (t17_sin * t697_select);
+        let t699: f64 = (t17_sin * t696_select) + (t16_cos * t697_select);
+        let t706: f64 = (t16_cos * t704_select) - (t17_sin * t705_select);
+        let t707: f64 = (t17_sin * t704_select) + (t16_cos * t705_select);
+        let t724: f64 = (t16_cos * t722_select) - (t17_sin * t723_select);
+        let t725: f64 = (t17_sin * t722_select) + (t16_cos * t723_select);
+        let t732: f64 = (t16_cos * t730_select) - (t17_sin * t731_select);
+        let t733: f64 = (t17_sin * t730_select) + (t16_cos * t731_select);
+        let t774: f64 = t751_select + t761_select;
+        let t775: f64 = t771_select + t773_select;
+        let t776: f64 = t765_select + t769_select
+            - (drag * (t150_sqrt + (t11_sq_vx * (1.0 / t150_sqrt)))) + (t16_cos * t774)
+            - (t17_sin * t775);
+        let t779: f64 = t777_select + t778_select + (t17_sin * t774) + (t16_cos * t775)
+            + t180;
+        let t810: f64 = t787_select + t795_select;
+        let t811: f64 = t808_select + t809_select;
+        let t812: f64 = t801_select + t807_select + (t16_cos * t810) - (t17_sin * t811)
+            - t180;
+        let t815: f64 = t813_select + t814_select + (t17_sin * t810) + (t16_cos * t811);
+        let t854: f64 = t844_select + t851_select;
+        let t855: f64 = t852_select + t853_select;
+        let t856: f64 = t820_select + t823_select + (t16_cos * t854) - (t17_sin * t855)
+            - (vy * k49);
+        let t857: f64 = t824_select + t825_select + (t17_sin * t854) + (t16_cos * t855)
+            + (vx * k49);
+        res[(2, 3)] = k51_inv * t699;
+        res[(2, 4)] = k51_inv * t707;
+        res[(2, 5)] = k51_inv * t713_select;
+        res[(2, 6)] = k51_inv * t719_select;
+        res[(2, 21)] = k51_inv * t725;
+        res[(2, 22)] = k51_inv * t733;
+        res[(2, 23)] = k51_inv * t737_select;
+        res[(2, 24)] = k51_inv * t741_select;
+        res[(2, 25)] = r + (k51_inv * t779);
+        res[(2, 26)] = k51_inv * t815;
+        res[(2, 27)] = vx + (k51_inv * t857);
+        res[(3, 3)] = k51_inv * t698;
+        res[(3, 4)] = k51_inv * t706;
+        res[(3, 5)] = k51_inv * t712_select;
+        res[(3, 6)] = k51_inv * t718_select;
+        res[(3, 21)] = k51_inv * t724;
+        res[(3, 22)] = k51_inv * t732;
+        res[(3, 23)] = k51_inv * t736_select;
+        res[(3, 24)] = k51_inv * t740_select;
+        res[(3, 25)] = k51_inv * t776;
+        res[(3, 26)] = (k51_inv * t812) - r;
+        res[(3, 27)] = (k51_inv * t856) - vy;
+        res[(4, 27)] = 1.0;
+        res[(5, 2)] = 1.0;
+        res[(6, 1)] = 1.0;
+        res[(7, 25)] = -(vy * t14_inv);
+        res[(7, 26)] = vx * t14_inv;
+        res[(8, 3)] = t154;
+        res[(9, 4)] = t157;
+        res[(10, 5)] = t160;
+        res[(11, 6)] = t163;
+        res[(12, 0)] = k107;
+        res[(12, 1)] = k108;
+        res[(12, 3)] = k109;
+        res[(12, 4)] = k109;
+        res[(12, 5)] = k110;
+        res[(12, 6)] = k110;
+        res[(12, 14)] = k111;
+        res[(12, 15)] = k112;
+        res[(12, 17)] = k113;
+        res[(12, 18)] = k113;
+        res[(12, 19)] = k114;
+        res[(12, 20)] = k114;
+        res[(13, 0)] = k115;
+        res[(13, 1)] = k116;
+        res[(13, 3)] = k53_inv_iyy * (k74 - (k52 * t698));
+        res[(13, 4)] = k53_inv_iyy * (k74 - (k52 * t706));
+        res[(13, 5)] = k53_inv_iyy * (k26 - (k52 * t712_select));
+        res[(13, 6)] = k53_inv_iyy * (k26 - (k52 * t718_select));
+        res[(13, 14)] = k117;
+        res[(13, 15)] = k118;
+        res[(13, 17)] = k119;
+        res[(13, 18)] = k119;
+        res[(13, 19)] = k120;
+        res[(13, 20)] = k120;
+        res[(13, 21)] = -(k87 * t724);
+        res[(13, 22)] = -(k87 * t732);
+        res[(13, 23)] = -(k87 * t736_select);
+        res[(13, 24)] = -(k87 * t740_select);
+        res[(13, 25)] = -(k87 * t776);
+        res[(13, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t812));
+        res[(13, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t856));
+        res[(14, 2)] = k121;
+        res[(14, 3)] = k59_inv_ixx * (k43 + (k58 * t699));
+        res[(14, 4)] = k59_inv_ixx * (k44 + (k58 * t707));
+        res[(14, 5)] = k59_inv_ixx * (k34 + (k58 * t713_select));
+        res[(14, 6)] = k59_inv_ixx * (k33 + (k58 * t719_select));
+        res[(14, 16)] = k122;
+        res[(14, 17)] = k123;
+        res[(14, 18)] = k124;
+        res[(14, 19)] = k125;
+        res[(14, 20)] = k126;
+        res[(14, 21)] = k88 * t725;
+        res[(14, 22)] = k88 * t733;
+        res[(14, 23)] = k88 * t737_select;
+        res[(14, 24)] = k88 * t741_select;
+        res[(14, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t779));
+        res[(14, 26)] = k88 * t815;
+        res[(14, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t857));
+        res[(15, 0)] = 1.0;
+        res[(15, 1)] = t827;
+        res[(15, 2)] = t826 + (t0_cos_phi * k1_y_fl);
+        res[(15, 3)] = -1.0;
+        res[(16, 0)] = 1.0;
+        res[(16, 1)] = t827;
+        res[(16, 2)] = t826 + (t0_cos_phi * k2_y_fr);
+        res[(16, 4)] = -1.0;
+        res[(17, 0)] = 1.0;
+        res[(17, 1)] = t829;
+        res[(17, 2)] = t828 + (t0_cos_phi * k3_y_rl);
+        res[(17, 5)] = -1.0;
+        res[(18, 0)] = 1.0;
+        res[(18, 1)] = t829;
+        res[(18, 2)] = t828 + (t0_cos_phi * k4_y_rr);
+        res[(18, 6)] = -1.0;
+        res
+    }
+    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 445 temporaries, 1238 ops: 346 add/sub, 785 mul, 42 div, 24 neg, 7 select, 34 calls (cos 1, min 4, sin 1, sqrt 28); 373 unconditional, 1014 on the longest path.
+    fn output_jacobian_u(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 13> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 13>::zeros();
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
+        let k6_sq_re: f64 = self.invariants.k6_sq_re;
+        let k7: f64 = self.invariants.k7;
+        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
+        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
+        let k10: f64 = self.invariants.k10;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
+        let k14: f64 = self.invariants.k14;
+        let k15: f64 = self.invariants.k15;
+        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k67: f64 = self.invariants.k67;
+        let k68: f64 = self.invariants.k68;
+        let k69: f64 = self.invariants.k69;
+        let k70: f64 = self.invariants.k70;
+        let k71: f64 = self.invariants.k71;
+        let k72: f64 = self.invariants.k72;
+        let k73: f64 = self.invariants.k73;
+        let k87: f64 = self.invariants.k87;
+        let k88: f64 = self.invariants.k88;
+        let k89: f64 = self.invariants.k89;
+        let k90: f64 = self.invariants.k90;
+        let k91: f64 = self.invariants.k91;
+        let k92: f64 = self.invariants.k92;
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let t0: f64 = vy + (a * r);
+        let t1: f64 = road_fl - zu_fl;
+        let t2: f64 = road_fr - zu_fr;
+        let t3: f64 = (b * r) - vy;
+        let t4: f64 = road_rl - zu_rl;
+        let t5_sq: f64 = t3 * t3;
+        let t6: f64 = road_rr - zu_rr;
+        let t7_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t8_cos: f64 = ::vehicle::math::cos(t7_delta);
+        let t9_sin: f64 = ::vehicle::math::sin(t7_delta);
+        let t10: f64 = vx + (r * k2_y_fr);
+        let t11: f64 = t8_cos * t10;
+        let t12: f64 = t0 * t9_sin;
+        let t13_vwx_fl: f64 = t11 + t12;
+        let t14: f64 = vx + (r * k1_y_fl);
+        let t15: f64 = t8_cos * t14;
+        let t16_vwx_fr: f64 = t12 + t15;
+        let t17: f64 = r * k3_y_rl;
+        let t18: f64 = r * k4_y_rr;
+        let t19_vwx_rl: f64 = vx + t18;
+        let t20_vwx_rr: f64 = vx + t17;
+        let t21: f64 = -(t0 * t8_cos);
+        let t22: f64 = (t9_sin * t10) + t21;
+        let t23_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k5_sq_speed_guard);
+        let t24: f64 = t11 - (re * omega_fl) + t12;
+        let t25: f64 = t23_rsqrt * t24;
+        let t26_slip_fl: f64 = ::vehicle::math::min(slip_max, t25);
+        let t27_inv: f64 = 1.0
+            / ((omega_fl * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                    )));
+        let t29_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t30_sqrt: f64 = ::vehicle::math::sqrt(
+            (t29_fz_raw_fl * t29_fz_raw_fl) + k9_sq_force_guard,
+        );
+        let t31_fz_fl: f64 = (t1 * k10) + (0.5 * t30_sqrt) + k11;
+        let t32_c_slip: f64 = calspan_cs_fz * t31_fz_fl;
+        let t33: f64 = calspan_a1 * t31_fz_fl;
+        let t34_sq: f64 = t31_fz_fl * t31_fz_fl;
+        let t35: f64 = -(t34_sq * k12);
+        let t36_cornering_stiffness: f64 = calspan_a0 + t33 + t35;
+        let t37_sq: f64 = t22 * t22;
+        let t38_inv: f64 = t23_rsqrt * t23_rsqrt;
+        let t39_sq: f64 = t36_cornering_stiffness * t36_cornering_stiffness;
+        let t43: f64 = t37_sq * t38_inv;
+        let t44_sq: f64 = t26_slip_fl * t26_slip_fl;
+        let t52: f64 = (t9_sin * t14) + t21;
+        let t53_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
+        let t54: f64 = t12 - (re * omega_fr) + t15;
+        let t55: f64 = t53_rsqrt * t54;
+        let t56_slip_fr: f64 = ::vehicle::math::min(slip_max, t55);
+        let t57_inv: f64 = 1.0
+            / ((omega_fr * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                    )));
+        let t59_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
+        let t60_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
+        );
+        let t61_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t60_sqrt);
+        let t62_c_slip: f64 = calspan_cs_fz * t61_fz_fr;
+        let t63: f64 = calspan_a1 * t61_fz_fr;
+        let t64_sq: f64 = t61_fz_fr * t61_fz_fr;
+        let t65: f64 = -(k12 * t64_sq);
+        let t66_cornering_stiffness: f64 = calspan_a0 + t63 + t65;
+        let t67_sq: f64 = t52 * t52;
+        let t68_inv: f64 = t53_rsqrt * t53_rsqrt;
+        let t69_sq: f64 = t66_cornering_stiffness * t66_cornering_stiffness;
+        let t72: f64 = t67_sq * t68_inv;
+        let t73_sq: f64 = t56_slip_fr * t56_slip_fr;
+        let t81_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
+        let t82: f64 = vx - (re * omega_rl) + t18;
+        let t83_slip_rl: f64 = ::vehicle::math::min(slip_max, t81_rsqrt * t82);
+        let t84_inv: f64 = 1.0
+            / ((omega_rl * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                    )));
+        let t86_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
+        let t87_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t86_fz_raw_rl * t86_fz_raw_rl),
+        );
+        let t88_fz_rl: f64 = (t4 * k10) + (0.5 * t87_sqrt) + k20;
+        let t89_c_slip: f64 = calspan_cs_fz * t88_fz_rl;
+        let t90: f64 = calspan_a1 * t88_fz_rl;
+        let t91_sq: f64 = t88_fz_rl * t88_fz_rl;
+        let t92: f64 = -(k12 * t91_sq);
+        let t93_cornering_stiffness: f64 = calspan_a0 + t90 + t92;
+        let t95: f64 = t5_sq * (t81_rsqrt * t81_rsqrt);
+        let t96_sq: f64 = t83_slip_rl * t83_slip_rl;
+        let t101_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
+        let t102: f64 = vx - (re * omega_rr) + t17;
+        let t103_slip_rr: f64 = ::vehicle::math::min(slip_max, t101_rsqrt * t102);
+        let t104_inv: f64 = 1.0
+            / ((omega_rr * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                    )));
+        let t106_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
+        let t107_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
+        );
+        let t108_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t107_sqrt);
+        let t109_c_slip: f64 = calspan_cs_fz * t108_fz_rr;
+        let t110: f64 = calspan_a1 * t108_fz_rr;
+        let t111_sq: f64 = t108_fz_rr * t108_fz_rr;
+        let t112: f64 = -(k12 * t111_sq);
+        let t113_cornering_stiffness: f64 = calspan_a0 + t110 + t112;
+        let t115: f64 = t5_sq * (t101_rsqrt * t101_rsqrt);
+        let t116_sq: f64 = t103_slip_rr * t103_slip_rr;
+        let t121: f64 = k10 + (t29_fz_raw_fl * k10 * (1.0 / t30_sqrt));
+        let t122: f64 = calspan_cs_fz * t121;
+        let t123: f64 = calspan_a1 * t121;
+        let t124: f64 = k10 + (k10 * t59_fz_raw_fr * (1.0 / t60_sqrt));
+        let t125: f64 = calspan_cs_fz * t124;
+        let t126: f64 = calspan_a1 * t124;
+        let t127: f64 = k10 + (k10 * t86_fz_raw_rl * (1.0 / t87_sqrt));
+        let t128: f64 = calspan_cs_fz * t127;
+        let t129: f64 = calspan_a1 * t127;
+        let t130: f64 = k10 + (k10 * t106_fz_raw_rr * (1.0 / t107_sqrt));
+        let t131: f64 = calspan_cs_fz * t130;
+        let t132: f64 = calspan_a1 * t130;
+        let t133: f64 = t39_sq * t43;
+        let t138: f64 = mu0 * t31_fz_fl;
+        let t140: f64 = t22 * t23_rsqrt;
+        let t141: f64 = t36_cornering_stiffness * t140;
+        let t142: f64 = t69_sq * t72;
+        let t143: f64 = k13_sq_calspan_cs_fz * t64_sq;
+        let t148: f64 = mu0 * t61_fz_fr;
+        let t155: f64 = t52 * t53_rsqrt;
+        let t156: f64 = t66_cornering_stiffness * t155;
+        let t157: f64 = (t93_cornering_stiffness * t93_cornering_stiffness) * t95;
+        let t158: f64 = k13_sq_calspan_cs_fz * t91_sq;
+        let t161: f64 = mu0 * t88_fz_rl;
+        let t168: f64 = t3 * t81_rsqrt;
+        let t169: f64 = t93_cornering_stiffness * t168;
+        let t170: f64 = (t113_cornering_stiffness * t113_cornering_stiffness) * t115;
+        let t171: f64 = k13_sq_calspan_cs_fz * t111_sq;
+        let t174: f64 = mu0 * t108_fz_rr;
+        let t181: f64 = t3 * t101_rsqrt;
+        let t182: f64 = t113_cornering_stiffness * t181;
+        let t208: f64 = t64_sq * k64;
+        let t251: f64 = k0_inv_steering_ratio * t9_sin;
+        let t252: f64 = k0_inv_steering_ratio * t8_cos;
+        let t253: f64 = t0 * t252;
+        let t254: f64 = t253 - (t10 * t251);
+        let t255: f64 = t0 * t251;
+        let t256: f64 = (t10 * t252) + t255;
+        let t257: f64 = t13_vwx_fl * t254;
+        let t258: f64 = (t23_rsqrt * t23_rsqrt * t23_rsqrt) * t257;
+        let t259_select: f64 = if slip_max <= t25 {
+            0.0
+        } else {
+            (t23_rsqrt * t254) - (t24 * t258)
+        };
+        let t260: f64 = (t22 * t38_inv) * t256;
+        let t261: f64 = 2.0 * t39_sq * t260;
+        let t262: f64 = t257 * (t37_sq * (t38_inv * t38_inv));
+        let t263: f64 = (-2.0) * t39_sq * t262;
+        let t267: f64 = t26_slip_fl * t259_select;
+        let t273: f64 = t31_fz_fl * k73;
+        let t280: f64 = t31_fz_fl * k72;
+        let t289: f64 = t253 - (t14 * t251);
+        let t290: f64 = t255 + (t14 * t252);
+        let t291: f64 = t16_vwx_fr * t289;
+        let t292: f64 = (t53_rsqrt * t53_rsqrt * t53_rsqrt) * t291;
+        let t293_select: f64 = if slip_max <= t55 {
+            0.0
+        } else {
+            (t53_rsqrt * t289) - (t54 * t292)
+        };
+        let t294: f64 = (t52 * t68_inv) * t290;
+        let t295: f64 = 2.0 * t69_sq * t294;
+        let t296: f64 = t291 * (t67_sq * (t68_inv * t68_inv));
+        let t297: f64 = (-2.0) * t69_sq * t296;
+        let t301: f64 = t56_slip_fr * t293_select;
+        let t305: f64 = t61_fz_fr * k73;
+        let t312: f64 = t61_fz_fr * k72;
+        let t327: f64 = t31_fz_fl * t121;
+        let t328: f64 = k63 * t327;
+        let t329: f64 = t123 + t328;
+        let t330: f64 = 2.0 * t36_cornering_stiffness * t43 * t329;
+        let t331: f64 = k64 * t327;
+        let t338: f64 = mu0 * t121;
+        let t343: f64 = t140 * t329;
+        let t344: f64 = t61_fz_fr * t124;
+        let t345: f64 = k63 * t344;
+        let t346: f64 = t126 + t345;
+        let t347: f64 = 2.0 * t66_cornering_stiffness * t72 * t346;
+        let t348: f64 = k64 * t344;
+        let t355: f64 = mu0 * t124;
+        let t360: f64 = t155 * t346;
+        let t361: f64 = t88_fz_rl * t127;
+        let t362: f64 = k63 * t361;
+        let t363: f64 = t129 + t362;
+        let t364: f64 = 2.0 * t93_cornering_stiffness * t95 * t363;
+        let t365: f64 = k64 * t361;
+        let t373: f64 = mu0 * t127;
+        let t384: f64 = t168 * t363;
+        let t385: f64 = t108_fz_rr * t130;
+        let t386: f64 = k63 * t385;
+        let t387: f64 = t132 + t386;
+        let t388: f64 = 2.0 * t113_cornering_stiffness * t115 * t387;
+        let t389: f64 = k64 * t385;
+        let t397: f64 = mu0 * t130;
+        let t408: f64 = t181 * t387;
+        let t417: f64 = ((t23_rsqrt * t36_cornering_stiffness) * t256)
+            - ((t22 * t36_cornering_stiffness) * t258);
+        let t419: f64 = ((t53_rsqrt * t66_cornering_stiffness) * t290)
+            - ((t52 * t66_cornering_stiffness) * t292);
+        let (
+            t228_fx_fl,
+            t230_fy_fl,
+            t236_fx_fr,
+            t238_fy_fr,
+            t413_select,
+            t416_select,
+            t418_select,
+            t420_select,
+            t429_select,
+            t430_select,
+            t435_select,
+            t436_select,
+            t440_select,
+            t441_select,
+            t443_select,
+            t444_select,
+        ) = if tire_law < 0.5 {
+            let t40_sq: f64 = t24 * t24;
+            let t41_inv: f64 = t27_inv * t27_inv;
+            let t42_inv: f64 = 1.0 / t31_fz_fl;
+            let t45: f64 = t43 + t44_sq;
+            let t46_inv: f64 = 1.0 / (1.0 + t43);
+            let t47_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t45 * t46_inv));
+            let t48: f64 = 1.0 - (calspan_kmu * t47_total_slip);
+            let t49_inv: f64 = t42_inv * t42_inv * t42_inv;
+            let t50_inv: f64 = t42_inv * t42_inv;
+            let t70_inv: f64 = t57_inv * t57_inv;
+            let t71_inv: f64 = 1.0 / t61_fz_fr;
+            let t74: f64 = t72 + t73_sq;
+            let t75_inv: f64 = 1.0 / (1.0 + t72);
+            let t76_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t74 * t75_inv));
+            let t77: f64 = 1.0 - (calspan_kmu * t76_total_slip);
+            let t78_inv: f64 = t71_inv * t71_inv * t71_inv;
+            let t79_inv: f64 = t71_inv * t71_inv;
+            let t94_inv: f64 = 1.0 / t88_fz_rl;
+            let t97_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t95 + t96_sq) * (1.0 / (1.0 + t95))),
+            );
+            let t98: f64 = 1.0 - (calspan_kmu * t97_total_slip);
+            let t99_inv: f64 = t94_inv * t94_inv * t94_inv;
+            let t100_inv: f64 = t94_inv * t94_inv;
+            let t114_inv: f64 = 1.0 / t108_fz_rr;
+            let t117_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t115 + t116_sq) * (1.0 / (1.0 + t115))),
+            );
+            let t118: f64 = 1.0 - (calspan_kmu * t117_total_slip);
+            let t119_inv: f64 = t114_inv * t114_inv * t114_inv;
+            let t120_inv: f64 = t114_inv * t114_inv;
+            let t134: f64 = calspan_a0 + t33 + t35 - t32_c_slip;
+            let t135_c_slip_mod: f64 = t32_c_slip + (t47_total_slip * t134);
+            let t136_sq: f64 = t135_c_slip_mod * t135_c_slip_mod;
+            let t137_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t133 + (t44_sq * t136_sq));
+            let t144: f64 = calspan_a0 + t63 + t65 - t62_c_slip;
+            let t145_c_slip_mod: f64 = t62_c_slip + (t76_total_slip * t144);
+            let t146_sq: f64 = t145_c_slip_mod * t145_c_slip_mod;
+            let t147_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t142 + (t73_sq * t146_sq));
+            let t159_c_slip_mod: f64 = t89_c_slip
+                + (t97_total_slip * (calspan_a0 + t90 + t92 - t89_c_slip));
+            let t160_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t157
+                        + (t96_sq * (t159_c_slip_mod * t159_c_slip_mod)),
+                );
+            let t172_c_slip_mod: f64 = t109_c_slip
+                + (t117_total_slip * (calspan_a0 + t110 + t112 - t109_c_slip));
+            let t173_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t170
+                        + (t116_sq * (t172_c_slip_mod * t172_c_slip_mod)),
+                );
+            let t183: f64 = t50_inv * k15;
+            let t184: f64 = t50_inv * k17;
+            let t186: f64 = (t54 * t54) * t70_inv;
+            let t187: f64 = k9_sq_force_guard + t142 + (t143 * t186);
+            let t188_sqrt: f64 = ::vehicle::math::sqrt(t187);
+            let t189_pow: f64 = t187 * t188_sqrt;
+            let t190: f64 = k14 * t78_inv * t189_pow;
+            let t191: f64 = k15 * t79_inv;
+            let t192: f64 = k16_inv_mu0 * t188_sqrt;
+            let t193: f64 = t190 + (t187 * t191) + (t71_inv * t192);
+            let t194: f64 = k17 * t79_inv;
+            let t195_inv: f64 = 1.0
+                / (1.0 + t190 + (t187 * t194) + (k18 * t71_inv * t188_sqrt));
+            let t196: f64 = (t82 * t82) * (t84_inv * t84_inv);
+            let t197: f64 = k15 * t100_inv;
+            let t198: f64 = k17 * t100_inv;
+            let t199: f64 = (t102 * t102) * (t104_inv * t104_inv);
+            let t200: f64 = k15 * t120_inv;
+            let t201: f64 = k17 * t120_inv;
+            let t202: f64 = t44_sq * t135_c_slip_mod;
+            let t203: f64 = t26_slip_fl * t135_c_slip_mod;
+            let t204: f64 = k65 * (t78_inv * t188_sqrt);
+            let t205: f64 = t71_inv * (1.0 / t188_sqrt);
+            let t206: f64 = t73_sq * t145_c_slip_mod;
+            let t207: f64 = t56_slip_fr * t145_c_slip_mod;
+            let t209: f64 = t191 + (k68 * t205);
+            let t210: f64 = t194 + (k70 * t205);
+            let t211: f64 = t34_sq * t41_inv;
+            let t212: f64 = k9_sq_force_guard + t133
+                + (t40_sq * k13_sq_calspan_cs_fz * t211);
+            let t213_sqrt: f64 = ::vehicle::math::sqrt(t212);
+            let t214_pow: f64 = t212 * t213_sqrt;
+            let t215: f64 = t49_inv * k14 * t214_pow;
+            let t216: f64 = t42_inv * t213_sqrt;
+            let t217: f64 = t215 + (t183 * t212) + (k16_inv_mu0 * t216);
+            let t218_inv: f64 = 1.0 / (1.0 + t215 + (t184 * t212) + (k18 * t216));
+            let t219: f64 = t137_rsqrt * t218_inv;
+            let t220: f64 = t48 * t217;
+            let t221: f64 = t138 * t220;
+            let t222: f64 = t219 * t221;
+            let t231: f64 = t147_rsqrt * t195_inv;
+            let t232: f64 = t77 * t193;
+            let t233: f64 = t148 * t232;
+            let t234: f64 = t231 * t233;
+            let t239: f64 = k9_sq_force_guard + t157 + (t158 * t196);
+            let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
+            let t241_pow: f64 = t239 * t240_sqrt;
+            let t242: f64 = k14 * t99_inv * t241_pow;
+            let t243: f64 = k16_inv_mu0 * t240_sqrt;
+            let t244_inv: f64 = 1.0
+                / (1.0 + t242 + (t198 * t239) + (k18 * t94_inv * t240_sqrt));
+            let t245: f64 = k9_sq_force_guard + t170 + (t171 * t199);
+            let t246_sqrt: f64 = ::vehicle::math::sqrt(t245);
+            let t247_pow: f64 = t245 * t246_sqrt;
+            let t248: f64 = k14 * t119_inv * t247_pow;
+            let t249: f64 = k16_inv_mu0 * t246_sqrt;
+            let t250_inv: f64 = 1.0
+                / (1.0 + t248 + (t201 * t245) + (k18 * t114_inv * t246_sqrt));
+            let t264: f64 = t261 + t263 + (t24 * k64 * t211 * t254);
+            let t265: f64 = 2.0 * t260;
+            let t266: f64 = (-2.0) * t262;
+            let t268: f64 = k65 * (t49_inv * t213_sqrt);
+            let t269: f64 = t264 * t268;
+            let t270: f64 = t42_inv * (1.0 / t213_sqrt);
+            let t271: f64 = (1.0 / t47_total_slip)
+                * ((t46_inv * (t265 + t266 + (2.0 * t267)))
+                    - (t45 * (t46_inv * t46_inv) * (t265 + t266)));
+            let t272: f64 = t134 * t271;
+            let t274: f64 = t203 * t219;
+            let t275: f64 = t271 * (t31_fz_fl * t217);
+            let t276: f64 = t48 * t138;
+            let t277: f64 = t221 * (t137_rsqrt * (t218_inv * t218_inv));
+            let t278: f64 = t220 * ((t137_rsqrt * t137_rsqrt * t137_rsqrt) * t218_inv);
+            let t279: f64 = (t261 + t263 + (2.0 * t136_sq * t267) + (t202 * t272))
+                * t278;
+            let t281: f64 = t203 * t280;
+            let t298: f64 = t295 + t297 + (t54 * t70_inv * t208 * t289);
+            let t299: f64 = 2.0 * t294;
+            let t300: f64 = (-2.0) * t296;
+            let t302: f64 = t204 * t298;
+            let t303: f64 = (1.0 / t76_total_slip)
+                * ((t75_inv * (t299 + t300 + (2.0 * t301)))
+                    - (t74 * (t75_inv * t75_inv) * (t299 + t300)));
+            let t304: f64 = t144 * t303;
+            let t306: f64 = t207 * t231;
+            let t307: f64 = t303 * (t61_fz_fr * t193);
+            let t308: f64 = t77 * t148;
+            let t309: f64 = t233 * (t147_rsqrt * (t195_inv * t195_inv));
+            let t310: f64 = t232 * (t195_inv * (t147_rsqrt * t147_rsqrt * t147_rsqrt));
+            let t311: f64 = (t295 + t297 + (2.0 * t146_sq * t301) + (t206 * t304))
+                * t310;
+            let t313: f64 = t207 * t312;
+            let t321: f64 = t141 * t219;
+            let t322: f64 = t141 * t273;
+            let t324: f64 = t156 * t231;
+            let t325: f64 = t156 * t305;
+            let t332: f64 = t330 + (t40_sq * t41_inv * t331);
+            let t333: f64 = t122 + (t47_total_slip * (t123 + t328 - t122));
+            let t334: f64 = t268 * t332;
+            let t335: f64 = (t42_inv * t42_inv * t42_inv * t42_inv) * k66 * t121
+                * t214_pow;
+            let t336: f64 = t121 * (t49_inv * t212);
+            let t337: f64 = t121 * (t50_inv * t213_sqrt);
+            let t339: f64 = t278 * (t330 + (2.0 * t202 * t333));
+            let t349: f64 = t347 + (t186 * t348);
+            let t350: f64 = t125 + (t76_total_slip * (t126 + t345 - t125));
+            let t351: f64 = t204 * t349;
+            let t352: f64 = k66 * (t71_inv * t71_inv * t71_inv * t71_inv) * t124
+                * t189_pow;
+            let t353: f64 = t124 * (t78_inv * t187);
+            let t354: f64 = t79_inv * t124;
+            let t356: f64 = t310 * (t347 + (2.0 * t206 * t350));
+            let t366: f64 = t364 + (t196 * t365);
+            let t367: f64 = t128 + (t97_total_slip * (t129 + t362 - t128));
+            let t368: f64 = t99_inv * k65 * t240_sqrt * t366;
+            let t369: f64 = k66 * (t94_inv * t94_inv * t94_inv * t94_inv) * t127
+                * t241_pow;
+            let t370: f64 = t127 * (t99_inv * t239);
+            let t371: f64 = t366 * (t94_inv * (1.0 / t240_sqrt));
+            let t372: f64 = t100_inv * t127;
+            let t374: f64 = t98 * (t242 + (t197 * t239) + (t94_inv * t243));
+            let t375: f64 = t160_rsqrt * t244_inv;
+            let t376: f64 = t373 * (t374 * t375);
+            let t377: f64 = t161 * t374;
+            let t378: f64 = t375 * t377;
+            let t379: f64 = (t98
+                * (t368 + t369 + (t197 * t366) + (k67 * t370) + (k68 * t371)
+                    - (t243 * t372))) * (t161 * t375);
+            let t380: f64 = (t160_rsqrt * (t244_inv * t244_inv))
+                * ((t368 + t369 + (t198 * t366) + (k69 * t370) + (k70 * t371)
+                    + (k71 * t240_sqrt * t372)) * t377);
+            let t381: f64 = ((t160_rsqrt * t160_rsqrt * t160_rsqrt)
+                * (t364 + (2.0 * t96_sq * t159_c_slip_mod * t367)))
+                * (t374 * (t88_fz_rl * t244_inv));
+            let t390: f64 = t388 + (t199 * t389);
+            let t391: f64 = t131 + (t117_total_slip * (t132 + t386 - t131));
+            let t392: f64 = t119_inv * k65 * t246_sqrt * t390;
+            let t393: f64 = k66 * (t114_inv * t114_inv * t114_inv * t114_inv) * t130
+                * t247_pow;
+            let t394: f64 = t130 * (t119_inv * t245);
+            let t395: f64 = t390 * (t114_inv * (1.0 / t246_sqrt));
+            let t396: f64 = t120_inv * t130;
+            let t398: f64 = t118 * (t248 + (t200 * t245) + (t114_inv * t249));
+            let t399: f64 = t173_rsqrt * t250_inv;
+            let t400: f64 = t397 * (t398 * t399);
+            let t401: f64 = t174 * t398;
+            let t402: f64 = t399 * t401;
+            let t403: f64 = (t118
+                * (t392 + t393 + (t200 * t390) + (k67 * t394) + (k68 * t395)
+                    - (t249 * t396))) * (t174 * t399);
+            let t404: f64 = (t173_rsqrt * (t250_inv * t250_inv))
+                * ((t392 + t393 + (t201 * t390) + (k69 * t394) + (k70 * t395)
+                    + (k71 * t246_sqrt * t396)) * t401);
+            let t405: f64 = ((t173_rsqrt * t173_rsqrt * t173_rsqrt)
+                * (t388 + (2.0 * t116_sq * t172_c_slip_mod * t391)))
+                * (t398 * (t108_fz_rr * t250_inv));
+            let t409: f64 = t183 + (k68 * t270);
+            let t410: f64 = t184 + (k70 * t270);
+            let t411: f64 = (t269 + (t264 * t409)) * t276;
+            let t412: f64 = (t269 + (t264 * t410)) * t277;
+            let t414: f64 = (t302 + (t209 * t298)) * t308;
+            let t415: f64 = (t302 + (t210 * t298)) * t309;
+            let t427: f64 = t277
+                * (t334 + t335 + (t332 * t410) + (k69 * t336) + (k71 * t337));
+            let t428: f64 = (t220 * t338)
+                + (t276
+                    * (t334 + t335 + (t332 * t409) + (k67 * t336)
+                        - (k16_inv_mu0 * t337)));
+            let t433: f64 = t309
+                * (t351 + t352 + (t210 * t349) + (k69 * t353)
+                    + (k71 * t188_sqrt * t354));
+            let t434: f64 = (t232 * t355)
+                + (t308 * (t351 + t352 + (t209 * t349) + (k67 * t353) - (t192 * t354)));
+            (
+                -(t203 * t222),
+                t141 * t222,
+                -(t207 * t234),
+                t156 * t234,
+                (t26_slip_fl * t219 * t220 * t272 * t273)
+                    - (t135_c_slip_mod * t222 * t259_select)
+                    + (t274 * ((k89 * t275) - t411)) + (t203 * t412) + (t279 * t281),
+                (t56_slip_fr * t231 * t232 * t304 * t305)
+                    - (t145_c_slip_mod * t234 * t293_select)
+                    + (t306 * ((k89 * t307) - t414)) + (t207 * t415) + (t311 * t313),
+                (t222 * t417) + (t321 * ((k92 * t275) + t411)) - (t141 * t412)
+                    + (t279 * t322),
+                (t234 * t419) + (t324 * ((k92 * t307) + t414)) - (t156 * t415)
+                    + (t311 * t325),
+                -(t274 * t428) - (t26_slip_fl * t222 * t333) + (t203 * t427)
+                    + (t281 * t339),
+                (t321 * t428) + (t222 * t343) - (t141 * t427) + (t322 * t339),
+                -(t306 * t434) - (t56_slip_fr * t234 * t350) + (t207 * t433)
+                    + (t313 * t356),
+                (t324 * t434) + (t234 * t360) - (t156 * t433) + (t325 * t356),
+                ((t83_slip_rl * t159_c_slip_mod) * (-t376 - t379 + t380 + (k72 * t381)))
+                    - (t83_slip_rl * t367 * t378),
+                (t169 * (t376 + t379 - t380 + (k73 * t381))) + (t378 * t384),
+                ((t103_slip_rr * t172_c_slip_mod) * (-t400 - t403 + t404 + (k72 * t405)))
+                    - (t103_slip_rr * t391 * t402),
+                (t182 * (t400 + t403 - t404 + (k73 * t405))) + (t402 * t408),
+            )
+        } else {
+            let t28_slip_theory_fl: f64 = t24 * t27_inv;
+            let t51: f64 = 1.0 + t28_slip_theory_fl;
+            let t58_slip_theory_fr: f64 = t54 * t57_inv;
+            let t80: f64 = 1.0 + t58_slip_theory_fr;
+            let t85_slip_theory_rl: f64 = t82 * t84_inv;
+            let t105_slip_theory_rr: f64 = t102 * t104_inv;
+            let t139_inv: f64 = 1.0 / (2.0 + (2.0 * t28_slip_theory_fl));
+            let t149_inv: f64 = 1.0 / (2.0 + (2.0 * t58_slip_theory_fr));
+            let t150_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t142 + (t73_sq * t143));
+            let t151: f64 = t149_inv * t150_rsqrt;
+            let t152_lambda: f64 = t148 * t151;
+            let t162_inv: f64 = 1.0 / (2.0 + (2.0 * t85_slip_theory_rl));
+            let t163_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t157 + (t96_sq * t158));
+            let t164: f64 = t162_inv * t163_rsqrt;
+            let t165_lambda: f64 = t161 * t164;
+            let (t167_dugoff_saturation, t439_select) = if t165_lambda < 1.0 {
+                let t166: f64 = 2.0 - t165_lambda;
+                let t382: f64 = t164 * t373;
+                let t383: f64 = (t88_fz_rl * t162_inv)
+                    * ((t163_rsqrt * t163_rsqrt * t163_rsqrt)
+                        * (t364 + (t96_sq * t365)));
+                (
+                    t165_lambda * t166,
+                    (t166 * (t382 + (k73 * t383)))
+                        + (t165_lambda * ((k72 * t383) - t382)),
+                )
+            } else {
+                (1.0, 0.0)
+            };
+            let t175_inv: f64 = 1.0 / (2.0 + (2.0 * t105_slip_theory_rr));
+            let t176_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t170 + (t116_sq * t171));
+            let t177: f64 = t175_inv * t176_rsqrt;
+            let t178_lambda: f64 = t174 * t177;
+            let (t180_dugoff_saturation, t442_select) = if t178_lambda < 1.0 {
+                let t179: f64 = 2.0 - t178_lambda;
+                let t406: f64 = t177 * t397;
+                let t407: f64 = (t108_fz_rr * t175_inv)
+                    * ((t176_rsqrt * t176_rsqrt * t176_rsqrt)
+                        * (t388 + (t116_sq * t389)));
+                (
+                    t178_lambda * t179,
+                    (t179 * (t406 + (k73 * t407)))
+                        + (t178_lambda * ((k72 * t407) - t406)),
+                )
+            } else {
+                (1.0, 0.0)
+            };
+            let t185_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t133 + (t34_sq * k13_sq_calspan_cs_fz * t44_sq),
+                );
+            let t223: f64 = t139_inv * t185_rsqrt;
+            let t224_lambda: f64 = t138 * t223;
+            let t227: f64 = t28_slip_theory_fl * t32_c_slip;
+            let t235: f64 = t58_slip_theory_fr * t62_c_slip;
+            let t282: f64 = t27_inv * t254;
+            let (t226_dugoff_saturation, t287_select, t342_select) = if t224_lambda < 1.0
+            {
+                let t225: f64 = 2.0 - t224_lambda;
+                let t283: f64 = (t31_fz_fl * t185_rsqrt)
+                    * ((t139_inv * t139_inv) * t282);
+                let t284: f64 = t139_inv * (t185_rsqrt * t185_rsqrt * t185_rsqrt);
+                let t285: f64 = (t261 + t263 + (t34_sq * k64 * t267)) * t284;
+                let t286: f64 = t225 * t273;
+                let t340: f64 = t223 * t338;
+                let t341: f64 = t284 * (t330 + (t44_sq * t331));
+                (
+                    t224_lambda * t225,
+                    (k91 * t225 * t283) + (t285 * t286)
+                        + (t224_lambda * ((k90 * t283) + (t280 * t285))),
+                    (t225 * t340) + (t286 * t341)
+                        + (t224_lambda * ((t280 * t341) - t340)),
+                )
+            } else {
+                (1.0, 0.0, 0.0)
+            };
+            let t229: f64 = t51 * t226_dugoff_saturation;
+            let t288: f64 = t226_dugoff_saturation * t282;
+            let t314: f64 = t57_inv * t289;
+            let (t154_dugoff_saturation, t319_select, t359_select) = if t152_lambda < 1.0
+            {
+                let t153: f64 = 2.0 - t152_lambda;
+                let t315: f64 = (t61_fz_fr * t150_rsqrt)
+                    * ((t149_inv * t149_inv) * t314);
+                let t316: f64 = t149_inv * (t150_rsqrt * t150_rsqrt * t150_rsqrt);
+                let t317: f64 = (t295 + t297 + (t208 * t301)) * t316;
+                let t318: f64 = t153 * t305;
+                let t357: f64 = t151 * t355;
+                let t358: f64 = t316 * (t347 + (t73_sq * t348));
+                (
+                    t152_lambda * t153,
+                    (k91 * t153 * t315) + (t317 * t318)
+                        + (t152_lambda * ((k90 * t315) + (t312 * t317))),
+                    (t153 * t357) + (t318 * t358)
+                        + (t152_lambda * ((t312 * t358) - t357)),
+                )
+            } else {
+                (1.0, 0.0, 0.0)
+            };
+            let t237: f64 = t80 * t154_dugoff_saturation;
+            let t320: f64 = t154_dugoff_saturation * t314;
+            let t323: f64 = t51 * t141;
+            let t326: f64 = t80 * t156;
+            (
+                -(t226_dugoff_saturation * t227),
+                t141 * t229,
+                -(t154_dugoff_saturation * t235),
+                t156 * t237,
+                -(t32_c_slip * t288) - (t227 * t287_select),
+                -(t62_c_slip * t320) - (t235 * t319_select),
+                (t229 * t417) + (t141 * t288) + (t287_select * t323),
+                (t237 * t419) + (t156 * t320) + (t319_select * t326),
+                -(t28_slip_theory_fl * t122 * t226_dugoff_saturation)
+                    - (t227 * t342_select),
+                (t229 * t343) + (t323 * t342_select),
+                -(t58_slip_theory_fr * t125 * t154_dugoff_saturation)
+                    - (t235 * t359_select),
+                (t237 * t360) + (t326 * t359_select),
+                -(t85_slip_theory_rl
+                    * ((t128 * t167_dugoff_saturation) + (t89_c_slip * t439_select))),
+                (1.0 + t85_slip_theory_rl)
+                    * ((t167_dugoff_saturation * t384) + (t169 * t439_select)),
+                -(t105_slip_theory_rr
+                    * ((t131 * t180_dugoff_saturation) + (t109_c_slip * t442_select))),
+                (1.0 + t105_slip_theory_rr)
+                    * ((t180_dugoff_saturation * t408) + (t182 * t442_select)),
+            )
+        };
+        let t421: f64 = t413_select + t416_select;
+        let t422: f64 = t418_select + t420_select;
+        let t423: f64 = t228_fx_fl + t236_fx_fr;
+        let t424: f64 = t230_fy_fl + t238_fy_fr;
+        let t425: f64 = (t8_cos * t421) - (t251 * t423) - (t252 * t424)
+            - (t9_sin * t422);
+        let t426: f64 = (t252 * t423) + (t9_sin * t421) - (t251 * t424)
+            + (t8_cos * t422);
+        let t431: f64 = (t8_cos * t429_select) - (t9_sin * t430_select);
+        let t432: f64 = (t9_sin * t429_select) + (t8_cos * t430_select);
+        let t437: f64 = (t8_cos * t435_select) - (t9_sin * t436_select);
+        let t438: f64 = (t9_sin * t435_select) + (t8_cos * t436_select);
+        res[(0, 0)] = 1.0;
+        res[(1, 0)] = k0_inv_steering_ratio;
+        res[(2, 0)] = k51_inv * t426;
+        res[(2, 9)] = k51_inv * t432;
+        res[(2, 10)] = k51_inv * t438;
+        res[(2, 11)] = k51_inv * t441_select;
+        res[(2, 12)] = k51_inv * t444_select;
+        res[(3, 0)] = k51_inv * t425;
+        res[(3, 9)] = k51_inv * t431;
+        res[(3, 10)] = k51_inv * t437;
+        res[(3, 11)] = k51_inv * t440_select;
+        res[(3, 12)] = k51_inv * t443_select;
+        res[(8, 9)] = t121;
+        res[(9, 10)] = t124;
+        res[(10, 11)] = t127;
+        res[(11, 12)] = t130;
+        res[(13, 0)] = -(k87 * t425);
+        res[(13, 9)] = -(k87 * t431);
+        res[(13, 10)] = -(k87 * t437);
+        res[(13, 11)] = -(k87 * t440_select);
+        res[(13, 12)] = -(k87 * t443_select);
+        res[(14, 0)] = k88 * t426;
+        res[(14, 9)] = k88 * t432;
+        res[(14, 10)] = k88 * t438;
+        res[(14, 11)] = k88 * t441_select;
+        res[(14, 12)] = k88 * t444_select;
+        res
+    }
 }
+::vehicle::__dyn_model!(Hmmwv14Published, 28, 13, 19);
