@@ -23,9 +23,8 @@
 //! by the factor most terms of the sum have, then again inside), where the products are
 //! computed for that sum alone. Code generation applies both, products first: pairs
 //! shared across many products save more than a factor taken out of one sum, and taking
-//! factors out first would split the products whose cofactors the pairs share
-//! (measured on the HMMWV's `jacobian_x`: products then sums 3196 operations, products
-//! alone 3453, sums then products 3602).
+//! factors out first would split the products whose cofactors the pairs share (on the
+//! HMMWV's `jacobian_x`, products then sums is the shortest of the three orders).
 //!
 //! The rewritten nodes are **not canonical**: a `Mul` may have a `Mul` factor (a shared
 //! pair, `f (x + y)` with a negative sign), the factors of a rewritten product are no
@@ -108,7 +107,7 @@ pub fn share_products_traced(graph: &mut Graph, roots: &[ExprId]) -> Rewritten {
 }
 
 /// A hash map keyed by small integers, with FxHash's multiply-rotate instead of SipHash:
-/// the pass hashes every factor pair of every product (16 000 pairs in the HMMWV's
+/// the pass hashes every factor pair of every product (thousands in the HMMWV's
 /// `jacobian_x`, several times each), and the keys are ids, not adversarial input.
 type IdMap<K, V> = HashMap<K, V, BuildHasherDefault<IdHasher>>;
 
