@@ -9,7 +9,8 @@
 //! - the schedules of the shared expressions (`emitted::Schedules`, evaluated as the
 //!   generated code computes them) agree with plain evaluation of their roots to
 //!   rounding (`Graph::disagreement`: within 1e-12 of each root's rounding scale);
-//! - the compiled `rhs`, Jacobians and outputs equal the schedules' values bit for bit.
+//! - the compiled `rhs`, Jacobians, outputs and output Jacobians equal the schedules'
+//!   values bit for bit.
 //!
 //! States and inputs are in the same order.
 
@@ -52,6 +53,16 @@ fn assert_hoisted_is_the_derivation(name: &str, derivation: &Derivation, emitted
     for (matrix, entries, what) in [
         (&ss.jacobian_x, &hoisted.jacobian_x, "jacobian_x"),
         (&ss.jacobian_u, &hoisted.jacobian_u, "jacobian_u"),
+        (
+            &ss.output_jacobian_x,
+            &hoisted.output_jacobian_x,
+            "output_jacobian_x",
+        ),
+        (
+            &ss.output_jacobian_u,
+            &hoisted.output_jacobian_u,
+            "output_jacobian_u",
+        ),
     ] {
         let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
         for (&((i, j), _), back) in entries.iter().zip(put_back(&roots)) {
@@ -70,12 +81,14 @@ fn assert_hoisted_is_the_derivation(name: &str, derivation: &Derivation, emitted
     }
 }
 
-/// The four functions' values at one state, Jacobians dense and row-major.
+/// The six functions' values at one state, Jacobians dense and row-major.
 struct Values {
     rhs: Vec<f64>,
     outputs: Vec<f64>,
     jacobian_x: Vec<Vec<f64>>,
     jacobian_u: Vec<Vec<f64>>,
+    output_jacobian_x: Vec<Vec<f64>>,
+    output_jacobian_u: Vec<Vec<f64>>,
 }
 
 impl Values {
@@ -93,11 +106,15 @@ impl Values {
         let rows = |m: &dyn Fn(usize) -> Vec<f64>, n: usize| (0..n).map(m).collect();
         let jx = model.jacobian_x(0.0, &x, &u);
         let ju = model.jacobian_u(0.0, &x, &u);
+        let yx = model.output_jacobian_x(0.0, &x, &u);
+        let yu = model.output_jacobian_u(0.0, &x, &u);
         Values {
             rhs: model.rhs(0.0, &x, &u).as_slice().to_vec(),
             outputs: model.outputs(0.0, &x, &u).as_slice().to_vec(),
             jacobian_x: rows(&|i| jx.row(i).iter().copied().collect(), NX),
             jacobian_u: rows(&|i| ju.row(i).iter().copied().collect(), NX),
+            output_jacobian_x: rows(&|i| yx.row(i).iter().copied().collect(), NY),
+            output_jacobian_u: rows(&|i| yu.row(i).iter().copied().collect(), NY),
         }
     }
 
@@ -116,19 +133,22 @@ impl Values {
         let cached = graph.eval_many(&definitions, |s| values[&s]);
         values.extend(emitted.invariants.iter().map(|&(s, _)| s).zip(cached));
         let eval = |roots: &[ExprId]| graph.eval_many(roots, |s| values[&s]);
-        let dense = |entries: &[((usize, usize), ExprId)], columns: usize| {
+        let dense = |entries: &[((usize, usize), ExprId)], rows: usize, columns: usize| {
             let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
-            let mut res = vec![vec![0.0; columns]; xs.len()];
+            let mut res = vec![vec![0.0; columns]; rows];
             for (&((i, j), _), v) in entries.iter().zip(eval(&roots)) {
                 res[i][j] = v;
             }
             res
         };
+        let (nx, nu, ny) = (xs.len(), us.len(), functions.outputs.len());
         Values {
             rhs: eval(&functions.rhs),
             outputs: eval(&functions.outputs),
-            jacobian_x: dense(&functions.jacobian_x, xs.len()),
-            jacobian_u: dense(&functions.jacobian_u, us.len()),
+            jacobian_x: dense(&functions.jacobian_x, nx, nx),
+            jacobian_u: dense(&functions.jacobian_u, nx, nu),
+            output_jacobian_x: dense(&functions.output_jacobian_x, ny, nx),
+            output_jacobian_u: dense(&functions.output_jacobian_u, ny, nu),
         }
     }
 
@@ -144,27 +164,41 @@ impl Values {
                 .expect("named as its symbol");
             values.insert(sym, value);
         }
-        let dense = |schedule: &Schedule, entries: &[(usize, usize)], columns: usize, what| {
-            let mut res = vec![vec![0.0; columns]; xs.len()];
-            for (&(i, j), v) in entries.iter().zip(run(graph, schedule, &values, what)) {
-                res[i][j] = v;
-            }
-            res
-        };
+        let dense =
+            |schedule: &Schedule, entries: &[(usize, usize)], size: (usize, usize), what| {
+                let mut res = vec![vec![0.0; size.1]; size.0];
+                for (&(i, j), v) in entries.iter().zip(run(graph, schedule, &values, what)) {
+                    res[i][j] = v;
+                }
+                res
+            };
+        let (nx, nu, ny) = (xs.len(), us.len(), schedules.outputs.outputs().len());
         Values {
             rhs: run(graph, &schedules.rhs, &values, "rhs"),
             outputs: run(graph, &schedules.outputs, &values, "outputs"),
             jacobian_x: dense(
                 &schedules.jacobian_x,
                 &schedules.jacobian_x_entries,
-                xs.len(),
+                (nx, nx),
                 "jacobian_x",
             ),
             jacobian_u: dense(
                 &schedules.jacobian_u,
                 &schedules.jacobian_u_entries,
-                us.len(),
+                (nx, nu),
                 "jacobian_u",
+            ),
+            output_jacobian_x: dense(
+                &schedules.output_jacobian_x,
+                &schedules.output_jacobian_x_entries,
+                (ny, nx),
+                "output_jacobian_x",
+            ),
+            output_jacobian_u: dense(
+                &schedules.output_jacobian_u,
+                &schedules.output_jacobian_u_entries,
+                (ny, nu),
+                "output_jacobian_u",
             ),
         }
     }
@@ -182,23 +216,29 @@ impl Values {
 
     /// The rows of both, function by function, checked for equal lengths.
     fn pairs<'a>(&'a self, other: &'a Values) -> Vec<(&'static str, &'a [f64], &'a [f64])> {
+        let matrices = [
+            ("jacobian_x", &self.jacobian_x, &other.jacobian_x),
+            ("jacobian_u", &self.jacobian_u, &other.jacobian_u),
+            (
+                "output_jacobian_x",
+                &self.output_jacobian_x,
+                &other.output_jacobian_x,
+            ),
+            (
+                "output_jacobian_u",
+                &self.output_jacobian_u,
+                &other.output_jacobian_u,
+            ),
+        ];
         let pairs: Vec<(&str, &[f64], &[f64])> = [
             ("rhs", &self.rhs[..], &other.rhs[..]),
             ("outputs", &self.outputs[..], &other.outputs[..]),
         ]
         .into_iter()
-        .chain(
-            self.jacobian_x
-                .iter()
-                .zip(&other.jacobian_x)
-                .map(|(a, b)| ("jacobian_x", &a[..], &b[..])),
-        )
-        .chain(
-            self.jacobian_u
-                .iter()
-                .zip(&other.jacobian_u)
-                .map(|(a, b)| ("jacobian_u", &a[..], &b[..])),
-        )
+        .chain(matrices.into_iter().flat_map(|(what, a, b)| {
+            assert_eq!(a.len(), b.len(), "{what}: rows");
+            a.iter().zip(b).map(move |(a, b)| (what, &a[..], &b[..]))
+        }))
         .collect();
         for (function, a, b) in &pairs {
             assert_eq!(a.len(), b.len(), "{function}: lengths");
