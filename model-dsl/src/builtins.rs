@@ -344,10 +344,11 @@ pub fn of_fn2(func: Func2) -> &'static Builtin {
 }
 
 /// The language reference's table of builtins, as Markdown: one row per builtin with its
-/// methods, arguments, units rule and description.
+/// methods, arguments, units rule, derivative and description.
 pub fn reference_table() -> String {
-    let mut table =
-        String::from("| builtin | method | arguments | units | meaning |\n|---|---|---|---|---|\n");
+    let mut table = String::from(
+        "| builtin | method | arguments | units | derivative | meaning |\n|---|---|---|---|---|---|\n",
+    );
     for b in BUILTINS {
         let methods: Vec<String> = b.methods.iter().map(|m| format!("`.{m}()`")).collect();
         let arguments = match b.arity {
@@ -355,11 +356,12 @@ pub fn reference_table() -> String {
             (lo, hi) => format!("{lo} or {hi}"),
         };
         table.push_str(&format!(
-            "| `{}` | {} | {} | {} | {} |\n",
+            "| `{}` | {} | {} | {} | {} | {} |\n",
             b.name,
             methods.join(", "),
             arguments,
             b.units.describe(),
+            b.derivative,
             b.doc
         ));
     }

@@ -158,30 +158,30 @@
 //!
 //! Builtins ("plain" is a number without unit; radians count as plain):
 //!
-//! | builtin | method | arguments | units | meaning |
-//! |---|---|---|---|---|
-//! | `sin` | `.sin()` | 1 | angle or plain → plain | sine |
-//! | `cos` | `.cos()` | 1 | angle or plain → plain | cosine |
-//! | `tan` | `.tan()` | 1 | angle or plain → plain | tangent |
-//! | `atan` | `.atan()` | 1 | plain → rad | arc tangent |
-//! | `exp` | `.exp()` | 1 | plain → plain | exponential |
-//! | `ln` | `.ln()` | 1 | plain → plain | natural logarithm |
-//! | `abs` | `.abs()` | 1 | any → same | absolute value |
-//! | `tanh` | `.tanh()` | 1 | plain → plain | hyperbolic tangent |
-//! | `sign` | `.signum()` | 1 | any → plain | -1, 0 or 1 (`sign(0) = 0`) |
-//! | `sqrt` | `.sqrt()` | 1 | exponents halved (exact) | square root, the power `x^(1/2)` |
-//! | `atan2` | `.atan2()` | 2 | compatible pair → rad | angle of the point `(x, y)`: `atan2(y, x)` |
-//! | `min` | `.min()` | 2 | compatible pair → common | the smaller of two values |
-//! | `max` | `.max()` | 2 | compatible pair → common | the larger of two values |
-//! | `pow` | `.powi()`, `.powf()` | 2 | rational exponent scales the unit; else plain | power `x^y` |
-//! | `der` |  | 1 | unit of `q` per s | `der(q)`: the time derivative of a coordinate or a speed |
-//! | `pos_x` |  | 1 or 2 | m | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
-//! | `pos_y` |  | 1 or 2 | m | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
-//! | `pos_z` |  | 1 or 2 | m | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
-//! | `vel_x` |  | 2 | m/s | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
-//! | `vel_y` |  | 2 | m/s | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
-//! | `vel_z` |  | 2 | m/s | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
-//! | `sum` |  | 2 | common unit of the terms | `sum(set, expr)`: `expr` added over the members of an index set |
+//! | builtin | method | arguments | units | derivative | meaning |
+//! |---|---|---|---|---|---|
+//! | `sin` | `.sin()` | 1 | angle or plain → plain | cos(x) | sine |
+//! | `cos` | `.cos()` | 1 | angle or plain → plain | -sin(x) | cosine |
+//! | `tan` | `.tan()` | 1 | angle or plain → plain | 1 + tan(x)^2 | tangent |
+//! | `atan` | `.atan()` | 1 | plain → rad | 1 / (1 + x^2) | arc tangent |
+//! | `exp` | `.exp()` | 1 | plain → plain | exp(x) | exponential |
+//! | `ln` | `.ln()` | 1 | plain → plain | 1 / x | natural logarithm |
+//! | `abs` | `.abs()` | 1 | any → same | sign(x) | absolute value |
+//! | `tanh` | `.tanh()` | 1 | plain → plain | 1 - tanh(x)^2 | hyperbolic tangent |
+//! | `sign` | `.signum()` | 1 | any → plain | 0 | -1, 0 or 1 (`sign(0) = 0`) |
+//! | `sqrt` | `.sqrt()` | 1 | exponents halved (exact) | 1 / (2 sqrt(x)) | square root, the power `x^(1/2)` |
+//! | `atan2` | `.atan2()` | 2 | compatible pair → rad | (x dy - y dx) / (x^2 + y^2) | angle of the point `(x, y)`: `atan2(y, x)` |
+//! | `min` | `.min()` | 2 | compatible pair → common | one-sided: the smaller one's | the smaller of two values |
+//! | `max` | `.max()` | 2 | compatible pair → common | one-sided: the larger one's | the larger of two values |
+//! | `pow` | `.powi()`, `.powf()` | 2 | rational exponent scales the unit; else plain | y x^(y-1) (+ x^y ln(x) dy) | power `x^y` |
+//! | `der` |  | 1 | unit of `q` per s | the rate's own | `der(q)`: the time derivative of a coordinate or a speed |
+//! | `pos_x` |  | 1 or 2 | m | through the kinematics | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
+//! | `pos_y` |  | 1 or 2 | m | through the kinematics | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
+//! | `pos_z` |  | 1 or 2 | m | through the kinematics | `(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame` |
+//! | `vel_x` |  | 2 | m/s | through the kinematics | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
+//! | `vel_y` |  | 2 | m/s | through the kinematics | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
+//! | `vel_z` |  | 2 | m/s | through the kinematics | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
+//! | `sum` |  | 2 | common unit of the terms | the sum of the terms' | `sum(set, expr)`: `expr` added over the members of an index set |
 
 mod expand;
 
