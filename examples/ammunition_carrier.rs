@@ -6,12 +6,10 @@
 //!
 //! `cargo run --release --example ammunition_carrier`
 
+use vehicle::hmmwv::study::{run, straight_running_state, DriverInputs, RunSettings, SpeedControl};
 use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::maneuver::StepSteer;
-use vehicle::sim::{
-    params_from_toml, run, straight_running_state, DriverInputs, Method, RunSettings, SpeedControl,
-    VehicleModel,
-};
+use vehicle::sim::{params_from_toml, Method};
 
 /// The carrier's parameter file.
 const CARRIER_PARAMS: &str = include_str!("ammunition_carrier.toml");
@@ -20,8 +18,9 @@ const SPEED_MPS: f64 = 50.0 / 3.6;
 
 /// The carrier model.
 fn carrier() -> Hmmwv14Published {
-    let params = params_from_toml(CARRIER_PARAMS).expect("the example's parameter file is valid");
-    Hmmwv14Published::with_params(params)
+    let mut model = Hmmwv14Published::default();
+    params_from_toml(&mut model, CARRIER_PARAMS).expect("the example's parameter file is valid");
+    model
 }
 
 /// Steady roll over steady lateral acceleration after a 40° handwheel step at 50 km/h,

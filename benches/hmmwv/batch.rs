@@ -5,9 +5,10 @@
 
 use criterion::{Criterion, Throughput};
 use vehicle::batch::Batch;
+use vehicle::hmmwv::study::{StudyRun, StudySteering};
 use vehicle::hmmwv::Hmmwv14PublishedParams;
 use vehicle::maneuver::StepSteer;
-use vehicle::sim::{Method, StudyRun, StudySteering};
+use vehicle::sim::Method;
 use vehicle_dynamics::reference::model_order::Hmmwv;
 
 use crate::setting::simulate;

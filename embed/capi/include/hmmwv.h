@@ -89,8 +89,9 @@ typedef enum HmmwvStatus {
    */
   HMMWV_STATUS_PANIC = 5,
   /**
-   * A finite value outside what is allowed: a parameter outside its declared range
-   * (or not one of a choice parameter's indices), a time step that is not positive.
+   * A finite value outside what is allowed: a parameter outside the range the model
+   * declares (or not one of a choice parameter's indices; the parameter is unchanged),
+   * a time step that is not positive.
    */
   HMMWV_STATUS_OUT_OF_RANGE = 6,
   /**
@@ -227,6 +228,16 @@ enum HmmwvStatus hmmwv_set_param(struct HmmwvModel *model, const char *name, dou
  * null or writable.
  */
 enum HmmwvStatus hmmwv_get_param(const struct HmmwvModel *model, const char *name, double *value);
+
+/**
+ * Stores the smallest and largest value parameter `name` allows in `*min` and `*max`
+ * (both included; `-INFINITY`/`INFINITY` for an open end), as `hmmwv_set_param`
+ * checks them. A choice parameter's range spans its indices `0, 1, ...`.
+ *
+ * # Safety
+ * `name` null or NUL-terminated; `min` and `max` null or writable.
+ */
+enum HmmwvStatus hmmwv_param_range(const char *name, double *min, double *max);
 
 /**
  * The number of entries of table `table` (`HMMWV_STATE_NAMES`, ...), 0 for an unknown

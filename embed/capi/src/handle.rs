@@ -1,12 +1,15 @@
-//! The model handle C code holds: creation with the default parameters, release, and
-//! reading and setting parameters by their declared names.
+//! The model handle C code holds: creation with the default parameters, release,
+//! reading and setting parameters by their declared names, and each parameter's allowed
+//! range (the model's generated parameter table, which `hmmwv_set_param` enforces).
 
 use std::ffi::{c_char, CStr};
 
 use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::meta::ParamError;
+use vehicle::Model;
 
 use crate::status::{guarded, output_slice, reference, HmmwvStatus};
+use crate::{HMMWV_NU, HMMWV_NX, HMMWV_NY};
 
 /// An HMMWV model (published form) with its parameters; opaque to C.
 pub struct HmmwvModel {
@@ -99,6 +102,32 @@ pub unsafe extern "C" fn hmmwv_get_param(
             .params()
             .get(name)
             .ok_or(HmmwvStatus::UnknownParameter)?;
+        Ok(())
+    })
+}
+
+/// Stores the smallest and largest value parameter `name` allows in `*min` and `*max`
+/// (both included; `-INFINITY`/`INFINITY` for an open end), as `hmmwv_set_param`
+/// checks them. A choice parameter's range spans its indices `0, 1, ...`.
+///
+/// # Safety
+/// `name` null or NUL-terminated; `min` and `max` null or writable.
+#[no_mangle]
+pub unsafe extern "C" fn hmmwv_param_range(
+    name: *const c_char,
+    min: *mut f64,
+    max: *mut f64,
+) -> HmmwvStatus {
+    guarded(|| {
+        let name = parameter_name(name)?;
+        let min = output_slice(min, 1, 1)?;
+        let max = output_slice(max, 1, 1)?;
+        let info = <Hmmwv14Published as Model<HMMWV_NX, HMMWV_NU, HMMWV_NY>>::PARAMS
+            .iter()
+            .find(|info| info.name == name)
+            .ok_or(HmmwvStatus::UnknownParameter)?;
+        min[0] = info.range.min;
+        max[0] = info.range.max;
         Ok(())
     })
 }

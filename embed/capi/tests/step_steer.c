@@ -30,6 +30,26 @@ static long find(uint32_t table, const char *name) {
     return -1;
 }
 
+/* The range hmmwv_param_range reports is the one hmmwv_set_param enforces. */
+static void check_ranges(HmmwvModel *model) {
+    double low = 0.0, high = 0.0;
+    const char *names[3] = {"ms", "kt", "steering_ratio"};
+    expect(hmmwv_param_range("no_such_param", &low, &high) == HMMWV_STATUS_UNKNOWN_PARAMETER, "range of no parameter");
+    expect(hmmwv_param_range("ms", NULL, &high) == HMMWV_STATUS_NULL_POINTER, "range into null");
+    for (int i = 0; i < 3; i++) {
+        double original = 0.0;
+        expect(hmmwv_param_range(names[i], &low, &high) == HMMWV_STATUS_OK, names[i]);
+        expect(hmmwv_get_param(model, names[i], &original) == HMMWV_STATUS_OK, names[i]);
+        expect(isfinite(low) && isfinite(high) && low <= original && original <= high, "default inside its range");
+        expect(hmmwv_set_param(model, names[i], low) == HMMWV_STATUS_OK, "the range's low end is allowed");
+        expect(hmmwv_set_param(model, names[i], high) == HMMWV_STATUS_OK, "the range's high end is allowed");
+        expect(hmmwv_set_param(model, names[i], high * 1.01) == HMMWV_STATUS_OUT_OF_RANGE, "just above the range");
+        expect(hmmwv_set_param(model, names[i], low * 0.99) == HMMWV_STATUS_OUT_OF_RANGE, "just below the range");
+        expect(hmmwv_set_param(model, names[i], original) == HMMWV_STATUS_OK, "restore");
+    }
+    expect(hmmwv_param_range("ms", &low, &high) == HMMWV_STATUS_OK && low > -2000.0, "ms range excludes -2000");
+}
+
 static void check_errors(HmmwvModel *model) {
     double x[HMMWV_NX] = {0};
     double u[HMMWV_NU] = {0};
@@ -77,6 +97,7 @@ static void check_errors(HmmwvModel *model) {
     expect(hmmwv_set_param(model, "tire_law", 0.3) == HMMWV_STATUS_OUT_OF_RANGE, "set tire_law to 0.3");
     expect(hmmwv_get_param(model, "ms", &value) == HMMWV_STATUS_OK && value == 2086.5,
            "a refused value leaves ms as it was");
+    check_ranges(model);
     expect(hmmwv_get_param(model, NULL, &value) == HMMWV_STATUS_NULL_POINTER, "get with a null name");
     expect(hmmwv_name(HMMWV_STATE_NAMES, HMMWV_NX) == NULL, "state name past the end");
     expect(hmmwv_name(99, 0) == NULL, "name from an unknown table");

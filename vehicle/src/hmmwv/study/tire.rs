@@ -35,18 +35,28 @@ const THESIS_SET: [(&str, f64); 4] = [
 ];
 
 impl TireChoice {
-    /// Sets the tire law and its coefficients in `params`; an error if the model's
-    /// parameter table refuses one of them (a variant with narrower ranges).
-    pub fn apply<P: ParamSet>(self, params: &mut P) -> Result<(), ParamError> {
+    /// Sets the tire law and its coefficients in `params` and returns what it set; an
+    /// error if the model's parameter table refuses one of them (a variant with
+    /// narrower ranges).
+    pub fn apply<P: ParamSet>(
+        self,
+        params: &mut P,
+    ) -> Result<[(&'static str, f64); 5], ParamError> {
+        let values = self.values();
+        for (name, value) in values {
+            params.set(name, value)?;
+        }
+        Ok(values)
+    }
+
+    /// The parameter values of the choice: the tire law and its coefficients.
+    pub fn values(self) -> [(&'static str, f64); 5] {
         let (law, set) = match self {
             TireChoice::CalspanHmmwv => (0.0, HMMWV_SET),
             TireChoice::CalspanThesis => (0.0, THESIS_SET),
             TireChoice::Dugoff => (1.0, HMMWV_SET),
         };
-        params.set("tire_law", law)?;
-        for (name, value) in set {
-            params.set(name, value)?;
-        }
-        Ok(())
+        let [a, b, c, d] = set;
+        [("tire_law", law), a, b, c, d]
     }
 }
