@@ -11,8 +11,8 @@
 use model_dsl::generate::{model_items, Runtime, Surface};
 use model_dsl::Method;
 use quote::quote;
+use vehicle::hmmwv::study::{NU, NX, NY};
 use vehicle::hmmwv::Hmmwv14Published;
-use vehicle::sim::{NU, NX, NY};
 use vehicle::Model;
 
 const EXPANDED_PATH: &str = concat!(
