@@ -40,6 +40,34 @@ pub enum Command {
     /// constant or table inputs and every state, input and output in SI, `linearize`,
     /// `equilibrium`, `params`, `eom`; e.g. `hmmwv generic run --input handwheel=0.1`.
     Generic(GenericArgs),
+    /// Steady cornering trim at a speed and a lateral acceleration or radius (Newton on
+    /// the exact Jacobians): steer, drive torque, sideslip, roll, wheel loads. The
+    /// static equilibrium is `hmmwv generic equilibrium`.
+    Trim(TrimArgs),
+    /// A standard handling test: metrics printed and written to CSV/TOML beside a PNG
+    /// (`--model`, `--params`, `--tire`, `--set` go before the test's name).
+    Test(TestArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct TrimArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    #[command(flatten)]
+    pub options: vehicle::cli::TrimOptions,
+}
+
+/// `hmmwv test [MODEL AND PARAMETER OPTIONS] NAME [TEST OPTIONS]`.
+#[derive(Debug, Args)]
+pub struct TestArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub params: ParamsFileArgs,
+    #[command(subcommand)]
+    pub test: vehicle::cli::TestCommand,
 }
 
 #[derive(Debug, Args)]
