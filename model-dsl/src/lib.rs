@@ -3,6 +3,7 @@
 //! An ordinary library, so that every step of a derivation can be tested, printed and
 //! reused at run time:
 //!
+//! - [`builtins`]: the one table of the language's builtin functions;
 //! - [`expr`]: the hash-consed expression DAG ([`Graph`], [`ExprId`], symbols);
 //! - [`simplify`]: canonicalising constructors (`add`, `mul`, `pow`, `sin`, ...);
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
@@ -10,18 +11,21 @@
 //! - [`invariants`]: parameter-only subexpressions hoisted into a per-parameter-set cache;
 //! - [`factor_sharing`]: products sharing their common factor pairs, for scheduling;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
+//! - [`emitted`]: the roots and schedules of the generated functions, their counts;
 //! - [`codegen`]: Rust tokens of a schedule;
 //! - [`print`]: text, LaTeX and Markdown for people;
 //! - [`num`]: exact rational / float constants;
 //! - [`diag`]: diagnostics (errors are values, never panics).
 
 pub mod algebra;
+pub mod builtins;
 pub mod check;
 pub mod codegen;
 pub mod cse;
 pub mod derive;
 pub mod diag;
 pub mod diff;
+pub mod emitted;
 pub mod eval;
 pub mod expr;
 pub mod factor_sharing;
