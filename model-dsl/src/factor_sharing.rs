@@ -23,9 +23,8 @@
 //! by the factor most terms of the sum have, then again inside), where the products are
 //! computed for that sum alone. Code generation applies both, products first: pairs
 //! shared across many products save more than a factor taken out of one sum, and taking
-//! factors out first would split the products whose cofactors the pairs share
-//! (measured on the HMMWV's `jacobian_x`: products then sums 3196 operations, products
-//! alone 3453, sums then products 3602).
+//! factors out first would split the products whose cofactors the pairs share (on the
+//! HMMWV's `jacobian_x`, products then sums is the shortest of the three orders).
 //!
 //! The rewritten nodes are **not canonical**: a `Mul` may have a `Mul` factor (a shared
 //! pair, `f (x + y)` with a negative sign), the factors of a rewritten product are no
@@ -38,8 +37,7 @@
 //! The rewrites re-associate products, `a b c = (a b) c`, and distribute, `f x + f y =
 //! f (x + y)`, which is exact in real arithmetic but not in floating point: the
 //! rewritten roots evaluate to the originals up to rounding (a few ulp per operation,
-//! more where a sum cancels), not bitwise. A schedule of the rewritten roots still
-//! evaluates bitwise like [`Graph::eval_many`] of the rewritten roots.
+//! more where a sum cancels), not bitwise.
 
 use std::cmp::Reverse;
 use std::collections::hash_map::Entry;
@@ -61,8 +59,22 @@ type Pair = (Factor, Factor);
 ///
 /// The result is for scheduling only: its products are not canonical.
 pub fn share_products(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
+    share_products_traced(graph, roots).roots
+}
+
+/// Roots rewritten by a pass, with what each node below them became.
+#[derive(Clone, Debug, Default)]
+pub struct Rewritten {
+    pub roots: Vec<ExprId>,
+    /// `image[i]` is the rewrite of node `i` (for every node up to the largest root
+    /// that the roots reach; the others map to themselves).
+    pub image: Vec<ExprId>,
+}
+
+/// [`share_products`] with the image of every node.
+pub fn share_products_traced(graph: &mut Graph, roots: &[ExprId]) -> Rewritten {
     let Some(max) = roots.iter().max() else {
-        return Vec::new();
+        return Rewritten::default();
     };
     let base = u32::try_from(graph.len()).expect("expression arena overflow");
     let reachable = graph.reachable(roots);
@@ -95,7 +107,7 @@ pub fn share_products(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
 }
 
 /// A hash map keyed by small integers, with FxHash's multiply-rotate instead of SipHash:
-/// the pass hashes every factor pair of every product (16 000 pairs in the HMMWV's
+/// the pass hashes every factor pair of every product (thousands in the HMMWV's
 /// `jacobian_x`, several times each), and the keys are ids, not adversarial input.
 type IdMap<K, V> = HashMap<K, V, BuildHasherDefault<IdHasher>>;
 
@@ -259,7 +271,7 @@ impl Products {
         max: usize,
         base: u32,
         roots: &[ExprId],
-    ) -> Vec<ExprId> {
+    ) -> Rewritten {
         let mut mapped: Vec<ExprId> = (0..=max).map(|i| ExprId(i as u32)).collect();
         let mut shared: Vec<Option<ExprId>> = vec![None; self.pairs.len()];
         for index in 0..=max {
@@ -301,7 +313,10 @@ impl Products {
             };
             mapped[index] = new;
         }
-        roots.iter().map(|r| mapped[r.index()]).collect()
+        Rewritten {
+            roots: roots.iter().map(|r| mapped[r.index()]).collect(),
+            image: mapped,
+        }
     }
 
     /// The node of a factor: a mapped original node, or a shared pair (built on first
@@ -352,8 +367,13 @@ fn map_children(node: &Node, mut child: impl FnMut(ExprId) -> ExprId) -> Node {
 /// needs elsewhere is computed anyway); numeric coefficients stay with their terms. Like
 /// [`share_products`], the result is for scheduling only.
 pub fn share_sum_factors(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
+    share_sum_factors_traced(graph, roots).roots
+}
+
+/// [`share_sum_factors`] with the image of every node.
+pub fn share_sum_factors_traced(graph: &mut Graph, roots: &[ExprId]) -> Rewritten {
     let Some(max) = roots.iter().max() else {
-        return Vec::new();
+        return Rewritten::default();
     };
     let reachable = graph.reachable(roots);
     let mut uses = vec![0u32; max.index() + 1];
@@ -393,7 +413,10 @@ pub fn share_sum_factors(graph: &mut Graph, roots: &[ExprId]) -> Vec<ExprId> {
         };
         mapped[index] = new;
     }
-    roots.iter().map(|r| mapped[r.index()]).collect()
+    Rewritten {
+        roots: roots.iter().map(|r| mapped[r.index()]).collect(),
+        image: mapped,
+    }
 }
 
 /// The sum of `terms` with common factors taken out of the terms marked free (products

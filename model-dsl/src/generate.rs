@@ -16,13 +16,14 @@ use quote::{format_ident, quote};
 
 use crate::check::output_units;
 use crate::codegen::{emit, float_literal};
-use crate::cse::{OpCount, Schedule};
+use crate::cse::Schedule;
 use crate::derive::Derivation;
-use crate::expr::{ExprId, Graph, SymId, SymKind};
-use crate::factor_sharing::{share_products, share_sum_factors};
-use crate::invariants;
+use crate::emitted::{state_names, Schedules};
+use crate::expr::{ExprId, SymId, SymKind};
 use crate::mechanics::Parameter;
-use crate::print::{to_latex, to_markdown, Equation};
+use crate::print::{named_subexpressions, to_latex, to_markdown, to_text, Equation};
+
+pub use crate::emitted::{emitted, figures, Emitted, Figures, FunctionCounts, FunctionRoots};
 
 /// Where the generated code finds its runtime support.
 #[derive(Clone, Debug)]
@@ -44,272 +45,9 @@ pub struct Surface {
     pub source: String,
 }
 
-/// Size and cost figures of the generated functions: the operations each is written
-/// with ([`Schedule::op_count`]).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Figures {
-    pub rhs: OpCount,
-    pub jacobian_x: OpCount,
-    pub jacobian_u: OpCount,
-    pub outputs: OpCount,
-    /// The operations each performs on every call, outside every branch
-    /// ([`Schedule::unconditional_op_count`]).
-    pub unconditional: FunctionCounts,
-    /// The operations of each one's most expensive call
-    /// ([`Schedule::longest_path_op_count`]).
-    pub longest_path: FunctionCounts,
-}
-
-/// One count per generated function.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FunctionCounts {
-    pub rhs: OpCount,
-    pub jacobian_x: OpCount,
-    pub jacobian_u: OpCount,
-    pub outputs: OpCount,
-}
-
 /// The items of a derived model.
 pub fn model_items(d: &Derivation, surface: &Surface, runtime: &Runtime) -> TokenStream {
     Generator::new(d, surface, runtime).items()
-}
-
-/// Operation counts of the generated functions (also embedded as a constant).
-pub fn figures(d: &Derivation) -> Figures {
-    let schedules = Schedules::new(d);
-    let counts = |count: fn(&Schedule) -> OpCount| FunctionCounts {
-        rhs: count(&schedules.rhs),
-        jacobian_x: count(&schedules.jacobian_x),
-        jacobian_u: count(&schedules.jacobian_u),
-        outputs: count(&schedules.outputs),
-    };
-    Figures {
-        rhs: schedules.rhs.op_count(),
-        jacobian_x: schedules.jacobian_x.op_count(),
-        jacobian_u: schedules.jacobian_u.op_count(),
-        outputs: schedules.outputs.op_count(),
-        unconditional: counts(Schedule::unconditional_op_count),
-        longest_path: counts(Schedule::longest_path_op_count),
-    }
-}
-
-/// The roots of the four generated functions in one graph.
-#[derive(Clone, Debug)]
-pub struct FunctionRoots {
-    /// `ẋ`, one per state.
-    pub rhs: Vec<ExprId>,
-    /// The entries of `∂ẋ/∂x` that are not identically zero, row-major, with their
-    /// `(row, column)`.
-    pub jacobian_x: Vec<((usize, usize), ExprId)>,
-    /// Same for `∂ẋ/∂u`.
-    pub jacobian_u: Vec<((usize, usize), ExprId)>,
-    /// The outputs, in declaration order.
-    pub outputs: Vec<ExprId>,
-    /// The entries of `∂y/∂x` that are not identically zero, row-major.
-    pub output_jacobian_x: Vec<((usize, usize), ExprId)>,
-    /// Same for `∂y/∂u`.
-    pub output_jacobian_u: Vec<((usize, usize), ExprId)>,
-}
-
-impl FunctionRoots {
-    /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, `output_jacobian_x`,
-    /// `output_jacobian_u`, in that order (the order [`Self::map`] visits them).
-    fn all(&self) -> Vec<ExprId> {
-        let entries =
-            |e: &[((usize, usize), ExprId)]| e.iter().map(|&(_, r)| r).collect::<Vec<_>>();
-        [
-            self.rhs.clone(),
-            entries(&self.jacobian_x),
-            entries(&self.jacobian_u),
-            self.outputs.clone(),
-            entries(&self.output_jacobian_x),
-            entries(&self.output_jacobian_u),
-        ]
-        .concat()
-    }
-
-    /// The same functions with each one's roots rewritten by `rewrite` (one call per
-    /// function in [`Self::all`]'s order, so that sharing never crosses functions).
-    fn map(&self, mut rewrite: impl FnMut(&[ExprId]) -> Vec<ExprId>) -> FunctionRoots {
-        let rhs = rewrite(&self.rhs);
-        let jacobian_x = map_entries(&self.jacobian_x, &mut rewrite);
-        let jacobian_u = map_entries(&self.jacobian_u, &mut rewrite);
-        let outputs = rewrite(&self.outputs);
-        let output_jacobian_x = map_entries(&self.output_jacobian_x, &mut rewrite);
-        let output_jacobian_u = map_entries(&self.output_jacobian_u, &mut rewrite);
-        FunctionRoots {
-            rhs,
-            jacobian_x,
-            jacobian_u,
-            outputs,
-            output_jacobian_x,
-            output_jacobian_u,
-        }
-    }
-}
-
-/// Matrix entries with their roots rewritten by one call of `rewrite`.
-fn map_entries(
-    entries: &[((usize, usize), ExprId)],
-    rewrite: &mut impl FnMut(&[ExprId]) -> Vec<ExprId>,
-) -> Vec<((usize, usize), ExprId)> {
-    let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
-    entries
-        .iter()
-        .map(|&(ij, _)| ij)
-        .zip(rewrite(&roots))
-        .collect()
-}
-
-/// The expressions the generated functions evaluate, in a graph of their own: the
-/// derivation's with the parameter invariants hoisted ([`crate::invariants`]), then
-/// with shared factors ([`crate::factor_sharing`]). Tests check both steps: putting
-/// the invariants' definitions back into [`Emitted::hoisted`] gives the derivation's
-/// expressions node for node, and the generated code evaluates [`Emitted::shared`].
-#[derive(Clone, Debug)]
-pub struct Emitted {
-    /// The derivation's graph with the invariant symbols and the sharing's nodes added.
-    pub graph: Graph,
-    /// Each invariant symbol and its definition (parameters only).
-    pub invariants: Vec<(SymId, ExprId)>,
-    /// The derivation's expressions with the invariants hoisted.
-    pub hoisted: FunctionRoots,
-    /// [`Self::hoisted`] with the frequent factor pairs of products and the common
-    /// factors of sums computed once, per function: what the code evaluates. Equal to
-    /// the hoisted expressions up to the rounding of the regrouping.
-    pub shared: FunctionRoots,
-}
-
-/// The expressions the generated functions of `d` evaluate.
-pub fn emitted(d: &Derivation) -> Emitted {
-    let mut graph = d.system.graph.clone();
-    let ss = &d.state_space;
-    let jacobian_x = non_zero_entries(&graph, &ss.jacobian_x);
-    let jacobian_u = non_zero_entries(&graph, &ss.jacobian_u);
-    let derived = FunctionRoots {
-        rhs: ss.rhs.clone(),
-        jacobian_x,
-        jacobian_u,
-        outputs: ss.outputs.clone(),
-        output_jacobian_x: non_zero_entries(&graph, &ss.output_jacobian_x),
-        output_jacobian_u: non_zero_entries(&graph, &ss.output_jacobian_u),
-    };
-    // one hoisting for all functions, so that they read one cache
-    let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
-    let (all_hoisted, invariants) =
-        invariants::hoist(&mut graph, &derived.all(), |s| params.contains(&s));
-    let mut rest = all_hoisted.as_slice();
-    let hoisted = derived.map(|roots| {
-        let (these, tail) = rest.split_at(roots.len());
-        rest = tail;
-        these.to_vec()
-    });
-    let shared = hoisted.map(|roots| {
-        let products = share_products(&mut graph, roots);
-        share_sum_factors(&mut graph, &products)
-    });
-    Emitted {
-        graph,
-        invariants: invariants.definitions,
-        hoisted,
-        shared,
-    }
-}
-
-/// The schedules of the four generated functions and of the parameter cache they read.
-struct Schedules {
-    /// The graph of the [`Emitted`] expressions; the schedules' roots live here.
-    graph: Graph,
-    /// The parameter-only subexpressions, one output per invariant symbol (named as
-    /// the symbol), computed when the parameters are set.
-    invariants: Schedule,
-    rhs: Schedule,
-    jacobian_x: Schedule,
-    jacobian_u: Schedule,
-    outputs: Schedule,
-    output_jacobian_x: Schedule,
-    output_jacobian_u: Schedule,
-    /// `(row, column)` of each scheduled `jacobian_x` output.
-    jacobian_x_entries: Vec<(usize, usize)>,
-    jacobian_u_entries: Vec<(usize, usize)>,
-    output_jacobian_x_entries: Vec<(usize, usize)>,
-    output_jacobian_u_entries: Vec<(usize, usize)>,
-}
-
-impl Schedules {
-    fn new(d: &Derivation) -> Schedules {
-        let Emitted {
-            graph,
-            invariants,
-            shared,
-            ..
-        } = emitted(d);
-        let names = state_names(d);
-        let invariants = Schedule::new(
-            &graph,
-            invariants
-                .iter()
-                .map(|&(sym, definition)| (graph.symbol_info(sym).name.clone(), definition)),
-        );
-        let rhs = Schedule::new(
-            &graph,
-            names
-                .iter()
-                .zip(&shared.rhs)
-                .map(|(n, &e)| (format!("d_{n}"), e)),
-        );
-        let outputs = Schedule::new(
-            &graph,
-            d.system
-                .outputs
-                .iter()
-                .zip(&shared.outputs)
-                .map(|(o, &e)| (o.name.clone(), e)),
-        );
-        Schedules {
-            invariants,
-            rhs,
-            jacobian_x: entry_schedule(&graph, &shared.jacobian_x, "dx"),
-            jacobian_u: entry_schedule(&graph, &shared.jacobian_u, "du"),
-            outputs,
-            output_jacobian_x: entry_schedule(&graph, &shared.output_jacobian_x, "dy_dx"),
-            output_jacobian_u: entry_schedule(&graph, &shared.output_jacobian_u, "dy_du"),
-            jacobian_x_entries: shared.jacobian_x.iter().map(|&(ij, _)| ij).collect(),
-            jacobian_u_entries: shared.jacobian_u.iter().map(|&(ij, _)| ij).collect(),
-            output_jacobian_x_entries: shared.output_jacobian_x.iter().map(|&(ij, _)| ij).collect(),
-            output_jacobian_u_entries: shared.output_jacobian_u.iter().map(|&(ij, _)| ij).collect(),
-            graph,
-        }
-    }
-}
-
-/// The entries of `matrix` that are not identically zero, row-major, with their
-/// `(row, column)`.
-fn non_zero_entries(graph: &Graph, matrix: &[Vec<ExprId>]) -> Vec<((usize, usize), ExprId)> {
-    matrix
-        .iter()
-        .enumerate()
-        .flat_map(|(i, row)| row.iter().enumerate().map(move |(j, &e)| ((i, j), e)))
-        .filter(|&(_, e)| !graph.is_zero(e))
-        .collect()
-}
-
-/// A schedule of matrix entries, named `{tag}_{row}_{column}`.
-fn entry_schedule(graph: &Graph, entries: &[((usize, usize), ExprId)], tag: &str) -> Schedule {
-    let named = entries
-        .iter()
-        .map(|&((i, j), root)| (format!("{tag}_{i}_{j}"), root));
-    Schedule::new(graph, named)
-}
-
-/// Names of the states: coordinates, then speeds.
-fn state_names(d: &Derivation) -> Vec<String> {
-    d.system
-        .coords
-        .iter()
-        .map(|c| c.scalar.name.clone())
-        .chain(d.system.speeds.iter().map(|s| s.scalar.name.clone()))
-        .collect()
 }
 
 fn state_docs(d: &Derivation) -> Vec<String> {
@@ -615,6 +353,10 @@ impl<'a> Generator<'a> {
             " The parameter-only subexpressions of [`{model}`]'s functions, computed once per parameter set: {}.",
             schedule.op_count()
         );
+        let definitions = schedule
+            .outputs()
+            .iter()
+            .map(|o| format!(" `{}`", to_text(&self.schedules.graph, o.root)));
         let body = self.body_reading(schedule, &quote! { params }, |i| {
             let field = &fields[i];
             quote! { let #field: f64 }
@@ -624,7 +366,7 @@ impl<'a> Generator<'a> {
             #[derive(Clone, Debug, PartialEq)]
             #[allow(non_snake_case)]
             struct #name {
-                #(#fields: f64,)*
+                #(#[doc = #definitions] #fields: f64,)*
             }
 
             #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
@@ -763,13 +505,15 @@ impl<'a> Generator<'a> {
     }
 
     /// The derived equations `Σ_s M_rs u̇_s = F_r`, one per speed `u_r`, as Markdown
-    /// (bold label, display block) and as LaTeX `align` rows.
+    /// (bold label, display block) and as LaTeX `align` rows, each after the
+    /// definitions of the model's `let`s and `fn` results they read
+    /// ([`named_subexpressions`]).
     fn equation_texts(&self) -> (String, String) {
         let sys = &self.d.system;
         let eq = &self.d.equations;
         let mut graph = sys.graph.clone();
-        let mut rows = Vec::new();
-        for (r, speed) in sys.speeds.iter().enumerate() {
+        let mut sides = Vec::new();
+        for (r, _) in sys.speeds.iter().enumerate() {
             let terms: Vec<ExprId> = sys
                 .speeds
                 .iter()
@@ -780,26 +524,33 @@ impl<'a> Generator<'a> {
                 })
                 .collect();
             let lhs = graph.add(&terms);
-            rows.push((
-                format!("equation of `{}`", speed.scalar.name),
-                lhs,
-                eq.forcing[r],
-            ));
+            sides.extend([lhs, eq.forcing[r]]);
         }
-        let equations: Vec<Equation<'_>> = rows
+        let (sides, definitions) = named_subexpressions(&mut graph, &sides, &sys.names);
+        let mut labels: Vec<String> = definitions
             .iter()
-            .map(|(label, lhs, rhs)| Equation {
-                label,
-                lhs: *lhs,
-                rhs: *rhs,
+            .map(|(name, _)| format!("`{name}`"))
+            .collect();
+        let mut rows: Vec<(ExprId, ExprId)> = definitions
+            .iter()
+            .map(|(name, value)| {
+                let sym = graph.find_symbol(name).expect("a definition's symbol");
+                (graph.sym(sym), *value)
             })
+            .collect();
+        for (speed, pair) in sys.speeds.iter().zip(sides.chunks(2)) {
+            labels.push(format!("equation of `{}`", speed.scalar.name));
+            rows.push((pair[0], pair[1]));
+        }
+        let equations: Vec<Equation<'_>> = labels
+            .iter()
+            .zip(&rows)
+            .map(|(label, &(lhs, rhs))| Equation { label, lhs, rhs })
             .collect();
         let markdown = to_markdown(&graph, &equations);
         let latex_rows: Vec<String> = rows
             .iter()
-            .map(|(_, lhs, rhs)| {
-                format!("{} &= {}", to_latex(&graph, *lhs), to_latex(&graph, *rhs))
-            })
+            .map(|&(lhs, rhs)| format!("{} &= {}", to_latex(&graph, lhs), to_latex(&graph, rhs)))
             .collect();
         let latex = format!(
             "\\begin{{align}}\n{}\n\\end{{align}}",

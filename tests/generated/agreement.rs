@@ -1,13 +1,16 @@
 //! Generated code agrees with the run-time derivation of the same source: each model is
 //! compiled by `model!`, and its declaration (`Model::SOURCE`) is parsed and derived at
-//! run time. Three steps are checked:
+//! run time. Four steps are checked:
 //! - the derivation's expressions with the parameter invariants hoisted
 //!   (`generate::emitted`'s `hoisted`) are the derivation's once the invariants are put
 //!   back, node for node;
 //! - sharing factors (`shared`, what the code evaluates) changes their values by
 //!   rounding only, at random states and inputs;
-//! - the compiled `rhs`, Jacobians and outputs equal the `shared` expressions evaluated
-//!   at those states, to rounding of the last bits.
+//! - the schedules of the shared expressions (`emitted::Schedules`, evaluated as the
+//!   generated code computes them) agree with plain evaluation of their roots to
+//!   rounding (`Graph::disagreement`: within 1e-12 of each root's rounding scale);
+//! - the compiled `rhs`, Jacobians, outputs and output Jacobians equal the schedules'
+//!   values bit for bit.
 //!
 //! States and inputs are in the same order.
 
@@ -16,16 +19,13 @@ use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::nalgebra::SVector;
 use vehicle::Model;
 
+use model_dsl::emitted::Schedules;
 use model_dsl::generate::{Emitted, FunctionRoots};
-use model_dsl::{Derivation, ExprId, SymId};
+use model_dsl::{Derivation, ExprId, Schedule, SymId};
 use vehicle_dynamics::derived::{close, Derived, Method};
 use vehicle_dynamics::rng::Rng;
 
 use crate::models::{HalfCar, QuarterCar, Ride7};
-
-/// Relative tolerance between the compiled code and the expressions it evaluates
-/// (`close` scales by `max(1, |a|, |b|)`).
-const TOLERANCE: f64 = 1e-12;
 
 /// Relative tolerance between the expressions with shared factors and without. Not
 /// bitwise: computing a shared factor pair or a common factor of a sum once regroups
@@ -53,6 +53,16 @@ fn assert_hoisted_is_the_derivation(name: &str, derivation: &Derivation, emitted
     for (matrix, entries, what) in [
         (&ss.jacobian_x, &hoisted.jacobian_x, "jacobian_x"),
         (&ss.jacobian_u, &hoisted.jacobian_u, "jacobian_u"),
+        (
+            &ss.output_jacobian_x,
+            &hoisted.output_jacobian_x,
+            "output_jacobian_x",
+        ),
+        (
+            &ss.output_jacobian_u,
+            &hoisted.output_jacobian_u,
+            "output_jacobian_u",
+        ),
     ] {
         let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
         for (&((i, j), _), back) in entries.iter().zip(put_back(&roots)) {
@@ -71,12 +81,14 @@ fn assert_hoisted_is_the_derivation(name: &str, derivation: &Derivation, emitted
     }
 }
 
-/// The four functions' values at one state, Jacobians dense and row-major.
+/// The six functions' values at one state, Jacobians dense and row-major.
 struct Values {
     rhs: Vec<f64>,
     outputs: Vec<f64>,
     jacobian_x: Vec<Vec<f64>>,
     jacobian_u: Vec<Vec<f64>>,
+    output_jacobian_x: Vec<Vec<f64>>,
+    output_jacobian_u: Vec<Vec<f64>>,
 }
 
 impl Values {
@@ -94,11 +106,15 @@ impl Values {
         let rows = |m: &dyn Fn(usize) -> Vec<f64>, n: usize| (0..n).map(m).collect();
         let jx = model.jacobian_x(0.0, &x, &u);
         let ju = model.jacobian_u(0.0, &x, &u);
+        let yx = model.output_jacobian_x(0.0, &x, &u);
+        let yu = model.output_jacobian_u(0.0, &x, &u);
         Values {
             rhs: model.rhs(0.0, &x, &u).as_slice().to_vec(),
             outputs: model.outputs(0.0, &x, &u).as_slice().to_vec(),
             jacobian_x: rows(&|i| jx.row(i).iter().copied().collect(), NX),
             jacobian_u: rows(&|i| ju.row(i).iter().copied().collect(), NX),
+            output_jacobian_x: rows(&|i| yx.row(i).iter().copied().collect(), NY),
+            output_jacobian_u: rows(&|i| yu.row(i).iter().copied().collect(), NY),
         }
     }
 
@@ -117,49 +133,146 @@ impl Values {
         let cached = graph.eval_many(&definitions, |s| values[&s]);
         values.extend(emitted.invariants.iter().map(|&(s, _)| s).zip(cached));
         let eval = |roots: &[ExprId]| graph.eval_many(roots, |s| values[&s]);
-        let dense = |entries: &[((usize, usize), ExprId)], columns: usize| {
+        let dense = |entries: &[((usize, usize), ExprId)], rows: usize, columns: usize| {
             let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
-            let mut res = vec![vec![0.0; columns]; xs.len()];
+            let mut res = vec![vec![0.0; columns]; rows];
             for (&((i, j), _), v) in entries.iter().zip(eval(&roots)) {
                 res[i][j] = v;
             }
             res
         };
+        let (nx, nu, ny) = (xs.len(), us.len(), functions.outputs.len());
         Values {
             rhs: eval(&functions.rhs),
             outputs: eval(&functions.outputs),
-            jacobian_x: dense(&functions.jacobian_x, xs.len()),
-            jacobian_u: dense(&functions.jacobian_u, us.len()),
+            jacobian_x: dense(&functions.jacobian_x, nx, nx),
+            jacobian_u: dense(&functions.jacobian_u, nx, nu),
+            output_jacobian_x: dense(&functions.output_jacobian_x, ny, nx),
+            output_jacobian_u: dense(&functions.output_jacobian_u, ny, nu),
         }
+    }
+
+    /// What the `schedules` compute: the invariants' schedule first, then the functions'
+    /// (each checked against plain evaluation of its roots, to rounding).
+    fn scheduled(schedules: &Schedules, derived: &Derived, xs: &[f64], us: &[f64]) -> Values {
+        let graph = &schedules.graph;
+        let mut values = derived.assignment(xs, us);
+        let cache = run(graph, &schedules.invariants, &values, "invariants");
+        for (output, value) in schedules.invariants.outputs().iter().zip(cache) {
+            let sym = graph
+                .find_symbol(&output.name)
+                .expect("named as its symbol");
+            values.insert(sym, value);
+        }
+        let dense =
+            |schedule: &Schedule, entries: &[(usize, usize)], size: (usize, usize), what| {
+                let mut res = vec![vec![0.0; size.1]; size.0];
+                for (&(i, j), v) in entries.iter().zip(run(graph, schedule, &values, what)) {
+                    res[i][j] = v;
+                }
+                res
+            };
+        let (nx, nu, ny) = (xs.len(), us.len(), schedules.outputs.outputs().len());
+        Values {
+            rhs: run(graph, &schedules.rhs, &values, "rhs"),
+            outputs: run(graph, &schedules.outputs, &values, "outputs"),
+            jacobian_x: dense(
+                &schedules.jacobian_x,
+                &schedules.jacobian_x_entries,
+                (nx, nx),
+                "jacobian_x",
+            ),
+            jacobian_u: dense(
+                &schedules.jacobian_u,
+                &schedules.jacobian_u_entries,
+                (nx, nu),
+                "jacobian_u",
+            ),
+            output_jacobian_x: dense(
+                &schedules.output_jacobian_x,
+                &schedules.output_jacobian_x_entries,
+                (ny, nx),
+                "output_jacobian_x",
+            ),
+            output_jacobian_u: dense(
+                &schedules.output_jacobian_u,
+                &schedules.output_jacobian_u_entries,
+                (ny, nu),
+                "output_jacobian_u",
+            ),
+        }
+    }
+
+    /// Every value of `self` is bitwise `other`'s (or both NaN).
+    #[track_caller]
+    fn assert_bitwise(&self, other: &Values, what: &str) {
+        for (function, a, b) in self.pairs(other) {
+            for (k, (&a, &b)) in a.iter().zip(b).enumerate() {
+                let same = a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                assert!(same, "{what} {function}[{k}]: {a:?} vs {b:?}");
+            }
+        }
+    }
+
+    /// The rows of both, function by function, checked for equal lengths.
+    fn pairs<'a>(&'a self, other: &'a Values) -> Vec<(&'static str, &'a [f64], &'a [f64])> {
+        let matrices = [
+            ("jacobian_x", &self.jacobian_x, &other.jacobian_x),
+            ("jacobian_u", &self.jacobian_u, &other.jacobian_u),
+            (
+                "output_jacobian_x",
+                &self.output_jacobian_x,
+                &other.output_jacobian_x,
+            ),
+            (
+                "output_jacobian_u",
+                &self.output_jacobian_u,
+                &other.output_jacobian_u,
+            ),
+        ];
+        let pairs: Vec<(&str, &[f64], &[f64])> = [
+            ("rhs", &self.rhs[..], &other.rhs[..]),
+            ("outputs", &self.outputs[..], &other.outputs[..]),
+        ]
+        .into_iter()
+        .chain(matrices.into_iter().flat_map(|(what, a, b)| {
+            assert_eq!(a.len(), b.len(), "{what}: rows");
+            a.iter().zip(b).map(move |(a, b)| (what, &a[..], &b[..]))
+        }))
+        .collect();
+        for (function, a, b) in &pairs {
+            assert_eq!(a.len(), b.len(), "{function}: lengths");
+        }
+        pairs
     }
 
     /// Every value of `self` is within `tolerance` of `other`'s.
     #[track_caller]
     fn assert_close_to(&self, other: &Values, tolerance: f64, what: &str) {
-        let pairs = [
-            ("rhs", &self.rhs, &other.rhs),
-            ("outputs", &self.outputs, &other.outputs),
-        ]
-        .into_iter()
-        .chain(
-            self.jacobian_x
-                .iter()
-                .zip(&other.jacobian_x)
-                .map(|(a, b)| ("jacobian_x", a, b)),
-        )
-        .chain(
-            self.jacobian_u
-                .iter()
-                .zip(&other.jacobian_u)
-                .map(|(a, b)| ("jacobian_u", a, b)),
-        );
-        for (function, a, b) in pairs {
-            assert_eq!(a.len(), b.len(), "{what} {function}: lengths");
+        for (function, a, b) in self.pairs(other) {
             for (k, (&a, &b)) in a.iter().zip(b).enumerate() {
                 assert!(close(a, b, tolerance), "{what} {function}[{k}]: {a} vs {b}");
             }
         }
     }
+}
+
+/// `schedule` evaluated at `values`, after checking that plain evaluation of its roots
+/// agrees to rounding.
+#[track_caller]
+fn run(
+    graph: &model_dsl::Graph,
+    schedule: &Schedule,
+    values: &HashMap<SymId, f64>,
+    what: &str,
+) -> Vec<f64> {
+    let value_of = |s: SymId| values[&s];
+    let scheduled = schedule.eval(value_of);
+    let roots: Vec<ExprId> = schedule.outputs().iter().map(|o| o.root).collect();
+    if let Some(wrong) = graph.disagreement(&roots, value_of, &scheduled) {
+        panic!("{what}: schedule vs graph: {wrong}");
+    }
+    scheduled
 }
 
 /// Compares `model` with the run-time derivation of its source (the three steps of
@@ -171,6 +284,7 @@ where
     let derivation = runtime_derivation(M::SOURCE, M::NAME);
     let emitted = model_dsl::generate::emitted(&derivation);
     assert_hoisted_is_the_derivation(M::NAME, &derivation, &emitted);
+    let schedules = Schedules::new(&derivation);
     let derived = Derived::from_derivation(derivation);
     assert_eq!(derived.state_names(), M::STATE_NAMES, "{} states", M::NAME);
     assert_eq!(derived.input_names(), M::INPUT_NAMES, "{} inputs", M::NAME);
@@ -193,11 +307,9 @@ where
             REGROUPING_TOLERANCE,
             &format!("{what} shared vs hoisted"),
         );
-        Values::compiled(model, &xs, &us).assert_close_to(
-            &shared,
-            TOLERANCE,
-            &format!("{what} compiled vs shared"),
-        );
+        let scheduled = Values::scheduled(&schedules, &derived, &xs, &us);
+        Values::compiled(model, &xs, &us)
+            .assert_bitwise(&scheduled, &format!("{what} compiled vs scheduled"));
     }
 }
 
