@@ -1,49 +1,35 @@
-//! A `#![no_std]` library that uses what an embedded target needs from `vehicle`: the
-//! HMMWV model (published form), the [`Model`] trait and a fixed-step RK4 step, with no
-//! allocator. `.ci/run` builds it (`cargo build -p nostd-check`), so anything in that
-//! path that starts to need `std` or `alloc` fails CI; the crate declares no allocator
-//! and no `extern crate alloc`, so a `Vec` or `Box` in the path would not compile.
+//! A `#![no_std]` library that uses what an embedded target needs from `vehicle`: a
+//! generated model, the [`Model`] trait and a fixed-step RK4 step, with no allocator.
+//! `.ci/run` builds it (`cargo build -p nostd-check`), so anything in that path that
+//! starts to need `std` or `alloc` fails CI; the crate declares no allocator and no
+//! `extern crate alloc`, so a `Vec` or `Box` in the path would not compile.
 //!
 //! It is also the smallest example of embedding a model in a fixed-rate loop: one call
-//! per control period advances the state by one RK4 step with the inputs held.
+//! per control period advances the state by one RK4 step with the inputs held. Any
+//! model fits [`FixedRate`]; [`FixedRateHmmwv`] is the published HMMWV's.
 #![no_std]
 
-use vehicle::hmmwv::Hmmwv14Published;
 use vehicle::integrate::{rk4_step, Driven};
 use vehicle::nalgebra::SVector;
 use vehicle::Model;
 
-/// States of the published HMMWV model.
-pub const NX: usize = Hmmwv14Published::NX;
-/// Inputs of the published HMMWV model.
-pub const NU: usize = Hmmwv14Published::NU;
-/// Outputs of the published HMMWV model.
-pub const NY: usize = Hmmwv14Published::NY;
+/// The published HMMWV advanced at a fixed rate, as a hardware-in-the-loop rig runs it.
+pub type FixedRateHmmwv = FixedRate<vehicle::hmmwv::Hmmwv14Published, 28, 13, 19>;
 
-/// The HMMWV advanced at a fixed rate, as a hardware-in-the-loop rig would run it.
+/// A model advanced at a fixed rate.
 #[derive(Clone, Debug)]
-pub struct FixedRateHmmwv {
-    model: Hmmwv14Published,
+pub struct FixedRate<M, const NX: usize, const NU: usize, const NY: usize> {
+    model: M,
     time: f64,
     state: SVector<f64, NX>,
 }
 
-impl FixedRateHmmwv {
-    /// The model with default parameters, driving straight at `speed_mps` with every
-    /// wheel rolling freely.
-    pub fn straight_running(speed_mps: f64) -> Self {
-        let model = Hmmwv14Published::default();
-        let mut state = SVector::zeros();
-        state[Hmmwv14Published::IDX_VX] = speed_mps;
-        let spin = speed_mps / model.params().re;
-        for index in [
-            Hmmwv14Published::IDX_OMEGA_FL,
-            Hmmwv14Published::IDX_OMEGA_FR,
-            Hmmwv14Published::IDX_OMEGA_RL,
-            Hmmwv14Published::IDX_OMEGA_RR,
-        ] {
-            state[index] = spin;
-        }
+impl<M, const NX: usize, const NU: usize, const NY: usize> FixedRate<M, NX, NU, NY>
+where
+    M: Model<NX, NU, NY>,
+{
+    /// `model` from `state` at `t = 0`.
+    pub fn new(model: M, state: SVector<f64, NX>) -> Self {
         Self {
             model,
             time: 0.0,
