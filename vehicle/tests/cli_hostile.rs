@@ -276,6 +276,18 @@ fn a_ride_beyond_the_model_warns_on_stderr_and_exits_0() {
         !stdout(&output).contains("warning"),
         "warnings go to stderr"
     );
+    // and to the manifest beside the CSV, with the run counted as complete
+    let manifest = fs::read_to_string(dir.join("rough").join("ride.run.toml")).expect("manifest");
+    let table: toml::Table = manifest.parse().expect("the manifest is TOML");
+    assert_eq!(table["status"].as_str(), Some("complete"), "{manifest}");
+    assert_eq!(table["seed"].as_integer(), Some(1), "{manifest}");
+    let recorded = table["warnings"].as_array().expect("warnings");
+    assert!(
+        recorded
+            .iter()
+            .any(|w| w.as_str().unwrap_or("").contains("off the ground")),
+        "{manifest}"
+    );
     // a gentle bump stays inside: no warning
     let output = hmmwv(&[
         "ride",
@@ -288,6 +300,8 @@ fn a_ride_beyond_the_model_warns_on_stderr_and_exits_0() {
     ]);
     assert!(output.status.success(), "{}", stderr(&output));
     assert!(stderr(&output).is_empty(), "{}", stderr(&output));
+    let manifest = fs::read_to_string(dir.join("gentle").join("ride.run.toml")).expect("manifest");
+    assert!(!manifest.contains("warnings"), "{manifest}");
 }
 
 #[test]

@@ -145,6 +145,7 @@ impl<M> Loaded<M> {
             samples: 0,
             end_time_s: None,
             stop_reason: None,
+            warnings: Vec::new(),
         }
     }
 }

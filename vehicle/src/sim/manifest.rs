@@ -93,6 +93,10 @@ pub struct Manifest {
     /// Why the run stopped early.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stop_reason: Option<String>,
+    /// Where the run left the model's range of validity (also printed on standard
+    /// error; the run itself counts as done).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 /// The manifest path of `csv`: `NAME.run.toml` beside `NAME.csv`.

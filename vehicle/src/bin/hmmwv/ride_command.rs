@@ -15,11 +15,11 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use vehicle::hmmwv::study::{
     plot_psd_png, plot_ride_png, ride_recorded, RideChannels, RideCsvRecorder, RideMeter,
-    RideMetrics, RideSettings, TrajectoryRecorder, CORNERS,
+    RideMetrics, RideSettings, TrajectoryRecorder, CORNERS, NU, NX, NY,
 };
 use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
 use vehicle::signal::welch_psd;
-use vehicle::sim::{Method, RunEnd};
+use vehicle::sim::{manifest_path, Method, RunEnd};
 
 use crate::cli::{ModelArgs, ParamsFileArgs};
 use crate::failure::Failure;
@@ -164,7 +164,8 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
     )?;
     let spec = parse_road(&args.road).map_err(Failure::BadInput)?;
     random_road_options_apply(args, &spec)?;
-    let model: M = load_model::<M>(&args.params)?.model;
+    let loaded = load_model::<M>(&args.params)?;
+    let model = &loaded.model;
     let speed_mps = speed_kmh / 3.6;
     let rear_offset = -model.corner_offsets_m()[2];
     let default_duration = match &spec {
@@ -212,12 +213,25 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
         Failure::Io(format!("cannot write `{}`: {error}", path.display()))
     };
     let csv_path = args.out.join("ride.csv");
+    let mut manifest =
+        loaded.manifest::<NX, NU, NY>("hmmwv ride", &csv_path, duration, settings.sample_s);
+    manifest.integrator = settings.method.to_string();
+    manifest.requested_step_s = Some(dt);
+    manifest.seed = matches!(spec, RoadSpec::Random(_)).then(|| args.seed.unwrap_or(DEFAULT_SEED));
+    manifest.settings.insert("road".into(), args.road.clone());
+    manifest
+        .settings
+        .insert("speed_kmh".into(), speed_kmh.to_string());
+    let manifest_file = manifest_path(&csv_path);
+    manifest
+        .write(&manifest_file)
+        .map_err(|e| io_error(&manifest_file, &e))?;
     let file = File::create(&csv_path).map_err(|e| io_error(&csv_path, &e))?;
     let mut csv = RideCsvRecorder::<_, M>::new(BufWriter::new(file), settings.sample_s);
     let mut meter = RideMeter::<M>::new(settings.sample_s);
     let mut plotted = TrajectoryRecorder::<M>::with_capacity(PLOT_SAMPLES);
     let report = ride_recorded(
-        &model,
+        model,
         road.as_ref(),
         &settings,
         &mut (&mut csv, (&mut meter, &mut plotted)),
@@ -235,8 +249,13 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
         plot_psd_png(&psd, &title, &psd_path).map_err(|e| io_error(&psd_path, &e))?;
     }
     let metrics = meter.metrics();
+    manifest.record_end(&report, None);
+    manifest.warnings = metrics.validity_warnings();
+    manifest
+        .write(&manifest_file)
+        .map_err(|e| io_error(&manifest_file, &e))?;
     print_metrics(&metrics, &title, &args.out)?;
-    for warning in metrics.validity_warnings() {
+    for warning in &manifest.warnings {
         eprintln!("warning: outside the model's validity: {warning}");
     }
     match &report.end {
