@@ -104,6 +104,42 @@ fn a_stdout_that_cannot_be_written_fails_the_command_naming_it() {
 }
 
 #[test]
+fn a_standard_error_that_cannot_be_written_keeps_the_exit_code() {
+    // bad input (exit 2) and a ride beyond the model's validity (warnings, exit 0),
+    // both with nowhere to write their messages: the codes stand, nothing panics (101)
+    let dir = scratch("stderr-full");
+    let out = dir.join("rough");
+    for (args, code) in [
+        (vec!["run", "step-steer", "--speed", "-5"], 2),
+        (
+            vec![
+                "ride",
+                "--road",
+                "iso8608:H",
+                "--speed",
+                "150",
+                "--duration",
+                "3",
+                "--out",
+            ],
+            0,
+        ),
+    ] {
+        let mut args: Vec<&str> = args;
+        if code == 0 {
+            args.push(path_str(&out));
+        }
+        let full = fs::File::create("/dev/full").expect("/dev/full");
+        let output = Command::new(env!("CARGO_BIN_EXE_hmmwv"))
+            .args(&args)
+            .stderr(full)
+            .output()
+            .expect("the hmmwv binary runs");
+        assert_eq!(output.status.code(), Some(code), "hmmwv {args:?}");
+    }
+}
+
+#[test]
 fn linearize_refuses_a_plot_path_that_is_not_png_before_any_work() {
     let dir = scratch("plot-extension");
     for name in ["tr.jpg", "tr"] {

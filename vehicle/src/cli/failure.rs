@@ -3,7 +3,9 @@
 //! a run that diverged (what was recorded is kept) or a check the user asked for that
 //! failed, 3 for an I/O failure, 130 for a run stopped by Ctrl-C. Standard output
 //! closed by its reader (`| head`) is not a failure: [`print`] drops the text, the
-//! command finishes its files and ends with its own code.
+//! command finishes its files and ends with its own code. Messages on standard error
+//! ([`eprint_line`]) are dropped the same way when standard error cannot be written:
+//! the exit code still says what happened.
 
 use std::fmt;
 use std::io;
@@ -38,7 +40,7 @@ impl Failure {
 
     /// Reports the failure on standard error and gives the exit code.
     pub fn report(&self) -> ExitCode {
-        eprintln!("error: {self}");
+        eprint_line(format_args!("error: {self}"));
         self.exit_code()
     }
 }
@@ -56,6 +58,13 @@ impl fmt::Display for Failure {
 }
 
 impl std::error::Error for Failure {}
+
+/// Writes `message` and a newline to standard error; a closed or full standard error
+/// drops it instead of panicking as `eprintln!` would.
+pub fn eprint_line(message: impl fmt::Display) {
+    use io::Write as _;
+    let _ = writeln!(io::stderr().lock(), "{message}");
+}
 
 /// Set once standard output's reader has gone.
 static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);

@@ -25,7 +25,7 @@ mod params;
 mod ranges;
 mod run_files;
 
-pub use failure::{print, println, Failure};
+pub use failure::{eprint_line, print, println, Failure};
 pub use handling::{TestCommand, TrimOptions};
 pub use interrupt::ctrl_c_flag;
 pub use outputs::OutputPaths;

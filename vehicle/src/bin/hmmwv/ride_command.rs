@@ -256,7 +256,9 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
         .map_err(|e| io_error(&manifest_file, &e))?;
     print_metrics(&metrics, &title, &args.out)?;
     for warning in &manifest.warnings {
-        eprintln!("warning: outside the model's validity: {warning}");
+        vehicle::cli::eprint_line(format_args!(
+            "warning: outside the model's validity: {warning}"
+        ));
     }
     match &report.end {
         RunEnd::Diverged(error) => Err(Failure::Diverged(format!(
