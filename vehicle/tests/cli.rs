@@ -270,7 +270,7 @@ fn a_bad_steer_file_exits_2_with_its_line() {
 }
 
 #[test]
-fn a_diverged_run_exits_1_with_time_and_state_and_keeps_its_csv() {
+fn a_diverged_run_exits_1_with_time_and_state_keeps_its_csv_and_marks_its_manifest() {
     let dir = scratch("diverged");
     let csv = dir.join("spin.csv");
     let output = hmmwv(&[
@@ -292,6 +292,16 @@ fn a_diverged_run_exits_1_with_time_and_state_and_keeps_its_csv() {
     assert!(message.contains("vx="), "{message}");
     let rows = fs::read_to_string(&csv).expect("CSV kept").lines().count();
     assert!(rows > 100 && rows < 301, "{rows} rows");
+    // the manifest beside it says how the run ended
+    let manifest: toml::Table = fs::read_to_string(dir.join("spin.run.toml"))
+        .expect("manifest")
+        .parse()
+        .expect("TOML");
+    assert_eq!(manifest["status"].as_str(), Some("diverged"));
+    assert!(manifest["stop_reason"]
+        .as_str()
+        .unwrap()
+        .contains("sideslip"));
 }
 
 #[test]

@@ -273,32 +273,6 @@ fn the_csv_streams_with_clean_times_and_a_manifest_says_what_produced_it() {
 }
 
 #[test]
-fn a_diverged_run_marks_its_manifest() {
-    let dir = scratch("diverged");
-    let csv = dir.join("spin.csv");
-    let output = hmmwv(&[
-        "run",
-        "step-steer",
-        "--duration",
-        "3",
-        "--max-sideslip-deg",
-        "0.5",
-        "--out",
-        path_str(&csv),
-    ]);
-    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
-    let manifest: toml::Table = fs::read_to_string(dir.join("spin.run.toml"))
-        .expect("manifest")
-        .parse()
-        .expect("TOML");
-    assert_eq!(manifest["status"].as_str(), Some("diverged"));
-    assert!(manifest["stop_reason"]
-        .as_str()
-        .unwrap()
-        .contains("sideslip"));
-}
-
-#[test]
 fn the_modal_table_lists_every_eigenvalue_once_without_nan() {
     let output = hmmwv(&["linearize", "--speed", "50"]);
     assert!(output.status.success(), "{}", stderr(&output));
