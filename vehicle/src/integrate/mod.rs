@@ -31,9 +31,11 @@ mod step_control;
 pub use dopri5::DormandPrince54;
 pub use error::IntegrationError;
 pub use inputs::{Driven, Inputs, SampleClock};
-pub use rk4::{rk4_step, rk4_step_dyn, Rk4};
+pub use rk4::{rk4_step, rk4_step_dyn, rk4_step_dyn_driven, Rk4};
 pub use rosenbrock::Ros34pw2;
 pub use simulate::{simulate, Span};
+#[cfg(feature = "std")]
+pub(crate) use step_control::fit_to_stop;
 pub use step_control::Tolerances;
 
 use nalgebra::{SMatrix, SVector};

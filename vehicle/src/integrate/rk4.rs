@@ -42,7 +42,46 @@ pub fn rk4_step_dyn(
     out: &mut [f64],
     work: &mut [f64],
 ) -> Result<(), crate::SizeError> {
-    let nx = model.nx();
+    rk4_stages_dyn(model.nx(), t, x, dt, out, work, |t, x, k| {
+        model.rhs_into(t, x, u, k)
+    })
+}
+
+/// [`rk4_step_dyn`] with the inputs evaluated at each stage, as [`rk4_step`] does with
+/// [`Driven`](super::Driven): `inputs(t, x, u)` writes the inputs at `(t, x)` into `u`
+/// (`nu` values, the caller's buffer) before each evaluation of `f`.
+///
+/// # Errors
+/// A [`SizeError`] for a slice of the wrong length; nothing is written to `out` then.
+#[allow(clippy::too_many_arguments)]
+pub fn rk4_step_dyn_driven(
+    model: &dyn crate::DynModel,
+    t: f64,
+    x: &[f64],
+    inputs: &dyn Fn(f64, &[f64], &mut [f64]),
+    u: &mut [f64],
+    dt: f64,
+    out: &mut [f64],
+    work: &mut [f64],
+) -> Result<(), crate::SizeError> {
+    crate::dyn_model::check_len("u", u, model.nu())?;
+    rk4_stages_dyn(model.nx(), t, x, dt, out, work, |t, x, k| {
+        inputs(t, x, u);
+        model.rhs_into(t, x, u, k)
+    })
+}
+
+/// The stages of one RK4 step on slices, `rhs(t, x, k)` writing `f` into `k`: the one
+/// body of [`rk4_step_dyn`] and [`rk4_step_dyn_driven`].
+fn rk4_stages_dyn(
+    nx: usize,
+    t: f64,
+    x: &[f64],
+    dt: f64,
+    out: &mut [f64],
+    work: &mut [f64],
+    mut rhs: impl FnMut(f64, &[f64], &mut [f64]) -> Result<(), crate::SizeError>,
+) -> Result<(), crate::SizeError> {
     crate::dyn_model::check_len("x", x, nx)?;
     crate::dyn_model::check_len("out", out, nx)?;
     crate::dyn_model::check_len("work", work, 5 * nx)?;
@@ -51,19 +90,19 @@ pub fn rk4_step_dyn(
     let (k2, rest) = rest.split_at_mut(nx);
     let (k3, rest) = rest.split_at_mut(nx);
     let (k4, stage) = rest.split_at_mut(nx);
-    model.rhs_into(t, x, u, k1)?;
+    rhs(t, x, k1)?;
     for i in 0..nx {
         stage[i] = x[i] + k1[i] * half;
     }
-    model.rhs_into(t + half, stage, u, k2)?;
+    rhs(t + half, stage, k2)?;
     for i in 0..nx {
         stage[i] = x[i] + k2[i] * half;
     }
-    model.rhs_into(t + half, stage, u, k3)?;
+    rhs(t + half, stage, k3)?;
     for i in 0..nx {
         stage[i] = x[i] + k3[i] * dt;
     }
-    model.rhs_into(t + dt, stage, u, k4)?;
+    rhs(t + dt, stage, k4)?;
     for i in 0..nx {
         out[i] = x[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * (dt / 6.0);
     }

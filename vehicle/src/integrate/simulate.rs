@@ -30,7 +30,7 @@ pub struct Span {
 const SAME_INSTANT: f64 = 1e-9;
 
 impl Span {
-    fn is_valid(&self) -> bool {
+    pub(crate) fn is_valid(&self) -> bool {
         self.t0.is_finite()
             && self.t1.is_finite()
             && self.t0 <= self.t1
@@ -39,18 +39,18 @@ impl Span {
     }
 
     /// Times closer than this are the same instant.
-    fn slack(&self) -> f64 {
+    pub(crate) fn slack(&self) -> f64 {
         SAME_INSTANT * self.sample_interval
     }
 
     /// Index of the last sample, the one at `t1`.
-    fn last_sample(&self) -> u64 {
+    pub fn last_sample(&self) -> u64 {
         let intervals = (self.t1 - self.t0) / self.sample_interval;
         libm::ceil(intervals - SAME_INSTANT) as u64
     }
 
     /// Time of sample `index`: `t0 + index·sample_interval`, and `t1` for the last.
-    fn sample_time(&self, index: u64) -> f64 {
+    pub fn sample_time(&self, index: u64) -> f64 {
         if index >= self.last_sample() {
             self.t1
         } else {

@@ -14,7 +14,7 @@ use core::fmt;
 use nalgebra::linalg::SVD;
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 
-use crate::Model;
+use crate::{DynModel, Model, SizeError};
 
 /// Newton iterations at most.
 pub const MAX_NEWTON_ITERATIONS: usize = 50;
@@ -92,12 +92,103 @@ pub fn equilibrium<M, const NX: usize, const NU: usize, const NY: usize>(
 where
     M: Model<NX, NU, NY>,
 {
-    let residual = |x: &SVector<f64, NX>| model.rhs(0.0, x, u);
+    let x = newton(
+        |x| {
+            DVector::from_column_slice(
+                model
+                    .rhs(0.0, &SVector::from_column_slice(x.as_slice()), u)
+                    .as_slice(),
+            )
+        },
+        |x| {
+            let jacobian: SMatrix<f64, NX, NX> =
+                model.jacobian_x(0.0, &SVector::from_column_slice(x.as_slice()), u);
+            DMatrix::from_column_slice(NX, NX, jacobian.as_slice())
+        },
+        DVector::from_column_slice(guess.as_slice()),
+        &M::STATE_NAMES,
+        tolerance,
+    )?;
+    Ok(SVector::from_column_slice(x.as_slice()))
+}
+
+/// [`equilibrium`] of a [`DynModel`] on slices: `u` has `nu` values, `guess` `nx`.
+pub fn equilibrium_dyn(
+    model: &dyn DynModel,
+    u: &[f64],
+    guess: &[f64],
+    tolerance: EquilibriumTolerance,
+) -> Result<Vec<f64>, DynEquilibriumError> {
+    let nx = model.nx();
+    crate::dyn_model::check_len("u", u, model.nu())?;
+    crate::dyn_model::check_len("x", guess, nx)?;
+    let x = newton(
+        |x| {
+            let mut f = DVector::zeros(nx);
+            // the lengths were checked above
+            let _ = model.rhs_into(0.0, x.as_slice(), u, f.as_mut_slice());
+            f
+        },
+        |x| {
+            let mut rows = vec![0.0; nx * nx];
+            let _ = model.jacobian_x_into(0.0, x.as_slice(), u, &mut rows);
+            DMatrix::from_row_slice(nx, nx, &rows)
+        },
+        DVector::from_column_slice(guess),
+        model.state_names(),
+        tolerance,
+    )?;
+    Ok(x.as_slice().to_vec())
+}
+
+/// Why [`equilibrium_dyn`] found no equilibrium.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DynEquilibriumError {
+    /// `u` or the guess has the wrong length.
+    Size(SizeError),
+    /// As for [`equilibrium`].
+    Equilibrium(EquilibriumError),
+}
+
+impl From<SizeError> for DynEquilibriumError {
+    fn from(error: SizeError) -> Self {
+        Self::Size(error)
+    }
+}
+
+impl From<EquilibriumError> for DynEquilibriumError {
+    fn from(error: EquilibriumError) -> Self {
+        Self::Equilibrium(error)
+    }
+}
+
+impl fmt::Display for DynEquilibriumError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Size(error) => error.fmt(f),
+            Self::Equilibrium(error) => error.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for DynEquilibriumError {}
+
+/// Newton's method with least-norm steps and step halving on `residual` with its
+/// `jacobian` from `guess`, the states named by `names`: the one loop of
+/// [`equilibrium`] and [`equilibrium_dyn`].
+fn newton(
+    residual: impl Fn(&DVector<f64>) -> DVector<f64>,
+    jacobian: impl Fn(&DVector<f64>) -> DMatrix<f64>,
+    guess: DVector<f64>,
+    names: &[&'static str],
+    tolerance: EquilibriumTolerance,
+) -> Result<DVector<f64>, EquilibriumError> {
+    let nx = guess.len();
     let mut x = guess;
     let mut f = residual(&x);
     if let Some(row) = f.iter().position(|value| !value.is_finite()) {
         return Err(EquilibriumError::NotFinite {
-            derivative_of: M::STATE_NAMES[row],
+            derivative_of: names[row],
         });
     }
     let mut iterations = 0;
@@ -106,19 +197,20 @@ where
         if converged(&f, tolerance) {
             return Ok(x);
         }
-        let jacobian: SMatrix<f64, NX, NX> = model.jacobian_x(0.0, &x, u);
+        let jacobian = jacobian(&x);
         if let Some(entry) = jacobian.iter().position(|value| !value.is_finite()) {
+            // column-major: the entry's row
             return Err(EquilibriumError::NotFinite {
-                derivative_of: M::STATE_NAMES[entry % NX],
+                derivative_of: names[entry % nx],
             });
         }
         let step =
-            least_norm_step(jacobian, &f).ok_or(EquilibriumError::Decomposition { iteration })?;
+            least_norm_solve(jacobian, &f).ok_or(EquilibriumError::Decomposition { iteration })?;
         let norm = f.amax();
         let mut scale = 1.0;
         let mut accepted = false;
         for _ in 0..MAX_HALVINGS {
-            let trial = x - step * scale;
+            let trial = &x - &step * scale;
             let f_trial = residual(&trial);
             if f_trial.iter().all(|value| value.is_finite()) && f_trial.amax() < norm {
                 (x, f) = (trial, f_trial);
@@ -137,25 +229,13 @@ where
     let worst = f.iamax();
     Err(EquilibriumError::NoConvergence {
         iterations: iterations + 1,
-        derivative_of: M::STATE_NAMES[worst],
+        derivative_of: names[worst],
         residual: f[worst],
     })
 }
 
-fn converged<const NX: usize>(f: &SVector<f64, NX>, tolerance: EquilibriumTolerance) -> bool {
+fn converged(f: &DVector<f64>, tolerance: EquilibriumTolerance) -> bool {
     f.amax() <= tolerance.abs
-}
-
-/// The least-norm solution `s` of `J s = f`, singular values below [`RANK_TOLERANCE`]
-/// of the largest dropped; `None` if the SVD does not converge.
-fn least_norm_step<const NX: usize>(
-    jacobian: SMatrix<f64, NX, NX>,
-    f: &SVector<f64, NX>,
-) -> Option<SVector<f64, NX>> {
-    // Dynamic sizes: the decomposition needs no dimension bounds on the caller.
-    let dynamic = DMatrix::from_column_slice(NX, NX, jacobian.as_slice());
-    let step = least_norm_solve(dynamic, &DVector::from_column_slice(f.as_slice()))?;
-    Some(SVector::from_column_slice(step.as_slice()))
 }
 
 /// The least-norm least-squares solution `s` of `J s = f` for any shape of `J`,

@@ -274,26 +274,39 @@ impl<const NU: usize> InputTable<NU> {
     /// The inputs at time `t`.
     pub fn at_time(&self, t: f64) -> SVector<f64, NU> {
         let mut u = self.base;
-        let width = self.columns.len();
-        let row = |k: usize| &self.values[k * width..(k + 1) * width];
-        let last = self.times.len() - 1;
-        let (k, fraction) = match self.times.partition_point(|&time| time <= t) {
-            0 => (0, 0.0),
-            after if after > last => (last, 0.0),
-            after => {
-                let (t0, t1) = (self.times[after - 1], self.times[after]);
-                (after - 1, (t - t0) / (t1 - t0))
-            }
-        };
-        for (c, &input) in self.columns.iter().enumerate() {
-            let v0 = row(k)[c];
-            u[input] = if fraction > 0.0 {
+        interpolate_rows(&self.times, &self.values, t, |c, value| {
+            u[self.columns[c]] = value;
+        });
+        u
+    }
+}
+
+/// Columns sampled at increasing `times` (`values` row-major, `values.len() / times.len()`
+/// columns) at time `t`: linear between rows, the first and last row held outside
+/// them; `set(c, value)` receives column `c`'s value. The interpolation of
+/// [`InputTable`] and of every other sampled input. `times` must not be empty.
+pub fn interpolate_rows(times: &[f64], values: &[f64], t: f64, mut set: impl FnMut(usize, f64)) {
+    let width = values.len() / times.len();
+    let row = |k: usize| &values[k * width..(k + 1) * width];
+    let last = times.len() - 1;
+    let (k, fraction) = match times.partition_point(|&time| time <= t) {
+        0 => (0, 0.0),
+        after if after > last => (last, 0.0),
+        after => {
+            let (t0, t1) = (times[after - 1], times[after]);
+            (after - 1, (t - t0) / (t1 - t0))
+        }
+    };
+    for c in 0..width {
+        let v0 = row(k)[c];
+        set(
+            c,
+            if fraction > 0.0 {
                 v0 + fraction * (row(k + 1)[c] - v0)
             } else {
                 v0
-            };
-        }
-        u
+            },
+        );
     }
 }
 

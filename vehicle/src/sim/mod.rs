@@ -3,7 +3,8 @@
 //! (a closure, constants or an [`InputTable`] of named columns) from a given state or
 //! its [`equilibrium`], with a chosen [`Method`], streaming samples to a [`Recorder`]
 //! ([`CsvRecorder`] with the model's names and SI units, a bounded [`MemoryRecorder`]);
-//! a [`Manifest`] records what produced a CSV. [`StateSpace`] and [`modes`] linearise
+//! a [`Manifest`] records what produced a CSV. [`run_dyn`] and [`equilibrium_dyn`]
+//! are the same for a [`DynModel`](crate::DynModel), whose sizes are known at run time. [`StateSpace`] and [`modes`] linearise
 //! and classify every eigenvalue. Nothing here names a particular model; what the HMMWV
 //! study adds on top lives in [`crate::hmmwv::study`].
 
@@ -29,6 +30,8 @@ pub(crate) mod plot;
 mod record;
 #[cfg(feature = "std")]
 mod run;
+#[cfg(feature = "std")]
+mod run_dyn;
 
 pub use frequency_response::StateSpace;
 pub use method::Method;
@@ -37,9 +40,12 @@ pub use road_feed::RoadFeed;
 #[cfg(feature = "std")]
 pub(crate) use equilibrium::least_norm_solve;
 #[cfg(feature = "std")]
-pub use equilibrium::{equilibrium, EquilibriumError, EquilibriumTolerance, MAX_NEWTON_ITERATIONS};
+pub use equilibrium::{
+    equilibrium, equilibrium_dyn, DynEquilibriumError, EquilibriumError, EquilibriumTolerance,
+    MAX_NEWTON_ITERATIONS,
+};
 #[cfg(feature = "std")]
-pub use input_table::{InputTable, InputTableError};
+pub use input_table::{interpolate_rows, InputTable, InputTableError};
 #[cfg(feature = "std")]
 pub use manifest::{manifest_path, Manifest, RunStatus, StepRecord};
 #[cfg(feature = "std")]
@@ -47,7 +53,9 @@ pub use modes::{modal_table, modes, Mode, ModeKind, ModesError, MAX_SCHUR_ITERAT
 #[cfg(feature = "std")]
 pub use number_text::{value_text, write_value, SampleTimes};
 #[cfg(feature = "std")]
-pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError};
+pub use params_file::{
+    params_from_toml, params_to_toml, parse_params_toml, ParamProblem, ParamsError,
+};
 #[cfg(feature = "std")]
 pub use plot::{plot_panels, plot_signals, PlotError};
 #[cfg(feature = "std")]
@@ -57,3 +65,5 @@ pub use run::{
     describe_stop, error_time, run, DivergenceTest, NamedState, RunEnd, RunReport, RunSpec,
     RunSpecError, StepsTaken, Stops,
 };
+#[cfg(feature = "std")]
+pub use run_dyn::{run_dyn, DynRunError, DynSample, DynStop};

@@ -120,17 +120,42 @@ pub fn params_from_toml<M, const NX: usize, const NU: usize, const NY: usize>(
 where
     M: Model<NX, NU, NY> + Clone,
 {
+    let values = parse_params_toml(M::PARAMS, M::NAME, text)?;
+    let mut updated = model.clone();
+    let mut problems = Vec::new();
+    for &(name, value) in &values {
+        if let Err(error) = updated.set_param(name, value) {
+            problems.push(ParamProblem::Refused { name, error });
+        }
+    }
+    if problems.is_empty() {
+        *model = updated;
+        Ok(values.into_iter().map(|(name, _)| name).collect())
+    } else {
+        Err(ParamsError { problems })
+    }
+}
+
+/// The values a (possibly partial) parameter file gives, each checked against
+/// `params` (the parameter table of the model called `model_name`), in declaration
+/// order: what [`params_from_toml`] sets, for callers that hold a model of run-time
+/// size ([`DynModel`](crate::DynModel)). Every problem of the file is reported at once.
+pub fn parse_params_toml(
+    params: &'static [ParamInfo],
+    model_name: &str,
+    text: &str,
+) -> Result<Vec<(&'static str, f64)>, ParamsError> {
     let mut problems = Vec::new();
     if let Some(file_model) = text
         .lines()
         .next()
         .and_then(|line| line.strip_prefix(MODEL_LINE))
         .map(str::trim)
-        .filter(|file_model| *file_model != M::NAME)
+        .filter(|file_model| *file_model != model_name)
     {
         problems.push(ParamProblem::OtherModel {
             file_model: file_model.to_owned(),
-            model: M::NAME.to_owned(),
+            model: model_name.to_owned(),
         });
     }
     let table: toml::Table = match text.parse() {
@@ -143,10 +168,9 @@ where
             return Err(ParamsError { problems });
         }
     };
-    let mut updated = model.clone();
     let mut given = Vec::new();
     for (key, value) in &table {
-        let Some(info) = M::PARAMS.iter().find(|info| info.name == key.as_str()) else {
+        let Some(info) = params.iter().find(|info| info.name == key.as_str()) else {
             problems.push(ParamProblem::Unknown { name: key.clone() });
             continue;
         };
@@ -159,8 +183,8 @@ where
                 continue;
             }
         };
-        match number.and_then(|number| updated.set_param(info.name, number)) {
-            Ok(()) => given.push(info.name),
+        match number.and_then(|number| info.check(number).map(|()| number)) {
+            Ok(number) => given.push((info.name, number)),
             Err(error) => problems.push(ParamProblem::Refused {
                 name: info.name,
                 error,
@@ -168,8 +192,7 @@ where
         }
     }
     if problems.is_empty() {
-        given.sort_by_key(|name| M::PARAMS.iter().position(|info| info.name == *name));
-        *model = updated;
+        given.sort_by_key(|(name, _)| params.iter().position(|info| info.name == *name));
         Ok(given)
     } else {
         Err(ParamsError { problems })
