@@ -43,9 +43,9 @@ pub fn vector(value: &Bound<'_, PyAny>, argument: &str, len: usize) -> PyResult<
             array.shape()
         )));
     } else {
-        value.extract::<Vec<f64>>().map_err(|_| {
-            value_error(format!("`{argument}` must be a sequence of numbers"))
-        })?
+        value
+            .extract::<Vec<f64>>()
+            .map_err(|_| value_error(format!("`{argument}` must be a sequence of numbers")))?
     };
     if values.len() != len {
         return Err(value_error(format!(

@@ -6,6 +6,7 @@
 //! and the panic guard ([`convert`]).
 
 mod backend;
+mod clib;
 mod convert;
 mod manoeuvres;
 mod model;
@@ -37,6 +38,30 @@ fn builtin(name: &str) -> PyResult<PyModel> {
                     "no built-in model `{name}`; the models are published, coupled, bicycle"
                 ))
             })
+    })
+}
+
+/// Loads a model from its C library (built by `model_capi::export!`), whose functions
+/// are named `prefix_…` (by default the file name without `lib` and extension:
+/// `libmy_vehicle.so` → `my_vehicle`). Raises `OSError` for a file that cannot be
+/// loaded or is not such a library.
+#[pyfunction]
+#[pyo3(signature = (path, prefix=None))]
+fn load(path: std::path::PathBuf, prefix: Option<String>) -> PyResult<PyModel> {
+    guarded(|| {
+        let prefix = prefix
+            .or_else(|| clib::default_prefix(&path))
+            .ok_or_else(|| {
+                value_error(format!(
+                    "no prefix in `{}`: pass prefix=...",
+                    path.display()
+                ))
+            })?;
+        let model =
+            clib::CLibModel::load(&path, &prefix).map_err(pyo3::exceptions::PyOSError::new_err)?;
+        Ok(PyModel {
+            backend: Box::new(model),
+        })
     })
 }
 
@@ -127,6 +152,7 @@ fn manoeuvre_batch<'py>(
 fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<PyModel>()?;
     module.add_function(wrap_pyfunction!(builtin, module)?)?;
+    module.add_function(wrap_pyfunction!(load, module)?)?;
     module.add_function(wrap_pyfunction!(manoeuvre, module)?)?;
     module.add_function(wrap_pyfunction!(manoeuvre_batch, module)?)?;
     module.add("DivergedError", module.py().get_type::<DivergedError>())?;

@@ -14,11 +14,11 @@ use vehicle::hmmwv::study::{
     RunSettings, SpeedControl, Steering, VehicleModel, CSV_HEADER, NU, NX, NY, SPEED_HOLD_PERIOD_S,
 };
 use vehicle::hmmwv::{Hmmwv14, Hmmwv14Published};
-use vehicle::nalgebra::SVector;
 use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
     TableSample, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
+use vehicle::nalgebra::SVector;
 use vehicle::sim::{Method, RunEnd};
 
 use crate::convert::{array1, array2, guarded, value_error};
@@ -94,7 +94,9 @@ fn finite_positive(name: &str, value: f64) -> PyResult<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(value_error(format!("`{name}` = {value} must be finite and positive")))
+        Err(value_error(format!(
+            "`{name}` = {value} must be finite and positive"
+        )))
     }
 }
 
@@ -118,11 +120,17 @@ impl Plan {
         let course_option = options.preview_s.is_some()
             || options.prediction_s.is_some()
             || options.course_scale.is_some();
-        only(course_option, "preview_s/prediction_s/course_scale", "iso-lane-change")?;
+        only(
+            course_option,
+            "preview_s/prediction_s/course_scale",
+            "iso-lane-change",
+        )?;
         let amplitude = options.handwheel_deg;
         if let Some(amplitude) = amplitude {
             if !amplitude.is_finite() {
-                return Err(value_error(format!("`handwheel_deg` = {amplitude} is not finite")));
+                return Err(value_error(format!(
+                    "`handwheel_deg` = {amplitude} is not finite"
+                )));
             }
             if name == "steer-file" || name == "iso-lane-change" {
                 return Err(value_error(format!(
@@ -276,7 +284,11 @@ fn run_one<M: VehicleModel>(model: &M, plan: &Plan) -> Outcome {
                 }
                 vehicle::integrate::IntegrationError::InvalidSpan { .. } => SVector::zeros(),
             };
-            Some((t, state, vehicle::sim::describe_stop::<M, NX, NU, NY>(&error)))
+            Some((
+                t,
+                state,
+                vehicle::sim::describe_stop::<M, NX, NU, NY>(&error),
+            ))
         }
         Ok(_) => None,
         // the spec was checked in Plan::new

@@ -46,7 +46,11 @@ pub fn param_value(info: &'static ParamInfo, value: &Bound<'_, PyAny>) -> PyResu
         value_error(format!(
             "parameter `{}` must be a number{}",
             info.name,
-            if info.is_choice() { " or a choice's name" } else { "" }
+            if info.is_choice() {
+                " or a choice's name"
+            } else {
+                ""
+            }
         ))
     })?;
     Ok(number)
@@ -70,7 +74,8 @@ pub fn set_params_from(model: &mut dyn DynModel, values: &Bound<'_, PyDict>) -> 
             .map_err(|_| value_error("parameter names must be strings"))?;
         let info = param_info(model, &name)?;
         let number = param_value(info, &value)?;
-        info.check(number).map_err(|error| param_error(&name, error))?;
+        info.check(number)
+            .map_err(|error| param_error(&name, error))?;
         checked.push((info.name, number));
     }
     for (name, number) in checked {
@@ -412,7 +417,17 @@ impl PyModel {
         max_abs_state: Option<f64>,
         frame: Option<bool>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        self.run_simulate(py, duration, dt, sample, x0, inputs, time, max_abs_state, frame)
+        self.run_simulate(
+            py,
+            duration,
+            dt,
+            sample,
+            x0,
+            inputs,
+            time,
+            max_abs_state,
+            frame,
+        )
     }
 
     /// Many runs in one call through `vehicle::batch`, with the GIL released: every

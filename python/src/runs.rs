@@ -65,7 +65,9 @@ impl SampledInputs {
             })?;
             if let Ok(number) = value.extract::<f64>() {
                 if !number.is_finite() {
-                    return Err(value_error(format!("input `{name}` = {number} is not finite")));
+                    return Err(value_error(format!(
+                        "input `{name}` = {number} is not finite"
+                    )));
                 }
                 base[index] = number;
                 continue;
@@ -134,7 +136,14 @@ impl RunPlan {
             duration_s: duration,
             sample_s: sample,
         };
-        spec.check().map_err(|error| value_error(error.to_string()))?;
+        spec.check().map_err(|error| {
+            // the Python arguments' names
+            let argument = error.field.trim_end_matches("_s");
+            value_error(format!(
+                "`{argument}` = {} is not allowed: it must be {}",
+                error.value, error.allowed
+            ))
+        })?;
         let span = Span {
             t0: 0.0,
             t1: duration,
@@ -186,7 +195,9 @@ fn state_from(model: &dyn DynModel, value: &Bound<'_, PyAny>) -> PyResult<Vec<f6
             .extract()
             .map_err(|_| value_error(format!("state `{name}` must be a number")))?;
         if !number.is_finite() {
-            return Err(value_error(format!("state `{name}` = {number} is not finite")));
+            return Err(value_error(format!(
+                "state `{name}` = {number} is not finite"
+            )));
         }
         x[index] = number;
     }
@@ -206,7 +217,9 @@ pub struct Columns {
 pub fn run_columns(model: &dyn DynModel, inputs: &SampledInputs, plan: &RunPlan) -> Columns {
     let width = model.nx() + model.nu() + model.ny();
     let mut time = Vec::with_capacity(plan.samples);
-    let mut signals: Vec<Vec<f64>> = (0..width).map(|_| Vec::with_capacity(plan.samples)).collect();
+    let mut signals: Vec<Vec<f64>> = (0..width)
+        .map(|_| Vec::with_capacity(plan.samples))
+        .collect();
     let input_fn = |t: f64, _x: &[f64], u: &mut [f64]| inputs.at(t, u);
     let limit = plan.max_abs_state;
     let diverged = move |_t: f64, x: &[f64]| limit.is_some_and(|l| x.iter().any(|v| v.abs() > l));
@@ -215,17 +228,24 @@ pub fn run_columns(model: &dyn DynModel, inputs: &SampledInputs, plan: &RunPlan)
     } else {
         None
     };
-    let result = run_dyn(model, &input_fn, &plan.x0, &plan.spec, test, &mut |sample| {
-        time.push(sample.time_s);
-        let values = sample
-            .state
-            .iter()
-            .chain(sample.inputs)
-            .chain(sample.outputs);
-        for (column, value) in signals.iter_mut().zip(values) {
-            column.push(*value);
-        }
-    });
+    let result = run_dyn(
+        model,
+        &input_fn,
+        &plan.x0,
+        &plan.spec,
+        test,
+        &mut |sample| {
+            time.push(sample.time_s);
+            let values = sample
+                .state
+                .iter()
+                .chain(sample.inputs)
+                .chain(sample.outputs);
+            for (column, value) in signals.iter_mut().zip(values) {
+                column.push(*value);
+            }
+        },
+    );
     let stop = match result {
         Ok(Ok(_)) => None,
         Ok(Err(stop)) => Some(stop),
@@ -249,7 +269,12 @@ pub fn column_names(model: &dyn DynModel) -> Vec<&'static str> {
 }
 
 /// The `DivergedError` of a stopped run.
-pub fn diverged_error(py: Python<'_>, model: &dyn DynModel, stop: &DynStop, run: Option<usize>) -> PyErr {
+pub fn diverged_error(
+    py: Python<'_>,
+    model: &dyn DynModel,
+    stop: &DynStop,
+    run: Option<usize>,
+) -> PyErr {
     let (t, state) = stop.time_and_state();
     let named: Vec<String> = model
         .state_names()
@@ -375,7 +400,9 @@ impl PyModel {
                 .flat_map(|m| (0..input_sets.len()).map(move |i| (m, i)))
                 .collect();
             let results = py.detach(|| {
-                batch.map(&jobs, |&(m, i)| run_columns(&*models[m], &input_sets[i], &plan))
+                batch.map(&jobs, |&(m, i)| {
+                    run_columns(&*models[m], &input_sets[i], &plan)
+                })
             });
             stack(py, model, &plan, results, raise)
         })
@@ -398,9 +425,8 @@ pub fn variants(
                 .cast::<PyDict>()
                 .map_err(|_| value_error(format!("parameter set {set} is not a dict")))?;
             let mut model = base.clone_box();
-            set_params_from(&mut *model, values).map_err(|error| {
-                value_error(format!("parameter set {set}: {}", error))
-            })?;
+            set_params_from(&mut *model, values)
+                .map_err(|error| value_error(format!("parameter set {set}: {}", error)))?;
             Ok(model)
         })
         .collect()
@@ -465,14 +491,21 @@ pub fn stack<'py>(
     out.set_item("time", array1(py, time))?;
     let diverged_at: Vec<f64> = results
         .iter()
-        .map(|run| run.stop.as_ref().map_or(f64::NAN, |stop| stop.time_and_state().0))
+        .map(|run| {
+            run.stop
+                .as_ref()
+                .map_or(f64::NAN, |stop| stop.time_and_state().0)
+        })
         .collect();
     for (c, name) in names[1..].iter().enumerate() {
         let mut values = Vec::with_capacity(runs * samples);
         for run in &results {
             let column = &run.signals[c];
             values.extend_from_slice(&column[..column.len().min(samples)]);
-            values.extend(std::iter::repeat_n(f64::NAN, samples.saturating_sub(column.len())));
+            values.extend(std::iter::repeat_n(
+                f64::NAN,
+                samples.saturating_sub(column.len()),
+            ));
         }
         out.set_item(*name, array2(py, runs, samples, values))?;
     }

@@ -48,3 +48,24 @@ def assert_close(actual, expected, rtol=1e-12, name=""):
     scale = np.maximum(np.maximum(np.abs(actual), np.abs(expected)), 1.0)
     worst = np.max(np.abs(actual - expected) / scale) if actual.size else 0.0
     assert worst <= rtol, f"{name}: relative difference {worst:e}"
+
+
+def template_artifact(name: str) -> pathlib.Path:
+    """The template crate's ``target/debug/NAME``, built (with this workspace's
+    target directory, as check-fmu.sh builds it) if it is missing."""
+    path = TARGET / "debug" / name
+    if not path.exists():
+        subprocess.run(["cargo", "build", "--manifest-path",
+                        str(ROOT / "templates/my-vehicle/Cargo.toml")], cwd=ROOT, check=True,
+                       env={**os.environ, "CARGO_TARGET_DIR": str(TARGET)})
+    return path
+
+
+@pytest.fixture(scope="session")
+def template_library() -> pathlib.Path:
+    return template_artifact("libmy_vehicle.so")
+
+
+@pytest.fixture(scope="session")
+def template_cli() -> pathlib.Path:
+    return template_artifact("my-vehicle")

@@ -9,13 +9,16 @@ The HMMWV's manoeuvres of ``hmmwv run`` are :func:`manoeuvre` and
 :func:`manoeuvre_batch`.
 """
 
-from ._native import DivergedError, Model, builtin
+from ._native import DivergedError, Model, builtin, load, manoeuvre, manoeuvre_batch
 
 __all__ = [
     "DivergedError",
     "Model",
     "bicycle",
     "hmmwv",
+    "load",
+    "manoeuvre",
+    "manoeuvre_batch",
 ]
 
 
@@ -29,8 +32,3 @@ def hmmwv(form: str = "published") -> Model:
 def bicycle() -> Model:
     """The planar single-track (bicycle) model with linear tires."""
     return builtin("bicycle")
-
-
-from ._native import manoeuvre, manoeuvre_batch  # noqa: E402
-
-__all__ += ["manoeuvre", "manoeuvre_batch"]

@@ -90,6 +90,15 @@ HmmwvStatus hmmwv_rhs(const HmmwvModel *model, double t, const double *x, size_t
 /** Writes `df/dx` (`HMMWV_NX * NX` values), row-major: entry `(i, j)` at `jac[i * HMMWV_NX + j]`. */
 HmmwvStatus hmmwv_jacobian_x(const HmmwvModel *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac);
 
+/** Writes `df/du` (`HMMWV_NX * NU` values), row-major: entry `(i, j)` at `jac[i * NU + j]`. */
+HmmwvStatus hmmwv_jacobian_u(const HmmwvModel *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac);
+
+/** Writes `dg/dx` (`HMMWV_NY * NX` values), row-major: entry `(i, j)` at `jac[i * HMMWV_NX + j]`. */
+HmmwvStatus hmmwv_output_jacobian_x(const HmmwvModel *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac);
+
+/** Writes `dg/du` (`HMMWV_NY * NU` values), row-major: entry `(i, j)` at `jac[i * NU + j]`. */
+HmmwvStatus hmmwv_output_jacobian_u(const HmmwvModel *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac);
+
 /** The number of structurally non-zero entries of `df/dx`. */
 size_t hmmwv_jacobian_x_nonzeros(void);
 

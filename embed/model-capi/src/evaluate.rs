@@ -1,5 +1,6 @@
 //! The model's functions for C: `ẋ = f(t, x, u)`, the exact `∂f/∂x` (dense, row-major)
-//! and its sparsity pattern, the outputs, and one RK4 step with the inputs held.
+//! and its sparsity pattern, the exact `∂f/∂u`, `∂g/∂x` and `∂g/∂u`, the outputs, and
+//! one RK4 step with the inputs held.
 //!
 //! Each refuses a non-finite `t`, `x` or `u` (`NOT_FINITE`) and a result that is not
 //! finite (`NON_FINITE_RESULT`), writing nothing then.
@@ -123,6 +124,95 @@ pub unsafe fn jacobian_x(
         njac,
         |m| m.nx() * m.nx(),
         |m, x, u, out| m.jacobian_x_into(t, x, u, out).map_err(internal),
+    )
+}
+
+/// `<prefix>_jacobian_u`: writes `∂f/∂u` to `jac` (`NX * NU` values), row-major.
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn jacobian_u(
+    model: *const Handle,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    jac: *mut f64,
+    njac: usize,
+) -> Status {
+    evaluate_into(
+        model,
+        t,
+        x,
+        nx,
+        u,
+        nu,
+        jac,
+        njac,
+        |m| m.nx() * m.nu(),
+        |m, x, u, out| m.jacobian_u_into(t, x, u, out).map_err(internal),
+    )
+}
+
+/// `<prefix>_output_jacobian_x`: writes `∂g/∂x` to `jac` (`NY * NX` values),
+/// row-major.
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn output_jacobian_x(
+    model: *const Handle,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    jac: *mut f64,
+    njac: usize,
+) -> Status {
+    evaluate_into(
+        model,
+        t,
+        x,
+        nx,
+        u,
+        nu,
+        jac,
+        njac,
+        |m| m.ny() * m.nx(),
+        |m, x, u, out| m.output_jacobian_x_into(t, x, u, out).map_err(internal),
+    )
+}
+
+/// `<prefix>_output_jacobian_u`: writes `∂g/∂u` to `jac` (`NY * NU` values),
+/// row-major.
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn output_jacobian_u(
+    model: *const Handle,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    jac: *mut f64,
+    njac: usize,
+) -> Status {
+    evaluate_into(
+        model,
+        t,
+        x,
+        nx,
+        u,
+        nu,
+        jac,
+        njac,
+        |m| m.ny() * m.nu(),
+        |m, x, u, out| m.output_jacobian_u_into(t, x, u, out).map_err(internal),
     )
 }
 

@@ -1,0 +1,163 @@
+"""Runs from Python equal the Rust command line's CSV to 1e-12: the generic run of a
+model (`hmmwv generic run`) and the manoeuvres of `hmmwv run`; a batch equals its
+single runs; bad input and diverging runs raise the documented exceptions."""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import vehicle_dynamics as vd
+
+from conftest import assert_close, read_csv
+
+
+def test_simulate_equals_the_generic_run_csv(tmp_path, hmmwv_cli):
+    out = tmp_path / "run.csv"
+    table = tmp_path / "steer.csv"
+    table.write_text("time[s],handwheel\n0,0\n0.3,0.5\n0.8,-0.2\n")
+    subprocess.run([hmmwv_cli, "generic", "run", "--initial", "given", "--state", "vx=20",
+                    "--state", "omega_fl=41", "--inputs", str(table), "--input", "drive_rl=50",
+                    "--duration", "1", "--sample", "0.01", "--integrator", "rk4", "--dt",
+                    "0.002", "--out", str(out)], check=True, capture_output=True)
+    expected = read_csv(out)
+    model = vd.hmmwv()
+    run = model.simulate(1.0, dt=0.002, sample=0.01, x0={"vx": 20.0, "omega_fl": 41.0},
+                         inputs={"handwheel": [0.0, 0.5, -0.2], "drive_rl": 50.0},
+                         time=[0.0, 0.3, 0.8], frame=False)
+    assert list(run) == list(expected)
+    for name, values in expected.items():
+        assert_close(run[name], values, name=name)
+
+
+def test_simulate_returns_a_dataframe_when_pandas_is_there():
+    pandas = pytest.importorskip("pandas")
+    run = vd.bicycle().simulate(0.5, dt=0.01, x0={"vx": 10.0}, inputs={"delta": 0.01})
+    assert isinstance(run, pandas.DataFrame)
+    assert list(run.columns[:4]) == ["time", "xg", "yg", "psi"]
+    plain = vd.bicycle().simulate(0.5, dt=0.01, x0={"vx": 10.0}, inputs={"delta": 0.01},
+                                  frame=False)
+    assert isinstance(plain, dict)
+    assert np.array_equal(run["r"].to_numpy(), plain["r"])
+
+
+def test_batch_equals_single_runs():
+    model = vd.bicycle()
+    params = [{"m": 1300.0}, {"m": 1500.0, "cf": 70000.0}, {"iz": 3000.0}]
+    time = [0.0, 1.0, 2.0]
+    inputs = [{"delta": [0.0, 0.02, 0.02]}, {"delta": [0.0, -0.01, 0.03], "drive": 200.0}]
+    batch = model.simulate_batch(3.0, dt=0.005, sample=0.05, params=params, inputs=inputs,
+                                 time=time, x0={"vx": 15.0}, threads=2)
+    assert batch["r"].shape == (6, 61)
+    assert np.all(np.isnan(batch["diverged_at"]))
+    k = 0
+    for p in params:
+        single = model.copy()
+        single.set_params(p)
+        for u in inputs:
+            run = single.simulate(3.0, dt=0.005, sample=0.05, inputs=u, time=time,
+                                  x0={"vx": 15.0}, frame=False)
+            for name in model.state_names + model.output_names:
+                assert np.array_equal(batch[name][k], run[name]), (k, name)
+            k += 1
+    assert np.array_equal(batch["time"], run["time"])
+
+
+def test_diverging_run_raises_diverged_error_with_time_and_state():
+    model = vd.bicycle()
+    with pytest.raises(vd.DivergedError) as error:
+        model.simulate(5.0, dt=0.01, x0={"vx": 20.0}, inputs={"delta": 0.0},
+                       max_abs_state=30.0)
+    assert 0.0 < error.value.t < 5.0
+    assert error.value.state.shape == (model.nx,)
+    assert error.value.state[model.state_names.index("xg")] > 30.0
+    assert "t = " in str(error.value) and "vx=" in str(error.value)
+    batch = model.simulate_batch(5.0, dt=0.01, x0={"vx": 20.0},
+                                 inputs=[{"delta": 0.3}, {"delta": 0.0}],
+                                 max_abs_state=30.0, on_diverged="nan")
+    assert np.isnan(batch["diverged_at"][0]) and batch["diverged_at"][1] == error.value.t
+    assert np.isnan(batch["xg"][1, -1]) and not np.isnan(batch["xg"][0, -1])
+    with pytest.raises(vd.DivergedError, match="run 1"):
+        model.simulate_batch(5.0, dt=0.01, x0={"vx": 20.0},
+                             inputs=[{"delta": 0.3}, {"delta": 0.0}], max_abs_state=30.0)
+
+
+def test_bad_run_input_raises_value_error_naming_it():
+    model = vd.bicycle()
+    with pytest.raises(ValueError, match="`dt` = -0.1"):
+        model.simulate(1.0, dt=-0.1, sample=0.1)
+    with pytest.raises(ValueError, match="`sample` = 0"):
+        model.simulate(1.0, sample=0.0)
+    with pytest.raises(ValueError, match="`duration` = inf"):
+        model.simulate(float("inf"))
+    with pytest.raises(ValueError, match="`steer` is not an input"):
+        model.simulate(1.0, inputs={"steer": 0.1})
+    with pytest.raises(ValueError, match="give its sample times"):
+        model.simulate(1.0, inputs={"delta": [0.0, 1.0]})
+    with pytest.raises(ValueError, match="2 samples but `time` has 3"):
+        model.simulate(1.0, inputs={"delta": [0.0, 1.0]}, time=[0, 1, 2])
+    with pytest.raises(ValueError, match="must increase"):
+        model.simulate(1.0, inputs={"delta": [0.0, 1.0]}, time=[1, 1])
+    with pytest.raises(ValueError, match="not a state"):
+        model.simulate(1.0, x0={"speed": 1.0})
+    with pytest.raises(ValueError, match="parameter set 1"):
+        model.simulate_batch(1.0, params=[{"m": 1.0}, {"nope": 1.0}])
+    with pytest.raises(ValueError, match="on_diverged"):
+        model.simulate_batch(1.0, on_diverged="ignore")
+    with pytest.raises(ValueError, match="2e6"):
+        model.simulate(1e4, dt=1e-3)
+    with pytest.raises(ValueError, match="thread"):
+        model.simulate_batch(1.0, threads=0)
+
+
+@pytest.mark.parametrize("args,kwargs", [
+    (["double-lane-change"], {}),
+    (["step-steer", "--speed", "50", "--handwheel-deg", "-60", "--duration", "3"],
+     {"speed_kmh": 50.0, "handwheel_deg": -60.0, "duration": 3.0}),
+    (["slalom", "--model", "coupled", "--sample", "0.02", "--dt", "0.002"],
+     {"sample": 0.02, "dt": 0.002}),
+    (["iso-lane-change", "--speed", "60", "--integrator", "dp54"],
+     {"speed_kmh": 60.0, "integrator": "dp54"}),
+])
+def test_manoeuvres_equal_hmmwv_run_csv(tmp_path, hmmwv_cli, args, kwargs):
+    out = tmp_path / "m.csv"
+    subprocess.run([hmmwv_cli, "run", *args, "--out", str(out)], check=True,
+                   capture_output=True)
+    expected = read_csv(out)
+    model = vd.hmmwv("coupled" if "coupled" in args else "published")
+    run = vd.manoeuvre(model, args[0], frame=False, **kwargs)
+    assert [name.split("[")[0] for name in run] == list(expected)
+    for name, values in expected.items():
+        assert_close(run[name], values, name=name)
+
+
+def test_manoeuvre_batch_equals_single_runs_and_refusals():
+    model = vd.hmmwv()
+    params = [{"ms": 2000.0}, {"ms": 2400.0, "hs": 0.75}]
+    batch = vd.manoeuvre_batch(model, "double-lane-change", params, duration=4.0, threads=2)
+    for k, p in enumerate(params):
+        one = model.copy()
+        one.set_params(p)
+        run = vd.manoeuvre(one, "double-lane-change", duration=4.0, frame=False)
+        for name, values in run.items():
+            assert np.array_equal(batch[name][k], values), name
+    with pytest.raises(ValueError, match="HMMWV"):
+        vd.manoeuvre(vd.bicycle(), "slalom")
+    with pytest.raises(ValueError, match="no manoeuvre `drift`"):
+        vd.manoeuvre(model, "drift")
+    with pytest.raises(ValueError, match="steer_file"):
+        vd.manoeuvre(model, "slalom", steer_file="x.csv")
+    with pytest.raises(ValueError, match="dt"):
+        vd.manoeuvre(model, "slalom", dt=0.05)
+    with pytest.raises(ValueError, match="parameter set 0"):
+        vd.manoeuvre_batch(model, "slalom", [{"ms": -1.0}])
+
+
+def test_diverging_manoeuvre_raises_with_the_columns_so_far():
+    model = vd.hmmwv()
+    model.set_param("tire_law", 0.0)
+    with pytest.raises(vd.DivergedError) as error:
+        vd.manoeuvre(model, "step-steer", speed_kmh=120.0, handwheel_deg=-400.0,
+                     max_sideslip_deg=2.0, frame=False)
+    assert error.value.t > 0 and error.value.state.shape == (28,)
+    assert error.value.columns["time_s"][-1] <= error.value.t
