@@ -9,7 +9,7 @@ use pyo3::types::{PyDict, PyList};
 
 use vehicle::batch::Batch;
 use vehicle::integrate::Span;
-use vehicle::sim::{interpolate_rows, run_dyn, DynStop, Method, RunSpec};
+use vehicle::sim::{interpolate_rows, run_dyn, DynDivergenceTest, DynStop, Method, RunSpec};
 use vehicle::DynModel;
 
 use crate::backend::Backend;
@@ -223,7 +223,7 @@ pub fn run_columns(model: &dyn DynModel, inputs: &SampledInputs, plan: &RunPlan)
     let input_fn = |t: f64, _x: &[f64], u: &mut [f64]| inputs.at(t, u);
     let limit = plan.max_abs_state;
     let diverged = move |_t: f64, x: &[f64]| limit.is_some_and(|l| x.iter().any(|v| v.abs() > l));
-    let test: Option<&dyn Fn(f64, &[f64]) -> bool> = if limit.is_some() {
+    let test: Option<DynDivergenceTest<'_>> = if limit.is_some() {
         Some(&diverged)
     } else {
         None

@@ -66,4 +66,4 @@ pub use run::{
     RunSpecError, StepsTaken, Stops,
 };
 #[cfg(feature = "std")]
-pub use run_dyn::{run_dyn, DynRunError, DynSample, DynStop};
+pub use run_dyn::{run_dyn, DynDivergenceTest, DynRunError, DynSample, DynStop};

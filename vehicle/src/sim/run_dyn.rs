@@ -29,6 +29,9 @@ pub struct DynSample<'a> {
     pub outputs: &'a [f64],
 }
 
+/// A divergence test on slices: `true` stops the run at `(t, x)`.
+pub type DynDivergenceTest<'a> = &'a dyn Fn(f64, &[f64]) -> bool;
+
 /// Why a [`run_dyn`] stopped before its end time.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DynStop {
@@ -91,7 +94,7 @@ pub fn run_dyn(
     inputs: &dyn Fn(f64, &[f64], &mut [f64]),
     x0: &[f64],
     spec: &RunSpec,
-    diverged: Option<&dyn Fn(f64, &[f64]) -> bool>,
+    diverged: Option<DynDivergenceTest<'_>>,
     on_sample: &mut dyn FnMut(&DynSample<'_>),
 ) -> Result<Result<Vec<f64>, DynStop>, DynRunError> {
     spec.check().map_err(DynRunError::Spec)?;
