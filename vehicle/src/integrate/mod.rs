@@ -31,7 +31,7 @@ mod step_control;
 pub use dopri5::DormandPrince54;
 pub use error::IntegrationError;
 pub use inputs::{Driven, Inputs, SampleClock};
-pub use rk4::{rk4_step, rk4_step_dyn, rk4_step_dyn_driven, Rk4};
+pub use rk4::{rk4_step, rk4_step_dyn, rk4_step_dyn_driven, DynInputs, Rk4};
 pub use rosenbrock::Ros34pw2;
 pub use simulate::{simulate, Span};
 #[cfg(feature = "std")]

@@ -47,6 +47,10 @@ pub fn rk4_step_dyn(
     })
 }
 
+/// Inputs of a model of run-time size: `inputs(t, x, u)` writes the inputs at `(t, x)`
+/// into `u`.
+pub type DynInputs<'a> = &'a dyn Fn(f64, &[f64], &mut [f64]);
+
 /// [`rk4_step_dyn`] with the inputs evaluated at each stage, as [`rk4_step`] does with
 /// [`Driven`](super::Driven): `inputs(t, x, u)` writes the inputs at `(t, x)` into `u`
 /// (`nu` values, the caller's buffer) before each evaluation of `f`.
@@ -58,7 +62,7 @@ pub fn rk4_step_dyn_driven(
     model: &dyn crate::DynModel,
     t: f64,
     x: &[f64],
-    inputs: &dyn Fn(f64, &[f64], &mut [f64]),
+    inputs: DynInputs<'_>,
     u: &mut [f64],
     dt: f64,
     out: &mut [f64],

@@ -11,7 +11,7 @@
 use core::fmt;
 
 use super::{Method, RunSpec, RunSpecError};
-use crate::integrate::{fit_to_stop, rk4_step_dyn_driven, Span};
+use crate::integrate::{fit_to_stop, rk4_step_dyn_driven, DynInputs, Span};
 use crate::{DynModel, SizeError};
 
 /// One sample handed to the callback of [`run_dyn`].
@@ -91,7 +91,7 @@ impl std::error::Error for DynRunError {}
 /// after every step. Returns the final state, or how the run stopped.
 pub fn run_dyn(
     model: &dyn DynModel,
-    inputs: &dyn Fn(f64, &[f64], &mut [f64]),
+    inputs: DynInputs<'_>,
     x0: &[f64],
     spec: &RunSpec,
     diverged: Option<DynDivergenceTest<'_>>,
