@@ -40,6 +40,9 @@ pub enum GenericCommand {
     /// Prints the parameter file (TOML) of every parameter with unit, doc and allowed
     /// values: the defaults, or those of --params/--set.
     Params(ParamArgs),
+    /// Overlays signals of runs' CSVs (any model's, or measured data) read by column
+    /// name, and prints each run's NRMSE, peak and phase error against the first.
+    Plot(super::CompareArgs),
 }
 
 /// Constant inputs, `name=value` in the model's units (repeatable); the others are 0.

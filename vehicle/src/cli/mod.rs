@@ -12,11 +12,13 @@
 //! program among them): failures and their exit codes (2 bad input naming the field and
 //! the range, 1 diverged, 3 I/O, 130 Ctrl-C), printing that goes quiet when the reader
 //! closes standard output, stated ranges of numeric
-//! options, output paths checked before a run, and Ctrl-C. [`handling::main`] adds
+//! options, output paths checked before a run, and Ctrl-C; `plot` overlays and compares
+//! runs' CSVs ([`compare`]). [`handling::main`] adds
 //! `trim` and the handling tests for a model with roles.
 
 mod args;
 mod commands;
+mod compare;
 mod failure;
 pub mod handling;
 mod interrupt;
@@ -25,6 +27,7 @@ mod params;
 mod ranges;
 mod run_files;
 
+pub use compare::{compare, CompareArgs};
 pub use failure::{eprint_line, print, println, Failure};
 pub use handling::{TestCommand, TrimOptions};
 pub use interrupt::ctrl_c_flag;

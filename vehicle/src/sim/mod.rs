@@ -3,7 +3,8 @@
 //! (a closure, constants or an [`InputTable`] of named columns) from a given state or
 //! its [`equilibrium`], with a chosen [`Method`], streaming samples to a [`Recorder`]
 //! ([`CsvRecorder`] with the model's names and SI units, a bounded [`MemoryRecorder`]);
-//! a [`Manifest`] records what produced a CSV. [`StateSpace`] and [`modes`] linearise
+//! a [`Manifest`] records what produced a CSV; [`RunColumns`] reads signals of any run's
+//! CSV back by name and [`difference`] compares two of them. [`StateSpace`] and [`modes`] linearise
 //! and classify every eigenvalue. Nothing here names a particular model; what the HMMWV
 //! study adds on top lives in [`crate::hmmwv::study`].
 
@@ -11,6 +12,10 @@ mod frequency_response;
 mod method;
 mod road_feed;
 
+#[cfg(feature = "std")]
+mod columns;
+#[cfg(feature = "std")]
+mod compare;
 #[cfg(feature = "std")]
 mod equilibrium;
 #[cfg(feature = "std")]
@@ -35,6 +40,10 @@ pub use method::Method;
 pub use road_feed::RoadFeed;
 
 #[cfg(feature = "std")]
+pub use columns::{Column, ColumnsError, RunColumns};
+#[cfg(feature = "std")]
+pub use compare::{difference, CompareError, Difference, Series};
+#[cfg(feature = "std")]
 pub(crate) use equilibrium::least_norm_solve;
 #[cfg(feature = "std")]
 pub use equilibrium::{equilibrium, EquilibriumError, EquilibriumTolerance, MAX_NEWTON_ITERATIONS};
@@ -49,7 +58,7 @@ pub use number_text::{value_text, write_value, SampleTimes};
 #[cfg(feature = "std")]
 pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError};
 #[cfg(feature = "std")]
-pub use plot::{plot_panels, plot_signals, PlotError};
+pub use plot::{plot_overlay, plot_panels, plot_signals, Line, Panel, PlotError};
 #[cfg(feature = "std")]
 pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef, Thinned};
 #[cfg(feature = "std")]

@@ -47,6 +47,10 @@ pub enum Command {
     /// A standard handling test: metrics printed and written to CSV/TOML beside a PNG
     /// (`--model`, `--params`, `--tire`, `--set` go before the test's name).
     Test(TestArgs),
+    /// Overlays signals of runs' CSVs (this program's, the generic CSV, or measured
+    /// data) read by column name, and prints each run's NRMSE, peak and phase error
+    /// against the first; e.g. `hmmwv plot a.csv b.csv --signals yaw_rate,roll`.
+    Plot(vehicle::cli::CompareArgs),
 }
 
 #[derive(Debug, Args)]

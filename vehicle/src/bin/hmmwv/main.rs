@@ -7,7 +7,8 @@
 //! - `hmmwv ride --road ROAD --speed KMH` runs a ride study and prints its metrics;
 //! - `hmmwv generic COMMAND` is the generic command line of `vehicle::cli` on the model;
 //! - `hmmwv trim` finds a steady turn, `hmmwv test NAME` runs a standard handling test
-//!   (`vehicle::handling`).
+//!   (`vehicle::handling`);
+//! - `hmmwv plot A.csv B.csv --signals yaw_rate,roll` overlays runs and compares them.
 //!
 //! Exit codes: 0 success (also when standard output is closed by its reader), 1 a run
 //! diverged or `validate --strict` found a row outside its band, 2 bad arguments or a
@@ -52,6 +53,7 @@ fn main() -> ExitCode {
         Command::Generic(args) => generic(&args),
         Command::Trim(args) => handling_command::trim(&args),
         Command::Test(args) => handling_command::test(&args),
+        Command::Plot(args) => vehicle::cli::compare(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
