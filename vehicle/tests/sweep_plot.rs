@@ -141,3 +141,181 @@ fn signals_in_different_units_or_missing_are_refused() {
         stderr(&output)
     );
 }
+
+/// The rows of a sweep's summary.
+fn summary(dir: &Path) -> Vec<std::collections::HashMap<String, String>> {
+    table_rows(&dir.join("summary.csv"))
+}
+
+#[test]
+fn a_sweep_s_runs_equal_the_single_runs_of_their_parameters() {
+    let dir = scratch("grid");
+    let sweep_dir = dir.join("sweep");
+    let output = hmmwv(&[
+        "sweep",
+        "step-steer",
+        "--duration",
+        "2.5",
+        "--sweep",
+        "ms=1800:2400:2",
+        "--sweep",
+        "hs=0.9:1.2:2",
+        "--out-dir",
+        path_str(&sweep_dir),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let rows = summary(&sweep_dir);
+    let sets: Vec<(String, String)> = rows
+        .iter()
+        .map(|row| (row["ms"].clone(), row["hs"].clone()))
+        .collect();
+    let expected = [
+        ("1800", "0.9"),
+        ("1800", "1.2"),
+        ("2400", "0.9"),
+        ("2400", "1.2"),
+    ];
+    assert_eq!(sets, expected.map(|(m, h)| (m.to_owned(), h.to_owned())));
+    assert!(rows.iter().all(|row| row["end"] == "completed"));
+    assert!(sweep_dir.join("overlay.png").exists());
+    for (index, (ms, hs)) in expected.iter().enumerate() {
+        let single = dir.join(format!("single_{index}.csv"));
+        let run = hmmwv(&[
+            "run",
+            "step-steer",
+            "--duration",
+            "2.5",
+            "--set",
+            &format!("ms={ms}"),
+            "--set",
+            &format!("hs={hs}"),
+            "--out",
+            path_str(&single),
+        ]);
+        assert!(run.status.success(), "{}", stderr(&run));
+        let swept = fs::read(sweep_dir.join(format!("run_{index:04}.csv"))).unwrap();
+        assert!(
+            fs::read(&single).unwrap() == swept,
+            "run {index} differs from its single run"
+        );
+        let manifest =
+            fs::read_to_string(sweep_dir.join(format!("run_{index:04}.run.toml"))).unwrap();
+        assert!(manifest.contains(&format!("ms = {ms}")), "{manifest}");
+    }
+    // Heavier bodies roll further in the same step.
+    let roll = |row: &std::collections::HashMap<String, String>| number(row, "peak_roll_deg").abs();
+    assert!(roll(&rows[2]) > roll(&rows[0]) && roll(&rows[3]) > roll(&rows[1]));
+}
+
+#[test]
+fn random_sweeps_repeat_with_their_seed_and_stay_in_their_intervals() {
+    let dir = scratch("random");
+    let run = |seed: &str, out: &str| {
+        let output = hmmwv(&[
+            "sweep",
+            "step-steer",
+            "--duration",
+            "0.5",
+            "--sweep",
+            "ms=1900:2300",
+            "--sweep",
+            "kt=300000:500000",
+            "--random",
+            "5",
+            "--seed",
+            seed,
+            "--threads",
+            "2",
+            "--out-dir",
+            path_str(&dir.join(out)),
+        ]);
+        assert!(output.status.success(), "{}", stderr(&output));
+        summary(&dir.join(out))
+    };
+    let first = run("7", "a");
+    let again = run("7", "b");
+    let other = run("8", "c");
+    assert_eq!(first.len(), 5);
+    let values = |rows: &[std::collections::HashMap<String, String>]| {
+        rows.iter()
+            .map(|row| (number(row, "ms"), number(row, "kt")))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(values(&first), values(&again));
+    assert_ne!(values(&first), values(&other));
+    for (ms, kt) in values(&first) {
+        assert!((1900.0..2300.0).contains(&ms) && (300000.0..500000.0).contains(&kt));
+    }
+}
+
+#[test]
+fn a_diverging_run_is_kept_in_the_summary_and_exits_1() {
+    let dir = scratch("diverging");
+    let output = hmmwv(&[
+        "sweep",
+        "step-steer",
+        "--max-sideslip-deg",
+        "0.5",
+        "--sweep",
+        "ms=1800:2400:2",
+        "--out-dir",
+        path_str(&dir),
+    ]);
+    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("2 of 2 runs stopped early"),
+        "{}",
+        stderr(&output)
+    );
+    for row in summary(&dir) {
+        assert!(row["end"].contains("t = "), "{row:?}");
+        assert!(dir.join(&row["csv"]).exists());
+    }
+}
+
+#[test]
+fn sweeps_are_refused_before_anything_runs() {
+    let dir = scratch("refused");
+    for (sweep, named) in [
+        ("ms=100:2000:3", "outside its range"),
+        ("nothing=1:2:3", "no parameter `nothing`"),
+        ("ms=1800:2400", "needs --random"),
+        ("ms=1800:2400:0", "[1, 1000]"),
+        ("ms=1800", "NAME=FROM:TO"),
+    ] {
+        let output = hmmwv(&[
+            "sweep",
+            "step-steer",
+            "--sweep",
+            sweep,
+            "--out-dir",
+            path_str(&dir),
+        ]);
+        assert_eq!(output.status.code(), Some(2), "{sweep}");
+        assert!(
+            stderr(&output).contains(named),
+            "{sweep}: {}",
+            stderr(&output)
+        );
+    }
+    let output = hmmwv(&[
+        "sweep",
+        "step-steer",
+        "--sweep",
+        "ms=1800:2400:101",
+        "--sweep",
+        "hs=0.9:1.2:100",
+        "--out-dir",
+        path_str(&dir),
+    ]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(
+        stderr(&output).contains("more than 10000 runs"),
+        "{}",
+        stderr(&output)
+    );
+    assert!(
+        fs::read_dir(&dir).unwrap().next().is_none(),
+        "nothing is written"
+    );
+}

@@ -26,6 +26,7 @@ mod outputs;
 mod params;
 mod ranges;
 mod run_files;
+mod sweep_spec;
 
 pub use compare::{compare, CompareArgs};
 pub use failure::{eprint_line, print, println, Failure};
@@ -35,6 +36,7 @@ pub use outputs::OutputPaths;
 pub use params::{load_params, Loaded, ParamArgs};
 pub use ranges::OptionRange;
 pub use run_files::{run_to_files, Finished};
+pub use sweep_spec::{sweep_sets, SweepAxis, MAX_AXIS_COUNT, MAX_SWEEP_RUNS};
 
 pub use args::GenericCli;
 

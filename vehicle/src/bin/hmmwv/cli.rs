@@ -51,6 +51,40 @@ pub enum Command {
     /// data) read by column name, and prints each run's NRMSE, peak and phase error
     /// against the first; e.g. `hmmwv plot a.csv b.csv --signals yaw_rate,roll`.
     Plot(vehicle::cli::CompareArgs),
+    /// Runs one manoeuvre over parameter values (a grid, or random sets from a seed)
+    /// on every core: a CSV, manifest and PNG per run, a summary of each run's peaks,
+    /// and one overlay plot; e.g. `hmmwv sweep double-lane-change --sweep
+    /// ms=1800:2400:4 --sweep hs=0.9:1.3:3`.
+    Sweep(SweepArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The manoeuvre and its options, as for `run` (except --out).
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// A swept parameter (repeatable; several make a full-factorial grid):
+    /// NAME=FROM:TO:COUNT gives COUNT evenly spaced values, ends included; NAME=FROM:TO
+    /// with --random draws uniformly. Both ends must be in the parameter's range.
+    #[arg(
+        long = "sweep",
+        required = true,
+        value_name = "NAME=FROM:TO[:COUNT]",
+        allow_hyphen_values = true
+    )]
+    pub sweeps: Vec<String>,
+    /// Draws this many random parameter sets instead of a grid, 1 to 10000.
+    #[arg(long, value_name = "N")]
+    pub random: Option<usize>,
+    /// Seed of --random.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Directory for run_NNNN.csv (with manifest and PNG), summary.csv and overlay.png.
+    #[arg(long, value_name = "DIR", default_value = "out/sweep")]
+    pub out_dir: PathBuf,
+    /// Threads to run on, 1 to 256 [default: every core].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=256))]
+    pub threads: Option<u16>,
 }
 
 #[derive(Debug, Args)]

@@ -8,7 +8,8 @@
 //! - `hmmwv generic COMMAND` is the generic command line of `vehicle::cli` on the model;
 //! - `hmmwv trim` finds a steady turn, `hmmwv test NAME` runs a standard handling test
 //!   (`vehicle::handling`);
-//! - `hmmwv plot A.csv B.csv --signals yaw_rate,roll` overlays runs and compares them.
+//! - `hmmwv plot A.csv B.csv --signals yaw_rate,roll` overlays runs and compares them;
+//! - `hmmwv sweep MANOEUVRE --sweep NAME=FROM:TO:COUNT` runs it over parameter values.
 //!
 //! Exit codes: 0 success (also when standard output is closed by its reader), 1 a run
 //! diverged or `validate --strict` found a row outside its band, 2 bad arguments or a
@@ -26,6 +27,7 @@ mod recording;
 mod ride_command;
 mod road_spec;
 mod run_command;
+mod sweep_command;
 mod validate;
 
 use std::process::ExitCode;
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
         Command::Trim(args) => handling_command::trim(&args),
         Command::Test(args) => handling_command::test(&args),
         Command::Plot(args) => vehicle::cli::compare(&args),
+        Command::Sweep(args) => sweep_command::sweep(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use vehicle::cli::{println, OutputPaths};
+use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
     default_rk4_step, lane_excursions, plot_course_png, RunSettings, Trajectory, VehicleModel, NX,
     SPEED_HOLD_PERIOD_S,
@@ -19,7 +19,7 @@ use vehicle::sim::{value_text, Method, RunReport};
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice, DURATION_S};
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
-use crate::recording::{run_and_write, Setup};
+use crate::recording::{run_and_write, Setup, Written};
 
 /// The slalom's cone spacing, m (§5.3).
 const CONE_SPACING_M: f64 = 18.0;
@@ -254,9 +254,22 @@ fn steps_text(method: &Method, report: &RunReport<NX>) -> String {
     )
 }
 
-fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
-    let loaded = load_model::<M>(&args.params)?;
-    let model = &loaded.model;
+/// A manoeuvre of the command line checked and ready to run on a model: what `run`
+/// runs once and each run of `sweep` runs on its own parameters.
+pub struct Prepared {
+    steering: Steering,
+    /// Integrator, duration, sampling and divergence limit.
+    pub settings: RunSettings,
+    /// Initial (and held) speed, km/h.
+    pub speed_kmh: f64,
+    /// The manoeuvre's command-line name.
+    pub name: &'static str,
+    hold_speed: bool,
+}
+
+/// The manoeuvre of `args` on `model`: every option checked against its range and the
+/// others, nothing run yet.
+pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, Failure> {
     let default_speed_kmh = if args.manoeuvre == Manoeuvre::Slalom {
         50.0
     } else {
@@ -272,31 +285,70 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         sample_s: args.sample,
         max_sideslip_rad: args.max_sideslip_deg.to_radians(),
     };
-    let name = manoeuvre_name(args.manoeuvre);
+    Ok(Prepared {
+        steering,
+        settings,
+        speed_kmh,
+        name: manoeuvre_name(args.manoeuvre),
+        hold_speed: args.speed_control == SpeedControlChoice::Hold,
+    })
+}
+
+impl Prepared {
+    /// The plots' title for model `M`.
+    pub fn title<M: VehicleModel>(&self) -> String {
+        format!("{} {}, {} km/h", M::NAME, self.name, self.speed_kmh)
+    }
+
+    /// Runs it on `loaded`'s model, writing the CSV, manifest and PNG of `paths`.
+    pub fn execute<M: VehicleModel>(
+        &self,
+        loaded: &Loaded<M>,
+        args: &RunArgs,
+        paths: &OutputPaths,
+    ) -> Result<Written, Failure> {
+        let settings = &self.settings;
+        let mut manifest =
+            loaded.manifest("hmmwv", &paths.csv, settings.duration_s, settings.sample_s);
+        for (key, value) in [
+            ("manoeuvre", self.name.to_owned()),
+            ("speed_kmh", self.speed_kmh.to_string()),
+            (
+                "speed_control",
+                format!("{:?}", args.speed_control).to_lowercase(),
+            ),
+            ("max_sideslip_deg", args.max_sideslip_deg.to_string()),
+        ] {
+            manifest.settings.insert(key.to_owned(), value);
+        }
+        let setup = Setup {
+            steering: self.steering.driver_steering(),
+            speed_mps: self.speed_kmh / 3.6,
+            hold_speed: self.hold_speed,
+        };
+        run_and_write(
+            &loaded.model,
+            &setup,
+            settings,
+            paths,
+            &self.title::<M>(),
+            manifest,
+        )
+    }
+}
+
+fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
+    let loaded = load_model::<M>(&args.params)?;
+    let model = &loaded.model;
+    let prepared = prepare(args, model)?;
+    let name = prepared.name;
     let csv_path = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("{name}.csv")));
     let paths = OutputPaths::for_csv("--out", &csv_path)?;
-    let setup = Setup {
-        steering: steering.driver_steering(),
-        speed_mps,
-        hold_speed: args.speed_control == SpeedControlChoice::Hold,
-    };
-    let title = format!("{} {name}, {speed_kmh} km/h", M::NAME);
-    let mut manifest = loaded.manifest("hmmwv", &paths.csv, settings.duration_s, settings.sample_s);
-    for (key, value) in [
-        ("manoeuvre", name.to_owned()),
-        ("speed_kmh", speed_kmh.to_string()),
-        (
-            "speed_control",
-            format!("{:?}", args.speed_control).to_lowercase(),
-        ),
-        ("max_sideslip_deg", args.max_sideslip_deg.to_string()),
-    ] {
-        manifest.settings.insert(key.to_owned(), value);
-    }
-    let written = run_and_write(model, &setup, &settings, &paths, &title, manifest)?;
+    let written = prepared.execute(&loaded, args, &paths)?;
+    let settings = &prepared.settings;
     let peaks = written.peaks;
     println(format_args!(
         "{name}: {} samples to {} (manifest {}, plot {}); peak a_y {:.3} g, roll {:.2} deg, \
@@ -314,7 +366,8 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         "  integrator: {}",
         steps_text(&settings.method, &written.finished.report)
     ))?;
-    if let Steering::Course(driver) = &steering {
+    if let Steering::Course(driver) = &prepared.steering {
+        let title = prepared.title::<M>();
         let plan_path = paths.plot_named("course");
         plot_course_png(&written.trajectory, &driver.path, &title, &plan_path)
             .map_err(|error| Failure::Io(format!("`{}`: {error}", plan_path.display())))?;
