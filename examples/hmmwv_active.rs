@@ -27,9 +27,9 @@ vehicle::hmmwv_published_model! {
     }
 }
 
-const NX: usize = 28;
-const NU: usize = 17;
-const NY: usize = 19;
+const NX: usize = HmmwvActive::NX;
+const NU: usize = HmmwvActive::NU;
+const NY: usize = HmmwvActive::NY;
 /// Speed of the runs, m/s.
 const SPEED_MPS: f64 = 50.0 / 3.6;
 /// Handwheel angle of the steady turn (about 0.4 g at 50 km/h), rad.

@@ -17,7 +17,11 @@ const NAME: &str = "Hmmwv14Published";
 
 /// Parses the model's declaration and derives it.
 fn parse_and_derive() -> Derivation {
-    let source = <Hmmwv14Published as Model<28, 13, 19>>::SOURCE;
+    let source = <Hmmwv14Published as Model<
+        { Hmmwv14Published::NX },
+        { Hmmwv14Published::NU },
+        { Hmmwv14Published::NY },
+    >>::SOURCE;
     let parsed = model_syntax::parse_model_text(black_box(source)).expect("the model parses");
     model_dsl::derive(&parsed.model, Method::Kane).expect("the model derives")
 }

@@ -14,7 +14,7 @@ pub const NX: usize = 28;
 /// Number of inputs.
 pub const NU: usize = 13;
 /// Number of outputs.
-pub const NY: usize = 19;
+pub const NY: usize = Hmmwv14Published::NY;
 
 /// A state of the generated model.
 pub type State = SVector<f64, NX>;

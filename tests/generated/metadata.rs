@@ -123,7 +123,11 @@ fn names_units_and_docs_come_from_the_declaration() {
     assert_eq!(TwoCarts::INPUT_DOCS, ["Push on the front cart."]);
     assert_eq!(TwoCarts::OUTPUT_UNITS, ["m/s^2", "N", "m/s"]);
     assert_eq!(TwoCarts::OUTPUT_DOCS[1], "Force in the coupling.");
-    let hmmwv_units = <Hmmwv14Published as Model<28, 13, 19>>::OUTPUT_UNITS;
+    let hmmwv_units = <Hmmwv14Published as Model<
+        { Hmmwv14Published::NX },
+        { Hmmwv14Published::NU },
+        { Hmmwv14Published::NY },
+    >>::OUTPUT_UNITS;
     let yaw_rate = Hmmwv14Published::OUT_YAW_RATE;
     assert_eq!(hmmwv_units[yaw_rate], "rad/s");
     assert_eq!(
@@ -220,7 +224,11 @@ fn the_source_hash_names_the_declaration() {
     );
     assert_ne!(
         TwoCarts::SOURCE_HASH,
-        <Hmmwv14Published as Model<28, 13, 19>>::SOURCE_HASH
+        <Hmmwv14Published as Model<
+            { Hmmwv14Published::NX },
+            { Hmmwv14Published::NU },
+            { Hmmwv14Published::NY },
+        >>::SOURCE_HASH
     );
     assert!(!TwoCarts::GENERATOR_VERSION.is_empty());
 }
@@ -276,7 +284,11 @@ fn the_dyn_view_reaches_every_function_row_major() {
 
 #[test]
 fn the_hmmwv_declares_a_physical_range_for_every_parameter() {
-    let table = <Hmmwv14Published as Model<28, 13, 19>>::PARAMS;
+    let table = <Hmmwv14Published as Model<
+        { Hmmwv14Published::NX },
+        { Hmmwv14Published::NU },
+        { Hmmwv14Published::NY },
+    >>::PARAMS;
     for row in table {
         assert!(
             row.range.min.is_finite() && row.range.max.is_finite(),

@@ -10,7 +10,10 @@ mod support;
 use support::{hmmwv, path_str, scratch, stderr, stdout};
 
 const HEADER: &str = "time_s,handwheel_deg,road_wheel_deg,vx_mps,vy_mps,lateral_accel_g,\
-yaw_rate_deg_s,roll_deg,pitch_deg,sideslip_deg,x_m,y_m,fz_fl_n,fz_fr_n,fz_rl_n,fz_rr_n";
+yaw_rate_deg_s,roll_deg,pitch_deg,sideslip_deg,x_m,y_m,fz_fl_n,fz_fr_n,fz_rl_n,fz_rr_n,\
+longitudinal_accel_g,slip_angle_fl_deg,slip_angle_fr_deg,slip_angle_rl_deg,slip_angle_rr_deg,\
+slip_ratio_fl,slip_ratio_fr,slip_ratio_rl,slip_ratio_rr,fx_fl_n,fx_fr_n,fx_rl_n,fx_rr_n,\
+fy_fl_n,fy_fr_n,fy_rl_n,fy_rr_n";
 
 #[test]
 fn run_step_steer_writes_the_csv_with_the_specified_header_and_a_png() {
@@ -28,8 +31,41 @@ fn run_step_steer_writes_the_csv_with_the_specified_header_and_a_png() {
     let text = fs::read_to_string(&csv).expect("CSV written");
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some(HEADER));
-    assert_eq!(lines.count(), 201, "2 s at the default 10 ms sample");
+    let rows: Vec<Vec<f64>> = lines
+        .map(|line| {
+            line.split(',')
+                .map(|v| v.parse().expect("number"))
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), 201, "2 s at the default 10 ms sample");
     assert!(dir.join("step.png").exists());
+    // The tire channels: in the published form's planar equations the four tire
+    // forces, turned into the body frame by the road-wheel angle at the front, are the
+    // whole vehicle's mass (2086.5 kg body, 2 × 127.9 and 2 × 130 kg wheels) times
+    // a_x and a_y at every sample; each slip angle has its lateral force's sign.
+    let column = |name: &str| HEADER.split(',').position(|h| h == name).expect(name);
+    let mass = 2086.5 + 2.0 * (127.9 + 130.0);
+    for row in &rows[101..] {
+        let delta = row[column("road_wheel_deg")].to_radians();
+        let (mut x, mut y) = (0.0, 0.0);
+        for corner in ["fl", "fr", "rl", "rr"] {
+            let steer = if corner.starts_with('f') { delta } else { 0.0 };
+            let fx = row[column(&format!("fx_{corner}_n"))];
+            let fy = row[column(&format!("fy_{corner}_n"))];
+            x += fx * steer.cos() - fy * steer.sin();
+            y += fx * steer.sin() + fy * steer.cos();
+            let alpha = row[column(&format!("slip_angle_{corner}_deg"))];
+            assert!(alpha * fy > 0.0, "{corner}: {alpha} deg, {fy} N");
+        }
+        let ax = mass * 9.81 * row[column("longitudinal_accel_g")];
+        let ay = mass * 9.81 * row[column("lateral_accel_g")];
+        assert!(
+            (x - ax).hypot(y - ay) < 1e-9 * ax.hypot(ay),
+            "t = {}: forces ({x}, {y}) N, m a = ({ax}, {ay}) N",
+            row[0]
+        );
+    }
     // The default RK4 step at 120 km/h (the wheel spins allow the speed hold's period).
     assert!(
         stdout(&output).contains("integrator: RK4, step 10 ms"),

@@ -1,5 +1,5 @@
-/* C interface of the model Hmmwv14Published (28 states, 13 inputs, 19 outputs, 42 parameters;
- * declaration hash ea6dc264c4329766), written by model_capi::export!: do not edit. */
+/* C interface of the model Hmmwv14Published (28 states, 13 inputs, 35 outputs, 42 parameters;
+ * declaration hash 51cf6cde085ac586), written by model_capi::export!: do not edit. */
 #ifndef HMMWV_H
 #define HMMWV_H
 
@@ -13,7 +13,7 @@
 #define HMMWV_NU 13
 
 /** Number of outputs. */
-#define HMMWV_NY 19
+#define HMMWV_NY 35
 
 /** Number of parameters. */
 #define HMMWV_NP 42

@@ -14,7 +14,12 @@ use vehicle::nalgebra::SVector;
 use vehicle::Model;
 
 /// The published HMMWV advanced at a fixed rate, as a hardware-in-the-loop rig runs it.
-pub type FixedRateHmmwv = FixedRate<vehicle::hmmwv::Hmmwv14Published, 28, 13, 19>;
+pub type FixedRateHmmwv = FixedRate<
+    vehicle::hmmwv::Hmmwv14Published,
+    { vehicle::hmmwv::Hmmwv14Published::NX },
+    { vehicle::hmmwv::Hmmwv14Published::NU },
+    { vehicle::hmmwv::Hmmwv14Published::NY },
+>;
 
 /// A model advanced at a fixed rate.
 #[derive(Clone, Debug)]

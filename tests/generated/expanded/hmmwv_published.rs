@@ -1746,7 +1746,7 @@ impl Hmmwv14Published {
     /// Number of inputs.
     pub const NU: usize = 13;
     /// Number of outputs.
-    pub const NY: usize = 19;
+    pub const NY: usize = 35;
     /// Index of state `zs` in the state vector.
     pub const IDX_ZS: usize = 0;
     /// Index of state `theta` in the state vector.
@@ -1867,6 +1867,38 @@ impl Hmmwv14Published {
     pub const OUT_SUSPENSION_TRAVEL_RL: usize = 17;
     /// Index of output `suspension_travel_rr` in the output vector.
     pub const OUT_SUSPENSION_TRAVEL_RR: usize = 18;
+    /// Index of output `slip_angle_fl` in the output vector.
+    pub const OUT_SLIP_ANGLE_FL: usize = 19;
+    /// Index of output `slip_angle_fr` in the output vector.
+    pub const OUT_SLIP_ANGLE_FR: usize = 20;
+    /// Index of output `slip_angle_rl` in the output vector.
+    pub const OUT_SLIP_ANGLE_RL: usize = 21;
+    /// Index of output `slip_angle_rr` in the output vector.
+    pub const OUT_SLIP_ANGLE_RR: usize = 22;
+    /// Index of output `slip_ratio_fl` in the output vector.
+    pub const OUT_SLIP_RATIO_FL: usize = 23;
+    /// Index of output `slip_ratio_fr` in the output vector.
+    pub const OUT_SLIP_RATIO_FR: usize = 24;
+    /// Index of output `slip_ratio_rl` in the output vector.
+    pub const OUT_SLIP_RATIO_RL: usize = 25;
+    /// Index of output `slip_ratio_rr` in the output vector.
+    pub const OUT_SLIP_RATIO_RR: usize = 26;
+    /// Index of output `tire_fx_fl` in the output vector.
+    pub const OUT_TIRE_FX_FL: usize = 27;
+    /// Index of output `tire_fx_fr` in the output vector.
+    pub const OUT_TIRE_FX_FR: usize = 28;
+    /// Index of output `tire_fx_rl` in the output vector.
+    pub const OUT_TIRE_FX_RL: usize = 29;
+    /// Index of output `tire_fx_rr` in the output vector.
+    pub const OUT_TIRE_FX_RR: usize = 30;
+    /// Index of output `tire_fy_fl` in the output vector.
+    pub const OUT_TIRE_FY_FL: usize = 31;
+    /// Index of output `tire_fy_fr` in the output vector.
+    pub const OUT_TIRE_FY_FR: usize = 32;
+    /// Index of output `tire_fy_rl` in the output vector.
+    pub const OUT_TIRE_FY_RL: usize = 33;
+    /// Index of output `tire_fy_rr` in the output vector.
+    pub const OUT_TIRE_FY_RR: usize = 34;
     /// Indices of the states `zu[corner]`, in the order of `corner`.
     pub const IDX_ZU: [usize; 4] = [3, 4, 5, 6];
     /// Indices of the states `spin[corner]`, in the order of `corner`.
@@ -1885,6 +1917,14 @@ impl Hmmwv14Published {
     pub const OUT_TIRE_LOAD: [usize; 4] = [8, 9, 10, 11];
     /// Indices of the outputs `suspension_travel[corner]`, in the order of `corner`.
     pub const OUT_SUSPENSION_TRAVEL: [usize; 4] = [15, 16, 17, 18];
+    /// Indices of the outputs `slip_angle[corner]`, in the order of `corner`.
+    pub const OUT_SLIP_ANGLE: [usize; 4] = [19, 20, 21, 22];
+    /// Indices of the outputs `slip_ratio[corner]`, in the order of `corner`.
+    pub const OUT_SLIP_RATIO: [usize; 4] = [23, 24, 25, 26];
+    /// Indices of the outputs `tire_fx[corner]`, in the order of `corner`.
+    pub const OUT_TIRE_FX: [usize; 4] = [27, 28, 29, 30];
+    /// Indices of the outputs `tire_fy[corner]`, in the order of `corner`.
+    pub const OUT_TIRE_FY: [usize; 4] = [31, 32, 33, 34];
     /// The model's documentation as declared (its doc comment).
     pub const DOC: &'static str = "HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\nride and handling coupled only through the inertial roll and pitch moments,\nthe roll-centre link forces and the tire normal loads.";
     /// The derived equations of motion `M(q) u̇ = F`, one per speed, as Markdown
@@ -1895,7 +1935,7 @@ impl Hmmwv14Published {
     /// Operation counts of the generated functions after common-subexpression
     /// elimination: the operations written, and where the code branches, how
     /// many every call performs and how many the most expensive call does.
-    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 337 ops: 27 add/sub, 280 mul, 16 div, 14 neg, 0 select, 0 calls\nrhs: 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path\njacobian_x: 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path\njacobian_u: 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path\noutputs: 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path";
+    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 337 ops: 27 add/sub, 280 mul, 16 div, 14 neg, 0 select, 0 calls\nrhs: 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path\njacobian_x: 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path\njacobian_u: 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path\noutputs: 618 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 43 calls (atan 4, atan2 1, cos 2, min 4, sin 3, sqrt 29); 326 unconditional, 538 on the longest path";
     /// The model with the given parameters.
     pub fn new(params: Hmmwv14PublishedParams) -> Self {
         let invariants = Hmmwv14PublishedInvariants::of(&params);
@@ -1932,10 +1972,10 @@ impl Hmmwv14Published {
 }
 #[automatically_derived]
 #[allow(non_snake_case, unused_parens, clippy::all)]
-impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
+impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
     type Params = Hmmwv14PublishedParams;
     const NAME: &'static str = "Hmmwv14Published";
-    const SOURCE: &'static str = "#[doc =\nr\" HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\"]\n#[doc =\nr\" ride and handling coupled only through the inertial roll and pitch moments,\"]\n#[doc = r\" the roll-centre link forces and the tire normal loads.\"] pub\nHmmwv14Published\n{\n    index corner in [fl, fr, rl, rr];\n    /// Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.\n    param ms : kg = 2086.5 in 500.0 .. 10000.0;\n    /// Unsprung mass per front corner [P] SBEL LF `dof24.h`.\n    param muf : kg = 127.9 in 10.0 .. 500.0;\n    /// Unsprung mass per rear corner [P] SBEL LF `dof24.h`.\n    param mur : kg = 130.0 in 10.0 .. 500.0;\n    /// Sprung roll inertia about the CG [P] Chrono.\n    param ixx : kg * m ^ 2 = 1078.5 in 100.0 .. 10000.0;\n    /// Sprung pitch inertia about the CG [P] Chrono.\n    param iyy : kg * m ^ 2 = 2955.7 in 200.0 .. 20000.0;\n    /// Whole-vehicle yaw inertia [P] SBEL LF.\n    param izz : kg * m ^ 2 = 4519.0 in 500.0 .. 30000.0;\n    /// CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.\n    param a : m = 1.633 in 0.3 .. 3.0;\n    /// CG to rear axle [D] wheelbase 3.378 m − a.\n    param b : m = 1.745 in 0.3 .. 3.0; /// Front track [P] SBEL LF.\n    param tf : m = 1.82 in 1.0 .. 3.0; /// Rear track [P] SBEL LF.\n    param tr : m = 1.82 in 1.0 .. 3.0;\n    /// Sprung CG height above ground [P] SBEL LF.\n    param hs : m = 0.713 in 0.2 .. 2.0;\n    /// Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.\n    param hrcf : m = 0.334 in 0.0 .. 1.5;\n    /// Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.\n    param hrcr : m = 0.386 in 0.0 .. 1.5;\n    /// Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.\n    param ksf : N / m = 33400.0 in 1000.0 .. 1000000.0;\n    /// Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.\n    param ksr : N / m = 73800.0 in 1000.0 .. 1000000.0;\n    /// Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csf : N * s / m = 3500.0 in 0.0 .. 100000.0;\n    /// Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csr : N * s / m = 4960.0 in 0.0 .. 100000.0;\n    /// Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).\n    param karb : N * m / rad = 0.0 in 0.0 .. 1000000.0;\n    /// Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.\n    param kt : N / m = 411121.0 in 10000.0 .. 5000000.0;\n    /// Effective rolling radius [D] R0 − Fz0/kt.\n    param re : m = 0.454 in 0.1 .. 1.5;\n    /// Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.\n    param iw : kg * m ^ 2 = 6.69 in 0.1 .. 100.0;\n    /// Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.\n    param steering_ratio : 1 = 18.0 in 1.0 .. 50.0;\n    /// Gravitational acceleration.\n    param g : m / s ^ 2 = 9.81 in 1.0 .. 20.0;\n    /// 1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).\n    param link_forces : 1 = 1.0 in 0.0 .. 1.0;\n    /// Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.\n    param frr : 1 = 0.0 in 0.0 .. 0.1;\n    /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.\n    param drag : kg / m = 0.0 in 0.0 .. 10.0;\n    /// Calspan cornering-stiffness constant A0 [D] HMMWV set.\n    param calspan_a0 : N / rad = 0.0 in 0.0 .. 100000.0;\n    /// Calspan cornering-stiffness slope A1 [D] HMMWV set.\n    param calspan_a1 : 1 / rad = 6.39 in 0.0 .. 100.0;\n    /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.\n    param calspan_a2 : N = 123800.0 in 1000.0 .. 1000000.0;\n    /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.\n    param calspan_cs_fz : 1 = 18.6 in 0.1 .. 100.0;\n    /// Nominal road friction μ0 [P] Ahmad.\n    param mu0 : 1 = 0.85 in 0.05 .. 1.5; /// Calspan saturation shape C1 [P].\n    param calspan_c1 : 1 = 1.0 in 0.0 .. 10.0;\n    /// Calspan saturation shape C2 [P].\n    param calspan_c2 : 1 = 0.34 in 0.0 .. 10.0;\n    /// Calspan saturation shape C3 [P].\n    param calspan_c3 : 1 = 0.57 in 0.0 .. 10.0;\n    /// Calspan saturation shape C4 [P].\n    param calspan_c4 : 1 = 0.32 in 0.0 .. 10.0;\n    /// Friction reduction with slip K_μ [P].\n    param calspan_kmu : 1 = 0.124 in 0.0 .. 1.0;\n    /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.\n    param slip_max : 1 = 0.99 in 0.5 .. 0.999;\n    /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).\n    param tire_law : choice { calspan, dugoff } = calspan;\n    /// Speed scale of the smooth guards at standstill [E].\n    param speed_guard : m / s = 0.1 in 0.001 .. 1.0;\n    /// Force scale of the smooth guards at zero slip and lift-off [E].\n    param force_guard : N = 1.0 in 0.001 .. 100.0;\n    /// Wheel speed scale of the smooth sign of the brake torque [E].\n    param spin_guard : rad / s = 0.5 in 0.001 .. 10.0;\n    /// Handwheel angle, ISO sign (left turn positive).\n    input handwheel : rad; /// Drive torque at each wheel.\n    input drive [corner] : N * m;\n    /// Brake torque at each wheel (acts against the wheel's rotation).\n    input brake [corner] : N * m; /// Road height under each tire.\n    input road [corner] : m; coord zs : m; coord theta : rad; coord phi : rad;\n    coord zu [corner] : m; speed omega [corner] : rad / s; coord spin [corner]\n    : rad, rate : omega [corner]; assume small(theta, phi); let wheelbase = a\n    + b; let hphi = hs - (b * hrcf + a * hrcr) / wheelbase; let x [corner] =\n    [a, a, - b, - b]; let y [corner] =\n    [tf / 2.0, - tf / 2.0, tr / 2.0, - tr / 2.0]; let mu [corner] =\n    [muf, muf, mur, mur]; let ks [corner] = [ksf, ksf, ksr, ksr]; let cs\n    [corner] = [csf, csf, csr, csr]; let fz0 [corner] =\n    [ms * g * b / (2.0 * wheelbase) + muf * g, ms * g * b / (2.0 * wheelbase)\n    + muf * g, ms * g * a / (2.0 * wheelbase) + mur * g, ms * g * a /\n    (2.0 * wheelbase) + mur * g,]; let delta = handwheel / steering_ratio; let\n    steer [corner] = [delta, delta, 0.0, 0.0];\n    #[doc =\n    r\" 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).\"]\n    param roll_gravity : 1 = 1.0 in 0.0 .. 1.0; let mt = ms + 2.0 * muf + 2.0\n    * mur; frame vehicle in ground\n    { planar : [xg, yg, psi], speeds : [vx, vy, r] } body handling in vehicle\n    { mass : mt, inertia : [0.0, 0.0, izz] } frame wheel [corner] in vehicle\n    { at : [x [corner], y [corner], 0.0], rotate : [z(steer [corner])] } point\n    contact [corner] in wheel [corner] at [0.0, 0.0, 0.0]; frame hub [corner]\n    in wheel [corner] { rotate : [y(spin [corner])] } body rotor [corner] in\n    hub [corner] { mass : 0.0, inertia : [0.0, iw, 0.0] } frame body in ground\n    { at : [0.0, 0.0, zs], rotate : [x(phi), y(theta)] } point top [corner] in\n    body at [x [corner], y [corner], 0.0]; body sprung in body\n    { mass : ms, inertia : [ixx, iyy, 0.0] } point axle [corner] in ground at\n    [x [corner], y [corner], zu [corner]]; body unsprung [corner] in ground\n    { mass : mu [corner], at : [x [corner], y [corner], zu [corner]] } spring\n    suspension [corner]\n    { k : ks [corner], stretch : pos_z(top [corner]) - zu [corner] } damper\n    shock [corner]\n    { c : cs [corner], stretch : pos_z(top [corner]) - zu [corner] } spring\n    tire_spring [corner] { k : kt, stretch : zu [corner] - road [corner] }\n    spring anti_roll_bar { k : karb, stretch : phi - (zu_fl - zu_fr) / tf }\n    let ax = der(vx) - vy * r; let ay = der(vy) + vx * r;\n    #[doc =\n    r\" Roll moment m_s h_φ (a_y + g φ) and pitch moment −m_s h_θ a_x (h_θ = h_s).\"]\n    torque inertial_moments on body in body =\n    [ms * hphi * (ay + roll_gravity * g * phi), - ms * hs * ax, 0.0]; let link\n    [corner] =\n    [ms * b / wheelbase * ay * hrcf / tf, - ms * b / wheelbase * ay * hrcf /\n    tf, ms * a / wheelbase * ay * hrcr / tr, - ms * a / wheelbase * ay * hrcr\n    / tr,]; #[doc = r\" Roll-centre link forces J on the wheels (§2.1).\"]\n    force link_force [corner] at axle [corner] in ground =\n    [0.0, 0.0, link_forces * link [corner]]; let vwx [corner] =\n    vel_x(contact [corner], wheel [corner]); let vwy [corner] =\n    vel_y(contact [corner], wheel [corner]); let speed_abs [corner] =\n    (vwx [corner].powi(2) + speed_guard.powi(2)).sqrt(); let rolling [corner]\n    = omega [corner] * re; let rolling_pos [corner] = 0.5 *\n    (rolling [corner] +\n    (rolling [corner].powi(2) + speed_guard.powi(2)).sqrt());\n    /// tan α = tan(δ − atan(w/u)) = −v_wy / v_wx (§2.3), guarded at standstill.\n    let tan_alpha [corner] = - vwy [corner] / speed_abs [corner];\n    /// Braking slip ratio S (§2.3), clipped at locking.\n    let slip [corner] =\n    ((vwx [corner] - rolling [corner]) / speed_abs [corner]).min(slip_max);\n    /// Theoretical slip S/(1 − S) in its traction-safe form (§2.3).\n    let slip_theory [corner] = (vwx [corner] - rolling [corner]) / rolling_pos\n    [corner]; let fz_raw [corner] = fz0 [corner] + kt *\n    (road [corner] - zu [corner]);\n    /// Tire normal load, smoothly clipped at lift-off.\n    let fz [corner] = 0.5 *\n    (fz_raw [corner] +\n    (fz_raw [corner].powi(2) + force_guard.powi(2)).sqrt());\n    /// Longitudinal tire force, traction positive (the laws give braking force).\n    let fx [corner] = if tire_law < 0.5\n    {\n        -\n        calspan_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        -\n        dugoff_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    }; /// Lateral tire force.\n    let fy [corner] = if tire_law < 0.5\n    {\n        calspan_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        dugoff_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    };\n    /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))\n    /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.\n    fn dugoff_saturation(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) ->\n    1\n    {\n        let lambda = mu0 * fz /\n        (2.0 * (1.0 + slip_theory) *\n        ((calspan_cs_fz * fz * slip).powi(2) +\n        (cornering_stiffness(fz) * tan_alpha).powi(2) +\n        force_guard.powi(2)).sqrt()); if lambda < 1.0\n        { lambda * (2.0 - lambda) } else { 1.0 }\n    }\n    /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).\n    fn dugoff_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_cs_fz * fz * slip_theory *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    } /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).\n    fn dugoff_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory) *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    }\n    /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).\n    fn cornering_stiffness(fz : N) -> N / rad\n    { calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2) }\n    /// Calspan saturation function f(σ) (§3.1 eq. 10).\n    fn saturation(sigma : 1) -> 1\n    {\n        (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 /\n        3.141592653589793 * sigma) /\n        (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4\n        * sigma + 1.0)\n    }\n    /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).\n    fn total_slip(tan_alpha : 1, slip : 1) -> 1\n    {\n        ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) +\n        0.000001).sqrt()\n    }\n    /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.\n    fn calspan_scale(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> 1\n    {\n        let c_alpha = cornering_stiffness(fz); let c_slip = calspan_cs_fz *\n        fz; let sigma = 3.141592653589793 / 4.0 *\n        ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) +\n        force_guard.powi(2)).sqrt() / (mu0 * fz); let c_slip_mod = c_slip +\n        (c_alpha - c_slip) * total_slip(tan_alpha, slip); let mu = mu0 *\n        (1.0 - calspan_kmu * total_slip(tan_alpha, slip)); mu * fz *\n        saturation(sigma) /\n        ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) +\n        force_guard.powi(2)).sqrt()\n    } /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).\n    fn calspan_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        cornering_stiffness(fz) * tan_alpha\n    } /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).\n    fn calspan_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        let c_slip = calspan_cs_fz * fz; let c_alpha =\n        cornering_stiffness(fz);\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip\n    } /// Tire forces at the contact patches, in the (steered) wheel frames.\n    force tire [corner] at contact [corner] in wheel [corner] =\n    [fx [corner], fy [corner], 0.0];\n    /// Drive and brake torques on the wheel, and the moment of the tire's\n    /// longitudinal force about the axle (the contact patch is `re` below it).\n    torque wheel_torque [corner] on hub [corner] in hub [corner] =\n    [0.0, drive [corner] - brake [corner] *\n    (omega [corner] / spin_guard).tanh() - re * fx [corner] - frr * re * fz\n    [corner] * (omega [corner] / spin_guard).tanh(), 0.0,]; point cg in\n    vehicle at [0.0, 0.0, 0.0]; /// Aerodynamic drag (off by default).\n    force air_drag at cg in vehicle =\n    [- drag * vx * (vx.powi(2) + speed_guard.powi(2)).sqrt(), 0.0, 0.0];\n    /// Handwheel angle.\n    output handwheel_angle = handwheel; /// Road-wheel steer angle δ.\n    output road_wheel_angle = delta;\n    /// Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.\n    output lateral_accel = der(vy) + vx * r;\n    /// Longitudinal acceleration at the CG, a_x = v\u{307}_x − v_y r.\n    output longitudinal_accel = der(vx) - vy * r; output yaw_rate = r; output\n    roll = phi; output pitch = theta; /// Vehicle sideslip angle at the CG.\n    output sideslip = vy.atan2(vx); /// Tire normal loads.\n    output tire_load [corner] = fz [corner]; output body_vertical_accel =\n    der(zs_dot); /// Pitch acceleration of the sprung body.\n    output pitch_accel = der(theta_dot);\n    /// Roll acceleration of the sprung body.\n    output roll_accel = der(phi_dot);\n    /// Suspension stretch at each corner (extension positive).\n    output suspension_travel [corner] = pos_z(top [corner]) - zu [corner];\n}";
+    const SOURCE: &'static str = "#[doc =\nr\" HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\"]\n#[doc =\nr\" ride and handling coupled only through the inertial roll and pitch moments,\"]\n#[doc = r\" the roll-centre link forces and the tire normal loads.\"] pub\nHmmwv14Published\n{\n    index corner in [fl, fr, rl, rr];\n    /// Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.\n    param ms : kg = 2086.5 in 500.0 .. 10000.0;\n    /// Unsprung mass per front corner [P] SBEL LF `dof24.h`.\n    param muf : kg = 127.9 in 10.0 .. 500.0;\n    /// Unsprung mass per rear corner [P] SBEL LF `dof24.h`.\n    param mur : kg = 130.0 in 10.0 .. 500.0;\n    /// Sprung roll inertia about the CG [P] Chrono.\n    param ixx : kg * m ^ 2 = 1078.5 in 100.0 .. 10000.0;\n    /// Sprung pitch inertia about the CG [P] Chrono.\n    param iyy : kg * m ^ 2 = 2955.7 in 200.0 .. 20000.0;\n    /// Whole-vehicle yaw inertia [P] SBEL LF.\n    param izz : kg * m ^ 2 = 4519.0 in 500.0 .. 30000.0;\n    /// CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.\n    param a : m = 1.633 in 0.3 .. 3.0;\n    /// CG to rear axle [D] wheelbase 3.378 m − a.\n    param b : m = 1.745 in 0.3 .. 3.0; /// Front track [P] SBEL LF.\n    param tf : m = 1.82 in 1.0 .. 3.0; /// Rear track [P] SBEL LF.\n    param tr : m = 1.82 in 1.0 .. 3.0;\n    /// Sprung CG height above ground [P] SBEL LF.\n    param hs : m = 0.713 in 0.2 .. 2.0;\n    /// Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.\n    param hrcf : m = 0.334 in 0.0 .. 1.5;\n    /// Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.\n    param hrcr : m = 0.386 in 0.0 .. 1.5;\n    /// Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.\n    param ksf : N / m = 33400.0 in 1000.0 .. 1000000.0;\n    /// Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.\n    param ksr : N / m = 73800.0 in 1000.0 .. 1000000.0;\n    /// Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csf : N * s / m = 3500.0 in 0.0 .. 100000.0;\n    /// Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csr : N * s / m = 4960.0 in 0.0 .. 100000.0;\n    /// Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).\n    param karb : N * m / rad = 0.0 in 0.0 .. 1000000.0;\n    /// Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.\n    param kt : N / m = 411121.0 in 10000.0 .. 5000000.0;\n    /// Effective rolling radius [D] R0 − Fz0/kt.\n    param re : m = 0.454 in 0.1 .. 1.5;\n    /// Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.\n    param iw : kg * m ^ 2 = 6.69 in 0.1 .. 100.0;\n    /// Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.\n    param steering_ratio : 1 = 18.0 in 1.0 .. 50.0;\n    /// Gravitational acceleration.\n    param g : m / s ^ 2 = 9.81 in 1.0 .. 20.0;\n    /// 1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).\n    param link_forces : 1 = 1.0 in 0.0 .. 1.0;\n    /// Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.\n    param frr : 1 = 0.0 in 0.0 .. 0.1;\n    /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.\n    param drag : kg / m = 0.0 in 0.0 .. 10.0;\n    /// Calspan cornering-stiffness constant A0 [D] HMMWV set.\n    param calspan_a0 : N / rad = 0.0 in 0.0 .. 100000.0;\n    /// Calspan cornering-stiffness slope A1 [D] HMMWV set.\n    param calspan_a1 : 1 / rad = 6.39 in 0.0 .. 100.0;\n    /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.\n    param calspan_a2 : N = 123800.0 in 1000.0 .. 1000000.0;\n    /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.\n    param calspan_cs_fz : 1 = 18.6 in 0.1 .. 100.0;\n    /// Nominal road friction μ0 [P] Ahmad.\n    param mu0 : 1 = 0.85 in 0.05 .. 1.5; /// Calspan saturation shape C1 [P].\n    param calspan_c1 : 1 = 1.0 in 0.0 .. 10.0;\n    /// Calspan saturation shape C2 [P].\n    param calspan_c2 : 1 = 0.34 in 0.0 .. 10.0;\n    /// Calspan saturation shape C3 [P].\n    param calspan_c3 : 1 = 0.57 in 0.0 .. 10.0;\n    /// Calspan saturation shape C4 [P].\n    param calspan_c4 : 1 = 0.32 in 0.0 .. 10.0;\n    /// Friction reduction with slip K_μ [P].\n    param calspan_kmu : 1 = 0.124 in 0.0 .. 1.0;\n    /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.\n    param slip_max : 1 = 0.99 in 0.5 .. 0.999;\n    /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).\n    param tire_law : choice { calspan, dugoff } = calspan;\n    /// Speed scale of the smooth guards at standstill [E].\n    param speed_guard : m / s = 0.1 in 0.001 .. 1.0;\n    /// Force scale of the smooth guards at zero slip and lift-off [E].\n    param force_guard : N = 1.0 in 0.001 .. 100.0;\n    /// Wheel speed scale of the smooth sign of the brake torque [E].\n    param spin_guard : rad / s = 0.5 in 0.001 .. 10.0;\n    /// Handwheel angle, ISO sign (left turn positive).\n    input handwheel : rad; /// Drive torque at each wheel.\n    input drive [corner] : N * m;\n    /// Brake torque at each wheel (acts against the wheel's rotation).\n    input brake [corner] : N * m; /// Road height under each tire.\n    input road [corner] : m; coord zs : m; coord theta : rad; coord phi : rad;\n    coord zu [corner] : m; speed omega [corner] : rad / s; coord spin [corner]\n    : rad, rate : omega [corner]; assume small(theta, phi); let wheelbase = a\n    + b; let hphi = hs - (b * hrcf + a * hrcr) / wheelbase; let x [corner] =\n    [a, a, - b, - b]; let y [corner] =\n    [tf / 2.0, - tf / 2.0, tr / 2.0, - tr / 2.0]; let mu [corner] =\n    [muf, muf, mur, mur]; let ks [corner] = [ksf, ksf, ksr, ksr]; let cs\n    [corner] = [csf, csf, csr, csr]; let fz0 [corner] =\n    [ms * g * b / (2.0 * wheelbase) + muf * g, ms * g * b / (2.0 * wheelbase)\n    + muf * g, ms * g * a / (2.0 * wheelbase) + mur * g, ms * g * a /\n    (2.0 * wheelbase) + mur * g,]; let delta = handwheel / steering_ratio; let\n    steer [corner] = [delta, delta, 0.0, 0.0];\n    #[doc =\n    r\" 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).\"]\n    param roll_gravity : 1 = 1.0 in 0.0 .. 1.0; let mt = ms + 2.0 * muf + 2.0\n    * mur; frame vehicle in ground\n    { planar : [xg, yg, psi], speeds : [vx, vy, r] } body handling in vehicle\n    { mass : mt, inertia : [0.0, 0.0, izz] } frame wheel [corner] in vehicle\n    { at : [x [corner], y [corner], 0.0], rotate : [z(steer [corner])] } point\n    contact [corner] in wheel [corner] at [0.0, 0.0, 0.0]; frame hub [corner]\n    in wheel [corner] { rotate : [y(spin [corner])] } body rotor [corner] in\n    hub [corner] { mass : 0.0, inertia : [0.0, iw, 0.0] } frame body in ground\n    { at : [0.0, 0.0, zs], rotate : [x(phi), y(theta)] } point top [corner] in\n    body at [x [corner], y [corner], 0.0]; body sprung in body\n    { mass : ms, inertia : [ixx, iyy, 0.0] } point axle [corner] in ground at\n    [x [corner], y [corner], zu [corner]]; body unsprung [corner] in ground\n    { mass : mu [corner], at : [x [corner], y [corner], zu [corner]] } spring\n    suspension [corner]\n    { k : ks [corner], stretch : pos_z(top [corner]) - zu [corner] } damper\n    shock [corner]\n    { c : cs [corner], stretch : pos_z(top [corner]) - zu [corner] } spring\n    tire_spring [corner] { k : kt, stretch : zu [corner] - road [corner] }\n    spring anti_roll_bar { k : karb, stretch : phi - (zu_fl - zu_fr) / tf }\n    let ax = der(vx) - vy * r; let ay = der(vy) + vx * r;\n    #[doc =\n    r\" Roll moment m_s h_φ (a_y + g φ) and pitch moment −m_s h_θ a_x (h_θ = h_s).\"]\n    torque inertial_moments on body in body =\n    [ms * hphi * (ay + roll_gravity * g * phi), - ms * hs * ax, 0.0]; let link\n    [corner] =\n    [ms * b / wheelbase * ay * hrcf / tf, - ms * b / wheelbase * ay * hrcf /\n    tf, ms * a / wheelbase * ay * hrcr / tr, - ms * a / wheelbase * ay * hrcr\n    / tr,]; #[doc = r\" Roll-centre link forces J on the wheels (§2.1).\"]\n    force link_force [corner] at axle [corner] in ground =\n    [0.0, 0.0, link_forces * link [corner]]; let vwx [corner] =\n    vel_x(contact [corner], wheel [corner]); let vwy [corner] =\n    vel_y(contact [corner], wheel [corner]); let speed_abs [corner] =\n    (vwx [corner].powi(2) + speed_guard.powi(2)).sqrt(); let rolling [corner]\n    = omega [corner] * re; let rolling_pos [corner] = 0.5 *\n    (rolling [corner] +\n    (rolling [corner].powi(2) + speed_guard.powi(2)).sqrt());\n    /// tan α = tan(δ − atan(w/u)) = −v_wy / v_wx (§2.3), guarded at standstill.\n    let tan_alpha [corner] = - vwy [corner] / speed_abs [corner];\n    /// Braking slip ratio S (§2.3), clipped at locking.\n    let slip [corner] =\n    ((vwx [corner] - rolling [corner]) / speed_abs [corner]).min(slip_max);\n    /// Theoretical slip S/(1 − S) in its traction-safe form (§2.3).\n    let slip_theory [corner] = (vwx [corner] - rolling [corner]) / rolling_pos\n    [corner]; let fz_raw [corner] = fz0 [corner] + kt *\n    (road [corner] - zu [corner]);\n    /// Tire normal load, smoothly clipped at lift-off.\n    let fz [corner] = 0.5 *\n    (fz_raw [corner] +\n    (fz_raw [corner].powi(2) + force_guard.powi(2)).sqrt());\n    /// Longitudinal tire force, traction positive (the laws give braking force).\n    let fx [corner] = if tire_law < 0.5\n    {\n        -\n        calspan_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        -\n        dugoff_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    }; /// Lateral tire force.\n    let fy [corner] = if tire_law < 0.5\n    {\n        calspan_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        dugoff_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    };\n    /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))\n    /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.\n    fn dugoff_saturation(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) ->\n    1\n    {\n        let lambda = mu0 * fz /\n        (2.0 * (1.0 + slip_theory) *\n        ((calspan_cs_fz * fz * slip).powi(2) +\n        (cornering_stiffness(fz) * tan_alpha).powi(2) +\n        force_guard.powi(2)).sqrt()); if lambda < 1.0\n        { lambda * (2.0 - lambda) } else { 1.0 }\n    }\n    /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).\n    fn dugoff_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_cs_fz * fz * slip_theory *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    } /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).\n    fn dugoff_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory) *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    }\n    /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).\n    fn cornering_stiffness(fz : N) -> N / rad\n    { calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2) }\n    /// Calspan saturation function f(σ) (§3.1 eq. 10).\n    fn saturation(sigma : 1) -> 1\n    {\n        (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 /\n        3.141592653589793 * sigma) /\n        (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4\n        * sigma + 1.0)\n    }\n    /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).\n    fn total_slip(tan_alpha : 1, slip : 1) -> 1\n    {\n        ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) +\n        0.000001).sqrt()\n    }\n    /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.\n    fn calspan_scale(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> 1\n    {\n        let c_alpha = cornering_stiffness(fz); let c_slip = calspan_cs_fz *\n        fz; let sigma = 3.141592653589793 / 4.0 *\n        ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) +\n        force_guard.powi(2)).sqrt() / (mu0 * fz); let c_slip_mod = c_slip +\n        (c_alpha - c_slip) * total_slip(tan_alpha, slip); let mu = mu0 *\n        (1.0 - calspan_kmu * total_slip(tan_alpha, slip)); mu * fz *\n        saturation(sigma) /\n        ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) +\n        force_guard.powi(2)).sqrt()\n    } /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).\n    fn calspan_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        cornering_stiffness(fz) * tan_alpha\n    } /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).\n    fn calspan_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        let c_slip = calspan_cs_fz * fz; let c_alpha =\n        cornering_stiffness(fz);\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip\n    } /// Tire forces at the contact patches, in the (steered) wheel frames.\n    force tire [corner] at contact [corner] in wheel [corner] =\n    [fx [corner], fy [corner], 0.0];\n    /// Drive and brake torques on the wheel, and the moment of the tire's\n    /// longitudinal force about the axle (the contact patch is `re` below it).\n    torque wheel_torque [corner] on hub [corner] in hub [corner] =\n    [0.0, drive [corner] - brake [corner] *\n    (omega [corner] / spin_guard).tanh() - re * fx [corner] - frr * re * fz\n    [corner] * (omega [corner] / spin_guard).tanh(), 0.0,]; point cg in\n    vehicle at [0.0, 0.0, 0.0]; /// Aerodynamic drag (off by default).\n    force air_drag at cg in vehicle =\n    [- drag * vx * (vx.powi(2) + speed_guard.powi(2)).sqrt(), 0.0, 0.0];\n    /// Handwheel angle.\n    output handwheel_angle = handwheel; /// Road-wheel steer angle δ.\n    output road_wheel_angle = delta;\n    /// Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.\n    output lateral_accel = der(vy) + vx * r;\n    /// Longitudinal acceleration at the CG, a_x = v\u{307}_x − v_y r.\n    output longitudinal_accel = der(vx) - vy * r; output yaw_rate = r; output\n    roll = phi; output pitch = theta; /// Vehicle sideslip angle at the CG.\n    output sideslip = vy.atan2(vx); /// Tire normal loads.\n    output tire_load [corner] = fz [corner]; output body_vertical_accel =\n    der(zs_dot); /// Pitch acceleration of the sprung body.\n    output pitch_accel = der(theta_dot);\n    /// Roll acceleration of the sprung body.\n    output roll_accel = der(phi_dot);\n    /// Suspension stretch at each corner (extension positive).\n    output suspension_travel [corner] = pos_z(top [corner]) - zu [corner];\n    /// Tire slip angle α (positive where it gives a leftward lateral force).\n    output slip_angle [corner] = tan_alpha [corner].atan();\n    /// Tire braking slip ratio S (positive braking, clipped at locking).\n    output slip_ratio [corner] = slip [corner];\n    /// Longitudinal tire force in the wheel frame, traction positive.\n    output tire_fx [corner] = fx [corner];\n    /// Lateral tire force in the wheel frame, leftward positive.\n    output tire_fy [corner] = fy [corner];\n}";
     const STATE_NAMES: [&'static str; 28] = [
         "zs",
         "theta",
@@ -2072,7 +2112,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         "Road height under each tire.",
         "Road height under each tire.",
     ];
-    const OUTPUT_NAMES: [&'static str; 19] = [
+    const OUTPUT_NAMES: [&'static str; 35] = [
         "handwheel_angle",
         "road_wheel_angle",
         "lateral_accel",
@@ -2092,8 +2132,24 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         "suspension_travel_fr",
         "suspension_travel_rl",
         "suspension_travel_rr",
+        "slip_angle_fl",
+        "slip_angle_fr",
+        "slip_angle_rl",
+        "slip_angle_rr",
+        "slip_ratio_fl",
+        "slip_ratio_fr",
+        "slip_ratio_rl",
+        "slip_ratio_rr",
+        "tire_fx_fl",
+        "tire_fx_fr",
+        "tire_fx_rl",
+        "tire_fx_rr",
+        "tire_fy_fl",
+        "tire_fy_fr",
+        "tire_fy_rl",
+        "tire_fy_rr",
     ];
-    const OUTPUT_UNITS: [&'static str; 19] = [
+    const OUTPUT_UNITS: [&'static str; 35] = [
         "rad",
         "rad",
         "m/s^2",
@@ -2113,8 +2169,24 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         "m",
         "m",
         "m",
+        "rad",
+        "rad",
+        "rad",
+        "rad",
+        "1",
+        "1",
+        "1",
+        "1",
+        "N",
+        "N",
+        "N",
+        "N",
+        "N/rad",
+        "N/rad",
+        "N/rad",
+        "N/rad",
     ];
-    const OUTPUT_DOCS: [&'static str; 19] = [
+    const OUTPUT_DOCS: [&'static str; 35] = [
         "Handwheel angle.",
         "Road-wheel steer angle δ.",
         "Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.",
@@ -2134,6 +2206,22 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         "Suspension stretch at each corner (extension positive).",
         "Suspension stretch at each corner (extension positive).",
         "Suspension stretch at each corner (extension positive).",
+        "Tire slip angle α (positive where it gives a leftward lateral force).",
+        "Tire slip angle α (positive where it gives a leftward lateral force).",
+        "Tire slip angle α (positive where it gives a leftward lateral force).",
+        "Tire slip angle α (positive where it gives a leftward lateral force).",
+        "Tire braking slip ratio S (positive braking, clipped at locking).",
+        "Tire braking slip ratio S (positive braking, clipped at locking).",
+        "Tire braking slip ratio S (positive braking, clipped at locking).",
+        "Tire braking slip ratio S (positive braking, clipped at locking).",
+        "Longitudinal tire force in the wheel frame, traction positive.",
+        "Longitudinal tire force in the wheel frame, traction positive.",
+        "Longitudinal tire force in the wheel frame, traction positive.",
+        "Longitudinal tire force in the wheel frame, traction positive.",
+        "Lateral tire force in the wheel frame, leftward positive.",
+        "Lateral tire force in the wheel frame, leftward positive.",
+        "Lateral tire force in the wheel frame, leftward positive.",
+        "Lateral tire force in the wheel frame, leftward positive.",
     ];
     const PARAMS: &'static [::vehicle::meta::ParamInfo] = Hmmwv14PublishedParams::TABLE;
     const JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[
@@ -2486,6 +2574,72 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         (18, 1),
         (18, 2),
         (18, 6),
+        (19, 25),
+        (19, 26),
+        (19, 27),
+        (20, 25),
+        (20, 26),
+        (20, 27),
+        (21, 25),
+        (21, 26),
+        (21, 27),
+        (22, 25),
+        (22, 26),
+        (22, 27),
+        (23, 21),
+        (23, 25),
+        (23, 26),
+        (23, 27),
+        (24, 22),
+        (24, 25),
+        (24, 26),
+        (24, 27),
+        (25, 23),
+        (25, 25),
+        (25, 27),
+        (26, 24),
+        (26, 25),
+        (26, 27),
+        (27, 3),
+        (27, 21),
+        (27, 25),
+        (27, 26),
+        (27, 27),
+        (28, 4),
+        (28, 22),
+        (28, 25),
+        (28, 26),
+        (28, 27),
+        (29, 5),
+        (29, 23),
+        (29, 25),
+        (29, 26),
+        (29, 27),
+        (30, 6),
+        (30, 24),
+        (30, 25),
+        (30, 26),
+        (30, 27),
+        (31, 3),
+        (31, 21),
+        (31, 25),
+        (31, 26),
+        (31, 27),
+        (32, 4),
+        (32, 22),
+        (32, 25),
+        (32, 26),
+        (32, 27),
+        (33, 5),
+        (33, 23),
+        (33, 25),
+        (33, 26),
+        (33, 27),
+        (34, 6),
+        (34, 24),
+        (34, 25),
+        (34, 26),
+        (34, 27),
     ];
     const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[
         (0, 0),
@@ -2514,6 +2668,22 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         (14, 10),
         (14, 11),
         (14, 12),
+        (19, 0),
+        (20, 0),
+        (23, 0),
+        (24, 0),
+        (27, 0),
+        (27, 9),
+        (28, 0),
+        (28, 10),
+        (29, 11),
+        (30, 12),
+        (31, 0),
+        (31, 9),
+        (32, 0),
+        (32, 10),
+        (33, 11),
+        (34, 12),
     ];
     #[inline]
     fn params(&self) -> &Hmmwv14PublishedParams {
@@ -2798,19 +2968,19 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t116: f64 = (t55_cornering_stiffness * t55_cornering_stiffness) * t57;
         let t117: f64 = t53_sq * k13_sq_calspan_cs_fz;
         let t124: f64 = mu0 * t50_fz_fl;
-        let t129: f64 = t55_cornering_stiffness * (t43 * t44_rsqrt);
+        let t129: f64 = (t43 * t44_rsqrt) * t55_cornering_stiffness;
         let t131: f64 = (t72_cornering_stiffness * t72_cornering_stiffness) * t74;
         let t132: f64 = k13_sq_calspan_cs_fz * t70_sq;
         let t139: f64 = mu0 * t67_fz_fr;
-        let t144: f64 = t72_cornering_stiffness * (t60 * t61_rsqrt);
+        let t144: f64 = (t60 * t61_rsqrt) * t72_cornering_stiffness;
         let t146: f64 = (t88_cornering_stiffness * t88_cornering_stiffness) * t90;
         let t147: f64 = k13_sq_calspan_cs_fz * t86_sq;
         let t154: f64 = mu0 * t83_fz_rl;
-        let t159: f64 = t88_cornering_stiffness * (t8 * t77_rsqrt);
+        let t159: f64 = (t8 * t77_rsqrt) * t88_cornering_stiffness;
         let t161: f64 = (t104_cornering_stiffness * t104_cornering_stiffness) * t106;
         let t162: f64 = k13_sq_calspan_cs_fz * t102_sq;
         let t169: f64 = mu0 * t99_fz_rr;
-        let t174: f64 = t104_cornering_stiffness * (t8 * t93_rsqrt);
+        let t174: f64 = (t8 * t93_rsqrt) * t104_cornering_stiffness;
         let (
             t128_fx_fl,
             t130_fy_fl,
@@ -4729,145 +4899,145 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t22: f64 = (t9_sin * t10) + t21;
         let t23_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k5_sq_speed_guard);
-        let t24: f64 = t11 - (re * omega_fl) + t12;
-        let t25: f64 = t23_rsqrt * t24;
-        let t26_slip_fl: f64 = ::vehicle::math::min(slip_max, t25);
-        let t27_inv: f64 = 1.0
+        let t24_tan_alpha_fl: f64 = t22 * t23_rsqrt;
+        let t25: f64 = t11 - (re * omega_fl) + t12;
+        let t26: f64 = t23_rsqrt * t25;
+        let t27_slip_fl: f64 = ::vehicle::math::min(slip_max, t26);
+        let t28_inv: f64 = 1.0
             / ((omega_fl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
                     )));
-        let t29_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
-        let t30_sqrt: f64 = ::vehicle::math::sqrt(
-            (t29_fz_raw_fl * t29_fz_raw_fl) + k9_sq_force_guard,
+        let t30_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t31_sqrt: f64 = ::vehicle::math::sqrt(
+            (t30_fz_raw_fl * t30_fz_raw_fl) + k9_sq_force_guard,
         );
-        let t31_fz_fl: f64 = (t1 * k10) + (0.5 * t30_sqrt) + k11;
-        let t32_c_slip: f64 = calspan_cs_fz * t31_fz_fl;
-        let t33: f64 = calspan_a1 * t31_fz_fl;
-        let t34_sq: f64 = t31_fz_fl * t31_fz_fl;
-        let t35: f64 = -(t34_sq * k12);
-        let t36_cornering_stiffness: f64 = calspan_a0 + t33 + t35;
-        let t37_sq: f64 = t22 * t22;
-        let t38_inv: f64 = t23_rsqrt * t23_rsqrt;
-        let t39_sq: f64 = t36_cornering_stiffness * t36_cornering_stiffness;
-        let t43: f64 = t37_sq * t38_inv;
-        let t44_sq: f64 = t26_slip_fl * t26_slip_fl;
-        let t52: f64 = (t9_sin * t14) + t21;
-        let t53_rsqrt: f64 = 1.0
+        let t32_fz_fl: f64 = (t1 * k10) + (0.5 * t31_sqrt) + k11;
+        let t33_c_slip: f64 = calspan_cs_fz * t32_fz_fl;
+        let t34: f64 = calspan_a1 * t32_fz_fl;
+        let t35_sq: f64 = t32_fz_fl * t32_fz_fl;
+        let t36: f64 = -(t35_sq * k12);
+        let t37_cornering_stiffness: f64 = calspan_a0 + t34 + t36;
+        let t38_sq: f64 = t22 * t22;
+        let t39_inv: f64 = t23_rsqrt * t23_rsqrt;
+        let t40_sq: f64 = t37_cornering_stiffness * t37_cornering_stiffness;
+        let t44: f64 = t38_sq * t39_inv;
+        let t45_sq: f64 = t27_slip_fl * t27_slip_fl;
+        let t53: f64 = (t9_sin * t14) + t21;
+        let t54_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
-        let t54: f64 = t12 - (re * omega_fr) + t15;
-        let t55: f64 = t53_rsqrt * t54;
-        let t56_slip_fr: f64 = ::vehicle::math::min(slip_max, t55);
-        let t57_inv: f64 = 1.0
+        let t55_tan_alpha_fr: f64 = t53 * t54_rsqrt;
+        let t56: f64 = t12 - (re * omega_fr) + t15;
+        let t57: f64 = t54_rsqrt * t56;
+        let t58_slip_fr: f64 = ::vehicle::math::min(slip_max, t57);
+        let t59_inv: f64 = 1.0
             / ((omega_fr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
                     )));
-        let t59_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
-        let t60_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
+        let t61_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
+        let t62_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t61_fz_raw_fr * t61_fz_raw_fr),
         );
-        let t61_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t60_sqrt);
-        let t62_c_slip: f64 = calspan_cs_fz * t61_fz_fr;
-        let t63: f64 = calspan_a1 * t61_fz_fr;
-        let t64_sq: f64 = t61_fz_fr * t61_fz_fr;
-        let t65: f64 = -(k12 * t64_sq);
-        let t66_cornering_stiffness: f64 = calspan_a0 + t63 + t65;
-        let t67_sq: f64 = t52 * t52;
-        let t68_inv: f64 = t53_rsqrt * t53_rsqrt;
-        let t69_sq: f64 = t66_cornering_stiffness * t66_cornering_stiffness;
-        let t72: f64 = t67_sq * t68_inv;
-        let t73_sq: f64 = t56_slip_fr * t56_slip_fr;
-        let t81_rsqrt: f64 = 1.0
+        let t63_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t62_sqrt);
+        let t64_c_slip: f64 = calspan_cs_fz * t63_fz_fr;
+        let t65: f64 = calspan_a1 * t63_fz_fr;
+        let t66_sq: f64 = t63_fz_fr * t63_fz_fr;
+        let t67: f64 = -(k12 * t66_sq);
+        let t68_cornering_stiffness: f64 = calspan_a0 + t65 + t67;
+        let t69_sq: f64 = t53 * t53;
+        let t70_inv: f64 = t54_rsqrt * t54_rsqrt;
+        let t71_sq: f64 = t68_cornering_stiffness * t68_cornering_stiffness;
+        let t74: f64 = t69_sq * t70_inv;
+        let t75_sq: f64 = t58_slip_fr * t58_slip_fr;
+        let t83_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
-        let t82: f64 = vx - (re * omega_rl) + t18;
-        let t83_slip_rl: f64 = ::vehicle::math::min(slip_max, t81_rsqrt * t82);
-        let t84_inv: f64 = 1.0
+        let t84_tan_alpha_rl: f64 = t3 * t83_rsqrt;
+        let t85: f64 = vx - (re * omega_rl) + t18;
+        let t86_slip_rl: f64 = ::vehicle::math::min(slip_max, t83_rsqrt * t85);
+        let t87_inv: f64 = 1.0
             / ((omega_rl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
                     )));
-        let t86_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
-        let t87_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t86_fz_raw_rl * t86_fz_raw_rl),
+        let t89_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
+        let t90_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t89_fz_raw_rl * t89_fz_raw_rl),
         );
-        let t88_fz_rl: f64 = (t4 * k10) + (0.5 * t87_sqrt) + k20;
-        let t89_c_slip: f64 = calspan_cs_fz * t88_fz_rl;
-        let t90: f64 = calspan_a1 * t88_fz_rl;
-        let t91_sq: f64 = t88_fz_rl * t88_fz_rl;
-        let t92: f64 = -(k12 * t91_sq);
-        let t93_cornering_stiffness: f64 = calspan_a0 + t90 + t92;
-        let t95: f64 = t5_sq * (t81_rsqrt * t81_rsqrt);
-        let t96_sq: f64 = t83_slip_rl * t83_slip_rl;
-        let t101_rsqrt: f64 = 1.0
+        let t91_fz_rl: f64 = (t4 * k10) + (0.5 * t90_sqrt) + k20;
+        let t92_c_slip: f64 = calspan_cs_fz * t91_fz_rl;
+        let t93: f64 = calspan_a1 * t91_fz_rl;
+        let t94_sq: f64 = t91_fz_rl * t91_fz_rl;
+        let t95: f64 = -(k12 * t94_sq);
+        let t96_cornering_stiffness: f64 = calspan_a0 + t93 + t95;
+        let t98: f64 = t5_sq * (t83_rsqrt * t83_rsqrt);
+        let t99_sq: f64 = t86_slip_rl * t86_slip_rl;
+        let t104_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
-        let t102: f64 = vx - (re * omega_rr) + t17;
-        let t103_slip_rr: f64 = ::vehicle::math::min(slip_max, t101_rsqrt * t102);
-        let t104_inv: f64 = 1.0
+        let t105_tan_alpha_rr: f64 = t3 * t104_rsqrt;
+        let t106: f64 = vx - (re * omega_rr) + t17;
+        let t107_slip_rr: f64 = ::vehicle::math::min(slip_max, t104_rsqrt * t106);
+        let t108_inv: f64 = 1.0
             / ((omega_rr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
                     )));
-        let t106_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
-        let t107_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
+        let t110_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
+        let t111_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t110_fz_raw_rr * t110_fz_raw_rr),
         );
-        let t108_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t107_sqrt);
-        let t109_c_slip: f64 = calspan_cs_fz * t108_fz_rr;
-        let t110: f64 = calspan_a1 * t108_fz_rr;
-        let t111_sq: f64 = t108_fz_rr * t108_fz_rr;
-        let t112: f64 = -(k12 * t111_sq);
-        let t113_cornering_stiffness: f64 = calspan_a0 + t110 + t112;
-        let t115: f64 = t5_sq * (t101_rsqrt * t101_rsqrt);
-        let t116_sq: f64 = t103_slip_rr * t103_slip_rr;
-        let t121_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
-        let t122_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
-        let t123_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
-        let t124_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
-        let t125: f64 = a * t9_sin;
-        let t126: f64 = (t8_cos * k2_y_fr) + t125;
-        let t127: f64 = a * t8_cos;
-        let t128: f64 = (t9_sin * k1_y_fl) + t127;
-        let t129: f64 = t125 + (t8_cos * k1_y_fl);
-        let t130: f64 = t127 + (t9_sin * k2_y_fr);
-        let t131: f64 = t8_cos * k105;
-        let t132: f64 = -(t9_sin * k105);
-        let t133: f64 = k10 + (t29_fz_raw_fl * k10 * (1.0 / t30_sqrt));
-        let t134: f64 = calspan_cs_fz * t133;
-        let t135: f64 = calspan_a1 * t133;
-        let t136: f64 = k10 + (k10 * t59_fz_raw_fr * (1.0 / t60_sqrt));
-        let t137: f64 = calspan_cs_fz * t136;
-        let t138: f64 = calspan_a1 * t136;
-        let t139: f64 = k10 + (k10 * t86_fz_raw_rl * (1.0 / t87_sqrt));
-        let t140: f64 = calspan_cs_fz * t139;
-        let t141: f64 = calspan_a1 * t139;
-        let t142: f64 = k10 + (k10 * t106_fz_raw_rr * (1.0 / t107_sqrt));
-        let t143: f64 = calspan_cs_fz * t142;
-        let t144: f64 = calspan_a1 * t142;
-        let t145: f64 = t39_sq * t43;
-        let t150: f64 = mu0 * t31_fz_fl;
-        let t152: f64 = t22 * t23_rsqrt;
-        let t153: f64 = t36_cornering_stiffness * t152;
-        let t154: f64 = t69_sq * t72;
-        let t155: f64 = k13_sq_calspan_cs_fz * t64_sq;
-        let t160: f64 = mu0 * t61_fz_fr;
-        let t167: f64 = t52 * t53_rsqrt;
-        let t168: f64 = t66_cornering_stiffness * t167;
-        let t169: f64 = (t93_cornering_stiffness * t93_cornering_stiffness) * t95;
-        let t170: f64 = k13_sq_calspan_cs_fz * t91_sq;
-        let t173: f64 = mu0 * t88_fz_rl;
-        let t180: f64 = t3 * t81_rsqrt;
-        let t181: f64 = t93_cornering_stiffness * t180;
-        let t182: f64 = (t113_cornering_stiffness * t113_cornering_stiffness) * t115;
-        let t183: f64 = k13_sq_calspan_cs_fz * t111_sq;
-        let t186: f64 = mu0 * t108_fz_rr;
-        let t193: f64 = t3 * t101_rsqrt;
-        let t194: f64 = t113_cornering_stiffness * t193;
-        let t220: f64 = t64_sq * k64;
+        let t112_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t111_sqrt);
+        let t113_c_slip: f64 = calspan_cs_fz * t112_fz_rr;
+        let t114: f64 = calspan_a1 * t112_fz_rr;
+        let t115_sq: f64 = t112_fz_rr * t112_fz_rr;
+        let t116: f64 = -(k12 * t115_sq);
+        let t117_cornering_stiffness: f64 = calspan_a0 + t114 + t116;
+        let t119: f64 = t5_sq * (t104_rsqrt * t104_rsqrt);
+        let t120_sq: f64 = t107_slip_rr * t107_slip_rr;
+        let t125_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
+        let t126_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
+        let t127_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
+        let t128_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
+        let t129: f64 = a * t9_sin;
+        let t130: f64 = (t8_cos * k2_y_fr) + t129;
+        let t131: f64 = a * t8_cos;
+        let t132: f64 = (t9_sin * k1_y_fl) + t131;
+        let t133: f64 = t129 + (t8_cos * k1_y_fl);
+        let t134: f64 = t131 + (t9_sin * k2_y_fr);
+        let t135: f64 = t8_cos * k105;
+        let t136: f64 = -(t9_sin * k105);
+        let t137: f64 = k10 + (t30_fz_raw_fl * k10 * (1.0 / t31_sqrt));
+        let t138: f64 = calspan_cs_fz * t137;
+        let t139: f64 = calspan_a1 * t137;
+        let t140: f64 = k10 + (k10 * t61_fz_raw_fr * (1.0 / t62_sqrt));
+        let t141: f64 = calspan_cs_fz * t140;
+        let t142: f64 = calspan_a1 * t140;
+        let t143: f64 = k10 + (k10 * t89_fz_raw_rl * (1.0 / t90_sqrt));
+        let t144: f64 = calspan_cs_fz * t143;
+        let t145: f64 = calspan_a1 * t143;
+        let t146: f64 = k10 + (k10 * t110_fz_raw_rr * (1.0 / t111_sqrt));
+        let t147: f64 = calspan_cs_fz * t146;
+        let t148: f64 = calspan_a1 * t146;
+        let t149: f64 = t40_sq * t44;
+        let t154: f64 = mu0 * t32_fz_fl;
+        let t156: f64 = t24_tan_alpha_fl * t37_cornering_stiffness;
+        let t157: f64 = t71_sq * t74;
+        let t158: f64 = k13_sq_calspan_cs_fz * t66_sq;
+        let t163: f64 = mu0 * t63_fz_fr;
+        let t170: f64 = t55_tan_alpha_fr * t68_cornering_stiffness;
+        let t171: f64 = (t96_cornering_stiffness * t96_cornering_stiffness) * t98;
+        let t172: f64 = k13_sq_calspan_cs_fz * t94_sq;
+        let t175: f64 = mu0 * t91_fz_rl;
+        let t182: f64 = t84_tan_alpha_rl * t96_cornering_stiffness;
+        let t183: f64 = (t117_cornering_stiffness * t117_cornering_stiffness) * t119;
+        let t184: f64 = k13_sq_calspan_cs_fz * t115_sq;
+        let t187: f64 = mu0 * t112_fz_rr;
+        let t194: f64 = t105_tan_alpha_rr * t117_cornering_stiffness;
+        let t220: f64 = t66_sq * k64;
         let t263: f64 = k0_inv_steering_ratio * t9_sin;
         let t264: f64 = k0_inv_steering_ratio * t8_cos;
         let t265: f64 = t0 * t264;
@@ -4876,66 +5046,66 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t268: f64 = (t10 * t264) + t267;
         let t269: f64 = t13_vwx_fl * t266;
         let t270: f64 = (t23_rsqrt * t23_rsqrt * t23_rsqrt) * t269;
-        let t271_select: f64 = if slip_max <= t25 {
+        let t271_select: f64 = if slip_max <= t26 {
             0.0
         } else {
-            (t23_rsqrt * t266) - (t24 * t270)
+            (t23_rsqrt * t266) - (t25 * t270)
         };
-        let t272: f64 = (t22 * t38_inv) * t268;
-        let t273: f64 = 2.0 * t39_sq * t272;
-        let t274: f64 = t269 * (t37_sq * (t38_inv * t38_inv));
-        let t275: f64 = (-2.0) * t39_sq * t274;
-        let t279: f64 = t26_slip_fl * t271_select;
-        let t285: f64 = t31_fz_fl * k73;
-        let t292: f64 = t31_fz_fl * k72;
+        let t272: f64 = (t22 * t39_inv) * t268;
+        let t273: f64 = 2.0 * t40_sq * t272;
+        let t274: f64 = t269 * (t38_sq * (t39_inv * t39_inv));
+        let t275: f64 = (-2.0) * t40_sq * t274;
+        let t279: f64 = t27_slip_fl * t271_select;
+        let t285: f64 = t32_fz_fl * k73;
+        let t292: f64 = t32_fz_fl * k72;
         let t301: f64 = t265 - (t14 * t263);
         let t302: f64 = t267 + (t14 * t264);
         let t303: f64 = t16_vwx_fr * t301;
-        let t304: f64 = (t53_rsqrt * t53_rsqrt * t53_rsqrt) * t303;
-        let t305_select: f64 = if slip_max <= t55 {
+        let t304: f64 = (t54_rsqrt * t54_rsqrt * t54_rsqrt) * t303;
+        let t305_select: f64 = if slip_max <= t57 {
             0.0
         } else {
-            (t53_rsqrt * t301) - (t54 * t304)
+            (t54_rsqrt * t301) - (t56 * t304)
         };
-        let t306: f64 = (t52 * t68_inv) * t302;
-        let t307: f64 = 2.0 * t69_sq * t306;
-        let t308: f64 = t303 * (t67_sq * (t68_inv * t68_inv));
-        let t309: f64 = (-2.0) * t69_sq * t308;
-        let t313: f64 = t56_slip_fr * t305_select;
-        let t317: f64 = t61_fz_fr * k73;
-        let t324: f64 = t61_fz_fr * k72;
-        let t339: f64 = t31_fz_fl * t133;
+        let t306: f64 = (t53 * t70_inv) * t302;
+        let t307: f64 = 2.0 * t71_sq * t306;
+        let t308: f64 = t303 * (t69_sq * (t70_inv * t70_inv));
+        let t309: f64 = (-2.0) * t71_sq * t308;
+        let t313: f64 = t58_slip_fr * t305_select;
+        let t317: f64 = t63_fz_fr * k73;
+        let t324: f64 = t63_fz_fr * k72;
+        let t339: f64 = t32_fz_fl * t137;
         let t340: f64 = k63 * t339;
-        let t341: f64 = t135 + t340;
-        let t342: f64 = 2.0 * t36_cornering_stiffness * t43 * t341;
+        let t341: f64 = t139 + t340;
+        let t342: f64 = 2.0 * t37_cornering_stiffness * t44 * t341;
         let t343: f64 = k64 * t339;
-        let t350: f64 = mu0 * t133;
-        let t355: f64 = t152 * t341;
-        let t356: f64 = t61_fz_fr * t136;
+        let t350: f64 = mu0 * t137;
+        let t355: f64 = t24_tan_alpha_fl * t341;
+        let t356: f64 = t63_fz_fr * t140;
         let t357: f64 = k63 * t356;
-        let t358: f64 = t138 + t357;
-        let t359: f64 = 2.0 * t66_cornering_stiffness * t72 * t358;
+        let t358: f64 = t142 + t357;
+        let t359: f64 = 2.0 * t68_cornering_stiffness * t74 * t358;
         let t360: f64 = k64 * t356;
-        let t367: f64 = mu0 * t136;
-        let t372: f64 = t167 * t358;
-        let t373: f64 = t88_fz_rl * t139;
+        let t367: f64 = mu0 * t140;
+        let t372: f64 = t55_tan_alpha_fr * t358;
+        let t373: f64 = t91_fz_rl * t143;
         let t374: f64 = k63 * t373;
-        let t375: f64 = t141 + t374;
-        let t376: f64 = 2.0 * t93_cornering_stiffness * t95 * t375;
+        let t375: f64 = t145 + t374;
+        let t376: f64 = 2.0 * t96_cornering_stiffness * t98 * t375;
         let t377: f64 = k64 * t373;
-        let t385: f64 = mu0 * t139;
-        let t396: f64 = t180 * t375;
-        let t397: f64 = t108_fz_rr * t142;
+        let t385: f64 = mu0 * t143;
+        let t396: f64 = t84_tan_alpha_rl * t375;
+        let t397: f64 = t112_fz_rr * t146;
         let t398: f64 = k63 * t397;
-        let t399: f64 = t144 + t398;
-        let t400: f64 = 2.0 * t113_cornering_stiffness * t115 * t399;
+        let t399: f64 = t148 + t398;
+        let t400: f64 = 2.0 * t117_cornering_stiffness * t119 * t399;
         let t401: f64 = k64 * t397;
-        let t409: f64 = mu0 * t142;
-        let t420: f64 = t193 * t399;
-        let t429: f64 = ((t23_rsqrt * t36_cornering_stiffness) * t268)
-            - ((t22 * t36_cornering_stiffness) * t270);
-        let t431: f64 = ((t53_rsqrt * t66_cornering_stiffness) * t302)
-            - ((t52 * t66_cornering_stiffness) * t304);
+        let t409: f64 = mu0 * t146;
+        let t420: f64 = t105_tan_alpha_rr * t399;
+        let t429: f64 = ((t23_rsqrt * t37_cornering_stiffness) * t268)
+            - ((t22 * t37_cornering_stiffness) * t270);
+        let t431: f64 = ((t54_rsqrt * t68_cornering_stiffness) * t302)
+            - ((t53 * t68_cornering_stiffness) * t304);
         let (
             t240_fx_fl,
             t242_fy_fl,
@@ -4954,217 +5124,217 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             t460_select,
             t461_select,
         ) = if tire_law < 0.5 {
-            let t40_sq: f64 = t24 * t24;
-            let t41_inv: f64 = t27_inv * t27_inv;
-            let t42_inv: f64 = 1.0 / t31_fz_fl;
-            let t45: f64 = t43 + t44_sq;
-            let t46_inv: f64 = 1.0 / (1.0 + t43);
-            let t47_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t45 * t46_inv));
-            let t48: f64 = 1.0 - (calspan_kmu * t47_total_slip);
-            let t49_inv: f64 = t42_inv * t42_inv * t42_inv;
-            let t50_inv: f64 = t42_inv * t42_inv;
-            let t70_inv: f64 = t57_inv * t57_inv;
-            let t71_inv: f64 = 1.0 / t61_fz_fr;
-            let t74: f64 = t72 + t73_sq;
-            let t75_inv: f64 = 1.0 / (1.0 + t72);
-            let t76_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t74 * t75_inv));
-            let t77: f64 = 1.0 - (calspan_kmu * t76_total_slip);
-            let t78_inv: f64 = t71_inv * t71_inv * t71_inv;
-            let t79_inv: f64 = t71_inv * t71_inv;
-            let t94_inv: f64 = 1.0 / t88_fz_rl;
-            let t97_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t95 + t96_sq) * (1.0 / (1.0 + t95))),
+            let t41_sq: f64 = t25 * t25;
+            let t42_inv: f64 = t28_inv * t28_inv;
+            let t43_inv: f64 = 1.0 / t32_fz_fl;
+            let t46: f64 = t44 + t45_sq;
+            let t47_inv: f64 = 1.0 / (1.0 + t44);
+            let t48_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t46 * t47_inv));
+            let t49: f64 = 1.0 - (calspan_kmu * t48_total_slip);
+            let t50_inv: f64 = t43_inv * t43_inv * t43_inv;
+            let t51_inv: f64 = t43_inv * t43_inv;
+            let t72_inv: f64 = t59_inv * t59_inv;
+            let t73_inv: f64 = 1.0 / t63_fz_fr;
+            let t76: f64 = t74 + t75_sq;
+            let t77_inv: f64 = 1.0 / (1.0 + t74);
+            let t78_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t76 * t77_inv));
+            let t79: f64 = 1.0 - (calspan_kmu * t78_total_slip);
+            let t80_inv: f64 = t73_inv * t73_inv * t73_inv;
+            let t81_inv: f64 = t73_inv * t73_inv;
+            let t97_inv: f64 = 1.0 / t91_fz_rl;
+            let t100_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t98 + t99_sq) * (1.0 / (1.0 + t98))),
             );
-            let t98: f64 = 1.0 - (calspan_kmu * t97_total_slip);
-            let t99_inv: f64 = t94_inv * t94_inv * t94_inv;
-            let t100_inv: f64 = t94_inv * t94_inv;
-            let t114_inv: f64 = 1.0 / t108_fz_rr;
-            let t117_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t115 + t116_sq) * (1.0 / (1.0 + t115))),
+            let t101: f64 = 1.0 - (calspan_kmu * t100_total_slip);
+            let t102_inv: f64 = t97_inv * t97_inv * t97_inv;
+            let t103_inv: f64 = t97_inv * t97_inv;
+            let t118_inv: f64 = 1.0 / t112_fz_rr;
+            let t121_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t119 + t120_sq) * (1.0 / (1.0 + t119))),
             );
-            let t118: f64 = 1.0 - (calspan_kmu * t117_total_slip);
-            let t119_inv: f64 = t114_inv * t114_inv * t114_inv;
-            let t120_inv: f64 = t114_inv * t114_inv;
-            let t146: f64 = calspan_a0 + t33 + t35 - t32_c_slip;
-            let t147_c_slip_mod: f64 = t32_c_slip + (t47_total_slip * t146);
-            let t148_sq: f64 = t147_c_slip_mod * t147_c_slip_mod;
-            let t149_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t145 + (t44_sq * t148_sq));
-            let t156: f64 = calspan_a0 + t63 + t65 - t62_c_slip;
-            let t157_c_slip_mod: f64 = t62_c_slip + (t76_total_slip * t156);
-            let t158_sq: f64 = t157_c_slip_mod * t157_c_slip_mod;
-            let t159_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t154 + (t73_sq * t158_sq));
-            let t171_c_slip_mod: f64 = t89_c_slip
-                + (t97_total_slip * (calspan_a0 + t90 + t92 - t89_c_slip));
-            let t172_rsqrt: f64 = 1.0
+            let t122: f64 = 1.0 - (calspan_kmu * t121_total_slip);
+            let t123_inv: f64 = t118_inv * t118_inv * t118_inv;
+            let t124_inv: f64 = t118_inv * t118_inv;
+            let t150: f64 = calspan_a0 + t34 + t36 - t33_c_slip;
+            let t151_c_slip_mod: f64 = t33_c_slip + (t48_total_slip * t150);
+            let t152_sq: f64 = t151_c_slip_mod * t151_c_slip_mod;
+            let t153_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t149 + (t45_sq * t152_sq));
+            let t159: f64 = calspan_a0 + t65 + t67 - t64_c_slip;
+            let t160_c_slip_mod: f64 = t64_c_slip + (t78_total_slip * t159);
+            let t161_sq: f64 = t160_c_slip_mod * t160_c_slip_mod;
+            let t162_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t157 + (t75_sq * t161_sq));
+            let t173_c_slip_mod: f64 = t92_c_slip
+                + (t100_total_slip * (calspan_a0 + t93 + t95 - t92_c_slip));
+            let t174_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t169
-                        + (t96_sq * (t171_c_slip_mod * t171_c_slip_mod)),
+                    k9_sq_force_guard + t171
+                        + (t99_sq * (t173_c_slip_mod * t173_c_slip_mod)),
                 );
-            let t184_c_slip_mod: f64 = t109_c_slip
-                + (t117_total_slip * (calspan_a0 + t110 + t112 - t109_c_slip));
-            let t185_rsqrt: f64 = 1.0
+            let t185_c_slip_mod: f64 = t113_c_slip
+                + (t121_total_slip * (calspan_a0 + t114 + t116 - t113_c_slip));
+            let t186_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t182
-                        + (t116_sq * (t184_c_slip_mod * t184_c_slip_mod)),
+                    k9_sq_force_guard + t183
+                        + (t120_sq * (t185_c_slip_mod * t185_c_slip_mod)),
                 );
-            let t195: f64 = t50_inv * k15;
-            let t196: f64 = t50_inv * k17;
-            let t198: f64 = (t54 * t54) * t70_inv;
-            let t199: f64 = k9_sq_force_guard + t154 + (t155 * t198);
+            let t195: f64 = t51_inv * k15;
+            let t196: f64 = t51_inv * k17;
+            let t198: f64 = (t56 * t56) * t72_inv;
+            let t199: f64 = k9_sq_force_guard + t157 + (t158 * t198);
             let t200_sqrt: f64 = ::vehicle::math::sqrt(t199);
             let t201_pow: f64 = t199 * t200_sqrt;
-            let t202: f64 = k14 * t78_inv * t201_pow;
-            let t203: f64 = k15 * t79_inv;
+            let t202: f64 = k14 * t80_inv * t201_pow;
+            let t203: f64 = k15 * t81_inv;
             let t204: f64 = k16_inv_mu0 * t200_sqrt;
-            let t205: f64 = t202 + (t199 * t203) + (t71_inv * t204);
-            let t206: f64 = k17 * t79_inv;
+            let t205: f64 = t202 + (t199 * t203) + (t73_inv * t204);
+            let t206: f64 = k17 * t81_inv;
             let t207_inv: f64 = 1.0
-                / (1.0 + t202 + (t199 * t206) + (k18 * t71_inv * t200_sqrt));
-            let t208: f64 = (t82 * t82) * (t84_inv * t84_inv);
-            let t209: f64 = k15 * t100_inv;
-            let t210: f64 = k17 * t100_inv;
-            let t211: f64 = (t102 * t102) * (t104_inv * t104_inv);
-            let t212: f64 = k15 * t120_inv;
-            let t213: f64 = k17 * t120_inv;
-            let t214: f64 = t44_sq * t147_c_slip_mod;
-            let t215: f64 = t26_slip_fl * t147_c_slip_mod;
-            let t216: f64 = k65 * (t78_inv * t200_sqrt);
-            let t217: f64 = t71_inv * (1.0 / t200_sqrt);
-            let t218: f64 = t73_sq * t157_c_slip_mod;
-            let t219: f64 = t56_slip_fr * t157_c_slip_mod;
+                / (1.0 + t202 + (t199 * t206) + (k18 * t73_inv * t200_sqrt));
+            let t208: f64 = (t85 * t85) * (t87_inv * t87_inv);
+            let t209: f64 = k15 * t103_inv;
+            let t210: f64 = k17 * t103_inv;
+            let t211: f64 = (t106 * t106) * (t108_inv * t108_inv);
+            let t212: f64 = k15 * t124_inv;
+            let t213: f64 = k17 * t124_inv;
+            let t214: f64 = t45_sq * t151_c_slip_mod;
+            let t215: f64 = t27_slip_fl * t151_c_slip_mod;
+            let t216: f64 = k65 * (t80_inv * t200_sqrt);
+            let t217: f64 = t73_inv * (1.0 / t200_sqrt);
+            let t218: f64 = t75_sq * t160_c_slip_mod;
+            let t219: f64 = t58_slip_fr * t160_c_slip_mod;
             let t221: f64 = t203 + (k68 * t217);
             let t222: f64 = t206 + (k70 * t217);
-            let t223: f64 = t34_sq * t41_inv;
-            let t224: f64 = k9_sq_force_guard + t145
-                + (t40_sq * k13_sq_calspan_cs_fz * t223);
+            let t223: f64 = t35_sq * t42_inv;
+            let t224: f64 = k9_sq_force_guard + t149
+                + (t41_sq * k13_sq_calspan_cs_fz * t223);
             let t225_sqrt: f64 = ::vehicle::math::sqrt(t224);
             let t226_pow: f64 = t224 * t225_sqrt;
-            let t227: f64 = t49_inv * k14 * t226_pow;
-            let t228: f64 = t42_inv * t225_sqrt;
+            let t227: f64 = t50_inv * k14 * t226_pow;
+            let t228: f64 = t43_inv * t225_sqrt;
             let t229: f64 = t227 + (t195 * t224) + (k16_inv_mu0 * t228);
             let t230_inv: f64 = 1.0 / (1.0 + t227 + (t196 * t224) + (k18 * t228));
-            let t231: f64 = t149_rsqrt * t230_inv;
-            let t232: f64 = t48 * t229;
-            let t233: f64 = t150 * t232;
+            let t231: f64 = t153_rsqrt * t230_inv;
+            let t232: f64 = t49 * t229;
+            let t233: f64 = t154 * t232;
             let t234: f64 = t231 * t233;
-            let t243: f64 = t159_rsqrt * t207_inv;
-            let t244: f64 = t77 * t205;
-            let t245: f64 = t160 * t244;
+            let t243: f64 = t162_rsqrt * t207_inv;
+            let t244: f64 = t79 * t205;
+            let t245: f64 = t163 * t244;
             let t246: f64 = t243 * t245;
-            let t251: f64 = k9_sq_force_guard + t169 + (t170 * t208);
+            let t251: f64 = k9_sq_force_guard + t171 + (t172 * t208);
             let t252_sqrt: f64 = ::vehicle::math::sqrt(t251);
             let t253_pow: f64 = t251 * t252_sqrt;
-            let t254: f64 = k14 * t99_inv * t253_pow;
+            let t254: f64 = k14 * t102_inv * t253_pow;
             let t255: f64 = k16_inv_mu0 * t252_sqrt;
             let t256_inv: f64 = 1.0
-                / (1.0 + t254 + (t210 * t251) + (k18 * t94_inv * t252_sqrt));
-            let t257: f64 = k9_sq_force_guard + t182 + (t183 * t211);
+                / (1.0 + t254 + (t210 * t251) + (k18 * t97_inv * t252_sqrt));
+            let t257: f64 = k9_sq_force_guard + t183 + (t184 * t211);
             let t258_sqrt: f64 = ::vehicle::math::sqrt(t257);
             let t259_pow: f64 = t257 * t258_sqrt;
-            let t260: f64 = k14 * t119_inv * t259_pow;
+            let t260: f64 = k14 * t123_inv * t259_pow;
             let t261: f64 = k16_inv_mu0 * t258_sqrt;
             let t262_inv: f64 = 1.0
-                / (1.0 + t260 + (t213 * t257) + (k18 * t114_inv * t258_sqrt));
-            let t276: f64 = t273 + t275 + (t24 * k64 * t223 * t266);
+                / (1.0 + t260 + (t213 * t257) + (k18 * t118_inv * t258_sqrt));
+            let t276: f64 = t273 + t275 + (t25 * k64 * t223 * t266);
             let t277: f64 = 2.0 * t272;
             let t278: f64 = (-2.0) * t274;
-            let t280: f64 = k65 * (t49_inv * t225_sqrt);
+            let t280: f64 = k65 * (t50_inv * t225_sqrt);
             let t281: f64 = t276 * t280;
-            let t282: f64 = t42_inv * (1.0 / t225_sqrt);
-            let t283: f64 = (1.0 / t47_total_slip)
-                * ((t46_inv * (t277 + t278 + (2.0 * t279)))
-                    - (t45 * (t46_inv * t46_inv) * (t277 + t278)));
-            let t284: f64 = t146 * t283;
+            let t282: f64 = t43_inv * (1.0 / t225_sqrt);
+            let t283: f64 = (1.0 / t48_total_slip)
+                * ((t47_inv * (t277 + t278 + (2.0 * t279)))
+                    - (t46 * (t47_inv * t47_inv) * (t277 + t278)));
+            let t284: f64 = t150 * t283;
             let t286: f64 = t215 * t231;
-            let t287: f64 = t283 * (t31_fz_fl * t229);
-            let t288: f64 = t48 * t150;
-            let t289: f64 = t233 * (t149_rsqrt * (t230_inv * t230_inv));
-            let t290: f64 = t232 * ((t149_rsqrt * t149_rsqrt * t149_rsqrt) * t230_inv);
-            let t291: f64 = (t273 + t275 + (2.0 * t148_sq * t279) + (t214 * t284))
+            let t287: f64 = t283 * (t32_fz_fl * t229);
+            let t288: f64 = t49 * t154;
+            let t289: f64 = t233 * (t153_rsqrt * (t230_inv * t230_inv));
+            let t290: f64 = t232 * ((t153_rsqrt * t153_rsqrt * t153_rsqrt) * t230_inv);
+            let t291: f64 = (t273 + t275 + (2.0 * t152_sq * t279) + (t214 * t284))
                 * t290;
             let t293: f64 = t215 * t292;
-            let t310: f64 = t307 + t309 + (t54 * t70_inv * t220 * t301);
+            let t310: f64 = t307 + t309 + (t56 * t72_inv * t220 * t301);
             let t311: f64 = 2.0 * t306;
             let t312: f64 = (-2.0) * t308;
             let t314: f64 = t216 * t310;
-            let t315: f64 = (1.0 / t76_total_slip)
-                * ((t75_inv * (t311 + t312 + (2.0 * t313)))
-                    - (t74 * (t75_inv * t75_inv) * (t311 + t312)));
-            let t316: f64 = t156 * t315;
+            let t315: f64 = (1.0 / t78_total_slip)
+                * ((t77_inv * (t311 + t312 + (2.0 * t313)))
+                    - (t76 * (t77_inv * t77_inv) * (t311 + t312)));
+            let t316: f64 = t159 * t315;
             let t318: f64 = t219 * t243;
-            let t319: f64 = t315 * (t61_fz_fr * t205);
-            let t320: f64 = t77 * t160;
-            let t321: f64 = t245 * (t159_rsqrt * (t207_inv * t207_inv));
-            let t322: f64 = t244 * (t207_inv * (t159_rsqrt * t159_rsqrt * t159_rsqrt));
-            let t323: f64 = (t307 + t309 + (2.0 * t158_sq * t313) + (t218 * t316))
+            let t319: f64 = t315 * (t63_fz_fr * t205);
+            let t320: f64 = t79 * t163;
+            let t321: f64 = t245 * (t162_rsqrt * (t207_inv * t207_inv));
+            let t322: f64 = t244 * (t207_inv * (t162_rsqrt * t162_rsqrt * t162_rsqrt));
+            let t323: f64 = (t307 + t309 + (2.0 * t161_sq * t313) + (t218 * t316))
                 * t322;
             let t325: f64 = t219 * t324;
-            let t333: f64 = t153 * t231;
-            let t334: f64 = t153 * t285;
-            let t336: f64 = t168 * t243;
-            let t337: f64 = t168 * t317;
-            let t344: f64 = t342 + (t40_sq * t41_inv * t343);
-            let t345: f64 = t134 + (t47_total_slip * (t135 + t340 - t134));
+            let t333: f64 = t156 * t231;
+            let t334: f64 = t156 * t285;
+            let t336: f64 = t170 * t243;
+            let t337: f64 = t170 * t317;
+            let t344: f64 = t342 + (t41_sq * t42_inv * t343);
+            let t345: f64 = t138 + (t48_total_slip * (t139 + t340 - t138));
             let t346: f64 = t280 * t344;
-            let t347: f64 = (t42_inv * t42_inv * t42_inv * t42_inv) * k66 * t133
+            let t347: f64 = (t43_inv * t43_inv * t43_inv * t43_inv) * k66 * t137
                 * t226_pow;
-            let t348: f64 = t133 * (t49_inv * t224);
-            let t349: f64 = t133 * (t50_inv * t225_sqrt);
+            let t348: f64 = t137 * (t50_inv * t224);
+            let t349: f64 = t137 * (t51_inv * t225_sqrt);
             let t351: f64 = t290 * (t342 + (2.0 * t214 * t345));
             let t361: f64 = t359 + (t198 * t360);
-            let t362: f64 = t137 + (t76_total_slip * (t138 + t357 - t137));
+            let t362: f64 = t141 + (t78_total_slip * (t142 + t357 - t141));
             let t363: f64 = t216 * t361;
-            let t364: f64 = k66 * (t71_inv * t71_inv * t71_inv * t71_inv) * t136
+            let t364: f64 = k66 * (t73_inv * t73_inv * t73_inv * t73_inv) * t140
                 * t201_pow;
-            let t365: f64 = t136 * (t78_inv * t199);
-            let t366: f64 = t79_inv * t136;
+            let t365: f64 = t140 * (t80_inv * t199);
+            let t366: f64 = t81_inv * t140;
             let t368: f64 = t322 * (t359 + (2.0 * t218 * t362));
             let t378: f64 = t376 + (t208 * t377);
-            let t379: f64 = t140 + (t97_total_slip * (t141 + t374 - t140));
-            let t380: f64 = t99_inv * k65 * t252_sqrt * t378;
-            let t381: f64 = k66 * (t94_inv * t94_inv * t94_inv * t94_inv) * t139
+            let t379: f64 = t144 + (t100_total_slip * (t145 + t374 - t144));
+            let t380: f64 = t102_inv * k65 * t252_sqrt * t378;
+            let t381: f64 = k66 * (t97_inv * t97_inv * t97_inv * t97_inv) * t143
                 * t253_pow;
-            let t382: f64 = t139 * (t99_inv * t251);
-            let t383: f64 = t378 * (t94_inv * (1.0 / t252_sqrt));
-            let t384: f64 = t100_inv * t139;
-            let t386: f64 = t98 * (t254 + (t209 * t251) + (t94_inv * t255));
-            let t387: f64 = t172_rsqrt * t256_inv;
+            let t382: f64 = t143 * (t102_inv * t251);
+            let t383: f64 = t378 * (t97_inv * (1.0 / t252_sqrt));
+            let t384: f64 = t103_inv * t143;
+            let t386: f64 = t101 * (t254 + (t209 * t251) + (t97_inv * t255));
+            let t387: f64 = t174_rsqrt * t256_inv;
             let t388: f64 = t385 * (t386 * t387);
-            let t389: f64 = t173 * t386;
+            let t389: f64 = t175 * t386;
             let t390: f64 = t387 * t389;
-            let t391: f64 = (t98
+            let t391: f64 = (t101
                 * (t380 + t381 + (t209 * t378) + (k67 * t382) + (k68 * t383)
-                    - (t255 * t384))) * (t173 * t387);
-            let t392: f64 = (t172_rsqrt * (t256_inv * t256_inv))
+                    - (t255 * t384))) * (t175 * t387);
+            let t392: f64 = (t174_rsqrt * (t256_inv * t256_inv))
                 * ((t380 + t381 + (t210 * t378) + (k69 * t382) + (k70 * t383)
                     + (k71 * t252_sqrt * t384)) * t389);
-            let t393: f64 = ((t172_rsqrt * t172_rsqrt * t172_rsqrt)
-                * (t376 + (2.0 * t96_sq * t171_c_slip_mod * t379)))
-                * (t386 * (t88_fz_rl * t256_inv));
+            let t393: f64 = ((t174_rsqrt * t174_rsqrt * t174_rsqrt)
+                * (t376 + (2.0 * t99_sq * t173_c_slip_mod * t379)))
+                * (t386 * (t91_fz_rl * t256_inv));
             let t402: f64 = t400 + (t211 * t401);
-            let t403: f64 = t143 + (t117_total_slip * (t144 + t398 - t143));
-            let t404: f64 = t119_inv * k65 * t258_sqrt * t402;
-            let t405: f64 = k66 * (t114_inv * t114_inv * t114_inv * t114_inv) * t142
+            let t403: f64 = t147 + (t121_total_slip * (t148 + t398 - t147));
+            let t404: f64 = t123_inv * k65 * t258_sqrt * t402;
+            let t405: f64 = k66 * (t118_inv * t118_inv * t118_inv * t118_inv) * t146
                 * t259_pow;
-            let t406: f64 = t142 * (t119_inv * t257);
-            let t407: f64 = t402 * (t114_inv * (1.0 / t258_sqrt));
-            let t408: f64 = t120_inv * t142;
-            let t410: f64 = t118 * (t260 + (t212 * t257) + (t114_inv * t261));
-            let t411: f64 = t185_rsqrt * t262_inv;
+            let t406: f64 = t146 * (t123_inv * t257);
+            let t407: f64 = t402 * (t118_inv * (1.0 / t258_sqrt));
+            let t408: f64 = t124_inv * t146;
+            let t410: f64 = t122 * (t260 + (t212 * t257) + (t118_inv * t261));
+            let t411: f64 = t186_rsqrt * t262_inv;
             let t412: f64 = t409 * (t410 * t411);
-            let t413: f64 = t186 * t410;
+            let t413: f64 = t187 * t410;
             let t414: f64 = t411 * t413;
-            let t415: f64 = (t118
+            let t415: f64 = (t122
                 * (t404 + t405 + (t212 * t402) + (k67 * t406) + (k68 * t407)
-                    - (t261 * t408))) * (t186 * t411);
-            let t416: f64 = (t185_rsqrt * (t262_inv * t262_inv))
+                    - (t261 * t408))) * (t187 * t411);
+            let t416: f64 = (t186_rsqrt * (t262_inv * t262_inv))
                 * ((t404 + t405 + (t213 * t402) + (k69 * t406) + (k70 * t407)
                     + (k71 * t258_sqrt * t408)) * t413);
-            let t417: f64 = ((t185_rsqrt * t185_rsqrt * t185_rsqrt)
-                * (t400 + (2.0 * t116_sq * t184_c_slip_mod * t403)))
-                * (t410 * (t108_fz_rr * t262_inv));
+            let t417: f64 = ((t186_rsqrt * t186_rsqrt * t186_rsqrt)
+                * (t400 + (2.0 * t120_sq * t185_c_slip_mod * t403)))
+                * (t410 * (t112_fz_rr * t262_inv));
             let t421: f64 = t195 + (k68 * t282);
             let t422: f64 = t196 + (k70 * t282);
             let t423: f64 = (t281 + (t276 * t421)) * t288;
@@ -5184,102 +5354,102 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 + (t320 * (t363 + t364 + (t221 * t361) + (k67 * t365) - (t204 * t366)));
             (
                 -(t215 * t234),
-                t153 * t234,
+                t156 * t234,
                 -(t219 * t246),
-                t168 * t246,
-                (t26_slip_fl * t231 * t232 * t284 * t285)
-                    - (t147_c_slip_mod * t234 * t271_select)
+                t170 * t246,
+                (t27_slip_fl * t231 * t232 * t284 * t285)
+                    - (t151_c_slip_mod * t234 * t271_select)
                     + (t286 * ((k89 * t287) - t423)) + (t215 * t424) + (t291 * t293),
-                (t56_slip_fr * t243 * t244 * t316 * t317)
-                    - (t157_c_slip_mod * t246 * t305_select)
+                (t58_slip_fr * t243 * t244 * t316 * t317)
+                    - (t160_c_slip_mod * t246 * t305_select)
                     + (t318 * ((k89 * t319) - t426)) + (t219 * t427) + (t323 * t325),
-                (t234 * t429) + (t333 * ((k92 * t287) + t423)) - (t153 * t424)
+                (t234 * t429) + (t333 * ((k92 * t287) + t423)) - (t156 * t424)
                     + (t291 * t334),
-                (t246 * t431) + (t336 * ((k92 * t319) + t426)) - (t168 * t427)
+                (t246 * t431) + (t336 * ((k92 * t319) + t426)) - (t170 * t427)
                     + (t323 * t337),
-                -(t286 * t442) - (t26_slip_fl * t234 * t345) + (t215 * t441)
+                -(t286 * t442) - (t27_slip_fl * t234 * t345) + (t215 * t441)
                     + (t293 * t351),
-                (t333 * t442) + (t234 * t355) - (t153 * t441) + (t334 * t351),
-                -(t318 * t449) - (t56_slip_fr * t246 * t362) + (t219 * t448)
+                (t333 * t442) + (t234 * t355) - (t156 * t441) + (t334 * t351),
+                -(t318 * t449) - (t58_slip_fr * t246 * t362) + (t219 * t448)
                     + (t325 * t368),
-                (t336 * t449) + (t246 * t372) - (t168 * t448) + (t337 * t368),
-                ((t83_slip_rl * t171_c_slip_mod) * (-t388 - t391 + t392 + (k72 * t393)))
-                    - (t83_slip_rl * t379 * t390),
-                (t181 * (t388 + t391 - t392 + (k73 * t393))) + (t390 * t396),
-                ((t103_slip_rr * t184_c_slip_mod) * (-t412 - t415 + t416 + (k72 * t417)))
-                    - (t103_slip_rr * t403 * t414),
+                (t336 * t449) + (t246 * t372) - (t170 * t448) + (t337 * t368),
+                ((t86_slip_rl * t173_c_slip_mod) * (-t388 - t391 + t392 + (k72 * t393)))
+                    - (t86_slip_rl * t379 * t390),
+                (t182 * (t388 + t391 - t392 + (k73 * t393))) + (t390 * t396),
+                ((t107_slip_rr * t185_c_slip_mod) * (-t412 - t415 + t416 + (k72 * t417)))
+                    - (t107_slip_rr * t403 * t414),
                 (t194 * (t412 + t415 - t416 + (k73 * t417))) + (t414 * t420),
             )
         } else {
-            let t28_slip_theory_fl: f64 = t24 * t27_inv;
-            let t51: f64 = 1.0 + t28_slip_theory_fl;
-            let t58_slip_theory_fr: f64 = t54 * t57_inv;
-            let t80: f64 = 1.0 + t58_slip_theory_fr;
-            let t85_slip_theory_rl: f64 = t82 * t84_inv;
-            let t105_slip_theory_rr: f64 = t102 * t104_inv;
-            let t151_inv: f64 = 1.0 / (2.0 + (2.0 * t28_slip_theory_fl));
-            let t161_inv: f64 = 1.0 / (2.0 + (2.0 * t58_slip_theory_fr));
-            let t162_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t154 + (t73_sq * t155));
-            let t163: f64 = t161_inv * t162_rsqrt;
-            let t164_lambda: f64 = t160 * t163;
-            let t174_inv: f64 = 1.0 / (2.0 + (2.0 * t85_slip_theory_rl));
-            let t175_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t169 + (t96_sq * t170));
-            let t176: f64 = t174_inv * t175_rsqrt;
-            let t177_lambda: f64 = t173 * t176;
-            let (t179_dugoff_saturation, t455_select) = if t177_lambda < 1.0 {
-                let t178: f64 = 2.0 - t177_lambda;
-                let t394: f64 = t176 * t385;
-                let t395: f64 = (t88_fz_rl * t174_inv)
-                    * ((t175_rsqrt * t175_rsqrt * t175_rsqrt)
-                        * (t376 + (t96_sq * t377)));
+            let t29_slip_theory_fl: f64 = t25 * t28_inv;
+            let t52: f64 = 1.0 + t29_slip_theory_fl;
+            let t60_slip_theory_fr: f64 = t56 * t59_inv;
+            let t82: f64 = 1.0 + t60_slip_theory_fr;
+            let t88_slip_theory_rl: f64 = t85 * t87_inv;
+            let t109_slip_theory_rr: f64 = t106 * t108_inv;
+            let t155_inv: f64 = 1.0 / (2.0 + (2.0 * t29_slip_theory_fl));
+            let t164_inv: f64 = 1.0 / (2.0 + (2.0 * t60_slip_theory_fr));
+            let t165_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t157 + (t75_sq * t158));
+            let t166: f64 = t164_inv * t165_rsqrt;
+            let t167_lambda: f64 = t163 * t166;
+            let t176_inv: f64 = 1.0 / (2.0 + (2.0 * t88_slip_theory_rl));
+            let t177_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t99_sq * t172));
+            let t178: f64 = t176_inv * t177_rsqrt;
+            let t179_lambda: f64 = t175 * t178;
+            let (t181_dugoff_saturation, t455_select) = if t179_lambda < 1.0 {
+                let t180: f64 = 2.0 - t179_lambda;
+                let t394: f64 = t178 * t385;
+                let t395: f64 = (t91_fz_rl * t176_inv)
+                    * ((t177_rsqrt * t177_rsqrt * t177_rsqrt)
+                        * (t376 + (t99_sq * t377)));
                 (
-                    t177_lambda * t178,
-                    (t178 * (t394 + (k73 * t395)))
-                        + (t177_lambda * ((k72 * t395) - t394)),
+                    t179_lambda * t180,
+                    (t180 * (t394 + (k73 * t395)))
+                        + (t179_lambda * ((k72 * t395) - t394)),
                 )
             } else {
                 (1.0, 0.0)
             };
-            let t187_inv: f64 = 1.0 / (2.0 + (2.0 * t105_slip_theory_rr));
-            let t188_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t182 + (t116_sq * t183));
-            let t189: f64 = t187_inv * t188_rsqrt;
-            let t190_lambda: f64 = t186 * t189;
-            let (t192_dugoff_saturation, t459_select) = if t190_lambda < 1.0 {
-                let t191: f64 = 2.0 - t190_lambda;
-                let t418: f64 = t189 * t409;
-                let t419: f64 = (t108_fz_rr * t187_inv)
-                    * ((t188_rsqrt * t188_rsqrt * t188_rsqrt)
-                        * (t400 + (t116_sq * t401)));
+            let t188_inv: f64 = 1.0 / (2.0 + (2.0 * t109_slip_theory_rr));
+            let t189_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t183 + (t120_sq * t184));
+            let t190: f64 = t188_inv * t189_rsqrt;
+            let t191_lambda: f64 = t187 * t190;
+            let (t193_dugoff_saturation, t459_select) = if t191_lambda < 1.0 {
+                let t192: f64 = 2.0 - t191_lambda;
+                let t418: f64 = t190 * t409;
+                let t419: f64 = (t112_fz_rr * t188_inv)
+                    * ((t189_rsqrt * t189_rsqrt * t189_rsqrt)
+                        * (t400 + (t120_sq * t401)));
                 (
-                    t190_lambda * t191,
-                    (t191 * (t418 + (k73 * t419)))
-                        + (t190_lambda * ((k72 * t419) - t418)),
+                    t191_lambda * t192,
+                    (t192 * (t418 + (k73 * t419)))
+                        + (t191_lambda * ((k72 * t419) - t418)),
                 )
             } else {
                 (1.0, 0.0)
             };
             let t197_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t145 + (t34_sq * k13_sq_calspan_cs_fz * t44_sq),
+                    k9_sq_force_guard + t149 + (t35_sq * k13_sq_calspan_cs_fz * t45_sq),
                 );
-            let t235: f64 = t151_inv * t197_rsqrt;
-            let t236_lambda: f64 = t150 * t235;
-            let t239: f64 = t28_slip_theory_fl * t32_c_slip;
-            let t247: f64 = t58_slip_theory_fr * t62_c_slip;
-            let t294: f64 = t27_inv * t266;
+            let t235: f64 = t155_inv * t197_rsqrt;
+            let t236_lambda: f64 = t154 * t235;
+            let t239: f64 = t29_slip_theory_fl * t33_c_slip;
+            let t247: f64 = t60_slip_theory_fr * t64_c_slip;
+            let t294: f64 = t28_inv * t266;
             let (t238_dugoff_saturation, t299_select, t354_select) = if t236_lambda < 1.0
             {
                 let t237: f64 = 2.0 - t236_lambda;
-                let t295: f64 = (t31_fz_fl * t197_rsqrt)
-                    * ((t151_inv * t151_inv) * t294);
-                let t296: f64 = t151_inv * (t197_rsqrt * t197_rsqrt * t197_rsqrt);
-                let t297: f64 = (t273 + t275 + (t34_sq * k64 * t279)) * t296;
+                let t295: f64 = (t32_fz_fl * t197_rsqrt)
+                    * ((t155_inv * t155_inv) * t294);
+                let t296: f64 = t155_inv * (t197_rsqrt * t197_rsqrt * t197_rsqrt);
+                let t297: f64 = (t273 + t275 + (t35_sq * k64 * t279)) * t296;
                 let t298: f64 = t237 * t285;
                 let t352: f64 = t235 * t350;
-                let t353: f64 = t296 * (t342 + (t44_sq * t343));
+                let t353: f64 = t296 * (t342 + (t45_sq * t343));
                 (
                     t236_lambda * t237,
                     (k91 * t237 * t295) + (t297 * t298)
@@ -5290,56 +5460,56 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             } else {
                 (1.0, 0.0, 0.0)
             };
-            let t241: f64 = t51 * t238_dugoff_saturation;
+            let t241: f64 = t52 * t238_dugoff_saturation;
             let t300: f64 = t238_dugoff_saturation * t294;
-            let t326: f64 = t57_inv * t301;
-            let (t166_dugoff_saturation, t331_select, t371_select) = if t164_lambda < 1.0
+            let t326: f64 = t59_inv * t301;
+            let (t169_dugoff_saturation, t331_select, t371_select) = if t167_lambda < 1.0
             {
-                let t165: f64 = 2.0 - t164_lambda;
-                let t327: f64 = (t61_fz_fr * t162_rsqrt)
-                    * ((t161_inv * t161_inv) * t326);
-                let t328: f64 = t161_inv * (t162_rsqrt * t162_rsqrt * t162_rsqrt);
+                let t168: f64 = 2.0 - t167_lambda;
+                let t327: f64 = (t63_fz_fr * t165_rsqrt)
+                    * ((t164_inv * t164_inv) * t326);
+                let t328: f64 = t164_inv * (t165_rsqrt * t165_rsqrt * t165_rsqrt);
                 let t329: f64 = (t307 + t309 + (t220 * t313)) * t328;
-                let t330: f64 = t165 * t317;
-                let t369: f64 = t163 * t367;
-                let t370: f64 = t328 * (t359 + (t73_sq * t360));
+                let t330: f64 = t168 * t317;
+                let t369: f64 = t166 * t367;
+                let t370: f64 = t328 * (t359 + (t75_sq * t360));
                 (
-                    t164_lambda * t165,
-                    (k91 * t165 * t327) + (t329 * t330)
-                        + (t164_lambda * ((k90 * t327) + (t324 * t329))),
-                    (t165 * t369) + (t330 * t370)
-                        + (t164_lambda * ((t324 * t370) - t369)),
+                    t167_lambda * t168,
+                    (k91 * t168 * t327) + (t329 * t330)
+                        + (t167_lambda * ((k90 * t327) + (t324 * t329))),
+                    (t168 * t369) + (t330 * t370)
+                        + (t167_lambda * ((t324 * t370) - t369)),
                 )
             } else {
                 (1.0, 0.0, 0.0)
             };
-            let t249: f64 = t80 * t166_dugoff_saturation;
-            let t332: f64 = t166_dugoff_saturation * t326;
-            let t335: f64 = t51 * t153;
-            let t338: f64 = t80 * t168;
+            let t249: f64 = t82 * t169_dugoff_saturation;
+            let t332: f64 = t169_dugoff_saturation * t326;
+            let t335: f64 = t52 * t156;
+            let t338: f64 = t82 * t170;
             (
                 -(t238_dugoff_saturation * t239),
-                t153 * t241,
-                -(t166_dugoff_saturation * t247),
-                t168 * t249,
-                -(t32_c_slip * t300) - (t239 * t299_select),
-                -(t62_c_slip * t332) - (t247 * t331_select),
-                (t241 * t429) + (t153 * t300) + (t299_select * t335),
-                (t249 * t431) + (t168 * t332) + (t331_select * t338),
-                -(t28_slip_theory_fl * t134 * t238_dugoff_saturation)
+                t156 * t241,
+                -(t169_dugoff_saturation * t247),
+                t170 * t249,
+                -(t33_c_slip * t300) - (t239 * t299_select),
+                -(t64_c_slip * t332) - (t247 * t331_select),
+                (t241 * t429) + (t156 * t300) + (t299_select * t335),
+                (t249 * t431) + (t170 * t332) + (t331_select * t338),
+                -(t29_slip_theory_fl * t138 * t238_dugoff_saturation)
                     - (t239 * t354_select),
                 (t241 * t355) + (t335 * t354_select),
-                -(t58_slip_theory_fr * t137 * t166_dugoff_saturation)
+                -(t60_slip_theory_fr * t141 * t169_dugoff_saturation)
                     - (t247 * t371_select),
                 (t249 * t372) + (t338 * t371_select),
-                -(t85_slip_theory_rl
-                    * ((t140 * t179_dugoff_saturation) + (t89_c_slip * t455_select))),
-                (1.0 + t85_slip_theory_rl)
-                    * ((t179_dugoff_saturation * t396) + (t181 * t455_select)),
-                -(t105_slip_theory_rr
-                    * ((t143 * t192_dugoff_saturation) + (t109_c_slip * t459_select))),
-                (1.0 + t105_slip_theory_rr)
-                    * ((t192_dugoff_saturation * t420) + (t194 * t459_select)),
+                -(t88_slip_theory_rl
+                    * ((t144 * t181_dugoff_saturation) + (t92_c_slip * t455_select))),
+                (1.0 + t88_slip_theory_rl)
+                    * ((t181_dugoff_saturation * t396) + (t182 * t455_select)),
+                -(t109_slip_theory_rr
+                    * ((t147 * t193_dugoff_saturation) + (t113_c_slip * t459_select))),
+                (1.0 + t109_slip_theory_rr)
+                    * ((t193_dugoff_saturation * t420) + (t194 * t459_select)),
             )
         };
         let t433: f64 = t425_select + t428_select;
@@ -5392,18 +5562,18 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[(20, 12)] = k55_inv_mur * (kt - (k54 * t461_select));
         res[(21, 0)] = -(k93 * t425_select);
         res[(21, 1)] = k60_inv_iw;
-        res[(21, 5)] = -(t121_tanh * k60_inv_iw);
-        res[(21, 9)] = k60_inv_iw * (-(re * t443_select) - (t121_tanh * k22 * t133));
+        res[(21, 5)] = -(t125_tanh * k60_inv_iw);
+        res[(21, 9)] = k60_inv_iw * (-(re * t443_select) - (t125_tanh * k22 * t137));
         res[(22, 0)] = -(k93 * t428_select);
         res[(22, 2)] = k60_inv_iw;
-        res[(22, 6)] = -(t122_tanh * k60_inv_iw);
-        res[(22, 10)] = k60_inv_iw * (-(re * t450_select) - (k22 * t122_tanh * t136));
+        res[(22, 6)] = -(t126_tanh * k60_inv_iw);
+        res[(22, 10)] = k60_inv_iw * (-(re * t450_select) - (k22 * t126_tanh * t140));
         res[(23, 3)] = k60_inv_iw;
-        res[(23, 7)] = -(t123_tanh * k60_inv_iw);
-        res[(23, 11)] = k60_inv_iw * (-(re * t456_select) - (k22 * t123_tanh * t139));
+        res[(23, 7)] = -(t127_tanh * k60_inv_iw);
+        res[(23, 11)] = k60_inv_iw * (-(re * t456_select) - (k22 * t127_tanh * t143));
         res[(24, 4)] = k60_inv_iw;
-        res[(24, 8)] = -(t124_tanh * k60_inv_iw);
-        res[(24, 12)] = k60_inv_iw * (-(re * t460_select) - (k22 * t124_tanh * t142));
+        res[(24, 8)] = -(t128_tanh * k60_inv_iw);
+        res[(24, 12)] = k60_inv_iw * (-(re * t460_select) - (k22 * t128_tanh * t146));
         res[(25, 0)] = k51_inv * t437;
         res[(25, 9)] = k51_inv * t445;
         res[(25, 10)] = k51_inv * t452;
@@ -5415,25 +5585,25 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[(26, 11)] = k51_inv * t457_select;
         res[(26, 12)] = k51_inv * t461_select;
         res[(27, 0)] = k61_inv_izz
-            * ((t126 * t425_select) + (((t9_sin * k104) + t131) * t240_fx_fl)
-                + (t128 * t430_select) + (((t8_cos * k104) + t132) * t242_fy_fl)
-                + (t129 * t428_select) + ((t131 + (t9_sin * k106)) * t248_fx_fr)
-                + (t130 * t432_select) + ((t132 + (t8_cos * k106)) * t250_fy_fr));
-        res[(27, 9)] = k61_inv_izz * ((t126 * t443_select) + (t128 * t444_select));
-        res[(27, 10)] = k61_inv_izz * ((t129 * t450_select) + (t130 * t451_select));
+            * ((t130 * t425_select) + (((t9_sin * k104) + t135) * t240_fx_fl)
+                + (t132 * t430_select) + (((t8_cos * k104) + t136) * t242_fy_fl)
+                + (t133 * t428_select) + ((t135 + (t9_sin * k106)) * t248_fx_fr)
+                + (t134 * t432_select) + ((t136 + (t8_cos * k106)) * t250_fy_fr));
+        res[(27, 9)] = k61_inv_izz * ((t130 * t443_select) + (t132 * t444_select));
+        res[(27, 10)] = k61_inv_izz * ((t133 * t450_select) + (t134 * t451_select));
         res[(27, 11)] = k61_inv_izz * ((k4_y_rr * t456_select) - (b * t457_select));
         res[(27, 12)] = k61_inv_izz * ((k3_y_rl * t460_select) - (b * t461_select));
         res
     }
-    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 170 temporaries, 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path.
+    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 174 temporaries, 618 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 43 calls (atan 4, atan2 1, cos 2, min 4, sin 3, sqrt 29); 326 unconditional, 538 on the longest path.
     #[inline]
     fn outputs(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SVector<f64, 19> {
-        let mut res = ::vehicle::nalgebra::SVector::<f64, 19>::zeros();
+    ) -> ::vehicle::nalgebra::SVector<f64, 35> {
+        let mut res = ::vehicle::nalgebra::SVector::<f64, 35>::zeros();
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let ksf: f64 = self.params.ksf;
@@ -5562,325 +5732,345 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t34: f64 = (t21_sin * t22) + t33;
         let t35_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt((t25_vwx_fl * t25_vwx_fl) + k5_sq_speed_guard);
-        let t36: f64 = t23 - (re * omega_fl) + t24;
-        let t37_slip_fl: f64 = ::vehicle::math::min(slip_max, t35_rsqrt * t36);
-        let t38_inv: f64 = 1.0
+        let t36_tan_alpha_fl: f64 = t34 * t35_rsqrt;
+        let t37: f64 = t23 - (re * omega_fl) + t24;
+        let t38_slip_fl: f64 = ::vehicle::math::min(slip_max, t35_rsqrt * t37);
+        let t39_inv: f64 = 1.0
             / ((omega_fl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
                     )));
-        let t40_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
-        let t41_fz_fl: f64 = (t5 * k10)
+        let t41_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
+        let t42_fz_fl: f64 = (t5 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    (t40_fz_raw_fl * t40_fz_raw_fl) + k9_sq_force_guard,
+                    (t41_fz_raw_fl * t41_fz_raw_fl) + k9_sq_force_guard,
                 )) + k11;
-        let t42_c_slip: f64 = calspan_cs_fz * t41_fz_fl;
-        let t43: f64 = calspan_a1 * t41_fz_fl;
-        let t44_sq: f64 = t41_fz_fl * t41_fz_fl;
-        let t45: f64 = -(t44_sq * k12);
-        let t46_cornering_stiffness: f64 = calspan_a0 + t43 + t45;
-        let t48: f64 = (t34 * t34) * (t35_rsqrt * t35_rsqrt);
-        let t49_sq: f64 = t37_slip_fl * t37_slip_fl;
-        let t51: f64 = (t21_sin * t26) + t33;
-        let t52_rsqrt: f64 = 1.0
+        let t43_c_slip: f64 = calspan_cs_fz * t42_fz_fl;
+        let t44: f64 = calspan_a1 * t42_fz_fl;
+        let t45_sq: f64 = t42_fz_fl * t42_fz_fl;
+        let t46: f64 = -(t45_sq * k12);
+        let t47_cornering_stiffness: f64 = calspan_a0 + t44 + t46;
+        let t49: f64 = (t34 * t34) * (t35_rsqrt * t35_rsqrt);
+        let t50_sq: f64 = t38_slip_fl * t38_slip_fl;
+        let t52: f64 = (t21_sin * t26) + t33;
+        let t53_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_fr * t28_vwx_fr));
-        let t53: f64 = t24 - (re * omega_fr) + t27;
-        let t54_slip_fr: f64 = ::vehicle::math::min(slip_max, t52_rsqrt * t53);
-        let t55_inv: f64 = 1.0
+        let t54_tan_alpha_fr: f64 = t52 * t53_rsqrt;
+        let t55: f64 = t24 - (re * omega_fr) + t27;
+        let t56_slip_fr: f64 = ::vehicle::math::min(slip_max, t53_rsqrt * t55);
+        let t57_inv: f64 = 1.0
             / ((omega_fr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
                     )));
-        let t57_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
-        let t58_fz_fr: f64 = k11 + (t6 * k10)
+        let t59_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
+        let t60_fz_fr: f64 = k11 + (t6 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t57_fz_raw_fr * t57_fz_raw_fr),
+                    k9_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
                 ));
-        let t59_c_slip: f64 = calspan_cs_fz * t58_fz_fr;
-        let t60: f64 = calspan_a1 * t58_fz_fr;
-        let t61_sq: f64 = t58_fz_fr * t58_fz_fr;
-        let t62: f64 = -(k12 * t61_sq);
-        let t63_cornering_stiffness: f64 = calspan_a0 + t60 + t62;
-        let t65: f64 = (t51 * t51) * (t52_rsqrt * t52_rsqrt);
-        let t66_sq: f64 = t54_slip_fr * t54_slip_fr;
-        let t68_rsqrt: f64 = 1.0
+        let t61_c_slip: f64 = calspan_cs_fz * t60_fz_fr;
+        let t62: f64 = calspan_a1 * t60_fz_fr;
+        let t63_sq: f64 = t60_fz_fr * t60_fz_fr;
+        let t64: f64 = -(k12 * t63_sq);
+        let t65_cornering_stiffness: f64 = calspan_a0 + t62 + t64;
+        let t67: f64 = (t52 * t52) * (t53_rsqrt * t53_rsqrt);
+        let t68_sq: f64 = t56_slip_fr * t56_slip_fr;
+        let t70_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t31_vwx_rl * t31_vwx_rl));
-        let t69: f64 = vx - (re * omega_rl) + t30;
-        let t70_slip_rl: f64 = ::vehicle::math::min(slip_max, t68_rsqrt * t69);
-        let t71_inv: f64 = 1.0
+        let t71_tan_alpha_rl: f64 = t7 * t70_rsqrt;
+        let t72: f64 = vx - (re * omega_rl) + t30;
+        let t73_slip_rl: f64 = ::vehicle::math::min(slip_max, t70_rsqrt * t72);
+        let t74_inv: f64 = 1.0
             / ((omega_rl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
                     )));
-        let t73_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
-        let t74_fz_rl: f64 = (t8 * k10)
+        let t76_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
+        let t77_fz_rl: f64 = (t8 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t73_fz_raw_rl * t73_fz_raw_rl),
+                    k9_sq_force_guard + (t76_fz_raw_rl * t76_fz_raw_rl),
                 )) + k20;
-        let t75_c_slip: f64 = calspan_cs_fz * t74_fz_rl;
-        let t76: f64 = calspan_a1 * t74_fz_rl;
-        let t77_sq: f64 = t74_fz_rl * t74_fz_rl;
-        let t78: f64 = -(k12 * t77_sq);
-        let t79_cornering_stiffness: f64 = calspan_a0 + t76 + t78;
-        let t81: f64 = t9_sq * (t68_rsqrt * t68_rsqrt);
-        let t82_sq: f64 = t70_slip_rl * t70_slip_rl;
-        let t84_rsqrt: f64 = 1.0
+        let t78_c_slip: f64 = calspan_cs_fz * t77_fz_rl;
+        let t79: f64 = calspan_a1 * t77_fz_rl;
+        let t80_sq: f64 = t77_fz_rl * t77_fz_rl;
+        let t81: f64 = -(k12 * t80_sq);
+        let t82_cornering_stiffness: f64 = calspan_a0 + t79 + t81;
+        let t84: f64 = t9_sq * (t70_rsqrt * t70_rsqrt);
+        let t85_sq: f64 = t73_slip_rl * t73_slip_rl;
+        let t87_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t32_vwx_rr * t32_vwx_rr));
-        let t85: f64 = vx - (re * omega_rr) + t29;
-        let t86_slip_rr: f64 = ::vehicle::math::min(slip_max, t84_rsqrt * t85);
-        let t87_inv: f64 = 1.0
+        let t88_tan_alpha_rr: f64 = t7 * t87_rsqrt;
+        let t89: f64 = vx - (re * omega_rr) + t29;
+        let t90_slip_rr: f64 = ::vehicle::math::min(slip_max, t87_rsqrt * t89);
+        let t91_inv: f64 = 1.0
             / ((omega_rr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
                     )));
-        let t89_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
-        let t90_fz_rr: f64 = k20 + (t10 * k10)
+        let t93_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
+        let t94_fz_rr: f64 = k20 + (t10 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t89_fz_raw_rr * t89_fz_raw_rr),
+                    k9_sq_force_guard + (t93_fz_raw_rr * t93_fz_raw_rr),
                 ));
-        let t91_c_slip: f64 = calspan_cs_fz * t90_fz_rr;
-        let t92: f64 = calspan_a1 * t90_fz_rr;
-        let t93_sq: f64 = t90_fz_rr * t90_fz_rr;
-        let t94: f64 = -(k12 * t93_sq);
-        let t95_cornering_stiffness: f64 = calspan_a0 + t92 + t94;
-        let t97: f64 = t9_sq * (t84_rsqrt * t84_rsqrt);
-        let t98_sq: f64 = t86_slip_rr * t86_slip_rr;
-        let t100: f64 = (t46_cornering_stiffness * t46_cornering_stiffness) * t48;
-        let t101: f64 = t44_sq * k13_sq_calspan_cs_fz;
-        let t108: f64 = mu0 * t41_fz_fl;
-        let t113: f64 = t46_cornering_stiffness * (t34 * t35_rsqrt);
-        let t115: f64 = (t63_cornering_stiffness * t63_cornering_stiffness) * t65;
-        let t116: f64 = k13_sq_calspan_cs_fz * t61_sq;
-        let t123: f64 = mu0 * t58_fz_fr;
-        let t128: f64 = t63_cornering_stiffness * (t51 * t52_rsqrt);
-        let t130: f64 = (t79_cornering_stiffness * t79_cornering_stiffness) * t81;
-        let t131: f64 = k13_sq_calspan_cs_fz * t77_sq;
-        let t138: f64 = mu0 * t74_fz_rl;
-        let t143: f64 = t79_cornering_stiffness * (t7 * t68_rsqrt);
-        let t145: f64 = (t95_cornering_stiffness * t95_cornering_stiffness) * t97;
-        let t146: f64 = k13_sq_calspan_cs_fz * t93_sq;
-        let t153: f64 = mu0 * t90_fz_rr;
-        let t158: f64 = t95_cornering_stiffness * (t7 * t84_rsqrt);
+        let t95_c_slip: f64 = calspan_cs_fz * t94_fz_rr;
+        let t96: f64 = calspan_a1 * t94_fz_rr;
+        let t97_sq: f64 = t94_fz_rr * t94_fz_rr;
+        let t98: f64 = -(k12 * t97_sq);
+        let t99_cornering_stiffness: f64 = calspan_a0 + t96 + t98;
+        let t101: f64 = t9_sq * (t87_rsqrt * t87_rsqrt);
+        let t102_sq: f64 = t90_slip_rr * t90_slip_rr;
+        let t104: f64 = (t47_cornering_stiffness * t47_cornering_stiffness) * t49;
+        let t105: f64 = t45_sq * k13_sq_calspan_cs_fz;
+        let t112: f64 = mu0 * t42_fz_fl;
+        let t117: f64 = t36_tan_alpha_fl * t47_cornering_stiffness;
+        let t119: f64 = (t65_cornering_stiffness * t65_cornering_stiffness) * t67;
+        let t120: f64 = k13_sq_calspan_cs_fz * t63_sq;
+        let t127: f64 = mu0 * t60_fz_fr;
+        let t132: f64 = t54_tan_alpha_fr * t65_cornering_stiffness;
+        let t134: f64 = (t82_cornering_stiffness * t82_cornering_stiffness) * t84;
+        let t135: f64 = k13_sq_calspan_cs_fz * t80_sq;
+        let t142: f64 = mu0 * t77_fz_rl;
+        let t147: f64 = t71_tan_alpha_rl * t82_cornering_stiffness;
+        let t149: f64 = (t99_cornering_stiffness * t99_cornering_stiffness) * t101;
+        let t150: f64 = k13_sq_calspan_cs_fz * t97_sq;
+        let t157: f64 = mu0 * t94_fz_rr;
+        let t162: f64 = t88_tan_alpha_rr * t99_cornering_stiffness;
         let (
-            t112_fx_fl,
-            t114_fy_fl,
-            t127_fx_fr,
-            t129_fy_fr,
-            t142_fx_rl,
-            t144_fy_rl,
-            t157_fx_rr,
-            t159_fy_rr,
+            t116_fx_fl,
+            t118_fy_fl,
+            t131_fx_fr,
+            t133_fy_fr,
+            t146_fx_rl,
+            t148_fy_rl,
+            t161_fx_rr,
+            t163_fy_rr,
         ) = if tire_law < 0.5 {
-            let t47_inv: f64 = 1.0 / t41_fz_fl;
-            let t50_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t48 + t49_sq) * (1.0 / (1.0 + t48))),
+            let t48_inv: f64 = 1.0 / t42_fz_fl;
+            let t51_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t49 + t50_sq) * (1.0 / (1.0 + t49))),
             );
-            let t64_inv: f64 = 1.0 / t58_fz_fr;
-            let t67_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t65 + t66_sq) * (1.0 / (1.0 + t65))),
+            let t66_inv: f64 = 1.0 / t60_fz_fr;
+            let t69_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t67 + t68_sq) * (1.0 / (1.0 + t67))),
             );
-            let t80_inv: f64 = 1.0 / t74_fz_rl;
-            let t83_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t81 + t82_sq) * (1.0 / (1.0 + t81))),
+            let t83_inv: f64 = 1.0 / t77_fz_rl;
+            let t86_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t84 + t85_sq) * (1.0 / (1.0 + t84))),
             );
-            let t96_inv: f64 = 1.0 / t90_fz_rr;
-            let t99_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t97 + t98_sq) * (1.0 / (1.0 + t97))),
+            let t100_inv: f64 = 1.0 / t94_fz_rr;
+            let t103_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t101 + t102_sq) * (1.0 / (1.0 + t101))),
             );
-            let t102: f64 = k9_sq_force_guard + t100
-                + ((t36 * t36) * (t38_inv * t38_inv) * t101);
-            let t103_sqrt: f64 = ::vehicle::math::sqrt(t102);
-            let t104_c_slip_mod: f64 = t42_c_slip
-                + (t50_total_slip * (calspan_a0 + t43 + t45 - t42_c_slip));
-            let t105: f64 = (t47_inv * t47_inv * t47_inv) * k14 * (t102 * t103_sqrt);
-            let t106: f64 = (t47_inv * t47_inv) * t102;
-            let t107: f64 = t47_inv * t103_sqrt;
-            let t109: f64 = ((1.0 / (1.0 + t105 + (k17 * t106) + (k18 * t107)))
+            let t106: f64 = k9_sq_force_guard + t104
+                + ((t37 * t37) * (t39_inv * t39_inv) * t105);
+            let t107_sqrt: f64 = ::vehicle::math::sqrt(t106);
+            let t108_c_slip_mod: f64 = t43_c_slip
+                + (t51_total_slip * (calspan_a0 + t44 + t46 - t43_c_slip));
+            let t109: f64 = (t48_inv * t48_inv * t48_inv) * k14 * (t106 * t107_sqrt);
+            let t110: f64 = (t48_inv * t48_inv) * t106;
+            let t111: f64 = t48_inv * t107_sqrt;
+            let t113: f64 = ((1.0 / (1.0 + t109 + (k17 * t110) + (k18 * t111)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t100
-                            + (t49_sq * (t104_c_slip_mod * t104_c_slip_mod)),
+                        k9_sq_force_guard + t104
+                            + (t50_sq * (t108_c_slip_mod * t108_c_slip_mod)),
                     )))
-                * (t108
-                    * ((1.0 - (calspan_kmu * t50_total_slip))
-                        * (t105 + (k15 * t106) + (k16_inv_mu0 * t107))));
-            let t117: f64 = k9_sq_force_guard + t115
-                + ((t53 * t53) * (t55_inv * t55_inv) * t116);
-            let t118_sqrt: f64 = ::vehicle::math::sqrt(t117);
-            let t119_c_slip_mod: f64 = t59_c_slip
-                + (t67_total_slip * (calspan_a0 + t60 + t62 - t59_c_slip));
-            let t120: f64 = k14 * (t64_inv * t64_inv * t64_inv) * (t117 * t118_sqrt);
-            let t121: f64 = (t64_inv * t64_inv) * t117;
-            let t122: f64 = t64_inv * t118_sqrt;
-            let t124: f64 = ((1.0 / (1.0 + t120 + (k17 * t121) + (k18 * t122)))
+                * (t112
+                    * ((1.0 - (calspan_kmu * t51_total_slip))
+                        * (t109 + (k15 * t110) + (k16_inv_mu0 * t111))));
+            let t121: f64 = k9_sq_force_guard + t119
+                + ((t55 * t55) * (t57_inv * t57_inv) * t120);
+            let t122_sqrt: f64 = ::vehicle::math::sqrt(t121);
+            let t123_c_slip_mod: f64 = t61_c_slip
+                + (t69_total_slip * (calspan_a0 + t62 + t64 - t61_c_slip));
+            let t124: f64 = k14 * (t66_inv * t66_inv * t66_inv) * (t121 * t122_sqrt);
+            let t125: f64 = (t66_inv * t66_inv) * t121;
+            let t126: f64 = t66_inv * t122_sqrt;
+            let t128: f64 = ((1.0 / (1.0 + t124 + (k17 * t125) + (k18 * t126)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t115
-                            + (t66_sq * (t119_c_slip_mod * t119_c_slip_mod)),
+                        k9_sq_force_guard + t119
+                            + (t68_sq * (t123_c_slip_mod * t123_c_slip_mod)),
                     )))
-                * (t123
-                    * ((1.0 - (calspan_kmu * t67_total_slip))
-                        * (t120 + (k15 * t121) + (k16_inv_mu0 * t122))));
-            let t132: f64 = k9_sq_force_guard + t130
-                + ((t69 * t69) * (t71_inv * t71_inv) * t131);
-            let t133_sqrt: f64 = ::vehicle::math::sqrt(t132);
-            let t134_c_slip_mod: f64 = t75_c_slip
-                + (t83_total_slip * (calspan_a0 + t76 + t78 - t75_c_slip));
-            let t135: f64 = k14 * (t80_inv * t80_inv * t80_inv) * (t132 * t133_sqrt);
-            let t136: f64 = (t80_inv * t80_inv) * t132;
-            let t137: f64 = t80_inv * t133_sqrt;
-            let t139: f64 = ((1.0 / (1.0 + t135 + (k17 * t136) + (k18 * t137)))
+                * (t127
+                    * ((1.0 - (calspan_kmu * t69_total_slip))
+                        * (t124 + (k15 * t125) + (k16_inv_mu0 * t126))));
+            let t136: f64 = k9_sq_force_guard + t134
+                + ((t72 * t72) * (t74_inv * t74_inv) * t135);
+            let t137_sqrt: f64 = ::vehicle::math::sqrt(t136);
+            let t138_c_slip_mod: f64 = t78_c_slip
+                + (t86_total_slip * (calspan_a0 + t79 + t81 - t78_c_slip));
+            let t139: f64 = k14 * (t83_inv * t83_inv * t83_inv) * (t136 * t137_sqrt);
+            let t140: f64 = (t83_inv * t83_inv) * t136;
+            let t141: f64 = t83_inv * t137_sqrt;
+            let t143: f64 = ((1.0 / (1.0 + t139 + (k17 * t140) + (k18 * t141)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t130
-                            + (t82_sq * (t134_c_slip_mod * t134_c_slip_mod)),
+                        k9_sq_force_guard + t134
+                            + (t85_sq * (t138_c_slip_mod * t138_c_slip_mod)),
                     )))
-                * (t138
-                    * ((1.0 - (calspan_kmu * t83_total_slip))
-                        * (t135 + (k15 * t136) + (k16_inv_mu0 * t137))));
-            let t147: f64 = k9_sq_force_guard + t145
-                + ((t85 * t85) * (t87_inv * t87_inv) * t146);
-            let t148_sqrt: f64 = ::vehicle::math::sqrt(t147);
-            let t149_c_slip_mod: f64 = t91_c_slip
-                + (t99_total_slip * (calspan_a0 + t92 + t94 - t91_c_slip));
-            let t150: f64 = k14 * (t96_inv * t96_inv * t96_inv) * (t147 * t148_sqrt);
-            let t151: f64 = (t96_inv * t96_inv) * t147;
-            let t152: f64 = t96_inv * t148_sqrt;
-            let t154: f64 = ((1.0 / (1.0 + t150 + (k17 * t151) + (k18 * t152)))
+                * (t142
+                    * ((1.0 - (calspan_kmu * t86_total_slip))
+                        * (t139 + (k15 * t140) + (k16_inv_mu0 * t141))));
+            let t151: f64 = k9_sq_force_guard + t149
+                + ((t89 * t89) * (t91_inv * t91_inv) * t150);
+            let t152_sqrt: f64 = ::vehicle::math::sqrt(t151);
+            let t153_c_slip_mod: f64 = t95_c_slip
+                + (t103_total_slip * (calspan_a0 + t96 + t98 - t95_c_slip));
+            let t154: f64 = k14 * (t100_inv * t100_inv * t100_inv) * (t151 * t152_sqrt);
+            let t155: f64 = (t100_inv * t100_inv) * t151;
+            let t156: f64 = t100_inv * t152_sqrt;
+            let t158: f64 = ((1.0 / (1.0 + t154 + (k17 * t155) + (k18 * t156)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t145
-                            + (t98_sq * (t149_c_slip_mod * t149_c_slip_mod)),
+                        k9_sq_force_guard + t149
+                            + (t102_sq * (t153_c_slip_mod * t153_c_slip_mod)),
                     )))
-                * (t153
-                    * ((1.0 - (calspan_kmu * t99_total_slip))
-                        * (t150 + (k15 * t151) + (k16_inv_mu0 * t152))));
+                * (t157
+                    * ((1.0 - (calspan_kmu * t103_total_slip))
+                        * (t154 + (k15 * t155) + (k16_inv_mu0 * t156))));
             (
-                -(t37_slip_fl * t104_c_slip_mod * t109),
-                t109 * t113,
-                -(t54_slip_fr * t119_c_slip_mod * t124),
-                t124 * t128,
-                -(t70_slip_rl * t134_c_slip_mod * t139),
-                t139 * t143,
-                -(t86_slip_rr * t149_c_slip_mod * t154),
-                t154 * t158,
+                -(t38_slip_fl * t108_c_slip_mod * t113),
+                t113 * t117,
+                -(t56_slip_fr * t123_c_slip_mod * t128),
+                t128 * t132,
+                -(t73_slip_rl * t138_c_slip_mod * t143),
+                t143 * t147,
+                -(t90_slip_rr * t153_c_slip_mod * t158),
+                t158 * t162,
             )
         } else {
-            let t39_slip_theory_fl: f64 = t36 * t38_inv;
-            let t56_slip_theory_fr: f64 = t53 * t55_inv;
-            let t72_slip_theory_rl: f64 = t69 * t71_inv;
-            let t88_slip_theory_rr: f64 = t85 * t87_inv;
-            let t110_lambda: f64 = t108
-                * ((1.0 / (2.0 + (2.0 * t39_slip_theory_fl)))
+            let t40_slip_theory_fl: f64 = t37 * t39_inv;
+            let t58_slip_theory_fr: f64 = t55 * t57_inv;
+            let t75_slip_theory_rl: f64 = t72 * t74_inv;
+            let t92_slip_theory_rr: f64 = t89 * t91_inv;
+            let t114_lambda: f64 = t112
+                * ((1.0 / (2.0 + (2.0 * t40_slip_theory_fl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t100 + (t49_sq * t101),
+                            k9_sq_force_guard + t104 + (t50_sq * t105),
                         )));
-            let t111_dugoff_saturation: f64 = if t110_lambda < 1.0 {
-                t110_lambda * (2.0 - t110_lambda)
+            let t115_dugoff_saturation: f64 = if t114_lambda < 1.0 {
+                t114_lambda * (2.0 - t114_lambda)
             } else {
                 1.0
             };
-            let t125_lambda: f64 = t123
-                * ((1.0 / (2.0 + (2.0 * t56_slip_theory_fr)))
+            let t129_lambda: f64 = t127
+                * ((1.0 / (2.0 + (2.0 * t58_slip_theory_fr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t115 + (t66_sq * t116),
+                            k9_sq_force_guard + t119 + (t68_sq * t120),
                         )));
-            let t126_dugoff_saturation: f64 = if t125_lambda < 1.0 {
-                t125_lambda * (2.0 - t125_lambda)
+            let t130_dugoff_saturation: f64 = if t129_lambda < 1.0 {
+                t129_lambda * (2.0 - t129_lambda)
             } else {
                 1.0
             };
-            let t140_lambda: f64 = t138
-                * ((1.0 / (2.0 + (2.0 * t72_slip_theory_rl)))
+            let t144_lambda: f64 = t142
+                * ((1.0 / (2.0 + (2.0 * t75_slip_theory_rl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t130 + (t82_sq * t131),
+                            k9_sq_force_guard + t134 + (t85_sq * t135),
                         )));
-            let t141_dugoff_saturation: f64 = if t140_lambda < 1.0 {
-                t140_lambda * (2.0 - t140_lambda)
+            let t145_dugoff_saturation: f64 = if t144_lambda < 1.0 {
+                t144_lambda * (2.0 - t144_lambda)
             } else {
                 1.0
             };
-            let t155_lambda: f64 = t153
-                * ((1.0 / (2.0 + (2.0 * t88_slip_theory_rr)))
+            let t159_lambda: f64 = t157
+                * ((1.0 / (2.0 + (2.0 * t92_slip_theory_rr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t145 + (t98_sq * t146),
+                            k9_sq_force_guard + t149 + (t102_sq * t150),
                         )));
-            let t156_dugoff_saturation: f64 = if t155_lambda < 1.0 {
-                t155_lambda * (2.0 - t155_lambda)
+            let t160_dugoff_saturation: f64 = if t159_lambda < 1.0 {
+                t159_lambda * (2.0 - t159_lambda)
             } else {
                 1.0
             };
             (
-                -(t39_slip_theory_fl * t42_c_slip * t111_dugoff_saturation),
-                (1.0 + t39_slip_theory_fl) * t111_dugoff_saturation * t113,
-                -(t56_slip_theory_fr * t59_c_slip * t126_dugoff_saturation),
-                (1.0 + t56_slip_theory_fr) * t126_dugoff_saturation * t128,
-                -(t72_slip_theory_rl * t75_c_slip * t141_dugoff_saturation),
-                (1.0 + t72_slip_theory_rl) * t141_dugoff_saturation * t143,
-                -(t88_slip_theory_rr * t91_c_slip * t156_dugoff_saturation),
-                (1.0 + t88_slip_theory_rr) * t156_dugoff_saturation * t158,
+                -(t40_slip_theory_fl * t43_c_slip * t115_dugoff_saturation),
+                (1.0 + t40_slip_theory_fl) * t115_dugoff_saturation * t117,
+                -(t58_slip_theory_fr * t61_c_slip * t130_dugoff_saturation),
+                (1.0 + t58_slip_theory_fr) * t130_dugoff_saturation * t132,
+                -(t75_slip_theory_rl * t78_c_slip * t145_dugoff_saturation),
+                (1.0 + t75_slip_theory_rl) * t145_dugoff_saturation * t147,
+                -(t92_slip_theory_rr * t95_c_slip * t160_dugoff_saturation),
+                (1.0 + t92_slip_theory_rr) * t160_dugoff_saturation * t162,
             )
         };
-        let t160: f64 = t112_fx_fl + t127_fx_fr;
-        let t161: f64 = t114_fy_fl + t129_fy_fr;
-        let t162: f64 = t142_fx_rl + t157_fx_rr
+        let t164: f64 = t116_fx_fl + t131_fx_fr;
+        let t165: f64 = t118_fy_fl + t133_fy_fr;
+        let t166: f64 = t146_fx_rl + t161_fx_rr
             - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t20_cos * t160) - (t21_sin * t161) - (t3 * k49);
-        let t163: f64 = t144_fy_rl + t159_fy_rr + (t21_sin * t160) + (t20_cos * t161)
+            + (t20_cos * t164) - (t21_sin * t165) - (t3 * k49);
+        let t167: f64 = t148_fy_rl + t163_fy_rr + (t21_sin * t164) + (t20_cos * t165)
             + (t2 * k49);
-        let t164: f64 = t11 + t13;
-        let t165: f64 = t15 + t17;
-        let t166: f64 = t12 + t14;
-        let t167: f64 = t16 + t18;
-        let t168: f64 = -(a * t1);
-        let t169: f64 = b * t1;
+        let t168: f64 = t11 + t13;
+        let t169: f64 = t15 + t17;
+        let t170: f64 = t12 + t14;
+        let t171: f64 = t16 + t18;
+        let t172: f64 = -(a * t1);
+        let t173: f64 = b * t1;
         res[0] = handwheel;
         res[1] = t19_delta;
-        res[2] = t2 + (k51_inv * t163);
-        res[3] = (k51_inv * t162) - t3;
+        res[2] = t2 + (k51_inv * t167);
+        res[3] = (k51_inv * t166) - t3;
         res[4] = r;
         res[5] = phi;
         res[6] = theta;
         res[7] = ::vehicle::math::atan2(vy, vx);
-        res[8] = t41_fz_fl;
-        res[9] = t58_fz_fr;
-        res[10] = t74_fz_rl;
-        res[11] = t90_fz_rr;
-        res[12] = (-(ksf * t164) - (ksr * t165) - (csf * t166) - (csr * t167)
+        res[8] = t42_fz_fl;
+        res[9] = t60_fz_fr;
+        res[10] = t77_fz_rl;
+        res[11] = t94_fz_rr;
+        res[12] = (-(ksf * t168) - (ksr * t169) - (csf * t170) - (csr * t171)
             + (theta * k23) + (theta_dot * k24)) * k50_inv_ms;
         res[13] = k53_inv_iyy
-            * ((k25 * t164) - (k26 * t165) + (k27 * t166) - (k28 * t167) + (theta * k29)
-                + (theta_dot * k30) + (t3 * k45) - (k52 * t162));
+            * ((k25 * t168) - (k26 * t169) + (k27 * t170) - (k28 * t171) + (theta * k29)
+                + (theta_dot * k30) + (t3 * k45) - (k52 * t166));
         res[14] = k59_inv_ixx
             * ((t11 * k31) + (t13 * k32) + (t15 * k33) + (t17 * k34) + (t12 * k35)
                 + (t14 * k36) + (t16 * k37) + (t18 * k38) + ((zu_fl - zu_fr) * k39)
-                + (phi * k40) + (phi_dot * k41) + (t2 * k46) + (k58 * t163));
-        res[15] = zs + t168 - zu_fl + (t0_sin_phi * k1_y_fl);
-        res[16] = zs + t168 - zu_fr + (t0_sin_phi * k2_y_fr);
-        res[17] = zs + t169 - zu_rl + (t0_sin_phi * k3_y_rl);
-        res[18] = zs + t169 - zu_rr + (t0_sin_phi * k4_y_rr);
+                + (phi * k40) + (phi_dot * k41) + (t2 * k46) + (k58 * t167));
+        res[15] = zs + t172 - zu_fl + (t0_sin_phi * k1_y_fl);
+        res[16] = zs + t172 - zu_fr + (t0_sin_phi * k2_y_fr);
+        res[17] = zs + t173 - zu_rl + (t0_sin_phi * k3_y_rl);
+        res[18] = zs + t173 - zu_rr + (t0_sin_phi * k4_y_rr);
+        res[19] = ::vehicle::math::atan(t36_tan_alpha_fl);
+        res[20] = ::vehicle::math::atan(t54_tan_alpha_fr);
+        res[21] = ::vehicle::math::atan(t71_tan_alpha_rl);
+        res[22] = ::vehicle::math::atan(t88_tan_alpha_rr);
+        res[23] = t38_slip_fl;
+        res[24] = t56_slip_fr;
+        res[25] = t73_slip_rl;
+        res[26] = t90_slip_rr;
+        res[27] = t116_fx_fl;
+        res[28] = t131_fx_fr;
+        res[29] = t146_fx_rl;
+        res[30] = t161_fx_rr;
+        res[31] = t118_fy_fl;
+        res[32] = t133_fy_fr;
+        res[33] = t148_fy_rl;
+        res[34] = t163_fy_rr;
         res
     }
-    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 858 temporaries, 2509 ops: 733 add/sub, 1625 mul, 52 div, 51 neg, 9 select, 39 calls (cos 3, min 4, sin 3, sqrt 29); 571 unconditional, 1914 on the longest path.
+    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 864 temporaries, 2563 ops: 745 add/sub, 1659 mul, 52 div, 55 neg, 13 select, 39 calls (cos 3, min 4, sin 3, sqrt 29); 629 unconditional, 1968 on the longest path.
     fn output_jacobian_x(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 28> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 28>::zeros();
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 28> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 28>::zeros();
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let tr: f64 = self.params.tr;
@@ -6058,6 +6248,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t50_inv: f64 = t36_inv * t36_inv;
         let t52: f64 = t46_sq * t47_inv;
         let t53_sq: f64 = t34_slip_fl * t34_slip_fl;
+        let t55_inv: f64 = 1.0 / (1.0 + t52);
         let t61: f64 = (t17_sin * t22) + t29;
         let t62_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t24_vwx_fr * t24_vwx_fr));
@@ -6084,6 +6275,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t81_inv: f64 = t67_inv * t67_inv;
         let t83: f64 = t77_sq * t78_inv;
         let t84_sq: f64 = t65_slip_fr * t65_slip_fr;
+        let t86_inv: f64 = 1.0 / (1.0 + t83);
         let t92_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t27_vwx_rl * t27_vwx_rl));
         let t93: f64 = vx - (re * omega_rl) + t26;
@@ -6107,6 +6299,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t110_inv: f64 = t97_inv * t97_inv;
         let t112: f64 = t9_sq * t107_inv;
         let t113_sq: f64 = t95_slip_rl * t95_slip_rl;
+        let t115_inv: f64 = 1.0 / (1.0 + t112);
         let t121_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_rr * t28_vwx_rr));
         let t122: f64 = vx - (re * omega_rr) + t25;
@@ -6130,6 +6323,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t139_inv: f64 = t126_inv * t126_inv;
         let t141: f64 = t9_sq * t136_inv;
         let t142_sq: f64 = t124_slip_rr * t124_slip_rr;
+        let t144_inv: f64 = 1.0 / (1.0 + t141);
         let t150_sqrt: f64 = ::vehicle::math::sqrt(t11_sq_vx + k5_sq_speed_guard);
         let t151: f64 = a * t17_sin;
         let t152: f64 = (t16_cos * k2_y_fr) + t151;
@@ -6146,200 +6340,215 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t165: f64 = calspan_a1 * t163;
         let t167: f64 = k7 + (omega_fl * (1.0 / t35_sqrt) * k79);
         let t170: f64 = k7 + (omega_fr * k79 * (1.0 / t66_sqrt));
+        let t172_select: f64 = if slip_max <= t94 { 0.0 } else { -(re * t92_rsqrt) };
         let t173: f64 = k7 + (omega_rl * k79 * (1.0 / t96_sqrt));
+        let t175_select: f64 = if slip_max <= t123 { 0.0 } else { -(re * t121_rsqrt) };
         let t176: f64 = k7 + (omega_rr * k79 * (1.0 / t125_sqrt));
-        let t178_pow: f64 = t92_rsqrt * t92_rsqrt * t92_rsqrt;
-        let t179_pow: f64 = t121_rsqrt * t121_rsqrt * t121_rsqrt;
-        let t180: f64 = r * k49;
-        let t181: f64 = (2.0 * vy) + (r * k94);
-        let t182: f64 = -(a * t16_cos);
-        let t183: f64 = (t17_sin * k2_y_fr) + t182;
-        let t184: f64 = (t17_sin * k1_y_fl) + t182;
-        let t185: f64 = t48_sq * t52;
-        let t191: f64 = t79_sq * t83;
-        let t192: f64 = k13_sq_calspan_cs_fz * t74_sq;
-        let t199: f64 = k13_sq_calspan_cs_fz * t104_sq;
-        let t204: f64 = k13_sq_calspan_cs_fz * t133_sq;
-        let t209: f64 = t12 - t4;
-        let t241: f64 = t107_inv * t108_sq;
-        let t242: f64 = t9_sq * t241;
-        let t261: f64 = t136_inv * t137_sq;
-        let t262: f64 = t9_sq * t261;
-        let t281: f64 = t40_fz_fl * t154;
-        let t282: f64 = k63 * t281;
-        let t283: f64 = t156 + t282;
-        let t284: f64 = 2.0 * t45_cornering_stiffness * t52 * t283;
-        let t285: f64 = k64 * t281;
-        let t321: f64 = t30 * t45_cornering_stiffness;
-        let t322: f64 = t31_rsqrt * t321;
-        let t323: f64 = (t30 * t31_rsqrt) * t283;
-        let t329: f64 = t71_fz_fr * t157;
-        let t330: f64 = k63 * t329;
-        let t331: f64 = t159 + t330;
-        let t332: f64 = 2.0 * t76_cornering_stiffness * t83 * t331;
-        let t333: f64 = k64 * t329;
-        let t369: f64 = t61 * t76_cornering_stiffness;
-        let t370: f64 = t62_rsqrt * t369;
-        let t371: f64 = (t61 * t62_rsqrt) * t331;
-        let t377: f64 = t101_fz_rl * t160;
-        let t378: f64 = k63 * t377;
-        let t379: f64 = t162 + t378;
-        let t380: f64 = 2.0 * t106_cornering_stiffness * t112 * t379;
-        let t381: f64 = k64 * t377;
-        let t417: f64 = t7 * t106_cornering_stiffness;
-        let t418: f64 = t92_rsqrt * t417;
-        let t419: f64 = (t7 * t92_rsqrt) * t379;
-        let t425: f64 = t130_fz_rr * t163;
-        let t426: f64 = k63 * t425;
-        let t427: f64 = t165 + t426;
-        let t428: f64 = 2.0 * t135_cornering_stiffness * t141 * t427;
-        let t429: f64 = k64 * t425;
-        let t465: f64 = t7 * t135_cornering_stiffness;
-        let t466: f64 = t121_rsqrt * t465;
-        let t467: f64 = (t7 * t121_rsqrt) * t427;
-        let t473: f64 = t32 * t50_inv;
-        let t491: f64 = t63 * t81_inv;
-        let t507: f64 = t93 * t110_inv;
-        let t526: f64 = t122 * t139_inv;
-        let t545: f64 = t21_vwx_fl * (t31_rsqrt * t31_rsqrt * t31_rsqrt);
-        let (t166_select, t743_select, t780_select, t816_select) = if slip_max <= t33 {
+        let t178: f64 = t16_cos * t31_rsqrt;
+        let t179: f64 = t16_cos * t62_rsqrt;
+        let t180_pow: f64 = t92_rsqrt * t92_rsqrt * t92_rsqrt;
+        let t181_pow: f64 = t121_rsqrt * t121_rsqrt * t121_rsqrt;
+        let t182: f64 = r * k49;
+        let t183: f64 = t17_sin * t31_rsqrt;
+        let t184: f64 = t17_sin * t62_rsqrt;
+        let t185: f64 = (2.0 * vy) + (r * k94);
+        let t186: f64 = -(a * t16_cos);
+        let t187: f64 = (t17_sin * k2_y_fr) + t186;
+        let t188: f64 = (t17_sin * k1_y_fl) + t186;
+        let t189: f64 = t48_sq * t52;
+        let t195: f64 = t79_sq * t83;
+        let t196: f64 = k13_sq_calspan_cs_fz * t74_sq;
+        let t203: f64 = k13_sq_calspan_cs_fz * t104_sq;
+        let t208: f64 = k13_sq_calspan_cs_fz * t133_sq;
+        let t213: f64 = t12 - t4;
+        let t245: f64 = t107_inv * t108_sq;
+        let t246: f64 = t9_sq * t245;
+        let t265: f64 = t136_inv * t137_sq;
+        let t266: f64 = t9_sq * t265;
+        let t285: f64 = t40_fz_fl * t154;
+        let t286: f64 = k63 * t285;
+        let t287: f64 = t156 + t286;
+        let t288: f64 = 2.0 * t45_cornering_stiffness * t52 * t287;
+        let t289: f64 = k64 * t285;
+        let t325: f64 = t30 * t45_cornering_stiffness;
+        let t326: f64 = t31_rsqrt * t325;
+        let t327: f64 = (t30 * t31_rsqrt) * t287;
+        let t333: f64 = t71_fz_fr * t157;
+        let t334: f64 = k63 * t333;
+        let t335: f64 = t159 + t334;
+        let t336: f64 = 2.0 * t76_cornering_stiffness * t83 * t335;
+        let t337: f64 = k64 * t333;
+        let t373: f64 = t61 * t76_cornering_stiffness;
+        let t374: f64 = t62_rsqrt * t373;
+        let t375: f64 = (t61 * t62_rsqrt) * t335;
+        let t381: f64 = t101_fz_rl * t160;
+        let t382: f64 = k63 * t381;
+        let t383: f64 = t162 + t382;
+        let t384: f64 = 2.0 * t106_cornering_stiffness * t112 * t383;
+        let t385: f64 = k64 * t381;
+        let t421: f64 = t7 * t106_cornering_stiffness;
+        let t422: f64 = t92_rsqrt * t421;
+        let t423: f64 = (t7 * t92_rsqrt) * t383;
+        let t429: f64 = t130_fz_rr * t163;
+        let t430: f64 = k63 * t429;
+        let t431: f64 = t165 + t430;
+        let t432: f64 = 2.0 * t135_cornering_stiffness * t141 * t431;
+        let t433: f64 = k64 * t429;
+        let t469: f64 = t7 * t135_cornering_stiffness;
+        let t470: f64 = t121_rsqrt * t469;
+        let t471: f64 = (t7 * t121_rsqrt) * t431;
+        let t477: f64 = t32 * t50_inv;
+        let t495: f64 = t63 * t81_inv;
+        let t511: f64 = t93 * t110_inv;
+        let t515: f64 = t95_slip_rl * t172_select;
+        let t530: f64 = t122 * t139_inv;
+        let t534: f64 = t124_slip_rr * t175_select;
+        let t549: f64 = t21_vwx_fl * (t31_rsqrt * t31_rsqrt * t31_rsqrt);
+        let (t166_select, t551_select, t639_select, t768_select) = if slip_max <= t33 {
             (0.0, 0.0, 0.0, 0.0)
         } else {
-            let t742: f64 = t31_rsqrt - (t32 * t545);
-            (-(re * t31_rsqrt), t16_cos * t742, t17_sin * t742, t152 * t742)
+            let t550: f64 = t32 * t549;
+            (
+                -(re * t31_rsqrt),
+                t178 - (t16_cos * t550),
+                t183 - (t17_sin * t550),
+                t152 * (t31_rsqrt - t550),
+            )
         };
-        let t546: f64 = t30 * t47_inv;
-        let t547: f64 = t48_sq * t546;
-        let t548: f64 = 2.0 * t17_sin * t547;
-        let t549: f64 = (t47_inv * t47_inv) * (t21_vwx_fl * t46_sq);
-        let t550: f64 = t48_sq * t549;
-        let t551: f64 = (-2.0) * t16_cos * t550;
-        let t552: f64 = t43_sq * k64;
-        let t565: f64 = t24_vwx_fr * (t62_rsqrt * t62_rsqrt * t62_rsqrt);
-        let (t169_select, t753_select, t788_select, t817_select) = if slip_max <= t64 {
+        let t552: f64 = t30 * t47_inv;
+        let t553: f64 = t48_sq * t552;
+        let t554: f64 = 2.0 * t17_sin * t553;
+        let t555: f64 = (t47_inv * t47_inv) * (t21_vwx_fl * t46_sq);
+        let t556: f64 = t48_sq * t555;
+        let t557: f64 = (-2.0) * t16_cos * t556;
+        let t558: f64 = t43_sq * k64;
+        let t575: f64 = t24_vwx_fr * (t62_rsqrt * t62_rsqrt * t62_rsqrt);
+        let (t169_select, t577_select, t650_select, t769_select) = if slip_max <= t64 {
             (0.0, 0.0, 0.0, 0.0)
         } else {
-            let t752: f64 = t62_rsqrt - (t63 * t565);
-            (-(re * t62_rsqrt), t16_cos * t752, t17_sin * t752, t153 * t752)
-        };
-        let t566: f64 = t61 * t78_inv;
-        let t567: f64 = t79_sq * t566;
-        let t568: f64 = 2.0 * t17_sin * t567;
-        let t569: f64 = (t78_inv * t78_inv) * (t24_vwx_fr * t77_sq);
-        let t570: f64 = t79_sq * t569;
-        let t571: f64 = (-2.0) * t16_cos * t570;
-        let t572: f64 = t74_sq * k64;
-        let t587: f64 = t9_sq * (t107_inv * t107_inv);
-        let t588: f64 = t209 * t587;
-        let t589: f64 = -(t108_sq * t588);
-        let t605: f64 = t9_sq * (t136_inv * t136_inv);
-        let t606: f64 = t13 * t605;
-        let t607: f64 = -(t137_sq * t606);
-        let t621: f64 = t31_rsqrt * t45_cornering_stiffness;
-        let t623: f64 = t321 * t545;
-        let t627: f64 = t62_rsqrt * t76_cornering_stiffness;
-        let t629: f64 = t369 * t565;
-        let t633: f64 = t178_pow * t417;
-        let t634: f64 = t209 * t633;
-        let t637: f64 = t179_pow * t465;
-        let t638: f64 = t13 * t637;
-        let t641: f64 = (-2.0) * t16_cos * t547;
-        let t642: f64 = (-2.0) * t17_sin * t550;
-        let t647: f64 = (-2.0) * t16_cos * t567;
-        let t648: f64 = (-2.0) * t17_sin * t570;
-        let t653: f64 = t181 * t241;
-        let t655: f64 = t181 * t261;
-        let t657: f64 = t92_rsqrt * t106_cornering_stiffness;
-        let t659: f64 = t121_rsqrt * t135_cornering_stiffness;
-        let t661: f64 = (-2.0) * t152 * t550;
-        let t663: f64 = (-2.0) * t153 * t570;
-        let t665: f64 = k3_y_rl * t27_vwx_rl;
-        let (t172_select, t586_select, t666_select) = if slip_max <= t94 {
-            (0.0, 0.0, 0.0)
-        } else {
-            let t585: f64 = t93 * t178_pow;
+            let t576: f64 = t63 * t575;
             (
-                -(re * t92_rsqrt),
-                t92_rsqrt - (0.5 * t209 * t585),
-                (t585 * t665) + (k4_y_rr * t92_rsqrt),
+                -(re * t62_rsqrt),
+                t179 - (t16_cos * t576),
+                t184 - (t17_sin * t576),
+                t153 * (t62_rsqrt - t576),
             )
         };
-        let t511: f64 = t95_slip_rl * t172_select;
-        let t591: f64 = t95_slip_rl * t586_select;
-        let t667: f64 = t7 * k96;
-        let t668: f64 = t241 * t667;
-        let t669: f64 = t587 * (tr * t27_vwx_rl);
-        let t670: f64 = t108_sq * t669;
-        let t673: f64 = t95_slip_rl * t666_select;
-        let t679: f64 = k4_y_rr * t28_vwx_rr;
-        let (t175_select, t604_select, t680_select) = if slip_max <= t123 {
-            (0.0, 0.0, 0.0)
+        let t578: f64 = t61 * t78_inv;
+        let t579: f64 = t79_sq * t578;
+        let t580: f64 = 2.0 * t17_sin * t579;
+        let t581: f64 = (t78_inv * t78_inv) * (t24_vwx_fr * t77_sq);
+        let t582: f64 = t79_sq * t581;
+        let t583: f64 = (-2.0) * t16_cos * t582;
+        let t584: f64 = t74_sq * k64;
+        let t601: f64 = t9_sq * (t107_inv * t107_inv);
+        let t602: f64 = t213 * t601;
+        let t603: f64 = -(t108_sq * t602);
+        let t612: f64 = t9_sq * (t136_inv * t136_inv);
+        let t613: f64 = t13 * t612;
+        let t614: f64 = -(t137_sq * t613);
+        let t623: f64 = t31_rsqrt * t45_cornering_stiffness;
+        let t625: f64 = t325 * t549;
+        let t629: f64 = t62_rsqrt * t76_cornering_stiffness;
+        let t631: f64 = t373 * t575;
+        let t640: f64 = (-2.0) * t16_cos * t553;
+        let t641: f64 = (-2.0) * t17_sin * t556;
+        let t651: f64 = (-2.0) * t16_cos * t579;
+        let t652: f64 = (-2.0) * t17_sin * t582;
+        let t661: f64 = t185 * t245;
+        let t663: f64 = t185 * t265;
+        let t665: f64 = t92_rsqrt * t106_cornering_stiffness;
+        let t667: f64 = t121_rsqrt * t135_cornering_stiffness;
+        let t669: f64 = (-2.0) * t152 * t556;
+        let t671: f64 = (-2.0) * t153 * t582;
+        let t673: f64 = t7 * k96;
+        let t674: f64 = t245 * t673;
+        let t675: f64 = t601 * (tr * t27_vwx_rl);
+        let t676: f64 = t108_sq * t675;
+        let t680: f64 = t265 * t673;
+        let t681: f64 = t612 * (tr * t28_vwx_rr);
+        let t682: f64 = -(t137_sq * t681);
+        let t774: f64 = a * t1;
+        let t775: f64 = -(a * t2);
+        let t776: f64 = -(b * t1);
+        let t777: f64 = b * t2;
+        let t778: f64 = t180_pow * t213;
+        let t779_select: f64 = if slip_max <= t94 {
+            0.0
         } else {
-            let t603: f64 = t122 * t179_pow;
-            (
-                -(re * t121_rsqrt),
-                t121_rsqrt - (0.5 * t13 * t603),
-                (t603 * t679) + (k3_y_rl * t121_rsqrt),
-            )
+            t92_rsqrt - (0.5 * t93 * t778)
         };
-        let t530: f64 = t124_slip_rr * t175_select;
-        let t609: f64 = t124_slip_rr * t604_select;
-        let t681: f64 = t261 * t667;
-        let t682: f64 = t605 * (tr * t28_vwx_rr);
-        let t683: f64 = -(t137_sq * t682);
-        let t686: f64 = t124_slip_rr * t680_select;
-        let t826: f64 = a * t1;
-        let t827: f64 = -(a * t2);
-        let t828: f64 = -(b * t1);
-        let t829: f64 = b * t2;
-        let t830: f64 = 2.0 * t183 * t547;
-        let t834: f64 = 2.0 * t184 * t567;
+        let t780: f64 = t95_slip_rl * t779_select;
+        let t785: f64 = t13 * t181_pow;
+        let t786_select: f64 = if slip_max <= t123 {
+            0.0
+        } else {
+            t121_rsqrt - (0.5 * t122 * t785)
+        };
+        let t787: f64 = t124_slip_rr * t786_select;
+        let t794: f64 = 2.0 * t187 * t553;
+        let t798: f64 = 2.0 * t188 * t579;
+        let t802: f64 = t27_vwx_rl * t180_pow;
+        let t803: f64 = k3_y_rl * t802;
+        let t804_select: f64 = if slip_max <= t94 {
+            0.0
+        } else {
+            (t93 * t803) + (k4_y_rr * t92_rsqrt)
+        };
+        let t805: f64 = t95_slip_rl * t804_select;
+        let t810: f64 = t28_vwx_rr * t181_pow;
+        let t811: f64 = k4_y_rr * t810;
+        let t812_select: f64 = if slip_max <= t123 {
+            0.0
+        } else {
+            (t122 * t811) + (k3_y_rl * t121_rsqrt)
+        };
+        let t813: f64 = t124_slip_rr * t812_select;
         let (
-            t696_select,
-            t697_select,
-            t704_select,
-            t705_select,
+            t690_select,
+            t691_select,
+            t698_select,
+            t699_select,
+            t706_select,
+            t707_select,
             t712_select,
             t713_select,
-            t718_select,
-            t719_select,
-            t722_select,
-            t723_select,
+            t716_select,
+            t717_select,
+            t724_select,
+            t725_select,
             t730_select,
             t731_select,
-            t736_select,
-            t737_select,
-            t740_select,
-            t741_select,
-            t751_select,
-            t761_select,
+            t734_select,
+            t735_select,
+            t759_select,
             t765_select,
-            t769_select,
-            t771_select,
-            t773_select,
-            t777_select,
-            t778_select,
-            t787_select,
-            t795_select,
-            t801_select,
-            t807_select,
-            t808_select,
-            t809_select,
-            t813_select,
-            t814_select,
+            t766_select,
+            t767_select,
             t820_select,
+            t821_select,
+            t822_select,
             t823_select,
             t824_select,
             t825_select,
-            t844_select,
-            t851_select,
-            t852_select,
+            t826_select,
+            t827_select,
+            t832_select,
+            t833_select,
+            t837_select,
+            t838_select,
+            t846_select,
             t853_select,
+            t854_select,
+            t855_select,
+            t856_select,
+            t857_select,
+            t861_select,
+            t862_select,
         ) = if tire_law < 0.5 {
             let t49_sq: f64 = t32 * t32;
             let t51_inv: f64 = 1.0 / t40_fz_fl;
             let t54: f64 = t52 + t53_sq;
-            let t55_inv: f64 = 1.0 / (1.0 + t52);
             let t56_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t54 * t55_inv));
             let t57: f64 = 1.0 - (calspan_kmu * t56_total_slip);
             let t58_inv: f64 = t51_inv * t51_inv * t51_inv;
@@ -6347,7 +6556,6 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             let t80_sq: f64 = t63 * t63;
             let t82_inv: f64 = 1.0 / t71_fz_fr;
             let t85: f64 = t83 + t84_sq;
-            let t86_inv: f64 = 1.0 / (1.0 + t83);
             let t87_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t85 * t86_inv));
             let t88: f64 = 1.0 - (calspan_kmu * t87_total_slip);
             let t89_inv: f64 = t82_inv * t82_inv * t82_inv;
@@ -6356,7 +6564,6 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             let t109_sq: f64 = t93 * t93;
             let t111_inv: f64 = 1.0 / t101_fz_rl;
             let t114: f64 = t112 + t113_sq;
-            let t115_inv: f64 = 1.0 / (1.0 + t112);
             let t116_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t114 * t115_inv));
             let t117: f64 = 1.0 - (calspan_kmu * t116_total_slip);
             let t118_inv: f64 = t111_inv * t111_inv * t111_inv;
@@ -6365,7 +6572,6 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             let t138_sq: f64 = t122 * t122;
             let t140_inv: f64 = 1.0 / t130_fz_rr;
             let t143: f64 = t141 + t142_sq;
-            let t144_inv: f64 = 1.0 / (1.0 + t141);
             let t145_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t143 * t144_inv));
             let t146: f64 = 1.0 - (calspan_kmu * t145_total_slip);
             let t147_inv: f64 = t140_inv * t140_inv * t140_inv;
@@ -6376,463 +6582,463 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             let t171_rsqrt: f64 = 1.0 / t87_total_slip;
             let t174_rsqrt: f64 = 1.0 / t116_total_slip;
             let t177_rsqrt: f64 = 1.0 / t145_total_slip;
-            let t186: f64 = calspan_a0 + t42 + t44 - t41_c_slip;
-            let t187_c_slip_mod: f64 = t41_c_slip + (t56_total_slip * t186);
-            let t188_sq: f64 = t187_c_slip_mod * t187_c_slip_mod;
-            let t189_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t185 + (t53_sq * t188_sq));
-            let t193: f64 = calspan_a0 + t73 + t75 - t72_c_slip;
-            let t194_c_slip_mod: f64 = t72_c_slip + (t87_total_slip * t193);
-            let t195_sq: f64 = t194_c_slip_mod * t194_c_slip_mod;
-            let t196_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t191 + (t84_sq * t195_sq));
-            let t200: f64 = calspan_a0 + t103 + t105 - t102_c_slip;
-            let t201_c_slip_mod: f64 = t102_c_slip + (t116_total_slip * t200);
-            let t202_sq: f64 = t201_c_slip_mod * t201_c_slip_mod;
-            let t205: f64 = calspan_a0 + t132 + t134 - t131_c_slip;
-            let t206_c_slip_mod: f64 = t131_c_slip + (t145_total_slip * t205);
-            let t207_sq: f64 = t206_c_slip_mod * t206_c_slip_mod;
-            let t210: f64 = t43_sq * t49_sq;
-            let t211: f64 = k9_sq_force_guard + t185
-                + (t50_inv * k13_sq_calspan_cs_fz * t210);
-            let t212_sqrt: f64 = ::vehicle::math::sqrt(t211);
-            let t213_pow: f64 = t211 * t212_sqrt;
-            let t214: f64 = t58_inv * k14 * t213_pow;
-            let t215: f64 = t59_inv * k15;
-            let t216: f64 = t51_inv * t212_sqrt;
-            let t217: f64 = t214 + (t211 * t215) + (k16_inv_mu0 * t216);
-            let t218: f64 = t59_inv * k17;
-            let t219_inv: f64 = 1.0 / (1.0 + t214 + (t211 * t218) + (k18 * t216));
-            let t226: f64 = t80_sq * t81_inv;
-            let t227: f64 = k9_sq_force_guard + t191 + (t192 * t226);
-            let t228_sqrt: f64 = ::vehicle::math::sqrt(t227);
-            let t229_pow: f64 = t227 * t228_sqrt;
-            let t230: f64 = k14 * t89_inv * t229_pow;
-            let t231: f64 = k15 * t90_inv;
-            let t232: f64 = k16_inv_mu0 * t228_sqrt;
-            let t233: f64 = t230 + (t227 * t231) + (t82_inv * t232);
-            let t234: f64 = k17 * t90_inv;
-            let t235_inv: f64 = 1.0
-                / (1.0 + t230 + (t227 * t234) + (k18 * t82_inv * t228_sqrt));
-            let t243: f64 = t109_sq * t110_inv;
-            let t244: f64 = k9_sq_force_guard + t242 + (t199 * t243);
-            let t245_sqrt: f64 = ::vehicle::math::sqrt(t244);
-            let t246_pow: f64 = t244 * t245_sqrt;
-            let t247: f64 = k14 * t118_inv * t246_pow;
-            let t248: f64 = k15 * t119_inv;
-            let t249: f64 = k16_inv_mu0 * t245_sqrt;
-            let t250: f64 = t247 + (t244 * t248) + (t111_inv * t249);
-            let t251: f64 = k17 * t119_inv;
-            let t252_inv: f64 = 1.0
-                / (1.0 + t247 + (t244 * t251) + (k18 * t111_inv * t245_sqrt));
-            let t253_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t242 + (t113_sq * t202_sq));
-            let t263: f64 = t138_sq * t139_inv;
-            let t264: f64 = k9_sq_force_guard + t262 + (t204 * t263);
-            let t265_sqrt: f64 = ::vehicle::math::sqrt(t264);
-            let t266_pow: f64 = t264 * t265_sqrt;
-            let t267: f64 = k14 * t147_inv * t266_pow;
-            let t268: f64 = k15 * t148_inv;
-            let t269: f64 = k16_inv_mu0 * t265_sqrt;
-            let t270: f64 = t267 + (t264 * t268) + (t140_inv * t269);
-            let t271: f64 = k17 * t148_inv;
-            let t272_inv: f64 = 1.0
-                / (1.0 + t267 + (t264 * t271) + (k18 * t140_inv * t265_sqrt));
-            let t273_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t262 + (t142_sq * t207_sq));
-            let t286: f64 = t284 + (t49_sq * t50_inv * t285);
-            let t287: f64 = t155 + (t56_total_slip * (t156 + t282 - t155));
-            let t288: f64 = k65 * (t58_inv * t212_sqrt);
-            let t289: f64 = t286 * t288;
-            let t290: f64 = t154 * (t51_inv * t51_inv * t51_inv * t51_inv) * k66
-                * t213_pow;
-            let t291: f64 = t154 * (t58_inv * t211);
-            let t292: f64 = t51_inv * (1.0 / t212_sqrt);
-            let t293: f64 = t154 * (t59_inv * t212_sqrt);
-            let t294: f64 = t53_sq * t187_c_slip_mod;
-            let t295: f64 = t284 + (2.0 * t287 * t294);
-            let t296: f64 = t34_slip_fl * t187_c_slip_mod;
-            let t297: f64 = t217 * t219_inv;
-            let t298: f64 = (t154 * t189_rsqrt) * (t297 * (mu0 * t57));
-            let t299: f64 = t40_fz_fl * t57;
-            let t300: f64 = t189_rsqrt * t299;
-            let t301: f64 = mu0 * t300;
-            let t302: f64 = t297 * t301;
-            let t303: f64 = t219_inv * t301;
-            let t304: f64 = t296 * t303;
-            let t305: f64 = t301 * (t217 * (t219_inv * t219_inv));
-            let t306: f64 = t296 * t305;
-            let t307: f64 = t297 * ((t189_rsqrt * t189_rsqrt * t189_rsqrt) * t299);
-            let t308: f64 = t307 * (k72 * t296);
-            let t324: f64 = t303 * t322;
-            let t325: f64 = t305 * t322;
-            let t326: f64 = t307 * (k73 * t322);
-            let t334: f64 = t332 + (t226 * t333);
-            let t335: f64 = t158 + (t87_total_slip * (t159 + t330 - t158));
-            let t336: f64 = k65 * (t89_inv * t228_sqrt);
-            let t337: f64 = t334 * t336;
-            let t338: f64 = k66 * t157 * (t82_inv * t82_inv * t82_inv * t82_inv)
-                * t229_pow;
-            let t339: f64 = t157 * (t89_inv * t227);
-            let t340: f64 = t82_inv * (1.0 / t228_sqrt);
-            let t341: f64 = t90_inv * t157;
-            let t342: f64 = t84_sq * t194_c_slip_mod;
-            let t343: f64 = t332 + (2.0 * t335 * t342);
-            let t344: f64 = t65_slip_fr * t194_c_slip_mod;
-            let t345: f64 = t233 * t235_inv;
-            let t346: f64 = (t157 * t196_rsqrt) * (t345 * (mu0 * t88));
-            let t347: f64 = t71_fz_fr * t88;
-            let t348: f64 = t196_rsqrt * t347;
-            let t349: f64 = mu0 * t348;
-            let t350: f64 = t345 * t349;
-            let t351: f64 = t235_inv * t349;
-            let t352: f64 = t344 * t351;
-            let t353: f64 = t349 * (t233 * (t235_inv * t235_inv));
-            let t354: f64 = t344 * t353;
-            let t355: f64 = t345 * ((t196_rsqrt * t196_rsqrt * t196_rsqrt) * t347);
-            let t356: f64 = t355 * (k72 * t344);
-            let t372: f64 = t351 * t370;
-            let t373: f64 = t353 * t370;
-            let t374: f64 = t355 * (k73 * t370);
-            let t382: f64 = t380 + (t243 * t381);
-            let t383: f64 = t161 + (t116_total_slip * (t162 + t378 - t161));
-            let t384: f64 = k65 * (t118_inv * t245_sqrt);
-            let t385: f64 = t382 * t384;
-            let t386: f64 = k66 * t160 * (t111_inv * t111_inv * t111_inv * t111_inv)
-                * t246_pow;
-            let t387: f64 = t160 * (t118_inv * t244);
-            let t388: f64 = t111_inv * (1.0 / t245_sqrt);
-            let t389: f64 = t119_inv * t160;
-            let t390: f64 = t113_sq * t201_c_slip_mod;
-            let t391: f64 = t380 + (2.0 * t383 * t390);
-            let t392: f64 = t95_slip_rl * t201_c_slip_mod;
-            let t393: f64 = t250 * t252_inv;
-            let t394: f64 = (t160 * t253_rsqrt) * (t393 * (mu0 * t117));
-            let t395: f64 = t101_fz_rl * t117;
-            let t396: f64 = t253_rsqrt * t395;
-            let t397: f64 = mu0 * t396;
-            let t398: f64 = t393 * t397;
-            let t399: f64 = t252_inv * t397;
-            let t400: f64 = t392 * t399;
-            let t401: f64 = t397 * (t250 * (t252_inv * t252_inv));
-            let t402: f64 = t392 * t401;
-            let t403: f64 = t393 * ((t253_rsqrt * t253_rsqrt * t253_rsqrt) * t395);
-            let t404: f64 = t403 * (k72 * t392);
-            let t420: f64 = t399 * t418;
-            let t421: f64 = t401 * t418;
-            let t422: f64 = t403 * (k73 * t418);
-            let t430: f64 = t428 + (t263 * t429);
-            let t431: f64 = t164 + (t145_total_slip * (t165 + t426 - t164));
-            let t432: f64 = k65 * (t147_inv * t265_sqrt);
-            let t433: f64 = t430 * t432;
-            let t434: f64 = k66 * t163 * (t140_inv * t140_inv * t140_inv * t140_inv)
-                * t266_pow;
-            let t435: f64 = t163 * (t147_inv * t264);
-            let t436: f64 = t140_inv * (1.0 / t265_sqrt);
-            let t437: f64 = t148_inv * t163;
-            let t438: f64 = t142_sq * t206_c_slip_mod;
-            let t439: f64 = t428 + (2.0 * t431 * t438);
-            let t440: f64 = t124_slip_rr * t206_c_slip_mod;
-            let t441: f64 = t270 * t272_inv;
-            let t442: f64 = (t163 * t273_rsqrt) * (t441 * (mu0 * t146));
-            let t443: f64 = t130_fz_rr * t146;
-            let t444: f64 = t273_rsqrt * t443;
-            let t445: f64 = mu0 * t444;
-            let t446: f64 = t441 * t445;
-            let t447: f64 = t272_inv * t445;
-            let t448: f64 = t440 * t447;
-            let t449: f64 = t445 * (t270 * (t272_inv * t272_inv));
-            let t450: f64 = t440 * t449;
-            let t451: f64 = t441 * ((t273_rsqrt * t273_rsqrt * t273_rsqrt) * t443);
-            let t452: f64 = t451 * (k72 * t440);
-            let t468: f64 = t447 * t466;
-            let t469: f64 = t449 * t466;
-            let t470: f64 = t451 * (k73 * t466);
-            let t474: f64 = (t43_sq * k80 * t473)
-                + (t167 * (t36_inv * t36_inv * t36_inv) * k81 * t210);
-            let t475: f64 = t288 * t474;
-            let t476: f64 = t34_slip_fl * t188_sq;
-            let t477: f64 = t168_rsqrt * t186;
-            let t478: f64 = t55_inv * t166_select;
-            let t479: f64 = t477 * t478;
-            let t480: f64 = (2.0 * t166_select * t476)
-                + (2.0 * (t34_slip_fl * t34_slip_fl * t34_slip_fl) * t187_c_slip_mod
-                    * t479);
-            let t481: f64 = t187_c_slip_mod * t302;
-            let t482: f64 = t168_rsqrt * t297;
-            let t483: f64 = t482 * (t40_fz_fl * t189_rsqrt);
-            let t484: f64 = k82 * t478;
-            let t490: f64 = t322 * t483;
-            let t492: f64 = t65_slip_fr * t195_sq;
-            let t493: f64 = t171_rsqrt * t193;
-            let t494: f64 = t86_inv * t169_select;
-            let t495: f64 = t493 * t494;
-            let t496: f64 = (2.0 * t169_select * t492)
-                + (2.0 * (t65_slip_fr * t65_slip_fr * t65_slip_fr) * t194_c_slip_mod
-                    * t495);
-            let t497: f64 = t194_c_slip_mod * t350;
-            let t498: f64 = t171_rsqrt * t345;
-            let t499: f64 = t498 * (t71_fz_fr * t196_rsqrt);
-            let t500: f64 = k82 * t494;
-            let t506: f64 = t370 * t499;
-            let t508: f64 = t104_sq * t507;
-            let t509: f64 = (k80 * t508)
+            let t190: f64 = calspan_a0 + t42 + t44 - t41_c_slip;
+            let t191_c_slip_mod: f64 = t41_c_slip + (t56_total_slip * t190);
+            let t192_sq: f64 = t191_c_slip_mod * t191_c_slip_mod;
+            let t193_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t189 + (t53_sq * t192_sq));
+            let t197: f64 = calspan_a0 + t73 + t75 - t72_c_slip;
+            let t198_c_slip_mod: f64 = t72_c_slip + (t87_total_slip * t197);
+            let t199_sq: f64 = t198_c_slip_mod * t198_c_slip_mod;
+            let t200_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t195 + (t84_sq * t199_sq));
+            let t204: f64 = calspan_a0 + t103 + t105 - t102_c_slip;
+            let t205_c_slip_mod: f64 = t102_c_slip + (t116_total_slip * t204);
+            let t206_sq: f64 = t205_c_slip_mod * t205_c_slip_mod;
+            let t209: f64 = calspan_a0 + t132 + t134 - t131_c_slip;
+            let t210_c_slip_mod: f64 = t131_c_slip + (t145_total_slip * t209);
+            let t211_sq: f64 = t210_c_slip_mod * t210_c_slip_mod;
+            let t214: f64 = t43_sq * t49_sq;
+            let t215: f64 = k9_sq_force_guard + t189
+                + (t50_inv * k13_sq_calspan_cs_fz * t214);
+            let t216_sqrt: f64 = ::vehicle::math::sqrt(t215);
+            let t217_pow: f64 = t215 * t216_sqrt;
+            let t218: f64 = t58_inv * k14 * t217_pow;
+            let t219: f64 = t59_inv * k15;
+            let t220: f64 = t51_inv * t216_sqrt;
+            let t221: f64 = t218 + (t215 * t219) + (k16_inv_mu0 * t220);
+            let t222: f64 = t59_inv * k17;
+            let t223_inv: f64 = 1.0 / (1.0 + t218 + (t215 * t222) + (k18 * t220));
+            let t230: f64 = t80_sq * t81_inv;
+            let t231: f64 = k9_sq_force_guard + t195 + (t196 * t230);
+            let t232_sqrt: f64 = ::vehicle::math::sqrt(t231);
+            let t233_pow: f64 = t231 * t232_sqrt;
+            let t234: f64 = k14 * t89_inv * t233_pow;
+            let t235: f64 = k15 * t90_inv;
+            let t236: f64 = k16_inv_mu0 * t232_sqrt;
+            let t237: f64 = t234 + (t231 * t235) + (t82_inv * t236);
+            let t238: f64 = k17 * t90_inv;
+            let t239_inv: f64 = 1.0
+                / (1.0 + t234 + (t231 * t238) + (k18 * t82_inv * t232_sqrt));
+            let t247: f64 = t109_sq * t110_inv;
+            let t248: f64 = k9_sq_force_guard + t246 + (t203 * t247);
+            let t249_sqrt: f64 = ::vehicle::math::sqrt(t248);
+            let t250_pow: f64 = t248 * t249_sqrt;
+            let t251: f64 = k14 * t118_inv * t250_pow;
+            let t252: f64 = k15 * t119_inv;
+            let t253: f64 = k16_inv_mu0 * t249_sqrt;
+            let t254: f64 = t251 + (t248 * t252) + (t111_inv * t253);
+            let t255: f64 = k17 * t119_inv;
+            let t256_inv: f64 = 1.0
+                / (1.0 + t251 + (t248 * t255) + (k18 * t111_inv * t249_sqrt));
+            let t257_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t246 + (t113_sq * t206_sq));
+            let t267: f64 = t138_sq * t139_inv;
+            let t268: f64 = k9_sq_force_guard + t266 + (t208 * t267);
+            let t269_sqrt: f64 = ::vehicle::math::sqrt(t268);
+            let t270_pow: f64 = t268 * t269_sqrt;
+            let t271: f64 = k14 * t147_inv * t270_pow;
+            let t272: f64 = k15 * t148_inv;
+            let t273: f64 = k16_inv_mu0 * t269_sqrt;
+            let t274: f64 = t271 + (t268 * t272) + (t140_inv * t273);
+            let t275: f64 = k17 * t148_inv;
+            let t276_inv: f64 = 1.0
+                / (1.0 + t271 + (t268 * t275) + (k18 * t140_inv * t269_sqrt));
+            let t277_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t266 + (t142_sq * t211_sq));
+            let t290: f64 = t288 + (t49_sq * t50_inv * t289);
+            let t291: f64 = t155 + (t56_total_slip * (t156 + t286 - t155));
+            let t292: f64 = k65 * (t58_inv * t216_sqrt);
+            let t293: f64 = t290 * t292;
+            let t294: f64 = t154 * (t51_inv * t51_inv * t51_inv * t51_inv) * k66
+                * t217_pow;
+            let t295: f64 = t154 * (t58_inv * t215);
+            let t296: f64 = t51_inv * (1.0 / t216_sqrt);
+            let t297: f64 = t154 * (t59_inv * t216_sqrt);
+            let t298: f64 = t53_sq * t191_c_slip_mod;
+            let t299: f64 = t288 + (2.0 * t291 * t298);
+            let t300: f64 = t34_slip_fl * t191_c_slip_mod;
+            let t301: f64 = t221 * t223_inv;
+            let t302: f64 = (t154 * t193_rsqrt) * (t301 * (mu0 * t57));
+            let t303: f64 = t40_fz_fl * t57;
+            let t304: f64 = t193_rsqrt * t303;
+            let t305: f64 = mu0 * t304;
+            let t306: f64 = t301 * t305;
+            let t307: f64 = t223_inv * t305;
+            let t308: f64 = t300 * t307;
+            let t309: f64 = t305 * (t221 * (t223_inv * t223_inv));
+            let t310: f64 = t300 * t309;
+            let t311: f64 = t301 * ((t193_rsqrt * t193_rsqrt * t193_rsqrt) * t303);
+            let t312: f64 = t311 * (k72 * t300);
+            let t328: f64 = t307 * t326;
+            let t329: f64 = t309 * t326;
+            let t330: f64 = t311 * (k73 * t326);
+            let t338: f64 = t336 + (t230 * t337);
+            let t339: f64 = t158 + (t87_total_slip * (t159 + t334 - t158));
+            let t340: f64 = k65 * (t89_inv * t232_sqrt);
+            let t341: f64 = t338 * t340;
+            let t342: f64 = k66 * t157 * (t82_inv * t82_inv * t82_inv * t82_inv)
+                * t233_pow;
+            let t343: f64 = t157 * (t89_inv * t231);
+            let t344: f64 = t82_inv * (1.0 / t232_sqrt);
+            let t345: f64 = t90_inv * t157;
+            let t346: f64 = t84_sq * t198_c_slip_mod;
+            let t347: f64 = t336 + (2.0 * t339 * t346);
+            let t348: f64 = t65_slip_fr * t198_c_slip_mod;
+            let t349: f64 = t237 * t239_inv;
+            let t350: f64 = (t157 * t200_rsqrt) * (t349 * (mu0 * t88));
+            let t351: f64 = t71_fz_fr * t88;
+            let t352: f64 = t200_rsqrt * t351;
+            let t353: f64 = mu0 * t352;
+            let t354: f64 = t349 * t353;
+            let t355: f64 = t239_inv * t353;
+            let t356: f64 = t348 * t355;
+            let t357: f64 = t353 * (t237 * (t239_inv * t239_inv));
+            let t358: f64 = t348 * t357;
+            let t359: f64 = t349 * ((t200_rsqrt * t200_rsqrt * t200_rsqrt) * t351);
+            let t360: f64 = t359 * (k72 * t348);
+            let t376: f64 = t355 * t374;
+            let t377: f64 = t357 * t374;
+            let t378: f64 = t359 * (k73 * t374);
+            let t386: f64 = t384 + (t247 * t385);
+            let t387: f64 = t161 + (t116_total_slip * (t162 + t382 - t161));
+            let t388: f64 = k65 * (t118_inv * t249_sqrt);
+            let t389: f64 = t386 * t388;
+            let t390: f64 = k66 * t160 * (t111_inv * t111_inv * t111_inv * t111_inv)
+                * t250_pow;
+            let t391: f64 = t160 * (t118_inv * t248);
+            let t392: f64 = t111_inv * (1.0 / t249_sqrt);
+            let t393: f64 = t119_inv * t160;
+            let t394: f64 = t113_sq * t205_c_slip_mod;
+            let t395: f64 = t384 + (2.0 * t387 * t394);
+            let t396: f64 = t95_slip_rl * t205_c_slip_mod;
+            let t397: f64 = t254 * t256_inv;
+            let t398: f64 = (t160 * t257_rsqrt) * (t397 * (mu0 * t117));
+            let t399: f64 = t101_fz_rl * t117;
+            let t400: f64 = t257_rsqrt * t399;
+            let t401: f64 = mu0 * t400;
+            let t402: f64 = t397 * t401;
+            let t403: f64 = t256_inv * t401;
+            let t404: f64 = t396 * t403;
+            let t405: f64 = t401 * (t254 * (t256_inv * t256_inv));
+            let t406: f64 = t396 * t405;
+            let t407: f64 = t397 * ((t257_rsqrt * t257_rsqrt * t257_rsqrt) * t399);
+            let t408: f64 = t407 * (k72 * t396);
+            let t424: f64 = t403 * t422;
+            let t425: f64 = t405 * t422;
+            let t426: f64 = t407 * (k73 * t422);
+            let t434: f64 = t432 + (t267 * t433);
+            let t435: f64 = t164 + (t145_total_slip * (t165 + t430 - t164));
+            let t436: f64 = k65 * (t147_inv * t269_sqrt);
+            let t437: f64 = t434 * t436;
+            let t438: f64 = k66 * t163 * (t140_inv * t140_inv * t140_inv * t140_inv)
+                * t270_pow;
+            let t439: f64 = t163 * (t147_inv * t268);
+            let t440: f64 = t140_inv * (1.0 / t269_sqrt);
+            let t441: f64 = t148_inv * t163;
+            let t442: f64 = t142_sq * t210_c_slip_mod;
+            let t443: f64 = t432 + (2.0 * t435 * t442);
+            let t444: f64 = t124_slip_rr * t210_c_slip_mod;
+            let t445: f64 = t274 * t276_inv;
+            let t446: f64 = (t163 * t277_rsqrt) * (t445 * (mu0 * t146));
+            let t447: f64 = t130_fz_rr * t146;
+            let t448: f64 = t277_rsqrt * t447;
+            let t449: f64 = mu0 * t448;
+            let t450: f64 = t445 * t449;
+            let t451: f64 = t276_inv * t449;
+            let t452: f64 = t444 * t451;
+            let t453: f64 = t449 * (t274 * (t276_inv * t276_inv));
+            let t454: f64 = t444 * t453;
+            let t455: f64 = t445 * ((t277_rsqrt * t277_rsqrt * t277_rsqrt) * t447);
+            let t456: f64 = t455 * (k72 * t444);
+            let t472: f64 = t451 * t470;
+            let t473: f64 = t453 * t470;
+            let t474: f64 = t455 * (k73 * t470);
+            let t478: f64 = (t43_sq * k80 * t477)
+                + (t167 * (t36_inv * t36_inv * t36_inv) * k81 * t214);
+            let t479: f64 = t292 * t478;
+            let t480: f64 = t34_slip_fl * t192_sq;
+            let t481: f64 = t168_rsqrt * t190;
+            let t482: f64 = t55_inv * t166_select;
+            let t483: f64 = t481 * t482;
+            let t484: f64 = (2.0 * t166_select * t480)
+                + (2.0 * (t34_slip_fl * t34_slip_fl * t34_slip_fl) * t191_c_slip_mod
+                    * t483);
+            let t485: f64 = t191_c_slip_mod * t306;
+            let t486: f64 = t168_rsqrt * t301;
+            let t487: f64 = t486 * (t40_fz_fl * t193_rsqrt);
+            let t488: f64 = k82 * t482;
+            let t494: f64 = t326 * t487;
+            let t496: f64 = t65_slip_fr * t199_sq;
+            let t497: f64 = t171_rsqrt * t197;
+            let t498: f64 = t86_inv * t169_select;
+            let t499: f64 = t497 * t498;
+            let t500: f64 = (2.0 * t169_select * t496)
+                + (2.0 * (t65_slip_fr * t65_slip_fr * t65_slip_fr) * t198_c_slip_mod
+                    * t499);
+            let t501: f64 = t198_c_slip_mod * t354;
+            let t502: f64 = t171_rsqrt * t349;
+            let t503: f64 = t502 * (t71_fz_fr * t200_rsqrt);
+            let t504: f64 = k82 * t498;
+            let t510: f64 = t374 * t503;
+            let t512: f64 = t104_sq * t511;
+            let t513: f64 = (k80 * t512)
                 + (t104_sq * t109_sq * k81 * t173 * (t97_inv * t97_inv * t97_inv));
-            let t510: f64 = t384 * t509;
-            let t512: f64 = t174_rsqrt * t200;
-            let t513: f64 = t115_inv * t172_select;
-            let t514: f64 = (2.0 * t202_sq * t511)
-                + (2.0 * (t95_slip_rl * t95_slip_rl * t95_slip_rl) * t201_c_slip_mod
-                    * t512 * t513);
-            let t515: f64 = t201_c_slip_mod * t398;
-            let t516: f64 = t174_rsqrt * t393;
-            let t517: f64 = t200 * t516;
-            let t518: f64 = t516 * (t101_fz_rl * t253_rsqrt);
-            let t525: f64 = t418 * t518;
-            let t527: f64 = t133_sq * t526;
-            let t528: f64 = (k80 * t527)
+            let t514: f64 = t388 * t513;
+            let t516: f64 = t174_rsqrt * t204;
+            let t517: f64 = t115_inv * t172_select;
+            let t518: f64 = (2.0 * t206_sq * t515)
+                + (2.0 * (t95_slip_rl * t95_slip_rl * t95_slip_rl) * t205_c_slip_mod
+                    * t516 * t517);
+            let t519: f64 = t205_c_slip_mod * t402;
+            let t520: f64 = t174_rsqrt * t397;
+            let t521: f64 = t204 * t520;
+            let t522: f64 = t520 * (t101_fz_rl * t257_rsqrt);
+            let t529: f64 = t422 * t522;
+            let t531: f64 = t133_sq * t530;
+            let t532: f64 = (k80 * t531)
                 + (t133_sq * t138_sq * k81 * t176 * (t126_inv * t126_inv * t126_inv));
-            let t529: f64 = t432 * t528;
-            let t531: f64 = t177_rsqrt * t205;
-            let t532: f64 = t144_inv * t175_select;
-            let t533: f64 = (2.0 * t207_sq * t530)
-                + (2.0 * (t124_slip_rr * t124_slip_rr * t124_slip_rr) * t206_c_slip_mod
-                    * t531 * t532);
-            let t534: f64 = t206_c_slip_mod * t446;
-            let t535: f64 = t177_rsqrt * t441;
-            let t536: f64 = t205 * t535;
-            let t537: f64 = t535 * (t130_fz_rr * t273_rsqrt);
-            let t544: f64 = t466 * t537;
-            let t553: f64 = t473 * t552;
-            let t554: f64 = t548 + t551 + (t16_cos * t553);
-            let t555: f64 = 2.0 * t17_sin * t546;
-            let t556: f64 = (-2.0) * t16_cos * t549;
-            let t557: f64 = t54 * (t55_inv * t55_inv);
-            let t558: f64 = t288 * t554;
-            let t559: f64 = t294 * t477;
-            let t573: f64 = t491 * t572;
-            let t574: f64 = t568 + t571 + (t16_cos * t573);
-            let t575: f64 = 2.0 * t17_sin * t566;
-            let t576: f64 = (-2.0) * t16_cos * t569;
-            let t577: f64 = t85 * (t86_inv * t86_inv);
-            let t578: f64 = t336 * t574;
-            let t579: f64 = t342 * t493;
-            let t590: f64 = t589 + (t110_inv * t199 * (t12 - t4 + (omega_rl * k83)));
-            let t592: f64 = t114 * (t115_inv * t115_inv);
-            let t593: f64 = (t115_inv * ((2.0 * t591) - t588)) + (t588 * t592);
-            let t594: f64 = t384 * t590;
-            let t595: f64 = t390 * t512;
-            let t596: f64 = t589 + (2.0 * t202_sq * t591) + (t593 * t595);
-            let t597: f64 = k73 * t396;
-            let t608: f64 = t607 + (t139_inv * (t4 + t12 + (omega_rr * k83)) * t204);
-            let t610: f64 = t143 * (t144_inv * t144_inv);
-            let t611: f64 = (t144_inv * ((2.0 * t609) - t606)) + (t606 * t610);
-            let t612: f64 = t432 * t608;
-            let t613: f64 = t438 * t531;
-            let t614: f64 = t607 + (2.0 * t207_sq * t609) + (t611 * t613);
-            let t615: f64 = k73 * t444;
-            let t622: f64 = t302 * t621;
-            let t624: f64 = t302 * t623;
-            let t625: f64 = k92 * t490;
-            let t628: f64 = t350 * t627;
-            let t630: f64 = t350 * t629;
-            let t631: f64 = k92 * t506;
-            let t635: f64 = k92 * t525;
-            let t639: f64 = k92 * t544;
-            let t643: f64 = t641 + t642 + (t17_sin * t553);
-            let t644: f64 = (-2.0) * t16_cos * t546;
-            let t645: f64 = (-2.0) * t17_sin * t549;
-            let t646: f64 = t288 * t643;
-            let t649: f64 = t647 + t648 + (t17_sin * t573);
-            let t650: f64 = (-2.0) * t16_cos * t566;
-            let t651: f64 = (-2.0) * t17_sin * t569;
-            let t652: f64 = t336 * t649;
-            let t654: f64 = t384 * t653;
-            let t656: f64 = t432 * t655;
-            let t662: f64 = (-2.0) * t152 * t549;
-            let t664: f64 = (-2.0) * t153 * t569;
-            let t671: f64 = t668 + t670 - (k97 * t508);
-            let t672: f64 = t107_inv * t667;
-            let t674: f64 = (t115_inv * (t672 + t669 + (2.0 * t673)))
-                - (t592 * (t672 + t669));
-            let t675: f64 = t384 * t671;
-            let t676: f64 = t668 + t670 + (2.0 * t202_sq * t673) + (t595 * t674);
-            let t684: f64 = t681 + t683 + (k97 * t527);
-            let t685: f64 = t136_inv * t667;
-            let t687: f64 = (t144_inv * (t685 - t682 + (2.0 * t686)))
-                - (t610 * (t685 - t682));
-            let t688: f64 = t432 * t684;
-            let t689: f64 = t681 + t683 + (2.0 * t207_sq * t686) + (t613 * t687);
-            let t692: f64 = t215 + (k68 * t292);
-            let t693: f64 = t289 + t290 + (t286 * t692) + (k67 * t291)
-                - (k16_inv_mu0 * t293);
-            let t694: f64 = t218 + (k70 * t292);
-            let t695: f64 = t289 + t290 + (t286 * t694) + (k69 * t291) + (k71 * t293);
-            let t700: f64 = t231 + (k68 * t340);
-            let t701: f64 = t337 + t338 + (t334 * t700) + (k67 * t339) - (t232 * t341);
-            let t702: f64 = t234 + (k70 * t340);
-            let t703: f64 = t337 + t338 + (t334 * t702) + (k69 * t339)
-                + (k71 * t228_sqrt * t341);
-            let t708: f64 = t248 + (k68 * t388);
-            let t709: f64 = t385 + t386 + (t382 * t708) + (k67 * t387) - (t249 * t389);
-            let t710: f64 = t251 + (k70 * t388);
-            let t711: f64 = t385 + t386 + (t382 * t710) + (k69 * t387)
-                + (k71 * t245_sqrt * t389);
-            let t714: f64 = t268 + (k68 * t436);
-            let t715: f64 = t433 + t434 + (t430 * t714) + (k67 * t435) - (t269 * t437);
-            let t716: f64 = t271 + (k70 * t436);
-            let t717: f64 = t433 + t434 + (t430 * t716) + (k69 * t435)
-                + (k71 * t265_sqrt * t437);
-            let t720: f64 = t475 + (t474 * t692);
-            let t721: f64 = t475 + (t474 * t694);
-            let t726: f64 = t74_sq
-                * ((k80 * t491) + (t80_sq * k81 * t170 * (t67_inv * t67_inv * t67_inv)));
-            let t727: f64 = t336 * t726;
-            let t728: f64 = t727 + (t700 * t726);
-            let t729: f64 = t727 + (t702 * t726);
-            let t734: f64 = t510 + (t509 * t708);
-            let t735: f64 = t510 + (t509 * t710);
-            let t738: f64 = t529 + (t528 * t714);
-            let t739: f64 = t529 + (t528 * t716);
-            let t744: f64 = (t55_inv * (t555 + t556 + (2.0 * t34_slip_fl * t743_select)))
-                - ((t555 + t556) * t557);
-            let t745: f64 = t558 + (t554 * t692);
-            let t746: f64 = t558 + (t554 * t694);
-            let t747: f64 = t548 + t551 + (2.0 * t476 * t743_select) + (t744 * t559);
-            let t748: f64 = ((k73 * t300) * (t482 * (t34_slip_fl * t186)))
-                + (t483 * (k89 * t296));
-            let t754: f64 = (t86_inv * (t575 + t576 + (2.0 * t65_slip_fr * t753_select)))
-                - ((t575 + t576) * t577);
-            let t755: f64 = t578 + (t574 * t700);
-            let t756: f64 = t578 + (t574 * t702);
-            let t757: f64 = t568 + t571 + (2.0 * t492 * t753_select) + (t754 * t579);
-            let t758: f64 = ((k73 * t348) * (t498 * (t65_slip_fr * t193)))
-                + (t499 * (k89 * t344));
-            let t762: f64 = t594 + (t590 * t708);
-            let t763: f64 = t594 + (t590 * t710);
-            let t764: f64 = (t597 * (t95_slip_rl * t517)) + (t518 * (k89 * t392));
-            let t766: f64 = t612 + (t608 * t714);
-            let t767: f64 = t612 + (t608 * t716);
-            let t768: f64 = (t615 * (t124_slip_rr * t536)) + (t537 * (k89 * t440));
-            let t781: f64 = (t55_inv * (t644 + t645 + (2.0 * t34_slip_fl * t780_select)))
-                - (t557 * (t644 + t645));
-            let t782: f64 = t646 + (t643 * t692);
-            let t783: f64 = t646 + (t643 * t694);
-            let t784: f64 = t641 + t642 + (2.0 * t476 * t780_select) + (t559 * t781);
-            let t789: f64 = (t86_inv * (t650 + t651 + (2.0 * t65_slip_fr * t788_select)))
-                - (t577 * (t650 + t651));
-            let t790: f64 = t652 + (t649 * t700);
-            let t791: f64 = t652 + (t649 * t702);
-            let t792: f64 = t647 + t648 + (2.0 * t492 * t788_select) + (t579 * t789);
-            let t796: f64 = (t107_inv * t181) * (t115_inv - t592);
-            let t797: f64 = t654 + (t653 * t708);
-            let t798: f64 = t654 + (t653 * t710);
-            let t799: f64 = t653 + (t595 * t796);
-            let t802: f64 = (t136_inv * t181) * (t144_inv - t610);
-            let t803: f64 = t656 + (t655 * t714);
-            let t804: f64 = t656 + (t655 * t716);
-            let t805: f64 = t655 + (t613 * t802);
-            let t818: f64 = t675 + (t671 * t708);
-            let t819: f64 = t675 + (t671 * t710);
-            let t821: f64 = t688 + (t684 * t714);
-            let t822: f64 = t688 + (t684 * t716);
-            let t831: f64 = t830 + t661 + (t152 * t553);
-            let t832: f64 = 2.0 * t183 * t546;
-            let t833: f64 = t288 * t831;
-            let t835: f64 = t834 + t663 + (t153 * t573);
-            let t836: f64 = 2.0 * t184 * t566;
-            let t837: f64 = t336 * t835;
-            let t838: f64 = (t55_inv * (t832 + t662 + (2.0 * t34_slip_fl * t816_select)))
-                - (t557 * (t832 + t662));
-            let t839: f64 = t833 + (t692 * t831);
-            let t840: f64 = t833 + (t694 * t831);
-            let t841: f64 = t830 + t661 + (2.0 * t476 * t816_select) + (t559 * t838);
-            let t845: f64 = (t86_inv * (t836 + t664 + (2.0 * t65_slip_fr * t817_select)))
-                - (t577 * (t836 + t664));
-            let t846: f64 = t837 + (t700 * t835);
-            let t847: f64 = t837 + (t702 * t835);
-            let t848: f64 = t834 + t663 + (2.0 * t492 * t817_select) + (t579 * t845);
+            let t533: f64 = t436 * t532;
+            let t535: f64 = t177_rsqrt * t209;
+            let t536: f64 = t144_inv * t175_select;
+            let t537: f64 = (2.0 * t211_sq * t534)
+                + (2.0 * (t124_slip_rr * t124_slip_rr * t124_slip_rr) * t210_c_slip_mod
+                    * t535 * t536);
+            let t538: f64 = t210_c_slip_mod * t450;
+            let t539: f64 = t177_rsqrt * t445;
+            let t540: f64 = t209 * t539;
+            let t541: f64 = t539 * (t130_fz_rr * t277_rsqrt);
+            let t548: f64 = t470 * t541;
+            let t559: f64 = t477 * t558;
+            let t560: f64 = t554 + t557 + (t16_cos * t559);
+            let t561: f64 = 2.0 * t17_sin * t552;
+            let t562: f64 = (-2.0) * t16_cos * t555;
+            let t563: f64 = t54 * (t55_inv * t55_inv);
+            let t564: f64 = (t55_inv * (t561 + t562 + (2.0 * t34_slip_fl * t551_select)))
+                - ((t561 + t562) * t563);
+            let t565: f64 = t292 * t560;
+            let t566: f64 = t298 * t481;
+            let t567: f64 = t554 + t557 + (2.0 * t480 * t551_select) + (t564 * t566);
+            let t585: f64 = t495 * t584;
+            let t586: f64 = t580 + t583 + (t16_cos * t585);
+            let t587: f64 = 2.0 * t17_sin * t578;
+            let t588: f64 = (-2.0) * t16_cos * t581;
+            let t589: f64 = t85 * (t86_inv * t86_inv);
+            let t590: f64 = (t86_inv * (t587 + t588 + (2.0 * t65_slip_fr * t577_select)))
+                - ((t587 + t588) * t589);
+            let t591: f64 = t340 * t586;
+            let t592: f64 = t346 * t497;
+            let t593: f64 = t580 + t583 + (2.0 * t496 * t577_select) + (t590 * t592);
+            let t604: f64 = t603 + (t110_inv * t203 * (t12 - t4 + (omega_rl * k83)));
+            let t605: f64 = t114 * (t115_inv * t115_inv);
+            let t606: f64 = t388 * t604;
+            let t607: f64 = t394 * t516;
+            let t608: f64 = k73 * t400;
+            let t615: f64 = t614 + (t139_inv * (t4 + t12 + (omega_rr * k83)) * t208);
+            let t616: f64 = t143 * (t144_inv * t144_inv);
+            let t617: f64 = t436 * t615;
+            let t618: f64 = t442 * t535;
+            let t619: f64 = k73 * t448;
+            let t624: f64 = t306 * t623;
+            let t626: f64 = t306 * t625;
+            let t627: f64 = k92 * t494;
+            let t630: f64 = t354 * t629;
+            let t632: f64 = t354 * t631;
+            let t633: f64 = k92 * t510;
+            let t635: f64 = k92 * t529;
+            let t637: f64 = k92 * t548;
+            let t642: f64 = t640 + t641 + (t17_sin * t559);
+            let t643: f64 = (-2.0) * t16_cos * t552;
+            let t644: f64 = (-2.0) * t17_sin * t555;
+            let t645: f64 = (t55_inv * (t643 + t644 + (2.0 * t34_slip_fl * t639_select)))
+                - (t563 * (t643 + t644));
+            let t646: f64 = t292 * t642;
+            let t647: f64 = t640 + t641 + (2.0 * t480 * t639_select) + (t566 * t645);
+            let t653: f64 = t651 + t652 + (t17_sin * t585);
+            let t654: f64 = (-2.0) * t16_cos * t578;
+            let t655: f64 = (-2.0) * t17_sin * t581;
+            let t656: f64 = (t86_inv * (t654 + t655 + (2.0 * t65_slip_fr * t650_select)))
+                - (t589 * (t654 + t655));
+            let t657: f64 = t340 * t653;
+            let t658: f64 = t651 + t652 + (2.0 * t496 * t650_select) + (t592 * t656);
+            let t662: f64 = t388 * t661;
+            let t664: f64 = t436 * t663;
+            let t670: f64 = (-2.0) * t152 * t555;
+            let t672: f64 = (-2.0) * t153 * t581;
+            let t677: f64 = t674 + t676 - (k97 * t512);
+            let t678: f64 = t107_inv * t673;
+            let t679: f64 = t388 * t677;
+            let t683: f64 = t680 + t682 + (k97 * t531);
+            let t684: f64 = t136_inv * t673;
+            let t685: f64 = t436 * t683;
+            let t686: f64 = t219 + (k68 * t296);
+            let t687: f64 = t293 + t294 + (t290 * t686) + (k67 * t295)
+                - (k16_inv_mu0 * t297);
+            let t688: f64 = t222 + (k70 * t296);
+            let t689: f64 = t293 + t294 + (t290 * t688) + (k69 * t295) + (k71 * t297);
+            let t694: f64 = t235 + (k68 * t344);
+            let t695: f64 = t341 + t342 + (t338 * t694) + (k67 * t343) - (t236 * t345);
+            let t696: f64 = t238 + (k70 * t344);
+            let t697: f64 = t341 + t342 + (t338 * t696) + (k69 * t343)
+                + (k71 * t232_sqrt * t345);
+            let t702: f64 = t252 + (k68 * t392);
+            let t703: f64 = t389 + t390 + (t386 * t702) + (k67 * t391) - (t253 * t393);
+            let t704: f64 = t255 + (k70 * t392);
+            let t705: f64 = t389 + t390 + (t386 * t704) + (k69 * t391)
+                + (k71 * t249_sqrt * t393);
+            let t708: f64 = t272 + (k68 * t440);
+            let t709: f64 = t437 + t438 + (t434 * t708) + (k67 * t439) - (t273 * t441);
+            let t710: f64 = t275 + (k70 * t440);
+            let t711: f64 = t437 + t438 + (t434 * t710) + (k69 * t439)
+                + (k71 * t269_sqrt * t441);
+            let t714: f64 = t479 + (t478 * t686);
+            let t715: f64 = t479 + (t478 * t688);
+            let t720: f64 = t74_sq
+                * ((k80 * t495) + (t80_sq * k81 * t170 * (t67_inv * t67_inv * t67_inv)));
+            let t721: f64 = t340 * t720;
+            let t722: f64 = t721 + (t694 * t720);
+            let t723: f64 = t721 + (t696 * t720);
+            let t728: f64 = t514 + (t513 * t702);
+            let t729: f64 = t514 + (t513 * t704);
+            let t732: f64 = t533 + (t532 * t708);
+            let t733: f64 = t533 + (t532 * t710);
+            let t736: f64 = t565 + (t560 * t686);
+            let t737: f64 = t565 + (t560 * t688);
+            let t738: f64 = ((k73 * t304) * (t486 * (t34_slip_fl * t190)))
+                + (t487 * (k89 * t300));
+            let t739: f64 = t591 + (t586 * t694);
+            let t740: f64 = t591 + (t586 * t696);
+            let t741: f64 = ((k73 * t352) * (t502 * (t65_slip_fr * t197)))
+                + (t503 * (k89 * t348));
+            let t742: f64 = t606 + (t604 * t702);
+            let t743: f64 = t606 + (t604 * t704);
+            let t744: f64 = (t608 * (t95_slip_rl * t521)) + (t522 * (k89 * t396));
+            let t745: f64 = t617 + (t615 * t708);
+            let t746: f64 = t617 + (t615 * t710);
+            let t747: f64 = (t619 * (t124_slip_rr * t540)) + (t541 * (k89 * t444));
+            let t750: f64 = t646 + (t642 * t686);
+            let t751: f64 = t646 + (t642 * t688);
+            let t752: f64 = t657 + (t653 * t694);
+            let t753: f64 = t657 + (t653 * t696);
+            let t754: f64 = (t107_inv * t185) * (t115_inv - t605);
+            let t755: f64 = t662 + (t661 * t702);
+            let t756: f64 = t662 + (t661 * t704);
+            let t757: f64 = t661 + (t607 * t754);
+            let t760: f64 = (t136_inv * t185) * (t144_inv - t616);
+            let t761: f64 = t664 + (t663 * t708);
+            let t762: f64 = t664 + (t663 * t710);
+            let t763: f64 = t663 + (t618 * t760);
+            let t770: f64 = t679 + (t677 * t702);
+            let t771: f64 = t679 + (t677 * t704);
+            let t772: f64 = t685 + (t683 * t708);
+            let t773: f64 = t685 + (t683 * t710);
+            let t781: f64 = (t115_inv * ((2.0 * t780) - t602)) + (t602 * t605);
+            let t782: f64 = t603 + (2.0 * t206_sq * t780) + (t607 * t781);
+            let t788: f64 = (t144_inv * ((2.0 * t787) - t613)) + (t613 * t616);
+            let t789: f64 = t614 + (2.0 * t211_sq * t787) + (t618 * t788);
+            let t795: f64 = t794 + t669 + (t152 * t559);
+            let t796: f64 = 2.0 * t187 * t552;
+            let t797: f64 = t292 * t795;
+            let t799: f64 = t798 + t671 + (t153 * t585);
+            let t800: f64 = 2.0 * t188 * t578;
+            let t801: f64 = t340 * t799;
+            let t806: f64 = (t115_inv * (t678 + t675 + (2.0 * t805)))
+                - (t605 * (t678 + t675));
+            let t807: f64 = t674 + t676 + (2.0 * t206_sq * t805) + (t607 * t806);
+            let t814: f64 = (t144_inv * (t684 - t681 + (2.0 * t813)))
+                - (t616 * (t684 - t681));
+            let t815: f64 = t680 + t682 + (2.0 * t211_sq * t813) + (t618 * t814);
+            let t840: f64 = (t55_inv * (t796 + t670 + (2.0 * t34_slip_fl * t768_select)))
+                - (t563 * (t796 + t670));
+            let t841: f64 = t797 + (t686 * t795);
+            let t842: f64 = t797 + (t688 * t795);
+            let t843: f64 = t794 + t669 + (2.0 * t480 * t768_select) + (t566 * t840);
+            let t847: f64 = (t86_inv * (t800 + t672 + (2.0 * t65_slip_fr * t769_select)))
+                - (t589 * (t800 + t672));
+            let t848: f64 = t801 + (t694 * t799);
+            let t849: f64 = t801 + (t696 * t799);
+            let t850: f64 = t798 + t671 + (2.0 * t496 * t769_select) + (t592 * t847);
             (
-                -(t296 * t298) - (t34_slip_fl * t287 * t302) - (t693 * t304)
-                    + (t695 * t306) + (t295 * t308),
-                (t298 * t322) + (t302 * t323) + (t693 * t324) - (t695 * t325)
-                    + (t295 * t326),
-                -(t344 * t346) - (t65_slip_fr * t335 * t350) - (t701 * t352)
-                    + (t703 * t354) + (t343 * t356),
-                (t346 * t370) + (t350 * t371) + (t701 * t372) - (t703 * t373)
-                    + (t343 * t374),
-                -(t392 * t394) - (t95_slip_rl * t383 * t398) - (t709 * t400)
-                    + (t711 * t402) + (t391 * t404),
-                (t394 * t418) + (t398 * t419) + (t709 * t420) - (t711 * t421)
-                    + (t391 * t422),
-                -(t440 * t442) - (t124_slip_rr * t431 * t446) - (t715 * t448)
-                    + (t717 * t450) + (t439 * t452),
-                (t442 * t466) + (t446 * t467) + (t715 * t468) - (t717 * t469)
-                    + (t439 * t470),
-                -(t166_select * t481) - (t53_sq * t302 * t479) + (t294 * t483 * t484)
-                    - (t304 * t720) + (t306 * t721) + (t308 * t480),
-                (t324 * t720) - (t34_slip_fl * t484 * t490) - (t325 * t721)
-                    + (t326 * t480),
-                -(t169_select * t497) - (t84_sq * t350 * t495) + (t342 * t499 * t500)
-                    - (t352 * t728) + (t354 * t729) + (t356 * t496),
-                (t372 * t728) - (t65_slip_fr * t500 * t506) - (t373 * t729)
-                    + (t374 * t496),
-                (t513 * ((k82 * t390 * t518) - (t113_sq * t397 * t517)))
-                    - (t172_select * t515) - (t400 * t734) + (t402 * t735)
-                    + (t404 * t514),
-                (t420 * t734) - (t115_inv * k82 * t511 * t525) - (t421 * t735)
-                    + (t422 * t514),
-                (t532 * ((k82 * t438 * t537) - (t142_sq * t445 * t536)))
-                    - (t175_select * t534) - (t448 * t738) + (t450 * t739)
-                    + (t452 * t533),
-                (t468 * t738) - (t144_inv * k82 * t530 * t544) - (t469 * t739)
-                    + (t470 * t533),
-                (t744 * t748) - (t481 * t743_select) - (t304 * t745) + (t306 * t746)
-                    + (t308 * t747),
-                (t754 * t758) - (t497 * t753_select) - (t352 * t755) + (t354 * t756)
-                    + (t356 * t757),
-                (t593 * t764) - (t515 * t586_select) - (t400 * t762) + (t402 * t763)
-                    + (t404 * t596),
-                (t611 * t768) - (t534 * t604_select) - (t448 * t766) + (t450 * t767)
-                    + (t452 * t614),
-                (t17_sin * t622) - (t16_cos * t624) + (t744 * t625) + (t324 * t745)
-                    - (t325 * t746) + (t326 * t747),
-                (t17_sin * t628) - (t16_cos * t630) + (t754 * t631) + (t372 * t755)
-                    - (t373 * t756) + (t374 * t757),
-                (t393 * t597 * t634) + (t593 * t635) + (t420 * t762) - (t421 * t763)
-                    + (t422 * t596),
-                (t441 * t615 * t638) + (t611 * t639) + (t468 * t766) - (t469 * t767)
-                    + (t470 * t614),
-                (t748 * t781) - (t481 * t780_select) - (t304 * t782) + (t306 * t783)
-                    + (t308 * t784),
-                (t758 * t789) - (t497 * t788_select) - (t352 * t790) + (t354 * t791)
-                    + (t356 * t792),
-                (t764 * t796) - (t400 * t797) + (t402 * t798) + (t404 * t799),
-                (t768 * t802) - (t448 * t803) + (t450 * t804) + (t452 * t805),
-                -(t16_cos * t622) - (t17_sin * t624) + (t625 * t781) + (t324 * t782)
-                    - (t325 * t783) + (t326 * t784),
-                -(t16_cos * t628) - (t17_sin * t630) + (t631 * t789) + (t372 * t790)
-                    - (t373 * t791) + (t374 * t792),
-                (t635 * t796) - (t398 * t657) + (t420 * t797) - (t421 * t798)
-                    + (t422 * t799),
-                (t639 * t802) - (t446 * t659) + (t468 * t803) - (t469 * t804)
-                    + (t470 * t805),
-                (t674 * t764) - (t515 * t666_select) - (t400 * t818) + (t402 * t819)
-                    + (t404 * t676),
-                (t687 * t768) - (t534 * t680_select) - (t448 * t821) + (t450 * t822)
-                    + (t452 * t689),
-                ((t393 * t396) * ((k101 * t657) + (t27_vwx_rl * k102 * t633)))
-                    + (t635 * t674) + (t420 * t818) - (t421 * t819) + (t422 * t676),
-                ((t441 * t444) * ((k101 * t659) + (t28_vwx_rr * k103 * t637)))
-                    + (t639 * t687) + (t468 * t821) - (t469 * t822) + (t470 * t689),
-                (t748 * t838) - (t481 * t816_select) - (t304 * t839) + (t306 * t840)
-                    + (t308 * t841),
-                (t758 * t845) - (t497 * t817_select) - (t352 * t846) + (t354 * t847)
-                    + (t356 * t848),
-                (t183 * t622) - (t152 * t624) + (t625 * t838) + (t324 * t839)
-                    - (t325 * t840) + (t326 * t841),
-                (t184 * t628) - (t153 * t630) + (t631 * t845) + (t372 * t846)
-                    - (t373 * t847) + (t374 * t848),
+                -(t300 * t302) - (t34_slip_fl * t291 * t306) - (t687 * t308)
+                    + (t689 * t310) + (t299 * t312),
+                (t302 * t326) + (t306 * t327) + (t687 * t328) - (t689 * t329)
+                    + (t299 * t330),
+                -(t348 * t350) - (t65_slip_fr * t339 * t354) - (t695 * t356)
+                    + (t697 * t358) + (t347 * t360),
+                (t350 * t374) + (t354 * t375) + (t695 * t376) - (t697 * t377)
+                    + (t347 * t378),
+                -(t396 * t398) - (t95_slip_rl * t387 * t402) - (t703 * t404)
+                    + (t705 * t406) + (t395 * t408),
+                (t398 * t422) + (t402 * t423) + (t703 * t424) - (t705 * t425)
+                    + (t395 * t426),
+                -(t444 * t446) - (t124_slip_rr * t435 * t450) - (t709 * t452)
+                    + (t711 * t454) + (t443 * t456),
+                (t446 * t470) + (t450 * t471) + (t709 * t472) - (t711 * t473)
+                    + (t443 * t474),
+                -(t166_select * t485) - (t53_sq * t306 * t483) + (t298 * t487 * t488)
+                    - (t308 * t714) + (t310 * t715) + (t312 * t484),
+                (t328 * t714) - (t34_slip_fl * t488 * t494) - (t329 * t715)
+                    + (t330 * t484),
+                -(t169_select * t501) - (t84_sq * t354 * t499) + (t346 * t503 * t504)
+                    - (t356 * t722) + (t358 * t723) + (t360 * t500),
+                (t376 * t722) - (t65_slip_fr * t504 * t510) - (t377 * t723)
+                    + (t378 * t500),
+                (t517 * ((k82 * t394 * t522) - (t113_sq * t401 * t521)))
+                    - (t172_select * t519) - (t404 * t728) + (t406 * t729)
+                    + (t408 * t518),
+                (t424 * t728) - (t115_inv * k82 * t515 * t529) - (t425 * t729)
+                    + (t426 * t518),
+                (t536 * ((k82 * t442 * t541) - (t142_sq * t449 * t540)))
+                    - (t175_select * t538) - (t452 * t732) + (t454 * t733)
+                    + (t456 * t537),
+                (t472 * t732) - (t144_inv * k82 * t534 * t548) - (t473 * t733)
+                    + (t474 * t537),
+                (t744 * t754) - (t404 * t755) + (t406 * t756) + (t408 * t757),
+                (t747 * t760) - (t452 * t761) + (t454 * t762) + (t456 * t763),
+                (t635 * t754) - (t402 * t665) + (t424 * t755) - (t425 * t756)
+                    + (t426 * t757),
+                (t637 * t760) - (t450 * t667) + (t472 * t761) - (t473 * t762)
+                    + (t474 * t763),
+                (t564 * t738) - (t485 * t551_select) - (t308 * t736) + (t310 * t737)
+                    + (t312 * t567),
+                (t590 * t741) - (t501 * t577_select) - (t356 * t739) + (t358 * t740)
+                    + (t360 * t593),
+                (t17_sin * t624) - (t16_cos * t626) + (t564 * t627) + (t328 * t736)
+                    - (t329 * t737) + (t330 * t567),
+                (t17_sin * t630) - (t16_cos * t632) + (t590 * t633) + (t376 * t739)
+                    - (t377 * t740) + (t378 * t593),
+                (t645 * t738) - (t485 * t639_select) - (t308 * t750) + (t310 * t751)
+                    + (t312 * t647),
+                (t656 * t741) - (t501 * t650_select) - (t356 * t752) + (t358 * t753)
+                    + (t360 * t658),
+                -(t16_cos * t624) - (t17_sin * t626) + (t627 * t645) + (t328 * t750)
+                    - (t329 * t751) + (t330 * t647),
+                -(t16_cos * t630) - (t17_sin * t632) + (t633 * t656) + (t376 * t752)
+                    - (t377 * t753) + (t378 * t658),
+                (t744 * t781) - (t519 * t779_select) - (t404 * t742) + (t406 * t743)
+                    + (t408 * t782),
+                (t747 * t788) - (t538 * t786_select) - (t452 * t745) + (t454 * t746)
+                    + (t456 * t789),
+                (t397 * t421 * t608 * t778) + (t635 * t781) + (t424 * t742)
+                    - (t425 * t743) + (t426 * t782),
+                (t445 * t469 * t619 * t785) + (t637 * t788) + (t472 * t745)
+                    - (t473 * t746) + (t474 * t789),
+                (t738 * t840) - (t485 * t768_select) - (t308 * t841) + (t310 * t842)
+                    + (t312 * t843),
+                (t741 * t847) - (t501 * t769_select) - (t356 * t848) + (t358 * t849)
+                    + (t360 * t850),
+                (t744 * t806) - (t519 * t804_select) - (t404 * t770) + (t406 * t771)
+                    + (t408 * t807),
+                (t747 * t814) - (t538 * t812_select) - (t452 * t772) + (t454 * t773)
+                    + (t456 * t815),
+                (t187 * t624) - (t152 * t626) + (t627 * t840) + (t328 * t841)
+                    - (t329 * t842) + (t330 * t843),
+                (t188 * t630) - (t153 * t632) + (t633 * t847) + (t376 * t848)
+                    - (t377 * t849) + (t378 * t850),
+                ((t397 * t400) * ((k101 * t665) + (k102 * t421 * t802))) + (t635 * t806)
+                    + (t424 * t770) - (t425 * t771) + (t426 * t807),
+                ((t445 * t448) * ((k101 * t667) + (k103 * t469 * t810))) + (t637 * t814)
+                    + (t472 * t772) - (t473 * t773) + (t474 * t815),
             )
         } else {
             let t37_slip_theory_fl: f64 = t32 * t36_inv;
@@ -6843,345 +7049,347 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             let t120: f64 = 1.0 + t98_slip_theory_rl;
             let t127_slip_theory_rr: f64 = t122 * t126_inv;
             let t149: f64 = 1.0 + t127_slip_theory_rr;
-            let t190_inv: f64 = 1.0 / (2.0 + (2.0 * t37_slip_theory_fl));
-            let t197_inv: f64 = 1.0 / (2.0 + (2.0 * t68_slip_theory_fr));
-            let t198_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t191 + (t84_sq * t192));
-            let t203_inv: f64 = 1.0 / (2.0 + (2.0 * t98_slip_theory_rl));
-            let t208_inv: f64 = 1.0 / (2.0 + (2.0 * t127_slip_theory_rr));
-            let t220_rsqrt: f64 = 1.0
+            let t194_inv: f64 = 1.0 / (2.0 + (2.0 * t37_slip_theory_fl));
+            let t201_inv: f64 = 1.0 / (2.0 + (2.0 * t68_slip_theory_fr));
+            let t202_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t195 + (t84_sq * t196));
+            let t207_inv: f64 = 1.0 / (2.0 + (2.0 * t98_slip_theory_rl));
+            let t212_inv: f64 = 1.0 / (2.0 + (2.0 * t127_slip_theory_rr));
+            let t224_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t185 + (t43_sq * k13_sq_calspan_cs_fz * t53_sq),
+                    k9_sq_force_guard + t189 + (t43_sq * k13_sq_calspan_cs_fz * t53_sq),
                 );
-            let t221: f64 = t40_fz_fl * t190_inv;
-            let t222: f64 = mu0 * t220_rsqrt;
-            let t223_lambda: f64 = t221 * t222;
-            let t236: f64 = t71_fz_fr * t197_inv;
-            let t237: f64 = mu0 * t198_rsqrt;
-            let t238_lambda: f64 = t236 * t237;
-            let t254: f64 = k9_sq_force_guard + t242 + (t113_sq * t199);
-            let t255_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t254);
-            let t256: f64 = t101_fz_rl * t203_inv;
-            let t257: f64 = mu0 * t255_rsqrt;
-            let t258_lambda: f64 = t256 * t257;
-            let t274: f64 = k9_sq_force_guard + t262 + (t142_sq * t204);
-            let t275_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t274);
-            let t276: f64 = t130_fz_rr * t208_inv;
-            let t277: f64 = mu0 * t275_rsqrt;
-            let t278_lambda: f64 = t276 * t277;
-            let t318: f64 = t36_inv * t40_fz_fl;
-            let t319: f64 = calspan_cs_fz * t318;
-            let t320: f64 = t32 * t319;
-            let t328: f64 = t60 * t322;
-            let t366: f64 = t67_inv * t71_fz_fr;
-            let t367: f64 = calspan_cs_fz * t366;
-            let t368: f64 = t63 * t367;
-            let t376: f64 = t91 * t370;
-            let t413: f64 = calspan_cs_fz * t93;
-            let t415: f64 = t97_inv * t101_fz_rl;
-            let t416: f64 = t413 * t415;
-            let t424: f64 = t120 * t418;
-            let t461: f64 = calspan_cs_fz * t122;
-            let t463: f64 = t126_inv * t130_fz_rr;
-            let t464: f64 = t461 * t463;
-            let t472: f64 = t149 * t466;
-            let t485: f64 = t167 * t473;
+            let t225: f64 = t40_fz_fl * t194_inv;
+            let t226: f64 = mu0 * t224_rsqrt;
+            let t227_lambda: f64 = t225 * t226;
+            let t240: f64 = t71_fz_fr * t201_inv;
+            let t241: f64 = mu0 * t202_rsqrt;
+            let t242_lambda: f64 = t240 * t241;
+            let t258: f64 = k9_sq_force_guard + t246 + (t113_sq * t203);
+            let t259_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t258);
+            let t260: f64 = t101_fz_rl * t207_inv;
+            let t261: f64 = mu0 * t259_rsqrt;
+            let t262_lambda: f64 = t260 * t261;
+            let t278: f64 = k9_sq_force_guard + t266 + (t142_sq * t208);
+            let t279_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t278);
+            let t280: f64 = t130_fz_rr * t212_inv;
+            let t281: f64 = mu0 * t279_rsqrt;
+            let t282_lambda: f64 = t280 * t281;
+            let t322: f64 = t36_inv * t40_fz_fl;
+            let t323: f64 = calspan_cs_fz * t322;
+            let t324: f64 = t32 * t323;
+            let t332: f64 = t60 * t326;
+            let t370: f64 = t67_inv * t71_fz_fr;
+            let t371: f64 = calspan_cs_fz * t370;
+            let t372: f64 = t63 * t371;
+            let t380: f64 = t91 * t374;
+            let t417: f64 = calspan_cs_fz * t93;
+            let t419: f64 = t97_inv * t101_fz_rl;
+            let t420: f64 = t417 * t419;
+            let t428: f64 = t120 * t422;
+            let t465: f64 = calspan_cs_fz * t122;
+            let t467: f64 = t126_inv * t130_fz_rr;
+            let t468: f64 = t465 * t467;
+            let t476: f64 = t149 * t470;
+            let t489: f64 = t167 * t477;
             let (
-                t225_dugoff_saturation,
-                t316_select,
-                t489_select,
-                t750_select,
-                t786_select,
-                t843_select,
-            ) = if t223_lambda < 1.0 {
-                let t224: f64 = 2.0 - t223_lambda;
-                let t309: f64 = t284 + (t53_sq * t285);
-                let t310_pow: f64 = t220_rsqrt * t220_rsqrt * t220_rsqrt;
-                let t311: f64 = t154 * t190_inv;
-                let t312: f64 = t221 * t310_pow;
-                let t313: f64 = k72 * t312;
-                let t314: f64 = t222 * t224;
-                let t315: f64 = t312 * (k73 * t224);
-                let t486_inv: f64 = t190_inv * t190_inv;
-                let t487: f64 = t486_inv
-                    * (t40_fz_fl * ((t36_inv * k83) - (2.0 * t485)));
-                let t488: f64 = ((t40_fz_fl * t40_fz_fl * t40_fz_fl) * k84)
-                    * ((t34_slip_fl * t190_inv) * (t166_select * t310_pow));
-                let t560: f64 = t34_slip_fl * t552;
-                let t561: f64 = t318 * (t220_rsqrt * t486_inv);
-                let t562: f64 = k90 * t561;
-                let t563: f64 = t561 * (k91 * t224);
-                let t749: f64 = t548 + t551 + (t743_select * t560);
-                let t785: f64 = t641 + t642 + (t560 * t780_select);
-                let t842: f64 = t830 + t661 + (t560 * t816_select);
+                t229_dugoff_saturation,
+                t320_select,
+                t493_select,
+                t573_select,
+                t649_select,
+                t845_select,
+            ) = if t227_lambda < 1.0 {
+                let t228: f64 = 2.0 - t227_lambda;
+                let t313: f64 = t288 + (t53_sq * t289);
+                let t314_pow: f64 = t224_rsqrt * t224_rsqrt * t224_rsqrt;
+                let t315: f64 = t154 * t194_inv;
+                let t316: f64 = t225 * t314_pow;
+                let t317: f64 = k72 * t316;
+                let t318: f64 = t226 * t228;
+                let t319: f64 = t316 * (k73 * t228);
+                let t490_inv: f64 = t194_inv * t194_inv;
+                let t491: f64 = t490_inv
+                    * (t40_fz_fl * ((t36_inv * k83) - (2.0 * t489)));
+                let t492: f64 = ((t40_fz_fl * t40_fz_fl * t40_fz_fl) * k84)
+                    * ((t34_slip_fl * t194_inv) * (t166_select * t314_pow));
+                let t568: f64 = t34_slip_fl * t558;
+                let t569: f64 = t554 + t557 + (t551_select * t568);
+                let t570: f64 = t322 * (t224_rsqrt * t490_inv);
+                let t571: f64 = k90 * t570;
+                let t572: f64 = t570 * (k91 * t228);
+                let t648: f64 = t640 + t641 + (t568 * t639_select);
+                let t844: f64 = t794 + t669 + (t568 * t768_select);
                 (
-                    t223_lambda * t224,
-                    (t311 * t314) + (t309 * t315)
-                        + (t223_lambda * ((t309 * t313) - (t222 * t311))),
-                    -(t314 * t487) - (t224 * t488)
-                        + (t223_lambda * ((t222 * t487) + t488)),
-                    (t16_cos * t563) + (t315 * t749)
-                        + (t223_lambda * ((t16_cos * t562) + (t313 * t749))),
-                    (t17_sin * t563) + (t315 * t785)
-                        + (t223_lambda * ((t17_sin * t562) + (t313 * t785))),
-                    (t152 * t563) + (t315 * t842)
-                        + (t223_lambda * ((t152 * t562) + (t313 * t842))),
+                    t227_lambda * t228,
+                    (t315 * t318) + (t313 * t319)
+                        + (t227_lambda * ((t313 * t317) - (t226 * t315))),
+                    -(t318 * t491) - (t228 * t492)
+                        + (t227_lambda * ((t226 * t491) + t492)),
+                    (t16_cos * t572) + (t319 * t569)
+                        + (t227_lambda * ((t16_cos * t571) + (t317 * t569))),
+                    (t17_sin * t572) + (t319 * t648)
+                        + (t227_lambda * ((t17_sin * t571) + (t317 * t648))),
+                    (t152 * t572) + (t319 * t844)
+                        + (t227_lambda * ((t152 * t571) + (t317 * t844))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t317: f64 = t36_inv * t225_dugoff_saturation;
-            let t327: f64 = t60 * t225_dugoff_saturation;
-            let t501: f64 = t170 * t491;
+            let t321: f64 = t36_inv * t229_dugoff_saturation;
+            let t331: f64 = t60 * t229_dugoff_saturation;
+            let t505: f64 = t170 * t495;
             let (
-                t240_dugoff_saturation,
-                t364_select,
-                t505_select,
-                t760_select,
-                t794_select,
-                t850_select,
-            ) = if t238_lambda < 1.0 {
-                let t239: f64 = 2.0 - t238_lambda;
-                let t357: f64 = t332 + (t84_sq * t333);
-                let t358_pow: f64 = t198_rsqrt * t198_rsqrt * t198_rsqrt;
-                let t359: f64 = t157 * t197_inv;
-                let t360: f64 = t236 * t358_pow;
-                let t361: f64 = k72 * t360;
-                let t362: f64 = t237 * t239;
-                let t363: f64 = t360 * (k73 * t239);
-                let t502_inv: f64 = t197_inv * t197_inv;
-                let t503: f64 = t502_inv
-                    * (t71_fz_fr * ((t67_inv * k83) - (2.0 * t501)));
-                let t504: f64 = (t169_select * (t71_fz_fr * t71_fz_fr * t71_fz_fr))
-                    * ((t65_slip_fr * t197_inv) * (k84 * t358_pow));
-                let t580: f64 = t65_slip_fr * t572;
-                let t581: f64 = t366 * (t198_rsqrt * t502_inv);
-                let t582: f64 = k90 * t581;
-                let t583: f64 = t581 * (k91 * t239);
-                let t759: f64 = t568 + t571 + (t753_select * t580);
-                let t793: f64 = t647 + t648 + (t580 * t788_select);
-                let t849: f64 = t834 + t663 + (t580 * t817_select);
+                t244_dugoff_saturation,
+                t368_select,
+                t509_select,
+                t599_select,
+                t660_select,
+                t852_select,
+            ) = if t242_lambda < 1.0 {
+                let t243: f64 = 2.0 - t242_lambda;
+                let t361: f64 = t336 + (t84_sq * t337);
+                let t362_pow: f64 = t202_rsqrt * t202_rsqrt * t202_rsqrt;
+                let t363: f64 = t157 * t201_inv;
+                let t364: f64 = t240 * t362_pow;
+                let t365: f64 = k72 * t364;
+                let t366: f64 = t241 * t243;
+                let t367: f64 = t364 * (k73 * t243);
+                let t506_inv: f64 = t201_inv * t201_inv;
+                let t507: f64 = t506_inv
+                    * (t71_fz_fr * ((t67_inv * k83) - (2.0 * t505)));
+                let t508: f64 = (t169_select * (t71_fz_fr * t71_fz_fr * t71_fz_fr))
+                    * ((t65_slip_fr * t201_inv) * (k84 * t362_pow));
+                let t594: f64 = t65_slip_fr * t584;
+                let t595: f64 = t580 + t583 + (t577_select * t594);
+                let t596: f64 = t370 * (t202_rsqrt * t506_inv);
+                let t597: f64 = k90 * t596;
+                let t598: f64 = t596 * (k91 * t243);
+                let t659: f64 = t651 + t652 + (t594 * t650_select);
+                let t851: f64 = t798 + t671 + (t594 * t769_select);
                 (
-                    t238_lambda * t239,
-                    (t359 * t362) + (t357 * t363)
-                        + (t238_lambda * ((t357 * t361) - (t237 * t359))),
-                    -(t362 * t503) - (t239 * t504)
-                        + (t238_lambda * ((t237 * t503) + t504)),
-                    (t16_cos * t583) + (t363 * t759)
-                        + (t238_lambda * ((t16_cos * t582) + (t361 * t759))),
-                    (t17_sin * t583) + (t363 * t793)
-                        + (t238_lambda * ((t17_sin * t582) + (t361 * t793))),
-                    (t153 * t583) + (t363 * t849)
-                        + (t238_lambda * ((t153 * t582) + (t361 * t849))),
+                    t242_lambda * t243,
+                    (t363 * t366) + (t361 * t367)
+                        + (t242_lambda * ((t361 * t365) - (t241 * t363))),
+                    -(t366 * t507) - (t243 * t508)
+                        + (t242_lambda * ((t241 * t507) + t508)),
+                    (t16_cos * t598) + (t367 * t595)
+                        + (t242_lambda * ((t16_cos * t597) + (t365 * t595))),
+                    (t17_sin * t598) + (t367 * t659)
+                        + (t242_lambda * ((t17_sin * t597) + (t365 * t659))),
+                    (t153 * t598) + (t367 * t851)
+                        + (t242_lambda * ((t153 * t597) + (t365 * t851))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t365: f64 = t67_inv * t240_dugoff_saturation;
-            let t375: f64 = t91 * t240_dugoff_saturation;
-            let t519: f64 = t173 * t507;
+            let t369: f64 = t67_inv * t244_dugoff_saturation;
+            let t379: f64 = t91 * t244_dugoff_saturation;
+            let t523: f64 = t173 * t511;
             let (
-                t260_dugoff_saturation,
-                t412_select,
-                t523_select,
-                t602_select,
-                t678_select,
-                t800_select,
-            ) = if t258_lambda < 1.0 {
-                let t259: f64 = 2.0 - t258_lambda;
-                let t405: f64 = t380 + (t113_sq * t381);
-                let t406_pow: f64 = t255_rsqrt * t255_rsqrt * t255_rsqrt;
-                let t407: f64 = t160 * t257;
-                let t408: f64 = t256 * t406_pow;
-                let t409: f64 = k72 * t408;
-                let t410: f64 = t203_inv * t259;
-                let t411: f64 = t408 * (k73 * t259);
-                let t520_inv: f64 = t203_inv * t203_inv;
-                let t521: f64 = (t101_fz_rl * ((t97_inv * k83) - (2.0 * t519)))
-                    * (t257 * t520_inv);
-                let t522: f64 = (k84 * t406_pow)
-                    * ((t101_fz_rl * t101_fz_rl * t101_fz_rl) * t511);
-                let t598: f64 = t104_sq * k64;
-                let t599: f64 = t589 + (t591 * t598);
-                let t600: f64 = t415 * (t255_rsqrt * t520_inv);
-                let t601: f64 = t259 * t600;
-                let t677: f64 = t668 + t670 + (t598 * t673);
+                t264_dugoff_saturation,
+                t416_select,
+                t527_select,
+                t758_select,
+                t784_select,
+                t809_select,
+            ) = if t262_lambda < 1.0 {
+                let t263: f64 = 2.0 - t262_lambda;
+                let t409: f64 = t384 + (t113_sq * t385);
+                let t410_pow: f64 = t259_rsqrt * t259_rsqrt * t259_rsqrt;
+                let t411: f64 = t160 * t261;
+                let t412: f64 = t260 * t410_pow;
+                let t413: f64 = k72 * t412;
+                let t414: f64 = t207_inv * t263;
+                let t415: f64 = t412 * (k73 * t263);
+                let t524_inv: f64 = t207_inv * t207_inv;
+                let t525: f64 = (t101_fz_rl * ((t97_inv * k83) - (2.0 * t523)))
+                    * (t261 * t524_inv);
+                let t526: f64 = (k84 * t410_pow)
+                    * ((t101_fz_rl * t101_fz_rl * t101_fz_rl) * t515);
+                let t609: f64 = t104_sq * k64;
+                let t610: f64 = t419 * (t259_rsqrt * t524_inv);
+                let t611: f64 = t263 * t610;
+                let t783: f64 = t603 + (t609 * t780);
+                let t808: f64 = t674 + t676 + (t609 * t805);
                 (
-                    t258_lambda * t259,
-                    (t407 * t410) + (t405 * t411)
-                        + (t258_lambda * ((t405 * t409) - (t203_inv * t407))),
-                    -(t259 * t521) - (t410 * t522)
-                        + (t258_lambda * (t521 + (t203_inv * t522))),
-                    (k91 * t601) + (t411 * t599)
-                        + (t258_lambda * ((k90 * t600) + (t409 * t599))),
-                    (k98 * t601) + (t411 * t677)
-                        + (t258_lambda * ((t409 * t677) - (k98 * t600))),
-                    t653 * (t411 + (t104_sq * k95 * t520_inv * (1.0 / (t254 * t254)))),
+                    t262_lambda * t263,
+                    (t411 * t414) + (t409 * t415)
+                        + (t262_lambda * ((t409 * t413) - (t207_inv * t411))),
+                    -(t263 * t525) - (t414 * t526)
+                        + (t262_lambda * (t525 + (t207_inv * t526))),
+                    t661 * (t415 + (t104_sq * k95 * t524_inv * (1.0 / (t258 * t258)))),
+                    (k91 * t611) + (t415 * t783)
+                        + (t262_lambda * ((k90 * t610) + (t413 * t783))),
+                    (k98 * t611) + (t415 * t808)
+                        + (t262_lambda * ((t413 * t808) - (k98 * t610))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t414: f64 = t97_inv * t260_dugoff_saturation;
-            let t423: f64 = t120 * t260_dugoff_saturation;
-            let t524: f64 = t260_dugoff_saturation * t415;
-            let t538: f64 = t176 * t526;
+            let t418: f64 = t97_inv * t264_dugoff_saturation;
+            let t427: f64 = t120 * t264_dugoff_saturation;
+            let t528: f64 = t264_dugoff_saturation * t419;
+            let t542: f64 = t176 * t530;
             let (
-                t280_dugoff_saturation,
-                t460_select,
-                t542_select,
-                t620_select,
-                t691_select,
-                t806_select,
-            ) = if t278_lambda < 1.0 {
-                let t279: f64 = 2.0 - t278_lambda;
-                let t453: f64 = t428 + (t142_sq * t429);
-                let t454_pow: f64 = t275_rsqrt * t275_rsqrt * t275_rsqrt;
-                let t455: f64 = t163 * t277;
-                let t456: f64 = t276 * t454_pow;
-                let t457: f64 = k72 * t456;
-                let t458: f64 = t208_inv * t279;
-                let t459: f64 = t456 * (k73 * t279);
-                let t539_inv: f64 = t208_inv * t208_inv;
-                let t540: f64 = (t130_fz_rr * ((t126_inv * k83) - (2.0 * t538)))
-                    * (t277 * t539_inv);
-                let t541: f64 = (k84 * t454_pow)
-                    * ((t130_fz_rr * t130_fz_rr * t130_fz_rr) * t530);
-                let t616: f64 = t133_sq * k64;
-                let t617: f64 = t607 + (t609 * t616);
-                let t618: f64 = t463 * (t275_rsqrt * t539_inv);
-                let t619: f64 = t279 * t618;
-                let t690: f64 = t681 + t683 + (t616 * t686);
+                t284_dugoff_saturation,
+                t464_select,
+                t546_select,
+                t764_select,
+                t791_select,
+                t817_select,
+            ) = if t282_lambda < 1.0 {
+                let t283: f64 = 2.0 - t282_lambda;
+                let t457: f64 = t432 + (t142_sq * t433);
+                let t458_pow: f64 = t279_rsqrt * t279_rsqrt * t279_rsqrt;
+                let t459: f64 = t163 * t281;
+                let t460: f64 = t280 * t458_pow;
+                let t461: f64 = k72 * t460;
+                let t462: f64 = t212_inv * t283;
+                let t463: f64 = t460 * (k73 * t283);
+                let t543_inv: f64 = t212_inv * t212_inv;
+                let t544: f64 = (t130_fz_rr * ((t126_inv * k83) - (2.0 * t542)))
+                    * (t281 * t543_inv);
+                let t545: f64 = (k84 * t458_pow)
+                    * ((t130_fz_rr * t130_fz_rr * t130_fz_rr) * t534);
+                let t620: f64 = t133_sq * k64;
+                let t621: f64 = t467 * (t279_rsqrt * t543_inv);
+                let t622: f64 = t283 * t621;
+                let t790: f64 = t614 + (t620 * t787);
+                let t816: f64 = t680 + t682 + (t620 * t813);
                 (
-                    t278_lambda * t279,
-                    (t455 * t458) + (t453 * t459)
-                        + (t278_lambda * ((t453 * t457) - (t208_inv * t455))),
-                    -(t279 * t540) - (t458 * t541)
-                        + (t278_lambda * (t540 + (t208_inv * t541))),
-                    (k91 * t619) + (t459 * t617)
-                        + (t278_lambda * ((k90 * t618) + (t457 * t617))),
-                    (t459 * t690) - (k98 * t619)
-                        + (t278_lambda * ((k98 * t618) + (t457 * t690))),
-                    t655 * (t459 + (t133_sq * k95 * t539_inv * (1.0 / (t274 * t274)))),
+                    t282_lambda * t283,
+                    (t459 * t462) + (t457 * t463)
+                        + (t282_lambda * ((t457 * t461) - (t212_inv * t459))),
+                    -(t283 * t544) - (t462 * t545)
+                        + (t282_lambda * (t544 + (t212_inv * t545))),
+                    t663 * (t463 + (t133_sq * k95 * t543_inv * (1.0 / (t278 * t278)))),
+                    (k91 * t622) + (t463 * t790)
+                        + (t282_lambda * ((k90 * t621) + (t461 * t790))),
+                    (t463 * t816) - (k98 * t622)
+                        + (t282_lambda * ((k98 * t621) + (t461 * t816))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t462: f64 = t126_inv * t280_dugoff_saturation;
-            let t471: f64 = t149 * t280_dugoff_saturation;
-            let t543: f64 = t280_dugoff_saturation * t463;
-            let t564: f64 = t225_dugoff_saturation * t319;
-            let t584: f64 = t240_dugoff_saturation * t367;
-            let t626: f64 = t327 * t621;
-            let t632: f64 = t375 * t627;
-            let t636: f64 = t414 * t418;
-            let t640: f64 = t462 * t466;
-            let t658: f64 = t423 * t657;
-            let t660: f64 = t471 * t659;
-            let t770: f64 = (t317 * t322) - (t327 * t623);
-            let t772: f64 = (t365 * t370) - (t375 * t629);
+            let t466: f64 = t126_inv * t284_dugoff_saturation;
+            let t475: f64 = t149 * t284_dugoff_saturation;
+            let t547: f64 = t284_dugoff_saturation * t467;
+            let t574: f64 = t229_dugoff_saturation * t323;
+            let t600: f64 = t244_dugoff_saturation * t371;
+            let t628: f64 = t331 * t623;
+            let t634: f64 = t379 * t629;
+            let t636: f64 = t418 * t422;
+            let t638: f64 = t466 * t470;
+            let t666: f64 = t427 * t665;
+            let t668: f64 = t475 * t667;
+            let t748: f64 = (t321 * t326) - (t331 * t625);
+            let t749: f64 = (t369 * t374) - (t379 * t631);
+            let t792: f64 = t421 * t427;
+            let t793: f64 = t469 * t475;
             (
-                -(t32 * t155 * t317) - (t316_select * t320),
-                (t323 * t327) + (t316_select * t328),
-                -(t63 * t158 * t365) - (t364_select * t368),
-                (t371 * t375) + (t364_select * t376),
-                -(t160 * t413 * t414) - (t412_select * t416),
-                (t419 * t423) + (t412_select * t424),
-                -(t163 * t461 * t462) - (t460_select * t464),
-                (t467 * t471) + (t460_select * t472),
-                (t225_dugoff_saturation * ((k85 * t318) + (t41_c_slip * t485)))
-                    - (t320 * t489_select),
-                (t225_dugoff_saturation * t322 * (-(re * t36_inv) - t485))
-                    + (t328 * t489_select),
-                (t240_dugoff_saturation * ((k85 * t366) + (t72_c_slip * t501)))
-                    - (t368 * t505_select),
-                (t240_dugoff_saturation * t370 * (-(re * t67_inv) - t501))
-                    + (t376 * t505_select),
-                (k85 * t524)
-                    + (t101_fz_rl * t110_inv * t173 * t260_dugoff_saturation * t413)
-                    - (t416 * t523_select),
-                (t260_dugoff_saturation * t418 * (-(re * t97_inv) - t519))
-                    + (t424 * t523_select),
-                (k85 * t543)
-                    + (t130_fz_rr * t139_inv * t176 * t280_dugoff_saturation * t461)
-                    - (t464 * t542_select),
-                (t280_dugoff_saturation * t466 * (-(re * t126_inv) - t538))
-                    + (t472 * t542_select),
-                -(t16_cos * t564) - (t320 * t750_select),
-                -(t16_cos * t584) - (t368 * t760_select),
-                -(calspan_cs_fz * t524) - (t416 * t602_select),
-                -(calspan_cs_fz * t543) - (t464 * t620_select),
-                (t17_sin * t626) + (t16_cos * t770) + (t328 * t750_select),
-                (t17_sin * t632) + (t16_cos * t772) + (t376 * t760_select),
-                t636 - (0.5 * t423 * t634) + (t424 * t602_select),
-                t640 - (0.5 * t471 * t638) + (t472 * t620_select),
-                -(t17_sin * t564) - (t320 * t786_select),
-                -(t17_sin * t584) - (t368 * t794_select),
-                -(t416 * t800_select),
-                -(t464 * t806_select),
-                (t17_sin * t770) - (t16_cos * t626) + (t328 * t786_select),
-                (t17_sin * t772) - (t16_cos * t632) + (t376 * t794_select),
-                (t424 * t800_select) - t658,
-                (t472 * t806_select) - t660,
-                (k99 * t524) - (t416 * t678_select),
-                (k100 * t543) - (t464 * t691_select),
-                (b * t658) + (t423 * t633 * t665) + (k4_y_rr * t636)
-                    + (t424 * t678_select),
-                (b * t660) + (t471 * t637 * t679) + (k3_y_rl * t640)
-                    + (t472 * t691_select),
-                -(t152 * t564) - (t320 * t843_select),
-                -(t153 * t584) - (t368 * t850_select),
-                (t183 * t626) + (t152 * t770) + (t328 * t843_select),
-                (t184 * t632) + (t153 * t772) + (t376 * t850_select),
+                -(t32 * t155 * t321) - (t320_select * t324),
+                (t327 * t331) + (t320_select * t332),
+                -(t63 * t158 * t369) - (t368_select * t372),
+                (t375 * t379) + (t368_select * t380),
+                -(t160 * t417 * t418) - (t416_select * t420),
+                (t423 * t427) + (t416_select * t428),
+                -(t163 * t465 * t466) - (t464_select * t468),
+                (t471 * t475) + (t464_select * t476),
+                (t229_dugoff_saturation * ((k85 * t322) + (t41_c_slip * t489)))
+                    - (t324 * t493_select),
+                (t229_dugoff_saturation * t326 * (-(re * t36_inv) - t489))
+                    + (t332 * t493_select),
+                (t244_dugoff_saturation * ((k85 * t370) + (t72_c_slip * t505)))
+                    - (t372 * t509_select),
+                (t244_dugoff_saturation * t374 * (-(re * t67_inv) - t505))
+                    + (t380 * t509_select),
+                (k85 * t528)
+                    + (t101_fz_rl * t110_inv * t173 * t264_dugoff_saturation * t417)
+                    - (t420 * t527_select),
+                (t264_dugoff_saturation * t422 * (-(re * t97_inv) - t523))
+                    + (t428 * t527_select),
+                (k85 * t547)
+                    + (t130_fz_rr * t139_inv * t176 * t284_dugoff_saturation * t465)
+                    - (t468 * t546_select),
+                (t284_dugoff_saturation * t470 * (-(re * t126_inv) - t542))
+                    + (t476 * t546_select),
+                -(t420 * t758_select),
+                -(t468 * t764_select),
+                (t428 * t758_select) - t666,
+                (t476 * t764_select) - t668,
+                -(t16_cos * t574) - (t324 * t573_select),
+                -(t16_cos * t600) - (t372 * t599_select),
+                (t17_sin * t628) + (t16_cos * t748) + (t332 * t573_select),
+                (t17_sin * t634) + (t16_cos * t749) + (t380 * t599_select),
+                -(t17_sin * t574) - (t324 * t649_select),
+                -(t17_sin * t600) - (t372 * t660_select),
+                (t17_sin * t748) - (t16_cos * t628) + (t332 * t649_select),
+                (t17_sin * t749) - (t16_cos * t634) + (t380 * t660_select),
+                -(calspan_cs_fz * t528) - (t420 * t784_select),
+                -(calspan_cs_fz * t547) - (t468 * t791_select),
+                t636 - (0.5 * t778 * t792) + (t428 * t784_select),
+                t638 - (0.5 * t785 * t793) + (t476 * t791_select),
+                -(t152 * t574) - (t324 * t845_select),
+                -(t153 * t600) - (t372 * t852_select),
+                (k99 * t528) - (t420 * t809_select),
+                (k100 * t547) - (t468 * t817_select),
+                (t187 * t628) + (t152 * t748) + (t332 * t845_select),
+                (t188 * t634) + (t153 * t749) + (t380 * t852_select),
+                (b * t666) + (t792 * t803) + (k4_y_rr * t636) + (t428 * t809_select),
+                (b * t668) + (t793 * t811) + (k3_y_rl * t638) + (t476 * t817_select),
             )
         };
-        let t698: f64 = (t16_cos * t696_select) - (t17_sin * t697_select);
-        let t699: f64 = (t17_sin * t696_select) + (t16_cos * t697_select);
-        let t706: f64 = (t16_cos * t704_select) - (t17_sin * t705_select);
-        let t707: f64 = (t17_sin * t704_select) + (t16_cos * t705_select);
-        let t724: f64 = (t16_cos * t722_select) - (t17_sin * t723_select);
-        let t725: f64 = (t17_sin * t722_select) + (t16_cos * t723_select);
-        let t732: f64 = (t16_cos * t730_select) - (t17_sin * t731_select);
-        let t733: f64 = (t17_sin * t730_select) + (t16_cos * t731_select);
-        let t774: f64 = t751_select + t761_select;
-        let t775: f64 = t771_select + t773_select;
-        let t776: f64 = t765_select + t769_select
-            - (drag * (t150_sqrt + (t11_sq_vx * (1.0 / t150_sqrt)))) + (t16_cos * t774)
-            - (t17_sin * t775);
-        let t779: f64 = t777_select + t778_select + (t17_sin * t774) + (t16_cos * t775)
-            + t180;
-        let t810: f64 = t787_select + t795_select;
-        let t811: f64 = t808_select + t809_select;
-        let t812: f64 = t801_select + t807_select + (t16_cos * t810) - (t17_sin * t811)
-            - t180;
-        let t815: f64 = t813_select + t814_select + (t17_sin * t810) + (t16_cos * t811);
-        let t854: f64 = t844_select + t851_select;
-        let t855: f64 = t852_select + t853_select;
-        let t856: f64 = t820_select + t823_select + (t16_cos * t854) - (t17_sin * t855)
+        let t692: f64 = (t16_cos * t690_select) - (t17_sin * t691_select);
+        let t693: f64 = (t17_sin * t690_select) + (t16_cos * t691_select);
+        let t700: f64 = (t16_cos * t698_select) - (t17_sin * t699_select);
+        let t701: f64 = (t17_sin * t698_select) + (t16_cos * t699_select);
+        let t718: f64 = (t16_cos * t716_select) - (t17_sin * t717_select);
+        let t719: f64 = (t17_sin * t716_select) + (t16_cos * t717_select);
+        let t726: f64 = (t16_cos * t724_select) - (t17_sin * t725_select);
+        let t727: f64 = (t17_sin * t724_select) + (t16_cos * t725_select);
+        let t818: f64 = t30 * t549;
+        let t819: f64 = t61 * t575;
+        let t828: f64 = t824_select + t825_select;
+        let t829: f64 = t826_select + t827_select;
+        let t830: f64 = t759_select + t765_select + (t16_cos * t828) - (t17_sin * t829)
+            - t182;
+        let t831: f64 = t766_select + t767_select + (t17_sin * t828) + (t16_cos * t829);
+        let t834: f64 = t820_select + t821_select;
+        let t835: f64 = t822_select + t823_select;
+        let t836: f64 = t832_select + t833_select
+            - (drag * (t150_sqrt + (t11_sq_vx * (1.0 / t150_sqrt)))) + (t16_cos * t834)
+            - (t17_sin * t835);
+        let t839: f64 = t837_select + t838_select + (t17_sin * t834) + (t16_cos * t835)
+            + t182;
+        let t858: f64 = t846_select + t853_select;
+        let t859: f64 = t856_select + t857_select;
+        let t860: f64 = t854_select + t855_select + (t16_cos * t858) - (t17_sin * t859)
             - (vy * k49);
-        let t857: f64 = t824_select + t825_select + (t17_sin * t854) + (t16_cos * t855)
+        let t863: f64 = t861_select + t862_select + (t17_sin * t858) + (t16_cos * t859)
             + (vx * k49);
-        res[(2, 3)] = k51_inv * t699;
-        res[(2, 4)] = k51_inv * t707;
-        res[(2, 5)] = k51_inv * t713_select;
-        res[(2, 6)] = k51_inv * t719_select;
-        res[(2, 21)] = k51_inv * t725;
-        res[(2, 22)] = k51_inv * t733;
-        res[(2, 23)] = k51_inv * t737_select;
-        res[(2, 24)] = k51_inv * t741_select;
-        res[(2, 25)] = r + (k51_inv * t779);
-        res[(2, 26)] = k51_inv * t815;
-        res[(2, 27)] = vx + (k51_inv * t857);
-        res[(3, 3)] = k51_inv * t698;
-        res[(3, 4)] = k51_inv * t706;
-        res[(3, 5)] = k51_inv * t712_select;
-        res[(3, 6)] = k51_inv * t718_select;
-        res[(3, 21)] = k51_inv * t724;
-        res[(3, 22)] = k51_inv * t732;
-        res[(3, 23)] = k51_inv * t736_select;
-        res[(3, 24)] = k51_inv * t740_select;
-        res[(3, 25)] = k51_inv * t776;
-        res[(3, 26)] = (k51_inv * t812) - r;
-        res[(3, 27)] = (k51_inv * t856) - vy;
+        res[(2, 3)] = k51_inv * t693;
+        res[(2, 4)] = k51_inv * t701;
+        res[(2, 5)] = k51_inv * t707_select;
+        res[(2, 6)] = k51_inv * t713_select;
+        res[(2, 21)] = k51_inv * t719;
+        res[(2, 22)] = k51_inv * t727;
+        res[(2, 23)] = k51_inv * t731_select;
+        res[(2, 24)] = k51_inv * t735_select;
+        res[(2, 25)] = r + (k51_inv * t839);
+        res[(2, 26)] = k51_inv * t831;
+        res[(2, 27)] = vx + (k51_inv * t863);
+        res[(3, 3)] = k51_inv * t692;
+        res[(3, 4)] = k51_inv * t700;
+        res[(3, 5)] = k51_inv * t706_select;
+        res[(3, 6)] = k51_inv * t712_select;
+        res[(3, 21)] = k51_inv * t718;
+        res[(3, 22)] = k51_inv * t726;
+        res[(3, 23)] = k51_inv * t730_select;
+        res[(3, 24)] = k51_inv * t734_select;
+        res[(3, 25)] = k51_inv * t836;
+        res[(3, 26)] = (k51_inv * t830) - r;
+        res[(3, 27)] = (k51_inv * t860) - vy;
         res[(4, 27)] = 1.0;
         res[(5, 2)] = 1.0;
         res[(6, 1)] = 1.0;
@@ -7205,66 +7413,132 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[(12, 20)] = k114;
         res[(13, 0)] = k115;
         res[(13, 1)] = k116;
-        res[(13, 3)] = k53_inv_iyy * (k74 - (k52 * t698));
-        res[(13, 4)] = k53_inv_iyy * (k74 - (k52 * t706));
-        res[(13, 5)] = k53_inv_iyy * (k26 - (k52 * t712_select));
-        res[(13, 6)] = k53_inv_iyy * (k26 - (k52 * t718_select));
+        res[(13, 3)] = k53_inv_iyy * (k74 - (k52 * t692));
+        res[(13, 4)] = k53_inv_iyy * (k74 - (k52 * t700));
+        res[(13, 5)] = k53_inv_iyy * (k26 - (k52 * t706_select));
+        res[(13, 6)] = k53_inv_iyy * (k26 - (k52 * t712_select));
         res[(13, 14)] = k117;
         res[(13, 15)] = k118;
         res[(13, 17)] = k119;
         res[(13, 18)] = k119;
         res[(13, 19)] = k120;
         res[(13, 20)] = k120;
-        res[(13, 21)] = -(k87 * t724);
-        res[(13, 22)] = -(k87 * t732);
-        res[(13, 23)] = -(k87 * t736_select);
-        res[(13, 24)] = -(k87 * t740_select);
-        res[(13, 25)] = -(k87 * t776);
-        res[(13, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t812));
-        res[(13, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t856));
+        res[(13, 21)] = -(k87 * t718);
+        res[(13, 22)] = -(k87 * t726);
+        res[(13, 23)] = -(k87 * t730_select);
+        res[(13, 24)] = -(k87 * t734_select);
+        res[(13, 25)] = -(k87 * t836);
+        res[(13, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t830));
+        res[(13, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t860));
         res[(14, 2)] = k121;
-        res[(14, 3)] = k59_inv_ixx * (k43 + (k58 * t699));
-        res[(14, 4)] = k59_inv_ixx * (k44 + (k58 * t707));
-        res[(14, 5)] = k59_inv_ixx * (k34 + (k58 * t713_select));
-        res[(14, 6)] = k59_inv_ixx * (k33 + (k58 * t719_select));
+        res[(14, 3)] = k59_inv_ixx * (k43 + (k58 * t693));
+        res[(14, 4)] = k59_inv_ixx * (k44 + (k58 * t701));
+        res[(14, 5)] = k59_inv_ixx * (k34 + (k58 * t707_select));
+        res[(14, 6)] = k59_inv_ixx * (k33 + (k58 * t713_select));
         res[(14, 16)] = k122;
         res[(14, 17)] = k123;
         res[(14, 18)] = k124;
         res[(14, 19)] = k125;
         res[(14, 20)] = k126;
-        res[(14, 21)] = k88 * t725;
-        res[(14, 22)] = k88 * t733;
-        res[(14, 23)] = k88 * t737_select;
-        res[(14, 24)] = k88 * t741_select;
-        res[(14, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t779));
-        res[(14, 26)] = k88 * t815;
-        res[(14, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t857));
+        res[(14, 21)] = k88 * t719;
+        res[(14, 22)] = k88 * t727;
+        res[(14, 23)] = k88 * t731_select;
+        res[(14, 24)] = k88 * t735_select;
+        res[(14, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t839));
+        res[(14, 26)] = k88 * t831;
+        res[(14, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t863));
         res[(15, 0)] = 1.0;
-        res[(15, 1)] = t827;
-        res[(15, 2)] = t826 + (t0_cos_phi * k1_y_fl);
+        res[(15, 1)] = t775;
+        res[(15, 2)] = t774 + (t0_cos_phi * k1_y_fl);
         res[(15, 3)] = -1.0;
         res[(16, 0)] = 1.0;
-        res[(16, 1)] = t827;
-        res[(16, 2)] = t826 + (t0_cos_phi * k2_y_fr);
+        res[(16, 1)] = t775;
+        res[(16, 2)] = t774 + (t0_cos_phi * k2_y_fr);
         res[(16, 4)] = -1.0;
         res[(17, 0)] = 1.0;
-        res[(17, 1)] = t829;
-        res[(17, 2)] = t828 + (t0_cos_phi * k3_y_rl);
+        res[(17, 1)] = t777;
+        res[(17, 2)] = t776 + (t0_cos_phi * k3_y_rl);
         res[(17, 5)] = -1.0;
         res[(18, 0)] = 1.0;
-        res[(18, 1)] = t829;
-        res[(18, 2)] = t828 + (t0_cos_phi * k4_y_rr);
+        res[(18, 1)] = t777;
+        res[(18, 2)] = t776 + (t0_cos_phi * k4_y_rr);
         res[(18, 6)] = -1.0;
+        res[(19, 25)] = t55_inv * (t183 - (t16_cos * t818));
+        res[(19, 26)] = t55_inv * (-t178 - (t17_sin * t818));
+        res[(19, 27)] = t55_inv * ((t31_rsqrt * t187) - (t152 * t818));
+        res[(20, 25)] = t86_inv * (t184 - (t16_cos * t819));
+        res[(20, 26)] = t86_inv * (-t179 - (t17_sin * t819));
+        res[(20, 27)] = t86_inv * ((t62_rsqrt * t188) - (t153 * t819));
+        res[(21, 25)] = (-0.5) * t7 * t115_inv * t778;
+        res[(21, 26)] = -(t92_rsqrt * t115_inv);
+        res[(21, 27)] = t115_inv * ((b * t92_rsqrt) + (t7 * t803));
+        res[(22, 25)] = (-0.5) * t7 * t144_inv * t785;
+        res[(22, 26)] = -(t121_rsqrt * t144_inv);
+        res[(22, 27)] = t144_inv * ((b * t121_rsqrt) + (t7 * t811));
+        res[(23, 21)] = t166_select;
+        res[(23, 25)] = t551_select;
+        res[(23, 26)] = t639_select;
+        res[(23, 27)] = t768_select;
+        res[(24, 22)] = t169_select;
+        res[(24, 25)] = t577_select;
+        res[(24, 26)] = t650_select;
+        res[(24, 27)] = t769_select;
+        res[(25, 23)] = t172_select;
+        res[(25, 25)] = t779_select;
+        res[(25, 27)] = t804_select;
+        res[(26, 24)] = t175_select;
+        res[(26, 25)] = t786_select;
+        res[(26, 27)] = t812_select;
+        res[(27, 3)] = t690_select;
+        res[(27, 21)] = t716_select;
+        res[(27, 25)] = t820_select;
+        res[(27, 26)] = t824_select;
+        res[(27, 27)] = t846_select;
+        res[(28, 4)] = t698_select;
+        res[(28, 22)] = t724_select;
+        res[(28, 25)] = t821_select;
+        res[(28, 26)] = t825_select;
+        res[(28, 27)] = t853_select;
+        res[(29, 5)] = t706_select;
+        res[(29, 23)] = t730_select;
+        res[(29, 25)] = t832_select;
+        res[(29, 26)] = t759_select;
+        res[(29, 27)] = t854_select;
+        res[(30, 6)] = t712_select;
+        res[(30, 24)] = t734_select;
+        res[(30, 25)] = t833_select;
+        res[(30, 26)] = t765_select;
+        res[(30, 27)] = t855_select;
+        res[(31, 3)] = t691_select;
+        res[(31, 21)] = t717_select;
+        res[(31, 25)] = t822_select;
+        res[(31, 26)] = t826_select;
+        res[(31, 27)] = t856_select;
+        res[(32, 4)] = t699_select;
+        res[(32, 22)] = t725_select;
+        res[(32, 25)] = t823_select;
+        res[(32, 26)] = t827_select;
+        res[(32, 27)] = t857_select;
+        res[(33, 5)] = t707_select;
+        res[(33, 23)] = t731_select;
+        res[(33, 25)] = t837_select;
+        res[(33, 26)] = t766_select;
+        res[(33, 27)] = t861_select;
+        res[(34, 6)] = t713_select;
+        res[(34, 24)] = t735_select;
+        res[(34, 25)] = t838_select;
+        res[(34, 26)] = t767_select;
+        res[(34, 27)] = t862_select;
         res
     }
-    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 445 temporaries, 1238 ops: 346 add/sub, 785 mul, 42 div, 24 neg, 7 select, 34 calls (cos 1, min 4, sin 1, sqrt 28); 373 unconditional, 1014 on the longest path.
+    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 445 temporaries, 1240 ops: 346 add/sub, 787 mul, 42 div, 24 neg, 7 select, 34 calls (cos 1, min 4, sin 1, sqrt 28); 375 unconditional, 1014 on the longest path.
     fn output_jacobian_u(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 13> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 13>::zeros();
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 13> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 13>::zeros();
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let kt: f64 = self.params.kt;
@@ -7356,133 +7630,135 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t22: f64 = (t9_sin * t10) + t21;
         let t23_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k5_sq_speed_guard);
-        let t24: f64 = t11 - (re * omega_fl) + t12;
-        let t25: f64 = t23_rsqrt * t24;
-        let t26_slip_fl: f64 = ::vehicle::math::min(slip_max, t25);
-        let t27_inv: f64 = 1.0
+        let t24_tan_alpha_fl: f64 = t22 * t23_rsqrt;
+        let t25: f64 = t11 - (re * omega_fl) + t12;
+        let t26: f64 = t23_rsqrt * t25;
+        let t27_slip_fl: f64 = ::vehicle::math::min(slip_max, t26);
+        let t28_inv: f64 = 1.0
             / ((omega_fl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
                     )));
-        let t29_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
-        let t30_sqrt: f64 = ::vehicle::math::sqrt(
-            (t29_fz_raw_fl * t29_fz_raw_fl) + k9_sq_force_guard,
+        let t30_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t31_sqrt: f64 = ::vehicle::math::sqrt(
+            (t30_fz_raw_fl * t30_fz_raw_fl) + k9_sq_force_guard,
         );
-        let t31_fz_fl: f64 = (t1 * k10) + (0.5 * t30_sqrt) + k11;
-        let t32_c_slip: f64 = calspan_cs_fz * t31_fz_fl;
-        let t33: f64 = calspan_a1 * t31_fz_fl;
-        let t34_sq: f64 = t31_fz_fl * t31_fz_fl;
-        let t35: f64 = -(t34_sq * k12);
-        let t36_cornering_stiffness: f64 = calspan_a0 + t33 + t35;
-        let t37_sq: f64 = t22 * t22;
-        let t38_inv: f64 = t23_rsqrt * t23_rsqrt;
-        let t39_sq: f64 = t36_cornering_stiffness * t36_cornering_stiffness;
-        let t43: f64 = t37_sq * t38_inv;
-        let t44_sq: f64 = t26_slip_fl * t26_slip_fl;
-        let t52: f64 = (t9_sin * t14) + t21;
-        let t53_rsqrt: f64 = 1.0
+        let t32_fz_fl: f64 = (t1 * k10) + (0.5 * t31_sqrt) + k11;
+        let t33_c_slip: f64 = calspan_cs_fz * t32_fz_fl;
+        let t34: f64 = calspan_a1 * t32_fz_fl;
+        let t35_sq: f64 = t32_fz_fl * t32_fz_fl;
+        let t36: f64 = -(t35_sq * k12);
+        let t37_cornering_stiffness: f64 = calspan_a0 + t34 + t36;
+        let t38_sq: f64 = t22 * t22;
+        let t39_inv: f64 = t23_rsqrt * t23_rsqrt;
+        let t40_sq: f64 = t37_cornering_stiffness * t37_cornering_stiffness;
+        let t44: f64 = t38_sq * t39_inv;
+        let t45_sq: f64 = t27_slip_fl * t27_slip_fl;
+        let t47_inv: f64 = 1.0 / (1.0 + t44);
+        let t53: f64 = (t9_sin * t14) + t21;
+        let t54_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
-        let t54: f64 = t12 - (re * omega_fr) + t15;
-        let t55: f64 = t53_rsqrt * t54;
-        let t56_slip_fr: f64 = ::vehicle::math::min(slip_max, t55);
-        let t57_inv: f64 = 1.0
+        let t55_tan_alpha_fr: f64 = t53 * t54_rsqrt;
+        let t56: f64 = t12 - (re * omega_fr) + t15;
+        let t57: f64 = t54_rsqrt * t56;
+        let t58_slip_fr: f64 = ::vehicle::math::min(slip_max, t57);
+        let t59_inv: f64 = 1.0
             / ((omega_fr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
                     )));
-        let t59_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
-        let t60_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
+        let t61_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
+        let t62_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t61_fz_raw_fr * t61_fz_raw_fr),
         );
-        let t61_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t60_sqrt);
-        let t62_c_slip: f64 = calspan_cs_fz * t61_fz_fr;
-        let t63: f64 = calspan_a1 * t61_fz_fr;
-        let t64_sq: f64 = t61_fz_fr * t61_fz_fr;
-        let t65: f64 = -(k12 * t64_sq);
-        let t66_cornering_stiffness: f64 = calspan_a0 + t63 + t65;
-        let t67_sq: f64 = t52 * t52;
-        let t68_inv: f64 = t53_rsqrt * t53_rsqrt;
-        let t69_sq: f64 = t66_cornering_stiffness * t66_cornering_stiffness;
-        let t72: f64 = t67_sq * t68_inv;
-        let t73_sq: f64 = t56_slip_fr * t56_slip_fr;
-        let t81_rsqrt: f64 = 1.0
+        let t63_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t62_sqrt);
+        let t64_c_slip: f64 = calspan_cs_fz * t63_fz_fr;
+        let t65: f64 = calspan_a1 * t63_fz_fr;
+        let t66_sq: f64 = t63_fz_fr * t63_fz_fr;
+        let t67: f64 = -(k12 * t66_sq);
+        let t68_cornering_stiffness: f64 = calspan_a0 + t65 + t67;
+        let t69_sq: f64 = t53 * t53;
+        let t70_inv: f64 = t54_rsqrt * t54_rsqrt;
+        let t71_sq: f64 = t68_cornering_stiffness * t68_cornering_stiffness;
+        let t74: f64 = t69_sq * t70_inv;
+        let t75_sq: f64 = t58_slip_fr * t58_slip_fr;
+        let t77_inv: f64 = 1.0 / (1.0 + t74);
+        let t83_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
-        let t82: f64 = vx - (re * omega_rl) + t18;
-        let t83_slip_rl: f64 = ::vehicle::math::min(slip_max, t81_rsqrt * t82);
-        let t84_inv: f64 = 1.0
+        let t84_tan_alpha_rl: f64 = t3 * t83_rsqrt;
+        let t85: f64 = vx - (re * omega_rl) + t18;
+        let t86_slip_rl: f64 = ::vehicle::math::min(slip_max, t83_rsqrt * t85);
+        let t87_inv: f64 = 1.0
             / ((omega_rl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
                     )));
-        let t86_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
-        let t87_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t86_fz_raw_rl * t86_fz_raw_rl),
+        let t89_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
+        let t90_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t89_fz_raw_rl * t89_fz_raw_rl),
         );
-        let t88_fz_rl: f64 = (t4 * k10) + (0.5 * t87_sqrt) + k20;
-        let t89_c_slip: f64 = calspan_cs_fz * t88_fz_rl;
-        let t90: f64 = calspan_a1 * t88_fz_rl;
-        let t91_sq: f64 = t88_fz_rl * t88_fz_rl;
-        let t92: f64 = -(k12 * t91_sq);
-        let t93_cornering_stiffness: f64 = calspan_a0 + t90 + t92;
-        let t95: f64 = t5_sq * (t81_rsqrt * t81_rsqrt);
-        let t96_sq: f64 = t83_slip_rl * t83_slip_rl;
-        let t101_rsqrt: f64 = 1.0
+        let t91_fz_rl: f64 = (t4 * k10) + (0.5 * t90_sqrt) + k20;
+        let t92_c_slip: f64 = calspan_cs_fz * t91_fz_rl;
+        let t93: f64 = calspan_a1 * t91_fz_rl;
+        let t94_sq: f64 = t91_fz_rl * t91_fz_rl;
+        let t95: f64 = -(k12 * t94_sq);
+        let t96_cornering_stiffness: f64 = calspan_a0 + t93 + t95;
+        let t98: f64 = t5_sq * (t83_rsqrt * t83_rsqrt);
+        let t99_sq: f64 = t86_slip_rl * t86_slip_rl;
+        let t104_rsqrt: f64 = 1.0
             / ::vehicle::math::sqrt(k5_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
-        let t102: f64 = vx - (re * omega_rr) + t17;
-        let t103_slip_rr: f64 = ::vehicle::math::min(slip_max, t101_rsqrt * t102);
-        let t104_inv: f64 = 1.0
+        let t105_tan_alpha_rr: f64 = t3 * t104_rsqrt;
+        let t106: f64 = vx - (re * omega_rr) + t17;
+        let t107_slip_rr: f64 = ::vehicle::math::min(slip_max, t104_rsqrt * t106);
+        let t108_inv: f64 = 1.0
             / ((omega_rr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
                     )));
-        let t106_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
-        let t107_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
+        let t110_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
+        let t111_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t110_fz_raw_rr * t110_fz_raw_rr),
         );
-        let t108_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t107_sqrt);
-        let t109_c_slip: f64 = calspan_cs_fz * t108_fz_rr;
-        let t110: f64 = calspan_a1 * t108_fz_rr;
-        let t111_sq: f64 = t108_fz_rr * t108_fz_rr;
-        let t112: f64 = -(k12 * t111_sq);
-        let t113_cornering_stiffness: f64 = calspan_a0 + t110 + t112;
-        let t115: f64 = t5_sq * (t101_rsqrt * t101_rsqrt);
-        let t116_sq: f64 = t103_slip_rr * t103_slip_rr;
-        let t121: f64 = k10 + (t29_fz_raw_fl * k10 * (1.0 / t30_sqrt));
-        let t122: f64 = calspan_cs_fz * t121;
-        let t123: f64 = calspan_a1 * t121;
-        let t124: f64 = k10 + (k10 * t59_fz_raw_fr * (1.0 / t60_sqrt));
-        let t125: f64 = calspan_cs_fz * t124;
-        let t126: f64 = calspan_a1 * t124;
-        let t127: f64 = k10 + (k10 * t86_fz_raw_rl * (1.0 / t87_sqrt));
-        let t128: f64 = calspan_cs_fz * t127;
-        let t129: f64 = calspan_a1 * t127;
-        let t130: f64 = k10 + (k10 * t106_fz_raw_rr * (1.0 / t107_sqrt));
-        let t131: f64 = calspan_cs_fz * t130;
-        let t132: f64 = calspan_a1 * t130;
-        let t133: f64 = t39_sq * t43;
-        let t138: f64 = mu0 * t31_fz_fl;
-        let t140: f64 = t22 * t23_rsqrt;
-        let t141: f64 = t36_cornering_stiffness * t140;
-        let t142: f64 = t69_sq * t72;
-        let t143: f64 = k13_sq_calspan_cs_fz * t64_sq;
-        let t148: f64 = mu0 * t61_fz_fr;
-        let t155: f64 = t52 * t53_rsqrt;
-        let t156: f64 = t66_cornering_stiffness * t155;
-        let t157: f64 = (t93_cornering_stiffness * t93_cornering_stiffness) * t95;
-        let t158: f64 = k13_sq_calspan_cs_fz * t91_sq;
-        let t161: f64 = mu0 * t88_fz_rl;
-        let t168: f64 = t3 * t81_rsqrt;
-        let t169: f64 = t93_cornering_stiffness * t168;
-        let t170: f64 = (t113_cornering_stiffness * t113_cornering_stiffness) * t115;
-        let t171: f64 = k13_sq_calspan_cs_fz * t111_sq;
-        let t174: f64 = mu0 * t108_fz_rr;
-        let t181: f64 = t3 * t101_rsqrt;
-        let t182: f64 = t113_cornering_stiffness * t181;
-        let t208: f64 = t64_sq * k64;
+        let t112_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t111_sqrt);
+        let t113_c_slip: f64 = calspan_cs_fz * t112_fz_rr;
+        let t114: f64 = calspan_a1 * t112_fz_rr;
+        let t115_sq: f64 = t112_fz_rr * t112_fz_rr;
+        let t116: f64 = -(k12 * t115_sq);
+        let t117_cornering_stiffness: f64 = calspan_a0 + t114 + t116;
+        let t119: f64 = t5_sq * (t104_rsqrt * t104_rsqrt);
+        let t120_sq: f64 = t107_slip_rr * t107_slip_rr;
+        let t125: f64 = k10 + (t30_fz_raw_fl * k10 * (1.0 / t31_sqrt));
+        let t126: f64 = calspan_cs_fz * t125;
+        let t127: f64 = calspan_a1 * t125;
+        let t128: f64 = k10 + (k10 * t61_fz_raw_fr * (1.0 / t62_sqrt));
+        let t129: f64 = calspan_cs_fz * t128;
+        let t130: f64 = calspan_a1 * t128;
+        let t131: f64 = k10 + (k10 * t89_fz_raw_rl * (1.0 / t90_sqrt));
+        let t132: f64 = calspan_cs_fz * t131;
+        let t133: f64 = calspan_a1 * t131;
+        let t134: f64 = k10 + (k10 * t110_fz_raw_rr * (1.0 / t111_sqrt));
+        let t135: f64 = calspan_cs_fz * t134;
+        let t136: f64 = calspan_a1 * t134;
+        let t137: f64 = t40_sq * t44;
+        let t142: f64 = mu0 * t32_fz_fl;
+        let t144: f64 = t24_tan_alpha_fl * t37_cornering_stiffness;
+        let t145: f64 = t71_sq * t74;
+        let t146: f64 = k13_sq_calspan_cs_fz * t66_sq;
+        let t151: f64 = mu0 * t63_fz_fr;
+        let t158: f64 = t55_tan_alpha_fr * t68_cornering_stiffness;
+        let t159: f64 = (t96_cornering_stiffness * t96_cornering_stiffness) * t98;
+        let t160: f64 = k13_sq_calspan_cs_fz * t94_sq;
+        let t163: f64 = mu0 * t91_fz_rl;
+        let t170: f64 = t84_tan_alpha_rl * t96_cornering_stiffness;
+        let t171: f64 = (t117_cornering_stiffness * t117_cornering_stiffness) * t119;
+        let t172: f64 = k13_sq_calspan_cs_fz * t115_sq;
+        let t175: f64 = mu0 * t112_fz_rr;
+        let t182: f64 = t105_tan_alpha_rr * t117_cornering_stiffness;
+        let t208: f64 = t66_sq * k64;
         let t251: f64 = k0_inv_steering_ratio * t9_sin;
         let t252: f64 = k0_inv_steering_ratio * t8_cos;
         let t253: f64 = t0 * t252;
@@ -7491,66 +7767,64 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t256: f64 = (t10 * t252) + t255;
         let t257: f64 = t13_vwx_fl * t254;
         let t258: f64 = (t23_rsqrt * t23_rsqrt * t23_rsqrt) * t257;
-        let t259_select: f64 = if slip_max <= t25 {
+        let t259_select: f64 = if slip_max <= t26 {
             0.0
         } else {
-            (t23_rsqrt * t254) - (t24 * t258)
+            (t23_rsqrt * t254) - (t25 * t258)
         };
-        let t260: f64 = (t22 * t38_inv) * t256;
-        let t261: f64 = 2.0 * t39_sq * t260;
-        let t262: f64 = t257 * (t37_sq * (t38_inv * t38_inv));
-        let t263: f64 = (-2.0) * t39_sq * t262;
-        let t267: f64 = t26_slip_fl * t259_select;
-        let t273: f64 = t31_fz_fl * k73;
-        let t280: f64 = t31_fz_fl * k72;
+        let t260: f64 = (t22 * t39_inv) * t256;
+        let t261: f64 = 2.0 * t40_sq * t260;
+        let t262: f64 = t257 * (t38_sq * (t39_inv * t39_inv));
+        let t263: f64 = (-2.0) * t40_sq * t262;
+        let t267: f64 = t27_slip_fl * t259_select;
+        let t273: f64 = t32_fz_fl * k73;
+        let t280: f64 = t32_fz_fl * k72;
         let t289: f64 = t253 - (t14 * t251);
         let t290: f64 = t255 + (t14 * t252);
         let t291: f64 = t16_vwx_fr * t289;
-        let t292: f64 = (t53_rsqrt * t53_rsqrt * t53_rsqrt) * t291;
-        let t293_select: f64 = if slip_max <= t55 {
+        let t292: f64 = (t54_rsqrt * t54_rsqrt * t54_rsqrt) * t291;
+        let t293_select: f64 = if slip_max <= t57 {
             0.0
         } else {
-            (t53_rsqrt * t289) - (t54 * t292)
+            (t54_rsqrt * t289) - (t56 * t292)
         };
-        let t294: f64 = (t52 * t68_inv) * t290;
-        let t295: f64 = 2.0 * t69_sq * t294;
-        let t296: f64 = t291 * (t67_sq * (t68_inv * t68_inv));
-        let t297: f64 = (-2.0) * t69_sq * t296;
-        let t301: f64 = t56_slip_fr * t293_select;
-        let t305: f64 = t61_fz_fr * k73;
-        let t312: f64 = t61_fz_fr * k72;
-        let t327: f64 = t31_fz_fl * t121;
+        let t294: f64 = (t53 * t70_inv) * t290;
+        let t295: f64 = 2.0 * t71_sq * t294;
+        let t296: f64 = t291 * (t69_sq * (t70_inv * t70_inv));
+        let t297: f64 = (-2.0) * t71_sq * t296;
+        let t301: f64 = t58_slip_fr * t293_select;
+        let t305: f64 = t63_fz_fr * k73;
+        let t312: f64 = t63_fz_fr * k72;
+        let t327: f64 = t32_fz_fl * t125;
         let t328: f64 = k63 * t327;
-        let t329: f64 = t123 + t328;
-        let t330: f64 = 2.0 * t36_cornering_stiffness * t43 * t329;
+        let t329: f64 = t127 + t328;
+        let t330: f64 = 2.0 * t37_cornering_stiffness * t44 * t329;
         let t331: f64 = k64 * t327;
-        let t338: f64 = mu0 * t121;
-        let t343: f64 = t140 * t329;
-        let t344: f64 = t61_fz_fr * t124;
+        let t338: f64 = mu0 * t125;
+        let t343: f64 = t24_tan_alpha_fl * t329;
+        let t344: f64 = t63_fz_fr * t128;
         let t345: f64 = k63 * t344;
-        let t346: f64 = t126 + t345;
-        let t347: f64 = 2.0 * t66_cornering_stiffness * t72 * t346;
+        let t346: f64 = t130 + t345;
+        let t347: f64 = 2.0 * t68_cornering_stiffness * t74 * t346;
         let t348: f64 = k64 * t344;
-        let t355: f64 = mu0 * t124;
-        let t360: f64 = t155 * t346;
-        let t361: f64 = t88_fz_rl * t127;
+        let t355: f64 = mu0 * t128;
+        let t360: f64 = t55_tan_alpha_fr * t346;
+        let t361: f64 = t91_fz_rl * t131;
         let t362: f64 = k63 * t361;
-        let t363: f64 = t129 + t362;
-        let t364: f64 = 2.0 * t93_cornering_stiffness * t95 * t363;
+        let t363: f64 = t133 + t362;
+        let t364: f64 = 2.0 * t96_cornering_stiffness * t98 * t363;
         let t365: f64 = k64 * t361;
-        let t373: f64 = mu0 * t127;
-        let t384: f64 = t168 * t363;
-        let t385: f64 = t108_fz_rr * t130;
+        let t373: f64 = mu0 * t131;
+        let t384: f64 = t84_tan_alpha_rl * t363;
+        let t385: f64 = t112_fz_rr * t134;
         let t386: f64 = k63 * t385;
-        let t387: f64 = t132 + t386;
-        let t388: f64 = 2.0 * t113_cornering_stiffness * t115 * t387;
+        let t387: f64 = t136 + t386;
+        let t388: f64 = 2.0 * t117_cornering_stiffness * t119 * t387;
         let t389: f64 = k64 * t385;
-        let t397: f64 = mu0 * t130;
-        let t408: f64 = t181 * t387;
-        let t417: f64 = ((t23_rsqrt * t36_cornering_stiffness) * t256)
-            - ((t22 * t36_cornering_stiffness) * t258);
-        let t419: f64 = ((t53_rsqrt * t66_cornering_stiffness) * t290)
-            - ((t52 * t66_cornering_stiffness) * t292);
+        let t397: f64 = mu0 * t134;
+        let t408: f64 = t105_tan_alpha_rr * t387;
+        let t438: f64 = (t23_rsqrt * t256) - (t22 * t258);
+        let t439: f64 = (t54_rsqrt * t290) - (t53 * t292);
         let (
             t228_fx_fl,
             t230_fy_fl,
@@ -7558,343 +7832,341 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             t238_fy_fr,
             t413_select,
             t416_select,
-            t418_select,
-            t420_select,
+            t422_select,
+            t423_select,
+            t428_select,
             t429_select,
-            t430_select,
-            t435_select,
+            t433_select,
+            t434_select,
             t436_select,
+            t437_select,
             t440_select,
             t441_select,
-            t443_select,
-            t444_select,
         ) = if tire_law < 0.5 {
-            let t40_sq: f64 = t24 * t24;
-            let t41_inv: f64 = t27_inv * t27_inv;
-            let t42_inv: f64 = 1.0 / t31_fz_fl;
-            let t45: f64 = t43 + t44_sq;
-            let t46_inv: f64 = 1.0 / (1.0 + t43);
-            let t47_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t45 * t46_inv));
-            let t48: f64 = 1.0 - (calspan_kmu * t47_total_slip);
-            let t49_inv: f64 = t42_inv * t42_inv * t42_inv;
-            let t50_inv: f64 = t42_inv * t42_inv;
-            let t70_inv: f64 = t57_inv * t57_inv;
-            let t71_inv: f64 = 1.0 / t61_fz_fr;
-            let t74: f64 = t72 + t73_sq;
-            let t75_inv: f64 = 1.0 / (1.0 + t72);
-            let t76_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t74 * t75_inv));
-            let t77: f64 = 1.0 - (calspan_kmu * t76_total_slip);
-            let t78_inv: f64 = t71_inv * t71_inv * t71_inv;
-            let t79_inv: f64 = t71_inv * t71_inv;
-            let t94_inv: f64 = 1.0 / t88_fz_rl;
-            let t97_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t95 + t96_sq) * (1.0 / (1.0 + t95))),
+            let t41_sq: f64 = t25 * t25;
+            let t42_inv: f64 = t28_inv * t28_inv;
+            let t43_inv: f64 = 1.0 / t32_fz_fl;
+            let t46: f64 = t44 + t45_sq;
+            let t48_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t46 * t47_inv));
+            let t49: f64 = 1.0 - (calspan_kmu * t48_total_slip);
+            let t50_inv: f64 = t43_inv * t43_inv * t43_inv;
+            let t51_inv: f64 = t43_inv * t43_inv;
+            let t72_inv: f64 = t59_inv * t59_inv;
+            let t73_inv: f64 = 1.0 / t63_fz_fr;
+            let t76: f64 = t74 + t75_sq;
+            let t78_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t76 * t77_inv));
+            let t79: f64 = 1.0 - (calspan_kmu * t78_total_slip);
+            let t80_inv: f64 = t73_inv * t73_inv * t73_inv;
+            let t81_inv: f64 = t73_inv * t73_inv;
+            let t97_inv: f64 = 1.0 / t91_fz_rl;
+            let t100_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t98 + t99_sq) * (1.0 / (1.0 + t98))),
             );
-            let t98: f64 = 1.0 - (calspan_kmu * t97_total_slip);
-            let t99_inv: f64 = t94_inv * t94_inv * t94_inv;
-            let t100_inv: f64 = t94_inv * t94_inv;
-            let t114_inv: f64 = 1.0 / t108_fz_rr;
-            let t117_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t115 + t116_sq) * (1.0 / (1.0 + t115))),
+            let t101: f64 = 1.0 - (calspan_kmu * t100_total_slip);
+            let t102_inv: f64 = t97_inv * t97_inv * t97_inv;
+            let t103_inv: f64 = t97_inv * t97_inv;
+            let t118_inv: f64 = 1.0 / t112_fz_rr;
+            let t121_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t119 + t120_sq) * (1.0 / (1.0 + t119))),
             );
-            let t118: f64 = 1.0 - (calspan_kmu * t117_total_slip);
-            let t119_inv: f64 = t114_inv * t114_inv * t114_inv;
-            let t120_inv: f64 = t114_inv * t114_inv;
-            let t134: f64 = calspan_a0 + t33 + t35 - t32_c_slip;
-            let t135_c_slip_mod: f64 = t32_c_slip + (t47_total_slip * t134);
-            let t136_sq: f64 = t135_c_slip_mod * t135_c_slip_mod;
-            let t137_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t133 + (t44_sq * t136_sq));
-            let t144: f64 = calspan_a0 + t63 + t65 - t62_c_slip;
-            let t145_c_slip_mod: f64 = t62_c_slip + (t76_total_slip * t144);
-            let t146_sq: f64 = t145_c_slip_mod * t145_c_slip_mod;
-            let t147_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t142 + (t73_sq * t146_sq));
-            let t159_c_slip_mod: f64 = t89_c_slip
-                + (t97_total_slip * (calspan_a0 + t90 + t92 - t89_c_slip));
-            let t160_rsqrt: f64 = 1.0
+            let t122: f64 = 1.0 - (calspan_kmu * t121_total_slip);
+            let t123_inv: f64 = t118_inv * t118_inv * t118_inv;
+            let t124_inv: f64 = t118_inv * t118_inv;
+            let t138: f64 = calspan_a0 + t34 + t36 - t33_c_slip;
+            let t139_c_slip_mod: f64 = t33_c_slip + (t48_total_slip * t138);
+            let t140_sq: f64 = t139_c_slip_mod * t139_c_slip_mod;
+            let t141_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t137 + (t45_sq * t140_sq));
+            let t147: f64 = calspan_a0 + t65 + t67 - t64_c_slip;
+            let t148_c_slip_mod: f64 = t64_c_slip + (t78_total_slip * t147);
+            let t149_sq: f64 = t148_c_slip_mod * t148_c_slip_mod;
+            let t150_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t145 + (t75_sq * t149_sq));
+            let t161_c_slip_mod: f64 = t92_c_slip
+                + (t100_total_slip * (calspan_a0 + t93 + t95 - t92_c_slip));
+            let t162_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t157
-                        + (t96_sq * (t159_c_slip_mod * t159_c_slip_mod)),
+                    k9_sq_force_guard + t159
+                        + (t99_sq * (t161_c_slip_mod * t161_c_slip_mod)),
                 );
-            let t172_c_slip_mod: f64 = t109_c_slip
-                + (t117_total_slip * (calspan_a0 + t110 + t112 - t109_c_slip));
-            let t173_rsqrt: f64 = 1.0
+            let t173_c_slip_mod: f64 = t113_c_slip
+                + (t121_total_slip * (calspan_a0 + t114 + t116 - t113_c_slip));
+            let t174_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t170
-                        + (t116_sq * (t172_c_slip_mod * t172_c_slip_mod)),
+                    k9_sq_force_guard + t171
+                        + (t120_sq * (t173_c_slip_mod * t173_c_slip_mod)),
                 );
-            let t183: f64 = t50_inv * k15;
-            let t184: f64 = t50_inv * k17;
-            let t186: f64 = (t54 * t54) * t70_inv;
-            let t187: f64 = k9_sq_force_guard + t142 + (t143 * t186);
+            let t183: f64 = t51_inv * k15;
+            let t184: f64 = t51_inv * k17;
+            let t186: f64 = (t56 * t56) * t72_inv;
+            let t187: f64 = k9_sq_force_guard + t145 + (t146 * t186);
             let t188_sqrt: f64 = ::vehicle::math::sqrt(t187);
             let t189_pow: f64 = t187 * t188_sqrt;
-            let t190: f64 = k14 * t78_inv * t189_pow;
-            let t191: f64 = k15 * t79_inv;
+            let t190: f64 = k14 * t80_inv * t189_pow;
+            let t191: f64 = k15 * t81_inv;
             let t192: f64 = k16_inv_mu0 * t188_sqrt;
-            let t193: f64 = t190 + (t187 * t191) + (t71_inv * t192);
-            let t194: f64 = k17 * t79_inv;
+            let t193: f64 = t190 + (t187 * t191) + (t73_inv * t192);
+            let t194: f64 = k17 * t81_inv;
             let t195_inv: f64 = 1.0
-                / (1.0 + t190 + (t187 * t194) + (k18 * t71_inv * t188_sqrt));
-            let t196: f64 = (t82 * t82) * (t84_inv * t84_inv);
-            let t197: f64 = k15 * t100_inv;
-            let t198: f64 = k17 * t100_inv;
-            let t199: f64 = (t102 * t102) * (t104_inv * t104_inv);
-            let t200: f64 = k15 * t120_inv;
-            let t201: f64 = k17 * t120_inv;
-            let t202: f64 = t44_sq * t135_c_slip_mod;
-            let t203: f64 = t26_slip_fl * t135_c_slip_mod;
-            let t204: f64 = k65 * (t78_inv * t188_sqrt);
-            let t205: f64 = t71_inv * (1.0 / t188_sqrt);
-            let t206: f64 = t73_sq * t145_c_slip_mod;
-            let t207: f64 = t56_slip_fr * t145_c_slip_mod;
+                / (1.0 + t190 + (t187 * t194) + (k18 * t73_inv * t188_sqrt));
+            let t196: f64 = (t85 * t85) * (t87_inv * t87_inv);
+            let t197: f64 = k15 * t103_inv;
+            let t198: f64 = k17 * t103_inv;
+            let t199: f64 = (t106 * t106) * (t108_inv * t108_inv);
+            let t200: f64 = k15 * t124_inv;
+            let t201: f64 = k17 * t124_inv;
+            let t202: f64 = t45_sq * t139_c_slip_mod;
+            let t203: f64 = t27_slip_fl * t139_c_slip_mod;
+            let t204: f64 = k65 * (t80_inv * t188_sqrt);
+            let t205: f64 = t73_inv * (1.0 / t188_sqrt);
+            let t206: f64 = t75_sq * t148_c_slip_mod;
+            let t207: f64 = t58_slip_fr * t148_c_slip_mod;
             let t209: f64 = t191 + (k68 * t205);
             let t210: f64 = t194 + (k70 * t205);
-            let t211: f64 = t34_sq * t41_inv;
-            let t212: f64 = k9_sq_force_guard + t133
-                + (t40_sq * k13_sq_calspan_cs_fz * t211);
+            let t211: f64 = t35_sq * t42_inv;
+            let t212: f64 = k9_sq_force_guard + t137
+                + (t41_sq * k13_sq_calspan_cs_fz * t211);
             let t213_sqrt: f64 = ::vehicle::math::sqrt(t212);
             let t214_pow: f64 = t212 * t213_sqrt;
-            let t215: f64 = t49_inv * k14 * t214_pow;
-            let t216: f64 = t42_inv * t213_sqrt;
+            let t215: f64 = t50_inv * k14 * t214_pow;
+            let t216: f64 = t43_inv * t213_sqrt;
             let t217: f64 = t215 + (t183 * t212) + (k16_inv_mu0 * t216);
             let t218_inv: f64 = 1.0 / (1.0 + t215 + (t184 * t212) + (k18 * t216));
-            let t219: f64 = t137_rsqrt * t218_inv;
-            let t220: f64 = t48 * t217;
-            let t221: f64 = t138 * t220;
+            let t219: f64 = t141_rsqrt * t218_inv;
+            let t220: f64 = t49 * t217;
+            let t221: f64 = t142 * t220;
             let t222: f64 = t219 * t221;
-            let t231: f64 = t147_rsqrt * t195_inv;
-            let t232: f64 = t77 * t193;
-            let t233: f64 = t148 * t232;
+            let t231: f64 = t150_rsqrt * t195_inv;
+            let t232: f64 = t79 * t193;
+            let t233: f64 = t151 * t232;
             let t234: f64 = t231 * t233;
-            let t239: f64 = k9_sq_force_guard + t157 + (t158 * t196);
+            let t239: f64 = k9_sq_force_guard + t159 + (t160 * t196);
             let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
             let t241_pow: f64 = t239 * t240_sqrt;
-            let t242: f64 = k14 * t99_inv * t241_pow;
+            let t242: f64 = k14 * t102_inv * t241_pow;
             let t243: f64 = k16_inv_mu0 * t240_sqrt;
             let t244_inv: f64 = 1.0
-                / (1.0 + t242 + (t198 * t239) + (k18 * t94_inv * t240_sqrt));
-            let t245: f64 = k9_sq_force_guard + t170 + (t171 * t199);
+                / (1.0 + t242 + (t198 * t239) + (k18 * t97_inv * t240_sqrt));
+            let t245: f64 = k9_sq_force_guard + t171 + (t172 * t199);
             let t246_sqrt: f64 = ::vehicle::math::sqrt(t245);
             let t247_pow: f64 = t245 * t246_sqrt;
-            let t248: f64 = k14 * t119_inv * t247_pow;
+            let t248: f64 = k14 * t123_inv * t247_pow;
             let t249: f64 = k16_inv_mu0 * t246_sqrt;
             let t250_inv: f64 = 1.0
-                / (1.0 + t248 + (t201 * t245) + (k18 * t114_inv * t246_sqrt));
-            let t264: f64 = t261 + t263 + (t24 * k64 * t211 * t254);
+                / (1.0 + t248 + (t201 * t245) + (k18 * t118_inv * t246_sqrt));
+            let t264: f64 = t261 + t263 + (t25 * k64 * t211 * t254);
             let t265: f64 = 2.0 * t260;
             let t266: f64 = (-2.0) * t262;
-            let t268: f64 = k65 * (t49_inv * t213_sqrt);
+            let t268: f64 = k65 * (t50_inv * t213_sqrt);
             let t269: f64 = t264 * t268;
-            let t270: f64 = t42_inv * (1.0 / t213_sqrt);
-            let t271: f64 = (1.0 / t47_total_slip)
-                * ((t46_inv * (t265 + t266 + (2.0 * t267)))
-                    - (t45 * (t46_inv * t46_inv) * (t265 + t266)));
-            let t272: f64 = t134 * t271;
+            let t270: f64 = t43_inv * (1.0 / t213_sqrt);
+            let t271: f64 = (1.0 / t48_total_slip)
+                * ((t47_inv * (t265 + t266 + (2.0 * t267)))
+                    - (t46 * (t47_inv * t47_inv) * (t265 + t266)));
+            let t272: f64 = t138 * t271;
             let t274: f64 = t203 * t219;
-            let t275: f64 = t271 * (t31_fz_fl * t217);
-            let t276: f64 = t48 * t138;
-            let t277: f64 = t221 * (t137_rsqrt * (t218_inv * t218_inv));
-            let t278: f64 = t220 * ((t137_rsqrt * t137_rsqrt * t137_rsqrt) * t218_inv);
-            let t279: f64 = (t261 + t263 + (2.0 * t136_sq * t267) + (t202 * t272))
+            let t275: f64 = t271 * (t32_fz_fl * t217);
+            let t276: f64 = t49 * t142;
+            let t277: f64 = t221 * (t141_rsqrt * (t218_inv * t218_inv));
+            let t278: f64 = t220 * ((t141_rsqrt * t141_rsqrt * t141_rsqrt) * t218_inv);
+            let t279: f64 = (t261 + t263 + (2.0 * t140_sq * t267) + (t202 * t272))
                 * t278;
             let t281: f64 = t203 * t280;
-            let t298: f64 = t295 + t297 + (t54 * t70_inv * t208 * t289);
+            let t298: f64 = t295 + t297 + (t56 * t72_inv * t208 * t289);
             let t299: f64 = 2.0 * t294;
             let t300: f64 = (-2.0) * t296;
             let t302: f64 = t204 * t298;
-            let t303: f64 = (1.0 / t76_total_slip)
-                * ((t75_inv * (t299 + t300 + (2.0 * t301)))
-                    - (t74 * (t75_inv * t75_inv) * (t299 + t300)));
-            let t304: f64 = t144 * t303;
+            let t303: f64 = (1.0 / t78_total_slip)
+                * ((t77_inv * (t299 + t300 + (2.0 * t301)))
+                    - (t76 * (t77_inv * t77_inv) * (t299 + t300)));
+            let t304: f64 = t147 * t303;
             let t306: f64 = t207 * t231;
-            let t307: f64 = t303 * (t61_fz_fr * t193);
-            let t308: f64 = t77 * t148;
-            let t309: f64 = t233 * (t147_rsqrt * (t195_inv * t195_inv));
-            let t310: f64 = t232 * (t195_inv * (t147_rsqrt * t147_rsqrt * t147_rsqrt));
-            let t311: f64 = (t295 + t297 + (2.0 * t146_sq * t301) + (t206 * t304))
+            let t307: f64 = t303 * (t63_fz_fr * t193);
+            let t308: f64 = t79 * t151;
+            let t309: f64 = t233 * (t150_rsqrt * (t195_inv * t195_inv));
+            let t310: f64 = t232 * (t195_inv * (t150_rsqrt * t150_rsqrt * t150_rsqrt));
+            let t311: f64 = (t295 + t297 + (2.0 * t149_sq * t301) + (t206 * t304))
                 * t310;
             let t313: f64 = t207 * t312;
-            let t321: f64 = t141 * t219;
-            let t322: f64 = t141 * t273;
-            let t324: f64 = t156 * t231;
-            let t325: f64 = t156 * t305;
-            let t332: f64 = t330 + (t40_sq * t41_inv * t331);
-            let t333: f64 = t122 + (t47_total_slip * (t123 + t328 - t122));
+            let t321: f64 = t144 * t219;
+            let t322: f64 = t144 * t273;
+            let t324: f64 = t158 * t231;
+            let t325: f64 = t158 * t305;
+            let t332: f64 = t330 + (t41_sq * t42_inv * t331);
+            let t333: f64 = t126 + (t48_total_slip * (t127 + t328 - t126));
             let t334: f64 = t268 * t332;
-            let t335: f64 = (t42_inv * t42_inv * t42_inv * t42_inv) * k66 * t121
+            let t335: f64 = (t43_inv * t43_inv * t43_inv * t43_inv) * k66 * t125
                 * t214_pow;
-            let t336: f64 = t121 * (t49_inv * t212);
-            let t337: f64 = t121 * (t50_inv * t213_sqrt);
+            let t336: f64 = t125 * (t50_inv * t212);
+            let t337: f64 = t125 * (t51_inv * t213_sqrt);
             let t339: f64 = t278 * (t330 + (2.0 * t202 * t333));
             let t349: f64 = t347 + (t186 * t348);
-            let t350: f64 = t125 + (t76_total_slip * (t126 + t345 - t125));
+            let t350: f64 = t129 + (t78_total_slip * (t130 + t345 - t129));
             let t351: f64 = t204 * t349;
-            let t352: f64 = k66 * (t71_inv * t71_inv * t71_inv * t71_inv) * t124
+            let t352: f64 = k66 * (t73_inv * t73_inv * t73_inv * t73_inv) * t128
                 * t189_pow;
-            let t353: f64 = t124 * (t78_inv * t187);
-            let t354: f64 = t79_inv * t124;
+            let t353: f64 = t128 * (t80_inv * t187);
+            let t354: f64 = t81_inv * t128;
             let t356: f64 = t310 * (t347 + (2.0 * t206 * t350));
             let t366: f64 = t364 + (t196 * t365);
-            let t367: f64 = t128 + (t97_total_slip * (t129 + t362 - t128));
-            let t368: f64 = t99_inv * k65 * t240_sqrt * t366;
-            let t369: f64 = k66 * (t94_inv * t94_inv * t94_inv * t94_inv) * t127
+            let t367: f64 = t132 + (t100_total_slip * (t133 + t362 - t132));
+            let t368: f64 = t102_inv * k65 * t240_sqrt * t366;
+            let t369: f64 = k66 * (t97_inv * t97_inv * t97_inv * t97_inv) * t131
                 * t241_pow;
-            let t370: f64 = t127 * (t99_inv * t239);
-            let t371: f64 = t366 * (t94_inv * (1.0 / t240_sqrt));
-            let t372: f64 = t100_inv * t127;
-            let t374: f64 = t98 * (t242 + (t197 * t239) + (t94_inv * t243));
-            let t375: f64 = t160_rsqrt * t244_inv;
+            let t370: f64 = t131 * (t102_inv * t239);
+            let t371: f64 = t366 * (t97_inv * (1.0 / t240_sqrt));
+            let t372: f64 = t103_inv * t131;
+            let t374: f64 = t101 * (t242 + (t197 * t239) + (t97_inv * t243));
+            let t375: f64 = t162_rsqrt * t244_inv;
             let t376: f64 = t373 * (t374 * t375);
-            let t377: f64 = t161 * t374;
+            let t377: f64 = t163 * t374;
             let t378: f64 = t375 * t377;
-            let t379: f64 = (t98
+            let t379: f64 = (t101
                 * (t368 + t369 + (t197 * t366) + (k67 * t370) + (k68 * t371)
-                    - (t243 * t372))) * (t161 * t375);
-            let t380: f64 = (t160_rsqrt * (t244_inv * t244_inv))
+                    - (t243 * t372))) * (t163 * t375);
+            let t380: f64 = (t162_rsqrt * (t244_inv * t244_inv))
                 * ((t368 + t369 + (t198 * t366) + (k69 * t370) + (k70 * t371)
                     + (k71 * t240_sqrt * t372)) * t377);
-            let t381: f64 = ((t160_rsqrt * t160_rsqrt * t160_rsqrt)
-                * (t364 + (2.0 * t96_sq * t159_c_slip_mod * t367)))
-                * (t374 * (t88_fz_rl * t244_inv));
+            let t381: f64 = ((t162_rsqrt * t162_rsqrt * t162_rsqrt)
+                * (t364 + (2.0 * t99_sq * t161_c_slip_mod * t367)))
+                * (t374 * (t91_fz_rl * t244_inv));
             let t390: f64 = t388 + (t199 * t389);
-            let t391: f64 = t131 + (t117_total_slip * (t132 + t386 - t131));
-            let t392: f64 = t119_inv * k65 * t246_sqrt * t390;
-            let t393: f64 = k66 * (t114_inv * t114_inv * t114_inv * t114_inv) * t130
+            let t391: f64 = t135 + (t121_total_slip * (t136 + t386 - t135));
+            let t392: f64 = t123_inv * k65 * t246_sqrt * t390;
+            let t393: f64 = k66 * (t118_inv * t118_inv * t118_inv * t118_inv) * t134
                 * t247_pow;
-            let t394: f64 = t130 * (t119_inv * t245);
-            let t395: f64 = t390 * (t114_inv * (1.0 / t246_sqrt));
-            let t396: f64 = t120_inv * t130;
-            let t398: f64 = t118 * (t248 + (t200 * t245) + (t114_inv * t249));
-            let t399: f64 = t173_rsqrt * t250_inv;
+            let t394: f64 = t134 * (t123_inv * t245);
+            let t395: f64 = t390 * (t118_inv * (1.0 / t246_sqrt));
+            let t396: f64 = t124_inv * t134;
+            let t398: f64 = t122 * (t248 + (t200 * t245) + (t118_inv * t249));
+            let t399: f64 = t174_rsqrt * t250_inv;
             let t400: f64 = t397 * (t398 * t399);
-            let t401: f64 = t174 * t398;
+            let t401: f64 = t175 * t398;
             let t402: f64 = t399 * t401;
-            let t403: f64 = (t118
+            let t403: f64 = (t122
                 * (t392 + t393 + (t200 * t390) + (k67 * t394) + (k68 * t395)
-                    - (t249 * t396))) * (t174 * t399);
-            let t404: f64 = (t173_rsqrt * (t250_inv * t250_inv))
+                    - (t249 * t396))) * (t175 * t399);
+            let t404: f64 = (t174_rsqrt * (t250_inv * t250_inv))
                 * ((t392 + t393 + (t201 * t390) + (k69 * t394) + (k70 * t395)
                     + (k71 * t246_sqrt * t396)) * t401);
-            let t405: f64 = ((t173_rsqrt * t173_rsqrt * t173_rsqrt)
-                * (t388 + (2.0 * t116_sq * t172_c_slip_mod * t391)))
-                * (t398 * (t108_fz_rr * t250_inv));
+            let t405: f64 = ((t174_rsqrt * t174_rsqrt * t174_rsqrt)
+                * (t388 + (2.0 * t120_sq * t173_c_slip_mod * t391)))
+                * (t398 * (t112_fz_rr * t250_inv));
             let t409: f64 = t183 + (k68 * t270);
             let t410: f64 = t184 + (k70 * t270);
             let t411: f64 = (t269 + (t264 * t409)) * t276;
             let t412: f64 = (t269 + (t264 * t410)) * t277;
             let t414: f64 = (t302 + (t209 * t298)) * t308;
             let t415: f64 = (t302 + (t210 * t298)) * t309;
-            let t427: f64 = t277
+            let t420: f64 = t277
                 * (t334 + t335 + (t332 * t410) + (k69 * t336) + (k71 * t337));
-            let t428: f64 = (t220 * t338)
+            let t421: f64 = (t220 * t338)
                 + (t276
                     * (t334 + t335 + (t332 * t409) + (k67 * t336)
                         - (k16_inv_mu0 * t337)));
-            let t433: f64 = t309
+            let t426: f64 = t309
                 * (t351 + t352 + (t210 * t349) + (k69 * t353)
                     + (k71 * t188_sqrt * t354));
-            let t434: f64 = (t232 * t355)
+            let t427: f64 = (t232 * t355)
                 + (t308 * (t351 + t352 + (t209 * t349) + (k67 * t353) - (t192 * t354)));
             (
                 -(t203 * t222),
-                t141 * t222,
+                t144 * t222,
                 -(t207 * t234),
-                t156 * t234,
-                (t26_slip_fl * t219 * t220 * t272 * t273)
-                    - (t135_c_slip_mod * t222 * t259_select)
+                t158 * t234,
+                (t27_slip_fl * t219 * t220 * t272 * t273)
+                    - (t139_c_slip_mod * t222 * t259_select)
                     + (t274 * ((k89 * t275) - t411)) + (t203 * t412) + (t279 * t281),
-                (t56_slip_fr * t231 * t232 * t304 * t305)
-                    - (t145_c_slip_mod * t234 * t293_select)
+                (t58_slip_fr * t231 * t232 * t304 * t305)
+                    - (t148_c_slip_mod * t234 * t293_select)
                     + (t306 * ((k89 * t307) - t414)) + (t207 * t415) + (t311 * t313),
-                (t222 * t417) + (t321 * ((k92 * t275) + t411)) - (t141 * t412)
-                    + (t279 * t322),
-                (t234 * t419) + (t324 * ((k92 * t307) + t414)) - (t156 * t415)
-                    + (t311 * t325),
-                -(t274 * t428) - (t26_slip_fl * t222 * t333) + (t203 * t427)
+                -(t274 * t421) - (t27_slip_fl * t222 * t333) + (t203 * t420)
                     + (t281 * t339),
-                (t321 * t428) + (t222 * t343) - (t141 * t427) + (t322 * t339),
-                -(t306 * t434) - (t56_slip_fr * t234 * t350) + (t207 * t433)
+                (t321 * t421) + (t222 * t343) - (t144 * t420) + (t322 * t339),
+                -(t306 * t427) - (t58_slip_fr * t234 * t350) + (t207 * t426)
                     + (t313 * t356),
-                (t324 * t434) + (t234 * t360) - (t156 * t433) + (t325 * t356),
-                ((t83_slip_rl * t159_c_slip_mod) * (-t376 - t379 + t380 + (k72 * t381)))
-                    - (t83_slip_rl * t367 * t378),
-                (t169 * (t376 + t379 - t380 + (k73 * t381))) + (t378 * t384),
-                ((t103_slip_rr * t172_c_slip_mod) * (-t400 - t403 + t404 + (k72 * t405)))
-                    - (t103_slip_rr * t391 * t402),
+                (t324 * t427) + (t234 * t360) - (t158 * t426) + (t325 * t356),
+                ((t86_slip_rl * t161_c_slip_mod) * (-t376 - t379 + t380 + (k72 * t381)))
+                    - (t86_slip_rl * t367 * t378),
+                (t170 * (t376 + t379 - t380 + (k73 * t381))) + (t378 * t384),
+                ((t107_slip_rr * t173_c_slip_mod) * (-t400 - t403 + t404 + (k72 * t405)))
+                    - (t107_slip_rr * t391 * t402),
                 (t182 * (t400 + t403 - t404 + (k73 * t405))) + (t402 * t408),
+                ((t37_cornering_stiffness * t222) * t438)
+                    + (t321 * ((k92 * t275) + t411)) - (t144 * t412) + (t279 * t322),
+                ((t68_cornering_stiffness * t234) * t439)
+                    + (t324 * ((k92 * t307) + t414)) - (t158 * t415) + (t311 * t325),
             )
         } else {
-            let t28_slip_theory_fl: f64 = t24 * t27_inv;
-            let t51: f64 = 1.0 + t28_slip_theory_fl;
-            let t58_slip_theory_fr: f64 = t54 * t57_inv;
-            let t80: f64 = 1.0 + t58_slip_theory_fr;
-            let t85_slip_theory_rl: f64 = t82 * t84_inv;
-            let t105_slip_theory_rr: f64 = t102 * t104_inv;
-            let t139_inv: f64 = 1.0 / (2.0 + (2.0 * t28_slip_theory_fl));
-            let t149_inv: f64 = 1.0 / (2.0 + (2.0 * t58_slip_theory_fr));
-            let t150_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t142 + (t73_sq * t143));
-            let t151: f64 = t149_inv * t150_rsqrt;
-            let t152_lambda: f64 = t148 * t151;
-            let t162_inv: f64 = 1.0 / (2.0 + (2.0 * t85_slip_theory_rl));
-            let t163_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t157 + (t96_sq * t158));
-            let t164: f64 = t162_inv * t163_rsqrt;
-            let t165_lambda: f64 = t161 * t164;
-            let (t167_dugoff_saturation, t439_select) = if t165_lambda < 1.0 {
-                let t166: f64 = 2.0 - t165_lambda;
-                let t382: f64 = t164 * t373;
-                let t383: f64 = (t88_fz_rl * t162_inv)
-                    * ((t163_rsqrt * t163_rsqrt * t163_rsqrt)
-                        * (t364 + (t96_sq * t365)));
+            let t29_slip_theory_fl: f64 = t25 * t28_inv;
+            let t52: f64 = 1.0 + t29_slip_theory_fl;
+            let t60_slip_theory_fr: f64 = t56 * t59_inv;
+            let t82: f64 = 1.0 + t60_slip_theory_fr;
+            let t88_slip_theory_rl: f64 = t85 * t87_inv;
+            let t109_slip_theory_rr: f64 = t106 * t108_inv;
+            let t143_inv: f64 = 1.0 / (2.0 + (2.0 * t29_slip_theory_fl));
+            let t152_inv: f64 = 1.0 / (2.0 + (2.0 * t60_slip_theory_fr));
+            let t153_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t145 + (t75_sq * t146));
+            let t154: f64 = t152_inv * t153_rsqrt;
+            let t155_lambda: f64 = t151 * t154;
+            let t164_inv: f64 = 1.0 / (2.0 + (2.0 * t88_slip_theory_rl));
+            let t165_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t159 + (t99_sq * t160));
+            let t166: f64 = t164_inv * t165_rsqrt;
+            let t167_lambda: f64 = t163 * t166;
+            let (t169_dugoff_saturation, t432_select) = if t167_lambda < 1.0 {
+                let t168: f64 = 2.0 - t167_lambda;
+                let t382: f64 = t166 * t373;
+                let t383: f64 = (t91_fz_rl * t164_inv)
+                    * ((t165_rsqrt * t165_rsqrt * t165_rsqrt)
+                        * (t364 + (t99_sq * t365)));
                 (
-                    t165_lambda * t166,
-                    (t166 * (t382 + (k73 * t383)))
-                        + (t165_lambda * ((k72 * t383) - t382)),
+                    t167_lambda * t168,
+                    (t168 * (t382 + (k73 * t383)))
+                        + (t167_lambda * ((k72 * t383) - t382)),
                 )
             } else {
                 (1.0, 0.0)
             };
-            let t175_inv: f64 = 1.0 / (2.0 + (2.0 * t105_slip_theory_rr));
-            let t176_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t170 + (t116_sq * t171));
-            let t177: f64 = t175_inv * t176_rsqrt;
-            let t178_lambda: f64 = t174 * t177;
-            let (t180_dugoff_saturation, t442_select) = if t178_lambda < 1.0 {
-                let t179: f64 = 2.0 - t178_lambda;
-                let t406: f64 = t177 * t397;
-                let t407: f64 = (t108_fz_rr * t175_inv)
-                    * ((t176_rsqrt * t176_rsqrt * t176_rsqrt)
-                        * (t388 + (t116_sq * t389)));
+            let t176_inv: f64 = 1.0 / (2.0 + (2.0 * t109_slip_theory_rr));
+            let t177_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t120_sq * t172));
+            let t178: f64 = t176_inv * t177_rsqrt;
+            let t179_lambda: f64 = t175 * t178;
+            let (t181_dugoff_saturation, t435_select) = if t179_lambda < 1.0 {
+                let t180: f64 = 2.0 - t179_lambda;
+                let t406: f64 = t178 * t397;
+                let t407: f64 = (t112_fz_rr * t176_inv)
+                    * ((t177_rsqrt * t177_rsqrt * t177_rsqrt)
+                        * (t388 + (t120_sq * t389)));
                 (
-                    t178_lambda * t179,
-                    (t179 * (t406 + (k73 * t407)))
-                        + (t178_lambda * ((k72 * t407) - t406)),
+                    t179_lambda * t180,
+                    (t180 * (t406 + (k73 * t407)))
+                        + (t179_lambda * ((k72 * t407) - t406)),
                 )
             } else {
                 (1.0, 0.0)
             };
             let t185_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t133 + (t34_sq * k13_sq_calspan_cs_fz * t44_sq),
+                    k9_sq_force_guard + t137 + (t35_sq * k13_sq_calspan_cs_fz * t45_sq),
                 );
-            let t223: f64 = t139_inv * t185_rsqrt;
-            let t224_lambda: f64 = t138 * t223;
-            let t227: f64 = t28_slip_theory_fl * t32_c_slip;
-            let t235: f64 = t58_slip_theory_fr * t62_c_slip;
-            let t282: f64 = t27_inv * t254;
+            let t223: f64 = t143_inv * t185_rsqrt;
+            let t224_lambda: f64 = t142 * t223;
+            let t227: f64 = t29_slip_theory_fl * t33_c_slip;
+            let t235: f64 = t60_slip_theory_fr * t64_c_slip;
+            let t282: f64 = t28_inv * t254;
             let (t226_dugoff_saturation, t287_select, t342_select) = if t224_lambda < 1.0
             {
                 let t225: f64 = 2.0 - t224_lambda;
-                let t283: f64 = (t31_fz_fl * t185_rsqrt)
-                    * ((t139_inv * t139_inv) * t282);
-                let t284: f64 = t139_inv * (t185_rsqrt * t185_rsqrt * t185_rsqrt);
-                let t285: f64 = (t261 + t263 + (t34_sq * k64 * t267)) * t284;
+                let t283: f64 = (t32_fz_fl * t185_rsqrt)
+                    * ((t143_inv * t143_inv) * t282);
+                let t284: f64 = t143_inv * (t185_rsqrt * t185_rsqrt * t185_rsqrt);
+                let t285: f64 = (t261 + t263 + (t35_sq * k64 * t267)) * t284;
                 let t286: f64 = t225 * t273;
                 let t340: f64 = t223 * t338;
-                let t341: f64 = t284 * (t330 + (t44_sq * t331));
+                let t341: f64 = t284 * (t330 + (t45_sq * t331));
                 (
                     t224_lambda * t225,
                     (k91 * t225 * t283) + (t285 * t286)
@@ -7905,97 +8177,115 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             } else {
                 (1.0, 0.0, 0.0)
             };
-            let t229: f64 = t51 * t226_dugoff_saturation;
+            let t229: f64 = t52 * t226_dugoff_saturation;
             let t288: f64 = t226_dugoff_saturation * t282;
-            let t314: f64 = t57_inv * t289;
-            let (t154_dugoff_saturation, t319_select, t359_select) = if t152_lambda < 1.0
+            let t314: f64 = t59_inv * t289;
+            let (t157_dugoff_saturation, t319_select, t359_select) = if t155_lambda < 1.0
             {
-                let t153: f64 = 2.0 - t152_lambda;
-                let t315: f64 = (t61_fz_fr * t150_rsqrt)
-                    * ((t149_inv * t149_inv) * t314);
-                let t316: f64 = t149_inv * (t150_rsqrt * t150_rsqrt * t150_rsqrt);
+                let t156: f64 = 2.0 - t155_lambda;
+                let t315: f64 = (t63_fz_fr * t153_rsqrt)
+                    * ((t152_inv * t152_inv) * t314);
+                let t316: f64 = t152_inv * (t153_rsqrt * t153_rsqrt * t153_rsqrt);
                 let t317: f64 = (t295 + t297 + (t208 * t301)) * t316;
-                let t318: f64 = t153 * t305;
-                let t357: f64 = t151 * t355;
-                let t358: f64 = t316 * (t347 + (t73_sq * t348));
+                let t318: f64 = t156 * t305;
+                let t357: f64 = t154 * t355;
+                let t358: f64 = t316 * (t347 + (t75_sq * t348));
                 (
-                    t152_lambda * t153,
-                    (k91 * t153 * t315) + (t317 * t318)
-                        + (t152_lambda * ((k90 * t315) + (t312 * t317))),
-                    (t153 * t357) + (t318 * t358)
-                        + (t152_lambda * ((t312 * t358) - t357)),
+                    t155_lambda * t156,
+                    (k91 * t156 * t315) + (t317 * t318)
+                        + (t155_lambda * ((k90 * t315) + (t312 * t317))),
+                    (t156 * t357) + (t318 * t358)
+                        + (t155_lambda * ((t312 * t358) - t357)),
                 )
             } else {
                 (1.0, 0.0, 0.0)
             };
-            let t237: f64 = t80 * t154_dugoff_saturation;
-            let t320: f64 = t154_dugoff_saturation * t314;
-            let t323: f64 = t51 * t141;
-            let t326: f64 = t80 * t156;
+            let t237: f64 = t82 * t157_dugoff_saturation;
+            let t320: f64 = t157_dugoff_saturation * t314;
+            let t323: f64 = t52 * t144;
+            let t326: f64 = t82 * t158;
             (
                 -(t226_dugoff_saturation * t227),
-                t141 * t229,
-                -(t154_dugoff_saturation * t235),
-                t156 * t237,
-                -(t32_c_slip * t288) - (t227 * t287_select),
-                -(t62_c_slip * t320) - (t235 * t319_select),
-                (t229 * t417) + (t141 * t288) + (t287_select * t323),
-                (t237 * t419) + (t156 * t320) + (t319_select * t326),
-                -(t28_slip_theory_fl * t122 * t226_dugoff_saturation)
+                t144 * t229,
+                -(t157_dugoff_saturation * t235),
+                t158 * t237,
+                -(t33_c_slip * t288) - (t227 * t287_select),
+                -(t64_c_slip * t320) - (t235 * t319_select),
+                -(t29_slip_theory_fl * t126 * t226_dugoff_saturation)
                     - (t227 * t342_select),
                 (t229 * t343) + (t323 * t342_select),
-                -(t58_slip_theory_fr * t125 * t154_dugoff_saturation)
+                -(t60_slip_theory_fr * t129 * t157_dugoff_saturation)
                     - (t235 * t359_select),
                 (t237 * t360) + (t326 * t359_select),
-                -(t85_slip_theory_rl
-                    * ((t128 * t167_dugoff_saturation) + (t89_c_slip * t439_select))),
-                (1.0 + t85_slip_theory_rl)
-                    * ((t167_dugoff_saturation * t384) + (t169 * t439_select)),
-                -(t105_slip_theory_rr
-                    * ((t131 * t180_dugoff_saturation) + (t109_c_slip * t442_select))),
-                (1.0 + t105_slip_theory_rr)
-                    * ((t180_dugoff_saturation * t408) + (t182 * t442_select)),
+                -(t88_slip_theory_rl
+                    * ((t132 * t169_dugoff_saturation) + (t92_c_slip * t432_select))),
+                (1.0 + t88_slip_theory_rl)
+                    * ((t169_dugoff_saturation * t384) + (t170 * t432_select)),
+                -(t109_slip_theory_rr
+                    * ((t135 * t181_dugoff_saturation) + (t113_c_slip * t435_select))),
+                (1.0 + t109_slip_theory_rr)
+                    * ((t181_dugoff_saturation * t408) + (t182 * t435_select)),
+                ((t37_cornering_stiffness * t229) * t438) + (t144 * t288)
+                    + (t287_select * t323),
+                ((t68_cornering_stiffness * t237) * t439) + (t158 * t320)
+                    + (t319_select * t326),
             )
         };
-        let t421: f64 = t413_select + t416_select;
-        let t422: f64 = t418_select + t420_select;
-        let t423: f64 = t228_fx_fl + t236_fx_fr;
-        let t424: f64 = t230_fy_fl + t238_fy_fr;
-        let t425: f64 = (t8_cos * t421) - (t251 * t423) - (t252 * t424)
-            - (t9_sin * t422);
-        let t426: f64 = (t252 * t423) + (t9_sin * t421) - (t251 * t424)
-            + (t8_cos * t422);
-        let t431: f64 = (t8_cos * t429_select) - (t9_sin * t430_select);
-        let t432: f64 = (t9_sin * t429_select) + (t8_cos * t430_select);
-        let t437: f64 = (t8_cos * t435_select) - (t9_sin * t436_select);
-        let t438: f64 = (t9_sin * t435_select) + (t8_cos * t436_select);
+        let t417: f64 = t413_select + t416_select;
+        let t418: f64 = t228_fx_fl + t236_fx_fr;
+        let t419: f64 = t230_fy_fl + t238_fy_fr;
+        let t424: f64 = (t8_cos * t422_select) - (t9_sin * t423_select);
+        let t425: f64 = (t9_sin * t422_select) + (t8_cos * t423_select);
+        let t430: f64 = (t8_cos * t428_select) - (t9_sin * t429_select);
+        let t431: f64 = (t9_sin * t428_select) + (t8_cos * t429_select);
+        let t442: f64 = t440_select + t441_select;
+        let t443: f64 = (t8_cos * t417) - (t251 * t418) - (t252 * t419)
+            - (t9_sin * t442);
+        let t444: f64 = (t252 * t418) + (t9_sin * t417) - (t251 * t419)
+            + (t8_cos * t442);
         res[(0, 0)] = 1.0;
         res[(1, 0)] = k0_inv_steering_ratio;
-        res[(2, 0)] = k51_inv * t426;
-        res[(2, 9)] = k51_inv * t432;
-        res[(2, 10)] = k51_inv * t438;
-        res[(2, 11)] = k51_inv * t441_select;
-        res[(2, 12)] = k51_inv * t444_select;
-        res[(3, 0)] = k51_inv * t425;
-        res[(3, 9)] = k51_inv * t431;
-        res[(3, 10)] = k51_inv * t437;
-        res[(3, 11)] = k51_inv * t440_select;
-        res[(3, 12)] = k51_inv * t443_select;
-        res[(8, 9)] = t121;
-        res[(9, 10)] = t124;
-        res[(10, 11)] = t127;
-        res[(11, 12)] = t130;
-        res[(13, 0)] = -(k87 * t425);
-        res[(13, 9)] = -(k87 * t431);
-        res[(13, 10)] = -(k87 * t437);
-        res[(13, 11)] = -(k87 * t440_select);
-        res[(13, 12)] = -(k87 * t443_select);
-        res[(14, 0)] = k88 * t426;
-        res[(14, 9)] = k88 * t432;
-        res[(14, 10)] = k88 * t438;
-        res[(14, 11)] = k88 * t441_select;
-        res[(14, 12)] = k88 * t444_select;
+        res[(2, 0)] = k51_inv * t444;
+        res[(2, 9)] = k51_inv * t425;
+        res[(2, 10)] = k51_inv * t431;
+        res[(2, 11)] = k51_inv * t434_select;
+        res[(2, 12)] = k51_inv * t437_select;
+        res[(3, 0)] = k51_inv * t443;
+        res[(3, 9)] = k51_inv * t424;
+        res[(3, 10)] = k51_inv * t430;
+        res[(3, 11)] = k51_inv * t433_select;
+        res[(3, 12)] = k51_inv * t436_select;
+        res[(8, 9)] = t125;
+        res[(9, 10)] = t128;
+        res[(10, 11)] = t131;
+        res[(11, 12)] = t134;
+        res[(13, 0)] = -(k87 * t443);
+        res[(13, 9)] = -(k87 * t424);
+        res[(13, 10)] = -(k87 * t430);
+        res[(13, 11)] = -(k87 * t433_select);
+        res[(13, 12)] = -(k87 * t436_select);
+        res[(14, 0)] = k88 * t444;
+        res[(14, 9)] = k88 * t425;
+        res[(14, 10)] = k88 * t431;
+        res[(14, 11)] = k88 * t434_select;
+        res[(14, 12)] = k88 * t437_select;
+        res[(19, 0)] = t47_inv * t438;
+        res[(20, 0)] = t77_inv * t439;
+        res[(23, 0)] = t259_select;
+        res[(24, 0)] = t293_select;
+        res[(27, 0)] = t413_select;
+        res[(27, 9)] = t422_select;
+        res[(28, 0)] = t416_select;
+        res[(28, 10)] = t428_select;
+        res[(29, 11)] = t433_select;
+        res[(30, 12)] = t436_select;
+        res[(31, 0)] = t440_select;
+        res[(31, 9)] = t423_select;
+        res[(32, 0)] = t441_select;
+        res[(32, 10)] = t429_select;
+        res[(33, 11)] = t434_select;
+        res[(34, 12)] = t437_select;
         res
     }
 }
-::vehicle::__dyn_model!(Hmmwv14Published, 28, 13, 19);
+::vehicle::__dyn_model!(Hmmwv14Published, 28, 13, 35);

@@ -259,6 +259,14 @@ macro_rules! hmmwv_model {
                 output roll_accel = der(phi_dot);
                 /// Suspension stretch at each corner (extension positive).
                 output suspension_travel[corner] = pos_z(top[corner]) - zu[corner];
+                /// Tire slip angle α (positive where it gives a leftward lateral force).
+                output slip_angle[corner] = tan_alpha[corner].atan();
+                /// Tire braking slip ratio S (positive braking, clipped at locking).
+                output slip_ratio[corner] = slip[corner];
+                /// Longitudinal tire force in the wheel frame, traction positive.
+                output tire_fx[corner] = fx[corner];
+                /// Lateral tire force in the wheel frame, leftward positive.
+                output tire_fy[corner] = fy[corner];
             }
         }
     };

@@ -11,7 +11,7 @@ use super::{Sample, VehicleModel, NU, NX, NY};
 use crate::sim::{write_value, Recorder, SampleRef, SampleTimes};
 
 /// The header row.
-pub const CSV_HEADER: [&str; 16] = [
+pub const CSV_HEADER: [&str; 33] = [
     "time_s",
     "handwheel_deg",
     "road_wheel_deg",
@@ -28,6 +28,23 @@ pub const CSV_HEADER: [&str; 16] = [
     "fz_fr_n",
     "fz_rl_n",
     "fz_rr_n",
+    "longitudinal_accel_g",
+    "slip_angle_fl_deg",
+    "slip_angle_fr_deg",
+    "slip_angle_rl_deg",
+    "slip_angle_rr_deg",
+    "slip_ratio_fl",
+    "slip_ratio_fr",
+    "slip_ratio_rl",
+    "slip_ratio_rr",
+    "fx_fl_n",
+    "fx_fr_n",
+    "fx_rl_n",
+    "fx_rr_n",
+    "fy_fl_n",
+    "fy_fr_n",
+    "fy_rl_n",
+    "fy_rr_n",
 ];
 
 /// Streams the samples of a run of model `M` as the study's CSV rows to a writer.
@@ -72,6 +89,12 @@ impl<W: io::Write, M: VehicleModel> HmmwvCsvRecorder<W, M> {
         } else {
             write_value(&mut self.row, sample.time_s);
         }
+        let per_tire = sample
+            .slip_angle_deg
+            .into_iter()
+            .chain(sample.slip_ratio)
+            .chain(sample.tire_fx_n)
+            .chain(sample.tire_fy_n);
         let [fl, fr, rl, rr] = sample.tire_load_n;
         for value in [
             sample.handwheel_deg,
@@ -89,7 +112,11 @@ impl<W: io::Write, M: VehicleModel> HmmwvCsvRecorder<W, M> {
             fr,
             rl,
             rr,
-        ] {
+            sample.longitudinal_accel_g,
+        ]
+        .into_iter()
+        .chain(per_tire)
+        {
             self.row.push(',');
             write_value(&mut self.row, value);
         }

@@ -42,6 +42,16 @@ pub struct Sample {
     pub y_m: f64,
     /// Tire normal loads fl, fr, rl, rr, N.
     pub tire_load_n: [f64; 4],
+    /// Longitudinal acceleration at the CG, `(v̇_x − v_y r)/g`.
+    pub longitudinal_accel_g: f64,
+    /// Tire slip angles fl, fr, rl, rr, degrees.
+    pub slip_angle_deg: [f64; 4],
+    /// Tire braking slip ratios fl, fr, rl, rr.
+    pub slip_ratio: [f64; 4],
+    /// Longitudinal tire forces fl, fr, rl, rr (wheel frame, traction positive), N.
+    pub tire_fx_n: [f64; 4],
+    /// Lateral tire forces fl, fr, rl, rr (wheel frame, leftward positive), N.
+    pub tire_fy_n: [f64; 4],
     /// The full state.
     pub state: SVector<f64, NX>,
     /// The inputs.
@@ -72,6 +82,11 @@ impl Sample {
             x_m: state[M::IDX_XG],
             y_m: state[M::IDX_YG],
             tire_load_n: M::OUT_TIRE_LOAD.map(|index| outputs[index]),
+            longitudinal_accel_g: outputs[M::OUT_LONGITUDINAL_ACCEL] / STANDARD_GRAVITY,
+            slip_angle_deg: M::OUT_SLIP_ANGLE.map(|index| outputs[index].to_degrees()),
+            slip_ratio: M::OUT_SLIP_RATIO.map(|index| outputs[index]),
+            tire_fx_n: M::OUT_TIRE_FX.map(|index| outputs[index]),
+            tire_fy_n: M::OUT_TIRE_FY.map(|index| outputs[index]),
             state,
             inputs,
             outputs,

@@ -13,8 +13,9 @@ pub const NX: usize = 28;
 /// Inputs: handwheel, drive torque ×4, brake torque ×4, road height ×4.
 pub const NU: usize = 13;
 /// Outputs: handwheel and road-wheel angle, a_y, a_x, yaw rate, roll, pitch, sideslip,
-/// tire load ×4, body vertical, pitch and roll acceleration, suspension travel ×4.
-pub const NY: usize = 19;
+/// tire load ×4, body vertical, pitch and roll acceleration, suspension travel ×4, and
+/// per tire slip angle, slip ratio, F_x and F_y.
+pub const NY: usize = 35;
 
 /// A model's parameter struct as the program sees it: named `f64` fields with their
 /// table of units, docs and allowed values.
@@ -73,6 +74,14 @@ pub trait VehicleModel: Model<NX, NU, NY> + Clone + Sized {
     const OUT_BODY_ACCEL: [usize; 3];
     /// Suspension travel (stretch) outputs, fl, fr, rl, rr.
     const OUT_SUSPENSION_TRAVEL: [usize; 4];
+    /// Tire slip angles, fl, fr, rl, rr.
+    const OUT_SLIP_ANGLE: [usize; 4];
+    /// Tire slip ratios, fl, fr, rl, rr.
+    const OUT_SLIP_RATIO: [usize; 4];
+    /// Longitudinal tire forces, fl, fr, rl, rr.
+    const OUT_TIRE_FX: [usize; 4];
+    /// Lateral tire forces, fl, fr, rl, rr.
+    const OUT_TIRE_FY: [usize; 4];
 
     /// The model's documentation (what it is, what its derivation keeps).
     const DOC: &'static str;
@@ -159,6 +168,10 @@ macro_rules! hmmwv_vehicle_model {
                 $model::OUT_SUSPENSION_TRAVEL_RL,
                 $model::OUT_SUSPENSION_TRAVEL_RR,
             ];
+            const OUT_SLIP_ANGLE: [usize; 4] = $model::OUT_SLIP_ANGLE;
+            const OUT_SLIP_RATIO: [usize; 4] = $model::OUT_SLIP_RATIO;
+            const OUT_TIRE_FX: [usize; 4] = $model::OUT_TIRE_FX;
+            const OUT_TIRE_FY: [usize; 4] = $model::OUT_TIRE_FY;
 
             const DOC: &'static str = $model::DOC;
             const EQUATIONS_MARKDOWN: &'static str = $model::EQUATIONS_MARKDOWN;
