@@ -16,6 +16,8 @@ if ! "$venv/bin/python" -c "import maturin, numpy, pytest, distributed, fmpy, pa
         "dask[distributed]" "fmpy==0.3.32" pandas matplotlib
 fi
 export PYO3_PYTHON="$root/$venv/bin/python"
+# the build backend (maturin) runs from the environment's bin
+export PATH="$root/$venv/bin:$PATH"
 
 cargo fmt --manifest-path python/Cargo.toml --check
 cargo clippy --manifest-path python/Cargo.toml --all-targets -- -D warnings
@@ -26,6 +28,7 @@ start=$SECONDS
 echo "pip install ./python: $((SECONDS - start)) s"
 
 # the Rust programs and libraries the tests compare with (built already by the steps before)
-cargo build -p vehicle --bin hmmwv -p hmmwv-capi
+cargo build -p vehicle --bin hmmwv -p hmmwv-capi -p bicycle-embed
 cargo build --manifest-path templates/my-vehicle/Cargo.toml
-(cd python && "$root/$venv/bin/python" -m pytest -q tests)
+# from the root, so that the installed package is tested, not the source directory
+"$venv/bin/python" -m pytest -q python/tests

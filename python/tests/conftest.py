@@ -31,6 +31,11 @@ def hmmwv_capi() -> pathlib.Path:
     return cargo_artifact("libhmmwv_capi.so", "-p", "hmmwv-capi")
 
 
+@pytest.fixture(scope="session")
+def bicycle_library() -> pathlib.Path:
+    return cargo_artifact("libbicycle_embed.so", "-p", "bicycle-embed")
+
+
 def read_csv(path) -> dict:
     """Columns of a CSV by header name, as float arrays (names without ``[unit]``)."""
     with open(path, newline="") as file:

@@ -84,3 +84,27 @@ def test_bad_libraries_raise_os_error(tmp_path, template_library):
         vd.load(renamed)
     model = vd.load(renamed, prefix="my_vehicle")
     assert model.name == "MyQuarterCar"
+
+
+def test_a_loaded_library_equals_the_built_in_model(bicycle_library):
+    """The bicycle from its C library (embed/models/bicycle) and built in: the same
+    values everywhere, and the same run."""
+    loaded, builtin = vd.load(bicycle_library, prefix="bicycle"), vd.bicycle()
+    assert loaded.name == builtin.name == "Bicycle"
+    assert loaded.state_names == builtin.state_names
+    assert loaded.params() == builtin.params()
+    for model in (loaded, builtin):
+        model.set_params({"m": 1650.0, "cr": 90000.0})
+    x = np.array([1.0, 2.0, 0.1, 18.0, 0.3, 0.05])
+    u = np.array([0.02, 150.0])
+    for function in ("rhs", "jacobian_x", "jacobian_u", "outputs"):
+        assert_close(getattr(loaded, function)(x, u), getattr(builtin, function)(x, u),
+                     name=function)
+    for key, matrix in builtin.linearize(x, u).items():
+        assert_close(loaded.linearize(x, u)[key], matrix, name=key)
+    runs = [m.simulate(2.0, dt=0.005, x0={"vx": 15.0}, inputs={"delta": [0.0, 0.03]},
+                       time=[0.0, 1.0], frame=False) for m in (loaded, builtin)]
+    for name, values in runs[1].items():
+        assert_close(runs[0][name], values, name=name)
+    assert_close(loaded.equilibrium(u=[0.0, 0.0], guess=[0, 0, 0, 5.0, 0, 0]),
+                 builtin.equilibrium(u=[0.0, 0.0], guess=[0, 0, 0, 5.0, 0, 0]))

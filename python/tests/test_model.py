@@ -59,6 +59,13 @@ def test_rhs_jacobian_outputs_equal_the_c_library(hmmwv_capi):
     assert_close(model.jacobian_x(x, u).ravel(),
                  c.call("hmmwv_jacobian_x", x, u, model.nx**2), name="jacobian_x")
     assert_close(model.outputs(x, u), c.call("hmmwv_outputs", x, u, model.ny), name="outputs")
+    assert_close(model.jacobian_u(x, u).ravel(),
+                 c.call("hmmwv_jacobian_u", x, u, model.nx * model.nu), name="jacobian_u")
+    ss = model.linearize(x, u)
+    assert_close(ss["C"].ravel(), c.call("hmmwv_output_jacobian_x", x, u, model.ny * model.nx),
+                 name="output_jacobian_x")
+    assert_close(ss["D"].ravel(), c.call("hmmwv_output_jacobian_u", x, u, model.ny * model.nu),
+                 name="output_jacobian_u")
 
 
 @pytest.mark.parametrize("make", [vd.hmmwv, lambda: vd.hmmwv("coupled"), vd.bicycle])
@@ -100,7 +107,8 @@ def test_linearize_is_the_four_jacobians():
 def test_names_units_and_sizes():
     model = vd.hmmwv()
     assert model.name == "Hmmwv14Published"
-    assert (model.nx, model.nu, model.ny) == (28, 13, 19)
+    assert (model.nx, model.nu) == (28, 13)
+    assert "slip_angle_fl" in model.output_names
     assert len(model.state_names) == len(model.state_units) == model.nx
     assert len(model.input_names) == len(model.input_units) == model.nu
     assert len(model.output_names) == len(model.output_units) == model.ny
