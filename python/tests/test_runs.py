@@ -9,7 +9,7 @@ import pytest
 
 import vehicle_dynamics as vd
 
-from conftest import assert_close, read_csv
+from conftest import ROOT, assert_close, read_csv
 
 
 def test_simulate_equals_the_generic_run_csv(tmp_path, hmmwv_cli):
@@ -118,6 +118,10 @@ def test_bad_run_input_raises_value_error_naming_it():
      {"sample": 0.02, "dt": 0.002}),
     (["iso-lane-change", "--speed", "60", "--integrator", "dp54"],
      {"speed_kmh": 60.0, "integrator": "dp54"}),
+    (["steer-file", "--steer-file", str(ROOT / "examples/data/steer.csv"), "--speed", "80",
+      "--speed-control", "coast"],
+     {"steer_file": ROOT / "examples/data/steer.csv", "speed_kmh": 80.0,
+      "speed_control": "coast"}),
 ])
 def test_manoeuvres_equal_hmmwv_run_csv(tmp_path, hmmwv_cli, args, kwargs):
     out = tmp_path / "m.csv"
