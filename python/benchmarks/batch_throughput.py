@@ -47,12 +47,12 @@ TIME = [0.0, 0.1, 0.11, DURATION_S]
 HANDWHEEL = [0.0, 0.0, 0.5, 0.5]
 
 
-def with_batch(runs: int) -> float:
+def with_batch(runs: int, threads=None) -> float:
     model = vd.hmmwv()
     start = time.perf_counter()
     model.simulate_batch(DURATION_S, dt=STEP_S, sample=SAMPLE_S, x0=start_state(model),
                          params=[{"ms": m} for m in masses(runs)],
-                         inputs={"handwheel": HANDWHEEL}, time=TIME)
+                         inputs={"handwheel": HANDWHEEL}, time=TIME, threads=threads)
     return time.perf_counter() - start
 
 
@@ -82,7 +82,10 @@ def with_fmpy(runs: int, fmu: pathlib.Path) -> float:
     from fmpy import simulate_fmu
 
     model = vd.hmmwv()
-    signal = np.array(list(zip(TIME, HANDWHEEL)), dtype=[("time", float), ("handwheel", float)])
+    # every input named (the others zero), as the other routes have them
+    names = ["time", *model.input_names]
+    rows = [(t, h, *[0.0] * (model.nu - 1)) for t, h in zip(TIME, HANDWHEEL)]
+    signal = np.array(rows, dtype=[(name, float) for name in names])
     start = time.perf_counter()
     for m in masses(runs):
         simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=DURATION_S,
@@ -100,10 +103,12 @@ def main() -> None:
     fmu = args.fmu or release_fmu()
     rows = [
         ("simulate_batch (Rust, all cores)", args.runs, with_batch(args.runs)),
+        ("simulate_batch, 1 thread", args.runs, with_batch(args.runs, threads=1)),
         ("Python loop over simulate", args.runs, with_loop(args.runs)),
         ("FMPy, Co-Simulation FMU", args.fmpy_runs, with_fmpy(args.fmpy_runs, fmu)),
     ]
-    print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores; "
+    load = os.getloadavg()[0]
+    print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, load {load:.1f}; "
           f"each run {DURATION_S} s simulated, RK4 {STEP_S * 1e3:g} ms, samples every "
           f"{SAMPLE_S * 1e3:g} ms")
     print(f"{'route':36} {'runs':>6} {'wall [s]':>9} {'ms per run':>11} {'runs per s':>11}")
