@@ -240,6 +240,17 @@ impl Plan {
             .spec()
             .check()
             .map_err(|error| value_error(error.to_string()))?;
+        let step = match method {
+            Method::Rk4 { dt } => dt,
+            // the adaptive methods' steps are bounded below by the time resolution
+            _ => sample,
+        };
+        if duration_s / step > crate::runs::MAX_STEPS {
+            return Err(value_error(format!(
+                "`duration` {duration_s} s would take more than {:e} steps",
+                crate::runs::MAX_STEPS
+            )));
+        }
         if duration_s / sample > 2e6 {
             return Err(value_error(format!(
                 "`duration` {duration_s} s at `sample` {sample} s would keep more than 2e6 samples"

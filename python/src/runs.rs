@@ -19,6 +19,8 @@ use crate::DivergedError;
 
 /// Most samples one run may keep (as the CLI's CSV rows).
 const MAX_SAMPLES: f64 = 2e6;
+/// Most RK4 steps one run may take, so that no call runs unboundedly long.
+pub const MAX_STEPS: f64 = 1e9;
 
 /// Inputs of one run: constants, and columns sampled at common times.
 pub struct SampledInputs {
@@ -153,6 +155,12 @@ impl RunPlan {
         if rows > MAX_SAMPLES {
             return Err(value_error(format!(
                 "`duration` {duration} s at `sample` {sample} s would keep {rows:.3e} samples; at most {MAX_SAMPLES:e} (raise `sample`)"
+            )));
+        }
+        let steps = duration / dt.min(sample);
+        if steps > MAX_STEPS {
+            return Err(value_error(format!(
+                "`duration` {duration} s at `dt` {dt} s would take {steps:.3e} steps; at most {MAX_STEPS:e}"
             )));
         }
         if let Some(limit) = max_abs_state {

@@ -106,6 +106,8 @@ def test_bad_run_input_raises_value_error_naming_it():
         model.simulate_batch(1.0, on_diverged="ignore")
     with pytest.raises(ValueError, match="2e6"):
         model.simulate(1e4, dt=1e-3)
+    with pytest.raises(ValueError, match="steps"):
+        model.simulate(1e4, dt=1e-9, sample=10.0)
     with pytest.raises(ValueError, match="thread"):
         model.simulate_batch(1.0, threads=0)
 
