@@ -209,7 +209,7 @@ mod tests {
         x[HmmwvActive::IDX_VY] = 0.3;
         let mut u = SVector::<f64, NU>::zeros();
         u[HmmwvActive::IN_HANDWHEEL] = 0.4;
-        let shared = SVector::<f64, 13>::from_fn(|k, _| u[k]);
+        let shared = SVector::<f64, { vehicle::hmmwv::Hmmwv14Published::NU }>::from_fn(|k, _| u[k]);
         let (a, b) = (active.rhs(0.0, &x, &u), published.rhs(0.0, &x, &shared));
         assert!((a - b).norm() < 1e-12 * b.norm(), "{a} vs {b}");
     }

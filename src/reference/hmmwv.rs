@@ -22,7 +22,7 @@ use super::scalar::Scalar;
 /// Number of states.
 pub const NX: usize = 28;
 /// Number of inputs.
-pub const NU: usize = 13;
+pub const NU: usize = 17;
 
 /// The states in the order of §1 (ride positions, ride velocities, planar, wheels),
 /// named as the `model!` declaration names them.
@@ -72,6 +72,10 @@ pub const INPUT_NAMES: [&str; NU] = [
     "road_fr",
     "road_rl",
     "road_rr",
+    "mu_change_fl",
+    "mu_change_fr",
+    "mu_change_rl",
+    "mu_change_rr",
 ];
 
 /// Offsets of the state groups in [`STATE_NAMES`] order.
@@ -85,6 +89,9 @@ const SPIN_RATES: usize = 24;
 const DRIVE: usize = 1;
 const BRAKE: usize = 5;
 const ROAD: usize = 9;
+const MU_CHANGE: usize = 13;
+/// Smallest road friction the tires see (part of the model).
+const FRICTION_FLOOR: f64 = 0.01;
 
 /// Small-value floor under the square root of the total slip (part of the model).
 const TOTAL_SLIP_FLOOR: f64 = 1e-6;
@@ -296,19 +303,20 @@ fn total_slip<T: Scalar>(tan_alpha: T, slip: T) -> T {
     ((tan2 + slip * slip) / (tan2 + 1.0) + TOTAL_SLIP_FLOOR).sqrt()
 }
 
-/// The Calspan tire forces (§3.1 eqs. 15–19, `K_a = 0`, camber 0) at normal load `fz`;
-/// `fx` is the traction force, the negative of Calspan's braking force.
-pub fn calspan<T: Scalar>(p: &HmmwvParams, slip: &TireSlip<T>, fz: T) -> TireForce<T> {
+/// The Calspan tire forces (§3.1 eqs. 15–19, `K_a = 0`, camber 0) at normal load `fz`
+/// on a road of friction `mu`; `fx` is the traction force, the negative of Calspan's
+/// braking force.
+pub fn calspan<T: Scalar>(p: &HmmwvParams, slip: &TireSlip<T>, fz: T, mu: T) -> TireForce<T> {
     let guard2 = p.force_guard * p.force_guard;
     let c_alpha = p.cornering_stiffness(fz);
     let c_slip = p.slip_stiffness(fz);
     let lateral = c_alpha * slip.tan_alpha;
     let composite = c_slip * slip.slip_theory;
     let sigma =
-        (lateral * lateral + composite * composite + guard2).sqrt() * (PI / 4.0) / (fz * p.mu0);
+        (lateral * lateral + composite * composite + guard2).sqrt() * (PI / 4.0) / (fz * mu);
     let total = total_slip(slip.tan_alpha, slip.slip);
     let c_slip_modified = c_slip + (c_alpha - c_slip) * total;
-    let friction = (T::constant(1.0) - total * p.calspan_kmu) * p.mu0;
+    let friction = (T::constant(1.0) - total * p.calspan_kmu) * mu;
     let longitudinal = c_slip_modified * slip.slip;
     let direction_norm = (lateral * lateral + longitudinal * longitudinal + guard2).sqrt();
     let per_direction = friction * fz * saturation(p, sigma) / direction_norm;
@@ -377,6 +385,7 @@ fn tire_forces<T: Scalar>(
     p: &HmmwvParams,
     geo: &Geometry,
     x: &[T; NX],
+    inputs: &[T; NU],
     steer: [T; 4],
     normal_load: &[T; 4],
 ) -> [TireForce<T>; 4] {
@@ -385,7 +394,13 @@ fn tire_forces<T: Scalar>(
     std::array::from_fn(|i| {
         let u = vx - r * geo.y[i];
         let w = vy + r * geo.x[i];
-        calspan(p, &tire_slip(p, u, w, steer[i], omega[i]), normal_load[i])
+        let mu = (inputs[MU_CHANGE + i] + p.mu0).max_const(FRICTION_FLOOR);
+        calspan(
+            p,
+            &tire_slip(p, u, w, steer[i], omega[i]),
+            normal_load[i],
+            mu,
+        )
     })
 }
 
@@ -493,7 +508,7 @@ pub fn rhs<T: Scalar>(p: &HmmwvParams, x: &[T; NX], u: &[T; NU]) -> [T; NX] {
     let delta = u[0] / p.steering_ratio;
     let steer = [delta, delta, T::constant(0.0), T::constant(0.0)];
     let ride = ride_forces(p, &geo, x, u);
-    let forces = tire_forces(p, &geo, x, steer, &ride.normal_load);
+    let forces = tire_forces(p, &geo, x, u, steer, &ride.normal_load);
     let (psi, vx, vy, r) = (x[PLANAR + 2], x[PLANAR + 3], x[PLANAR + 4], x[PLANAR + 5]);
     let planar = handling(p, &geo, vx, &forces, steer);
     let spin_accels = wheel_spin_accels(p, x, u, &forces, &ride.normal_load);

@@ -10,9 +10,9 @@ use vehicle::Model;
 use super::hmmwv::{self as reference, HmmwvParams};
 
 /// Number of states.
-pub const NX: usize = 28;
+pub const NX: usize = Hmmwv14Published::NX;
 /// Number of inputs.
-pub const NU: usize = 13;
+pub const NU: usize = Hmmwv14Published::NU;
 /// Number of outputs.
 pub const NY: usize = Hmmwv14Published::NY;
 

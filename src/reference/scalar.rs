@@ -27,6 +27,14 @@ pub trait Scalar:
     fn sin(self) -> Self;
     fn cos(self) -> Self;
     fn tanh(self) -> Self;
+    /// `self` where it is above `bound`, `bound` otherwise (derivative zero there).
+    fn max_const(self, bound: f64) -> Self {
+        if self.value() >= bound {
+            self
+        } else {
+            Self::constant(bound)
+        }
+    }
     /// `self` where it is below `bound`, `bound` otherwise (derivative zero there).
     fn min_const(self, bound: f64) -> Self {
         if self.value() <= bound {

@@ -19,29 +19,30 @@ use vehicle::Model;
 type Hmmwv = Hmmwv14Published;
 
 /// Committed upper bounds of the operation counts (calls included) per function, a
-/// little above the counts reached (rhs 730, jacobian_x 2738, jacobian_u 1365,
-/// outputs 614 for the 19 outputs, with the ride outputs: pitch and roll accelerations,
-/// suspension travel per corner), parameter invariants hoisted into the cache. These
+/// little above the counts reached (rhs 762, jacobian_x 2816, jacobian_u 1672 with the
+/// four road-friction inputs, outputs 650 for the 35 outputs, with the ride outputs:
+/// pitch and roll accelerations, suspension travel per corner, and the tire channels),
+/// parameter invariants hoisted into the cache. These
 /// are the operations the code is written with, both sides of every `tire_law` branch
 /// included: a loss of sharing makes the code longer whichever side a call takes, so it
 /// shows here. Most of the Jacobians' sharing is that of factor pairs and common
 /// factors of sums (`model_dsl::factor_sharing`): without them, jacobian_x is 5258.
-const RHS_BOUND: u64 = 750;
-const JACOBIAN_X_BOUND: u64 = 2820;
-const JACOBIAN_U_BOUND: u64 = 1400;
-const OUTPUTS_BOUND: u64 = 630;
+const RHS_BOUND: u64 = 780;
+const JACOBIAN_X_BOUND: u64 = 2880;
+const JACOBIAN_U_BOUND: u64 = 1710;
+const OUTPUTS_BOUND: u64 = 670;
 
 /// Committed upper bounds of the operations every call performs, outside every branch
-/// (reached: rhs 438, jacobian_x 800, jacobian_u 500, outputs 322). The tire laws are
+/// (reached: rhs 446, jacobian_x 822, jacobian_u 584, outputs 334). The tire laws are
 /// computed only on the side of `tire_law < 0.5` a call takes; a schedule that computed
 /// a law's temporaries before the branch again (rhs about 850) fails here. (A factor
 /// pair that products on both sides share is computed before the branch: jacobian_u
 /// does 20 more operations outside its branches than without factor sharing, and 500
 /// fewer on its longest path.)
-const RHS_UNCONDITIONAL_BOUND: u64 = 455;
-const JACOBIAN_X_UNCONDITIONAL_BOUND: u64 = 830;
-const JACOBIAN_U_UNCONDITIONAL_BOUND: u64 = 515;
-const OUTPUTS_UNCONDITIONAL_BOUND: u64 = 335;
+const RHS_UNCONDITIONAL_BOUND: u64 = 460;
+const JACOBIAN_X_UNCONDITIONAL_BOUND: u64 = 840;
+const JACOBIAN_U_UNCONDITIONAL_BOUND: u64 = 600;
+const OUTPUTS_UNCONDITIONAL_BOUND: u64 = 345;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
 fn derivation() -> &'static Derivation {

@@ -100,7 +100,7 @@ fn locked_wheel_slip_saturates_at_the_sliding_friction() {
 }
 
 #[test]
-fn the_resultant_never_exceeds_mu_fz() {
+fn the_resultant_never_exceeds_mu_fz_on_any_road() {
     let p = reference_params(Hmmwv::default().params());
     let mut rng = Rng::new(67);
     for _ in 0..2000 {
@@ -113,12 +113,13 @@ fn the_resultant_never_exceeds_mu_fz() {
             speed / p.re * rng.uniform(0.0, 1.5),
         );
         let fz = rng.uniform(500.0, 15_000.0);
-        let force = calspan(&p, &slip, fz);
+        let mu = rng.uniform(0.05, 1.5);
+        let force = calspan(&p, &slip, fz, mu);
         let resultant = force.fx.hypot(force.fy);
         assert!(
-            resultant <= p.mu0 * fz,
-            "|F| = {resultant} > μ0 F_z = {}",
-            p.mu0 * fz
+            resultant <= mu * fz,
+            "|F| = {resultant} > μ F_z = {}",
+            mu * fz
         );
     }
 }

@@ -81,6 +81,12 @@ pub fn random_state_and_input(rng: &mut Rng, re: f64) -> (State, Input) {
     for k in 9..13 {
         reference_u[k] = rng.uniform(-0.004, 0.004);
     }
+    // Road friction from 0.45 to 0.75 or 0.95 to 1.25 (μ0 = 0.85): away from zero, so
+    // that a relative difference step is not lost in rounding.
+    for k in 13..17 {
+        let change = rng.uniform(0.1, 0.4);
+        reference_u[k] = if rng.uniform(0.0, 1.0) < 0.5 { -change } else { change };
+    }
     (to_model_state(&reference_x), to_model_input(&reference_u))
 }
 

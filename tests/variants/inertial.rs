@@ -94,7 +94,7 @@ fn body_fixed_kane_equals_inertial_kane_and_lagrange() {
                 _ => rng.uniform(-0.02, 0.02),
             };
         }
-        let mut u = SVector::<f64, 13>::zeros();
+        let mut u = SVector::<f64, { vehicle::hmmwv::Hmmwv14::NU }>::zeros();
         u[Hmmwv14::IN_HANDWHEEL] = rng.uniform(-1.0, 1.0);
         let xi = inertial_state(&kane, &x);
         let ui: Vec<f64> = u.iter().copied().collect();

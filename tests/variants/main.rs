@@ -55,15 +55,17 @@ fn random_state(rng: &mut Rng, still_body: bool) -> SVector<f64, 28> {
     x
 }
 
-fn random_inputs(rng: &mut Rng) -> SVector<f64, 13> {
-    let mut u = SVector::<f64, 13>::zeros();
+fn random_inputs(rng: &mut Rng) -> SVector<f64, { Hmmwv14::NU }> {
+    let mut u = SVector::<f64, { Hmmwv14::NU }>::zeros();
     u[Hmmwv14::IN_HANDWHEEL] = rng.uniform(-1.0, 1.0);
-    for i in 1..13 {
-        u[i] = if i < 9 {
-            rng.uniform(0.0, 200.0)
-        } else {
-            rng.uniform(-0.01, 0.01)
-        };
+    for i in Hmmwv14::IN_DRIVE.into_iter().chain(Hmmwv14::IN_BRAKE) {
+        u[i] = rng.uniform(0.0, 200.0);
+    }
+    for i in Hmmwv14::IN_ROAD {
+        u[i] = rng.uniform(-0.01, 0.01);
+    }
+    for i in Hmmwv14::IN_MU_CHANGE {
+        u[i] = rng.uniform(-0.3, 0.3);
     }
     u
 }

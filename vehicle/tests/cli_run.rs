@@ -502,7 +502,7 @@ fn both_hmmwv_forms_run_through_the_generic_command_line() {
                 "{column} in {header}"
             );
         }
-        assert_eq!(header.split(',').count(), 1 + 28 + 13 + 35);
+        assert_eq!(header.split(',').count(), 1 + 28 + 17 + 35);
         assert_eq!(text.lines().count(), 22);
         let manifest: toml::Table = fs::read_to_string(dir.join(format!("{model}.run.toml")))
             .expect("manifest")

@@ -144,7 +144,7 @@ fn initial_lateral_accel(tire: TireChoice) -> f64 {
         tire.apply(p).expect("the tire sets are inside the ranges");
     });
     let x = straight_running_state(&model, 20.0);
-    let mut u = SVector::<f64, 13>::zeros();
+    let mut u = SVector::<f64, { vehicle::hmmwv::study::NU }>::zeros();
     u[Model::IN_HANDWHEEL] = (0.2f64 * model.params().steering_ratio).to_radians();
     model.outputs(0.0, &x, &u)[Model::OUT_LATERAL_ACCEL]
 }

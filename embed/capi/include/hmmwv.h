@@ -1,5 +1,5 @@
-/* C interface of the model Hmmwv14Published (28 states, 13 inputs, 35 outputs, 42 parameters;
- * declaration hash 51cf6cde085ac586), written by model_capi::export!: do not edit. */
+/* C interface of the model Hmmwv14Published (28 states, 17 inputs, 35 outputs, 42 parameters;
+ * declaration hash d61d0ad61b0ef812), written by model_capi::export!: do not edit. */
 #ifndef HMMWV_H
 #define HMMWV_H
 
@@ -10,7 +10,7 @@
 #define HMMWV_NX 28
 
 /** Number of inputs. */
-#define HMMWV_NU 13
+#define HMMWV_NU 17
 
 /** Number of outputs. */
 #define HMMWV_NY 35

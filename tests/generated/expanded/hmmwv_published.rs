@@ -1069,7 +1069,7 @@ impl ::core::default::Default for Hmmwv14Published {
         Self::new(::core::default::Default::default())
     }
 }
-/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 337 ops: 27 add/sub, 280 mul, 16 div, 14 neg, 0 select, 0 calls.
+/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 306 ops: 27 add/sub, 250 mul, 15 div, 14 neg, 0 select, 0 calls.
 #[derive(Clone, Debug, PartialEq)]
 #[allow(non_snake_case)]
 struct Hmmwv14PublishedInvariants {
@@ -1101,268 +1101,242 @@ struct Hmmwv14PublishedInvariants {
     k12: f64,
     /// `calspan_cs_fz^2`
     k13_sq_calspan_cs_fz: f64,
-    /// `0.48447307312968463 * calspan_c1 / mu0^3`
+    /// `0.48447307312968463 * calspan_c1`
     k14: f64,
-    /// `0.6168502750680849 * calspan_c2 / mu0^2`
+    /// `0.6168502750680849 * calspan_c2`
     k15: f64,
-    /// `1 / mu0`
-    k16_inv_mu0: f64,
-    /// `0.6168502750680849 * calspan_c3 / mu0^2`
+    /// `0.6168502750680849 * calspan_c3`
+    k16: f64,
+    /// `0.7853981633974483 * calspan_c4`
     k17: f64,
-    /// `0.7853981633974483 * calspan_c4 / mu0`
-    k18: f64,
     /// `ms * a * g / (2 * a + 2 * b) + mur * g`
-    k19_fz0_rl: f64,
+    k18_fz0_rl: f64,
     /// `ms * a * g / (2 * (2 * a + 2 * b)) + mur * g / 2`
-    k20: f64,
+    k19: f64,
     /// `1 / spin_guard`
-    k21_inv_spin_guard: f64,
+    k20_inv_spin_guard: f64,
     /// `re * frr`
-    k22: f64,
+    k21: f64,
     /// `2 * a * ksf - 2 * b * ksr`
-    k23: f64,
+    k22: f64,
     /// `2 * a * csf - 2 * b * csr`
-    k24: f64,
+    k23: f64,
     /// `a * ksf`
-    k25: f64,
+    k24: f64,
     /// `b * ksr`
-    k26: f64,
+    k25: f64,
     /// `a * csf`
-    k27: f64,
+    k26: f64,
     /// `b * csr`
-    k28: f64,
+    k27: f64,
     /// `-2 * ksf * a^2 - 2 * ksr * b^2`
-    k29: f64,
+    k28: f64,
     /// `-2 * csf * a^2 - 2 * csr * b^2`
-    k30: f64,
+    k29: f64,
     /// `-tf * ksf / 2`
-    k31: f64,
+    k30: f64,
     /// `tf * ksf / 2`
-    k32: f64,
+    k31: f64,
     /// `-tr * ksr / 2`
-    k33: f64,
+    k32: f64,
     /// `tr * ksr / 2`
-    k34: f64,
+    k33: f64,
     /// `-tf * csf / 2`
-    k35: f64,
+    k34: f64,
     /// `tf * csf / 2`
-    k36: f64,
+    k35: f64,
     /// `-tr * csr / 2`
-    k37: f64,
+    k36: f64,
     /// `tr * csr / 2`
-    k38: f64,
+    k37: f64,
     /// `karb / tf`
-    k39: f64,
+    k38: f64,
     /// `ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2`
-    k40: f64,
+    k39: f64,
     /// `-csf * tf^2 / 2 - csr * tr^2 / 2`
-    k41: f64,
+    k40: f64,
     /// `karb / tf^2`
-    k42: f64,
+    k41: f64,
     /// `tf * ksf / 2 + karb / tf`
-    k43: f64,
+    k42: f64,
     /// `-tf * ksf / 2 - karb / tf`
-    k44: f64,
+    k43: f64,
     /// `ms * hs`
-    k45: f64,
+    k44: f64,
     /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b))`
-    k46: f64,
+    k45: f64,
     /// `ms * b * hrcf * link_forces / (tf * (a + b))`
-    k47: f64,
+    k46: f64,
     /// `ms * a * hrcr * link_forces / ((a + b) * tr)`
-    k48: f64,
+    k47: f64,
     /// `-ms - 2 * muf - 2 * mur`
-    k49: f64,
+    k48: f64,
     /// `1 / ms`
-    k50_inv_ms: f64,
+    k49_inv_ms: f64,
     /// `1 / (ms + 2 * muf + 2 * mur)`
-    k51_inv: f64,
+    k50_inv: f64,
     /// `ms * hs / (ms + 2 * muf + 2 * mur)`
-    k52: f64,
+    k51: f64,
     /// `1 / iyy`
-    k53_inv_iyy: f64,
+    k52_inv_iyy: f64,
     /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
-    k54: f64,
+    k53: f64,
     /// `1 / mur`
-    k55_inv_mur: f64,
+    k54_inv_mur: f64,
     /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
-    k56: f64,
+    k55: f64,
     /// `1 / muf`
-    k57_inv_muf: f64,
+    k56_inv_muf: f64,
     /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)`
-    k58: f64,
+    k57: f64,
     /// `1 / ixx`
-    k59_inv_ixx: f64,
+    k58_inv_ixx: f64,
     /// `1 / iw`
-    k60_inv_iw: f64,
+    k59_inv_iw: f64,
     /// `1 / izz`
-    k61_inv_izz: f64,
+    k60_inv_izz: f64,
     /// `-kt / 2`
-    k62: f64,
+    k61: f64,
     /// `-2 * calspan_a1 / calspan_a2`
-    k63: f64,
+    k62: f64,
     /// `2 * calspan_cs_fz^2`
+    k63: f64,
+    /// `0.7267096096945269 * calspan_c1`
     k64: f64,
-    /// `0.7267096096945269 * calspan_c1 / mu0^3`
+    /// `-1.4534192193890538 * calspan_c1`
     k65: f64,
-    /// `-1.4534192193890538 * calspan_c1 / mu0^3`
+    /// `-1.2337005501361697 * calspan_c2`
     k66: f64,
-    /// `-1.2337005501361697 * calspan_c2 / mu0^2`
+    /// `-1.2337005501361697 * calspan_c3`
     k67: f64,
-    /// `1 / (2 * mu0)`
+    /// `0.39269908169872414 * calspan_c4`
     k68: f64,
-    /// `-1.2337005501361697 * calspan_c3 / mu0^2`
+    /// `-0.7853981633974483 * calspan_c4`
     k69: f64,
-    /// `0.39269908169872414 * calspan_c4 / mu0`
-    k70: f64,
-    /// `-0.7853981633974483 * calspan_c4 / mu0`
-    k71: f64,
-    /// `mu0 / 2`
-    k72: f64,
-    /// `-mu0 / 2`
-    k73: f64,
     /// `-a * ksf`
-    k74: f64,
+    k70: f64,
     /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur) * mur)`
-    k75: f64,
+    k71: f64,
     /// `-ksf - kt - karb / tf^2`
-    k76: f64,
+    k72: f64,
     /// `-ksr - kt`
-    k77: f64,
+    k73: f64,
     /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur) * muf)`
-    k78: f64,
+    k74: f64,
     /// `re^2 / 2`
-    k79: f64,
+    k75: f64,
     /// `-2 * re * calspan_cs_fz^2`
-    k80: f64,
+    k76: f64,
     /// `-2 * calspan_cs_fz^2`
-    k81: f64,
-    /// `mu0 * calspan_kmu`
-    k82: f64,
+    k77: f64,
     /// `-2 * re`
-    k83: f64,
-    /// `mu0 * calspan_cs_fz^2`
-    k84: f64,
+    k78: f64,
     /// `re * calspan_cs_fz`
-    k85: f64,
+    k79: f64,
     /// `re * frr / spin_guard`
-    k86: f64,
+    k80: f64,
     /// `ms * hs / ((ms + 2 * muf + 2 * mur) * iyy)`
-    k87: f64,
+    k81: f64,
     /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / ((ms + 2 * muf + 2 * mur) * ixx)`
-    k88: f64,
-    /// `mu0 * calspan_kmu / 2`
-    k89: f64,
-    /// `2 * mu0`
-    k90: f64,
-    /// `-2 * mu0`
-    k91: f64,
-    /// `-mu0 * calspan_kmu / 2`
-    k92: f64,
+    k82: f64,
+    /// `calspan_kmu / 2`
+    k83: f64,
+    /// `-calspan_kmu / 2`
+    k84: f64,
     /// `re / iw`
-    k93: f64,
+    k85: f64,
     /// `-2 * b`
-    k94: f64,
-    /// `mu0^2 / 2`
-    k95: f64,
+    k86: f64,
     /// `2 * b`
-    k96: f64,
+    k87: f64,
     /// `tr * calspan_cs_fz^2`
-    k97: f64,
-    /// `tr * mu0`
-    k98: f64,
+    k88: f64,
     /// `tr * calspan_cs_fz / 2`
-    k99: f64,
+    k89: f64,
     /// `-tr * calspan_cs_fz / 2`
-    k100: f64,
-    /// `b * mu0`
-    k101: f64,
-    /// `tr * mu0 / 2`
-    k102: f64,
-    /// `-tr * mu0 / 2`
-    k103: f64,
+    k90: f64,
     /// `tf / (2 * steering_ratio)`
-    k104: f64,
+    k91: f64,
     /// `a / steering_ratio`
-    k105: f64,
+    k92: f64,
     /// `-tf / (2 * steering_ratio)`
-    k106: f64,
+    k93: f64,
     /// `(-2 * ksf - 2 * ksr) / ms`
-    k107: f64,
+    k94: f64,
     /// `(2 * a * ksf - 2 * b * ksr) / ms`
-    k108: f64,
+    k95: f64,
     /// `ksf / ms`
-    k109: f64,
+    k96: f64,
     /// `ksr / ms`
-    k110: f64,
+    k97: f64,
     /// `(-2 * csf - 2 * csr) / ms`
-    k111: f64,
+    k98: f64,
     /// `(2 * a * csf - 2 * b * csr) / ms`
-    k112: f64,
+    k99: f64,
     /// `csf / ms`
-    k113: f64,
+    k100: f64,
     /// `csr / ms`
-    k114: f64,
+    k101: f64,
     /// `(2 * a * ksf - 2 * b * ksr) / iyy`
-    k115: f64,
+    k102: f64,
     /// `(-2 * ksf * a^2 - 2 * ksr * b^2) / iyy`
-    k116: f64,
+    k103: f64,
     /// `(2 * a * csf - 2 * b * csr) / iyy`
-    k117: f64,
+    k104: f64,
     /// `(-2 * csf * a^2 - 2 * csr * b^2) / iyy`
-    k118: f64,
+    k105: f64,
     /// `-a * csf / iyy`
-    k119: f64,
+    k106: f64,
     /// `b * csr / iyy`
-    k120: f64,
+    k107: f64,
     /// `(ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx`
-    k121: f64,
+    k108: f64,
     /// `(-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx`
-    k122: f64,
+    k109: f64,
     /// `tf * csf / (2 * ixx)`
-    k123: f64,
+    k110: f64,
     /// `-tf * csf / (2 * ixx)`
-    k124: f64,
+    k111: f64,
     /// `tr * csr / (2 * ixx)`
-    k125: f64,
+    k112: f64,
     /// `-tr * csr / (2 * ixx)`
-    k126: f64,
+    k113: f64,
     /// `ksf / muf`
-    k127: f64,
+    k114: f64,
     /// `-a * ksf / muf`
-    k128: f64,
+    k115: f64,
     /// `(tf * ksf / 2 + karb / tf) / muf`
-    k129: f64,
+    k116: f64,
     /// `csf / muf`
-    k130: f64,
+    k117: f64,
     /// `-a * csf / muf`
-    k131: f64,
+    k118: f64,
     /// `tf * csf / (2 * muf)`
-    k132: f64,
+    k119: f64,
     /// `-csf / muf`
-    k133: f64,
+    k120: f64,
     /// `(-tf * ksf / 2 - karb / tf) / muf`
-    k134: f64,
+    k121: f64,
     /// `-tf * csf / (2 * muf)`
-    k135: f64,
+    k122: f64,
     /// `ksr / mur`
-    k136: f64,
+    k123: f64,
     /// `b * ksr / mur`
-    k137: f64,
+    k124: f64,
     /// `tr * ksr / (2 * mur)`
-    k138: f64,
+    k125: f64,
     /// `csr / mur`
-    k139: f64,
+    k126: f64,
     /// `b * csr / mur`
-    k140: f64,
+    k127: f64,
     /// `tr * csr / (2 * mur)`
-    k141: f64,
+    k128: f64,
     /// `-csr / mur`
-    k142: f64,
+    k129: f64,
     /// `-tr * ksr / (2 * mur)`
-    k143: f64,
+    k130: f64,
     /// `-tr * csr / (2 * mur)`
-    k144: f64,
+    k131: f64,
 }
 #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
 impl Hmmwv14PublishedInvariants {
@@ -1396,7 +1370,6 @@ impl Hmmwv14PublishedInvariants {
         let calspan_a1: f64 = params.calspan_a1;
         let calspan_a2: f64 = params.calspan_a2;
         let calspan_cs_fz: f64 = params.calspan_cs_fz;
-        let mu0: f64 = params.mu0;
         let calspan_c1: f64 = params.calspan_c1;
         let calspan_c2: f64 = params.calspan_c2;
         let calspan_c3: f64 = params.calspan_c3;
@@ -1416,34 +1389,31 @@ impl Hmmwv14PublishedInvariants {
         let t7_inv: f64 = 1.0 / ((2.0 * a) + t6);
         let t8_inv_calspan_a2: f64 = 1.0 / calspan_a2;
         let t9_sq_calspan_cs_fz: f64 = calspan_cs_fz * calspan_cs_fz;
-        let t10_inv_mu0: f64 = 1.0 / mu0;
-        let t11_inv_mu0: f64 = t10_inv_mu0 * t10_inv_mu0 * t10_inv_mu0;
-        let t12_inv_mu0: f64 = t10_inv_mu0 * t10_inv_mu0;
-        let t13_inv_spin_guard: f64 = 1.0 / spin_guard;
-        let t14: f64 = (a * ksf * 2.0) - (b * ksr * 2.0);
-        let t15: f64 = (a * csf * 2.0) - (b * csr * 2.0);
-        let t16: f64 = tf * ksf * (-0.5);
-        let t17: f64 = tf * ksf * 0.5;
-        let t18_sq_a: f64 = a * a;
-        let t19_sq_b: f64 = b * b;
-        let t20: f64 = -(2.0 * ksf * t18_sq_a) - (2.0 * ksr * t19_sq_b);
-        let t21: f64 = -(2.0 * csf * t18_sq_a) - (2.0 * csr * t19_sq_b);
-        let t22_sq_tf: f64 = tf * tf;
-        let t23_sq_tr: f64 = tr * tr;
-        let t24: f64 = (ms * g * roll_gravity * t3_hphi) - karb - (0.5 * ksf * t22_sq_tf)
-            - (0.5 * ksr * t23_sq_tr);
-        let t25: f64 = -(0.5 * csf * t22_sq_tf) - (0.5 * csr * t23_sq_tr);
-        let t26_inv_tf: f64 = t1_inv_tf * t1_inv_tf;
-        let t27: f64 = karb * t1_inv_tf;
-        let t28: f64 = t17 + t27;
-        let t29: f64 = t16 - (karb * t1_inv_tf);
-        let t30_inv_ms: f64 = 1.0 / ms;
-        let t31_inv: f64 = 1.0 / (ms + (2.0 * muf) + (2.0 * mur));
-        let t32_inv_iyy: f64 = 1.0 / iyy;
-        let t33_inv_mur: f64 = 1.0 / mur;
-        let t34_inv_muf: f64 = 1.0 / muf;
-        let t35_inv_ixx: f64 = 1.0 / ixx;
-        let t36_inv_iw: f64 = 1.0 / iw;
+        let t10_inv_spin_guard: f64 = 1.0 / spin_guard;
+        let t11: f64 = (a * ksf * 2.0) - (b * ksr * 2.0);
+        let t12: f64 = (a * csf * 2.0) - (b * csr * 2.0);
+        let t13: f64 = tf * ksf * (-0.5);
+        let t14: f64 = tf * ksf * 0.5;
+        let t15_sq_a: f64 = a * a;
+        let t16_sq_b: f64 = b * b;
+        let t17: f64 = -(2.0 * ksf * t15_sq_a) - (2.0 * ksr * t16_sq_b);
+        let t18: f64 = -(2.0 * csf * t15_sq_a) - (2.0 * csr * t16_sq_b);
+        let t19_sq_tf: f64 = tf * tf;
+        let t20_sq_tr: f64 = tr * tr;
+        let t21: f64 = (ms * g * roll_gravity * t3_hphi) - karb - (0.5 * ksf * t19_sq_tf)
+            - (0.5 * ksr * t20_sq_tr);
+        let t22: f64 = -(0.5 * csf * t19_sq_tf) - (0.5 * csr * t20_sq_tr);
+        let t23_inv_tf: f64 = t1_inv_tf * t1_inv_tf;
+        let t24: f64 = karb * t1_inv_tf;
+        let t25: f64 = t14 + t24;
+        let t26: f64 = t13 - (karb * t1_inv_tf);
+        let t27_inv_ms: f64 = 1.0 / ms;
+        let t28_inv: f64 = 1.0 / (ms + (2.0 * muf) + (2.0 * mur));
+        let t29_inv_iyy: f64 = 1.0 / iyy;
+        let t30_inv_mur: f64 = 1.0 / mur;
+        let t31_inv_muf: f64 = 1.0 / muf;
+        let t32_inv_ixx: f64 = 1.0 / ixx;
+        let t33_inv_iw: f64 = 1.0 / iw;
         let k0_inv_steering_ratio: f64 = t0_inv_steering_ratio;
         let k1_y_fl: f64 = 0.5 * tf;
         let k2_y_fr: f64 = (-0.5) * tf;
@@ -1458,139 +1428,126 @@ impl Hmmwv14PublishedInvariants {
         let k11: f64 = (ms * b * g * 0.5 * t7_inv) + (muf * g * 0.5);
         let k12: f64 = calspan_a1 * t8_inv_calspan_a2;
         let k13_sq_calspan_cs_fz: f64 = t9_sq_calspan_cs_fz;
-        let k14: f64 = 0.48447307312968463 * calspan_c1 * t11_inv_mu0;
-        let k15: f64 = 0.6168502750680849 * calspan_c2 * t12_inv_mu0;
-        let k16_inv_mu0: f64 = t10_inv_mu0;
-        let k17: f64 = 0.6168502750680849 * calspan_c3 * t12_inv_mu0;
-        let k18: f64 = 0.7853981633974483 * calspan_c4 * t10_inv_mu0;
-        let k19_fz0_rl: f64 = (ms * a * g * t7_inv) + (mur * g);
-        let k20: f64 = (ms * a * g * 0.5 * t7_inv) + (mur * g * 0.5);
-        let k21_inv_spin_guard: f64 = t13_inv_spin_guard;
-        let k22: f64 = re * frr;
-        let k23: f64 = t14;
-        let k24: f64 = t15;
-        let k25: f64 = a * ksf;
-        let k26: f64 = b * ksr;
-        let k27: f64 = a * csf;
-        let k28: f64 = b * csr;
-        let k29: f64 = t20;
-        let k30: f64 = t21;
-        let k31: f64 = t16;
-        let k32: f64 = t17;
-        let k33: f64 = tr * ksr * (-0.5);
-        let k34: f64 = tr * ksr * 0.5;
-        let k35: f64 = tf * csf * (-0.5);
-        let k36: f64 = tf * csf * 0.5;
-        let k37: f64 = tr * csr * (-0.5);
-        let k38: f64 = tr * csr * 0.5;
-        let k39: f64 = t27;
-        let k40: f64 = t24;
-        let k41: f64 = t25;
-        let k42: f64 = karb * t26_inv_tf;
-        let k43: f64 = t28;
-        let k44: f64 = t29;
-        let k45: f64 = ms * hs;
-        let k46: f64 = ms * t3_hphi;
-        let k47: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv;
-        let k48: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr;
-        let k49: f64 = -ms - (2.0 * muf) - (2.0 * mur);
-        let k50_inv_ms: f64 = t30_inv_ms;
-        let k51_inv: f64 = t31_inv;
-        let k52: f64 = ms * hs * t31_inv;
-        let k53_inv_iyy: f64 = t32_inv_iyy;
-        let k54: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t31_inv;
-        let k55_inv_mur: f64 = t33_inv_mur;
-        let k56: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t31_inv;
-        let k57_inv_muf: f64 = t34_inv_muf;
-        let k58: f64 = ms * t3_hphi * t31_inv;
-        let k59_inv_ixx: f64 = t35_inv_ixx;
-        let k60_inv_iw: f64 = t36_inv_iw;
-        let k61_inv_izz: f64 = 1.0 / izz;
-        let k62: f64 = (-0.5) * kt;
-        let k63: f64 = calspan_a1 * t8_inv_calspan_a2 * (-2.0);
-        let k64: f64 = 2.0 * t9_sq_calspan_cs_fz;
-        let k65: f64 = calspan_c1 * t11_inv_mu0 * 0.7267096096945269;
-        let k66: f64 = calspan_c1 * t11_inv_mu0 * (-1.4534192193890538);
-        let k67: f64 = calspan_c2 * t12_inv_mu0 * (-1.2337005501361697);
-        let k68: f64 = 0.5 * t10_inv_mu0;
-        let k69: f64 = calspan_c3 * t12_inv_mu0 * (-1.2337005501361697);
-        let k70: f64 = calspan_c4 * t10_inv_mu0 * 0.39269908169872414;
-        let k71: f64 = calspan_c4 * t10_inv_mu0 * (-0.7853981633974483);
-        let k72: f64 = 0.5 * mu0;
-        let k73: f64 = (-0.5) * mu0;
-        let k74: f64 = -(a * ksf);
-        let k75: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t31_inv
-            * t33_inv_mur;
-        let k76: f64 = -ksf - kt - (karb * t26_inv_tf);
-        let k77: f64 = -ksr - kt;
-        let k78: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t31_inv
-            * t34_inv_muf;
-        let k79: f64 = 0.5 * t5_sq_re;
-        let k80: f64 = re * t9_sq_calspan_cs_fz * (-2.0);
-        let k81: f64 = (-2.0) * t9_sq_calspan_cs_fz;
-        let k82: f64 = mu0 * calspan_kmu;
-        let k83: f64 = (-2.0) * re;
-        let k84: f64 = mu0 * t9_sq_calspan_cs_fz;
-        let k85: f64 = re * calspan_cs_fz;
-        let k86: f64 = re * frr * t13_inv_spin_guard;
-        let k87: f64 = ms * hs * t31_inv * t32_inv_iyy;
-        let k88: f64 = ms * t3_hphi * t31_inv * t35_inv_ixx;
-        let k89: f64 = mu0 * calspan_kmu * 0.5;
-        let k90: f64 = 2.0 * mu0;
-        let k91: f64 = (-2.0) * mu0;
-        let k92: f64 = mu0 * calspan_kmu * (-0.5);
-        let k93: f64 = re * t36_inv_iw;
-        let k94: f64 = (-2.0) * b;
-        let k95: f64 = 0.5 * (mu0 * mu0);
-        let k96: f64 = t6;
-        let k97: f64 = tr * t9_sq_calspan_cs_fz;
-        let k98: f64 = tr * mu0;
-        let k99: f64 = tr * calspan_cs_fz * 0.5;
-        let k100: f64 = tr * calspan_cs_fz * (-0.5);
-        let k101: f64 = b * mu0;
-        let k102: f64 = tr * mu0 * 0.5;
-        let k103: f64 = tr * mu0 * (-0.5);
-        let k104: f64 = 0.5 * tf * t0_inv_steering_ratio;
-        let k105: f64 = a * t0_inv_steering_ratio;
-        let k106: f64 = tf * t0_inv_steering_ratio * (-0.5);
-        let k107: f64 = t30_inv_ms * (-(2.0 * ksf) - (2.0 * ksr));
-        let k108: f64 = t14 * t30_inv_ms;
-        let k109: f64 = ksf * t30_inv_ms;
-        let k110: f64 = ksr * t30_inv_ms;
-        let k111: f64 = t30_inv_ms * (-(2.0 * csf) - (2.0 * csr));
-        let k112: f64 = t15 * t30_inv_ms;
-        let k113: f64 = csf * t30_inv_ms;
-        let k114: f64 = csr * t30_inv_ms;
-        let k115: f64 = t14 * t32_inv_iyy;
-        let k116: f64 = t20 * t32_inv_iyy;
-        let k117: f64 = t15 * t32_inv_iyy;
-        let k118: f64 = t21 * t32_inv_iyy;
-        let k119: f64 = -(a * csf * t32_inv_iyy);
-        let k120: f64 = b * csr * t32_inv_iyy;
-        let k121: f64 = t24 * t35_inv_ixx;
-        let k122: f64 = t25 * t35_inv_ixx;
-        let k123: f64 = tf * csf * 0.5 * t35_inv_ixx;
-        let k124: f64 = tf * csf * (-0.5) * t35_inv_ixx;
-        let k125: f64 = tr * csr * 0.5 * t35_inv_ixx;
-        let k126: f64 = tr * csr * (-0.5) * t35_inv_ixx;
-        let k127: f64 = ksf * t34_inv_muf;
-        let k128: f64 = -(a * ksf * t34_inv_muf);
-        let k129: f64 = t28 * t34_inv_muf;
-        let k130: f64 = csf * t34_inv_muf;
-        let k131: f64 = -(a * csf * t34_inv_muf);
-        let k132: f64 = tf * csf * 0.5 * t34_inv_muf;
-        let k133: f64 = -(csf * t34_inv_muf);
-        let k134: f64 = t29 * t34_inv_muf;
-        let k135: f64 = tf * csf * (-0.5) * t34_inv_muf;
-        let k136: f64 = ksr * t33_inv_mur;
-        let k137: f64 = b * ksr * t33_inv_mur;
-        let k138: f64 = tr * ksr * 0.5 * t33_inv_mur;
-        let k139: f64 = csr * t33_inv_mur;
-        let k140: f64 = b * csr * t33_inv_mur;
-        let k141: f64 = tr * csr * 0.5 * t33_inv_mur;
-        let k142: f64 = -(csr * t33_inv_mur);
-        let k143: f64 = tr * ksr * (-0.5) * t33_inv_mur;
-        let k144: f64 = tr * csr * (-0.5) * t33_inv_mur;
+        let k14: f64 = 0.48447307312968463 * calspan_c1;
+        let k15: f64 = 0.6168502750680849 * calspan_c2;
+        let k16: f64 = 0.6168502750680849 * calspan_c3;
+        let k17: f64 = 0.7853981633974483 * calspan_c4;
+        let k18_fz0_rl: f64 = (ms * a * g * t7_inv) + (mur * g);
+        let k19: f64 = (ms * a * g * 0.5 * t7_inv) + (mur * g * 0.5);
+        let k20_inv_spin_guard: f64 = t10_inv_spin_guard;
+        let k21: f64 = re * frr;
+        let k22: f64 = t11;
+        let k23: f64 = t12;
+        let k24: f64 = a * ksf;
+        let k25: f64 = b * ksr;
+        let k26: f64 = a * csf;
+        let k27: f64 = b * csr;
+        let k28: f64 = t17;
+        let k29: f64 = t18;
+        let k30: f64 = t13;
+        let k31: f64 = t14;
+        let k32: f64 = tr * ksr * (-0.5);
+        let k33: f64 = tr * ksr * 0.5;
+        let k34: f64 = tf * csf * (-0.5);
+        let k35: f64 = tf * csf * 0.5;
+        let k36: f64 = tr * csr * (-0.5);
+        let k37: f64 = tr * csr * 0.5;
+        let k38: f64 = t24;
+        let k39: f64 = t21;
+        let k40: f64 = t22;
+        let k41: f64 = karb * t23_inv_tf;
+        let k42: f64 = t25;
+        let k43: f64 = t26;
+        let k44: f64 = ms * hs;
+        let k45: f64 = ms * t3_hphi;
+        let k46: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv;
+        let k47: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr;
+        let k48: f64 = -ms - (2.0 * muf) - (2.0 * mur);
+        let k49_inv_ms: f64 = t27_inv_ms;
+        let k50_inv: f64 = t28_inv;
+        let k51: f64 = ms * hs * t28_inv;
+        let k52_inv_iyy: f64 = t29_inv_iyy;
+        let k53: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t28_inv;
+        let k54_inv_mur: f64 = t30_inv_mur;
+        let k55: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t28_inv;
+        let k56_inv_muf: f64 = t31_inv_muf;
+        let k57: f64 = ms * t3_hphi * t28_inv;
+        let k58_inv_ixx: f64 = t32_inv_ixx;
+        let k59_inv_iw: f64 = t33_inv_iw;
+        let k60_inv_izz: f64 = 1.0 / izz;
+        let k61: f64 = (-0.5) * kt;
+        let k62: f64 = calspan_a1 * t8_inv_calspan_a2 * (-2.0);
+        let k63: f64 = 2.0 * t9_sq_calspan_cs_fz;
+        let k64: f64 = 0.7267096096945269 * calspan_c1;
+        let k65: f64 = (-1.4534192193890538) * calspan_c1;
+        let k66: f64 = (-1.2337005501361697) * calspan_c2;
+        let k67: f64 = (-1.2337005501361697) * calspan_c3;
+        let k68: f64 = 0.39269908169872414 * calspan_c4;
+        let k69: f64 = (-0.7853981633974483) * calspan_c4;
+        let k70: f64 = -(a * ksf);
+        let k71: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t28_inv
+            * t30_inv_mur;
+        let k72: f64 = -ksf - kt - (karb * t23_inv_tf);
+        let k73: f64 = -ksr - kt;
+        let k74: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t28_inv
+            * t31_inv_muf;
+        let k75: f64 = 0.5 * t5_sq_re;
+        let k76: f64 = re * t9_sq_calspan_cs_fz * (-2.0);
+        let k77: f64 = (-2.0) * t9_sq_calspan_cs_fz;
+        let k78: f64 = (-2.0) * re;
+        let k79: f64 = re * calspan_cs_fz;
+        let k80: f64 = re * frr * t10_inv_spin_guard;
+        let k81: f64 = ms * hs * t28_inv * t29_inv_iyy;
+        let k82: f64 = ms * t3_hphi * t28_inv * t32_inv_ixx;
+        let k83: f64 = 0.5 * calspan_kmu;
+        let k84: f64 = (-0.5) * calspan_kmu;
+        let k85: f64 = re * t33_inv_iw;
+        let k86: f64 = (-2.0) * b;
+        let k87: f64 = t6;
+        let k88: f64 = tr * t9_sq_calspan_cs_fz;
+        let k89: f64 = tr * calspan_cs_fz * 0.5;
+        let k90: f64 = tr * calspan_cs_fz * (-0.5);
+        let k91: f64 = 0.5 * tf * t0_inv_steering_ratio;
+        let k92: f64 = a * t0_inv_steering_ratio;
+        let k93: f64 = tf * t0_inv_steering_ratio * (-0.5);
+        let k94: f64 = t27_inv_ms * (-(2.0 * ksf) - (2.0 * ksr));
+        let k95: f64 = t11 * t27_inv_ms;
+        let k96: f64 = ksf * t27_inv_ms;
+        let k97: f64 = ksr * t27_inv_ms;
+        let k98: f64 = t27_inv_ms * (-(2.0 * csf) - (2.0 * csr));
+        let k99: f64 = t12 * t27_inv_ms;
+        let k100: f64 = csf * t27_inv_ms;
+        let k101: f64 = csr * t27_inv_ms;
+        let k102: f64 = t11 * t29_inv_iyy;
+        let k103: f64 = t17 * t29_inv_iyy;
+        let k104: f64 = t12 * t29_inv_iyy;
+        let k105: f64 = t18 * t29_inv_iyy;
+        let k106: f64 = -(a * csf * t29_inv_iyy);
+        let k107: f64 = b * csr * t29_inv_iyy;
+        let k108: f64 = t21 * t32_inv_ixx;
+        let k109: f64 = t22 * t32_inv_ixx;
+        let k110: f64 = tf * csf * 0.5 * t32_inv_ixx;
+        let k111: f64 = tf * csf * (-0.5) * t32_inv_ixx;
+        let k112: f64 = tr * csr * 0.5 * t32_inv_ixx;
+        let k113: f64 = tr * csr * (-0.5) * t32_inv_ixx;
+        let k114: f64 = ksf * t31_inv_muf;
+        let k115: f64 = -(a * ksf * t31_inv_muf);
+        let k116: f64 = t25 * t31_inv_muf;
+        let k117: f64 = csf * t31_inv_muf;
+        let k118: f64 = -(a * csf * t31_inv_muf);
+        let k119: f64 = tf * csf * 0.5 * t31_inv_muf;
+        let k120: f64 = -(csf * t31_inv_muf);
+        let k121: f64 = t26 * t31_inv_muf;
+        let k122: f64 = tf * csf * (-0.5) * t31_inv_muf;
+        let k123: f64 = ksr * t30_inv_mur;
+        let k124: f64 = b * ksr * t30_inv_mur;
+        let k125: f64 = tr * ksr * 0.5 * t30_inv_mur;
+        let k126: f64 = csr * t30_inv_mur;
+        let k127: f64 = b * csr * t30_inv_mur;
+        let k128: f64 = tr * csr * 0.5 * t30_inv_mur;
+        let k129: f64 = -(csr * t30_inv_mur);
+        let k130: f64 = tr * ksr * (-0.5) * t30_inv_mur;
+        let k131: f64 = tr * csr * (-0.5) * t30_inv_mur;
         Self {
             k0_inv_steering_ratio,
             k1_y_fl,
@@ -1608,12 +1565,12 @@ impl Hmmwv14PublishedInvariants {
             k13_sq_calspan_cs_fz,
             k14,
             k15,
-            k16_inv_mu0,
+            k16,
             k17,
-            k18,
-            k19_fz0_rl,
-            k20,
-            k21_inv_spin_guard,
+            k18_fz0_rl,
+            k19,
+            k20_inv_spin_guard,
+            k21,
             k22,
             k23,
             k24,
@@ -1641,19 +1598,19 @@ impl Hmmwv14PublishedInvariants {
             k46,
             k47,
             k48,
-            k49,
-            k50_inv_ms,
-            k51_inv,
-            k52,
-            k53_inv_iyy,
-            k54,
-            k55_inv_mur,
-            k56,
-            k57_inv_muf,
-            k58,
-            k59_inv_ixx,
-            k60_inv_iw,
-            k61_inv_izz,
+            k49_inv_ms,
+            k50_inv,
+            k51,
+            k52_inv_iyy,
+            k53,
+            k54_inv_mur,
+            k55,
+            k56_inv_muf,
+            k57,
+            k58_inv_ixx,
+            k59_inv_iw,
+            k60_inv_izz,
+            k61,
             k62,
             k63,
             k64,
@@ -1724,19 +1681,6 @@ impl Hmmwv14PublishedInvariants {
             k129,
             k130,
             k131,
-            k132,
-            k133,
-            k134,
-            k135,
-            k136,
-            k137,
-            k138,
-            k139,
-            k140,
-            k141,
-            k142,
-            k143,
-            k144,
         }
     }
 }
@@ -1744,7 +1688,7 @@ impl Hmmwv14Published {
     /// Number of states.
     pub const NX: usize = 28;
     /// Number of inputs.
-    pub const NU: usize = 13;
+    pub const NU: usize = 17;
     /// Number of outputs.
     pub const NY: usize = 35;
     /// Index of state `zs` in the state vector.
@@ -1829,6 +1773,14 @@ impl Hmmwv14Published {
     pub const IN_ROAD_RL: usize = 11;
     /// Index of input `road_rr` in the input vector.
     pub const IN_ROAD_RR: usize = 12;
+    /// Index of input `mu_change_fl` in the input vector.
+    pub const IN_MU_CHANGE_FL: usize = 13;
+    /// Index of input `mu_change_fr` in the input vector.
+    pub const IN_MU_CHANGE_FR: usize = 14;
+    /// Index of input `mu_change_rl` in the input vector.
+    pub const IN_MU_CHANGE_RL: usize = 15;
+    /// Index of input `mu_change_rr` in the input vector.
+    pub const IN_MU_CHANGE_RR: usize = 16;
     /// Index of output `handwheel_angle` in the output vector.
     pub const OUT_HANDWHEEL_ANGLE: usize = 0;
     /// Index of output `road_wheel_angle` in the output vector.
@@ -1913,6 +1865,8 @@ impl Hmmwv14Published {
     pub const IN_BRAKE: [usize; 4] = [5, 6, 7, 8];
     /// Indices of the inputs `road[corner]`, in the order of `corner`.
     pub const IN_ROAD: [usize; 4] = [9, 10, 11, 12];
+    /// Indices of the inputs `mu_change[corner]`, in the order of `corner`.
+    pub const IN_MU_CHANGE: [usize; 4] = [13, 14, 15, 16];
     /// Indices of the outputs `tire_load[corner]`, in the order of `corner`.
     pub const OUT_TIRE_LOAD: [usize; 4] = [8, 9, 10, 11];
     /// Indices of the outputs `suspension_travel[corner]`, in the order of `corner`.
@@ -1929,13 +1883,13 @@ impl Hmmwv14Published {
     pub const DOC: &'static str = "HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\nride and handling coupled only through the inertial roll and pitch moments,\nthe roll-centre link forces and the tire normal loads.";
     /// The derived equations of motion `M(q) u̇ = F`, one per speed, as Markdown
     /// with LaTeX blocks.
-    pub const EQUATIONS_MARKDOWN: &'static str = "**`delta`**\n\n$$\n\\delta = \\frac{\\mathrm{handwheel}}{\\mathrm{steering}_{\\mathrm{ratio}}}\n$$\n\n**`mt`**\n\n$$\nm_{t} = m_{s} + 2 \\mathrm{muf} + 2 \\mathrm{mur}\n$$\n\n**`wheelbase`**\n\n$$\n\\mathrm{wheelbase} = a + b\n$$\n\n**`hphi`**\n\n$$\n\\mathrm{hphi} = h_{s} - \\frac{b \\mathrm{hrcf} + a \\mathrm{hrcr}}{\\mathrm{wheelbase}}\n$$\n\n**`vwx_fl`**\n\n$$\n\\mathrm{vwx}_{fl} = \\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\n$$\n\n**`vwx_fr`**\n\n$$\n\\mathrm{vwx}_{fr} = \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\n$$\n\n**`vwx_rl`**\n\n$$\n\\mathrm{vwx}_{rl} = v_{x} - \\frac{t_{r} r}{2}\n$$\n\n**`vwx_rr`**\n\n$$\n\\mathrm{vwx}_{rr} = v_{x} + \\frac{t_{r} r}{2}\n$$\n\n**`slip_fl`**\n\n$$\n\\mathrm{slip}_{fl} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}\\right)\n$$\n\n**`rolling_pos_fl`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},fl} = \\frac{r_{e} \\omega_{fl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fl}^{2}}}{2}\n$$\n\n**`slip_theory_fl`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},fl} = \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\n$$\n\n**`fz_raw_fl`**\n\n$$\nf_{z,\\mathrm{raw},fl} = \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right)\n$$\n\n**`fz_fl`**\n\n$$\nf_{z,fl} = \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fl}^{2}}}{2}\n$$\n\n**`c_slip_1`**\n\n$$\nc_{\\mathrm{slip},1} = \\mathrm{calspan}_{cs,fz} f_{z,fl}\n$$\n\n**`cornering_stiffness_1`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},1} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_1`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},1} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2}}{1 + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}}\n$$\n\n**`c_slip_mod_1`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},1} = c_{\\mathrm{slip},1} + \\mathrm{total}_{\\mathrm{slip},1} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fl}\\right)\n$$\n\n**`lambda_1`**\n\n$$\n\\lambda_{1} = \\frac{\\mu_{0} f_{z,fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}}\n$$\n\n**`dugoff_saturation_1`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},1} = \\begin{cases} \\frac{\\mu_{0} f_{z,fl} \\left(2 - \\frac{\\mu_{0} f_{z,fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}} & \\text{if } \\lambda_{1} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_fl`**\n\n$$\nf_{x,fl} = \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{fl} f_{z,fl} c_{\\mathrm{slip},\\mathrm{mod},1} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fl} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_1`**\n\n$$\n\\mathrm{calspan}_{fy,1} = \\frac{\\mu_{0} f_{z,fl} \\mathrm{cornering}_{\\mathrm{stiffness},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}}\n$$\n\n**`dugoff_fy_1`**\n\n$$\n\\mathrm{dugoff}_{fy,1} = \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},1} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}\n$$\n\n**`fy_fl`**\n\n$$\nf_{y,fl} = \\begin{cases} \\mathrm{calspan}_{fy,1} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,1} & \\text{otherwise} \\end{cases}\n$$\n\n**`slip_fr`**\n\n$$\n\\mathrm{slip}_{fr} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}\\right)\n$$\n\n**`rolling_pos_fr`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},fr} = \\frac{r_{e} \\omega_{fr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fr}^{2}}}{2}\n$$\n\n**`slip_theory_fr`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},fr} = \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\n$$\n\n**`fz_raw_fr`**\n\n$$\nf_{z,\\mathrm{raw},fr} = \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right)\n$$\n\n**`fz_fr`**\n\n$$\nf_{z,fr} = \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fr}^{2}}}{2}\n$$\n\n**`c_slip_2`**\n\n$$\nc_{\\mathrm{slip},2} = \\mathrm{calspan}_{cs,fz} f_{z,fr}\n$$\n\n**`cornering_stiffness_2`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},2} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_2`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},2} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2}}{1 + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}}\n$$\n\n**`c_slip_mod_2`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},2} = c_{\\mathrm{slip},2} + \\mathrm{total}_{\\mathrm{slip},2} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fr}\\right)\n$$\n\n**`lambda_2`**\n\n$$\n\\lambda_{2} = \\frac{\\mu_{0} f_{z,fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}}\n$$\n\n**`dugoff_saturation_2`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},2} = \\begin{cases} \\frac{\\mu_{0} f_{z,fr} \\left(2 - \\frac{\\mu_{0} f_{z,fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}} & \\text{if } \\lambda_{2} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_fr`**\n\n$$\nf_{x,fr} = \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{fr} f_{z,fr} c_{\\mathrm{slip},\\mathrm{mod},2} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fr} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_2`**\n\n$$\n\\mathrm{calspan}_{fy,2} = \\frac{\\mu_{0} f_{z,fr} \\mathrm{cornering}_{\\mathrm{stiffness},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}}\n$$\n\n**`dugoff_fy_2`**\n\n$$\n\\mathrm{dugoff}_{fy,2} = \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},2} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}\n$$\n\n**`fy_fr`**\n\n$$\nf_{y,fr} = \\begin{cases} \\mathrm{calspan}_{fy,2} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,2} & \\text{otherwise} \\end{cases}\n$$\n\n**`slip_rl`**\n\n$$\n\\mathrm{slip}_{rl} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}\\right)\n$$\n\n**`rolling_pos_rl`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},rl} = \\frac{r_{e} \\omega_{rl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rl}^{2}}}{2}\n$$\n\n**`slip_theory_rl`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},rl} = \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\n$$\n\n**`fz_raw_rl`**\n\n$$\nf_{z,\\mathrm{raw},rl} = \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right)\n$$\n\n**`fz_rl`**\n\n$$\nf_{z,rl} = \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rl}^{2}}}{2}\n$$\n\n**`c_slip_3`**\n\n$$\nc_{\\mathrm{slip},3} = \\mathrm{calspan}_{cs,fz} f_{z,rl}\n$$\n\n**`cornering_stiffness_3`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},3} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_3`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},3} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}}\n$$\n\n**`c_slip_mod_3`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},3} = c_{\\mathrm{slip},3} + \\mathrm{total}_{\\mathrm{slip},3} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rl}\\right)\n$$\n\n**`lambda_3`**\n\n$$\n\\lambda_{3} = \\frac{\\mu_{0} f_{z,rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}}\n$$\n\n**`dugoff_saturation_3`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},3} = \\begin{cases} \\frac{\\mu_{0} f_{z,rl} \\left(2 - \\frac{\\mu_{0} f_{z,rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}} & \\text{if } \\lambda_{3} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_rl`**\n\n$$\nf_{x,rl} = \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{rl} f_{z,rl} c_{\\mathrm{slip},\\mathrm{mod},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right) f_{z,rl} \\mathrm{dugoff}_{\\mathrm{saturation},3}}{\\mathrm{rolling}_{\\mathrm{pos},rl}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_3`**\n\n$$\n\\mathrm{calspan}_{fy,3} = \\frac{\\mu_{0} \\left(b r - v_{y}\\right) f_{z,rl} \\mathrm{cornering}_{\\mathrm{stiffness},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}}\n$$\n\n**`dugoff_fy_3`**\n\n$$\n\\mathrm{dugoff}_{fy,3} = \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},3} \\mathrm{dugoff}_{\\mathrm{saturation},3} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}\n$$\n\n**`fy_rl`**\n\n$$\nf_{y,rl} = \\begin{cases} \\mathrm{calspan}_{fy,3} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,3} & \\text{otherwise} \\end{cases}\n$$\n\n**`slip_rr`**\n\n$$\n\\mathrm{slip}_{rr} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}\\right)\n$$\n\n**`rolling_pos_rr`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},rr} = \\frac{r_{e} \\omega_{rr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rr}^{2}}}{2}\n$$\n\n**`slip_theory_rr`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},rr} = \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\n$$\n\n**`fz_raw_rr`**\n\n$$\nf_{z,\\mathrm{raw},rr} = \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right)\n$$\n\n**`fz_rr`**\n\n$$\nf_{z,rr} = \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rr}^{2}}}{2}\n$$\n\n**`c_slip_4`**\n\n$$\nc_{\\mathrm{slip},4} = \\mathrm{calspan}_{cs,fz} f_{z,rr}\n$$\n\n**`cornering_stiffness_4`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},4} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_4`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},4} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}}\n$$\n\n**`c_slip_mod_4`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},4} = c_{\\mathrm{slip},4} + \\mathrm{total}_{\\mathrm{slip},4} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rr}\\right)\n$$\n\n**`lambda_4`**\n\n$$\n\\lambda_{4} = \\frac{\\mu_{0} f_{z,rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}}\n$$\n\n**`dugoff_saturation_4`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},4} = \\begin{cases} \\frac{\\mu_{0} f_{z,rr} \\left(2 - \\frac{\\mu_{0} f_{z,rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}} & \\text{if } \\lambda_{4} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_rr`**\n\n$$\nf_{x,rr} = \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{rr} f_{z,rr} c_{\\mathrm{slip},\\mathrm{mod},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right) f_{z,rr} \\mathrm{dugoff}_{\\mathrm{saturation},4}}{\\mathrm{rolling}_{\\mathrm{pos},rr}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_4`**\n\n$$\n\\mathrm{calspan}_{fy,4} = \\frac{\\mu_{0} \\left(b r - v_{y}\\right) f_{z,rr} \\mathrm{cornering}_{\\mathrm{stiffness},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}}\n$$\n\n**`dugoff_fy_4`**\n\n$$\n\\mathrm{dugoff}_{fy,4} = \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},4} \\mathrm{dugoff}_{\\mathrm{saturation},4} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}\n$$\n\n**`fy_rr`**\n\n$$\nf_{y,rr} = \\begin{cases} \\mathrm{calspan}_{fy,4} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,4} & \\text{otherwise} \\end{cases}\n$$\n\n**equation of `zs_dot`**\n\n$$\nm_{s} \\ddot{z}_{s} = \\theta \\left(2 a \\mathrm{ksf} - 2 b \\mathrm{ksr}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\dot{\\theta} \\left(2 a \\mathrm{csf} - 2 b \\mathrm{csr}\\right)\n$$\n\n**equation of `theta_dot`**\n\n$$\n\\mathrm{iyy} \\ddot{\\theta} + m_{s} h_{s} \\dot{v_{x}} = a \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) + a \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\theta \\left(-2 \\mathrm{ksf} a^{2} - 2 \\mathrm{ksr} b^{2}\\right) + \\dot{\\theta} \\left(-2 \\mathrm{csf} a^{2} - 2 \\mathrm{csr} b^{2}\\right) + m_{s} h_{s} v_{y} r\n$$\n\n**equation of `phi_dot`**\n\n$$\n\\mathrm{ixx} \\ddot{\\phi} - m_{s} \\dot{v_{y}} \\mathrm{hphi} = \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right)}{2} - \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right)}{2} - \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right)}{2} - \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right)}{2} + \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right)}{2} - \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right)}{2} + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}} + \\dot{\\phi} \\left(-\\frac{\\mathrm{csf} t_{f}^{2}}{2} - \\frac{\\mathrm{csr} t_{r}^{2}}{2}\\right) + \\phi \\left(m_{s} g \\mathrm{roll}_{\\mathrm{gravity}} \\mathrm{hphi} - \\mathrm{karb} - \\frac{\\mathrm{ksf} t_{f}^{2}}{2} - \\frac{\\mathrm{ksr} t_{r}^{2}}{2}\\right) + m_{s} v_{x} r \\mathrm{hphi}\n$$\n\n**equation of `zu_fl_dot`**\n\n$$\n\\mathrm{muf} \\ddot{z}_{u,fl} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} = \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - k_{t} \\left(z_{u,fl} - \\mathrm{road}_{fl}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(\\frac{t_{f} \\mathrm{ksf}}{2} + \\frac{\\mathrm{karb}}{t_{f}}\\right) + \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}}\n$$\n\n**equation of `zu_fr_dot`**\n\n$$\n\\mathrm{muf} \\ddot{z}_{u,fr} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} = \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - k_{t} \\left(z_{u,fr} - \\mathrm{road}_{fr}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(-\\frac{t_{f} \\mathrm{ksf}}{2} - \\frac{\\mathrm{karb}}{t_{f}}\\right) - \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}}\n$$\n\n**equation of `zu_rl_dot`**\n\n$$\n\\mathrm{mur} \\ddot{z}_{u,rl} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} = \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - k_{t} \\left(z_{u,rl} - \\mathrm{road}_{rl}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} + \\frac{t_{r} \\mathrm{ksr} \\phi}{2} + \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}}\n$$\n\n**equation of `zu_rr_dot`**\n\n$$\n\\mathrm{mur} \\ddot{z}_{u,rr} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} = \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - k_{t} \\left(z_{u,rr} - \\mathrm{road}_{rr}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} - \\frac{t_{r} \\mathrm{ksr} \\phi}{2} - \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}}\n$$\n\n**equation of `omega_fl`**\n\n$$\ni_{w} \\dot{\\omega_{fl}} = \\mathrm{drive}_{fl} - \\mathrm{brake}_{fl} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fl}\n$$\n\n**equation of `omega_fr`**\n\n$$\ni_{w} \\dot{\\omega_{fr}} = \\mathrm{drive}_{fr} - \\mathrm{brake}_{fr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fr}\n$$\n\n**equation of `omega_rl`**\n\n$$\ni_{w} \\dot{\\omega_{rl}} = \\mathrm{drive}_{rl} - \\mathrm{brake}_{rl} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rl}\n$$\n\n**equation of `omega_rr`**\n\n$$\ni_{w} \\dot{\\omega_{rr}} = \\mathrm{drive}_{rr} - \\mathrm{brake}_{rr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rr}\n$$\n\n**equation of `vx`**\n\n$$\n\\dot{v_{x}} m_{t} = f_{x,rl} - \\mathrm{drag} v_{x} \\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + v_{x}^{2}} - v_{y} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{x,rr} + f_{x,fl} \\cos\\left(\\delta\\right) - f_{y,fl} \\sin\\left(\\delta\\right) + f_{x,fr} \\cos\\left(\\delta\\right) - f_{y,fr} \\sin\\left(\\delta\\right)\n$$\n\n**equation of `vy`**\n\n$$\n\\dot{v_{y}} m_{t} = v_{x} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{y,rl} + f_{y,rr} + f_{x,fl} \\sin\\left(\\delta\\right) + f_{y,fl} \\cos\\left(\\delta\\right) + f_{x,fr} \\sin\\left(\\delta\\right) + f_{y,fr} \\cos\\left(\\delta\\right)\n$$\n\n**equation of `r`**\n\n$$\n\\mathrm{izz} \\dot{r} = f_{x,fl} \\left(a \\sin\\left(\\delta\\right) - \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fl} \\left(\\frac{t_{f} \\sin\\left(\\delta\\right)}{2} + a \\cos\\left(\\delta\\right)\\right) + f_{x,fr} \\left(a \\sin\\left(\\delta\\right) + \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fr} \\left(a \\cos\\left(\\delta\\right) - \\frac{t_{f} \\sin\\left(\\delta\\right)}{2}\\right) - \\frac{t_{r} f_{x,rl}}{2} - b f_{y,rl} + \\frac{t_{r} f_{x,rr}}{2} - b f_{y,rr}\n$$\n";
+    pub const EQUATIONS_MARKDOWN: &'static str = "**`delta`**\n\n$$\n\\delta = \\frac{\\mathrm{handwheel}}{\\mathrm{steering}_{\\mathrm{ratio}}}\n$$\n\n**`mt`**\n\n$$\nm_{t} = m_{s} + 2 \\mathrm{muf} + 2 \\mathrm{mur}\n$$\n\n**`wheelbase`**\n\n$$\n\\mathrm{wheelbase} = a + b\n$$\n\n**`hphi`**\n\n$$\n\\mathrm{hphi} = h_{s} - \\frac{b \\mathrm{hrcf} + a \\mathrm{hrcr}}{\\mathrm{wheelbase}}\n$$\n\n**`vwx_fl`**\n\n$$\n\\mathrm{vwx}_{fl} = \\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\n$$\n\n**`vwx_fr`**\n\n$$\n\\mathrm{vwx}_{fr} = \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\n$$\n\n**`vwx_rl`**\n\n$$\n\\mathrm{vwx}_{rl} = v_{x} - \\frac{t_{r} r}{2}\n$$\n\n**`vwx_rr`**\n\n$$\n\\mathrm{vwx}_{rr} = v_{x} + \\frac{t_{r} r}{2}\n$$\n\n**`slip_fl`**\n\n$$\n\\mathrm{slip}_{fl} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}\\right)\n$$\n\n**`rolling_pos_fl`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},fl} = \\frac{r_{e} \\omega_{fl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fl}^{2}}}{2}\n$$\n\n**`slip_theory_fl`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},fl} = \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\n$$\n\n**`fz_raw_fl`**\n\n$$\nf_{z,\\mathrm{raw},fl} = \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right)\n$$\n\n**`fz_fl`**\n\n$$\nf_{z,fl} = \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fl}^{2}}}{2}\n$$\n\n**`mu_road_fl`**\n\n$$\n\\mu_{\\mathrm{road},fl} = \\max\\left(\\mu_{0} + \\mu_{\\mathrm{change},fl}, 0.01\\right)\n$$\n\n**`c_slip_1`**\n\n$$\nc_{\\mathrm{slip},1} = \\mathrm{calspan}_{cs,fz} f_{z,fl}\n$$\n\n**`cornering_stiffness_1`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},1} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_1`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},1} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2}}{1 + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}}\n$$\n\n**`c_slip_mod_1`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},1} = c_{\\mathrm{slip},1} + \\mathrm{total}_{\\mathrm{slip},1} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fl}\\right)\n$$\n\n**`lambda_1`**\n\n$$\n\\lambda_{1} = \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}}\n$$\n\n**`dugoff_saturation_1`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},1} = \\begin{cases} \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl} \\left(2 - \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}} & \\text{if } \\lambda_{1} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_fl`**\n\n$$\nf_{x,fl} = \\begin{cases} -\\frac{\\mathrm{slip}_{fl} f_{z,fl} \\mu_{\\mathrm{road},fl} c_{\\mathrm{slip},\\mathrm{mod},1} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fl} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_1`**\n\n$$\n\\mathrm{calspan}_{fy,1} = \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl} \\mathrm{cornering}_{\\mathrm{stiffness},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}}\n$$\n\n**`dugoff_fy_1`**\n\n$$\n\\mathrm{dugoff}_{fy,1} = \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},1} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}\n$$\n\n**`fy_fl`**\n\n$$\nf_{y,fl} = \\begin{cases} \\mathrm{calspan}_{fy,1} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,1} & \\text{otherwise} \\end{cases}\n$$\n\n**`slip_fr`**\n\n$$\n\\mathrm{slip}_{fr} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}\\right)\n$$\n\n**`rolling_pos_fr`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},fr} = \\frac{r_{e} \\omega_{fr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fr}^{2}}}{2}\n$$\n\n**`slip_theory_fr`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},fr} = \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\n$$\n\n**`fz_raw_fr`**\n\n$$\nf_{z,\\mathrm{raw},fr} = \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right)\n$$\n\n**`fz_fr`**\n\n$$\nf_{z,fr} = \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fr}^{2}}}{2}\n$$\n\n**`mu_road_fr`**\n\n$$\n\\mu_{\\mathrm{road},fr} = \\max\\left(0.01, \\mu_{0} + \\mu_{\\mathrm{change},fr}\\right)\n$$\n\n**`c_slip_2`**\n\n$$\nc_{\\mathrm{slip},2} = \\mathrm{calspan}_{cs,fz} f_{z,fr}\n$$\n\n**`cornering_stiffness_2`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},2} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_2`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},2} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2}}{1 + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}}\n$$\n\n**`c_slip_mod_2`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},2} = c_{\\mathrm{slip},2} + \\mathrm{total}_{\\mathrm{slip},2} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fr}\\right)\n$$\n\n**`lambda_2`**\n\n$$\n\\lambda_{2} = \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}}\n$$\n\n**`dugoff_saturation_2`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},2} = \\begin{cases} \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr} \\left(2 - \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}} & \\text{if } \\lambda_{2} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_fr`**\n\n$$\nf_{x,fr} = \\begin{cases} -\\frac{\\mathrm{slip}_{fr} f_{z,fr} \\mu_{\\mathrm{road},fr} c_{\\mathrm{slip},\\mathrm{mod},2} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fr} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_2`**\n\n$$\n\\mathrm{calspan}_{fy,2} = \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr} \\mathrm{cornering}_{\\mathrm{stiffness},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}}\n$$\n\n**`dugoff_fy_2`**\n\n$$\n\\mathrm{dugoff}_{fy,2} = \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},2} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}\n$$\n\n**`fy_fr`**\n\n$$\nf_{y,fr} = \\begin{cases} \\mathrm{calspan}_{fy,2} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,2} & \\text{otherwise} \\end{cases}\n$$\n\n**`slip_rl`**\n\n$$\n\\mathrm{slip}_{rl} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}\\right)\n$$\n\n**`rolling_pos_rl`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},rl} = \\frac{r_{e} \\omega_{rl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rl}^{2}}}{2}\n$$\n\n**`slip_theory_rl`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},rl} = \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\n$$\n\n**`fz_raw_rl`**\n\n$$\nf_{z,\\mathrm{raw},rl} = \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right)\n$$\n\n**`fz_rl`**\n\n$$\nf_{z,rl} = \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rl}^{2}}}{2}\n$$\n\n**`mu_road_rl`**\n\n$$\n\\mu_{\\mathrm{road},rl} = \\max\\left(0.01, \\mu_{0} + \\mu_{\\mathrm{change},rl}\\right)\n$$\n\n**`c_slip_3`**\n\n$$\nc_{\\mathrm{slip},3} = \\mathrm{calspan}_{cs,fz} f_{z,rl}\n$$\n\n**`cornering_stiffness_3`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},3} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_3`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},3} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}}\n$$\n\n**`c_slip_mod_3`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},3} = c_{\\mathrm{slip},3} + \\mathrm{total}_{\\mathrm{slip},3} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rl}\\right)\n$$\n\n**`lambda_3`**\n\n$$\n\\lambda_{3} = \\frac{f_{z,rl} \\mu_{\\mathrm{road},rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}}\n$$\n\n**`dugoff_saturation_3`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},3} = \\begin{cases} \\frac{f_{z,rl} \\mu_{\\mathrm{road},rl} \\left(2 - \\frac{f_{z,rl} \\mu_{\\mathrm{road},rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}} & \\text{if } \\lambda_{3} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_rl`**\n\n$$\nf_{x,rl} = \\begin{cases} -\\frac{\\mathrm{slip}_{rl} f_{z,rl} \\mu_{\\mathrm{road},rl} c_{\\mathrm{slip},\\mathrm{mod},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right) f_{z,rl} \\mathrm{dugoff}_{\\mathrm{saturation},3}}{\\mathrm{rolling}_{\\mathrm{pos},rl}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_3`**\n\n$$\n\\mathrm{calspan}_{fy,3} = \\frac{\\left(b r - v_{y}\\right) f_{z,rl} \\mu_{\\mathrm{road},rl} \\mathrm{cornering}_{\\mathrm{stiffness},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}}\n$$\n\n**`dugoff_fy_3`**\n\n$$\n\\mathrm{dugoff}_{fy,3} = \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},3} \\mathrm{dugoff}_{\\mathrm{saturation},3} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}\n$$\n\n**`fy_rl`**\n\n$$\nf_{y,rl} = \\begin{cases} \\mathrm{calspan}_{fy,3} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,3} & \\text{otherwise} \\end{cases}\n$$\n\n**`slip_rr`**\n\n$$\n\\mathrm{slip}_{rr} = \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}\\right)\n$$\n\n**`rolling_pos_rr`**\n\n$$\n\\mathrm{rolling}_{\\mathrm{pos},rr} = \\frac{r_{e} \\omega_{rr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rr}^{2}}}{2}\n$$\n\n**`slip_theory_rr`**\n\n$$\n\\mathrm{slip}_{\\mathrm{theory},rr} = \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\n$$\n\n**`fz_raw_rr`**\n\n$$\nf_{z,\\mathrm{raw},rr} = \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right)\n$$\n\n**`fz_rr`**\n\n$$\nf_{z,rr} = \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rr}^{2}}}{2}\n$$\n\n**`mu_road_rr`**\n\n$$\n\\mu_{\\mathrm{road},rr} = \\max\\left(0.01, \\mu_{0} + \\mu_{\\mathrm{change},rr}\\right)\n$$\n\n**`c_slip_4`**\n\n$$\nc_{\\mathrm{slip},4} = \\mathrm{calspan}_{cs,fz} f_{z,rr}\n$$\n\n**`cornering_stiffness_4`**\n\n$$\n\\mathrm{cornering}_{\\mathrm{stiffness},4} = \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}}\n$$\n\n**`total_slip_4`**\n\n$$\n\\mathrm{total}_{\\mathrm{slip},4} = \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}}\n$$\n\n**`c_slip_mod_4`**\n\n$$\nc_{\\mathrm{slip},\\mathrm{mod},4} = c_{\\mathrm{slip},4} + \\mathrm{total}_{\\mathrm{slip},4} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rr}\\right)\n$$\n\n**`lambda_4`**\n\n$$\n\\lambda_{4} = \\frac{f_{z,rr} \\mu_{\\mathrm{road},rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}}\n$$\n\n**`dugoff_saturation_4`**\n\n$$\n\\mathrm{dugoff}_{\\mathrm{saturation},4} = \\begin{cases} \\frac{f_{z,rr} \\mu_{\\mathrm{road},rr} \\left(2 - \\frac{f_{z,rr} \\mu_{\\mathrm{road},rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}} & \\text{if } \\lambda_{4} < 1 \\\\ 1 & \\text{otherwise} \\end{cases}\n$$\n\n**`fx_rr`**\n\n$$\nf_{x,rr} = \\begin{cases} -\\frac{\\mathrm{slip}_{rr} f_{z,rr} \\mu_{\\mathrm{road},rr} c_{\\mathrm{slip},\\mathrm{mod},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right) f_{z,rr} \\mathrm{dugoff}_{\\mathrm{saturation},4}}{\\mathrm{rolling}_{\\mathrm{pos},rr}} & \\text{otherwise} \\end{cases}\n$$\n\n**`calspan_fy_4`**\n\n$$\n\\mathrm{calspan}_{fy,4} = \\frac{\\left(b r - v_{y}\\right) f_{z,rr} \\mu_{\\mathrm{road},rr} \\mathrm{cornering}_{\\mathrm{stiffness},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}}\n$$\n\n**`dugoff_fy_4`**\n\n$$\n\\mathrm{dugoff}_{fy,4} = \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},4} \\mathrm{dugoff}_{\\mathrm{saturation},4} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}\n$$\n\n**`fy_rr`**\n\n$$\nf_{y,rr} = \\begin{cases} \\mathrm{calspan}_{fy,4} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,4} & \\text{otherwise} \\end{cases}\n$$\n\n**equation of `zs_dot`**\n\n$$\nm_{s} \\ddot{z}_{s} = \\theta \\left(2 a \\mathrm{ksf} - 2 b \\mathrm{ksr}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\dot{\\theta} \\left(2 a \\mathrm{csf} - 2 b \\mathrm{csr}\\right)\n$$\n\n**equation of `theta_dot`**\n\n$$\n\\mathrm{iyy} \\ddot{\\theta} + m_{s} h_{s} \\dot{v_{x}} = a \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) + a \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\theta \\left(-2 \\mathrm{ksf} a^{2} - 2 \\mathrm{ksr} b^{2}\\right) + \\dot{\\theta} \\left(-2 \\mathrm{csf} a^{2} - 2 \\mathrm{csr} b^{2}\\right) + m_{s} h_{s} v_{y} r\n$$\n\n**equation of `phi_dot`**\n\n$$\n\\mathrm{ixx} \\ddot{\\phi} - m_{s} \\dot{v_{y}} \\mathrm{hphi} = \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right)}{2} - \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right)}{2} - \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right)}{2} - \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right)}{2} + \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right)}{2} - \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right)}{2} + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}} + \\dot{\\phi} \\left(-\\frac{\\mathrm{csf} t_{f}^{2}}{2} - \\frac{\\mathrm{csr} t_{r}^{2}}{2}\\right) + \\phi \\left(m_{s} g \\mathrm{roll}_{\\mathrm{gravity}} \\mathrm{hphi} - \\mathrm{karb} - \\frac{\\mathrm{ksf} t_{f}^{2}}{2} - \\frac{\\mathrm{ksr} t_{r}^{2}}{2}\\right) + m_{s} v_{x} r \\mathrm{hphi}\n$$\n\n**equation of `zu_fl_dot`**\n\n$$\n\\mathrm{muf} \\ddot{z}_{u,fl} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} = \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - k_{t} \\left(z_{u,fl} - \\mathrm{road}_{fl}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(\\frac{t_{f} \\mathrm{ksf}}{2} + \\frac{\\mathrm{karb}}{t_{f}}\\right) + \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}}\n$$\n\n**equation of `zu_fr_dot`**\n\n$$\n\\mathrm{muf} \\ddot{z}_{u,fr} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} = \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - k_{t} \\left(z_{u,fr} - \\mathrm{road}_{fr}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(-\\frac{t_{f} \\mathrm{ksf}}{2} - \\frac{\\mathrm{karb}}{t_{f}}\\right) - \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}}\n$$\n\n**equation of `zu_rl_dot`**\n\n$$\n\\mathrm{mur} \\ddot{z}_{u,rl} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} = \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - k_{t} \\left(z_{u,rl} - \\mathrm{road}_{rl}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} + \\frac{t_{r} \\mathrm{ksr} \\phi}{2} + \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}}\n$$\n\n**equation of `zu_rr_dot`**\n\n$$\n\\mathrm{mur} \\ddot{z}_{u,rr} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} = \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - k_{t} \\left(z_{u,rr} - \\mathrm{road}_{rr}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} - \\frac{t_{r} \\mathrm{ksr} \\phi}{2} - \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}}\n$$\n\n**equation of `omega_fl`**\n\n$$\ni_{w} \\dot{\\omega_{fl}} = \\mathrm{drive}_{fl} - \\mathrm{brake}_{fl} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fl}\n$$\n\n**equation of `omega_fr`**\n\n$$\ni_{w} \\dot{\\omega_{fr}} = \\mathrm{drive}_{fr} - \\mathrm{brake}_{fr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fr}\n$$\n\n**equation of `omega_rl`**\n\n$$\ni_{w} \\dot{\\omega_{rl}} = \\mathrm{drive}_{rl} - \\mathrm{brake}_{rl} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rl}\n$$\n\n**equation of `omega_rr`**\n\n$$\ni_{w} \\dot{\\omega_{rr}} = \\mathrm{drive}_{rr} - \\mathrm{brake}_{rr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rr}\n$$\n\n**equation of `vx`**\n\n$$\n\\dot{v_{x}} m_{t} = f_{x,rl} - \\mathrm{drag} v_{x} \\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + v_{x}^{2}} - v_{y} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{x,rr} + f_{x,fl} \\cos\\left(\\delta\\right) - f_{y,fl} \\sin\\left(\\delta\\right) + f_{x,fr} \\cos\\left(\\delta\\right) - f_{y,fr} \\sin\\left(\\delta\\right)\n$$\n\n**equation of `vy`**\n\n$$\n\\dot{v_{y}} m_{t} = v_{x} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{y,rl} + f_{y,rr} + f_{x,fl} \\sin\\left(\\delta\\right) + f_{y,fl} \\cos\\left(\\delta\\right) + f_{x,fr} \\sin\\left(\\delta\\right) + f_{y,fr} \\cos\\left(\\delta\\right)\n$$\n\n**equation of `r`**\n\n$$\n\\mathrm{izz} \\dot{r} = f_{x,fl} \\left(a \\sin\\left(\\delta\\right) - \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fl} \\left(\\frac{t_{f} \\sin\\left(\\delta\\right)}{2} + a \\cos\\left(\\delta\\right)\\right) + f_{x,fr} \\left(a \\sin\\left(\\delta\\right) + \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fr} \\left(a \\cos\\left(\\delta\\right) - \\frac{t_{f} \\sin\\left(\\delta\\right)}{2}\\right) - \\frac{t_{r} f_{x,rl}}{2} - b f_{y,rl} + \\frac{t_{r} f_{x,rr}}{2} - b f_{y,rr}\n$$\n";
     /// The derived equations of motion as LaTeX, one `align` row per speed.
-    pub const EQUATIONS_LATEX: &'static str = "\\begin{align}\n\\delta &= \\frac{\\mathrm{handwheel}}{\\mathrm{steering}_{\\mathrm{ratio}}} \\\\\nm_{t} &= m_{s} + 2 \\mathrm{muf} + 2 \\mathrm{mur} \\\\\n\\mathrm{wheelbase} &= a + b \\\\\n\\mathrm{hphi} &= h_{s} - \\frac{b \\mathrm{hrcf} + a \\mathrm{hrcr}}{\\mathrm{wheelbase}} \\\\\n\\mathrm{vwx}_{fl} &= \\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) \\\\\n\\mathrm{vwx}_{fr} &= \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) \\\\\n\\mathrm{vwx}_{rl} &= v_{x} - \\frac{t_{r} r}{2} \\\\\n\\mathrm{vwx}_{rr} &= v_{x} + \\frac{t_{r} r}{2} \\\\\n\\mathrm{slip}_{fl} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},fl} &= \\frac{r_{e} \\omega_{fl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fl}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},fl} &= \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}} \\\\\nf_{z,\\mathrm{raw},fl} &= \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right) \\\\\nf_{z,fl} &= \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fl}^{2}}}{2} \\\\\nc_{\\mathrm{slip},1} &= \\mathrm{calspan}_{cs,fz} f_{z,fl} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},1} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},1} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2}}{1 + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},1} &= c_{\\mathrm{slip},1} + \\mathrm{total}_{\\mathrm{slip},1} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fl}\\right) \\\\\n\\lambda_{1} &= \\frac{\\mu_{0} f_{z,fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},1} &= \\begin{cases} \\frac{\\mu_{0} f_{z,fl} \\left(2 - \\frac{\\mu_{0} f_{z,fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}} & \\text{if } \\lambda_{1} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,fl} &= \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{fl} f_{z,fl} c_{\\mathrm{slip},\\mathrm{mod},1} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fl} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,1} &= \\frac{\\mu_{0} f_{z,fl} \\mathrm{cornering}_{\\mathrm{stiffness},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{\\mu_{0} f_{z,fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,1} &= \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},1} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}} \\\\\nf_{y,fl} &= \\begin{cases} \\mathrm{calspan}_{fy,1} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,1} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{slip}_{fr} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},fr} &= \\frac{r_{e} \\omega_{fr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fr}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},fr} &= \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}} \\\\\nf_{z,\\mathrm{raw},fr} &= \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right) \\\\\nf_{z,fr} &= \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fr}^{2}}}{2} \\\\\nc_{\\mathrm{slip},2} &= \\mathrm{calspan}_{cs,fz} f_{z,fr} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},2} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},2} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2}}{1 + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},2} &= c_{\\mathrm{slip},2} + \\mathrm{total}_{\\mathrm{slip},2} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fr}\\right) \\\\\n\\lambda_{2} &= \\frac{\\mu_{0} f_{z,fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},2} &= \\begin{cases} \\frac{\\mu_{0} f_{z,fr} \\left(2 - \\frac{\\mu_{0} f_{z,fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}} & \\text{if } \\lambda_{2} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,fr} &= \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{fr} f_{z,fr} c_{\\mathrm{slip},\\mathrm{mod},2} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fr} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,2} &= \\frac{\\mu_{0} f_{z,fr} \\mathrm{cornering}_{\\mathrm{stiffness},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{\\mu_{0} f_{z,fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,2} &= \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},2} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}} \\\\\nf_{y,fr} &= \\begin{cases} \\mathrm{calspan}_{fy,2} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,2} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{slip}_{rl} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},rl} &= \\frac{r_{e} \\omega_{rl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rl}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},rl} &= \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\mathrm{rolling}_{\\mathrm{pos},rl}} \\\\\nf_{z,\\mathrm{raw},rl} &= \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right) \\\\\nf_{z,rl} &= \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rl}^{2}}}{2} \\\\\nc_{\\mathrm{slip},3} &= \\mathrm{calspan}_{cs,fz} f_{z,rl} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},3} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},3} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},3} &= c_{\\mathrm{slip},3} + \\mathrm{total}_{\\mathrm{slip},3} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rl}\\right) \\\\\n\\lambda_{3} &= \\frac{\\mu_{0} f_{z,rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},3} &= \\begin{cases} \\frac{\\mu_{0} f_{z,rl} \\left(2 - \\frac{\\mu_{0} f_{z,rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}} & \\text{if } \\lambda_{3} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,rl} &= \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{rl} f_{z,rl} c_{\\mathrm{slip},\\mathrm{mod},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right) f_{z,rl} \\mathrm{dugoff}_{\\mathrm{saturation},3}}{\\mathrm{rolling}_{\\mathrm{pos},rl}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,3} &= \\frac{\\mu_{0} \\left(b r - v_{y}\\right) f_{z,rl} \\mathrm{cornering}_{\\mathrm{stiffness},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{\\mu_{0} f_{z,rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,3} &= \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},3} \\mathrm{dugoff}_{\\mathrm{saturation},3} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}} \\\\\nf_{y,rl} &= \\begin{cases} \\mathrm{calspan}_{fy,3} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,3} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{slip}_{rr} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},rr} &= \\frac{r_{e} \\omega_{rr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rr}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},rr} &= \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\mathrm{rolling}_{\\mathrm{pos},rr}} \\\\\nf_{z,\\mathrm{raw},rr} &= \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right) \\\\\nf_{z,rr} &= \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rr}^{2}}}{2} \\\\\nc_{\\mathrm{slip},4} &= \\mathrm{calspan}_{cs,fz} f_{z,rr} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},4} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},4} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},4} &= c_{\\mathrm{slip},4} + \\mathrm{total}_{\\mathrm{slip},4} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rr}\\right) \\\\\n\\lambda_{4} &= \\frac{\\mu_{0} f_{z,rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},4} &= \\begin{cases} \\frac{\\mu_{0} f_{z,rr} \\left(2 - \\frac{\\mu_{0} f_{z,rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}} & \\text{if } \\lambda_{4} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,rr} &= \\begin{cases} -\\frac{\\mu_{0} \\mathrm{slip}_{rr} f_{z,rr} c_{\\mathrm{slip},\\mathrm{mod},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right) f_{z,rr} \\mathrm{dugoff}_{\\mathrm{saturation},4}}{\\mathrm{rolling}_{\\mathrm{pos},rr}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,4} &= \\frac{\\mu_{0} \\left(b r - v_{y}\\right) f_{z,rr} \\mathrm{cornering}_{\\mathrm{stiffness},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{\\mu_{0}^{3} f_{z,rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{\\mu_{0}^{2} f_{z,rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{\\mu_{0} f_{z,rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,4} &= \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},4} \\mathrm{dugoff}_{\\mathrm{saturation},4} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}} \\\\\nf_{y,rr} &= \\begin{cases} \\mathrm{calspan}_{fy,4} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,4} & \\text{otherwise} \\end{cases} \\\\\nm_{s} \\ddot{z}_{s} &= \\theta \\left(2 a \\mathrm{ksf} - 2 b \\mathrm{ksr}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\dot{\\theta} \\left(2 a \\mathrm{csf} - 2 b \\mathrm{csr}\\right) \\\\\n\\mathrm{iyy} \\ddot{\\theta} + m_{s} h_{s} \\dot{v_{x}} &= a \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) + a \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\theta \\left(-2 \\mathrm{ksf} a^{2} - 2 \\mathrm{ksr} b^{2}\\right) + \\dot{\\theta} \\left(-2 \\mathrm{csf} a^{2} - 2 \\mathrm{csr} b^{2}\\right) + m_{s} h_{s} v_{y} r \\\\\n\\mathrm{ixx} \\ddot{\\phi} - m_{s} \\dot{v_{y}} \\mathrm{hphi} &= \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right)}{2} - \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right)}{2} - \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right)}{2} - \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right)}{2} + \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right)}{2} - \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right)}{2} + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}} + \\dot{\\phi} \\left(-\\frac{\\mathrm{csf} t_{f}^{2}}{2} - \\frac{\\mathrm{csr} t_{r}^{2}}{2}\\right) + \\phi \\left(m_{s} g \\mathrm{roll}_{\\mathrm{gravity}} \\mathrm{hphi} - \\mathrm{karb} - \\frac{\\mathrm{ksf} t_{f}^{2}}{2} - \\frac{\\mathrm{ksr} t_{r}^{2}}{2}\\right) + m_{s} v_{x} r \\mathrm{hphi} \\\\\n\\mathrm{muf} \\ddot{z}_{u,fl} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} &= \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - k_{t} \\left(z_{u,fl} - \\mathrm{road}_{fl}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(\\frac{t_{f} \\mathrm{ksf}}{2} + \\frac{\\mathrm{karb}}{t_{f}}\\right) + \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}} \\\\\n\\mathrm{muf} \\ddot{z}_{u,fr} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} &= \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - k_{t} \\left(z_{u,fr} - \\mathrm{road}_{fr}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(-\\frac{t_{f} \\mathrm{ksf}}{2} - \\frac{\\mathrm{karb}}{t_{f}}\\right) - \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}} \\\\\n\\mathrm{mur} \\ddot{z}_{u,rl} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} &= \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - k_{t} \\left(z_{u,rl} - \\mathrm{road}_{rl}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} + \\frac{t_{r} \\mathrm{ksr} \\phi}{2} + \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}} \\\\\n\\mathrm{mur} \\ddot{z}_{u,rr} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} &= \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - k_{t} \\left(z_{u,rr} - \\mathrm{road}_{rr}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} - \\frac{t_{r} \\mathrm{ksr} \\phi}{2} - \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}} \\\\\ni_{w} \\dot{\\omega_{fl}} &= \\mathrm{drive}_{fl} - \\mathrm{brake}_{fl} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fl} \\\\\ni_{w} \\dot{\\omega_{fr}} &= \\mathrm{drive}_{fr} - \\mathrm{brake}_{fr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fr} \\\\\ni_{w} \\dot{\\omega_{rl}} &= \\mathrm{drive}_{rl} - \\mathrm{brake}_{rl} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rl} \\\\\ni_{w} \\dot{\\omega_{rr}} &= \\mathrm{drive}_{rr} - \\mathrm{brake}_{rr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rr} \\\\\n\\dot{v_{x}} m_{t} &= f_{x,rl} - \\mathrm{drag} v_{x} \\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + v_{x}^{2}} - v_{y} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{x,rr} + f_{x,fl} \\cos\\left(\\delta\\right) - f_{y,fl} \\sin\\left(\\delta\\right) + f_{x,fr} \\cos\\left(\\delta\\right) - f_{y,fr} \\sin\\left(\\delta\\right) \\\\\n\\dot{v_{y}} m_{t} &= v_{x} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{y,rl} + f_{y,rr} + f_{x,fl} \\sin\\left(\\delta\\right) + f_{y,fl} \\cos\\left(\\delta\\right) + f_{x,fr} \\sin\\left(\\delta\\right) + f_{y,fr} \\cos\\left(\\delta\\right) \\\\\n\\mathrm{izz} \\dot{r} &= f_{x,fl} \\left(a \\sin\\left(\\delta\\right) - \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fl} \\left(\\frac{t_{f} \\sin\\left(\\delta\\right)}{2} + a \\cos\\left(\\delta\\right)\\right) + f_{x,fr} \\left(a \\sin\\left(\\delta\\right) + \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fr} \\left(a \\cos\\left(\\delta\\right) - \\frac{t_{f} \\sin\\left(\\delta\\right)}{2}\\right) - \\frac{t_{r} f_{x,rl}}{2} - b f_{y,rl} + \\frac{t_{r} f_{x,rr}}{2} - b f_{y,rr}\n\\end{align}";
+    pub const EQUATIONS_LATEX: &'static str = "\\begin{align}\n\\delta &= \\frac{\\mathrm{handwheel}}{\\mathrm{steering}_{\\mathrm{ratio}}} \\\\\nm_{t} &= m_{s} + 2 \\mathrm{muf} + 2 \\mathrm{mur} \\\\\n\\mathrm{wheelbase} &= a + b \\\\\n\\mathrm{hphi} &= h_{s} - \\frac{b \\mathrm{hrcf} + a \\mathrm{hrcr}}{\\mathrm{wheelbase}} \\\\\n\\mathrm{vwx}_{fl} &= \\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) \\\\\n\\mathrm{vwx}_{fr} &= \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) \\\\\n\\mathrm{vwx}_{rl} &= v_{x} - \\frac{t_{r} r}{2} \\\\\n\\mathrm{vwx}_{rr} &= v_{x} + \\frac{t_{r} r}{2} \\\\\n\\mathrm{slip}_{fl} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},fl} &= \\frac{r_{e} \\omega_{fl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fl}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},fl} &= \\frac{\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}} \\\\\nf_{z,\\mathrm{raw},fl} &= \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right) \\\\\nf_{z,fl} &= \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fl} - z_{u,fl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fl}^{2}}}{2} \\\\\n\\mu_{\\mathrm{road},fl} &= \\max\\left(\\mu_{0} + \\mu_{\\mathrm{change},fl}, 0.01\\right) \\\\\nc_{\\mathrm{slip},1} &= \\mathrm{calspan}_{cs,fz} f_{z,fl} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},1} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},1} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2}}{1 + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},1} &= c_{\\mathrm{slip},1} + \\mathrm{total}_{\\mathrm{slip},1} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fl} - \\frac{\\mathrm{calspan}_{a1} f_{z,fl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fl}\\right) \\\\\n\\lambda_{1} &= \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},1} &= \\begin{cases} \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl} \\left(2 - \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl}}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\mathrm{slip}_{fl}^{2}}} & \\text{if } \\lambda_{1} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,fl} &= \\begin{cases} -\\frac{\\mathrm{slip}_{fl} f_{z,fl} \\mu_{\\mathrm{road},fl} c_{\\mathrm{slip},\\mathrm{mod},1} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fl} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fl}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,1} &= \\frac{f_{z,fl} \\mu_{\\mathrm{road},fl} \\mathrm{cornering}_{\\mathrm{stiffness},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},1}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)^{1.5}}{f_{z,fl}^{3} \\mu_{\\mathrm{road},fl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}\\right)}{f_{z,fl}^{2} \\mu_{\\mathrm{road},fl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fl}^{2} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right) - r_{e} \\omega_{fl} + \\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fl}^{2}}}}{f_{z,fl} \\mu_{\\mathrm{road},fl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},1}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}} + \\mathrm{slip}_{fl}^{2} c_{\\mathrm{slip},\\mathrm{mod},1}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,1} &= \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},1} \\mathrm{dugoff}_{\\mathrm{saturation},1} \\left(\\left(v_{x} - \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fl}^{2}}} \\\\\nf_{y,fl} &= \\begin{cases} \\mathrm{calspan}_{fy,1} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,1} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{slip}_{fr} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},fr} &= \\frac{r_{e} \\omega_{fr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{fr}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},fr} &= \\frac{\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}} \\\\\nf_{z,\\mathrm{raw},fr} &= \\frac{m_{s} b g}{2 a + 2 b} + \\mathrm{muf} g + k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right) \\\\\nf_{z,fr} &= \\frac{m_{s} b g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{muf} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{fr} - z_{u,fr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},fr}^{2}}}{2} \\\\\n\\mu_{\\mathrm{road},fr} &= \\max\\left(0.01, \\mu_{0} + \\mu_{\\mathrm{change},fr}\\right) \\\\\nc_{\\mathrm{slip},2} &= \\mathrm{calspan}_{cs,fz} f_{z,fr} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},2} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},2} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2}}{1 + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},2} &= c_{\\mathrm{slip},2} + \\mathrm{total}_{\\mathrm{slip},2} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,fr} - \\frac{\\mathrm{calspan}_{a1} f_{z,fr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,fr}\\right) \\\\\n\\lambda_{2} &= \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},2} &= \\begin{cases} \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr} \\left(2 - \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr}}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\mathrm{slip}_{fr}^{2}}} & \\text{if } \\lambda_{2} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,fr} &= \\begin{cases} -\\frac{\\mathrm{slip}_{fr} f_{z,fr} \\mu_{\\mathrm{road},fr} c_{\\mathrm{slip},\\mathrm{mod},2} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} f_{z,fr} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)}{\\mathrm{rolling}_{\\mathrm{pos},fr}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,2} &= \\frac{f_{z,fr} \\mu_{\\mathrm{road},fr} \\mathrm{cornering}_{\\mathrm{stiffness},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},2}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)^{1.5}}{f_{z,fr}^{3} \\mu_{\\mathrm{road},fr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}\\right)}{f_{z,fr}^{2} \\mu_{\\mathrm{road},fr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} f_{z,fr}^{2} \\left(\\left(v_{y} + a r\\right) \\sin\\left(\\delta\\right) - r_{e} \\omega_{fr} + \\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\cos\\left(\\delta\\right)\\right)^{2}}{\\mathrm{rolling}_{\\mathrm{pos},fr}^{2}}}}{f_{z,fr} \\mu_{\\mathrm{road},fr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},2}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}} + \\mathrm{slip}_{fr}^{2} c_{\\mathrm{slip},\\mathrm{mod},2}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,2} &= \\frac{\\mathrm{cornering}_{\\mathrm{stiffness},2} \\mathrm{dugoff}_{\\mathrm{saturation},2} \\left(\\left(v_{x} + \\frac{t_{f} r}{2}\\right) \\sin\\left(\\delta\\right) - \\left(v_{y} + a r\\right) \\cos\\left(\\delta\\right)\\right) \\left(1 + \\mathrm{slip}_{\\mathrm{theory},fr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{fr}^{2}}} \\\\\nf_{y,fr} &= \\begin{cases} \\mathrm{calspan}_{fy,2} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,2} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{slip}_{rl} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},rl} &= \\frac{r_{e} \\omega_{rl}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rl}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},rl} &= \\frac{v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}}{\\mathrm{rolling}_{\\mathrm{pos},rl}} \\\\\nf_{z,\\mathrm{raw},rl} &= \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right) \\\\\nf_{z,rl} &= \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rl} - z_{u,rl}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rl}^{2}}}{2} \\\\\n\\mu_{\\mathrm{road},rl} &= \\max\\left(0.01, \\mu_{0} + \\mu_{\\mathrm{change},rl}\\right) \\\\\nc_{\\mathrm{slip},3} &= \\mathrm{calspan}_{cs,fz} f_{z,rl} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},3} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},3} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},3} &= c_{\\mathrm{slip},3} + \\mathrm{total}_{\\mathrm{slip},3} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rl} - \\frac{\\mathrm{calspan}_{a1} f_{z,rl}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rl}\\right) \\\\\n\\lambda_{3} &= \\frac{f_{z,rl} \\mu_{\\mathrm{road},rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},3} &= \\begin{cases} \\frac{f_{z,rl} \\mu_{\\mathrm{road},rl} \\left(2 - \\frac{f_{z,rl} \\mu_{\\mathrm{road},rl}}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rl}^{2} \\mathrm{slip}_{rl}^{2}}} & \\text{if } \\lambda_{3} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,rl} &= \\begin{cases} -\\frac{\\mathrm{slip}_{rl} f_{z,rl} \\mu_{\\mathrm{road},rl} c_{\\mathrm{slip},\\mathrm{mod},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right) f_{z,rl} \\mathrm{dugoff}_{\\mathrm{saturation},3}}{\\mathrm{rolling}_{\\mathrm{pos},rl}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,3} &= \\frac{\\left(b r - v_{y}\\right) f_{z,rl} \\mu_{\\mathrm{road},rl} \\mathrm{cornering}_{\\mathrm{stiffness},3} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},3}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)^{1.5}}{f_{z,rl}^{3} \\mu_{\\mathrm{road},rl}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}\\right)}{f_{z,rl}^{2} \\mu_{\\mathrm{road},rl}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} - \\frac{t_{r} r}{2} - r_{e} \\omega_{rl}\\right)^{2} f_{z,rl}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rl}^{2}}}}{f_{z,rl} \\mu_{\\mathrm{road},rl}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},3}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}} + \\mathrm{slip}_{rl}^{2} c_{\\mathrm{slip},\\mathrm{mod},3}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,3} &= \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},3} \\mathrm{dugoff}_{\\mathrm{saturation},3} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rl}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rl}^{2}}} \\\\\nf_{y,rl} &= \\begin{cases} \\mathrm{calspan}_{fy,3} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,3} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{slip}_{rr} &= \\min\\left(\\mathrm{slip}_{\\mathrm{max}}, \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}\\right) \\\\\n\\mathrm{rolling}_{\\mathrm{pos},rr} &= \\frac{r_{e} \\omega_{rr}}{2} + \\frac{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + r_{e}^{2} \\omega_{rr}^{2}}}{2} \\\\\n\\mathrm{slip}_{\\mathrm{theory},rr} &= \\frac{v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}}{\\mathrm{rolling}_{\\mathrm{pos},rr}} \\\\\nf_{z,\\mathrm{raw},rr} &= \\frac{m_{s} a g}{2 a + 2 b} + \\mathrm{mur} g + k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right) \\\\\nf_{z,rr} &= \\frac{m_{s} a g}{2 \\left(2 a + 2 b\\right)} + \\frac{\\mathrm{mur} g}{2} + \\frac{k_{t} \\left(\\mathrm{road}_{rr} - z_{u,rr}\\right)}{2} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + f_{z,\\mathrm{raw},rr}^{2}}}{2} \\\\\n\\mu_{\\mathrm{road},rr} &= \\max\\left(0.01, \\mu_{0} + \\mu_{\\mathrm{change},rr}\\right) \\\\\nc_{\\mathrm{slip},4} &= \\mathrm{calspan}_{cs,fz} f_{z,rr} \\\\\n\\mathrm{cornering}_{\\mathrm{stiffness},4} &= \\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}} \\\\\n\\mathrm{total}_{\\mathrm{slip},4} &= \\sqrt{10^{-6} + \\frac{\\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2}}{1 + \\frac{\\left(b r - v_{y}\\right)^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}}} \\\\\nc_{\\mathrm{slip},\\mathrm{mod},4} &= c_{\\mathrm{slip},4} + \\mathrm{total}_{\\mathrm{slip},4} \\left(\\mathrm{calspan}_{a0} + \\mathrm{calspan}_{a1} f_{z,rr} - \\frac{\\mathrm{calspan}_{a1} f_{z,rr}^{2}}{\\mathrm{calspan}_{a2}} - \\mathrm{calspan}_{cs,fz} f_{z,rr}\\right) \\\\\n\\lambda_{4} &= \\frac{f_{z,rr} \\mu_{\\mathrm{road},rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}} \\\\\n\\mathrm{dugoff}_{\\mathrm{saturation},4} &= \\begin{cases} \\frac{f_{z,rr} \\mu_{\\mathrm{road},rr} \\left(2 - \\frac{f_{z,rr} \\mu_{\\mathrm{road},rr}}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}}\\right)}{\\left(2 + \\frac{2 \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)}{\\mathrm{rolling}_{\\mathrm{pos},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{calspan}_{cs,fz}^{2} f_{z,rr}^{2} \\mathrm{slip}_{rr}^{2}}} & \\text{if } \\lambda_{4} < 1 \\\\ 1 & \\text{otherwise} \\end{cases} \\\\\nf_{x,rr} &= \\begin{cases} -\\frac{\\mathrm{slip}_{rr} f_{z,rr} \\mu_{\\mathrm{road},rr} c_{\\mathrm{slip},\\mathrm{mod},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right)}{\\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ -\\frac{\\mathrm{calspan}_{cs,fz} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right) f_{z,rr} \\mathrm{dugoff}_{\\mathrm{saturation},4}}{\\mathrm{rolling}_{\\mathrm{pos},rr}} & \\text{otherwise} \\end{cases} \\\\\n\\mathrm{calspan}_{fy,4} &= \\frac{\\left(b r - v_{y}\\right) f_{z,rr} \\mu_{\\mathrm{road},rr} \\mathrm{cornering}_{\\mathrm{stiffness},4} \\left(1 - \\mathrm{calspan}_{\\mathrm{kmu}} \\mathrm{total}_{\\mathrm{slip},4}\\right) \\left(\\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c2} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{\\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} \\left(1 + \\frac{0.48447307312968463 \\mathrm{calspan}_{c1} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)^{1.5}}{f_{z,rr}^{3} \\mu_{\\mathrm{road},rr}^{3}} + \\frac{0.6168502750680849 \\mathrm{calspan}_{c3} \\left(\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}\\right)}{f_{z,rr}^{2} \\mu_{\\mathrm{road},rr}^{2}} + \\frac{0.7853981633974483 \\mathrm{calspan}_{c4} \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\frac{\\mathrm{calspan}_{cs,fz}^{2} \\left(v_{x} + \\frac{t_{r} r}{2} - r_{e} \\omega_{rr}\\right)^{2} f_{z,rr}^{2}}{\\mathrm{rolling}_{\\mathrm{pos},rr}^{2}}}}{f_{z,rr} \\mu_{\\mathrm{road},rr}}\\right) \\sqrt{\\mathrm{force}_{\\mathrm{guard}}^{2} + \\frac{\\left(b r - v_{y}\\right)^{2} \\mathrm{cornering}_{\\mathrm{stiffness},4}^{2}}{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}} + \\mathrm{slip}_{rr}^{2} c_{\\mathrm{slip},\\mathrm{mod},4}^{2}}} \\\\\n\\mathrm{dugoff}_{fy,4} &= \\frac{\\left(b r - v_{y}\\right) \\mathrm{cornering}_{\\mathrm{stiffness},4} \\mathrm{dugoff}_{\\mathrm{saturation},4} \\left(1 + \\mathrm{slip}_{\\mathrm{theory},rr}\\right)}{\\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + \\mathrm{vwx}_{rr}^{2}}} \\\\\nf_{y,rr} &= \\begin{cases} \\mathrm{calspan}_{fy,4} & \\text{if } \\mathrm{tire}_{\\mathrm{law}} < 0.5 \\\\ \\mathrm{dugoff}_{fy,4} & \\text{otherwise} \\end{cases} \\\\\nm_{s} \\ddot{z}_{s} &= \\theta \\left(2 a \\mathrm{ksf} - 2 b \\mathrm{ksr}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\dot{\\theta} \\left(2 a \\mathrm{csf} - 2 b \\mathrm{csr}\\right) \\\\\n\\mathrm{iyy} \\ddot{\\theta} + m_{s} h_{s} \\dot{v_{x}} &= a \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) + a \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - b \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) + a \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) - b \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + \\theta \\left(-2 \\mathrm{ksf} a^{2} - 2 \\mathrm{ksr} b^{2}\\right) + \\dot{\\theta} \\left(-2 \\mathrm{csf} a^{2} - 2 \\mathrm{csr} b^{2}\\right) + m_{s} h_{s} v_{y} r \\\\\n\\mathrm{ixx} \\ddot{\\phi} - m_{s} \\dot{v_{y}} \\mathrm{hphi} &= \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right)}{2} - \\frac{t_{f} \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right)}{2} - \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right)}{2} - \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right)}{2} + \\frac{t_{f} \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right)}{2} - \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right)}{2} + \\frac{t_{r} \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right)}{2} + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}} + \\dot{\\phi} \\left(-\\frac{\\mathrm{csf} t_{f}^{2}}{2} - \\frac{\\mathrm{csr} t_{r}^{2}}{2}\\right) + \\phi \\left(m_{s} g \\mathrm{roll}_{\\mathrm{gravity}} \\mathrm{hphi} - \\mathrm{karb} - \\frac{\\mathrm{ksf} t_{f}^{2}}{2} - \\frac{\\mathrm{ksr} t_{r}^{2}}{2}\\right) + m_{s} v_{x} r \\mathrm{hphi} \\\\\n\\mathrm{muf} \\ddot{z}_{u,fl} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} &= \\mathrm{ksf} \\left(z_{s} - z_{u,fl}\\right) - k_{t} \\left(z_{u,fl} - \\mathrm{road}_{fl}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fl}\\right) - \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(\\frac{t_{f} \\mathrm{ksf}}{2} + \\frac{\\mathrm{karb}}{t_{f}}\\right) + \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}} \\\\\n\\mathrm{muf} \\ddot{z}_{u,fr} + \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{f} \\mathrm{wheelbase}} &= \\mathrm{ksf} \\left(z_{s} - z_{u,fr}\\right) - k_{t} \\left(z_{u,fr} - \\mathrm{road}_{fr}\\right) + \\mathrm{csf} \\left(\\dot{z}_{s} - \\dot{z}_{u,fr}\\right) + \\frac{\\mathrm{karb} \\left(z_{u,fl} - z_{u,fr}\\right)}{t_{f}^{2}} - a \\mathrm{ksf} \\theta - a \\mathrm{csf} \\dot{\\theta} + \\phi \\left(-\\frac{t_{f} \\mathrm{ksf}}{2} - \\frac{\\mathrm{karb}}{t_{f}}\\right) - \\frac{t_{f} \\mathrm{csf} \\dot{\\phi}}{2} - \\frac{m_{s} b \\mathrm{hrcf} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{f} \\mathrm{wheelbase}} \\\\\n\\mathrm{mur} \\ddot{z}_{u,rl} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} &= \\mathrm{ksr} \\left(z_{s} - z_{u,rl}\\right) - k_{t} \\left(z_{u,rl} - \\mathrm{road}_{rl}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rl}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} + \\frac{t_{r} \\mathrm{ksr} \\phi}{2} + \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}} \\\\\n\\mathrm{mur} \\ddot{z}_{u,rr} + \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} \\dot{v_{y}}}{t_{r} \\mathrm{wheelbase}} &= \\mathrm{ksr} \\left(z_{s} - z_{u,rr}\\right) - k_{t} \\left(z_{u,rr} - \\mathrm{road}_{rr}\\right) + \\mathrm{csr} \\left(\\dot{z}_{s} - \\dot{z}_{u,rr}\\right) + b \\mathrm{ksr} \\theta + b \\mathrm{csr} \\dot{\\theta} - \\frac{t_{r} \\mathrm{ksr} \\phi}{2} - \\frac{t_{r} \\mathrm{csr} \\dot{\\phi}}{2} - \\frac{m_{s} a \\mathrm{hrcr} \\mathrm{link}_{\\mathrm{forces}} v_{x} r}{t_{r} \\mathrm{wheelbase}} \\\\\ni_{w} \\dot{\\omega_{fl}} &= \\mathrm{drive}_{fl} - \\mathrm{brake}_{fl} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fl} \\\\\ni_{w} \\dot{\\omega_{fr}} &= \\mathrm{drive}_{fr} - \\mathrm{brake}_{fr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,fr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{fr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,fr} \\\\\ni_{w} \\dot{\\omega_{rl}} &= \\mathrm{drive}_{rl} - \\mathrm{brake}_{rl} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rl} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rl}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rl} \\\\\ni_{w} \\dot{\\omega_{rr}} &= \\mathrm{drive}_{rr} - \\mathrm{brake}_{rr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) - r_{e} f_{x,rr} - r_{e} \\mathrm{frr} \\tanh\\left(\\frac{\\omega_{rr}}{\\mathrm{spin}_{\\mathrm{guard}}}\\right) f_{z,rr} \\\\\n\\dot{v_{x}} m_{t} &= f_{x,rl} - \\mathrm{drag} v_{x} \\sqrt{\\mathrm{speed}_{\\mathrm{guard}}^{2} + v_{x}^{2}} - v_{y} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{x,rr} + f_{x,fl} \\cos\\left(\\delta\\right) - f_{y,fl} \\sin\\left(\\delta\\right) + f_{x,fr} \\cos\\left(\\delta\\right) - f_{y,fr} \\sin\\left(\\delta\\right) \\\\\n\\dot{v_{y}} m_{t} &= v_{x} r \\left(-m_{s} - 2 \\mathrm{muf} - 2 \\mathrm{mur}\\right) + f_{y,rl} + f_{y,rr} + f_{x,fl} \\sin\\left(\\delta\\right) + f_{y,fl} \\cos\\left(\\delta\\right) + f_{x,fr} \\sin\\left(\\delta\\right) + f_{y,fr} \\cos\\left(\\delta\\right) \\\\\n\\mathrm{izz} \\dot{r} &= f_{x,fl} \\left(a \\sin\\left(\\delta\\right) - \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fl} \\left(\\frac{t_{f} \\sin\\left(\\delta\\right)}{2} + a \\cos\\left(\\delta\\right)\\right) + f_{x,fr} \\left(a \\sin\\left(\\delta\\right) + \\frac{t_{f} \\cos\\left(\\delta\\right)}{2}\\right) + f_{y,fr} \\left(a \\cos\\left(\\delta\\right) - \\frac{t_{f} \\sin\\left(\\delta\\right)}{2}\\right) - \\frac{t_{r} f_{x,rl}}{2} - b f_{y,rl} + \\frac{t_{r} f_{x,rr}}{2} - b f_{y,rr}\n\\end{align}";
     /// Operation counts of the generated functions after common-subexpression
     /// elimination: the operations written, and where the code branches, how
     /// many every call performs and how many the most expensive call does.
-    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 337 ops: 27 add/sub, 280 mul, 16 div, 14 neg, 0 select, 0 calls\nrhs: 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path\njacobian_x: 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path\njacobian_u: 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path\noutputs: 618 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 43 calls (atan 4, atan2 1, cos 2, min 4, sin 3, sqrt 29); 326 unconditional, 538 on the longest path";
+    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 306 ops: 27 add/sub, 250 mul, 15 div, 14 neg, 0 select, 0 calls\nrhs: 762 ops: 266 add/sub, 394 mul, 36 div, 16 neg, 5 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 446 unconditional, 682 on the longest path\njacobian_x: 2816 ops: 789 add/sub, 1819 mul, 55 div, 99 neg, 9 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 822 unconditional, 2198 on the longest path\njacobian_u: 1672 ops: 423 add/sub, 1081 mul, 46 div, 69 neg, 11 select, 42 calls (cos 1, max 4, min 4, sin 1, sqrt 28, tanh 4); 584 unconditional, 1388 on the longest path\noutputs: 650 ops: 213 add/sub, 334 mul, 36 div, 15 neg, 5 select, 47 calls (atan 4, atan2 1, cos 2, max 4, min 4, sin 3, sqrt 29); 334 unconditional, 570 on the longest path";
     /// The model with the given parameters.
     pub fn new(params: Hmmwv14PublishedParams) -> Self {
         let invariants = Hmmwv14PublishedInvariants::of(&params);
@@ -1972,10 +1926,10 @@ impl Hmmwv14Published {
 }
 #[automatically_derived]
 #[allow(non_snake_case, unused_parens, clippy::all)]
-impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
+impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
     type Params = Hmmwv14PublishedParams;
     const NAME: &'static str = "Hmmwv14Published";
-    const SOURCE: &'static str = "#[doc =\nr\" HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\"]\n#[doc =\nr\" ride and handling coupled only through the inertial roll and pitch moments,\"]\n#[doc = r\" the roll-centre link forces and the tire normal loads.\"] pub\nHmmwv14Published\n{\n    index corner in [fl, fr, rl, rr];\n    /// Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.\n    param ms : kg = 2086.5 in 500.0 .. 10000.0;\n    /// Unsprung mass per front corner [P] SBEL LF `dof24.h`.\n    param muf : kg = 127.9 in 10.0 .. 500.0;\n    /// Unsprung mass per rear corner [P] SBEL LF `dof24.h`.\n    param mur : kg = 130.0 in 10.0 .. 500.0;\n    /// Sprung roll inertia about the CG [P] Chrono.\n    param ixx : kg * m ^ 2 = 1078.5 in 100.0 .. 10000.0;\n    /// Sprung pitch inertia about the CG [P] Chrono.\n    param iyy : kg * m ^ 2 = 2955.7 in 200.0 .. 20000.0;\n    /// Whole-vehicle yaw inertia [P] SBEL LF.\n    param izz : kg * m ^ 2 = 4519.0 in 500.0 .. 30000.0;\n    /// CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.\n    param a : m = 1.633 in 0.3 .. 3.0;\n    /// CG to rear axle [D] wheelbase 3.378 m − a.\n    param b : m = 1.745 in 0.3 .. 3.0; /// Front track [P] SBEL LF.\n    param tf : m = 1.82 in 1.0 .. 3.0; /// Rear track [P] SBEL LF.\n    param tr : m = 1.82 in 1.0 .. 3.0;\n    /// Sprung CG height above ground [P] SBEL LF.\n    param hs : m = 0.713 in 0.2 .. 2.0;\n    /// Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.\n    param hrcf : m = 0.334 in 0.0 .. 1.5;\n    /// Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.\n    param hrcr : m = 0.386 in 0.0 .. 1.5;\n    /// Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.\n    param ksf : N / m = 33400.0 in 1000.0 .. 1000000.0;\n    /// Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.\n    param ksr : N / m = 73800.0 in 1000.0 .. 1000000.0;\n    /// Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csf : N * s / m = 3500.0 in 0.0 .. 100000.0;\n    /// Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csr : N * s / m = 4960.0 in 0.0 .. 100000.0;\n    /// Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).\n    param karb : N * m / rad = 0.0 in 0.0 .. 1000000.0;\n    /// Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.\n    param kt : N / m = 411121.0 in 10000.0 .. 5000000.0;\n    /// Effective rolling radius [D] R0 − Fz0/kt.\n    param re : m = 0.454 in 0.1 .. 1.5;\n    /// Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.\n    param iw : kg * m ^ 2 = 6.69 in 0.1 .. 100.0;\n    /// Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.\n    param steering_ratio : 1 = 18.0 in 1.0 .. 50.0;\n    /// Gravitational acceleration.\n    param g : m / s ^ 2 = 9.81 in 1.0 .. 20.0;\n    /// 1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).\n    param link_forces : 1 = 1.0 in 0.0 .. 1.0;\n    /// Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.\n    param frr : 1 = 0.0 in 0.0 .. 0.1;\n    /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.\n    param drag : kg / m = 0.0 in 0.0 .. 10.0;\n    /// Calspan cornering-stiffness constant A0 [D] HMMWV set.\n    param calspan_a0 : N / rad = 0.0 in 0.0 .. 100000.0;\n    /// Calspan cornering-stiffness slope A1 [D] HMMWV set.\n    param calspan_a1 : 1 / rad = 6.39 in 0.0 .. 100.0;\n    /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.\n    param calspan_a2 : N = 123800.0 in 1000.0 .. 1000000.0;\n    /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.\n    param calspan_cs_fz : 1 = 18.6 in 0.1 .. 100.0;\n    /// Nominal road friction μ0 [P] Ahmad.\n    param mu0 : 1 = 0.85 in 0.05 .. 1.5; /// Calspan saturation shape C1 [P].\n    param calspan_c1 : 1 = 1.0 in 0.0 .. 10.0;\n    /// Calspan saturation shape C2 [P].\n    param calspan_c2 : 1 = 0.34 in 0.0 .. 10.0;\n    /// Calspan saturation shape C3 [P].\n    param calspan_c3 : 1 = 0.57 in 0.0 .. 10.0;\n    /// Calspan saturation shape C4 [P].\n    param calspan_c4 : 1 = 0.32 in 0.0 .. 10.0;\n    /// Friction reduction with slip K_μ [P].\n    param calspan_kmu : 1 = 0.124 in 0.0 .. 1.0;\n    /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.\n    param slip_max : 1 = 0.99 in 0.5 .. 0.999;\n    /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).\n    param tire_law : choice { calspan, dugoff } = calspan;\n    /// Speed scale of the smooth guards at standstill [E].\n    param speed_guard : m / s = 0.1 in 0.001 .. 1.0;\n    /// Force scale of the smooth guards at zero slip and lift-off [E].\n    param force_guard : N = 1.0 in 0.001 .. 100.0;\n    /// Wheel speed scale of the smooth sign of the brake torque [E].\n    param spin_guard : rad / s = 0.5 in 0.001 .. 10.0;\n    /// Handwheel angle, ISO sign (left turn positive).\n    input handwheel : rad; /// Drive torque at each wheel.\n    input drive [corner] : N * m;\n    /// Brake torque at each wheel (acts against the wheel's rotation).\n    input brake [corner] : N * m; /// Road height under each tire.\n    input road [corner] : m; coord zs : m; coord theta : rad; coord phi : rad;\n    coord zu [corner] : m; speed omega [corner] : rad / s; coord spin [corner]\n    : rad, rate : omega [corner]; assume small(theta, phi); let wheelbase = a\n    + b; let hphi = hs - (b * hrcf + a * hrcr) / wheelbase; let x [corner] =\n    [a, a, - b, - b]; let y [corner] =\n    [tf / 2.0, - tf / 2.0, tr / 2.0, - tr / 2.0]; let mu [corner] =\n    [muf, muf, mur, mur]; let ks [corner] = [ksf, ksf, ksr, ksr]; let cs\n    [corner] = [csf, csf, csr, csr]; let fz0 [corner] =\n    [ms * g * b / (2.0 * wheelbase) + muf * g, ms * g * b / (2.0 * wheelbase)\n    + muf * g, ms * g * a / (2.0 * wheelbase) + mur * g, ms * g * a /\n    (2.0 * wheelbase) + mur * g,]; let delta = handwheel / steering_ratio; let\n    steer [corner] = [delta, delta, 0.0, 0.0];\n    #[doc =\n    r\" 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).\"]\n    param roll_gravity : 1 = 1.0 in 0.0 .. 1.0; let mt = ms + 2.0 * muf + 2.0\n    * mur; frame vehicle in ground\n    { planar : [xg, yg, psi], speeds : [vx, vy, r] } body handling in vehicle\n    { mass : mt, inertia : [0.0, 0.0, izz] } frame wheel [corner] in vehicle\n    { at : [x [corner], y [corner], 0.0], rotate : [z(steer [corner])] } point\n    contact [corner] in wheel [corner] at [0.0, 0.0, 0.0]; frame hub [corner]\n    in wheel [corner] { rotate : [y(spin [corner])] } body rotor [corner] in\n    hub [corner] { mass : 0.0, inertia : [0.0, iw, 0.0] } frame body in ground\n    { at : [0.0, 0.0, zs], rotate : [x(phi), y(theta)] } point top [corner] in\n    body at [x [corner], y [corner], 0.0]; body sprung in body\n    { mass : ms, inertia : [ixx, iyy, 0.0] } point axle [corner] in ground at\n    [x [corner], y [corner], zu [corner]]; body unsprung [corner] in ground\n    { mass : mu [corner], at : [x [corner], y [corner], zu [corner]] } spring\n    suspension [corner]\n    { k : ks [corner], stretch : pos_z(top [corner]) - zu [corner] } damper\n    shock [corner]\n    { c : cs [corner], stretch : pos_z(top [corner]) - zu [corner] } spring\n    tire_spring [corner] { k : kt, stretch : zu [corner] - road [corner] }\n    spring anti_roll_bar { k : karb, stretch : phi - (zu_fl - zu_fr) / tf }\n    let ax = der(vx) - vy * r; let ay = der(vy) + vx * r;\n    #[doc =\n    r\" Roll moment m_s h_φ (a_y + g φ) and pitch moment −m_s h_θ a_x (h_θ = h_s).\"]\n    torque inertial_moments on body in body =\n    [ms * hphi * (ay + roll_gravity * g * phi), - ms * hs * ax, 0.0]; let link\n    [corner] =\n    [ms * b / wheelbase * ay * hrcf / tf, - ms * b / wheelbase * ay * hrcf /\n    tf, ms * a / wheelbase * ay * hrcr / tr, - ms * a / wheelbase * ay * hrcr\n    / tr,]; #[doc = r\" Roll-centre link forces J on the wheels (§2.1).\"]\n    force link_force [corner] at axle [corner] in ground =\n    [0.0, 0.0, link_forces * link [corner]]; let vwx [corner] =\n    vel_x(contact [corner], wheel [corner]); let vwy [corner] =\n    vel_y(contact [corner], wheel [corner]); let speed_abs [corner] =\n    (vwx [corner].powi(2) + speed_guard.powi(2)).sqrt(); let rolling [corner]\n    = omega [corner] * re; let rolling_pos [corner] = 0.5 *\n    (rolling [corner] +\n    (rolling [corner].powi(2) + speed_guard.powi(2)).sqrt());\n    /// tan α = tan(δ − atan(w/u)) = −v_wy / v_wx (§2.3), guarded at standstill.\n    let tan_alpha [corner] = - vwy [corner] / speed_abs [corner];\n    /// Braking slip ratio S (§2.3), clipped at locking.\n    let slip [corner] =\n    ((vwx [corner] - rolling [corner]) / speed_abs [corner]).min(slip_max);\n    /// Theoretical slip S/(1 − S) in its traction-safe form (§2.3).\n    let slip_theory [corner] = (vwx [corner] - rolling [corner]) / rolling_pos\n    [corner]; let fz_raw [corner] = fz0 [corner] + kt *\n    (road [corner] - zu [corner]);\n    /// Tire normal load, smoothly clipped at lift-off.\n    let fz [corner] = 0.5 *\n    (fz_raw [corner] +\n    (fz_raw [corner].powi(2) + force_guard.powi(2)).sqrt());\n    /// Longitudinal tire force, traction positive (the laws give braking force).\n    let fx [corner] = if tire_law < 0.5\n    {\n        -\n        calspan_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        -\n        dugoff_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    }; /// Lateral tire force.\n    let fy [corner] = if tire_law < 0.5\n    {\n        calspan_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    } else\n    {\n        dugoff_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner])\n    };\n    /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))\n    /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.\n    fn dugoff_saturation(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) ->\n    1\n    {\n        let lambda = mu0 * fz /\n        (2.0 * (1.0 + slip_theory) *\n        ((calspan_cs_fz * fz * slip).powi(2) +\n        (cornering_stiffness(fz) * tan_alpha).powi(2) +\n        force_guard.powi(2)).sqrt()); if lambda < 1.0\n        { lambda * (2.0 - lambda) } else { 1.0 }\n    }\n    /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).\n    fn dugoff_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_cs_fz * fz * slip_theory *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    } /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).\n    fn dugoff_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory) *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz)\n    }\n    /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).\n    fn cornering_stiffness(fz : N) -> N / rad\n    { calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2) }\n    /// Calspan saturation function f(σ) (§3.1 eq. 10).\n    fn saturation(sigma : 1) -> 1\n    {\n        (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 /\n        3.141592653589793 * sigma) /\n        (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4\n        * sigma + 1.0)\n    }\n    /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).\n    fn total_slip(tan_alpha : 1, slip : 1) -> 1\n    {\n        ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) +\n        0.000001).sqrt()\n    }\n    /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.\n    fn calspan_scale(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> 1\n    {\n        let c_alpha = cornering_stiffness(fz); let c_slip = calspan_cs_fz *\n        fz; let sigma = 3.141592653589793 / 4.0 *\n        ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) +\n        force_guard.powi(2)).sqrt() / (mu0 * fz); let c_slip_mod = c_slip +\n        (c_alpha - c_slip) * total_slip(tan_alpha, slip); let mu = mu0 *\n        (1.0 - calspan_kmu * total_slip(tan_alpha, slip)); mu * fz *\n        saturation(sigma) /\n        ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) +\n        force_guard.powi(2)).sqrt()\n    } /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).\n    fn calspan_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        cornering_stiffness(fz) * tan_alpha\n    } /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).\n    fn calspan_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N) -> N\n    {\n        let c_slip = calspan_cs_fz * fz; let c_alpha =\n        cornering_stiffness(fz);\n        calspan_scale(tan_alpha, slip, slip_theory, fz) *\n        (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip\n    } /// Tire forces at the contact patches, in the (steered) wheel frames.\n    force tire [corner] at contact [corner] in wheel [corner] =\n    [fx [corner], fy [corner], 0.0];\n    /// Drive and brake torques on the wheel, and the moment of the tire's\n    /// longitudinal force about the axle (the contact patch is `re` below it).\n    torque wheel_torque [corner] on hub [corner] in hub [corner] =\n    [0.0, drive [corner] - brake [corner] *\n    (omega [corner] / spin_guard).tanh() - re * fx [corner] - frr * re * fz\n    [corner] * (omega [corner] / spin_guard).tanh(), 0.0,]; point cg in\n    vehicle at [0.0, 0.0, 0.0]; /// Aerodynamic drag (off by default).\n    force air_drag at cg in vehicle =\n    [- drag * vx * (vx.powi(2) + speed_guard.powi(2)).sqrt(), 0.0, 0.0];\n    /// Handwheel angle.\n    output handwheel_angle = handwheel; /// Road-wheel steer angle δ.\n    output road_wheel_angle = delta;\n    /// Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.\n    output lateral_accel = der(vy) + vx * r;\n    /// Longitudinal acceleration at the CG, a_x = v\u{307}_x − v_y r.\n    output longitudinal_accel = der(vx) - vy * r; output yaw_rate = r; output\n    roll = phi; output pitch = theta; /// Vehicle sideslip angle at the CG.\n    output sideslip = vy.atan2(vx); /// Tire normal loads.\n    output tire_load [corner] = fz [corner]; output body_vertical_accel =\n    der(zs_dot); /// Pitch acceleration of the sprung body.\n    output pitch_accel = der(theta_dot);\n    /// Roll acceleration of the sprung body.\n    output roll_accel = der(phi_dot);\n    /// Suspension stretch at each corner (extension positive).\n    output suspension_travel [corner] = pos_z(top [corner]) - zu [corner];\n    /// Tire slip angle α (positive where it gives a leftward lateral force).\n    output slip_angle [corner] = tan_alpha [corner].atan();\n    /// Tire braking slip ratio S (positive braking, clipped at locking).\n    output slip_ratio [corner] = slip [corner];\n    /// Longitudinal tire force in the wheel frame, traction positive.\n    output tire_fx [corner] = fx [corner];\n    /// Lateral tire force in the wheel frame, leftward positive.\n    output tire_fy [corner] = fy [corner];\n}";
+    const SOURCE: &'static str = "#[doc =\nr\" HMMWV (M998) 14-DOF ride and handling model, published form (reference §2):\"]\n#[doc =\nr\" ride and handling coupled only through the inertial roll and pitch moments,\"]\n#[doc = r\" the roll-centre link forces and the tire normal loads.\"] pub\nHmmwv14Published\n{\n    index corner in [fl, fr, rl, rr];\n    /// Sprung mass [P] Chrono `HMMWV_Chassis.cpp`.\n    param ms : kg = 2086.5 in 500.0 .. 10000.0;\n    /// Unsprung mass per front corner [P] SBEL LF `dof24.h`.\n    param muf : kg = 127.9 in 10.0 .. 500.0;\n    /// Unsprung mass per rear corner [P] SBEL LF `dof24.h`.\n    param mur : kg = 130.0 in 10.0 .. 500.0;\n    /// Sprung roll inertia about the CG [P] Chrono.\n    param ixx : kg * m ^ 2 = 1078.5 in 100.0 .. 10000.0;\n    /// Sprung pitch inertia about the CG [P] Chrono.\n    param iyy : kg * m ^ 2 = 2955.7 in 200.0 .. 20000.0;\n    /// Whole-vehicle yaw inertia [P] SBEL LF.\n    param izz : kg * m ^ 2 = 4519.0 in 500.0 .. 30000.0;\n    /// CG to front axle [D] Chrono COM 0.056 m ahead of mid-wheelbase.\n    param a : m = 1.633 in 0.3 .. 3.0;\n    /// CG to rear axle [D] wheelbase 3.378 m − a.\n    param b : m = 1.745 in 0.3 .. 3.0; /// Front track [P] SBEL LF.\n    param tf : m = 1.82 in 1.0 .. 3.0; /// Rear track [P] SBEL LF.\n    param tr : m = 1.82 in 1.0 .. 3.0;\n    /// Sprung CG height above ground [P] SBEL LF.\n    param hs : m = 0.713 in 0.2 .. 2.0;\n    /// Front roll-centre height above ground [D] SBEL LF roll-centre distance 0.379 m below the CG.\n    param hrcf : m = 0.334 in 0.0 .. 1.5;\n    /// Rear roll-centre height above ground [D] SBEL LF roll-centre distance 0.327 m below the CG.\n    param hrcr : m = 0.386 in 0.0 .. 1.5;\n    /// Front wheel-rate spring [D] Chrono 167 062 N/m × motion ratio² 0.20.\n    param ksf : N / m = 33400.0 in 1000.0 .. 1000000.0;\n    /// Rear wheel-rate spring [D] Chrono 369 149 N/m × motion ratio² 0.20.\n    param ksr : N / m = 73800.0 in 1000.0 .. 1000000.0;\n    /// Front wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csf : N * s / m = 3500.0 in 0.0 .. 100000.0;\n    /// Rear wheel-rate damper [D] mean of Chrono compression/rebound × motion ratio².\n    param csr : N * s / m = 4960.0 in 0.0 .. 100000.0;\n    /// Front anti-roll bar stiffness [E] none on the Chrono/LF HMMWV (0 = no bar).\n    param karb : N * m / rad = 0.0 in 0.0 .. 1000000.0;\n    /// Tire vertical stiffness [P] SBEL LF / Chrono TMeasy.\n    param kt : N / m = 411121.0 in 10000.0 .. 5000000.0;\n    /// Effective rolling radius [D] R0 − Fz0/kt.\n    param re : m = 0.454 in 0.1 .. 1.5;\n    /// Wheel and tire spin inertia [P] Chrono tire inertia about the spin axis.\n    param iw : kg * m ^ 2 = 6.69 in 0.1 .. 100.0;\n    /// Overall steering ratio, handwheel to road wheel [E] recirculating-ball box, 3.5 turns lock to lock.\n    param steering_ratio : 1 = 18.0 in 1.0 .. 50.0;\n    /// Gravitational acceleration.\n    param g : m / s ^ 2 = 9.81 in 1.0 .. 20.0;\n    /// 1 keeps the roll-centre link forces J, 0 gives the purely sprung variant (§2.1).\n    param link_forces : 1 = 1.0 in 0.0 .. 1.0;\n    /// Rolling-resistance coefficient [P] LF/Chrono 0.015; 0 (off) by default.\n    param frr : 1 = 0.0 in 0.0 .. 0.1;\n    /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.\n    param drag : kg / m = 0.0 in 0.0 .. 10.0;\n    /// Calspan cornering-stiffness constant A0 [D] HMMWV set.\n    param calspan_a0 : N / rad = 0.0 in 0.0 .. 100000.0;\n    /// Calspan cornering-stiffness slope A1 [D] HMMWV set.\n    param calspan_a1 : 1 / rad = 6.39 in 0.0 .. 100.0;\n    /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.\n    param calspan_a2 : N = 123800.0 in 1000.0 .. 1000000.0;\n    /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.\n    param calspan_cs_fz : 1 = 18.6 in 0.1 .. 100.0;\n    /// Nominal road friction μ0 [P] Ahmad.\n    param mu0 : 1 = 0.85 in 0.05 .. 1.5; /// Calspan saturation shape C1 [P].\n    param calspan_c1 : 1 = 1.0 in 0.0 .. 10.0;\n    /// Calspan saturation shape C2 [P].\n    param calspan_c2 : 1 = 0.34 in 0.0 .. 10.0;\n    /// Calspan saturation shape C3 [P].\n    param calspan_c3 : 1 = 0.57 in 0.0 .. 10.0;\n    /// Calspan saturation shape C4 [P].\n    param calspan_c4 : 1 = 0.32 in 0.0 .. 10.0;\n    /// Friction reduction with slip K_μ [P].\n    param calspan_kmu : 1 = 0.124 in 0.0 .. 1.0;\n    /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.\n    param slip_max : 1 = 0.99 in 0.5 .. 0.999;\n    /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).\n    param tire_law : choice { calspan, dugoff } = calspan;\n    /// Speed scale of the smooth guards at standstill [E].\n    param speed_guard : m / s = 0.1 in 0.001 .. 1.0;\n    /// Force scale of the smooth guards at zero slip and lift-off [E].\n    param force_guard : N = 1.0 in 0.001 .. 100.0;\n    /// Wheel speed scale of the smooth sign of the brake torque [E].\n    param spin_guard : rad / s = 0.5 in 0.001 .. 10.0;\n    /// Handwheel angle, ISO sign (left turn positive).\n    input handwheel : rad; /// Drive torque at each wheel.\n    input drive [corner] : N * m;\n    /// Brake torque at each wheel (acts against the wheel's rotation).\n    input brake [corner] : N * m; /// Road height under each tire.\n    input road [corner] : m;\n    /// Road friction under each tire minus μ0: 0 on the nominal road; split-μ\n    /// roads and friction along the road give it per tire.\n    input mu_change [corner] : 1; coord zs : m; coord theta : rad; coord phi :\n    rad; coord zu [corner] : m; speed omega [corner] : rad / s; coord spin\n    [corner] : rad, rate : omega [corner]; assume small(theta, phi); let\n    wheelbase = a + b; let hphi = hs - (b * hrcf + a * hrcr) / wheelbase; let\n    x [corner] = [a, a, - b, - b]; let y [corner] =\n    [tf / 2.0, - tf / 2.0, tr / 2.0, - tr / 2.0]; let mu [corner] =\n    [muf, muf, mur, mur]; let ks [corner] = [ksf, ksf, ksr, ksr]; let cs\n    [corner] = [csf, csf, csr, csr]; let fz0 [corner] =\n    [ms * g * b / (2.0 * wheelbase) + muf * g, ms * g * b / (2.0 * wheelbase)\n    + muf * g, ms * g * a / (2.0 * wheelbase) + mur * g, ms * g * a /\n    (2.0 * wheelbase) + mur * g,]; let delta = handwheel / steering_ratio; let\n    steer [corner] = [delta, delta, 0.0, 0.0];\n    #[doc =\n    r\" 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).\"]\n    param roll_gravity : 1 = 1.0 in 0.0 .. 1.0; let mt = ms + 2.0 * muf + 2.0\n    * mur; frame vehicle in ground\n    { planar : [xg, yg, psi], speeds : [vx, vy, r] } body handling in vehicle\n    { mass : mt, inertia : [0.0, 0.0, izz] } frame wheel [corner] in vehicle\n    { at : [x [corner], y [corner], 0.0], rotate : [z(steer [corner])] } point\n    contact [corner] in wheel [corner] at [0.0, 0.0, 0.0]; frame hub [corner]\n    in wheel [corner] { rotate : [y(spin [corner])] } body rotor [corner] in\n    hub [corner] { mass : 0.0, inertia : [0.0, iw, 0.0] } frame body in ground\n    { at : [0.0, 0.0, zs], rotate : [x(phi), y(theta)] } point top [corner] in\n    body at [x [corner], y [corner], 0.0]; body sprung in body\n    { mass : ms, inertia : [ixx, iyy, 0.0] } point axle [corner] in ground at\n    [x [corner], y [corner], zu [corner]]; body unsprung [corner] in ground\n    { mass : mu [corner], at : [x [corner], y [corner], zu [corner]] } spring\n    suspension [corner]\n    { k : ks [corner], stretch : pos_z(top [corner]) - zu [corner] } damper\n    shock [corner]\n    { c : cs [corner], stretch : pos_z(top [corner]) - zu [corner] } spring\n    tire_spring [corner] { k : kt, stretch : zu [corner] - road [corner] }\n    spring anti_roll_bar { k : karb, stretch : phi - (zu_fl - zu_fr) / tf }\n    let ax = der(vx) - vy * r; let ay = der(vy) + vx * r;\n    #[doc =\n    r\" Roll moment m_s h_φ (a_y + g φ) and pitch moment −m_s h_θ a_x (h_θ = h_s).\"]\n    torque inertial_moments on body in body =\n    [ms * hphi * (ay + roll_gravity * g * phi), - ms * hs * ax, 0.0]; let link\n    [corner] =\n    [ms * b / wheelbase * ay * hrcf / tf, - ms * b / wheelbase * ay * hrcf /\n    tf, ms * a / wheelbase * ay * hrcr / tr, - ms * a / wheelbase * ay * hrcr\n    / tr,]; #[doc = r\" Roll-centre link forces J on the wheels (§2.1).\"]\n    force link_force [corner] at axle [corner] in ground =\n    [0.0, 0.0, link_forces * link [corner]]; let vwx [corner] =\n    vel_x(contact [corner], wheel [corner]); let vwy [corner] =\n    vel_y(contact [corner], wheel [corner]); let speed_abs [corner] =\n    (vwx [corner].powi(2) + speed_guard.powi(2)).sqrt(); let rolling [corner]\n    = omega [corner] * re; let rolling_pos [corner] = 0.5 *\n    (rolling [corner] +\n    (rolling [corner].powi(2) + speed_guard.powi(2)).sqrt());\n    /// tan α = tan(δ − atan(w/u)) = −v_wy / v_wx (§2.3), guarded at standstill.\n    let tan_alpha [corner] = - vwy [corner] / speed_abs [corner];\n    /// Braking slip ratio S (§2.3), clipped at locking.\n    let slip [corner] =\n    ((vwx [corner] - rolling [corner]) / speed_abs [corner]).min(slip_max);\n    /// Theoretical slip S/(1 − S) in its traction-safe form (§2.3).\n    let slip_theory [corner] = (vwx [corner] - rolling [corner]) / rolling_pos\n    [corner]; /// Road friction coefficient under each tire, kept above 0.01.\n    let mu_road [corner] = (mu0 + mu_change [corner]).max(0.01); let fz_raw\n    [corner] = fz0 [corner] + kt * (road [corner] - zu [corner]);\n    /// Tire normal load, smoothly clipped at lift-off.\n    let fz [corner] = 0.5 *\n    (fz_raw [corner] +\n    (fz_raw [corner].powi(2) + force_guard.powi(2)).sqrt());\n    /// Longitudinal tire force, traction positive (the laws give braking force).\n    let fx [corner] = if tire_law < 0.5\n    {\n        -\n        calspan_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner], mu_road [corner])\n    } else\n    {\n        -\n        dugoff_fx(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner], mu_road [corner])\n    }; /// Lateral tire force.\n    let fy [corner] = if tire_law < 0.5\n    {\n        calspan_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner], mu_road [corner])\n    } else\n    {\n        dugoff_fy(tan_alpha [corner], slip [corner], slip_theory [corner], fz\n        [corner], mu_road [corner])\n    };\n    /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))\n    /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.\n    fn\n    dugoff_saturation(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N,\n    friction : 1) -> 1\n    {\n        let lambda = friction * fz /\n        (2.0 * (1.0 + slip_theory) *\n        ((calspan_cs_fz * fz * slip).powi(2) +\n        (cornering_stiffness(fz) * tan_alpha).powi(2) +\n        force_guard.powi(2)).sqrt()); if lambda < 1.0\n        { lambda * (2.0 - lambda) } else { 1.0 }\n    }\n    /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).\n    fn\n    dugoff_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N, friction : 1)\n    -> N\n    {\n        calspan_cs_fz * fz * slip_theory *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)\n    } /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).\n    fn\n    dugoff_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N, friction : 1)\n    -> N\n    {\n        cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory) *\n        dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)\n    }\n    /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).\n    fn cornering_stiffness(fz : N) -> N / rad\n    { calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2) }\n    /// Calspan saturation function f(σ) (§3.1 eq. 10).\n    fn saturation(sigma : 1) -> 1\n    {\n        (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 /\n        3.141592653589793 * sigma) /\n        (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4\n        * sigma + 1.0)\n    }\n    /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).\n    fn total_slip(tan_alpha : 1, slip : 1) -> 1\n    {\n        ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) +\n        0.000001).sqrt()\n    }\n    /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.\n    fn\n    calspan_scale(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N, friction :\n    1) -> 1\n    {\n        let c_alpha = cornering_stiffness(fz); let c_slip = calspan_cs_fz *\n        fz; let sigma = 3.141592653589793 / 4.0 *\n        ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) +\n        force_guard.powi(2)).sqrt() / (friction * fz); let c_slip_mod = c_slip\n        + (c_alpha - c_slip) * total_slip(tan_alpha, slip); let mu_slip =\n        friction * (1.0 - calspan_kmu * total_slip(tan_alpha, slip)); mu_slip\n        * fz * saturation(sigma) /\n        ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) +\n        force_guard.powi(2)).sqrt()\n    } /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).\n    fn\n    calspan_fy(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N, friction : 1)\n    -> N\n    {\n        calspan_scale(tan_alpha, slip, slip_theory, fz, friction) *\n        cornering_stiffness(fz) * tan_alpha\n    } /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).\n    fn\n    calspan_fx(tan_alpha : 1, slip : 1, slip_theory : 1, fz : N, friction : 1)\n    -> N\n    {\n        let c_slip = calspan_cs_fz * fz; let c_alpha =\n        cornering_stiffness(fz);\n        calspan_scale(tan_alpha, slip, slip_theory, fz, friction) *\n        (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip\n    } /// Tire forces at the contact patches, in the (steered) wheel frames.\n    force tire [corner] at contact [corner] in wheel [corner] =\n    [fx [corner], fy [corner], 0.0];\n    /// Drive and brake torques on the wheel, and the moment of the tire's\n    /// longitudinal force about the axle (the contact patch is `re` below it).\n    torque wheel_torque [corner] on hub [corner] in hub [corner] =\n    [0.0, drive [corner] - brake [corner] *\n    (omega [corner] / spin_guard).tanh() - re * fx [corner] - frr * re * fz\n    [corner] * (omega [corner] / spin_guard).tanh(), 0.0,]; point cg in\n    vehicle at [0.0, 0.0, 0.0]; /// Aerodynamic drag (off by default).\n    force air_drag at cg in vehicle =\n    [- drag * vx * (vx.powi(2) + speed_guard.powi(2)).sqrt(), 0.0, 0.0];\n    /// Handwheel angle.\n    output handwheel_angle = handwheel; /// Road-wheel steer angle δ.\n    output road_wheel_angle = delta;\n    /// Lateral acceleration at the CG, a_y = v\u{307}_y + v_x r.\n    output lateral_accel = der(vy) + vx * r;\n    /// Longitudinal acceleration at the CG, a_x = v\u{307}_x − v_y r.\n    output longitudinal_accel = der(vx) - vy * r; output yaw_rate = r; output\n    roll = phi; output pitch = theta; /// Vehicle sideslip angle at the CG.\n    output sideslip = vy.atan2(vx); /// Tire normal loads.\n    output tire_load [corner] = fz [corner]; output body_vertical_accel =\n    der(zs_dot); /// Pitch acceleration of the sprung body.\n    output pitch_accel = der(theta_dot);\n    /// Roll acceleration of the sprung body.\n    output roll_accel = der(phi_dot);\n    /// Suspension stretch at each corner (extension positive).\n    output suspension_travel [corner] = pos_z(top [corner]) - zu [corner];\n    /// Tire slip angle α (positive where it gives a leftward lateral force).\n    output slip_angle [corner] = tan_alpha [corner].atan();\n    /// Tire braking slip ratio S (positive braking, clipped at locking).\n    output slip_ratio [corner] = slip [corner];\n    /// Longitudinal tire force in the wheel frame, traction positive.\n    output tire_fx [corner] = fx [corner];\n    /// Lateral tire force in the wheel frame, leftward positive.\n    output tire_fy [corner] = fy [corner];\n}";
     const STATE_NAMES: [&'static str; 28] = [
         "zs",
         "theta",
@@ -2036,7 +1990,7 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         "m/s",
         "rad/s",
     ];
-    const INPUT_NAMES: [&'static str; 13] = [
+    const INPUT_NAMES: [&'static str; 17] = [
         "handwheel",
         "drive_fl",
         "drive_fr",
@@ -2050,8 +2004,12 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         "road_fr",
         "road_rl",
         "road_rr",
+        "mu_change_fl",
+        "mu_change_fr",
+        "mu_change_rl",
+        "mu_change_rr",
     ];
-    const INPUT_UNITS: [&'static str; 13] = [
+    const INPUT_UNITS: [&'static str; 17] = [
         "rad",
         "N*m",
         "N*m",
@@ -2065,6 +2023,10 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         "m",
         "m",
         "m",
+        "1",
+        "1",
+        "1",
+        "1",
     ];
     const GENERATOR_VERSION: &'static str = "0.0.0";
     const STATE_DOCS: [&'static str; 28] = [
@@ -2097,7 +2059,7 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         "",
         "",
     ];
-    const INPUT_DOCS: [&'static str; 13] = [
+    const INPUT_DOCS: [&'static str; 17] = [
         "Handwheel angle, ISO sign (left turn positive).",
         "Drive torque at each wheel.",
         "Drive torque at each wheel.",
@@ -2111,6 +2073,10 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         "Road height under each tire.",
         "Road height under each tire.",
         "Road height under each tire.",
+        "Road friction under each tire minus μ0: 0 on the nominal road; split-μ\nroads and friction along the road give it per tire.",
+        "Road friction under each tire minus μ0: 0 on the nominal road; split-μ\nroads and friction along the road give it per tire.",
+        "Road friction under each tire minus μ0: 0 on the nominal road; split-μ\nroads and friction along the road give it per tire.",
+        "Road friction under each tire minus μ0: 0 on the nominal road; split-μ\nroads and friction along the road give it per tire.",
     ];
     const OUTPUT_NAMES: [&'static str; 35] = [
         "handwheel_angle",
@@ -2423,60 +2389,100 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         (15, 10),
         (15, 11),
         (15, 12),
+        (15, 13),
+        (15, 14),
+        (15, 15),
+        (15, 16),
         (16, 0),
         (16, 9),
         (16, 10),
         (16, 11),
         (16, 12),
+        (16, 13),
+        (16, 14),
+        (16, 15),
+        (16, 16),
         (17, 0),
         (17, 9),
         (17, 10),
         (17, 11),
         (17, 12),
+        (17, 13),
+        (17, 14),
+        (17, 15),
+        (17, 16),
         (18, 0),
         (18, 9),
         (18, 10),
         (18, 11),
         (18, 12),
+        (18, 13),
+        (18, 14),
+        (18, 15),
+        (18, 16),
         (19, 0),
         (19, 9),
         (19, 10),
         (19, 11),
         (19, 12),
+        (19, 13),
+        (19, 14),
+        (19, 15),
+        (19, 16),
         (20, 0),
         (20, 9),
         (20, 10),
         (20, 11),
         (20, 12),
+        (20, 13),
+        (20, 14),
+        (20, 15),
+        (20, 16),
         (21, 0),
         (21, 1),
         (21, 5),
         (21, 9),
+        (21, 13),
         (22, 0),
         (22, 2),
         (22, 6),
         (22, 10),
+        (22, 14),
         (23, 3),
         (23, 7),
         (23, 11),
+        (23, 15),
         (24, 4),
         (24, 8),
         (24, 12),
+        (24, 16),
         (25, 0),
         (25, 9),
         (25, 10),
         (25, 11),
         (25, 12),
+        (25, 13),
+        (25, 14),
+        (25, 15),
+        (25, 16),
         (26, 0),
         (26, 9),
         (26, 10),
         (26, 11),
         (26, 12),
+        (26, 13),
+        (26, 14),
+        (26, 15),
+        (26, 16),
         (27, 0),
         (27, 9),
         (27, 10),
         (27, 11),
         (27, 12),
+        (27, 13),
+        (27, 14),
+        (27, 15),
+        (27, 16),
     ];
     const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[
         (2, 3),
@@ -2649,11 +2655,19 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         (2, 10),
         (2, 11),
         (2, 12),
+        (2, 13),
+        (2, 14),
+        (2, 15),
+        (2, 16),
         (3, 0),
         (3, 9),
         (3, 10),
         (3, 11),
         (3, 12),
+        (3, 13),
+        (3, 14),
+        (3, 15),
+        (3, 16),
         (8, 9),
         (9, 10),
         (10, 11),
@@ -2663,27 +2677,43 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         (13, 10),
         (13, 11),
         (13, 12),
+        (13, 13),
+        (13, 14),
+        (13, 15),
+        (13, 16),
         (14, 0),
         (14, 9),
         (14, 10),
         (14, 11),
         (14, 12),
+        (14, 13),
+        (14, 14),
+        (14, 15),
+        (14, 16),
         (19, 0),
         (20, 0),
         (23, 0),
         (24, 0),
         (27, 0),
         (27, 9),
+        (27, 13),
         (28, 0),
         (28, 10),
+        (28, 14),
         (29, 11),
+        (29, 15),
         (30, 12),
+        (30, 16),
         (31, 0),
         (31, 9),
+        (31, 13),
         (32, 0),
         (32, 10),
+        (32, 14),
         (33, 11),
+        (33, 15),
         (34, 12),
+        (34, 16),
     ];
     #[inline]
     fn params(&self) -> &Hmmwv14PublishedParams {
@@ -2699,13 +2729,13 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
     ) -> ::core::result::Result<(), ::vehicle::meta::ParamError> {
         Hmmwv14Published::set_param(self, name, value)
     }
-    /// Right-hand side `ẋ = f(t, x, u)` of [`Hmmwv14Published`]: 184 temporaries, 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path.
+    /// Right-hand side `ẋ = f(t, x, u)` of [`Hmmwv14Published`]: 192 temporaries, 762 ops: 266 add/sub, 394 mul, 36 div, 16 neg, 5 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 446 unconditional, 682 on the longest path.
     #[inline]
     fn rhs(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
     ) -> ::vehicle::nalgebra::SVector<f64, 28> {
         let mut res = ::vehicle::nalgebra::SVector::<f64, 28>::zeros();
         let a: f64 = self.params.a;
@@ -2740,12 +2770,12 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
         let k14: f64 = self.invariants.k14;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
+        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
+        let k19: f64 = self.invariants.k19;
+        let k20_inv_spin_guard: f64 = self.invariants.k20_inv_spin_guard;
+        let k21: f64 = self.invariants.k21;
         let k22: f64 = self.invariants.k22;
         let k23: f64 = self.invariants.k23;
         let k24: f64 = self.invariants.k24;
@@ -2773,19 +2803,18 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k46: f64 = self.invariants.k46;
         let k47: f64 = self.invariants.k47;
         let k48: f64 = self.invariants.k48;
-        let k49: f64 = self.invariants.k49;
-        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
+        let k49_inv_ms: f64 = self.invariants.k49_inv_ms;
+        let k50_inv: f64 = self.invariants.k50_inv;
+        let k51: f64 = self.invariants.k51;
+        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_mur: f64 = self.invariants.k54_inv_mur;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_muf: f64 = self.invariants.k56_inv_muf;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
+        let k59_inv_iw: f64 = self.invariants.k59_inv_iw;
+        let k60_inv_izz: f64 = self.invariants.k60_inv_izz;
         let zs: f64 = x[0];
         let theta: f64 = x[1];
         let phi: f64 = x[2];
@@ -2821,6 +2850,10 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let road_fr: f64 = u[10];
         let road_rl: f64 = u[11];
         let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
         let t0_cos_psi: f64 = ::vehicle::math::cos(psi);
         let t1_sin_psi: f64 = ::vehicle::math::sin(psi);
         let t2: f64 = zu_fl - zu_fr;
@@ -2828,334 +2861,346 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let t4: f64 = vy * r;
         let t5: f64 = vy + (a * r);
         let t6: f64 = road_fl - zu_fl;
-        let t7: f64 = road_fr - zu_fr;
-        let t8: f64 = (b * r) - vy;
-        let t9: f64 = road_rl - zu_rl;
-        let t10_sq: f64 = t8 * t8;
-        let t11: f64 = road_rr - zu_rr;
-        let t12: f64 = zs - zu_fl;
-        let t13: f64 = zs_dot - zu_fl_dot;
-        let t14: f64 = zs - zu_fr;
-        let t15: f64 = zs_dot - zu_fr_dot;
-        let t16: f64 = zs - zu_rl;
-        let t17: f64 = zs_dot - zu_rl_dot;
-        let t18: f64 = zs - zu_rr;
-        let t19: f64 = zs_dot - zu_rr_dot;
-        let t20: f64 = ksf * t12;
-        let t21: f64 = ksf * t14;
-        let t22: f64 = ksr * t16;
-        let t23: f64 = ksr * t18;
-        let t24: f64 = csf * t13;
-        let t25: f64 = csf * t15;
-        let t26: f64 = csr * t17;
-        let t27: f64 = csr * t19;
-        let t28_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t29_cos: f64 = ::vehicle::math::cos(t28_delta);
-        let t30_sin: f64 = ::vehicle::math::sin(t28_delta);
-        let t31: f64 = vx + (r * k2_y_fr);
-        let t32: f64 = t29_cos * t31;
-        let t33: f64 = t5 * t30_sin;
-        let t34_vwx_fl: f64 = t32 + t33;
-        let t35: f64 = vx + (r * k1_y_fl);
-        let t36: f64 = t29_cos * t35;
-        let t37_vwx_fr: f64 = t33 + t36;
-        let t38: f64 = r * k3_y_rl;
-        let t39: f64 = r * k4_y_rr;
-        let t40_vwx_rl: f64 = vx + t39;
-        let t41_vwx_rr: f64 = vx + t38;
-        let t42: f64 = -(t5 * t29_cos);
-        let t43: f64 = (t30_sin * t31) + t42;
-        let t44_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t34_vwx_fl * t34_vwx_fl) + k5_sq_speed_guard);
-        let t45: f64 = t32 - (re * omega_fl) + t33;
-        let t46_slip_fl: f64 = ::vehicle::math::min(slip_max, t44_rsqrt * t45);
-        let t47_inv: f64 = 1.0
+        let t7_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
+        let t9: f64 = road_fr - zu_fr;
+        let t10_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
+        let t12: f64 = (b * r) - vy;
+        let t13: f64 = road_rl - zu_rl;
+        let t14_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
+        let t15_sq: f64 = t12 * t12;
+        let t17: f64 = road_rr - zu_rr;
+        let t18_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
+        let t20: f64 = zs - zu_fl;
+        let t21: f64 = zs_dot - zu_fl_dot;
+        let t22: f64 = zs - zu_fr;
+        let t23: f64 = zs_dot - zu_fr_dot;
+        let t24: f64 = zs - zu_rl;
+        let t25: f64 = zs_dot - zu_rl_dot;
+        let t26: f64 = zs - zu_rr;
+        let t27: f64 = zs_dot - zu_rr_dot;
+        let t28: f64 = ksf * t20;
+        let t29: f64 = ksf * t22;
+        let t30: f64 = ksr * t24;
+        let t31: f64 = ksr * t26;
+        let t32: f64 = csf * t21;
+        let t33: f64 = csf * t23;
+        let t34: f64 = csr * t25;
+        let t35: f64 = csr * t27;
+        let t36_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t37_cos: f64 = ::vehicle::math::cos(t36_delta);
+        let t38_sin: f64 = ::vehicle::math::sin(t36_delta);
+        let t39: f64 = vx + (r * k2_y_fr);
+        let t40: f64 = t37_cos * t39;
+        let t41: f64 = t5 * t38_sin;
+        let t42_vwx_fl: f64 = t40 + t41;
+        let t43: f64 = vx + (r * k1_y_fl);
+        let t44: f64 = t37_cos * t43;
+        let t45_vwx_fr: f64 = t41 + t44;
+        let t46: f64 = r * k3_y_rl;
+        let t47: f64 = r * k4_y_rr;
+        let t48_vwx_rl: f64 = vx + t47;
+        let t49_vwx_rr: f64 = vx + t46;
+        let t50: f64 = -(t5 * t37_cos);
+        let t51: f64 = (t38_sin * t39) + t50;
+        let t52_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t42_vwx_fl * t42_vwx_fl) + k5_sq_speed_guard);
+        let t53: f64 = t40 - (re * omega_fl) + t41;
+        let t54_slip_fl: f64 = ::vehicle::math::min(slip_max, t52_rsqrt * t53);
+        let t55_inv: f64 = 1.0
             / ((omega_fl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
                     )));
-        let t49_fz_raw_fl: f64 = (kt * t6) + k8_fz0_fl;
-        let t50_fz_fl: f64 = (t6 * k10)
+        let t57_fz_raw_fl: f64 = (kt * t6) + k8_fz0_fl;
+        let t58_fz_fl: f64 = (t6 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    (t49_fz_raw_fl * t49_fz_raw_fl) + k9_sq_force_guard,
+                    (t57_fz_raw_fl * t57_fz_raw_fl) + k9_sq_force_guard,
                 )) + k11;
-        let t51_c_slip: f64 = calspan_cs_fz * t50_fz_fl;
-        let t52: f64 = calspan_a1 * t50_fz_fl;
-        let t53_sq: f64 = t50_fz_fl * t50_fz_fl;
-        let t54: f64 = -(t53_sq * k12);
-        let t55_cornering_stiffness: f64 = calspan_a0 + t52 + t54;
-        let t57: f64 = (t43 * t43) * (t44_rsqrt * t44_rsqrt);
-        let t58_sq: f64 = t46_slip_fl * t46_slip_fl;
-        let t60: f64 = (t30_sin * t35) + t42;
-        let t61_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t37_vwx_fr * t37_vwx_fr));
-        let t62: f64 = t33 - (re * omega_fr) + t36;
-        let t63_slip_fr: f64 = ::vehicle::math::min(slip_max, t61_rsqrt * t62);
-        let t64_inv: f64 = 1.0
+        let t59_c_slip: f64 = calspan_cs_fz * t58_fz_fl;
+        let t60: f64 = calspan_a1 * t58_fz_fl;
+        let t61_sq: f64 = t58_fz_fl * t58_fz_fl;
+        let t62: f64 = -(t61_sq * k12);
+        let t63_cornering_stiffness: f64 = calspan_a0 + t60 + t62;
+        let t65: f64 = (t51 * t51) * (t52_rsqrt * t52_rsqrt);
+        let t66_sq: f64 = t54_slip_fl * t54_slip_fl;
+        let t68: f64 = (t38_sin * t43) + t50;
+        let t69_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t45_vwx_fr * t45_vwx_fr));
+        let t70: f64 = t41 - (re * omega_fr) + t44;
+        let t71_slip_fr: f64 = ::vehicle::math::min(slip_max, t69_rsqrt * t70);
+        let t72_inv: f64 = 1.0
             / ((omega_fr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
                     )));
-        let t66_fz_raw_fr: f64 = (kt * t7) + k8_fz0_fl;
-        let t67_fz_fr: f64 = k11 + (t7 * k10)
+        let t74_fz_raw_fr: f64 = (kt * t9) + k8_fz0_fl;
+        let t75_fz_fr: f64 = k11 + (t9 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t66_fz_raw_fr * t66_fz_raw_fr),
+                    k9_sq_force_guard + (t74_fz_raw_fr * t74_fz_raw_fr),
                 ));
-        let t68_c_slip: f64 = calspan_cs_fz * t67_fz_fr;
-        let t69: f64 = calspan_a1 * t67_fz_fr;
-        let t70_sq: f64 = t67_fz_fr * t67_fz_fr;
-        let t71: f64 = -(k12 * t70_sq);
-        let t72_cornering_stiffness: f64 = calspan_a0 + t69 + t71;
-        let t74: f64 = (t60 * t60) * (t61_rsqrt * t61_rsqrt);
-        let t75_sq: f64 = t63_slip_fr * t63_slip_fr;
-        let t77_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_rl * t40_vwx_rl));
-        let t78: f64 = vx - (re * omega_rl) + t39;
-        let t79_slip_rl: f64 = ::vehicle::math::min(slip_max, t77_rsqrt * t78);
-        let t80_inv: f64 = 1.0
+        let t76_c_slip: f64 = calspan_cs_fz * t75_fz_fr;
+        let t77: f64 = calspan_a1 * t75_fz_fr;
+        let t78_sq: f64 = t75_fz_fr * t75_fz_fr;
+        let t79: f64 = -(k12 * t78_sq);
+        let t80_cornering_stiffness: f64 = calspan_a0 + t77 + t79;
+        let t82: f64 = (t68 * t68) * (t69_rsqrt * t69_rsqrt);
+        let t83_sq: f64 = t71_slip_fr * t71_slip_fr;
+        let t85_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t48_vwx_rl * t48_vwx_rl));
+        let t86: f64 = vx - (re * omega_rl) + t47;
+        let t87_slip_rl: f64 = ::vehicle::math::min(slip_max, t85_rsqrt * t86);
+        let t88_inv: f64 = 1.0
             / ((omega_rl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
                     )));
-        let t82_fz_raw_rl: f64 = (kt * t9) + k19_fz0_rl;
-        let t83_fz_rl: f64 = (t9 * k10)
+        let t90_fz_raw_rl: f64 = (kt * t13) + k18_fz0_rl;
+        let t91_fz_rl: f64 = (t13 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t82_fz_raw_rl * t82_fz_raw_rl),
-                )) + k20;
-        let t84_c_slip: f64 = calspan_cs_fz * t83_fz_rl;
-        let t85: f64 = calspan_a1 * t83_fz_rl;
-        let t86_sq: f64 = t83_fz_rl * t83_fz_rl;
-        let t87: f64 = -(k12 * t86_sq);
-        let t88_cornering_stiffness: f64 = calspan_a0 + t85 + t87;
-        let t90: f64 = t10_sq * (t77_rsqrt * t77_rsqrt);
-        let t91_sq: f64 = t79_slip_rl * t79_slip_rl;
-        let t93_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t41_vwx_rr * t41_vwx_rr));
-        let t94: f64 = vx - (re * omega_rr) + t38;
-        let t95_slip_rr: f64 = ::vehicle::math::min(slip_max, t93_rsqrt * t94);
-        let t96_inv: f64 = 1.0
+                    k9_sq_force_guard + (t90_fz_raw_rl * t90_fz_raw_rl),
+                )) + k19;
+        let t92_c_slip: f64 = calspan_cs_fz * t91_fz_rl;
+        let t93: f64 = calspan_a1 * t91_fz_rl;
+        let t94_sq: f64 = t91_fz_rl * t91_fz_rl;
+        let t95: f64 = -(k12 * t94_sq);
+        let t96_cornering_stiffness: f64 = calspan_a0 + t93 + t95;
+        let t98: f64 = t15_sq * (t85_rsqrt * t85_rsqrt);
+        let t99_sq: f64 = t87_slip_rl * t87_slip_rl;
+        let t101_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t49_vwx_rr * t49_vwx_rr));
+        let t102: f64 = vx - (re * omega_rr) + t46;
+        let t103_slip_rr: f64 = ::vehicle::math::min(slip_max, t101_rsqrt * t102);
+        let t104_inv: f64 = 1.0
             / ((omega_rr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
                     )));
-        let t98_fz_raw_rr: f64 = (kt * t11) + k19_fz0_rl;
-        let t99_fz_rr: f64 = k20 + (t11 * k10)
+        let t106_fz_raw_rr: f64 = (kt * t17) + k18_fz0_rl;
+        let t107_fz_rr: f64 = k19 + (t17 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t98_fz_raw_rr * t98_fz_raw_rr),
+                    k9_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
                 ));
-        let t100_c_slip: f64 = calspan_cs_fz * t99_fz_rr;
-        let t101: f64 = calspan_a1 * t99_fz_rr;
-        let t102_sq: f64 = t99_fz_rr * t99_fz_rr;
-        let t103: f64 = -(k12 * t102_sq);
-        let t104_cornering_stiffness: f64 = calspan_a0 + t101 + t103;
-        let t106: f64 = t10_sq * (t93_rsqrt * t93_rsqrt);
-        let t107_sq: f64 = t95_slip_rr * t95_slip_rr;
-        let t109: f64 = a * t30_sin;
-        let t110: f64 = a * t29_cos;
-        let t111: f64 = t2 * k42;
-        let t112: f64 = -(theta * k25);
-        let t113: f64 = -(theta_dot * k27);
-        let t114: f64 = theta * k26;
-        let t115: f64 = theta_dot * k28;
-        let t116: f64 = (t55_cornering_stiffness * t55_cornering_stiffness) * t57;
-        let t117: f64 = t53_sq * k13_sq_calspan_cs_fz;
-        let t124: f64 = mu0 * t50_fz_fl;
-        let t129: f64 = (t43 * t44_rsqrt) * t55_cornering_stiffness;
-        let t131: f64 = (t72_cornering_stiffness * t72_cornering_stiffness) * t74;
-        let t132: f64 = k13_sq_calspan_cs_fz * t70_sq;
-        let t139: f64 = mu0 * t67_fz_fr;
-        let t144: f64 = (t60 * t61_rsqrt) * t72_cornering_stiffness;
-        let t146: f64 = (t88_cornering_stiffness * t88_cornering_stiffness) * t90;
-        let t147: f64 = k13_sq_calspan_cs_fz * t86_sq;
-        let t154: f64 = mu0 * t83_fz_rl;
-        let t159: f64 = (t8 * t77_rsqrt) * t88_cornering_stiffness;
-        let t161: f64 = (t104_cornering_stiffness * t104_cornering_stiffness) * t106;
-        let t162: f64 = k13_sq_calspan_cs_fz * t102_sq;
-        let t169: f64 = mu0 * t99_fz_rr;
-        let t174: f64 = (t8 * t93_rsqrt) * t104_cornering_stiffness;
+        let t108_c_slip: f64 = calspan_cs_fz * t107_fz_rr;
+        let t109: f64 = calspan_a1 * t107_fz_rr;
+        let t110_sq: f64 = t107_fz_rr * t107_fz_rr;
+        let t111: f64 = -(k12 * t110_sq);
+        let t112_cornering_stiffness: f64 = calspan_a0 + t109 + t111;
+        let t114: f64 = t15_sq * (t101_rsqrt * t101_rsqrt);
+        let t115_sq: f64 = t103_slip_rr * t103_slip_rr;
+        let t117: f64 = a * t38_sin;
+        let t118: f64 = a * t37_cos;
+        let t119: f64 = t2 * k41;
+        let t120: f64 = -(theta * k24);
+        let t121: f64 = -(theta_dot * k26);
+        let t122: f64 = theta * k25;
+        let t123: f64 = theta_dot * k27;
+        let t124: f64 = (t63_cornering_stiffness * t63_cornering_stiffness) * t65;
+        let t125: f64 = t61_sq * k13_sq_calspan_cs_fz;
+        let t132: f64 = t7_mu_road_fl * t58_fz_fl;
+        let t137: f64 = (t51 * t52_rsqrt) * t63_cornering_stiffness;
+        let t139: f64 = (t80_cornering_stiffness * t80_cornering_stiffness) * t82;
+        let t140: f64 = k13_sq_calspan_cs_fz * t78_sq;
+        let t147: f64 = t10_mu_road_fr * t75_fz_fr;
+        let t152: f64 = (t68 * t69_rsqrt) * t80_cornering_stiffness;
+        let t154: f64 = (t96_cornering_stiffness * t96_cornering_stiffness) * t98;
+        let t155: f64 = k13_sq_calspan_cs_fz * t94_sq;
+        let t162: f64 = t14_mu_road_rl * t91_fz_rl;
+        let t167: f64 = (t12 * t85_rsqrt) * t96_cornering_stiffness;
+        let t169: f64 = (t112_cornering_stiffness * t112_cornering_stiffness) * t114;
+        let t170: f64 = k13_sq_calspan_cs_fz * t110_sq;
+        let t177: f64 = t18_mu_road_rr * t107_fz_rr;
+        let t182: f64 = (t12 * t101_rsqrt) * t112_cornering_stiffness;
         let (
-            t128_fx_fl,
-            t130_fy_fl,
-            t143_fx_fr,
-            t145_fy_fr,
-            t158_fx_rl,
-            t160_fy_rl,
-            t173_fx_rr,
-            t175_fy_rr,
+            t136_fx_fl,
+            t138_fy_fl,
+            t151_fx_fr,
+            t153_fy_fr,
+            t166_fx_rl,
+            t168_fy_rl,
+            t181_fx_rr,
+            t183_fy_rr,
         ) = if tire_law < 0.5 {
-            let t56_inv: f64 = 1.0 / t50_fz_fl;
-            let t59_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t57 + t58_sq) * (1.0 / (1.0 + t57))),
+            let t8_inv: f64 = 1.0 / t7_mu_road_fl;
+            let t11_inv: f64 = 1.0 / t10_mu_road_fr;
+            let t16_inv: f64 = 1.0 / t14_mu_road_rl;
+            let t19_inv: f64 = 1.0 / t18_mu_road_rr;
+            let t64_inv: f64 = 1.0 / t58_fz_fl;
+            let t67_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t65 + t66_sq) * (1.0 / (1.0 + t65))),
             );
-            let t73_inv: f64 = 1.0 / t67_fz_fr;
-            let t76_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t74 + t75_sq) * (1.0 / (1.0 + t74))),
+            let t81_inv: f64 = 1.0 / t75_fz_fr;
+            let t84_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t82 + t83_sq) * (1.0 / (1.0 + t82))),
             );
-            let t89_inv: f64 = 1.0 / t83_fz_rl;
-            let t92_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t90 + t91_sq) * (1.0 / (1.0 + t90))),
+            let t97_inv: f64 = 1.0 / t91_fz_rl;
+            let t100_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t98 + t99_sq) * (1.0 / (1.0 + t98))),
             );
-            let t105_inv: f64 = 1.0 / t99_fz_rr;
-            let t108_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t106 + t107_sq) * (1.0 / (1.0 + t106))),
+            let t113_inv: f64 = 1.0 / t107_fz_rr;
+            let t116_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t114 + t115_sq) * (1.0 / (1.0 + t114))),
             );
-            let t118: f64 = k9_sq_force_guard + t116
-                + ((t45 * t45) * (t47_inv * t47_inv) * t117);
-            let t119_sqrt: f64 = ::vehicle::math::sqrt(t118);
-            let t120_c_slip_mod: f64 = t51_c_slip
-                + (t59_total_slip * (calspan_a0 + t52 + t54 - t51_c_slip));
-            let t121: f64 = (t56_inv * t56_inv * t56_inv) * k14 * (t118 * t119_sqrt);
-            let t122: f64 = (t56_inv * t56_inv) * t118;
-            let t123: f64 = t56_inv * t119_sqrt;
-            let t125: f64 = ((1.0 / (1.0 + t121 + (k17 * t122) + (k18 * t123)))
+            let t126: f64 = k9_sq_force_guard + t124
+                + ((t53 * t53) * (t55_inv * t55_inv) * t125);
+            let t127_sqrt: f64 = ::vehicle::math::sqrt(t126);
+            let t128_c_slip_mod: f64 = t59_c_slip
+                + (t67_total_slip * (calspan_a0 + t60 + t62 - t59_c_slip));
+            let t129: f64 = (t8_inv * t8_inv * t8_inv) * (t64_inv * t64_inv * t64_inv)
+                * k14 * (t126 * t127_sqrt);
+            let t130: f64 = (t64_inv * t64_inv) * ((t8_inv * t8_inv) * t126);
+            let t131: f64 = t64_inv * (t8_inv * t127_sqrt);
+            let t133: f64 = ((1.0 / (1.0 + t129 + (k16 * t130) + (k17 * t131)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t116
-                            + (t58_sq * (t120_c_slip_mod * t120_c_slip_mod)),
+                        k9_sq_force_guard + t124
+                            + (t66_sq * (t128_c_slip_mod * t128_c_slip_mod)),
                     )))
-                * (t124
-                    * ((1.0 - (calspan_kmu * t59_total_slip))
-                        * (t121 + (k15 * t122) + (k16_inv_mu0 * t123))));
-            let t133: f64 = k9_sq_force_guard + t131
-                + ((t62 * t62) * (t64_inv * t64_inv) * t132);
-            let t134_sqrt: f64 = ::vehicle::math::sqrt(t133);
-            let t135_c_slip_mod: f64 = t68_c_slip
-                + (t76_total_slip * (calspan_a0 + t69 + t71 - t68_c_slip));
-            let t136: f64 = k14 * (t73_inv * t73_inv * t73_inv) * (t133 * t134_sqrt);
-            let t137: f64 = (t73_inv * t73_inv) * t133;
-            let t138: f64 = t73_inv * t134_sqrt;
-            let t140: f64 = ((1.0 / (1.0 + t136 + (k17 * t137) + (k18 * t138)))
+                * (t132
+                    * ((1.0 - (calspan_kmu * t67_total_slip))
+                        * (t129 + (k15 * t130) + t131)));
+            let t141: f64 = k9_sq_force_guard + t139
+                + ((t70 * t70) * (t72_inv * t72_inv) * t140);
+            let t142_sqrt: f64 = ::vehicle::math::sqrt(t141);
+            let t143_c_slip_mod: f64 = t76_c_slip
+                + (t84_total_slip * (calspan_a0 + t77 + t79 - t76_c_slip));
+            let t144: f64 = (t11_inv * t11_inv * t11_inv) * k14
+                * (t81_inv * t81_inv * t81_inv) * (t141 * t142_sqrt);
+            let t145: f64 = (t81_inv * t81_inv) * ((t11_inv * t11_inv) * t141);
+            let t146: f64 = t81_inv * (t11_inv * t142_sqrt);
+            let t148: f64 = ((1.0 / (1.0 + t144 + (k16 * t145) + (k17 * t146)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t131
-                            + (t75_sq * (t135_c_slip_mod * t135_c_slip_mod)),
+                        k9_sq_force_guard + t139
+                            + (t83_sq * (t143_c_slip_mod * t143_c_slip_mod)),
                     )))
-                * (t139
-                    * ((1.0 - (calspan_kmu * t76_total_slip))
-                        * (t136 + (k15 * t137) + (k16_inv_mu0 * t138))));
-            let t148: f64 = k9_sq_force_guard + t146
-                + ((t78 * t78) * (t80_inv * t80_inv) * t147);
-            let t149_sqrt: f64 = ::vehicle::math::sqrt(t148);
-            let t150_c_slip_mod: f64 = t84_c_slip
-                + (t92_total_slip * (calspan_a0 + t85 + t87 - t84_c_slip));
-            let t151: f64 = k14 * (t89_inv * t89_inv * t89_inv) * (t148 * t149_sqrt);
-            let t152: f64 = (t89_inv * t89_inv) * t148;
-            let t153: f64 = t89_inv * t149_sqrt;
-            let t155: f64 = ((1.0 / (1.0 + t151 + (k17 * t152) + (k18 * t153)))
+                * (t147
+                    * ((1.0 - (calspan_kmu * t84_total_slip))
+                        * (t144 + (k15 * t145) + t146)));
+            let t156: f64 = k9_sq_force_guard + t154
+                + ((t86 * t86) * (t88_inv * t88_inv) * t155);
+            let t157_sqrt: f64 = ::vehicle::math::sqrt(t156);
+            let t158_c_slip_mod: f64 = t92_c_slip
+                + (t100_total_slip * (calspan_a0 + t93 + t95 - t92_c_slip));
+            let t159: f64 = (t16_inv * t16_inv * t16_inv) * k14
+                * (t97_inv * t97_inv * t97_inv) * (t156 * t157_sqrt);
+            let t160: f64 = (t97_inv * t97_inv) * ((t16_inv * t16_inv) * t156);
+            let t161: f64 = t97_inv * (t16_inv * t157_sqrt);
+            let t163: f64 = ((1.0 / (1.0 + t159 + (k16 * t160) + (k17 * t161)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t146
-                            + (t91_sq * (t150_c_slip_mod * t150_c_slip_mod)),
+                        k9_sq_force_guard + t154
+                            + (t99_sq * (t158_c_slip_mod * t158_c_slip_mod)),
                     )))
-                * (t154
-                    * ((1.0 - (calspan_kmu * t92_total_slip))
-                        * (t151 + (k15 * t152) + (k16_inv_mu0 * t153))));
-            let t163: f64 = k9_sq_force_guard + t161
-                + ((t94 * t94) * (t96_inv * t96_inv) * t162);
-            let t164_sqrt: f64 = ::vehicle::math::sqrt(t163);
-            let t165_c_slip_mod: f64 = t100_c_slip
-                + (t108_total_slip * (calspan_a0 + t101 + t103 - t100_c_slip));
-            let t166: f64 = k14 * (t105_inv * t105_inv * t105_inv) * (t163 * t164_sqrt);
-            let t167: f64 = (t105_inv * t105_inv) * t163;
-            let t168: f64 = t105_inv * t164_sqrt;
-            let t170: f64 = ((1.0 / (1.0 + t166 + (k17 * t167) + (k18 * t168)))
+                * (t162
+                    * ((1.0 - (calspan_kmu * t100_total_slip))
+                        * (t159 + (k15 * t160) + t161)));
+            let t171: f64 = k9_sq_force_guard + t169
+                + ((t102 * t102) * (t104_inv * t104_inv) * t170);
+            let t172_sqrt: f64 = ::vehicle::math::sqrt(t171);
+            let t173_c_slip_mod: f64 = t108_c_slip
+                + (t116_total_slip * (calspan_a0 + t109 + t111 - t108_c_slip));
+            let t174: f64 = (t19_inv * t19_inv * t19_inv) * k14
+                * (t113_inv * t113_inv * t113_inv) * (t171 * t172_sqrt);
+            let t175: f64 = (t113_inv * t113_inv) * ((t19_inv * t19_inv) * t171);
+            let t176: f64 = t113_inv * (t19_inv * t172_sqrt);
+            let t178: f64 = ((1.0 / (1.0 + t174 + (k16 * t175) + (k17 * t176)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t161
-                            + (t107_sq * (t165_c_slip_mod * t165_c_slip_mod)),
+                        k9_sq_force_guard + t169
+                            + (t115_sq * (t173_c_slip_mod * t173_c_slip_mod)),
                     )))
-                * (t169
-                    * ((1.0 - (calspan_kmu * t108_total_slip))
-                        * (t166 + (k15 * t167) + (k16_inv_mu0 * t168))));
+                * (t177
+                    * ((1.0 - (calspan_kmu * t116_total_slip))
+                        * (t174 + (k15 * t175) + t176)));
             (
-                -(t46_slip_fl * t120_c_slip_mod * t125),
-                t125 * t129,
-                -(t63_slip_fr * t135_c_slip_mod * t140),
-                t140 * t144,
-                -(t79_slip_rl * t150_c_slip_mod * t155),
-                t155 * t159,
-                -(t95_slip_rr * t165_c_slip_mod * t170),
-                t170 * t174,
+                -(t54_slip_fl * t128_c_slip_mod * t133),
+                t133 * t137,
+                -(t71_slip_fr * t143_c_slip_mod * t148),
+                t148 * t152,
+                -(t87_slip_rl * t158_c_slip_mod * t163),
+                t163 * t167,
+                -(t103_slip_rr * t173_c_slip_mod * t178),
+                t178 * t182,
             )
         } else {
-            let t48_slip_theory_fl: f64 = t45 * t47_inv;
-            let t65_slip_theory_fr: f64 = t62 * t64_inv;
-            let t81_slip_theory_rl: f64 = t78 * t80_inv;
-            let t97_slip_theory_rr: f64 = t94 * t96_inv;
-            let t126_lambda: f64 = t124
-                * ((1.0 / (2.0 + (2.0 * t48_slip_theory_fl)))
+            let t56_slip_theory_fl: f64 = t53 * t55_inv;
+            let t73_slip_theory_fr: f64 = t70 * t72_inv;
+            let t89_slip_theory_rl: f64 = t86 * t88_inv;
+            let t105_slip_theory_rr: f64 = t102 * t104_inv;
+            let t134_lambda: f64 = t132
+                * ((1.0 / (2.0 + (2.0 * t56_slip_theory_fl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t116 + (t58_sq * t117),
+                            k9_sq_force_guard + t124 + (t66_sq * t125),
                         )));
-            let t127_dugoff_saturation: f64 = if t126_lambda < 1.0 {
-                t126_lambda * (2.0 - t126_lambda)
+            let t135_dugoff_saturation: f64 = if t134_lambda < 1.0 {
+                t134_lambda * (2.0 - t134_lambda)
             } else {
                 1.0
             };
-            let t141_lambda: f64 = t139
-                * ((1.0 / (2.0 + (2.0 * t65_slip_theory_fr)))
+            let t149_lambda: f64 = t147
+                * ((1.0 / (2.0 + (2.0 * t73_slip_theory_fr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t131 + (t75_sq * t132),
+                            k9_sq_force_guard + t139 + (t83_sq * t140),
                         )));
-            let t142_dugoff_saturation: f64 = if t141_lambda < 1.0 {
-                t141_lambda * (2.0 - t141_lambda)
+            let t150_dugoff_saturation: f64 = if t149_lambda < 1.0 {
+                t149_lambda * (2.0 - t149_lambda)
             } else {
                 1.0
             };
-            let t156_lambda: f64 = t154
-                * ((1.0 / (2.0 + (2.0 * t81_slip_theory_rl)))
+            let t164_lambda: f64 = t162
+                * ((1.0 / (2.0 + (2.0 * t89_slip_theory_rl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t146 + (t91_sq * t147),
+                            k9_sq_force_guard + t154 + (t99_sq * t155),
                         )));
-            let t157_dugoff_saturation: f64 = if t156_lambda < 1.0 {
-                t156_lambda * (2.0 - t156_lambda)
+            let t165_dugoff_saturation: f64 = if t164_lambda < 1.0 {
+                t164_lambda * (2.0 - t164_lambda)
             } else {
                 1.0
             };
-            let t171_lambda: f64 = t169
-                * ((1.0 / (2.0 + (2.0 * t97_slip_theory_rr)))
+            let t179_lambda: f64 = t177
+                * ((1.0 / (2.0 + (2.0 * t105_slip_theory_rr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t161 + (t107_sq * t162),
+                            k9_sq_force_guard + t169 + (t115_sq * t170),
                         )));
-            let t172_dugoff_saturation: f64 = if t171_lambda < 1.0 {
-                t171_lambda * (2.0 - t171_lambda)
+            let t180_dugoff_saturation: f64 = if t179_lambda < 1.0 {
+                t179_lambda * (2.0 - t179_lambda)
             } else {
                 1.0
             };
             (
-                -(t48_slip_theory_fl * t51_c_slip * t127_dugoff_saturation),
-                (1.0 + t48_slip_theory_fl) * t127_dugoff_saturation * t129,
-                -(t65_slip_theory_fr * t68_c_slip * t142_dugoff_saturation),
-                (1.0 + t65_slip_theory_fr) * t142_dugoff_saturation * t144,
-                -(t81_slip_theory_rl * t84_c_slip * t157_dugoff_saturation),
-                (1.0 + t81_slip_theory_rl) * t157_dugoff_saturation * t159,
-                -(t97_slip_theory_rr * t100_c_slip * t172_dugoff_saturation),
-                (1.0 + t97_slip_theory_rr) * t172_dugoff_saturation * t174,
+                -(t56_slip_theory_fl * t59_c_slip * t135_dugoff_saturation),
+                (1.0 + t56_slip_theory_fl) * t135_dugoff_saturation * t137,
+                -(t73_slip_theory_fr * t76_c_slip * t150_dugoff_saturation),
+                (1.0 + t73_slip_theory_fr) * t150_dugoff_saturation * t152,
+                -(t89_slip_theory_rl * t92_c_slip * t165_dugoff_saturation),
+                (1.0 + t89_slip_theory_rl) * t165_dugoff_saturation * t167,
+                -(t105_slip_theory_rr * t108_c_slip * t180_dugoff_saturation),
+                (1.0 + t105_slip_theory_rr) * t180_dugoff_saturation * t182,
             )
         };
-        let t176: f64 = t3 * k47;
-        let t177: f64 = t3 * k48;
-        let t178: f64 = t128_fx_fl + t143_fx_fr;
-        let t179: f64 = t130_fy_fl + t145_fy_fr;
-        let t180: f64 = t158_fx_rl + t173_fx_rr
+        let t184: f64 = t3 * k46;
+        let t185: f64 = t3 * k47;
+        let t186: f64 = t136_fx_fl + t151_fx_fr;
+        let t187: f64 = t138_fy_fl + t153_fy_fr;
+        let t188: f64 = t166_fx_rl + t181_fx_rr
             - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t29_cos * t178) - (t30_sin * t179) - (t4 * k49);
-        let t181: f64 = t160_fy_rl + t175_fy_rr + (t30_sin * t178) + (t29_cos * t179)
-            + (t3 * k49);
-        let t182: f64 = k54 * t181;
-        let t183: f64 = k56 * t181;
+            + (t37_cos * t186) - (t38_sin * t187) - (t4 * k48);
+        let t189: f64 = t168_fy_rl + t183_fy_rr + (t38_sin * t186) + (t37_cos * t187)
+            + (t3 * k48);
+        let t190: f64 = k53 * t189;
+        let t191: f64 = k55 * t189;
         res[0] = zs_dot;
         res[1] = theta_dot;
         res[2] = phi_dot;
@@ -3170,62 +3215,62 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         res[11] = (vx * t0_cos_psi) - (vy * t1_sin_psi);
         res[12] = (vx * t1_sin_psi) + (vy * t0_cos_psi);
         res[13] = r;
-        res[14] = k50_inv_ms
-            * (-t20 - t21 - t22 - t23 - t24 - t25 - t26 - t27 + (theta * k23)
-                + (theta_dot * k24));
-        res[15] = k53_inv_iyy
-            * ((k25 * (t12 + t14)) - (k26 * (t16 + t18)) + (k27 * (t13 + t15))
-                - (k28 * (t17 + t19)) + (theta * k29) + (theta_dot * k30) + (t4 * k45)
-                - (k52 * t180));
-        res[16] = k59_inv_ixx
-            * ((t12 * k31) + (t14 * k32) + (t16 * k33) + (t18 * k34) + (t13 * k35)
-                + (t15 * k36) + (t17 * k37) + (t19 * k38) + (t2 * k39) + (phi * k40)
-                + (phi_dot * k41) + (t3 * k46) + (k58 * t181));
-        res[17] = k57_inv_muf
-            * (t20 - (kt * (zu_fl - road_fl)) + t24 - t111 + t112 + t113 + (phi * k43)
-                + (phi_dot * k36) + t176 + t183);
-        res[18] = k57_inv_muf
-            * (t21 - (kt * (zu_fr - road_fr)) + t25 + t111 + t112 + t113 + (phi * k44)
-                + (phi_dot * k35) - t176 - t183);
-        res[19] = k55_inv_mur
-            * (t22 - (kt * (zu_rl - road_rl)) + t26 + t114 + t115 + (phi * k34)
-                + (phi_dot * k38) + t177 + t182);
-        res[20] = k55_inv_mur
-            * (t23 - (kt * (zu_rr - road_rr)) + t27 + t114 + t115 + (phi * k33)
-                + (phi_dot * k37) - t177 - t182);
-        res[21] = k60_inv_iw
+        res[14] = k49_inv_ms
+            * (-t28 - t29 - t30 - t31 - t32 - t33 - t34 - t35 + (theta * k22)
+                + (theta_dot * k23));
+        res[15] = k52_inv_iyy
+            * ((k24 * (t20 + t22)) - (k25 * (t24 + t26)) + (k26 * (t21 + t23))
+                - (k27 * (t25 + t27)) + (theta * k28) + (theta_dot * k29) + (t4 * k44)
+                - (k51 * t188));
+        res[16] = k58_inv_ixx
+            * ((t20 * k30) + (t22 * k31) + (t24 * k32) + (t26 * k33) + (t21 * k34)
+                + (t23 * k35) + (t25 * k36) + (t27 * k37) + (t2 * k38) + (phi * k39)
+                + (phi_dot * k40) + (t3 * k45) + (k57 * t189));
+        res[17] = k56_inv_muf
+            * (t28 - (kt * (zu_fl - road_fl)) + t32 - t119 + t120 + t121 + (phi * k42)
+                + (phi_dot * k35) + t184 + t191);
+        res[18] = k56_inv_muf
+            * (t29 - (kt * (zu_fr - road_fr)) + t33 + t119 + t120 + t121 + (phi * k43)
+                + (phi_dot * k34) - t184 - t191);
+        res[19] = k54_inv_mur
+            * (t30 - (kt * (zu_rl - road_rl)) + t34 + t122 + t123 + (phi * k33)
+                + (phi_dot * k37) + t185 + t190);
+        res[20] = k54_inv_mur
+            * (t31 - (kt * (zu_rr - road_rr)) + t35 + t122 + t123 + (phi * k32)
+                + (phi_dot * k36) - t185 - t190);
+        res[21] = k59_inv_iw
             * (drive_fl
-                - (::vehicle::math::tanh(omega_fl * k21_inv_spin_guard)
-                    * (brake_fl + (t50_fz_fl * k22))) - (re * t128_fx_fl));
-        res[22] = k60_inv_iw
+                - (::vehicle::math::tanh(omega_fl * k20_inv_spin_guard)
+                    * (brake_fl + (t58_fz_fl * k21))) - (re * t136_fx_fl));
+        res[22] = k59_inv_iw
             * (drive_fr
-                - (::vehicle::math::tanh(omega_fr * k21_inv_spin_guard)
-                    * (brake_fr + (t67_fz_fr * k22))) - (re * t143_fx_fr));
-        res[23] = k60_inv_iw
+                - (::vehicle::math::tanh(omega_fr * k20_inv_spin_guard)
+                    * (brake_fr + (t75_fz_fr * k21))) - (re * t151_fx_fr));
+        res[23] = k59_inv_iw
             * (drive_rl
-                - (::vehicle::math::tanh(omega_rl * k21_inv_spin_guard)
-                    * (brake_rl + (t83_fz_rl * k22))) - (re * t158_fx_rl));
-        res[24] = k60_inv_iw
+                - (::vehicle::math::tanh(omega_rl * k20_inv_spin_guard)
+                    * (brake_rl + (t91_fz_rl * k21))) - (re * t166_fx_rl));
+        res[24] = k59_inv_iw
             * (drive_rr
-                - (::vehicle::math::tanh(omega_rr * k21_inv_spin_guard)
-                    * (brake_rr + (t99_fz_rr * k22))) - (re * t173_fx_rr));
-        res[25] = k51_inv * t180;
-        res[26] = k51_inv * t181;
-        res[27] = k61_inv_izz
-            * ((((t29_cos * k2_y_fr) + t109) * t128_fx_fl)
-                + (((t30_sin * k1_y_fl) + t110) * t130_fy_fl)
-                + ((t109 + (t29_cos * k1_y_fl)) * t143_fx_fr)
-                + ((t110 + (t30_sin * k2_y_fr)) * t145_fy_fr) + (k4_y_rr * t158_fx_rl)
-                - (b * (t160_fy_rl + t175_fy_rr)) + (k3_y_rl * t173_fx_rr));
+                - (::vehicle::math::tanh(omega_rr * k20_inv_spin_guard)
+                    * (brake_rr + (t107_fz_rr * k21))) - (re * t181_fx_rr));
+        res[25] = k50_inv * t188;
+        res[26] = k50_inv * t189;
+        res[27] = k60_inv_izz
+            * ((((t37_cos * k2_y_fr) + t117) * t136_fx_fl)
+                + (((t38_sin * k1_y_fl) + t118) * t138_fy_fl)
+                + ((t117 + (t37_cos * k1_y_fl)) * t151_fx_fr)
+                + ((t118 + (t38_sin * k2_y_fr)) * t153_fy_fr) + (k4_y_rr * t166_fx_rl)
+                - (b * (t168_fy_rl + t183_fy_rr)) + (k3_y_rl * t181_fx_rr));
         res
     }
-    /// Exact Jacobian `∂f/∂x` of [`Hmmwv14Published`]: 884 temporaries, 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path.
+    /// Exact Jacobian `∂f/∂x` of [`Hmmwv14Published`]: 902 temporaries, 2816 ops: 789 add/sub, 1819 mul, 55 div, 99 neg, 9 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 822 unconditional, 2198 on the longest path.
     #[inline]
     fn jacobian_x(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
     ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 28> {
         let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 28>::zeros();
         let a: f64 = self.params.a;
@@ -3257,16 +3302,16 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
         let k14: f64 = self.invariants.k14;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
-        let k22: f64 = self.invariants.k22;
-        let k26: f64 = self.invariants.k26;
+        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
+        let k19: f64 = self.invariants.k19;
+        let k20_inv_spin_guard: f64 = self.invariants.k20_inv_spin_guard;
+        let k21: f64 = self.invariants.k21;
+        let k25: f64 = self.invariants.k25;
+        let k32: f64 = self.invariants.k32;
         let k33: f64 = self.invariants.k33;
-        let k34: f64 = self.invariants.k34;
+        let k41: f64 = self.invariants.k41;
         let k42: f64 = self.invariants.k42;
         let k43: f64 = self.invariants.k43;
         let k44: f64 = self.invariants.k44;
@@ -3274,18 +3319,18 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k46: f64 = self.invariants.k46;
         let k47: f64 = self.invariants.k47;
         let k48: f64 = self.invariants.k48;
-        let k49: f64 = self.invariants.k49;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
+        let k50_inv: f64 = self.invariants.k50_inv;
+        let k51: f64 = self.invariants.k51;
+        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_mur: f64 = self.invariants.k54_inv_mur;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_muf: f64 = self.invariants.k56_inv_muf;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
+        let k59_inv_iw: f64 = self.invariants.k59_inv_iw;
+        let k60_inv_izz: f64 = self.invariants.k60_inv_izz;
+        let k61: f64 = self.invariants.k61;
         let k62: f64 = self.invariants.k62;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
@@ -3315,9 +3360,6 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
         let k90: f64 = self.invariants.k90;
-        let k91: f64 = self.invariants.k91;
-        let k92: f64 = self.invariants.k92;
-        let k93: f64 = self.invariants.k93;
         let k94: f64 = self.invariants.k94;
         let k95: f64 = self.invariants.k95;
         let k96: f64 = self.invariants.k96;
@@ -3328,6 +3370,9 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k101: f64 = self.invariants.k101;
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
+        let k104: f64 = self.invariants.k104;
+        let k105: f64 = self.invariants.k105;
+        let k106: f64 = self.invariants.k106;
         let k107: f64 = self.invariants.k107;
         let k108: f64 = self.invariants.k108;
         let k109: f64 = self.invariants.k109;
@@ -3353,19 +3398,6 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k129: f64 = self.invariants.k129;
         let k130: f64 = self.invariants.k130;
         let k131: f64 = self.invariants.k131;
-        let k132: f64 = self.invariants.k132;
-        let k133: f64 = self.invariants.k133;
-        let k134: f64 = self.invariants.k134;
-        let k135: f64 = self.invariants.k135;
-        let k136: f64 = self.invariants.k136;
-        let k137: f64 = self.invariants.k137;
-        let k138: f64 = self.invariants.k138;
-        let k139: f64 = self.invariants.k139;
-        let k140: f64 = self.invariants.k140;
-        let k141: f64 = self.invariants.k141;
-        let k142: f64 = self.invariants.k142;
-        let k143: f64 = self.invariants.k143;
-        let k144: f64 = self.invariants.k144;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -3387,1190 +3419,1208 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let road_fr: f64 = u[10];
         let road_rl: f64 = u[11];
         let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
         let t0_cos_psi: f64 = ::vehicle::math::cos(psi);
         let t1_sin_psi: f64 = ::vehicle::math::sin(psi);
         let t2: f64 = vy + (a * r);
         let t3: f64 = tr * r;
         let t4: f64 = road_fl - zu_fl;
-        let t5: f64 = road_fr - zu_fr;
-        let t6: f64 = (b * r) - vy;
-        let t7: f64 = road_rl - zu_rl;
-        let t8_sq: f64 = t6 * t6;
-        let t9: f64 = road_rr - zu_rr;
-        let t10_sq_vx: f64 = vx * vx;
-        let t11: f64 = 2.0 * vx;
-        let t12: f64 = t3 + t11;
-        let t13_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t14_cos: f64 = ::vehicle::math::cos(t13_delta);
-        let t15_sin: f64 = ::vehicle::math::sin(t13_delta);
-        let t16: f64 = vx + (r * k2_y_fr);
-        let t17: f64 = t14_cos * t16;
-        let t18: f64 = t2 * t15_sin;
-        let t19_vwx_fl: f64 = t17 + t18;
-        let t20: f64 = vx + (r * k1_y_fl);
-        let t21: f64 = t14_cos * t20;
-        let t22_vwx_fr: f64 = t18 + t21;
-        let t23: f64 = r * k3_y_rl;
-        let t24: f64 = r * k4_y_rr;
-        let t25_vwx_rl: f64 = vx + t24;
-        let t26_vwx_rr: f64 = vx + t23;
-        let t27: f64 = -(t2 * t14_cos);
-        let t28: f64 = (t15_sin * t16) + t27;
-        let t29_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t19_vwx_fl * t19_vwx_fl) + k5_sq_speed_guard);
-        let t30: f64 = t17 - (re * omega_fl) + t18;
-        let t31: f64 = t29_rsqrt * t30;
-        let t32_slip_fl: f64 = ::vehicle::math::min(slip_max, t31);
-        let t33_sqrt: f64 = ::vehicle::math::sqrt(
+        let t5_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
+        let t9: f64 = road_fr - zu_fr;
+        let t10_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
+        let t14: f64 = (b * r) - vy;
+        let t15: f64 = road_rl - zu_rl;
+        let t16_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
+        let t17_sq: f64 = t14 * t14;
+        let t21: f64 = road_rr - zu_rr;
+        let t22_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
+        let t26_sq_vx: f64 = vx * vx;
+        let t27: f64 = 2.0 * vx;
+        let t28: f64 = t3 + t27;
+        let t29_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t30_cos: f64 = ::vehicle::math::cos(t29_delta);
+        let t31_sin: f64 = ::vehicle::math::sin(t29_delta);
+        let t32: f64 = vx + (r * k2_y_fr);
+        let t33: f64 = t30_cos * t32;
+        let t34: f64 = t2 * t31_sin;
+        let t35_vwx_fl: f64 = t33 + t34;
+        let t36: f64 = vx + (r * k1_y_fl);
+        let t37: f64 = t30_cos * t36;
+        let t38_vwx_fr: f64 = t34 + t37;
+        let t39: f64 = r * k3_y_rl;
+        let t40: f64 = r * k4_y_rr;
+        let t41_vwx_rl: f64 = vx + t40;
+        let t42_vwx_rr: f64 = vx + t39;
+        let t43: f64 = -(t2 * t30_cos);
+        let t44: f64 = (t31_sin * t32) + t43;
+        let t45_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t35_vwx_fl * t35_vwx_fl) + k5_sq_speed_guard);
+        let t46: f64 = t33 - (re * omega_fl) + t34;
+        let t47: f64 = t45_rsqrt * t46;
+        let t48_slip_fl: f64 = ::vehicle::math::min(slip_max, t47);
+        let t49_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
         );
-        let t34_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t33_sqrt));
-        let t36_fz_raw_fl: f64 = (kt * t4) + k8_fz0_fl;
-        let t37_sqrt: f64 = ::vehicle::math::sqrt(
-            (t36_fz_raw_fl * t36_fz_raw_fl) + k9_sq_force_guard,
+        let t50_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t49_sqrt));
+        let t52_fz_raw_fl: f64 = (kt * t4) + k8_fz0_fl;
+        let t53_sqrt: f64 = ::vehicle::math::sqrt(
+            (t52_fz_raw_fl * t52_fz_raw_fl) + k9_sq_force_guard,
         );
-        let t38_fz_fl: f64 = (t4 * k10) + (0.5 * t37_sqrt) + k11;
-        let t39_c_slip: f64 = calspan_cs_fz * t38_fz_fl;
-        let t40: f64 = calspan_a1 * t38_fz_fl;
-        let t41_sq: f64 = t38_fz_fl * t38_fz_fl;
-        let t42: f64 = -(t41_sq * k12);
-        let t43_cornering_stiffness: f64 = calspan_a0 + t40 + t42;
-        let t44_sq: f64 = t28 * t28;
-        let t45_inv: f64 = t29_rsqrt * t29_rsqrt;
-        let t46_sq: f64 = t43_cornering_stiffness * t43_cornering_stiffness;
-        let t48_inv: f64 = t34_inv * t34_inv;
-        let t50: f64 = t44_sq * t45_inv;
-        let t51_sq: f64 = t32_slip_fl * t32_slip_fl;
-        let t59: f64 = (t15_sin * t20) + t27;
-        let t60_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t22_vwx_fr * t22_vwx_fr));
-        let t61: f64 = t18 - (re * omega_fr) + t21;
-        let t62: f64 = t60_rsqrt * t61;
-        let t63_slip_fr: f64 = ::vehicle::math::min(slip_max, t62);
-        let t64_sqrt: f64 = ::vehicle::math::sqrt(
+        let t54_fz_fl: f64 = (t4 * k10) + (0.5 * t53_sqrt) + k11;
+        let t55_c_slip: f64 = calspan_cs_fz * t54_fz_fl;
+        let t56: f64 = calspan_a1 * t54_fz_fl;
+        let t57_sq: f64 = t54_fz_fl * t54_fz_fl;
+        let t58: f64 = -(t57_sq * k12);
+        let t59_cornering_stiffness: f64 = calspan_a0 + t56 + t58;
+        let t60_sq: f64 = t44 * t44;
+        let t61_inv: f64 = t45_rsqrt * t45_rsqrt;
+        let t62_sq: f64 = t59_cornering_stiffness * t59_cornering_stiffness;
+        let t64_inv: f64 = t50_inv * t50_inv;
+        let t66: f64 = t60_sq * t61_inv;
+        let t67_sq: f64 = t48_slip_fl * t48_slip_fl;
+        let t75: f64 = (t31_sin * t36) + t43;
+        let t76_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t38_vwx_fr * t38_vwx_fr));
+        let t77: f64 = t34 - (re * omega_fr) + t37;
+        let t78: f64 = t76_rsqrt * t77;
+        let t79_slip_fr: f64 = ::vehicle::math::min(slip_max, t78);
+        let t80_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
         );
-        let t65_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t64_sqrt));
-        let t67_fz_raw_fr: f64 = (kt * t5) + k8_fz0_fl;
-        let t68_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
+        let t81_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t80_sqrt));
+        let t83_fz_raw_fr: f64 = (kt * t9) + k8_fz0_fl;
+        let t84_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t83_fz_raw_fr * t83_fz_raw_fr),
         );
-        let t69_fz_fr: f64 = k11 + (t5 * k10) + (0.5 * t68_sqrt);
-        let t70_c_slip: f64 = calspan_cs_fz * t69_fz_fr;
-        let t71: f64 = calspan_a1 * t69_fz_fr;
-        let t72_sq: f64 = t69_fz_fr * t69_fz_fr;
-        let t73: f64 = -(k12 * t72_sq);
-        let t74_cornering_stiffness: f64 = calspan_a0 + t71 + t73;
-        let t75_sq: f64 = t59 * t59;
-        let t76_inv: f64 = t60_rsqrt * t60_rsqrt;
-        let t77_sq: f64 = t74_cornering_stiffness * t74_cornering_stiffness;
-        let t79_inv: f64 = t65_inv * t65_inv;
-        let t81: f64 = t75_sq * t76_inv;
-        let t82_sq: f64 = t63_slip_fr * t63_slip_fr;
-        let t90_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t25_vwx_rl * t25_vwx_rl));
-        let t91: f64 = vx - (re * omega_rl) + t24;
-        let t92: f64 = t90_rsqrt * t91;
-        let t93_slip_rl: f64 = ::vehicle::math::min(slip_max, t92);
-        let t94_sqrt: f64 = ::vehicle::math::sqrt(
+        let t85_fz_fr: f64 = k11 + (t9 * k10) + (0.5 * t84_sqrt);
+        let t86_c_slip: f64 = calspan_cs_fz * t85_fz_fr;
+        let t87: f64 = calspan_a1 * t85_fz_fr;
+        let t88_sq: f64 = t85_fz_fr * t85_fz_fr;
+        let t89: f64 = -(k12 * t88_sq);
+        let t90_cornering_stiffness: f64 = calspan_a0 + t87 + t89;
+        let t91_sq: f64 = t75 * t75;
+        let t92_inv: f64 = t76_rsqrt * t76_rsqrt;
+        let t93_sq: f64 = t90_cornering_stiffness * t90_cornering_stiffness;
+        let t95_inv: f64 = t81_inv * t81_inv;
+        let t97: f64 = t91_sq * t92_inv;
+        let t98_sq: f64 = t79_slip_fr * t79_slip_fr;
+        let t106_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t41_vwx_rl * t41_vwx_rl));
+        let t107: f64 = vx - (re * omega_rl) + t40;
+        let t108: f64 = t106_rsqrt * t107;
+        let t109_slip_rl: f64 = ::vehicle::math::min(slip_max, t108);
+        let t110_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
         );
-        let t95_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t94_sqrt));
-        let t97_fz_raw_rl: f64 = (kt * t7) + k19_fz0_rl;
-        let t98_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t97_fz_raw_rl * t97_fz_raw_rl),
+        let t111_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t110_sqrt));
+        let t113_fz_raw_rl: f64 = (kt * t15) + k18_fz0_rl;
+        let t114_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
         );
-        let t99_fz_rl: f64 = (t7 * k10) + (0.5 * t98_sqrt) + k20;
-        let t101: f64 = calspan_a1 * t99_fz_rl;
-        let t102_sq: f64 = t99_fz_rl * t99_fz_rl;
-        let t103: f64 = -(k12 * t102_sq);
-        let t104_cornering_stiffness: f64 = calspan_a0 + t101 + t103;
-        let t105_inv: f64 = t90_rsqrt * t90_rsqrt;
-        let t106_sq: f64 = t104_cornering_stiffness * t104_cornering_stiffness;
-        let t108_inv: f64 = t95_inv * t95_inv;
-        let t110: f64 = t8_sq * t105_inv;
-        let t111_sq: f64 = t93_slip_rl * t93_slip_rl;
-        let t119_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t26_vwx_rr * t26_vwx_rr));
-        let t120: f64 = vx - (re * omega_rr) + t23;
-        let t121: f64 = t119_rsqrt * t120;
-        let t122_slip_rr: f64 = ::vehicle::math::min(slip_max, t121);
-        let t123_sqrt: f64 = ::vehicle::math::sqrt(
+        let t115_fz_rl: f64 = (t15 * k10) + (0.5 * t114_sqrt) + k19;
+        let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
+        let t117: f64 = calspan_a1 * t115_fz_rl;
+        let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
+        let t119: f64 = -(k12 * t118_sq);
+        let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
+        let t121_inv: f64 = t106_rsqrt * t106_rsqrt;
+        let t122_sq: f64 = t120_cornering_stiffness * t120_cornering_stiffness;
+        let t124_inv: f64 = t111_inv * t111_inv;
+        let t126: f64 = t17_sq * t121_inv;
+        let t127_sq: f64 = t109_slip_rl * t109_slip_rl;
+        let t135_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t42_vwx_rr * t42_vwx_rr));
+        let t136: f64 = vx - (re * omega_rr) + t39;
+        let t137: f64 = t135_rsqrt * t136;
+        let t138_slip_rr: f64 = ::vehicle::math::min(slip_max, t137);
+        let t139_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
         );
-        let t124_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t123_sqrt));
-        let t126_fz_raw_rr: f64 = (kt * t9) + k19_fz0_rl;
-        let t127_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t126_fz_raw_rr * t126_fz_raw_rr),
+        let t140_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t139_sqrt));
+        let t142_fz_raw_rr: f64 = (kt * t21) + k18_fz0_rl;
+        let t143_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t142_fz_raw_rr * t142_fz_raw_rr),
         );
-        let t128_fz_rr: f64 = k20 + (t9 * k10) + (0.5 * t127_sqrt);
-        let t130: f64 = calspan_a1 * t128_fz_rr;
-        let t131_sq: f64 = t128_fz_rr * t128_fz_rr;
-        let t132: f64 = -(k12 * t131_sq);
-        let t133_cornering_stiffness: f64 = calspan_a0 + t130 + t132;
-        let t134_inv: f64 = t119_rsqrt * t119_rsqrt;
-        let t135_sq: f64 = t133_cornering_stiffness * t133_cornering_stiffness;
-        let t137_inv: f64 = t124_inv * t124_inv;
-        let t139: f64 = t8_sq * t134_inv;
-        let t140_sq: f64 = t122_slip_rr * t122_slip_rr;
-        let t148_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
-        let t149_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
-        let t150_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
-        let t151_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
-        let t152_sqrt: f64 = ::vehicle::math::sqrt(t10_sq_vx + k5_sq_speed_guard);
-        let t153: f64 = a * t15_sin;
-        let t154: f64 = (t14_cos * k2_y_fr) + t153;
-        let t155: f64 = t15_sin * k1_y_fl;
-        let t156: f64 = a * t14_cos;
-        let t157: f64 = t155 + t156;
-        let t158: f64 = t153 + (t14_cos * k1_y_fl);
-        let t159: f64 = t15_sin * k2_y_fr;
-        let t160: f64 = t156 + t159;
-        let t161: f64 = k62 + (t36_fz_raw_fl * (1.0 / t37_sqrt) * k62);
-        let t162: f64 = calspan_cs_fz * t161;
-        let t163: f64 = calspan_a1 * t161;
-        let t164: f64 = k62 + (t67_fz_raw_fr * k62 * (1.0 / t68_sqrt));
-        let t165: f64 = calspan_cs_fz * t164;
-        let t166: f64 = calspan_a1 * t164;
-        let t167: f64 = k62 + (t97_fz_raw_rl * k62 * (1.0 / t98_sqrt));
-        let t169: f64 = calspan_a1 * t167;
-        let t170: f64 = k62 + (t126_fz_raw_rr * k62 * (1.0 / t127_sqrt));
-        let t172: f64 = calspan_a1 * t170;
-        let t174: f64 = k7 + (omega_fl * (1.0 / t33_sqrt) * k79);
-        let t177: f64 = k7 + (omega_fr * k79 * (1.0 / t64_sqrt));
-        let t180: f64 = k7 + (omega_rl * k79 * (1.0 / t94_sqrt));
-        let t183: f64 = k7 + (omega_rr * k79 * (1.0 / t123_sqrt));
-        let t185: f64 = r * k47;
-        let t186: f64 = r * k48;
-        let t187_pow: f64 = t90_rsqrt * t90_rsqrt * t90_rsqrt;
-        let t188_pow: f64 = t119_rsqrt * t119_rsqrt * t119_rsqrt;
-        let t189: f64 = r * k49;
-        let t190: f64 = (2.0 * vy) + (r * k94);
-        let t191: f64 = vx * k47;
-        let t192: f64 = vx * k48;
-        let t193: f64 = t46_sq * t50;
-        let t199: f64 = t77_sq * t81;
-        let t200: f64 = k13_sq_calspan_cs_fz * t72_sq;
-        let t207: f64 = k13_sq_calspan_cs_fz * t102_sq;
-        let t212: f64 = k13_sq_calspan_cs_fz * t131_sq;
-        let t217: f64 = t11 - t3;
-        let t249: f64 = t105_inv * t106_sq;
-        let t250: f64 = t8_sq * t249;
-        let t269: f64 = t134_inv * t135_sq;
-        let t270: f64 = t8_sq * t269;
-        let t289: f64 = t38_fz_fl * t161;
-        let t290: f64 = k63 * t289;
-        let t291: f64 = t163 + t290;
-        let t292: f64 = 2.0 * t43_cornering_stiffness * t50 * t291;
-        let t293: f64 = k64 * t289;
-        let t329: f64 = t28 * t43_cornering_stiffness;
-        let t330: f64 = t29_rsqrt * t329;
-        let t331: f64 = (t28 * t29_rsqrt) * t291;
-        let t337: f64 = t69_fz_fr * t164;
-        let t338: f64 = k63 * t337;
-        let t339: f64 = t166 + t338;
-        let t340: f64 = 2.0 * t74_cornering_stiffness * t81 * t339;
-        let t341: f64 = k64 * t337;
-        let t377: f64 = t59 * t74_cornering_stiffness;
-        let t378: f64 = t60_rsqrt * t377;
-        let t379: f64 = (t59 * t60_rsqrt) * t339;
-        let t385: f64 = t99_fz_rl * t167;
-        let t386: f64 = k63 * t385;
-        let t387: f64 = t169 + t386;
-        let t388: f64 = 2.0 * t104_cornering_stiffness * t110 * t387;
-        let t389: f64 = k64 * t385;
-        let t425: f64 = t6 * t104_cornering_stiffness;
-        let t426: f64 = t90_rsqrt * t425;
-        let t427: f64 = (t6 * t90_rsqrt) * t387;
-        let t433: f64 = t128_fz_rr * t170;
-        let t434: f64 = k63 * t433;
-        let t435: f64 = t172 + t434;
-        let t436: f64 = 2.0 * t133_cornering_stiffness * t139 * t435;
-        let t437: f64 = k64 * t433;
-        let t473: f64 = t6 * t133_cornering_stiffness;
-        let t474: f64 = t119_rsqrt * t473;
-        let t475: f64 = (t6 * t119_rsqrt) * t435;
-        let t481: f64 = t30 * t48_inv;
-        let t499: f64 = t61 * t79_inv;
-        let t515: f64 = t91 * t108_inv;
-        let t534: f64 = t120 * t137_inv;
-        let t553: f64 = t19_vwx_fl * (t29_rsqrt * t29_rsqrt * t29_rsqrt);
-        let (t173_select, t775_select, t814_select, t852_select) = if slip_max <= t31 {
+        let t144_fz_rr: f64 = k19 + (t21 * k10) + (0.5 * t143_sqrt);
+        let t145_c_slip: f64 = calspan_cs_fz * t144_fz_rr;
+        let t146: f64 = calspan_a1 * t144_fz_rr;
+        let t147_sq: f64 = t144_fz_rr * t144_fz_rr;
+        let t148: f64 = -(k12 * t147_sq);
+        let t149_cornering_stiffness: f64 = calspan_a0 + t146 + t148;
+        let t150_inv: f64 = t135_rsqrt * t135_rsqrt;
+        let t151_sq: f64 = t149_cornering_stiffness * t149_cornering_stiffness;
+        let t153_inv: f64 = t140_inv * t140_inv;
+        let t155: f64 = t17_sq * t150_inv;
+        let t156_sq: f64 = t138_slip_rr * t138_slip_rr;
+        let t164_tanh: f64 = ::vehicle::math::tanh(omega_fl * k20_inv_spin_guard);
+        let t165_tanh: f64 = ::vehicle::math::tanh(omega_fr * k20_inv_spin_guard);
+        let t166_tanh: f64 = ::vehicle::math::tanh(omega_rl * k20_inv_spin_guard);
+        let t167_tanh: f64 = ::vehicle::math::tanh(omega_rr * k20_inv_spin_guard);
+        let t168_sqrt: f64 = ::vehicle::math::sqrt(t26_sq_vx + k5_sq_speed_guard);
+        let t169: f64 = a * t31_sin;
+        let t170: f64 = (t30_cos * k2_y_fr) + t169;
+        let t171: f64 = t31_sin * k1_y_fl;
+        let t172: f64 = a * t30_cos;
+        let t173: f64 = t171 + t172;
+        let t174: f64 = t169 + (t30_cos * k1_y_fl);
+        let t175: f64 = t31_sin * k2_y_fr;
+        let t176: f64 = t172 + t175;
+        let t177: f64 = k61 + (t52_fz_raw_fl * (1.0 / t53_sqrt) * k61);
+        let t178: f64 = calspan_cs_fz * t177;
+        let t179: f64 = calspan_a1 * t177;
+        let t180: f64 = k61 + (t83_fz_raw_fr * k61 * (1.0 / t84_sqrt));
+        let t181: f64 = calspan_cs_fz * t180;
+        let t182: f64 = calspan_a1 * t180;
+        let t183: f64 = k61 + (t113_fz_raw_rl * k61 * (1.0 / t114_sqrt));
+        let t184: f64 = calspan_cs_fz * t183;
+        let t185: f64 = calspan_a1 * t183;
+        let t186: f64 = k61 + (t142_fz_raw_rr * k61 * (1.0 / t143_sqrt));
+        let t187: f64 = calspan_cs_fz * t186;
+        let t188: f64 = calspan_a1 * t186;
+        let t190: f64 = k7 + (omega_fl * (1.0 / t49_sqrt) * k75);
+        let t193: f64 = k7 + (omega_fr * k75 * (1.0 / t80_sqrt));
+        let t196: f64 = k7 + (omega_rl * k75 * (1.0 / t110_sqrt));
+        let t199: f64 = k7 + (omega_rr * k75 * (1.0 / t139_sqrt));
+        let t201: f64 = r * k46;
+        let t202: f64 = r * k47;
+        let t203_pow: f64 = t106_rsqrt * t106_rsqrt * t106_rsqrt;
+        let t204_pow: f64 = t135_rsqrt * t135_rsqrt * t135_rsqrt;
+        let t205: f64 = r * k48;
+        let t206: f64 = (2.0 * vy) + (r * k86);
+        let t207: f64 = vx * k46;
+        let t208: f64 = vx * k47;
+        let t209: f64 = t62_sq * t66;
+        let t214: f64 = t5_mu_road_fl * t54_fz_fl;
+        let t216: f64 = t93_sq * t97;
+        let t217: f64 = k13_sq_calspan_cs_fz * t88_sq;
+        let t222: f64 = t10_mu_road_fr * t85_fz_fr;
+        let t225: f64 = k13_sq_calspan_cs_fz * t118_sq;
+        let t229: f64 = t16_mu_road_rl * t115_fz_rl;
+        let t231: f64 = k13_sq_calspan_cs_fz * t147_sq;
+        let t235: f64 = t22_mu_road_rr * t144_fz_rr;
+        let t237: f64 = t27 - t3;
+        let t273: f64 = t121_inv * t122_sq;
+        let t274: f64 = t17_sq * t273;
+        let t295: f64 = t150_inv * t151_sq;
+        let t296: f64 = t17_sq * t295;
+        let t317: f64 = t54_fz_fl * t177;
+        let t318: f64 = k62 * t317;
+        let t319: f64 = t179 + t318;
+        let t320: f64 = 2.0 * t59_cornering_stiffness * t66 * t319;
+        let t321: f64 = k63 * t317;
+        let t355: f64 = t44 * t59_cornering_stiffness;
+        let t356: f64 = t45_rsqrt * t355;
+        let t357: f64 = (t44 * t45_rsqrt) * t319;
+        let t363: f64 = t85_fz_fr * t180;
+        let t364: f64 = k62 * t363;
+        let t365: f64 = t182 + t364;
+        let t366: f64 = 2.0 * t90_cornering_stiffness * t97 * t365;
+        let t367: f64 = k63 * t363;
+        let t401: f64 = t75 * t90_cornering_stiffness;
+        let t402: f64 = t76_rsqrt * t401;
+        let t403: f64 = (t75 * t76_rsqrt) * t365;
+        let t409: f64 = t115_fz_rl * t183;
+        let t410: f64 = k62 * t409;
+        let t411: f64 = t185 + t410;
+        let t412: f64 = 2.0 * t120_cornering_stiffness * t126 * t411;
+        let t413: f64 = k63 * t409;
+        let t447: f64 = t14 * t120_cornering_stiffness;
+        let t448: f64 = t106_rsqrt * t447;
+        let t449: f64 = (t14 * t106_rsqrt) * t411;
+        let t455: f64 = t144_fz_rr * t186;
+        let t456: f64 = k62 * t455;
+        let t457: f64 = t188 + t456;
+        let t458: f64 = 2.0 * t149_cornering_stiffness * t155 * t457;
+        let t459: f64 = k63 * t455;
+        let t493: f64 = t14 * t149_cornering_stiffness;
+        let t494: f64 = t135_rsqrt * t493;
+        let t495: f64 = (t14 * t135_rsqrt) * t457;
+        let t501: f64 = t46 * t64_inv;
+        let t519: f64 = t77 * t95_inv;
+        let t535: f64 = t107 * t124_inv;
+        let t555: f64 = t136 * t153_inv;
+        let t575: f64 = t35_vwx_fl * (t45_rsqrt * t45_rsqrt * t45_rsqrt);
+        let (t189_select, t791_select, t830_select, t868_select) = if slip_max <= t47 {
             (0.0, 0.0, 0.0, 0.0)
         } else {
-            let t774: f64 = t29_rsqrt - (t30 * t553);
-            (-(re * t29_rsqrt), t14_cos * t774, t15_sin * t774, t154 * t774)
+            let t790: f64 = t45_rsqrt - (t46 * t575);
+            (-(re * t45_rsqrt), t30_cos * t790, t31_sin * t790, t170 * t790)
         };
-        let t554: f64 = t28 * t45_inv;
-        let t555: f64 = t46_sq * t554;
-        let t556: f64 = 2.0 * t15_sin * t555;
-        let t557: f64 = (t45_inv * t45_inv) * (t19_vwx_fl * t44_sq);
-        let t558: f64 = t46_sq * t557;
-        let t559: f64 = (-2.0) * t14_cos * t558;
-        let t560: f64 = t41_sq * k64;
-        let t573: f64 = t22_vwx_fr * (t60_rsqrt * t60_rsqrt * t60_rsqrt);
-        let (t176_select, t785_select, t822_select, t860_select) = if slip_max <= t62 {
+        let t576: f64 = t44 * t61_inv;
+        let t577: f64 = t62_sq * t576;
+        let t578: f64 = 2.0 * t31_sin * t577;
+        let t579: f64 = (t61_inv * t61_inv) * (t35_vwx_fl * t60_sq);
+        let t580: f64 = t62_sq * t579;
+        let t581: f64 = (-2.0) * t30_cos * t580;
+        let t582: f64 = t57_sq * k63;
+        let t594: f64 = t38_vwx_fr * (t76_rsqrt * t76_rsqrt * t76_rsqrt);
+        let (t192_select, t801_select, t838_select, t876_select) = if slip_max <= t78 {
             (0.0, 0.0, 0.0, 0.0)
         } else {
-            let t784: f64 = t60_rsqrt - (t61 * t573);
-            (-(re * t60_rsqrt), t14_cos * t784, t15_sin * t784, t158 * t784)
+            let t800: f64 = t76_rsqrt - (t77 * t594);
+            (-(re * t76_rsqrt), t30_cos * t800, t31_sin * t800, t174 * t800)
         };
-        let t574: f64 = t59 * t76_inv;
-        let t575: f64 = t77_sq * t574;
-        let t576: f64 = 2.0 * t15_sin * t575;
-        let t577: f64 = (t76_inv * t76_inv) * (t22_vwx_fr * t75_sq);
-        let t578: f64 = t77_sq * t577;
-        let t579: f64 = (-2.0) * t14_cos * t578;
-        let t580: f64 = t72_sq * k64;
-        let t595: f64 = t8_sq * (t105_inv * t105_inv);
-        let t596: f64 = t217 * t595;
-        let t597: f64 = -(t106_sq * t596);
-        let t613: f64 = t8_sq * (t134_inv * t134_inv);
-        let t614: f64 = t12 * t613;
-        let t615: f64 = -(t135_sq * t614);
-        let t629: f64 = t29_rsqrt * t43_cornering_stiffness;
-        let t631: f64 = t329 * t553;
-        let t635: f64 = t60_rsqrt * t74_cornering_stiffness;
-        let t637: f64 = t377 * t573;
-        let t641: f64 = t187_pow * t425;
-        let t642: f64 = t217 * t641;
-        let t645: f64 = t188_pow * t473;
-        let t646: f64 = t12 * t645;
-        let t649: f64 = (-2.0) * t14_cos * t555;
-        let t650: f64 = (-2.0) * t15_sin * t558;
-        let t655: f64 = (-2.0) * t14_cos * t575;
-        let t656: f64 = (-2.0) * t15_sin * t578;
-        let t661: f64 = t190 * t249;
-        let t663: f64 = t190 * t269;
-        let t665: f64 = t90_rsqrt * t104_cornering_stiffness;
-        let t667: f64 = t119_rsqrt * t133_cornering_stiffness;
-        let t669: f64 = t159 - t156;
-        let t670: f64 = 2.0 * t555 * t669;
-        let t671: f64 = (-2.0) * t154 * t558;
-        let t676: f64 = t155 - t156;
-        let t677: f64 = 2.0 * t575 * t676;
-        let t678: f64 = (-2.0) * t158 * t578;
-        let t683: f64 = k3_y_rl * t25_vwx_rl;
-        let (t179_select, t594_select, t684_select) = if slip_max <= t92 {
+        let t595: f64 = t75 * t92_inv;
+        let t596: f64 = t93_sq * t595;
+        let t597: f64 = 2.0 * t31_sin * t596;
+        let t598: f64 = (t92_inv * t92_inv) * (t38_vwx_fr * t91_sq);
+        let t599: f64 = t93_sq * t598;
+        let t600: f64 = (-2.0) * t30_cos * t599;
+        let t601: f64 = t88_sq * k63;
+        let t615: f64 = t17_sq * (t121_inv * t121_inv);
+        let t616: f64 = t237 * t615;
+        let t617: f64 = -(t122_sq * t616);
+        let t631: f64 = t17_sq * (t150_inv * t150_inv);
+        let t632: f64 = t28 * t631;
+        let t633: f64 = -(t151_sq * t632);
+        let t645: f64 = t45_rsqrt * t59_cornering_stiffness;
+        let t647: f64 = t355 * t575;
+        let t651: f64 = t76_rsqrt * t90_cornering_stiffness;
+        let t653: f64 = t401 * t594;
+        let t657: f64 = t203_pow * t447;
+        let t658: f64 = t237 * t657;
+        let t661: f64 = t204_pow * t493;
+        let t662: f64 = t28 * t661;
+        let t665: f64 = (-2.0) * t30_cos * t577;
+        let t666: f64 = (-2.0) * t31_sin * t580;
+        let t671: f64 = (-2.0) * t30_cos * t596;
+        let t672: f64 = (-2.0) * t31_sin * t599;
+        let t677: f64 = t206 * t273;
+        let t679: f64 = t206 * t295;
+        let t681: f64 = t106_rsqrt * t120_cornering_stiffness;
+        let t682: f64 = t135_rsqrt * t149_cornering_stiffness;
+        let t683: f64 = t175 - t172;
+        let t684: f64 = 2.0 * t577 * t683;
+        let t685: f64 = (-2.0) * t170 * t580;
+        let t690: f64 = t171 - t172;
+        let t691: f64 = 2.0 * t596 * t690;
+        let t692: f64 = (-2.0) * t174 * t599;
+        let t697: f64 = k3_y_rl * t41_vwx_rl;
+        let (t195_select, t614_select, t698_select) = if slip_max <= t108 {
             (0.0, 0.0, 0.0)
         } else {
-            let t593: f64 = t91 * t187_pow;
+            let t613: f64 = t107 * t203_pow;
             (
-                -(re * t90_rsqrt),
-                t90_rsqrt - (0.5 * t217 * t593),
-                (t593 * t683) + (k4_y_rr * t90_rsqrt),
+                -(re * t106_rsqrt),
+                t106_rsqrt - (0.5 * t237 * t613),
+                (t613 * t697) + (k4_y_rr * t106_rsqrt),
             )
         };
-        let t519: f64 = t93_slip_rl * t179_select;
-        let t599: f64 = t93_slip_rl * t594_select;
-        let t685: f64 = t6 * k96;
-        let t686: f64 = t249 * t685;
-        let t687: f64 = t595 * (tr * t25_vwx_rl);
-        let t688: f64 = t106_sq * t687;
-        let t691: f64 = t93_slip_rl * t684_select;
-        let t697: f64 = k4_y_rr * t26_vwx_rr;
-        let (t182_select, t612_select, t698_select) = if slip_max <= t121 {
+        let t539: f64 = t109_slip_rl * t195_select;
+        let t619: f64 = t109_slip_rl * t614_select;
+        let t699: f64 = t14 * k87;
+        let t700: f64 = t273 * t699;
+        let t701: f64 = t615 * (tr * t41_vwx_rl);
+        let t702: f64 = t122_sq * t701;
+        let t705: f64 = t109_slip_rl * t698_select;
+        let t712: f64 = k4_y_rr * t42_vwx_rr;
+        let (t198_select, t630_select, t713_select) = if slip_max <= t137 {
             (0.0, 0.0, 0.0)
         } else {
-            let t611: f64 = t120 * t188_pow;
+            let t629: f64 = t136 * t204_pow;
             (
-                -(re * t119_rsqrt),
-                t119_rsqrt - (0.5 * t12 * t611),
-                (t611 * t697) + (k3_y_rl * t119_rsqrt),
+                -(re * t135_rsqrt),
+                t135_rsqrt - (0.5 * t28 * t629),
+                (t629 * t712) + (k3_y_rl * t135_rsqrt),
             )
         };
-        let t538: f64 = t122_slip_rr * t182_select;
-        let t617: f64 = t122_slip_rr * t612_select;
-        let t699: f64 = t269 * t685;
-        let t700: f64 = t613 * (tr * t26_vwx_rr);
-        let t701: f64 = -(t135_sq * t700);
-        let t704: f64 = t122_slip_rr * t698_select;
+        let t559: f64 = t138_slip_rr * t198_select;
+        let t635: f64 = t138_slip_rr * t630_select;
+        let t714: f64 = t295 * t699;
+        let t715: f64 = t631 * (tr * t42_vwx_rr);
+        let t716: f64 = -(t151_sq * t715);
+        let t719: f64 = t138_slip_rr * t713_select;
+        let t895: f64 = (b * t681) + (t657 * t697);
+        let t897: f64 = (b * t682) + (t661 * t712);
         let (
-            t714_select,
-            t715_select,
-            t724_select,
-            t725_select,
-            t734_select,
-            t735_select,
+            t730_select,
+            t731_select,
+            t740_select,
             t741_select,
-            t742_select,
-            t746_select,
-            t747_select,
-            t756_select,
+            t750_select,
+            t751_select,
             t757_select,
-            t764_select,
-            t765_select,
-            t770_select,
-            t771_select,
-            t783_select,
-            t793_select,
-            t797_select,
-            t801_select,
-            t803_select,
-            t805_select,
+            t758_select,
+            t762_select,
+            t763_select,
+            t772_select,
+            t773_select,
+            t780_select,
+            t781_select,
+            t786_select,
+            t787_select,
+            t799_select,
             t809_select,
-            t810_select,
+            t813_select,
+            t817_select,
+            t819_select,
             t821_select,
-            t829_select,
-            t835_select,
-            t841_select,
-            t842_select,
-            t843_select,
-            t847_select,
-            t848_select,
+            t825_select,
+            t826_select,
+            t837_select,
+            t845_select,
+            t851_select,
+            t857_select,
+            t858_select,
             t859_select,
-            t867_select,
-            t870_select,
-            t873_select,
-            t874_select,
+            t863_select,
+            t864_select,
             t875_select,
-            t879_select,
-            t880_select,
+            t883_select,
+            t886_select,
+            t889_select,
+            t890_select,
+            t891_select,
+            t896_select,
+            t898_select,
         ) = if tire_law < 0.5 {
-            let t47_sq: f64 = t30 * t30;
-            let t49_inv: f64 = 1.0 / t38_fz_fl;
-            let t52: f64 = t50 + t51_sq;
-            let t53_inv: f64 = 1.0 / (1.0 + t50);
-            let t54_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t52 * t53_inv));
-            let t55: f64 = 1.0 - (calspan_kmu * t54_total_slip);
-            let t56_inv: f64 = t49_inv * t49_inv * t49_inv;
-            let t57_inv: f64 = t49_inv * t49_inv;
-            let t78_sq: f64 = t61 * t61;
-            let t80_inv: f64 = 1.0 / t69_fz_fr;
-            let t83: f64 = t81 + t82_sq;
-            let t84_inv: f64 = 1.0 / (1.0 + t81);
-            let t85_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t83 * t84_inv));
-            let t86: f64 = 1.0 - (calspan_kmu * t85_total_slip);
-            let t87_inv: f64 = t80_inv * t80_inv * t80_inv;
-            let t88_inv: f64 = t80_inv * t80_inv;
-            let t100_c_slip: f64 = calspan_cs_fz * t99_fz_rl;
-            let t107_sq: f64 = t91 * t91;
-            let t109_inv: f64 = 1.0 / t99_fz_rl;
-            let t112: f64 = t110 + t111_sq;
-            let t113_inv: f64 = 1.0 / (1.0 + t110);
-            let t114_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t112 * t113_inv));
-            let t115: f64 = 1.0 - (calspan_kmu * t114_total_slip);
-            let t116_inv: f64 = t109_inv * t109_inv * t109_inv;
-            let t117_inv: f64 = t109_inv * t109_inv;
-            let t129_c_slip: f64 = calspan_cs_fz * t128_fz_rr;
-            let t136_sq: f64 = t120 * t120;
-            let t138_inv: f64 = 1.0 / t128_fz_rr;
-            let t141: f64 = t139 + t140_sq;
-            let t142_inv: f64 = 1.0 / (1.0 + t139);
-            let t143_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t141 * t142_inv));
-            let t144: f64 = 1.0 - (calspan_kmu * t143_total_slip);
-            let t145_inv: f64 = t138_inv * t138_inv * t138_inv;
-            let t146_inv: f64 = t138_inv * t138_inv;
-            let t168: f64 = calspan_cs_fz * t167;
-            let t171: f64 = calspan_cs_fz * t170;
-            let t175_rsqrt: f64 = 1.0 / t54_total_slip;
-            let t178_rsqrt: f64 = 1.0 / t85_total_slip;
-            let t181_rsqrt: f64 = 1.0 / t114_total_slip;
-            let t184_rsqrt: f64 = 1.0 / t143_total_slip;
-            let t194: f64 = calspan_a0 + t40 + t42 - t39_c_slip;
-            let t195_c_slip_mod: f64 = t39_c_slip + (t54_total_slip * t194);
-            let t196_sq: f64 = t195_c_slip_mod * t195_c_slip_mod;
-            let t197_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t193 + (t51_sq * t196_sq));
-            let t201: f64 = calspan_a0 + t71 + t73 - t70_c_slip;
-            let t202_c_slip_mod: f64 = t70_c_slip + (t85_total_slip * t201);
-            let t203_sq: f64 = t202_c_slip_mod * t202_c_slip_mod;
-            let t204_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t203_sq));
-            let t208: f64 = calspan_a0 + t101 + t103 - t100_c_slip;
-            let t209_c_slip_mod: f64 = t100_c_slip + (t114_total_slip * t208);
-            let t210_sq: f64 = t209_c_slip_mod * t209_c_slip_mod;
-            let t213: f64 = calspan_a0 + t130 + t132 - t129_c_slip;
-            let t214_c_slip_mod: f64 = t129_c_slip + (t143_total_slip * t213);
-            let t215_sq: f64 = t214_c_slip_mod * t214_c_slip_mod;
-            let t218: f64 = t41_sq * t47_sq;
-            let t219: f64 = k9_sq_force_guard + t193
-                + (t48_inv * k13_sq_calspan_cs_fz * t218);
-            let t220_sqrt: f64 = ::vehicle::math::sqrt(t219);
-            let t221_pow: f64 = t219 * t220_sqrt;
-            let t222: f64 = t56_inv * k14 * t221_pow;
-            let t223: f64 = t57_inv * k15;
-            let t224: f64 = t49_inv * t220_sqrt;
-            let t225: f64 = t222 + (t219 * t223) + (k16_inv_mu0 * t224);
-            let t226: f64 = t57_inv * k17;
-            let t227_inv: f64 = 1.0 / (1.0 + t222 + (t219 * t226) + (k18 * t224));
-            let t234: f64 = t78_sq * t79_inv;
-            let t235: f64 = k9_sq_force_guard + t199 + (t200 * t234);
-            let t236_sqrt: f64 = ::vehicle::math::sqrt(t235);
-            let t237_pow: f64 = t235 * t236_sqrt;
-            let t238: f64 = k14 * t87_inv * t237_pow;
-            let t239: f64 = k15 * t88_inv;
-            let t240: f64 = k16_inv_mu0 * t236_sqrt;
-            let t241: f64 = t238 + (t235 * t239) + (t80_inv * t240);
-            let t242: f64 = k17 * t88_inv;
-            let t243_inv: f64 = 1.0
-                / (1.0 + t238 + (t235 * t242) + (k18 * t80_inv * t236_sqrt));
-            let t251: f64 = t107_sq * t108_inv;
-            let t252: f64 = k9_sq_force_guard + t250 + (t207 * t251);
-            let t253_sqrt: f64 = ::vehicle::math::sqrt(t252);
-            let t254_pow: f64 = t252 * t253_sqrt;
-            let t255: f64 = k14 * t116_inv * t254_pow;
-            let t256: f64 = k15 * t117_inv;
-            let t257: f64 = k16_inv_mu0 * t253_sqrt;
-            let t258: f64 = t255 + (t252 * t256) + (t109_inv * t257);
-            let t259: f64 = k17 * t117_inv;
-            let t260_inv: f64 = 1.0
-                / (1.0 + t255 + (t252 * t259) + (k18 * t109_inv * t253_sqrt));
-            let t261_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t250 + (t111_sq * t210_sq));
-            let t271: f64 = t136_sq * t137_inv;
-            let t272: f64 = k9_sq_force_guard + t270 + (t212 * t271);
-            let t273_sqrt: f64 = ::vehicle::math::sqrt(t272);
-            let t274_pow: f64 = t272 * t273_sqrt;
-            let t275: f64 = k14 * t145_inv * t274_pow;
-            let t276: f64 = k15 * t146_inv;
-            let t277: f64 = k16_inv_mu0 * t273_sqrt;
-            let t278: f64 = t275 + (t272 * t276) + (t138_inv * t277);
-            let t279: f64 = k17 * t146_inv;
-            let t280_inv: f64 = 1.0
-                / (1.0 + t275 + (t272 * t279) + (k18 * t138_inv * t273_sqrt));
-            let t281_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t270 + (t140_sq * t215_sq));
-            let t294: f64 = t292 + (t47_sq * t48_inv * t293);
-            let t295: f64 = t162 + (t54_total_slip * (t163 + t290 - t162));
-            let t296: f64 = k65 * (t56_inv * t220_sqrt);
-            let t297: f64 = t294 * t296;
-            let t298: f64 = t161 * (t49_inv * t49_inv * t49_inv * t49_inv) * k66
-                * t221_pow;
-            let t299: f64 = t161 * (t56_inv * t219);
-            let t300: f64 = t49_inv * (1.0 / t220_sqrt);
-            let t301: f64 = t161 * (t57_inv * t220_sqrt);
-            let t302: f64 = t51_sq * t195_c_slip_mod;
-            let t303: f64 = t292 + (2.0 * t295 * t302);
-            let t304: f64 = t32_slip_fl * t195_c_slip_mod;
-            let t305: f64 = t225 * t227_inv;
-            let t306: f64 = (t161 * t197_rsqrt) * (t305 * (mu0 * t55));
-            let t307: f64 = t38_fz_fl * t55;
-            let t308: f64 = t197_rsqrt * t307;
-            let t309: f64 = mu0 * t308;
-            let t310: f64 = t305 * t309;
-            let t311: f64 = t227_inv * t309;
-            let t312: f64 = t304 * t311;
-            let t313: f64 = t309 * (t225 * (t227_inv * t227_inv));
-            let t314: f64 = t304 * t313;
-            let t315: f64 = t305 * ((t197_rsqrt * t197_rsqrt * t197_rsqrt) * t307);
-            let t316: f64 = t315 * (k72 * t304);
-            let t332: f64 = t311 * t330;
-            let t333: f64 = t313 * t330;
-            let t334: f64 = t315 * (k73 * t330);
-            let t342: f64 = t340 + (t234 * t341);
-            let t343: f64 = t165 + (t85_total_slip * (t166 + t338 - t165));
-            let t344: f64 = k65 * (t87_inv * t236_sqrt);
-            let t345: f64 = t342 * t344;
-            let t346: f64 = k66 * t164 * (t80_inv * t80_inv * t80_inv * t80_inv)
-                * t237_pow;
-            let t347: f64 = t164 * (t87_inv * t235);
-            let t348: f64 = t80_inv * (1.0 / t236_sqrt);
-            let t349: f64 = t88_inv * t164;
-            let t350: f64 = t82_sq * t202_c_slip_mod;
-            let t351: f64 = t340 + (2.0 * t343 * t350);
-            let t352: f64 = t63_slip_fr * t202_c_slip_mod;
-            let t353: f64 = t241 * t243_inv;
-            let t354: f64 = (t164 * t204_rsqrt) * (t353 * (mu0 * t86));
-            let t355: f64 = t69_fz_fr * t86;
-            let t356: f64 = t204_rsqrt * t355;
-            let t357: f64 = mu0 * t356;
-            let t358: f64 = t353 * t357;
-            let t359: f64 = t243_inv * t357;
-            let t360: f64 = t352 * t359;
-            let t361: f64 = t357 * (t241 * (t243_inv * t243_inv));
-            let t362: f64 = t352 * t361;
-            let t363: f64 = t353 * ((t204_rsqrt * t204_rsqrt * t204_rsqrt) * t355);
-            let t364: f64 = t363 * (k72 * t352);
-            let t380: f64 = t359 * t378;
-            let t381: f64 = t361 * t378;
-            let t382: f64 = t363 * (k73 * t378);
-            let t390: f64 = t388 + (t251 * t389);
-            let t391: f64 = t168 + (t114_total_slip * (t169 + t386 - t168));
-            let t392: f64 = k65 * (t116_inv * t253_sqrt);
-            let t393: f64 = t390 * t392;
-            let t394: f64 = k66 * t167 * (t109_inv * t109_inv * t109_inv * t109_inv)
-                * t254_pow;
-            let t395: f64 = t167 * (t116_inv * t252);
-            let t396: f64 = t109_inv * (1.0 / t253_sqrt);
-            let t397: f64 = t117_inv * t167;
-            let t398: f64 = t111_sq * t209_c_slip_mod;
-            let t399: f64 = t388 + (2.0 * t391 * t398);
-            let t400: f64 = t93_slip_rl * t209_c_slip_mod;
-            let t401: f64 = t258 * t260_inv;
-            let t402: f64 = (t167 * t261_rsqrt) * (t401 * (mu0 * t115));
-            let t403: f64 = t99_fz_rl * t115;
-            let t404: f64 = t261_rsqrt * t403;
-            let t405: f64 = mu0 * t404;
-            let t406: f64 = t401 * t405;
-            let t407: f64 = t260_inv * t405;
-            let t408: f64 = t400 * t407;
-            let t409: f64 = t405 * (t258 * (t260_inv * t260_inv));
-            let t410: f64 = t400 * t409;
-            let t411: f64 = t401 * ((t261_rsqrt * t261_rsqrt * t261_rsqrt) * t403);
-            let t412: f64 = t411 * (k72 * t400);
-            let t428: f64 = t407 * t426;
-            let t429: f64 = t409 * t426;
-            let t430: f64 = t411 * (k73 * t426);
-            let t438: f64 = t436 + (t271 * t437);
-            let t439: f64 = t171 + (t143_total_slip * (t172 + t434 - t171));
-            let t440: f64 = k65 * (t145_inv * t273_sqrt);
-            let t441: f64 = t438 * t440;
-            let t442: f64 = k66 * t170 * (t138_inv * t138_inv * t138_inv * t138_inv)
-                * t274_pow;
-            let t443: f64 = t170 * (t145_inv * t272);
-            let t444: f64 = t138_inv * (1.0 / t273_sqrt);
-            let t445: f64 = t146_inv * t170;
-            let t446: f64 = t140_sq * t214_c_slip_mod;
-            let t447: f64 = t436 + (2.0 * t439 * t446);
-            let t448: f64 = t122_slip_rr * t214_c_slip_mod;
-            let t449: f64 = t278 * t280_inv;
-            let t450: f64 = (t170 * t281_rsqrt) * (t449 * (mu0 * t144));
-            let t451: f64 = t128_fz_rr * t144;
-            let t452: f64 = t281_rsqrt * t451;
-            let t453: f64 = mu0 * t452;
-            let t454: f64 = t449 * t453;
-            let t455: f64 = t280_inv * t453;
-            let t456: f64 = t448 * t455;
-            let t457: f64 = t453 * (t278 * (t280_inv * t280_inv));
-            let t458: f64 = t448 * t457;
-            let t459: f64 = t449 * ((t281_rsqrt * t281_rsqrt * t281_rsqrt) * t451);
-            let t460: f64 = t459 * (k72 * t448);
-            let t476: f64 = t455 * t474;
-            let t477: f64 = t457 * t474;
-            let t478: f64 = t459 * (k73 * t474);
-            let t482: f64 = (t41_sq * k80 * t481)
-                + (t174 * (t34_inv * t34_inv * t34_inv) * k81 * t218);
-            let t483: f64 = t296 * t482;
-            let t484: f64 = t32_slip_fl * t196_sq;
-            let t485: f64 = t175_rsqrt * t194;
-            let t486: f64 = t53_inv * t173_select;
-            let t487: f64 = t485 * t486;
-            let t488: f64 = (2.0 * t173_select * t484)
-                + (2.0 * (t32_slip_fl * t32_slip_fl * t32_slip_fl) * t195_c_slip_mod
-                    * t487);
-            let t489: f64 = t195_c_slip_mod * t310;
-            let t490: f64 = t175_rsqrt * t305;
-            let t491: f64 = t490 * (t38_fz_fl * t197_rsqrt);
-            let t492: f64 = k82 * t486;
-            let t498: f64 = t330 * t491;
-            let t500: f64 = t63_slip_fr * t203_sq;
-            let t501: f64 = t178_rsqrt * t201;
-            let t502: f64 = t84_inv * t176_select;
-            let t503: f64 = t501 * t502;
-            let t504: f64 = (2.0 * t176_select * t500)
-                + (2.0 * (t63_slip_fr * t63_slip_fr * t63_slip_fr) * t202_c_slip_mod
-                    * t503);
-            let t505: f64 = t202_c_slip_mod * t358;
-            let t506: f64 = t178_rsqrt * t353;
-            let t507: f64 = t506 * (t69_fz_fr * t204_rsqrt);
-            let t508: f64 = k82 * t502;
-            let t514: f64 = t378 * t507;
-            let t516: f64 = t102_sq * t515;
-            let t517: f64 = (k80 * t516)
-                + (t102_sq * t107_sq * k81 * t180 * (t95_inv * t95_inv * t95_inv));
-            let t518: f64 = t392 * t517;
-            let t520: f64 = t181_rsqrt * t208;
-            let t521: f64 = t113_inv * t179_select;
-            let t522: f64 = (2.0 * t210_sq * t519)
-                + (2.0 * (t93_slip_rl * t93_slip_rl * t93_slip_rl) * t209_c_slip_mod
-                    * t520 * t521);
-            let t523: f64 = t209_c_slip_mod * t406;
-            let t524: f64 = t181_rsqrt * t401;
-            let t525: f64 = t208 * t524;
-            let t526: f64 = t524 * (t99_fz_rl * t261_rsqrt);
-            let t533: f64 = t426 * t526;
-            let t535: f64 = t131_sq * t534;
-            let t536: f64 = (k80 * t535)
-                + (t131_sq * t136_sq * k81 * t183 * (t124_inv * t124_inv * t124_inv));
-            let t537: f64 = t440 * t536;
-            let t539: f64 = t184_rsqrt * t213;
-            let t540: f64 = t142_inv * t182_select;
-            let t541: f64 = (2.0 * t215_sq * t538)
-                + (2.0 * (t122_slip_rr * t122_slip_rr * t122_slip_rr) * t214_c_slip_mod
-                    * t539 * t540);
-            let t542: f64 = t214_c_slip_mod * t454;
-            let t543: f64 = t184_rsqrt * t449;
-            let t544: f64 = t213 * t543;
-            let t545: f64 = t543 * (t128_fz_rr * t281_rsqrt);
-            let t552: f64 = t474 * t545;
-            let t561: f64 = t481 * t560;
-            let t562: f64 = t556 + t559 + (t14_cos * t561);
-            let t563: f64 = 2.0 * t15_sin * t554;
-            let t564: f64 = (-2.0) * t14_cos * t557;
-            let t565: f64 = t52 * (t53_inv * t53_inv);
-            let t566: f64 = t296 * t562;
-            let t567: f64 = t302 * t485;
-            let t581: f64 = t499 * t580;
-            let t582: f64 = t576 + t579 + (t14_cos * t581);
-            let t583: f64 = 2.0 * t15_sin * t574;
-            let t584: f64 = (-2.0) * t14_cos * t577;
-            let t585: f64 = t83 * (t84_inv * t84_inv);
-            let t586: f64 = t344 * t582;
-            let t587: f64 = t350 * t501;
-            let t598: f64 = t597 + (t108_inv * t207 * (t11 - t3 + (omega_rl * k83)));
-            let t600: f64 = t112 * (t113_inv * t113_inv);
-            let t601: f64 = (t113_inv * ((2.0 * t599) - t596)) + (t596 * t600);
-            let t602: f64 = t392 * t598;
-            let t603: f64 = t398 * t520;
-            let t604: f64 = t597 + (2.0 * t210_sq * t599) + (t601 * t603);
-            let t605: f64 = k73 * t404;
-            let t616: f64 = t615 + (t137_inv * (t3 + t11 + (omega_rr * k83)) * t212);
-            let t618: f64 = t141 * (t142_inv * t142_inv);
-            let t619: f64 = (t142_inv * ((2.0 * t617) - t614)) + (t614 * t618);
-            let t620: f64 = t440 * t616;
-            let t621: f64 = t446 * t539;
-            let t622: f64 = t615 + (2.0 * t215_sq * t617) + (t619 * t621);
-            let t623: f64 = k73 * t452;
-            let t630: f64 = t310 * t629;
-            let t632: f64 = t310 * t631;
-            let t633: f64 = k92 * t498;
-            let t636: f64 = t358 * t635;
-            let t638: f64 = t358 * t637;
-            let t639: f64 = k92 * t514;
-            let t643: f64 = k92 * t533;
-            let t647: f64 = k92 * t552;
-            let t651: f64 = t649 + t650 + (t15_sin * t561);
-            let t652: f64 = (-2.0) * t14_cos * t554;
-            let t653: f64 = (-2.0) * t15_sin * t557;
-            let t654: f64 = t296 * t651;
-            let t657: f64 = t655 + t656 + (t15_sin * t581);
-            let t658: f64 = (-2.0) * t14_cos * t574;
-            let t659: f64 = (-2.0) * t15_sin * t577;
-            let t660: f64 = t344 * t657;
-            let t662: f64 = t392 * t661;
-            let t664: f64 = t440 * t663;
-            let t672: f64 = t670 + t671 + (t154 * t561);
-            let t673: f64 = 2.0 * t554 * t669;
-            let t674: f64 = (-2.0) * t154 * t557;
-            let t675: f64 = t296 * t672;
-            let t679: f64 = t677 + t678 + (t158 * t581);
-            let t680: f64 = 2.0 * t574 * t676;
-            let t681: f64 = (-2.0) * t158 * t577;
-            let t682: f64 = t344 * t679;
-            let t689: f64 = t686 + t688 - (k97 * t516);
-            let t690: f64 = t105_inv * t685;
-            let t692: f64 = (t113_inv * (t690 + t687 + (2.0 * t691)))
-                - (t600 * (t690 + t687));
-            let t693: f64 = t392 * t689;
-            let t694: f64 = t686 + t688 + (2.0 * t210_sq * t691) + (t603 * t692);
-            let t702: f64 = t699 + t701 + (k97 * t535);
-            let t703: f64 = t134_inv * t685;
-            let t705: f64 = (t142_inv * (t703 - t700 + (2.0 * t704)))
-                - (t618 * (t703 - t700));
-            let t706: f64 = t440 * t702;
-            let t707: f64 = t699 + t701 + (2.0 * t215_sq * t704) + (t621 * t705);
-            let t710: f64 = t223 + (k68 * t300);
-            let t711: f64 = t297 + t298 + (t294 * t710) + (k67 * t299)
-                - (k16_inv_mu0 * t301);
-            let t712: f64 = t226 + (k70 * t300);
-            let t713: f64 = t297 + t298 + (t294 * t712) + (k69 * t299) + (k71 * t301);
-            let t720: f64 = t239 + (k68 * t348);
-            let t721: f64 = t345 + t346 + (t342 * t720) + (k67 * t347) - (t240 * t349);
-            let t722: f64 = t242 + (k70 * t348);
-            let t723: f64 = t345 + t346 + (t342 * t722) + (k69 * t347)
-                + (k71 * t236_sqrt * t349);
-            let t730: f64 = t256 + (k68 * t396);
-            let t731: f64 = t393 + t394 + (t390 * t730) + (k67 * t395) - (t257 * t397);
-            let t732: f64 = t259 + (k70 * t396);
-            let t733: f64 = t393 + t394 + (t390 * t732) + (k69 * t395)
-                + (k71 * t253_sqrt * t397);
-            let t737: f64 = t276 + (k68 * t444);
-            let t738: f64 = t441 + t442 + (t438 * t737) + (k67 * t443) - (t277 * t445);
-            let t739: f64 = t279 + (k70 * t444);
-            let t740: f64 = t441 + t442 + (t438 * t739) + (k69 * t443)
-                + (k71 * t273_sqrt * t445);
-            let t744: f64 = t483 + (t482 * t710);
-            let t745: f64 = t483 + (t482 * t712);
-            let t752: f64 = t72_sq
-                * ((k80 * t499) + (t78_sq * k81 * t177 * (t65_inv * t65_inv * t65_inv)));
-            let t753: f64 = t344 * t752;
-            let t754: f64 = t753 + (t720 * t752);
-            let t755: f64 = t753 + (t722 * t752);
-            let t762: f64 = t518 + (t517 * t730);
-            let t763: f64 = t518 + (t517 * t732);
-            let t768: f64 = t537 + (t536 * t737);
-            let t769: f64 = t537 + (t536 * t739);
-            let t776: f64 = (t53_inv * (t563 + t564 + (2.0 * t32_slip_fl * t775_select)))
-                - ((t563 + t564) * t565);
-            let t777: f64 = t566 + (t562 * t710);
-            let t778: f64 = t566 + (t562 * t712);
-            let t779: f64 = t556 + t559 + (2.0 * t484 * t775_select) + (t776 * t567);
-            let t780: f64 = ((k73 * t308) * (t490 * (t32_slip_fl * t194)))
-                + (t491 * (k89 * t304));
-            let t786: f64 = (t84_inv * (t583 + t584 + (2.0 * t63_slip_fr * t785_select)))
-                - ((t583 + t584) * t585);
-            let t787: f64 = t586 + (t582 * t720);
-            let t788: f64 = t586 + (t582 * t722);
-            let t789: f64 = t576 + t579 + (2.0 * t500 * t785_select) + (t786 * t587);
-            let t790: f64 = ((k73 * t356) * (t506 * (t63_slip_fr * t201)))
-                + (t507 * (k89 * t352));
-            let t794: f64 = t602 + (t598 * t730);
-            let t795: f64 = t602 + (t598 * t732);
-            let t796: f64 = (t605 * (t93_slip_rl * t525)) + (t526 * (k89 * t400));
-            let t798: f64 = t620 + (t616 * t737);
-            let t799: f64 = t620 + (t616 * t739);
-            let t800: f64 = (t623 * (t122_slip_rr * t544)) + (t545 * (k89 * t448));
-            let t815: f64 = (t53_inv * (t652 + t653 + (2.0 * t32_slip_fl * t814_select)))
-                - (t565 * (t652 + t653));
-            let t816: f64 = t654 + (t651 * t710);
-            let t817: f64 = t654 + (t651 * t712);
-            let t818: f64 = t649 + t650 + (2.0 * t484 * t814_select) + (t567 * t815);
-            let t823: f64 = (t84_inv * (t658 + t659 + (2.0 * t63_slip_fr * t822_select)))
-                - (t585 * (t658 + t659));
-            let t824: f64 = t660 + (t657 * t720);
-            let t825: f64 = t660 + (t657 * t722);
-            let t826: f64 = t655 + t656 + (2.0 * t500 * t822_select) + (t587 * t823);
-            let t830: f64 = (t105_inv * t190) * (t113_inv - t600);
-            let t831: f64 = t662 + (t661 * t730);
-            let t832: f64 = t662 + (t661 * t732);
-            let t833: f64 = t661 + (t603 * t830);
-            let t836: f64 = (t134_inv * t190) * (t142_inv - t618);
-            let t837: f64 = t664 + (t663 * t737);
-            let t838: f64 = t664 + (t663 * t739);
-            let t839: f64 = t663 + (t621 * t836);
-            let t853: f64 = (t53_inv * (t673 + t674 + (2.0 * t32_slip_fl * t852_select)))
-                - (t565 * (t673 + t674));
-            let t854: f64 = t675 + (t672 * t710);
-            let t855: f64 = t675 + (t672 * t712);
-            let t856: f64 = t670 + t671 + (2.0 * t484 * t852_select) + (t567 * t853);
-            let t861: f64 = (t84_inv * (t680 + t681 + (2.0 * t63_slip_fr * t860_select)))
-                - (t585 * (t680 + t681));
-            let t862: f64 = t682 + (t679 * t720);
-            let t863: f64 = t682 + (t679 * t722);
-            let t864: f64 = t677 + t678 + (2.0 * t500 * t860_select) + (t587 * t861);
-            let t868: f64 = t693 + (t689 * t730);
-            let t869: f64 = t693 + (t689 * t732);
-            let t871: f64 = t706 + (t702 * t737);
-            let t872: f64 = t706 + (t702 * t739);
+            let t6_inv: f64 = 1.0 / t5_mu_road_fl;
+            let t7_inv: f64 = t6_inv * t6_inv * t6_inv;
+            let t8_inv: f64 = t6_inv * t6_inv;
+            let t11_inv: f64 = 1.0 / t10_mu_road_fr;
+            let t12_inv: f64 = t11_inv * t11_inv * t11_inv;
+            let t13_inv: f64 = t11_inv * t11_inv;
+            let t18_inv: f64 = 1.0 / t16_mu_road_rl;
+            let t19_inv: f64 = t18_inv * t18_inv * t18_inv;
+            let t20_inv: f64 = t18_inv * t18_inv;
+            let t23_inv: f64 = 1.0 / t22_mu_road_rr;
+            let t24_inv: f64 = t23_inv * t23_inv * t23_inv;
+            let t25_inv: f64 = t23_inv * t23_inv;
+            let t63_sq: f64 = t46 * t46;
+            let t65_inv: f64 = 1.0 / t54_fz_fl;
+            let t68: f64 = t66 + t67_sq;
+            let t69_inv: f64 = 1.0 / (1.0 + t66);
+            let t70_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t68 * t69_inv));
+            let t71: f64 = 1.0 - (calspan_kmu * t70_total_slip);
+            let t72_inv: f64 = t65_inv * t65_inv * t65_inv;
+            let t73_inv: f64 = t65_inv * t65_inv;
+            let t94_sq: f64 = t77 * t77;
+            let t96_inv: f64 = 1.0 / t85_fz_fr;
+            let t99: f64 = t97 + t98_sq;
+            let t100_inv: f64 = 1.0 / (1.0 + t97);
+            let t101_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t99 * t100_inv));
+            let t102: f64 = 1.0 - (calspan_kmu * t101_total_slip);
+            let t103_inv: f64 = t96_inv * t96_inv * t96_inv;
+            let t104_inv: f64 = t96_inv * t96_inv;
+            let t123_sq: f64 = t107 * t107;
+            let t125_inv: f64 = 1.0 / t115_fz_rl;
+            let t128: f64 = t126 + t127_sq;
+            let t129_inv: f64 = 1.0 / (1.0 + t126);
+            let t130_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t128 * t129_inv));
+            let t131: f64 = 1.0 - (calspan_kmu * t130_total_slip);
+            let t132_inv: f64 = t125_inv * t125_inv * t125_inv;
+            let t133_inv: f64 = t125_inv * t125_inv;
+            let t152_sq: f64 = t136 * t136;
+            let t154_inv: f64 = 1.0 / t144_fz_rr;
+            let t157: f64 = t155 + t156_sq;
+            let t158_inv: f64 = 1.0 / (1.0 + t155);
+            let t159_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t157 * t158_inv));
+            let t160: f64 = 1.0 - (calspan_kmu * t159_total_slip);
+            let t161_inv: f64 = t154_inv * t154_inv * t154_inv;
+            let t162_inv: f64 = t154_inv * t154_inv;
+            let t191_rsqrt: f64 = 1.0 / t70_total_slip;
+            let t194_rsqrt: f64 = 1.0 / t101_total_slip;
+            let t197_rsqrt: f64 = 1.0 / t130_total_slip;
+            let t200_rsqrt: f64 = 1.0 / t159_total_slip;
+            let t210: f64 = calspan_a0 + t56 + t58 - t55_c_slip;
+            let t211_c_slip_mod: f64 = t55_c_slip + (t70_total_slip * t210);
+            let t212_sq: f64 = t211_c_slip_mod * t211_c_slip_mod;
+            let t213_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t209 + (t67_sq * t212_sq));
+            let t218: f64 = calspan_a0 + t87 + t89 - t86_c_slip;
+            let t219_c_slip_mod: f64 = t86_c_slip + (t101_total_slip * t218);
+            let t220_sq: f64 = t219_c_slip_mod * t219_c_slip_mod;
+            let t221_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t216 + (t98_sq * t220_sq));
+            let t226: f64 = calspan_a0 + t117 + t119 - t116_c_slip;
+            let t227_c_slip_mod: f64 = t116_c_slip + (t130_total_slip * t226);
+            let t228_sq: f64 = t227_c_slip_mod * t227_c_slip_mod;
+            let t232: f64 = calspan_a0 + t146 + t148 - t145_c_slip;
+            let t233_c_slip_mod: f64 = t145_c_slip + (t159_total_slip * t232);
+            let t234_sq: f64 = t233_c_slip_mod * t233_c_slip_mod;
+            let t238: f64 = t57_sq * t63_sq;
+            let t239: f64 = k9_sq_force_guard + t209
+                + (t64_inv * k13_sq_calspan_cs_fz * t238);
+            let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
+            let t241_pow: f64 = t239 * t240_sqrt;
+            let t242: f64 = t7_inv * t72_inv;
+            let t243: f64 = k14 * t241_pow * t242;
+            let t244: f64 = t8_inv * t73_inv;
+            let t245: f64 = k15 * t244;
+            let t246: f64 = t6_inv * t65_inv;
+            let t247: f64 = t240_sqrt * t246;
+            let t248: f64 = t243 + (t239 * t245) + t247;
+            let t249: f64 = k16 * t244;
+            let t250_inv: f64 = 1.0 / (1.0 + t243 + (t239 * t249) + (k17 * t247));
+            let t256: f64 = t94_sq * t95_inv;
+            let t257: f64 = k9_sq_force_guard + t216 + (t217 * t256);
+            let t258_sqrt: f64 = ::vehicle::math::sqrt(t257);
+            let t259_pow: f64 = t257 * t258_sqrt;
+            let t260: f64 = t12_inv * t103_inv;
+            let t261: f64 = k14 * t259_pow * t260;
+            let t262: f64 = t13_inv * t104_inv;
+            let t263: f64 = k15 * t262;
+            let t264: f64 = t11_inv * t96_inv;
+            let t265: f64 = t258_sqrt * t264;
+            let t266: f64 = t261 + (t257 * t263) + t265;
+            let t267: f64 = k16 * t262;
+            let t268_inv: f64 = 1.0 / (1.0 + t261 + (t257 * t267) + (k17 * t265));
+            let t275: f64 = t123_sq * t124_inv;
+            let t276: f64 = k9_sq_force_guard + t274 + (t225 * t275);
+            let t277_sqrt: f64 = ::vehicle::math::sqrt(t276);
+            let t278_pow: f64 = t276 * t277_sqrt;
+            let t279: f64 = t19_inv * t132_inv;
+            let t280: f64 = k14 * t278_pow * t279;
+            let t281: f64 = t20_inv * t133_inv;
+            let t282: f64 = k15 * t281;
+            let t283: f64 = t18_inv * t125_inv;
+            let t284: f64 = t277_sqrt * t283;
+            let t285: f64 = t280 + (t276 * t282) + t284;
+            let t286: f64 = k16 * t281;
+            let t287_inv: f64 = 1.0 / (1.0 + t280 + (t276 * t286) + (k17 * t284));
+            let t288_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t274 + (t127_sq * t228_sq));
+            let t297: f64 = t152_sq * t153_inv;
+            let t298: f64 = k9_sq_force_guard + t296 + (t231 * t297);
+            let t299_sqrt: f64 = ::vehicle::math::sqrt(t298);
+            let t300_pow: f64 = t298 * t299_sqrt;
+            let t301: f64 = t24_inv * t161_inv;
+            let t302: f64 = k14 * t300_pow * t301;
+            let t303: f64 = t25_inv * t162_inv;
+            let t304: f64 = k15 * t303;
+            let t305: f64 = t23_inv * t154_inv;
+            let t306: f64 = t299_sqrt * t305;
+            let t307: f64 = t302 + (t298 * t304) + t306;
+            let t308: f64 = k16 * t303;
+            let t309_inv: f64 = 1.0 / (1.0 + t302 + (t298 * t308) + (k17 * t306));
+            let t310_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t296 + (t156_sq * t234_sq));
+            let t322: f64 = t320 + (t63_sq * t64_inv * t321);
+            let t323: f64 = t178 + (t70_total_slip * (t179 + t318 - t178));
+            let t324: f64 = t242 * (k64 * t240_sqrt);
+            let t325: f64 = t322 * t324;
+            let t326: f64 = t7_inv * t177 * (t65_inv * t65_inv * t65_inv * t65_inv) * k65
+                * t241_pow;
+            let t327: f64 = (t8_inv * t239) * (t72_inv * t177);
+            let t328: f64 = t246 * (1.0 / t240_sqrt);
+            let t329: f64 = (t6_inv * t240_sqrt) * (t73_inv * t177);
+            let t330: f64 = t67_sq * t211_c_slip_mod;
+            let t331: f64 = t320 + (2.0 * t323 * t330);
+            let t332: f64 = t48_slip_fl * t211_c_slip_mod;
+            let t333: f64 = t248 * t250_inv;
+            let t334: f64 = t213_rsqrt * t333;
+            let t335: f64 = (t5_mu_road_fl * t71) * (t177 * t334);
+            let t336: f64 = t71 * t214;
+            let t337: f64 = t213_rsqrt * t336;
+            let t338: f64 = t333 * t337;
+            let t339: f64 = t48_slip_fl * t338;
+            let t340: f64 = t250_inv * t337;
+            let t341: f64 = t332 * t340;
+            let t342: f64 = t337 * (t248 * (t250_inv * t250_inv));
+            let t343: f64 = t332 * t342;
+            let t344: f64 = t333 * ((t213_rsqrt * t213_rsqrt * t213_rsqrt) * t336);
+            let t345: f64 = t332 * t344;
+            let t358: f64 = t340 * t356;
+            let t359: f64 = t342 * t356;
+            let t360: f64 = t344 * t356;
+            let t368: f64 = t366 + (t256 * t367);
+            let t369: f64 = t181 + (t101_total_slip * (t182 + t364 - t181));
+            let t370: f64 = t260 * (k64 * t258_sqrt);
+            let t371: f64 = t368 * t370;
+            let t372: f64 = t12_inv * k65 * t180
+                * (t96_inv * t96_inv * t96_inv * t96_inv) * t259_pow;
+            let t373: f64 = (t13_inv * t257) * (t103_inv * t180);
+            let t374: f64 = t264 * (1.0 / t258_sqrt);
+            let t375: f64 = (t11_inv * t258_sqrt) * (t104_inv * t180);
+            let t376: f64 = t98_sq * t219_c_slip_mod;
+            let t377: f64 = t366 + (2.0 * t369 * t376);
+            let t378: f64 = t79_slip_fr * t219_c_slip_mod;
+            let t379: f64 = t266 * t268_inv;
+            let t380: f64 = t221_rsqrt * t379;
+            let t381: f64 = (t10_mu_road_fr * t102) * (t180 * t380);
+            let t382: f64 = t102 * t222;
+            let t383: f64 = t221_rsqrt * t382;
+            let t384: f64 = t379 * t383;
+            let t385: f64 = t79_slip_fr * t384;
+            let t386: f64 = t268_inv * t383;
+            let t387: f64 = t378 * t386;
+            let t388: f64 = t383 * (t266 * (t268_inv * t268_inv));
+            let t389: f64 = t378 * t388;
+            let t390: f64 = t379 * ((t221_rsqrt * t221_rsqrt * t221_rsqrt) * t382);
+            let t391: f64 = t378 * t390;
+            let t404: f64 = t386 * t402;
+            let t405: f64 = t388 * t402;
+            let t406: f64 = t390 * t402;
+            let t414: f64 = t412 + (t275 * t413);
+            let t415: f64 = t184 + (t130_total_slip * (t185 + t410 - t184));
+            let t416: f64 = t279 * (k64 * t277_sqrt);
+            let t417: f64 = t414 * t416;
+            let t418: f64 = t19_inv * k65 * t183
+                * (t125_inv * t125_inv * t125_inv * t125_inv) * t278_pow;
+            let t419: f64 = (t20_inv * t276) * (t132_inv * t183);
+            let t420: f64 = t283 * (1.0 / t277_sqrt);
+            let t421: f64 = (t18_inv * t277_sqrt) * (t133_inv * t183);
+            let t422: f64 = t127_sq * t227_c_slip_mod;
+            let t423: f64 = t412 + (2.0 * t415 * t422);
+            let t424: f64 = t109_slip_rl * t227_c_slip_mod;
+            let t425: f64 = t285 * t287_inv;
+            let t426: f64 = t288_rsqrt * t425;
+            let t427: f64 = (t16_mu_road_rl * t131) * (t183 * t426);
+            let t428: f64 = t131 * t229;
+            let t429: f64 = t288_rsqrt * t428;
+            let t430: f64 = t425 * t429;
+            let t431: f64 = t109_slip_rl * t430;
+            let t432: f64 = t287_inv * t429;
+            let t433: f64 = t424 * t432;
+            let t434: f64 = t429 * (t285 * (t287_inv * t287_inv));
+            let t435: f64 = t424 * t434;
+            let t436: f64 = t425 * ((t288_rsqrt * t288_rsqrt * t288_rsqrt) * t428);
+            let t437: f64 = t424 * t436;
+            let t450: f64 = t432 * t448;
+            let t451: f64 = t434 * t448;
+            let t452: f64 = t436 * t448;
+            let t460: f64 = t458 + (t297 * t459);
+            let t461: f64 = t187 + (t159_total_slip * (t188 + t456 - t187));
+            let t462: f64 = t301 * (k64 * t299_sqrt);
+            let t463: f64 = t460 * t462;
+            let t464: f64 = t24_inv * k65 * t186
+                * (t154_inv * t154_inv * t154_inv * t154_inv) * t300_pow;
+            let t465: f64 = (t25_inv * t298) * (t161_inv * t186);
+            let t466: f64 = t305 * (1.0 / t299_sqrt);
+            let t467: f64 = (t23_inv * t299_sqrt) * (t162_inv * t186);
+            let t468: f64 = t156_sq * t233_c_slip_mod;
+            let t469: f64 = t458 + (2.0 * t461 * t468);
+            let t470: f64 = t138_slip_rr * t233_c_slip_mod;
+            let t471: f64 = t307 * t309_inv;
+            let t472: f64 = t310_rsqrt * t471;
+            let t473: f64 = (t22_mu_road_rr * t160) * (t186 * t472);
+            let t474: f64 = t160 * t235;
+            let t475: f64 = t310_rsqrt * t474;
+            let t476: f64 = t471 * t475;
+            let t477: f64 = t138_slip_rr * t476;
+            let t478: f64 = t309_inv * t475;
+            let t479: f64 = t470 * t478;
+            let t480: f64 = t475 * (t307 * (t309_inv * t309_inv));
+            let t481: f64 = t470 * t480;
+            let t482: f64 = t471 * ((t310_rsqrt * t310_rsqrt * t310_rsqrt) * t474);
+            let t483: f64 = t470 * t482;
+            let t496: f64 = t478 * t494;
+            let t497: f64 = t480 * t494;
+            let t498: f64 = t482 * t494;
+            let t502: f64 = (t57_sq * k76 * t501)
+                + (t190 * (t50_inv * t50_inv * t50_inv) * k77 * t238);
+            let t503: f64 = t324 * t502;
+            let t504: f64 = t48_slip_fl * t212_sq;
+            let t505: f64 = t191_rsqrt * t210;
+            let t506: f64 = t69_inv * t189_select;
+            let t507: f64 = t505 * t506;
+            let t508: f64 = (2.0 * t189_select * t504)
+                + (2.0 * (t48_slip_fl * t48_slip_fl * t48_slip_fl) * t211_c_slip_mod
+                    * t507);
+            let t509: f64 = t211_c_slip_mod * t338;
+            let t510: f64 = t334 * (t191_rsqrt * t214);
+            let t511: f64 = calspan_kmu * t506;
+            let t518: f64 = t356 * t510;
+            let t520: f64 = t79_slip_fr * t220_sq;
+            let t521: f64 = t194_rsqrt * t218;
+            let t522: f64 = t100_inv * t192_select;
+            let t523: f64 = t521 * t522;
+            let t524: f64 = (2.0 * t192_select * t520)
+                + (2.0 * (t79_slip_fr * t79_slip_fr * t79_slip_fr) * t219_c_slip_mod
+                    * t523);
+            let t525: f64 = t219_c_slip_mod * t384;
+            let t526: f64 = t380 * (t194_rsqrt * t222);
+            let t527: f64 = calspan_kmu * t522;
+            let t534: f64 = t402 * t526;
+            let t536: f64 = t118_sq * t535;
+            let t537: f64 = (k76 * t536)
+                + (t118_sq * t123_sq * k77 * t196 * (t111_inv * t111_inv * t111_inv));
+            let t538: f64 = t416 * t537;
+            let t540: f64 = t197_rsqrt * t226;
+            let t541: f64 = t129_inv * t195_select;
+            let t542: f64 = t540 * t541;
+            let t543: f64 = (2.0 * t228_sq * t539)
+                + (2.0 * (t109_slip_rl * t109_slip_rl * t109_slip_rl) * t227_c_slip_mod
+                    * t542);
+            let t544: f64 = t227_c_slip_mod * t430;
+            let t545: f64 = t426 * (t197_rsqrt * t229);
+            let t554: f64 = t448 * t545;
+            let t556: f64 = t147_sq * t555;
+            let t557: f64 = (k76 * t556)
+                + (t147_sq * t152_sq * k77 * t199 * (t140_inv * t140_inv * t140_inv));
+            let t558: f64 = t462 * t557;
+            let t560: f64 = t200_rsqrt * t232;
+            let t561: f64 = t158_inv * t198_select;
+            let t562: f64 = t560 * t561;
+            let t563: f64 = (2.0 * t234_sq * t559)
+                + (2.0 * (t138_slip_rr * t138_slip_rr * t138_slip_rr) * t233_c_slip_mod
+                    * t562);
+            let t564: f64 = t233_c_slip_mod * t476;
+            let t565: f64 = t472 * (t200_rsqrt * t235);
+            let t574: f64 = t494 * t565;
+            let t583: f64 = t501 * t582;
+            let t584: f64 = t578 + t581 + (t30_cos * t583);
+            let t585: f64 = 2.0 * t31_sin * t576;
+            let t586: f64 = (-2.0) * t30_cos * t579;
+            let t587: f64 = t68 * (t69_inv * t69_inv);
+            let t588: f64 = t324 * t584;
+            let t589: f64 = t330 * t505;
+            let t602: f64 = t519 * t601;
+            let t603: f64 = t597 + t600 + (t30_cos * t602);
+            let t604: f64 = 2.0 * t31_sin * t595;
+            let t605: f64 = (-2.0) * t30_cos * t598;
+            let t606: f64 = t99 * (t100_inv * t100_inv);
+            let t607: f64 = t370 * t603;
+            let t608: f64 = t376 * t521;
+            let t618: f64 = t617 + (t124_inv * t225 * (t27 - t3 + (omega_rl * k78)));
+            let t620: f64 = t128 * (t129_inv * t129_inv);
+            let t621: f64 = (t129_inv * ((2.0 * t619) - t616)) + (t616 * t620);
+            let t622: f64 = t416 * t618;
+            let t623: f64 = t422 * t540;
+            let t624: f64 = t617 + (2.0 * t228_sq * t619) + (t621 * t623);
+            let t634: f64 = t633 + (t153_inv * (t3 + t27 + (omega_rr * k78)) * t231);
+            let t636: f64 = t157 * (t158_inv * t158_inv);
+            let t637: f64 = (t158_inv * ((2.0 * t635) - t632)) + (t632 * t636);
+            let t638: f64 = t462 * t634;
+            let t639: f64 = t468 * t560;
+            let t640: f64 = t633 + (2.0 * t234_sq * t635) + (t637 * t639);
+            let t646: f64 = t338 * t645;
+            let t648: f64 = t338 * t647;
+            let t649: f64 = k84 * t518;
+            let t652: f64 = t384 * t651;
+            let t654: f64 = t384 * t653;
+            let t655: f64 = k84 * t534;
+            let t659: f64 = k84 * t554;
+            let t663: f64 = k84 * t574;
+            let t667: f64 = t665 + t666 + (t31_sin * t583);
+            let t668: f64 = (-2.0) * t30_cos * t576;
+            let t669: f64 = (-2.0) * t31_sin * t579;
+            let t670: f64 = t324 * t667;
+            let t673: f64 = t671 + t672 + (t31_sin * t602);
+            let t674: f64 = (-2.0) * t30_cos * t595;
+            let t675: f64 = (-2.0) * t31_sin * t598;
+            let t676: f64 = t370 * t673;
+            let t678: f64 = t416 * t677;
+            let t680: f64 = t462 * t679;
+            let t686: f64 = t684 + t685 + (t170 * t583);
+            let t687: f64 = 2.0 * t576 * t683;
+            let t688: f64 = (-2.0) * t170 * t579;
+            let t689: f64 = t324 * t686;
+            let t693: f64 = t691 + t692 + (t174 * t602);
+            let t694: f64 = 2.0 * t595 * t690;
+            let t695: f64 = (-2.0) * t174 * t598;
+            let t696: f64 = t370 * t693;
+            let t703: f64 = t700 + t702 - (k88 * t536);
+            let t704: f64 = t121_inv * t699;
+            let t706: f64 = (t129_inv * (t704 + t701 + (2.0 * t705)))
+                - (t620 * (t704 + t701));
+            let t707: f64 = t416 * t703;
+            let t708: f64 = t700 + t702 + (2.0 * t228_sq * t705) + (t623 * t706);
+            let t717: f64 = t714 + t716 + (k88 * t556);
+            let t718: f64 = t150_inv * t699;
+            let t720: f64 = (t158_inv * (t718 - t715 + (2.0 * t719)))
+                - (t636 * (t718 - t715));
+            let t721: f64 = t462 * t717;
+            let t722: f64 = t714 + t716 + (2.0 * t234_sq * t719) + (t639 * t720);
+            let t726: f64 = t245 + (0.5 * t328);
+            let t727: f64 = t325 + t326 + (t322 * t726) + (k66 * t327) - t329;
+            let t728: f64 = t249 + (k68 * t328);
+            let t729: f64 = t325 + t326 + (t322 * t728) + (k67 * t327) + (k69 * t329);
+            let t736: f64 = t263 + (0.5 * t374);
+            let t737: f64 = t371 + t372 + (t368 * t736) + (k66 * t373) - t375;
+            let t738: f64 = t267 + (k68 * t374);
+            let t739: f64 = t371 + t372 + (t368 * t738) + (k67 * t373) + (k69 * t375);
+            let t746: f64 = t282 + (0.5 * t420);
+            let t747: f64 = t417 + t418 + (t414 * t746) + (k66 * t419) - t421;
+            let t748: f64 = t286 + (k68 * t420);
+            let t749: f64 = t417 + t418 + (t414 * t748) + (k67 * t419) + (k69 * t421);
+            let t753: f64 = t304 + (0.5 * t466);
+            let t754: f64 = t463 + t464 + (t460 * t753) + (k66 * t465) - t467;
+            let t755: f64 = t308 + (k68 * t466);
+            let t756: f64 = t463 + t464 + (t460 * t755) + (k67 * t465) + (k69 * t467);
+            let t760: f64 = t503 + (t502 * t726);
+            let t761: f64 = t503 + (t502 * t728);
+            let t768: f64 = t88_sq
+                * ((k76 * t519) + (t94_sq * k77 * t193 * (t81_inv * t81_inv * t81_inv)));
+            let t769: f64 = t370 * t768;
+            let t770: f64 = t769 + (t736 * t768);
+            let t771: f64 = t769 + (t738 * t768);
+            let t778: f64 = t538 + (t537 * t746);
+            let t779: f64 = t538 + (t537 * t748);
+            let t784: f64 = t558 + (t557 * t753);
+            let t785: f64 = t558 + (t557 * t755);
+            let t792: f64 = (t69_inv * (t585 + t586 + (2.0 * t48_slip_fl * t791_select)))
+                - ((t585 + t586) * t587);
+            let t793: f64 = t588 + (t584 * t726);
+            let t794: f64 = t588 + (t584 * t728);
+            let t795: f64 = t578 + t581 + (2.0 * t504 * t791_select) + (t792 * t589);
+            let t796: f64 = (t510 * (k83 * t332)) - (0.5 * (t339 * t505));
+            let t802: f64 = (t100_inv
+                * (t604 + t605 + (2.0 * t79_slip_fr * t801_select)))
+                - ((t604 + t605) * t606);
+            let t803: f64 = t607 + (t603 * t736);
+            let t804: f64 = t607 + (t603 * t738);
+            let t805: f64 = t597 + t600 + (2.0 * t520 * t801_select) + (t802 * t608);
+            let t806: f64 = (t526 * (k83 * t378)) - (0.5 * (t385 * t521));
+            let t810: f64 = t622 + (t618 * t746);
+            let t811: f64 = t622 + (t618 * t748);
+            let t812: f64 = (t545 * (k83 * t424)) - (0.5 * (t431 * t540));
+            let t814: f64 = t638 + (t634 * t753);
+            let t815: f64 = t638 + (t634 * t755);
+            let t816: f64 = (t565 * (k83 * t470)) - (0.5 * (t477 * t560));
+            let t831: f64 = (t69_inv * (t668 + t669 + (2.0 * t48_slip_fl * t830_select)))
+                - (t587 * (t668 + t669));
+            let t832: f64 = t670 + (t667 * t726);
+            let t833: f64 = t670 + (t667 * t728);
+            let t834: f64 = t665 + t666 + (2.0 * t504 * t830_select) + (t589 * t831);
+            let t839: f64 = (t100_inv
+                * (t674 + t675 + (2.0 * t79_slip_fr * t838_select)))
+                - (t606 * (t674 + t675));
+            let t840: f64 = t676 + (t673 * t736);
+            let t841: f64 = t676 + (t673 * t738);
+            let t842: f64 = t671 + t672 + (2.0 * t520 * t838_select) + (t608 * t839);
+            let t846: f64 = (t121_inv * t206) * (t129_inv - t620);
+            let t847: f64 = t678 + (t677 * t746);
+            let t848: f64 = t678 + (t677 * t748);
+            let t849: f64 = t677 + (t623 * t846);
+            let t852: f64 = (t150_inv * t206) * (t158_inv - t636);
+            let t853: f64 = t680 + (t679 * t753);
+            let t854: f64 = t680 + (t679 * t755);
+            let t855: f64 = t679 + (t639 * t852);
+            let t869: f64 = (t69_inv * (t687 + t688 + (2.0 * t48_slip_fl * t868_select)))
+                - (t587 * (t687 + t688));
+            let t870: f64 = t689 + (t686 * t726);
+            let t871: f64 = t689 + (t686 * t728);
+            let t872: f64 = t684 + t685 + (2.0 * t504 * t868_select) + (t589 * t869);
+            let t877: f64 = (t100_inv
+                * (t694 + t695 + (2.0 * t79_slip_fr * t876_select)))
+                - (t606 * (t694 + t695));
+            let t878: f64 = t696 + (t693 * t736);
+            let t879: f64 = t696 + (t693 * t738);
+            let t880: f64 = t691 + t692 + (2.0 * t520 * t876_select) + (t608 * t877);
+            let t884: f64 = t707 + (t703 * t746);
+            let t885: f64 = t707 + (t703 * t748);
+            let t887: f64 = t721 + (t717 * t753);
+            let t888: f64 = t721 + (t717 * t755);
             (
-                -(t304 * t306) - (t32_slip_fl * t295 * t310) - (t711 * t312)
-                    + (t713 * t314) + (t303 * t316),
-                (t306 * t330) + (t310 * t331) + (t711 * t332) - (t713 * t333)
-                    + (t303 * t334),
-                -(t352 * t354) - (t63_slip_fr * t343 * t358) - (t721 * t360)
-                    + (t723 * t362) + (t351 * t364),
-                (t354 * t378) + (t358 * t379) + (t721 * t380) - (t723 * t381)
-                    + (t351 * t382),
-                -(t400 * t402) - (t93_slip_rl * t391 * t406) - (t731 * t408)
-                    + (t733 * t410) + (t399 * t412),
-                (t402 * t426) + (t406 * t427) + (t731 * t428) - (t733 * t429)
-                    + (t399 * t430),
-                -(t448 * t450) - (t122_slip_rr * t439 * t454) - (t738 * t456)
-                    + (t740 * t458) + (t447 * t460),
-                (t450 * t474) + (t454 * t475) + (t738 * t476) - (t740 * t477)
-                    + (t447 * t478),
-                -(t173_select * t489) - (t51_sq * t310 * t487) + (t302 * t491 * t492)
-                    - (t312 * t744) + (t314 * t745) + (t316 * t488),
-                (t332 * t744) - (t32_slip_fl * t492 * t498) - (t333 * t745)
-                    + (t334 * t488),
-                -(t176_select * t505) - (t82_sq * t358 * t503) + (t350 * t507 * t508)
-                    - (t360 * t754) + (t362 * t755) + (t364 * t504),
-                (t380 * t754) - (t63_slip_fr * t508 * t514) - (t381 * t755)
-                    + (t382 * t504),
-                (t521 * ((k82 * t398 * t526) - (t111_sq * t405 * t525)))
-                    - (t179_select * t523) - (t408 * t762) + (t410 * t763)
-                    + (t412 * t522),
-                (t428 * t762) - (t113_inv * k82 * t519 * t533) - (t429 * t763)
-                    + (t430 * t522),
-                (t540 * ((k82 * t446 * t545) - (t140_sq * t453 * t544)))
-                    - (t182_select * t542) - (t456 * t768) + (t458 * t769)
-                    + (t460 * t541),
-                (t476 * t768) - (t142_inv * k82 * t538 * t552) - (t477 * t769)
-                    + (t478 * t541),
-                (t776 * t780) - (t489 * t775_select) - (t312 * t777) + (t314 * t778)
-                    + (t316 * t779),
-                (t786 * t790) - (t505 * t785_select) - (t360 * t787) + (t362 * t788)
-                    + (t364 * t789),
-                (t601 * t796) - (t523 * t594_select) - (t408 * t794) + (t410 * t795)
-                    + (t412 * t604),
-                (t619 * t800) - (t542 * t612_select) - (t456 * t798) + (t458 * t799)
-                    + (t460 * t622),
-                (t15_sin * t630) - (t14_cos * t632) + (t776 * t633) + (t332 * t777)
-                    - (t333 * t778) + (t334 * t779),
-                (t15_sin * t636) - (t14_cos * t638) + (t786 * t639) + (t380 * t787)
-                    - (t381 * t788) + (t382 * t789),
-                (t401 * t605 * t642) + (t601 * t643) + (t428 * t794) - (t429 * t795)
-                    + (t430 * t604),
-                (t449 * t623 * t646) + (t619 * t647) + (t476 * t798) - (t477 * t799)
-                    + (t478 * t622),
-                (t780 * t815) - (t489 * t814_select) - (t312 * t816) + (t314 * t817)
-                    + (t316 * t818),
-                (t790 * t823) - (t505 * t822_select) - (t360 * t824) + (t362 * t825)
-                    + (t364 * t826),
-                (t796 * t830) - (t408 * t831) + (t410 * t832) + (t412 * t833),
-                (t800 * t836) - (t456 * t837) + (t458 * t838) + (t460 * t839),
-                -(t14_cos * t630) - (t15_sin * t632) + (t633 * t815) + (t332 * t816)
-                    - (t333 * t817) + (t334 * t818),
-                -(t14_cos * t636) - (t15_sin * t638) + (t639 * t823) + (t380 * t824)
-                    - (t381 * t825) + (t382 * t826),
-                (t643 * t830) - (t406 * t665) + (t428 * t831) - (t429 * t832)
-                    + (t430 * t833),
-                (t647 * t836) - (t454 * t667) + (t476 * t837) - (t477 * t838)
-                    + (t478 * t839),
-                (t780 * t853) - (t489 * t852_select) - (t312 * t854) + (t314 * t855)
-                    + (t316 * t856),
-                (t790 * t861) - (t505 * t860_select) - (t360 * t862) + (t362 * t863)
-                    + (t364 * t864),
-                (t692 * t796) - (t523 * t684_select) - (t408 * t868) + (t410 * t869)
-                    + (t412 * t694),
-                (t705 * t800) - (t542 * t698_select) - (t456 * t871) + (t458 * t872)
-                    + (t460 * t707),
-                (t630 * t669) - (t154 * t632) + (t633 * t853) + (t332 * t854)
-                    - (t333 * t855) + (t334 * t856),
-                (t636 * t676) - (t158 * t638) + (t639 * t861) + (t380 * t862)
-                    - (t381 * t863) + (t382 * t864),
-                ((t401 * t404) * ((k101 * t665) + (t25_vwx_rl * k102 * t641)))
-                    + (t643 * t692) + (t428 * t868) - (t429 * t869) + (t430 * t694),
-                ((t449 * t452) * ((k101 * t667) + (t26_vwx_rr * k103 * t645)))
-                    + (t647 * t705) + (t476 * t871) - (t477 * t872) + (t478 * t707),
+                -(t332 * t335) - (t323 * t339) - (t727 * t341) + (t729 * t343)
+                    + (0.5 * t331 * t345),
+                (t335 * t356) + (t338 * t357) + (t727 * t358) - (t729 * t359)
+                    - (0.5 * t331 * t360),
+                -(t378 * t381) - (t369 * t385) - (t737 * t387) + (t739 * t389)
+                    + (0.5 * t377 * t391),
+                (t381 * t402) + (t384 * t403) + (t737 * t404) - (t739 * t405)
+                    - (0.5 * t377 * t406),
+                -(t424 * t427) - (t415 * t431) - (t747 * t433) + (t749 * t435)
+                    + (0.5 * t423 * t437),
+                (t427 * t448) + (t430 * t449) + (t747 * t450) - (t749 * t451)
+                    - (0.5 * t423 * t452),
+                -(t470 * t473) - (t461 * t477) - (t754 * t479) + (t756 * t481)
+                    + (0.5 * t469 * t483),
+                (t473 * t494) + (t476 * t495) + (t754 * t496) - (t756 * t497)
+                    - (0.5 * t469 * t498),
+                -(t189_select * t509) - (t67_sq * t338 * t507) + (t330 * t510 * t511)
+                    - (t341 * t760) + (t343 * t761) + (0.5 * t345 * t508),
+                (t358 * t760) - (t48_slip_fl * t511 * t518) - (t359 * t761)
+                    - (0.5 * t360 * t508),
+                -(t192_select * t525) - (t98_sq * t384 * t523) + (t376 * t526 * t527)
+                    - (t387 * t770) + (t389 * t771) + (0.5 * t391 * t524),
+                (t404 * t770) - (t79_slip_fr * t527 * t534) - (t405 * t771)
+                    - (0.5 * t406 * t524),
+                -(t195_select * t544) - (t127_sq * t430 * t542)
+                    + (calspan_kmu * t422 * t541 * t545) - (t433 * t778) + (t435 * t779)
+                    + (0.5 * t437 * t543),
+                (t450 * t778) - (calspan_kmu * t129_inv * t539 * t554) - (t451 * t779)
+                    - (0.5 * t452 * t543),
+                -(t198_select * t564) - (t156_sq * t476 * t562)
+                    + (calspan_kmu * t468 * t561 * t565) - (t479 * t784) + (t481 * t785)
+                    + (0.5 * t483 * t563),
+                (t496 * t784) - (calspan_kmu * t158_inv * t559 * t574) - (t497 * t785)
+                    - (0.5 * t498 * t563),
+                (t792 * t796) - (t509 * t791_select) - (t341 * t793) + (t343 * t794)
+                    + (0.5 * t345 * t795),
+                (t802 * t806) - (t525 * t801_select) - (t387 * t803) + (t389 * t804)
+                    + (0.5 * t391 * t805),
+                (t621 * t812) - (t544 * t614_select) - (t433 * t810) + (t435 * t811)
+                    + (0.5 * t437 * t624),
+                (t637 * t816) - (t564 * t630_select) - (t479 * t814) + (t481 * t815)
+                    + (0.5 * t483 * t640),
+                (t31_sin * t646) - (t30_cos * t648) + (t792 * t649) + (t358 * t793)
+                    - (t359 * t794) - (0.5 * t360 * t795),
+                (t31_sin * t652) - (t30_cos * t654) + (t802 * t655) + (t404 * t803)
+                    - (t405 * t804) - (0.5 * t406 * t805),
+                (t621 * t659) - (0.5 * t430 * t658) + (t450 * t810) - (t451 * t811)
+                    - (0.5 * t452 * t624),
+                (t637 * t663) - (0.5 * t476 * t662) + (t496 * t814) - (t497 * t815)
+                    - (0.5 * t498 * t640),
+                (t796 * t831) - (t509 * t830_select) - (t341 * t832) + (t343 * t833)
+                    + (0.5 * t345 * t834),
+                (t806 * t839) - (t525 * t838_select) - (t387 * t840) + (t389 * t841)
+                    + (0.5 * t391 * t842),
+                (t812 * t846) - (t433 * t847) + (t435 * t848) + (0.5 * t437 * t849),
+                (t816 * t852) - (t479 * t853) + (t481 * t854) + (0.5 * t483 * t855),
+                -(t30_cos * t646) - (t31_sin * t648) + (t649 * t831) + (t358 * t832)
+                    - (t359 * t833) - (0.5 * t360 * t834),
+                -(t30_cos * t652) - (t31_sin * t654) + (t655 * t839) + (t404 * t840)
+                    - (t405 * t841) - (0.5 * t406 * t842),
+                (t659 * t846) - (t430 * t681) + (t450 * t847) - (t451 * t848)
+                    - (0.5 * t452 * t849),
+                (t663 * t852) - (t476 * t682) + (t496 * t853) - (t497 * t854)
+                    - (0.5 * t498 * t855),
+                (t796 * t869) - (t509 * t868_select) - (t341 * t870) + (t343 * t871)
+                    + (0.5 * t345 * t872),
+                (t806 * t877) - (t525 * t876_select) - (t387 * t878) + (t389 * t879)
+                    + (0.5 * t391 * t880),
+                (t706 * t812) - (t544 * t698_select) - (t433 * t884) + (t435 * t885)
+                    + (0.5 * t437 * t708),
+                (t720 * t816) - (t564 * t713_select) - (t479 * t887) + (t481 * t888)
+                    + (0.5 * t483 * t722),
+                (t646 * t683) - (t170 * t648) + (t649 * t869) + (t358 * t870)
+                    - (t359 * t871) - (0.5 * t360 * t872),
+                (t652 * t690) - (t174 * t654) + (t655 * t877) + (t404 * t878)
+                    - (t405 * t879) - (0.5 * t406 * t880),
+                (t430 * t895) + (t659 * t706) + (t450 * t884) - (t451 * t885)
+                    - (0.5 * t452 * t708),
+                (t476 * t897) + (t663 * t720) + (t496 * t887) - (t497 * t888)
+                    - (0.5 * t498 * t722),
             )
         } else {
-            let t35_slip_theory_fl: f64 = t30 * t34_inv;
-            let t58: f64 = 1.0 + t35_slip_theory_fl;
-            let t66_slip_theory_fr: f64 = t61 * t65_inv;
-            let t89: f64 = 1.0 + t66_slip_theory_fr;
-            let t96_slip_theory_rl: f64 = t91 * t95_inv;
-            let t118: f64 = 1.0 + t96_slip_theory_rl;
-            let t125_slip_theory_rr: f64 = t120 * t124_inv;
-            let t147: f64 = 1.0 + t125_slip_theory_rr;
-            let t198_inv: f64 = 1.0 / (2.0 + (2.0 * t35_slip_theory_fl));
-            let t205_inv: f64 = 1.0 / (2.0 + (2.0 * t66_slip_theory_fr));
-            let t206_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t200));
-            let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t96_slip_theory_rl));
-            let t216_inv: f64 = 1.0 / (2.0 + (2.0 * t125_slip_theory_rr));
-            let t228_rsqrt: f64 = 1.0
+            let t51_slip_theory_fl: f64 = t46 * t50_inv;
+            let t74: f64 = 1.0 + t51_slip_theory_fl;
+            let t82_slip_theory_fr: f64 = t77 * t81_inv;
+            let t105: f64 = 1.0 + t82_slip_theory_fr;
+            let t112_slip_theory_rl: f64 = t107 * t111_inv;
+            let t134: f64 = 1.0 + t112_slip_theory_rl;
+            let t141_slip_theory_rr: f64 = t136 * t140_inv;
+            let t163: f64 = 1.0 + t141_slip_theory_rr;
+            let t215_inv: f64 = 1.0 / (2.0 + (2.0 * t51_slip_theory_fl));
+            let t223_inv: f64 = 1.0 / (2.0 + (2.0 * t82_slip_theory_fr));
+            let t224_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t216 + (t98_sq * t217));
+            let t230_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
+            let t236_inv: f64 = 1.0 / (2.0 + (2.0 * t141_slip_theory_rr));
+            let t251_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t193 + (t41_sq * k13_sq_calspan_cs_fz * t51_sq),
+                    k9_sq_force_guard + t209 + (t57_sq * k13_sq_calspan_cs_fz * t67_sq),
                 );
-            let t229: f64 = t38_fz_fl * t198_inv;
-            let t230: f64 = mu0 * t228_rsqrt;
-            let t231_lambda: f64 = t229 * t230;
-            let t244: f64 = t69_fz_fr * t205_inv;
-            let t245: f64 = mu0 * t206_rsqrt;
-            let t246_lambda: f64 = t244 * t245;
-            let t262: f64 = k9_sq_force_guard + t250 + (t111_sq * t207);
-            let t263_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t262);
-            let t264: f64 = t99_fz_rl * t211_inv;
-            let t265: f64 = mu0 * t263_rsqrt;
-            let t266_lambda: f64 = t264 * t265;
-            let t282: f64 = k9_sq_force_guard + t270 + (t140_sq * t212);
-            let t283_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t282);
-            let t284: f64 = t128_fz_rr * t216_inv;
-            let t285: f64 = mu0 * t283_rsqrt;
-            let t286_lambda: f64 = t284 * t285;
-            let t326: f64 = t34_inv * t38_fz_fl;
-            let t327: f64 = calspan_cs_fz * t326;
-            let t328: f64 = t30 * t327;
-            let t336: f64 = t58 * t330;
-            let t374: f64 = t65_inv * t69_fz_fr;
-            let t375: f64 = calspan_cs_fz * t374;
-            let t376: f64 = t61 * t375;
-            let t384: f64 = t89 * t378;
-            let t421: f64 = calspan_cs_fz * t91;
-            let t423: f64 = t95_inv * t99_fz_rl;
-            let t424: f64 = t421 * t423;
-            let t432: f64 = t118 * t426;
-            let t469: f64 = calspan_cs_fz * t120;
-            let t471: f64 = t124_inv * t128_fz_rr;
-            let t472: f64 = t469 * t471;
-            let t480: f64 = t147 * t474;
-            let t493: f64 = t174 * t481;
+            let t252: f64 = t214 * t215_inv;
+            let t253_lambda: f64 = t251_rsqrt * t252;
+            let t269: f64 = t222 * t223_inv;
+            let t270_lambda: f64 = t224_rsqrt * t269;
+            let t289: f64 = k9_sq_force_guard + t274 + (t127_sq * t225);
+            let t290_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t289);
+            let t291: f64 = t229 * t230_inv;
+            let t292_lambda: f64 = t290_rsqrt * t291;
+            let t311: f64 = k9_sq_force_guard + t296 + (t156_sq * t231);
+            let t312_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t311);
+            let t313: f64 = t235 * t236_inv;
+            let t314_lambda: f64 = t312_rsqrt * t313;
+            let t354: f64 = t51_slip_theory_fl * t55_c_slip;
+            let t362: f64 = t74 * t356;
+            let t400: f64 = t82_slip_theory_fr * t86_c_slip;
+            let t408: f64 = t105 * t402;
+            let t446: f64 = t112_slip_theory_rl * t116_c_slip;
+            let t454: f64 = t134 * t448;
+            let t492: f64 = t141_slip_theory_rr * t145_c_slip;
+            let t500: f64 = t163 * t494;
+            let t512: f64 = t190 * t501;
             let (
-                t233_dugoff_saturation,
-                t324_select,
-                t497_select,
-                t782_select,
-                t820_select,
-                t858_select,
-            ) = if t231_lambda < 1.0 {
-                let t232: f64 = 2.0 - t231_lambda;
-                let t317: f64 = t292 + (t51_sq * t293);
-                let t318_pow: f64 = t228_rsqrt * t228_rsqrt * t228_rsqrt;
-                let t319: f64 = t161 * t198_inv;
-                let t320: f64 = t229 * t318_pow;
-                let t321: f64 = k72 * t320;
-                let t322: f64 = t230 * t232;
-                let t323: f64 = t320 * (k73 * t232);
-                let t494_inv: f64 = t198_inv * t198_inv;
-                let t495: f64 = t494_inv
-                    * (t38_fz_fl * ((t34_inv * k83) - (2.0 * t493)));
-                let t496: f64 = ((t38_fz_fl * t38_fz_fl * t38_fz_fl) * k84)
-                    * ((t32_slip_fl * t198_inv) * (t173_select * t318_pow));
-                let t568: f64 = t32_slip_fl * t560;
-                let t569: f64 = t326 * (t228_rsqrt * t494_inv);
-                let t570: f64 = k90 * t569;
-                let t571: f64 = t569 * (k91 * t232);
-                let t781: f64 = t556 + t559 + (t775_select * t568);
-                let t819: f64 = t649 + t650 + (t568 * t814_select);
-                let t857: f64 = t670 + t671 + (t568 * t852_select);
+                t255_dugoff_saturation,
+                t353_select,
+                t516_select,
+                t798_select,
+                t836_select,
+                t874_select,
+            ) = if t253_lambda < 1.0 {
+                let t254: f64 = 2.0 - t253_lambda;
+                let t346: f64 = t320 + (t67_sq * t321);
+                let t347_pow: f64 = t251_rsqrt * t251_rsqrt * t251_rsqrt;
+                let t348: f64 = t5_mu_road_fl * t215_inv;
+                let t349: f64 = t177 * t251_rsqrt;
+                let t350: f64 = t252 * t347_pow;
+                let t351: f64 = t254 * t348;
+                let t352: f64 = t254 * t350;
+                let t513: f64 = t214 * (t251_rsqrt * (t215_inv * t215_inv));
+                let t514: f64 = ((t50_inv * k78) - (2.0 * t512)) * t513;
+                let t515: f64 = (t189_select * t347_pow)
+                    * ((t54_fz_fl * t54_fz_fl * t54_fz_fl)
+                        * (t48_slip_fl * k13_sq_calspan_cs_fz));
+                let t590: f64 = t48_slip_fl * t582;
+                let t591: f64 = t50_inv * t513;
+                let t592: f64 = t254 * t591;
+                let t797: f64 = t578 + t581 + (t791_select * t590);
+                let t835: f64 = t665 + t666 + (t590 * t830_select);
+                let t873: f64 = t684 + t685 + (t590 * t868_select);
                 (
-                    t231_lambda * t232,
-                    (t319 * t322) + (t317 * t323)
-                        + (t231_lambda * ((t317 * t321) - (t230 * t319))),
-                    -(t322 * t495) - (t232 * t496)
-                        + (t231_lambda * ((t230 * t495) + t496)),
-                    (t14_cos * t571) + (t323 * t781)
-                        + (t231_lambda * ((t14_cos * t570) + (t321 * t781))),
-                    (t15_sin * t571) + (t323 * t819)
-                        + (t231_lambda * ((t15_sin * t570) + (t321 * t819))),
-                    (t154 * t571) + (t323 * t857)
-                        + (t231_lambda * ((t154 * t570) + (t321 * t857))),
+                    t253_lambda * t254,
+                    (t349 * t351) - (0.5 * t346 * t352)
+                        + (t253_lambda * ((0.5 * t346 * t350) - (t348 * t349))),
+                    -(t254 * t514) - (t351 * t515)
+                        + (t253_lambda * (t514 + (t348 * t515))),
+                    -(2.0 * t30_cos * t592) - (0.5 * t352 * t797)
+                        + (t253_lambda * ((2.0 * t30_cos * t591) + (0.5 * t350 * t797))),
+                    -(2.0 * t31_sin * t592) - (0.5 * t352 * t835)
+                        + (t253_lambda * ((2.0 * t31_sin * t591) + (0.5 * t350 * t835))),
+                    -(2.0 * t170 * t592) - (0.5 * t352 * t873)
+                        + (t253_lambda * ((2.0 * t170 * t591) + (0.5 * t350 * t873))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t325: f64 = t34_inv * t233_dugoff_saturation;
-            let t335: f64 = t58 * t233_dugoff_saturation;
-            let t509: f64 = t177 * t499;
+            let t361: f64 = t74 * t255_dugoff_saturation;
+            let t517: f64 = t50_inv * t255_dugoff_saturation;
+            let t528: f64 = t193 * t519;
             let (
-                t248_dugoff_saturation,
-                t372_select,
-                t513_select,
-                t792_select,
-                t828_select,
-                t866_select,
-            ) = if t246_lambda < 1.0 {
-                let t247: f64 = 2.0 - t246_lambda;
-                let t365: f64 = t340 + (t82_sq * t341);
-                let t366_pow: f64 = t206_rsqrt * t206_rsqrt * t206_rsqrt;
-                let t367: f64 = t164 * t205_inv;
-                let t368: f64 = t244 * t366_pow;
-                let t369: f64 = k72 * t368;
-                let t370: f64 = t245 * t247;
-                let t371: f64 = t368 * (k73 * t247);
-                let t510_inv: f64 = t205_inv * t205_inv;
-                let t511: f64 = t510_inv
-                    * (t69_fz_fr * ((t65_inv * k83) - (2.0 * t509)));
-                let t512: f64 = (t176_select * (t69_fz_fr * t69_fz_fr * t69_fz_fr))
-                    * ((t63_slip_fr * t205_inv) * (k84 * t366_pow));
-                let t588: f64 = t63_slip_fr * t580;
-                let t589: f64 = t374 * (t206_rsqrt * t510_inv);
-                let t590: f64 = k90 * t589;
-                let t591: f64 = t589 * (k91 * t247);
-                let t791: f64 = t576 + t579 + (t785_select * t588);
-                let t827: f64 = t655 + t656 + (t588 * t822_select);
-                let t865: f64 = t677 + t678 + (t588 * t860_select);
+                t272_dugoff_saturation,
+                t399_select,
+                t532_select,
+                t808_select,
+                t844_select,
+                t882_select,
+            ) = if t270_lambda < 1.0 {
+                let t271: f64 = 2.0 - t270_lambda;
+                let t392: f64 = t366 + (t98_sq * t367);
+                let t393_pow: f64 = t224_rsqrt * t224_rsqrt * t224_rsqrt;
+                let t394: f64 = t10_mu_road_fr * t223_inv;
+                let t395: f64 = t180 * t224_rsqrt;
+                let t396: f64 = t269 * t393_pow;
+                let t397: f64 = t271 * t394;
+                let t398: f64 = t271 * t396;
+                let t529: f64 = t222 * (t224_rsqrt * (t223_inv * t223_inv));
+                let t530: f64 = ((t81_inv * k78) - (2.0 * t528)) * t529;
+                let t531: f64 = (t192_select * t393_pow)
+                    * ((t85_fz_fr * t85_fz_fr * t85_fz_fr)
+                        * (k13_sq_calspan_cs_fz * t79_slip_fr));
+                let t609: f64 = t79_slip_fr * t601;
+                let t610: f64 = t81_inv * t529;
+                let t611: f64 = t271 * t610;
+                let t807: f64 = t597 + t600 + (t801_select * t609);
+                let t843: f64 = t671 + t672 + (t609 * t838_select);
+                let t881: f64 = t691 + t692 + (t609 * t876_select);
                 (
-                    t246_lambda * t247,
-                    (t367 * t370) + (t365 * t371)
-                        + (t246_lambda * ((t365 * t369) - (t245 * t367))),
-                    -(t370 * t511) - (t247 * t512)
-                        + (t246_lambda * ((t245 * t511) + t512)),
-                    (t14_cos * t591) + (t371 * t791)
-                        + (t246_lambda * ((t14_cos * t590) + (t369 * t791))),
-                    (t15_sin * t591) + (t371 * t827)
-                        + (t246_lambda * ((t15_sin * t590) + (t369 * t827))),
-                    (t158 * t591) + (t371 * t865)
-                        + (t246_lambda * ((t158 * t590) + (t369 * t865))),
+                    t270_lambda * t271,
+                    (t395 * t397) - (0.5 * t392 * t398)
+                        + (t270_lambda * ((0.5 * t392 * t396) - (t394 * t395))),
+                    -(t271 * t530) - (t397 * t531)
+                        + (t270_lambda * (t530 + (t394 * t531))),
+                    -(2.0 * t30_cos * t611) - (0.5 * t398 * t807)
+                        + (t270_lambda * ((2.0 * t30_cos * t610) + (0.5 * t396 * t807))),
+                    -(2.0 * t31_sin * t611) - (0.5 * t398 * t843)
+                        + (t270_lambda * ((2.0 * t31_sin * t610) + (0.5 * t396 * t843))),
+                    -(2.0 * t174 * t611) - (0.5 * t398 * t881)
+                        + (t270_lambda * ((2.0 * t174 * t610) + (0.5 * t396 * t881))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t373: f64 = t65_inv * t248_dugoff_saturation;
-            let t383: f64 = t89 * t248_dugoff_saturation;
-            let t527: f64 = t180 * t515;
+            let t407: f64 = t105 * t272_dugoff_saturation;
+            let t533: f64 = t81_inv * t272_dugoff_saturation;
+            let t546: f64 = t196 * t535;
             let (
-                t268_dugoff_saturation,
-                t420_select,
-                t531_select,
-                t610_select,
-                t696_select,
-                t834_select,
-            ) = if t266_lambda < 1.0 {
-                let t267: f64 = 2.0 - t266_lambda;
-                let t413: f64 = t388 + (t111_sq * t389);
-                let t414_pow: f64 = t263_rsqrt * t263_rsqrt * t263_rsqrt;
-                let t415: f64 = t167 * t265;
-                let t416: f64 = t264 * t414_pow;
-                let t417: f64 = k72 * t416;
-                let t418: f64 = t211_inv * t267;
-                let t419: f64 = t416 * (k73 * t267);
-                let t528_inv: f64 = t211_inv * t211_inv;
-                let t529: f64 = (t99_fz_rl * ((t95_inv * k83) - (2.0 * t527)))
-                    * (t265 * t528_inv);
-                let t530: f64 = (k84 * t414_pow)
-                    * ((t99_fz_rl * t99_fz_rl * t99_fz_rl) * t519);
-                let t606: f64 = t102_sq * k64;
-                let t607: f64 = t597 + (t599 * t606);
-                let t608: f64 = t423 * (t263_rsqrt * t528_inv);
-                let t609: f64 = t267 * t608;
-                let t695: f64 = t686 + t688 + (t606 * t691);
-                (
-                    t266_lambda * t267,
-                    (t415 * t418) + (t413 * t419)
-                        + (t266_lambda * ((t413 * t417) - (t211_inv * t415))),
-                    -(t267 * t529) - (t418 * t530)
-                        + (t266_lambda * (t529 + (t211_inv * t530))),
-                    (k91 * t609) + (t419 * t607)
-                        + (t266_lambda * ((k90 * t608) + (t417 * t607))),
-                    (k98 * t609) + (t419 * t695)
-                        + (t266_lambda * ((t417 * t695) - (k98 * t608))),
-                    t661 * (t419 + (t102_sq * k95 * t528_inv * (1.0 / (t262 * t262)))),
-                )
-            } else {
-                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-            };
-            let t422: f64 = t95_inv * t268_dugoff_saturation;
-            let t431: f64 = t118 * t268_dugoff_saturation;
-            let t532: f64 = t268_dugoff_saturation * t423;
-            let t546: f64 = t183 * t534;
-            let (
-                t288_dugoff_saturation,
-                t468_select,
-                t550_select,
+                t294_dugoff_saturation,
+                t445_select,
+                t551_select,
                 t628_select,
-                t709_select,
-                t840_select,
-            ) = if t286_lambda < 1.0 {
-                let t287: f64 = 2.0 - t286_lambda;
-                let t461: f64 = t436 + (t140_sq * t437);
-                let t462_pow: f64 = t283_rsqrt * t283_rsqrt * t283_rsqrt;
-                let t463: f64 = t170 * t285;
-                let t464: f64 = t284 * t462_pow;
-                let t465: f64 = k72 * t464;
-                let t466: f64 = t216_inv * t287;
-                let t467: f64 = t464 * (k73 * t287);
-                let t547_inv: f64 = t216_inv * t216_inv;
-                let t548: f64 = (t128_fz_rr * ((t124_inv * k83) - (2.0 * t546)))
-                    * (t285 * t547_inv);
-                let t549: f64 = (k84 * t462_pow)
-                    * ((t128_fz_rr * t128_fz_rr * t128_fz_rr) * t538);
-                let t624: f64 = t131_sq * k64;
-                let t625: f64 = t615 + (t617 * t624);
-                let t626: f64 = t471 * (t283_rsqrt * t547_inv);
-                let t627: f64 = t287 * t626;
-                let t708: f64 = t699 + t701 + (t624 * t704);
+                t711_select,
+                t850_select,
+            ) = if t292_lambda < 1.0 {
+                let t293: f64 = 2.0 - t292_lambda;
+                let t438: f64 = t412 + (t127_sq * t413);
+                let t439_pow: f64 = t290_rsqrt * t290_rsqrt * t290_rsqrt;
+                let t440: f64 = t16_mu_road_rl * t230_inv;
+                let t441: f64 = t183 * t290_rsqrt;
+                let t442: f64 = t291 * t439_pow;
+                let t443: f64 = t293 * t440;
+                let t444: f64 = t293 * t442;
+                let t547_inv: f64 = t230_inv * t230_inv;
+                let t548: f64 = t229 * (t290_rsqrt * t547_inv);
+                let t549: f64 = ((t111_inv * k78) - (2.0 * t546)) * t548;
+                let t550: f64 = (k13_sq_calspan_cs_fz * t439_pow)
+                    * ((t115_fz_rl * t115_fz_rl * t115_fz_rl) * t539);
+                let t625: f64 = t118_sq * k63;
+                let t626: f64 = t617 + (t619 * t625);
+                let t627: f64 = t111_inv * t548;
+                let t709: f64 = t700 + t702 + (t625 * t705);
+                let t710: f64 = tr * t627;
                 (
-                    t286_lambda * t287,
-                    (t463 * t466) + (t461 * t467)
-                        + (t286_lambda * ((t461 * t465) - (t216_inv * t463))),
-                    -(t287 * t548) - (t466 * t549)
-                        + (t286_lambda * (t548 + (t216_inv * t549))),
-                    (k91 * t627) + (t467 * t625)
-                        + (t286_lambda * ((k90 * t626) + (t465 * t625))),
-                    (t467 * t708) - (k98 * t627)
-                        + (t286_lambda * ((k98 * t626) + (t465 * t708))),
-                    t663 * (t467 + (t131_sq * k95 * t547_inv * (1.0 / (t282 * t282)))),
+                    t292_lambda * t293,
+                    (t441 * t443) - (0.5 * t438 * t444)
+                        + (t292_lambda * ((0.5 * t438 * t442) - (t440 * t441))),
+                    -(t293 * t549) - (t443 * t550)
+                        + (t292_lambda * (t549 + (t440 * t550))),
+                    -(2.0 * t293 * t627) - (0.5 * t444 * t626)
+                        + (t292_lambda * ((2.0 * t627) + (0.5 * t442 * t626))),
+                    (t293 * t710) - (0.5 * t444 * t709)
+                        + (t292_lambda * ((0.5 * t442 * t709) - t710)),
+                    t677
+                        * ((0.5 * (t16_mu_road_rl * t16_mu_road_rl) * t118_sq * t547_inv
+                            * (1.0 / (t289 * t289))) - (0.5 * t444)),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t470: f64 = t124_inv * t288_dugoff_saturation;
-            let t479: f64 = t147 * t288_dugoff_saturation;
-            let t551: f64 = t288_dugoff_saturation * t471;
-            let t572: f64 = t233_dugoff_saturation * t327;
-            let t592: f64 = t248_dugoff_saturation * t375;
-            let t634: f64 = t335 * t629;
-            let t640: f64 = t383 * t635;
-            let t644: f64 = t422 * t426;
-            let t648: f64 = t470 * t474;
-            let t666: f64 = t431 * t665;
-            let t668: f64 = t479 * t667;
-            let t802: f64 = (t325 * t330) - (t335 * t631);
-            let t804: f64 = (t373 * t378) - (t383 * t637);
+            let t453: f64 = t134 * t294_dugoff_saturation;
+            let t552: f64 = t111_inv * t294_dugoff_saturation;
+            let t553: f64 = t115_fz_rl * t552;
+            let t566: f64 = t199 * t555;
+            let (
+                t316_dugoff_saturation,
+                t491_select,
+                t571_select,
+                t644_select,
+                t725_select,
+                t856_select,
+            ) = if t314_lambda < 1.0 {
+                let t315: f64 = 2.0 - t314_lambda;
+                let t484: f64 = t458 + (t156_sq * t459);
+                let t485_pow: f64 = t312_rsqrt * t312_rsqrt * t312_rsqrt;
+                let t486: f64 = t22_mu_road_rr * t236_inv;
+                let t487: f64 = t186 * t312_rsqrt;
+                let t488: f64 = t313 * t485_pow;
+                let t489: f64 = t315 * t486;
+                let t490: f64 = t315 * t488;
+                let t567_inv: f64 = t236_inv * t236_inv;
+                let t568: f64 = t235 * (t312_rsqrt * t567_inv);
+                let t569: f64 = ((t140_inv * k78) - (2.0 * t566)) * t568;
+                let t570: f64 = (k13_sq_calspan_cs_fz * t485_pow)
+                    * ((t144_fz_rr * t144_fz_rr * t144_fz_rr) * t559);
+                let t641: f64 = t147_sq * k63;
+                let t642: f64 = t633 + (t635 * t641);
+                let t643: f64 = t140_inv * t568;
+                let t723: f64 = t714 + t716 + (t641 * t719);
+                let t724: f64 = tr * t643;
+                (
+                    t314_lambda * t315,
+                    (t487 * t489) - (0.5 * t484 * t490)
+                        + (t314_lambda * ((0.5 * t484 * t488) - (t486 * t487))),
+                    -(t315 * t569) - (t489 * t570)
+                        + (t314_lambda * (t569 + (t486 * t570))),
+                    -(2.0 * t315 * t643) - (0.5 * t490 * t642)
+                        + (t314_lambda * ((2.0 * t643) + (0.5 * t488 * t642))),
+                    -(t315 * t724) - (0.5 * t490 * t723)
+                        + (t314_lambda * (t724 + (0.5 * t488 * t723))),
+                    t679
+                        * ((0.5 * (t22_mu_road_rr * t22_mu_road_rr) * t147_sq * t567_inv
+                            * (1.0 / (t311 * t311))) - (0.5 * t490)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t499: f64 = t163 * t316_dugoff_saturation;
+            let t572: f64 = t140_inv * t316_dugoff_saturation;
+            let t573: f64 = t144_fz_rr * t572;
+            let t593: f64 = t55_c_slip * t517;
+            let t612: f64 = t86_c_slip * t533;
+            let t650: f64 = t361 * t645;
+            let t656: f64 = t407 * t651;
+            let t660: f64 = t448 * t552;
+            let t664: f64 = t494 * t572;
+            let t818: f64 = (t356 * t517) - (t361 * t647);
+            let t820: f64 = (t402 * t533) - (t407 * t653);
             (
-                -(t30 * t162 * t325) - (t324_select * t328),
-                (t331 * t335) + (t324_select * t336),
-                -(t61 * t165 * t373) - (t372_select * t376),
-                (t379 * t383) + (t372_select * t384),
-                -(t167 * t421 * t422) - (t420_select * t424),
-                (t427 * t431) + (t420_select * t432),
-                -(t170 * t469 * t470) - (t468_select * t472),
-                (t475 * t479) + (t468_select * t480),
-                (t233_dugoff_saturation * ((k85 * t326) + (t39_c_slip * t493)))
-                    - (t328 * t497_select),
-                (t233_dugoff_saturation * t330 * (-(re * t34_inv) - t493))
-                    + (t336 * t497_select),
-                (t248_dugoff_saturation * ((k85 * t374) + (t70_c_slip * t509)))
-                    - (t376 * t513_select),
-                (t248_dugoff_saturation * t378 * (-(re * t65_inv) - t509))
-                    + (t384 * t513_select),
-                (k85 * t532)
-                    + (t99_fz_rl * t108_inv * t180 * t268_dugoff_saturation * t421)
-                    - (t424 * t531_select),
-                (t268_dugoff_saturation * t426 * (-(re * t95_inv) - t527))
-                    + (t432 * t531_select),
-                (k85 * t551)
-                    + (t128_fz_rr * t137_inv * t183 * t288_dugoff_saturation * t469)
-                    - (t472 * t550_select),
-                (t288_dugoff_saturation * t474 * (-(re * t124_inv) - t546))
-                    + (t480 * t550_select),
-                -(t14_cos * t572) - (t328 * t782_select),
-                -(t14_cos * t592) - (t376 * t792_select),
-                -(calspan_cs_fz * t532) - (t424 * t610_select),
-                -(calspan_cs_fz * t551) - (t472 * t628_select),
-                (t15_sin * t634) + (t14_cos * t802) + (t336 * t782_select),
-                (t15_sin * t640) + (t14_cos * t804) + (t384 * t792_select),
-                t644 - (0.5 * t431 * t642) + (t432 * t610_select),
-                t648 - (0.5 * t479 * t646) + (t480 * t628_select),
-                -(t15_sin * t572) - (t328 * t820_select),
-                -(t15_sin * t592) - (t376 * t828_select),
-                -(t424 * t834_select),
-                -(t472 * t840_select),
-                (t15_sin * t802) - (t14_cos * t634) + (t336 * t820_select),
-                (t15_sin * t804) - (t14_cos * t640) + (t384 * t828_select),
-                (t432 * t834_select) - t666,
-                (t480 * t840_select) - t668,
-                -(t154 * t572) - (t328 * t858_select),
-                -(t158 * t592) - (t376 * t866_select),
-                (k99 * t532) - (t424 * t696_select),
-                (k100 * t551) - (t472 * t709_select),
-                (t634 * t669) + (t154 * t802) + (t336 * t858_select),
-                (t640 * t676) + (t158 * t804) + (t384 * t866_select),
-                (b * t666) + (t431 * t641 * t683) + (k4_y_rr * t644)
-                    + (t432 * t696_select),
-                (b * t668) + (t479 * t645 * t697) + (k3_y_rl * t648)
-                    + (t480 * t709_select),
+                -(t51_slip_theory_fl * t178 * t255_dugoff_saturation)
+                    - (t353_select * t354),
+                (t357 * t361) + (t353_select * t362),
+                -(t82_slip_theory_fr * t181 * t272_dugoff_saturation)
+                    - (t399_select * t400),
+                (t403 * t407) + (t399_select * t408),
+                -(t112_slip_theory_rl * t184 * t294_dugoff_saturation)
+                    - (t445_select * t446),
+                (t449 * t453) + (t445_select * t454),
+                -(t141_slip_theory_rr * t187 * t316_dugoff_saturation)
+                    - (t491_select * t492),
+                (t495 * t499) + (t491_select * t500),
+                (t54_fz_fl * k79 * t517) + (t55_c_slip * t255_dugoff_saturation * t512)
+                    - (t354 * t516_select),
+                (t255_dugoff_saturation * t356 * (-(re * t50_inv) - t512))
+                    + (t362 * t516_select),
+                (t85_fz_fr * k79 * t533) + (t86_c_slip * t272_dugoff_saturation * t528)
+                    - (t400 * t532_select),
+                (t272_dugoff_saturation * t402 * (-(re * t81_inv) - t528))
+                    + (t408 * t532_select),
+                (k79 * t553) + (t116_c_slip * t294_dugoff_saturation * t546)
+                    - (t446 * t551_select),
+                (t294_dugoff_saturation * t448 * (-(re * t111_inv) - t546))
+                    + (t454 * t551_select),
+                (k79 * t573) + (t145_c_slip * t316_dugoff_saturation * t566)
+                    - (t492 * t571_select),
+                (t316_dugoff_saturation * t494 * (-(re * t140_inv) - t566))
+                    + (t500 * t571_select),
+                -(t30_cos * t593) - (t354 * t798_select),
+                -(t30_cos * t612) - (t400 * t808_select),
+                -(t116_c_slip * t552) - (t446 * t628_select),
+                -(t145_c_slip * t572) - (t492 * t644_select),
+                (t31_sin * t650) + (t30_cos * t818) + (t362 * t798_select),
+                (t31_sin * t656) + (t30_cos * t820) + (t408 * t808_select),
+                t660 - (0.5 * t453 * t658) + (t454 * t628_select),
+                t664 - (0.5 * t499 * t662) + (t500 * t644_select),
+                -(t31_sin * t593) - (t354 * t836_select),
+                -(t31_sin * t612) - (t400 * t844_select),
+                -(t446 * t850_select),
+                -(t492 * t856_select),
+                (t31_sin * t818) - (t30_cos * t650) + (t362 * t836_select),
+                (t31_sin * t820) - (t30_cos * t656) + (t408 * t844_select),
+                (t454 * t850_select) - (t453 * t681),
+                (t500 * t856_select) - (t499 * t682),
+                -(t170 * t593) - (t354 * t874_select),
+                -(t174 * t612) - (t400 * t882_select),
+                (k89 * t553) - (t446 * t711_select),
+                (k90 * t573) - (t492 * t725_select),
+                (t650 * t683) + (t170 * t818) + (t362 * t874_select),
+                (t656 * t690) + (t174 * t820) + (t408 * t882_select),
+                (t453 * t895) + (k4_y_rr * t660) + (t454 * t711_select),
+                (t499 * t897) + (k3_y_rl * t664) + (t500 * t725_select),
             )
         };
-        let t716: f64 = (t14_cos * t714_select) - (t15_sin * t715_select);
-        let t717: f64 = (t15_sin * t714_select) + (t14_cos * t715_select);
-        let t718: f64 = k75 * t717;
-        let t719: f64 = k56 * t717;
-        let t726: f64 = (t14_cos * t724_select) - (t15_sin * t725_select);
-        let t727: f64 = (t15_sin * t724_select) + (t14_cos * t725_select);
-        let t728: f64 = k75 * t727;
-        let t729: f64 = k56 * t727;
-        let t736: f64 = k78 * t735_select;
-        let t743: f64 = k78 * t742_select;
-        let t748: f64 = (t14_cos * t746_select) - (t15_sin * t747_select);
-        let t749: f64 = (t15_sin * t746_select) + (t14_cos * t747_select);
-        let t750: f64 = k75 * t749;
-        let t751: f64 = k78 * t749;
-        let t758: f64 = (t14_cos * t756_select) - (t15_sin * t757_select);
-        let t759: f64 = (t15_sin * t756_select) + (t14_cos * t757_select);
-        let t760: f64 = k75 * t759;
-        let t761: f64 = k78 * t759;
-        let t766: f64 = k75 * t765_select;
-        let t767: f64 = k78 * t765_select;
-        let t772: f64 = k75 * t771_select;
-        let t773: f64 = k78 * t771_select;
-        let t806: f64 = t783_select + t793_select;
-        let t807: f64 = t803_select + t805_select;
-        let t808: f64 = t797_select + t801_select
-            - (drag * (t152_sqrt + (t10_sq_vx * (1.0 / t152_sqrt)))) + (t14_cos * t806)
-            - (t15_sin * t807);
-        let t811: f64 = t809_select + t810_select + (t15_sin * t806) + (t14_cos * t807)
-            + t189;
-        let t812: f64 = k54 * t811;
-        let t813: f64 = k56 * t811;
-        let t844: f64 = t821_select + t829_select;
-        let t845: f64 = t842_select + t843_select;
-        let t846: f64 = t835_select + t841_select + (t14_cos * t844) - (t15_sin * t845)
-            - t189;
-        let t849: f64 = t847_select + t848_select + (t15_sin * t844) + (t14_cos * t845);
-        let t850: f64 = k75 * t849;
-        let t851: f64 = k78 * t849;
-        let t876: f64 = t859_select + t867_select;
-        let t877: f64 = t874_select + t875_select;
-        let t878: f64 = t870_select + t873_select + (t14_cos * t876) - (t15_sin * t877)
-            - (vy * k49);
-        let t881: f64 = t879_select + t880_select + (t15_sin * t876) + (t14_cos * t877)
-            + (vx * k49);
-        let t882: f64 = k54 * t881;
-        let t883: f64 = k56 * t881;
+        let t732: f64 = (t30_cos * t730_select) - (t31_sin * t731_select);
+        let t733: f64 = (t31_sin * t730_select) + (t30_cos * t731_select);
+        let t734: f64 = k71 * t733;
+        let t735: f64 = k55 * t733;
+        let t742: f64 = (t30_cos * t740_select) - (t31_sin * t741_select);
+        let t743: f64 = (t31_sin * t740_select) + (t30_cos * t741_select);
+        let t744: f64 = k71 * t743;
+        let t745: f64 = k55 * t743;
+        let t752: f64 = k74 * t751_select;
+        let t759: f64 = k74 * t758_select;
+        let t764: f64 = (t30_cos * t762_select) - (t31_sin * t763_select);
+        let t765: f64 = (t31_sin * t762_select) + (t30_cos * t763_select);
+        let t766: f64 = k71 * t765;
+        let t767: f64 = k74 * t765;
+        let t774: f64 = (t30_cos * t772_select) - (t31_sin * t773_select);
+        let t775: f64 = (t31_sin * t772_select) + (t30_cos * t773_select);
+        let t776: f64 = k71 * t775;
+        let t777: f64 = k74 * t775;
+        let t782: f64 = k71 * t781_select;
+        let t783: f64 = k74 * t781_select;
+        let t788: f64 = k71 * t787_select;
+        let t789: f64 = k74 * t787_select;
+        let t822: f64 = t799_select + t809_select;
+        let t823: f64 = t819_select + t821_select;
+        let t824: f64 = t813_select + t817_select
+            - (drag * (t168_sqrt + (t26_sq_vx * (1.0 / t168_sqrt)))) + (t30_cos * t822)
+            - (t31_sin * t823);
+        let t827: f64 = t825_select + t826_select + (t31_sin * t822) + (t30_cos * t823)
+            + t205;
+        let t828: f64 = k53 * t827;
+        let t829: f64 = k55 * t827;
+        let t860: f64 = t837_select + t845_select;
+        let t861: f64 = t858_select + t859_select;
+        let t862: f64 = t851_select + t857_select + (t30_cos * t860) - (t31_sin * t861)
+            - t205;
+        let t865: f64 = t863_select + t864_select + (t31_sin * t860) + (t30_cos * t861);
+        let t866: f64 = k71 * t865;
+        let t867: f64 = k74 * t865;
+        let t892: f64 = t875_select + t883_select;
+        let t893: f64 = t890_select + t891_select;
+        let t894: f64 = t886_select + t889_select + (t30_cos * t892) - (t31_sin * t893)
+            - (vy * k48);
+        let t899: f64 = t896_select + t898_select + (t31_sin * t892) + (t30_cos * t893)
+            + (vx * k48);
+        let t900: f64 = k53 * t899;
+        let t901: f64 = k55 * t899;
         res[(0, 14)] = 1.0;
         res[(1, 15)] = 1.0;
         res[(2, 16)] = 1.0;
@@ -4589,211 +4639,211 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         res[(12, 25)] = t1_sin_psi;
         res[(12, 26)] = t0_cos_psi;
         res[(13, 27)] = 1.0;
-        res[(14, 0)] = k107;
-        res[(14, 1)] = k108;
-        res[(14, 3)] = k109;
-        res[(14, 4)] = k109;
-        res[(14, 5)] = k110;
-        res[(14, 6)] = k110;
-        res[(14, 14)] = k111;
-        res[(14, 15)] = k112;
-        res[(14, 17)] = k113;
-        res[(14, 18)] = k113;
-        res[(14, 19)] = k114;
-        res[(14, 20)] = k114;
-        res[(15, 0)] = k115;
-        res[(15, 1)] = k116;
-        res[(15, 3)] = k53_inv_iyy * (k74 - (k52 * t716));
-        res[(15, 4)] = k53_inv_iyy * (k74 - (k52 * t726));
-        res[(15, 5)] = k53_inv_iyy * (k26 - (k52 * t734_select));
-        res[(15, 6)] = k53_inv_iyy * (k26 - (k52 * t741_select));
-        res[(15, 14)] = k117;
-        res[(15, 15)] = k118;
-        res[(15, 17)] = k119;
-        res[(15, 18)] = k119;
-        res[(15, 19)] = k120;
-        res[(15, 20)] = k120;
-        res[(15, 21)] = -(k87 * t748);
-        res[(15, 22)] = -(k87 * t758);
-        res[(15, 23)] = -(k87 * t764_select);
-        res[(15, 24)] = -(k87 * t770_select);
-        res[(15, 25)] = -(k87 * t808);
-        res[(15, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t846));
-        res[(15, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t878));
-        res[(16, 2)] = k121;
-        res[(16, 3)] = k59_inv_ixx * (k43 + (k58 * t717));
-        res[(16, 4)] = k59_inv_ixx * (k44 + (k58 * t727));
-        res[(16, 5)] = k59_inv_ixx * (k34 + (k58 * t735_select));
-        res[(16, 6)] = k59_inv_ixx * (k33 + (k58 * t742_select));
-        res[(16, 16)] = k122;
-        res[(16, 17)] = k123;
-        res[(16, 18)] = k124;
-        res[(16, 19)] = k125;
-        res[(16, 20)] = k126;
-        res[(16, 21)] = k88 * t749;
-        res[(16, 22)] = k88 * t759;
-        res[(16, 23)] = k88 * t765_select;
-        res[(16, 24)] = k88 * t771_select;
-        res[(16, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t811));
-        res[(16, 26)] = k88 * t849;
-        res[(16, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t881));
-        res[(17, 0)] = k127;
-        res[(17, 1)] = k128;
-        res[(17, 2)] = k129;
-        res[(17, 3)] = k57_inv_muf * (t719 + k76);
-        res[(17, 4)] = k57_inv_muf * (k42 + t729);
-        res[(17, 5)] = t736;
-        res[(17, 6)] = t743;
-        res[(17, 14)] = k130;
-        res[(17, 15)] = k131;
-        res[(17, 16)] = k132;
-        res[(17, 17)] = k133;
-        res[(17, 21)] = t751;
-        res[(17, 22)] = t761;
-        res[(17, 23)] = t767;
-        res[(17, 24)] = t773;
-        res[(17, 25)] = k57_inv_muf * (t185 + t813);
-        res[(17, 26)] = t851;
-        res[(17, 27)] = k57_inv_muf * (t191 + t883);
-        res[(18, 0)] = k127;
-        res[(18, 1)] = k128;
-        res[(18, 2)] = k134;
-        res[(18, 3)] = k57_inv_muf * (k42 - t719);
-        res[(18, 4)] = k57_inv_muf * (k76 - t729);
-        res[(18, 5)] = -t736;
-        res[(18, 6)] = -t743;
-        res[(18, 14)] = k130;
-        res[(18, 15)] = k131;
-        res[(18, 16)] = k135;
-        res[(18, 18)] = k133;
-        res[(18, 21)] = -t751;
-        res[(18, 22)] = -t761;
-        res[(18, 23)] = -t767;
-        res[(18, 24)] = -t773;
-        res[(18, 25)] = k57_inv_muf * (-t185 - t813);
-        res[(18, 26)] = -t851;
-        res[(18, 27)] = k57_inv_muf * (-t191 - t883);
-        res[(19, 0)] = k136;
-        res[(19, 1)] = k137;
-        res[(19, 2)] = k138;
-        res[(19, 3)] = t718;
-        res[(19, 4)] = t728;
-        res[(19, 5)] = k55_inv_mur * ((k54 * t735_select) + k77);
-        res[(19, 6)] = k75 * t742_select;
-        res[(19, 14)] = k139;
-        res[(19, 15)] = k140;
-        res[(19, 16)] = k141;
-        res[(19, 19)] = k142;
-        res[(19, 21)] = t750;
-        res[(19, 22)] = t760;
-        res[(19, 23)] = t766;
-        res[(19, 24)] = t772;
-        res[(19, 25)] = k55_inv_mur * (t186 + t812);
-        res[(19, 26)] = t850;
-        res[(19, 27)] = k55_inv_mur * (t192 + t882);
-        res[(20, 0)] = k136;
-        res[(20, 1)] = k137;
-        res[(20, 2)] = k143;
-        res[(20, 3)] = -t718;
-        res[(20, 4)] = -t728;
-        res[(20, 5)] = -(k75 * t735_select);
-        res[(20, 6)] = k55_inv_mur * (k77 - (k54 * t742_select));
-        res[(20, 14)] = k139;
-        res[(20, 15)] = k140;
-        res[(20, 16)] = k144;
-        res[(20, 20)] = k142;
-        res[(20, 21)] = -t750;
-        res[(20, 22)] = -t760;
-        res[(20, 23)] = -t766;
-        res[(20, 24)] = -t772;
-        res[(20, 25)] = k55_inv_mur * (-t186 - t812);
-        res[(20, 26)] = -t850;
-        res[(20, 27)] = k55_inv_mur * (-t192 - t882);
-        res[(21, 3)] = k60_inv_iw * (-(re * t714_select) - (t148_tanh * k22 * t161));
-        res[(21, 21)] = k60_inv_iw
-            * (-((1.0 - (t148_tanh * t148_tanh))
-                * ((brake_fl * k21_inv_spin_guard) + (t38_fz_fl * k86)))
-                - (re * t746_select));
-        res[(21, 25)] = -(k93 * t783_select);
-        res[(21, 26)] = -(k93 * t821_select);
-        res[(21, 27)] = -(k93 * t859_select);
-        res[(22, 4)] = k60_inv_iw * (-(re * t724_select) - (k22 * t149_tanh * t164));
-        res[(22, 22)] = k60_inv_iw
-            * (-((1.0 - (t149_tanh * t149_tanh))
-                * ((brake_fr * k21_inv_spin_guard) + (t69_fz_fr * k86)))
-                - (re * t756_select));
-        res[(22, 25)] = -(k93 * t793_select);
-        res[(22, 26)] = -(k93 * t829_select);
-        res[(22, 27)] = -(k93 * t867_select);
-        res[(23, 5)] = k60_inv_iw * (-(re * t734_select) - (k22 * t150_tanh * t167));
-        res[(23, 23)] = k60_inv_iw
-            * (-((1.0 - (t150_tanh * t150_tanh))
-                * ((brake_rl * k21_inv_spin_guard) + (t99_fz_rl * k86)))
-                - (re * t764_select));
-        res[(23, 25)] = -(k93 * t797_select);
-        res[(23, 26)] = -(k93 * t835_select);
-        res[(23, 27)] = -(k93 * t870_select);
-        res[(24, 6)] = k60_inv_iw * (-(re * t741_select) - (k22 * t151_tanh * t170));
-        res[(24, 24)] = k60_inv_iw
-            * (-((1.0 - (t151_tanh * t151_tanh))
-                * ((brake_rr * k21_inv_spin_guard) + (t128_fz_rr * k86)))
-                - (re * t770_select));
-        res[(24, 25)] = -(k93 * t801_select);
-        res[(24, 26)] = -(k93 * t841_select);
-        res[(24, 27)] = -(k93 * t873_select);
-        res[(25, 3)] = k51_inv * t716;
-        res[(25, 4)] = k51_inv * t726;
-        res[(25, 5)] = k51_inv * t734_select;
-        res[(25, 6)] = k51_inv * t741_select;
-        res[(25, 21)] = k51_inv * t748;
-        res[(25, 22)] = k51_inv * t758;
-        res[(25, 23)] = k51_inv * t764_select;
-        res[(25, 24)] = k51_inv * t770_select;
-        res[(25, 25)] = k51_inv * t808;
-        res[(25, 26)] = k51_inv * t846;
-        res[(25, 27)] = k51_inv * t878;
-        res[(26, 3)] = k51_inv * t717;
-        res[(26, 4)] = k51_inv * t727;
-        res[(26, 5)] = k51_inv * t735_select;
-        res[(26, 6)] = k51_inv * t742_select;
-        res[(26, 21)] = k51_inv * t749;
-        res[(26, 22)] = k51_inv * t759;
-        res[(26, 23)] = k51_inv * t765_select;
-        res[(26, 24)] = k51_inv * t771_select;
-        res[(26, 25)] = k51_inv * t811;
-        res[(26, 26)] = k51_inv * t849;
-        res[(26, 27)] = k51_inv * t881;
-        res[(27, 3)] = k61_inv_izz * ((t154 * t714_select) + (t157 * t715_select));
-        res[(27, 4)] = k61_inv_izz * ((t158 * t724_select) + (t160 * t725_select));
-        res[(27, 5)] = k61_inv_izz * ((k4_y_rr * t734_select) - (b * t735_select));
-        res[(27, 6)] = k61_inv_izz * ((k3_y_rl * t741_select) - (b * t742_select));
-        res[(27, 21)] = k61_inv_izz * ((t154 * t746_select) + (t157 * t747_select));
-        res[(27, 22)] = k61_inv_izz * ((t158 * t756_select) + (t160 * t757_select));
-        res[(27, 23)] = k61_inv_izz * ((k4_y_rr * t764_select) - (b * t765_select));
-        res[(27, 24)] = k61_inv_izz * ((k3_y_rl * t770_select) - (b * t771_select));
-        res[(27, 25)] = k61_inv_izz
-            * ((t154 * t783_select) + (t157 * t803_select) + (t158 * t793_select)
-                + (t160 * t805_select) + (k4_y_rr * t797_select)
-                - (b * (t809_select + t810_select)) + (k3_y_rl * t801_select));
-        res[(27, 26)] = k61_inv_izz
-            * ((t154 * t821_select) + (t157 * t842_select) + (t158 * t829_select)
-                + (t160 * t843_select) + (k4_y_rr * t835_select)
-                - (b * (t847_select + t848_select)) + (k3_y_rl * t841_select));
-        res[(27, 27)] = k61_inv_izz
-            * ((t154 * t859_select) + (t157 * t874_select) + (t158 * t867_select)
-                + (t160 * t875_select) + (k4_y_rr * t870_select)
-                - (b * (t879_select + t880_select)) + (k3_y_rl * t873_select));
+        res[(14, 0)] = k94;
+        res[(14, 1)] = k95;
+        res[(14, 3)] = k96;
+        res[(14, 4)] = k96;
+        res[(14, 5)] = k97;
+        res[(14, 6)] = k97;
+        res[(14, 14)] = k98;
+        res[(14, 15)] = k99;
+        res[(14, 17)] = k100;
+        res[(14, 18)] = k100;
+        res[(14, 19)] = k101;
+        res[(14, 20)] = k101;
+        res[(15, 0)] = k102;
+        res[(15, 1)] = k103;
+        res[(15, 3)] = k52_inv_iyy * (k70 - (k51 * t732));
+        res[(15, 4)] = k52_inv_iyy * (k70 - (k51 * t742));
+        res[(15, 5)] = k52_inv_iyy * (k25 - (k51 * t750_select));
+        res[(15, 6)] = k52_inv_iyy * (k25 - (k51 * t757_select));
+        res[(15, 14)] = k104;
+        res[(15, 15)] = k105;
+        res[(15, 17)] = k106;
+        res[(15, 18)] = k106;
+        res[(15, 19)] = k107;
+        res[(15, 20)] = k107;
+        res[(15, 21)] = -(k81 * t764);
+        res[(15, 22)] = -(k81 * t774);
+        res[(15, 23)] = -(k81 * t780_select);
+        res[(15, 24)] = -(k81 * t786_select);
+        res[(15, 25)] = -(k81 * t824);
+        res[(15, 26)] = k52_inv_iyy * ((r * k44) - (k51 * t862));
+        res[(15, 27)] = k52_inv_iyy * ((vy * k44) - (k51 * t894));
+        res[(16, 2)] = k108;
+        res[(16, 3)] = k58_inv_ixx * (k42 + (k57 * t733));
+        res[(16, 4)] = k58_inv_ixx * (k43 + (k57 * t743));
+        res[(16, 5)] = k58_inv_ixx * (k33 + (k57 * t751_select));
+        res[(16, 6)] = k58_inv_ixx * (k32 + (k57 * t758_select));
+        res[(16, 16)] = k109;
+        res[(16, 17)] = k110;
+        res[(16, 18)] = k111;
+        res[(16, 19)] = k112;
+        res[(16, 20)] = k113;
+        res[(16, 21)] = k82 * t765;
+        res[(16, 22)] = k82 * t775;
+        res[(16, 23)] = k82 * t781_select;
+        res[(16, 24)] = k82 * t787_select;
+        res[(16, 25)] = k58_inv_ixx * ((r * k45) + (k57 * t827));
+        res[(16, 26)] = k82 * t865;
+        res[(16, 27)] = k58_inv_ixx * ((vx * k45) + (k57 * t899));
+        res[(17, 0)] = k114;
+        res[(17, 1)] = k115;
+        res[(17, 2)] = k116;
+        res[(17, 3)] = k56_inv_muf * (t735 + k72);
+        res[(17, 4)] = k56_inv_muf * (k41 + t745);
+        res[(17, 5)] = t752;
+        res[(17, 6)] = t759;
+        res[(17, 14)] = k117;
+        res[(17, 15)] = k118;
+        res[(17, 16)] = k119;
+        res[(17, 17)] = k120;
+        res[(17, 21)] = t767;
+        res[(17, 22)] = t777;
+        res[(17, 23)] = t783;
+        res[(17, 24)] = t789;
+        res[(17, 25)] = k56_inv_muf * (t201 + t829);
+        res[(17, 26)] = t867;
+        res[(17, 27)] = k56_inv_muf * (t207 + t901);
+        res[(18, 0)] = k114;
+        res[(18, 1)] = k115;
+        res[(18, 2)] = k121;
+        res[(18, 3)] = k56_inv_muf * (k41 - t735);
+        res[(18, 4)] = k56_inv_muf * (k72 - t745);
+        res[(18, 5)] = -t752;
+        res[(18, 6)] = -t759;
+        res[(18, 14)] = k117;
+        res[(18, 15)] = k118;
+        res[(18, 16)] = k122;
+        res[(18, 18)] = k120;
+        res[(18, 21)] = -t767;
+        res[(18, 22)] = -t777;
+        res[(18, 23)] = -t783;
+        res[(18, 24)] = -t789;
+        res[(18, 25)] = k56_inv_muf * (-t201 - t829);
+        res[(18, 26)] = -t867;
+        res[(18, 27)] = k56_inv_muf * (-t207 - t901);
+        res[(19, 0)] = k123;
+        res[(19, 1)] = k124;
+        res[(19, 2)] = k125;
+        res[(19, 3)] = t734;
+        res[(19, 4)] = t744;
+        res[(19, 5)] = k54_inv_mur * ((k53 * t751_select) + k73);
+        res[(19, 6)] = k71 * t758_select;
+        res[(19, 14)] = k126;
+        res[(19, 15)] = k127;
+        res[(19, 16)] = k128;
+        res[(19, 19)] = k129;
+        res[(19, 21)] = t766;
+        res[(19, 22)] = t776;
+        res[(19, 23)] = t782;
+        res[(19, 24)] = t788;
+        res[(19, 25)] = k54_inv_mur * (t202 + t828);
+        res[(19, 26)] = t866;
+        res[(19, 27)] = k54_inv_mur * (t208 + t900);
+        res[(20, 0)] = k123;
+        res[(20, 1)] = k124;
+        res[(20, 2)] = k130;
+        res[(20, 3)] = -t734;
+        res[(20, 4)] = -t744;
+        res[(20, 5)] = -(k71 * t751_select);
+        res[(20, 6)] = k54_inv_mur * (k73 - (k53 * t758_select));
+        res[(20, 14)] = k126;
+        res[(20, 15)] = k127;
+        res[(20, 16)] = k131;
+        res[(20, 20)] = k129;
+        res[(20, 21)] = -t766;
+        res[(20, 22)] = -t776;
+        res[(20, 23)] = -t782;
+        res[(20, 24)] = -t788;
+        res[(20, 25)] = k54_inv_mur * (-t202 - t828);
+        res[(20, 26)] = -t866;
+        res[(20, 27)] = k54_inv_mur * (-t208 - t900);
+        res[(21, 3)] = k59_inv_iw * (-(re * t730_select) - (t164_tanh * k21 * t177));
+        res[(21, 21)] = k59_inv_iw
+            * (-((1.0 - (t164_tanh * t164_tanh))
+                * ((brake_fl * k20_inv_spin_guard) + (t54_fz_fl * k80)))
+                - (re * t762_select));
+        res[(21, 25)] = -(k85 * t799_select);
+        res[(21, 26)] = -(k85 * t837_select);
+        res[(21, 27)] = -(k85 * t875_select);
+        res[(22, 4)] = k59_inv_iw * (-(re * t740_select) - (k21 * t165_tanh * t180));
+        res[(22, 22)] = k59_inv_iw
+            * (-((1.0 - (t165_tanh * t165_tanh))
+                * ((brake_fr * k20_inv_spin_guard) + (t85_fz_fr * k80)))
+                - (re * t772_select));
+        res[(22, 25)] = -(k85 * t809_select);
+        res[(22, 26)] = -(k85 * t845_select);
+        res[(22, 27)] = -(k85 * t883_select);
+        res[(23, 5)] = k59_inv_iw * (-(re * t750_select) - (k21 * t166_tanh * t183));
+        res[(23, 23)] = k59_inv_iw
+            * (-((1.0 - (t166_tanh * t166_tanh))
+                * ((brake_rl * k20_inv_spin_guard) + (t115_fz_rl * k80)))
+                - (re * t780_select));
+        res[(23, 25)] = -(k85 * t813_select);
+        res[(23, 26)] = -(k85 * t851_select);
+        res[(23, 27)] = -(k85 * t886_select);
+        res[(24, 6)] = k59_inv_iw * (-(re * t757_select) - (k21 * t167_tanh * t186));
+        res[(24, 24)] = k59_inv_iw
+            * (-((1.0 - (t167_tanh * t167_tanh))
+                * ((brake_rr * k20_inv_spin_guard) + (t144_fz_rr * k80)))
+                - (re * t786_select));
+        res[(24, 25)] = -(k85 * t817_select);
+        res[(24, 26)] = -(k85 * t857_select);
+        res[(24, 27)] = -(k85 * t889_select);
+        res[(25, 3)] = k50_inv * t732;
+        res[(25, 4)] = k50_inv * t742;
+        res[(25, 5)] = k50_inv * t750_select;
+        res[(25, 6)] = k50_inv * t757_select;
+        res[(25, 21)] = k50_inv * t764;
+        res[(25, 22)] = k50_inv * t774;
+        res[(25, 23)] = k50_inv * t780_select;
+        res[(25, 24)] = k50_inv * t786_select;
+        res[(25, 25)] = k50_inv * t824;
+        res[(25, 26)] = k50_inv * t862;
+        res[(25, 27)] = k50_inv * t894;
+        res[(26, 3)] = k50_inv * t733;
+        res[(26, 4)] = k50_inv * t743;
+        res[(26, 5)] = k50_inv * t751_select;
+        res[(26, 6)] = k50_inv * t758_select;
+        res[(26, 21)] = k50_inv * t765;
+        res[(26, 22)] = k50_inv * t775;
+        res[(26, 23)] = k50_inv * t781_select;
+        res[(26, 24)] = k50_inv * t787_select;
+        res[(26, 25)] = k50_inv * t827;
+        res[(26, 26)] = k50_inv * t865;
+        res[(26, 27)] = k50_inv * t899;
+        res[(27, 3)] = k60_inv_izz * ((t170 * t730_select) + (t173 * t731_select));
+        res[(27, 4)] = k60_inv_izz * ((t174 * t740_select) + (t176 * t741_select));
+        res[(27, 5)] = k60_inv_izz * ((k4_y_rr * t750_select) - (b * t751_select));
+        res[(27, 6)] = k60_inv_izz * ((k3_y_rl * t757_select) - (b * t758_select));
+        res[(27, 21)] = k60_inv_izz * ((t170 * t762_select) + (t173 * t763_select));
+        res[(27, 22)] = k60_inv_izz * ((t174 * t772_select) + (t176 * t773_select));
+        res[(27, 23)] = k60_inv_izz * ((k4_y_rr * t780_select) - (b * t781_select));
+        res[(27, 24)] = k60_inv_izz * ((k3_y_rl * t786_select) - (b * t787_select));
+        res[(27, 25)] = k60_inv_izz
+            * ((t170 * t799_select) + (t173 * t819_select) + (t174 * t809_select)
+                + (t176 * t821_select) + (k4_y_rr * t813_select)
+                - (b * (t825_select + t826_select)) + (k3_y_rl * t817_select));
+        res[(27, 26)] = k60_inv_izz
+            * ((t170 * t837_select) + (t173 * t858_select) + (t174 * t845_select)
+                + (t176 * t859_select) + (k4_y_rr * t851_select)
+                - (b * (t863_select + t864_select)) + (k3_y_rl * t857_select));
+        res[(27, 27)] = k60_inv_izz
+            * ((t170 * t875_select) + (t173 * t890_select) + (t174 * t883_select)
+                + (t176 * t891_select) + (k4_y_rr * t886_select)
+                - (b * (t896_select + t898_select)) + (k3_y_rl * t889_select));
         res
     }
-    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 463 temporaries, 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path.
+    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 577 temporaries, 1672 ops: 423 add/sub, 1081 mul, 46 div, 69 neg, 11 select, 42 calls (cos 1, max 4, min 4, sin 1, sqrt 28, tanh 4); 584 unconditional, 1388 on the longest path.
     #[inline]
     fn jacobian_u(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 13> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 13>::zeros();
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 17> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 17>::zeros();
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let kt: f64 = self.params.kt;
@@ -4821,20 +4871,20 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
         let k14: f64 = self.invariants.k14;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
-        let k22: f64 = self.invariants.k22;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
+        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
+        let k19: f64 = self.invariants.k19;
+        let k20_inv_spin_guard: f64 = self.invariants.k20_inv_spin_guard;
+        let k21: f64 = self.invariants.k21;
+        let k50_inv: f64 = self.invariants.k50_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_mur: f64 = self.invariants.k54_inv_mur;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_muf: f64 = self.invariants.k56_inv_muf;
+        let k59_inv_iw: f64 = self.invariants.k59_inv_iw;
+        let k60_inv_izz: f64 = self.invariants.k60_inv_izz;
+        let k62: f64 = self.invariants.k62;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
@@ -4842,22 +4892,16 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k67: f64 = self.invariants.k67;
         let k68: f64 = self.invariants.k68;
         let k69: f64 = self.invariants.k69;
-        let k70: f64 = self.invariants.k70;
         let k71: f64 = self.invariants.k71;
-        let k72: f64 = self.invariants.k72;
-        let k73: f64 = self.invariants.k73;
-        let k75: f64 = self.invariants.k75;
-        let k78: f64 = self.invariants.k78;
-        let k87: f64 = self.invariants.k87;
-        let k88: f64 = self.invariants.k88;
-        let k89: f64 = self.invariants.k89;
-        let k90: f64 = self.invariants.k90;
+        let k74: f64 = self.invariants.k74;
+        let k81: f64 = self.invariants.k81;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k84: f64 = self.invariants.k84;
+        let k85: f64 = self.invariants.k85;
         let k91: f64 = self.invariants.k91;
         let k92: f64 = self.invariants.k92;
         let k93: f64 = self.invariants.k93;
-        let k104: f64 = self.invariants.k104;
-        let k105: f64 = self.invariants.k105;
-        let k106: f64 = self.invariants.k106;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -4874,734 +4918,906 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let road_fr: f64 = u[10];
         let road_rl: f64 = u[11];
         let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
         let t0: f64 = vy + (a * r);
         let t1: f64 = road_fl - zu_fl;
-        let t2: f64 = road_fr - zu_fr;
-        let t3: f64 = (b * r) - vy;
-        let t4: f64 = road_rl - zu_rl;
-        let t5_sq: f64 = t3 * t3;
-        let t6: f64 = road_rr - zu_rr;
-        let t7_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t8_cos: f64 = ::vehicle::math::cos(t7_delta);
-        let t9_sin: f64 = ::vehicle::math::sin(t7_delta);
-        let t10: f64 = vx + (r * k2_y_fr);
-        let t11: f64 = t8_cos * t10;
-        let t12: f64 = t0 * t9_sin;
-        let t13_vwx_fl: f64 = t11 + t12;
-        let t14: f64 = vx + (r * k1_y_fl);
-        let t15: f64 = t8_cos * t14;
-        let t16_vwx_fr: f64 = t12 + t15;
-        let t17: f64 = r * k3_y_rl;
-        let t18: f64 = r * k4_y_rr;
-        let t19_vwx_rl: f64 = vx + t18;
-        let t20_vwx_rr: f64 = vx + t17;
-        let t21: f64 = -(t0 * t8_cos);
-        let t22: f64 = (t9_sin * t10) + t21;
-        let t23_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k5_sq_speed_guard);
-        let t24_tan_alpha_fl: f64 = t22 * t23_rsqrt;
-        let t25: f64 = t11 - (re * omega_fl) + t12;
-        let t26: f64 = t23_rsqrt * t25;
-        let t27_slip_fl: f64 = ::vehicle::math::min(slip_max, t26);
-        let t28_inv: f64 = 1.0
+        let t2: f64 = mu0 + mu_change_fl;
+        let t3_mu_road_fl: f64 = ::vehicle::math::max(t2, 0.01);
+        let t7: f64 = road_fr - zu_fr;
+        let t8: f64 = mu0 + mu_change_fr;
+        let t9_mu_road_fr: f64 = ::vehicle::math::max(0.01, t8);
+        let t13: f64 = (b * r) - vy;
+        let t14: f64 = road_rl - zu_rl;
+        let t15: f64 = mu0 + mu_change_rl;
+        let t16_mu_road_rl: f64 = ::vehicle::math::max(0.01, t15);
+        let t17_sq: f64 = t13 * t13;
+        let t21: f64 = road_rr - zu_rr;
+        let t22: f64 = mu0 + mu_change_rr;
+        let t23_mu_road_rr: f64 = ::vehicle::math::max(0.01, t22);
+        let t27_select: f64 = if t2 >= 0.01 { 1.0 } else { 0.0 };
+        let t28_select: f64 = if 0.01 >= t8 { 0.0 } else { 1.0 };
+        let t29_select: f64 = if 0.01 >= t15 { 0.0 } else { 1.0 };
+        let t30_select: f64 = if 0.01 >= t22 { 0.0 } else { 1.0 };
+        let t31_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t32_cos: f64 = ::vehicle::math::cos(t31_delta);
+        let t33_sin: f64 = ::vehicle::math::sin(t31_delta);
+        let t34: f64 = vx + (r * k2_y_fr);
+        let t35: f64 = t32_cos * t34;
+        let t36: f64 = t0 * t33_sin;
+        let t37_vwx_fl: f64 = t35 + t36;
+        let t38: f64 = vx + (r * k1_y_fl);
+        let t39: f64 = t32_cos * t38;
+        let t40_vwx_fr: f64 = t36 + t39;
+        let t41: f64 = r * k3_y_rl;
+        let t42: f64 = r * k4_y_rr;
+        let t43_vwx_rl: f64 = vx + t42;
+        let t44_vwx_rr: f64 = vx + t41;
+        let t45: f64 = -(t0 * t32_cos);
+        let t46: f64 = (t33_sin * t34) + t45;
+        let t47_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k5_sq_speed_guard);
+        let t48_tan_alpha_fl: f64 = t46 * t47_rsqrt;
+        let t49: f64 = t35 - (re * omega_fl) + t36;
+        let t50: f64 = t47_rsqrt * t49;
+        let t51_slip_fl: f64 = ::vehicle::math::min(slip_max, t50);
+        let t52_inv: f64 = 1.0
             / ((omega_fl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
                     )));
-        let t30_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
-        let t31_sqrt: f64 = ::vehicle::math::sqrt(
-            (t30_fz_raw_fl * t30_fz_raw_fl) + k9_sq_force_guard,
+        let t54_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t55_sqrt: f64 = ::vehicle::math::sqrt(
+            (t54_fz_raw_fl * t54_fz_raw_fl) + k9_sq_force_guard,
         );
-        let t32_fz_fl: f64 = (t1 * k10) + (0.5 * t31_sqrt) + k11;
-        let t33_c_slip: f64 = calspan_cs_fz * t32_fz_fl;
-        let t34: f64 = calspan_a1 * t32_fz_fl;
-        let t35_sq: f64 = t32_fz_fl * t32_fz_fl;
-        let t36: f64 = -(t35_sq * k12);
-        let t37_cornering_stiffness: f64 = calspan_a0 + t34 + t36;
-        let t38_sq: f64 = t22 * t22;
-        let t39_inv: f64 = t23_rsqrt * t23_rsqrt;
-        let t40_sq: f64 = t37_cornering_stiffness * t37_cornering_stiffness;
-        let t44: f64 = t38_sq * t39_inv;
-        let t45_sq: f64 = t27_slip_fl * t27_slip_fl;
-        let t53: f64 = (t9_sin * t14) + t21;
-        let t54_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
-        let t55_tan_alpha_fr: f64 = t53 * t54_rsqrt;
-        let t56: f64 = t12 - (re * omega_fr) + t15;
-        let t57: f64 = t54_rsqrt * t56;
-        let t58_slip_fr: f64 = ::vehicle::math::min(slip_max, t57);
-        let t59_inv: f64 = 1.0
+        let t56_fz_fl: f64 = (t1 * k10) + (0.5 * t55_sqrt) + k11;
+        let t57_c_slip: f64 = calspan_cs_fz * t56_fz_fl;
+        let t58: f64 = calspan_a1 * t56_fz_fl;
+        let t59_sq: f64 = t56_fz_fl * t56_fz_fl;
+        let t60: f64 = -(t59_sq * k12);
+        let t61_cornering_stiffness: f64 = calspan_a0 + t58 + t60;
+        let t62_sq: f64 = t46 * t46;
+        let t63_inv: f64 = t47_rsqrt * t47_rsqrt;
+        let t64_sq: f64 = t61_cornering_stiffness * t61_cornering_stiffness;
+        let t68: f64 = t62_sq * t63_inv;
+        let t69_sq: f64 = t51_slip_fl * t51_slip_fl;
+        let t77: f64 = (t33_sin * t38) + t45;
+        let t78_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
+        let t79_tan_alpha_fr: f64 = t77 * t78_rsqrt;
+        let t80: f64 = t36 - (re * omega_fr) + t39;
+        let t81: f64 = t78_rsqrt * t80;
+        let t82_slip_fr: f64 = ::vehicle::math::min(slip_max, t81);
+        let t83_inv: f64 = 1.0
             / ((omega_fr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
                     )));
-        let t61_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
-        let t62_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t61_fz_raw_fr * t61_fz_raw_fr),
+        let t85_fz_raw_fr: f64 = (kt * t7) + k8_fz0_fl;
+        let t86_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
         );
-        let t63_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t62_sqrt);
-        let t64_c_slip: f64 = calspan_cs_fz * t63_fz_fr;
-        let t65: f64 = calspan_a1 * t63_fz_fr;
-        let t66_sq: f64 = t63_fz_fr * t63_fz_fr;
-        let t67: f64 = -(k12 * t66_sq);
-        let t68_cornering_stiffness: f64 = calspan_a0 + t65 + t67;
-        let t69_sq: f64 = t53 * t53;
-        let t70_inv: f64 = t54_rsqrt * t54_rsqrt;
-        let t71_sq: f64 = t68_cornering_stiffness * t68_cornering_stiffness;
-        let t74: f64 = t69_sq * t70_inv;
-        let t75_sq: f64 = t58_slip_fr * t58_slip_fr;
-        let t83_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
-        let t84_tan_alpha_rl: f64 = t3 * t83_rsqrt;
-        let t85: f64 = vx - (re * omega_rl) + t18;
-        let t86_slip_rl: f64 = ::vehicle::math::min(slip_max, t83_rsqrt * t85);
-        let t87_inv: f64 = 1.0
+        let t87_fz_fr: f64 = k11 + (t7 * k10) + (0.5 * t86_sqrt);
+        let t88_c_slip: f64 = calspan_cs_fz * t87_fz_fr;
+        let t89: f64 = calspan_a1 * t87_fz_fr;
+        let t90_sq: f64 = t87_fz_fr * t87_fz_fr;
+        let t91: f64 = -(k12 * t90_sq);
+        let t92_cornering_stiffness: f64 = calspan_a0 + t89 + t91;
+        let t93_sq: f64 = t77 * t77;
+        let t94_inv: f64 = t78_rsqrt * t78_rsqrt;
+        let t95_sq: f64 = t92_cornering_stiffness * t92_cornering_stiffness;
+        let t98: f64 = t93_sq * t94_inv;
+        let t99_sq: f64 = t82_slip_fr * t82_slip_fr;
+        let t107_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
+        let t108_tan_alpha_rl: f64 = t13 * t107_rsqrt;
+        let t109: f64 = vx - (re * omega_rl) + t42;
+        let t110_slip_rl: f64 = ::vehicle::math::min(slip_max, t107_rsqrt * t109);
+        let t111_inv: f64 = 1.0
             / ((omega_rl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
                     )));
-        let t89_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
-        let t90_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t89_fz_raw_rl * t89_fz_raw_rl),
+        let t113_fz_raw_rl: f64 = (kt * t14) + k18_fz0_rl;
+        let t114_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
         );
-        let t91_fz_rl: f64 = (t4 * k10) + (0.5 * t90_sqrt) + k20;
-        let t92_c_slip: f64 = calspan_cs_fz * t91_fz_rl;
-        let t93: f64 = calspan_a1 * t91_fz_rl;
-        let t94_sq: f64 = t91_fz_rl * t91_fz_rl;
-        let t95: f64 = -(k12 * t94_sq);
-        let t96_cornering_stiffness: f64 = calspan_a0 + t93 + t95;
-        let t98: f64 = t5_sq * (t83_rsqrt * t83_rsqrt);
-        let t99_sq: f64 = t86_slip_rl * t86_slip_rl;
-        let t104_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
-        let t105_tan_alpha_rr: f64 = t3 * t104_rsqrt;
-        let t106: f64 = vx - (re * omega_rr) + t17;
-        let t107_slip_rr: f64 = ::vehicle::math::min(slip_max, t104_rsqrt * t106);
-        let t108_inv: f64 = 1.0
+        let t115_fz_rl: f64 = (t14 * k10) + (0.5 * t114_sqrt) + k19;
+        let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
+        let t117: f64 = calspan_a1 * t115_fz_rl;
+        let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
+        let t119: f64 = -(k12 * t118_sq);
+        let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
+        let t122: f64 = t17_sq * (t107_rsqrt * t107_rsqrt);
+        let t123_sq: f64 = t110_slip_rl * t110_slip_rl;
+        let t129_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
+        let t130_tan_alpha_rr: f64 = t13 * t129_rsqrt;
+        let t131: f64 = vx - (re * omega_rr) + t41;
+        let t132_slip_rr: f64 = ::vehicle::math::min(slip_max, t129_rsqrt * t131);
+        let t133_inv: f64 = 1.0
             / ((omega_rr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
                     )));
-        let t110_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
-        let t111_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t110_fz_raw_rr * t110_fz_raw_rr),
+        let t135_fz_raw_rr: f64 = (kt * t21) + k18_fz0_rl;
+        let t136_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t135_fz_raw_rr * t135_fz_raw_rr),
         );
-        let t112_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t111_sqrt);
-        let t113_c_slip: f64 = calspan_cs_fz * t112_fz_rr;
-        let t114: f64 = calspan_a1 * t112_fz_rr;
-        let t115_sq: f64 = t112_fz_rr * t112_fz_rr;
-        let t116: f64 = -(k12 * t115_sq);
-        let t117_cornering_stiffness: f64 = calspan_a0 + t114 + t116;
-        let t119: f64 = t5_sq * (t104_rsqrt * t104_rsqrt);
-        let t120_sq: f64 = t107_slip_rr * t107_slip_rr;
-        let t125_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
-        let t126_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
-        let t127_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
-        let t128_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
-        let t129: f64 = a * t9_sin;
-        let t130: f64 = (t8_cos * k2_y_fr) + t129;
-        let t131: f64 = a * t8_cos;
-        let t132: f64 = (t9_sin * k1_y_fl) + t131;
-        let t133: f64 = t129 + (t8_cos * k1_y_fl);
-        let t134: f64 = t131 + (t9_sin * k2_y_fr);
-        let t135: f64 = t8_cos * k105;
-        let t136: f64 = -(t9_sin * k105);
-        let t137: f64 = k10 + (t30_fz_raw_fl * k10 * (1.0 / t31_sqrt));
-        let t138: f64 = calspan_cs_fz * t137;
-        let t139: f64 = calspan_a1 * t137;
-        let t140: f64 = k10 + (k10 * t61_fz_raw_fr * (1.0 / t62_sqrt));
-        let t141: f64 = calspan_cs_fz * t140;
-        let t142: f64 = calspan_a1 * t140;
-        let t143: f64 = k10 + (k10 * t89_fz_raw_rl * (1.0 / t90_sqrt));
-        let t144: f64 = calspan_cs_fz * t143;
-        let t145: f64 = calspan_a1 * t143;
-        let t146: f64 = k10 + (k10 * t110_fz_raw_rr * (1.0 / t111_sqrt));
-        let t147: f64 = calspan_cs_fz * t146;
-        let t148: f64 = calspan_a1 * t146;
-        let t149: f64 = t40_sq * t44;
-        let t154: f64 = mu0 * t32_fz_fl;
-        let t156: f64 = t24_tan_alpha_fl * t37_cornering_stiffness;
-        let t157: f64 = t71_sq * t74;
-        let t158: f64 = k13_sq_calspan_cs_fz * t66_sq;
-        let t163: f64 = mu0 * t63_fz_fr;
-        let t170: f64 = t55_tan_alpha_fr * t68_cornering_stiffness;
-        let t171: f64 = (t96_cornering_stiffness * t96_cornering_stiffness) * t98;
-        let t172: f64 = k13_sq_calspan_cs_fz * t94_sq;
-        let t175: f64 = mu0 * t91_fz_rl;
-        let t182: f64 = t84_tan_alpha_rl * t96_cornering_stiffness;
-        let t183: f64 = (t117_cornering_stiffness * t117_cornering_stiffness) * t119;
-        let t184: f64 = k13_sq_calspan_cs_fz * t115_sq;
-        let t187: f64 = mu0 * t112_fz_rr;
-        let t194: f64 = t105_tan_alpha_rr * t117_cornering_stiffness;
-        let t220: f64 = t66_sq * k64;
-        let t263: f64 = k0_inv_steering_ratio * t9_sin;
-        let t264: f64 = k0_inv_steering_ratio * t8_cos;
-        let t265: f64 = t0 * t264;
-        let t266: f64 = t265 - (t10 * t263);
-        let t267: f64 = t0 * t263;
-        let t268: f64 = (t10 * t264) + t267;
-        let t269: f64 = t13_vwx_fl * t266;
-        let t270: f64 = (t23_rsqrt * t23_rsqrt * t23_rsqrt) * t269;
-        let t271_select: f64 = if slip_max <= t26 {
+        let t137_fz_rr: f64 = k19 + (t21 * k10) + (0.5 * t136_sqrt);
+        let t138_c_slip: f64 = calspan_cs_fz * t137_fz_rr;
+        let t139: f64 = calspan_a1 * t137_fz_rr;
+        let t140_sq: f64 = t137_fz_rr * t137_fz_rr;
+        let t141: f64 = -(k12 * t140_sq);
+        let t142_cornering_stiffness: f64 = calspan_a0 + t139 + t141;
+        let t144: f64 = t17_sq * (t129_rsqrt * t129_rsqrt);
+        let t145_sq: f64 = t132_slip_rr * t132_slip_rr;
+        let t151_tanh: f64 = ::vehicle::math::tanh(omega_fl * k20_inv_spin_guard);
+        let t152_tanh: f64 = ::vehicle::math::tanh(omega_fr * k20_inv_spin_guard);
+        let t153_tanh: f64 = ::vehicle::math::tanh(omega_rl * k20_inv_spin_guard);
+        let t154_tanh: f64 = ::vehicle::math::tanh(omega_rr * k20_inv_spin_guard);
+        let t155: f64 = a * t33_sin;
+        let t156: f64 = (t32_cos * k2_y_fr) + t155;
+        let t157: f64 = a * t32_cos;
+        let t158: f64 = (t33_sin * k1_y_fl) + t157;
+        let t159: f64 = t155 + (t32_cos * k1_y_fl);
+        let t160: f64 = t157 + (t33_sin * k2_y_fr);
+        let t161: f64 = t32_cos * k92;
+        let t162: f64 = -(t33_sin * k92);
+        let t163: f64 = k10 + (t54_fz_raw_fl * k10 * (1.0 / t55_sqrt));
+        let t164: f64 = calspan_cs_fz * t163;
+        let t165: f64 = calspan_a1 * t163;
+        let t166: f64 = k10 + (k10 * t85_fz_raw_fr * (1.0 / t86_sqrt));
+        let t167: f64 = calspan_cs_fz * t166;
+        let t168: f64 = calspan_a1 * t166;
+        let t169: f64 = k10 + (k10 * t113_fz_raw_rl * (1.0 / t114_sqrt));
+        let t170: f64 = calspan_cs_fz * t169;
+        let t171: f64 = calspan_a1 * t169;
+        let t172: f64 = k10 + (k10 * t135_fz_raw_rr * (1.0 / t136_sqrt));
+        let t173: f64 = calspan_cs_fz * t172;
+        let t174: f64 = calspan_a1 * t172;
+        let t175: f64 = t64_sq * t68;
+        let t180: f64 = t3_mu_road_fl * t56_fz_fl;
+        let t182: f64 = t48_tan_alpha_fl * t61_cornering_stiffness;
+        let t183: f64 = t95_sq * t98;
+        let t184: f64 = k13_sq_calspan_cs_fz * t90_sq;
+        let t189: f64 = t9_mu_road_fr * t87_fz_fr;
+        let t193: f64 = t79_tan_alpha_fr * t92_cornering_stiffness;
+        let t194: f64 = (t120_cornering_stiffness * t120_cornering_stiffness) * t122;
+        let t195: f64 = k13_sq_calspan_cs_fz * t118_sq;
+        let t198: f64 = t16_mu_road_rl * t115_fz_rl;
+        let t205: f64 = t108_tan_alpha_rl * t120_cornering_stiffness;
+        let t206: f64 = (t142_cornering_stiffness * t142_cornering_stiffness) * t144;
+        let t207: f64 = k13_sq_calspan_cs_fz * t140_sq;
+        let t210: f64 = t23_mu_road_rr * t137_fz_rr;
+        let t217: f64 = t130_tan_alpha_rr * t142_cornering_stiffness;
+        let t267: f64 = t90_sq * k63;
+        let t312: f64 = k0_inv_steering_ratio * t33_sin;
+        let t313: f64 = k0_inv_steering_ratio * t32_cos;
+        let t314: f64 = t0 * t313;
+        let t315: f64 = t314 - (t34 * t312);
+        let t316: f64 = t0 * t312;
+        let t317: f64 = (t34 * t313) + t316;
+        let t318: f64 = t37_vwx_fl * t315;
+        let t319: f64 = (t47_rsqrt * t47_rsqrt * t47_rsqrt) * t318;
+        let t320_select: f64 = if slip_max <= t50 {
             0.0
         } else {
-            (t23_rsqrt * t266) - (t25 * t270)
+            (t47_rsqrt * t315) - (t49 * t319)
         };
-        let t272: f64 = (t22 * t39_inv) * t268;
-        let t273: f64 = 2.0 * t40_sq * t272;
-        let t274: f64 = t269 * (t38_sq * (t39_inv * t39_inv));
-        let t275: f64 = (-2.0) * t40_sq * t274;
-        let t279: f64 = t27_slip_fl * t271_select;
-        let t285: f64 = t32_fz_fl * k73;
-        let t292: f64 = t32_fz_fl * k72;
-        let t301: f64 = t265 - (t14 * t263);
-        let t302: f64 = t267 + (t14 * t264);
-        let t303: f64 = t16_vwx_fr * t301;
-        let t304: f64 = (t54_rsqrt * t54_rsqrt * t54_rsqrt) * t303;
-        let t305_select: f64 = if slip_max <= t57 {
+        let t321: f64 = (t46 * t63_inv) * t317;
+        let t322: f64 = 2.0 * t64_sq * t321;
+        let t323: f64 = t318 * (t62_sq * (t63_inv * t63_inv));
+        let t324: f64 = (-2.0) * t64_sq * t323;
+        let t328: f64 = t51_slip_fl * t320_select;
+        let t348: f64 = t314 - (t38 * t312);
+        let t349: f64 = t316 + (t38 * t313);
+        let t350: f64 = t40_vwx_fr * t348;
+        let t351: f64 = (t78_rsqrt * t78_rsqrt * t78_rsqrt) * t350;
+        let t352_select: f64 = if slip_max <= t81 {
             0.0
         } else {
-            (t54_rsqrt * t301) - (t56 * t304)
+            (t78_rsqrt * t348) - (t80 * t351)
         };
-        let t306: f64 = (t53 * t70_inv) * t302;
-        let t307: f64 = 2.0 * t71_sq * t306;
-        let t308: f64 = t303 * (t69_sq * (t70_inv * t70_inv));
-        let t309: f64 = (-2.0) * t71_sq * t308;
-        let t313: f64 = t58_slip_fr * t305_select;
-        let t317: f64 = t63_fz_fr * k73;
-        let t324: f64 = t63_fz_fr * k72;
-        let t339: f64 = t32_fz_fl * t137;
-        let t340: f64 = k63 * t339;
-        let t341: f64 = t139 + t340;
-        let t342: f64 = 2.0 * t37_cornering_stiffness * t44 * t341;
-        let t343: f64 = k64 * t339;
-        let t350: f64 = mu0 * t137;
-        let t355: f64 = t24_tan_alpha_fl * t341;
-        let t356: f64 = t63_fz_fr * t140;
-        let t357: f64 = k63 * t356;
-        let t358: f64 = t142 + t357;
-        let t359: f64 = 2.0 * t68_cornering_stiffness * t74 * t358;
-        let t360: f64 = k64 * t356;
-        let t367: f64 = mu0 * t140;
-        let t372: f64 = t55_tan_alpha_fr * t358;
-        let t373: f64 = t91_fz_rl * t143;
-        let t374: f64 = k63 * t373;
-        let t375: f64 = t145 + t374;
-        let t376: f64 = 2.0 * t96_cornering_stiffness * t98 * t375;
-        let t377: f64 = k64 * t373;
-        let t385: f64 = mu0 * t143;
-        let t396: f64 = t84_tan_alpha_rl * t375;
-        let t397: f64 = t112_fz_rr * t146;
-        let t398: f64 = k63 * t397;
-        let t399: f64 = t148 + t398;
-        let t400: f64 = 2.0 * t117_cornering_stiffness * t119 * t399;
-        let t401: f64 = k64 * t397;
-        let t409: f64 = mu0 * t146;
-        let t420: f64 = t105_tan_alpha_rr * t399;
-        let t429: f64 = ((t23_rsqrt * t37_cornering_stiffness) * t268)
-            - ((t22 * t37_cornering_stiffness) * t270);
-        let t431: f64 = ((t54_rsqrt * t68_cornering_stiffness) * t302)
-            - ((t53 * t68_cornering_stiffness) * t304);
+        let t353: f64 = (t77 * t94_inv) * t349;
+        let t354: f64 = 2.0 * t95_sq * t353;
+        let t355: f64 = t350 * (t93_sq * (t94_inv * t94_inv));
+        let t356: f64 = (-2.0) * t95_sq * t355;
+        let t360: f64 = t82_slip_fr * t352_select;
+        let t384: f64 = t56_fz_fl * t163;
+        let t385: f64 = k62 * t384;
+        let t386: f64 = t165 + t385;
+        let t387: f64 = 2.0 * t61_cornering_stiffness * t68 * t386;
+        let t388: f64 = k63 * t384;
+        let t396: f64 = t3_mu_road_fl * t163;
+        let t405: f64 = t48_tan_alpha_fl * t386;
+        let t406: f64 = t87_fz_fr * t166;
+        let t407: f64 = k62 * t406;
+        let t408: f64 = t168 + t407;
+        let t409: f64 = 2.0 * t92_cornering_stiffness * t98 * t408;
+        let t410: f64 = k63 * t406;
+        let t418: f64 = t9_mu_road_fr * t166;
+        let t426: f64 = t79_tan_alpha_fr * t408;
+        let t427: f64 = t115_fz_rl * t169;
+        let t428: f64 = k62 * t427;
+        let t429: f64 = t171 + t428;
+        let t430: f64 = 2.0 * t120_cornering_stiffness * t122 * t429;
+        let t431: f64 = k63 * t427;
+        let t440: f64 = t16_mu_road_rl * t169;
+        let t456: f64 = t108_tan_alpha_rl * t429;
+        let t458: f64 = t137_fz_rr * t172;
+        let t459: f64 = k62 * t458;
+        let t460: f64 = t174 + t459;
+        let t461: f64 = 2.0 * t142_cornering_stiffness * t144 * t460;
+        let t462: f64 = k63 * t458;
+        let t471: f64 = t23_mu_road_rr * t172;
+        let t487: f64 = t130_tan_alpha_rr * t460;
+        let t494: f64 = t27_select * t56_fz_fl;
+        let t507: f64 = t28_select * t87_fz_fr;
+        let t518: f64 = t29_select * t115_fz_rl;
+        let t525: f64 = t30_select * t137_fz_rr;
+        let t537: f64 = ((t47_rsqrt * t61_cornering_stiffness) * t317)
+            - ((t46 * t61_cornering_stiffness) * t319);
+        let t539: f64 = ((t78_rsqrt * t92_cornering_stiffness) * t349)
+            - ((t77 * t92_cornering_stiffness) * t351);
         let (
-            t240_fx_fl,
-            t242_fy_fl,
-            t248_fx_fr,
-            t250_fy_fr,
-            t425_select,
-            t428_select,
-            t430_select,
-            t432_select,
-            t443_select,
-            t444_select,
-            t450_select,
-            t451_select,
-            t456_select,
-            t457_select,
-            t460_select,
-            t461_select,
+            t282_fx_fl,
+            t283_fy_fl,
+            t288_fx_fr,
+            t289_fy_fr,
+            t496_select,
+            t497_select,
+            t509_select,
+            t510_select,
+            t533_select,
+            t536_select,
+            t538_select,
+            t540_select,
+            t551_select,
+            t552_select,
+            t558_select,
+            t559_select,
+            t563_select,
+            t564_select,
+            t566_select,
+            t567_select,
+            t569_select,
+            t570_select,
+            t573_select,
+            t574_select,
         ) = if tire_law < 0.5 {
-            let t41_sq: f64 = t25 * t25;
-            let t42_inv: f64 = t28_inv * t28_inv;
-            let t43_inv: f64 = 1.0 / t32_fz_fl;
-            let t46: f64 = t44 + t45_sq;
-            let t47_inv: f64 = 1.0 / (1.0 + t44);
-            let t48_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t46 * t47_inv));
-            let t49: f64 = 1.0 - (calspan_kmu * t48_total_slip);
-            let t50_inv: f64 = t43_inv * t43_inv * t43_inv;
-            let t51_inv: f64 = t43_inv * t43_inv;
-            let t72_inv: f64 = t59_inv * t59_inv;
-            let t73_inv: f64 = 1.0 / t63_fz_fr;
-            let t76: f64 = t74 + t75_sq;
-            let t77_inv: f64 = 1.0 / (1.0 + t74);
-            let t78_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t76 * t77_inv));
-            let t79: f64 = 1.0 - (calspan_kmu * t78_total_slip);
-            let t80_inv: f64 = t73_inv * t73_inv * t73_inv;
-            let t81_inv: f64 = t73_inv * t73_inv;
-            let t97_inv: f64 = 1.0 / t91_fz_rl;
-            let t100_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t98 + t99_sq) * (1.0 / (1.0 + t98))),
+            let t4_inv: f64 = 1.0 / t3_mu_road_fl;
+            let t5_inv: f64 = t4_inv * t4_inv * t4_inv;
+            let t6_inv: f64 = t4_inv * t4_inv;
+            let t10_inv: f64 = 1.0 / t9_mu_road_fr;
+            let t11_inv: f64 = t10_inv * t10_inv * t10_inv;
+            let t12_inv: f64 = t10_inv * t10_inv;
+            let t18_inv: f64 = 1.0 / t16_mu_road_rl;
+            let t19_inv: f64 = t18_inv * t18_inv * t18_inv;
+            let t20_inv: f64 = t18_inv * t18_inv;
+            let t24_inv: f64 = 1.0 / t23_mu_road_rr;
+            let t25_inv: f64 = t24_inv * t24_inv * t24_inv;
+            let t26_inv: f64 = t24_inv * t24_inv;
+            let t65_sq: f64 = t49 * t49;
+            let t66_inv: f64 = t52_inv * t52_inv;
+            let t67_inv: f64 = 1.0 / t56_fz_fl;
+            let t70: f64 = t68 + t69_sq;
+            let t71_inv: f64 = 1.0 / (1.0 + t68);
+            let t72_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t70 * t71_inv));
+            let t73: f64 = 1.0 - (calspan_kmu * t72_total_slip);
+            let t74_inv: f64 = t67_inv * t67_inv * t67_inv;
+            let t75_inv: f64 = t67_inv * t67_inv;
+            let t96_inv: f64 = t83_inv * t83_inv;
+            let t97_inv: f64 = 1.0 / t87_fz_fr;
+            let t100: f64 = t98 + t99_sq;
+            let t101_inv: f64 = 1.0 / (1.0 + t98);
+            let t102_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t100 * t101_inv));
+            let t103: f64 = 1.0 - (calspan_kmu * t102_total_slip);
+            let t104_inv: f64 = t97_inv * t97_inv * t97_inv;
+            let t105_inv: f64 = t97_inv * t97_inv;
+            let t121_inv: f64 = 1.0 / t115_fz_rl;
+            let t124_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t122 + t123_sq) * (1.0 / (1.0 + t122))),
             );
-            let t101: f64 = 1.0 - (calspan_kmu * t100_total_slip);
-            let t102_inv: f64 = t97_inv * t97_inv * t97_inv;
-            let t103_inv: f64 = t97_inv * t97_inv;
-            let t118_inv: f64 = 1.0 / t112_fz_rr;
-            let t121_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t119 + t120_sq) * (1.0 / (1.0 + t119))),
+            let t125: f64 = 1.0 - (calspan_kmu * t124_total_slip);
+            let t126_inv: f64 = t121_inv * t121_inv * t121_inv;
+            let t127_inv: f64 = t121_inv * t121_inv;
+            let t143_inv: f64 = 1.0 / t137_fz_rr;
+            let t146_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t144 + t145_sq) * (1.0 / (1.0 + t144))),
             );
-            let t122: f64 = 1.0 - (calspan_kmu * t121_total_slip);
-            let t123_inv: f64 = t118_inv * t118_inv * t118_inv;
-            let t124_inv: f64 = t118_inv * t118_inv;
-            let t150: f64 = calspan_a0 + t34 + t36 - t33_c_slip;
-            let t151_c_slip_mod: f64 = t33_c_slip + (t48_total_slip * t150);
-            let t152_sq: f64 = t151_c_slip_mod * t151_c_slip_mod;
-            let t153_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t149 + (t45_sq * t152_sq));
-            let t159: f64 = calspan_a0 + t65 + t67 - t64_c_slip;
-            let t160_c_slip_mod: f64 = t64_c_slip + (t78_total_slip * t159);
-            let t161_sq: f64 = t160_c_slip_mod * t160_c_slip_mod;
-            let t162_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t157 + (t75_sq * t161_sq));
-            let t173_c_slip_mod: f64 = t92_c_slip
-                + (t100_total_slip * (calspan_a0 + t93 + t95 - t92_c_slip));
-            let t174_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t171
-                        + (t99_sq * (t173_c_slip_mod * t173_c_slip_mod)),
-                );
-            let t185_c_slip_mod: f64 = t113_c_slip
-                + (t121_total_slip * (calspan_a0 + t114 + t116 - t113_c_slip));
-            let t186_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t183
-                        + (t120_sq * (t185_c_slip_mod * t185_c_slip_mod)),
-                );
-            let t195: f64 = t51_inv * k15;
-            let t196: f64 = t51_inv * k17;
-            let t198: f64 = (t56 * t56) * t72_inv;
-            let t199: f64 = k9_sq_force_guard + t157 + (t158 * t198);
-            let t200_sqrt: f64 = ::vehicle::math::sqrt(t199);
-            let t201_pow: f64 = t199 * t200_sqrt;
-            let t202: f64 = k14 * t80_inv * t201_pow;
-            let t203: f64 = k15 * t81_inv;
-            let t204: f64 = k16_inv_mu0 * t200_sqrt;
-            let t205: f64 = t202 + (t199 * t203) + (t73_inv * t204);
-            let t206: f64 = k17 * t81_inv;
-            let t207_inv: f64 = 1.0
-                / (1.0 + t202 + (t199 * t206) + (k18 * t73_inv * t200_sqrt));
-            let t208: f64 = (t85 * t85) * (t87_inv * t87_inv);
-            let t209: f64 = k15 * t103_inv;
-            let t210: f64 = k17 * t103_inv;
-            let t211: f64 = (t106 * t106) * (t108_inv * t108_inv);
-            let t212: f64 = k15 * t124_inv;
-            let t213: f64 = k17 * t124_inv;
-            let t214: f64 = t45_sq * t151_c_slip_mod;
-            let t215: f64 = t27_slip_fl * t151_c_slip_mod;
-            let t216: f64 = k65 * (t80_inv * t200_sqrt);
-            let t217: f64 = t73_inv * (1.0 / t200_sqrt);
-            let t218: f64 = t75_sq * t160_c_slip_mod;
-            let t219: f64 = t58_slip_fr * t160_c_slip_mod;
-            let t221: f64 = t203 + (k68 * t217);
-            let t222: f64 = t206 + (k70 * t217);
-            let t223: f64 = t35_sq * t42_inv;
-            let t224: f64 = k9_sq_force_guard + t149
-                + (t41_sq * k13_sq_calspan_cs_fz * t223);
-            let t225_sqrt: f64 = ::vehicle::math::sqrt(t224);
-            let t226_pow: f64 = t224 * t225_sqrt;
-            let t227: f64 = t50_inv * k14 * t226_pow;
-            let t228: f64 = t43_inv * t225_sqrt;
-            let t229: f64 = t227 + (t195 * t224) + (k16_inv_mu0 * t228);
-            let t230_inv: f64 = 1.0 / (1.0 + t227 + (t196 * t224) + (k18 * t228));
-            let t231: f64 = t153_rsqrt * t230_inv;
-            let t232: f64 = t49 * t229;
-            let t233: f64 = t154 * t232;
-            let t234: f64 = t231 * t233;
-            let t243: f64 = t162_rsqrt * t207_inv;
-            let t244: f64 = t79 * t205;
-            let t245: f64 = t163 * t244;
-            let t246: f64 = t243 * t245;
-            let t251: f64 = k9_sq_force_guard + t171 + (t172 * t208);
-            let t252_sqrt: f64 = ::vehicle::math::sqrt(t251);
-            let t253_pow: f64 = t251 * t252_sqrt;
-            let t254: f64 = k14 * t102_inv * t253_pow;
-            let t255: f64 = k16_inv_mu0 * t252_sqrt;
-            let t256_inv: f64 = 1.0
-                / (1.0 + t254 + (t210 * t251) + (k18 * t97_inv * t252_sqrt));
-            let t257: f64 = k9_sq_force_guard + t183 + (t184 * t211);
-            let t258_sqrt: f64 = ::vehicle::math::sqrt(t257);
-            let t259_pow: f64 = t257 * t258_sqrt;
-            let t260: f64 = k14 * t123_inv * t259_pow;
-            let t261: f64 = k16_inv_mu0 * t258_sqrt;
-            let t262_inv: f64 = 1.0
-                / (1.0 + t260 + (t213 * t257) + (k18 * t118_inv * t258_sqrt));
-            let t276: f64 = t273 + t275 + (t25 * k64 * t223 * t266);
-            let t277: f64 = 2.0 * t272;
-            let t278: f64 = (-2.0) * t274;
-            let t280: f64 = k65 * (t50_inv * t225_sqrt);
-            let t281: f64 = t276 * t280;
-            let t282: f64 = t43_inv * (1.0 / t225_sqrt);
-            let t283: f64 = (1.0 / t48_total_slip)
-                * ((t47_inv * (t277 + t278 + (2.0 * t279)))
-                    - (t46 * (t47_inv * t47_inv) * (t277 + t278)));
-            let t284: f64 = t150 * t283;
-            let t286: f64 = t215 * t231;
-            let t287: f64 = t283 * (t32_fz_fl * t229);
-            let t288: f64 = t49 * t154;
-            let t289: f64 = t233 * (t153_rsqrt * (t230_inv * t230_inv));
-            let t290: f64 = t232 * ((t153_rsqrt * t153_rsqrt * t153_rsqrt) * t230_inv);
-            let t291: f64 = (t273 + t275 + (2.0 * t152_sq * t279) + (t214 * t284))
-                * t290;
-            let t293: f64 = t215 * t292;
-            let t310: f64 = t307 + t309 + (t56 * t72_inv * t220 * t301);
-            let t311: f64 = 2.0 * t306;
-            let t312: f64 = (-2.0) * t308;
-            let t314: f64 = t216 * t310;
-            let t315: f64 = (1.0 / t78_total_slip)
-                * ((t77_inv * (t311 + t312 + (2.0 * t313)))
-                    - (t76 * (t77_inv * t77_inv) * (t311 + t312)));
-            let t316: f64 = t159 * t315;
-            let t318: f64 = t219 * t243;
-            let t319: f64 = t315 * (t63_fz_fr * t205);
-            let t320: f64 = t79 * t163;
-            let t321: f64 = t245 * (t162_rsqrt * (t207_inv * t207_inv));
-            let t322: f64 = t244 * (t207_inv * (t162_rsqrt * t162_rsqrt * t162_rsqrt));
-            let t323: f64 = (t307 + t309 + (2.0 * t161_sq * t313) + (t218 * t316))
-                * t322;
-            let t325: f64 = t219 * t324;
-            let t333: f64 = t156 * t231;
-            let t334: f64 = t156 * t285;
-            let t336: f64 = t170 * t243;
-            let t337: f64 = t170 * t317;
-            let t344: f64 = t342 + (t41_sq * t42_inv * t343);
-            let t345: f64 = t138 + (t48_total_slip * (t139 + t340 - t138));
-            let t346: f64 = t280 * t344;
-            let t347: f64 = (t43_inv * t43_inv * t43_inv * t43_inv) * k66 * t137
-                * t226_pow;
-            let t348: f64 = t137 * (t50_inv * t224);
-            let t349: f64 = t137 * (t51_inv * t225_sqrt);
-            let t351: f64 = t290 * (t342 + (2.0 * t214 * t345));
-            let t361: f64 = t359 + (t198 * t360);
-            let t362: f64 = t141 + (t78_total_slip * (t142 + t357 - t141));
-            let t363: f64 = t216 * t361;
-            let t364: f64 = k66 * (t73_inv * t73_inv * t73_inv * t73_inv) * t140
-                * t201_pow;
-            let t365: f64 = t140 * (t80_inv * t199);
-            let t366: f64 = t81_inv * t140;
-            let t368: f64 = t322 * (t359 + (2.0 * t218 * t362));
-            let t378: f64 = t376 + (t208 * t377);
-            let t379: f64 = t144 + (t100_total_slip * (t145 + t374 - t144));
-            let t380: f64 = t102_inv * k65 * t252_sqrt * t378;
-            let t381: f64 = k66 * (t97_inv * t97_inv * t97_inv * t97_inv) * t143
-                * t253_pow;
-            let t382: f64 = t143 * (t102_inv * t251);
-            let t383: f64 = t378 * (t97_inv * (1.0 / t252_sqrt));
-            let t384: f64 = t103_inv * t143;
-            let t386: f64 = t101 * (t254 + (t209 * t251) + (t97_inv * t255));
-            let t387: f64 = t174_rsqrt * t256_inv;
-            let t388: f64 = t385 * (t386 * t387);
-            let t389: f64 = t175 * t386;
-            let t390: f64 = t387 * t389;
-            let t391: f64 = (t101
-                * (t380 + t381 + (t209 * t378) + (k67 * t382) + (k68 * t383)
-                    - (t255 * t384))) * (t175 * t387);
-            let t392: f64 = (t174_rsqrt * (t256_inv * t256_inv))
-                * ((t380 + t381 + (t210 * t378) + (k69 * t382) + (k70 * t383)
-                    + (k71 * t252_sqrt * t384)) * t389);
-            let t393: f64 = ((t174_rsqrt * t174_rsqrt * t174_rsqrt)
-                * (t376 + (2.0 * t99_sq * t173_c_slip_mod * t379)))
-                * (t386 * (t91_fz_rl * t256_inv));
-            let t402: f64 = t400 + (t211 * t401);
-            let t403: f64 = t147 + (t121_total_slip * (t148 + t398 - t147));
-            let t404: f64 = t123_inv * k65 * t258_sqrt * t402;
-            let t405: f64 = k66 * (t118_inv * t118_inv * t118_inv * t118_inv) * t146
-                * t259_pow;
-            let t406: f64 = t146 * (t123_inv * t257);
-            let t407: f64 = t402 * (t118_inv * (1.0 / t258_sqrt));
-            let t408: f64 = t124_inv * t146;
-            let t410: f64 = t122 * (t260 + (t212 * t257) + (t118_inv * t261));
-            let t411: f64 = t186_rsqrt * t262_inv;
-            let t412: f64 = t409 * (t410 * t411);
-            let t413: f64 = t187 * t410;
-            let t414: f64 = t411 * t413;
-            let t415: f64 = (t122
-                * (t404 + t405 + (t212 * t402) + (k67 * t406) + (k68 * t407)
-                    - (t261 * t408))) * (t187 * t411);
-            let t416: f64 = (t186_rsqrt * (t262_inv * t262_inv))
-                * ((t404 + t405 + (t213 * t402) + (k69 * t406) + (k70 * t407)
-                    + (k71 * t258_sqrt * t408)) * t413);
-            let t417: f64 = ((t186_rsqrt * t186_rsqrt * t186_rsqrt)
-                * (t400 + (2.0 * t120_sq * t185_c_slip_mod * t403)))
-                * (t410 * (t112_fz_rr * t262_inv));
-            let t421: f64 = t195 + (k68 * t282);
-            let t422: f64 = t196 + (k70 * t282);
-            let t423: f64 = (t281 + (t276 * t421)) * t288;
-            let t424: f64 = (t281 + (t276 * t422)) * t289;
-            let t426: f64 = (t314 + (t221 * t310)) * t320;
-            let t427: f64 = (t314 + (t222 * t310)) * t321;
-            let t441: f64 = t289
-                * (t346 + t347 + (t344 * t422) + (k69 * t348) + (k71 * t349));
-            let t442: f64 = (t232 * t350)
-                + (t288
-                    * (t346 + t347 + (t344 * t421) + (k67 * t348)
-                        - (k16_inv_mu0 * t349)));
-            let t448: f64 = t321
-                * (t363 + t364 + (t222 * t361) + (k69 * t365)
-                    + (k71 * t200_sqrt * t366));
-            let t449: f64 = (t244 * t367)
-                + (t320 * (t363 + t364 + (t221 * t361) + (k67 * t365) - (t204 * t366)));
-            (
-                -(t215 * t234),
-                t156 * t234,
-                -(t219 * t246),
-                t170 * t246,
-                (t27_slip_fl * t231 * t232 * t284 * t285)
-                    - (t151_c_slip_mod * t234 * t271_select)
-                    + (t286 * ((k89 * t287) - t423)) + (t215 * t424) + (t291 * t293),
-                (t58_slip_fr * t243 * t244 * t316 * t317)
-                    - (t160_c_slip_mod * t246 * t305_select)
-                    + (t318 * ((k89 * t319) - t426)) + (t219 * t427) + (t323 * t325),
-                (t234 * t429) + (t333 * ((k92 * t287) + t423)) - (t156 * t424)
-                    + (t291 * t334),
-                (t246 * t431) + (t336 * ((k92 * t319) + t426)) - (t170 * t427)
-                    + (t323 * t337),
-                -(t286 * t442) - (t27_slip_fl * t234 * t345) + (t215 * t441)
-                    + (t293 * t351),
-                (t333 * t442) + (t234 * t355) - (t156 * t441) + (t334 * t351),
-                -(t318 * t449) - (t58_slip_fr * t246 * t362) + (t219 * t448)
-                    + (t325 * t368),
-                (t336 * t449) + (t246 * t372) - (t170 * t448) + (t337 * t368),
-                ((t86_slip_rl * t173_c_slip_mod) * (-t388 - t391 + t392 + (k72 * t393)))
-                    - (t86_slip_rl * t379 * t390),
-                (t182 * (t388 + t391 - t392 + (k73 * t393))) + (t390 * t396),
-                ((t107_slip_rr * t185_c_slip_mod) * (-t412 - t415 + t416 + (k72 * t417)))
-                    - (t107_slip_rr * t403 * t414),
-                (t194 * (t412 + t415 - t416 + (k73 * t417))) + (t414 * t420),
-            )
-        } else {
-            let t29_slip_theory_fl: f64 = t25 * t28_inv;
-            let t52: f64 = 1.0 + t29_slip_theory_fl;
-            let t60_slip_theory_fr: f64 = t56 * t59_inv;
-            let t82: f64 = 1.0 + t60_slip_theory_fr;
-            let t88_slip_theory_rl: f64 = t85 * t87_inv;
-            let t109_slip_theory_rr: f64 = t106 * t108_inv;
-            let t155_inv: f64 = 1.0 / (2.0 + (2.0 * t29_slip_theory_fl));
-            let t164_inv: f64 = 1.0 / (2.0 + (2.0 * t60_slip_theory_fr));
-            let t165_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t157 + (t75_sq * t158));
-            let t166: f64 = t164_inv * t165_rsqrt;
-            let t167_lambda: f64 = t163 * t166;
-            let t176_inv: f64 = 1.0 / (2.0 + (2.0 * t88_slip_theory_rl));
-            let t177_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t99_sq * t172));
-            let t178: f64 = t176_inv * t177_rsqrt;
-            let t179_lambda: f64 = t175 * t178;
-            let (t181_dugoff_saturation, t455_select) = if t179_lambda < 1.0 {
-                let t180: f64 = 2.0 - t179_lambda;
-                let t394: f64 = t178 * t385;
-                let t395: f64 = (t91_fz_rl * t176_inv)
-                    * ((t177_rsqrt * t177_rsqrt * t177_rsqrt)
-                        * (t376 + (t99_sq * t377)));
-                (
-                    t179_lambda * t180,
-                    (t180 * (t394 + (k73 * t395)))
-                        + (t179_lambda * ((k72 * t395) - t394)),
-                )
-            } else {
-                (1.0, 0.0)
-            };
-            let t188_inv: f64 = 1.0 / (2.0 + (2.0 * t109_slip_theory_rr));
-            let t189_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t183 + (t120_sq * t184));
-            let t190: f64 = t188_inv * t189_rsqrt;
-            let t191_lambda: f64 = t187 * t190;
-            let (t193_dugoff_saturation, t459_select) = if t191_lambda < 1.0 {
-                let t192: f64 = 2.0 - t191_lambda;
-                let t418: f64 = t190 * t409;
-                let t419: f64 = (t112_fz_rr * t188_inv)
-                    * ((t189_rsqrt * t189_rsqrt * t189_rsqrt)
-                        * (t400 + (t120_sq * t401)));
-                (
-                    t191_lambda * t192,
-                    (t192 * (t418 + (k73 * t419)))
-                        + (t191_lambda * ((k72 * t419) - t418)),
-                )
-            } else {
-                (1.0, 0.0)
-            };
+            let t147: f64 = 1.0 - (calspan_kmu * t146_total_slip);
+            let t148_inv: f64 = t143_inv * t143_inv * t143_inv;
+            let t149_inv: f64 = t143_inv * t143_inv;
+            let t176: f64 = calspan_a0 + t58 + t60 - t57_c_slip;
+            let t177_c_slip_mod: f64 = t57_c_slip + (t72_total_slip * t176);
+            let t178_sq: f64 = t177_c_slip_mod * t177_c_slip_mod;
+            let t179_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t175 + (t69_sq * t178_sq));
+            let t185: f64 = calspan_a0 + t89 + t91 - t88_c_slip;
+            let t186_c_slip_mod: f64 = t88_c_slip + (t102_total_slip * t185);
+            let t187_sq: f64 = t186_c_slip_mod * t186_c_slip_mod;
+            let t188_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t183 + (t99_sq * t187_sq));
+            let t196_c_slip_mod: f64 = t116_c_slip
+                + (t124_total_slip * (calspan_a0 + t117 + t119 - t116_c_slip));
             let t197_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t149 + (t35_sq * k13_sq_calspan_cs_fz * t45_sq),
+                    k9_sq_force_guard + t194
+                        + (t123_sq * (t196_c_slip_mod * t196_c_slip_mod)),
                 );
-            let t235: f64 = t155_inv * t197_rsqrt;
-            let t236_lambda: f64 = t154 * t235;
-            let t239: f64 = t29_slip_theory_fl * t33_c_slip;
-            let t247: f64 = t60_slip_theory_fr * t64_c_slip;
-            let t294: f64 = t28_inv * t266;
-            let (t238_dugoff_saturation, t299_select, t354_select) = if t236_lambda < 1.0
-            {
-                let t237: f64 = 2.0 - t236_lambda;
-                let t295: f64 = (t32_fz_fl * t197_rsqrt)
-                    * ((t155_inv * t155_inv) * t294);
-                let t296: f64 = t155_inv * (t197_rsqrt * t197_rsqrt * t197_rsqrt);
-                let t297: f64 = (t273 + t275 + (t35_sq * k64 * t279)) * t296;
-                let t298: f64 = t237 * t285;
-                let t352: f64 = t235 * t350;
-                let t353: f64 = t296 * (t342 + (t45_sq * t343));
-                (
-                    t236_lambda * t237,
-                    (k91 * t237 * t295) + (t297 * t298)
-                        + (t236_lambda * ((k90 * t295) + (t292 * t297))),
-                    (t237 * t352) + (t298 * t353)
-                        + (t236_lambda * ((t292 * t353) - t352)),
-                )
-            } else {
-                (1.0, 0.0, 0.0)
-            };
-            let t241: f64 = t52 * t238_dugoff_saturation;
-            let t300: f64 = t238_dugoff_saturation * t294;
-            let t326: f64 = t59_inv * t301;
-            let (t169_dugoff_saturation, t331_select, t371_select) = if t167_lambda < 1.0
-            {
-                let t168: f64 = 2.0 - t167_lambda;
-                let t327: f64 = (t63_fz_fr * t165_rsqrt)
-                    * ((t164_inv * t164_inv) * t326);
-                let t328: f64 = t164_inv * (t165_rsqrt * t165_rsqrt * t165_rsqrt);
-                let t329: f64 = (t307 + t309 + (t220 * t313)) * t328;
-                let t330: f64 = t168 * t317;
-                let t369: f64 = t166 * t367;
-                let t370: f64 = t328 * (t359 + (t75_sq * t360));
-                (
-                    t167_lambda * t168,
-                    (k91 * t168 * t327) + (t329 * t330)
-                        + (t167_lambda * ((k90 * t327) + (t324 * t329))),
-                    (t168 * t369) + (t330 * t370)
-                        + (t167_lambda * ((t324 * t370) - t369)),
-                )
-            } else {
-                (1.0, 0.0, 0.0)
-            };
-            let t249: f64 = t82 * t169_dugoff_saturation;
-            let t332: f64 = t169_dugoff_saturation * t326;
-            let t335: f64 = t52 * t156;
-            let t338: f64 = t82 * t170;
+            let t208_c_slip_mod: f64 = t138_c_slip
+                + (t146_total_slip * (calspan_a0 + t139 + t141 - t138_c_slip));
+            let t209_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t206
+                        + (t145_sq * (t208_c_slip_mod * t208_c_slip_mod)),
+                );
+            let t218: f64 = t5_inv * t74_inv;
+            let t219: f64 = t6_inv * t75_inv;
+            let t220: f64 = k15 * t219;
+            let t221: f64 = t4_inv * t67_inv;
+            let t222: f64 = k16 * t219;
+            let t228: f64 = (t80 * t80) * t96_inv;
+            let t229: f64 = k9_sq_force_guard + t183 + (t184 * t228);
+            let t230_sqrt: f64 = ::vehicle::math::sqrt(t229);
+            let t231_pow: f64 = t229 * t230_sqrt;
+            let t232: f64 = t11_inv * t104_inv;
+            let t233: f64 = k14 * t231_pow * t232;
+            let t234: f64 = t12_inv * t105_inv;
+            let t235: f64 = k15 * t234;
+            let t236: f64 = t10_inv * t97_inv;
+            let t237: f64 = t230_sqrt * t236;
+            let t238: f64 = t233 + (t229 * t235) + t237;
+            let t239: f64 = k16 * t234;
+            let t240_inv: f64 = 1.0 / (1.0 + t233 + (t229 * t239) + (k17 * t237));
+            let t245: f64 = (t109 * t109) * (t111_inv * t111_inv);
+            let t246: f64 = (t131 * t131) * (t133_inv * t133_inv);
+            let t247: f64 = t69_sq * t177_c_slip_mod;
+            let t248: f64 = t51_slip_fl * t177_c_slip_mod;
+            let t253: f64 = t232 * (k64 * t230_sqrt);
+            let t254: f64 = t236 * (1.0 / t230_sqrt);
+            let t255: f64 = t99_sq * t186_c_slip_mod;
+            let t256: f64 = t82_slip_fr * t186_c_slip_mod;
+            let t261: f64 = t110_slip_rl * t196_c_slip_mod;
+            let t263: f64 = t132_slip_rr * t208_c_slip_mod;
+            let t268: f64 = t235 + (0.5 * t254);
+            let t269: f64 = t239 + (k68 * t254);
+            let t270: f64 = t59_sq * t66_inv;
+            let t271: f64 = k9_sq_force_guard + t175
+                + (t65_sq * k13_sq_calspan_cs_fz * t270);
+            let t272_sqrt: f64 = ::vehicle::math::sqrt(t271);
+            let t273_pow: f64 = t271 * t272_sqrt;
+            let t274: f64 = k14 * t218 * t273_pow;
+            let t275: f64 = t221 * t272_sqrt;
+            let t276: f64 = t274 + (t220 * t271) + t275;
+            let t277_inv: f64 = 1.0 / (1.0 + t274 + (t222 * t271) + (k17 * t275));
+            let t278: f64 = t180 * t276;
+            let t279: f64 = t73 * t179_rsqrt;
+            let t280: f64 = t277_inv * t279;
+            let t281: f64 = t278 * t280;
+            let t284: f64 = t189 * t238;
+            let t285: f64 = t103 * t188_rsqrt;
+            let t286: f64 = t240_inv * t285;
+            let t287: f64 = t284 * t286;
+            let t290: f64 = k9_sq_force_guard + t194 + (t195 * t245);
+            let t291_sqrt: f64 = ::vehicle::math::sqrt(t290);
+            let t292_pow: f64 = t290 * t291_sqrt;
+            let t293: f64 = t19_inv * t292_pow;
+            let t294: f64 = k14 * t126_inv * t293;
+            let t295: f64 = t20_inv * t290;
+            let t296: f64 = t127_inv * t295;
+            let t297: f64 = t18_inv * t291_sqrt;
+            let t298: f64 = t121_inv * t297;
+            let t299: f64 = t294 + (k15 * t296) + t298;
+            let t300_inv: f64 = 1.0 / (1.0 + t294 + (k16 * t296) + (k17 * t298));
+            let t301: f64 = k9_sq_force_guard + t206 + (t207 * t246);
+            let t302_sqrt: f64 = ::vehicle::math::sqrt(t301);
+            let t303_pow: f64 = t301 * t302_sqrt;
+            let t304: f64 = t25_inv * t303_pow;
+            let t305: f64 = k14 * t148_inv * t304;
+            let t306: f64 = t26_inv * t301;
+            let t307: f64 = t149_inv * t306;
+            let t308: f64 = t24_inv * t302_sqrt;
+            let t309: f64 = t143_inv * t308;
+            let t310: f64 = t305 + (k15 * t307) + t309;
+            let t311_inv: f64 = 1.0 / (1.0 + t305 + (k16 * t307) + (k17 * t309));
+            let t325: f64 = t322 + t324 + (t49 * k63 * t270 * t315);
+            let t326: f64 = 2.0 * t321;
+            let t327: f64 = (-2.0) * t323;
+            let t329: f64 = t218 * (k64 * t272_sqrt);
+            let t330: f64 = t325 * t329;
+            let t331: f64 = t221 * (1.0 / t272_sqrt);
+            let t332: f64 = (1.0 / t72_total_slip)
+                * ((t71_inv * (t326 + t327 + (2.0 * t328)))
+                    - (t70 * (t71_inv * t71_inv) * (t326 + t327)));
+            let t333: f64 = t176 * t332;
+            let t334: f64 = t51_slip_fl * t281;
+            let t335: f64 = t277_inv * t278;
+            let t336: f64 = t332 * (t179_rsqrt * t335);
+            let t337: f64 = t180 * t280;
+            let t338: f64 = t248 * t337;
+            let t339: f64 = t278 * (t279 * (t277_inv * t277_inv));
+            let t340: f64 = t248 * t339;
+            let t341: f64 = t335 * (t73 * (t179_rsqrt * t179_rsqrt * t179_rsqrt));
+            let t342: f64 = (t322 + t324 + (2.0 * t178_sq * t328) + (t247 * t333))
+                * t341;
+            let t357: f64 = t354 + t356 + (t80 * t96_inv * t267 * t348);
+            let t358: f64 = 2.0 * t353;
+            let t359: f64 = (-2.0) * t355;
+            let t361: f64 = t253 * t357;
+            let t362: f64 = (1.0 / t102_total_slip)
+                * ((t101_inv * (t358 + t359 + (2.0 * t360)))
+                    - (t100 * (t101_inv * t101_inv) * (t358 + t359)));
+            let t363: f64 = t185 * t362;
+            let t364: f64 = t82_slip_fr * t287;
+            let t365: f64 = t240_inv * t284;
+            let t366: f64 = t362 * (t188_rsqrt * t365);
+            let t367: f64 = t189 * t286;
+            let t368: f64 = t256 * t367;
+            let t369: f64 = t284 * ((t240_inv * t240_inv) * t285);
+            let t370: f64 = t256 * t369;
+            let t371: f64 = t365 * (t103 * (t188_rsqrt * t188_rsqrt * t188_rsqrt));
+            let t372: f64 = (t354 + t356 + (2.0 * t187_sq * t360) + (t255 * t363))
+                * t371;
+            let t378: f64 = t182 * t337;
+            let t379: f64 = t182 * t339;
+            let t381: f64 = t193 * t367;
+            let t382: f64 = t193 * t369;
+            let t389: f64 = t387 + (t65_sq * t66_inv * t388);
+            let t390: f64 = t164 + (t72_total_slip * (t165 + t385 - t164));
+            let t391: f64 = t329 * t389;
+            let t392: f64 = k65 * t273_pow;
+            let t393: f64 = t5_inv * (t67_inv * t67_inv * t67_inv * t67_inv) * t163
+                * t392;
+            let t394: f64 = (t6_inv * t271) * (t74_inv * t163);
+            let t395: f64 = (t4_inv * t272_sqrt) * (t75_inv * t163);
+            let t397: f64 = t276 * t280;
+            let t398: f64 = t248 * t397;
+            let t399: f64 = t341 * (t387 + (2.0 * t247 * t390));
+            let t404: f64 = t182 * t397;
+            let t411: f64 = t409 + (t228 * t410);
+            let t412: f64 = t167 + (t102_total_slip * (t168 + t407 - t167));
+            let t413: f64 = t253 * t411;
+            let t414: f64 = k65 * t231_pow;
+            let t415: f64 = t11_inv * (t97_inv * t97_inv * t97_inv * t97_inv) * t166
+                * t414;
+            let t416: f64 = (t12_inv * t229) * (t104_inv * t166);
+            let t417: f64 = (t10_inv * t230_sqrt) * (t105_inv * t166);
+            let t419: f64 = t238 * t286;
+            let t420: f64 = t256 * t419;
+            let t421: f64 = t371 * (t409 + (2.0 * t255 * t412));
+            let t425: f64 = t193 * t419;
+            let t432: f64 = t430 + (t245 * t431);
+            let t433: f64 = t170 + (t124_total_slip * (t171 + t428 - t170));
+            let t434: f64 = t19_inv * t126_inv * k64 * t291_sqrt * t432;
+            let t435: f64 = k65 * (t121_inv * t121_inv * t121_inv * t121_inv) * t169
+                * t293;
+            let t436: f64 = (t20_inv * t127_inv) * t432;
+            let t437: f64 = t295 * (t126_inv * t169);
+            let t438: f64 = (t18_inv * t121_inv) * ((1.0 / t291_sqrt) * t432);
+            let t439: f64 = t297 * (t127_inv * t169);
+            let t441: f64 = t125 * t197_rsqrt;
+            let t442: f64 = t299 * t441;
+            let t443: f64 = t300_inv * t442;
+            let t444: f64 = t261 * t443;
+            let t445: f64 = t198 * t300_inv;
+            let t446: f64 = t442 * t445;
+            let t447: f64 = t441 * t445;
+            let t448: f64 = (t434 + t435 + (k15 * t436) + (k66 * t437) + (0.5 * t438)
+                - t439) * t447;
+            let t449: f64 = t442 * (t198 * (t300_inv * t300_inv));
+            let t450: f64 = (t434 + t435 + (k16 * t436) + (k67 * t437) + (k68 * t438)
+                + (k69 * t439)) * t449;
+            let t451: f64 = ((t197_rsqrt * t197_rsqrt * t197_rsqrt)
+                * (t430 + (2.0 * t123_sq * t196_c_slip_mod * t433)))
+                * (t445 * (t125 * t299));
+            let t455: f64 = t205 * t443;
+            let t463: f64 = t461 + (t246 * t462);
+            let t464: f64 = t173 + (t146_total_slip * (t174 + t459 - t173));
+            let t465: f64 = t25_inv * t148_inv * k64 * t302_sqrt * t463;
+            let t466: f64 = k65 * (t143_inv * t143_inv * t143_inv * t143_inv) * t172
+                * t304;
+            let t467: f64 = (t26_inv * t149_inv) * t463;
+            let t468: f64 = t306 * (t148_inv * t172);
+            let t469: f64 = (t24_inv * t143_inv) * ((1.0 / t302_sqrt) * t463);
+            let t470: f64 = t308 * (t149_inv * t172);
+            let t472: f64 = t147 * t209_rsqrt;
+            let t473: f64 = t310 * t472;
+            let t474: f64 = t311_inv * t473;
+            let t475: f64 = t263 * t474;
+            let t476: f64 = t210 * t311_inv;
+            let t477: f64 = t473 * t476;
+            let t478: f64 = t472 * t476;
+            let t479: f64 = (t465 + t466 + (k15 * t467) + (k66 * t468) + (0.5 * t469)
+                - t470) * t478;
+            let t480: f64 = t473 * (t210 * (t311_inv * t311_inv));
+            let t481: f64 = (t465 + t466 + (k16 * t467) + (k67 * t468) + (k68 * t469)
+                + (k69 * t470)) * t480;
+            let t482: f64 = ((t209_rsqrt * t209_rsqrt * t209_rsqrt)
+                * (t461 + (2.0 * t145_sq * t208_c_slip_mod * t464)))
+                * (t476 * (t147 * t310));
+            let t486: f64 = t217 * t474;
+            let t489: f64 = t27_select * (t4_inv * t4_inv * t4_inv * t4_inv) * t74_inv
+                * t392;
+            let t490: f64 = (t5_inv * t27_select) * (t75_inv * t271);
+            let t491: f64 = (t6_inv * t27_select) * (t67_inv * t272_sqrt);
+            let t492: f64 = t489 + (k66 * t490) - t491;
+            let t493: f64 = t489 + (k67 * t490) + (k69 * t491);
+            let t502: f64 = t28_select * (t10_inv * t10_inv * t10_inv * t10_inv)
+                * t104_inv * t414;
+            let t503: f64 = (t11_inv * t28_select) * (t105_inv * t229);
+            let t504: f64 = (t12_inv * t28_select) * (t97_inv * t230_sqrt);
+            let t505: f64 = t502 + (k66 * t503) - t504;
+            let t506: f64 = t502 + (k67 * t503) + (k69 * t504);
+            let t515: f64 = t29_select * (t18_inv * t18_inv * t18_inv * t18_inv)
+                * t126_inv * k65 * t292_pow;
+            let t516: f64 = (t19_inv * t29_select) * (t127_inv * t290);
+            let t517: f64 = (t20_inv * t29_select) * (t121_inv * t291_sqrt);
+            let t519: f64 = t447 * (t515 + (k66 * t516) - t517);
+            let t520: f64 = t449 * (t515 + (k67 * t516) + (k69 * t517));
+            let t522: f64 = t30_select * (t24_inv * t24_inv * t24_inv * t24_inv)
+                * t148_inv * k65 * t303_pow;
+            let t523: f64 = (t25_inv * t30_select) * (t149_inv * t301);
+            let t524: f64 = (t26_inv * t30_select) * (t143_inv * t302_sqrt);
+            let t526: f64 = t478 * (t522 + (k66 * t523) - t524);
+            let t527: f64 = t480 * (t522 + (k67 * t523) + (k69 * t524));
+            let t529: f64 = t220 + (0.5 * t331);
+            let t530: f64 = t330 + (t325 * t529);
+            let t531: f64 = t222 + (k68 * t331);
+            let t532: f64 = t330 + (t325 * t531);
+            let t534: f64 = t361 + (t268 * t357);
+            let t535: f64 = t361 + (t269 * t357);
+            let t549: f64 = t391 + t393 + (t389 * t529) + (k66 * t394) - t395;
+            let t550: f64 = t391 + t393 + (t389 * t531) + (k67 * t394) + (k69 * t395);
+            let t556: f64 = t413 + t415 + (t268 * t411) + (k66 * t416) - t417;
+            let t557: f64 = t413 + t415 + (t269 * t411) + (k67 * t416) + (k69 * t417);
             (
-                -(t238_dugoff_saturation * t239),
-                t156 * t241,
-                -(t169_dugoff_saturation * t247),
-                t170 * t249,
-                -(t33_c_slip * t300) - (t239 * t299_select),
-                -(t64_c_slip * t332) - (t247 * t331_select),
-                (t241 * t429) + (t156 * t300) + (t299_select * t335),
-                (t249 * t431) + (t170 * t332) + (t331_select * t338),
-                -(t29_slip_theory_fl * t138 * t238_dugoff_saturation)
-                    - (t239 * t354_select),
-                (t241 * t355) + (t335 * t354_select),
-                -(t60_slip_theory_fr * t141 * t169_dugoff_saturation)
-                    - (t247 * t371_select),
-                (t249 * t372) + (t338 * t371_select),
-                -(t88_slip_theory_rl
-                    * ((t144 * t181_dugoff_saturation) + (t92_c_slip * t455_select))),
-                (1.0 + t88_slip_theory_rl)
-                    * ((t181_dugoff_saturation * t396) + (t182 * t455_select)),
-                -(t109_slip_theory_rr
-                    * ((t147 * t193_dugoff_saturation) + (t113_c_slip * t459_select))),
-                (1.0 + t109_slip_theory_rr)
-                    * ((t193_dugoff_saturation * t420) + (t194 * t459_select)),
+                -(t248 * t281),
+                t182 * t281,
+                -(t256 * t287),
+                t193 * t287,
+                -(t398 * t494) - (t338 * t492) + (t340 * t493),
+                (t404 * t494) + (t378 * t492) - (t379 * t493),
+                -(t420 * t507) - (t368 * t505) + (t370 * t506),
+                (t425 * t507) + (t381 * t505) - (t382 * t506),
+                -(t177_c_slip_mod * t281 * t320_select) - (0.5 * t333 * t334)
+                    + (t248 * ((k83 * t336) + (0.5 * t342))) - (t530 * t338)
+                    + (t532 * t340),
+                -(t186_c_slip_mod * t287 * t352_select) - (0.5 * t363 * t364)
+                    + (t256 * ((k83 * t366) + (0.5 * t372))) - (t534 * t368)
+                    + (t535 * t370),
+                (t281 * t537) + (t182 * ((k84 * t336) - (0.5 * t342))) + (t530 * t378)
+                    - (t532 * t379),
+                (t287 * t539) + (t193 * ((k84 * t366) - (0.5 * t372))) + (t534 * t381)
+                    - (t535 * t382),
+                -(t396 * t398) - (t334 * t390) - (t338 * t549) + (t340 * t550)
+                    + (0.5 * t248 * t399),
+                (t396 * t404) + (t281 * t405) + (t378 * t549) - (t379 * t550)
+                    - (0.5 * t182 * t399),
+                -(t418 * t420) - (t364 * t412) - (t368 * t556) + (t370 * t557)
+                    + (0.5 * t256 * t421),
+                (t418 * t425) + (t287 * t426) + (t381 * t556) - (t382 * t557)
+                    - (0.5 * t193 * t421),
+                -(t440 * t444) - (t110_slip_rl * t433 * t446)
+                    + (t261 * (t450 - t448 + (0.5 * t451))),
+                (t440 * t455) + (t446 * t456) + (t205 * (t448 - t450 - (0.5 * t451))),
+                -(t471 * t475) - (t132_slip_rr * t464 * t477)
+                    + (t263 * (t481 - t479 + (0.5 * t482))),
+                (t471 * t486) + (t477 * t487) + (t217 * (t479 - t481 - (0.5 * t482))),
+                (t261 * (t520 - t519)) - (t444 * t518),
+                (t455 * t518) + (t205 * (t519 - t520)),
+                (t263 * (t527 - t526)) - (t475 * t525),
+                (t486 * t525) + (t217 * (t526 - t527)),
+            )
+        } else {
+            let t53_slip_theory_fl: f64 = t49 * t52_inv;
+            let t76: f64 = 1.0 + t53_slip_theory_fl;
+            let t84_slip_theory_fr: f64 = t80 * t83_inv;
+            let t106: f64 = 1.0 + t84_slip_theory_fr;
+            let t112_slip_theory_rl: f64 = t109 * t111_inv;
+            let t128: f64 = 1.0 + t112_slip_theory_rl;
+            let t134_slip_theory_rr: f64 = t131 * t133_inv;
+            let t150: f64 = 1.0 + t134_slip_theory_rr;
+            let t181_inv: f64 = 1.0 / (2.0 + (2.0 * t53_slip_theory_fl));
+            let t190_inv: f64 = 1.0 / (2.0 + (2.0 * t84_slip_theory_fr));
+            let t191_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t183 + (t99_sq * t184));
+            let t199_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
+            let t200_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t194 + (t123_sq * t195));
+            let t201: f64 = t199_inv * t200_rsqrt;
+            let t202_lambda: f64 = t198 * t201;
+            let (t204_dugoff_saturation, t454_select, t521_select) = if t202_lambda < 1.0
+            {
+                let t203: f64 = 2.0 - t202_lambda;
+                let t452: f64 = (t199_inv * (t200_rsqrt * t200_rsqrt * t200_rsqrt))
+                    * (t198 * (t430 + (t123_sq * t431)));
+                let t453: f64 = t201 * t203;
+                (
+                    t202_lambda * t203,
+                    (t440 * t453) - (0.5 * t203 * t452)
+                        + (t202_lambda * ((0.5 * t452) - (t201 * t440))),
+                    (t453 * t518)
+                        - (t16_mu_road_rl * t29_select * t118_sq * (t199_inv * t199_inv)
+                            * (t200_rsqrt * t200_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0)
+            };
+            let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t134_slip_theory_rr));
+            let t212_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t206 + (t145_sq * t207));
+            let t213: f64 = t211_inv * t212_rsqrt;
+            let t214_lambda: f64 = t210 * t213;
+            let (t216_dugoff_saturation, t485_select, t528_select) = if t214_lambda < 1.0
+            {
+                let t215: f64 = 2.0 - t214_lambda;
+                let t483: f64 = (t211_inv * (t212_rsqrt * t212_rsqrt * t212_rsqrt))
+                    * (t210 * (t461 + (t145_sq * t462)));
+                let t484: f64 = t213 * t215;
+                (
+                    t214_lambda * t215,
+                    (t471 * t484) - (0.5 * t215 * t483)
+                        + (t214_lambda * ((0.5 * t483) - (t213 * t471))),
+                    (t484 * t525)
+                        - (t23_mu_road_rr * t30_select * t140_sq * (t211_inv * t211_inv)
+                            * (t212_rsqrt * t212_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0)
+            };
+            let t223_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t175 + (t59_sq * k13_sq_calspan_cs_fz * t69_sq),
+                );
+            let t224: f64 = t180 * t181_inv;
+            let t225_lambda: f64 = t223_rsqrt * t224;
+            let t241: f64 = t189 * t190_inv;
+            let t242_lambda: f64 = t191_rsqrt * t241;
+            let t251: f64 = t53_slip_theory_fl * t57_c_slip;
+            let t259: f64 = t84_slip_theory_fr * t88_c_slip;
+            let t262: f64 = t112_slip_theory_rl * t116_c_slip;
+            let t264: f64 = t134_slip_theory_rr * t138_c_slip;
+            let t344: f64 = t52_inv * t315;
+            let (t227_dugoff_saturation, t346_select, t403_select, t495_select) = if t225_lambda
+                < 1.0
+            {
+                let t226: f64 = 2.0 - t225_lambda;
+                let t249: f64 = t224 * (t223_rsqrt * t223_rsqrt * t223_rsqrt);
+                let t250: f64 = t226 * t249;
+                let t265_inv: f64 = t181_inv * t181_inv;
+                let t343: f64 = t322 + t324 + (t59_sq * k63 * t328);
+                let t345: f64 = (t223_rsqrt * t265_inv) * (t180 * t344);
+                let t400: f64 = t387 + (t69_sq * t388);
+                let t401: f64 = t181_inv * t223_rsqrt;
+                let t402: f64 = t226 * t401;
+                (
+                    t225_lambda * t226,
+                    -(2.0 * t226 * t345) - (0.5 * t250 * t343)
+                        + (t225_lambda * ((2.0 * t345) + (0.5 * t249 * t343))),
+                    (t396 * t402) - (0.5 * t250 * t400)
+                        + (t225_lambda * ((0.5 * t249 * t400) - (t396 * t401))),
+                    (t402 * t494)
+                        - (t3_mu_road_fl * t27_select * t59_sq * t265_inv
+                            * (t223_rsqrt * t223_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0)
+            };
+            let t252: f64 = t76 * t227_dugoff_saturation;
+            let t347: f64 = t227_dugoff_saturation * t344;
+            let t374: f64 = t83_inv * t348;
+            let (t244_dugoff_saturation, t376_select, t424_select, t508_select) = if t242_lambda
+                < 1.0
+            {
+                let t192: f64 = t190_inv * t191_rsqrt;
+                let t243: f64 = 2.0 - t242_lambda;
+                let t257: f64 = t241 * (t191_rsqrt * t191_rsqrt * t191_rsqrt);
+                let t258: f64 = t243 * t257;
+                let t266_inv: f64 = t190_inv * t190_inv;
+                let t373: f64 = t354 + t356 + (t267 * t360);
+                let t375: f64 = (t191_rsqrt * t266_inv) * (t189 * t374);
+                let t422: f64 = t409 + (t99_sq * t410);
+                let t423: f64 = t192 * t243;
+                (
+                    t242_lambda * t243,
+                    -(2.0 * t243 * t375) - (0.5 * t258 * t373)
+                        + (t242_lambda * ((2.0 * t375) + (0.5 * t257 * t373))),
+                    (t418 * t423) - (0.5 * t258 * t422)
+                        + (t242_lambda * ((0.5 * t257 * t422) - (t192 * t418))),
+                    (t423 * t507)
+                        - (t9_mu_road_fr * t28_select * t90_sq * t266_inv
+                            * (t191_rsqrt * t191_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0)
+            };
+            let t260: f64 = t106 * t244_dugoff_saturation;
+            let t377: f64 = t244_dugoff_saturation * t374;
+            let t380: f64 = t76 * t182;
+            let t383: f64 = t106 * t193;
+            let t457: f64 = t128 * t205;
+            let t488: f64 = t150 * t217;
+            (
+                -(t227_dugoff_saturation * t251),
+                t182 * t252,
+                -(t244_dugoff_saturation * t259),
+                t193 * t260,
+                -(t251 * t495_select),
+                t380 * t495_select,
+                -(t259 * t508_select),
+                t383 * t508_select,
+                -(t57_c_slip * t347) - (t251 * t346_select),
+                -(t88_c_slip * t377) - (t259 * t376_select),
+                (t252 * t537) + (t182 * t347) + (t346_select * t380),
+                (t260 * t539) + (t193 * t377) + (t376_select * t383),
+                -(t53_slip_theory_fl * t164 * t227_dugoff_saturation)
+                    - (t251 * t403_select),
+                (t252 * t405) + (t380 * t403_select),
+                -(t84_slip_theory_fr * t167 * t244_dugoff_saturation)
+                    - (t259 * t424_select),
+                (t260 * t426) + (t383 * t424_select),
+                -(t112_slip_theory_rl * t170 * t204_dugoff_saturation)
+                    - (t262 * t454_select),
+                (t128 * t204_dugoff_saturation * t456) + (t454_select * t457),
+                -(t134_slip_theory_rr * t173 * t216_dugoff_saturation)
+                    - (t264 * t485_select),
+                (t150 * t216_dugoff_saturation * t487) + (t485_select * t488),
+                -(t262 * t521_select),
+                t457 * t521_select,
+                -(t264 * t528_select),
+                t488 * t528_select,
             )
         };
-        let t433: f64 = t425_select + t428_select;
-        let t434: f64 = t430_select + t432_select;
-        let t435: f64 = t240_fx_fl + t248_fx_fr;
-        let t436: f64 = t242_fy_fl + t250_fy_fr;
-        let t437: f64 = (t8_cos * t433) - (t263 * t435) - (t264 * t436)
-            - (t9_sin * t434);
-        let t438: f64 = (t264 * t435) + (t9_sin * t433) - (t263 * t436)
-            + (t8_cos * t434);
-        let t439: f64 = k75 * t438;
-        let t440: f64 = k78 * t438;
-        let t445: f64 = (t8_cos * t443_select) - (t9_sin * t444_select);
-        let t446: f64 = (t9_sin * t443_select) + (t8_cos * t444_select);
-        let t447: f64 = k75 * t446;
-        let t452: f64 = (t8_cos * t450_select) - (t9_sin * t451_select);
-        let t453: f64 = (t9_sin * t450_select) + (t8_cos * t451_select);
-        let t454: f64 = k75 * t453;
-        let t458: f64 = k78 * t457_select;
-        let t462: f64 = k78 * t461_select;
-        res[(15, 0)] = -(k87 * t437);
-        res[(15, 9)] = -(k87 * t445);
-        res[(15, 10)] = -(k87 * t452);
-        res[(15, 11)] = -(k87 * t456_select);
-        res[(15, 12)] = -(k87 * t460_select);
-        res[(16, 0)] = k88 * t438;
-        res[(16, 9)] = k88 * t446;
-        res[(16, 10)] = k88 * t453;
-        res[(16, 11)] = k88 * t457_select;
-        res[(16, 12)] = k88 * t461_select;
-        res[(17, 0)] = t440;
-        res[(17, 9)] = k57_inv_muf * (kt + (k56 * t446));
-        res[(17, 10)] = k78 * t453;
-        res[(17, 11)] = t458;
-        res[(17, 12)] = t462;
-        res[(18, 0)] = -t440;
-        res[(18, 9)] = -(k78 * t446);
-        res[(18, 10)] = k57_inv_muf * (kt - (k56 * t453));
-        res[(18, 11)] = -t458;
-        res[(18, 12)] = -t462;
-        res[(19, 0)] = t439;
-        res[(19, 9)] = t447;
-        res[(19, 10)] = t454;
-        res[(19, 11)] = k55_inv_mur * (kt + (k54 * t457_select));
-        res[(19, 12)] = k75 * t461_select;
-        res[(20, 0)] = -t439;
-        res[(20, 9)] = -t447;
-        res[(20, 10)] = -t454;
-        res[(20, 11)] = -(k75 * t457_select);
-        res[(20, 12)] = k55_inv_mur * (kt - (k54 * t461_select));
-        res[(21, 0)] = -(k93 * t425_select);
-        res[(21, 1)] = k60_inv_iw;
-        res[(21, 5)] = -(t125_tanh * k60_inv_iw);
-        res[(21, 9)] = k60_inv_iw * (-(re * t443_select) - (t125_tanh * k22 * t137));
-        res[(22, 0)] = -(k93 * t428_select);
-        res[(22, 2)] = k60_inv_iw;
-        res[(22, 6)] = -(t126_tanh * k60_inv_iw);
-        res[(22, 10)] = k60_inv_iw * (-(re * t450_select) - (k22 * t126_tanh * t140));
-        res[(23, 3)] = k60_inv_iw;
-        res[(23, 7)] = -(t127_tanh * k60_inv_iw);
-        res[(23, 11)] = k60_inv_iw * (-(re * t456_select) - (k22 * t127_tanh * t143));
-        res[(24, 4)] = k60_inv_iw;
-        res[(24, 8)] = -(t128_tanh * k60_inv_iw);
-        res[(24, 12)] = k60_inv_iw * (-(re * t460_select) - (k22 * t128_tanh * t146));
-        res[(25, 0)] = k51_inv * t437;
-        res[(25, 9)] = k51_inv * t445;
-        res[(25, 10)] = k51_inv * t452;
-        res[(25, 11)] = k51_inv * t456_select;
-        res[(25, 12)] = k51_inv * t460_select;
-        res[(26, 0)] = k51_inv * t438;
-        res[(26, 9)] = k51_inv * t446;
-        res[(26, 10)] = k51_inv * t453;
-        res[(26, 11)] = k51_inv * t457_select;
-        res[(26, 12)] = k51_inv * t461_select;
-        res[(27, 0)] = k61_inv_izz
-            * ((t130 * t425_select) + (((t9_sin * k104) + t135) * t240_fx_fl)
-                + (t132 * t430_select) + (((t8_cos * k104) + t136) * t242_fy_fl)
-                + (t133 * t428_select) + ((t135 + (t9_sin * k106)) * t248_fx_fr)
-                + (t134 * t432_select) + ((t136 + (t8_cos * k106)) * t250_fy_fr));
-        res[(27, 9)] = k61_inv_izz * ((t130 * t443_select) + (t132 * t444_select));
-        res[(27, 10)] = k61_inv_izz * ((t133 * t450_select) + (t134 * t451_select));
-        res[(27, 11)] = k61_inv_izz * ((k4_y_rr * t456_select) - (b * t457_select));
-        res[(27, 12)] = k61_inv_izz * ((k3_y_rl * t460_select) - (b * t461_select));
+        let t498: f64 = (t32_cos * t496_select) - (t33_sin * t497_select);
+        let t499: f64 = (t33_sin * t496_select) + (t32_cos * t497_select);
+        let t500: f64 = k71 * t499;
+        let t501: f64 = k74 * t499;
+        let t511: f64 = (t32_cos * t509_select) - (t33_sin * t510_select);
+        let t512: f64 = (t33_sin * t509_select) + (t32_cos * t510_select);
+        let t513: f64 = k71 * t512;
+        let t514: f64 = k74 * t512;
+        let t541: f64 = t533_select + t536_select;
+        let t542: f64 = t538_select + t540_select;
+        let t543: f64 = t282_fx_fl + t288_fx_fr;
+        let t544: f64 = t283_fy_fl + t289_fy_fr;
+        let t545: f64 = (t32_cos * t541) - (t312 * t543) - (t313 * t544)
+            - (t33_sin * t542);
+        let t546: f64 = (t313 * t543) + (t33_sin * t541) - (t312 * t544)
+            + (t32_cos * t542);
+        let t547: f64 = k71 * t546;
+        let t548: f64 = k74 * t546;
+        let t553: f64 = (t32_cos * t551_select) - (t33_sin * t552_select);
+        let t554: f64 = (t33_sin * t551_select) + (t32_cos * t552_select);
+        let t555: f64 = k71 * t554;
+        let t560: f64 = (t32_cos * t558_select) - (t33_sin * t559_select);
+        let t561: f64 = (t33_sin * t558_select) + (t32_cos * t559_select);
+        let t562: f64 = k71 * t561;
+        let t565: f64 = k74 * t564_select;
+        let t568: f64 = k74 * t567_select;
+        let t571: f64 = k71 * t570_select;
+        let t572: f64 = k74 * t570_select;
+        let t575: f64 = k71 * t574_select;
+        let t576: f64 = k74 * t574_select;
+        res[(15, 0)] = -(k81 * t545);
+        res[(15, 9)] = -(k81 * t553);
+        res[(15, 10)] = -(k81 * t560);
+        res[(15, 11)] = -(k81 * t563_select);
+        res[(15, 12)] = -(k81 * t566_select);
+        res[(15, 13)] = -(k81 * t498);
+        res[(15, 14)] = -(k81 * t511);
+        res[(15, 15)] = -(k81 * t569_select);
+        res[(15, 16)] = -(k81 * t573_select);
+        res[(16, 0)] = k82 * t546;
+        res[(16, 9)] = k82 * t554;
+        res[(16, 10)] = k82 * t561;
+        res[(16, 11)] = k82 * t564_select;
+        res[(16, 12)] = k82 * t567_select;
+        res[(16, 13)] = k82 * t499;
+        res[(16, 14)] = k82 * t512;
+        res[(16, 15)] = k82 * t570_select;
+        res[(16, 16)] = k82 * t574_select;
+        res[(17, 0)] = t548;
+        res[(17, 9)] = k56_inv_muf * (kt + (k55 * t554));
+        res[(17, 10)] = k74 * t561;
+        res[(17, 11)] = t565;
+        res[(17, 12)] = t568;
+        res[(17, 13)] = t501;
+        res[(17, 14)] = t514;
+        res[(17, 15)] = t572;
+        res[(17, 16)] = t576;
+        res[(18, 0)] = -t548;
+        res[(18, 9)] = -(k74 * t554);
+        res[(18, 10)] = k56_inv_muf * (kt - (k55 * t561));
+        res[(18, 11)] = -t565;
+        res[(18, 12)] = -t568;
+        res[(18, 13)] = -t501;
+        res[(18, 14)] = -t514;
+        res[(18, 15)] = -t572;
+        res[(18, 16)] = -t576;
+        res[(19, 0)] = t547;
+        res[(19, 9)] = t555;
+        res[(19, 10)] = t562;
+        res[(19, 11)] = k54_inv_mur * (kt + (k53 * t564_select));
+        res[(19, 12)] = k71 * t567_select;
+        res[(19, 13)] = t500;
+        res[(19, 14)] = t513;
+        res[(19, 15)] = t571;
+        res[(19, 16)] = t575;
+        res[(20, 0)] = -t547;
+        res[(20, 9)] = -t555;
+        res[(20, 10)] = -t562;
+        res[(20, 11)] = -(k71 * t564_select);
+        res[(20, 12)] = k54_inv_mur * (kt - (k53 * t567_select));
+        res[(20, 13)] = -t500;
+        res[(20, 14)] = -t513;
+        res[(20, 15)] = -t571;
+        res[(20, 16)] = -t575;
+        res[(21, 0)] = -(k85 * t533_select);
+        res[(21, 1)] = k59_inv_iw;
+        res[(21, 5)] = -(t151_tanh * k59_inv_iw);
+        res[(21, 9)] = k59_inv_iw * (-(re * t551_select) - (t151_tanh * k21 * t163));
+        res[(21, 13)] = -(k85 * t496_select);
+        res[(22, 0)] = -(k85 * t536_select);
+        res[(22, 2)] = k59_inv_iw;
+        res[(22, 6)] = -(t152_tanh * k59_inv_iw);
+        res[(22, 10)] = k59_inv_iw * (-(re * t558_select) - (k21 * t152_tanh * t166));
+        res[(22, 14)] = -(k85 * t509_select);
+        res[(23, 3)] = k59_inv_iw;
+        res[(23, 7)] = -(t153_tanh * k59_inv_iw);
+        res[(23, 11)] = k59_inv_iw * (-(re * t563_select) - (k21 * t153_tanh * t169));
+        res[(23, 15)] = -(k85 * t569_select);
+        res[(24, 4)] = k59_inv_iw;
+        res[(24, 8)] = -(t154_tanh * k59_inv_iw);
+        res[(24, 12)] = k59_inv_iw * (-(re * t566_select) - (k21 * t154_tanh * t172));
+        res[(24, 16)] = -(k85 * t573_select);
+        res[(25, 0)] = k50_inv * t545;
+        res[(25, 9)] = k50_inv * t553;
+        res[(25, 10)] = k50_inv * t560;
+        res[(25, 11)] = k50_inv * t563_select;
+        res[(25, 12)] = k50_inv * t566_select;
+        res[(25, 13)] = k50_inv * t498;
+        res[(25, 14)] = k50_inv * t511;
+        res[(25, 15)] = k50_inv * t569_select;
+        res[(25, 16)] = k50_inv * t573_select;
+        res[(26, 0)] = k50_inv * t546;
+        res[(26, 9)] = k50_inv * t554;
+        res[(26, 10)] = k50_inv * t561;
+        res[(26, 11)] = k50_inv * t564_select;
+        res[(26, 12)] = k50_inv * t567_select;
+        res[(26, 13)] = k50_inv * t499;
+        res[(26, 14)] = k50_inv * t512;
+        res[(26, 15)] = k50_inv * t570_select;
+        res[(26, 16)] = k50_inv * t574_select;
+        res[(27, 0)] = k60_inv_izz
+            * ((t156 * t533_select) + (((t33_sin * k91) + t161) * t282_fx_fl)
+                + (t158 * t538_select) + (((t32_cos * k91) + t162) * t283_fy_fl)
+                + (t159 * t536_select) + ((t161 + (t33_sin * k93)) * t288_fx_fr)
+                + (t160 * t540_select) + ((t162 + (t32_cos * k93)) * t289_fy_fr));
+        res[(27, 9)] = k60_inv_izz * ((t156 * t551_select) + (t158 * t552_select));
+        res[(27, 10)] = k60_inv_izz * ((t159 * t558_select) + (t160 * t559_select));
+        res[(27, 11)] = k60_inv_izz * ((k4_y_rr * t563_select) - (b * t564_select));
+        res[(27, 12)] = k60_inv_izz * ((k3_y_rl * t566_select) - (b * t567_select));
+        res[(27, 13)] = k60_inv_izz * ((t156 * t496_select) + (t158 * t497_select));
+        res[(27, 14)] = k60_inv_izz * ((t159 * t509_select) + (t160 * t510_select));
+        res[(27, 15)] = k60_inv_izz * ((k4_y_rr * t569_select) - (b * t570_select));
+        res[(27, 16)] = k60_inv_izz * ((k3_y_rl * t573_select) - (b * t574_select));
         res
     }
-    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 174 temporaries, 618 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 43 calls (atan 4, atan2 1, cos 2, min 4, sin 3, sqrt 29); 326 unconditional, 538 on the longest path.
+    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 182 temporaries, 650 ops: 213 add/sub, 334 mul, 36 div, 15 neg, 5 select, 47 calls (atan 4, atan2 1, cos 2, max 4, min 4, sin 3, sqrt 29); 334 unconditional, 570 on the longest path.
     #[inline]
     fn outputs(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
     ) -> ::vehicle::nalgebra::SVector<f64, 35> {
         let mut res = ::vehicle::nalgebra::SVector::<f64, 35>::zeros();
         let a: f64 = self.params.a;
@@ -5636,11 +5852,11 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
         let k14: f64 = self.invariants.k14;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
+        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
+        let k19: f64 = self.invariants.k19;
+        let k22: f64 = self.invariants.k22;
         let k23: f64 = self.invariants.k23;
         let k24: f64 = self.invariants.k24;
         let k25: f64 = self.invariants.k25;
@@ -5659,16 +5875,15 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k38: f64 = self.invariants.k38;
         let k39: f64 = self.invariants.k39;
         let k40: f64 = self.invariants.k40;
-        let k41: f64 = self.invariants.k41;
+        let k44: f64 = self.invariants.k44;
         let k45: f64 = self.invariants.k45;
-        let k46: f64 = self.invariants.k46;
-        let k49: f64 = self.invariants.k49;
-        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k48: f64 = self.invariants.k48;
+        let k49_inv_ms: f64 = self.invariants.k49_inv_ms;
+        let k50_inv: f64 = self.invariants.k50_inv;
+        let k51: f64 = self.invariants.k51;
+        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
         let zs: f64 = x[0];
         let theta: f64 = x[1];
         let phi: f64 = x[2];
@@ -5695,380 +5910,396 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let road_fr: f64 = u[10];
         let road_rl: f64 = u[11];
         let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
         let t0_sin_phi: f64 = ::vehicle::math::sin(phi);
         let t1: f64 = ::vehicle::math::cos(phi) * ::vehicle::math::sin(theta);
         let t2: f64 = vx * r;
         let t3: f64 = vy * r;
         let t4: f64 = vy + (a * r);
         let t5: f64 = road_fl - zu_fl;
-        let t6: f64 = road_fr - zu_fr;
-        let t7: f64 = (b * r) - vy;
-        let t8: f64 = road_rl - zu_rl;
-        let t9_sq: f64 = t7 * t7;
-        let t10: f64 = road_rr - zu_rr;
-        let t11: f64 = zs - zu_fl;
-        let t12: f64 = zs_dot - zu_fl_dot;
-        let t13: f64 = zs - zu_fr;
-        let t14: f64 = zs_dot - zu_fr_dot;
-        let t15: f64 = zs - zu_rl;
-        let t16: f64 = zs_dot - zu_rl_dot;
-        let t17: f64 = zs - zu_rr;
-        let t18: f64 = zs_dot - zu_rr_dot;
-        let t19_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t20_cos: f64 = ::vehicle::math::cos(t19_delta);
-        let t21_sin: f64 = ::vehicle::math::sin(t19_delta);
-        let t22: f64 = vx + (r * k2_y_fr);
-        let t23: f64 = t20_cos * t22;
-        let t24: f64 = t4 * t21_sin;
-        let t25_vwx_fl: f64 = t23 + t24;
-        let t26: f64 = vx + (r * k1_y_fl);
-        let t27: f64 = t20_cos * t26;
-        let t28_vwx_fr: f64 = t24 + t27;
-        let t29: f64 = r * k3_y_rl;
-        let t30: f64 = r * k4_y_rr;
-        let t31_vwx_rl: f64 = vx + t30;
-        let t32_vwx_rr: f64 = vx + t29;
-        let t33: f64 = -(t4 * t20_cos);
-        let t34: f64 = (t21_sin * t22) + t33;
-        let t35_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t25_vwx_fl * t25_vwx_fl) + k5_sq_speed_guard);
-        let t36_tan_alpha_fl: f64 = t34 * t35_rsqrt;
-        let t37: f64 = t23 - (re * omega_fl) + t24;
-        let t38_slip_fl: f64 = ::vehicle::math::min(slip_max, t35_rsqrt * t37);
-        let t39_inv: f64 = 1.0
+        let t6_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
+        let t8: f64 = road_fr - zu_fr;
+        let t9_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
+        let t11: f64 = (b * r) - vy;
+        let t12: f64 = road_rl - zu_rl;
+        let t13_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
+        let t14_sq: f64 = t11 * t11;
+        let t16: f64 = road_rr - zu_rr;
+        let t17_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
+        let t19: f64 = zs - zu_fl;
+        let t20: f64 = zs_dot - zu_fl_dot;
+        let t21: f64 = zs - zu_fr;
+        let t22: f64 = zs_dot - zu_fr_dot;
+        let t23: f64 = zs - zu_rl;
+        let t24: f64 = zs_dot - zu_rl_dot;
+        let t25: f64 = zs - zu_rr;
+        let t26: f64 = zs_dot - zu_rr_dot;
+        let t27_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t28_cos: f64 = ::vehicle::math::cos(t27_delta);
+        let t29_sin: f64 = ::vehicle::math::sin(t27_delta);
+        let t30: f64 = vx + (r * k2_y_fr);
+        let t31: f64 = t28_cos * t30;
+        let t32: f64 = t4 * t29_sin;
+        let t33_vwx_fl: f64 = t31 + t32;
+        let t34: f64 = vx + (r * k1_y_fl);
+        let t35: f64 = t28_cos * t34;
+        let t36_vwx_fr: f64 = t32 + t35;
+        let t37: f64 = r * k3_y_rl;
+        let t38: f64 = r * k4_y_rr;
+        let t39_vwx_rl: f64 = vx + t38;
+        let t40_vwx_rr: f64 = vx + t37;
+        let t41: f64 = -(t4 * t28_cos);
+        let t42: f64 = (t29_sin * t30) + t41;
+        let t43_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t33_vwx_fl * t33_vwx_fl) + k5_sq_speed_guard);
+        let t44_tan_alpha_fl: f64 = t42 * t43_rsqrt;
+        let t45: f64 = t31 - (re * omega_fl) + t32;
+        let t46_slip_fl: f64 = ::vehicle::math::min(slip_max, t43_rsqrt * t45);
+        let t47_inv: f64 = 1.0
             / ((omega_fl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
                     )));
-        let t41_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
-        let t42_fz_fl: f64 = (t5 * k10)
+        let t49_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
+        let t50_fz_fl: f64 = (t5 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    (t41_fz_raw_fl * t41_fz_raw_fl) + k9_sq_force_guard,
+                    (t49_fz_raw_fl * t49_fz_raw_fl) + k9_sq_force_guard,
                 )) + k11;
-        let t43_c_slip: f64 = calspan_cs_fz * t42_fz_fl;
-        let t44: f64 = calspan_a1 * t42_fz_fl;
-        let t45_sq: f64 = t42_fz_fl * t42_fz_fl;
-        let t46: f64 = -(t45_sq * k12);
-        let t47_cornering_stiffness: f64 = calspan_a0 + t44 + t46;
-        let t49: f64 = (t34 * t34) * (t35_rsqrt * t35_rsqrt);
-        let t50_sq: f64 = t38_slip_fl * t38_slip_fl;
-        let t52: f64 = (t21_sin * t26) + t33;
-        let t53_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_fr * t28_vwx_fr));
-        let t54_tan_alpha_fr: f64 = t52 * t53_rsqrt;
-        let t55: f64 = t24 - (re * omega_fr) + t27;
-        let t56_slip_fr: f64 = ::vehicle::math::min(slip_max, t53_rsqrt * t55);
-        let t57_inv: f64 = 1.0
+        let t51_c_slip: f64 = calspan_cs_fz * t50_fz_fl;
+        let t52: f64 = calspan_a1 * t50_fz_fl;
+        let t53_sq: f64 = t50_fz_fl * t50_fz_fl;
+        let t54: f64 = -(t53_sq * k12);
+        let t55_cornering_stiffness: f64 = calspan_a0 + t52 + t54;
+        let t57: f64 = (t42 * t42) * (t43_rsqrt * t43_rsqrt);
+        let t58_sq: f64 = t46_slip_fl * t46_slip_fl;
+        let t60: f64 = (t29_sin * t34) + t41;
+        let t61_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t36_vwx_fr * t36_vwx_fr));
+        let t62_tan_alpha_fr: f64 = t60 * t61_rsqrt;
+        let t63: f64 = t32 - (re * omega_fr) + t35;
+        let t64_slip_fr: f64 = ::vehicle::math::min(slip_max, t61_rsqrt * t63);
+        let t65_inv: f64 = 1.0
             / ((omega_fr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
                     )));
-        let t59_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
-        let t60_fz_fr: f64 = k11 + (t6 * k10)
+        let t67_fz_raw_fr: f64 = (kt * t8) + k8_fz0_fl;
+        let t68_fz_fr: f64 = k11 + (t8 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
+                    k9_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
                 ));
-        let t61_c_slip: f64 = calspan_cs_fz * t60_fz_fr;
-        let t62: f64 = calspan_a1 * t60_fz_fr;
-        let t63_sq: f64 = t60_fz_fr * t60_fz_fr;
-        let t64: f64 = -(k12 * t63_sq);
-        let t65_cornering_stiffness: f64 = calspan_a0 + t62 + t64;
-        let t67: f64 = (t52 * t52) * (t53_rsqrt * t53_rsqrt);
-        let t68_sq: f64 = t56_slip_fr * t56_slip_fr;
-        let t70_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t31_vwx_rl * t31_vwx_rl));
-        let t71_tan_alpha_rl: f64 = t7 * t70_rsqrt;
-        let t72: f64 = vx - (re * omega_rl) + t30;
-        let t73_slip_rl: f64 = ::vehicle::math::min(slip_max, t70_rsqrt * t72);
-        let t74_inv: f64 = 1.0
+        let t69_c_slip: f64 = calspan_cs_fz * t68_fz_fr;
+        let t70: f64 = calspan_a1 * t68_fz_fr;
+        let t71_sq: f64 = t68_fz_fr * t68_fz_fr;
+        let t72: f64 = -(k12 * t71_sq);
+        let t73_cornering_stiffness: f64 = calspan_a0 + t70 + t72;
+        let t75: f64 = (t60 * t60) * (t61_rsqrt * t61_rsqrt);
+        let t76_sq: f64 = t64_slip_fr * t64_slip_fr;
+        let t78_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t39_vwx_rl * t39_vwx_rl));
+        let t79_tan_alpha_rl: f64 = t11 * t78_rsqrt;
+        let t80: f64 = vx - (re * omega_rl) + t38;
+        let t81_slip_rl: f64 = ::vehicle::math::min(slip_max, t78_rsqrt * t80);
+        let t82_inv: f64 = 1.0
             / ((omega_rl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
                     )));
-        let t76_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
-        let t77_fz_rl: f64 = (t8 * k10)
+        let t84_fz_raw_rl: f64 = (kt * t12) + k18_fz0_rl;
+        let t85_fz_rl: f64 = (t12 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t76_fz_raw_rl * t76_fz_raw_rl),
-                )) + k20;
-        let t78_c_slip: f64 = calspan_cs_fz * t77_fz_rl;
-        let t79: f64 = calspan_a1 * t77_fz_rl;
-        let t80_sq: f64 = t77_fz_rl * t77_fz_rl;
-        let t81: f64 = -(k12 * t80_sq);
-        let t82_cornering_stiffness: f64 = calspan_a0 + t79 + t81;
-        let t84: f64 = t9_sq * (t70_rsqrt * t70_rsqrt);
-        let t85_sq: f64 = t73_slip_rl * t73_slip_rl;
-        let t87_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t32_vwx_rr * t32_vwx_rr));
-        let t88_tan_alpha_rr: f64 = t7 * t87_rsqrt;
-        let t89: f64 = vx - (re * omega_rr) + t29;
-        let t90_slip_rr: f64 = ::vehicle::math::min(slip_max, t87_rsqrt * t89);
-        let t91_inv: f64 = 1.0
+                    k9_sq_force_guard + (t84_fz_raw_rl * t84_fz_raw_rl),
+                )) + k19;
+        let t86_c_slip: f64 = calspan_cs_fz * t85_fz_rl;
+        let t87: f64 = calspan_a1 * t85_fz_rl;
+        let t88_sq: f64 = t85_fz_rl * t85_fz_rl;
+        let t89: f64 = -(k12 * t88_sq);
+        let t90_cornering_stiffness: f64 = calspan_a0 + t87 + t89;
+        let t92: f64 = t14_sq * (t78_rsqrt * t78_rsqrt);
+        let t93_sq: f64 = t81_slip_rl * t81_slip_rl;
+        let t95_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_rr * t40_vwx_rr));
+        let t96_tan_alpha_rr: f64 = t11 * t95_rsqrt;
+        let t97: f64 = vx - (re * omega_rr) + t37;
+        let t98_slip_rr: f64 = ::vehicle::math::min(slip_max, t95_rsqrt * t97);
+        let t99_inv: f64 = 1.0
             / ((omega_rr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
                     )));
-        let t93_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
-        let t94_fz_rr: f64 = k20 + (t10 * k10)
+        let t101_fz_raw_rr: f64 = (kt * t16) + k18_fz0_rl;
+        let t102_fz_rr: f64 = k19 + (t16 * k10)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t93_fz_raw_rr * t93_fz_raw_rr),
+                    k9_sq_force_guard + (t101_fz_raw_rr * t101_fz_raw_rr),
                 ));
-        let t95_c_slip: f64 = calspan_cs_fz * t94_fz_rr;
-        let t96: f64 = calspan_a1 * t94_fz_rr;
-        let t97_sq: f64 = t94_fz_rr * t94_fz_rr;
-        let t98: f64 = -(k12 * t97_sq);
-        let t99_cornering_stiffness: f64 = calspan_a0 + t96 + t98;
-        let t101: f64 = t9_sq * (t87_rsqrt * t87_rsqrt);
-        let t102_sq: f64 = t90_slip_rr * t90_slip_rr;
-        let t104: f64 = (t47_cornering_stiffness * t47_cornering_stiffness) * t49;
-        let t105: f64 = t45_sq * k13_sq_calspan_cs_fz;
-        let t112: f64 = mu0 * t42_fz_fl;
-        let t117: f64 = t36_tan_alpha_fl * t47_cornering_stiffness;
-        let t119: f64 = (t65_cornering_stiffness * t65_cornering_stiffness) * t67;
-        let t120: f64 = k13_sq_calspan_cs_fz * t63_sq;
-        let t127: f64 = mu0 * t60_fz_fr;
-        let t132: f64 = t54_tan_alpha_fr * t65_cornering_stiffness;
-        let t134: f64 = (t82_cornering_stiffness * t82_cornering_stiffness) * t84;
-        let t135: f64 = k13_sq_calspan_cs_fz * t80_sq;
-        let t142: f64 = mu0 * t77_fz_rl;
-        let t147: f64 = t71_tan_alpha_rl * t82_cornering_stiffness;
-        let t149: f64 = (t99_cornering_stiffness * t99_cornering_stiffness) * t101;
-        let t150: f64 = k13_sq_calspan_cs_fz * t97_sq;
-        let t157: f64 = mu0 * t94_fz_rr;
-        let t162: f64 = t88_tan_alpha_rr * t99_cornering_stiffness;
+        let t103_c_slip: f64 = calspan_cs_fz * t102_fz_rr;
+        let t104: f64 = calspan_a1 * t102_fz_rr;
+        let t105_sq: f64 = t102_fz_rr * t102_fz_rr;
+        let t106: f64 = -(k12 * t105_sq);
+        let t107_cornering_stiffness: f64 = calspan_a0 + t104 + t106;
+        let t109: f64 = t14_sq * (t95_rsqrt * t95_rsqrt);
+        let t110_sq: f64 = t98_slip_rr * t98_slip_rr;
+        let t112: f64 = (t55_cornering_stiffness * t55_cornering_stiffness) * t57;
+        let t113: f64 = t53_sq * k13_sq_calspan_cs_fz;
+        let t120: f64 = t6_mu_road_fl * t50_fz_fl;
+        let t125: f64 = t44_tan_alpha_fl * t55_cornering_stiffness;
+        let t127: f64 = (t73_cornering_stiffness * t73_cornering_stiffness) * t75;
+        let t128: f64 = k13_sq_calspan_cs_fz * t71_sq;
+        let t135: f64 = t9_mu_road_fr * t68_fz_fr;
+        let t140: f64 = t62_tan_alpha_fr * t73_cornering_stiffness;
+        let t142: f64 = (t90_cornering_stiffness * t90_cornering_stiffness) * t92;
+        let t143: f64 = k13_sq_calspan_cs_fz * t88_sq;
+        let t150: f64 = t13_mu_road_rl * t85_fz_rl;
+        let t155: f64 = t79_tan_alpha_rl * t90_cornering_stiffness;
+        let t157: f64 = (t107_cornering_stiffness * t107_cornering_stiffness) * t109;
+        let t158: f64 = k13_sq_calspan_cs_fz * t105_sq;
+        let t165: f64 = t17_mu_road_rr * t102_fz_rr;
+        let t170: f64 = t96_tan_alpha_rr * t107_cornering_stiffness;
         let (
-            t116_fx_fl,
-            t118_fy_fl,
-            t131_fx_fr,
-            t133_fy_fr,
-            t146_fx_rl,
-            t148_fy_rl,
-            t161_fx_rr,
-            t163_fy_rr,
+            t124_fx_fl,
+            t126_fy_fl,
+            t139_fx_fr,
+            t141_fy_fr,
+            t154_fx_rl,
+            t156_fy_rl,
+            t169_fx_rr,
+            t171_fy_rr,
         ) = if tire_law < 0.5 {
-            let t48_inv: f64 = 1.0 / t42_fz_fl;
-            let t51_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t49 + t50_sq) * (1.0 / (1.0 + t49))),
+            let t7_inv: f64 = 1.0 / t6_mu_road_fl;
+            let t10_inv: f64 = 1.0 / t9_mu_road_fr;
+            let t15_inv: f64 = 1.0 / t13_mu_road_rl;
+            let t18_inv: f64 = 1.0 / t17_mu_road_rr;
+            let t56_inv: f64 = 1.0 / t50_fz_fl;
+            let t59_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t57 + t58_sq) * (1.0 / (1.0 + t57))),
             );
-            let t66_inv: f64 = 1.0 / t60_fz_fr;
-            let t69_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t67 + t68_sq) * (1.0 / (1.0 + t67))),
+            let t74_inv: f64 = 1.0 / t68_fz_fr;
+            let t77_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t75 + t76_sq) * (1.0 / (1.0 + t75))),
             );
-            let t83_inv: f64 = 1.0 / t77_fz_rl;
-            let t86_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t84 + t85_sq) * (1.0 / (1.0 + t84))),
+            let t91_inv: f64 = 1.0 / t85_fz_rl;
+            let t94_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t92 + t93_sq) * (1.0 / (1.0 + t92))),
             );
-            let t100_inv: f64 = 1.0 / t94_fz_rr;
-            let t103_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t101 + t102_sq) * (1.0 / (1.0 + t101))),
+            let t108_inv: f64 = 1.0 / t102_fz_rr;
+            let t111_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t109 + t110_sq) * (1.0 / (1.0 + t109))),
             );
-            let t106: f64 = k9_sq_force_guard + t104
-                + ((t37 * t37) * (t39_inv * t39_inv) * t105);
-            let t107_sqrt: f64 = ::vehicle::math::sqrt(t106);
-            let t108_c_slip_mod: f64 = t43_c_slip
-                + (t51_total_slip * (calspan_a0 + t44 + t46 - t43_c_slip));
-            let t109: f64 = (t48_inv * t48_inv * t48_inv) * k14 * (t106 * t107_sqrt);
-            let t110: f64 = (t48_inv * t48_inv) * t106;
-            let t111: f64 = t48_inv * t107_sqrt;
-            let t113: f64 = ((1.0 / (1.0 + t109 + (k17 * t110) + (k18 * t111)))
+            let t114: f64 = k9_sq_force_guard + t112
+                + ((t45 * t45) * (t47_inv * t47_inv) * t113);
+            let t115_sqrt: f64 = ::vehicle::math::sqrt(t114);
+            let t116_c_slip_mod: f64 = t51_c_slip
+                + (t59_total_slip * (calspan_a0 + t52 + t54 - t51_c_slip));
+            let t117: f64 = (t7_inv * t7_inv * t7_inv) * (t56_inv * t56_inv * t56_inv)
+                * k14 * (t114 * t115_sqrt);
+            let t118: f64 = (t56_inv * t56_inv) * ((t7_inv * t7_inv) * t114);
+            let t119: f64 = t56_inv * (t7_inv * t115_sqrt);
+            let t121: f64 = ((1.0 / (1.0 + t117 + (k16 * t118) + (k17 * t119)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t104
-                            + (t50_sq * (t108_c_slip_mod * t108_c_slip_mod)),
+                        k9_sq_force_guard + t112
+                            + (t58_sq * (t116_c_slip_mod * t116_c_slip_mod)),
                     )))
-                * (t112
-                    * ((1.0 - (calspan_kmu * t51_total_slip))
-                        * (t109 + (k15 * t110) + (k16_inv_mu0 * t111))));
-            let t121: f64 = k9_sq_force_guard + t119
-                + ((t55 * t55) * (t57_inv * t57_inv) * t120);
-            let t122_sqrt: f64 = ::vehicle::math::sqrt(t121);
-            let t123_c_slip_mod: f64 = t61_c_slip
-                + (t69_total_slip * (calspan_a0 + t62 + t64 - t61_c_slip));
-            let t124: f64 = k14 * (t66_inv * t66_inv * t66_inv) * (t121 * t122_sqrt);
-            let t125: f64 = (t66_inv * t66_inv) * t121;
-            let t126: f64 = t66_inv * t122_sqrt;
-            let t128: f64 = ((1.0 / (1.0 + t124 + (k17 * t125) + (k18 * t126)))
+                * (t120
+                    * ((1.0 - (calspan_kmu * t59_total_slip))
+                        * (t117 + (k15 * t118) + t119)));
+            let t129: f64 = k9_sq_force_guard + t127
+                + ((t63 * t63) * (t65_inv * t65_inv) * t128);
+            let t130_sqrt: f64 = ::vehicle::math::sqrt(t129);
+            let t131_c_slip_mod: f64 = t69_c_slip
+                + (t77_total_slip * (calspan_a0 + t70 + t72 - t69_c_slip));
+            let t132: f64 = (t10_inv * t10_inv * t10_inv) * k14
+                * (t74_inv * t74_inv * t74_inv) * (t129 * t130_sqrt);
+            let t133: f64 = (t74_inv * t74_inv) * ((t10_inv * t10_inv) * t129);
+            let t134: f64 = t74_inv * (t10_inv * t130_sqrt);
+            let t136: f64 = ((1.0 / (1.0 + t132 + (k16 * t133) + (k17 * t134)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t119
-                            + (t68_sq * (t123_c_slip_mod * t123_c_slip_mod)),
+                        k9_sq_force_guard + t127
+                            + (t76_sq * (t131_c_slip_mod * t131_c_slip_mod)),
                     )))
-                * (t127
-                    * ((1.0 - (calspan_kmu * t69_total_slip))
-                        * (t124 + (k15 * t125) + (k16_inv_mu0 * t126))));
-            let t136: f64 = k9_sq_force_guard + t134
-                + ((t72 * t72) * (t74_inv * t74_inv) * t135);
-            let t137_sqrt: f64 = ::vehicle::math::sqrt(t136);
-            let t138_c_slip_mod: f64 = t78_c_slip
-                + (t86_total_slip * (calspan_a0 + t79 + t81 - t78_c_slip));
-            let t139: f64 = k14 * (t83_inv * t83_inv * t83_inv) * (t136 * t137_sqrt);
-            let t140: f64 = (t83_inv * t83_inv) * t136;
-            let t141: f64 = t83_inv * t137_sqrt;
-            let t143: f64 = ((1.0 / (1.0 + t139 + (k17 * t140) + (k18 * t141)))
+                * (t135
+                    * ((1.0 - (calspan_kmu * t77_total_slip))
+                        * (t132 + (k15 * t133) + t134)));
+            let t144: f64 = k9_sq_force_guard + t142
+                + ((t80 * t80) * (t82_inv * t82_inv) * t143);
+            let t145_sqrt: f64 = ::vehicle::math::sqrt(t144);
+            let t146_c_slip_mod: f64 = t86_c_slip
+                + (t94_total_slip * (calspan_a0 + t87 + t89 - t86_c_slip));
+            let t147: f64 = (t15_inv * t15_inv * t15_inv) * k14
+                * (t91_inv * t91_inv * t91_inv) * (t144 * t145_sqrt);
+            let t148: f64 = (t91_inv * t91_inv) * ((t15_inv * t15_inv) * t144);
+            let t149: f64 = t91_inv * (t15_inv * t145_sqrt);
+            let t151: f64 = ((1.0 / (1.0 + t147 + (k16 * t148) + (k17 * t149)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t134
-                            + (t85_sq * (t138_c_slip_mod * t138_c_slip_mod)),
+                        k9_sq_force_guard + t142
+                            + (t93_sq * (t146_c_slip_mod * t146_c_slip_mod)),
                     )))
-                * (t142
-                    * ((1.0 - (calspan_kmu * t86_total_slip))
-                        * (t139 + (k15 * t140) + (k16_inv_mu0 * t141))));
-            let t151: f64 = k9_sq_force_guard + t149
-                + ((t89 * t89) * (t91_inv * t91_inv) * t150);
-            let t152_sqrt: f64 = ::vehicle::math::sqrt(t151);
-            let t153_c_slip_mod: f64 = t95_c_slip
-                + (t103_total_slip * (calspan_a0 + t96 + t98 - t95_c_slip));
-            let t154: f64 = k14 * (t100_inv * t100_inv * t100_inv) * (t151 * t152_sqrt);
-            let t155: f64 = (t100_inv * t100_inv) * t151;
-            let t156: f64 = t100_inv * t152_sqrt;
-            let t158: f64 = ((1.0 / (1.0 + t154 + (k17 * t155) + (k18 * t156)))
+                * (t150
+                    * ((1.0 - (calspan_kmu * t94_total_slip))
+                        * (t147 + (k15 * t148) + t149)));
+            let t159: f64 = k9_sq_force_guard + t157
+                + ((t97 * t97) * (t99_inv * t99_inv) * t158);
+            let t160_sqrt: f64 = ::vehicle::math::sqrt(t159);
+            let t161_c_slip_mod: f64 = t103_c_slip
+                + (t111_total_slip * (calspan_a0 + t104 + t106 - t103_c_slip));
+            let t162: f64 = (t18_inv * t18_inv * t18_inv) * k14
+                * (t108_inv * t108_inv * t108_inv) * (t159 * t160_sqrt);
+            let t163: f64 = (t108_inv * t108_inv) * ((t18_inv * t18_inv) * t159);
+            let t164: f64 = t108_inv * (t18_inv * t160_sqrt);
+            let t166: f64 = ((1.0 / (1.0 + t162 + (k16 * t163) + (k17 * t164)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t149
-                            + (t102_sq * (t153_c_slip_mod * t153_c_slip_mod)),
+                        k9_sq_force_guard + t157
+                            + (t110_sq * (t161_c_slip_mod * t161_c_slip_mod)),
                     )))
-                * (t157
-                    * ((1.0 - (calspan_kmu * t103_total_slip))
-                        * (t154 + (k15 * t155) + (k16_inv_mu0 * t156))));
+                * (t165
+                    * ((1.0 - (calspan_kmu * t111_total_slip))
+                        * (t162 + (k15 * t163) + t164)));
             (
-                -(t38_slip_fl * t108_c_slip_mod * t113),
-                t113 * t117,
-                -(t56_slip_fr * t123_c_slip_mod * t128),
-                t128 * t132,
-                -(t73_slip_rl * t138_c_slip_mod * t143),
-                t143 * t147,
-                -(t90_slip_rr * t153_c_slip_mod * t158),
-                t158 * t162,
+                -(t46_slip_fl * t116_c_slip_mod * t121),
+                t121 * t125,
+                -(t64_slip_fr * t131_c_slip_mod * t136),
+                t136 * t140,
+                -(t81_slip_rl * t146_c_slip_mod * t151),
+                t151 * t155,
+                -(t98_slip_rr * t161_c_slip_mod * t166),
+                t166 * t170,
             )
         } else {
-            let t40_slip_theory_fl: f64 = t37 * t39_inv;
-            let t58_slip_theory_fr: f64 = t55 * t57_inv;
-            let t75_slip_theory_rl: f64 = t72 * t74_inv;
-            let t92_slip_theory_rr: f64 = t89 * t91_inv;
-            let t114_lambda: f64 = t112
-                * ((1.0 / (2.0 + (2.0 * t40_slip_theory_fl)))
+            let t48_slip_theory_fl: f64 = t45 * t47_inv;
+            let t66_slip_theory_fr: f64 = t63 * t65_inv;
+            let t83_slip_theory_rl: f64 = t80 * t82_inv;
+            let t100_slip_theory_rr: f64 = t97 * t99_inv;
+            let t122_lambda: f64 = t120
+                * ((1.0 / (2.0 + (2.0 * t48_slip_theory_fl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t104 + (t50_sq * t105),
+                            k9_sq_force_guard + t112 + (t58_sq * t113),
                         )));
-            let t115_dugoff_saturation: f64 = if t114_lambda < 1.0 {
-                t114_lambda * (2.0 - t114_lambda)
+            let t123_dugoff_saturation: f64 = if t122_lambda < 1.0 {
+                t122_lambda * (2.0 - t122_lambda)
             } else {
                 1.0
             };
-            let t129_lambda: f64 = t127
-                * ((1.0 / (2.0 + (2.0 * t58_slip_theory_fr)))
+            let t137_lambda: f64 = t135
+                * ((1.0 / (2.0 + (2.0 * t66_slip_theory_fr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t119 + (t68_sq * t120),
+                            k9_sq_force_guard + t127 + (t76_sq * t128),
                         )));
-            let t130_dugoff_saturation: f64 = if t129_lambda < 1.0 {
-                t129_lambda * (2.0 - t129_lambda)
+            let t138_dugoff_saturation: f64 = if t137_lambda < 1.0 {
+                t137_lambda * (2.0 - t137_lambda)
             } else {
                 1.0
             };
-            let t144_lambda: f64 = t142
-                * ((1.0 / (2.0 + (2.0 * t75_slip_theory_rl)))
+            let t152_lambda: f64 = t150
+                * ((1.0 / (2.0 + (2.0 * t83_slip_theory_rl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t134 + (t85_sq * t135),
+                            k9_sq_force_guard + t142 + (t93_sq * t143),
                         )));
-            let t145_dugoff_saturation: f64 = if t144_lambda < 1.0 {
-                t144_lambda * (2.0 - t144_lambda)
+            let t153_dugoff_saturation: f64 = if t152_lambda < 1.0 {
+                t152_lambda * (2.0 - t152_lambda)
             } else {
                 1.0
             };
-            let t159_lambda: f64 = t157
-                * ((1.0 / (2.0 + (2.0 * t92_slip_theory_rr)))
+            let t167_lambda: f64 = t165
+                * ((1.0 / (2.0 + (2.0 * t100_slip_theory_rr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t149 + (t102_sq * t150),
+                            k9_sq_force_guard + t157 + (t110_sq * t158),
                         )));
-            let t160_dugoff_saturation: f64 = if t159_lambda < 1.0 {
-                t159_lambda * (2.0 - t159_lambda)
+            let t168_dugoff_saturation: f64 = if t167_lambda < 1.0 {
+                t167_lambda * (2.0 - t167_lambda)
             } else {
                 1.0
             };
             (
-                -(t40_slip_theory_fl * t43_c_slip * t115_dugoff_saturation),
-                (1.0 + t40_slip_theory_fl) * t115_dugoff_saturation * t117,
-                -(t58_slip_theory_fr * t61_c_slip * t130_dugoff_saturation),
-                (1.0 + t58_slip_theory_fr) * t130_dugoff_saturation * t132,
-                -(t75_slip_theory_rl * t78_c_slip * t145_dugoff_saturation),
-                (1.0 + t75_slip_theory_rl) * t145_dugoff_saturation * t147,
-                -(t92_slip_theory_rr * t95_c_slip * t160_dugoff_saturation),
-                (1.0 + t92_slip_theory_rr) * t160_dugoff_saturation * t162,
+                -(t48_slip_theory_fl * t51_c_slip * t123_dugoff_saturation),
+                (1.0 + t48_slip_theory_fl) * t123_dugoff_saturation * t125,
+                -(t66_slip_theory_fr * t69_c_slip * t138_dugoff_saturation),
+                (1.0 + t66_slip_theory_fr) * t138_dugoff_saturation * t140,
+                -(t83_slip_theory_rl * t86_c_slip * t153_dugoff_saturation),
+                (1.0 + t83_slip_theory_rl) * t153_dugoff_saturation * t155,
+                -(t100_slip_theory_rr * t103_c_slip * t168_dugoff_saturation),
+                (1.0 + t100_slip_theory_rr) * t168_dugoff_saturation * t170,
             )
         };
-        let t164: f64 = t116_fx_fl + t131_fx_fr;
-        let t165: f64 = t118_fy_fl + t133_fy_fr;
-        let t166: f64 = t146_fx_rl + t161_fx_rr
+        let t172: f64 = t124_fx_fl + t139_fx_fr;
+        let t173: f64 = t126_fy_fl + t141_fy_fr;
+        let t174: f64 = t154_fx_rl + t169_fx_rr
             - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t20_cos * t164) - (t21_sin * t165) - (t3 * k49);
-        let t167: f64 = t148_fy_rl + t163_fy_rr + (t21_sin * t164) + (t20_cos * t165)
-            + (t2 * k49);
-        let t168: f64 = t11 + t13;
-        let t169: f64 = t15 + t17;
-        let t170: f64 = t12 + t14;
-        let t171: f64 = t16 + t18;
-        let t172: f64 = -(a * t1);
-        let t173: f64 = b * t1;
+            + (t28_cos * t172) - (t29_sin * t173) - (t3 * k48);
+        let t175: f64 = t156_fy_rl + t171_fy_rr + (t29_sin * t172) + (t28_cos * t173)
+            + (t2 * k48);
+        let t176: f64 = t19 + t21;
+        let t177: f64 = t23 + t25;
+        let t178: f64 = t20 + t22;
+        let t179: f64 = t24 + t26;
+        let t180: f64 = -(a * t1);
+        let t181: f64 = b * t1;
         res[0] = handwheel;
-        res[1] = t19_delta;
-        res[2] = t2 + (k51_inv * t167);
-        res[3] = (k51_inv * t166) - t3;
+        res[1] = t27_delta;
+        res[2] = t2 + (k50_inv * t175);
+        res[3] = (k50_inv * t174) - t3;
         res[4] = r;
         res[5] = phi;
         res[6] = theta;
         res[7] = ::vehicle::math::atan2(vy, vx);
-        res[8] = t42_fz_fl;
-        res[9] = t60_fz_fr;
-        res[10] = t77_fz_rl;
-        res[11] = t94_fz_rr;
-        res[12] = (-(ksf * t168) - (ksr * t169) - (csf * t170) - (csr * t171)
-            + (theta * k23) + (theta_dot * k24)) * k50_inv_ms;
-        res[13] = k53_inv_iyy
-            * ((k25 * t168) - (k26 * t169) + (k27 * t170) - (k28 * t171) + (theta * k29)
-                + (theta_dot * k30) + (t3 * k45) - (k52 * t166));
-        res[14] = k59_inv_ixx
-            * ((t11 * k31) + (t13 * k32) + (t15 * k33) + (t17 * k34) + (t12 * k35)
-                + (t14 * k36) + (t16 * k37) + (t18 * k38) + ((zu_fl - zu_fr) * k39)
-                + (phi * k40) + (phi_dot * k41) + (t2 * k46) + (k58 * t167));
-        res[15] = zs + t172 - zu_fl + (t0_sin_phi * k1_y_fl);
-        res[16] = zs + t172 - zu_fr + (t0_sin_phi * k2_y_fr);
-        res[17] = zs + t173 - zu_rl + (t0_sin_phi * k3_y_rl);
-        res[18] = zs + t173 - zu_rr + (t0_sin_phi * k4_y_rr);
-        res[19] = ::vehicle::math::atan(t36_tan_alpha_fl);
-        res[20] = ::vehicle::math::atan(t54_tan_alpha_fr);
-        res[21] = ::vehicle::math::atan(t71_tan_alpha_rl);
-        res[22] = ::vehicle::math::atan(t88_tan_alpha_rr);
-        res[23] = t38_slip_fl;
-        res[24] = t56_slip_fr;
-        res[25] = t73_slip_rl;
-        res[26] = t90_slip_rr;
-        res[27] = t116_fx_fl;
-        res[28] = t131_fx_fr;
-        res[29] = t146_fx_rl;
-        res[30] = t161_fx_rr;
-        res[31] = t118_fy_fl;
-        res[32] = t133_fy_fr;
-        res[33] = t148_fy_rl;
-        res[34] = t163_fy_rr;
+        res[8] = t50_fz_fl;
+        res[9] = t68_fz_fr;
+        res[10] = t85_fz_rl;
+        res[11] = t102_fz_rr;
+        res[12] = (-(ksf * t176) - (ksr * t177) - (csf * t178) - (csr * t179)
+            + (theta * k22) + (theta_dot * k23)) * k49_inv_ms;
+        res[13] = k52_inv_iyy
+            * ((k24 * t176) - (k25 * t177) + (k26 * t178) - (k27 * t179) + (theta * k28)
+                + (theta_dot * k29) + (t3 * k44) - (k51 * t174));
+        res[14] = k58_inv_ixx
+            * ((t19 * k30) + (t21 * k31) + (t23 * k32) + (t25 * k33) + (t20 * k34)
+                + (t22 * k35) + (t24 * k36) + (t26 * k37) + ((zu_fl - zu_fr) * k38)
+                + (phi * k39) + (phi_dot * k40) + (t2 * k45) + (k57 * t175));
+        res[15] = zs + t180 - zu_fl + (t0_sin_phi * k1_y_fl);
+        res[16] = zs + t180 - zu_fr + (t0_sin_phi * k2_y_fr);
+        res[17] = zs + t181 - zu_rl + (t0_sin_phi * k3_y_rl);
+        res[18] = zs + t181 - zu_rr + (t0_sin_phi * k4_y_rr);
+        res[19] = ::vehicle::math::atan(t44_tan_alpha_fl);
+        res[20] = ::vehicle::math::atan(t62_tan_alpha_fr);
+        res[21] = ::vehicle::math::atan(t79_tan_alpha_rl);
+        res[22] = ::vehicle::math::atan(t96_tan_alpha_rr);
+        res[23] = t46_slip_fl;
+        res[24] = t64_slip_fr;
+        res[25] = t81_slip_rl;
+        res[26] = t98_slip_rr;
+        res[27] = t124_fx_fl;
+        res[28] = t139_fx_fr;
+        res[29] = t154_fx_rl;
+        res[30] = t169_fx_rr;
+        res[31] = t126_fy_fl;
+        res[32] = t141_fy_fr;
+        res[33] = t156_fy_rl;
+        res[34] = t171_fy_rr;
         res
     }
-    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 864 temporaries, 2563 ops: 745 add/sub, 1659 mul, 52 div, 55 neg, 13 select, 39 calls (cos 3, min 4, sin 3, sqrt 29); 629 unconditional, 1968 on the longest path.
+    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 882 temporaries, 2647 ops: 749 add/sub, 1720 mul, 56 div, 66 neg, 13 select, 43 calls (cos 3, max 4, min 4, sin 3, sqrt 29); 647 unconditional, 2023 on the longest path.
     fn output_jacobian_x(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
     ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 28> {
         let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 28>::zeros();
         let a: f64 = self.params.a;
@@ -6100,24 +6331,24 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
         let k14: f64 = self.invariants.k14;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k26: f64 = self.invariants.k26;
+        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
+        let k19: f64 = self.invariants.k19;
+        let k25: f64 = self.invariants.k25;
+        let k32: f64 = self.invariants.k32;
         let k33: f64 = self.invariants.k33;
-        let k34: f64 = self.invariants.k34;
+        let k42: f64 = self.invariants.k42;
         let k43: f64 = self.invariants.k43;
         let k44: f64 = self.invariants.k44;
         let k45: f64 = self.invariants.k45;
-        let k46: f64 = self.invariants.k46;
-        let k49: f64 = self.invariants.k49;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k48: f64 = self.invariants.k48;
+        let k50_inv: f64 = self.invariants.k50_inv;
+        let k51: f64 = self.invariants.k51;
+        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
+        let k61: f64 = self.invariants.k61;
         let k62: f64 = self.invariants.k62;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
@@ -6127,23 +6358,20 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k68: f64 = self.invariants.k68;
         let k69: f64 = self.invariants.k69;
         let k70: f64 = self.invariants.k70;
-        let k71: f64 = self.invariants.k71;
-        let k72: f64 = self.invariants.k72;
-        let k73: f64 = self.invariants.k73;
-        let k74: f64 = self.invariants.k74;
+        let k75: f64 = self.invariants.k75;
+        let k76: f64 = self.invariants.k76;
+        let k77: f64 = self.invariants.k77;
+        let k78: f64 = self.invariants.k78;
         let k79: f64 = self.invariants.k79;
-        let k80: f64 = self.invariants.k80;
         let k81: f64 = self.invariants.k81;
         let k82: f64 = self.invariants.k82;
         let k83: f64 = self.invariants.k83;
         let k84: f64 = self.invariants.k84;
-        let k85: f64 = self.invariants.k85;
+        let k86: f64 = self.invariants.k86;
         let k87: f64 = self.invariants.k87;
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
         let k90: f64 = self.invariants.k90;
-        let k91: f64 = self.invariants.k91;
-        let k92: f64 = self.invariants.k92;
         let k94: f64 = self.invariants.k94;
         let k95: f64 = self.invariants.k95;
         let k96: f64 = self.invariants.k96;
@@ -6154,6 +6382,9 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k101: f64 = self.invariants.k101;
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
+        let k104: f64 = self.invariants.k104;
+        let k105: f64 = self.invariants.k105;
+        let k106: f64 = self.invariants.k106;
         let k107: f64 = self.invariants.k107;
         let k108: f64 = self.invariants.k108;
         let k109: f64 = self.invariants.k109;
@@ -6161,19 +6392,6 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k111: f64 = self.invariants.k111;
         let k112: f64 = self.invariants.k112;
         let k113: f64 = self.invariants.k113;
-        let k114: f64 = self.invariants.k114;
-        let k115: f64 = self.invariants.k115;
-        let k116: f64 = self.invariants.k116;
-        let k117: f64 = self.invariants.k117;
-        let k118: f64 = self.invariants.k118;
-        let k119: f64 = self.invariants.k119;
-        let k120: f64 = self.invariants.k120;
-        let k121: f64 = self.invariants.k121;
-        let k122: f64 = self.invariants.k122;
-        let k123: f64 = self.invariants.k123;
-        let k124: f64 = self.invariants.k124;
-        let k125: f64 = self.invariants.k125;
-        let k126: f64 = self.invariants.k126;
         let theta: f64 = x[1];
         let phi: f64 = x[2];
         let zu_fl: f64 = x[3];
@@ -6192,327 +6410,337 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let road_fr: f64 = u[10];
         let road_rl: f64 = u[11];
         let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
         let t0_cos_phi: f64 = ::vehicle::math::cos(phi);
         let t1: f64 = ::vehicle::math::sin(phi) * ::vehicle::math::sin(theta);
         let t2: f64 = t0_cos_phi * ::vehicle::math::cos(theta);
         let t3: f64 = vy + (a * r);
         let t4: f64 = tr * r;
         let t5: f64 = road_fl - zu_fl;
-        let t6: f64 = road_fr - zu_fr;
-        let t7: f64 = (b * r) - vy;
-        let t8: f64 = road_rl - zu_rl;
-        let t9_sq: f64 = t7 * t7;
-        let t10: f64 = road_rr - zu_rr;
-        let t11_sq_vx: f64 = vx * vx;
-        let t12: f64 = 2.0 * vx;
-        let t13: f64 = t4 + t12;
-        let t14_inv: f64 = 1.0 / (t11_sq_vx + (vy * vy));
-        let t15_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t16_cos: f64 = ::vehicle::math::cos(t15_delta);
-        let t17_sin: f64 = ::vehicle::math::sin(t15_delta);
-        let t18: f64 = vx + (r * k2_y_fr);
-        let t19: f64 = t16_cos * t18;
-        let t20: f64 = t3 * t17_sin;
-        let t21_vwx_fl: f64 = t19 + t20;
-        let t22: f64 = vx + (r * k1_y_fl);
-        let t23: f64 = t16_cos * t22;
-        let t24_vwx_fr: f64 = t20 + t23;
-        let t25: f64 = r * k3_y_rl;
-        let t26: f64 = r * k4_y_rr;
-        let t27_vwx_rl: f64 = vx + t26;
-        let t28_vwx_rr: f64 = vx + t25;
-        let t29: f64 = -(t3 * t16_cos);
-        let t30: f64 = (t17_sin * t18) + t29;
-        let t31_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t21_vwx_fl * t21_vwx_fl) + k5_sq_speed_guard);
-        let t32: f64 = t19 - (re * omega_fl) + t20;
-        let t33: f64 = t31_rsqrt * t32;
-        let t34_slip_fl: f64 = ::vehicle::math::min(slip_max, t33);
-        let t35_sqrt: f64 = ::vehicle::math::sqrt(
+        let t6_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
+        let t10: f64 = road_fr - zu_fr;
+        let t11_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
+        let t15: f64 = (b * r) - vy;
+        let t16: f64 = road_rl - zu_rl;
+        let t17_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
+        let t18_sq: f64 = t15 * t15;
+        let t22: f64 = road_rr - zu_rr;
+        let t23_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
+        let t27_sq_vx: f64 = vx * vx;
+        let t28: f64 = 2.0 * vx;
+        let t29: f64 = t4 + t28;
+        let t30_inv: f64 = 1.0 / (t27_sq_vx + (vy * vy));
+        let t31_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t32_cos: f64 = ::vehicle::math::cos(t31_delta);
+        let t33_sin: f64 = ::vehicle::math::sin(t31_delta);
+        let t34: f64 = vx + (r * k2_y_fr);
+        let t35: f64 = t32_cos * t34;
+        let t36: f64 = t3 * t33_sin;
+        let t37_vwx_fl: f64 = t35 + t36;
+        let t38: f64 = vx + (r * k1_y_fl);
+        let t39: f64 = t32_cos * t38;
+        let t40_vwx_fr: f64 = t36 + t39;
+        let t41: f64 = r * k3_y_rl;
+        let t42: f64 = r * k4_y_rr;
+        let t43_vwx_rl: f64 = vx + t42;
+        let t44_vwx_rr: f64 = vx + t41;
+        let t45: f64 = -(t3 * t32_cos);
+        let t46: f64 = (t33_sin * t34) + t45;
+        let t47_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k5_sq_speed_guard);
+        let t48: f64 = t35 - (re * omega_fl) + t36;
+        let t49: f64 = t47_rsqrt * t48;
+        let t50_slip_fl: f64 = ::vehicle::math::min(slip_max, t49);
+        let t51_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
         );
-        let t36_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t35_sqrt));
-        let t38_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
-        let t39_sqrt: f64 = ::vehicle::math::sqrt(
-            (t38_fz_raw_fl * t38_fz_raw_fl) + k9_sq_force_guard,
+        let t52_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t51_sqrt));
+        let t54_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
+        let t55_sqrt: f64 = ::vehicle::math::sqrt(
+            (t54_fz_raw_fl * t54_fz_raw_fl) + k9_sq_force_guard,
         );
-        let t40_fz_fl: f64 = (t5 * k10) + (0.5 * t39_sqrt) + k11;
-        let t41_c_slip: f64 = calspan_cs_fz * t40_fz_fl;
-        let t42: f64 = calspan_a1 * t40_fz_fl;
-        let t43_sq: f64 = t40_fz_fl * t40_fz_fl;
-        let t44: f64 = -(t43_sq * k12);
-        let t45_cornering_stiffness: f64 = calspan_a0 + t42 + t44;
-        let t46_sq: f64 = t30 * t30;
-        let t47_inv: f64 = t31_rsqrt * t31_rsqrt;
-        let t48_sq: f64 = t45_cornering_stiffness * t45_cornering_stiffness;
-        let t50_inv: f64 = t36_inv * t36_inv;
-        let t52: f64 = t46_sq * t47_inv;
-        let t53_sq: f64 = t34_slip_fl * t34_slip_fl;
-        let t55_inv: f64 = 1.0 / (1.0 + t52);
-        let t61: f64 = (t17_sin * t22) + t29;
-        let t62_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t24_vwx_fr * t24_vwx_fr));
-        let t63: f64 = t20 - (re * omega_fr) + t23;
-        let t64: f64 = t62_rsqrt * t63;
-        let t65_slip_fr: f64 = ::vehicle::math::min(slip_max, t64);
-        let t66_sqrt: f64 = ::vehicle::math::sqrt(
+        let t56_fz_fl: f64 = (t5 * k10) + (0.5 * t55_sqrt) + k11;
+        let t57_c_slip: f64 = calspan_cs_fz * t56_fz_fl;
+        let t58: f64 = calspan_a1 * t56_fz_fl;
+        let t59_sq: f64 = t56_fz_fl * t56_fz_fl;
+        let t60: f64 = -(t59_sq * k12);
+        let t61_cornering_stiffness: f64 = calspan_a0 + t58 + t60;
+        let t62_sq: f64 = t46 * t46;
+        let t63_inv: f64 = t47_rsqrt * t47_rsqrt;
+        let t64_sq: f64 = t61_cornering_stiffness * t61_cornering_stiffness;
+        let t66_inv: f64 = t52_inv * t52_inv;
+        let t68: f64 = t62_sq * t63_inv;
+        let t69_sq: f64 = t50_slip_fl * t50_slip_fl;
+        let t71_inv: f64 = 1.0 / (1.0 + t68);
+        let t77: f64 = (t33_sin * t38) + t45;
+        let t78_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
+        let t79: f64 = t36 - (re * omega_fr) + t39;
+        let t80: f64 = t78_rsqrt * t79;
+        let t81_slip_fr: f64 = ::vehicle::math::min(slip_max, t80);
+        let t82_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
         );
-        let t67_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t66_sqrt));
-        let t69_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
-        let t70_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t69_fz_raw_fr * t69_fz_raw_fr),
+        let t83_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t82_sqrt));
+        let t85_fz_raw_fr: f64 = (kt * t10) + k8_fz0_fl;
+        let t86_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
         );
-        let t71_fz_fr: f64 = k11 + (t6 * k10) + (0.5 * t70_sqrt);
-        let t72_c_slip: f64 = calspan_cs_fz * t71_fz_fr;
-        let t73: f64 = calspan_a1 * t71_fz_fr;
-        let t74_sq: f64 = t71_fz_fr * t71_fz_fr;
-        let t75: f64 = -(k12 * t74_sq);
-        let t76_cornering_stiffness: f64 = calspan_a0 + t73 + t75;
-        let t77_sq: f64 = t61 * t61;
-        let t78_inv: f64 = t62_rsqrt * t62_rsqrt;
-        let t79_sq: f64 = t76_cornering_stiffness * t76_cornering_stiffness;
-        let t81_inv: f64 = t67_inv * t67_inv;
-        let t83: f64 = t77_sq * t78_inv;
-        let t84_sq: f64 = t65_slip_fr * t65_slip_fr;
-        let t86_inv: f64 = 1.0 / (1.0 + t83);
-        let t92_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t27_vwx_rl * t27_vwx_rl));
-        let t93: f64 = vx - (re * omega_rl) + t26;
-        let t94: f64 = t92_rsqrt * t93;
-        let t95_slip_rl: f64 = ::vehicle::math::min(slip_max, t94);
-        let t96_sqrt: f64 = ::vehicle::math::sqrt(
+        let t87_fz_fr: f64 = k11 + (t10 * k10) + (0.5 * t86_sqrt);
+        let t88_c_slip: f64 = calspan_cs_fz * t87_fz_fr;
+        let t89: f64 = calspan_a1 * t87_fz_fr;
+        let t90_sq: f64 = t87_fz_fr * t87_fz_fr;
+        let t91: f64 = -(k12 * t90_sq);
+        let t92_cornering_stiffness: f64 = calspan_a0 + t89 + t91;
+        let t93_sq: f64 = t77 * t77;
+        let t94_inv: f64 = t78_rsqrt * t78_rsqrt;
+        let t95_sq: f64 = t92_cornering_stiffness * t92_cornering_stiffness;
+        let t97_inv: f64 = t83_inv * t83_inv;
+        let t99: f64 = t93_sq * t94_inv;
+        let t100_sq: f64 = t81_slip_fr * t81_slip_fr;
+        let t102_inv: f64 = 1.0 / (1.0 + t99);
+        let t108_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
+        let t109: f64 = vx - (re * omega_rl) + t42;
+        let t110: f64 = t108_rsqrt * t109;
+        let t111_slip_rl: f64 = ::vehicle::math::min(slip_max, t110);
+        let t112_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
         );
-        let t97_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t96_sqrt));
-        let t99_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
-        let t100_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t99_fz_raw_rl * t99_fz_raw_rl),
+        let t113_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t112_sqrt));
+        let t115_fz_raw_rl: f64 = (kt * t16) + k18_fz0_rl;
+        let t116_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t115_fz_raw_rl * t115_fz_raw_rl),
         );
-        let t101_fz_rl: f64 = (t8 * k10) + (0.5 * t100_sqrt) + k20;
-        let t103: f64 = calspan_a1 * t101_fz_rl;
-        let t104_sq: f64 = t101_fz_rl * t101_fz_rl;
-        let t105: f64 = -(k12 * t104_sq);
-        let t106_cornering_stiffness: f64 = calspan_a0 + t103 + t105;
-        let t107_inv: f64 = t92_rsqrt * t92_rsqrt;
-        let t108_sq: f64 = t106_cornering_stiffness * t106_cornering_stiffness;
-        let t110_inv: f64 = t97_inv * t97_inv;
-        let t112: f64 = t9_sq * t107_inv;
-        let t113_sq: f64 = t95_slip_rl * t95_slip_rl;
-        let t115_inv: f64 = 1.0 / (1.0 + t112);
-        let t121_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_rr * t28_vwx_rr));
-        let t122: f64 = vx - (re * omega_rr) + t25;
-        let t123: f64 = t121_rsqrt * t122;
-        let t124_slip_rr: f64 = ::vehicle::math::min(slip_max, t123);
-        let t125_sqrt: f64 = ::vehicle::math::sqrt(
+        let t117_fz_rl: f64 = (t16 * k10) + (0.5 * t116_sqrt) + k19;
+        let t118_c_slip: f64 = calspan_cs_fz * t117_fz_rl;
+        let t119: f64 = calspan_a1 * t117_fz_rl;
+        let t120_sq: f64 = t117_fz_rl * t117_fz_rl;
+        let t121: f64 = -(k12 * t120_sq);
+        let t122_cornering_stiffness: f64 = calspan_a0 + t119 + t121;
+        let t123_inv: f64 = t108_rsqrt * t108_rsqrt;
+        let t124_sq: f64 = t122_cornering_stiffness * t122_cornering_stiffness;
+        let t126_inv: f64 = t113_inv * t113_inv;
+        let t128: f64 = t18_sq * t123_inv;
+        let t129_sq: f64 = t111_slip_rl * t111_slip_rl;
+        let t131_inv: f64 = 1.0 / (1.0 + t128);
+        let t137_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
+        let t138: f64 = vx - (re * omega_rr) + t41;
+        let t139: f64 = t137_rsqrt * t138;
+        let t140_slip_rr: f64 = ::vehicle::math::min(slip_max, t139);
+        let t141_sqrt: f64 = ::vehicle::math::sqrt(
             k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
         );
-        let t126_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t125_sqrt));
-        let t128_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
-        let t129_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t128_fz_raw_rr * t128_fz_raw_rr),
+        let t142_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t141_sqrt));
+        let t144_fz_raw_rr: f64 = (kt * t22) + k18_fz0_rl;
+        let t145_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t144_fz_raw_rr * t144_fz_raw_rr),
         );
-        let t130_fz_rr: f64 = k20 + (t10 * k10) + (0.5 * t129_sqrt);
-        let t132: f64 = calspan_a1 * t130_fz_rr;
-        let t133_sq: f64 = t130_fz_rr * t130_fz_rr;
-        let t134: f64 = -(k12 * t133_sq);
-        let t135_cornering_stiffness: f64 = calspan_a0 + t132 + t134;
-        let t136_inv: f64 = t121_rsqrt * t121_rsqrt;
-        let t137_sq: f64 = t135_cornering_stiffness * t135_cornering_stiffness;
-        let t139_inv: f64 = t126_inv * t126_inv;
-        let t141: f64 = t9_sq * t136_inv;
-        let t142_sq: f64 = t124_slip_rr * t124_slip_rr;
-        let t144_inv: f64 = 1.0 / (1.0 + t141);
-        let t150_sqrt: f64 = ::vehicle::math::sqrt(t11_sq_vx + k5_sq_speed_guard);
-        let t151: f64 = a * t17_sin;
-        let t152: f64 = (t16_cos * k2_y_fr) + t151;
-        let t153: f64 = t151 + (t16_cos * k1_y_fl);
-        let t154: f64 = k62 + (t38_fz_raw_fl * (1.0 / t39_sqrt) * k62);
-        let t155: f64 = calspan_cs_fz * t154;
-        let t156: f64 = calspan_a1 * t154;
-        let t157: f64 = k62 + (t69_fz_raw_fr * k62 * (1.0 / t70_sqrt));
-        let t158: f64 = calspan_cs_fz * t157;
-        let t159: f64 = calspan_a1 * t157;
-        let t160: f64 = k62 + (t99_fz_raw_rl * k62 * (1.0 / t100_sqrt));
-        let t162: f64 = calspan_a1 * t160;
-        let t163: f64 = k62 + (t128_fz_raw_rr * k62 * (1.0 / t129_sqrt));
-        let t165: f64 = calspan_a1 * t163;
-        let t167: f64 = k7 + (omega_fl * (1.0 / t35_sqrt) * k79);
-        let t170: f64 = k7 + (omega_fr * k79 * (1.0 / t66_sqrt));
-        let t172_select: f64 = if slip_max <= t94 { 0.0 } else { -(re * t92_rsqrt) };
-        let t173: f64 = k7 + (omega_rl * k79 * (1.0 / t96_sqrt));
-        let t175_select: f64 = if slip_max <= t123 { 0.0 } else { -(re * t121_rsqrt) };
-        let t176: f64 = k7 + (omega_rr * k79 * (1.0 / t125_sqrt));
-        let t178: f64 = t16_cos * t31_rsqrt;
-        let t179: f64 = t16_cos * t62_rsqrt;
-        let t180_pow: f64 = t92_rsqrt * t92_rsqrt * t92_rsqrt;
-        let t181_pow: f64 = t121_rsqrt * t121_rsqrt * t121_rsqrt;
-        let t182: f64 = r * k49;
-        let t183: f64 = t17_sin * t31_rsqrt;
-        let t184: f64 = t17_sin * t62_rsqrt;
-        let t185: f64 = (2.0 * vy) + (r * k94);
-        let t186: f64 = -(a * t16_cos);
-        let t187: f64 = (t17_sin * k2_y_fr) + t186;
-        let t188: f64 = (t17_sin * k1_y_fl) + t186;
-        let t189: f64 = t48_sq * t52;
-        let t195: f64 = t79_sq * t83;
-        let t196: f64 = k13_sq_calspan_cs_fz * t74_sq;
-        let t203: f64 = k13_sq_calspan_cs_fz * t104_sq;
-        let t208: f64 = k13_sq_calspan_cs_fz * t133_sq;
-        let t213: f64 = t12 - t4;
-        let t245: f64 = t107_inv * t108_sq;
-        let t246: f64 = t9_sq * t245;
-        let t265: f64 = t136_inv * t137_sq;
-        let t266: f64 = t9_sq * t265;
-        let t285: f64 = t40_fz_fl * t154;
-        let t286: f64 = k63 * t285;
-        let t287: f64 = t156 + t286;
-        let t288: f64 = 2.0 * t45_cornering_stiffness * t52 * t287;
-        let t289: f64 = k64 * t285;
-        let t325: f64 = t30 * t45_cornering_stiffness;
-        let t326: f64 = t31_rsqrt * t325;
-        let t327: f64 = (t30 * t31_rsqrt) * t287;
-        let t333: f64 = t71_fz_fr * t157;
-        let t334: f64 = k63 * t333;
-        let t335: f64 = t159 + t334;
-        let t336: f64 = 2.0 * t76_cornering_stiffness * t83 * t335;
-        let t337: f64 = k64 * t333;
-        let t373: f64 = t61 * t76_cornering_stiffness;
-        let t374: f64 = t62_rsqrt * t373;
-        let t375: f64 = (t61 * t62_rsqrt) * t335;
-        let t381: f64 = t101_fz_rl * t160;
-        let t382: f64 = k63 * t381;
-        let t383: f64 = t162 + t382;
-        let t384: f64 = 2.0 * t106_cornering_stiffness * t112 * t383;
-        let t385: f64 = k64 * t381;
-        let t421: f64 = t7 * t106_cornering_stiffness;
-        let t422: f64 = t92_rsqrt * t421;
-        let t423: f64 = (t7 * t92_rsqrt) * t383;
-        let t429: f64 = t130_fz_rr * t163;
-        let t430: f64 = k63 * t429;
-        let t431: f64 = t165 + t430;
-        let t432: f64 = 2.0 * t135_cornering_stiffness * t141 * t431;
-        let t433: f64 = k64 * t429;
-        let t469: f64 = t7 * t135_cornering_stiffness;
-        let t470: f64 = t121_rsqrt * t469;
-        let t471: f64 = (t7 * t121_rsqrt) * t431;
-        let t477: f64 = t32 * t50_inv;
-        let t495: f64 = t63 * t81_inv;
-        let t511: f64 = t93 * t110_inv;
-        let t515: f64 = t95_slip_rl * t172_select;
-        let t530: f64 = t122 * t139_inv;
-        let t534: f64 = t124_slip_rr * t175_select;
-        let t549: f64 = t21_vwx_fl * (t31_rsqrt * t31_rsqrt * t31_rsqrt);
-        let (t166_select, t551_select, t639_select, t768_select) = if slip_max <= t33 {
+        let t146_fz_rr: f64 = k19 + (t22 * k10) + (0.5 * t145_sqrt);
+        let t147_c_slip: f64 = calspan_cs_fz * t146_fz_rr;
+        let t148: f64 = calspan_a1 * t146_fz_rr;
+        let t149_sq: f64 = t146_fz_rr * t146_fz_rr;
+        let t150: f64 = -(k12 * t149_sq);
+        let t151_cornering_stiffness: f64 = calspan_a0 + t148 + t150;
+        let t152_inv: f64 = t137_rsqrt * t137_rsqrt;
+        let t153_sq: f64 = t151_cornering_stiffness * t151_cornering_stiffness;
+        let t155_inv: f64 = t142_inv * t142_inv;
+        let t157: f64 = t18_sq * t152_inv;
+        let t158_sq: f64 = t140_slip_rr * t140_slip_rr;
+        let t160_inv: f64 = 1.0 / (1.0 + t157);
+        let t166_sqrt: f64 = ::vehicle::math::sqrt(t27_sq_vx + k5_sq_speed_guard);
+        let t167: f64 = a * t33_sin;
+        let t168: f64 = (t32_cos * k2_y_fr) + t167;
+        let t169: f64 = t167 + (t32_cos * k1_y_fl);
+        let t170: f64 = k61 + (t54_fz_raw_fl * (1.0 / t55_sqrt) * k61);
+        let t171: f64 = calspan_cs_fz * t170;
+        let t172: f64 = calspan_a1 * t170;
+        let t173: f64 = k61 + (t85_fz_raw_fr * k61 * (1.0 / t86_sqrt));
+        let t174: f64 = calspan_cs_fz * t173;
+        let t175: f64 = calspan_a1 * t173;
+        let t176: f64 = k61 + (t115_fz_raw_rl * k61 * (1.0 / t116_sqrt));
+        let t177: f64 = calspan_cs_fz * t176;
+        let t178: f64 = calspan_a1 * t176;
+        let t179: f64 = k61 + (t144_fz_raw_rr * k61 * (1.0 / t145_sqrt));
+        let t180: f64 = calspan_cs_fz * t179;
+        let t181: f64 = calspan_a1 * t179;
+        let t183: f64 = k7 + (omega_fl * (1.0 / t51_sqrt) * k75);
+        let t186: f64 = k7 + (omega_fr * k75 * (1.0 / t82_sqrt));
+        let t188_select: f64 = if slip_max <= t110 { 0.0 } else { -(re * t108_rsqrt) };
+        let t189: f64 = k7 + (omega_rl * k75 * (1.0 / t112_sqrt));
+        let t191_select: f64 = if slip_max <= t139 { 0.0 } else { -(re * t137_rsqrt) };
+        let t192: f64 = k7 + (omega_rr * k75 * (1.0 / t141_sqrt));
+        let t194: f64 = t32_cos * t47_rsqrt;
+        let t195: f64 = t32_cos * t78_rsqrt;
+        let t196_pow: f64 = t108_rsqrt * t108_rsqrt * t108_rsqrt;
+        let t197_pow: f64 = t137_rsqrt * t137_rsqrt * t137_rsqrt;
+        let t198: f64 = r * k48;
+        let t199: f64 = t33_sin * t47_rsqrt;
+        let t200: f64 = t33_sin * t78_rsqrt;
+        let t201: f64 = (2.0 * vy) + (r * k86);
+        let t202: f64 = -(a * t32_cos);
+        let t203: f64 = (t33_sin * k2_y_fr) + t202;
+        let t204: f64 = (t33_sin * k1_y_fl) + t202;
+        let t205: f64 = t64_sq * t68;
+        let t210: f64 = t6_mu_road_fl * t56_fz_fl;
+        let t212: f64 = t95_sq * t99;
+        let t213: f64 = k13_sq_calspan_cs_fz * t90_sq;
+        let t218: f64 = t11_mu_road_fr * t87_fz_fr;
+        let t221: f64 = k13_sq_calspan_cs_fz * t120_sq;
+        let t225: f64 = t17_mu_road_rl * t117_fz_rl;
+        let t227: f64 = k13_sq_calspan_cs_fz * t149_sq;
+        let t231: f64 = t23_mu_road_rr * t146_fz_rr;
+        let t233: f64 = t28 - t4;
+        let t269: f64 = t123_inv * t124_sq;
+        let t270: f64 = t18_sq * t269;
+        let t291: f64 = t152_inv * t153_sq;
+        let t292: f64 = t18_sq * t291;
+        let t313: f64 = t56_fz_fl * t170;
+        let t314: f64 = k62 * t313;
+        let t315: f64 = t172 + t314;
+        let t316: f64 = 2.0 * t61_cornering_stiffness * t68 * t315;
+        let t317: f64 = k63 * t313;
+        let t351: f64 = t46 * t61_cornering_stiffness;
+        let t352: f64 = t47_rsqrt * t351;
+        let t353: f64 = (t46 * t47_rsqrt) * t315;
+        let t359: f64 = t87_fz_fr * t173;
+        let t360: f64 = k62 * t359;
+        let t361: f64 = t175 + t360;
+        let t362: f64 = 2.0 * t92_cornering_stiffness * t99 * t361;
+        let t363: f64 = k63 * t359;
+        let t397: f64 = t77 * t92_cornering_stiffness;
+        let t398: f64 = t78_rsqrt * t397;
+        let t399: f64 = (t77 * t78_rsqrt) * t361;
+        let t405: f64 = t117_fz_rl * t176;
+        let t406: f64 = k62 * t405;
+        let t407: f64 = t178 + t406;
+        let t408: f64 = 2.0 * t122_cornering_stiffness * t128 * t407;
+        let t409: f64 = k63 * t405;
+        let t443: f64 = t15 * t122_cornering_stiffness;
+        let t444: f64 = t108_rsqrt * t443;
+        let t445: f64 = (t15 * t108_rsqrt) * t407;
+        let t451: f64 = t146_fz_rr * t179;
+        let t452: f64 = k62 * t451;
+        let t453: f64 = t181 + t452;
+        let t454: f64 = 2.0 * t151_cornering_stiffness * t157 * t453;
+        let t455: f64 = k63 * t451;
+        let t489: f64 = t15 * t151_cornering_stiffness;
+        let t490: f64 = t137_rsqrt * t489;
+        let t491: f64 = (t15 * t137_rsqrt) * t453;
+        let t497: f64 = t48 * t66_inv;
+        let t515: f64 = t79 * t97_inv;
+        let t531: f64 = t109 * t126_inv;
+        let t535: f64 = t111_slip_rl * t188_select;
+        let t551: f64 = t138 * t155_inv;
+        let t555: f64 = t140_slip_rr * t191_select;
+        let t571: f64 = t37_vwx_fl * (t47_rsqrt * t47_rsqrt * t47_rsqrt);
+        let (t182_select, t573_select, t655_select, t786_select) = if slip_max <= t49 {
             (0.0, 0.0, 0.0, 0.0)
         } else {
-            let t550: f64 = t32 * t549;
+            let t572: f64 = t48 * t571;
             (
-                -(re * t31_rsqrt),
-                t178 - (t16_cos * t550),
-                t183 - (t17_sin * t550),
-                t152 * (t31_rsqrt - t550),
+                -(re * t47_rsqrt),
+                t194 - (t32_cos * t572),
+                t199 - (t33_sin * t572),
+                t168 * (t47_rsqrt - t572),
             )
         };
-        let t552: f64 = t30 * t47_inv;
-        let t553: f64 = t48_sq * t552;
-        let t554: f64 = 2.0 * t17_sin * t553;
-        let t555: f64 = (t47_inv * t47_inv) * (t21_vwx_fl * t46_sq);
-        let t556: f64 = t48_sq * t555;
-        let t557: f64 = (-2.0) * t16_cos * t556;
-        let t558: f64 = t43_sq * k64;
-        let t575: f64 = t24_vwx_fr * (t62_rsqrt * t62_rsqrt * t62_rsqrt);
-        let (t169_select, t577_select, t650_select, t769_select) = if slip_max <= t64 {
+        let t574: f64 = t46 * t63_inv;
+        let t575: f64 = t64_sq * t574;
+        let t576: f64 = 2.0 * t33_sin * t575;
+        let t577: f64 = (t63_inv * t63_inv) * (t37_vwx_fl * t62_sq);
+        let t578: f64 = t64_sq * t577;
+        let t579: f64 = (-2.0) * t32_cos * t578;
+        let t580: f64 = t59_sq * k63;
+        let t596: f64 = t40_vwx_fr * (t78_rsqrt * t78_rsqrt * t78_rsqrt);
+        let (t185_select, t598_select, t666_select, t787_select) = if slip_max <= t80 {
             (0.0, 0.0, 0.0, 0.0)
         } else {
-            let t576: f64 = t63 * t575;
+            let t597: f64 = t79 * t596;
             (
-                -(re * t62_rsqrt),
-                t179 - (t16_cos * t576),
-                t184 - (t17_sin * t576),
-                t153 * (t62_rsqrt - t576),
+                -(re * t78_rsqrt),
+                t195 - (t32_cos * t597),
+                t200 - (t33_sin * t597),
+                t169 * (t78_rsqrt - t597),
             )
         };
-        let t578: f64 = t61 * t78_inv;
-        let t579: f64 = t79_sq * t578;
-        let t580: f64 = 2.0 * t17_sin * t579;
-        let t581: f64 = (t78_inv * t78_inv) * (t24_vwx_fr * t77_sq);
-        let t582: f64 = t79_sq * t581;
-        let t583: f64 = (-2.0) * t16_cos * t582;
-        let t584: f64 = t74_sq * k64;
-        let t601: f64 = t9_sq * (t107_inv * t107_inv);
-        let t602: f64 = t213 * t601;
-        let t603: f64 = -(t108_sq * t602);
-        let t612: f64 = t9_sq * (t136_inv * t136_inv);
-        let t613: f64 = t13 * t612;
-        let t614: f64 = -(t137_sq * t613);
-        let t623: f64 = t31_rsqrt * t45_cornering_stiffness;
-        let t625: f64 = t325 * t549;
-        let t629: f64 = t62_rsqrt * t76_cornering_stiffness;
-        let t631: f64 = t373 * t575;
-        let t640: f64 = (-2.0) * t16_cos * t553;
-        let t641: f64 = (-2.0) * t17_sin * t556;
-        let t651: f64 = (-2.0) * t16_cos * t579;
-        let t652: f64 = (-2.0) * t17_sin * t582;
-        let t661: f64 = t185 * t245;
-        let t663: f64 = t185 * t265;
-        let t665: f64 = t92_rsqrt * t106_cornering_stiffness;
-        let t667: f64 = t121_rsqrt * t135_cornering_stiffness;
-        let t669: f64 = (-2.0) * t152 * t556;
-        let t671: f64 = (-2.0) * t153 * t582;
-        let t673: f64 = t7 * k96;
-        let t674: f64 = t245 * t673;
-        let t675: f64 = t601 * (tr * t27_vwx_rl);
-        let t676: f64 = t108_sq * t675;
-        let t680: f64 = t265 * t673;
-        let t681: f64 = t612 * (tr * t28_vwx_rr);
-        let t682: f64 = -(t137_sq * t681);
-        let t774: f64 = a * t1;
-        let t775: f64 = -(a * t2);
-        let t776: f64 = -(b * t1);
-        let t777: f64 = b * t2;
-        let t778: f64 = t180_pow * t213;
-        let t779_select: f64 = if slip_max <= t94 {
+        let t599: f64 = t77 * t94_inv;
+        let t600: f64 = t95_sq * t599;
+        let t601: f64 = 2.0 * t33_sin * t600;
+        let t602: f64 = (t94_inv * t94_inv) * (t40_vwx_fr * t93_sq);
+        let t603: f64 = t95_sq * t602;
+        let t604: f64 = (-2.0) * t32_cos * t603;
+        let t605: f64 = t90_sq * k63;
+        let t621: f64 = t18_sq * (t123_inv * t123_inv);
+        let t622: f64 = t233 * t621;
+        let t623: f64 = -(t124_sq * t622);
+        let t630: f64 = t18_sq * (t152_inv * t152_inv);
+        let t631: f64 = t29 * t630;
+        let t632: f64 = -(t153_sq * t631);
+        let t639: f64 = t47_rsqrt * t61_cornering_stiffness;
+        let t641: f64 = t351 * t571;
+        let t645: f64 = t78_rsqrt * t92_cornering_stiffness;
+        let t647: f64 = t397 * t596;
+        let t656: f64 = (-2.0) * t32_cos * t575;
+        let t657: f64 = (-2.0) * t33_sin * t578;
+        let t667: f64 = (-2.0) * t32_cos * t600;
+        let t668: f64 = (-2.0) * t33_sin * t603;
+        let t677: f64 = t201 * t269;
+        let t679: f64 = t201 * t291;
+        let t681: f64 = t108_rsqrt * t122_cornering_stiffness;
+        let t682: f64 = t137_rsqrt * t151_cornering_stiffness;
+        let t683: f64 = (-2.0) * t168 * t578;
+        let t685: f64 = (-2.0) * t169 * t603;
+        let t687: f64 = t15 * k87;
+        let t688: f64 = t269 * t687;
+        let t689: f64 = t621 * (tr * t43_vwx_rl);
+        let t690: f64 = t124_sq * t689;
+        let t695: f64 = t291 * t687;
+        let t696: f64 = t630 * (tr * t44_vwx_rr);
+        let t697: f64 = -(t153_sq * t696);
+        let t702: f64 = b * t681;
+        let t703: f64 = b * t682;
+        let t792: f64 = a * t1;
+        let t793: f64 = -(a * t2);
+        let t794: f64 = -(b * t1);
+        let t795: f64 = b * t2;
+        let t796: f64 = t196_pow * t233;
+        let t797_select: f64 = if slip_max <= t110 {
             0.0
         } else {
-            t92_rsqrt - (0.5 * t93 * t778)
+            t108_rsqrt - (0.5 * t109 * t796)
         };
-        let t780: f64 = t95_slip_rl * t779_select;
-        let t785: f64 = t13 * t181_pow;
-        let t786_select: f64 = if slip_max <= t123 {
+        let t798: f64 = t111_slip_rl * t797_select;
+        let t803: f64 = t29 * t197_pow;
+        let t804_select: f64 = if slip_max <= t139 {
             0.0
         } else {
-            t121_rsqrt - (0.5 * t122 * t785)
+            t137_rsqrt - (0.5 * t138 * t803)
         };
-        let t787: f64 = t124_slip_rr * t786_select;
-        let t794: f64 = 2.0 * t187 * t553;
-        let t798: f64 = 2.0 * t188 * t579;
-        let t802: f64 = t27_vwx_rl * t180_pow;
-        let t803: f64 = k3_y_rl * t802;
-        let t804_select: f64 = if slip_max <= t94 {
+        let t805: f64 = t140_slip_rr * t804_select;
+        let t814: f64 = 2.0 * t203 * t575;
+        let t818: f64 = 2.0 * t204 * t600;
+        let t822: f64 = t196_pow * (k3_y_rl * t43_vwx_rl);
+        let t823_select: f64 = if slip_max <= t110 {
             0.0
         } else {
-            (t93 * t803) + (k4_y_rr * t92_rsqrt)
+            (t109 * t822) + (k4_y_rr * t108_rsqrt)
         };
-        let t805: f64 = t95_slip_rl * t804_select;
-        let t810: f64 = t28_vwx_rr * t181_pow;
-        let t811: f64 = k4_y_rr * t810;
-        let t812_select: f64 = if slip_max <= t123 {
+        let t824: f64 = t111_slip_rl * t823_select;
+        let t829: f64 = t197_pow * (k4_y_rr * t44_vwx_rr);
+        let t830_select: f64 = if slip_max <= t139 {
             0.0
         } else {
-            (t122 * t811) + (k3_y_rl * t121_rsqrt)
+            (t138 * t829) + (k3_y_rl * t137_rsqrt)
         };
-        let t813: f64 = t124_slip_rr * t812_select;
+        let t831: f64 = t140_slip_rr * t830_select;
         let (
-            t690_select,
-            t691_select,
-            t698_select,
-            t699_select,
-            t706_select,
-            t707_select,
-            t712_select,
-            t713_select,
+            t708_select,
+            t709_select,
             t716_select,
             t717_select,
             t724_select,
@@ -6521,1024 +6749,1034 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
             t731_select,
             t734_select,
             t735_select,
-            t759_select,
-            t765_select,
-            t766_select,
-            t767_select,
-            t820_select,
-            t821_select,
-            t822_select,
-            t823_select,
-            t824_select,
-            t825_select,
-            t826_select,
-            t827_select,
-            t832_select,
-            t833_select,
-            t837_select,
+            t742_select,
+            t743_select,
+            t748_select,
+            t749_select,
+            t752_select,
+            t753_select,
+            t777_select,
+            t783_select,
+            t784_select,
+            t785_select,
             t838_select,
-            t846_select,
-            t853_select,
-            t854_select,
+            t839_select,
+            t840_select,
+            t841_select,
+            t842_select,
+            t843_select,
+            t844_select,
+            t845_select,
+            t850_select,
+            t851_select,
             t855_select,
             t856_select,
-            t857_select,
-            t861_select,
-            t862_select,
+            t864_select,
+            t871_select,
+            t872_select,
+            t873_select,
+            t874_select,
+            t875_select,
+            t879_select,
+            t880_select,
         ) = if tire_law < 0.5 {
-            let t49_sq: f64 = t32 * t32;
-            let t51_inv: f64 = 1.0 / t40_fz_fl;
-            let t54: f64 = t52 + t53_sq;
-            let t56_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t54 * t55_inv));
-            let t57: f64 = 1.0 - (calspan_kmu * t56_total_slip);
-            let t58_inv: f64 = t51_inv * t51_inv * t51_inv;
-            let t59_inv: f64 = t51_inv * t51_inv;
-            let t80_sq: f64 = t63 * t63;
-            let t82_inv: f64 = 1.0 / t71_fz_fr;
-            let t85: f64 = t83 + t84_sq;
-            let t87_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t85 * t86_inv));
-            let t88: f64 = 1.0 - (calspan_kmu * t87_total_slip);
-            let t89_inv: f64 = t82_inv * t82_inv * t82_inv;
-            let t90_inv: f64 = t82_inv * t82_inv;
-            let t102_c_slip: f64 = calspan_cs_fz * t101_fz_rl;
-            let t109_sq: f64 = t93 * t93;
-            let t111_inv: f64 = 1.0 / t101_fz_rl;
-            let t114: f64 = t112 + t113_sq;
-            let t116_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t114 * t115_inv));
-            let t117: f64 = 1.0 - (calspan_kmu * t116_total_slip);
-            let t118_inv: f64 = t111_inv * t111_inv * t111_inv;
-            let t119_inv: f64 = t111_inv * t111_inv;
-            let t131_c_slip: f64 = calspan_cs_fz * t130_fz_rr;
-            let t138_sq: f64 = t122 * t122;
-            let t140_inv: f64 = 1.0 / t130_fz_rr;
-            let t143: f64 = t141 + t142_sq;
-            let t145_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t143 * t144_inv));
-            let t146: f64 = 1.0 - (calspan_kmu * t145_total_slip);
-            let t147_inv: f64 = t140_inv * t140_inv * t140_inv;
-            let t148_inv: f64 = t140_inv * t140_inv;
-            let t161: f64 = calspan_cs_fz * t160;
-            let t164: f64 = calspan_cs_fz * t163;
-            let t168_rsqrt: f64 = 1.0 / t56_total_slip;
-            let t171_rsqrt: f64 = 1.0 / t87_total_slip;
-            let t174_rsqrt: f64 = 1.0 / t116_total_slip;
-            let t177_rsqrt: f64 = 1.0 / t145_total_slip;
-            let t190: f64 = calspan_a0 + t42 + t44 - t41_c_slip;
-            let t191_c_slip_mod: f64 = t41_c_slip + (t56_total_slip * t190);
-            let t192_sq: f64 = t191_c_slip_mod * t191_c_slip_mod;
-            let t193_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t189 + (t53_sq * t192_sq));
-            let t197: f64 = calspan_a0 + t73 + t75 - t72_c_slip;
-            let t198_c_slip_mod: f64 = t72_c_slip + (t87_total_slip * t197);
-            let t199_sq: f64 = t198_c_slip_mod * t198_c_slip_mod;
-            let t200_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t195 + (t84_sq * t199_sq));
-            let t204: f64 = calspan_a0 + t103 + t105 - t102_c_slip;
-            let t205_c_slip_mod: f64 = t102_c_slip + (t116_total_slip * t204);
-            let t206_sq: f64 = t205_c_slip_mod * t205_c_slip_mod;
-            let t209: f64 = calspan_a0 + t132 + t134 - t131_c_slip;
-            let t210_c_slip_mod: f64 = t131_c_slip + (t145_total_slip * t209);
-            let t211_sq: f64 = t210_c_slip_mod * t210_c_slip_mod;
-            let t214: f64 = t43_sq * t49_sq;
-            let t215: f64 = k9_sq_force_guard + t189
-                + (t50_inv * k13_sq_calspan_cs_fz * t214);
-            let t216_sqrt: f64 = ::vehicle::math::sqrt(t215);
-            let t217_pow: f64 = t215 * t216_sqrt;
-            let t218: f64 = t58_inv * k14 * t217_pow;
-            let t219: f64 = t59_inv * k15;
-            let t220: f64 = t51_inv * t216_sqrt;
-            let t221: f64 = t218 + (t215 * t219) + (k16_inv_mu0 * t220);
-            let t222: f64 = t59_inv * k17;
-            let t223_inv: f64 = 1.0 / (1.0 + t218 + (t215 * t222) + (k18 * t220));
-            let t230: f64 = t80_sq * t81_inv;
-            let t231: f64 = k9_sq_force_guard + t195 + (t196 * t230);
-            let t232_sqrt: f64 = ::vehicle::math::sqrt(t231);
-            let t233_pow: f64 = t231 * t232_sqrt;
-            let t234: f64 = k14 * t89_inv * t233_pow;
-            let t235: f64 = k15 * t90_inv;
-            let t236: f64 = k16_inv_mu0 * t232_sqrt;
-            let t237: f64 = t234 + (t231 * t235) + (t82_inv * t236);
-            let t238: f64 = k17 * t90_inv;
-            let t239_inv: f64 = 1.0
-                / (1.0 + t234 + (t231 * t238) + (k18 * t82_inv * t232_sqrt));
-            let t247: f64 = t109_sq * t110_inv;
-            let t248: f64 = k9_sq_force_guard + t246 + (t203 * t247);
-            let t249_sqrt: f64 = ::vehicle::math::sqrt(t248);
-            let t250_pow: f64 = t248 * t249_sqrt;
-            let t251: f64 = k14 * t118_inv * t250_pow;
-            let t252: f64 = k15 * t119_inv;
-            let t253: f64 = k16_inv_mu0 * t249_sqrt;
-            let t254: f64 = t251 + (t248 * t252) + (t111_inv * t253);
-            let t255: f64 = k17 * t119_inv;
-            let t256_inv: f64 = 1.0
-                / (1.0 + t251 + (t248 * t255) + (k18 * t111_inv * t249_sqrt));
-            let t257_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t246 + (t113_sq * t206_sq));
-            let t267: f64 = t138_sq * t139_inv;
-            let t268: f64 = k9_sq_force_guard + t266 + (t208 * t267);
-            let t269_sqrt: f64 = ::vehicle::math::sqrt(t268);
-            let t270_pow: f64 = t268 * t269_sqrt;
-            let t271: f64 = k14 * t147_inv * t270_pow;
-            let t272: f64 = k15 * t148_inv;
-            let t273: f64 = k16_inv_mu0 * t269_sqrt;
-            let t274: f64 = t271 + (t268 * t272) + (t140_inv * t273);
-            let t275: f64 = k17 * t148_inv;
-            let t276_inv: f64 = 1.0
-                / (1.0 + t271 + (t268 * t275) + (k18 * t140_inv * t269_sqrt));
-            let t277_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t266 + (t142_sq * t211_sq));
-            let t290: f64 = t288 + (t49_sq * t50_inv * t289);
-            let t291: f64 = t155 + (t56_total_slip * (t156 + t286 - t155));
-            let t292: f64 = k65 * (t58_inv * t216_sqrt);
-            let t293: f64 = t290 * t292;
-            let t294: f64 = t154 * (t51_inv * t51_inv * t51_inv * t51_inv) * k66
-                * t217_pow;
-            let t295: f64 = t154 * (t58_inv * t215);
-            let t296: f64 = t51_inv * (1.0 / t216_sqrt);
-            let t297: f64 = t154 * (t59_inv * t216_sqrt);
-            let t298: f64 = t53_sq * t191_c_slip_mod;
-            let t299: f64 = t288 + (2.0 * t291 * t298);
-            let t300: f64 = t34_slip_fl * t191_c_slip_mod;
-            let t301: f64 = t221 * t223_inv;
-            let t302: f64 = (t154 * t193_rsqrt) * (t301 * (mu0 * t57));
-            let t303: f64 = t40_fz_fl * t57;
-            let t304: f64 = t193_rsqrt * t303;
-            let t305: f64 = mu0 * t304;
-            let t306: f64 = t301 * t305;
-            let t307: f64 = t223_inv * t305;
-            let t308: f64 = t300 * t307;
-            let t309: f64 = t305 * (t221 * (t223_inv * t223_inv));
-            let t310: f64 = t300 * t309;
-            let t311: f64 = t301 * ((t193_rsqrt * t193_rsqrt * t193_rsqrt) * t303);
-            let t312: f64 = t311 * (k72 * t300);
-            let t328: f64 = t307 * t326;
-            let t329: f64 = t309 * t326;
-            let t330: f64 = t311 * (k73 * t326);
-            let t338: f64 = t336 + (t230 * t337);
-            let t339: f64 = t158 + (t87_total_slip * (t159 + t334 - t158));
-            let t340: f64 = k65 * (t89_inv * t232_sqrt);
-            let t341: f64 = t338 * t340;
-            let t342: f64 = k66 * t157 * (t82_inv * t82_inv * t82_inv * t82_inv)
-                * t233_pow;
-            let t343: f64 = t157 * (t89_inv * t231);
-            let t344: f64 = t82_inv * (1.0 / t232_sqrt);
-            let t345: f64 = t90_inv * t157;
-            let t346: f64 = t84_sq * t198_c_slip_mod;
-            let t347: f64 = t336 + (2.0 * t339 * t346);
-            let t348: f64 = t65_slip_fr * t198_c_slip_mod;
-            let t349: f64 = t237 * t239_inv;
-            let t350: f64 = (t157 * t200_rsqrt) * (t349 * (mu0 * t88));
-            let t351: f64 = t71_fz_fr * t88;
-            let t352: f64 = t200_rsqrt * t351;
-            let t353: f64 = mu0 * t352;
-            let t354: f64 = t349 * t353;
-            let t355: f64 = t239_inv * t353;
-            let t356: f64 = t348 * t355;
-            let t357: f64 = t353 * (t237 * (t239_inv * t239_inv));
-            let t358: f64 = t348 * t357;
-            let t359: f64 = t349 * ((t200_rsqrt * t200_rsqrt * t200_rsqrt) * t351);
-            let t360: f64 = t359 * (k72 * t348);
-            let t376: f64 = t355 * t374;
-            let t377: f64 = t357 * t374;
-            let t378: f64 = t359 * (k73 * t374);
-            let t386: f64 = t384 + (t247 * t385);
-            let t387: f64 = t161 + (t116_total_slip * (t162 + t382 - t161));
-            let t388: f64 = k65 * (t118_inv * t249_sqrt);
-            let t389: f64 = t386 * t388;
-            let t390: f64 = k66 * t160 * (t111_inv * t111_inv * t111_inv * t111_inv)
-                * t250_pow;
-            let t391: f64 = t160 * (t118_inv * t248);
-            let t392: f64 = t111_inv * (1.0 / t249_sqrt);
-            let t393: f64 = t119_inv * t160;
-            let t394: f64 = t113_sq * t205_c_slip_mod;
-            let t395: f64 = t384 + (2.0 * t387 * t394);
-            let t396: f64 = t95_slip_rl * t205_c_slip_mod;
-            let t397: f64 = t254 * t256_inv;
-            let t398: f64 = (t160 * t257_rsqrt) * (t397 * (mu0 * t117));
-            let t399: f64 = t101_fz_rl * t117;
-            let t400: f64 = t257_rsqrt * t399;
-            let t401: f64 = mu0 * t400;
-            let t402: f64 = t397 * t401;
-            let t403: f64 = t256_inv * t401;
-            let t404: f64 = t396 * t403;
-            let t405: f64 = t401 * (t254 * (t256_inv * t256_inv));
-            let t406: f64 = t396 * t405;
-            let t407: f64 = t397 * ((t257_rsqrt * t257_rsqrt * t257_rsqrt) * t399);
-            let t408: f64 = t407 * (k72 * t396);
-            let t424: f64 = t403 * t422;
-            let t425: f64 = t405 * t422;
-            let t426: f64 = t407 * (k73 * t422);
-            let t434: f64 = t432 + (t267 * t433);
-            let t435: f64 = t164 + (t145_total_slip * (t165 + t430 - t164));
-            let t436: f64 = k65 * (t147_inv * t269_sqrt);
-            let t437: f64 = t434 * t436;
-            let t438: f64 = k66 * t163 * (t140_inv * t140_inv * t140_inv * t140_inv)
-                * t270_pow;
-            let t439: f64 = t163 * (t147_inv * t268);
-            let t440: f64 = t140_inv * (1.0 / t269_sqrt);
-            let t441: f64 = t148_inv * t163;
-            let t442: f64 = t142_sq * t210_c_slip_mod;
-            let t443: f64 = t432 + (2.0 * t435 * t442);
-            let t444: f64 = t124_slip_rr * t210_c_slip_mod;
-            let t445: f64 = t274 * t276_inv;
-            let t446: f64 = (t163 * t277_rsqrt) * (t445 * (mu0 * t146));
-            let t447: f64 = t130_fz_rr * t146;
-            let t448: f64 = t277_rsqrt * t447;
-            let t449: f64 = mu0 * t448;
-            let t450: f64 = t445 * t449;
-            let t451: f64 = t276_inv * t449;
-            let t452: f64 = t444 * t451;
-            let t453: f64 = t449 * (t274 * (t276_inv * t276_inv));
-            let t454: f64 = t444 * t453;
-            let t455: f64 = t445 * ((t277_rsqrt * t277_rsqrt * t277_rsqrt) * t447);
-            let t456: f64 = t455 * (k72 * t444);
-            let t472: f64 = t451 * t470;
-            let t473: f64 = t453 * t470;
-            let t474: f64 = t455 * (k73 * t470);
-            let t478: f64 = (t43_sq * k80 * t477)
-                + (t167 * (t36_inv * t36_inv * t36_inv) * k81 * t214);
-            let t479: f64 = t292 * t478;
-            let t480: f64 = t34_slip_fl * t192_sq;
-            let t481: f64 = t168_rsqrt * t190;
-            let t482: f64 = t55_inv * t166_select;
-            let t483: f64 = t481 * t482;
-            let t484: f64 = (2.0 * t166_select * t480)
-                + (2.0 * (t34_slip_fl * t34_slip_fl * t34_slip_fl) * t191_c_slip_mod
-                    * t483);
-            let t485: f64 = t191_c_slip_mod * t306;
-            let t486: f64 = t168_rsqrt * t301;
-            let t487: f64 = t486 * (t40_fz_fl * t193_rsqrt);
-            let t488: f64 = k82 * t482;
-            let t494: f64 = t326 * t487;
-            let t496: f64 = t65_slip_fr * t199_sq;
-            let t497: f64 = t171_rsqrt * t197;
-            let t498: f64 = t86_inv * t169_select;
-            let t499: f64 = t497 * t498;
-            let t500: f64 = (2.0 * t169_select * t496)
-                + (2.0 * (t65_slip_fr * t65_slip_fr * t65_slip_fr) * t198_c_slip_mod
-                    * t499);
-            let t501: f64 = t198_c_slip_mod * t354;
-            let t502: f64 = t171_rsqrt * t349;
-            let t503: f64 = t502 * (t71_fz_fr * t200_rsqrt);
-            let t504: f64 = k82 * t498;
-            let t510: f64 = t374 * t503;
-            let t512: f64 = t104_sq * t511;
-            let t513: f64 = (k80 * t512)
-                + (t104_sq * t109_sq * k81 * t173 * (t97_inv * t97_inv * t97_inv));
-            let t514: f64 = t388 * t513;
-            let t516: f64 = t174_rsqrt * t204;
-            let t517: f64 = t115_inv * t172_select;
-            let t518: f64 = (2.0 * t206_sq * t515)
-                + (2.0 * (t95_slip_rl * t95_slip_rl * t95_slip_rl) * t205_c_slip_mod
-                    * t516 * t517);
-            let t519: f64 = t205_c_slip_mod * t402;
-            let t520: f64 = t174_rsqrt * t397;
-            let t521: f64 = t204 * t520;
-            let t522: f64 = t520 * (t101_fz_rl * t257_rsqrt);
-            let t529: f64 = t422 * t522;
-            let t531: f64 = t133_sq * t530;
-            let t532: f64 = (k80 * t531)
-                + (t133_sq * t138_sq * k81 * t176 * (t126_inv * t126_inv * t126_inv));
-            let t533: f64 = t436 * t532;
-            let t535: f64 = t177_rsqrt * t209;
-            let t536: f64 = t144_inv * t175_select;
-            let t537: f64 = (2.0 * t211_sq * t534)
-                + (2.0 * (t124_slip_rr * t124_slip_rr * t124_slip_rr) * t210_c_slip_mod
-                    * t535 * t536);
-            let t538: f64 = t210_c_slip_mod * t450;
-            let t539: f64 = t177_rsqrt * t445;
-            let t540: f64 = t209 * t539;
-            let t541: f64 = t539 * (t130_fz_rr * t277_rsqrt);
-            let t548: f64 = t470 * t541;
-            let t559: f64 = t477 * t558;
-            let t560: f64 = t554 + t557 + (t16_cos * t559);
-            let t561: f64 = 2.0 * t17_sin * t552;
-            let t562: f64 = (-2.0) * t16_cos * t555;
-            let t563: f64 = t54 * (t55_inv * t55_inv);
-            let t564: f64 = (t55_inv * (t561 + t562 + (2.0 * t34_slip_fl * t551_select)))
-                - ((t561 + t562) * t563);
-            let t565: f64 = t292 * t560;
-            let t566: f64 = t298 * t481;
-            let t567: f64 = t554 + t557 + (2.0 * t480 * t551_select) + (t564 * t566);
-            let t585: f64 = t495 * t584;
-            let t586: f64 = t580 + t583 + (t16_cos * t585);
-            let t587: f64 = 2.0 * t17_sin * t578;
-            let t588: f64 = (-2.0) * t16_cos * t581;
-            let t589: f64 = t85 * (t86_inv * t86_inv);
-            let t590: f64 = (t86_inv * (t587 + t588 + (2.0 * t65_slip_fr * t577_select)))
-                - ((t587 + t588) * t589);
-            let t591: f64 = t340 * t586;
-            let t592: f64 = t346 * t497;
-            let t593: f64 = t580 + t583 + (2.0 * t496 * t577_select) + (t590 * t592);
-            let t604: f64 = t603 + (t110_inv * t203 * (t12 - t4 + (omega_rl * k83)));
-            let t605: f64 = t114 * (t115_inv * t115_inv);
-            let t606: f64 = t388 * t604;
-            let t607: f64 = t394 * t516;
-            let t608: f64 = k73 * t400;
-            let t615: f64 = t614 + (t139_inv * (t4 + t12 + (omega_rr * k83)) * t208);
-            let t616: f64 = t143 * (t144_inv * t144_inv);
-            let t617: f64 = t436 * t615;
-            let t618: f64 = t442 * t535;
-            let t619: f64 = k73 * t448;
-            let t624: f64 = t306 * t623;
-            let t626: f64 = t306 * t625;
-            let t627: f64 = k92 * t494;
-            let t630: f64 = t354 * t629;
-            let t632: f64 = t354 * t631;
-            let t633: f64 = k92 * t510;
-            let t635: f64 = k92 * t529;
-            let t637: f64 = k92 * t548;
-            let t642: f64 = t640 + t641 + (t17_sin * t559);
-            let t643: f64 = (-2.0) * t16_cos * t552;
-            let t644: f64 = (-2.0) * t17_sin * t555;
-            let t645: f64 = (t55_inv * (t643 + t644 + (2.0 * t34_slip_fl * t639_select)))
-                - (t563 * (t643 + t644));
-            let t646: f64 = t292 * t642;
-            let t647: f64 = t640 + t641 + (2.0 * t480 * t639_select) + (t566 * t645);
-            let t653: f64 = t651 + t652 + (t17_sin * t585);
-            let t654: f64 = (-2.0) * t16_cos * t578;
-            let t655: f64 = (-2.0) * t17_sin * t581;
-            let t656: f64 = (t86_inv * (t654 + t655 + (2.0 * t65_slip_fr * t650_select)))
-                - (t589 * (t654 + t655));
-            let t657: f64 = t340 * t653;
-            let t658: f64 = t651 + t652 + (2.0 * t496 * t650_select) + (t592 * t656);
-            let t662: f64 = t388 * t661;
-            let t664: f64 = t436 * t663;
-            let t670: f64 = (-2.0) * t152 * t555;
-            let t672: f64 = (-2.0) * t153 * t581;
-            let t677: f64 = t674 + t676 - (k97 * t512);
-            let t678: f64 = t107_inv * t673;
-            let t679: f64 = t388 * t677;
-            let t683: f64 = t680 + t682 + (k97 * t531);
-            let t684: f64 = t136_inv * t673;
-            let t685: f64 = t436 * t683;
-            let t686: f64 = t219 + (k68 * t296);
-            let t687: f64 = t293 + t294 + (t290 * t686) + (k67 * t295)
-                - (k16_inv_mu0 * t297);
-            let t688: f64 = t222 + (k70 * t296);
-            let t689: f64 = t293 + t294 + (t290 * t688) + (k69 * t295) + (k71 * t297);
-            let t694: f64 = t235 + (k68 * t344);
-            let t695: f64 = t341 + t342 + (t338 * t694) + (k67 * t343) - (t236 * t345);
-            let t696: f64 = t238 + (k70 * t344);
-            let t697: f64 = t341 + t342 + (t338 * t696) + (k69 * t343)
-                + (k71 * t232_sqrt * t345);
-            let t702: f64 = t252 + (k68 * t392);
-            let t703: f64 = t389 + t390 + (t386 * t702) + (k67 * t391) - (t253 * t393);
-            let t704: f64 = t255 + (k70 * t392);
-            let t705: f64 = t389 + t390 + (t386 * t704) + (k69 * t391)
-                + (k71 * t249_sqrt * t393);
-            let t708: f64 = t272 + (k68 * t440);
-            let t709: f64 = t437 + t438 + (t434 * t708) + (k67 * t439) - (t273 * t441);
-            let t710: f64 = t275 + (k70 * t440);
-            let t711: f64 = t437 + t438 + (t434 * t710) + (k69 * t439)
-                + (k71 * t269_sqrt * t441);
-            let t714: f64 = t479 + (t478 * t686);
-            let t715: f64 = t479 + (t478 * t688);
-            let t720: f64 = t74_sq
-                * ((k80 * t495) + (t80_sq * k81 * t170 * (t67_inv * t67_inv * t67_inv)));
-            let t721: f64 = t340 * t720;
-            let t722: f64 = t721 + (t694 * t720);
-            let t723: f64 = t721 + (t696 * t720);
-            let t728: f64 = t514 + (t513 * t702);
-            let t729: f64 = t514 + (t513 * t704);
-            let t732: f64 = t533 + (t532 * t708);
-            let t733: f64 = t533 + (t532 * t710);
-            let t736: f64 = t565 + (t560 * t686);
-            let t737: f64 = t565 + (t560 * t688);
-            let t738: f64 = ((k73 * t304) * (t486 * (t34_slip_fl * t190)))
-                + (t487 * (k89 * t300));
-            let t739: f64 = t591 + (t586 * t694);
-            let t740: f64 = t591 + (t586 * t696);
-            let t741: f64 = ((k73 * t352) * (t502 * (t65_slip_fr * t197)))
-                + (t503 * (k89 * t348));
-            let t742: f64 = t606 + (t604 * t702);
-            let t743: f64 = t606 + (t604 * t704);
-            let t744: f64 = (t608 * (t95_slip_rl * t521)) + (t522 * (k89 * t396));
-            let t745: f64 = t617 + (t615 * t708);
-            let t746: f64 = t617 + (t615 * t710);
-            let t747: f64 = (t619 * (t124_slip_rr * t540)) + (t541 * (k89 * t444));
-            let t750: f64 = t646 + (t642 * t686);
-            let t751: f64 = t646 + (t642 * t688);
-            let t752: f64 = t657 + (t653 * t694);
-            let t753: f64 = t657 + (t653 * t696);
-            let t754: f64 = (t107_inv * t185) * (t115_inv - t605);
-            let t755: f64 = t662 + (t661 * t702);
-            let t756: f64 = t662 + (t661 * t704);
-            let t757: f64 = t661 + (t607 * t754);
-            let t760: f64 = (t136_inv * t185) * (t144_inv - t616);
-            let t761: f64 = t664 + (t663 * t708);
-            let t762: f64 = t664 + (t663 * t710);
-            let t763: f64 = t663 + (t618 * t760);
-            let t770: f64 = t679 + (t677 * t702);
-            let t771: f64 = t679 + (t677 * t704);
-            let t772: f64 = t685 + (t683 * t708);
-            let t773: f64 = t685 + (t683 * t710);
-            let t781: f64 = (t115_inv * ((2.0 * t780) - t602)) + (t602 * t605);
-            let t782: f64 = t603 + (2.0 * t206_sq * t780) + (t607 * t781);
-            let t788: f64 = (t144_inv * ((2.0 * t787) - t613)) + (t613 * t616);
-            let t789: f64 = t614 + (2.0 * t211_sq * t787) + (t618 * t788);
-            let t795: f64 = t794 + t669 + (t152 * t559);
-            let t796: f64 = 2.0 * t187 * t552;
-            let t797: f64 = t292 * t795;
-            let t799: f64 = t798 + t671 + (t153 * t585);
-            let t800: f64 = 2.0 * t188 * t578;
-            let t801: f64 = t340 * t799;
-            let t806: f64 = (t115_inv * (t678 + t675 + (2.0 * t805)))
-                - (t605 * (t678 + t675));
-            let t807: f64 = t674 + t676 + (2.0 * t206_sq * t805) + (t607 * t806);
-            let t814: f64 = (t144_inv * (t684 - t681 + (2.0 * t813)))
-                - (t616 * (t684 - t681));
-            let t815: f64 = t680 + t682 + (2.0 * t211_sq * t813) + (t618 * t814);
-            let t840: f64 = (t55_inv * (t796 + t670 + (2.0 * t34_slip_fl * t768_select)))
-                - (t563 * (t796 + t670));
-            let t841: f64 = t797 + (t686 * t795);
-            let t842: f64 = t797 + (t688 * t795);
-            let t843: f64 = t794 + t669 + (2.0 * t480 * t768_select) + (t566 * t840);
-            let t847: f64 = (t86_inv * (t800 + t672 + (2.0 * t65_slip_fr * t769_select)))
-                - (t589 * (t800 + t672));
-            let t848: f64 = t801 + (t694 * t799);
-            let t849: f64 = t801 + (t696 * t799);
-            let t850: f64 = t798 + t671 + (2.0 * t496 * t769_select) + (t592 * t847);
+            let t7_inv: f64 = 1.0 / t6_mu_road_fl;
+            let t8_inv: f64 = t7_inv * t7_inv * t7_inv;
+            let t9_inv: f64 = t7_inv * t7_inv;
+            let t12_inv: f64 = 1.0 / t11_mu_road_fr;
+            let t13_inv: f64 = t12_inv * t12_inv * t12_inv;
+            let t14_inv: f64 = t12_inv * t12_inv;
+            let t19_inv: f64 = 1.0 / t17_mu_road_rl;
+            let t20_inv: f64 = t19_inv * t19_inv * t19_inv;
+            let t21_inv: f64 = t19_inv * t19_inv;
+            let t24_inv: f64 = 1.0 / t23_mu_road_rr;
+            let t25_inv: f64 = t24_inv * t24_inv * t24_inv;
+            let t26_inv: f64 = t24_inv * t24_inv;
+            let t65_sq: f64 = t48 * t48;
+            let t67_inv: f64 = 1.0 / t56_fz_fl;
+            let t70: f64 = t68 + t69_sq;
+            let t72_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t70 * t71_inv));
+            let t73: f64 = 1.0 - (calspan_kmu * t72_total_slip);
+            let t74_inv: f64 = t67_inv * t67_inv * t67_inv;
+            let t75_inv: f64 = t67_inv * t67_inv;
+            let t96_sq: f64 = t79 * t79;
+            let t98_inv: f64 = 1.0 / t87_fz_fr;
+            let t101: f64 = t99 + t100_sq;
+            let t103_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t101 * t102_inv));
+            let t104: f64 = 1.0 - (calspan_kmu * t103_total_slip);
+            let t105_inv: f64 = t98_inv * t98_inv * t98_inv;
+            let t106_inv: f64 = t98_inv * t98_inv;
+            let t125_sq: f64 = t109 * t109;
+            let t127_inv: f64 = 1.0 / t117_fz_rl;
+            let t130: f64 = t128 + t129_sq;
+            let t132_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t130 * t131_inv));
+            let t133: f64 = 1.0 - (calspan_kmu * t132_total_slip);
+            let t134_inv: f64 = t127_inv * t127_inv * t127_inv;
+            let t135_inv: f64 = t127_inv * t127_inv;
+            let t154_sq: f64 = t138 * t138;
+            let t156_inv: f64 = 1.0 / t146_fz_rr;
+            let t159: f64 = t157 + t158_sq;
+            let t161_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t159 * t160_inv));
+            let t162: f64 = 1.0 - (calspan_kmu * t161_total_slip);
+            let t163_inv: f64 = t156_inv * t156_inv * t156_inv;
+            let t164_inv: f64 = t156_inv * t156_inv;
+            let t184_rsqrt: f64 = 1.0 / t72_total_slip;
+            let t187_rsqrt: f64 = 1.0 / t103_total_slip;
+            let t190_rsqrt: f64 = 1.0 / t132_total_slip;
+            let t193_rsqrt: f64 = 1.0 / t161_total_slip;
+            let t206: f64 = calspan_a0 + t58 + t60 - t57_c_slip;
+            let t207_c_slip_mod: f64 = t57_c_slip + (t72_total_slip * t206);
+            let t208_sq: f64 = t207_c_slip_mod * t207_c_slip_mod;
+            let t209_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t205 + (t69_sq * t208_sq));
+            let t214: f64 = calspan_a0 + t89 + t91 - t88_c_slip;
+            let t215_c_slip_mod: f64 = t88_c_slip + (t103_total_slip * t214);
+            let t216_sq: f64 = t215_c_slip_mod * t215_c_slip_mod;
+            let t217_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t212 + (t100_sq * t216_sq));
+            let t222: f64 = calspan_a0 + t119 + t121 - t118_c_slip;
+            let t223_c_slip_mod: f64 = t118_c_slip + (t132_total_slip * t222);
+            let t224_sq: f64 = t223_c_slip_mod * t223_c_slip_mod;
+            let t228: f64 = calspan_a0 + t148 + t150 - t147_c_slip;
+            let t229_c_slip_mod: f64 = t147_c_slip + (t161_total_slip * t228);
+            let t230_sq: f64 = t229_c_slip_mod * t229_c_slip_mod;
+            let t234: f64 = t59_sq * t65_sq;
+            let t235: f64 = k9_sq_force_guard + t205
+                + (t66_inv * k13_sq_calspan_cs_fz * t234);
+            let t236_sqrt: f64 = ::vehicle::math::sqrt(t235);
+            let t237_pow: f64 = t235 * t236_sqrt;
+            let t238: f64 = t8_inv * t74_inv;
+            let t239: f64 = k14 * t237_pow * t238;
+            let t240: f64 = t9_inv * t75_inv;
+            let t241: f64 = k15 * t240;
+            let t242: f64 = t7_inv * t67_inv;
+            let t243: f64 = t236_sqrt * t242;
+            let t244: f64 = t239 + (t235 * t241) + t243;
+            let t245: f64 = k16 * t240;
+            let t246_inv: f64 = 1.0 / (1.0 + t239 + (t235 * t245) + (k17 * t243));
+            let t252: f64 = t96_sq * t97_inv;
+            let t253: f64 = k9_sq_force_guard + t212 + (t213 * t252);
+            let t254_sqrt: f64 = ::vehicle::math::sqrt(t253);
+            let t255_pow: f64 = t253 * t254_sqrt;
+            let t256: f64 = t13_inv * t105_inv;
+            let t257: f64 = k14 * t255_pow * t256;
+            let t258: f64 = t14_inv * t106_inv;
+            let t259: f64 = k15 * t258;
+            let t260: f64 = t12_inv * t98_inv;
+            let t261: f64 = t254_sqrt * t260;
+            let t262: f64 = t257 + (t253 * t259) + t261;
+            let t263: f64 = k16 * t258;
+            let t264_inv: f64 = 1.0 / (1.0 + t257 + (t253 * t263) + (k17 * t261));
+            let t271: f64 = t125_sq * t126_inv;
+            let t272: f64 = k9_sq_force_guard + t270 + (t221 * t271);
+            let t273_sqrt: f64 = ::vehicle::math::sqrt(t272);
+            let t274_pow: f64 = t272 * t273_sqrt;
+            let t275: f64 = t20_inv * t134_inv;
+            let t276: f64 = k14 * t274_pow * t275;
+            let t277: f64 = t21_inv * t135_inv;
+            let t278: f64 = k15 * t277;
+            let t279: f64 = t19_inv * t127_inv;
+            let t280: f64 = t273_sqrt * t279;
+            let t281: f64 = t276 + (t272 * t278) + t280;
+            let t282: f64 = k16 * t277;
+            let t283_inv: f64 = 1.0 / (1.0 + t276 + (t272 * t282) + (k17 * t280));
+            let t284_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t270 + (t129_sq * t224_sq));
+            let t293: f64 = t154_sq * t155_inv;
+            let t294: f64 = k9_sq_force_guard + t292 + (t227 * t293);
+            let t295_sqrt: f64 = ::vehicle::math::sqrt(t294);
+            let t296_pow: f64 = t294 * t295_sqrt;
+            let t297: f64 = t25_inv * t163_inv;
+            let t298: f64 = k14 * t296_pow * t297;
+            let t299: f64 = t26_inv * t164_inv;
+            let t300: f64 = k15 * t299;
+            let t301: f64 = t24_inv * t156_inv;
+            let t302: f64 = t295_sqrt * t301;
+            let t303: f64 = t298 + (t294 * t300) + t302;
+            let t304: f64 = k16 * t299;
+            let t305_inv: f64 = 1.0 / (1.0 + t298 + (t294 * t304) + (k17 * t302));
+            let t306_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t292 + (t158_sq * t230_sq));
+            let t318: f64 = t316 + (t65_sq * t66_inv * t317);
+            let t319: f64 = t171 + (t72_total_slip * (t172 + t314 - t171));
+            let t320: f64 = t238 * (k64 * t236_sqrt);
+            let t321: f64 = t318 * t320;
+            let t322: f64 = t8_inv * t170 * (t67_inv * t67_inv * t67_inv * t67_inv) * k65
+                * t237_pow;
+            let t323: f64 = (t9_inv * t235) * (t74_inv * t170);
+            let t324: f64 = t242 * (1.0 / t236_sqrt);
+            let t325: f64 = (t7_inv * t236_sqrt) * (t75_inv * t170);
+            let t326: f64 = t69_sq * t207_c_slip_mod;
+            let t327: f64 = t316 + (2.0 * t319 * t326);
+            let t328: f64 = t50_slip_fl * t207_c_slip_mod;
+            let t329: f64 = t244 * t246_inv;
+            let t330: f64 = t209_rsqrt * t329;
+            let t331: f64 = (t6_mu_road_fl * t73) * (t170 * t330);
+            let t332: f64 = t73 * t210;
+            let t333: f64 = t209_rsqrt * t332;
+            let t334: f64 = t329 * t333;
+            let t335: f64 = t50_slip_fl * t334;
+            let t336: f64 = t246_inv * t333;
+            let t337: f64 = t328 * t336;
+            let t338: f64 = t333 * (t244 * (t246_inv * t246_inv));
+            let t339: f64 = t328 * t338;
+            let t340: f64 = t329 * ((t209_rsqrt * t209_rsqrt * t209_rsqrt) * t332);
+            let t341: f64 = t328 * t340;
+            let t354: f64 = t336 * t352;
+            let t355: f64 = t338 * t352;
+            let t356: f64 = t340 * t352;
+            let t364: f64 = t362 + (t252 * t363);
+            let t365: f64 = t174 + (t103_total_slip * (t175 + t360 - t174));
+            let t366: f64 = t256 * (k64 * t254_sqrt);
+            let t367: f64 = t364 * t366;
+            let t368: f64 = t13_inv * k65 * t173
+                * (t98_inv * t98_inv * t98_inv * t98_inv) * t255_pow;
+            let t369: f64 = (t14_inv * t253) * (t105_inv * t173);
+            let t370: f64 = t260 * (1.0 / t254_sqrt);
+            let t371: f64 = (t12_inv * t254_sqrt) * (t106_inv * t173);
+            let t372: f64 = t100_sq * t215_c_slip_mod;
+            let t373: f64 = t362 + (2.0 * t365 * t372);
+            let t374: f64 = t81_slip_fr * t215_c_slip_mod;
+            let t375: f64 = t262 * t264_inv;
+            let t376: f64 = t217_rsqrt * t375;
+            let t377: f64 = (t11_mu_road_fr * t104) * (t173 * t376);
+            let t378: f64 = t104 * t218;
+            let t379: f64 = t217_rsqrt * t378;
+            let t380: f64 = t375 * t379;
+            let t381: f64 = t81_slip_fr * t380;
+            let t382: f64 = t264_inv * t379;
+            let t383: f64 = t374 * t382;
+            let t384: f64 = t379 * (t262 * (t264_inv * t264_inv));
+            let t385: f64 = t374 * t384;
+            let t386: f64 = t375 * ((t217_rsqrt * t217_rsqrt * t217_rsqrt) * t378);
+            let t387: f64 = t374 * t386;
+            let t400: f64 = t382 * t398;
+            let t401: f64 = t384 * t398;
+            let t402: f64 = t386 * t398;
+            let t410: f64 = t408 + (t271 * t409);
+            let t411: f64 = t177 + (t132_total_slip * (t178 + t406 - t177));
+            let t412: f64 = t275 * (k64 * t273_sqrt);
+            let t413: f64 = t410 * t412;
+            let t414: f64 = t20_inv * k65 * t176
+                * (t127_inv * t127_inv * t127_inv * t127_inv) * t274_pow;
+            let t415: f64 = (t21_inv * t272) * (t134_inv * t176);
+            let t416: f64 = t279 * (1.0 / t273_sqrt);
+            let t417: f64 = (t19_inv * t273_sqrt) * (t135_inv * t176);
+            let t418: f64 = t129_sq * t223_c_slip_mod;
+            let t419: f64 = t408 + (2.0 * t411 * t418);
+            let t420: f64 = t111_slip_rl * t223_c_slip_mod;
+            let t421: f64 = t281 * t283_inv;
+            let t422: f64 = t284_rsqrt * t421;
+            let t423: f64 = (t17_mu_road_rl * t133) * (t176 * t422);
+            let t424: f64 = t133 * t225;
+            let t425: f64 = t284_rsqrt * t424;
+            let t426: f64 = t421 * t425;
+            let t427: f64 = t111_slip_rl * t426;
+            let t428: f64 = t283_inv * t425;
+            let t429: f64 = t420 * t428;
+            let t430: f64 = t425 * (t281 * (t283_inv * t283_inv));
+            let t431: f64 = t420 * t430;
+            let t432: f64 = t421 * ((t284_rsqrt * t284_rsqrt * t284_rsqrt) * t424);
+            let t433: f64 = t420 * t432;
+            let t446: f64 = t428 * t444;
+            let t447: f64 = t430 * t444;
+            let t448: f64 = t432 * t444;
+            let t456: f64 = t454 + (t293 * t455);
+            let t457: f64 = t180 + (t161_total_slip * (t181 + t452 - t180));
+            let t458: f64 = t297 * (k64 * t295_sqrt);
+            let t459: f64 = t456 * t458;
+            let t460: f64 = t25_inv * k65 * t179
+                * (t156_inv * t156_inv * t156_inv * t156_inv) * t296_pow;
+            let t461: f64 = (t26_inv * t294) * (t163_inv * t179);
+            let t462: f64 = t301 * (1.0 / t295_sqrt);
+            let t463: f64 = (t24_inv * t295_sqrt) * (t164_inv * t179);
+            let t464: f64 = t158_sq * t229_c_slip_mod;
+            let t465: f64 = t454 + (2.0 * t457 * t464);
+            let t466: f64 = t140_slip_rr * t229_c_slip_mod;
+            let t467: f64 = t303 * t305_inv;
+            let t468: f64 = t306_rsqrt * t467;
+            let t469: f64 = (t23_mu_road_rr * t162) * (t179 * t468);
+            let t470: f64 = t162 * t231;
+            let t471: f64 = t306_rsqrt * t470;
+            let t472: f64 = t467 * t471;
+            let t473: f64 = t140_slip_rr * t472;
+            let t474: f64 = t305_inv * t471;
+            let t475: f64 = t466 * t474;
+            let t476: f64 = t471 * (t303 * (t305_inv * t305_inv));
+            let t477: f64 = t466 * t476;
+            let t478: f64 = t467 * ((t306_rsqrt * t306_rsqrt * t306_rsqrt) * t470);
+            let t479: f64 = t466 * t478;
+            let t492: f64 = t474 * t490;
+            let t493: f64 = t476 * t490;
+            let t494: f64 = t478 * t490;
+            let t498: f64 = (t59_sq * k76 * t497)
+                + (t183 * (t52_inv * t52_inv * t52_inv) * k77 * t234);
+            let t499: f64 = t320 * t498;
+            let t500: f64 = t50_slip_fl * t208_sq;
+            let t501: f64 = t184_rsqrt * t206;
+            let t502: f64 = t71_inv * t182_select;
+            let t503: f64 = t501 * t502;
+            let t504: f64 = (2.0 * t182_select * t500)
+                + (2.0 * (t50_slip_fl * t50_slip_fl * t50_slip_fl) * t207_c_slip_mod
+                    * t503);
+            let t505: f64 = t207_c_slip_mod * t334;
+            let t506: f64 = t330 * (t184_rsqrt * t210);
+            let t507: f64 = calspan_kmu * t502;
+            let t514: f64 = t352 * t506;
+            let t516: f64 = t81_slip_fr * t216_sq;
+            let t517: f64 = t187_rsqrt * t214;
+            let t518: f64 = t102_inv * t185_select;
+            let t519: f64 = t517 * t518;
+            let t520: f64 = (2.0 * t185_select * t516)
+                + (2.0 * (t81_slip_fr * t81_slip_fr * t81_slip_fr) * t215_c_slip_mod
+                    * t519);
+            let t521: f64 = t215_c_slip_mod * t380;
+            let t522: f64 = t376 * (t187_rsqrt * t218);
+            let t523: f64 = calspan_kmu * t518;
+            let t530: f64 = t398 * t522;
+            let t532: f64 = t120_sq * t531;
+            let t533: f64 = (k76 * t532)
+                + (t120_sq * t125_sq * k77 * t189 * (t113_inv * t113_inv * t113_inv));
+            let t534: f64 = t412 * t533;
+            let t536: f64 = t190_rsqrt * t222;
+            let t537: f64 = t131_inv * t188_select;
+            let t538: f64 = t536 * t537;
+            let t539: f64 = (2.0 * t224_sq * t535)
+                + (2.0 * (t111_slip_rl * t111_slip_rl * t111_slip_rl) * t223_c_slip_mod
+                    * t538);
+            let t540: f64 = t223_c_slip_mod * t426;
+            let t541: f64 = t422 * (t190_rsqrt * t225);
+            let t550: f64 = t444 * t541;
+            let t552: f64 = t149_sq * t551;
+            let t553: f64 = (k76 * t552)
+                + (t149_sq * t154_sq * k77 * t192 * (t142_inv * t142_inv * t142_inv));
+            let t554: f64 = t458 * t553;
+            let t556: f64 = t193_rsqrt * t228;
+            let t557: f64 = t160_inv * t191_select;
+            let t558: f64 = t556 * t557;
+            let t559: f64 = (2.0 * t230_sq * t555)
+                + (2.0 * (t140_slip_rr * t140_slip_rr * t140_slip_rr) * t229_c_slip_mod
+                    * t558);
+            let t560: f64 = t229_c_slip_mod * t472;
+            let t561: f64 = t468 * (t193_rsqrt * t231);
+            let t570: f64 = t490 * t561;
+            let t581: f64 = t497 * t580;
+            let t582: f64 = t576 + t579 + (t32_cos * t581);
+            let t583: f64 = 2.0 * t33_sin * t574;
+            let t584: f64 = (-2.0) * t32_cos * t577;
+            let t585: f64 = t70 * (t71_inv * t71_inv);
+            let t586: f64 = (t71_inv * (t583 + t584 + (2.0 * t50_slip_fl * t573_select)))
+                - ((t583 + t584) * t585);
+            let t587: f64 = t320 * t582;
+            let t588: f64 = t326 * t501;
+            let t589: f64 = t576 + t579 + (2.0 * t500 * t573_select) + (t586 * t588);
+            let t606: f64 = t515 * t605;
+            let t607: f64 = t601 + t604 + (t32_cos * t606);
+            let t608: f64 = 2.0 * t33_sin * t599;
+            let t609: f64 = (-2.0) * t32_cos * t602;
+            let t610: f64 = t101 * (t102_inv * t102_inv);
+            let t611: f64 = (t102_inv
+                * (t608 + t609 + (2.0 * t81_slip_fr * t598_select)))
+                - ((t608 + t609) * t610);
+            let t612: f64 = t366 * t607;
+            let t613: f64 = t372 * t517;
+            let t614: f64 = t601 + t604 + (2.0 * t516 * t598_select) + (t611 * t613);
+            let t624: f64 = t623 + (t126_inv * t221 * (t28 - t4 + (omega_rl * k78)));
+            let t625: f64 = t130 * (t131_inv * t131_inv);
+            let t626: f64 = t412 * t624;
+            let t627: f64 = t418 * t536;
+            let t633: f64 = t632 + (t155_inv * (t4 + t28 + (omega_rr * k78)) * t227);
+            let t634: f64 = t159 * (t160_inv * t160_inv);
+            let t635: f64 = t458 * t633;
+            let t636: f64 = t464 * t556;
+            let t640: f64 = t334 * t639;
+            let t642: f64 = t334 * t641;
+            let t643: f64 = k84 * t514;
+            let t646: f64 = t380 * t645;
+            let t648: f64 = t380 * t647;
+            let t649: f64 = k84 * t530;
+            let t651: f64 = k84 * t550;
+            let t653: f64 = k84 * t570;
+            let t658: f64 = t656 + t657 + (t33_sin * t581);
+            let t659: f64 = (-2.0) * t32_cos * t574;
+            let t660: f64 = (-2.0) * t33_sin * t577;
+            let t661: f64 = (t71_inv * (t659 + t660 + (2.0 * t50_slip_fl * t655_select)))
+                - (t585 * (t659 + t660));
+            let t662: f64 = t320 * t658;
+            let t663: f64 = t656 + t657 + (2.0 * t500 * t655_select) + (t588 * t661);
+            let t669: f64 = t667 + t668 + (t33_sin * t606);
+            let t670: f64 = (-2.0) * t32_cos * t599;
+            let t671: f64 = (-2.0) * t33_sin * t602;
+            let t672: f64 = (t102_inv
+                * (t670 + t671 + (2.0 * t81_slip_fr * t666_select)))
+                - (t610 * (t670 + t671));
+            let t673: f64 = t366 * t669;
+            let t674: f64 = t667 + t668 + (2.0 * t516 * t666_select) + (t613 * t672);
+            let t678: f64 = t412 * t677;
+            let t680: f64 = t458 * t679;
+            let t684: f64 = (-2.0) * t168 * t577;
+            let t686: f64 = (-2.0) * t169 * t602;
+            let t691: f64 = t688 + t690 - (k88 * t532);
+            let t692: f64 = t123_inv * t687;
+            let t693: f64 = t412 * t691;
+            let t698: f64 = t695 + t697 + (k88 * t552);
+            let t699: f64 = t152_inv * t687;
+            let t700: f64 = t458 * t698;
+            let t704: f64 = t241 + (0.5 * t324);
+            let t705: f64 = t321 + t322 + (t318 * t704) + (k66 * t323) - t325;
+            let t706: f64 = t245 + (k68 * t324);
+            let t707: f64 = t321 + t322 + (t318 * t706) + (k67 * t323) + (k69 * t325);
+            let t712: f64 = t259 + (0.5 * t370);
+            let t713: f64 = t367 + t368 + (t364 * t712) + (k66 * t369) - t371;
+            let t714: f64 = t263 + (k68 * t370);
+            let t715: f64 = t367 + t368 + (t364 * t714) + (k67 * t369) + (k69 * t371);
+            let t720: f64 = t278 + (0.5 * t416);
+            let t721: f64 = t413 + t414 + (t410 * t720) + (k66 * t415) - t417;
+            let t722: f64 = t282 + (k68 * t416);
+            let t723: f64 = t413 + t414 + (t410 * t722) + (k67 * t415) + (k69 * t417);
+            let t726: f64 = t300 + (0.5 * t462);
+            let t727: f64 = t459 + t460 + (t456 * t726) + (k66 * t461) - t463;
+            let t728: f64 = t304 + (k68 * t462);
+            let t729: f64 = t459 + t460 + (t456 * t728) + (k67 * t461) + (k69 * t463);
+            let t732: f64 = t499 + (t498 * t704);
+            let t733: f64 = t499 + (t498 * t706);
+            let t738: f64 = t90_sq
+                * ((k76 * t515) + (t96_sq * k77 * t186 * (t83_inv * t83_inv * t83_inv)));
+            let t739: f64 = t366 * t738;
+            let t740: f64 = t739 + (t712 * t738);
+            let t741: f64 = t739 + (t714 * t738);
+            let t746: f64 = t534 + (t533 * t720);
+            let t747: f64 = t534 + (t533 * t722);
+            let t750: f64 = t554 + (t553 * t726);
+            let t751: f64 = t554 + (t553 * t728);
+            let t754: f64 = t587 + (t582 * t704);
+            let t755: f64 = t587 + (t582 * t706);
+            let t756: f64 = (t506 * (k83 * t328)) - (0.5 * (t335 * t501));
+            let t757: f64 = t612 + (t607 * t712);
+            let t758: f64 = t612 + (t607 * t714);
+            let t759: f64 = (t522 * (k83 * t374)) - (0.5 * (t381 * t517));
+            let t760: f64 = t626 + (t624 * t720);
+            let t761: f64 = t626 + (t624 * t722);
+            let t762: f64 = (t541 * (k83 * t420)) - (0.5 * (t427 * t536));
+            let t763: f64 = t635 + (t633 * t726);
+            let t764: f64 = t635 + (t633 * t728);
+            let t765: f64 = (t561 * (k83 * t466)) - (0.5 * (t473 * t556));
+            let t768: f64 = t662 + (t658 * t704);
+            let t769: f64 = t662 + (t658 * t706);
+            let t770: f64 = t673 + (t669 * t712);
+            let t771: f64 = t673 + (t669 * t714);
+            let t772: f64 = (t123_inv * t201) * (t131_inv - t625);
+            let t773: f64 = t678 + (t677 * t720);
+            let t774: f64 = t678 + (t677 * t722);
+            let t775: f64 = t677 + (t627 * t772);
+            let t778: f64 = (t152_inv * t201) * (t160_inv - t634);
+            let t779: f64 = t680 + (t679 * t726);
+            let t780: f64 = t680 + (t679 * t728);
+            let t781: f64 = t679 + (t636 * t778);
+            let t788: f64 = t693 + (t691 * t720);
+            let t789: f64 = t693 + (t691 * t722);
+            let t790: f64 = t700 + (t698 * t726);
+            let t791: f64 = t700 + (t698 * t728);
+            let t799: f64 = (t131_inv * ((2.0 * t798) - t622)) + (t622 * t625);
+            let t800: f64 = t623 + (2.0 * t224_sq * t798) + (t627 * t799);
+            let t806: f64 = (t160_inv * ((2.0 * t805) - t631)) + (t631 * t634);
+            let t807: f64 = t632 + (2.0 * t230_sq * t805) + (t636 * t806);
+            let t810: f64 = t426 * t443;
+            let t812: f64 = t472 * t489;
+            let t815: f64 = t814 + t683 + (t168 * t581);
+            let t816: f64 = 2.0 * t203 * t574;
+            let t817: f64 = t320 * t815;
+            let t819: f64 = t818 + t685 + (t169 * t606);
+            let t820: f64 = 2.0 * t204 * t599;
+            let t821: f64 = t366 * t819;
+            let t825: f64 = (t131_inv * (t692 + t689 + (2.0 * t824)))
+                - (t625 * (t692 + t689));
+            let t826: f64 = t688 + t690 + (2.0 * t224_sq * t824) + (t627 * t825);
+            let t832: f64 = (t160_inv * (t699 - t696 + (2.0 * t831)))
+                - (t634 * (t699 - t696));
+            let t833: f64 = t695 + t697 + (2.0 * t230_sq * t831) + (t636 * t832);
+            let t858: f64 = (t71_inv * (t816 + t684 + (2.0 * t50_slip_fl * t786_select)))
+                - (t585 * (t816 + t684));
+            let t859: f64 = t817 + (t704 * t815);
+            let t860: f64 = t817 + (t706 * t815);
+            let t861: f64 = t814 + t683 + (2.0 * t500 * t786_select) + (t588 * t858);
+            let t865: f64 = (t102_inv
+                * (t820 + t686 + (2.0 * t81_slip_fr * t787_select)))
+                - (t610 * (t820 + t686));
+            let t866: f64 = t821 + (t712 * t819);
+            let t867: f64 = t821 + (t714 * t819);
+            let t868: f64 = t818 + t685 + (2.0 * t516 * t787_select) + (t613 * t865);
             (
-                -(t300 * t302) - (t34_slip_fl * t291 * t306) - (t687 * t308)
-                    + (t689 * t310) + (t299 * t312),
-                (t302 * t326) + (t306 * t327) + (t687 * t328) - (t689 * t329)
-                    + (t299 * t330),
-                -(t348 * t350) - (t65_slip_fr * t339 * t354) - (t695 * t356)
-                    + (t697 * t358) + (t347 * t360),
-                (t350 * t374) + (t354 * t375) + (t695 * t376) - (t697 * t377)
-                    + (t347 * t378),
-                -(t396 * t398) - (t95_slip_rl * t387 * t402) - (t703 * t404)
-                    + (t705 * t406) + (t395 * t408),
-                (t398 * t422) + (t402 * t423) + (t703 * t424) - (t705 * t425)
-                    + (t395 * t426),
-                -(t444 * t446) - (t124_slip_rr * t435 * t450) - (t709 * t452)
-                    + (t711 * t454) + (t443 * t456),
-                (t446 * t470) + (t450 * t471) + (t709 * t472) - (t711 * t473)
-                    + (t443 * t474),
-                -(t166_select * t485) - (t53_sq * t306 * t483) + (t298 * t487 * t488)
-                    - (t308 * t714) + (t310 * t715) + (t312 * t484),
-                (t328 * t714) - (t34_slip_fl * t488 * t494) - (t329 * t715)
-                    + (t330 * t484),
-                -(t169_select * t501) - (t84_sq * t354 * t499) + (t346 * t503 * t504)
-                    - (t356 * t722) + (t358 * t723) + (t360 * t500),
-                (t376 * t722) - (t65_slip_fr * t504 * t510) - (t377 * t723)
-                    + (t378 * t500),
-                (t517 * ((k82 * t394 * t522) - (t113_sq * t401 * t521)))
-                    - (t172_select * t519) - (t404 * t728) + (t406 * t729)
-                    + (t408 * t518),
-                (t424 * t728) - (t115_inv * k82 * t515 * t529) - (t425 * t729)
-                    + (t426 * t518),
-                (t536 * ((k82 * t442 * t541) - (t142_sq * t449 * t540)))
-                    - (t175_select * t538) - (t452 * t732) + (t454 * t733)
-                    + (t456 * t537),
-                (t472 * t732) - (t144_inv * k82 * t534 * t548) - (t473 * t733)
-                    + (t474 * t537),
-                (t744 * t754) - (t404 * t755) + (t406 * t756) + (t408 * t757),
-                (t747 * t760) - (t452 * t761) + (t454 * t762) + (t456 * t763),
-                (t635 * t754) - (t402 * t665) + (t424 * t755) - (t425 * t756)
-                    + (t426 * t757),
-                (t637 * t760) - (t450 * t667) + (t472 * t761) - (t473 * t762)
-                    + (t474 * t763),
-                (t564 * t738) - (t485 * t551_select) - (t308 * t736) + (t310 * t737)
-                    + (t312 * t567),
-                (t590 * t741) - (t501 * t577_select) - (t356 * t739) + (t358 * t740)
-                    + (t360 * t593),
-                (t17_sin * t624) - (t16_cos * t626) + (t564 * t627) + (t328 * t736)
-                    - (t329 * t737) + (t330 * t567),
-                (t17_sin * t630) - (t16_cos * t632) + (t590 * t633) + (t376 * t739)
-                    - (t377 * t740) + (t378 * t593),
-                (t645 * t738) - (t485 * t639_select) - (t308 * t750) + (t310 * t751)
-                    + (t312 * t647),
-                (t656 * t741) - (t501 * t650_select) - (t356 * t752) + (t358 * t753)
-                    + (t360 * t658),
-                -(t16_cos * t624) - (t17_sin * t626) + (t627 * t645) + (t328 * t750)
-                    - (t329 * t751) + (t330 * t647),
-                -(t16_cos * t630) - (t17_sin * t632) + (t633 * t656) + (t376 * t752)
-                    - (t377 * t753) + (t378 * t658),
-                (t744 * t781) - (t519 * t779_select) - (t404 * t742) + (t406 * t743)
-                    + (t408 * t782),
-                (t747 * t788) - (t538 * t786_select) - (t452 * t745) + (t454 * t746)
-                    + (t456 * t789),
-                (t397 * t421 * t608 * t778) + (t635 * t781) + (t424 * t742)
-                    - (t425 * t743) + (t426 * t782),
-                (t445 * t469 * t619 * t785) + (t637 * t788) + (t472 * t745)
-                    - (t473 * t746) + (t474 * t789),
-                (t738 * t840) - (t485 * t768_select) - (t308 * t841) + (t310 * t842)
-                    + (t312 * t843),
-                (t741 * t847) - (t501 * t769_select) - (t356 * t848) + (t358 * t849)
-                    + (t360 * t850),
-                (t744 * t806) - (t519 * t804_select) - (t404 * t770) + (t406 * t771)
-                    + (t408 * t807),
-                (t747 * t814) - (t538 * t812_select) - (t452 * t772) + (t454 * t773)
-                    + (t456 * t815),
-                (t187 * t624) - (t152 * t626) + (t627 * t840) + (t328 * t841)
-                    - (t329 * t842) + (t330 * t843),
-                (t188 * t630) - (t153 * t632) + (t633 * t847) + (t376 * t848)
-                    - (t377 * t849) + (t378 * t850),
-                ((t397 * t400) * ((k101 * t665) + (k102 * t421 * t802))) + (t635 * t806)
-                    + (t424 * t770) - (t425 * t771) + (t426 * t807),
-                ((t445 * t448) * ((k101 * t667) + (k103 * t469 * t810))) + (t637 * t814)
-                    + (t472 * t772) - (t473 * t773) + (t474 * t815),
+                -(t328 * t331) - (t319 * t335) - (t705 * t337) + (t707 * t339)
+                    + (0.5 * t327 * t341),
+                (t331 * t352) + (t334 * t353) + (t705 * t354) - (t707 * t355)
+                    - (0.5 * t327 * t356),
+                -(t374 * t377) - (t365 * t381) - (t713 * t383) + (t715 * t385)
+                    + (0.5 * t373 * t387),
+                (t377 * t398) + (t380 * t399) + (t713 * t400) - (t715 * t401)
+                    - (0.5 * t373 * t402),
+                -(t420 * t423) - (t411 * t427) - (t721 * t429) + (t723 * t431)
+                    + (0.5 * t419 * t433),
+                (t423 * t444) + (t426 * t445) + (t721 * t446) - (t723 * t447)
+                    - (0.5 * t419 * t448),
+                -(t466 * t469) - (t457 * t473) - (t727 * t475) + (t729 * t477)
+                    + (0.5 * t465 * t479),
+                (t469 * t490) + (t472 * t491) + (t727 * t492) - (t729 * t493)
+                    - (0.5 * t465 * t494),
+                -(t182_select * t505) - (t69_sq * t334 * t503) + (t326 * t506 * t507)
+                    - (t337 * t732) + (t339 * t733) + (0.5 * t341 * t504),
+                (t354 * t732) - (t50_slip_fl * t507 * t514) - (t355 * t733)
+                    - (0.5 * t356 * t504),
+                -(t185_select * t521) - (t100_sq * t380 * t519) + (t372 * t522 * t523)
+                    - (t383 * t740) + (t385 * t741) + (0.5 * t387 * t520),
+                (t400 * t740) - (t81_slip_fr * t523 * t530) - (t401 * t741)
+                    - (0.5 * t402 * t520),
+                -(t188_select * t540) - (t129_sq * t426 * t538)
+                    + (calspan_kmu * t418 * t537 * t541) - (t429 * t746) + (t431 * t747)
+                    + (0.5 * t433 * t539),
+                (t446 * t746) - (calspan_kmu * t131_inv * t535 * t550) - (t447 * t747)
+                    - (0.5 * t448 * t539),
+                -(t191_select * t560) - (t158_sq * t472 * t558)
+                    + (calspan_kmu * t464 * t557 * t561) - (t475 * t750) + (t477 * t751)
+                    + (0.5 * t479 * t559),
+                (t492 * t750) - (calspan_kmu * t160_inv * t555 * t570) - (t493 * t751)
+                    - (0.5 * t494 * t559),
+                (t762 * t772) - (t429 * t773) + (t431 * t774) + (0.5 * t433 * t775),
+                (t765 * t778) - (t475 * t779) + (t477 * t780) + (0.5 * t479 * t781),
+                (t651 * t772) - (t426 * t681) + (t446 * t773) - (t447 * t774)
+                    - (0.5 * t448 * t775),
+                (t653 * t778) - (t472 * t682) + (t492 * t779) - (t493 * t780)
+                    - (0.5 * t494 * t781),
+                (t586 * t756) - (t505 * t573_select) - (t337 * t754) + (t339 * t755)
+                    + (0.5 * t341 * t589),
+                (t611 * t759) - (t521 * t598_select) - (t383 * t757) + (t385 * t758)
+                    + (0.5 * t387 * t614),
+                (t33_sin * t640) - (t32_cos * t642) + (t586 * t643) + (t354 * t754)
+                    - (t355 * t755) - (0.5 * t356 * t589),
+                (t33_sin * t646) - (t32_cos * t648) + (t611 * t649) + (t400 * t757)
+                    - (t401 * t758) - (0.5 * t402 * t614),
+                (t661 * t756) - (t505 * t655_select) - (t337 * t768) + (t339 * t769)
+                    + (0.5 * t341 * t663),
+                (t672 * t759) - (t521 * t666_select) - (t383 * t770) + (t385 * t771)
+                    + (0.5 * t387 * t674),
+                -(t32_cos * t640) - (t33_sin * t642) + (t643 * t661) + (t354 * t768)
+                    - (t355 * t769) - (0.5 * t356 * t663),
+                -(t32_cos * t646) - (t33_sin * t648) + (t649 * t672) + (t400 * t770)
+                    - (t401 * t771) - (0.5 * t402 * t674),
+                (t762 * t799) - (t540 * t797_select) - (t429 * t760) + (t431 * t761)
+                    + (0.5 * t433 * t800),
+                (t765 * t806) - (t560 * t804_select) - (t475 * t763) + (t477 * t764)
+                    + (0.5 * t479 * t807),
+                (t651 * t799) - (0.5 * t796 * t810) + (t446 * t760) - (t447 * t761)
+                    - (0.5 * t448 * t800),
+                (t653 * t806) - (0.5 * t803 * t812) + (t492 * t763) - (t493 * t764)
+                    - (0.5 * t494 * t807),
+                (t756 * t858) - (t505 * t786_select) - (t337 * t859) + (t339 * t860)
+                    + (0.5 * t341 * t861),
+                (t759 * t865) - (t521 * t787_select) - (t383 * t866) + (t385 * t867)
+                    + (0.5 * t387 * t868),
+                (t762 * t825) - (t540 * t823_select) - (t429 * t788) + (t431 * t789)
+                    + (0.5 * t433 * t826),
+                (t765 * t832) - (t560 * t830_select) - (t475 * t790) + (t477 * t791)
+                    + (0.5 * t479 * t833),
+                (t203 * t640) - (t168 * t642) + (t643 * t858) + (t354 * t859)
+                    - (t355 * t860) - (0.5 * t356 * t861),
+                (t204 * t646) - (t169 * t648) + (t649 * t865) + (t400 * t866)
+                    - (t401 * t867) - (0.5 * t402 * t868),
+                (t426 * t702) + (t810 * t822) + (t651 * t825) + (t446 * t788)
+                    - (t447 * t789) - (0.5 * t448 * t826),
+                (t472 * t703) + (t812 * t829) + (t653 * t832) + (t492 * t790)
+                    - (t493 * t791) - (0.5 * t494 * t833),
             )
         } else {
-            let t37_slip_theory_fl: f64 = t32 * t36_inv;
-            let t60: f64 = 1.0 + t37_slip_theory_fl;
-            let t68_slip_theory_fr: f64 = t63 * t67_inv;
-            let t91: f64 = 1.0 + t68_slip_theory_fr;
-            let t98_slip_theory_rl: f64 = t93 * t97_inv;
-            let t120: f64 = 1.0 + t98_slip_theory_rl;
-            let t127_slip_theory_rr: f64 = t122 * t126_inv;
-            let t149: f64 = 1.0 + t127_slip_theory_rr;
-            let t194_inv: f64 = 1.0 / (2.0 + (2.0 * t37_slip_theory_fl));
-            let t201_inv: f64 = 1.0 / (2.0 + (2.0 * t68_slip_theory_fr));
-            let t202_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t195 + (t84_sq * t196));
-            let t207_inv: f64 = 1.0 / (2.0 + (2.0 * t98_slip_theory_rl));
-            let t212_inv: f64 = 1.0 / (2.0 + (2.0 * t127_slip_theory_rr));
-            let t224_rsqrt: f64 = 1.0
+            let t53_slip_theory_fl: f64 = t48 * t52_inv;
+            let t76: f64 = 1.0 + t53_slip_theory_fl;
+            let t84_slip_theory_fr: f64 = t79 * t83_inv;
+            let t107: f64 = 1.0 + t84_slip_theory_fr;
+            let t114_slip_theory_rl: f64 = t109 * t113_inv;
+            let t136: f64 = 1.0 + t114_slip_theory_rl;
+            let t143_slip_theory_rr: f64 = t138 * t142_inv;
+            let t165: f64 = 1.0 + t143_slip_theory_rr;
+            let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t53_slip_theory_fl));
+            let t219_inv: f64 = 1.0 / (2.0 + (2.0 * t84_slip_theory_fr));
+            let t220_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t212 + (t100_sq * t213));
+            let t226_inv: f64 = 1.0 / (2.0 + (2.0 * t114_slip_theory_rl));
+            let t232_inv: f64 = 1.0 / (2.0 + (2.0 * t143_slip_theory_rr));
+            let t247_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t189 + (t43_sq * k13_sq_calspan_cs_fz * t53_sq),
+                    k9_sq_force_guard + t205 + (t59_sq * k13_sq_calspan_cs_fz * t69_sq),
                 );
-            let t225: f64 = t40_fz_fl * t194_inv;
-            let t226: f64 = mu0 * t224_rsqrt;
-            let t227_lambda: f64 = t225 * t226;
-            let t240: f64 = t71_fz_fr * t201_inv;
-            let t241: f64 = mu0 * t202_rsqrt;
-            let t242_lambda: f64 = t240 * t241;
-            let t258: f64 = k9_sq_force_guard + t246 + (t113_sq * t203);
-            let t259_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t258);
-            let t260: f64 = t101_fz_rl * t207_inv;
-            let t261: f64 = mu0 * t259_rsqrt;
-            let t262_lambda: f64 = t260 * t261;
-            let t278: f64 = k9_sq_force_guard + t266 + (t142_sq * t208);
-            let t279_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t278);
-            let t280: f64 = t130_fz_rr * t212_inv;
-            let t281: f64 = mu0 * t279_rsqrt;
-            let t282_lambda: f64 = t280 * t281;
-            let t322: f64 = t36_inv * t40_fz_fl;
-            let t323: f64 = calspan_cs_fz * t322;
-            let t324: f64 = t32 * t323;
-            let t332: f64 = t60 * t326;
-            let t370: f64 = t67_inv * t71_fz_fr;
-            let t371: f64 = calspan_cs_fz * t370;
-            let t372: f64 = t63 * t371;
-            let t380: f64 = t91 * t374;
-            let t417: f64 = calspan_cs_fz * t93;
-            let t419: f64 = t97_inv * t101_fz_rl;
-            let t420: f64 = t417 * t419;
-            let t428: f64 = t120 * t422;
-            let t465: f64 = calspan_cs_fz * t122;
-            let t467: f64 = t126_inv * t130_fz_rr;
-            let t468: f64 = t465 * t467;
-            let t476: f64 = t149 * t470;
-            let t489: f64 = t167 * t477;
+            let t248: f64 = t210 * t211_inv;
+            let t249_lambda: f64 = t247_rsqrt * t248;
+            let t265: f64 = t218 * t219_inv;
+            let t266_lambda: f64 = t220_rsqrt * t265;
+            let t285: f64 = k9_sq_force_guard + t270 + (t129_sq * t221);
+            let t286_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t285);
+            let t287: f64 = t225 * t226_inv;
+            let t288_lambda: f64 = t286_rsqrt * t287;
+            let t307: f64 = k9_sq_force_guard + t292 + (t158_sq * t227);
+            let t308_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t307);
+            let t309: f64 = t231 * t232_inv;
+            let t310_lambda: f64 = t308_rsqrt * t309;
+            let t350: f64 = t53_slip_theory_fl * t57_c_slip;
+            let t358: f64 = t76 * t352;
+            let t396: f64 = t84_slip_theory_fr * t88_c_slip;
+            let t404: f64 = t107 * t398;
+            let t442: f64 = t114_slip_theory_rl * t118_c_slip;
+            let t450: f64 = t136 * t444;
+            let t488: f64 = t143_slip_theory_rr * t147_c_slip;
+            let t496: f64 = t165 * t490;
+            let t508: f64 = t183 * t497;
             let (
-                t229_dugoff_saturation,
-                t320_select,
-                t493_select,
-                t573_select,
-                t649_select,
-                t845_select,
-            ) = if t227_lambda < 1.0 {
-                let t228: f64 = 2.0 - t227_lambda;
-                let t313: f64 = t288 + (t53_sq * t289);
-                let t314_pow: f64 = t224_rsqrt * t224_rsqrt * t224_rsqrt;
-                let t315: f64 = t154 * t194_inv;
-                let t316: f64 = t225 * t314_pow;
-                let t317: f64 = k72 * t316;
-                let t318: f64 = t226 * t228;
-                let t319: f64 = t316 * (k73 * t228);
-                let t490_inv: f64 = t194_inv * t194_inv;
-                let t491: f64 = t490_inv
-                    * (t40_fz_fl * ((t36_inv * k83) - (2.0 * t489)));
-                let t492: f64 = ((t40_fz_fl * t40_fz_fl * t40_fz_fl) * k84)
-                    * ((t34_slip_fl * t194_inv) * (t166_select * t314_pow));
-                let t568: f64 = t34_slip_fl * t558;
-                let t569: f64 = t554 + t557 + (t551_select * t568);
-                let t570: f64 = t322 * (t224_rsqrt * t490_inv);
-                let t571: f64 = k90 * t570;
-                let t572: f64 = t570 * (k91 * t228);
-                let t648: f64 = t640 + t641 + (t568 * t639_select);
-                let t844: f64 = t794 + t669 + (t568 * t768_select);
+                t251_dugoff_saturation,
+                t349_select,
+                t512_select,
+                t594_select,
+                t665_select,
+                t863_select,
+            ) = if t249_lambda < 1.0 {
+                let t250: f64 = 2.0 - t249_lambda;
+                let t342: f64 = t316 + (t69_sq * t317);
+                let t343_pow: f64 = t247_rsqrt * t247_rsqrt * t247_rsqrt;
+                let t344: f64 = t6_mu_road_fl * t211_inv;
+                let t345: f64 = t170 * t247_rsqrt;
+                let t346: f64 = t248 * t343_pow;
+                let t347: f64 = t250 * t344;
+                let t348: f64 = t250 * t346;
+                let t509: f64 = t210 * (t247_rsqrt * (t211_inv * t211_inv));
+                let t510: f64 = ((t52_inv * k78) - (2.0 * t508)) * t509;
+                let t511: f64 = (t182_select * t343_pow)
+                    * ((t56_fz_fl * t56_fz_fl * t56_fz_fl)
+                        * (t50_slip_fl * k13_sq_calspan_cs_fz));
+                let t590: f64 = t50_slip_fl * t580;
+                let t591: f64 = t576 + t579 + (t573_select * t590);
+                let t592: f64 = t52_inv * t509;
+                let t593: f64 = t250 * t592;
+                let t664: f64 = t656 + t657 + (t590 * t655_select);
+                let t862: f64 = t814 + t683 + (t590 * t786_select);
                 (
-                    t227_lambda * t228,
-                    (t315 * t318) + (t313 * t319)
-                        + (t227_lambda * ((t313 * t317) - (t226 * t315))),
-                    -(t318 * t491) - (t228 * t492)
-                        + (t227_lambda * ((t226 * t491) + t492)),
-                    (t16_cos * t572) + (t319 * t569)
-                        + (t227_lambda * ((t16_cos * t571) + (t317 * t569))),
-                    (t17_sin * t572) + (t319 * t648)
-                        + (t227_lambda * ((t17_sin * t571) + (t317 * t648))),
-                    (t152 * t572) + (t319 * t844)
-                        + (t227_lambda * ((t152 * t571) + (t317 * t844))),
+                    t249_lambda * t250,
+                    (t345 * t347) - (0.5 * t342 * t348)
+                        + (t249_lambda * ((0.5 * t342 * t346) - (t344 * t345))),
+                    -(t250 * t510) - (t347 * t511)
+                        + (t249_lambda * (t510 + (t344 * t511))),
+                    -(2.0 * t32_cos * t593) - (0.5 * t348 * t591)
+                        + (t249_lambda * ((2.0 * t32_cos * t592) + (0.5 * t346 * t591))),
+                    -(2.0 * t33_sin * t593) - (0.5 * t348 * t664)
+                        + (t249_lambda * ((2.0 * t33_sin * t592) + (0.5 * t346 * t664))),
+                    -(2.0 * t168 * t593) - (0.5 * t348 * t862)
+                        + (t249_lambda * ((2.0 * t168 * t592) + (0.5 * t346 * t862))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t321: f64 = t36_inv * t229_dugoff_saturation;
-            let t331: f64 = t60 * t229_dugoff_saturation;
-            let t505: f64 = t170 * t495;
+            let t357: f64 = t76 * t251_dugoff_saturation;
+            let t513: f64 = t52_inv * t251_dugoff_saturation;
+            let t524: f64 = t186 * t515;
             let (
-                t244_dugoff_saturation,
-                t368_select,
-                t509_select,
-                t599_select,
-                t660_select,
-                t852_select,
-            ) = if t242_lambda < 1.0 {
-                let t243: f64 = 2.0 - t242_lambda;
-                let t361: f64 = t336 + (t84_sq * t337);
-                let t362_pow: f64 = t202_rsqrt * t202_rsqrt * t202_rsqrt;
-                let t363: f64 = t157 * t201_inv;
-                let t364: f64 = t240 * t362_pow;
-                let t365: f64 = k72 * t364;
-                let t366: f64 = t241 * t243;
-                let t367: f64 = t364 * (k73 * t243);
-                let t506_inv: f64 = t201_inv * t201_inv;
-                let t507: f64 = t506_inv
-                    * (t71_fz_fr * ((t67_inv * k83) - (2.0 * t505)));
-                let t508: f64 = (t169_select * (t71_fz_fr * t71_fz_fr * t71_fz_fr))
-                    * ((t65_slip_fr * t201_inv) * (k84 * t362_pow));
-                let t594: f64 = t65_slip_fr * t584;
-                let t595: f64 = t580 + t583 + (t577_select * t594);
-                let t596: f64 = t370 * (t202_rsqrt * t506_inv);
-                let t597: f64 = k90 * t596;
-                let t598: f64 = t596 * (k91 * t243);
-                let t659: f64 = t651 + t652 + (t594 * t650_select);
-                let t851: f64 = t798 + t671 + (t594 * t769_select);
+                t268_dugoff_saturation,
+                t395_select,
+                t528_select,
+                t619_select,
+                t676_select,
+                t870_select,
+            ) = if t266_lambda < 1.0 {
+                let t267: f64 = 2.0 - t266_lambda;
+                let t388: f64 = t362 + (t100_sq * t363);
+                let t389_pow: f64 = t220_rsqrt * t220_rsqrt * t220_rsqrt;
+                let t390: f64 = t11_mu_road_fr * t219_inv;
+                let t391: f64 = t173 * t220_rsqrt;
+                let t392: f64 = t265 * t389_pow;
+                let t393: f64 = t267 * t390;
+                let t394: f64 = t267 * t392;
+                let t525: f64 = t218 * (t220_rsqrt * (t219_inv * t219_inv));
+                let t526: f64 = ((t83_inv * k78) - (2.0 * t524)) * t525;
+                let t527: f64 = (t185_select * t389_pow)
+                    * ((t87_fz_fr * t87_fz_fr * t87_fz_fr)
+                        * (k13_sq_calspan_cs_fz * t81_slip_fr));
+                let t615: f64 = t81_slip_fr * t605;
+                let t616: f64 = t601 + t604 + (t598_select * t615);
+                let t617: f64 = t83_inv * t525;
+                let t618: f64 = t267 * t617;
+                let t675: f64 = t667 + t668 + (t615 * t666_select);
+                let t869: f64 = t818 + t685 + (t615 * t787_select);
                 (
-                    t242_lambda * t243,
-                    (t363 * t366) + (t361 * t367)
-                        + (t242_lambda * ((t361 * t365) - (t241 * t363))),
-                    -(t366 * t507) - (t243 * t508)
-                        + (t242_lambda * ((t241 * t507) + t508)),
-                    (t16_cos * t598) + (t367 * t595)
-                        + (t242_lambda * ((t16_cos * t597) + (t365 * t595))),
-                    (t17_sin * t598) + (t367 * t659)
-                        + (t242_lambda * ((t17_sin * t597) + (t365 * t659))),
-                    (t153 * t598) + (t367 * t851)
-                        + (t242_lambda * ((t153 * t597) + (t365 * t851))),
+                    t266_lambda * t267,
+                    (t391 * t393) - (0.5 * t388 * t394)
+                        + (t266_lambda * ((0.5 * t388 * t392) - (t390 * t391))),
+                    -(t267 * t526) - (t393 * t527)
+                        + (t266_lambda * (t526 + (t390 * t527))),
+                    -(2.0 * t32_cos * t618) - (0.5 * t394 * t616)
+                        + (t266_lambda * ((2.0 * t32_cos * t617) + (0.5 * t392 * t616))),
+                    -(2.0 * t33_sin * t618) - (0.5 * t394 * t675)
+                        + (t266_lambda * ((2.0 * t33_sin * t617) + (0.5 * t392 * t675))),
+                    -(2.0 * t169 * t618) - (0.5 * t394 * t869)
+                        + (t266_lambda * ((2.0 * t169 * t617) + (0.5 * t392 * t869))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t369: f64 = t67_inv * t244_dugoff_saturation;
-            let t379: f64 = t91 * t244_dugoff_saturation;
-            let t523: f64 = t173 * t511;
+            let t403: f64 = t107 * t268_dugoff_saturation;
+            let t529: f64 = t83_inv * t268_dugoff_saturation;
+            let t542: f64 = t189 * t531;
             let (
-                t264_dugoff_saturation,
-                t416_select,
-                t527_select,
-                t758_select,
-                t784_select,
+                t290_dugoff_saturation,
+                t441_select,
+                t547_select,
+                t776_select,
+                t802_select,
+                t828_select,
+            ) = if t288_lambda < 1.0 {
+                let t289: f64 = 2.0 - t288_lambda;
+                let t434: f64 = t408 + (t129_sq * t409);
+                let t435_pow: f64 = t286_rsqrt * t286_rsqrt * t286_rsqrt;
+                let t436: f64 = t17_mu_road_rl * t226_inv;
+                let t437: f64 = t176 * t286_rsqrt;
+                let t438: f64 = t287 * t435_pow;
+                let t439: f64 = t289 * t436;
+                let t440: f64 = t289 * t438;
+                let t543_inv: f64 = t226_inv * t226_inv;
+                let t544: f64 = t225 * (t286_rsqrt * t543_inv);
+                let t545: f64 = ((t113_inv * k78) - (2.0 * t542)) * t544;
+                let t546: f64 = (k13_sq_calspan_cs_fz * t435_pow)
+                    * ((t117_fz_rl * t117_fz_rl * t117_fz_rl) * t535);
+                let t628: f64 = t120_sq * k63;
+                let t629: f64 = t113_inv * t544;
+                let t694: f64 = tr * t629;
+                let t801: f64 = t623 + (t628 * t798);
+                let t827: f64 = t688 + t690 + (t628 * t824);
+                (
+                    t288_lambda * t289,
+                    (t437 * t439) - (0.5 * t434 * t440)
+                        + (t288_lambda * ((0.5 * t434 * t438) - (t436 * t437))),
+                    -(t289 * t545) - (t439 * t546)
+                        + (t288_lambda * (t545 + (t436 * t546))),
+                    t677
+                        * ((0.5 * (t17_mu_road_rl * t17_mu_road_rl) * t120_sq * t543_inv
+                            * (1.0 / (t285 * t285))) - (0.5 * t440)),
+                    -(2.0 * t289 * t629) - (0.5 * t440 * t801)
+                        + (t288_lambda * ((2.0 * t629) + (0.5 * t438 * t801))),
+                    (t289 * t694) - (0.5 * t440 * t827)
+                        + (t288_lambda * ((0.5 * t438 * t827) - t694)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t449: f64 = t136 * t290_dugoff_saturation;
+            let t548: f64 = t113_inv * t290_dugoff_saturation;
+            let t549: f64 = t117_fz_rl * t548;
+            let t562: f64 = t192 * t551;
+            let (
+                t312_dugoff_saturation,
+                t487_select,
+                t567_select,
+                t782_select,
                 t809_select,
-            ) = if t262_lambda < 1.0 {
-                let t263: f64 = 2.0 - t262_lambda;
-                let t409: f64 = t384 + (t113_sq * t385);
-                let t410_pow: f64 = t259_rsqrt * t259_rsqrt * t259_rsqrt;
-                let t411: f64 = t160 * t261;
-                let t412: f64 = t260 * t410_pow;
-                let t413: f64 = k72 * t412;
-                let t414: f64 = t207_inv * t263;
-                let t415: f64 = t412 * (k73 * t263);
-                let t524_inv: f64 = t207_inv * t207_inv;
-                let t525: f64 = (t101_fz_rl * ((t97_inv * k83) - (2.0 * t523)))
-                    * (t261 * t524_inv);
-                let t526: f64 = (k84 * t410_pow)
-                    * ((t101_fz_rl * t101_fz_rl * t101_fz_rl) * t515);
-                let t609: f64 = t104_sq * k64;
-                let t610: f64 = t419 * (t259_rsqrt * t524_inv);
-                let t611: f64 = t263 * t610;
-                let t783: f64 = t603 + (t609 * t780);
-                let t808: f64 = t674 + t676 + (t609 * t805);
+                t835_select,
+            ) = if t310_lambda < 1.0 {
+                let t311: f64 = 2.0 - t310_lambda;
+                let t480: f64 = t454 + (t158_sq * t455);
+                let t481_pow: f64 = t308_rsqrt * t308_rsqrt * t308_rsqrt;
+                let t482: f64 = t23_mu_road_rr * t232_inv;
+                let t483: f64 = t179 * t308_rsqrt;
+                let t484: f64 = t309 * t481_pow;
+                let t485: f64 = t311 * t482;
+                let t486: f64 = t311 * t484;
+                let t563_inv: f64 = t232_inv * t232_inv;
+                let t564: f64 = t231 * (t308_rsqrt * t563_inv);
+                let t565: f64 = ((t142_inv * k78) - (2.0 * t562)) * t564;
+                let t566: f64 = (k13_sq_calspan_cs_fz * t481_pow)
+                    * ((t146_fz_rr * t146_fz_rr * t146_fz_rr) * t555);
+                let t637: f64 = t149_sq * k63;
+                let t638: f64 = t142_inv * t564;
+                let t701: f64 = tr * t638;
+                let t808: f64 = t632 + (t637 * t805);
+                let t834: f64 = t695 + t697 + (t637 * t831);
                 (
-                    t262_lambda * t263,
-                    (t411 * t414) + (t409 * t415)
-                        + (t262_lambda * ((t409 * t413) - (t207_inv * t411))),
-                    -(t263 * t525) - (t414 * t526)
-                        + (t262_lambda * (t525 + (t207_inv * t526))),
-                    t661 * (t415 + (t104_sq * k95 * t524_inv * (1.0 / (t258 * t258)))),
-                    (k91 * t611) + (t415 * t783)
-                        + (t262_lambda * ((k90 * t610) + (t413 * t783))),
-                    (k98 * t611) + (t415 * t808)
-                        + (t262_lambda * ((t413 * t808) - (k98 * t610))),
+                    t310_lambda * t311,
+                    (t483 * t485) - (0.5 * t480 * t486)
+                        + (t310_lambda * ((0.5 * t480 * t484) - (t482 * t483))),
+                    -(t311 * t565) - (t485 * t566)
+                        + (t310_lambda * (t565 + (t482 * t566))),
+                    t679
+                        * ((0.5 * (t23_mu_road_rr * t23_mu_road_rr) * t149_sq * t563_inv
+                            * (1.0 / (t307 * t307))) - (0.5 * t486)),
+                    -(2.0 * t311 * t638) - (0.5 * t486 * t808)
+                        + (t310_lambda * ((2.0 * t638) + (0.5 * t484 * t808))),
+                    -(t311 * t701) - (0.5 * t486 * t834)
+                        + (t310_lambda * (t701 + (0.5 * t484 * t834))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             };
-            let t418: f64 = t97_inv * t264_dugoff_saturation;
-            let t427: f64 = t120 * t264_dugoff_saturation;
-            let t528: f64 = t264_dugoff_saturation * t419;
-            let t542: f64 = t176 * t530;
-            let (
-                t284_dugoff_saturation,
-                t464_select,
-                t546_select,
-                t764_select,
-                t791_select,
-                t817_select,
-            ) = if t282_lambda < 1.0 {
-                let t283: f64 = 2.0 - t282_lambda;
-                let t457: f64 = t432 + (t142_sq * t433);
-                let t458_pow: f64 = t279_rsqrt * t279_rsqrt * t279_rsqrt;
-                let t459: f64 = t163 * t281;
-                let t460: f64 = t280 * t458_pow;
-                let t461: f64 = k72 * t460;
-                let t462: f64 = t212_inv * t283;
-                let t463: f64 = t460 * (k73 * t283);
-                let t543_inv: f64 = t212_inv * t212_inv;
-                let t544: f64 = (t130_fz_rr * ((t126_inv * k83) - (2.0 * t542)))
-                    * (t281 * t543_inv);
-                let t545: f64 = (k84 * t458_pow)
-                    * ((t130_fz_rr * t130_fz_rr * t130_fz_rr) * t534);
-                let t620: f64 = t133_sq * k64;
-                let t621: f64 = t467 * (t279_rsqrt * t543_inv);
-                let t622: f64 = t283 * t621;
-                let t790: f64 = t614 + (t620 * t787);
-                let t816: f64 = t680 + t682 + (t620 * t813);
-                (
-                    t282_lambda * t283,
-                    (t459 * t462) + (t457 * t463)
-                        + (t282_lambda * ((t457 * t461) - (t212_inv * t459))),
-                    -(t283 * t544) - (t462 * t545)
-                        + (t282_lambda * (t544 + (t212_inv * t545))),
-                    t663 * (t463 + (t133_sq * k95 * t543_inv * (1.0 / (t278 * t278)))),
-                    (k91 * t622) + (t463 * t790)
-                        + (t282_lambda * ((k90 * t621) + (t461 * t790))),
-                    (t463 * t816) - (k98 * t622)
-                        + (t282_lambda * ((k98 * t621) + (t461 * t816))),
-                )
-            } else {
-                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-            };
-            let t466: f64 = t126_inv * t284_dugoff_saturation;
-            let t475: f64 = t149 * t284_dugoff_saturation;
-            let t547: f64 = t284_dugoff_saturation * t467;
-            let t574: f64 = t229_dugoff_saturation * t323;
-            let t600: f64 = t244_dugoff_saturation * t371;
-            let t628: f64 = t331 * t623;
-            let t634: f64 = t379 * t629;
-            let t636: f64 = t418 * t422;
-            let t638: f64 = t466 * t470;
-            let t666: f64 = t427 * t665;
-            let t668: f64 = t475 * t667;
-            let t748: f64 = (t321 * t326) - (t331 * t625);
-            let t749: f64 = (t369 * t374) - (t379 * t631);
-            let t792: f64 = t421 * t427;
-            let t793: f64 = t469 * t475;
+            let t495: f64 = t165 * t312_dugoff_saturation;
+            let t568: f64 = t142_inv * t312_dugoff_saturation;
+            let t569: f64 = t146_fz_rr * t568;
+            let t595: f64 = t57_c_slip * t513;
+            let t620: f64 = t88_c_slip * t529;
+            let t644: f64 = t357 * t639;
+            let t650: f64 = t403 * t645;
+            let t652: f64 = t444 * t548;
+            let t654: f64 = t490 * t568;
+            let t766: f64 = (t352 * t513) - (t357 * t641);
+            let t767: f64 = (t398 * t529) - (t403 * t647);
+            let t811: f64 = t443 * t449;
+            let t813: f64 = t489 * t495;
             (
-                -(t32 * t155 * t321) - (t320_select * t324),
-                (t327 * t331) + (t320_select * t332),
-                -(t63 * t158 * t369) - (t368_select * t372),
-                (t375 * t379) + (t368_select * t380),
-                -(t160 * t417 * t418) - (t416_select * t420),
-                (t423 * t427) + (t416_select * t428),
-                -(t163 * t465 * t466) - (t464_select * t468),
-                (t471 * t475) + (t464_select * t476),
-                (t229_dugoff_saturation * ((k85 * t322) + (t41_c_slip * t489)))
-                    - (t324 * t493_select),
-                (t229_dugoff_saturation * t326 * (-(re * t36_inv) - t489))
-                    + (t332 * t493_select),
-                (t244_dugoff_saturation * ((k85 * t370) + (t72_c_slip * t505)))
-                    - (t372 * t509_select),
-                (t244_dugoff_saturation * t374 * (-(re * t67_inv) - t505))
-                    + (t380 * t509_select),
-                (k85 * t528)
-                    + (t101_fz_rl * t110_inv * t173 * t264_dugoff_saturation * t417)
-                    - (t420 * t527_select),
-                (t264_dugoff_saturation * t422 * (-(re * t97_inv) - t523))
-                    + (t428 * t527_select),
-                (k85 * t547)
-                    + (t130_fz_rr * t139_inv * t176 * t284_dugoff_saturation * t465)
-                    - (t468 * t546_select),
-                (t284_dugoff_saturation * t470 * (-(re * t126_inv) - t542))
-                    + (t476 * t546_select),
-                -(t420 * t758_select),
-                -(t468 * t764_select),
-                (t428 * t758_select) - t666,
-                (t476 * t764_select) - t668,
-                -(t16_cos * t574) - (t324 * t573_select),
-                -(t16_cos * t600) - (t372 * t599_select),
-                (t17_sin * t628) + (t16_cos * t748) + (t332 * t573_select),
-                (t17_sin * t634) + (t16_cos * t749) + (t380 * t599_select),
-                -(t17_sin * t574) - (t324 * t649_select),
-                -(t17_sin * t600) - (t372 * t660_select),
-                (t17_sin * t748) - (t16_cos * t628) + (t332 * t649_select),
-                (t17_sin * t749) - (t16_cos * t634) + (t380 * t660_select),
-                -(calspan_cs_fz * t528) - (t420 * t784_select),
-                -(calspan_cs_fz * t547) - (t468 * t791_select),
-                t636 - (0.5 * t778 * t792) + (t428 * t784_select),
-                t638 - (0.5 * t785 * t793) + (t476 * t791_select),
-                -(t152 * t574) - (t324 * t845_select),
-                -(t153 * t600) - (t372 * t852_select),
-                (k99 * t528) - (t420 * t809_select),
-                (k100 * t547) - (t468 * t817_select),
-                (t187 * t628) + (t152 * t748) + (t332 * t845_select),
-                (t188 * t634) + (t153 * t749) + (t380 * t852_select),
-                (b * t666) + (t792 * t803) + (k4_y_rr * t636) + (t428 * t809_select),
-                (b * t668) + (t793 * t811) + (k3_y_rl * t638) + (t476 * t817_select),
+                -(t53_slip_theory_fl * t171 * t251_dugoff_saturation)
+                    - (t349_select * t350),
+                (t353 * t357) + (t349_select * t358),
+                -(t84_slip_theory_fr * t174 * t268_dugoff_saturation)
+                    - (t395_select * t396),
+                (t399 * t403) + (t395_select * t404),
+                -(t114_slip_theory_rl * t177 * t290_dugoff_saturation)
+                    - (t441_select * t442),
+                (t445 * t449) + (t441_select * t450),
+                -(t143_slip_theory_rr * t180 * t312_dugoff_saturation)
+                    - (t487_select * t488),
+                (t491 * t495) + (t487_select * t496),
+                (t56_fz_fl * k79 * t513) + (t57_c_slip * t251_dugoff_saturation * t508)
+                    - (t350 * t512_select),
+                (t251_dugoff_saturation * t352 * (-(re * t52_inv) - t508))
+                    + (t358 * t512_select),
+                (t87_fz_fr * k79 * t529) + (t88_c_slip * t268_dugoff_saturation * t524)
+                    - (t396 * t528_select),
+                (t268_dugoff_saturation * t398 * (-(re * t83_inv) - t524))
+                    + (t404 * t528_select),
+                (k79 * t549) + (t118_c_slip * t290_dugoff_saturation * t542)
+                    - (t442 * t547_select),
+                (t290_dugoff_saturation * t444 * (-(re * t113_inv) - t542))
+                    + (t450 * t547_select),
+                (k79 * t569) + (t147_c_slip * t312_dugoff_saturation * t562)
+                    - (t488 * t567_select),
+                (t312_dugoff_saturation * t490 * (-(re * t142_inv) - t562))
+                    + (t496 * t567_select),
+                -(t442 * t776_select),
+                -(t488 * t782_select),
+                (t450 * t776_select) - (t449 * t681),
+                (t496 * t782_select) - (t495 * t682),
+                -(t32_cos * t595) - (t350 * t594_select),
+                -(t32_cos * t620) - (t396 * t619_select),
+                (t33_sin * t644) + (t32_cos * t766) + (t358 * t594_select),
+                (t33_sin * t650) + (t32_cos * t767) + (t404 * t619_select),
+                -(t33_sin * t595) - (t350 * t665_select),
+                -(t33_sin * t620) - (t396 * t676_select),
+                (t33_sin * t766) - (t32_cos * t644) + (t358 * t665_select),
+                (t33_sin * t767) - (t32_cos * t650) + (t404 * t676_select),
+                -(t118_c_slip * t548) - (t442 * t802_select),
+                -(t147_c_slip * t568) - (t488 * t809_select),
+                t652 - (0.5 * t796 * t811) + (t450 * t802_select),
+                t654 - (0.5 * t803 * t813) + (t496 * t809_select),
+                -(t168 * t595) - (t350 * t863_select),
+                -(t169 * t620) - (t396 * t870_select),
+                (k89 * t549) - (t442 * t828_select),
+                (k90 * t569) - (t488 * t835_select),
+                (t203 * t644) + (t168 * t766) + (t358 * t863_select),
+                (t204 * t650) + (t169 * t767) + (t404 * t870_select),
+                (t449 * t702) + (t811 * t822) + (k4_y_rr * t652) + (t450 * t828_select),
+                (t495 * t703) + (t813 * t829) + (k3_y_rl * t654) + (t496 * t835_select),
             )
         };
-        let t692: f64 = (t16_cos * t690_select) - (t17_sin * t691_select);
-        let t693: f64 = (t17_sin * t690_select) + (t16_cos * t691_select);
-        let t700: f64 = (t16_cos * t698_select) - (t17_sin * t699_select);
-        let t701: f64 = (t17_sin * t698_select) + (t16_cos * t699_select);
-        let t718: f64 = (t16_cos * t716_select) - (t17_sin * t717_select);
-        let t719: f64 = (t17_sin * t716_select) + (t16_cos * t717_select);
-        let t726: f64 = (t16_cos * t724_select) - (t17_sin * t725_select);
-        let t727: f64 = (t17_sin * t724_select) + (t16_cos * t725_select);
-        let t818: f64 = t30 * t549;
-        let t819: f64 = t61 * t575;
-        let t828: f64 = t824_select + t825_select;
-        let t829: f64 = t826_select + t827_select;
-        let t830: f64 = t759_select + t765_select + (t16_cos * t828) - (t17_sin * t829)
-            - t182;
-        let t831: f64 = t766_select + t767_select + (t17_sin * t828) + (t16_cos * t829);
-        let t834: f64 = t820_select + t821_select;
-        let t835: f64 = t822_select + t823_select;
-        let t836: f64 = t832_select + t833_select
-            - (drag * (t150_sqrt + (t11_sq_vx * (1.0 / t150_sqrt)))) + (t16_cos * t834)
-            - (t17_sin * t835);
-        let t839: f64 = t837_select + t838_select + (t17_sin * t834) + (t16_cos * t835)
-            + t182;
-        let t858: f64 = t846_select + t853_select;
-        let t859: f64 = t856_select + t857_select;
-        let t860: f64 = t854_select + t855_select + (t16_cos * t858) - (t17_sin * t859)
-            - (vy * k49);
-        let t863: f64 = t861_select + t862_select + (t17_sin * t858) + (t16_cos * t859)
-            + (vx * k49);
-        res[(2, 3)] = k51_inv * t693;
-        res[(2, 4)] = k51_inv * t701;
-        res[(2, 5)] = k51_inv * t707_select;
-        res[(2, 6)] = k51_inv * t713_select;
-        res[(2, 21)] = k51_inv * t719;
-        res[(2, 22)] = k51_inv * t727;
-        res[(2, 23)] = k51_inv * t731_select;
-        res[(2, 24)] = k51_inv * t735_select;
-        res[(2, 25)] = r + (k51_inv * t839);
-        res[(2, 26)] = k51_inv * t831;
-        res[(2, 27)] = vx + (k51_inv * t863);
-        res[(3, 3)] = k51_inv * t692;
-        res[(3, 4)] = k51_inv * t700;
-        res[(3, 5)] = k51_inv * t706_select;
-        res[(3, 6)] = k51_inv * t712_select;
-        res[(3, 21)] = k51_inv * t718;
-        res[(3, 22)] = k51_inv * t726;
-        res[(3, 23)] = k51_inv * t730_select;
-        res[(3, 24)] = k51_inv * t734_select;
-        res[(3, 25)] = k51_inv * t836;
-        res[(3, 26)] = (k51_inv * t830) - r;
-        res[(3, 27)] = (k51_inv * t860) - vy;
+        let t710: f64 = (t32_cos * t708_select) - (t33_sin * t709_select);
+        let t711: f64 = (t33_sin * t708_select) + (t32_cos * t709_select);
+        let t718: f64 = (t32_cos * t716_select) - (t33_sin * t717_select);
+        let t719: f64 = (t33_sin * t716_select) + (t32_cos * t717_select);
+        let t736: f64 = (t32_cos * t734_select) - (t33_sin * t735_select);
+        let t737: f64 = (t33_sin * t734_select) + (t32_cos * t735_select);
+        let t744: f64 = (t32_cos * t742_select) - (t33_sin * t743_select);
+        let t745: f64 = (t33_sin * t742_select) + (t32_cos * t743_select);
+        let t836: f64 = t46 * t571;
+        let t837: f64 = t77 * t596;
+        let t846: f64 = t842_select + t843_select;
+        let t847: f64 = t844_select + t845_select;
+        let t848: f64 = t777_select + t783_select + (t32_cos * t846) - (t33_sin * t847)
+            - t198;
+        let t849: f64 = t784_select + t785_select + (t33_sin * t846) + (t32_cos * t847);
+        let t852: f64 = t838_select + t839_select;
+        let t853: f64 = t840_select + t841_select;
+        let t854: f64 = t850_select + t851_select
+            - (drag * (t166_sqrt + (t27_sq_vx * (1.0 / t166_sqrt)))) + (t32_cos * t852)
+            - (t33_sin * t853);
+        let t857: f64 = t855_select + t856_select + (t33_sin * t852) + (t32_cos * t853)
+            + t198;
+        let t876: f64 = t864_select + t871_select;
+        let t877: f64 = t874_select + t875_select;
+        let t878: f64 = t872_select + t873_select + (t32_cos * t876) - (t33_sin * t877)
+            - (vy * k48);
+        let t881: f64 = t879_select + t880_select + (t33_sin * t876) + (t32_cos * t877)
+            + (vx * k48);
+        res[(2, 3)] = k50_inv * t711;
+        res[(2, 4)] = k50_inv * t719;
+        res[(2, 5)] = k50_inv * t725_select;
+        res[(2, 6)] = k50_inv * t731_select;
+        res[(2, 21)] = k50_inv * t737;
+        res[(2, 22)] = k50_inv * t745;
+        res[(2, 23)] = k50_inv * t749_select;
+        res[(2, 24)] = k50_inv * t753_select;
+        res[(2, 25)] = r + (k50_inv * t857);
+        res[(2, 26)] = k50_inv * t849;
+        res[(2, 27)] = vx + (k50_inv * t881);
+        res[(3, 3)] = k50_inv * t710;
+        res[(3, 4)] = k50_inv * t718;
+        res[(3, 5)] = k50_inv * t724_select;
+        res[(3, 6)] = k50_inv * t730_select;
+        res[(3, 21)] = k50_inv * t736;
+        res[(3, 22)] = k50_inv * t744;
+        res[(3, 23)] = k50_inv * t748_select;
+        res[(3, 24)] = k50_inv * t752_select;
+        res[(3, 25)] = k50_inv * t854;
+        res[(3, 26)] = (k50_inv * t848) - r;
+        res[(3, 27)] = (k50_inv * t878) - vy;
         res[(4, 27)] = 1.0;
         res[(5, 2)] = 1.0;
         res[(6, 1)] = 1.0;
-        res[(7, 25)] = -(vy * t14_inv);
-        res[(7, 26)] = vx * t14_inv;
-        res[(8, 3)] = t154;
-        res[(9, 4)] = t157;
-        res[(10, 5)] = t160;
-        res[(11, 6)] = t163;
-        res[(12, 0)] = k107;
-        res[(12, 1)] = k108;
-        res[(12, 3)] = k109;
-        res[(12, 4)] = k109;
-        res[(12, 5)] = k110;
-        res[(12, 6)] = k110;
-        res[(12, 14)] = k111;
-        res[(12, 15)] = k112;
-        res[(12, 17)] = k113;
-        res[(12, 18)] = k113;
-        res[(12, 19)] = k114;
-        res[(12, 20)] = k114;
-        res[(13, 0)] = k115;
-        res[(13, 1)] = k116;
-        res[(13, 3)] = k53_inv_iyy * (k74 - (k52 * t692));
-        res[(13, 4)] = k53_inv_iyy * (k74 - (k52 * t700));
-        res[(13, 5)] = k53_inv_iyy * (k26 - (k52 * t706_select));
-        res[(13, 6)] = k53_inv_iyy * (k26 - (k52 * t712_select));
-        res[(13, 14)] = k117;
-        res[(13, 15)] = k118;
-        res[(13, 17)] = k119;
-        res[(13, 18)] = k119;
-        res[(13, 19)] = k120;
-        res[(13, 20)] = k120;
-        res[(13, 21)] = -(k87 * t718);
-        res[(13, 22)] = -(k87 * t726);
-        res[(13, 23)] = -(k87 * t730_select);
-        res[(13, 24)] = -(k87 * t734_select);
-        res[(13, 25)] = -(k87 * t836);
-        res[(13, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t830));
-        res[(13, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t860));
-        res[(14, 2)] = k121;
-        res[(14, 3)] = k59_inv_ixx * (k43 + (k58 * t693));
-        res[(14, 4)] = k59_inv_ixx * (k44 + (k58 * t701));
-        res[(14, 5)] = k59_inv_ixx * (k34 + (k58 * t707_select));
-        res[(14, 6)] = k59_inv_ixx * (k33 + (k58 * t713_select));
-        res[(14, 16)] = k122;
-        res[(14, 17)] = k123;
-        res[(14, 18)] = k124;
-        res[(14, 19)] = k125;
-        res[(14, 20)] = k126;
-        res[(14, 21)] = k88 * t719;
-        res[(14, 22)] = k88 * t727;
-        res[(14, 23)] = k88 * t731_select;
-        res[(14, 24)] = k88 * t735_select;
-        res[(14, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t839));
-        res[(14, 26)] = k88 * t831;
-        res[(14, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t863));
+        res[(7, 25)] = -(vy * t30_inv);
+        res[(7, 26)] = vx * t30_inv;
+        res[(8, 3)] = t170;
+        res[(9, 4)] = t173;
+        res[(10, 5)] = t176;
+        res[(11, 6)] = t179;
+        res[(12, 0)] = k94;
+        res[(12, 1)] = k95;
+        res[(12, 3)] = k96;
+        res[(12, 4)] = k96;
+        res[(12, 5)] = k97;
+        res[(12, 6)] = k97;
+        res[(12, 14)] = k98;
+        res[(12, 15)] = k99;
+        res[(12, 17)] = k100;
+        res[(12, 18)] = k100;
+        res[(12, 19)] = k101;
+        res[(12, 20)] = k101;
+        res[(13, 0)] = k102;
+        res[(13, 1)] = k103;
+        res[(13, 3)] = k52_inv_iyy * (k70 - (k51 * t710));
+        res[(13, 4)] = k52_inv_iyy * (k70 - (k51 * t718));
+        res[(13, 5)] = k52_inv_iyy * (k25 - (k51 * t724_select));
+        res[(13, 6)] = k52_inv_iyy * (k25 - (k51 * t730_select));
+        res[(13, 14)] = k104;
+        res[(13, 15)] = k105;
+        res[(13, 17)] = k106;
+        res[(13, 18)] = k106;
+        res[(13, 19)] = k107;
+        res[(13, 20)] = k107;
+        res[(13, 21)] = -(k81 * t736);
+        res[(13, 22)] = -(k81 * t744);
+        res[(13, 23)] = -(k81 * t748_select);
+        res[(13, 24)] = -(k81 * t752_select);
+        res[(13, 25)] = -(k81 * t854);
+        res[(13, 26)] = k52_inv_iyy * ((r * k44) - (k51 * t848));
+        res[(13, 27)] = k52_inv_iyy * ((vy * k44) - (k51 * t878));
+        res[(14, 2)] = k108;
+        res[(14, 3)] = k58_inv_ixx * (k42 + (k57 * t711));
+        res[(14, 4)] = k58_inv_ixx * (k43 + (k57 * t719));
+        res[(14, 5)] = k58_inv_ixx * (k33 + (k57 * t725_select));
+        res[(14, 6)] = k58_inv_ixx * (k32 + (k57 * t731_select));
+        res[(14, 16)] = k109;
+        res[(14, 17)] = k110;
+        res[(14, 18)] = k111;
+        res[(14, 19)] = k112;
+        res[(14, 20)] = k113;
+        res[(14, 21)] = k82 * t737;
+        res[(14, 22)] = k82 * t745;
+        res[(14, 23)] = k82 * t749_select;
+        res[(14, 24)] = k82 * t753_select;
+        res[(14, 25)] = k58_inv_ixx * ((r * k45) + (k57 * t857));
+        res[(14, 26)] = k82 * t849;
+        res[(14, 27)] = k58_inv_ixx * ((vx * k45) + (k57 * t881));
         res[(15, 0)] = 1.0;
-        res[(15, 1)] = t775;
-        res[(15, 2)] = t774 + (t0_cos_phi * k1_y_fl);
+        res[(15, 1)] = t793;
+        res[(15, 2)] = t792 + (t0_cos_phi * k1_y_fl);
         res[(15, 3)] = -1.0;
         res[(16, 0)] = 1.0;
-        res[(16, 1)] = t775;
-        res[(16, 2)] = t774 + (t0_cos_phi * k2_y_fr);
+        res[(16, 1)] = t793;
+        res[(16, 2)] = t792 + (t0_cos_phi * k2_y_fr);
         res[(16, 4)] = -1.0;
         res[(17, 0)] = 1.0;
-        res[(17, 1)] = t777;
-        res[(17, 2)] = t776 + (t0_cos_phi * k3_y_rl);
+        res[(17, 1)] = t795;
+        res[(17, 2)] = t794 + (t0_cos_phi * k3_y_rl);
         res[(17, 5)] = -1.0;
         res[(18, 0)] = 1.0;
-        res[(18, 1)] = t777;
-        res[(18, 2)] = t776 + (t0_cos_phi * k4_y_rr);
+        res[(18, 1)] = t795;
+        res[(18, 2)] = t794 + (t0_cos_phi * k4_y_rr);
         res[(18, 6)] = -1.0;
-        res[(19, 25)] = t55_inv * (t183 - (t16_cos * t818));
-        res[(19, 26)] = t55_inv * (-t178 - (t17_sin * t818));
-        res[(19, 27)] = t55_inv * ((t31_rsqrt * t187) - (t152 * t818));
-        res[(20, 25)] = t86_inv * (t184 - (t16_cos * t819));
-        res[(20, 26)] = t86_inv * (-t179 - (t17_sin * t819));
-        res[(20, 27)] = t86_inv * ((t62_rsqrt * t188) - (t153 * t819));
-        res[(21, 25)] = (-0.5) * t7 * t115_inv * t778;
-        res[(21, 26)] = -(t92_rsqrt * t115_inv);
-        res[(21, 27)] = t115_inv * ((b * t92_rsqrt) + (t7 * t803));
-        res[(22, 25)] = (-0.5) * t7 * t144_inv * t785;
-        res[(22, 26)] = -(t121_rsqrt * t144_inv);
-        res[(22, 27)] = t144_inv * ((b * t121_rsqrt) + (t7 * t811));
-        res[(23, 21)] = t166_select;
-        res[(23, 25)] = t551_select;
-        res[(23, 26)] = t639_select;
-        res[(23, 27)] = t768_select;
-        res[(24, 22)] = t169_select;
-        res[(24, 25)] = t577_select;
-        res[(24, 26)] = t650_select;
-        res[(24, 27)] = t769_select;
-        res[(25, 23)] = t172_select;
-        res[(25, 25)] = t779_select;
-        res[(25, 27)] = t804_select;
-        res[(26, 24)] = t175_select;
-        res[(26, 25)] = t786_select;
-        res[(26, 27)] = t812_select;
-        res[(27, 3)] = t690_select;
-        res[(27, 21)] = t716_select;
-        res[(27, 25)] = t820_select;
-        res[(27, 26)] = t824_select;
-        res[(27, 27)] = t846_select;
-        res[(28, 4)] = t698_select;
-        res[(28, 22)] = t724_select;
-        res[(28, 25)] = t821_select;
-        res[(28, 26)] = t825_select;
-        res[(28, 27)] = t853_select;
-        res[(29, 5)] = t706_select;
-        res[(29, 23)] = t730_select;
-        res[(29, 25)] = t832_select;
-        res[(29, 26)] = t759_select;
-        res[(29, 27)] = t854_select;
-        res[(30, 6)] = t712_select;
-        res[(30, 24)] = t734_select;
-        res[(30, 25)] = t833_select;
-        res[(30, 26)] = t765_select;
-        res[(30, 27)] = t855_select;
-        res[(31, 3)] = t691_select;
-        res[(31, 21)] = t717_select;
-        res[(31, 25)] = t822_select;
-        res[(31, 26)] = t826_select;
-        res[(31, 27)] = t856_select;
-        res[(32, 4)] = t699_select;
-        res[(32, 22)] = t725_select;
-        res[(32, 25)] = t823_select;
-        res[(32, 26)] = t827_select;
-        res[(32, 27)] = t857_select;
-        res[(33, 5)] = t707_select;
-        res[(33, 23)] = t731_select;
-        res[(33, 25)] = t837_select;
-        res[(33, 26)] = t766_select;
-        res[(33, 27)] = t861_select;
-        res[(34, 6)] = t713_select;
-        res[(34, 24)] = t735_select;
-        res[(34, 25)] = t838_select;
-        res[(34, 26)] = t767_select;
-        res[(34, 27)] = t862_select;
+        res[(19, 25)] = t71_inv * (t199 - (t32_cos * t836));
+        res[(19, 26)] = t71_inv * (-t194 - (t33_sin * t836));
+        res[(19, 27)] = t71_inv * ((t47_rsqrt * t203) - (t168 * t836));
+        res[(20, 25)] = t102_inv * (t200 - (t32_cos * t837));
+        res[(20, 26)] = t102_inv * (-t195 - (t33_sin * t837));
+        res[(20, 27)] = t102_inv * ((t78_rsqrt * t204) - (t169 * t837));
+        res[(21, 25)] = (-0.5) * t15 * t131_inv * t796;
+        res[(21, 26)] = -(t108_rsqrt * t131_inv);
+        res[(21, 27)] = t131_inv * ((b * t108_rsqrt) + (t15 * t822));
+        res[(22, 25)] = (-0.5) * t15 * t160_inv * t803;
+        res[(22, 26)] = -(t137_rsqrt * t160_inv);
+        res[(22, 27)] = t160_inv * ((b * t137_rsqrt) + (t15 * t829));
+        res[(23, 21)] = t182_select;
+        res[(23, 25)] = t573_select;
+        res[(23, 26)] = t655_select;
+        res[(23, 27)] = t786_select;
+        res[(24, 22)] = t185_select;
+        res[(24, 25)] = t598_select;
+        res[(24, 26)] = t666_select;
+        res[(24, 27)] = t787_select;
+        res[(25, 23)] = t188_select;
+        res[(25, 25)] = t797_select;
+        res[(25, 27)] = t823_select;
+        res[(26, 24)] = t191_select;
+        res[(26, 25)] = t804_select;
+        res[(26, 27)] = t830_select;
+        res[(27, 3)] = t708_select;
+        res[(27, 21)] = t734_select;
+        res[(27, 25)] = t838_select;
+        res[(27, 26)] = t842_select;
+        res[(27, 27)] = t864_select;
+        res[(28, 4)] = t716_select;
+        res[(28, 22)] = t742_select;
+        res[(28, 25)] = t839_select;
+        res[(28, 26)] = t843_select;
+        res[(28, 27)] = t871_select;
+        res[(29, 5)] = t724_select;
+        res[(29, 23)] = t748_select;
+        res[(29, 25)] = t850_select;
+        res[(29, 26)] = t777_select;
+        res[(29, 27)] = t872_select;
+        res[(30, 6)] = t730_select;
+        res[(30, 24)] = t752_select;
+        res[(30, 25)] = t851_select;
+        res[(30, 26)] = t783_select;
+        res[(30, 27)] = t873_select;
+        res[(31, 3)] = t709_select;
+        res[(31, 21)] = t735_select;
+        res[(31, 25)] = t840_select;
+        res[(31, 26)] = t844_select;
+        res[(31, 27)] = t874_select;
+        res[(32, 4)] = t717_select;
+        res[(32, 22)] = t743_select;
+        res[(32, 25)] = t841_select;
+        res[(32, 26)] = t845_select;
+        res[(32, 27)] = t875_select;
+        res[(33, 5)] = t725_select;
+        res[(33, 23)] = t749_select;
+        res[(33, 25)] = t855_select;
+        res[(33, 26)] = t784_select;
+        res[(33, 27)] = t879_select;
+        res[(34, 6)] = t731_select;
+        res[(34, 24)] = t753_select;
+        res[(34, 25)] = t856_select;
+        res[(34, 26)] = t785_select;
+        res[(34, 27)] = t880_select;
         res
     }
-    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 445 temporaries, 1240 ops: 346 add/sub, 787 mul, 42 div, 24 neg, 7 select, 34 calls (cos 1, min 4, sin 1, sqrt 28); 375 unconditional, 1014 on the longest path.
+    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 551 temporaries, 1507 ops: 392 add/sub, 982 mul, 46 div, 38 neg, 11 select, 38 calls (cos 1, max 4, min 4, sin 1, sqrt 28); 419 unconditional, 1221 on the longest path.
     fn output_jacobian_u(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 13> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 13>::zeros();
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 17> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 17>::zeros();
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let kt: f64 = self.params.kt;
@@ -7566,12 +7804,12 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
         let k14: f64 = self.invariants.k14;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k51_inv: f64 = self.invariants.k51_inv;
+        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
+        let k19: f64 = self.invariants.k19;
+        let k50_inv: f64 = self.invariants.k50_inv;
+        let k62: f64 = self.invariants.k62;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
@@ -7579,16 +7817,10 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let k67: f64 = self.invariants.k67;
         let k68: f64 = self.invariants.k68;
         let k69: f64 = self.invariants.k69;
-        let k70: f64 = self.invariants.k70;
-        let k71: f64 = self.invariants.k71;
-        let k72: f64 = self.invariants.k72;
-        let k73: f64 = self.invariants.k73;
-        let k87: f64 = self.invariants.k87;
-        let k88: f64 = self.invariants.k88;
-        let k89: f64 = self.invariants.k89;
-        let k90: f64 = self.invariants.k90;
-        let k91: f64 = self.invariants.k91;
-        let k92: f64 = self.invariants.k92;
+        let k81: f64 = self.invariants.k81;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k84: f64 = self.invariants.k84;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -7605,687 +7837,837 @@ impl ::vehicle::Model<28, 13, 35> for Hmmwv14Published {
         let road_fr: f64 = u[10];
         let road_rl: f64 = u[11];
         let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
         let t0: f64 = vy + (a * r);
         let t1: f64 = road_fl - zu_fl;
-        let t2: f64 = road_fr - zu_fr;
-        let t3: f64 = (b * r) - vy;
-        let t4: f64 = road_rl - zu_rl;
-        let t5_sq: f64 = t3 * t3;
-        let t6: f64 = road_rr - zu_rr;
-        let t7_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t8_cos: f64 = ::vehicle::math::cos(t7_delta);
-        let t9_sin: f64 = ::vehicle::math::sin(t7_delta);
-        let t10: f64 = vx + (r * k2_y_fr);
-        let t11: f64 = t8_cos * t10;
-        let t12: f64 = t0 * t9_sin;
-        let t13_vwx_fl: f64 = t11 + t12;
-        let t14: f64 = vx + (r * k1_y_fl);
-        let t15: f64 = t8_cos * t14;
-        let t16_vwx_fr: f64 = t12 + t15;
-        let t17: f64 = r * k3_y_rl;
-        let t18: f64 = r * k4_y_rr;
-        let t19_vwx_rl: f64 = vx + t18;
-        let t20_vwx_rr: f64 = vx + t17;
-        let t21: f64 = -(t0 * t8_cos);
-        let t22: f64 = (t9_sin * t10) + t21;
-        let t23_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k5_sq_speed_guard);
-        let t24_tan_alpha_fl: f64 = t22 * t23_rsqrt;
-        let t25: f64 = t11 - (re * omega_fl) + t12;
-        let t26: f64 = t23_rsqrt * t25;
-        let t27_slip_fl: f64 = ::vehicle::math::min(slip_max, t26);
-        let t28_inv: f64 = 1.0
+        let t2: f64 = mu0 + mu_change_fl;
+        let t3_mu_road_fl: f64 = ::vehicle::math::max(t2, 0.01);
+        let t7: f64 = road_fr - zu_fr;
+        let t8: f64 = mu0 + mu_change_fr;
+        let t9_mu_road_fr: f64 = ::vehicle::math::max(0.01, t8);
+        let t13: f64 = (b * r) - vy;
+        let t14: f64 = road_rl - zu_rl;
+        let t15: f64 = mu0 + mu_change_rl;
+        let t16_mu_road_rl: f64 = ::vehicle::math::max(0.01, t15);
+        let t17_sq: f64 = t13 * t13;
+        let t21: f64 = road_rr - zu_rr;
+        let t22: f64 = mu0 + mu_change_rr;
+        let t23_mu_road_rr: f64 = ::vehicle::math::max(0.01, t22);
+        let t27_select: f64 = if t2 >= 0.01 { 1.0 } else { 0.0 };
+        let t28_select: f64 = if 0.01 >= t8 { 0.0 } else { 1.0 };
+        let t29_select: f64 = if 0.01 >= t15 { 0.0 } else { 1.0 };
+        let t30_select: f64 = if 0.01 >= t22 { 0.0 } else { 1.0 };
+        let t31_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t32_cos: f64 = ::vehicle::math::cos(t31_delta);
+        let t33_sin: f64 = ::vehicle::math::sin(t31_delta);
+        let t34: f64 = vx + (r * k2_y_fr);
+        let t35: f64 = t32_cos * t34;
+        let t36: f64 = t0 * t33_sin;
+        let t37_vwx_fl: f64 = t35 + t36;
+        let t38: f64 = vx + (r * k1_y_fl);
+        let t39: f64 = t32_cos * t38;
+        let t40_vwx_fr: f64 = t36 + t39;
+        let t41: f64 = r * k3_y_rl;
+        let t42: f64 = r * k4_y_rr;
+        let t43_vwx_rl: f64 = vx + t42;
+        let t44_vwx_rr: f64 = vx + t41;
+        let t45: f64 = -(t0 * t32_cos);
+        let t46: f64 = (t33_sin * t34) + t45;
+        let t47_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k5_sq_speed_guard);
+        let t48_tan_alpha_fl: f64 = t46 * t47_rsqrt;
+        let t49: f64 = t35 - (re * omega_fl) + t36;
+        let t50: f64 = t47_rsqrt * t49;
+        let t51_slip_fl: f64 = ::vehicle::math::min(slip_max, t50);
+        let t52_inv: f64 = 1.0
             / ((omega_fl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
                     )));
-        let t30_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
-        let t31_sqrt: f64 = ::vehicle::math::sqrt(
-            (t30_fz_raw_fl * t30_fz_raw_fl) + k9_sq_force_guard,
+        let t54_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t55_sqrt: f64 = ::vehicle::math::sqrt(
+            (t54_fz_raw_fl * t54_fz_raw_fl) + k9_sq_force_guard,
         );
-        let t32_fz_fl: f64 = (t1 * k10) + (0.5 * t31_sqrt) + k11;
-        let t33_c_slip: f64 = calspan_cs_fz * t32_fz_fl;
-        let t34: f64 = calspan_a1 * t32_fz_fl;
-        let t35_sq: f64 = t32_fz_fl * t32_fz_fl;
-        let t36: f64 = -(t35_sq * k12);
-        let t37_cornering_stiffness: f64 = calspan_a0 + t34 + t36;
-        let t38_sq: f64 = t22 * t22;
-        let t39_inv: f64 = t23_rsqrt * t23_rsqrt;
-        let t40_sq: f64 = t37_cornering_stiffness * t37_cornering_stiffness;
-        let t44: f64 = t38_sq * t39_inv;
-        let t45_sq: f64 = t27_slip_fl * t27_slip_fl;
-        let t47_inv: f64 = 1.0 / (1.0 + t44);
-        let t53: f64 = (t9_sin * t14) + t21;
-        let t54_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
-        let t55_tan_alpha_fr: f64 = t53 * t54_rsqrt;
-        let t56: f64 = t12 - (re * omega_fr) + t15;
-        let t57: f64 = t54_rsqrt * t56;
-        let t58_slip_fr: f64 = ::vehicle::math::min(slip_max, t57);
-        let t59_inv: f64 = 1.0
+        let t56_fz_fl: f64 = (t1 * k10) + (0.5 * t55_sqrt) + k11;
+        let t57_c_slip: f64 = calspan_cs_fz * t56_fz_fl;
+        let t58: f64 = calspan_a1 * t56_fz_fl;
+        let t59_sq: f64 = t56_fz_fl * t56_fz_fl;
+        let t60: f64 = -(t59_sq * k12);
+        let t61_cornering_stiffness: f64 = calspan_a0 + t58 + t60;
+        let t62_sq: f64 = t46 * t46;
+        let t63_inv: f64 = t47_rsqrt * t47_rsqrt;
+        let t64_sq: f64 = t61_cornering_stiffness * t61_cornering_stiffness;
+        let t68: f64 = t62_sq * t63_inv;
+        let t69_sq: f64 = t51_slip_fl * t51_slip_fl;
+        let t71_inv: f64 = 1.0 / (1.0 + t68);
+        let t77: f64 = (t33_sin * t38) + t45;
+        let t78_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
+        let t79_tan_alpha_fr: f64 = t77 * t78_rsqrt;
+        let t80: f64 = t36 - (re * omega_fr) + t39;
+        let t81: f64 = t78_rsqrt * t80;
+        let t82_slip_fr: f64 = ::vehicle::math::min(slip_max, t81);
+        let t83_inv: f64 = 1.0
             / ((omega_fr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
                     )));
-        let t61_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
-        let t62_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t61_fz_raw_fr * t61_fz_raw_fr),
+        let t85_fz_raw_fr: f64 = (kt * t7) + k8_fz0_fl;
+        let t86_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
         );
-        let t63_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t62_sqrt);
-        let t64_c_slip: f64 = calspan_cs_fz * t63_fz_fr;
-        let t65: f64 = calspan_a1 * t63_fz_fr;
-        let t66_sq: f64 = t63_fz_fr * t63_fz_fr;
-        let t67: f64 = -(k12 * t66_sq);
-        let t68_cornering_stiffness: f64 = calspan_a0 + t65 + t67;
-        let t69_sq: f64 = t53 * t53;
-        let t70_inv: f64 = t54_rsqrt * t54_rsqrt;
-        let t71_sq: f64 = t68_cornering_stiffness * t68_cornering_stiffness;
-        let t74: f64 = t69_sq * t70_inv;
-        let t75_sq: f64 = t58_slip_fr * t58_slip_fr;
-        let t77_inv: f64 = 1.0 / (1.0 + t74);
-        let t83_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
-        let t84_tan_alpha_rl: f64 = t3 * t83_rsqrt;
-        let t85: f64 = vx - (re * omega_rl) + t18;
-        let t86_slip_rl: f64 = ::vehicle::math::min(slip_max, t83_rsqrt * t85);
-        let t87_inv: f64 = 1.0
+        let t87_fz_fr: f64 = k11 + (t7 * k10) + (0.5 * t86_sqrt);
+        let t88_c_slip: f64 = calspan_cs_fz * t87_fz_fr;
+        let t89: f64 = calspan_a1 * t87_fz_fr;
+        let t90_sq: f64 = t87_fz_fr * t87_fz_fr;
+        let t91: f64 = -(k12 * t90_sq);
+        let t92_cornering_stiffness: f64 = calspan_a0 + t89 + t91;
+        let t93_sq: f64 = t77 * t77;
+        let t94_inv: f64 = t78_rsqrt * t78_rsqrt;
+        let t95_sq: f64 = t92_cornering_stiffness * t92_cornering_stiffness;
+        let t98: f64 = t93_sq * t94_inv;
+        let t99_sq: f64 = t82_slip_fr * t82_slip_fr;
+        let t101_inv: f64 = 1.0 / (1.0 + t98);
+        let t107_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
+        let t108_tan_alpha_rl: f64 = t13 * t107_rsqrt;
+        let t109: f64 = vx - (re * omega_rl) + t42;
+        let t110_slip_rl: f64 = ::vehicle::math::min(slip_max, t107_rsqrt * t109);
+        let t111_inv: f64 = 1.0
             / ((omega_rl * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
                     )));
-        let t89_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
-        let t90_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t89_fz_raw_rl * t89_fz_raw_rl),
+        let t113_fz_raw_rl: f64 = (kt * t14) + k18_fz0_rl;
+        let t114_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
         );
-        let t91_fz_rl: f64 = (t4 * k10) + (0.5 * t90_sqrt) + k20;
-        let t92_c_slip: f64 = calspan_cs_fz * t91_fz_rl;
-        let t93: f64 = calspan_a1 * t91_fz_rl;
-        let t94_sq: f64 = t91_fz_rl * t91_fz_rl;
-        let t95: f64 = -(k12 * t94_sq);
-        let t96_cornering_stiffness: f64 = calspan_a0 + t93 + t95;
-        let t98: f64 = t5_sq * (t83_rsqrt * t83_rsqrt);
-        let t99_sq: f64 = t86_slip_rl * t86_slip_rl;
-        let t104_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
-        let t105_tan_alpha_rr: f64 = t3 * t104_rsqrt;
-        let t106: f64 = vx - (re * omega_rr) + t17;
-        let t107_slip_rr: f64 = ::vehicle::math::min(slip_max, t104_rsqrt * t106);
-        let t108_inv: f64 = 1.0
+        let t115_fz_rl: f64 = (t14 * k10) + (0.5 * t114_sqrt) + k19;
+        let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
+        let t117: f64 = calspan_a1 * t115_fz_rl;
+        let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
+        let t119: f64 = -(k12 * t118_sq);
+        let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
+        let t122: f64 = t17_sq * (t107_rsqrt * t107_rsqrt);
+        let t123_sq: f64 = t110_slip_rl * t110_slip_rl;
+        let t129_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
+        let t130_tan_alpha_rr: f64 = t13 * t129_rsqrt;
+        let t131: f64 = vx - (re * omega_rr) + t41;
+        let t132_slip_rr: f64 = ::vehicle::math::min(slip_max, t129_rsqrt * t131);
+        let t133_inv: f64 = 1.0
             / ((omega_rr * k7)
                 + (0.5
                     * ::vehicle::math::sqrt(
                         k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
                     )));
-        let t110_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
-        let t111_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t110_fz_raw_rr * t110_fz_raw_rr),
+        let t135_fz_raw_rr: f64 = (kt * t21) + k18_fz0_rl;
+        let t136_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t135_fz_raw_rr * t135_fz_raw_rr),
         );
-        let t112_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t111_sqrt);
-        let t113_c_slip: f64 = calspan_cs_fz * t112_fz_rr;
-        let t114: f64 = calspan_a1 * t112_fz_rr;
-        let t115_sq: f64 = t112_fz_rr * t112_fz_rr;
-        let t116: f64 = -(k12 * t115_sq);
-        let t117_cornering_stiffness: f64 = calspan_a0 + t114 + t116;
-        let t119: f64 = t5_sq * (t104_rsqrt * t104_rsqrt);
-        let t120_sq: f64 = t107_slip_rr * t107_slip_rr;
-        let t125: f64 = k10 + (t30_fz_raw_fl * k10 * (1.0 / t31_sqrt));
-        let t126: f64 = calspan_cs_fz * t125;
-        let t127: f64 = calspan_a1 * t125;
-        let t128: f64 = k10 + (k10 * t61_fz_raw_fr * (1.0 / t62_sqrt));
-        let t129: f64 = calspan_cs_fz * t128;
-        let t130: f64 = calspan_a1 * t128;
-        let t131: f64 = k10 + (k10 * t89_fz_raw_rl * (1.0 / t90_sqrt));
-        let t132: f64 = calspan_cs_fz * t131;
-        let t133: f64 = calspan_a1 * t131;
-        let t134: f64 = k10 + (k10 * t110_fz_raw_rr * (1.0 / t111_sqrt));
-        let t135: f64 = calspan_cs_fz * t134;
-        let t136: f64 = calspan_a1 * t134;
-        let t137: f64 = t40_sq * t44;
-        let t142: f64 = mu0 * t32_fz_fl;
-        let t144: f64 = t24_tan_alpha_fl * t37_cornering_stiffness;
-        let t145: f64 = t71_sq * t74;
-        let t146: f64 = k13_sq_calspan_cs_fz * t66_sq;
-        let t151: f64 = mu0 * t63_fz_fr;
-        let t158: f64 = t55_tan_alpha_fr * t68_cornering_stiffness;
-        let t159: f64 = (t96_cornering_stiffness * t96_cornering_stiffness) * t98;
-        let t160: f64 = k13_sq_calspan_cs_fz * t94_sq;
-        let t163: f64 = mu0 * t91_fz_rl;
-        let t170: f64 = t84_tan_alpha_rl * t96_cornering_stiffness;
-        let t171: f64 = (t117_cornering_stiffness * t117_cornering_stiffness) * t119;
-        let t172: f64 = k13_sq_calspan_cs_fz * t115_sq;
-        let t175: f64 = mu0 * t112_fz_rr;
-        let t182: f64 = t105_tan_alpha_rr * t117_cornering_stiffness;
-        let t208: f64 = t66_sq * k64;
-        let t251: f64 = k0_inv_steering_ratio * t9_sin;
-        let t252: f64 = k0_inv_steering_ratio * t8_cos;
-        let t253: f64 = t0 * t252;
-        let t254: f64 = t253 - (t10 * t251);
-        let t255: f64 = t0 * t251;
-        let t256: f64 = (t10 * t252) + t255;
-        let t257: f64 = t13_vwx_fl * t254;
-        let t258: f64 = (t23_rsqrt * t23_rsqrt * t23_rsqrt) * t257;
-        let t259_select: f64 = if slip_max <= t26 {
+        let t137_fz_rr: f64 = k19 + (t21 * k10) + (0.5 * t136_sqrt);
+        let t138_c_slip: f64 = calspan_cs_fz * t137_fz_rr;
+        let t139: f64 = calspan_a1 * t137_fz_rr;
+        let t140_sq: f64 = t137_fz_rr * t137_fz_rr;
+        let t141: f64 = -(k12 * t140_sq);
+        let t142_cornering_stiffness: f64 = calspan_a0 + t139 + t141;
+        let t144: f64 = t17_sq * (t129_rsqrt * t129_rsqrt);
+        let t145_sq: f64 = t132_slip_rr * t132_slip_rr;
+        let t151: f64 = k10 + (t54_fz_raw_fl * k10 * (1.0 / t55_sqrt));
+        let t152: f64 = calspan_cs_fz * t151;
+        let t153: f64 = calspan_a1 * t151;
+        let t154: f64 = k10 + (k10 * t85_fz_raw_fr * (1.0 / t86_sqrt));
+        let t155: f64 = calspan_cs_fz * t154;
+        let t156: f64 = calspan_a1 * t154;
+        let t157: f64 = k10 + (k10 * t113_fz_raw_rl * (1.0 / t114_sqrt));
+        let t158: f64 = calspan_cs_fz * t157;
+        let t159: f64 = calspan_a1 * t157;
+        let t160: f64 = k10 + (k10 * t135_fz_raw_rr * (1.0 / t136_sqrt));
+        let t161: f64 = calspan_cs_fz * t160;
+        let t162: f64 = calspan_a1 * t160;
+        let t163: f64 = t64_sq * t68;
+        let t168: f64 = t3_mu_road_fl * t56_fz_fl;
+        let t170: f64 = t48_tan_alpha_fl * t61_cornering_stiffness;
+        let t171: f64 = t95_sq * t98;
+        let t172: f64 = k13_sq_calspan_cs_fz * t90_sq;
+        let t177: f64 = t9_mu_road_fr * t87_fz_fr;
+        let t181: f64 = t79_tan_alpha_fr * t92_cornering_stiffness;
+        let t182: f64 = (t120_cornering_stiffness * t120_cornering_stiffness) * t122;
+        let t183: f64 = k13_sq_calspan_cs_fz * t118_sq;
+        let t186: f64 = t16_mu_road_rl * t115_fz_rl;
+        let t193: f64 = t108_tan_alpha_rl * t120_cornering_stiffness;
+        let t194: f64 = (t142_cornering_stiffness * t142_cornering_stiffness) * t144;
+        let t195: f64 = k13_sq_calspan_cs_fz * t140_sq;
+        let t198: f64 = t23_mu_road_rr * t137_fz_rr;
+        let t205: f64 = t130_tan_alpha_rr * t142_cornering_stiffness;
+        let t255: f64 = t90_sq * k63;
+        let t300: f64 = k0_inv_steering_ratio * t33_sin;
+        let t301: f64 = k0_inv_steering_ratio * t32_cos;
+        let t302: f64 = t0 * t301;
+        let t303: f64 = t302 - (t34 * t300);
+        let t304: f64 = t0 * t300;
+        let t305: f64 = (t34 * t301) + t304;
+        let t306: f64 = t37_vwx_fl * t303;
+        let t307: f64 = (t47_rsqrt * t47_rsqrt * t47_rsqrt) * t306;
+        let t308_select: f64 = if slip_max <= t50 {
             0.0
         } else {
-            (t23_rsqrt * t254) - (t25 * t258)
+            (t47_rsqrt * t303) - (t49 * t307)
         };
-        let t260: f64 = (t22 * t39_inv) * t256;
-        let t261: f64 = 2.0 * t40_sq * t260;
-        let t262: f64 = t257 * (t38_sq * (t39_inv * t39_inv));
-        let t263: f64 = (-2.0) * t40_sq * t262;
-        let t267: f64 = t27_slip_fl * t259_select;
-        let t273: f64 = t32_fz_fl * k73;
-        let t280: f64 = t32_fz_fl * k72;
-        let t289: f64 = t253 - (t14 * t251);
-        let t290: f64 = t255 + (t14 * t252);
-        let t291: f64 = t16_vwx_fr * t289;
-        let t292: f64 = (t54_rsqrt * t54_rsqrt * t54_rsqrt) * t291;
-        let t293_select: f64 = if slip_max <= t57 {
+        let t309: f64 = (t46 * t63_inv) * t305;
+        let t310: f64 = 2.0 * t64_sq * t309;
+        let t311: f64 = t306 * (t62_sq * (t63_inv * t63_inv));
+        let t312: f64 = (-2.0) * t64_sq * t311;
+        let t316: f64 = t51_slip_fl * t308_select;
+        let t336: f64 = t302 - (t38 * t300);
+        let t337: f64 = t304 + (t38 * t301);
+        let t338: f64 = t40_vwx_fr * t336;
+        let t339: f64 = (t78_rsqrt * t78_rsqrt * t78_rsqrt) * t338;
+        let t340_select: f64 = if slip_max <= t81 {
             0.0
         } else {
-            (t54_rsqrt * t289) - (t56 * t292)
+            (t78_rsqrt * t336) - (t80 * t339)
         };
-        let t294: f64 = (t53 * t70_inv) * t290;
-        let t295: f64 = 2.0 * t71_sq * t294;
-        let t296: f64 = t291 * (t69_sq * (t70_inv * t70_inv));
-        let t297: f64 = (-2.0) * t71_sq * t296;
-        let t301: f64 = t58_slip_fr * t293_select;
-        let t305: f64 = t63_fz_fr * k73;
-        let t312: f64 = t63_fz_fr * k72;
-        let t327: f64 = t32_fz_fl * t125;
-        let t328: f64 = k63 * t327;
-        let t329: f64 = t127 + t328;
-        let t330: f64 = 2.0 * t37_cornering_stiffness * t44 * t329;
-        let t331: f64 = k64 * t327;
-        let t338: f64 = mu0 * t125;
-        let t343: f64 = t24_tan_alpha_fl * t329;
-        let t344: f64 = t63_fz_fr * t128;
-        let t345: f64 = k63 * t344;
-        let t346: f64 = t130 + t345;
-        let t347: f64 = 2.0 * t68_cornering_stiffness * t74 * t346;
-        let t348: f64 = k64 * t344;
-        let t355: f64 = mu0 * t128;
-        let t360: f64 = t55_tan_alpha_fr * t346;
-        let t361: f64 = t91_fz_rl * t131;
-        let t362: f64 = k63 * t361;
-        let t363: f64 = t133 + t362;
-        let t364: f64 = 2.0 * t96_cornering_stiffness * t98 * t363;
-        let t365: f64 = k64 * t361;
-        let t373: f64 = mu0 * t131;
-        let t384: f64 = t84_tan_alpha_rl * t363;
-        let t385: f64 = t112_fz_rr * t134;
-        let t386: f64 = k63 * t385;
-        let t387: f64 = t136 + t386;
-        let t388: f64 = 2.0 * t117_cornering_stiffness * t119 * t387;
-        let t389: f64 = k64 * t385;
-        let t397: f64 = mu0 * t134;
-        let t408: f64 = t105_tan_alpha_rr * t387;
-        let t438: f64 = (t23_rsqrt * t256) - (t22 * t258);
-        let t439: f64 = (t54_rsqrt * t290) - (t53 * t292);
+        let t341: f64 = (t77 * t94_inv) * t337;
+        let t342: f64 = 2.0 * t95_sq * t341;
+        let t343: f64 = t338 * (t93_sq * (t94_inv * t94_inv));
+        let t344: f64 = (-2.0) * t95_sq * t343;
+        let t348: f64 = t82_slip_fr * t340_select;
+        let t372: f64 = t56_fz_fl * t151;
+        let t373: f64 = k62 * t372;
+        let t374: f64 = t153 + t373;
+        let t375: f64 = 2.0 * t61_cornering_stiffness * t68 * t374;
+        let t376: f64 = k63 * t372;
+        let t384: f64 = t3_mu_road_fl * t151;
+        let t393: f64 = t48_tan_alpha_fl * t374;
+        let t394: f64 = t87_fz_fr * t154;
+        let t395: f64 = k62 * t394;
+        let t396: f64 = t156 + t395;
+        let t397: f64 = 2.0 * t92_cornering_stiffness * t98 * t396;
+        let t398: f64 = k63 * t394;
+        let t406: f64 = t9_mu_road_fr * t154;
+        let t414: f64 = t79_tan_alpha_fr * t396;
+        let t415: f64 = t115_fz_rl * t157;
+        let t416: f64 = k62 * t415;
+        let t417: f64 = t159 + t416;
+        let t418: f64 = 2.0 * t120_cornering_stiffness * t122 * t417;
+        let t419: f64 = k63 * t415;
+        let t428: f64 = t16_mu_road_rl * t157;
+        let t444: f64 = t108_tan_alpha_rl * t417;
+        let t446: f64 = t137_fz_rr * t160;
+        let t447: f64 = k62 * t446;
+        let t448: f64 = t162 + t447;
+        let t449: f64 = 2.0 * t142_cornering_stiffness * t144 * t448;
+        let t450: f64 = k63 * t446;
+        let t459: f64 = t23_mu_road_rr * t160;
+        let t475: f64 = t130_tan_alpha_rr * t448;
+        let t482: f64 = t27_select * t56_fz_fl;
+        let t493: f64 = t28_select * t87_fz_fr;
+        let t502: f64 = t29_select * t115_fz_rl;
+        let t509: f64 = t30_select * t137_fz_rr;
+        let t544: f64 = (t47_rsqrt * t305) - (t46 * t307);
+        let t545: f64 = (t78_rsqrt * t337) - (t77 * t339);
         let (
-            t228_fx_fl,
-            t230_fy_fl,
-            t236_fx_fr,
-            t238_fy_fr,
-            t413_select,
-            t416_select,
-            t422_select,
-            t423_select,
-            t428_select,
-            t429_select,
-            t433_select,
-            t434_select,
-            t436_select,
-            t437_select,
-            t440_select,
-            t441_select,
+            t270_fx_fl,
+            t271_fy_fl,
+            t276_fx_fr,
+            t277_fy_fr,
+            t484_select,
+            t485_select,
+            t495_select,
+            t496_select,
+            t517_select,
+            t520_select,
+            t526_select,
+            t527_select,
+            t532_select,
+            t533_select,
+            t536_select,
+            t537_select,
+            t538_select,
+            t539_select,
+            t540_select,
+            t541_select,
+            t542_select,
+            t543_select,
+            t546_select,
+            t547_select,
         ) = if tire_law < 0.5 {
-            let t41_sq: f64 = t25 * t25;
-            let t42_inv: f64 = t28_inv * t28_inv;
-            let t43_inv: f64 = 1.0 / t32_fz_fl;
-            let t46: f64 = t44 + t45_sq;
-            let t48_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t46 * t47_inv));
-            let t49: f64 = 1.0 - (calspan_kmu * t48_total_slip);
-            let t50_inv: f64 = t43_inv * t43_inv * t43_inv;
-            let t51_inv: f64 = t43_inv * t43_inv;
-            let t72_inv: f64 = t59_inv * t59_inv;
-            let t73_inv: f64 = 1.0 / t63_fz_fr;
-            let t76: f64 = t74 + t75_sq;
-            let t78_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t76 * t77_inv));
-            let t79: f64 = 1.0 - (calspan_kmu * t78_total_slip);
-            let t80_inv: f64 = t73_inv * t73_inv * t73_inv;
-            let t81_inv: f64 = t73_inv * t73_inv;
-            let t97_inv: f64 = 1.0 / t91_fz_rl;
-            let t100_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t98 + t99_sq) * (1.0 / (1.0 + t98))),
+            let t4_inv: f64 = 1.0 / t3_mu_road_fl;
+            let t5_inv: f64 = t4_inv * t4_inv * t4_inv;
+            let t6_inv: f64 = t4_inv * t4_inv;
+            let t10_inv: f64 = 1.0 / t9_mu_road_fr;
+            let t11_inv: f64 = t10_inv * t10_inv * t10_inv;
+            let t12_inv: f64 = t10_inv * t10_inv;
+            let t18_inv: f64 = 1.0 / t16_mu_road_rl;
+            let t19_inv: f64 = t18_inv * t18_inv * t18_inv;
+            let t20_inv: f64 = t18_inv * t18_inv;
+            let t24_inv: f64 = 1.0 / t23_mu_road_rr;
+            let t25_inv: f64 = t24_inv * t24_inv * t24_inv;
+            let t26_inv: f64 = t24_inv * t24_inv;
+            let t65_sq: f64 = t49 * t49;
+            let t66_inv: f64 = t52_inv * t52_inv;
+            let t67_inv: f64 = 1.0 / t56_fz_fl;
+            let t70: f64 = t68 + t69_sq;
+            let t72_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t70 * t71_inv));
+            let t73: f64 = 1.0 - (calspan_kmu * t72_total_slip);
+            let t74_inv: f64 = t67_inv * t67_inv * t67_inv;
+            let t75_inv: f64 = t67_inv * t67_inv;
+            let t96_inv: f64 = t83_inv * t83_inv;
+            let t97_inv: f64 = 1.0 / t87_fz_fr;
+            let t100: f64 = t98 + t99_sq;
+            let t102_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t100 * t101_inv));
+            let t103: f64 = 1.0 - (calspan_kmu * t102_total_slip);
+            let t104_inv: f64 = t97_inv * t97_inv * t97_inv;
+            let t105_inv: f64 = t97_inv * t97_inv;
+            let t121_inv: f64 = 1.0 / t115_fz_rl;
+            let t124_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t122 + t123_sq) * (1.0 / (1.0 + t122))),
             );
-            let t101: f64 = 1.0 - (calspan_kmu * t100_total_slip);
-            let t102_inv: f64 = t97_inv * t97_inv * t97_inv;
-            let t103_inv: f64 = t97_inv * t97_inv;
-            let t118_inv: f64 = 1.0 / t112_fz_rr;
-            let t121_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t119 + t120_sq) * (1.0 / (1.0 + t119))),
+            let t125: f64 = 1.0 - (calspan_kmu * t124_total_slip);
+            let t126_inv: f64 = t121_inv * t121_inv * t121_inv;
+            let t127_inv: f64 = t121_inv * t121_inv;
+            let t143_inv: f64 = 1.0 / t137_fz_rr;
+            let t146_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t144 + t145_sq) * (1.0 / (1.0 + t144))),
             );
-            let t122: f64 = 1.0 - (calspan_kmu * t121_total_slip);
-            let t123_inv: f64 = t118_inv * t118_inv * t118_inv;
-            let t124_inv: f64 = t118_inv * t118_inv;
-            let t138: f64 = calspan_a0 + t34 + t36 - t33_c_slip;
-            let t139_c_slip_mod: f64 = t33_c_slip + (t48_total_slip * t138);
-            let t140_sq: f64 = t139_c_slip_mod * t139_c_slip_mod;
-            let t141_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t137 + (t45_sq * t140_sq));
-            let t147: f64 = calspan_a0 + t65 + t67 - t64_c_slip;
-            let t148_c_slip_mod: f64 = t64_c_slip + (t78_total_slip * t147);
-            let t149_sq: f64 = t148_c_slip_mod * t148_c_slip_mod;
-            let t150_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t145 + (t75_sq * t149_sq));
-            let t161_c_slip_mod: f64 = t92_c_slip
-                + (t100_total_slip * (calspan_a0 + t93 + t95 - t92_c_slip));
-            let t162_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t159
-                        + (t99_sq * (t161_c_slip_mod * t161_c_slip_mod)),
-                );
-            let t173_c_slip_mod: f64 = t113_c_slip
-                + (t121_total_slip * (calspan_a0 + t114 + t116 - t113_c_slip));
-            let t174_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t171
-                        + (t120_sq * (t173_c_slip_mod * t173_c_slip_mod)),
-                );
-            let t183: f64 = t51_inv * k15;
-            let t184: f64 = t51_inv * k17;
-            let t186: f64 = (t56 * t56) * t72_inv;
-            let t187: f64 = k9_sq_force_guard + t145 + (t146 * t186);
-            let t188_sqrt: f64 = ::vehicle::math::sqrt(t187);
-            let t189_pow: f64 = t187 * t188_sqrt;
-            let t190: f64 = k14 * t80_inv * t189_pow;
-            let t191: f64 = k15 * t81_inv;
-            let t192: f64 = k16_inv_mu0 * t188_sqrt;
-            let t193: f64 = t190 + (t187 * t191) + (t73_inv * t192);
-            let t194: f64 = k17 * t81_inv;
-            let t195_inv: f64 = 1.0
-                / (1.0 + t190 + (t187 * t194) + (k18 * t73_inv * t188_sqrt));
-            let t196: f64 = (t85 * t85) * (t87_inv * t87_inv);
-            let t197: f64 = k15 * t103_inv;
-            let t198: f64 = k17 * t103_inv;
-            let t199: f64 = (t106 * t106) * (t108_inv * t108_inv);
-            let t200: f64 = k15 * t124_inv;
-            let t201: f64 = k17 * t124_inv;
-            let t202: f64 = t45_sq * t139_c_slip_mod;
-            let t203: f64 = t27_slip_fl * t139_c_slip_mod;
-            let t204: f64 = k65 * (t80_inv * t188_sqrt);
-            let t205: f64 = t73_inv * (1.0 / t188_sqrt);
-            let t206: f64 = t75_sq * t148_c_slip_mod;
-            let t207: f64 = t58_slip_fr * t148_c_slip_mod;
-            let t209: f64 = t191 + (k68 * t205);
-            let t210: f64 = t194 + (k70 * t205);
-            let t211: f64 = t35_sq * t42_inv;
-            let t212: f64 = k9_sq_force_guard + t137
-                + (t41_sq * k13_sq_calspan_cs_fz * t211);
-            let t213_sqrt: f64 = ::vehicle::math::sqrt(t212);
-            let t214_pow: f64 = t212 * t213_sqrt;
-            let t215: f64 = t50_inv * k14 * t214_pow;
-            let t216: f64 = t43_inv * t213_sqrt;
-            let t217: f64 = t215 + (t183 * t212) + (k16_inv_mu0 * t216);
-            let t218_inv: f64 = 1.0 / (1.0 + t215 + (t184 * t212) + (k18 * t216));
-            let t219: f64 = t141_rsqrt * t218_inv;
-            let t220: f64 = t49 * t217;
-            let t221: f64 = t142 * t220;
-            let t222: f64 = t219 * t221;
-            let t231: f64 = t150_rsqrt * t195_inv;
-            let t232: f64 = t79 * t193;
-            let t233: f64 = t151 * t232;
-            let t234: f64 = t231 * t233;
-            let t239: f64 = k9_sq_force_guard + t159 + (t160 * t196);
-            let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
-            let t241_pow: f64 = t239 * t240_sqrt;
-            let t242: f64 = k14 * t102_inv * t241_pow;
-            let t243: f64 = k16_inv_mu0 * t240_sqrt;
-            let t244_inv: f64 = 1.0
-                / (1.0 + t242 + (t198 * t239) + (k18 * t97_inv * t240_sqrt));
-            let t245: f64 = k9_sq_force_guard + t171 + (t172 * t199);
-            let t246_sqrt: f64 = ::vehicle::math::sqrt(t245);
-            let t247_pow: f64 = t245 * t246_sqrt;
-            let t248: f64 = k14 * t123_inv * t247_pow;
-            let t249: f64 = k16_inv_mu0 * t246_sqrt;
-            let t250_inv: f64 = 1.0
-                / (1.0 + t248 + (t201 * t245) + (k18 * t118_inv * t246_sqrt));
-            let t264: f64 = t261 + t263 + (t25 * k64 * t211 * t254);
-            let t265: f64 = 2.0 * t260;
-            let t266: f64 = (-2.0) * t262;
-            let t268: f64 = k65 * (t50_inv * t213_sqrt);
-            let t269: f64 = t264 * t268;
-            let t270: f64 = t43_inv * (1.0 / t213_sqrt);
-            let t271: f64 = (1.0 / t48_total_slip)
-                * ((t47_inv * (t265 + t266 + (2.0 * t267)))
-                    - (t46 * (t47_inv * t47_inv) * (t265 + t266)));
-            let t272: f64 = t138 * t271;
-            let t274: f64 = t203 * t219;
-            let t275: f64 = t271 * (t32_fz_fl * t217);
-            let t276: f64 = t49 * t142;
-            let t277: f64 = t221 * (t141_rsqrt * (t218_inv * t218_inv));
-            let t278: f64 = t220 * ((t141_rsqrt * t141_rsqrt * t141_rsqrt) * t218_inv);
-            let t279: f64 = (t261 + t263 + (2.0 * t140_sq * t267) + (t202 * t272))
-                * t278;
-            let t281: f64 = t203 * t280;
-            let t298: f64 = t295 + t297 + (t56 * t72_inv * t208 * t289);
-            let t299: f64 = 2.0 * t294;
-            let t300: f64 = (-2.0) * t296;
-            let t302: f64 = t204 * t298;
-            let t303: f64 = (1.0 / t78_total_slip)
-                * ((t77_inv * (t299 + t300 + (2.0 * t301)))
-                    - (t76 * (t77_inv * t77_inv) * (t299 + t300)));
-            let t304: f64 = t147 * t303;
-            let t306: f64 = t207 * t231;
-            let t307: f64 = t303 * (t63_fz_fr * t193);
-            let t308: f64 = t79 * t151;
-            let t309: f64 = t233 * (t150_rsqrt * (t195_inv * t195_inv));
-            let t310: f64 = t232 * (t195_inv * (t150_rsqrt * t150_rsqrt * t150_rsqrt));
-            let t311: f64 = (t295 + t297 + (2.0 * t149_sq * t301) + (t206 * t304))
-                * t310;
-            let t313: f64 = t207 * t312;
-            let t321: f64 = t144 * t219;
-            let t322: f64 = t144 * t273;
-            let t324: f64 = t158 * t231;
-            let t325: f64 = t158 * t305;
-            let t332: f64 = t330 + (t41_sq * t42_inv * t331);
-            let t333: f64 = t126 + (t48_total_slip * (t127 + t328 - t126));
-            let t334: f64 = t268 * t332;
-            let t335: f64 = (t43_inv * t43_inv * t43_inv * t43_inv) * k66 * t125
-                * t214_pow;
-            let t336: f64 = t125 * (t50_inv * t212);
-            let t337: f64 = t125 * (t51_inv * t213_sqrt);
-            let t339: f64 = t278 * (t330 + (2.0 * t202 * t333));
-            let t349: f64 = t347 + (t186 * t348);
-            let t350: f64 = t129 + (t78_total_slip * (t130 + t345 - t129));
-            let t351: f64 = t204 * t349;
-            let t352: f64 = k66 * (t73_inv * t73_inv * t73_inv * t73_inv) * t128
-                * t189_pow;
-            let t353: f64 = t128 * (t80_inv * t187);
-            let t354: f64 = t81_inv * t128;
-            let t356: f64 = t310 * (t347 + (2.0 * t206 * t350));
-            let t366: f64 = t364 + (t196 * t365);
-            let t367: f64 = t132 + (t100_total_slip * (t133 + t362 - t132));
-            let t368: f64 = t102_inv * k65 * t240_sqrt * t366;
-            let t369: f64 = k66 * (t97_inv * t97_inv * t97_inv * t97_inv) * t131
-                * t241_pow;
-            let t370: f64 = t131 * (t102_inv * t239);
-            let t371: f64 = t366 * (t97_inv * (1.0 / t240_sqrt));
-            let t372: f64 = t103_inv * t131;
-            let t374: f64 = t101 * (t242 + (t197 * t239) + (t97_inv * t243));
-            let t375: f64 = t162_rsqrt * t244_inv;
-            let t376: f64 = t373 * (t374 * t375);
-            let t377: f64 = t163 * t374;
-            let t378: f64 = t375 * t377;
-            let t379: f64 = (t101
-                * (t368 + t369 + (t197 * t366) + (k67 * t370) + (k68 * t371)
-                    - (t243 * t372))) * (t163 * t375);
-            let t380: f64 = (t162_rsqrt * (t244_inv * t244_inv))
-                * ((t368 + t369 + (t198 * t366) + (k69 * t370) + (k70 * t371)
-                    + (k71 * t240_sqrt * t372)) * t377);
-            let t381: f64 = ((t162_rsqrt * t162_rsqrt * t162_rsqrt)
-                * (t364 + (2.0 * t99_sq * t161_c_slip_mod * t367)))
-                * (t374 * (t91_fz_rl * t244_inv));
-            let t390: f64 = t388 + (t199 * t389);
-            let t391: f64 = t135 + (t121_total_slip * (t136 + t386 - t135));
-            let t392: f64 = t123_inv * k65 * t246_sqrt * t390;
-            let t393: f64 = k66 * (t118_inv * t118_inv * t118_inv * t118_inv) * t134
-                * t247_pow;
-            let t394: f64 = t134 * (t123_inv * t245);
-            let t395: f64 = t390 * (t118_inv * (1.0 / t246_sqrt));
-            let t396: f64 = t124_inv * t134;
-            let t398: f64 = t122 * (t248 + (t200 * t245) + (t118_inv * t249));
-            let t399: f64 = t174_rsqrt * t250_inv;
-            let t400: f64 = t397 * (t398 * t399);
-            let t401: f64 = t175 * t398;
-            let t402: f64 = t399 * t401;
-            let t403: f64 = (t122
-                * (t392 + t393 + (t200 * t390) + (k67 * t394) + (k68 * t395)
-                    - (t249 * t396))) * (t175 * t399);
-            let t404: f64 = (t174_rsqrt * (t250_inv * t250_inv))
-                * ((t392 + t393 + (t201 * t390) + (k69 * t394) + (k70 * t395)
-                    + (k71 * t246_sqrt * t396)) * t401);
-            let t405: f64 = ((t174_rsqrt * t174_rsqrt * t174_rsqrt)
-                * (t388 + (2.0 * t120_sq * t173_c_slip_mod * t391)))
-                * (t398 * (t112_fz_rr * t250_inv));
-            let t409: f64 = t183 + (k68 * t270);
-            let t410: f64 = t184 + (k70 * t270);
-            let t411: f64 = (t269 + (t264 * t409)) * t276;
-            let t412: f64 = (t269 + (t264 * t410)) * t277;
-            let t414: f64 = (t302 + (t209 * t298)) * t308;
-            let t415: f64 = (t302 + (t210 * t298)) * t309;
-            let t420: f64 = t277
-                * (t334 + t335 + (t332 * t410) + (k69 * t336) + (k71 * t337));
-            let t421: f64 = (t220 * t338)
-                + (t276
-                    * (t334 + t335 + (t332 * t409) + (k67 * t336)
-                        - (k16_inv_mu0 * t337)));
-            let t426: f64 = t309
-                * (t351 + t352 + (t210 * t349) + (k69 * t353)
-                    + (k71 * t188_sqrt * t354));
-            let t427: f64 = (t232 * t355)
-                + (t308 * (t351 + t352 + (t209 * t349) + (k67 * t353) - (t192 * t354)));
-            (
-                -(t203 * t222),
-                t144 * t222,
-                -(t207 * t234),
-                t158 * t234,
-                (t27_slip_fl * t219 * t220 * t272 * t273)
-                    - (t139_c_slip_mod * t222 * t259_select)
-                    + (t274 * ((k89 * t275) - t411)) + (t203 * t412) + (t279 * t281),
-                (t58_slip_fr * t231 * t232 * t304 * t305)
-                    - (t148_c_slip_mod * t234 * t293_select)
-                    + (t306 * ((k89 * t307) - t414)) + (t207 * t415) + (t311 * t313),
-                -(t274 * t421) - (t27_slip_fl * t222 * t333) + (t203 * t420)
-                    + (t281 * t339),
-                (t321 * t421) + (t222 * t343) - (t144 * t420) + (t322 * t339),
-                -(t306 * t427) - (t58_slip_fr * t234 * t350) + (t207 * t426)
-                    + (t313 * t356),
-                (t324 * t427) + (t234 * t360) - (t158 * t426) + (t325 * t356),
-                ((t86_slip_rl * t161_c_slip_mod) * (-t376 - t379 + t380 + (k72 * t381)))
-                    - (t86_slip_rl * t367 * t378),
-                (t170 * (t376 + t379 - t380 + (k73 * t381))) + (t378 * t384),
-                ((t107_slip_rr * t173_c_slip_mod) * (-t400 - t403 + t404 + (k72 * t405)))
-                    - (t107_slip_rr * t391 * t402),
-                (t182 * (t400 + t403 - t404 + (k73 * t405))) + (t402 * t408),
-                ((t37_cornering_stiffness * t222) * t438)
-                    + (t321 * ((k92 * t275) + t411)) - (t144 * t412) + (t279 * t322),
-                ((t68_cornering_stiffness * t234) * t439)
-                    + (t324 * ((k92 * t307) + t414)) - (t158 * t415) + (t311 * t325),
-            )
-        } else {
-            let t29_slip_theory_fl: f64 = t25 * t28_inv;
-            let t52: f64 = 1.0 + t29_slip_theory_fl;
-            let t60_slip_theory_fr: f64 = t56 * t59_inv;
-            let t82: f64 = 1.0 + t60_slip_theory_fr;
-            let t88_slip_theory_rl: f64 = t85 * t87_inv;
-            let t109_slip_theory_rr: f64 = t106 * t108_inv;
-            let t143_inv: f64 = 1.0 / (2.0 + (2.0 * t29_slip_theory_fl));
-            let t152_inv: f64 = 1.0 / (2.0 + (2.0 * t60_slip_theory_fr));
-            let t153_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t145 + (t75_sq * t146));
-            let t154: f64 = t152_inv * t153_rsqrt;
-            let t155_lambda: f64 = t151 * t154;
-            let t164_inv: f64 = 1.0 / (2.0 + (2.0 * t88_slip_theory_rl));
-            let t165_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t159 + (t99_sq * t160));
-            let t166: f64 = t164_inv * t165_rsqrt;
-            let t167_lambda: f64 = t163 * t166;
-            let (t169_dugoff_saturation, t432_select) = if t167_lambda < 1.0 {
-                let t168: f64 = 2.0 - t167_lambda;
-                let t382: f64 = t166 * t373;
-                let t383: f64 = (t91_fz_rl * t164_inv)
-                    * ((t165_rsqrt * t165_rsqrt * t165_rsqrt)
-                        * (t364 + (t99_sq * t365)));
-                (
-                    t167_lambda * t168,
-                    (t168 * (t382 + (k73 * t383)))
-                        + (t167_lambda * ((k72 * t383) - t382)),
-                )
-            } else {
-                (1.0, 0.0)
-            };
-            let t176_inv: f64 = 1.0 / (2.0 + (2.0 * t109_slip_theory_rr));
-            let t177_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t120_sq * t172));
-            let t178: f64 = t176_inv * t177_rsqrt;
-            let t179_lambda: f64 = t175 * t178;
-            let (t181_dugoff_saturation, t435_select) = if t179_lambda < 1.0 {
-                let t180: f64 = 2.0 - t179_lambda;
-                let t406: f64 = t178 * t397;
-                let t407: f64 = (t112_fz_rr * t176_inv)
-                    * ((t177_rsqrt * t177_rsqrt * t177_rsqrt)
-                        * (t388 + (t120_sq * t389)));
-                (
-                    t179_lambda * t180,
-                    (t180 * (t406 + (k73 * t407)))
-                        + (t179_lambda * ((k72 * t407) - t406)),
-                )
-            } else {
-                (1.0, 0.0)
-            };
+            let t147: f64 = 1.0 - (calspan_kmu * t146_total_slip);
+            let t148_inv: f64 = t143_inv * t143_inv * t143_inv;
+            let t149_inv: f64 = t143_inv * t143_inv;
+            let t164: f64 = calspan_a0 + t58 + t60 - t57_c_slip;
+            let t165_c_slip_mod: f64 = t57_c_slip + (t72_total_slip * t164);
+            let t166_sq: f64 = t165_c_slip_mod * t165_c_slip_mod;
+            let t167_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t163 + (t69_sq * t166_sq));
+            let t173: f64 = calspan_a0 + t89 + t91 - t88_c_slip;
+            let t174_c_slip_mod: f64 = t88_c_slip + (t102_total_slip * t173);
+            let t175_sq: f64 = t174_c_slip_mod * t174_c_slip_mod;
+            let t176_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t99_sq * t175_sq));
+            let t184_c_slip_mod: f64 = t116_c_slip
+                + (t124_total_slip * (calspan_a0 + t117 + t119 - t116_c_slip));
             let t185_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t137 + (t35_sq * k13_sq_calspan_cs_fz * t45_sq),
+                    k9_sq_force_guard + t182
+                        + (t123_sq * (t184_c_slip_mod * t184_c_slip_mod)),
                 );
-            let t223: f64 = t143_inv * t185_rsqrt;
-            let t224_lambda: f64 = t142 * t223;
-            let t227: f64 = t29_slip_theory_fl * t33_c_slip;
-            let t235: f64 = t60_slip_theory_fr * t64_c_slip;
-            let t282: f64 = t28_inv * t254;
-            let (t226_dugoff_saturation, t287_select, t342_select) = if t224_lambda < 1.0
-            {
-                let t225: f64 = 2.0 - t224_lambda;
-                let t283: f64 = (t32_fz_fl * t185_rsqrt)
-                    * ((t143_inv * t143_inv) * t282);
-                let t284: f64 = t143_inv * (t185_rsqrt * t185_rsqrt * t185_rsqrt);
-                let t285: f64 = (t261 + t263 + (t35_sq * k64 * t267)) * t284;
-                let t286: f64 = t225 * t273;
-                let t340: f64 = t223 * t338;
-                let t341: f64 = t284 * (t330 + (t45_sq * t331));
-                (
-                    t224_lambda * t225,
-                    (k91 * t225 * t283) + (t285 * t286)
-                        + (t224_lambda * ((k90 * t283) + (t280 * t285))),
-                    (t225 * t340) + (t286 * t341)
-                        + (t224_lambda * ((t280 * t341) - t340)),
-                )
-            } else {
-                (1.0, 0.0, 0.0)
-            };
-            let t229: f64 = t52 * t226_dugoff_saturation;
-            let t288: f64 = t226_dugoff_saturation * t282;
-            let t314: f64 = t59_inv * t289;
-            let (t157_dugoff_saturation, t319_select, t359_select) = if t155_lambda < 1.0
-            {
-                let t156: f64 = 2.0 - t155_lambda;
-                let t315: f64 = (t63_fz_fr * t153_rsqrt)
-                    * ((t152_inv * t152_inv) * t314);
-                let t316: f64 = t152_inv * (t153_rsqrt * t153_rsqrt * t153_rsqrt);
-                let t317: f64 = (t295 + t297 + (t208 * t301)) * t316;
-                let t318: f64 = t156 * t305;
-                let t357: f64 = t154 * t355;
-                let t358: f64 = t316 * (t347 + (t75_sq * t348));
-                (
-                    t155_lambda * t156,
-                    (k91 * t156 * t315) + (t317 * t318)
-                        + (t155_lambda * ((k90 * t315) + (t312 * t317))),
-                    (t156 * t357) + (t318 * t358)
-                        + (t155_lambda * ((t312 * t358) - t357)),
-                )
-            } else {
-                (1.0, 0.0, 0.0)
-            };
-            let t237: f64 = t82 * t157_dugoff_saturation;
-            let t320: f64 = t157_dugoff_saturation * t314;
-            let t323: f64 = t52 * t144;
-            let t326: f64 = t82 * t158;
+            let t196_c_slip_mod: f64 = t138_c_slip
+                + (t146_total_slip * (calspan_a0 + t139 + t141 - t138_c_slip));
+            let t197_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t194
+                        + (t145_sq * (t196_c_slip_mod * t196_c_slip_mod)),
+                );
+            let t206: f64 = t5_inv * t74_inv;
+            let t207: f64 = t6_inv * t75_inv;
+            let t208: f64 = k15 * t207;
+            let t209: f64 = t4_inv * t67_inv;
+            let t210: f64 = k16 * t207;
+            let t216: f64 = (t80 * t80) * t96_inv;
+            let t217: f64 = k9_sq_force_guard + t171 + (t172 * t216);
+            let t218_sqrt: f64 = ::vehicle::math::sqrt(t217);
+            let t219_pow: f64 = t217 * t218_sqrt;
+            let t220: f64 = t11_inv * t104_inv;
+            let t221: f64 = k14 * t219_pow * t220;
+            let t222: f64 = t12_inv * t105_inv;
+            let t223: f64 = k15 * t222;
+            let t224: f64 = t10_inv * t97_inv;
+            let t225: f64 = t218_sqrt * t224;
+            let t226: f64 = t221 + (t217 * t223) + t225;
+            let t227: f64 = k16 * t222;
+            let t228_inv: f64 = 1.0 / (1.0 + t221 + (t217 * t227) + (k17 * t225));
+            let t233: f64 = (t109 * t109) * (t111_inv * t111_inv);
+            let t234: f64 = (t131 * t131) * (t133_inv * t133_inv);
+            let t235: f64 = t69_sq * t165_c_slip_mod;
+            let t236: f64 = t51_slip_fl * t165_c_slip_mod;
+            let t241: f64 = t220 * (k64 * t218_sqrt);
+            let t242: f64 = t224 * (1.0 / t218_sqrt);
+            let t243: f64 = t99_sq * t174_c_slip_mod;
+            let t244: f64 = t82_slip_fr * t174_c_slip_mod;
+            let t249: f64 = t110_slip_rl * t184_c_slip_mod;
+            let t251: f64 = t132_slip_rr * t196_c_slip_mod;
+            let t256: f64 = t223 + (0.5 * t242);
+            let t257: f64 = t227 + (k68 * t242);
+            let t258: f64 = t59_sq * t66_inv;
+            let t259: f64 = k9_sq_force_guard + t163
+                + (t65_sq * k13_sq_calspan_cs_fz * t258);
+            let t260_sqrt: f64 = ::vehicle::math::sqrt(t259);
+            let t261_pow: f64 = t259 * t260_sqrt;
+            let t262: f64 = k14 * t206 * t261_pow;
+            let t263: f64 = t209 * t260_sqrt;
+            let t264: f64 = t262 + (t208 * t259) + t263;
+            let t265_inv: f64 = 1.0 / (1.0 + t262 + (t210 * t259) + (k17 * t263));
+            let t266: f64 = t168 * t264;
+            let t267: f64 = t73 * t167_rsqrt;
+            let t268: f64 = t265_inv * t267;
+            let t269: f64 = t266 * t268;
+            let t272: f64 = t177 * t226;
+            let t273: f64 = t103 * t176_rsqrt;
+            let t274: f64 = t228_inv * t273;
+            let t275: f64 = t272 * t274;
+            let t278: f64 = k9_sq_force_guard + t182 + (t183 * t233);
+            let t279_sqrt: f64 = ::vehicle::math::sqrt(t278);
+            let t280_pow: f64 = t278 * t279_sqrt;
+            let t281: f64 = t19_inv * t280_pow;
+            let t282: f64 = k14 * t126_inv * t281;
+            let t283: f64 = t20_inv * t278;
+            let t284: f64 = t127_inv * t283;
+            let t285: f64 = t18_inv * t279_sqrt;
+            let t286: f64 = t121_inv * t285;
+            let t287: f64 = t282 + (k15 * t284) + t286;
+            let t288_inv: f64 = 1.0 / (1.0 + t282 + (k16 * t284) + (k17 * t286));
+            let t289: f64 = k9_sq_force_guard + t194 + (t195 * t234);
+            let t290_sqrt: f64 = ::vehicle::math::sqrt(t289);
+            let t291_pow: f64 = t289 * t290_sqrt;
+            let t292: f64 = t25_inv * t291_pow;
+            let t293: f64 = k14 * t148_inv * t292;
+            let t294: f64 = t26_inv * t289;
+            let t295: f64 = t149_inv * t294;
+            let t296: f64 = t24_inv * t290_sqrt;
+            let t297: f64 = t143_inv * t296;
+            let t298: f64 = t293 + (k15 * t295) + t297;
+            let t299_inv: f64 = 1.0 / (1.0 + t293 + (k16 * t295) + (k17 * t297));
+            let t313: f64 = t310 + t312 + (t49 * k63 * t258 * t303);
+            let t314: f64 = 2.0 * t309;
+            let t315: f64 = (-2.0) * t311;
+            let t317: f64 = t206 * (k64 * t260_sqrt);
+            let t318: f64 = t313 * t317;
+            let t319: f64 = t209 * (1.0 / t260_sqrt);
+            let t320: f64 = (1.0 / t72_total_slip)
+                * ((t71_inv * (t314 + t315 + (2.0 * t316)))
+                    - (t70 * (t71_inv * t71_inv) * (t314 + t315)));
+            let t321: f64 = t164 * t320;
+            let t322: f64 = t51_slip_fl * t269;
+            let t323: f64 = t265_inv * t266;
+            let t324: f64 = t320 * (t167_rsqrt * t323);
+            let t325: f64 = t168 * t268;
+            let t326: f64 = t236 * t325;
+            let t327: f64 = t266 * (t267 * (t265_inv * t265_inv));
+            let t328: f64 = t236 * t327;
+            let t329: f64 = t323 * (t73 * (t167_rsqrt * t167_rsqrt * t167_rsqrt));
+            let t330: f64 = (t310 + t312 + (2.0 * t166_sq * t316) + (t235 * t321))
+                * t329;
+            let t345: f64 = t342 + t344 + (t80 * t96_inv * t255 * t336);
+            let t346: f64 = 2.0 * t341;
+            let t347: f64 = (-2.0) * t343;
+            let t349: f64 = t241 * t345;
+            let t350: f64 = (1.0 / t102_total_slip)
+                * ((t101_inv * (t346 + t347 + (2.0 * t348)))
+                    - (t100 * (t101_inv * t101_inv) * (t346 + t347)));
+            let t351: f64 = t173 * t350;
+            let t352: f64 = t82_slip_fr * t275;
+            let t353: f64 = t228_inv * t272;
+            let t354: f64 = t350 * (t176_rsqrt * t353);
+            let t355: f64 = t177 * t274;
+            let t356: f64 = t244 * t355;
+            let t357: f64 = t272 * ((t228_inv * t228_inv) * t273);
+            let t358: f64 = t244 * t357;
+            let t359: f64 = t353 * (t103 * (t176_rsqrt * t176_rsqrt * t176_rsqrt));
+            let t360: f64 = (t342 + t344 + (2.0 * t175_sq * t348) + (t243 * t351))
+                * t359;
+            let t366: f64 = t170 * t325;
+            let t367: f64 = t170 * t327;
+            let t369: f64 = t181 * t355;
+            let t370: f64 = t181 * t357;
+            let t377: f64 = t375 + (t65_sq * t66_inv * t376);
+            let t378: f64 = t152 + (t72_total_slip * (t153 + t373 - t152));
+            let t379: f64 = t317 * t377;
+            let t380: f64 = k65 * t261_pow;
+            let t381: f64 = t5_inv * (t67_inv * t67_inv * t67_inv * t67_inv) * t151
+                * t380;
+            let t382: f64 = (t6_inv * t259) * (t74_inv * t151);
+            let t383: f64 = (t4_inv * t260_sqrt) * (t75_inv * t151);
+            let t385: f64 = t264 * t268;
+            let t386: f64 = t236 * t385;
+            let t387: f64 = t329 * (t375 + (2.0 * t235 * t378));
+            let t392: f64 = t170 * t385;
+            let t399: f64 = t397 + (t216 * t398);
+            let t400: f64 = t155 + (t102_total_slip * (t156 + t395 - t155));
+            let t401: f64 = t241 * t399;
+            let t402: f64 = k65 * t219_pow;
+            let t403: f64 = t11_inv * (t97_inv * t97_inv * t97_inv * t97_inv) * t154
+                * t402;
+            let t404: f64 = (t12_inv * t217) * (t104_inv * t154);
+            let t405: f64 = (t10_inv * t218_sqrt) * (t105_inv * t154);
+            let t407: f64 = t226 * t274;
+            let t408: f64 = t244 * t407;
+            let t409: f64 = t359 * (t397 + (2.0 * t243 * t400));
+            let t413: f64 = t181 * t407;
+            let t420: f64 = t418 + (t233 * t419);
+            let t421: f64 = t158 + (t124_total_slip * (t159 + t416 - t158));
+            let t422: f64 = t19_inv * t126_inv * k64 * t279_sqrt * t420;
+            let t423: f64 = k65 * (t121_inv * t121_inv * t121_inv * t121_inv) * t157
+                * t281;
+            let t424: f64 = (t20_inv * t127_inv) * t420;
+            let t425: f64 = t283 * (t126_inv * t157);
+            let t426: f64 = (t18_inv * t121_inv) * ((1.0 / t279_sqrt) * t420);
+            let t427: f64 = t285 * (t127_inv * t157);
+            let t429: f64 = t125 * t185_rsqrt;
+            let t430: f64 = t287 * t429;
+            let t431: f64 = t288_inv * t430;
+            let t432: f64 = t249 * t431;
+            let t433: f64 = t186 * t288_inv;
+            let t434: f64 = t430 * t433;
+            let t435: f64 = t429 * t433;
+            let t436: f64 = (t422 + t423 + (k15 * t424) + (k66 * t425) + (0.5 * t426)
+                - t427) * t435;
+            let t437: f64 = t430 * (t186 * (t288_inv * t288_inv));
+            let t438: f64 = (t422 + t423 + (k16 * t424) + (k67 * t425) + (k68 * t426)
+                + (k69 * t427)) * t437;
+            let t439: f64 = ((t185_rsqrt * t185_rsqrt * t185_rsqrt)
+                * (t418 + (2.0 * t123_sq * t184_c_slip_mod * t421)))
+                * (t433 * (t125 * t287));
+            let t443: f64 = t193 * t431;
+            let t451: f64 = t449 + (t234 * t450);
+            let t452: f64 = t161 + (t146_total_slip * (t162 + t447 - t161));
+            let t453: f64 = t25_inv * t148_inv * k64 * t290_sqrt * t451;
+            let t454: f64 = k65 * (t143_inv * t143_inv * t143_inv * t143_inv) * t160
+                * t292;
+            let t455: f64 = (t26_inv * t149_inv) * t451;
+            let t456: f64 = t294 * (t148_inv * t160);
+            let t457: f64 = (t24_inv * t143_inv) * ((1.0 / t290_sqrt) * t451);
+            let t458: f64 = t296 * (t149_inv * t160);
+            let t460: f64 = t147 * t197_rsqrt;
+            let t461: f64 = t298 * t460;
+            let t462: f64 = t299_inv * t461;
+            let t463: f64 = t251 * t462;
+            let t464: f64 = t198 * t299_inv;
+            let t465: f64 = t461 * t464;
+            let t466: f64 = t460 * t464;
+            let t467: f64 = (t453 + t454 + (k15 * t455) + (k66 * t456) + (0.5 * t457)
+                - t458) * t466;
+            let t468: f64 = t461 * (t198 * (t299_inv * t299_inv));
+            let t469: f64 = (t453 + t454 + (k16 * t455) + (k67 * t456) + (k68 * t457)
+                + (k69 * t458)) * t468;
+            let t470: f64 = ((t197_rsqrt * t197_rsqrt * t197_rsqrt)
+                * (t449 + (2.0 * t145_sq * t196_c_slip_mod * t452)))
+                * (t464 * (t147 * t298));
+            let t474: f64 = t205 * t462;
+            let t477: f64 = t27_select * (t4_inv * t4_inv * t4_inv * t4_inv) * t74_inv
+                * t380;
+            let t478: f64 = (t5_inv * t27_select) * (t75_inv * t259);
+            let t479: f64 = (t6_inv * t27_select) * (t67_inv * t260_sqrt);
+            let t480: f64 = t477 + (k66 * t478) - t479;
+            let t481: f64 = t477 + (k67 * t478) + (k69 * t479);
+            let t488: f64 = t28_select * (t10_inv * t10_inv * t10_inv * t10_inv)
+                * t104_inv * t402;
+            let t489: f64 = (t11_inv * t28_select) * (t105_inv * t217);
+            let t490: f64 = (t12_inv * t28_select) * (t97_inv * t218_sqrt);
+            let t491: f64 = t488 + (k66 * t489) - t490;
+            let t492: f64 = t488 + (k67 * t489) + (k69 * t490);
+            let t499: f64 = t29_select * (t18_inv * t18_inv * t18_inv * t18_inv)
+                * t126_inv * k65 * t280_pow;
+            let t500: f64 = (t19_inv * t29_select) * (t127_inv * t278);
+            let t501: f64 = (t20_inv * t29_select) * (t121_inv * t279_sqrt);
+            let t503: f64 = t435 * (t499 + (k66 * t500) - t501);
+            let t504: f64 = t437 * (t499 + (k67 * t500) + (k69 * t501));
+            let t506: f64 = t30_select * (t24_inv * t24_inv * t24_inv * t24_inv)
+                * t148_inv * k65 * t291_pow;
+            let t507: f64 = (t25_inv * t30_select) * (t149_inv * t289);
+            let t508: f64 = (t26_inv * t30_select) * (t143_inv * t290_sqrt);
+            let t510: f64 = t466 * (t506 + (k66 * t507) - t508);
+            let t511: f64 = t468 * (t506 + (k67 * t507) + (k69 * t508));
+            let t513: f64 = t208 + (0.5 * t319);
+            let t514: f64 = t318 + (t313 * t513);
+            let t515: f64 = t210 + (k68 * t319);
+            let t516: f64 = t318 + (t313 * t515);
+            let t518: f64 = t349 + (t256 * t345);
+            let t519: f64 = t349 + (t257 * t345);
+            let t524: f64 = t379 + t381 + (t377 * t513) + (k66 * t382) - t383;
+            let t525: f64 = t379 + t381 + (t377 * t515) + (k67 * t382) + (k69 * t383);
+            let t530: f64 = t401 + t403 + (t256 * t399) + (k66 * t404) - t405;
+            let t531: f64 = t401 + t403 + (t257 * t399) + (k67 * t404) + (k69 * t405);
             (
-                -(t226_dugoff_saturation * t227),
-                t144 * t229,
-                -(t157_dugoff_saturation * t235),
-                t158 * t237,
-                -(t33_c_slip * t288) - (t227 * t287_select),
-                -(t64_c_slip * t320) - (t235 * t319_select),
-                -(t29_slip_theory_fl * t126 * t226_dugoff_saturation)
-                    - (t227 * t342_select),
-                (t229 * t343) + (t323 * t342_select),
-                -(t60_slip_theory_fr * t129 * t157_dugoff_saturation)
-                    - (t235 * t359_select),
-                (t237 * t360) + (t326 * t359_select),
-                -(t88_slip_theory_rl
-                    * ((t132 * t169_dugoff_saturation) + (t92_c_slip * t432_select))),
-                (1.0 + t88_slip_theory_rl)
-                    * ((t169_dugoff_saturation * t384) + (t170 * t432_select)),
-                -(t109_slip_theory_rr
-                    * ((t135 * t181_dugoff_saturation) + (t113_c_slip * t435_select))),
-                (1.0 + t109_slip_theory_rr)
-                    * ((t181_dugoff_saturation * t408) + (t182 * t435_select)),
-                ((t37_cornering_stiffness * t229) * t438) + (t144 * t288)
-                    + (t287_select * t323),
-                ((t68_cornering_stiffness * t237) * t439) + (t158 * t320)
-                    + (t319_select * t326),
+                -(t236 * t269),
+                t170 * t269,
+                -(t244 * t275),
+                t181 * t275,
+                -(t386 * t482) - (t326 * t480) + (t328 * t481),
+                (t392 * t482) + (t366 * t480) - (t367 * t481),
+                -(t408 * t493) - (t356 * t491) + (t358 * t492),
+                (t413 * t493) + (t369 * t491) - (t370 * t492),
+                -(t165_c_slip_mod * t269 * t308_select) - (0.5 * t321 * t322)
+                    + (t236 * ((k83 * t324) + (0.5 * t330))) - (t514 * t326)
+                    + (t516 * t328),
+                -(t174_c_slip_mod * t275 * t340_select) - (0.5 * t351 * t352)
+                    + (t244 * ((k83 * t354) + (0.5 * t360))) - (t518 * t356)
+                    + (t519 * t358),
+                -(t384 * t386) - (t322 * t378) - (t326 * t524) + (t328 * t525)
+                    + (0.5 * t236 * t387),
+                (t384 * t392) + (t269 * t393) + (t366 * t524) - (t367 * t525)
+                    - (0.5 * t170 * t387),
+                -(t406 * t408) - (t352 * t400) - (t356 * t530) + (t358 * t531)
+                    + (0.5 * t244 * t409),
+                (t406 * t413) + (t275 * t414) + (t369 * t530) - (t370 * t531)
+                    - (0.5 * t181 * t409),
+                -(t428 * t432) - (t110_slip_rl * t421 * t434)
+                    + (t249 * (t438 - t436 + (0.5 * t439))),
+                (t428 * t443) + (t434 * t444) + (t193 * (t436 - t438 - (0.5 * t439))),
+                -(t459 * t463) - (t132_slip_rr * t452 * t465)
+                    + (t251 * (t469 - t467 + (0.5 * t470))),
+                (t459 * t474) + (t465 * t475) + (t205 * (t467 - t469 - (0.5 * t470))),
+                (t249 * (t504 - t503)) - (t432 * t502),
+                (t443 * t502) + (t193 * (t503 - t504)),
+                (t251 * (t511 - t510)) - (t463 * t509),
+                (t474 * t509) + (t205 * (t510 - t511)),
+                ((t61_cornering_stiffness * t269) * t544)
+                    + (t170 * ((k84 * t324) - (0.5 * t330))) + (t514 * t366)
+                    - (t516 * t367),
+                ((t92_cornering_stiffness * t275) * t545)
+                    + (t181 * ((k84 * t354) - (0.5 * t360))) + (t518 * t369)
+                    - (t519 * t370),
+            )
+        } else {
+            let t53_slip_theory_fl: f64 = t49 * t52_inv;
+            let t76: f64 = 1.0 + t53_slip_theory_fl;
+            let t84_slip_theory_fr: f64 = t80 * t83_inv;
+            let t106: f64 = 1.0 + t84_slip_theory_fr;
+            let t112_slip_theory_rl: f64 = t109 * t111_inv;
+            let t128: f64 = 1.0 + t112_slip_theory_rl;
+            let t134_slip_theory_rr: f64 = t131 * t133_inv;
+            let t150: f64 = 1.0 + t134_slip_theory_rr;
+            let t169_inv: f64 = 1.0 / (2.0 + (2.0 * t53_slip_theory_fl));
+            let t178_inv: f64 = 1.0 / (2.0 + (2.0 * t84_slip_theory_fr));
+            let t179_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t99_sq * t172));
+            let t187_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
+            let t188_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t182 + (t123_sq * t183));
+            let t189: f64 = t187_inv * t188_rsqrt;
+            let t190_lambda: f64 = t186 * t189;
+            let (t192_dugoff_saturation, t442_select, t505_select) = if t190_lambda < 1.0
+            {
+                let t191: f64 = 2.0 - t190_lambda;
+                let t440: f64 = (t187_inv * (t188_rsqrt * t188_rsqrt * t188_rsqrt))
+                    * (t186 * (t418 + (t123_sq * t419)));
+                let t441: f64 = t189 * t191;
+                (
+                    t190_lambda * t191,
+                    (t428 * t441) - (0.5 * t191 * t440)
+                        + (t190_lambda * ((0.5 * t440) - (t189 * t428))),
+                    (t441 * t502)
+                        - (t16_mu_road_rl * t29_select * t118_sq * (t187_inv * t187_inv)
+                            * (t188_rsqrt * t188_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0)
+            };
+            let t199_inv: f64 = 1.0 / (2.0 + (2.0 * t134_slip_theory_rr));
+            let t200_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t194 + (t145_sq * t195));
+            let t201: f64 = t199_inv * t200_rsqrt;
+            let t202_lambda: f64 = t198 * t201;
+            let (t204_dugoff_saturation, t473_select, t512_select) = if t202_lambda < 1.0
+            {
+                let t203: f64 = 2.0 - t202_lambda;
+                let t471: f64 = (t199_inv * (t200_rsqrt * t200_rsqrt * t200_rsqrt))
+                    * (t198 * (t449 + (t145_sq * t450)));
+                let t472: f64 = t201 * t203;
+                (
+                    t202_lambda * t203,
+                    (t459 * t472) - (0.5 * t203 * t471)
+                        + (t202_lambda * ((0.5 * t471) - (t201 * t459))),
+                    (t472 * t509)
+                        - (t23_mu_road_rr * t30_select * t140_sq * (t199_inv * t199_inv)
+                            * (t200_rsqrt * t200_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0)
+            };
+            let t211_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t163 + (t59_sq * k13_sq_calspan_cs_fz * t69_sq),
+                );
+            let t212: f64 = t168 * t169_inv;
+            let t213_lambda: f64 = t211_rsqrt * t212;
+            let t229: f64 = t177 * t178_inv;
+            let t230_lambda: f64 = t179_rsqrt * t229;
+            let t239: f64 = t53_slip_theory_fl * t57_c_slip;
+            let t247: f64 = t84_slip_theory_fr * t88_c_slip;
+            let t250: f64 = t112_slip_theory_rl * t116_c_slip;
+            let t252: f64 = t134_slip_theory_rr * t138_c_slip;
+            let t332: f64 = t52_inv * t303;
+            let (t215_dugoff_saturation, t334_select, t391_select, t483_select) = if t213_lambda
+                < 1.0
+            {
+                let t214: f64 = 2.0 - t213_lambda;
+                let t237: f64 = t212 * (t211_rsqrt * t211_rsqrt * t211_rsqrt);
+                let t238: f64 = t214 * t237;
+                let t253_inv: f64 = t169_inv * t169_inv;
+                let t331: f64 = t310 + t312 + (t59_sq * k63 * t316);
+                let t333: f64 = (t211_rsqrt * t253_inv) * (t168 * t332);
+                let t388: f64 = t375 + (t69_sq * t376);
+                let t389: f64 = t169_inv * t211_rsqrt;
+                let t390: f64 = t214 * t389;
+                (
+                    t213_lambda * t214,
+                    -(2.0 * t214 * t333) - (0.5 * t238 * t331)
+                        + (t213_lambda * ((2.0 * t333) + (0.5 * t237 * t331))),
+                    (t384 * t390) - (0.5 * t238 * t388)
+                        + (t213_lambda * ((0.5 * t237 * t388) - (t384 * t389))),
+                    (t390 * t482)
+                        - (t3_mu_road_fl * t27_select * t59_sq * t253_inv
+                            * (t211_rsqrt * t211_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0)
+            };
+            let t240: f64 = t76 * t215_dugoff_saturation;
+            let t335: f64 = t215_dugoff_saturation * t332;
+            let t362: f64 = t83_inv * t336;
+            let (t232_dugoff_saturation, t364_select, t412_select, t494_select) = if t230_lambda
+                < 1.0
+            {
+                let t180: f64 = t178_inv * t179_rsqrt;
+                let t231: f64 = 2.0 - t230_lambda;
+                let t245: f64 = t229 * (t179_rsqrt * t179_rsqrt * t179_rsqrt);
+                let t246: f64 = t231 * t245;
+                let t254_inv: f64 = t178_inv * t178_inv;
+                let t361: f64 = t342 + t344 + (t255 * t348);
+                let t363: f64 = (t179_rsqrt * t254_inv) * (t177 * t362);
+                let t410: f64 = t397 + (t99_sq * t398);
+                let t411: f64 = t180 * t231;
+                (
+                    t230_lambda * t231,
+                    -(2.0 * t231 * t363) - (0.5 * t246 * t361)
+                        + (t230_lambda * ((2.0 * t363) + (0.5 * t245 * t361))),
+                    (t406 * t411) - (0.5 * t246 * t410)
+                        + (t230_lambda * ((0.5 * t245 * t410) - (t180 * t406))),
+                    (t411 * t493)
+                        - (t9_mu_road_fr * t28_select * t90_sq * t254_inv
+                            * (t179_rsqrt * t179_rsqrt)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0)
+            };
+            let t248: f64 = t106 * t232_dugoff_saturation;
+            let t365: f64 = t232_dugoff_saturation * t362;
+            let t368: f64 = t76 * t170;
+            let t371: f64 = t106 * t181;
+            let t445: f64 = t128 * t193;
+            let t476: f64 = t150 * t205;
+            (
+                -(t215_dugoff_saturation * t239),
+                t170 * t240,
+                -(t232_dugoff_saturation * t247),
+                t181 * t248,
+                -(t239 * t483_select),
+                t368 * t483_select,
+                -(t247 * t494_select),
+                t371 * t494_select,
+                -(t57_c_slip * t335) - (t239 * t334_select),
+                -(t88_c_slip * t365) - (t247 * t364_select),
+                -(t53_slip_theory_fl * t152 * t215_dugoff_saturation)
+                    - (t239 * t391_select),
+                (t240 * t393) + (t368 * t391_select),
+                -(t84_slip_theory_fr * t155 * t232_dugoff_saturation)
+                    - (t247 * t412_select),
+                (t248 * t414) + (t371 * t412_select),
+                -(t112_slip_theory_rl * t158 * t192_dugoff_saturation)
+                    - (t250 * t442_select),
+                (t128 * t192_dugoff_saturation * t444) + (t442_select * t445),
+                -(t134_slip_theory_rr * t161 * t204_dugoff_saturation)
+                    - (t252 * t473_select),
+                (t150 * t204_dugoff_saturation * t475) + (t473_select * t476),
+                -(t250 * t505_select),
+                t445 * t505_select,
+                -(t252 * t512_select),
+                t476 * t512_select,
+                ((t61_cornering_stiffness * t240) * t544) + (t170 * t335)
+                    + (t334_select * t368),
+                ((t92_cornering_stiffness * t248) * t545) + (t181 * t365)
+                    + (t364_select * t371),
             )
         };
-        let t417: f64 = t413_select + t416_select;
-        let t418: f64 = t228_fx_fl + t236_fx_fr;
-        let t419: f64 = t230_fy_fl + t238_fy_fr;
-        let t424: f64 = (t8_cos * t422_select) - (t9_sin * t423_select);
-        let t425: f64 = (t9_sin * t422_select) + (t8_cos * t423_select);
-        let t430: f64 = (t8_cos * t428_select) - (t9_sin * t429_select);
-        let t431: f64 = (t9_sin * t428_select) + (t8_cos * t429_select);
-        let t442: f64 = t440_select + t441_select;
-        let t443: f64 = (t8_cos * t417) - (t251 * t418) - (t252 * t419)
-            - (t9_sin * t442);
-        let t444: f64 = (t252 * t418) + (t9_sin * t417) - (t251 * t419)
-            + (t8_cos * t442);
+        let t486: f64 = (t32_cos * t484_select) - (t33_sin * t485_select);
+        let t487: f64 = (t33_sin * t484_select) + (t32_cos * t485_select);
+        let t497: f64 = (t32_cos * t495_select) - (t33_sin * t496_select);
+        let t498: f64 = (t33_sin * t495_select) + (t32_cos * t496_select);
+        let t521: f64 = t517_select + t520_select;
+        let t522: f64 = t270_fx_fl + t276_fx_fr;
+        let t523: f64 = t271_fy_fl + t277_fy_fr;
+        let t528: f64 = (t32_cos * t526_select) - (t33_sin * t527_select);
+        let t529: f64 = (t33_sin * t526_select) + (t32_cos * t527_select);
+        let t534: f64 = (t32_cos * t532_select) - (t33_sin * t533_select);
+        let t535: f64 = (t33_sin * t532_select) + (t32_cos * t533_select);
+        let t548: f64 = t546_select + t547_select;
+        let t549: f64 = (t32_cos * t521) - (t300 * t522) - (t301 * t523)
+            - (t33_sin * t548);
+        let t550: f64 = (t301 * t522) + (t33_sin * t521) - (t300 * t523)
+            + (t32_cos * t548);
         res[(0, 0)] = 1.0;
         res[(1, 0)] = k0_inv_steering_ratio;
-        res[(2, 0)] = k51_inv * t444;
-        res[(2, 9)] = k51_inv * t425;
-        res[(2, 10)] = k51_inv * t431;
-        res[(2, 11)] = k51_inv * t434_select;
-        res[(2, 12)] = k51_inv * t437_select;
-        res[(3, 0)] = k51_inv * t443;
-        res[(3, 9)] = k51_inv * t424;
-        res[(3, 10)] = k51_inv * t430;
-        res[(3, 11)] = k51_inv * t433_select;
-        res[(3, 12)] = k51_inv * t436_select;
-        res[(8, 9)] = t125;
-        res[(9, 10)] = t128;
-        res[(10, 11)] = t131;
-        res[(11, 12)] = t134;
-        res[(13, 0)] = -(k87 * t443);
-        res[(13, 9)] = -(k87 * t424);
-        res[(13, 10)] = -(k87 * t430);
-        res[(13, 11)] = -(k87 * t433_select);
-        res[(13, 12)] = -(k87 * t436_select);
-        res[(14, 0)] = k88 * t444;
-        res[(14, 9)] = k88 * t425;
-        res[(14, 10)] = k88 * t431;
-        res[(14, 11)] = k88 * t434_select;
-        res[(14, 12)] = k88 * t437_select;
-        res[(19, 0)] = t47_inv * t438;
-        res[(20, 0)] = t77_inv * t439;
-        res[(23, 0)] = t259_select;
-        res[(24, 0)] = t293_select;
-        res[(27, 0)] = t413_select;
-        res[(27, 9)] = t422_select;
-        res[(28, 0)] = t416_select;
-        res[(28, 10)] = t428_select;
-        res[(29, 11)] = t433_select;
-        res[(30, 12)] = t436_select;
-        res[(31, 0)] = t440_select;
-        res[(31, 9)] = t423_select;
-        res[(32, 0)] = t441_select;
-        res[(32, 10)] = t429_select;
-        res[(33, 11)] = t434_select;
-        res[(34, 12)] = t437_select;
+        res[(2, 0)] = k50_inv * t550;
+        res[(2, 9)] = k50_inv * t529;
+        res[(2, 10)] = k50_inv * t535;
+        res[(2, 11)] = k50_inv * t537_select;
+        res[(2, 12)] = k50_inv * t539_select;
+        res[(2, 13)] = k50_inv * t487;
+        res[(2, 14)] = k50_inv * t498;
+        res[(2, 15)] = k50_inv * t541_select;
+        res[(2, 16)] = k50_inv * t543_select;
+        res[(3, 0)] = k50_inv * t549;
+        res[(3, 9)] = k50_inv * t528;
+        res[(3, 10)] = k50_inv * t534;
+        res[(3, 11)] = k50_inv * t536_select;
+        res[(3, 12)] = k50_inv * t538_select;
+        res[(3, 13)] = k50_inv * t486;
+        res[(3, 14)] = k50_inv * t497;
+        res[(3, 15)] = k50_inv * t540_select;
+        res[(3, 16)] = k50_inv * t542_select;
+        res[(8, 9)] = t151;
+        res[(9, 10)] = t154;
+        res[(10, 11)] = t157;
+        res[(11, 12)] = t160;
+        res[(13, 0)] = -(k81 * t549);
+        res[(13, 9)] = -(k81 * t528);
+        res[(13, 10)] = -(k81 * t534);
+        res[(13, 11)] = -(k81 * t536_select);
+        res[(13, 12)] = -(k81 * t538_select);
+        res[(13, 13)] = -(k81 * t486);
+        res[(13, 14)] = -(k81 * t497);
+        res[(13, 15)] = -(k81 * t540_select);
+        res[(13, 16)] = -(k81 * t542_select);
+        res[(14, 0)] = k82 * t550;
+        res[(14, 9)] = k82 * t529;
+        res[(14, 10)] = k82 * t535;
+        res[(14, 11)] = k82 * t537_select;
+        res[(14, 12)] = k82 * t539_select;
+        res[(14, 13)] = k82 * t487;
+        res[(14, 14)] = k82 * t498;
+        res[(14, 15)] = k82 * t541_select;
+        res[(14, 16)] = k82 * t543_select;
+        res[(19, 0)] = t71_inv * t544;
+        res[(20, 0)] = t101_inv * t545;
+        res[(23, 0)] = t308_select;
+        res[(24, 0)] = t340_select;
+        res[(27, 0)] = t517_select;
+        res[(27, 9)] = t526_select;
+        res[(27, 13)] = t484_select;
+        res[(28, 0)] = t520_select;
+        res[(28, 10)] = t532_select;
+        res[(28, 14)] = t495_select;
+        res[(29, 11)] = t536_select;
+        res[(29, 15)] = t540_select;
+        res[(30, 12)] = t538_select;
+        res[(30, 16)] = t542_select;
+        res[(31, 0)] = t546_select;
+        res[(31, 9)] = t527_select;
+        res[(31, 13)] = t485_select;
+        res[(32, 0)] = t547_select;
+        res[(32, 10)] = t533_select;
+        res[(32, 14)] = t496_select;
+        res[(33, 11)] = t537_select;
+        res[(33, 15)] = t541_select;
+        res[(34, 12)] = t539_select;
+        res[(34, 16)] = t543_select;
         res
     }
 }
-::vehicle::__dyn_model!(Hmmwv14Published, 28, 13, 35);
+::vehicle::__dyn_model!(Hmmwv14Published, 28, 17, 35);

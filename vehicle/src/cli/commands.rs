@@ -14,7 +14,7 @@ use super::{load_params, println, run_to_files, Failure, Loaded, OutputPaths, Pa
 use crate::sim::{
     describe_stop, equilibrium, modal_table, modes, params_to_toml, plot_signals, value_text,
     CsvRecorder, EquilibriumTolerance, InputTable, MemoryRecorder, Method, RunEnd, RunSpec,
-    StateSpace,
+    StateSpace, Stops,
 };
 use crate::Model;
 
@@ -314,7 +314,7 @@ where
             &mut table,
             x0,
             &spec,
-            None,
+            Stops::default(),
             &paths,
             &mut manifest,
             csv,
@@ -326,7 +326,7 @@ where
             &mut base.clone(),
             x0,
             &spec,
-            None,
+            Stops::default(),
             &paths,
             &mut manifest,
             csv,

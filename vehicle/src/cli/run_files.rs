@@ -11,9 +11,7 @@ use nalgebra::{Const, DimMin, SVector};
 
 use super::{ctrl_c_flag, Failure, OutputPaths};
 use crate::integrate::{Inputs, IntegrationError};
-use crate::sim::{
-    run, DivergenceTest, Manifest, Method, Recorder, RunEnd, RunReport, RunSpec, Stops,
-};
+use crate::sim::{run, Manifest, Method, Recorder, RunEnd, RunReport, RunSpec, Stops};
 use crate::Model;
 
 /// What a run written to files did.
@@ -54,15 +52,16 @@ fn write_manifest(manifest: &Manifest, path: &Path) -> Result<(), Failure> {
 }
 
 /// Runs `model` into the files of `paths`: `csv` makes the CSV recorder on the opened
-/// file, `others` record beside it, `describe` words a divergence. `manifest` gets the
-/// integrator, then how the run ended.
+/// file, `others` record beside it, `describe` words a divergence; `stops` are the
+/// caller's divergence test and end condition (Ctrl-C is added here). `manifest` gets
+/// the integrator, then how the run ended.
 #[allow(clippy::too_many_arguments)]
 pub fn run_to_files<M, I, C, E, const NX: usize, const NU: usize, const NY: usize>(
     model: &M,
     inputs: &mut I,
     x0: SVector<f64, NX>,
     spec: &RunSpec,
-    diverged: Option<DivergenceTest<'_, NX>>,
+    stops: Stops<'_, NX>,
     paths: &OutputPaths,
     manifest: &mut Manifest,
     csv: impl FnOnce(BufWriter<File>) -> C,
@@ -88,8 +87,8 @@ where
         .map_err(|error| Failure::Io(format!("cannot write `{}`: {error}", paths.csv.display())))?;
     let mut recorders = (csv(BufWriter::new(file)), others);
     let stops = Stops {
-        diverged,
         cancel: ctrl_c_flag(),
+        ..stops
     };
     let report = run(model, inputs, x0, spec, stops, &mut recorders)
         .map_err(|error| Failure::BadInput(error.to_string()))?;

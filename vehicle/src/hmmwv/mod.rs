@@ -112,6 +112,9 @@ macro_rules! hmmwv_model {
                 input brake[corner]: N*m;
                 /// Road height under each tire.
                 input road[corner]: m;
+                /// Road friction under each tire minus μ0: 0 on the nominal road; split-μ
+                /// roads and friction along the road give it per tire.
+                input mu_change[corner]: 1;
 
                 coord zs: m;
                 coord theta: rad;
@@ -151,26 +154,28 @@ macro_rules! hmmwv_model {
                 let slip[corner] = ((vwx[corner] - rolling[corner]) / speed_abs[corner]).min(slip_max);
                 /// Theoretical slip S/(1 − S) in its traction-safe form (§2.3).
                 let slip_theory[corner] = (vwx[corner] - rolling[corner]) / rolling_pos[corner];
+                /// Road friction coefficient under each tire, kept above 0.01.
+                let mu_road[corner] = (mu0 + mu_change[corner]).max(0.01);
                 let fz_raw[corner] = fz0[corner] + kt * (road[corner] - zu[corner]);
                 /// Tire normal load, smoothly clipped at lift-off.
                 let fz[corner] = 0.5 * (fz_raw[corner] + (fz_raw[corner].powi(2) + force_guard.powi(2)).sqrt());
                 /// Longitudinal tire force, traction positive (the laws give braking force).
                 let fx[corner] = if tire_law < 0.5 {
-                    -calspan_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                    -calspan_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
                 } else {
-                    -dugoff_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                    -dugoff_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
                 };
                 /// Lateral tire force.
                 let fy[corner] = if tire_law < 0.5 {
-                    calspan_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                    calspan_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
                 } else {
-                    dugoff_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner])
+                    dugoff_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
                 };
 
                 /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))
                 /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.
-                fn dugoff_saturation(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> 1 {
-                    let lambda = mu0 * fz
+                fn dugoff_saturation(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> 1 {
+                    let lambda = friction * fz
                         / (2.0 * (1.0 + slip_theory)
                             * ((calspan_cs_fz * fz * slip).powi(2)
                                 + (cornering_stiffness(fz) * tan_alpha).powi(2)
@@ -179,13 +184,13 @@ macro_rules! hmmwv_model {
                     if lambda < 1.0 { lambda * (2.0 - lambda) } else { 1.0 }
                 }
                 /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).
-                fn dugoff_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> N {
-                    calspan_cs_fz * fz * slip_theory * dugoff_saturation(tan_alpha, slip, slip_theory, fz)
+                fn dugoff_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
+                    calspan_cs_fz * fz * slip_theory * dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)
                 }
                 /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).
-                fn dugoff_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> N {
+                fn dugoff_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
                     cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory)
-                        * dugoff_saturation(tan_alpha, slip, slip_theory, fz)
+                        * dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)
                 }
                 /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).
                 fn cornering_stiffness(fz: N) -> N/rad {
@@ -201,26 +206,26 @@ macro_rules! hmmwv_model {
                     ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) + 0.000001).sqrt()
                 }
                 /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.
-                fn calspan_scale(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> 1 {
+                fn calspan_scale(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> 1 {
                     let c_alpha = cornering_stiffness(fz);
                     let c_slip = calspan_cs_fz * fz;
                     let sigma = 3.141592653589793 / 4.0
                         * ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) + force_guard.powi(2)).sqrt()
-                        / (mu0 * fz);
+                        / (friction * fz);
                     let c_slip_mod = c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip);
-                    let mu = mu0 * (1.0 - calspan_kmu * total_slip(tan_alpha, slip));
-                    mu * fz * saturation(sigma)
+                    let mu_slip = friction * (1.0 - calspan_kmu * total_slip(tan_alpha, slip));
+                    mu_slip * fz * saturation(sigma)
                         / ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) + force_guard.powi(2)).sqrt()
                 }
                 /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).
-                fn calspan_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> N {
-                    calspan_scale(tan_alpha, slip, slip_theory, fz) * cornering_stiffness(fz) * tan_alpha
+                fn calspan_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
+                    calspan_scale(tan_alpha, slip, slip_theory, fz, friction) * cornering_stiffness(fz) * tan_alpha
                 }
                 /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).
-                fn calspan_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N) -> N {
+                fn calspan_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
                     let c_slip = calspan_cs_fz * fz;
                     let c_alpha = cornering_stiffness(fz);
-                    calspan_scale(tan_alpha, slip, slip_theory, fz) * (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip
+                    calspan_scale(tan_alpha, slip, slip_theory, fz, friction) * (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip
                 }
 
                 /// Tire forces at the contact patches, in the (steered) wheel frames.

@@ -1,7 +1,8 @@
-//! A measured road profile: a CSV file `distance_m,left_m,right_m` (header, then one row
-//! per point, distances strictly increasing, `#` lines are comments, heights within
-//! ±[`PROFILE_HEIGHT_LIMIT_M`]), interpolated linearly between points and held at its
-//! first and last heights beyond them.
+//! Values of both wheel tracks along a road, read from CSV (a header, then one row per
+//! point, distances strictly increasing, `#` lines are comments), interpolated linearly
+//! between points and held at the first and last values beyond them: a measured road
+//! profile `distance_m,left_m,right_m` (heights within ±[`PROFILE_HEIGHT_LIMIT_M`]),
+//! and a road's friction `distance_m,mu_left,mu_right` (within a stated range).
 
 use std::fmt;
 use std::fs::File;
@@ -11,7 +12,9 @@ use std::path::Path;
 use super::{RoadProfile, Track};
 
 /// The header a profile file must start with.
-const COLUMNS: [&str; 3] = ["distance_m", "left_m", "right_m"];
+const PROFILE_COLUMNS: [&str; 3] = ["distance_m", "left_m", "right_m"];
+/// The header a friction file must start with.
+const FRICTION_COLUMNS: [&str; 3] = ["distance_m", "mu_left", "mu_right"];
 
 /// Largest |height| a profile file may give, m: a road surface a metre above or below
 /// the reference is a cliff or a data error (a file in millimetres, say), not a road.
@@ -45,24 +48,30 @@ fn error(line: u64, message: impl Into<String>) -> ProfileError {
     }
 }
 
-/// Heights of both tracks at increasing distances.
+/// Values of both tracks at increasing distances.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ProfileTable {
+struct TrackTable {
     distance_m: Vec<f64>,
-    left_m: Vec<f64>,
-    right_m: Vec<f64>,
+    left: Vec<f64>,
+    right: Vec<f64>,
 }
 
-impl ProfileTable {
-    /// Reads the profile file at `path`.
-    pub fn from_csv_file(path: &Path) -> Result<Self, ProfileError> {
-        let file = File::open(path)
-            .map_err(|e| error(0, format!("cannot open `{}`: {e}", path.display())))?;
-        Self::from_csv(io::BufReader::new(file))
-    }
+/// Opens `path` for a table reader.
+fn open(path: &Path) -> Result<io::BufReader<File>, ProfileError> {
+    File::open(path)
+        .map(io::BufReader::new)
+        .map_err(|e| error(0, format!("cannot open `{}`: {e}", path.display())))
+}
 
-    /// Reads a profile in the CSV form from `reader`.
-    pub fn from_csv(reader: impl io::Read) -> Result<Self, ProfileError> {
+impl TrackTable {
+    /// Reads a table with header `COLUMNS` from `reader`; `check` refuses a value of
+    /// the named column with its reason.
+    fn from_csv(
+        reader: impl io::Read,
+        columns: [&str; 3],
+        check: impl Fn(f64, &str) -> Result<(), String>,
+    ) -> Result<Self, ProfileError> {
+        const COLUMNS: usize = 3;
         let mut csv_reader = csv::ReaderBuilder::new()
             .has_headers(false)
             .comment(Some(b'#'))
@@ -74,17 +83,17 @@ impl ProfileTable {
             .next()
             .ok_or_else(|| error(0, "the file is empty"))?
             .map_err(|e| error(1, format!("cannot read: {e}")))?;
-        if header.iter().ne(COLUMNS) {
+        if header.iter().ne(columns) {
             let found = header.iter().collect::<Vec<_>>().join(",");
             return Err(error(
                 1,
-                format!("header is `{found}`; expected `{}`", COLUMNS.join(",")),
+                format!("header is `{found}`; expected `{}`", columns.join(",")),
             ));
         }
         let mut table = Self {
             distance_m: Vec::new(),
-            left_m: Vec::new(),
-            right_m: Vec::new(),
+            left: Vec::new(),
+            right: Vec::new(),
         };
         for record in records {
             let record = record.map_err(|e| {
@@ -92,18 +101,18 @@ impl ProfileTable {
                 error(line, format!("cannot read: {e}"))
             })?;
             let line = record.position().map_or(0, |p| p.line());
-            if record.len() != COLUMNS.len() {
+            if record.len() != COLUMNS {
                 return Err(error(
                     line,
                     format!(
                         "{} fields; expected 3 (`{}`)",
                         record.len(),
-                        COLUMNS.join(",")
+                        columns.join(",")
                     ),
                 ));
             }
-            let mut values = [0.0; 3];
-            for ((value, text), column) in values.iter_mut().zip(record.iter()).zip(COLUMNS) {
+            let mut values = [0.0; COLUMNS];
+            for ((value, text), column) in values.iter_mut().zip(record.iter()).zip(columns) {
                 *value = text
                     .parse::<f64>()
                     .ok()
@@ -113,16 +122,8 @@ impl ProfileTable {
                     })?;
             }
             let [distance, left, right] = values;
-            for (height, column) in [(left, COLUMNS[1]), (right, COLUMNS[2])] {
-                if height.abs() > PROFILE_HEIGHT_LIMIT_M {
-                    return Err(error(
-                        line,
-                        format!(
-                            "{column} {height} is outside ±{PROFILE_HEIGHT_LIMIT_M} m \
-                             (heights are in metres)"
-                        ),
-                    ));
-                }
+            for (value, column) in [(left, columns[1]), (right, columns[2])] {
+                check(value, column).map_err(|why| error(line, why))?;
             }
             if let Some(&previous) = table.distance_m.last() {
                 if distance <= previous {
@@ -135,8 +136,8 @@ impl ProfileTable {
                 }
             }
             table.distance_m.push(distance);
-            table.left_m.push(left);
-            table.right_m.push(right);
+            table.left.push(left);
+            table.right.push(right);
         }
         if table.distance_m.is_empty() {
             return Err(error(0, "the file has no points after its header"));
@@ -144,22 +145,11 @@ impl ProfileTable {
         Ok(table)
     }
 
-    /// The distance of the first point, m.
-    pub fn start_m(&self) -> f64 {
-        self.distance_m.first().copied().unwrap_or(0.0)
-    }
-
-    /// The distance of the last point, m.
-    pub fn end_m(&self) -> f64 {
-        self.distance_m.last().copied().unwrap_or(0.0)
-    }
-}
-
-impl RoadProfile for ProfileTable {
-    fn height_m(&self, track: Track, distance_m: f64) -> f64 {
+    /// The value of `track` at `distance_m`.
+    fn value(&self, track: Track, distance_m: f64) -> f64 {
         let heights = match track {
-            Track::Left => &self.left_m,
-            Track::Right => &self.right_m,
+            Track::Left => &self.left,
+            Track::Right => &self.right,
         };
         let after = self.distance_m.partition_point(|&d| d <= distance_m);
         if after == 0 {
@@ -171,5 +161,77 @@ impl RoadProfile for ProfileTable {
         let (d0, d1) = (self.distance_m[after - 1], self.distance_m[after]);
         let fraction = (distance_m - d0) / (d1 - d0);
         heights[after - 1] + fraction * (heights[after] - heights[after - 1])
+    }
+}
+
+/// A measured road profile: heights of both tracks along the road.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProfileTable(TrackTable);
+
+impl ProfileTable {
+    /// Reads the profile file at `path`.
+    pub fn from_csv_file(path: &Path) -> Result<Self, ProfileError> {
+        Self::from_csv(open(path)?)
+    }
+
+    /// Reads a profile in the CSV form `distance_m,left_m,right_m` from `reader`.
+    pub fn from_csv(reader: impl io::Read) -> Result<Self, ProfileError> {
+        TrackTable::from_csv(reader, PROFILE_COLUMNS, |height, column| {
+            if height.abs() > PROFILE_HEIGHT_LIMIT_M {
+                Err(format!(
+                    "{column} {height} is outside ±{PROFILE_HEIGHT_LIMIT_M} m (heights are in metres)"
+                ))
+            } else {
+                Ok(())
+            }
+        })
+        .map(Self)
+    }
+
+    /// The distance of the first point, m.
+    pub fn start_m(&self) -> f64 {
+        self.0.distance_m.first().copied().unwrap_or(0.0)
+    }
+
+    /// The distance of the last point, m.
+    pub fn end_m(&self) -> f64 {
+        self.0.distance_m.last().copied().unwrap_or(0.0)
+    }
+}
+
+impl RoadProfile for ProfileTable {
+    fn height_m(&self, track: Track, distance_m: f64) -> f64 {
+        self.0.value(track, distance_m)
+    }
+}
+
+/// A road's friction coefficient on both tracks along the road.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrictionTable(TrackTable);
+
+impl FrictionTable {
+    /// Reads the friction file at `path`, every value within `allowed` (closed).
+    pub fn from_csv_file(path: &Path, allowed: (f64, f64)) -> Result<Self, ProfileError> {
+        Self::from_csv(open(path)?, allowed)
+    }
+
+    /// Reads friction in the CSV form `distance_m,mu_left,mu_right` from `reader`.
+    pub fn from_csv(reader: impl io::Read, allowed: (f64, f64)) -> Result<Self, ProfileError> {
+        let (low, high) = allowed;
+        TrackTable::from_csv(reader, FRICTION_COLUMNS, |mu, column| {
+            if (low..=high).contains(&mu) {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{column} {mu} is outside the allowed range [{low}, {high}]"
+                ))
+            }
+        })
+        .map(Self)
+    }
+
+    /// The friction coefficient of `track` at `distance_m`.
+    pub fn mu(&self, track: Track, distance_m: f64) -> f64 {
+        self.0.value(track, distance_m)
     }
 }

@@ -37,7 +37,7 @@ mod run;
 
 pub use frequency_response::StateSpace;
 pub use method::Method;
-pub use road_feed::RoadFeed;
+pub use road_feed::{FrictionFeed, RoadFeed};
 
 #[cfg(feature = "std")]
 pub use columns::{Column, ColumnsError, RunColumns};

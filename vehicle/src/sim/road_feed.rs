@@ -2,9 +2,10 @@
 //! (fl, rl on the left, fr, rr on the right) at the distance the CG has travelled plus
 //! the corner's offset ahead of the CG, so the rear axle meets every feature
 //! `wheelbase / speed` after the front one. The travelled distance is the global `X` of
-//! the CG: the road runs along `X` (a ride run drives straight ahead).
+//! the CG: the road runs along `X` (a ride run drives straight ahead). A road's friction
+//! reaches the corners the same way ([`FrictionFeed`]).
 
-use crate::road::{RoadProfile, Track};
+use crate::road::{RoadFriction, RoadProfile, Track};
 
 /// The track under each corner, fl, fr, rl, rr.
 const CORNER_TRACKS: [Track; 4] = [Track::Left, Track::Right, Track::Left, Track::Right];
@@ -32,6 +33,41 @@ impl<'a> RoadFeed<'a> {
                 CORNER_TRACKS[corner],
                 distance_m + self.corner_offsets_m[corner],
             )
+        })
+    }
+}
+
+/// A road's friction as seen by the corners of one vehicle, as the change from the
+/// tire law's nominal μ0 that the model takes per corner.
+#[derive(Clone, Copy)]
+pub struct FrictionFeed<'a> {
+    friction: &'a dyn RoadFriction,
+    corner_offsets_m: [f64; 4],
+    nominal_mu: f64,
+}
+
+impl<'a> FrictionFeed<'a> {
+    /// `friction` under corners `corner_offsets_m` ahead of the CG (fl, fr, rl, rr), for
+    /// a model whose tire law's nominal friction is `nominal_mu`.
+    pub fn new(
+        friction: &'a dyn RoadFriction,
+        corner_offsets_m: [f64; 4],
+        nominal_mu: f64,
+    ) -> Self {
+        Self {
+            friction,
+            corner_offsets_m,
+            nominal_mu,
+        }
+    }
+
+    /// μ − μ0 under the corners when the CG is at `distance_m`.
+    pub fn changes(&self, distance_m: f64) -> [f64; 4] {
+        core::array::from_fn(|corner| {
+            self.friction.mu(
+                CORNER_TRACKS[corner],
+                distance_m + self.corner_offsets_m[corner],
+            ) - self.nominal_mu
         })
     }
 }

@@ -93,6 +93,9 @@ pub struct Stops<'a, const NX: usize> {
     pub diverged: Option<DivergenceTest<'a, NX>>,
     /// Set from elsewhere (a Ctrl-C handler) to stop the run after the current step.
     pub cancel: Option<&'a AtomicBool>,
+    /// An end condition asked after every step: `true` ends the run there as completed
+    /// (a vehicle braked to a standstill), before its duration.
+    pub finished: Option<DivergenceTest<'a, NX>>,
 }
 
 /// The smallest and largest step the integrator took, s (`NaN` before the first step).
@@ -178,6 +181,7 @@ where
 /// Why the run stopped other than by the model: kept aside while `simulate` unwinds.
 enum Interruption {
     Cancelled,
+    Finished,
     Recorder(io::Error),
 }
 
@@ -214,6 +218,10 @@ where
             .is_some_and(|flag| flag.load(Ordering::Relaxed))
         {
             *interruption.borrow_mut() = Some(Interruption::Cancelled);
+            return true;
+        }
+        if stops.finished.is_some_and(|test| test(t, x)) {
+            *interruption.borrow_mut() = Some(Interruption::Finished);
             return true;
         }
         stops.diverged.is_some_and(|test| test(t, x))
@@ -262,6 +270,11 @@ where
             t: error_time(&error),
         },
         (Some(Interruption::Cancelled), Ok(_)) => RunEnd::Interrupted { t: spec.duration_s },
+        (Some(Interruption::Finished), Err(IntegrationError::Diverged { state, .. })) => {
+            RunEnd::Completed { state }
+        }
+        (Some(Interruption::Finished), Err(error)) => RunEnd::Diverged(error),
+        (Some(Interruption::Finished), Ok(state)) => RunEnd::Completed { state },
         (None, Err(error)) => RunEnd::Diverged(error),
         (None, Ok(state)) => RunEnd::Completed { state },
     };

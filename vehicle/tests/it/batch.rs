@@ -42,7 +42,7 @@ fn results_come_in_job_order_on_any_number_of_threads() {
     let models = variants(&base, &grid(&[("ksf", &springs)])).unwrap();
     let mut x = SVector::<f64, 28>::zeros();
     x[Hmmwv14Published::IDX_ZS] = 0.02;
-    let u = SVector::<f64, 13>::zeros();
+    let u = SVector::<f64, { Hmmwv14Published::NU }>::zeros();
     // the heave acceleration of a raised body grows with the front spring rate
     let heave = |m: &Hmmwv14Published| m.rhs(0.0, &x, &u)[Hmmwv14Published::IDX_ZS_DOT];
     let serial: Vec<f64> = models.iter().map(heave).collect();

@@ -162,6 +162,10 @@ pub const PREVIEW_S: OptionRange = OptionRange::new(0.01, 2.0, "s");
 pub const PREDICTION_S: OptionRange = OptionRange::new(0.0, 2.0, "s");
 /// Factor on the ISO course's section lengths.
 pub const COURSE_SCALE: OptionRange = OptionRange::new(0.5, 4.0, "");
+/// Brake torque per wheel, N·m (reference §4: 4000 N·m per wheel at most).
+pub const BRAKE_TORQUE_NM: OptionRange = OptionRange::new(0.0, 4000.0, "N·m");
+/// Time of the brake application, s.
+pub const BRAKE_AT_S: OptionRange = OptionRange::new(0.0, 3600.0, "s");
 /// Sideslip limit of the divergence test, degrees.
 pub const MAX_SIDESLIP_DEG: OptionRange = OptionRange::new(0.1, 90.0, "deg");
 
@@ -197,6 +201,13 @@ pub enum Manoeuvre {
     /// The ISO 3888-1 double-lane-change course (cones 50 m ahead), driven by a
     /// pure-pursuit driver; reports how far the vehicle left each lane.
     IsoLaneChange,
+    /// Straight-line braking: the handwheel held straight, the brakes applied at
+    /// --brake-at; reports stopping distance and time, deceleration, yaw rate and drift
+    /// (split-μ with --road-mu LEFT:RIGHT).
+    StraightBraking,
+    /// Braking in a turn: a step steer at 1 s, the speed held until --brake-at, then the
+    /// brakes; reports yaw rate, lateral acceleration and path deviation 1 s later.
+    BrakeInTurn,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -270,6 +281,22 @@ pub struct RunArgs {
     /// (NAME.run.toml) and the PNG (NAME.png) go beside it.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
+    /// When the brakes are applied in `straight-braking` and `brake-in-turn`, s
+    /// [default: 1 s, brake in turn 4 s].
+    #[arg(long, value_name = "S", value_parser = |s: &str| BRAKE_AT_S.parse(s), allow_negative_numbers = true)]
+    pub brake_at: Option<f64>,
+    /// Brake torque per front wheel, N·m, 0 to 4000, reached 0.2 s after --brake-at
+    /// [default: 4000, brake in turn 1000].
+    #[arg(long, value_name = "NM", value_parser = |s: &str| BRAKE_TORQUE_NM.parse(s), allow_negative_numbers = true)]
+    pub brake_torque_front: Option<f64>,
+    /// Brake torque per rear wheel, N·m, 0 to 4000 [default: 4000, brake in turn 500].
+    #[arg(long, value_name = "NM", value_parser = |s: &str| BRAKE_TORQUE_NM.parse(s), allow_negative_numbers = true)]
+    pub brake_torque_rear: Option<f64>,
+    /// The road's friction for any manoeuvre: MU (uniform), LEFT:RIGHT (split-μ), or a
+    /// CSV file `distance_m,mu_left,mu_right` along X; each μ within the range of the
+    /// model's `mu0` [default: the nominal road, μ = mu0].
+    #[arg(long, value_name = "MU|LEFT:RIGHT|FILE.csv")]
+    pub road_mu: Option<String>,
     /// Largest |sideslip| before the run counts as diverged, degrees, 0.1 to 90.
     #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = |s: &str| MAX_SIDESLIP_DEG.parse(s), allow_negative_numbers = true)]
     pub max_sideslip_deg: f64,

@@ -8,12 +8,13 @@ use std::io;
 
 use vehicle::cli::{run_to_files, Finished, OutputPaths};
 use vehicle::hmmwv::study::{
-    plot_png, sideslip_exceeded, straight_running_state, DriverInputs, HmmwvCsvRecorder,
-    RunSettings, Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder, VehicleModel, NU,
-    NX, NY,
+    plot_png, sideslip_exceeded, straight_running_state, BrakeApplication, DriverInputs,
+    HmmwvCsvRecorder, RunSettings, Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder,
+    VehicleModel, NU, NX, NY, STOPPED_MPS,
 };
 use vehicle::nalgebra::SVector;
-use vehicle::sim::{Manifest, Recorder, RunEnd, SampleRef};
+use vehicle::road::RoadFriction;
+use vehicle::sim::{FrictionFeed, Manifest, Recorder, RunEnd, SampleRef, Stops};
 
 use crate::failure::Failure;
 use crate::output::stop_summary;
@@ -29,6 +30,10 @@ pub struct Setup<'a> {
     pub speed_mps: f64,
     /// Whether the speed is held (else coasting).
     pub hold_speed: bool,
+    /// The brakes, if the manoeuvre brakes.
+    pub braking: Option<BrakeApplication>,
+    /// The road's friction, if not the nominal road.
+    pub friction: Option<&'a (dyn RoadFriction + Sync)>,
 }
 
 /// The largest magnitudes over every sample of a run, signed, and the last speed.
@@ -102,6 +107,17 @@ pub fn run_and_write<M: VehicleModel>(
         SpeedControl::Coast
     };
     let mut driver = DriverInputs::<M>::with_steering(setup.steering, speed);
+    if let Some(braking) = setup.braking {
+        driver = driver.with_braking(braking);
+    }
+    if let Some(friction) = setup.friction {
+        let nominal = model.param("mu0").unwrap_or(0.0);
+        driver = driver.with_friction(FrictionFeed::new(
+            friction,
+            model.corner_offsets_m(),
+            nominal,
+        ));
+    }
     let x0 = straight_running_state(model, setup.speed_mps);
     let mut kept = (
         TrajectoryRecorder::<M>::with_capacity(KEPT_SAMPLES),
@@ -117,12 +133,24 @@ pub fn run_and_write<M: VehicleModel>(
     );
     let diverged =
         |_t: f64, x: &SVector<f64, NX>| sideslip_exceeded::<M>(settings.max_sideslip_rad, x);
+    // A braked run ends when the vehicle has stopped (below it the sideslip is no
+    // measure of anything), at half the speed that counts as stopped so that the
+    // samples recorded include the stop.
+    let stopped = |t: f64, x: &SVector<f64, NX>| {
+        setup
+            .braking
+            .is_some_and(|b| t > b.start_s && x[M::IDX_VX] <= 0.5 * STOPPED_MPS)
+    };
     let finished = run_to_files(
         model,
         &mut driver,
         x0,
         &settings.spec(),
-        Some(&diverged),
+        Stops {
+            diverged: Some(&diverged),
+            finished: Some(&stopped),
+            cancel: None,
+        },
         paths,
         &mut manifest,
         |file| HmmwvCsvRecorder::<_, M>::new(file, settings.sample_s),

@@ -3,17 +3,19 @@
 //! before anything runs, output paths checked, the CSV streamed, the manifest beside
 //! it, and the step actually taken reported.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
-    default_rk4_step, lane_excursions, plot_course_png, RunSettings, Trajectory, VehicleModel, NX,
-    SPEED_HOLD_PERIOD_S,
+    brake_in_turn, default_rk4_step, lane_excursions, plot_course_png, straight_braking,
+    BrakeApplication, RunSettings, Trajectory, VehicleModel, NX, SPEED_HOLD_PERIOD_S,
+    TURN_READING_S,
 };
 use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
     TableSample, DEFAULT_PREDICTION_S, DEFAULT_PREVIEW_S,
 };
+use vehicle::road::{FrictionTable, RoadFriction, SplitFriction, UniformFriction};
 use vehicle::sim::{value_text, Method, RunReport};
 
 use crate::cli::{IntegratorChoice, Manoeuvre, RunArgs, SpeedControlChoice, DURATION_S};
@@ -27,6 +29,13 @@ const CONE_SPACING_M: f64 = 18.0;
 const STEER_FILE_TAIL_S: f64 = 1.0;
 /// Straight running after the exit lane of the ISO course, m.
 const COURSE_RUN_OUT_M: f64 = 30.0;
+/// Handwheel angle of `brake-in-turn`, degrees (about 0.4 g at 80 km/h).
+const BRAKE_IN_TURN_HANDWHEEL_DEG: f64 = 30.0;
+/// Time from the brakes to full brake torque, s.
+const BRAKE_RAMP_S: f64 = 0.2;
+/// The slowest deceleration a default braking run allows for, m/s² (0.2 g: a
+/// locked-wheel stop on μ 0.2).
+const SLOWEST_STOP_MPS2: f64 = 0.2 * 9.81;
 
 /// The steering chosen on the command line.
 enum Steering {
@@ -98,6 +107,22 @@ fn steering<M: VehicleModel>(
             amplitude_deg: amplitude.unwrap_or(-90.0),
             ..StepSteer::default()
         }),
+        Manoeuvre::StraightBraking => {
+            if amplitude.is_some() {
+                return Err(Failure::BadInput(
+                    "--handwheel-deg does not apply to `straight-braking`; the handwheel is held straight"
+                        .into(),
+                ));
+            }
+            Steering::Step(StepSteer {
+                amplitude_deg: 0.0,
+                ..StepSteer::default()
+            })
+        }
+        Manoeuvre::BrakeInTurn => Steering::Step(StepSteer {
+            amplitude_deg: amplitude.unwrap_or(BRAKE_IN_TURN_HANDWHEEL_DEG),
+            ..StepSteer::default()
+        }),
         Manoeuvre::DoubleLaneChange => Steering::LaneChange(DoubleLaneChange {
             amplitude_deg: amplitude.unwrap_or(30.0),
             ..DoubleLaneChange::default()
@@ -165,6 +190,8 @@ fn manoeuvre_name(manoeuvre: Manoeuvre) -> &'static str {
         Manoeuvre::Slalom => "slalom",
         Manoeuvre::SteerFile => "steer-file",
         Manoeuvre::IsoLaneChange => "iso-lane-change",
+        Manoeuvre::StraightBraking => "straight-braking",
+        Manoeuvre::BrakeInTurn => "brake-in-turn",
     }
 }
 
@@ -215,11 +242,22 @@ fn integrator_name(choice: IntegratorChoice) -> &'static str {
 
 /// The duration: `--duration` or the manoeuvre's own, in the stated range, and not so
 /// long for `--sample` that the CSV would have more than [`MAX_ROWS`] rows.
-fn duration_s(args: &RunArgs, steering: &Steering, speed_mps: f64) -> Result<f64, Failure> {
+fn duration_s(
+    args: &RunArgs,
+    steering: &Steering,
+    braking: Option<&BrakeApplication>,
+    speed_mps: f64,
+) -> Result<f64, Failure> {
     let duration = match args.duration {
         Some(duration) => duration,
         None => {
-            let default = steering.default_duration_s(speed_mps);
+            let default = match (args.manoeuvre, braking) {
+                (Manoeuvre::StraightBraking, Some(b)) => {
+                    b.start_s + speed_mps / SLOWEST_STOP_MPS2 + 1.0
+                }
+                (Manoeuvre::BrakeInTurn, Some(b)) => b.start_s + 3.0,
+                _ => steering.default_duration_s(speed_mps),
+            };
             DURATION_S.check(default).map_err(|problem| {
                 Failure::BadInput(format!(
                     "the manoeuvre's own duration: {problem}; give --duration"
@@ -234,6 +272,14 @@ fn duration_s(args: &RunArgs, steering: &Steering, speed_mps: f64) -> Result<f64
              {MAX_ROWS:e} (raise --sample)",
             args.sample
         )));
+    }
+    if let Some(b) = braking {
+        if b.start_s >= duration {
+            return Err(Failure::BadInput(format!(
+                "--brake-at {} s is not before the end of the run at {duration} s",
+                b.start_s
+            )));
+        }
     }
     Ok(duration)
 }
@@ -258,6 +304,9 @@ fn steps_text(method: &Method, report: &RunReport<NX>) -> String {
 /// runs once and each run of `sweep` runs on its own parameters.
 pub struct Prepared {
     steering: Steering,
+    /// The brakes, for the braking manoeuvres.
+    pub braking: Option<BrakeApplication>,
+    friction: Option<Box<dyn RoadFriction + Send + Sync>>,
     /// Integrator, duration, sampling and divergence limit.
     pub settings: RunSettings,
     /// Initial (and held) speed, km/h.
@@ -270,18 +319,24 @@ pub struct Prepared {
 /// The manoeuvre of `args` on `model`: every option checked against its range and the
 /// others, nothing run yet.
 pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, Failure> {
-    let default_speed_kmh = if args.manoeuvre == Manoeuvre::Slalom {
-        50.0
-    } else {
-        120.0
+    let default_speed_kmh = match args.manoeuvre {
+        Manoeuvre::Slalom => 50.0,
+        Manoeuvre::StraightBraking => 100.0,
+        Manoeuvre::BrakeInTurn => 80.0,
+        _ => 120.0,
     };
     let speed_kmh = args.speed.unwrap_or(default_speed_kmh);
     let speed_mps = speed_kmh / 3.6;
     let steering = steering(args, model, speed_mps)?;
+    let braking = braking(args)?;
+    let friction = match &args.road_mu {
+        Some(spec) => Some(road_friction::<M>(spec)?),
+        None => None,
+    };
     let dt = rk4_step(args, model, speed_mps)?;
     let settings = RunSettings {
         method: method(args.integrator, dt),
-        duration_s: duration_s(args, &steering, speed_mps)?,
+        duration_s: duration_s(args, &steering, braking.as_ref(), speed_mps)?,
         sample_s: args.sample,
         max_sideslip_rad: args.max_sideslip_deg.to_radians(),
     };
@@ -291,7 +346,88 @@ pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, F
         speed_kmh,
         name: manoeuvre_name(args.manoeuvre),
         hold_speed: args.speed_control == SpeedControlChoice::Hold,
+        braking,
+        friction,
     })
+}
+
+/// The brakes of a braking manoeuvre (refusing the brake options elsewhere).
+fn braking(args: &RunArgs) -> Result<Option<BrakeApplication>, Failure> {
+    let defaults = match args.manoeuvre {
+        Manoeuvre::StraightBraking => (1.0, 4000.0, 4000.0),
+        Manoeuvre::BrakeInTurn => (4.0, 1000.0, 500.0),
+        _ => {
+            if args.brake_at.is_some()
+                || args.brake_torque_front.is_some()
+                || args.brake_torque_rear.is_some()
+            {
+                return Err(Failure::BadInput(
+                    "--brake-at/--brake-torque-front/--brake-torque-rear are only used by \
+                     `straight-braking` and `brake-in-turn`"
+                        .into(),
+                ));
+            }
+            return Ok(None);
+        }
+    };
+    let start_s = args.brake_at.unwrap_or(defaults.0);
+    if args.manoeuvre == Manoeuvre::BrakeInTurn && start_s < 2.0 {
+        return Err(Failure::BadInput(format!(
+            "--brake-at {start_s} s: `brake-in-turn` steers at 1 s and needs the turn \
+             established first; use --brake-at >= 2"
+        )));
+    }
+    Ok(Some(BrakeApplication {
+        start_s,
+        ramp_s: BRAKE_RAMP_S,
+        front_nm: args.brake_torque_front.unwrap_or(defaults.1),
+        rear_nm: args.brake_torque_rear.unwrap_or(defaults.2),
+    }))
+}
+
+/// The road friction of `--road-mu` (see its help), each μ within `mu0`'s range.
+fn road_friction<M: VehicleModel>(
+    spec: &str,
+) -> Result<Box<dyn RoadFriction + Send + Sync>, Failure> {
+    let range = M::PARAMS
+        .iter()
+        .find(|p| p.name == "mu0")
+        .map_or((0.0, f64::INFINITY), |p| (p.range.min, p.range.max));
+    let bad = |why: String| Failure::BadInput(format!("--road-mu `{spec}`: {why}"));
+    let mu = |text: &str| {
+        let value: f64 = text.trim().parse().map_err(|_| {
+            bad(format!(
+                "`{text}` is not a number; give MU, LEFT:RIGHT or a CSV file"
+            ))
+        })?;
+        if (range.0..=range.1).contains(&value) {
+            Ok(value)
+        } else {
+            Err(bad(format!(
+                "μ {value} is outside the allowed range [{}, {}]",
+                range.0, range.1
+            )))
+        }
+    };
+    let looks_numeric = |text: &str| {
+        text.trim()
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_ascii_digit() || c == '.' || c == '-')
+    };
+    if let Some((left, right)) = spec.split_once(':').filter(|(l, _)| looks_numeric(l)) {
+        return Ok(Box::new(SplitFriction {
+            left: mu(left)?,
+            right: mu(right)?,
+        }));
+    }
+    if looks_numeric(spec) {
+        return Ok(Box::new(UniformFriction(mu(spec)?)));
+    }
+    let path = Path::new(spec);
+    FrictionTable::from_csv_file(path, range)
+        .map(|table| Box::new(table) as Box<dyn RoadFriction + Send + Sync>)
+        .map_err(|error| Failure::BadInput(format!("--road-mu {}: {error}", path.display())))
 }
 
 impl Prepared {
@@ -321,10 +457,27 @@ impl Prepared {
         ] {
             manifest.settings.insert(key.to_owned(), value);
         }
+        if let Some(b) = &self.braking {
+            for (key, value) in [
+                ("brake_at_s", b.start_s),
+                ("brake_torque_front_nm", b.front_nm),
+                ("brake_torque_rear_nm", b.rear_nm),
+            ] {
+                manifest.settings.insert(key.to_owned(), value.to_string());
+            }
+        }
+        if let Some(spec) = &args.road_mu {
+            manifest.settings.insert("road_mu".to_owned(), spec.clone());
+        }
         let setup = Setup {
             steering: self.steering.driver_steering(),
             speed_mps: self.speed_kmh / 3.6,
             hold_speed: self.hold_speed,
+            braking: self.braking,
+            friction: self
+                .friction
+                .as_deref()
+                .map(|f| f as &(dyn RoadFriction + Sync)),
         };
         run_and_write(
             &loaded.model,
@@ -377,7 +530,54 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
         ))?;
         print_lane_excursions(model, &driver.path, &written.trajectory)?;
     }
+    if let Some(braking) = &prepared.braking {
+        print_braking(args.manoeuvre, braking, &written.trajectory)?;
+    }
     written.finished.failure(&paths.csv).map_or(Ok(()), Err)
+}
+
+/// Prints the figures of a braking run.
+fn print_braking(
+    manoeuvre: Manoeuvre,
+    braking: &BrakeApplication,
+    trajectory: &Trajectory,
+) -> Result<(), Failure> {
+    if manoeuvre == Manoeuvre::BrakeInTurn {
+        let Some(turn) = brake_in_turn(trajectory, braking.start_s) else {
+            return println("  the run ended before the brake-in-turn figures could be read");
+        };
+        let ((v0, r0, a0), (v1, r1, a1)) = (turn.at_brakes, turn.after);
+        return println(format_args!(
+            "  brakes at {} s: {v0:.2} m/s, yaw rate {r0:.2} deg/s, a_y {a0:.3} g; \
+             {TURN_READING_S} s later: {v1:.2} m/s, yaw rate {r1:.2} deg/s (x{:.3}), a_y \
+             {a1:.3} g; mean deceleration {:.3} g; {:.2} m {} the circle",
+            braking.start_s,
+            r1 / r0,
+            turn.mean_deceleration_g,
+            turn.path_deviation_m.abs(),
+            if turn.path_deviation_m >= 0.0 {
+                "outside"
+            } else {
+                "inside"
+            },
+        ));
+    }
+    let Some(stop) = straight_braking(trajectory, braking.start_s) else {
+        return println("  the run ended before the brakes");
+    };
+    let stopped = match (stop.stopping_distance_m, stop.stopping_time_s) {
+        (Some(distance), Some(time)) => format!("stopped in {distance:.2} m and {time:.2} s"),
+        _ => "not stopped by the end of the run".to_owned(),
+    };
+    println(format_args!(
+        "  brakes at {} s from {:.2} m/s: {stopped}; mean deceleration {:.3} g; peak yaw \
+         rate {:.2} deg/s; lateral drift {:.2} m",
+        braking.start_s,
+        stop.start_speed_mps,
+        stop.mean_deceleration_g,
+        stop.peak_yaw_rate_deg_s,
+        stop.lateral_drift_m,
+    ))
 }
 
 /// Prints how far the vehicle's footprint left each lane of `course`.

@@ -46,6 +46,8 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
             steering: Steering::Profile(study_run.steering.profile()),
             speed_mps: study_run.speed_mps(),
             hold_speed: true,
+            braking: None,
+            friction: None,
         };
         let csv_path = args.out.join(format!("{}.csv", study_run.name));
         let title = format!("{} {}", M::NAME, study_run.title);

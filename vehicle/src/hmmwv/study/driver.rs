@@ -2,8 +2,10 @@
 //! path-following driver that steers from the pose) and a speed control, as the model's
 //! [`Inputs`]. The speed hold is a sampled PI controller (every
 //! [`SPEED_HOLD_PERIOD_S`]) whose total drive torque is split equally over the four
-//! wheels; coasting leaves the drive torques at zero. Brakes are zero; road heights come
-//! from an optional [`RoadFeed`] (zero without one).
+//! wheels; coasting leaves the drive torques at zero. An optional
+//! [`BrakeApplication`] releases the drive at its start and ramps the brake torques up
+//! (brakes are zero without one); road heights come from an optional [`RoadFeed`] and
+//! the road's friction from an optional [`FrictionFeed`] (the nominal road without).
 
 use core::marker::PhantomData;
 
@@ -12,6 +14,7 @@ use nalgebra::SVector;
 use super::{RoadFeed, VehicleModel, NU, NX};
 use crate::integrate::{Inputs, SampleClock};
 use crate::maneuver::{HandwheelProfile, Pose, PoseSteering, SpeedHold};
+use crate::sim::FrictionFeed;
 
 /// Sample period of the speed hold, s.
 pub const SPEED_HOLD_PERIOD_S: f64 = 0.01;
@@ -46,6 +49,35 @@ impl SpeedControl {
     }
 }
 
+/// Braking: from `start_s` the drive is released and the brake torques rise linearly
+/// over `ramp_s` to `front_nm` on each front wheel and `rear_nm` on each rear wheel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BrakeApplication {
+    /// When the driver brakes, s.
+    pub start_s: f64,
+    /// Time to full torque, s.
+    pub ramp_s: f64,
+    /// Brake torque per front wheel, N·m.
+    pub front_nm: f64,
+    /// Brake torque per rear wheel, N·m.
+    pub rear_nm: f64,
+}
+
+impl BrakeApplication {
+    /// The brake torques fl, fr, rl, rr at `t`, N·m.
+    pub fn torques_nm(&self, t: f64) -> [f64; 4] {
+        let share = if t < self.start_s {
+            0.0
+        } else if self.ramp_s > 0.0 {
+            ((t - self.start_s) / self.ramp_s).min(1.0)
+        } else {
+            1.0
+        };
+        let (front, rear) = (share * self.front_nm, share * self.rear_nm);
+        [front, front, rear, rear]
+    }
+}
+
 /// How the handwheel angle is chosen.
 #[derive(Clone, Copy)]
 pub enum Steering<'a> {
@@ -60,6 +92,10 @@ pub struct DriverInputs<'a, M> {
     steering: Steering<'a>,
     speed: SpeedControl,
     road: Option<RoadFeed<'a>>,
+    friction: Option<FrictionFeed<'a>>,
+    braking: Option<BrakeApplication>,
+    /// Whether the braking has begun (the drive is released from then on).
+    braking_begun: bool,
     model: PhantomData<fn() -> M>,
 }
 
@@ -76,6 +112,9 @@ impl<'a, M: VehicleModel> DriverInputs<'a, M> {
             steering,
             speed,
             road: None,
+            friction: None,
+            braking: None,
+            braking_begun: false,
             model: PhantomData,
         }
     }
@@ -84,6 +123,22 @@ impl<'a, M: VehicleModel> DriverInputs<'a, M> {
     pub fn with_road(self, road: RoadFeed<'a>) -> Self {
         Self {
             road: Some(road),
+            ..self
+        }
+    }
+
+    /// The same driver on a road of `friction`.
+    pub fn with_friction(self, friction: FrictionFeed<'a>) -> Self {
+        Self {
+            friction: Some(friction),
+            ..self
+        }
+    }
+
+    /// The same driver braking by `braking`.
+    pub fn with_braking(self, braking: BrakeApplication) -> Self {
+        Self {
+            braking: Some(braking),
             ..self
         }
     }
@@ -116,25 +171,51 @@ impl<M: VehicleModel> Inputs<NX, NU> for DriverInputs<'_, M> {
                 u[index] = height;
             }
         }
-        if let SpeedControl::Hold { hold, .. } = &self.speed {
+        if let Some(friction) = &self.friction {
+            for (index, change) in M::IN_MU_CHANGE
+                .into_iter()
+                .zip(friction.changes(x[M::IDX_XG]))
+            {
+                u[index] = change;
+            }
+        }
+        if let (SpeedControl::Hold { hold, .. }, false) = (&self.speed, self.braking_begun) {
             for (index, torque) in M::IN_DRIVE.into_iter().zip(hold.wheel_torques_nm()) {
+                u[index] = torque;
+            }
+        }
+        if let Some(braking) = &self.braking {
+            for (index, torque) in M::IN_BRAKE.into_iter().zip(braking.torques_nm(t)) {
                 u[index] = torque;
             }
         }
         u
     }
 
+    /// The speed hold's next tick (none once braking has begun), and the start of the
+    /// braking, so that the drive is released on a step boundary.
     fn next_update(&self) -> f64 {
-        match &self.speed {
-            SpeedControl::Hold { clock, .. } => clock.next_tick(),
-            SpeedControl::Coast => f64::INFINITY,
+        let hold = match (&self.speed, self.braking_begun) {
+            (SpeedControl::Hold { clock, .. }, false) => clock.next_tick(),
+            _ => f64::INFINITY,
+        };
+        match &self.braking {
+            Some(braking) if !self.braking_begun => hold.min(braking.start_s),
+            _ => hold,
         }
     }
 
-    fn update(&mut self, _t: f64, x: &SVector<f64, NX>) {
+    fn update(&mut self, t: f64, x: &SVector<f64, NX>) {
+        if let Some(braking) = &self.braking {
+            if t >= braking.start_s {
+                self.braking_begun = true;
+            }
+        }
         if let SpeedControl::Hold { hold, clock } = &mut self.speed {
-            hold.update(x[M::IDX_VX], clock.period());
-            clock.advance();
+            if t >= clock.next_tick() {
+                hold.update(x[M::IDX_VX], clock.period());
+                clock.advance();
+            }
         }
     }
 }

@@ -5,7 +5,7 @@
 //! straight running and ride runs with their comfort metrics.
 //!
 //! Everything is generic over [`VehicleModel`], the few index constants a 28-state,
-//! 13-input HMMWV model must name, so a second HMMWV variant needs one `impl`.
+//! 17-input HMMWV model must name, so a second HMMWV variant needs one `impl`.
 
 mod bands;
 mod driver;
@@ -14,6 +14,8 @@ mod straight;
 mod tire;
 mod vehicle_model;
 
+#[cfg(feature = "std")]
+mod braking;
 #[cfg(feature = "std")]
 mod comfort;
 #[cfg(feature = "std")]
@@ -42,7 +44,11 @@ mod trajectory;
 mod transmissibility;
 
 pub use bands::{Band, Measure, Quantity, STUDY_BANDS};
-pub use driver::{DriverInputs, SpeedControl, Steering, SPEED_HOLD_PERIOD_S};
+#[cfg(feature = "std")]
+pub use braking::{
+    brake_in_turn, straight_braking, BrakeInTurn, StraightBraking, STOPPED_MPS, TURN_READING_S,
+};
+pub use driver::{BrakeApplication, DriverInputs, SpeedControl, Steering, SPEED_HOLD_PERIOD_S};
 pub use runs::{StudyRun, StudySteering, STUDY_RUNS};
 pub use straight::straight_running_state;
 pub use tire::TireChoice;

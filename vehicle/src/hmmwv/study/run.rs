@@ -103,6 +103,7 @@ pub fn run_recorded<M: VehicleModel, R: Recorder<NX, NU, NY>>(
     let stops = Stops {
         diverged: Some(&diverged),
         cancel,
+        finished: None,
     };
     sim::run(model, driver, x0, &settings.spec(), stops, recorder)
 }

@@ -40,6 +40,8 @@ pub struct Sample {
     pub x_m: f64,
     /// Global Y, m.
     pub y_m: f64,
+    /// Heading (yaw angle), rad.
+    pub heading_rad: f64,
     /// Tire normal loads fl, fr, rl, rr, N.
     pub tire_load_n: [f64; 4],
     /// Longitudinal acceleration at the CG, `(v̇_x − v_y r)/g`.
@@ -81,6 +83,7 @@ impl Sample {
             sideslip_deg: outputs[M::OUT_SIDESLIP].to_degrees(),
             x_m: state[M::IDX_XG],
             y_m: state[M::IDX_YG],
+            heading_rad: state[M::IDX_PSI],
             tire_load_n: M::OUT_TIRE_LOAD.map(|index| outputs[index]),
             longitudinal_accel_g: outputs[M::OUT_LONGITUDINAL_ACCEL] / STANDARD_GRAVITY,
             slip_angle_deg: M::OUT_SLIP_ANGLE.map(|index| outputs[index].to_degrees()),

@@ -1,7 +1,7 @@
 //! What the simulation needs to know about an HMMWV model: the index constants of the
 //! states, inputs and outputs it reads or writes, the rolling radius, and its parameter
 //! set (names, units, docs, get/set). Both 14-DOF variants have the same 28 states,
-//! 13 inputs and 13 outputs, so the sizes are fixed here.
+//! 17 inputs and 35 outputs, so the sizes are fixed here.
 
 use crate::hmmwv::{Hmmwv14, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams};
 use crate::maneuver::SteeringGeometry;
@@ -10,8 +10,9 @@ use crate::Model;
 
 /// States of a 14-DOF HMMWV model.
 pub const NX: usize = 28;
-/// Inputs: handwheel, drive torque ×4, brake torque ×4, road height ×4.
-pub const NU: usize = 13;
+/// Inputs: handwheel, drive torque ×4, brake torque ×4, road height ×4, road friction
+/// change ×4.
+pub const NU: usize = 17;
 /// Outputs: handwheel and road-wheel angle, a_y, a_x, yaw rate, roll, pitch, sideslip,
 /// tire load ×4, body vertical, pitch and roll acceleration, suspension travel ×4, and
 /// per tire slip angle, slip ratio, F_x and F_y.
@@ -68,6 +69,10 @@ pub trait VehicleModel: Model<NX, NU, NY> + Clone + Sized {
     const OUT_TIRE_LOAD: [usize; 4];
     /// Road height inputs, fl, fr, rl, rr.
     const IN_ROAD: [usize; 4];
+    /// Brake torque inputs, fl, fr, rl, rr.
+    const IN_BRAKE: [usize; 4];
+    /// Road friction change inputs (μ − μ0), fl, fr, rl, rr.
+    const IN_MU_CHANGE: [usize; 4];
     /// Longitudinal acceleration output (m/s²).
     const OUT_LONGITUDINAL_ACCEL: usize;
     /// Body vertical, pitch and roll acceleration outputs (m/s², rad/s²).
@@ -150,12 +155,9 @@ macro_rules! hmmwv_vehicle_model {
                 $model::OUT_TIRE_LOAD_RL,
                 $model::OUT_TIRE_LOAD_RR,
             ];
-            const IN_ROAD: [usize; 4] = [
-                $model::IN_ROAD_FL,
-                $model::IN_ROAD_FR,
-                $model::IN_ROAD_RL,
-                $model::IN_ROAD_RR,
-            ];
+            const IN_ROAD: [usize; 4] = $model::IN_ROAD;
+            const IN_BRAKE: [usize; 4] = $model::IN_BRAKE;
+            const IN_MU_CHANGE: [usize; 4] = $model::IN_MU_CHANGE;
             const OUT_LONGITUDINAL_ACCEL: usize = $model::OUT_LONGITUDINAL_ACCEL;
             const OUT_BODY_ACCEL: [usize; 3] = [
                 $model::OUT_BODY_VERTICAL_ACCEL,
