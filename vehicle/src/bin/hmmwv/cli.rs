@@ -267,9 +267,10 @@ pub struct RunArgs {
     /// Time between CSV rows, s, 1e-4 to 1.
     #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = |s: &str| SAMPLE_S.parse(s), allow_negative_numbers = true)]
     pub sample: f64,
-    /// Integrator.
-    #[arg(long, value_enum, default_value_t = IntegratorChoice::Rk4)]
-    pub integrator: IntegratorChoice,
+    /// Integrator [default: rk4; dp54 for the braking manoeuvres, whose slow end is
+    /// stiffer than a fixed step chosen at their speed].
+    #[arg(long, value_enum)]
+    pub integrator: Option<IntegratorChoice>,
     /// Speed control.
     #[arg(long, value_enum, default_value_t = SpeedControlChoice::Hold)]
     pub speed_control: SpeedControlChoice,

@@ -210,10 +210,10 @@ fn rk4_step<M: VehicleModel>(args: &RunArgs, model: &M, speed_mps: f64) -> Resul
             .map_err(|error| Failure::BadInput(format!("choosing the RK4 step: {error}")))?;
         return Ok(dt.min(args.sample));
     };
-    if args.integrator != IntegratorChoice::Rk4 {
+    if integrator(args) != IntegratorChoice::Rk4 {
         return Err(Failure::BadInput(format!(
             "--dt applies to --integrator rk4 only; `{}` chooses its own steps from its tolerances",
-            integrator_name(args.integrator)
+            integrator_name(integrator(args))
         )));
     }
     if dt > args.sample {
@@ -230,6 +230,15 @@ fn rk4_step<M: VehicleModel>(args: &RunArgs, model: &M, speed_mps: f64) -> Resul
         )));
     }
     Ok(dt)
+}
+
+/// `--integrator`, or the manoeuvre's default: RK4, except Dormand-Prince for the braking
+/// manoeuvres, whose slow end is stiffer than any fixed step chosen at their speed.
+fn integrator(args: &RunArgs) -> IntegratorChoice {
+    args.integrator.unwrap_or(match args.manoeuvre {
+        Manoeuvre::StraightBraking | Manoeuvre::BrakeInTurn => IntegratorChoice::Dp54,
+        _ => IntegratorChoice::Rk4,
+    })
 }
 
 fn integrator_name(choice: IntegratorChoice) -> &'static str {
@@ -335,7 +344,7 @@ pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, F
     };
     let dt = rk4_step(args, model, speed_mps)?;
     let settings = RunSettings {
-        method: method(args.integrator, dt),
+        method: method(integrator(args), dt),
         duration_s: duration_s(args, &steering, braking.as_ref(), speed_mps)?,
         sample_s: args.sample,
         max_sideslip_rad: args.max_sideslip_deg.to_radians(),
