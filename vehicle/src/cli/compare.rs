@@ -144,10 +144,11 @@ pub fn compare(args: &CompareArgs) -> Result<(), Failure> {
                         .collect(),
                 })
                 .collect(),
+            bands: Vec::new(),
         })
         .collect();
     let title = args.title.clone().unwrap_or_else(|| signals.join(", "));
-    plot_overlay(&panels, "time [s]", &title, &out)
+    plot_overlay(&panels, &[], "time [s]", &title, &out)
         .map_err(|error| Failure::Io(format!("`{}`: {error}", out.display())))?;
     let table = table_text(&rows);
     if let Some(path) = &args.table {

@@ -58,7 +58,7 @@ pub use number_text::{value_text, write_value, SampleTimes};
 #[cfg(feature = "std")]
 pub use params_file::{params_from_toml, params_to_toml, ParamProblem, ParamsError};
 #[cfg(feature = "std")]
-pub use plot::{plot_overlay, plot_panels, plot_signals, Line, Panel, PlotError};
+pub use plot::{plot_overlay, plot_panels, plot_signals, Line, Marker, Panel, PlotError};
 #[cfg(feature = "std")]
 pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef, Thinned};
 #[cfg(feature = "std")]

@@ -44,13 +44,60 @@ pub struct Line {
 }
 
 /// One panel of a plot: its axis label and its lines, drawn in the colours of their
-/// order, so line `i` of every panel has the same colour.
+/// order, so line `i` of every panel has the same colour, over shaded bands of y.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Panel {
     /// The y axis description.
     pub label: String,
     /// The lines.
     pub lines: Vec<Line>,
+    /// Ranges of y shaded behind the lines (expected bands), low and high.
+    pub bands: Vec<(f64, f64)>,
+}
+
+/// A vertical line across every panel at `x` with a note beside it in the first panel
+/// (where a run stopped early, say).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Marker {
+    /// Where, on the abscissa.
+    pub x: f64,
+    /// The note.
+    pub note: String,
+}
+
+/// Points kept per line: a line with more is reduced to the smallest and largest
+/// value in each of this many columns, so long traces draw their whole envelope.
+const DRAWN_COLUMNS: usize = 1_000;
+
+/// `points` reduced to each column's first, smallest, largest and last point, in
+/// order, when there are more than four per column (a min/max envelope per pixel
+/// column, so no peak is lost and the line has no gaps); unchanged otherwise.
+fn decimated(points: &[(f64, f64)], x_start: f64, x_end: f64) -> Vec<(f64, f64)> {
+    if points.len() <= 4 * DRAWN_COLUMNS || x_end <= x_start {
+        return points.to_vec();
+    }
+    let width = (x_end - x_start) / DRAWN_COLUMNS as f64;
+    let column = |x: f64| ((x - x_start) / width).floor() as i64;
+    let mut kept = Vec::with_capacity(4 * DRAWN_COLUMNS);
+    let mut start = 0;
+    while start < points.len() {
+        let here = column(points[start].0);
+        let end = start + points[start..].partition_point(|p| column(p.0) == here);
+        let chunk = &points[start..end.max(start + 1)];
+        let by_value = |a: &&(f64, f64), b: &&(f64, f64)| a.1.total_cmp(&b.1);
+        let low = chunk.iter().min_by(by_value).copied();
+        let high = chunk.iter().max_by(by_value).copied();
+        let mut extremes: Vec<(f64, f64)> =
+            [chunk.first().copied(), low, high, chunk.last().copied()]
+                .into_iter()
+                .flatten()
+                .collect();
+        extremes.sort_by(|a, b| a.0.total_cmp(&b.0));
+        extremes.dedup();
+        kept.extend(extremes);
+        start = end.max(start + 1);
+    }
+    kept
 }
 
 /// Why a plot could not be drawn.
@@ -143,16 +190,19 @@ pub fn plot_panels(
                 name: String::new(),
                 points: points.clone(),
             }],
+            bands: Vec::new(),
         })
         .collect();
-    plot_overlay(&panels, x_label, title, path)
+    plot_overlay(&panels, &[], x_label, title, path)
 }
 
 /// The panels one above the other, each with its lines overlaid and a legend of the
-/// named ones, against an abscissa described by `x_label` (from 0, or from the smallest
-/// x when it is negative), under `title` into the PNG at `path`.
+/// named ones and the `markers` across them, against an abscissa described by
+/// `x_label` (from 0, or from the smallest x when it is negative), under `title` into
+/// the PNG at `path` (taller for more than four panels).
 pub fn plot_overlay(
     panels: &[Panel],
+    markers: &[Marker],
     x_label: &str,
     title: &str,
     path: &Path,
@@ -167,15 +217,17 @@ pub fn plot_overlay(
     };
     let x_end = xs().fold(1e-3, f64::max);
     let x_start = xs().fold(0.0, f64::min);
-    let root = BitMapBackend::new(path, SIZE).into_drawing_area();
+    let height = SIZE.1.max(220 * panels.len() as u32);
+    let root = BitMapBackend::new(path, (SIZE.0, height)).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
     let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
     let areas = root.split_evenly((panels.len().max(1), 1));
-    for (panel, area) in panels.iter().zip(&areas) {
+    for (index, (panel, area)) in panels.iter().zip(&areas).enumerate() {
         let (low, high) = panel
             .lines
             .iter()
             .flat_map(|line| line.points.iter().map(|p| p.1))
+            .chain(panel.bands.iter().flat_map(|&(lo, hi)| [lo, hi]))
             .filter(|v| v.is_finite())
             .fold((0.0_f64, 0.0_f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
         let margin = 0.05 * (high - low).max(1e-3);
@@ -192,14 +244,49 @@ pub fn plot_overlay(
         described(&mut mesh, x_label, &panel.label)
             .draw()
             .map_err(plot_error)?;
+        chart
+            .draw_series(panel.bands.iter().map(|&(lo, hi)| {
+                Rectangle::new(
+                    [(x_start, lo), (x_end, hi)],
+                    RGBColor(255, 170, 60).mix(0.3).filled(),
+                )
+            }))
+            .map_err(plot_error)?;
+        let y_span = (low - margin, high + margin);
+        for marker in markers {
+            chart
+                .draw_series(LineSeries::new(
+                    [(marker.x, y_span.0), (marker.x, y_span.1)],
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(plot_error)?;
+            if index > 0 {
+                continue;
+            }
+            chart
+                .draw_series([Text::new(
+                    marker.note.clone(),
+                    (marker.x, y_span.1),
+                    (FONT_NAME, 13).into_font().color(&BLACK).pos(
+                        plotters::style::text_anchor::Pos::new(
+                            plotters::style::text_anchor::HPos::Right,
+                            plotters::style::text_anchor::VPos::Top,
+                        ),
+                    ),
+                )])
+                .map_err(plot_error)?;
+        }
         for (index, line) in panel.lines.iter().enumerate() {
             let colour = COLOURS[index % COLOURS.len()];
+            let finite: Vec<(f64, f64)> = line
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect();
             let series = chart
                 .draw_series(LineSeries::new(
-                    line.points
-                        .iter()
-                        .copied()
-                        .filter(|p| p.0.is_finite() && p.1.is_finite()),
+                    decimated(&finite, x_start, x_end),
                     colour.stroke_width(2),
                 ))
                 .map_err(plot_error)?;
@@ -224,7 +311,26 @@ pub fn plot_overlay(
 
 #[cfg(test)]
 mod tests {
-    use super::tick_text;
+    use super::{decimated, tick_text, DRAWN_COLUMNS};
+
+    #[test]
+    fn long_lines_keep_every_column_s_extremes_in_order() {
+        let points: Vec<(f64, f64)> = (0..100_000)
+            .map(|k| {
+                let t = k as f64 * 1e-4;
+                (t, (50.0 * t).sin() + if k == 54_321 { 3.0 } else { 0.0 })
+            })
+            .collect();
+        let kept = decimated(&points, 0.0, 10.0);
+        assert!(kept.len() <= 4 * DRAWN_COLUMNS + 4, "{}", kept.len());
+        assert!(kept.windows(2).all(|w| w[0].0 < w[1].0));
+        let peak = kept.iter().fold(f64::MIN, |m, p| m.max(p.1));
+        assert_eq!(peak, points[54_321].1, "the spike survives");
+        let low = kept.iter().fold(f64::MAX, |m, p| m.min(p.1));
+        assert!(low < -0.9999, "{low}");
+        let short = &points[..1000];
+        assert_eq!(decimated(short, 0.0, 10.0), short);
+    }
 
     #[test]
     fn tick_labels_have_the_span_s_decimals_and_no_negative_zero() {

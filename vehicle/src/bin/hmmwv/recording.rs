@@ -8,13 +8,13 @@ use std::io;
 
 use vehicle::cli::{run_to_files, Finished, OutputPaths};
 use vehicle::hmmwv::study::{
-    plot_png, sideslip_exceeded, straight_running_state, BrakeApplication, DriverInputs,
+    plot_png, sideslip_exceeded, straight_running_state, Band, BrakeApplication, DriverInputs,
     HmmwvCsvRecorder, RunSettings, Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder,
     VehicleModel, NU, NX, NY, STOPPED_MPS,
 };
 use vehicle::nalgebra::SVector;
 use vehicle::road::RoadFriction;
-use vehicle::sim::{FrictionFeed, Manifest, Recorder, RunEnd, SampleRef, Stops};
+use vehicle::sim::{FrictionFeed, Manifest, Marker, Recorder, RunEnd, SampleRef, Stops};
 
 use crate::failure::Failure;
 use crate::output::stop_summary;
@@ -90,7 +90,7 @@ pub struct Written {
 }
 
 /// Runs `setup` on `model`, streaming the CSV to `paths.csv` with `manifest` beside it
-/// (`vehicle::cli::run_to_files`), then draws the PNG. A divergence or an interruption
+/// (`vehicle::cli::run_to_files`), then draws the PNG (with `bands` shaded). A divergence or an interruption
 /// is in the result, not an error, since the files are written either way; an output
 /// that cannot be written is an error (exit 3).
 pub fn run_and_write<M: VehicleModel>(
@@ -99,6 +99,7 @@ pub fn run_and_write<M: VehicleModel>(
     settings: &RunSettings,
     paths: &OutputPaths,
     title: &str,
+    bands: &[Band],
     mut manifest: Manifest,
 ) -> Result<Written, Failure> {
     let speed = if setup.hold_speed {
@@ -160,7 +161,18 @@ pub fn run_and_write<M: VehicleModel>(
     let (trajectory, peaks) = kept;
     let trajectory = trajectory.into_trajectory();
     if !matches!(finished.report.end, RunEnd::RecorderFailed(_)) {
-        plot_png(&trajectory, title, &paths.plot).map_err(|error| {
+        // Where a run stopped early, the plot says so at its last sample.
+        let markers: Vec<Marker> = match (&finished.report.end, &finished.stop_reason) {
+            (RunEnd::Completed { .. }, _) | (_, None) => Vec::new(),
+            (_, Some(reason)) => vec![Marker {
+                x: finished.report.last_sample_s,
+                note: format!(
+                    "stopped: {}",
+                    reason.split("; state").next().unwrap_or(reason)
+                ),
+            }],
+        };
+        plot_png(&trajectory, title, &markers, bands, &paths.plot).map_err(|error| {
             Failure::Io(format!("cannot write `{}`: {error}", paths.plot.display()))
         })?;
     }

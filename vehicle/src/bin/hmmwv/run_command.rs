@@ -5,6 +5,8 @@
 
 use std::path::{Path, PathBuf};
 
+use clap::ValueEnum;
+
 use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
     brake_in_turn, default_rk4_step, lane_excursions, plot_course_png, straight_braking,
@@ -322,6 +324,9 @@ pub struct Prepared {
     pub speed_kmh: f64,
     /// The manoeuvre's command-line name.
     pub name: &'static str,
+    /// What the plots' titles add to the model and manoeuvre: tire, integrator and
+    /// parameter file.
+    conditions: String,
     hold_speed: bool,
 }
 
@@ -354,10 +359,40 @@ pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, F
         settings,
         speed_kmh,
         name: manoeuvre_name(args.manoeuvre),
+        conditions: conditions(args, &settings.method),
         hold_speed: args.speed_control == SpeedControlChoice::Hold,
         braking,
         friction,
     })
+}
+
+/// The tire set, integrator and parameter file of a run, as its plot's title says them.
+fn conditions(args: &RunArgs, method: &Method) -> String {
+    let tire = args
+        .params
+        .tire
+        .and_then(|tire| tire.to_possible_value())
+        .map_or_else(|| "calspan-hmmwv".to_owned(), |v| v.get_name().to_owned());
+    let integrator = match method {
+        Method::Rk4 { dt } => format!("RK4 {} ms", value_text(dt * 1e3)),
+        _ => integrator_name(integrator(args)).to_owned(),
+    };
+    let params = args
+        .params
+        .file
+        .params
+        .as_ref()
+        .and_then(|path| path.file_name())
+        .map_or_else(
+            || "default parameters".to_owned(),
+            |name| name.to_string_lossy().into_owned(),
+        );
+    let set = if args.params.file.set.is_empty() {
+        ""
+    } else {
+        " + --set"
+    };
+    format!("{tire} tire, {integrator}, {params}{set}")
 }
 
 /// The brakes of a braking manoeuvre (refusing the brake options elsewhere).
@@ -442,7 +477,13 @@ fn road_friction<M: VehicleModel>(
 impl Prepared {
     /// The plots' title for model `M`.
     pub fn title<M: VehicleModel>(&self) -> String {
-        format!("{} {}, {} km/h", M::NAME, self.name, self.speed_kmh)
+        format!(
+            "{} {}, {} km/h; {}",
+            M::NAME,
+            self.name,
+            self.speed_kmh,
+            self.conditions
+        )
     }
 
     /// Runs it on `loaded`'s model, writing the CSV, manifest and PNG of `paths`.
@@ -494,6 +535,7 @@ impl Prepared {
             settings,
             paths,
             &self.title::<M>(),
+            &[],
             manifest,
         )
     }

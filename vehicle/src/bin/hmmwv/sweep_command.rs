@@ -253,11 +253,12 @@ fn write_summary(
             Panel {
                 label: (*label).to_owned(),
                 lines,
+                bands: Vec::new(),
             }
         })
         .collect();
     let overlay = args.out_dir.join("overlay.png");
-    plot_overlay(&panels, "time [s]", title, &overlay)
+    plot_overlay(&panels, &[], "time [s]", title, &overlay)
         .map_err(|error| Failure::Io(format!("`{}`: {error}", overlay.display())))
 }
 

@@ -50,14 +50,19 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
             friction: None,
         };
         let csv_path = args.out.join(format!("{}.csv", study_run.name));
-        let title = format!("{} {}", M::NAME, study_run.title);
+        let title = format!("{} {}; expected bands shaded", M::NAME, study_run.title);
         let paths = OutputPaths::for_csv("--out", &csv_path)?;
         let mut manifest =
             loaded.manifest("hmmwv", &paths.csv, settings.duration_s, settings.sample_s);
         manifest
             .settings
             .insert("study_run".to_owned(), study_run.name.to_owned());
-        let outcome = run_and_write(model, &setup, &settings, &paths, &title, manifest)?;
+        let bands: Vec<_> = STUDY_BANDS
+            .iter()
+            .filter(|band| band.run == study_run.name)
+            .copied()
+            .collect();
+        let outcome = run_and_write(model, &setup, &settings, &paths, &title, &bands, manifest)?;
         let finished = &outcome.finished;
         match (&finished.report.end, finished.failure(&paths.csv)) {
             (RunEnd::Diverged(_), _) => {

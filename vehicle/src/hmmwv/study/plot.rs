@@ -1,81 +1,121 @@
-//! One PNG per study run: roll angle, lateral acceleration and yaw rate against time,
-//! in three panels, in the study's display units (other runs choose their own panels),
-//! on the drawing helpers of [`crate::sim::plot`].
+//! One PNG per study run: the handwheel input, lateral acceleration, yaw rate, roll
+//! and sideslip against time, one panel each, in the study's display units, with a
+//! marker where a run stopped early and the expected bands of `validate` shaded; drawn by [`crate::sim::plot_overlay`] (other runs
+//! choose their own [`Channels`]).
 
 use std::path::Path;
 
-use plotters::prelude::*;
-
-use super::{Sample, Trajectory};
+use super::{Band, Quantity, Sample, Trajectory};
 pub(super) use crate::sim::plot::{described, plot_error, register_embedded_font, FONT_NAME, SIZE};
-use crate::sim::PlotError;
+use crate::sim::{plot_overlay, Line, Marker, Panel, PlotError};
 
-/// One panel: a channel of the samples with its axis label.
-pub(super) struct Panel {
+/// A sample's value of one channel.
+pub(super) type Channel = Box<dyn Fn(&Sample) -> f64>;
+
+/// One panel of a study plot: its axis label and its lines, each a named channel of the
+/// samples (an empty name has no legend entry).
+pub(super) struct Channels {
     pub label: &'static str,
-    pub value: fn(&Sample) -> f64,
-    pub colour: RGBColor,
+    pub lines: Vec<(&'static str, Channel)>,
 }
 
-const PANELS: [Panel; 3] = [
-    Panel {
-        label: "roll [deg]",
-        value: |sample| sample.roll_deg,
-        colour: RGBColor(31, 119, 180),
-    },
-    Panel {
-        label: "lateral acceleration [g]",
-        value: |sample| sample.lateral_accel_g,
-        colour: RGBColor(214, 39, 40),
-    },
-    Panel {
-        label: "yaw rate [deg/s]",
-        value: |sample| sample.yaw_rate_deg_s,
-        colour: RGBColor(44, 160, 44),
-    },
-];
-
-/// Draws the three panels of `trajectory` under `title` into the PNG at `path`.
-pub fn plot_png(trajectory: &Trajectory, title: &str, path: &Path) -> Result<(), PlotError> {
-    plot_panels(trajectory, title, path, &PANELS)
+/// The panels of a run of the handling study.
+fn handling_channels() -> [Channels; 5] {
+    [
+        Channels {
+            label: "handwheel [deg]",
+            lines: vec![("", Box::new(|s| s.handwheel_deg))],
+        },
+        Channels {
+            label: "lateral acceleration [g]",
+            lines: vec![("", Box::new(|s| s.lateral_accel_g))],
+        },
+        Channels {
+            label: "yaw rate [deg/s]",
+            lines: vec![("", Box::new(|s| s.yaw_rate_deg_s))],
+        },
+        Channels {
+            label: "roll [deg]",
+            lines: vec![("", Box::new(|s| s.roll_deg))],
+        },
+        Channels {
+            label: "sideslip [deg]",
+            lines: vec![("", Box::new(|s| s.sideslip_deg))],
+        },
+    ]
 }
 
-/// Draws `panels` of `trajectory`, one above the other, under `title` into the PNG at
-/// `path`.
-pub(super) fn plot_panels(
+/// The handling panel a band's quantity is drawn in.
+fn band_panel(quantity: Quantity) -> usize {
+    match quantity {
+        Quantity::LateralAccelG => 1,
+        Quantity::YawRateDegS => 2,
+        Quantity::RollDeg => 3,
+    }
+}
+
+/// Draws the handling panels of `trajectory` under `title`, with `markers` and the
+/// expected `bands` (magnitudes, shaded on the side of the run's own peak), into the PNG
+/// at `path`.
+pub fn plot_png(
     trajectory: &Trajectory,
     title: &str,
+    markers: &[Marker],
+    bands: &[Band],
     path: &Path,
-    panels: &[Panel],
 ) -> Result<(), PlotError> {
-    register_embedded_font();
-    let samples = trajectory.samples();
-    let t_end = samples.last().map_or(1.0, |s| s.time_s).max(1e-3);
-    let root = BitMapBackend::new(path, SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(plot_error)?;
-    let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
-    for (area, panel) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
-        let (low, high) = samples
-            .iter()
-            .map(panel.value)
-            .fold((0.0_f64, 0.0_f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
-        let margin = 0.05 * (high - low).max(1e-3);
-        let mut chart = ChartBuilder::on(area)
-            .margin(10)
-            .margin_right(30)
-            .x_label_area_size(35)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0.0..t_end, (low - margin)..(high + margin))
-            .map_err(plot_error)?;
-        described(&mut chart.configure_mesh(), "time [s]", panel.label)
-            .draw()
-            .map_err(plot_error)?;
-        chart
-            .draw_series(LineSeries::new(
-                samples.iter().map(|s| (s.time_s, (panel.value)(s))),
-                panel.colour.stroke_width(2),
-            ))
-            .map_err(plot_error)?;
+    let channels = handling_channels();
+    let mut panels = panels(trajectory, &channels);
+    for band in bands {
+        let panel = &mut panels[band_panel(band.quantity)];
+        let peak = panel.lines[0].points.iter().fold(0.0_f64, |kept, p| {
+            if p.1.abs() > kept.abs() {
+                p.1
+            } else {
+                kept
+            }
+        });
+        let sign = if peak < 0.0 { -1.0 } else { 1.0 };
+        let (a, b) = (sign * band.low, sign * band.high);
+        panel.bands.push((a.min(b), a.max(b)));
     }
-    root.present().map_err(plot_error)
+    plot_overlay(&panels, markers, "time [s]", title, path)
+}
+
+/// Draws `channels` of `trajectory`, one panel above the other, under `title` with
+/// `markers` into the PNG at `path`.
+pub(super) fn plot_channels(
+    trajectory: &Trajectory,
+    title: &str,
+    markers: &[Marker],
+    path: &Path,
+    channels: &[Channels],
+) -> Result<(), PlotError> {
+    plot_overlay(
+        &panels(trajectory, channels),
+        markers,
+        "time [s]",
+        title,
+        path,
+    )
+}
+
+/// The panels of `channels` over the samples of `trajectory`.
+fn panels(trajectory: &Trajectory, channels: &[Channels]) -> Vec<Panel> {
+    let samples = trajectory.samples();
+    channels
+        .iter()
+        .map(|channels| Panel {
+            label: channels.label.to_owned(),
+            lines: channels
+                .lines
+                .iter()
+                .map(|(name, value)| Line {
+                    name: (*name).to_owned(),
+                    points: samples.iter().map(|s| (s.time_s, value(s))).collect(),
+                })
+                .collect(),
+            bands: Vec::new(),
+        })
+        .collect()
 }

@@ -1,13 +1,15 @@
-//! The PNGs of a ride run: time histories (body vertical and pitch acceleration, front
-//! left suspension travel and tire load) and the PSD of the body vertical acceleration
-//! on log–log axes; and the transmissibility plot of `hmmwv linearize`.
+//! The PNGs of a ride run: time histories (body vertical and pitch acceleration, and
+//! per corner the suspension travel, tire load and road height) and the PSD of the body
+//! vertical acceleration on log–log axes; and the transmissibility plot of `hmmwv
+//! linearize`.
 
 use std::path::Path;
 
 use plotters::prelude::*;
 
 use super::plot::{
-    described, plot_error, plot_panels, register_embedded_font, Panel, FONT_NAME, SIZE,
+    described, plot_channels, plot_error, register_embedded_font, Channel, Channels, FONT_NAME,
+    SIZE,
 };
 use super::{PlotError, Sample, Trajectory, Transmissibility, VehicleModel};
 use crate::signal::Psd;
@@ -20,21 +22,44 @@ fn exponent(value: &f64) -> String {
     format!("{value:.0e}")
 }
 
-fn vertical_accel<M: VehicleModel>(sample: &Sample) -> f64 {
-    sample.outputs[M::OUT_BODY_ACCEL[0]]
+/// The panels of a ride run of model `M`: body accelerations, and per corner the
+/// suspension travel (extension positive), the tire load and the road under the tire.
+fn ride_channels<M: VehicleModel>() -> [Channels; 5] {
+    let per_corner = |value: fn(&Sample, usize) -> f64| {
+        CORNERS
+            .iter()
+            .enumerate()
+            .map(|(index, name)| -> (&'static str, Channel) {
+                (*name, Box::new(move |s: &Sample| value(s, index)))
+            })
+            .collect()
+    };
+    [
+        Channels {
+            label: "body vertical accel. [m/s^2]",
+            lines: vec![("", Box::new(|s: &Sample| s.outputs[M::OUT_BODY_ACCEL[0]]))],
+        },
+        Channels {
+            label: "pitch accel. [rad/s^2]",
+            lines: vec![("", Box::new(|s: &Sample| s.outputs[M::OUT_BODY_ACCEL[1]]))],
+        },
+        Channels {
+            label: "travel, extension + [mm]",
+            lines: per_corner(|s, i| 1e3 * s.outputs[M::OUT_SUSPENSION_TRAVEL[i]]),
+        },
+        Channels {
+            label: "tire load [kN]",
+            lines: per_corner(|s, i| 1e-3 * s.tire_load_n[i]),
+        },
+        Channels {
+            label: "road height [mm]",
+            lines: per_corner(|s, i| 1e3 * s.inputs[M::IN_ROAD[i]]),
+        },
+    ]
 }
 
-fn pitch_accel<M: VehicleModel>(sample: &Sample) -> f64 {
-    sample.outputs[M::OUT_BODY_ACCEL[1]]
-}
-
-fn travel_fl_mm<M: VehicleModel>(sample: &Sample) -> f64 {
-    1e3 * sample.outputs[M::OUT_SUSPENSION_TRAVEL[0]]
-}
-
-fn tire_load_fl_kn(sample: &Sample) -> f64 {
-    1e-3 * sample.tire_load_n[0]
-}
+/// The corners, in the order of the per-corner arrays.
+const CORNERS: [&str; 4] = ["fl", "fr", "rl", "rr"];
 
 /// Draws the time histories of the ride run `trajectory` of model `M` into `path`.
 pub fn plot_ride_png<M: VehicleModel>(
@@ -42,29 +67,7 @@ pub fn plot_ride_png<M: VehicleModel>(
     title: &str,
     path: &Path,
 ) -> Result<(), PlotError> {
-    let panels = [
-        Panel {
-            label: "body vertical accel. [m/s^2]",
-            value: vertical_accel::<M>,
-            colour: RGBColor(31, 119, 180),
-        },
-        Panel {
-            label: "pitch accel. [rad/s^2]",
-            value: pitch_accel::<M>,
-            colour: RGBColor(214, 39, 40),
-        },
-        Panel {
-            label: "travel fl [mm]",
-            value: travel_fl_mm::<M>,
-            colour: RGBColor(44, 160, 44),
-        },
-        Panel {
-            label: "tire load fl [kN]",
-            value: tire_load_fl_kn,
-            colour: RGBColor(148, 103, 189),
-        },
-    ];
-    plot_panels(trajectory, title, path, &panels)
+    plot_channels(trajectory, title, &[], path, &ride_channels::<M>())
 }
 
 /// Draws `psd` (m²/s⁴ per Hz against Hz) on log–log axes under `title` into `path`.
