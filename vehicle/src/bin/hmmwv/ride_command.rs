@@ -17,7 +17,7 @@ use vehicle::hmmwv::study::{
     plot_psd_png, plot_ride_png, ride_recorded, RideChannels, RideCsvRecorder, RideMeter,
     RideMetrics, RideSettings, TrajectoryRecorder, CORNERS, NU, NX, NY,
 };
-use vehicle::road::{ProfileTable, RandomRoad, RoadProfile};
+use vehicle::road::{ProfileTable, RandomRoad, RoadProfile, ISO8608_N_MAX};
 use vehicle::signal::welch_psd;
 use vehicle::sim::{manifest_path, Method, RunEnd};
 
@@ -246,7 +246,10 @@ fn ride_model<M: RideChannels>(args: &RideArgs) -> Result<(), Failure> {
     if meter.vertical_accel().len() > 1 {
         let psd = welch_psd(meter.vertical_accel(), 1.0 / settings.sample_s, PSD_SEGMENT);
         let psd_path = args.out.join("ride-psd.png");
-        plot_psd_png(&psd, &title, &psd_path).map_err(|e| io_error(&psd_path, &e))?;
+        // An ISO 8608 road has no wavelengths shorter than 1 / n_max: nothing above
+        // n_max v reaches the body from the road.
+        let cutoff = matches!(spec, RoadSpec::Random(_)).then(|| ISO8608_N_MAX * speed_mps);
+        plot_psd_png(&psd, cutoff, &title, &psd_path).map_err(|e| io_error(&psd_path, &e))?;
     }
     let metrics = meter.metrics();
     manifest.record_end(&report, None);

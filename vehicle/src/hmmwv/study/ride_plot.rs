@@ -1,6 +1,6 @@
 //! The PNGs of a ride run: time histories (body vertical and pitch acceleration, and
 //! per corner the suspension travel, tire load and road height) and the PSD of the body
-//! vertical acceleration on log–log axes; and the transmissibility plot of `hmmwv
+//! vertical acceleration on log–log axes, weighted and not; and the transmissibility plot of `hmmwv
 //! linearize`.
 
 use std::path::Path;
@@ -12,10 +12,10 @@ use super::plot::{
     SIZE,
 };
 use super::{PlotError, Sample, Trajectory, Transmissibility, VehicleModel};
-use crate::signal::Psd;
+use crate::signal::{Psd, Weighting};
 
-/// Frequency band shown in the PSD plot, Hz (the ISO 2631-1 band is 0.5–80 Hz).
-const PSD_BAND_HZ: (f64, f64) = (0.2, 100.0);
+/// Frequency band shown in the PSD plot, Hz: the ISO 2631-1 band.
+const PSD_BAND_HZ: (f64, f64) = (0.5, 80.0);
 
 /// Log-axis labels as powers of ten.
 fn exponent(value: &f64) -> String {
@@ -70,25 +70,46 @@ pub fn plot_ride_png<M: VehicleModel>(
     plot_channels(trajectory, title, &[], path, &ride_channels::<M>())
 }
 
-/// Draws `psd` (m²/s⁴ per Hz against Hz) on log–log axes under `title` into `path`.
-pub fn plot_psd_png(psd: &Psd, title: &str, path: &Path) -> Result<(), PlotError> {
+/// Draws `psd` (m²/s⁴ per Hz against Hz) on log–log axes over the ISO 2631-1 band
+/// (0.5–80 Hz, cut at the Nyquist frequency), with the same PSD weighted by `W_k`²
+/// (what the comfort figure integrates) and, for a random road, a line at the road
+/// generator's cut-off `road_cutoff_hz`, under `title` into `path`.
+pub fn plot_psd_png(
+    psd: &Psd,
+    road_cutoff_hz: Option<f64>,
+    title: &str,
+    path: &Path,
+) -> Result<(), PlotError> {
     register_embedded_font();
+    let nyquist = psd.frequency.last().copied().unwrap_or(PSD_BAND_HZ.1);
+    let band = (
+        PSD_BAND_HZ.0,
+        PSD_BAND_HZ.1.min(nyquist).max(PSD_BAND_HZ.0 * 2.0),
+    );
     let points: Vec<(f64, f64)> = psd
         .frequency
         .iter()
         .zip(&psd.density)
-        .filter(|(f, d)| (PSD_BAND_HZ.0..=PSD_BAND_HZ.1).contains(*f) && **d > 0.0)
+        .filter(|(f, d)| (band.0..=band.1).contains(*f) && **d > 0.0)
         .map(|(&f, &d)| (f, d))
+        .collect();
+    let weighted: Vec<(f64, f64)> = points
+        .iter()
+        .map(|&(f, d)| (f, d * Weighting::WK.gain(f).powi(2)))
+        .filter(|&(_, d)| d > 0.0)
         .collect();
     let (low, high) = points
         .iter()
+        .chain(&weighted)
         .fold((f64::INFINITY, 0.0_f64), |(lo, hi), &(_, d)| {
             (lo.min(d), hi.max(d))
         });
+    // Four decades below the peak are shown: a PSD falls far faster than that beyond
+    // the road's cut-off, into numbers that say nothing.
     let (low, high) = if points.is_empty() {
         (1e-6, 1.0)
     } else {
-        (low * 0.5, high * 2.0)
+        ((low * 0.5).max(high * 1e-4), high * 2.0)
     };
     let root = BitMapBackend::new(path, (SIZE.0, SIZE.1 / 2)).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
@@ -98,10 +119,7 @@ pub fn plot_psd_png(psd: &Psd, title: &str, path: &Path) -> Result<(), PlotError
         .margin_right(30)
         .x_label_area_size(40)
         .y_label_area_size(80)
-        .build_cartesian_2d(
-            (PSD_BAND_HZ.0..PSD_BAND_HZ.1).log_scale(),
-            (low..high).log_scale(),
-        )
+        .build_cartesian_2d((band.0..band.1).log_scale(), (low..high).log_scale())
         .map_err(plot_error)?;
     described(
         chart.configure_mesh().y_label_formatter(&exponent),
@@ -110,11 +128,43 @@ pub fn plot_psd_png(psd: &Psd, title: &str, path: &Path) -> Result<(), PlotError
     )
     .draw()
     .map_err(plot_error)?;
+    let clipped = |points: Vec<(f64, f64)>| {
+        points
+            .into_iter()
+            .map(move |(f, d)| (f, d.max(low)))
+            .collect::<Vec<_>>()
+    };
+    for (name, line, colour) in [
+        ("a_z", clipped(points), CORNER_COLOURS[0]),
+        (
+            "a_z weighted by W_k (ISO 2631-1)",
+            clipped(weighted),
+            CORNER_COLOURS[3],
+        ),
+    ] {
+        chart
+            .draw_series(LineSeries::new(line, colour.stroke_width(2)))
+            .map_err(plot_error)?
+            .label(name)
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
+    }
+    if let Some(cutoff) = road_cutoff_hz.filter(|f| (band.0..=band.1).contains(f)) {
+        chart
+            .draw_series(LineSeries::new(
+                [(cutoff, low), (cutoff, high)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(plot_error)?
+            .label(format!("road generator's cut-off, {cutoff:.1} Hz"))
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK));
+    }
     chart
-        .draw_series(LineSeries::new(
-            points,
-            RGBColor(31, 119, 180).stroke_width(2),
-        ))
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .label_font((FONT_NAME, 14))
+        .background_style(WHITE)
+        .border_style(BLACK)
+        .draw()
         .map_err(plot_error)?;
     root.present().map_err(plot_error)
 }
@@ -127,8 +177,31 @@ const CORNER_COLOURS: [RGBColor; 4] = [
     RGBColor(214, 39, 40),
 ];
 
+/// The distinct curves among the corners' `series`, each with the corners that share
+/// it (`fl = fr` when the left and right corners respond alike, as they do on a
+/// symmetric vehicle), in corner order.
+fn distinct_curves(series: &[Vec<f64>]) -> Vec<(String, &Vec<f64>)> {
+    let same = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()))
+    };
+    let mut curves: Vec<(String, &Vec<f64>)> = Vec::new();
+    for (corner, gain) in CORNERS.iter().zip(series) {
+        match curves.iter_mut().find(|(_, kept)| same(kept, gain)) {
+            Some((names, _)) => {
+                names.push_str(" = ");
+                names.push_str(corner);
+            }
+            None => curves.push(((*corner).to_owned(), gain)),
+        }
+    }
+    curves
+}
+
 /// Draws the body-acceleration and tire-load gains of `gains` per corner on log–log
-/// axes, one panel each, under `title` into `path`.
+/// axes, one panel each (the units of `hmmwv linearize`'s table), one line per distinct
+/// response, under `title` into `path`.
 pub fn plot_transmissibility_png(
     gains: &Transmissibility,
     title: &str,
@@ -138,9 +211,14 @@ pub fn plot_transmissibility_png(
     let root = BitMapBackend::new(path, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
     let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
+    let in_kilo =
+        |series: &[Vec<f64>; 4]| series.clone().map(|g| g.iter().map(|v| 1e-3 * v).collect());
     let panels = [
-        ("body vertical accel. / road [(m/s^2)/m]", &gains.body_accel),
-        ("tire load / road [N/m]", &gains.tire_load),
+        (
+            "body vertical accel. / road [(m/s^2)/m]",
+            gains.body_accel.clone(),
+        ),
+        ("tire load / road [kN/m]", in_kilo(&gains.tire_load)),
     ];
     let f_low = gains.frequency_hz.first().copied().unwrap_or(0.1);
     let f_high = gains
@@ -149,7 +227,7 @@ pub fn plot_transmissibility_png(
         .copied()
         .unwrap_or(100.0)
         .max(f_low * 2.0);
-    for (area, (label, series)) in root.split_evenly((2, 1)).iter().zip(panels) {
+    for (area, (label, series)) in root.split_evenly((2, 1)).iter().zip(&panels) {
         let values = series
             .iter()
             .flatten()
@@ -176,18 +254,14 @@ pub fn plot_transmissibility_png(
         )
         .draw()
         .map_err(plot_error)?;
-        for ((corner, gain), colour) in ["fl", "fr", "rl", "rr"]
-            .iter()
-            .zip(series)
-            .zip(CORNER_COLOURS)
-        {
+        for ((corners, gain), colour) in distinct_curves(series).into_iter().zip(CORNER_COLOURS) {
             chart
                 .draw_series(LineSeries::new(
                     gains.frequency_hz.iter().copied().zip(gain.iter().copied()),
                     colour.stroke_width(2),
                 ))
                 .map_err(plot_error)?
-                .label(*corner)
+                .label(corners)
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
         }
         chart
@@ -200,4 +274,21 @@ pub fn plot_transmissibility_png(
             .map_err(plot_error)?;
     }
     root.present().map_err(plot_error)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::distinct_curves;
+
+    #[test]
+    fn corners_that_respond_alike_share_one_line() {
+        let front = vec![1.0, 2.0, 3.0];
+        let rear = vec![1.0, 2.5, 3.0];
+        let series = [front.clone(), front.clone(), rear.clone(), rear.clone()];
+        let names: Vec<String> = distinct_curves(&series).into_iter().map(|c| c.0).collect();
+        assert_eq!(names, ["fl = fr", "rl = rr"]);
+        let apart = [front.clone(), rear.clone(), front, rear];
+        let names: Vec<String> = distinct_curves(&apart).into_iter().map(|c| c.0).collect();
+        assert_eq!(names, ["fl = rl", "fr = rr"]);
+    }
 }
