@@ -9,9 +9,9 @@ use clap::ValueEnum;
 
 use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
-    brake_in_turn, default_rk4_step, lane_excursions, plot_course_png, straight_braking,
-    BrakeApplication, RunSettings, Trajectory, VehicleModel, NX, SPEED_HOLD_PERIOD_S,
-    TURN_READING_S,
+    brake_in_turn, default_rk4_step, lane_excursions, lane_verdict, plot_course_png,
+    straight_braking, BrakeApplication, LaneExcursion, RunSettings, Trajectory, VehicleModel, NX,
+    SPEED_HOLD_PERIOD_S, TURN_READING_S,
 };
 use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
@@ -573,13 +573,21 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
     if let Steering::Course(driver) = &prepared.steering {
         let title = prepared.title::<M>();
         let plan_path = paths.plot_named("course");
-        plot_course_png(&written.trajectory, &driver.path, &title, &plan_path)
-            .map_err(|error| Failure::Io(format!("`{}`: {error}", plan_path.display())))?;
+        let excursions = lane_excursions(model, &driver.path, &written.trajectory);
+        plot_course_png(
+            model,
+            &written.trajectory,
+            &driver.path,
+            &excursions,
+            &title,
+            &plan_path,
+        )
+        .map_err(|error| Failure::Io(format!("`{}`: {error}", plan_path.display())))?;
         println(format_args!(
             "  plan view of the course: {}",
             plan_path.display()
         ))?;
-        print_lane_excursions(model, &driver.path, &written.trajectory)?;
+        print_lane_excursions(&excursions)?;
     }
     if let Some(braking) = &prepared.braking {
         print_braking(args.manoeuvre, braking, &written.trajectory)?;
@@ -631,22 +639,16 @@ fn print_braking(
     ))
 }
 
-/// Prints how far the vehicle's footprint left each lane of `course`.
-fn print_lane_excursions<M: VehicleModel>(
-    model: &M,
-    course: &IsoLaneChangeCourse,
-    trajectory: &Trajectory,
-) -> Result<(), Failure> {
+/// Prints how far the vehicle's footprint left each lane.
+fn print_lane_excursions(excursions: &[LaneExcursion; 3]) -> Result<(), Failure> {
     let names = ["entry", "offset", "exit"];
-    for (name, lane) in names.iter().zip(lane_excursions(model, course, trajectory)) {
-        let verdict = match (lane.reached, lane.max_excursion_m > 0.0) {
-            (false, _) => "not reached".to_owned(),
-            (true, false) => "clean".to_owned(),
-            (true, true) => format!("cones struck, {:.2} m outside", lane.max_excursion_m),
-        };
+    for (name, lane) in names.iter().zip(excursions) {
         println(format_args!(
-            "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {verdict}",
-            lane.lane.start_m, lane.lane.end_m, lane.lane.width_m
+            "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {}",
+            lane.lane.start_m,
+            lane.lane.end_m,
+            lane.lane.width_m,
+            lane_verdict(lane)
         ))?;
     }
     Ok(())

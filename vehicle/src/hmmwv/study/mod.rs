@@ -62,9 +62,9 @@ pub use comfort::{
     TRAVEL_LIMIT_M, WHEEL_LIFT_LOAD_N,
 };
 #[cfg(feature = "std")]
-pub use course_check::{lane_excursions, LaneExcursion};
+pub use course_check::{footprint_corners, lane_excursions, LaneExcursion};
 #[cfg(feature = "std")]
-pub use course_plot::plot_course_png;
+pub use course_plot::{lane_verdict, plot_course_png};
 #[cfg(feature = "std")]
 pub use csv_out::{HmmwvCsvRecorder, CSV_HEADER};
 #[cfg(feature = "std")]
