@@ -126,6 +126,7 @@ impl<'m> Resolver<'m> {
         self.resolve_points();
         self.mark_small();
         let bodies = self.resolve_bodies();
+        self.check_element_names();
         let elements = self.resolve_elements();
         let loads = self.resolve_loads();
         let gravity = self.model.gravity.as_ref().map(|g| {
@@ -641,6 +642,40 @@ impl<'m> Resolver<'m> {
             });
         }
         res
+    }
+
+    /// Springs, dampers, forces and torques share one namespace, apart from the
+    /// quantities': a second element of a name would act beside the first unnoticed, and
+    /// an element named like a parameter or coordinate reads as the quantity.
+    fn check_element_names(&mut self) {
+        let mut seen = BTreeSet::new();
+        let decls = self
+            .model
+            .elements
+            .iter()
+            .map(|e| &e.decl)
+            .chain(self.model.loads.iter().map(|l| &l.decl));
+        for decl in decls {
+            if !seen.insert(decl.name.clone()) {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "element `{}` is declared more than once (springs, dampers, forces \
+                         and torques share one namespace; both would act)",
+                        decl.name
+                    ))
+                    .at(decl.span),
+                );
+            } else if self.globals.contains_key(&decl.name) {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "element `{}` has the name of a declared quantity (a parameter, \
+                         input, coordinate, speed or let); give the element a name of its own",
+                        decl.name
+                    ))
+                    .at(decl.span),
+                );
+            }
+        }
     }
 
     fn resolve_elements(&mut self) -> Vec<ElementData> {
