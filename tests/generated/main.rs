@@ -2,10 +2,11 @@
 //! agree with the run-time derivation of the same declarations, and they do not
 //! allocate; on roads, their ride behaviour matches their linearisation and balances
 //! energy; and the structure behind the speed of the generated HMMWV holds (sparsity,
-//! operation counts).
+//! operation counts, and instructions per call under callgrind).
 
 mod agreement;
 mod expansion;
+mod instructions;
 mod metadata;
 mod models;
 mod ride;
