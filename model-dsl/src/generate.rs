@@ -357,9 +357,9 @@ impl<'a> Generator<'a> {
             .outputs()
             .iter()
             .map(|o| format!(" `{}`", to_text(&self.schedules.graph, o.root)));
-        let body = self.body_reading(schedule, &quote! { params }, |i| {
+        let body = self.body_reading(schedule, &quote! { params }, |i, value| {
             let field = &fields[i];
-            quote! { let #field: f64 }
+            quote! { let #field: f64 = #value; }
         });
         quote! {
             #[doc = #doc]
@@ -625,34 +625,60 @@ impl<'a> Generator<'a> {
         let sparsity_yu = sparsity_of(&self.schedules.output_jacobian_u_entries);
         let vector = quote! { #rt::nalgebra::SVector };
         let matrix = quote! { #rt::nalgebra::SMatrix };
-        let rhs = self.function_body(&self.schedules.rhs, |i| {
+        // Every function's body is written into its `_into` form, which the by-value
+        // function wraps; `jacobian_x`'s schedule is also written into `jacobian_x_values`,
+        // with the entries stored in the pattern's order.
+        let vector_entry = |i: usize, value: TokenStream| {
             let i = Literal::usize_unsuffixed(i);
-            quote! { res[#i] }
+            quote! { res[#i] = #value; }
+        };
+        fn matrix_entry(
+            entries: &[(usize, usize)],
+        ) -> impl Fn(usize, TokenStream) -> TokenStream + '_ {
+            move |k, value| {
+                let (i, j) = entries[k];
+                let index = matrix_index(i, j);
+                quote! { res[#index] = #value; }
+            }
+        }
+        let rhs = self.function_body(&self.schedules.rhs, vector_entry);
+        let jacobian_x = self.function_body(
+            &self.schedules.jacobian_x,
+            matrix_entry(&self.schedules.jacobian_x_entries),
+        );
+        let jacobian_x_values = self.function_body(&self.schedules.jacobian_x, |k, value| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { values[#k] = #value; }
         });
-        let jacobian_x = self.function_body(&self.schedules.jacobian_x, |k| {
-            let (i, j) = self.schedules.jacobian_x_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
-        let jacobian_u = self.function_body(&self.schedules.jacobian_u, |k| {
-            let (i, j) = self.schedules.jacobian_u_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
-        let outputs = self.function_body(&self.schedules.outputs, |i| {
-            let i = Literal::usize_unsuffixed(i);
-            quote! { res[#i] }
-        });
-        let output_jacobian_x = self.function_body(&self.schedules.output_jacobian_x, |k| {
-            let (i, j) = self.schedules.output_jacobian_x_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
-        let output_jacobian_u = self.function_body(&self.schedules.output_jacobian_u, |k| {
-            let (i, j) = self.schedules.output_jacobian_u_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
+        let jacobian_u = self.function_body(
+            &self.schedules.jacobian_u,
+            matrix_entry(&self.schedules.jacobian_u_entries),
+        );
+        let outputs = self.function_body(&self.schedules.outputs, vector_entry);
+        let output_jacobian_x = self.function_body(
+            &self.schedules.output_jacobian_x,
+            matrix_entry(&self.schedules.output_jacobian_x_entries),
+        );
+        let output_jacobian_u = self.function_body(
+            &self.schedules.output_jacobian_u,
+            matrix_entry(&self.schedules.output_jacobian_u_entries),
+        );
+        // a vector is cleared first only where the schedule leaves an entry out
+        let clear_unless_full = |schedule: &Schedule, len: usize| {
+            if schedule.outputs().len() == len {
+                quote! {}
+            } else {
+                quote! { res.as_mut_slice().fill(0.0); }
+            }
+        };
+        let rhs_clear = clear_unless_full(&self.schedules.rhs, self.n_states);
+        let outputs_clear = clear_unless_full(&self.schedules.outputs, self.n_outputs);
+        let nnz = Literal::usize_unsuffixed(self.schedules.jacobian_x_entries.len());
+        let values_doc = format!(
+            " The non-zero entries of `∂f/∂x` in the order of `JACOBIAN_X_SPARSITY` \
+             (row-major), without writing the {} structural zeros of the dense matrix.",
+            self.n_states * self.n_states - self.schedules.jacobian_x_entries.len()
+        );
         let doc = |what: &str, s: &Schedule| {
             format!(
                 " {what} of [`{model_name}`]: {} temporaries, {}.",
@@ -716,49 +742,132 @@ impl<'a> Generator<'a> {
 
                 #[doc = #rhs_doc]
                 #[inline]
-                fn rhs(&self, #t_rhs: f64, #x_rhs: &#vector<f64, #nx>, #u_rhs: &#vector<f64, #nu>) -> #vector<f64, #nx> {
+                fn rhs(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #vector<f64, #nx> {
                     let mut res = #vector::<f64, #nx>::zeros();
+                    <Self as #rt::Model<#nx, #nu, #ny>>::rhs_into(self, t, x, u, &mut res);
+                    res
+                }
+
+                #[doc = #rhs_doc]
+                #[inline]
+                fn rhs_into(&self, #t_rhs: f64, #x_rhs: &#vector<f64, #nx>, #u_rhs: &#vector<f64, #nu>, res: &mut #vector<f64, #nx>) {
+                    #rhs_clear
                     #rhs
+                }
+
+                #[doc = #jx_doc]
+                #[inline]
+                fn jacobian_x(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nx> {
+                    let mut res = #matrix::<f64, #nx, #nx>::zeros();
+                    self.jacobian_x_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #jx_doc]
                 #[inline]
-                fn jacobian_x(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nx> {
-                    let mut res = #matrix::<f64, #nx, #nx>::zeros();
-                    #jacobian_x
+                fn jacobian_x_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nx>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.jacobian_x_pattern(t, x, u, res);
+                }
+
+                #[doc = #ju_doc]
+                #[inline]
+                fn jacobian_u(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nu> {
+                    let mut res = #matrix::<f64, #nx, #nu>::zeros();
+                    self.jacobian_u_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #ju_doc]
                 #[inline]
-                fn jacobian_u(&self, #t_ju: f64, #x_ju: &#vector<f64, #nx>, #u_ju: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nu> {
-                    let mut res = #matrix::<f64, #nx, #nu>::zeros();
-                    #jacobian_u
+                fn jacobian_u_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nu>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.jacobian_u_pattern(t, x, u, res);
+                }
+
+                #[doc = #out_doc]
+                #[inline]
+                fn outputs(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #vector<f64, #ny> {
+                    let mut res = #vector::<f64, #ny>::zeros();
+                    <Self as #rt::Model<#nx, #nu, #ny>>::outputs_into(self, t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #out_doc]
                 #[inline]
-                fn outputs(&self, #t_out: f64, #x_out: &#vector<f64, #nx>, #u_out: &#vector<f64, #nu>) -> #vector<f64, #ny> {
-                    let mut res = #vector::<f64, #ny>::zeros();
+                fn outputs_into(&self, #t_out: f64, #x_out: &#vector<f64, #nx>, #u_out: &#vector<f64, #nu>, res: &mut #vector<f64, #ny>) {
+                    #outputs_clear
                     #outputs
+                }
+
+                #[doc = #yx_doc]
+                fn output_jacobian_x(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nx> {
+                    let mut res = #matrix::<f64, #ny, #nx>::zeros();
+                    self.output_jacobian_x_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #yx_doc]
-                fn output_jacobian_x(&self, #t_yx: f64, #x_yx: &#vector<f64, #nx>, #u_yx: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nx> {
-                    let mut res = #matrix::<f64, #ny, #nx>::zeros();
-                    #output_jacobian_x
+                fn output_jacobian_x_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nx>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.output_jacobian_x_pattern(t, x, u, res);
+                }
+
+                #[doc = #yu_doc]
+                fn output_jacobian_u(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nu> {
+                    let mut res = #matrix::<f64, #ny, #nu>::zeros();
+                    self.output_jacobian_u_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #yu_doc]
-                fn output_jacobian_u(&self, #t_yu: f64, #x_yu: &#vector<f64, #nx>, #u_yu: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nu> {
-                    let mut res = #matrix::<f64, #ny, #nu>::zeros();
-                    #output_jacobian_u
-                    res
+                fn output_jacobian_u_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nu>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.output_jacobian_u_pattern(t, x, u, res);
                 }
+            }
+
+            #[automatically_derived]
+            #[allow(non_snake_case, unused_parens, clippy::all)]
+            impl #name {
+                /// The number of non-zero entries of `∂f/∂x`: the length of
+                /// `JACOBIAN_X_SPARSITY` and of [`Self::jacobian_x_values`]' result.
+                pub const JACOBIAN_X_NNZ: usize = #nnz;
+
+                #[doc = #values_doc]
+                #[inline]
+                pub fn jacobian_x_values(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>, values: &mut [f64; #nnz]) {
+                    #jacobian_x_values
+                }
+
+                /// The entries of [`Model::jacobian_x`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn jacobian_x_pattern(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nx>) {
+                    #jacobian_x
+                }
+
+                /// The entries of [`Model::jacobian_u`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn jacobian_u_pattern(&self, #t_ju: f64, #x_ju: &#vector<f64, #nx>, #u_ju: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nu>) {
+                    #jacobian_u
+                }
+
+                /// The entries of [`Model::output_jacobian_x`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn output_jacobian_x_pattern(&self, #t_yx: f64, #x_yx: &#vector<f64, #nx>, #u_yx: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nx>) {
+                    #output_jacobian_x
+                }
+
+                /// The entries of [`Model::output_jacobian_u`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn output_jacobian_u_pattern(&self, #t_yu: f64, #x_yu: &#vector<f64, #nx>, #u_yu: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nu>) {
+                    #output_jacobian_u
+                }
+
             }
 
             #rt::__dyn_model!(#name, #nx, #nu, #ny);
@@ -808,14 +917,15 @@ impl<'a> Generator<'a> {
             .collect()
     }
 
-    /// Named locals for the symbols a schedule reads, then the schedule writing `target`.
+    /// Named locals for the symbols a schedule reads, then the schedule, each output written by
+    /// the statement `store` makes of its index and value.
     /// Parameters are read from `self.params`, invariants from `self.invariants`.
     fn function_body(
         &self,
         schedule: &Schedule,
-        target: impl Fn(usize) -> TokenStream,
+        store: impl Fn(usize, TokenStream) -> TokenStream,
     ) -> TokenStream {
-        self.body_reading(schedule, &quote! { self.params }, target)
+        self.body_reading(schedule, &quote! { self.params }, store)
     }
 
     /// [`Self::function_body`] with the parameters read from `params`.
@@ -823,7 +933,7 @@ impl<'a> Generator<'a> {
         &self,
         schedule: &Schedule,
         params: &TokenStream,
-        target: impl Fn(usize) -> TokenStream,
+        store: impl Fn(usize, TokenStream) -> TokenStream,
     ) -> TokenStream {
         let rt = &self.runtime.path;
         let math = quote! { #rt::math };
@@ -870,10 +980,7 @@ impl<'a> Generator<'a> {
                 let local = &self.locals[&s];
                 quote! { #local }
             },
-            |i, _, value| {
-                let target = target(i);
-                quote! { #target = #value; }
-            },
+            |i, _, value| store(i, value),
         );
         quote! { #reads #body }
     }

@@ -22,6 +22,8 @@ mod setting;
 /// returned by value). The targets are rhs ≤ 980 and jacobian_x ≤ 2,850.
 const RHS_BOUND: u64 = 1_420;
 const JACOBIAN_X_BOUND: u64 = 5_650;
+/// `jacobian_x_values`: the 191 non-zero entries only, no matrix cleared (reached 3,981).
+const JACOBIAN_X_VALUES_BOUND: u64 = 4_000;
 
 /// Calls per run: the smaller of the two runs (the other makes twice as many).
 const CALLS: u64 = 200;
@@ -128,7 +130,11 @@ fn instructions_per_call_stay_below_their_bounds() {
     let (x, u) = (bits(x.as_slice()), bits(u.as_slice()));
     println!("{rustc}, {valgrind}: instructions per call at the benches' state");
     let mut failures = Vec::new();
-    for (function, bound) in [("rhs", RHS_BOUND), ("jacobian_x", JACOBIAN_X_BOUND)] {
+    for (function, bound) in [
+        ("rhs", RHS_BOUND),
+        ("jacobian_x", JACOBIAN_X_BOUND),
+        ("jacobian_x_values", JACOBIAN_X_VALUES_BOUND),
+    ] {
         let once = instructions(&probe, function, CALLS, &x, &u);
         let twice = instructions(&probe, function, 2 * CALLS, &x, &u);
         assert!(

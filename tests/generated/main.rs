@@ -7,6 +7,7 @@
 mod agreement;
 mod expansion;
 mod instructions;
+mod into_forms;
 mod metadata;
 mod models;
 mod ride;

@@ -1,7 +1,7 @@
 //! The structural facts behind the generated HMMWV's speed (its allocation-freedom is
-//! `tests/allocation.rs`): the generated `jacobian_x` writes exactly the entries of its
-//! sparsity pattern (an entry known to be zero is never computed, it stays the zero the
-//! matrix starts as), and the operation counts after common-subexpression elimination
+//! `tests/allocation.rs`): the generated `jacobian_x` computes exactly the entries of its
+//! sparsity pattern (an entry known to be zero is never computed: the values-only form
+//! never writes it, the dense form clears the matrix once), and the operation counts after common-subexpression elimination
 //! (written, and done on every call) stay below committed bounds, so that an engine
 //! change that loses sharing or computes both tire laws again fails here before it
 //! shows in a benchmark.
@@ -68,20 +68,27 @@ fn generated_code() -> String {
     model_dsl::to_pretty_string(&items).expect("the generated code is valid Rust")
 }
 
-/// The `(row, column)` entries that the body of function `name` in `code` assigns.
-fn assigned_entries(code: &str, name: &str) -> BTreeSet<(usize, usize)> {
+/// The lines of the body of function `name` in `code`.
+fn body<'c>(code: &'c str, name: &str) -> impl Iterator<Item = &'c str> {
     let signature = format!("fn {name}(");
     let mut lines = code
         .lines()
-        .skip_while(|line| !line.trim().starts_with(&signature));
+        .skip_while(move |line| {
+            let line = line.trim();
+            !line.strip_prefix("pub ").unwrap_or(line).starts_with(&signature)
+        });
     let first = lines
         .next()
         .unwrap_or_else(|| panic!("no `fn {name}` in the generated code"));
     // the body ends where the next item at the same indentation starts
     let indent = &first[..first.len() - first.trim_start().len()];
     let next_item = format!("{indent}fn ");
-    lines
-        .take_while(|line| !line.starts_with(&next_item))
+    lines.take_while(move |line| !line.starts_with(&next_item))
+}
+
+/// The `(row, column)` entries that the dense `jacobian_x` and `jacobian_x_into` assign (through `jacobian_x_pattern`), `res[(i, j)]`.
+fn assigned_entries(code: &str) -> BTreeSet<(usize, usize)> {
+    body(code, "jacobian_x_pattern")
         .filter_map(|line| line.trim().strip_prefix("res[("))
         .map(|rest| {
             let index = rest.split(")]").next().expect("an index");
@@ -94,15 +101,40 @@ fn assigned_entries(code: &str, name: &str) -> BTreeSet<(usize, usize)> {
         .collect()
 }
 
+/// The positions in the pattern that `jacobian_x_values` assigns, `values[k]`.
+fn assigned_values(code: &str) -> BTreeSet<usize> {
+    body(code, "jacobian_x_values")
+        .filter_map(|line| line.trim().strip_prefix("values["))
+        .map(|rest| {
+            rest.split(']')
+                .next()
+                .expect("a position")
+                .parse()
+                .expect("a number")
+        })
+        .collect()
+}
+
 #[test]
 fn jacobian_x_computes_exactly_its_sparsity_pattern() {
     let code = generated_code();
-    let assigned = assigned_entries(&code, "jacobian_x");
-    let pattern: BTreeSet<(usize, usize)> = <Hmmwv as Model<NX, NU, NY>>::JACOBIAN_X_SPARSITY
-        .iter()
-        .copied()
-        .collect();
-    assert_eq!(assigned, pattern, "assigned entries against the pattern");
+    let pattern: Vec<(usize, usize)> = <Hmmwv as Model<NX, NU, NY>>::JACOBIAN_X_SPARSITY.to_vec();
+    let entries: BTreeSet<(usize, usize)> = pattern.iter().copied().collect();
+    assert_eq!(
+        entries.len(),
+        pattern.len(),
+        "the pattern names each entry once"
+    );
+    assert_eq!(
+        assigned_entries(&code),
+        entries,
+        "dense: assigned entries against the pattern"
+    );
+    assert_eq!(
+        assigned_values(&code),
+        (0..pattern.len()).collect(),
+        "values only: one value per entry of the pattern, nothing else"
+    );
     assert!(
         pattern.len() < NX * NX / 2,
         "the pattern is sparse: {} of {} entries",

@@ -92,6 +92,16 @@ pub trait DynModel {
         out: &mut [f64],
     ) -> Result<(), SizeError>;
     /// `∂f/∂u` into `out` (`nx · nu` values, row-major).
+    /// The non-zero entries of `∂f/∂x` in the order of [`Self::jacobian_x_sparsity`]
+    /// (row-major), the structural zeros never written: `out` has one value per entry of
+    /// the pattern.
+    fn jacobian_x_values_into(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SizeError>;
     fn jacobian_u_into(
         &self,
         t: f64,
@@ -230,6 +240,28 @@ macro_rules! __dyn_model {
                 out: &mut [f64],
             ) -> ::core::result::Result<(), $crate::SizeError> {
                 $crate::__dyn_model!(@eval self, jacobian_x, t, x, u, out, $nx, $nu, $ny, $nx * $nx)
+            }
+            fn jacobian_x_values_into(
+                &self,
+                t: f64,
+                x: &[f64],
+                u: &[f64],
+                out: &mut [f64],
+            ) -> ::core::result::Result<(), $crate::SizeError> {
+                $crate::dyn_model::check_len("x", x, $nx)?;
+                $crate::dyn_model::check_len("u", u, $nu)?;
+                let found = out.len();
+                let values = <&mut [f64; <$model>::JACOBIAN_X_NNZ]>::try_from(out).map_err(|_| {
+                    $crate::SizeError {
+                        argument: "out",
+                        expected: <$model>::JACOBIAN_X_NNZ,
+                        found,
+                    }
+                })?;
+                let x = $crate::nalgebra::SVector::<f64, $nx>::from_column_slice(x);
+                let u = $crate::nalgebra::SVector::<f64, $nu>::from_column_slice(u);
+                <$model>::jacobian_x_values(self, t, &x, &u, values);
+                Ok(())
             }
             fn jacobian_u_into(
                 &self,

@@ -4,7 +4,8 @@
 //! Jacobians and outputs on fixed-size nalgebra types, with the names and units of
 //! states, inputs and outputs as constants. The state, input and output counts are const
 //! generic parameters of the trait, so integrators are monomorphised for each model and
-//! need no heap.
+//! need no heap. Each function also has an `_into` form writing into the caller's
+//! vector or matrix.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -117,4 +118,82 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
         x: &SVector<f64, NX>,
         u: &SVector<f64, NU>,
     ) -> SMatrix<f64, NY, NU>;
+
+    /// `ẋ = f(t, x, u)` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `rhs` wraps it;
+    /// the default calls `rhs`.
+    fn rhs_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SVector<f64, NX>,
+    ) {
+        *res = self.rhs(t, x, u);
+    }
+
+    /// `∂f/∂x` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `jacobian_x` wraps it;
+    /// the default calls `jacobian_x`.
+    fn jacobian_x_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NX, NX>,
+    ) {
+        *res = self.jacobian_x(t, x, u);
+    }
+
+    /// `∂f/∂u` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `jacobian_u` wraps it;
+    /// the default calls `jacobian_u`.
+    fn jacobian_u_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NX, NU>,
+    ) {
+        *res = self.jacobian_u(t, x, u);
+    }
+
+    /// `y = g(t, x, u)` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `outputs` wraps it;
+    /// the default calls `outputs`.
+    fn outputs_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SVector<f64, NY>,
+    ) {
+        *res = self.outputs(t, x, u);
+    }
+
+    /// `∂g/∂x` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `output_jacobian_x` wraps it;
+    /// the default calls `output_jacobian_x`.
+    fn output_jacobian_x_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NY, NX>,
+    ) {
+        *res = self.output_jacobian_x(t, x, u);
+    }
+
+    /// `∂g/∂u` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `output_jacobian_u` wraps it;
+    /// the default calls `output_jacobian_u`.
+    fn output_jacobian_u_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NY, NU>,
+    ) {
+        *res = self.output_jacobian_u(t, x, u);
+    }
 }

@@ -2533,11 +2533,23 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
     #[inline]
     fn rhs(
         &self,
-        _t: f64,
+        t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
     ) -> ::vehicle::nalgebra::SVector<f64, 28> {
         let mut res = ::vehicle::nalgebra::SVector::<f64, 28>::zeros();
+        <Self as ::vehicle::Model<28, 13, 19>>::rhs_into(self, t, x, u, &mut res);
+        res
+    }
+    /// Right-hand side `ẋ = f(t, x, u)` of [`Hmmwv14Published`]: 184 temporaries, 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path.
+    #[inline]
+    fn rhs_into(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut ::vehicle::nalgebra::SVector<f64, 28>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let ksf: f64 = self.params.ksf;
@@ -3047,17 +3059,2140 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 + ((t109 + (t29_cos * k1_y_fl)) * t143_fx_fr)
                 + ((t110 + (t30_sin * k2_y_fr)) * t145_fy_fr) + (k4_y_rr * t158_fx_rl)
                 - (b * (t160_fy_rl + t175_fy_rr)) + (k3_y_rl * t173_fx_rr));
-        res
     }
     /// Exact Jacobian `∂f/∂x` of [`Hmmwv14Published`]: 884 temporaries, 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path.
     #[inline]
     fn jacobian_x(
         &self,
-        _t: f64,
+        t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
     ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 28> {
         let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 28>::zeros();
+        self.jacobian_x_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact Jacobian `∂f/∂x` of [`Hmmwv14Published`]: 884 temporaries, 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path.
+    #[inline]
+    fn jacobian_x_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 28>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.jacobian_x_pattern(t, x, u, res);
+    }
+    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 463 temporaries, 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path.
+    #[inline]
+    fn jacobian_u(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 13> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 13>::zeros();
+        self.jacobian_u_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 463 temporaries, 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path.
+    #[inline]
+    fn jacobian_u_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 13>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.jacobian_u_pattern(t, x, u, res);
+    }
+    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 170 temporaries, 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path.
+    #[inline]
+    fn outputs(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+    ) -> ::vehicle::nalgebra::SVector<f64, 19> {
+        let mut res = ::vehicle::nalgebra::SVector::<f64, 19>::zeros();
+        <Self as ::vehicle::Model<28, 13, 19>>::outputs_into(self, t, x, u, &mut res);
+        res
+    }
+    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 170 temporaries, 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path.
+    #[inline]
+    fn outputs_into(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut ::vehicle::nalgebra::SVector<f64, 19>,
+    ) {
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let ksf: f64 = self.params.ksf;
+        let ksr: f64 = self.params.ksr;
+        let csf: f64 = self.params.csf;
+        let csr: f64 = self.params.csr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
+        let k6_sq_re: f64 = self.invariants.k6_sq_re;
+        let k7: f64 = self.invariants.k7;
+        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
+        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
+        let k10: f64 = self.invariants.k10;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
+        let k14: f64 = self.invariants.k14;
+        let k15: f64 = self.invariants.k15;
+        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k23: f64 = self.invariants.k23;
+        let k24: f64 = self.invariants.k24;
+        let k25: f64 = self.invariants.k25;
+        let k26: f64 = self.invariants.k26;
+        let k27: f64 = self.invariants.k27;
+        let k28: f64 = self.invariants.k28;
+        let k29: f64 = self.invariants.k29;
+        let k30: f64 = self.invariants.k30;
+        let k31: f64 = self.invariants.k31;
+        let k32: f64 = self.invariants.k32;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k35: f64 = self.invariants.k35;
+        let k36: f64 = self.invariants.k36;
+        let k37: f64 = self.invariants.k37;
+        let k38: f64 = self.invariants.k38;
+        let k39: f64 = self.invariants.k39;
+        let k40: f64 = self.invariants.k40;
+        let k41: f64 = self.invariants.k41;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k49: f64 = self.invariants.k49;
+        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let zs: f64 = x[0];
+        let theta: f64 = x[1];
+        let phi: f64 = x[2];
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let zs_dot: f64 = x[14];
+        let theta_dot: f64 = x[15];
+        let phi_dot: f64 = x[16];
+        let zu_fl_dot: f64 = x[17];
+        let zu_fr_dot: f64 = x[18];
+        let zu_rl_dot: f64 = x[19];
+        let zu_rr_dot: f64 = x[20];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let t0_sin_phi: f64 = ::vehicle::math::sin(phi);
+        let t1: f64 = ::vehicle::math::cos(phi) * ::vehicle::math::sin(theta);
+        let t2: f64 = vx * r;
+        let t3: f64 = vy * r;
+        let t4: f64 = vy + (a * r);
+        let t5: f64 = road_fl - zu_fl;
+        let t6: f64 = road_fr - zu_fr;
+        let t7: f64 = (b * r) - vy;
+        let t8: f64 = road_rl - zu_rl;
+        let t9_sq: f64 = t7 * t7;
+        let t10: f64 = road_rr - zu_rr;
+        let t11: f64 = zs - zu_fl;
+        let t12: f64 = zs_dot - zu_fl_dot;
+        let t13: f64 = zs - zu_fr;
+        let t14: f64 = zs_dot - zu_fr_dot;
+        let t15: f64 = zs - zu_rl;
+        let t16: f64 = zs_dot - zu_rl_dot;
+        let t17: f64 = zs - zu_rr;
+        let t18: f64 = zs_dot - zu_rr_dot;
+        let t19_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t20_cos: f64 = ::vehicle::math::cos(t19_delta);
+        let t21_sin: f64 = ::vehicle::math::sin(t19_delta);
+        let t22: f64 = vx + (r * k2_y_fr);
+        let t23: f64 = t20_cos * t22;
+        let t24: f64 = t4 * t21_sin;
+        let t25_vwx_fl: f64 = t23 + t24;
+        let t26: f64 = vx + (r * k1_y_fl);
+        let t27: f64 = t20_cos * t26;
+        let t28_vwx_fr: f64 = t24 + t27;
+        let t29: f64 = r * k3_y_rl;
+        let t30: f64 = r * k4_y_rr;
+        let t31_vwx_rl: f64 = vx + t30;
+        let t32_vwx_rr: f64 = vx + t29;
+        let t33: f64 = -(t4 * t20_cos);
+        let t34: f64 = (t21_sin * t22) + t33;
+        let t35_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t25_vwx_fl * t25_vwx_fl) + k5_sq_speed_guard);
+        let t36: f64 = t23 - (re * omega_fl) + t24;
+        let t37_slip_fl: f64 = ::vehicle::math::min(slip_max, t35_rsqrt * t36);
+        let t38_inv: f64 = 1.0
+            / ((omega_fl * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                    )));
+        let t40_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
+        let t41_fz_fl: f64 = (t5 * k10)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    (t40_fz_raw_fl * t40_fz_raw_fl) + k9_sq_force_guard,
+                )) + k11;
+        let t42_c_slip: f64 = calspan_cs_fz * t41_fz_fl;
+        let t43: f64 = calspan_a1 * t41_fz_fl;
+        let t44_sq: f64 = t41_fz_fl * t41_fz_fl;
+        let t45: f64 = -(t44_sq * k12);
+        let t46_cornering_stiffness: f64 = calspan_a0 + t43 + t45;
+        let t48: f64 = (t34 * t34) * (t35_rsqrt * t35_rsqrt);
+        let t49_sq: f64 = t37_slip_fl * t37_slip_fl;
+        let t51: f64 = (t21_sin * t26) + t33;
+        let t52_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_fr * t28_vwx_fr));
+        let t53: f64 = t24 - (re * omega_fr) + t27;
+        let t54_slip_fr: f64 = ::vehicle::math::min(slip_max, t52_rsqrt * t53);
+        let t55_inv: f64 = 1.0
+            / ((omega_fr * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                    )));
+        let t57_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
+        let t58_fz_fr: f64 = k11 + (t6 * k10)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    k9_sq_force_guard + (t57_fz_raw_fr * t57_fz_raw_fr),
+                ));
+        let t59_c_slip: f64 = calspan_cs_fz * t58_fz_fr;
+        let t60: f64 = calspan_a1 * t58_fz_fr;
+        let t61_sq: f64 = t58_fz_fr * t58_fz_fr;
+        let t62: f64 = -(k12 * t61_sq);
+        let t63_cornering_stiffness: f64 = calspan_a0 + t60 + t62;
+        let t65: f64 = (t51 * t51) * (t52_rsqrt * t52_rsqrt);
+        let t66_sq: f64 = t54_slip_fr * t54_slip_fr;
+        let t68_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t31_vwx_rl * t31_vwx_rl));
+        let t69: f64 = vx - (re * omega_rl) + t30;
+        let t70_slip_rl: f64 = ::vehicle::math::min(slip_max, t68_rsqrt * t69);
+        let t71_inv: f64 = 1.0
+            / ((omega_rl * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                    )));
+        let t73_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
+        let t74_fz_rl: f64 = (t8 * k10)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    k9_sq_force_guard + (t73_fz_raw_rl * t73_fz_raw_rl),
+                )) + k20;
+        let t75_c_slip: f64 = calspan_cs_fz * t74_fz_rl;
+        let t76: f64 = calspan_a1 * t74_fz_rl;
+        let t77_sq: f64 = t74_fz_rl * t74_fz_rl;
+        let t78: f64 = -(k12 * t77_sq);
+        let t79_cornering_stiffness: f64 = calspan_a0 + t76 + t78;
+        let t81: f64 = t9_sq * (t68_rsqrt * t68_rsqrt);
+        let t82_sq: f64 = t70_slip_rl * t70_slip_rl;
+        let t84_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t32_vwx_rr * t32_vwx_rr));
+        let t85: f64 = vx - (re * omega_rr) + t29;
+        let t86_slip_rr: f64 = ::vehicle::math::min(slip_max, t84_rsqrt * t85);
+        let t87_inv: f64 = 1.0
+            / ((omega_rr * k7)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                    )));
+        let t89_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
+        let t90_fz_rr: f64 = k20 + (t10 * k10)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    k9_sq_force_guard + (t89_fz_raw_rr * t89_fz_raw_rr),
+                ));
+        let t91_c_slip: f64 = calspan_cs_fz * t90_fz_rr;
+        let t92: f64 = calspan_a1 * t90_fz_rr;
+        let t93_sq: f64 = t90_fz_rr * t90_fz_rr;
+        let t94: f64 = -(k12 * t93_sq);
+        let t95_cornering_stiffness: f64 = calspan_a0 + t92 + t94;
+        let t97: f64 = t9_sq * (t84_rsqrt * t84_rsqrt);
+        let t98_sq: f64 = t86_slip_rr * t86_slip_rr;
+        let t100: f64 = (t46_cornering_stiffness * t46_cornering_stiffness) * t48;
+        let t101: f64 = t44_sq * k13_sq_calspan_cs_fz;
+        let t108: f64 = mu0 * t41_fz_fl;
+        let t113: f64 = t46_cornering_stiffness * (t34 * t35_rsqrt);
+        let t115: f64 = (t63_cornering_stiffness * t63_cornering_stiffness) * t65;
+        let t116: f64 = k13_sq_calspan_cs_fz * t61_sq;
+        let t123: f64 = mu0 * t58_fz_fr;
+        let t128: f64 = t63_cornering_stiffness * (t51 * t52_rsqrt);
+        let t130: f64 = (t79_cornering_stiffness * t79_cornering_stiffness) * t81;
+        let t131: f64 = k13_sq_calspan_cs_fz * t77_sq;
+        let t138: f64 = mu0 * t74_fz_rl;
+        let t143: f64 = t79_cornering_stiffness * (t7 * t68_rsqrt);
+        let t145: f64 = (t95_cornering_stiffness * t95_cornering_stiffness) * t97;
+        let t146: f64 = k13_sq_calspan_cs_fz * t93_sq;
+        let t153: f64 = mu0 * t90_fz_rr;
+        let t158: f64 = t95_cornering_stiffness * (t7 * t84_rsqrt);
+        let (
+            t112_fx_fl,
+            t114_fy_fl,
+            t127_fx_fr,
+            t129_fy_fr,
+            t142_fx_rl,
+            t144_fy_rl,
+            t157_fx_rr,
+            t159_fy_rr,
+        ) = if tire_law < 0.5 {
+            let t47_inv: f64 = 1.0 / t41_fz_fl;
+            let t50_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t48 + t49_sq) * (1.0 / (1.0 + t48))),
+            );
+            let t64_inv: f64 = 1.0 / t58_fz_fr;
+            let t67_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t65 + t66_sq) * (1.0 / (1.0 + t65))),
+            );
+            let t80_inv: f64 = 1.0 / t74_fz_rl;
+            let t83_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t81 + t82_sq) * (1.0 / (1.0 + t81))),
+            );
+            let t96_inv: f64 = 1.0 / t90_fz_rr;
+            let t99_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t97 + t98_sq) * (1.0 / (1.0 + t97))),
+            );
+            let t102: f64 = k9_sq_force_guard + t100
+                + ((t36 * t36) * (t38_inv * t38_inv) * t101);
+            let t103_sqrt: f64 = ::vehicle::math::sqrt(t102);
+            let t104_c_slip_mod: f64 = t42_c_slip
+                + (t50_total_slip * (calspan_a0 + t43 + t45 - t42_c_slip));
+            let t105: f64 = (t47_inv * t47_inv * t47_inv) * k14 * (t102 * t103_sqrt);
+            let t106: f64 = (t47_inv * t47_inv) * t102;
+            let t107: f64 = t47_inv * t103_sqrt;
+            let t109: f64 = ((1.0 / (1.0 + t105 + (k17 * t106) + (k18 * t107)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k9_sq_force_guard + t100
+                            + (t49_sq * (t104_c_slip_mod * t104_c_slip_mod)),
+                    )))
+                * (t108
+                    * ((1.0 - (calspan_kmu * t50_total_slip))
+                        * (t105 + (k15 * t106) + (k16_inv_mu0 * t107))));
+            let t117: f64 = k9_sq_force_guard + t115
+                + ((t53 * t53) * (t55_inv * t55_inv) * t116);
+            let t118_sqrt: f64 = ::vehicle::math::sqrt(t117);
+            let t119_c_slip_mod: f64 = t59_c_slip
+                + (t67_total_slip * (calspan_a0 + t60 + t62 - t59_c_slip));
+            let t120: f64 = k14 * (t64_inv * t64_inv * t64_inv) * (t117 * t118_sqrt);
+            let t121: f64 = (t64_inv * t64_inv) * t117;
+            let t122: f64 = t64_inv * t118_sqrt;
+            let t124: f64 = ((1.0 / (1.0 + t120 + (k17 * t121) + (k18 * t122)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k9_sq_force_guard + t115
+                            + (t66_sq * (t119_c_slip_mod * t119_c_slip_mod)),
+                    )))
+                * (t123
+                    * ((1.0 - (calspan_kmu * t67_total_slip))
+                        * (t120 + (k15 * t121) + (k16_inv_mu0 * t122))));
+            let t132: f64 = k9_sq_force_guard + t130
+                + ((t69 * t69) * (t71_inv * t71_inv) * t131);
+            let t133_sqrt: f64 = ::vehicle::math::sqrt(t132);
+            let t134_c_slip_mod: f64 = t75_c_slip
+                + (t83_total_slip * (calspan_a0 + t76 + t78 - t75_c_slip));
+            let t135: f64 = k14 * (t80_inv * t80_inv * t80_inv) * (t132 * t133_sqrt);
+            let t136: f64 = (t80_inv * t80_inv) * t132;
+            let t137: f64 = t80_inv * t133_sqrt;
+            let t139: f64 = ((1.0 / (1.0 + t135 + (k17 * t136) + (k18 * t137)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k9_sq_force_guard + t130
+                            + (t82_sq * (t134_c_slip_mod * t134_c_slip_mod)),
+                    )))
+                * (t138
+                    * ((1.0 - (calspan_kmu * t83_total_slip))
+                        * (t135 + (k15 * t136) + (k16_inv_mu0 * t137))));
+            let t147: f64 = k9_sq_force_guard + t145
+                + ((t85 * t85) * (t87_inv * t87_inv) * t146);
+            let t148_sqrt: f64 = ::vehicle::math::sqrt(t147);
+            let t149_c_slip_mod: f64 = t91_c_slip
+                + (t99_total_slip * (calspan_a0 + t92 + t94 - t91_c_slip));
+            let t150: f64 = k14 * (t96_inv * t96_inv * t96_inv) * (t147 * t148_sqrt);
+            let t151: f64 = (t96_inv * t96_inv) * t147;
+            let t152: f64 = t96_inv * t148_sqrt;
+            let t154: f64 = ((1.0 / (1.0 + t150 + (k17 * t151) + (k18 * t152)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k9_sq_force_guard + t145
+                            + (t98_sq * (t149_c_slip_mod * t149_c_slip_mod)),
+                    )))
+                * (t153
+                    * ((1.0 - (calspan_kmu * t99_total_slip))
+                        * (t150 + (k15 * t151) + (k16_inv_mu0 * t152))));
+            (
+                -(t37_slip_fl * t104_c_slip_mod * t109),
+                t109 * t113,
+                -(t54_slip_fr * t119_c_slip_mod * t124),
+                t124 * t128,
+                -(t70_slip_rl * t134_c_slip_mod * t139),
+                t139 * t143,
+                -(t86_slip_rr * t149_c_slip_mod * t154),
+                t154 * t158,
+            )
+        } else {
+            let t39_slip_theory_fl: f64 = t36 * t38_inv;
+            let t56_slip_theory_fr: f64 = t53 * t55_inv;
+            let t72_slip_theory_rl: f64 = t69 * t71_inv;
+            let t88_slip_theory_rr: f64 = t85 * t87_inv;
+            let t110_lambda: f64 = t108
+                * ((1.0 / (2.0 + (2.0 * t39_slip_theory_fl)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k9_sq_force_guard + t100 + (t49_sq * t101),
+                        )));
+            let t111_dugoff_saturation: f64 = if t110_lambda < 1.0 {
+                t110_lambda * (2.0 - t110_lambda)
+            } else {
+                1.0
+            };
+            let t125_lambda: f64 = t123
+                * ((1.0 / (2.0 + (2.0 * t56_slip_theory_fr)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k9_sq_force_guard + t115 + (t66_sq * t116),
+                        )));
+            let t126_dugoff_saturation: f64 = if t125_lambda < 1.0 {
+                t125_lambda * (2.0 - t125_lambda)
+            } else {
+                1.0
+            };
+            let t140_lambda: f64 = t138
+                * ((1.0 / (2.0 + (2.0 * t72_slip_theory_rl)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k9_sq_force_guard + t130 + (t82_sq * t131),
+                        )));
+            let t141_dugoff_saturation: f64 = if t140_lambda < 1.0 {
+                t140_lambda * (2.0 - t140_lambda)
+            } else {
+                1.0
+            };
+            let t155_lambda: f64 = t153
+                * ((1.0 / (2.0 + (2.0 * t88_slip_theory_rr)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k9_sq_force_guard + t145 + (t98_sq * t146),
+                        )));
+            let t156_dugoff_saturation: f64 = if t155_lambda < 1.0 {
+                t155_lambda * (2.0 - t155_lambda)
+            } else {
+                1.0
+            };
+            (
+                -(t39_slip_theory_fl * t42_c_slip * t111_dugoff_saturation),
+                (1.0 + t39_slip_theory_fl) * t111_dugoff_saturation * t113,
+                -(t56_slip_theory_fr * t59_c_slip * t126_dugoff_saturation),
+                (1.0 + t56_slip_theory_fr) * t126_dugoff_saturation * t128,
+                -(t72_slip_theory_rl * t75_c_slip * t141_dugoff_saturation),
+                (1.0 + t72_slip_theory_rl) * t141_dugoff_saturation * t143,
+                -(t88_slip_theory_rr * t91_c_slip * t156_dugoff_saturation),
+                (1.0 + t88_slip_theory_rr) * t156_dugoff_saturation * t158,
+            )
+        };
+        let t160: f64 = t112_fx_fl + t127_fx_fr;
+        let t161: f64 = t114_fy_fl + t129_fy_fr;
+        let t162: f64 = t142_fx_rl + t157_fx_rr
+            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
+            + (t20_cos * t160) - (t21_sin * t161) - (t3 * k49);
+        let t163: f64 = t144_fy_rl + t159_fy_rr + (t21_sin * t160) + (t20_cos * t161)
+            + (t2 * k49);
+        let t164: f64 = t11 + t13;
+        let t165: f64 = t15 + t17;
+        let t166: f64 = t12 + t14;
+        let t167: f64 = t16 + t18;
+        let t168: f64 = -(a * t1);
+        let t169: f64 = b * t1;
+        res[0] = handwheel;
+        res[1] = t19_delta;
+        res[2] = t2 + (k51_inv * t163);
+        res[3] = (k51_inv * t162) - t3;
+        res[4] = r;
+        res[5] = phi;
+        res[6] = theta;
+        res[7] = ::vehicle::math::atan2(vy, vx);
+        res[8] = t41_fz_fl;
+        res[9] = t58_fz_fr;
+        res[10] = t74_fz_rl;
+        res[11] = t90_fz_rr;
+        res[12] = (-(ksf * t164) - (ksr * t165) - (csf * t166) - (csr * t167)
+            + (theta * k23) + (theta_dot * k24)) * k50_inv_ms;
+        res[13] = k53_inv_iyy
+            * ((k25 * t164) - (k26 * t165) + (k27 * t166) - (k28 * t167) + (theta * k29)
+                + (theta_dot * k30) + (t3 * k45) - (k52 * t162));
+        res[14] = k59_inv_ixx
+            * ((t11 * k31) + (t13 * k32) + (t15 * k33) + (t17 * k34) + (t12 * k35)
+                + (t14 * k36) + (t16 * k37) + (t18 * k38) + ((zu_fl - zu_fr) * k39)
+                + (phi * k40) + (phi_dot * k41) + (t2 * k46) + (k58 * t163));
+        res[15] = zs + t168 - zu_fl + (t0_sin_phi * k1_y_fl);
+        res[16] = zs + t168 - zu_fr + (t0_sin_phi * k2_y_fr);
+        res[17] = zs + t169 - zu_rl + (t0_sin_phi * k3_y_rl);
+        res[18] = zs + t169 - zu_rr + (t0_sin_phi * k4_y_rr);
+    }
+    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 858 temporaries, 2509 ops: 733 add/sub, 1625 mul, 52 div, 51 neg, 9 select, 39 calls (cos 3, min 4, sin 3, sqrt 29); 571 unconditional, 1914 on the longest path.
+    fn output_jacobian_x(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 28> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 28>::zeros();
+        self.output_jacobian_x_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 858 temporaries, 2509 ops: 733 add/sub, 1625 mul, 52 div, 51 neg, 9 select, 39 calls (cos 3, min 4, sin 3, sqrt 29); 571 unconditional, 1914 on the longest path.
+    fn output_jacobian_x_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 19, 28>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.output_jacobian_x_pattern(t, x, u, res);
+    }
+    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 445 temporaries, 1238 ops: 346 add/sub, 785 mul, 42 div, 24 neg, 7 select, 34 calls (cos 1, min 4, sin 1, sqrt 28); 373 unconditional, 1014 on the longest path.
+    fn output_jacobian_u(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 13> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 13>::zeros();
+        self.output_jacobian_u_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 445 temporaries, 1238 ops: 346 add/sub, 785 mul, 42 div, 24 neg, 7 select, 34 calls (cos 1, min 4, sin 1, sqrt 28); 373 unconditional, 1014 on the longest path.
+    fn output_jacobian_u_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 19, 13>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.output_jacobian_u_pattern(t, x, u, res);
+    }
+}
+#[automatically_derived]
+#[allow(non_snake_case, unused_parens, clippy::all)]
+impl Hmmwv14Published {
+    /// The number of non-zero entries of `∂f/∂x`: the length of
+    /// `JACOBIAN_X_SPARSITY` and of [`Self::jacobian_x_values`]' result.
+    pub const JACOBIAN_X_NNZ: usize = 191;
+    /// The non-zero entries of `∂f/∂x` in the order of `JACOBIAN_X_SPARSITY` (row-major), without writing the 593 structural zeros of the dense matrix.
+    #[inline]
+    pub fn jacobian_x_values(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        values: &mut [f64; 191],
+    ) {
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let tr: f64 = self.params.tr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
+        let k6_sq_re: f64 = self.invariants.k6_sq_re;
+        let k7: f64 = self.invariants.k7;
+        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
+        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
+        let k10: f64 = self.invariants.k10;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
+        let k14: f64 = self.invariants.k14;
+        let k15: f64 = self.invariants.k15;
+        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
+        let k22: f64 = self.invariants.k22;
+        let k26: f64 = self.invariants.k26;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k42: f64 = self.invariants.k42;
+        let k43: f64 = self.invariants.k43;
+        let k44: f64 = self.invariants.k44;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k47: f64 = self.invariants.k47;
+        let k48: f64 = self.invariants.k48;
+        let k49: f64 = self.invariants.k49;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k54: f64 = self.invariants.k54;
+        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
+        let k56: f64 = self.invariants.k56;
+        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
+        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
+        let k62: f64 = self.invariants.k62;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k67: f64 = self.invariants.k67;
+        let k68: f64 = self.invariants.k68;
+        let k69: f64 = self.invariants.k69;
+        let k70: f64 = self.invariants.k70;
+        let k71: f64 = self.invariants.k71;
+        let k72: f64 = self.invariants.k72;
+        let k73: f64 = self.invariants.k73;
+        let k74: f64 = self.invariants.k74;
+        let k75: f64 = self.invariants.k75;
+        let k76: f64 = self.invariants.k76;
+        let k77: f64 = self.invariants.k77;
+        let k78: f64 = self.invariants.k78;
+        let k79: f64 = self.invariants.k79;
+        let k80: f64 = self.invariants.k80;
+        let k81: f64 = self.invariants.k81;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k84: f64 = self.invariants.k84;
+        let k85: f64 = self.invariants.k85;
+        let k86: f64 = self.invariants.k86;
+        let k87: f64 = self.invariants.k87;
+        let k88: f64 = self.invariants.k88;
+        let k89: f64 = self.invariants.k89;
+        let k90: f64 = self.invariants.k90;
+        let k91: f64 = self.invariants.k91;
+        let k92: f64 = self.invariants.k92;
+        let k93: f64 = self.invariants.k93;
+        let k94: f64 = self.invariants.k94;
+        let k95: f64 = self.invariants.k95;
+        let k96: f64 = self.invariants.k96;
+        let k97: f64 = self.invariants.k97;
+        let k98: f64 = self.invariants.k98;
+        let k99: f64 = self.invariants.k99;
+        let k100: f64 = self.invariants.k100;
+        let k101: f64 = self.invariants.k101;
+        let k102: f64 = self.invariants.k102;
+        let k103: f64 = self.invariants.k103;
+        let k107: f64 = self.invariants.k107;
+        let k108: f64 = self.invariants.k108;
+        let k109: f64 = self.invariants.k109;
+        let k110: f64 = self.invariants.k110;
+        let k111: f64 = self.invariants.k111;
+        let k112: f64 = self.invariants.k112;
+        let k113: f64 = self.invariants.k113;
+        let k114: f64 = self.invariants.k114;
+        let k115: f64 = self.invariants.k115;
+        let k116: f64 = self.invariants.k116;
+        let k117: f64 = self.invariants.k117;
+        let k118: f64 = self.invariants.k118;
+        let k119: f64 = self.invariants.k119;
+        let k120: f64 = self.invariants.k120;
+        let k121: f64 = self.invariants.k121;
+        let k122: f64 = self.invariants.k122;
+        let k123: f64 = self.invariants.k123;
+        let k124: f64 = self.invariants.k124;
+        let k125: f64 = self.invariants.k125;
+        let k126: f64 = self.invariants.k126;
+        let k127: f64 = self.invariants.k127;
+        let k128: f64 = self.invariants.k128;
+        let k129: f64 = self.invariants.k129;
+        let k130: f64 = self.invariants.k130;
+        let k131: f64 = self.invariants.k131;
+        let k132: f64 = self.invariants.k132;
+        let k133: f64 = self.invariants.k133;
+        let k134: f64 = self.invariants.k134;
+        let k135: f64 = self.invariants.k135;
+        let k136: f64 = self.invariants.k136;
+        let k137: f64 = self.invariants.k137;
+        let k138: f64 = self.invariants.k138;
+        let k139: f64 = self.invariants.k139;
+        let k140: f64 = self.invariants.k140;
+        let k141: f64 = self.invariants.k141;
+        let k142: f64 = self.invariants.k142;
+        let k143: f64 = self.invariants.k143;
+        let k144: f64 = self.invariants.k144;
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let psi: f64 = x[13];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let brake_fl: f64 = u[5];
+        let brake_fr: f64 = u[6];
+        let brake_rl: f64 = u[7];
+        let brake_rr: f64 = u[8];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let t0_cos_psi: f64 = ::vehicle::math::cos(psi);
+        let t1_sin_psi: f64 = ::vehicle::math::sin(psi);
+        let t2: f64 = vy + (a * r);
+        let t3: f64 = tr * r;
+        let t4: f64 = road_fl - zu_fl;
+        let t5: f64 = road_fr - zu_fr;
+        let t6: f64 = (b * r) - vy;
+        let t7: f64 = road_rl - zu_rl;
+        let t8_sq: f64 = t6 * t6;
+        let t9: f64 = road_rr - zu_rr;
+        let t10_sq_vx: f64 = vx * vx;
+        let t11: f64 = 2.0 * vx;
+        let t12: f64 = t3 + t11;
+        let t13_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t14_cos: f64 = ::vehicle::math::cos(t13_delta);
+        let t15_sin: f64 = ::vehicle::math::sin(t13_delta);
+        let t16: f64 = vx + (r * k2_y_fr);
+        let t17: f64 = t14_cos * t16;
+        let t18: f64 = t2 * t15_sin;
+        let t19_vwx_fl: f64 = t17 + t18;
+        let t20: f64 = vx + (r * k1_y_fl);
+        let t21: f64 = t14_cos * t20;
+        let t22_vwx_fr: f64 = t18 + t21;
+        let t23: f64 = r * k3_y_rl;
+        let t24: f64 = r * k4_y_rr;
+        let t25_vwx_rl: f64 = vx + t24;
+        let t26_vwx_rr: f64 = vx + t23;
+        let t27: f64 = -(t2 * t14_cos);
+        let t28: f64 = (t15_sin * t16) + t27;
+        let t29_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t19_vwx_fl * t19_vwx_fl) + k5_sq_speed_guard);
+        let t30: f64 = t17 - (re * omega_fl) + t18;
+        let t31: f64 = t29_rsqrt * t30;
+        let t32_slip_fl: f64 = ::vehicle::math::min(slip_max, t31);
+        let t33_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+        );
+        let t34_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t33_sqrt));
+        let t36_fz_raw_fl: f64 = (kt * t4) + k8_fz0_fl;
+        let t37_sqrt: f64 = ::vehicle::math::sqrt(
+            (t36_fz_raw_fl * t36_fz_raw_fl) + k9_sq_force_guard,
+        );
+        let t38_fz_fl: f64 = (t4 * k10) + (0.5 * t37_sqrt) + k11;
+        let t39_c_slip: f64 = calspan_cs_fz * t38_fz_fl;
+        let t40: f64 = calspan_a1 * t38_fz_fl;
+        let t41_sq: f64 = t38_fz_fl * t38_fz_fl;
+        let t42: f64 = -(t41_sq * k12);
+        let t43_cornering_stiffness: f64 = calspan_a0 + t40 + t42;
+        let t44_sq: f64 = t28 * t28;
+        let t45_inv: f64 = t29_rsqrt * t29_rsqrt;
+        let t46_sq: f64 = t43_cornering_stiffness * t43_cornering_stiffness;
+        let t48_inv: f64 = t34_inv * t34_inv;
+        let t50: f64 = t44_sq * t45_inv;
+        let t51_sq: f64 = t32_slip_fl * t32_slip_fl;
+        let t59: f64 = (t15_sin * t20) + t27;
+        let t60_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t22_vwx_fr * t22_vwx_fr));
+        let t61: f64 = t18 - (re * omega_fr) + t21;
+        let t62: f64 = t60_rsqrt * t61;
+        let t63_slip_fr: f64 = ::vehicle::math::min(slip_max, t62);
+        let t64_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+        );
+        let t65_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t64_sqrt));
+        let t67_fz_raw_fr: f64 = (kt * t5) + k8_fz0_fl;
+        let t68_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
+        );
+        let t69_fz_fr: f64 = k11 + (t5 * k10) + (0.5 * t68_sqrt);
+        let t70_c_slip: f64 = calspan_cs_fz * t69_fz_fr;
+        let t71: f64 = calspan_a1 * t69_fz_fr;
+        let t72_sq: f64 = t69_fz_fr * t69_fz_fr;
+        let t73: f64 = -(k12 * t72_sq);
+        let t74_cornering_stiffness: f64 = calspan_a0 + t71 + t73;
+        let t75_sq: f64 = t59 * t59;
+        let t76_inv: f64 = t60_rsqrt * t60_rsqrt;
+        let t77_sq: f64 = t74_cornering_stiffness * t74_cornering_stiffness;
+        let t79_inv: f64 = t65_inv * t65_inv;
+        let t81: f64 = t75_sq * t76_inv;
+        let t82_sq: f64 = t63_slip_fr * t63_slip_fr;
+        let t90_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t25_vwx_rl * t25_vwx_rl));
+        let t91: f64 = vx - (re * omega_rl) + t24;
+        let t92: f64 = t90_rsqrt * t91;
+        let t93_slip_rl: f64 = ::vehicle::math::min(slip_max, t92);
+        let t94_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+        );
+        let t95_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t94_sqrt));
+        let t97_fz_raw_rl: f64 = (kt * t7) + k19_fz0_rl;
+        let t98_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t97_fz_raw_rl * t97_fz_raw_rl),
+        );
+        let t99_fz_rl: f64 = (t7 * k10) + (0.5 * t98_sqrt) + k20;
+        let t101: f64 = calspan_a1 * t99_fz_rl;
+        let t102_sq: f64 = t99_fz_rl * t99_fz_rl;
+        let t103: f64 = -(k12 * t102_sq);
+        let t104_cornering_stiffness: f64 = calspan_a0 + t101 + t103;
+        let t105_inv: f64 = t90_rsqrt * t90_rsqrt;
+        let t106_sq: f64 = t104_cornering_stiffness * t104_cornering_stiffness;
+        let t108_inv: f64 = t95_inv * t95_inv;
+        let t110: f64 = t8_sq * t105_inv;
+        let t111_sq: f64 = t93_slip_rl * t93_slip_rl;
+        let t119_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t26_vwx_rr * t26_vwx_rr));
+        let t120: f64 = vx - (re * omega_rr) + t23;
+        let t121: f64 = t119_rsqrt * t120;
+        let t122_slip_rr: f64 = ::vehicle::math::min(slip_max, t121);
+        let t123_sqrt: f64 = ::vehicle::math::sqrt(
+            k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+        );
+        let t124_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t123_sqrt));
+        let t126_fz_raw_rr: f64 = (kt * t9) + k19_fz0_rl;
+        let t127_sqrt: f64 = ::vehicle::math::sqrt(
+            k9_sq_force_guard + (t126_fz_raw_rr * t126_fz_raw_rr),
+        );
+        let t128_fz_rr: f64 = k20 + (t9 * k10) + (0.5 * t127_sqrt);
+        let t130: f64 = calspan_a1 * t128_fz_rr;
+        let t131_sq: f64 = t128_fz_rr * t128_fz_rr;
+        let t132: f64 = -(k12 * t131_sq);
+        let t133_cornering_stiffness: f64 = calspan_a0 + t130 + t132;
+        let t134_inv: f64 = t119_rsqrt * t119_rsqrt;
+        let t135_sq: f64 = t133_cornering_stiffness * t133_cornering_stiffness;
+        let t137_inv: f64 = t124_inv * t124_inv;
+        let t139: f64 = t8_sq * t134_inv;
+        let t140_sq: f64 = t122_slip_rr * t122_slip_rr;
+        let t148_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
+        let t149_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
+        let t150_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
+        let t151_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
+        let t152_sqrt: f64 = ::vehicle::math::sqrt(t10_sq_vx + k5_sq_speed_guard);
+        let t153: f64 = a * t15_sin;
+        let t154: f64 = (t14_cos * k2_y_fr) + t153;
+        let t155: f64 = t15_sin * k1_y_fl;
+        let t156: f64 = a * t14_cos;
+        let t157: f64 = t155 + t156;
+        let t158: f64 = t153 + (t14_cos * k1_y_fl);
+        let t159: f64 = t15_sin * k2_y_fr;
+        let t160: f64 = t156 + t159;
+        let t161: f64 = k62 + (t36_fz_raw_fl * (1.0 / t37_sqrt) * k62);
+        let t162: f64 = calspan_cs_fz * t161;
+        let t163: f64 = calspan_a1 * t161;
+        let t164: f64 = k62 + (t67_fz_raw_fr * k62 * (1.0 / t68_sqrt));
+        let t165: f64 = calspan_cs_fz * t164;
+        let t166: f64 = calspan_a1 * t164;
+        let t167: f64 = k62 + (t97_fz_raw_rl * k62 * (1.0 / t98_sqrt));
+        let t169: f64 = calspan_a1 * t167;
+        let t170: f64 = k62 + (t126_fz_raw_rr * k62 * (1.0 / t127_sqrt));
+        let t172: f64 = calspan_a1 * t170;
+        let t174: f64 = k7 + (omega_fl * (1.0 / t33_sqrt) * k79);
+        let t177: f64 = k7 + (omega_fr * k79 * (1.0 / t64_sqrt));
+        let t180: f64 = k7 + (omega_rl * k79 * (1.0 / t94_sqrt));
+        let t183: f64 = k7 + (omega_rr * k79 * (1.0 / t123_sqrt));
+        let t185: f64 = r * k47;
+        let t186: f64 = r * k48;
+        let t187_pow: f64 = t90_rsqrt * t90_rsqrt * t90_rsqrt;
+        let t188_pow: f64 = t119_rsqrt * t119_rsqrt * t119_rsqrt;
+        let t189: f64 = r * k49;
+        let t190: f64 = (2.0 * vy) + (r * k94);
+        let t191: f64 = vx * k47;
+        let t192: f64 = vx * k48;
+        let t193: f64 = t46_sq * t50;
+        let t199: f64 = t77_sq * t81;
+        let t200: f64 = k13_sq_calspan_cs_fz * t72_sq;
+        let t207: f64 = k13_sq_calspan_cs_fz * t102_sq;
+        let t212: f64 = k13_sq_calspan_cs_fz * t131_sq;
+        let t217: f64 = t11 - t3;
+        let t249: f64 = t105_inv * t106_sq;
+        let t250: f64 = t8_sq * t249;
+        let t269: f64 = t134_inv * t135_sq;
+        let t270: f64 = t8_sq * t269;
+        let t289: f64 = t38_fz_fl * t161;
+        let t290: f64 = k63 * t289;
+        let t291: f64 = t163 + t290;
+        let t292: f64 = 2.0 * t43_cornering_stiffness * t50 * t291;
+        let t293: f64 = k64 * t289;
+        let t329: f64 = t28 * t43_cornering_stiffness;
+        let t330: f64 = t29_rsqrt * t329;
+        let t331: f64 = (t28 * t29_rsqrt) * t291;
+        let t337: f64 = t69_fz_fr * t164;
+        let t338: f64 = k63 * t337;
+        let t339: f64 = t166 + t338;
+        let t340: f64 = 2.0 * t74_cornering_stiffness * t81 * t339;
+        let t341: f64 = k64 * t337;
+        let t377: f64 = t59 * t74_cornering_stiffness;
+        let t378: f64 = t60_rsqrt * t377;
+        let t379: f64 = (t59 * t60_rsqrt) * t339;
+        let t385: f64 = t99_fz_rl * t167;
+        let t386: f64 = k63 * t385;
+        let t387: f64 = t169 + t386;
+        let t388: f64 = 2.0 * t104_cornering_stiffness * t110 * t387;
+        let t389: f64 = k64 * t385;
+        let t425: f64 = t6 * t104_cornering_stiffness;
+        let t426: f64 = t90_rsqrt * t425;
+        let t427: f64 = (t6 * t90_rsqrt) * t387;
+        let t433: f64 = t128_fz_rr * t170;
+        let t434: f64 = k63 * t433;
+        let t435: f64 = t172 + t434;
+        let t436: f64 = 2.0 * t133_cornering_stiffness * t139 * t435;
+        let t437: f64 = k64 * t433;
+        let t473: f64 = t6 * t133_cornering_stiffness;
+        let t474: f64 = t119_rsqrt * t473;
+        let t475: f64 = (t6 * t119_rsqrt) * t435;
+        let t481: f64 = t30 * t48_inv;
+        let t499: f64 = t61 * t79_inv;
+        let t515: f64 = t91 * t108_inv;
+        let t534: f64 = t120 * t137_inv;
+        let t553: f64 = t19_vwx_fl * (t29_rsqrt * t29_rsqrt * t29_rsqrt);
+        let (t173_select, t775_select, t814_select, t852_select) = if slip_max <= t31 {
+            (0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t774: f64 = t29_rsqrt - (t30 * t553);
+            (-(re * t29_rsqrt), t14_cos * t774, t15_sin * t774, t154 * t774)
+        };
+        let t554: f64 = t28 * t45_inv;
+        let t555: f64 = t46_sq * t554;
+        let t556: f64 = 2.0 * t15_sin * t555;
+        let t557: f64 = (t45_inv * t45_inv) * (t19_vwx_fl * t44_sq);
+        let t558: f64 = t46_sq * t557;
+        let t559: f64 = (-2.0) * t14_cos * t558;
+        let t560: f64 = t41_sq * k64;
+        let t573: f64 = t22_vwx_fr * (t60_rsqrt * t60_rsqrt * t60_rsqrt);
+        let (t176_select, t785_select, t822_select, t860_select) = if slip_max <= t62 {
+            (0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t784: f64 = t60_rsqrt - (t61 * t573);
+            (-(re * t60_rsqrt), t14_cos * t784, t15_sin * t784, t158 * t784)
+        };
+        let t574: f64 = t59 * t76_inv;
+        let t575: f64 = t77_sq * t574;
+        let t576: f64 = 2.0 * t15_sin * t575;
+        let t577: f64 = (t76_inv * t76_inv) * (t22_vwx_fr * t75_sq);
+        let t578: f64 = t77_sq * t577;
+        let t579: f64 = (-2.0) * t14_cos * t578;
+        let t580: f64 = t72_sq * k64;
+        let t595: f64 = t8_sq * (t105_inv * t105_inv);
+        let t596: f64 = t217 * t595;
+        let t597: f64 = -(t106_sq * t596);
+        let t613: f64 = t8_sq * (t134_inv * t134_inv);
+        let t614: f64 = t12 * t613;
+        let t615: f64 = -(t135_sq * t614);
+        let t629: f64 = t29_rsqrt * t43_cornering_stiffness;
+        let t631: f64 = t329 * t553;
+        let t635: f64 = t60_rsqrt * t74_cornering_stiffness;
+        let t637: f64 = t377 * t573;
+        let t641: f64 = t187_pow * t425;
+        let t642: f64 = t217 * t641;
+        let t645: f64 = t188_pow * t473;
+        let t646: f64 = t12 * t645;
+        let t649: f64 = (-2.0) * t14_cos * t555;
+        let t650: f64 = (-2.0) * t15_sin * t558;
+        let t655: f64 = (-2.0) * t14_cos * t575;
+        let t656: f64 = (-2.0) * t15_sin * t578;
+        let t661: f64 = t190 * t249;
+        let t663: f64 = t190 * t269;
+        let t665: f64 = t90_rsqrt * t104_cornering_stiffness;
+        let t667: f64 = t119_rsqrt * t133_cornering_stiffness;
+        let t669: f64 = t159 - t156;
+        let t670: f64 = 2.0 * t555 * t669;
+        let t671: f64 = (-2.0) * t154 * t558;
+        let t676: f64 = t155 - t156;
+        let t677: f64 = 2.0 * t575 * t676;
+        let t678: f64 = (-2.0) * t158 * t578;
+        let t683: f64 = k3_y_rl * t25_vwx_rl;
+        let (t179_select, t594_select, t684_select) = if slip_max <= t92 {
+            (0.0, 0.0, 0.0)
+        } else {
+            let t593: f64 = t91 * t187_pow;
+            (
+                -(re * t90_rsqrt),
+                t90_rsqrt - (0.5 * t217 * t593),
+                (t593 * t683) + (k4_y_rr * t90_rsqrt),
+            )
+        };
+        let t519: f64 = t93_slip_rl * t179_select;
+        let t599: f64 = t93_slip_rl * t594_select;
+        let t685: f64 = t6 * k96;
+        let t686: f64 = t249 * t685;
+        let t687: f64 = t595 * (tr * t25_vwx_rl);
+        let t688: f64 = t106_sq * t687;
+        let t691: f64 = t93_slip_rl * t684_select;
+        let t697: f64 = k4_y_rr * t26_vwx_rr;
+        let (t182_select, t612_select, t698_select) = if slip_max <= t121 {
+            (0.0, 0.0, 0.0)
+        } else {
+            let t611: f64 = t120 * t188_pow;
+            (
+                -(re * t119_rsqrt),
+                t119_rsqrt - (0.5 * t12 * t611),
+                (t611 * t697) + (k3_y_rl * t119_rsqrt),
+            )
+        };
+        let t538: f64 = t122_slip_rr * t182_select;
+        let t617: f64 = t122_slip_rr * t612_select;
+        let t699: f64 = t269 * t685;
+        let t700: f64 = t613 * (tr * t26_vwx_rr);
+        let t701: f64 = -(t135_sq * t700);
+        let t704: f64 = t122_slip_rr * t698_select;
+        let (
+            t714_select,
+            t715_select,
+            t724_select,
+            t725_select,
+            t734_select,
+            t735_select,
+            t741_select,
+            t742_select,
+            t746_select,
+            t747_select,
+            t756_select,
+            t757_select,
+            t764_select,
+            t765_select,
+            t770_select,
+            t771_select,
+            t783_select,
+            t793_select,
+            t797_select,
+            t801_select,
+            t803_select,
+            t805_select,
+            t809_select,
+            t810_select,
+            t821_select,
+            t829_select,
+            t835_select,
+            t841_select,
+            t842_select,
+            t843_select,
+            t847_select,
+            t848_select,
+            t859_select,
+            t867_select,
+            t870_select,
+            t873_select,
+            t874_select,
+            t875_select,
+            t879_select,
+            t880_select,
+        ) = if tire_law < 0.5 {
+            let t47_sq: f64 = t30 * t30;
+            let t49_inv: f64 = 1.0 / t38_fz_fl;
+            let t52: f64 = t50 + t51_sq;
+            let t53_inv: f64 = 1.0 / (1.0 + t50);
+            let t54_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t52 * t53_inv));
+            let t55: f64 = 1.0 - (calspan_kmu * t54_total_slip);
+            let t56_inv: f64 = t49_inv * t49_inv * t49_inv;
+            let t57_inv: f64 = t49_inv * t49_inv;
+            let t78_sq: f64 = t61 * t61;
+            let t80_inv: f64 = 1.0 / t69_fz_fr;
+            let t83: f64 = t81 + t82_sq;
+            let t84_inv: f64 = 1.0 / (1.0 + t81);
+            let t85_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t83 * t84_inv));
+            let t86: f64 = 1.0 - (calspan_kmu * t85_total_slip);
+            let t87_inv: f64 = t80_inv * t80_inv * t80_inv;
+            let t88_inv: f64 = t80_inv * t80_inv;
+            let t100_c_slip: f64 = calspan_cs_fz * t99_fz_rl;
+            let t107_sq: f64 = t91 * t91;
+            let t109_inv: f64 = 1.0 / t99_fz_rl;
+            let t112: f64 = t110 + t111_sq;
+            let t113_inv: f64 = 1.0 / (1.0 + t110);
+            let t114_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t112 * t113_inv));
+            let t115: f64 = 1.0 - (calspan_kmu * t114_total_slip);
+            let t116_inv: f64 = t109_inv * t109_inv * t109_inv;
+            let t117_inv: f64 = t109_inv * t109_inv;
+            let t129_c_slip: f64 = calspan_cs_fz * t128_fz_rr;
+            let t136_sq: f64 = t120 * t120;
+            let t138_inv: f64 = 1.0 / t128_fz_rr;
+            let t141: f64 = t139 + t140_sq;
+            let t142_inv: f64 = 1.0 / (1.0 + t139);
+            let t143_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t141 * t142_inv));
+            let t144: f64 = 1.0 - (calspan_kmu * t143_total_slip);
+            let t145_inv: f64 = t138_inv * t138_inv * t138_inv;
+            let t146_inv: f64 = t138_inv * t138_inv;
+            let t168: f64 = calspan_cs_fz * t167;
+            let t171: f64 = calspan_cs_fz * t170;
+            let t175_rsqrt: f64 = 1.0 / t54_total_slip;
+            let t178_rsqrt: f64 = 1.0 / t85_total_slip;
+            let t181_rsqrt: f64 = 1.0 / t114_total_slip;
+            let t184_rsqrt: f64 = 1.0 / t143_total_slip;
+            let t194: f64 = calspan_a0 + t40 + t42 - t39_c_slip;
+            let t195_c_slip_mod: f64 = t39_c_slip + (t54_total_slip * t194);
+            let t196_sq: f64 = t195_c_slip_mod * t195_c_slip_mod;
+            let t197_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t193 + (t51_sq * t196_sq));
+            let t201: f64 = calspan_a0 + t71 + t73 - t70_c_slip;
+            let t202_c_slip_mod: f64 = t70_c_slip + (t85_total_slip * t201);
+            let t203_sq: f64 = t202_c_slip_mod * t202_c_slip_mod;
+            let t204_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t203_sq));
+            let t208: f64 = calspan_a0 + t101 + t103 - t100_c_slip;
+            let t209_c_slip_mod: f64 = t100_c_slip + (t114_total_slip * t208);
+            let t210_sq: f64 = t209_c_slip_mod * t209_c_slip_mod;
+            let t213: f64 = calspan_a0 + t130 + t132 - t129_c_slip;
+            let t214_c_slip_mod: f64 = t129_c_slip + (t143_total_slip * t213);
+            let t215_sq: f64 = t214_c_slip_mod * t214_c_slip_mod;
+            let t218: f64 = t41_sq * t47_sq;
+            let t219: f64 = k9_sq_force_guard + t193
+                + (t48_inv * k13_sq_calspan_cs_fz * t218);
+            let t220_sqrt: f64 = ::vehicle::math::sqrt(t219);
+            let t221_pow: f64 = t219 * t220_sqrt;
+            let t222: f64 = t56_inv * k14 * t221_pow;
+            let t223: f64 = t57_inv * k15;
+            let t224: f64 = t49_inv * t220_sqrt;
+            let t225: f64 = t222 + (t219 * t223) + (k16_inv_mu0 * t224);
+            let t226: f64 = t57_inv * k17;
+            let t227_inv: f64 = 1.0 / (1.0 + t222 + (t219 * t226) + (k18 * t224));
+            let t234: f64 = t78_sq * t79_inv;
+            let t235: f64 = k9_sq_force_guard + t199 + (t200 * t234);
+            let t236_sqrt: f64 = ::vehicle::math::sqrt(t235);
+            let t237_pow: f64 = t235 * t236_sqrt;
+            let t238: f64 = k14 * t87_inv * t237_pow;
+            let t239: f64 = k15 * t88_inv;
+            let t240: f64 = k16_inv_mu0 * t236_sqrt;
+            let t241: f64 = t238 + (t235 * t239) + (t80_inv * t240);
+            let t242: f64 = k17 * t88_inv;
+            let t243_inv: f64 = 1.0
+                / (1.0 + t238 + (t235 * t242) + (k18 * t80_inv * t236_sqrt));
+            let t251: f64 = t107_sq * t108_inv;
+            let t252: f64 = k9_sq_force_guard + t250 + (t207 * t251);
+            let t253_sqrt: f64 = ::vehicle::math::sqrt(t252);
+            let t254_pow: f64 = t252 * t253_sqrt;
+            let t255: f64 = k14 * t116_inv * t254_pow;
+            let t256: f64 = k15 * t117_inv;
+            let t257: f64 = k16_inv_mu0 * t253_sqrt;
+            let t258: f64 = t255 + (t252 * t256) + (t109_inv * t257);
+            let t259: f64 = k17 * t117_inv;
+            let t260_inv: f64 = 1.0
+                / (1.0 + t255 + (t252 * t259) + (k18 * t109_inv * t253_sqrt));
+            let t261_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t250 + (t111_sq * t210_sq));
+            let t271: f64 = t136_sq * t137_inv;
+            let t272: f64 = k9_sq_force_guard + t270 + (t212 * t271);
+            let t273_sqrt: f64 = ::vehicle::math::sqrt(t272);
+            let t274_pow: f64 = t272 * t273_sqrt;
+            let t275: f64 = k14 * t145_inv * t274_pow;
+            let t276: f64 = k15 * t146_inv;
+            let t277: f64 = k16_inv_mu0 * t273_sqrt;
+            let t278: f64 = t275 + (t272 * t276) + (t138_inv * t277);
+            let t279: f64 = k17 * t146_inv;
+            let t280_inv: f64 = 1.0
+                / (1.0 + t275 + (t272 * t279) + (k18 * t138_inv * t273_sqrt));
+            let t281_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t270 + (t140_sq * t215_sq));
+            let t294: f64 = t292 + (t47_sq * t48_inv * t293);
+            let t295: f64 = t162 + (t54_total_slip * (t163 + t290 - t162));
+            let t296: f64 = k65 * (t56_inv * t220_sqrt);
+            let t297: f64 = t294 * t296;
+            let t298: f64 = t161 * (t49_inv * t49_inv * t49_inv * t49_inv) * k66
+                * t221_pow;
+            let t299: f64 = t161 * (t56_inv * t219);
+            let t300: f64 = t49_inv * (1.0 / t220_sqrt);
+            let t301: f64 = t161 * (t57_inv * t220_sqrt);
+            let t302: f64 = t51_sq * t195_c_slip_mod;
+            let t303: f64 = t292 + (2.0 * t295 * t302);
+            let t304: f64 = t32_slip_fl * t195_c_slip_mod;
+            let t305: f64 = t225 * t227_inv;
+            let t306: f64 = (t161 * t197_rsqrt) * (t305 * (mu0 * t55));
+            let t307: f64 = t38_fz_fl * t55;
+            let t308: f64 = t197_rsqrt * t307;
+            let t309: f64 = mu0 * t308;
+            let t310: f64 = t305 * t309;
+            let t311: f64 = t227_inv * t309;
+            let t312: f64 = t304 * t311;
+            let t313: f64 = t309 * (t225 * (t227_inv * t227_inv));
+            let t314: f64 = t304 * t313;
+            let t315: f64 = t305 * ((t197_rsqrt * t197_rsqrt * t197_rsqrt) * t307);
+            let t316: f64 = t315 * (k72 * t304);
+            let t332: f64 = t311 * t330;
+            let t333: f64 = t313 * t330;
+            let t334: f64 = t315 * (k73 * t330);
+            let t342: f64 = t340 + (t234 * t341);
+            let t343: f64 = t165 + (t85_total_slip * (t166 + t338 - t165));
+            let t344: f64 = k65 * (t87_inv * t236_sqrt);
+            let t345: f64 = t342 * t344;
+            let t346: f64 = k66 * t164 * (t80_inv * t80_inv * t80_inv * t80_inv)
+                * t237_pow;
+            let t347: f64 = t164 * (t87_inv * t235);
+            let t348: f64 = t80_inv * (1.0 / t236_sqrt);
+            let t349: f64 = t88_inv * t164;
+            let t350: f64 = t82_sq * t202_c_slip_mod;
+            let t351: f64 = t340 + (2.0 * t343 * t350);
+            let t352: f64 = t63_slip_fr * t202_c_slip_mod;
+            let t353: f64 = t241 * t243_inv;
+            let t354: f64 = (t164 * t204_rsqrt) * (t353 * (mu0 * t86));
+            let t355: f64 = t69_fz_fr * t86;
+            let t356: f64 = t204_rsqrt * t355;
+            let t357: f64 = mu0 * t356;
+            let t358: f64 = t353 * t357;
+            let t359: f64 = t243_inv * t357;
+            let t360: f64 = t352 * t359;
+            let t361: f64 = t357 * (t241 * (t243_inv * t243_inv));
+            let t362: f64 = t352 * t361;
+            let t363: f64 = t353 * ((t204_rsqrt * t204_rsqrt * t204_rsqrt) * t355);
+            let t364: f64 = t363 * (k72 * t352);
+            let t380: f64 = t359 * t378;
+            let t381: f64 = t361 * t378;
+            let t382: f64 = t363 * (k73 * t378);
+            let t390: f64 = t388 + (t251 * t389);
+            let t391: f64 = t168 + (t114_total_slip * (t169 + t386 - t168));
+            let t392: f64 = k65 * (t116_inv * t253_sqrt);
+            let t393: f64 = t390 * t392;
+            let t394: f64 = k66 * t167 * (t109_inv * t109_inv * t109_inv * t109_inv)
+                * t254_pow;
+            let t395: f64 = t167 * (t116_inv * t252);
+            let t396: f64 = t109_inv * (1.0 / t253_sqrt);
+            let t397: f64 = t117_inv * t167;
+            let t398: f64 = t111_sq * t209_c_slip_mod;
+            let t399: f64 = t388 + (2.0 * t391 * t398);
+            let t400: f64 = t93_slip_rl * t209_c_slip_mod;
+            let t401: f64 = t258 * t260_inv;
+            let t402: f64 = (t167 * t261_rsqrt) * (t401 * (mu0 * t115));
+            let t403: f64 = t99_fz_rl * t115;
+            let t404: f64 = t261_rsqrt * t403;
+            let t405: f64 = mu0 * t404;
+            let t406: f64 = t401 * t405;
+            let t407: f64 = t260_inv * t405;
+            let t408: f64 = t400 * t407;
+            let t409: f64 = t405 * (t258 * (t260_inv * t260_inv));
+            let t410: f64 = t400 * t409;
+            let t411: f64 = t401 * ((t261_rsqrt * t261_rsqrt * t261_rsqrt) * t403);
+            let t412: f64 = t411 * (k72 * t400);
+            let t428: f64 = t407 * t426;
+            let t429: f64 = t409 * t426;
+            let t430: f64 = t411 * (k73 * t426);
+            let t438: f64 = t436 + (t271 * t437);
+            let t439: f64 = t171 + (t143_total_slip * (t172 + t434 - t171));
+            let t440: f64 = k65 * (t145_inv * t273_sqrt);
+            let t441: f64 = t438 * t440;
+            let t442: f64 = k66 * t170 * (t138_inv * t138_inv * t138_inv * t138_inv)
+                * t274_pow;
+            let t443: f64 = t170 * (t145_inv * t272);
+            let t444: f64 = t138_inv * (1.0 / t273_sqrt);
+            let t445: f64 = t146_inv * t170;
+            let t446: f64 = t140_sq * t214_c_slip_mod;
+            let t447: f64 = t436 + (2.0 * t439 * t446);
+            let t448: f64 = t122_slip_rr * t214_c_slip_mod;
+            let t449: f64 = t278 * t280_inv;
+            let t450: f64 = (t170 * t281_rsqrt) * (t449 * (mu0 * t144));
+            let t451: f64 = t128_fz_rr * t144;
+            let t452: f64 = t281_rsqrt * t451;
+            let t453: f64 = mu0 * t452;
+            let t454: f64 = t449 * t453;
+            let t455: f64 = t280_inv * t453;
+            let t456: f64 = t448 * t455;
+            let t457: f64 = t453 * (t278 * (t280_inv * t280_inv));
+            let t458: f64 = t448 * t457;
+            let t459: f64 = t449 * ((t281_rsqrt * t281_rsqrt * t281_rsqrt) * t451);
+            let t460: f64 = t459 * (k72 * t448);
+            let t476: f64 = t455 * t474;
+            let t477: f64 = t457 * t474;
+            let t478: f64 = t459 * (k73 * t474);
+            let t482: f64 = (t41_sq * k80 * t481)
+                + (t174 * (t34_inv * t34_inv * t34_inv) * k81 * t218);
+            let t483: f64 = t296 * t482;
+            let t484: f64 = t32_slip_fl * t196_sq;
+            let t485: f64 = t175_rsqrt * t194;
+            let t486: f64 = t53_inv * t173_select;
+            let t487: f64 = t485 * t486;
+            let t488: f64 = (2.0 * t173_select * t484)
+                + (2.0 * (t32_slip_fl * t32_slip_fl * t32_slip_fl) * t195_c_slip_mod
+                    * t487);
+            let t489: f64 = t195_c_slip_mod * t310;
+            let t490: f64 = t175_rsqrt * t305;
+            let t491: f64 = t490 * (t38_fz_fl * t197_rsqrt);
+            let t492: f64 = k82 * t486;
+            let t498: f64 = t330 * t491;
+            let t500: f64 = t63_slip_fr * t203_sq;
+            let t501: f64 = t178_rsqrt * t201;
+            let t502: f64 = t84_inv * t176_select;
+            let t503: f64 = t501 * t502;
+            let t504: f64 = (2.0 * t176_select * t500)
+                + (2.0 * (t63_slip_fr * t63_slip_fr * t63_slip_fr) * t202_c_slip_mod
+                    * t503);
+            let t505: f64 = t202_c_slip_mod * t358;
+            let t506: f64 = t178_rsqrt * t353;
+            let t507: f64 = t506 * (t69_fz_fr * t204_rsqrt);
+            let t508: f64 = k82 * t502;
+            let t514: f64 = t378 * t507;
+            let t516: f64 = t102_sq * t515;
+            let t517: f64 = (k80 * t516)
+                + (t102_sq * t107_sq * k81 * t180 * (t95_inv * t95_inv * t95_inv));
+            let t518: f64 = t392 * t517;
+            let t520: f64 = t181_rsqrt * t208;
+            let t521: f64 = t113_inv * t179_select;
+            let t522: f64 = (2.0 * t210_sq * t519)
+                + (2.0 * (t93_slip_rl * t93_slip_rl * t93_slip_rl) * t209_c_slip_mod
+                    * t520 * t521);
+            let t523: f64 = t209_c_slip_mod * t406;
+            let t524: f64 = t181_rsqrt * t401;
+            let t525: f64 = t208 * t524;
+            let t526: f64 = t524 * (t99_fz_rl * t261_rsqrt);
+            let t533: f64 = t426 * t526;
+            let t535: f64 = t131_sq * t534;
+            let t536: f64 = (k80 * t535)
+                + (t131_sq * t136_sq * k81 * t183 * (t124_inv * t124_inv * t124_inv));
+            let t537: f64 = t440 * t536;
+            let t539: f64 = t184_rsqrt * t213;
+            let t540: f64 = t142_inv * t182_select;
+            let t541: f64 = (2.0 * t215_sq * t538)
+                + (2.0 * (t122_slip_rr * t122_slip_rr * t122_slip_rr) * t214_c_slip_mod
+                    * t539 * t540);
+            let t542: f64 = t214_c_slip_mod * t454;
+            let t543: f64 = t184_rsqrt * t449;
+            let t544: f64 = t213 * t543;
+            let t545: f64 = t543 * (t128_fz_rr * t281_rsqrt);
+            let t552: f64 = t474 * t545;
+            let t561: f64 = t481 * t560;
+            let t562: f64 = t556 + t559 + (t14_cos * t561);
+            let t563: f64 = 2.0 * t15_sin * t554;
+            let t564: f64 = (-2.0) * t14_cos * t557;
+            let t565: f64 = t52 * (t53_inv * t53_inv);
+            let t566: f64 = t296 * t562;
+            let t567: f64 = t302 * t485;
+            let t581: f64 = t499 * t580;
+            let t582: f64 = t576 + t579 + (t14_cos * t581);
+            let t583: f64 = 2.0 * t15_sin * t574;
+            let t584: f64 = (-2.0) * t14_cos * t577;
+            let t585: f64 = t83 * (t84_inv * t84_inv);
+            let t586: f64 = t344 * t582;
+            let t587: f64 = t350 * t501;
+            let t598: f64 = t597 + (t108_inv * t207 * (t11 - t3 + (omega_rl * k83)));
+            let t600: f64 = t112 * (t113_inv * t113_inv);
+            let t601: f64 = (t113_inv * ((2.0 * t599) - t596)) + (t596 * t600);
+            let t602: f64 = t392 * t598;
+            let t603: f64 = t398 * t520;
+            let t604: f64 = t597 + (2.0 * t210_sq * t599) + (t601 * t603);
+            let t605: f64 = k73 * t404;
+            let t616: f64 = t615 + (t137_inv * (t3 + t11 + (omega_rr * k83)) * t212);
+            let t618: f64 = t141 * (t142_inv * t142_inv);
+            let t619: f64 = (t142_inv * ((2.0 * t617) - t614)) + (t614 * t618);
+            let t620: f64 = t440 * t616;
+            let t621: f64 = t446 * t539;
+            let t622: f64 = t615 + (2.0 * t215_sq * t617) + (t619 * t621);
+            let t623: f64 = k73 * t452;
+            let t630: f64 = t310 * t629;
+            let t632: f64 = t310 * t631;
+            let t633: f64 = k92 * t498;
+            let t636: f64 = t358 * t635;
+            let t638: f64 = t358 * t637;
+            let t639: f64 = k92 * t514;
+            let t643: f64 = k92 * t533;
+            let t647: f64 = k92 * t552;
+            let t651: f64 = t649 + t650 + (t15_sin * t561);
+            let t652: f64 = (-2.0) * t14_cos * t554;
+            let t653: f64 = (-2.0) * t15_sin * t557;
+            let t654: f64 = t296 * t651;
+            let t657: f64 = t655 + t656 + (t15_sin * t581);
+            let t658: f64 = (-2.0) * t14_cos * t574;
+            let t659: f64 = (-2.0) * t15_sin * t577;
+            let t660: f64 = t344 * t657;
+            let t662: f64 = t392 * t661;
+            let t664: f64 = t440 * t663;
+            let t672: f64 = t670 + t671 + (t154 * t561);
+            let t673: f64 = 2.0 * t554 * t669;
+            let t674: f64 = (-2.0) * t154 * t557;
+            let t675: f64 = t296 * t672;
+            let t679: f64 = t677 + t678 + (t158 * t581);
+            let t680: f64 = 2.0 * t574 * t676;
+            let t681: f64 = (-2.0) * t158 * t577;
+            let t682: f64 = t344 * t679;
+            let t689: f64 = t686 + t688 - (k97 * t516);
+            let t690: f64 = t105_inv * t685;
+            let t692: f64 = (t113_inv * (t690 + t687 + (2.0 * t691)))
+                - (t600 * (t690 + t687));
+            let t693: f64 = t392 * t689;
+            let t694: f64 = t686 + t688 + (2.0 * t210_sq * t691) + (t603 * t692);
+            let t702: f64 = t699 + t701 + (k97 * t535);
+            let t703: f64 = t134_inv * t685;
+            let t705: f64 = (t142_inv * (t703 - t700 + (2.0 * t704)))
+                - (t618 * (t703 - t700));
+            let t706: f64 = t440 * t702;
+            let t707: f64 = t699 + t701 + (2.0 * t215_sq * t704) + (t621 * t705);
+            let t710: f64 = t223 + (k68 * t300);
+            let t711: f64 = t297 + t298 + (t294 * t710) + (k67 * t299)
+                - (k16_inv_mu0 * t301);
+            let t712: f64 = t226 + (k70 * t300);
+            let t713: f64 = t297 + t298 + (t294 * t712) + (k69 * t299) + (k71 * t301);
+            let t720: f64 = t239 + (k68 * t348);
+            let t721: f64 = t345 + t346 + (t342 * t720) + (k67 * t347) - (t240 * t349);
+            let t722: f64 = t242 + (k70 * t348);
+            let t723: f64 = t345 + t346 + (t342 * t722) + (k69 * t347)
+                + (k71 * t236_sqrt * t349);
+            let t730: f64 = t256 + (k68 * t396);
+            let t731: f64 = t393 + t394 + (t390 * t730) + (k67 * t395) - (t257 * t397);
+            let t732: f64 = t259 + (k70 * t396);
+            let t733: f64 = t393 + t394 + (t390 * t732) + (k69 * t395)
+                + (k71 * t253_sqrt * t397);
+            let t737: f64 = t276 + (k68 * t444);
+            let t738: f64 = t441 + t442 + (t438 * t737) + (k67 * t443) - (t277 * t445);
+            let t739: f64 = t279 + (k70 * t444);
+            let t740: f64 = t441 + t442 + (t438 * t739) + (k69 * t443)
+                + (k71 * t273_sqrt * t445);
+            let t744: f64 = t483 + (t482 * t710);
+            let t745: f64 = t483 + (t482 * t712);
+            let t752: f64 = t72_sq
+                * ((k80 * t499) + (t78_sq * k81 * t177 * (t65_inv * t65_inv * t65_inv)));
+            let t753: f64 = t344 * t752;
+            let t754: f64 = t753 + (t720 * t752);
+            let t755: f64 = t753 + (t722 * t752);
+            let t762: f64 = t518 + (t517 * t730);
+            let t763: f64 = t518 + (t517 * t732);
+            let t768: f64 = t537 + (t536 * t737);
+            let t769: f64 = t537 + (t536 * t739);
+            let t776: f64 = (t53_inv * (t563 + t564 + (2.0 * t32_slip_fl * t775_select)))
+                - ((t563 + t564) * t565);
+            let t777: f64 = t566 + (t562 * t710);
+            let t778: f64 = t566 + (t562 * t712);
+            let t779: f64 = t556 + t559 + (2.0 * t484 * t775_select) + (t776 * t567);
+            let t780: f64 = ((k73 * t308) * (t490 * (t32_slip_fl * t194)))
+                + (t491 * (k89 * t304));
+            let t786: f64 = (t84_inv * (t583 + t584 + (2.0 * t63_slip_fr * t785_select)))
+                - ((t583 + t584) * t585);
+            let t787: f64 = t586 + (t582 * t720);
+            let t788: f64 = t586 + (t582 * t722);
+            let t789: f64 = t576 + t579 + (2.0 * t500 * t785_select) + (t786 * t587);
+            let t790: f64 = ((k73 * t356) * (t506 * (t63_slip_fr * t201)))
+                + (t507 * (k89 * t352));
+            let t794: f64 = t602 + (t598 * t730);
+            let t795: f64 = t602 + (t598 * t732);
+            let t796: f64 = (t605 * (t93_slip_rl * t525)) + (t526 * (k89 * t400));
+            let t798: f64 = t620 + (t616 * t737);
+            let t799: f64 = t620 + (t616 * t739);
+            let t800: f64 = (t623 * (t122_slip_rr * t544)) + (t545 * (k89 * t448));
+            let t815: f64 = (t53_inv * (t652 + t653 + (2.0 * t32_slip_fl * t814_select)))
+                - (t565 * (t652 + t653));
+            let t816: f64 = t654 + (t651 * t710);
+            let t817: f64 = t654 + (t651 * t712);
+            let t818: f64 = t649 + t650 + (2.0 * t484 * t814_select) + (t567 * t815);
+            let t823: f64 = (t84_inv * (t658 + t659 + (2.0 * t63_slip_fr * t822_select)))
+                - (t585 * (t658 + t659));
+            let t824: f64 = t660 + (t657 * t720);
+            let t825: f64 = t660 + (t657 * t722);
+            let t826: f64 = t655 + t656 + (2.0 * t500 * t822_select) + (t587 * t823);
+            let t830: f64 = (t105_inv * t190) * (t113_inv - t600);
+            let t831: f64 = t662 + (t661 * t730);
+            let t832: f64 = t662 + (t661 * t732);
+            let t833: f64 = t661 + (t603 * t830);
+            let t836: f64 = (t134_inv * t190) * (t142_inv - t618);
+            let t837: f64 = t664 + (t663 * t737);
+            let t838: f64 = t664 + (t663 * t739);
+            let t839: f64 = t663 + (t621 * t836);
+            let t853: f64 = (t53_inv * (t673 + t674 + (2.0 * t32_slip_fl * t852_select)))
+                - (t565 * (t673 + t674));
+            let t854: f64 = t675 + (t672 * t710);
+            let t855: f64 = t675 + (t672 * t712);
+            let t856: f64 = t670 + t671 + (2.0 * t484 * t852_select) + (t567 * t853);
+            let t861: f64 = (t84_inv * (t680 + t681 + (2.0 * t63_slip_fr * t860_select)))
+                - (t585 * (t680 + t681));
+            let t862: f64 = t682 + (t679 * t720);
+            let t863: f64 = t682 + (t679 * t722);
+            let t864: f64 = t677 + t678 + (2.0 * t500 * t860_select) + (t587 * t861);
+            let t868: f64 = t693 + (t689 * t730);
+            let t869: f64 = t693 + (t689 * t732);
+            let t871: f64 = t706 + (t702 * t737);
+            let t872: f64 = t706 + (t702 * t739);
+            (
+                -(t304 * t306) - (t32_slip_fl * t295 * t310) - (t711 * t312)
+                    + (t713 * t314) + (t303 * t316),
+                (t306 * t330) + (t310 * t331) + (t711 * t332) - (t713 * t333)
+                    + (t303 * t334),
+                -(t352 * t354) - (t63_slip_fr * t343 * t358) - (t721 * t360)
+                    + (t723 * t362) + (t351 * t364),
+                (t354 * t378) + (t358 * t379) + (t721 * t380) - (t723 * t381)
+                    + (t351 * t382),
+                -(t400 * t402) - (t93_slip_rl * t391 * t406) - (t731 * t408)
+                    + (t733 * t410) + (t399 * t412),
+                (t402 * t426) + (t406 * t427) + (t731 * t428) - (t733 * t429)
+                    + (t399 * t430),
+                -(t448 * t450) - (t122_slip_rr * t439 * t454) - (t738 * t456)
+                    + (t740 * t458) + (t447 * t460),
+                (t450 * t474) + (t454 * t475) + (t738 * t476) - (t740 * t477)
+                    + (t447 * t478),
+                -(t173_select * t489) - (t51_sq * t310 * t487) + (t302 * t491 * t492)
+                    - (t312 * t744) + (t314 * t745) + (t316 * t488),
+                (t332 * t744) - (t32_slip_fl * t492 * t498) - (t333 * t745)
+                    + (t334 * t488),
+                -(t176_select * t505) - (t82_sq * t358 * t503) + (t350 * t507 * t508)
+                    - (t360 * t754) + (t362 * t755) + (t364 * t504),
+                (t380 * t754) - (t63_slip_fr * t508 * t514) - (t381 * t755)
+                    + (t382 * t504),
+                (t521 * ((k82 * t398 * t526) - (t111_sq * t405 * t525)))
+                    - (t179_select * t523) - (t408 * t762) + (t410 * t763)
+                    + (t412 * t522),
+                (t428 * t762) - (t113_inv * k82 * t519 * t533) - (t429 * t763)
+                    + (t430 * t522),
+                (t540 * ((k82 * t446 * t545) - (t140_sq * t453 * t544)))
+                    - (t182_select * t542) - (t456 * t768) + (t458 * t769)
+                    + (t460 * t541),
+                (t476 * t768) - (t142_inv * k82 * t538 * t552) - (t477 * t769)
+                    + (t478 * t541),
+                (t776 * t780) - (t489 * t775_select) - (t312 * t777) + (t314 * t778)
+                    + (t316 * t779),
+                (t786 * t790) - (t505 * t785_select) - (t360 * t787) + (t362 * t788)
+                    + (t364 * t789),
+                (t601 * t796) - (t523 * t594_select) - (t408 * t794) + (t410 * t795)
+                    + (t412 * t604),
+                (t619 * t800) - (t542 * t612_select) - (t456 * t798) + (t458 * t799)
+                    + (t460 * t622),
+                (t15_sin * t630) - (t14_cos * t632) + (t776 * t633) + (t332 * t777)
+                    - (t333 * t778) + (t334 * t779),
+                (t15_sin * t636) - (t14_cos * t638) + (t786 * t639) + (t380 * t787)
+                    - (t381 * t788) + (t382 * t789),
+                (t401 * t605 * t642) + (t601 * t643) + (t428 * t794) - (t429 * t795)
+                    + (t430 * t604),
+                (t449 * t623 * t646) + (t619 * t647) + (t476 * t798) - (t477 * t799)
+                    + (t478 * t622),
+                (t780 * t815) - (t489 * t814_select) - (t312 * t816) + (t314 * t817)
+                    + (t316 * t818),
+                (t790 * t823) - (t505 * t822_select) - (t360 * t824) + (t362 * t825)
+                    + (t364 * t826),
+                (t796 * t830) - (t408 * t831) + (t410 * t832) + (t412 * t833),
+                (t800 * t836) - (t456 * t837) + (t458 * t838) + (t460 * t839),
+                -(t14_cos * t630) - (t15_sin * t632) + (t633 * t815) + (t332 * t816)
+                    - (t333 * t817) + (t334 * t818),
+                -(t14_cos * t636) - (t15_sin * t638) + (t639 * t823) + (t380 * t824)
+                    - (t381 * t825) + (t382 * t826),
+                (t643 * t830) - (t406 * t665) + (t428 * t831) - (t429 * t832)
+                    + (t430 * t833),
+                (t647 * t836) - (t454 * t667) + (t476 * t837) - (t477 * t838)
+                    + (t478 * t839),
+                (t780 * t853) - (t489 * t852_select) - (t312 * t854) + (t314 * t855)
+                    + (t316 * t856),
+                (t790 * t861) - (t505 * t860_select) - (t360 * t862) + (t362 * t863)
+                    + (t364 * t864),
+                (t692 * t796) - (t523 * t684_select) - (t408 * t868) + (t410 * t869)
+                    + (t412 * t694),
+                (t705 * t800) - (t542 * t698_select) - (t456 * t871) + (t458 * t872)
+                    + (t460 * t707),
+                (t630 * t669) - (t154 * t632) + (t633 * t853) + (t332 * t854)
+                    - (t333 * t855) + (t334 * t856),
+                (t636 * t676) - (t158 * t638) + (t639 * t861) + (t380 * t862)
+                    - (t381 * t863) + (t382 * t864),
+                ((t401 * t404) * ((k101 * t665) + (t25_vwx_rl * k102 * t641)))
+                    + (t643 * t692) + (t428 * t868) - (t429 * t869) + (t430 * t694),
+                ((t449 * t452) * ((k101 * t667) + (t26_vwx_rr * k103 * t645)))
+                    + (t647 * t705) + (t476 * t871) - (t477 * t872) + (t478 * t707),
+            )
+        } else {
+            let t35_slip_theory_fl: f64 = t30 * t34_inv;
+            let t58: f64 = 1.0 + t35_slip_theory_fl;
+            let t66_slip_theory_fr: f64 = t61 * t65_inv;
+            let t89: f64 = 1.0 + t66_slip_theory_fr;
+            let t96_slip_theory_rl: f64 = t91 * t95_inv;
+            let t118: f64 = 1.0 + t96_slip_theory_rl;
+            let t125_slip_theory_rr: f64 = t120 * t124_inv;
+            let t147: f64 = 1.0 + t125_slip_theory_rr;
+            let t198_inv: f64 = 1.0 / (2.0 + (2.0 * t35_slip_theory_fl));
+            let t205_inv: f64 = 1.0 / (2.0 + (2.0 * t66_slip_theory_fr));
+            let t206_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t200));
+            let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t96_slip_theory_rl));
+            let t216_inv: f64 = 1.0 / (2.0 + (2.0 * t125_slip_theory_rr));
+            let t228_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k9_sq_force_guard + t193 + (t41_sq * k13_sq_calspan_cs_fz * t51_sq),
+                );
+            let t229: f64 = t38_fz_fl * t198_inv;
+            let t230: f64 = mu0 * t228_rsqrt;
+            let t231_lambda: f64 = t229 * t230;
+            let t244: f64 = t69_fz_fr * t205_inv;
+            let t245: f64 = mu0 * t206_rsqrt;
+            let t246_lambda: f64 = t244 * t245;
+            let t262: f64 = k9_sq_force_guard + t250 + (t111_sq * t207);
+            let t263_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t262);
+            let t264: f64 = t99_fz_rl * t211_inv;
+            let t265: f64 = mu0 * t263_rsqrt;
+            let t266_lambda: f64 = t264 * t265;
+            let t282: f64 = k9_sq_force_guard + t270 + (t140_sq * t212);
+            let t283_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t282);
+            let t284: f64 = t128_fz_rr * t216_inv;
+            let t285: f64 = mu0 * t283_rsqrt;
+            let t286_lambda: f64 = t284 * t285;
+            let t326: f64 = t34_inv * t38_fz_fl;
+            let t327: f64 = calspan_cs_fz * t326;
+            let t328: f64 = t30 * t327;
+            let t336: f64 = t58 * t330;
+            let t374: f64 = t65_inv * t69_fz_fr;
+            let t375: f64 = calspan_cs_fz * t374;
+            let t376: f64 = t61 * t375;
+            let t384: f64 = t89 * t378;
+            let t421: f64 = calspan_cs_fz * t91;
+            let t423: f64 = t95_inv * t99_fz_rl;
+            let t424: f64 = t421 * t423;
+            let t432: f64 = t118 * t426;
+            let t469: f64 = calspan_cs_fz * t120;
+            let t471: f64 = t124_inv * t128_fz_rr;
+            let t472: f64 = t469 * t471;
+            let t480: f64 = t147 * t474;
+            let t493: f64 = t174 * t481;
+            let (
+                t233_dugoff_saturation,
+                t324_select,
+                t497_select,
+                t782_select,
+                t820_select,
+                t858_select,
+            ) = if t231_lambda < 1.0 {
+                let t232: f64 = 2.0 - t231_lambda;
+                let t317: f64 = t292 + (t51_sq * t293);
+                let t318_pow: f64 = t228_rsqrt * t228_rsqrt * t228_rsqrt;
+                let t319: f64 = t161 * t198_inv;
+                let t320: f64 = t229 * t318_pow;
+                let t321: f64 = k72 * t320;
+                let t322: f64 = t230 * t232;
+                let t323: f64 = t320 * (k73 * t232);
+                let t494_inv: f64 = t198_inv * t198_inv;
+                let t495: f64 = t494_inv
+                    * (t38_fz_fl * ((t34_inv * k83) - (2.0 * t493)));
+                let t496: f64 = ((t38_fz_fl * t38_fz_fl * t38_fz_fl) * k84)
+                    * ((t32_slip_fl * t198_inv) * (t173_select * t318_pow));
+                let t568: f64 = t32_slip_fl * t560;
+                let t569: f64 = t326 * (t228_rsqrt * t494_inv);
+                let t570: f64 = k90 * t569;
+                let t571: f64 = t569 * (k91 * t232);
+                let t781: f64 = t556 + t559 + (t775_select * t568);
+                let t819: f64 = t649 + t650 + (t568 * t814_select);
+                let t857: f64 = t670 + t671 + (t568 * t852_select);
+                (
+                    t231_lambda * t232,
+                    (t319 * t322) + (t317 * t323)
+                        + (t231_lambda * ((t317 * t321) - (t230 * t319))),
+                    -(t322 * t495) - (t232 * t496)
+                        + (t231_lambda * ((t230 * t495) + t496)),
+                    (t14_cos * t571) + (t323 * t781)
+                        + (t231_lambda * ((t14_cos * t570) + (t321 * t781))),
+                    (t15_sin * t571) + (t323 * t819)
+                        + (t231_lambda * ((t15_sin * t570) + (t321 * t819))),
+                    (t154 * t571) + (t323 * t857)
+                        + (t231_lambda * ((t154 * t570) + (t321 * t857))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t325: f64 = t34_inv * t233_dugoff_saturation;
+            let t335: f64 = t58 * t233_dugoff_saturation;
+            let t509: f64 = t177 * t499;
+            let (
+                t248_dugoff_saturation,
+                t372_select,
+                t513_select,
+                t792_select,
+                t828_select,
+                t866_select,
+            ) = if t246_lambda < 1.0 {
+                let t247: f64 = 2.0 - t246_lambda;
+                let t365: f64 = t340 + (t82_sq * t341);
+                let t366_pow: f64 = t206_rsqrt * t206_rsqrt * t206_rsqrt;
+                let t367: f64 = t164 * t205_inv;
+                let t368: f64 = t244 * t366_pow;
+                let t369: f64 = k72 * t368;
+                let t370: f64 = t245 * t247;
+                let t371: f64 = t368 * (k73 * t247);
+                let t510_inv: f64 = t205_inv * t205_inv;
+                let t511: f64 = t510_inv
+                    * (t69_fz_fr * ((t65_inv * k83) - (2.0 * t509)));
+                let t512: f64 = (t176_select * (t69_fz_fr * t69_fz_fr * t69_fz_fr))
+                    * ((t63_slip_fr * t205_inv) * (k84 * t366_pow));
+                let t588: f64 = t63_slip_fr * t580;
+                let t589: f64 = t374 * (t206_rsqrt * t510_inv);
+                let t590: f64 = k90 * t589;
+                let t591: f64 = t589 * (k91 * t247);
+                let t791: f64 = t576 + t579 + (t785_select * t588);
+                let t827: f64 = t655 + t656 + (t588 * t822_select);
+                let t865: f64 = t677 + t678 + (t588 * t860_select);
+                (
+                    t246_lambda * t247,
+                    (t367 * t370) + (t365 * t371)
+                        + (t246_lambda * ((t365 * t369) - (t245 * t367))),
+                    -(t370 * t511) - (t247 * t512)
+                        + (t246_lambda * ((t245 * t511) + t512)),
+                    (t14_cos * t591) + (t371 * t791)
+                        + (t246_lambda * ((t14_cos * t590) + (t369 * t791))),
+                    (t15_sin * t591) + (t371 * t827)
+                        + (t246_lambda * ((t15_sin * t590) + (t369 * t827))),
+                    (t158 * t591) + (t371 * t865)
+                        + (t246_lambda * ((t158 * t590) + (t369 * t865))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t373: f64 = t65_inv * t248_dugoff_saturation;
+            let t383: f64 = t89 * t248_dugoff_saturation;
+            let t527: f64 = t180 * t515;
+            let (
+                t268_dugoff_saturation,
+                t420_select,
+                t531_select,
+                t610_select,
+                t696_select,
+                t834_select,
+            ) = if t266_lambda < 1.0 {
+                let t267: f64 = 2.0 - t266_lambda;
+                let t413: f64 = t388 + (t111_sq * t389);
+                let t414_pow: f64 = t263_rsqrt * t263_rsqrt * t263_rsqrt;
+                let t415: f64 = t167 * t265;
+                let t416: f64 = t264 * t414_pow;
+                let t417: f64 = k72 * t416;
+                let t418: f64 = t211_inv * t267;
+                let t419: f64 = t416 * (k73 * t267);
+                let t528_inv: f64 = t211_inv * t211_inv;
+                let t529: f64 = (t99_fz_rl * ((t95_inv * k83) - (2.0 * t527)))
+                    * (t265 * t528_inv);
+                let t530: f64 = (k84 * t414_pow)
+                    * ((t99_fz_rl * t99_fz_rl * t99_fz_rl) * t519);
+                let t606: f64 = t102_sq * k64;
+                let t607: f64 = t597 + (t599 * t606);
+                let t608: f64 = t423 * (t263_rsqrt * t528_inv);
+                let t609: f64 = t267 * t608;
+                let t695: f64 = t686 + t688 + (t606 * t691);
+                (
+                    t266_lambda * t267,
+                    (t415 * t418) + (t413 * t419)
+                        + (t266_lambda * ((t413 * t417) - (t211_inv * t415))),
+                    -(t267 * t529) - (t418 * t530)
+                        + (t266_lambda * (t529 + (t211_inv * t530))),
+                    (k91 * t609) + (t419 * t607)
+                        + (t266_lambda * ((k90 * t608) + (t417 * t607))),
+                    (k98 * t609) + (t419 * t695)
+                        + (t266_lambda * ((t417 * t695) - (k98 * t608))),
+                    t661 * (t419 + (t102_sq * k95 * t528_inv * (1.0 / (t262 * t262)))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t422: f64 = t95_inv * t268_dugoff_saturation;
+            let t431: f64 = t118 * t268_dugoff_saturation;
+            let t532: f64 = t268_dugoff_saturation * t423;
+            let t546: f64 = t183 * t534;
+            let (
+                t288_dugoff_saturation,
+                t468_select,
+                t550_select,
+                t628_select,
+                t709_select,
+                t840_select,
+            ) = if t286_lambda < 1.0 {
+                let t287: f64 = 2.0 - t286_lambda;
+                let t461: f64 = t436 + (t140_sq * t437);
+                let t462_pow: f64 = t283_rsqrt * t283_rsqrt * t283_rsqrt;
+                let t463: f64 = t170 * t285;
+                let t464: f64 = t284 * t462_pow;
+                let t465: f64 = k72 * t464;
+                let t466: f64 = t216_inv * t287;
+                let t467: f64 = t464 * (k73 * t287);
+                let t547_inv: f64 = t216_inv * t216_inv;
+                let t548: f64 = (t128_fz_rr * ((t124_inv * k83) - (2.0 * t546)))
+                    * (t285 * t547_inv);
+                let t549: f64 = (k84 * t462_pow)
+                    * ((t128_fz_rr * t128_fz_rr * t128_fz_rr) * t538);
+                let t624: f64 = t131_sq * k64;
+                let t625: f64 = t615 + (t617 * t624);
+                let t626: f64 = t471 * (t283_rsqrt * t547_inv);
+                let t627: f64 = t287 * t626;
+                let t708: f64 = t699 + t701 + (t624 * t704);
+                (
+                    t286_lambda * t287,
+                    (t463 * t466) + (t461 * t467)
+                        + (t286_lambda * ((t461 * t465) - (t216_inv * t463))),
+                    -(t287 * t548) - (t466 * t549)
+                        + (t286_lambda * (t548 + (t216_inv * t549))),
+                    (k91 * t627) + (t467 * t625)
+                        + (t286_lambda * ((k90 * t626) + (t465 * t625))),
+                    (t467 * t708) - (k98 * t627)
+                        + (t286_lambda * ((k98 * t626) + (t465 * t708))),
+                    t663 * (t467 + (t131_sq * k95 * t547_inv * (1.0 / (t282 * t282)))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t470: f64 = t124_inv * t288_dugoff_saturation;
+            let t479: f64 = t147 * t288_dugoff_saturation;
+            let t551: f64 = t288_dugoff_saturation * t471;
+            let t572: f64 = t233_dugoff_saturation * t327;
+            let t592: f64 = t248_dugoff_saturation * t375;
+            let t634: f64 = t335 * t629;
+            let t640: f64 = t383 * t635;
+            let t644: f64 = t422 * t426;
+            let t648: f64 = t470 * t474;
+            let t666: f64 = t431 * t665;
+            let t668: f64 = t479 * t667;
+            let t802: f64 = (t325 * t330) - (t335 * t631);
+            let t804: f64 = (t373 * t378) - (t383 * t637);
+            (
+                -(t30 * t162 * t325) - (t324_select * t328),
+                (t331 * t335) + (t324_select * t336),
+                -(t61 * t165 * t373) - (t372_select * t376),
+                (t379 * t383) + (t372_select * t384),
+                -(t167 * t421 * t422) - (t420_select * t424),
+                (t427 * t431) + (t420_select * t432),
+                -(t170 * t469 * t470) - (t468_select * t472),
+                (t475 * t479) + (t468_select * t480),
+                (t233_dugoff_saturation * ((k85 * t326) + (t39_c_slip * t493)))
+                    - (t328 * t497_select),
+                (t233_dugoff_saturation * t330 * (-(re * t34_inv) - t493))
+                    + (t336 * t497_select),
+                (t248_dugoff_saturation * ((k85 * t374) + (t70_c_slip * t509)))
+                    - (t376 * t513_select),
+                (t248_dugoff_saturation * t378 * (-(re * t65_inv) - t509))
+                    + (t384 * t513_select),
+                (k85 * t532)
+                    + (t99_fz_rl * t108_inv * t180 * t268_dugoff_saturation * t421)
+                    - (t424 * t531_select),
+                (t268_dugoff_saturation * t426 * (-(re * t95_inv) - t527))
+                    + (t432 * t531_select),
+                (k85 * t551)
+                    + (t128_fz_rr * t137_inv * t183 * t288_dugoff_saturation * t469)
+                    - (t472 * t550_select),
+                (t288_dugoff_saturation * t474 * (-(re * t124_inv) - t546))
+                    + (t480 * t550_select),
+                -(t14_cos * t572) - (t328 * t782_select),
+                -(t14_cos * t592) - (t376 * t792_select),
+                -(calspan_cs_fz * t532) - (t424 * t610_select),
+                -(calspan_cs_fz * t551) - (t472 * t628_select),
+                (t15_sin * t634) + (t14_cos * t802) + (t336 * t782_select),
+                (t15_sin * t640) + (t14_cos * t804) + (t384 * t792_select),
+                t644 - (0.5 * t431 * t642) + (t432 * t610_select),
+                t648 - (0.5 * t479 * t646) + (t480 * t628_select),
+                -(t15_sin * t572) - (t328 * t820_select),
+                -(t15_sin * t592) - (t376 * t828_select),
+                -(t424 * t834_select),
+                -(t472 * t840_select),
+                (t15_sin * t802) - (t14_cos * t634) + (t336 * t820_select),
+                (t15_sin * t804) - (t14_cos * t640) + (t384 * t828_select),
+                (t432 * t834_select) - t666,
+                (t480 * t840_select) - t668,
+                -(t154 * t572) - (t328 * t858_select),
+                -(t158 * t592) - (t376 * t866_select),
+                (k99 * t532) - (t424 * t696_select),
+                (k100 * t551) - (t472 * t709_select),
+                (t634 * t669) + (t154 * t802) + (t336 * t858_select),
+                (t640 * t676) + (t158 * t804) + (t384 * t866_select),
+                (b * t666) + (t431 * t641 * t683) + (k4_y_rr * t644)
+                    + (t432 * t696_select),
+                (b * t668) + (t479 * t645 * t697) + (k3_y_rl * t648)
+                    + (t480 * t709_select),
+            )
+        };
+        let t716: f64 = (t14_cos * t714_select) - (t15_sin * t715_select);
+        let t717: f64 = (t15_sin * t714_select) + (t14_cos * t715_select);
+        let t718: f64 = k75 * t717;
+        let t719: f64 = k56 * t717;
+        let t726: f64 = (t14_cos * t724_select) - (t15_sin * t725_select);
+        let t727: f64 = (t15_sin * t724_select) + (t14_cos * t725_select);
+        let t728: f64 = k75 * t727;
+        let t729: f64 = k56 * t727;
+        let t736: f64 = k78 * t735_select;
+        let t743: f64 = k78 * t742_select;
+        let t748: f64 = (t14_cos * t746_select) - (t15_sin * t747_select);
+        let t749: f64 = (t15_sin * t746_select) + (t14_cos * t747_select);
+        let t750: f64 = k75 * t749;
+        let t751: f64 = k78 * t749;
+        let t758: f64 = (t14_cos * t756_select) - (t15_sin * t757_select);
+        let t759: f64 = (t15_sin * t756_select) + (t14_cos * t757_select);
+        let t760: f64 = k75 * t759;
+        let t761: f64 = k78 * t759;
+        let t766: f64 = k75 * t765_select;
+        let t767: f64 = k78 * t765_select;
+        let t772: f64 = k75 * t771_select;
+        let t773: f64 = k78 * t771_select;
+        let t806: f64 = t783_select + t793_select;
+        let t807: f64 = t803_select + t805_select;
+        let t808: f64 = t797_select + t801_select
+            - (drag * (t152_sqrt + (t10_sq_vx * (1.0 / t152_sqrt)))) + (t14_cos * t806)
+            - (t15_sin * t807);
+        let t811: f64 = t809_select + t810_select + (t15_sin * t806) + (t14_cos * t807)
+            + t189;
+        let t812: f64 = k54 * t811;
+        let t813: f64 = k56 * t811;
+        let t844: f64 = t821_select + t829_select;
+        let t845: f64 = t842_select + t843_select;
+        let t846: f64 = t835_select + t841_select + (t14_cos * t844) - (t15_sin * t845)
+            - t189;
+        let t849: f64 = t847_select + t848_select + (t15_sin * t844) + (t14_cos * t845);
+        let t850: f64 = k75 * t849;
+        let t851: f64 = k78 * t849;
+        let t876: f64 = t859_select + t867_select;
+        let t877: f64 = t874_select + t875_select;
+        let t878: f64 = t870_select + t873_select + (t14_cos * t876) - (t15_sin * t877)
+            - (vy * k49);
+        let t881: f64 = t879_select + t880_select + (t15_sin * t876) + (t14_cos * t877)
+            + (vx * k49);
+        let t882: f64 = k54 * t881;
+        let t883: f64 = k56 * t881;
+        values[0] = 1.0;
+        values[1] = 1.0;
+        values[2] = 1.0;
+        values[3] = 1.0;
+        values[4] = 1.0;
+        values[5] = 1.0;
+        values[6] = 1.0;
+        values[7] = 1.0;
+        values[8] = 1.0;
+        values[9] = 1.0;
+        values[10] = 1.0;
+        values[11] = -(vx * t1_sin_psi) - (vy * t0_cos_psi);
+        values[12] = t0_cos_psi;
+        values[13] = -t1_sin_psi;
+        values[14] = (vx * t0_cos_psi) - (vy * t1_sin_psi);
+        values[15] = t1_sin_psi;
+        values[16] = t0_cos_psi;
+        values[17] = 1.0;
+        values[18] = k107;
+        values[19] = k108;
+        values[20] = k109;
+        values[21] = k109;
+        values[22] = k110;
+        values[23] = k110;
+        values[24] = k111;
+        values[25] = k112;
+        values[26] = k113;
+        values[27] = k113;
+        values[28] = k114;
+        values[29] = k114;
+        values[30] = k115;
+        values[31] = k116;
+        values[32] = k53_inv_iyy * (k74 - (k52 * t716));
+        values[33] = k53_inv_iyy * (k74 - (k52 * t726));
+        values[34] = k53_inv_iyy * (k26 - (k52 * t734_select));
+        values[35] = k53_inv_iyy * (k26 - (k52 * t741_select));
+        values[36] = k117;
+        values[37] = k118;
+        values[38] = k119;
+        values[39] = k119;
+        values[40] = k120;
+        values[41] = k120;
+        values[42] = -(k87 * t748);
+        values[43] = -(k87 * t758);
+        values[44] = -(k87 * t764_select);
+        values[45] = -(k87 * t770_select);
+        values[46] = -(k87 * t808);
+        values[47] = k53_inv_iyy * ((r * k45) - (k52 * t846));
+        values[48] = k53_inv_iyy * ((vy * k45) - (k52 * t878));
+        values[49] = k121;
+        values[50] = k59_inv_ixx * (k43 + (k58 * t717));
+        values[51] = k59_inv_ixx * (k44 + (k58 * t727));
+        values[52] = k59_inv_ixx * (k34 + (k58 * t735_select));
+        values[53] = k59_inv_ixx * (k33 + (k58 * t742_select));
+        values[54] = k122;
+        values[55] = k123;
+        values[56] = k124;
+        values[57] = k125;
+        values[58] = k126;
+        values[59] = k88 * t749;
+        values[60] = k88 * t759;
+        values[61] = k88 * t765_select;
+        values[62] = k88 * t771_select;
+        values[63] = k59_inv_ixx * ((r * k46) + (k58 * t811));
+        values[64] = k88 * t849;
+        values[65] = k59_inv_ixx * ((vx * k46) + (k58 * t881));
+        values[66] = k127;
+        values[67] = k128;
+        values[68] = k129;
+        values[69] = k57_inv_muf * (t719 + k76);
+        values[70] = k57_inv_muf * (k42 + t729);
+        values[71] = t736;
+        values[72] = t743;
+        values[73] = k130;
+        values[74] = k131;
+        values[75] = k132;
+        values[76] = k133;
+        values[77] = t751;
+        values[78] = t761;
+        values[79] = t767;
+        values[80] = t773;
+        values[81] = k57_inv_muf * (t185 + t813);
+        values[82] = t851;
+        values[83] = k57_inv_muf * (t191 + t883);
+        values[84] = k127;
+        values[85] = k128;
+        values[86] = k134;
+        values[87] = k57_inv_muf * (k42 - t719);
+        values[88] = k57_inv_muf * (k76 - t729);
+        values[89] = -t736;
+        values[90] = -t743;
+        values[91] = k130;
+        values[92] = k131;
+        values[93] = k135;
+        values[94] = k133;
+        values[95] = -t751;
+        values[96] = -t761;
+        values[97] = -t767;
+        values[98] = -t773;
+        values[99] = k57_inv_muf * (-t185 - t813);
+        values[100] = -t851;
+        values[101] = k57_inv_muf * (-t191 - t883);
+        values[102] = k136;
+        values[103] = k137;
+        values[104] = k138;
+        values[105] = t718;
+        values[106] = t728;
+        values[107] = k55_inv_mur * ((k54 * t735_select) + k77);
+        values[108] = k75 * t742_select;
+        values[109] = k139;
+        values[110] = k140;
+        values[111] = k141;
+        values[112] = k142;
+        values[113] = t750;
+        values[114] = t760;
+        values[115] = t766;
+        values[116] = t772;
+        values[117] = k55_inv_mur * (t186 + t812);
+        values[118] = t850;
+        values[119] = k55_inv_mur * (t192 + t882);
+        values[120] = k136;
+        values[121] = k137;
+        values[122] = k143;
+        values[123] = -t718;
+        values[124] = -t728;
+        values[125] = -(k75 * t735_select);
+        values[126] = k55_inv_mur * (k77 - (k54 * t742_select));
+        values[127] = k139;
+        values[128] = k140;
+        values[129] = k144;
+        values[130] = k142;
+        values[131] = -t750;
+        values[132] = -t760;
+        values[133] = -t766;
+        values[134] = -t772;
+        values[135] = k55_inv_mur * (-t186 - t812);
+        values[136] = -t850;
+        values[137] = k55_inv_mur * (-t192 - t882);
+        values[138] = k60_inv_iw * (-(re * t714_select) - (t148_tanh * k22 * t161));
+        values[139] = k60_inv_iw
+            * (-((1.0 - (t148_tanh * t148_tanh))
+                * ((brake_fl * k21_inv_spin_guard) + (t38_fz_fl * k86)))
+                - (re * t746_select));
+        values[140] = -(k93 * t783_select);
+        values[141] = -(k93 * t821_select);
+        values[142] = -(k93 * t859_select);
+        values[143] = k60_inv_iw * (-(re * t724_select) - (k22 * t149_tanh * t164));
+        values[144] = k60_inv_iw
+            * (-((1.0 - (t149_tanh * t149_tanh))
+                * ((brake_fr * k21_inv_spin_guard) + (t69_fz_fr * k86)))
+                - (re * t756_select));
+        values[145] = -(k93 * t793_select);
+        values[146] = -(k93 * t829_select);
+        values[147] = -(k93 * t867_select);
+        values[148] = k60_inv_iw * (-(re * t734_select) - (k22 * t150_tanh * t167));
+        values[149] = k60_inv_iw
+            * (-((1.0 - (t150_tanh * t150_tanh))
+                * ((brake_rl * k21_inv_spin_guard) + (t99_fz_rl * k86)))
+                - (re * t764_select));
+        values[150] = -(k93 * t797_select);
+        values[151] = -(k93 * t835_select);
+        values[152] = -(k93 * t870_select);
+        values[153] = k60_inv_iw * (-(re * t741_select) - (k22 * t151_tanh * t170));
+        values[154] = k60_inv_iw
+            * (-((1.0 - (t151_tanh * t151_tanh))
+                * ((brake_rr * k21_inv_spin_guard) + (t128_fz_rr * k86)))
+                - (re * t770_select));
+        values[155] = -(k93 * t801_select);
+        values[156] = -(k93 * t841_select);
+        values[157] = -(k93 * t873_select);
+        values[158] = k51_inv * t716;
+        values[159] = k51_inv * t726;
+        values[160] = k51_inv * t734_select;
+        values[161] = k51_inv * t741_select;
+        values[162] = k51_inv * t748;
+        values[163] = k51_inv * t758;
+        values[164] = k51_inv * t764_select;
+        values[165] = k51_inv * t770_select;
+        values[166] = k51_inv * t808;
+        values[167] = k51_inv * t846;
+        values[168] = k51_inv * t878;
+        values[169] = k51_inv * t717;
+        values[170] = k51_inv * t727;
+        values[171] = k51_inv * t735_select;
+        values[172] = k51_inv * t742_select;
+        values[173] = k51_inv * t749;
+        values[174] = k51_inv * t759;
+        values[175] = k51_inv * t765_select;
+        values[176] = k51_inv * t771_select;
+        values[177] = k51_inv * t811;
+        values[178] = k51_inv * t849;
+        values[179] = k51_inv * t881;
+        values[180] = k61_inv_izz * ((t154 * t714_select) + (t157 * t715_select));
+        values[181] = k61_inv_izz * ((t158 * t724_select) + (t160 * t725_select));
+        values[182] = k61_inv_izz * ((k4_y_rr * t734_select) - (b * t735_select));
+        values[183] = k61_inv_izz * ((k3_y_rl * t741_select) - (b * t742_select));
+        values[184] = k61_inv_izz * ((t154 * t746_select) + (t157 * t747_select));
+        values[185] = k61_inv_izz * ((t158 * t756_select) + (t160 * t757_select));
+        values[186] = k61_inv_izz * ((k4_y_rr * t764_select) - (b * t765_select));
+        values[187] = k61_inv_izz * ((k3_y_rl * t770_select) - (b * t771_select));
+        values[188] = k61_inv_izz
+            * ((t154 * t783_select) + (t157 * t803_select) + (t158 * t793_select)
+                + (t160 * t805_select) + (k4_y_rr * t797_select)
+                - (b * (t809_select + t810_select)) + (k3_y_rl * t801_select));
+        values[189] = k61_inv_izz
+            * ((t154 * t821_select) + (t157 * t842_select) + (t158 * t829_select)
+                + (t160 * t843_select) + (k4_y_rr * t835_select)
+                - (b * (t847_select + t848_select)) + (k3_y_rl * t841_select));
+        values[190] = k61_inv_izz
+            * ((t154 * t859_select) + (t157 * t874_select) + (t158 * t867_select)
+                + (t160 * t875_select) + (k4_y_rr * t870_select)
+                - (b * (t879_select + t880_select)) + (k3_y_rl * t873_select));
+    }
+    /// The entries of [`Model::jacobian_x`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
+    #[inline]
+    fn jacobian_x_pattern(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 28>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let tr: f64 = self.params.tr;
@@ -4613,17 +6748,17 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             * ((t154 * t859_select) + (t157 * t874_select) + (t158 * t867_select)
                 + (t160 * t875_select) + (k4_y_rr * t870_select)
                 - (b * (t879_select + t880_select)) + (k3_y_rl * t873_select));
-        res
     }
-    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 463 temporaries, 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path.
+    /// The entries of [`Model::jacobian_u`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
     #[inline]
-    fn jacobian_u(
+    fn jacobian_u_pattern(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 13> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 13>::zeros();
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 13>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let kt: f64 = self.params.kt;
@@ -5423,464 +7558,17 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[(27, 10)] = k61_inv_izz * ((t129 * t450_select) + (t130 * t451_select));
         res[(27, 11)] = k61_inv_izz * ((k4_y_rr * t456_select) - (b * t457_select));
         res[(27, 12)] = k61_inv_izz * ((k3_y_rl * t460_select) - (b * t461_select));
-        res
     }
-    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 170 temporaries, 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path.
+    /// The entries of [`Model::output_jacobian_x`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
     #[inline]
-    fn outputs(
+    fn output_jacobian_x_pattern(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SVector<f64, 19> {
-        let mut res = ::vehicle::nalgebra::SVector::<f64, 19>::zeros();
-        let a: f64 = self.params.a;
-        let b: f64 = self.params.b;
-        let ksf: f64 = self.params.ksf;
-        let ksr: f64 = self.params.ksr;
-        let csf: f64 = self.params.csf;
-        let csr: f64 = self.params.csr;
-        let kt: f64 = self.params.kt;
-        let re: f64 = self.params.re;
-        let drag: f64 = self.params.drag;
-        let calspan_a0: f64 = self.params.calspan_a0;
-        let calspan_a1: f64 = self.params.calspan_a1;
-        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
-        let mu0: f64 = self.params.mu0;
-        let calspan_kmu: f64 = self.params.calspan_kmu;
-        let slip_max: f64 = self.params.slip_max;
-        let tire_law: f64 = self.params.tire_law;
-        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
-        let k1_y_fl: f64 = self.invariants.k1_y_fl;
-        let k2_y_fr: f64 = self.invariants.k2_y_fr;
-        let k3_y_rl: f64 = self.invariants.k3_y_rl;
-        let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
-        let k11: f64 = self.invariants.k11;
-        let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
-        let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k23: f64 = self.invariants.k23;
-        let k24: f64 = self.invariants.k24;
-        let k25: f64 = self.invariants.k25;
-        let k26: f64 = self.invariants.k26;
-        let k27: f64 = self.invariants.k27;
-        let k28: f64 = self.invariants.k28;
-        let k29: f64 = self.invariants.k29;
-        let k30: f64 = self.invariants.k30;
-        let k31: f64 = self.invariants.k31;
-        let k32: f64 = self.invariants.k32;
-        let k33: f64 = self.invariants.k33;
-        let k34: f64 = self.invariants.k34;
-        let k35: f64 = self.invariants.k35;
-        let k36: f64 = self.invariants.k36;
-        let k37: f64 = self.invariants.k37;
-        let k38: f64 = self.invariants.k38;
-        let k39: f64 = self.invariants.k39;
-        let k40: f64 = self.invariants.k40;
-        let k41: f64 = self.invariants.k41;
-        let k45: f64 = self.invariants.k45;
-        let k46: f64 = self.invariants.k46;
-        let k49: f64 = self.invariants.k49;
-        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let zs: f64 = x[0];
-        let theta: f64 = x[1];
-        let phi: f64 = x[2];
-        let zu_fl: f64 = x[3];
-        let zu_fr: f64 = x[4];
-        let zu_rl: f64 = x[5];
-        let zu_rr: f64 = x[6];
-        let zs_dot: f64 = x[14];
-        let theta_dot: f64 = x[15];
-        let phi_dot: f64 = x[16];
-        let zu_fl_dot: f64 = x[17];
-        let zu_fr_dot: f64 = x[18];
-        let zu_rl_dot: f64 = x[19];
-        let zu_rr_dot: f64 = x[20];
-        let omega_fl: f64 = x[21];
-        let omega_fr: f64 = x[22];
-        let omega_rl: f64 = x[23];
-        let omega_rr: f64 = x[24];
-        let vx: f64 = x[25];
-        let vy: f64 = x[26];
-        let r: f64 = x[27];
-        let handwheel: f64 = u[0];
-        let road_fl: f64 = u[9];
-        let road_fr: f64 = u[10];
-        let road_rl: f64 = u[11];
-        let road_rr: f64 = u[12];
-        let t0_sin_phi: f64 = ::vehicle::math::sin(phi);
-        let t1: f64 = ::vehicle::math::cos(phi) * ::vehicle::math::sin(theta);
-        let t2: f64 = vx * r;
-        let t3: f64 = vy * r;
-        let t4: f64 = vy + (a * r);
-        let t5: f64 = road_fl - zu_fl;
-        let t6: f64 = road_fr - zu_fr;
-        let t7: f64 = (b * r) - vy;
-        let t8: f64 = road_rl - zu_rl;
-        let t9_sq: f64 = t7 * t7;
-        let t10: f64 = road_rr - zu_rr;
-        let t11: f64 = zs - zu_fl;
-        let t12: f64 = zs_dot - zu_fl_dot;
-        let t13: f64 = zs - zu_fr;
-        let t14: f64 = zs_dot - zu_fr_dot;
-        let t15: f64 = zs - zu_rl;
-        let t16: f64 = zs_dot - zu_rl_dot;
-        let t17: f64 = zs - zu_rr;
-        let t18: f64 = zs_dot - zu_rr_dot;
-        let t19_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t20_cos: f64 = ::vehicle::math::cos(t19_delta);
-        let t21_sin: f64 = ::vehicle::math::sin(t19_delta);
-        let t22: f64 = vx + (r * k2_y_fr);
-        let t23: f64 = t20_cos * t22;
-        let t24: f64 = t4 * t21_sin;
-        let t25_vwx_fl: f64 = t23 + t24;
-        let t26: f64 = vx + (r * k1_y_fl);
-        let t27: f64 = t20_cos * t26;
-        let t28_vwx_fr: f64 = t24 + t27;
-        let t29: f64 = r * k3_y_rl;
-        let t30: f64 = r * k4_y_rr;
-        let t31_vwx_rl: f64 = vx + t30;
-        let t32_vwx_rr: f64 = vx + t29;
-        let t33: f64 = -(t4 * t20_cos);
-        let t34: f64 = (t21_sin * t22) + t33;
-        let t35_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t25_vwx_fl * t25_vwx_fl) + k5_sq_speed_guard);
-        let t36: f64 = t23 - (re * omega_fl) + t24;
-        let t37_slip_fl: f64 = ::vehicle::math::min(slip_max, t35_rsqrt * t36);
-        let t38_inv: f64 = 1.0
-            / ((omega_fl * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
-                    )));
-        let t40_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
-        let t41_fz_fl: f64 = (t5 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    (t40_fz_raw_fl * t40_fz_raw_fl) + k9_sq_force_guard,
-                )) + k11;
-        let t42_c_slip: f64 = calspan_cs_fz * t41_fz_fl;
-        let t43: f64 = calspan_a1 * t41_fz_fl;
-        let t44_sq: f64 = t41_fz_fl * t41_fz_fl;
-        let t45: f64 = -(t44_sq * k12);
-        let t46_cornering_stiffness: f64 = calspan_a0 + t43 + t45;
-        let t48: f64 = (t34 * t34) * (t35_rsqrt * t35_rsqrt);
-        let t49_sq: f64 = t37_slip_fl * t37_slip_fl;
-        let t51: f64 = (t21_sin * t26) + t33;
-        let t52_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_fr * t28_vwx_fr));
-        let t53: f64 = t24 - (re * omega_fr) + t27;
-        let t54_slip_fr: f64 = ::vehicle::math::min(slip_max, t52_rsqrt * t53);
-        let t55_inv: f64 = 1.0
-            / ((omega_fr * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
-                    )));
-        let t57_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
-        let t58_fz_fr: f64 = k11 + (t6 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t57_fz_raw_fr * t57_fz_raw_fr),
-                ));
-        let t59_c_slip: f64 = calspan_cs_fz * t58_fz_fr;
-        let t60: f64 = calspan_a1 * t58_fz_fr;
-        let t61_sq: f64 = t58_fz_fr * t58_fz_fr;
-        let t62: f64 = -(k12 * t61_sq);
-        let t63_cornering_stiffness: f64 = calspan_a0 + t60 + t62;
-        let t65: f64 = (t51 * t51) * (t52_rsqrt * t52_rsqrt);
-        let t66_sq: f64 = t54_slip_fr * t54_slip_fr;
-        let t68_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t31_vwx_rl * t31_vwx_rl));
-        let t69: f64 = vx - (re * omega_rl) + t30;
-        let t70_slip_rl: f64 = ::vehicle::math::min(slip_max, t68_rsqrt * t69);
-        let t71_inv: f64 = 1.0
-            / ((omega_rl * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
-                    )));
-        let t73_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
-        let t74_fz_rl: f64 = (t8 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t73_fz_raw_rl * t73_fz_raw_rl),
-                )) + k20;
-        let t75_c_slip: f64 = calspan_cs_fz * t74_fz_rl;
-        let t76: f64 = calspan_a1 * t74_fz_rl;
-        let t77_sq: f64 = t74_fz_rl * t74_fz_rl;
-        let t78: f64 = -(k12 * t77_sq);
-        let t79_cornering_stiffness: f64 = calspan_a0 + t76 + t78;
-        let t81: f64 = t9_sq * (t68_rsqrt * t68_rsqrt);
-        let t82_sq: f64 = t70_slip_rl * t70_slip_rl;
-        let t84_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t32_vwx_rr * t32_vwx_rr));
-        let t85: f64 = vx - (re * omega_rr) + t29;
-        let t86_slip_rr: f64 = ::vehicle::math::min(slip_max, t84_rsqrt * t85);
-        let t87_inv: f64 = 1.0
-            / ((omega_rr * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
-                    )));
-        let t89_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
-        let t90_fz_rr: f64 = k20 + (t10 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t89_fz_raw_rr * t89_fz_raw_rr),
-                ));
-        let t91_c_slip: f64 = calspan_cs_fz * t90_fz_rr;
-        let t92: f64 = calspan_a1 * t90_fz_rr;
-        let t93_sq: f64 = t90_fz_rr * t90_fz_rr;
-        let t94: f64 = -(k12 * t93_sq);
-        let t95_cornering_stiffness: f64 = calspan_a0 + t92 + t94;
-        let t97: f64 = t9_sq * (t84_rsqrt * t84_rsqrt);
-        let t98_sq: f64 = t86_slip_rr * t86_slip_rr;
-        let t100: f64 = (t46_cornering_stiffness * t46_cornering_stiffness) * t48;
-        let t101: f64 = t44_sq * k13_sq_calspan_cs_fz;
-        let t108: f64 = mu0 * t41_fz_fl;
-        let t113: f64 = t46_cornering_stiffness * (t34 * t35_rsqrt);
-        let t115: f64 = (t63_cornering_stiffness * t63_cornering_stiffness) * t65;
-        let t116: f64 = k13_sq_calspan_cs_fz * t61_sq;
-        let t123: f64 = mu0 * t58_fz_fr;
-        let t128: f64 = t63_cornering_stiffness * (t51 * t52_rsqrt);
-        let t130: f64 = (t79_cornering_stiffness * t79_cornering_stiffness) * t81;
-        let t131: f64 = k13_sq_calspan_cs_fz * t77_sq;
-        let t138: f64 = mu0 * t74_fz_rl;
-        let t143: f64 = t79_cornering_stiffness * (t7 * t68_rsqrt);
-        let t145: f64 = (t95_cornering_stiffness * t95_cornering_stiffness) * t97;
-        let t146: f64 = k13_sq_calspan_cs_fz * t93_sq;
-        let t153: f64 = mu0 * t90_fz_rr;
-        let t158: f64 = t95_cornering_stiffness * (t7 * t84_rsqrt);
-        let (
-            t112_fx_fl,
-            t114_fy_fl,
-            t127_fx_fr,
-            t129_fy_fr,
-            t142_fx_rl,
-            t144_fy_rl,
-            t157_fx_rr,
-            t159_fy_rr,
-        ) = if tire_law < 0.5 {
-            let t47_inv: f64 = 1.0 / t41_fz_fl;
-            let t50_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t48 + t49_sq) * (1.0 / (1.0 + t48))),
-            );
-            let t64_inv: f64 = 1.0 / t58_fz_fr;
-            let t67_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t65 + t66_sq) * (1.0 / (1.0 + t65))),
-            );
-            let t80_inv: f64 = 1.0 / t74_fz_rl;
-            let t83_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t81 + t82_sq) * (1.0 / (1.0 + t81))),
-            );
-            let t96_inv: f64 = 1.0 / t90_fz_rr;
-            let t99_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t97 + t98_sq) * (1.0 / (1.0 + t97))),
-            );
-            let t102: f64 = k9_sq_force_guard + t100
-                + ((t36 * t36) * (t38_inv * t38_inv) * t101);
-            let t103_sqrt: f64 = ::vehicle::math::sqrt(t102);
-            let t104_c_slip_mod: f64 = t42_c_slip
-                + (t50_total_slip * (calspan_a0 + t43 + t45 - t42_c_slip));
-            let t105: f64 = (t47_inv * t47_inv * t47_inv) * k14 * (t102 * t103_sqrt);
-            let t106: f64 = (t47_inv * t47_inv) * t102;
-            let t107: f64 = t47_inv * t103_sqrt;
-            let t109: f64 = ((1.0 / (1.0 + t105 + (k17 * t106) + (k18 * t107)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t100
-                            + (t49_sq * (t104_c_slip_mod * t104_c_slip_mod)),
-                    )))
-                * (t108
-                    * ((1.0 - (calspan_kmu * t50_total_slip))
-                        * (t105 + (k15 * t106) + (k16_inv_mu0 * t107))));
-            let t117: f64 = k9_sq_force_guard + t115
-                + ((t53 * t53) * (t55_inv * t55_inv) * t116);
-            let t118_sqrt: f64 = ::vehicle::math::sqrt(t117);
-            let t119_c_slip_mod: f64 = t59_c_slip
-                + (t67_total_slip * (calspan_a0 + t60 + t62 - t59_c_slip));
-            let t120: f64 = k14 * (t64_inv * t64_inv * t64_inv) * (t117 * t118_sqrt);
-            let t121: f64 = (t64_inv * t64_inv) * t117;
-            let t122: f64 = t64_inv * t118_sqrt;
-            let t124: f64 = ((1.0 / (1.0 + t120 + (k17 * t121) + (k18 * t122)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t115
-                            + (t66_sq * (t119_c_slip_mod * t119_c_slip_mod)),
-                    )))
-                * (t123
-                    * ((1.0 - (calspan_kmu * t67_total_slip))
-                        * (t120 + (k15 * t121) + (k16_inv_mu0 * t122))));
-            let t132: f64 = k9_sq_force_guard + t130
-                + ((t69 * t69) * (t71_inv * t71_inv) * t131);
-            let t133_sqrt: f64 = ::vehicle::math::sqrt(t132);
-            let t134_c_slip_mod: f64 = t75_c_slip
-                + (t83_total_slip * (calspan_a0 + t76 + t78 - t75_c_slip));
-            let t135: f64 = k14 * (t80_inv * t80_inv * t80_inv) * (t132 * t133_sqrt);
-            let t136: f64 = (t80_inv * t80_inv) * t132;
-            let t137: f64 = t80_inv * t133_sqrt;
-            let t139: f64 = ((1.0 / (1.0 + t135 + (k17 * t136) + (k18 * t137)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t130
-                            + (t82_sq * (t134_c_slip_mod * t134_c_slip_mod)),
-                    )))
-                * (t138
-                    * ((1.0 - (calspan_kmu * t83_total_slip))
-                        * (t135 + (k15 * t136) + (k16_inv_mu0 * t137))));
-            let t147: f64 = k9_sq_force_guard + t145
-                + ((t85 * t85) * (t87_inv * t87_inv) * t146);
-            let t148_sqrt: f64 = ::vehicle::math::sqrt(t147);
-            let t149_c_slip_mod: f64 = t91_c_slip
-                + (t99_total_slip * (calspan_a0 + t92 + t94 - t91_c_slip));
-            let t150: f64 = k14 * (t96_inv * t96_inv * t96_inv) * (t147 * t148_sqrt);
-            let t151: f64 = (t96_inv * t96_inv) * t147;
-            let t152: f64 = t96_inv * t148_sqrt;
-            let t154: f64 = ((1.0 / (1.0 + t150 + (k17 * t151) + (k18 * t152)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t145
-                            + (t98_sq * (t149_c_slip_mod * t149_c_slip_mod)),
-                    )))
-                * (t153
-                    * ((1.0 - (calspan_kmu * t99_total_slip))
-                        * (t150 + (k15 * t151) + (k16_inv_mu0 * t152))));
-            (
-                -(t37_slip_fl * t104_c_slip_mod * t109),
-                t109 * t113,
-                -(t54_slip_fr * t119_c_slip_mod * t124),
-                t124 * t128,
-                -(t70_slip_rl * t134_c_slip_mod * t139),
-                t139 * t143,
-                -(t86_slip_rr * t149_c_slip_mod * t154),
-                t154 * t158,
-            )
-        } else {
-            let t39_slip_theory_fl: f64 = t36 * t38_inv;
-            let t56_slip_theory_fr: f64 = t53 * t55_inv;
-            let t72_slip_theory_rl: f64 = t69 * t71_inv;
-            let t88_slip_theory_rr: f64 = t85 * t87_inv;
-            let t110_lambda: f64 = t108
-                * ((1.0 / (2.0 + (2.0 * t39_slip_theory_fl)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t100 + (t49_sq * t101),
-                        )));
-            let t111_dugoff_saturation: f64 = if t110_lambda < 1.0 {
-                t110_lambda * (2.0 - t110_lambda)
-            } else {
-                1.0
-            };
-            let t125_lambda: f64 = t123
-                * ((1.0 / (2.0 + (2.0 * t56_slip_theory_fr)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t115 + (t66_sq * t116),
-                        )));
-            let t126_dugoff_saturation: f64 = if t125_lambda < 1.0 {
-                t125_lambda * (2.0 - t125_lambda)
-            } else {
-                1.0
-            };
-            let t140_lambda: f64 = t138
-                * ((1.0 / (2.0 + (2.0 * t72_slip_theory_rl)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t130 + (t82_sq * t131),
-                        )));
-            let t141_dugoff_saturation: f64 = if t140_lambda < 1.0 {
-                t140_lambda * (2.0 - t140_lambda)
-            } else {
-                1.0
-            };
-            let t155_lambda: f64 = t153
-                * ((1.0 / (2.0 + (2.0 * t88_slip_theory_rr)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t145 + (t98_sq * t146),
-                        )));
-            let t156_dugoff_saturation: f64 = if t155_lambda < 1.0 {
-                t155_lambda * (2.0 - t155_lambda)
-            } else {
-                1.0
-            };
-            (
-                -(t39_slip_theory_fl * t42_c_slip * t111_dugoff_saturation),
-                (1.0 + t39_slip_theory_fl) * t111_dugoff_saturation * t113,
-                -(t56_slip_theory_fr * t59_c_slip * t126_dugoff_saturation),
-                (1.0 + t56_slip_theory_fr) * t126_dugoff_saturation * t128,
-                -(t72_slip_theory_rl * t75_c_slip * t141_dugoff_saturation),
-                (1.0 + t72_slip_theory_rl) * t141_dugoff_saturation * t143,
-                -(t88_slip_theory_rr * t91_c_slip * t156_dugoff_saturation),
-                (1.0 + t88_slip_theory_rr) * t156_dugoff_saturation * t158,
-            )
-        };
-        let t160: f64 = t112_fx_fl + t127_fx_fr;
-        let t161: f64 = t114_fy_fl + t129_fy_fr;
-        let t162: f64 = t142_fx_rl + t157_fx_rr
-            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t20_cos * t160) - (t21_sin * t161) - (t3 * k49);
-        let t163: f64 = t144_fy_rl + t159_fy_rr + (t21_sin * t160) + (t20_cos * t161)
-            + (t2 * k49);
-        let t164: f64 = t11 + t13;
-        let t165: f64 = t15 + t17;
-        let t166: f64 = t12 + t14;
-        let t167: f64 = t16 + t18;
-        let t168: f64 = -(a * t1);
-        let t169: f64 = b * t1;
-        res[0] = handwheel;
-        res[1] = t19_delta;
-        res[2] = t2 + (k51_inv * t163);
-        res[3] = (k51_inv * t162) - t3;
-        res[4] = r;
-        res[5] = phi;
-        res[6] = theta;
-        res[7] = ::vehicle::math::atan2(vy, vx);
-        res[8] = t41_fz_fl;
-        res[9] = t58_fz_fr;
-        res[10] = t74_fz_rl;
-        res[11] = t90_fz_rr;
-        res[12] = (-(ksf * t164) - (ksr * t165) - (csf * t166) - (csr * t167)
-            + (theta * k23) + (theta_dot * k24)) * k50_inv_ms;
-        res[13] = k53_inv_iyy
-            * ((k25 * t164) - (k26 * t165) + (k27 * t166) - (k28 * t167) + (theta * k29)
-                + (theta_dot * k30) + (t3 * k45) - (k52 * t162));
-        res[14] = k59_inv_ixx
-            * ((t11 * k31) + (t13 * k32) + (t15 * k33) + (t17 * k34) + (t12 * k35)
-                + (t14 * k36) + (t16 * k37) + (t18 * k38) + ((zu_fl - zu_fr) * k39)
-                + (phi * k40) + (phi_dot * k41) + (t2 * k46) + (k58 * t163));
-        res[15] = zs + t168 - zu_fl + (t0_sin_phi * k1_y_fl);
-        res[16] = zs + t168 - zu_fr + (t0_sin_phi * k2_y_fr);
-        res[17] = zs + t169 - zu_rl + (t0_sin_phi * k3_y_rl);
-        res[18] = zs + t169 - zu_rr + (t0_sin_phi * k4_y_rr);
-        res
-    }
-    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 858 temporaries, 2509 ops: 733 add/sub, 1625 mul, 52 div, 51 neg, 9 select, 39 calls (cos 3, min 4, sin 3, sqrt 29); 571 unconditional, 1914 on the longest path.
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 28> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 28>::zeros();
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 19, 28>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let tr: f64 = self.params.tr;
@@ -7255,16 +8943,17 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[(18, 1)] = t829;
         res[(18, 2)] = t828 + (t0_cos_phi * k4_y_rr);
         res[(18, 6)] = -1.0;
-        res
     }
-    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 445 temporaries, 1238 ops: 346 add/sub, 785 mul, 42 div, 24 neg, 7 select, 34 calls (cos 1, min 4, sin 1, sqrt 28); 373 unconditional, 1014 on the longest path.
-    fn output_jacobian_u(
+    /// The entries of [`Model::output_jacobian_u`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
+    #[inline]
+    fn output_jacobian_u_pattern(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 13>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 19, 13> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 19, 13>::zeros();
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 19, 13>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let kt: f64 = self.params.kt;
@@ -7995,7 +9684,6 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[(14, 10)] = k88 * t438;
         res[(14, 11)] = k88 * t441_select;
         res[(14, 12)] = k88 * t444_select;
-        res
     }
 }
 ::vehicle::__dyn_model!(Hmmwv14Published, 28, 13, 19);

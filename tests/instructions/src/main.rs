@@ -18,7 +18,7 @@ use vehicle::Model;
 type Hmmwv = Hmmwv14Published;
 
 /// The functions the probe can call.
-const FUNCTIONS: &str = "rhs, jacobian_x";
+const FUNCTIONS: &str = "rhs, jacobian_x, jacobian_x_values";
 
 /// A vector from comma-separated hexadecimal `f64` bit patterns.
 fn parse_vector<const N: usize>(text: &str, what: &str) -> Result<SVector<f64, N>, String> {
@@ -60,6 +60,13 @@ fn call(
                     black_box(u),
                 );
                 sum += black_box(&jacobian)[(0, 0)];
+            }
+        }
+        "jacobian_x_values" => {
+            let mut values = [0.0; Hmmwv::JACOBIAN_X_NNZ];
+            for _ in 0..calls {
+                black_box(model).jacobian_x_values(0.0, black_box(x), black_box(u), &mut values);
+                sum += black_box(&values)[0];
             }
         }
         other => return Err(format!("function `{other}`: expected one of {FUNCTIONS}")),
