@@ -126,7 +126,8 @@ fn map_entries(
 
 /// The expressions the generated functions evaluate, in a graph of their own: the
 /// derivation's with the parameter invariants hoisted ([`crate::invariants`]), then
-/// with shared factors ([`crate::factor_sharing`]). Tests check both steps: putting
+/// with `cos(atan y)` and `sin(atan y)` algebraic ([`Graph::rewrite_trig_of_atan`]) and
+/// shared factors ([`crate::factor_sharing`]). Tests check both steps: putting
 /// the invariants' definitions back into [`Emitted::hoisted`] gives the derivation's
 /// expressions node for node, and the generated code evaluates [`Emitted::shared`].
 #[derive(Clone, Debug)]
@@ -137,9 +138,10 @@ pub struct Emitted {
     pub invariants: Vec<(SymId, ExprId)>,
     /// The derivation's expressions with the invariants hoisted.
     pub hoisted: FunctionRoots,
-    /// [`Self::hoisted`] with the frequent factor pairs of products and the common
-    /// factors of sums computed once, per function: what the code evaluates. Equal to
-    /// the hoisted expressions up to the rounding of the regrouping.
+    /// [`Self::hoisted`] with the trigonometry of arctangents rewritten, the frequent
+    /// factor pairs of products and the common factors of sums computed once, per
+    /// function: what the code evaluates. Equal to the hoisted expressions up to the
+    /// rounding of the rewrites and the regrouping.
     pub shared: FunctionRoots,
     /// The DSL's name of each node that is a `let` value or a `fn` result
     /// ([`crate::mechanics::System::names`]; the first name of a node wins), and of
@@ -181,7 +183,9 @@ pub fn emitted(d: &Derivation) -> Emitted {
         these.to_vec()
     });
     let shared = hoisted.map(|roots| {
-        let products = share_products_traced(&mut graph, roots);
+        let (roots, trig) = graph.rewrite_trig_of_atan(roots);
+        carry_names(&mut names, trig.into_iter());
+        let products = share_products_traced(&mut graph, &roots);
         let sums = share_sum_factors_traced(&mut graph, &products.roots);
         for image in [&products.image, &sums.image] {
             let moved = image

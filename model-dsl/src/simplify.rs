@@ -17,6 +17,8 @@
 //! | power of product | `(x y)^n = x^n y^n` for integer `n` | pow |
 //! | Pythagoras | `m sin²a + m cos²a = m` for equal coefficient `m` | add |
 //! | parity | `sin(-x) = -sin x`, `cos(-x) = cos x` (and tan, atan, tanh, sign, abs) | fn1 |
+//! | tangent of an arctangent | `tan(atan x) = x` | fn1 |
+//! | trigonometry of an arctangent (a pass over finished roots, after differentiation) | `cos(atan x) = 1/sqrt(1 + x²)`, `sin(atan x) = x/sqrt(1 + x²)`; from `\|x\| = 1e100`, before `x²` could overflow, `1/\|x\|` and `sign x`, which those round to there | [`Graph::rewrite_trig_of_atan`] |
 //! | identical branches | `select(c, a, a) = a`, `min(a, a) = a` | select, min, max |
 //!
 //! `x * x^-1` collects to `1`: like every computer-algebra system, the constructors treat
@@ -27,6 +29,12 @@ use std::collections::{BTreeMap, HashMap};
 
 use crate::expr::{Cmp, ExprId, Func1, Func2, Graph, Node, SymId};
 use crate::num::Num;
+
+/// The magnitude from which `cos(atan y)` and `sin(atan y)` are `1/|y|` and `sign y`:
+/// far above `1/sqrt(f64::EPSILON)`, where `1 + y²` rounds to `y²`, and low enough that
+/// neither `y²` (overflow beyond `1.3e154`) nor the derivatives' `(1 + y²)^(-3/2)`
+/// (underflow beyond `1e102`) leave the normal range below it.
+const ATAN_SQUARE_BOUND: f64 = 1e100;
 
 impl Graph {
     /// `Σ terms`, canonical.
@@ -252,7 +260,72 @@ impl Graph {
                 return x;
             }
         }
+        if let (Func1::Tan, Node::Fn1(Func1::Atan, y)) = (func, self.node(x)) {
+            return *y;
+        }
         self.intern(Node::Fn1(func, x))
+    }
+
+    /// `roots` with every `cos(atan y)` and `sin(atan y)` rewritten without
+    /// transcendental functions ([`Self::trig_of_atan`]), and the image of each node that
+    /// changed, in id order. A pass rather than a constructor rule, so that derivatives
+    /// are taken of the trigonometric form: `d sin(atan y)/dy` is
+    /// `cos(atan y) / (1 + y²)`, where differentiating `y / sqrt(1 + y²)` would give a
+    /// difference of two terms that cancel for large `y`.
+    pub fn rewrite_trig_of_atan(
+        &mut self,
+        roots: &[ExprId],
+    ) -> (Vec<ExprId>, Vec<(ExprId, ExprId)>) {
+        let mut image: HashMap<ExprId, ExprId> = HashMap::new();
+        let mut changed = Vec::new();
+        for id in self.postorder(roots, |_| false) {
+            let node = self.node(id).clone();
+            let new = match node {
+                Node::Fn1(func @ (Func1::Cos | Func1::Sin), original) => {
+                    let angle = image[&original];
+                    match *self.node(angle) {
+                        Node::Fn1(Func1::Atan, y) => self.trig_of_atan(func, y),
+                        _ if angle == original => id,
+                        _ => self.fn1(func, angle),
+                    }
+                }
+                _ => {
+                    let mut same = true;
+                    self.for_each_child(id, |child| same &= image[&child] == child);
+                    if same {
+                        id
+                    } else {
+                        self.rebuild(&node, |child| image[&child])
+                    }
+                }
+            };
+            if new != id {
+                changed.push((id, new));
+            }
+            image.insert(id, new);
+        }
+        changed.sort();
+        (roots.iter().map(|r| image[r]).collect(), changed)
+    }
+
+    /// `cos(atan y)` or `sin(atan y)` without the transcendental functions:
+    /// `1/sqrt(1 + y²)` and `y/sqrt(1 + y²)` below [`ATAN_SQUARE_BOUND`], `1/|y|` and
+    /// `sign y` from there on, where `1 + y²` rounds to `y²` (so both sides are the exact
+    /// value rounded) and beyond `1.3e154`, where `y²` would overflow to infinity.
+    fn trig_of_atan(&mut self, func: Func1, y: ExprId) -> ExprId {
+        let one = self.int(1);
+        let y2 = self.powi(y, 2);
+        let radicand = self.add2(one, y2);
+        let minus_half = self.num(Num::rational(-1, 2));
+        let reciprocal_root = self.pow(radicand, minus_half);
+        let abs_y = self.abs(y);
+        let (moderate, large) = if func == Func1::Cos {
+            (reciprocal_root, self.powi(abs_y, -1))
+        } else {
+            (self.mul2(y, reciprocal_root), self.sign(y))
+        };
+        let bound = self.constant(ATAN_SQUARE_BOUND);
+        self.select(Cmp::Lt, abs_y, bound, moderate, large)
     }
 
     pub fn sin(&mut self, x: ExprId) -> ExprId {

@@ -11,3 +11,4 @@ mod properties;
 mod schedule_branches;
 mod schedule_properties;
 mod schedule_sharing;
+mod trig_rewrites;
