@@ -122,6 +122,39 @@ impl Derived {
             .collect()
     }
 
+    /// `∂ẋ/∂p` at a state, row-major (columns in parameter order).
+    pub fn jacobian_p(&self, x: &[f64], inputs: &[f64]) -> Vec<Vec<f64>> {
+        self.state_space
+            .jacobian_p
+            .iter()
+            .map(|row| self.eval(row, x, inputs))
+            .collect()
+    }
+
+    /// `∂y/∂p` at a state, row-major.
+    pub fn output_jacobian_p(&self, x: &[f64], inputs: &[f64]) -> Vec<Vec<f64>> {
+        self.state_space
+            .output_jacobian_p
+            .iter()
+            .map(|row| self.eval(row, x, inputs))
+            .collect()
+    }
+
+    /// `exprs` at a state with parameter `param` (an index into `system.params`) set to
+    /// `value` instead of its default.
+    pub fn eval_with_param(
+        &self,
+        exprs: &[ExprId],
+        x: &[f64],
+        inputs: &[f64],
+        param: usize,
+        value: f64,
+    ) -> Vec<f64> {
+        let mut values = self.assignment(x, inputs);
+        values.insert(self.system.params[param].scalar.sym, value);
+        self.system.graph.eval_many(exprs, |s| values[&s])
+    }
+
     /// The outputs at a state.
     pub fn outputs(&self, x: &[f64], inputs: &[f64]) -> Vec<f64> {
         self.eval(&self.state_space.outputs, x, inputs)

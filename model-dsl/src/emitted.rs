@@ -72,11 +72,16 @@ pub struct FunctionRoots {
     pub output_jacobian_x: Vec<((usize, usize), ExprId)>,
     /// Same for `∂y/∂u`.
     pub output_jacobian_u: Vec<((usize, usize), ExprId)>,
+    /// Same for `∂ẋ/∂p` (columns in parameter order).
+    pub jacobian_p: Vec<((usize, usize), ExprId)>,
+    /// Same for `∂y/∂p`.
+    pub output_jacobian_p: Vec<((usize, usize), ExprId)>,
 }
 
 impl FunctionRoots {
     /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, `output_jacobian_x`,
-    /// `output_jacobian_u`, in that order (the order [`Self::map`] visits them).
+    /// `output_jacobian_u`, `jacobian_p`, `output_jacobian_p`, in that order (the order
+    /// [`Self::map`] visits them).
     fn all(&self) -> Vec<ExprId> {
         let entries =
             |e: &[((usize, usize), ExprId)]| e.iter().map(|&(_, r)| r).collect::<Vec<_>>();
@@ -87,6 +92,8 @@ impl FunctionRoots {
             self.outputs.clone(),
             entries(&self.output_jacobian_x),
             entries(&self.output_jacobian_u),
+            entries(&self.jacobian_p),
+            entries(&self.output_jacobian_p),
         ]
         .concat()
     }
@@ -100,6 +107,8 @@ impl FunctionRoots {
         let outputs = rewrite(&self.outputs);
         let output_jacobian_x = map_entries(&self.output_jacobian_x, &mut rewrite);
         let output_jacobian_u = map_entries(&self.output_jacobian_u, &mut rewrite);
+        let jacobian_p = map_entries(&self.jacobian_p, &mut rewrite);
+        let output_jacobian_p = map_entries(&self.output_jacobian_p, &mut rewrite);
         FunctionRoots {
             rhs,
             jacobian_x,
@@ -107,6 +116,8 @@ impl FunctionRoots {
             outputs,
             output_jacobian_x,
             output_jacobian_u,
+            jacobian_p,
+            output_jacobian_p,
         }
     }
 }
@@ -162,6 +173,8 @@ pub fn emitted(d: &Derivation) -> Emitted {
         outputs: ss.outputs.clone(),
         output_jacobian_x: non_zero_entries(&graph, &ss.output_jacobian_x),
         output_jacobian_u: non_zero_entries(&graph, &ss.output_jacobian_u),
+        jacobian_p: non_zero_entries(&graph, &ss.jacobian_p),
+        output_jacobian_p: non_zero_entries(&graph, &ss.output_jacobian_p),
     };
     // one hoisting for all functions, so that they read one cache
     let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
@@ -230,11 +243,16 @@ pub struct Schedules {
     pub outputs: Schedule,
     pub output_jacobian_x: Schedule,
     pub output_jacobian_u: Schedule,
+    /// `∂ẋ/∂p`, the parameter sensitivities.
+    pub jacobian_p: Schedule,
+    pub output_jacobian_p: Schedule,
     /// `(row, column)` of each scheduled `jacobian_x` output.
     pub jacobian_x_entries: Vec<(usize, usize)>,
     pub jacobian_u_entries: Vec<(usize, usize)>,
     pub output_jacobian_x_entries: Vec<(usize, usize)>,
     pub output_jacobian_u_entries: Vec<(usize, usize)>,
+    pub jacobian_p_entries: Vec<(usize, usize)>,
+    pub output_jacobian_p_entries: Vec<(usize, usize)>,
 }
 
 impl Schedules {
@@ -290,6 +308,15 @@ impl Schedules {
                 "dy_du",
                 &dsl_names,
             ),
+            jacobian_p: entry_schedule(&graph, &shared.jacobian_p, "dp", &dsl_names),
+            output_jacobian_p: entry_schedule(
+                &graph,
+                &shared.output_jacobian_p,
+                "dy_dp",
+                &dsl_names,
+            ),
+            jacobian_p_entries: shared.jacobian_p.iter().map(|&(ij, _)| ij).collect(),
+            output_jacobian_p_entries: shared.output_jacobian_p.iter().map(|&(ij, _)| ij).collect(),
             jacobian_x_entries: shared.jacobian_x.iter().map(|&(ij, _)| ij).collect(),
             jacobian_u_entries: shared.jacobian_u.iter().map(|&(ij, _)| ij).collect(),
             output_jacobian_x_entries: shared.output_jacobian_x.iter().map(|&(ij, _)| ij).collect(),

@@ -118,11 +118,13 @@ impl<'a> Generator<'a> {
             &schedules.outputs,
             &schedules.output_jacobian_x,
             &schedules.output_jacobian_u,
+            &schedules.jacobian_p,
+            &schedules.output_jacobian_p,
         ]
         .iter()
         .flat_map(|s| s.temporaries().iter().map(|t| t.name.as_str()))
         .collect();
-        let reserved = ["p", "x", "u", "t", "res", "jac", "self"];
+        let reserved = ["p", "x", "u", "t", "res", "values", "jac", "self"];
         let locals = schedules
             .graph
             .symbols()
@@ -562,9 +564,16 @@ impl<'a> Generator<'a> {
     fn model_impl(&self) -> TokenStream {
         let rt = &self.runtime.path;
         let name = &self.surface.ident;
+        let model_name = name.to_string();
+        let doc_of = |what: &str, s: &Schedule| {
+            format!(
+                " {what} of [`{model_name}`]: {} temporaries, {}.",
+                s.temporaries().len(),
+                s.costs()
+            )
+        };
         let params = self.params_ident();
         let (nx, nu, ny) = self.sizes();
-        let model_name = name.to_string();
         let source = &self.surface.source;
         let state_names = string_array(&state_names(self.d));
         let state_units = string_array(&state_units(self.d));
@@ -623,6 +632,40 @@ impl<'a> Generator<'a> {
         let sparsity_u = sparsity_of(&self.schedules.jacobian_u_entries);
         let sparsity_yx = sparsity_of(&self.schedules.output_jacobian_x_entries);
         let sparsity_yu = sparsity_of(&self.schedules.output_jacobian_u_entries);
+        let sparsity_p = sparsity_of(&self.schedules.jacobian_p_entries);
+        let sparsity_yp = sparsity_of(&self.schedules.output_jacobian_p_entries);
+        let n_params = self.d.system.params.len();
+        // a row-major slice of `columns` columns
+        fn slice_entry(
+            entries: &[(usize, usize)],
+            columns: usize,
+        ) -> impl Fn(usize, TokenStream) -> TokenStream + '_ {
+            move |k, value| {
+                let (i, j) = entries[k];
+                let index = Literal::usize_unsuffixed(i * columns + j);
+                quote! { res[#index] = #value; }
+            }
+        }
+        let jacobian_p = self.function_body(
+            &self.schedules.jacobian_p,
+            slice_entry(&self.schedules.jacobian_p_entries, n_params),
+        );
+        let output_jacobian_p = self.function_body(
+            &self.schedules.output_jacobian_p,
+            slice_entry(&self.schedules.output_jacobian_p_entries, n_params),
+        );
+        let (t_jp, x_jp, u_jp) = self.argument_names(&self.schedules.jacobian_p);
+        let (t_yp, x_yp, u_yp) = self.argument_names(&self.schedules.output_jacobian_p);
+        let jp_doc = doc_of(
+            "Exact parameter sensitivities `∂f/∂p`",
+            &self.schedules.jacobian_p,
+        );
+        let yp_doc = doc_of(
+            "Exact output sensitivities `∂g/∂p`",
+            &self.schedules.output_jacobian_p,
+        );
+        let jp_len = Literal::usize_unsuffixed(self.n_states * n_params);
+        let yp_len = Literal::usize_unsuffixed(self.n_outputs * n_params);
         let vector = quote! { #rt::nalgebra::SVector };
         let matrix = quote! { #rt::nalgebra::SMatrix };
         // Every function's body is written into its `_into` form, which the by-value
@@ -679,13 +722,7 @@ impl<'a> Generator<'a> {
              (row-major), without writing the {} structural zeros of the dense matrix.",
             self.n_states * self.n_states - self.schedules.jacobian_x_entries.len()
         );
-        let doc = |what: &str, s: &Schedule| {
-            format!(
-                " {what} of [`{model_name}`]: {} temporaries, {}.",
-                s.temporaries().len(),
-                s.costs()
-            )
-        };
+        let doc = doc_of;
         let rhs_doc = doc("Right-hand side `ẋ = f(t, x, u)`", &self.schedules.rhs);
         let jx_doc = doc("Exact Jacobian `∂f/∂x`", &self.schedules.jacobian_x);
         let ju_doc = doc("Exact Jacobian `∂f/∂u`", &self.schedules.jacobian_u);
@@ -726,6 +763,8 @@ impl<'a> Generator<'a> {
                 const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_u),*];
                 const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yx),*];
                 const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yu),*];
+                const JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_p),*];
+                const OUTPUT_JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yp),*];
 
                 #[inline]
                 fn params(&self) -> &#params {
@@ -825,6 +864,29 @@ impl<'a> Generator<'a> {
                     res.as_mut_slice().fill(0.0);
                     self.output_jacobian_u_pattern(t, x, u, res);
                 }
+
+                #[doc = #jp_doc]
+                ///
+                /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+                /// unless `res` has `NX × PARAMS.len()` values.
+                fn jacobian_p(&self, #t_jp: f64, #x_jp: &#vector<f64, #nx>, #u_jp: &#vector<f64, #nu>, res: &mut [f64]) -> ::core::result::Result<(), #rt::SizeError> {
+                    #rt::dyn_model::check_len("res", res, #jp_len)?;
+                    res.fill(0.0);
+                    #jacobian_p
+                    Ok(())
+                }
+
+                #[doc = #yp_doc]
+                ///
+                /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+                /// unless `res` has `NY × PARAMS.len()` values.
+                fn output_jacobian_p(&self, #t_yp: f64, #x_yp: &#vector<f64, #nx>, #u_yp: &#vector<f64, #nu>, res: &mut [f64]) -> ::core::result::Result<(), #rt::SizeError> {
+                    #rt::dyn_model::check_len("res", res, #yp_len)?;
+                    res.fill(0.0);
+                    #output_jacobian_p
+                    Ok(())
+                }
+
             }
 
             #[automatically_derived]

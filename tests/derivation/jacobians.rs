@@ -1,5 +1,6 @@
-//! Every Jacobian entry of every derived model against central finite differences of the
-//! derived right-hand side and against dual-number evaluation of it (no symbolic
+//! Every Jacobian entry of every derived model (by states, inputs and parameters, of the
+//! right-hand side and of the outputs) against central finite differences of the derived
+//! right-hand side or outputs and against dual-number evaluation of them (no symbolic
 //! differentiation on the reference side).
 
 use model_dsl::SymId;
@@ -11,8 +12,19 @@ use crate::models;
 
 /// `∂ẋ/∂w` by dual numbers, seeding the symbol `wrt`.
 fn dual_column(d: &Derived, x: &[f64], u: &[f64], wrt: SymId) -> Vec<f64> {
+    dual_column_of(d, &d.state_space.rhs, x, u, wrt)
+}
+
+/// `∂e/∂w` of the expressions `exprs` by dual numbers, seeding the symbol `wrt`.
+fn dual_column_of(
+    d: &Derived,
+    exprs: &[model_dsl::ExprId],
+    x: &[f64],
+    u: &[f64],
+    wrt: SymId,
+) -> Vec<f64> {
     let values = d.assignment(x, u);
-    let seeded = eval_dual(&d.system.graph, &d.state_space.rhs, |s| {
+    let seeded = eval_dual(&d.system.graph, exprs, |s| {
         let value = values[&s];
         if s == wrt {
             Dual::variable(value)
@@ -96,6 +108,50 @@ fn check_model(d: &Derived, seed: u64) {
     }
 }
 
+/// `∂f/∂p` and `∂y/∂p` against dual numbers and central differences at the defaults,
+/// each column with a step relative to the parameter.
+fn check_parameters(d: &Derived, seed: u64) {
+    let mut rng = Rng::new(seed);
+    let ss = &d.state_space;
+    for _ in 0..5 {
+        let x = d.random_state(&mut rng, 0.3);
+        let u = d.random_inputs(&mut rng, 0.05);
+        let jp = d.jacobian_p(&x, &u);
+        let yp = d.output_jacobian_p(&x, &u);
+        for (k, param) in d.system.params.iter().enumerate() {
+            let sym = param.scalar.sym;
+            let h = f64::EPSILON.cbrt() * param.default.abs().max(1.0);
+            for (what, exprs, exact) in [("f", &ss.rhs, &jp), ("y", &ss.outputs, &yp)] {
+                let dual = dual_column_of(d, exprs, &x, &u, sym);
+                let plus = d.eval_with_param(exprs, &x, &u, k, param.default + h);
+                let minus = d.eval_with_param(exprs, &x, &u, k, param.default - h);
+                let base = d.eval(exprs, &x, &u);
+                let scale = base.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                for i in 0..exprs.len() {
+                    let fd = (plus[i] - minus[i]) / (2.0 * h);
+                    let e = exact[i][k];
+                    assert!(
+                        (e - dual[i]).abs() <= 1e-9 * (1.0 + dual[i].abs()),
+                        "{}: d{what}[{i}]/d{} {e} vs dual {}",
+                        d.system.name,
+                        param.scalar.name,
+                        dual[i]
+                    );
+                    // the step is relative to the parameter, so the difference's error is
+                    // relative to the size of f times the parameter's scale
+                    let fd_scale = scale / param.default.abs().max(1.0);
+                    assert!(
+                        (e - fd).abs() <= 1e-5 * (fd_scale + fd.abs()),
+                        "{}: d{what}[{i}]/d{} {e} vs fd {fd}",
+                        d.system.name,
+                        param.scalar.name
+                    );
+                }
+            }
+        }
+    }
+}
+
 /// Typical size of the Jacobian's entries, for the absolute part of the tolerance.
 fn rhs_scale(d: &Derived) -> f64 {
     let n = d.state_space.states.len();
@@ -118,6 +174,8 @@ fn jacobians_match_finite_differences_and_dual_numbers() {
         models::double_pendulum(),
     ];
     for (seed, model) in all.iter().enumerate() {
-        check_model(&Derived::new(model, Method::Kane), seed as u64 + 1);
+        let derived = Derived::new(model, Method::Kane);
+        check_model(&derived, seed as u64 + 1);
+        check_parameters(&derived, seed as u64 + 11);
     }
 }

@@ -9,8 +9,8 @@
 //! - the schedules of the shared expressions (`emitted::Schedules`, evaluated as the
 //!   generated code computes them) agree with plain evaluation of their roots to
 //!   rounding (`Graph::disagreement`: within 1e-12 of each root's rounding scale);
-//! - the compiled `rhs`, Jacobians, outputs and output Jacobians equal the schedules'
-//!   values bit for bit.
+//! - the compiled `rhs`, Jacobians, outputs, output Jacobians and parameter sensitivities
+//!   equal the schedules' values bit for bit.
 //!
 //! States and inputs are in the same order.
 
@@ -63,6 +63,12 @@ fn assert_hoisted_is_the_derivation(name: &str, derivation: &Derivation, emitted
             &hoisted.output_jacobian_u,
             "output_jacobian_u",
         ),
+        (&ss.jacobian_p, &hoisted.jacobian_p, "jacobian_p"),
+        (
+            &ss.output_jacobian_p,
+            &hoisted.output_jacobian_p,
+            "output_jacobian_p",
+        ),
     ] {
         let roots: Vec<ExprId> = entries.iter().map(|&(_, e)| e).collect();
         for (&((i, j), _), back) in entries.iter().zip(put_back(&roots)) {
@@ -81,7 +87,7 @@ fn assert_hoisted_is_the_derivation(name: &str, derivation: &Derivation, emitted
     }
 }
 
-/// The six functions' values at one state, Jacobians dense and row-major.
+/// The eight functions' values at one state, Jacobians dense and row-major.
 struct Values {
     rhs: Vec<f64>,
     outputs: Vec<f64>,
@@ -89,6 +95,8 @@ struct Values {
     jacobian_u: Vec<Vec<f64>>,
     output_jacobian_x: Vec<Vec<f64>>,
     output_jacobian_u: Vec<Vec<f64>>,
+    jacobian_p: Vec<Vec<f64>>,
+    output_jacobian_p: Vec<Vec<f64>>,
 }
 
 impl Values {
@@ -108,6 +116,16 @@ impl Values {
         let ju = model.jacobian_u(0.0, &x, &u);
         let yx = model.output_jacobian_x(0.0, &x, &u);
         let yu = model.output_jacobian_u(0.0, &x, &u);
+        let np = M::PARAMS.len();
+        let mut jp = vec![0.0; NX * np];
+        model
+            .jacobian_p(0.0, &x, &u, &mut jp)
+            .expect("NX × NP values");
+        let mut yp = vec![0.0; NY * np];
+        model
+            .output_jacobian_p(0.0, &x, &u, &mut yp)
+            .expect("NY × NP values");
+        let slice_rows = |m: &[f64]| m.chunks(np.max(1)).map(<[f64]>::to_vec).collect();
         Values {
             rhs: model.rhs(0.0, &x, &u).as_slice().to_vec(),
             outputs: model.outputs(0.0, &x, &u).as_slice().to_vec(),
@@ -115,6 +133,16 @@ impl Values {
             jacobian_u: rows(&|i| ju.row(i).iter().copied().collect(), NX),
             output_jacobian_x: rows(&|i| yx.row(i).iter().copied().collect(), NY),
             output_jacobian_u: rows(&|i| yu.row(i).iter().copied().collect(), NY),
+            jacobian_p: if np == 0 {
+                vec![vec![]; NX]
+            } else {
+                slice_rows(&jp)
+            },
+            output_jacobian_p: if np == 0 {
+                vec![vec![]; NY]
+            } else {
+                slice_rows(&yp)
+            },
         }
     }
 
@@ -142,6 +170,7 @@ impl Values {
             res
         };
         let (nx, nu, ny) = (xs.len(), us.len(), functions.outputs.len());
+        let np = derived.system.params.len();
         Values {
             rhs: eval(&functions.rhs),
             outputs: eval(&functions.outputs),
@@ -149,6 +178,8 @@ impl Values {
             jacobian_u: dense(&functions.jacobian_u, nx, nu),
             output_jacobian_x: dense(&functions.output_jacobian_x, ny, nx),
             output_jacobian_u: dense(&functions.output_jacobian_u, ny, nu),
+            jacobian_p: dense(&functions.jacobian_p, nx, np),
+            output_jacobian_p: dense(&functions.output_jacobian_p, ny, np),
         }
     }
 
@@ -173,6 +204,7 @@ impl Values {
                 res
             };
         let (nx, nu, ny) = (xs.len(), us.len(), schedules.outputs.outputs().len());
+        let np = derived.system.params.len();
         Values {
             rhs: run(graph, &schedules.rhs, &values, "rhs"),
             outputs: run(graph, &schedules.outputs, &values, "outputs"),
@@ -199,6 +231,18 @@ impl Values {
                 &schedules.output_jacobian_u_entries,
                 (ny, nu),
                 "output_jacobian_u",
+            ),
+            jacobian_p: dense(
+                &schedules.jacobian_p,
+                &schedules.jacobian_p_entries,
+                (nx, np),
+                "jacobian_p",
+            ),
+            output_jacobian_p: dense(
+                &schedules.output_jacobian_p,
+                &schedules.output_jacobian_p_entries,
+                (ny, np),
+                "output_jacobian_p",
             ),
         }
     }
@@ -228,6 +272,12 @@ impl Values {
                 "output_jacobian_u",
                 &self.output_jacobian_u,
                 &other.output_jacobian_u,
+            ),
+            ("jacobian_p", &self.jacobian_p, &other.jacobian_p),
+            (
+                "output_jacobian_p",
+                &self.output_jacobian_p,
+                &other.output_jacobian_p,
             ),
         ];
         let pairs: Vec<(&str, &[f64], &[f64])> = [

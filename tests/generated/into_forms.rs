@@ -13,7 +13,7 @@ type Hmmwv = Hmmwv14Published;
 
 /// Straight running at 20 m/s with the handwheel turned, every wheel driven and braked a
 /// little and the road raised under one wheel, so that no input is zero.
-fn point(model: &Hmmwv) -> (SVector<f64, NX>, SVector<f64, NU>) {
+pub(crate) fn point(model: &Hmmwv) -> (SVector<f64, NX>, SVector<f64, NU>) {
     let mut x = straight_running_state(model, 20.0);
     x[Hmmwv::IDX_VY] = 0.8;
     x[Hmmwv::IDX_R] = 0.2;

@@ -11,4 +11,5 @@ mod into_forms;
 mod metadata;
 mod models;
 mod ride;
+mod sensitivities;
 mod structure;

@@ -44,7 +44,7 @@ const JACOBIAN_U_UNCONDITIONAL_BOUND: u64 = 515;
 const OUTPUTS_UNCONDITIONAL_BOUND: u64 = 335;
 
 /// The run-time derivation of the published HMMWV's declaration, shared by the tests.
-fn derivation() -> &'static Derivation {
+pub(crate) fn derivation() -> &'static Derivation {
     static DERIVATION: OnceLock<Derivation> = OnceLock::new();
     DERIVATION.get_or_init(|| {
         let source = <Hmmwv as Model<NX, NU, NY>>::SOURCE;
@@ -71,12 +71,13 @@ fn generated_code() -> String {
 /// The lines of the body of function `name` in `code`.
 fn body<'c>(code: &'c str, name: &str) -> impl Iterator<Item = &'c str> {
     let signature = format!("fn {name}(");
-    let mut lines = code
-        .lines()
-        .skip_while(move |line| {
-            let line = line.trim();
-            !line.strip_prefix("pub ").unwrap_or(line).starts_with(&signature)
-        });
+    let mut lines = code.lines().skip_while(move |line| {
+        let line = line.trim();
+        !line
+            .strip_prefix("pub ")
+            .unwrap_or(line)
+            .starts_with(&signature)
+    });
     let first = lines
         .next()
         .unwrap_or_else(|| panic!("no `fn {name}` in the generated code"));

@@ -77,6 +77,26 @@ pub trait DynModel {
     fn output_jacobian_x_sparsity(&self) -> &'static [(usize, usize)];
     /// Non-zero entries of `∂g/∂u`.
     fn output_jacobian_u_sparsity(&self) -> &'static [(usize, usize)];
+    /// [`Model::JACOBIAN_P_SPARSITY`](crate::Model::JACOBIAN_P_SPARSITY).
+    fn jacobian_p_sparsity(&self) -> &'static [(usize, usize)];
+    /// [`Model::OUTPUT_JACOBIAN_P_SPARSITY`](crate::Model::OUTPUT_JACOBIAN_P_SPARSITY).
+    fn output_jacobian_p_sparsity(&self) -> &'static [(usize, usize)];
+    /// `∂f/∂p` row-major (`nx` rows, one column per parameter of the table).
+    fn jacobian_p_into(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SizeError>;
+    /// `∂g/∂p` row-major (`ny` rows, one column per parameter of the table).
+    fn output_jacobian_p_into(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SizeError>;
     /// The value of parameter `name`.
     fn param_value(&self, name: &str) -> Option<f64>;
     /// Sets parameter `name`, checked against the table.
@@ -213,6 +233,30 @@ macro_rules! __dyn_model {
             fn output_jacobian_u_sparsity(&self) -> &'static [(usize, usize)] {
                 <Self as $crate::Model<$nx, $nu, $ny>>::OUTPUT_JACOBIAN_U_SPARSITY
             }
+            fn jacobian_p_sparsity(&self) -> &'static [(usize, usize)] {
+                <Self as $crate::Model<$nx, $nu, $ny>>::JACOBIAN_P_SPARSITY
+            }
+            fn output_jacobian_p_sparsity(&self) -> &'static [(usize, usize)] {
+                <Self as $crate::Model<$nx, $nu, $ny>>::OUTPUT_JACOBIAN_P_SPARSITY
+            }
+            fn jacobian_p_into(
+                &self,
+                t: f64,
+                x: &[f64],
+                u: &[f64],
+                out: &mut [f64],
+            ) -> ::core::result::Result<(), $crate::SizeError> {
+                $crate::__dyn_model!(@sensitivities self, jacobian_p, t, x, u, out, $nx, $nu, $ny, $nx)
+            }
+            fn output_jacobian_p_into(
+                &self,
+                t: f64,
+                x: &[f64],
+                u: &[f64],
+                out: &mut [f64],
+            ) -> ::core::result::Result<(), $crate::SizeError> {
+                $crate::__dyn_model!(@sensitivities self, output_jacobian_p, t, x, u, out, $nx, $nu, $ny, $ny)
+            }
             fn param_value(&self, name: &str) -> ::core::option::Option<f64> {
                 <Self as $crate::Model<$nx, $nu, $ny>>::param(self, name)
             }
@@ -301,6 +345,15 @@ macro_rules! __dyn_model {
             }
         }
     };
+    (@sensitivities $self:ident, $function:ident, $t:ident, $x:ident, $u:ident, $out:ident, $nx:literal, $nu:literal, $ny:literal, $rows:expr) => {{
+        $crate::dyn_model::check_len("x", $x, $nx)?;
+        $crate::dyn_model::check_len("u", $u, $nu)?;
+        let columns = <Self as $crate::Model<$nx, $nu, $ny>>::PARAMS.len();
+        $crate::dyn_model::check_len("out", $out, $rows * columns)?;
+        let x = $crate::nalgebra::SVector::<f64, $nx>::from_column_slice($x);
+        let u = $crate::nalgebra::SVector::<f64, $nu>::from_column_slice($u);
+        <Self as $crate::Model<$nx, $nu, $ny>>::$function($self, $t, &x, &u, $out)
+    }};
     (@eval $self:ident, $function:ident, $t:ident, $x:ident, $u:ident, $out:ident, $nx:literal, $nu:literal, $ny:literal, $len:expr) => {{
         $crate::dyn_model::check_len("x", $x, $nx)?;
         $crate::dyn_model::check_len("u", $u, $nu)?;

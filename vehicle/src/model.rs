@@ -10,6 +10,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::meta::{ParamError, ParamInfo};
+use crate::SizeError;
 
 /// A model `ẋ = f(t, x, u)`, `y = g(t, x, u)` with exact Jacobians.
 ///
@@ -62,6 +63,11 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
     const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)];
     /// Non-zero entries of `∂y/∂u`, row-major.
     const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)];
+    /// Non-zero entries `(state, parameter)` of `∂ẋ/∂p`, row-major, the parameter an
+    /// index into [`Self::PARAMS`] (empty for a model without named parameters).
+    const JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[];
+    /// Non-zero entries `(output, parameter)` of `∂y/∂p`, row-major.
+    const OUTPUT_JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[];
 
     /// The parameters in use.
     fn params(&self) -> &Self::Params;
@@ -195,5 +201,38 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
         res: &mut SMatrix<f64, NY, NU>,
     ) {
         *res = self.output_jacobian_u(t, x, u);
+    }
+
+    /// `∂f/∂p`, exact: the sensitivities of `ẋ` to the parameters, row-major into `res`
+    /// (`NX` rows, one column per entry of [`Self::PARAMS`]), every entry overwritten;
+    /// refused with nothing written unless `res` has `NX × PARAMS.len()` values.
+    /// Generated models compute it; the default is that of a model without named
+    /// parameters (an empty `PARAMS`, so nothing to write).
+    fn jacobian_p(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut [f64],
+    ) -> Result<(), SizeError> {
+        let _ = (t, x, u);
+        crate::dyn_model::check_len("res", res, NX * Self::PARAMS.len())?;
+        res.fill(0.0);
+        Ok(())
+    }
+
+    /// `∂g/∂p`, exact (through `ẋ` where an output uses it), row-major into `res`
+    /// (`NY` rows, one column per entry of [`Self::PARAMS`]); as [`Self::jacobian_p`].
+    fn output_jacobian_p(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut [f64],
+    ) -> Result<(), SizeError> {
+        let _ = (t, x, u);
+        crate::dyn_model::check_len("res", res, NY * Self::PARAMS.len())?;
+        res.fill(0.0);
+        Ok(())
     }
 }

@@ -1,12 +1,14 @@
 //! The state-space form `ẋ = f(x, inputs, p)` with `x = (q, u)`, outputs
-//! `y = g(x, ẋ, inputs, p)`, and exact Jacobians `∂f/∂x`, `∂f/∂inputs`, `∂g/∂x`.
+//! `y = g(x, ẋ, inputs, p)`, and exact Jacobians `∂f/∂x`, `∂f/∂inputs`, `∂f/∂p`, `∂g/∂x`,
+//! `∂g/∂inputs`, `∂g/∂p`.
 //!
 //! The mass matrix is split into its coupled blocks (speeds that share an off-diagonal
 //! entry); wheel spins and other decoupled speeds become 1×1 blocks, i.e. a division.
 //! Each block is factorised symbolically by Gaussian elimination without pivoting — safe
 //! because a mass matrix is symmetric positive definite — so the factors are shared
 //! nodes and no symbolic inverse is formed. The Jacobian of the accelerations is
-//! `M⁻¹ (∂F/∂x − (∂M/∂x) u̇)`, each column a solve with the same shared factors.
+//! `M⁻¹ (∂F/∂x − (∂M/∂x) u̇)`, each column a solve with the same shared factors; the
+//! parameter sensitivities `∂f/∂p` are the same columns for the parameters.
 
 use std::collections::HashMap;
 
@@ -31,18 +33,24 @@ pub struct StateSpace {
     /// `x = (q, u)`.
     pub states: Vec<SymId>,
     pub inputs: Vec<SymId>,
+    /// The parameters, in declaration order.
+    pub params: Vec<SymId>,
     /// `ẋ`, one entry per state.
     pub rhs: Vec<ExprId>,
     /// `∂ẋ_i/∂x_j`.
     pub jacobian_x: Vec<Vec<ExprId>>,
     /// `∂ẋ_i/∂input_k`.
     pub jacobian_u: Vec<Vec<ExprId>>,
+    /// `∂ẋ_i/∂p_k`: the parameter sensitivities.
+    pub jacobian_p: Vec<Vec<ExprId>>,
     /// Outputs with `u̇` replaced by the accelerations.
     pub outputs: Vec<ExprId>,
     /// `∂y_i/∂x_j`.
     pub output_jacobian_x: Vec<Vec<ExprId>>,
     /// `∂y_i/∂input_k`: the direct feedthrough.
     pub output_jacobian_u: Vec<Vec<ExprId>>,
+    /// `∂y_i/∂p_k`, through `ẋ`.
+    pub output_jacobian_p: Vec<Vec<ExprId>>,
     /// The coupled blocks of the mass matrix.
     pub blocks: Vec<MassBlock>,
 }
@@ -68,6 +76,7 @@ impl StateSpace {
             .chain(sys.speeds.iter().map(|s| s.scalar.sym))
             .collect();
         let inputs: Vec<SymId> = sys.inputs.iter().map(|i| i.sym).collect();
+        let params: Vec<SymId> = sys.params.iter().map(|p| p.scalar.sym).collect();
         let mut rhs = eq.kinematics.clone();
         rhs.extend(&accelerations);
         let column = |g: &mut Graph, wrt: SymId| -> Vec<ExprId> {
@@ -95,19 +104,24 @@ impl StateSpace {
         };
         let columns_x: Vec<Vec<ExprId>> = states.iter().map(|&x| column(g, x)).collect();
         let columns_u: Vec<Vec<ExprId>> = inputs.iter().map(|&u| column(g, u)).collect();
+        let columns_p: Vec<Vec<ExprId>> = params.iter().map(|&p| column(g, p)).collect();
         let outputs: Vec<ExprId> = sys.outputs.iter().map(|o| o.value).collect();
         let outputs = g.substitute(&outputs, &rates);
         let output_jacobian_x = g.jacobian(&outputs, &states);
         let output_jacobian_u = g.jacobian(&outputs, &inputs);
+        let output_jacobian_p = g.jacobian(&outputs, &params);
         Ok(StateSpace {
             jacobian_x: transpose(&columns_x, rhs.len()),
             jacobian_u: transpose(&columns_u, rhs.len()),
+            jacobian_p: transpose(&columns_p, rhs.len()),
             states,
             inputs,
+            params,
             rhs,
             outputs,
             output_jacobian_x,
             output_jacobian_u,
+            output_jacobian_p,
             blocks,
         })
     }

@@ -1069,7 +1069,7 @@ impl ::core::default::Default for Hmmwv14Published {
         Self::new(::core::default::Default::default())
     }
 }
-/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 337 ops: 27 add/sub, 280 mul, 16 div, 14 neg, 0 select, 0 calls.
+/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 756 ops: 46 add/sub, 677 mul, 16 div, 17 neg, 0 select, 0 calls.
 #[derive(Clone, Debug, PartialEq)]
 #[allow(non_snake_case)]
 struct Hmmwv14PublishedInvariants {
@@ -1083,286 +1083,624 @@ struct Hmmwv14PublishedInvariants {
     k3_y_rl: f64,
     /// `-tr / 2`
     k4_y_rr: f64,
+    /// `1 / tf`
+    k5_inv_tf: f64,
     /// `speed_guard^2`
-    k5_sq_speed_guard: f64,
+    k6_sq_speed_guard: f64,
     /// `re^2`
-    k6_sq_re: f64,
+    k7_sq_re: f64,
     /// `re / 2`
-    k7: f64,
+    k8: f64,
     /// `ms * b * g / (2 * a + 2 * b) + muf * g`
-    k8_fz0_fl: f64,
+    k9_fz0_fl: f64,
     /// `force_guard^2`
-    k9_sq_force_guard: f64,
+    k10_sq_force_guard: f64,
     /// `kt / 2`
-    k10: f64,
-    /// `ms * b * g / (2 * (2 * a + 2 * b)) + muf * g / 2`
     k11: f64,
-    /// `calspan_a1 / calspan_a2`
+    /// `ms * b * g / (2 * (2 * a + 2 * b)) + muf * g / 2`
     k12: f64,
+    /// `calspan_a1 / calspan_a2`
+    k13: f64,
     /// `calspan_cs_fz^2`
-    k13_sq_calspan_cs_fz: f64,
+    k14_sq_calspan_cs_fz: f64,
     /// `0.48447307312968463 * calspan_c1 / mu0^3`
-    k14: f64,
-    /// `0.6168502750680849 * calspan_c2 / mu0^2`
     k15: f64,
+    /// `0.6168502750680849 * calspan_c2 / mu0^2`
+    k16: f64,
     /// `1 / mu0`
-    k16_inv_mu0: f64,
+    k17_inv_mu0: f64,
     /// `0.6168502750680849 * calspan_c3 / mu0^2`
-    k17: f64,
-    /// `0.7853981633974483 * calspan_c4 / mu0`
     k18: f64,
+    /// `0.7853981633974483 * calspan_c4 / mu0`
+    k19: f64,
     /// `ms * a * g / (2 * a + 2 * b) + mur * g`
-    k19_fz0_rl: f64,
+    k20_fz0_rl: f64,
     /// `ms * a * g / (2 * (2 * a + 2 * b)) + mur * g / 2`
-    k20: f64,
+    k21: f64,
     /// `1 / spin_guard`
-    k21_inv_spin_guard: f64,
+    k22_inv_spin_guard: f64,
     /// `re * frr`
-    k22: f64,
-    /// `2 * a * ksf - 2 * b * ksr`
     k23: f64,
-    /// `2 * a * csf - 2 * b * csr`
+    /// `2 * a * ksf - 2 * b * ksr`
     k24: f64,
-    /// `a * ksf`
+    /// `2 * a * csf - 2 * b * csr`
     k25: f64,
-    /// `b * ksr`
+    /// `a * ksf`
     k26: f64,
-    /// `a * csf`
+    /// `b * ksr`
     k27: f64,
-    /// `b * csr`
+    /// `a * csf`
     k28: f64,
-    /// `-2 * ksf * a^2 - 2 * ksr * b^2`
+    /// `b * csr`
     k29: f64,
-    /// `-2 * csf * a^2 - 2 * csr * b^2`
+    /// `-2 * ksf * a^2 - 2 * ksr * b^2`
     k30: f64,
-    /// `-tf * ksf / 2`
+    /// `-2 * csf * a^2 - 2 * csr * b^2`
     k31: f64,
-    /// `tf * ksf / 2`
+    /// `-tf * ksf / 2`
     k32: f64,
-    /// `-tr * ksr / 2`
+    /// `tf * ksf / 2`
     k33: f64,
-    /// `tr * ksr / 2`
+    /// `-tr * ksr / 2`
     k34: f64,
-    /// `-tf * csf / 2`
+    /// `tr * ksr / 2`
     k35: f64,
-    /// `tf * csf / 2`
+    /// `-tf * csf / 2`
     k36: f64,
-    /// `-tr * csr / 2`
+    /// `tf * csf / 2`
     k37: f64,
-    /// `tr * csr / 2`
+    /// `-tr * csr / 2`
     k38: f64,
-    /// `karb / tf`
+    /// `tr * csr / 2`
     k39: f64,
-    /// `ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2`
+    /// `karb / tf`
     k40: f64,
-    /// `-csf * tf^2 / 2 - csr * tr^2 / 2`
+    /// `ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2`
     k41: f64,
-    /// `karb / tf^2`
+    /// `-csf * tf^2 / 2 - csr * tr^2 / 2`
     k42: f64,
-    /// `tf * ksf / 2 + karb / tf`
+    /// `karb / tf^2`
     k43: f64,
-    /// `-tf * ksf / 2 - karb / tf`
+    /// `tf * ksf / 2 + karb / tf`
     k44: f64,
-    /// `ms * hs`
+    /// `-tf * ksf / 2 - karb / tf`
     k45: f64,
-    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b))`
+    /// `ms * hs`
     k46: f64,
-    /// `ms * b * hrcf * link_forces / (tf * (a + b))`
+    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b))`
     k47: f64,
-    /// `ms * a * hrcr * link_forces / ((a + b) * tr)`
+    /// `ms * b * hrcf * link_forces / (tf * (a + b))`
     k48: f64,
-    /// `-ms - 2 * muf - 2 * mur`
+    /// `ms * a * hrcr * link_forces / ((a + b) * tr)`
     k49: f64,
+    /// `-ms - 2 * muf - 2 * mur`
+    k50: f64,
     /// `1 / ms`
-    k50_inv_ms: f64,
+    k51_inv_ms: f64,
     /// `1 / (ms + 2 * muf + 2 * mur)`
-    k51_inv: f64,
+    k52_inv: f64,
     /// `ms * hs / (ms + 2 * muf + 2 * mur)`
-    k52: f64,
+    k53: f64,
     /// `1 / iyy`
-    k53_inv_iyy: f64,
+    k54_inv_iyy: f64,
     /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
-    k54: f64,
+    k55: f64,
     /// `1 / mur`
-    k55_inv_mur: f64,
+    k56_inv_mur: f64,
     /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
-    k56: f64,
+    k57: f64,
     /// `1 / muf`
-    k57_inv_muf: f64,
+    k58_inv_muf: f64,
     /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)`
-    k58: f64,
+    k59: f64,
     /// `1 / ixx`
-    k59_inv_ixx: f64,
+    k60_inv_ixx: f64,
     /// `1 / iw`
-    k60_inv_iw: f64,
+    k61_inv_iw: f64,
     /// `1 / izz`
-    k61_inv_izz: f64,
+    k62_inv_izz: f64,
     /// `-kt / 2`
-    k62: f64,
-    /// `-2 * calspan_a1 / calspan_a2`
     k63: f64,
-    /// `2 * calspan_cs_fz^2`
+    /// `-2 * calspan_a1 / calspan_a2`
     k64: f64,
-    /// `0.7267096096945269 * calspan_c1 / mu0^3`
+    /// `2 * calspan_cs_fz^2`
     k65: f64,
-    /// `-1.4534192193890538 * calspan_c1 / mu0^3`
+    /// `0.7267096096945269 * calspan_c1 / mu0^3`
     k66: f64,
-    /// `-1.2337005501361697 * calspan_c2 / mu0^2`
+    /// `-1.4534192193890538 * calspan_c1 / mu0^3`
     k67: f64,
-    /// `1 / (2 * mu0)`
+    /// `-1.2337005501361697 * calspan_c2 / mu0^2`
     k68: f64,
-    /// `-1.2337005501361697 * calspan_c3 / mu0^2`
+    /// `1 / (2 * mu0)`
     k69: f64,
-    /// `0.39269908169872414 * calspan_c4 / mu0`
+    /// `-1.2337005501361697 * calspan_c3 / mu0^2`
     k70: f64,
-    /// `-0.7853981633974483 * calspan_c4 / mu0`
+    /// `0.39269908169872414 * calspan_c4 / mu0`
     k71: f64,
-    /// `mu0 / 2`
+    /// `-0.7853981633974483 * calspan_c4 / mu0`
     k72: f64,
-    /// `-mu0 / 2`
+    /// `mu0 / 2`
     k73: f64,
-    /// `-a * ksf`
+    /// `-mu0 / 2`
     k74: f64,
-    /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur) * mur)`
+    /// `-a * ksf`
     k75: f64,
-    /// `-ksf - kt - karb / tf^2`
+    /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur) * mur)`
     k76: f64,
-    /// `-ksr - kt`
+    /// `-ksf - kt - karb / tf^2`
     k77: f64,
-    /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur) * muf)`
+    /// `-ksr - kt`
     k78: f64,
-    /// `re^2 / 2`
+    /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur) * muf)`
     k79: f64,
-    /// `-2 * re * calspan_cs_fz^2`
+    /// `re^2 / 2`
     k80: f64,
-    /// `-2 * calspan_cs_fz^2`
+    /// `-2 * re * calspan_cs_fz^2`
     k81: f64,
-    /// `mu0 * calspan_kmu`
+    /// `-2 * calspan_cs_fz^2`
     k82: f64,
-    /// `-2 * re`
+    /// `mu0 * calspan_kmu`
     k83: f64,
-    /// `mu0 * calspan_cs_fz^2`
+    /// `-2 * re`
     k84: f64,
-    /// `re * calspan_cs_fz`
+    /// `mu0 * calspan_cs_fz^2`
     k85: f64,
-    /// `re * frr / spin_guard`
+    /// `re * calspan_cs_fz`
     k86: f64,
-    /// `ms * hs / ((ms + 2 * muf + 2 * mur) * iyy)`
+    /// `re * frr / spin_guard`
     k87: f64,
-    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / ((ms + 2 * muf + 2 * mur) * ixx)`
+    /// `ms * hs / ((ms + 2 * muf + 2 * mur) * iyy)`
     k88: f64,
-    /// `mu0 * calspan_kmu / 2`
+    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / ((ms + 2 * muf + 2 * mur) * ixx)`
     k89: f64,
-    /// `2 * mu0`
+    /// `mu0 * calspan_kmu / 2`
     k90: f64,
-    /// `-2 * mu0`
+    /// `2 * mu0`
     k91: f64,
-    /// `-mu0 * calspan_kmu / 2`
+    /// `-2 * mu0`
     k92: f64,
-    /// `re / iw`
+    /// `-mu0 * calspan_kmu / 2`
     k93: f64,
-    /// `-2 * b`
+    /// `re / iw`
     k94: f64,
-    /// `mu0^2 / 2`
+    /// `-2 * b`
     k95: f64,
-    /// `2 * b`
+    /// `mu0^2 / 2`
     k96: f64,
-    /// `tr * calspan_cs_fz^2`
+    /// `2 * b`
     k97: f64,
-    /// `tr * mu0`
+    /// `tr * calspan_cs_fz^2`
     k98: f64,
-    /// `tr * calspan_cs_fz / 2`
+    /// `tr * mu0`
     k99: f64,
-    /// `-tr * calspan_cs_fz / 2`
+    /// `tr * calspan_cs_fz / 2`
     k100: f64,
-    /// `b * mu0`
+    /// `-tr * calspan_cs_fz / 2`
     k101: f64,
-    /// `tr * mu0 / 2`
+    /// `b * mu0`
     k102: f64,
-    /// `-tr * mu0 / 2`
+    /// `tr * mu0 / 2`
     k103: f64,
-    /// `tf / (2 * steering_ratio)`
+    /// `-tr * mu0 / 2`
     k104: f64,
-    /// `a / steering_ratio`
+    /// `tf / (2 * steering_ratio)`
     k105: f64,
-    /// `-tf / (2 * steering_ratio)`
+    /// `a / steering_ratio`
     k106: f64,
-    /// `(-2 * ksf - 2 * ksr) / ms`
+    /// `-tf / (2 * steering_ratio)`
     k107: f64,
-    /// `(2 * a * ksf - 2 * b * ksr) / ms`
+    /// `hs / (ms + 2 * muf + 2 * mur)`
     k108: f64,
-    /// `ksf / ms`
+    /// `g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
     k109: f64,
-    /// `ksr / ms`
-    k110: f64,
-    /// `(-2 * csf - 2 * csr) / ms`
+    /// `hs - (b * hrcf + a * hrcr) / (a + b)`
+    k110_hphi: f64,
+    /// `((b * hrcf + a * hrcr) / (a + b) - hs) / (ms + 2 * muf + 2 * mur)`
     k111: f64,
-    /// `(2 * a * csf - 2 * b * csr) / ms`
+    /// `b * hrcf * link_forces / (tf * (a + b))`
     k112: f64,
-    /// `csf / ms`
+    /// `b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
     k113: f64,
-    /// `csr / ms`
+    /// `a * hrcr * link_forces / ((a + b) * tr)`
     k114: f64,
-    /// `(2 * a * ksf - 2 * b * ksr) / iyy`
+    /// `a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
     k115: f64,
-    /// `(-2 * ksf * a^2 - 2 * ksr * b^2) / iyy`
+    /// `b * g / (2 * (2 * a + 2 * b))`
     k116: f64,
-    /// `(2 * a * csf - 2 * b * csr) / iyy`
+    /// `a * g / (2 * (2 * a + 2 * b))`
     k117: f64,
-    /// `(-2 * csf * a^2 - 2 * csr * b^2) / iyy`
-    k118: f64,
-    /// `-a * csf / iyy`
+    /// `1 / ms^2`
+    k118_inv_ms: f64,
+    /// `g / 2`
     k119: f64,
-    /// `b * csr / iyy`
+    /// `-2 / (ms + 2 * muf + 2 * mur)`
     k120: f64,
-    /// `(ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx`
-    k121: f64,
-    /// `(-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx`
-    k122: f64,
-    /// `tf * csf / (2 * ixx)`
-    k123: f64,
-    /// `-tf * csf / (2 * ixx)`
+    /// `1 / ixx^2`
+    k121_inv_ixx: f64,
+    /// `1 / iyy^2`
+    k122_inv_iyy: f64,
+    /// `1 / izz^2`
+    k123_inv_izz: f64,
+    /// `2 * ksf`
     k124: f64,
-    /// `tr * csr / (2 * ixx)`
+    /// `2 * csf`
     k125: f64,
-    /// `-tr * csr / (2 * ixx)`
+    /// `-4 * a * ksf`
     k126: f64,
-    /// `ksf / muf`
+    /// `-4 * a * csf`
     k127: f64,
-    /// `-a * ksf / muf`
+    /// `ms * g * roll_gravity * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcr / (a + b))`
     k128: f64,
-    /// `(tf * ksf / 2 + karb / tf) / muf`
+    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcr / (a + b))`
     k129: f64,
-    /// `csf / muf`
+    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcr / (a + b)) / (ms + 2 * muf + 2 * mur)`
     k130: f64,
-    /// `-a * csf / muf`
+    /// `ms * b * hrcf * link_forces / (tf * (a + b)^2)`
     k131: f64,
-    /// `tf * csf / (2 * muf)`
+    /// `ms * b * hrcf * link_forces / (tf * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
     k132: f64,
-    /// `-csf / muf`
+    /// `ms * hrcr * link_forces / ((a + b) * tr)`
     k133: f64,
-    /// `(-tf * ksf / 2 - karb / tf) / muf`
+    /// `ms * a * hrcr * link_forces / (tr * (a + b)^2)`
     k134: f64,
-    /// `-tf * csf / (2 * muf)`
+    /// `(ms * a * hrcr * link_forces / (tr * (a + b)^2) - ms * hrcr * link_forces / ((a + b) * tr)) / (ms + 2 * muf + 2 * mur)`
     k135: f64,
-    /// `ksr / mur`
+    /// `(ms * hrcr * link_forces / ((a + b) * tr) - ms * a * hrcr * link_forces / (tr * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
     k136: f64,
-    /// `b * ksr / mur`
+    /// `ms * b * g / (2 * a + 2 * b)^2`
     k137: f64,
-    /// `tr * ksr / (2 * mur)`
+    /// `-ms * b * g / (2 * a + 2 * b)^2`
     k138: f64,
-    /// `csr / mur`
+    /// `ms * g / (2 * a + 2 * b) - 2 * ms * a * g / (2 * a + 2 * b)^2`
     k139: f64,
-    /// `b * csr / mur`
+    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * a * g / (2 * a + 2 * b)^2`
     k140: f64,
-    /// `tr * csr / (2 * mur)`
+    /// `-2 * ksr`
     k141: f64,
-    /// `-csr / mur`
+    /// `-2 * csr`
     k142: f64,
-    /// `-tr * ksr / (2 * mur)`
+    /// `-4 * b * ksr`
     k143: f64,
-    /// `-tr * csr / (2 * mur)`
+    /// `-4 * b * csr`
     k144: f64,
+    /// `ms * g * roll_gravity * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcf / (a + b))`
+    k145: f64,
+    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcf / (a + b))`
+    k146: f64,
+    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcf / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    k147: f64,
+    /// `ms * hrcf * link_forces / (tf * (a + b))`
+    k148: f64,
+    /// `(ms * b * hrcf * link_forces / (tf * (a + b)^2) - ms * hrcf * link_forces / (tf * (a + b))) / (ms + 2 * muf + 2 * mur)`
+    k149: f64,
+    /// `(ms * hrcf * link_forces / (tf * (a + b)) - ms * b * hrcf * link_forces / (tf * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
+    k150: f64,
+    /// `ms * a * hrcr * link_forces / (tr * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
+    k151: f64,
+    /// `ms * g / (2 * a + 2 * b) - 2 * ms * b * g / (2 * a + 2 * b)^2`
+    k152: f64,
+    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * b * g / (2 * a + 2 * b)^2`
+    k153: f64,
+    /// `ms * a * g / (2 * a + 2 * b)^2`
+    k154: f64,
+    /// `-ms * a * g / (2 * a + 2 * b)^2`
+    k155: f64,
+    /// `-ksf / 2`
+    k156: f64,
+    /// `ksf / 2`
+    k157: f64,
+    /// `-csf / 2`
+    k158: f64,
+    /// `csf / 2`
+    k159: f64,
+    /// `tf * ksf`
+    k160: f64,
+    /// `tf * csf`
+    k161: f64,
+    /// `2 * karb / tf^3`
+    k162: f64,
+    /// `ksf / 2 - karb / tf^2`
+    k163: f64,
+    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2)`
+    k164: f64,
+    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2 * (ms + 2 * muf + 2 * mur))`
+    k165: f64,
+    /// `-2 * karb / tf^3`
+    k166: f64,
+    /// `karb / tf^2 - ksf / 2`
+    k167: f64,
+    /// `calspan_cs_fz / 2`
+    k168: f64,
+    /// `-calspan_cs_fz / 2`
+    k169: f64,
+    /// `-ksr / 2`
+    k170: f64,
+    /// `ksr / 2`
+    k171: f64,
+    /// `-csr / 2`
+    k172: f64,
+    /// `csr / 2`
+    k173: f64,
+    /// `tr * ksr`
+    k174: f64,
+    /// `tr * csr`
+    k175: f64,
+    /// `ms * a * hrcr * link_forces / ((a + b) * tr^2)`
+    k176: f64,
+    /// `ms * a * hrcr * link_forces / ((a + b) * (ms + 2 * muf + 2 * mur) * tr^2)`
+    k177: f64,
+    /// `ms / (ms + 2 * muf + 2 * mur)`
+    k178: f64,
+    /// `ms * g * roll_gravity`
+    k179: f64,
+    /// `ms * b * g * roll_gravity / (a + b)`
+    k180: f64,
+    /// `ms * b / (a + b)`
+    k181: f64,
+    /// `ms * b / ((a + b) * (ms + 2 * muf + 2 * mur))`
+    k182: f64,
+    /// `ms * b * link_forces / (tf * (a + b))`
+    k183: f64,
+    /// `ms * b * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
+    k184: f64,
+    /// `ms * a * g * roll_gravity / (a + b)`
+    k185: f64,
+    /// `ms * a / (a + b)`
+    k186: f64,
+    /// `ms * a / ((a + b) * (ms + 2 * muf + 2 * mur))`
+    k187: f64,
+    /// `ms * a * link_forces / ((a + b) * tr)`
+    k188: f64,
+    /// `ms * a * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
+    k189: f64,
+    /// `2 * a`
+    k190: f64,
+    /// `-2 * a^2`
+    k191: f64,
+    /// `-tf^2 / 2`
+    k192: f64,
+    /// `-2 * b^2`
+    k193: f64,
+    /// `-tr^2 / 2`
+    k194: f64,
+    /// `1 / tf^2`
+    k195_inv_tf: f64,
+    /// `1 / iw^2`
+    k196_inv_iw: f64,
+    /// `1 / steering_ratio^2`
+    k197_inv_steering_ratio: f64,
+    /// `-tf / (2 * steering_ratio^2)`
+    k198: f64,
+    /// `a / steering_ratio^2`
+    k199: f64,
+    /// `tf / (2 * steering_ratio^2)`
+    k200: f64,
+    /// `ms * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
+    k201: f64,
+    /// `muf + ms * b / (2 * a + 2 * b)`
+    k202: f64,
+    /// `ms * b / (2 * (2 * a + 2 * b)) + muf / 2`
+    k203: f64,
+    /// `mur + ms * a / (2 * a + 2 * b)`
+    k204: f64,
+    /// `ms * a / (2 * (2 * a + 2 * b)) + mur / 2`
+    k205: f64,
+    /// `ms * b * hrcf / (tf * (a + b))`
+    k206: f64,
+    /// `ms * b * hrcf / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
+    k207: f64,
+    /// `ms * a * hrcr / ((a + b) * tr)`
+    k208: f64,
+    /// `ms * a * hrcr / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
+    k209: f64,
+    /// `2 * calspan_a1`
+    k210: f64,
+    /// `2 * calspan_a0`
+    k211: f64,
+    /// `1 / calspan_a2`
+    k212_inv_calspan_a2: f64,
+    /// `1.4534192193890538 * calspan_c1 / mu0^3`
+    k213: f64,
+    /// `1.2337005501361697 * calspan_c2 / mu0^2`
+    k214: f64,
+    /// `1.2337005501361697 * calspan_c3 / mu0^2`
+    k215: f64,
+    /// `mu0^2`
+    k216_sq_mu0: f64,
+    /// `2 * calspan_a1 / calspan_a2^2`
+    k217: f64,
+    /// `1.4534192193890538 * calspan_a1 * calspan_c1 / (mu0^3 * calspan_a2^2)`
+    k218: f64,
+    /// `1.2337005501361697 * calspan_a1 * calspan_c2 / (mu0^2 * calspan_a2^2)`
+    k219: f64,
+    /// `calspan_a1 / (mu0 * calspan_a2^2)`
+    k220: f64,
+    /// `1.2337005501361697 * calspan_a1 * calspan_c3 / (mu0^2 * calspan_a2^2)`
+    k221: f64,
+    /// `0.7853981633974483 * calspan_a1 * calspan_c4 / (mu0 * calspan_a2^2)`
+    k222: f64,
+    /// `calspan_a1 * mu0 / calspan_a2^2`
+    k223: f64,
+    /// `calspan_a1 * mu0^2 / calspan_a2^2`
+    k224: f64,
+    /// `calspan_a1 / calspan_a2^2`
+    k225: f64,
+    /// `-ms * b * g / (2 * (2 * a + 2 * b)) - muf * g / 2`
+    k226: f64,
+    /// `1.4534192193890538 * calspan_cs_fz * calspan_c1 / mu0^3`
+    k227: f64,
+    /// `1.2337005501361697 * calspan_cs_fz * calspan_c2 / mu0^2`
+    k228: f64,
+    /// `calspan_cs_fz / mu0`
+    k229: f64,
+    /// `1.2337005501361697 * calspan_cs_fz * calspan_c3 / mu0^2`
+    k230: f64,
+    /// `0.7853981633974483 * calspan_cs_fz * calspan_c4 / mu0`
+    k231: f64,
+    /// `calspan_cs_fz * mu0`
+    k232: f64,
+    /// `calspan_cs_fz * mu0^2`
+    k233: f64,
+    /// `-ms * a * g / (2 * (2 * a + 2 * b)) - mur * g / 2`
+    k234: f64,
+    /// `-1.4534192193890538 * calspan_c1 / mu0^4`
+    k235: f64,
+    /// `-1.2337005501361697 * calspan_c2 / mu0^3`
+    k236: f64,
+    /// `1 / mu0^2`
+    k237_inv_mu0: f64,
+    /// `-1.2337005501361697 * calspan_c3 / mu0^3`
+    k238: f64,
+    /// `-0.7853981633974483 * calspan_c4 / mu0^2`
+    k239: f64,
+    /// `-0.48447307312968463 / mu0^2`
+    k240: f64,
+    /// `0.48447307312968463 / mu0^2`
+    k241: f64,
+    /// `-0.6168502750680849 / mu0`
+    k242: f64,
+    /// `0.6168502750680849 / mu0`
+    k243: f64,
+    /// `calspan_cs_fz^2 * mu0^2`
+    k244: f64,
+    /// `-2 * speed_guard`
+    k245: f64,
+    /// `speed_guard * calspan_cs_fz^2`
+    k246: f64,
+    /// `2 * speed_guard`
+    k247: f64,
+    /// `mu0 * speed_guard`
+    k248: f64,
+    /// `calspan_cs_fz * speed_guard / 2`
+    k249: f64,
+    /// `-speed_guard / 2`
+    k250: f64,
+    /// `drag * speed_guard`
+    k251: f64,
+    /// `force_guard / 2`
+    k252: f64,
+    /// `calspan_cs_fz * force_guard / 2`
+    k253: f64,
+    /// `calspan_a1 * force_guard / 2`
+    k254: f64,
+    /// `calspan_a1 * force_guard / calspan_a2`
+    k255: f64,
+    /// `force_guard * calspan_cs_fz^2`
+    k256: f64,
+    /// `2 * force_guard`
+    k257: f64,
+    /// `-calspan_cs_fz * force_guard / 2`
+    k258: f64,
+    /// `-0.7267096096945269 * calspan_c1 * force_guard / mu0^3`
+    k259: f64,
+    /// `-0.6168502750680849 * calspan_c2 * force_guard / mu0^2`
+    k260: f64,
+    /// `-force_guard / (2 * mu0)`
+    k261: f64,
+    /// `-0.6168502750680849 * calspan_c3 * force_guard / mu0^2`
+    k262: f64,
+    /// `-0.39269908169872414 * calspan_c4 * force_guard / mu0`
+    k263: f64,
+    /// `-mu0 * force_guard / 2`
+    k264: f64,
+    /// `mu0 * force_guard / 2`
+    k265: f64,
+    /// `-re * frr * force_guard / 2`
+    k266: f64,
+    /// `1 / spin_guard^2`
+    k267_inv_spin_guard: f64,
+    /// `re * frr / spin_guard^2`
+    k268: f64,
+    /// `ms * g * (hs - (b * hrcf + a * hrcr) / (a + b)) / ixx`
+    k269: f64,
+    /// `1 / (ms + 2 * muf + 2 * mur)^2`
+    k270_inv: f64,
+    /// `-2 / (ms + 2 * muf + 2 * mur)^2`
+    k271: f64,
+    /// `ms * hs / (ms + 2 * muf + 2 * mur)^2`
+    k272: f64,
+    /// `2 * ms * hs / (ms + 2 * muf + 2 * mur)^2`
+    k273: f64,
+    /// `(hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    k274: f64,
+    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)^2`
+    k275: f64,
+    /// `(-2 * ksf - 2 * ksr) / ms`
+    k276: f64,
+    /// `(2 * a * ksf - 2 * b * ksr) / ms`
+    k277: f64,
+    /// `ksf / ms`
+    k278: f64,
+    /// `ksr / ms`
+    k279: f64,
+    /// `(-2 * csf - 2 * csr) / ms`
+    k280: f64,
+    /// `(2 * a * csf - 2 * b * csr) / ms`
+    k281: f64,
+    /// `csf / ms`
+    k282: f64,
+    /// `csr / ms`
+    k283: f64,
+    /// `(2 * a * ksf - 2 * b * ksr) / iyy`
+    k284: f64,
+    /// `(-2 * ksf * a^2 - 2 * ksr * b^2) / iyy`
+    k285: f64,
+    /// `(2 * a * csf - 2 * b * csr) / iyy`
+    k286: f64,
+    /// `(-2 * csf * a^2 - 2 * csr * b^2) / iyy`
+    k287: f64,
+    /// `-a * csf / iyy`
+    k288: f64,
+    /// `b * csr / iyy`
+    k289: f64,
+    /// `(ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx`
+    k290: f64,
+    /// `(-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx`
+    k291: f64,
+    /// `tf * csf / (2 * ixx)`
+    k292: f64,
+    /// `-tf * csf / (2 * ixx)`
+    k293: f64,
+    /// `tr * csr / (2 * ixx)`
+    k294: f64,
+    /// `-tr * csr / (2 * ixx)`
+    k295: f64,
+    /// `ksf / muf`
+    k296: f64,
+    /// `-a * ksf / muf`
+    k297: f64,
+    /// `(tf * ksf / 2 + karb / tf) / muf`
+    k298: f64,
+    /// `csf / muf`
+    k299: f64,
+    /// `-a * csf / muf`
+    k300: f64,
+    /// `tf * csf / (2 * muf)`
+    k301: f64,
+    /// `-csf / muf`
+    k302: f64,
+    /// `(-tf * ksf / 2 - karb / tf) / muf`
+    k303: f64,
+    /// `-tf * csf / (2 * muf)`
+    k304: f64,
+    /// `ksr / mur`
+    k305: f64,
+    /// `b * ksr / mur`
+    k306: f64,
+    /// `tr * ksr / (2 * mur)`
+    k307: f64,
+    /// `csr / mur`
+    k308: f64,
+    /// `b * csr / mur`
+    k309: f64,
+    /// `tr * csr / (2 * mur)`
+    k310: f64,
+    /// `-csr / mur`
+    k311: f64,
+    /// `-tr * ksr / (2 * mur)`
+    k312: f64,
+    /// `-tr * csr / (2 * mur)`
+    k313: f64,
 }
 #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
 impl Hmmwv14PublishedInvariants {
@@ -1393,6 +1731,8 @@ impl Hmmwv14PublishedInvariants {
         let g: f64 = params.g;
         let link_forces: f64 = params.link_forces;
         let frr: f64 = params.frr;
+        let drag: f64 = params.drag;
+        let calspan_a0: f64 = params.calspan_a0;
         let calspan_a1: f64 = params.calspan_a1;
         let calspan_a2: f64 = params.calspan_a2;
         let calspan_cs_fz: f64 = params.calspan_cs_fz;
@@ -1408,213 +1748,418 @@ impl Hmmwv14PublishedInvariants {
         let roll_gravity: f64 = params.roll_gravity;
         let t0_inv_steering_ratio: f64 = 1.0 / steering_ratio;
         let t1_inv_tf: f64 = 1.0 / tf;
-        let t2_inv: f64 = 1.0 / (a + b);
-        let t3_hphi: f64 = hs - (((b * hrcf) + (a * hrcr)) * t2_inv);
-        let t4_inv_tr: f64 = 1.0 / tr;
-        let t5_sq_re: f64 = re * re;
-        let t6: f64 = 2.0 * b;
-        let t7_inv: f64 = 1.0 / ((2.0 * a) + t6);
-        let t8_inv_calspan_a2: f64 = 1.0 / calspan_a2;
-        let t9_sq_calspan_cs_fz: f64 = calspan_cs_fz * calspan_cs_fz;
-        let t10_inv_mu0: f64 = 1.0 / mu0;
-        let t11_inv_mu0: f64 = t10_inv_mu0 * t10_inv_mu0 * t10_inv_mu0;
-        let t12_inv_mu0: f64 = t10_inv_mu0 * t10_inv_mu0;
-        let t13_inv_spin_guard: f64 = 1.0 / spin_guard;
-        let t14: f64 = (a * ksf * 2.0) - (b * ksr * 2.0);
-        let t15: f64 = (a * csf * 2.0) - (b * csr * 2.0);
-        let t16: f64 = tf * ksf * (-0.5);
-        let t17: f64 = tf * ksf * 0.5;
-        let t18_sq_a: f64 = a * a;
-        let t19_sq_b: f64 = b * b;
-        let t20: f64 = -(2.0 * ksf * t18_sq_a) - (2.0 * ksr * t19_sq_b);
-        let t21: f64 = -(2.0 * csf * t18_sq_a) - (2.0 * csr * t19_sq_b);
-        let t22_sq_tf: f64 = tf * tf;
-        let t23_sq_tr: f64 = tr * tr;
-        let t24: f64 = (ms * g * roll_gravity * t3_hphi) - karb - (0.5 * ksf * t22_sq_tf)
-            - (0.5 * ksr * t23_sq_tr);
-        let t25: f64 = -(0.5 * csf * t22_sq_tf) - (0.5 * csr * t23_sq_tr);
-        let t26_inv_tf: f64 = t1_inv_tf * t1_inv_tf;
-        let t27: f64 = karb * t1_inv_tf;
-        let t28: f64 = t17 + t27;
-        let t29: f64 = t16 - (karb * t1_inv_tf);
-        let t30_inv_ms: f64 = 1.0 / ms;
-        let t31_inv: f64 = 1.0 / (ms + (2.0 * muf) + (2.0 * mur));
-        let t32_inv_iyy: f64 = 1.0 / iyy;
-        let t33_inv_mur: f64 = 1.0 / mur;
-        let t34_inv_muf: f64 = 1.0 / muf;
-        let t35_inv_ixx: f64 = 1.0 / ixx;
-        let t36_inv_iw: f64 = 1.0 / iw;
+        let t2: f64 = (b * hrcf) + (a * hrcr);
+        let t3_inv: f64 = 1.0 / (a + b);
+        let t4_hphi: f64 = hs - (t2 * t3_inv);
+        let t5_inv_tr: f64 = 1.0 / tr;
+        let t6_sq_re: f64 = re * re;
+        let t7: f64 = 2.0 * a;
+        let t8: f64 = 2.0 * b;
+        let t9_inv: f64 = 1.0 / (t7 + t8);
+        let t10_inv_calspan_a2: f64 = 1.0 / calspan_a2;
+        let t11_sq_calspan_cs_fz: f64 = calspan_cs_fz * calspan_cs_fz;
+        let t12_inv_mu0: f64 = 1.0 / mu0;
+        let t13_inv_mu0: f64 = t12_inv_mu0 * t12_inv_mu0 * t12_inv_mu0;
+        let t14_inv_mu0: f64 = t12_inv_mu0 * t12_inv_mu0;
+        let t15_inv_spin_guard: f64 = 1.0 / spin_guard;
+        let t16: f64 = (a * ksf * 2.0) - (b * ksr * 2.0);
+        let t17: f64 = (a * csf * 2.0) - (b * csr * 2.0);
+        let t18: f64 = tf * ksf * (-0.5);
+        let t19: f64 = tf * ksf * 0.5;
+        let t20_sq_a: f64 = a * a;
+        let t21_sq_b: f64 = b * b;
+        let t22: f64 = -(2.0 * ksf * t20_sq_a) - (2.0 * ksr * t21_sq_b);
+        let t23: f64 = -(2.0 * csf * t20_sq_a) - (2.0 * csr * t21_sq_b);
+        let t24_sq_tf: f64 = tf * tf;
+        let t25_sq_tr: f64 = tr * tr;
+        let t26: f64 = (ms * g * roll_gravity * t4_hphi) - karb - (0.5 * ksf * t24_sq_tf)
+            - (0.5 * ksr * t25_sq_tr);
+        let t27: f64 = -(0.5 * csf * t24_sq_tf) - (0.5 * csr * t25_sq_tr);
+        let t28_inv_tf: f64 = t1_inv_tf * t1_inv_tf;
+        let t29: f64 = karb * t1_inv_tf;
+        let t30: f64 = t19 + t29;
+        let t31: f64 = t18 - (karb * t1_inv_tf);
+        let t32_inv_ms: f64 = 1.0 / ms;
+        let t33_inv: f64 = 1.0 / (ms + (2.0 * muf) + (2.0 * mur));
+        let t34_inv_iyy: f64 = 1.0 / iyy;
+        let t35_inv_mur: f64 = 1.0 / mur;
+        let t36_inv_muf: f64 = 1.0 / muf;
+        let t37_inv_ixx: f64 = 1.0 / ixx;
+        let t38_inv_iw: f64 = 1.0 / iw;
+        let t39_inv_izz: f64 = 1.0 / izz;
+        let t40: f64 = (-2.0) * ksr;
+        let t41: f64 = -(karb * t28_inv_tf);
+        let t42: f64 = karb * t28_inv_tf;
+        let t43: f64 = (-2.0) * csr;
+        let t44_sq_mu0: f64 = mu0 * mu0;
+        let t45_inv: f64 = t3_inv * t3_inv;
+        let t46: f64 = t2 * t45_inv;
+        let t47: f64 = t46 - (hrcr * t3_inv);
+        let t48: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t45_inv;
+        let t49: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t45_inv;
+        let t50: f64 = ms * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let t51_inv: f64 = t9_inv * t9_inv;
+        let t52: f64 = -(ms * b * g * t51_inv);
+        let t53: f64 = ms * g * t9_inv;
+        let t54: f64 = ms * g * 0.5 * t9_inv;
+        let t55: f64 = -(ms * a * g * t51_inv);
+        let t56: f64 = t46 - (hrcf * t3_inv);
+        let t57: f64 = ms * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let t58: f64 = 0.5 * ksf;
+        let t59_inv_tf: f64 = t1_inv_tf * t1_inv_tf * t1_inv_tf;
+        let t60: f64 = (-0.5) * ksf;
+        let t61_inv_tr: f64 = t5_inv_tr * t5_inv_tr;
+        let t62_inv_steering_ratio: f64 = t0_inv_steering_ratio * t0_inv_steering_ratio;
+        let t63_inv_calspan_a2: f64 = t10_inv_calspan_a2 * t10_inv_calspan_a2;
+        let t64_inv_spin_guard: f64 = t15_inv_spin_guard * t15_inv_spin_guard;
+        let t65_inv: f64 = t33_inv * t33_inv;
         let k0_inv_steering_ratio: f64 = t0_inv_steering_ratio;
         let k1_y_fl: f64 = 0.5 * tf;
         let k2_y_fr: f64 = (-0.5) * tf;
         let k3_y_rl: f64 = 0.5 * tr;
         let k4_y_rr: f64 = (-0.5) * tr;
-        let k5_sq_speed_guard: f64 = speed_guard * speed_guard;
-        let k6_sq_re: f64 = t5_sq_re;
-        let k7: f64 = 0.5 * re;
-        let k8_fz0_fl: f64 = (ms * b * g * t7_inv) + (muf * g);
-        let k9_sq_force_guard: f64 = force_guard * force_guard;
-        let k10: f64 = 0.5 * kt;
-        let k11: f64 = (ms * b * g * 0.5 * t7_inv) + (muf * g * 0.5);
-        let k12: f64 = calspan_a1 * t8_inv_calspan_a2;
-        let k13_sq_calspan_cs_fz: f64 = t9_sq_calspan_cs_fz;
-        let k14: f64 = 0.48447307312968463 * calspan_c1 * t11_inv_mu0;
-        let k15: f64 = 0.6168502750680849 * calspan_c2 * t12_inv_mu0;
-        let k16_inv_mu0: f64 = t10_inv_mu0;
-        let k17: f64 = 0.6168502750680849 * calspan_c3 * t12_inv_mu0;
-        let k18: f64 = 0.7853981633974483 * calspan_c4 * t10_inv_mu0;
-        let k19_fz0_rl: f64 = (ms * a * g * t7_inv) + (mur * g);
-        let k20: f64 = (ms * a * g * 0.5 * t7_inv) + (mur * g * 0.5);
-        let k21_inv_spin_guard: f64 = t13_inv_spin_guard;
-        let k22: f64 = re * frr;
-        let k23: f64 = t14;
-        let k24: f64 = t15;
-        let k25: f64 = a * ksf;
-        let k26: f64 = b * ksr;
-        let k27: f64 = a * csf;
-        let k28: f64 = b * csr;
-        let k29: f64 = t20;
-        let k30: f64 = t21;
-        let k31: f64 = t16;
-        let k32: f64 = t17;
-        let k33: f64 = tr * ksr * (-0.5);
-        let k34: f64 = tr * ksr * 0.5;
-        let k35: f64 = tf * csf * (-0.5);
-        let k36: f64 = tf * csf * 0.5;
-        let k37: f64 = tr * csr * (-0.5);
-        let k38: f64 = tr * csr * 0.5;
-        let k39: f64 = t27;
-        let k40: f64 = t24;
-        let k41: f64 = t25;
-        let k42: f64 = karb * t26_inv_tf;
-        let k43: f64 = t28;
-        let k44: f64 = t29;
-        let k45: f64 = ms * hs;
-        let k46: f64 = ms * t3_hphi;
-        let k47: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv;
-        let k48: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr;
-        let k49: f64 = -ms - (2.0 * muf) - (2.0 * mur);
-        let k50_inv_ms: f64 = t30_inv_ms;
-        let k51_inv: f64 = t31_inv;
-        let k52: f64 = ms * hs * t31_inv;
-        let k53_inv_iyy: f64 = t32_inv_iyy;
-        let k54: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t31_inv;
-        let k55_inv_mur: f64 = t33_inv_mur;
-        let k56: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t31_inv;
-        let k57_inv_muf: f64 = t34_inv_muf;
-        let k58: f64 = ms * t3_hphi * t31_inv;
-        let k59_inv_ixx: f64 = t35_inv_ixx;
-        let k60_inv_iw: f64 = t36_inv_iw;
-        let k61_inv_izz: f64 = 1.0 / izz;
-        let k62: f64 = (-0.5) * kt;
-        let k63: f64 = calspan_a1 * t8_inv_calspan_a2 * (-2.0);
-        let k64: f64 = 2.0 * t9_sq_calspan_cs_fz;
-        let k65: f64 = calspan_c1 * t11_inv_mu0 * 0.7267096096945269;
-        let k66: f64 = calspan_c1 * t11_inv_mu0 * (-1.4534192193890538);
-        let k67: f64 = calspan_c2 * t12_inv_mu0 * (-1.2337005501361697);
-        let k68: f64 = 0.5 * t10_inv_mu0;
-        let k69: f64 = calspan_c3 * t12_inv_mu0 * (-1.2337005501361697);
-        let k70: f64 = calspan_c4 * t10_inv_mu0 * 0.39269908169872414;
-        let k71: f64 = calspan_c4 * t10_inv_mu0 * (-0.7853981633974483);
-        let k72: f64 = 0.5 * mu0;
-        let k73: f64 = (-0.5) * mu0;
-        let k74: f64 = -(a * ksf);
-        let k75: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t31_inv
-            * t33_inv_mur;
-        let k76: f64 = -ksf - kt - (karb * t26_inv_tf);
-        let k77: f64 = -ksr - kt;
-        let k78: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t31_inv
-            * t34_inv_muf;
-        let k79: f64 = 0.5 * t5_sq_re;
-        let k80: f64 = re * t9_sq_calspan_cs_fz * (-2.0);
-        let k81: f64 = (-2.0) * t9_sq_calspan_cs_fz;
-        let k82: f64 = mu0 * calspan_kmu;
-        let k83: f64 = (-2.0) * re;
-        let k84: f64 = mu0 * t9_sq_calspan_cs_fz;
-        let k85: f64 = re * calspan_cs_fz;
-        let k86: f64 = re * frr * t13_inv_spin_guard;
-        let k87: f64 = ms * hs * t31_inv * t32_inv_iyy;
-        let k88: f64 = ms * t3_hphi * t31_inv * t35_inv_ixx;
-        let k89: f64 = mu0 * calspan_kmu * 0.5;
-        let k90: f64 = 2.0 * mu0;
-        let k91: f64 = (-2.0) * mu0;
-        let k92: f64 = mu0 * calspan_kmu * (-0.5);
-        let k93: f64 = re * t36_inv_iw;
-        let k94: f64 = (-2.0) * b;
-        let k95: f64 = 0.5 * (mu0 * mu0);
-        let k96: f64 = t6;
-        let k97: f64 = tr * t9_sq_calspan_cs_fz;
-        let k98: f64 = tr * mu0;
-        let k99: f64 = tr * calspan_cs_fz * 0.5;
-        let k100: f64 = tr * calspan_cs_fz * (-0.5);
-        let k101: f64 = b * mu0;
-        let k102: f64 = tr * mu0 * 0.5;
-        let k103: f64 = tr * mu0 * (-0.5);
-        let k104: f64 = 0.5 * tf * t0_inv_steering_ratio;
-        let k105: f64 = a * t0_inv_steering_ratio;
-        let k106: f64 = tf * t0_inv_steering_ratio * (-0.5);
-        let k107: f64 = t30_inv_ms * (-(2.0 * ksf) - (2.0 * ksr));
-        let k108: f64 = t14 * t30_inv_ms;
-        let k109: f64 = ksf * t30_inv_ms;
-        let k110: f64 = ksr * t30_inv_ms;
-        let k111: f64 = t30_inv_ms * (-(2.0 * csf) - (2.0 * csr));
-        let k112: f64 = t15 * t30_inv_ms;
-        let k113: f64 = csf * t30_inv_ms;
-        let k114: f64 = csr * t30_inv_ms;
-        let k115: f64 = t14 * t32_inv_iyy;
-        let k116: f64 = t20 * t32_inv_iyy;
-        let k117: f64 = t15 * t32_inv_iyy;
-        let k118: f64 = t21 * t32_inv_iyy;
-        let k119: f64 = -(a * csf * t32_inv_iyy);
-        let k120: f64 = b * csr * t32_inv_iyy;
-        let k121: f64 = t24 * t35_inv_ixx;
-        let k122: f64 = t25 * t35_inv_ixx;
-        let k123: f64 = tf * csf * 0.5 * t35_inv_ixx;
-        let k124: f64 = tf * csf * (-0.5) * t35_inv_ixx;
-        let k125: f64 = tr * csr * 0.5 * t35_inv_ixx;
-        let k126: f64 = tr * csr * (-0.5) * t35_inv_ixx;
-        let k127: f64 = ksf * t34_inv_muf;
-        let k128: f64 = -(a * ksf * t34_inv_muf);
-        let k129: f64 = t28 * t34_inv_muf;
-        let k130: f64 = csf * t34_inv_muf;
-        let k131: f64 = -(a * csf * t34_inv_muf);
-        let k132: f64 = tf * csf * 0.5 * t34_inv_muf;
-        let k133: f64 = -(csf * t34_inv_muf);
-        let k134: f64 = t29 * t34_inv_muf;
-        let k135: f64 = tf * csf * (-0.5) * t34_inv_muf;
-        let k136: f64 = ksr * t33_inv_mur;
-        let k137: f64 = b * ksr * t33_inv_mur;
-        let k138: f64 = tr * ksr * 0.5 * t33_inv_mur;
-        let k139: f64 = csr * t33_inv_mur;
-        let k140: f64 = b * csr * t33_inv_mur;
-        let k141: f64 = tr * csr * 0.5 * t33_inv_mur;
-        let k142: f64 = -(csr * t33_inv_mur);
-        let k143: f64 = tr * ksr * (-0.5) * t33_inv_mur;
-        let k144: f64 = tr * csr * (-0.5) * t33_inv_mur;
+        let k5_inv_tf: f64 = t1_inv_tf;
+        let k6_sq_speed_guard: f64 = speed_guard * speed_guard;
+        let k7_sq_re: f64 = t6_sq_re;
+        let k8: f64 = 0.5 * re;
+        let k9_fz0_fl: f64 = (ms * b * g * t9_inv) + (muf * g);
+        let k10_sq_force_guard: f64 = force_guard * force_guard;
+        let k11: f64 = 0.5 * kt;
+        let k12: f64 = (ms * b * g * 0.5 * t9_inv) + (muf * g * 0.5);
+        let k13: f64 = calspan_a1 * t10_inv_calspan_a2;
+        let k14_sq_calspan_cs_fz: f64 = t11_sq_calspan_cs_fz;
+        let k15: f64 = 0.48447307312968463 * calspan_c1 * t13_inv_mu0;
+        let k16: f64 = 0.6168502750680849 * calspan_c2 * t14_inv_mu0;
+        let k17_inv_mu0: f64 = t12_inv_mu0;
+        let k18: f64 = 0.6168502750680849 * calspan_c3 * t14_inv_mu0;
+        let k19: f64 = 0.7853981633974483 * calspan_c4 * t12_inv_mu0;
+        let k20_fz0_rl: f64 = (ms * a * g * t9_inv) + (mur * g);
+        let k21: f64 = (ms * a * g * 0.5 * t9_inv) + (mur * g * 0.5);
+        let k22_inv_spin_guard: f64 = t15_inv_spin_guard;
+        let k23: f64 = re * frr;
+        let k24: f64 = t16;
+        let k25: f64 = t17;
+        let k26: f64 = a * ksf;
+        let k27: f64 = b * ksr;
+        let k28: f64 = a * csf;
+        let k29: f64 = b * csr;
+        let k30: f64 = t22;
+        let k31: f64 = t23;
+        let k32: f64 = t18;
+        let k33: f64 = t19;
+        let k34: f64 = tr * ksr * (-0.5);
+        let k35: f64 = tr * ksr * 0.5;
+        let k36: f64 = tf * csf * (-0.5);
+        let k37: f64 = tf * csf * 0.5;
+        let k38: f64 = tr * csr * (-0.5);
+        let k39: f64 = tr * csr * 0.5;
+        let k40: f64 = t29;
+        let k41: f64 = t26;
+        let k42: f64 = t27;
+        let k43: f64 = t42;
+        let k44: f64 = t30;
+        let k45: f64 = t31;
+        let k46: f64 = ms * hs;
+        let k47: f64 = ms * t4_hphi;
+        let k48: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let k49: f64 = ms * a * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let k50: f64 = -ms - (2.0 * muf) - (2.0 * mur);
+        let k51_inv_ms: f64 = t32_inv_ms;
+        let k52_inv: f64 = t33_inv;
+        let k53: f64 = ms * hs * t33_inv;
+        let k54_inv_iyy: f64 = t34_inv_iyy;
+        let k55: f64 = ms * a * hrcr * link_forces * t3_inv * t5_inv_tr * t33_inv;
+        let k56_inv_mur: f64 = t35_inv_mur;
+        let k57: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t3_inv * t33_inv;
+        let k58_inv_muf: f64 = t36_inv_muf;
+        let k59: f64 = ms * t4_hphi * t33_inv;
+        let k60_inv_ixx: f64 = t37_inv_ixx;
+        let k61_inv_iw: f64 = t38_inv_iw;
+        let k62_inv_izz: f64 = t39_inv_izz;
+        let k63: f64 = (-0.5) * kt;
+        let k64: f64 = calspan_a1 * t10_inv_calspan_a2 * (-2.0);
+        let k65: f64 = 2.0 * t11_sq_calspan_cs_fz;
+        let k66: f64 = calspan_c1 * t13_inv_mu0 * 0.7267096096945269;
+        let k67: f64 = calspan_c1 * t13_inv_mu0 * (-1.4534192193890538);
+        let k68: f64 = calspan_c2 * t14_inv_mu0 * (-1.2337005501361697);
+        let k69: f64 = 0.5 * t12_inv_mu0;
+        let k70: f64 = calspan_c3 * t14_inv_mu0 * (-1.2337005501361697);
+        let k71: f64 = calspan_c4 * t12_inv_mu0 * 0.39269908169872414;
+        let k72: f64 = calspan_c4 * t12_inv_mu0 * (-0.7853981633974483);
+        let k73: f64 = 0.5 * mu0;
+        let k74: f64 = (-0.5) * mu0;
+        let k75: f64 = -(a * ksf);
+        let k76: f64 = ms * a * hrcr * link_forces * t3_inv * t5_inv_tr * t33_inv
+            * t35_inv_mur;
+        let k77: f64 = -ksf - kt + t41;
+        let k78: f64 = -ksr - kt;
+        let k79: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t3_inv * t33_inv
+            * t36_inv_muf;
+        let k80: f64 = 0.5 * t6_sq_re;
+        let k81: f64 = re * t11_sq_calspan_cs_fz * (-2.0);
+        let k82: f64 = (-2.0) * t11_sq_calspan_cs_fz;
+        let k83: f64 = mu0 * calspan_kmu;
+        let k84: f64 = (-2.0) * re;
+        let k85: f64 = mu0 * t11_sq_calspan_cs_fz;
+        let k86: f64 = re * calspan_cs_fz;
+        let k87: f64 = re * frr * t15_inv_spin_guard;
+        let k88: f64 = ms * hs * t33_inv * t34_inv_iyy;
+        let k89: f64 = ms * t4_hphi * t33_inv * t37_inv_ixx;
+        let k90: f64 = mu0 * calspan_kmu * 0.5;
+        let k91: f64 = 2.0 * mu0;
+        let k92: f64 = (-2.0) * mu0;
+        let k93: f64 = mu0 * calspan_kmu * (-0.5);
+        let k94: f64 = re * t38_inv_iw;
+        let k95: f64 = (-2.0) * b;
+        let k96: f64 = 0.5 * t44_sq_mu0;
+        let k97: f64 = t8;
+        let k98: f64 = tr * t11_sq_calspan_cs_fz;
+        let k99: f64 = tr * mu0;
+        let k100: f64 = tr * calspan_cs_fz * 0.5;
+        let k101: f64 = tr * calspan_cs_fz * (-0.5);
+        let k102: f64 = b * mu0;
+        let k103: f64 = tr * mu0 * 0.5;
+        let k104: f64 = tr * mu0 * (-0.5);
+        let k105: f64 = 0.5 * tf * t0_inv_steering_ratio;
+        let k106: f64 = a * t0_inv_steering_ratio;
+        let k107: f64 = tf * t0_inv_steering_ratio * (-0.5);
+        let k108: f64 = hs * t33_inv;
+        let k109: f64 = g * roll_gravity * t4_hphi;
+        let k110_hphi: f64 = t4_hphi;
+        let k111: f64 = t33_inv * ((t2 * t3_inv) - hs);
+        let k112: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let k113: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv * t33_inv;
+        let k114: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let k115: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr * t33_inv;
+        let k116: f64 = b * g * 0.5 * t9_inv;
+        let k117: f64 = a * g * 0.5 * t9_inv;
+        let k118_inv_ms: f64 = t32_inv_ms * t32_inv_ms;
+        let k119: f64 = 0.5 * g;
+        let k120: f64 = (-2.0) * t33_inv;
+        let k121_inv_ixx: f64 = t37_inv_ixx * t37_inv_ixx;
+        let k122_inv_iyy: f64 = t34_inv_iyy * t34_inv_iyy;
+        let k123_inv_izz: f64 = t39_inv_izz * t39_inv_izz;
+        let k124: f64 = 2.0 * ksf;
+        let k125: f64 = 2.0 * csf;
+        let k126: f64 = a * ksf * (-4.0);
+        let k127: f64 = a * csf * (-4.0);
+        let k128: f64 = ms * g * roll_gravity * t47;
+        let k129: f64 = ms * t47;
+        let k130: f64 = ms * t33_inv * t47;
+        let k131: f64 = t48;
+        let k132: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t33_inv * t45_inv;
+        let k133: f64 = t50;
+        let k134: f64 = t49;
+        let k135: f64 = t33_inv * (t49 - (ms * hrcr * link_forces * t3_inv * t5_inv_tr));
+        let k136: f64 = t33_inv
+            * (t50 - (ms * a * hrcr * link_forces * t5_inv_tr * t45_inv));
+        let k137: f64 = ms * b * g * t51_inv;
+        let k138: f64 = t52;
+        let k139: f64 = t53 - (ms * a * g * 2.0 * t51_inv);
+        let k140: f64 = t54 + t55;
+        let k141: f64 = t40;
+        let k142: f64 = t43;
+        let k143: f64 = b * ksr * (-4.0);
+        let k144: f64 = b * csr * (-4.0);
+        let k145: f64 = ms * g * roll_gravity * t56;
+        let k146: f64 = ms * t56;
+        let k147: f64 = ms * t33_inv * t56;
+        let k148: f64 = t57;
+        let k149: f64 = t33_inv * (t48 - (ms * hrcf * link_forces * t1_inv_tf * t3_inv));
+        let k150: f64 = t33_inv
+            * (t57 - (ms * b * hrcf * link_forces * t1_inv_tf * t45_inv));
+        let k151: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t33_inv * t45_inv;
+        let k152: f64 = t53 - (ms * b * g * 2.0 * t51_inv);
+        let k153: f64 = t52 + t54;
+        let k154: f64 = ms * a * g * t51_inv;
+        let k155: f64 = t55;
+        let k156: f64 = t60;
+        let k157: f64 = t58;
+        let k158: f64 = (-0.5) * csf;
+        let k159: f64 = 0.5 * csf;
+        let k160: f64 = tf * ksf;
+        let k161: f64 = tf * csf;
+        let k162: f64 = 2.0 * karb * t59_inv_tf;
+        let k163: f64 = t41 + t58;
+        let k164: f64 = ms * b * hrcf * link_forces * t3_inv * t28_inv_tf;
+        let k165: f64 = ms * b * hrcf * link_forces * t3_inv * t28_inv_tf * t33_inv;
+        let k166: f64 = (-2.0) * karb * t59_inv_tf;
+        let k167: f64 = t42 + t60;
+        let k168: f64 = 0.5 * calspan_cs_fz;
+        let k169: f64 = (-0.5) * calspan_cs_fz;
+        let k170: f64 = (-0.5) * ksr;
+        let k171: f64 = 0.5 * ksr;
+        let k172: f64 = (-0.5) * csr;
+        let k173: f64 = 0.5 * csr;
+        let k174: f64 = tr * ksr;
+        let k175: f64 = tr * csr;
+        let k176: f64 = ms * a * hrcr * link_forces * t3_inv * t61_inv_tr;
+        let k177: f64 = ms * a * hrcr * link_forces * t3_inv * t33_inv * t61_inv_tr;
+        let k178: f64 = ms * t33_inv;
+        let k179: f64 = ms * g * roll_gravity;
+        let k180: f64 = ms * b * g * roll_gravity * t3_inv;
+        let k181: f64 = ms * b * t3_inv;
+        let k182: f64 = ms * b * t3_inv * t33_inv;
+        let k183: f64 = ms * b * link_forces * t1_inv_tf * t3_inv;
+        let k184: f64 = ms * b * link_forces * t1_inv_tf * t3_inv * t33_inv;
+        let k185: f64 = ms * a * g * roll_gravity * t3_inv;
+        let k186: f64 = ms * a * t3_inv;
+        let k187: f64 = ms * a * t3_inv * t33_inv;
+        let k188: f64 = ms * a * link_forces * t3_inv * t5_inv_tr;
+        let k189: f64 = ms * a * link_forces * t3_inv * t5_inv_tr * t33_inv;
+        let k190: f64 = t7;
+        let k191: f64 = (-2.0) * t20_sq_a;
+        let k192: f64 = (-0.5) * t24_sq_tf;
+        let k193: f64 = (-2.0) * t21_sq_b;
+        let k194: f64 = (-0.5) * t25_sq_tr;
+        let k195_inv_tf: f64 = t28_inv_tf;
+        let k196_inv_iw: f64 = t38_inv_iw * t38_inv_iw;
+        let k197_inv_steering_ratio: f64 = t62_inv_steering_ratio;
+        let k198: f64 = (-0.5) * tf * t62_inv_steering_ratio;
+        let k199: f64 = a * t62_inv_steering_ratio;
+        let k200: f64 = 0.5 * tf * t62_inv_steering_ratio;
+        let k201: f64 = ms * roll_gravity * t4_hphi;
+        let k202: f64 = muf + (ms * b * t9_inv);
+        let k203: f64 = (ms * b * 0.5 * t9_inv) + (0.5 * muf);
+        let k204: f64 = mur + (ms * a * t9_inv);
+        let k205: f64 = (ms * a * 0.5 * t9_inv) + (0.5 * mur);
+        let k206: f64 = ms * b * hrcf * t1_inv_tf * t3_inv;
+        let k207: f64 = ms * b * hrcf * t1_inv_tf * t3_inv * t33_inv;
+        let k208: f64 = ms * a * hrcr * t3_inv * t5_inv_tr;
+        let k209: f64 = ms * a * hrcr * t3_inv * t5_inv_tr * t33_inv;
+        let k210: f64 = 2.0 * calspan_a1;
+        let k211: f64 = 2.0 * calspan_a0;
+        let k212_inv_calspan_a2: f64 = t10_inv_calspan_a2;
+        let k213: f64 = calspan_c1 * t13_inv_mu0 * 1.4534192193890538;
+        let k214: f64 = calspan_c2 * t14_inv_mu0 * 1.2337005501361697;
+        let k215: f64 = calspan_c3 * t14_inv_mu0 * 1.2337005501361697;
+        let k216_sq_mu0: f64 = t44_sq_mu0;
+        let k217: f64 = 2.0 * calspan_a1 * t63_inv_calspan_a2;
+        let k218: f64 = calspan_a1 * calspan_c1 * t13_inv_mu0 * 1.4534192193890538
+            * t63_inv_calspan_a2;
+        let k219: f64 = calspan_a1 * calspan_c2 * t14_inv_mu0 * 1.2337005501361697
+            * t63_inv_calspan_a2;
+        let k220: f64 = calspan_a1 * t12_inv_mu0 * t63_inv_calspan_a2;
+        let k221: f64 = calspan_a1 * calspan_c3 * t14_inv_mu0 * 1.2337005501361697
+            * t63_inv_calspan_a2;
+        let k222: f64 = calspan_a1 * calspan_c4 * 0.7853981633974483 * t12_inv_mu0
+            * t63_inv_calspan_a2;
+        let k223: f64 = calspan_a1 * mu0 * t63_inv_calspan_a2;
+        let k224: f64 = calspan_a1 * t44_sq_mu0 * t63_inv_calspan_a2;
+        let k225: f64 = calspan_a1 * t63_inv_calspan_a2;
+        let k226: f64 = -(ms * b * g * 0.5 * t9_inv) - (muf * g * 0.5);
+        let k227: f64 = calspan_cs_fz * calspan_c1 * t13_inv_mu0 * 1.4534192193890538;
+        let k228: f64 = calspan_cs_fz * calspan_c2 * t14_inv_mu0 * 1.2337005501361697;
+        let k229: f64 = calspan_cs_fz * t12_inv_mu0;
+        let k230: f64 = calspan_cs_fz * calspan_c3 * t14_inv_mu0 * 1.2337005501361697;
+        let k231: f64 = calspan_cs_fz * calspan_c4 * 0.7853981633974483 * t12_inv_mu0;
+        let k232: f64 = calspan_cs_fz * mu0;
+        let k233: f64 = calspan_cs_fz * t44_sq_mu0;
+        let k234: f64 = -(ms * a * g * 0.5 * t9_inv) - (mur * g * 0.5);
+        let k235: f64 = (-1.4534192193890538) * calspan_c1
+            * (t12_inv_mu0 * t12_inv_mu0 * t12_inv_mu0 * t12_inv_mu0);
+        let k236: f64 = calspan_c2 * t13_inv_mu0 * (-1.2337005501361697);
+        let k237_inv_mu0: f64 = t14_inv_mu0;
+        let k238: f64 = calspan_c3 * t13_inv_mu0 * (-1.2337005501361697);
+        let k239: f64 = calspan_c4 * t14_inv_mu0 * (-0.7853981633974483);
+        let k240: f64 = (-0.48447307312968463) * t14_inv_mu0;
+        let k241: f64 = 0.48447307312968463 * t14_inv_mu0;
+        let k242: f64 = (-0.6168502750680849) * t12_inv_mu0;
+        let k243: f64 = 0.6168502750680849 * t12_inv_mu0;
+        let k244: f64 = t11_sq_calspan_cs_fz * t44_sq_mu0;
+        let k245: f64 = (-2.0) * speed_guard;
+        let k246: f64 = speed_guard * t11_sq_calspan_cs_fz;
+        let k247: f64 = 2.0 * speed_guard;
+        let k248: f64 = mu0 * speed_guard;
+        let k249: f64 = calspan_cs_fz * speed_guard * 0.5;
+        let k250: f64 = (-0.5) * speed_guard;
+        let k251: f64 = drag * speed_guard;
+        let k252: f64 = 0.5 * force_guard;
+        let k253: f64 = calspan_cs_fz * force_guard * 0.5;
+        let k254: f64 = calspan_a1 * force_guard * 0.5;
+        let k255: f64 = calspan_a1 * force_guard * t10_inv_calspan_a2;
+        let k256: f64 = force_guard * t11_sq_calspan_cs_fz;
+        let k257: f64 = 2.0 * force_guard;
+        let k258: f64 = calspan_cs_fz * force_guard * (-0.5);
+        let k259: f64 = calspan_c1 * force_guard * t13_inv_mu0 * (-0.7267096096945269);
+        let k260: f64 = calspan_c2 * force_guard * t14_inv_mu0 * (-0.6168502750680849);
+        let k261: f64 = (-0.5) * force_guard * t12_inv_mu0;
+        let k262: f64 = calspan_c3 * force_guard * t14_inv_mu0 * (-0.6168502750680849);
+        let k263: f64 = calspan_c4 * force_guard * t12_inv_mu0 * (-0.39269908169872414);
+        let k264: f64 = mu0 * force_guard * (-0.5);
+        let k265: f64 = mu0 * force_guard * 0.5;
+        let k266: f64 = re * frr * force_guard * (-0.5);
+        let k267_inv_spin_guard: f64 = t64_inv_spin_guard;
+        let k268: f64 = re * frr * t64_inv_spin_guard;
+        let k269: f64 = ms * g * t4_hphi * t37_inv_ixx;
+        let k270_inv: f64 = t65_inv;
+        let k271: f64 = (-2.0) * t65_inv;
+        let k272: f64 = ms * hs * t65_inv;
+        let k273: f64 = ms * hs * 2.0 * t65_inv;
+        let k274: f64 = t4_hphi * t33_inv;
+        let k275: f64 = ms * t4_hphi * t65_inv;
+        let k276: f64 = t32_inv_ms * (t40 - (2.0 * ksf));
+        let k277: f64 = t16 * t32_inv_ms;
+        let k278: f64 = ksf * t32_inv_ms;
+        let k279: f64 = ksr * t32_inv_ms;
+        let k280: f64 = t32_inv_ms * (t43 - (2.0 * csf));
+        let k281: f64 = t17 * t32_inv_ms;
+        let k282: f64 = csf * t32_inv_ms;
+        let k283: f64 = csr * t32_inv_ms;
+        let k284: f64 = t16 * t34_inv_iyy;
+        let k285: f64 = t22 * t34_inv_iyy;
+        let k286: f64 = t17 * t34_inv_iyy;
+        let k287: f64 = t23 * t34_inv_iyy;
+        let k288: f64 = -(a * csf * t34_inv_iyy);
+        let k289: f64 = b * csr * t34_inv_iyy;
+        let k290: f64 = t26 * t37_inv_ixx;
+        let k291: f64 = t27 * t37_inv_ixx;
+        let k292: f64 = tf * csf * 0.5 * t37_inv_ixx;
+        let k293: f64 = tf * csf * (-0.5) * t37_inv_ixx;
+        let k294: f64 = tr * csr * 0.5 * t37_inv_ixx;
+        let k295: f64 = tr * csr * (-0.5) * t37_inv_ixx;
+        let k296: f64 = ksf * t36_inv_muf;
+        let k297: f64 = -(a * ksf * t36_inv_muf);
+        let k298: f64 = t30 * t36_inv_muf;
+        let k299: f64 = csf * t36_inv_muf;
+        let k300: f64 = -(a * csf * t36_inv_muf);
+        let k301: f64 = tf * csf * 0.5 * t36_inv_muf;
+        let k302: f64 = -(csf * t36_inv_muf);
+        let k303: f64 = t31 * t36_inv_muf;
+        let k304: f64 = tf * csf * (-0.5) * t36_inv_muf;
+        let k305: f64 = ksr * t35_inv_mur;
+        let k306: f64 = b * ksr * t35_inv_mur;
+        let k307: f64 = tr * ksr * 0.5 * t35_inv_mur;
+        let k308: f64 = csr * t35_inv_mur;
+        let k309: f64 = b * csr * t35_inv_mur;
+        let k310: f64 = tr * csr * 0.5 * t35_inv_mur;
+        let k311: f64 = -(csr * t35_inv_mur);
+        let k312: f64 = tr * ksr * (-0.5) * t35_inv_mur;
+        let k313: f64 = tr * csr * (-0.5) * t35_inv_mur;
         Self {
             k0_inv_steering_ratio,
             k1_y_fl,
             k2_y_fr,
             k3_y_rl,
             k4_y_rr,
-            k5_sq_speed_guard,
-            k6_sq_re,
-            k7,
-            k8_fz0_fl,
-            k9_sq_force_guard,
-            k10,
+            k5_inv_tf,
+            k6_sq_speed_guard,
+            k7_sq_re,
+            k8,
+            k9_fz0_fl,
+            k10_sq_force_guard,
             k11,
             k12,
-            k13_sq_calspan_cs_fz,
-            k14,
+            k13,
+            k14_sq_calspan_cs_fz,
             k15,
-            k16_inv_mu0,
-            k17,
+            k16,
+            k17_inv_mu0,
             k18,
-            k19_fz0_rl,
-            k20,
-            k21_inv_spin_guard,
-            k22,
+            k19,
+            k20_fz0_rl,
+            k21,
+            k22_inv_spin_guard,
             k23,
             k24,
             k25,
@@ -1642,19 +2187,19 @@ impl Hmmwv14PublishedInvariants {
             k47,
             k48,
             k49,
-            k50_inv_ms,
-            k51_inv,
-            k52,
-            k53_inv_iyy,
-            k54,
-            k55_inv_mur,
-            k56,
-            k57_inv_muf,
-            k58,
-            k59_inv_ixx,
-            k60_inv_iw,
-            k61_inv_izz,
-            k62,
+            k50,
+            k51_inv_ms,
+            k52_inv,
+            k53,
+            k54_inv_iyy,
+            k55,
+            k56_inv_mur,
+            k57,
+            k58_inv_muf,
+            k59,
+            k60_inv_ixx,
+            k61_inv_iw,
+            k62_inv_izz,
             k63,
             k64,
             k65,
@@ -1702,7 +2247,7 @@ impl Hmmwv14PublishedInvariants {
             k107,
             k108,
             k109,
-            k110,
+            k110_hphi,
             k111,
             k112,
             k113,
@@ -1710,12 +2255,12 @@ impl Hmmwv14PublishedInvariants {
             k115,
             k116,
             k117,
-            k118,
+            k118_inv_ms,
             k119,
             k120,
-            k121,
-            k122,
-            k123,
+            k121_inv_ixx,
+            k122_inv_iyy,
+            k123_inv_izz,
             k124,
             k125,
             k126,
@@ -1737,6 +2282,175 @@ impl Hmmwv14PublishedInvariants {
             k142,
             k143,
             k144,
+            k145,
+            k146,
+            k147,
+            k148,
+            k149,
+            k150,
+            k151,
+            k152,
+            k153,
+            k154,
+            k155,
+            k156,
+            k157,
+            k158,
+            k159,
+            k160,
+            k161,
+            k162,
+            k163,
+            k164,
+            k165,
+            k166,
+            k167,
+            k168,
+            k169,
+            k170,
+            k171,
+            k172,
+            k173,
+            k174,
+            k175,
+            k176,
+            k177,
+            k178,
+            k179,
+            k180,
+            k181,
+            k182,
+            k183,
+            k184,
+            k185,
+            k186,
+            k187,
+            k188,
+            k189,
+            k190,
+            k191,
+            k192,
+            k193,
+            k194,
+            k195_inv_tf,
+            k196_inv_iw,
+            k197_inv_steering_ratio,
+            k198,
+            k199,
+            k200,
+            k201,
+            k202,
+            k203,
+            k204,
+            k205,
+            k206,
+            k207,
+            k208,
+            k209,
+            k210,
+            k211,
+            k212_inv_calspan_a2,
+            k213,
+            k214,
+            k215,
+            k216_sq_mu0,
+            k217,
+            k218,
+            k219,
+            k220,
+            k221,
+            k222,
+            k223,
+            k224,
+            k225,
+            k226,
+            k227,
+            k228,
+            k229,
+            k230,
+            k231,
+            k232,
+            k233,
+            k234,
+            k235,
+            k236,
+            k237_inv_mu0,
+            k238,
+            k239,
+            k240,
+            k241,
+            k242,
+            k243,
+            k244,
+            k245,
+            k246,
+            k247,
+            k248,
+            k249,
+            k250,
+            k251,
+            k252,
+            k253,
+            k254,
+            k255,
+            k256,
+            k257,
+            k258,
+            k259,
+            k260,
+            k261,
+            k262,
+            k263,
+            k264,
+            k265,
+            k266,
+            k267_inv_spin_guard,
+            k268,
+            k269,
+            k270_inv,
+            k271,
+            k272,
+            k273,
+            k274,
+            k275,
+            k276,
+            k277,
+            k278,
+            k279,
+            k280,
+            k281,
+            k282,
+            k283,
+            k284,
+            k285,
+            k286,
+            k287,
+            k288,
+            k289,
+            k290,
+            k291,
+            k292,
+            k293,
+            k294,
+            k295,
+            k296,
+            k297,
+            k298,
+            k299,
+            k300,
+            k301,
+            k302,
+            k303,
+            k304,
+            k305,
+            k306,
+            k307,
+            k308,
+            k309,
+            k310,
+            k311,
+            k312,
+            k313,
         }
     }
 }
@@ -1895,7 +2609,7 @@ impl Hmmwv14Published {
     /// Operation counts of the generated functions after common-subexpression
     /// elimination: the operations written, and where the code branches, how
     /// many every call performs and how many the most expensive call does.
-    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 337 ops: 27 add/sub, 280 mul, 16 div, 14 neg, 0 select, 0 calls\nrhs: 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path\njacobian_x: 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path\njacobian_u: 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path\noutputs: 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path";
+    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 756 ops: 46 add/sub, 677 mul, 16 div, 17 neg, 0 select, 0 calls\nrhs: 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path\njacobian_x: 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path\njacobian_u: 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path\noutputs: 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path";
     /// The model with the given parameters.
     pub fn new(params: Hmmwv14PublishedParams) -> Self {
         let invariants = Hmmwv14PublishedInvariants::of(&params);
@@ -2515,6 +3229,526 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         (14, 11),
         (14, 12),
     ];
+    const JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[
+        (14, 0),
+        (14, 6),
+        (14, 7),
+        (14, 13),
+        (14, 14),
+        (14, 15),
+        (14, 16),
+        (15, 0),
+        (15, 1),
+        (15, 2),
+        (15, 4),
+        (15, 6),
+        (15, 7),
+        (15, 8),
+        (15, 9),
+        (15, 10),
+        (15, 13),
+        (15, 14),
+        (15, 15),
+        (15, 16),
+        (15, 18),
+        (15, 19),
+        (15, 21),
+        (15, 22),
+        (15, 25),
+        (15, 26),
+        (15, 27),
+        (15, 28),
+        (15, 29),
+        (15, 30),
+        (15, 31),
+        (15, 32),
+        (15, 33),
+        (15, 34),
+        (15, 35),
+        (15, 36),
+        (15, 38),
+        (15, 39),
+        (16, 0),
+        (16, 1),
+        (16, 2),
+        (16, 3),
+        (16, 6),
+        (16, 7),
+        (16, 8),
+        (16, 9),
+        (16, 10),
+        (16, 11),
+        (16, 12),
+        (16, 13),
+        (16, 14),
+        (16, 15),
+        (16, 16),
+        (16, 17),
+        (16, 18),
+        (16, 19),
+        (16, 21),
+        (16, 22),
+        (16, 26),
+        (16, 27),
+        (16, 28),
+        (16, 29),
+        (16, 30),
+        (16, 31),
+        (16, 32),
+        (16, 33),
+        (16, 34),
+        (16, 35),
+        (16, 36),
+        (16, 38),
+        (16, 39),
+        (16, 41),
+        (17, 0),
+        (17, 1),
+        (17, 2),
+        (17, 6),
+        (17, 7),
+        (17, 8),
+        (17, 9),
+        (17, 11),
+        (17, 13),
+        (17, 15),
+        (17, 17),
+        (17, 18),
+        (17, 19),
+        (17, 21),
+        (17, 22),
+        (17, 23),
+        (17, 26),
+        (17, 27),
+        (17, 28),
+        (17, 29),
+        (17, 30),
+        (17, 31),
+        (17, 32),
+        (17, 33),
+        (17, 34),
+        (17, 35),
+        (17, 36),
+        (17, 38),
+        (17, 39),
+        (18, 0),
+        (18, 1),
+        (18, 2),
+        (18, 6),
+        (18, 7),
+        (18, 8),
+        (18, 9),
+        (18, 11),
+        (18, 13),
+        (18, 15),
+        (18, 17),
+        (18, 18),
+        (18, 19),
+        (18, 21),
+        (18, 22),
+        (18, 23),
+        (18, 26),
+        (18, 27),
+        (18, 28),
+        (18, 29),
+        (18, 30),
+        (18, 31),
+        (18, 32),
+        (18, 33),
+        (18, 34),
+        (18, 35),
+        (18, 36),
+        (18, 38),
+        (18, 39),
+        (19, 0),
+        (19, 1),
+        (19, 2),
+        (19, 6),
+        (19, 7),
+        (19, 8),
+        (19, 9),
+        (19, 12),
+        (19, 14),
+        (19, 16),
+        (19, 18),
+        (19, 19),
+        (19, 21),
+        (19, 22),
+        (19, 23),
+        (19, 26),
+        (19, 27),
+        (19, 28),
+        (19, 29),
+        (19, 30),
+        (19, 31),
+        (19, 32),
+        (19, 33),
+        (19, 34),
+        (19, 35),
+        (19, 36),
+        (19, 38),
+        (19, 39),
+        (20, 0),
+        (20, 1),
+        (20, 2),
+        (20, 6),
+        (20, 7),
+        (20, 8),
+        (20, 9),
+        (20, 12),
+        (20, 14),
+        (20, 16),
+        (20, 18),
+        (20, 19),
+        (20, 21),
+        (20, 22),
+        (20, 23),
+        (20, 26),
+        (20, 27),
+        (20, 28),
+        (20, 29),
+        (20, 30),
+        (20, 31),
+        (20, 32),
+        (20, 33),
+        (20, 34),
+        (20, 35),
+        (20, 36),
+        (20, 38),
+        (20, 39),
+        (21, 0),
+        (21, 1),
+        (21, 6),
+        (21, 7),
+        (21, 8),
+        (21, 18),
+        (21, 19),
+        (21, 20),
+        (21, 21),
+        (21, 22),
+        (21, 24),
+        (21, 26),
+        (21, 27),
+        (21, 28),
+        (21, 29),
+        (21, 30),
+        (21, 31),
+        (21, 32),
+        (21, 33),
+        (21, 34),
+        (21, 35),
+        (21, 36),
+        (21, 38),
+        (21, 39),
+        (21, 40),
+        (22, 0),
+        (22, 1),
+        (22, 6),
+        (22, 7),
+        (22, 8),
+        (22, 18),
+        (22, 19),
+        (22, 20),
+        (22, 21),
+        (22, 22),
+        (22, 24),
+        (22, 26),
+        (22, 27),
+        (22, 28),
+        (22, 29),
+        (22, 30),
+        (22, 31),
+        (22, 32),
+        (22, 33),
+        (22, 34),
+        (22, 35),
+        (22, 36),
+        (22, 38),
+        (22, 39),
+        (22, 40),
+        (23, 0),
+        (23, 2),
+        (23, 6),
+        (23, 7),
+        (23, 9),
+        (23, 18),
+        (23, 19),
+        (23, 20),
+        (23, 22),
+        (23, 24),
+        (23, 26),
+        (23, 27),
+        (23, 28),
+        (23, 29),
+        (23, 30),
+        (23, 31),
+        (23, 32),
+        (23, 33),
+        (23, 34),
+        (23, 35),
+        (23, 36),
+        (23, 38),
+        (23, 39),
+        (23, 40),
+        (24, 0),
+        (24, 2),
+        (24, 6),
+        (24, 7),
+        (24, 9),
+        (24, 18),
+        (24, 19),
+        (24, 20),
+        (24, 22),
+        (24, 24),
+        (24, 26),
+        (24, 27),
+        (24, 28),
+        (24, 29),
+        (24, 30),
+        (24, 31),
+        (24, 32),
+        (24, 33),
+        (24, 34),
+        (24, 35),
+        (24, 36),
+        (24, 38),
+        (24, 39),
+        (24, 40),
+        (25, 0),
+        (25, 1),
+        (25, 2),
+        (25, 6),
+        (25, 7),
+        (25, 8),
+        (25, 9),
+        (25, 18),
+        (25, 19),
+        (25, 21),
+        (25, 22),
+        (25, 25),
+        (25, 26),
+        (25, 27),
+        (25, 28),
+        (25, 29),
+        (25, 30),
+        (25, 31),
+        (25, 32),
+        (25, 33),
+        (25, 34),
+        (25, 35),
+        (25, 36),
+        (25, 38),
+        (25, 39),
+        (26, 0),
+        (26, 1),
+        (26, 2),
+        (26, 6),
+        (26, 7),
+        (26, 8),
+        (26, 9),
+        (26, 18),
+        (26, 19),
+        (26, 21),
+        (26, 22),
+        (26, 26),
+        (26, 27),
+        (26, 28),
+        (26, 29),
+        (26, 30),
+        (26, 31),
+        (26, 32),
+        (26, 33),
+        (26, 34),
+        (26, 35),
+        (26, 36),
+        (26, 38),
+        (26, 39),
+        (27, 0),
+        (27, 1),
+        (27, 2),
+        (27, 5),
+        (27, 6),
+        (27, 7),
+        (27, 8),
+        (27, 9),
+        (27, 18),
+        (27, 19),
+        (27, 21),
+        (27, 22),
+        (27, 26),
+        (27, 27),
+        (27, 28),
+        (27, 29),
+        (27, 30),
+        (27, 31),
+        (27, 32),
+        (27, 33),
+        (27, 34),
+        (27, 35),
+        (27, 36),
+        (27, 38),
+        (27, 39),
+    ];
+    const OUTPUT_JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[
+        (1, 21),
+        (2, 0),
+        (2, 1),
+        (2, 2),
+        (2, 6),
+        (2, 7),
+        (2, 8),
+        (2, 9),
+        (2, 18),
+        (2, 19),
+        (2, 21),
+        (2, 22),
+        (2, 26),
+        (2, 27),
+        (2, 28),
+        (2, 29),
+        (2, 30),
+        (2, 31),
+        (2, 32),
+        (2, 33),
+        (2, 34),
+        (2, 35),
+        (2, 36),
+        (2, 38),
+        (2, 39),
+        (3, 0),
+        (3, 1),
+        (3, 2),
+        (3, 6),
+        (3, 7),
+        (3, 8),
+        (3, 9),
+        (3, 18),
+        (3, 19),
+        (3, 21),
+        (3, 22),
+        (3, 25),
+        (3, 26),
+        (3, 27),
+        (3, 28),
+        (3, 29),
+        (3, 30),
+        (3, 31),
+        (3, 32),
+        (3, 33),
+        (3, 34),
+        (3, 35),
+        (3, 36),
+        (3, 38),
+        (3, 39),
+        (8, 0),
+        (8, 1),
+        (8, 6),
+        (8, 7),
+        (8, 18),
+        (8, 22),
+        (8, 39),
+        (9, 0),
+        (9, 1),
+        (9, 6),
+        (9, 7),
+        (9, 18),
+        (9, 22),
+        (9, 39),
+        (10, 0),
+        (10, 2),
+        (10, 6),
+        (10, 7),
+        (10, 18),
+        (10, 22),
+        (10, 39),
+        (11, 0),
+        (11, 2),
+        (11, 6),
+        (11, 7),
+        (11, 18),
+        (11, 22),
+        (11, 39),
+        (12, 0),
+        (12, 6),
+        (12, 7),
+        (12, 13),
+        (12, 14),
+        (12, 15),
+        (12, 16),
+        (13, 0),
+        (13, 1),
+        (13, 2),
+        (13, 4),
+        (13, 6),
+        (13, 7),
+        (13, 8),
+        (13, 9),
+        (13, 10),
+        (13, 13),
+        (13, 14),
+        (13, 15),
+        (13, 16),
+        (13, 18),
+        (13, 19),
+        (13, 21),
+        (13, 22),
+        (13, 25),
+        (13, 26),
+        (13, 27),
+        (13, 28),
+        (13, 29),
+        (13, 30),
+        (13, 31),
+        (13, 32),
+        (13, 33),
+        (13, 34),
+        (13, 35),
+        (13, 36),
+        (13, 38),
+        (13, 39),
+        (14, 0),
+        (14, 1),
+        (14, 2),
+        (14, 3),
+        (14, 6),
+        (14, 7),
+        (14, 8),
+        (14, 9),
+        (14, 10),
+        (14, 11),
+        (14, 12),
+        (14, 13),
+        (14, 14),
+        (14, 15),
+        (14, 16),
+        (14, 17),
+        (14, 18),
+        (14, 19),
+        (14, 21),
+        (14, 22),
+        (14, 26),
+        (14, 27),
+        (14, 28),
+        (14, 29),
+        (14, 30),
+        (14, 31),
+        (14, 32),
+        (14, 33),
+        (14, 34),
+        (14, 35),
+        (14, 36),
+        (14, 38),
+        (14, 39),
+        (14, 41),
+        (15, 6),
+        (15, 8),
+        (16, 6),
+        (16, 8),
+        (17, 7),
+        (17, 9),
+        (18, 7),
+        (18, 9),
+    ];
     #[inline]
     fn params(&self) -> &Hmmwv14PublishedParams {
         &self.params
@@ -2571,24 +3805,23 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
         let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
-        let k22: f64 = self.invariants.k22;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k22_inv_spin_guard: f64 = self.invariants.k22_inv_spin_guard;
         let k23: f64 = self.invariants.k23;
         let k24: f64 = self.invariants.k24;
         let k25: f64 = self.invariants.k25;
@@ -2616,18 +3849,19 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k47: f64 = self.invariants.k47;
         let k48: f64 = self.invariants.k48;
         let k49: f64 = self.invariants.k49;
-        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
+        let k50: f64 = self.invariants.k50;
+        let k51_inv_ms: f64 = self.invariants.k51_inv_ms;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_mur: f64 = self.invariants.k56_inv_mur;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_muf: f64 = self.invariants.k58_inv_muf;
+        let k59: f64 = self.invariants.k59;
+        let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
+        let k61_inv_iw: f64 = self.invariants.k61_inv_iw;
+        let k62_inv_izz: f64 = self.invariants.k62_inv_izz;
         let zs: f64 = x[0];
         let theta: f64 = x[1];
         let phi: f64 = x[2];
@@ -2708,119 +3942,119 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t42: f64 = -(t5 * t29_cos);
         let t43: f64 = (t30_sin * t31) + t42;
         let t44_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t34_vwx_fl * t34_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t34_vwx_fl * t34_vwx_fl) + k6_sq_speed_guard);
         let t45: f64 = t32 - (re * omega_fl) + t33;
         let t46_slip_fl: f64 = ::vehicle::math::min(slip_max, t44_rsqrt * t45);
         let t47_inv: f64 = 1.0
-            / ((omega_fl * k7)
+            / ((omega_fl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
                     )));
-        let t49_fz_raw_fl: f64 = (kt * t6) + k8_fz0_fl;
-        let t50_fz_fl: f64 = (t6 * k10)
+        let t49_fz_raw_fl: f64 = (kt * t6) + k9_fz0_fl;
+        let t50_fz_fl: f64 = (t6 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    (t49_fz_raw_fl * t49_fz_raw_fl) + k9_sq_force_guard,
-                )) + k11;
+                    (t49_fz_raw_fl * t49_fz_raw_fl) + k10_sq_force_guard,
+                )) + k12;
         let t51_c_slip: f64 = calspan_cs_fz * t50_fz_fl;
         let t52: f64 = calspan_a1 * t50_fz_fl;
         let t53_sq: f64 = t50_fz_fl * t50_fz_fl;
-        let t54: f64 = -(t53_sq * k12);
+        let t54: f64 = -(t53_sq * k13);
         let t55_cornering_stiffness: f64 = calspan_a0 + t52 + t54;
         let t57: f64 = (t43 * t43) * (t44_rsqrt * t44_rsqrt);
         let t58_sq: f64 = t46_slip_fl * t46_slip_fl;
         let t60: f64 = (t30_sin * t35) + t42;
         let t61_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t37_vwx_fr * t37_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t37_vwx_fr * t37_vwx_fr));
         let t62: f64 = t33 - (re * omega_fr) + t36;
         let t63_slip_fr: f64 = ::vehicle::math::min(slip_max, t61_rsqrt * t62);
         let t64_inv: f64 = 1.0
-            / ((omega_fr * k7)
+            / ((omega_fr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
                     )));
-        let t66_fz_raw_fr: f64 = (kt * t7) + k8_fz0_fl;
-        let t67_fz_fr: f64 = k11 + (t7 * k10)
+        let t66_fz_raw_fr: f64 = (kt * t7) + k9_fz0_fl;
+        let t67_fz_fr: f64 = k12 + (t7 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t66_fz_raw_fr * t66_fz_raw_fr),
+                    k10_sq_force_guard + (t66_fz_raw_fr * t66_fz_raw_fr),
                 ));
         let t68_c_slip: f64 = calspan_cs_fz * t67_fz_fr;
         let t69: f64 = calspan_a1 * t67_fz_fr;
         let t70_sq: f64 = t67_fz_fr * t67_fz_fr;
-        let t71: f64 = -(k12 * t70_sq);
+        let t71: f64 = -(k13 * t70_sq);
         let t72_cornering_stiffness: f64 = calspan_a0 + t69 + t71;
         let t74: f64 = (t60 * t60) * (t61_rsqrt * t61_rsqrt);
         let t75_sq: f64 = t63_slip_fr * t63_slip_fr;
         let t77_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_rl * t40_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t40_vwx_rl * t40_vwx_rl));
         let t78: f64 = vx - (re * omega_rl) + t39;
         let t79_slip_rl: f64 = ::vehicle::math::min(slip_max, t77_rsqrt * t78);
         let t80_inv: f64 = 1.0
-            / ((omega_rl * k7)
+            / ((omega_rl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
                     )));
-        let t82_fz_raw_rl: f64 = (kt * t9) + k19_fz0_rl;
-        let t83_fz_rl: f64 = (t9 * k10)
+        let t82_fz_raw_rl: f64 = (kt * t9) + k20_fz0_rl;
+        let t83_fz_rl: f64 = (t9 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t82_fz_raw_rl * t82_fz_raw_rl),
-                )) + k20;
+                    k10_sq_force_guard + (t82_fz_raw_rl * t82_fz_raw_rl),
+                )) + k21;
         let t84_c_slip: f64 = calspan_cs_fz * t83_fz_rl;
         let t85: f64 = calspan_a1 * t83_fz_rl;
         let t86_sq: f64 = t83_fz_rl * t83_fz_rl;
-        let t87: f64 = -(k12 * t86_sq);
+        let t87: f64 = -(k13 * t86_sq);
         let t88_cornering_stiffness: f64 = calspan_a0 + t85 + t87;
         let t90: f64 = t10_sq * (t77_rsqrt * t77_rsqrt);
         let t91_sq: f64 = t79_slip_rl * t79_slip_rl;
         let t93_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t41_vwx_rr * t41_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t41_vwx_rr * t41_vwx_rr));
         let t94: f64 = vx - (re * omega_rr) + t38;
         let t95_slip_rr: f64 = ::vehicle::math::min(slip_max, t93_rsqrt * t94);
         let t96_inv: f64 = 1.0
-            / ((omega_rr * k7)
+            / ((omega_rr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
                     )));
-        let t98_fz_raw_rr: f64 = (kt * t11) + k19_fz0_rl;
-        let t99_fz_rr: f64 = k20 + (t11 * k10)
+        let t98_fz_raw_rr: f64 = (kt * t11) + k20_fz0_rl;
+        let t99_fz_rr: f64 = k21 + (t11 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t98_fz_raw_rr * t98_fz_raw_rr),
+                    k10_sq_force_guard + (t98_fz_raw_rr * t98_fz_raw_rr),
                 ));
         let t100_c_slip: f64 = calspan_cs_fz * t99_fz_rr;
         let t101: f64 = calspan_a1 * t99_fz_rr;
         let t102_sq: f64 = t99_fz_rr * t99_fz_rr;
-        let t103: f64 = -(k12 * t102_sq);
+        let t103: f64 = -(k13 * t102_sq);
         let t104_cornering_stiffness: f64 = calspan_a0 + t101 + t103;
         let t106: f64 = t10_sq * (t93_rsqrt * t93_rsqrt);
         let t107_sq: f64 = t95_slip_rr * t95_slip_rr;
         let t109: f64 = a * t30_sin;
         let t110: f64 = a * t29_cos;
-        let t111: f64 = t2 * k42;
-        let t112: f64 = -(theta * k25);
-        let t113: f64 = -(theta_dot * k27);
-        let t114: f64 = theta * k26;
-        let t115: f64 = theta_dot * k28;
+        let t111: f64 = t2 * k43;
+        let t112: f64 = -(theta * k26);
+        let t113: f64 = -(theta_dot * k28);
+        let t114: f64 = theta * k27;
+        let t115: f64 = theta_dot * k29;
         let t116: f64 = (t55_cornering_stiffness * t55_cornering_stiffness) * t57;
-        let t117: f64 = t53_sq * k13_sq_calspan_cs_fz;
+        let t117: f64 = t53_sq * k14_sq_calspan_cs_fz;
         let t124: f64 = mu0 * t50_fz_fl;
         let t129: f64 = t55_cornering_stiffness * (t43 * t44_rsqrt);
         let t131: f64 = (t72_cornering_stiffness * t72_cornering_stiffness) * t74;
-        let t132: f64 = k13_sq_calspan_cs_fz * t70_sq;
+        let t132: f64 = k14_sq_calspan_cs_fz * t70_sq;
         let t139: f64 = mu0 * t67_fz_fr;
         let t144: f64 = t72_cornering_stiffness * (t60 * t61_rsqrt);
         let t146: f64 = (t88_cornering_stiffness * t88_cornering_stiffness) * t90;
-        let t147: f64 = k13_sq_calspan_cs_fz * t86_sq;
+        let t147: f64 = k14_sq_calspan_cs_fz * t86_sq;
         let t154: f64 = mu0 * t83_fz_rl;
         let t159: f64 = t88_cornering_stiffness * (t8 * t77_rsqrt);
         let t161: f64 = (t104_cornering_stiffness * t104_cornering_stiffness) * t106;
-        let t162: f64 = k13_sq_calspan_cs_fz * t102_sq;
+        let t162: f64 = k14_sq_calspan_cs_fz * t102_sq;
         let t169: f64 = mu0 * t99_fz_rr;
         let t174: f64 = t104_cornering_stiffness * (t8 * t93_rsqrt);
         let (
@@ -2849,74 +4083,74 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             let t108_total_slip: f64 = ::vehicle::math::sqrt(
                 1e-6 + ((t106 + t107_sq) * (1.0 / (1.0 + t106))),
             );
-            let t118: f64 = k9_sq_force_guard + t116
+            let t118: f64 = k10_sq_force_guard + t116
                 + ((t45 * t45) * (t47_inv * t47_inv) * t117);
             let t119_sqrt: f64 = ::vehicle::math::sqrt(t118);
             let t120_c_slip_mod: f64 = t51_c_slip
                 + (t59_total_slip * (calspan_a0 + t52 + t54 - t51_c_slip));
-            let t121: f64 = (t56_inv * t56_inv * t56_inv) * k14 * (t118 * t119_sqrt);
+            let t121: f64 = (t56_inv * t56_inv * t56_inv) * k15 * (t118 * t119_sqrt);
             let t122: f64 = (t56_inv * t56_inv) * t118;
             let t123: f64 = t56_inv * t119_sqrt;
-            let t125: f64 = ((1.0 / (1.0 + t121 + (k17 * t122) + (k18 * t123)))
+            let t125: f64 = ((1.0 / (1.0 + t121 + (k18 * t122) + (k19 * t123)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t116
+                        k10_sq_force_guard + t116
                             + (t58_sq * (t120_c_slip_mod * t120_c_slip_mod)),
                     )))
                 * (t124
                     * ((1.0 - (calspan_kmu * t59_total_slip))
-                        * (t121 + (k15 * t122) + (k16_inv_mu0 * t123))));
-            let t133: f64 = k9_sq_force_guard + t131
+                        * (t121 + (k16 * t122) + (k17_inv_mu0 * t123))));
+            let t133: f64 = k10_sq_force_guard + t131
                 + ((t62 * t62) * (t64_inv * t64_inv) * t132);
             let t134_sqrt: f64 = ::vehicle::math::sqrt(t133);
             let t135_c_slip_mod: f64 = t68_c_slip
                 + (t76_total_slip * (calspan_a0 + t69 + t71 - t68_c_slip));
-            let t136: f64 = k14 * (t73_inv * t73_inv * t73_inv) * (t133 * t134_sqrt);
+            let t136: f64 = k15 * (t73_inv * t73_inv * t73_inv) * (t133 * t134_sqrt);
             let t137: f64 = (t73_inv * t73_inv) * t133;
             let t138: f64 = t73_inv * t134_sqrt;
-            let t140: f64 = ((1.0 / (1.0 + t136 + (k17 * t137) + (k18 * t138)))
+            let t140: f64 = ((1.0 / (1.0 + t136 + (k18 * t137) + (k19 * t138)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t131
+                        k10_sq_force_guard + t131
                             + (t75_sq * (t135_c_slip_mod * t135_c_slip_mod)),
                     )))
                 * (t139
                     * ((1.0 - (calspan_kmu * t76_total_slip))
-                        * (t136 + (k15 * t137) + (k16_inv_mu0 * t138))));
-            let t148: f64 = k9_sq_force_guard + t146
+                        * (t136 + (k16 * t137) + (k17_inv_mu0 * t138))));
+            let t148: f64 = k10_sq_force_guard + t146
                 + ((t78 * t78) * (t80_inv * t80_inv) * t147);
             let t149_sqrt: f64 = ::vehicle::math::sqrt(t148);
             let t150_c_slip_mod: f64 = t84_c_slip
                 + (t92_total_slip * (calspan_a0 + t85 + t87 - t84_c_slip));
-            let t151: f64 = k14 * (t89_inv * t89_inv * t89_inv) * (t148 * t149_sqrt);
+            let t151: f64 = k15 * (t89_inv * t89_inv * t89_inv) * (t148 * t149_sqrt);
             let t152: f64 = (t89_inv * t89_inv) * t148;
             let t153: f64 = t89_inv * t149_sqrt;
-            let t155: f64 = ((1.0 / (1.0 + t151 + (k17 * t152) + (k18 * t153)))
+            let t155: f64 = ((1.0 / (1.0 + t151 + (k18 * t152) + (k19 * t153)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t146
+                        k10_sq_force_guard + t146
                             + (t91_sq * (t150_c_slip_mod * t150_c_slip_mod)),
                     )))
                 * (t154
                     * ((1.0 - (calspan_kmu * t92_total_slip))
-                        * (t151 + (k15 * t152) + (k16_inv_mu0 * t153))));
-            let t163: f64 = k9_sq_force_guard + t161
+                        * (t151 + (k16 * t152) + (k17_inv_mu0 * t153))));
+            let t163: f64 = k10_sq_force_guard + t161
                 + ((t94 * t94) * (t96_inv * t96_inv) * t162);
             let t164_sqrt: f64 = ::vehicle::math::sqrt(t163);
             let t165_c_slip_mod: f64 = t100_c_slip
                 + (t108_total_slip * (calspan_a0 + t101 + t103 - t100_c_slip));
-            let t166: f64 = k14 * (t105_inv * t105_inv * t105_inv) * (t163 * t164_sqrt);
+            let t166: f64 = k15 * (t105_inv * t105_inv * t105_inv) * (t163 * t164_sqrt);
             let t167: f64 = (t105_inv * t105_inv) * t163;
             let t168: f64 = t105_inv * t164_sqrt;
-            let t170: f64 = ((1.0 / (1.0 + t166 + (k17 * t167) + (k18 * t168)))
+            let t170: f64 = ((1.0 / (1.0 + t166 + (k18 * t167) + (k19 * t168)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t161
+                        k10_sq_force_guard + t161
                             + (t107_sq * (t165_c_slip_mod * t165_c_slip_mod)),
                     )))
                 * (t169
                     * ((1.0 - (calspan_kmu * t108_total_slip))
-                        * (t166 + (k15 * t167) + (k16_inv_mu0 * t168))));
+                        * (t166 + (k16 * t167) + (k17_inv_mu0 * t168))));
             (
                 -(t46_slip_fl * t120_c_slip_mod * t125),
                 t125 * t129,
@@ -2936,7 +4170,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t48_slip_theory_fl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t116 + (t58_sq * t117),
+                            k10_sq_force_guard + t116 + (t58_sq * t117),
                         )));
             let t127_dugoff_saturation: f64 = if t126_lambda < 1.0 {
                 t126_lambda * (2.0 - t126_lambda)
@@ -2947,7 +4181,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t65_slip_theory_fr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t131 + (t75_sq * t132),
+                            k10_sq_force_guard + t131 + (t75_sq * t132),
                         )));
             let t142_dugoff_saturation: f64 = if t141_lambda < 1.0 {
                 t141_lambda * (2.0 - t141_lambda)
@@ -2958,7 +4192,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t81_slip_theory_rl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t146 + (t91_sq * t147),
+                            k10_sq_force_guard + t146 + (t91_sq * t147),
                         )));
             let t157_dugoff_saturation: f64 = if t156_lambda < 1.0 {
                 t156_lambda * (2.0 - t156_lambda)
@@ -2969,7 +4203,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t97_slip_theory_rr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t161 + (t107_sq * t162),
+                            k10_sq_force_guard + t161 + (t107_sq * t162),
                         )));
             let t172_dugoff_saturation: f64 = if t171_lambda < 1.0 {
                 t171_lambda * (2.0 - t171_lambda)
@@ -2987,17 +4221,17 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 (1.0 + t97_slip_theory_rr) * t172_dugoff_saturation * t174,
             )
         };
-        let t176: f64 = t3 * k47;
-        let t177: f64 = t3 * k48;
+        let t176: f64 = t3 * k48;
+        let t177: f64 = t3 * k49;
         let t178: f64 = t128_fx_fl + t143_fx_fr;
         let t179: f64 = t130_fy_fl + t145_fy_fr;
         let t180: f64 = t158_fx_rl + t173_fx_rr
-            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t29_cos * t178) - (t30_sin * t179) - (t4 * k49);
+            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard))
+            + (t29_cos * t178) - (t30_sin * t179) - (t4 * k50);
         let t181: f64 = t160_fy_rl + t175_fy_rr + (t30_sin * t178) + (t29_cos * t179)
-            + (t3 * k49);
-        let t182: f64 = k54 * t181;
-        let t183: f64 = k56 * t181;
+            + (t3 * k50);
+        let t182: f64 = k55 * t181;
+        let t183: f64 = k57 * t181;
         res[0] = zs_dot;
         res[1] = theta_dot;
         res[2] = phi_dot;
@@ -3012,48 +4246,48 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[11] = (vx * t0_cos_psi) - (vy * t1_sin_psi);
         res[12] = (vx * t1_sin_psi) + (vy * t0_cos_psi);
         res[13] = r;
-        res[14] = k50_inv_ms
-            * (-t20 - t21 - t22 - t23 - t24 - t25 - t26 - t27 + (theta * k23)
-                + (theta_dot * k24));
-        res[15] = k53_inv_iyy
-            * ((k25 * (t12 + t14)) - (k26 * (t16 + t18)) + (k27 * (t13 + t15))
-                - (k28 * (t17 + t19)) + (theta * k29) + (theta_dot * k30) + (t4 * k45)
-                - (k52 * t180));
-        res[16] = k59_inv_ixx
-            * ((t12 * k31) + (t14 * k32) + (t16 * k33) + (t18 * k34) + (t13 * k35)
-                + (t15 * k36) + (t17 * k37) + (t19 * k38) + (t2 * k39) + (phi * k40)
-                + (phi_dot * k41) + (t3 * k46) + (k58 * t181));
-        res[17] = k57_inv_muf
-            * (t20 - (kt * (zu_fl - road_fl)) + t24 - t111 + t112 + t113 + (phi * k43)
-                + (phi_dot * k36) + t176 + t183);
-        res[18] = k57_inv_muf
-            * (t21 - (kt * (zu_fr - road_fr)) + t25 + t111 + t112 + t113 + (phi * k44)
-                + (phi_dot * k35) - t176 - t183);
-        res[19] = k55_inv_mur
-            * (t22 - (kt * (zu_rl - road_rl)) + t26 + t114 + t115 + (phi * k34)
-                + (phi_dot * k38) + t177 + t182);
-        res[20] = k55_inv_mur
-            * (t23 - (kt * (zu_rr - road_rr)) + t27 + t114 + t115 + (phi * k33)
-                + (phi_dot * k37) - t177 - t182);
-        res[21] = k60_inv_iw
+        res[14] = k51_inv_ms
+            * (-t20 - t21 - t22 - t23 - t24 - t25 - t26 - t27 + (theta * k24)
+                + (theta_dot * k25));
+        res[15] = k54_inv_iyy
+            * ((k26 * (t12 + t14)) - (k27 * (t16 + t18)) + (k28 * (t13 + t15))
+                - (k29 * (t17 + t19)) + (theta * k30) + (theta_dot * k31) + (t4 * k46)
+                - (k53 * t180));
+        res[16] = k60_inv_ixx
+            * ((t12 * k32) + (t14 * k33) + (t16 * k34) + (t18 * k35) + (t13 * k36)
+                + (t15 * k37) + (t17 * k38) + (t19 * k39) + (t2 * k40) + (phi * k41)
+                + (phi_dot * k42) + (t3 * k47) + (k59 * t181));
+        res[17] = k58_inv_muf
+            * (t20 - (kt * (zu_fl - road_fl)) + t24 - t111 + t112 + t113 + (phi * k44)
+                + (phi_dot * k37) + t176 + t183);
+        res[18] = k58_inv_muf
+            * (t21 - (kt * (zu_fr - road_fr)) + t25 + t111 + t112 + t113 + (phi * k45)
+                + (phi_dot * k36) - t176 - t183);
+        res[19] = k56_inv_mur
+            * (t22 - (kt * (zu_rl - road_rl)) + t26 + t114 + t115 + (phi * k35)
+                + (phi_dot * k39) + t177 + t182);
+        res[20] = k56_inv_mur
+            * (t23 - (kt * (zu_rr - road_rr)) + t27 + t114 + t115 + (phi * k34)
+                + (phi_dot * k38) - t177 - t182);
+        res[21] = k61_inv_iw
             * (drive_fl
-                - (::vehicle::math::tanh(omega_fl * k21_inv_spin_guard)
-                    * (brake_fl + (t50_fz_fl * k22))) - (re * t128_fx_fl));
-        res[22] = k60_inv_iw
+                - (::vehicle::math::tanh(omega_fl * k22_inv_spin_guard)
+                    * (brake_fl + (t50_fz_fl * k23))) - (re * t128_fx_fl));
+        res[22] = k61_inv_iw
             * (drive_fr
-                - (::vehicle::math::tanh(omega_fr * k21_inv_spin_guard)
-                    * (brake_fr + (t67_fz_fr * k22))) - (re * t143_fx_fr));
-        res[23] = k60_inv_iw
+                - (::vehicle::math::tanh(omega_fr * k22_inv_spin_guard)
+                    * (brake_fr + (t67_fz_fr * k23))) - (re * t143_fx_fr));
+        res[23] = k61_inv_iw
             * (drive_rl
-                - (::vehicle::math::tanh(omega_rl * k21_inv_spin_guard)
-                    * (brake_rl + (t83_fz_rl * k22))) - (re * t158_fx_rl));
-        res[24] = k60_inv_iw
+                - (::vehicle::math::tanh(omega_rl * k22_inv_spin_guard)
+                    * (brake_rl + (t83_fz_rl * k23))) - (re * t158_fx_rl));
+        res[24] = k61_inv_iw
             * (drive_rr
-                - (::vehicle::math::tanh(omega_rr * k21_inv_spin_guard)
-                    * (brake_rr + (t99_fz_rr * k22))) - (re * t173_fx_rr));
-        res[25] = k51_inv * t180;
-        res[26] = k51_inv * t181;
-        res[27] = k61_inv_izz
+                - (::vehicle::math::tanh(omega_rr * k22_inv_spin_guard)
+                    * (brake_rr + (t99_fz_rr * k23))) - (re * t173_fx_rr));
+        res[25] = k52_inv * t180;
+        res[26] = k52_inv * t181;
+        res[27] = k62_inv_izz
             * ((((t29_cos * k2_y_fr) + t109) * t128_fx_fl)
                 + (((t30_sin * k1_y_fl) + t110) * t130_fy_fl)
                 + ((t109 + (t29_cos * k1_y_fl)) * t143_fx_fr)
@@ -3150,23 +4384,22 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
         let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k23: f64 = self.invariants.k23;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
         let k24: f64 = self.invariants.k24;
         let k25: f64 = self.invariants.k25;
         let k26: f64 = self.invariants.k26;
@@ -3185,15 +4418,16 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k39: f64 = self.invariants.k39;
         let k40: f64 = self.invariants.k40;
         let k41: f64 = self.invariants.k41;
-        let k45: f64 = self.invariants.k45;
+        let k42: f64 = self.invariants.k42;
         let k46: f64 = self.invariants.k46;
-        let k49: f64 = self.invariants.k49;
-        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k47: f64 = self.invariants.k47;
+        let k50: f64 = self.invariants.k50;
+        let k51_inv_ms: f64 = self.invariants.k51_inv_ms;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
+        let k59: f64 = self.invariants.k59;
+        let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
         let zs: f64 = x[0];
         let theta: f64 = x[1];
         let phi: f64 = x[2];
@@ -3256,112 +4490,112 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t33: f64 = -(t4 * t20_cos);
         let t34: f64 = (t21_sin * t22) + t33;
         let t35_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t25_vwx_fl * t25_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t25_vwx_fl * t25_vwx_fl) + k6_sq_speed_guard);
         let t36: f64 = t23 - (re * omega_fl) + t24;
         let t37_slip_fl: f64 = ::vehicle::math::min(slip_max, t35_rsqrt * t36);
         let t38_inv: f64 = 1.0
-            / ((omega_fl * k7)
+            / ((omega_fl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
                     )));
-        let t40_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
-        let t41_fz_fl: f64 = (t5 * k10)
+        let t40_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
+        let t41_fz_fl: f64 = (t5 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    (t40_fz_raw_fl * t40_fz_raw_fl) + k9_sq_force_guard,
-                )) + k11;
+                    (t40_fz_raw_fl * t40_fz_raw_fl) + k10_sq_force_guard,
+                )) + k12;
         let t42_c_slip: f64 = calspan_cs_fz * t41_fz_fl;
         let t43: f64 = calspan_a1 * t41_fz_fl;
         let t44_sq: f64 = t41_fz_fl * t41_fz_fl;
-        let t45: f64 = -(t44_sq * k12);
+        let t45: f64 = -(t44_sq * k13);
         let t46_cornering_stiffness: f64 = calspan_a0 + t43 + t45;
         let t48: f64 = (t34 * t34) * (t35_rsqrt * t35_rsqrt);
         let t49_sq: f64 = t37_slip_fl * t37_slip_fl;
         let t51: f64 = (t21_sin * t26) + t33;
         let t52_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_fr * t28_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t28_vwx_fr * t28_vwx_fr));
         let t53: f64 = t24 - (re * omega_fr) + t27;
         let t54_slip_fr: f64 = ::vehicle::math::min(slip_max, t52_rsqrt * t53);
         let t55_inv: f64 = 1.0
-            / ((omega_fr * k7)
+            / ((omega_fr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
                     )));
-        let t57_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
-        let t58_fz_fr: f64 = k11 + (t6 * k10)
+        let t57_fz_raw_fr: f64 = (kt * t6) + k9_fz0_fl;
+        let t58_fz_fr: f64 = k12 + (t6 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t57_fz_raw_fr * t57_fz_raw_fr),
+                    k10_sq_force_guard + (t57_fz_raw_fr * t57_fz_raw_fr),
                 ));
         let t59_c_slip: f64 = calspan_cs_fz * t58_fz_fr;
         let t60: f64 = calspan_a1 * t58_fz_fr;
         let t61_sq: f64 = t58_fz_fr * t58_fz_fr;
-        let t62: f64 = -(k12 * t61_sq);
+        let t62: f64 = -(k13 * t61_sq);
         let t63_cornering_stiffness: f64 = calspan_a0 + t60 + t62;
         let t65: f64 = (t51 * t51) * (t52_rsqrt * t52_rsqrt);
         let t66_sq: f64 = t54_slip_fr * t54_slip_fr;
         let t68_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t31_vwx_rl * t31_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t31_vwx_rl * t31_vwx_rl));
         let t69: f64 = vx - (re * omega_rl) + t30;
         let t70_slip_rl: f64 = ::vehicle::math::min(slip_max, t68_rsqrt * t69);
         let t71_inv: f64 = 1.0
-            / ((omega_rl * k7)
+            / ((omega_rl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
                     )));
-        let t73_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
-        let t74_fz_rl: f64 = (t8 * k10)
+        let t73_fz_raw_rl: f64 = (kt * t8) + k20_fz0_rl;
+        let t74_fz_rl: f64 = (t8 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t73_fz_raw_rl * t73_fz_raw_rl),
-                )) + k20;
+                    k10_sq_force_guard + (t73_fz_raw_rl * t73_fz_raw_rl),
+                )) + k21;
         let t75_c_slip: f64 = calspan_cs_fz * t74_fz_rl;
         let t76: f64 = calspan_a1 * t74_fz_rl;
         let t77_sq: f64 = t74_fz_rl * t74_fz_rl;
-        let t78: f64 = -(k12 * t77_sq);
+        let t78: f64 = -(k13 * t77_sq);
         let t79_cornering_stiffness: f64 = calspan_a0 + t76 + t78;
         let t81: f64 = t9_sq * (t68_rsqrt * t68_rsqrt);
         let t82_sq: f64 = t70_slip_rl * t70_slip_rl;
         let t84_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t32_vwx_rr * t32_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t32_vwx_rr * t32_vwx_rr));
         let t85: f64 = vx - (re * omega_rr) + t29;
         let t86_slip_rr: f64 = ::vehicle::math::min(slip_max, t84_rsqrt * t85);
         let t87_inv: f64 = 1.0
-            / ((omega_rr * k7)
+            / ((omega_rr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
                     )));
-        let t89_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
-        let t90_fz_rr: f64 = k20 + (t10 * k10)
+        let t89_fz_raw_rr: f64 = (kt * t10) + k20_fz0_rl;
+        let t90_fz_rr: f64 = k21 + (t10 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t89_fz_raw_rr * t89_fz_raw_rr),
+                    k10_sq_force_guard + (t89_fz_raw_rr * t89_fz_raw_rr),
                 ));
         let t91_c_slip: f64 = calspan_cs_fz * t90_fz_rr;
         let t92: f64 = calspan_a1 * t90_fz_rr;
         let t93_sq: f64 = t90_fz_rr * t90_fz_rr;
-        let t94: f64 = -(k12 * t93_sq);
+        let t94: f64 = -(k13 * t93_sq);
         let t95_cornering_stiffness: f64 = calspan_a0 + t92 + t94;
         let t97: f64 = t9_sq * (t84_rsqrt * t84_rsqrt);
         let t98_sq: f64 = t86_slip_rr * t86_slip_rr;
         let t100: f64 = (t46_cornering_stiffness * t46_cornering_stiffness) * t48;
-        let t101: f64 = t44_sq * k13_sq_calspan_cs_fz;
+        let t101: f64 = t44_sq * k14_sq_calspan_cs_fz;
         let t108: f64 = mu0 * t41_fz_fl;
         let t113: f64 = t46_cornering_stiffness * (t34 * t35_rsqrt);
         let t115: f64 = (t63_cornering_stiffness * t63_cornering_stiffness) * t65;
-        let t116: f64 = k13_sq_calspan_cs_fz * t61_sq;
+        let t116: f64 = k14_sq_calspan_cs_fz * t61_sq;
         let t123: f64 = mu0 * t58_fz_fr;
         let t128: f64 = t63_cornering_stiffness * (t51 * t52_rsqrt);
         let t130: f64 = (t79_cornering_stiffness * t79_cornering_stiffness) * t81;
-        let t131: f64 = k13_sq_calspan_cs_fz * t77_sq;
+        let t131: f64 = k14_sq_calspan_cs_fz * t77_sq;
         let t138: f64 = mu0 * t74_fz_rl;
         let t143: f64 = t79_cornering_stiffness * (t7 * t68_rsqrt);
         let t145: f64 = (t95_cornering_stiffness * t95_cornering_stiffness) * t97;
-        let t146: f64 = k13_sq_calspan_cs_fz * t93_sq;
+        let t146: f64 = k14_sq_calspan_cs_fz * t93_sq;
         let t153: f64 = mu0 * t90_fz_rr;
         let t158: f64 = t95_cornering_stiffness * (t7 * t84_rsqrt);
         let (
@@ -3390,74 +4624,74 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
             let t99_total_slip: f64 = ::vehicle::math::sqrt(
                 1e-6 + ((t97 + t98_sq) * (1.0 / (1.0 + t97))),
             );
-            let t102: f64 = k9_sq_force_guard + t100
+            let t102: f64 = k10_sq_force_guard + t100
                 + ((t36 * t36) * (t38_inv * t38_inv) * t101);
             let t103_sqrt: f64 = ::vehicle::math::sqrt(t102);
             let t104_c_slip_mod: f64 = t42_c_slip
                 + (t50_total_slip * (calspan_a0 + t43 + t45 - t42_c_slip));
-            let t105: f64 = (t47_inv * t47_inv * t47_inv) * k14 * (t102 * t103_sqrt);
+            let t105: f64 = (t47_inv * t47_inv * t47_inv) * k15 * (t102 * t103_sqrt);
             let t106: f64 = (t47_inv * t47_inv) * t102;
             let t107: f64 = t47_inv * t103_sqrt;
-            let t109: f64 = ((1.0 / (1.0 + t105 + (k17 * t106) + (k18 * t107)))
+            let t109: f64 = ((1.0 / (1.0 + t105 + (k18 * t106) + (k19 * t107)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t100
+                        k10_sq_force_guard + t100
                             + (t49_sq * (t104_c_slip_mod * t104_c_slip_mod)),
                     )))
                 * (t108
                     * ((1.0 - (calspan_kmu * t50_total_slip))
-                        * (t105 + (k15 * t106) + (k16_inv_mu0 * t107))));
-            let t117: f64 = k9_sq_force_guard + t115
+                        * (t105 + (k16 * t106) + (k17_inv_mu0 * t107))));
+            let t117: f64 = k10_sq_force_guard + t115
                 + ((t53 * t53) * (t55_inv * t55_inv) * t116);
             let t118_sqrt: f64 = ::vehicle::math::sqrt(t117);
             let t119_c_slip_mod: f64 = t59_c_slip
                 + (t67_total_slip * (calspan_a0 + t60 + t62 - t59_c_slip));
-            let t120: f64 = k14 * (t64_inv * t64_inv * t64_inv) * (t117 * t118_sqrt);
+            let t120: f64 = k15 * (t64_inv * t64_inv * t64_inv) * (t117 * t118_sqrt);
             let t121: f64 = (t64_inv * t64_inv) * t117;
             let t122: f64 = t64_inv * t118_sqrt;
-            let t124: f64 = ((1.0 / (1.0 + t120 + (k17 * t121) + (k18 * t122)))
+            let t124: f64 = ((1.0 / (1.0 + t120 + (k18 * t121) + (k19 * t122)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t115
+                        k10_sq_force_guard + t115
                             + (t66_sq * (t119_c_slip_mod * t119_c_slip_mod)),
                     )))
                 * (t123
                     * ((1.0 - (calspan_kmu * t67_total_slip))
-                        * (t120 + (k15 * t121) + (k16_inv_mu0 * t122))));
-            let t132: f64 = k9_sq_force_guard + t130
+                        * (t120 + (k16 * t121) + (k17_inv_mu0 * t122))));
+            let t132: f64 = k10_sq_force_guard + t130
                 + ((t69 * t69) * (t71_inv * t71_inv) * t131);
             let t133_sqrt: f64 = ::vehicle::math::sqrt(t132);
             let t134_c_slip_mod: f64 = t75_c_slip
                 + (t83_total_slip * (calspan_a0 + t76 + t78 - t75_c_slip));
-            let t135: f64 = k14 * (t80_inv * t80_inv * t80_inv) * (t132 * t133_sqrt);
+            let t135: f64 = k15 * (t80_inv * t80_inv * t80_inv) * (t132 * t133_sqrt);
             let t136: f64 = (t80_inv * t80_inv) * t132;
             let t137: f64 = t80_inv * t133_sqrt;
-            let t139: f64 = ((1.0 / (1.0 + t135 + (k17 * t136) + (k18 * t137)))
+            let t139: f64 = ((1.0 / (1.0 + t135 + (k18 * t136) + (k19 * t137)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t130
+                        k10_sq_force_guard + t130
                             + (t82_sq * (t134_c_slip_mod * t134_c_slip_mod)),
                     )))
                 * (t138
                     * ((1.0 - (calspan_kmu * t83_total_slip))
-                        * (t135 + (k15 * t136) + (k16_inv_mu0 * t137))));
-            let t147: f64 = k9_sq_force_guard + t145
+                        * (t135 + (k16 * t136) + (k17_inv_mu0 * t137))));
+            let t147: f64 = k10_sq_force_guard + t145
                 + ((t85 * t85) * (t87_inv * t87_inv) * t146);
             let t148_sqrt: f64 = ::vehicle::math::sqrt(t147);
             let t149_c_slip_mod: f64 = t91_c_slip
                 + (t99_total_slip * (calspan_a0 + t92 + t94 - t91_c_slip));
-            let t150: f64 = k14 * (t96_inv * t96_inv * t96_inv) * (t147 * t148_sqrt);
+            let t150: f64 = k15 * (t96_inv * t96_inv * t96_inv) * (t147 * t148_sqrt);
             let t151: f64 = (t96_inv * t96_inv) * t147;
             let t152: f64 = t96_inv * t148_sqrt;
-            let t154: f64 = ((1.0 / (1.0 + t150 + (k17 * t151) + (k18 * t152)))
+            let t154: f64 = ((1.0 / (1.0 + t150 + (k18 * t151) + (k19 * t152)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t145
+                        k10_sq_force_guard + t145
                             + (t98_sq * (t149_c_slip_mod * t149_c_slip_mod)),
                     )))
                 * (t153
                     * ((1.0 - (calspan_kmu * t99_total_slip))
-                        * (t150 + (k15 * t151) + (k16_inv_mu0 * t152))));
+                        * (t150 + (k16 * t151) + (k17_inv_mu0 * t152))));
             (
                 -(t37_slip_fl * t104_c_slip_mod * t109),
                 t109 * t113,
@@ -3477,7 +4711,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t39_slip_theory_fl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t100 + (t49_sq * t101),
+                            k10_sq_force_guard + t100 + (t49_sq * t101),
                         )));
             let t111_dugoff_saturation: f64 = if t110_lambda < 1.0 {
                 t110_lambda * (2.0 - t110_lambda)
@@ -3488,7 +4722,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t56_slip_theory_fr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t115 + (t66_sq * t116),
+                            k10_sq_force_guard + t115 + (t66_sq * t116),
                         )));
             let t126_dugoff_saturation: f64 = if t125_lambda < 1.0 {
                 t125_lambda * (2.0 - t125_lambda)
@@ -3499,7 +4733,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t72_slip_theory_rl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t130 + (t82_sq * t131),
+                            k10_sq_force_guard + t130 + (t82_sq * t131),
                         )));
             let t141_dugoff_saturation: f64 = if t140_lambda < 1.0 {
                 t140_lambda * (2.0 - t140_lambda)
@@ -3510,7 +4744,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t88_slip_theory_rr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t145 + (t98_sq * t146),
+                            k10_sq_force_guard + t145 + (t98_sq * t146),
                         )));
             let t156_dugoff_saturation: f64 = if t155_lambda < 1.0 {
                 t155_lambda * (2.0 - t155_lambda)
@@ -3531,10 +4765,10 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t160: f64 = t112_fx_fl + t127_fx_fr;
         let t161: f64 = t114_fy_fl + t129_fy_fr;
         let t162: f64 = t142_fx_rl + t157_fx_rr
-            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t20_cos * t160) - (t21_sin * t161) - (t3 * k49);
+            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard))
+            + (t20_cos * t160) - (t21_sin * t161) - (t3 * k50);
         let t163: f64 = t144_fy_rl + t159_fy_rr + (t21_sin * t160) + (t20_cos * t161)
-            + (t2 * k49);
+            + (t2 * k50);
         let t164: f64 = t11 + t13;
         let t165: f64 = t15 + t17;
         let t166: f64 = t12 + t14;
@@ -3543,8 +4777,8 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t169: f64 = b * t1;
         res[0] = handwheel;
         res[1] = t19_delta;
-        res[2] = t2 + (k51_inv * t163);
-        res[3] = (k51_inv * t162) - t3;
+        res[2] = t2 + (k52_inv * t163);
+        res[3] = (k52_inv * t162) - t3;
         res[4] = r;
         res[5] = phi;
         res[6] = theta;
@@ -3554,14 +4788,14 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res[10] = t74_fz_rl;
         res[11] = t90_fz_rr;
         res[12] = (-(ksf * t164) - (ksr * t165) - (csf * t166) - (csr * t167)
-            + (theta * k23) + (theta_dot * k24)) * k50_inv_ms;
-        res[13] = k53_inv_iyy
-            * ((k25 * t164) - (k26 * t165) + (k27 * t166) - (k28 * t167) + (theta * k29)
-                + (theta_dot * k30) + (t3 * k45) - (k52 * t162));
-        res[14] = k59_inv_ixx
-            * ((t11 * k31) + (t13 * k32) + (t15 * k33) + (t17 * k34) + (t12 * k35)
-                + (t14 * k36) + (t16 * k37) + (t18 * k38) + ((zu_fl - zu_fr) * k39)
-                + (phi * k40) + (phi_dot * k41) + (t2 * k46) + (k58 * t163));
+            + (theta * k24) + (theta_dot * k25)) * k51_inv_ms;
+        res[13] = k54_inv_iyy
+            * ((k26 * t164) - (k27 * t165) + (k28 * t166) - (k29 * t167) + (theta * k30)
+                + (theta_dot * k31) + (t3 * k46) - (k53 * t162));
+        res[14] = k60_inv_ixx
+            * ((t11 * k32) + (t13 * k33) + (t15 * k34) + (t17 * k35) + (t12 * k36)
+                + (t14 * k37) + (t16 * k38) + (t18 * k39) + ((zu_fl - zu_fr) * k40)
+                + (phi * k41) + (phi_dot * k42) + (t2 * k47) + (k59 * t163));
         res[15] = zs + t168 - zu_fl + (t0_sin_phi * k1_y_fl);
         res[16] = zs + t168 - zu_fr + (t0_sin_phi * k2_y_fr);
         res[17] = zs + t169 - zu_rl + (t0_sin_phi * k3_y_rl);
@@ -3611,6 +4845,6887 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res.as_mut_slice().fill(0.0);
         self.output_jacobian_u_pattern(t, x, u, res);
     }
+    /// Exact parameter sensitivities `∂f/∂p` of [`Hmmwv14Published`]: 2031 temporaries, 6970 ops: 2336 add/sub, 4210 mul, 53 div, 319 neg, 9 select, 43 calls (cos 1, min 4, powi 4, sin 1, sqrt 29, tanh 4); 2427 unconditional, 5644 on the longest path.
+    ///
+    /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+    /// unless `res` has `NX × PARAMS.len()` values.
+    fn jacobian_p(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut [f64],
+    ) -> ::core::result::Result<(), ::vehicle::SizeError> {
+        ::vehicle::dyn_model::check_len("res", res, 1176)?;
+        res.fill(0.0);
+        let ms: f64 = self.params.ms;
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let hs: f64 = self.params.hs;
+        let ksf: f64 = self.params.ksf;
+        let ksr: f64 = self.params.ksr;
+        let csf: f64 = self.params.csf;
+        let csr: f64 = self.params.csr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let frr: f64 = self.params.frr;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let speed_guard: f64 = self.params.speed_guard;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_inv_tf: f64 = self.invariants.k5_inv_tf;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
+        let k15: f64 = self.invariants.k15;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
+        let k18: f64 = self.invariants.k18;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k22_inv_spin_guard: f64 = self.invariants.k22_inv_spin_guard;
+        let k23: f64 = self.invariants.k23;
+        let k24: f64 = self.invariants.k24;
+        let k25: f64 = self.invariants.k25;
+        let k26: f64 = self.invariants.k26;
+        let k27: f64 = self.invariants.k27;
+        let k28: f64 = self.invariants.k28;
+        let k29: f64 = self.invariants.k29;
+        let k30: f64 = self.invariants.k30;
+        let k31: f64 = self.invariants.k31;
+        let k32: f64 = self.invariants.k32;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k35: f64 = self.invariants.k35;
+        let k36: f64 = self.invariants.k36;
+        let k37: f64 = self.invariants.k37;
+        let k38: f64 = self.invariants.k38;
+        let k39: f64 = self.invariants.k39;
+        let k40: f64 = self.invariants.k40;
+        let k41: f64 = self.invariants.k41;
+        let k42: f64 = self.invariants.k42;
+        let k43: f64 = self.invariants.k43;
+        let k44: f64 = self.invariants.k44;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k47: f64 = self.invariants.k47;
+        let k48: f64 = self.invariants.k48;
+        let k49: f64 = self.invariants.k49;
+        let k50: f64 = self.invariants.k50;
+        let k51_inv_ms: f64 = self.invariants.k51_inv_ms;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_mur: f64 = self.invariants.k56_inv_mur;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_muf: f64 = self.invariants.k58_inv_muf;
+        let k59: f64 = self.invariants.k59;
+        let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
+        let k61_inv_iw: f64 = self.invariants.k61_inv_iw;
+        let k62_inv_izz: f64 = self.invariants.k62_inv_izz;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k67: f64 = self.invariants.k67;
+        let k68: f64 = self.invariants.k68;
+        let k69: f64 = self.invariants.k69;
+        let k70: f64 = self.invariants.k70;
+        let k71: f64 = self.invariants.k71;
+        let k72: f64 = self.invariants.k72;
+        let k73: f64 = self.invariants.k73;
+        let k74: f64 = self.invariants.k74;
+        let k76: f64 = self.invariants.k76;
+        let k79: f64 = self.invariants.k79;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k85: f64 = self.invariants.k85;
+        let k88: f64 = self.invariants.k88;
+        let k89: f64 = self.invariants.k89;
+        let k90: f64 = self.invariants.k90;
+        let k91: f64 = self.invariants.k91;
+        let k92: f64 = self.invariants.k92;
+        let k93: f64 = self.invariants.k93;
+        let k94: f64 = self.invariants.k94;
+        let k95: f64 = self.invariants.k95;
+        let k96: f64 = self.invariants.k96;
+        let k108: f64 = self.invariants.k108;
+        let k109: f64 = self.invariants.k109;
+        let k110_hphi: f64 = self.invariants.k110_hphi;
+        let k111: f64 = self.invariants.k111;
+        let k112: f64 = self.invariants.k112;
+        let k113: f64 = self.invariants.k113;
+        let k114: f64 = self.invariants.k114;
+        let k115: f64 = self.invariants.k115;
+        let k116: f64 = self.invariants.k116;
+        let k117: f64 = self.invariants.k117;
+        let k118_inv_ms: f64 = self.invariants.k118_inv_ms;
+        let k119: f64 = self.invariants.k119;
+        let k120: f64 = self.invariants.k120;
+        let k121_inv_ixx: f64 = self.invariants.k121_inv_ixx;
+        let k122_inv_iyy: f64 = self.invariants.k122_inv_iyy;
+        let k123_inv_izz: f64 = self.invariants.k123_inv_izz;
+        let k124: f64 = self.invariants.k124;
+        let k125: f64 = self.invariants.k125;
+        let k126: f64 = self.invariants.k126;
+        let k127: f64 = self.invariants.k127;
+        let k128: f64 = self.invariants.k128;
+        let k129: f64 = self.invariants.k129;
+        let k130: f64 = self.invariants.k130;
+        let k131: f64 = self.invariants.k131;
+        let k132: f64 = self.invariants.k132;
+        let k133: f64 = self.invariants.k133;
+        let k134: f64 = self.invariants.k134;
+        let k135: f64 = self.invariants.k135;
+        let k136: f64 = self.invariants.k136;
+        let k137: f64 = self.invariants.k137;
+        let k138: f64 = self.invariants.k138;
+        let k139: f64 = self.invariants.k139;
+        let k140: f64 = self.invariants.k140;
+        let k141: f64 = self.invariants.k141;
+        let k142: f64 = self.invariants.k142;
+        let k143: f64 = self.invariants.k143;
+        let k144: f64 = self.invariants.k144;
+        let k145: f64 = self.invariants.k145;
+        let k146: f64 = self.invariants.k146;
+        let k147: f64 = self.invariants.k147;
+        let k148: f64 = self.invariants.k148;
+        let k149: f64 = self.invariants.k149;
+        let k150: f64 = self.invariants.k150;
+        let k151: f64 = self.invariants.k151;
+        let k152: f64 = self.invariants.k152;
+        let k153: f64 = self.invariants.k153;
+        let k154: f64 = self.invariants.k154;
+        let k155: f64 = self.invariants.k155;
+        let k156: f64 = self.invariants.k156;
+        let k157: f64 = self.invariants.k157;
+        let k158: f64 = self.invariants.k158;
+        let k159: f64 = self.invariants.k159;
+        let k160: f64 = self.invariants.k160;
+        let k161: f64 = self.invariants.k161;
+        let k162: f64 = self.invariants.k162;
+        let k163: f64 = self.invariants.k163;
+        let k164: f64 = self.invariants.k164;
+        let k165: f64 = self.invariants.k165;
+        let k166: f64 = self.invariants.k166;
+        let k167: f64 = self.invariants.k167;
+        let k168: f64 = self.invariants.k168;
+        let k169: f64 = self.invariants.k169;
+        let k170: f64 = self.invariants.k170;
+        let k171: f64 = self.invariants.k171;
+        let k172: f64 = self.invariants.k172;
+        let k173: f64 = self.invariants.k173;
+        let k174: f64 = self.invariants.k174;
+        let k175: f64 = self.invariants.k175;
+        let k176: f64 = self.invariants.k176;
+        let k177: f64 = self.invariants.k177;
+        let k178: f64 = self.invariants.k178;
+        let k179: f64 = self.invariants.k179;
+        let k180: f64 = self.invariants.k180;
+        let k181: f64 = self.invariants.k181;
+        let k182: f64 = self.invariants.k182;
+        let k183: f64 = self.invariants.k183;
+        let k184: f64 = self.invariants.k184;
+        let k185: f64 = self.invariants.k185;
+        let k186: f64 = self.invariants.k186;
+        let k187: f64 = self.invariants.k187;
+        let k188: f64 = self.invariants.k188;
+        let k189: f64 = self.invariants.k189;
+        let k190: f64 = self.invariants.k190;
+        let k191: f64 = self.invariants.k191;
+        let k192: f64 = self.invariants.k192;
+        let k193: f64 = self.invariants.k193;
+        let k194: f64 = self.invariants.k194;
+        let k195_inv_tf: f64 = self.invariants.k195_inv_tf;
+        let k196_inv_iw: f64 = self.invariants.k196_inv_iw;
+        let k197_inv_steering_ratio: f64 = self.invariants.k197_inv_steering_ratio;
+        let k198: f64 = self.invariants.k198;
+        let k199: f64 = self.invariants.k199;
+        let k200: f64 = self.invariants.k200;
+        let k201: f64 = self.invariants.k201;
+        let k202: f64 = self.invariants.k202;
+        let k203: f64 = self.invariants.k203;
+        let k204: f64 = self.invariants.k204;
+        let k205: f64 = self.invariants.k205;
+        let k206: f64 = self.invariants.k206;
+        let k207: f64 = self.invariants.k207;
+        let k208: f64 = self.invariants.k208;
+        let k209: f64 = self.invariants.k209;
+        let k210: f64 = self.invariants.k210;
+        let k211: f64 = self.invariants.k211;
+        let k212_inv_calspan_a2: f64 = self.invariants.k212_inv_calspan_a2;
+        let k213: f64 = self.invariants.k213;
+        let k214: f64 = self.invariants.k214;
+        let k215: f64 = self.invariants.k215;
+        let k216_sq_mu0: f64 = self.invariants.k216_sq_mu0;
+        let k217: f64 = self.invariants.k217;
+        let k218: f64 = self.invariants.k218;
+        let k219: f64 = self.invariants.k219;
+        let k220: f64 = self.invariants.k220;
+        let k221: f64 = self.invariants.k221;
+        let k222: f64 = self.invariants.k222;
+        let k223: f64 = self.invariants.k223;
+        let k224: f64 = self.invariants.k224;
+        let k225: f64 = self.invariants.k225;
+        let k226: f64 = self.invariants.k226;
+        let k227: f64 = self.invariants.k227;
+        let k228: f64 = self.invariants.k228;
+        let k229: f64 = self.invariants.k229;
+        let k230: f64 = self.invariants.k230;
+        let k231: f64 = self.invariants.k231;
+        let k232: f64 = self.invariants.k232;
+        let k233: f64 = self.invariants.k233;
+        let k234: f64 = self.invariants.k234;
+        let k235: f64 = self.invariants.k235;
+        let k236: f64 = self.invariants.k236;
+        let k237_inv_mu0: f64 = self.invariants.k237_inv_mu0;
+        let k238: f64 = self.invariants.k238;
+        let k239: f64 = self.invariants.k239;
+        let k240: f64 = self.invariants.k240;
+        let k241: f64 = self.invariants.k241;
+        let k242: f64 = self.invariants.k242;
+        let k243: f64 = self.invariants.k243;
+        let k244: f64 = self.invariants.k244;
+        let k245: f64 = self.invariants.k245;
+        let k246: f64 = self.invariants.k246;
+        let k247: f64 = self.invariants.k247;
+        let k248: f64 = self.invariants.k248;
+        let k249: f64 = self.invariants.k249;
+        let k250: f64 = self.invariants.k250;
+        let k251: f64 = self.invariants.k251;
+        let k253: f64 = self.invariants.k253;
+        let k254: f64 = self.invariants.k254;
+        let k255: f64 = self.invariants.k255;
+        let k256: f64 = self.invariants.k256;
+        let k257: f64 = self.invariants.k257;
+        let k258: f64 = self.invariants.k258;
+        let k259: f64 = self.invariants.k259;
+        let k260: f64 = self.invariants.k260;
+        let k261: f64 = self.invariants.k261;
+        let k262: f64 = self.invariants.k262;
+        let k263: f64 = self.invariants.k263;
+        let k264: f64 = self.invariants.k264;
+        let k265: f64 = self.invariants.k265;
+        let k266: f64 = self.invariants.k266;
+        let k267_inv_spin_guard: f64 = self.invariants.k267_inv_spin_guard;
+        let k268: f64 = self.invariants.k268;
+        let k269: f64 = self.invariants.k269;
+        let zs: f64 = x[0];
+        let theta: f64 = x[1];
+        let phi: f64 = x[2];
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let zs_dot: f64 = x[14];
+        let theta_dot: f64 = x[15];
+        let phi_dot: f64 = x[16];
+        let zu_fl_dot: f64 = x[17];
+        let zu_fr_dot: f64 = x[18];
+        let zu_rl_dot: f64 = x[19];
+        let zu_rr_dot: f64 = x[20];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let drive_fl: f64 = u[1];
+        let drive_fr: f64 = u[2];
+        let drive_rl: f64 = u[3];
+        let drive_rr: f64 = u[4];
+        let brake_fl: f64 = u[5];
+        let brake_fr: f64 = u[6];
+        let brake_rl: f64 = u[7];
+        let brake_rr: f64 = u[8];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let t0: f64 = zu_fl - zu_fr;
+        let t1: f64 = vx * r;
+        let t2: f64 = vy * r;
+        let t3: f64 = vy + (a * r);
+        let t4_sq_omega_fl: f64 = omega_fl * omega_fl;
+        let t5: f64 = road_fl - zu_fl;
+        let t6_sq_omega_fr: f64 = omega_fr * omega_fr;
+        let t7: f64 = road_fr - zu_fr;
+        let t8: f64 = (b * r) - vy;
+        let t9_sq_omega_rl: f64 = omega_rl * omega_rl;
+        let t10: f64 = road_rl - zu_rl;
+        let t11_sq: f64 = t8 * t8;
+        let t12_sq_omega_rr: f64 = omega_rr * omega_rr;
+        let t13: f64 = road_rr - zu_rr;
+        let t14: f64 = zs - zu_fl;
+        let t15: f64 = zs_dot - zu_fl_dot;
+        let t16: f64 = zs - zu_fr;
+        let t17: f64 = zs_dot - zu_fr_dot;
+        let t18: f64 = zs - zu_rl;
+        let t19: f64 = zs_dot - zu_rl_dot;
+        let t20: f64 = zs - zu_rr;
+        let t21: f64 = zs_dot - zu_rr_dot;
+        let t22: f64 = ksf * t14;
+        let t23: f64 = ksf * t16;
+        let t24: f64 = ksr * t18;
+        let t25: f64 = ksr * t20;
+        let t26: f64 = csf * t15;
+        let t27: f64 = csf * t17;
+        let t28: f64 = csr * t19;
+        let t29: f64 = csr * t21;
+        let t30: f64 = -(ksf * theta);
+        let t31: f64 = -(csf * theta_dot);
+        let t32: f64 = ksr * theta;
+        let t33: f64 = csr * theta_dot;
+        let t34: f64 = (-2.0) * zs;
+        let t35: f64 = -(a * theta);
+        let t36: f64 = b * theta;
+        let t37: f64 = (-2.0) * zs_dot;
+        let t38: f64 = -(a * theta_dot);
+        let t39: f64 = b * theta_dot;
+        let t40_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t41_cos: f64 = ::vehicle::math::cos(t40_delta);
+        let t42_sin: f64 = ::vehicle::math::sin(t40_delta);
+        let t43: f64 = vx + (r * k2_y_fr);
+        let t44: f64 = t41_cos * t43;
+        let t45: f64 = t3 * t42_sin;
+        let t46_vwx_fl: f64 = t44 + t45;
+        let t47: f64 = vx + (r * k1_y_fl);
+        let t48: f64 = t41_cos * t47;
+        let t49_vwx_fr: f64 = t45 + t48;
+        let t50: f64 = r * k3_y_rl;
+        let t51: f64 = r * k4_y_rr;
+        let t52_vwx_rl: f64 = vx + t51;
+        let t53_vwx_rr: f64 = vx + t50;
+        let t54: f64 = -(t3 * t41_cos);
+        let t55: f64 = (t42_sin * t43) + t54;
+        let t56_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t46_vwx_fl * t46_vwx_fl) + k6_sq_speed_guard);
+        let t57: f64 = t44 - (re * omega_fl) + t45;
+        let t58: f64 = t56_rsqrt * t57;
+        let t59_slip_fl: f64 = ::vehicle::math::min(slip_max, t58);
+        let t60_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t4_sq_omega_fl * k7_sq_re),
+        );
+        let t61_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t60_sqrt));
+        let t63_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
+        let t64_sqrt: f64 = ::vehicle::math::sqrt(
+            (t63_fz_raw_fl * t63_fz_raw_fl) + k10_sq_force_guard,
+        );
+        let t65: f64 = t5 * k11;
+        let t66: f64 = 0.5 * t64_sqrt;
+        let t67_fz_fl: f64 = t65 + t66 + k12;
+        let t69: f64 = calspan_a1 * t67_fz_fl;
+        let t70_sq: f64 = t67_fz_fl * t67_fz_fl;
+        let t71: f64 = -(t70_sq * k13);
+        let t72_cornering_stiffness: f64 = calspan_a0 + t69 + t71;
+        let t73_sq: f64 = t55 * t55;
+        let t74_inv: f64 = t56_rsqrt * t56_rsqrt;
+        let t75_sq: f64 = t72_cornering_stiffness * t72_cornering_stiffness;
+        let t77_inv: f64 = t61_inv * t61_inv;
+        let t79: f64 = t73_sq * t74_inv;
+        let t80_sq: f64 = t59_slip_fl * t59_slip_fl;
+        let t88: f64 = (t42_sin * t47) + t54;
+        let t89_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t49_vwx_fr * t49_vwx_fr));
+        let t90: f64 = t45 - (re * omega_fr) + t48;
+        let t91: f64 = t89_rsqrt * t90;
+        let t92_slip_fr: f64 = ::vehicle::math::min(slip_max, t91);
+        let t93_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t6_sq_omega_fr * k7_sq_re),
+        );
+        let t94_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t93_sqrt));
+        let t96_fz_raw_fr: f64 = (kt * t7) + k9_fz0_fl;
+        let t97_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t96_fz_raw_fr * t96_fz_raw_fr),
+        );
+        let t98: f64 = t7 * k11;
+        let t99: f64 = 0.5 * t97_sqrt;
+        let t100_fz_fr: f64 = k12 + t98 + t99;
+        let t102: f64 = calspan_a1 * t100_fz_fr;
+        let t103_sq: f64 = t100_fz_fr * t100_fz_fr;
+        let t104: f64 = -(k13 * t103_sq);
+        let t105_cornering_stiffness: f64 = calspan_a0 + t102 + t104;
+        let t106_sq: f64 = t88 * t88;
+        let t107_inv: f64 = t89_rsqrt * t89_rsqrt;
+        let t108_sq: f64 = t105_cornering_stiffness * t105_cornering_stiffness;
+        let t110_inv: f64 = t94_inv * t94_inv;
+        let t112: f64 = t106_sq * t107_inv;
+        let t113_sq: f64 = t92_slip_fr * t92_slip_fr;
+        let t121_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t52_vwx_rl * t52_vwx_rl));
+        let t122: f64 = vx - (re * omega_rl) + t51;
+        let t123: f64 = t121_rsqrt * t122;
+        let t124_slip_rl: f64 = ::vehicle::math::min(slip_max, t123);
+        let t125_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t9_sq_omega_rl * k7_sq_re),
+        );
+        let t126_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t125_sqrt));
+        let t128_fz_raw_rl: f64 = (kt * t10) + k20_fz0_rl;
+        let t129_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t128_fz_raw_rl * t128_fz_raw_rl),
+        );
+        let t130: f64 = t10 * k11;
+        let t131: f64 = 0.5 * t129_sqrt;
+        let t132_fz_rl: f64 = t130 + t131 + k21;
+        let t133_c_slip: f64 = calspan_cs_fz * t132_fz_rl;
+        let t134: f64 = calspan_a1 * t132_fz_rl;
+        let t135_sq: f64 = t132_fz_rl * t132_fz_rl;
+        let t136: f64 = -(k13 * t135_sq);
+        let t137_cornering_stiffness: f64 = calspan_a0 + t134 + t136;
+        let t138_inv: f64 = t121_rsqrt * t121_rsqrt;
+        let t139_sq: f64 = t137_cornering_stiffness * t137_cornering_stiffness;
+        let t141_inv: f64 = t126_inv * t126_inv;
+        let t143: f64 = t11_sq * t138_inv;
+        let t144_sq: f64 = t124_slip_rl * t124_slip_rl;
+        let t152_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t53_vwx_rr * t53_vwx_rr));
+        let t153: f64 = vx - (re * omega_rr) + t50;
+        let t154: f64 = t152_rsqrt * t153;
+        let t155_slip_rr: f64 = ::vehicle::math::min(slip_max, t154);
+        let t156_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t12_sq_omega_rr * k7_sq_re),
+        );
+        let t157_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t156_sqrt));
+        let t159_fz_raw_rr: f64 = (kt * t13) + k20_fz0_rl;
+        let t160_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t159_fz_raw_rr * t159_fz_raw_rr),
+        );
+        let t161: f64 = t13 * k11;
+        let t162: f64 = 0.5 * t160_sqrt;
+        let t163_fz_rr: f64 = k21 + t161 + t162;
+        let t164_c_slip: f64 = calspan_cs_fz * t163_fz_rr;
+        let t165: f64 = calspan_a1 * t163_fz_rr;
+        let t166_sq: f64 = t163_fz_rr * t163_fz_rr;
+        let t167: f64 = -(k13 * t166_sq);
+        let t168_cornering_stiffness: f64 = calspan_a0 + t165 + t167;
+        let t169_inv: f64 = t152_rsqrt * t152_rsqrt;
+        let t170_sq: f64 = t168_cornering_stiffness * t168_cornering_stiffness;
+        let t172_inv: f64 = t157_inv * t157_inv;
+        let t174: f64 = t11_sq * t169_inv;
+        let t175_sq: f64 = t155_slip_rr * t155_slip_rr;
+        let t183_tanh: f64 = ::vehicle::math::tanh(omega_fl * k22_inv_spin_guard);
+        let t184_tanh: f64 = ::vehicle::math::tanh(omega_fr * k22_inv_spin_guard);
+        let t185_tanh: f64 = ::vehicle::math::tanh(omega_rl * k22_inv_spin_guard);
+        let t186_tanh: f64 = ::vehicle::math::tanh(omega_rr * k22_inv_spin_guard);
+        let t187_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
+        let t188: f64 = a * t42_sin;
+        let t189: f64 = (t41_cos * k2_y_fr) + t188;
+        let t190: f64 = a * t41_cos;
+        let t191: f64 = (t42_sin * k1_y_fl) + t190;
+        let t192: f64 = t188 + (t41_cos * k1_y_fl);
+        let t193: f64 = t190 + (t42_sin * k2_y_fr);
+        let t194: f64 = t0 * k43;
+        let t195: f64 = -(theta * k26);
+        let t196: f64 = -(theta_dot * k28);
+        let t197: f64 = theta * k27;
+        let t198: f64 = theta_dot * k29;
+        let t199_rsqrt: f64 = 1.0 / t64_sqrt;
+        let t200_rsqrt: f64 = 1.0 / t97_sqrt;
+        let t201_rsqrt: f64 = 1.0 / t129_sqrt;
+        let t202_rsqrt: f64 = 1.0 / t160_sqrt;
+        let t203_rsqrt: f64 = 1.0 / t60_sqrt;
+        let t206_cube: f64 = t67_fz_fl * t67_fz_fl * t67_fz_fl;
+        let t207_rsqrt: f64 = 1.0 / t93_sqrt;
+        let t210_cube: f64 = t100_fz_fr * t100_fz_fr * t100_fz_fr;
+        let t211_rsqrt: f64 = 1.0 / t125_sqrt;
+        let t214_cube: f64 = t132_fz_rl * t132_fz_rl * t132_fz_rl;
+        let t215_rsqrt: f64 = 1.0 / t156_sqrt;
+        let t218_cube: f64 = t163_fz_rr * t163_fz_rr * t163_fz_rr;
+        let t219_pow: f64 = t56_rsqrt * t56_rsqrt * t56_rsqrt;
+        let t220_pow: f64 = t89_rsqrt * t89_rsqrt * t89_rsqrt;
+        let t221_pow: f64 = t121_rsqrt * t121_rsqrt * t121_rsqrt;
+        let t222_inv: f64 = t138_inv * t138_inv;
+        let t223_pow: f64 = t152_rsqrt * t152_rsqrt * t152_rsqrt;
+        let t224_inv: f64 = t169_inv * t169_inv;
+        let t225: f64 = r * t121_rsqrt;
+        let t226: f64 = r * t152_rsqrt;
+        let t227: f64 = t0 * k195_inv_tf;
+        let t228: f64 = phi * k5_inv_tf;
+        let t230: f64 = (0.5 * omega_fl) + (t4_sq_omega_fl * k8 * t203_rsqrt);
+        let t233: f64 = (0.5 * omega_fr) + (t6_sq_omega_fr * k8 * t207_rsqrt);
+        let (t235_select, t251_select, t985_select, t1517_select) = if slip_max <= t123 {
+            (0.0, 1.0, 0.0, 0.0)
+        } else {
+            let t406: f64 = t122 * t221_pow;
+            (
+                -(omega_rl * t121_rsqrt),
+                0.0,
+                (0.5 * r * t52_vwx_rl * t406) - (0.5 * t225),
+                -(speed_guard * t406),
+            )
+        };
+        let t236: f64 = (0.5 * omega_rl) + (t9_sq_omega_rl * k8 * t211_rsqrt);
+        let (t238_select, t252_select, t1005_select, t1531_select) = if slip_max <= t154
+        {
+            (0.0, 1.0, 0.0, 0.0)
+        } else {
+            let t408: f64 = t153 * t223_pow;
+            (
+                -(omega_rr * t152_rsqrt),
+                0.0,
+                (0.5 * t226) - (0.5 * r * t53_vwx_rr * t408),
+                -(speed_guard * t408),
+            )
+        };
+        let t239: f64 = (0.5 * omega_rr) + (t12_sq_omega_rr * k8 * t215_rsqrt);
+        let t241: f64 = t65 + t66 + k12 - (t70_sq * k212_inv_calspan_a2);
+        let t242: f64 = k12 + t98 + t99 - (t103_sq * k212_inv_calspan_a2);
+        let t243: f64 = t130 + t131 + k21 - (t135_sq * k212_inv_calspan_a2);
+        let t244: f64 = k21 + t161 + t162 - (t166_sq * k212_inv_calspan_a2);
+        let t253: f64 = t199_rsqrt * k254;
+        let t254: f64 = -(t67_fz_fl * t199_rsqrt * k255);
+        let t255: f64 = t253 + t254;
+        let t256: f64 = t199_rsqrt * k258;
+        let t258: f64 = t200_rsqrt * k254;
+        let t259: f64 = -(t100_fz_fr * t200_rsqrt * k255);
+        let t260: f64 = t258 + t259;
+        let t261: f64 = t200_rsqrt * k258;
+        let t263: f64 = t201_rsqrt * k254;
+        let t264: f64 = -(t132_fz_rl * t201_rsqrt * k255);
+        let t265: f64 = t263 + t264;
+        let t266: f64 = t201_rsqrt * k258;
+        let t268: f64 = t202_rsqrt * k254;
+        let t269: f64 = -(t163_fz_rr * t202_rsqrt * k255);
+        let t270: f64 = t268 + t269;
+        let t271: f64 = t202_rsqrt * k258;
+        let t273: f64 = t75_sq * t79;
+        let t274: f64 = t70_sq * k14_sq_calspan_cs_fz;
+        let t282: f64 = t55 * t56_rsqrt;
+        let t283: f64 = t72_cornering_stiffness * t282;
+        let t284: f64 = t108_sq * t112;
+        let t285: f64 = k14_sq_calspan_cs_fz * t103_sq;
+        let t293: f64 = t88 * t89_rsqrt;
+        let t294: f64 = t105_cornering_stiffness * t293;
+        let t295: f64 = t139_sq * t143;
+        let t296: f64 = k14_sq_calspan_cs_fz * t135_sq;
+        let t304: f64 = t8 * t121_rsqrt;
+        let t305: f64 = t137_cornering_stiffness * t304;
+        let t306: f64 = t170_sq * t174;
+        let t307: f64 = k14_sq_calspan_cs_fz * t166_sq;
+        let t315: f64 = t8 * t152_rsqrt;
+        let t316: f64 = t168_cornering_stiffness * t315;
+        let t317: f64 = t1 * k48;
+        let t318: f64 = t1 * k49;
+        let t319: f64 = t14 + t16;
+        let t320: f64 = t18 + t20;
+        let t321: f64 = t15 + t17;
+        let t322: f64 = t19 + t21;
+        let t349: f64 = t55 * t72_cornering_stiffness;
+        let t363: f64 = t88 * t105_cornering_stiffness;
+        let t371: f64 = t57 * t77_inv;
+        let t375: f64 = t90 * t110_inv;
+        let t379: f64 = t122 * t141_inv;
+        let t382: f64 = t153 * t172_inv;
+        let t385: f64 = t46_vwx_fl * t219_pow;
+        let t387: f64 = t55 * t74_inv;
+        let t388: f64 = t75_sq * t387;
+        let t389: f64 = t70_sq * k65;
+        let t394: f64 = t49_vwx_fr * t220_pow;
+        let t396: f64 = t88 * t107_inv;
+        let t397: f64 = t108_sq * t396;
+        let t398: f64 = t103_sq * k65;
+        let t411: f64 = t56_rsqrt * t72_cornering_stiffness;
+        let t412: f64 = t349 * t385;
+        let t413: f64 = t89_rsqrt * t105_cornering_stiffness;
+        let t414: f64 = t363 * t394;
+        let t431: f64 = t73_sq * (t74_inv * t74_inv);
+        let t432: f64 = t106_sq * (t107_inv * t107_inv);
+        let t439: f64 = 2.0 * t2;
+        let t440: f64 = (-2.0) * t1;
+        let t512: f64 = t183_tanh * k23;
+        let t513: f64 = k23 * t184_tanh;
+        let t514: f64 = k23 * t185_tanh;
+        let t515: f64 = k23 * t186_tanh;
+        let t516: f64 = vx * t187_sqrt;
+        let t535: f64 = t1 * k112;
+        let t537: f64 = t1 * k114;
+        let t539: f64 = t63_fz_raw_fl * t199_rsqrt;
+        let t540: f64 = k116 + (k116 * t539);
+        let t542: f64 = calspan_a1 * t540;
+        let t543: f64 = t67_fz_fl * k64;
+        let t544: f64 = t540 * t543;
+        let t545: f64 = t542 + t544;
+        let t546: f64 = t72_cornering_stiffness * t79;
+        let t547: f64 = 2.0 * t545 * t546;
+        let t548: f64 = t67_fz_fl * t77_inv;
+        let t586: f64 = t96_fz_raw_fr * t200_rsqrt;
+        let t587: f64 = k116 + (k116 * t586);
+        let t589: f64 = calspan_a1 * t587;
+        let t590: f64 = t100_fz_fr * k64;
+        let t591: f64 = t587 * t590;
+        let t592: f64 = t589 + t591;
+        let t593: f64 = t105_cornering_stiffness * t112;
+        let t594: f64 = 2.0 * t592 * t593;
+        let t595: f64 = t100_fz_fr * t110_inv;
+        let t626: f64 = t128_fz_raw_rl * t201_rsqrt;
+        let t627: f64 = k117 + (k117 * t626);
+        let t629: f64 = calspan_a1 * t627;
+        let t630: f64 = t132_fz_rl * k64;
+        let t631: f64 = t627 * t630;
+        let t632: f64 = t629 + t631;
+        let t633: f64 = t137_cornering_stiffness * t143;
+        let t634: f64 = 2.0 * t632 * t633;
+        let t635: f64 = t132_fz_rl * t141_inv;
+        let t670: f64 = t159_fz_raw_rr * t202_rsqrt;
+        let t671: f64 = k117 + (k117 * t670);
+        let t673: f64 = calspan_a1 * t671;
+        let t674: f64 = t163_fz_rr * k64;
+        let t675: f64 = t671 * t674;
+        let t676: f64 = t673 + t675;
+        let t677: f64 = t168_cornering_stiffness * t174;
+        let t678: f64 = 2.0 * t676 * t677;
+        let t679: f64 = t163_fz_rr * t172_inv;
+        let t744: f64 = k119 + (k119 * t539);
+        let t746: f64 = calspan_a1 * t744;
+        let t747: f64 = t543 * t744;
+        let t748: f64 = t746 + t747;
+        let t749: f64 = 2.0 * t546 * t748;
+        let t757: f64 = k119 + (k119 * t586);
+        let t759: f64 = calspan_a1 * t757;
+        let t760: f64 = t590 * t757;
+        let t761: f64 = t759 + t760;
+        let t762: f64 = 2.0 * t593 * t761;
+        let t772: f64 = k119 + (k119 * t626);
+        let t774: f64 = calspan_a1 * t772;
+        let t775: f64 = t630 * t772;
+        let t776: f64 = t774 + t775;
+        let t777: f64 = 2.0 * t633 * t776;
+        let t785: f64 = k119 + (k119 * t670);
+        let t787: f64 = calspan_a1 * t785;
+        let t788: f64 = t674 * t785;
+        let t789: f64 = t787 + t788;
+        let t790: f64 = 2.0 * t677 * t789;
+        let t798: f64 = t1 * k131;
+        let t800: f64 = t1 * k133;
+        let t801: f64 = t1 * k134;
+        let t802: f64 = r * t42_sin;
+        let t803: f64 = k138 - (k137 * t539);
+        let t805: f64 = calspan_a1 * t803;
+        let t806: f64 = t543 * t803;
+        let t807: f64 = t805 + t806;
+        let t808: f64 = r * t41_cos;
+        let t809: f64 = (-2.0) * t388 * t808;
+        let t810: f64 = t46_vwx_fl * t431;
+        let t811: f64 = t75_sq * t810;
+        let t812: f64 = (-2.0) * t802 * t811;
+        let t813: f64 = 2.0 * t546 * t807;
+        let t830: f64 = k138 - (k137 * t586);
+        let t832: f64 = calspan_a1 * t830;
+        let t833: f64 = t590 * t830;
+        let t834: f64 = t832 + t833;
+        let t835: f64 = (-2.0) * t397 * t808;
+        let t836: f64 = t49_vwx_fr * t432;
+        let t837: f64 = t108_sq * t836;
+        let t838: f64 = (-2.0) * t802 * t837;
+        let t839: f64 = 2.0 * t593 * t834;
+        let t852: f64 = (0.5 * k139 * t626) + k140;
+        let t854: f64 = calspan_a1 * t852;
+        let t855: f64 = t630 * t852;
+        let t856: f64 = t854 + t855;
+        let t857: f64 = 2.0 * t633 * t856;
+        let t865: f64 = k140 + (0.5 * k139 * t670);
+        let t867: f64 = calspan_a1 * t865;
+        let t868: f64 = t674 * t865;
+        let t869: f64 = t867 + t868;
+        let t870: f64 = 2.0 * t677 * t869;
+        let t890: f64 = t1 * k148;
+        let t892: f64 = (0.5 * k152 * t539) + k153;
+        let t894: f64 = calspan_a1 * t892;
+        let t895: f64 = t543 * t892;
+        let t896: f64 = t894 + t895;
+        let t897: f64 = 2.0 * t546 * t896;
+        let t905: f64 = k153 + (0.5 * k152 * t586);
+        let t907: f64 = calspan_a1 * t905;
+        let t908: f64 = t590 * t905;
+        let t909: f64 = t907 + t908;
+        let t910: f64 = 2.0 * t593 * t909;
+        let t918: f64 = k155 - (k154 * t626);
+        let t920: f64 = calspan_a1 * t918;
+        let t921: f64 = t630 * t918;
+        let t922: f64 = t920 + t921;
+        let t923: f64 = r * t8;
+        let t924: f64 = t138_inv * t923;
+        let t925: f64 = 2.0 * t139_sq * t924;
+        let t926: f64 = 2.0 * t633 * t922;
+        let t936: f64 = k155 - (k154 * t670);
+        let t938: f64 = calspan_a1 * t936;
+        let t939: f64 = t674 * t936;
+        let t940: f64 = t938 + t939;
+        let t941: f64 = t169_inv * t923;
+        let t942: f64 = 2.0 * t170_sq * t941;
+        let t943: f64 = 2.0 * t677 * t940;
+        let t953: f64 = t137_cornering_stiffness * t225;
+        let t956: f64 = t168_cornering_stiffness * t226;
+        let t959: f64 = t1 * k164;
+        let t961: f64 = -(t388 * t802);
+        let t962: f64 = t808 * t811;
+        let t972: f64 = t397 * t802;
+        let t973: f64 = -(t808 * t837);
+        let t983: f64 = t1 * k176;
+        let t986: f64 = r * t11_sq;
+        let t987: f64 = t986 * (t52_vwx_rl * t222_inv);
+        let t988: f64 = t139_sq * t987;
+        let t1006: f64 = t986 * (t53_vwx_rr * t224_inv);
+        let t1007: f64 = -(t170_sq * t1006);
+        let t1023: f64 = t52_vwx_rl * t923;
+        let t1024: f64 = t137_cornering_stiffness * t221_pow;
+        let t1028: f64 = t168_cornering_stiffness * t223_pow;
+        let t1029: f64 = t53_vwx_rr * t923;
+        let t1032: f64 = t1 * k183;
+        let t1034: f64 = t1 * k188;
+        let t1036: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t5 * t539);
+        let t1038: f64 = calspan_a1 * t1036;
+        let t1039: f64 = t543 * t1036;
+        let t1040: f64 = t1038 + t1039;
+        let t1041: f64 = 2.0 * t546 * t1040;
+        let t1049: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t7 * t586);
+        let t1051: f64 = calspan_a1 * t1049;
+        let t1052: f64 = t590 * t1049;
+        let t1053: f64 = t1051 + t1052;
+        let t1054: f64 = 2.0 * t593 * t1053;
+        let t1062: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t10 * t626);
+        let t1064: f64 = calspan_a1 * t1062;
+        let t1065: f64 = t630 * t1062;
+        let t1066: f64 = t1064 + t1065;
+        let t1067: f64 = 2.0 * t633 * t1066;
+        let t1075: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t13 * t670);
+        let t1077: f64 = calspan_a1 * t1075;
+        let t1078: f64 = t674 * t1075;
+        let t1079: f64 = t1077 + t1078;
+        let t1080: f64 = 2.0 * t677 * t1079;
+        let t1105: f64 = t67_fz_fl * t183_tanh;
+        let t1123: f64 = t100_fz_fr * t184_tanh;
+        let t1142: f64 = t132_fz_rl * t185_tanh;
+        let t1161: f64 = t163_fz_rr * t186_tanh;
+        let t1164: f64 = handwheel * k197_inv_steering_ratio;
+        let t1165: f64 = t42_sin * t1164;
+        let t1166: f64 = t41_cos * t1164;
+        let t1167: f64 = -(t3 * t1166);
+        let t1168: f64 = (t43 * t1165) + t1167;
+        let t1169: f64 = -(t3 * t1165);
+        let t1170: f64 = t1169 - (t43 * t1166);
+        let t1171: f64 = 2.0 * t388 * t1170;
+        let t1172: f64 = (-2.0) * t811 * t1168;
+        let t1178: f64 = t1167 + (t47 * t1165);
+        let t1179: f64 = t1169 - (t47 * t1166);
+        let t1180: f64 = 2.0 * t397 * t1179;
+        let t1181: f64 = (-2.0) * t837 * t1178;
+        let t1187: f64 = handwheel * t42_sin;
+        let t1188: f64 = handwheel * t41_cos;
+        let t1189: f64 = -(k199 * t1188);
+        let t1190: f64 = k199 * t1187;
+        let t1191: f64 = (0.5 * k202 * t539) + k203;
+        let t1193: f64 = calspan_a1 * t1191;
+        let t1194: f64 = t543 * t1191;
+        let t1195: f64 = t1193 + t1194;
+        let t1196: f64 = 2.0 * t546 * t1195;
+        let t1204: f64 = k203 + (0.5 * k202 * t586);
+        let t1206: f64 = calspan_a1 * t1204;
+        let t1207: f64 = t590 * t1204;
+        let t1208: f64 = t1206 + t1207;
+        let t1209: f64 = 2.0 * t593 * t1208;
+        let t1217: f64 = (0.5 * k204 * t626) + k205;
+        let t1219: f64 = calspan_a1 * t1217;
+        let t1220: f64 = t630 * t1217;
+        let t1221: f64 = t1219 + t1220;
+        let t1222: f64 = 2.0 * t633 * t1221;
+        let t1230: f64 = k205 + (0.5 * k204 * t670);
+        let t1232: f64 = calspan_a1 * t1230;
+        let t1233: f64 = t674 * t1230;
+        let t1234: f64 = t1232 + t1233;
+        let t1235: f64 = 2.0 * t677 * t1234;
+        let t1243: f64 = t1 * k206;
+        let t1245: f64 = t1 * k208;
+        let t1247: f64 = t79 * ((t67_fz_fl * k210) + (t70_sq * k64) + k211);
+        let t1254: f64 = t112 * (k211 + (t100_fz_fr * k210) + (t103_sq * k64));
+        let t1261: f64 = t143 * (k211 + (t132_fz_rl * k210) + (t135_sq * k64));
+        let t1268: f64 = t174 * (k211 + (t163_fz_rr * k210) + (t166_sq * k64));
+        let t1275: f64 = t241 * t546;
+        let t1282: f64 = t242 * t593;
+        let t1289: f64 = t243 * t633;
+        let t1296: f64 = t244 * t677;
+        let t1483: f64 = t124_slip_rl * t251_select;
+        let t1487: f64 = t155_slip_rr * t252_select;
+        let t1493: f64 = speed_guard * t219_pow;
+        let (
+            t229_select,
+            t249_select,
+            t1494_select,
+            t1654_select,
+            t1718_select,
+            t1809_select,
+        ) = if slip_max <= t58 {
+            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t386: f64 = t57 * t385;
+            let t419: f64 = t56_rsqrt - t386;
+            (
+                -(omega_fl * t56_rsqrt),
+                0.0,
+                -(t57 * t1493),
+                t419 * t802,
+                t808 * ((0.5 * t386) - (0.5 * t56_rsqrt)),
+                t419 * t1168,
+            )
+        };
+        let t1475: f64 = t59_slip_fl * t249_select;
+        let t1495: f64 = k245 * t431;
+        let t1496: f64 = t75_sq * t1495;
+        let t1505: f64 = speed_guard * t220_pow;
+        let (
+            t232_select,
+            t250_select,
+            t1506_select,
+            t1663_select,
+            t1727_select,
+            t1817_select,
+        ) = if slip_max <= t91 {
+            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t395: f64 = t90 * t394;
+            let t420: f64 = t89_rsqrt - t395;
+            (
+                -(omega_fr * t89_rsqrt),
+                0.0,
+                -(t90 * t1505),
+                t420 * t802,
+                t808 * ((0.5 * t89_rsqrt) - (0.5 * t395)),
+                t420 * t1178,
+            )
+        };
+        let t1479: f64 = t92_slip_fr * t250_select;
+        let t1507: f64 = k245 * t432;
+        let t1508: f64 = t108_sq * t1507;
+        let t1518: f64 = t11_sq * k245;
+        let t1519: f64 = t222_inv * t1518;
+        let t1520: f64 = t139_sq * t1519;
+        let t1532: f64 = t224_inv * t1518;
+        let t1533: f64 = t170_sq * t1532;
+        let t1544: f64 = 2.0 * t255 * t546;
+        let t1545: f64 = t199_rsqrt * k256;
+        let t1556: f64 = 2.0 * t260 * t593;
+        let t1557: f64 = t200_rsqrt * k256;
+        let t1568: f64 = 2.0 * t265 * t633;
+        let t1569: f64 = t201_rsqrt * k256;
+        let t1580: f64 = 2.0 * t270 * t677;
+        let t1581: f64 = t202_rsqrt * k256;
+        let (
+            t460_fx_fl,
+            t462_fy_fl,
+            t474_fx_fr,
+            t475_fy_fr,
+            t491_fx_rl,
+            t493_fy_rl,
+            t509_fx_rr,
+            t511_fy_rr,
+            t1356_select,
+            t1362_select,
+            t1369_select,
+            t1376_select,
+            t1377_select,
+            t1378_select,
+            t1379_select,
+            t1380_select,
+            t1388_select,
+            t1396_select,
+            t1404_select,
+            t1412_select,
+            t1415_select,
+            t1418_select,
+            t1421_select,
+            t1424_select,
+            t1427_select,
+            t1430_select,
+            t1433_select,
+            t1436_select,
+            t1438_select,
+            t1440_select,
+            t1442_select,
+            t1444_select,
+            t1445_select,
+            t1446_select,
+            t1447_select,
+            t1448_select,
+            t1449_select,
+            t1450_select,
+            t1451_select,
+            t1452_select,
+            t1453_select,
+            t1454_select,
+            t1455_select,
+            t1456_select,
+            t1457_select,
+            t1458_select,
+            t1459_select,
+            t1460_select,
+            t1462_select,
+            t1464_select,
+            t1466_select,
+            t1468_select,
+            t1469_select,
+            t1470_select,
+            t1471_select,
+            t1472_select,
+            t1489_select,
+            t1490_select,
+            t1491_select,
+            t1492_select,
+            t1598_select,
+            t1603_select,
+            t1610_select,
+            t1617_select,
+            t1618_select,
+            t1619_select,
+            t1623_select,
+            t1624_select,
+            t1630_select,
+            t1633_select,
+            t1634_select,
+            t1635_select,
+            t1644_select,
+            t1647_select,
+            t1649_select,
+            t1650_select,
+            t1662_select,
+            t1671_select,
+            t1674_select,
+            t1677_select,
+            t1679_select,
+            t1681_select,
+            t1685_select,
+            t1686_select,
+            t1692_select,
+            t1695_select,
+            t1701_select,
+            t1707_select,
+            t1708_select,
+            t1709_select,
+            t1713_select,
+            t1714_select,
+            t1726_select,
+            t1735_select,
+            t1736_select,
+            t1737_select,
+            t1746_select,
+            t1750_select,
+            t1752_select,
+            t1753_select,
+            t1759_select,
+            t1762_select,
+            t1765_select,
+            t1768_select,
+            t1769_select,
+            t1770_select,
+            t1774_select,
+            t1775_select,
+            t1783_select,
+            t1788_select,
+            t1793_select,
+            t1798_select,
+            t1799_select,
+            t1800_select,
+            t1804_select,
+            t1805_select,
+            t1816_select,
+            t1824_select,
+            t1825_select,
+            t1826_select,
+            t1837_select,
+            t1840_select,
+            t1843_select,
+            t1846_select,
+            t1847_select,
+            t1848_select,
+            t1852_select,
+            t1853_select,
+            t1860_select,
+            t1864_select,
+            t1868_select,
+            t1872_select,
+            t1873_select,
+            t1874_select,
+            t1878_select,
+            t1879_select,
+            t1884_select,
+            t1886_select,
+            t1888_select,
+            t1890_select,
+            t1891_select,
+            t1892_select,
+            t1896_select,
+            t1897_select,
+            t1903_select,
+            t1906_select,
+            t1909_select,
+            t1912_select,
+            t1913_select,
+            t1914_select,
+            t1918_select,
+            t1919_select,
+            t1924_select,
+            t1926_select,
+            t1928_select,
+            t1930_select,
+            t1931_select,
+            t1932_select,
+            t1936_select,
+            t1937_select,
+            t1977_select,
+            t1978_select,
+            t1979_select,
+            t1980_select,
+            t1989_select,
+            t1992_select,
+            t1995_select,
+            t1998_select,
+            t1999_select,
+            t2000_select,
+            t2004_select,
+            t2005_select,
+            t2011_select,
+            t2014_select,
+            t2017_select,
+            t2020_select,
+            t2021_select,
+            t2022_select,
+            t2026_select,
+            t2027_select,
+        ) = if tire_law < 0.5 {
+            let t68_c_slip: f64 = calspan_cs_fz * t67_fz_fl;
+            let t76_sq: f64 = t57 * t57;
+            let t78_inv: f64 = 1.0 / t67_fz_fl;
+            let t81: f64 = t79 + t80_sq;
+            let t82_inv: f64 = 1.0 / (1.0 + t79);
+            let t83_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t81 * t82_inv));
+            let t84: f64 = 1.0 - (calspan_kmu * t83_total_slip);
+            let t85_inv: f64 = t78_inv * t78_inv * t78_inv;
+            let t86_inv: f64 = t78_inv * t78_inv;
+            let t101_c_slip: f64 = calspan_cs_fz * t100_fz_fr;
+            let t109_sq: f64 = t90 * t90;
+            let t111_inv: f64 = 1.0 / t100_fz_fr;
+            let t114: f64 = t112 + t113_sq;
+            let t115_inv: f64 = 1.0 / (1.0 + t112);
+            let t116_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t114 * t115_inv));
+            let t117: f64 = 1.0 - (calspan_kmu * t116_total_slip);
+            let t118_inv: f64 = t111_inv * t111_inv * t111_inv;
+            let t119_inv: f64 = t111_inv * t111_inv;
+            let t140_sq: f64 = t122 * t122;
+            let t142_inv: f64 = 1.0 / t132_fz_rl;
+            let t145: f64 = t143 + t144_sq;
+            let t146_inv: f64 = 1.0 / (1.0 + t143);
+            let t147_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t145 * t146_inv));
+            let t148: f64 = 1.0 - (calspan_kmu * t147_total_slip);
+            let t149_inv: f64 = t142_inv * t142_inv * t142_inv;
+            let t150_inv: f64 = t142_inv * t142_inv;
+            let t171_sq: f64 = t153 * t153;
+            let t173_inv: f64 = 1.0 / t163_fz_rr;
+            let t176: f64 = t174 + t175_sq;
+            let t177_inv: f64 = 1.0 / (1.0 + t174);
+            let t178_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t176 * t177_inv));
+            let t179: f64 = 1.0 - (calspan_kmu * t178_total_slip);
+            let t180_inv: f64 = t173_inv * t173_inv * t173_inv;
+            let t181_inv: f64 = t173_inv * t173_inv;
+            let t204_rsqrt: f64 = 1.0 / t83_total_slip;
+            let t205_cube: f64 = t59_slip_fl * t59_slip_fl * t59_slip_fl;
+            let t208_rsqrt: f64 = 1.0 / t116_total_slip;
+            let t209_cube: f64 = t92_slip_fr * t92_slip_fr * t92_slip_fr;
+            let t212_rsqrt: f64 = 1.0 / t147_total_slip;
+            let t213_cube: f64 = t124_slip_rl * t124_slip_rl * t124_slip_rl;
+            let t216_rsqrt: f64 = 1.0 / t178_total_slip;
+            let t217_cube: f64 = t155_slip_rr * t155_slip_rr * t155_slip_rr;
+            let t245: f64 = t65 + t66 + k12
+                + (t83_total_slip * ((t5 * k63) - (0.5 * t64_sqrt) + k226));
+            let t246: f64 = k12 + t98 + t99
+                + (t116_total_slip * (k226 + (t7 * k63) - (0.5 * t97_sqrt)));
+            let t247: f64 = t130 + t131 + k21
+                + (t147_total_slip * ((t10 * k63) - (0.5 * t129_sqrt) + k234));
+            let t248: f64 = k21 + t161 + t162
+                + (t178_total_slip * (k234 + (t13 * k63) - (0.5 * t160_sqrt)));
+            let t257: f64 = (t199_rsqrt * k253)
+                + (t83_total_slip * (t253 + t254 + t256));
+            let t262: f64 = (t200_rsqrt * k253)
+                + (t116_total_slip * (t258 + t259 + t261));
+            let t267: f64 = (t201_rsqrt * k253)
+                + (t147_total_slip * (t263 + t264 + t266));
+            let t272: f64 = (t202_rsqrt * k253)
+                + (t178_total_slip * (t268 + t269 + t271));
+            let t275: f64 = calspan_a0 + t69 + t71 - t68_c_slip;
+            let t276_c_slip_mod: f64 = t68_c_slip + (t83_total_slip * t275);
+            let t277_sq: f64 = t276_c_slip_mod * t276_c_slip_mod;
+            let t278_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t273 + (t80_sq * t277_sq));
+            let t286: f64 = calspan_a0 + t102 + t104 - t101_c_slip;
+            let t287_c_slip_mod: f64 = t101_c_slip + (t116_total_slip * t286);
+            let t288_sq: f64 = t287_c_slip_mod * t287_c_slip_mod;
+            let t289_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t284 + (t113_sq * t288_sq));
+            let t297: f64 = calspan_a0 + t134 + t136 - t133_c_slip;
+            let t298_c_slip_mod: f64 = t133_c_slip + (t147_total_slip * t297);
+            let t299_sq: f64 = t298_c_slip_mod * t298_c_slip_mod;
+            let t300_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t295 + (t144_sq * t299_sq));
+            let t308: f64 = calspan_a0 + t165 + t167 - t164_c_slip;
+            let t309_c_slip_mod: f64 = t164_c_slip + (t178_total_slip * t308);
+            let t310_sq: f64 = t309_c_slip_mod * t309_c_slip_mod;
+            let t311_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t306 + (t175_sq * t310_sq));
+            let t323: f64 = t86_inv * k16;
+            let t324: f64 = t86_inv * k18;
+            let t326: f64 = t109_sq * t110_inv;
+            let t327: f64 = k10_sq_force_guard + t284 + (t285 * t326);
+            let t328_sqrt: f64 = ::vehicle::math::sqrt(t327);
+            let t329_pow: f64 = t327 * t328_sqrt;
+            let t330: f64 = k16 * t119_inv;
+            let t331: f64 = k18 * t119_inv;
+            let t337: f64 = t140_sq * t141_inv;
+            let t338: f64 = k16 * t150_inv;
+            let t339: f64 = k18 * t150_inv;
+            let t341: f64 = t171_sq * t172_inv;
+            let t342: f64 = k16 * t181_inv;
+            let t343: f64 = k18 * t181_inv;
+            let t345: f64 = t80_sq * t276_c_slip_mod;
+            let t346: f64 = t59_slip_fl * t276_c_slip_mod;
+            let t347: f64 = t67_fz_fl * t84;
+            let t350_rsqrt: f64 = 1.0 / t328_sqrt;
+            let t351: f64 = t118_inv * t328_sqrt;
+            let t352: f64 = k66 * t351;
+            let t353: f64 = t118_inv * t327;
+            let t354: f64 = t111_inv * t350_rsqrt;
+            let t355: f64 = t113_sq * t287_c_slip_mod;
+            let t356: f64 = t92_slip_fr * t287_c_slip_mod;
+            let t357: f64 = t100_fz_fr * t117;
+            let t365: f64 = t144_sq * t298_c_slip_mod;
+            let t366: f64 = t124_slip_rl * t298_c_slip_mod;
+            let t367: f64 = t132_fz_rl * t148;
+            let t368: f64 = t175_sq * t309_c_slip_mod;
+            let t369: f64 = t155_slip_rr * t309_c_slip_mod;
+            let t370: f64 = t163_fz_rr * t179;
+            let t372: f64 = t59_slip_fl * t277_sq;
+            let t373: f64 = t204_rsqrt * t275;
+            let t376: f64 = t92_slip_fr * t288_sq;
+            let t377: f64 = t208_rsqrt * t286;
+            let t380: f64 = t212_rsqrt * t297;
+            let t383: f64 = t216_rsqrt * t308;
+            let t390: f64 = t371 * t389;
+            let t391: f64 = t81 * (t82_inv * t82_inv);
+            let t392: f64 = t345 * t373;
+            let t399: f64 = t375 * t398;
+            let t400: f64 = t114 * (t115_inv * t115_inv);
+            let t401: f64 = t355 * t377;
+            let t407: f64 = t145 * (t146_inv * t146_inv);
+            let t409: f64 = t176 * (t177_inv * t177_inv);
+            let t410: f64 = t368 * t383;
+            let t417: f64 = t330 + (k69 * t354);
+            let t418: f64 = t331 + (k71 * t354);
+            let t421: f64 = k10_sq_force_guard + t295 + (t296 * t337);
+            let t422_sqrt: f64 = ::vehicle::math::sqrt(t421);
+            let t423_pow: f64 = t421 * t422_sqrt;
+            let t424: f64 = k10_sq_force_guard + t306 + (t307 * t341);
+            let t425_sqrt: f64 = ::vehicle::math::sqrt(t424);
+            let t426_pow: f64 = t424 * t425_sqrt;
+            let t427_rsqrt: f64 = 1.0 / t422_sqrt;
+            let t429_rsqrt: f64 = 1.0 / t425_sqrt;
+            let t435: f64 = t149_inv * t421;
+            let t436: f64 = t142_inv * t427_rsqrt;
+            let t437: f64 = t180_inv * t424;
+            let t438: f64 = t173_inv * t429_rsqrt;
+            let t441: f64 = t76_sq * t77_inv;
+            let t442: f64 = k10_sq_force_guard + t273 + (t274 * t441);
+            let t443_sqrt: f64 = ::vehicle::math::sqrt(t442);
+            let t444_pow: f64 = t442 * t443_sqrt;
+            let t445: f64 = t85_inv * t444_pow;
+            let t446: f64 = k15 * t445;
+            let t447: f64 = t78_inv * t443_sqrt;
+            let t448: f64 = t446 + (t323 * t442) + (k17_inv_mu0 * t447);
+            let t449_inv: f64 = 1.0 / (1.0 + t446 + (t324 * t442) + (k19 * t447));
+            let t450: f64 = t347 * t448;
+            let t451: f64 = mu0 * t278_rsqrt;
+            let t452: f64 = t449_inv * t451;
+            let t453: f64 = t450 * t452;
+            let t463: f64 = t118_inv * t329_pow;
+            let t464: f64 = k15 * t463;
+            let t465: f64 = t111_inv * t328_sqrt;
+            let t466: f64 = t464 + (t327 * t330) + (k17_inv_mu0 * t465);
+            let t467_inv: f64 = 1.0 / (1.0 + t464 + (t327 * t331) + (k19 * t465));
+            let t468: f64 = t357 * t466;
+            let t469: f64 = mu0 * t289_rsqrt;
+            let t470: f64 = t467_inv * t469;
+            let t471: f64 = t468 * t470;
+            let t476: f64 = t149_inv * t423_pow;
+            let t477: f64 = k15 * t476;
+            let t478: f64 = t142_inv * t422_sqrt;
+            let t479: f64 = t477 + (t338 * t421) + (k17_inv_mu0 * t478);
+            let t480_inv: f64 = 1.0 / (1.0 + t477 + (t339 * t421) + (k19 * t478));
+            let t481: f64 = t367 * t479;
+            let t482: f64 = mu0 * t300_rsqrt;
+            let t483: f64 = t480_inv * t482;
+            let t484: f64 = t481 * t483;
+            let t494: f64 = t180_inv * t426_pow;
+            let t495: f64 = k15 * t494;
+            let t496: f64 = t173_inv * t425_sqrt;
+            let t497: f64 = t495 + (t342 * t424) + (k17_inv_mu0 * t496);
+            let t498_inv: f64 = 1.0 / (1.0 + t495 + (t343 * t424) + (k19 * t496));
+            let t499: f64 = t370 * t497;
+            let t500: f64 = mu0 * t311_rsqrt;
+            let t501: f64 = t498_inv * t500;
+            let t502: f64 = t499 * t501;
+            let t529_rsqrt: f64 = 1.0 / t443_sqrt;
+            let t530_inv: f64 = t449_inv * t449_inv;
+            let t532_inv: f64 = t467_inv * t467_inv;
+            let t533_inv: f64 = t480_inv * t480_inv;
+            let t534_inv: f64 = t498_inv * t498_inv;
+            let t541: f64 = calspan_cs_fz * t540;
+            let t549: f64 = t76_sq * t548;
+            let t550: f64 = k65 * t549;
+            let t551: f64 = t547 + (t540 * t550);
+            let t552: f64 = t541 + (t83_total_slip * (t542 + t544 - t541));
+            let t553: f64 = t85_inv * t443_sqrt;
+            let t554: f64 = k66 * t553;
+            let t555: f64 = t551 * t554;
+            let t556: f64 = (t78_inv * t78_inv * t78_inv * t78_inv) * t444_pow;
+            let t557: f64 = k67 * t556;
+            let t558: f64 = t540 * t557;
+            let t559: f64 = t85_inv * t442;
+            let t560: f64 = t78_inv * t529_rsqrt;
+            let t561: f64 = t86_inv * t443_sqrt;
+            let t562: f64 = t547 + (2.0 * t345 * t552);
+            let t563: f64 = t84 * t448;
+            let t564: f64 = t452 * t563;
+            let t565: f64 = t346 * t564;
+            let t566: f64 = t59_slip_fl * t453;
+            let t567: f64 = t347 * t452;
+            let t568: f64 = t346 * t567;
+            let t569: f64 = t450 * (t451 * t530_inv);
+            let t570: f64 = t346 * t569;
+            let t571: f64 = t449_inv * t450;
+            let t572: f64 = (t278_rsqrt * t278_rsqrt * t278_rsqrt) * t571;
+            let t573: f64 = (k73 * t346) * t572;
+            let t588: f64 = calspan_cs_fz * t587;
+            let t596: f64 = t109_sq * t595;
+            let t597: f64 = k65 * t596;
+            let t598: f64 = t594 + (t587 * t597);
+            let t599: f64 = t588 + (t116_total_slip * (t589 + t591 - t588));
+            let t600: f64 = t352 * t598;
+            let t601: f64 = (t111_inv * t111_inv * t111_inv * t111_inv) * t329_pow;
+            let t602: f64 = k67 * t601;
+            let t603: f64 = t587 * t602;
+            let t604: f64 = t119_inv * t328_sqrt;
+            let t605: f64 = t594 + (2.0 * t355 * t599);
+            let t606: f64 = t117 * t466;
+            let t607: f64 = t470 * t606;
+            let t608: f64 = t356 * t607;
+            let t609: f64 = t92_slip_fr * t471;
+            let t610: f64 = t357 * t470;
+            let t611: f64 = t356 * t610;
+            let t612: f64 = t468 * (t469 * t532_inv);
+            let t613: f64 = t356 * t612;
+            let t614: f64 = t467_inv * t468;
+            let t615: f64 = (t289_rsqrt * t289_rsqrt * t289_rsqrt) * t614;
+            let t616: f64 = (k73 * t356) * t615;
+            let t628: f64 = calspan_cs_fz * t627;
+            let t636: f64 = t140_sq * t635;
+            let t637: f64 = k65 * t636;
+            let t638: f64 = t634 + (t627 * t637);
+            let t639: f64 = t628 + (t147_total_slip * (t629 + t631 - t628));
+            let t640: f64 = t149_inv * t422_sqrt;
+            let t641: f64 = k66 * t640;
+            let t642: f64 = t638 * t641;
+            let t643: f64 = (t142_inv * t142_inv * t142_inv * t142_inv) * t423_pow;
+            let t644: f64 = k67 * t643;
+            let t645: f64 = t627 * t644;
+            let t646: f64 = t150_inv * t422_sqrt;
+            let t647: f64 = t634 + (2.0 * t365 * t639);
+            let t648: f64 = t148 * t479;
+            let t649: f64 = t483 * t648;
+            let t650: f64 = t366 * t649;
+            let t651: f64 = t124_slip_rl * t484;
+            let t652: f64 = t367 * t483;
+            let t653: f64 = t366 * t652;
+            let t654: f64 = t481 * (t482 * t533_inv);
+            let t655: f64 = t366 * t654;
+            let t656: f64 = t480_inv * t481;
+            let t657: f64 = (t300_rsqrt * t300_rsqrt * t300_rsqrt) * t656;
+            let t658: f64 = (k73 * t366) * t657;
+            let t672: f64 = calspan_cs_fz * t671;
+            let t680: f64 = t171_sq * t679;
+            let t681: f64 = k65 * t680;
+            let t682: f64 = t678 + (t671 * t681);
+            let t683: f64 = t672 + (t178_total_slip * (t673 + t675 - t672));
+            let t684: f64 = t180_inv * t425_sqrt;
+            let t685: f64 = k66 * t684;
+            let t686: f64 = t682 * t685;
+            let t687: f64 = (t173_inv * t173_inv * t173_inv * t173_inv) * t426_pow;
+            let t688: f64 = k67 * t687;
+            let t689: f64 = t671 * t688;
+            let t690: f64 = t181_inv * t425_sqrt;
+            let t691: f64 = t678 + (2.0 * t368 * t683);
+            let t692: f64 = t179 * t497;
+            let t693: f64 = t501 * t692;
+            let t694: f64 = t369 * t693;
+            let t695: f64 = t155_slip_rr * t502;
+            let t696: f64 = t370 * t501;
+            let t697: f64 = t369 * t696;
+            let t698: f64 = t499 * (t500 * t534_inv);
+            let t699: f64 = t369 * t698;
+            let t700: f64 = t498_inv * t499;
+            let t701: f64 = (t311_rsqrt * t311_rsqrt * t311_rsqrt) * t700;
+            let t702: f64 = (k73 * t369) * t701;
+            let t714: f64 = t283 * t564;
+            let t715: f64 = t282 * t453;
+            let t716: f64 = t283 * t567;
+            let t717: f64 = t283 * t569;
+            let t718: f64 = t283 * t572;
+            let t719: f64 = k74 * t718;
+            let t721: f64 = t294 * t607;
+            let t722: f64 = t293 * t471;
+            let t723: f64 = t294 * t610;
+            let t724: f64 = t294 * t612;
+            let t725: f64 = t294 * t615;
+            let t726: f64 = k74 * t725;
+            let t728: f64 = t305 * t649;
+            let t729: f64 = t304 * t484;
+            let t730: f64 = t305 * t652;
+            let t731: f64 = t305 * t654;
+            let t732: f64 = t305 * t657;
+            let t733: f64 = k74 * t732;
+            let t736: f64 = t316 * t693;
+            let t737: f64 = t315 * t502;
+            let t738: f64 = t316 * t696;
+            let t739: f64 = t316 * t698;
+            let t740: f64 = t316 * t701;
+            let t741: f64 = k74 * t740;
+            let t745: f64 = calspan_cs_fz * t744;
+            let t750: f64 = t749 + (t550 * t744);
+            let t751: f64 = t745 + (t83_total_slip * (t746 + t747 - t745));
+            let t752: f64 = t554 * t750;
+            let t753: f64 = t557 * t744;
+            let t754: f64 = t749 + (2.0 * t345 * t751);
+            let t758: f64 = calspan_cs_fz * t757;
+            let t763: f64 = t762 + (t597 * t757);
+            let t764: f64 = t758 + (t116_total_slip * (t759 + t760 - t758));
+            let t765: f64 = t352 * t763;
+            let t766: f64 = t602 * t757;
+            let t767: f64 = t762 + (2.0 * t355 * t764);
+            let t773: f64 = calspan_cs_fz * t772;
+            let t778: f64 = t777 + (t637 * t772);
+            let t779: f64 = t773 + (t147_total_slip * (t774 + t775 - t773));
+            let t780: f64 = t641 * t778;
+            let t781: f64 = t644 * t772;
+            let t782: f64 = t777 + (2.0 * t365 * t779);
+            let t786: f64 = calspan_cs_fz * t785;
+            let t791: f64 = t790 + (t681 * t785);
+            let t792: f64 = t786 + (t178_total_slip * (t787 + t788 - t786));
+            let t793: f64 = t685 * t791;
+            let t794: f64 = t688 * t785;
+            let t795: f64 = t790 + (2.0 * t368 * t792);
+            let t804: f64 = calspan_cs_fz * t803;
+            let t814: f64 = t809 + t812 + t813 + (t550 * t803) + (t390 * t802);
+            let t815: f64 = (-2.0) * t387 * t808;
+            let t816: f64 = (-2.0) * t802 * t810;
+            let t817: f64 = t554 * t814;
+            let t818: f64 = t557 * t803;
+            let t819: f64 = t276_c_slip_mod * t453;
+            let t820: f64 = t67_fz_fl * t448;
+            let t821: f64 = t278_rsqrt * t449_inv;
+            let t822: f64 = t820 * (t204_rsqrt * t821);
+            let t823: f64 = (k90 * t346) * t822;
+            let t831: f64 = calspan_cs_fz * t830;
+            let t840: f64 = t835 + t838 + t839 + (t597 * t830) + (t399 * t802);
+            let t841: f64 = (-2.0) * t396 * t808;
+            let t842: f64 = (-2.0) * t802 * t836;
+            let t843: f64 = t352 * t840;
+            let t844: f64 = t602 * t830;
+            let t845: f64 = t287_c_slip_mod * t471;
+            let t846: f64 = t100_fz_fr * t466;
+            let t847: f64 = t289_rsqrt * t467_inv;
+            let t848: f64 = t846 * (t208_rsqrt * t847);
+            let t849: f64 = (k90 * t356) * t848;
+            let t853: f64 = calspan_cs_fz * t852;
+            let t858: f64 = t857 + (t637 * t852);
+            let t859: f64 = t853 + (t147_total_slip * (t854 + t855 - t853));
+            let t860: f64 = t641 * t858;
+            let t861: f64 = t644 * t852;
+            let t862: f64 = t857 + (2.0 * t365 * t859);
+            let t866: f64 = calspan_cs_fz * t865;
+            let t871: f64 = t870 + (t681 * t865);
+            let t872: f64 = t866 + (t178_total_slip * (t867 + t868 - t866));
+            let t873: f64 = t685 * t871;
+            let t874: f64 = t688 * t865;
+            let t875: f64 = t870 + (2.0 * t368 * t872);
+            let t878: f64 = t411 * t453;
+            let t879: f64 = t412 * t453;
+            let t880: f64 = t283 * t822;
+            let t881: f64 = k93 * t880;
+            let t885: f64 = t413 * t471;
+            let t886: f64 = t414 * t471;
+            let t887: f64 = t294 * t848;
+            let t888: f64 = k93 * t887;
+            let t893: f64 = calspan_cs_fz * t892;
+            let t898: f64 = t897 + (t550 * t892);
+            let t899: f64 = t893 + (t83_total_slip * (t894 + t895 - t893));
+            let t900: f64 = t554 * t898;
+            let t901: f64 = t557 * t892;
+            let t902: f64 = t897 + (2.0 * t345 * t899);
+            let t906: f64 = calspan_cs_fz * t905;
+            let t911: f64 = t910 + (t597 * t905);
+            let t912: f64 = t906 + (t116_total_slip * (t907 + t908 - t906));
+            let t913: f64 = t352 * t911;
+            let t914: f64 = t602 * t905;
+            let t915: f64 = t910 + (2.0 * t355 * t912);
+            let t919: f64 = calspan_cs_fz * t918;
+            let t927: f64 = t925 + t926 + (t637 * t918);
+            let t928: f64 = t641 * t927;
+            let t929: f64 = t644 * t918;
+            let t930: f64 = t132_fz_rl * t479;
+            let t931: f64 = t300_rsqrt * t480_inv;
+            let t932: f64 = t930 * (t212_rsqrt * t931);
+            let t933: f64 = (k90 * t366) * t932;
+            let t937: f64 = calspan_cs_fz * t936;
+            let t944: f64 = t942 + t943 + (t681 * t936);
+            let t945: f64 = t685 * t944;
+            let t946: f64 = t688 * t936;
+            let t947: f64 = t163_fz_rr * t497;
+            let t948: f64 = t311_rsqrt * t498_inv;
+            let t949: f64 = t947 * (t216_rsqrt * t948);
+            let t950: f64 = (k90 * t369) * t949;
+            let t954: f64 = t305 * t932;
+            let t955: f64 = k93 * t954;
+            let t957: f64 = t316 * t949;
+            let t958: f64 = k93 * t957;
+            let t963: f64 = t961 + t962 - (t274 * t371 * t808);
+            let t964: f64 = -(t387 * t802);
+            let t965: f64 = t808 * t810;
+            let t966: f64 = t554 * t963;
+            let t967: f64 = t278_rsqrt * t571;
+            let t968: f64 = k74 * t967;
+            let t974: f64 = t972 + t973 + (t285 * t375 * t808);
+            let t975: f64 = t396 * t802;
+            let t976: f64 = -(t808 * t836);
+            let t977: f64 = t352 * t974;
+            let t978: f64 = t289_rsqrt * t614;
+            let t979: f64 = k74 * t978;
+            let t989: f64 = t988 - (r * t296 * t379);
+            let t990: f64 = (t146_inv * (t987 + (2.0 * t124_slip_rl * t985_select)))
+                - (t407 * t987);
+            let t991: f64 = t641 * t989;
+            let t992: f64 = t124_slip_rl * t299_sq;
+            let t993: f64 = t380 * t990;
+            let t994: f64 = t988 + (2.0 * t985_select * t992) + (t365 * t993);
+            let t995: f64 = t298_c_slip_mod * t484;
+            let t996: f64 = t300_rsqrt * t656;
+            let t997: f64 = t996 * (t124_slip_rl * k74);
+            let t1008: f64 = t1007 + (r * t307 * t382);
+            let t1009: f64 = (t177_inv * ((2.0 * t155_slip_rr * t1005_select) - t1006))
+                + (t409 * t1006);
+            let t1010: f64 = t685 * t1008;
+            let t1011: f64 = t155_slip_rr * t310_sq;
+            let t1012: f64 = t1007 + (2.0 * t1005_select * t1011) + (t410 * t1009);
+            let t1013: f64 = t309_c_slip_mod * t502;
+            let t1014: f64 = t311_rsqrt * t700;
+            let t1015: f64 = k74 * t1014;
+            let t1025: f64 = t996 * t1024;
+            let t1037: f64 = calspan_cs_fz * t1036;
+            let t1042: f64 = t1041 + (t550 * t1036);
+            let t1043: f64 = t1037 + (t83_total_slip * (t1038 + t1039 - t1037));
+            let t1044: f64 = t554 * t1042;
+            let t1045: f64 = t557 * t1036;
+            let t1046: f64 = t1041 + (2.0 * t345 * t1043);
+            let t1050: f64 = calspan_cs_fz * t1049;
+            let t1055: f64 = t1054 + (t597 * t1049);
+            let t1056: f64 = t1050 + (t116_total_slip * (t1051 + t1052 - t1050));
+            let t1057: f64 = t352 * t1055;
+            let t1058: f64 = t602 * t1049;
+            let t1059: f64 = t1054 + (2.0 * t355 * t1056);
+            let t1063: f64 = calspan_cs_fz * t1062;
+            let t1068: f64 = t1067 + (t637 * t1062);
+            let t1069: f64 = t1063 + (t147_total_slip * (t1064 + t1065 - t1063));
+            let t1070: f64 = t641 * t1068;
+            let t1071: f64 = t644 * t1062;
+            let t1072: f64 = t1067 + (2.0 * t365 * t1069);
+            let t1076: f64 = calspan_cs_fz * t1075;
+            let t1081: f64 = t1080 + (t681 * t1075);
+            let t1082: f64 = t1076 + (t178_total_slip * (t1077 + t1078 - t1076));
+            let t1083: f64 = t685 * t1081;
+            let t1084: f64 = t688 * t1075;
+            let t1085: f64 = t1080 + (2.0 * t368 * t1082);
+            let t1088: f64 = (t61_inv * t61_inv * t61_inv) * (t70_sq * t76_sq);
+            let t1089: f64 = t205_cube * t276_c_slip_mod;
+            let t1090: f64 = t82_inv * t373;
+            let t1091: f64 = t229_select * t1090;
+            let t1092: f64 = (2.0 * t229_select * t372) + (2.0 * t1089 * t1091);
+            let t1093: f64 = t80_sq * t453;
+            let t1094: f64 = t82_inv * k83;
+            let t1095: f64 = t229_select * t1094;
+            let t1096: f64 = t345 * t822;
+            let t1106: f64 = (t94_inv * t94_inv * t94_inv) * (t103_sq * t109_sq);
+            let t1107: f64 = t209_cube * t287_c_slip_mod;
+            let t1108: f64 = t115_inv * t377;
+            let t1109: f64 = t232_select * t1108;
+            let t1110: f64 = (2.0 * t232_select * t376) + (2.0 * t1107 * t1109);
+            let t1111: f64 = t113_sq * t471;
+            let t1112: f64 = t115_inv * k83;
+            let t1113: f64 = t232_select * t1112;
+            let t1114: f64 = t355 * t848;
+            let t1124: f64 = (t126_inv * t126_inv * t126_inv) * (t135_sq * t140_sq);
+            let t1125: f64 = t213_cube * t298_c_slip_mod;
+            let t1126: f64 = t146_inv * t380;
+            let t1127: f64 = t235_select * t1126;
+            let t1128: f64 = (2.0 * t235_select * t992) + (2.0 * t1125 * t1127);
+            let t1129: f64 = t144_sq * t484;
+            let t1130: f64 = t146_inv * k83;
+            let t1131: f64 = t235_select * t1130;
+            let t1132: f64 = t365 * t932;
+            let t1143: f64 = (t157_inv * t157_inv * t157_inv) * (t166_sq * t171_sq);
+            let t1144: f64 = t217_cube * t309_c_slip_mod;
+            let t1145: f64 = t177_inv * t383;
+            let t1146: f64 = t238_select * t1145;
+            let t1147: f64 = (2.0 * t238_select * t1011) + (2.0 * t1144 * t1146);
+            let t1148: f64 = t175_sq * t502;
+            let t1149: f64 = t177_inv * k83;
+            let t1150: f64 = t238_select * t1149;
+            let t1151: f64 = t368 * t949;
+            let t1173: f64 = t1171 + t1172 + (t390 * t1168);
+            let t1174: f64 = 2.0 * t387 * t1170;
+            let t1175: f64 = (-2.0) * t810 * t1168;
+            let t1176: f64 = t554 * t1173;
+            let t1182: f64 = t1180 + t1181 + (t399 * t1178);
+            let t1183: f64 = 2.0 * t396 * t1179;
+            let t1184: f64 = (-2.0) * t836 * t1178;
+            let t1185: f64 = t352 * t1182;
+            let t1192: f64 = calspan_cs_fz * t1191;
+            let t1197: f64 = t1196 + (t550 * t1191);
+            let t1198: f64 = t1192 + (t83_total_slip * (t1193 + t1194 - t1192));
+            let t1199: f64 = t554 * t1197;
+            let t1200: f64 = t557 * t1191;
+            let t1201: f64 = t1196 + (2.0 * t345 * t1198);
+            let t1205: f64 = calspan_cs_fz * t1204;
+            let t1210: f64 = t1209 + (t597 * t1204);
+            let t1211: f64 = t1205 + (t116_total_slip * (t1206 + t1207 - t1205));
+            let t1212: f64 = t352 * t1210;
+            let t1213: f64 = t602 * t1204;
+            let t1214: f64 = t1209 + (2.0 * t355 * t1211);
+            let t1218: f64 = calspan_cs_fz * t1217;
+            let t1223: f64 = t1222 + (t637 * t1217);
+            let t1224: f64 = t1218 + (t147_total_slip * (t1219 + t1220 - t1218));
+            let t1225: f64 = t641 * t1223;
+            let t1226: f64 = t644 * t1217;
+            let t1227: f64 = t1222 + (2.0 * t365 * t1224);
+            let t1231: f64 = calspan_cs_fz * t1230;
+            let t1236: f64 = t1235 + (t681 * t1230);
+            let t1237: f64 = t1231 + (t178_total_slip * (t1232 + t1233 - t1231));
+            let t1238: f64 = t685 * t1236;
+            let t1239: f64 = t688 * t1230;
+            let t1240: f64 = t1235 + (2.0 * t368 * t1237);
+            let t1248: f64 = t554 * t1247;
+            let t1249: f64 = t83_total_slip * t345;
+            let t1250: f64 = t1247 + (2.0 * t1249);
+            let t1251: f64 = t83_total_slip * t566;
+            let t1255: f64 = t352 * t1254;
+            let t1256: f64 = t116_total_slip * t355;
+            let t1257: f64 = t1254 + (2.0 * t1256);
+            let t1258: f64 = t116_total_slip * t609;
+            let t1262: f64 = t641 * t1261;
+            let t1263: f64 = t147_total_slip * t365;
+            let t1264: f64 = t1261 + (2.0 * t1263);
+            let t1265: f64 = t147_total_slip * t651;
+            let t1269: f64 = t685 * t1268;
+            let t1270: f64 = t178_total_slip * t368;
+            let t1271: f64 = t1268 + (2.0 * t1270);
+            let t1272: f64 = t178_total_slip * t695;
+            let t1276: f64 = k213 * t553 * t1275;
+            let t1277: f64 = t86_inv * t1275;
+            let t1278: f64 = t560 * t1275;
+            let t1279: f64 = t1276 + (k214 * t1277) + (k17_inv_mu0 * t1278);
+            let t1280: f64 = t1276 + (k215 * t1277) + (k19 * t1278);
+            let t1281: f64 = (2.0 * t1275) + (2.0 * t241 * t1249);
+            let t1283: f64 = k213 * t351 * t1282;
+            let t1284: f64 = t119_inv * t1282;
+            let t1285: f64 = t354 * t1282;
+            let t1286: f64 = t1283 + (k214 * t1284) + (k17_inv_mu0 * t1285);
+            let t1287: f64 = t1283 + (k215 * t1284) + (k19 * t1285);
+            let t1288: f64 = (2.0 * t1282) + (2.0 * t242 * t1256);
+            let t1290: f64 = k213 * t640 * t1289;
+            let t1291: f64 = t150_inv * t1289;
+            let t1292: f64 = t436 * t1289;
+            let t1293: f64 = t1290 + (k214 * t1291) + (k17_inv_mu0 * t1292);
+            let t1294: f64 = t1290 + (k215 * t1291) + (k19 * t1292);
+            let t1295: f64 = (2.0 * t1289) + (2.0 * t243 * t1263);
+            let t1297: f64 = k213 * t684 * t1296;
+            let t1298: f64 = t181_inv * t1296;
+            let t1299: f64 = t438 * t1296;
+            let t1300: f64 = t1297 + (k214 * t1298) + (k17_inv_mu0 * t1299);
+            let t1301: f64 = t1297 + (k215 * t1298) + (k19 * t1299);
+            let t1302: f64 = (2.0 * t1296) + (2.0 * t244 * t1270);
+            let t1303: f64 = k218 * t447 * t546;
+            let t1304: f64 = t546 * (t67_fz_fl * t529_rsqrt);
+            let t1305: f64 = t1303 + (k219 * t546) + (k220 * t1304);
+            let t1306: f64 = t1303 + (k221 * t546) + (k222 * t1304);
+            let t1307: f64 = t563 * t821;
+            let t1308: f64 = t1307 * (t206_cube * k223);
+            let t1310: f64 = k218 * t465 * t593;
+            let t1311: f64 = t593 * (t100_fz_fr * t350_rsqrt);
+            let t1312: f64 = t1310 + (k219 * t593) + (k220 * t1311);
+            let t1313: f64 = t1310 + (k221 * t593) + (k222 * t1311);
+            let t1314: f64 = t606 * t847;
+            let t1315: f64 = t1314 * (t210_cube * k223);
+            let t1317: f64 = k218 * t478 * t633;
+            let t1318: f64 = t633 * (t132_fz_rl * t427_rsqrt);
+            let t1319: f64 = t1317 + (k219 * t633) + (k220 * t1318);
+            let t1320: f64 = t1317 + (k221 * t633) + (k222 * t1318);
+            let t1321: f64 = t648 * t931;
+            let t1322: f64 = t1321 * (t214_cube * k223);
+            let t1324: f64 = k218 * t496 * t677;
+            let t1325: f64 = t677 * (t163_fz_rr * t429_rsqrt);
+            let t1326: f64 = t1324 + (k219 * t677) + (k220 * t1325);
+            let t1327: f64 = t1324 + (k221 * t677) + (k222 * t1325);
+            let t1328: f64 = t692 * t948;
+            let t1329: f64 = t1328 * (t218_cube * k223);
+            let t1331: f64 = k227 * t441 * t447;
+            let t1332: f64 = t529_rsqrt * t549;
+            let t1333: f64 = t1331 + (k228 * t441) + (k229 * t1332);
+            let t1334: f64 = t1331 + (k230 * t441) + (k231 * t1332);
+            let t1335: f64 = mu0 * t245;
+            let t1336: f64 = k227 * t326 * t465;
+            let t1337: f64 = t350_rsqrt * t596;
+            let t1338: f64 = t1336 + (k228 * t326) + (k229 * t1337);
+            let t1339: f64 = t1336 + (k230 * t326) + (k231 * t1337);
+            let t1340: f64 = mu0 * t246;
+            let t1341: f64 = k227 * t337 * t478;
+            let t1342: f64 = t427_rsqrt * t636;
+            let t1343: f64 = t1341 + (k228 * t337) + (k229 * t1342);
+            let t1344: f64 = t1341 + (k230 * t337) + (k231 * t1342);
+            let t1345: f64 = mu0 * t247;
+            let t1346: f64 = k227 * t341 * t496;
+            let t1347: f64 = t429_rsqrt * t680;
+            let t1348: f64 = t1346 + (k228 * t341) + (k229 * t1347);
+            let t1349: f64 = t1346 + (k230 * t341) + (k231 * t1347);
+            let t1350: f64 = mu0 * t248;
+            let t1351: f64 = k235 * t445;
+            let t1352: f64 = t86_inv * t442;
+            let t1353: f64 = t1351 + (k236 * t1352) - (k237_inv_mu0 * t447);
+            let t1354: f64 = t1351 + (k238 * t1352) + (k239 * t447);
+            let t1357: f64 = k235 * t463;
+            let t1358: f64 = t119_inv * t327;
+            let t1359: f64 = t1357 + (k236 * t1358) - (k237_inv_mu0 * t465);
+            let t1360: f64 = t1357 + (k238 * t1358) + (k239 * t465);
+            let t1363: f64 = k235 * t476;
+            let t1364: f64 = t150_inv * t421;
+            let t1365: f64 = t1363 + (k236 * t1364) - (k237_inv_mu0 * t478);
+            let t1366: f64 = t1363 + (k238 * t1364) + (k239 * t478);
+            let t1370: f64 = k235 * t494;
+            let t1371: f64 = t181_inv * t424;
+            let t1372: f64 = t1370 + (k236 * t1371) - (k237_inv_mu0 * t496);
+            let t1373: f64 = t1370 + (k238 * t1371) + (k239 * t496);
+            let t1381: f64 = t86_inv * t444_pow;
+            let t1382: f64 = k240 * t1381;
+            let t1383: f64 = t84 * t821;
+            let t1384: f64 = t346 * t1383;
+            let t1385: f64 = t563 * (t278_rsqrt * t530_inv);
+            let t1386: f64 = t346 * t1385;
+            let t1387: f64 = k241 * t1381;
+            let t1389: f64 = t119_inv * t329_pow;
+            let t1390: f64 = k240 * t1389;
+            let t1391: f64 = t117 * t847;
+            let t1392: f64 = t356 * t1391;
+            let t1393: f64 = t606 * (t289_rsqrt * t532_inv);
+            let t1394: f64 = t356 * t1393;
+            let t1395: f64 = k241 * t1389;
+            let t1397: f64 = t150_inv * t423_pow;
+            let t1398: f64 = k240 * t1397;
+            let t1399: f64 = t148 * t931;
+            let t1400: f64 = t366 * t1399;
+            let t1401: f64 = t648 * (t300_rsqrt * t533_inv);
+            let t1402: f64 = t366 * t1401;
+            let t1403: f64 = k241 * t1397;
+            let t1405: f64 = t181_inv * t426_pow;
+            let t1406: f64 = k240 * t1405;
+            let t1407: f64 = t179 * t948;
+            let t1408: f64 = t369 * t1407;
+            let t1409: f64 = t692 * (t311_rsqrt * t534_inv);
+            let t1410: f64 = t369 * t1409;
+            let t1411: f64 = k241 * t1405;
+            let t1413: f64 = t283 * t1383;
+            let t1414: f64 = t283 * t1385;
+            let t1416: f64 = t294 * t1391;
+            let t1417: f64 = t294 * t1393;
+            let t1419: f64 = t305 * t1399;
+            let t1420: f64 = t305 * t1401;
+            let t1422: f64 = t316 * t1407;
+            let t1423: f64 = t316 * t1409;
+            let t1425: f64 = t78_inv * t442;
+            let t1426: f64 = k242 * t1425;
+            let t1428: f64 = t111_inv * t327;
+            let t1429: f64 = k242 * t1428;
+            let t1431: f64 = t142_inv * t421;
+            let t1432: f64 = k242 * t1431;
+            let t1434: f64 = t173_inv * t424;
+            let t1435: f64 = k242 * t1434;
+            let t1437: f64 = k243 * t1425;
+            let t1439: f64 = k243 * t1428;
+            let t1441: f64 = k243 * t1431;
+            let t1443: f64 = k243 * t1434;
+            let t1461: f64 = t820 * (t83_total_slip * t452);
+            let t1463: f64 = t846 * (t116_total_slip * t470);
+            let t1465: f64 = t930 * (t147_total_slip * t483);
+            let t1467: f64 = t947 * (t178_total_slip * t501);
+            let t1473: f64 = t249_select * t1090;
+            let t1474: f64 = (2.0 * t249_select * t372) + (2.0 * t1089 * t1473);
+            let t1477: f64 = t250_select * t1108;
+            let t1478: f64 = (2.0 * t250_select * t376) + (2.0 * t1107 * t1477);
+            let t1481: f64 = t251_select * t1126;
+            let t1482: f64 = (2.0 * t251_select * t992) + (2.0 * t1125 * t1481);
+            let t1485: f64 = t252_select * t1145;
+            let t1486: f64 = (2.0 * t252_select * t1011) + (2.0 * t1144 * t1485);
+            let t1497: f64 = t1496 - (t203_rsqrt * k246 * t1088);
+            let t1498: f64 = (t82_inv * (t1495 + (2.0 * t59_slip_fl * t1494_select)))
+                + (k247 * t391 * t431);
+            let t1499: f64 = t554 * t1497;
+            let t1500: f64 = t1496 + (2.0 * t372 * t1494_select) + (t392 * t1498);
+            let t1509: f64 = t1508 - (t207_rsqrt * k246 * t1106);
+            let t1510: f64 = (t115_inv * (t1507 + (2.0 * t92_slip_fr * t1506_select)))
+                + (k247 * t400 * t432);
+            let t1511: f64 = t352 * t1509;
+            let t1512: f64 = t1508 + (2.0 * t376 * t1506_select) + (t401 * t1510);
+            let t1521: f64 = t1520 - (t211_rsqrt * k246 * t1124);
+            let t1522: f64 = t11_sq * k247;
+            let t1523: f64 = (t146_inv * (t1519 + (2.0 * t124_slip_rl * t1517_select)))
+                + (t222_inv * t407 * t1522);
+            let t1524: f64 = t641 * t1521;
+            let t1525: f64 = t380 * t1523;
+            let t1526: f64 = t1520 + (2.0 * t992 * t1517_select) + (t365 * t1525);
+            let t1534: f64 = t1533 - (t215_rsqrt * k246 * t1143);
+            let t1535: f64 = (t177_inv * (t1532 + (2.0 * t155_slip_rr * t1531_select)))
+                + (t224_inv * t409 * t1522);
+            let t1536: f64 = t685 * t1534;
+            let t1537: f64 = t1533 + (2.0 * t1011 * t1531_select) + (t410 * t1535);
+            let t1542: f64 = t8 * k248;
+            let t1546: f64 = t1544 + (t549 * t1545) + k257;
+            let t1547: f64 = t554 * t1546;
+            let t1548: f64 = t199_rsqrt * k259 * t556;
+            let t1549: f64 = t199_rsqrt * t559;
+            let t1550: f64 = t199_rsqrt * t561;
+            let t1551: f64 = t1544 + k257 + (2.0 * t257 * t345);
+            let t1552: f64 = t199_rsqrt * t1307;
+            let t1558: f64 = k257 + t1556 + (t596 * t1557);
+            let t1559: f64 = t352 * t1558;
+            let t1560: f64 = t200_rsqrt * k259 * t601;
+            let t1561: f64 = t200_rsqrt * t353;
+            let t1562: f64 = t200_rsqrt * t604;
+            let t1563: f64 = k257 + t1556 + (2.0 * t262 * t355);
+            let t1564: f64 = t200_rsqrt * t1314;
+            let t1570: f64 = k257 + t1568 + (t636 * t1569);
+            let t1571: f64 = t641 * t1570;
+            let t1572: f64 = t201_rsqrt * k259 * t643;
+            let t1573: f64 = t201_rsqrt * t435;
+            let t1574: f64 = t201_rsqrt * t646;
+            let t1575: f64 = k257 + t1568 + (2.0 * t267 * t365);
+            let t1576: f64 = t201_rsqrt * t1321;
+            let t1582: f64 = k257 + t1580 + (t680 * t1581);
+            let t1583: f64 = t685 * t1582;
+            let t1584: f64 = t202_rsqrt * k259 * t687;
+            let t1585: f64 = t202_rsqrt * t437;
+            let t1586: f64 = t202_rsqrt * t690;
+            let t1587: f64 = k257 + t1580 + (2.0 * t272 * t368);
+            let t1588: f64 = t202_rsqrt * t1328;
+            let t1592: f64 = (k68 * t559) - (k17_inv_mu0 * t561);
+            let t1593: f64 = t323 + (k69 * t560);
+            let t1594: f64 = t555 + t558 + (t551 * t1593) + (t540 * t1592);
+            let t1595: f64 = (k70 * t559) + (k72 * t561);
+            let t1596: f64 = t324 + (k71 * t560);
+            let t1597: f64 = t555 + t558 + (t551 * t1596) + (t540 * t1595);
+            let t1599: f64 = (k68 * t353) - (k17_inv_mu0 * t604);
+            let t1600: f64 = t600 + t603 + (t417 * t598) + (t587 * t1599);
+            let t1601: f64 = (k70 * t353) + (k72 * t604);
+            let t1602: f64 = t600 + t603 + (t418 * t598) + (t587 * t1601);
+            let t1604: f64 = (k68 * t435) - (k17_inv_mu0 * t646);
+            let t1605: f64 = t338 + (k69 * t436);
+            let t1606: f64 = t642 + t645 + (t638 * t1605) + (t627 * t1604);
+            let t1607: f64 = (k70 * t435) + (k72 * t646);
+            let t1608: f64 = t339 + (k71 * t436);
+            let t1609: f64 = t642 + t645 + (t638 * t1608) + (t627 * t1607);
+            let t1611: f64 = (k68 * t437) - (k17_inv_mu0 * t690);
+            let t1612: f64 = t342 + (k69 * t438);
+            let t1613: f64 = t686 + t689 + (t682 * t1612) + (t671 * t1611);
+            let t1614: f64 = (k70 * t437) + (k72 * t690);
+            let t1615: f64 = t343 + (k71 * t438);
+            let t1616: f64 = t686 + t689 + (t682 * t1615) + (t671 * t1614);
+            let t1628: f64 = t752 + t753 + (t750 * t1593) + (t744 * t1592);
+            let t1629: f64 = t752 + t753 + (t750 * t1596) + (t744 * t1595);
+            let t1631: f64 = t765 + t766 + (t417 * t763) + (t757 * t1599);
+            let t1632: f64 = t765 + t766 + (t418 * t763) + (t757 * t1601);
+            let t1642: f64 = t780 + t781 + (t778 * t1605) + (t772 * t1604);
+            let t1643: f64 = t780 + t781 + (t778 * t1608) + (t772 * t1607);
+            let t1645: f64 = t793 + t794 + (t791 * t1612) + (t785 * t1611);
+            let t1646: f64 = t793 + t794 + (t791 * t1615) + (t785 * t1614);
+            let t1655: f64 = (t82_inv
+                * (t815 + t816 + (2.0 * t59_slip_fl * t1654_select)))
+                - (t391 * (t815 + t816));
+            let t1656: f64 = t804 + (t83_total_slip * (t805 + t806 - t804))
+                + (0.5 * t373 * t1655);
+            let t1657: f64 = t817 + t818 + (t814 * t1593) + (t803 * t1592);
+            let t1658: f64 = t817 + t818 + (t814 * t1596) + (t803 * t1595);
+            let t1659: f64 = t809 + t812 + t813 + (2.0 * t372 * t1654_select)
+                + (2.0 * t345 * t1656);
+            let t1664: f64 = (t115_inv
+                * (t841 + t842 + (2.0 * t92_slip_fr * t1663_select)))
+                - (t400 * (t841 + t842));
+            let t1665: f64 = t831 + (t116_total_slip * (t832 + t833 - t831))
+                + (0.5 * t377 * t1664);
+            let t1666: f64 = t843 + t844 + (t417 * t840) + (t830 * t1599);
+            let t1667: f64 = t843 + t844 + (t418 * t840) + (t830 * t1601);
+            let t1668: f64 = t835 + t838 + t839 + (2.0 * t376 * t1663_select)
+                + (2.0 * t355 * t1665);
+            let t1672: f64 = t860 + t861 + (t858 * t1605) + (t852 * t1604);
+            let t1673: f64 = t860 + t861 + (t858 * t1608) + (t852 * t1607);
+            let t1675: f64 = t873 + t874 + (t871 * t1612) + (t865 * t1611);
+            let t1676: f64 = t873 + t874 + (t871 * t1615) + (t865 * t1614);
+            let t1690: f64 = t900 + t901 + (t898 * t1593) + (t892 * t1592);
+            let t1691: f64 = t900 + t901 + (t898 * t1596) + (t892 * t1595);
+            let t1693: f64 = t913 + t914 + (t417 * t911) + (t905 * t1599);
+            let t1694: f64 = t913 + t914 + (t418 * t911) + (t905 * t1601);
+            let t1696: f64 = t924 * ((2.0 * t146_inv) - (2.0 * t407));
+            let t1697: f64 = t919 + (t147_total_slip * (t920 + t921 - t919))
+                + (0.5 * t380 * t1696);
+            let t1698: f64 = t928 + t929 + (t927 * t1605) + (t918 * t1604);
+            let t1699: f64 = t928 + t929 + (t927 * t1608) + (t918 * t1607);
+            let t1700: f64 = t925 + t926 + (2.0 * t365 * t1697);
+            let t1702: f64 = t941 * ((2.0 * t177_inv) - (2.0 * t409));
+            let t1703: f64 = t937 + (t178_total_slip * (t938 + t939 - t937))
+                + (0.5 * t383 * t1702);
+            let t1704: f64 = t945 + t946 + (t944 * t1612) + (t936 * t1611);
+            let t1705: f64 = t945 + t946 + (t944 * t1615) + (t936 * t1614);
+            let t1706: f64 = t942 + t943 + (2.0 * t368 * t1703);
+            let t1719: f64 = (t82_inv
+                * (t964 + t965 + (2.0 * t59_slip_fl * t1718_select)))
+                - (t391 * (t964 + t965));
+            let t1720: f64 = t966 + (t963 * t1593);
+            let t1721: f64 = t966 + (t963 * t1596);
+            let t1722: f64 = t961 + t962 + (2.0 * t372 * t1718_select) + (t392 * t1719);
+            let t1723: f64 = (t968 * (t59_slip_fl * t373)) + t823;
+            let t1728: f64 = (t115_inv
+                * (t975 + t976 + (2.0 * t92_slip_fr * t1727_select)))
+                - (t400 * (t975 + t976));
+            let t1729: f64 = t977 + (t417 * t974);
+            let t1730: f64 = t977 + (t418 * t974);
+            let t1731: f64 = t972 + t973 + (2.0 * t376 * t1727_select) + (t401 * t1728);
+            let t1732: f64 = (t979 * (t92_slip_fr * t377)) + t849;
+            let t1744: f64 = t991 + (t989 * t1605);
+            let t1745: f64 = t991 + (t989 * t1608);
+            let t1747: f64 = t1010 + (t1008 * t1612);
+            let t1748: f64 = t1010 + (t1008 * t1615);
+            let t1749: f64 = (t1015 * (t155_slip_rr * t383)) + t950;
+            let t1757: f64 = t1044 + t1045 + (t1042 * t1593) + (t1036 * t1592);
+            let t1758: f64 = t1044 + t1045 + (t1042 * t1596) + (t1036 * t1595);
+            let t1760: f64 = t1057 + t1058 + (t417 * t1055) + (t1049 * t1599);
+            let t1761: f64 = t1057 + t1058 + (t418 * t1055) + (t1049 * t1601);
+            let t1763: f64 = t1070 + t1071 + (t1068 * t1605) + (t1062 * t1604);
+            let t1764: f64 = t1070 + t1071 + (t1068 * t1608) + (t1062 * t1607);
+            let t1766: f64 = t1083 + t1084 + (t1081 * t1612) + (t1075 * t1611);
+            let t1767: f64 = t1083 + t1084 + (t1081 * t1615) + (t1075 * t1614);
+            let t1779: f64 = k82 * ((omega_fl * t70_sq * t371) + (t230 * t1088));
+            let t1780: f64 = t554 * t1779;
+            let t1781: f64 = t1780 + (t1593 * t1779);
+            let t1782: f64 = t1780 + (t1596 * t1779);
+            let t1784: f64 = k82 * ((omega_fr * t103_sq * t375) + (t233 * t1106));
+            let t1785: f64 = t352 * t1784;
+            let t1786: f64 = t1785 + (t417 * t1784);
+            let t1787: f64 = t1785 + (t418 * t1784);
+            let t1789: f64 = k82 * ((omega_rl * t135_sq * t379) + (t236 * t1124));
+            let t1790: f64 = t641 * t1789;
+            let t1791: f64 = t1790 + (t1605 * t1789);
+            let t1792: f64 = t1790 + (t1608 * t1789);
+            let t1794: f64 = k82 * ((omega_rr * t166_sq * t382) + (t239 * t1143));
+            let t1795: f64 = t685 * t1794;
+            let t1796: f64 = t1795 + (t1612 * t1794);
+            let t1797: f64 = t1795 + (t1615 * t1794);
+            let t1810: f64 = (t82_inv
+                * (t1174 + t1175 + (2.0 * t59_slip_fl * t1809_select)))
+                - (t391 * (t1174 + t1175));
+            let t1811: f64 = t1176 + (t1173 * t1593);
+            let t1812: f64 = t1176 + (t1173 * t1596);
+            let t1813: f64 = t1171 + t1172 + (2.0 * t372 * t1809_select)
+                + (t392 * t1810);
+            let t1818: f64 = (t115_inv
+                * (t1183 + t1184 + (2.0 * t92_slip_fr * t1817_select)))
+                - (t400 * (t1183 + t1184));
+            let t1819: f64 = t1185 + (t417 * t1182);
+            let t1820: f64 = t1185 + (t418 * t1182);
+            let t1821: f64 = t1180 + t1181 + (2.0 * t376 * t1817_select)
+                + (t401 * t1818);
+            let t1835: f64 = t1199 + t1200 + (t1197 * t1593) + (t1191 * t1592);
+            let t1836: f64 = t1199 + t1200 + (t1197 * t1596) + (t1191 * t1595);
+            let t1838: f64 = t1212 + t1213 + (t417 * t1210) + (t1204 * t1599);
+            let t1839: f64 = t1212 + t1213 + (t418 * t1210) + (t1204 * t1601);
+            let t1841: f64 = t1225 + t1226 + (t1223 * t1605) + (t1217 * t1604);
+            let t1842: f64 = t1225 + t1226 + (t1223 * t1608) + (t1217 * t1607);
+            let t1844: f64 = t1238 + t1239 + (t1236 * t1612) + (t1230 * t1611);
+            let t1845: f64 = t1238 + t1239 + (t1236 * t1615) + (t1230 * t1614);
+            let t1857: f64 = t1248 + (t1247 * t1593);
+            let t1858: f64 = t1248 + (t1247 * t1596);
+            let t1861: f64 = t1255 + (t417 * t1254);
+            let t1862: f64 = t1255 + (t418 * t1254);
+            let t1865: f64 = t1262 + (t1261 * t1605);
+            let t1866: f64 = t1262 + (t1261 * t1608);
+            let t1869: f64 = t1269 + (t1268 * t1612);
+            let t1870: f64 = t1269 + (t1268 * t1615);
+            let t1901: f64 = (t70_sq * k217) * (t546 + t1249);
+            let t1904: f64 = (t103_sq * k217) * (t593 + t1256);
+            let t1907: f64 = (t135_sq * k217) * (t633 + t1263);
+            let t1910: f64 = (t166_sq * k217) * (t677 + t1270);
+            let t1987: f64 = t1499 + (t1497 * t1593);
+            let t1988: f64 = t1499 + (t1497 * t1596);
+            let t1990: f64 = t1511 + (t417 * t1509);
+            let t1991: f64 = t1511 + (t418 * t1509);
+            let t1993: f64 = t1524 + (t1521 * t1605);
+            let t1994: f64 = t1524 + (t1521 * t1608);
+            let t1996: f64 = t1536 + (t1534 * t1612);
+            let t1997: f64 = t1536 + (t1534 * t1615);
+            let t2009: f64 = t1547 + t1548 + (t1546 * t1593) + (k260 * t1549)
+                + (k261 * t1550);
+            let t2010: f64 = t1547 + t1548 + (t1546 * t1596) + (k262 * t1549)
+                + (k263 * t1550);
+            let t2012: f64 = t1559 + t1560 + (t417 * t1558) + (k260 * t1561)
+                + (k261 * t1562);
+            let t2013: f64 = t1559 + t1560 + (t418 * t1558) + (k262 * t1561)
+                + (k263 * t1562);
+            let t2015: f64 = t1571 + t1572 + (t1570 * t1605) + (k260 * t1573)
+                + (k261 * t1574);
+            let t2016: f64 = t1571 + t1572 + (t1570 * t1608) + (k262 * t1573)
+                + (k263 * t1574);
+            let t2018: f64 = t1583 + t1584 + (t1582 * t1612) + (k260 * t1585)
+                + (k261 * t1586);
+            let t2019: f64 = t1583 + t1584 + (t1582 * t1615) + (k262 * t1585)
+                + (k263 * t1586);
+            (
+                -(t346 * t453),
+                t283 * t453,
+                -(t356 * t471),
+                t294 * t471,
+                -(t366 * t484),
+                t305 * t484,
+                -(t369 * t502),
+                t316 * t502,
+                -(t346 * t967) - (t568 * t1353) + (t570 * t1354),
+                -(t356 * t978) - (t611 * t1359) + (t613 * t1360),
+                -(t366 * t996) - (t653 * t1365) + (t655 * t1366),
+                -(t369 * t1014) - (t697 * t1372) + (t699 * t1373),
+                (t283 * t967) + (t716 * t1353) - (t717 * t1354),
+                (t294 * t978) + (t723 * t1359) - (t724 * t1360),
+                (t305 * t996) + (t730 * t1365) - (t731 * t1366),
+                (t316 * t1014) + (t738 * t1372) - (t739 * t1373),
+                (t1382 * t1384) + (t1386 * t1387),
+                (t1390 * t1392) + (t1394 * t1395),
+                (t1398 * t1400) + (t1402 * t1403),
+                (t1406 * t1408) + (t1410 * t1411),
+                (t1387 * t1413) + (t1382 * t1414),
+                (t1395 * t1416) + (t1390 * t1417),
+                (t1403 * t1419) + (t1398 * t1420),
+                (t1411 * t1422) + (t1406 * t1423),
+                t1384 * t1426,
+                t1392 * t1429,
+                t1400 * t1432,
+                t1408 * t1435,
+                t1413 * t1437,
+                t1416 * t1439,
+                t1419 * t1441,
+                t1422 * t1443,
+                t1386 * t1437,
+                t1394 * t1439,
+                t1402 * t1441,
+                t1410 * t1443,
+                t1414 * t1426,
+                t1417 * t1429,
+                t1420 * t1432,
+                t1423 * t1435,
+                0.7853981633974483 * t443_sqrt * t1386,
+                0.7853981633974483 * t328_sqrt * t1394,
+                0.7853981633974483 * t422_sqrt * t1402,
+                0.7853981633974483 * t425_sqrt * t1410,
+                (-0.7853981633974483) * t443_sqrt * t1414,
+                (-0.7853981633974483) * t328_sqrt * t1417,
+                (-0.7853981633974483) * t422_sqrt * t1420,
+                (-0.7853981633974483) * t425_sqrt * t1423,
+                t346 * t1461,
+                t356 * t1463,
+                t366 * t1465,
+                t369 * t1467,
+                -(t283 * t1461),
+                -(t294 * t1463),
+                -(t305 * t1465),
+                -(t316 * t1467),
+                (t719 * t1474) - (t880 * t1094 * t1475),
+                (t726 * t1478) - (t887 * t1112 * t1479),
+                (t733 * t1482) - (t954 * t1130 * t1483),
+                (t741 * t1486) - (t957 * t1149 * t1487),
+                -(t540 * t565) - (t552 * t566) - (t1594 * t568) + (t1597 * t570)
+                    + (t562 * t573),
+                -(t587 * t608) - (t599 * t609) - (t1600 * t611) + (t1602 * t613)
+                    + (t605 * t616),
+                -(t627 * t650) - (t639 * t651) - (t1606 * t653) + (t1609 * t655)
+                    + (t647 * t658),
+                -(t671 * t694) - (t683 * t695) - (t1613 * t697) + (t1616 * t699)
+                    + (t691 * t702),
+                (t540 * t714) + (t545 * t715) + (t1594 * t716) - (t1597 * t717)
+                    + (t562 * t719),
+                (t587 * t721) + (t592 * t722) + (t1600 * t723) - (t1602 * t724)
+                    + (t605 * t726),
+                (t627 * t728) + (t632 * t729) + (t1606 * t730) - (t1609 * t731)
+                    + (t647 * t733),
+                (t671 * t736) + (t676 * t737) + (t1613 * t738) - (t1616 * t739)
+                    + (t691 * t741),
+                -(t565 * t744) - (t566 * t751) - (t568 * t1628) + (t570 * t1629)
+                    + (t573 * t754),
+                -(t608 * t757) - (t609 * t764) - (t611 * t1631) + (t613 * t1632)
+                    + (t616 * t767),
+                (t714 * t744) + (t715 * t748) + (t716 * t1628) - (t717 * t1629)
+                    + (t719 * t754),
+                (t721 * t757) + (t722 * t761) + (t723 * t1631) - (t724 * t1632)
+                    + (t726 * t767),
+                -(t650 * t772) - (t651 * t779) - (t653 * t1642) + (t655 * t1643)
+                    + (t658 * t782),
+                -(t694 * t785) - (t695 * t792) - (t697 * t1645) + (t699 * t1646)
+                    + (t702 * t795),
+                (t728 * t772) + (t729 * t776) + (t730 * t1642) - (t731 * t1643)
+                    + (t733 * t782),
+                (t736 * t785) + (t737 * t789) + (t738 * t1645) - (t739 * t1646)
+                    + (t741 * t795),
+                -(t1654_select * t819) - (t565 * t803) - (t566 * t1656) + (t1655 * t823)
+                    - (t568 * t1657) + (t570 * t1658) + (t573 * t1659),
+                -(t1663_select * t845) - (t608 * t830) - (t609 * t1665) + (t1664 * t849)
+                    - (t611 * t1666) + (t613 * t1667) + (t616 * t1668),
+                -(t650 * t852) - (t651 * t859) - (t653 * t1672) + (t655 * t1673)
+                    + (t658 * t862),
+                -(t694 * t865) - (t695 * t872) - (t697 * t1675) + (t699 * t1676)
+                    + (t702 * t875),
+                -(t808 * t878) - (t802 * t879) + (t714 * t803) + (t715 * t807)
+                    + (t1655 * t881) + (t716 * t1657) - (t717 * t1658) + (t719 * t1659),
+                -(t808 * t885) - (t802 * t886) + (t721 * t830) + (t722 * t834)
+                    + (t1664 * t888) + (t723 * t1666) - (t724 * t1667) + (t726 * t1668),
+                (t728 * t852) + (t729 * t856) + (t730 * t1672) - (t731 * t1673)
+                    + (t733 * t862),
+                (t736 * t865) + (t737 * t869) + (t738 * t1675) - (t739 * t1676)
+                    + (t741 * t875),
+                -(t565 * t892) - (t566 * t899) - (t568 * t1690) + (t570 * t1691)
+                    + (t573 * t902),
+                -(t608 * t905) - (t609 * t912) - (t611 * t1693) + (t613 * t1694)
+                    + (t616 * t915),
+                -(t650 * t918) - (t651 * t1697) + (t1696 * t933) - (t653 * t1698)
+                    + (t655 * t1699) + (t658 * t1700),
+                -(t694 * t936) - (t695 * t1703) + (t1702 * t950) - (t697 * t1704)
+                    + (t699 * t1705) + (t702 * t1706),
+                (t714 * t892) + (t715 * t896) + (t716 * t1690) - (t717 * t1691)
+                    + (t719 * t902),
+                (t721 * t905) + (t722 * t909) + (t723 * t1693) - (t724 * t1694)
+                    + (t726 * t915),
+                (t484 * t953) + (t728 * t918) + (t729 * t922) + (t1696 * t955)
+                    + (t730 * t1698) - (t731 * t1699) + (t733 * t1700),
+                (t502 * t956) + (t736 * t936) + (t737 * t940) + (t1702 * t958)
+                    + (t738 * t1704) - (t739 * t1705) + (t741 * t1706),
+                (t1719 * t1723) - (t819 * t1718_select) - (t568 * t1720) + (t570 * t1721)
+                    + (t573 * t1722),
+                (t1728 * t1732) - (t845 * t1727_select) - (t611 * t1729) + (t613 * t1730)
+                    + (t616 * t1731),
+                (t411 * t802 * t968) + (k73 * t412 * t808 * t967) + (t881 * t1719)
+                    + (t716 * t1720) - (t717 * t1721) + (t719 * t1722),
+                (k73 * t413 * t802 * t978) + (t414 * t808 * t979) + (t888 * t1728)
+                    + (t723 * t1729) - (t724 * t1730) + (t726 * t1731),
+                (t993 * t997) - (t985_select * t995) + (t933 * t990) - (t653 * t1744)
+                    + (t655 * t1745) + (t658 * t994),
+                (t1009 * t1749) - (t1005_select * t1013) - (t697 * t1747)
+                    + (t699 * t1748) + (t702 * t1012),
+                (k73 * t1023 * t1025) + (t955 * t990) + (t730 * t1744) - (t731 * t1745)
+                    + (t733 * t994),
+                (t1015 * t1028 * t1029) + (t958 * t1009) + (t738 * t1747)
+                    - (t739 * t1748) + (t741 * t1012),
+                -(t565 * t1036) - (t566 * t1043) - (t568 * t1757) + (t570 * t1758)
+                    + (t573 * t1046),
+                -(t608 * t1049) - (t609 * t1056) - (t611 * t1760) + (t613 * t1761)
+                    + (t616 * t1059),
+                -(t650 * t1062) - (t651 * t1069) - (t653 * t1763) + (t655 * t1764)
+                    + (t658 * t1072),
+                -(t694 * t1075) - (t695 * t1082) - (t697 * t1766) + (t699 * t1767)
+                    + (t702 * t1085),
+                (t714 * t1036) + (t715 * t1040) + (t716 * t1757) - (t717 * t1758)
+                    + (t719 * t1046),
+                (t721 * t1049) + (t722 * t1053) + (t723 * t1760) - (t724 * t1761)
+                    + (t726 * t1059),
+                (t728 * t1062) + (t729 * t1066) + (t730 * t1763) - (t731 * t1764)
+                    + (t733 * t1072),
+                (t736 * t1075) + (t737 * t1079) + (t738 * t1766) - (t739 * t1767)
+                    + (t741 * t1085),
+                -(t229_select * t819) - (t1091 * t1093) + (t1095 * t1096)
+                    - (t568 * t1781) + (t570 * t1782) + (t573 * t1092),
+                -(t232_select * t845) - (t1109 * t1111) + (t1113 * t1114)
+                    - (t611 * t1786) + (t613 * t1787) + (t616 * t1110),
+                -(t235_select * t995) - (t1127 * t1129) + (t1131 * t1132)
+                    - (t653 * t1791) + (t655 * t1792) + (t658 * t1128),
+                -(t238_select * t1013) - (t1146 * t1148) + (t1150 * t1151)
+                    - (t697 * t1796) + (t699 * t1797) + (t702 * t1147),
+                (t716 * t1781) - (t59_slip_fl * t880 * t1095) - (t717 * t1782)
+                    + (t719 * t1092),
+                (t723 * t1786) - (t92_slip_fr * t887 * t1113) - (t724 * t1787)
+                    + (t726 * t1110),
+                (t730 * t1791) - (t124_slip_rl * t954 * t1131) - (t731 * t1792)
+                    + (t733 * t1128),
+                (t738 * t1796) - (t155_slip_rr * t957 * t1150) - (t739 * t1797)
+                    + (t741 * t1147),
+                (t1723 * t1810) - (t819 * t1809_select) - (t568 * t1811) + (t570 * t1812)
+                    + (t573 * t1813),
+                (t1732 * t1818) - (t845 * t1817_select) - (t611 * t1819) + (t613 * t1820)
+                    + (t616 * t1821),
+                (t878 * t1170) - (t879 * t1168) + (t881 * t1810) + (t716 * t1811)
+                    - (t717 * t1812) + (t719 * t1813),
+                (t885 * t1179) - (t886 * t1178) + (t888 * t1818) + (t723 * t1819)
+                    - (t724 * t1820) + (t726 * t1821),
+                -(t565 * t1191) - (t566 * t1198) - (t568 * t1835) + (t570 * t1836)
+                    + (t573 * t1201),
+                -(t608 * t1204) - (t609 * t1211) - (t611 * t1838) + (t613 * t1839)
+                    + (t616 * t1214),
+                -(t650 * t1217) - (t651 * t1224) - (t653 * t1841) + (t655 * t1842)
+                    + (t658 * t1227),
+                -(t694 * t1230) - (t695 * t1237) - (t697 * t1844) + (t699 * t1845)
+                    + (t702 * t1240),
+                (t714 * t1191) + (t715 * t1195) + (t716 * t1835) - (t717 * t1836)
+                    + (t719 * t1201),
+                (t721 * t1204) + (t722 * t1208) + (t723 * t1838) - (t724 * t1839)
+                    + (t726 * t1214),
+                (t728 * t1217) + (t729 * t1221) + (t730 * t1841) - (t731 * t1842)
+                    + (t733 * t1227),
+                (t736 * t1230) + (t737 * t1234) + (t738 * t1844) - (t739 * t1845)
+                    + (t741 * t1240),
+                -t1251 - (t568 * t1857) + (t570 * t1858) + (t573 * t1250),
+                -t1258 - (t611 * t1861) + (t613 * t1862) + (t616 * t1257),
+                -t1265 - (t653 * t1865) + (t655 * t1866) + (t658 * t1264),
+                -t1272 - (t697 * t1869) + (t699 * t1870) + (t702 * t1271),
+                t715 + (t716 * t1857) - (t717 * t1858) + (t719 * t1250),
+                t722 + (t723 * t1861) - (t724 * t1862) + (t726 * t1257),
+                t729 + (t730 * t1865) - (t731 * t1866) + (t733 * t1264),
+                t737 + (t738 * t1869) - (t739 * t1870) + (t741 * t1271),
+                -(t241 * t1251) - (t568 * t1279) + (t570 * t1280) + (t573 * t1281),
+                -(t242 * t1258) - (t611 * t1286) + (t613 * t1287) + (t616 * t1288),
+                -(t243 * t1265) - (t653 * t1293) + (t655 * t1294) + (t658 * t1295),
+                -(t244 * t1272) - (t697 * t1300) + (t699 * t1301) + (t702 * t1302),
+                (t241 * t715) + (t716 * t1279) - (t717 * t1280) + (t719 * t1281),
+                (t242 * t722) + (t723 * t1286) - (t724 * t1287) + (t726 * t1288),
+                (t243 * t729) + (t730 * t1293) - (t731 * t1294) + (t733 * t1295),
+                (t244 * t737) + (t738 * t1300) - (t739 * t1301) + (t741 * t1302),
+                -(t59_slip_fl * t83_total_slip * t1308) - (t568 * t1305) + (t570 * t1306)
+                    + (t573 * t1901),
+                -(t92_slip_fr * t116_total_slip * t1315) - (t611 * t1312)
+                    + (t613 * t1313) + (t616 * t1904),
+                -(t124_slip_rl * t147_total_slip * t1322) - (t653 * t1319)
+                    + (t655 * t1320) + (t658 * t1907),
+                -(t155_slip_rr * t178_total_slip * t1329) - (t697 * t1326)
+                    + (t699 * t1327) + (t702 * t1910),
+                (t282 * t1308) + (t716 * t1305) - (t717 * t1306) + (t719 * t1901),
+                (t293 * t1315) + (t723 * t1312) - (t724 * t1313) + (t726 * t1904),
+                (t304 * t1322) + (t730 * t1319) - (t731 * t1320) + (t733 * t1907),
+                (t315 * t1329) + (t738 * t1326) - (t739 * t1327) + (t741 * t1910),
+                -(t245 * t566) - (t568 * t1333) + (t570 * t1334)
+                    + (t205_cube * t277_sq * t572 * t1335),
+                -(t246 * t609) - (t611 * t1338) + (t613 * t1339)
+                    + (t209_cube * t288_sq * t615 * t1340),
+                -(t247 * t651) - (t653 * t1343) + (t655 * t1344)
+                    + (t213_cube * t299_sq * t657 * t1345),
+                -(t248 * t695) - (t697 * t1348) + (t699 * t1349)
+                    + (t217_cube * t310_sq * t701 * t1350),
+                (t716 * t1333) - (t717 * t1334) - (t345 * t718 * t1335),
+                (t723 * t1338) - (t724 * t1339) - (t355 * t725 * t1340),
+                (t730 * t1343) - (t731 * t1344) - (t365 * t732 * t1345),
+                (t738 * t1348) - (t739 * t1349) - (t368 * t740 * t1350),
+                (t249_select * ((t1094 * t1096) - t819)) - (t1093 * t1473)
+                    + (t573 * t1474),
+                (t250_select * ((t1112 * t1114) - t845)) - (t1111 * t1477)
+                    + (t616 * t1478),
+                (t251_select * ((t1130 * t1132) - t995)) - (t1129 * t1481)
+                    + (t658 * t1482),
+                (t252_select * ((t1149 * t1151) - t1013)) - (t1148 * t1485)
+                    + (t702 * t1486),
+                (t1498 * t1723) - (t819 * t1494_select) - (t568 * t1987) + (t570 * t1988)
+                    + (t573 * t1500),
+                (t1510 * t1732) - (t845 * t1506_select) - (t611 * t1990) + (t613 * t1991)
+                    + (t616 * t1512),
+                (t997 * t1525) - (t995 * t1517_select) + (t933 * t1523) - (t653 * t1993)
+                    + (t655 * t1994) + (t658 * t1526),
+                (t1535 * t1749) - (t1013 * t1531_select) - (t697 * t1996)
+                    + (t699 * t1997) + (t702 * t1537),
+                (t881 * t1498) - (t219_pow * k248 * t349 * t967) + (t716 * t1987)
+                    - (t717 * t1988) + (t719 * t1500),
+                (t888 * t1510) - (t220_pow * k248 * t363 * t978) + (t723 * t1990)
+                    - (t724 * t1991) + (t726 * t1512),
+                (t955 * t1523) - (t1025 * t1542) + (t730 * t1993) - (t731 * t1994)
+                    + (t733 * t1526),
+                (t958 * t1535) - (t1014 * t1028 * t1542) + (t738 * t1996)
+                    - (t739 * t1997) + (t741 * t1537),
+                (k264 * t346 * t1552) - (t257 * t566) - (t568 * t2009) + (t570 * t2010)
+                    + (t573 * t1551),
+                (k264 * t356 * t1564) - (t262 * t609) - (t611 * t2012) + (t613 * t2013)
+                    + (t616 * t1563),
+                (k264 * t366 * t1576) - (t267 * t651) - (t653 * t2015) + (t655 * t2016)
+                    + (t658 * t1575),
+                (k264 * t369 * t1588) - (t272 * t695) - (t697 * t2018) + (t699 * t2019)
+                    + (t702 * t1587),
+                (k265 * t283 * t1552) + (t255 * t715) + (t716 * t2009) - (t717 * t2010)
+                    + (t719 * t1551),
+                (k265 * t294 * t1564) + (t260 * t722) + (t723 * t2012) - (t724 * t2013)
+                    + (t726 * t1563),
+                (k265 * t305 * t1576) + (t265 * t729) + (t730 * t2015) - (t731 * t2016)
+                    + (t733 * t1575),
+                (k265 * t316 * t1588) + (t270 * t737) + (t738 * t2018) - (t739 * t2019)
+                    + (t741 * t1587),
+            )
+        } else {
+            let t62_slip_theory_fl: f64 = t57 * t61_inv;
+            let t87: f64 = 1.0 + t62_slip_theory_fl;
+            let t95_slip_theory_fr: f64 = t90 * t94_inv;
+            let t120: f64 = 1.0 + t95_slip_theory_fr;
+            let t127_slip_theory_rl: f64 = t122 * t126_inv;
+            let t151: f64 = 1.0 + t127_slip_theory_rl;
+            let t158_slip_theory_rr: f64 = t153 * t157_inv;
+            let t182: f64 = 1.0 + t158_slip_theory_rr;
+            let t231: f64 = omega_fl * t61_inv;
+            let t234: f64 = omega_fr * t94_inv;
+            let t237: f64 = omega_rl * t126_inv;
+            let t240: f64 = omega_rr * t157_inv;
+            let t279: f64 = k10_sq_force_guard + t273 + (t80_sq * t274);
+            let t280_inv: f64 = 1.0 / (2.0 + (2.0 * t62_slip_theory_fl));
+            let t281_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t279);
+            let t290: f64 = k10_sq_force_guard + t284 + (t113_sq * t285);
+            let t291_inv: f64 = 1.0 / (2.0 + (2.0 * t95_slip_theory_fr));
+            let t292_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t290);
+            let t301: f64 = k10_sq_force_guard + t295 + (t144_sq * t296);
+            let t302_inv: f64 = 1.0 / (2.0 + (2.0 * t127_slip_theory_rl));
+            let t303_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t301);
+            let t312: f64 = k10_sq_force_guard + t306 + (t175_sq * t307);
+            let t313_inv: f64 = 1.0 / (2.0 + (2.0 * t158_slip_theory_rr));
+            let t314_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t312);
+            let t325: f64 = t67_fz_fl * t280_inv;
+            let t332: f64 = t100_fz_fr * t291_inv;
+            let t333: f64 = mu0 * t292_rsqrt;
+            let t334_lambda: f64 = t332 * t333;
+            let t340: f64 = t132_fz_rl * t302_inv;
+            let t344: f64 = t163_fz_rr * t313_inv;
+            let t348: f64 = t61_inv * t67_fz_fl;
+            let t362: f64 = t94_inv * t100_fz_fr;
+            let t433: f64 = t87 * t283;
+            let t434: f64 = t120 * t294;
+            let t454: f64 = mu0 * t281_rsqrt;
+            let t455_lambda: f64 = t325 * t454;
+            let t458: f64 = calspan_cs_fz * t57;
+            let t459: f64 = t348 * t458;
+            let t472: f64 = calspan_cs_fz * t90;
+            let t473: f64 = t362 * t472;
+            let t485: f64 = mu0 * t303_rsqrt;
+            let t486_lambda: f64 = t340 * t485;
+            let t489: f64 = calspan_cs_fz * t127_slip_theory_rl;
+            let t490: f64 = t132_fz_rl * t489;
+            let t492: f64 = t151 * t305;
+            let t503: f64 = mu0 * t314_rsqrt;
+            let t504_lambda: f64 = t344 * t503;
+            let t507: f64 = calspan_cs_fz * t158_slip_theory_rr;
+            let t508: f64 = t163_fz_rr * t507;
+            let t510: f64 = t182 * t316;
+            let t826: f64 = k91 * t802;
+            let t1000: f64 = r * t126_inv;
+            let t1018: f64 = r * t157_inv;
+            let t1097: f64 = t230 * t371;
+            let t1115: f64 = t233 * t375;
+            let t1133: f64 = t236 * t379;
+            let t1141: f64 = t122 * t635;
+            let t1152: f64 = t239 * t382;
+            let t1160: f64 = t153 * t679;
+            let t1502: f64 = t548 * (t57 * t203_rsqrt);
+            let (
+                t457_dugoff_saturation,
+                t583_select,
+                t756_select,
+                t904_select,
+                t1048_select,
+                t1104_select,
+                t1203_select,
+                t1355_select,
+                t1476_select,
+                t1504_select,
+                t1555_select,
+                t1661_select,
+                t1725_select,
+                t1815_select,
+                t1859_select,
+                t1883_select,
+                t1902_select,
+                t1923_select,
+            ) = if t455_lambda < 1.0 {
+                let t374_inv: f64 = t280_inv * t280_inv;
+                let t393: f64 = t59_slip_fl * t389;
+                let t456: f64 = 2.0 - t455_lambda;
+                let t531_pow: f64 = t281_rsqrt * t281_rsqrt * t281_rsqrt;
+                let t574: f64 = t67_fz_fl * t80_sq;
+                let t575: f64 = k65 * t574;
+                let t576: f64 = t547 + (t540 * t575);
+                let t577: f64 = t280_inv * t454;
+                let t578: f64 = t325 * t531_pow;
+                let t579: f64 = k73 * t578;
+                let t580: f64 = t456 * t577;
+                let t581: f64 = t456 * t578;
+                let t582: f64 = k74 * t581;
+                let t755: f64 = t749 + (t575 * t744);
+                let t824: f64 = t281_rsqrt * t374_inv;
+                let t825: f64 = t348 * t824;
+                let t827: f64 = k92 * t456;
+                let t903: f64 = t897 + (t575 * t892);
+                let t969: f64 = t374_inv * t454;
+                let t970: f64 = t348 * t808;
+                let t971: f64 = t456 * t969;
+                let t1047: f64 = t1041 + (t575 * t1036);
+                let t1098: f64 = t67_fz_fl * (-(2.0 * t231) - (2.0 * t1097));
+                let t1099: f64 = t206_cube * t531_pow;
+                let t1100: f64 = t59_slip_fl * k85;
+                let t1101: f64 = t229_select * t1100;
+                let t1102: f64 = t280_inv * t456;
+                let t1103: f64 = t1099 * t1102;
+                let t1177: f64 = t825 * t1168;
+                let t1202: f64 = t1196 + (t575 * t1191);
+                let t1252: f64 = t374_inv * (1.0 / (t279 * t279));
+                let t1253: f64 = t70_sq * t1252;
+                let t1309: f64 = ::vehicle::math::powi(t67_fz_fl, 4) * t1252;
+                let t1501: f64 = t1496 + (t393 * t1494_select);
+                let t1503: f64 = t1502 * (k248 * t824);
+                let t1553: f64 = t1544 + k257 + (t574 * t1545);
+                let t1554: f64 = t199_rsqrt * t281_rsqrt;
+                let t1660: f64 = t809 + t812 + t813 + (t575 * t803)
+                    + (t393 * t1654_select);
+                let t1724: f64 = t961 + t962 + (t393 * t1718_select);
+                let t1814: f64 = t1171 + t1172 + (t393 * t1809_select);
+                (
+                    t455_lambda * t456,
+                    (t540 * t580) + (t576 * t582)
+                        + (t455_lambda * ((t576 * t579) - (t540 * t577))),
+                    (t580 * t744) + (t582 * t755)
+                        + (t455_lambda * ((t579 * t755) - (t577 * t744))),
+                    (t580 * t892) + (t582 * t903)
+                        + (t455_lambda * ((t579 * t903) - (t577 * t892))),
+                    (t580 * t1036) + (t582 * t1047)
+                        + (t455_lambda * ((t579 * t1047) - (t577 * t1036))),
+                    -(t971 * t1098) - (t1101 * t1103)
+                        + (t455_lambda * ((t969 * t1098) + (t280_inv * t1099 * t1101))),
+                    (t580 * t1191) + (t582 * t1202)
+                        + (t455_lambda * ((t579 * t1202) - (t577 * t1191))),
+                    (t281_rsqrt * t325 * t456)
+                        - (mu0 * t70_sq * t374_inv * (t281_rsqrt * t281_rsqrt)),
+                    (k244 * t1309 * t1475) - (t249_select * t1100 * t1103),
+                    (t456 * t1503) + (t582 * t1501)
+                        + (t455_lambda * ((t579 * t1501) - t1503)),
+                    (k265 * t1102 * t1554) + (t582 * t1553)
+                        + (t455_lambda * ((k264 * t280_inv * t1554) + (t579 * t1553))),
+                    (t580 * t803) + (t802 * t825 * t827) + (t582 * t1660)
+                        + (t455_lambda
+                            * ((t825 * t826) - (t577 * t803) + (t579 * t1660))),
+                    (t970 * t971) + (t582 * t1724)
+                        + (t455_lambda * ((t579 * t1724) - (t969 * t970))),
+                    (t827 * t1177) + (t582 * t1814)
+                        + (t455_lambda * ((k91 * t1177) + (t579 * t1814))),
+                    t1247 * (t582 + (k96 * t1253)),
+                    t1275 * ((k216_sq_mu0 * t1253) - (mu0 * t581)),
+                    t546 * ((k224 * t1309) - (k223 * t1103)),
+                    t80_sq * ((k233 * t1309) - (k232 * t1103)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t461: f64 = t87 * t457_dugoff_saturation;
+            let t584: f64 = t61_inv * t457_dugoff_saturation;
+            let t585: f64 = t458 * t584;
+            let t720: f64 = t282 * t461;
+            let t828: f64 = t348 * t457_dugoff_saturation;
+            let t829: f64 = calspan_cs_fz * t828;
+            let t882: f64 = t411 * t461;
+            let t883: f64 = t412 * t461;
+            let t884: f64 = t283 * t584;
+            let t1162: f64 = t283 * t457_dugoff_saturation;
+            let t1514: f64 = t595 * (t90 * t207_rsqrt);
+            let (
+                t336_dugoff_saturation,
+                t624_select,
+                t769_select,
+                t917_select,
+                t1061_select,
+                t1122_select,
+                t1216_select,
+                t1361_select,
+                t1480_select,
+                t1516_select,
+                t1567_select,
+                t1670_select,
+                t1734_select,
+                t1823_select,
+                t1863_select,
+                t1885_select,
+                t1905_select,
+                t1925_select,
+            ) = if t334_lambda < 1.0 {
+                let t335: f64 = 2.0 - t334_lambda;
+                let t358_pow: f64 = t292_rsqrt * t292_rsqrt * t292_rsqrt;
+                let t359: f64 = t332 * t358_pow;
+                let t360: f64 = k73 * t359;
+                let t378_inv: f64 = t291_inv * t291_inv;
+                let t402: f64 = t92_slip_fr * t398;
+                let t403: f64 = t292_rsqrt * t378_inv;
+                let t404: f64 = t362 * t403;
+                let t405: f64 = k92 * t335;
+                let t617: f64 = t100_fz_fr * t113_sq;
+                let t618: f64 = k65 * t617;
+                let t619: f64 = t594 + (t587 * t618);
+                let t620: f64 = t291_inv * t333;
+                let t621: f64 = t335 * t620;
+                let t622: f64 = t335 * t359;
+                let t623: f64 = k74 * t622;
+                let t768: f64 = t762 + (t618 * t757);
+                let t916: f64 = t910 + (t618 * t905);
+                let t980: f64 = t333 * t378_inv;
+                let t981: f64 = t362 * t808;
+                let t982: f64 = t335 * t980;
+                let t1060: f64 = t1054 + (t618 * t1049);
+                let t1116: f64 = t100_fz_fr * (-(2.0 * t234) - (2.0 * t1115));
+                let t1117: f64 = t210_cube * t358_pow;
+                let t1118: f64 = t92_slip_fr * k85;
+                let t1119: f64 = t232_select * t1118;
+                let t1120: f64 = t291_inv * t335;
+                let t1121: f64 = t1117 * t1120;
+                let t1186: f64 = t404 * t1178;
+                let t1215: f64 = t1209 + (t618 * t1204);
+                let t1259: f64 = t378_inv * (1.0 / (t290 * t290));
+                let t1260: f64 = t103_sq * t1259;
+                let t1316: f64 = ::vehicle::math::powi(t100_fz_fr, 4) * t1259;
+                let t1513: f64 = t1508 + (t402 * t1506_select);
+                let t1515: f64 = t1514 * (k248 * t403);
+                let t1565: f64 = k257 + t1556 + (t617 * t1557);
+                let t1566: f64 = t200_rsqrt * t292_rsqrt;
+                let t1669: f64 = t835 + t838 + t839 + (t618 * t830)
+                    + (t402 * t1663_select);
+                let t1733: f64 = t972 + t973 + (t402 * t1727_select);
+                let t1822: f64 = t1180 + t1181 + (t402 * t1817_select);
+                (
+                    t334_lambda * t335,
+                    (t587 * t621) + (t619 * t623)
+                        + (t334_lambda * ((t360 * t619) - (t587 * t620))),
+                    (t621 * t757) + (t623 * t768)
+                        + (t334_lambda * ((t360 * t768) - (t620 * t757))),
+                    (t621 * t905) + (t623 * t916)
+                        + (t334_lambda * ((t360 * t916) - (t620 * t905))),
+                    (t621 * t1049) + (t623 * t1060)
+                        + (t334_lambda * ((t360 * t1060) - (t620 * t1049))),
+                    -(t982 * t1116) - (t1119 * t1121)
+                        + (t334_lambda * ((t980 * t1116) + (t291_inv * t1117 * t1119))),
+                    (t621 * t1204) + (t623 * t1215)
+                        + (t334_lambda * ((t360 * t1215) - (t620 * t1204))),
+                    (t292_rsqrt * t332 * t335)
+                        - (mu0 * t103_sq * t378_inv * (t292_rsqrt * t292_rsqrt)),
+                    (k244 * t1316 * t1479) - (t250_select * t1118 * t1121),
+                    (t335 * t1515) + (t623 * t1513)
+                        + (t334_lambda * ((t360 * t1513) - t1515)),
+                    (k265 * t1120 * t1566) + (t623 * t1565)
+                        + (t334_lambda * ((k264 * t291_inv * t1566) + (t360 * t1565))),
+                    (t621 * t830) + (t404 * t405 * t802) + (t623 * t1669)
+                        + (t334_lambda
+                            * ((t404 * t826) - (t620 * t830) + (t360 * t1669))),
+                    (t623 * t1733) - (t981 * t982)
+                        + (t334_lambda * ((t980 * t981) + (t360 * t1733))),
+                    (t405 * t1186) + (t623 * t1822)
+                        + (t334_lambda * ((k91 * t1186) + (t360 * t1822))),
+                    t1254 * (t623 + (k96 * t1260)),
+                    t1282 * ((k216_sq_mu0 * t1260) - (mu0 * t622)),
+                    t593 * ((k224 * t1316) - (k223 * t1121)),
+                    t113_sq * ((k233 * t1316) - (k232 * t1121)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t361: f64 = t94_inv * t336_dugoff_saturation;
+            let t364: f64 = t120 * t336_dugoff_saturation;
+            let t415: f64 = t364 * t413;
+            let t416: f64 = t364 * t414;
+            let t625: f64 = t361 * t472;
+            let t727: f64 = t293 * t364;
+            let t850: f64 = t336_dugoff_saturation * t362;
+            let t851: f64 = calspan_cs_fz * t850;
+            let t889: f64 = t294 * t361;
+            let t1163: f64 = t294 * t336_dugoff_saturation;
+            let t1528: f64 = t211_rsqrt * t1141;
+            let (
+                t488_dugoff_saturation,
+                t668_select,
+                t784_select,
+                t864_select,
+                t935_select,
+                t1003_select,
+                t1074_select,
+                t1140_select,
+                t1229_select,
+                t1368_select,
+                t1484_select,
+                t1530_select,
+                t1579_select,
+                t1867_select,
+                t1887_select,
+                t1908_select,
+                t1927_select,
+            ) = if t486_lambda < 1.0 {
+                let t381_inv: f64 = t302_inv * t302_inv;
+                let t428_pow: f64 = t303_rsqrt * t303_rsqrt * t303_rsqrt;
+                let t487: f64 = 2.0 - t486_lambda;
+                let t659: f64 = t132_fz_rl * t144_sq;
+                let t660: f64 = k65 * t659;
+                let t661: f64 = t634 + (t627 * t660);
+                let t662: f64 = t302_inv * t485;
+                let t663: f64 = t340 * t428_pow;
+                let t664: f64 = k73 * t663;
+                let t665: f64 = t487 * t662;
+                let t666: f64 = t487 * t663;
+                let t667: f64 = k74 * t666;
+                let t783: f64 = t777 + (t660 * t772);
+                let t863: f64 = t857 + (t660 * t852);
+                let t934: f64 = t925 + t926 + (t660 * t918);
+                let t998: f64 = k65 * (t124_slip_rl * t135_sq);
+                let t999: f64 = t988 + (t985_select * t998);
+                let t1001: f64 = t485 * (t132_fz_rl * t381_inv);
+                let t1002: f64 = t487 * t1001;
+                let t1073: f64 = t1067 + (t660 * t1062);
+                let t1134: f64 = -(2.0 * t237) - (2.0 * t1133);
+                let t1135: f64 = t214_cube * t428_pow;
+                let t1136: f64 = t124_slip_rl * k85;
+                let t1137: f64 = t235_select * t1136;
+                let t1138: f64 = t302_inv * t487;
+                let t1139: f64 = t1135 * t1138;
+                let t1228: f64 = t1222 + (t660 * t1217);
+                let t1266: f64 = t381_inv * (1.0 / (t301 * t301));
+                let t1267: f64 = t135_sq * t1266;
+                let t1323: f64 = ::vehicle::math::powi(t132_fz_rl, 4) * t1266;
+                let t1367: f64 = t303_rsqrt * t487;
+                let t1527: f64 = t1520 + (t998 * t1517_select);
+                let t1529: f64 = t1528 * (k248 * t381_inv);
+                let t1577: f64 = k257 + t1568 + (t659 * t1569);
+                let t1578: f64 = t201_rsqrt * t303_rsqrt;
+                (
+                    t486_lambda * t487,
+                    (t627 * t665) + (t661 * t667)
+                        + (t486_lambda * ((t661 * t664) - (t627 * t662))),
+                    (t665 * t772) + (t667 * t783)
+                        + (t486_lambda * ((t664 * t783) - (t662 * t772))),
+                    (t665 * t852) + (t667 * t863)
+                        + (t486_lambda * ((t664 * t863) - (t662 * t852))),
+                    (t665 * t918) + (t667 * t934)
+                        + (t486_lambda * ((t664 * t934) - (t662 * t918))),
+                    (t1000 * t1002) + (t667 * t999)
+                        + (t486_lambda * ((t664 * t999) - (t1000 * t1001))),
+                    (t665 * t1062) + (t667 * t1073)
+                        + (t486_lambda * ((t664 * t1073) - (t662 * t1062))),
+                    -(t1002 * t1134) - (t1137 * t1139)
+                        + (t486_lambda * ((t1001 * t1134) + (t302_inv * t1135 * t1137))),
+                    (t665 * t1217) + (t667 * t1228)
+                        + (t486_lambda * ((t664 * t1228) - (t662 * t1217))),
+                    (t340 * t1367)
+                        - (mu0 * t135_sq * t381_inv * (t303_rsqrt * t303_rsqrt)),
+                    (k244 * t1323 * t1483) - (t251_select * t1136 * t1139),
+                    (t1367 * t1529) + (t667 * t1527)
+                        + (t486_lambda * ((t664 * t1527) - (t303_rsqrt * t1529))),
+                    (k265 * t1138 * t1578) + (t667 * t1577)
+                        + (t486_lambda * ((k264 * t302_inv * t1578) + (t664 * t1577))),
+                    t1261 * (t667 + (k96 * t1267)),
+                    t1289 * ((k216_sq_mu0 * t1267) - (mu0 * t666)),
+                    t633 * ((k224 * t1323) - (k223 * t1139)),
+                    t144_sq * ((k233 * t1323) - (k232 * t1139)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t669: f64 = t488_dugoff_saturation * t489;
+            let t734: f64 = t151 * t488_dugoff_saturation;
+            let t735: f64 = t304 * t734;
+            let t1004: f64 = t132_fz_rl * t488_dugoff_saturation;
+            let t1026: f64 = t734 * t1024;
+            let t1027: f64 = t305 * t488_dugoff_saturation;
+            let t1539: f64 = t215_rsqrt * t1160;
+            let (
+                t506_dugoff_saturation,
+                t712_select,
+                t797_select,
+                t877_select,
+                t952_select,
+                t1021_select,
+                t1087_select,
+                t1159_select,
+                t1242_select,
+                t1375_select,
+                t1488_select,
+                t1541_select,
+                t1591_select,
+                t1871_select,
+                t1889_select,
+                t1911_select,
+                t1929_select,
+            ) = if t504_lambda < 1.0 {
+                let t384_inv: f64 = t313_inv * t313_inv;
+                let t430_pow: f64 = t314_rsqrt * t314_rsqrt * t314_rsqrt;
+                let t505: f64 = 2.0 - t504_lambda;
+                let t703: f64 = t163_fz_rr * t175_sq;
+                let t704: f64 = k65 * t703;
+                let t705: f64 = t678 + (t671 * t704);
+                let t706: f64 = t313_inv * t503;
+                let t707: f64 = t344 * t430_pow;
+                let t708: f64 = k73 * t707;
+                let t709: f64 = t505 * t706;
+                let t710: f64 = t505 * t707;
+                let t711: f64 = k74 * t710;
+                let t796: f64 = t790 + (t704 * t785);
+                let t876: f64 = t870 + (t704 * t865);
+                let t951: f64 = t942 + t943 + (t704 * t936);
+                let t1016: f64 = k65 * (t155_slip_rr * t166_sq);
+                let t1017: f64 = t1007 + (t1005_select * t1016);
+                let t1019: f64 = t503 * (t163_fz_rr * t384_inv);
+                let t1020: f64 = t505 * t1019;
+                let t1086: f64 = t1080 + (t704 * t1075);
+                let t1153: f64 = -(2.0 * t240) - (2.0 * t1152);
+                let t1154: f64 = t218_cube * t430_pow;
+                let t1155: f64 = t155_slip_rr * k85;
+                let t1156: f64 = t238_select * t1155;
+                let t1157: f64 = t313_inv * t505;
+                let t1158: f64 = t1154 * t1157;
+                let t1241: f64 = t1235 + (t704 * t1230);
+                let t1273: f64 = t384_inv * (1.0 / (t312 * t312));
+                let t1274: f64 = t166_sq * t1273;
+                let t1330: f64 = ::vehicle::math::powi(t163_fz_rr, 4) * t1273;
+                let t1374: f64 = t314_rsqrt * t505;
+                let t1538: f64 = t1533 + (t1016 * t1531_select);
+                let t1540: f64 = t1539 * (k248 * t384_inv);
+                let t1589: f64 = k257 + t1580 + (t703 * t1581);
+                let t1590: f64 = t202_rsqrt * t314_rsqrt;
+                (
+                    t504_lambda * t505,
+                    (t671 * t709) + (t705 * t711)
+                        + (t504_lambda * ((t705 * t708) - (t671 * t706))),
+                    (t709 * t785) + (t711 * t796)
+                        + (t504_lambda * ((t708 * t796) - (t706 * t785))),
+                    (t709 * t865) + (t711 * t876)
+                        + (t504_lambda * ((t708 * t876) - (t706 * t865))),
+                    (t709 * t936) + (t711 * t951)
+                        + (t504_lambda * ((t708 * t951) - (t706 * t936))),
+                    (t711 * t1017) - (t1018 * t1020)
+                        + (t504_lambda * ((t1018 * t1019) + (t708 * t1017))),
+                    (t709 * t1075) + (t711 * t1086)
+                        + (t504_lambda * ((t708 * t1086) - (t706 * t1075))),
+                    -(t1020 * t1153) - (t1156 * t1158)
+                        + (t504_lambda * ((t1019 * t1153) + (t313_inv * t1154 * t1156))),
+                    (t709 * t1230) + (t711 * t1241)
+                        + (t504_lambda * ((t708 * t1241) - (t706 * t1230))),
+                    (t344 * t1374)
+                        - (mu0 * t166_sq * t384_inv * (t314_rsqrt * t314_rsqrt)),
+                    (k244 * t1330 * t1487) - (t252_select * t1155 * t1158),
+                    (t1374 * t1540) + (t711 * t1538)
+                        + (t504_lambda * ((t708 * t1538) - (t314_rsqrt * t1540))),
+                    (k265 * t1157 * t1590) + (t711 * t1589)
+                        + (t504_lambda * ((k264 * t313_inv * t1590) + (t708 * t1589))),
+                    t1268 * (t711 + (k96 * t1274)),
+                    t1296 * ((k216_sq_mu0 * t1274) - (mu0 * t710)),
+                    t677 * ((k224 * t1330) - (k223 * t1158)),
+                    t175_sq * ((k233 * t1330) - (k232 * t1158)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t713: f64 = t506_dugoff_saturation * t507;
+            let t742: f64 = t182 * t506_dugoff_saturation;
+            let t743: f64 = t315 * t742;
+            let t1022: f64 = t163_fz_rr * t506_dugoff_saturation;
+            let t1030: f64 = t742 * t1028;
+            let t1031: f64 = t316 * t506_dugoff_saturation;
+            let t1543: f64 = speed_guard * t8;
+            let t1678: f64 = t884 - t883;
+            let t1680: f64 = t889 - t416;
+            (
+                -(t457_dugoff_saturation * t459),
+                t283 * t461,
+                -(t336_dugoff_saturation * t473),
+                t294 * t364,
+                -(t488_dugoff_saturation * t490),
+                t488_dugoff_saturation * t492,
+                -(t506_dugoff_saturation * t508),
+                t506_dugoff_saturation * t510,
+                -(t459 * t1355_select),
+                -(t473 * t1361_select),
+                -(t490 * t1368_select),
+                -(t508 * t1375_select),
+                t433 * t1355_select,
+                t434 * t1361_select,
+                t492 * t1368_select,
+                t510 * t1375_select,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                t433 * t1476_select,
+                t434 * t1480_select,
+                t492 * t1484_select,
+                t510 * t1488_select,
+                -(t540 * t585) - (t459 * t583_select),
+                -(t587 * t625) - (t473 * t624_select),
+                -(t627 * t669) - (t490 * t668_select),
+                -(t671 * t713) - (t508 * t712_select),
+                (t545 * t720) + (t433 * t583_select),
+                (t592 * t727) + (t434 * t624_select),
+                (t632 * t735) + (t492 * t668_select),
+                (t676 * t743) + (t510 * t712_select),
+                -(t585 * t744) - (t459 * t756_select),
+                -(t625 * t757) - (t473 * t769_select),
+                (t720 * t748) + (t433 * t756_select),
+                (t727 * t761) + (t434 * t769_select),
+                -(t669 * t772) - (t490 * t784_select),
+                -(t713 * t785) - (t508 * t797_select),
+                (t735 * t776) + (t492 * t784_select),
+                (t743 * t789) + (t510 * t797_select),
+                -(t802 * t829) - (t585 * t803) - (t459 * t1661_select),
+                -(t802 * t851) - (t625 * t830) - (t473 * t1670_select),
+                -(t669 * t852) - (t490 * t864_select),
+                -(t713 * t865) - (t508 * t877_select),
+                (t802 * t1678) - (t808 * t882) + (t720 * t807) + (t433 * t1661_select),
+                (t802 * t1680) - (t415 * t808) + (t727 * t834) + (t434 * t1670_select),
+                (t735 * t856) + (t492 * t864_select),
+                (t743 * t869) + (t510 * t877_select),
+                -(t585 * t892) - (t459 * t904_select),
+                -(t625 * t905) - (t473 * t917_select),
+                -(t669 * t918) - (t490 * t935_select),
+                -(t713 * t936) - (t508 * t952_select),
+                (t720 * t896) + (t433 * t904_select),
+                (t727 * t909) + (t434 * t917_select),
+                (t734 * t953) + (t735 * t922) + (t492 * t935_select),
+                (t742 * t956) + (t743 * t940) + (t510 * t952_select),
+                (k168 * t808 * t828) - (t459 * t1725_select),
+                (k169 * t808 * t850) - (t473 * t1734_select),
+                (t808 * ((0.5 * t883) - (0.5 * t884))) - (0.5 * t802 * t882)
+                    + (t433 * t1725_select),
+                (0.5 * t415 * t802) + (t808 * ((0.5 * t889) - (0.5 * t416)))
+                    + (t434 * t1734_select),
+                (k168 * t1000 * t1004) - (t490 * t1003_select),
+                (k169 * t1018 * t1022) - (t508 * t1021_select),
+                (0.5 * t1023 * t1026) - (0.5 * t1000 * t1027) + (t492 * t1003_select),
+                (0.5 * t1018 * t1031) - (0.5 * t1029 * t1030) + (t510 * t1021_select),
+                -(t585 * t1036) - (t459 * t1048_select),
+                -(t625 * t1049) - (t473 * t1061_select),
+                -(t669 * t1062) - (t490 * t1074_select),
+                -(t713 * t1075) - (t508 * t1087_select),
+                (t720 * t1040) + (t433 * t1048_select),
+                (t727 * t1053) + (t434 * t1061_select),
+                (t735 * t1066) + (t492 * t1074_select),
+                (t743 * t1079) + (t510 * t1087_select),
+                (omega_fl * t829) + (t230 * t457_dugoff_saturation * t458 * t548)
+                    - (t459 * t1104_select),
+                (omega_fr * t851) + (t233 * t336_dugoff_saturation * t472 * t595)
+                    - (t473 * t1122_select),
+                (t488_dugoff_saturation
+                    * ((t133_c_slip * t237) + (calspan_cs_fz * t236 * t1141)))
+                    - (t490 * t1140_select),
+                (t506_dugoff_saturation
+                    * ((t164_c_slip * t240) + (calspan_cs_fz * t239 * t1160)))
+                    - (t508 * t1159_select),
+                ((-t231 - t1097) * t1162) + (t433 * t1104_select),
+                ((-t234 - t1115) * t1163) + (t434 * t1122_select),
+                (t1027 * (-t237 - t1133)) + (t492 * t1140_select),
+                (t1031 * (-t240 - t1152)) + (t510 * t1159_select),
+                -(t829 * t1168) - (t459 * t1815_select),
+                -(t851 * t1178) - (t473 * t1823_select),
+                (t882 * t1170) + (t1168 * t1678) + (t433 * t1815_select),
+                (t415 * t1179) + (t1178 * t1680) + (t434 * t1823_select),
+                -(t585 * t1191) - (t459 * t1203_select),
+                -(t625 * t1204) - (t473 * t1216_select),
+                -(t669 * t1217) - (t490 * t1229_select),
+                -(t713 * t1230) - (t508 * t1242_select),
+                (t720 * t1195) + (t433 * t1203_select),
+                (t727 * t1208) + (t434 * t1216_select),
+                (t735 * t1221) + (t492 * t1229_select),
+                (t743 * t1234) + (t510 * t1242_select),
+                -(t459 * t1859_select),
+                -(t473 * t1863_select),
+                -(t490 * t1867_select),
+                -(t508 * t1871_select),
+                t720 + (t433 * t1859_select),
+                t727 + (t434 * t1863_select),
+                t735 + (t492 * t1867_select),
+                t743 + (t510 * t1871_select),
+                -(t459 * t1883_select),
+                -(t473 * t1885_select),
+                -(t490 * t1887_select),
+                -(t508 * t1889_select),
+                (t241 * t720) + (t433 * t1883_select),
+                (t242 * t727) + (t434 * t1885_select),
+                (t243 * t735) + (t492 * t1887_select),
+                (t244 * t743) + (t510 * t1889_select),
+                -(t459 * t1902_select),
+                -(t473 * t1905_select),
+                -(t490 * t1908_select),
+                -(t508 * t1911_select),
+                (t70_sq * k225 * t720) + (t433 * t1902_select),
+                (t103_sq * k225 * t727) + (t434 * t1905_select),
+                (t135_sq * k225 * t735) + (t492 * t1908_select),
+                (t166_sq * k225 * t743) + (t510 * t1911_select),
+                -(t57 * t828) - (t459 * t1923_select),
+                -(t90 * t850) - (t473 * t1925_select),
+                -(t127_slip_theory_rl * t1004) - (t490 * t1927_select),
+                -(t158_slip_theory_rr * t1022) - (t508 * t1929_select),
+                t433 * t1923_select,
+                t434 * t1925_select,
+                t492 * t1927_select,
+                t510 * t1929_select,
+                -(t459 * t1476_select),
+                -(t473 * t1480_select),
+                -(t490 * t1484_select),
+                -(t508 * t1488_select),
+                (k249 * t457_dugoff_saturation * t1502) - (t459 * t1504_select),
+                (k249 * t336_dugoff_saturation * t1514) - (t473 * t1516_select),
+                (k249 * t488_dugoff_saturation * t1528) - (t490 * t1530_select),
+                (k249 * t506_dugoff_saturation * t1539) - (t508 * t1541_select),
+                (t203_rsqrt * k250 * t371 * t1162) - (t349 * t461 * t1493)
+                    + (t433 * t1504_select),
+                (t207_rsqrt * k250 * t375 * t1163) - (t363 * t364 * t1505)
+                    + (t434 * t1516_select),
+                (t211_rsqrt * k250 * t379 * t1027) - (t1026 * t1543)
+                    + (t492 * t1530_select),
+                (t215_rsqrt * k250 * t382 * t1031) - (t1030 * t1543)
+                    + (t510 * t1541_select),
+                (t57 * t256 * t584) - (t459 * t1555_select),
+                (t90 * t261 * t361) - (t473 * t1567_select),
+                (t127_slip_theory_rl * t266 * t488_dugoff_saturation)
+                    - (t490 * t1579_select),
+                (t158_slip_theory_rr * t271 * t506_dugoff_saturation)
+                    - (t508 * t1591_select),
+                (t255 * t720) + (t433 * t1555_select),
+                (t260 * t727) + (t434 * t1567_select),
+                (t265 * t735) + (t492 * t1579_select),
+                (t270 * t743) + (t510 * t1591_select),
+            )
+        };
+        let t517: f64 = t41_cos * t460_fx_fl;
+        let t518: f64 = t42_sin * t462_fy_fl;
+        let t519: f64 = t42_sin * t460_fx_fl;
+        let t520: f64 = t41_cos * t462_fy_fl;
+        let t521: f64 = t41_cos * t474_fx_fr;
+        let t522: f64 = t42_sin * t475_fy_fr;
+        let t523: f64 = t42_sin * t474_fx_fr;
+        let t524: f64 = t41_cos * t475_fy_fr;
+        let t525: f64 = t491_fx_rl + t509_fx_rr - (drag * t516) + t517 - t518 + t521
+            - t522 - (t2 * k50);
+        let t526: f64 = t493_fy_rl + t511_fy_rr + t519 + t520 + t523 + t524 + (t1 * k50);
+        let t527: f64 = k55 * t526;
+        let t528: f64 = k57 * t526;
+        let t536: f64 = k113 * t526;
+        let t538: f64 = k115 * t526;
+        let t770: f64 = k120 * t525;
+        let t771: f64 = k120 * t526;
+        let t799: f64 = k132 * t526;
+        let t891: f64 = k151 * t526;
+        let t960: f64 = k165 * t526;
+        let t984: f64 = k177 * t526;
+        let t1033: f64 = k184 * t526;
+        let t1035: f64 = k189 * t526;
+        let t1244: f64 = k207 * t526;
+        let t1246: f64 = k209 * t526;
+        let t1620: f64 = t1598_select + t1603_select;
+        let t1621: f64 = t1618_select + t1619_select;
+        let t1622: f64 = t2 + t1610_select + t1617_select + (t41_cos * t1620)
+            - (t42_sin * t1621) - (k52_inv * t525);
+        let t1625: f64 = t1623_select - t1 + t1624_select + (t42_sin * t1620)
+            + (t41_cos * t1621) - (k52_inv * t526);
+        let t1626: f64 = k55 * t1625;
+        let t1627: f64 = k57 * t1625;
+        let t1636: f64 = t1630_select + t1633_select;
+        let t1637: f64 = t1634_select + t1635_select;
+        let t1638: f64 = t439 + (t41_cos * t1636) - (t42_sin * t1637) + t770;
+        let t1639: f64 = t440 + (t42_sin * t1636) + (t41_cos * t1637) + t771;
+        let t1640: f64 = k76 * t1639;
+        let t1641: f64 = k57 * t1639;
+        let t1648: f64 = t439 + t770 + t1644_select + t1647_select;
+        let t1651: f64 = t440 + t771 + t1649_select + t1650_select;
+        let t1652: f64 = k55 * t1651;
+        let t1653: f64 = k79 * t1651;
+        let t1682: f64 = t1662_select + t1671_select;
+        let t1683: f64 = t1679_select + t1681_select;
+        let t1684: f64 = t1674_select + t1677_select + (t41_cos * t1682)
+            - (t42_sin * t1683);
+        let t1687: f64 = t1685_select + t1686_select + (t42_sin * t1682)
+            + (t41_cos * t1683);
+        let t1688: f64 = k55 * t1687;
+        let t1689: f64 = k57 * t1687;
+        let t1710: f64 = t1692_select + t1695_select;
+        let t1711: f64 = t1708_select + t1709_select;
+        let t1712: f64 = t1701_select + t1707_select + (t41_cos * t1710)
+            - (t42_sin * t1711);
+        let t1715: f64 = t1713_select + t1714_select + (t42_sin * t1710)
+            + (t41_cos * t1711);
+        let t1716: f64 = k55 * t1715;
+        let t1717: f64 = k57 * t1715;
+        let t1738: f64 = t1726_select + t1735_select;
+        let t1739: f64 = t1736_select + t1737_select;
+        let t1740: f64 = (t41_cos * t1738) - (t42_sin * t1739);
+        let t1741: f64 = (t42_sin * t1738) + (t41_cos * t1739);
+        let t1742: f64 = k76 * t1741;
+        let t1743: f64 = k57 * t1741;
+        let t1751: f64 = t1746_select + t1750_select;
+        let t1754: f64 = t1752_select + t1753_select;
+        let t1755: f64 = k55 * t1754;
+        let t1756: f64 = k79 * t1754;
+        let t1771: f64 = t1759_select + t1762_select;
+        let t1772: f64 = t1769_select + t1770_select;
+        let t1773: f64 = t1765_select + t1768_select + (t41_cos * t1771)
+            - (t42_sin * t1772);
+        let t1776: f64 = t1774_select + t1775_select + (t42_sin * t1771)
+            + (t41_cos * t1772);
+        let t1777: f64 = k55 * t1776;
+        let t1778: f64 = k57 * t1776;
+        let t1801: f64 = t1783_select + t1788_select;
+        let t1802: f64 = t1799_select + t1800_select;
+        let t1803: f64 = t1793_select + t1798_select + (t41_cos * t1801)
+            - (t42_sin * t1802);
+        let t1806: f64 = t1804_select + t1805_select + (t42_sin * t1801)
+            + (t41_cos * t1802);
+        let t1807: f64 = k76 * t1806;
+        let t1808: f64 = k79 * t1806;
+        let t1827: f64 = t1816_select + t1824_select;
+        let t1828: f64 = t1825_select + t1826_select;
+        let t1829: f64 = t460_fx_fl + t474_fx_fr;
+        let t1830: f64 = t462_fy_fl + t475_fy_fr;
+        let t1831: f64 = (t1165 * t1829) + (t41_cos * t1827) + (t1166 * t1830)
+            - (t42_sin * t1828);
+        let t1832: f64 = (t42_sin * t1827) - (t1166 * t1829) + (t1165 * t1830)
+            + (t41_cos * t1828);
+        let t1833: f64 = k76 * t1832;
+        let t1834: f64 = k79 * t1832;
+        let t1849: f64 = t1837_select + t1840_select;
+        let t1850: f64 = t1847_select + t1848_select;
+        let t1851: f64 = t1843_select + t1846_select + (t41_cos * t1849)
+            - (t42_sin * t1850);
+        let t1854: f64 = t1852_select + t1853_select + (t42_sin * t1849)
+            + (t41_cos * t1850);
+        let t1855: f64 = k76 * t1854;
+        let t1856: f64 = k79 * t1854;
+        let t1875: f64 = t1860_select + t1864_select;
+        let t1876: f64 = t1873_select + t1874_select;
+        let t1877: f64 = t1868_select + t1872_select + (t41_cos * t1875)
+            - (t42_sin * t1876);
+        let t1880: f64 = t1878_select + t1879_select + (t42_sin * t1875)
+            + (t41_cos * t1876);
+        let t1881: f64 = k76 * t1880;
+        let t1882: f64 = k79 * t1880;
+        let t1893: f64 = t1884_select + t1886_select;
+        let t1894: f64 = t1891_select + t1892_select;
+        let t1895: f64 = t1888_select + t1890_select + (t41_cos * t1893)
+            - (t42_sin * t1894);
+        let t1898: f64 = t1896_select + t1897_select + (t42_sin * t1893)
+            + (t41_cos * t1894);
+        let t1899: f64 = k76 * t1898;
+        let t1900: f64 = k79 * t1898;
+        let t1915: f64 = t1903_select + t1906_select;
+        let t1916: f64 = t1913_select + t1914_select;
+        let t1917: f64 = t1909_select + t1912_select + (t41_cos * t1915)
+            - (t42_sin * t1916);
+        let t1920: f64 = t1918_select + t1919_select + (t42_sin * t1915)
+            + (t41_cos * t1916);
+        let t1921: f64 = k76 * t1920;
+        let t1922: f64 = k79 * t1920;
+        let t1933: f64 = t1924_select + t1926_select;
+        let t1934: f64 = t1931_select + t1932_select;
+        let t1935: f64 = t1928_select + t1930_select + (t41_cos * t1933)
+            - (t42_sin * t1934);
+        let t1938: f64 = t1936_select + t1937_select + (t42_sin * t1933)
+            + (t41_cos * t1934);
+        let t1939: f64 = k76 * t1938;
+        let t1940: f64 = k79 * t1938;
+        let t1941: f64 = t1356_select + t1362_select;
+        let t1942: f64 = t1377_select + t1378_select;
+        let t1943: f64 = t1369_select + t1376_select + (t41_cos * t1941)
+            - (t42_sin * t1942);
+        let t1944: f64 = t1379_select + t1380_select + (t42_sin * t1941)
+            + (t41_cos * t1942);
+        let t1945: f64 = k76 * t1944;
+        let t1946: f64 = k79 * t1944;
+        let t1947: f64 = t1388_select + t1396_select;
+        let t1948: f64 = t1415_select + t1418_select;
+        let t1949: f64 = t1404_select + t1412_select + (t41_cos * t1947)
+            - (t42_sin * t1948);
+        let t1950: f64 = t1421_select + t1424_select + (t42_sin * t1947)
+            + (t41_cos * t1948);
+        let t1951: f64 = k76 * t1950;
+        let t1952: f64 = k79 * t1950;
+        let t1953: f64 = t1427_select + t1430_select;
+        let t1954: f64 = t1438_select + t1440_select;
+        let t1955: f64 = t1433_select + t1436_select + (t41_cos * t1953)
+            - (t42_sin * t1954);
+        let t1956: f64 = t1442_select + t1444_select + (t42_sin * t1953)
+            + (t41_cos * t1954);
+        let t1957: f64 = k76 * t1956;
+        let t1958: f64 = k79 * t1956;
+        let t1959: f64 = t1445_select + t1446_select;
+        let t1960: f64 = t1449_select + t1450_select;
+        let t1961: f64 = t1447_select + t1448_select + (t41_cos * t1959)
+            - (t42_sin * t1960);
+        let t1962: f64 = t1451_select + t1452_select + (t42_sin * t1959)
+            + (t41_cos * t1960);
+        let t1963: f64 = k76 * t1962;
+        let t1964: f64 = k79 * t1962;
+        let t1965: f64 = t1453_select + t1454_select;
+        let t1966: f64 = t1457_select + t1458_select;
+        let t1967: f64 = t1455_select + t1456_select + (t41_cos * t1965)
+            - (t42_sin * t1966);
+        let t1968: f64 = t1459_select + t1460_select + (t42_sin * t1965)
+            + (t41_cos * t1966);
+        let t1969: f64 = k76 * t1968;
+        let t1970: f64 = k79 * t1968;
+        let t1971: f64 = t1462_select + t1464_select;
+        let t1972: f64 = t1469_select + t1470_select;
+        let t1973: f64 = t1466_select + t1468_select + (t41_cos * t1971)
+            - (t42_sin * t1972);
+        let t1974: f64 = t1471_select + t1472_select + (t42_sin * t1971)
+            + (t41_cos * t1972);
+        let t1975: f64 = k76 * t1974;
+        let t1976: f64 = k79 * t1974;
+        let t1981: f64 = t1977_select + t1978_select;
+        let t1982: f64 = t1489_select + t1490_select;
+        let t1983: f64 = t1979_select + t1980_select + (t41_cos * t1981)
+            - (t42_sin * t1982);
+        let t1984: f64 = t1491_select + t1492_select + (t42_sin * t1981)
+            + (t41_cos * t1982);
+        let t1985: f64 = k76 * t1984;
+        let t1986: f64 = k79 * t1984;
+        let t2001: f64 = t1989_select + t1992_select;
+        let t2002: f64 = t1999_select + t2000_select;
+        let t2003: f64 = t1995_select + t1998_select - (vx * (1.0 / t187_sqrt) * k251)
+            + (t41_cos * t2001) - (t42_sin * t2002);
+        let t2006: f64 = t2004_select + t2005_select + (t42_sin * t2001)
+            + (t41_cos * t2002);
+        let t2007: f64 = k76 * t2006;
+        let t2008: f64 = k79 * t2006;
+        let t2023: f64 = t2011_select + t2014_select;
+        let t2024: f64 = t2021_select + t2022_select;
+        let t2025: f64 = t2017_select + t2020_select + (t41_cos * t2023)
+            - (t42_sin * t2024);
+        let t2028: f64 = t2026_select + t2027_select + (t42_sin * t2023)
+            + (t41_cos * t2024);
+        let t2029: f64 = k76 * t2028;
+        let t2030: f64 = k79 * t2028;
+        res[588] = -(k118_inv_ms
+            * (-t22 - t23 - t24 - t25 - t26 - t27 - t28 - t29 + (theta * k24)
+                + (theta_dot * k25)));
+        res[594] = k51_inv_ms * ((theta * k124) + (theta_dot * k125));
+        res[595] = k51_inv_ms * ((theta * k141) + (theta_dot * k142));
+        res[601] = k51_inv_ms * (zu_fl + zu_fr + t34 + (theta * k190));
+        res[602] = k51_inv_ms * (zu_rl + zu_rr + t34 + (theta * k95));
+        res[603] = k51_inv_ms * (zu_fl_dot + zu_fr_dot + t37 + (theta_dot * k190));
+        res[604] = k51_inv_ms * (zu_rl_dot + zu_rr_dot + t37 + (theta_dot * k95));
+        res[630] = k54_inv_iyy * ((hs * t2) - (k108 * t525) - (k53 * t1622));
+        res[631] = -(k88 * t1638);
+        res[632] = -(k88 * t1648);
+        res[634] = -(k122_inv_iyy
+            * ((k26 * t319) - (k27 * t320) + (k28 * t321) - (k29 * t322) + (theta * k30)
+                + (theta_dot * k31) + (t2 * k46) - (k53 * t525)));
+        res[636] = k54_inv_iyy
+            * (t22 + t23 + t26 + t27 + (theta * k126) + (theta_dot * k127)
+                - (k53 * t1684));
+        res[637] = k54_inv_iyy
+            * (-t24 - t25 - t28 - t29 + (theta * k143) + (theta_dot * k144)
+                - (k53 * t1712));
+        res[638] = -(k88 * t1740);
+        res[639] = -(k88 * t1751);
+        res[640] = k54_inv_iyy * ((ms * t2) - (k178 * t525));
+        res[643] = k54_inv_iyy * ((a * t319) + (theta * k191));
+        res[644] = k54_inv_iyy * ((theta * k193) - (b * t320));
+        res[645] = k54_inv_iyy * ((a * t321) + (theta_dot * k191));
+        res[646] = k54_inv_iyy * ((theta_dot * k193) - (b * t322));
+        res[648] = -(k88 * t1773);
+        res[649] = -(k88 * t1803);
+        res[651] = -(k88 * t1831);
+        res[652] = -(k88 * t1851);
+        res[655] = k88 * t516;
+        res[656] = -(k88 * t1877);
+        res[657] = -(k88 * t1895);
+        res[658] = -(k88 * t1917);
+        res[659] = -(k88 * t1935);
+        res[660] = -(k88 * t1943);
+        res[661] = -(k88 * t1949);
+        res[662] = -(k88 * t1955);
+        res[663] = -(k88 * t1961);
+        res[664] = -(k88 * t1967);
+        res[665] = -(k88 * t1973);
+        res[666] = -(k88 * t1983);
+        res[668] = -(k88 * t2003);
+        res[669] = -(k88 * t2025);
+        res[672] = k60_inv_ixx
+            * ((phi * k109) + (t1 * k110_hphi) - (k111 * t526) + (k59 * t1625));
+        res[673] = k89 * t1639;
+        res[674] = k89 * t1651;
+        res[675] = -(k121_inv_ixx
+            * ((t14 * k32) + (t16 * k33) + (t18 * k34) + (t20 * k35) + (t15 * k36)
+                + (t17 * k37) + (t19 * k38) + (t21 * k39) + (t0 * k40) + (phi * k41)
+                + (phi_dot * k42) + (t1 * k47) + (k59 * t526)));
+        res[678] = k60_inv_ixx
+            * ((phi * k128) + (t1 * k129) + (k130 * t526) + (k59 * t1687));
+        res[679] = k60_inv_ixx
+            * ((phi * k145) + (t1 * k146) + (k147 * t526) + (k59 * t1715));
+        res[680] = k60_inv_ixx
+            * ((t14 * k156) - t194 + (t16 * k157) + (t15 * k158) + (t17 * k159)
+                - (phi * k160) - (phi_dot * k161) + (k59 * t1741));
+        res[681] = k60_inv_ixx
+            * ((t18 * k170) + (t20 * k171) + (t19 * k172) + (t21 * k173) - (phi * k174)
+                - (phi_dot * k175) + (k59 * t1754));
+        res[682] = k60_inv_ixx * ((ms * t1) + (phi * k179) + (k178 * t526));
+        res[683] = k60_inv_ixx * (-(phi * k180) - (t1 * k181) - (k182 * t526));
+        res[684] = k60_inv_ixx * (-(phi * k185) - (t1 * k186) - (k187 * t526));
+        res[685] = k60_inv_ixx * ((t14 * k2_y_fr) + (t16 * k1_y_fl) + (phi * k192));
+        res[686] = k60_inv_ixx * ((t18 * k4_y_rr) + (t20 * k3_y_rl) + (phi * k194));
+        res[687] = k60_inv_ixx * ((t15 * k2_y_fr) + (t17 * k1_y_fl) + (phi_dot * k192));
+        res[688] = k60_inv_ixx * ((t19 * k4_y_rr) + (t21 * k3_y_rl) + (phi_dot * k194));
+        res[689] = k60_inv_ixx * ((t0 * k5_inv_tf) - phi);
+        res[690] = k89 * t1776;
+        res[691] = k89 * t1806;
+        res[693] = k89 * t1832;
+        res[694] = k60_inv_ixx * ((phi * k201) + (k59 * t1854));
+        res[698] = k89 * t1880;
+        res[699] = k89 * t1898;
+        res[700] = k89 * t1920;
+        res[701] = k89 * t1938;
+        res[702] = k89 * t1944;
+        res[703] = k89 * t1950;
+        res[704] = k89 * t1956;
+        res[705] = k89 * t1962;
+        res[706] = k89 * t1968;
+        res[707] = k89 * t1974;
+        res[708] = k89 * t1984;
+        res[710] = k89 * t2006;
+        res[711] = k89 * t2028;
+        res[713] = phi * k269;
+        res[714] = k58_inv_muf * (t535 + t536 + t1627);
+        res[715] = k58_inv_muf
+            * (t1641
+                - (k58_inv_muf
+                    * (t22 - (kt * (zu_fl - road_fl)) + t26 - t194 + t195 + t196
+                        + (phi * k44) + (phi_dot * k37) + t317 + t528)));
+        res[716] = t1653;
+        res[720] = k58_inv_muf * (t30 + t31 - t798 - t799 + t1689);
+        res[721] = k58_inv_muf * (t890 - t798 - (k149 * t526) + t1717);
+        res[722] = k58_inv_muf
+            * ((t0 * k162) + (phi * k163) + (phi_dot * k159) - t959 - t960 + t1743);
+        res[723] = t1756;
+        res[725] = k58_inv_muf * (t1032 + t1033);
+        res[727] = k58_inv_muf * (zs - zu_fl + t35 + (phi * k1_y_fl));
+        res[729] = k58_inv_muf * (zs_dot - zu_fl_dot + t38 + (phi_dot * k1_y_fl));
+        res[731] = k58_inv_muf * (t228 - t227);
+        res[732] = k58_inv_muf * (road_fl - zu_fl + t1778);
+        res[733] = t1808;
+        res[735] = t1834;
+        res[736] = t1856;
+        res[737] = k58_inv_muf * (t1243 + t1244);
+        res[740] = t1882;
+        res[741] = t1900;
+        res[742] = t1922;
+        res[743] = t1940;
+        res[744] = t1946;
+        res[745] = t1952;
+        res[746] = t1958;
+        res[747] = t1964;
+        res[748] = t1970;
+        res[749] = t1976;
+        res[750] = t1986;
+        res[752] = t2008;
+        res[753] = t2030;
+        res[756] = k58_inv_muf * (-t536 - t535 - t1627);
+        res[757] = k58_inv_muf
+            * (-(k58_inv_muf
+                * (t23 - (kt * (zu_fr - road_fr)) + t27 + t194 + t195 + t196
+                    + (phi * k45) + (phi_dot * k36) - t317 - t528)) - t1641);
+        res[758] = -t1653;
+        res[762] = k58_inv_muf * (t30 + t31 + t798 + t799 - t1689);
+        res[763] = k58_inv_muf * (t798 - t890 - (k150 * t526) - t1717);
+        res[764] = k58_inv_muf
+            * (t959 + t960 + (t0 * k166) + (phi * k167) + (phi_dot * k158) - t1743);
+        res[765] = -t1756;
+        res[767] = k58_inv_muf * (-t1033 - t1032);
+        res[769] = k58_inv_muf * (zs - zu_fr + t35 + (phi * k2_y_fr));
+        res[771] = k58_inv_muf * (zs_dot - zu_fr_dot + t38 + (phi_dot * k2_y_fr));
+        res[773] = k58_inv_muf * (t227 - t228);
+        res[774] = k58_inv_muf * (road_fr - zu_fr - t1778);
+        res[775] = -t1808;
+        res[777] = -t1834;
+        res[778] = -t1856;
+        res[779] = k58_inv_muf * (-t1244 - t1243);
+        res[782] = -t1882;
+        res[783] = -t1900;
+        res[784] = -t1922;
+        res[785] = -t1940;
+        res[786] = -t1946;
+        res[787] = -t1952;
+        res[788] = -t1958;
+        res[789] = -t1964;
+        res[790] = -t1970;
+        res[791] = -t1976;
+        res[792] = -t1986;
+        res[794] = -t2008;
+        res[795] = -t2030;
+        res[798] = k56_inv_mur * (t537 + t538 + t1626);
+        res[799] = t1640;
+        res[800] = k56_inv_mur
+            * (t1652
+                - (k56_inv_mur
+                    * (t24 - (kt * (zu_rl - road_rl)) + t28 + t197 + t198 + (phi * k35)
+                        + (phi_dot * k39) + t318 + t527)));
+        res[804] = k56_inv_mur * (t800 - t801 - (k135 * t526) + t1688);
+        res[805] = k56_inv_mur * (t32 + t33 - t801 - t891 + t1716);
+        res[806] = t1742;
+        res[807] = k56_inv_mur * ((phi * k171) + (phi_dot * k173) - t983 - t984 + t1755);
+        res[810] = k56_inv_mur * (t1034 + t1035);
+        res[812] = k56_inv_mur * (zs - zu_rl + t36 + (phi * k3_y_rl));
+        res[814] = k56_inv_mur * (zs_dot - zu_rl_dot + t39 + (phi_dot * k3_y_rl));
+        res[816] = k56_inv_mur * (road_rl - zu_rl + t1777);
+        res[817] = t1807;
+        res[819] = t1833;
+        res[820] = t1855;
+        res[821] = k56_inv_mur * (t1245 + t1246);
+        res[824] = t1881;
+        res[825] = t1899;
+        res[826] = t1921;
+        res[827] = t1939;
+        res[828] = t1945;
+        res[829] = t1951;
+        res[830] = t1957;
+        res[831] = t1963;
+        res[832] = t1969;
+        res[833] = t1975;
+        res[834] = t1985;
+        res[836] = t2007;
+        res[837] = t2029;
+        res[840] = k56_inv_mur * (-t538 - t537 - t1626);
+        res[841] = -t1640;
+        res[842] = k56_inv_mur
+            * (-(k56_inv_mur
+                * (t25 - (kt * (zu_rr - road_rr)) + t29 + t197 + t198 + (phi * k34)
+                    + (phi_dot * k38) - t318 - t527)) - t1652);
+        res[846] = k56_inv_mur * (t801 - t800 - (k136 * t526) - t1688);
+        res[847] = k56_inv_mur * (t32 + t33 + t801 + t891 - t1716);
+        res[848] = -t1742;
+        res[849] = k56_inv_mur * (t983 + t984 + (phi * k170) + (phi_dot * k172) - t1755);
+        res[852] = k56_inv_mur * (-t1035 - t1034);
+        res[854] = k56_inv_mur * (zs - zu_rr + t36 + (phi * k4_y_rr));
+        res[856] = k56_inv_mur * (zs_dot - zu_rr_dot + t39 + (phi_dot * k4_y_rr));
+        res[858] = k56_inv_mur * (road_rr - zu_rr - t1777);
+        res[859] = -t1807;
+        res[861] = -t1833;
+        res[862] = -t1855;
+        res[863] = k56_inv_mur * (-t1246 - t1245);
+        res[866] = -t1881;
+        res[867] = -t1899;
+        res[868] = -t1921;
+        res[869] = -t1939;
+        res[870] = -t1945;
+        res[871] = -t1951;
+        res[872] = -t1957;
+        res[873] = -t1963;
+        res[874] = -t1969;
+        res[875] = -t1975;
+        res[876] = -t1985;
+        res[878] = -t2007;
+        res[879] = -t2029;
+        res[882] = k61_inv_iw * (-(re * t1598_select) - (t512 * t540));
+        res[883] = k61_inv_iw * (-(re * t1630_select) - (t512 * t744));
+        res[888] = k61_inv_iw * (-(re * t1662_select) - (t512 * t803));
+        res[889] = k61_inv_iw * (-(re * t1692_select) - (t512 * t892));
+        res[890] = -(k94 * t1726_select);
+        res[900] = k61_inv_iw * (-(re * t1759_select) - (t512 * t1036));
+        res[901] = k61_inv_iw * (-t460_fx_fl - (re * t1783_select) - (frr * t1105));
+        res[902] = -(k196_inv_iw
+            * (drive_fl - (brake_fl * t183_tanh) - (re * t460_fx_fl)
+                - (t67_fz_fl * t512)));
+        res[903] = -(k94 * t1816_select);
+        res[904] = k61_inv_iw * (-(re * t1837_select) - (t512 * t1191));
+        res[906] = -(k94 * t1105);
+        res[908] = -(k94 * t1860_select);
+        res[909] = -(k94 * t1884_select);
+        res[910] = -(k94 * t1903_select);
+        res[911] = -(k94 * t1924_select);
+        res[912] = -(k94 * t1356_select);
+        res[913] = -(k94 * t1388_select);
+        res[914] = -(k94 * t1427_select);
+        res[915] = -(k94 * t1445_select);
+        res[916] = -(k94 * t1453_select);
+        res[917] = -(k94 * t1462_select);
+        res[918] = -(k94 * t1977_select);
+        res[920] = -(k94 * t1989_select);
+        res[921] = k61_inv_iw * ((t183_tanh * t199_rsqrt * k266) - (re * t2011_select));
+        res[922] = k61_inv_iw
+            * ((omega_fl * (1.0 - (t183_tanh * t183_tanh)))
+                * ((brake_fl * k267_inv_spin_guard) + (t67_fz_fl * k268)));
+        res[924] = k61_inv_iw * (-(re * t1603_select) - (t513 * t587));
+        res[925] = k61_inv_iw * (-(re * t1633_select) - (t513 * t757));
+        res[930] = k61_inv_iw * (-(re * t1671_select) - (t513 * t830));
+        res[931] = k61_inv_iw * (-(re * t1695_select) - (t513 * t905));
+        res[932] = -(k94 * t1735_select);
+        res[942] = k61_inv_iw * (-(re * t1762_select) - (t513 * t1049));
+        res[943] = k61_inv_iw * (-t474_fx_fr - (re * t1788_select) - (frr * t1123));
+        res[944] = -(k196_inv_iw
+            * (drive_fr - (brake_fr * t184_tanh) - (re * t474_fx_fr)
+                - (t100_fz_fr * t513)));
+        res[945] = -(k94 * t1824_select);
+        res[946] = k61_inv_iw * (-(re * t1840_select) - (t513 * t1204));
+        res[948] = -(k94 * t1123);
+        res[950] = -(k94 * t1864_select);
+        res[951] = -(k94 * t1886_select);
+        res[952] = -(k94 * t1906_select);
+        res[953] = -(k94 * t1926_select);
+        res[954] = -(k94 * t1362_select);
+        res[955] = -(k94 * t1396_select);
+        res[956] = -(k94 * t1430_select);
+        res[957] = -(k94 * t1446_select);
+        res[958] = -(k94 * t1454_select);
+        res[959] = -(k94 * t1464_select);
+        res[960] = -(k94 * t1978_select);
+        res[962] = -(k94 * t1992_select);
+        res[963] = k61_inv_iw * ((t184_tanh * t200_rsqrt * k266) - (re * t2014_select));
+        res[964] = k61_inv_iw
+            * ((omega_fr * (1.0 - (t184_tanh * t184_tanh)))
+                * ((brake_fr * k267_inv_spin_guard) + (t100_fz_fr * k268)));
+        res[966] = k61_inv_iw * (-(re * t1610_select) - (t514 * t627));
+        res[968] = k61_inv_iw * (-(re * t1644_select) - (t514 * t772));
+        res[972] = k61_inv_iw * (-(re * t1674_select) - (t514 * t852));
+        res[973] = k61_inv_iw * (-(re * t1701_select) - (t514 * t918));
+        res[975] = -(k94 * t1746_select);
+        res[984] = k61_inv_iw * (-(re * t1765_select) - (t514 * t1062));
+        res[985] = k61_inv_iw * (-t491_fx_rl - (re * t1793_select) - (frr * t1142));
+        res[986] = -(k196_inv_iw
+            * (drive_rl - (brake_rl * t185_tanh) - (re * t491_fx_rl)
+                - (t132_fz_rl * t514)));
+        res[988] = k61_inv_iw * (-(re * t1843_select) - (t514 * t1217));
+        res[990] = -(k94 * t1142);
+        res[992] = -(k94 * t1868_select);
+        res[993] = -(k94 * t1888_select);
+        res[994] = -(k94 * t1909_select);
+        res[995] = -(k94 * t1928_select);
+        res[996] = -(k94 * t1369_select);
+        res[997] = -(k94 * t1404_select);
+        res[998] = -(k94 * t1433_select);
+        res[999] = -(k94 * t1447_select);
+        res[1000] = -(k94 * t1455_select);
+        res[1001] = -(k94 * t1466_select);
+        res[1002] = -(k94 * t1979_select);
+        res[1004] = -(k94 * t1995_select);
+        res[1005] = k61_inv_iw * ((t185_tanh * t201_rsqrt * k266) - (re * t2017_select));
+        res[1006] = k61_inv_iw
+            * ((omega_rl * (1.0 - (t185_tanh * t185_tanh)))
+                * ((brake_rl * k267_inv_spin_guard) + (t132_fz_rl * k268)));
+        res[1008] = k61_inv_iw * (-(re * t1617_select) - (t515 * t671));
+        res[1010] = k61_inv_iw * (-(re * t1647_select) - (t515 * t785));
+        res[1014] = k61_inv_iw * (-(re * t1677_select) - (t515 * t865));
+        res[1015] = k61_inv_iw * (-(re * t1707_select) - (t515 * t936));
+        res[1017] = -(k94 * t1750_select);
+        res[1026] = k61_inv_iw * (-(re * t1768_select) - (t515 * t1075));
+        res[1027] = k61_inv_iw * (-t509_fx_rr - (re * t1798_select) - (frr * t1161));
+        res[1028] = -(k196_inv_iw
+            * (drive_rr - (brake_rr * t186_tanh) - (re * t509_fx_rr)
+                - (t163_fz_rr * t515)));
+        res[1030] = k61_inv_iw * (-(re * t1846_select) - (t515 * t1230));
+        res[1032] = -(k94 * t1161);
+        res[1034] = -(k94 * t1872_select);
+        res[1035] = -(k94 * t1890_select);
+        res[1036] = -(k94 * t1912_select);
+        res[1037] = -(k94 * t1930_select);
+        res[1038] = -(k94 * t1376_select);
+        res[1039] = -(k94 * t1412_select);
+        res[1040] = -(k94 * t1436_select);
+        res[1041] = -(k94 * t1448_select);
+        res[1042] = -(k94 * t1456_select);
+        res[1043] = -(k94 * t1468_select);
+        res[1044] = -(k94 * t1980_select);
+        res[1046] = -(k94 * t1998_select);
+        res[1047] = k61_inv_iw * ((t186_tanh * t202_rsqrt * k266) - (re * t2020_select));
+        res[1048] = k61_inv_iw
+            * ((omega_rr * (1.0 - (t186_tanh * t186_tanh)))
+                * ((brake_rr * k267_inv_spin_guard) + (t163_fz_rr * k268)));
+        res[1050] = k52_inv * t1622;
+        res[1051] = k52_inv * t1638;
+        res[1052] = k52_inv * t1648;
+        res[1056] = k52_inv * t1684;
+        res[1057] = k52_inv * t1712;
+        res[1058] = k52_inv * t1740;
+        res[1059] = k52_inv * t1751;
+        res[1068] = k52_inv * t1773;
+        res[1069] = k52_inv * t1803;
+        res[1071] = k52_inv * t1831;
+        res[1072] = k52_inv * t1851;
+        res[1075] = -(k52_inv * t516);
+        res[1076] = k52_inv * t1877;
+        res[1077] = k52_inv * t1895;
+        res[1078] = k52_inv * t1917;
+        res[1079] = k52_inv * t1935;
+        res[1080] = k52_inv * t1943;
+        res[1081] = k52_inv * t1949;
+        res[1082] = k52_inv * t1955;
+        res[1083] = k52_inv * t1961;
+        res[1084] = k52_inv * t1967;
+        res[1085] = k52_inv * t1973;
+        res[1086] = k52_inv * t1983;
+        res[1088] = k52_inv * t2003;
+        res[1089] = k52_inv * t2025;
+        res[1092] = k52_inv * t1625;
+        res[1093] = k52_inv * t1639;
+        res[1094] = k52_inv * t1651;
+        res[1098] = k52_inv * t1687;
+        res[1099] = k52_inv * t1715;
+        res[1100] = k52_inv * t1741;
+        res[1101] = k52_inv * t1754;
+        res[1110] = k52_inv * t1776;
+        res[1111] = k52_inv * t1806;
+        res[1113] = k52_inv * t1832;
+        res[1114] = k52_inv * t1854;
+        res[1118] = k52_inv * t1880;
+        res[1119] = k52_inv * t1898;
+        res[1120] = k52_inv * t1920;
+        res[1121] = k52_inv * t1938;
+        res[1122] = k52_inv * t1944;
+        res[1123] = k52_inv * t1950;
+        res[1124] = k52_inv * t1956;
+        res[1125] = k52_inv * t1962;
+        res[1126] = k52_inv * t1968;
+        res[1127] = k52_inv * t1974;
+        res[1128] = k52_inv * t1984;
+        res[1130] = k52_inv * t2006;
+        res[1131] = k52_inv * t2028;
+        res[1134] = k62_inv_izz
+            * ((t189 * t1598_select) + (t191 * t1618_select) + (t192 * t1603_select)
+                + (t193 * t1619_select) + (k4_y_rr * t1610_select)
+                - (b * (t1623_select + t1624_select)) + (k3_y_rl * t1617_select));
+        res[1135] = k62_inv_izz
+            * ((t189 * t1630_select) + (t191 * t1634_select) + (t192 * t1633_select)
+                + (t193 * t1635_select));
+        res[1136] = k62_inv_izz
+            * ((k4_y_rr * t1644_select) - (b * (t1649_select + t1650_select))
+                + (k3_y_rl * t1647_select));
+        res[1139] = -(k123_inv_izz
+            * ((t189 * t460_fx_fl) + (t191 * t462_fy_fl) + (t192 * t474_fx_fr)
+                + (t193 * t475_fy_fr) + (k4_y_rr * t491_fx_rl)
+                - (b * (t493_fy_rl + t511_fy_rr)) + (k3_y_rl * t509_fx_rr)));
+        res[1140] = k62_inv_izz
+            * (t519 + t520 + t523 + t524 + (t189 * t1662_select) + (t191 * t1679_select)
+                + (t192 * t1671_select) + (t193 * t1681_select)
+                + (k4_y_rr * t1674_select) - (b * (t1685_select + t1686_select))
+                + (k3_y_rl * t1677_select));
+        res[1141] = k62_inv_izz
+            * ((t189 * t1692_select) + (t191 * t1708_select) + (t192 * t1695_select)
+                + (t193 * t1709_select) + (k4_y_rr * t1701_select) - t493_fy_rl
+                - (b * (t1713_select + t1714_select)) + (k3_y_rl * t1707_select)
+                - t511_fy_rr);
+        res[1142] = k62_inv_izz
+            * ((t189 * t1726_select) - (0.5 * t517) + (t191 * t1736_select)
+                + (0.5 * t518) + (t192 * t1735_select) + (0.5 * t521)
+                + (t193 * t1737_select) - (0.5 * t522));
+        res[1143] = k62_inv_izz
+            * ((k4_y_rr * t1746_select) - (0.5 * t491_fx_rl) - (b * t1754)
+                + (0.5 * t509_fx_rr) + (k3_y_rl * t1750_select));
+        res[1152] = k62_inv_izz
+            * ((t189 * t1759_select) + (t191 * t1769_select) + (t192 * t1762_select)
+                + (t193 * t1770_select) + (k4_y_rr * t1765_select)
+                - (b * (t1774_select + t1775_select)) + (k3_y_rl * t1768_select));
+        res[1153] = k62_inv_izz
+            * ((t189 * t1783_select) + (t191 * t1799_select) + (t192 * t1788_select)
+                + (t193 * t1800_select) + (k4_y_rr * t1793_select)
+                - (b * (t1804_select + t1805_select)) + (k3_y_rl * t1798_select));
+        res[1155] = k62_inv_izz
+            * ((t189 * t1816_select) + (t460_fx_fl * ((k198 * t1187) + t1189))
+                + (t191 * t1825_select) + (t462_fy_fl * ((k198 * t1188) + t1190))
+                + (t192 * t1824_select) + (t474_fx_fr * (t1189 + (k200 * t1187)))
+                + (t193 * t1826_select) + (t475_fy_fr * (t1190 + (k200 * t1188))));
+        res[1156] = k62_inv_izz
+            * ((t189 * t1837_select) + (t191 * t1847_select) + (t192 * t1840_select)
+                + (t193 * t1848_select) + (k4_y_rr * t1843_select)
+                - (b * (t1852_select + t1853_select)) + (k3_y_rl * t1846_select));
+        res[1160] = k62_inv_izz
+            * ((t189 * t1860_select) + (t191 * t1873_select) + (t192 * t1864_select)
+                + (t193 * t1874_select) + (k4_y_rr * t1868_select)
+                - (b * (t1878_select + t1879_select)) + (k3_y_rl * t1872_select));
+        res[1161] = k62_inv_izz
+            * ((t189 * t1884_select) + (t191 * t1891_select) + (t192 * t1886_select)
+                + (t193 * t1892_select) + (k4_y_rr * t1888_select)
+                - (b * (t1896_select + t1897_select)) + (k3_y_rl * t1890_select));
+        res[1162] = k62_inv_izz
+            * ((t189 * t1903_select) + (t191 * t1913_select) + (t192 * t1906_select)
+                + (t193 * t1914_select) + (k4_y_rr * t1909_select)
+                - (b * (t1918_select + t1919_select)) + (k3_y_rl * t1912_select));
+        res[1163] = k62_inv_izz
+            * ((t189 * t1924_select) + (t191 * t1931_select) + (t192 * t1926_select)
+                + (t193 * t1932_select) + (k4_y_rr * t1928_select)
+                - (b * (t1936_select + t1937_select)) + (k3_y_rl * t1930_select));
+        res[1164] = k62_inv_izz
+            * ((t189 * t1356_select) + (t191 * t1377_select) + (t192 * t1362_select)
+                + (t193 * t1378_select) + (k4_y_rr * t1369_select)
+                - (b * (t1379_select + t1380_select)) + (k3_y_rl * t1376_select));
+        res[1165] = k62_inv_izz
+            * ((t189 * t1388_select) + (t191 * t1415_select) + (t192 * t1396_select)
+                + (t193 * t1418_select) + (k4_y_rr * t1404_select)
+                - (b * (t1421_select + t1424_select)) + (k3_y_rl * t1412_select));
+        res[1166] = k62_inv_izz
+            * ((t189 * t1427_select) + (t191 * t1438_select) + (t192 * t1430_select)
+                + (t193 * t1440_select) + (k4_y_rr * t1433_select)
+                - (b * (t1442_select + t1444_select)) + (k3_y_rl * t1436_select));
+        res[1167] = k62_inv_izz
+            * ((t189 * t1445_select) + (t191 * t1449_select) + (t192 * t1446_select)
+                + (t193 * t1450_select) + (k4_y_rr * t1447_select)
+                - (b * (t1451_select + t1452_select)) + (k3_y_rl * t1448_select));
+        res[1168] = k62_inv_izz
+            * ((t189 * t1453_select) + (t191 * t1457_select) + (t192 * t1454_select)
+                + (t193 * t1458_select) + (k4_y_rr * t1455_select)
+                - (b * (t1459_select + t1460_select)) + (k3_y_rl * t1456_select));
+        res[1169] = k62_inv_izz
+            * ((t189 * t1462_select) + (t191 * t1469_select) + (t192 * t1464_select)
+                + (t193 * t1470_select) + (k4_y_rr * t1466_select)
+                - (b * (t1471_select + t1472_select)) + (k3_y_rl * t1468_select));
+        res[1170] = k62_inv_izz
+            * ((t189 * t1977_select) + (t191 * t1489_select) + (t192 * t1978_select)
+                + (t193 * t1490_select) + (k4_y_rr * t1979_select)
+                - (b * (t1491_select + t1492_select)) + (k3_y_rl * t1980_select));
+        res[1172] = k62_inv_izz
+            * ((t189 * t1989_select) + (t191 * t1999_select) + (t192 * t1992_select)
+                + (t193 * t2000_select) + (k4_y_rr * t1995_select)
+                - (b * (t2004_select + t2005_select)) + (k3_y_rl * t1998_select));
+        res[1173] = k62_inv_izz
+            * ((t189 * t2011_select) + (t191 * t2021_select) + (t192 * t2014_select)
+                + (t193 * t2022_select) + (k4_y_rr * t2017_select)
+                - (b * (t2026_select + t2027_select)) + (k3_y_rl * t2020_select));
+        Ok(())
+    }
+    /// Exact output sensitivities `∂g/∂p` of [`Hmmwv14Published`]: 1919 temporaries, 5886 ops: 1966 add/sub, 3635 mul, 53 div, 181 neg, 9 select, 42 calls (cos 2, min 4, powi 4, sin 3, sqrt 29); 1343 unconditional, 4560 on the longest path.
+    ///
+    /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+    /// unless `res` has `NY × PARAMS.len()` values.
+    fn output_jacobian_p(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 13>,
+        res: &mut [f64],
+    ) -> ::core::result::Result<(), ::vehicle::SizeError> {
+        ::vehicle::dyn_model::check_len("res", res, 798)?;
+        res.fill(0.0);
+        let ms: f64 = self.params.ms;
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let hs: f64 = self.params.hs;
+        let ksf: f64 = self.params.ksf;
+        let ksr: f64 = self.params.ksr;
+        let csf: f64 = self.params.csf;
+        let csr: f64 = self.params.csr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let speed_guard: f64 = self.params.speed_guard;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_inv_tf: f64 = self.invariants.k5_inv_tf;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
+        let k15: f64 = self.invariants.k15;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
+        let k18: f64 = self.invariants.k18;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k24: f64 = self.invariants.k24;
+        let k25: f64 = self.invariants.k25;
+        let k26: f64 = self.invariants.k26;
+        let k27: f64 = self.invariants.k27;
+        let k28: f64 = self.invariants.k28;
+        let k29: f64 = self.invariants.k29;
+        let k30: f64 = self.invariants.k30;
+        let k31: f64 = self.invariants.k31;
+        let k32: f64 = self.invariants.k32;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k35: f64 = self.invariants.k35;
+        let k36: f64 = self.invariants.k36;
+        let k37: f64 = self.invariants.k37;
+        let k38: f64 = self.invariants.k38;
+        let k39: f64 = self.invariants.k39;
+        let k40: f64 = self.invariants.k40;
+        let k41: f64 = self.invariants.k41;
+        let k42: f64 = self.invariants.k42;
+        let k43: f64 = self.invariants.k43;
+        let k46: f64 = self.invariants.k46;
+        let k47: f64 = self.invariants.k47;
+        let k50: f64 = self.invariants.k50;
+        let k51_inv_ms: f64 = self.invariants.k51_inv_ms;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
+        let k59: f64 = self.invariants.k59;
+        let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k67: f64 = self.invariants.k67;
+        let k68: f64 = self.invariants.k68;
+        let k69: f64 = self.invariants.k69;
+        let k70: f64 = self.invariants.k70;
+        let k71: f64 = self.invariants.k71;
+        let k72: f64 = self.invariants.k72;
+        let k73: f64 = self.invariants.k73;
+        let k74: f64 = self.invariants.k74;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k85: f64 = self.invariants.k85;
+        let k88: f64 = self.invariants.k88;
+        let k89: f64 = self.invariants.k89;
+        let k90: f64 = self.invariants.k90;
+        let k91: f64 = self.invariants.k91;
+        let k92: f64 = self.invariants.k92;
+        let k93: f64 = self.invariants.k93;
+        let k95: f64 = self.invariants.k95;
+        let k96: f64 = self.invariants.k96;
+        let k108: f64 = self.invariants.k108;
+        let k109: f64 = self.invariants.k109;
+        let k110_hphi: f64 = self.invariants.k110_hphi;
+        let k116: f64 = self.invariants.k116;
+        let k117: f64 = self.invariants.k117;
+        let k118_inv_ms: f64 = self.invariants.k118_inv_ms;
+        let k119: f64 = self.invariants.k119;
+        let k121_inv_ixx: f64 = self.invariants.k121_inv_ixx;
+        let k122_inv_iyy: f64 = self.invariants.k122_inv_iyy;
+        let k124: f64 = self.invariants.k124;
+        let k125: f64 = self.invariants.k125;
+        let k126: f64 = self.invariants.k126;
+        let k127: f64 = self.invariants.k127;
+        let k128: f64 = self.invariants.k128;
+        let k129: f64 = self.invariants.k129;
+        let k130: f64 = self.invariants.k130;
+        let k137: f64 = self.invariants.k137;
+        let k138: f64 = self.invariants.k138;
+        let k139: f64 = self.invariants.k139;
+        let k140: f64 = self.invariants.k140;
+        let k141: f64 = self.invariants.k141;
+        let k142: f64 = self.invariants.k142;
+        let k143: f64 = self.invariants.k143;
+        let k144: f64 = self.invariants.k144;
+        let k145: f64 = self.invariants.k145;
+        let k146: f64 = self.invariants.k146;
+        let k147: f64 = self.invariants.k147;
+        let k152: f64 = self.invariants.k152;
+        let k153: f64 = self.invariants.k153;
+        let k154: f64 = self.invariants.k154;
+        let k155: f64 = self.invariants.k155;
+        let k156: f64 = self.invariants.k156;
+        let k157: f64 = self.invariants.k157;
+        let k158: f64 = self.invariants.k158;
+        let k159: f64 = self.invariants.k159;
+        let k160: f64 = self.invariants.k160;
+        let k161: f64 = self.invariants.k161;
+        let k168: f64 = self.invariants.k168;
+        let k169: f64 = self.invariants.k169;
+        let k170: f64 = self.invariants.k170;
+        let k171: f64 = self.invariants.k171;
+        let k172: f64 = self.invariants.k172;
+        let k173: f64 = self.invariants.k173;
+        let k174: f64 = self.invariants.k174;
+        let k175: f64 = self.invariants.k175;
+        let k178: f64 = self.invariants.k178;
+        let k179: f64 = self.invariants.k179;
+        let k180: f64 = self.invariants.k180;
+        let k181: f64 = self.invariants.k181;
+        let k182: f64 = self.invariants.k182;
+        let k185: f64 = self.invariants.k185;
+        let k186: f64 = self.invariants.k186;
+        let k187: f64 = self.invariants.k187;
+        let k190: f64 = self.invariants.k190;
+        let k191: f64 = self.invariants.k191;
+        let k192: f64 = self.invariants.k192;
+        let k193: f64 = self.invariants.k193;
+        let k194: f64 = self.invariants.k194;
+        let k197_inv_steering_ratio: f64 = self.invariants.k197_inv_steering_ratio;
+        let k201: f64 = self.invariants.k201;
+        let k202: f64 = self.invariants.k202;
+        let k203: f64 = self.invariants.k203;
+        let k204: f64 = self.invariants.k204;
+        let k205: f64 = self.invariants.k205;
+        let k210: f64 = self.invariants.k210;
+        let k211: f64 = self.invariants.k211;
+        let k212_inv_calspan_a2: f64 = self.invariants.k212_inv_calspan_a2;
+        let k213: f64 = self.invariants.k213;
+        let k214: f64 = self.invariants.k214;
+        let k215: f64 = self.invariants.k215;
+        let k216_sq_mu0: f64 = self.invariants.k216_sq_mu0;
+        let k217: f64 = self.invariants.k217;
+        let k218: f64 = self.invariants.k218;
+        let k219: f64 = self.invariants.k219;
+        let k220: f64 = self.invariants.k220;
+        let k221: f64 = self.invariants.k221;
+        let k222: f64 = self.invariants.k222;
+        let k223: f64 = self.invariants.k223;
+        let k224: f64 = self.invariants.k224;
+        let k225: f64 = self.invariants.k225;
+        let k226: f64 = self.invariants.k226;
+        let k227: f64 = self.invariants.k227;
+        let k228: f64 = self.invariants.k228;
+        let k229: f64 = self.invariants.k229;
+        let k230: f64 = self.invariants.k230;
+        let k231: f64 = self.invariants.k231;
+        let k232: f64 = self.invariants.k232;
+        let k233: f64 = self.invariants.k233;
+        let k234: f64 = self.invariants.k234;
+        let k235: f64 = self.invariants.k235;
+        let k236: f64 = self.invariants.k236;
+        let k237_inv_mu0: f64 = self.invariants.k237_inv_mu0;
+        let k238: f64 = self.invariants.k238;
+        let k239: f64 = self.invariants.k239;
+        let k240: f64 = self.invariants.k240;
+        let k241: f64 = self.invariants.k241;
+        let k242: f64 = self.invariants.k242;
+        let k243: f64 = self.invariants.k243;
+        let k244: f64 = self.invariants.k244;
+        let k245: f64 = self.invariants.k245;
+        let k246: f64 = self.invariants.k246;
+        let k247: f64 = self.invariants.k247;
+        let k248: f64 = self.invariants.k248;
+        let k249: f64 = self.invariants.k249;
+        let k250: f64 = self.invariants.k250;
+        let k251: f64 = self.invariants.k251;
+        let k252: f64 = self.invariants.k252;
+        let k253: f64 = self.invariants.k253;
+        let k254: f64 = self.invariants.k254;
+        let k255: f64 = self.invariants.k255;
+        let k256: f64 = self.invariants.k256;
+        let k257: f64 = self.invariants.k257;
+        let k258: f64 = self.invariants.k258;
+        let k259: f64 = self.invariants.k259;
+        let k260: f64 = self.invariants.k260;
+        let k261: f64 = self.invariants.k261;
+        let k262: f64 = self.invariants.k262;
+        let k263: f64 = self.invariants.k263;
+        let k264: f64 = self.invariants.k264;
+        let k265: f64 = self.invariants.k265;
+        let k269: f64 = self.invariants.k269;
+        let k270_inv: f64 = self.invariants.k270_inv;
+        let k271: f64 = self.invariants.k271;
+        let k272: f64 = self.invariants.k272;
+        let k273: f64 = self.invariants.k273;
+        let k274: f64 = self.invariants.k274;
+        let k275: f64 = self.invariants.k275;
+        let zs: f64 = x[0];
+        let theta: f64 = x[1];
+        let phi: f64 = x[2];
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let zs_dot: f64 = x[14];
+        let theta_dot: f64 = x[15];
+        let phi_dot: f64 = x[16];
+        let zu_fl_dot: f64 = x[17];
+        let zu_fr_dot: f64 = x[18];
+        let zu_rl_dot: f64 = x[19];
+        let zu_rr_dot: f64 = x[20];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let t0_sin_phi: f64 = ::vehicle::math::sin(phi);
+        let t1: f64 = ::vehicle::math::cos(phi) * ::vehicle::math::sin(theta);
+        let t2: f64 = zu_fl - zu_fr;
+        let t3: f64 = vx * r;
+        let t4: f64 = vy * r;
+        let t5: f64 = vy + (a * r);
+        let t6_sq_omega_fl: f64 = omega_fl * omega_fl;
+        let t7: f64 = road_fl - zu_fl;
+        let t8_sq_omega_fr: f64 = omega_fr * omega_fr;
+        let t9: f64 = road_fr - zu_fr;
+        let t10: f64 = (b * r) - vy;
+        let t11_sq_omega_rl: f64 = omega_rl * omega_rl;
+        let t12: f64 = road_rl - zu_rl;
+        let t13_sq: f64 = t10 * t10;
+        let t14_sq_omega_rr: f64 = omega_rr * omega_rr;
+        let t15: f64 = road_rr - zu_rr;
+        let t16: f64 = zs - zu_fl;
+        let t17: f64 = zs_dot - zu_fl_dot;
+        let t18: f64 = zs - zu_fr;
+        let t19: f64 = zs_dot - zu_fr_dot;
+        let t20: f64 = zs - zu_rl;
+        let t21: f64 = zs_dot - zu_rl_dot;
+        let t22: f64 = zs - zu_rr;
+        let t23: f64 = zs_dot - zu_rr_dot;
+        let t24: f64 = -(ksr * t20);
+        let t25: f64 = -(ksr * t22);
+        let t26: f64 = -(csr * t21);
+        let t27: f64 = -(csr * t23);
+        let t28: f64 = ksf * t16;
+        let t29: f64 = ksf * t18;
+        let t30: f64 = csf * t17;
+        let t31: f64 = csf * t19;
+        let t32: f64 = (-2.0) * zs;
+        let t33: f64 = (-2.0) * zs_dot;
+        let t34: f64 = 0.5 * t0_sin_phi;
+        let t35: f64 = (-0.5) * t0_sin_phi;
+        let t36_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t37_cos: f64 = ::vehicle::math::cos(t36_delta);
+        let t38_sin: f64 = ::vehicle::math::sin(t36_delta);
+        let t39: f64 = vx + (r * k2_y_fr);
+        let t40: f64 = t37_cos * t39;
+        let t41: f64 = t5 * t38_sin;
+        let t42_vwx_fl: f64 = t40 + t41;
+        let t43: f64 = vx + (r * k1_y_fl);
+        let t44: f64 = t37_cos * t43;
+        let t45_vwx_fr: f64 = t41 + t44;
+        let t46: f64 = r * k3_y_rl;
+        let t47: f64 = r * k4_y_rr;
+        let t48_vwx_rl: f64 = vx + t47;
+        let t49_vwx_rr: f64 = vx + t46;
+        let t50: f64 = -(t5 * t37_cos);
+        let t51: f64 = (t38_sin * t39) + t50;
+        let t52_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t42_vwx_fl * t42_vwx_fl) + k6_sq_speed_guard);
+        let t53: f64 = t40 - (re * omega_fl) + t41;
+        let t54: f64 = t52_rsqrt * t53;
+        let t55_slip_fl: f64 = ::vehicle::math::min(slip_max, t54);
+        let t56_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t6_sq_omega_fl * k7_sq_re),
+        );
+        let t57_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t56_sqrt));
+        let t59_fz_raw_fl: f64 = (kt * t7) + k9_fz0_fl;
+        let t60_sqrt: f64 = ::vehicle::math::sqrt(
+            (t59_fz_raw_fl * t59_fz_raw_fl) + k10_sq_force_guard,
+        );
+        let t61: f64 = t7 * k11;
+        let t62: f64 = 0.5 * t60_sqrt;
+        let t63_fz_fl: f64 = t61 + t62 + k12;
+        let t65: f64 = calspan_a1 * t63_fz_fl;
+        let t66_sq: f64 = t63_fz_fl * t63_fz_fl;
+        let t67: f64 = -(t66_sq * k13);
+        let t68_cornering_stiffness: f64 = calspan_a0 + t65 + t67;
+        let t69_sq: f64 = t51 * t51;
+        let t70_inv: f64 = t52_rsqrt * t52_rsqrt;
+        let t71_sq: f64 = t68_cornering_stiffness * t68_cornering_stiffness;
+        let t73_inv: f64 = t57_inv * t57_inv;
+        let t75: f64 = t69_sq * t70_inv;
+        let t76_sq: f64 = t55_slip_fl * t55_slip_fl;
+        let t84: f64 = (t38_sin * t43) + t50;
+        let t85_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t45_vwx_fr * t45_vwx_fr));
+        let t86: f64 = t41 - (re * omega_fr) + t44;
+        let t87: f64 = t85_rsqrt * t86;
+        let t88_slip_fr: f64 = ::vehicle::math::min(slip_max, t87);
+        let t89_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t8_sq_omega_fr * k7_sq_re),
+        );
+        let t90_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t89_sqrt));
+        let t92_fz_raw_fr: f64 = (kt * t9) + k9_fz0_fl;
+        let t93_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t92_fz_raw_fr * t92_fz_raw_fr),
+        );
+        let t94: f64 = t9 * k11;
+        let t95: f64 = 0.5 * t93_sqrt;
+        let t96_fz_fr: f64 = k12 + t94 + t95;
+        let t98: f64 = calspan_a1 * t96_fz_fr;
+        let t99_sq: f64 = t96_fz_fr * t96_fz_fr;
+        let t100: f64 = -(k13 * t99_sq);
+        let t101_cornering_stiffness: f64 = calspan_a0 + t98 + t100;
+        let t102_sq: f64 = t84 * t84;
+        let t103_inv: f64 = t85_rsqrt * t85_rsqrt;
+        let t104_sq: f64 = t101_cornering_stiffness * t101_cornering_stiffness;
+        let t106_inv: f64 = t90_inv * t90_inv;
+        let t108: f64 = t102_sq * t103_inv;
+        let t109_sq: f64 = t88_slip_fr * t88_slip_fr;
+        let t117_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t48_vwx_rl * t48_vwx_rl));
+        let t118: f64 = vx - (re * omega_rl) + t47;
+        let t119: f64 = t117_rsqrt * t118;
+        let t120_slip_rl: f64 = ::vehicle::math::min(slip_max, t119);
+        let t121_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t11_sq_omega_rl * k7_sq_re),
+        );
+        let t122_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t121_sqrt));
+        let t124_fz_raw_rl: f64 = (kt * t12) + k20_fz0_rl;
+        let t125_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t124_fz_raw_rl * t124_fz_raw_rl),
+        );
+        let t126: f64 = t12 * k11;
+        let t127: f64 = 0.5 * t125_sqrt;
+        let t128_fz_rl: f64 = t126 + t127 + k21;
+        let t129_c_slip: f64 = calspan_cs_fz * t128_fz_rl;
+        let t130: f64 = calspan_a1 * t128_fz_rl;
+        let t131_sq: f64 = t128_fz_rl * t128_fz_rl;
+        let t132: f64 = -(k13 * t131_sq);
+        let t133_cornering_stiffness: f64 = calspan_a0 + t130 + t132;
+        let t134_inv: f64 = t117_rsqrt * t117_rsqrt;
+        let t135_sq: f64 = t133_cornering_stiffness * t133_cornering_stiffness;
+        let t137_inv: f64 = t122_inv * t122_inv;
+        let t139: f64 = t13_sq * t134_inv;
+        let t140_sq: f64 = t120_slip_rl * t120_slip_rl;
+        let t148_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t49_vwx_rr * t49_vwx_rr));
+        let t149: f64 = vx - (re * omega_rr) + t46;
+        let t150: f64 = t148_rsqrt * t149;
+        let t151_slip_rr: f64 = ::vehicle::math::min(slip_max, t150);
+        let t152_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t14_sq_omega_rr * k7_sq_re),
+        );
+        let t153_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t152_sqrt));
+        let t155_fz_raw_rr: f64 = (kt * t15) + k20_fz0_rl;
+        let t156_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t155_fz_raw_rr * t155_fz_raw_rr),
+        );
+        let t157: f64 = t15 * k11;
+        let t158: f64 = 0.5 * t156_sqrt;
+        let t159_fz_rr: f64 = k21 + t157 + t158;
+        let t160_c_slip: f64 = calspan_cs_fz * t159_fz_rr;
+        let t161: f64 = calspan_a1 * t159_fz_rr;
+        let t162_sq: f64 = t159_fz_rr * t159_fz_rr;
+        let t163: f64 = -(k13 * t162_sq);
+        let t164_cornering_stiffness: f64 = calspan_a0 + t161 + t163;
+        let t165_inv: f64 = t148_rsqrt * t148_rsqrt;
+        let t166_sq: f64 = t164_cornering_stiffness * t164_cornering_stiffness;
+        let t168_inv: f64 = t153_inv * t153_inv;
+        let t170: f64 = t13_sq * t165_inv;
+        let t171_sq: f64 = t151_slip_rr * t151_slip_rr;
+        let t179_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
+        let t180_rsqrt: f64 = 1.0 / t60_sqrt;
+        let t181_rsqrt: f64 = 1.0 / t93_sqrt;
+        let t182_rsqrt: f64 = 1.0 / t125_sqrt;
+        let t183_rsqrt: f64 = 1.0 / t156_sqrt;
+        let t184_rsqrt: f64 = 1.0 / t56_sqrt;
+        let t187_cube: f64 = t63_fz_fl * t63_fz_fl * t63_fz_fl;
+        let t188_rsqrt: f64 = 1.0 / t89_sqrt;
+        let t191_cube: f64 = t96_fz_fr * t96_fz_fr * t96_fz_fr;
+        let t192_rsqrt: f64 = 1.0 / t121_sqrt;
+        let t195_cube: f64 = t128_fz_rl * t128_fz_rl * t128_fz_rl;
+        let t196_rsqrt: f64 = 1.0 / t152_sqrt;
+        let t199_cube: f64 = t159_fz_rr * t159_fz_rr * t159_fz_rr;
+        let t200_pow: f64 = t52_rsqrt * t52_rsqrt * t52_rsqrt;
+        let t201_pow: f64 = t85_rsqrt * t85_rsqrt * t85_rsqrt;
+        let t202_pow: f64 = t117_rsqrt * t117_rsqrt * t117_rsqrt;
+        let t203_inv: f64 = t134_inv * t134_inv;
+        let t204_pow: f64 = t148_rsqrt * t148_rsqrt * t148_rsqrt;
+        let t205_inv: f64 = t165_inv * t165_inv;
+        let t206: f64 = r * t117_rsqrt;
+        let t207: f64 = r * t148_rsqrt;
+        let t209: f64 = (0.5 * omega_fl) + (t6_sq_omega_fl * k8 * t184_rsqrt);
+        let t212: f64 = (0.5 * omega_fr) + (t8_sq_omega_fr * k8 * t188_rsqrt);
+        let (t214_select, t230_select, t930_select, t1446_select) = if slip_max <= t119 {
+            (0.0, 1.0, 0.0, 0.0)
+        } else {
+            let t383: f64 = t118 * t202_pow;
+            (
+                -(omega_rl * t117_rsqrt),
+                0.0,
+                (0.5 * r * t48_vwx_rl * t383) - (0.5 * t206),
+                -(speed_guard * t383),
+            )
+        };
+        let t215: f64 = (0.5 * omega_rl) + (t11_sq_omega_rl * k8 * t192_rsqrt);
+        let (t217_select, t231_select, t950_select, t1460_select) = if slip_max <= t150 {
+            (0.0, 1.0, 0.0, 0.0)
+        } else {
+            let t385: f64 = t149 * t204_pow;
+            (
+                -(omega_rr * t148_rsqrt),
+                0.0,
+                (0.5 * t207) - (0.5 * r * t49_vwx_rr * t385),
+                -(speed_guard * t385),
+            )
+        };
+        let t218: f64 = (0.5 * omega_rr) + (t14_sq_omega_rr * k8 * t196_rsqrt);
+        let t220: f64 = t61 + t62 + k12 - (t66_sq * k212_inv_calspan_a2);
+        let t221: f64 = k12 + t94 + t95 - (t99_sq * k212_inv_calspan_a2);
+        let t222: f64 = t126 + t127 + k21 - (t131_sq * k212_inv_calspan_a2);
+        let t223: f64 = k21 + t157 + t158 - (t162_sq * k212_inv_calspan_a2);
+        let t232: f64 = t180_rsqrt * k254;
+        let t233: f64 = -(t63_fz_fl * t180_rsqrt * k255);
+        let t234: f64 = t232 + t233;
+        let t235: f64 = t180_rsqrt * k258;
+        let t237: f64 = t181_rsqrt * k254;
+        let t238: f64 = -(t96_fz_fr * t181_rsqrt * k255);
+        let t239: f64 = t237 + t238;
+        let t240: f64 = t181_rsqrt * k258;
+        let t242: f64 = t182_rsqrt * k254;
+        let t243: f64 = -(t128_fz_rl * t182_rsqrt * k255);
+        let t244: f64 = t242 + t243;
+        let t245: f64 = t182_rsqrt * k258;
+        let t247: f64 = t183_rsqrt * k254;
+        let t248: f64 = -(t159_fz_rr * t183_rsqrt * k255);
+        let t249: f64 = t247 + t248;
+        let t250: f64 = t183_rsqrt * k258;
+        let t252: f64 = t71_sq * t75;
+        let t253: f64 = t66_sq * k14_sq_calspan_cs_fz;
+        let t261: f64 = t51 * t52_rsqrt;
+        let t262: f64 = t68_cornering_stiffness * t261;
+        let t263: f64 = t104_sq * t108;
+        let t264: f64 = k14_sq_calspan_cs_fz * t99_sq;
+        let t272: f64 = t84 * t85_rsqrt;
+        let t273: f64 = t101_cornering_stiffness * t272;
+        let t274: f64 = t135_sq * t139;
+        let t275: f64 = k14_sq_calspan_cs_fz * t131_sq;
+        let t283: f64 = t10 * t117_rsqrt;
+        let t284: f64 = t133_cornering_stiffness * t283;
+        let t285: f64 = t166_sq * t170;
+        let t286: f64 = k14_sq_calspan_cs_fz * t162_sq;
+        let t294: f64 = t10 * t148_rsqrt;
+        let t295: f64 = t164_cornering_stiffness * t294;
+        let t296: f64 = t16 + t18;
+        let t297: f64 = t20 + t22;
+        let t298: f64 = t17 + t19;
+        let t299: f64 = t21 + t23;
+        let t326: f64 = t51 * t68_cornering_stiffness;
+        let t340: f64 = t84 * t101_cornering_stiffness;
+        let t348: f64 = t53 * t73_inv;
+        let t352: f64 = t86 * t106_inv;
+        let t356: f64 = t118 * t137_inv;
+        let t359: f64 = t149 * t168_inv;
+        let t362: f64 = t42_vwx_fl * t200_pow;
+        let t364: f64 = t51 * t70_inv;
+        let t365: f64 = t71_sq * t364;
+        let t366: f64 = t66_sq * k65;
+        let t371: f64 = t45_vwx_fr * t201_pow;
+        let t373: f64 = t84 * t103_inv;
+        let t374: f64 = t104_sq * t373;
+        let t375: f64 = t99_sq * k65;
+        let t388: f64 = t52_rsqrt * t68_cornering_stiffness;
+        let t389: f64 = t326 * t362;
+        let t390: f64 = t85_rsqrt * t101_cornering_stiffness;
+        let t391: f64 = t340 * t371;
+        let t408: f64 = t69_sq * (t70_inv * t70_inv);
+        let t409: f64 = t102_sq * (t103_inv * t103_inv);
+        let t416: f64 = 2.0 * t4;
+        let t417: f64 = (-2.0) * t3;
+        let t489: f64 = vx * t179_sqrt;
+        let t496: f64 = t59_fz_raw_fl * t180_rsqrt;
+        let t497: f64 = k116 + (k116 * t496);
+        let t499: f64 = calspan_a1 * t497;
+        let t500: f64 = t63_fz_fl * k64;
+        let t501: f64 = t497 * t500;
+        let t502: f64 = t499 + t501;
+        let t503: f64 = t68_cornering_stiffness * t75;
+        let t504: f64 = 2.0 * t502 * t503;
+        let t505: f64 = t63_fz_fl * t73_inv;
+        let t543: f64 = t92_fz_raw_fr * t181_rsqrt;
+        let t544: f64 = k116 + (k116 * t543);
+        let t546: f64 = calspan_a1 * t544;
+        let t547: f64 = t96_fz_fr * k64;
+        let t548: f64 = t544 * t547;
+        let t549: f64 = t546 + t548;
+        let t550: f64 = t101_cornering_stiffness * t108;
+        let t551: f64 = 2.0 * t549 * t550;
+        let t552: f64 = t96_fz_fr * t106_inv;
+        let t583: f64 = t124_fz_raw_rl * t182_rsqrt;
+        let t584: f64 = k117 + (k117 * t583);
+        let t586: f64 = calspan_a1 * t584;
+        let t587: f64 = t128_fz_rl * k64;
+        let t588: f64 = t584 * t587;
+        let t589: f64 = t586 + t588;
+        let t590: f64 = t133_cornering_stiffness * t139;
+        let t591: f64 = 2.0 * t589 * t590;
+        let t592: f64 = t128_fz_rl * t137_inv;
+        let t627: f64 = t155_fz_raw_rr * t183_rsqrt;
+        let t628: f64 = k117 + (k117 * t627);
+        let t630: f64 = calspan_a1 * t628;
+        let t631: f64 = t159_fz_rr * k64;
+        let t632: f64 = t628 * t631;
+        let t633: f64 = t630 + t632;
+        let t634: f64 = t164_cornering_stiffness * t170;
+        let t635: f64 = 2.0 * t633 * t634;
+        let t636: f64 = t159_fz_rr * t168_inv;
+        let t701: f64 = k119 + (k119 * t496);
+        let t703: f64 = calspan_a1 * t701;
+        let t704: f64 = t500 * t701;
+        let t705: f64 = t703 + t704;
+        let t706: f64 = 2.0 * t503 * t705;
+        let t714: f64 = k119 + (k119 * t543);
+        let t716: f64 = calspan_a1 * t714;
+        let t717: f64 = t547 * t714;
+        let t718: f64 = t716 + t717;
+        let t719: f64 = 2.0 * t550 * t718;
+        let t727: f64 = k119 + (k119 * t583);
+        let t729: f64 = calspan_a1 * t727;
+        let t730: f64 = t587 * t727;
+        let t731: f64 = t729 + t730;
+        let t732: f64 = 2.0 * t590 * t731;
+        let t740: f64 = k119 + (k119 * t627);
+        let t742: f64 = calspan_a1 * t740;
+        let t743: f64 = t631 * t740;
+        let t744: f64 = t742 + t743;
+        let t745: f64 = 2.0 * t634 * t744;
+        let t753: f64 = r * t38_sin;
+        let t754: f64 = k138 - (k137 * t496);
+        let t756: f64 = calspan_a1 * t754;
+        let t757: f64 = t500 * t754;
+        let t758: f64 = t756 + t757;
+        let t759: f64 = r * t37_cos;
+        let t760: f64 = (-2.0) * t365 * t759;
+        let t761: f64 = t42_vwx_fl * t408;
+        let t762: f64 = t71_sq * t761;
+        let t763: f64 = (-2.0) * t753 * t762;
+        let t764: f64 = 2.0 * t503 * t758;
+        let t781: f64 = k138 - (k137 * t543);
+        let t783: f64 = calspan_a1 * t781;
+        let t784: f64 = t547 * t781;
+        let t785: f64 = t783 + t784;
+        let t786: f64 = (-2.0) * t374 * t759;
+        let t787: f64 = t45_vwx_fr * t409;
+        let t788: f64 = t104_sq * t787;
+        let t789: f64 = (-2.0) * t753 * t788;
+        let t790: f64 = 2.0 * t550 * t785;
+        let t803: f64 = (0.5 * k139 * t583) + k140;
+        let t805: f64 = calspan_a1 * t803;
+        let t806: f64 = t587 * t803;
+        let t807: f64 = t805 + t806;
+        let t808: f64 = 2.0 * t590 * t807;
+        let t816: f64 = k140 + (0.5 * k139 * t627);
+        let t818: f64 = calspan_a1 * t816;
+        let t819: f64 = t631 * t816;
+        let t820: f64 = t818 + t819;
+        let t821: f64 = 2.0 * t634 * t820;
+        let t841: f64 = (0.5 * k152 * t496) + k153;
+        let t843: f64 = calspan_a1 * t841;
+        let t844: f64 = t500 * t841;
+        let t845: f64 = t843 + t844;
+        let t846: f64 = 2.0 * t503 * t845;
+        let t854: f64 = k153 + (0.5 * k152 * t543);
+        let t856: f64 = calspan_a1 * t854;
+        let t857: f64 = t547 * t854;
+        let t858: f64 = t856 + t857;
+        let t859: f64 = 2.0 * t550 * t858;
+        let t867: f64 = k155 - (k154 * t583);
+        let t869: f64 = calspan_a1 * t867;
+        let t870: f64 = t587 * t867;
+        let t871: f64 = t869 + t870;
+        let t872: f64 = r * t10;
+        let t873: f64 = t134_inv * t872;
+        let t874: f64 = 2.0 * t135_sq * t873;
+        let t875: f64 = 2.0 * t590 * t871;
+        let t885: f64 = k155 - (k154 * t627);
+        let t887: f64 = calspan_a1 * t885;
+        let t888: f64 = t631 * t885;
+        let t889: f64 = t887 + t888;
+        let t890: f64 = t165_inv * t872;
+        let t891: f64 = 2.0 * t166_sq * t890;
+        let t892: f64 = 2.0 * t634 * t889;
+        let t902: f64 = t133_cornering_stiffness * t206;
+        let t905: f64 = t164_cornering_stiffness * t207;
+        let t908: f64 = -(t365 * t753);
+        let t909: f64 = t759 * t762;
+        let t919: f64 = t374 * t753;
+        let t920: f64 = -(t759 * t788);
+        let t931: f64 = r * t13_sq;
+        let t932: f64 = t931 * (t48_vwx_rl * t203_inv);
+        let t933: f64 = t135_sq * t932;
+        let t951: f64 = t931 * (t49_vwx_rr * t205_inv);
+        let t952: f64 = -(t166_sq * t951);
+        let t968: f64 = t48_vwx_rl * t872;
+        let t969: f64 = t133_cornering_stiffness * t202_pow;
+        let t973: f64 = t164_cornering_stiffness * t204_pow;
+        let t974: f64 = t49_vwx_rr * t872;
+        let t977: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t7 * t496);
+        let t979: f64 = calspan_a1 * t977;
+        let t980: f64 = t500 * t977;
+        let t981: f64 = t979 + t980;
+        let t982: f64 = 2.0 * t503 * t981;
+        let t990: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t9 * t543);
+        let t992: f64 = calspan_a1 * t990;
+        let t993: f64 = t547 * t990;
+        let t994: f64 = t992 + t993;
+        let t995: f64 = 2.0 * t550 * t994;
+        let t1003: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t12 * t583);
+        let t1005: f64 = calspan_a1 * t1003;
+        let t1006: f64 = t587 * t1003;
+        let t1007: f64 = t1005 + t1006;
+        let t1008: f64 = 2.0 * t590 * t1007;
+        let t1016: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t15 * t627);
+        let t1018: f64 = calspan_a1 * t1016;
+        let t1019: f64 = t631 * t1016;
+        let t1020: f64 = t1018 + t1019;
+        let t1021: f64 = 2.0 * t634 * t1020;
+        let t1101: f64 = handwheel * k197_inv_steering_ratio;
+        let t1102: f64 = t38_sin * t1101;
+        let t1103: f64 = t37_cos * t1101;
+        let t1104: f64 = -(t5 * t1103);
+        let t1105: f64 = (t39 * t1102) + t1104;
+        let t1106: f64 = -(t5 * t1102);
+        let t1107: f64 = t1106 - (t39 * t1103);
+        let t1108: f64 = 2.0 * t365 * t1107;
+        let t1109: f64 = (-2.0) * t762 * t1105;
+        let t1115: f64 = t1104 + (t43 * t1102);
+        let t1116: f64 = t1106 - (t43 * t1103);
+        let t1117: f64 = 2.0 * t374 * t1116;
+        let t1118: f64 = (-2.0) * t788 * t1115;
+        let t1124: f64 = (0.5 * k202 * t496) + k203;
+        let t1126: f64 = calspan_a1 * t1124;
+        let t1127: f64 = t500 * t1124;
+        let t1128: f64 = t1126 + t1127;
+        let t1129: f64 = 2.0 * t503 * t1128;
+        let t1137: f64 = k203 + (0.5 * k202 * t543);
+        let t1139: f64 = calspan_a1 * t1137;
+        let t1140: f64 = t547 * t1137;
+        let t1141: f64 = t1139 + t1140;
+        let t1142: f64 = 2.0 * t550 * t1141;
+        let t1150: f64 = (0.5 * k204 * t583) + k205;
+        let t1152: f64 = calspan_a1 * t1150;
+        let t1153: f64 = t587 * t1150;
+        let t1154: f64 = t1152 + t1153;
+        let t1155: f64 = 2.0 * t590 * t1154;
+        let t1163: f64 = k205 + (0.5 * k204 * t627);
+        let t1165: f64 = calspan_a1 * t1163;
+        let t1166: f64 = t631 * t1163;
+        let t1167: f64 = t1165 + t1166;
+        let t1168: f64 = 2.0 * t634 * t1167;
+        let t1176: f64 = t75 * ((t63_fz_fl * k210) + (t66_sq * k64) + k211);
+        let t1183: f64 = t108 * (k211 + (t96_fz_fr * k210) + (t99_sq * k64));
+        let t1190: f64 = t139 * (k211 + (t128_fz_rl * k210) + (t131_sq * k64));
+        let t1197: f64 = t170 * (k211 + (t159_fz_rr * k210) + (t162_sq * k64));
+        let t1204: f64 = t220 * t503;
+        let t1211: f64 = t221 * t550;
+        let t1218: f64 = t222 * t590;
+        let t1225: f64 = t223 * t634;
+        let t1412: f64 = t120_slip_rl * t230_select;
+        let t1416: f64 = t151_slip_rr * t231_select;
+        let t1422: f64 = speed_guard * t200_pow;
+        let (
+            t208_select,
+            t228_select,
+            t1423_select,
+            t1571_select,
+            t1631_select,
+            t1714_select,
+        ) = if slip_max <= t54 {
+            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t363: f64 = t53 * t362;
+            let t396: f64 = t52_rsqrt - t363;
+            (
+                -(omega_fl * t52_rsqrt),
+                0.0,
+                -(t53 * t1422),
+                t396 * t753,
+                t759 * ((0.5 * t363) - (0.5 * t52_rsqrt)),
+                t396 * t1105,
+            )
+        };
+        let t1404: f64 = t55_slip_fl * t228_select;
+        let t1424: f64 = k245 * t408;
+        let t1425: f64 = t71_sq * t1424;
+        let t1434: f64 = speed_guard * t201_pow;
+        let (
+            t211_select,
+            t229_select,
+            t1435_select,
+            t1580_select,
+            t1640_select,
+            t1722_select,
+        ) = if slip_max <= t87 {
+            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t372: f64 = t86 * t371;
+            let t397: f64 = t85_rsqrt - t372;
+            (
+                -(omega_fr * t85_rsqrt),
+                0.0,
+                -(t86 * t1434),
+                t397 * t753,
+                t759 * ((0.5 * t85_rsqrt) - (0.5 * t372)),
+                t397 * t1115,
+            )
+        };
+        let t1408: f64 = t88_slip_fr * t229_select;
+        let t1436: f64 = k245 * t409;
+        let t1437: f64 = t104_sq * t1436;
+        let t1447: f64 = t13_sq * k245;
+        let t1448: f64 = t203_inv * t1447;
+        let t1449: f64 = t135_sq * t1448;
+        let t1461: f64 = t205_inv * t1447;
+        let t1462: f64 = t166_sq * t1461;
+        let t1473: f64 = 2.0 * t234 * t503;
+        let t1474: f64 = t180_rsqrt * k256;
+        let t1485: f64 = 2.0 * t239 * t550;
+        let t1486: f64 = t181_rsqrt * k256;
+        let t1497: f64 = 2.0 * t244 * t590;
+        let t1498: f64 = t182_rsqrt * k256;
+        let t1509: f64 = 2.0 * t249 * t634;
+        let t1510: f64 = t183_rsqrt * k256;
+        let (
+            t437_fx_fl,
+            t439_fy_fl,
+            t451_fx_fr,
+            t452_fy_fr,
+            t468_fx_rl,
+            t470_fy_rl,
+            t486_fx_rr,
+            t488_fy_rr,
+            t1285_select,
+            t1291_select,
+            t1298_select,
+            t1305_select,
+            t1306_select,
+            t1307_select,
+            t1308_select,
+            t1309_select,
+            t1317_select,
+            t1325_select,
+            t1333_select,
+            t1341_select,
+            t1344_select,
+            t1347_select,
+            t1350_select,
+            t1353_select,
+            t1356_select,
+            t1359_select,
+            t1362_select,
+            t1365_select,
+            t1367_select,
+            t1369_select,
+            t1371_select,
+            t1373_select,
+            t1374_select,
+            t1375_select,
+            t1376_select,
+            t1377_select,
+            t1378_select,
+            t1379_select,
+            t1380_select,
+            t1381_select,
+            t1382_select,
+            t1383_select,
+            t1384_select,
+            t1385_select,
+            t1386_select,
+            t1387_select,
+            t1388_select,
+            t1389_select,
+            t1391_select,
+            t1393_select,
+            t1395_select,
+            t1397_select,
+            t1398_select,
+            t1399_select,
+            t1400_select,
+            t1401_select,
+            t1418_select,
+            t1419_select,
+            t1420_select,
+            t1421_select,
+            t1527_select,
+            t1532_select,
+            t1539_select,
+            t1546_select,
+            t1547_select,
+            t1548_select,
+            t1551_select,
+            t1552_select,
+            t1555_select,
+            t1558_select,
+            t1559_select,
+            t1560_select,
+            t1565_select,
+            t1568_select,
+            t1569_select,
+            t1570_select,
+            t1579_select,
+            t1588_select,
+            t1591_select,
+            t1594_select,
+            t1596_select,
+            t1598_select,
+            t1602_select,
+            t1603_select,
+            t1607_select,
+            t1610_select,
+            t1616_select,
+            t1622_select,
+            t1623_select,
+            t1624_select,
+            t1628_select,
+            t1629_select,
+            t1639_select,
+            t1648_select,
+            t1649_select,
+            t1650_select,
+            t1657_select,
+            t1661_select,
+            t1663_select,
+            t1664_select,
+            t1668_select,
+            t1671_select,
+            t1674_select,
+            t1677_select,
+            t1678_select,
+            t1679_select,
+            t1683_select,
+            t1684_select,
+            t1690_select,
+            t1695_select,
+            t1700_select,
+            t1705_select,
+            t1706_select,
+            t1707_select,
+            t1711_select,
+            t1712_select,
+            t1721_select,
+            t1729_select,
+            t1730_select,
+            t1731_select,
+            t1740_select,
+            t1743_select,
+            t1746_select,
+            t1749_select,
+            t1750_select,
+            t1751_select,
+            t1755_select,
+            t1756_select,
+            t1761_select,
+            t1765_select,
+            t1769_select,
+            t1773_select,
+            t1774_select,
+            t1775_select,
+            t1779_select,
+            t1780_select,
+            t1783_select,
+            t1785_select,
+            t1787_select,
+            t1789_select,
+            t1790_select,
+            t1791_select,
+            t1795_select,
+            t1796_select,
+            t1800_select,
+            t1803_select,
+            t1806_select,
+            t1809_select,
+            t1810_select,
+            t1811_select,
+            t1815_select,
+            t1816_select,
+            t1819_select,
+            t1821_select,
+            t1823_select,
+            t1825_select,
+            t1826_select,
+            t1827_select,
+            t1831_select,
+            t1832_select,
+            t1858_select,
+            t1859_select,
+            t1860_select,
+            t1861_select,
+            t1868_select,
+            t1871_select,
+            t1874_select,
+            t1877_select,
+            t1878_select,
+            t1879_select,
+            t1883_select,
+            t1884_select,
+            t1888_select,
+            t1891_select,
+            t1894_select,
+            t1897_select,
+            t1898_select,
+            t1899_select,
+            t1903_select,
+            t1904_select,
+        ) = if tire_law < 0.5 {
+            let t64_c_slip: f64 = calspan_cs_fz * t63_fz_fl;
+            let t72_sq: f64 = t53 * t53;
+            let t74_inv: f64 = 1.0 / t63_fz_fl;
+            let t77: f64 = t75 + t76_sq;
+            let t78_inv: f64 = 1.0 / (1.0 + t75);
+            let t79_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t77 * t78_inv));
+            let t80: f64 = 1.0 - (calspan_kmu * t79_total_slip);
+            let t81_inv: f64 = t74_inv * t74_inv * t74_inv;
+            let t82_inv: f64 = t74_inv * t74_inv;
+            let t97_c_slip: f64 = calspan_cs_fz * t96_fz_fr;
+            let t105_sq: f64 = t86 * t86;
+            let t107_inv: f64 = 1.0 / t96_fz_fr;
+            let t110: f64 = t108 + t109_sq;
+            let t111_inv: f64 = 1.0 / (1.0 + t108);
+            let t112_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t110 * t111_inv));
+            let t113: f64 = 1.0 - (calspan_kmu * t112_total_slip);
+            let t114_inv: f64 = t107_inv * t107_inv * t107_inv;
+            let t115_inv: f64 = t107_inv * t107_inv;
+            let t136_sq: f64 = t118 * t118;
+            let t138_inv: f64 = 1.0 / t128_fz_rl;
+            let t141: f64 = t139 + t140_sq;
+            let t142_inv: f64 = 1.0 / (1.0 + t139);
+            let t143_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t141 * t142_inv));
+            let t144: f64 = 1.0 - (calspan_kmu * t143_total_slip);
+            let t145_inv: f64 = t138_inv * t138_inv * t138_inv;
+            let t146_inv: f64 = t138_inv * t138_inv;
+            let t167_sq: f64 = t149 * t149;
+            let t169_inv: f64 = 1.0 / t159_fz_rr;
+            let t172: f64 = t170 + t171_sq;
+            let t173_inv: f64 = 1.0 / (1.0 + t170);
+            let t174_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t172 * t173_inv));
+            let t175: f64 = 1.0 - (calspan_kmu * t174_total_slip);
+            let t176_inv: f64 = t169_inv * t169_inv * t169_inv;
+            let t177_inv: f64 = t169_inv * t169_inv;
+            let t185_rsqrt: f64 = 1.0 / t79_total_slip;
+            let t186_cube: f64 = t55_slip_fl * t55_slip_fl * t55_slip_fl;
+            let t189_rsqrt: f64 = 1.0 / t112_total_slip;
+            let t190_cube: f64 = t88_slip_fr * t88_slip_fr * t88_slip_fr;
+            let t193_rsqrt: f64 = 1.0 / t143_total_slip;
+            let t194_cube: f64 = t120_slip_rl * t120_slip_rl * t120_slip_rl;
+            let t197_rsqrt: f64 = 1.0 / t174_total_slip;
+            let t198_cube: f64 = t151_slip_rr * t151_slip_rr * t151_slip_rr;
+            let t224: f64 = t61 + t62 + k12
+                + (t79_total_slip * ((t7 * k63) - (0.5 * t60_sqrt) + k226));
+            let t225: f64 = k12 + t94 + t95
+                + (t112_total_slip * (k226 + (t9 * k63) - (0.5 * t93_sqrt)));
+            let t226: f64 = t126 + t127 + k21
+                + (t143_total_slip * ((t12 * k63) - (0.5 * t125_sqrt) + k234));
+            let t227: f64 = k21 + t157 + t158
+                + (t174_total_slip * (k234 + (t15 * k63) - (0.5 * t156_sqrt)));
+            let t236: f64 = (t180_rsqrt * k253)
+                + (t79_total_slip * (t232 + t233 + t235));
+            let t241: f64 = (t181_rsqrt * k253)
+                + (t112_total_slip * (t237 + t238 + t240));
+            let t246: f64 = (t182_rsqrt * k253)
+                + (t143_total_slip * (t242 + t243 + t245));
+            let t251: f64 = (t183_rsqrt * k253)
+                + (t174_total_slip * (t247 + t248 + t250));
+            let t254: f64 = calspan_a0 + t65 + t67 - t64_c_slip;
+            let t255_c_slip_mod: f64 = t64_c_slip + (t79_total_slip * t254);
+            let t256_sq: f64 = t255_c_slip_mod * t255_c_slip_mod;
+            let t257_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t252 + (t76_sq * t256_sq));
+            let t265: f64 = calspan_a0 + t98 + t100 - t97_c_slip;
+            let t266_c_slip_mod: f64 = t97_c_slip + (t112_total_slip * t265);
+            let t267_sq: f64 = t266_c_slip_mod * t266_c_slip_mod;
+            let t268_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t263 + (t109_sq * t267_sq));
+            let t276: f64 = calspan_a0 + t130 + t132 - t129_c_slip;
+            let t277_c_slip_mod: f64 = t129_c_slip + (t143_total_slip * t276);
+            let t278_sq: f64 = t277_c_slip_mod * t277_c_slip_mod;
+            let t279_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t274 + (t140_sq * t278_sq));
+            let t287: f64 = calspan_a0 + t161 + t163 - t160_c_slip;
+            let t288_c_slip_mod: f64 = t160_c_slip + (t174_total_slip * t287);
+            let t289_sq: f64 = t288_c_slip_mod * t288_c_slip_mod;
+            let t290_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t285 + (t171_sq * t289_sq));
+            let t300: f64 = t82_inv * k16;
+            let t301: f64 = t82_inv * k18;
+            let t303: f64 = t105_sq * t106_inv;
+            let t304: f64 = k10_sq_force_guard + t263 + (t264 * t303);
+            let t305_sqrt: f64 = ::vehicle::math::sqrt(t304);
+            let t306_pow: f64 = t304 * t305_sqrt;
+            let t307: f64 = k16 * t115_inv;
+            let t308: f64 = k18 * t115_inv;
+            let t314: f64 = t136_sq * t137_inv;
+            let t315: f64 = k16 * t146_inv;
+            let t316: f64 = k18 * t146_inv;
+            let t318: f64 = t167_sq * t168_inv;
+            let t319: f64 = k16 * t177_inv;
+            let t320: f64 = k18 * t177_inv;
+            let t322: f64 = t76_sq * t255_c_slip_mod;
+            let t323: f64 = t55_slip_fl * t255_c_slip_mod;
+            let t324: f64 = t63_fz_fl * t80;
+            let t327_rsqrt: f64 = 1.0 / t305_sqrt;
+            let t328: f64 = t114_inv * t305_sqrt;
+            let t329: f64 = k66 * t328;
+            let t330: f64 = t114_inv * t304;
+            let t331: f64 = t107_inv * t327_rsqrt;
+            let t332: f64 = t109_sq * t266_c_slip_mod;
+            let t333: f64 = t88_slip_fr * t266_c_slip_mod;
+            let t334: f64 = t96_fz_fr * t113;
+            let t342: f64 = t140_sq * t277_c_slip_mod;
+            let t343: f64 = t120_slip_rl * t277_c_slip_mod;
+            let t344: f64 = t128_fz_rl * t144;
+            let t345: f64 = t171_sq * t288_c_slip_mod;
+            let t346: f64 = t151_slip_rr * t288_c_slip_mod;
+            let t347: f64 = t159_fz_rr * t175;
+            let t349: f64 = t55_slip_fl * t256_sq;
+            let t350: f64 = t185_rsqrt * t254;
+            let t353: f64 = t88_slip_fr * t267_sq;
+            let t354: f64 = t189_rsqrt * t265;
+            let t357: f64 = t193_rsqrt * t276;
+            let t360: f64 = t197_rsqrt * t287;
+            let t367: f64 = t348 * t366;
+            let t368: f64 = t77 * (t78_inv * t78_inv);
+            let t369: f64 = t322 * t350;
+            let t376: f64 = t352 * t375;
+            let t377: f64 = t110 * (t111_inv * t111_inv);
+            let t378: f64 = t332 * t354;
+            let t384: f64 = t141 * (t142_inv * t142_inv);
+            let t386: f64 = t172 * (t173_inv * t173_inv);
+            let t387: f64 = t345 * t360;
+            let t394: f64 = t307 + (k69 * t331);
+            let t395: f64 = t308 + (k71 * t331);
+            let t398: f64 = k10_sq_force_guard + t274 + (t275 * t314);
+            let t399_sqrt: f64 = ::vehicle::math::sqrt(t398);
+            let t400_pow: f64 = t398 * t399_sqrt;
+            let t401: f64 = k10_sq_force_guard + t285 + (t286 * t318);
+            let t402_sqrt: f64 = ::vehicle::math::sqrt(t401);
+            let t403_pow: f64 = t401 * t402_sqrt;
+            let t404_rsqrt: f64 = 1.0 / t399_sqrt;
+            let t406_rsqrt: f64 = 1.0 / t402_sqrt;
+            let t412: f64 = t145_inv * t398;
+            let t413: f64 = t138_inv * t404_rsqrt;
+            let t414: f64 = t176_inv * t401;
+            let t415: f64 = t169_inv * t406_rsqrt;
+            let t418: f64 = t72_sq * t73_inv;
+            let t419: f64 = k10_sq_force_guard + t252 + (t253 * t418);
+            let t420_sqrt: f64 = ::vehicle::math::sqrt(t419);
+            let t421_pow: f64 = t419 * t420_sqrt;
+            let t422: f64 = t81_inv * t421_pow;
+            let t423: f64 = k15 * t422;
+            let t424: f64 = t74_inv * t420_sqrt;
+            let t425: f64 = t423 + (t300 * t419) + (k17_inv_mu0 * t424);
+            let t426_inv: f64 = 1.0 / (1.0 + t423 + (t301 * t419) + (k19 * t424));
+            let t427: f64 = t324 * t425;
+            let t428: f64 = mu0 * t257_rsqrt;
+            let t429: f64 = t426_inv * t428;
+            let t430: f64 = t427 * t429;
+            let t440: f64 = t114_inv * t306_pow;
+            let t441: f64 = k15 * t440;
+            let t442: f64 = t107_inv * t305_sqrt;
+            let t443: f64 = t441 + (t304 * t307) + (k17_inv_mu0 * t442);
+            let t444_inv: f64 = 1.0 / (1.0 + t441 + (t304 * t308) + (k19 * t442));
+            let t445: f64 = t334 * t443;
+            let t446: f64 = mu0 * t268_rsqrt;
+            let t447: f64 = t444_inv * t446;
+            let t448: f64 = t445 * t447;
+            let t453: f64 = t145_inv * t400_pow;
+            let t454: f64 = k15 * t453;
+            let t455: f64 = t138_inv * t399_sqrt;
+            let t456: f64 = t454 + (t315 * t398) + (k17_inv_mu0 * t455);
+            let t457_inv: f64 = 1.0 / (1.0 + t454 + (t316 * t398) + (k19 * t455));
+            let t458: f64 = t344 * t456;
+            let t459: f64 = mu0 * t279_rsqrt;
+            let t460: f64 = t457_inv * t459;
+            let t461: f64 = t458 * t460;
+            let t471: f64 = t176_inv * t403_pow;
+            let t472: f64 = k15 * t471;
+            let t473: f64 = t169_inv * t402_sqrt;
+            let t474: f64 = t472 + (t319 * t401) + (k17_inv_mu0 * t473);
+            let t475_inv: f64 = 1.0 / (1.0 + t472 + (t320 * t401) + (k19 * t473));
+            let t476: f64 = t347 * t474;
+            let t477: f64 = mu0 * t290_rsqrt;
+            let t478: f64 = t475_inv * t477;
+            let t479: f64 = t476 * t478;
+            let t490_rsqrt: f64 = 1.0 / t420_sqrt;
+            let t491_inv: f64 = t426_inv * t426_inv;
+            let t493_inv: f64 = t444_inv * t444_inv;
+            let t494_inv: f64 = t457_inv * t457_inv;
+            let t495_inv: f64 = t475_inv * t475_inv;
+            let t498: f64 = calspan_cs_fz * t497;
+            let t506: f64 = t72_sq * t505;
+            let t507: f64 = k65 * t506;
+            let t508: f64 = t504 + (t497 * t507);
+            let t509: f64 = t498 + (t79_total_slip * (t499 + t501 - t498));
+            let t510: f64 = t81_inv * t420_sqrt;
+            let t511: f64 = k66 * t510;
+            let t512: f64 = t508 * t511;
+            let t513: f64 = (t74_inv * t74_inv * t74_inv * t74_inv) * t421_pow;
+            let t514: f64 = k67 * t513;
+            let t515: f64 = t497 * t514;
+            let t516: f64 = t81_inv * t419;
+            let t517: f64 = t74_inv * t490_rsqrt;
+            let t518: f64 = t82_inv * t420_sqrt;
+            let t519: f64 = t504 + (2.0 * t322 * t509);
+            let t520: f64 = t80 * t425;
+            let t521: f64 = t429 * t520;
+            let t522: f64 = t323 * t521;
+            let t523: f64 = t55_slip_fl * t430;
+            let t524: f64 = t324 * t429;
+            let t525: f64 = t323 * t524;
+            let t526: f64 = t427 * (t428 * t491_inv);
+            let t527: f64 = t323 * t526;
+            let t528: f64 = t426_inv * t427;
+            let t529: f64 = (t257_rsqrt * t257_rsqrt * t257_rsqrt) * t528;
+            let t530: f64 = (k73 * t323) * t529;
+            let t545: f64 = calspan_cs_fz * t544;
+            let t553: f64 = t105_sq * t552;
+            let t554: f64 = k65 * t553;
+            let t555: f64 = t551 + (t544 * t554);
+            let t556: f64 = t545 + (t112_total_slip * (t546 + t548 - t545));
+            let t557: f64 = t329 * t555;
+            let t558: f64 = (t107_inv * t107_inv * t107_inv * t107_inv) * t306_pow;
+            let t559: f64 = k67 * t558;
+            let t560: f64 = t544 * t559;
+            let t561: f64 = t115_inv * t305_sqrt;
+            let t562: f64 = t551 + (2.0 * t332 * t556);
+            let t563: f64 = t113 * t443;
+            let t564: f64 = t447 * t563;
+            let t565: f64 = t333 * t564;
+            let t566: f64 = t88_slip_fr * t448;
+            let t567: f64 = t334 * t447;
+            let t568: f64 = t333 * t567;
+            let t569: f64 = t445 * (t446 * t493_inv);
+            let t570: f64 = t333 * t569;
+            let t571: f64 = t444_inv * t445;
+            let t572: f64 = (t268_rsqrt * t268_rsqrt * t268_rsqrt) * t571;
+            let t573: f64 = (k73 * t333) * t572;
+            let t585: f64 = calspan_cs_fz * t584;
+            let t593: f64 = t136_sq * t592;
+            let t594: f64 = k65 * t593;
+            let t595: f64 = t591 + (t584 * t594);
+            let t596: f64 = t585 + (t143_total_slip * (t586 + t588 - t585));
+            let t597: f64 = t145_inv * t399_sqrt;
+            let t598: f64 = k66 * t597;
+            let t599: f64 = t595 * t598;
+            let t600: f64 = (t138_inv * t138_inv * t138_inv * t138_inv) * t400_pow;
+            let t601: f64 = k67 * t600;
+            let t602: f64 = t584 * t601;
+            let t603: f64 = t146_inv * t399_sqrt;
+            let t604: f64 = t591 + (2.0 * t342 * t596);
+            let t605: f64 = t144 * t456;
+            let t606: f64 = t460 * t605;
+            let t607: f64 = t343 * t606;
+            let t608: f64 = t120_slip_rl * t461;
+            let t609: f64 = t344 * t460;
+            let t610: f64 = t343 * t609;
+            let t611: f64 = t458 * (t459 * t494_inv);
+            let t612: f64 = t343 * t611;
+            let t613: f64 = t457_inv * t458;
+            let t614: f64 = (t279_rsqrt * t279_rsqrt * t279_rsqrt) * t613;
+            let t615: f64 = (k73 * t343) * t614;
+            let t629: f64 = calspan_cs_fz * t628;
+            let t637: f64 = t167_sq * t636;
+            let t638: f64 = k65 * t637;
+            let t639: f64 = t635 + (t628 * t638);
+            let t640: f64 = t629 + (t174_total_slip * (t630 + t632 - t629));
+            let t641: f64 = t176_inv * t402_sqrt;
+            let t642: f64 = k66 * t641;
+            let t643: f64 = t639 * t642;
+            let t644: f64 = (t169_inv * t169_inv * t169_inv * t169_inv) * t403_pow;
+            let t645: f64 = k67 * t644;
+            let t646: f64 = t628 * t645;
+            let t647: f64 = t177_inv * t402_sqrt;
+            let t648: f64 = t635 + (2.0 * t345 * t640);
+            let t649: f64 = t175 * t474;
+            let t650: f64 = t478 * t649;
+            let t651: f64 = t346 * t650;
+            let t652: f64 = t151_slip_rr * t479;
+            let t653: f64 = t347 * t478;
+            let t654: f64 = t346 * t653;
+            let t655: f64 = t476 * (t477 * t495_inv);
+            let t656: f64 = t346 * t655;
+            let t657: f64 = t475_inv * t476;
+            let t658: f64 = (t290_rsqrt * t290_rsqrt * t290_rsqrt) * t657;
+            let t659: f64 = (k73 * t346) * t658;
+            let t671: f64 = t262 * t521;
+            let t672: f64 = t261 * t430;
+            let t673: f64 = t262 * t524;
+            let t674: f64 = t262 * t526;
+            let t675: f64 = t262 * t529;
+            let t676: f64 = k74 * t675;
+            let t678: f64 = t273 * t564;
+            let t679: f64 = t272 * t448;
+            let t680: f64 = t273 * t567;
+            let t681: f64 = t273 * t569;
+            let t682: f64 = t273 * t572;
+            let t683: f64 = k74 * t682;
+            let t685: f64 = t284 * t606;
+            let t686: f64 = t283 * t461;
+            let t687: f64 = t284 * t609;
+            let t688: f64 = t284 * t611;
+            let t689: f64 = t284 * t614;
+            let t690: f64 = k74 * t689;
+            let t693: f64 = t295 * t650;
+            let t694: f64 = t294 * t479;
+            let t695: f64 = t295 * t653;
+            let t696: f64 = t295 * t655;
+            let t697: f64 = t295 * t658;
+            let t698: f64 = k74 * t697;
+            let t702: f64 = calspan_cs_fz * t701;
+            let t707: f64 = t706 + (t507 * t701);
+            let t708: f64 = t702 + (t79_total_slip * (t703 + t704 - t702));
+            let t709: f64 = t511 * t707;
+            let t710: f64 = t514 * t701;
+            let t711: f64 = t706 + (2.0 * t322 * t708);
+            let t715: f64 = calspan_cs_fz * t714;
+            let t720: f64 = t719 + (t554 * t714);
+            let t721: f64 = t715 + (t112_total_slip * (t716 + t717 - t715));
+            let t722: f64 = t329 * t720;
+            let t723: f64 = t559 * t714;
+            let t724: f64 = t719 + (2.0 * t332 * t721);
+            let t728: f64 = calspan_cs_fz * t727;
+            let t733: f64 = t732 + (t594 * t727);
+            let t734: f64 = t728 + (t143_total_slip * (t729 + t730 - t728));
+            let t735: f64 = t598 * t733;
+            let t736: f64 = t601 * t727;
+            let t737: f64 = t732 + (2.0 * t342 * t734);
+            let t741: f64 = calspan_cs_fz * t740;
+            let t746: f64 = t745 + (t638 * t740);
+            let t747: f64 = t741 + (t174_total_slip * (t742 + t743 - t741));
+            let t748: f64 = t642 * t746;
+            let t749: f64 = t645 * t740;
+            let t750: f64 = t745 + (2.0 * t345 * t747);
+            let t755: f64 = calspan_cs_fz * t754;
+            let t765: f64 = t760 + t763 + t764 + (t507 * t754) + (t367 * t753);
+            let t766: f64 = (-2.0) * t364 * t759;
+            let t767: f64 = (-2.0) * t753 * t761;
+            let t768: f64 = t511 * t765;
+            let t769: f64 = t514 * t754;
+            let t770: f64 = t255_c_slip_mod * t430;
+            let t771: f64 = t63_fz_fl * t425;
+            let t772: f64 = t257_rsqrt * t426_inv;
+            let t773: f64 = t771 * (t185_rsqrt * t772);
+            let t774: f64 = (k90 * t323) * t773;
+            let t782: f64 = calspan_cs_fz * t781;
+            let t791: f64 = t786 + t789 + t790 + (t554 * t781) + (t376 * t753);
+            let t792: f64 = (-2.0) * t373 * t759;
+            let t793: f64 = (-2.0) * t753 * t787;
+            let t794: f64 = t329 * t791;
+            let t795: f64 = t559 * t781;
+            let t796: f64 = t266_c_slip_mod * t448;
+            let t797: f64 = t96_fz_fr * t443;
+            let t798: f64 = t268_rsqrt * t444_inv;
+            let t799: f64 = t797 * (t189_rsqrt * t798);
+            let t800: f64 = (k90 * t333) * t799;
+            let t804: f64 = calspan_cs_fz * t803;
+            let t809: f64 = t808 + (t594 * t803);
+            let t810: f64 = t804 + (t143_total_slip * (t805 + t806 - t804));
+            let t811: f64 = t598 * t809;
+            let t812: f64 = t601 * t803;
+            let t813: f64 = t808 + (2.0 * t342 * t810);
+            let t817: f64 = calspan_cs_fz * t816;
+            let t822: f64 = t821 + (t638 * t816);
+            let t823: f64 = t817 + (t174_total_slip * (t818 + t819 - t817));
+            let t824: f64 = t642 * t822;
+            let t825: f64 = t645 * t816;
+            let t826: f64 = t821 + (2.0 * t345 * t823);
+            let t829: f64 = t388 * t430;
+            let t830: f64 = t389 * t430;
+            let t831: f64 = t262 * t773;
+            let t832: f64 = k93 * t831;
+            let t836: f64 = t390 * t448;
+            let t837: f64 = t391 * t448;
+            let t838: f64 = t273 * t799;
+            let t839: f64 = k93 * t838;
+            let t842: f64 = calspan_cs_fz * t841;
+            let t847: f64 = t846 + (t507 * t841);
+            let t848: f64 = t842 + (t79_total_slip * (t843 + t844 - t842));
+            let t849: f64 = t511 * t847;
+            let t850: f64 = t514 * t841;
+            let t851: f64 = t846 + (2.0 * t322 * t848);
+            let t855: f64 = calspan_cs_fz * t854;
+            let t860: f64 = t859 + (t554 * t854);
+            let t861: f64 = t855 + (t112_total_slip * (t856 + t857 - t855));
+            let t862: f64 = t329 * t860;
+            let t863: f64 = t559 * t854;
+            let t864: f64 = t859 + (2.0 * t332 * t861);
+            let t868: f64 = calspan_cs_fz * t867;
+            let t876: f64 = t874 + t875 + (t594 * t867);
+            let t877: f64 = t598 * t876;
+            let t878: f64 = t601 * t867;
+            let t879: f64 = t128_fz_rl * t456;
+            let t880: f64 = t279_rsqrt * t457_inv;
+            let t881: f64 = t879 * (t193_rsqrt * t880);
+            let t882: f64 = (k90 * t343) * t881;
+            let t886: f64 = calspan_cs_fz * t885;
+            let t893: f64 = t891 + t892 + (t638 * t885);
+            let t894: f64 = t642 * t893;
+            let t895: f64 = t645 * t885;
+            let t896: f64 = t159_fz_rr * t474;
+            let t897: f64 = t290_rsqrt * t475_inv;
+            let t898: f64 = t896 * (t197_rsqrt * t897);
+            let t899: f64 = (k90 * t346) * t898;
+            let t903: f64 = t284 * t881;
+            let t904: f64 = k93 * t903;
+            let t906: f64 = t295 * t898;
+            let t907: f64 = k93 * t906;
+            let t910: f64 = t908 + t909 - (t253 * t348 * t759);
+            let t911: f64 = -(t364 * t753);
+            let t912: f64 = t759 * t761;
+            let t913: f64 = t511 * t910;
+            let t914: f64 = t257_rsqrt * t528;
+            let t915: f64 = k74 * t914;
+            let t921: f64 = t919 + t920 + (t264 * t352 * t759);
+            let t922: f64 = t373 * t753;
+            let t923: f64 = -(t759 * t787);
+            let t924: f64 = t329 * t921;
+            let t925: f64 = t268_rsqrt * t571;
+            let t926: f64 = k74 * t925;
+            let t934: f64 = t933 - (r * t275 * t356);
+            let t935: f64 = (t142_inv * (t932 + (2.0 * t120_slip_rl * t930_select)))
+                - (t384 * t932);
+            let t936: f64 = t598 * t934;
+            let t937: f64 = t120_slip_rl * t278_sq;
+            let t938: f64 = t357 * t935;
+            let t939: f64 = t933 + (2.0 * t930_select * t937) + (t342 * t938);
+            let t940: f64 = t277_c_slip_mod * t461;
+            let t941: f64 = t279_rsqrt * t613;
+            let t942: f64 = t941 * (t120_slip_rl * k74);
+            let t953: f64 = t952 + (r * t286 * t359);
+            let t954: f64 = (t173_inv * ((2.0 * t151_slip_rr * t950_select) - t951))
+                + (t386 * t951);
+            let t955: f64 = t642 * t953;
+            let t956: f64 = t151_slip_rr * t289_sq;
+            let t957: f64 = t952 + (2.0 * t950_select * t956) + (t387 * t954);
+            let t958: f64 = t288_c_slip_mod * t479;
+            let t959: f64 = t290_rsqrt * t657;
+            let t960: f64 = k74 * t959;
+            let t970: f64 = t941 * t969;
+            let t978: f64 = calspan_cs_fz * t977;
+            let t983: f64 = t982 + (t507 * t977);
+            let t984: f64 = t978 + (t79_total_slip * (t979 + t980 - t978));
+            let t985: f64 = t511 * t983;
+            let t986: f64 = t514 * t977;
+            let t987: f64 = t982 + (2.0 * t322 * t984);
+            let t991: f64 = calspan_cs_fz * t990;
+            let t996: f64 = t995 + (t554 * t990);
+            let t997: f64 = t991 + (t112_total_slip * (t992 + t993 - t991));
+            let t998: f64 = t329 * t996;
+            let t999: f64 = t559 * t990;
+            let t1000: f64 = t995 + (2.0 * t332 * t997);
+            let t1004: f64 = calspan_cs_fz * t1003;
+            let t1009: f64 = t1008 + (t594 * t1003);
+            let t1010: f64 = t1004 + (t143_total_slip * (t1005 + t1006 - t1004));
+            let t1011: f64 = t598 * t1009;
+            let t1012: f64 = t601 * t1003;
+            let t1013: f64 = t1008 + (2.0 * t342 * t1010);
+            let t1017: f64 = calspan_cs_fz * t1016;
+            let t1022: f64 = t1021 + (t638 * t1016);
+            let t1023: f64 = t1017 + (t174_total_slip * (t1018 + t1019 - t1017));
+            let t1024: f64 = t642 * t1022;
+            let t1025: f64 = t645 * t1016;
+            let t1026: f64 = t1021 + (2.0 * t345 * t1023);
+            let t1029: f64 = (t57_inv * t57_inv * t57_inv) * (t66_sq * t72_sq);
+            let t1030: f64 = t186_cube * t255_c_slip_mod;
+            let t1031: f64 = t78_inv * t350;
+            let t1032: f64 = t208_select * t1031;
+            let t1033: f64 = (2.0 * t208_select * t349) + (2.0 * t1030 * t1032);
+            let t1034: f64 = t76_sq * t430;
+            let t1035: f64 = t78_inv * k83;
+            let t1036: f64 = t208_select * t1035;
+            let t1037: f64 = t322 * t773;
+            let t1046: f64 = (t90_inv * t90_inv * t90_inv) * (t99_sq * t105_sq);
+            let t1047: f64 = t190_cube * t266_c_slip_mod;
+            let t1048: f64 = t111_inv * t354;
+            let t1049: f64 = t211_select * t1048;
+            let t1050: f64 = (2.0 * t211_select * t353) + (2.0 * t1047 * t1049);
+            let t1051: f64 = t109_sq * t448;
+            let t1052: f64 = t111_inv * k83;
+            let t1053: f64 = t211_select * t1052;
+            let t1054: f64 = t332 * t799;
+            let t1063: f64 = (t122_inv * t122_inv * t122_inv) * (t131_sq * t136_sq);
+            let t1064: f64 = t194_cube * t277_c_slip_mod;
+            let t1065: f64 = t142_inv * t357;
+            let t1066: f64 = t214_select * t1065;
+            let t1067: f64 = (2.0 * t214_select * t937) + (2.0 * t1064 * t1066);
+            let t1068: f64 = t140_sq * t461;
+            let t1069: f64 = t142_inv * k83;
+            let t1070: f64 = t214_select * t1069;
+            let t1071: f64 = t342 * t881;
+            let t1081: f64 = (t153_inv * t153_inv * t153_inv) * (t162_sq * t167_sq);
+            let t1082: f64 = t198_cube * t288_c_slip_mod;
+            let t1083: f64 = t173_inv * t360;
+            let t1084: f64 = t217_select * t1083;
+            let t1085: f64 = (2.0 * t217_select * t956) + (2.0 * t1082 * t1084);
+            let t1086: f64 = t171_sq * t479;
+            let t1087: f64 = t173_inv * k83;
+            let t1088: f64 = t217_select * t1087;
+            let t1089: f64 = t345 * t898;
+            let t1110: f64 = t1108 + t1109 + (t367 * t1105);
+            let t1111: f64 = 2.0 * t364 * t1107;
+            let t1112: f64 = (-2.0) * t761 * t1105;
+            let t1113: f64 = t511 * t1110;
+            let t1119: f64 = t1117 + t1118 + (t376 * t1115);
+            let t1120: f64 = 2.0 * t373 * t1116;
+            let t1121: f64 = (-2.0) * t787 * t1115;
+            let t1122: f64 = t329 * t1119;
+            let t1125: f64 = calspan_cs_fz * t1124;
+            let t1130: f64 = t1129 + (t507 * t1124);
+            let t1131: f64 = t1125 + (t79_total_slip * (t1126 + t1127 - t1125));
+            let t1132: f64 = t511 * t1130;
+            let t1133: f64 = t514 * t1124;
+            let t1134: f64 = t1129 + (2.0 * t322 * t1131);
+            let t1138: f64 = calspan_cs_fz * t1137;
+            let t1143: f64 = t1142 + (t554 * t1137);
+            let t1144: f64 = t1138 + (t112_total_slip * (t1139 + t1140 - t1138));
+            let t1145: f64 = t329 * t1143;
+            let t1146: f64 = t559 * t1137;
+            let t1147: f64 = t1142 + (2.0 * t332 * t1144);
+            let t1151: f64 = calspan_cs_fz * t1150;
+            let t1156: f64 = t1155 + (t594 * t1150);
+            let t1157: f64 = t1151 + (t143_total_slip * (t1152 + t1153 - t1151));
+            let t1158: f64 = t598 * t1156;
+            let t1159: f64 = t601 * t1150;
+            let t1160: f64 = t1155 + (2.0 * t342 * t1157);
+            let t1164: f64 = calspan_cs_fz * t1163;
+            let t1169: f64 = t1168 + (t638 * t1163);
+            let t1170: f64 = t1164 + (t174_total_slip * (t1165 + t1166 - t1164));
+            let t1171: f64 = t642 * t1169;
+            let t1172: f64 = t645 * t1163;
+            let t1173: f64 = t1168 + (2.0 * t345 * t1170);
+            let t1177: f64 = t511 * t1176;
+            let t1178: f64 = t79_total_slip * t322;
+            let t1179: f64 = t1176 + (2.0 * t1178);
+            let t1180: f64 = t79_total_slip * t523;
+            let t1184: f64 = t329 * t1183;
+            let t1185: f64 = t112_total_slip * t332;
+            let t1186: f64 = t1183 + (2.0 * t1185);
+            let t1187: f64 = t112_total_slip * t566;
+            let t1191: f64 = t598 * t1190;
+            let t1192: f64 = t143_total_slip * t342;
+            let t1193: f64 = t1190 + (2.0 * t1192);
+            let t1194: f64 = t143_total_slip * t608;
+            let t1198: f64 = t642 * t1197;
+            let t1199: f64 = t174_total_slip * t345;
+            let t1200: f64 = t1197 + (2.0 * t1199);
+            let t1201: f64 = t174_total_slip * t652;
+            let t1205: f64 = k213 * t510 * t1204;
+            let t1206: f64 = t82_inv * t1204;
+            let t1207: f64 = t517 * t1204;
+            let t1208: f64 = t1205 + (k214 * t1206) + (k17_inv_mu0 * t1207);
+            let t1209: f64 = t1205 + (k215 * t1206) + (k19 * t1207);
+            let t1210: f64 = (2.0 * t1204) + (2.0 * t220 * t1178);
+            let t1212: f64 = k213 * t328 * t1211;
+            let t1213: f64 = t115_inv * t1211;
+            let t1214: f64 = t331 * t1211;
+            let t1215: f64 = t1212 + (k214 * t1213) + (k17_inv_mu0 * t1214);
+            let t1216: f64 = t1212 + (k215 * t1213) + (k19 * t1214);
+            let t1217: f64 = (2.0 * t1211) + (2.0 * t221 * t1185);
+            let t1219: f64 = k213 * t597 * t1218;
+            let t1220: f64 = t146_inv * t1218;
+            let t1221: f64 = t413 * t1218;
+            let t1222: f64 = t1219 + (k214 * t1220) + (k17_inv_mu0 * t1221);
+            let t1223: f64 = t1219 + (k215 * t1220) + (k19 * t1221);
+            let t1224: f64 = (2.0 * t1218) + (2.0 * t222 * t1192);
+            let t1226: f64 = k213 * t641 * t1225;
+            let t1227: f64 = t177_inv * t1225;
+            let t1228: f64 = t415 * t1225;
+            let t1229: f64 = t1226 + (k214 * t1227) + (k17_inv_mu0 * t1228);
+            let t1230: f64 = t1226 + (k215 * t1227) + (k19 * t1228);
+            let t1231: f64 = (2.0 * t1225) + (2.0 * t223 * t1199);
+            let t1232: f64 = k218 * t424 * t503;
+            let t1233: f64 = t503 * (t63_fz_fl * t490_rsqrt);
+            let t1234: f64 = t1232 + (k219 * t503) + (k220 * t1233);
+            let t1235: f64 = t1232 + (k221 * t503) + (k222 * t1233);
+            let t1236: f64 = t520 * t772;
+            let t1237: f64 = t1236 * (t187_cube * k223);
+            let t1239: f64 = k218 * t442 * t550;
+            let t1240: f64 = t550 * (t96_fz_fr * t327_rsqrt);
+            let t1241: f64 = t1239 + (k219 * t550) + (k220 * t1240);
+            let t1242: f64 = t1239 + (k221 * t550) + (k222 * t1240);
+            let t1243: f64 = t563 * t798;
+            let t1244: f64 = t1243 * (t191_cube * k223);
+            let t1246: f64 = k218 * t455 * t590;
+            let t1247: f64 = t590 * (t128_fz_rl * t404_rsqrt);
+            let t1248: f64 = t1246 + (k219 * t590) + (k220 * t1247);
+            let t1249: f64 = t1246 + (k221 * t590) + (k222 * t1247);
+            let t1250: f64 = t605 * t880;
+            let t1251: f64 = t1250 * (t195_cube * k223);
+            let t1253: f64 = k218 * t473 * t634;
+            let t1254: f64 = t634 * (t159_fz_rr * t406_rsqrt);
+            let t1255: f64 = t1253 + (k219 * t634) + (k220 * t1254);
+            let t1256: f64 = t1253 + (k221 * t634) + (k222 * t1254);
+            let t1257: f64 = t649 * t897;
+            let t1258: f64 = t1257 * (t199_cube * k223);
+            let t1260: f64 = k227 * t418 * t424;
+            let t1261: f64 = t490_rsqrt * t506;
+            let t1262: f64 = t1260 + (k228 * t418) + (k229 * t1261);
+            let t1263: f64 = t1260 + (k230 * t418) + (k231 * t1261);
+            let t1264: f64 = mu0 * t224;
+            let t1265: f64 = k227 * t303 * t442;
+            let t1266: f64 = t327_rsqrt * t553;
+            let t1267: f64 = t1265 + (k228 * t303) + (k229 * t1266);
+            let t1268: f64 = t1265 + (k230 * t303) + (k231 * t1266);
+            let t1269: f64 = mu0 * t225;
+            let t1270: f64 = k227 * t314 * t455;
+            let t1271: f64 = t404_rsqrt * t593;
+            let t1272: f64 = t1270 + (k228 * t314) + (k229 * t1271);
+            let t1273: f64 = t1270 + (k230 * t314) + (k231 * t1271);
+            let t1274: f64 = mu0 * t226;
+            let t1275: f64 = k227 * t318 * t473;
+            let t1276: f64 = t406_rsqrt * t637;
+            let t1277: f64 = t1275 + (k228 * t318) + (k229 * t1276);
+            let t1278: f64 = t1275 + (k230 * t318) + (k231 * t1276);
+            let t1279: f64 = mu0 * t227;
+            let t1280: f64 = k235 * t422;
+            let t1281: f64 = t82_inv * t419;
+            let t1282: f64 = t1280 + (k236 * t1281) - (k237_inv_mu0 * t424);
+            let t1283: f64 = t1280 + (k238 * t1281) + (k239 * t424);
+            let t1286: f64 = k235 * t440;
+            let t1287: f64 = t115_inv * t304;
+            let t1288: f64 = t1286 + (k236 * t1287) - (k237_inv_mu0 * t442);
+            let t1289: f64 = t1286 + (k238 * t1287) + (k239 * t442);
+            let t1292: f64 = k235 * t453;
+            let t1293: f64 = t146_inv * t398;
+            let t1294: f64 = t1292 + (k236 * t1293) - (k237_inv_mu0 * t455);
+            let t1295: f64 = t1292 + (k238 * t1293) + (k239 * t455);
+            let t1299: f64 = k235 * t471;
+            let t1300: f64 = t177_inv * t401;
+            let t1301: f64 = t1299 + (k236 * t1300) - (k237_inv_mu0 * t473);
+            let t1302: f64 = t1299 + (k238 * t1300) + (k239 * t473);
+            let t1310: f64 = t82_inv * t421_pow;
+            let t1311: f64 = k240 * t1310;
+            let t1312: f64 = t80 * t772;
+            let t1313: f64 = t323 * t1312;
+            let t1314: f64 = t520 * (t257_rsqrt * t491_inv);
+            let t1315: f64 = t323 * t1314;
+            let t1316: f64 = k241 * t1310;
+            let t1318: f64 = t115_inv * t306_pow;
+            let t1319: f64 = k240 * t1318;
+            let t1320: f64 = t113 * t798;
+            let t1321: f64 = t333 * t1320;
+            let t1322: f64 = t563 * (t268_rsqrt * t493_inv);
+            let t1323: f64 = t333 * t1322;
+            let t1324: f64 = k241 * t1318;
+            let t1326: f64 = t146_inv * t400_pow;
+            let t1327: f64 = k240 * t1326;
+            let t1328: f64 = t144 * t880;
+            let t1329: f64 = t343 * t1328;
+            let t1330: f64 = t605 * (t279_rsqrt * t494_inv);
+            let t1331: f64 = t343 * t1330;
+            let t1332: f64 = k241 * t1326;
+            let t1334: f64 = t177_inv * t403_pow;
+            let t1335: f64 = k240 * t1334;
+            let t1336: f64 = t175 * t897;
+            let t1337: f64 = t346 * t1336;
+            let t1338: f64 = t649 * (t290_rsqrt * t495_inv);
+            let t1339: f64 = t346 * t1338;
+            let t1340: f64 = k241 * t1334;
+            let t1342: f64 = t262 * t1312;
+            let t1343: f64 = t262 * t1314;
+            let t1345: f64 = t273 * t1320;
+            let t1346: f64 = t273 * t1322;
+            let t1348: f64 = t284 * t1328;
+            let t1349: f64 = t284 * t1330;
+            let t1351: f64 = t295 * t1336;
+            let t1352: f64 = t295 * t1338;
+            let t1354: f64 = t74_inv * t419;
+            let t1355: f64 = k242 * t1354;
+            let t1357: f64 = t107_inv * t304;
+            let t1358: f64 = k242 * t1357;
+            let t1360: f64 = t138_inv * t398;
+            let t1361: f64 = k242 * t1360;
+            let t1363: f64 = t169_inv * t401;
+            let t1364: f64 = k242 * t1363;
+            let t1366: f64 = k243 * t1354;
+            let t1368: f64 = k243 * t1357;
+            let t1370: f64 = k243 * t1360;
+            let t1372: f64 = k243 * t1363;
+            let t1390: f64 = t771 * (t79_total_slip * t429);
+            let t1392: f64 = t797 * (t112_total_slip * t447);
+            let t1394: f64 = t879 * (t143_total_slip * t460);
+            let t1396: f64 = t896 * (t174_total_slip * t478);
+            let t1402: f64 = t228_select * t1031;
+            let t1403: f64 = (2.0 * t228_select * t349) + (2.0 * t1030 * t1402);
+            let t1406: f64 = t229_select * t1048;
+            let t1407: f64 = (2.0 * t229_select * t353) + (2.0 * t1047 * t1406);
+            let t1410: f64 = t230_select * t1065;
+            let t1411: f64 = (2.0 * t230_select * t937) + (2.0 * t1064 * t1410);
+            let t1414: f64 = t231_select * t1083;
+            let t1415: f64 = (2.0 * t231_select * t956) + (2.0 * t1082 * t1414);
+            let t1426: f64 = t1425 - (t184_rsqrt * k246 * t1029);
+            let t1427: f64 = (t78_inv * (t1424 + (2.0 * t55_slip_fl * t1423_select)))
+                + (k247 * t368 * t408);
+            let t1428: f64 = t511 * t1426;
+            let t1429: f64 = t1425 + (2.0 * t349 * t1423_select) + (t369 * t1427);
+            let t1438: f64 = t1437 - (t188_rsqrt * k246 * t1046);
+            let t1439: f64 = (t111_inv * (t1436 + (2.0 * t88_slip_fr * t1435_select)))
+                + (k247 * t377 * t409);
+            let t1440: f64 = t329 * t1438;
+            let t1441: f64 = t1437 + (2.0 * t353 * t1435_select) + (t378 * t1439);
+            let t1450: f64 = t1449 - (t192_rsqrt * k246 * t1063);
+            let t1451: f64 = t13_sq * k247;
+            let t1452: f64 = (t142_inv * (t1448 + (2.0 * t120_slip_rl * t1446_select)))
+                + (t203_inv * t384 * t1451);
+            let t1453: f64 = t598 * t1450;
+            let t1454: f64 = t357 * t1452;
+            let t1455: f64 = t1449 + (2.0 * t937 * t1446_select) + (t342 * t1454);
+            let t1463: f64 = t1462 - (t196_rsqrt * k246 * t1081);
+            let t1464: f64 = (t173_inv * (t1461 + (2.0 * t151_slip_rr * t1460_select)))
+                + (t205_inv * t386 * t1451);
+            let t1465: f64 = t642 * t1463;
+            let t1466: f64 = t1462 + (2.0 * t956 * t1460_select) + (t387 * t1464);
+            let t1471: f64 = t10 * k248;
+            let t1475: f64 = t1473 + (t506 * t1474) + k257;
+            let t1476: f64 = t511 * t1475;
+            let t1477: f64 = t180_rsqrt * k259 * t513;
+            let t1478: f64 = t180_rsqrt * t516;
+            let t1479: f64 = t180_rsqrt * t518;
+            let t1480: f64 = t1473 + k257 + (2.0 * t236 * t322);
+            let t1481: f64 = t180_rsqrt * t1236;
+            let t1487: f64 = k257 + t1485 + (t553 * t1486);
+            let t1488: f64 = t329 * t1487;
+            let t1489: f64 = t181_rsqrt * k259 * t558;
+            let t1490: f64 = t181_rsqrt * t330;
+            let t1491: f64 = t181_rsqrt * t561;
+            let t1492: f64 = k257 + t1485 + (2.0 * t241 * t332);
+            let t1493: f64 = t181_rsqrt * t1243;
+            let t1499: f64 = k257 + t1497 + (t593 * t1498);
+            let t1500: f64 = t598 * t1499;
+            let t1501: f64 = t182_rsqrt * k259 * t600;
+            let t1502: f64 = t182_rsqrt * t412;
+            let t1503: f64 = t182_rsqrt * t603;
+            let t1504: f64 = k257 + t1497 + (2.0 * t246 * t342);
+            let t1505: f64 = t182_rsqrt * t1250;
+            let t1511: f64 = k257 + t1509 + (t637 * t1510);
+            let t1512: f64 = t642 * t1511;
+            let t1513: f64 = t183_rsqrt * k259 * t644;
+            let t1514: f64 = t183_rsqrt * t414;
+            let t1515: f64 = t183_rsqrt * t647;
+            let t1516: f64 = k257 + t1509 + (2.0 * t251 * t345);
+            let t1517: f64 = t183_rsqrt * t1257;
+            let t1521: f64 = (k68 * t516) - (k17_inv_mu0 * t518);
+            let t1522: f64 = t300 + (k69 * t517);
+            let t1523: f64 = t512 + t515 + (t508 * t1522) + (t497 * t1521);
+            let t1524: f64 = (k70 * t516) + (k72 * t518);
+            let t1525: f64 = t301 + (k71 * t517);
+            let t1526: f64 = t512 + t515 + (t508 * t1525) + (t497 * t1524);
+            let t1528: f64 = (k68 * t330) - (k17_inv_mu0 * t561);
+            let t1529: f64 = t557 + t560 + (t394 * t555) + (t544 * t1528);
+            let t1530: f64 = (k70 * t330) + (k72 * t561);
+            let t1531: f64 = t557 + t560 + (t395 * t555) + (t544 * t1530);
+            let t1533: f64 = (k68 * t412) - (k17_inv_mu0 * t603);
+            let t1534: f64 = t315 + (k69 * t413);
+            let t1535: f64 = t599 + t602 + (t595 * t1534) + (t584 * t1533);
+            let t1536: f64 = (k70 * t412) + (k72 * t603);
+            let t1537: f64 = t316 + (k71 * t413);
+            let t1538: f64 = t599 + t602 + (t595 * t1537) + (t584 * t1536);
+            let t1540: f64 = (k68 * t414) - (k17_inv_mu0 * t647);
+            let t1541: f64 = t319 + (k69 * t415);
+            let t1542: f64 = t643 + t646 + (t639 * t1541) + (t628 * t1540);
+            let t1543: f64 = (k70 * t414) + (k72 * t647);
+            let t1544: f64 = t320 + (k71 * t415);
+            let t1545: f64 = t643 + t646 + (t639 * t1544) + (t628 * t1543);
+            let t1553: f64 = t709 + t710 + (t707 * t1522) + (t701 * t1521);
+            let t1554: f64 = t709 + t710 + (t707 * t1525) + (t701 * t1524);
+            let t1556: f64 = t722 + t723 + (t394 * t720) + (t714 * t1528);
+            let t1557: f64 = t722 + t723 + (t395 * t720) + (t714 * t1530);
+            let t1563: f64 = t735 + t736 + (t733 * t1534) + (t727 * t1533);
+            let t1564: f64 = t735 + t736 + (t733 * t1537) + (t727 * t1536);
+            let t1566: f64 = t748 + t749 + (t746 * t1541) + (t740 * t1540);
+            let t1567: f64 = t748 + t749 + (t746 * t1544) + (t740 * t1543);
+            let t1572: f64 = (t78_inv
+                * (t766 + t767 + (2.0 * t55_slip_fl * t1571_select)))
+                - (t368 * (t766 + t767));
+            let t1573: f64 = t755 + (t79_total_slip * (t756 + t757 - t755))
+                + (0.5 * t350 * t1572);
+            let t1574: f64 = t768 + t769 + (t765 * t1522) + (t754 * t1521);
+            let t1575: f64 = t768 + t769 + (t765 * t1525) + (t754 * t1524);
+            let t1576: f64 = t760 + t763 + t764 + (2.0 * t349 * t1571_select)
+                + (2.0 * t322 * t1573);
+            let t1581: f64 = (t111_inv
+                * (t792 + t793 + (2.0 * t88_slip_fr * t1580_select)))
+                - (t377 * (t792 + t793));
+            let t1582: f64 = t782 + (t112_total_slip * (t783 + t784 - t782))
+                + (0.5 * t354 * t1581);
+            let t1583: f64 = t794 + t795 + (t394 * t791) + (t781 * t1528);
+            let t1584: f64 = t794 + t795 + (t395 * t791) + (t781 * t1530);
+            let t1585: f64 = t786 + t789 + t790 + (2.0 * t353 * t1580_select)
+                + (2.0 * t332 * t1582);
+            let t1589: f64 = t811 + t812 + (t809 * t1534) + (t803 * t1533);
+            let t1590: f64 = t811 + t812 + (t809 * t1537) + (t803 * t1536);
+            let t1592: f64 = t824 + t825 + (t822 * t1541) + (t816 * t1540);
+            let t1593: f64 = t824 + t825 + (t822 * t1544) + (t816 * t1543);
+            let t1605: f64 = t849 + t850 + (t847 * t1522) + (t841 * t1521);
+            let t1606: f64 = t849 + t850 + (t847 * t1525) + (t841 * t1524);
+            let t1608: f64 = t862 + t863 + (t394 * t860) + (t854 * t1528);
+            let t1609: f64 = t862 + t863 + (t395 * t860) + (t854 * t1530);
+            let t1611: f64 = t873 * ((2.0 * t142_inv) - (2.0 * t384));
+            let t1612: f64 = t868 + (t143_total_slip * (t869 + t870 - t868))
+                + (0.5 * t357 * t1611);
+            let t1613: f64 = t877 + t878 + (t876 * t1534) + (t867 * t1533);
+            let t1614: f64 = t877 + t878 + (t876 * t1537) + (t867 * t1536);
+            let t1615: f64 = t874 + t875 + (2.0 * t342 * t1612);
+            let t1617: f64 = t890 * ((2.0 * t173_inv) - (2.0 * t386));
+            let t1618: f64 = t886 + (t174_total_slip * (t887 + t888 - t886))
+                + (0.5 * t360 * t1617);
+            let t1619: f64 = t894 + t895 + (t893 * t1541) + (t885 * t1540);
+            let t1620: f64 = t894 + t895 + (t893 * t1544) + (t885 * t1543);
+            let t1621: f64 = t891 + t892 + (2.0 * t345 * t1618);
+            let t1632: f64 = (t78_inv
+                * (t911 + t912 + (2.0 * t55_slip_fl * t1631_select)))
+                - (t368 * (t911 + t912));
+            let t1633: f64 = t913 + (t910 * t1522);
+            let t1634: f64 = t913 + (t910 * t1525);
+            let t1635: f64 = t908 + t909 + (2.0 * t349 * t1631_select) + (t369 * t1632);
+            let t1636: f64 = (t915 * (t55_slip_fl * t350)) + t774;
+            let t1641: f64 = (t111_inv
+                * (t922 + t923 + (2.0 * t88_slip_fr * t1640_select)))
+                - (t377 * (t922 + t923));
+            let t1642: f64 = t924 + (t394 * t921);
+            let t1643: f64 = t924 + (t395 * t921);
+            let t1644: f64 = t919 + t920 + (2.0 * t353 * t1640_select) + (t378 * t1641);
+            let t1645: f64 = (t926 * (t88_slip_fr * t354)) + t800;
+            let t1655: f64 = t936 + (t934 * t1534);
+            let t1656: f64 = t936 + (t934 * t1537);
+            let t1658: f64 = t955 + (t953 * t1541);
+            let t1659: f64 = t955 + (t953 * t1544);
+            let t1660: f64 = (t960 * (t151_slip_rr * t360)) + t899;
+            let t1666: f64 = t985 + t986 + (t983 * t1522) + (t977 * t1521);
+            let t1667: f64 = t985 + t986 + (t983 * t1525) + (t977 * t1524);
+            let t1669: f64 = t998 + t999 + (t394 * t996) + (t990 * t1528);
+            let t1670: f64 = t998 + t999 + (t395 * t996) + (t990 * t1530);
+            let t1672: f64 = t1011 + t1012 + (t1009 * t1534) + (t1003 * t1533);
+            let t1673: f64 = t1011 + t1012 + (t1009 * t1537) + (t1003 * t1536);
+            let t1675: f64 = t1024 + t1025 + (t1022 * t1541) + (t1016 * t1540);
+            let t1676: f64 = t1024 + t1025 + (t1022 * t1544) + (t1016 * t1543);
+            let t1686: f64 = k82 * ((omega_fl * t66_sq * t348) + (t209 * t1029));
+            let t1687: f64 = t511 * t1686;
+            let t1688: f64 = t1687 + (t1522 * t1686);
+            let t1689: f64 = t1687 + (t1525 * t1686);
+            let t1691: f64 = k82 * ((omega_fr * t99_sq * t352) + (t212 * t1046));
+            let t1692: f64 = t329 * t1691;
+            let t1693: f64 = t1692 + (t394 * t1691);
+            let t1694: f64 = t1692 + (t395 * t1691);
+            let t1696: f64 = k82 * ((omega_rl * t131_sq * t356) + (t215 * t1063));
+            let t1697: f64 = t598 * t1696;
+            let t1698: f64 = t1697 + (t1534 * t1696);
+            let t1699: f64 = t1697 + (t1537 * t1696);
+            let t1701: f64 = k82 * ((omega_rr * t162_sq * t359) + (t218 * t1081));
+            let t1702: f64 = t642 * t1701;
+            let t1703: f64 = t1702 + (t1541 * t1701);
+            let t1704: f64 = t1702 + (t1544 * t1701);
+            let t1715: f64 = (t78_inv
+                * (t1111 + t1112 + (2.0 * t55_slip_fl * t1714_select)))
+                - (t368 * (t1111 + t1112));
+            let t1716: f64 = t1113 + (t1110 * t1522);
+            let t1717: f64 = t1113 + (t1110 * t1525);
+            let t1718: f64 = t1108 + t1109 + (2.0 * t349 * t1714_select)
+                + (t369 * t1715);
+            let t1723: f64 = (t111_inv
+                * (t1120 + t1121 + (2.0 * t88_slip_fr * t1722_select)))
+                - (t377 * (t1120 + t1121));
+            let t1724: f64 = t1122 + (t394 * t1119);
+            let t1725: f64 = t1122 + (t395 * t1119);
+            let t1726: f64 = t1117 + t1118 + (2.0 * t353 * t1722_select)
+                + (t378 * t1723);
+            let t1738: f64 = t1132 + t1133 + (t1130 * t1522) + (t1124 * t1521);
+            let t1739: f64 = t1132 + t1133 + (t1130 * t1525) + (t1124 * t1524);
+            let t1741: f64 = t1145 + t1146 + (t394 * t1143) + (t1137 * t1528);
+            let t1742: f64 = t1145 + t1146 + (t395 * t1143) + (t1137 * t1530);
+            let t1744: f64 = t1158 + t1159 + (t1156 * t1534) + (t1150 * t1533);
+            let t1745: f64 = t1158 + t1159 + (t1156 * t1537) + (t1150 * t1536);
+            let t1747: f64 = t1171 + t1172 + (t1169 * t1541) + (t1163 * t1540);
+            let t1748: f64 = t1171 + t1172 + (t1169 * t1544) + (t1163 * t1543);
+            let t1758: f64 = t1177 + (t1176 * t1522);
+            let t1759: f64 = t1177 + (t1176 * t1525);
+            let t1762: f64 = t1184 + (t394 * t1183);
+            let t1763: f64 = t1184 + (t395 * t1183);
+            let t1766: f64 = t1191 + (t1190 * t1534);
+            let t1767: f64 = t1191 + (t1190 * t1537);
+            let t1770: f64 = t1198 + (t1197 * t1541);
+            let t1771: f64 = t1198 + (t1197 * t1544);
+            let t1798: f64 = (t66_sq * k217) * (t503 + t1178);
+            let t1801: f64 = (t99_sq * k217) * (t550 + t1185);
+            let t1804: f64 = (t131_sq * k217) * (t590 + t1192);
+            let t1807: f64 = (t162_sq * k217) * (t634 + t1199);
+            let t1866: f64 = t1428 + (t1426 * t1522);
+            let t1867: f64 = t1428 + (t1426 * t1525);
+            let t1869: f64 = t1440 + (t394 * t1438);
+            let t1870: f64 = t1440 + (t395 * t1438);
+            let t1872: f64 = t1453 + (t1450 * t1534);
+            let t1873: f64 = t1453 + (t1450 * t1537);
+            let t1875: f64 = t1465 + (t1463 * t1541);
+            let t1876: f64 = t1465 + (t1463 * t1544);
+            let t1886: f64 = t1476 + t1477 + (t1475 * t1522) + (k260 * t1478)
+                + (k261 * t1479);
+            let t1887: f64 = t1476 + t1477 + (t1475 * t1525) + (k262 * t1478)
+                + (k263 * t1479);
+            let t1889: f64 = t1488 + t1489 + (t394 * t1487) + (k260 * t1490)
+                + (k261 * t1491);
+            let t1890: f64 = t1488 + t1489 + (t395 * t1487) + (k262 * t1490)
+                + (k263 * t1491);
+            let t1892: f64 = t1500 + t1501 + (t1499 * t1534) + (k260 * t1502)
+                + (k261 * t1503);
+            let t1893: f64 = t1500 + t1501 + (t1499 * t1537) + (k262 * t1502)
+                + (k263 * t1503);
+            let t1895: f64 = t1512 + t1513 + (t1511 * t1541) + (k260 * t1514)
+                + (k261 * t1515);
+            let t1896: f64 = t1512 + t1513 + (t1511 * t1544) + (k262 * t1514)
+                + (k263 * t1515);
+            (
+                -(t323 * t430),
+                t262 * t430,
+                -(t333 * t448),
+                t273 * t448,
+                -(t343 * t461),
+                t284 * t461,
+                -(t346 * t479),
+                t295 * t479,
+                -(t323 * t914) - (t525 * t1282) + (t527 * t1283),
+                -(t333 * t925) - (t568 * t1288) + (t570 * t1289),
+                -(t343 * t941) - (t610 * t1294) + (t612 * t1295),
+                -(t346 * t959) - (t654 * t1301) + (t656 * t1302),
+                (t262 * t914) + (t673 * t1282) - (t674 * t1283),
+                (t273 * t925) + (t680 * t1288) - (t681 * t1289),
+                (t284 * t941) + (t687 * t1294) - (t688 * t1295),
+                (t295 * t959) + (t695 * t1301) - (t696 * t1302),
+                (t1311 * t1313) + (t1315 * t1316),
+                (t1319 * t1321) + (t1323 * t1324),
+                (t1327 * t1329) + (t1331 * t1332),
+                (t1335 * t1337) + (t1339 * t1340),
+                (t1316 * t1342) + (t1311 * t1343),
+                (t1324 * t1345) + (t1319 * t1346),
+                (t1332 * t1348) + (t1327 * t1349),
+                (t1340 * t1351) + (t1335 * t1352),
+                t1313 * t1355,
+                t1321 * t1358,
+                t1329 * t1361,
+                t1337 * t1364,
+                t1342 * t1366,
+                t1345 * t1368,
+                t1348 * t1370,
+                t1351 * t1372,
+                t1315 * t1366,
+                t1323 * t1368,
+                t1331 * t1370,
+                t1339 * t1372,
+                t1343 * t1355,
+                t1346 * t1358,
+                t1349 * t1361,
+                t1352 * t1364,
+                0.7853981633974483 * t420_sqrt * t1315,
+                0.7853981633974483 * t305_sqrt * t1323,
+                0.7853981633974483 * t399_sqrt * t1331,
+                0.7853981633974483 * t402_sqrt * t1339,
+                (-0.7853981633974483) * t420_sqrt * t1343,
+                (-0.7853981633974483) * t305_sqrt * t1346,
+                (-0.7853981633974483) * t399_sqrt * t1349,
+                (-0.7853981633974483) * t402_sqrt * t1352,
+                t323 * t1390,
+                t333 * t1392,
+                t343 * t1394,
+                t346 * t1396,
+                -(t262 * t1390),
+                -(t273 * t1392),
+                -(t284 * t1394),
+                -(t295 * t1396),
+                (t676 * t1403) - (t831 * t1035 * t1404),
+                (t683 * t1407) - (t838 * t1052 * t1408),
+                (t690 * t1411) - (t903 * t1069 * t1412),
+                (t698 * t1415) - (t906 * t1087 * t1416),
+                -(t497 * t522) - (t509 * t523) - (t1523 * t525) + (t1526 * t527)
+                    + (t519 * t530),
+                -(t544 * t565) - (t556 * t566) - (t1529 * t568) + (t1531 * t570)
+                    + (t562 * t573),
+                -(t584 * t607) - (t596 * t608) - (t1535 * t610) + (t1538 * t612)
+                    + (t604 * t615),
+                -(t628 * t651) - (t640 * t652) - (t1542 * t654) + (t1545 * t656)
+                    + (t648 * t659),
+                (t497 * t671) + (t502 * t672) + (t1523 * t673) - (t1526 * t674)
+                    + (t519 * t676),
+                (t544 * t678) + (t549 * t679) + (t1529 * t680) - (t1531 * t681)
+                    + (t562 * t683),
+                (t584 * t685) + (t589 * t686) + (t1535 * t687) - (t1538 * t688)
+                    + (t604 * t690),
+                (t628 * t693) + (t633 * t694) + (t1542 * t695) - (t1545 * t696)
+                    + (t648 * t698),
+                -(t522 * t701) - (t523 * t708) - (t525 * t1553) + (t527 * t1554)
+                    + (t530 * t711),
+                -(t565 * t714) - (t566 * t721) - (t568 * t1556) + (t570 * t1557)
+                    + (t573 * t724),
+                (t671 * t701) + (t672 * t705) + (t673 * t1553) - (t674 * t1554)
+                    + (t676 * t711),
+                (t678 * t714) + (t679 * t718) + (t680 * t1556) - (t681 * t1557)
+                    + (t683 * t724),
+                -(t607 * t727) - (t608 * t734) - (t610 * t1563) + (t612 * t1564)
+                    + (t615 * t737),
+                -(t651 * t740) - (t652 * t747) - (t654 * t1566) + (t656 * t1567)
+                    + (t659 * t750),
+                (t685 * t727) + (t686 * t731) + (t687 * t1563) - (t688 * t1564)
+                    + (t690 * t737),
+                (t693 * t740) + (t694 * t744) + (t695 * t1566) - (t696 * t1567)
+                    + (t698 * t750),
+                -(t1571_select * t770) - (t522 * t754) - (t523 * t1573) + (t1572 * t774)
+                    - (t525 * t1574) + (t527 * t1575) + (t530 * t1576),
+                -(t1580_select * t796) - (t565 * t781) - (t566 * t1582) + (t1581 * t800)
+                    - (t568 * t1583) + (t570 * t1584) + (t573 * t1585),
+                -(t607 * t803) - (t608 * t810) - (t610 * t1589) + (t612 * t1590)
+                    + (t615 * t813),
+                -(t651 * t816) - (t652 * t823) - (t654 * t1592) + (t656 * t1593)
+                    + (t659 * t826),
+                -(t759 * t829) - (t753 * t830) + (t671 * t754) + (t672 * t758)
+                    + (t1572 * t832) + (t673 * t1574) - (t674 * t1575) + (t676 * t1576),
+                -(t759 * t836) - (t753 * t837) + (t678 * t781) + (t679 * t785)
+                    + (t1581 * t839) + (t680 * t1583) - (t681 * t1584) + (t683 * t1585),
+                (t685 * t803) + (t686 * t807) + (t687 * t1589) - (t688 * t1590)
+                    + (t690 * t813),
+                (t693 * t816) + (t694 * t820) + (t695 * t1592) - (t696 * t1593)
+                    + (t698 * t826),
+                -(t522 * t841) - (t523 * t848) - (t525 * t1605) + (t527 * t1606)
+                    + (t530 * t851),
+                -(t565 * t854) - (t566 * t861) - (t568 * t1608) + (t570 * t1609)
+                    + (t573 * t864),
+                -(t607 * t867) - (t608 * t1612) + (t1611 * t882) - (t610 * t1613)
+                    + (t612 * t1614) + (t615 * t1615),
+                -(t651 * t885) - (t652 * t1618) + (t1617 * t899) - (t654 * t1619)
+                    + (t656 * t1620) + (t659 * t1621),
+                (t671 * t841) + (t672 * t845) + (t673 * t1605) - (t674 * t1606)
+                    + (t676 * t851),
+                (t678 * t854) + (t679 * t858) + (t680 * t1608) - (t681 * t1609)
+                    + (t683 * t864),
+                (t461 * t902) + (t685 * t867) + (t686 * t871) + (t1611 * t904)
+                    + (t687 * t1613) - (t688 * t1614) + (t690 * t1615),
+                (t479 * t905) + (t693 * t885) + (t694 * t889) + (t1617 * t907)
+                    + (t695 * t1619) - (t696 * t1620) + (t698 * t1621),
+                (t1632 * t1636) - (t770 * t1631_select) - (t525 * t1633) + (t527 * t1634)
+                    + (t530 * t1635),
+                (t1641 * t1645) - (t796 * t1640_select) - (t568 * t1642) + (t570 * t1643)
+                    + (t573 * t1644),
+                (t388 * t753 * t915) + (k73 * t389 * t759 * t914) + (t832 * t1632)
+                    + (t673 * t1633) - (t674 * t1634) + (t676 * t1635),
+                (k73 * t390 * t753 * t925) + (t391 * t759 * t926) + (t839 * t1641)
+                    + (t680 * t1642) - (t681 * t1643) + (t683 * t1644),
+                (t938 * t942) - (t930_select * t940) + (t882 * t935) - (t610 * t1655)
+                    + (t612 * t1656) + (t615 * t939),
+                (t954 * t1660) - (t950_select * t958) - (t654 * t1658) + (t656 * t1659)
+                    + (t659 * t957),
+                (k73 * t968 * t970) + (t904 * t935) + (t687 * t1655) - (t688 * t1656)
+                    + (t690 * t939),
+                (t960 * t973 * t974) + (t907 * t954) + (t695 * t1658) - (t696 * t1659)
+                    + (t698 * t957),
+                -(t522 * t977) - (t523 * t984) - (t525 * t1666) + (t527 * t1667)
+                    + (t530 * t987),
+                -(t565 * t990) - (t566 * t997) - (t568 * t1669) + (t570 * t1670)
+                    + (t573 * t1000),
+                -(t607 * t1003) - (t608 * t1010) - (t610 * t1672) + (t612 * t1673)
+                    + (t615 * t1013),
+                -(t651 * t1016) - (t652 * t1023) - (t654 * t1675) + (t656 * t1676)
+                    + (t659 * t1026),
+                (t671 * t977) + (t672 * t981) + (t673 * t1666) - (t674 * t1667)
+                    + (t676 * t987),
+                (t678 * t990) + (t679 * t994) + (t680 * t1669) - (t681 * t1670)
+                    + (t683 * t1000),
+                (t685 * t1003) + (t686 * t1007) + (t687 * t1672) - (t688 * t1673)
+                    + (t690 * t1013),
+                (t693 * t1016) + (t694 * t1020) + (t695 * t1675) - (t696 * t1676)
+                    + (t698 * t1026),
+                -(t208_select * t770) - (t1032 * t1034) + (t1036 * t1037)
+                    - (t525 * t1688) + (t527 * t1689) + (t530 * t1033),
+                -(t211_select * t796) - (t1049 * t1051) + (t1053 * t1054)
+                    - (t568 * t1693) + (t570 * t1694) + (t573 * t1050),
+                -(t214_select * t940) - (t1066 * t1068) + (t1070 * t1071)
+                    - (t610 * t1698) + (t612 * t1699) + (t615 * t1067),
+                -(t217_select * t958) - (t1084 * t1086) + (t1088 * t1089)
+                    - (t654 * t1703) + (t656 * t1704) + (t659 * t1085),
+                (t673 * t1688) - (t55_slip_fl * t831 * t1036) - (t674 * t1689)
+                    + (t676 * t1033),
+                (t680 * t1693) - (t88_slip_fr * t838 * t1053) - (t681 * t1694)
+                    + (t683 * t1050),
+                (t687 * t1698) - (t120_slip_rl * t903 * t1070) - (t688 * t1699)
+                    + (t690 * t1067),
+                (t695 * t1703) - (t151_slip_rr * t906 * t1088) - (t696 * t1704)
+                    + (t698 * t1085),
+                (t1636 * t1715) - (t770 * t1714_select) - (t525 * t1716) + (t527 * t1717)
+                    + (t530 * t1718),
+                (t1645 * t1723) - (t796 * t1722_select) - (t568 * t1724) + (t570 * t1725)
+                    + (t573 * t1726),
+                (t829 * t1107) - (t830 * t1105) + (t832 * t1715) + (t673 * t1716)
+                    - (t674 * t1717) + (t676 * t1718),
+                (t836 * t1116) - (t837 * t1115) + (t839 * t1723) + (t680 * t1724)
+                    - (t681 * t1725) + (t683 * t1726),
+                -(t522 * t1124) - (t523 * t1131) - (t525 * t1738) + (t527 * t1739)
+                    + (t530 * t1134),
+                -(t565 * t1137) - (t566 * t1144) - (t568 * t1741) + (t570 * t1742)
+                    + (t573 * t1147),
+                -(t607 * t1150) - (t608 * t1157) - (t610 * t1744) + (t612 * t1745)
+                    + (t615 * t1160),
+                -(t651 * t1163) - (t652 * t1170) - (t654 * t1747) + (t656 * t1748)
+                    + (t659 * t1173),
+                (t671 * t1124) + (t672 * t1128) + (t673 * t1738) - (t674 * t1739)
+                    + (t676 * t1134),
+                (t678 * t1137) + (t679 * t1141) + (t680 * t1741) - (t681 * t1742)
+                    + (t683 * t1147),
+                (t685 * t1150) + (t686 * t1154) + (t687 * t1744) - (t688 * t1745)
+                    + (t690 * t1160),
+                (t693 * t1163) + (t694 * t1167) + (t695 * t1747) - (t696 * t1748)
+                    + (t698 * t1173),
+                -t1180 - (t525 * t1758) + (t527 * t1759) + (t530 * t1179),
+                -t1187 - (t568 * t1762) + (t570 * t1763) + (t573 * t1186),
+                -t1194 - (t610 * t1766) + (t612 * t1767) + (t615 * t1193),
+                -t1201 - (t654 * t1770) + (t656 * t1771) + (t659 * t1200),
+                t672 + (t673 * t1758) - (t674 * t1759) + (t676 * t1179),
+                t679 + (t680 * t1762) - (t681 * t1763) + (t683 * t1186),
+                t686 + (t687 * t1766) - (t688 * t1767) + (t690 * t1193),
+                t694 + (t695 * t1770) - (t696 * t1771) + (t698 * t1200),
+                -(t220 * t1180) - (t525 * t1208) + (t527 * t1209) + (t530 * t1210),
+                -(t221 * t1187) - (t568 * t1215) + (t570 * t1216) + (t573 * t1217),
+                -(t222 * t1194) - (t610 * t1222) + (t612 * t1223) + (t615 * t1224),
+                -(t223 * t1201) - (t654 * t1229) + (t656 * t1230) + (t659 * t1231),
+                (t220 * t672) + (t673 * t1208) - (t674 * t1209) + (t676 * t1210),
+                (t221 * t679) + (t680 * t1215) - (t681 * t1216) + (t683 * t1217),
+                (t222 * t686) + (t687 * t1222) - (t688 * t1223) + (t690 * t1224),
+                (t223 * t694) + (t695 * t1229) - (t696 * t1230) + (t698 * t1231),
+                -(t55_slip_fl * t79_total_slip * t1237) - (t525 * t1234) + (t527 * t1235)
+                    + (t530 * t1798),
+                -(t88_slip_fr * t112_total_slip * t1244) - (t568 * t1241)
+                    + (t570 * t1242) + (t573 * t1801),
+                -(t120_slip_rl * t143_total_slip * t1251) - (t610 * t1248)
+                    + (t612 * t1249) + (t615 * t1804),
+                -(t151_slip_rr * t174_total_slip * t1258) - (t654 * t1255)
+                    + (t656 * t1256) + (t659 * t1807),
+                (t261 * t1237) + (t673 * t1234) - (t674 * t1235) + (t676 * t1798),
+                (t272 * t1244) + (t680 * t1241) - (t681 * t1242) + (t683 * t1801),
+                (t283 * t1251) + (t687 * t1248) - (t688 * t1249) + (t690 * t1804),
+                (t294 * t1258) + (t695 * t1255) - (t696 * t1256) + (t698 * t1807),
+                -(t224 * t523) - (t525 * t1262) + (t527 * t1263)
+                    + (t186_cube * t256_sq * t529 * t1264),
+                -(t225 * t566) - (t568 * t1267) + (t570 * t1268)
+                    + (t190_cube * t267_sq * t572 * t1269),
+                -(t226 * t608) - (t610 * t1272) + (t612 * t1273)
+                    + (t194_cube * t278_sq * t614 * t1274),
+                -(t227 * t652) - (t654 * t1277) + (t656 * t1278)
+                    + (t198_cube * t289_sq * t658 * t1279),
+                (t673 * t1262) - (t674 * t1263) - (t322 * t675 * t1264),
+                (t680 * t1267) - (t681 * t1268) - (t332 * t682 * t1269),
+                (t687 * t1272) - (t688 * t1273) - (t342 * t689 * t1274),
+                (t695 * t1277) - (t696 * t1278) - (t345 * t697 * t1279),
+                (t228_select * ((t1035 * t1037) - t770)) - (t1034 * t1402)
+                    + (t530 * t1403),
+                (t229_select * ((t1052 * t1054) - t796)) - (t1051 * t1406)
+                    + (t573 * t1407),
+                (t230_select * ((t1069 * t1071) - t940)) - (t1068 * t1410)
+                    + (t615 * t1411),
+                (t231_select * ((t1087 * t1089) - t958)) - (t1086 * t1414)
+                    + (t659 * t1415),
+                (t1427 * t1636) - (t770 * t1423_select) - (t525 * t1866) + (t527 * t1867)
+                    + (t530 * t1429),
+                (t1439 * t1645) - (t796 * t1435_select) - (t568 * t1869) + (t570 * t1870)
+                    + (t573 * t1441),
+                (t942 * t1454) - (t940 * t1446_select) + (t882 * t1452) - (t610 * t1872)
+                    + (t612 * t1873) + (t615 * t1455),
+                (t1464 * t1660) - (t958 * t1460_select) - (t654 * t1875) + (t656 * t1876)
+                    + (t659 * t1466),
+                (t832 * t1427) - (t200_pow * k248 * t326 * t914) + (t673 * t1866)
+                    - (t674 * t1867) + (t676 * t1429),
+                (t839 * t1439) - (t201_pow * k248 * t340 * t925) + (t680 * t1869)
+                    - (t681 * t1870) + (t683 * t1441),
+                (t904 * t1452) - (t970 * t1471) + (t687 * t1872) - (t688 * t1873)
+                    + (t690 * t1455),
+                (t907 * t1464) - (t959 * t973 * t1471) + (t695 * t1875) - (t696 * t1876)
+                    + (t698 * t1466),
+                (k264 * t323 * t1481) - (t236 * t523) - (t525 * t1886) + (t527 * t1887)
+                    + (t530 * t1480),
+                (k264 * t333 * t1493) - (t241 * t566) - (t568 * t1889) + (t570 * t1890)
+                    + (t573 * t1492),
+                (k264 * t343 * t1505) - (t246 * t608) - (t610 * t1892) + (t612 * t1893)
+                    + (t615 * t1504),
+                (k264 * t346 * t1517) - (t251 * t652) - (t654 * t1895) + (t656 * t1896)
+                    + (t659 * t1516),
+                (k265 * t262 * t1481) + (t234 * t672) + (t673 * t1886) - (t674 * t1887)
+                    + (t676 * t1480),
+                (k265 * t273 * t1493) + (t239 * t679) + (t680 * t1889) - (t681 * t1890)
+                    + (t683 * t1492),
+                (k265 * t284 * t1505) + (t244 * t686) + (t687 * t1892) - (t688 * t1893)
+                    + (t690 * t1504),
+                (k265 * t295 * t1517) + (t249 * t694) + (t695 * t1895) - (t696 * t1896)
+                    + (t698 * t1516),
+            )
+        } else {
+            let t58_slip_theory_fl: f64 = t53 * t57_inv;
+            let t83: f64 = 1.0 + t58_slip_theory_fl;
+            let t91_slip_theory_fr: f64 = t86 * t90_inv;
+            let t116: f64 = 1.0 + t91_slip_theory_fr;
+            let t123_slip_theory_rl: f64 = t118 * t122_inv;
+            let t147: f64 = 1.0 + t123_slip_theory_rl;
+            let t154_slip_theory_rr: f64 = t149 * t153_inv;
+            let t178: f64 = 1.0 + t154_slip_theory_rr;
+            let t210: f64 = omega_fl * t57_inv;
+            let t213: f64 = omega_fr * t90_inv;
+            let t216: f64 = omega_rl * t122_inv;
+            let t219: f64 = omega_rr * t153_inv;
+            let t258: f64 = k10_sq_force_guard + t252 + (t76_sq * t253);
+            let t259_inv: f64 = 1.0 / (2.0 + (2.0 * t58_slip_theory_fl));
+            let t260_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t258);
+            let t269: f64 = k10_sq_force_guard + t263 + (t109_sq * t264);
+            let t270_inv: f64 = 1.0 / (2.0 + (2.0 * t91_slip_theory_fr));
+            let t271_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t269);
+            let t280: f64 = k10_sq_force_guard + t274 + (t140_sq * t275);
+            let t281_inv: f64 = 1.0 / (2.0 + (2.0 * t123_slip_theory_rl));
+            let t282_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t280);
+            let t291: f64 = k10_sq_force_guard + t285 + (t171_sq * t286);
+            let t292_inv: f64 = 1.0 / (2.0 + (2.0 * t154_slip_theory_rr));
+            let t293_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t291);
+            let t302: f64 = t63_fz_fl * t259_inv;
+            let t309: f64 = t96_fz_fr * t270_inv;
+            let t310: f64 = mu0 * t271_rsqrt;
+            let t311_lambda: f64 = t309 * t310;
+            let t317: f64 = t128_fz_rl * t281_inv;
+            let t321: f64 = t159_fz_rr * t292_inv;
+            let t325: f64 = t57_inv * t63_fz_fl;
+            let t339: f64 = t90_inv * t96_fz_fr;
+            let t410: f64 = t83 * t262;
+            let t411: f64 = t116 * t273;
+            let t431: f64 = mu0 * t260_rsqrt;
+            let t432_lambda: f64 = t302 * t431;
+            let t435: f64 = calspan_cs_fz * t53;
+            let t436: f64 = t325 * t435;
+            let t449: f64 = calspan_cs_fz * t86;
+            let t450: f64 = t339 * t449;
+            let t462: f64 = mu0 * t282_rsqrt;
+            let t463_lambda: f64 = t317 * t462;
+            let t466: f64 = calspan_cs_fz * t123_slip_theory_rl;
+            let t467: f64 = t128_fz_rl * t466;
+            let t469: f64 = t147 * t284;
+            let t480: f64 = mu0 * t293_rsqrt;
+            let t481_lambda: f64 = t321 * t480;
+            let t484: f64 = calspan_cs_fz * t154_slip_theory_rr;
+            let t485: f64 = t159_fz_rr * t484;
+            let t487: f64 = t178 * t295;
+            let t777: f64 = k91 * t753;
+            let t945: f64 = r * t122_inv;
+            let t963: f64 = r * t153_inv;
+            let t1038: f64 = t209 * t348;
+            let t1055: f64 = t212 * t352;
+            let t1072: f64 = t215 * t356;
+            let t1080: f64 = t118 * t592;
+            let t1090: f64 = t218 * t359;
+            let t1098: f64 = t149 * t636;
+            let t1431: f64 = t505 * (t53 * t184_rsqrt);
+            let (
+                t434_dugoff_saturation,
+                t540_select,
+                t713_select,
+                t853_select,
+                t989_select,
+                t1045_select,
+                t1136_select,
+                t1284_select,
+                t1405_select,
+                t1433_select,
+                t1484_select,
+                t1578_select,
+                t1638_select,
+                t1720_select,
+                t1760_select,
+                t1782_select,
+                t1799_select,
+                t1818_select,
+            ) = if t432_lambda < 1.0 {
+                let t351_inv: f64 = t259_inv * t259_inv;
+                let t370: f64 = t55_slip_fl * t366;
+                let t433: f64 = 2.0 - t432_lambda;
+                let t492_pow: f64 = t260_rsqrt * t260_rsqrt * t260_rsqrt;
+                let t531: f64 = t63_fz_fl * t76_sq;
+                let t532: f64 = k65 * t531;
+                let t533: f64 = t504 + (t497 * t532);
+                let t534: f64 = t259_inv * t431;
+                let t535: f64 = t302 * t492_pow;
+                let t536: f64 = k73 * t535;
+                let t537: f64 = t433 * t534;
+                let t538: f64 = t433 * t535;
+                let t539: f64 = k74 * t538;
+                let t712: f64 = t706 + (t532 * t701);
+                let t775: f64 = t260_rsqrt * t351_inv;
+                let t776: f64 = t325 * t775;
+                let t778: f64 = k92 * t433;
+                let t852: f64 = t846 + (t532 * t841);
+                let t916: f64 = t351_inv * t431;
+                let t917: f64 = t325 * t759;
+                let t918: f64 = t433 * t916;
+                let t988: f64 = t982 + (t532 * t977);
+                let t1039: f64 = t63_fz_fl * (-(2.0 * t210) - (2.0 * t1038));
+                let t1040: f64 = t187_cube * t492_pow;
+                let t1041: f64 = t55_slip_fl * k85;
+                let t1042: f64 = t208_select * t1041;
+                let t1043: f64 = t259_inv * t433;
+                let t1044: f64 = t1040 * t1043;
+                let t1114: f64 = t776 * t1105;
+                let t1135: f64 = t1129 + (t532 * t1124);
+                let t1181: f64 = t351_inv * (1.0 / (t258 * t258));
+                let t1182: f64 = t66_sq * t1181;
+                let t1238: f64 = ::vehicle::math::powi(t63_fz_fl, 4) * t1181;
+                let t1430: f64 = t1425 + (t370 * t1423_select);
+                let t1432: f64 = t1431 * (k248 * t775);
+                let t1482: f64 = t1473 + k257 + (t531 * t1474);
+                let t1483: f64 = t180_rsqrt * t260_rsqrt;
+                let t1577: f64 = t760 + t763 + t764 + (t532 * t754)
+                    + (t370 * t1571_select);
+                let t1637: f64 = t908 + t909 + (t370 * t1631_select);
+                let t1719: f64 = t1108 + t1109 + (t370 * t1714_select);
+                (
+                    t432_lambda * t433,
+                    (t497 * t537) + (t533 * t539)
+                        + (t432_lambda * ((t533 * t536) - (t497 * t534))),
+                    (t537 * t701) + (t539 * t712)
+                        + (t432_lambda * ((t536 * t712) - (t534 * t701))),
+                    (t537 * t841) + (t539 * t852)
+                        + (t432_lambda * ((t536 * t852) - (t534 * t841))),
+                    (t537 * t977) + (t539 * t988)
+                        + (t432_lambda * ((t536 * t988) - (t534 * t977))),
+                    -(t918 * t1039) - (t1042 * t1044)
+                        + (t432_lambda * ((t916 * t1039) + (t259_inv * t1040 * t1042))),
+                    (t537 * t1124) + (t539 * t1135)
+                        + (t432_lambda * ((t536 * t1135) - (t534 * t1124))),
+                    (t260_rsqrt * t302 * t433)
+                        - (mu0 * t66_sq * t351_inv * (t260_rsqrt * t260_rsqrt)),
+                    (k244 * t1238 * t1404) - (t228_select * t1041 * t1044),
+                    (t433 * t1432) + (t539 * t1430)
+                        + (t432_lambda * ((t536 * t1430) - t1432)),
+                    (k265 * t1043 * t1483) + (t539 * t1482)
+                        + (t432_lambda * ((k264 * t259_inv * t1483) + (t536 * t1482))),
+                    (t537 * t754) + (t753 * t776 * t778) + (t539 * t1577)
+                        + (t432_lambda
+                            * ((t776 * t777) - (t534 * t754) + (t536 * t1577))),
+                    (t917 * t918) + (t539 * t1637)
+                        + (t432_lambda * ((t536 * t1637) - (t916 * t917))),
+                    (t778 * t1114) + (t539 * t1719)
+                        + (t432_lambda * ((k91 * t1114) + (t536 * t1719))),
+                    t1176 * (t539 + (k96 * t1182)),
+                    t1204 * ((k216_sq_mu0 * t1182) - (mu0 * t538)),
+                    t503 * ((k224 * t1238) - (k223 * t1044)),
+                    t76_sq * ((k233 * t1238) - (k232 * t1044)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t438: f64 = t83 * t434_dugoff_saturation;
+            let t541: f64 = t57_inv * t434_dugoff_saturation;
+            let t542: f64 = t435 * t541;
+            let t677: f64 = t261 * t438;
+            let t779: f64 = t325 * t434_dugoff_saturation;
+            let t780: f64 = calspan_cs_fz * t779;
+            let t833: f64 = t388 * t438;
+            let t834: f64 = t389 * t438;
+            let t835: f64 = t262 * t541;
+            let t1099: f64 = t262 * t434_dugoff_saturation;
+            let t1443: f64 = t552 * (t86 * t188_rsqrt);
+            let (
+                t313_dugoff_saturation,
+                t581_select,
+                t726_select,
+                t866_select,
+                t1002_select,
+                t1062_select,
+                t1149_select,
+                t1290_select,
+                t1409_select,
+                t1445_select,
+                t1496_select,
+                t1587_select,
+                t1647_select,
+                t1728_select,
+                t1764_select,
+                t1784_select,
+                t1802_select,
+                t1820_select,
+            ) = if t311_lambda < 1.0 {
+                let t312: f64 = 2.0 - t311_lambda;
+                let t335_pow: f64 = t271_rsqrt * t271_rsqrt * t271_rsqrt;
+                let t336: f64 = t309 * t335_pow;
+                let t337: f64 = k73 * t336;
+                let t355_inv: f64 = t270_inv * t270_inv;
+                let t379: f64 = t88_slip_fr * t375;
+                let t380: f64 = t271_rsqrt * t355_inv;
+                let t381: f64 = t339 * t380;
+                let t382: f64 = k92 * t312;
+                let t574: f64 = t96_fz_fr * t109_sq;
+                let t575: f64 = k65 * t574;
+                let t576: f64 = t551 + (t544 * t575);
+                let t577: f64 = t270_inv * t310;
+                let t578: f64 = t312 * t577;
+                let t579: f64 = t312 * t336;
+                let t580: f64 = k74 * t579;
+                let t725: f64 = t719 + (t575 * t714);
+                let t865: f64 = t859 + (t575 * t854);
+                let t927: f64 = t310 * t355_inv;
+                let t928: f64 = t339 * t759;
+                let t929: f64 = t312 * t927;
+                let t1001: f64 = t995 + (t575 * t990);
+                let t1056: f64 = t96_fz_fr * (-(2.0 * t213) - (2.0 * t1055));
+                let t1057: f64 = t191_cube * t335_pow;
+                let t1058: f64 = t88_slip_fr * k85;
+                let t1059: f64 = t211_select * t1058;
+                let t1060: f64 = t270_inv * t312;
+                let t1061: f64 = t1057 * t1060;
+                let t1123: f64 = t381 * t1115;
+                let t1148: f64 = t1142 + (t575 * t1137);
+                let t1188: f64 = t355_inv * (1.0 / (t269 * t269));
+                let t1189: f64 = t99_sq * t1188;
+                let t1245: f64 = ::vehicle::math::powi(t96_fz_fr, 4) * t1188;
+                let t1442: f64 = t1437 + (t379 * t1435_select);
+                let t1444: f64 = t1443 * (k248 * t380);
+                let t1494: f64 = k257 + t1485 + (t574 * t1486);
+                let t1495: f64 = t181_rsqrt * t271_rsqrt;
+                let t1586: f64 = t786 + t789 + t790 + (t575 * t781)
+                    + (t379 * t1580_select);
+                let t1646: f64 = t919 + t920 + (t379 * t1640_select);
+                let t1727: f64 = t1117 + t1118 + (t379 * t1722_select);
+                (
+                    t311_lambda * t312,
+                    (t544 * t578) + (t576 * t580)
+                        + (t311_lambda * ((t337 * t576) - (t544 * t577))),
+                    (t578 * t714) + (t580 * t725)
+                        + (t311_lambda * ((t337 * t725) - (t577 * t714))),
+                    (t578 * t854) + (t580 * t865)
+                        + (t311_lambda * ((t337 * t865) - (t577 * t854))),
+                    (t578 * t990) + (t580 * t1001)
+                        + (t311_lambda * ((t337 * t1001) - (t577 * t990))),
+                    -(t929 * t1056) - (t1059 * t1061)
+                        + (t311_lambda * ((t927 * t1056) + (t270_inv * t1057 * t1059))),
+                    (t578 * t1137) + (t580 * t1148)
+                        + (t311_lambda * ((t337 * t1148) - (t577 * t1137))),
+                    (t271_rsqrt * t309 * t312)
+                        - (mu0 * t99_sq * t355_inv * (t271_rsqrt * t271_rsqrt)),
+                    (k244 * t1245 * t1408) - (t229_select * t1058 * t1061),
+                    (t312 * t1444) + (t580 * t1442)
+                        + (t311_lambda * ((t337 * t1442) - t1444)),
+                    (k265 * t1060 * t1495) + (t580 * t1494)
+                        + (t311_lambda * ((k264 * t270_inv * t1495) + (t337 * t1494))),
+                    (t578 * t781) + (t381 * t382 * t753) + (t580 * t1586)
+                        + (t311_lambda
+                            * ((t381 * t777) - (t577 * t781) + (t337 * t1586))),
+                    (t580 * t1646) - (t928 * t929)
+                        + (t311_lambda * ((t927 * t928) + (t337 * t1646))),
+                    (t382 * t1123) + (t580 * t1727)
+                        + (t311_lambda * ((k91 * t1123) + (t337 * t1727))),
+                    t1183 * (t580 + (k96 * t1189)),
+                    t1211 * ((k216_sq_mu0 * t1189) - (mu0 * t579)),
+                    t550 * ((k224 * t1245) - (k223 * t1061)),
+                    t109_sq * ((k233 * t1245) - (k232 * t1061)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t338: f64 = t90_inv * t313_dugoff_saturation;
+            let t341: f64 = t116 * t313_dugoff_saturation;
+            let t392: f64 = t341 * t390;
+            let t393: f64 = t341 * t391;
+            let t582: f64 = t338 * t449;
+            let t684: f64 = t272 * t341;
+            let t801: f64 = t313_dugoff_saturation * t339;
+            let t802: f64 = calspan_cs_fz * t801;
+            let t840: f64 = t273 * t338;
+            let t1100: f64 = t273 * t313_dugoff_saturation;
+            let t1457: f64 = t192_rsqrt * t1080;
+            let (
+                t465_dugoff_saturation,
+                t625_select,
+                t739_select,
+                t815_select,
+                t884_select,
+                t948_select,
+                t1015_select,
+                t1079_select,
+                t1162_select,
+                t1297_select,
+                t1413_select,
+                t1459_select,
+                t1508_select,
+                t1768_select,
+                t1786_select,
+                t1805_select,
+                t1822_select,
+            ) = if t463_lambda < 1.0 {
+                let t358_inv: f64 = t281_inv * t281_inv;
+                let t405_pow: f64 = t282_rsqrt * t282_rsqrt * t282_rsqrt;
+                let t464: f64 = 2.0 - t463_lambda;
+                let t616: f64 = t128_fz_rl * t140_sq;
+                let t617: f64 = k65 * t616;
+                let t618: f64 = t591 + (t584 * t617);
+                let t619: f64 = t281_inv * t462;
+                let t620: f64 = t317 * t405_pow;
+                let t621: f64 = k73 * t620;
+                let t622: f64 = t464 * t619;
+                let t623: f64 = t464 * t620;
+                let t624: f64 = k74 * t623;
+                let t738: f64 = t732 + (t617 * t727);
+                let t814: f64 = t808 + (t617 * t803);
+                let t883: f64 = t874 + t875 + (t617 * t867);
+                let t943: f64 = k65 * (t120_slip_rl * t131_sq);
+                let t944: f64 = t933 + (t930_select * t943);
+                let t946: f64 = t462 * (t128_fz_rl * t358_inv);
+                let t947: f64 = t464 * t946;
+                let t1014: f64 = t1008 + (t617 * t1003);
+                let t1073: f64 = -(2.0 * t216) - (2.0 * t1072);
+                let t1074: f64 = t195_cube * t405_pow;
+                let t1075: f64 = t120_slip_rl * k85;
+                let t1076: f64 = t214_select * t1075;
+                let t1077: f64 = t281_inv * t464;
+                let t1078: f64 = t1074 * t1077;
+                let t1161: f64 = t1155 + (t617 * t1150);
+                let t1195: f64 = t358_inv * (1.0 / (t280 * t280));
+                let t1196: f64 = t131_sq * t1195;
+                let t1252: f64 = ::vehicle::math::powi(t128_fz_rl, 4) * t1195;
+                let t1296: f64 = t282_rsqrt * t464;
+                let t1456: f64 = t1449 + (t943 * t1446_select);
+                let t1458: f64 = t1457 * (k248 * t358_inv);
+                let t1506: f64 = k257 + t1497 + (t616 * t1498);
+                let t1507: f64 = t182_rsqrt * t282_rsqrt;
+                (
+                    t463_lambda * t464,
+                    (t584 * t622) + (t618 * t624)
+                        + (t463_lambda * ((t618 * t621) - (t584 * t619))),
+                    (t622 * t727) + (t624 * t738)
+                        + (t463_lambda * ((t621 * t738) - (t619 * t727))),
+                    (t622 * t803) + (t624 * t814)
+                        + (t463_lambda * ((t621 * t814) - (t619 * t803))),
+                    (t622 * t867) + (t624 * t883)
+                        + (t463_lambda * ((t621 * t883) - (t619 * t867))),
+                    (t945 * t947) + (t624 * t944)
+                        + (t463_lambda * ((t621 * t944) - (t945 * t946))),
+                    (t622 * t1003) + (t624 * t1014)
+                        + (t463_lambda * ((t621 * t1014) - (t619 * t1003))),
+                    -(t947 * t1073) - (t1076 * t1078)
+                        + (t463_lambda * ((t946 * t1073) + (t281_inv * t1074 * t1076))),
+                    (t622 * t1150) + (t624 * t1161)
+                        + (t463_lambda * ((t621 * t1161) - (t619 * t1150))),
+                    (t317 * t1296)
+                        - (mu0 * t131_sq * t358_inv * (t282_rsqrt * t282_rsqrt)),
+                    (k244 * t1252 * t1412) - (t230_select * t1075 * t1078),
+                    (t1296 * t1458) + (t624 * t1456)
+                        + (t463_lambda * ((t621 * t1456) - (t282_rsqrt * t1458))),
+                    (k265 * t1077 * t1507) + (t624 * t1506)
+                        + (t463_lambda * ((k264 * t281_inv * t1507) + (t621 * t1506))),
+                    t1190 * (t624 + (k96 * t1196)),
+                    t1218 * ((k216_sq_mu0 * t1196) - (mu0 * t623)),
+                    t590 * ((k224 * t1252) - (k223 * t1078)),
+                    t140_sq * ((k233 * t1252) - (k232 * t1078)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t626: f64 = t465_dugoff_saturation * t466;
+            let t691: f64 = t147 * t465_dugoff_saturation;
+            let t692: f64 = t283 * t691;
+            let t949: f64 = t128_fz_rl * t465_dugoff_saturation;
+            let t971: f64 = t691 * t969;
+            let t972: f64 = t284 * t465_dugoff_saturation;
+            let t1468: f64 = t196_rsqrt * t1098;
+            let (
+                t483_dugoff_saturation,
+                t669_select,
+                t752_select,
+                t828_select,
+                t901_select,
+                t966_select,
+                t1028_select,
+                t1097_select,
+                t1175_select,
+                t1304_select,
+                t1417_select,
+                t1470_select,
+                t1520_select,
+                t1772_select,
+                t1788_select,
+                t1808_select,
+                t1824_select,
+            ) = if t481_lambda < 1.0 {
+                let t361_inv: f64 = t292_inv * t292_inv;
+                let t407_pow: f64 = t293_rsqrt * t293_rsqrt * t293_rsqrt;
+                let t482: f64 = 2.0 - t481_lambda;
+                let t660: f64 = t159_fz_rr * t171_sq;
+                let t661: f64 = k65 * t660;
+                let t662: f64 = t635 + (t628 * t661);
+                let t663: f64 = t292_inv * t480;
+                let t664: f64 = t321 * t407_pow;
+                let t665: f64 = k73 * t664;
+                let t666: f64 = t482 * t663;
+                let t667: f64 = t482 * t664;
+                let t668: f64 = k74 * t667;
+                let t751: f64 = t745 + (t661 * t740);
+                let t827: f64 = t821 + (t661 * t816);
+                let t900: f64 = t891 + t892 + (t661 * t885);
+                let t961: f64 = k65 * (t151_slip_rr * t162_sq);
+                let t962: f64 = t952 + (t950_select * t961);
+                let t964: f64 = t480 * (t159_fz_rr * t361_inv);
+                let t965: f64 = t482 * t964;
+                let t1027: f64 = t1021 + (t661 * t1016);
+                let t1091: f64 = -(2.0 * t219) - (2.0 * t1090);
+                let t1092: f64 = t199_cube * t407_pow;
+                let t1093: f64 = t151_slip_rr * k85;
+                let t1094: f64 = t217_select * t1093;
+                let t1095: f64 = t292_inv * t482;
+                let t1096: f64 = t1092 * t1095;
+                let t1174: f64 = t1168 + (t661 * t1163);
+                let t1202: f64 = t361_inv * (1.0 / (t291 * t291));
+                let t1203: f64 = t162_sq * t1202;
+                let t1259: f64 = ::vehicle::math::powi(t159_fz_rr, 4) * t1202;
+                let t1303: f64 = t293_rsqrt * t482;
+                let t1467: f64 = t1462 + (t961 * t1460_select);
+                let t1469: f64 = t1468 * (k248 * t361_inv);
+                let t1518: f64 = k257 + t1509 + (t660 * t1510);
+                let t1519: f64 = t183_rsqrt * t293_rsqrt;
+                (
+                    t481_lambda * t482,
+                    (t628 * t666) + (t662 * t668)
+                        + (t481_lambda * ((t662 * t665) - (t628 * t663))),
+                    (t666 * t740) + (t668 * t751)
+                        + (t481_lambda * ((t665 * t751) - (t663 * t740))),
+                    (t666 * t816) + (t668 * t827)
+                        + (t481_lambda * ((t665 * t827) - (t663 * t816))),
+                    (t666 * t885) + (t668 * t900)
+                        + (t481_lambda * ((t665 * t900) - (t663 * t885))),
+                    (t668 * t962) - (t963 * t965)
+                        + (t481_lambda * ((t963 * t964) + (t665 * t962))),
+                    (t666 * t1016) + (t668 * t1027)
+                        + (t481_lambda * ((t665 * t1027) - (t663 * t1016))),
+                    -(t965 * t1091) - (t1094 * t1096)
+                        + (t481_lambda * ((t964 * t1091) + (t292_inv * t1092 * t1094))),
+                    (t666 * t1163) + (t668 * t1174)
+                        + (t481_lambda * ((t665 * t1174) - (t663 * t1163))),
+                    (t321 * t1303)
+                        - (mu0 * t162_sq * t361_inv * (t293_rsqrt * t293_rsqrt)),
+                    (k244 * t1259 * t1416) - (t231_select * t1093 * t1096),
+                    (t1303 * t1469) + (t668 * t1467)
+                        + (t481_lambda * ((t665 * t1467) - (t293_rsqrt * t1469))),
+                    (k265 * t1095 * t1519) + (t668 * t1518)
+                        + (t481_lambda * ((k264 * t292_inv * t1519) + (t665 * t1518))),
+                    t1197 * (t668 + (k96 * t1203)),
+                    t1225 * ((k216_sq_mu0 * t1203) - (mu0 * t667)),
+                    t634 * ((k224 * t1259) - (k223 * t1096)),
+                    t171_sq * ((k233 * t1259) - (k232 * t1096)),
+                )
+            } else {
+                (
+                    1.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                )
+            };
+            let t670: f64 = t483_dugoff_saturation * t484;
+            let t699: f64 = t178 * t483_dugoff_saturation;
+            let t700: f64 = t294 * t699;
+            let t967: f64 = t159_fz_rr * t483_dugoff_saturation;
+            let t975: f64 = t699 * t973;
+            let t976: f64 = t295 * t483_dugoff_saturation;
+            let t1472: f64 = speed_guard * t10;
+            let t1595: f64 = t835 - t834;
+            let t1597: f64 = t840 - t393;
+            (
+                -(t434_dugoff_saturation * t436),
+                t262 * t438,
+                -(t313_dugoff_saturation * t450),
+                t273 * t341,
+                -(t465_dugoff_saturation * t467),
+                t465_dugoff_saturation * t469,
+                -(t483_dugoff_saturation * t485),
+                t483_dugoff_saturation * t487,
+                -(t436 * t1284_select),
+                -(t450 * t1290_select),
+                -(t467 * t1297_select),
+                -(t485 * t1304_select),
+                t410 * t1284_select,
+                t411 * t1290_select,
+                t469 * t1297_select,
+                t487 * t1304_select,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                t410 * t1405_select,
+                t411 * t1409_select,
+                t469 * t1413_select,
+                t487 * t1417_select,
+                -(t497 * t542) - (t436 * t540_select),
+                -(t544 * t582) - (t450 * t581_select),
+                -(t584 * t626) - (t467 * t625_select),
+                -(t628 * t670) - (t485 * t669_select),
+                (t502 * t677) + (t410 * t540_select),
+                (t549 * t684) + (t411 * t581_select),
+                (t589 * t692) + (t469 * t625_select),
+                (t633 * t700) + (t487 * t669_select),
+                -(t542 * t701) - (t436 * t713_select),
+                -(t582 * t714) - (t450 * t726_select),
+                (t677 * t705) + (t410 * t713_select),
+                (t684 * t718) + (t411 * t726_select),
+                -(t626 * t727) - (t467 * t739_select),
+                -(t670 * t740) - (t485 * t752_select),
+                (t692 * t731) + (t469 * t739_select),
+                (t700 * t744) + (t487 * t752_select),
+                -(t753 * t780) - (t542 * t754) - (t436 * t1578_select),
+                -(t753 * t802) - (t582 * t781) - (t450 * t1587_select),
+                -(t626 * t803) - (t467 * t815_select),
+                -(t670 * t816) - (t485 * t828_select),
+                (t753 * t1595) - (t759 * t833) + (t677 * t758) + (t410 * t1578_select),
+                (t753 * t1597) - (t392 * t759) + (t684 * t785) + (t411 * t1587_select),
+                (t692 * t807) + (t469 * t815_select),
+                (t700 * t820) + (t487 * t828_select),
+                -(t542 * t841) - (t436 * t853_select),
+                -(t582 * t854) - (t450 * t866_select),
+                -(t626 * t867) - (t467 * t884_select),
+                -(t670 * t885) - (t485 * t901_select),
+                (t677 * t845) + (t410 * t853_select),
+                (t684 * t858) + (t411 * t866_select),
+                (t691 * t902) + (t692 * t871) + (t469 * t884_select),
+                (t699 * t905) + (t700 * t889) + (t487 * t901_select),
+                (k168 * t759 * t779) - (t436 * t1638_select),
+                (k169 * t759 * t801) - (t450 * t1647_select),
+                (t759 * ((0.5 * t834) - (0.5 * t835))) - (0.5 * t753 * t833)
+                    + (t410 * t1638_select),
+                (0.5 * t392 * t753) + (t759 * ((0.5 * t840) - (0.5 * t393)))
+                    + (t411 * t1647_select),
+                (k168 * t945 * t949) - (t467 * t948_select),
+                (k169 * t963 * t967) - (t485 * t966_select),
+                (0.5 * t968 * t971) - (0.5 * t945 * t972) + (t469 * t948_select),
+                (0.5 * t963 * t976) - (0.5 * t974 * t975) + (t487 * t966_select),
+                -(t542 * t977) - (t436 * t989_select),
+                -(t582 * t990) - (t450 * t1002_select),
+                -(t626 * t1003) - (t467 * t1015_select),
+                -(t670 * t1016) - (t485 * t1028_select),
+                (t677 * t981) + (t410 * t989_select),
+                (t684 * t994) + (t411 * t1002_select),
+                (t692 * t1007) + (t469 * t1015_select),
+                (t700 * t1020) + (t487 * t1028_select),
+                (omega_fl * t780) + (t209 * t434_dugoff_saturation * t435 * t505)
+                    - (t436 * t1045_select),
+                (omega_fr * t802) + (t212 * t313_dugoff_saturation * t449 * t552)
+                    - (t450 * t1062_select),
+                (t465_dugoff_saturation
+                    * ((t129_c_slip * t216) + (calspan_cs_fz * t215 * t1080)))
+                    - (t467 * t1079_select),
+                (t483_dugoff_saturation
+                    * ((t160_c_slip * t219) + (calspan_cs_fz * t218 * t1098)))
+                    - (t485 * t1097_select),
+                ((-t210 - t1038) * t1099) + (t410 * t1045_select),
+                ((-t213 - t1055) * t1100) + (t411 * t1062_select),
+                (t972 * (-t216 - t1072)) + (t469 * t1079_select),
+                (t976 * (-t219 - t1090)) + (t487 * t1097_select),
+                -(t780 * t1105) - (t436 * t1720_select),
+                -(t802 * t1115) - (t450 * t1728_select),
+                (t833 * t1107) + (t1105 * t1595) + (t410 * t1720_select),
+                (t392 * t1116) + (t1115 * t1597) + (t411 * t1728_select),
+                -(t542 * t1124) - (t436 * t1136_select),
+                -(t582 * t1137) - (t450 * t1149_select),
+                -(t626 * t1150) - (t467 * t1162_select),
+                -(t670 * t1163) - (t485 * t1175_select),
+                (t677 * t1128) + (t410 * t1136_select),
+                (t684 * t1141) + (t411 * t1149_select),
+                (t692 * t1154) + (t469 * t1162_select),
+                (t700 * t1167) + (t487 * t1175_select),
+                -(t436 * t1760_select),
+                -(t450 * t1764_select),
+                -(t467 * t1768_select),
+                -(t485 * t1772_select),
+                t677 + (t410 * t1760_select),
+                t684 + (t411 * t1764_select),
+                t692 + (t469 * t1768_select),
+                t700 + (t487 * t1772_select),
+                -(t436 * t1782_select),
+                -(t450 * t1784_select),
+                -(t467 * t1786_select),
+                -(t485 * t1788_select),
+                (t220 * t677) + (t410 * t1782_select),
+                (t221 * t684) + (t411 * t1784_select),
+                (t222 * t692) + (t469 * t1786_select),
+                (t223 * t700) + (t487 * t1788_select),
+                -(t436 * t1799_select),
+                -(t450 * t1802_select),
+                -(t467 * t1805_select),
+                -(t485 * t1808_select),
+                (t66_sq * k225 * t677) + (t410 * t1799_select),
+                (t99_sq * k225 * t684) + (t411 * t1802_select),
+                (t131_sq * k225 * t692) + (t469 * t1805_select),
+                (t162_sq * k225 * t700) + (t487 * t1808_select),
+                -(t53 * t779) - (t436 * t1818_select),
+                -(t86 * t801) - (t450 * t1820_select),
+                -(t123_slip_theory_rl * t949) - (t467 * t1822_select),
+                -(t154_slip_theory_rr * t967) - (t485 * t1824_select),
+                t410 * t1818_select,
+                t411 * t1820_select,
+                t469 * t1822_select,
+                t487 * t1824_select,
+                -(t436 * t1405_select),
+                -(t450 * t1409_select),
+                -(t467 * t1413_select),
+                -(t485 * t1417_select),
+                (k249 * t434_dugoff_saturation * t1431) - (t436 * t1433_select),
+                (k249 * t313_dugoff_saturation * t1443) - (t450 * t1445_select),
+                (k249 * t465_dugoff_saturation * t1457) - (t467 * t1459_select),
+                (k249 * t483_dugoff_saturation * t1468) - (t485 * t1470_select),
+                (t184_rsqrt * k250 * t348 * t1099) - (t326 * t438 * t1422)
+                    + (t410 * t1433_select),
+                (t188_rsqrt * k250 * t352 * t1100) - (t340 * t341 * t1434)
+                    + (t411 * t1445_select),
+                (t192_rsqrt * k250 * t356 * t972) - (t971 * t1472)
+                    + (t469 * t1459_select),
+                (t196_rsqrt * k250 * t359 * t976) - (t975 * t1472)
+                    + (t487 * t1470_select),
+                (t53 * t235 * t541) - (t436 * t1484_select),
+                (t86 * t240 * t338) - (t450 * t1496_select),
+                (t123_slip_theory_rl * t245 * t465_dugoff_saturation)
+                    - (t467 * t1508_select),
+                (t154_slip_theory_rr * t250 * t483_dugoff_saturation)
+                    - (t485 * t1520_select),
+                (t234 * t677) + (t410 * t1484_select),
+                (t239 * t684) + (t411 * t1496_select),
+                (t244 * t692) + (t469 * t1508_select),
+                (t249 * t700) + (t487 * t1520_select),
+            )
+        };
+        let t1549: f64 = t1527_select + t1532_select;
+        let t1550: f64 = t1547_select + t1548_select;
+        let t1561: f64 = t1555_select + t1558_select;
+        let t1562: f64 = t1559_select + t1560_select;
+        let t1599: f64 = t1579_select + t1588_select;
+        let t1600: f64 = t1596_select + t1598_select;
+        let t1601: f64 = t1591_select + t1594_select + (t37_cos * t1599)
+            - (t38_sin * t1600);
+        let t1604: f64 = t1602_select + t1603_select + (t38_sin * t1599)
+            + (t37_cos * t1600);
+        let t1625: f64 = t1607_select + t1610_select;
+        let t1626: f64 = t1623_select + t1624_select;
+        let t1627: f64 = t1616_select + t1622_select + (t37_cos * t1625)
+            - (t38_sin * t1626);
+        let t1630: f64 = t1628_select + t1629_select + (t38_sin * t1625)
+            + (t37_cos * t1626);
+        let t1651: f64 = t1639_select + t1648_select;
+        let t1652: f64 = t1649_select + t1650_select;
+        let t1653: f64 = (t37_cos * t1651) - (t38_sin * t1652);
+        let t1654: f64 = (t38_sin * t1651) + (t37_cos * t1652);
+        let t1662: f64 = t1657_select + t1661_select;
+        let t1665: f64 = t1663_select + t1664_select;
+        let t1680: f64 = t1668_select + t1671_select;
+        let t1681: f64 = t1678_select + t1679_select;
+        let t1682: f64 = t1674_select + t1677_select + (t37_cos * t1680)
+            - (t38_sin * t1681);
+        let t1685: f64 = t1683_select + t1684_select + (t38_sin * t1680)
+            + (t37_cos * t1681);
+        let t1708: f64 = t1690_select + t1695_select;
+        let t1709: f64 = t1706_select + t1707_select;
+        let t1710: f64 = t1700_select + t1705_select + (t37_cos * t1708)
+            - (t38_sin * t1709);
+        let t1713: f64 = t1711_select + t1712_select + (t38_sin * t1708)
+            + (t37_cos * t1709);
+        let t1732: f64 = t1721_select + t1729_select;
+        let t1733: f64 = t1730_select + t1731_select;
+        let t1734: f64 = t437_fx_fl + t451_fx_fr;
+        let t1735: f64 = t439_fy_fl + t452_fy_fr;
+        let t1736: f64 = (t1102 * t1734) + (t37_cos * t1732) + (t1103 * t1735)
+            - (t38_sin * t1733);
+        let t1737: f64 = (t38_sin * t1732) - (t1103 * t1734) + (t1102 * t1735)
+            + (t37_cos * t1733);
+        let t1752: f64 = t1740_select + t1743_select;
+        let t1753: f64 = t1750_select + t1751_select;
+        let t1754: f64 = t1746_select + t1749_select + (t37_cos * t1752)
+            - (t38_sin * t1753);
+        let t1757: f64 = t1755_select + t1756_select + (t38_sin * t1752)
+            + (t37_cos * t1753);
+        let t1776: f64 = t1761_select + t1765_select;
+        let t1777: f64 = t1774_select + t1775_select;
+        let t1778: f64 = t1769_select + t1773_select + (t37_cos * t1776)
+            - (t38_sin * t1777);
+        let t1781: f64 = t1779_select + t1780_select + (t38_sin * t1776)
+            + (t37_cos * t1777);
+        let t1792: f64 = t1783_select + t1785_select;
+        let t1793: f64 = t1790_select + t1791_select;
+        let t1794: f64 = t1787_select + t1789_select + (t37_cos * t1792)
+            - (t38_sin * t1793);
+        let t1797: f64 = t1795_select + t1796_select + (t38_sin * t1792)
+            + (t37_cos * t1793);
+        let t1812: f64 = t1800_select + t1803_select;
+        let t1813: f64 = t1810_select + t1811_select;
+        let t1814: f64 = t1806_select + t1809_select + (t37_cos * t1812)
+            - (t38_sin * t1813);
+        let t1817: f64 = t1815_select + t1816_select + (t38_sin * t1812)
+            + (t37_cos * t1813);
+        let t1828: f64 = t1819_select + t1821_select;
+        let t1829: f64 = t1826_select + t1827_select;
+        let t1830: f64 = t1823_select + t1825_select + (t37_cos * t1828)
+            - (t38_sin * t1829);
+        let t1833: f64 = t1831_select + t1832_select + (t38_sin * t1828)
+            + (t37_cos * t1829);
+        let t1834: f64 = t1285_select + t1291_select;
+        let t1835: f64 = t1306_select + t1307_select;
+        let t1836: f64 = t1298_select + t1305_select + (t37_cos * t1834)
+            - (t38_sin * t1835);
+        let t1837: f64 = t1308_select + t1309_select + (t38_sin * t1834)
+            + (t37_cos * t1835);
+        let t1838: f64 = t1317_select + t1325_select;
+        let t1839: f64 = t1344_select + t1347_select;
+        let t1840: f64 = t1333_select + t1341_select + (t37_cos * t1838)
+            - (t38_sin * t1839);
+        let t1841: f64 = t1350_select + t1353_select + (t38_sin * t1838)
+            + (t37_cos * t1839);
+        let t1842: f64 = t1356_select + t1359_select;
+        let t1843: f64 = t1367_select + t1369_select;
+        let t1844: f64 = t1362_select + t1365_select + (t37_cos * t1842)
+            - (t38_sin * t1843);
+        let t1845: f64 = t1371_select + t1373_select + (t38_sin * t1842)
+            + (t37_cos * t1843);
+        let t1846: f64 = t1374_select + t1375_select;
+        let t1847: f64 = t1378_select + t1379_select;
+        let t1848: f64 = t1376_select + t1377_select + (t37_cos * t1846)
+            - (t38_sin * t1847);
+        let t1849: f64 = t1380_select + t1381_select + (t38_sin * t1846)
+            + (t37_cos * t1847);
+        let t1850: f64 = t1382_select + t1383_select;
+        let t1851: f64 = t1386_select + t1387_select;
+        let t1852: f64 = t1384_select + t1385_select + (t37_cos * t1850)
+            - (t38_sin * t1851);
+        let t1853: f64 = t1388_select + t1389_select + (t38_sin * t1850)
+            + (t37_cos * t1851);
+        let t1854: f64 = t1391_select + t1393_select;
+        let t1855: f64 = t1398_select + t1399_select;
+        let t1856: f64 = t1395_select + t1397_select + (t37_cos * t1854)
+            - (t38_sin * t1855);
+        let t1857: f64 = t1400_select + t1401_select + (t38_sin * t1854)
+            + (t37_cos * t1855);
+        let t1862: f64 = t1858_select + t1859_select;
+        let t1863: f64 = t1418_select + t1419_select;
+        let t1864: f64 = t1860_select + t1861_select + (t37_cos * t1862)
+            - (t38_sin * t1863);
+        let t1865: f64 = t1420_select + t1421_select + (t38_sin * t1862)
+            + (t37_cos * t1863);
+        let t1880: f64 = t1868_select + t1871_select;
+        let t1881: f64 = t1878_select + t1879_select;
+        let t1882: f64 = t1874_select + t1877_select - (vx * (1.0 / t179_sqrt) * k251)
+            + (t37_cos * t1880) - (t38_sin * t1881);
+        let t1885: f64 = t1883_select + t1884_select + (t38_sin * t1880)
+            + (t37_cos * t1881);
+        let t1900: f64 = t1888_select + t1891_select;
+        let t1901: f64 = t1898_select + t1899_select;
+        let t1902: f64 = t1894_select + t1897_select + (t37_cos * t1900)
+            - (t38_sin * t1901);
+        let t1905: f64 = t1903_select + t1904_select + (t38_sin * t1900)
+            + (t37_cos * t1901);
+        let t1906: f64 = t470_fy_rl + t488_fy_rr + (t38_sin * t1734) + (t37_cos * t1735)
+            + (t3 * k50);
+        let t1907: f64 = t468_fx_rl + t486_fx_rr - (drag * t489) + (t37_cos * t1734)
+            - (t38_sin * t1735) - (t4 * k50);
+        let t1908: f64 = t4 + t1539_select + t1546_select + (t37_cos * t1549)
+            - (t38_sin * t1550);
+        let t1909: f64 = t1551_select - t3 + t1552_select + (t38_sin * t1549)
+            + (t37_cos * t1550);
+        let t1910: f64 = t416 + (t37_cos * t1561) - (t38_sin * t1562);
+        let t1911: f64 = t417 + (t38_sin * t1561) + (t37_cos * t1562);
+        let t1912: f64 = t416 + t1565_select + t1568_select;
+        let t1913: f64 = t417 + t1569_select + t1570_select;
+        let t1914: f64 = k271 * t1906;
+        let t1915: f64 = k271 * t1907;
+        let t1916: f64 = k273 * t1907;
+        let t1917: f64 = k275 * t1906;
+        let t1918: f64 = (-2.0) * t1917;
+        res[63] = -t1101;
+        res[84] = (k52_inv * t1909) - (k270_inv * t1906);
+        res[85] = (k52_inv * t1911) + t1914;
+        res[86] = t1914 + (k52_inv * t1913);
+        res[90] = k52_inv * t1604;
+        res[91] = k52_inv * t1630;
+        res[92] = k52_inv * t1654;
+        res[93] = k52_inv * t1665;
+        res[102] = k52_inv * t1685;
+        res[103] = k52_inv * t1713;
+        res[105] = k52_inv * t1737;
+        res[106] = k52_inv * t1757;
+        res[110] = k52_inv * t1781;
+        res[111] = k52_inv * t1797;
+        res[112] = k52_inv * t1817;
+        res[113] = k52_inv * t1833;
+        res[114] = k52_inv * t1837;
+        res[115] = k52_inv * t1841;
+        res[116] = k52_inv * t1845;
+        res[117] = k52_inv * t1849;
+        res[118] = k52_inv * t1853;
+        res[119] = k52_inv * t1857;
+        res[120] = k52_inv * t1865;
+        res[122] = k52_inv * t1885;
+        res[123] = k52_inv * t1905;
+        res[126] = (k52_inv * t1908) - (k270_inv * t1907);
+        res[127] = (k52_inv * t1910) + t1915;
+        res[128] = t1915 + (k52_inv * t1912);
+        res[132] = k52_inv * t1601;
+        res[133] = k52_inv * t1627;
+        res[134] = k52_inv * t1653;
+        res[135] = k52_inv * t1662;
+        res[144] = k52_inv * t1682;
+        res[145] = k52_inv * t1710;
+        res[147] = k52_inv * t1736;
+        res[148] = k52_inv * t1754;
+        res[151] = -(k52_inv * t489);
+        res[152] = k52_inv * t1778;
+        res[153] = k52_inv * t1794;
+        res[154] = k52_inv * t1814;
+        res[155] = k52_inv * t1830;
+        res[156] = k52_inv * t1836;
+        res[157] = k52_inv * t1840;
+        res[158] = k52_inv * t1844;
+        res[159] = k52_inv * t1848;
+        res[160] = k52_inv * t1852;
+        res[161] = k52_inv * t1856;
+        res[162] = k52_inv * t1864;
+        res[164] = k52_inv * t1882;
+        res[165] = k52_inv * t1902;
+        res[336] = t497;
+        res[337] = t701;
+        res[342] = t754;
+        res[343] = t841;
+        res[354] = t977;
+        res[358] = t1124;
+        res[375] = t180_rsqrt * k252;
+        res[378] = t544;
+        res[379] = t714;
+        res[384] = t781;
+        res[385] = t854;
+        res[396] = t990;
+        res[400] = t1137;
+        res[417] = t181_rsqrt * k252;
+        res[420] = t584;
+        res[422] = t727;
+        res[426] = t803;
+        res[427] = t867;
+        res[438] = t1003;
+        res[442] = t1150;
+        res[459] = t182_rsqrt * k252;
+        res[462] = t628;
+        res[464] = t740;
+        res[468] = t816;
+        res[469] = t885;
+        res[480] = t1016;
+        res[484] = t1163;
+        res[501] = t183_rsqrt * k252;
+        res[504] = -(k118_inv_ms
+            * (-t28 - t29 + t24 + t25 - t30 - t31 + t26 + t27 + (theta * k24)
+                + (theta_dot * k25)));
+        res[510] = k51_inv_ms * ((theta * k124) + (theta_dot * k125));
+        res[511] = k51_inv_ms * ((theta * k141) + (theta_dot * k142));
+        res[517] = k51_inv_ms * (zu_fl + zu_fr + t32 + (theta * k190));
+        res[518] = k51_inv_ms * (zu_rl + zu_rr + t32 + (theta * k95));
+        res[519] = k51_inv_ms * (zu_fl_dot + zu_fr_dot + t33 + (theta_dot * k190));
+        res[520] = k51_inv_ms * (zu_rl_dot + zu_rr_dot + t33 + (theta_dot * k95));
+        res[546] = k54_inv_iyy * ((hs * t4) + (t1907 * (k272 - k108)) - (k53 * t1908));
+        res[547] = k54_inv_iyy * (t1916 - (k53 * t1910));
+        res[548] = k54_inv_iyy * (t1916 - (k53 * t1912));
+        res[550] = -(k122_inv_iyy
+            * ((k26 * t296) - (k27 * t297) + (k28 * t298) - (k29 * t299) + (theta * k30)
+                + (theta_dot * k31) + (t4 * k46) - (k53 * t1907)));
+        res[552] = k54_inv_iyy
+            * (t28 + t29 + t30 + t31 + (theta * k126) + (theta_dot * k127)
+                - (k53 * t1601));
+        res[553] = k54_inv_iyy
+            * (t24 + t25 + t26 + t27 + (theta * k143) + (theta_dot * k144)
+                - (k53 * t1627));
+        res[554] = -(k88 * t1653);
+        res[555] = -(k88 * t1662);
+        res[556] = k54_inv_iyy * ((ms * t4) - (k178 * t1907));
+        res[559] = k54_inv_iyy * ((a * t296) + (theta * k191));
+        res[560] = k54_inv_iyy * ((theta * k193) - (b * t297));
+        res[561] = k54_inv_iyy * ((a * t298) + (theta_dot * k191));
+        res[562] = k54_inv_iyy * ((theta_dot * k193) - (b * t299));
+        res[564] = -(k88 * t1682);
+        res[565] = -(k88 * t1710);
+        res[567] = -(k88 * t1736);
+        res[568] = -(k88 * t1754);
+        res[571] = k88 * t489;
+        res[572] = -(k88 * t1778);
+        res[573] = -(k88 * t1794);
+        res[574] = -(k88 * t1814);
+        res[575] = -(k88 * t1830);
+        res[576] = -(k88 * t1836);
+        res[577] = -(k88 * t1840);
+        res[578] = -(k88 * t1844);
+        res[579] = -(k88 * t1848);
+        res[580] = -(k88 * t1852);
+        res[581] = -(k88 * t1856);
+        res[582] = -(k88 * t1864);
+        res[584] = -(k88 * t1882);
+        res[585] = -(k88 * t1902);
+        res[588] = k60_inv_ixx
+            * ((phi * k109) + (t3 * k110_hphi) + (k274 * t1906) + (k59 * t1909) - t1917);
+        res[589] = k60_inv_ixx * ((k59 * t1911) + t1918);
+        res[590] = k60_inv_ixx * (t1918 + (k59 * t1913));
+        res[591] = -(k121_inv_ixx
+            * ((t16 * k32) + (t18 * k33) + (t20 * k34) + (t22 * k35) + (t17 * k36)
+                + (t19 * k37) + (t21 * k38) + (t23 * k39) + (t2 * k40) + (phi * k41)
+                + (phi_dot * k42) + (t3 * k47) + (k59 * t1906)));
+        res[594] = k60_inv_ixx
+            * ((phi * k128) + (t3 * k129) + (k130 * t1906) + (k59 * t1604));
+        res[595] = k60_inv_ixx
+            * ((phi * k145) + (t3 * k146) + (k147 * t1906) + (k59 * t1630));
+        res[596] = k60_inv_ixx
+            * ((t16 * k156) - (t2 * k43) + (t18 * k157) + (t17 * k158) + (t19 * k159)
+                - (phi * k160) - (phi_dot * k161) + (k59 * t1654));
+        res[597] = k60_inv_ixx
+            * ((t20 * k170) + (t22 * k171) + (t21 * k172) + (t23 * k173) - (phi * k174)
+                - (phi_dot * k175) + (k59 * t1665));
+        res[598] = k60_inv_ixx * ((ms * t3) + (phi * k179) + (k178 * t1906));
+        res[599] = k60_inv_ixx * (-(phi * k180) - (t3 * k181) - (k182 * t1906));
+        res[600] = k60_inv_ixx * (-(phi * k185) - (t3 * k186) - (k187 * t1906));
+        res[601] = k60_inv_ixx * ((t16 * k2_y_fr) + (t18 * k1_y_fl) + (phi * k192));
+        res[602] = k60_inv_ixx * ((t20 * k4_y_rr) + (t22 * k3_y_rl) + (phi * k194));
+        res[603] = k60_inv_ixx * ((t17 * k2_y_fr) + (t19 * k1_y_fl) + (phi_dot * k192));
+        res[604] = k60_inv_ixx * ((t21 * k4_y_rr) + (t23 * k3_y_rl) + (phi_dot * k194));
+        res[605] = k60_inv_ixx * ((t2 * k5_inv_tf) - phi);
+        res[606] = k89 * t1685;
+        res[607] = k89 * t1713;
+        res[609] = k89 * t1737;
+        res[610] = k60_inv_ixx * ((phi * k201) + (k59 * t1757));
+        res[614] = k89 * t1781;
+        res[615] = k89 * t1797;
+        res[616] = k89 * t1817;
+        res[617] = k89 * t1833;
+        res[618] = k89 * t1837;
+        res[619] = k89 * t1841;
+        res[620] = k89 * t1845;
+        res[621] = k89 * t1849;
+        res[622] = k89 * t1853;
+        res[623] = k89 * t1857;
+        res[624] = k89 * t1865;
+        res[626] = k89 * t1885;
+        res[627] = k89 * t1905;
+        res[629] = phi * k269;
+        res[636] = -t1;
+        res[638] = t34;
+        res[678] = -t1;
+        res[680] = t35;
+        res[721] = t1;
+        res[723] = t34;
+        res[763] = t1;
+        res[765] = t35;
+        Ok(())
+    }
 }
 #[automatically_derived]
 #[allow(non_snake_case, unused_parens, clippy::all)]
@@ -3645,28 +11760,27 @@ impl Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
         let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
-        let k22: f64 = self.invariants.k22;
-        let k26: f64 = self.invariants.k26;
-        let k33: f64 = self.invariants.k33;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k22_inv_spin_guard: f64 = self.invariants.k22_inv_spin_guard;
+        let k23: f64 = self.invariants.k23;
+        let k27: f64 = self.invariants.k27;
         let k34: f64 = self.invariants.k34;
-        let k42: f64 = self.invariants.k42;
+        let k35: f64 = self.invariants.k35;
         let k43: f64 = self.invariants.k43;
         let k44: f64 = self.invariants.k44;
         let k45: f64 = self.invariants.k45;
@@ -3674,18 +11788,18 @@ impl Hmmwv14Published {
         let k47: f64 = self.invariants.k47;
         let k48: f64 = self.invariants.k48;
         let k49: f64 = self.invariants.k49;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
-        let k62: f64 = self.invariants.k62;
+        let k50: f64 = self.invariants.k50;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_mur: f64 = self.invariants.k56_inv_mur;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_muf: f64 = self.invariants.k58_inv_muf;
+        let k59: f64 = self.invariants.k59;
+        let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
+        let k61_inv_iw: f64 = self.invariants.k61_inv_iw;
+        let k62_inv_izz: f64 = self.invariants.k62_inv_izz;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
@@ -3727,44 +11841,45 @@ impl Hmmwv14Published {
         let k101: f64 = self.invariants.k101;
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
-        let k107: f64 = self.invariants.k107;
-        let k108: f64 = self.invariants.k108;
-        let k109: f64 = self.invariants.k109;
-        let k110: f64 = self.invariants.k110;
-        let k111: f64 = self.invariants.k111;
-        let k112: f64 = self.invariants.k112;
-        let k113: f64 = self.invariants.k113;
-        let k114: f64 = self.invariants.k114;
-        let k115: f64 = self.invariants.k115;
-        let k116: f64 = self.invariants.k116;
-        let k117: f64 = self.invariants.k117;
-        let k118: f64 = self.invariants.k118;
-        let k119: f64 = self.invariants.k119;
-        let k120: f64 = self.invariants.k120;
-        let k121: f64 = self.invariants.k121;
-        let k122: f64 = self.invariants.k122;
-        let k123: f64 = self.invariants.k123;
-        let k124: f64 = self.invariants.k124;
-        let k125: f64 = self.invariants.k125;
-        let k126: f64 = self.invariants.k126;
-        let k127: f64 = self.invariants.k127;
-        let k128: f64 = self.invariants.k128;
-        let k129: f64 = self.invariants.k129;
-        let k130: f64 = self.invariants.k130;
-        let k131: f64 = self.invariants.k131;
-        let k132: f64 = self.invariants.k132;
-        let k133: f64 = self.invariants.k133;
-        let k134: f64 = self.invariants.k134;
-        let k135: f64 = self.invariants.k135;
-        let k136: f64 = self.invariants.k136;
-        let k137: f64 = self.invariants.k137;
-        let k138: f64 = self.invariants.k138;
-        let k139: f64 = self.invariants.k139;
-        let k140: f64 = self.invariants.k140;
-        let k141: f64 = self.invariants.k141;
-        let k142: f64 = self.invariants.k142;
-        let k143: f64 = self.invariants.k143;
-        let k144: f64 = self.invariants.k144;
+        let k104: f64 = self.invariants.k104;
+        let k276: f64 = self.invariants.k276;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
+        let k279: f64 = self.invariants.k279;
+        let k280: f64 = self.invariants.k280;
+        let k281: f64 = self.invariants.k281;
+        let k282: f64 = self.invariants.k282;
+        let k283: f64 = self.invariants.k283;
+        let k284: f64 = self.invariants.k284;
+        let k285: f64 = self.invariants.k285;
+        let k286: f64 = self.invariants.k286;
+        let k287: f64 = self.invariants.k287;
+        let k288: f64 = self.invariants.k288;
+        let k289: f64 = self.invariants.k289;
+        let k290: f64 = self.invariants.k290;
+        let k291: f64 = self.invariants.k291;
+        let k292: f64 = self.invariants.k292;
+        let k293: f64 = self.invariants.k293;
+        let k294: f64 = self.invariants.k294;
+        let k295: f64 = self.invariants.k295;
+        let k296: f64 = self.invariants.k296;
+        let k297: f64 = self.invariants.k297;
+        let k298: f64 = self.invariants.k298;
+        let k299: f64 = self.invariants.k299;
+        let k300: f64 = self.invariants.k300;
+        let k301: f64 = self.invariants.k301;
+        let k302: f64 = self.invariants.k302;
+        let k303: f64 = self.invariants.k303;
+        let k304: f64 = self.invariants.k304;
+        let k305: f64 = self.invariants.k305;
+        let k306: f64 = self.invariants.k306;
+        let k307: f64 = self.invariants.k307;
+        let k308: f64 = self.invariants.k308;
+        let k309: f64 = self.invariants.k309;
+        let k310: f64 = self.invariants.k310;
+        let k311: f64 = self.invariants.k311;
+        let k312: f64 = self.invariants.k312;
+        let k313: f64 = self.invariants.k313;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -3816,23 +11931,23 @@ impl Hmmwv14Published {
         let t27: f64 = -(t2 * t14_cos);
         let t28: f64 = (t15_sin * t16) + t27;
         let t29_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t19_vwx_fl * t19_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t19_vwx_fl * t19_vwx_fl) + k6_sq_speed_guard);
         let t30: f64 = t17 - (re * omega_fl) + t18;
         let t31: f64 = t29_rsqrt * t30;
         let t32_slip_fl: f64 = ::vehicle::math::min(slip_max, t31);
         let t33_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
         );
-        let t34_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t33_sqrt));
-        let t36_fz_raw_fl: f64 = (kt * t4) + k8_fz0_fl;
+        let t34_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t33_sqrt));
+        let t36_fz_raw_fl: f64 = (kt * t4) + k9_fz0_fl;
         let t37_sqrt: f64 = ::vehicle::math::sqrt(
-            (t36_fz_raw_fl * t36_fz_raw_fl) + k9_sq_force_guard,
+            (t36_fz_raw_fl * t36_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t38_fz_fl: f64 = (t4 * k10) + (0.5 * t37_sqrt) + k11;
+        let t38_fz_fl: f64 = (t4 * k11) + (0.5 * t37_sqrt) + k12;
         let t39_c_slip: f64 = calspan_cs_fz * t38_fz_fl;
         let t40: f64 = calspan_a1 * t38_fz_fl;
         let t41_sq: f64 = t38_fz_fl * t38_fz_fl;
-        let t42: f64 = -(t41_sq * k12);
+        let t42: f64 = -(t41_sq * k13);
         let t43_cornering_stiffness: f64 = calspan_a0 + t40 + t42;
         let t44_sq: f64 = t28 * t28;
         let t45_inv: f64 = t29_rsqrt * t29_rsqrt;
@@ -3842,23 +11957,23 @@ impl Hmmwv14Published {
         let t51_sq: f64 = t32_slip_fl * t32_slip_fl;
         let t59: f64 = (t15_sin * t20) + t27;
         let t60_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t22_vwx_fr * t22_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t22_vwx_fr * t22_vwx_fr));
         let t61: f64 = t18 - (re * omega_fr) + t21;
         let t62: f64 = t60_rsqrt * t61;
         let t63_slip_fr: f64 = ::vehicle::math::min(slip_max, t62);
         let t64_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
         );
-        let t65_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t64_sqrt));
-        let t67_fz_raw_fr: f64 = (kt * t5) + k8_fz0_fl;
+        let t65_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t64_sqrt));
+        let t67_fz_raw_fr: f64 = (kt * t5) + k9_fz0_fl;
         let t68_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
+            k10_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
         );
-        let t69_fz_fr: f64 = k11 + (t5 * k10) + (0.5 * t68_sqrt);
+        let t69_fz_fr: f64 = k12 + (t5 * k11) + (0.5 * t68_sqrt);
         let t70_c_slip: f64 = calspan_cs_fz * t69_fz_fr;
         let t71: f64 = calspan_a1 * t69_fz_fr;
         let t72_sq: f64 = t69_fz_fr * t69_fz_fr;
-        let t73: f64 = -(k12 * t72_sq);
+        let t73: f64 = -(k13 * t72_sq);
         let t74_cornering_stiffness: f64 = calspan_a0 + t71 + t73;
         let t75_sq: f64 = t59 * t59;
         let t76_inv: f64 = t60_rsqrt * t60_rsqrt;
@@ -3867,22 +11982,22 @@ impl Hmmwv14Published {
         let t81: f64 = t75_sq * t76_inv;
         let t82_sq: f64 = t63_slip_fr * t63_slip_fr;
         let t90_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t25_vwx_rl * t25_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t25_vwx_rl * t25_vwx_rl));
         let t91: f64 = vx - (re * omega_rl) + t24;
         let t92: f64 = t90_rsqrt * t91;
         let t93_slip_rl: f64 = ::vehicle::math::min(slip_max, t92);
         let t94_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
         );
-        let t95_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t94_sqrt));
-        let t97_fz_raw_rl: f64 = (kt * t7) + k19_fz0_rl;
+        let t95_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t94_sqrt));
+        let t97_fz_raw_rl: f64 = (kt * t7) + k20_fz0_rl;
         let t98_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t97_fz_raw_rl * t97_fz_raw_rl),
+            k10_sq_force_guard + (t97_fz_raw_rl * t97_fz_raw_rl),
         );
-        let t99_fz_rl: f64 = (t7 * k10) + (0.5 * t98_sqrt) + k20;
+        let t99_fz_rl: f64 = (t7 * k11) + (0.5 * t98_sqrt) + k21;
         let t101: f64 = calspan_a1 * t99_fz_rl;
         let t102_sq: f64 = t99_fz_rl * t99_fz_rl;
-        let t103: f64 = -(k12 * t102_sq);
+        let t103: f64 = -(k13 * t102_sq);
         let t104_cornering_stiffness: f64 = calspan_a0 + t101 + t103;
         let t105_inv: f64 = t90_rsqrt * t90_rsqrt;
         let t106_sq: f64 = t104_cornering_stiffness * t104_cornering_stiffness;
@@ -3890,33 +12005,33 @@ impl Hmmwv14Published {
         let t110: f64 = t8_sq * t105_inv;
         let t111_sq: f64 = t93_slip_rl * t93_slip_rl;
         let t119_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t26_vwx_rr * t26_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t26_vwx_rr * t26_vwx_rr));
         let t120: f64 = vx - (re * omega_rr) + t23;
         let t121: f64 = t119_rsqrt * t120;
         let t122_slip_rr: f64 = ::vehicle::math::min(slip_max, t121);
         let t123_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
         );
-        let t124_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t123_sqrt));
-        let t126_fz_raw_rr: f64 = (kt * t9) + k19_fz0_rl;
+        let t124_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t123_sqrt));
+        let t126_fz_raw_rr: f64 = (kt * t9) + k20_fz0_rl;
         let t127_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t126_fz_raw_rr * t126_fz_raw_rr),
+            k10_sq_force_guard + (t126_fz_raw_rr * t126_fz_raw_rr),
         );
-        let t128_fz_rr: f64 = k20 + (t9 * k10) + (0.5 * t127_sqrt);
+        let t128_fz_rr: f64 = k21 + (t9 * k11) + (0.5 * t127_sqrt);
         let t130: f64 = calspan_a1 * t128_fz_rr;
         let t131_sq: f64 = t128_fz_rr * t128_fz_rr;
-        let t132: f64 = -(k12 * t131_sq);
+        let t132: f64 = -(k13 * t131_sq);
         let t133_cornering_stiffness: f64 = calspan_a0 + t130 + t132;
         let t134_inv: f64 = t119_rsqrt * t119_rsqrt;
         let t135_sq: f64 = t133_cornering_stiffness * t133_cornering_stiffness;
         let t137_inv: f64 = t124_inv * t124_inv;
         let t139: f64 = t8_sq * t134_inv;
         let t140_sq: f64 = t122_slip_rr * t122_slip_rr;
-        let t148_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
-        let t149_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
-        let t150_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
-        let t151_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
-        let t152_sqrt: f64 = ::vehicle::math::sqrt(t10_sq_vx + k5_sq_speed_guard);
+        let t148_tanh: f64 = ::vehicle::math::tanh(omega_fl * k22_inv_spin_guard);
+        let t149_tanh: f64 = ::vehicle::math::tanh(omega_fr * k22_inv_spin_guard);
+        let t150_tanh: f64 = ::vehicle::math::tanh(omega_rl * k22_inv_spin_guard);
+        let t151_tanh: f64 = ::vehicle::math::tanh(omega_rr * k22_inv_spin_guard);
+        let t152_sqrt: f64 = ::vehicle::math::sqrt(t10_sq_vx + k6_sq_speed_guard);
         let t153: f64 = a * t15_sin;
         let t154: f64 = (t14_cos * k2_y_fr) + t153;
         let t155: f64 = t15_sin * k1_y_fl;
@@ -3925,67 +12040,67 @@ impl Hmmwv14Published {
         let t158: f64 = t153 + (t14_cos * k1_y_fl);
         let t159: f64 = t15_sin * k2_y_fr;
         let t160: f64 = t156 + t159;
-        let t161: f64 = k62 + (t36_fz_raw_fl * (1.0 / t37_sqrt) * k62);
+        let t161: f64 = k63 + (t36_fz_raw_fl * (1.0 / t37_sqrt) * k63);
         let t162: f64 = calspan_cs_fz * t161;
         let t163: f64 = calspan_a1 * t161;
-        let t164: f64 = k62 + (t67_fz_raw_fr * k62 * (1.0 / t68_sqrt));
+        let t164: f64 = k63 + (t67_fz_raw_fr * k63 * (1.0 / t68_sqrt));
         let t165: f64 = calspan_cs_fz * t164;
         let t166: f64 = calspan_a1 * t164;
-        let t167: f64 = k62 + (t97_fz_raw_rl * k62 * (1.0 / t98_sqrt));
+        let t167: f64 = k63 + (t97_fz_raw_rl * k63 * (1.0 / t98_sqrt));
         let t169: f64 = calspan_a1 * t167;
-        let t170: f64 = k62 + (t126_fz_raw_rr * k62 * (1.0 / t127_sqrt));
+        let t170: f64 = k63 + (t126_fz_raw_rr * k63 * (1.0 / t127_sqrt));
         let t172: f64 = calspan_a1 * t170;
-        let t174: f64 = k7 + (omega_fl * (1.0 / t33_sqrt) * k79);
-        let t177: f64 = k7 + (omega_fr * k79 * (1.0 / t64_sqrt));
-        let t180: f64 = k7 + (omega_rl * k79 * (1.0 / t94_sqrt));
-        let t183: f64 = k7 + (omega_rr * k79 * (1.0 / t123_sqrt));
-        let t185: f64 = r * k47;
-        let t186: f64 = r * k48;
+        let t174: f64 = k8 + (omega_fl * (1.0 / t33_sqrt) * k80);
+        let t177: f64 = k8 + (omega_fr * k80 * (1.0 / t64_sqrt));
+        let t180: f64 = k8 + (omega_rl * k80 * (1.0 / t94_sqrt));
+        let t183: f64 = k8 + (omega_rr * k80 * (1.0 / t123_sqrt));
+        let t185: f64 = r * k48;
+        let t186: f64 = r * k49;
         let t187_pow: f64 = t90_rsqrt * t90_rsqrt * t90_rsqrt;
         let t188_pow: f64 = t119_rsqrt * t119_rsqrt * t119_rsqrt;
-        let t189: f64 = r * k49;
-        let t190: f64 = (2.0 * vy) + (r * k94);
-        let t191: f64 = vx * k47;
-        let t192: f64 = vx * k48;
+        let t189: f64 = r * k50;
+        let t190: f64 = (2.0 * vy) + (r * k95);
+        let t191: f64 = vx * k48;
+        let t192: f64 = vx * k49;
         let t193: f64 = t46_sq * t50;
         let t199: f64 = t77_sq * t81;
-        let t200: f64 = k13_sq_calspan_cs_fz * t72_sq;
-        let t207: f64 = k13_sq_calspan_cs_fz * t102_sq;
-        let t212: f64 = k13_sq_calspan_cs_fz * t131_sq;
+        let t200: f64 = k14_sq_calspan_cs_fz * t72_sq;
+        let t207: f64 = k14_sq_calspan_cs_fz * t102_sq;
+        let t212: f64 = k14_sq_calspan_cs_fz * t131_sq;
         let t217: f64 = t11 - t3;
         let t249: f64 = t105_inv * t106_sq;
         let t250: f64 = t8_sq * t249;
         let t269: f64 = t134_inv * t135_sq;
         let t270: f64 = t8_sq * t269;
         let t289: f64 = t38_fz_fl * t161;
-        let t290: f64 = k63 * t289;
+        let t290: f64 = k64 * t289;
         let t291: f64 = t163 + t290;
         let t292: f64 = 2.0 * t43_cornering_stiffness * t50 * t291;
-        let t293: f64 = k64 * t289;
+        let t293: f64 = k65 * t289;
         let t329: f64 = t28 * t43_cornering_stiffness;
         let t330: f64 = t29_rsqrt * t329;
         let t331: f64 = (t28 * t29_rsqrt) * t291;
         let t337: f64 = t69_fz_fr * t164;
-        let t338: f64 = k63 * t337;
+        let t338: f64 = k64 * t337;
         let t339: f64 = t166 + t338;
         let t340: f64 = 2.0 * t74_cornering_stiffness * t81 * t339;
-        let t341: f64 = k64 * t337;
+        let t341: f64 = k65 * t337;
         let t377: f64 = t59 * t74_cornering_stiffness;
         let t378: f64 = t60_rsqrt * t377;
         let t379: f64 = (t59 * t60_rsqrt) * t339;
         let t385: f64 = t99_fz_rl * t167;
-        let t386: f64 = k63 * t385;
+        let t386: f64 = k64 * t385;
         let t387: f64 = t169 + t386;
         let t388: f64 = 2.0 * t104_cornering_stiffness * t110 * t387;
-        let t389: f64 = k64 * t385;
+        let t389: f64 = k65 * t385;
         let t425: f64 = t6 * t104_cornering_stiffness;
         let t426: f64 = t90_rsqrt * t425;
         let t427: f64 = (t6 * t90_rsqrt) * t387;
         let t433: f64 = t128_fz_rr * t170;
-        let t434: f64 = k63 * t433;
+        let t434: f64 = k64 * t433;
         let t435: f64 = t172 + t434;
         let t436: f64 = 2.0 * t133_cornering_stiffness * t139 * t435;
-        let t437: f64 = k64 * t433;
+        let t437: f64 = k65 * t433;
         let t473: f64 = t6 * t133_cornering_stiffness;
         let t474: f64 = t119_rsqrt * t473;
         let t475: f64 = (t6 * t119_rsqrt) * t435;
@@ -4006,7 +12121,7 @@ impl Hmmwv14Published {
         let t557: f64 = (t45_inv * t45_inv) * (t19_vwx_fl * t44_sq);
         let t558: f64 = t46_sq * t557;
         let t559: f64 = (-2.0) * t14_cos * t558;
-        let t560: f64 = t41_sq * k64;
+        let t560: f64 = t41_sq * k65;
         let t573: f64 = t22_vwx_fr * (t60_rsqrt * t60_rsqrt * t60_rsqrt);
         let (t176_select, t785_select, t822_select, t860_select) = if slip_max <= t62 {
             (0.0, 0.0, 0.0, 0.0)
@@ -4020,7 +12135,7 @@ impl Hmmwv14Published {
         let t577: f64 = (t76_inv * t76_inv) * (t22_vwx_fr * t75_sq);
         let t578: f64 = t77_sq * t577;
         let t579: f64 = (-2.0) * t14_cos * t578;
-        let t580: f64 = t72_sq * k64;
+        let t580: f64 = t72_sq * k65;
         let t595: f64 = t8_sq * (t105_inv * t105_inv);
         let t596: f64 = t217 * t595;
         let t597: f64 = -(t106_sq * t596);
@@ -4062,7 +12177,7 @@ impl Hmmwv14Published {
         };
         let t519: f64 = t93_slip_rl * t179_select;
         let t599: f64 = t93_slip_rl * t594_select;
-        let t685: f64 = t6 * k96;
+        let t685: f64 = t6 * k97;
         let t686: f64 = t249 * t685;
         let t687: f64 = t595 * (tr * t25_vwx_rl);
         let t688: f64 = t106_sq * t687;
@@ -4170,12 +12285,12 @@ impl Hmmwv14Published {
             let t195_c_slip_mod: f64 = t39_c_slip + (t54_total_slip * t194);
             let t196_sq: f64 = t195_c_slip_mod * t195_c_slip_mod;
             let t197_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t193 + (t51_sq * t196_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t193 + (t51_sq * t196_sq));
             let t201: f64 = calspan_a0 + t71 + t73 - t70_c_slip;
             let t202_c_slip_mod: f64 = t70_c_slip + (t85_total_slip * t201);
             let t203_sq: f64 = t202_c_slip_mod * t202_c_slip_mod;
             let t204_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t203_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t199 + (t82_sq * t203_sq));
             let t208: f64 = calspan_a0 + t101 + t103 - t100_c_slip;
             let t209_c_slip_mod: f64 = t100_c_slip + (t114_total_slip * t208);
             let t210_sq: f64 = t209_c_slip_mod * t209_c_slip_mod;
@@ -4183,58 +12298,58 @@ impl Hmmwv14Published {
             let t214_c_slip_mod: f64 = t129_c_slip + (t143_total_slip * t213);
             let t215_sq: f64 = t214_c_slip_mod * t214_c_slip_mod;
             let t218: f64 = t41_sq * t47_sq;
-            let t219: f64 = k9_sq_force_guard + t193
-                + (t48_inv * k13_sq_calspan_cs_fz * t218);
+            let t219: f64 = k10_sq_force_guard + t193
+                + (t48_inv * k14_sq_calspan_cs_fz * t218);
             let t220_sqrt: f64 = ::vehicle::math::sqrt(t219);
             let t221_pow: f64 = t219 * t220_sqrt;
-            let t222: f64 = t56_inv * k14 * t221_pow;
-            let t223: f64 = t57_inv * k15;
+            let t222: f64 = t56_inv * k15 * t221_pow;
+            let t223: f64 = t57_inv * k16;
             let t224: f64 = t49_inv * t220_sqrt;
-            let t225: f64 = t222 + (t219 * t223) + (k16_inv_mu0 * t224);
-            let t226: f64 = t57_inv * k17;
-            let t227_inv: f64 = 1.0 / (1.0 + t222 + (t219 * t226) + (k18 * t224));
+            let t225: f64 = t222 + (t219 * t223) + (k17_inv_mu0 * t224);
+            let t226: f64 = t57_inv * k18;
+            let t227_inv: f64 = 1.0 / (1.0 + t222 + (t219 * t226) + (k19 * t224));
             let t234: f64 = t78_sq * t79_inv;
-            let t235: f64 = k9_sq_force_guard + t199 + (t200 * t234);
+            let t235: f64 = k10_sq_force_guard + t199 + (t200 * t234);
             let t236_sqrt: f64 = ::vehicle::math::sqrt(t235);
             let t237_pow: f64 = t235 * t236_sqrt;
-            let t238: f64 = k14 * t87_inv * t237_pow;
-            let t239: f64 = k15 * t88_inv;
-            let t240: f64 = k16_inv_mu0 * t236_sqrt;
+            let t238: f64 = k15 * t87_inv * t237_pow;
+            let t239: f64 = k16 * t88_inv;
+            let t240: f64 = k17_inv_mu0 * t236_sqrt;
             let t241: f64 = t238 + (t235 * t239) + (t80_inv * t240);
-            let t242: f64 = k17 * t88_inv;
+            let t242: f64 = k18 * t88_inv;
             let t243_inv: f64 = 1.0
-                / (1.0 + t238 + (t235 * t242) + (k18 * t80_inv * t236_sqrt));
+                / (1.0 + t238 + (t235 * t242) + (k19 * t80_inv * t236_sqrt));
             let t251: f64 = t107_sq * t108_inv;
-            let t252: f64 = k9_sq_force_guard + t250 + (t207 * t251);
+            let t252: f64 = k10_sq_force_guard + t250 + (t207 * t251);
             let t253_sqrt: f64 = ::vehicle::math::sqrt(t252);
             let t254_pow: f64 = t252 * t253_sqrt;
-            let t255: f64 = k14 * t116_inv * t254_pow;
-            let t256: f64 = k15 * t117_inv;
-            let t257: f64 = k16_inv_mu0 * t253_sqrt;
+            let t255: f64 = k15 * t116_inv * t254_pow;
+            let t256: f64 = k16 * t117_inv;
+            let t257: f64 = k17_inv_mu0 * t253_sqrt;
             let t258: f64 = t255 + (t252 * t256) + (t109_inv * t257);
-            let t259: f64 = k17 * t117_inv;
+            let t259: f64 = k18 * t117_inv;
             let t260_inv: f64 = 1.0
-                / (1.0 + t255 + (t252 * t259) + (k18 * t109_inv * t253_sqrt));
+                / (1.0 + t255 + (t252 * t259) + (k19 * t109_inv * t253_sqrt));
             let t261_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t250 + (t111_sq * t210_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t250 + (t111_sq * t210_sq));
             let t271: f64 = t136_sq * t137_inv;
-            let t272: f64 = k9_sq_force_guard + t270 + (t212 * t271);
+            let t272: f64 = k10_sq_force_guard + t270 + (t212 * t271);
             let t273_sqrt: f64 = ::vehicle::math::sqrt(t272);
             let t274_pow: f64 = t272 * t273_sqrt;
-            let t275: f64 = k14 * t145_inv * t274_pow;
-            let t276: f64 = k15 * t146_inv;
-            let t277: f64 = k16_inv_mu0 * t273_sqrt;
+            let t275: f64 = k15 * t145_inv * t274_pow;
+            let t276: f64 = k16 * t146_inv;
+            let t277: f64 = k17_inv_mu0 * t273_sqrt;
             let t278: f64 = t275 + (t272 * t276) + (t138_inv * t277);
-            let t279: f64 = k17 * t146_inv;
+            let t279: f64 = k18 * t146_inv;
             let t280_inv: f64 = 1.0
-                / (1.0 + t275 + (t272 * t279) + (k18 * t138_inv * t273_sqrt));
+                / (1.0 + t275 + (t272 * t279) + (k19 * t138_inv * t273_sqrt));
             let t281_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t270 + (t140_sq * t215_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t270 + (t140_sq * t215_sq));
             let t294: f64 = t292 + (t47_sq * t48_inv * t293);
             let t295: f64 = t162 + (t54_total_slip * (t163 + t290 - t162));
-            let t296: f64 = k65 * (t56_inv * t220_sqrt);
+            let t296: f64 = k66 * (t56_inv * t220_sqrt);
             let t297: f64 = t294 * t296;
-            let t298: f64 = t161 * (t49_inv * t49_inv * t49_inv * t49_inv) * k66
+            let t298: f64 = t161 * (t49_inv * t49_inv * t49_inv * t49_inv) * k67
                 * t221_pow;
             let t299: f64 = t161 * (t56_inv * t219);
             let t300: f64 = t49_inv * (1.0 / t220_sqrt);
@@ -4253,15 +12368,15 @@ impl Hmmwv14Published {
             let t313: f64 = t309 * (t225 * (t227_inv * t227_inv));
             let t314: f64 = t304 * t313;
             let t315: f64 = t305 * ((t197_rsqrt * t197_rsqrt * t197_rsqrt) * t307);
-            let t316: f64 = t315 * (k72 * t304);
+            let t316: f64 = t315 * (k73 * t304);
             let t332: f64 = t311 * t330;
             let t333: f64 = t313 * t330;
-            let t334: f64 = t315 * (k73 * t330);
+            let t334: f64 = t315 * (k74 * t330);
             let t342: f64 = t340 + (t234 * t341);
             let t343: f64 = t165 + (t85_total_slip * (t166 + t338 - t165));
-            let t344: f64 = k65 * (t87_inv * t236_sqrt);
+            let t344: f64 = k66 * (t87_inv * t236_sqrt);
             let t345: f64 = t342 * t344;
-            let t346: f64 = k66 * t164 * (t80_inv * t80_inv * t80_inv * t80_inv)
+            let t346: f64 = k67 * t164 * (t80_inv * t80_inv * t80_inv * t80_inv)
                 * t237_pow;
             let t347: f64 = t164 * (t87_inv * t235);
             let t348: f64 = t80_inv * (1.0 / t236_sqrt);
@@ -4280,15 +12395,15 @@ impl Hmmwv14Published {
             let t361: f64 = t357 * (t241 * (t243_inv * t243_inv));
             let t362: f64 = t352 * t361;
             let t363: f64 = t353 * ((t204_rsqrt * t204_rsqrt * t204_rsqrt) * t355);
-            let t364: f64 = t363 * (k72 * t352);
+            let t364: f64 = t363 * (k73 * t352);
             let t380: f64 = t359 * t378;
             let t381: f64 = t361 * t378;
-            let t382: f64 = t363 * (k73 * t378);
+            let t382: f64 = t363 * (k74 * t378);
             let t390: f64 = t388 + (t251 * t389);
             let t391: f64 = t168 + (t114_total_slip * (t169 + t386 - t168));
-            let t392: f64 = k65 * (t116_inv * t253_sqrt);
+            let t392: f64 = k66 * (t116_inv * t253_sqrt);
             let t393: f64 = t390 * t392;
-            let t394: f64 = k66 * t167 * (t109_inv * t109_inv * t109_inv * t109_inv)
+            let t394: f64 = k67 * t167 * (t109_inv * t109_inv * t109_inv * t109_inv)
                 * t254_pow;
             let t395: f64 = t167 * (t116_inv * t252);
             let t396: f64 = t109_inv * (1.0 / t253_sqrt);
@@ -4307,15 +12422,15 @@ impl Hmmwv14Published {
             let t409: f64 = t405 * (t258 * (t260_inv * t260_inv));
             let t410: f64 = t400 * t409;
             let t411: f64 = t401 * ((t261_rsqrt * t261_rsqrt * t261_rsqrt) * t403);
-            let t412: f64 = t411 * (k72 * t400);
+            let t412: f64 = t411 * (k73 * t400);
             let t428: f64 = t407 * t426;
             let t429: f64 = t409 * t426;
-            let t430: f64 = t411 * (k73 * t426);
+            let t430: f64 = t411 * (k74 * t426);
             let t438: f64 = t436 + (t271 * t437);
             let t439: f64 = t171 + (t143_total_slip * (t172 + t434 - t171));
-            let t440: f64 = k65 * (t145_inv * t273_sqrt);
+            let t440: f64 = k66 * (t145_inv * t273_sqrt);
             let t441: f64 = t438 * t440;
-            let t442: f64 = k66 * t170 * (t138_inv * t138_inv * t138_inv * t138_inv)
+            let t442: f64 = k67 * t170 * (t138_inv * t138_inv * t138_inv * t138_inv)
                 * t274_pow;
             let t443: f64 = t170 * (t145_inv * t272);
             let t444: f64 = t138_inv * (1.0 / t273_sqrt);
@@ -4334,12 +12449,12 @@ impl Hmmwv14Published {
             let t457: f64 = t453 * (t278 * (t280_inv * t280_inv));
             let t458: f64 = t448 * t457;
             let t459: f64 = t449 * ((t281_rsqrt * t281_rsqrt * t281_rsqrt) * t451);
-            let t460: f64 = t459 * (k72 * t448);
+            let t460: f64 = t459 * (k73 * t448);
             let t476: f64 = t455 * t474;
             let t477: f64 = t457 * t474;
-            let t478: f64 = t459 * (k73 * t474);
-            let t482: f64 = (t41_sq * k80 * t481)
-                + (t174 * (t34_inv * t34_inv * t34_inv) * k81 * t218);
+            let t478: f64 = t459 * (k74 * t474);
+            let t482: f64 = (t41_sq * k81 * t481)
+                + (t174 * (t34_inv * t34_inv * t34_inv) * k82 * t218);
             let t483: f64 = t296 * t482;
             let t484: f64 = t32_slip_fl * t196_sq;
             let t485: f64 = t175_rsqrt * t194;
@@ -4351,7 +12466,7 @@ impl Hmmwv14Published {
             let t489: f64 = t195_c_slip_mod * t310;
             let t490: f64 = t175_rsqrt * t305;
             let t491: f64 = t490 * (t38_fz_fl * t197_rsqrt);
-            let t492: f64 = k82 * t486;
+            let t492: f64 = k83 * t486;
             let t498: f64 = t330 * t491;
             let t500: f64 = t63_slip_fr * t203_sq;
             let t501: f64 = t178_rsqrt * t201;
@@ -4363,11 +12478,11 @@ impl Hmmwv14Published {
             let t505: f64 = t202_c_slip_mod * t358;
             let t506: f64 = t178_rsqrt * t353;
             let t507: f64 = t506 * (t69_fz_fr * t204_rsqrt);
-            let t508: f64 = k82 * t502;
+            let t508: f64 = k83 * t502;
             let t514: f64 = t378 * t507;
             let t516: f64 = t102_sq * t515;
-            let t517: f64 = (k80 * t516)
-                + (t102_sq * t107_sq * k81 * t180 * (t95_inv * t95_inv * t95_inv));
+            let t517: f64 = (k81 * t516)
+                + (t102_sq * t107_sq * k82 * t180 * (t95_inv * t95_inv * t95_inv));
             let t518: f64 = t392 * t517;
             let t520: f64 = t181_rsqrt * t208;
             let t521: f64 = t113_inv * t179_select;
@@ -4380,8 +12495,8 @@ impl Hmmwv14Published {
             let t526: f64 = t524 * (t99_fz_rl * t261_rsqrt);
             let t533: f64 = t426 * t526;
             let t535: f64 = t131_sq * t534;
-            let t536: f64 = (k80 * t535)
-                + (t131_sq * t136_sq * k81 * t183 * (t124_inv * t124_inv * t124_inv));
+            let t536: f64 = (k81 * t535)
+                + (t131_sq * t136_sq * k82 * t183 * (t124_inv * t124_inv * t124_inv));
             let t537: f64 = t440 * t536;
             let t539: f64 = t184_rsqrt * t213;
             let t540: f64 = t142_inv * t182_select;
@@ -4407,28 +12522,28 @@ impl Hmmwv14Published {
             let t585: f64 = t83 * (t84_inv * t84_inv);
             let t586: f64 = t344 * t582;
             let t587: f64 = t350 * t501;
-            let t598: f64 = t597 + (t108_inv * t207 * (t11 - t3 + (omega_rl * k83)));
+            let t598: f64 = t597 + (t108_inv * t207 * (t11 - t3 + (omega_rl * k84)));
             let t600: f64 = t112 * (t113_inv * t113_inv);
             let t601: f64 = (t113_inv * ((2.0 * t599) - t596)) + (t596 * t600);
             let t602: f64 = t392 * t598;
             let t603: f64 = t398 * t520;
             let t604: f64 = t597 + (2.0 * t210_sq * t599) + (t601 * t603);
-            let t605: f64 = k73 * t404;
-            let t616: f64 = t615 + (t137_inv * (t3 + t11 + (omega_rr * k83)) * t212);
+            let t605: f64 = k74 * t404;
+            let t616: f64 = t615 + (t137_inv * (t3 + t11 + (omega_rr * k84)) * t212);
             let t618: f64 = t141 * (t142_inv * t142_inv);
             let t619: f64 = (t142_inv * ((2.0 * t617) - t614)) + (t614 * t618);
             let t620: f64 = t440 * t616;
             let t621: f64 = t446 * t539;
             let t622: f64 = t615 + (2.0 * t215_sq * t617) + (t619 * t621);
-            let t623: f64 = k73 * t452;
+            let t623: f64 = k74 * t452;
             let t630: f64 = t310 * t629;
             let t632: f64 = t310 * t631;
-            let t633: f64 = k92 * t498;
+            let t633: f64 = k93 * t498;
             let t636: f64 = t358 * t635;
             let t638: f64 = t358 * t637;
-            let t639: f64 = k92 * t514;
-            let t643: f64 = k92 * t533;
-            let t647: f64 = k92 * t552;
+            let t639: f64 = k93 * t514;
+            let t643: f64 = k93 * t533;
+            let t647: f64 = k93 * t552;
             let t651: f64 = t649 + t650 + (t15_sin * t561);
             let t652: f64 = (-2.0) * t14_cos * t554;
             let t653: f64 = (-2.0) * t15_sin * t557;
@@ -4447,42 +12562,42 @@ impl Hmmwv14Published {
             let t680: f64 = 2.0 * t574 * t676;
             let t681: f64 = (-2.0) * t158 * t577;
             let t682: f64 = t344 * t679;
-            let t689: f64 = t686 + t688 - (k97 * t516);
+            let t689: f64 = t686 + t688 - (k98 * t516);
             let t690: f64 = t105_inv * t685;
             let t692: f64 = (t113_inv * (t690 + t687 + (2.0 * t691)))
                 - (t600 * (t690 + t687));
             let t693: f64 = t392 * t689;
             let t694: f64 = t686 + t688 + (2.0 * t210_sq * t691) + (t603 * t692);
-            let t702: f64 = t699 + t701 + (k97 * t535);
+            let t702: f64 = t699 + t701 + (k98 * t535);
             let t703: f64 = t134_inv * t685;
             let t705: f64 = (t142_inv * (t703 - t700 + (2.0 * t704)))
                 - (t618 * (t703 - t700));
             let t706: f64 = t440 * t702;
             let t707: f64 = t699 + t701 + (2.0 * t215_sq * t704) + (t621 * t705);
-            let t710: f64 = t223 + (k68 * t300);
-            let t711: f64 = t297 + t298 + (t294 * t710) + (k67 * t299)
-                - (k16_inv_mu0 * t301);
-            let t712: f64 = t226 + (k70 * t300);
-            let t713: f64 = t297 + t298 + (t294 * t712) + (k69 * t299) + (k71 * t301);
-            let t720: f64 = t239 + (k68 * t348);
-            let t721: f64 = t345 + t346 + (t342 * t720) + (k67 * t347) - (t240 * t349);
-            let t722: f64 = t242 + (k70 * t348);
-            let t723: f64 = t345 + t346 + (t342 * t722) + (k69 * t347)
-                + (k71 * t236_sqrt * t349);
-            let t730: f64 = t256 + (k68 * t396);
-            let t731: f64 = t393 + t394 + (t390 * t730) + (k67 * t395) - (t257 * t397);
-            let t732: f64 = t259 + (k70 * t396);
-            let t733: f64 = t393 + t394 + (t390 * t732) + (k69 * t395)
-                + (k71 * t253_sqrt * t397);
-            let t737: f64 = t276 + (k68 * t444);
-            let t738: f64 = t441 + t442 + (t438 * t737) + (k67 * t443) - (t277 * t445);
-            let t739: f64 = t279 + (k70 * t444);
-            let t740: f64 = t441 + t442 + (t438 * t739) + (k69 * t443)
-                + (k71 * t273_sqrt * t445);
+            let t710: f64 = t223 + (k69 * t300);
+            let t711: f64 = t297 + t298 + (t294 * t710) + (k68 * t299)
+                - (k17_inv_mu0 * t301);
+            let t712: f64 = t226 + (k71 * t300);
+            let t713: f64 = t297 + t298 + (t294 * t712) + (k70 * t299) + (k72 * t301);
+            let t720: f64 = t239 + (k69 * t348);
+            let t721: f64 = t345 + t346 + (t342 * t720) + (k68 * t347) - (t240 * t349);
+            let t722: f64 = t242 + (k71 * t348);
+            let t723: f64 = t345 + t346 + (t342 * t722) + (k70 * t347)
+                + (k72 * t236_sqrt * t349);
+            let t730: f64 = t256 + (k69 * t396);
+            let t731: f64 = t393 + t394 + (t390 * t730) + (k68 * t395) - (t257 * t397);
+            let t732: f64 = t259 + (k71 * t396);
+            let t733: f64 = t393 + t394 + (t390 * t732) + (k70 * t395)
+                + (k72 * t253_sqrt * t397);
+            let t737: f64 = t276 + (k69 * t444);
+            let t738: f64 = t441 + t442 + (t438 * t737) + (k68 * t443) - (t277 * t445);
+            let t739: f64 = t279 + (k71 * t444);
+            let t740: f64 = t441 + t442 + (t438 * t739) + (k70 * t443)
+                + (k72 * t273_sqrt * t445);
             let t744: f64 = t483 + (t482 * t710);
             let t745: f64 = t483 + (t482 * t712);
             let t752: f64 = t72_sq
-                * ((k80 * t499) + (t78_sq * k81 * t177 * (t65_inv * t65_inv * t65_inv)));
+                * ((k81 * t499) + (t78_sq * k82 * t177 * (t65_inv * t65_inv * t65_inv)));
             let t753: f64 = t344 * t752;
             let t754: f64 = t753 + (t720 * t752);
             let t755: f64 = t753 + (t722 * t752);
@@ -4495,21 +12610,21 @@ impl Hmmwv14Published {
             let t777: f64 = t566 + (t562 * t710);
             let t778: f64 = t566 + (t562 * t712);
             let t779: f64 = t556 + t559 + (2.0 * t484 * t775_select) + (t776 * t567);
-            let t780: f64 = ((k73 * t308) * (t490 * (t32_slip_fl * t194)))
-                + (t491 * (k89 * t304));
+            let t780: f64 = ((k74 * t308) * (t490 * (t32_slip_fl * t194)))
+                + (t491 * (k90 * t304));
             let t786: f64 = (t84_inv * (t583 + t584 + (2.0 * t63_slip_fr * t785_select)))
                 - ((t583 + t584) * t585);
             let t787: f64 = t586 + (t582 * t720);
             let t788: f64 = t586 + (t582 * t722);
             let t789: f64 = t576 + t579 + (2.0 * t500 * t785_select) + (t786 * t587);
-            let t790: f64 = ((k73 * t356) * (t506 * (t63_slip_fr * t201)))
-                + (t507 * (k89 * t352));
+            let t790: f64 = ((k74 * t356) * (t506 * (t63_slip_fr * t201)))
+                + (t507 * (k90 * t352));
             let t794: f64 = t602 + (t598 * t730);
             let t795: f64 = t602 + (t598 * t732);
-            let t796: f64 = (t605 * (t93_slip_rl * t525)) + (t526 * (k89 * t400));
+            let t796: f64 = (t605 * (t93_slip_rl * t525)) + (t526 * (k90 * t400));
             let t798: f64 = t620 + (t616 * t737);
             let t799: f64 = t620 + (t616 * t739);
-            let t800: f64 = (t623 * (t122_slip_rr * t544)) + (t545 * (k89 * t448));
+            let t800: f64 = (t623 * (t122_slip_rr * t544)) + (t545 * (k90 * t448));
             let t815: f64 = (t53_inv * (t652 + t653 + (2.0 * t32_slip_fl * t814_select)))
                 - (t565 * (t652 + t653));
             let t816: f64 = t654 + (t651 * t710);
@@ -4567,15 +12682,15 @@ impl Hmmwv14Published {
                     - (t360 * t754) + (t362 * t755) + (t364 * t504),
                 (t380 * t754) - (t63_slip_fr * t508 * t514) - (t381 * t755)
                     + (t382 * t504),
-                (t521 * ((k82 * t398 * t526) - (t111_sq * t405 * t525)))
+                (t521 * ((k83 * t398 * t526) - (t111_sq * t405 * t525)))
                     - (t179_select * t523) - (t408 * t762) + (t410 * t763)
                     + (t412 * t522),
-                (t428 * t762) - (t113_inv * k82 * t519 * t533) - (t429 * t763)
+                (t428 * t762) - (t113_inv * k83 * t519 * t533) - (t429 * t763)
                     + (t430 * t522),
-                (t540 * ((k82 * t446 * t545) - (t140_sq * t453 * t544)))
+                (t540 * ((k83 * t446 * t545) - (t140_sq * t453 * t544)))
                     - (t182_select * t542) - (t456 * t768) + (t458 * t769)
                     + (t460 * t541),
-                (t476 * t768) - (t142_inv * k82 * t538 * t552) - (t477 * t769)
+                (t476 * t768) - (t142_inv * k83 * t538 * t552) - (t477 * t769)
                     + (t478 * t541),
                 (t776 * t780) - (t489 * t775_select) - (t312 * t777) + (t314 * t778)
                     + (t316 * t779),
@@ -4619,9 +12734,9 @@ impl Hmmwv14Published {
                     - (t333 * t855) + (t334 * t856),
                 (t636 * t676) - (t158 * t638) + (t639 * t861) + (t380 * t862)
                     - (t381 * t863) + (t382 * t864),
-                ((t401 * t404) * ((k101 * t665) + (t25_vwx_rl * k102 * t641)))
+                ((t401 * t404) * ((k102 * t665) + (t25_vwx_rl * k103 * t641)))
                     + (t643 * t692) + (t428 * t868) - (t429 * t869) + (t430 * t694),
-                ((t449 * t452) * ((k101 * t667) + (t26_vwx_rr * k103 * t645)))
+                ((t449 * t452) * ((k102 * t667) + (t26_vwx_rr * k104 * t645)))
                     + (t647 * t705) + (t476 * t871) - (t477 * t872) + (t478 * t707),
             )
         } else {
@@ -4636,12 +12751,12 @@ impl Hmmwv14Published {
             let t198_inv: f64 = 1.0 / (2.0 + (2.0 * t35_slip_theory_fl));
             let t205_inv: f64 = 1.0 / (2.0 + (2.0 * t66_slip_theory_fr));
             let t206_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t200));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t199 + (t82_sq * t200));
             let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t96_slip_theory_rl));
             let t216_inv: f64 = 1.0 / (2.0 + (2.0 * t125_slip_theory_rr));
             let t228_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t193 + (t41_sq * k13_sq_calspan_cs_fz * t51_sq),
+                    k10_sq_force_guard + t193 + (t41_sq * k14_sq_calspan_cs_fz * t51_sq),
                 );
             let t229: f64 = t38_fz_fl * t198_inv;
             let t230: f64 = mu0 * t228_rsqrt;
@@ -4649,12 +12764,12 @@ impl Hmmwv14Published {
             let t244: f64 = t69_fz_fr * t205_inv;
             let t245: f64 = mu0 * t206_rsqrt;
             let t246_lambda: f64 = t244 * t245;
-            let t262: f64 = k9_sq_force_guard + t250 + (t111_sq * t207);
+            let t262: f64 = k10_sq_force_guard + t250 + (t111_sq * t207);
             let t263_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t262);
             let t264: f64 = t99_fz_rl * t211_inv;
             let t265: f64 = mu0 * t263_rsqrt;
             let t266_lambda: f64 = t264 * t265;
-            let t282: f64 = k9_sq_force_guard + t270 + (t140_sq * t212);
+            let t282: f64 = k10_sq_force_guard + t270 + (t140_sq * t212);
             let t283_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t282);
             let t284: f64 = t128_fz_rr * t216_inv;
             let t285: f64 = mu0 * t283_rsqrt;
@@ -4689,18 +12804,18 @@ impl Hmmwv14Published {
                 let t318_pow: f64 = t228_rsqrt * t228_rsqrt * t228_rsqrt;
                 let t319: f64 = t161 * t198_inv;
                 let t320: f64 = t229 * t318_pow;
-                let t321: f64 = k72 * t320;
+                let t321: f64 = k73 * t320;
                 let t322: f64 = t230 * t232;
-                let t323: f64 = t320 * (k73 * t232);
+                let t323: f64 = t320 * (k74 * t232);
                 let t494_inv: f64 = t198_inv * t198_inv;
                 let t495: f64 = t494_inv
-                    * (t38_fz_fl * ((t34_inv * k83) - (2.0 * t493)));
-                let t496: f64 = ((t38_fz_fl * t38_fz_fl * t38_fz_fl) * k84)
+                    * (t38_fz_fl * ((t34_inv * k84) - (2.0 * t493)));
+                let t496: f64 = ((t38_fz_fl * t38_fz_fl * t38_fz_fl) * k85)
                     * ((t32_slip_fl * t198_inv) * (t173_select * t318_pow));
                 let t568: f64 = t32_slip_fl * t560;
                 let t569: f64 = t326 * (t228_rsqrt * t494_inv);
-                let t570: f64 = k90 * t569;
-                let t571: f64 = t569 * (k91 * t232);
+                let t570: f64 = k91 * t569;
+                let t571: f64 = t569 * (k92 * t232);
                 let t781: f64 = t556 + t559 + (t775_select * t568);
                 let t819: f64 = t649 + t650 + (t568 * t814_select);
                 let t857: f64 = t670 + t671 + (t568 * t852_select);
@@ -4736,18 +12851,18 @@ impl Hmmwv14Published {
                 let t366_pow: f64 = t206_rsqrt * t206_rsqrt * t206_rsqrt;
                 let t367: f64 = t164 * t205_inv;
                 let t368: f64 = t244 * t366_pow;
-                let t369: f64 = k72 * t368;
+                let t369: f64 = k73 * t368;
                 let t370: f64 = t245 * t247;
-                let t371: f64 = t368 * (k73 * t247);
+                let t371: f64 = t368 * (k74 * t247);
                 let t510_inv: f64 = t205_inv * t205_inv;
                 let t511: f64 = t510_inv
-                    * (t69_fz_fr * ((t65_inv * k83) - (2.0 * t509)));
+                    * (t69_fz_fr * ((t65_inv * k84) - (2.0 * t509)));
                 let t512: f64 = (t176_select * (t69_fz_fr * t69_fz_fr * t69_fz_fr))
-                    * ((t63_slip_fr * t205_inv) * (k84 * t366_pow));
+                    * ((t63_slip_fr * t205_inv) * (k85 * t366_pow));
                 let t588: f64 = t63_slip_fr * t580;
                 let t589: f64 = t374 * (t206_rsqrt * t510_inv);
-                let t590: f64 = k90 * t589;
-                let t591: f64 = t589 * (k91 * t247);
+                let t590: f64 = k91 * t589;
+                let t591: f64 = t589 * (k92 * t247);
                 let t791: f64 = t576 + t579 + (t785_select * t588);
                 let t827: f64 = t655 + t656 + (t588 * t822_select);
                 let t865: f64 = t677 + t678 + (t588 * t860_select);
@@ -4783,15 +12898,15 @@ impl Hmmwv14Published {
                 let t414_pow: f64 = t263_rsqrt * t263_rsqrt * t263_rsqrt;
                 let t415: f64 = t167 * t265;
                 let t416: f64 = t264 * t414_pow;
-                let t417: f64 = k72 * t416;
+                let t417: f64 = k73 * t416;
                 let t418: f64 = t211_inv * t267;
-                let t419: f64 = t416 * (k73 * t267);
+                let t419: f64 = t416 * (k74 * t267);
                 let t528_inv: f64 = t211_inv * t211_inv;
-                let t529: f64 = (t99_fz_rl * ((t95_inv * k83) - (2.0 * t527)))
+                let t529: f64 = (t99_fz_rl * ((t95_inv * k84) - (2.0 * t527)))
                     * (t265 * t528_inv);
-                let t530: f64 = (k84 * t414_pow)
+                let t530: f64 = (k85 * t414_pow)
                     * ((t99_fz_rl * t99_fz_rl * t99_fz_rl) * t519);
-                let t606: f64 = t102_sq * k64;
+                let t606: f64 = t102_sq * k65;
                 let t607: f64 = t597 + (t599 * t606);
                 let t608: f64 = t423 * (t263_rsqrt * t528_inv);
                 let t609: f64 = t267 * t608;
@@ -4802,11 +12917,11 @@ impl Hmmwv14Published {
                         + (t266_lambda * ((t413 * t417) - (t211_inv * t415))),
                     -(t267 * t529) - (t418 * t530)
                         + (t266_lambda * (t529 + (t211_inv * t530))),
-                    (k91 * t609) + (t419 * t607)
-                        + (t266_lambda * ((k90 * t608) + (t417 * t607))),
-                    (k98 * t609) + (t419 * t695)
-                        + (t266_lambda * ((t417 * t695) - (k98 * t608))),
-                    t661 * (t419 + (t102_sq * k95 * t528_inv * (1.0 / (t262 * t262)))),
+                    (k92 * t609) + (t419 * t607)
+                        + (t266_lambda * ((k91 * t608) + (t417 * t607))),
+                    (k99 * t609) + (t419 * t695)
+                        + (t266_lambda * ((t417 * t695) - (k99 * t608))),
+                    t661 * (t419 + (t102_sq * k96 * t528_inv * (1.0 / (t262 * t262)))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -4828,15 +12943,15 @@ impl Hmmwv14Published {
                 let t462_pow: f64 = t283_rsqrt * t283_rsqrt * t283_rsqrt;
                 let t463: f64 = t170 * t285;
                 let t464: f64 = t284 * t462_pow;
-                let t465: f64 = k72 * t464;
+                let t465: f64 = k73 * t464;
                 let t466: f64 = t216_inv * t287;
-                let t467: f64 = t464 * (k73 * t287);
+                let t467: f64 = t464 * (k74 * t287);
                 let t547_inv: f64 = t216_inv * t216_inv;
-                let t548: f64 = (t128_fz_rr * ((t124_inv * k83) - (2.0 * t546)))
+                let t548: f64 = (t128_fz_rr * ((t124_inv * k84) - (2.0 * t546)))
                     * (t285 * t547_inv);
-                let t549: f64 = (k84 * t462_pow)
+                let t549: f64 = (k85 * t462_pow)
                     * ((t128_fz_rr * t128_fz_rr * t128_fz_rr) * t538);
-                let t624: f64 = t131_sq * k64;
+                let t624: f64 = t131_sq * k65;
                 let t625: f64 = t615 + (t617 * t624);
                 let t626: f64 = t471 * (t283_rsqrt * t547_inv);
                 let t627: f64 = t287 * t626;
@@ -4847,11 +12962,11 @@ impl Hmmwv14Published {
                         + (t286_lambda * ((t461 * t465) - (t216_inv * t463))),
                     -(t287 * t548) - (t466 * t549)
                         + (t286_lambda * (t548 + (t216_inv * t549))),
-                    (k91 * t627) + (t467 * t625)
-                        + (t286_lambda * ((k90 * t626) + (t465 * t625))),
-                    (t467 * t708) - (k98 * t627)
-                        + (t286_lambda * ((k98 * t626) + (t465 * t708))),
-                    t663 * (t467 + (t131_sq * k95 * t547_inv * (1.0 / (t282 * t282)))),
+                    (k92 * t627) + (t467 * t625)
+                        + (t286_lambda * ((k91 * t626) + (t465 * t625))),
+                    (t467 * t708) - (k99 * t627)
+                        + (t286_lambda * ((k99 * t626) + (t465 * t708))),
+                    t663 * (t467 + (t131_sq * k96 * t547_inv * (1.0 / (t282 * t282)))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -4878,20 +12993,20 @@ impl Hmmwv14Published {
                 (t427 * t431) + (t420_select * t432),
                 -(t170 * t469 * t470) - (t468_select * t472),
                 (t475 * t479) + (t468_select * t480),
-                (t233_dugoff_saturation * ((k85 * t326) + (t39_c_slip * t493)))
+                (t233_dugoff_saturation * ((k86 * t326) + (t39_c_slip * t493)))
                     - (t328 * t497_select),
                 (t233_dugoff_saturation * t330 * (-(re * t34_inv) - t493))
                     + (t336 * t497_select),
-                (t248_dugoff_saturation * ((k85 * t374) + (t70_c_slip * t509)))
+                (t248_dugoff_saturation * ((k86 * t374) + (t70_c_slip * t509)))
                     - (t376 * t513_select),
                 (t248_dugoff_saturation * t378 * (-(re * t65_inv) - t509))
                     + (t384 * t513_select),
-                (k85 * t532)
+                (k86 * t532)
                     + (t99_fz_rl * t108_inv * t180 * t268_dugoff_saturation * t421)
                     - (t424 * t531_select),
                 (t268_dugoff_saturation * t426 * (-(re * t95_inv) - t527))
                     + (t432 * t531_select),
-                (k85 * t551)
+                (k86 * t551)
                     + (t128_fz_rr * t137_inv * t183 * t288_dugoff_saturation * t469)
                     - (t472 * t550_select),
                 (t288_dugoff_saturation * t474 * (-(re * t124_inv) - t546))
@@ -4914,8 +13029,8 @@ impl Hmmwv14Published {
                 (t480 * t840_select) - t668,
                 -(t154 * t572) - (t328 * t858_select),
                 -(t158 * t592) - (t376 * t866_select),
-                (k99 * t532) - (t424 * t696_select),
-                (k100 * t551) - (t472 * t709_select),
+                (k100 * t532) - (t424 * t696_select),
+                (k101 * t551) - (t472 * t709_select),
                 (t634 * t669) + (t154 * t802) + (t336 * t858_select),
                 (t640 * t676) + (t158 * t804) + (t384 * t866_select),
                 (b * t666) + (t431 * t641 * t683) + (k4_y_rr * t644)
@@ -4926,26 +13041,26 @@ impl Hmmwv14Published {
         };
         let t716: f64 = (t14_cos * t714_select) - (t15_sin * t715_select);
         let t717: f64 = (t15_sin * t714_select) + (t14_cos * t715_select);
-        let t718: f64 = k75 * t717;
-        let t719: f64 = k56 * t717;
+        let t718: f64 = k76 * t717;
+        let t719: f64 = k57 * t717;
         let t726: f64 = (t14_cos * t724_select) - (t15_sin * t725_select);
         let t727: f64 = (t15_sin * t724_select) + (t14_cos * t725_select);
-        let t728: f64 = k75 * t727;
-        let t729: f64 = k56 * t727;
-        let t736: f64 = k78 * t735_select;
-        let t743: f64 = k78 * t742_select;
+        let t728: f64 = k76 * t727;
+        let t729: f64 = k57 * t727;
+        let t736: f64 = k79 * t735_select;
+        let t743: f64 = k79 * t742_select;
         let t748: f64 = (t14_cos * t746_select) - (t15_sin * t747_select);
         let t749: f64 = (t15_sin * t746_select) + (t14_cos * t747_select);
-        let t750: f64 = k75 * t749;
-        let t751: f64 = k78 * t749;
+        let t750: f64 = k76 * t749;
+        let t751: f64 = k79 * t749;
         let t758: f64 = (t14_cos * t756_select) - (t15_sin * t757_select);
         let t759: f64 = (t15_sin * t756_select) + (t14_cos * t757_select);
-        let t760: f64 = k75 * t759;
-        let t761: f64 = k78 * t759;
-        let t766: f64 = k75 * t765_select;
-        let t767: f64 = k78 * t765_select;
-        let t772: f64 = k75 * t771_select;
-        let t773: f64 = k78 * t771_select;
+        let t760: f64 = k76 * t759;
+        let t761: f64 = k79 * t759;
+        let t766: f64 = k76 * t765_select;
+        let t767: f64 = k79 * t765_select;
+        let t772: f64 = k76 * t771_select;
+        let t773: f64 = k79 * t771_select;
         let t806: f64 = t783_select + t793_select;
         let t807: f64 = t803_select + t805_select;
         let t808: f64 = t797_select + t801_select
@@ -4953,23 +13068,23 @@ impl Hmmwv14Published {
             - (t15_sin * t807);
         let t811: f64 = t809_select + t810_select + (t15_sin * t806) + (t14_cos * t807)
             + t189;
-        let t812: f64 = k54 * t811;
-        let t813: f64 = k56 * t811;
+        let t812: f64 = k55 * t811;
+        let t813: f64 = k57 * t811;
         let t844: f64 = t821_select + t829_select;
         let t845: f64 = t842_select + t843_select;
         let t846: f64 = t835_select + t841_select + (t14_cos * t844) - (t15_sin * t845)
             - t189;
         let t849: f64 = t847_select + t848_select + (t15_sin * t844) + (t14_cos * t845);
-        let t850: f64 = k75 * t849;
-        let t851: f64 = k78 * t849;
+        let t850: f64 = k76 * t849;
+        let t851: f64 = k79 * t849;
         let t876: f64 = t859_select + t867_select;
         let t877: f64 = t874_select + t875_select;
         let t878: f64 = t870_select + t873_select + (t14_cos * t876) - (t15_sin * t877)
-            - (vy * k49);
+            - (vy * k50);
         let t881: f64 = t879_select + t880_select + (t15_sin * t876) + (t14_cos * t877)
-            + (vx * k49);
-        let t882: f64 = k54 * t881;
-        let t883: f64 = k56 * t881;
+            + (vx * k50);
+        let t882: f64 = k55 * t881;
+        let t883: f64 = k57 * t881;
         values[0] = 1.0;
         values[1] = 1.0;
         values[2] = 1.0;
@@ -4988,197 +13103,197 @@ impl Hmmwv14Published {
         values[15] = t1_sin_psi;
         values[16] = t0_cos_psi;
         values[17] = 1.0;
-        values[18] = k107;
-        values[19] = k108;
-        values[20] = k109;
-        values[21] = k109;
-        values[22] = k110;
-        values[23] = k110;
-        values[24] = k111;
-        values[25] = k112;
-        values[26] = k113;
-        values[27] = k113;
-        values[28] = k114;
-        values[29] = k114;
-        values[30] = k115;
-        values[31] = k116;
-        values[32] = k53_inv_iyy * (k74 - (k52 * t716));
-        values[33] = k53_inv_iyy * (k74 - (k52 * t726));
-        values[34] = k53_inv_iyy * (k26 - (k52 * t734_select));
-        values[35] = k53_inv_iyy * (k26 - (k52 * t741_select));
-        values[36] = k117;
-        values[37] = k118;
-        values[38] = k119;
-        values[39] = k119;
-        values[40] = k120;
-        values[41] = k120;
-        values[42] = -(k87 * t748);
-        values[43] = -(k87 * t758);
-        values[44] = -(k87 * t764_select);
-        values[45] = -(k87 * t770_select);
-        values[46] = -(k87 * t808);
-        values[47] = k53_inv_iyy * ((r * k45) - (k52 * t846));
-        values[48] = k53_inv_iyy * ((vy * k45) - (k52 * t878));
-        values[49] = k121;
-        values[50] = k59_inv_ixx * (k43 + (k58 * t717));
-        values[51] = k59_inv_ixx * (k44 + (k58 * t727));
-        values[52] = k59_inv_ixx * (k34 + (k58 * t735_select));
-        values[53] = k59_inv_ixx * (k33 + (k58 * t742_select));
-        values[54] = k122;
-        values[55] = k123;
-        values[56] = k124;
-        values[57] = k125;
-        values[58] = k126;
-        values[59] = k88 * t749;
-        values[60] = k88 * t759;
-        values[61] = k88 * t765_select;
-        values[62] = k88 * t771_select;
-        values[63] = k59_inv_ixx * ((r * k46) + (k58 * t811));
-        values[64] = k88 * t849;
-        values[65] = k59_inv_ixx * ((vx * k46) + (k58 * t881));
-        values[66] = k127;
-        values[67] = k128;
-        values[68] = k129;
-        values[69] = k57_inv_muf * (t719 + k76);
-        values[70] = k57_inv_muf * (k42 + t729);
+        values[18] = k276;
+        values[19] = k277;
+        values[20] = k278;
+        values[21] = k278;
+        values[22] = k279;
+        values[23] = k279;
+        values[24] = k280;
+        values[25] = k281;
+        values[26] = k282;
+        values[27] = k282;
+        values[28] = k283;
+        values[29] = k283;
+        values[30] = k284;
+        values[31] = k285;
+        values[32] = k54_inv_iyy * (k75 - (k53 * t716));
+        values[33] = k54_inv_iyy * (k75 - (k53 * t726));
+        values[34] = k54_inv_iyy * (k27 - (k53 * t734_select));
+        values[35] = k54_inv_iyy * (k27 - (k53 * t741_select));
+        values[36] = k286;
+        values[37] = k287;
+        values[38] = k288;
+        values[39] = k288;
+        values[40] = k289;
+        values[41] = k289;
+        values[42] = -(k88 * t748);
+        values[43] = -(k88 * t758);
+        values[44] = -(k88 * t764_select);
+        values[45] = -(k88 * t770_select);
+        values[46] = -(k88 * t808);
+        values[47] = k54_inv_iyy * ((r * k46) - (k53 * t846));
+        values[48] = k54_inv_iyy * ((vy * k46) - (k53 * t878));
+        values[49] = k290;
+        values[50] = k60_inv_ixx * (k44 + (k59 * t717));
+        values[51] = k60_inv_ixx * (k45 + (k59 * t727));
+        values[52] = k60_inv_ixx * (k35 + (k59 * t735_select));
+        values[53] = k60_inv_ixx * (k34 + (k59 * t742_select));
+        values[54] = k291;
+        values[55] = k292;
+        values[56] = k293;
+        values[57] = k294;
+        values[58] = k295;
+        values[59] = k89 * t749;
+        values[60] = k89 * t759;
+        values[61] = k89 * t765_select;
+        values[62] = k89 * t771_select;
+        values[63] = k60_inv_ixx * ((r * k47) + (k59 * t811));
+        values[64] = k89 * t849;
+        values[65] = k60_inv_ixx * ((vx * k47) + (k59 * t881));
+        values[66] = k296;
+        values[67] = k297;
+        values[68] = k298;
+        values[69] = k58_inv_muf * (t719 + k77);
+        values[70] = k58_inv_muf * (k43 + t729);
         values[71] = t736;
         values[72] = t743;
-        values[73] = k130;
-        values[74] = k131;
-        values[75] = k132;
-        values[76] = k133;
+        values[73] = k299;
+        values[74] = k300;
+        values[75] = k301;
+        values[76] = k302;
         values[77] = t751;
         values[78] = t761;
         values[79] = t767;
         values[80] = t773;
-        values[81] = k57_inv_muf * (t185 + t813);
+        values[81] = k58_inv_muf * (t185 + t813);
         values[82] = t851;
-        values[83] = k57_inv_muf * (t191 + t883);
-        values[84] = k127;
-        values[85] = k128;
-        values[86] = k134;
-        values[87] = k57_inv_muf * (k42 - t719);
-        values[88] = k57_inv_muf * (k76 - t729);
+        values[83] = k58_inv_muf * (t191 + t883);
+        values[84] = k296;
+        values[85] = k297;
+        values[86] = k303;
+        values[87] = k58_inv_muf * (k43 - t719);
+        values[88] = k58_inv_muf * (k77 - t729);
         values[89] = -t736;
         values[90] = -t743;
-        values[91] = k130;
-        values[92] = k131;
-        values[93] = k135;
-        values[94] = k133;
+        values[91] = k299;
+        values[92] = k300;
+        values[93] = k304;
+        values[94] = k302;
         values[95] = -t751;
         values[96] = -t761;
         values[97] = -t767;
         values[98] = -t773;
-        values[99] = k57_inv_muf * (-t185 - t813);
+        values[99] = k58_inv_muf * (-t185 - t813);
         values[100] = -t851;
-        values[101] = k57_inv_muf * (-t191 - t883);
-        values[102] = k136;
-        values[103] = k137;
-        values[104] = k138;
+        values[101] = k58_inv_muf * (-t191 - t883);
+        values[102] = k305;
+        values[103] = k306;
+        values[104] = k307;
         values[105] = t718;
         values[106] = t728;
-        values[107] = k55_inv_mur * ((k54 * t735_select) + k77);
-        values[108] = k75 * t742_select;
-        values[109] = k139;
-        values[110] = k140;
-        values[111] = k141;
-        values[112] = k142;
+        values[107] = k56_inv_mur * ((k55 * t735_select) + k78);
+        values[108] = k76 * t742_select;
+        values[109] = k308;
+        values[110] = k309;
+        values[111] = k310;
+        values[112] = k311;
         values[113] = t750;
         values[114] = t760;
         values[115] = t766;
         values[116] = t772;
-        values[117] = k55_inv_mur * (t186 + t812);
+        values[117] = k56_inv_mur * (t186 + t812);
         values[118] = t850;
-        values[119] = k55_inv_mur * (t192 + t882);
-        values[120] = k136;
-        values[121] = k137;
-        values[122] = k143;
+        values[119] = k56_inv_mur * (t192 + t882);
+        values[120] = k305;
+        values[121] = k306;
+        values[122] = k312;
         values[123] = -t718;
         values[124] = -t728;
-        values[125] = -(k75 * t735_select);
-        values[126] = k55_inv_mur * (k77 - (k54 * t742_select));
-        values[127] = k139;
-        values[128] = k140;
-        values[129] = k144;
-        values[130] = k142;
+        values[125] = -(k76 * t735_select);
+        values[126] = k56_inv_mur * (k78 - (k55 * t742_select));
+        values[127] = k308;
+        values[128] = k309;
+        values[129] = k313;
+        values[130] = k311;
         values[131] = -t750;
         values[132] = -t760;
         values[133] = -t766;
         values[134] = -t772;
-        values[135] = k55_inv_mur * (-t186 - t812);
+        values[135] = k56_inv_mur * (-t186 - t812);
         values[136] = -t850;
-        values[137] = k55_inv_mur * (-t192 - t882);
-        values[138] = k60_inv_iw * (-(re * t714_select) - (t148_tanh * k22 * t161));
-        values[139] = k60_inv_iw
+        values[137] = k56_inv_mur * (-t192 - t882);
+        values[138] = k61_inv_iw * (-(re * t714_select) - (t148_tanh * k23 * t161));
+        values[139] = k61_inv_iw
             * (-((1.0 - (t148_tanh * t148_tanh))
-                * ((brake_fl * k21_inv_spin_guard) + (t38_fz_fl * k86)))
+                * ((brake_fl * k22_inv_spin_guard) + (t38_fz_fl * k87)))
                 - (re * t746_select));
-        values[140] = -(k93 * t783_select);
-        values[141] = -(k93 * t821_select);
-        values[142] = -(k93 * t859_select);
-        values[143] = k60_inv_iw * (-(re * t724_select) - (k22 * t149_tanh * t164));
-        values[144] = k60_inv_iw
+        values[140] = -(k94 * t783_select);
+        values[141] = -(k94 * t821_select);
+        values[142] = -(k94 * t859_select);
+        values[143] = k61_inv_iw * (-(re * t724_select) - (k23 * t149_tanh * t164));
+        values[144] = k61_inv_iw
             * (-((1.0 - (t149_tanh * t149_tanh))
-                * ((brake_fr * k21_inv_spin_guard) + (t69_fz_fr * k86)))
+                * ((brake_fr * k22_inv_spin_guard) + (t69_fz_fr * k87)))
                 - (re * t756_select));
-        values[145] = -(k93 * t793_select);
-        values[146] = -(k93 * t829_select);
-        values[147] = -(k93 * t867_select);
-        values[148] = k60_inv_iw * (-(re * t734_select) - (k22 * t150_tanh * t167));
-        values[149] = k60_inv_iw
+        values[145] = -(k94 * t793_select);
+        values[146] = -(k94 * t829_select);
+        values[147] = -(k94 * t867_select);
+        values[148] = k61_inv_iw * (-(re * t734_select) - (k23 * t150_tanh * t167));
+        values[149] = k61_inv_iw
             * (-((1.0 - (t150_tanh * t150_tanh))
-                * ((brake_rl * k21_inv_spin_guard) + (t99_fz_rl * k86)))
+                * ((brake_rl * k22_inv_spin_guard) + (t99_fz_rl * k87)))
                 - (re * t764_select));
-        values[150] = -(k93 * t797_select);
-        values[151] = -(k93 * t835_select);
-        values[152] = -(k93 * t870_select);
-        values[153] = k60_inv_iw * (-(re * t741_select) - (k22 * t151_tanh * t170));
-        values[154] = k60_inv_iw
+        values[150] = -(k94 * t797_select);
+        values[151] = -(k94 * t835_select);
+        values[152] = -(k94 * t870_select);
+        values[153] = k61_inv_iw * (-(re * t741_select) - (k23 * t151_tanh * t170));
+        values[154] = k61_inv_iw
             * (-((1.0 - (t151_tanh * t151_tanh))
-                * ((brake_rr * k21_inv_spin_guard) + (t128_fz_rr * k86)))
+                * ((brake_rr * k22_inv_spin_guard) + (t128_fz_rr * k87)))
                 - (re * t770_select));
-        values[155] = -(k93 * t801_select);
-        values[156] = -(k93 * t841_select);
-        values[157] = -(k93 * t873_select);
-        values[158] = k51_inv * t716;
-        values[159] = k51_inv * t726;
-        values[160] = k51_inv * t734_select;
-        values[161] = k51_inv * t741_select;
-        values[162] = k51_inv * t748;
-        values[163] = k51_inv * t758;
-        values[164] = k51_inv * t764_select;
-        values[165] = k51_inv * t770_select;
-        values[166] = k51_inv * t808;
-        values[167] = k51_inv * t846;
-        values[168] = k51_inv * t878;
-        values[169] = k51_inv * t717;
-        values[170] = k51_inv * t727;
-        values[171] = k51_inv * t735_select;
-        values[172] = k51_inv * t742_select;
-        values[173] = k51_inv * t749;
-        values[174] = k51_inv * t759;
-        values[175] = k51_inv * t765_select;
-        values[176] = k51_inv * t771_select;
-        values[177] = k51_inv * t811;
-        values[178] = k51_inv * t849;
-        values[179] = k51_inv * t881;
-        values[180] = k61_inv_izz * ((t154 * t714_select) + (t157 * t715_select));
-        values[181] = k61_inv_izz * ((t158 * t724_select) + (t160 * t725_select));
-        values[182] = k61_inv_izz * ((k4_y_rr * t734_select) - (b * t735_select));
-        values[183] = k61_inv_izz * ((k3_y_rl * t741_select) - (b * t742_select));
-        values[184] = k61_inv_izz * ((t154 * t746_select) + (t157 * t747_select));
-        values[185] = k61_inv_izz * ((t158 * t756_select) + (t160 * t757_select));
-        values[186] = k61_inv_izz * ((k4_y_rr * t764_select) - (b * t765_select));
-        values[187] = k61_inv_izz * ((k3_y_rl * t770_select) - (b * t771_select));
-        values[188] = k61_inv_izz
+        values[155] = -(k94 * t801_select);
+        values[156] = -(k94 * t841_select);
+        values[157] = -(k94 * t873_select);
+        values[158] = k52_inv * t716;
+        values[159] = k52_inv * t726;
+        values[160] = k52_inv * t734_select;
+        values[161] = k52_inv * t741_select;
+        values[162] = k52_inv * t748;
+        values[163] = k52_inv * t758;
+        values[164] = k52_inv * t764_select;
+        values[165] = k52_inv * t770_select;
+        values[166] = k52_inv * t808;
+        values[167] = k52_inv * t846;
+        values[168] = k52_inv * t878;
+        values[169] = k52_inv * t717;
+        values[170] = k52_inv * t727;
+        values[171] = k52_inv * t735_select;
+        values[172] = k52_inv * t742_select;
+        values[173] = k52_inv * t749;
+        values[174] = k52_inv * t759;
+        values[175] = k52_inv * t765_select;
+        values[176] = k52_inv * t771_select;
+        values[177] = k52_inv * t811;
+        values[178] = k52_inv * t849;
+        values[179] = k52_inv * t881;
+        values[180] = k62_inv_izz * ((t154 * t714_select) + (t157 * t715_select));
+        values[181] = k62_inv_izz * ((t158 * t724_select) + (t160 * t725_select));
+        values[182] = k62_inv_izz * ((k4_y_rr * t734_select) - (b * t735_select));
+        values[183] = k62_inv_izz * ((k3_y_rl * t741_select) - (b * t742_select));
+        values[184] = k62_inv_izz * ((t154 * t746_select) + (t157 * t747_select));
+        values[185] = k62_inv_izz * ((t158 * t756_select) + (t160 * t757_select));
+        values[186] = k62_inv_izz * ((k4_y_rr * t764_select) - (b * t765_select));
+        values[187] = k62_inv_izz * ((k3_y_rl * t770_select) - (b * t771_select));
+        values[188] = k62_inv_izz
             * ((t154 * t783_select) + (t157 * t803_select) + (t158 * t793_select)
                 + (t160 * t805_select) + (k4_y_rr * t797_select)
                 - (b * (t809_select + t810_select)) + (k3_y_rl * t801_select));
-        values[189] = k61_inv_izz
+        values[189] = k62_inv_izz
             * ((t154 * t821_select) + (t157 * t842_select) + (t158 * t829_select)
                 + (t160 * t843_select) + (k4_y_rr * t835_select)
                 - (b * (t847_select + t848_select)) + (k3_y_rl * t841_select));
-        values[190] = k61_inv_izz
+        values[190] = k62_inv_izz
             * ((t154 * t859_select) + (t157 * t874_select) + (t158 * t867_select)
                 + (t160 * t875_select) + (k4_y_rr * t870_select)
                 - (b * (t879_select + t880_select)) + (k3_y_rl * t873_select));
@@ -5211,28 +13326,27 @@ impl Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
         let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
-        let k22: f64 = self.invariants.k22;
-        let k26: f64 = self.invariants.k26;
-        let k33: f64 = self.invariants.k33;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k22_inv_spin_guard: f64 = self.invariants.k22_inv_spin_guard;
+        let k23: f64 = self.invariants.k23;
+        let k27: f64 = self.invariants.k27;
         let k34: f64 = self.invariants.k34;
-        let k42: f64 = self.invariants.k42;
+        let k35: f64 = self.invariants.k35;
         let k43: f64 = self.invariants.k43;
         let k44: f64 = self.invariants.k44;
         let k45: f64 = self.invariants.k45;
@@ -5240,18 +13354,18 @@ impl Hmmwv14Published {
         let k47: f64 = self.invariants.k47;
         let k48: f64 = self.invariants.k48;
         let k49: f64 = self.invariants.k49;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
-        let k62: f64 = self.invariants.k62;
+        let k50: f64 = self.invariants.k50;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_mur: f64 = self.invariants.k56_inv_mur;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_muf: f64 = self.invariants.k58_inv_muf;
+        let k59: f64 = self.invariants.k59;
+        let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
+        let k61_inv_iw: f64 = self.invariants.k61_inv_iw;
+        let k62_inv_izz: f64 = self.invariants.k62_inv_izz;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
@@ -5293,44 +13407,45 @@ impl Hmmwv14Published {
         let k101: f64 = self.invariants.k101;
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
-        let k107: f64 = self.invariants.k107;
-        let k108: f64 = self.invariants.k108;
-        let k109: f64 = self.invariants.k109;
-        let k110: f64 = self.invariants.k110;
-        let k111: f64 = self.invariants.k111;
-        let k112: f64 = self.invariants.k112;
-        let k113: f64 = self.invariants.k113;
-        let k114: f64 = self.invariants.k114;
-        let k115: f64 = self.invariants.k115;
-        let k116: f64 = self.invariants.k116;
-        let k117: f64 = self.invariants.k117;
-        let k118: f64 = self.invariants.k118;
-        let k119: f64 = self.invariants.k119;
-        let k120: f64 = self.invariants.k120;
-        let k121: f64 = self.invariants.k121;
-        let k122: f64 = self.invariants.k122;
-        let k123: f64 = self.invariants.k123;
-        let k124: f64 = self.invariants.k124;
-        let k125: f64 = self.invariants.k125;
-        let k126: f64 = self.invariants.k126;
-        let k127: f64 = self.invariants.k127;
-        let k128: f64 = self.invariants.k128;
-        let k129: f64 = self.invariants.k129;
-        let k130: f64 = self.invariants.k130;
-        let k131: f64 = self.invariants.k131;
-        let k132: f64 = self.invariants.k132;
-        let k133: f64 = self.invariants.k133;
-        let k134: f64 = self.invariants.k134;
-        let k135: f64 = self.invariants.k135;
-        let k136: f64 = self.invariants.k136;
-        let k137: f64 = self.invariants.k137;
-        let k138: f64 = self.invariants.k138;
-        let k139: f64 = self.invariants.k139;
-        let k140: f64 = self.invariants.k140;
-        let k141: f64 = self.invariants.k141;
-        let k142: f64 = self.invariants.k142;
-        let k143: f64 = self.invariants.k143;
-        let k144: f64 = self.invariants.k144;
+        let k104: f64 = self.invariants.k104;
+        let k276: f64 = self.invariants.k276;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
+        let k279: f64 = self.invariants.k279;
+        let k280: f64 = self.invariants.k280;
+        let k281: f64 = self.invariants.k281;
+        let k282: f64 = self.invariants.k282;
+        let k283: f64 = self.invariants.k283;
+        let k284: f64 = self.invariants.k284;
+        let k285: f64 = self.invariants.k285;
+        let k286: f64 = self.invariants.k286;
+        let k287: f64 = self.invariants.k287;
+        let k288: f64 = self.invariants.k288;
+        let k289: f64 = self.invariants.k289;
+        let k290: f64 = self.invariants.k290;
+        let k291: f64 = self.invariants.k291;
+        let k292: f64 = self.invariants.k292;
+        let k293: f64 = self.invariants.k293;
+        let k294: f64 = self.invariants.k294;
+        let k295: f64 = self.invariants.k295;
+        let k296: f64 = self.invariants.k296;
+        let k297: f64 = self.invariants.k297;
+        let k298: f64 = self.invariants.k298;
+        let k299: f64 = self.invariants.k299;
+        let k300: f64 = self.invariants.k300;
+        let k301: f64 = self.invariants.k301;
+        let k302: f64 = self.invariants.k302;
+        let k303: f64 = self.invariants.k303;
+        let k304: f64 = self.invariants.k304;
+        let k305: f64 = self.invariants.k305;
+        let k306: f64 = self.invariants.k306;
+        let k307: f64 = self.invariants.k307;
+        let k308: f64 = self.invariants.k308;
+        let k309: f64 = self.invariants.k309;
+        let k310: f64 = self.invariants.k310;
+        let k311: f64 = self.invariants.k311;
+        let k312: f64 = self.invariants.k312;
+        let k313: f64 = self.invariants.k313;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -5382,23 +13497,23 @@ impl Hmmwv14Published {
         let t27: f64 = -(t2 * t14_cos);
         let t28: f64 = (t15_sin * t16) + t27;
         let t29_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t19_vwx_fl * t19_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t19_vwx_fl * t19_vwx_fl) + k6_sq_speed_guard);
         let t30: f64 = t17 - (re * omega_fl) + t18;
         let t31: f64 = t29_rsqrt * t30;
         let t32_slip_fl: f64 = ::vehicle::math::min(slip_max, t31);
         let t33_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
         );
-        let t34_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t33_sqrt));
-        let t36_fz_raw_fl: f64 = (kt * t4) + k8_fz0_fl;
+        let t34_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t33_sqrt));
+        let t36_fz_raw_fl: f64 = (kt * t4) + k9_fz0_fl;
         let t37_sqrt: f64 = ::vehicle::math::sqrt(
-            (t36_fz_raw_fl * t36_fz_raw_fl) + k9_sq_force_guard,
+            (t36_fz_raw_fl * t36_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t38_fz_fl: f64 = (t4 * k10) + (0.5 * t37_sqrt) + k11;
+        let t38_fz_fl: f64 = (t4 * k11) + (0.5 * t37_sqrt) + k12;
         let t39_c_slip: f64 = calspan_cs_fz * t38_fz_fl;
         let t40: f64 = calspan_a1 * t38_fz_fl;
         let t41_sq: f64 = t38_fz_fl * t38_fz_fl;
-        let t42: f64 = -(t41_sq * k12);
+        let t42: f64 = -(t41_sq * k13);
         let t43_cornering_stiffness: f64 = calspan_a0 + t40 + t42;
         let t44_sq: f64 = t28 * t28;
         let t45_inv: f64 = t29_rsqrt * t29_rsqrt;
@@ -5408,23 +13523,23 @@ impl Hmmwv14Published {
         let t51_sq: f64 = t32_slip_fl * t32_slip_fl;
         let t59: f64 = (t15_sin * t20) + t27;
         let t60_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t22_vwx_fr * t22_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t22_vwx_fr * t22_vwx_fr));
         let t61: f64 = t18 - (re * omega_fr) + t21;
         let t62: f64 = t60_rsqrt * t61;
         let t63_slip_fr: f64 = ::vehicle::math::min(slip_max, t62);
         let t64_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
         );
-        let t65_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t64_sqrt));
-        let t67_fz_raw_fr: f64 = (kt * t5) + k8_fz0_fl;
+        let t65_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t64_sqrt));
+        let t67_fz_raw_fr: f64 = (kt * t5) + k9_fz0_fl;
         let t68_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
+            k10_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
         );
-        let t69_fz_fr: f64 = k11 + (t5 * k10) + (0.5 * t68_sqrt);
+        let t69_fz_fr: f64 = k12 + (t5 * k11) + (0.5 * t68_sqrt);
         let t70_c_slip: f64 = calspan_cs_fz * t69_fz_fr;
         let t71: f64 = calspan_a1 * t69_fz_fr;
         let t72_sq: f64 = t69_fz_fr * t69_fz_fr;
-        let t73: f64 = -(k12 * t72_sq);
+        let t73: f64 = -(k13 * t72_sq);
         let t74_cornering_stiffness: f64 = calspan_a0 + t71 + t73;
         let t75_sq: f64 = t59 * t59;
         let t76_inv: f64 = t60_rsqrt * t60_rsqrt;
@@ -5433,22 +13548,22 @@ impl Hmmwv14Published {
         let t81: f64 = t75_sq * t76_inv;
         let t82_sq: f64 = t63_slip_fr * t63_slip_fr;
         let t90_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t25_vwx_rl * t25_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t25_vwx_rl * t25_vwx_rl));
         let t91: f64 = vx - (re * omega_rl) + t24;
         let t92: f64 = t90_rsqrt * t91;
         let t93_slip_rl: f64 = ::vehicle::math::min(slip_max, t92);
         let t94_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
         );
-        let t95_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t94_sqrt));
-        let t97_fz_raw_rl: f64 = (kt * t7) + k19_fz0_rl;
+        let t95_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t94_sqrt));
+        let t97_fz_raw_rl: f64 = (kt * t7) + k20_fz0_rl;
         let t98_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t97_fz_raw_rl * t97_fz_raw_rl),
+            k10_sq_force_guard + (t97_fz_raw_rl * t97_fz_raw_rl),
         );
-        let t99_fz_rl: f64 = (t7 * k10) + (0.5 * t98_sqrt) + k20;
+        let t99_fz_rl: f64 = (t7 * k11) + (0.5 * t98_sqrt) + k21;
         let t101: f64 = calspan_a1 * t99_fz_rl;
         let t102_sq: f64 = t99_fz_rl * t99_fz_rl;
-        let t103: f64 = -(k12 * t102_sq);
+        let t103: f64 = -(k13 * t102_sq);
         let t104_cornering_stiffness: f64 = calspan_a0 + t101 + t103;
         let t105_inv: f64 = t90_rsqrt * t90_rsqrt;
         let t106_sq: f64 = t104_cornering_stiffness * t104_cornering_stiffness;
@@ -5456,33 +13571,33 @@ impl Hmmwv14Published {
         let t110: f64 = t8_sq * t105_inv;
         let t111_sq: f64 = t93_slip_rl * t93_slip_rl;
         let t119_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t26_vwx_rr * t26_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t26_vwx_rr * t26_vwx_rr));
         let t120: f64 = vx - (re * omega_rr) + t23;
         let t121: f64 = t119_rsqrt * t120;
         let t122_slip_rr: f64 = ::vehicle::math::min(slip_max, t121);
         let t123_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
         );
-        let t124_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t123_sqrt));
-        let t126_fz_raw_rr: f64 = (kt * t9) + k19_fz0_rl;
+        let t124_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t123_sqrt));
+        let t126_fz_raw_rr: f64 = (kt * t9) + k20_fz0_rl;
         let t127_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t126_fz_raw_rr * t126_fz_raw_rr),
+            k10_sq_force_guard + (t126_fz_raw_rr * t126_fz_raw_rr),
         );
-        let t128_fz_rr: f64 = k20 + (t9 * k10) + (0.5 * t127_sqrt);
+        let t128_fz_rr: f64 = k21 + (t9 * k11) + (0.5 * t127_sqrt);
         let t130: f64 = calspan_a1 * t128_fz_rr;
         let t131_sq: f64 = t128_fz_rr * t128_fz_rr;
-        let t132: f64 = -(k12 * t131_sq);
+        let t132: f64 = -(k13 * t131_sq);
         let t133_cornering_stiffness: f64 = calspan_a0 + t130 + t132;
         let t134_inv: f64 = t119_rsqrt * t119_rsqrt;
         let t135_sq: f64 = t133_cornering_stiffness * t133_cornering_stiffness;
         let t137_inv: f64 = t124_inv * t124_inv;
         let t139: f64 = t8_sq * t134_inv;
         let t140_sq: f64 = t122_slip_rr * t122_slip_rr;
-        let t148_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
-        let t149_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
-        let t150_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
-        let t151_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
-        let t152_sqrt: f64 = ::vehicle::math::sqrt(t10_sq_vx + k5_sq_speed_guard);
+        let t148_tanh: f64 = ::vehicle::math::tanh(omega_fl * k22_inv_spin_guard);
+        let t149_tanh: f64 = ::vehicle::math::tanh(omega_fr * k22_inv_spin_guard);
+        let t150_tanh: f64 = ::vehicle::math::tanh(omega_rl * k22_inv_spin_guard);
+        let t151_tanh: f64 = ::vehicle::math::tanh(omega_rr * k22_inv_spin_guard);
+        let t152_sqrt: f64 = ::vehicle::math::sqrt(t10_sq_vx + k6_sq_speed_guard);
         let t153: f64 = a * t15_sin;
         let t154: f64 = (t14_cos * k2_y_fr) + t153;
         let t155: f64 = t15_sin * k1_y_fl;
@@ -5491,67 +13606,67 @@ impl Hmmwv14Published {
         let t158: f64 = t153 + (t14_cos * k1_y_fl);
         let t159: f64 = t15_sin * k2_y_fr;
         let t160: f64 = t156 + t159;
-        let t161: f64 = k62 + (t36_fz_raw_fl * (1.0 / t37_sqrt) * k62);
+        let t161: f64 = k63 + (t36_fz_raw_fl * (1.0 / t37_sqrt) * k63);
         let t162: f64 = calspan_cs_fz * t161;
         let t163: f64 = calspan_a1 * t161;
-        let t164: f64 = k62 + (t67_fz_raw_fr * k62 * (1.0 / t68_sqrt));
+        let t164: f64 = k63 + (t67_fz_raw_fr * k63 * (1.0 / t68_sqrt));
         let t165: f64 = calspan_cs_fz * t164;
         let t166: f64 = calspan_a1 * t164;
-        let t167: f64 = k62 + (t97_fz_raw_rl * k62 * (1.0 / t98_sqrt));
+        let t167: f64 = k63 + (t97_fz_raw_rl * k63 * (1.0 / t98_sqrt));
         let t169: f64 = calspan_a1 * t167;
-        let t170: f64 = k62 + (t126_fz_raw_rr * k62 * (1.0 / t127_sqrt));
+        let t170: f64 = k63 + (t126_fz_raw_rr * k63 * (1.0 / t127_sqrt));
         let t172: f64 = calspan_a1 * t170;
-        let t174: f64 = k7 + (omega_fl * (1.0 / t33_sqrt) * k79);
-        let t177: f64 = k7 + (omega_fr * k79 * (1.0 / t64_sqrt));
-        let t180: f64 = k7 + (omega_rl * k79 * (1.0 / t94_sqrt));
-        let t183: f64 = k7 + (omega_rr * k79 * (1.0 / t123_sqrt));
-        let t185: f64 = r * k47;
-        let t186: f64 = r * k48;
+        let t174: f64 = k8 + (omega_fl * (1.0 / t33_sqrt) * k80);
+        let t177: f64 = k8 + (omega_fr * k80 * (1.0 / t64_sqrt));
+        let t180: f64 = k8 + (omega_rl * k80 * (1.0 / t94_sqrt));
+        let t183: f64 = k8 + (omega_rr * k80 * (1.0 / t123_sqrt));
+        let t185: f64 = r * k48;
+        let t186: f64 = r * k49;
         let t187_pow: f64 = t90_rsqrt * t90_rsqrt * t90_rsqrt;
         let t188_pow: f64 = t119_rsqrt * t119_rsqrt * t119_rsqrt;
-        let t189: f64 = r * k49;
-        let t190: f64 = (2.0 * vy) + (r * k94);
-        let t191: f64 = vx * k47;
-        let t192: f64 = vx * k48;
+        let t189: f64 = r * k50;
+        let t190: f64 = (2.0 * vy) + (r * k95);
+        let t191: f64 = vx * k48;
+        let t192: f64 = vx * k49;
         let t193: f64 = t46_sq * t50;
         let t199: f64 = t77_sq * t81;
-        let t200: f64 = k13_sq_calspan_cs_fz * t72_sq;
-        let t207: f64 = k13_sq_calspan_cs_fz * t102_sq;
-        let t212: f64 = k13_sq_calspan_cs_fz * t131_sq;
+        let t200: f64 = k14_sq_calspan_cs_fz * t72_sq;
+        let t207: f64 = k14_sq_calspan_cs_fz * t102_sq;
+        let t212: f64 = k14_sq_calspan_cs_fz * t131_sq;
         let t217: f64 = t11 - t3;
         let t249: f64 = t105_inv * t106_sq;
         let t250: f64 = t8_sq * t249;
         let t269: f64 = t134_inv * t135_sq;
         let t270: f64 = t8_sq * t269;
         let t289: f64 = t38_fz_fl * t161;
-        let t290: f64 = k63 * t289;
+        let t290: f64 = k64 * t289;
         let t291: f64 = t163 + t290;
         let t292: f64 = 2.0 * t43_cornering_stiffness * t50 * t291;
-        let t293: f64 = k64 * t289;
+        let t293: f64 = k65 * t289;
         let t329: f64 = t28 * t43_cornering_stiffness;
         let t330: f64 = t29_rsqrt * t329;
         let t331: f64 = (t28 * t29_rsqrt) * t291;
         let t337: f64 = t69_fz_fr * t164;
-        let t338: f64 = k63 * t337;
+        let t338: f64 = k64 * t337;
         let t339: f64 = t166 + t338;
         let t340: f64 = 2.0 * t74_cornering_stiffness * t81 * t339;
-        let t341: f64 = k64 * t337;
+        let t341: f64 = k65 * t337;
         let t377: f64 = t59 * t74_cornering_stiffness;
         let t378: f64 = t60_rsqrt * t377;
         let t379: f64 = (t59 * t60_rsqrt) * t339;
         let t385: f64 = t99_fz_rl * t167;
-        let t386: f64 = k63 * t385;
+        let t386: f64 = k64 * t385;
         let t387: f64 = t169 + t386;
         let t388: f64 = 2.0 * t104_cornering_stiffness * t110 * t387;
-        let t389: f64 = k64 * t385;
+        let t389: f64 = k65 * t385;
         let t425: f64 = t6 * t104_cornering_stiffness;
         let t426: f64 = t90_rsqrt * t425;
         let t427: f64 = (t6 * t90_rsqrt) * t387;
         let t433: f64 = t128_fz_rr * t170;
-        let t434: f64 = k63 * t433;
+        let t434: f64 = k64 * t433;
         let t435: f64 = t172 + t434;
         let t436: f64 = 2.0 * t133_cornering_stiffness * t139 * t435;
-        let t437: f64 = k64 * t433;
+        let t437: f64 = k65 * t433;
         let t473: f64 = t6 * t133_cornering_stiffness;
         let t474: f64 = t119_rsqrt * t473;
         let t475: f64 = (t6 * t119_rsqrt) * t435;
@@ -5572,7 +13687,7 @@ impl Hmmwv14Published {
         let t557: f64 = (t45_inv * t45_inv) * (t19_vwx_fl * t44_sq);
         let t558: f64 = t46_sq * t557;
         let t559: f64 = (-2.0) * t14_cos * t558;
-        let t560: f64 = t41_sq * k64;
+        let t560: f64 = t41_sq * k65;
         let t573: f64 = t22_vwx_fr * (t60_rsqrt * t60_rsqrt * t60_rsqrt);
         let (t176_select, t785_select, t822_select, t860_select) = if slip_max <= t62 {
             (0.0, 0.0, 0.0, 0.0)
@@ -5586,7 +13701,7 @@ impl Hmmwv14Published {
         let t577: f64 = (t76_inv * t76_inv) * (t22_vwx_fr * t75_sq);
         let t578: f64 = t77_sq * t577;
         let t579: f64 = (-2.0) * t14_cos * t578;
-        let t580: f64 = t72_sq * k64;
+        let t580: f64 = t72_sq * k65;
         let t595: f64 = t8_sq * (t105_inv * t105_inv);
         let t596: f64 = t217 * t595;
         let t597: f64 = -(t106_sq * t596);
@@ -5628,7 +13743,7 @@ impl Hmmwv14Published {
         };
         let t519: f64 = t93_slip_rl * t179_select;
         let t599: f64 = t93_slip_rl * t594_select;
-        let t685: f64 = t6 * k96;
+        let t685: f64 = t6 * k97;
         let t686: f64 = t249 * t685;
         let t687: f64 = t595 * (tr * t25_vwx_rl);
         let t688: f64 = t106_sq * t687;
@@ -5736,12 +13851,12 @@ impl Hmmwv14Published {
             let t195_c_slip_mod: f64 = t39_c_slip + (t54_total_slip * t194);
             let t196_sq: f64 = t195_c_slip_mod * t195_c_slip_mod;
             let t197_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t193 + (t51_sq * t196_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t193 + (t51_sq * t196_sq));
             let t201: f64 = calspan_a0 + t71 + t73 - t70_c_slip;
             let t202_c_slip_mod: f64 = t70_c_slip + (t85_total_slip * t201);
             let t203_sq: f64 = t202_c_slip_mod * t202_c_slip_mod;
             let t204_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t203_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t199 + (t82_sq * t203_sq));
             let t208: f64 = calspan_a0 + t101 + t103 - t100_c_slip;
             let t209_c_slip_mod: f64 = t100_c_slip + (t114_total_slip * t208);
             let t210_sq: f64 = t209_c_slip_mod * t209_c_slip_mod;
@@ -5749,58 +13864,58 @@ impl Hmmwv14Published {
             let t214_c_slip_mod: f64 = t129_c_slip + (t143_total_slip * t213);
             let t215_sq: f64 = t214_c_slip_mod * t214_c_slip_mod;
             let t218: f64 = t41_sq * t47_sq;
-            let t219: f64 = k9_sq_force_guard + t193
-                + (t48_inv * k13_sq_calspan_cs_fz * t218);
+            let t219: f64 = k10_sq_force_guard + t193
+                + (t48_inv * k14_sq_calspan_cs_fz * t218);
             let t220_sqrt: f64 = ::vehicle::math::sqrt(t219);
             let t221_pow: f64 = t219 * t220_sqrt;
-            let t222: f64 = t56_inv * k14 * t221_pow;
-            let t223: f64 = t57_inv * k15;
+            let t222: f64 = t56_inv * k15 * t221_pow;
+            let t223: f64 = t57_inv * k16;
             let t224: f64 = t49_inv * t220_sqrt;
-            let t225: f64 = t222 + (t219 * t223) + (k16_inv_mu0 * t224);
-            let t226: f64 = t57_inv * k17;
-            let t227_inv: f64 = 1.0 / (1.0 + t222 + (t219 * t226) + (k18 * t224));
+            let t225: f64 = t222 + (t219 * t223) + (k17_inv_mu0 * t224);
+            let t226: f64 = t57_inv * k18;
+            let t227_inv: f64 = 1.0 / (1.0 + t222 + (t219 * t226) + (k19 * t224));
             let t234: f64 = t78_sq * t79_inv;
-            let t235: f64 = k9_sq_force_guard + t199 + (t200 * t234);
+            let t235: f64 = k10_sq_force_guard + t199 + (t200 * t234);
             let t236_sqrt: f64 = ::vehicle::math::sqrt(t235);
             let t237_pow: f64 = t235 * t236_sqrt;
-            let t238: f64 = k14 * t87_inv * t237_pow;
-            let t239: f64 = k15 * t88_inv;
-            let t240: f64 = k16_inv_mu0 * t236_sqrt;
+            let t238: f64 = k15 * t87_inv * t237_pow;
+            let t239: f64 = k16 * t88_inv;
+            let t240: f64 = k17_inv_mu0 * t236_sqrt;
             let t241: f64 = t238 + (t235 * t239) + (t80_inv * t240);
-            let t242: f64 = k17 * t88_inv;
+            let t242: f64 = k18 * t88_inv;
             let t243_inv: f64 = 1.0
-                / (1.0 + t238 + (t235 * t242) + (k18 * t80_inv * t236_sqrt));
+                / (1.0 + t238 + (t235 * t242) + (k19 * t80_inv * t236_sqrt));
             let t251: f64 = t107_sq * t108_inv;
-            let t252: f64 = k9_sq_force_guard + t250 + (t207 * t251);
+            let t252: f64 = k10_sq_force_guard + t250 + (t207 * t251);
             let t253_sqrt: f64 = ::vehicle::math::sqrt(t252);
             let t254_pow: f64 = t252 * t253_sqrt;
-            let t255: f64 = k14 * t116_inv * t254_pow;
-            let t256: f64 = k15 * t117_inv;
-            let t257: f64 = k16_inv_mu0 * t253_sqrt;
+            let t255: f64 = k15 * t116_inv * t254_pow;
+            let t256: f64 = k16 * t117_inv;
+            let t257: f64 = k17_inv_mu0 * t253_sqrt;
             let t258: f64 = t255 + (t252 * t256) + (t109_inv * t257);
-            let t259: f64 = k17 * t117_inv;
+            let t259: f64 = k18 * t117_inv;
             let t260_inv: f64 = 1.0
-                / (1.0 + t255 + (t252 * t259) + (k18 * t109_inv * t253_sqrt));
+                / (1.0 + t255 + (t252 * t259) + (k19 * t109_inv * t253_sqrt));
             let t261_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t250 + (t111_sq * t210_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t250 + (t111_sq * t210_sq));
             let t271: f64 = t136_sq * t137_inv;
-            let t272: f64 = k9_sq_force_guard + t270 + (t212 * t271);
+            let t272: f64 = k10_sq_force_guard + t270 + (t212 * t271);
             let t273_sqrt: f64 = ::vehicle::math::sqrt(t272);
             let t274_pow: f64 = t272 * t273_sqrt;
-            let t275: f64 = k14 * t145_inv * t274_pow;
-            let t276: f64 = k15 * t146_inv;
-            let t277: f64 = k16_inv_mu0 * t273_sqrt;
+            let t275: f64 = k15 * t145_inv * t274_pow;
+            let t276: f64 = k16 * t146_inv;
+            let t277: f64 = k17_inv_mu0 * t273_sqrt;
             let t278: f64 = t275 + (t272 * t276) + (t138_inv * t277);
-            let t279: f64 = k17 * t146_inv;
+            let t279: f64 = k18 * t146_inv;
             let t280_inv: f64 = 1.0
-                / (1.0 + t275 + (t272 * t279) + (k18 * t138_inv * t273_sqrt));
+                / (1.0 + t275 + (t272 * t279) + (k19 * t138_inv * t273_sqrt));
             let t281_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t270 + (t140_sq * t215_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t270 + (t140_sq * t215_sq));
             let t294: f64 = t292 + (t47_sq * t48_inv * t293);
             let t295: f64 = t162 + (t54_total_slip * (t163 + t290 - t162));
-            let t296: f64 = k65 * (t56_inv * t220_sqrt);
+            let t296: f64 = k66 * (t56_inv * t220_sqrt);
             let t297: f64 = t294 * t296;
-            let t298: f64 = t161 * (t49_inv * t49_inv * t49_inv * t49_inv) * k66
+            let t298: f64 = t161 * (t49_inv * t49_inv * t49_inv * t49_inv) * k67
                 * t221_pow;
             let t299: f64 = t161 * (t56_inv * t219);
             let t300: f64 = t49_inv * (1.0 / t220_sqrt);
@@ -5819,15 +13934,15 @@ impl Hmmwv14Published {
             let t313: f64 = t309 * (t225 * (t227_inv * t227_inv));
             let t314: f64 = t304 * t313;
             let t315: f64 = t305 * ((t197_rsqrt * t197_rsqrt * t197_rsqrt) * t307);
-            let t316: f64 = t315 * (k72 * t304);
+            let t316: f64 = t315 * (k73 * t304);
             let t332: f64 = t311 * t330;
             let t333: f64 = t313 * t330;
-            let t334: f64 = t315 * (k73 * t330);
+            let t334: f64 = t315 * (k74 * t330);
             let t342: f64 = t340 + (t234 * t341);
             let t343: f64 = t165 + (t85_total_slip * (t166 + t338 - t165));
-            let t344: f64 = k65 * (t87_inv * t236_sqrt);
+            let t344: f64 = k66 * (t87_inv * t236_sqrt);
             let t345: f64 = t342 * t344;
-            let t346: f64 = k66 * t164 * (t80_inv * t80_inv * t80_inv * t80_inv)
+            let t346: f64 = k67 * t164 * (t80_inv * t80_inv * t80_inv * t80_inv)
                 * t237_pow;
             let t347: f64 = t164 * (t87_inv * t235);
             let t348: f64 = t80_inv * (1.0 / t236_sqrt);
@@ -5846,15 +13961,15 @@ impl Hmmwv14Published {
             let t361: f64 = t357 * (t241 * (t243_inv * t243_inv));
             let t362: f64 = t352 * t361;
             let t363: f64 = t353 * ((t204_rsqrt * t204_rsqrt * t204_rsqrt) * t355);
-            let t364: f64 = t363 * (k72 * t352);
+            let t364: f64 = t363 * (k73 * t352);
             let t380: f64 = t359 * t378;
             let t381: f64 = t361 * t378;
-            let t382: f64 = t363 * (k73 * t378);
+            let t382: f64 = t363 * (k74 * t378);
             let t390: f64 = t388 + (t251 * t389);
             let t391: f64 = t168 + (t114_total_slip * (t169 + t386 - t168));
-            let t392: f64 = k65 * (t116_inv * t253_sqrt);
+            let t392: f64 = k66 * (t116_inv * t253_sqrt);
             let t393: f64 = t390 * t392;
-            let t394: f64 = k66 * t167 * (t109_inv * t109_inv * t109_inv * t109_inv)
+            let t394: f64 = k67 * t167 * (t109_inv * t109_inv * t109_inv * t109_inv)
                 * t254_pow;
             let t395: f64 = t167 * (t116_inv * t252);
             let t396: f64 = t109_inv * (1.0 / t253_sqrt);
@@ -5873,15 +13988,15 @@ impl Hmmwv14Published {
             let t409: f64 = t405 * (t258 * (t260_inv * t260_inv));
             let t410: f64 = t400 * t409;
             let t411: f64 = t401 * ((t261_rsqrt * t261_rsqrt * t261_rsqrt) * t403);
-            let t412: f64 = t411 * (k72 * t400);
+            let t412: f64 = t411 * (k73 * t400);
             let t428: f64 = t407 * t426;
             let t429: f64 = t409 * t426;
-            let t430: f64 = t411 * (k73 * t426);
+            let t430: f64 = t411 * (k74 * t426);
             let t438: f64 = t436 + (t271 * t437);
             let t439: f64 = t171 + (t143_total_slip * (t172 + t434 - t171));
-            let t440: f64 = k65 * (t145_inv * t273_sqrt);
+            let t440: f64 = k66 * (t145_inv * t273_sqrt);
             let t441: f64 = t438 * t440;
-            let t442: f64 = k66 * t170 * (t138_inv * t138_inv * t138_inv * t138_inv)
+            let t442: f64 = k67 * t170 * (t138_inv * t138_inv * t138_inv * t138_inv)
                 * t274_pow;
             let t443: f64 = t170 * (t145_inv * t272);
             let t444: f64 = t138_inv * (1.0 / t273_sqrt);
@@ -5900,12 +14015,12 @@ impl Hmmwv14Published {
             let t457: f64 = t453 * (t278 * (t280_inv * t280_inv));
             let t458: f64 = t448 * t457;
             let t459: f64 = t449 * ((t281_rsqrt * t281_rsqrt * t281_rsqrt) * t451);
-            let t460: f64 = t459 * (k72 * t448);
+            let t460: f64 = t459 * (k73 * t448);
             let t476: f64 = t455 * t474;
             let t477: f64 = t457 * t474;
-            let t478: f64 = t459 * (k73 * t474);
-            let t482: f64 = (t41_sq * k80 * t481)
-                + (t174 * (t34_inv * t34_inv * t34_inv) * k81 * t218);
+            let t478: f64 = t459 * (k74 * t474);
+            let t482: f64 = (t41_sq * k81 * t481)
+                + (t174 * (t34_inv * t34_inv * t34_inv) * k82 * t218);
             let t483: f64 = t296 * t482;
             let t484: f64 = t32_slip_fl * t196_sq;
             let t485: f64 = t175_rsqrt * t194;
@@ -5917,7 +14032,7 @@ impl Hmmwv14Published {
             let t489: f64 = t195_c_slip_mod * t310;
             let t490: f64 = t175_rsqrt * t305;
             let t491: f64 = t490 * (t38_fz_fl * t197_rsqrt);
-            let t492: f64 = k82 * t486;
+            let t492: f64 = k83 * t486;
             let t498: f64 = t330 * t491;
             let t500: f64 = t63_slip_fr * t203_sq;
             let t501: f64 = t178_rsqrt * t201;
@@ -5929,11 +14044,11 @@ impl Hmmwv14Published {
             let t505: f64 = t202_c_slip_mod * t358;
             let t506: f64 = t178_rsqrt * t353;
             let t507: f64 = t506 * (t69_fz_fr * t204_rsqrt);
-            let t508: f64 = k82 * t502;
+            let t508: f64 = k83 * t502;
             let t514: f64 = t378 * t507;
             let t516: f64 = t102_sq * t515;
-            let t517: f64 = (k80 * t516)
-                + (t102_sq * t107_sq * k81 * t180 * (t95_inv * t95_inv * t95_inv));
+            let t517: f64 = (k81 * t516)
+                + (t102_sq * t107_sq * k82 * t180 * (t95_inv * t95_inv * t95_inv));
             let t518: f64 = t392 * t517;
             let t520: f64 = t181_rsqrt * t208;
             let t521: f64 = t113_inv * t179_select;
@@ -5946,8 +14061,8 @@ impl Hmmwv14Published {
             let t526: f64 = t524 * (t99_fz_rl * t261_rsqrt);
             let t533: f64 = t426 * t526;
             let t535: f64 = t131_sq * t534;
-            let t536: f64 = (k80 * t535)
-                + (t131_sq * t136_sq * k81 * t183 * (t124_inv * t124_inv * t124_inv));
+            let t536: f64 = (k81 * t535)
+                + (t131_sq * t136_sq * k82 * t183 * (t124_inv * t124_inv * t124_inv));
             let t537: f64 = t440 * t536;
             let t539: f64 = t184_rsqrt * t213;
             let t540: f64 = t142_inv * t182_select;
@@ -5973,28 +14088,28 @@ impl Hmmwv14Published {
             let t585: f64 = t83 * (t84_inv * t84_inv);
             let t586: f64 = t344 * t582;
             let t587: f64 = t350 * t501;
-            let t598: f64 = t597 + (t108_inv * t207 * (t11 - t3 + (omega_rl * k83)));
+            let t598: f64 = t597 + (t108_inv * t207 * (t11 - t3 + (omega_rl * k84)));
             let t600: f64 = t112 * (t113_inv * t113_inv);
             let t601: f64 = (t113_inv * ((2.0 * t599) - t596)) + (t596 * t600);
             let t602: f64 = t392 * t598;
             let t603: f64 = t398 * t520;
             let t604: f64 = t597 + (2.0 * t210_sq * t599) + (t601 * t603);
-            let t605: f64 = k73 * t404;
-            let t616: f64 = t615 + (t137_inv * (t3 + t11 + (omega_rr * k83)) * t212);
+            let t605: f64 = k74 * t404;
+            let t616: f64 = t615 + (t137_inv * (t3 + t11 + (omega_rr * k84)) * t212);
             let t618: f64 = t141 * (t142_inv * t142_inv);
             let t619: f64 = (t142_inv * ((2.0 * t617) - t614)) + (t614 * t618);
             let t620: f64 = t440 * t616;
             let t621: f64 = t446 * t539;
             let t622: f64 = t615 + (2.0 * t215_sq * t617) + (t619 * t621);
-            let t623: f64 = k73 * t452;
+            let t623: f64 = k74 * t452;
             let t630: f64 = t310 * t629;
             let t632: f64 = t310 * t631;
-            let t633: f64 = k92 * t498;
+            let t633: f64 = k93 * t498;
             let t636: f64 = t358 * t635;
             let t638: f64 = t358 * t637;
-            let t639: f64 = k92 * t514;
-            let t643: f64 = k92 * t533;
-            let t647: f64 = k92 * t552;
+            let t639: f64 = k93 * t514;
+            let t643: f64 = k93 * t533;
+            let t647: f64 = k93 * t552;
             let t651: f64 = t649 + t650 + (t15_sin * t561);
             let t652: f64 = (-2.0) * t14_cos * t554;
             let t653: f64 = (-2.0) * t15_sin * t557;
@@ -6013,42 +14128,42 @@ impl Hmmwv14Published {
             let t680: f64 = 2.0 * t574 * t676;
             let t681: f64 = (-2.0) * t158 * t577;
             let t682: f64 = t344 * t679;
-            let t689: f64 = t686 + t688 - (k97 * t516);
+            let t689: f64 = t686 + t688 - (k98 * t516);
             let t690: f64 = t105_inv * t685;
             let t692: f64 = (t113_inv * (t690 + t687 + (2.0 * t691)))
                 - (t600 * (t690 + t687));
             let t693: f64 = t392 * t689;
             let t694: f64 = t686 + t688 + (2.0 * t210_sq * t691) + (t603 * t692);
-            let t702: f64 = t699 + t701 + (k97 * t535);
+            let t702: f64 = t699 + t701 + (k98 * t535);
             let t703: f64 = t134_inv * t685;
             let t705: f64 = (t142_inv * (t703 - t700 + (2.0 * t704)))
                 - (t618 * (t703 - t700));
             let t706: f64 = t440 * t702;
             let t707: f64 = t699 + t701 + (2.0 * t215_sq * t704) + (t621 * t705);
-            let t710: f64 = t223 + (k68 * t300);
-            let t711: f64 = t297 + t298 + (t294 * t710) + (k67 * t299)
-                - (k16_inv_mu0 * t301);
-            let t712: f64 = t226 + (k70 * t300);
-            let t713: f64 = t297 + t298 + (t294 * t712) + (k69 * t299) + (k71 * t301);
-            let t720: f64 = t239 + (k68 * t348);
-            let t721: f64 = t345 + t346 + (t342 * t720) + (k67 * t347) - (t240 * t349);
-            let t722: f64 = t242 + (k70 * t348);
-            let t723: f64 = t345 + t346 + (t342 * t722) + (k69 * t347)
-                + (k71 * t236_sqrt * t349);
-            let t730: f64 = t256 + (k68 * t396);
-            let t731: f64 = t393 + t394 + (t390 * t730) + (k67 * t395) - (t257 * t397);
-            let t732: f64 = t259 + (k70 * t396);
-            let t733: f64 = t393 + t394 + (t390 * t732) + (k69 * t395)
-                + (k71 * t253_sqrt * t397);
-            let t737: f64 = t276 + (k68 * t444);
-            let t738: f64 = t441 + t442 + (t438 * t737) + (k67 * t443) - (t277 * t445);
-            let t739: f64 = t279 + (k70 * t444);
-            let t740: f64 = t441 + t442 + (t438 * t739) + (k69 * t443)
-                + (k71 * t273_sqrt * t445);
+            let t710: f64 = t223 + (k69 * t300);
+            let t711: f64 = t297 + t298 + (t294 * t710) + (k68 * t299)
+                - (k17_inv_mu0 * t301);
+            let t712: f64 = t226 + (k71 * t300);
+            let t713: f64 = t297 + t298 + (t294 * t712) + (k70 * t299) + (k72 * t301);
+            let t720: f64 = t239 + (k69 * t348);
+            let t721: f64 = t345 + t346 + (t342 * t720) + (k68 * t347) - (t240 * t349);
+            let t722: f64 = t242 + (k71 * t348);
+            let t723: f64 = t345 + t346 + (t342 * t722) + (k70 * t347)
+                + (k72 * t236_sqrt * t349);
+            let t730: f64 = t256 + (k69 * t396);
+            let t731: f64 = t393 + t394 + (t390 * t730) + (k68 * t395) - (t257 * t397);
+            let t732: f64 = t259 + (k71 * t396);
+            let t733: f64 = t393 + t394 + (t390 * t732) + (k70 * t395)
+                + (k72 * t253_sqrt * t397);
+            let t737: f64 = t276 + (k69 * t444);
+            let t738: f64 = t441 + t442 + (t438 * t737) + (k68 * t443) - (t277 * t445);
+            let t739: f64 = t279 + (k71 * t444);
+            let t740: f64 = t441 + t442 + (t438 * t739) + (k70 * t443)
+                + (k72 * t273_sqrt * t445);
             let t744: f64 = t483 + (t482 * t710);
             let t745: f64 = t483 + (t482 * t712);
             let t752: f64 = t72_sq
-                * ((k80 * t499) + (t78_sq * k81 * t177 * (t65_inv * t65_inv * t65_inv)));
+                * ((k81 * t499) + (t78_sq * k82 * t177 * (t65_inv * t65_inv * t65_inv)));
             let t753: f64 = t344 * t752;
             let t754: f64 = t753 + (t720 * t752);
             let t755: f64 = t753 + (t722 * t752);
@@ -6061,21 +14176,21 @@ impl Hmmwv14Published {
             let t777: f64 = t566 + (t562 * t710);
             let t778: f64 = t566 + (t562 * t712);
             let t779: f64 = t556 + t559 + (2.0 * t484 * t775_select) + (t776 * t567);
-            let t780: f64 = ((k73 * t308) * (t490 * (t32_slip_fl * t194)))
-                + (t491 * (k89 * t304));
+            let t780: f64 = ((k74 * t308) * (t490 * (t32_slip_fl * t194)))
+                + (t491 * (k90 * t304));
             let t786: f64 = (t84_inv * (t583 + t584 + (2.0 * t63_slip_fr * t785_select)))
                 - ((t583 + t584) * t585);
             let t787: f64 = t586 + (t582 * t720);
             let t788: f64 = t586 + (t582 * t722);
             let t789: f64 = t576 + t579 + (2.0 * t500 * t785_select) + (t786 * t587);
-            let t790: f64 = ((k73 * t356) * (t506 * (t63_slip_fr * t201)))
-                + (t507 * (k89 * t352));
+            let t790: f64 = ((k74 * t356) * (t506 * (t63_slip_fr * t201)))
+                + (t507 * (k90 * t352));
             let t794: f64 = t602 + (t598 * t730);
             let t795: f64 = t602 + (t598 * t732);
-            let t796: f64 = (t605 * (t93_slip_rl * t525)) + (t526 * (k89 * t400));
+            let t796: f64 = (t605 * (t93_slip_rl * t525)) + (t526 * (k90 * t400));
             let t798: f64 = t620 + (t616 * t737);
             let t799: f64 = t620 + (t616 * t739);
-            let t800: f64 = (t623 * (t122_slip_rr * t544)) + (t545 * (k89 * t448));
+            let t800: f64 = (t623 * (t122_slip_rr * t544)) + (t545 * (k90 * t448));
             let t815: f64 = (t53_inv * (t652 + t653 + (2.0 * t32_slip_fl * t814_select)))
                 - (t565 * (t652 + t653));
             let t816: f64 = t654 + (t651 * t710);
@@ -6133,15 +14248,15 @@ impl Hmmwv14Published {
                     - (t360 * t754) + (t362 * t755) + (t364 * t504),
                 (t380 * t754) - (t63_slip_fr * t508 * t514) - (t381 * t755)
                     + (t382 * t504),
-                (t521 * ((k82 * t398 * t526) - (t111_sq * t405 * t525)))
+                (t521 * ((k83 * t398 * t526) - (t111_sq * t405 * t525)))
                     - (t179_select * t523) - (t408 * t762) + (t410 * t763)
                     + (t412 * t522),
-                (t428 * t762) - (t113_inv * k82 * t519 * t533) - (t429 * t763)
+                (t428 * t762) - (t113_inv * k83 * t519 * t533) - (t429 * t763)
                     + (t430 * t522),
-                (t540 * ((k82 * t446 * t545) - (t140_sq * t453 * t544)))
+                (t540 * ((k83 * t446 * t545) - (t140_sq * t453 * t544)))
                     - (t182_select * t542) - (t456 * t768) + (t458 * t769)
                     + (t460 * t541),
-                (t476 * t768) - (t142_inv * k82 * t538 * t552) - (t477 * t769)
+                (t476 * t768) - (t142_inv * k83 * t538 * t552) - (t477 * t769)
                     + (t478 * t541),
                 (t776 * t780) - (t489 * t775_select) - (t312 * t777) + (t314 * t778)
                     + (t316 * t779),
@@ -6185,9 +14300,9 @@ impl Hmmwv14Published {
                     - (t333 * t855) + (t334 * t856),
                 (t636 * t676) - (t158 * t638) + (t639 * t861) + (t380 * t862)
                     - (t381 * t863) + (t382 * t864),
-                ((t401 * t404) * ((k101 * t665) + (t25_vwx_rl * k102 * t641)))
+                ((t401 * t404) * ((k102 * t665) + (t25_vwx_rl * k103 * t641)))
                     + (t643 * t692) + (t428 * t868) - (t429 * t869) + (t430 * t694),
-                ((t449 * t452) * ((k101 * t667) + (t26_vwx_rr * k103 * t645)))
+                ((t449 * t452) * ((k102 * t667) + (t26_vwx_rr * k104 * t645)))
                     + (t647 * t705) + (t476 * t871) - (t477 * t872) + (t478 * t707),
             )
         } else {
@@ -6202,12 +14317,12 @@ impl Hmmwv14Published {
             let t198_inv: f64 = 1.0 / (2.0 + (2.0 * t35_slip_theory_fl));
             let t205_inv: f64 = 1.0 / (2.0 + (2.0 * t66_slip_theory_fr));
             let t206_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t199 + (t82_sq * t200));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t199 + (t82_sq * t200));
             let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t96_slip_theory_rl));
             let t216_inv: f64 = 1.0 / (2.0 + (2.0 * t125_slip_theory_rr));
             let t228_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t193 + (t41_sq * k13_sq_calspan_cs_fz * t51_sq),
+                    k10_sq_force_guard + t193 + (t41_sq * k14_sq_calspan_cs_fz * t51_sq),
                 );
             let t229: f64 = t38_fz_fl * t198_inv;
             let t230: f64 = mu0 * t228_rsqrt;
@@ -6215,12 +14330,12 @@ impl Hmmwv14Published {
             let t244: f64 = t69_fz_fr * t205_inv;
             let t245: f64 = mu0 * t206_rsqrt;
             let t246_lambda: f64 = t244 * t245;
-            let t262: f64 = k9_sq_force_guard + t250 + (t111_sq * t207);
+            let t262: f64 = k10_sq_force_guard + t250 + (t111_sq * t207);
             let t263_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t262);
             let t264: f64 = t99_fz_rl * t211_inv;
             let t265: f64 = mu0 * t263_rsqrt;
             let t266_lambda: f64 = t264 * t265;
-            let t282: f64 = k9_sq_force_guard + t270 + (t140_sq * t212);
+            let t282: f64 = k10_sq_force_guard + t270 + (t140_sq * t212);
             let t283_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t282);
             let t284: f64 = t128_fz_rr * t216_inv;
             let t285: f64 = mu0 * t283_rsqrt;
@@ -6255,18 +14370,18 @@ impl Hmmwv14Published {
                 let t318_pow: f64 = t228_rsqrt * t228_rsqrt * t228_rsqrt;
                 let t319: f64 = t161 * t198_inv;
                 let t320: f64 = t229 * t318_pow;
-                let t321: f64 = k72 * t320;
+                let t321: f64 = k73 * t320;
                 let t322: f64 = t230 * t232;
-                let t323: f64 = t320 * (k73 * t232);
+                let t323: f64 = t320 * (k74 * t232);
                 let t494_inv: f64 = t198_inv * t198_inv;
                 let t495: f64 = t494_inv
-                    * (t38_fz_fl * ((t34_inv * k83) - (2.0 * t493)));
-                let t496: f64 = ((t38_fz_fl * t38_fz_fl * t38_fz_fl) * k84)
+                    * (t38_fz_fl * ((t34_inv * k84) - (2.0 * t493)));
+                let t496: f64 = ((t38_fz_fl * t38_fz_fl * t38_fz_fl) * k85)
                     * ((t32_slip_fl * t198_inv) * (t173_select * t318_pow));
                 let t568: f64 = t32_slip_fl * t560;
                 let t569: f64 = t326 * (t228_rsqrt * t494_inv);
-                let t570: f64 = k90 * t569;
-                let t571: f64 = t569 * (k91 * t232);
+                let t570: f64 = k91 * t569;
+                let t571: f64 = t569 * (k92 * t232);
                 let t781: f64 = t556 + t559 + (t775_select * t568);
                 let t819: f64 = t649 + t650 + (t568 * t814_select);
                 let t857: f64 = t670 + t671 + (t568 * t852_select);
@@ -6302,18 +14417,18 @@ impl Hmmwv14Published {
                 let t366_pow: f64 = t206_rsqrt * t206_rsqrt * t206_rsqrt;
                 let t367: f64 = t164 * t205_inv;
                 let t368: f64 = t244 * t366_pow;
-                let t369: f64 = k72 * t368;
+                let t369: f64 = k73 * t368;
                 let t370: f64 = t245 * t247;
-                let t371: f64 = t368 * (k73 * t247);
+                let t371: f64 = t368 * (k74 * t247);
                 let t510_inv: f64 = t205_inv * t205_inv;
                 let t511: f64 = t510_inv
-                    * (t69_fz_fr * ((t65_inv * k83) - (2.0 * t509)));
+                    * (t69_fz_fr * ((t65_inv * k84) - (2.0 * t509)));
                 let t512: f64 = (t176_select * (t69_fz_fr * t69_fz_fr * t69_fz_fr))
-                    * ((t63_slip_fr * t205_inv) * (k84 * t366_pow));
+                    * ((t63_slip_fr * t205_inv) * (k85 * t366_pow));
                 let t588: f64 = t63_slip_fr * t580;
                 let t589: f64 = t374 * (t206_rsqrt * t510_inv);
-                let t590: f64 = k90 * t589;
-                let t591: f64 = t589 * (k91 * t247);
+                let t590: f64 = k91 * t589;
+                let t591: f64 = t589 * (k92 * t247);
                 let t791: f64 = t576 + t579 + (t785_select * t588);
                 let t827: f64 = t655 + t656 + (t588 * t822_select);
                 let t865: f64 = t677 + t678 + (t588 * t860_select);
@@ -6349,15 +14464,15 @@ impl Hmmwv14Published {
                 let t414_pow: f64 = t263_rsqrt * t263_rsqrt * t263_rsqrt;
                 let t415: f64 = t167 * t265;
                 let t416: f64 = t264 * t414_pow;
-                let t417: f64 = k72 * t416;
+                let t417: f64 = k73 * t416;
                 let t418: f64 = t211_inv * t267;
-                let t419: f64 = t416 * (k73 * t267);
+                let t419: f64 = t416 * (k74 * t267);
                 let t528_inv: f64 = t211_inv * t211_inv;
-                let t529: f64 = (t99_fz_rl * ((t95_inv * k83) - (2.0 * t527)))
+                let t529: f64 = (t99_fz_rl * ((t95_inv * k84) - (2.0 * t527)))
                     * (t265 * t528_inv);
-                let t530: f64 = (k84 * t414_pow)
+                let t530: f64 = (k85 * t414_pow)
                     * ((t99_fz_rl * t99_fz_rl * t99_fz_rl) * t519);
-                let t606: f64 = t102_sq * k64;
+                let t606: f64 = t102_sq * k65;
                 let t607: f64 = t597 + (t599 * t606);
                 let t608: f64 = t423 * (t263_rsqrt * t528_inv);
                 let t609: f64 = t267 * t608;
@@ -6368,11 +14483,11 @@ impl Hmmwv14Published {
                         + (t266_lambda * ((t413 * t417) - (t211_inv * t415))),
                     -(t267 * t529) - (t418 * t530)
                         + (t266_lambda * (t529 + (t211_inv * t530))),
-                    (k91 * t609) + (t419 * t607)
-                        + (t266_lambda * ((k90 * t608) + (t417 * t607))),
-                    (k98 * t609) + (t419 * t695)
-                        + (t266_lambda * ((t417 * t695) - (k98 * t608))),
-                    t661 * (t419 + (t102_sq * k95 * t528_inv * (1.0 / (t262 * t262)))),
+                    (k92 * t609) + (t419 * t607)
+                        + (t266_lambda * ((k91 * t608) + (t417 * t607))),
+                    (k99 * t609) + (t419 * t695)
+                        + (t266_lambda * ((t417 * t695) - (k99 * t608))),
+                    t661 * (t419 + (t102_sq * k96 * t528_inv * (1.0 / (t262 * t262)))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -6394,15 +14509,15 @@ impl Hmmwv14Published {
                 let t462_pow: f64 = t283_rsqrt * t283_rsqrt * t283_rsqrt;
                 let t463: f64 = t170 * t285;
                 let t464: f64 = t284 * t462_pow;
-                let t465: f64 = k72 * t464;
+                let t465: f64 = k73 * t464;
                 let t466: f64 = t216_inv * t287;
-                let t467: f64 = t464 * (k73 * t287);
+                let t467: f64 = t464 * (k74 * t287);
                 let t547_inv: f64 = t216_inv * t216_inv;
-                let t548: f64 = (t128_fz_rr * ((t124_inv * k83) - (2.0 * t546)))
+                let t548: f64 = (t128_fz_rr * ((t124_inv * k84) - (2.0 * t546)))
                     * (t285 * t547_inv);
-                let t549: f64 = (k84 * t462_pow)
+                let t549: f64 = (k85 * t462_pow)
                     * ((t128_fz_rr * t128_fz_rr * t128_fz_rr) * t538);
-                let t624: f64 = t131_sq * k64;
+                let t624: f64 = t131_sq * k65;
                 let t625: f64 = t615 + (t617 * t624);
                 let t626: f64 = t471 * (t283_rsqrt * t547_inv);
                 let t627: f64 = t287 * t626;
@@ -6413,11 +14528,11 @@ impl Hmmwv14Published {
                         + (t286_lambda * ((t461 * t465) - (t216_inv * t463))),
                     -(t287 * t548) - (t466 * t549)
                         + (t286_lambda * (t548 + (t216_inv * t549))),
-                    (k91 * t627) + (t467 * t625)
-                        + (t286_lambda * ((k90 * t626) + (t465 * t625))),
-                    (t467 * t708) - (k98 * t627)
-                        + (t286_lambda * ((k98 * t626) + (t465 * t708))),
-                    t663 * (t467 + (t131_sq * k95 * t547_inv * (1.0 / (t282 * t282)))),
+                    (k92 * t627) + (t467 * t625)
+                        + (t286_lambda * ((k91 * t626) + (t465 * t625))),
+                    (t467 * t708) - (k99 * t627)
+                        + (t286_lambda * ((k99 * t626) + (t465 * t708))),
+                    t663 * (t467 + (t131_sq * k96 * t547_inv * (1.0 / (t282 * t282)))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -6444,20 +14559,20 @@ impl Hmmwv14Published {
                 (t427 * t431) + (t420_select * t432),
                 -(t170 * t469 * t470) - (t468_select * t472),
                 (t475 * t479) + (t468_select * t480),
-                (t233_dugoff_saturation * ((k85 * t326) + (t39_c_slip * t493)))
+                (t233_dugoff_saturation * ((k86 * t326) + (t39_c_slip * t493)))
                     - (t328 * t497_select),
                 (t233_dugoff_saturation * t330 * (-(re * t34_inv) - t493))
                     + (t336 * t497_select),
-                (t248_dugoff_saturation * ((k85 * t374) + (t70_c_slip * t509)))
+                (t248_dugoff_saturation * ((k86 * t374) + (t70_c_slip * t509)))
                     - (t376 * t513_select),
                 (t248_dugoff_saturation * t378 * (-(re * t65_inv) - t509))
                     + (t384 * t513_select),
-                (k85 * t532)
+                (k86 * t532)
                     + (t99_fz_rl * t108_inv * t180 * t268_dugoff_saturation * t421)
                     - (t424 * t531_select),
                 (t268_dugoff_saturation * t426 * (-(re * t95_inv) - t527))
                     + (t432 * t531_select),
-                (k85 * t551)
+                (k86 * t551)
                     + (t128_fz_rr * t137_inv * t183 * t288_dugoff_saturation * t469)
                     - (t472 * t550_select),
                 (t288_dugoff_saturation * t474 * (-(re * t124_inv) - t546))
@@ -6480,8 +14595,8 @@ impl Hmmwv14Published {
                 (t480 * t840_select) - t668,
                 -(t154 * t572) - (t328 * t858_select),
                 -(t158 * t592) - (t376 * t866_select),
-                (k99 * t532) - (t424 * t696_select),
-                (k100 * t551) - (t472 * t709_select),
+                (k100 * t532) - (t424 * t696_select),
+                (k101 * t551) - (t472 * t709_select),
                 (t634 * t669) + (t154 * t802) + (t336 * t858_select),
                 (t640 * t676) + (t158 * t804) + (t384 * t866_select),
                 (b * t666) + (t431 * t641 * t683) + (k4_y_rr * t644)
@@ -6492,26 +14607,26 @@ impl Hmmwv14Published {
         };
         let t716: f64 = (t14_cos * t714_select) - (t15_sin * t715_select);
         let t717: f64 = (t15_sin * t714_select) + (t14_cos * t715_select);
-        let t718: f64 = k75 * t717;
-        let t719: f64 = k56 * t717;
+        let t718: f64 = k76 * t717;
+        let t719: f64 = k57 * t717;
         let t726: f64 = (t14_cos * t724_select) - (t15_sin * t725_select);
         let t727: f64 = (t15_sin * t724_select) + (t14_cos * t725_select);
-        let t728: f64 = k75 * t727;
-        let t729: f64 = k56 * t727;
-        let t736: f64 = k78 * t735_select;
-        let t743: f64 = k78 * t742_select;
+        let t728: f64 = k76 * t727;
+        let t729: f64 = k57 * t727;
+        let t736: f64 = k79 * t735_select;
+        let t743: f64 = k79 * t742_select;
         let t748: f64 = (t14_cos * t746_select) - (t15_sin * t747_select);
         let t749: f64 = (t15_sin * t746_select) + (t14_cos * t747_select);
-        let t750: f64 = k75 * t749;
-        let t751: f64 = k78 * t749;
+        let t750: f64 = k76 * t749;
+        let t751: f64 = k79 * t749;
         let t758: f64 = (t14_cos * t756_select) - (t15_sin * t757_select);
         let t759: f64 = (t15_sin * t756_select) + (t14_cos * t757_select);
-        let t760: f64 = k75 * t759;
-        let t761: f64 = k78 * t759;
-        let t766: f64 = k75 * t765_select;
-        let t767: f64 = k78 * t765_select;
-        let t772: f64 = k75 * t771_select;
-        let t773: f64 = k78 * t771_select;
+        let t760: f64 = k76 * t759;
+        let t761: f64 = k79 * t759;
+        let t766: f64 = k76 * t765_select;
+        let t767: f64 = k79 * t765_select;
+        let t772: f64 = k76 * t771_select;
+        let t773: f64 = k79 * t771_select;
         let t806: f64 = t783_select + t793_select;
         let t807: f64 = t803_select + t805_select;
         let t808: f64 = t797_select + t801_select
@@ -6519,23 +14634,23 @@ impl Hmmwv14Published {
             - (t15_sin * t807);
         let t811: f64 = t809_select + t810_select + (t15_sin * t806) + (t14_cos * t807)
             + t189;
-        let t812: f64 = k54 * t811;
-        let t813: f64 = k56 * t811;
+        let t812: f64 = k55 * t811;
+        let t813: f64 = k57 * t811;
         let t844: f64 = t821_select + t829_select;
         let t845: f64 = t842_select + t843_select;
         let t846: f64 = t835_select + t841_select + (t14_cos * t844) - (t15_sin * t845)
             - t189;
         let t849: f64 = t847_select + t848_select + (t15_sin * t844) + (t14_cos * t845);
-        let t850: f64 = k75 * t849;
-        let t851: f64 = k78 * t849;
+        let t850: f64 = k76 * t849;
+        let t851: f64 = k79 * t849;
         let t876: f64 = t859_select + t867_select;
         let t877: f64 = t874_select + t875_select;
         let t878: f64 = t870_select + t873_select + (t14_cos * t876) - (t15_sin * t877)
-            - (vy * k49);
+            - (vy * k50);
         let t881: f64 = t879_select + t880_select + (t15_sin * t876) + (t14_cos * t877)
-            + (vx * k49);
-        let t882: f64 = k54 * t881;
-        let t883: f64 = k56 * t881;
+            + (vx * k50);
+        let t882: f64 = k55 * t881;
+        let t883: f64 = k57 * t881;
         res[(0, 14)] = 1.0;
         res[(1, 15)] = 1.0;
         res[(2, 16)] = 1.0;
@@ -6554,197 +14669,197 @@ impl Hmmwv14Published {
         res[(12, 25)] = t1_sin_psi;
         res[(12, 26)] = t0_cos_psi;
         res[(13, 27)] = 1.0;
-        res[(14, 0)] = k107;
-        res[(14, 1)] = k108;
-        res[(14, 3)] = k109;
-        res[(14, 4)] = k109;
-        res[(14, 5)] = k110;
-        res[(14, 6)] = k110;
-        res[(14, 14)] = k111;
-        res[(14, 15)] = k112;
-        res[(14, 17)] = k113;
-        res[(14, 18)] = k113;
-        res[(14, 19)] = k114;
-        res[(14, 20)] = k114;
-        res[(15, 0)] = k115;
-        res[(15, 1)] = k116;
-        res[(15, 3)] = k53_inv_iyy * (k74 - (k52 * t716));
-        res[(15, 4)] = k53_inv_iyy * (k74 - (k52 * t726));
-        res[(15, 5)] = k53_inv_iyy * (k26 - (k52 * t734_select));
-        res[(15, 6)] = k53_inv_iyy * (k26 - (k52 * t741_select));
-        res[(15, 14)] = k117;
-        res[(15, 15)] = k118;
-        res[(15, 17)] = k119;
-        res[(15, 18)] = k119;
-        res[(15, 19)] = k120;
-        res[(15, 20)] = k120;
-        res[(15, 21)] = -(k87 * t748);
-        res[(15, 22)] = -(k87 * t758);
-        res[(15, 23)] = -(k87 * t764_select);
-        res[(15, 24)] = -(k87 * t770_select);
-        res[(15, 25)] = -(k87 * t808);
-        res[(15, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t846));
-        res[(15, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t878));
-        res[(16, 2)] = k121;
-        res[(16, 3)] = k59_inv_ixx * (k43 + (k58 * t717));
-        res[(16, 4)] = k59_inv_ixx * (k44 + (k58 * t727));
-        res[(16, 5)] = k59_inv_ixx * (k34 + (k58 * t735_select));
-        res[(16, 6)] = k59_inv_ixx * (k33 + (k58 * t742_select));
-        res[(16, 16)] = k122;
-        res[(16, 17)] = k123;
-        res[(16, 18)] = k124;
-        res[(16, 19)] = k125;
-        res[(16, 20)] = k126;
-        res[(16, 21)] = k88 * t749;
-        res[(16, 22)] = k88 * t759;
-        res[(16, 23)] = k88 * t765_select;
-        res[(16, 24)] = k88 * t771_select;
-        res[(16, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t811));
-        res[(16, 26)] = k88 * t849;
-        res[(16, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t881));
-        res[(17, 0)] = k127;
-        res[(17, 1)] = k128;
-        res[(17, 2)] = k129;
-        res[(17, 3)] = k57_inv_muf * (t719 + k76);
-        res[(17, 4)] = k57_inv_muf * (k42 + t729);
+        res[(14, 0)] = k276;
+        res[(14, 1)] = k277;
+        res[(14, 3)] = k278;
+        res[(14, 4)] = k278;
+        res[(14, 5)] = k279;
+        res[(14, 6)] = k279;
+        res[(14, 14)] = k280;
+        res[(14, 15)] = k281;
+        res[(14, 17)] = k282;
+        res[(14, 18)] = k282;
+        res[(14, 19)] = k283;
+        res[(14, 20)] = k283;
+        res[(15, 0)] = k284;
+        res[(15, 1)] = k285;
+        res[(15, 3)] = k54_inv_iyy * (k75 - (k53 * t716));
+        res[(15, 4)] = k54_inv_iyy * (k75 - (k53 * t726));
+        res[(15, 5)] = k54_inv_iyy * (k27 - (k53 * t734_select));
+        res[(15, 6)] = k54_inv_iyy * (k27 - (k53 * t741_select));
+        res[(15, 14)] = k286;
+        res[(15, 15)] = k287;
+        res[(15, 17)] = k288;
+        res[(15, 18)] = k288;
+        res[(15, 19)] = k289;
+        res[(15, 20)] = k289;
+        res[(15, 21)] = -(k88 * t748);
+        res[(15, 22)] = -(k88 * t758);
+        res[(15, 23)] = -(k88 * t764_select);
+        res[(15, 24)] = -(k88 * t770_select);
+        res[(15, 25)] = -(k88 * t808);
+        res[(15, 26)] = k54_inv_iyy * ((r * k46) - (k53 * t846));
+        res[(15, 27)] = k54_inv_iyy * ((vy * k46) - (k53 * t878));
+        res[(16, 2)] = k290;
+        res[(16, 3)] = k60_inv_ixx * (k44 + (k59 * t717));
+        res[(16, 4)] = k60_inv_ixx * (k45 + (k59 * t727));
+        res[(16, 5)] = k60_inv_ixx * (k35 + (k59 * t735_select));
+        res[(16, 6)] = k60_inv_ixx * (k34 + (k59 * t742_select));
+        res[(16, 16)] = k291;
+        res[(16, 17)] = k292;
+        res[(16, 18)] = k293;
+        res[(16, 19)] = k294;
+        res[(16, 20)] = k295;
+        res[(16, 21)] = k89 * t749;
+        res[(16, 22)] = k89 * t759;
+        res[(16, 23)] = k89 * t765_select;
+        res[(16, 24)] = k89 * t771_select;
+        res[(16, 25)] = k60_inv_ixx * ((r * k47) + (k59 * t811));
+        res[(16, 26)] = k89 * t849;
+        res[(16, 27)] = k60_inv_ixx * ((vx * k47) + (k59 * t881));
+        res[(17, 0)] = k296;
+        res[(17, 1)] = k297;
+        res[(17, 2)] = k298;
+        res[(17, 3)] = k58_inv_muf * (t719 + k77);
+        res[(17, 4)] = k58_inv_muf * (k43 + t729);
         res[(17, 5)] = t736;
         res[(17, 6)] = t743;
-        res[(17, 14)] = k130;
-        res[(17, 15)] = k131;
-        res[(17, 16)] = k132;
-        res[(17, 17)] = k133;
+        res[(17, 14)] = k299;
+        res[(17, 15)] = k300;
+        res[(17, 16)] = k301;
+        res[(17, 17)] = k302;
         res[(17, 21)] = t751;
         res[(17, 22)] = t761;
         res[(17, 23)] = t767;
         res[(17, 24)] = t773;
-        res[(17, 25)] = k57_inv_muf * (t185 + t813);
+        res[(17, 25)] = k58_inv_muf * (t185 + t813);
         res[(17, 26)] = t851;
-        res[(17, 27)] = k57_inv_muf * (t191 + t883);
-        res[(18, 0)] = k127;
-        res[(18, 1)] = k128;
-        res[(18, 2)] = k134;
-        res[(18, 3)] = k57_inv_muf * (k42 - t719);
-        res[(18, 4)] = k57_inv_muf * (k76 - t729);
+        res[(17, 27)] = k58_inv_muf * (t191 + t883);
+        res[(18, 0)] = k296;
+        res[(18, 1)] = k297;
+        res[(18, 2)] = k303;
+        res[(18, 3)] = k58_inv_muf * (k43 - t719);
+        res[(18, 4)] = k58_inv_muf * (k77 - t729);
         res[(18, 5)] = -t736;
         res[(18, 6)] = -t743;
-        res[(18, 14)] = k130;
-        res[(18, 15)] = k131;
-        res[(18, 16)] = k135;
-        res[(18, 18)] = k133;
+        res[(18, 14)] = k299;
+        res[(18, 15)] = k300;
+        res[(18, 16)] = k304;
+        res[(18, 18)] = k302;
         res[(18, 21)] = -t751;
         res[(18, 22)] = -t761;
         res[(18, 23)] = -t767;
         res[(18, 24)] = -t773;
-        res[(18, 25)] = k57_inv_muf * (-t185 - t813);
+        res[(18, 25)] = k58_inv_muf * (-t185 - t813);
         res[(18, 26)] = -t851;
-        res[(18, 27)] = k57_inv_muf * (-t191 - t883);
-        res[(19, 0)] = k136;
-        res[(19, 1)] = k137;
-        res[(19, 2)] = k138;
+        res[(18, 27)] = k58_inv_muf * (-t191 - t883);
+        res[(19, 0)] = k305;
+        res[(19, 1)] = k306;
+        res[(19, 2)] = k307;
         res[(19, 3)] = t718;
         res[(19, 4)] = t728;
-        res[(19, 5)] = k55_inv_mur * ((k54 * t735_select) + k77);
-        res[(19, 6)] = k75 * t742_select;
-        res[(19, 14)] = k139;
-        res[(19, 15)] = k140;
-        res[(19, 16)] = k141;
-        res[(19, 19)] = k142;
+        res[(19, 5)] = k56_inv_mur * ((k55 * t735_select) + k78);
+        res[(19, 6)] = k76 * t742_select;
+        res[(19, 14)] = k308;
+        res[(19, 15)] = k309;
+        res[(19, 16)] = k310;
+        res[(19, 19)] = k311;
         res[(19, 21)] = t750;
         res[(19, 22)] = t760;
         res[(19, 23)] = t766;
         res[(19, 24)] = t772;
-        res[(19, 25)] = k55_inv_mur * (t186 + t812);
+        res[(19, 25)] = k56_inv_mur * (t186 + t812);
         res[(19, 26)] = t850;
-        res[(19, 27)] = k55_inv_mur * (t192 + t882);
-        res[(20, 0)] = k136;
-        res[(20, 1)] = k137;
-        res[(20, 2)] = k143;
+        res[(19, 27)] = k56_inv_mur * (t192 + t882);
+        res[(20, 0)] = k305;
+        res[(20, 1)] = k306;
+        res[(20, 2)] = k312;
         res[(20, 3)] = -t718;
         res[(20, 4)] = -t728;
-        res[(20, 5)] = -(k75 * t735_select);
-        res[(20, 6)] = k55_inv_mur * (k77 - (k54 * t742_select));
-        res[(20, 14)] = k139;
-        res[(20, 15)] = k140;
-        res[(20, 16)] = k144;
-        res[(20, 20)] = k142;
+        res[(20, 5)] = -(k76 * t735_select);
+        res[(20, 6)] = k56_inv_mur * (k78 - (k55 * t742_select));
+        res[(20, 14)] = k308;
+        res[(20, 15)] = k309;
+        res[(20, 16)] = k313;
+        res[(20, 20)] = k311;
         res[(20, 21)] = -t750;
         res[(20, 22)] = -t760;
         res[(20, 23)] = -t766;
         res[(20, 24)] = -t772;
-        res[(20, 25)] = k55_inv_mur * (-t186 - t812);
+        res[(20, 25)] = k56_inv_mur * (-t186 - t812);
         res[(20, 26)] = -t850;
-        res[(20, 27)] = k55_inv_mur * (-t192 - t882);
-        res[(21, 3)] = k60_inv_iw * (-(re * t714_select) - (t148_tanh * k22 * t161));
-        res[(21, 21)] = k60_inv_iw
+        res[(20, 27)] = k56_inv_mur * (-t192 - t882);
+        res[(21, 3)] = k61_inv_iw * (-(re * t714_select) - (t148_tanh * k23 * t161));
+        res[(21, 21)] = k61_inv_iw
             * (-((1.0 - (t148_tanh * t148_tanh))
-                * ((brake_fl * k21_inv_spin_guard) + (t38_fz_fl * k86)))
+                * ((brake_fl * k22_inv_spin_guard) + (t38_fz_fl * k87)))
                 - (re * t746_select));
-        res[(21, 25)] = -(k93 * t783_select);
-        res[(21, 26)] = -(k93 * t821_select);
-        res[(21, 27)] = -(k93 * t859_select);
-        res[(22, 4)] = k60_inv_iw * (-(re * t724_select) - (k22 * t149_tanh * t164));
-        res[(22, 22)] = k60_inv_iw
+        res[(21, 25)] = -(k94 * t783_select);
+        res[(21, 26)] = -(k94 * t821_select);
+        res[(21, 27)] = -(k94 * t859_select);
+        res[(22, 4)] = k61_inv_iw * (-(re * t724_select) - (k23 * t149_tanh * t164));
+        res[(22, 22)] = k61_inv_iw
             * (-((1.0 - (t149_tanh * t149_tanh))
-                * ((brake_fr * k21_inv_spin_guard) + (t69_fz_fr * k86)))
+                * ((brake_fr * k22_inv_spin_guard) + (t69_fz_fr * k87)))
                 - (re * t756_select));
-        res[(22, 25)] = -(k93 * t793_select);
-        res[(22, 26)] = -(k93 * t829_select);
-        res[(22, 27)] = -(k93 * t867_select);
-        res[(23, 5)] = k60_inv_iw * (-(re * t734_select) - (k22 * t150_tanh * t167));
-        res[(23, 23)] = k60_inv_iw
+        res[(22, 25)] = -(k94 * t793_select);
+        res[(22, 26)] = -(k94 * t829_select);
+        res[(22, 27)] = -(k94 * t867_select);
+        res[(23, 5)] = k61_inv_iw * (-(re * t734_select) - (k23 * t150_tanh * t167));
+        res[(23, 23)] = k61_inv_iw
             * (-((1.0 - (t150_tanh * t150_tanh))
-                * ((brake_rl * k21_inv_spin_guard) + (t99_fz_rl * k86)))
+                * ((brake_rl * k22_inv_spin_guard) + (t99_fz_rl * k87)))
                 - (re * t764_select));
-        res[(23, 25)] = -(k93 * t797_select);
-        res[(23, 26)] = -(k93 * t835_select);
-        res[(23, 27)] = -(k93 * t870_select);
-        res[(24, 6)] = k60_inv_iw * (-(re * t741_select) - (k22 * t151_tanh * t170));
-        res[(24, 24)] = k60_inv_iw
+        res[(23, 25)] = -(k94 * t797_select);
+        res[(23, 26)] = -(k94 * t835_select);
+        res[(23, 27)] = -(k94 * t870_select);
+        res[(24, 6)] = k61_inv_iw * (-(re * t741_select) - (k23 * t151_tanh * t170));
+        res[(24, 24)] = k61_inv_iw
             * (-((1.0 - (t151_tanh * t151_tanh))
-                * ((brake_rr * k21_inv_spin_guard) + (t128_fz_rr * k86)))
+                * ((brake_rr * k22_inv_spin_guard) + (t128_fz_rr * k87)))
                 - (re * t770_select));
-        res[(24, 25)] = -(k93 * t801_select);
-        res[(24, 26)] = -(k93 * t841_select);
-        res[(24, 27)] = -(k93 * t873_select);
-        res[(25, 3)] = k51_inv * t716;
-        res[(25, 4)] = k51_inv * t726;
-        res[(25, 5)] = k51_inv * t734_select;
-        res[(25, 6)] = k51_inv * t741_select;
-        res[(25, 21)] = k51_inv * t748;
-        res[(25, 22)] = k51_inv * t758;
-        res[(25, 23)] = k51_inv * t764_select;
-        res[(25, 24)] = k51_inv * t770_select;
-        res[(25, 25)] = k51_inv * t808;
-        res[(25, 26)] = k51_inv * t846;
-        res[(25, 27)] = k51_inv * t878;
-        res[(26, 3)] = k51_inv * t717;
-        res[(26, 4)] = k51_inv * t727;
-        res[(26, 5)] = k51_inv * t735_select;
-        res[(26, 6)] = k51_inv * t742_select;
-        res[(26, 21)] = k51_inv * t749;
-        res[(26, 22)] = k51_inv * t759;
-        res[(26, 23)] = k51_inv * t765_select;
-        res[(26, 24)] = k51_inv * t771_select;
-        res[(26, 25)] = k51_inv * t811;
-        res[(26, 26)] = k51_inv * t849;
-        res[(26, 27)] = k51_inv * t881;
-        res[(27, 3)] = k61_inv_izz * ((t154 * t714_select) + (t157 * t715_select));
-        res[(27, 4)] = k61_inv_izz * ((t158 * t724_select) + (t160 * t725_select));
-        res[(27, 5)] = k61_inv_izz * ((k4_y_rr * t734_select) - (b * t735_select));
-        res[(27, 6)] = k61_inv_izz * ((k3_y_rl * t741_select) - (b * t742_select));
-        res[(27, 21)] = k61_inv_izz * ((t154 * t746_select) + (t157 * t747_select));
-        res[(27, 22)] = k61_inv_izz * ((t158 * t756_select) + (t160 * t757_select));
-        res[(27, 23)] = k61_inv_izz * ((k4_y_rr * t764_select) - (b * t765_select));
-        res[(27, 24)] = k61_inv_izz * ((k3_y_rl * t770_select) - (b * t771_select));
-        res[(27, 25)] = k61_inv_izz
+        res[(24, 25)] = -(k94 * t801_select);
+        res[(24, 26)] = -(k94 * t841_select);
+        res[(24, 27)] = -(k94 * t873_select);
+        res[(25, 3)] = k52_inv * t716;
+        res[(25, 4)] = k52_inv * t726;
+        res[(25, 5)] = k52_inv * t734_select;
+        res[(25, 6)] = k52_inv * t741_select;
+        res[(25, 21)] = k52_inv * t748;
+        res[(25, 22)] = k52_inv * t758;
+        res[(25, 23)] = k52_inv * t764_select;
+        res[(25, 24)] = k52_inv * t770_select;
+        res[(25, 25)] = k52_inv * t808;
+        res[(25, 26)] = k52_inv * t846;
+        res[(25, 27)] = k52_inv * t878;
+        res[(26, 3)] = k52_inv * t717;
+        res[(26, 4)] = k52_inv * t727;
+        res[(26, 5)] = k52_inv * t735_select;
+        res[(26, 6)] = k52_inv * t742_select;
+        res[(26, 21)] = k52_inv * t749;
+        res[(26, 22)] = k52_inv * t759;
+        res[(26, 23)] = k52_inv * t765_select;
+        res[(26, 24)] = k52_inv * t771_select;
+        res[(26, 25)] = k52_inv * t811;
+        res[(26, 26)] = k52_inv * t849;
+        res[(26, 27)] = k52_inv * t881;
+        res[(27, 3)] = k62_inv_izz * ((t154 * t714_select) + (t157 * t715_select));
+        res[(27, 4)] = k62_inv_izz * ((t158 * t724_select) + (t160 * t725_select));
+        res[(27, 5)] = k62_inv_izz * ((k4_y_rr * t734_select) - (b * t735_select));
+        res[(27, 6)] = k62_inv_izz * ((k3_y_rl * t741_select) - (b * t742_select));
+        res[(27, 21)] = k62_inv_izz * ((t154 * t746_select) + (t157 * t747_select));
+        res[(27, 22)] = k62_inv_izz * ((t158 * t756_select) + (t160 * t757_select));
+        res[(27, 23)] = k62_inv_izz * ((k4_y_rr * t764_select) - (b * t765_select));
+        res[(27, 24)] = k62_inv_izz * ((k3_y_rl * t770_select) - (b * t771_select));
+        res[(27, 25)] = k62_inv_izz
             * ((t154 * t783_select) + (t157 * t803_select) + (t158 * t793_select)
                 + (t160 * t805_select) + (k4_y_rr * t797_select)
                 - (b * (t809_select + t810_select)) + (k3_y_rl * t801_select));
-        res[(27, 26)] = k61_inv_izz
+        res[(27, 26)] = k62_inv_izz
             * ((t154 * t821_select) + (t157 * t842_select) + (t158 * t829_select)
                 + (t160 * t843_select) + (k4_y_rr * t835_select)
                 - (b * (t847_select + t848_select)) + (k3_y_rl * t841_select));
-        res[(27, 27)] = k61_inv_izz
+        res[(27, 27)] = k62_inv_izz
             * ((t154 * t859_select) + (t157 * t874_select) + (t158 * t867_select)
                 + (t160 * t875_select) + (k4_y_rr * t870_select)
                 - (b * (t879_select + t880_select)) + (k3_y_rl * t873_select));
@@ -6775,32 +14890,31 @@ impl Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
         let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
-        let k22: f64 = self.invariants.k22;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
-        let k63: f64 = self.invariants.k63;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k22_inv_spin_guard: f64 = self.invariants.k22_inv_spin_guard;
+        let k23: f64 = self.invariants.k23;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k55: f64 = self.invariants.k55;
+        let k56_inv_mur: f64 = self.invariants.k56_inv_mur;
+        let k57: f64 = self.invariants.k57;
+        let k58_inv_muf: f64 = self.invariants.k58_inv_muf;
+        let k61_inv_iw: f64 = self.invariants.k61_inv_iw;
+        let k62_inv_izz: f64 = self.invariants.k62_inv_izz;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
         let k66: f64 = self.invariants.k66;
@@ -6811,18 +14925,19 @@ impl Hmmwv14Published {
         let k71: f64 = self.invariants.k71;
         let k72: f64 = self.invariants.k72;
         let k73: f64 = self.invariants.k73;
-        let k75: f64 = self.invariants.k75;
-        let k78: f64 = self.invariants.k78;
-        let k87: f64 = self.invariants.k87;
+        let k74: f64 = self.invariants.k74;
+        let k76: f64 = self.invariants.k76;
+        let k79: f64 = self.invariants.k79;
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
         let k90: f64 = self.invariants.k90;
         let k91: f64 = self.invariants.k91;
         let k92: f64 = self.invariants.k92;
         let k93: f64 = self.invariants.k93;
-        let k104: f64 = self.invariants.k104;
+        let k94: f64 = self.invariants.k94;
         let k105: f64 = self.invariants.k105;
         let k106: f64 = self.invariants.k106;
+        let k107: f64 = self.invariants.k107;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -6863,25 +14978,25 @@ impl Hmmwv14Published {
         let t21: f64 = -(t0 * t8_cos);
         let t22: f64 = (t9_sin * t10) + t21;
         let t23_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k6_sq_speed_guard);
         let t24: f64 = t11 - (re * omega_fl) + t12;
         let t25: f64 = t23_rsqrt * t24;
         let t26_slip_fl: f64 = ::vehicle::math::min(slip_max, t25);
         let t27_inv: f64 = 1.0
-            / ((omega_fl * k7)
+            / ((omega_fl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
                     )));
-        let t29_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t29_fz_raw_fl: f64 = (kt * t1) + k9_fz0_fl;
         let t30_sqrt: f64 = ::vehicle::math::sqrt(
-            (t29_fz_raw_fl * t29_fz_raw_fl) + k9_sq_force_guard,
+            (t29_fz_raw_fl * t29_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t31_fz_fl: f64 = (t1 * k10) + (0.5 * t30_sqrt) + k11;
+        let t31_fz_fl: f64 = (t1 * k11) + (0.5 * t30_sqrt) + k12;
         let t32_c_slip: f64 = calspan_cs_fz * t31_fz_fl;
         let t33: f64 = calspan_a1 * t31_fz_fl;
         let t34_sq: f64 = t31_fz_fl * t31_fz_fl;
-        let t35: f64 = -(t34_sq * k12);
+        let t35: f64 = -(t34_sq * k13);
         let t36_cornering_stiffness: f64 = calspan_a0 + t33 + t35;
         let t37_sq: f64 = t22 * t22;
         let t38_inv: f64 = t23_rsqrt * t23_rsqrt;
@@ -6890,25 +15005,25 @@ impl Hmmwv14Published {
         let t44_sq: f64 = t26_slip_fl * t26_slip_fl;
         let t52: f64 = (t9_sin * t14) + t21;
         let t53_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
         let t54: f64 = t12 - (re * omega_fr) + t15;
         let t55: f64 = t53_rsqrt * t54;
         let t56_slip_fr: f64 = ::vehicle::math::min(slip_max, t55);
         let t57_inv: f64 = 1.0
-            / ((omega_fr * k7)
+            / ((omega_fr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
                     )));
-        let t59_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
+        let t59_fz_raw_fr: f64 = (kt * t2) + k9_fz0_fl;
         let t60_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
+            k10_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
         );
-        let t61_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t60_sqrt);
+        let t61_fz_fr: f64 = k12 + (t2 * k11) + (0.5 * t60_sqrt);
         let t62_c_slip: f64 = calspan_cs_fz * t61_fz_fr;
         let t63: f64 = calspan_a1 * t61_fz_fr;
         let t64_sq: f64 = t61_fz_fr * t61_fz_fr;
-        let t65: f64 = -(k12 * t64_sq);
+        let t65: f64 = -(k13 * t64_sq);
         let t66_cornering_stiffness: f64 = calspan_a0 + t63 + t65;
         let t67_sq: f64 = t52 * t52;
         let t68_inv: f64 = t53_rsqrt * t53_rsqrt;
@@ -6916,71 +15031,71 @@ impl Hmmwv14Published {
         let t72: f64 = t67_sq * t68_inv;
         let t73_sq: f64 = t56_slip_fr * t56_slip_fr;
         let t81_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
         let t82: f64 = vx - (re * omega_rl) + t18;
         let t83_slip_rl: f64 = ::vehicle::math::min(slip_max, t81_rsqrt * t82);
         let t84_inv: f64 = 1.0
-            / ((omega_rl * k7)
+            / ((omega_rl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
                     )));
-        let t86_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
+        let t86_fz_raw_rl: f64 = (kt * t4) + k20_fz0_rl;
         let t87_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t86_fz_raw_rl * t86_fz_raw_rl),
+            k10_sq_force_guard + (t86_fz_raw_rl * t86_fz_raw_rl),
         );
-        let t88_fz_rl: f64 = (t4 * k10) + (0.5 * t87_sqrt) + k20;
+        let t88_fz_rl: f64 = (t4 * k11) + (0.5 * t87_sqrt) + k21;
         let t89_c_slip: f64 = calspan_cs_fz * t88_fz_rl;
         let t90: f64 = calspan_a1 * t88_fz_rl;
         let t91_sq: f64 = t88_fz_rl * t88_fz_rl;
-        let t92: f64 = -(k12 * t91_sq);
+        let t92: f64 = -(k13 * t91_sq);
         let t93_cornering_stiffness: f64 = calspan_a0 + t90 + t92;
         let t95: f64 = t5_sq * (t81_rsqrt * t81_rsqrt);
         let t96_sq: f64 = t83_slip_rl * t83_slip_rl;
         let t101_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
         let t102: f64 = vx - (re * omega_rr) + t17;
         let t103_slip_rr: f64 = ::vehicle::math::min(slip_max, t101_rsqrt * t102);
         let t104_inv: f64 = 1.0
-            / ((omega_rr * k7)
+            / ((omega_rr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
                     )));
-        let t106_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
+        let t106_fz_raw_rr: f64 = (kt * t6) + k20_fz0_rl;
         let t107_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
+            k10_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
         );
-        let t108_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t107_sqrt);
+        let t108_fz_rr: f64 = k21 + (t6 * k11) + (0.5 * t107_sqrt);
         let t109_c_slip: f64 = calspan_cs_fz * t108_fz_rr;
         let t110: f64 = calspan_a1 * t108_fz_rr;
         let t111_sq: f64 = t108_fz_rr * t108_fz_rr;
-        let t112: f64 = -(k12 * t111_sq);
+        let t112: f64 = -(k13 * t111_sq);
         let t113_cornering_stiffness: f64 = calspan_a0 + t110 + t112;
         let t115: f64 = t5_sq * (t101_rsqrt * t101_rsqrt);
         let t116_sq: f64 = t103_slip_rr * t103_slip_rr;
-        let t121_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
-        let t122_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
-        let t123_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
-        let t124_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
+        let t121_tanh: f64 = ::vehicle::math::tanh(omega_fl * k22_inv_spin_guard);
+        let t122_tanh: f64 = ::vehicle::math::tanh(omega_fr * k22_inv_spin_guard);
+        let t123_tanh: f64 = ::vehicle::math::tanh(omega_rl * k22_inv_spin_guard);
+        let t124_tanh: f64 = ::vehicle::math::tanh(omega_rr * k22_inv_spin_guard);
         let t125: f64 = a * t9_sin;
         let t126: f64 = (t8_cos * k2_y_fr) + t125;
         let t127: f64 = a * t8_cos;
         let t128: f64 = (t9_sin * k1_y_fl) + t127;
         let t129: f64 = t125 + (t8_cos * k1_y_fl);
         let t130: f64 = t127 + (t9_sin * k2_y_fr);
-        let t131: f64 = t8_cos * k105;
-        let t132: f64 = -(t9_sin * k105);
-        let t133: f64 = k10 + (t29_fz_raw_fl * k10 * (1.0 / t30_sqrt));
+        let t131: f64 = t8_cos * k106;
+        let t132: f64 = -(t9_sin * k106);
+        let t133: f64 = k11 + (t29_fz_raw_fl * k11 * (1.0 / t30_sqrt));
         let t134: f64 = calspan_cs_fz * t133;
         let t135: f64 = calspan_a1 * t133;
-        let t136: f64 = k10 + (k10 * t59_fz_raw_fr * (1.0 / t60_sqrt));
+        let t136: f64 = k11 + (k11 * t59_fz_raw_fr * (1.0 / t60_sqrt));
         let t137: f64 = calspan_cs_fz * t136;
         let t138: f64 = calspan_a1 * t136;
-        let t139: f64 = k10 + (k10 * t86_fz_raw_rl * (1.0 / t87_sqrt));
+        let t139: f64 = k11 + (k11 * t86_fz_raw_rl * (1.0 / t87_sqrt));
         let t140: f64 = calspan_cs_fz * t139;
         let t141: f64 = calspan_a1 * t139;
-        let t142: f64 = k10 + (k10 * t106_fz_raw_rr * (1.0 / t107_sqrt));
+        let t142: f64 = k11 + (k11 * t106_fz_raw_rr * (1.0 / t107_sqrt));
         let t143: f64 = calspan_cs_fz * t142;
         let t144: f64 = calspan_a1 * t142;
         let t145: f64 = t39_sq * t43;
@@ -6988,21 +15103,21 @@ impl Hmmwv14Published {
         let t152: f64 = t22 * t23_rsqrt;
         let t153: f64 = t36_cornering_stiffness * t152;
         let t154: f64 = t69_sq * t72;
-        let t155: f64 = k13_sq_calspan_cs_fz * t64_sq;
+        let t155: f64 = k14_sq_calspan_cs_fz * t64_sq;
         let t160: f64 = mu0 * t61_fz_fr;
         let t167: f64 = t52 * t53_rsqrt;
         let t168: f64 = t66_cornering_stiffness * t167;
         let t169: f64 = (t93_cornering_stiffness * t93_cornering_stiffness) * t95;
-        let t170: f64 = k13_sq_calspan_cs_fz * t91_sq;
+        let t170: f64 = k14_sq_calspan_cs_fz * t91_sq;
         let t173: f64 = mu0 * t88_fz_rl;
         let t180: f64 = t3 * t81_rsqrt;
         let t181: f64 = t93_cornering_stiffness * t180;
         let t182: f64 = (t113_cornering_stiffness * t113_cornering_stiffness) * t115;
-        let t183: f64 = k13_sq_calspan_cs_fz * t111_sq;
+        let t183: f64 = k14_sq_calspan_cs_fz * t111_sq;
         let t186: f64 = mu0 * t108_fz_rr;
         let t193: f64 = t3 * t101_rsqrt;
         let t194: f64 = t113_cornering_stiffness * t193;
-        let t220: f64 = t64_sq * k64;
+        let t220: f64 = t64_sq * k65;
         let t263: f64 = k0_inv_steering_ratio * t9_sin;
         let t264: f64 = k0_inv_steering_ratio * t8_cos;
         let t265: f64 = t0 * t264;
@@ -7021,8 +15136,8 @@ impl Hmmwv14Published {
         let t274: f64 = t269 * (t37_sq * (t38_inv * t38_inv));
         let t275: f64 = (-2.0) * t39_sq * t274;
         let t279: f64 = t26_slip_fl * t271_select;
-        let t285: f64 = t31_fz_fl * k73;
-        let t292: f64 = t31_fz_fl * k72;
+        let t285: f64 = t31_fz_fl * k74;
+        let t292: f64 = t31_fz_fl * k73;
         let t301: f64 = t265 - (t14 * t263);
         let t302: f64 = t267 + (t14 * t264);
         let t303: f64 = t16_vwx_fr * t301;
@@ -7037,34 +15152,34 @@ impl Hmmwv14Published {
         let t308: f64 = t303 * (t67_sq * (t68_inv * t68_inv));
         let t309: f64 = (-2.0) * t69_sq * t308;
         let t313: f64 = t56_slip_fr * t305_select;
-        let t317: f64 = t61_fz_fr * k73;
-        let t324: f64 = t61_fz_fr * k72;
+        let t317: f64 = t61_fz_fr * k74;
+        let t324: f64 = t61_fz_fr * k73;
         let t339: f64 = t31_fz_fl * t133;
-        let t340: f64 = k63 * t339;
+        let t340: f64 = k64 * t339;
         let t341: f64 = t135 + t340;
         let t342: f64 = 2.0 * t36_cornering_stiffness * t43 * t341;
-        let t343: f64 = k64 * t339;
+        let t343: f64 = k65 * t339;
         let t350: f64 = mu0 * t133;
         let t355: f64 = t152 * t341;
         let t356: f64 = t61_fz_fr * t136;
-        let t357: f64 = k63 * t356;
+        let t357: f64 = k64 * t356;
         let t358: f64 = t138 + t357;
         let t359: f64 = 2.0 * t66_cornering_stiffness * t72 * t358;
-        let t360: f64 = k64 * t356;
+        let t360: f64 = k65 * t356;
         let t367: f64 = mu0 * t136;
         let t372: f64 = t167 * t358;
         let t373: f64 = t88_fz_rl * t139;
-        let t374: f64 = k63 * t373;
+        let t374: f64 = k64 * t373;
         let t375: f64 = t141 + t374;
         let t376: f64 = 2.0 * t93_cornering_stiffness * t95 * t375;
-        let t377: f64 = k64 * t373;
+        let t377: f64 = k65 * t373;
         let t385: f64 = mu0 * t139;
         let t396: f64 = t180 * t375;
         let t397: f64 = t108_fz_rr * t142;
-        let t398: f64 = k63 * t397;
+        let t398: f64 = k64 * t397;
         let t399: f64 = t144 + t398;
         let t400: f64 = 2.0 * t113_cornering_stiffness * t115 * t399;
-        let t401: f64 = k64 * t397;
+        let t401: f64 = k65 * t397;
         let t409: f64 = mu0 * t142;
         let t420: f64 = t193 * t399;
         let t429: f64 = ((t23_rsqrt * t36_cornering_stiffness) * t268)
@@ -7124,62 +15239,62 @@ impl Hmmwv14Published {
             let t147_c_slip_mod: f64 = t32_c_slip + (t47_total_slip * t146);
             let t148_sq: f64 = t147_c_slip_mod * t147_c_slip_mod;
             let t149_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t145 + (t44_sq * t148_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t145 + (t44_sq * t148_sq));
             let t156: f64 = calspan_a0 + t63 + t65 - t62_c_slip;
             let t157_c_slip_mod: f64 = t62_c_slip + (t76_total_slip * t156);
             let t158_sq: f64 = t157_c_slip_mod * t157_c_slip_mod;
             let t159_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t154 + (t73_sq * t158_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t154 + (t73_sq * t158_sq));
             let t171_c_slip_mod: f64 = t89_c_slip
                 + (t97_total_slip * (calspan_a0 + t90 + t92 - t89_c_slip));
             let t172_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t169
+                    k10_sq_force_guard + t169
                         + (t96_sq * (t171_c_slip_mod * t171_c_slip_mod)),
                 );
             let t184_c_slip_mod: f64 = t109_c_slip
                 + (t117_total_slip * (calspan_a0 + t110 + t112 - t109_c_slip));
             let t185_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t182
+                    k10_sq_force_guard + t182
                         + (t116_sq * (t184_c_slip_mod * t184_c_slip_mod)),
                 );
-            let t195: f64 = t50_inv * k15;
-            let t196: f64 = t50_inv * k17;
+            let t195: f64 = t50_inv * k16;
+            let t196: f64 = t50_inv * k18;
             let t198: f64 = (t54 * t54) * t70_inv;
-            let t199: f64 = k9_sq_force_guard + t154 + (t155 * t198);
+            let t199: f64 = k10_sq_force_guard + t154 + (t155 * t198);
             let t200_sqrt: f64 = ::vehicle::math::sqrt(t199);
             let t201_pow: f64 = t199 * t200_sqrt;
-            let t202: f64 = k14 * t78_inv * t201_pow;
-            let t203: f64 = k15 * t79_inv;
-            let t204: f64 = k16_inv_mu0 * t200_sqrt;
+            let t202: f64 = k15 * t78_inv * t201_pow;
+            let t203: f64 = k16 * t79_inv;
+            let t204: f64 = k17_inv_mu0 * t200_sqrt;
             let t205: f64 = t202 + (t199 * t203) + (t71_inv * t204);
-            let t206: f64 = k17 * t79_inv;
+            let t206: f64 = k18 * t79_inv;
             let t207_inv: f64 = 1.0
-                / (1.0 + t202 + (t199 * t206) + (k18 * t71_inv * t200_sqrt));
+                / (1.0 + t202 + (t199 * t206) + (k19 * t71_inv * t200_sqrt));
             let t208: f64 = (t82 * t82) * (t84_inv * t84_inv);
-            let t209: f64 = k15 * t100_inv;
-            let t210: f64 = k17 * t100_inv;
+            let t209: f64 = k16 * t100_inv;
+            let t210: f64 = k18 * t100_inv;
             let t211: f64 = (t102 * t102) * (t104_inv * t104_inv);
-            let t212: f64 = k15 * t120_inv;
-            let t213: f64 = k17 * t120_inv;
+            let t212: f64 = k16 * t120_inv;
+            let t213: f64 = k18 * t120_inv;
             let t214: f64 = t44_sq * t147_c_slip_mod;
             let t215: f64 = t26_slip_fl * t147_c_slip_mod;
-            let t216: f64 = k65 * (t78_inv * t200_sqrt);
+            let t216: f64 = k66 * (t78_inv * t200_sqrt);
             let t217: f64 = t71_inv * (1.0 / t200_sqrt);
             let t218: f64 = t73_sq * t157_c_slip_mod;
             let t219: f64 = t56_slip_fr * t157_c_slip_mod;
-            let t221: f64 = t203 + (k68 * t217);
-            let t222: f64 = t206 + (k70 * t217);
+            let t221: f64 = t203 + (k69 * t217);
+            let t222: f64 = t206 + (k71 * t217);
             let t223: f64 = t34_sq * t41_inv;
-            let t224: f64 = k9_sq_force_guard + t145
-                + (t40_sq * k13_sq_calspan_cs_fz * t223);
+            let t224: f64 = k10_sq_force_guard + t145
+                + (t40_sq * k14_sq_calspan_cs_fz * t223);
             let t225_sqrt: f64 = ::vehicle::math::sqrt(t224);
             let t226_pow: f64 = t224 * t225_sqrt;
-            let t227: f64 = t49_inv * k14 * t226_pow;
+            let t227: f64 = t49_inv * k15 * t226_pow;
             let t228: f64 = t42_inv * t225_sqrt;
-            let t229: f64 = t227 + (t195 * t224) + (k16_inv_mu0 * t228);
-            let t230_inv: f64 = 1.0 / (1.0 + t227 + (t196 * t224) + (k18 * t228));
+            let t229: f64 = t227 + (t195 * t224) + (k17_inv_mu0 * t228);
+            let t230_inv: f64 = 1.0 / (1.0 + t227 + (t196 * t224) + (k19 * t228));
             let t231: f64 = t149_rsqrt * t230_inv;
             let t232: f64 = t48 * t229;
             let t233: f64 = t150 * t232;
@@ -7188,24 +15303,24 @@ impl Hmmwv14Published {
             let t244: f64 = t77 * t205;
             let t245: f64 = t160 * t244;
             let t246: f64 = t243 * t245;
-            let t251: f64 = k9_sq_force_guard + t169 + (t170 * t208);
+            let t251: f64 = k10_sq_force_guard + t169 + (t170 * t208);
             let t252_sqrt: f64 = ::vehicle::math::sqrt(t251);
             let t253_pow: f64 = t251 * t252_sqrt;
-            let t254: f64 = k14 * t99_inv * t253_pow;
-            let t255: f64 = k16_inv_mu0 * t252_sqrt;
+            let t254: f64 = k15 * t99_inv * t253_pow;
+            let t255: f64 = k17_inv_mu0 * t252_sqrt;
             let t256_inv: f64 = 1.0
-                / (1.0 + t254 + (t210 * t251) + (k18 * t94_inv * t252_sqrt));
-            let t257: f64 = k9_sq_force_guard + t182 + (t183 * t211);
+                / (1.0 + t254 + (t210 * t251) + (k19 * t94_inv * t252_sqrt));
+            let t257: f64 = k10_sq_force_guard + t182 + (t183 * t211);
             let t258_sqrt: f64 = ::vehicle::math::sqrt(t257);
             let t259_pow: f64 = t257 * t258_sqrt;
-            let t260: f64 = k14 * t119_inv * t259_pow;
-            let t261: f64 = k16_inv_mu0 * t258_sqrt;
+            let t260: f64 = k15 * t119_inv * t259_pow;
+            let t261: f64 = k17_inv_mu0 * t258_sqrt;
             let t262_inv: f64 = 1.0
-                / (1.0 + t260 + (t213 * t257) + (k18 * t114_inv * t258_sqrt));
-            let t276: f64 = t273 + t275 + (t24 * k64 * t223 * t266);
+                / (1.0 + t260 + (t213 * t257) + (k19 * t114_inv * t258_sqrt));
+            let t276: f64 = t273 + t275 + (t24 * k65 * t223 * t266);
             let t277: f64 = 2.0 * t272;
             let t278: f64 = (-2.0) * t274;
-            let t280: f64 = k65 * (t49_inv * t225_sqrt);
+            let t280: f64 = k66 * (t49_inv * t225_sqrt);
             let t281: f64 = t276 * t280;
             let t282: f64 = t42_inv * (1.0 / t225_sqrt);
             let t283: f64 = (1.0 / t47_total_slip)
@@ -7243,7 +15358,7 @@ impl Hmmwv14Published {
             let t344: f64 = t342 + (t40_sq * t41_inv * t343);
             let t345: f64 = t134 + (t47_total_slip * (t135 + t340 - t134));
             let t346: f64 = t280 * t344;
-            let t347: f64 = (t42_inv * t42_inv * t42_inv * t42_inv) * k66 * t133
+            let t347: f64 = (t42_inv * t42_inv * t42_inv * t42_inv) * k67 * t133
                 * t226_pow;
             let t348: f64 = t133 * (t49_inv * t224);
             let t349: f64 = t133 * (t50_inv * t225_sqrt);
@@ -7251,15 +15366,15 @@ impl Hmmwv14Published {
             let t361: f64 = t359 + (t198 * t360);
             let t362: f64 = t137 + (t76_total_slip * (t138 + t357 - t137));
             let t363: f64 = t216 * t361;
-            let t364: f64 = k66 * (t71_inv * t71_inv * t71_inv * t71_inv) * t136
+            let t364: f64 = k67 * (t71_inv * t71_inv * t71_inv * t71_inv) * t136
                 * t201_pow;
             let t365: f64 = t136 * (t78_inv * t199);
             let t366: f64 = t79_inv * t136;
             let t368: f64 = t322 * (t359 + (2.0 * t218 * t362));
             let t378: f64 = t376 + (t208 * t377);
             let t379: f64 = t140 + (t97_total_slip * (t141 + t374 - t140));
-            let t380: f64 = t99_inv * k65 * t252_sqrt * t378;
-            let t381: f64 = k66 * (t94_inv * t94_inv * t94_inv * t94_inv) * t139
+            let t380: f64 = t99_inv * k66 * t252_sqrt * t378;
+            let t381: f64 = k67 * (t94_inv * t94_inv * t94_inv * t94_inv) * t139
                 * t253_pow;
             let t382: f64 = t139 * (t99_inv * t251);
             let t383: f64 = t378 * (t94_inv * (1.0 / t252_sqrt));
@@ -7270,18 +15385,18 @@ impl Hmmwv14Published {
             let t389: f64 = t173 * t386;
             let t390: f64 = t387 * t389;
             let t391: f64 = (t98
-                * (t380 + t381 + (t209 * t378) + (k67 * t382) + (k68 * t383)
+                * (t380 + t381 + (t209 * t378) + (k68 * t382) + (k69 * t383)
                     - (t255 * t384))) * (t173 * t387);
             let t392: f64 = (t172_rsqrt * (t256_inv * t256_inv))
-                * ((t380 + t381 + (t210 * t378) + (k69 * t382) + (k70 * t383)
-                    + (k71 * t252_sqrt * t384)) * t389);
+                * ((t380 + t381 + (t210 * t378) + (k70 * t382) + (k71 * t383)
+                    + (k72 * t252_sqrt * t384)) * t389);
             let t393: f64 = ((t172_rsqrt * t172_rsqrt * t172_rsqrt)
                 * (t376 + (2.0 * t96_sq * t171_c_slip_mod * t379)))
                 * (t386 * (t88_fz_rl * t256_inv));
             let t402: f64 = t400 + (t211 * t401);
             let t403: f64 = t143 + (t117_total_slip * (t144 + t398 - t143));
-            let t404: f64 = t119_inv * k65 * t258_sqrt * t402;
-            let t405: f64 = k66 * (t114_inv * t114_inv * t114_inv * t114_inv) * t142
+            let t404: f64 = t119_inv * k66 * t258_sqrt * t402;
+            let t405: f64 = k67 * (t114_inv * t114_inv * t114_inv * t114_inv) * t142
                 * t259_pow;
             let t406: f64 = t142 * (t119_inv * t257);
             let t407: f64 = t402 * (t114_inv * (1.0 / t258_sqrt));
@@ -7292,31 +15407,31 @@ impl Hmmwv14Published {
             let t413: f64 = t186 * t410;
             let t414: f64 = t411 * t413;
             let t415: f64 = (t118
-                * (t404 + t405 + (t212 * t402) + (k67 * t406) + (k68 * t407)
+                * (t404 + t405 + (t212 * t402) + (k68 * t406) + (k69 * t407)
                     - (t261 * t408))) * (t186 * t411);
             let t416: f64 = (t185_rsqrt * (t262_inv * t262_inv))
-                * ((t404 + t405 + (t213 * t402) + (k69 * t406) + (k70 * t407)
-                    + (k71 * t258_sqrt * t408)) * t413);
+                * ((t404 + t405 + (t213 * t402) + (k70 * t406) + (k71 * t407)
+                    + (k72 * t258_sqrt * t408)) * t413);
             let t417: f64 = ((t185_rsqrt * t185_rsqrt * t185_rsqrt)
                 * (t400 + (2.0 * t116_sq * t184_c_slip_mod * t403)))
                 * (t410 * (t108_fz_rr * t262_inv));
-            let t421: f64 = t195 + (k68 * t282);
-            let t422: f64 = t196 + (k70 * t282);
+            let t421: f64 = t195 + (k69 * t282);
+            let t422: f64 = t196 + (k71 * t282);
             let t423: f64 = (t281 + (t276 * t421)) * t288;
             let t424: f64 = (t281 + (t276 * t422)) * t289;
             let t426: f64 = (t314 + (t221 * t310)) * t320;
             let t427: f64 = (t314 + (t222 * t310)) * t321;
             let t441: f64 = t289
-                * (t346 + t347 + (t344 * t422) + (k69 * t348) + (k71 * t349));
+                * (t346 + t347 + (t344 * t422) + (k70 * t348) + (k72 * t349));
             let t442: f64 = (t232 * t350)
                 + (t288
-                    * (t346 + t347 + (t344 * t421) + (k67 * t348)
-                        - (k16_inv_mu0 * t349)));
+                    * (t346 + t347 + (t344 * t421) + (k68 * t348)
+                        - (k17_inv_mu0 * t349)));
             let t448: f64 = t321
-                * (t363 + t364 + (t222 * t361) + (k69 * t365)
-                    + (k71 * t200_sqrt * t366));
+                * (t363 + t364 + (t222 * t361) + (k70 * t365)
+                    + (k72 * t200_sqrt * t366));
             let t449: f64 = (t244 * t367)
-                + (t320 * (t363 + t364 + (t221 * t361) + (k67 * t365) - (t204 * t366)));
+                + (t320 * (t363 + t364 + (t221 * t361) + (k68 * t365) - (t204 * t366)));
             (
                 -(t215 * t234),
                 t153 * t234,
@@ -7324,13 +15439,13 @@ impl Hmmwv14Published {
                 t168 * t246,
                 (t26_slip_fl * t231 * t232 * t284 * t285)
                     - (t147_c_slip_mod * t234 * t271_select)
-                    + (t286 * ((k89 * t287) - t423)) + (t215 * t424) + (t291 * t293),
+                    + (t286 * ((k90 * t287) - t423)) + (t215 * t424) + (t291 * t293),
                 (t56_slip_fr * t243 * t244 * t316 * t317)
                     - (t157_c_slip_mod * t246 * t305_select)
-                    + (t318 * ((k89 * t319) - t426)) + (t219 * t427) + (t323 * t325),
-                (t234 * t429) + (t333 * ((k92 * t287) + t423)) - (t153 * t424)
+                    + (t318 * ((k90 * t319) - t426)) + (t219 * t427) + (t323 * t325),
+                (t234 * t429) + (t333 * ((k93 * t287) + t423)) - (t153 * t424)
                     + (t291 * t334),
-                (t246 * t431) + (t336 * ((k92 * t319) + t426)) - (t168 * t427)
+                (t246 * t431) + (t336 * ((k93 * t319) + t426)) - (t168 * t427)
                     + (t323 * t337),
                 -(t286 * t442) - (t26_slip_fl * t234 * t345) + (t215 * t441)
                     + (t293 * t351),
@@ -7338,12 +15453,12 @@ impl Hmmwv14Published {
                 -(t318 * t449) - (t56_slip_fr * t246 * t362) + (t219 * t448)
                     + (t325 * t368),
                 (t336 * t449) + (t246 * t372) - (t168 * t448) + (t337 * t368),
-                ((t83_slip_rl * t171_c_slip_mod) * (-t388 - t391 + t392 + (k72 * t393)))
+                ((t83_slip_rl * t171_c_slip_mod) * (-t388 - t391 + t392 + (k73 * t393)))
                     - (t83_slip_rl * t379 * t390),
-                (t181 * (t388 + t391 - t392 + (k73 * t393))) + (t390 * t396),
-                ((t103_slip_rr * t184_c_slip_mod) * (-t412 - t415 + t416 + (k72 * t417)))
+                (t181 * (t388 + t391 - t392 + (k74 * t393))) + (t390 * t396),
+                ((t103_slip_rr * t184_c_slip_mod) * (-t412 - t415 + t416 + (k73 * t417)))
                     - (t103_slip_rr * t403 * t414),
-                (t194 * (t412 + t415 - t416 + (k73 * t417))) + (t414 * t420),
+                (t194 * (t412 + t415 - t416 + (k74 * t417))) + (t414 * t420),
             )
         } else {
             let t28_slip_theory_fl: f64 = t24 * t27_inv;
@@ -7355,12 +15470,12 @@ impl Hmmwv14Published {
             let t151_inv: f64 = 1.0 / (2.0 + (2.0 * t28_slip_theory_fl));
             let t161_inv: f64 = 1.0 / (2.0 + (2.0 * t58_slip_theory_fr));
             let t162_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t154 + (t73_sq * t155));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t154 + (t73_sq * t155));
             let t163: f64 = t161_inv * t162_rsqrt;
             let t164_lambda: f64 = t160 * t163;
             let t174_inv: f64 = 1.0 / (2.0 + (2.0 * t85_slip_theory_rl));
             let t175_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t169 + (t96_sq * t170));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t169 + (t96_sq * t170));
             let t176: f64 = t174_inv * t175_rsqrt;
             let t177_lambda: f64 = t173 * t176;
             let (t179_dugoff_saturation, t455_select) = if t177_lambda < 1.0 {
@@ -7371,15 +15486,15 @@ impl Hmmwv14Published {
                         * (t376 + (t96_sq * t377)));
                 (
                     t177_lambda * t178,
-                    (t178 * (t394 + (k73 * t395)))
-                        + (t177_lambda * ((k72 * t395) - t394)),
+                    (t178 * (t394 + (k74 * t395)))
+                        + (t177_lambda * ((k73 * t395) - t394)),
                 )
             } else {
                 (1.0, 0.0)
             };
             let t187_inv: f64 = 1.0 / (2.0 + (2.0 * t105_slip_theory_rr));
             let t188_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t182 + (t116_sq * t183));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t182 + (t116_sq * t183));
             let t189: f64 = t187_inv * t188_rsqrt;
             let t190_lambda: f64 = t186 * t189;
             let (t192_dugoff_saturation, t459_select) = if t190_lambda < 1.0 {
@@ -7390,15 +15505,15 @@ impl Hmmwv14Published {
                         * (t400 + (t116_sq * t401)));
                 (
                     t190_lambda * t191,
-                    (t191 * (t418 + (k73 * t419)))
-                        + (t190_lambda * ((k72 * t419) - t418)),
+                    (t191 * (t418 + (k74 * t419)))
+                        + (t190_lambda * ((k73 * t419) - t418)),
                 )
             } else {
                 (1.0, 0.0)
             };
             let t197_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t145 + (t34_sq * k13_sq_calspan_cs_fz * t44_sq),
+                    k10_sq_force_guard + t145 + (t34_sq * k14_sq_calspan_cs_fz * t44_sq),
                 );
             let t235: f64 = t151_inv * t197_rsqrt;
             let t236_lambda: f64 = t150 * t235;
@@ -7411,14 +15526,14 @@ impl Hmmwv14Published {
                 let t295: f64 = (t31_fz_fl * t197_rsqrt)
                     * ((t151_inv * t151_inv) * t294);
                 let t296: f64 = t151_inv * (t197_rsqrt * t197_rsqrt * t197_rsqrt);
-                let t297: f64 = (t273 + t275 + (t34_sq * k64 * t279)) * t296;
+                let t297: f64 = (t273 + t275 + (t34_sq * k65 * t279)) * t296;
                 let t298: f64 = t237 * t285;
                 let t352: f64 = t235 * t350;
                 let t353: f64 = t296 * (t342 + (t44_sq * t343));
                 (
                     t236_lambda * t237,
-                    (k91 * t237 * t295) + (t297 * t298)
-                        + (t236_lambda * ((k90 * t295) + (t292 * t297))),
+                    (k92 * t237 * t295) + (t297 * t298)
+                        + (t236_lambda * ((k91 * t295) + (t292 * t297))),
                     (t237 * t352) + (t298 * t353)
                         + (t236_lambda * ((t292 * t353) - t352)),
                 )
@@ -7440,8 +15555,8 @@ impl Hmmwv14Published {
                 let t370: f64 = t328 * (t359 + (t73_sq * t360));
                 (
                     t164_lambda * t165,
-                    (k91 * t165 * t327) + (t329 * t330)
-                        + (t164_lambda * ((k90 * t327) + (t324 * t329))),
+                    (k92 * t165 * t327) + (t329 * t330)
+                        + (t164_lambda * ((k91 * t327) + (t324 * t329))),
                     (t165 * t369) + (t330 * t370)
                         + (t164_lambda * ((t324 * t370) - t369)),
                 )
@@ -7485,79 +15600,79 @@ impl Hmmwv14Published {
             - (t9_sin * t434);
         let t438: f64 = (t264 * t435) + (t9_sin * t433) - (t263 * t436)
             + (t8_cos * t434);
-        let t439: f64 = k75 * t438;
-        let t440: f64 = k78 * t438;
+        let t439: f64 = k76 * t438;
+        let t440: f64 = k79 * t438;
         let t445: f64 = (t8_cos * t443_select) - (t9_sin * t444_select);
         let t446: f64 = (t9_sin * t443_select) + (t8_cos * t444_select);
-        let t447: f64 = k75 * t446;
+        let t447: f64 = k76 * t446;
         let t452: f64 = (t8_cos * t450_select) - (t9_sin * t451_select);
         let t453: f64 = (t9_sin * t450_select) + (t8_cos * t451_select);
-        let t454: f64 = k75 * t453;
-        let t458: f64 = k78 * t457_select;
-        let t462: f64 = k78 * t461_select;
-        res[(15, 0)] = -(k87 * t437);
-        res[(15, 9)] = -(k87 * t445);
-        res[(15, 10)] = -(k87 * t452);
-        res[(15, 11)] = -(k87 * t456_select);
-        res[(15, 12)] = -(k87 * t460_select);
-        res[(16, 0)] = k88 * t438;
-        res[(16, 9)] = k88 * t446;
-        res[(16, 10)] = k88 * t453;
-        res[(16, 11)] = k88 * t457_select;
-        res[(16, 12)] = k88 * t461_select;
+        let t454: f64 = k76 * t453;
+        let t458: f64 = k79 * t457_select;
+        let t462: f64 = k79 * t461_select;
+        res[(15, 0)] = -(k88 * t437);
+        res[(15, 9)] = -(k88 * t445);
+        res[(15, 10)] = -(k88 * t452);
+        res[(15, 11)] = -(k88 * t456_select);
+        res[(15, 12)] = -(k88 * t460_select);
+        res[(16, 0)] = k89 * t438;
+        res[(16, 9)] = k89 * t446;
+        res[(16, 10)] = k89 * t453;
+        res[(16, 11)] = k89 * t457_select;
+        res[(16, 12)] = k89 * t461_select;
         res[(17, 0)] = t440;
-        res[(17, 9)] = k57_inv_muf * (kt + (k56 * t446));
-        res[(17, 10)] = k78 * t453;
+        res[(17, 9)] = k58_inv_muf * (kt + (k57 * t446));
+        res[(17, 10)] = k79 * t453;
         res[(17, 11)] = t458;
         res[(17, 12)] = t462;
         res[(18, 0)] = -t440;
-        res[(18, 9)] = -(k78 * t446);
-        res[(18, 10)] = k57_inv_muf * (kt - (k56 * t453));
+        res[(18, 9)] = -(k79 * t446);
+        res[(18, 10)] = k58_inv_muf * (kt - (k57 * t453));
         res[(18, 11)] = -t458;
         res[(18, 12)] = -t462;
         res[(19, 0)] = t439;
         res[(19, 9)] = t447;
         res[(19, 10)] = t454;
-        res[(19, 11)] = k55_inv_mur * (kt + (k54 * t457_select));
-        res[(19, 12)] = k75 * t461_select;
+        res[(19, 11)] = k56_inv_mur * (kt + (k55 * t457_select));
+        res[(19, 12)] = k76 * t461_select;
         res[(20, 0)] = -t439;
         res[(20, 9)] = -t447;
         res[(20, 10)] = -t454;
-        res[(20, 11)] = -(k75 * t457_select);
-        res[(20, 12)] = k55_inv_mur * (kt - (k54 * t461_select));
-        res[(21, 0)] = -(k93 * t425_select);
-        res[(21, 1)] = k60_inv_iw;
-        res[(21, 5)] = -(t121_tanh * k60_inv_iw);
-        res[(21, 9)] = k60_inv_iw * (-(re * t443_select) - (t121_tanh * k22 * t133));
-        res[(22, 0)] = -(k93 * t428_select);
-        res[(22, 2)] = k60_inv_iw;
-        res[(22, 6)] = -(t122_tanh * k60_inv_iw);
-        res[(22, 10)] = k60_inv_iw * (-(re * t450_select) - (k22 * t122_tanh * t136));
-        res[(23, 3)] = k60_inv_iw;
-        res[(23, 7)] = -(t123_tanh * k60_inv_iw);
-        res[(23, 11)] = k60_inv_iw * (-(re * t456_select) - (k22 * t123_tanh * t139));
-        res[(24, 4)] = k60_inv_iw;
-        res[(24, 8)] = -(t124_tanh * k60_inv_iw);
-        res[(24, 12)] = k60_inv_iw * (-(re * t460_select) - (k22 * t124_tanh * t142));
-        res[(25, 0)] = k51_inv * t437;
-        res[(25, 9)] = k51_inv * t445;
-        res[(25, 10)] = k51_inv * t452;
-        res[(25, 11)] = k51_inv * t456_select;
-        res[(25, 12)] = k51_inv * t460_select;
-        res[(26, 0)] = k51_inv * t438;
-        res[(26, 9)] = k51_inv * t446;
-        res[(26, 10)] = k51_inv * t453;
-        res[(26, 11)] = k51_inv * t457_select;
-        res[(26, 12)] = k51_inv * t461_select;
-        res[(27, 0)] = k61_inv_izz
-            * ((t126 * t425_select) + (((t9_sin * k104) + t131) * t240_fx_fl)
-                + (t128 * t430_select) + (((t8_cos * k104) + t132) * t242_fy_fl)
-                + (t129 * t428_select) + ((t131 + (t9_sin * k106)) * t248_fx_fr)
-                + (t130 * t432_select) + ((t132 + (t8_cos * k106)) * t250_fy_fr));
-        res[(27, 9)] = k61_inv_izz * ((t126 * t443_select) + (t128 * t444_select));
-        res[(27, 10)] = k61_inv_izz * ((t129 * t450_select) + (t130 * t451_select));
-        res[(27, 11)] = k61_inv_izz * ((k4_y_rr * t456_select) - (b * t457_select));
-        res[(27, 12)] = k61_inv_izz * ((k3_y_rl * t460_select) - (b * t461_select));
+        res[(20, 11)] = -(k76 * t457_select);
+        res[(20, 12)] = k56_inv_mur * (kt - (k55 * t461_select));
+        res[(21, 0)] = -(k94 * t425_select);
+        res[(21, 1)] = k61_inv_iw;
+        res[(21, 5)] = -(t121_tanh * k61_inv_iw);
+        res[(21, 9)] = k61_inv_iw * (-(re * t443_select) - (t121_tanh * k23 * t133));
+        res[(22, 0)] = -(k94 * t428_select);
+        res[(22, 2)] = k61_inv_iw;
+        res[(22, 6)] = -(t122_tanh * k61_inv_iw);
+        res[(22, 10)] = k61_inv_iw * (-(re * t450_select) - (k23 * t122_tanh * t136));
+        res[(23, 3)] = k61_inv_iw;
+        res[(23, 7)] = -(t123_tanh * k61_inv_iw);
+        res[(23, 11)] = k61_inv_iw * (-(re * t456_select) - (k23 * t123_tanh * t139));
+        res[(24, 4)] = k61_inv_iw;
+        res[(24, 8)] = -(t124_tanh * k61_inv_iw);
+        res[(24, 12)] = k61_inv_iw * (-(re * t460_select) - (k23 * t124_tanh * t142));
+        res[(25, 0)] = k52_inv * t437;
+        res[(25, 9)] = k52_inv * t445;
+        res[(25, 10)] = k52_inv * t452;
+        res[(25, 11)] = k52_inv * t456_select;
+        res[(25, 12)] = k52_inv * t460_select;
+        res[(26, 0)] = k52_inv * t438;
+        res[(26, 9)] = k52_inv * t446;
+        res[(26, 10)] = k52_inv * t453;
+        res[(26, 11)] = k52_inv * t457_select;
+        res[(26, 12)] = k52_inv * t461_select;
+        res[(27, 0)] = k62_inv_izz
+            * ((t126 * t425_select) + (((t9_sin * k105) + t131) * t240_fx_fl)
+                + (t128 * t430_select) + (((t8_cos * k105) + t132) * t242_fy_fl)
+                + (t129 * t428_select) + ((t131 + (t9_sin * k107)) * t248_fx_fr)
+                + (t130 * t432_select) + ((t132 + (t8_cos * k107)) * t250_fy_fr));
+        res[(27, 9)] = k62_inv_izz * ((t126 * t443_select) + (t128 * t444_select));
+        res[(27, 10)] = k62_inv_izz * ((t129 * t450_select) + (t130 * t451_select));
+        res[(27, 11)] = k62_inv_izz * ((k4_y_rr * t456_select) - (b * t457_select));
+        res[(27, 12)] = k62_inv_izz * ((k3_y_rl * t460_select) - (b * t461_select));
     }
     /// The entries of [`Model::output_jacobian_x`]'s sparsity pattern written into `res`,
     /// the others left as they are.
@@ -7587,36 +15702,35 @@ impl Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
         let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k26: f64 = self.invariants.k26;
-        let k33: f64 = self.invariants.k33;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k27: f64 = self.invariants.k27;
         let k34: f64 = self.invariants.k34;
-        let k43: f64 = self.invariants.k43;
+        let k35: f64 = self.invariants.k35;
         let k44: f64 = self.invariants.k44;
         let k45: f64 = self.invariants.k45;
         let k46: f64 = self.invariants.k46;
-        let k49: f64 = self.invariants.k49;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let k62: f64 = self.invariants.k62;
+        let k47: f64 = self.invariants.k47;
+        let k50: f64 = self.invariants.k50;
+        let k52_inv: f64 = self.invariants.k52_inv;
+        let k53: f64 = self.invariants.k53;
+        let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
+        let k59: f64 = self.invariants.k59;
+        let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
@@ -7629,20 +15743,20 @@ impl Hmmwv14Published {
         let k72: f64 = self.invariants.k72;
         let k73: f64 = self.invariants.k73;
         let k74: f64 = self.invariants.k74;
-        let k79: f64 = self.invariants.k79;
+        let k75: f64 = self.invariants.k75;
         let k80: f64 = self.invariants.k80;
         let k81: f64 = self.invariants.k81;
         let k82: f64 = self.invariants.k82;
         let k83: f64 = self.invariants.k83;
         let k84: f64 = self.invariants.k84;
         let k85: f64 = self.invariants.k85;
-        let k87: f64 = self.invariants.k87;
+        let k86: f64 = self.invariants.k86;
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
         let k90: f64 = self.invariants.k90;
         let k91: f64 = self.invariants.k91;
         let k92: f64 = self.invariants.k92;
-        let k94: f64 = self.invariants.k94;
+        let k93: f64 = self.invariants.k93;
         let k95: f64 = self.invariants.k95;
         let k96: f64 = self.invariants.k96;
         let k97: f64 = self.invariants.k97;
@@ -7652,26 +15766,27 @@ impl Hmmwv14Published {
         let k101: f64 = self.invariants.k101;
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
-        let k107: f64 = self.invariants.k107;
-        let k108: f64 = self.invariants.k108;
-        let k109: f64 = self.invariants.k109;
-        let k110: f64 = self.invariants.k110;
-        let k111: f64 = self.invariants.k111;
-        let k112: f64 = self.invariants.k112;
-        let k113: f64 = self.invariants.k113;
-        let k114: f64 = self.invariants.k114;
-        let k115: f64 = self.invariants.k115;
-        let k116: f64 = self.invariants.k116;
-        let k117: f64 = self.invariants.k117;
-        let k118: f64 = self.invariants.k118;
-        let k119: f64 = self.invariants.k119;
-        let k120: f64 = self.invariants.k120;
-        let k121: f64 = self.invariants.k121;
-        let k122: f64 = self.invariants.k122;
-        let k123: f64 = self.invariants.k123;
-        let k124: f64 = self.invariants.k124;
-        let k125: f64 = self.invariants.k125;
-        let k126: f64 = self.invariants.k126;
+        let k104: f64 = self.invariants.k104;
+        let k276: f64 = self.invariants.k276;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
+        let k279: f64 = self.invariants.k279;
+        let k280: f64 = self.invariants.k280;
+        let k281: f64 = self.invariants.k281;
+        let k282: f64 = self.invariants.k282;
+        let k283: f64 = self.invariants.k283;
+        let k284: f64 = self.invariants.k284;
+        let k285: f64 = self.invariants.k285;
+        let k286: f64 = self.invariants.k286;
+        let k287: f64 = self.invariants.k287;
+        let k288: f64 = self.invariants.k288;
+        let k289: f64 = self.invariants.k289;
+        let k290: f64 = self.invariants.k290;
+        let k291: f64 = self.invariants.k291;
+        let k292: f64 = self.invariants.k292;
+        let k293: f64 = self.invariants.k293;
+        let k294: f64 = self.invariants.k294;
+        let k295: f64 = self.invariants.k295;
         let theta: f64 = x[1];
         let phi: f64 = x[2];
         let zu_fl: f64 = x[3];
@@ -7722,23 +15837,23 @@ impl Hmmwv14Published {
         let t29: f64 = -(t3 * t16_cos);
         let t30: f64 = (t17_sin * t18) + t29;
         let t31_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t21_vwx_fl * t21_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t21_vwx_fl * t21_vwx_fl) + k6_sq_speed_guard);
         let t32: f64 = t19 - (re * omega_fl) + t20;
         let t33: f64 = t31_rsqrt * t32;
         let t34_slip_fl: f64 = ::vehicle::math::min(slip_max, t33);
         let t35_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
         );
-        let t36_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t35_sqrt));
-        let t38_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
+        let t36_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t35_sqrt));
+        let t38_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
         let t39_sqrt: f64 = ::vehicle::math::sqrt(
-            (t38_fz_raw_fl * t38_fz_raw_fl) + k9_sq_force_guard,
+            (t38_fz_raw_fl * t38_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t40_fz_fl: f64 = (t5 * k10) + (0.5 * t39_sqrt) + k11;
+        let t40_fz_fl: f64 = (t5 * k11) + (0.5 * t39_sqrt) + k12;
         let t41_c_slip: f64 = calspan_cs_fz * t40_fz_fl;
         let t42: f64 = calspan_a1 * t40_fz_fl;
         let t43_sq: f64 = t40_fz_fl * t40_fz_fl;
-        let t44: f64 = -(t43_sq * k12);
+        let t44: f64 = -(t43_sq * k13);
         let t45_cornering_stiffness: f64 = calspan_a0 + t42 + t44;
         let t46_sq: f64 = t30 * t30;
         let t47_inv: f64 = t31_rsqrt * t31_rsqrt;
@@ -7748,23 +15863,23 @@ impl Hmmwv14Published {
         let t53_sq: f64 = t34_slip_fl * t34_slip_fl;
         let t61: f64 = (t17_sin * t22) + t29;
         let t62_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t24_vwx_fr * t24_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t24_vwx_fr * t24_vwx_fr));
         let t63: f64 = t20 - (re * omega_fr) + t23;
         let t64: f64 = t62_rsqrt * t63;
         let t65_slip_fr: f64 = ::vehicle::math::min(slip_max, t64);
         let t66_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
         );
-        let t67_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t66_sqrt));
-        let t69_fz_raw_fr: f64 = (kt * t6) + k8_fz0_fl;
+        let t67_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t66_sqrt));
+        let t69_fz_raw_fr: f64 = (kt * t6) + k9_fz0_fl;
         let t70_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t69_fz_raw_fr * t69_fz_raw_fr),
+            k10_sq_force_guard + (t69_fz_raw_fr * t69_fz_raw_fr),
         );
-        let t71_fz_fr: f64 = k11 + (t6 * k10) + (0.5 * t70_sqrt);
+        let t71_fz_fr: f64 = k12 + (t6 * k11) + (0.5 * t70_sqrt);
         let t72_c_slip: f64 = calspan_cs_fz * t71_fz_fr;
         let t73: f64 = calspan_a1 * t71_fz_fr;
         let t74_sq: f64 = t71_fz_fr * t71_fz_fr;
-        let t75: f64 = -(k12 * t74_sq);
+        let t75: f64 = -(k13 * t74_sq);
         let t76_cornering_stiffness: f64 = calspan_a0 + t73 + t75;
         let t77_sq: f64 = t61 * t61;
         let t78_inv: f64 = t62_rsqrt * t62_rsqrt;
@@ -7773,22 +15888,22 @@ impl Hmmwv14Published {
         let t83: f64 = t77_sq * t78_inv;
         let t84_sq: f64 = t65_slip_fr * t65_slip_fr;
         let t92_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t27_vwx_rl * t27_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t27_vwx_rl * t27_vwx_rl));
         let t93: f64 = vx - (re * omega_rl) + t26;
         let t94: f64 = t92_rsqrt * t93;
         let t95_slip_rl: f64 = ::vehicle::math::min(slip_max, t94);
         let t96_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
         );
-        let t97_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t96_sqrt));
-        let t99_fz_raw_rl: f64 = (kt * t8) + k19_fz0_rl;
+        let t97_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t96_sqrt));
+        let t99_fz_raw_rl: f64 = (kt * t8) + k20_fz0_rl;
         let t100_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t99_fz_raw_rl * t99_fz_raw_rl),
+            k10_sq_force_guard + (t99_fz_raw_rl * t99_fz_raw_rl),
         );
-        let t101_fz_rl: f64 = (t8 * k10) + (0.5 * t100_sqrt) + k20;
+        let t101_fz_rl: f64 = (t8 * k11) + (0.5 * t100_sqrt) + k21;
         let t103: f64 = calspan_a1 * t101_fz_rl;
         let t104_sq: f64 = t101_fz_rl * t101_fz_rl;
-        let t105: f64 = -(k12 * t104_sq);
+        let t105: f64 = -(k13 * t104_sq);
         let t106_cornering_stiffness: f64 = calspan_a0 + t103 + t105;
         let t107_inv: f64 = t92_rsqrt * t92_rsqrt;
         let t108_sq: f64 = t106_cornering_stiffness * t106_cornering_stiffness;
@@ -7796,92 +15911,92 @@ impl Hmmwv14Published {
         let t112: f64 = t9_sq * t107_inv;
         let t113_sq: f64 = t95_slip_rl * t95_slip_rl;
         let t121_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t28_vwx_rr * t28_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t28_vwx_rr * t28_vwx_rr));
         let t122: f64 = vx - (re * omega_rr) + t25;
         let t123: f64 = t121_rsqrt * t122;
         let t124_slip_rr: f64 = ::vehicle::math::min(slip_max, t123);
         let t125_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
         );
-        let t126_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t125_sqrt));
-        let t128_fz_raw_rr: f64 = (kt * t10) + k19_fz0_rl;
+        let t126_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t125_sqrt));
+        let t128_fz_raw_rr: f64 = (kt * t10) + k20_fz0_rl;
         let t129_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t128_fz_raw_rr * t128_fz_raw_rr),
+            k10_sq_force_guard + (t128_fz_raw_rr * t128_fz_raw_rr),
         );
-        let t130_fz_rr: f64 = k20 + (t10 * k10) + (0.5 * t129_sqrt);
+        let t130_fz_rr: f64 = k21 + (t10 * k11) + (0.5 * t129_sqrt);
         let t132: f64 = calspan_a1 * t130_fz_rr;
         let t133_sq: f64 = t130_fz_rr * t130_fz_rr;
-        let t134: f64 = -(k12 * t133_sq);
+        let t134: f64 = -(k13 * t133_sq);
         let t135_cornering_stiffness: f64 = calspan_a0 + t132 + t134;
         let t136_inv: f64 = t121_rsqrt * t121_rsqrt;
         let t137_sq: f64 = t135_cornering_stiffness * t135_cornering_stiffness;
         let t139_inv: f64 = t126_inv * t126_inv;
         let t141: f64 = t9_sq * t136_inv;
         let t142_sq: f64 = t124_slip_rr * t124_slip_rr;
-        let t150_sqrt: f64 = ::vehicle::math::sqrt(t11_sq_vx + k5_sq_speed_guard);
+        let t150_sqrt: f64 = ::vehicle::math::sqrt(t11_sq_vx + k6_sq_speed_guard);
         let t151: f64 = a * t17_sin;
         let t152: f64 = (t16_cos * k2_y_fr) + t151;
         let t153: f64 = t151 + (t16_cos * k1_y_fl);
-        let t154: f64 = k62 + (t38_fz_raw_fl * (1.0 / t39_sqrt) * k62);
+        let t154: f64 = k63 + (t38_fz_raw_fl * (1.0 / t39_sqrt) * k63);
         let t155: f64 = calspan_cs_fz * t154;
         let t156: f64 = calspan_a1 * t154;
-        let t157: f64 = k62 + (t69_fz_raw_fr * k62 * (1.0 / t70_sqrt));
+        let t157: f64 = k63 + (t69_fz_raw_fr * k63 * (1.0 / t70_sqrt));
         let t158: f64 = calspan_cs_fz * t157;
         let t159: f64 = calspan_a1 * t157;
-        let t160: f64 = k62 + (t99_fz_raw_rl * k62 * (1.0 / t100_sqrt));
+        let t160: f64 = k63 + (t99_fz_raw_rl * k63 * (1.0 / t100_sqrt));
         let t162: f64 = calspan_a1 * t160;
-        let t163: f64 = k62 + (t128_fz_raw_rr * k62 * (1.0 / t129_sqrt));
+        let t163: f64 = k63 + (t128_fz_raw_rr * k63 * (1.0 / t129_sqrt));
         let t165: f64 = calspan_a1 * t163;
-        let t167: f64 = k7 + (omega_fl * (1.0 / t35_sqrt) * k79);
-        let t170: f64 = k7 + (omega_fr * k79 * (1.0 / t66_sqrt));
-        let t173: f64 = k7 + (omega_rl * k79 * (1.0 / t96_sqrt));
-        let t176: f64 = k7 + (omega_rr * k79 * (1.0 / t125_sqrt));
+        let t167: f64 = k8 + (omega_fl * (1.0 / t35_sqrt) * k80);
+        let t170: f64 = k8 + (omega_fr * k80 * (1.0 / t66_sqrt));
+        let t173: f64 = k8 + (omega_rl * k80 * (1.0 / t96_sqrt));
+        let t176: f64 = k8 + (omega_rr * k80 * (1.0 / t125_sqrt));
         let t178_pow: f64 = t92_rsqrt * t92_rsqrt * t92_rsqrt;
         let t179_pow: f64 = t121_rsqrt * t121_rsqrt * t121_rsqrt;
-        let t180: f64 = r * k49;
-        let t181: f64 = (2.0 * vy) + (r * k94);
+        let t180: f64 = r * k50;
+        let t181: f64 = (2.0 * vy) + (r * k95);
         let t182: f64 = -(a * t16_cos);
         let t183: f64 = (t17_sin * k2_y_fr) + t182;
         let t184: f64 = (t17_sin * k1_y_fl) + t182;
         let t185: f64 = t48_sq * t52;
         let t191: f64 = t79_sq * t83;
-        let t192: f64 = k13_sq_calspan_cs_fz * t74_sq;
-        let t199: f64 = k13_sq_calspan_cs_fz * t104_sq;
-        let t204: f64 = k13_sq_calspan_cs_fz * t133_sq;
+        let t192: f64 = k14_sq_calspan_cs_fz * t74_sq;
+        let t199: f64 = k14_sq_calspan_cs_fz * t104_sq;
+        let t204: f64 = k14_sq_calspan_cs_fz * t133_sq;
         let t209: f64 = t12 - t4;
         let t241: f64 = t107_inv * t108_sq;
         let t242: f64 = t9_sq * t241;
         let t261: f64 = t136_inv * t137_sq;
         let t262: f64 = t9_sq * t261;
         let t281: f64 = t40_fz_fl * t154;
-        let t282: f64 = k63 * t281;
+        let t282: f64 = k64 * t281;
         let t283: f64 = t156 + t282;
         let t284: f64 = 2.0 * t45_cornering_stiffness * t52 * t283;
-        let t285: f64 = k64 * t281;
+        let t285: f64 = k65 * t281;
         let t321: f64 = t30 * t45_cornering_stiffness;
         let t322: f64 = t31_rsqrt * t321;
         let t323: f64 = (t30 * t31_rsqrt) * t283;
         let t329: f64 = t71_fz_fr * t157;
-        let t330: f64 = k63 * t329;
+        let t330: f64 = k64 * t329;
         let t331: f64 = t159 + t330;
         let t332: f64 = 2.0 * t76_cornering_stiffness * t83 * t331;
-        let t333: f64 = k64 * t329;
+        let t333: f64 = k65 * t329;
         let t369: f64 = t61 * t76_cornering_stiffness;
         let t370: f64 = t62_rsqrt * t369;
         let t371: f64 = (t61 * t62_rsqrt) * t331;
         let t377: f64 = t101_fz_rl * t160;
-        let t378: f64 = k63 * t377;
+        let t378: f64 = k64 * t377;
         let t379: f64 = t162 + t378;
         let t380: f64 = 2.0 * t106_cornering_stiffness * t112 * t379;
-        let t381: f64 = k64 * t377;
+        let t381: f64 = k65 * t377;
         let t417: f64 = t7 * t106_cornering_stiffness;
         let t418: f64 = t92_rsqrt * t417;
         let t419: f64 = (t7 * t92_rsqrt) * t379;
         let t425: f64 = t130_fz_rr * t163;
-        let t426: f64 = k63 * t425;
+        let t426: f64 = k64 * t425;
         let t427: f64 = t165 + t426;
         let t428: f64 = 2.0 * t135_cornering_stiffness * t141 * t427;
-        let t429: f64 = k64 * t425;
+        let t429: f64 = k65 * t425;
         let t465: f64 = t7 * t135_cornering_stiffness;
         let t466: f64 = t121_rsqrt * t465;
         let t467: f64 = (t7 * t121_rsqrt) * t427;
@@ -7902,7 +16017,7 @@ impl Hmmwv14Published {
         let t549: f64 = (t47_inv * t47_inv) * (t21_vwx_fl * t46_sq);
         let t550: f64 = t48_sq * t549;
         let t551: f64 = (-2.0) * t16_cos * t550;
-        let t552: f64 = t43_sq * k64;
+        let t552: f64 = t43_sq * k65;
         let t565: f64 = t24_vwx_fr * (t62_rsqrt * t62_rsqrt * t62_rsqrt);
         let (t169_select, t753_select, t788_select, t817_select) = if slip_max <= t64 {
             (0.0, 0.0, 0.0, 0.0)
@@ -7916,7 +16031,7 @@ impl Hmmwv14Published {
         let t569: f64 = (t78_inv * t78_inv) * (t24_vwx_fr * t77_sq);
         let t570: f64 = t79_sq * t569;
         let t571: f64 = (-2.0) * t16_cos * t570;
-        let t572: f64 = t74_sq * k64;
+        let t572: f64 = t74_sq * k65;
         let t587: f64 = t9_sq * (t107_inv * t107_inv);
         let t588: f64 = t209 * t587;
         let t589: f64 = -(t108_sq * t588);
@@ -7954,7 +16069,7 @@ impl Hmmwv14Published {
         };
         let t511: f64 = t95_slip_rl * t172_select;
         let t591: f64 = t95_slip_rl * t586_select;
-        let t667: f64 = t7 * k96;
+        let t667: f64 = t7 * k97;
         let t668: f64 = t241 * t667;
         let t669: f64 = t587 * (tr * t27_vwx_rl);
         let t670: f64 = t108_sq * t669;
@@ -8068,12 +16183,12 @@ impl Hmmwv14Published {
             let t187_c_slip_mod: f64 = t41_c_slip + (t56_total_slip * t186);
             let t188_sq: f64 = t187_c_slip_mod * t187_c_slip_mod;
             let t189_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t185 + (t53_sq * t188_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t185 + (t53_sq * t188_sq));
             let t193: f64 = calspan_a0 + t73 + t75 - t72_c_slip;
             let t194_c_slip_mod: f64 = t72_c_slip + (t87_total_slip * t193);
             let t195_sq: f64 = t194_c_slip_mod * t194_c_slip_mod;
             let t196_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t191 + (t84_sq * t195_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t191 + (t84_sq * t195_sq));
             let t200: f64 = calspan_a0 + t103 + t105 - t102_c_slip;
             let t201_c_slip_mod: f64 = t102_c_slip + (t116_total_slip * t200);
             let t202_sq: f64 = t201_c_slip_mod * t201_c_slip_mod;
@@ -8081,58 +16196,58 @@ impl Hmmwv14Published {
             let t206_c_slip_mod: f64 = t131_c_slip + (t145_total_slip * t205);
             let t207_sq: f64 = t206_c_slip_mod * t206_c_slip_mod;
             let t210: f64 = t43_sq * t49_sq;
-            let t211: f64 = k9_sq_force_guard + t185
-                + (t50_inv * k13_sq_calspan_cs_fz * t210);
+            let t211: f64 = k10_sq_force_guard + t185
+                + (t50_inv * k14_sq_calspan_cs_fz * t210);
             let t212_sqrt: f64 = ::vehicle::math::sqrt(t211);
             let t213_pow: f64 = t211 * t212_sqrt;
-            let t214: f64 = t58_inv * k14 * t213_pow;
-            let t215: f64 = t59_inv * k15;
+            let t214: f64 = t58_inv * k15 * t213_pow;
+            let t215: f64 = t59_inv * k16;
             let t216: f64 = t51_inv * t212_sqrt;
-            let t217: f64 = t214 + (t211 * t215) + (k16_inv_mu0 * t216);
-            let t218: f64 = t59_inv * k17;
-            let t219_inv: f64 = 1.0 / (1.0 + t214 + (t211 * t218) + (k18 * t216));
+            let t217: f64 = t214 + (t211 * t215) + (k17_inv_mu0 * t216);
+            let t218: f64 = t59_inv * k18;
+            let t219_inv: f64 = 1.0 / (1.0 + t214 + (t211 * t218) + (k19 * t216));
             let t226: f64 = t80_sq * t81_inv;
-            let t227: f64 = k9_sq_force_guard + t191 + (t192 * t226);
+            let t227: f64 = k10_sq_force_guard + t191 + (t192 * t226);
             let t228_sqrt: f64 = ::vehicle::math::sqrt(t227);
             let t229_pow: f64 = t227 * t228_sqrt;
-            let t230: f64 = k14 * t89_inv * t229_pow;
-            let t231: f64 = k15 * t90_inv;
-            let t232: f64 = k16_inv_mu0 * t228_sqrt;
+            let t230: f64 = k15 * t89_inv * t229_pow;
+            let t231: f64 = k16 * t90_inv;
+            let t232: f64 = k17_inv_mu0 * t228_sqrt;
             let t233: f64 = t230 + (t227 * t231) + (t82_inv * t232);
-            let t234: f64 = k17 * t90_inv;
+            let t234: f64 = k18 * t90_inv;
             let t235_inv: f64 = 1.0
-                / (1.0 + t230 + (t227 * t234) + (k18 * t82_inv * t228_sqrt));
+                / (1.0 + t230 + (t227 * t234) + (k19 * t82_inv * t228_sqrt));
             let t243: f64 = t109_sq * t110_inv;
-            let t244: f64 = k9_sq_force_guard + t242 + (t199 * t243);
+            let t244: f64 = k10_sq_force_guard + t242 + (t199 * t243);
             let t245_sqrt: f64 = ::vehicle::math::sqrt(t244);
             let t246_pow: f64 = t244 * t245_sqrt;
-            let t247: f64 = k14 * t118_inv * t246_pow;
-            let t248: f64 = k15 * t119_inv;
-            let t249: f64 = k16_inv_mu0 * t245_sqrt;
+            let t247: f64 = k15 * t118_inv * t246_pow;
+            let t248: f64 = k16 * t119_inv;
+            let t249: f64 = k17_inv_mu0 * t245_sqrt;
             let t250: f64 = t247 + (t244 * t248) + (t111_inv * t249);
-            let t251: f64 = k17 * t119_inv;
+            let t251: f64 = k18 * t119_inv;
             let t252_inv: f64 = 1.0
-                / (1.0 + t247 + (t244 * t251) + (k18 * t111_inv * t245_sqrt));
+                / (1.0 + t247 + (t244 * t251) + (k19 * t111_inv * t245_sqrt));
             let t253_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t242 + (t113_sq * t202_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t242 + (t113_sq * t202_sq));
             let t263: f64 = t138_sq * t139_inv;
-            let t264: f64 = k9_sq_force_guard + t262 + (t204 * t263);
+            let t264: f64 = k10_sq_force_guard + t262 + (t204 * t263);
             let t265_sqrt: f64 = ::vehicle::math::sqrt(t264);
             let t266_pow: f64 = t264 * t265_sqrt;
-            let t267: f64 = k14 * t147_inv * t266_pow;
-            let t268: f64 = k15 * t148_inv;
-            let t269: f64 = k16_inv_mu0 * t265_sqrt;
+            let t267: f64 = k15 * t147_inv * t266_pow;
+            let t268: f64 = k16 * t148_inv;
+            let t269: f64 = k17_inv_mu0 * t265_sqrt;
             let t270: f64 = t267 + (t264 * t268) + (t140_inv * t269);
-            let t271: f64 = k17 * t148_inv;
+            let t271: f64 = k18 * t148_inv;
             let t272_inv: f64 = 1.0
-                / (1.0 + t267 + (t264 * t271) + (k18 * t140_inv * t265_sqrt));
+                / (1.0 + t267 + (t264 * t271) + (k19 * t140_inv * t265_sqrt));
             let t273_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t262 + (t142_sq * t207_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t262 + (t142_sq * t207_sq));
             let t286: f64 = t284 + (t49_sq * t50_inv * t285);
             let t287: f64 = t155 + (t56_total_slip * (t156 + t282 - t155));
-            let t288: f64 = k65 * (t58_inv * t212_sqrt);
+            let t288: f64 = k66 * (t58_inv * t212_sqrt);
             let t289: f64 = t286 * t288;
-            let t290: f64 = t154 * (t51_inv * t51_inv * t51_inv * t51_inv) * k66
+            let t290: f64 = t154 * (t51_inv * t51_inv * t51_inv * t51_inv) * k67
                 * t213_pow;
             let t291: f64 = t154 * (t58_inv * t211);
             let t292: f64 = t51_inv * (1.0 / t212_sqrt);
@@ -8151,15 +16266,15 @@ impl Hmmwv14Published {
             let t305: f64 = t301 * (t217 * (t219_inv * t219_inv));
             let t306: f64 = t296 * t305;
             let t307: f64 = t297 * ((t189_rsqrt * t189_rsqrt * t189_rsqrt) * t299);
-            let t308: f64 = t307 * (k72 * t296);
+            let t308: f64 = t307 * (k73 * t296);
             let t324: f64 = t303 * t322;
             let t325: f64 = t305 * t322;
-            let t326: f64 = t307 * (k73 * t322);
+            let t326: f64 = t307 * (k74 * t322);
             let t334: f64 = t332 + (t226 * t333);
             let t335: f64 = t158 + (t87_total_slip * (t159 + t330 - t158));
-            let t336: f64 = k65 * (t89_inv * t228_sqrt);
+            let t336: f64 = k66 * (t89_inv * t228_sqrt);
             let t337: f64 = t334 * t336;
-            let t338: f64 = k66 * t157 * (t82_inv * t82_inv * t82_inv * t82_inv)
+            let t338: f64 = k67 * t157 * (t82_inv * t82_inv * t82_inv * t82_inv)
                 * t229_pow;
             let t339: f64 = t157 * (t89_inv * t227);
             let t340: f64 = t82_inv * (1.0 / t228_sqrt);
@@ -8178,15 +16293,15 @@ impl Hmmwv14Published {
             let t353: f64 = t349 * (t233 * (t235_inv * t235_inv));
             let t354: f64 = t344 * t353;
             let t355: f64 = t345 * ((t196_rsqrt * t196_rsqrt * t196_rsqrt) * t347);
-            let t356: f64 = t355 * (k72 * t344);
+            let t356: f64 = t355 * (k73 * t344);
             let t372: f64 = t351 * t370;
             let t373: f64 = t353 * t370;
-            let t374: f64 = t355 * (k73 * t370);
+            let t374: f64 = t355 * (k74 * t370);
             let t382: f64 = t380 + (t243 * t381);
             let t383: f64 = t161 + (t116_total_slip * (t162 + t378 - t161));
-            let t384: f64 = k65 * (t118_inv * t245_sqrt);
+            let t384: f64 = k66 * (t118_inv * t245_sqrt);
             let t385: f64 = t382 * t384;
-            let t386: f64 = k66 * t160 * (t111_inv * t111_inv * t111_inv * t111_inv)
+            let t386: f64 = k67 * t160 * (t111_inv * t111_inv * t111_inv * t111_inv)
                 * t246_pow;
             let t387: f64 = t160 * (t118_inv * t244);
             let t388: f64 = t111_inv * (1.0 / t245_sqrt);
@@ -8205,15 +16320,15 @@ impl Hmmwv14Published {
             let t401: f64 = t397 * (t250 * (t252_inv * t252_inv));
             let t402: f64 = t392 * t401;
             let t403: f64 = t393 * ((t253_rsqrt * t253_rsqrt * t253_rsqrt) * t395);
-            let t404: f64 = t403 * (k72 * t392);
+            let t404: f64 = t403 * (k73 * t392);
             let t420: f64 = t399 * t418;
             let t421: f64 = t401 * t418;
-            let t422: f64 = t403 * (k73 * t418);
+            let t422: f64 = t403 * (k74 * t418);
             let t430: f64 = t428 + (t263 * t429);
             let t431: f64 = t164 + (t145_total_slip * (t165 + t426 - t164));
-            let t432: f64 = k65 * (t147_inv * t265_sqrt);
+            let t432: f64 = k66 * (t147_inv * t265_sqrt);
             let t433: f64 = t430 * t432;
-            let t434: f64 = k66 * t163 * (t140_inv * t140_inv * t140_inv * t140_inv)
+            let t434: f64 = k67 * t163 * (t140_inv * t140_inv * t140_inv * t140_inv)
                 * t266_pow;
             let t435: f64 = t163 * (t147_inv * t264);
             let t436: f64 = t140_inv * (1.0 / t265_sqrt);
@@ -8232,12 +16347,12 @@ impl Hmmwv14Published {
             let t449: f64 = t445 * (t270 * (t272_inv * t272_inv));
             let t450: f64 = t440 * t449;
             let t451: f64 = t441 * ((t273_rsqrt * t273_rsqrt * t273_rsqrt) * t443);
-            let t452: f64 = t451 * (k72 * t440);
+            let t452: f64 = t451 * (k73 * t440);
             let t468: f64 = t447 * t466;
             let t469: f64 = t449 * t466;
-            let t470: f64 = t451 * (k73 * t466);
-            let t474: f64 = (t43_sq * k80 * t473)
-                + (t167 * (t36_inv * t36_inv * t36_inv) * k81 * t210);
+            let t470: f64 = t451 * (k74 * t466);
+            let t474: f64 = (t43_sq * k81 * t473)
+                + (t167 * (t36_inv * t36_inv * t36_inv) * k82 * t210);
             let t475: f64 = t288 * t474;
             let t476: f64 = t34_slip_fl * t188_sq;
             let t477: f64 = t168_rsqrt * t186;
@@ -8249,7 +16364,7 @@ impl Hmmwv14Published {
             let t481: f64 = t187_c_slip_mod * t302;
             let t482: f64 = t168_rsqrt * t297;
             let t483: f64 = t482 * (t40_fz_fl * t189_rsqrt);
-            let t484: f64 = k82 * t478;
+            let t484: f64 = k83 * t478;
             let t490: f64 = t322 * t483;
             let t492: f64 = t65_slip_fr * t195_sq;
             let t493: f64 = t171_rsqrt * t193;
@@ -8261,11 +16376,11 @@ impl Hmmwv14Published {
             let t497: f64 = t194_c_slip_mod * t350;
             let t498: f64 = t171_rsqrt * t345;
             let t499: f64 = t498 * (t71_fz_fr * t196_rsqrt);
-            let t500: f64 = k82 * t494;
+            let t500: f64 = k83 * t494;
             let t506: f64 = t370 * t499;
             let t508: f64 = t104_sq * t507;
-            let t509: f64 = (k80 * t508)
-                + (t104_sq * t109_sq * k81 * t173 * (t97_inv * t97_inv * t97_inv));
+            let t509: f64 = (k81 * t508)
+                + (t104_sq * t109_sq * k82 * t173 * (t97_inv * t97_inv * t97_inv));
             let t510: f64 = t384 * t509;
             let t512: f64 = t174_rsqrt * t200;
             let t513: f64 = t115_inv * t172_select;
@@ -8278,8 +16393,8 @@ impl Hmmwv14Published {
             let t518: f64 = t516 * (t101_fz_rl * t253_rsqrt);
             let t525: f64 = t418 * t518;
             let t527: f64 = t133_sq * t526;
-            let t528: f64 = (k80 * t527)
-                + (t133_sq * t138_sq * k81 * t176 * (t126_inv * t126_inv * t126_inv));
+            let t528: f64 = (k81 * t527)
+                + (t133_sq * t138_sq * k82 * t176 * (t126_inv * t126_inv * t126_inv));
             let t529: f64 = t432 * t528;
             let t531: f64 = t177_rsqrt * t205;
             let t532: f64 = t144_inv * t175_select;
@@ -8305,28 +16420,28 @@ impl Hmmwv14Published {
             let t577: f64 = t85 * (t86_inv * t86_inv);
             let t578: f64 = t336 * t574;
             let t579: f64 = t342 * t493;
-            let t590: f64 = t589 + (t110_inv * t199 * (t12 - t4 + (omega_rl * k83)));
+            let t590: f64 = t589 + (t110_inv * t199 * (t12 - t4 + (omega_rl * k84)));
             let t592: f64 = t114 * (t115_inv * t115_inv);
             let t593: f64 = (t115_inv * ((2.0 * t591) - t588)) + (t588 * t592);
             let t594: f64 = t384 * t590;
             let t595: f64 = t390 * t512;
             let t596: f64 = t589 + (2.0 * t202_sq * t591) + (t593 * t595);
-            let t597: f64 = k73 * t396;
-            let t608: f64 = t607 + (t139_inv * (t4 + t12 + (omega_rr * k83)) * t204);
+            let t597: f64 = k74 * t396;
+            let t608: f64 = t607 + (t139_inv * (t4 + t12 + (omega_rr * k84)) * t204);
             let t610: f64 = t143 * (t144_inv * t144_inv);
             let t611: f64 = (t144_inv * ((2.0 * t609) - t606)) + (t606 * t610);
             let t612: f64 = t432 * t608;
             let t613: f64 = t438 * t531;
             let t614: f64 = t607 + (2.0 * t207_sq * t609) + (t611 * t613);
-            let t615: f64 = k73 * t444;
+            let t615: f64 = k74 * t444;
             let t622: f64 = t302 * t621;
             let t624: f64 = t302 * t623;
-            let t625: f64 = k92 * t490;
+            let t625: f64 = k93 * t490;
             let t628: f64 = t350 * t627;
             let t630: f64 = t350 * t629;
-            let t631: f64 = k92 * t506;
-            let t635: f64 = k92 * t525;
-            let t639: f64 = k92 * t544;
+            let t631: f64 = k93 * t506;
+            let t635: f64 = k93 * t525;
+            let t639: f64 = k93 * t544;
             let t643: f64 = t641 + t642 + (t17_sin * t553);
             let t644: f64 = (-2.0) * t16_cos * t546;
             let t645: f64 = (-2.0) * t17_sin * t549;
@@ -8339,42 +16454,42 @@ impl Hmmwv14Published {
             let t656: f64 = t432 * t655;
             let t662: f64 = (-2.0) * t152 * t549;
             let t664: f64 = (-2.0) * t153 * t569;
-            let t671: f64 = t668 + t670 - (k97 * t508);
+            let t671: f64 = t668 + t670 - (k98 * t508);
             let t672: f64 = t107_inv * t667;
             let t674: f64 = (t115_inv * (t672 + t669 + (2.0 * t673)))
                 - (t592 * (t672 + t669));
             let t675: f64 = t384 * t671;
             let t676: f64 = t668 + t670 + (2.0 * t202_sq * t673) + (t595 * t674);
-            let t684: f64 = t681 + t683 + (k97 * t527);
+            let t684: f64 = t681 + t683 + (k98 * t527);
             let t685: f64 = t136_inv * t667;
             let t687: f64 = (t144_inv * (t685 - t682 + (2.0 * t686)))
                 - (t610 * (t685 - t682));
             let t688: f64 = t432 * t684;
             let t689: f64 = t681 + t683 + (2.0 * t207_sq * t686) + (t613 * t687);
-            let t692: f64 = t215 + (k68 * t292);
-            let t693: f64 = t289 + t290 + (t286 * t692) + (k67 * t291)
-                - (k16_inv_mu0 * t293);
-            let t694: f64 = t218 + (k70 * t292);
-            let t695: f64 = t289 + t290 + (t286 * t694) + (k69 * t291) + (k71 * t293);
-            let t700: f64 = t231 + (k68 * t340);
-            let t701: f64 = t337 + t338 + (t334 * t700) + (k67 * t339) - (t232 * t341);
-            let t702: f64 = t234 + (k70 * t340);
-            let t703: f64 = t337 + t338 + (t334 * t702) + (k69 * t339)
-                + (k71 * t228_sqrt * t341);
-            let t708: f64 = t248 + (k68 * t388);
-            let t709: f64 = t385 + t386 + (t382 * t708) + (k67 * t387) - (t249 * t389);
-            let t710: f64 = t251 + (k70 * t388);
-            let t711: f64 = t385 + t386 + (t382 * t710) + (k69 * t387)
-                + (k71 * t245_sqrt * t389);
-            let t714: f64 = t268 + (k68 * t436);
-            let t715: f64 = t433 + t434 + (t430 * t714) + (k67 * t435) - (t269 * t437);
-            let t716: f64 = t271 + (k70 * t436);
-            let t717: f64 = t433 + t434 + (t430 * t716) + (k69 * t435)
-                + (k71 * t265_sqrt * t437);
+            let t692: f64 = t215 + (k69 * t292);
+            let t693: f64 = t289 + t290 + (t286 * t692) + (k68 * t291)
+                - (k17_inv_mu0 * t293);
+            let t694: f64 = t218 + (k71 * t292);
+            let t695: f64 = t289 + t290 + (t286 * t694) + (k70 * t291) + (k72 * t293);
+            let t700: f64 = t231 + (k69 * t340);
+            let t701: f64 = t337 + t338 + (t334 * t700) + (k68 * t339) - (t232 * t341);
+            let t702: f64 = t234 + (k71 * t340);
+            let t703: f64 = t337 + t338 + (t334 * t702) + (k70 * t339)
+                + (k72 * t228_sqrt * t341);
+            let t708: f64 = t248 + (k69 * t388);
+            let t709: f64 = t385 + t386 + (t382 * t708) + (k68 * t387) - (t249 * t389);
+            let t710: f64 = t251 + (k71 * t388);
+            let t711: f64 = t385 + t386 + (t382 * t710) + (k70 * t387)
+                + (k72 * t245_sqrt * t389);
+            let t714: f64 = t268 + (k69 * t436);
+            let t715: f64 = t433 + t434 + (t430 * t714) + (k68 * t435) - (t269 * t437);
+            let t716: f64 = t271 + (k71 * t436);
+            let t717: f64 = t433 + t434 + (t430 * t716) + (k70 * t435)
+                + (k72 * t265_sqrt * t437);
             let t720: f64 = t475 + (t474 * t692);
             let t721: f64 = t475 + (t474 * t694);
             let t726: f64 = t74_sq
-                * ((k80 * t491) + (t80_sq * k81 * t170 * (t67_inv * t67_inv * t67_inv)));
+                * ((k81 * t491) + (t80_sq * k82 * t170 * (t67_inv * t67_inv * t67_inv)));
             let t727: f64 = t336 * t726;
             let t728: f64 = t727 + (t700 * t726);
             let t729: f64 = t727 + (t702 * t726);
@@ -8387,21 +16502,21 @@ impl Hmmwv14Published {
             let t745: f64 = t558 + (t554 * t692);
             let t746: f64 = t558 + (t554 * t694);
             let t747: f64 = t548 + t551 + (2.0 * t476 * t743_select) + (t744 * t559);
-            let t748: f64 = ((k73 * t300) * (t482 * (t34_slip_fl * t186)))
-                + (t483 * (k89 * t296));
+            let t748: f64 = ((k74 * t300) * (t482 * (t34_slip_fl * t186)))
+                + (t483 * (k90 * t296));
             let t754: f64 = (t86_inv * (t575 + t576 + (2.0 * t65_slip_fr * t753_select)))
                 - ((t575 + t576) * t577);
             let t755: f64 = t578 + (t574 * t700);
             let t756: f64 = t578 + (t574 * t702);
             let t757: f64 = t568 + t571 + (2.0 * t492 * t753_select) + (t754 * t579);
-            let t758: f64 = ((k73 * t348) * (t498 * (t65_slip_fr * t193)))
-                + (t499 * (k89 * t344));
+            let t758: f64 = ((k74 * t348) * (t498 * (t65_slip_fr * t193)))
+                + (t499 * (k90 * t344));
             let t762: f64 = t594 + (t590 * t708);
             let t763: f64 = t594 + (t590 * t710);
-            let t764: f64 = (t597 * (t95_slip_rl * t517)) + (t518 * (k89 * t392));
+            let t764: f64 = (t597 * (t95_slip_rl * t517)) + (t518 * (k90 * t392));
             let t766: f64 = t612 + (t608 * t714);
             let t767: f64 = t612 + (t608 * t716);
-            let t768: f64 = (t615 * (t124_slip_rr * t536)) + (t537 * (k89 * t440));
+            let t768: f64 = (t615 * (t124_slip_rr * t536)) + (t537 * (k90 * t440));
             let t781: f64 = (t55_inv * (t644 + t645 + (2.0 * t34_slip_fl * t780_select)))
                 - (t557 * (t644 + t645));
             let t782: f64 = t646 + (t643 * t692);
@@ -8465,15 +16580,15 @@ impl Hmmwv14Published {
                     - (t352 * t728) + (t354 * t729) + (t356 * t496),
                 (t372 * t728) - (t65_slip_fr * t500 * t506) - (t373 * t729)
                     + (t374 * t496),
-                (t513 * ((k82 * t390 * t518) - (t113_sq * t397 * t517)))
+                (t513 * ((k83 * t390 * t518) - (t113_sq * t397 * t517)))
                     - (t172_select * t515) - (t400 * t734) + (t402 * t735)
                     + (t404 * t514),
-                (t420 * t734) - (t115_inv * k82 * t511 * t525) - (t421 * t735)
+                (t420 * t734) - (t115_inv * k83 * t511 * t525) - (t421 * t735)
                     + (t422 * t514),
-                (t532 * ((k82 * t438 * t537) - (t142_sq * t445 * t536)))
+                (t532 * ((k83 * t438 * t537) - (t142_sq * t445 * t536)))
                     - (t175_select * t534) - (t448 * t738) + (t450 * t739)
                     + (t452 * t533),
-                (t468 * t738) - (t144_inv * k82 * t530 * t544) - (t469 * t739)
+                (t468 * t738) - (t144_inv * k83 * t530 * t544) - (t469 * t739)
                     + (t470 * t533),
                 (t744 * t748) - (t481 * t743_select) - (t304 * t745) + (t306 * t746)
                     + (t308 * t747),
@@ -8509,9 +16624,9 @@ impl Hmmwv14Published {
                     + (t404 * t676),
                 (t687 * t768) - (t534 * t680_select) - (t448 * t821) + (t450 * t822)
                     + (t452 * t689),
-                ((t393 * t396) * ((k101 * t657) + (t27_vwx_rl * k102 * t633)))
+                ((t393 * t396) * ((k102 * t657) + (t27_vwx_rl * k103 * t633)))
                     + (t635 * t674) + (t420 * t818) - (t421 * t819) + (t422 * t676),
-                ((t441 * t444) * ((k101 * t659) + (t28_vwx_rr * k103 * t637)))
+                ((t441 * t444) * ((k102 * t659) + (t28_vwx_rr * k104 * t637)))
                     + (t639 * t687) + (t468 * t821) - (t469 * t822) + (t470 * t689),
                 (t748 * t838) - (t481 * t816_select) - (t304 * t839) + (t306 * t840)
                     + (t308 * t841),
@@ -8534,12 +16649,12 @@ impl Hmmwv14Published {
             let t190_inv: f64 = 1.0 / (2.0 + (2.0 * t37_slip_theory_fl));
             let t197_inv: f64 = 1.0 / (2.0 + (2.0 * t68_slip_theory_fr));
             let t198_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t191 + (t84_sq * t192));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t191 + (t84_sq * t192));
             let t203_inv: f64 = 1.0 / (2.0 + (2.0 * t98_slip_theory_rl));
             let t208_inv: f64 = 1.0 / (2.0 + (2.0 * t127_slip_theory_rr));
             let t220_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t185 + (t43_sq * k13_sq_calspan_cs_fz * t53_sq),
+                    k10_sq_force_guard + t185 + (t43_sq * k14_sq_calspan_cs_fz * t53_sq),
                 );
             let t221: f64 = t40_fz_fl * t190_inv;
             let t222: f64 = mu0 * t220_rsqrt;
@@ -8547,12 +16662,12 @@ impl Hmmwv14Published {
             let t236: f64 = t71_fz_fr * t197_inv;
             let t237: f64 = mu0 * t198_rsqrt;
             let t238_lambda: f64 = t236 * t237;
-            let t254: f64 = k9_sq_force_guard + t242 + (t113_sq * t199);
+            let t254: f64 = k10_sq_force_guard + t242 + (t113_sq * t199);
             let t255_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t254);
             let t256: f64 = t101_fz_rl * t203_inv;
             let t257: f64 = mu0 * t255_rsqrt;
             let t258_lambda: f64 = t256 * t257;
-            let t274: f64 = k9_sq_force_guard + t262 + (t142_sq * t204);
+            let t274: f64 = k10_sq_force_guard + t262 + (t142_sq * t204);
             let t275_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t274);
             let t276: f64 = t130_fz_rr * t208_inv;
             let t277: f64 = mu0 * t275_rsqrt;
@@ -8587,18 +16702,18 @@ impl Hmmwv14Published {
                 let t310_pow: f64 = t220_rsqrt * t220_rsqrt * t220_rsqrt;
                 let t311: f64 = t154 * t190_inv;
                 let t312: f64 = t221 * t310_pow;
-                let t313: f64 = k72 * t312;
+                let t313: f64 = k73 * t312;
                 let t314: f64 = t222 * t224;
-                let t315: f64 = t312 * (k73 * t224);
+                let t315: f64 = t312 * (k74 * t224);
                 let t486_inv: f64 = t190_inv * t190_inv;
                 let t487: f64 = t486_inv
-                    * (t40_fz_fl * ((t36_inv * k83) - (2.0 * t485)));
-                let t488: f64 = ((t40_fz_fl * t40_fz_fl * t40_fz_fl) * k84)
+                    * (t40_fz_fl * ((t36_inv * k84) - (2.0 * t485)));
+                let t488: f64 = ((t40_fz_fl * t40_fz_fl * t40_fz_fl) * k85)
                     * ((t34_slip_fl * t190_inv) * (t166_select * t310_pow));
                 let t560: f64 = t34_slip_fl * t552;
                 let t561: f64 = t318 * (t220_rsqrt * t486_inv);
-                let t562: f64 = k90 * t561;
-                let t563: f64 = t561 * (k91 * t224);
+                let t562: f64 = k91 * t561;
+                let t563: f64 = t561 * (k92 * t224);
                 let t749: f64 = t548 + t551 + (t743_select * t560);
                 let t785: f64 = t641 + t642 + (t560 * t780_select);
                 let t842: f64 = t830 + t661 + (t560 * t816_select);
@@ -8634,18 +16749,18 @@ impl Hmmwv14Published {
                 let t358_pow: f64 = t198_rsqrt * t198_rsqrt * t198_rsqrt;
                 let t359: f64 = t157 * t197_inv;
                 let t360: f64 = t236 * t358_pow;
-                let t361: f64 = k72 * t360;
+                let t361: f64 = k73 * t360;
                 let t362: f64 = t237 * t239;
-                let t363: f64 = t360 * (k73 * t239);
+                let t363: f64 = t360 * (k74 * t239);
                 let t502_inv: f64 = t197_inv * t197_inv;
                 let t503: f64 = t502_inv
-                    * (t71_fz_fr * ((t67_inv * k83) - (2.0 * t501)));
+                    * (t71_fz_fr * ((t67_inv * k84) - (2.0 * t501)));
                 let t504: f64 = (t169_select * (t71_fz_fr * t71_fz_fr * t71_fz_fr))
-                    * ((t65_slip_fr * t197_inv) * (k84 * t358_pow));
+                    * ((t65_slip_fr * t197_inv) * (k85 * t358_pow));
                 let t580: f64 = t65_slip_fr * t572;
                 let t581: f64 = t366 * (t198_rsqrt * t502_inv);
-                let t582: f64 = k90 * t581;
-                let t583: f64 = t581 * (k91 * t239);
+                let t582: f64 = k91 * t581;
+                let t583: f64 = t581 * (k92 * t239);
                 let t759: f64 = t568 + t571 + (t753_select * t580);
                 let t793: f64 = t647 + t648 + (t580 * t788_select);
                 let t849: f64 = t834 + t663 + (t580 * t817_select);
@@ -8681,15 +16796,15 @@ impl Hmmwv14Published {
                 let t406_pow: f64 = t255_rsqrt * t255_rsqrt * t255_rsqrt;
                 let t407: f64 = t160 * t257;
                 let t408: f64 = t256 * t406_pow;
-                let t409: f64 = k72 * t408;
+                let t409: f64 = k73 * t408;
                 let t410: f64 = t203_inv * t259;
-                let t411: f64 = t408 * (k73 * t259);
+                let t411: f64 = t408 * (k74 * t259);
                 let t520_inv: f64 = t203_inv * t203_inv;
-                let t521: f64 = (t101_fz_rl * ((t97_inv * k83) - (2.0 * t519)))
+                let t521: f64 = (t101_fz_rl * ((t97_inv * k84) - (2.0 * t519)))
                     * (t257 * t520_inv);
-                let t522: f64 = (k84 * t406_pow)
+                let t522: f64 = (k85 * t406_pow)
                     * ((t101_fz_rl * t101_fz_rl * t101_fz_rl) * t511);
-                let t598: f64 = t104_sq * k64;
+                let t598: f64 = t104_sq * k65;
                 let t599: f64 = t589 + (t591 * t598);
                 let t600: f64 = t415 * (t255_rsqrt * t520_inv);
                 let t601: f64 = t259 * t600;
@@ -8700,11 +16815,11 @@ impl Hmmwv14Published {
                         + (t258_lambda * ((t405 * t409) - (t203_inv * t407))),
                     -(t259 * t521) - (t410 * t522)
                         + (t258_lambda * (t521 + (t203_inv * t522))),
-                    (k91 * t601) + (t411 * t599)
-                        + (t258_lambda * ((k90 * t600) + (t409 * t599))),
-                    (k98 * t601) + (t411 * t677)
-                        + (t258_lambda * ((t409 * t677) - (k98 * t600))),
-                    t653 * (t411 + (t104_sq * k95 * t520_inv * (1.0 / (t254 * t254)))),
+                    (k92 * t601) + (t411 * t599)
+                        + (t258_lambda * ((k91 * t600) + (t409 * t599))),
+                    (k99 * t601) + (t411 * t677)
+                        + (t258_lambda * ((t409 * t677) - (k99 * t600))),
+                    t653 * (t411 + (t104_sq * k96 * t520_inv * (1.0 / (t254 * t254)))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -8726,15 +16841,15 @@ impl Hmmwv14Published {
                 let t454_pow: f64 = t275_rsqrt * t275_rsqrt * t275_rsqrt;
                 let t455: f64 = t163 * t277;
                 let t456: f64 = t276 * t454_pow;
-                let t457: f64 = k72 * t456;
+                let t457: f64 = k73 * t456;
                 let t458: f64 = t208_inv * t279;
-                let t459: f64 = t456 * (k73 * t279);
+                let t459: f64 = t456 * (k74 * t279);
                 let t539_inv: f64 = t208_inv * t208_inv;
-                let t540: f64 = (t130_fz_rr * ((t126_inv * k83) - (2.0 * t538)))
+                let t540: f64 = (t130_fz_rr * ((t126_inv * k84) - (2.0 * t538)))
                     * (t277 * t539_inv);
-                let t541: f64 = (k84 * t454_pow)
+                let t541: f64 = (k85 * t454_pow)
                     * ((t130_fz_rr * t130_fz_rr * t130_fz_rr) * t530);
-                let t616: f64 = t133_sq * k64;
+                let t616: f64 = t133_sq * k65;
                 let t617: f64 = t607 + (t609 * t616);
                 let t618: f64 = t463 * (t275_rsqrt * t539_inv);
                 let t619: f64 = t279 * t618;
@@ -8745,11 +16860,11 @@ impl Hmmwv14Published {
                         + (t278_lambda * ((t453 * t457) - (t208_inv * t455))),
                     -(t279 * t540) - (t458 * t541)
                         + (t278_lambda * (t540 + (t208_inv * t541))),
-                    (k91 * t619) + (t459 * t617)
-                        + (t278_lambda * ((k90 * t618) + (t457 * t617))),
-                    (t459 * t690) - (k98 * t619)
-                        + (t278_lambda * ((k98 * t618) + (t457 * t690))),
-                    t655 * (t459 + (t133_sq * k95 * t539_inv * (1.0 / (t274 * t274)))),
+                    (k92 * t619) + (t459 * t617)
+                        + (t278_lambda * ((k91 * t618) + (t457 * t617))),
+                    (t459 * t690) - (k99 * t619)
+                        + (t278_lambda * ((k99 * t618) + (t457 * t690))),
+                    t655 * (t459 + (t133_sq * k96 * t539_inv * (1.0 / (t274 * t274)))),
                 )
             } else {
                 (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -8776,20 +16891,20 @@ impl Hmmwv14Published {
                 (t419 * t423) + (t412_select * t424),
                 -(t163 * t461 * t462) - (t460_select * t464),
                 (t467 * t471) + (t460_select * t472),
-                (t225_dugoff_saturation * ((k85 * t318) + (t41_c_slip * t485)))
+                (t225_dugoff_saturation * ((k86 * t318) + (t41_c_slip * t485)))
                     - (t320 * t489_select),
                 (t225_dugoff_saturation * t322 * (-(re * t36_inv) - t485))
                     + (t328 * t489_select),
-                (t240_dugoff_saturation * ((k85 * t366) + (t72_c_slip * t501)))
+                (t240_dugoff_saturation * ((k86 * t366) + (t72_c_slip * t501)))
                     - (t368 * t505_select),
                 (t240_dugoff_saturation * t370 * (-(re * t67_inv) - t501))
                     + (t376 * t505_select),
-                (k85 * t524)
+                (k86 * t524)
                     + (t101_fz_rl * t110_inv * t173 * t260_dugoff_saturation * t413)
                     - (t416 * t523_select),
                 (t260_dugoff_saturation * t418 * (-(re * t97_inv) - t519))
                     + (t424 * t523_select),
-                (k85 * t543)
+                (k86 * t543)
                     + (t130_fz_rr * t139_inv * t176 * t280_dugoff_saturation * t461)
                     - (t464 * t542_select),
                 (t280_dugoff_saturation * t466 * (-(re * t126_inv) - t538))
@@ -8810,8 +16925,8 @@ impl Hmmwv14Published {
                 (t17_sin * t772) - (t16_cos * t632) + (t376 * t794_select),
                 (t424 * t800_select) - t658,
                 (t472 * t806_select) - t660,
-                (k99 * t524) - (t416 * t678_select),
-                (k100 * t543) - (t464 * t691_select),
+                (k100 * t524) - (t416 * t678_select),
+                (k101 * t543) - (t464 * t691_select),
                 (b * t658) + (t423 * t633 * t665) + (k4_y_rr * t636)
                     + (t424 * t678_select),
                 (b * t660) + (t471 * t637 * t679) + (k3_y_rl * t640)
@@ -8845,31 +16960,31 @@ impl Hmmwv14Published {
         let t854: f64 = t844_select + t851_select;
         let t855: f64 = t852_select + t853_select;
         let t856: f64 = t820_select + t823_select + (t16_cos * t854) - (t17_sin * t855)
-            - (vy * k49);
+            - (vy * k50);
         let t857: f64 = t824_select + t825_select + (t17_sin * t854) + (t16_cos * t855)
-            + (vx * k49);
-        res[(2, 3)] = k51_inv * t699;
-        res[(2, 4)] = k51_inv * t707;
-        res[(2, 5)] = k51_inv * t713_select;
-        res[(2, 6)] = k51_inv * t719_select;
-        res[(2, 21)] = k51_inv * t725;
-        res[(2, 22)] = k51_inv * t733;
-        res[(2, 23)] = k51_inv * t737_select;
-        res[(2, 24)] = k51_inv * t741_select;
-        res[(2, 25)] = r + (k51_inv * t779);
-        res[(2, 26)] = k51_inv * t815;
-        res[(2, 27)] = vx + (k51_inv * t857);
-        res[(3, 3)] = k51_inv * t698;
-        res[(3, 4)] = k51_inv * t706;
-        res[(3, 5)] = k51_inv * t712_select;
-        res[(3, 6)] = k51_inv * t718_select;
-        res[(3, 21)] = k51_inv * t724;
-        res[(3, 22)] = k51_inv * t732;
-        res[(3, 23)] = k51_inv * t736_select;
-        res[(3, 24)] = k51_inv * t740_select;
-        res[(3, 25)] = k51_inv * t776;
-        res[(3, 26)] = (k51_inv * t812) - r;
-        res[(3, 27)] = (k51_inv * t856) - vy;
+            + (vx * k50);
+        res[(2, 3)] = k52_inv * t699;
+        res[(2, 4)] = k52_inv * t707;
+        res[(2, 5)] = k52_inv * t713_select;
+        res[(2, 6)] = k52_inv * t719_select;
+        res[(2, 21)] = k52_inv * t725;
+        res[(2, 22)] = k52_inv * t733;
+        res[(2, 23)] = k52_inv * t737_select;
+        res[(2, 24)] = k52_inv * t741_select;
+        res[(2, 25)] = r + (k52_inv * t779);
+        res[(2, 26)] = k52_inv * t815;
+        res[(2, 27)] = vx + (k52_inv * t857);
+        res[(3, 3)] = k52_inv * t698;
+        res[(3, 4)] = k52_inv * t706;
+        res[(3, 5)] = k52_inv * t712_select;
+        res[(3, 6)] = k52_inv * t718_select;
+        res[(3, 21)] = k52_inv * t724;
+        res[(3, 22)] = k52_inv * t732;
+        res[(3, 23)] = k52_inv * t736_select;
+        res[(3, 24)] = k52_inv * t740_select;
+        res[(3, 25)] = k52_inv * t776;
+        res[(3, 26)] = (k52_inv * t812) - r;
+        res[(3, 27)] = (k52_inv * t856) - vy;
         res[(4, 27)] = 1.0;
         res[(5, 2)] = 1.0;
         res[(6, 1)] = 1.0;
@@ -8879,54 +16994,54 @@ impl Hmmwv14Published {
         res[(9, 4)] = t157;
         res[(10, 5)] = t160;
         res[(11, 6)] = t163;
-        res[(12, 0)] = k107;
-        res[(12, 1)] = k108;
-        res[(12, 3)] = k109;
-        res[(12, 4)] = k109;
-        res[(12, 5)] = k110;
-        res[(12, 6)] = k110;
-        res[(12, 14)] = k111;
-        res[(12, 15)] = k112;
-        res[(12, 17)] = k113;
-        res[(12, 18)] = k113;
-        res[(12, 19)] = k114;
-        res[(12, 20)] = k114;
-        res[(13, 0)] = k115;
-        res[(13, 1)] = k116;
-        res[(13, 3)] = k53_inv_iyy * (k74 - (k52 * t698));
-        res[(13, 4)] = k53_inv_iyy * (k74 - (k52 * t706));
-        res[(13, 5)] = k53_inv_iyy * (k26 - (k52 * t712_select));
-        res[(13, 6)] = k53_inv_iyy * (k26 - (k52 * t718_select));
-        res[(13, 14)] = k117;
-        res[(13, 15)] = k118;
-        res[(13, 17)] = k119;
-        res[(13, 18)] = k119;
-        res[(13, 19)] = k120;
-        res[(13, 20)] = k120;
-        res[(13, 21)] = -(k87 * t724);
-        res[(13, 22)] = -(k87 * t732);
-        res[(13, 23)] = -(k87 * t736_select);
-        res[(13, 24)] = -(k87 * t740_select);
-        res[(13, 25)] = -(k87 * t776);
-        res[(13, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t812));
-        res[(13, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t856));
-        res[(14, 2)] = k121;
-        res[(14, 3)] = k59_inv_ixx * (k43 + (k58 * t699));
-        res[(14, 4)] = k59_inv_ixx * (k44 + (k58 * t707));
-        res[(14, 5)] = k59_inv_ixx * (k34 + (k58 * t713_select));
-        res[(14, 6)] = k59_inv_ixx * (k33 + (k58 * t719_select));
-        res[(14, 16)] = k122;
-        res[(14, 17)] = k123;
-        res[(14, 18)] = k124;
-        res[(14, 19)] = k125;
-        res[(14, 20)] = k126;
-        res[(14, 21)] = k88 * t725;
-        res[(14, 22)] = k88 * t733;
-        res[(14, 23)] = k88 * t737_select;
-        res[(14, 24)] = k88 * t741_select;
-        res[(14, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t779));
-        res[(14, 26)] = k88 * t815;
-        res[(14, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t857));
+        res[(12, 0)] = k276;
+        res[(12, 1)] = k277;
+        res[(12, 3)] = k278;
+        res[(12, 4)] = k278;
+        res[(12, 5)] = k279;
+        res[(12, 6)] = k279;
+        res[(12, 14)] = k280;
+        res[(12, 15)] = k281;
+        res[(12, 17)] = k282;
+        res[(12, 18)] = k282;
+        res[(12, 19)] = k283;
+        res[(12, 20)] = k283;
+        res[(13, 0)] = k284;
+        res[(13, 1)] = k285;
+        res[(13, 3)] = k54_inv_iyy * (k75 - (k53 * t698));
+        res[(13, 4)] = k54_inv_iyy * (k75 - (k53 * t706));
+        res[(13, 5)] = k54_inv_iyy * (k27 - (k53 * t712_select));
+        res[(13, 6)] = k54_inv_iyy * (k27 - (k53 * t718_select));
+        res[(13, 14)] = k286;
+        res[(13, 15)] = k287;
+        res[(13, 17)] = k288;
+        res[(13, 18)] = k288;
+        res[(13, 19)] = k289;
+        res[(13, 20)] = k289;
+        res[(13, 21)] = -(k88 * t724);
+        res[(13, 22)] = -(k88 * t732);
+        res[(13, 23)] = -(k88 * t736_select);
+        res[(13, 24)] = -(k88 * t740_select);
+        res[(13, 25)] = -(k88 * t776);
+        res[(13, 26)] = k54_inv_iyy * ((r * k46) - (k53 * t812));
+        res[(13, 27)] = k54_inv_iyy * ((vy * k46) - (k53 * t856));
+        res[(14, 2)] = k290;
+        res[(14, 3)] = k60_inv_ixx * (k44 + (k59 * t699));
+        res[(14, 4)] = k60_inv_ixx * (k45 + (k59 * t707));
+        res[(14, 5)] = k60_inv_ixx * (k35 + (k59 * t713_select));
+        res[(14, 6)] = k60_inv_ixx * (k34 + (k59 * t719_select));
+        res[(14, 16)] = k291;
+        res[(14, 17)] = k292;
+        res[(14, 18)] = k293;
+        res[(14, 19)] = k294;
+        res[(14, 20)] = k295;
+        res[(14, 21)] = k89 * t725;
+        res[(14, 22)] = k89 * t733;
+        res[(14, 23)] = k89 * t737_select;
+        res[(14, 24)] = k89 * t741_select;
+        res[(14, 25)] = k60_inv_ixx * ((r * k47) + (k59 * t779));
+        res[(14, 26)] = k89 * t815;
+        res[(14, 27)] = k60_inv_ixx * ((vx * k47) + (k59 * t857));
         res[(15, 0)] = 1.0;
         res[(15, 1)] = t827;
         res[(15, 2)] = t826 + (t0_cos_phi * k1_y_fl);
@@ -8970,24 +17085,23 @@ impl Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
-        let k16_inv_mu0: f64 = self.invariants.k16_inv_mu0;
-        let k17: f64 = self.invariants.k17;
+        let k16: f64 = self.invariants.k16;
+        let k17_inv_mu0: f64 = self.invariants.k17_inv_mu0;
         let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k63: f64 = self.invariants.k63;
+        let k19: f64 = self.invariants.k19;
+        let k20_fz0_rl: f64 = self.invariants.k20_fz0_rl;
+        let k21: f64 = self.invariants.k21;
+        let k52_inv: f64 = self.invariants.k52_inv;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
         let k66: f64 = self.invariants.k66;
@@ -8998,12 +17112,13 @@ impl Hmmwv14Published {
         let k71: f64 = self.invariants.k71;
         let k72: f64 = self.invariants.k72;
         let k73: f64 = self.invariants.k73;
-        let k87: f64 = self.invariants.k87;
+        let k74: f64 = self.invariants.k74;
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
         let k90: f64 = self.invariants.k90;
         let k91: f64 = self.invariants.k91;
         let k92: f64 = self.invariants.k92;
+        let k93: f64 = self.invariants.k93;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -9044,25 +17159,25 @@ impl Hmmwv14Published {
         let t21: f64 = -(t0 * t8_cos);
         let t22: f64 = (t9_sin * t10) + t21;
         let t23_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t13_vwx_fl * t13_vwx_fl) + k6_sq_speed_guard);
         let t24: f64 = t11 - (re * omega_fl) + t12;
         let t25: f64 = t23_rsqrt * t24;
         let t26_slip_fl: f64 = ::vehicle::math::min(slip_max, t25);
         let t27_inv: f64 = 1.0
-            / ((omega_fl * k7)
+            / ((omega_fl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
                     )));
-        let t29_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t29_fz_raw_fl: f64 = (kt * t1) + k9_fz0_fl;
         let t30_sqrt: f64 = ::vehicle::math::sqrt(
-            (t29_fz_raw_fl * t29_fz_raw_fl) + k9_sq_force_guard,
+            (t29_fz_raw_fl * t29_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t31_fz_fl: f64 = (t1 * k10) + (0.5 * t30_sqrt) + k11;
+        let t31_fz_fl: f64 = (t1 * k11) + (0.5 * t30_sqrt) + k12;
         let t32_c_slip: f64 = calspan_cs_fz * t31_fz_fl;
         let t33: f64 = calspan_a1 * t31_fz_fl;
         let t34_sq: f64 = t31_fz_fl * t31_fz_fl;
-        let t35: f64 = -(t34_sq * k12);
+        let t35: f64 = -(t34_sq * k13);
         let t36_cornering_stiffness: f64 = calspan_a0 + t33 + t35;
         let t37_sq: f64 = t22 * t22;
         let t38_inv: f64 = t23_rsqrt * t23_rsqrt;
@@ -9071,25 +17186,25 @@ impl Hmmwv14Published {
         let t44_sq: f64 = t26_slip_fl * t26_slip_fl;
         let t52: f64 = (t9_sin * t14) + t21;
         let t53_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t16_vwx_fr * t16_vwx_fr));
         let t54: f64 = t12 - (re * omega_fr) + t15;
         let t55: f64 = t53_rsqrt * t54;
         let t56_slip_fr: f64 = ::vehicle::math::min(slip_max, t55);
         let t57_inv: f64 = 1.0
-            / ((omega_fr * k7)
+            / ((omega_fr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
                     )));
-        let t59_fz_raw_fr: f64 = (kt * t2) + k8_fz0_fl;
+        let t59_fz_raw_fr: f64 = (kt * t2) + k9_fz0_fl;
         let t60_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
+            k10_sq_force_guard + (t59_fz_raw_fr * t59_fz_raw_fr),
         );
-        let t61_fz_fr: f64 = k11 + (t2 * k10) + (0.5 * t60_sqrt);
+        let t61_fz_fr: f64 = k12 + (t2 * k11) + (0.5 * t60_sqrt);
         let t62_c_slip: f64 = calspan_cs_fz * t61_fz_fr;
         let t63: f64 = calspan_a1 * t61_fz_fr;
         let t64_sq: f64 = t61_fz_fr * t61_fz_fr;
-        let t65: f64 = -(k12 * t64_sq);
+        let t65: f64 = -(k13 * t64_sq);
         let t66_cornering_stiffness: f64 = calspan_a0 + t63 + t65;
         let t67_sq: f64 = t52 * t52;
         let t68_inv: f64 = t53_rsqrt * t53_rsqrt;
@@ -9097,59 +17212,59 @@ impl Hmmwv14Published {
         let t72: f64 = t67_sq * t68_inv;
         let t73_sq: f64 = t56_slip_fr * t56_slip_fr;
         let t81_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t19_vwx_rl * t19_vwx_rl));
         let t82: f64 = vx - (re * omega_rl) + t18;
         let t83_slip_rl: f64 = ::vehicle::math::min(slip_max, t81_rsqrt * t82);
         let t84_inv: f64 = 1.0
-            / ((omega_rl * k7)
+            / ((omega_rl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
                     )));
-        let t86_fz_raw_rl: f64 = (kt * t4) + k19_fz0_rl;
+        let t86_fz_raw_rl: f64 = (kt * t4) + k20_fz0_rl;
         let t87_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t86_fz_raw_rl * t86_fz_raw_rl),
+            k10_sq_force_guard + (t86_fz_raw_rl * t86_fz_raw_rl),
         );
-        let t88_fz_rl: f64 = (t4 * k10) + (0.5 * t87_sqrt) + k20;
+        let t88_fz_rl: f64 = (t4 * k11) + (0.5 * t87_sqrt) + k21;
         let t89_c_slip: f64 = calspan_cs_fz * t88_fz_rl;
         let t90: f64 = calspan_a1 * t88_fz_rl;
         let t91_sq: f64 = t88_fz_rl * t88_fz_rl;
-        let t92: f64 = -(k12 * t91_sq);
+        let t92: f64 = -(k13 * t91_sq);
         let t93_cornering_stiffness: f64 = calspan_a0 + t90 + t92;
         let t95: f64 = t5_sq * (t81_rsqrt * t81_rsqrt);
         let t96_sq: f64 = t83_slip_rl * t83_slip_rl;
         let t101_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t20_vwx_rr * t20_vwx_rr));
         let t102: f64 = vx - (re * omega_rr) + t17;
         let t103_slip_rr: f64 = ::vehicle::math::min(slip_max, t101_rsqrt * t102);
         let t104_inv: f64 = 1.0
-            / ((omega_rr * k7)
+            / ((omega_rr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
                     )));
-        let t106_fz_raw_rr: f64 = (kt * t6) + k19_fz0_rl;
+        let t106_fz_raw_rr: f64 = (kt * t6) + k20_fz0_rl;
         let t107_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
+            k10_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
         );
-        let t108_fz_rr: f64 = k20 + (t6 * k10) + (0.5 * t107_sqrt);
+        let t108_fz_rr: f64 = k21 + (t6 * k11) + (0.5 * t107_sqrt);
         let t109_c_slip: f64 = calspan_cs_fz * t108_fz_rr;
         let t110: f64 = calspan_a1 * t108_fz_rr;
         let t111_sq: f64 = t108_fz_rr * t108_fz_rr;
-        let t112: f64 = -(k12 * t111_sq);
+        let t112: f64 = -(k13 * t111_sq);
         let t113_cornering_stiffness: f64 = calspan_a0 + t110 + t112;
         let t115: f64 = t5_sq * (t101_rsqrt * t101_rsqrt);
         let t116_sq: f64 = t103_slip_rr * t103_slip_rr;
-        let t121: f64 = k10 + (t29_fz_raw_fl * k10 * (1.0 / t30_sqrt));
+        let t121: f64 = k11 + (t29_fz_raw_fl * k11 * (1.0 / t30_sqrt));
         let t122: f64 = calspan_cs_fz * t121;
         let t123: f64 = calspan_a1 * t121;
-        let t124: f64 = k10 + (k10 * t59_fz_raw_fr * (1.0 / t60_sqrt));
+        let t124: f64 = k11 + (k11 * t59_fz_raw_fr * (1.0 / t60_sqrt));
         let t125: f64 = calspan_cs_fz * t124;
         let t126: f64 = calspan_a1 * t124;
-        let t127: f64 = k10 + (k10 * t86_fz_raw_rl * (1.0 / t87_sqrt));
+        let t127: f64 = k11 + (k11 * t86_fz_raw_rl * (1.0 / t87_sqrt));
         let t128: f64 = calspan_cs_fz * t127;
         let t129: f64 = calspan_a1 * t127;
-        let t130: f64 = k10 + (k10 * t106_fz_raw_rr * (1.0 / t107_sqrt));
+        let t130: f64 = k11 + (k11 * t106_fz_raw_rr * (1.0 / t107_sqrt));
         let t131: f64 = calspan_cs_fz * t130;
         let t132: f64 = calspan_a1 * t130;
         let t133: f64 = t39_sq * t43;
@@ -9157,21 +17272,21 @@ impl Hmmwv14Published {
         let t140: f64 = t22 * t23_rsqrt;
         let t141: f64 = t36_cornering_stiffness * t140;
         let t142: f64 = t69_sq * t72;
-        let t143: f64 = k13_sq_calspan_cs_fz * t64_sq;
+        let t143: f64 = k14_sq_calspan_cs_fz * t64_sq;
         let t148: f64 = mu0 * t61_fz_fr;
         let t155: f64 = t52 * t53_rsqrt;
         let t156: f64 = t66_cornering_stiffness * t155;
         let t157: f64 = (t93_cornering_stiffness * t93_cornering_stiffness) * t95;
-        let t158: f64 = k13_sq_calspan_cs_fz * t91_sq;
+        let t158: f64 = k14_sq_calspan_cs_fz * t91_sq;
         let t161: f64 = mu0 * t88_fz_rl;
         let t168: f64 = t3 * t81_rsqrt;
         let t169: f64 = t93_cornering_stiffness * t168;
         let t170: f64 = (t113_cornering_stiffness * t113_cornering_stiffness) * t115;
-        let t171: f64 = k13_sq_calspan_cs_fz * t111_sq;
+        let t171: f64 = k14_sq_calspan_cs_fz * t111_sq;
         let t174: f64 = mu0 * t108_fz_rr;
         let t181: f64 = t3 * t101_rsqrt;
         let t182: f64 = t113_cornering_stiffness * t181;
-        let t208: f64 = t64_sq * k64;
+        let t208: f64 = t64_sq * k65;
         let t251: f64 = k0_inv_steering_ratio * t9_sin;
         let t252: f64 = k0_inv_steering_ratio * t8_cos;
         let t253: f64 = t0 * t252;
@@ -9190,8 +17305,8 @@ impl Hmmwv14Published {
         let t262: f64 = t257 * (t37_sq * (t38_inv * t38_inv));
         let t263: f64 = (-2.0) * t39_sq * t262;
         let t267: f64 = t26_slip_fl * t259_select;
-        let t273: f64 = t31_fz_fl * k73;
-        let t280: f64 = t31_fz_fl * k72;
+        let t273: f64 = t31_fz_fl * k74;
+        let t280: f64 = t31_fz_fl * k73;
         let t289: f64 = t253 - (t14 * t251);
         let t290: f64 = t255 + (t14 * t252);
         let t291: f64 = t16_vwx_fr * t289;
@@ -9206,34 +17321,34 @@ impl Hmmwv14Published {
         let t296: f64 = t291 * (t67_sq * (t68_inv * t68_inv));
         let t297: f64 = (-2.0) * t69_sq * t296;
         let t301: f64 = t56_slip_fr * t293_select;
-        let t305: f64 = t61_fz_fr * k73;
-        let t312: f64 = t61_fz_fr * k72;
+        let t305: f64 = t61_fz_fr * k74;
+        let t312: f64 = t61_fz_fr * k73;
         let t327: f64 = t31_fz_fl * t121;
-        let t328: f64 = k63 * t327;
+        let t328: f64 = k64 * t327;
         let t329: f64 = t123 + t328;
         let t330: f64 = 2.0 * t36_cornering_stiffness * t43 * t329;
-        let t331: f64 = k64 * t327;
+        let t331: f64 = k65 * t327;
         let t338: f64 = mu0 * t121;
         let t343: f64 = t140 * t329;
         let t344: f64 = t61_fz_fr * t124;
-        let t345: f64 = k63 * t344;
+        let t345: f64 = k64 * t344;
         let t346: f64 = t126 + t345;
         let t347: f64 = 2.0 * t66_cornering_stiffness * t72 * t346;
-        let t348: f64 = k64 * t344;
+        let t348: f64 = k65 * t344;
         let t355: f64 = mu0 * t124;
         let t360: f64 = t155 * t346;
         let t361: f64 = t88_fz_rl * t127;
-        let t362: f64 = k63 * t361;
+        let t362: f64 = k64 * t361;
         let t363: f64 = t129 + t362;
         let t364: f64 = 2.0 * t93_cornering_stiffness * t95 * t363;
-        let t365: f64 = k64 * t361;
+        let t365: f64 = k65 * t361;
         let t373: f64 = mu0 * t127;
         let t384: f64 = t168 * t363;
         let t385: f64 = t108_fz_rr * t130;
-        let t386: f64 = k63 * t385;
+        let t386: f64 = k64 * t385;
         let t387: f64 = t132 + t386;
         let t388: f64 = 2.0 * t113_cornering_stiffness * t115 * t387;
-        let t389: f64 = k64 * t385;
+        let t389: f64 = k65 * t385;
         let t397: f64 = mu0 * t130;
         let t408: f64 = t181 * t387;
         let t417: f64 = ((t23_rsqrt * t36_cornering_stiffness) * t256)
@@ -9293,62 +17408,62 @@ impl Hmmwv14Published {
             let t135_c_slip_mod: f64 = t32_c_slip + (t47_total_slip * t134);
             let t136_sq: f64 = t135_c_slip_mod * t135_c_slip_mod;
             let t137_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t133 + (t44_sq * t136_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t133 + (t44_sq * t136_sq));
             let t144: f64 = calspan_a0 + t63 + t65 - t62_c_slip;
             let t145_c_slip_mod: f64 = t62_c_slip + (t76_total_slip * t144);
             let t146_sq: f64 = t145_c_slip_mod * t145_c_slip_mod;
             let t147_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t142 + (t73_sq * t146_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t142 + (t73_sq * t146_sq));
             let t159_c_slip_mod: f64 = t89_c_slip
                 + (t97_total_slip * (calspan_a0 + t90 + t92 - t89_c_slip));
             let t160_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t157
+                    k10_sq_force_guard + t157
                         + (t96_sq * (t159_c_slip_mod * t159_c_slip_mod)),
                 );
             let t172_c_slip_mod: f64 = t109_c_slip
                 + (t117_total_slip * (calspan_a0 + t110 + t112 - t109_c_slip));
             let t173_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t170
+                    k10_sq_force_guard + t170
                         + (t116_sq * (t172_c_slip_mod * t172_c_slip_mod)),
                 );
-            let t183: f64 = t50_inv * k15;
-            let t184: f64 = t50_inv * k17;
+            let t183: f64 = t50_inv * k16;
+            let t184: f64 = t50_inv * k18;
             let t186: f64 = (t54 * t54) * t70_inv;
-            let t187: f64 = k9_sq_force_guard + t142 + (t143 * t186);
+            let t187: f64 = k10_sq_force_guard + t142 + (t143 * t186);
             let t188_sqrt: f64 = ::vehicle::math::sqrt(t187);
             let t189_pow: f64 = t187 * t188_sqrt;
-            let t190: f64 = k14 * t78_inv * t189_pow;
-            let t191: f64 = k15 * t79_inv;
-            let t192: f64 = k16_inv_mu0 * t188_sqrt;
+            let t190: f64 = k15 * t78_inv * t189_pow;
+            let t191: f64 = k16 * t79_inv;
+            let t192: f64 = k17_inv_mu0 * t188_sqrt;
             let t193: f64 = t190 + (t187 * t191) + (t71_inv * t192);
-            let t194: f64 = k17 * t79_inv;
+            let t194: f64 = k18 * t79_inv;
             let t195_inv: f64 = 1.0
-                / (1.0 + t190 + (t187 * t194) + (k18 * t71_inv * t188_sqrt));
+                / (1.0 + t190 + (t187 * t194) + (k19 * t71_inv * t188_sqrt));
             let t196: f64 = (t82 * t82) * (t84_inv * t84_inv);
-            let t197: f64 = k15 * t100_inv;
-            let t198: f64 = k17 * t100_inv;
+            let t197: f64 = k16 * t100_inv;
+            let t198: f64 = k18 * t100_inv;
             let t199: f64 = (t102 * t102) * (t104_inv * t104_inv);
-            let t200: f64 = k15 * t120_inv;
-            let t201: f64 = k17 * t120_inv;
+            let t200: f64 = k16 * t120_inv;
+            let t201: f64 = k18 * t120_inv;
             let t202: f64 = t44_sq * t135_c_slip_mod;
             let t203: f64 = t26_slip_fl * t135_c_slip_mod;
-            let t204: f64 = k65 * (t78_inv * t188_sqrt);
+            let t204: f64 = k66 * (t78_inv * t188_sqrt);
             let t205: f64 = t71_inv * (1.0 / t188_sqrt);
             let t206: f64 = t73_sq * t145_c_slip_mod;
             let t207: f64 = t56_slip_fr * t145_c_slip_mod;
-            let t209: f64 = t191 + (k68 * t205);
-            let t210: f64 = t194 + (k70 * t205);
+            let t209: f64 = t191 + (k69 * t205);
+            let t210: f64 = t194 + (k71 * t205);
             let t211: f64 = t34_sq * t41_inv;
-            let t212: f64 = k9_sq_force_guard + t133
-                + (t40_sq * k13_sq_calspan_cs_fz * t211);
+            let t212: f64 = k10_sq_force_guard + t133
+                + (t40_sq * k14_sq_calspan_cs_fz * t211);
             let t213_sqrt: f64 = ::vehicle::math::sqrt(t212);
             let t214_pow: f64 = t212 * t213_sqrt;
-            let t215: f64 = t49_inv * k14 * t214_pow;
+            let t215: f64 = t49_inv * k15 * t214_pow;
             let t216: f64 = t42_inv * t213_sqrt;
-            let t217: f64 = t215 + (t183 * t212) + (k16_inv_mu0 * t216);
-            let t218_inv: f64 = 1.0 / (1.0 + t215 + (t184 * t212) + (k18 * t216));
+            let t217: f64 = t215 + (t183 * t212) + (k17_inv_mu0 * t216);
+            let t218_inv: f64 = 1.0 / (1.0 + t215 + (t184 * t212) + (k19 * t216));
             let t219: f64 = t137_rsqrt * t218_inv;
             let t220: f64 = t48 * t217;
             let t221: f64 = t138 * t220;
@@ -9357,24 +17472,24 @@ impl Hmmwv14Published {
             let t232: f64 = t77 * t193;
             let t233: f64 = t148 * t232;
             let t234: f64 = t231 * t233;
-            let t239: f64 = k9_sq_force_guard + t157 + (t158 * t196);
+            let t239: f64 = k10_sq_force_guard + t157 + (t158 * t196);
             let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
             let t241_pow: f64 = t239 * t240_sqrt;
-            let t242: f64 = k14 * t99_inv * t241_pow;
-            let t243: f64 = k16_inv_mu0 * t240_sqrt;
+            let t242: f64 = k15 * t99_inv * t241_pow;
+            let t243: f64 = k17_inv_mu0 * t240_sqrt;
             let t244_inv: f64 = 1.0
-                / (1.0 + t242 + (t198 * t239) + (k18 * t94_inv * t240_sqrt));
-            let t245: f64 = k9_sq_force_guard + t170 + (t171 * t199);
+                / (1.0 + t242 + (t198 * t239) + (k19 * t94_inv * t240_sqrt));
+            let t245: f64 = k10_sq_force_guard + t170 + (t171 * t199);
             let t246_sqrt: f64 = ::vehicle::math::sqrt(t245);
             let t247_pow: f64 = t245 * t246_sqrt;
-            let t248: f64 = k14 * t119_inv * t247_pow;
-            let t249: f64 = k16_inv_mu0 * t246_sqrt;
+            let t248: f64 = k15 * t119_inv * t247_pow;
+            let t249: f64 = k17_inv_mu0 * t246_sqrt;
             let t250_inv: f64 = 1.0
-                / (1.0 + t248 + (t201 * t245) + (k18 * t114_inv * t246_sqrt));
-            let t264: f64 = t261 + t263 + (t24 * k64 * t211 * t254);
+                / (1.0 + t248 + (t201 * t245) + (k19 * t114_inv * t246_sqrt));
+            let t264: f64 = t261 + t263 + (t24 * k65 * t211 * t254);
             let t265: f64 = 2.0 * t260;
             let t266: f64 = (-2.0) * t262;
-            let t268: f64 = k65 * (t49_inv * t213_sqrt);
+            let t268: f64 = k66 * (t49_inv * t213_sqrt);
             let t269: f64 = t264 * t268;
             let t270: f64 = t42_inv * (1.0 / t213_sqrt);
             let t271: f64 = (1.0 / t47_total_slip)
@@ -9412,7 +17527,7 @@ impl Hmmwv14Published {
             let t332: f64 = t330 + (t40_sq * t41_inv * t331);
             let t333: f64 = t122 + (t47_total_slip * (t123 + t328 - t122));
             let t334: f64 = t268 * t332;
-            let t335: f64 = (t42_inv * t42_inv * t42_inv * t42_inv) * k66 * t121
+            let t335: f64 = (t42_inv * t42_inv * t42_inv * t42_inv) * k67 * t121
                 * t214_pow;
             let t336: f64 = t121 * (t49_inv * t212);
             let t337: f64 = t121 * (t50_inv * t213_sqrt);
@@ -9420,15 +17535,15 @@ impl Hmmwv14Published {
             let t349: f64 = t347 + (t186 * t348);
             let t350: f64 = t125 + (t76_total_slip * (t126 + t345 - t125));
             let t351: f64 = t204 * t349;
-            let t352: f64 = k66 * (t71_inv * t71_inv * t71_inv * t71_inv) * t124
+            let t352: f64 = k67 * (t71_inv * t71_inv * t71_inv * t71_inv) * t124
                 * t189_pow;
             let t353: f64 = t124 * (t78_inv * t187);
             let t354: f64 = t79_inv * t124;
             let t356: f64 = t310 * (t347 + (2.0 * t206 * t350));
             let t366: f64 = t364 + (t196 * t365);
             let t367: f64 = t128 + (t97_total_slip * (t129 + t362 - t128));
-            let t368: f64 = t99_inv * k65 * t240_sqrt * t366;
-            let t369: f64 = k66 * (t94_inv * t94_inv * t94_inv * t94_inv) * t127
+            let t368: f64 = t99_inv * k66 * t240_sqrt * t366;
+            let t369: f64 = k67 * (t94_inv * t94_inv * t94_inv * t94_inv) * t127
                 * t241_pow;
             let t370: f64 = t127 * (t99_inv * t239);
             let t371: f64 = t366 * (t94_inv * (1.0 / t240_sqrt));
@@ -9439,18 +17554,18 @@ impl Hmmwv14Published {
             let t377: f64 = t161 * t374;
             let t378: f64 = t375 * t377;
             let t379: f64 = (t98
-                * (t368 + t369 + (t197 * t366) + (k67 * t370) + (k68 * t371)
+                * (t368 + t369 + (t197 * t366) + (k68 * t370) + (k69 * t371)
                     - (t243 * t372))) * (t161 * t375);
             let t380: f64 = (t160_rsqrt * (t244_inv * t244_inv))
-                * ((t368 + t369 + (t198 * t366) + (k69 * t370) + (k70 * t371)
-                    + (k71 * t240_sqrt * t372)) * t377);
+                * ((t368 + t369 + (t198 * t366) + (k70 * t370) + (k71 * t371)
+                    + (k72 * t240_sqrt * t372)) * t377);
             let t381: f64 = ((t160_rsqrt * t160_rsqrt * t160_rsqrt)
                 * (t364 + (2.0 * t96_sq * t159_c_slip_mod * t367)))
                 * (t374 * (t88_fz_rl * t244_inv));
             let t390: f64 = t388 + (t199 * t389);
             let t391: f64 = t131 + (t117_total_slip * (t132 + t386 - t131));
-            let t392: f64 = t119_inv * k65 * t246_sqrt * t390;
-            let t393: f64 = k66 * (t114_inv * t114_inv * t114_inv * t114_inv) * t130
+            let t392: f64 = t119_inv * k66 * t246_sqrt * t390;
+            let t393: f64 = k67 * (t114_inv * t114_inv * t114_inv * t114_inv) * t130
                 * t247_pow;
             let t394: f64 = t130 * (t119_inv * t245);
             let t395: f64 = t390 * (t114_inv * (1.0 / t246_sqrt));
@@ -9461,31 +17576,31 @@ impl Hmmwv14Published {
             let t401: f64 = t174 * t398;
             let t402: f64 = t399 * t401;
             let t403: f64 = (t118
-                * (t392 + t393 + (t200 * t390) + (k67 * t394) + (k68 * t395)
+                * (t392 + t393 + (t200 * t390) + (k68 * t394) + (k69 * t395)
                     - (t249 * t396))) * (t174 * t399);
             let t404: f64 = (t173_rsqrt * (t250_inv * t250_inv))
-                * ((t392 + t393 + (t201 * t390) + (k69 * t394) + (k70 * t395)
-                    + (k71 * t246_sqrt * t396)) * t401);
+                * ((t392 + t393 + (t201 * t390) + (k70 * t394) + (k71 * t395)
+                    + (k72 * t246_sqrt * t396)) * t401);
             let t405: f64 = ((t173_rsqrt * t173_rsqrt * t173_rsqrt)
                 * (t388 + (2.0 * t116_sq * t172_c_slip_mod * t391)))
                 * (t398 * (t108_fz_rr * t250_inv));
-            let t409: f64 = t183 + (k68 * t270);
-            let t410: f64 = t184 + (k70 * t270);
+            let t409: f64 = t183 + (k69 * t270);
+            let t410: f64 = t184 + (k71 * t270);
             let t411: f64 = (t269 + (t264 * t409)) * t276;
             let t412: f64 = (t269 + (t264 * t410)) * t277;
             let t414: f64 = (t302 + (t209 * t298)) * t308;
             let t415: f64 = (t302 + (t210 * t298)) * t309;
             let t427: f64 = t277
-                * (t334 + t335 + (t332 * t410) + (k69 * t336) + (k71 * t337));
+                * (t334 + t335 + (t332 * t410) + (k70 * t336) + (k72 * t337));
             let t428: f64 = (t220 * t338)
                 + (t276
-                    * (t334 + t335 + (t332 * t409) + (k67 * t336)
-                        - (k16_inv_mu0 * t337)));
+                    * (t334 + t335 + (t332 * t409) + (k68 * t336)
+                        - (k17_inv_mu0 * t337)));
             let t433: f64 = t309
-                * (t351 + t352 + (t210 * t349) + (k69 * t353)
-                    + (k71 * t188_sqrt * t354));
+                * (t351 + t352 + (t210 * t349) + (k70 * t353)
+                    + (k72 * t188_sqrt * t354));
             let t434: f64 = (t232 * t355)
-                + (t308 * (t351 + t352 + (t209 * t349) + (k67 * t353) - (t192 * t354)));
+                + (t308 * (t351 + t352 + (t209 * t349) + (k68 * t353) - (t192 * t354)));
             (
                 -(t203 * t222),
                 t141 * t222,
@@ -9493,13 +17608,13 @@ impl Hmmwv14Published {
                 t156 * t234,
                 (t26_slip_fl * t219 * t220 * t272 * t273)
                     - (t135_c_slip_mod * t222 * t259_select)
-                    + (t274 * ((k89 * t275) - t411)) + (t203 * t412) + (t279 * t281),
+                    + (t274 * ((k90 * t275) - t411)) + (t203 * t412) + (t279 * t281),
                 (t56_slip_fr * t231 * t232 * t304 * t305)
                     - (t145_c_slip_mod * t234 * t293_select)
-                    + (t306 * ((k89 * t307) - t414)) + (t207 * t415) + (t311 * t313),
-                (t222 * t417) + (t321 * ((k92 * t275) + t411)) - (t141 * t412)
+                    + (t306 * ((k90 * t307) - t414)) + (t207 * t415) + (t311 * t313),
+                (t222 * t417) + (t321 * ((k93 * t275) + t411)) - (t141 * t412)
                     + (t279 * t322),
-                (t234 * t419) + (t324 * ((k92 * t307) + t414)) - (t156 * t415)
+                (t234 * t419) + (t324 * ((k93 * t307) + t414)) - (t156 * t415)
                     + (t311 * t325),
                 -(t274 * t428) - (t26_slip_fl * t222 * t333) + (t203 * t427)
                     + (t281 * t339),
@@ -9507,12 +17622,12 @@ impl Hmmwv14Published {
                 -(t306 * t434) - (t56_slip_fr * t234 * t350) + (t207 * t433)
                     + (t313 * t356),
                 (t324 * t434) + (t234 * t360) - (t156 * t433) + (t325 * t356),
-                ((t83_slip_rl * t159_c_slip_mod) * (-t376 - t379 + t380 + (k72 * t381)))
+                ((t83_slip_rl * t159_c_slip_mod) * (-t376 - t379 + t380 + (k73 * t381)))
                     - (t83_slip_rl * t367 * t378),
-                (t169 * (t376 + t379 - t380 + (k73 * t381))) + (t378 * t384),
-                ((t103_slip_rr * t172_c_slip_mod) * (-t400 - t403 + t404 + (k72 * t405)))
+                (t169 * (t376 + t379 - t380 + (k74 * t381))) + (t378 * t384),
+                ((t103_slip_rr * t172_c_slip_mod) * (-t400 - t403 + t404 + (k73 * t405)))
                     - (t103_slip_rr * t391 * t402),
-                (t182 * (t400 + t403 - t404 + (k73 * t405))) + (t402 * t408),
+                (t182 * (t400 + t403 - t404 + (k74 * t405))) + (t402 * t408),
             )
         } else {
             let t28_slip_theory_fl: f64 = t24 * t27_inv;
@@ -9524,12 +17639,12 @@ impl Hmmwv14Published {
             let t139_inv: f64 = 1.0 / (2.0 + (2.0 * t28_slip_theory_fl));
             let t149_inv: f64 = 1.0 / (2.0 + (2.0 * t58_slip_theory_fr));
             let t150_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t142 + (t73_sq * t143));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t142 + (t73_sq * t143));
             let t151: f64 = t149_inv * t150_rsqrt;
             let t152_lambda: f64 = t148 * t151;
             let t162_inv: f64 = 1.0 / (2.0 + (2.0 * t85_slip_theory_rl));
             let t163_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t157 + (t96_sq * t158));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t157 + (t96_sq * t158));
             let t164: f64 = t162_inv * t163_rsqrt;
             let t165_lambda: f64 = t161 * t164;
             let (t167_dugoff_saturation, t439_select) = if t165_lambda < 1.0 {
@@ -9540,15 +17655,15 @@ impl Hmmwv14Published {
                         * (t364 + (t96_sq * t365)));
                 (
                     t165_lambda * t166,
-                    (t166 * (t382 + (k73 * t383)))
-                        + (t165_lambda * ((k72 * t383) - t382)),
+                    (t166 * (t382 + (k74 * t383)))
+                        + (t165_lambda * ((k73 * t383) - t382)),
                 )
             } else {
                 (1.0, 0.0)
             };
             let t175_inv: f64 = 1.0 / (2.0 + (2.0 * t105_slip_theory_rr));
             let t176_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t170 + (t116_sq * t171));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t170 + (t116_sq * t171));
             let t177: f64 = t175_inv * t176_rsqrt;
             let t178_lambda: f64 = t174 * t177;
             let (t180_dugoff_saturation, t442_select) = if t178_lambda < 1.0 {
@@ -9559,15 +17674,15 @@ impl Hmmwv14Published {
                         * (t388 + (t116_sq * t389)));
                 (
                     t178_lambda * t179,
-                    (t179 * (t406 + (k73 * t407)))
-                        + (t178_lambda * ((k72 * t407) - t406)),
+                    (t179 * (t406 + (k74 * t407)))
+                        + (t178_lambda * ((k73 * t407) - t406)),
                 )
             } else {
                 (1.0, 0.0)
             };
             let t185_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t133 + (t34_sq * k13_sq_calspan_cs_fz * t44_sq),
+                    k10_sq_force_guard + t133 + (t34_sq * k14_sq_calspan_cs_fz * t44_sq),
                 );
             let t223: f64 = t139_inv * t185_rsqrt;
             let t224_lambda: f64 = t138 * t223;
@@ -9580,14 +17695,14 @@ impl Hmmwv14Published {
                 let t283: f64 = (t31_fz_fl * t185_rsqrt)
                     * ((t139_inv * t139_inv) * t282);
                 let t284: f64 = t139_inv * (t185_rsqrt * t185_rsqrt * t185_rsqrt);
-                let t285: f64 = (t261 + t263 + (t34_sq * k64 * t267)) * t284;
+                let t285: f64 = (t261 + t263 + (t34_sq * k65 * t267)) * t284;
                 let t286: f64 = t225 * t273;
                 let t340: f64 = t223 * t338;
                 let t341: f64 = t284 * (t330 + (t44_sq * t331));
                 (
                     t224_lambda * t225,
-                    (k91 * t225 * t283) + (t285 * t286)
-                        + (t224_lambda * ((k90 * t283) + (t280 * t285))),
+                    (k92 * t225 * t283) + (t285 * t286)
+                        + (t224_lambda * ((k91 * t283) + (t280 * t285))),
                     (t225 * t340) + (t286 * t341)
                         + (t224_lambda * ((t280 * t341) - t340)),
                 )
@@ -9609,8 +17724,8 @@ impl Hmmwv14Published {
                 let t358: f64 = t316 * (t347 + (t73_sq * t348));
                 (
                     t152_lambda * t153,
-                    (k91 * t153 * t315) + (t317 * t318)
-                        + (t152_lambda * ((k90 * t315) + (t312 * t317))),
+                    (k92 * t153 * t315) + (t317 * t318)
+                        + (t152_lambda * ((k91 * t315) + (t312 * t317))),
                     (t153 * t357) + (t318 * t358)
                         + (t152_lambda * ((t312 * t358) - t357)),
                 )
@@ -9660,30 +17775,30 @@ impl Hmmwv14Published {
         let t438: f64 = (t9_sin * t435_select) + (t8_cos * t436_select);
         res[(0, 0)] = 1.0;
         res[(1, 0)] = k0_inv_steering_ratio;
-        res[(2, 0)] = k51_inv * t426;
-        res[(2, 9)] = k51_inv * t432;
-        res[(2, 10)] = k51_inv * t438;
-        res[(2, 11)] = k51_inv * t441_select;
-        res[(2, 12)] = k51_inv * t444_select;
-        res[(3, 0)] = k51_inv * t425;
-        res[(3, 9)] = k51_inv * t431;
-        res[(3, 10)] = k51_inv * t437;
-        res[(3, 11)] = k51_inv * t440_select;
-        res[(3, 12)] = k51_inv * t443_select;
+        res[(2, 0)] = k52_inv * t426;
+        res[(2, 9)] = k52_inv * t432;
+        res[(2, 10)] = k52_inv * t438;
+        res[(2, 11)] = k52_inv * t441_select;
+        res[(2, 12)] = k52_inv * t444_select;
+        res[(3, 0)] = k52_inv * t425;
+        res[(3, 9)] = k52_inv * t431;
+        res[(3, 10)] = k52_inv * t437;
+        res[(3, 11)] = k52_inv * t440_select;
+        res[(3, 12)] = k52_inv * t443_select;
         res[(8, 9)] = t121;
         res[(9, 10)] = t124;
         res[(10, 11)] = t127;
         res[(11, 12)] = t130;
-        res[(13, 0)] = -(k87 * t425);
-        res[(13, 9)] = -(k87 * t431);
-        res[(13, 10)] = -(k87 * t437);
-        res[(13, 11)] = -(k87 * t440_select);
-        res[(13, 12)] = -(k87 * t443_select);
-        res[(14, 0)] = k88 * t426;
-        res[(14, 9)] = k88 * t432;
-        res[(14, 10)] = k88 * t438;
-        res[(14, 11)] = k88 * t441_select;
-        res[(14, 12)] = k88 * t444_select;
+        res[(13, 0)] = -(k88 * t425);
+        res[(13, 9)] = -(k88 * t431);
+        res[(13, 10)] = -(k88 * t437);
+        res[(13, 11)] = -(k88 * t440_select);
+        res[(13, 12)] = -(k88 * t443_select);
+        res[(14, 0)] = k89 * t426;
+        res[(14, 9)] = k89 * t432;
+        res[(14, 10)] = k89 * t438;
+        res[(14, 11)] = k89 * t441_select;
+        res[(14, 12)] = k89 * t444_select;
     }
 }
 ::vehicle::__dyn_model!(Hmmwv14Published, 28, 13, 19);
