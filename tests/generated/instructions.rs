@@ -129,7 +129,6 @@ fn instructions_per_call_stay_below_their_bounds() {
     let (x, u) = setting::evaluation_point();
     let (x, u) = (bits(x.as_slice()), bits(u.as_slice()));
     println!("{rustc}, {valgrind}: instructions per call at the benches' state");
-    std::fs::write("/tmp/jac-point.txt", format!("{x} {u}")).unwrap();
     let mut failures = Vec::new();
     for (function, bound) in [
         ("rhs", RHS_BOUND),
