@@ -56,7 +56,7 @@ impl Graph {
     }
 
     /// The derivative of one node whose children are already differentiated.
-    fn derivative_node(&mut self, id: ExprId, wrt: SymId) -> ExprId {
+    pub(crate) fn derivative_node(&mut self, id: ExprId, wrt: SymId) -> ExprId {
         let node = self.node(id).clone();
         let mut d: HashMap<ExprId, ExprId> = HashMap::new();
         self.for_each_child(id, |c| {

@@ -19,6 +19,7 @@
 
 pub mod algebra;
 pub mod builtins;
+pub mod chain_rule;
 pub mod check;
 pub mod codegen;
 pub mod cse;

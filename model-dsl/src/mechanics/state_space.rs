@@ -13,6 +13,7 @@
 use std::collections::HashMap;
 
 use super::{Equations, System};
+use crate::chain_rule::ChainRule;
 use crate::diag::Diagnostic;
 use crate::expr::{ExprId, Graph, SymId};
 
@@ -77,20 +78,21 @@ impl StateSpace {
             .collect();
         let inputs: Vec<SymId> = sys.inputs.iter().map(|i| i.sym).collect();
         let params: Vec<SymId> = sys.params.iter().map(|p| p.scalar.sym).collect();
+        let named: Vec<ExprId> = sys.names.iter().map(|&(_, e)| e).collect();
         let mut rhs = eq.kinematics.clone();
         rhs.extend(&accelerations);
-        let column = |g: &mut Graph, wrt: SymId| -> Vec<ExprId> {
-            let mut res: Vec<ExprId> = eq
-                .kinematics
-                .iter()
-                .map(|&w| g.derivative(w, wrt))
-                .collect();
+        let column = |g: &mut Graph, chain: Option<&ChainRule>, wrt: SymId| -> Vec<ExprId> {
+            let derivative = |g: &mut Graph, e: ExprId| match chain {
+                Some(chain) => chain.derivative(g, e, wrt),
+                None => g.derivative(e, wrt),
+            };
+            let mut res: Vec<ExprId> = eq.kinematics.iter().map(|&w| derivative(g, w)).collect();
             let load: Vec<ExprId> = (0..n_speeds)
                 .map(|r| {
-                    let df = g.derivative(eq.forcing[r], wrt);
+                    let df = derivative(g, eq.forcing[r]);
                     let mut terms = vec![df];
                     for (s, &acc) in accelerations.iter().enumerate() {
-                        let dm = g.derivative(eq.mass_matrix[r][s], wrt);
+                        let dm = derivative(g, eq.mass_matrix[r][s]);
                         if !g.is_zero(dm) {
                             let product = g.mul2(dm, acc);
                             terms.push(g.neg(product));
@@ -102,14 +104,18 @@ impl StateSpace {
             res.extend(solve(g, &blocks, &load, n_speeds));
             res
         };
-        let columns_x: Vec<Vec<ExprId>> = states.iter().map(|&x| column(g, x)).collect();
-        let columns_u: Vec<Vec<ExprId>> = inputs.iter().map(|&u| column(g, u)).collect();
-        let columns_p: Vec<Vec<ExprId>> = params.iter().map(|&p| column(g, p)).collect();
+        let columns_x: Vec<Vec<ExprId>> = states.iter().map(|&x| column(g, None, x)).collect();
+        let columns_u: Vec<Vec<ExprId>> = inputs.iter().map(|&u| column(g, None, u)).collect();
+        // the parameters, many, are differentiated through the named subexpressions'
+        // local gradients; states and inputs node by node (`chain_rule` has the counts)
+        let chain = ChainRule::new(g, &named);
+        let columns_p: Vec<Vec<ExprId>> =
+            params.iter().map(|&p| column(g, Some(&chain), p)).collect();
         let outputs: Vec<ExprId> = sys.outputs.iter().map(|o| o.value).collect();
         let outputs = g.substitute(&outputs, &rates);
         let output_jacobian_x = g.jacobian(&outputs, &states);
         let output_jacobian_u = g.jacobian(&outputs, &inputs);
-        let output_jacobian_p = g.jacobian(&outputs, &params);
+        let output_jacobian_p = chain.jacobian(g, &outputs, &params);
         Ok(StateSpace {
             jacobian_x: transpose(&columns_x, rhs.len()),
             jacobian_u: transpose(&columns_u, rhs.len()),

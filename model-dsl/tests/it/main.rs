@@ -1,6 +1,7 @@
 //! Integration tests of the symbolic engine.
 
 mod canonical;
+mod chain_rule;
 mod codegen_compiled;
 mod codegen_snapshots;
 mod derivative_rules;

@@ -1069,7 +1069,7 @@ impl ::core::default::Default for Hmmwv14Published {
         Self::new(::core::default::Default::default())
     }
 }
-/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 756 ops: 46 add/sub, 677 mul, 16 div, 17 neg, 0 select, 0 calls.
+/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 777 ops: 45 add/sub, 697 mul, 16 div, 17 neg, 2 select, 0 calls.
 #[derive(Clone, Debug, PartialEq)]
 #[allow(non_snake_case)]
 struct Hmmwv14PublishedInvariants {
@@ -1289,418 +1289,442 @@ struct Hmmwv14PublishedInvariants {
     k106: f64,
     /// `-tf / (2 * steering_ratio)`
     k107: f64,
-    /// `hs / (ms + 2 * muf + 2 * mur)`
-    k108: f64,
-    /// `g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
-    k109: f64,
-    /// `hs - (b * hrcf + a * hrcr) / (a + b)`
-    k110_hphi: f64,
-    /// `((b * hrcf + a * hrcr) / (a + b) - hs) / (ms + 2 * muf + 2 * mur)`
-    k111: f64,
-    /// `b * hrcf * link_forces / (tf * (a + b))`
-    k112: f64,
-    /// `b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
-    k113: f64,
-    /// `a * hrcr * link_forces / ((a + b) * tr)`
-    k114: f64,
-    /// `a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
-    k115: f64,
-    /// `b * g / (2 * (2 * a + 2 * b))`
-    k116: f64,
-    /// `a * g / (2 * (2 * a + 2 * b))`
-    k117: f64,
-    /// `1 / ms^2`
-    k118_inv_ms: f64,
-    /// `g / 2`
-    k119: f64,
-    /// `-2 / (ms + 2 * muf + 2 * mur)`
-    k120: f64,
-    /// `1 / ixx^2`
-    k121_inv_ixx: f64,
-    /// `1 / iyy^2`
-    k122_inv_iyy: f64,
-    /// `1 / izz^2`
-    k123_inv_izz: f64,
-    /// `2 * ksf`
-    k124: f64,
-    /// `2 * csf`
-    k125: f64,
-    /// `-4 * a * ksf`
-    k126: f64,
-    /// `-4 * a * csf`
-    k127: f64,
-    /// `ms * g * roll_gravity * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcr / (a + b))`
-    k128: f64,
-    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcr / (a + b))`
-    k129: f64,
-    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcr / (a + b)) / (ms + 2 * muf + 2 * mur)`
-    k130: f64,
-    /// `ms * b * hrcf * link_forces / (tf * (a + b)^2)`
-    k131: f64,
-    /// `ms * b * hrcf * link_forces / (tf * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
-    k132: f64,
-    /// `ms * hrcr * link_forces / ((a + b) * tr)`
-    k133: f64,
-    /// `ms * a * hrcr * link_forces / (tr * (a + b)^2)`
-    k134: f64,
-    /// `(ms * a * hrcr * link_forces / (tr * (a + b)^2) - ms * hrcr * link_forces / ((a + b) * tr)) / (ms + 2 * muf + 2 * mur)`
-    k135: f64,
-    /// `(ms * hrcr * link_forces / ((a + b) * tr) - ms * a * hrcr * link_forces / (tr * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
-    k136: f64,
-    /// `ms * b * g / (2 * a + 2 * b)^2`
-    k137: f64,
-    /// `-ms * b * g / (2 * a + 2 * b)^2`
-    k138: f64,
-    /// `ms * g / (2 * a + 2 * b) - 2 * ms * a * g / (2 * a + 2 * b)^2`
-    k139: f64,
-    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * a * g / (2 * a + 2 * b)^2`
-    k140: f64,
-    /// `-2 * ksr`
-    k141: f64,
-    /// `-2 * csr`
-    k142: f64,
-    /// `-4 * b * ksr`
-    k143: f64,
-    /// `-4 * b * csr`
-    k144: f64,
-    /// `ms * g * roll_gravity * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcf / (a + b))`
-    k145: f64,
-    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcf / (a + b))`
-    k146: f64,
-    /// `ms * ((b * hrcf + a * hrcr) / (a + b)^2 - hrcf / (a + b)) / (ms + 2 * muf + 2 * mur)`
-    k147: f64,
-    /// `ms * hrcf * link_forces / (tf * (a + b))`
-    k148: f64,
-    /// `(ms * b * hrcf * link_forces / (tf * (a + b)^2) - ms * hrcf * link_forces / (tf * (a + b))) / (ms + 2 * muf + 2 * mur)`
-    k149: f64,
-    /// `(ms * hrcf * link_forces / (tf * (a + b)) - ms * b * hrcf * link_forces / (tf * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
-    k150: f64,
-    /// `ms * a * hrcr * link_forces / (tr * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
-    k151: f64,
-    /// `ms * g / (2 * a + 2 * b) - 2 * ms * b * g / (2 * a + 2 * b)^2`
-    k152: f64,
-    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * b * g / (2 * a + 2 * b)^2`
-    k153: f64,
-    /// `ms * a * g / (2 * a + 2 * b)^2`
-    k154: f64,
-    /// `-ms * a * g / (2 * a + 2 * b)^2`
-    k155: f64,
-    /// `-ksf / 2`
-    k156: f64,
-    /// `ksf / 2`
-    k157: f64,
-    /// `-csf / 2`
-    k158: f64,
-    /// `csf / 2`
-    k159: f64,
-    /// `tf * ksf`
-    k160: f64,
-    /// `tf * csf`
-    k161: f64,
-    /// `2 * karb / tf^3`
-    k162: f64,
-    /// `ksf / 2 - karb / tf^2`
-    k163: f64,
-    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2)`
-    k164: f64,
-    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2 * (ms + 2 * muf + 2 * mur))`
-    k165: f64,
-    /// `-2 * karb / tf^3`
-    k166: f64,
-    /// `karb / tf^2 - ksf / 2`
-    k167: f64,
-    /// `calspan_cs_fz / 2`
-    k168: f64,
-    /// `-calspan_cs_fz / 2`
-    k169: f64,
-    /// `-ksr / 2`
-    k170: f64,
-    /// `ksr / 2`
-    k171: f64,
-    /// `-csr / 2`
-    k172: f64,
-    /// `csr / 2`
-    k173: f64,
-    /// `tr * ksr`
-    k174: f64,
-    /// `tr * csr`
-    k175: f64,
-    /// `ms * a * hrcr * link_forces / ((a + b) * tr^2)`
-    k176: f64,
-    /// `ms * a * hrcr * link_forces / ((a + b) * (ms + 2 * muf + 2 * mur) * tr^2)`
-    k177: f64,
-    /// `ms / (ms + 2 * muf + 2 * mur)`
-    k178: f64,
-    /// `ms * g * roll_gravity`
-    k179: f64,
-    /// `ms * b * g * roll_gravity / (a + b)`
-    k180: f64,
-    /// `ms * b / (a + b)`
-    k181: f64,
-    /// `ms * b / ((a + b) * (ms + 2 * muf + 2 * mur))`
-    k182: f64,
-    /// `ms * b * link_forces / (tf * (a + b))`
-    k183: f64,
-    /// `ms * b * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
-    k184: f64,
-    /// `ms * a * g * roll_gravity / (a + b)`
-    k185: f64,
-    /// `ms * a / (a + b)`
-    k186: f64,
-    /// `ms * a / ((a + b) * (ms + 2 * muf + 2 * mur))`
-    k187: f64,
-    /// `ms * a * link_forces / ((a + b) * tr)`
-    k188: f64,
-    /// `ms * a * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
-    k189: f64,
-    /// `2 * a`
-    k190: f64,
-    /// `-2 * a^2`
-    k191: f64,
-    /// `-tf^2 / 2`
-    k192: f64,
-    /// `-2 * b^2`
-    k193: f64,
-    /// `-tr^2 / 2`
-    k194: f64,
-    /// `1 / tf^2`
-    k195_inv_tf: f64,
-    /// `1 / iw^2`
-    k196_inv_iw: f64,
     /// `1 / steering_ratio^2`
-    k197_inv_steering_ratio: f64,
-    /// `-tf / (2 * steering_ratio^2)`
-    k198: f64,
-    /// `a / steering_ratio^2`
-    k199: f64,
-    /// `tf / (2 * steering_ratio^2)`
-    k200: f64,
-    /// `ms * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
-    k201: f64,
-    /// `muf + ms * b / (2 * a + 2 * b)`
-    k202: f64,
-    /// `ms * b / (2 * (2 * a + 2 * b)) + muf / 2`
-    k203: f64,
-    /// `mur + ms * a / (2 * a + 2 * b)`
-    k204: f64,
-    /// `ms * a / (2 * (2 * a + 2 * b)) + mur / 2`
-    k205: f64,
-    /// `ms * b * hrcf / (tf * (a + b))`
-    k206: f64,
-    /// `ms * b * hrcf / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
-    k207: f64,
-    /// `ms * a * hrcr / ((a + b) * tr)`
-    k208: f64,
-    /// `ms * a * hrcr / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
-    k209: f64,
-    /// `2 * calspan_a1`
-    k210: f64,
-    /// `2 * calspan_a0`
-    k211: f64,
-    /// `1 / calspan_a2`
-    k212_inv_calspan_a2: f64,
-    /// `1.4534192193890538 * calspan_c1 / mu0^3`
-    k213: f64,
-    /// `1.2337005501361697 * calspan_c2 / mu0^2`
-    k214: f64,
-    /// `1.2337005501361697 * calspan_c3 / mu0^2`
-    k215: f64,
-    /// `mu0^2`
-    k216_sq_mu0: f64,
-    /// `2 * calspan_a1 / calspan_a2^2`
-    k217: f64,
-    /// `1.4534192193890538 * calspan_a1 * calspan_c1 / (mu0^3 * calspan_a2^2)`
-    k218: f64,
-    /// `1.2337005501361697 * calspan_a1 * calspan_c2 / (mu0^2 * calspan_a2^2)`
-    k219: f64,
-    /// `calspan_a1 / (mu0 * calspan_a2^2)`
-    k220: f64,
-    /// `1.2337005501361697 * calspan_a1 * calspan_c3 / (mu0^2 * calspan_a2^2)`
-    k221: f64,
-    /// `0.7853981633974483 * calspan_a1 * calspan_c4 / (mu0 * calspan_a2^2)`
-    k222: f64,
-    /// `calspan_a1 * mu0 / calspan_a2^2`
-    k223: f64,
-    /// `calspan_a1 * mu0^2 / calspan_a2^2`
-    k224: f64,
-    /// `calspan_a1 / calspan_a2^2`
-    k225: f64,
-    /// `-ms * b * g / (2 * (2 * a + 2 * b)) - muf * g / 2`
-    k226: f64,
-    /// `1.4534192193890538 * calspan_cs_fz * calspan_c1 / mu0^3`
-    k227: f64,
-    /// `1.2337005501361697 * calspan_cs_fz * calspan_c2 / mu0^2`
-    k228: f64,
-    /// `calspan_cs_fz / mu0`
-    k229: f64,
-    /// `1.2337005501361697 * calspan_cs_fz * calspan_c3 / mu0^2`
-    k230: f64,
-    /// `0.7853981633974483 * calspan_cs_fz * calspan_c4 / mu0`
-    k231: f64,
-    /// `calspan_cs_fz * mu0`
-    k232: f64,
-    /// `calspan_cs_fz * mu0^2`
-    k233: f64,
-    /// `-ms * a * g / (2 * (2 * a + 2 * b)) - mur * g / 2`
-    k234: f64,
-    /// `-1.4534192193890538 * calspan_c1 / mu0^4`
-    k235: f64,
-    /// `-1.2337005501361697 * calspan_c2 / mu0^3`
-    k236: f64,
-    /// `1 / mu0^2`
-    k237_inv_mu0: f64,
-    /// `-1.2337005501361697 * calspan_c3 / mu0^3`
-    k238: f64,
-    /// `-0.7853981633974483 * calspan_c4 / mu0^2`
-    k239: f64,
-    /// `-0.48447307312968463 / mu0^2`
-    k240: f64,
-    /// `0.48447307312968463 / mu0^2`
-    k241: f64,
-    /// `-0.6168502750680849 / mu0`
-    k242: f64,
-    /// `0.6168502750680849 / mu0`
-    k243: f64,
-    /// `calspan_cs_fz^2 * mu0^2`
-    k244: f64,
-    /// `-2 * speed_guard`
-    k245: f64,
-    /// `speed_guard * calspan_cs_fz^2`
-    k246: f64,
-    /// `2 * speed_guard`
-    k247: f64,
-    /// `mu0 * speed_guard`
-    k248: f64,
-    /// `calspan_cs_fz * speed_guard / 2`
-    k249: f64,
-    /// `-speed_guard / 2`
-    k250: f64,
-    /// `drag * speed_guard`
-    k251: f64,
+    k108_inv_steering_ratio: f64,
     /// `force_guard / 2`
-    k252: f64,
-    /// `calspan_cs_fz * force_guard / 2`
-    k253: f64,
-    /// `calspan_a1 * force_guard / 2`
-    k254: f64,
-    /// `calspan_a1 * force_guard / calspan_a2`
-    k255: f64,
-    /// `force_guard * calspan_cs_fz^2`
-    k256: f64,
+    k109: f64,
+    /// `1 / calspan_a2`
+    k110_inv_calspan_a2: f64,
+    /// `-2 * speed_guard`
+    k111: f64,
+    /// `mu0^2`
+    k112_sq_mu0: f64,
+    /// `if tire_law < 0.5 { 0 } else { 1 }`
+    k113_select: f64,
+    /// `calspan_cs_fz * (if tire_law < 0.5 { 0 } else { 1 })`
+    k114: f64,
+    /// `if tire_law < 0.5 { 1 } else { 0 }`
+    k115_select: f64,
+    /// `mu0 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k116: f64,
+    /// `mu0 * (if tire_law < 0.5 { 1 } else { 0 }) / 2`
+    k117: f64,
+    /// `0.7853981633974483 * calspan_c4 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k118: f64,
+    /// `0.7853981633974483 * mu0 * calspan_c4 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k119: f64,
+    /// `0.6168502750680849 * calspan_c3 * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
+    k120: f64,
+    /// `0.6168502750680849 * mu0 * calspan_c3 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k121: f64,
+    /// `-0.6168502750680849 * calspan_c2 * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
+    k122: f64,
+    /// `-0.6168502750680849 * mu0 * calspan_c2 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k123: f64,
+    /// `-2 / mu0^3`
+    k124: f64,
+    /// `-1.4534192193890538 * calspan_c1 / mu0^4`
+    k125: f64,
+    /// `1 / mu0^2`
+    k126_inv_mu0: f64,
+    /// `2 * calspan_cs_fz`
+    k127: f64,
     /// `2 * force_guard`
+    k128: f64,
+    /// `-0.7853981633974483 * calspan_c4`
+    k129: f64,
+    /// `-0.7853981633974483 * mu0 * calspan_c4`
+    k130: f64,
+    /// `-0.6168502750680849 * calspan_c3 / mu0`
+    k131: f64,
+    /// `-0.6168502750680849 * mu0 * calspan_c3`
+    k132: f64,
+    /// `0.6168502750680849 * calspan_c2 / mu0`
+    k133: f64,
+    /// `0.6168502750680849 * mu0 * calspan_c2`
+    k134: f64,
+    /// `2 * speed_guard`
+    k135: f64,
+    /// `0.7853981633974483 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k136: f64,
+    /// `0.6168502750680849 * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
+    k137: f64,
+    /// `-0.6168502750680849 * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
+    k138: f64,
+    /// `0.48447307312968463 / mu0^3`
+    k139: f64,
+    /// `hs / (ms + 2 * muf + 2 * mur)`
+    k140: f64,
+    /// `hs - (b * hrcf + a * hrcr) / (a + b)`
+    k141_hphi: f64,
+    /// `g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
+    k142: f64,
+    /// `((b * hrcf + a * hrcr) / (a + b) - hs) / (ms + 2 * muf + 2 * mur)`
+    k143: f64,
+    /// `b * hrcf * link_forces / (tf * (a + b))`
+    k144: f64,
+    /// `b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
+    k145: f64,
+    /// `a * hrcr * link_forces / ((a + b) * tr)`
+    k146: f64,
+    /// `a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
+    k147: f64,
+    /// `b * g / (2 * (2 * a + 2 * b))`
+    k148: f64,
+    /// `a * g / (2 * (2 * a + 2 * b))`
+    k149: f64,
+    /// `1 / ms^2`
+    k150_inv_ms: f64,
+    /// `g / 2`
+    k151: f64,
+    /// `-2 / (ms + 2 * muf + 2 * mur)`
+    k152: f64,
+    /// `1 / ixx^2`
+    k153_inv_ixx: f64,
+    /// `1 / iyy^2`
+    k154_inv_iyy: f64,
+    /// `1 / izz^2`
+    k155_inv_izz: f64,
+    /// `2 * csf`
+    k156: f64,
+    /// `2 * ksf`
+    k157: f64,
+    /// `-4 * a * csf`
+    k158: f64,
+    /// `-4 * a * ksf`
+    k159: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b))`
+    k160: f64,
+    /// `ms * g * roll_gravity * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b))`
+    k161: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    k162: f64,
+    /// `ms * b * hrcf * link_forces / (tf * (a + b)^2)`
+    k163: f64,
+    /// `ms * b * hrcf * link_forces / (tf * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
+    k164: f64,
+    /// `ms * hrcr * link_forces / ((a + b) * tr)`
+    k165: f64,
+    /// `ms * a * hrcr * link_forces / (tr * (a + b)^2)`
+    k166: f64,
+    /// `(ms * a * hrcr * link_forces / (tr * (a + b)^2) - ms * hrcr * link_forces / ((a + b) * tr)) / (ms + 2 * muf + 2 * mur)`
+    k167: f64,
+    /// `(ms * hrcr * link_forces / ((a + b) * tr) - ms * a * hrcr * link_forces / (tr * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
+    k168: f64,
+    /// `ms * b * g / (2 * a + 2 * b)^2`
+    k169: f64,
+    /// `-ms * b * g / (2 * a + 2 * b)^2`
+    k170: f64,
+    /// `mu0 * calspan_kmu * (if tire_law < 0.5 { 1 } else { 0 })`
+    k171: f64,
+    /// `ms * g / (2 * a + 2 * b) - 2 * ms * a * g / (2 * a + 2 * b)^2`
+    k172: f64,
+    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * a * g / (2 * a + 2 * b)^2`
+    k173: f64,
+    /// `-2 * csr`
+    k174: f64,
+    /// `-2 * ksr`
+    k175: f64,
+    /// `-4 * b * csr`
+    k176: f64,
+    /// `-4 * b * ksr`
+    k177: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b))`
+    k178: f64,
+    /// `ms * g * roll_gravity * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b))`
+    k179: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    k180: f64,
+    /// `ms * hrcf * link_forces / (tf * (a + b))`
+    k181: f64,
+    /// `(ms * b * hrcf * link_forces / (tf * (a + b)^2) - ms * hrcf * link_forces / (tf * (a + b))) / (ms + 2 * muf + 2 * mur)`
+    k182: f64,
+    /// `(ms * hrcf * link_forces / (tf * (a + b)) - ms * b * hrcf * link_forces / (tf * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
+    k183: f64,
+    /// `ms * a * hrcr * link_forces / (tr * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
+    k184: f64,
+    /// `ms * g / (2 * a + 2 * b) - 2 * ms * b * g / (2 * a + 2 * b)^2`
+    k185: f64,
+    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * b * g / (2 * a + 2 * b)^2`
+    k186: f64,
+    /// `ms * a * g / (2 * a + 2 * b)^2`
+    k187: f64,
+    /// `-ms * a * g / (2 * a + 2 * b)^2`
+    k188: f64,
+    /// `2 * mu0 * calspan_kmu * (if tire_law < 0.5 { 1 } else { 0 })`
+    k189: f64,
+    /// `-2 * mu0 * calspan_kmu`
+    k190: f64,
+    /// `tf * csf`
+    k191: f64,
+    /// `tf * ksf`
+    k192: f64,
+    /// `csf / 2`
+    k193: f64,
+    /// `-csf / 2`
+    k194: f64,
+    /// `ksf / 2`
+    k195: f64,
+    /// `-ksf / 2`
+    k196: f64,
+    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2)`
+    k197: f64,
+    /// `ksf / 2 - karb / tf^2`
+    k198: f64,
+    /// `2 * karb / tf^3`
+    k199: f64,
+    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2 * (ms + 2 * muf + 2 * mur))`
+    k200: f64,
+    /// `karb / tf^2 - ksf / 2`
+    k201: f64,
+    /// `-2 * karb / tf^3`
+    k202: f64,
+    /// `tr * csr`
+    k203: f64,
+    /// `tr * ksr`
+    k204: f64,
+    /// `csr / 2`
+    k205: f64,
+    /// `-csr / 2`
+    k206: f64,
+    /// `ksr / 2`
+    k207: f64,
+    /// `-ksr / 2`
+    k208: f64,
+    /// `ms * a * hrcr * link_forces / ((a + b) * tr^2)`
+    k209: f64,
+    /// `ms * a * hrcr * link_forces / ((a + b) * (ms + 2 * muf + 2 * mur) * tr^2)`
+    k210: f64,
+    /// `ms / (ms + 2 * muf + 2 * mur)`
+    k211: f64,
+    /// `ms * g * roll_gravity`
+    k212: f64,
+    /// `ms * b / (a + b)`
+    k213: f64,
+    /// `ms * b * g * roll_gravity / (a + b)`
+    k214: f64,
+    /// `ms * b / ((a + b) * (ms + 2 * muf + 2 * mur))`
+    k215: f64,
+    /// `ms * b * link_forces / (tf * (a + b))`
+    k216: f64,
+    /// `ms * b * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
+    k217: f64,
+    /// `ms * a / (a + b)`
+    k218: f64,
+    /// `ms * a * g * roll_gravity / (a + b)`
+    k219: f64,
+    /// `ms * a / ((a + b) * (ms + 2 * muf + 2 * mur))`
+    k220: f64,
+    /// `ms * a * link_forces / ((a + b) * tr)`
+    k221: f64,
+    /// `ms * a * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
+    k222: f64,
+    /// `2 * a`
+    k223: f64,
+    /// `-2 * a^2`
+    k224: f64,
+    /// `-tf^2 / 2`
+    k225: f64,
+    /// `-2 * b^2`
+    k226: f64,
+    /// `-tr^2 / 2`
+    k227: f64,
+    /// `1 / tf^2`
+    k228_inv_tf: f64,
+    /// `1 / iw^2`
+    k229_inv_iw: f64,
+    /// `2 / steering_ratio^2`
+    k230: f64,
+    /// `-2 / steering_ratio^2`
+    k231: f64,
+    /// `tf / (2 * steering_ratio^2)`
+    k232: f64,
+    /// `a / steering_ratio^2`
+    k233: f64,
+    /// `-tf / (2 * steering_ratio^2)`
+    k234: f64,
+    /// `ms * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
+    k235: f64,
+    /// `muf + ms * b / (2 * a + 2 * b)`
+    k236: f64,
+    /// `muf / 2 + ms * b / (2 * (2 * a + 2 * b))`
+    k237: f64,
+    /// `mur + ms * a / (2 * a + 2 * b)`
+    k238: f64,
+    /// `mur / 2 + ms * a / (2 * (2 * a + 2 * b))`
+    k239: f64,
+    /// `ms * b * hrcf / (tf * (a + b))`
+    k240: f64,
+    /// `ms * b * hrcf / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
+    k241: f64,
+    /// `ms * a * hrcr / ((a + b) * tr)`
+    k242: f64,
+    /// `ms * a * hrcr / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
+    k243: f64,
+    /// `2 * calspan_a1 / calspan_a2^2`
+    k244: f64,
+    /// `calspan_a1 / calspan_a2^2`
+    k245: f64,
+    /// `calspan_a1 * calspan_cs_fz * (if tire_law < 0.5 { 0 } else { 1 }) / calspan_a2^2`
+    k246: f64,
+    /// `calspan_a1 * mu0 / calspan_a2^2`
+    k247: f64,
+    /// `calspan_cs_fz^2 * (if tire_law < 0.5 { 0 } else { 1 })`
+    k248: f64,
+    /// `-0.48447307312968463 * (if tire_law < 0.5 { 1 } else { 0 }) / mu0^3`
+    k249: f64,
+    /// `0.48447307312968463 * (if tire_law < 0.5 { 1 } else { 0 }) / mu0^3`
+    k250: f64,
+    /// `-0.48447307312968463 * b * (if tire_law < 0.5 { 1 } else { 0 }) / mu0^3`
+    k251: f64,
+    /// `0.24223653656484231 * tr / mu0^3`
+    k252: f64,
+    /// `-0.24223653656484231 * tr / mu0^3`
+    k253: f64,
+    /// `-0.48447307312968463 * re / (mu0^3 * iw)`
+    k254: f64,
+    /// `-0.6168502750680849 * b * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
+    k255: f64,
+    /// `-0.30842513753404244 * tr * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
+    k256: f64,
+    /// `0.30842513753404244 * tr * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
     k257: f64,
-    /// `-calspan_cs_fz * force_guard / 2`
+    /// `0.6168502750680849 * re * (if tire_law < 0.5 { 1 } else { 0 }) / (mu0 * iw)`
     k258: f64,
-    /// `-0.7267096096945269 * calspan_c1 * force_guard / mu0^3`
+    /// `0.6168502750680849 * b * (if tire_law < 0.5 { 1 } else { 0 }) / mu0`
     k259: f64,
-    /// `-0.6168502750680849 * calspan_c2 * force_guard / mu0^2`
+    /// `-0.6168502750680849 * re * (if tire_law < 0.5 { 1 } else { 0 }) / (mu0 * iw)`
     k260: f64,
-    /// `-force_guard / (2 * mu0)`
+    /// `-0.7853981633974483 * (if tire_law < 0.5 { 1 } else { 0 })`
     k261: f64,
-    /// `-0.6168502750680849 * calspan_c3 * force_guard / mu0^2`
+    /// `0.7853981633974483 * b * (if tire_law < 0.5 { 1 } else { 0 })`
     k262: f64,
-    /// `-0.39269908169872414 * calspan_c4 * force_guard / mu0`
+    /// `0.39269908169872414 * tr * (if tire_law < 0.5 { 1 } else { 0 })`
     k263: f64,
-    /// `-mu0 * force_guard / 2`
+    /// `-0.39269908169872414 * tr * (if tire_law < 0.5 { 1 } else { 0 })`
     k264: f64,
-    /// `mu0 * force_guard / 2`
+    /// `-0.7853981633974483 * re * (if tire_law < 0.5 { 1 } else { 0 }) / iw`
     k265: f64,
-    /// `-re * frr * force_guard / 2`
+    /// `b * mu0 * (if tire_law < 0.5 { 1 } else { 0 })`
     k266: f64,
-    /// `1 / spin_guard^2`
-    k267_inv_spin_guard: f64,
-    /// `re * frr / spin_guard^2`
+    /// `tr * mu0 * (if tire_law < 0.5 { 1 } else { 0 }) / 2`
+    k267: f64,
+    /// `-tr * mu0 * (if tire_law < 0.5 { 1 } else { 0 }) / 2`
     k268: f64,
-    /// `ms * g * (hs - (b * hrcf + a * hrcr) / (a + b)) / ixx`
+    /// `re * mu0 * (if tire_law < 0.5 { 1 } else { 0 }) / iw`
     k269: f64,
-    /// `1 / (ms + 2 * muf + 2 * mur)^2`
-    k270_inv: f64,
-    /// `-2 / (ms + 2 * muf + 2 * mur)^2`
+    /// `(if tire_law < 0.5 { 0 } else { 1 }) * calspan_cs_fz^3`
+    k270: f64,
+    /// `speed_guard * calspan_cs_fz^2`
     k271: f64,
-    /// `ms * hs / (ms + 2 * muf + 2 * mur)^2`
+    /// `speed_guard / 2`
     k272: f64,
-    /// `2 * ms * hs / (ms + 2 * muf + 2 * mur)^2`
+    /// `-speed_guard / 2`
     k273: f64,
-    /// `(hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    /// `mu0 * speed_guard`
     k274: f64,
-    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)^2`
+    /// `drag * speed_guard`
     k275: f64,
-    /// `(-2 * ksf - 2 * ksr) / ms`
+    /// `-re * frr * force_guard / 2`
     k276: f64,
-    /// `(2 * a * ksf - 2 * b * ksr) / ms`
+    /// `-force_guard / 2`
     k277: f64,
-    /// `ksf / ms`
+    /// `calspan_cs_fz * force_guard / 2`
     k278: f64,
-    /// `ksr / ms`
+    /// `re * frr / spin_guard^2`
     k279: f64,
-    /// `(-2 * csf - 2 * csr) / ms`
-    k280: f64,
-    /// `(2 * a * csf - 2 * b * csr) / ms`
+    /// `1 / spin_guard^2`
+    k280_inv_spin_guard: f64,
+    /// `ms * g * (hs - (b * hrcf + a * hrcr) / (a + b)) / ixx`
     k281: f64,
-    /// `csf / ms`
-    k282: f64,
-    /// `csr / ms`
+    /// `1 / (ms + 2 * muf + 2 * mur)^2`
+    k282_inv: f64,
+    /// `-2 / (ms + 2 * muf + 2 * mur)^2`
     k283: f64,
-    /// `(2 * a * ksf - 2 * b * ksr) / iyy`
+    /// `ms * hs / (ms + 2 * muf + 2 * mur)^2`
     k284: f64,
-    /// `(-2 * ksf * a^2 - 2 * ksr * b^2) / iyy`
+    /// `2 * ms * hs / (ms + 2 * muf + 2 * mur)^2`
     k285: f64,
-    /// `(2 * a * csf - 2 * b * csr) / iyy`
+    /// `(hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)`
     k286: f64,
-    /// `(-2 * csf * a^2 - 2 * csr * b^2) / iyy`
+    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)^2`
     k287: f64,
-    /// `-a * csf / iyy`
+    /// `(-2 * ksf - 2 * ksr) / ms`
     k288: f64,
-    /// `b * csr / iyy`
+    /// `(2 * a * ksf - 2 * b * ksr) / ms`
     k289: f64,
-    /// `(ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx`
+    /// `ksf / ms`
     k290: f64,
-    /// `(-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx`
+    /// `ksr / ms`
     k291: f64,
-    /// `tf * csf / (2 * ixx)`
+    /// `(-2 * csf - 2 * csr) / ms`
     k292: f64,
-    /// `-tf * csf / (2 * ixx)`
+    /// `(2 * a * csf - 2 * b * csr) / ms`
     k293: f64,
-    /// `tr * csr / (2 * ixx)`
+    /// `csf / ms`
     k294: f64,
-    /// `-tr * csr / (2 * ixx)`
+    /// `csr / ms`
     k295: f64,
-    /// `ksf / muf`
+    /// `(2 * a * ksf - 2 * b * ksr) / iyy`
     k296: f64,
-    /// `-a * ksf / muf`
+    /// `(-2 * ksf * a^2 - 2 * ksr * b^2) / iyy`
     k297: f64,
-    /// `(tf * ksf / 2 + karb / tf) / muf`
+    /// `(2 * a * csf - 2 * b * csr) / iyy`
     k298: f64,
-    /// `csf / muf`
+    /// `(-2 * csf * a^2 - 2 * csr * b^2) / iyy`
     k299: f64,
-    /// `-a * csf / muf`
+    /// `-a * csf / iyy`
     k300: f64,
-    /// `tf * csf / (2 * muf)`
+    /// `b * csr / iyy`
     k301: f64,
-    /// `-csf / muf`
+    /// `(ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx`
     k302: f64,
-    /// `(-tf * ksf / 2 - karb / tf) / muf`
+    /// `(-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx`
     k303: f64,
-    /// `-tf * csf / (2 * muf)`
+    /// `tf * csf / (2 * ixx)`
     k304: f64,
-    /// `ksr / mur`
+    /// `-tf * csf / (2 * ixx)`
     k305: f64,
-    /// `b * ksr / mur`
+    /// `tr * csr / (2 * ixx)`
     k306: f64,
-    /// `tr * ksr / (2 * mur)`
+    /// `-tr * csr / (2 * ixx)`
     k307: f64,
-    /// `csr / mur`
+    /// `ksf / muf`
     k308: f64,
-    /// `b * csr / mur`
+    /// `-a * ksf / muf`
     k309: f64,
-    /// `tr * csr / (2 * mur)`
+    /// `(tf * ksf / 2 + karb / tf) / muf`
     k310: f64,
-    /// `-csr / mur`
+    /// `csf / muf`
     k311: f64,
-    /// `-tr * ksr / (2 * mur)`
+    /// `-a * csf / muf`
     k312: f64,
-    /// `-tr * csr / (2 * mur)`
+    /// `tf * csf / (2 * muf)`
     k313: f64,
+    /// `-csf / muf`
+    k314: f64,
+    /// `(-tf * ksf / 2 - karb / tf) / muf`
+    k315: f64,
+    /// `-tf * csf / (2 * muf)`
+    k316: f64,
+    /// `ksr / mur`
+    k317: f64,
+    /// `b * ksr / mur`
+    k318: f64,
+    /// `tr * ksr / (2 * mur)`
+    k319: f64,
+    /// `csr / mur`
+    k320: f64,
+    /// `b * csr / mur`
+    k321: f64,
+    /// `tr * csr / (2 * mur)`
+    k322: f64,
+    /// `-csr / mur`
+    k323: f64,
+    /// `-tr * ksr / (2 * mur)`
+    k324: f64,
+    /// `-tr * csr / (2 * mur)`
+    k325: f64,
 }
 #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
 impl Hmmwv14PublishedInvariants {
@@ -1732,7 +1756,6 @@ impl Hmmwv14PublishedInvariants {
         let link_forces: f64 = params.link_forces;
         let frr: f64 = params.frr;
         let drag: f64 = params.drag;
-        let calspan_a0: f64 = params.calspan_a0;
         let calspan_a1: f64 = params.calspan_a1;
         let calspan_a2: f64 = params.calspan_a2;
         let calspan_cs_fz: f64 = params.calspan_cs_fz;
@@ -1742,6 +1765,7 @@ impl Hmmwv14PublishedInvariants {
         let calspan_c3: f64 = params.calspan_c3;
         let calspan_c4: f64 = params.calspan_c4;
         let calspan_kmu: f64 = params.calspan_kmu;
+        let tire_law: f64 = params.tire_law;
         let speed_guard: f64 = params.speed_guard;
         let force_guard: f64 = params.force_guard;
         let spin_guard: f64 = params.spin_guard;
@@ -1792,27 +1816,29 @@ impl Hmmwv14PublishedInvariants {
         let t42: f64 = karb * t28_inv_tf;
         let t43: f64 = (-2.0) * csr;
         let t44_sq_mu0: f64 = mu0 * mu0;
-        let t45_inv: f64 = t3_inv * t3_inv;
-        let t46: f64 = t2 * t45_inv;
-        let t47: f64 = t46 - (hrcr * t3_inv);
-        let t48: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t45_inv;
-        let t49: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t45_inv;
-        let t50: f64 = ms * hrcr * link_forces * t3_inv * t5_inv_tr;
-        let t51_inv: f64 = t9_inv * t9_inv;
-        let t52: f64 = -(ms * b * g * t51_inv);
-        let t53: f64 = ms * g * t9_inv;
-        let t54: f64 = ms * g * 0.5 * t9_inv;
-        let t55: f64 = -(ms * a * g * t51_inv);
-        let t56: f64 = t46 - (hrcf * t3_inv);
-        let t57: f64 = ms * hrcf * link_forces * t1_inv_tf * t3_inv;
-        let t58: f64 = 0.5 * ksf;
-        let t59_inv_tf: f64 = t1_inv_tf * t1_inv_tf * t1_inv_tf;
-        let t60: f64 = (-0.5) * ksf;
-        let t61_inv_tr: f64 = t5_inv_tr * t5_inv_tr;
-        let t62_inv_steering_ratio: f64 = t0_inv_steering_ratio * t0_inv_steering_ratio;
-        let t63_inv_calspan_a2: f64 = t10_inv_calspan_a2 * t10_inv_calspan_a2;
-        let t64_inv_spin_guard: f64 = t15_inv_spin_guard * t15_inv_spin_guard;
-        let t65_inv: f64 = t33_inv * t33_inv;
+        let t45_inv_steering_ratio: f64 = t0_inv_steering_ratio * t0_inv_steering_ratio;
+        let t46_inv: f64 = t3_inv * t3_inv;
+        let t47: f64 = -((-(b * hrcf) - (a * hrcr)) * t46_inv);
+        let t48_inv_tr: f64 = t5_inv_tr * t5_inv_tr;
+        let t49: f64 = ms * g * t9_inv;
+        let t50_inv: f64 = t9_inv * t9_inv;
+        let t51: f64 = -(ms * b * g * t50_inv);
+        let t52: f64 = ms * g * 0.5 * t9_inv;
+        let t53_inv_calspan_a2: f64 = t10_inv_calspan_a2 * t10_inv_calspan_a2;
+        let t54_select: f64 = if tire_law < 0.5 { 1.0 } else { 0.0 };
+        let t55_select: f64 = if tire_law < 0.5 { 0.0 } else { 1.0 };
+        let t56: f64 = -(ms * a * g * t50_inv);
+        let t57: f64 = t47 - (hrcr * t3_inv);
+        let t58: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t46_inv;
+        let t59: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t46_inv;
+        let t60: f64 = ms * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let t61: f64 = t47 - (hrcf * t3_inv);
+        let t62: f64 = ms * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let t63: f64 = 0.5 * ksf;
+        let t64_inv_tf: f64 = t1_inv_tf * t1_inv_tf * t1_inv_tf;
+        let t65: f64 = (-0.5) * ksf;
+        let t66_inv_spin_guard: f64 = t15_inv_spin_guard * t15_inv_spin_guard;
+        let t67_inv: f64 = t33_inv * t33_inv;
         let k0_inv_steering_ratio: f64 = t0_inv_steering_ratio;
         let k1_y_fl: f64 = 0.5 * tf;
         let k2_y_fr: f64 = (-0.5) * tf;
@@ -1923,219 +1949,228 @@ impl Hmmwv14PublishedInvariants {
         let k105: f64 = 0.5 * tf * t0_inv_steering_ratio;
         let k106: f64 = a * t0_inv_steering_ratio;
         let k107: f64 = tf * t0_inv_steering_ratio * (-0.5);
-        let k108: f64 = hs * t33_inv;
-        let k109: f64 = g * roll_gravity * t4_hphi;
-        let k110_hphi: f64 = t4_hphi;
-        let k111: f64 = t33_inv * ((t2 * t3_inv) - hs);
-        let k112: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv;
-        let k113: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv * t33_inv;
-        let k114: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr;
-        let k115: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr * t33_inv;
-        let k116: f64 = b * g * 0.5 * t9_inv;
-        let k117: f64 = a * g * 0.5 * t9_inv;
-        let k118_inv_ms: f64 = t32_inv_ms * t32_inv_ms;
-        let k119: f64 = 0.5 * g;
-        let k120: f64 = (-2.0) * t33_inv;
-        let k121_inv_ixx: f64 = t37_inv_ixx * t37_inv_ixx;
-        let k122_inv_iyy: f64 = t34_inv_iyy * t34_inv_iyy;
-        let k123_inv_izz: f64 = t39_inv_izz * t39_inv_izz;
-        let k124: f64 = 2.0 * ksf;
-        let k125: f64 = 2.0 * csf;
-        let k126: f64 = a * ksf * (-4.0);
-        let k127: f64 = a * csf * (-4.0);
-        let k128: f64 = ms * g * roll_gravity * t47;
-        let k129: f64 = ms * t47;
-        let k130: f64 = ms * t33_inv * t47;
-        let k131: f64 = t48;
-        let k132: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t33_inv * t45_inv;
-        let k133: f64 = t50;
-        let k134: f64 = t49;
-        let k135: f64 = t33_inv * (t49 - (ms * hrcr * link_forces * t3_inv * t5_inv_tr));
-        let k136: f64 = t33_inv
-            * (t50 - (ms * a * hrcr * link_forces * t5_inv_tr * t45_inv));
-        let k137: f64 = ms * b * g * t51_inv;
-        let k138: f64 = t52;
-        let k139: f64 = t53 - (ms * a * g * 2.0 * t51_inv);
-        let k140: f64 = t54 + t55;
-        let k141: f64 = t40;
-        let k142: f64 = t43;
-        let k143: f64 = b * ksr * (-4.0);
-        let k144: f64 = b * csr * (-4.0);
-        let k145: f64 = ms * g * roll_gravity * t56;
-        let k146: f64 = ms * t56;
-        let k147: f64 = ms * t33_inv * t56;
-        let k148: f64 = t57;
-        let k149: f64 = t33_inv * (t48 - (ms * hrcf * link_forces * t1_inv_tf * t3_inv));
-        let k150: f64 = t33_inv
-            * (t57 - (ms * b * hrcf * link_forces * t1_inv_tf * t45_inv));
-        let k151: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t33_inv * t45_inv;
-        let k152: f64 = t53 - (ms * b * g * 2.0 * t51_inv);
-        let k153: f64 = t52 + t54;
-        let k154: f64 = ms * a * g * t51_inv;
-        let k155: f64 = t55;
-        let k156: f64 = t60;
-        let k157: f64 = t58;
-        let k158: f64 = (-0.5) * csf;
-        let k159: f64 = 0.5 * csf;
-        let k160: f64 = tf * ksf;
-        let k161: f64 = tf * csf;
-        let k162: f64 = 2.0 * karb * t59_inv_tf;
-        let k163: f64 = t41 + t58;
-        let k164: f64 = ms * b * hrcf * link_forces * t3_inv * t28_inv_tf;
-        let k165: f64 = ms * b * hrcf * link_forces * t3_inv * t28_inv_tf * t33_inv;
-        let k166: f64 = (-2.0) * karb * t59_inv_tf;
-        let k167: f64 = t42 + t60;
-        let k168: f64 = 0.5 * calspan_cs_fz;
-        let k169: f64 = (-0.5) * calspan_cs_fz;
-        let k170: f64 = (-0.5) * ksr;
-        let k171: f64 = 0.5 * ksr;
-        let k172: f64 = (-0.5) * csr;
-        let k173: f64 = 0.5 * csr;
-        let k174: f64 = tr * ksr;
-        let k175: f64 = tr * csr;
-        let k176: f64 = ms * a * hrcr * link_forces * t3_inv * t61_inv_tr;
-        let k177: f64 = ms * a * hrcr * link_forces * t3_inv * t33_inv * t61_inv_tr;
-        let k178: f64 = ms * t33_inv;
-        let k179: f64 = ms * g * roll_gravity;
-        let k180: f64 = ms * b * g * roll_gravity * t3_inv;
-        let k181: f64 = ms * b * t3_inv;
-        let k182: f64 = ms * b * t3_inv * t33_inv;
-        let k183: f64 = ms * b * link_forces * t1_inv_tf * t3_inv;
-        let k184: f64 = ms * b * link_forces * t1_inv_tf * t3_inv * t33_inv;
-        let k185: f64 = ms * a * g * roll_gravity * t3_inv;
-        let k186: f64 = ms * a * t3_inv;
-        let k187: f64 = ms * a * t3_inv * t33_inv;
-        let k188: f64 = ms * a * link_forces * t3_inv * t5_inv_tr;
-        let k189: f64 = ms * a * link_forces * t3_inv * t5_inv_tr * t33_inv;
-        let k190: f64 = t7;
-        let k191: f64 = (-2.0) * t20_sq_a;
-        let k192: f64 = (-0.5) * t24_sq_tf;
-        let k193: f64 = (-2.0) * t21_sq_b;
-        let k194: f64 = (-0.5) * t25_sq_tr;
-        let k195_inv_tf: f64 = t28_inv_tf;
-        let k196_inv_iw: f64 = t38_inv_iw * t38_inv_iw;
-        let k197_inv_steering_ratio: f64 = t62_inv_steering_ratio;
-        let k198: f64 = (-0.5) * tf * t62_inv_steering_ratio;
-        let k199: f64 = a * t62_inv_steering_ratio;
-        let k200: f64 = 0.5 * tf * t62_inv_steering_ratio;
-        let k201: f64 = ms * roll_gravity * t4_hphi;
-        let k202: f64 = muf + (ms * b * t9_inv);
-        let k203: f64 = (ms * b * 0.5 * t9_inv) + (0.5 * muf);
-        let k204: f64 = mur + (ms * a * t9_inv);
-        let k205: f64 = (ms * a * 0.5 * t9_inv) + (0.5 * mur);
-        let k206: f64 = ms * b * hrcf * t1_inv_tf * t3_inv;
-        let k207: f64 = ms * b * hrcf * t1_inv_tf * t3_inv * t33_inv;
-        let k208: f64 = ms * a * hrcr * t3_inv * t5_inv_tr;
-        let k209: f64 = ms * a * hrcr * t3_inv * t5_inv_tr * t33_inv;
-        let k210: f64 = 2.0 * calspan_a1;
-        let k211: f64 = 2.0 * calspan_a0;
-        let k212_inv_calspan_a2: f64 = t10_inv_calspan_a2;
-        let k213: f64 = calspan_c1 * t13_inv_mu0 * 1.4534192193890538;
-        let k214: f64 = calspan_c2 * t14_inv_mu0 * 1.2337005501361697;
-        let k215: f64 = calspan_c3 * t14_inv_mu0 * 1.2337005501361697;
-        let k216_sq_mu0: f64 = t44_sq_mu0;
-        let k217: f64 = 2.0 * calspan_a1 * t63_inv_calspan_a2;
-        let k218: f64 = calspan_a1 * calspan_c1 * t13_inv_mu0 * 1.4534192193890538
-            * t63_inv_calspan_a2;
-        let k219: f64 = calspan_a1 * calspan_c2 * t14_inv_mu0 * 1.2337005501361697
-            * t63_inv_calspan_a2;
-        let k220: f64 = calspan_a1 * t12_inv_mu0 * t63_inv_calspan_a2;
-        let k221: f64 = calspan_a1 * calspan_c3 * t14_inv_mu0 * 1.2337005501361697
-            * t63_inv_calspan_a2;
-        let k222: f64 = calspan_a1 * calspan_c4 * 0.7853981633974483 * t12_inv_mu0
-            * t63_inv_calspan_a2;
-        let k223: f64 = calspan_a1 * mu0 * t63_inv_calspan_a2;
-        let k224: f64 = calspan_a1 * t44_sq_mu0 * t63_inv_calspan_a2;
-        let k225: f64 = calspan_a1 * t63_inv_calspan_a2;
-        let k226: f64 = -(ms * b * g * 0.5 * t9_inv) - (muf * g * 0.5);
-        let k227: f64 = calspan_cs_fz * calspan_c1 * t13_inv_mu0 * 1.4534192193890538;
-        let k228: f64 = calspan_cs_fz * calspan_c2 * t14_inv_mu0 * 1.2337005501361697;
-        let k229: f64 = calspan_cs_fz * t12_inv_mu0;
-        let k230: f64 = calspan_cs_fz * calspan_c3 * t14_inv_mu0 * 1.2337005501361697;
-        let k231: f64 = calspan_cs_fz * calspan_c4 * 0.7853981633974483 * t12_inv_mu0;
-        let k232: f64 = calspan_cs_fz * mu0;
-        let k233: f64 = calspan_cs_fz * t44_sq_mu0;
-        let k234: f64 = -(ms * a * g * 0.5 * t9_inv) - (mur * g * 0.5);
-        let k235: f64 = (-1.4534192193890538) * calspan_c1
+        let k108_inv_steering_ratio: f64 = t45_inv_steering_ratio;
+        let k109: f64 = 0.5 * force_guard;
+        let k110_inv_calspan_a2: f64 = t10_inv_calspan_a2;
+        let k111: f64 = (-2.0) * speed_guard;
+        let k112_sq_mu0: f64 = t44_sq_mu0;
+        let k113_select: f64 = t55_select;
+        let k114: f64 = calspan_cs_fz * t55_select;
+        let k115_select: f64 = t54_select;
+        let k116: f64 = mu0 * t54_select;
+        let k117: f64 = 0.5 * mu0 * t54_select;
+        let k118: f64 = 0.7853981633974483 * calspan_c4 * t54_select;
+        let k119: f64 = mu0 * calspan_c4 * 0.7853981633974483 * t54_select;
+        let k120: f64 = calspan_c3 * t12_inv_mu0 * 0.6168502750680849 * t54_select;
+        let k121: f64 = mu0 * calspan_c3 * 0.6168502750680849 * t54_select;
+        let k122: f64 = calspan_c2 * t12_inv_mu0 * (-0.6168502750680849) * t54_select;
+        let k123: f64 = mu0 * calspan_c2 * (-0.6168502750680849) * t54_select;
+        let k124: f64 = (-2.0) * t13_inv_mu0;
+        let k125: f64 = (-1.4534192193890538) * calspan_c1
             * (t12_inv_mu0 * t12_inv_mu0 * t12_inv_mu0 * t12_inv_mu0);
-        let k236: f64 = calspan_c2 * t13_inv_mu0 * (-1.2337005501361697);
-        let k237_inv_mu0: f64 = t14_inv_mu0;
-        let k238: f64 = calspan_c3 * t13_inv_mu0 * (-1.2337005501361697);
-        let k239: f64 = calspan_c4 * t14_inv_mu0 * (-0.7853981633974483);
-        let k240: f64 = (-0.48447307312968463) * t14_inv_mu0;
-        let k241: f64 = 0.48447307312968463 * t14_inv_mu0;
-        let k242: f64 = (-0.6168502750680849) * t12_inv_mu0;
-        let k243: f64 = 0.6168502750680849 * t12_inv_mu0;
-        let k244: f64 = t11_sq_calspan_cs_fz * t44_sq_mu0;
-        let k245: f64 = (-2.0) * speed_guard;
-        let k246: f64 = speed_guard * t11_sq_calspan_cs_fz;
-        let k247: f64 = 2.0 * speed_guard;
-        let k248: f64 = mu0 * speed_guard;
-        let k249: f64 = calspan_cs_fz * speed_guard * 0.5;
-        let k250: f64 = (-0.5) * speed_guard;
-        let k251: f64 = drag * speed_guard;
-        let k252: f64 = 0.5 * force_guard;
-        let k253: f64 = calspan_cs_fz * force_guard * 0.5;
-        let k254: f64 = calspan_a1 * force_guard * 0.5;
-        let k255: f64 = calspan_a1 * force_guard * t10_inv_calspan_a2;
-        let k256: f64 = force_guard * t11_sq_calspan_cs_fz;
-        let k257: f64 = 2.0 * force_guard;
-        let k258: f64 = calspan_cs_fz * force_guard * (-0.5);
-        let k259: f64 = calspan_c1 * force_guard * t13_inv_mu0 * (-0.7267096096945269);
-        let k260: f64 = calspan_c2 * force_guard * t14_inv_mu0 * (-0.6168502750680849);
-        let k261: f64 = (-0.5) * force_guard * t12_inv_mu0;
-        let k262: f64 = calspan_c3 * force_guard * t14_inv_mu0 * (-0.6168502750680849);
-        let k263: f64 = calspan_c4 * force_guard * t12_inv_mu0 * (-0.39269908169872414);
-        let k264: f64 = mu0 * force_guard * (-0.5);
-        let k265: f64 = mu0 * force_guard * 0.5;
-        let k266: f64 = re * frr * force_guard * (-0.5);
-        let k267_inv_spin_guard: f64 = t64_inv_spin_guard;
-        let k268: f64 = re * frr * t64_inv_spin_guard;
-        let k269: f64 = ms * g * t4_hphi * t37_inv_ixx;
-        let k270_inv: f64 = t65_inv;
-        let k271: f64 = (-2.0) * t65_inv;
-        let k272: f64 = ms * hs * t65_inv;
-        let k273: f64 = ms * hs * 2.0 * t65_inv;
-        let k274: f64 = t4_hphi * t33_inv;
-        let k275: f64 = ms * t4_hphi * t65_inv;
-        let k276: f64 = t32_inv_ms * (t40 - (2.0 * ksf));
-        let k277: f64 = t16 * t32_inv_ms;
-        let k278: f64 = ksf * t32_inv_ms;
-        let k279: f64 = ksr * t32_inv_ms;
-        let k280: f64 = t32_inv_ms * (t43 - (2.0 * csf));
-        let k281: f64 = t17 * t32_inv_ms;
-        let k282: f64 = csf * t32_inv_ms;
-        let k283: f64 = csr * t32_inv_ms;
-        let k284: f64 = t16 * t34_inv_iyy;
-        let k285: f64 = t22 * t34_inv_iyy;
-        let k286: f64 = t17 * t34_inv_iyy;
-        let k287: f64 = t23 * t34_inv_iyy;
-        let k288: f64 = -(a * csf * t34_inv_iyy);
-        let k289: f64 = b * csr * t34_inv_iyy;
-        let k290: f64 = t26 * t37_inv_ixx;
-        let k291: f64 = t27 * t37_inv_ixx;
-        let k292: f64 = tf * csf * 0.5 * t37_inv_ixx;
-        let k293: f64 = tf * csf * (-0.5) * t37_inv_ixx;
-        let k294: f64 = tr * csr * 0.5 * t37_inv_ixx;
-        let k295: f64 = tr * csr * (-0.5) * t37_inv_ixx;
-        let k296: f64 = ksf * t36_inv_muf;
-        let k297: f64 = -(a * ksf * t36_inv_muf);
-        let k298: f64 = t30 * t36_inv_muf;
-        let k299: f64 = csf * t36_inv_muf;
-        let k300: f64 = -(a * csf * t36_inv_muf);
-        let k301: f64 = tf * csf * 0.5 * t36_inv_muf;
-        let k302: f64 = -(csf * t36_inv_muf);
-        let k303: f64 = t31 * t36_inv_muf;
-        let k304: f64 = tf * csf * (-0.5) * t36_inv_muf;
-        let k305: f64 = ksr * t35_inv_mur;
-        let k306: f64 = b * ksr * t35_inv_mur;
-        let k307: f64 = tr * ksr * 0.5 * t35_inv_mur;
-        let k308: f64 = csr * t35_inv_mur;
-        let k309: f64 = b * csr * t35_inv_mur;
-        let k310: f64 = tr * csr * 0.5 * t35_inv_mur;
-        let k311: f64 = -(csr * t35_inv_mur);
-        let k312: f64 = tr * ksr * (-0.5) * t35_inv_mur;
-        let k313: f64 = tr * csr * (-0.5) * t35_inv_mur;
+        let k126_inv_mu0: f64 = t14_inv_mu0;
+        let k127: f64 = 2.0 * calspan_cs_fz;
+        let k128: f64 = 2.0 * force_guard;
+        let k129: f64 = (-0.7853981633974483) * calspan_c4;
+        let k130: f64 = mu0 * calspan_c4 * (-0.7853981633974483);
+        let k131: f64 = calspan_c3 * t12_inv_mu0 * (-0.6168502750680849);
+        let k132: f64 = mu0 * calspan_c3 * (-0.6168502750680849);
+        let k133: f64 = calspan_c2 * t12_inv_mu0 * 0.6168502750680849;
+        let k134: f64 = mu0 * calspan_c2 * 0.6168502750680849;
+        let k135: f64 = 2.0 * speed_guard;
+        let k136: f64 = 0.7853981633974483 * t54_select;
+        let k137: f64 = 0.6168502750680849 * t12_inv_mu0 * t54_select;
+        let k138: f64 = (-0.6168502750680849) * t12_inv_mu0 * t54_select;
+        let k139: f64 = 0.48447307312968463 * t13_inv_mu0;
+        let k140: f64 = hs * t33_inv;
+        let k141_hphi: f64 = t4_hphi;
+        let k142: f64 = g * roll_gravity * t4_hphi;
+        let k143: f64 = t33_inv * ((t2 * t3_inv) - hs);
+        let k144: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let k145: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv * t33_inv;
+        let k146: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let k147: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr * t33_inv;
+        let k148: f64 = b * g * 0.5 * t9_inv;
+        let k149: f64 = a * g * 0.5 * t9_inv;
+        let k150_inv_ms: f64 = t32_inv_ms * t32_inv_ms;
+        let k151: f64 = 0.5 * g;
+        let k152: f64 = (-2.0) * t33_inv;
+        let k153_inv_ixx: f64 = t37_inv_ixx * t37_inv_ixx;
+        let k154_inv_iyy: f64 = t34_inv_iyy * t34_inv_iyy;
+        let k155_inv_izz: f64 = t39_inv_izz * t39_inv_izz;
+        let k156: f64 = 2.0 * csf;
+        let k157: f64 = 2.0 * ksf;
+        let k158: f64 = a * csf * (-4.0);
+        let k159: f64 = a * ksf * (-4.0);
+        let k160: f64 = ms * t57;
+        let k161: f64 = ms * g * roll_gravity * t57;
+        let k162: f64 = ms * t33_inv * t57;
+        let k163: f64 = t58;
+        let k164: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t33_inv * t46_inv;
+        let k165: f64 = t60;
+        let k166: f64 = t59;
+        let k167: f64 = t33_inv * (t59 - (ms * hrcr * link_forces * t3_inv * t5_inv_tr));
+        let k168: f64 = t33_inv
+            * (t60 - (ms * a * hrcr * link_forces * t5_inv_tr * t46_inv));
+        let k169: f64 = ms * b * g * t50_inv;
+        let k170: f64 = t51;
+        let k171: f64 = mu0 * calspan_kmu * t54_select;
+        let k172: f64 = t49 - (ms * a * g * 2.0 * t50_inv);
+        let k173: f64 = t52 + t56;
+        let k174: f64 = t43;
+        let k175: f64 = t40;
+        let k176: f64 = b * csr * (-4.0);
+        let k177: f64 = b * ksr * (-4.0);
+        let k178: f64 = ms * t61;
+        let k179: f64 = ms * g * roll_gravity * t61;
+        let k180: f64 = ms * t33_inv * t61;
+        let k181: f64 = t62;
+        let k182: f64 = t33_inv * (t58 - (ms * hrcf * link_forces * t1_inv_tf * t3_inv));
+        let k183: f64 = t33_inv
+            * (t62 - (ms * b * hrcf * link_forces * t1_inv_tf * t46_inv));
+        let k184: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t33_inv * t46_inv;
+        let k185: f64 = t49 - (ms * b * g * 2.0 * t50_inv);
+        let k186: f64 = t51 + t52;
+        let k187: f64 = ms * a * g * t50_inv;
+        let k188: f64 = t56;
+        let k189: f64 = mu0 * calspan_kmu * 2.0 * t54_select;
+        let k190: f64 = mu0 * calspan_kmu * (-2.0);
+        let k191: f64 = tf * csf;
+        let k192: f64 = tf * ksf;
+        let k193: f64 = 0.5 * csf;
+        let k194: f64 = (-0.5) * csf;
+        let k195: f64 = t63;
+        let k196: f64 = t65;
+        let k197: f64 = ms * b * hrcf * link_forces * t3_inv * t28_inv_tf;
+        let k198: f64 = t41 + t63;
+        let k199: f64 = 2.0 * karb * t64_inv_tf;
+        let k200: f64 = ms * b * hrcf * link_forces * t3_inv * t28_inv_tf * t33_inv;
+        let k201: f64 = t42 + t65;
+        let k202: f64 = (-2.0) * karb * t64_inv_tf;
+        let k203: f64 = tr * csr;
+        let k204: f64 = tr * ksr;
+        let k205: f64 = 0.5 * csr;
+        let k206: f64 = (-0.5) * csr;
+        let k207: f64 = 0.5 * ksr;
+        let k208: f64 = (-0.5) * ksr;
+        let k209: f64 = ms * a * hrcr * link_forces * t3_inv * t48_inv_tr;
+        let k210: f64 = ms * a * hrcr * link_forces * t3_inv * t33_inv * t48_inv_tr;
+        let k211: f64 = ms * t33_inv;
+        let k212: f64 = ms * g * roll_gravity;
+        let k213: f64 = ms * b * t3_inv;
+        let k214: f64 = ms * b * g * roll_gravity * t3_inv;
+        let k215: f64 = ms * b * t3_inv * t33_inv;
+        let k216: f64 = ms * b * link_forces * t1_inv_tf * t3_inv;
+        let k217: f64 = ms * b * link_forces * t1_inv_tf * t3_inv * t33_inv;
+        let k218: f64 = ms * a * t3_inv;
+        let k219: f64 = ms * a * g * roll_gravity * t3_inv;
+        let k220: f64 = ms * a * t3_inv * t33_inv;
+        let k221: f64 = ms * a * link_forces * t3_inv * t5_inv_tr;
+        let k222: f64 = ms * a * link_forces * t3_inv * t5_inv_tr * t33_inv;
+        let k223: f64 = t7;
+        let k224: f64 = (-2.0) * t20_sq_a;
+        let k225: f64 = (-0.5) * t24_sq_tf;
+        let k226: f64 = (-2.0) * t21_sq_b;
+        let k227: f64 = (-0.5) * t25_sq_tr;
+        let k228_inv_tf: f64 = t28_inv_tf;
+        let k229_inv_iw: f64 = t38_inv_iw * t38_inv_iw;
+        let k230: f64 = 2.0 * t45_inv_steering_ratio;
+        let k231: f64 = (-2.0) * t45_inv_steering_ratio;
+        let k232: f64 = 0.5 * tf * t45_inv_steering_ratio;
+        let k233: f64 = a * t45_inv_steering_ratio;
+        let k234: f64 = (-0.5) * tf * t45_inv_steering_ratio;
+        let k235: f64 = ms * roll_gravity * t4_hphi;
+        let k236: f64 = muf + (ms * b * t9_inv);
+        let k237: f64 = (0.5 * muf) + (ms * b * 0.5 * t9_inv);
+        let k238: f64 = mur + (ms * a * t9_inv);
+        let k239: f64 = (0.5 * mur) + (ms * a * 0.5 * t9_inv);
+        let k240: f64 = ms * b * hrcf * t1_inv_tf * t3_inv;
+        let k241: f64 = ms * b * hrcf * t1_inv_tf * t3_inv * t33_inv;
+        let k242: f64 = ms * a * hrcr * t3_inv * t5_inv_tr;
+        let k243: f64 = ms * a * hrcr * t3_inv * t5_inv_tr * t33_inv;
+        let k244: f64 = 2.0 * calspan_a1 * t53_inv_calspan_a2;
+        let k245: f64 = calspan_a1 * t53_inv_calspan_a2;
+        let k246: f64 = calspan_a1 * calspan_cs_fz * t53_inv_calspan_a2 * t55_select;
+        let k247: f64 = calspan_a1 * mu0 * t53_inv_calspan_a2;
+        let k248: f64 = t11_sq_calspan_cs_fz * t55_select;
+        let k249: f64 = t13_inv_mu0 * t54_select * (-0.48447307312968463);
+        let k250: f64 = 0.48447307312968463 * t13_inv_mu0 * t54_select;
+        let k251: f64 = b * t13_inv_mu0 * t54_select * (-0.48447307312968463);
+        let k252: f64 = tr * t13_inv_mu0 * 0.24223653656484231;
+        let k253: f64 = tr * t13_inv_mu0 * (-0.24223653656484231);
+        let k254: f64 = re * t13_inv_mu0 * t38_inv_iw * (-0.48447307312968463);
+        let k255: f64 = b * t12_inv_mu0 * (-0.6168502750680849) * t54_select;
+        let k256: f64 = tr * t12_inv_mu0 * t54_select * (-0.30842513753404244);
+        let k257: f64 = tr * t12_inv_mu0 * t54_select * 0.30842513753404244;
+        let k258: f64 = re * t12_inv_mu0 * 0.6168502750680849 * t38_inv_iw * t54_select;
+        let k259: f64 = b * t12_inv_mu0 * 0.6168502750680849 * t54_select;
+        let k260: f64 = re * t12_inv_mu0 * t38_inv_iw * (-0.6168502750680849)
+            * t54_select;
+        let k261: f64 = (-0.7853981633974483) * t54_select;
+        let k262: f64 = 0.7853981633974483 * b * t54_select;
+        let k263: f64 = 0.39269908169872414 * tr * t54_select;
+        let k264: f64 = (-0.39269908169872414) * tr * t54_select;
+        let k265: f64 = re * t38_inv_iw * (-0.7853981633974483) * t54_select;
+        let k266: f64 = b * mu0 * t54_select;
+        let k267: f64 = tr * mu0 * 0.5 * t54_select;
+        let k268: f64 = tr * mu0 * (-0.5) * t54_select;
+        let k269: f64 = re * mu0 * t38_inv_iw * t54_select;
+        let k270: f64 = t55_select * (calspan_cs_fz * calspan_cs_fz * calspan_cs_fz);
+        let k271: f64 = speed_guard * t11_sq_calspan_cs_fz;
+        let k272: f64 = 0.5 * speed_guard;
+        let k273: f64 = (-0.5) * speed_guard;
+        let k274: f64 = mu0 * speed_guard;
+        let k275: f64 = drag * speed_guard;
+        let k276: f64 = re * frr * force_guard * (-0.5);
+        let k277: f64 = (-0.5) * force_guard;
+        let k278: f64 = calspan_cs_fz * force_guard * 0.5;
+        let k279: f64 = re * frr * t66_inv_spin_guard;
+        let k280_inv_spin_guard: f64 = t66_inv_spin_guard;
+        let k281: f64 = ms * g * t4_hphi * t37_inv_ixx;
+        let k282_inv: f64 = t67_inv;
+        let k283: f64 = (-2.0) * t67_inv;
+        let k284: f64 = ms * hs * t67_inv;
+        let k285: f64 = ms * hs * 2.0 * t67_inv;
+        let k286: f64 = t4_hphi * t33_inv;
+        let k287: f64 = ms * t4_hphi * t67_inv;
+        let k288: f64 = t32_inv_ms * (t40 - (2.0 * ksf));
+        let k289: f64 = t16 * t32_inv_ms;
+        let k290: f64 = ksf * t32_inv_ms;
+        let k291: f64 = ksr * t32_inv_ms;
+        let k292: f64 = t32_inv_ms * (t43 - (2.0 * csf));
+        let k293: f64 = t17 * t32_inv_ms;
+        let k294: f64 = csf * t32_inv_ms;
+        let k295: f64 = csr * t32_inv_ms;
+        let k296: f64 = t16 * t34_inv_iyy;
+        let k297: f64 = t22 * t34_inv_iyy;
+        let k298: f64 = t17 * t34_inv_iyy;
+        let k299: f64 = t23 * t34_inv_iyy;
+        let k300: f64 = -(a * csf * t34_inv_iyy);
+        let k301: f64 = b * csr * t34_inv_iyy;
+        let k302: f64 = t26 * t37_inv_ixx;
+        let k303: f64 = t27 * t37_inv_ixx;
+        let k304: f64 = tf * csf * 0.5 * t37_inv_ixx;
+        let k305: f64 = tf * csf * (-0.5) * t37_inv_ixx;
+        let k306: f64 = tr * csr * 0.5 * t37_inv_ixx;
+        let k307: f64 = tr * csr * (-0.5) * t37_inv_ixx;
+        let k308: f64 = ksf * t36_inv_muf;
+        let k309: f64 = -(a * ksf * t36_inv_muf);
+        let k310: f64 = t30 * t36_inv_muf;
+        let k311: f64 = csf * t36_inv_muf;
+        let k312: f64 = -(a * csf * t36_inv_muf);
+        let k313: f64 = tf * csf * 0.5 * t36_inv_muf;
+        let k314: f64 = -(csf * t36_inv_muf);
+        let k315: f64 = t31 * t36_inv_muf;
+        let k316: f64 = tf * csf * (-0.5) * t36_inv_muf;
+        let k317: f64 = ksr * t35_inv_mur;
+        let k318: f64 = b * ksr * t35_inv_mur;
+        let k319: f64 = tr * ksr * 0.5 * t35_inv_mur;
+        let k320: f64 = csr * t35_inv_mur;
+        let k321: f64 = b * csr * t35_inv_mur;
+        let k322: f64 = tr * csr * 0.5 * t35_inv_mur;
+        let k323: f64 = -(csr * t35_inv_mur);
+        let k324: f64 = tr * ksr * (-0.5) * t35_inv_mur;
+        let k325: f64 = tr * csr * (-0.5) * t35_inv_mur;
         Self {
             k0_inv_steering_ratio,
             k1_y_fl,
@@ -2245,25 +2280,25 @@ impl Hmmwv14PublishedInvariants {
             k105,
             k106,
             k107,
-            k108,
+            k108_inv_steering_ratio,
             k109,
-            k110_hphi,
+            k110_inv_calspan_a2,
             k111,
-            k112,
-            k113,
+            k112_sq_mu0,
+            k113_select,
             k114,
-            k115,
+            k115_select,
             k116,
             k117,
-            k118_inv_ms,
+            k118,
             k119,
             k120,
-            k121_inv_ixx,
-            k122_inv_iyy,
-            k123_inv_izz,
+            k121,
+            k122,
+            k123,
             k124,
             k125,
-            k126,
+            k126_inv_mu0,
             k127,
             k128,
             k129,
@@ -2278,7 +2313,7 @@ impl Hmmwv14PublishedInvariants {
             k138,
             k139,
             k140,
-            k141,
+            k141_hphi,
             k142,
             k143,
             k144,
@@ -2287,12 +2322,12 @@ impl Hmmwv14PublishedInvariants {
             k147,
             k148,
             k149,
-            k150,
+            k150_inv_ms,
             k151,
             k152,
-            k153,
-            k154,
-            k155,
+            k153_inv_ixx,
+            k154_inv_iyy,
+            k155_inv_izz,
             k156,
             k157,
             k158,
@@ -2332,9 +2367,9 @@ impl Hmmwv14PublishedInvariants {
             k192,
             k193,
             k194,
-            k195_inv_tf,
-            k196_inv_iw,
-            k197_inv_steering_ratio,
+            k195,
+            k196,
+            k197,
             k198,
             k199,
             k200,
@@ -2349,11 +2384,11 @@ impl Hmmwv14PublishedInvariants {
             k209,
             k210,
             k211,
-            k212_inv_calspan_a2,
+            k212,
             k213,
             k214,
             k215,
-            k216_sq_mu0,
+            k216,
             k217,
             k218,
             k219,
@@ -2365,8 +2400,8 @@ impl Hmmwv14PublishedInvariants {
             k225,
             k226,
             k227,
-            k228,
-            k229,
+            k228_inv_tf,
+            k229_inv_iw,
             k230,
             k231,
             k232,
@@ -2374,7 +2409,7 @@ impl Hmmwv14PublishedInvariants {
             k234,
             k235,
             k236,
-            k237_inv_mu0,
+            k237,
             k238,
             k239,
             k240,
@@ -2404,10 +2439,10 @@ impl Hmmwv14PublishedInvariants {
             k264,
             k265,
             k266,
-            k267_inv_spin_guard,
+            k267,
             k268,
             k269,
-            k270_inv,
+            k270,
             k271,
             k272,
             k273,
@@ -2417,9 +2452,9 @@ impl Hmmwv14PublishedInvariants {
             k277,
             k278,
             k279,
-            k280,
+            k280_inv_spin_guard,
             k281,
-            k282,
+            k282_inv,
             k283,
             k284,
             k285,
@@ -2451,6 +2486,18 @@ impl Hmmwv14PublishedInvariants {
             k311,
             k312,
             k313,
+            k314,
+            k315,
+            k316,
+            k317,
+            k318,
+            k319,
+            k320,
+            k321,
+            k322,
+            k323,
+            k324,
+            k325,
         }
     }
 }
@@ -2609,7 +2656,7 @@ impl Hmmwv14Published {
     /// Operation counts of the generated functions after common-subexpression
     /// elimination: the operations written, and where the code branches, how
     /// many every call performs and how many the most expensive call does.
-    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 756 ops: 46 add/sub, 677 mul, 16 div, 17 neg, 0 select, 0 calls\nrhs: 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path\njacobian_x: 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path\njacobian_u: 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path\noutputs: 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path";
+    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 777 ops: 45 add/sub, 697 mul, 16 div, 17 neg, 2 select, 0 calls\nrhs: 730 ops: 262 add/sub, 374 mul, 32 div, 16 neg, 5 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 438 unconditional, 650 on the longest path\njacobian_x: 2738 ops: 787 add/sub, 1762 mul, 51 div, 88 neg, 9 select, 41 calls (cos 2, min 4, sin 2, sqrt 29, tanh 4); 800 unconditional, 2143 on the longest path\njacobian_u: 1365 ops: 373 add/sub, 862 mul, 42 div, 43 neg, 7 select, 38 calls (cos 1, min 4, sin 1, sqrt 28, tanh 4); 500 unconditional, 1141 on the longest path\noutputs: 614 ops: 209 add/sub, 314 mul, 32 div, 15 neg, 5 select, 39 calls (atan2 1, cos 2, min 4, sin 3, sqrt 29); 322 unconditional, 534 on the longest path";
     /// The model with the given parameters.
     pub fn new(params: Hmmwv14PublishedParams) -> Self {
         let invariants = Hmmwv14PublishedInvariants::of(&params);
@@ -4845,7 +4892,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         res.as_mut_slice().fill(0.0);
         self.output_jacobian_u_pattern(t, x, u, res);
     }
-    /// Exact parameter sensitivities `∂f/∂p` of [`Hmmwv14Published`]: 2031 temporaries, 6970 ops: 2336 add/sub, 4210 mul, 53 div, 319 neg, 9 select, 43 calls (cos 1, min 4, powi 4, sin 1, sqrt 29, tanh 4); 2427 unconditional, 5644 on the longest path.
+    /// Exact parameter sensitivities `∂f/∂p` of [`Hmmwv14Published`]: 1694 temporaries, 5770 ops: 1856 add/sub, 3564 mul, 49 div, 238 neg, 24 select, 39 calls (cos 1, min 4, sin 1, sqrt 29, tanh 4); 5742 unconditional, 5758 on the longest path.
     ///
     /// Row-major, one column per entry of `PARAMS`; refused with nothing written
     /// unless `res` has `NX × PARAMS.len()` values.
@@ -4878,6 +4925,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let slip_max: f64 = self.params.slip_max;
         let tire_law: f64 = self.params.tire_law;
         let speed_guard: f64 = self.params.speed_guard;
+        let force_guard: f64 = self.params.force_guard;
         let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
         let k1_y_fl: f64 = self.invariants.k1_y_fl;
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
@@ -4941,51 +4989,38 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
         let k61_inv_iw: f64 = self.invariants.k61_inv_iw;
         let k62_inv_izz: f64 = self.invariants.k62_inv_izz;
-        let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
         let k66: f64 = self.invariants.k66;
         let k67: f64 = self.invariants.k67;
-        let k68: f64 = self.invariants.k68;
-        let k69: f64 = self.invariants.k69;
-        let k70: f64 = self.invariants.k70;
-        let k71: f64 = self.invariants.k71;
-        let k72: f64 = self.invariants.k72;
-        let k73: f64 = self.invariants.k73;
         let k74: f64 = self.invariants.k74;
         let k76: f64 = self.invariants.k76;
         let k79: f64 = self.invariants.k79;
         let k82: f64 = self.invariants.k82;
         let k83: f64 = self.invariants.k83;
-        let k85: f64 = self.invariants.k85;
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
-        let k90: f64 = self.invariants.k90;
-        let k91: f64 = self.invariants.k91;
-        let k92: f64 = self.invariants.k92;
-        let k93: f64 = self.invariants.k93;
         let k94: f64 = self.invariants.k94;
         let k95: f64 = self.invariants.k95;
-        let k96: f64 = self.invariants.k96;
-        let k108: f64 = self.invariants.k108;
+        let k108_inv_steering_ratio: f64 = self.invariants.k108_inv_steering_ratio;
         let k109: f64 = self.invariants.k109;
-        let k110_hphi: f64 = self.invariants.k110_hphi;
+        let k110_inv_calspan_a2: f64 = self.invariants.k110_inv_calspan_a2;
         let k111: f64 = self.invariants.k111;
-        let k112: f64 = self.invariants.k112;
-        let k113: f64 = self.invariants.k113;
+        let k112_sq_mu0: f64 = self.invariants.k112_sq_mu0;
+        let k113_select: f64 = self.invariants.k113_select;
         let k114: f64 = self.invariants.k114;
-        let k115: f64 = self.invariants.k115;
+        let k115_select: f64 = self.invariants.k115_select;
         let k116: f64 = self.invariants.k116;
         let k117: f64 = self.invariants.k117;
-        let k118_inv_ms: f64 = self.invariants.k118_inv_ms;
+        let k118: f64 = self.invariants.k118;
         let k119: f64 = self.invariants.k119;
         let k120: f64 = self.invariants.k120;
-        let k121_inv_ixx: f64 = self.invariants.k121_inv_ixx;
-        let k122_inv_iyy: f64 = self.invariants.k122_inv_iyy;
-        let k123_inv_izz: f64 = self.invariants.k123_inv_izz;
+        let k121: f64 = self.invariants.k121;
+        let k122: f64 = self.invariants.k122;
+        let k123: f64 = self.invariants.k123;
         let k124: f64 = self.invariants.k124;
         let k125: f64 = self.invariants.k125;
-        let k126: f64 = self.invariants.k126;
+        let k126_inv_mu0: f64 = self.invariants.k126_inv_mu0;
         let k127: f64 = self.invariants.k127;
         let k128: f64 = self.invariants.k128;
         let k129: f64 = self.invariants.k129;
@@ -5000,7 +5035,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k138: f64 = self.invariants.k138;
         let k139: f64 = self.invariants.k139;
         let k140: f64 = self.invariants.k140;
-        let k141: f64 = self.invariants.k141;
+        let k141_hphi: f64 = self.invariants.k141_hphi;
         let k142: f64 = self.invariants.k142;
         let k143: f64 = self.invariants.k143;
         let k144: f64 = self.invariants.k144;
@@ -5009,12 +5044,12 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k147: f64 = self.invariants.k147;
         let k148: f64 = self.invariants.k148;
         let k149: f64 = self.invariants.k149;
-        let k150: f64 = self.invariants.k150;
+        let k150_inv_ms: f64 = self.invariants.k150_inv_ms;
         let k151: f64 = self.invariants.k151;
         let k152: f64 = self.invariants.k152;
-        let k153: f64 = self.invariants.k153;
-        let k154: f64 = self.invariants.k154;
-        let k155: f64 = self.invariants.k155;
+        let k153_inv_ixx: f64 = self.invariants.k153_inv_ixx;
+        let k154_inv_iyy: f64 = self.invariants.k154_inv_iyy;
+        let k155_inv_izz: f64 = self.invariants.k155_inv_izz;
         let k156: f64 = self.invariants.k156;
         let k157: f64 = self.invariants.k157;
         let k158: f64 = self.invariants.k158;
@@ -5054,9 +5089,9 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k192: f64 = self.invariants.k192;
         let k193: f64 = self.invariants.k193;
         let k194: f64 = self.invariants.k194;
-        let k195_inv_tf: f64 = self.invariants.k195_inv_tf;
-        let k196_inv_iw: f64 = self.invariants.k196_inv_iw;
-        let k197_inv_steering_ratio: f64 = self.invariants.k197_inv_steering_ratio;
+        let k195: f64 = self.invariants.k195;
+        let k196: f64 = self.invariants.k196;
+        let k197: f64 = self.invariants.k197;
         let k198: f64 = self.invariants.k198;
         let k199: f64 = self.invariants.k199;
         let k200: f64 = self.invariants.k200;
@@ -5071,11 +5106,11 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k209: f64 = self.invariants.k209;
         let k210: f64 = self.invariants.k210;
         let k211: f64 = self.invariants.k211;
-        let k212_inv_calspan_a2: f64 = self.invariants.k212_inv_calspan_a2;
+        let k212: f64 = self.invariants.k212;
         let k213: f64 = self.invariants.k213;
         let k214: f64 = self.invariants.k214;
         let k215: f64 = self.invariants.k215;
-        let k216_sq_mu0: f64 = self.invariants.k216_sq_mu0;
+        let k216: f64 = self.invariants.k216;
         let k217: f64 = self.invariants.k217;
         let k218: f64 = self.invariants.k218;
         let k219: f64 = self.invariants.k219;
@@ -5087,8 +5122,8 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k225: f64 = self.invariants.k225;
         let k226: f64 = self.invariants.k226;
         let k227: f64 = self.invariants.k227;
-        let k228: f64 = self.invariants.k228;
-        let k229: f64 = self.invariants.k229;
+        let k228_inv_tf: f64 = self.invariants.k228_inv_tf;
+        let k229_inv_iw: f64 = self.invariants.k229_inv_iw;
         let k230: f64 = self.invariants.k230;
         let k231: f64 = self.invariants.k231;
         let k232: f64 = self.invariants.k232;
@@ -5096,7 +5131,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k234: f64 = self.invariants.k234;
         let k235: f64 = self.invariants.k235;
         let k236: f64 = self.invariants.k236;
-        let k237_inv_mu0: f64 = self.invariants.k237_inv_mu0;
+        let k237: f64 = self.invariants.k237;
         let k238: f64 = self.invariants.k238;
         let k239: f64 = self.invariants.k239;
         let k240: f64 = self.invariants.k240;
@@ -5111,6 +5146,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k249: f64 = self.invariants.k249;
         let k250: f64 = self.invariants.k250;
         let k251: f64 = self.invariants.k251;
+        let k252: f64 = self.invariants.k252;
         let k253: f64 = self.invariants.k253;
         let k254: f64 = self.invariants.k254;
         let k255: f64 = self.invariants.k255;
@@ -5125,9 +5161,21 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k264: f64 = self.invariants.k264;
         let k265: f64 = self.invariants.k265;
         let k266: f64 = self.invariants.k266;
-        let k267_inv_spin_guard: f64 = self.invariants.k267_inv_spin_guard;
+        let k267: f64 = self.invariants.k267;
         let k268: f64 = self.invariants.k268;
         let k269: f64 = self.invariants.k269;
+        let k270: f64 = self.invariants.k270;
+        let k271: f64 = self.invariants.k271;
+        let k272: f64 = self.invariants.k272;
+        let k273: f64 = self.invariants.k273;
+        let k274: f64 = self.invariants.k274;
+        let k275: f64 = self.invariants.k275;
+        let k276: f64 = self.invariants.k276;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
+        let k279: f64 = self.invariants.k279;
+        let k280_inv_spin_guard: f64 = self.invariants.k280_inv_spin_guard;
+        let k281: f64 = self.invariants.k281;
         let zs: f64 = x[0];
         let theta: f64 = x[1];
         let phi: f64 = x[2];
@@ -5192,3339 +5240,2473 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t27: f64 = csf * t17;
         let t28: f64 = csr * t19;
         let t29: f64 = csr * t21;
-        let t30: f64 = -(ksf * theta);
-        let t31: f64 = -(csf * theta_dot);
-        let t32: f64 = ksr * theta;
-        let t33: f64 = csr * theta_dot;
+        let t30: f64 = -(csf * theta_dot);
+        let t31: f64 = -(ksf * theta);
+        let t32: f64 = csr * theta_dot;
+        let t33: f64 = ksr * theta;
         let t34: f64 = (-2.0) * zs;
         let t35: f64 = -(a * theta);
         let t36: f64 = b * theta;
         let t37: f64 = (-2.0) * zs_dot;
         let t38: f64 = -(a * theta_dot);
         let t39: f64 = b * theta_dot;
-        let t40_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t41_cos: f64 = ::vehicle::math::cos(t40_delta);
-        let t42_sin: f64 = ::vehicle::math::sin(t40_delta);
-        let t43: f64 = vx + (r * k2_y_fr);
-        let t44: f64 = t41_cos * t43;
-        let t45: f64 = t3 * t42_sin;
-        let t46_vwx_fl: f64 = t44 + t45;
-        let t47: f64 = vx + (r * k1_y_fl);
-        let t48: f64 = t41_cos * t47;
-        let t49_vwx_fr: f64 = t45 + t48;
-        let t50: f64 = r * k3_y_rl;
-        let t51: f64 = r * k4_y_rr;
-        let t52_vwx_rl: f64 = vx + t51;
-        let t53_vwx_rr: f64 = vx + t50;
-        let t54: f64 = -(t3 * t41_cos);
-        let t55: f64 = (t42_sin * t43) + t54;
-        let t56_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t46_vwx_fl * t46_vwx_fl) + k6_sq_speed_guard);
-        let t57: f64 = t44 - (re * omega_fl) + t45;
-        let t58: f64 = t56_rsqrt * t57;
-        let t59_slip_fl: f64 = ::vehicle::math::min(slip_max, t58);
-        let t60_sqrt: f64 = ::vehicle::math::sqrt(
+        let t40_cube: f64 = t8 * t8 * t8;
+        let t41_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t42_cos: f64 = ::vehicle::math::cos(t41_delta);
+        let t43_sin: f64 = ::vehicle::math::sin(t41_delta);
+        let t44: f64 = vx + (r * k2_y_fr);
+        let t45: f64 = t42_cos * t44;
+        let t46: f64 = t3 * t43_sin;
+        let t47_vwx_fl: f64 = t45 + t46;
+        let t48: f64 = t3 * t42_cos;
+        let t49: f64 = t43_sin * t44;
+        let t50: f64 = vx + (r * k1_y_fl);
+        let t51: f64 = t42_cos * t50;
+        let t52_vwx_fr: f64 = t46 + t51;
+        let t53: f64 = t43_sin * t50;
+        let t54: f64 = r * k3_y_rl;
+        let t55: f64 = r * k4_y_rr;
+        let t56_vwx_rl: f64 = vx + t55;
+        let t57_vwx_rr: f64 = vx + t54;
+        let t58_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t47_vwx_fl * t47_vwx_fl) + k6_sq_speed_guard);
+        let t59: f64 = t45 - (re * omega_fl) + t46;
+        let t60: f64 = t58_rsqrt * t59;
+        let t61_slip_fl: f64 = ::vehicle::math::min(slip_max, t60);
+        let t62_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t4_sq_omega_fl * k7_sq_re),
         );
-        let t61_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t60_sqrt));
-        let t63_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
-        let t64_sqrt: f64 = ::vehicle::math::sqrt(
-            (t63_fz_raw_fl * t63_fz_raw_fl) + k10_sq_force_guard,
+        let t63_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t62_sqrt));
+        let t64_slip_theory_fl: f64 = t59 * t63_inv;
+        let t65_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
+        let t66_sqrt: f64 = ::vehicle::math::sqrt(
+            (t65_fz_raw_fl * t65_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t65: f64 = t5 * k11;
-        let t66: f64 = 0.5 * t64_sqrt;
-        let t67_fz_fl: f64 = t65 + t66 + k12;
-        let t69: f64 = calspan_a1 * t67_fz_fl;
-        let t70_sq: f64 = t67_fz_fl * t67_fz_fl;
-        let t71: f64 = -(t70_sq * k13);
-        let t72_cornering_stiffness: f64 = calspan_a0 + t69 + t71;
-        let t73_sq: f64 = t55 * t55;
-        let t74_inv: f64 = t56_rsqrt * t56_rsqrt;
-        let t75_sq: f64 = t72_cornering_stiffness * t72_cornering_stiffness;
-        let t77_inv: f64 = t61_inv * t61_inv;
-        let t79: f64 = t73_sq * t74_inv;
-        let t80_sq: f64 = t59_slip_fl * t59_slip_fl;
-        let t88: f64 = (t42_sin * t47) + t54;
-        let t89_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t49_vwx_fr * t49_vwx_fr));
-        let t90: f64 = t45 - (re * omega_fr) + t48;
-        let t91: f64 = t89_rsqrt * t90;
-        let t92_slip_fr: f64 = ::vehicle::math::min(slip_max, t91);
-        let t93_sqrt: f64 = ::vehicle::math::sqrt(
+        let t67: f64 = t5 * k11;
+        let t68: f64 = 0.5 * t66_sqrt;
+        let t69_fz_fl: f64 = t67 + t68 + k12;
+        let t70_c_slip: f64 = calspan_cs_fz * t69_fz_fl;
+        let t71: f64 = calspan_a1 * t69_fz_fl;
+        let t72_sq: f64 = t69_fz_fl * t69_fz_fl;
+        let t73: f64 = -(t72_sq * k13);
+        let t74_cornering_stiffness: f64 = calspan_a0 + t71 + t73;
+        let t75_inv: f64 = t58_rsqrt * t58_rsqrt;
+        let t76_sq: f64 = t74_cornering_stiffness * t74_cornering_stiffness;
+        let t77_sq: f64 = t59 * t59;
+        let t78_inv: f64 = t63_inv * t63_inv;
+        let t79_inv: f64 = 1.0 / t69_fz_fl;
+        let t80_sq: f64 = t61_slip_fl * t61_slip_fl;
+        let t81_inv: f64 = t79_inv * t79_inv * t79_inv;
+        let t82_inv: f64 = t79_inv * t79_inv;
+        let t83: f64 = 1.0 + t64_slip_theory_fl;
+        let t84_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t52_vwx_fr * t52_vwx_fr));
+        let t85: f64 = t46 - (re * omega_fr) + t51;
+        let t86: f64 = t84_rsqrt * t85;
+        let t87_slip_fr: f64 = ::vehicle::math::min(slip_max, t86);
+        let t88_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t6_sq_omega_fr * k7_sq_re),
         );
-        let t94_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t93_sqrt));
-        let t96_fz_raw_fr: f64 = (kt * t7) + k9_fz0_fl;
-        let t97_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t96_fz_raw_fr * t96_fz_raw_fr),
+        let t89_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t88_sqrt));
+        let t90_slip_theory_fr: f64 = t85 * t89_inv;
+        let t91_fz_raw_fr: f64 = (kt * t7) + k9_fz0_fl;
+        let t92_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t91_fz_raw_fr * t91_fz_raw_fr),
         );
-        let t98: f64 = t7 * k11;
-        let t99: f64 = 0.5 * t97_sqrt;
-        let t100_fz_fr: f64 = k12 + t98 + t99;
-        let t102: f64 = calspan_a1 * t100_fz_fr;
-        let t103_sq: f64 = t100_fz_fr * t100_fz_fr;
-        let t104: f64 = -(k13 * t103_sq);
-        let t105_cornering_stiffness: f64 = calspan_a0 + t102 + t104;
-        let t106_sq: f64 = t88 * t88;
-        let t107_inv: f64 = t89_rsqrt * t89_rsqrt;
-        let t108_sq: f64 = t105_cornering_stiffness * t105_cornering_stiffness;
-        let t110_inv: f64 = t94_inv * t94_inv;
-        let t112: f64 = t106_sq * t107_inv;
-        let t113_sq: f64 = t92_slip_fr * t92_slip_fr;
-        let t121_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t52_vwx_rl * t52_vwx_rl));
-        let t122: f64 = vx - (re * omega_rl) + t51;
-        let t123: f64 = t121_rsqrt * t122;
-        let t124_slip_rl: f64 = ::vehicle::math::min(slip_max, t123);
-        let t125_sqrt: f64 = ::vehicle::math::sqrt(
+        let t93: f64 = t7 * k11;
+        let t94: f64 = 0.5 * t92_sqrt;
+        let t95_fz_fr: f64 = k12 + t93 + t94;
+        let t96_c_slip: f64 = calspan_cs_fz * t95_fz_fr;
+        let t97: f64 = calspan_a1 * t95_fz_fr;
+        let t98_sq: f64 = t95_fz_fr * t95_fz_fr;
+        let t99: f64 = -(k13 * t98_sq);
+        let t100_cornering_stiffness: f64 = calspan_a0 + t97 + t99;
+        let t101_inv: f64 = t84_rsqrt * t84_rsqrt;
+        let t102_sq: f64 = t100_cornering_stiffness * t100_cornering_stiffness;
+        let t103_sq: f64 = t85 * t85;
+        let t104_inv: f64 = t89_inv * t89_inv;
+        let t105_inv: f64 = 1.0 / t95_fz_fr;
+        let t106_sq: f64 = t87_slip_fr * t87_slip_fr;
+        let t107_inv: f64 = t105_inv * t105_inv * t105_inv;
+        let t108_inv: f64 = t105_inv * t105_inv;
+        let t109: f64 = 1.0 + t90_slip_theory_fr;
+        let t110_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t56_vwx_rl * t56_vwx_rl));
+        let t111: f64 = vx - (re * omega_rl) + t55;
+        let t112: f64 = t110_rsqrt * t111;
+        let t113_slip_rl: f64 = ::vehicle::math::min(slip_max, t112);
+        let t114_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t9_sq_omega_rl * k7_sq_re),
         );
-        let t126_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t125_sqrt));
-        let t128_fz_raw_rl: f64 = (kt * t10) + k20_fz0_rl;
-        let t129_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t128_fz_raw_rl * t128_fz_raw_rl),
+        let t115_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t114_sqrt));
+        let t116_slip_theory_rl: f64 = t111 * t115_inv;
+        let t117_fz_raw_rl: f64 = (kt * t10) + k20_fz0_rl;
+        let t118_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t117_fz_raw_rl * t117_fz_raw_rl),
         );
-        let t130: f64 = t10 * k11;
-        let t131: f64 = 0.5 * t129_sqrt;
-        let t132_fz_rl: f64 = t130 + t131 + k21;
-        let t133_c_slip: f64 = calspan_cs_fz * t132_fz_rl;
-        let t134: f64 = calspan_a1 * t132_fz_rl;
-        let t135_sq: f64 = t132_fz_rl * t132_fz_rl;
-        let t136: f64 = -(k13 * t135_sq);
-        let t137_cornering_stiffness: f64 = calspan_a0 + t134 + t136;
-        let t138_inv: f64 = t121_rsqrt * t121_rsqrt;
-        let t139_sq: f64 = t137_cornering_stiffness * t137_cornering_stiffness;
-        let t141_inv: f64 = t126_inv * t126_inv;
-        let t143: f64 = t11_sq * t138_inv;
-        let t144_sq: f64 = t124_slip_rl * t124_slip_rl;
-        let t152_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t53_vwx_rr * t53_vwx_rr));
-        let t153: f64 = vx - (re * omega_rr) + t50;
-        let t154: f64 = t152_rsqrt * t153;
-        let t155_slip_rr: f64 = ::vehicle::math::min(slip_max, t154);
-        let t156_sqrt: f64 = ::vehicle::math::sqrt(
+        let t119: f64 = t10 * k11;
+        let t120: f64 = 0.5 * t118_sqrt;
+        let t121_fz_rl: f64 = t119 + t120 + k21;
+        let t122_c_slip: f64 = calspan_cs_fz * t121_fz_rl;
+        let t123: f64 = calspan_a1 * t121_fz_rl;
+        let t124_sq: f64 = t121_fz_rl * t121_fz_rl;
+        let t125: f64 = -(k13 * t124_sq);
+        let t126_cornering_stiffness: f64 = calspan_a0 + t123 + t125;
+        let t127_inv: f64 = t110_rsqrt * t110_rsqrt;
+        let t128_sq: f64 = t126_cornering_stiffness * t126_cornering_stiffness;
+        let t129_sq: f64 = t111 * t111;
+        let t130_inv: f64 = t115_inv * t115_inv;
+        let t131_inv: f64 = 1.0 / t121_fz_rl;
+        let t132: f64 = t11_sq * t127_inv;
+        let t133_sq: f64 = t113_slip_rl * t113_slip_rl;
+        let t134: f64 = t132 + t133_sq;
+        let t135_inv: f64 = 1.0 / (1.0 + t132);
+        let t136_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t134 * t135_inv));
+        let t137: f64 = 1.0 - (calspan_kmu * t136_total_slip);
+        let t138_inv: f64 = t131_inv * t131_inv * t131_inv;
+        let t139_inv: f64 = t131_inv * t131_inv;
+        let t140: f64 = 1.0 + t116_slip_theory_rl;
+        let t141_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t57_vwx_rr * t57_vwx_rr));
+        let t142: f64 = vx - (re * omega_rr) + t54;
+        let t143: f64 = t141_rsqrt * t142;
+        let t144_slip_rr: f64 = ::vehicle::math::min(slip_max, t143);
+        let t145_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t12_sq_omega_rr * k7_sq_re),
         );
-        let t157_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t156_sqrt));
-        let t159_fz_raw_rr: f64 = (kt * t13) + k20_fz0_rl;
-        let t160_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t159_fz_raw_rr * t159_fz_raw_rr),
+        let t146_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t145_sqrt));
+        let t147_slip_theory_rr: f64 = t142 * t146_inv;
+        let t148_fz_raw_rr: f64 = (kt * t13) + k20_fz0_rl;
+        let t149_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t148_fz_raw_rr * t148_fz_raw_rr),
         );
-        let t161: f64 = t13 * k11;
-        let t162: f64 = 0.5 * t160_sqrt;
-        let t163_fz_rr: f64 = k21 + t161 + t162;
-        let t164_c_slip: f64 = calspan_cs_fz * t163_fz_rr;
-        let t165: f64 = calspan_a1 * t163_fz_rr;
-        let t166_sq: f64 = t163_fz_rr * t163_fz_rr;
-        let t167: f64 = -(k13 * t166_sq);
-        let t168_cornering_stiffness: f64 = calspan_a0 + t165 + t167;
-        let t169_inv: f64 = t152_rsqrt * t152_rsqrt;
-        let t170_sq: f64 = t168_cornering_stiffness * t168_cornering_stiffness;
-        let t172_inv: f64 = t157_inv * t157_inv;
-        let t174: f64 = t11_sq * t169_inv;
-        let t175_sq: f64 = t155_slip_rr * t155_slip_rr;
-        let t183_tanh: f64 = ::vehicle::math::tanh(omega_fl * k22_inv_spin_guard);
-        let t184_tanh: f64 = ::vehicle::math::tanh(omega_fr * k22_inv_spin_guard);
-        let t185_tanh: f64 = ::vehicle::math::tanh(omega_rl * k22_inv_spin_guard);
-        let t186_tanh: f64 = ::vehicle::math::tanh(omega_rr * k22_inv_spin_guard);
-        let t187_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
-        let t188: f64 = a * t42_sin;
-        let t189: f64 = (t41_cos * k2_y_fr) + t188;
-        let t190: f64 = a * t41_cos;
-        let t191: f64 = (t42_sin * k1_y_fl) + t190;
-        let t192: f64 = t188 + (t41_cos * k1_y_fl);
-        let t193: f64 = t190 + (t42_sin * k2_y_fr);
-        let t194: f64 = t0 * k43;
-        let t195: f64 = -(theta * k26);
-        let t196: f64 = -(theta_dot * k28);
-        let t197: f64 = theta * k27;
-        let t198: f64 = theta_dot * k29;
-        let t199_rsqrt: f64 = 1.0 / t64_sqrt;
-        let t200_rsqrt: f64 = 1.0 / t97_sqrt;
-        let t201_rsqrt: f64 = 1.0 / t129_sqrt;
-        let t202_rsqrt: f64 = 1.0 / t160_sqrt;
-        let t203_rsqrt: f64 = 1.0 / t60_sqrt;
-        let t206_cube: f64 = t67_fz_fl * t67_fz_fl * t67_fz_fl;
-        let t207_rsqrt: f64 = 1.0 / t93_sqrt;
-        let t210_cube: f64 = t100_fz_fr * t100_fz_fr * t100_fz_fr;
-        let t211_rsqrt: f64 = 1.0 / t125_sqrt;
-        let t214_cube: f64 = t132_fz_rl * t132_fz_rl * t132_fz_rl;
-        let t215_rsqrt: f64 = 1.0 / t156_sqrt;
-        let t218_cube: f64 = t163_fz_rr * t163_fz_rr * t163_fz_rr;
-        let t219_pow: f64 = t56_rsqrt * t56_rsqrt * t56_rsqrt;
-        let t220_pow: f64 = t89_rsqrt * t89_rsqrt * t89_rsqrt;
-        let t221_pow: f64 = t121_rsqrt * t121_rsqrt * t121_rsqrt;
-        let t222_inv: f64 = t138_inv * t138_inv;
-        let t223_pow: f64 = t152_rsqrt * t152_rsqrt * t152_rsqrt;
-        let t224_inv: f64 = t169_inv * t169_inv;
-        let t225: f64 = r * t121_rsqrt;
-        let t226: f64 = r * t152_rsqrt;
-        let t227: f64 = t0 * k195_inv_tf;
-        let t228: f64 = phi * k5_inv_tf;
-        let t230: f64 = (0.5 * omega_fl) + (t4_sq_omega_fl * k8 * t203_rsqrt);
-        let t233: f64 = (0.5 * omega_fr) + (t6_sq_omega_fr * k8 * t207_rsqrt);
-        let (t235_select, t251_select, t985_select, t1517_select) = if slip_max <= t123 {
-            (0.0, 1.0, 0.0, 0.0)
+        let t150: f64 = t13 * k11;
+        let t151: f64 = 0.5 * t149_sqrt;
+        let t152_fz_rr: f64 = k21 + t150 + t151;
+        let t153_c_slip: f64 = calspan_cs_fz * t152_fz_rr;
+        let t154: f64 = calspan_a1 * t152_fz_rr;
+        let t155_sq: f64 = t152_fz_rr * t152_fz_rr;
+        let t156: f64 = -(k13 * t155_sq);
+        let t157_cornering_stiffness: f64 = calspan_a0 + t154 + t156;
+        let t158_inv: f64 = t141_rsqrt * t141_rsqrt;
+        let t159_sq: f64 = t157_cornering_stiffness * t157_cornering_stiffness;
+        let t160_sq: f64 = t142 * t142;
+        let t161_inv: f64 = t146_inv * t146_inv;
+        let t162_inv: f64 = 1.0 / t152_fz_rr;
+        let t163: f64 = t11_sq * t158_inv;
+        let t164_sq: f64 = t144_slip_rr * t144_slip_rr;
+        let t165: f64 = t163 + t164_sq;
+        let t166_inv: f64 = 1.0 / (1.0 + t163);
+        let t167_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t165 * t166_inv));
+        let t168: f64 = 1.0 - (calspan_kmu * t167_total_slip);
+        let t169_inv: f64 = t162_inv * t162_inv * t162_inv;
+        let t170_inv: f64 = t162_inv * t162_inv;
+        let t171: f64 = 1.0 + t147_slip_theory_rr;
+        let t172_tanh: f64 = ::vehicle::math::tanh(omega_fl * k22_inv_spin_guard);
+        let t173_tanh: f64 = ::vehicle::math::tanh(omega_fr * k22_inv_spin_guard);
+        let t174_tanh: f64 = ::vehicle::math::tanh(omega_rl * k22_inv_spin_guard);
+        let t175_tanh: f64 = ::vehicle::math::tanh(omega_rr * k22_inv_spin_guard);
+        let t176_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
+        let t177: f64 = a * t43_sin;
+        let t178: f64 = (t42_cos * k2_y_fr) + t177;
+        let t179: f64 = a * t42_cos;
+        let t180: f64 = (t43_sin * k1_y_fl) + t179;
+        let t181: f64 = t177 + (t42_cos * k1_y_fl);
+        let t182: f64 = t179 + (t43_sin * k2_y_fr);
+        let t183: f64 = t0 * k43;
+        let t184: f64 = -(theta * k26);
+        let t185: f64 = -(theta_dot * k28);
+        let t186: f64 = theta * k27;
+        let t187: f64 = theta_dot * k29;
+        let t188_rsqrt: f64 = 1.0 / t66_sqrt;
+        let t189_rsqrt: f64 = 1.0 / t92_sqrt;
+        let t190_rsqrt: f64 = 1.0 / t118_sqrt;
+        let t191_rsqrt: f64 = 1.0 / t149_sqrt;
+        let t192_rsqrt: f64 = 1.0 / t62_sqrt;
+        let t193_cube: f64 = t61_slip_fl * t61_slip_fl * t61_slip_fl;
+        let t194_cube: f64 = t69_fz_fl * t69_fz_fl * t69_fz_fl;
+        let t195_rsqrt: f64 = 1.0 / t88_sqrt;
+        let t196_cube: f64 = t87_slip_fr * t87_slip_fr * t87_slip_fr;
+        let t197_cube: f64 = t95_fz_fr * t95_fz_fr * t95_fz_fr;
+        let t198_rsqrt: f64 = 1.0 / t114_sqrt;
+        let t199_rsqrt: f64 = 1.0 / t136_total_slip;
+        let t200_cube: f64 = t113_slip_rl * t113_slip_rl * t113_slip_rl;
+        let t201_cube: f64 = t121_fz_rl * t121_fz_rl * t121_fz_rl;
+        let t202_rsqrt: f64 = 1.0 / t145_sqrt;
+        let t203_rsqrt: f64 = 1.0 / t167_total_slip;
+        let t204_cube: f64 = t144_slip_rr * t144_slip_rr * t144_slip_rr;
+        let t205_cube: f64 = t152_fz_rr * t152_fz_rr * t152_fz_rr;
+        let t206_pow: f64 = t58_rsqrt * t58_rsqrt * t58_rsqrt;
+        let t207_inv: f64 = t75_inv * t75_inv;
+        let t208_pow: f64 = t84_rsqrt * t84_rsqrt * t84_rsqrt;
+        let t209_inv: f64 = t101_inv * t101_inv;
+        let t210_pow: f64 = t110_rsqrt * t110_rsqrt * t110_rsqrt;
+        let t211_inv: f64 = t127_inv * t127_inv;
+        let t212_pow: f64 = t141_rsqrt * t141_rsqrt * t141_rsqrt;
+        let t213_inv: f64 = t158_inv * t158_inv;
+        let t214_select: f64 = if slip_max <= t60 { 1.0 } else { 0.0 };
+        let t215_select: f64 = if slip_max <= t60 { 0.0 } else { 1.0 };
+        let t216: f64 = (0.5 * omega_fl) + (t4_sq_omega_fl * k8 * t192_rsqrt);
+        let t217: f64 = t188_rsqrt * k109;
+        let t218: f64 = t72_sq * k110_inv_calspan_a2;
+        let t219: f64 = calspan_a1 + (t69_fz_fl * k64);
+        let t220_select: f64 = if slip_max <= t86 { 1.0 } else { 0.0 };
+        let t221_select: f64 = if slip_max <= t86 { 0.0 } else { 1.0 };
+        let t222: f64 = (0.5 * omega_fr) + (t6_sq_omega_fr * k8 * t195_rsqrt);
+        let t223: f64 = t189_rsqrt * k109;
+        let t224: f64 = t98_sq * k110_inv_calspan_a2;
+        let t225: f64 = calspan_a1 + (t95_fz_fr * k64);
+        let t226_select: f64 = if slip_max <= t112 { 1.0 } else { 0.0 };
+        let t227_select: f64 = if slip_max <= t112 { 0.0 } else { 1.0 };
+        let t228: f64 = (0.5 * omega_rl) + (t9_sq_omega_rl * k8 * t198_rsqrt);
+        let t229: f64 = t190_rsqrt * k109;
+        let t230: f64 = t124_sq * k110_inv_calspan_a2;
+        let t231: f64 = calspan_a1 + (t121_fz_rl * k64);
+        let t232: f64 = t135_inv * t199_rsqrt;
+        let t233: f64 = t121_fz_rl * t136_total_slip;
+        let t234_select: f64 = if slip_max <= t143 { 1.0 } else { 0.0 };
+        let t235_select: f64 = if slip_max <= t143 { 0.0 } else { 1.0 };
+        let t236: f64 = (0.5 * omega_rr) + (t12_sq_omega_rr * k8 * t202_rsqrt);
+        let t237: f64 = t191_rsqrt * k109;
+        let t238: f64 = t155_sq * k110_inv_calspan_a2;
+        let t239: f64 = calspan_a1 + (t152_fz_rr * k64);
+        let t240: f64 = t166_inv * t203_rsqrt;
+        let t241: f64 = t152_fz_rr * t167_total_slip;
+        let t242: f64 = phi * k5_inv_tf;
+        let t243: f64 = t0 * k228_inv_tf;
+        let t244: f64 = omega_rr * t146_inv;
+        let t245: f64 = omega_rl * t115_inv;
+        let t246: f64 = t72_sq * k14_sq_calspan_cs_fz;
+        let t247: f64 = calspan_a0 + t71 + t73 - t70_c_slip;
+        let t248: f64 = mu0 * t69_fz_fl;
+        let t249_inv: f64 = 1.0 / (2.0 + (2.0 * t64_slip_theory_fl));
+        let t250: f64 = k14_sq_calspan_cs_fz * t98_sq;
+        let t251: f64 = calspan_a0 + t97 + t99 - t96_c_slip;
+        let t252: f64 = mu0 * t95_fz_fr;
+        let t253_inv: f64 = 1.0 / (2.0 + (2.0 * t90_slip_theory_fr));
+        let t254: f64 = calspan_a0 + t123 + t125 - t122_c_slip;
+        let t255_c_slip_mod: f64 = t122_c_slip + (t136_total_slip * t254);
+        let t256_sq: f64 = t255_c_slip_mod * t255_c_slip_mod;
+        let t257: f64 = mu0 * t121_fz_rl;
+        let t258_inv: f64 = 1.0 / (2.0 + (2.0 * t116_slip_theory_rl));
+        let t259: f64 = t8 * t110_rsqrt;
+        let t260: f64 = t126_cornering_stiffness * t259;
+        let t261: f64 = calspan_a0 + t154 + t156 - t153_c_slip;
+        let t262_c_slip_mod: f64 = t153_c_slip + (t167_total_slip * t261);
+        let t263_sq: f64 = t262_c_slip_mod * t262_c_slip_mod;
+        let t264: f64 = mu0 * t152_fz_rr;
+        let t265_inv: f64 = 1.0 / (2.0 + (2.0 * t147_slip_theory_rr));
+        let t266: f64 = t8 * t141_rsqrt;
+        let t267: f64 = t157_cornering_stiffness * t266;
+        let t268: f64 = t1 * k48;
+        let t269: f64 = t1 * k49;
+        let t270: f64 = t103_sq * t104_inv;
+        let t271: f64 = t127_inv * t128_sq;
+        let t272: f64 = t11_sq * t271;
+        let t273_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t272 + (t133_sq * t256_sq));
+        let t274: f64 = t158_inv * t159_sq;
+        let t275: f64 = t11_sq * t274;
+        let t276_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t275 + (t164_sq * t263_sq));
+        let t277_pow: f64 = t273_rsqrt * t273_rsqrt * t273_rsqrt;
+        let t278_pow: f64 = t276_rsqrt * t276_rsqrt * t276_rsqrt;
+        let t279: f64 = t59 * t78_inv;
+        let t280_inv: f64 = t249_inv * t249_inv;
+        let t281: f64 = t85 * t104_inv;
+        let t282_inv: f64 = t253_inv * t253_inv;
+        let t283: f64 = t111 * t130_inv;
+        let t284: f64 = t124_sq * t283;
+        let t285_inv: f64 = t258_inv * t258_inv;
+        let t286: f64 = t142 * t161_inv;
+        let t287: f64 = t155_sq * t286;
+        let t288_inv: f64 = t265_inv * t265_inv;
+        let t289: f64 = t47_vwx_fl * t206_pow;
+        let t290: f64 = t52_vwx_fr * t208_pow;
+        let t291: f64 = 2.0 * t2;
+        let t292: f64 = (-2.0) * t1;
+        let t293_vwy_fl: f64 = t48 - t49;
+        let t294_vwy_fr: f64 = t48 - t53;
+        let t295: f64 = t49 - t48;
+        let t296_sq: f64 = t295 * t295;
+        let t297: f64 = t75_inv * t296_sq;
+        let t298: f64 = t76_sq * t297;
+        let t299: f64 = t77_sq * t78_inv;
+        let t300: f64 = k10_sq_force_guard + t298 + (t246 * t299);
+        let t301_sqrt: f64 = ::vehicle::math::sqrt(t300);
+        let t302: f64 = t297 + t80_sq;
+        let t303_inv: f64 = 1.0 / (1.0 + t297);
+        let t304_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t302 * t303_inv));
+        let t305_c_slip_mod: f64 = t70_c_slip + (t247 * t304_total_slip);
+        let t306: f64 = 1.0 - (calspan_kmu * t304_total_slip);
+        let t307_pow: f64 = t300 * t301_sqrt;
+        let t308: f64 = t81_inv * t307_pow;
+        let t309: f64 = k15 * t308;
+        let t310: f64 = t82_inv * t300;
+        let t311: f64 = t79_inv * t301_sqrt;
+        let t312: f64 = t309 + (k16 * t310) + (k17_inv_mu0 * t311);
+        let t313_inv: f64 = 1.0 / (1.0 + t309 + (k18 * t310) + (k19 * t311));
+        let t314_sq: f64 = t305_c_slip_mod * t305_c_slip_mod;
+        let t315_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t298 + (t80_sq * t314_sq));
+        let t316: f64 = t69_fz_fl * t313_inv;
+        let t317: f64 = mu0 * t316;
+        let t318: f64 = t306 * t312;
+        let t319: f64 = t61_slip_fl * t315_rsqrt;
+        let t320: f64 = t305_c_slip_mod * t319;
+        let t321: f64 = t318 * t320;
+        let t322_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t298 + (t80_sq * t246));
+        let t323: f64 = t249_inv * t322_rsqrt;
+        let t324_lambda: f64 = t248 * t323;
+        let t325: f64 = 2.0 - t324_lambda;
+        let t326_dugoff_saturation: f64 = if t324_lambda < 1.0 {
+            t324_lambda * t325
         } else {
-            let t406: f64 = t122 * t221_pow;
-            (
-                -(omega_rl * t121_rsqrt),
-                0.0,
-                (0.5 * r * t52_vwx_rl * t406) - (0.5 * t225),
-                -(speed_guard * t406),
-            )
+            1.0
         };
-        let t236: f64 = (0.5 * omega_rl) + (t9_sq_omega_rl * k8 * t211_rsqrt);
-        let (t238_select, t252_select, t1005_select, t1531_select) = if slip_max <= t154
-        {
-            (0.0, 1.0, 0.0, 0.0)
+        let t327: f64 = t64_slip_theory_fl * t326_dugoff_saturation;
+        let t328_fx_fl: f64 = if tire_law < 0.5 {
+            -(t317 * t321)
         } else {
-            let t408: f64 = t153 * t223_pow;
-            (
-                -(omega_rr * t152_rsqrt),
-                0.0,
-                (0.5 * t226) - (0.5 * r * t53_vwx_rr * t408),
-                -(speed_guard * t408),
-            )
+            -(t70_c_slip * t327)
         };
-        let t239: f64 = (0.5 * omega_rr) + (t12_sq_omega_rr * k8 * t215_rsqrt);
-        let t241: f64 = t65 + t66 + k12 - (t70_sq * k212_inv_calspan_a2);
-        let t242: f64 = k12 + t98 + t99 - (t103_sq * k212_inv_calspan_a2);
-        let t243: f64 = t130 + t131 + k21 - (t135_sq * k212_inv_calspan_a2);
-        let t244: f64 = k21 + t161 + t162 - (t166_sq * k212_inv_calspan_a2);
-        let t253: f64 = t199_rsqrt * k254;
-        let t254: f64 = -(t67_fz_fl * t199_rsqrt * k255);
-        let t255: f64 = t253 + t254;
-        let t256: f64 = t199_rsqrt * k258;
-        let t258: f64 = t200_rsqrt * k254;
-        let t259: f64 = -(t100_fz_fr * t200_rsqrt * k255);
-        let t260: f64 = t258 + t259;
-        let t261: f64 = t200_rsqrt * k258;
-        let t263: f64 = t201_rsqrt * k254;
-        let t264: f64 = -(t132_fz_rl * t201_rsqrt * k255);
-        let t265: f64 = t263 + t264;
-        let t266: f64 = t201_rsqrt * k258;
-        let t268: f64 = t202_rsqrt * k254;
-        let t269: f64 = -(t163_fz_rr * t202_rsqrt * k255);
-        let t270: f64 = t268 + t269;
-        let t271: f64 = t202_rsqrt * k258;
-        let t273: f64 = t75_sq * t79;
-        let t274: f64 = t70_sq * k14_sq_calspan_cs_fz;
-        let t282: f64 = t55 * t56_rsqrt;
-        let t283: f64 = t72_cornering_stiffness * t282;
-        let t284: f64 = t108_sq * t112;
-        let t285: f64 = k14_sq_calspan_cs_fz * t103_sq;
-        let t293: f64 = t88 * t89_rsqrt;
-        let t294: f64 = t105_cornering_stiffness * t293;
-        let t295: f64 = t139_sq * t143;
-        let t296: f64 = k14_sq_calspan_cs_fz * t135_sq;
-        let t304: f64 = t8 * t121_rsqrt;
-        let t305: f64 = t137_cornering_stiffness * t304;
-        let t306: f64 = t170_sq * t174;
-        let t307: f64 = k14_sq_calspan_cs_fz * t166_sq;
-        let t315: f64 = t8 * t152_rsqrt;
-        let t316: f64 = t168_cornering_stiffness * t315;
-        let t317: f64 = t1 * k48;
-        let t318: f64 = t1 * k49;
-        let t319: f64 = t14 + t16;
-        let t320: f64 = t18 + t20;
-        let t321: f64 = t15 + t17;
-        let t322: f64 = t19 + t21;
-        let t349: f64 = t55 * t72_cornering_stiffness;
-        let t363: f64 = t88 * t105_cornering_stiffness;
-        let t371: f64 = t57 * t77_inv;
-        let t375: f64 = t90 * t110_inv;
-        let t379: f64 = t122 * t141_inv;
-        let t382: f64 = t153 * t172_inv;
-        let t385: f64 = t46_vwx_fl * t219_pow;
-        let t387: f64 = t55 * t74_inv;
-        let t388: f64 = t75_sq * t387;
-        let t389: f64 = t70_sq * k65;
-        let t394: f64 = t49_vwx_fr * t220_pow;
-        let t396: f64 = t88 * t107_inv;
-        let t397: f64 = t108_sq * t396;
-        let t398: f64 = t103_sq * k65;
-        let t411: f64 = t56_rsqrt * t72_cornering_stiffness;
-        let t412: f64 = t349 * t385;
-        let t413: f64 = t89_rsqrt * t105_cornering_stiffness;
-        let t414: f64 = t363 * t394;
-        let t431: f64 = t73_sq * (t74_inv * t74_inv);
-        let t432: f64 = t106_sq * (t107_inv * t107_inv);
-        let t439: f64 = 2.0 * t2;
-        let t440: f64 = (-2.0) * t1;
-        let t512: f64 = t183_tanh * k23;
-        let t513: f64 = k23 * t184_tanh;
-        let t514: f64 = k23 * t185_tanh;
-        let t515: f64 = k23 * t186_tanh;
-        let t516: f64 = vx * t187_sqrt;
-        let t535: f64 = t1 * k112;
-        let t537: f64 = t1 * k114;
-        let t539: f64 = t63_fz_raw_fl * t199_rsqrt;
-        let t540: f64 = k116 + (k116 * t539);
-        let t542: f64 = calspan_a1 * t540;
-        let t543: f64 = t67_fz_fl * k64;
-        let t544: f64 = t540 * t543;
-        let t545: f64 = t542 + t544;
-        let t546: f64 = t72_cornering_stiffness * t79;
-        let t547: f64 = 2.0 * t545 * t546;
-        let t548: f64 = t67_fz_fl * t77_inv;
-        let t586: f64 = t96_fz_raw_fr * t200_rsqrt;
-        let t587: f64 = k116 + (k116 * t586);
-        let t589: f64 = calspan_a1 * t587;
-        let t590: f64 = t100_fz_fr * k64;
-        let t591: f64 = t587 * t590;
-        let t592: f64 = t589 + t591;
-        let t593: f64 = t105_cornering_stiffness * t112;
-        let t594: f64 = 2.0 * t592 * t593;
-        let t595: f64 = t100_fz_fr * t110_inv;
-        let t626: f64 = t128_fz_raw_rl * t201_rsqrt;
-        let t627: f64 = k117 + (k117 * t626);
-        let t629: f64 = calspan_a1 * t627;
-        let t630: f64 = t132_fz_rl * k64;
-        let t631: f64 = t627 * t630;
-        let t632: f64 = t629 + t631;
-        let t633: f64 = t137_cornering_stiffness * t143;
-        let t634: f64 = 2.0 * t632 * t633;
-        let t635: f64 = t132_fz_rl * t141_inv;
-        let t670: f64 = t159_fz_raw_rr * t202_rsqrt;
-        let t671: f64 = k117 + (k117 * t670);
-        let t673: f64 = calspan_a1 * t671;
-        let t674: f64 = t163_fz_rr * k64;
-        let t675: f64 = t671 * t674;
-        let t676: f64 = t673 + t675;
-        let t677: f64 = t168_cornering_stiffness * t174;
-        let t678: f64 = 2.0 * t676 * t677;
-        let t679: f64 = t163_fz_rr * t172_inv;
-        let t744: f64 = k119 + (k119 * t539);
-        let t746: f64 = calspan_a1 * t744;
-        let t747: f64 = t543 * t744;
-        let t748: f64 = t746 + t747;
-        let t749: f64 = 2.0 * t546 * t748;
-        let t757: f64 = k119 + (k119 * t586);
-        let t759: f64 = calspan_a1 * t757;
-        let t760: f64 = t590 * t757;
-        let t761: f64 = t759 + t760;
-        let t762: f64 = 2.0 * t593 * t761;
-        let t772: f64 = k119 + (k119 * t626);
-        let t774: f64 = calspan_a1 * t772;
-        let t775: f64 = t630 * t772;
-        let t776: f64 = t774 + t775;
-        let t777: f64 = 2.0 * t633 * t776;
-        let t785: f64 = k119 + (k119 * t670);
-        let t787: f64 = calspan_a1 * t785;
-        let t788: f64 = t674 * t785;
-        let t789: f64 = t787 + t788;
-        let t790: f64 = 2.0 * t677 * t789;
-        let t798: f64 = t1 * k131;
-        let t800: f64 = t1 * k133;
-        let t801: f64 = t1 * k134;
-        let t802: f64 = r * t42_sin;
-        let t803: f64 = k138 - (k137 * t539);
-        let t805: f64 = calspan_a1 * t803;
-        let t806: f64 = t543 * t803;
-        let t807: f64 = t805 + t806;
-        let t808: f64 = r * t41_cos;
-        let t809: f64 = (-2.0) * t388 * t808;
-        let t810: f64 = t46_vwx_fl * t431;
-        let t811: f64 = t75_sq * t810;
-        let t812: f64 = (-2.0) * t802 * t811;
-        let t813: f64 = 2.0 * t546 * t807;
-        let t830: f64 = k138 - (k137 * t586);
-        let t832: f64 = calspan_a1 * t830;
-        let t833: f64 = t590 * t830;
-        let t834: f64 = t832 + t833;
-        let t835: f64 = (-2.0) * t397 * t808;
-        let t836: f64 = t49_vwx_fr * t432;
-        let t837: f64 = t108_sq * t836;
-        let t838: f64 = (-2.0) * t802 * t837;
-        let t839: f64 = 2.0 * t593 * t834;
-        let t852: f64 = (0.5 * k139 * t626) + k140;
-        let t854: f64 = calspan_a1 * t852;
-        let t855: f64 = t630 * t852;
-        let t856: f64 = t854 + t855;
-        let t857: f64 = 2.0 * t633 * t856;
-        let t865: f64 = k140 + (0.5 * k139 * t670);
-        let t867: f64 = calspan_a1 * t865;
-        let t868: f64 = t674 * t865;
-        let t869: f64 = t867 + t868;
-        let t870: f64 = 2.0 * t677 * t869;
-        let t890: f64 = t1 * k148;
-        let t892: f64 = (0.5 * k152 * t539) + k153;
-        let t894: f64 = calspan_a1 * t892;
-        let t895: f64 = t543 * t892;
-        let t896: f64 = t894 + t895;
-        let t897: f64 = 2.0 * t546 * t896;
-        let t905: f64 = k153 + (0.5 * k152 * t586);
-        let t907: f64 = calspan_a1 * t905;
-        let t908: f64 = t590 * t905;
-        let t909: f64 = t907 + t908;
-        let t910: f64 = 2.0 * t593 * t909;
-        let t918: f64 = k155 - (k154 * t626);
-        let t920: f64 = calspan_a1 * t918;
-        let t921: f64 = t630 * t918;
-        let t922: f64 = t920 + t921;
-        let t923: f64 = r * t8;
-        let t924: f64 = t138_inv * t923;
-        let t925: f64 = 2.0 * t139_sq * t924;
-        let t926: f64 = 2.0 * t633 * t922;
-        let t936: f64 = k155 - (k154 * t670);
-        let t938: f64 = calspan_a1 * t936;
-        let t939: f64 = t674 * t936;
-        let t940: f64 = t938 + t939;
-        let t941: f64 = t169_inv * t923;
-        let t942: f64 = 2.0 * t170_sq * t941;
-        let t943: f64 = 2.0 * t677 * t940;
-        let t953: f64 = t137_cornering_stiffness * t225;
-        let t956: f64 = t168_cornering_stiffness * t226;
-        let t959: f64 = t1 * k164;
-        let t961: f64 = -(t388 * t802);
-        let t962: f64 = t808 * t811;
-        let t972: f64 = t397 * t802;
-        let t973: f64 = -(t808 * t837);
-        let t983: f64 = t1 * k176;
-        let t986: f64 = r * t11_sq;
-        let t987: f64 = t986 * (t52_vwx_rl * t222_inv);
-        let t988: f64 = t139_sq * t987;
-        let t1006: f64 = t986 * (t53_vwx_rr * t224_inv);
-        let t1007: f64 = -(t170_sq * t1006);
-        let t1023: f64 = t52_vwx_rl * t923;
-        let t1024: f64 = t137_cornering_stiffness * t221_pow;
-        let t1028: f64 = t168_cornering_stiffness * t223_pow;
-        let t1029: f64 = t53_vwx_rr * t923;
-        let t1032: f64 = t1 * k183;
-        let t1034: f64 = t1 * k188;
-        let t1036: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t5 * t539);
-        let t1038: f64 = calspan_a1 * t1036;
-        let t1039: f64 = t543 * t1036;
-        let t1040: f64 = t1038 + t1039;
-        let t1041: f64 = 2.0 * t546 * t1040;
-        let t1049: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t7 * t586);
-        let t1051: f64 = calspan_a1 * t1049;
-        let t1052: f64 = t590 * t1049;
-        let t1053: f64 = t1051 + t1052;
-        let t1054: f64 = 2.0 * t593 * t1053;
-        let t1062: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t10 * t626);
-        let t1064: f64 = calspan_a1 * t1062;
-        let t1065: f64 = t630 * t1062;
-        let t1066: f64 = t1064 + t1065;
-        let t1067: f64 = 2.0 * t633 * t1066;
-        let t1075: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t13 * t670);
-        let t1077: f64 = calspan_a1 * t1075;
-        let t1078: f64 = t674 * t1075;
-        let t1079: f64 = t1077 + t1078;
-        let t1080: f64 = 2.0 * t677 * t1079;
-        let t1105: f64 = t67_fz_fl * t183_tanh;
-        let t1123: f64 = t100_fz_fr * t184_tanh;
-        let t1142: f64 = t132_fz_rl * t185_tanh;
-        let t1161: f64 = t163_fz_rr * t186_tanh;
-        let t1164: f64 = handwheel * k197_inv_steering_ratio;
-        let t1165: f64 = t42_sin * t1164;
-        let t1166: f64 = t41_cos * t1164;
-        let t1167: f64 = -(t3 * t1166);
-        let t1168: f64 = (t43 * t1165) + t1167;
-        let t1169: f64 = -(t3 * t1165);
-        let t1170: f64 = t1169 - (t43 * t1166);
-        let t1171: f64 = 2.0 * t388 * t1170;
-        let t1172: f64 = (-2.0) * t811 * t1168;
-        let t1178: f64 = t1167 + (t47 * t1165);
-        let t1179: f64 = t1169 - (t47 * t1166);
-        let t1180: f64 = 2.0 * t397 * t1179;
-        let t1181: f64 = (-2.0) * t837 * t1178;
-        let t1187: f64 = handwheel * t42_sin;
-        let t1188: f64 = handwheel * t41_cos;
-        let t1189: f64 = -(k199 * t1188);
-        let t1190: f64 = k199 * t1187;
-        let t1191: f64 = (0.5 * k202 * t539) + k203;
-        let t1193: f64 = calspan_a1 * t1191;
-        let t1194: f64 = t543 * t1191;
-        let t1195: f64 = t1193 + t1194;
-        let t1196: f64 = 2.0 * t546 * t1195;
-        let t1204: f64 = k203 + (0.5 * k202 * t586);
-        let t1206: f64 = calspan_a1 * t1204;
-        let t1207: f64 = t590 * t1204;
-        let t1208: f64 = t1206 + t1207;
-        let t1209: f64 = 2.0 * t593 * t1208;
-        let t1217: f64 = (0.5 * k204 * t626) + k205;
-        let t1219: f64 = calspan_a1 * t1217;
-        let t1220: f64 = t630 * t1217;
-        let t1221: f64 = t1219 + t1220;
-        let t1222: f64 = 2.0 * t633 * t1221;
-        let t1230: f64 = k205 + (0.5 * k204 * t670);
-        let t1232: f64 = calspan_a1 * t1230;
-        let t1233: f64 = t674 * t1230;
-        let t1234: f64 = t1232 + t1233;
-        let t1235: f64 = 2.0 * t677 * t1234;
-        let t1243: f64 = t1 * k206;
-        let t1245: f64 = t1 * k208;
-        let t1247: f64 = t79 * ((t67_fz_fl * k210) + (t70_sq * k64) + k211);
-        let t1254: f64 = t112 * (k211 + (t100_fz_fr * k210) + (t103_sq * k64));
-        let t1261: f64 = t143 * (k211 + (t132_fz_rl * k210) + (t135_sq * k64));
-        let t1268: f64 = t174 * (k211 + (t163_fz_rr * k210) + (t166_sq * k64));
-        let t1275: f64 = t241 * t546;
-        let t1282: f64 = t242 * t593;
-        let t1289: f64 = t243 * t633;
-        let t1296: f64 = t244 * t677;
-        let t1483: f64 = t124_slip_rl * t251_select;
-        let t1487: f64 = t155_slip_rr * t252_select;
-        let t1493: f64 = speed_guard * t219_pow;
-        let (
-            t229_select,
-            t249_select,
-            t1494_select,
-            t1654_select,
-            t1718_select,
-            t1809_select,
-        ) = if slip_max <= t58 {
-            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        let t329: f64 = t58_rsqrt * t295;
+        let t330: f64 = t74_cornering_stiffness * t329;
+        let t331: f64 = t318 * t330;
+        let t332: f64 = t315_rsqrt * t331;
+        let t333: f64 = t83 * t326_dugoff_saturation;
+        let t334_fy_fl: f64 = if tire_law < 0.5 { t317 * t332 } else { t330 * t333 };
+        let t335: f64 = t53 - t48;
+        let t336_sq: f64 = t335 * t335;
+        let t337: f64 = t101_inv * t336_sq;
+        let t338: f64 = t102_sq * t337;
+        let t339: f64 = k10_sq_force_guard + t338 + (t250 * t270);
+        let t340_sqrt: f64 = ::vehicle::math::sqrt(t339);
+        let t341: f64 = t337 + t106_sq;
+        let t342_inv: f64 = 1.0 / (1.0 + t337);
+        let t343_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t341 * t342_inv));
+        let t344_c_slip_mod: f64 = t96_c_slip + (t251 * t343_total_slip);
+        let t345: f64 = 1.0 - (calspan_kmu * t343_total_slip);
+        let t346_pow: f64 = t339 * t340_sqrt;
+        let t347: f64 = t107_inv * t346_pow;
+        let t348: f64 = k15 * t347;
+        let t349: f64 = t108_inv * t339;
+        let t350: f64 = t105_inv * t340_sqrt;
+        let t351: f64 = t348 + (k16 * t349) + (k17_inv_mu0 * t350);
+        let t352_inv: f64 = 1.0 / (1.0 + t348 + (k18 * t349) + (k19 * t350));
+        let t353_sq: f64 = t344_c_slip_mod * t344_c_slip_mod;
+        let t354_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t338 + (t106_sq * t353_sq));
+        let t355: f64 = t95_fz_fr * t352_inv;
+        let t356: f64 = mu0 * t355;
+        let t357: f64 = t345 * t351;
+        let t358: f64 = t87_slip_fr * t354_rsqrt;
+        let t359: f64 = t344_c_slip_mod * t358;
+        let t360: f64 = t357 * t359;
+        let t361_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t338 + (t106_sq * t250));
+        let t362: f64 = t253_inv * t361_rsqrt;
+        let t363_lambda: f64 = t252 * t362;
+        let t364: f64 = 2.0 - t363_lambda;
+        let t365_dugoff_saturation: f64 = if t363_lambda < 1.0 {
+            t363_lambda * t364
         } else {
-            let t386: f64 = t57 * t385;
-            let t419: f64 = t56_rsqrt - t386;
-            (
-                -(omega_fl * t56_rsqrt),
-                0.0,
-                -(t57 * t1493),
-                t419 * t802,
-                t808 * ((0.5 * t386) - (0.5 * t56_rsqrt)),
-                t419 * t1168,
-            )
+            1.0
         };
-        let t1475: f64 = t59_slip_fl * t249_select;
-        let t1495: f64 = k245 * t431;
-        let t1496: f64 = t75_sq * t1495;
-        let t1505: f64 = speed_guard * t220_pow;
-        let (
-            t232_select,
-            t250_select,
-            t1506_select,
-            t1663_select,
-            t1727_select,
-            t1817_select,
-        ) = if slip_max <= t91 {
-            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        let t366: f64 = t90_slip_theory_fr * t365_dugoff_saturation;
+        let t367_fx_fr: f64 = if tire_law < 0.5 {
+            -(t356 * t360)
         } else {
-            let t395: f64 = t90 * t394;
-            let t420: f64 = t89_rsqrt - t395;
-            (
-                -(omega_fr * t89_rsqrt),
-                0.0,
-                -(t90 * t1505),
-                t420 * t802,
-                t808 * ((0.5 * t89_rsqrt) - (0.5 * t395)),
-                t420 * t1178,
-            )
+            -(t96_c_slip * t366)
         };
-        let t1479: f64 = t92_slip_fr * t250_select;
-        let t1507: f64 = k245 * t432;
-        let t1508: f64 = t108_sq * t1507;
-        let t1518: f64 = t11_sq * k245;
-        let t1519: f64 = t222_inv * t1518;
-        let t1520: f64 = t139_sq * t1519;
-        let t1532: f64 = t224_inv * t1518;
-        let t1533: f64 = t170_sq * t1532;
-        let t1544: f64 = 2.0 * t255 * t546;
-        let t1545: f64 = t199_rsqrt * k256;
-        let t1556: f64 = 2.0 * t260 * t593;
-        let t1557: f64 = t200_rsqrt * k256;
-        let t1568: f64 = 2.0 * t265 * t633;
-        let t1569: f64 = t201_rsqrt * k256;
-        let t1580: f64 = 2.0 * t270 * t677;
-        let t1581: f64 = t202_rsqrt * k256;
-        let (
-            t460_fx_fl,
-            t462_fy_fl,
-            t474_fx_fr,
-            t475_fy_fr,
-            t491_fx_rl,
-            t493_fy_rl,
-            t509_fx_rr,
-            t511_fy_rr,
-            t1356_select,
-            t1362_select,
-            t1369_select,
-            t1376_select,
-            t1377_select,
-            t1378_select,
-            t1379_select,
-            t1380_select,
-            t1388_select,
-            t1396_select,
-            t1404_select,
-            t1412_select,
-            t1415_select,
-            t1418_select,
-            t1421_select,
-            t1424_select,
-            t1427_select,
-            t1430_select,
-            t1433_select,
-            t1436_select,
-            t1438_select,
-            t1440_select,
-            t1442_select,
-            t1444_select,
-            t1445_select,
-            t1446_select,
-            t1447_select,
-            t1448_select,
-            t1449_select,
-            t1450_select,
-            t1451_select,
-            t1452_select,
-            t1453_select,
-            t1454_select,
-            t1455_select,
-            t1456_select,
-            t1457_select,
-            t1458_select,
-            t1459_select,
-            t1460_select,
-            t1462_select,
-            t1464_select,
-            t1466_select,
-            t1468_select,
-            t1469_select,
-            t1470_select,
-            t1471_select,
-            t1472_select,
-            t1489_select,
-            t1490_select,
-            t1491_select,
-            t1492_select,
-            t1598_select,
-            t1603_select,
-            t1610_select,
-            t1617_select,
-            t1618_select,
-            t1619_select,
-            t1623_select,
-            t1624_select,
-            t1630_select,
-            t1633_select,
-            t1634_select,
-            t1635_select,
-            t1644_select,
-            t1647_select,
-            t1649_select,
-            t1650_select,
-            t1662_select,
-            t1671_select,
-            t1674_select,
-            t1677_select,
-            t1679_select,
-            t1681_select,
-            t1685_select,
-            t1686_select,
-            t1692_select,
-            t1695_select,
-            t1701_select,
-            t1707_select,
-            t1708_select,
-            t1709_select,
-            t1713_select,
-            t1714_select,
-            t1726_select,
-            t1735_select,
-            t1736_select,
-            t1737_select,
-            t1746_select,
-            t1750_select,
-            t1752_select,
-            t1753_select,
-            t1759_select,
-            t1762_select,
-            t1765_select,
-            t1768_select,
-            t1769_select,
-            t1770_select,
-            t1774_select,
-            t1775_select,
-            t1783_select,
-            t1788_select,
-            t1793_select,
-            t1798_select,
-            t1799_select,
-            t1800_select,
-            t1804_select,
-            t1805_select,
-            t1816_select,
-            t1824_select,
-            t1825_select,
-            t1826_select,
-            t1837_select,
-            t1840_select,
-            t1843_select,
-            t1846_select,
-            t1847_select,
-            t1848_select,
-            t1852_select,
-            t1853_select,
-            t1860_select,
-            t1864_select,
-            t1868_select,
-            t1872_select,
-            t1873_select,
-            t1874_select,
-            t1878_select,
-            t1879_select,
-            t1884_select,
-            t1886_select,
-            t1888_select,
-            t1890_select,
-            t1891_select,
-            t1892_select,
-            t1896_select,
-            t1897_select,
-            t1903_select,
-            t1906_select,
-            t1909_select,
-            t1912_select,
-            t1913_select,
-            t1914_select,
-            t1918_select,
-            t1919_select,
-            t1924_select,
-            t1926_select,
-            t1928_select,
-            t1930_select,
-            t1931_select,
-            t1932_select,
-            t1936_select,
-            t1937_select,
-            t1977_select,
-            t1978_select,
-            t1979_select,
-            t1980_select,
-            t1989_select,
-            t1992_select,
-            t1995_select,
-            t1998_select,
-            t1999_select,
-            t2000_select,
-            t2004_select,
-            t2005_select,
-            t2011_select,
-            t2014_select,
-            t2017_select,
-            t2020_select,
-            t2021_select,
-            t2022_select,
-            t2026_select,
-            t2027_select,
-        ) = if tire_law < 0.5 {
-            let t68_c_slip: f64 = calspan_cs_fz * t67_fz_fl;
-            let t76_sq: f64 = t57 * t57;
-            let t78_inv: f64 = 1.0 / t67_fz_fl;
-            let t81: f64 = t79 + t80_sq;
-            let t82_inv: f64 = 1.0 / (1.0 + t79);
-            let t83_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t81 * t82_inv));
-            let t84: f64 = 1.0 - (calspan_kmu * t83_total_slip);
-            let t85_inv: f64 = t78_inv * t78_inv * t78_inv;
-            let t86_inv: f64 = t78_inv * t78_inv;
-            let t101_c_slip: f64 = calspan_cs_fz * t100_fz_fr;
-            let t109_sq: f64 = t90 * t90;
-            let t111_inv: f64 = 1.0 / t100_fz_fr;
-            let t114: f64 = t112 + t113_sq;
-            let t115_inv: f64 = 1.0 / (1.0 + t112);
-            let t116_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t114 * t115_inv));
-            let t117: f64 = 1.0 - (calspan_kmu * t116_total_slip);
-            let t118_inv: f64 = t111_inv * t111_inv * t111_inv;
-            let t119_inv: f64 = t111_inv * t111_inv;
-            let t140_sq: f64 = t122 * t122;
-            let t142_inv: f64 = 1.0 / t132_fz_rl;
-            let t145: f64 = t143 + t144_sq;
-            let t146_inv: f64 = 1.0 / (1.0 + t143);
-            let t147_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t145 * t146_inv));
-            let t148: f64 = 1.0 - (calspan_kmu * t147_total_slip);
-            let t149_inv: f64 = t142_inv * t142_inv * t142_inv;
-            let t150_inv: f64 = t142_inv * t142_inv;
-            let t171_sq: f64 = t153 * t153;
-            let t173_inv: f64 = 1.0 / t163_fz_rr;
-            let t176: f64 = t174 + t175_sq;
-            let t177_inv: f64 = 1.0 / (1.0 + t174);
-            let t178_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t176 * t177_inv));
-            let t179: f64 = 1.0 - (calspan_kmu * t178_total_slip);
-            let t180_inv: f64 = t173_inv * t173_inv * t173_inv;
-            let t181_inv: f64 = t173_inv * t173_inv;
-            let t204_rsqrt: f64 = 1.0 / t83_total_slip;
-            let t205_cube: f64 = t59_slip_fl * t59_slip_fl * t59_slip_fl;
-            let t208_rsqrt: f64 = 1.0 / t116_total_slip;
-            let t209_cube: f64 = t92_slip_fr * t92_slip_fr * t92_slip_fr;
-            let t212_rsqrt: f64 = 1.0 / t147_total_slip;
-            let t213_cube: f64 = t124_slip_rl * t124_slip_rl * t124_slip_rl;
-            let t216_rsqrt: f64 = 1.0 / t178_total_slip;
-            let t217_cube: f64 = t155_slip_rr * t155_slip_rr * t155_slip_rr;
-            let t245: f64 = t65 + t66 + k12
-                + (t83_total_slip * ((t5 * k63) - (0.5 * t64_sqrt) + k226));
-            let t246: f64 = k12 + t98 + t99
-                + (t116_total_slip * (k226 + (t7 * k63) - (0.5 * t97_sqrt)));
-            let t247: f64 = t130 + t131 + k21
-                + (t147_total_slip * ((t10 * k63) - (0.5 * t129_sqrt) + k234));
-            let t248: f64 = k21 + t161 + t162
-                + (t178_total_slip * (k234 + (t13 * k63) - (0.5 * t160_sqrt)));
-            let t257: f64 = (t199_rsqrt * k253)
-                + (t83_total_slip * (t253 + t254 + t256));
-            let t262: f64 = (t200_rsqrt * k253)
-                + (t116_total_slip * (t258 + t259 + t261));
-            let t267: f64 = (t201_rsqrt * k253)
-                + (t147_total_slip * (t263 + t264 + t266));
-            let t272: f64 = (t202_rsqrt * k253)
-                + (t178_total_slip * (t268 + t269 + t271));
-            let t275: f64 = calspan_a0 + t69 + t71 - t68_c_slip;
-            let t276_c_slip_mod: f64 = t68_c_slip + (t83_total_slip * t275);
-            let t277_sq: f64 = t276_c_slip_mod * t276_c_slip_mod;
-            let t278_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t273 + (t80_sq * t277_sq));
-            let t286: f64 = calspan_a0 + t102 + t104 - t101_c_slip;
-            let t287_c_slip_mod: f64 = t101_c_slip + (t116_total_slip * t286);
-            let t288_sq: f64 = t287_c_slip_mod * t287_c_slip_mod;
-            let t289_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t284 + (t113_sq * t288_sq));
-            let t297: f64 = calspan_a0 + t134 + t136 - t133_c_slip;
-            let t298_c_slip_mod: f64 = t133_c_slip + (t147_total_slip * t297);
-            let t299_sq: f64 = t298_c_slip_mod * t298_c_slip_mod;
-            let t300_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t295 + (t144_sq * t299_sq));
-            let t308: f64 = calspan_a0 + t165 + t167 - t164_c_slip;
-            let t309_c_slip_mod: f64 = t164_c_slip + (t178_total_slip * t308);
-            let t310_sq: f64 = t309_c_slip_mod * t309_c_slip_mod;
-            let t311_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t306 + (t175_sq * t310_sq));
-            let t323: f64 = t86_inv * k16;
-            let t324: f64 = t86_inv * k18;
-            let t326: f64 = t109_sq * t110_inv;
-            let t327: f64 = k10_sq_force_guard + t284 + (t285 * t326);
-            let t328_sqrt: f64 = ::vehicle::math::sqrt(t327);
-            let t329_pow: f64 = t327 * t328_sqrt;
-            let t330: f64 = k16 * t119_inv;
-            let t331: f64 = k18 * t119_inv;
-            let t337: f64 = t140_sq * t141_inv;
-            let t338: f64 = k16 * t150_inv;
-            let t339: f64 = k18 * t150_inv;
-            let t341: f64 = t171_sq * t172_inv;
-            let t342: f64 = k16 * t181_inv;
-            let t343: f64 = k18 * t181_inv;
-            let t345: f64 = t80_sq * t276_c_slip_mod;
-            let t346: f64 = t59_slip_fl * t276_c_slip_mod;
-            let t347: f64 = t67_fz_fl * t84;
-            let t350_rsqrt: f64 = 1.0 / t328_sqrt;
-            let t351: f64 = t118_inv * t328_sqrt;
-            let t352: f64 = k66 * t351;
-            let t353: f64 = t118_inv * t327;
-            let t354: f64 = t111_inv * t350_rsqrt;
-            let t355: f64 = t113_sq * t287_c_slip_mod;
-            let t356: f64 = t92_slip_fr * t287_c_slip_mod;
-            let t357: f64 = t100_fz_fr * t117;
-            let t365: f64 = t144_sq * t298_c_slip_mod;
-            let t366: f64 = t124_slip_rl * t298_c_slip_mod;
-            let t367: f64 = t132_fz_rl * t148;
-            let t368: f64 = t175_sq * t309_c_slip_mod;
-            let t369: f64 = t155_slip_rr * t309_c_slip_mod;
-            let t370: f64 = t163_fz_rr * t179;
-            let t372: f64 = t59_slip_fl * t277_sq;
-            let t373: f64 = t204_rsqrt * t275;
-            let t376: f64 = t92_slip_fr * t288_sq;
-            let t377: f64 = t208_rsqrt * t286;
-            let t380: f64 = t212_rsqrt * t297;
-            let t383: f64 = t216_rsqrt * t308;
-            let t390: f64 = t371 * t389;
-            let t391: f64 = t81 * (t82_inv * t82_inv);
-            let t392: f64 = t345 * t373;
-            let t399: f64 = t375 * t398;
-            let t400: f64 = t114 * (t115_inv * t115_inv);
-            let t401: f64 = t355 * t377;
-            let t407: f64 = t145 * (t146_inv * t146_inv);
-            let t409: f64 = t176 * (t177_inv * t177_inv);
-            let t410: f64 = t368 * t383;
-            let t417: f64 = t330 + (k69 * t354);
-            let t418: f64 = t331 + (k71 * t354);
-            let t421: f64 = k10_sq_force_guard + t295 + (t296 * t337);
-            let t422_sqrt: f64 = ::vehicle::math::sqrt(t421);
-            let t423_pow: f64 = t421 * t422_sqrt;
-            let t424: f64 = k10_sq_force_guard + t306 + (t307 * t341);
-            let t425_sqrt: f64 = ::vehicle::math::sqrt(t424);
-            let t426_pow: f64 = t424 * t425_sqrt;
-            let t427_rsqrt: f64 = 1.0 / t422_sqrt;
-            let t429_rsqrt: f64 = 1.0 / t425_sqrt;
-            let t435: f64 = t149_inv * t421;
-            let t436: f64 = t142_inv * t427_rsqrt;
-            let t437: f64 = t180_inv * t424;
-            let t438: f64 = t173_inv * t429_rsqrt;
-            let t441: f64 = t76_sq * t77_inv;
-            let t442: f64 = k10_sq_force_guard + t273 + (t274 * t441);
-            let t443_sqrt: f64 = ::vehicle::math::sqrt(t442);
-            let t444_pow: f64 = t442 * t443_sqrt;
-            let t445: f64 = t85_inv * t444_pow;
-            let t446: f64 = k15 * t445;
-            let t447: f64 = t78_inv * t443_sqrt;
-            let t448: f64 = t446 + (t323 * t442) + (k17_inv_mu0 * t447);
-            let t449_inv: f64 = 1.0 / (1.0 + t446 + (t324 * t442) + (k19 * t447));
-            let t450: f64 = t347 * t448;
-            let t451: f64 = mu0 * t278_rsqrt;
-            let t452: f64 = t449_inv * t451;
-            let t453: f64 = t450 * t452;
-            let t463: f64 = t118_inv * t329_pow;
-            let t464: f64 = k15 * t463;
-            let t465: f64 = t111_inv * t328_sqrt;
-            let t466: f64 = t464 + (t327 * t330) + (k17_inv_mu0 * t465);
-            let t467_inv: f64 = 1.0 / (1.0 + t464 + (t327 * t331) + (k19 * t465));
-            let t468: f64 = t357 * t466;
-            let t469: f64 = mu0 * t289_rsqrt;
-            let t470: f64 = t467_inv * t469;
-            let t471: f64 = t468 * t470;
-            let t476: f64 = t149_inv * t423_pow;
-            let t477: f64 = k15 * t476;
-            let t478: f64 = t142_inv * t422_sqrt;
-            let t479: f64 = t477 + (t338 * t421) + (k17_inv_mu0 * t478);
-            let t480_inv: f64 = 1.0 / (1.0 + t477 + (t339 * t421) + (k19 * t478));
-            let t481: f64 = t367 * t479;
-            let t482: f64 = mu0 * t300_rsqrt;
-            let t483: f64 = t480_inv * t482;
-            let t484: f64 = t481 * t483;
-            let t494: f64 = t180_inv * t426_pow;
-            let t495: f64 = k15 * t494;
-            let t496: f64 = t173_inv * t425_sqrt;
-            let t497: f64 = t495 + (t342 * t424) + (k17_inv_mu0 * t496);
-            let t498_inv: f64 = 1.0 / (1.0 + t495 + (t343 * t424) + (k19 * t496));
-            let t499: f64 = t370 * t497;
-            let t500: f64 = mu0 * t311_rsqrt;
-            let t501: f64 = t498_inv * t500;
-            let t502: f64 = t499 * t501;
-            let t529_rsqrt: f64 = 1.0 / t443_sqrt;
-            let t530_inv: f64 = t449_inv * t449_inv;
-            let t532_inv: f64 = t467_inv * t467_inv;
-            let t533_inv: f64 = t480_inv * t480_inv;
-            let t534_inv: f64 = t498_inv * t498_inv;
-            let t541: f64 = calspan_cs_fz * t540;
-            let t549: f64 = t76_sq * t548;
-            let t550: f64 = k65 * t549;
-            let t551: f64 = t547 + (t540 * t550);
-            let t552: f64 = t541 + (t83_total_slip * (t542 + t544 - t541));
-            let t553: f64 = t85_inv * t443_sqrt;
-            let t554: f64 = k66 * t553;
-            let t555: f64 = t551 * t554;
-            let t556: f64 = (t78_inv * t78_inv * t78_inv * t78_inv) * t444_pow;
-            let t557: f64 = k67 * t556;
-            let t558: f64 = t540 * t557;
-            let t559: f64 = t85_inv * t442;
-            let t560: f64 = t78_inv * t529_rsqrt;
-            let t561: f64 = t86_inv * t443_sqrt;
-            let t562: f64 = t547 + (2.0 * t345 * t552);
-            let t563: f64 = t84 * t448;
-            let t564: f64 = t452 * t563;
-            let t565: f64 = t346 * t564;
-            let t566: f64 = t59_slip_fl * t453;
-            let t567: f64 = t347 * t452;
-            let t568: f64 = t346 * t567;
-            let t569: f64 = t450 * (t451 * t530_inv);
-            let t570: f64 = t346 * t569;
-            let t571: f64 = t449_inv * t450;
-            let t572: f64 = (t278_rsqrt * t278_rsqrt * t278_rsqrt) * t571;
-            let t573: f64 = (k73 * t346) * t572;
-            let t588: f64 = calspan_cs_fz * t587;
-            let t596: f64 = t109_sq * t595;
-            let t597: f64 = k65 * t596;
-            let t598: f64 = t594 + (t587 * t597);
-            let t599: f64 = t588 + (t116_total_slip * (t589 + t591 - t588));
-            let t600: f64 = t352 * t598;
-            let t601: f64 = (t111_inv * t111_inv * t111_inv * t111_inv) * t329_pow;
-            let t602: f64 = k67 * t601;
-            let t603: f64 = t587 * t602;
-            let t604: f64 = t119_inv * t328_sqrt;
-            let t605: f64 = t594 + (2.0 * t355 * t599);
-            let t606: f64 = t117 * t466;
-            let t607: f64 = t470 * t606;
-            let t608: f64 = t356 * t607;
-            let t609: f64 = t92_slip_fr * t471;
-            let t610: f64 = t357 * t470;
-            let t611: f64 = t356 * t610;
-            let t612: f64 = t468 * (t469 * t532_inv);
-            let t613: f64 = t356 * t612;
-            let t614: f64 = t467_inv * t468;
-            let t615: f64 = (t289_rsqrt * t289_rsqrt * t289_rsqrt) * t614;
-            let t616: f64 = (k73 * t356) * t615;
-            let t628: f64 = calspan_cs_fz * t627;
-            let t636: f64 = t140_sq * t635;
-            let t637: f64 = k65 * t636;
-            let t638: f64 = t634 + (t627 * t637);
-            let t639: f64 = t628 + (t147_total_slip * (t629 + t631 - t628));
-            let t640: f64 = t149_inv * t422_sqrt;
-            let t641: f64 = k66 * t640;
-            let t642: f64 = t638 * t641;
-            let t643: f64 = (t142_inv * t142_inv * t142_inv * t142_inv) * t423_pow;
-            let t644: f64 = k67 * t643;
-            let t645: f64 = t627 * t644;
-            let t646: f64 = t150_inv * t422_sqrt;
-            let t647: f64 = t634 + (2.0 * t365 * t639);
-            let t648: f64 = t148 * t479;
-            let t649: f64 = t483 * t648;
-            let t650: f64 = t366 * t649;
-            let t651: f64 = t124_slip_rl * t484;
-            let t652: f64 = t367 * t483;
-            let t653: f64 = t366 * t652;
-            let t654: f64 = t481 * (t482 * t533_inv);
-            let t655: f64 = t366 * t654;
-            let t656: f64 = t480_inv * t481;
-            let t657: f64 = (t300_rsqrt * t300_rsqrt * t300_rsqrt) * t656;
-            let t658: f64 = (k73 * t366) * t657;
-            let t672: f64 = calspan_cs_fz * t671;
-            let t680: f64 = t171_sq * t679;
-            let t681: f64 = k65 * t680;
-            let t682: f64 = t678 + (t671 * t681);
-            let t683: f64 = t672 + (t178_total_slip * (t673 + t675 - t672));
-            let t684: f64 = t180_inv * t425_sqrt;
-            let t685: f64 = k66 * t684;
-            let t686: f64 = t682 * t685;
-            let t687: f64 = (t173_inv * t173_inv * t173_inv * t173_inv) * t426_pow;
-            let t688: f64 = k67 * t687;
-            let t689: f64 = t671 * t688;
-            let t690: f64 = t181_inv * t425_sqrt;
-            let t691: f64 = t678 + (2.0 * t368 * t683);
-            let t692: f64 = t179 * t497;
-            let t693: f64 = t501 * t692;
-            let t694: f64 = t369 * t693;
-            let t695: f64 = t155_slip_rr * t502;
-            let t696: f64 = t370 * t501;
-            let t697: f64 = t369 * t696;
-            let t698: f64 = t499 * (t500 * t534_inv);
-            let t699: f64 = t369 * t698;
-            let t700: f64 = t498_inv * t499;
-            let t701: f64 = (t311_rsqrt * t311_rsqrt * t311_rsqrt) * t700;
-            let t702: f64 = (k73 * t369) * t701;
-            let t714: f64 = t283 * t564;
-            let t715: f64 = t282 * t453;
-            let t716: f64 = t283 * t567;
-            let t717: f64 = t283 * t569;
-            let t718: f64 = t283 * t572;
-            let t719: f64 = k74 * t718;
-            let t721: f64 = t294 * t607;
-            let t722: f64 = t293 * t471;
-            let t723: f64 = t294 * t610;
-            let t724: f64 = t294 * t612;
-            let t725: f64 = t294 * t615;
-            let t726: f64 = k74 * t725;
-            let t728: f64 = t305 * t649;
-            let t729: f64 = t304 * t484;
-            let t730: f64 = t305 * t652;
-            let t731: f64 = t305 * t654;
-            let t732: f64 = t305 * t657;
-            let t733: f64 = k74 * t732;
-            let t736: f64 = t316 * t693;
-            let t737: f64 = t315 * t502;
-            let t738: f64 = t316 * t696;
-            let t739: f64 = t316 * t698;
-            let t740: f64 = t316 * t701;
-            let t741: f64 = k74 * t740;
-            let t745: f64 = calspan_cs_fz * t744;
-            let t750: f64 = t749 + (t550 * t744);
-            let t751: f64 = t745 + (t83_total_slip * (t746 + t747 - t745));
-            let t752: f64 = t554 * t750;
-            let t753: f64 = t557 * t744;
-            let t754: f64 = t749 + (2.0 * t345 * t751);
-            let t758: f64 = calspan_cs_fz * t757;
-            let t763: f64 = t762 + (t597 * t757);
-            let t764: f64 = t758 + (t116_total_slip * (t759 + t760 - t758));
-            let t765: f64 = t352 * t763;
-            let t766: f64 = t602 * t757;
-            let t767: f64 = t762 + (2.0 * t355 * t764);
-            let t773: f64 = calspan_cs_fz * t772;
-            let t778: f64 = t777 + (t637 * t772);
-            let t779: f64 = t773 + (t147_total_slip * (t774 + t775 - t773));
-            let t780: f64 = t641 * t778;
-            let t781: f64 = t644 * t772;
-            let t782: f64 = t777 + (2.0 * t365 * t779);
-            let t786: f64 = calspan_cs_fz * t785;
-            let t791: f64 = t790 + (t681 * t785);
-            let t792: f64 = t786 + (t178_total_slip * (t787 + t788 - t786));
-            let t793: f64 = t685 * t791;
-            let t794: f64 = t688 * t785;
-            let t795: f64 = t790 + (2.0 * t368 * t792);
-            let t804: f64 = calspan_cs_fz * t803;
-            let t814: f64 = t809 + t812 + t813 + (t550 * t803) + (t390 * t802);
-            let t815: f64 = (-2.0) * t387 * t808;
-            let t816: f64 = (-2.0) * t802 * t810;
-            let t817: f64 = t554 * t814;
-            let t818: f64 = t557 * t803;
-            let t819: f64 = t276_c_slip_mod * t453;
-            let t820: f64 = t67_fz_fl * t448;
-            let t821: f64 = t278_rsqrt * t449_inv;
-            let t822: f64 = t820 * (t204_rsqrt * t821);
-            let t823: f64 = (k90 * t346) * t822;
-            let t831: f64 = calspan_cs_fz * t830;
-            let t840: f64 = t835 + t838 + t839 + (t597 * t830) + (t399 * t802);
-            let t841: f64 = (-2.0) * t396 * t808;
-            let t842: f64 = (-2.0) * t802 * t836;
-            let t843: f64 = t352 * t840;
-            let t844: f64 = t602 * t830;
-            let t845: f64 = t287_c_slip_mod * t471;
-            let t846: f64 = t100_fz_fr * t466;
-            let t847: f64 = t289_rsqrt * t467_inv;
-            let t848: f64 = t846 * (t208_rsqrt * t847);
-            let t849: f64 = (k90 * t356) * t848;
-            let t853: f64 = calspan_cs_fz * t852;
-            let t858: f64 = t857 + (t637 * t852);
-            let t859: f64 = t853 + (t147_total_slip * (t854 + t855 - t853));
-            let t860: f64 = t641 * t858;
-            let t861: f64 = t644 * t852;
-            let t862: f64 = t857 + (2.0 * t365 * t859);
-            let t866: f64 = calspan_cs_fz * t865;
-            let t871: f64 = t870 + (t681 * t865);
-            let t872: f64 = t866 + (t178_total_slip * (t867 + t868 - t866));
-            let t873: f64 = t685 * t871;
-            let t874: f64 = t688 * t865;
-            let t875: f64 = t870 + (2.0 * t368 * t872);
-            let t878: f64 = t411 * t453;
-            let t879: f64 = t412 * t453;
-            let t880: f64 = t283 * t822;
-            let t881: f64 = k93 * t880;
-            let t885: f64 = t413 * t471;
-            let t886: f64 = t414 * t471;
-            let t887: f64 = t294 * t848;
-            let t888: f64 = k93 * t887;
-            let t893: f64 = calspan_cs_fz * t892;
-            let t898: f64 = t897 + (t550 * t892);
-            let t899: f64 = t893 + (t83_total_slip * (t894 + t895 - t893));
-            let t900: f64 = t554 * t898;
-            let t901: f64 = t557 * t892;
-            let t902: f64 = t897 + (2.0 * t345 * t899);
-            let t906: f64 = calspan_cs_fz * t905;
-            let t911: f64 = t910 + (t597 * t905);
-            let t912: f64 = t906 + (t116_total_slip * (t907 + t908 - t906));
-            let t913: f64 = t352 * t911;
-            let t914: f64 = t602 * t905;
-            let t915: f64 = t910 + (2.0 * t355 * t912);
-            let t919: f64 = calspan_cs_fz * t918;
-            let t927: f64 = t925 + t926 + (t637 * t918);
-            let t928: f64 = t641 * t927;
-            let t929: f64 = t644 * t918;
-            let t930: f64 = t132_fz_rl * t479;
-            let t931: f64 = t300_rsqrt * t480_inv;
-            let t932: f64 = t930 * (t212_rsqrt * t931);
-            let t933: f64 = (k90 * t366) * t932;
-            let t937: f64 = calspan_cs_fz * t936;
-            let t944: f64 = t942 + t943 + (t681 * t936);
-            let t945: f64 = t685 * t944;
-            let t946: f64 = t688 * t936;
-            let t947: f64 = t163_fz_rr * t497;
-            let t948: f64 = t311_rsqrt * t498_inv;
-            let t949: f64 = t947 * (t216_rsqrt * t948);
-            let t950: f64 = (k90 * t369) * t949;
-            let t954: f64 = t305 * t932;
-            let t955: f64 = k93 * t954;
-            let t957: f64 = t316 * t949;
-            let t958: f64 = k93 * t957;
-            let t963: f64 = t961 + t962 - (t274 * t371 * t808);
-            let t964: f64 = -(t387 * t802);
-            let t965: f64 = t808 * t810;
-            let t966: f64 = t554 * t963;
-            let t967: f64 = t278_rsqrt * t571;
-            let t968: f64 = k74 * t967;
-            let t974: f64 = t972 + t973 + (t285 * t375 * t808);
-            let t975: f64 = t396 * t802;
-            let t976: f64 = -(t808 * t836);
-            let t977: f64 = t352 * t974;
-            let t978: f64 = t289_rsqrt * t614;
-            let t979: f64 = k74 * t978;
-            let t989: f64 = t988 - (r * t296 * t379);
-            let t990: f64 = (t146_inv * (t987 + (2.0 * t124_slip_rl * t985_select)))
-                - (t407 * t987);
-            let t991: f64 = t641 * t989;
-            let t992: f64 = t124_slip_rl * t299_sq;
-            let t993: f64 = t380 * t990;
-            let t994: f64 = t988 + (2.0 * t985_select * t992) + (t365 * t993);
-            let t995: f64 = t298_c_slip_mod * t484;
-            let t996: f64 = t300_rsqrt * t656;
-            let t997: f64 = t996 * (t124_slip_rl * k74);
-            let t1008: f64 = t1007 + (r * t307 * t382);
-            let t1009: f64 = (t177_inv * ((2.0 * t155_slip_rr * t1005_select) - t1006))
-                + (t409 * t1006);
-            let t1010: f64 = t685 * t1008;
-            let t1011: f64 = t155_slip_rr * t310_sq;
-            let t1012: f64 = t1007 + (2.0 * t1005_select * t1011) + (t410 * t1009);
-            let t1013: f64 = t309_c_slip_mod * t502;
-            let t1014: f64 = t311_rsqrt * t700;
-            let t1015: f64 = k74 * t1014;
-            let t1025: f64 = t996 * t1024;
-            let t1037: f64 = calspan_cs_fz * t1036;
-            let t1042: f64 = t1041 + (t550 * t1036);
-            let t1043: f64 = t1037 + (t83_total_slip * (t1038 + t1039 - t1037));
-            let t1044: f64 = t554 * t1042;
-            let t1045: f64 = t557 * t1036;
-            let t1046: f64 = t1041 + (2.0 * t345 * t1043);
-            let t1050: f64 = calspan_cs_fz * t1049;
-            let t1055: f64 = t1054 + (t597 * t1049);
-            let t1056: f64 = t1050 + (t116_total_slip * (t1051 + t1052 - t1050));
-            let t1057: f64 = t352 * t1055;
-            let t1058: f64 = t602 * t1049;
-            let t1059: f64 = t1054 + (2.0 * t355 * t1056);
-            let t1063: f64 = calspan_cs_fz * t1062;
-            let t1068: f64 = t1067 + (t637 * t1062);
-            let t1069: f64 = t1063 + (t147_total_slip * (t1064 + t1065 - t1063));
-            let t1070: f64 = t641 * t1068;
-            let t1071: f64 = t644 * t1062;
-            let t1072: f64 = t1067 + (2.0 * t365 * t1069);
-            let t1076: f64 = calspan_cs_fz * t1075;
-            let t1081: f64 = t1080 + (t681 * t1075);
-            let t1082: f64 = t1076 + (t178_total_slip * (t1077 + t1078 - t1076));
-            let t1083: f64 = t685 * t1081;
-            let t1084: f64 = t688 * t1075;
-            let t1085: f64 = t1080 + (2.0 * t368 * t1082);
-            let t1088: f64 = (t61_inv * t61_inv * t61_inv) * (t70_sq * t76_sq);
-            let t1089: f64 = t205_cube * t276_c_slip_mod;
-            let t1090: f64 = t82_inv * t373;
-            let t1091: f64 = t229_select * t1090;
-            let t1092: f64 = (2.0 * t229_select * t372) + (2.0 * t1089 * t1091);
-            let t1093: f64 = t80_sq * t453;
-            let t1094: f64 = t82_inv * k83;
-            let t1095: f64 = t229_select * t1094;
-            let t1096: f64 = t345 * t822;
-            let t1106: f64 = (t94_inv * t94_inv * t94_inv) * (t103_sq * t109_sq);
-            let t1107: f64 = t209_cube * t287_c_slip_mod;
-            let t1108: f64 = t115_inv * t377;
-            let t1109: f64 = t232_select * t1108;
-            let t1110: f64 = (2.0 * t232_select * t376) + (2.0 * t1107 * t1109);
-            let t1111: f64 = t113_sq * t471;
-            let t1112: f64 = t115_inv * k83;
-            let t1113: f64 = t232_select * t1112;
-            let t1114: f64 = t355 * t848;
-            let t1124: f64 = (t126_inv * t126_inv * t126_inv) * (t135_sq * t140_sq);
-            let t1125: f64 = t213_cube * t298_c_slip_mod;
-            let t1126: f64 = t146_inv * t380;
-            let t1127: f64 = t235_select * t1126;
-            let t1128: f64 = (2.0 * t235_select * t992) + (2.0 * t1125 * t1127);
-            let t1129: f64 = t144_sq * t484;
-            let t1130: f64 = t146_inv * k83;
-            let t1131: f64 = t235_select * t1130;
-            let t1132: f64 = t365 * t932;
-            let t1143: f64 = (t157_inv * t157_inv * t157_inv) * (t166_sq * t171_sq);
-            let t1144: f64 = t217_cube * t309_c_slip_mod;
-            let t1145: f64 = t177_inv * t383;
-            let t1146: f64 = t238_select * t1145;
-            let t1147: f64 = (2.0 * t238_select * t1011) + (2.0 * t1144 * t1146);
-            let t1148: f64 = t175_sq * t502;
-            let t1149: f64 = t177_inv * k83;
-            let t1150: f64 = t238_select * t1149;
-            let t1151: f64 = t368 * t949;
-            let t1173: f64 = t1171 + t1172 + (t390 * t1168);
-            let t1174: f64 = 2.0 * t387 * t1170;
-            let t1175: f64 = (-2.0) * t810 * t1168;
-            let t1176: f64 = t554 * t1173;
-            let t1182: f64 = t1180 + t1181 + (t399 * t1178);
-            let t1183: f64 = 2.0 * t396 * t1179;
-            let t1184: f64 = (-2.0) * t836 * t1178;
-            let t1185: f64 = t352 * t1182;
-            let t1192: f64 = calspan_cs_fz * t1191;
-            let t1197: f64 = t1196 + (t550 * t1191);
-            let t1198: f64 = t1192 + (t83_total_slip * (t1193 + t1194 - t1192));
-            let t1199: f64 = t554 * t1197;
-            let t1200: f64 = t557 * t1191;
-            let t1201: f64 = t1196 + (2.0 * t345 * t1198);
-            let t1205: f64 = calspan_cs_fz * t1204;
-            let t1210: f64 = t1209 + (t597 * t1204);
-            let t1211: f64 = t1205 + (t116_total_slip * (t1206 + t1207 - t1205));
-            let t1212: f64 = t352 * t1210;
-            let t1213: f64 = t602 * t1204;
-            let t1214: f64 = t1209 + (2.0 * t355 * t1211);
-            let t1218: f64 = calspan_cs_fz * t1217;
-            let t1223: f64 = t1222 + (t637 * t1217);
-            let t1224: f64 = t1218 + (t147_total_slip * (t1219 + t1220 - t1218));
-            let t1225: f64 = t641 * t1223;
-            let t1226: f64 = t644 * t1217;
-            let t1227: f64 = t1222 + (2.0 * t365 * t1224);
-            let t1231: f64 = calspan_cs_fz * t1230;
-            let t1236: f64 = t1235 + (t681 * t1230);
-            let t1237: f64 = t1231 + (t178_total_slip * (t1232 + t1233 - t1231));
-            let t1238: f64 = t685 * t1236;
-            let t1239: f64 = t688 * t1230;
-            let t1240: f64 = t1235 + (2.0 * t368 * t1237);
-            let t1248: f64 = t554 * t1247;
-            let t1249: f64 = t83_total_slip * t345;
-            let t1250: f64 = t1247 + (2.0 * t1249);
-            let t1251: f64 = t83_total_slip * t566;
-            let t1255: f64 = t352 * t1254;
-            let t1256: f64 = t116_total_slip * t355;
-            let t1257: f64 = t1254 + (2.0 * t1256);
-            let t1258: f64 = t116_total_slip * t609;
-            let t1262: f64 = t641 * t1261;
-            let t1263: f64 = t147_total_slip * t365;
-            let t1264: f64 = t1261 + (2.0 * t1263);
-            let t1265: f64 = t147_total_slip * t651;
-            let t1269: f64 = t685 * t1268;
-            let t1270: f64 = t178_total_slip * t368;
-            let t1271: f64 = t1268 + (2.0 * t1270);
-            let t1272: f64 = t178_total_slip * t695;
-            let t1276: f64 = k213 * t553 * t1275;
-            let t1277: f64 = t86_inv * t1275;
-            let t1278: f64 = t560 * t1275;
-            let t1279: f64 = t1276 + (k214 * t1277) + (k17_inv_mu0 * t1278);
-            let t1280: f64 = t1276 + (k215 * t1277) + (k19 * t1278);
-            let t1281: f64 = (2.0 * t1275) + (2.0 * t241 * t1249);
-            let t1283: f64 = k213 * t351 * t1282;
-            let t1284: f64 = t119_inv * t1282;
-            let t1285: f64 = t354 * t1282;
-            let t1286: f64 = t1283 + (k214 * t1284) + (k17_inv_mu0 * t1285);
-            let t1287: f64 = t1283 + (k215 * t1284) + (k19 * t1285);
-            let t1288: f64 = (2.0 * t1282) + (2.0 * t242 * t1256);
-            let t1290: f64 = k213 * t640 * t1289;
-            let t1291: f64 = t150_inv * t1289;
-            let t1292: f64 = t436 * t1289;
-            let t1293: f64 = t1290 + (k214 * t1291) + (k17_inv_mu0 * t1292);
-            let t1294: f64 = t1290 + (k215 * t1291) + (k19 * t1292);
-            let t1295: f64 = (2.0 * t1289) + (2.0 * t243 * t1263);
-            let t1297: f64 = k213 * t684 * t1296;
-            let t1298: f64 = t181_inv * t1296;
-            let t1299: f64 = t438 * t1296;
-            let t1300: f64 = t1297 + (k214 * t1298) + (k17_inv_mu0 * t1299);
-            let t1301: f64 = t1297 + (k215 * t1298) + (k19 * t1299);
-            let t1302: f64 = (2.0 * t1296) + (2.0 * t244 * t1270);
-            let t1303: f64 = k218 * t447 * t546;
-            let t1304: f64 = t546 * (t67_fz_fl * t529_rsqrt);
-            let t1305: f64 = t1303 + (k219 * t546) + (k220 * t1304);
-            let t1306: f64 = t1303 + (k221 * t546) + (k222 * t1304);
-            let t1307: f64 = t563 * t821;
-            let t1308: f64 = t1307 * (t206_cube * k223);
-            let t1310: f64 = k218 * t465 * t593;
-            let t1311: f64 = t593 * (t100_fz_fr * t350_rsqrt);
-            let t1312: f64 = t1310 + (k219 * t593) + (k220 * t1311);
-            let t1313: f64 = t1310 + (k221 * t593) + (k222 * t1311);
-            let t1314: f64 = t606 * t847;
-            let t1315: f64 = t1314 * (t210_cube * k223);
-            let t1317: f64 = k218 * t478 * t633;
-            let t1318: f64 = t633 * (t132_fz_rl * t427_rsqrt);
-            let t1319: f64 = t1317 + (k219 * t633) + (k220 * t1318);
-            let t1320: f64 = t1317 + (k221 * t633) + (k222 * t1318);
-            let t1321: f64 = t648 * t931;
-            let t1322: f64 = t1321 * (t214_cube * k223);
-            let t1324: f64 = k218 * t496 * t677;
-            let t1325: f64 = t677 * (t163_fz_rr * t429_rsqrt);
-            let t1326: f64 = t1324 + (k219 * t677) + (k220 * t1325);
-            let t1327: f64 = t1324 + (k221 * t677) + (k222 * t1325);
-            let t1328: f64 = t692 * t948;
-            let t1329: f64 = t1328 * (t218_cube * k223);
-            let t1331: f64 = k227 * t441 * t447;
-            let t1332: f64 = t529_rsqrt * t549;
-            let t1333: f64 = t1331 + (k228 * t441) + (k229 * t1332);
-            let t1334: f64 = t1331 + (k230 * t441) + (k231 * t1332);
-            let t1335: f64 = mu0 * t245;
-            let t1336: f64 = k227 * t326 * t465;
-            let t1337: f64 = t350_rsqrt * t596;
-            let t1338: f64 = t1336 + (k228 * t326) + (k229 * t1337);
-            let t1339: f64 = t1336 + (k230 * t326) + (k231 * t1337);
-            let t1340: f64 = mu0 * t246;
-            let t1341: f64 = k227 * t337 * t478;
-            let t1342: f64 = t427_rsqrt * t636;
-            let t1343: f64 = t1341 + (k228 * t337) + (k229 * t1342);
-            let t1344: f64 = t1341 + (k230 * t337) + (k231 * t1342);
-            let t1345: f64 = mu0 * t247;
-            let t1346: f64 = k227 * t341 * t496;
-            let t1347: f64 = t429_rsqrt * t680;
-            let t1348: f64 = t1346 + (k228 * t341) + (k229 * t1347);
-            let t1349: f64 = t1346 + (k230 * t341) + (k231 * t1347);
-            let t1350: f64 = mu0 * t248;
-            let t1351: f64 = k235 * t445;
-            let t1352: f64 = t86_inv * t442;
-            let t1353: f64 = t1351 + (k236 * t1352) - (k237_inv_mu0 * t447);
-            let t1354: f64 = t1351 + (k238 * t1352) + (k239 * t447);
-            let t1357: f64 = k235 * t463;
-            let t1358: f64 = t119_inv * t327;
-            let t1359: f64 = t1357 + (k236 * t1358) - (k237_inv_mu0 * t465);
-            let t1360: f64 = t1357 + (k238 * t1358) + (k239 * t465);
-            let t1363: f64 = k235 * t476;
-            let t1364: f64 = t150_inv * t421;
-            let t1365: f64 = t1363 + (k236 * t1364) - (k237_inv_mu0 * t478);
-            let t1366: f64 = t1363 + (k238 * t1364) + (k239 * t478);
-            let t1370: f64 = k235 * t494;
-            let t1371: f64 = t181_inv * t424;
-            let t1372: f64 = t1370 + (k236 * t1371) - (k237_inv_mu0 * t496);
-            let t1373: f64 = t1370 + (k238 * t1371) + (k239 * t496);
-            let t1381: f64 = t86_inv * t444_pow;
-            let t1382: f64 = k240 * t1381;
-            let t1383: f64 = t84 * t821;
-            let t1384: f64 = t346 * t1383;
-            let t1385: f64 = t563 * (t278_rsqrt * t530_inv);
-            let t1386: f64 = t346 * t1385;
-            let t1387: f64 = k241 * t1381;
-            let t1389: f64 = t119_inv * t329_pow;
-            let t1390: f64 = k240 * t1389;
-            let t1391: f64 = t117 * t847;
-            let t1392: f64 = t356 * t1391;
-            let t1393: f64 = t606 * (t289_rsqrt * t532_inv);
-            let t1394: f64 = t356 * t1393;
-            let t1395: f64 = k241 * t1389;
-            let t1397: f64 = t150_inv * t423_pow;
-            let t1398: f64 = k240 * t1397;
-            let t1399: f64 = t148 * t931;
-            let t1400: f64 = t366 * t1399;
-            let t1401: f64 = t648 * (t300_rsqrt * t533_inv);
-            let t1402: f64 = t366 * t1401;
-            let t1403: f64 = k241 * t1397;
-            let t1405: f64 = t181_inv * t426_pow;
-            let t1406: f64 = k240 * t1405;
-            let t1407: f64 = t179 * t948;
-            let t1408: f64 = t369 * t1407;
-            let t1409: f64 = t692 * (t311_rsqrt * t534_inv);
-            let t1410: f64 = t369 * t1409;
-            let t1411: f64 = k241 * t1405;
-            let t1413: f64 = t283 * t1383;
-            let t1414: f64 = t283 * t1385;
-            let t1416: f64 = t294 * t1391;
-            let t1417: f64 = t294 * t1393;
-            let t1419: f64 = t305 * t1399;
-            let t1420: f64 = t305 * t1401;
-            let t1422: f64 = t316 * t1407;
-            let t1423: f64 = t316 * t1409;
-            let t1425: f64 = t78_inv * t442;
-            let t1426: f64 = k242 * t1425;
-            let t1428: f64 = t111_inv * t327;
-            let t1429: f64 = k242 * t1428;
-            let t1431: f64 = t142_inv * t421;
-            let t1432: f64 = k242 * t1431;
-            let t1434: f64 = t173_inv * t424;
-            let t1435: f64 = k242 * t1434;
-            let t1437: f64 = k243 * t1425;
-            let t1439: f64 = k243 * t1428;
-            let t1441: f64 = k243 * t1431;
-            let t1443: f64 = k243 * t1434;
-            let t1461: f64 = t820 * (t83_total_slip * t452);
-            let t1463: f64 = t846 * (t116_total_slip * t470);
-            let t1465: f64 = t930 * (t147_total_slip * t483);
-            let t1467: f64 = t947 * (t178_total_slip * t501);
-            let t1473: f64 = t249_select * t1090;
-            let t1474: f64 = (2.0 * t249_select * t372) + (2.0 * t1089 * t1473);
-            let t1477: f64 = t250_select * t1108;
-            let t1478: f64 = (2.0 * t250_select * t376) + (2.0 * t1107 * t1477);
-            let t1481: f64 = t251_select * t1126;
-            let t1482: f64 = (2.0 * t251_select * t992) + (2.0 * t1125 * t1481);
-            let t1485: f64 = t252_select * t1145;
-            let t1486: f64 = (2.0 * t252_select * t1011) + (2.0 * t1144 * t1485);
-            let t1497: f64 = t1496 - (t203_rsqrt * k246 * t1088);
-            let t1498: f64 = (t82_inv * (t1495 + (2.0 * t59_slip_fl * t1494_select)))
-                + (k247 * t391 * t431);
-            let t1499: f64 = t554 * t1497;
-            let t1500: f64 = t1496 + (2.0 * t372 * t1494_select) + (t392 * t1498);
-            let t1509: f64 = t1508 - (t207_rsqrt * k246 * t1106);
-            let t1510: f64 = (t115_inv * (t1507 + (2.0 * t92_slip_fr * t1506_select)))
-                + (k247 * t400 * t432);
-            let t1511: f64 = t352 * t1509;
-            let t1512: f64 = t1508 + (2.0 * t376 * t1506_select) + (t401 * t1510);
-            let t1521: f64 = t1520 - (t211_rsqrt * k246 * t1124);
-            let t1522: f64 = t11_sq * k247;
-            let t1523: f64 = (t146_inv * (t1519 + (2.0 * t124_slip_rl * t1517_select)))
-                + (t222_inv * t407 * t1522);
-            let t1524: f64 = t641 * t1521;
-            let t1525: f64 = t380 * t1523;
-            let t1526: f64 = t1520 + (2.0 * t992 * t1517_select) + (t365 * t1525);
-            let t1534: f64 = t1533 - (t215_rsqrt * k246 * t1143);
-            let t1535: f64 = (t177_inv * (t1532 + (2.0 * t155_slip_rr * t1531_select)))
-                + (t224_inv * t409 * t1522);
-            let t1536: f64 = t685 * t1534;
-            let t1537: f64 = t1533 + (2.0 * t1011 * t1531_select) + (t410 * t1535);
-            let t1542: f64 = t8 * k248;
-            let t1546: f64 = t1544 + (t549 * t1545) + k257;
-            let t1547: f64 = t554 * t1546;
-            let t1548: f64 = t199_rsqrt * k259 * t556;
-            let t1549: f64 = t199_rsqrt * t559;
-            let t1550: f64 = t199_rsqrt * t561;
-            let t1551: f64 = t1544 + k257 + (2.0 * t257 * t345);
-            let t1552: f64 = t199_rsqrt * t1307;
-            let t1558: f64 = k257 + t1556 + (t596 * t1557);
-            let t1559: f64 = t352 * t1558;
-            let t1560: f64 = t200_rsqrt * k259 * t601;
-            let t1561: f64 = t200_rsqrt * t353;
-            let t1562: f64 = t200_rsqrt * t604;
-            let t1563: f64 = k257 + t1556 + (2.0 * t262 * t355);
-            let t1564: f64 = t200_rsqrt * t1314;
-            let t1570: f64 = k257 + t1568 + (t636 * t1569);
-            let t1571: f64 = t641 * t1570;
-            let t1572: f64 = t201_rsqrt * k259 * t643;
-            let t1573: f64 = t201_rsqrt * t435;
-            let t1574: f64 = t201_rsqrt * t646;
-            let t1575: f64 = k257 + t1568 + (2.0 * t267 * t365);
-            let t1576: f64 = t201_rsqrt * t1321;
-            let t1582: f64 = k257 + t1580 + (t680 * t1581);
-            let t1583: f64 = t685 * t1582;
-            let t1584: f64 = t202_rsqrt * k259 * t687;
-            let t1585: f64 = t202_rsqrt * t437;
-            let t1586: f64 = t202_rsqrt * t690;
-            let t1587: f64 = k257 + t1580 + (2.0 * t272 * t368);
-            let t1588: f64 = t202_rsqrt * t1328;
-            let t1592: f64 = (k68 * t559) - (k17_inv_mu0 * t561);
-            let t1593: f64 = t323 + (k69 * t560);
-            let t1594: f64 = t555 + t558 + (t551 * t1593) + (t540 * t1592);
-            let t1595: f64 = (k70 * t559) + (k72 * t561);
-            let t1596: f64 = t324 + (k71 * t560);
-            let t1597: f64 = t555 + t558 + (t551 * t1596) + (t540 * t1595);
-            let t1599: f64 = (k68 * t353) - (k17_inv_mu0 * t604);
-            let t1600: f64 = t600 + t603 + (t417 * t598) + (t587 * t1599);
-            let t1601: f64 = (k70 * t353) + (k72 * t604);
-            let t1602: f64 = t600 + t603 + (t418 * t598) + (t587 * t1601);
-            let t1604: f64 = (k68 * t435) - (k17_inv_mu0 * t646);
-            let t1605: f64 = t338 + (k69 * t436);
-            let t1606: f64 = t642 + t645 + (t638 * t1605) + (t627 * t1604);
-            let t1607: f64 = (k70 * t435) + (k72 * t646);
-            let t1608: f64 = t339 + (k71 * t436);
-            let t1609: f64 = t642 + t645 + (t638 * t1608) + (t627 * t1607);
-            let t1611: f64 = (k68 * t437) - (k17_inv_mu0 * t690);
-            let t1612: f64 = t342 + (k69 * t438);
-            let t1613: f64 = t686 + t689 + (t682 * t1612) + (t671 * t1611);
-            let t1614: f64 = (k70 * t437) + (k72 * t690);
-            let t1615: f64 = t343 + (k71 * t438);
-            let t1616: f64 = t686 + t689 + (t682 * t1615) + (t671 * t1614);
-            let t1628: f64 = t752 + t753 + (t750 * t1593) + (t744 * t1592);
-            let t1629: f64 = t752 + t753 + (t750 * t1596) + (t744 * t1595);
-            let t1631: f64 = t765 + t766 + (t417 * t763) + (t757 * t1599);
-            let t1632: f64 = t765 + t766 + (t418 * t763) + (t757 * t1601);
-            let t1642: f64 = t780 + t781 + (t778 * t1605) + (t772 * t1604);
-            let t1643: f64 = t780 + t781 + (t778 * t1608) + (t772 * t1607);
-            let t1645: f64 = t793 + t794 + (t791 * t1612) + (t785 * t1611);
-            let t1646: f64 = t793 + t794 + (t791 * t1615) + (t785 * t1614);
-            let t1655: f64 = (t82_inv
-                * (t815 + t816 + (2.0 * t59_slip_fl * t1654_select)))
-                - (t391 * (t815 + t816));
-            let t1656: f64 = t804 + (t83_total_slip * (t805 + t806 - t804))
-                + (0.5 * t373 * t1655);
-            let t1657: f64 = t817 + t818 + (t814 * t1593) + (t803 * t1592);
-            let t1658: f64 = t817 + t818 + (t814 * t1596) + (t803 * t1595);
-            let t1659: f64 = t809 + t812 + t813 + (2.0 * t372 * t1654_select)
-                + (2.0 * t345 * t1656);
-            let t1664: f64 = (t115_inv
-                * (t841 + t842 + (2.0 * t92_slip_fr * t1663_select)))
-                - (t400 * (t841 + t842));
-            let t1665: f64 = t831 + (t116_total_slip * (t832 + t833 - t831))
-                + (0.5 * t377 * t1664);
-            let t1666: f64 = t843 + t844 + (t417 * t840) + (t830 * t1599);
-            let t1667: f64 = t843 + t844 + (t418 * t840) + (t830 * t1601);
-            let t1668: f64 = t835 + t838 + t839 + (2.0 * t376 * t1663_select)
-                + (2.0 * t355 * t1665);
-            let t1672: f64 = t860 + t861 + (t858 * t1605) + (t852 * t1604);
-            let t1673: f64 = t860 + t861 + (t858 * t1608) + (t852 * t1607);
-            let t1675: f64 = t873 + t874 + (t871 * t1612) + (t865 * t1611);
-            let t1676: f64 = t873 + t874 + (t871 * t1615) + (t865 * t1614);
-            let t1690: f64 = t900 + t901 + (t898 * t1593) + (t892 * t1592);
-            let t1691: f64 = t900 + t901 + (t898 * t1596) + (t892 * t1595);
-            let t1693: f64 = t913 + t914 + (t417 * t911) + (t905 * t1599);
-            let t1694: f64 = t913 + t914 + (t418 * t911) + (t905 * t1601);
-            let t1696: f64 = t924 * ((2.0 * t146_inv) - (2.0 * t407));
-            let t1697: f64 = t919 + (t147_total_slip * (t920 + t921 - t919))
-                + (0.5 * t380 * t1696);
-            let t1698: f64 = t928 + t929 + (t927 * t1605) + (t918 * t1604);
-            let t1699: f64 = t928 + t929 + (t927 * t1608) + (t918 * t1607);
-            let t1700: f64 = t925 + t926 + (2.0 * t365 * t1697);
-            let t1702: f64 = t941 * ((2.0 * t177_inv) - (2.0 * t409));
-            let t1703: f64 = t937 + (t178_total_slip * (t938 + t939 - t937))
-                + (0.5 * t383 * t1702);
-            let t1704: f64 = t945 + t946 + (t944 * t1612) + (t936 * t1611);
-            let t1705: f64 = t945 + t946 + (t944 * t1615) + (t936 * t1614);
-            let t1706: f64 = t942 + t943 + (2.0 * t368 * t1703);
-            let t1719: f64 = (t82_inv
-                * (t964 + t965 + (2.0 * t59_slip_fl * t1718_select)))
-                - (t391 * (t964 + t965));
-            let t1720: f64 = t966 + (t963 * t1593);
-            let t1721: f64 = t966 + (t963 * t1596);
-            let t1722: f64 = t961 + t962 + (2.0 * t372 * t1718_select) + (t392 * t1719);
-            let t1723: f64 = (t968 * (t59_slip_fl * t373)) + t823;
-            let t1728: f64 = (t115_inv
-                * (t975 + t976 + (2.0 * t92_slip_fr * t1727_select)))
-                - (t400 * (t975 + t976));
-            let t1729: f64 = t977 + (t417 * t974);
-            let t1730: f64 = t977 + (t418 * t974);
-            let t1731: f64 = t972 + t973 + (2.0 * t376 * t1727_select) + (t401 * t1728);
-            let t1732: f64 = (t979 * (t92_slip_fr * t377)) + t849;
-            let t1744: f64 = t991 + (t989 * t1605);
-            let t1745: f64 = t991 + (t989 * t1608);
-            let t1747: f64 = t1010 + (t1008 * t1612);
-            let t1748: f64 = t1010 + (t1008 * t1615);
-            let t1749: f64 = (t1015 * (t155_slip_rr * t383)) + t950;
-            let t1757: f64 = t1044 + t1045 + (t1042 * t1593) + (t1036 * t1592);
-            let t1758: f64 = t1044 + t1045 + (t1042 * t1596) + (t1036 * t1595);
-            let t1760: f64 = t1057 + t1058 + (t417 * t1055) + (t1049 * t1599);
-            let t1761: f64 = t1057 + t1058 + (t418 * t1055) + (t1049 * t1601);
-            let t1763: f64 = t1070 + t1071 + (t1068 * t1605) + (t1062 * t1604);
-            let t1764: f64 = t1070 + t1071 + (t1068 * t1608) + (t1062 * t1607);
-            let t1766: f64 = t1083 + t1084 + (t1081 * t1612) + (t1075 * t1611);
-            let t1767: f64 = t1083 + t1084 + (t1081 * t1615) + (t1075 * t1614);
-            let t1779: f64 = k82 * ((omega_fl * t70_sq * t371) + (t230 * t1088));
-            let t1780: f64 = t554 * t1779;
-            let t1781: f64 = t1780 + (t1593 * t1779);
-            let t1782: f64 = t1780 + (t1596 * t1779);
-            let t1784: f64 = k82 * ((omega_fr * t103_sq * t375) + (t233 * t1106));
-            let t1785: f64 = t352 * t1784;
-            let t1786: f64 = t1785 + (t417 * t1784);
-            let t1787: f64 = t1785 + (t418 * t1784);
-            let t1789: f64 = k82 * ((omega_rl * t135_sq * t379) + (t236 * t1124));
-            let t1790: f64 = t641 * t1789;
-            let t1791: f64 = t1790 + (t1605 * t1789);
-            let t1792: f64 = t1790 + (t1608 * t1789);
-            let t1794: f64 = k82 * ((omega_rr * t166_sq * t382) + (t239 * t1143));
-            let t1795: f64 = t685 * t1794;
-            let t1796: f64 = t1795 + (t1612 * t1794);
-            let t1797: f64 = t1795 + (t1615 * t1794);
-            let t1810: f64 = (t82_inv
-                * (t1174 + t1175 + (2.0 * t59_slip_fl * t1809_select)))
-                - (t391 * (t1174 + t1175));
-            let t1811: f64 = t1176 + (t1173 * t1593);
-            let t1812: f64 = t1176 + (t1173 * t1596);
-            let t1813: f64 = t1171 + t1172 + (2.0 * t372 * t1809_select)
-                + (t392 * t1810);
-            let t1818: f64 = (t115_inv
-                * (t1183 + t1184 + (2.0 * t92_slip_fr * t1817_select)))
-                - (t400 * (t1183 + t1184));
-            let t1819: f64 = t1185 + (t417 * t1182);
-            let t1820: f64 = t1185 + (t418 * t1182);
-            let t1821: f64 = t1180 + t1181 + (2.0 * t376 * t1817_select)
-                + (t401 * t1818);
-            let t1835: f64 = t1199 + t1200 + (t1197 * t1593) + (t1191 * t1592);
-            let t1836: f64 = t1199 + t1200 + (t1197 * t1596) + (t1191 * t1595);
-            let t1838: f64 = t1212 + t1213 + (t417 * t1210) + (t1204 * t1599);
-            let t1839: f64 = t1212 + t1213 + (t418 * t1210) + (t1204 * t1601);
-            let t1841: f64 = t1225 + t1226 + (t1223 * t1605) + (t1217 * t1604);
-            let t1842: f64 = t1225 + t1226 + (t1223 * t1608) + (t1217 * t1607);
-            let t1844: f64 = t1238 + t1239 + (t1236 * t1612) + (t1230 * t1611);
-            let t1845: f64 = t1238 + t1239 + (t1236 * t1615) + (t1230 * t1614);
-            let t1857: f64 = t1248 + (t1247 * t1593);
-            let t1858: f64 = t1248 + (t1247 * t1596);
-            let t1861: f64 = t1255 + (t417 * t1254);
-            let t1862: f64 = t1255 + (t418 * t1254);
-            let t1865: f64 = t1262 + (t1261 * t1605);
-            let t1866: f64 = t1262 + (t1261 * t1608);
-            let t1869: f64 = t1269 + (t1268 * t1612);
-            let t1870: f64 = t1269 + (t1268 * t1615);
-            let t1901: f64 = (t70_sq * k217) * (t546 + t1249);
-            let t1904: f64 = (t103_sq * k217) * (t593 + t1256);
-            let t1907: f64 = (t135_sq * k217) * (t633 + t1263);
-            let t1910: f64 = (t166_sq * k217) * (t677 + t1270);
-            let t1987: f64 = t1499 + (t1497 * t1593);
-            let t1988: f64 = t1499 + (t1497 * t1596);
-            let t1990: f64 = t1511 + (t417 * t1509);
-            let t1991: f64 = t1511 + (t418 * t1509);
-            let t1993: f64 = t1524 + (t1521 * t1605);
-            let t1994: f64 = t1524 + (t1521 * t1608);
-            let t1996: f64 = t1536 + (t1534 * t1612);
-            let t1997: f64 = t1536 + (t1534 * t1615);
-            let t2009: f64 = t1547 + t1548 + (t1546 * t1593) + (k260 * t1549)
-                + (k261 * t1550);
-            let t2010: f64 = t1547 + t1548 + (t1546 * t1596) + (k262 * t1549)
-                + (k263 * t1550);
-            let t2012: f64 = t1559 + t1560 + (t417 * t1558) + (k260 * t1561)
-                + (k261 * t1562);
-            let t2013: f64 = t1559 + t1560 + (t418 * t1558) + (k262 * t1561)
-                + (k263 * t1562);
-            let t2015: f64 = t1571 + t1572 + (t1570 * t1605) + (k260 * t1573)
-                + (k261 * t1574);
-            let t2016: f64 = t1571 + t1572 + (t1570 * t1608) + (k262 * t1573)
-                + (k263 * t1574);
-            let t2018: f64 = t1583 + t1584 + (t1582 * t1612) + (k260 * t1585)
-                + (k261 * t1586);
-            let t2019: f64 = t1583 + t1584 + (t1582 * t1615) + (k262 * t1585)
-                + (k263 * t1586);
-            (
-                -(t346 * t453),
-                t283 * t453,
-                -(t356 * t471),
-                t294 * t471,
-                -(t366 * t484),
-                t305 * t484,
-                -(t369 * t502),
-                t316 * t502,
-                -(t346 * t967) - (t568 * t1353) + (t570 * t1354),
-                -(t356 * t978) - (t611 * t1359) + (t613 * t1360),
-                -(t366 * t996) - (t653 * t1365) + (t655 * t1366),
-                -(t369 * t1014) - (t697 * t1372) + (t699 * t1373),
-                (t283 * t967) + (t716 * t1353) - (t717 * t1354),
-                (t294 * t978) + (t723 * t1359) - (t724 * t1360),
-                (t305 * t996) + (t730 * t1365) - (t731 * t1366),
-                (t316 * t1014) + (t738 * t1372) - (t739 * t1373),
-                (t1382 * t1384) + (t1386 * t1387),
-                (t1390 * t1392) + (t1394 * t1395),
-                (t1398 * t1400) + (t1402 * t1403),
-                (t1406 * t1408) + (t1410 * t1411),
-                (t1387 * t1413) + (t1382 * t1414),
-                (t1395 * t1416) + (t1390 * t1417),
-                (t1403 * t1419) + (t1398 * t1420),
-                (t1411 * t1422) + (t1406 * t1423),
-                t1384 * t1426,
-                t1392 * t1429,
-                t1400 * t1432,
-                t1408 * t1435,
-                t1413 * t1437,
-                t1416 * t1439,
-                t1419 * t1441,
-                t1422 * t1443,
-                t1386 * t1437,
-                t1394 * t1439,
-                t1402 * t1441,
-                t1410 * t1443,
-                t1414 * t1426,
-                t1417 * t1429,
-                t1420 * t1432,
-                t1423 * t1435,
-                0.7853981633974483 * t443_sqrt * t1386,
-                0.7853981633974483 * t328_sqrt * t1394,
-                0.7853981633974483 * t422_sqrt * t1402,
-                0.7853981633974483 * t425_sqrt * t1410,
-                (-0.7853981633974483) * t443_sqrt * t1414,
-                (-0.7853981633974483) * t328_sqrt * t1417,
-                (-0.7853981633974483) * t422_sqrt * t1420,
-                (-0.7853981633974483) * t425_sqrt * t1423,
-                t346 * t1461,
-                t356 * t1463,
-                t366 * t1465,
-                t369 * t1467,
-                -(t283 * t1461),
-                -(t294 * t1463),
-                -(t305 * t1465),
-                -(t316 * t1467),
-                (t719 * t1474) - (t880 * t1094 * t1475),
-                (t726 * t1478) - (t887 * t1112 * t1479),
-                (t733 * t1482) - (t954 * t1130 * t1483),
-                (t741 * t1486) - (t957 * t1149 * t1487),
-                -(t540 * t565) - (t552 * t566) - (t1594 * t568) + (t1597 * t570)
-                    + (t562 * t573),
-                -(t587 * t608) - (t599 * t609) - (t1600 * t611) + (t1602 * t613)
-                    + (t605 * t616),
-                -(t627 * t650) - (t639 * t651) - (t1606 * t653) + (t1609 * t655)
-                    + (t647 * t658),
-                -(t671 * t694) - (t683 * t695) - (t1613 * t697) + (t1616 * t699)
-                    + (t691 * t702),
-                (t540 * t714) + (t545 * t715) + (t1594 * t716) - (t1597 * t717)
-                    + (t562 * t719),
-                (t587 * t721) + (t592 * t722) + (t1600 * t723) - (t1602 * t724)
-                    + (t605 * t726),
-                (t627 * t728) + (t632 * t729) + (t1606 * t730) - (t1609 * t731)
-                    + (t647 * t733),
-                (t671 * t736) + (t676 * t737) + (t1613 * t738) - (t1616 * t739)
-                    + (t691 * t741),
-                -(t565 * t744) - (t566 * t751) - (t568 * t1628) + (t570 * t1629)
-                    + (t573 * t754),
-                -(t608 * t757) - (t609 * t764) - (t611 * t1631) + (t613 * t1632)
-                    + (t616 * t767),
-                (t714 * t744) + (t715 * t748) + (t716 * t1628) - (t717 * t1629)
-                    + (t719 * t754),
-                (t721 * t757) + (t722 * t761) + (t723 * t1631) - (t724 * t1632)
-                    + (t726 * t767),
-                -(t650 * t772) - (t651 * t779) - (t653 * t1642) + (t655 * t1643)
-                    + (t658 * t782),
-                -(t694 * t785) - (t695 * t792) - (t697 * t1645) + (t699 * t1646)
-                    + (t702 * t795),
-                (t728 * t772) + (t729 * t776) + (t730 * t1642) - (t731 * t1643)
-                    + (t733 * t782),
-                (t736 * t785) + (t737 * t789) + (t738 * t1645) - (t739 * t1646)
-                    + (t741 * t795),
-                -(t1654_select * t819) - (t565 * t803) - (t566 * t1656) + (t1655 * t823)
-                    - (t568 * t1657) + (t570 * t1658) + (t573 * t1659),
-                -(t1663_select * t845) - (t608 * t830) - (t609 * t1665) + (t1664 * t849)
-                    - (t611 * t1666) + (t613 * t1667) + (t616 * t1668),
-                -(t650 * t852) - (t651 * t859) - (t653 * t1672) + (t655 * t1673)
-                    + (t658 * t862),
-                -(t694 * t865) - (t695 * t872) - (t697 * t1675) + (t699 * t1676)
-                    + (t702 * t875),
-                -(t808 * t878) - (t802 * t879) + (t714 * t803) + (t715 * t807)
-                    + (t1655 * t881) + (t716 * t1657) - (t717 * t1658) + (t719 * t1659),
-                -(t808 * t885) - (t802 * t886) + (t721 * t830) + (t722 * t834)
-                    + (t1664 * t888) + (t723 * t1666) - (t724 * t1667) + (t726 * t1668),
-                (t728 * t852) + (t729 * t856) + (t730 * t1672) - (t731 * t1673)
-                    + (t733 * t862),
-                (t736 * t865) + (t737 * t869) + (t738 * t1675) - (t739 * t1676)
-                    + (t741 * t875),
-                -(t565 * t892) - (t566 * t899) - (t568 * t1690) + (t570 * t1691)
-                    + (t573 * t902),
-                -(t608 * t905) - (t609 * t912) - (t611 * t1693) + (t613 * t1694)
-                    + (t616 * t915),
-                -(t650 * t918) - (t651 * t1697) + (t1696 * t933) - (t653 * t1698)
-                    + (t655 * t1699) + (t658 * t1700),
-                -(t694 * t936) - (t695 * t1703) + (t1702 * t950) - (t697 * t1704)
-                    + (t699 * t1705) + (t702 * t1706),
-                (t714 * t892) + (t715 * t896) + (t716 * t1690) - (t717 * t1691)
-                    + (t719 * t902),
-                (t721 * t905) + (t722 * t909) + (t723 * t1693) - (t724 * t1694)
-                    + (t726 * t915),
-                (t484 * t953) + (t728 * t918) + (t729 * t922) + (t1696 * t955)
-                    + (t730 * t1698) - (t731 * t1699) + (t733 * t1700),
-                (t502 * t956) + (t736 * t936) + (t737 * t940) + (t1702 * t958)
-                    + (t738 * t1704) - (t739 * t1705) + (t741 * t1706),
-                (t1719 * t1723) - (t819 * t1718_select) - (t568 * t1720) + (t570 * t1721)
-                    + (t573 * t1722),
-                (t1728 * t1732) - (t845 * t1727_select) - (t611 * t1729) + (t613 * t1730)
-                    + (t616 * t1731),
-                (t411 * t802 * t968) + (k73 * t412 * t808 * t967) + (t881 * t1719)
-                    + (t716 * t1720) - (t717 * t1721) + (t719 * t1722),
-                (k73 * t413 * t802 * t978) + (t414 * t808 * t979) + (t888 * t1728)
-                    + (t723 * t1729) - (t724 * t1730) + (t726 * t1731),
-                (t993 * t997) - (t985_select * t995) + (t933 * t990) - (t653 * t1744)
-                    + (t655 * t1745) + (t658 * t994),
-                (t1009 * t1749) - (t1005_select * t1013) - (t697 * t1747)
-                    + (t699 * t1748) + (t702 * t1012),
-                (k73 * t1023 * t1025) + (t955 * t990) + (t730 * t1744) - (t731 * t1745)
-                    + (t733 * t994),
-                (t1015 * t1028 * t1029) + (t958 * t1009) + (t738 * t1747)
-                    - (t739 * t1748) + (t741 * t1012),
-                -(t565 * t1036) - (t566 * t1043) - (t568 * t1757) + (t570 * t1758)
-                    + (t573 * t1046),
-                -(t608 * t1049) - (t609 * t1056) - (t611 * t1760) + (t613 * t1761)
-                    + (t616 * t1059),
-                -(t650 * t1062) - (t651 * t1069) - (t653 * t1763) + (t655 * t1764)
-                    + (t658 * t1072),
-                -(t694 * t1075) - (t695 * t1082) - (t697 * t1766) + (t699 * t1767)
-                    + (t702 * t1085),
-                (t714 * t1036) + (t715 * t1040) + (t716 * t1757) - (t717 * t1758)
-                    + (t719 * t1046),
-                (t721 * t1049) + (t722 * t1053) + (t723 * t1760) - (t724 * t1761)
-                    + (t726 * t1059),
-                (t728 * t1062) + (t729 * t1066) + (t730 * t1763) - (t731 * t1764)
-                    + (t733 * t1072),
-                (t736 * t1075) + (t737 * t1079) + (t738 * t1766) - (t739 * t1767)
-                    + (t741 * t1085),
-                -(t229_select * t819) - (t1091 * t1093) + (t1095 * t1096)
-                    - (t568 * t1781) + (t570 * t1782) + (t573 * t1092),
-                -(t232_select * t845) - (t1109 * t1111) + (t1113 * t1114)
-                    - (t611 * t1786) + (t613 * t1787) + (t616 * t1110),
-                -(t235_select * t995) - (t1127 * t1129) + (t1131 * t1132)
-                    - (t653 * t1791) + (t655 * t1792) + (t658 * t1128),
-                -(t238_select * t1013) - (t1146 * t1148) + (t1150 * t1151)
-                    - (t697 * t1796) + (t699 * t1797) + (t702 * t1147),
-                (t716 * t1781) - (t59_slip_fl * t880 * t1095) - (t717 * t1782)
-                    + (t719 * t1092),
-                (t723 * t1786) - (t92_slip_fr * t887 * t1113) - (t724 * t1787)
-                    + (t726 * t1110),
-                (t730 * t1791) - (t124_slip_rl * t954 * t1131) - (t731 * t1792)
-                    + (t733 * t1128),
-                (t738 * t1796) - (t155_slip_rr * t957 * t1150) - (t739 * t1797)
-                    + (t741 * t1147),
-                (t1723 * t1810) - (t819 * t1809_select) - (t568 * t1811) + (t570 * t1812)
-                    + (t573 * t1813),
-                (t1732 * t1818) - (t845 * t1817_select) - (t611 * t1819) + (t613 * t1820)
-                    + (t616 * t1821),
-                (t878 * t1170) - (t879 * t1168) + (t881 * t1810) + (t716 * t1811)
-                    - (t717 * t1812) + (t719 * t1813),
-                (t885 * t1179) - (t886 * t1178) + (t888 * t1818) + (t723 * t1819)
-                    - (t724 * t1820) + (t726 * t1821),
-                -(t565 * t1191) - (t566 * t1198) - (t568 * t1835) + (t570 * t1836)
-                    + (t573 * t1201),
-                -(t608 * t1204) - (t609 * t1211) - (t611 * t1838) + (t613 * t1839)
-                    + (t616 * t1214),
-                -(t650 * t1217) - (t651 * t1224) - (t653 * t1841) + (t655 * t1842)
-                    + (t658 * t1227),
-                -(t694 * t1230) - (t695 * t1237) - (t697 * t1844) + (t699 * t1845)
-                    + (t702 * t1240),
-                (t714 * t1191) + (t715 * t1195) + (t716 * t1835) - (t717 * t1836)
-                    + (t719 * t1201),
-                (t721 * t1204) + (t722 * t1208) + (t723 * t1838) - (t724 * t1839)
-                    + (t726 * t1214),
-                (t728 * t1217) + (t729 * t1221) + (t730 * t1841) - (t731 * t1842)
-                    + (t733 * t1227),
-                (t736 * t1230) + (t737 * t1234) + (t738 * t1844) - (t739 * t1845)
-                    + (t741 * t1240),
-                -t1251 - (t568 * t1857) + (t570 * t1858) + (t573 * t1250),
-                -t1258 - (t611 * t1861) + (t613 * t1862) + (t616 * t1257),
-                -t1265 - (t653 * t1865) + (t655 * t1866) + (t658 * t1264),
-                -t1272 - (t697 * t1869) + (t699 * t1870) + (t702 * t1271),
-                t715 + (t716 * t1857) - (t717 * t1858) + (t719 * t1250),
-                t722 + (t723 * t1861) - (t724 * t1862) + (t726 * t1257),
-                t729 + (t730 * t1865) - (t731 * t1866) + (t733 * t1264),
-                t737 + (t738 * t1869) - (t739 * t1870) + (t741 * t1271),
-                -(t241 * t1251) - (t568 * t1279) + (t570 * t1280) + (t573 * t1281),
-                -(t242 * t1258) - (t611 * t1286) + (t613 * t1287) + (t616 * t1288),
-                -(t243 * t1265) - (t653 * t1293) + (t655 * t1294) + (t658 * t1295),
-                -(t244 * t1272) - (t697 * t1300) + (t699 * t1301) + (t702 * t1302),
-                (t241 * t715) + (t716 * t1279) - (t717 * t1280) + (t719 * t1281),
-                (t242 * t722) + (t723 * t1286) - (t724 * t1287) + (t726 * t1288),
-                (t243 * t729) + (t730 * t1293) - (t731 * t1294) + (t733 * t1295),
-                (t244 * t737) + (t738 * t1300) - (t739 * t1301) + (t741 * t1302),
-                -(t59_slip_fl * t83_total_slip * t1308) - (t568 * t1305) + (t570 * t1306)
-                    + (t573 * t1901),
-                -(t92_slip_fr * t116_total_slip * t1315) - (t611 * t1312)
-                    + (t613 * t1313) + (t616 * t1904),
-                -(t124_slip_rl * t147_total_slip * t1322) - (t653 * t1319)
-                    + (t655 * t1320) + (t658 * t1907),
-                -(t155_slip_rr * t178_total_slip * t1329) - (t697 * t1326)
-                    + (t699 * t1327) + (t702 * t1910),
-                (t282 * t1308) + (t716 * t1305) - (t717 * t1306) + (t719 * t1901),
-                (t293 * t1315) + (t723 * t1312) - (t724 * t1313) + (t726 * t1904),
-                (t304 * t1322) + (t730 * t1319) - (t731 * t1320) + (t733 * t1907),
-                (t315 * t1329) + (t738 * t1326) - (t739 * t1327) + (t741 * t1910),
-                -(t245 * t566) - (t568 * t1333) + (t570 * t1334)
-                    + (t205_cube * t277_sq * t572 * t1335),
-                -(t246 * t609) - (t611 * t1338) + (t613 * t1339)
-                    + (t209_cube * t288_sq * t615 * t1340),
-                -(t247 * t651) - (t653 * t1343) + (t655 * t1344)
-                    + (t213_cube * t299_sq * t657 * t1345),
-                -(t248 * t695) - (t697 * t1348) + (t699 * t1349)
-                    + (t217_cube * t310_sq * t701 * t1350),
-                (t716 * t1333) - (t717 * t1334) - (t345 * t718 * t1335),
-                (t723 * t1338) - (t724 * t1339) - (t355 * t725 * t1340),
-                (t730 * t1343) - (t731 * t1344) - (t365 * t732 * t1345),
-                (t738 * t1348) - (t739 * t1349) - (t368 * t740 * t1350),
-                (t249_select * ((t1094 * t1096) - t819)) - (t1093 * t1473)
-                    + (t573 * t1474),
-                (t250_select * ((t1112 * t1114) - t845)) - (t1111 * t1477)
-                    + (t616 * t1478),
-                (t251_select * ((t1130 * t1132) - t995)) - (t1129 * t1481)
-                    + (t658 * t1482),
-                (t252_select * ((t1149 * t1151) - t1013)) - (t1148 * t1485)
-                    + (t702 * t1486),
-                (t1498 * t1723) - (t819 * t1494_select) - (t568 * t1987) + (t570 * t1988)
-                    + (t573 * t1500),
-                (t1510 * t1732) - (t845 * t1506_select) - (t611 * t1990) + (t613 * t1991)
-                    + (t616 * t1512),
-                (t997 * t1525) - (t995 * t1517_select) + (t933 * t1523) - (t653 * t1993)
-                    + (t655 * t1994) + (t658 * t1526),
-                (t1535 * t1749) - (t1013 * t1531_select) - (t697 * t1996)
-                    + (t699 * t1997) + (t702 * t1537),
-                (t881 * t1498) - (t219_pow * k248 * t349 * t967) + (t716 * t1987)
-                    - (t717 * t1988) + (t719 * t1500),
-                (t888 * t1510) - (t220_pow * k248 * t363 * t978) + (t723 * t1990)
-                    - (t724 * t1991) + (t726 * t1512),
-                (t955 * t1523) - (t1025 * t1542) + (t730 * t1993) - (t731 * t1994)
-                    + (t733 * t1526),
-                (t958 * t1535) - (t1014 * t1028 * t1542) + (t738 * t1996)
-                    - (t739 * t1997) + (t741 * t1537),
-                (k264 * t346 * t1552) - (t257 * t566) - (t568 * t2009) + (t570 * t2010)
-                    + (t573 * t1551),
-                (k264 * t356 * t1564) - (t262 * t609) - (t611 * t2012) + (t613 * t2013)
-                    + (t616 * t1563),
-                (k264 * t366 * t1576) - (t267 * t651) - (t653 * t2015) + (t655 * t2016)
-                    + (t658 * t1575),
-                (k264 * t369 * t1588) - (t272 * t695) - (t697 * t2018) + (t699 * t2019)
-                    + (t702 * t1587),
-                (k265 * t283 * t1552) + (t255 * t715) + (t716 * t2009) - (t717 * t2010)
-                    + (t719 * t1551),
-                (k265 * t294 * t1564) + (t260 * t722) + (t723 * t2012) - (t724 * t2013)
-                    + (t726 * t1563),
-                (k265 * t305 * t1576) + (t265 * t729) + (t730 * t2015) - (t731 * t2016)
-                    + (t733 * t1575),
-                (k265 * t316 * t1588) + (t270 * t737) + (t738 * t2018) - (t739 * t2019)
-                    + (t741 * t1587),
-            )
+        let t368: f64 = t84_rsqrt * t335;
+        let t369: f64 = t100_cornering_stiffness * t368;
+        let t370: f64 = t357 * t369;
+        let t371: f64 = t354_rsqrt * t370;
+        let t372: f64 = t109 * t365_dugoff_saturation;
+        let t373_fy_fr: f64 = if tire_law < 0.5 { t356 * t371 } else { t369 * t372 };
+        let t374: f64 = t124_sq * t129_sq;
+        let t375: f64 = t130_inv * t374;
+        let t376: f64 = k10_sq_force_guard + t272 + (k14_sq_calspan_cs_fz * t375);
+        let t377_sqrt: f64 = ::vehicle::math::sqrt(t376);
+        let t378_pow: f64 = t376 * t377_sqrt;
+        let t379: f64 = t138_inv * t378_pow;
+        let t380: f64 = k15 * t379;
+        let t381: f64 = t139_inv * t376;
+        let t382: f64 = t131_inv * t377_sqrt;
+        let t383: f64 = t380 + (k16 * t381) + (k17_inv_mu0 * t382);
+        let t384_inv: f64 = 1.0 / (1.0 + t380 + (k18 * t381) + (k19 * t382));
+        let t385: f64 = t121_fz_rl * t384_inv;
+        let t386: f64 = mu0 * t385;
+        let t387: f64 = t113_slip_rl * t273_rsqrt;
+        let t388: f64 = t137 * t383;
+        let t389: f64 = t255_c_slip_mod * t388;
+        let t390: f64 = t387 * t389;
+        let t391: f64 = k14_sq_calspan_cs_fz * t133_sq;
+        let t392_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t272 + (t124_sq * t391));
+        let t393: f64 = t258_inv * t392_rsqrt;
+        let t394_lambda: f64 = t257 * t393;
+        let t395: f64 = 2.0 - t394_lambda;
+        let t396_dugoff_saturation: f64 = if t394_lambda < 1.0 {
+            t394_lambda * t395
         } else {
-            let t62_slip_theory_fl: f64 = t57 * t61_inv;
-            let t87: f64 = 1.0 + t62_slip_theory_fl;
-            let t95_slip_theory_fr: f64 = t90 * t94_inv;
-            let t120: f64 = 1.0 + t95_slip_theory_fr;
-            let t127_slip_theory_rl: f64 = t122 * t126_inv;
-            let t151: f64 = 1.0 + t127_slip_theory_rl;
-            let t158_slip_theory_rr: f64 = t153 * t157_inv;
-            let t182: f64 = 1.0 + t158_slip_theory_rr;
-            let t231: f64 = omega_fl * t61_inv;
-            let t234: f64 = omega_fr * t94_inv;
-            let t237: f64 = omega_rl * t126_inv;
-            let t240: f64 = omega_rr * t157_inv;
-            let t279: f64 = k10_sq_force_guard + t273 + (t80_sq * t274);
-            let t280_inv: f64 = 1.0 / (2.0 + (2.0 * t62_slip_theory_fl));
-            let t281_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t279);
-            let t290: f64 = k10_sq_force_guard + t284 + (t113_sq * t285);
-            let t291_inv: f64 = 1.0 / (2.0 + (2.0 * t95_slip_theory_fr));
-            let t292_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t290);
-            let t301: f64 = k10_sq_force_guard + t295 + (t144_sq * t296);
-            let t302_inv: f64 = 1.0 / (2.0 + (2.0 * t127_slip_theory_rl));
-            let t303_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t301);
-            let t312: f64 = k10_sq_force_guard + t306 + (t175_sq * t307);
-            let t313_inv: f64 = 1.0 / (2.0 + (2.0 * t158_slip_theory_rr));
-            let t314_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t312);
-            let t325: f64 = t67_fz_fl * t280_inv;
-            let t332: f64 = t100_fz_fr * t291_inv;
-            let t333: f64 = mu0 * t292_rsqrt;
-            let t334_lambda: f64 = t332 * t333;
-            let t340: f64 = t132_fz_rl * t302_inv;
-            let t344: f64 = t163_fz_rr * t313_inv;
-            let t348: f64 = t61_inv * t67_fz_fl;
-            let t362: f64 = t94_inv * t100_fz_fr;
-            let t433: f64 = t87 * t283;
-            let t434: f64 = t120 * t294;
-            let t454: f64 = mu0 * t281_rsqrt;
-            let t455_lambda: f64 = t325 * t454;
-            let t458: f64 = calspan_cs_fz * t57;
-            let t459: f64 = t348 * t458;
-            let t472: f64 = calspan_cs_fz * t90;
-            let t473: f64 = t362 * t472;
-            let t485: f64 = mu0 * t303_rsqrt;
-            let t486_lambda: f64 = t340 * t485;
-            let t489: f64 = calspan_cs_fz * t127_slip_theory_rl;
-            let t490: f64 = t132_fz_rl * t489;
-            let t492: f64 = t151 * t305;
-            let t503: f64 = mu0 * t314_rsqrt;
-            let t504_lambda: f64 = t344 * t503;
-            let t507: f64 = calspan_cs_fz * t158_slip_theory_rr;
-            let t508: f64 = t163_fz_rr * t507;
-            let t510: f64 = t182 * t316;
-            let t826: f64 = k91 * t802;
-            let t1000: f64 = r * t126_inv;
-            let t1018: f64 = r * t157_inv;
-            let t1097: f64 = t230 * t371;
-            let t1115: f64 = t233 * t375;
-            let t1133: f64 = t236 * t379;
-            let t1141: f64 = t122 * t635;
-            let t1152: f64 = t239 * t382;
-            let t1160: f64 = t153 * t679;
-            let t1502: f64 = t548 * (t57 * t203_rsqrt);
-            let (
-                t457_dugoff_saturation,
-                t583_select,
-                t756_select,
-                t904_select,
-                t1048_select,
-                t1104_select,
-                t1203_select,
-                t1355_select,
-                t1476_select,
-                t1504_select,
-                t1555_select,
-                t1661_select,
-                t1725_select,
-                t1815_select,
-                t1859_select,
-                t1883_select,
-                t1902_select,
-                t1923_select,
-            ) = if t455_lambda < 1.0 {
-                let t374_inv: f64 = t280_inv * t280_inv;
-                let t393: f64 = t59_slip_fl * t389;
-                let t456: f64 = 2.0 - t455_lambda;
-                let t531_pow: f64 = t281_rsqrt * t281_rsqrt * t281_rsqrt;
-                let t574: f64 = t67_fz_fl * t80_sq;
-                let t575: f64 = k65 * t574;
-                let t576: f64 = t547 + (t540 * t575);
-                let t577: f64 = t280_inv * t454;
-                let t578: f64 = t325 * t531_pow;
-                let t579: f64 = k73 * t578;
-                let t580: f64 = t456 * t577;
-                let t581: f64 = t456 * t578;
-                let t582: f64 = k74 * t581;
-                let t755: f64 = t749 + (t575 * t744);
-                let t824: f64 = t281_rsqrt * t374_inv;
-                let t825: f64 = t348 * t824;
-                let t827: f64 = k92 * t456;
-                let t903: f64 = t897 + (t575 * t892);
-                let t969: f64 = t374_inv * t454;
-                let t970: f64 = t348 * t808;
-                let t971: f64 = t456 * t969;
-                let t1047: f64 = t1041 + (t575 * t1036);
-                let t1098: f64 = t67_fz_fl * (-(2.0 * t231) - (2.0 * t1097));
-                let t1099: f64 = t206_cube * t531_pow;
-                let t1100: f64 = t59_slip_fl * k85;
-                let t1101: f64 = t229_select * t1100;
-                let t1102: f64 = t280_inv * t456;
-                let t1103: f64 = t1099 * t1102;
-                let t1177: f64 = t825 * t1168;
-                let t1202: f64 = t1196 + (t575 * t1191);
-                let t1252: f64 = t374_inv * (1.0 / (t279 * t279));
-                let t1253: f64 = t70_sq * t1252;
-                let t1309: f64 = ::vehicle::math::powi(t67_fz_fl, 4) * t1252;
-                let t1501: f64 = t1496 + (t393 * t1494_select);
-                let t1503: f64 = t1502 * (k248 * t824);
-                let t1553: f64 = t1544 + k257 + (t574 * t1545);
-                let t1554: f64 = t199_rsqrt * t281_rsqrt;
-                let t1660: f64 = t809 + t812 + t813 + (t575 * t803)
-                    + (t393 * t1654_select);
-                let t1724: f64 = t961 + t962 + (t393 * t1718_select);
-                let t1814: f64 = t1171 + t1172 + (t393 * t1809_select);
-                (
-                    t455_lambda * t456,
-                    (t540 * t580) + (t576 * t582)
-                        + (t455_lambda * ((t576 * t579) - (t540 * t577))),
-                    (t580 * t744) + (t582 * t755)
-                        + (t455_lambda * ((t579 * t755) - (t577 * t744))),
-                    (t580 * t892) + (t582 * t903)
-                        + (t455_lambda * ((t579 * t903) - (t577 * t892))),
-                    (t580 * t1036) + (t582 * t1047)
-                        + (t455_lambda * ((t579 * t1047) - (t577 * t1036))),
-                    -(t971 * t1098) - (t1101 * t1103)
-                        + (t455_lambda * ((t969 * t1098) + (t280_inv * t1099 * t1101))),
-                    (t580 * t1191) + (t582 * t1202)
-                        + (t455_lambda * ((t579 * t1202) - (t577 * t1191))),
-                    (t281_rsqrt * t325 * t456)
-                        - (mu0 * t70_sq * t374_inv * (t281_rsqrt * t281_rsqrt)),
-                    (k244 * t1309 * t1475) - (t249_select * t1100 * t1103),
-                    (t456 * t1503) + (t582 * t1501)
-                        + (t455_lambda * ((t579 * t1501) - t1503)),
-                    (k265 * t1102 * t1554) + (t582 * t1553)
-                        + (t455_lambda * ((k264 * t280_inv * t1554) + (t579 * t1553))),
-                    (t580 * t803) + (t802 * t825 * t827) + (t582 * t1660)
-                        + (t455_lambda
-                            * ((t825 * t826) - (t577 * t803) + (t579 * t1660))),
-                    (t970 * t971) + (t582 * t1724)
-                        + (t455_lambda * ((t579 * t1724) - (t969 * t970))),
-                    (t827 * t1177) + (t582 * t1814)
-                        + (t455_lambda * ((k91 * t1177) + (t579 * t1814))),
-                    t1247 * (t582 + (k96 * t1253)),
-                    t1275 * ((k216_sq_mu0 * t1253) - (mu0 * t581)),
-                    t546 * ((k224 * t1309) - (k223 * t1103)),
-                    t80_sq * ((k233 * t1309) - (k232 * t1103)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t461: f64 = t87 * t457_dugoff_saturation;
-            let t584: f64 = t61_inv * t457_dugoff_saturation;
-            let t585: f64 = t458 * t584;
-            let t720: f64 = t282 * t461;
-            let t828: f64 = t348 * t457_dugoff_saturation;
-            let t829: f64 = calspan_cs_fz * t828;
-            let t882: f64 = t411 * t461;
-            let t883: f64 = t412 * t461;
-            let t884: f64 = t283 * t584;
-            let t1162: f64 = t283 * t457_dugoff_saturation;
-            let t1514: f64 = t595 * (t90 * t207_rsqrt);
-            let (
-                t336_dugoff_saturation,
-                t624_select,
-                t769_select,
-                t917_select,
-                t1061_select,
-                t1122_select,
-                t1216_select,
-                t1361_select,
-                t1480_select,
-                t1516_select,
-                t1567_select,
-                t1670_select,
-                t1734_select,
-                t1823_select,
-                t1863_select,
-                t1885_select,
-                t1905_select,
-                t1925_select,
-            ) = if t334_lambda < 1.0 {
-                let t335: f64 = 2.0 - t334_lambda;
-                let t358_pow: f64 = t292_rsqrt * t292_rsqrt * t292_rsqrt;
-                let t359: f64 = t332 * t358_pow;
-                let t360: f64 = k73 * t359;
-                let t378_inv: f64 = t291_inv * t291_inv;
-                let t402: f64 = t92_slip_fr * t398;
-                let t403: f64 = t292_rsqrt * t378_inv;
-                let t404: f64 = t362 * t403;
-                let t405: f64 = k92 * t335;
-                let t617: f64 = t100_fz_fr * t113_sq;
-                let t618: f64 = k65 * t617;
-                let t619: f64 = t594 + (t587 * t618);
-                let t620: f64 = t291_inv * t333;
-                let t621: f64 = t335 * t620;
-                let t622: f64 = t335 * t359;
-                let t623: f64 = k74 * t622;
-                let t768: f64 = t762 + (t618 * t757);
-                let t916: f64 = t910 + (t618 * t905);
-                let t980: f64 = t333 * t378_inv;
-                let t981: f64 = t362 * t808;
-                let t982: f64 = t335 * t980;
-                let t1060: f64 = t1054 + (t618 * t1049);
-                let t1116: f64 = t100_fz_fr * (-(2.0 * t234) - (2.0 * t1115));
-                let t1117: f64 = t210_cube * t358_pow;
-                let t1118: f64 = t92_slip_fr * k85;
-                let t1119: f64 = t232_select * t1118;
-                let t1120: f64 = t291_inv * t335;
-                let t1121: f64 = t1117 * t1120;
-                let t1186: f64 = t404 * t1178;
-                let t1215: f64 = t1209 + (t618 * t1204);
-                let t1259: f64 = t378_inv * (1.0 / (t290 * t290));
-                let t1260: f64 = t103_sq * t1259;
-                let t1316: f64 = ::vehicle::math::powi(t100_fz_fr, 4) * t1259;
-                let t1513: f64 = t1508 + (t402 * t1506_select);
-                let t1515: f64 = t1514 * (k248 * t403);
-                let t1565: f64 = k257 + t1556 + (t617 * t1557);
-                let t1566: f64 = t200_rsqrt * t292_rsqrt;
-                let t1669: f64 = t835 + t838 + t839 + (t618 * t830)
-                    + (t402 * t1663_select);
-                let t1733: f64 = t972 + t973 + (t402 * t1727_select);
-                let t1822: f64 = t1180 + t1181 + (t402 * t1817_select);
-                (
-                    t334_lambda * t335,
-                    (t587 * t621) + (t619 * t623)
-                        + (t334_lambda * ((t360 * t619) - (t587 * t620))),
-                    (t621 * t757) + (t623 * t768)
-                        + (t334_lambda * ((t360 * t768) - (t620 * t757))),
-                    (t621 * t905) + (t623 * t916)
-                        + (t334_lambda * ((t360 * t916) - (t620 * t905))),
-                    (t621 * t1049) + (t623 * t1060)
-                        + (t334_lambda * ((t360 * t1060) - (t620 * t1049))),
-                    -(t982 * t1116) - (t1119 * t1121)
-                        + (t334_lambda * ((t980 * t1116) + (t291_inv * t1117 * t1119))),
-                    (t621 * t1204) + (t623 * t1215)
-                        + (t334_lambda * ((t360 * t1215) - (t620 * t1204))),
-                    (t292_rsqrt * t332 * t335)
-                        - (mu0 * t103_sq * t378_inv * (t292_rsqrt * t292_rsqrt)),
-                    (k244 * t1316 * t1479) - (t250_select * t1118 * t1121),
-                    (t335 * t1515) + (t623 * t1513)
-                        + (t334_lambda * ((t360 * t1513) - t1515)),
-                    (k265 * t1120 * t1566) + (t623 * t1565)
-                        + (t334_lambda * ((k264 * t291_inv * t1566) + (t360 * t1565))),
-                    (t621 * t830) + (t404 * t405 * t802) + (t623 * t1669)
-                        + (t334_lambda
-                            * ((t404 * t826) - (t620 * t830) + (t360 * t1669))),
-                    (t623 * t1733) - (t981 * t982)
-                        + (t334_lambda * ((t980 * t981) + (t360 * t1733))),
-                    (t405 * t1186) + (t623 * t1822)
-                        + (t334_lambda * ((k91 * t1186) + (t360 * t1822))),
-                    t1254 * (t623 + (k96 * t1260)),
-                    t1282 * ((k216_sq_mu0 * t1260) - (mu0 * t622)),
-                    t593 * ((k224 * t1316) - (k223 * t1121)),
-                    t113_sq * ((k233 * t1316) - (k232 * t1121)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t361: f64 = t94_inv * t336_dugoff_saturation;
-            let t364: f64 = t120 * t336_dugoff_saturation;
-            let t415: f64 = t364 * t413;
-            let t416: f64 = t364 * t414;
-            let t625: f64 = t361 * t472;
-            let t727: f64 = t293 * t364;
-            let t850: f64 = t336_dugoff_saturation * t362;
-            let t851: f64 = calspan_cs_fz * t850;
-            let t889: f64 = t294 * t361;
-            let t1163: f64 = t294 * t336_dugoff_saturation;
-            let t1528: f64 = t211_rsqrt * t1141;
-            let (
-                t488_dugoff_saturation,
-                t668_select,
-                t784_select,
-                t864_select,
-                t935_select,
-                t1003_select,
-                t1074_select,
-                t1140_select,
-                t1229_select,
-                t1368_select,
-                t1484_select,
-                t1530_select,
-                t1579_select,
-                t1867_select,
-                t1887_select,
-                t1908_select,
-                t1927_select,
-            ) = if t486_lambda < 1.0 {
-                let t381_inv: f64 = t302_inv * t302_inv;
-                let t428_pow: f64 = t303_rsqrt * t303_rsqrt * t303_rsqrt;
-                let t487: f64 = 2.0 - t486_lambda;
-                let t659: f64 = t132_fz_rl * t144_sq;
-                let t660: f64 = k65 * t659;
-                let t661: f64 = t634 + (t627 * t660);
-                let t662: f64 = t302_inv * t485;
-                let t663: f64 = t340 * t428_pow;
-                let t664: f64 = k73 * t663;
-                let t665: f64 = t487 * t662;
-                let t666: f64 = t487 * t663;
-                let t667: f64 = k74 * t666;
-                let t783: f64 = t777 + (t660 * t772);
-                let t863: f64 = t857 + (t660 * t852);
-                let t934: f64 = t925 + t926 + (t660 * t918);
-                let t998: f64 = k65 * (t124_slip_rl * t135_sq);
-                let t999: f64 = t988 + (t985_select * t998);
-                let t1001: f64 = t485 * (t132_fz_rl * t381_inv);
-                let t1002: f64 = t487 * t1001;
-                let t1073: f64 = t1067 + (t660 * t1062);
-                let t1134: f64 = -(2.0 * t237) - (2.0 * t1133);
-                let t1135: f64 = t214_cube * t428_pow;
-                let t1136: f64 = t124_slip_rl * k85;
-                let t1137: f64 = t235_select * t1136;
-                let t1138: f64 = t302_inv * t487;
-                let t1139: f64 = t1135 * t1138;
-                let t1228: f64 = t1222 + (t660 * t1217);
-                let t1266: f64 = t381_inv * (1.0 / (t301 * t301));
-                let t1267: f64 = t135_sq * t1266;
-                let t1323: f64 = ::vehicle::math::powi(t132_fz_rl, 4) * t1266;
-                let t1367: f64 = t303_rsqrt * t487;
-                let t1527: f64 = t1520 + (t998 * t1517_select);
-                let t1529: f64 = t1528 * (k248 * t381_inv);
-                let t1577: f64 = k257 + t1568 + (t659 * t1569);
-                let t1578: f64 = t201_rsqrt * t303_rsqrt;
-                (
-                    t486_lambda * t487,
-                    (t627 * t665) + (t661 * t667)
-                        + (t486_lambda * ((t661 * t664) - (t627 * t662))),
-                    (t665 * t772) + (t667 * t783)
-                        + (t486_lambda * ((t664 * t783) - (t662 * t772))),
-                    (t665 * t852) + (t667 * t863)
-                        + (t486_lambda * ((t664 * t863) - (t662 * t852))),
-                    (t665 * t918) + (t667 * t934)
-                        + (t486_lambda * ((t664 * t934) - (t662 * t918))),
-                    (t1000 * t1002) + (t667 * t999)
-                        + (t486_lambda * ((t664 * t999) - (t1000 * t1001))),
-                    (t665 * t1062) + (t667 * t1073)
-                        + (t486_lambda * ((t664 * t1073) - (t662 * t1062))),
-                    -(t1002 * t1134) - (t1137 * t1139)
-                        + (t486_lambda * ((t1001 * t1134) + (t302_inv * t1135 * t1137))),
-                    (t665 * t1217) + (t667 * t1228)
-                        + (t486_lambda * ((t664 * t1228) - (t662 * t1217))),
-                    (t340 * t1367)
-                        - (mu0 * t135_sq * t381_inv * (t303_rsqrt * t303_rsqrt)),
-                    (k244 * t1323 * t1483) - (t251_select * t1136 * t1139),
-                    (t1367 * t1529) + (t667 * t1527)
-                        + (t486_lambda * ((t664 * t1527) - (t303_rsqrt * t1529))),
-                    (k265 * t1138 * t1578) + (t667 * t1577)
-                        + (t486_lambda * ((k264 * t302_inv * t1578) + (t664 * t1577))),
-                    t1261 * (t667 + (k96 * t1267)),
-                    t1289 * ((k216_sq_mu0 * t1267) - (mu0 * t666)),
-                    t633 * ((k224 * t1323) - (k223 * t1139)),
-                    t144_sq * ((k233 * t1323) - (k232 * t1139)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t669: f64 = t488_dugoff_saturation * t489;
-            let t734: f64 = t151 * t488_dugoff_saturation;
-            let t735: f64 = t304 * t734;
-            let t1004: f64 = t132_fz_rl * t488_dugoff_saturation;
-            let t1026: f64 = t734 * t1024;
-            let t1027: f64 = t305 * t488_dugoff_saturation;
-            let t1539: f64 = t215_rsqrt * t1160;
-            let (
-                t506_dugoff_saturation,
-                t712_select,
-                t797_select,
-                t877_select,
-                t952_select,
-                t1021_select,
-                t1087_select,
-                t1159_select,
-                t1242_select,
-                t1375_select,
-                t1488_select,
-                t1541_select,
-                t1591_select,
-                t1871_select,
-                t1889_select,
-                t1911_select,
-                t1929_select,
-            ) = if t504_lambda < 1.0 {
-                let t384_inv: f64 = t313_inv * t313_inv;
-                let t430_pow: f64 = t314_rsqrt * t314_rsqrt * t314_rsqrt;
-                let t505: f64 = 2.0 - t504_lambda;
-                let t703: f64 = t163_fz_rr * t175_sq;
-                let t704: f64 = k65 * t703;
-                let t705: f64 = t678 + (t671 * t704);
-                let t706: f64 = t313_inv * t503;
-                let t707: f64 = t344 * t430_pow;
-                let t708: f64 = k73 * t707;
-                let t709: f64 = t505 * t706;
-                let t710: f64 = t505 * t707;
-                let t711: f64 = k74 * t710;
-                let t796: f64 = t790 + (t704 * t785);
-                let t876: f64 = t870 + (t704 * t865);
-                let t951: f64 = t942 + t943 + (t704 * t936);
-                let t1016: f64 = k65 * (t155_slip_rr * t166_sq);
-                let t1017: f64 = t1007 + (t1005_select * t1016);
-                let t1019: f64 = t503 * (t163_fz_rr * t384_inv);
-                let t1020: f64 = t505 * t1019;
-                let t1086: f64 = t1080 + (t704 * t1075);
-                let t1153: f64 = -(2.0 * t240) - (2.0 * t1152);
-                let t1154: f64 = t218_cube * t430_pow;
-                let t1155: f64 = t155_slip_rr * k85;
-                let t1156: f64 = t238_select * t1155;
-                let t1157: f64 = t313_inv * t505;
-                let t1158: f64 = t1154 * t1157;
-                let t1241: f64 = t1235 + (t704 * t1230);
-                let t1273: f64 = t384_inv * (1.0 / (t312 * t312));
-                let t1274: f64 = t166_sq * t1273;
-                let t1330: f64 = ::vehicle::math::powi(t163_fz_rr, 4) * t1273;
-                let t1374: f64 = t314_rsqrt * t505;
-                let t1538: f64 = t1533 + (t1016 * t1531_select);
-                let t1540: f64 = t1539 * (k248 * t384_inv);
-                let t1589: f64 = k257 + t1580 + (t703 * t1581);
-                let t1590: f64 = t202_rsqrt * t314_rsqrt;
-                (
-                    t504_lambda * t505,
-                    (t671 * t709) + (t705 * t711)
-                        + (t504_lambda * ((t705 * t708) - (t671 * t706))),
-                    (t709 * t785) + (t711 * t796)
-                        + (t504_lambda * ((t708 * t796) - (t706 * t785))),
-                    (t709 * t865) + (t711 * t876)
-                        + (t504_lambda * ((t708 * t876) - (t706 * t865))),
-                    (t709 * t936) + (t711 * t951)
-                        + (t504_lambda * ((t708 * t951) - (t706 * t936))),
-                    (t711 * t1017) - (t1018 * t1020)
-                        + (t504_lambda * ((t1018 * t1019) + (t708 * t1017))),
-                    (t709 * t1075) + (t711 * t1086)
-                        + (t504_lambda * ((t708 * t1086) - (t706 * t1075))),
-                    -(t1020 * t1153) - (t1156 * t1158)
-                        + (t504_lambda * ((t1019 * t1153) + (t313_inv * t1154 * t1156))),
-                    (t709 * t1230) + (t711 * t1241)
-                        + (t504_lambda * ((t708 * t1241) - (t706 * t1230))),
-                    (t344 * t1374)
-                        - (mu0 * t166_sq * t384_inv * (t314_rsqrt * t314_rsqrt)),
-                    (k244 * t1330 * t1487) - (t252_select * t1155 * t1158),
-                    (t1374 * t1540) + (t711 * t1538)
-                        + (t504_lambda * ((t708 * t1538) - (t314_rsqrt * t1540))),
-                    (k265 * t1157 * t1590) + (t711 * t1589)
-                        + (t504_lambda * ((k264 * t313_inv * t1590) + (t708 * t1589))),
-                    t1268 * (t711 + (k96 * t1274)),
-                    t1296 * ((k216_sq_mu0 * t1274) - (mu0 * t710)),
-                    t677 * ((k224 * t1330) - (k223 * t1158)),
-                    t175_sq * ((k233 * t1330) - (k232 * t1158)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t713: f64 = t506_dugoff_saturation * t507;
-            let t742: f64 = t182 * t506_dugoff_saturation;
-            let t743: f64 = t315 * t742;
-            let t1022: f64 = t163_fz_rr * t506_dugoff_saturation;
-            let t1030: f64 = t742 * t1028;
-            let t1031: f64 = t316 * t506_dugoff_saturation;
-            let t1543: f64 = speed_guard * t8;
-            let t1678: f64 = t884 - t883;
-            let t1680: f64 = t889 - t416;
-            (
-                -(t457_dugoff_saturation * t459),
-                t283 * t461,
-                -(t336_dugoff_saturation * t473),
-                t294 * t364,
-                -(t488_dugoff_saturation * t490),
-                t488_dugoff_saturation * t492,
-                -(t506_dugoff_saturation * t508),
-                t506_dugoff_saturation * t510,
-                -(t459 * t1355_select),
-                -(t473 * t1361_select),
-                -(t490 * t1368_select),
-                -(t508 * t1375_select),
-                t433 * t1355_select,
-                t434 * t1361_select,
-                t492 * t1368_select,
-                t510 * t1375_select,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                t433 * t1476_select,
-                t434 * t1480_select,
-                t492 * t1484_select,
-                t510 * t1488_select,
-                -(t540 * t585) - (t459 * t583_select),
-                -(t587 * t625) - (t473 * t624_select),
-                -(t627 * t669) - (t490 * t668_select),
-                -(t671 * t713) - (t508 * t712_select),
-                (t545 * t720) + (t433 * t583_select),
-                (t592 * t727) + (t434 * t624_select),
-                (t632 * t735) + (t492 * t668_select),
-                (t676 * t743) + (t510 * t712_select),
-                -(t585 * t744) - (t459 * t756_select),
-                -(t625 * t757) - (t473 * t769_select),
-                (t720 * t748) + (t433 * t756_select),
-                (t727 * t761) + (t434 * t769_select),
-                -(t669 * t772) - (t490 * t784_select),
-                -(t713 * t785) - (t508 * t797_select),
-                (t735 * t776) + (t492 * t784_select),
-                (t743 * t789) + (t510 * t797_select),
-                -(t802 * t829) - (t585 * t803) - (t459 * t1661_select),
-                -(t802 * t851) - (t625 * t830) - (t473 * t1670_select),
-                -(t669 * t852) - (t490 * t864_select),
-                -(t713 * t865) - (t508 * t877_select),
-                (t802 * t1678) - (t808 * t882) + (t720 * t807) + (t433 * t1661_select),
-                (t802 * t1680) - (t415 * t808) + (t727 * t834) + (t434 * t1670_select),
-                (t735 * t856) + (t492 * t864_select),
-                (t743 * t869) + (t510 * t877_select),
-                -(t585 * t892) - (t459 * t904_select),
-                -(t625 * t905) - (t473 * t917_select),
-                -(t669 * t918) - (t490 * t935_select),
-                -(t713 * t936) - (t508 * t952_select),
-                (t720 * t896) + (t433 * t904_select),
-                (t727 * t909) + (t434 * t917_select),
-                (t734 * t953) + (t735 * t922) + (t492 * t935_select),
-                (t742 * t956) + (t743 * t940) + (t510 * t952_select),
-                (k168 * t808 * t828) - (t459 * t1725_select),
-                (k169 * t808 * t850) - (t473 * t1734_select),
-                (t808 * ((0.5 * t883) - (0.5 * t884))) - (0.5 * t802 * t882)
-                    + (t433 * t1725_select),
-                (0.5 * t415 * t802) + (t808 * ((0.5 * t889) - (0.5 * t416)))
-                    + (t434 * t1734_select),
-                (k168 * t1000 * t1004) - (t490 * t1003_select),
-                (k169 * t1018 * t1022) - (t508 * t1021_select),
-                (0.5 * t1023 * t1026) - (0.5 * t1000 * t1027) + (t492 * t1003_select),
-                (0.5 * t1018 * t1031) - (0.5 * t1029 * t1030) + (t510 * t1021_select),
-                -(t585 * t1036) - (t459 * t1048_select),
-                -(t625 * t1049) - (t473 * t1061_select),
-                -(t669 * t1062) - (t490 * t1074_select),
-                -(t713 * t1075) - (t508 * t1087_select),
-                (t720 * t1040) + (t433 * t1048_select),
-                (t727 * t1053) + (t434 * t1061_select),
-                (t735 * t1066) + (t492 * t1074_select),
-                (t743 * t1079) + (t510 * t1087_select),
-                (omega_fl * t829) + (t230 * t457_dugoff_saturation * t458 * t548)
-                    - (t459 * t1104_select),
-                (omega_fr * t851) + (t233 * t336_dugoff_saturation * t472 * t595)
-                    - (t473 * t1122_select),
-                (t488_dugoff_saturation
-                    * ((t133_c_slip * t237) + (calspan_cs_fz * t236 * t1141)))
-                    - (t490 * t1140_select),
-                (t506_dugoff_saturation
-                    * ((t164_c_slip * t240) + (calspan_cs_fz * t239 * t1160)))
-                    - (t508 * t1159_select),
-                ((-t231 - t1097) * t1162) + (t433 * t1104_select),
-                ((-t234 - t1115) * t1163) + (t434 * t1122_select),
-                (t1027 * (-t237 - t1133)) + (t492 * t1140_select),
-                (t1031 * (-t240 - t1152)) + (t510 * t1159_select),
-                -(t829 * t1168) - (t459 * t1815_select),
-                -(t851 * t1178) - (t473 * t1823_select),
-                (t882 * t1170) + (t1168 * t1678) + (t433 * t1815_select),
-                (t415 * t1179) + (t1178 * t1680) + (t434 * t1823_select),
-                -(t585 * t1191) - (t459 * t1203_select),
-                -(t625 * t1204) - (t473 * t1216_select),
-                -(t669 * t1217) - (t490 * t1229_select),
-                -(t713 * t1230) - (t508 * t1242_select),
-                (t720 * t1195) + (t433 * t1203_select),
-                (t727 * t1208) + (t434 * t1216_select),
-                (t735 * t1221) + (t492 * t1229_select),
-                (t743 * t1234) + (t510 * t1242_select),
-                -(t459 * t1859_select),
-                -(t473 * t1863_select),
-                -(t490 * t1867_select),
-                -(t508 * t1871_select),
-                t720 + (t433 * t1859_select),
-                t727 + (t434 * t1863_select),
-                t735 + (t492 * t1867_select),
-                t743 + (t510 * t1871_select),
-                -(t459 * t1883_select),
-                -(t473 * t1885_select),
-                -(t490 * t1887_select),
-                -(t508 * t1889_select),
-                (t241 * t720) + (t433 * t1883_select),
-                (t242 * t727) + (t434 * t1885_select),
-                (t243 * t735) + (t492 * t1887_select),
-                (t244 * t743) + (t510 * t1889_select),
-                -(t459 * t1902_select),
-                -(t473 * t1905_select),
-                -(t490 * t1908_select),
-                -(t508 * t1911_select),
-                (t70_sq * k225 * t720) + (t433 * t1902_select),
-                (t103_sq * k225 * t727) + (t434 * t1905_select),
-                (t135_sq * k225 * t735) + (t492 * t1908_select),
-                (t166_sq * k225 * t743) + (t510 * t1911_select),
-                -(t57 * t828) - (t459 * t1923_select),
-                -(t90 * t850) - (t473 * t1925_select),
-                -(t127_slip_theory_rl * t1004) - (t490 * t1927_select),
-                -(t158_slip_theory_rr * t1022) - (t508 * t1929_select),
-                t433 * t1923_select,
-                t434 * t1925_select,
-                t492 * t1927_select,
-                t510 * t1929_select,
-                -(t459 * t1476_select),
-                -(t473 * t1480_select),
-                -(t490 * t1484_select),
-                -(t508 * t1488_select),
-                (k249 * t457_dugoff_saturation * t1502) - (t459 * t1504_select),
-                (k249 * t336_dugoff_saturation * t1514) - (t473 * t1516_select),
-                (k249 * t488_dugoff_saturation * t1528) - (t490 * t1530_select),
-                (k249 * t506_dugoff_saturation * t1539) - (t508 * t1541_select),
-                (t203_rsqrt * k250 * t371 * t1162) - (t349 * t461 * t1493)
-                    + (t433 * t1504_select),
-                (t207_rsqrt * k250 * t375 * t1163) - (t363 * t364 * t1505)
-                    + (t434 * t1516_select),
-                (t211_rsqrt * k250 * t379 * t1027) - (t1026 * t1543)
-                    + (t492 * t1530_select),
-                (t215_rsqrt * k250 * t382 * t1031) - (t1030 * t1543)
-                    + (t510 * t1541_select),
-                (t57 * t256 * t584) - (t459 * t1555_select),
-                (t90 * t261 * t361) - (t473 * t1567_select),
-                (t127_slip_theory_rl * t266 * t488_dugoff_saturation)
-                    - (t490 * t1579_select),
-                (t158_slip_theory_rr * t271 * t506_dugoff_saturation)
-                    - (t508 * t1591_select),
-                (t255 * t720) + (t433 * t1555_select),
-                (t260 * t727) + (t434 * t1567_select),
-                (t265 * t735) + (t492 * t1579_select),
-                (t270 * t743) + (t510 * t1591_select),
-            )
+            1.0
         };
-        let t517: f64 = t41_cos * t460_fx_fl;
-        let t518: f64 = t42_sin * t462_fy_fl;
-        let t519: f64 = t42_sin * t460_fx_fl;
-        let t520: f64 = t41_cos * t462_fy_fl;
-        let t521: f64 = t41_cos * t474_fx_fr;
-        let t522: f64 = t42_sin * t475_fy_fr;
-        let t523: f64 = t42_sin * t474_fx_fr;
-        let t524: f64 = t41_cos * t475_fy_fr;
-        let t525: f64 = t491_fx_rl + t509_fx_rr - (drag * t516) + t517 - t518 + t521
-            - t522 - (t2 * k50);
-        let t526: f64 = t493_fy_rl + t511_fy_rr + t519 + t520 + t523 + t524 + (t1 * k50);
-        let t527: f64 = k55 * t526;
-        let t528: f64 = k57 * t526;
-        let t536: f64 = k113 * t526;
-        let t538: f64 = k115 * t526;
-        let t770: f64 = k120 * t525;
-        let t771: f64 = k120 * t526;
-        let t799: f64 = k132 * t526;
-        let t891: f64 = k151 * t526;
-        let t960: f64 = k165 * t526;
-        let t984: f64 = k177 * t526;
-        let t1033: f64 = k184 * t526;
-        let t1035: f64 = k189 * t526;
-        let t1244: f64 = k207 * t526;
-        let t1246: f64 = k209 * t526;
-        let t1620: f64 = t1598_select + t1603_select;
-        let t1621: f64 = t1618_select + t1619_select;
-        let t1622: f64 = t2 + t1610_select + t1617_select + (t41_cos * t1620)
-            - (t42_sin * t1621) - (k52_inv * t525);
-        let t1625: f64 = t1623_select - t1 + t1624_select + (t42_sin * t1620)
-            + (t41_cos * t1621) - (k52_inv * t526);
-        let t1626: f64 = k55 * t1625;
-        let t1627: f64 = k57 * t1625;
-        let t1636: f64 = t1630_select + t1633_select;
-        let t1637: f64 = t1634_select + t1635_select;
-        let t1638: f64 = t439 + (t41_cos * t1636) - (t42_sin * t1637) + t770;
-        let t1639: f64 = t440 + (t42_sin * t1636) + (t41_cos * t1637) + t771;
-        let t1640: f64 = k76 * t1639;
-        let t1641: f64 = k57 * t1639;
-        let t1648: f64 = t439 + t770 + t1644_select + t1647_select;
-        let t1651: f64 = t440 + t771 + t1649_select + t1650_select;
-        let t1652: f64 = k55 * t1651;
-        let t1653: f64 = k79 * t1651;
-        let t1682: f64 = t1662_select + t1671_select;
-        let t1683: f64 = t1679_select + t1681_select;
-        let t1684: f64 = t1674_select + t1677_select + (t41_cos * t1682)
-            - (t42_sin * t1683);
-        let t1687: f64 = t1685_select + t1686_select + (t42_sin * t1682)
-            + (t41_cos * t1683);
-        let t1688: f64 = k55 * t1687;
-        let t1689: f64 = k57 * t1687;
-        let t1710: f64 = t1692_select + t1695_select;
-        let t1711: f64 = t1708_select + t1709_select;
-        let t1712: f64 = t1701_select + t1707_select + (t41_cos * t1710)
-            - (t42_sin * t1711);
-        let t1715: f64 = t1713_select + t1714_select + (t42_sin * t1710)
-            + (t41_cos * t1711);
-        let t1716: f64 = k55 * t1715;
-        let t1717: f64 = k57 * t1715;
-        let t1738: f64 = t1726_select + t1735_select;
-        let t1739: f64 = t1736_select + t1737_select;
-        let t1740: f64 = (t41_cos * t1738) - (t42_sin * t1739);
-        let t1741: f64 = (t42_sin * t1738) + (t41_cos * t1739);
-        let t1742: f64 = k76 * t1741;
-        let t1743: f64 = k57 * t1741;
-        let t1751: f64 = t1746_select + t1750_select;
-        let t1754: f64 = t1752_select + t1753_select;
-        let t1755: f64 = k55 * t1754;
-        let t1756: f64 = k79 * t1754;
-        let t1771: f64 = t1759_select + t1762_select;
-        let t1772: f64 = t1769_select + t1770_select;
-        let t1773: f64 = t1765_select + t1768_select + (t41_cos * t1771)
-            - (t42_sin * t1772);
-        let t1776: f64 = t1774_select + t1775_select + (t42_sin * t1771)
-            + (t41_cos * t1772);
-        let t1777: f64 = k55 * t1776;
-        let t1778: f64 = k57 * t1776;
-        let t1801: f64 = t1783_select + t1788_select;
-        let t1802: f64 = t1799_select + t1800_select;
-        let t1803: f64 = t1793_select + t1798_select + (t41_cos * t1801)
-            - (t42_sin * t1802);
-        let t1806: f64 = t1804_select + t1805_select + (t42_sin * t1801)
-            + (t41_cos * t1802);
-        let t1807: f64 = k76 * t1806;
-        let t1808: f64 = k79 * t1806;
-        let t1827: f64 = t1816_select + t1824_select;
-        let t1828: f64 = t1825_select + t1826_select;
-        let t1829: f64 = t460_fx_fl + t474_fx_fr;
-        let t1830: f64 = t462_fy_fl + t475_fy_fr;
-        let t1831: f64 = (t1165 * t1829) + (t41_cos * t1827) + (t1166 * t1830)
-            - (t42_sin * t1828);
-        let t1832: f64 = (t42_sin * t1827) - (t1166 * t1829) + (t1165 * t1830)
-            + (t41_cos * t1828);
-        let t1833: f64 = k76 * t1832;
-        let t1834: f64 = k79 * t1832;
-        let t1849: f64 = t1837_select + t1840_select;
-        let t1850: f64 = t1847_select + t1848_select;
-        let t1851: f64 = t1843_select + t1846_select + (t41_cos * t1849)
-            - (t42_sin * t1850);
-        let t1854: f64 = t1852_select + t1853_select + (t42_sin * t1849)
-            + (t41_cos * t1850);
-        let t1855: f64 = k76 * t1854;
-        let t1856: f64 = k79 * t1854;
-        let t1875: f64 = t1860_select + t1864_select;
-        let t1876: f64 = t1873_select + t1874_select;
-        let t1877: f64 = t1868_select + t1872_select + (t41_cos * t1875)
-            - (t42_sin * t1876);
-        let t1880: f64 = t1878_select + t1879_select + (t42_sin * t1875)
-            + (t41_cos * t1876);
-        let t1881: f64 = k76 * t1880;
-        let t1882: f64 = k79 * t1880;
-        let t1893: f64 = t1884_select + t1886_select;
-        let t1894: f64 = t1891_select + t1892_select;
-        let t1895: f64 = t1888_select + t1890_select + (t41_cos * t1893)
-            - (t42_sin * t1894);
-        let t1898: f64 = t1896_select + t1897_select + (t42_sin * t1893)
-            + (t41_cos * t1894);
-        let t1899: f64 = k76 * t1898;
-        let t1900: f64 = k79 * t1898;
-        let t1915: f64 = t1903_select + t1906_select;
-        let t1916: f64 = t1913_select + t1914_select;
-        let t1917: f64 = t1909_select + t1912_select + (t41_cos * t1915)
-            - (t42_sin * t1916);
-        let t1920: f64 = t1918_select + t1919_select + (t42_sin * t1915)
-            + (t41_cos * t1916);
-        let t1921: f64 = k76 * t1920;
-        let t1922: f64 = k79 * t1920;
-        let t1933: f64 = t1924_select + t1926_select;
-        let t1934: f64 = t1931_select + t1932_select;
-        let t1935: f64 = t1928_select + t1930_select + (t41_cos * t1933)
-            - (t42_sin * t1934);
-        let t1938: f64 = t1936_select + t1937_select + (t42_sin * t1933)
-            + (t41_cos * t1934);
-        let t1939: f64 = k76 * t1938;
-        let t1940: f64 = k79 * t1938;
-        let t1941: f64 = t1356_select + t1362_select;
-        let t1942: f64 = t1377_select + t1378_select;
-        let t1943: f64 = t1369_select + t1376_select + (t41_cos * t1941)
-            - (t42_sin * t1942);
-        let t1944: f64 = t1379_select + t1380_select + (t42_sin * t1941)
-            + (t41_cos * t1942);
-        let t1945: f64 = k76 * t1944;
-        let t1946: f64 = k79 * t1944;
-        let t1947: f64 = t1388_select + t1396_select;
-        let t1948: f64 = t1415_select + t1418_select;
-        let t1949: f64 = t1404_select + t1412_select + (t41_cos * t1947)
-            - (t42_sin * t1948);
-        let t1950: f64 = t1421_select + t1424_select + (t42_sin * t1947)
-            + (t41_cos * t1948);
-        let t1951: f64 = k76 * t1950;
-        let t1952: f64 = k79 * t1950;
-        let t1953: f64 = t1427_select + t1430_select;
-        let t1954: f64 = t1438_select + t1440_select;
-        let t1955: f64 = t1433_select + t1436_select + (t41_cos * t1953)
-            - (t42_sin * t1954);
-        let t1956: f64 = t1442_select + t1444_select + (t42_sin * t1953)
-            + (t41_cos * t1954);
-        let t1957: f64 = k76 * t1956;
-        let t1958: f64 = k79 * t1956;
-        let t1959: f64 = t1445_select + t1446_select;
-        let t1960: f64 = t1449_select + t1450_select;
-        let t1961: f64 = t1447_select + t1448_select + (t41_cos * t1959)
-            - (t42_sin * t1960);
-        let t1962: f64 = t1451_select + t1452_select + (t42_sin * t1959)
-            + (t41_cos * t1960);
-        let t1963: f64 = k76 * t1962;
-        let t1964: f64 = k79 * t1962;
-        let t1965: f64 = t1453_select + t1454_select;
-        let t1966: f64 = t1457_select + t1458_select;
-        let t1967: f64 = t1455_select + t1456_select + (t41_cos * t1965)
-            - (t42_sin * t1966);
-        let t1968: f64 = t1459_select + t1460_select + (t42_sin * t1965)
-            + (t41_cos * t1966);
-        let t1969: f64 = k76 * t1968;
-        let t1970: f64 = k79 * t1968;
-        let t1971: f64 = t1462_select + t1464_select;
-        let t1972: f64 = t1469_select + t1470_select;
-        let t1973: f64 = t1466_select + t1468_select + (t41_cos * t1971)
-            - (t42_sin * t1972);
-        let t1974: f64 = t1471_select + t1472_select + (t42_sin * t1971)
-            + (t41_cos * t1972);
-        let t1975: f64 = k76 * t1974;
-        let t1976: f64 = k79 * t1974;
-        let t1981: f64 = t1977_select + t1978_select;
-        let t1982: f64 = t1489_select + t1490_select;
-        let t1983: f64 = t1979_select + t1980_select + (t41_cos * t1981)
-            - (t42_sin * t1982);
-        let t1984: f64 = t1491_select + t1492_select + (t42_sin * t1981)
-            + (t41_cos * t1982);
-        let t1985: f64 = k76 * t1984;
-        let t1986: f64 = k79 * t1984;
-        let t2001: f64 = t1989_select + t1992_select;
-        let t2002: f64 = t1999_select + t2000_select;
-        let t2003: f64 = t1995_select + t1998_select - (vx * (1.0 / t187_sqrt) * k251)
-            + (t41_cos * t2001) - (t42_sin * t2002);
-        let t2006: f64 = t2004_select + t2005_select + (t42_sin * t2001)
-            + (t41_cos * t2002);
-        let t2007: f64 = k76 * t2006;
-        let t2008: f64 = k79 * t2006;
-        let t2023: f64 = t2011_select + t2014_select;
-        let t2024: f64 = t2021_select + t2022_select;
-        let t2025: f64 = t2017_select + t2020_select + (t41_cos * t2023)
-            - (t42_sin * t2024);
-        let t2028: f64 = t2026_select + t2027_select + (t42_sin * t2023)
-            + (t41_cos * t2024);
-        let t2029: f64 = k76 * t2028;
-        let t2030: f64 = k79 * t2028;
-        res[588] = -(k118_inv_ms
+        let t397: f64 = t116_slip_theory_rl * t396_dugoff_saturation;
+        let t398_fx_rl: f64 = if tire_law < 0.5 {
+            -(t386 * t390)
+        } else {
+            -(t122_c_slip * t397)
+        };
+        let t399: f64 = t260 * t273_rsqrt;
+        let t400: f64 = t388 * t399;
+        let t401: f64 = t140 * t396_dugoff_saturation;
+        let t402_fy_rl: f64 = if tire_law < 0.5 { t386 * t400 } else { t260 * t401 };
+        let t403: f64 = t155_sq * t160_sq;
+        let t404: f64 = t161_inv * t403;
+        let t405: f64 = k10_sq_force_guard + t275 + (k14_sq_calspan_cs_fz * t404);
+        let t406_sqrt: f64 = ::vehicle::math::sqrt(t405);
+        let t407_pow: f64 = t405 * t406_sqrt;
+        let t408: f64 = t169_inv * t407_pow;
+        let t409: f64 = k15 * t408;
+        let t410: f64 = t170_inv * t405;
+        let t411: f64 = t162_inv * t406_sqrt;
+        let t412: f64 = t409 + (k16 * t410) + (k17_inv_mu0 * t411);
+        let t413_inv: f64 = 1.0 / (1.0 + t409 + (k18 * t410) + (k19 * t411));
+        let t414: f64 = t152_fz_rr * t413_inv;
+        let t415: f64 = mu0 * t414;
+        let t416: f64 = t144_slip_rr * t276_rsqrt;
+        let t417: f64 = t168 * t412;
+        let t418: f64 = t262_c_slip_mod * t417;
+        let t419: f64 = t416 * t418;
+        let t420: f64 = k14_sq_calspan_cs_fz * t164_sq;
+        let t421_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t275 + (t155_sq * t420));
+        let t422: f64 = t265_inv * t421_rsqrt;
+        let t423_lambda: f64 = t264 * t422;
+        let t424: f64 = 2.0 - t423_lambda;
+        let t425_dugoff_saturation: f64 = if t423_lambda < 1.0 {
+            t423_lambda * t424
+        } else {
+            1.0
+        };
+        let t426: f64 = t147_slip_theory_rr * t425_dugoff_saturation;
+        let t427_fx_rr: f64 = if tire_law < 0.5 {
+            -(t415 * t419)
+        } else {
+            -(t153_c_slip * t426)
+        };
+        let t428: f64 = t267 * t276_rsqrt;
+        let t429: f64 = t417 * t428;
+        let t430: f64 = t171 * t425_dugoff_saturation;
+        let t431_fy_rr: f64 = if tire_law < 0.5 { t415 * t429 } else { t267 * t430 };
+        let t432: f64 = t172_tanh * k23;
+        let t433: f64 = k23 * t173_tanh;
+        let t434: f64 = k23 * t174_tanh;
+        let t435: f64 = k23 * t175_tanh;
+        let t436: f64 = vx * t176_sqrt;
+        let t437: f64 = t42_cos * t328_fx_fl;
+        let t438: f64 = t43_sin * t334_fy_fl;
+        let t439: f64 = t43_sin * t328_fx_fl;
+        let t440: f64 = t42_cos * t334_fy_fl;
+        let t441: f64 = t42_cos * t367_fx_fr;
+        let t442: f64 = t43_sin * t373_fy_fr;
+        let t443: f64 = t43_sin * t367_fx_fr;
+        let t444: f64 = t42_cos * t373_fy_fr;
+        let t445: f64 = t398_fx_rl + t427_fx_rr - (drag * t436) + t437 - t438 + t441
+            - t442 - (t2 * k50);
+        let t446: f64 = t402_fy_rl + t431_fy_rr + t439 + t440 + t443 + t444 + (t1 * k50);
+        let t447: f64 = k55 * t446;
+        let t448: f64 = k57 * t446;
+        let t449_rsqrt: f64 = 1.0 / t301_sqrt;
+        let t450_inv: f64 = t313_inv * t313_inv;
+        let t451_pow: f64 = t315_rsqrt * t315_rsqrt * t315_rsqrt;
+        let t452_rsqrt: f64 = 1.0 / t340_sqrt;
+        let t453_inv: f64 = t352_inv * t352_inv;
+        let t454_pow: f64 = t354_rsqrt * t354_rsqrt * t354_rsqrt;
+        let t455_rsqrt: f64 = 1.0 / t377_sqrt;
+        let t456_inv: f64 = t384_inv * t384_inv;
+        let t457_rsqrt: f64 = 1.0 / t406_sqrt;
+        let t458_inv: f64 = t413_inv * t413_inv;
+        let t459_rsqrt: f64 = 1.0 / t304_total_slip;
+        let t460_rsqrt: f64 = 1.0 / t343_total_slip;
+        let t461: f64 = t386 * t388;
+        let t462: f64 = t273_rsqrt * t461;
+        let t463: f64 = t415 * t417;
+        let t464: f64 = t276_rsqrt * t463;
+        let t465: f64 = r * t43_sin;
+        let t466: f64 = t58_rsqrt * t215_select;
+        let t467: f64 = r * t42_cos;
+        let t468: f64 = t67 + t68 + k12 - t218;
+        let t469: f64 = t303_inv * t459_rsqrt;
+        let t470: f64 = (0.5 * t469) - (0.5 * t302 * t459_rsqrt * (t303_inv * t303_inv));
+        let t471: f64 = t207_inv * t296_sq;
+        let t472: f64 = k111 * t471;
+        let t473: f64 = t75_inv * t295;
+        let t474: f64 = t470 * t473;
+        let t475: f64 = t69_fz_fl * t304_total_slip;
+        let t476: f64 = t475 - (t218 * t304_total_slip);
+        let t477_select: f64 = if t324_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t478: f64 = t325 * t477_select;
+        let t479: f64 = t323 * t478;
+        let t480: f64 = t248 * t478;
+        let t481_inv: f64 = t322_rsqrt * t322_rsqrt;
+        let t482: f64 = t72_sq * t477_select;
+        let t483: f64 = t280_inv * t481_inv;
+        let t484: f64 = k112_sq_mu0 * t482;
+        let t485: f64 = (t322_rsqrt * t322_rsqrt * t322_rsqrt)
+            * ((t249_inv * t480) - (t280_inv * t322_rsqrt * t484));
+        let t486: f64 = t80_sq * t485;
+        let t487: f64 = t280_inv * ((t322_rsqrt * t480) - (t249_inv * t481_inv * t484));
+        let t488: f64 = t63_inv * t487;
+        let t489: f64 = t76_sq * t485;
+        let t490: f64 = t473 * t489;
+        let t491: f64 = (t69_fz_fl * t479) - (mu0 * t482 * t483);
+        let t492: f64 = t69_fz_fl * k114;
+        let t493: f64 = t326_dugoff_saturation * t492;
+        let t494: f64 = t316 * t318;
+        let t495: f64 = t315_rsqrt * t494;
+        let t496: f64 = t306 * t316;
+        let t497: f64 = t320 * t496;
+        let t498: f64 = t451_pow * t494;
+        let t499: f64 = k116 * t498;
+        let t500: f64 = t321 * t450_inv;
+        let t501: f64 = t301_sqrt * t500;
+        let t502: f64 = k120 * t500;
+        let t503: f64 = t79_inv * t502;
+        let t504: f64 = t79_inv * t300;
+        let t505: f64 = t500 * t504;
+        let t506: f64 = t69_fz_fl * t300;
+        let t507: f64 = t306 * t313_inv;
+        let t508: f64 = t320 * t507;
+        let t509: f64 = t79_inv * k122 * t508;
+        let t510: f64 = t504 * t507;
+        let t511: f64 = t320 * t510;
+        let t512: f64 = k67 * ((t79_inv * t79_inv * t79_inv * t79_inv) * t307_pow);
+        let t513: f64 = k66 * (t81_inv * t301_sqrt);
+        let t514: f64 = 0.5 * t449_rsqrt * ((k118 * t500) - (k115_select * t508));
+        let t515: f64 = t77_sq * (t63_inv * t63_inv * t63_inv);
+        let t516: f64 = k65 * t279;
+        let t517: f64 = k127 * t299;
+        let t518: f64 = t74_cornering_stiffness * t75_inv;
+        let t519: f64 = t296_sq * t518;
+        let t520: f64 = t299 * (t69_fz_fl * k65);
+        let t521: f64 = (t80_sq * (t305_c_slip_mod * t305_c_slip_mod * t305_c_slip_mod)
+            * t499) - (k116 * t305_c_slip_mod * t495);
+        let t522: f64 = (t193_cube * t314_sq * t499) - (k116 * t319 * t494);
+        let t523: f64 = t317 * t318;
+        let t524: f64 = t315_rsqrt * t523;
+        let t525: f64 = t329 * t524;
+        let t526: f64 = t315_rsqrt * t330;
+        let t527: f64 = t331 * t451_pow;
+        let t528: f64 = t332 * t450_inv;
+        let t529: f64 = t301_sqrt * t528;
+        let t530: f64 = k131 * t528;
+        let t531: f64 = t79_inv * t530;
+        let t532: f64 = t504 * t528;
+        let t533: f64 = t507 * t526;
+        let t534: f64 = t496 * t526;
+        let t535: f64 = t79_inv * k133 * t533;
+        let t536: f64 = t510 * t526;
+        let t537: f64 = (t306 * t317 * t526) - (t248 * t528);
+        let t538: f64 = t308 * t537;
+        let t539: f64 = t513 * t537;
+        let t540: f64 = 0.5 * t449_rsqrt * ((k129 * t528) + t533);
+        let t541: f64 = t531 + t535 + t539 + t540;
+        let t542: f64 = t72_sq * t541;
+        let t543: f64 = (k74 * t316 * t527) + t531 + t535 + t539 + t540;
+        let t544: f64 = 2.0 * t519 * t543;
+        let t545: f64 = t76_sq * t543;
+        let t546: f64 = t74_cornering_stiffness * t295;
+        let t547: f64 = (k74 * t206_pow * t495 * t546) - (t471 * t545);
+        let t548: f64 = (t58_rsqrt * t74_cornering_stiffness * t524)
+            + (2.0 * t473 * t545);
+        let t549: f64 = t516 * t542;
+        let t550: f64 = t525 + t544;
+        let t551: f64 = t329 * t333;
+        let t552: f64 = t74_cornering_stiffness * t333;
+        let t553: f64 = t295 * t552;
+        let t554: f64 = speed_guard * t206_pow;
+        let t555: f64 = t58_rsqrt * t552;
+        let t556: f64 = t84_rsqrt * t221_select;
+        let t557: f64 = k12 + t93 + t94 - t224;
+        let t558: f64 = t342_inv * t460_rsqrt;
+        let t559: f64 = (0.5 * t558) - (0.5 * t341 * t460_rsqrt * (t342_inv * t342_inv));
+        let t560: f64 = t209_inv * t336_sq;
+        let t561: f64 = k111 * t560;
+        let t562: f64 = t101_inv * t335;
+        let t563: f64 = t559 * t562;
+        let t564: f64 = t95_fz_fr * t343_total_slip;
+        let t565: f64 = t564 - (t224 * t343_total_slip);
+        let t566_select: f64 = if t363_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t567: f64 = t364 * t566_select;
+        let t568: f64 = t362 * t567;
+        let t569: f64 = t252 * t567;
+        let t570_inv: f64 = t361_rsqrt * t361_rsqrt;
+        let t571: f64 = t98_sq * t566_select;
+        let t572: f64 = t570_inv * t571;
+        let t573: f64 = k112_sq_mu0 * t282_inv;
+        let t574: f64 = (t361_rsqrt * t361_rsqrt * t361_rsqrt)
+            * ((t253_inv * t569) - (t361_rsqrt * t571 * t573));
+        let t575: f64 = t106_sq * t574;
+        let t576: f64 = t282_inv
+            * ((t361_rsqrt * t569) - (k112_sq_mu0 * t253_inv * t572));
+        let t577: f64 = t89_inv * t576;
+        let t578: f64 = t102_sq * t574;
+        let t579: f64 = t562 * t578;
+        let t580: f64 = (t95_fz_fr * t568) - (mu0 * t282_inv * t572);
+        let t581: f64 = t95_fz_fr * k114;
+        let t582: f64 = t365_dugoff_saturation * t581;
+        let t583: f64 = t355 * t357;
+        let t584: f64 = t354_rsqrt * t583;
+        let t585: f64 = t345 * t355;
+        let t586: f64 = t359 * t585;
+        let t587: f64 = t454_pow * t583;
+        let t588: f64 = k116 * t587;
+        let t589: f64 = t360 * t453_inv;
+        let t590: f64 = t340_sqrt * t589;
+        let t591: f64 = t105_inv * t339;
+        let t592: f64 = t589 * t591;
+        let t593: f64 = k120 * t589;
+        let t594: f64 = t105_inv * t593;
+        let t595: f64 = t95_fz_fr * t339;
+        let t596: f64 = t345 * t352_inv;
+        let t597: f64 = t359 * t596;
+        let t598: f64 = t591 * t596;
+        let t599: f64 = t359 * t598;
+        let t600: f64 = t105_inv * k122 * t597;
+        let t601: f64 = (t105_inv * t105_inv * t105_inv * t105_inv) * (k67 * t346_pow);
+        let t602: f64 = k66 * (t107_inv * t340_sqrt);
+        let t603: f64 = 0.5 * t452_rsqrt * ((k118 * t589) - (k115_select * t597));
+        let t604: f64 = t103_sq * (t89_inv * t89_inv * t89_inv);
+        let t605: f64 = k65 * t281;
+        let t606: f64 = t100_cornering_stiffness * t101_inv;
+        let t607: f64 = t336_sq * t606;
+        let t608: f64 = t270 * (t95_fz_fr * k65);
+        let t609: f64 = k127 * t270;
+        let t610: f64 = (t106_sq * (t344_c_slip_mod * t344_c_slip_mod * t344_c_slip_mod)
+            * t588) - (k116 * t344_c_slip_mod * t584);
+        let t611: f64 = (t196_cube * t353_sq * t588) - (k116 * t358 * t583);
+        let t612: f64 = t356 * t357;
+        let t613: f64 = t354_rsqrt * t612;
+        let t614: f64 = t368 * t613;
+        let t615: f64 = t354_rsqrt * t369;
+        let t616: f64 = t370 * t454_pow;
+        let t617: f64 = t371 * t453_inv;
+        let t618: f64 = t340_sqrt * t617;
+        let t619: f64 = t591 * t617;
+        let t620: f64 = k131 * t617;
+        let t621: f64 = t105_inv * t620;
+        let t622: f64 = t596 * t615;
+        let t623: f64 = t585 * t615;
+        let t624: f64 = t598 * t615;
+        let t625: f64 = t105_inv * k133 * t622;
+        let t626: f64 = (t345 * t356 * t615) - (t252 * t617);
+        let t627: f64 = t602 * t626;
+        let t628: f64 = 0.5 * t452_rsqrt * ((k129 * t617) + t622);
+        let t629: f64 = t621 + t625 + t627 + t628;
+        let t630: f64 = (k74 * t355 * t616) + t621 + t625 + t627 + t628;
+        let t631: f64 = 2.0 * t607 * t630;
+        let t632: f64 = t102_sq * t630;
+        let t633: f64 = t98_sq * t629;
+        let t634: f64 = t100_cornering_stiffness * t335;
+        let t635: f64 = (k74 * t208_pow * t584 * t634) - (t560 * t632);
+        let t636: f64 = (t84_rsqrt * t100_cornering_stiffness * t613)
+            + (2.0 * t562 * t632);
+        let t637: f64 = t347 * t626;
+        let t638: f64 = t605 * t633;
+        let t639: f64 = t614 + t631;
+        let t640: f64 = t368 * t372;
+        let t641: f64 = t100_cornering_stiffness * t372;
+        let t642: f64 = t335 * t641;
+        let t643: f64 = speed_guard * t208_pow;
+        let t644: f64 = t84_rsqrt * t641;
+        let t645: f64 = r * t110_rsqrt;
+        let t646: f64 = t119 + t120 + k21 - t230;
+        let t647: f64 = (0.5 * t232) - (0.5 * t134 * t199_rsqrt * (t135_inv * t135_inv));
+        let t648: f64 = t11_sq * k111;
+        let t649: f64 = t211_inv * t647;
+        let t650: f64 = t233 - (t136_total_slip * t230);
+        let t651_select: f64 = if t394_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t652: f64 = t395 * t651_select;
+        let t653: f64 = t393 * t652;
+        let t654: f64 = t257 * t652;
+        let t655_inv: f64 = t392_rsqrt * t392_rsqrt;
+        let t656: f64 = t124_sq * t651_select;
+        let t657: f64 = t655_inv * t656;
+        let t658: f64 = k112_sq_mu0 * t285_inv;
+        let t659: f64 = (t392_rsqrt * t392_rsqrt * t392_rsqrt)
+            * ((t258_inv * t654) - (t392_rsqrt * t656 * t658));
+        let t660: f64 = t285_inv
+            * ((t392_rsqrt * t654) - (k112_sq_mu0 * t258_inv * t657));
+        let t661: f64 = speed_guard * t11_sq;
+        let t662: f64 = t128_sq * t211_inv;
+        let t663: f64 = t659 * t662;
+        let t664: f64 = r * t8;
+        let t665: f64 = t271 * t664;
+        let t666: f64 = r * t115_inv;
+        let t667: f64 = (t121_fz_rl * t653) - (mu0 * t285_inv * t657);
+        let t668: f64 = -(t121_fz_rl * k113_select * t397);
+        let t669: f64 = t121_fz_rl * k114;
+        let t670: f64 = t396_dugoff_saturation * t669;
+        let t671: f64 = -(k115_select * t385 * t390);
+        let t672: f64 = t385 * t389;
+        let t673: f64 = t385 * t388;
+        let t674: f64 = k116 * t673;
+        let t675: f64 = t255_c_slip_mod * t387;
+        let t676: f64 = t137 * t385;
+        let t677: f64 = t675 * t676;
+        let t678: f64 = t277_pow * t674;
+        let t679: f64 = t390 * t456_inv;
+        let t680: f64 = t377_sqrt * t679;
+        let t681: f64 = t131_inv * t376;
+        let t682: f64 = t679 * t681;
+        let t683: f64 = k120 * t679;
+        let t684: f64 = t131_inv * t683;
+        let t685: f64 = t121_fz_rl * t376;
+        let t686: f64 = t137 * t384_inv;
+        let t687: f64 = t675 * t686;
+        let t688: f64 = t681 * t687;
+        let t689: f64 = t131_inv * k122 * t687;
+        let t690: f64 = (t131_inv * t131_inv * t131_inv * t131_inv) * (k67 * t378_pow);
+        let t691: f64 = k66 * (t138_inv * t377_sqrt);
+        let t692: f64 = t383 * t385;
+        let t693: f64 = t675 * t692;
+        let t694: f64 = t136_total_slip * t693;
+        let t695: f64 = 0.5 * t455_rsqrt * ((k118 * t679) - (k115_select * t687));
+        let t696: f64 = (t115_inv * t115_inv * t115_inv) * t374;
+        let t697: f64 = t126_cornering_stiffness * t127_inv;
+        let t698: f64 = t11_sq * t697;
+        let t699: f64 = (t121_fz_rl * t129_sq) * (t130_inv * k65);
+        let t700: f64 = k124 * ((k121 * t682) + (k123 * t688));
+        let t701: f64 = -(k126_inv_mu0 * ((k119 * t680) - (k116 * t377_sqrt * t687)));
+        let t702: f64 = k127 * t375;
+        let t703: f64 = (t133_sq * (t255_c_slip_mod * t255_c_slip_mod * t255_c_slip_mod)
+            * t678) - (k116 * t273_rsqrt * t672);
+        let t704: f64 = (t200_cube * t256_sq * t678) - (t387 * t674);
+        let t705: f64 = t259 * t462;
+        let t706: f64 = t260 * t277_pow;
+        let t707: f64 = t400 * t456_inv;
+        let t708: f64 = t377_sqrt * t707;
+        let t709: f64 = t681 * t707;
+        let t710: f64 = k131 * t707;
+        let t711: f64 = t131_inv * t710;
+        let t712: f64 = t399 * t686;
+        let t713: f64 = t399 * t676;
+        let t714: f64 = t681 * t712;
+        let t715: f64 = t131_inv * k133 * t712;
+        let t716: f64 = (t137 * t386 * t399) - (t257 * t707);
+        let t717: f64 = t691 * t716;
+        let t718: f64 = 0.5 * t455_rsqrt * ((k129 * t707) + t712);
+        let t719: f64 = t711 + t715 + t717 + t718;
+        let t720: f64 = (k74 * t673 * t706) + t711 + t715 + t717 + t718;
+        let t721: f64 = 2.0 * t698 * t720;
+        let t722: f64 = t126_cornering_stiffness * t210_pow;
+        let t723: f64 = t8 * k74;
+        let t724: f64 = (t273_rsqrt * t673 * t722 * t723) - (t11_sq * t662 * t720);
+        let t725: f64 = t379 * t716;
+        let t726: f64 = r * k14_sq_calspan_cs_fz;
+        let t727: f64 = t705 + t721;
+        let t728: f64 = t259 * t401;
+        let t729: f64 = speed_guard * t8;
+        let t730: f64 = t401 * t722;
+        let t731: f64 = r * t141_rsqrt;
+        let t732: f64 = k21 + t150 + t151 - t238;
+        let t733: f64 = (0.5 * t240) - (0.5 * t165 * t203_rsqrt * (t166_inv * t166_inv));
+        let t734: f64 = t213_inv * t733;
+        let t735: f64 = t241 - (t167_total_slip * t238);
+        let t736_select: f64 = if t423_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t737: f64 = t424 * t736_select;
+        let t738: f64 = t422 * t737;
+        let t739: f64 = t264 * t737;
+        let t740_inv: f64 = t421_rsqrt * t421_rsqrt;
+        let t741: f64 = t155_sq * t736_select;
+        let t742: f64 = t740_inv * t741;
+        let t743: f64 = k112_sq_mu0 * t288_inv;
+        let t744: f64 = (t421_rsqrt * t421_rsqrt * t421_rsqrt)
+            * ((t265_inv * t739) - (t421_rsqrt * t741 * t743));
+        let t745: f64 = t288_inv
+            * ((t421_rsqrt * t739) - (k112_sq_mu0 * t265_inv * t742));
+        let t746: f64 = t159_sq * t213_inv;
+        let t747: f64 = t744 * t746;
+        let t748: f64 = t274 * t664;
+        let t749: f64 = r * t146_inv;
+        let t750: f64 = (t152_fz_rr * t738) - (mu0 * t288_inv * t742);
+        let t751: f64 = -(t152_fz_rr * k113_select * t426);
+        let t752: f64 = t152_fz_rr * k114;
+        let t753: f64 = t425_dugoff_saturation * t752;
+        let t754: f64 = -(k115_select * t414 * t419);
+        let t755: f64 = t414 * t418;
+        let t756: f64 = t414 * t417;
+        let t757: f64 = k116 * t756;
+        let t758: f64 = t262_c_slip_mod * t416;
+        let t759: f64 = t168 * t414;
+        let t760: f64 = t758 * t759;
+        let t761: f64 = t278_pow * t757;
+        let t762: f64 = t419 * t458_inv;
+        let t763: f64 = t406_sqrt * t762;
+        let t764: f64 = t162_inv * t405;
+        let t765: f64 = t762 * t764;
+        let t766: f64 = k120 * t762;
+        let t767: f64 = t162_inv * t766;
+        let t768: f64 = t152_fz_rr * t405;
+        let t769: f64 = t168 * t413_inv;
+        let t770: f64 = t758 * t769;
+        let t771: f64 = t764 * t770;
+        let t772: f64 = t162_inv * k122 * t770;
+        let t773: f64 = (t162_inv * t162_inv * t162_inv * t162_inv) * (k67 * t407_pow);
+        let t774: f64 = k66 * (t169_inv * t406_sqrt);
+        let t775: f64 = t412 * t414;
+        let t776: f64 = t758 * t775;
+        let t777: f64 = t167_total_slip * t776;
+        let t778: f64 = 0.5 * t457_rsqrt * ((k118 * t762) - (k115_select * t770));
+        let t779: f64 = (t146_inv * t146_inv * t146_inv) * t403;
+        let t780: f64 = t157_cornering_stiffness * t158_inv;
+        let t781: f64 = t11_sq * t780;
+        let t782: f64 = (t152_fz_rr * t160_sq) * (t161_inv * k65);
+        let t783: f64 = k124 * ((k121 * t765) + (k123 * t771));
+        let t784: f64 = -(k126_inv_mu0 * ((k119 * t763) - (k116 * t406_sqrt * t770)));
+        let t785: f64 = k127 * t404;
+        let t786: f64 = (t164_sq * (t262_c_slip_mod * t262_c_slip_mod * t262_c_slip_mod)
+            * t761) - (k116 * t276_rsqrt * t755);
+        let t787: f64 = (t204_cube * t263_sq * t761) - (t416 * t757);
+        let t788: f64 = t266 * t464;
+        let t789: f64 = t267 * t278_pow;
+        let t790: f64 = t429 * t458_inv;
+        let t791: f64 = t406_sqrt * t790;
+        let t792: f64 = t764 * t790;
+        let t793: f64 = k131 * t790;
+        let t794: f64 = t162_inv * t793;
+        let t795: f64 = t428 * t769;
+        let t796: f64 = t428 * t759;
+        let t797: f64 = t764 * t795;
+        let t798: f64 = t162_inv * k133 * t795;
+        let t799: f64 = (t168 * t415 * t428) - (t264 * t790);
+        let t800: f64 = t774 * t799;
+        let t801: f64 = 0.5 * t457_rsqrt * ((k129 * t790) + t795);
+        let t802: f64 = t794 + t798 + t800 + t801;
+        let t803: f64 = (k74 * t756 * t789) + t794 + t798 + t800 + t801;
+        let t804: f64 = 2.0 * t781 * t803;
+        let t805: f64 = t157_cornering_stiffness * t212_pow;
+        let t806: f64 = (t276_rsqrt * t723 * t756 * t805) - (t11_sq * t746 * t803);
+        let t807: f64 = t408 * t799;
+        let t808: f64 = t788 + t804;
+        let t809: f64 = t266 * t430;
+        let t810: f64 = t430 * t805;
+        let t811: f64 = t1 * k144;
+        let t812: f64 = k145 * t446;
+        let t813: f64 = t1 * k146;
+        let t814: f64 = k147 * t446;
+        let t815: f64 = t65_fz_raw_fl * t188_rsqrt;
+        let t816: f64 = k148 + (k148 * t815);
+        let t817: f64 = t219 * t519;
+        let t818: f64 = t485 * t817;
+        let t819: f64 = t64_slip_theory_fl * t492;
+        let t820: f64 = t91_fz_raw_fr * t189_rsqrt;
+        let t821: f64 = k148 + (k148 * t820);
+        let t822: f64 = t225 * t607;
+        let t823: f64 = t574 * t822;
+        let t824: f64 = t90_slip_theory_fr * t581;
+        let t825: f64 = t117_fz_raw_rl * t190_rsqrt;
+        let t826: f64 = k149 + (k149 * t825);
+        let t827: f64 = t231 * t698;
+        let t828: f64 = t659 * t827;
+        let t829: f64 = t116_slip_theory_rl * t669;
+        let t830: f64 = t148_fz_raw_rr * t191_rsqrt;
+        let t831: f64 = k149 + (k149 * t830);
+        let t832: f64 = t239 * t781;
+        let t833: f64 = t744 * t832;
+        let t834: f64 = t147_slip_theory_rr * t752;
+        let t835: f64 = t225 * t640;
+        let t836: f64 = t109 * t369;
+        let t837: f64 = t356 * t616;
+        let t838: f64 = t106_sq * t344_c_slip_mod;
+        let t839: f64 = t837 * t838;
+        let t840: f64 = t219 * t551;
+        let t841: f64 = t83 * t330;
+        let t842: f64 = t317 * t527;
+        let t843: f64 = t80_sq * t305_c_slip_mod;
+        let t844: f64 = t842 * t843;
+        let t845: f64 = t239 * t809;
+        let t846: f64 = t171 * t267;
+        let t847: f64 = t415 * t789;
+        let t848: f64 = t164_sq * t418;
+        let t849: f64 = t847 * t848;
+        let t850: f64 = t231 * t728;
+        let t851: f64 = t140 * t260;
+        let t852: f64 = t386 * t706;
+        let t853: f64 = t133_sq * t389;
+        let t854: f64 = t852 * t853;
+        let t855: f64 = k151 + (k151 * t815);
+        let t856: f64 = k151 + (k151 * t820);
+        let t857: f64 = k152 * t445;
+        let t858: f64 = k152 * t446;
+        let t859: f64 = k151 + (k151 * t825);
+        let t860: f64 = k151 + (k151 * t830);
+        let t861: f64 = t1 * k163;
+        let t862: f64 = k164 * t446;
+        let t863: f64 = t1 * k165;
+        let t864: f64 = t1 * k166;
+        let t865: f64 = k170 - (k169 * t815);
+        let t866: f64 = t59 * t215_select;
+        let t867: f64 = t289 * t866;
+        let t868: f64 = t47_vwx_fl * t471;
+        let t869: f64 = t489 * t868;
+        let t870: f64 = t61_slip_fl * t485;
+        let t871: f64 = t246 * t870;
+        let t872: f64 = t470 * t868;
+        let t873: f64 = t61_slip_fl * t469;
+        let t874: f64 = t312 * t316;
+        let t875: f64 = t320 * t874;
+        let t876: f64 = k171 * t875;
+        let t877: f64 = k170 - (k169 * t820);
+        let t878: f64 = t85 * t221_select;
+        let t879: f64 = t290 * t878;
+        let t880: f64 = t52_vwx_fr * t560;
+        let t881: f64 = t578 * t880;
+        let t882: f64 = t87_slip_fr * t574;
+        let t883: f64 = t250 * t882;
+        let t884: f64 = t559 * t880;
+        let t885: f64 = t87_slip_fr * t558;
+        let t886: f64 = t351 * t355;
+        let t887: f64 = t359 * t886;
+        let t888: f64 = k171 * t887;
+        let t889: f64 = (0.5 * k172 * t825) + k173;
+        let t890: f64 = k173 + (0.5 * k172 * t830);
+        let t891: f64 = t290 * t642;
+        let t892: f64 = t365_dugoff_saturation * t369;
+        let t893: f64 = t89_inv * t892;
+        let t894: f64 = t52_vwx_fr * t635;
+        let t895: f64 = t87_slip_fr * t353_sq;
+        let t896: f64 = t837 * t895;
+        let t897: f64 = t615 * t886;
+        let t898: f64 = k83 * t897;
+        let t899: f64 = t289 * t553;
+        let t900: f64 = t326_dugoff_saturation * t330;
+        let t901: f64 = t63_inv * t900;
+        let t902: f64 = t47_vwx_fl * t547;
+        let t903: f64 = t61_slip_fl * t314_sq;
+        let t904: f64 = t842 * t903;
+        let t905: f64 = t526 * t874;
+        let t906: f64 = k83 * t905;
+        let t907: f64 = t1 * k181;
+        let t908: f64 = k184 * t446;
+        let t909: f64 = (0.5 * k185 * t815) + k186;
+        let t910: f64 = k186 + (0.5 * k185 * t820);
+        let t911: f64 = k188 - (k187 * t825);
+        let t912: f64 = t127_inv * t647;
+        let t913: f64 = k189 * t664;
+        let t914: f64 = t693 * t912 * t913;
+        let t915: f64 = k188 - (k187 * t830);
+        let t916: f64 = t158_inv * t733;
+        let t917: f64 = t776 * t913 * t916;
+        let t918: f64 = t276_rsqrt * t775;
+        let t919: f64 = r * t11_sq;
+        let t920: f64 = k190 * t919;
+        let t921: f64 = t273_rsqrt * t692;
+        let t922: f64 = t1 * k197;
+        let t923: f64 = k200 * t446;
+        let t924: f64 = t247 * t522;
+        let t925: f64 = t251 * t611;
+        let t926: f64 = t1 * k209;
+        let t927: f64 = k210 * t446;
+        let t928: f64 = t111 * t227_select;
+        let t929: f64 = t210_pow * t928;
+        let t930: f64 = r * t56_vwx_rl;
+        let t931: f64 = (0.5 * t929 * t930) - (0.5 * t227_select * t645);
+        let t932: f64 = t56_vwx_rl * t919;
+        let t933: f64 = t124_sq * t659;
+        let t934: f64 = t113_slip_rl * t933;
+        let t935: f64 = k14_sq_calspan_cs_fz * t934;
+        let t936: f64 = (t660 * t666) - (0.5 * t663 * t932) - (t931 * t935);
+        let t937: f64 = t113_slip_rl * t232;
+        let t938: f64 = (t649 * t932) + (t931 * t937);
+        let t939: f64 = t703 * t931;
+        let t940: f64 = k171 * t693;
+        let t941: f64 = t938 * t940;
+        let t942: f64 = t254 * t704;
+        let t943: f64 = t938 * t942;
+        let t944: f64 = -(t829 * t936);
+        let t945: f64 = t142 * t235_select;
+        let t946: f64 = t212_pow * t945;
+        let t947: f64 = r * t57_vwx_rr;
+        let t948: f64 = (0.5 * t235_select * t731) - (0.5 * t946 * t947);
+        let t949: f64 = t57_vwx_rr * t919;
+        let t950: f64 = t155_sq * t744;
+        let t951: f64 = t144_slip_rr * t950;
+        let t952: f64 = k14_sq_calspan_cs_fz * t951;
+        let t953: f64 = (0.5 * t747 * t949) - (t745 * t749) - (t948 * t952);
+        let t954: f64 = t144_slip_rr * t240;
+        let t955: f64 = (t948 * t954) - (t734 * t949);
+        let t956: f64 = t786 * t948;
+        let t957: f64 = k171 * t776;
+        let t958: f64 = t955 * t957;
+        let t959: f64 = t261 * t787;
+        let t960: f64 = t955 * t959;
+        let t961: f64 = -(t834 * t953);
+        let t962: f64 = t267 * t425_dugoff_saturation;
+        let t963: f64 = t144_slip_rr * t263_sq;
+        let t964: f64 = t963 * (t417 * t847);
+        let t965: f64 = k83 * t775;
+        let t966: f64 = k113_select
+            * ((0.5 * t749 * t962) - (0.5 * t57_vwx_rr * t664 * t810) + (t846 * t953));
+        let t967: f64 = t260 * t396_dugoff_saturation;
+        let t968: f64 = t113_slip_rl * t256_sq;
+        let t969: f64 = t968 * (t388 * t852);
+        let t970: f64 = k83 * t692;
+        let t971: f64 = k113_select
+            * ((0.5 * t56_vwx_rl * t664 * t730) - (0.5 * t666 * t967) + (t851 * t936));
+        let t972: f64 = t1 * k216;
+        let t973: f64 = k217 * t446;
+        let t974: f64 = t1 * k221;
+        let t975: f64 = k222 * t446;
+        let t976: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t5 * t815);
+        let t977: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t7 * t820);
+        let t978: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t10 * t825);
+        let t979: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t13 * t830);
+        let t980: f64 = t69_fz_fl * t172_tanh;
+        let t981: f64 = omega_fl * t466;
+        let t982: f64 = t216 * t279;
+        let t983: f64 = (2.0 * omega_fl * t488) + (t871 * t981) + (2.0 * t487 * t982);
+        let t984: f64 = t469 * t874;
+        let t985: f64 = t843 * (k171 * t315_rsqrt);
+        let t986: f64 = t873 * t924;
+        let t987: f64 = t95_fz_fr * t173_tanh;
+        let t988: f64 = omega_fr * t556;
+        let t989: f64 = t222 * t281;
+        let t990: f64 = (2.0 * omega_fr * t577) + (t883 * t988) + (2.0 * t576 * t989);
+        let t991: f64 = t558 * t886;
+        let t992: f64 = t838 * (k171 * t354_rsqrt);
+        let t993: f64 = t885 * t925;
+        let t994: f64 = t121_fz_rl * t174_tanh;
+        let t995: f64 = omega_rl * t227_select;
+        let t996: f64 = t110_rsqrt * t995;
+        let t997: f64 = t228 * t283;
+        let t998: f64 = -(t703 * t996);
+        let t999: f64 = (t133_sq * t255_c_slip_mod) * (k171 * t921);
+        let t1000: f64 = -(t232 * t996 * t999);
+        let t1001: f64 = t937 * t942;
+        let t1002: f64 = -(t996 * t1001);
+        let t1003: f64 = t152_fz_rr * t175_tanh;
+        let t1004: f64 = omega_rr * t235_select;
+        let t1005: f64 = t141_rsqrt * t1004;
+        let t1006: f64 = t236 * t286;
+        let t1007: f64 = -(t786 * t1005);
+        let t1008: f64 = (t164_sq * t262_c_slip_mod) * (k171 * t918);
+        let t1009: f64 = -(t240 * t1005 * t1008);
+        let t1010: f64 = t954 * t959;
+        let t1011: f64 = -(t1005 * t1010);
+        let t1012: f64 = (omega_fr * t335) * (t221_select * t606);
+        let t1013: f64 = k83 * t358;
+        let t1014: f64 = (t251 * t344_c_slip_mod) * (t196_cube * t558);
+        let t1015: f64 = (omega_fl * t295) * (t215_select * t518);
+        let t1016: f64 = k83 * t319;
+        let t1017: f64 = (t247 * t305_c_slip_mod) * (t193_cube * t469);
+        let t1018: f64 = t780 * t1004;
+        let t1019: f64 = t8 * t278_pow;
+        let t1020: f64 = t963 * t1019;
+        let t1021: f64 = t416 * t965;
+        let t1022: f64 = t418 * (t204_cube * t261);
+        let t1023: f64 = t697 * t995;
+        let t1024: f64 = t8 * t277_pow;
+        let t1025: f64 = t968 * t1024;
+        let t1026: f64 = t387 * t970;
+        let t1027: f64 = t389 * (t200_cube * t254);
+        let t1028: f64 = handwheel * k108_inv_steering_ratio;
+        let t1029: f64 = t293_vwy_fl * t1028;
+        let t1030: f64 = handwheel * k230;
+        let t1031: f64 = t293_vwy_fl * t1030;
+        let t1032: f64 = t294_vwy_fr * t1028;
+        let t1033: f64 = t294_vwy_fr * t1030;
+        let t1034: f64 = handwheel * k231;
+        let t1035: f64 = t42_cos * t1028;
+        let t1036: f64 = t43_sin * t1028;
+        let t1037: f64 = handwheel * t42_cos;
+        let t1038: f64 = handwheel * t43_sin;
+        let t1039: f64 = k233 * t1038;
+        let t1040: f64 = -(k233 * t1037);
+        let t1041: f64 = (0.5 * k236 * t815) + k237;
+        let t1042: f64 = k237 + (0.5 * k236 * t820);
+        let t1043: f64 = (0.5 * k238 * t825) + k239;
+        let t1044: f64 = k239 + (0.5 * k238 * t830);
+        let t1045: f64 = t1 * k240;
+        let t1046: f64 = k241 * t446;
+        let t1047: f64 = t1 * k242;
+        let t1048: f64 = k243 * t446;
+        let t1049: f64 = t304_total_slip * t522;
+        let t1050: f64 = t485 * t519;
+        let t1051: f64 = t819 * t1050;
+        let t1052: f64 = t343_total_slip * t611;
+        let t1053: f64 = t574 * t607;
+        let t1054: f64 = t824 * t1053;
+        let t1055: f64 = t136_total_slip * t704;
+        let t1056: f64 = t698 * t829;
+        let t1057: f64 = t659 * t1056;
+        let t1058: f64 = t167_total_slip * t787;
+        let t1059: f64 = t781 * t834;
+        let t1060: f64 = t744 * t1059;
+        let t1061: f64 = t640 - ((t109 * t208_pow) * (t578 * (t335 * t335 * t335)));
+        let t1062: f64 = (k115_select * (t614 + t631 - (t343_total_slip * t839)))
+            + (k113_select * t1061);
+        let t1063: f64 = t551 - ((t83 * t206_pow) * (t489 * (t295 * t295 * t295)));
+        let t1064: f64 = (k115_select * (t525 + t544 - (t304_total_slip * t844)))
+            + (k113_select * t1063);
+        let t1065: f64 = (t40_cube * t159_sq) * (t171 * t212_pow);
+        let t1066: f64 = k115_select * (t788 + t804 - (t167_total_slip * t849));
+        let t1067: f64 = k113_select * (t809 - (t744 * t1065));
+        let t1068: f64 = (t40_cube * t128_sq) * (t140 * t210_pow);
+        let t1069: f64 = k115_select * (t705 + t721 - (t136_total_slip * t854));
+        let t1070: f64 = k113_select * (t728 - (t659 * t1068));
+        let t1071: f64 = t650 * t704;
+        let t1072: f64 = t646 * t659;
+        let t1073: f64 = t1056 * t1072;
+        let t1074: f64 = t735 * t787;
+        let t1075: f64 = t732 * t744;
+        let t1076: f64 = t1059 * t1075;
+        let t1077: f64 = k115_select * ((t732 * t808) - (t735 * t849));
+        let t1078: f64 = k113_select * ((t732 * t809) - (t1065 * t1075));
+        let t1079: f64 = k115_select * ((t646 * t727) - (t650 * t854));
+        let t1080: f64 = k113_select * ((t646 * t728) - (t1068 * t1072));
+        let t1081: f64 = t72_sq * k245;
+        let t1082: f64 = t64_slip_theory_fl * t194_cube;
+        let t1083: f64 = t98_sq * k245;
+        let t1084: f64 = t90_slip_theory_fr * t197_cube;
+        let t1085: f64 = t124_sq * k245;
+        let t1086: f64 = t1055 * t1085;
+        let t1087: f64 = t116_slip_theory_rl * (t201_cube * t659);
+        let t1088: f64 = k246 * t698 * t1087;
+        let t1089: f64 = t155_sq * k245;
+        let t1090: f64 = t1058 * t1089;
+        let t1091: f64 = t147_slip_theory_rr * (t205_cube * t744);
+        let t1092: f64 = k246 * t781 * t1091;
+        let t1093: f64 = k115_select
+            * ((t808 * t1089)
+                - (t167_total_slip * t205_cube * k247 * t413_inv * t789 * t848));
+        let t1094: f64 = k113_select * ((t809 * t1089) - (k245 * t950 * t1065));
+        let t1095: f64 = k115_select
+            * ((t727 * t1085)
+                - (t136_total_slip * t201_cube * k247 * t384_inv * t706 * t853));
+        let t1096: f64 = k113_select * ((t728 * t1085) - (k245 * t933 * t1068));
+        let t1097: f64 = t67 + t68 + k12 - t475;
+        let t1098: f64 = k12 + t93 + t94 - t564;
+        let t1099: f64 = t119 + t120 + k21 - t233;
+        let t1100: f64 = t704 * t1099;
+        let t1101: f64 = t133_sq * k248 * t1087;
+        let t1102: f64 = k21 + t150 + t151 - t241;
+        let t1103: f64 = t787 * t1102;
+        let t1104: f64 = t164_sq * k248 * t1091;
+        let t1105: f64 = t98_sq * t836;
+        let t1106: f64 = (k115_select * ((t609 * t633) - (t839 * t1098)))
+            - (k114 * t575 * t1105);
+        let t1107: f64 = t72_sq * t841;
+        let t1108: f64 = (k115_select * ((t517 * t542) - (t844 * t1097)))
+            - (k114 * t486 * t1107);
+        let t1109: f64 = k115_select * ((t785 * t802) - (t849 * t1102));
+        let t1110: f64 = -(t164_sq * k114 * t846 * t950);
+        let t1111: f64 = k115_select * ((t702 * t719) - (t854 * t1099));
+        let t1112: f64 = -(t133_sq * k114 * t851 * t933);
+        let t1113: f64 = -(t667 * t829);
+        let t1114: f64 = -(t750 * t834);
+        let t1115: f64 = (k115_select
+            * ((t355 * t371) + (k124 * ((k132 * t619) + (k134 * t624))) + (k125 * t637)
+                - (k126_inv_mu0 * ((k130 * t618) + (mu0 * t340_sqrt * t622)))))
+            + (k113_select * t580 * t836);
+        let t1116: f64 = (k115_select
+            * ((t316 * t332) + (k124 * ((k132 * t532) + (k134 * t536))) + (k125 * t538)
+                - (k126_inv_mu0 * ((k130 * t529) + (mu0 * t301_sqrt * t533)))))
+            + (k113_select * t491 * t841);
+        let t1117: f64 = k115_select
+            * ((t414 * t429) + (k124 * ((k132 * t792) + (k134 * t797))) + (k125 * t807)
+                - (k126_inv_mu0 * ((k130 * t791) + (mu0 * t406_sqrt * t795))));
+        let t1118: f64 = k113_select * t750 * t846;
+        let t1119: f64 = k115_select
+            * ((t385 * t400) + (k124 * ((k132 * t709) + (k134 * t714))) + (k125 * t725)
+                - (k126_inv_mu0 * ((k130 * t708) + (mu0 * t377_sqrt * t712))));
+        let t1120: f64 = k113_select * t667 * t851;
+        let t1121: f64 = t43_sin * k138;
+        let t1122: f64 = t42_cos * k138;
+        let t1123: f64 = t42_cos * k137;
+        let t1124: f64 = t43_sin * k137;
+        let t1125: f64 = t43_sin * k136;
+        let t1126: f64 = k116 * t343_total_slip;
+        let t1127: f64 = t897 * t1126;
+        let t1128: f64 = t887 * t1126;
+        let t1129: f64 = k116 * t304_total_slip;
+        let t1130: f64 = t905 * t1129;
+        let t1131: f64 = t875 * t1129;
+        let t1132: f64 = t214_select * t984;
+        let t1133: f64 = t214_select * t870;
+        let t1134: f64 = t220_select * t991;
+        let t1135: f64 = t220_select * t882;
+        let t1136: f64 = t226_select * t703;
+        let t1137: f64 = t226_select * t232;
+        let t1138: f64 = t999 * t1137;
+        let t1139: f64 = t226_select * t1001;
+        let t1140: f64 = t113_slip_rl * t226_select * k270 * t1087;
+        let t1141: f64 = t1136 + t1138 + t1139 + t1140;
+        let t1142: f64 = t234_select * t786;
+        let t1143: f64 = t234_select * t240;
+        let t1144: f64 = t1008 * t1143;
+        let t1145: f64 = t234_select * t1010;
+        let t1146: f64 = t144_slip_rr * t234_select * k270 * t1091;
+        let t1147: f64 = t1142 + t1144 + t1145 + t1146;
+        let t1148: f64 = -(t234_select * k248 * t846 * t951);
+        let t1149: f64 = -(t226_select * k248 * t851 * t934);
+        let t1150: f64 = t192_rsqrt * t279;
+        let t1151: f64 = t554 * t866;
+        let t1152: f64 = (t470 * t472) - (t873 * t1151);
+        let t1153: f64 = t195_rsqrt * t281;
+        let t1154: f64 = t643 * t878;
+        let t1155: f64 = (t559 * t561) - (t885 * t1154);
+        let t1156: f64 = t198_rsqrt * t283;
+        let t1157: f64 = (t661 * t663) + (k271 * t929 * t934)
+            + (speed_guard * t660 * t1156);
+        let t1158: f64 = speed_guard * t929;
+        let t1159: f64 = (t648 * t649) - (t937 * t1158);
+        let t1160: f64 = -(t703 * t1158);
+        let t1161: f64 = t940 * t1159;
+        let t1162: f64 = t942 * t1159;
+        let t1163: f64 = -(t829 * t1157);
+        let t1164: f64 = t202_rsqrt * t286;
+        let t1165: f64 = (t661 * t747) + (k271 * t946 * t951)
+            + (speed_guard * t745 * t1164);
+        let t1166: f64 = speed_guard * t946;
+        let t1167: f64 = (t648 * t734) - (t954 * t1166);
+        let t1168: f64 = -(t786 * t1166);
+        let t1169: f64 = t957 * t1167;
+        let t1170: f64 = t959 * t1167;
+        let t1171: f64 = -(t834 * t1165);
+        let t1172: f64 = k113_select
+            * ((k273 * t962 * t1164) - (t729 * t810) + (t846 * t1165));
+        let t1173: f64 = k113_select
+            * ((k273 * t967 * t1156) - (t729 * t730) + (t851 * t1157));
+        let t1174: f64 = t48 - t49;
+        let t1175: f64 = 2.0 * t46;
+        let t1176: f64 = calspan_a1 - calspan_cs_fz;
+        let t1177: f64 = (t304_total_slip * t1176) + (k64 * t475);
+        let t1178: f64 = (mu0 * t479)
+            - (t69_fz_fl
+                * ((k112_sq_mu0 * t477_select * t483) + (k14_sq_calspan_cs_fz * t486)));
+        let t1179: f64 = k116 * ((t69_fz_fl * t500) - t497);
+        let t1180: f64 = t308 * t1179;
+        let t1181: f64 = t1179 * t513;
+        let t1182: f64 = t503 + t509 + t1181 + t514;
+        let t1183: f64 = t72_sq * t1182;
+        let t1184: f64 = (t61_slip_fl * k117 * t305_c_slip_mod * t498) + t503 + t509
+            + t1181 + t514;
+        let t1185: f64 = t1184 * t519;
+        let t1186: f64 = 2.0 * t1185;
+        let t1187: f64 = (t1183 * t516) - (t63_inv * t493);
+        let t1188: f64 = t76_sq * t1184;
+        let t1189: f64 = t473 * t1188;
+        let t1190: f64 = (k82 * t1183 * t515) + (t279 * t493);
+        let t1191: f64 = -(k114 * t327) - (k116 * t313_inv * t321)
+            - (2.0 * t81_inv * ((t502 * t506) + (k122 * t300 * t497))) + (t1179 * t512)
+            - (t82_inv * ((t69_fz_fl * k118 * t501) - (k115_select * t301_sqrt * t497)))
+            + (t1182 * t520);
+        let t1192: f64 = (t343_total_slip * t1176) + (k64 * t564);
+        let t1193: f64 = (mu0 * t568)
+            - (t95_fz_fr
+                * ((t566_select * t570_inv * t573) + (k14_sq_calspan_cs_fz * t575)));
+        let t1194: f64 = k116 * ((t95_fz_fr * t589) - t586);
+        let t1195: f64 = t1194 * t602;
+        let t1196: f64 = t594 + t600 + t1195 + t603;
+        let t1197: f64 = t98_sq * t1196;
+        let t1198: f64 = (t87_slip_fr * k117 * t344_c_slip_mod * t587) + t594 + t600
+            + t1195 + t603;
+        let t1199: f64 = t1198 * t607;
+        let t1200: f64 = 2.0 * t1199;
+        let t1201: f64 = (t1197 * t605) - (t89_inv * t582);
+        let t1202: f64 = t347 * t1194;
+        let t1203: f64 = t102_sq * t1198;
+        let t1204: f64 = t562 * t1203;
+        let t1205: f64 = (k82 * t1197 * t604) + (t281 * t582);
+        let t1206: f64 = -(k114 * t366) - (k116 * t352_inv * t360)
+            - (2.0 * t107_inv * ((t593 * t595) + (k122 * t339 * t586))) + (t1194 * t601)
+            - (t108_inv * ((t95_fz_fr * k118 * t590) - (k115_select * t340_sqrt * t586)))
+            + (t1196 * t608);
+        let t1207: f64 = (t136_total_slip * t1176) + (k64 * t233);
+        let t1208: f64 = (mu0 * t653)
+            - (t121_fz_rl * ((t651_select * t655_inv * t658) + (t391 * t659)));
+        let t1209: f64 = k116 * ((t121_fz_rl * t679) - t677);
+        let t1210: f64 = t379 * t1209;
+        let t1211: f64 = t1209 * t691;
+        let t1212: f64 = t684 + t689 + t1211 + t695;
+        let t1213: f64 = (t113_slip_rl * k117 * t277_pow * t672) + t684 + t689 + t1211
+            + t695;
+        let t1214: f64 = t1213 * t698;
+        let t1215: f64 = 2.0 * t1214;
+        let t1216: f64 = (k65 * t284 * t1212) - (t115_inv * t670);
+        let t1217: f64 = -(omega_rl * t1216);
+        let t1218: f64 = k125 * t1210;
+        let t1219: f64 = t1212 * t702;
+        let t1220: f64 = k128 * t1213;
+        let t1221: f64 = t662 * t1213;
+        let t1222: f64 = t648 * t1221;
+        let t1223: f64 = 2.0 * t665 * t1213;
+        let t1224: f64 = (-0.5) * r * t1216;
+        let t1225: f64 = (k82 * t1212 * t696) + (t283 * t670);
+        let t1226: f64 = -(k114 * t397) - (k116 * t384_inv * t390)
+            - (2.0 * t138_inv * ((t683 * t685) + (k122 * t376 * t677))) + (t1209 * t690)
+            - (t139_inv
+                * ((t121_fz_rl * k118 * t680) - (k115_select * t377_sqrt * t677)))
+            + (t1212 * t699);
+        let t1227: f64 = (t167_total_slip * t1176) + (k64 * t241);
+        let t1228: f64 = (mu0 * t738)
+            - (t152_fz_rr * ((t736_select * t740_inv * t743) + (t420 * t744)));
+        let t1229: f64 = k116 * ((t152_fz_rr * t762) - t760);
+        let t1230: f64 = t408 * t1229;
+        let t1231: f64 = t1229 * t774;
+        let t1232: f64 = t767 + t772 + t1231 + t778;
+        let t1233: f64 = (t144_slip_rr * k117 * t278_pow * t755) + t767 + t772 + t1231
+            + t778;
+        let t1234: f64 = t1233 * t781;
+        let t1235: f64 = 2.0 * t1234;
+        let t1236: f64 = (k65 * t287 * t1232) - (t146_inv * t753);
+        let t1237: f64 = -(omega_rr * t1236);
+        let t1238: f64 = k125 * t1230;
+        let t1239: f64 = t1232 * t785;
+        let t1240: f64 = k128 * t1233;
+        let t1241: f64 = t746 * t1233;
+        let t1242: f64 = t648 * t1241;
+        let t1243: f64 = 2.0 * t748 * t1233;
+        let t1244: f64 = 0.5 * r * t1236;
+        let t1245: f64 = (k82 * t1232 * t779) + (t286 * t753);
+        let t1246: f64 = -(k114 * t426) - (k116 * t413_inv * t419)
+            - (2.0 * t169_inv * ((t766 * t768) + (k122 * t405 * t760))) + (t1229 * t773)
+            - (t170_inv
+                * ((t152_fz_rr * k118 * t763) - (k115_select * t406_sqrt * t760)))
+            + (t1232 * t782);
+        let t1247: f64 = t1178 - t818;
+        let t1248: f64 = t816 * t1247;
+        let t1249: f64 = calspan_cs_fz + t1177;
+        let t1250: f64 = t816 * t1249;
+        let t1251: f64 = t1184 * t817;
+        let t1252: f64 = t1191 + (2.0 * t1251);
+        let t1253: f64 = (t816 * t1252) + (t522 * t1250) - (t1248 * t819);
+        let t1254: f64 = t1193 - t823;
+        let t1255: f64 = t821 * t1254;
+        let t1256: f64 = calspan_cs_fz + t1192;
+        let t1257: f64 = t821 * t1256;
+        let t1258: f64 = t1198 * t822;
+        let t1259: f64 = t1206 + (2.0 * t1258);
+        let t1260: f64 = (t821 * t1259) + (t611 * t1257) - (t1255 * t824);
+        let t1261: f64 = t1208 - t828;
+        let t1262: f64 = t826 * t1261;
+        let t1263: f64 = calspan_cs_fz + t1207;
+        let t1264: f64 = t826 * t1263;
+        let t1265: f64 = t1226 * t826;
+        let t1266: f64 = t1213 * t827;
+        let t1267: f64 = 2.0 * t826 * t1266;
+        let t1268: f64 = t704 * t1264;
+        let t1269: f64 = -(t1262 * t829);
+        let t1270: f64 = t1265 + t1267 + t1268 + t1269;
+        let t1271: f64 = t1228 - t833;
+        let t1272: f64 = t831 * t1271;
+        let t1273: f64 = calspan_cs_fz + t1227;
+        let t1274: f64 = t831 * t1273;
+        let t1275: f64 = t1246 * t831;
+        let t1276: f64 = t1233 * t832;
+        let t1277: f64 = 2.0 * t831 * t1276;
+        let t1278: f64 = t787 * t1274;
+        let t1279: f64 = -(t1272 * t834);
+        let t1280: f64 = t1275 + t1277 + t1278 + t1279;
+        let t1281: f64 = ((mu0 * t352_inv * t371)
+            - (2.0 * t107_inv * ((t595 * t620) + (k133 * t339 * t623))) + (t601 * t626)
+            - (t108_inv * ((t95_fz_fr * k129 * t618) + (t340_sqrt * t623)))
+            + (t608 * t629)) + (t225 * t639);
+        let t1282: f64 = (k115_select * ((t821 * t1281) - (t1257 * t839)))
+            + (k113_select * ((t821 * t835) + (t1255 * t836)));
+        let t1283: f64 = ((mu0 * t313_inv * t332)
+            - (2.0 * t81_inv * ((t506 * t530) + (k133 * t300 * t534))) + (t512 * t537)
+            - (t82_inv * ((t69_fz_fl * k129 * t529) + (t301_sqrt * t534)))
+            + (t520 * t541)) + (t219 * t550);
+        let t1284: f64 = (k115_select * ((t816 * t1283) - (t1250 * t844)))
+            + (k113_select * ((t816 * t840) + (t1248 * t841)));
+        let t1285: f64 = t1260 + t1253;
+        let t1286: f64 = t1282 + t1284;
+        let t1287: f64 = t2 + t1265 + t1267 + t1268 + t1269 + t1275 + t1277 + t1278
+            + t1279 - (t43_sin * t1286) + (t42_cos * t1285) - (k52_inv * t445);
+        let t1288: f64 = ((mu0 * t413_inv * t429)
+            - (2.0 * t169_inv * ((t768 * t793) + (k133 * t405 * t796))) + (t773 * t799)
+            - (t170_inv * ((t152_fz_rr * k129 * t791) + (t406_sqrt * t796)))
+            + (t782 * t802)) + (t239 * t808);
+        let t1289: f64 = k115_select * ((t831 * t1288) - (t1274 * t849));
+        let t1290: f64 = k113_select * ((t831 * t845) + (t1272 * t846));
+        let t1291: f64 = ((mu0 * t384_inv * t400)
+            - (2.0 * t138_inv * ((t685 * t710) + (k133 * t376 * t713))) + (t690 * t716)
+            - (t139_inv * ((t121_fz_rl * k129 * t708) + (t377_sqrt * t713)))
+            + (t699 * t719)) + (t231 * t727);
+        let t1292: f64 = k115_select * ((t826 * t1291) - (t1264 * t854));
+        let t1293: f64 = k113_select * ((t826 * t850) + (t1262 * t851));
+        let t1294: f64 = (t42_cos * t1286) - t1 + (t43_sin * t1285) + t1289 + t1290
+            + t1292 + t1293 - (k52_inv * t446);
+        let t1295: f64 = k55 * t1294;
+        let t1296: f64 = k57 * t1294;
+        let t1297: f64 = t855 * t1247;
+        let t1298: f64 = t855 * t1249;
+        let t1299: f64 = (t855 * t1252) + (t522 * t1298) - (t819 * t1297);
+        let t1300: f64 = t856 * t1254;
+        let t1301: f64 = t856 * t1256;
+        let t1302: f64 = (t856 * t1259) + (t611 * t1301) - (t824 * t1300);
+        let t1303: f64 = (k115_select * ((t856 * t1281) - (t839 * t1301)))
+            + (k113_select * ((t835 * t856) + (t836 * t1300)));
+        let t1304: f64 = (k115_select * ((t855 * t1283) - (t844 * t1298)))
+            + (k113_select * ((t840 * t855) + (t841 * t1297)));
+        let t1305: f64 = t1302 + t1299;
+        let t1306: f64 = t1303 + t1304;
+        let t1307: f64 = t291 - (t43_sin * t1306) + (t42_cos * t1305) + t857;
+        let t1308: f64 = t292 + (t42_cos * t1306) + (t43_sin * t1305) + t858;
+        let t1309: f64 = k76 * t1308;
+        let t1310: f64 = k57 * t1308;
+        let t1311: f64 = t859 * t1261;
+        let t1312: f64 = t859 * t1263;
+        let t1313: f64 = t1226 * t859;
+        let t1314: f64 = 2.0 * t1266 * t859;
+        let t1315: f64 = t704 * t1312;
+        let t1316: f64 = -(t829 * t1311);
+        let t1317: f64 = t1313 + t1314 + t1315 + t1316;
+        let t1318: f64 = t860 * t1271;
+        let t1319: f64 = t860 * t1273;
+        let t1320: f64 = t1246 * t860;
+        let t1321: f64 = 2.0 * t1276 * t860;
+        let t1322: f64 = t787 * t1319;
+        let t1323: f64 = -(t834 * t1318);
+        let t1324: f64 = t1320 + t1321 + t1322 + t1323;
+        let t1325: f64 = t291 + t857 + t1313 + t1314 + t1315 + t1316 + t1320 + t1321
+            + t1322 + t1323;
+        let t1326: f64 = k115_select * ((t860 * t1288) - (t849 * t1319));
+        let t1327: f64 = k113_select * ((t845 * t860) + (t846 * t1318));
+        let t1328: f64 = k115_select * ((t859 * t1291) - (t854 * t1312));
+        let t1329: f64 = k113_select * ((t850 * t859) + (t851 * t1311));
+        let t1330: f64 = t292 + t858 + t1326 + t1327 + t1328 + t1329;
+        let t1331: f64 = k55 * t1330;
+        let t1332: f64 = k79 * t1330;
+        let t1333: f64 = t465 * (t466 - t867);
+        let t1334: f64 = (r * ((t42_cos * t490) - (2.0 * t43_sin * t488)))
+            + (t465 * t869) - (t1333 * t871) + (t865 * t1247);
+        let t1335: f64 = -(2.0 * t467 * t474) - (2.0 * t465 * t872) + (t1333 * t873);
+        let t1336: f64 = (t865 * t1249) + (t247 * t1335);
+        let t1337: f64 = t1188 * t868;
+        let t1338: f64 = (r * ((t43_sin * t1187) - (2.0 * t42_cos * t1189)))
+            - (2.0 * t465 * t1337) + (t521 * t1333) + (t865 * t1252) + (t1335 * t876)
+            + (t522 * t1336) - (t819 * t1334);
+        let t1339: f64 = t465 * (t556 - t879);
+        let t1340: f64 = (r * ((t42_cos * t579) - (2.0 * t43_sin * t577)))
+            + (t465 * t881) - (t1339 * t883) + (t877 * t1254);
+        let t1341: f64 = -(2.0 * t467 * t563) - (2.0 * t465 * t884) + (t1339 * t885);
+        let t1342: f64 = (t877 * t1256) + (t251 * t1341);
+        let t1343: f64 = t1203 * t880;
+        let t1344: f64 = (r * ((t43_sin * t1201) - (2.0 * t42_cos * t1204)))
+            - (2.0 * t465 * t1343) + (t610 * t1339) + (t877 * t1259) + (t1341 * t888)
+            + (t611 * t1342) - (t824 * t1340);
+        let t1345: f64 = t889 * t1261;
+        let t1346: f64 = t889 * t1263;
+        let t1347: f64 = t1226 * t889;
+        let t1348: f64 = 2.0 * t1266 * t889;
+        let t1349: f64 = t704 * t1346;
+        let t1350: f64 = -(t829 * t1345);
+        let t1351: f64 = t1347 + t1348 + t1349 + t1350;
+        let t1352: f64 = t890 * t1271;
+        let t1353: f64 = t890 * t1273;
+        let t1354: f64 = t1246 * t890;
+        let t1355: f64 = 2.0 * t1276 * t890;
+        let t1356: f64 = t787 * t1353;
+        let t1357: f64 = -(t834 * t1352);
+        let t1358: f64 = t1354 + t1355 + t1356 + t1357;
+        let t1359: f64 = (k115_select
+            * ((r * ((t43_sin * t638) - (t42_cos * t636))) + (2.0 * t465 * t894)
+                - (t1339 * t896) + (t877 * t1281) - (t1341 * t898) - (t839 * t1342)))
+            + (k113_select
+                * ((t465 * (t893 - t891)) - (t467 * t644) + (t835 * t877)
+                    + (t836 * t1340)));
+        let t1360: f64 = (k115_select
+            * ((r * ((t43_sin * t549) - (t42_cos * t548))) + (2.0 * t465 * t902)
+                - (t1333 * t904) + (t865 * t1283) - (t1335 * t906) - (t844 * t1336)))
+            + (k113_select
+                * ((t465 * (t901 - t899)) - (t467 * t555) + (t840 * t865)
+                    + (t841 * t1334)));
+        let t1361: f64 = t1344 + t1338;
+        let t1362: f64 = t1359 + t1360;
+        let t1363: f64 = t1347 + t1348 + t1349 + t1350 + t1354 + t1355 + t1356 + t1357
+            - (t43_sin * t1362) + (t42_cos * t1361);
+        let t1364: f64 = k115_select * ((t890 * t1288) - (t849 * t1353));
+        let t1365: f64 = k113_select * ((t845 * t890) + (t846 * t1352));
+        let t1366: f64 = k115_select * ((t889 * t1291) - (t854 * t1346));
+        let t1367: f64 = k113_select * ((t850 * t889) + (t851 * t1345));
+        let t1368: f64 = (t42_cos * t1362) + (t43_sin * t1361) + t1364 + t1365 + t1366
+            + t1367;
+        let t1369: f64 = k55 * t1368;
+        let t1370: f64 = k57 * t1368;
+        let t1371: f64 = t909 * t1247;
+        let t1372: f64 = t909 * t1249;
+        let t1373: f64 = (t909 * t1252) + (t522 * t1372) - (t819 * t1371);
+        let t1374: f64 = t910 * t1254;
+        let t1375: f64 = t910 * t1256;
+        let t1376: f64 = (t910 * t1259) + (t611 * t1375) - (t824 * t1374);
+        let t1377: f64 = (t911 * t1261) - (t659 * t665);
+        let t1378: f64 = (t911 * t1263) + (2.0 * t254 * t664 * t912);
+        let t1379: f64 = t1226 * t911;
+        let t1380: f64 = 2.0 * t1266 * t911;
+        let t1381: f64 = t704 * t1378;
+        let t1382: f64 = -(t829 * t1377);
+        let t1383: f64 = t1223 + t1379 + t1380 + t914 + t1381 + t1382;
+        let t1384: f64 = (t915 * t1271) - (t744 * t748);
+        let t1385: f64 = (t915 * t1273) + (2.0 * t261 * t664 * t916);
+        let t1386: f64 = t1246 * t915;
+        let t1387: f64 = 2.0 * t1276 * t915;
+        let t1388: f64 = t787 * t1385;
+        let t1389: f64 = -(t834 * t1384);
+        let t1390: f64 = t1243 + t1386 + t1387 + t917 + t1388 + t1389;
+        let t1391: f64 = (k115_select * ((t910 * t1281) - (t839 * t1375)))
+            + (k113_select * ((t835 * t910) + (t836 * t1374)));
+        let t1392: f64 = (k115_select * ((t909 * t1283) - (t844 * t1372)))
+            + (k113_select * ((t840 * t909) + (t841 * t1371)));
+        let t1393: f64 = t1376 + t1373;
+        let t1394: f64 = t1391 + t1392;
+        let t1395: f64 = t1223 + t1243 + t1379 + t1380 + t914 + t1381 + t1382 + t1386
+            + t1387 + t917 + t1388 + t1389 - (t43_sin * t1394) + (t42_cos * t1393);
+        let t1396: f64 = k115_select
+            * ((r
+                * ((t141_rsqrt * t157_cornering_stiffness * t464)
+                    + (2.0 * t8 * t274 * t803))) + (t915 * t1288)
+                + (t733 * t805 * t918 * t920) - (t849 * t1385));
+        let t1397: f64 = k113_select
+            * ((t157_cornering_stiffness * t430 * t731) + (t845 * t915)
+                + (t846 * t1384));
+        let t1398: f64 = k115_select
+            * ((r
+                * ((t110_rsqrt * t126_cornering_stiffness * t462)
+                    + (2.0 * t8 * t271 * t720))) + (t911 * t1291)
+                + (t647 * t722 * t920 * t921) - (t854 * t1378));
+        let t1399: f64 = k113_select
+            * ((t126_cornering_stiffness * t401 * t645) + (t850 * t911)
+                + (t851 * t1377));
+        let t1400: f64 = (t42_cos * t1394) + (t43_sin * t1393) + t1396 + t1397 + t1398
+            + t1399;
+        let t1401: f64 = k55 * t1400;
+        let t1402: f64 = k57 * t1400;
+        let t1403: f64 = t467 * ((0.5 * t867) - (0.5 * t466));
+        let t1404: f64 = -(0.5 * r * (-(t43_sin * t490) - (2.0 * t42_cos * t488)))
+            - (0.5 * t467 * t869) - (t871 * t1403);
+        let t1405: f64 = (t467 * t872) - (t465 * t474) + (t873 * t1403);
+        let t1406: f64 = t876 + t924;
+        let t1407: f64 = (t467 * t1337)
+            - (0.5 * r * ((2.0 * t43_sin * t1189) + (t42_cos * t1187))) + (t521 * t1403)
+            + (t1405 * t1406) - (t819 * t1404);
+        let t1408: f64 = t467 * ((0.5 * t556) - (0.5 * t879));
+        let t1409: f64 = (0.5 * r * (-(t43_sin * t579) - (2.0 * t42_cos * t577)))
+            + (0.5 * t467 * t881) - (t883 * t1408);
+        let t1410: f64 = (t465 * t563) - (t467 * t884) + (t885 * t1408);
+        let t1411: f64 = t888 + t925;
+        let t1412: f64 = (0.5 * r * ((2.0 * t43_sin * t1204) + (t42_cos * t1201)))
+            - (t467 * t1343) + (t610 * t1408) + (t1410 * t1411) - (t824 * t1409);
+        let t1413: f64 = t898 + (t251 * t839);
+        let t1414: f64 = (k115_select
+            * ((0.5 * r * ((t43_sin * t636) + (t42_cos * t638))) + (t467 * t894)
+                - (t896 * t1408) - (t1410 * t1413)))
+            + (k113_select
+                * ((0.5 * t465 * t644) + (t467 * ((0.5 * t893) - (0.5 * t891)))
+                    + (t836 * t1409)));
+        let t1415: f64 = t906 + (t247 * t844);
+        let t1416: f64 = (k115_select
+            * (-(0.5 * r * ((t43_sin * t548) + (t42_cos * t549))) - (t467 * t902)
+                - (t904 * t1403) - (t1405 * t1415)))
+            + (k113_select
+                * ((t467 * ((0.5 * t899) - (0.5 * t901))) - (0.5 * t465 * t555)
+                    + (t841 * t1404)));
+        let t1417: f64 = t1412 + t1407;
+        let t1418: f64 = t1414 + t1416;
+        let t1419: f64 = (t42_cos * t1417) - (t43_sin * t1418);
+        let t1420: f64 = (t42_cos * t1418) + (t43_sin * t1417);
+        let t1421: f64 = k76 * t1420;
+        let t1422: f64 = k57 * t1420;
+        let t1423: f64 = t1221 * t932;
+        let t1424: f64 = t1224 + t1423 + t939 + t941 + t943 + t944;
+        let t1425: f64 = -(t1241 * t949);
+        let t1426: f64 = t1244 + t1425 + t956 + t958 + t960 + t961;
+        let t1427: f64 = t1224 + t1244 + t1423 + t939 + t941 + t943 + t944 + t1425 + t956
+            + t958 + t960 + t961;
+        let t1428: f64 = (t428 * t965) + (t261 * t849);
+        let t1429: f64 = k115_select
+            * ((t287 * t726 * t802) + (t806 * t947) - (t948 * t964) - (t955 * t1428));
+        let t1430: f64 = (t399 * t970) + (t254 * t854);
+        let t1431: f64 = k115_select
+            * (-(t284 * t719 * t726) - (t724 * t930) - (t931 * t969) - (t938 * t1430));
+        let t1432: f64 = t1429 + t966 + t1431 + t971;
+        let t1433: f64 = k55 * t1432;
+        let t1434: f64 = k79 * t1432;
+        let t1435: f64 = t976 * t1247;
+        let t1436: f64 = t976 * t1249;
+        let t1437: f64 = (t976 * t1252) + (t522 * t1436) - (t819 * t1435);
+        let t1438: f64 = t977 * t1254;
+        let t1439: f64 = t977 * t1256;
+        let t1440: f64 = (t977 * t1259) + (t611 * t1439) - (t824 * t1438);
+        let t1441: f64 = t978 * t1261;
+        let t1442: f64 = t978 * t1263;
+        let t1443: f64 = t1226 * t978;
+        let t1444: f64 = 2.0 * t1266 * t978;
+        let t1445: f64 = t704 * t1442;
+        let t1446: f64 = -(t829 * t1441);
+        let t1447: f64 = t1443 + t1444 + t1445 + t1446;
+        let t1448: f64 = t979 * t1271;
+        let t1449: f64 = t979 * t1273;
+        let t1450: f64 = t1246 * t979;
+        let t1451: f64 = 2.0 * t1276 * t979;
+        let t1452: f64 = t787 * t1449;
+        let t1453: f64 = -(t834 * t1448);
+        let t1454: f64 = t1450 + t1451 + t1452 + t1453;
+        let t1455: f64 = (k115_select * ((t977 * t1281) - (t839 * t1439)))
+            + (k113_select * ((t835 * t977) + (t836 * t1438)));
+        let t1456: f64 = (k115_select * ((t976 * t1283) - (t844 * t1436)))
+            + (k113_select * ((t840 * t976) + (t841 * t1435)));
+        let t1457: f64 = t1440 + t1437;
+        let t1458: f64 = t1455 + t1456;
+        let t1459: f64 = t1443 + t1444 + t1445 + t1446 + t1450 + t1451 + t1452 + t1453
+            - (t43_sin * t1458) + (t42_cos * t1457);
+        let t1460: f64 = k115_select * ((t979 * t1288) - (t849 * t1449));
+        let t1461: f64 = k113_select * ((t845 * t979) + (t846 * t1448));
+        let t1462: f64 = k115_select * ((t978 * t1291) - (t854 * t1442));
+        let t1463: f64 = k113_select * ((t850 * t978) + (t851 * t1441));
+        let t1464: f64 = (t42_cos * t1458) + (t43_sin * t1457) + t1460 + t1461 + t1462
+            + t1463;
+        let t1465: f64 = k55 * t1464;
+        let t1466: f64 = k57 * t1464;
+        let t1467: f64 = -(omega_fl * t1187) - (t981 * (t521 + (t984 * t985) + t986))
+            + (t216 * t1190) - (t819 * t983);
+        let t1468: f64 = -(omega_fr * t1201) - (t988 * (t610 + (t991 * t992) + t993))
+            + (t222 * t1205) - (t824 * t990);
+        let t1469: f64 = (t660 * ((2.0 * t245) + (2.0 * t997))) + (t935 * t996);
+        let t1470: f64 = t228 * t1225;
+        let t1471: f64 = -(t829 * t1469);
+        let t1472: f64 = t1217 + t998 + t1470 + t1000 + t1002 + t1471;
+        let t1473: f64 = (t745 * ((2.0 * t244) + (2.0 * t1006))) + (t952 * t1005);
+        let t1474: f64 = t236 * t1245;
+        let t1475: f64 = -(t834 * t1473);
+        let t1476: f64 = t1237 + t1007 + t1474 + t1009 + t1011 + t1475;
+        let t1477: f64 = (k115_select
+            * (((k82 * t633) * ((omega_fr * t281) + (t222 * t604)))
+                + ((t1012 * (t454_pow * t612)) * (t895 + t1014))
+                + (t991 * t1012 * t1013)))
+            + (k113_select * ((t892 * (-(omega_fr * t89_inv) - t989)) + (t836 * t990)));
+        let t1478: f64 = (k115_select
+            * (((k82 * t542) * ((omega_fl * t279) + (t216 * t515)))
+                + ((t1015 * (t451_pow * t523)) * (t903 + t1017))
+                + (t984 * t1015 * t1016)))
+            + (k113_select * ((t900 * (-(omega_fl * t63_inv) - t982)) + (t841 * t983)));
+        let t1479: f64 = t1468 + t1467;
+        let t1480: f64 = t1477 + t1478;
+        let t1481: f64 = t1217 + t1237 + t998 + t1470 + t1000 + t1002 + t1471 + t1007
+            + t1474 + t1009 + t1011 + t1475 - (t43_sin * t1480) + (t42_cos * t1479);
+        let t1482: f64 = k115_select
+            * (((k82 * t802) * ((omega_rr * t287) + (t236 * t779)))
+                + (t463 * t1018 * t1020)
+                + ((t240 * t1018) * ((t8 * t1021) + (t415 * t1019 * t1022))));
+        let t1483: f64 = k113_select * ((t962 * (-t244 - t1006)) + (t846 * t1473));
+        let t1484: f64 = k115_select
+            * (((k82 * t719) * ((omega_rl * t284) + (t228 * t696)))
+                + (t461 * t1023 * t1025)
+                + ((t232 * t1023) * ((t8 * t1026) + (t386 * t1024 * t1027))));
+        let t1485: f64 = k113_select * ((t967 * (-t245 - t997)) + (t851 * t1469));
+        let t1486: f64 = (t42_cos * t1480) + (t43_sin * t1479) + t1482 + t1483 + t1484
+            + t1485;
+        let t1487: f64 = k76 * t1486;
+        let t1488: f64 = k79 * t1486;
+        let t1489: f64 = (t867 * t1029) - ((t466 * t1174) * t1028);
+        let t1490: f64 = -(((t42_cos * (-(t44 * t490) - (2.0 * t3 * t488)))
+            - (t43_sin * ((t3 * t490) - (2.0 * t44 * t488)))) * t1028) - (t869 * t1029)
+            - (t871 * t1489);
+        let t1491: f64 = (t872 * t1031) - ((t474 * ((2.0 * t45) + t1175)) * t1028)
+            + (t873 * t1489);
+        let t1492: f64 = (t1337 * t1031)
+            - (((t42_cos * ((2.0 * t44 * t1189) + (t3 * t1187)))
+                - (t43_sin * ((t44 * t1187) - (2.0 * t3 * t1189)))) * t1028)
+            + (t521 * t1489) + (t1406 * t1491) - (t819 * t1490);
+        let t1493: f64 = (t879 * t1032) - ((t294_vwy_fr * t556) * t1028);
+        let t1494: f64 = -(((t42_cos * (-(t50 * t579) - (2.0 * t3 * t577)))
+            - (t43_sin * ((t3 * t579) - (2.0 * t50 * t577)))) * t1028) - (t881 * t1032)
+            - (t883 * t1493);
+        let t1495: f64 = (t884 * t1033) - ((t563 * ((2.0 * t51) + t1175)) * t1028)
+            + (t885 * t1493);
+        let t1496: f64 = (t1343 * t1033)
+            - (((t42_cos * ((2.0 * t50 * t1204) + (t3 * t1201)))
+                - (t43_sin * ((t50 * t1201) - (2.0 * t3 * t1204)))) * t1028)
+            + (t610 * t1493) + (t1411 * t1495) - (t824 * t1494);
+        let t1497: f64 = (k115_select
+            * ((t294_vwy_fr * t894 * t1034)
+                - (((t42_cos * ((t50 * t636) + (t3 * t638)))
+                    - (t43_sin * ((t50 * t638) - (t3 * t636)))) * t1028) - (t896 * t1493)
+                - (t1413 * t1495)))
+            + (k113_select
+                * ((t891 * t1032)
+                    - (t1028 * ((t644 * (t51 + t46)) + (t892 * (t89_inv * t294_vwy_fr))))
+                    + (t836 * t1494)));
+        let t1498: f64 = (k115_select
+            * ((t293_vwy_fl * t902 * t1034)
+                - (((t42_cos * ((t44 * t548) + (t3 * t549)))
+                    - (t43_sin * ((t44 * t549) - (t3 * t548)))) * t1028) - (t904 * t1489)
+                - (t1415 * t1491)))
+            + (k113_select
+                * ((t899 * t1029)
+                    - (t1028 * ((t47_vwx_fl * t555) + (t900 * (t63_inv * t1174))))
+                    + (t841 * t1490)));
+        let t1499: f64 = t1496 + t1492;
+        let t1500: f64 = t1497 + t1498;
+        let t1501: f64 = t373_fy_fr + t334_fy_fl;
+        let t1502: f64 = t367_fx_fr + t328_fx_fl;
+        let t1503: f64 = (t1035 * t1501) - (t43_sin * t1500) + (t1036 * t1502)
+            + (t42_cos * t1499);
+        let t1504: f64 = (t1036 * t1501) + (t42_cos * t1500) - (t1035 * t1502)
+            + (t43_sin * t1499);
+        let t1505: f64 = k76 * t1504;
+        let t1506: f64 = k79 * t1504;
+        let t1507: f64 = t1041 * t1247;
+        let t1508: f64 = t1041 * t1249;
+        let t1509: f64 = (t1041 * t1252) + (t522 * t1508) - (t819 * t1507);
+        let t1510: f64 = t1042 * t1254;
+        let t1511: f64 = t1042 * t1256;
+        let t1512: f64 = (t1042 * t1259) + (t611 * t1511) - (t824 * t1510);
+        let t1513: f64 = t1043 * t1261;
+        let t1514: f64 = t1043 * t1263;
+        let t1515: f64 = t1226 * t1043;
+        let t1516: f64 = 2.0 * t1266 * t1043;
+        let t1517: f64 = t704 * t1514;
+        let t1518: f64 = -(t829 * t1513);
+        let t1519: f64 = t1515 + t1516 + t1517 + t1518;
+        let t1520: f64 = t1044 * t1271;
+        let t1521: f64 = t1044 * t1273;
+        let t1522: f64 = t1246 * t1044;
+        let t1523: f64 = 2.0 * t1276 * t1044;
+        let t1524: f64 = t787 * t1521;
+        let t1525: f64 = -(t834 * t1520);
+        let t1526: f64 = t1522 + t1523 + t1524 + t1525;
+        let t1527: f64 = (k115_select * ((t1042 * t1281) - (t839 * t1511)))
+            + (k113_select * ((t835 * t1042) + (t836 * t1510)));
+        let t1528: f64 = (k115_select * ((t1041 * t1283) - (t844 * t1508)))
+            + (k113_select * ((t840 * t1041) + (t841 * t1507)));
+        let t1529: f64 = t1512 + t1509;
+        let t1530: f64 = t1527 + t1528;
+        let t1531: f64 = t1515 + t1516 + t1517 + t1518 + t1522 + t1523 + t1524 + t1525
+            - (t43_sin * t1530) + (t42_cos * t1529);
+        let t1532: f64 = k115_select * ((t1044 * t1288) - (t849 * t1521));
+        let t1533: f64 = k113_select * ((t845 * t1044) + (t846 * t1520));
+        let t1534: f64 = k115_select * ((t1043 * t1291) - (t854 * t1514));
+        let t1535: f64 = k113_select * ((t850 * t1043) + (t851 * t1513));
+        let t1536: f64 = (t42_cos * t1530) + (t43_sin * t1529) + t1532 + t1533 + t1534
+            + t1535;
+        let t1537: f64 = k76 * t1536;
+        let t1538: f64 = k79 * t1536;
+        let t1539: f64 = t1186 + t1049 + t1051;
+        let t1540: f64 = t1200 + t1052 + t1054;
+        let t1541: f64 = t1215 + t1055 + t1057;
+        let t1542: f64 = t1235 + t1058 + t1060;
+        let t1543: f64 = t1540 + t1539;
+        let t1544: f64 = t1062 + t1064;
+        let t1545: f64 = t1215 + t1235 + t1055 + t1057 + t1058 + t1060
+            - (t43_sin * t1544) + (t42_cos * t1543);
+        let t1546: f64 = (t42_cos * t1544) + (t43_sin * t1543) + t1066 + t1067 + t1069
+            + t1070;
+        let t1547: f64 = k76 * t1546;
+        let t1548: f64 = k79 * t1546;
+        let t1549: f64 = (t468 * (t1186 + t1051)) + (t476 * t522);
+        let t1550: f64 = (t557 * (t1200 + t1054)) + (t565 * t611);
+        let t1551: f64 = 2.0 * t646 * t1214;
+        let t1552: f64 = t1551 + t1071 + t1073;
+        let t1553: f64 = 2.0 * t732 * t1234;
+        let t1554: f64 = t1553 + t1074 + t1076;
+        let t1555: f64 = (k115_select * ((t557 * t639) - (t565 * t839)))
+            + (k113_select * (t557 * t1061));
+        let t1556: f64 = (k115_select * ((t468 * t550) - (t476 * t844)))
+            + (k113_select * (t468 * t1063));
+        let t1557: f64 = t1550 + t1549;
+        let t1558: f64 = t1555 + t1556;
+        let t1559: f64 = t1551 + t1071 + t1073 + t1553 + t1074 + t1076
+            - (t43_sin * t1558) + (t42_cos * t1557);
+        let t1560: f64 = (t42_cos * t1558) + (t43_sin * t1557) + t1077 + t1078 + t1079
+            + t1080;
+        let t1561: f64 = k76 * t1560;
+        let t1562: f64 = k79 * t1560;
+        let t1563: f64 = (t72_sq * k244 * t1185) + (t1049 * t1081)
+            + (k246 * t1050 * t1082);
+        let t1564: f64 = (t98_sq * k244 * t1199) + (t1052 * t1083)
+            + (k246 * t1053 * t1084);
+        let t1565: f64 = t124_sq * k244 * t1214;
+        let t1566: f64 = t1565 + t1086 + t1088;
+        let t1567: f64 = t155_sq * k244 * t1234;
+        let t1568: f64 = t1567 + t1090 + t1092;
+        let t1569: f64 = (k115_select
+            * ((t639 * t1083)
+                - (t197_cube * k247 * t343_total_slip * t352_inv * t616 * t838)))
+            + (k113_select * (t1061 * t1083));
+        let t1570: f64 = (k115_select
+            * ((t550 * t1081)
+                - (t194_cube * k247 * t304_total_slip * t313_inv * t527 * t843)))
+            + (k113_select * (t1063 * t1081));
+        let t1571: f64 = t1564 + t1563;
+        let t1572: f64 = t1569 + t1570;
+        let t1573: f64 = t1565 + t1086 + t1088 + t1567 + t1090 + t1092
+            - (t43_sin * t1572) + (t42_cos * t1571);
+        let t1574: f64 = (t42_cos * t1572) + (t43_sin * t1571) + t1093 + t1094 + t1095
+            + t1096;
+        let t1575: f64 = k76 * t1574;
+        let t1576: f64 = k79 * t1574;
+        let t1577: f64 = (t1183 * t517) - (t69_fz_fl * k113_select * t327)
+            + (t522 * t1097) + (k248 * t486 * t1082);
+        let t1578: f64 = (t1197 * t609) - (t95_fz_fr * k113_select * t366)
+            + (t611 * t1098) + (k248 * t575 * t1084);
+        let t1579: f64 = t668 + t1219 + t1100 + t1101;
+        let t1580: f64 = t751 + t1239 + t1103 + t1104;
+        let t1581: f64 = t1578 + t1577;
+        let t1582: f64 = t1106 + t1108;
+        let t1583: f64 = t668 + t1219 + t751 + t1239 + t1100 + t1101 + t1103 + t1104
+            - (t43_sin * t1582) + (t42_cos * t1581);
+        let t1584: f64 = (t42_cos * t1582) + (t43_sin * t1581) + t1109 + t1110 + t1111
+            + t1112;
+        let t1585: f64 = k76 * t1584;
+        let t1586: f64 = k79 * t1584;
+        let t1587: f64 = (k124 * ((k121 * t505) + (k123 * t511)))
+            - (k115_select * t316 * t321) + (k125 * t1180)
+            - (k126_inv_mu0 * ((k119 * t501) - (k116 * t301_sqrt * t508)))
+            - (t491 * t819);
+        let t1588: f64 = (k124 * ((k121 * t592) + (k123 * t599)))
+            - (k115_select * t355 * t360) + (k125 * t1202)
+            - (k126_inv_mu0 * ((k119 * t590) - (k116 * t340_sqrt * t597)))
+            - (t580 * t824);
+        let t1589: f64 = t671 + t700 + t1218 + t701 + t1113;
+        let t1590: f64 = t754 + t783 + t1238 + t784 + t1114;
+        let t1591: f64 = t1588 + t1587;
+        let t1592: f64 = t1115 + t1116;
+        let t1593: f64 = t671 + t700 + t1218 + t701 + t754 + t783 + t1238 + t784 + t1113
+            + t1114 - (t43_sin * t1592) + (t42_cos * t1591);
+        let t1594: f64 = (t42_cos * t1592) + (t43_sin * t1591) + t1117 + t1118 + t1119
+            + t1120;
+        let t1595: f64 = k76 * t1594;
+        let t1596: f64 = k79 * t1594;
+        let t1597: f64 = k139 * (t1202 + t1180);
+        let t1598: f64 = t637 + t538;
+        let t1599: f64 = (k139 * (t1210 + t1230)) + ((t43_sin * k249) * t1598)
+            + (t42_cos * t1597);
+        let t1600: f64 = t807 + t725;
+        let t1601: f64 = ((t42_cos * k250) * t1598) + (t43_sin * t1597) + (k250 * t1600);
+        let t1602: f64 = k76 * t1601;
+        let t1603: f64 = k79 * t1601;
+        let t1604: f64 = t624 + t536;
+        let t1605: f64 = t599 + t511;
+        let t1606: f64 = (k138 * (t688 + t771)) + (t1121 * t1604) + (t1122 * t1605);
+        let t1607: f64 = t797 + t714;
+        let t1608: f64 = (t1123 * t1604) + (t1121 * t1605) + (k137 * t1607);
+        let t1609: f64 = k76 * t1608;
+        let t1610: f64 = k79 * t1608;
+        let t1611: f64 = t592 + t505;
+        let t1612: f64 = t619 + t532;
+        let t1613: f64 = (k137 * (t682 + t765)) + (t1124 * t1612) + (t1123 * t1611);
+        let t1614: f64 = t792 + t709;
+        let t1615: f64 = (t1122 * t1612) + (t1124 * t1611) + (k138 * t1614);
+        let t1616: f64 = k76 * t1615;
+        let t1617: f64 = k79 * t1615;
+        let t1618: f64 = t618 + t529;
+        let t1619: f64 = t590 + t501;
+        let t1620: f64 = (k136 * (t680 + t763)) + (t1125 * t1618)
+            + ((t42_cos * k136) * t1619);
+        let t1621: f64 = t791 + t708;
+        let t1622: f64 = ((t42_cos * k261) * t1618) + (t1125 * t1619) + (k261 * t1621);
+        let t1623: f64 = k76 * t1622;
+        let t1624: f64 = k79 * t1622;
+        let t1625: f64 = t1128 + t1131;
+        let t1626: f64 = t1127 + t1130;
+        let t1627: f64 = (k116 * (t694 + t777)) + (t43_sin * t1626) + (t42_cos * t1625);
+        let t1628: f64 = (t775 * (t167_total_slip * t428))
+            + (t692 * (t136_total_slip * t399));
+        let t1629: f64 = (t43_sin * t1625) - (t42_cos * t1626) - (k116 * t1628);
+        let t1630: f64 = k76 * t1629;
+        let t1631: f64 = k79 * t1629;
+        let t1632: f64 = (t214_select * (t521 + t986)) + (t985 * t1132)
+            + (k270 * t1082 * t1133);
+        let t1633: f64 = (t220_select * (t610 + t993)) + (t992 * t1134)
+            + (k270 * t1084 * t1135);
+        let t1634: f64 = (k115_select
+            * (-(t220_select * (t896 + (t837 * t1014))) - (t369 * t1013 * t1134)))
+            - (k248 * t1105 * t1135);
+        let t1635: f64 = (k115_select
+            * (-(t214_select * (t904 + (t842 * t1017))) - (t330 * t1016 * t1132)))
+            - (k248 * t1107 * t1133);
+        let t1636: f64 = t1633 + t1632;
+        let t1637: f64 = t1634 + t1635;
+        let t1638: f64 = t1136 + t1138 + t1139 + t1140 + t1142 + t1144 + t1145 + t1146
+            - (t43_sin * t1637) + (t42_cos * t1636);
+        let t1639: f64 = k115_select
+            * (-(t234_select * t964) - (t1143 * ((t267 * t1021) + (t847 * t1022))));
+        let t1640: f64 = k115_select
+            * (-(t226_select * t969) - (t1137 * ((t260 * t1026) + (t852 * t1027))));
+        let t1641: f64 = (t42_cos * t1637) + (t43_sin * t1636) + t1639 + t1148 + t1640
+            + t1149;
+        let t1642: f64 = k76 * t1641;
+        let t1643: f64 = k79 * t1641;
+        let t1644: f64 = (speed_guard * ((t471 * t489) + (t487 * t1150)))
+            + (t72_sq * t206_pow * k271 * t866 * t870);
+        let t1645: f64 = (t472 * t1188) - (t521 * t1151) + (t192_rsqrt * k272 * t1190)
+            + (t1152 * t1406) - (t819 * t1644);
+        let t1646: f64 = (speed_guard * ((t560 * t578) + (t576 * t1153)))
+            + (t98_sq * t208_pow * k271 * t878 * t882);
+        let t1647: f64 = (t561 * t1203) - (t610 * t1154) + (t195_rsqrt * k272 * t1205)
+            + (t1155 * t1411) - (t824 * t1646);
+        let t1648: f64 = t198_rsqrt * k272 * t1225;
+        let t1649: f64 = t1222 + t1160 + t1648 + t1161 + t1162 + t1163;
+        let t1650: f64 = t202_rsqrt * k272 * t1245;
+        let t1651: f64 = t1242 + t1168 + t1650 + t1169 + t1170 + t1171;
+        let t1652: f64 = (k115_select
+            * ((k135 * t635) + (t209_inv * k274 * t587 * t634 * t878 * t895)
+                - (t195_rsqrt * k271 * t604 * t633) - (t1155 * t1413)))
+            + (k113_select * ((k273 * t892 * t1153) - (t642 * t643) + (t836 * t1646)));
+        let t1653: f64 = (k115_select
+            * ((k135 * t547) + (t207_inv * k274 * t498 * t546 * t866 * t903)
+                - (t192_rsqrt * k271 * t515 * t542) - (t1152 * t1415)))
+            + (k113_select * ((k273 * t900 * t1150) - (t553 * t554) + (t841 * t1644)));
+        let t1654: f64 = t1647 + t1645;
+        let t1655: f64 = t1652 + t1653;
+        let t1656: f64 = t1222 + t1242 + t1160 + t1648 + t1161 + t1162 + t1163 + t1168
+            + t1650 + t1169 + t1170 + t1171 - (t43_sin * t1655) + (t42_cos * t1654)
+            - (vx * (1.0 / t176_sqrt) * k275);
+        let t1657: f64 = k115_select
+            * ((k135 * t806)
+                + (t157_cornering_stiffness * t213_inv * k274 * t756 * t945 * t1020)
+                - (t202_rsqrt * k271 * t779 * t802) - (t1167 * t1428));
+        let t1658: f64 = k115_select
+            * ((k135 * t724)
+                + (t126_cornering_stiffness * t211_inv * k274 * t673 * t928 * t1025)
+                - (t198_rsqrt * k271 * t696 * t719) - (t1159 * t1430));
+        let t1659: f64 = (t42_cos * t1655) + (t43_sin * t1654) + t1657 + t1172 + t1658
+            + t1173;
+        let t1660: f64 = k76 * t1659;
+        let t1661: f64 = k79 * t1659;
+        let t1662: f64 = (t217 * t1178) - (force_guard * t485)
+            + (t188_rsqrt * k277 * t818);
+        let t1663: f64 = (t188_rsqrt * k278) + (t217 * t1177);
+        let t1664: f64 = (k128 * t1184) + (t217 * t1191)
+            + (force_guard * t188_rsqrt * t1251) + (t522 * t1663) - (t819 * t1662);
+        let t1665: f64 = (t223 * t1193) - (force_guard * t574)
+            + (t189_rsqrt * k277 * t823);
+        let t1666: f64 = (t189_rsqrt * k278) + (t223 * t1192);
+        let t1667: f64 = (k128 * t1198) + (t223 * t1206)
+            + (force_guard * t189_rsqrt * t1258) + (t611 * t1666) - (t824 * t1665);
+        let t1668: f64 = (t229 * t1208) - (force_guard * t659)
+            + (t190_rsqrt * k277 * t828);
+        let t1669: f64 = (t190_rsqrt * k278) + (t229 * t1207);
+        let t1670: f64 = t229 * t1226;
+        let t1671: f64 = force_guard * t190_rsqrt * t1266;
+        let t1672: f64 = t704 * t1669;
+        let t1673: f64 = -(t829 * t1668);
+        let t1674: f64 = t1220 + t1670 + t1671 + t1672 + t1673;
+        let t1675: f64 = (t237 * t1228) - (force_guard * t744)
+            + (t191_rsqrt * k277 * t833);
+        let t1676: f64 = (t191_rsqrt * k278) + (t237 * t1227);
+        let t1677: f64 = t237 * t1246;
+        let t1678: f64 = force_guard * t191_rsqrt * t1276;
+        let t1679: f64 = t787 * t1676;
+        let t1680: f64 = -(t834 * t1675);
+        let t1681: f64 = t1240 + t1677 + t1678 + t1679 + t1680;
+        let t1682: f64 = (k115_select
+            * ((k128 * t630) + (t223 * t1281) - (t839 * t1666)))
+            + (k113_select * ((t223 * t835) + (t836 * t1665)));
+        let t1683: f64 = (k115_select
+            * ((k128 * t543) + (t217 * t1283) - (t844 * t1663)))
+            + (k113_select * ((t217 * t840) + (t841 * t1662)));
+        let t1684: f64 = t1667 + t1664;
+        let t1685: f64 = t1682 + t1683;
+        let t1686: f64 = t1220 + t1240 + t1670 + t1671 + t1672 + t1673 + t1677 + t1678
+            + t1679 + t1680 - (t43_sin * t1685) + (t42_cos * t1684);
+        let t1687: f64 = k115_select * ((k128 * t803) + (t237 * t1288) - (t849 * t1676));
+        let t1688: f64 = k113_select * ((t237 * t845) + (t846 * t1675));
+        let t1689: f64 = k115_select * ((k128 * t720) + (t229 * t1291) - (t854 * t1669));
+        let t1690: f64 = k113_select * ((t229 * t850) + (t851 * t1668));
+        let t1691: f64 = (t42_cos * t1685) + (t43_sin * t1684) + t1687 + t1688 + t1689
+            + t1690;
+        let t1692: f64 = k76 * t1691;
+        let t1693: f64 = k79 * t1691;
+        res[588] = -(k150_inv_ms
             * (-t22 - t23 - t24 - t25 - t26 - t27 - t28 - t29 + (theta * k24)
                 + (theta_dot * k25)));
-        res[594] = k51_inv_ms * ((theta * k124) + (theta_dot * k125));
-        res[595] = k51_inv_ms * ((theta * k141) + (theta_dot * k142));
-        res[601] = k51_inv_ms * (zu_fl + zu_fr + t34 + (theta * k190));
+        res[594] = k51_inv_ms * ((theta_dot * k156) + (theta * k157));
+        res[595] = k51_inv_ms * ((theta_dot * k174) + (theta * k175));
+        res[601] = k51_inv_ms * (zu_fl + zu_fr + t34 + (theta * k223));
         res[602] = k51_inv_ms * (zu_rl + zu_rr + t34 + (theta * k95));
-        res[603] = k51_inv_ms * (zu_fl_dot + zu_fr_dot + t37 + (theta_dot * k190));
+        res[603] = k51_inv_ms * (zu_fl_dot + zu_fr_dot + t37 + (theta_dot * k223));
         res[604] = k51_inv_ms * (zu_rl_dot + zu_rr_dot + t37 + (theta_dot * k95));
-        res[630] = k54_inv_iyy * ((hs * t2) - (k108 * t525) - (k53 * t1622));
-        res[631] = -(k88 * t1638);
-        res[632] = -(k88 * t1648);
-        res[634] = -(k122_inv_iyy
-            * ((k26 * t319) - (k27 * t320) + (k28 * t321) - (k29 * t322) + (theta * k30)
-                + (theta_dot * k31) + (t2 * k46) - (k53 * t525)));
+        res[630] = k54_inv_iyy * ((hs * t2) - (k140 * t445) - (k53 * t1287));
+        res[631] = -(k88 * t1307);
+        res[632] = -(k88 * t1325);
+        res[634] = -(k154_inv_iyy
+            * ((k26 * (t14 + t16)) - (k27 * (t18 + t20)) + (k28 * (t15 + t17))
+                - (k29 * (t19 + t21)) + (theta * k30) + (theta_dot * k31) + (t2 * k46)
+                - (k53 * t445)));
         res[636] = k54_inv_iyy
-            * (t22 + t23 + t26 + t27 + (theta * k126) + (theta_dot * k127)
-                - (k53 * t1684));
+            * (t22 + t23 + t26 + t27 + (theta_dot * k158) + (theta * k159)
+                - (k53 * t1363));
         res[637] = k54_inv_iyy
-            * (-t24 - t25 - t28 - t29 + (theta * k143) + (theta_dot * k144)
-                - (k53 * t1712));
-        res[638] = -(k88 * t1740);
-        res[639] = -(k88 * t1751);
-        res[640] = k54_inv_iyy * ((ms * t2) - (k178 * t525));
-        res[643] = k54_inv_iyy * ((a * t319) + (theta * k191));
-        res[644] = k54_inv_iyy * ((theta * k193) - (b * t320));
-        res[645] = k54_inv_iyy * ((a * t321) + (theta_dot * k191));
-        res[646] = k54_inv_iyy * ((theta_dot * k193) - (b * t322));
-        res[648] = -(k88 * t1773);
-        res[649] = -(k88 * t1803);
-        res[651] = -(k88 * t1831);
-        res[652] = -(k88 * t1851);
-        res[655] = k88 * t516;
-        res[656] = -(k88 * t1877);
-        res[657] = -(k88 * t1895);
-        res[658] = -(k88 * t1917);
-        res[659] = -(k88 * t1935);
-        res[660] = -(k88 * t1943);
-        res[661] = -(k88 * t1949);
-        res[662] = -(k88 * t1955);
-        res[663] = -(k88 * t1961);
-        res[664] = -(k88 * t1967);
-        res[665] = -(k88 * t1973);
-        res[666] = -(k88 * t1983);
-        res[668] = -(k88 * t2003);
-        res[669] = -(k88 * t2025);
+            * (-t24 - t25 - t28 - t29 + (theta_dot * k176) + (theta * k177)
+                - (k53 * t1395));
+        res[638] = -(k88 * t1419);
+        res[639] = -(k88 * t1427);
+        res[640] = k54_inv_iyy * ((ms * t2) - (k211 * t445));
+        res[643] = k54_inv_iyy * ((a * (t16 + t14)) + (theta * k224));
+        res[644] = k54_inv_iyy * ((theta * k226) - (b * (t20 + t18)));
+        res[645] = k54_inv_iyy * ((a * (t17 + t15)) + (theta_dot * k224));
+        res[646] = k54_inv_iyy * ((theta_dot * k226) - (b * (t21 + t19)));
+        res[648] = -(k88 * t1459);
+        res[649] = -(k88 * t1481);
+        res[651] = -(k88 * t1503);
+        res[652] = -(k88 * t1531);
+        res[655] = k88 * t436;
+        res[656] = -(k88 * t1545);
+        res[657] = -(k88 * t1559);
+        res[658] = -(k88 * t1573);
+        res[659] = -(k88 * t1583);
+        res[660] = -(k88 * t1593);
+        res[661] = -(k88 * t1599);
+        res[662] = -(k88 * t1606);
+        res[663] = -(k88 * t1613);
+        res[664] = -(k88 * t1620);
+        res[665] = -(k88 * t1627);
+        res[666] = -(k88 * t1638);
+        res[668] = -(k88 * t1656);
+        res[669] = -(k88 * t1686);
         res[672] = k60_inv_ixx
-            * ((phi * k109) + (t1 * k110_hphi) - (k111 * t526) + (k59 * t1625));
-        res[673] = k89 * t1639;
-        res[674] = k89 * t1651;
-        res[675] = -(k121_inv_ixx
+            * ((t1 * k141_hphi) + (phi * k142) - (k143 * t446) + (k59 * t1294));
+        res[673] = k89 * t1308;
+        res[674] = k89 * t1330;
+        res[675] = -(k153_inv_ixx
             * ((t14 * k32) + (t16 * k33) + (t18 * k34) + (t20 * k35) + (t15 * k36)
                 + (t17 * k37) + (t19 * k38) + (t21 * k39) + (t0 * k40) + (phi * k41)
-                + (phi_dot * k42) + (t1 * k47) + (k59 * t526)));
+                + (phi_dot * k42) + (t1 * k47) + (k59 * t446)));
         res[678] = k60_inv_ixx
-            * ((phi * k128) + (t1 * k129) + (k130 * t526) + (k59 * t1687));
+            * ((t1 * k160) + (phi * k161) + (k162 * t446) + (k59 * t1368));
         res[679] = k60_inv_ixx
-            * ((phi * k145) + (t1 * k146) + (k147 * t526) + (k59 * t1715));
+            * ((t1 * k178) + (phi * k179) + (k180 * t446) + (k59 * t1400));
         res[680] = k60_inv_ixx
-            * ((t14 * k156) - t194 + (t16 * k157) + (t15 * k158) + (t17 * k159)
-                - (phi * k160) - (phi_dot * k161) + (k59 * t1741));
+            * (-t183 - (phi_dot * k191) - (phi * k192) + (t17 * k193) + (t15 * k194)
+                + (t16 * k195) + (t14 * k196) + (k59 * t1420));
         res[681] = k60_inv_ixx
-            * ((t18 * k170) + (t20 * k171) + (t19 * k172) + (t21 * k173) - (phi * k174)
-                - (phi_dot * k175) + (k59 * t1754));
-        res[682] = k60_inv_ixx * ((ms * t1) + (phi * k179) + (k178 * t526));
-        res[683] = k60_inv_ixx * (-(phi * k180) - (t1 * k181) - (k182 * t526));
-        res[684] = k60_inv_ixx * (-(phi * k185) - (t1 * k186) - (k187 * t526));
-        res[685] = k60_inv_ixx * ((t14 * k2_y_fr) + (t16 * k1_y_fl) + (phi * k192));
-        res[686] = k60_inv_ixx * ((t18 * k4_y_rr) + (t20 * k3_y_rl) + (phi * k194));
-        res[687] = k60_inv_ixx * ((t15 * k2_y_fr) + (t17 * k1_y_fl) + (phi_dot * k192));
-        res[688] = k60_inv_ixx * ((t19 * k4_y_rr) + (t21 * k3_y_rl) + (phi_dot * k194));
+            * (-(phi_dot * k203) - (phi * k204) + (t21 * k205) + (t19 * k206)
+                + (t20 * k207) + (t18 * k208) + (k59 * t1432));
+        res[682] = k60_inv_ixx * ((ms * t1) + (phi * k212) + (k211 * t446));
+        res[683] = k60_inv_ixx * (-(t1 * k213) - (phi * k214) - (k215 * t446));
+        res[684] = k60_inv_ixx * (-(t1 * k218) - (phi * k219) - (k220 * t446));
+        res[685] = k60_inv_ixx * ((phi * k225) + (t16 * k1_y_fl) + (t14 * k2_y_fr));
+        res[686] = k60_inv_ixx * ((phi * k227) + (t20 * k3_y_rl) + (t18 * k4_y_rr));
+        res[687] = k60_inv_ixx * ((phi_dot * k225) + (t17 * k1_y_fl) + (t15 * k2_y_fr));
+        res[688] = k60_inv_ixx * ((phi_dot * k227) + (t21 * k3_y_rl) + (t19 * k4_y_rr));
         res[689] = k60_inv_ixx * ((t0 * k5_inv_tf) - phi);
-        res[690] = k89 * t1776;
-        res[691] = k89 * t1806;
-        res[693] = k89 * t1832;
-        res[694] = k60_inv_ixx * ((phi * k201) + (k59 * t1854));
-        res[698] = k89 * t1880;
-        res[699] = k89 * t1898;
-        res[700] = k89 * t1920;
-        res[701] = k89 * t1938;
-        res[702] = k89 * t1944;
-        res[703] = k89 * t1950;
-        res[704] = k89 * t1956;
-        res[705] = k89 * t1962;
-        res[706] = k89 * t1968;
-        res[707] = k89 * t1974;
-        res[708] = k89 * t1984;
-        res[710] = k89 * t2006;
-        res[711] = k89 * t2028;
-        res[713] = phi * k269;
-        res[714] = k58_inv_muf * (t535 + t536 + t1627);
+        res[690] = k89 * t1464;
+        res[691] = k89 * t1486;
+        res[693] = k89 * t1504;
+        res[694] = k60_inv_ixx * ((phi * k235) + (k59 * t1536));
+        res[698] = k89 * t1546;
+        res[699] = k89 * t1560;
+        res[700] = k89 * t1574;
+        res[701] = k89 * t1584;
+        res[702] = k89 * t1594;
+        res[703] = k89 * t1601;
+        res[704] = k89 * t1608;
+        res[705] = k89 * t1615;
+        res[706] = k89 * t1622;
+        res[707] = k89 * t1629;
+        res[708] = k89 * t1641;
+        res[710] = k89 * t1659;
+        res[711] = k89 * t1691;
+        res[713] = phi * k281;
+        res[714] = k58_inv_muf * (t811 + t812 + t1296);
         res[715] = k58_inv_muf
-            * (t1641
+            * (t1310
                 - (k58_inv_muf
-                    * (t22 - (kt * (zu_fl - road_fl)) + t26 - t194 + t195 + t196
-                        + (phi * k44) + (phi_dot * k37) + t317 + t528)));
-        res[716] = t1653;
-        res[720] = k58_inv_muf * (t30 + t31 - t798 - t799 + t1689);
-        res[721] = k58_inv_muf * (t890 - t798 - (k149 * t526) + t1717);
+                    * (t22 - (kt * (zu_fl - road_fl)) + t26 - t183 + t184 + t185
+                        + (phi * k44) + (phi_dot * k37) + t268 + t448)));
+        res[716] = t1332;
+        res[720] = k58_inv_muf * (t30 + t31 - t861 - t862 + t1370);
+        res[721] = k58_inv_muf * (t907 - t861 - (k182 * t446) + t1402);
         res[722] = k58_inv_muf
-            * ((t0 * k162) + (phi * k163) + (phi_dot * k159) - t959 - t960 + t1743);
-        res[723] = t1756;
-        res[725] = k58_inv_muf * (t1032 + t1033);
+            * ((phi_dot * k193) - t922 + (phi * k198) + (t0 * k199) - t923 + t1422);
+        res[723] = t1434;
+        res[725] = k58_inv_muf * (t972 + t973);
         res[727] = k58_inv_muf * (zs - zu_fl + t35 + (phi * k1_y_fl));
         res[729] = k58_inv_muf * (zs_dot - zu_fl_dot + t38 + (phi_dot * k1_y_fl));
-        res[731] = k58_inv_muf * (t228 - t227);
-        res[732] = k58_inv_muf * (road_fl - zu_fl + t1778);
-        res[733] = t1808;
-        res[735] = t1834;
-        res[736] = t1856;
-        res[737] = k58_inv_muf * (t1243 + t1244);
-        res[740] = t1882;
-        res[741] = t1900;
-        res[742] = t1922;
-        res[743] = t1940;
-        res[744] = t1946;
-        res[745] = t1952;
-        res[746] = t1958;
-        res[747] = t1964;
-        res[748] = t1970;
-        res[749] = t1976;
-        res[750] = t1986;
-        res[752] = t2008;
-        res[753] = t2030;
-        res[756] = k58_inv_muf * (-t536 - t535 - t1627);
+        res[731] = k58_inv_muf * (t242 - t243);
+        res[732] = k58_inv_muf * (road_fl - zu_fl + t1466);
+        res[733] = t1488;
+        res[735] = t1506;
+        res[736] = t1538;
+        res[737] = k58_inv_muf * (t1045 + t1046);
+        res[740] = t1548;
+        res[741] = t1562;
+        res[742] = t1576;
+        res[743] = t1586;
+        res[744] = t1596;
+        res[745] = t1603;
+        res[746] = t1610;
+        res[747] = t1617;
+        res[748] = t1624;
+        res[749] = t1631;
+        res[750] = t1643;
+        res[752] = t1661;
+        res[753] = t1693;
+        res[756] = k58_inv_muf * (-t812 - t811 - t1296);
         res[757] = k58_inv_muf
             * (-(k58_inv_muf
-                * (t23 - (kt * (zu_fr - road_fr)) + t27 + t194 + t195 + t196
-                    + (phi * k45) + (phi_dot * k36) - t317 - t528)) - t1641);
-        res[758] = -t1653;
-        res[762] = k58_inv_muf * (t30 + t31 + t798 + t799 - t1689);
-        res[763] = k58_inv_muf * (t798 - t890 - (k150 * t526) - t1717);
+                * (t23 - (kt * (zu_fr - road_fr)) + t27 + t183 + t184 + t185
+                    + (phi * k45) + (phi_dot * k36) - t268 - t448)) - t1310);
+        res[758] = -t1332;
+        res[762] = k58_inv_muf * (t30 + t31 + t861 + t862 - t1370);
+        res[763] = k58_inv_muf * (t861 - t907 - (k183 * t446) - t1402);
         res[764] = k58_inv_muf
-            * (t959 + t960 + (t0 * k166) + (phi * k167) + (phi_dot * k158) - t1743);
-        res[765] = -t1756;
-        res[767] = k58_inv_muf * (-t1033 - t1032);
+            * (t922 + t923 + (phi_dot * k194) + (phi * k201) + (t0 * k202) - t1422);
+        res[765] = -t1434;
+        res[767] = k58_inv_muf * (-t973 - t972);
         res[769] = k58_inv_muf * (zs - zu_fr + t35 + (phi * k2_y_fr));
         res[771] = k58_inv_muf * (zs_dot - zu_fr_dot + t38 + (phi_dot * k2_y_fr));
-        res[773] = k58_inv_muf * (t227 - t228);
-        res[774] = k58_inv_muf * (road_fr - zu_fr - t1778);
-        res[775] = -t1808;
-        res[777] = -t1834;
-        res[778] = -t1856;
-        res[779] = k58_inv_muf * (-t1244 - t1243);
-        res[782] = -t1882;
-        res[783] = -t1900;
-        res[784] = -t1922;
-        res[785] = -t1940;
-        res[786] = -t1946;
-        res[787] = -t1952;
-        res[788] = -t1958;
-        res[789] = -t1964;
-        res[790] = -t1970;
-        res[791] = -t1976;
-        res[792] = -t1986;
-        res[794] = -t2008;
-        res[795] = -t2030;
-        res[798] = k56_inv_mur * (t537 + t538 + t1626);
-        res[799] = t1640;
+        res[773] = k58_inv_muf * (t243 - t242);
+        res[774] = k58_inv_muf * (road_fr - zu_fr - t1466);
+        res[775] = -t1488;
+        res[777] = -t1506;
+        res[778] = -t1538;
+        res[779] = k58_inv_muf * (-t1046 - t1045);
+        res[782] = -t1548;
+        res[783] = -t1562;
+        res[784] = -t1576;
+        res[785] = -t1586;
+        res[786] = -t1596;
+        res[787] = -t1603;
+        res[788] = -t1610;
+        res[789] = -t1617;
+        res[790] = -t1624;
+        res[791] = -t1631;
+        res[792] = -t1643;
+        res[794] = -t1661;
+        res[795] = -t1693;
+        res[798] = k56_inv_mur * (t813 + t814 + t1295);
+        res[799] = t1309;
         res[800] = k56_inv_mur
-            * (t1652
+            * (t1331
                 - (k56_inv_mur
-                    * (t24 - (kt * (zu_rl - road_rl)) + t28 + t197 + t198 + (phi * k35)
-                        + (phi_dot * k39) + t318 + t527)));
-        res[804] = k56_inv_mur * (t800 - t801 - (k135 * t526) + t1688);
-        res[805] = k56_inv_mur * (t32 + t33 - t801 - t891 + t1716);
-        res[806] = t1742;
-        res[807] = k56_inv_mur * ((phi * k171) + (phi_dot * k173) - t983 - t984 + t1755);
-        res[810] = k56_inv_mur * (t1034 + t1035);
+                    * (t24 - (kt * (zu_rl - road_rl)) + t28 + t186 + t187 + (phi * k35)
+                        + (phi_dot * k39) + t269 + t447)));
+        res[804] = k56_inv_mur * (t863 - t864 - (k167 * t446) + t1369);
+        res[805] = k56_inv_mur * (t32 + t33 - t864 - t908 + t1401);
+        res[806] = t1421;
+        res[807] = k56_inv_mur * ((phi_dot * k205) - t926 + (phi * k207) - t927 + t1433);
+        res[810] = k56_inv_mur * (t974 + t975);
         res[812] = k56_inv_mur * (zs - zu_rl + t36 + (phi * k3_y_rl));
         res[814] = k56_inv_mur * (zs_dot - zu_rl_dot + t39 + (phi_dot * k3_y_rl));
-        res[816] = k56_inv_mur * (road_rl - zu_rl + t1777);
-        res[817] = t1807;
-        res[819] = t1833;
-        res[820] = t1855;
-        res[821] = k56_inv_mur * (t1245 + t1246);
-        res[824] = t1881;
-        res[825] = t1899;
-        res[826] = t1921;
-        res[827] = t1939;
-        res[828] = t1945;
-        res[829] = t1951;
-        res[830] = t1957;
-        res[831] = t1963;
-        res[832] = t1969;
-        res[833] = t1975;
-        res[834] = t1985;
-        res[836] = t2007;
-        res[837] = t2029;
-        res[840] = k56_inv_mur * (-t538 - t537 - t1626);
-        res[841] = -t1640;
+        res[816] = k56_inv_mur * (road_rl - zu_rl + t1465);
+        res[817] = t1487;
+        res[819] = t1505;
+        res[820] = t1537;
+        res[821] = k56_inv_mur * (t1047 + t1048);
+        res[824] = t1547;
+        res[825] = t1561;
+        res[826] = t1575;
+        res[827] = t1585;
+        res[828] = t1595;
+        res[829] = t1602;
+        res[830] = t1609;
+        res[831] = t1616;
+        res[832] = t1623;
+        res[833] = t1630;
+        res[834] = t1642;
+        res[836] = t1660;
+        res[837] = t1692;
+        res[840] = k56_inv_mur * (-t814 - t813 - t1295);
+        res[841] = -t1309;
         res[842] = k56_inv_mur
             * (-(k56_inv_mur
-                * (t25 - (kt * (zu_rr - road_rr)) + t29 + t197 + t198 + (phi * k34)
-                    + (phi_dot * k38) - t318 - t527)) - t1652);
-        res[846] = k56_inv_mur * (t801 - t800 - (k136 * t526) - t1688);
-        res[847] = k56_inv_mur * (t32 + t33 + t801 + t891 - t1716);
-        res[848] = -t1742;
-        res[849] = k56_inv_mur * (t983 + t984 + (phi * k170) + (phi_dot * k172) - t1755);
-        res[852] = k56_inv_mur * (-t1035 - t1034);
+                * (t25 - (kt * (zu_rr - road_rr)) + t29 + t186 + t187 + (phi * k34)
+                    + (phi_dot * k38) - t269 - t447)) - t1331);
+        res[846] = k56_inv_mur * (t864 - t863 - (k168 * t446) - t1369);
+        res[847] = k56_inv_mur * (t32 + t33 + t864 + t908 - t1401);
+        res[848] = -t1421;
+        res[849] = k56_inv_mur * (t926 + t927 + (phi_dot * k206) + (phi * k208) - t1433);
+        res[852] = k56_inv_mur * (-t975 - t974);
         res[854] = k56_inv_mur * (zs - zu_rr + t36 + (phi * k4_y_rr));
         res[856] = k56_inv_mur * (zs_dot - zu_rr_dot + t39 + (phi_dot * k4_y_rr));
-        res[858] = k56_inv_mur * (road_rr - zu_rr - t1777);
-        res[859] = -t1807;
-        res[861] = -t1833;
-        res[862] = -t1855;
-        res[863] = k56_inv_mur * (-t1246 - t1245);
-        res[866] = -t1881;
-        res[867] = -t1899;
-        res[868] = -t1921;
-        res[869] = -t1939;
-        res[870] = -t1945;
-        res[871] = -t1951;
-        res[872] = -t1957;
-        res[873] = -t1963;
-        res[874] = -t1969;
-        res[875] = -t1975;
-        res[876] = -t1985;
-        res[878] = -t2007;
-        res[879] = -t2029;
-        res[882] = k61_inv_iw * (-(re * t1598_select) - (t512 * t540));
-        res[883] = k61_inv_iw * (-(re * t1630_select) - (t512 * t744));
-        res[888] = k61_inv_iw * (-(re * t1662_select) - (t512 * t803));
-        res[889] = k61_inv_iw * (-(re * t1692_select) - (t512 * t892));
-        res[890] = -(k94 * t1726_select);
-        res[900] = k61_inv_iw * (-(re * t1759_select) - (t512 * t1036));
-        res[901] = k61_inv_iw * (-t460_fx_fl - (re * t1783_select) - (frr * t1105));
-        res[902] = -(k196_inv_iw
-            * (drive_fl - (brake_fl * t183_tanh) - (re * t460_fx_fl)
-                - (t67_fz_fl * t512)));
-        res[903] = -(k94 * t1816_select);
-        res[904] = k61_inv_iw * (-(re * t1837_select) - (t512 * t1191));
-        res[906] = -(k94 * t1105);
-        res[908] = -(k94 * t1860_select);
-        res[909] = -(k94 * t1884_select);
-        res[910] = -(k94 * t1903_select);
-        res[911] = -(k94 * t1924_select);
-        res[912] = -(k94 * t1356_select);
-        res[913] = -(k94 * t1388_select);
-        res[914] = -(k94 * t1427_select);
-        res[915] = -(k94 * t1445_select);
-        res[916] = -(k94 * t1453_select);
-        res[917] = -(k94 * t1462_select);
-        res[918] = -(k94 * t1977_select);
-        res[920] = -(k94 * t1989_select);
-        res[921] = k61_inv_iw * ((t183_tanh * t199_rsqrt * k266) - (re * t2011_select));
+        res[858] = k56_inv_mur * (road_rr - zu_rr - t1465);
+        res[859] = -t1487;
+        res[861] = -t1505;
+        res[862] = -t1537;
+        res[863] = k56_inv_mur * (-t1048 - t1047);
+        res[866] = -t1547;
+        res[867] = -t1561;
+        res[868] = -t1575;
+        res[869] = -t1585;
+        res[870] = -t1595;
+        res[871] = -t1602;
+        res[872] = -t1609;
+        res[873] = -t1616;
+        res[874] = -t1623;
+        res[875] = -t1630;
+        res[876] = -t1642;
+        res[878] = -t1660;
+        res[879] = -t1692;
+        res[882] = k61_inv_iw * (-(t432 * t816) - (re * t1253));
+        res[883] = k61_inv_iw * (-(t432 * t855) - (re * t1299));
+        res[888] = k61_inv_iw * (-(t432 * t865) - (re * t1338));
+        res[889] = k61_inv_iw * (-(t432 * t909) - (re * t1373));
+        res[890] = -(k94 * t1407);
+        res[900] = k61_inv_iw * (-(t432 * t976) - (re * t1437));
+        res[901] = k61_inv_iw * (-(frr * t980) - t328_fx_fl - (re * t1467));
+        res[902] = -(k229_inv_iw
+            * (drive_fl - (brake_fl * t172_tanh) - (re * t328_fx_fl)
+                - (t69_fz_fl * t432)));
+        res[903] = -(k94 * t1492);
+        res[904] = k61_inv_iw * (-(t432 * t1041) - (re * t1509));
+        res[906] = -(k94 * t980);
+        res[908] = -(k94 * t1539);
+        res[909] = -(k94 * t1549);
+        res[910] = -(k94 * t1563);
+        res[911] = -(k94 * t1577);
+        res[912] = -(k94 * t1587);
+        res[913] = k254 * t1180;
+        res[914] = k258 * t511;
+        res[915] = k260 * t505;
+        res[916] = k265 * t501;
+        res[917] = -(k269 * t304_total_slip * t875);
+        res[918] = -(k94 * t1632);
+        res[920] = -(k94 * t1645);
+        res[921] = k61_inv_iw * ((t172_tanh * t188_rsqrt * k276) - (re * t1664));
         res[922] = k61_inv_iw
-            * ((omega_fl * (1.0 - (t183_tanh * t183_tanh)))
-                * ((brake_fl * k267_inv_spin_guard) + (t67_fz_fl * k268)));
-        res[924] = k61_inv_iw * (-(re * t1603_select) - (t513 * t587));
-        res[925] = k61_inv_iw * (-(re * t1633_select) - (t513 * t757));
-        res[930] = k61_inv_iw * (-(re * t1671_select) - (t513 * t830));
-        res[931] = k61_inv_iw * (-(re * t1695_select) - (t513 * t905));
-        res[932] = -(k94 * t1735_select);
-        res[942] = k61_inv_iw * (-(re * t1762_select) - (t513 * t1049));
-        res[943] = k61_inv_iw * (-t474_fx_fr - (re * t1788_select) - (frr * t1123));
-        res[944] = -(k196_inv_iw
-            * (drive_fr - (brake_fr * t184_tanh) - (re * t474_fx_fr)
-                - (t100_fz_fr * t513)));
-        res[945] = -(k94 * t1824_select);
-        res[946] = k61_inv_iw * (-(re * t1840_select) - (t513 * t1204));
-        res[948] = -(k94 * t1123);
-        res[950] = -(k94 * t1864_select);
-        res[951] = -(k94 * t1886_select);
-        res[952] = -(k94 * t1906_select);
-        res[953] = -(k94 * t1926_select);
-        res[954] = -(k94 * t1362_select);
-        res[955] = -(k94 * t1396_select);
-        res[956] = -(k94 * t1430_select);
-        res[957] = -(k94 * t1446_select);
-        res[958] = -(k94 * t1454_select);
-        res[959] = -(k94 * t1464_select);
-        res[960] = -(k94 * t1978_select);
-        res[962] = -(k94 * t1992_select);
-        res[963] = k61_inv_iw * ((t184_tanh * t200_rsqrt * k266) - (re * t2014_select));
+            * ((omega_fl * (1.0 - (t172_tanh * t172_tanh)))
+                * ((t69_fz_fl * k279) + (brake_fl * k280_inv_spin_guard)));
+        res[924] = k61_inv_iw * (-(t433 * t821) - (re * t1260));
+        res[925] = k61_inv_iw * (-(t433 * t856) - (re * t1302));
+        res[930] = k61_inv_iw * (-(t433 * t877) - (re * t1344));
+        res[931] = k61_inv_iw * (-(t433 * t910) - (re * t1376));
+        res[932] = -(k94 * t1412);
+        res[942] = k61_inv_iw * (-(t433 * t977) - (re * t1440));
+        res[943] = k61_inv_iw * (-(frr * t987) - t367_fx_fr - (re * t1468));
+        res[944] = -(k229_inv_iw
+            * (drive_fr - (brake_fr * t173_tanh) - (re * t367_fx_fr)
+                - (t95_fz_fr * t433)));
+        res[945] = -(k94 * t1496);
+        res[946] = k61_inv_iw * (-(t433 * t1042) - (re * t1512));
+        res[948] = -(k94 * t987);
+        res[950] = -(k94 * t1540);
+        res[951] = -(k94 * t1550);
+        res[952] = -(k94 * t1564);
+        res[953] = -(k94 * t1578);
+        res[954] = -(k94 * t1588);
+        res[955] = k254 * t1202;
+        res[956] = k258 * t599;
+        res[957] = k260 * t592;
+        res[958] = k265 * t590;
+        res[959] = -(k269 * t343_total_slip * t887);
+        res[960] = -(k94 * t1633);
+        res[962] = -(k94 * t1647);
+        res[963] = k61_inv_iw * ((t173_tanh * t189_rsqrt * k276) - (re * t1667));
         res[964] = k61_inv_iw
-            * ((omega_fr * (1.0 - (t184_tanh * t184_tanh)))
-                * ((brake_fr * k267_inv_spin_guard) + (t100_fz_fr * k268)));
-        res[966] = k61_inv_iw * (-(re * t1610_select) - (t514 * t627));
-        res[968] = k61_inv_iw * (-(re * t1644_select) - (t514 * t772));
-        res[972] = k61_inv_iw * (-(re * t1674_select) - (t514 * t852));
-        res[973] = k61_inv_iw * (-(re * t1701_select) - (t514 * t918));
-        res[975] = -(k94 * t1746_select);
-        res[984] = k61_inv_iw * (-(re * t1765_select) - (t514 * t1062));
-        res[985] = k61_inv_iw * (-t491_fx_rl - (re * t1793_select) - (frr * t1142));
-        res[986] = -(k196_inv_iw
-            * (drive_rl - (brake_rl * t185_tanh) - (re * t491_fx_rl)
-                - (t132_fz_rl * t514)));
-        res[988] = k61_inv_iw * (-(re * t1843_select) - (t514 * t1217));
-        res[990] = -(k94 * t1142);
-        res[992] = -(k94 * t1868_select);
-        res[993] = -(k94 * t1888_select);
-        res[994] = -(k94 * t1909_select);
-        res[995] = -(k94 * t1928_select);
-        res[996] = -(k94 * t1369_select);
-        res[997] = -(k94 * t1404_select);
-        res[998] = -(k94 * t1433_select);
-        res[999] = -(k94 * t1447_select);
-        res[1000] = -(k94 * t1455_select);
-        res[1001] = -(k94 * t1466_select);
-        res[1002] = -(k94 * t1979_select);
-        res[1004] = -(k94 * t1995_select);
-        res[1005] = k61_inv_iw * ((t185_tanh * t201_rsqrt * k266) - (re * t2017_select));
+            * ((omega_fr * (1.0 - (t173_tanh * t173_tanh)))
+                * ((t95_fz_fr * k279) + (brake_fr * k280_inv_spin_guard)));
+        res[966] = k61_inv_iw * (-(t434 * t826) - (re * t1270));
+        res[968] = k61_inv_iw * (-(t434 * t859) - (re * t1317));
+        res[972] = k61_inv_iw * (-(t434 * t889) - (re * t1351));
+        res[973] = k61_inv_iw * (-(t434 * t911) - (re * t1383));
+        res[975] = -(k94 * t1424);
+        res[984] = k61_inv_iw * (-(t434 * t978) - (re * t1447));
+        res[985] = k61_inv_iw * (-(frr * t994) - t398_fx_rl - (re * t1472));
+        res[986] = -(k229_inv_iw
+            * (drive_rl - (brake_rl * t174_tanh) - (re * t398_fx_rl)
+                - (t121_fz_rl * t434)));
+        res[988] = k61_inv_iw * (-(t434 * t1043) - (re * t1519));
+        res[990] = -(k94 * t994);
+        res[992] = -(k94 * t1541);
+        res[993] = -(k94 * t1552);
+        res[994] = -(k94 * t1566);
+        res[995] = -(k94 * t1579);
+        res[996] = -(k94 * t1589);
+        res[997] = k254 * t1210;
+        res[998] = k258 * t688;
+        res[999] = k260 * t682;
+        res[1000] = k265 * t680;
+        res[1001] = -(k269 * t694);
+        res[1002] = -(k94 * t1141);
+        res[1004] = -(k94 * t1649);
+        res[1005] = k61_inv_iw * ((t174_tanh * t190_rsqrt * k276) - (re * t1674));
         res[1006] = k61_inv_iw
-            * ((omega_rl * (1.0 - (t185_tanh * t185_tanh)))
-                * ((brake_rl * k267_inv_spin_guard) + (t132_fz_rl * k268)));
-        res[1008] = k61_inv_iw * (-(re * t1617_select) - (t515 * t671));
-        res[1010] = k61_inv_iw * (-(re * t1647_select) - (t515 * t785));
-        res[1014] = k61_inv_iw * (-(re * t1677_select) - (t515 * t865));
-        res[1015] = k61_inv_iw * (-(re * t1707_select) - (t515 * t936));
-        res[1017] = -(k94 * t1750_select);
-        res[1026] = k61_inv_iw * (-(re * t1768_select) - (t515 * t1075));
-        res[1027] = k61_inv_iw * (-t509_fx_rr - (re * t1798_select) - (frr * t1161));
-        res[1028] = -(k196_inv_iw
-            * (drive_rr - (brake_rr * t186_tanh) - (re * t509_fx_rr)
-                - (t163_fz_rr * t515)));
-        res[1030] = k61_inv_iw * (-(re * t1846_select) - (t515 * t1230));
-        res[1032] = -(k94 * t1161);
-        res[1034] = -(k94 * t1872_select);
-        res[1035] = -(k94 * t1890_select);
-        res[1036] = -(k94 * t1912_select);
-        res[1037] = -(k94 * t1930_select);
-        res[1038] = -(k94 * t1376_select);
-        res[1039] = -(k94 * t1412_select);
-        res[1040] = -(k94 * t1436_select);
-        res[1041] = -(k94 * t1448_select);
-        res[1042] = -(k94 * t1456_select);
-        res[1043] = -(k94 * t1468_select);
-        res[1044] = -(k94 * t1980_select);
-        res[1046] = -(k94 * t1998_select);
-        res[1047] = k61_inv_iw * ((t186_tanh * t202_rsqrt * k266) - (re * t2020_select));
+            * ((omega_rl * (1.0 - (t174_tanh * t174_tanh)))
+                * ((t121_fz_rl * k279) + (brake_rl * k280_inv_spin_guard)));
+        res[1008] = k61_inv_iw * (-(t435 * t831) - (re * t1280));
+        res[1010] = k61_inv_iw * (-(t435 * t860) - (re * t1324));
+        res[1014] = k61_inv_iw * (-(t435 * t890) - (re * t1358));
+        res[1015] = k61_inv_iw * (-(t435 * t915) - (re * t1390));
+        res[1017] = -(k94 * t1426);
+        res[1026] = k61_inv_iw * (-(t435 * t979) - (re * t1454));
+        res[1027] = k61_inv_iw * (-(frr * t1003) - t427_fx_rr - (re * t1476));
+        res[1028] = -(k229_inv_iw
+            * (drive_rr - (brake_rr * t175_tanh) - (re * t427_fx_rr)
+                - (t152_fz_rr * t435)));
+        res[1030] = k61_inv_iw * (-(t435 * t1044) - (re * t1526));
+        res[1032] = -(k94 * t1003);
+        res[1034] = -(k94 * t1542);
+        res[1035] = -(k94 * t1554);
+        res[1036] = -(k94 * t1568);
+        res[1037] = -(k94 * t1580);
+        res[1038] = -(k94 * t1590);
+        res[1039] = k254 * t1230;
+        res[1040] = k258 * t771;
+        res[1041] = k260 * t765;
+        res[1042] = k265 * t763;
+        res[1043] = -(k269 * t777);
+        res[1044] = -(k94 * t1147);
+        res[1046] = -(k94 * t1651);
+        res[1047] = k61_inv_iw * ((t175_tanh * t191_rsqrt * k276) - (re * t1681));
         res[1048] = k61_inv_iw
-            * ((omega_rr * (1.0 - (t186_tanh * t186_tanh)))
-                * ((brake_rr * k267_inv_spin_guard) + (t163_fz_rr * k268)));
-        res[1050] = k52_inv * t1622;
-        res[1051] = k52_inv * t1638;
-        res[1052] = k52_inv * t1648;
-        res[1056] = k52_inv * t1684;
-        res[1057] = k52_inv * t1712;
-        res[1058] = k52_inv * t1740;
-        res[1059] = k52_inv * t1751;
-        res[1068] = k52_inv * t1773;
-        res[1069] = k52_inv * t1803;
-        res[1071] = k52_inv * t1831;
-        res[1072] = k52_inv * t1851;
-        res[1075] = -(k52_inv * t516);
-        res[1076] = k52_inv * t1877;
-        res[1077] = k52_inv * t1895;
-        res[1078] = k52_inv * t1917;
-        res[1079] = k52_inv * t1935;
-        res[1080] = k52_inv * t1943;
-        res[1081] = k52_inv * t1949;
-        res[1082] = k52_inv * t1955;
-        res[1083] = k52_inv * t1961;
-        res[1084] = k52_inv * t1967;
-        res[1085] = k52_inv * t1973;
-        res[1086] = k52_inv * t1983;
-        res[1088] = k52_inv * t2003;
-        res[1089] = k52_inv * t2025;
-        res[1092] = k52_inv * t1625;
-        res[1093] = k52_inv * t1639;
-        res[1094] = k52_inv * t1651;
-        res[1098] = k52_inv * t1687;
-        res[1099] = k52_inv * t1715;
-        res[1100] = k52_inv * t1741;
-        res[1101] = k52_inv * t1754;
-        res[1110] = k52_inv * t1776;
-        res[1111] = k52_inv * t1806;
-        res[1113] = k52_inv * t1832;
-        res[1114] = k52_inv * t1854;
-        res[1118] = k52_inv * t1880;
-        res[1119] = k52_inv * t1898;
-        res[1120] = k52_inv * t1920;
-        res[1121] = k52_inv * t1938;
-        res[1122] = k52_inv * t1944;
-        res[1123] = k52_inv * t1950;
-        res[1124] = k52_inv * t1956;
-        res[1125] = k52_inv * t1962;
-        res[1126] = k52_inv * t1968;
-        res[1127] = k52_inv * t1974;
-        res[1128] = k52_inv * t1984;
-        res[1130] = k52_inv * t2006;
-        res[1131] = k52_inv * t2028;
+            * ((omega_rr * (1.0 - (t175_tanh * t175_tanh)))
+                * ((t152_fz_rr * k279) + (brake_rr * k280_inv_spin_guard)));
+        res[1050] = k52_inv * t1287;
+        res[1051] = k52_inv * t1307;
+        res[1052] = k52_inv * t1325;
+        res[1056] = k52_inv * t1363;
+        res[1057] = k52_inv * t1395;
+        res[1058] = k52_inv * t1419;
+        res[1059] = k52_inv * t1427;
+        res[1068] = k52_inv * t1459;
+        res[1069] = k52_inv * t1481;
+        res[1071] = k52_inv * t1503;
+        res[1072] = k52_inv * t1531;
+        res[1075] = -(k52_inv * t436);
+        res[1076] = k52_inv * t1545;
+        res[1077] = k52_inv * t1559;
+        res[1078] = k52_inv * t1573;
+        res[1079] = k52_inv * t1583;
+        res[1080] = k52_inv * t1593;
+        res[1081] = k52_inv * t1599;
+        res[1082] = k52_inv * t1606;
+        res[1083] = k52_inv * t1613;
+        res[1084] = k52_inv * t1620;
+        res[1085] = k52_inv * t1627;
+        res[1086] = k52_inv * t1638;
+        res[1088] = k52_inv * t1656;
+        res[1089] = k52_inv * t1686;
+        res[1092] = k52_inv * t1294;
+        res[1093] = k52_inv * t1308;
+        res[1094] = k52_inv * t1330;
+        res[1098] = k52_inv * t1368;
+        res[1099] = k52_inv * t1400;
+        res[1100] = k52_inv * t1420;
+        res[1101] = k52_inv * t1432;
+        res[1110] = k52_inv * t1464;
+        res[1111] = k52_inv * t1486;
+        res[1113] = k52_inv * t1504;
+        res[1114] = k52_inv * t1536;
+        res[1118] = k52_inv * t1546;
+        res[1119] = k52_inv * t1560;
+        res[1120] = k52_inv * t1574;
+        res[1121] = k52_inv * t1584;
+        res[1122] = k52_inv * t1594;
+        res[1123] = k52_inv * t1601;
+        res[1124] = k52_inv * t1608;
+        res[1125] = k52_inv * t1615;
+        res[1126] = k52_inv * t1622;
+        res[1127] = k52_inv * t1629;
+        res[1128] = k52_inv * t1641;
+        res[1130] = k52_inv * t1659;
+        res[1131] = k52_inv * t1691;
         res[1134] = k62_inv_izz
-            * ((t189 * t1598_select) + (t191 * t1618_select) + (t192 * t1603_select)
-                + (t193 * t1619_select) + (k4_y_rr * t1610_select)
-                - (b * (t1623_select + t1624_select)) + (k3_y_rl * t1617_select));
+            * ((k3_y_rl * t1280) - (b * ((t1289 + t1290) + (t1292 + t1293)))
+                + (k4_y_rr * t1270) + (t182 * t1282) + (t181 * t1260) + (t180 * t1284)
+                + (t178 * t1253));
         res[1135] = k62_inv_izz
-            * ((t189 * t1630_select) + (t191 * t1634_select) + (t192 * t1633_select)
-                + (t193 * t1635_select));
+            * ((t182 * t1303) + (t181 * t1302) + (t180 * t1304) + (t178 * t1299));
         res[1136] = k62_inv_izz
-            * ((k4_y_rr * t1644_select) - (b * (t1649_select + t1650_select))
-                + (k3_y_rl * t1647_select));
-        res[1139] = -(k123_inv_izz
-            * ((t189 * t460_fx_fl) + (t191 * t462_fy_fl) + (t192 * t474_fx_fr)
-                + (t193 * t475_fy_fr) + (k4_y_rr * t491_fx_rl)
-                - (b * (t493_fy_rl + t511_fy_rr)) + (k3_y_rl * t509_fx_rr)));
+            * ((k3_y_rl * t1324) - (b * ((t1326 + t1327) + (t1328 + t1329)))
+                + (k4_y_rr * t1317));
+        res[1139] = -(k155_inv_izz
+            * ((t178 * t328_fx_fl) + (t180 * t334_fy_fl) + (t181 * t367_fx_fr)
+                + (t182 * t373_fy_fr) + (k4_y_rr * t398_fx_rl)
+                - (b * (t402_fy_rl + t431_fy_rr)) + (k3_y_rl * t427_fx_rr)));
         res[1140] = k62_inv_izz
-            * (t519 + t520 + t523 + t524 + (t189 * t1662_select) + (t191 * t1679_select)
-                + (t192 * t1671_select) + (t193 * t1681_select)
-                + (k4_y_rr * t1674_select) - (b * (t1685_select + t1686_select))
-                + (k3_y_rl * t1677_select));
+            * (t439 + t440 + t443 + t444 - (b * ((t1364 + t1365) + (t1366 + t1367)))
+                + (k3_y_rl * t1358) + (k4_y_rr * t1351) + (t182 * t1359) + (t181 * t1344)
+                + (t180 * t1360) + (t178 * t1338));
         res[1141] = k62_inv_izz
-            * ((t189 * t1692_select) + (t191 * t1708_select) + (t192 * t1695_select)
-                + (t193 * t1709_select) + (k4_y_rr * t1701_select) - t493_fy_rl
-                - (b * (t1713_select + t1714_select)) + (k3_y_rl * t1707_select)
-                - t511_fy_rr);
+            * (-t431_fy_rr - (b * ((t1396 + t1397) + (t1398 + t1399)))
+                + (k3_y_rl * t1390) - t402_fy_rl + (k4_y_rr * t1383) + (t182 * t1391)
+                + (t181 * t1376) + (t180 * t1392) + (t178 * t1373));
         res[1142] = k62_inv_izz
-            * ((t189 * t1726_select) - (0.5 * t517) + (t191 * t1736_select)
-                + (0.5 * t518) + (t192 * t1735_select) + (0.5 * t521)
-                + (t193 * t1737_select) - (0.5 * t522));
+            * ((t182 * t1414) - (0.5 * t442) + (t181 * t1412) + (0.5 * t441)
+                + (t180 * t1416) + (0.5 * t438) + (t178 * t1407) - (0.5 * t437));
         res[1143] = k62_inv_izz
-            * ((k4_y_rr * t1746_select) - (0.5 * t491_fx_rl) - (b * t1754)
-                + (0.5 * t509_fx_rr) + (k3_y_rl * t1750_select));
+            * ((0.5 * t427_fx_rr) - (b * ((t1429 + t966) + (t1431 + t971)))
+                + (k3_y_rl * t1426) - (0.5 * t398_fx_rl) + (k4_y_rr * t1424));
         res[1152] = k62_inv_izz
-            * ((t189 * t1759_select) + (t191 * t1769_select) + (t192 * t1762_select)
-                + (t193 * t1770_select) + (k4_y_rr * t1765_select)
-                - (b * (t1774_select + t1775_select)) + (k3_y_rl * t1768_select));
+            * ((k3_y_rl * t1454) - (b * ((t1460 + t1461) + (t1462 + t1463)))
+                + (k4_y_rr * t1447) + (t182 * t1455) + (t181 * t1440) + (t180 * t1456)
+                + (t178 * t1437));
         res[1153] = k62_inv_izz
-            * ((t189 * t1783_select) + (t191 * t1799_select) + (t192 * t1788_select)
-                + (t193 * t1800_select) + (k4_y_rr * t1793_select)
-                - (b * (t1804_select + t1805_select)) + (k3_y_rl * t1798_select));
+            * ((k3_y_rl * t1476) - (b * ((t1482 + t1483) + (t1484 + t1485)))
+                + (k4_y_rr * t1472) + (t182 * t1477) + (t181 * t1468) + (t180 * t1478)
+                + (t178 * t1467));
         res[1155] = k62_inv_izz
-            * ((t189 * t1816_select) + (t460_fx_fl * ((k198 * t1187) + t1189))
-                + (t191 * t1825_select) + (t462_fy_fl * ((k198 * t1188) + t1190))
-                + (t192 * t1824_select) + (t474_fx_fr * (t1189 + (k200 * t1187)))
-                + (t193 * t1826_select) + (t475_fy_fr * (t1190 + (k200 * t1188))));
+            * ((t182 * t1497) + (t373_fy_fr * ((k232 * t1037) + t1039)) + (t181 * t1496)
+                + (t367_fx_fr * ((k232 * t1038) + t1040)) + (t180 * t1498)
+                + (t334_fy_fl * (t1039 + (k234 * t1037))) + (t178 * t1492)
+                + (t328_fx_fl * (t1040 + (k234 * t1038))));
         res[1156] = k62_inv_izz
-            * ((t189 * t1837_select) + (t191 * t1847_select) + (t192 * t1840_select)
-                + (t193 * t1848_select) + (k4_y_rr * t1843_select)
-                - (b * (t1852_select + t1853_select)) + (k3_y_rl * t1846_select));
+            * ((k3_y_rl * t1526) - (b * ((t1532 + t1533) + (t1534 + t1535)))
+                + (k4_y_rr * t1519) + (t182 * t1527) + (t181 * t1512) + (t180 * t1528)
+                + (t178 * t1509));
         res[1160] = k62_inv_izz
-            * ((t189 * t1860_select) + (t191 * t1873_select) + (t192 * t1864_select)
-                + (t193 * t1874_select) + (k4_y_rr * t1868_select)
-                - (b * (t1878_select + t1879_select)) + (k3_y_rl * t1872_select));
+            * ((k3_y_rl * t1542) - (b * ((t1066 + t1067) + (t1069 + t1070)))
+                + (k4_y_rr * t1541) + (t182 * t1062) + (t181 * t1540) + (t180 * t1064)
+                + (t178 * t1539));
         res[1161] = k62_inv_izz
-            * ((t189 * t1884_select) + (t191 * t1891_select) + (t192 * t1886_select)
-                + (t193 * t1892_select) + (k4_y_rr * t1888_select)
-                - (b * (t1896_select + t1897_select)) + (k3_y_rl * t1890_select));
+            * ((k3_y_rl * t1554) - (b * ((t1077 + t1078) + (t1079 + t1080)))
+                + (k4_y_rr * t1552) + (t182 * t1555) + (t181 * t1550) + (t180 * t1556)
+                + (t178 * t1549));
         res[1162] = k62_inv_izz
-            * ((t189 * t1903_select) + (t191 * t1913_select) + (t192 * t1906_select)
-                + (t193 * t1914_select) + (k4_y_rr * t1909_select)
-                - (b * (t1918_select + t1919_select)) + (k3_y_rl * t1912_select));
+            * ((k3_y_rl * t1568) - (b * ((t1093 + t1094) + (t1095 + t1096)))
+                + (k4_y_rr * t1566) + (t182 * t1569) + (t181 * t1564) + (t180 * t1570)
+                + (t178 * t1563));
         res[1163] = k62_inv_izz
-            * ((t189 * t1924_select) + (t191 * t1931_select) + (t192 * t1926_select)
-                + (t193 * t1932_select) + (k4_y_rr * t1928_select)
-                - (b * (t1936_select + t1937_select)) + (k3_y_rl * t1930_select));
+            * ((k3_y_rl * t1580) - (b * ((t1109 + t1110) + (t1111 + t1112)))
+                + (k4_y_rr * t1579) + (t182 * t1106) + (t181 * t1578) + (t180 * t1108)
+                + (t178 * t1577));
         res[1164] = k62_inv_izz
-            * ((t189 * t1356_select) + (t191 * t1377_select) + (t192 * t1362_select)
-                + (t193 * t1378_select) + (k4_y_rr * t1369_select)
-                - (b * (t1379_select + t1380_select)) + (k3_y_rl * t1376_select));
+            * ((k3_y_rl * t1590) - (b * ((t1117 + t1118) + (t1119 + t1120)))
+                + (k4_y_rr * t1589) + (t182 * t1115) + (t181 * t1588) + (t180 * t1116)
+                + (t178 * t1587));
         res[1165] = k62_inv_izz
-            * ((t189 * t1388_select) + (t191 * t1415_select) + (t192 * t1396_select)
-                + (t193 * t1418_select) + (k4_y_rr * t1404_select)
-                - (b * (t1421_select + t1424_select)) + (k3_y_rl * t1412_select));
+            * ((k251 * t1600) + (k252 * t1230) + (k253 * t1210)
+                + (k250 * ((t182 * t637) + (t180 * t538))) + (t181 * (k139 * t1202))
+                + (t178 * (k139 * t1180)));
         res[1166] = k62_inv_izz
-            * ((t189 * t1427_select) + (t191 * t1438_select) + (t192 * t1430_select)
-                + (t193 * t1440_select) + (k4_y_rr * t1433_select)
-                - (b * (t1442_select + t1444_select)) + (k3_y_rl * t1436_select));
+            * ((k255 * t1607) + (k256 * t771) + (k257 * t688)
+                + (k137 * ((t182 * t624) + (t180 * t536)))
+                + (k138 * ((t181 * t599) + (t178 * t511))));
         res[1167] = k62_inv_izz
-            * ((t189 * t1445_select) + (t191 * t1449_select) + (t192 * t1446_select)
-                + (t193 * t1450_select) + (k4_y_rr * t1447_select)
-                - (b * (t1451_select + t1452_select)) + (k3_y_rl * t1448_select));
+            * ((k259 * t1614) + (k257 * t765) + (k256 * t682)
+                + (k138 * ((t182 * t619) + (t180 * t532)))
+                + (k137 * ((t181 * t592) + (t178 * t505))));
         res[1168] = k62_inv_izz
-            * ((t189 * t1453_select) + (t191 * t1457_select) + (t192 * t1454_select)
-                + (t193 * t1458_select) + (k4_y_rr * t1455_select)
-                - (b * (t1459_select + t1460_select)) + (k3_y_rl * t1456_select));
+            * ((k262 * t1621) + (k263 * t763) + (k264 * t680)
+                + (k261 * ((t182 * t618) + (t180 * t529)))
+                + (k136 * ((t181 * t590) + (t178 * t501))));
         res[1169] = k62_inv_izz
-            * ((t189 * t1462_select) + (t191 * t1469_select) + (t192 * t1464_select)
-                + (t193 * t1470_select) + (k4_y_rr * t1466_select)
-                - (b * (t1471_select + t1472_select)) + (k3_y_rl * t1468_select));
+            * ((k266 * t1628) + (k267 * t777) + (k268 * t694) - (t182 * t1127)
+                + (t181 * t1128) - (t180 * t1130) + (t178 * t1131));
         res[1170] = k62_inv_izz
-            * ((t189 * t1977_select) + (t191 * t1489_select) + (t192 * t1978_select)
-                + (t193 * t1490_select) + (k4_y_rr * t1979_select)
-                - (b * (t1491_select + t1492_select)) + (k3_y_rl * t1980_select));
+            * ((k3_y_rl * t1147) - (b * ((t1639 + t1148) + (t1640 + t1149)))
+                + (k4_y_rr * t1141) + (t182 * t1634) + (t181 * t1633) + (t180 * t1635)
+                + (t178 * t1632));
         res[1172] = k62_inv_izz
-            * ((t189 * t1989_select) + (t191 * t1999_select) + (t192 * t1992_select)
-                + (t193 * t2000_select) + (k4_y_rr * t1995_select)
-                - (b * (t2004_select + t2005_select)) + (k3_y_rl * t1998_select));
+            * ((k3_y_rl * t1651) - (b * ((t1657 + t1172) + (t1658 + t1173)))
+                + (k4_y_rr * t1649) + (t182 * t1652) + (t181 * t1647) + (t180 * t1653)
+                + (t178 * t1645));
         res[1173] = k62_inv_izz
-            * ((t189 * t2011_select) + (t191 * t2021_select) + (t192 * t2014_select)
-                + (t193 * t2022_select) + (k4_y_rr * t2017_select)
-                - (b * (t2026_select + t2027_select)) + (k3_y_rl * t2020_select));
+            * ((k3_y_rl * t1681) - (b * ((t1687 + t1688) + (t1689 + t1690)))
+                + (k4_y_rr * t1674) + (t182 * t1682) + (t181 * t1667) + (t180 * t1683)
+                + (t178 * t1664));
         Ok(())
     }
-    /// Exact output sensitivities `∂g/∂p` of [`Hmmwv14Published`]: 1919 temporaries, 5886 ops: 1966 add/sub, 3635 mul, 53 div, 181 neg, 9 select, 42 calls (cos 2, min 4, powi 4, sin 3, sqrt 29); 1343 unconditional, 4560 on the longest path.
+    /// Exact output sensitivities `∂g/∂p` of [`Hmmwv14Published`]: 1263 temporaries, 4419 ops: 1338 add/sub, 2897 mul, 49 div, 73 neg, 24 select, 38 calls (cos 2, min 4, sin 3, sqrt 29); 4391 unconditional, 4407 on the longest path.
     ///
     /// Row-major, one column per entry of `PARAMS`; refused with nothing written
     /// unless `res` has `NY × PARAMS.len()` values.
@@ -8556,6 +7738,7 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let slip_max: f64 = self.params.slip_max;
         let tire_law: f64 = self.params.tire_law;
         let speed_guard: f64 = self.params.speed_guard;
+        let force_guard: f64 = self.params.force_guard;
         let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
         let k1_y_fl: f64 = self.invariants.k1_y_fl;
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
@@ -8607,67 +7790,64 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k54_inv_iyy: f64 = self.invariants.k54_inv_iyy;
         let k59: f64 = self.invariants.k59;
         let k60_inv_ixx: f64 = self.invariants.k60_inv_ixx;
-        let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
         let k66: f64 = self.invariants.k66;
         let k67: f64 = self.invariants.k67;
-        let k68: f64 = self.invariants.k68;
-        let k69: f64 = self.invariants.k69;
-        let k70: f64 = self.invariants.k70;
-        let k71: f64 = self.invariants.k71;
-        let k72: f64 = self.invariants.k72;
-        let k73: f64 = self.invariants.k73;
         let k74: f64 = self.invariants.k74;
         let k82: f64 = self.invariants.k82;
         let k83: f64 = self.invariants.k83;
-        let k85: f64 = self.invariants.k85;
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
-        let k90: f64 = self.invariants.k90;
-        let k91: f64 = self.invariants.k91;
-        let k92: f64 = self.invariants.k92;
-        let k93: f64 = self.invariants.k93;
         let k95: f64 = self.invariants.k95;
-        let k96: f64 = self.invariants.k96;
-        let k108: f64 = self.invariants.k108;
+        let k108_inv_steering_ratio: f64 = self.invariants.k108_inv_steering_ratio;
         let k109: f64 = self.invariants.k109;
-        let k110_hphi: f64 = self.invariants.k110_hphi;
+        let k110_inv_calspan_a2: f64 = self.invariants.k110_inv_calspan_a2;
+        let k111: f64 = self.invariants.k111;
+        let k112_sq_mu0: f64 = self.invariants.k112_sq_mu0;
+        let k113_select: f64 = self.invariants.k113_select;
+        let k114: f64 = self.invariants.k114;
+        let k115_select: f64 = self.invariants.k115_select;
         let k116: f64 = self.invariants.k116;
         let k117: f64 = self.invariants.k117;
-        let k118_inv_ms: f64 = self.invariants.k118_inv_ms;
+        let k118: f64 = self.invariants.k118;
         let k119: f64 = self.invariants.k119;
-        let k121_inv_ixx: f64 = self.invariants.k121_inv_ixx;
-        let k122_inv_iyy: f64 = self.invariants.k122_inv_iyy;
+        let k120: f64 = self.invariants.k120;
+        let k121: f64 = self.invariants.k121;
+        let k122: f64 = self.invariants.k122;
+        let k123: f64 = self.invariants.k123;
         let k124: f64 = self.invariants.k124;
         let k125: f64 = self.invariants.k125;
-        let k126: f64 = self.invariants.k126;
+        let k126_inv_mu0: f64 = self.invariants.k126_inv_mu0;
         let k127: f64 = self.invariants.k127;
         let k128: f64 = self.invariants.k128;
         let k129: f64 = self.invariants.k129;
         let k130: f64 = self.invariants.k130;
+        let k131: f64 = self.invariants.k131;
+        let k132: f64 = self.invariants.k132;
+        let k133: f64 = self.invariants.k133;
+        let k134: f64 = self.invariants.k134;
+        let k135: f64 = self.invariants.k135;
+        let k136: f64 = self.invariants.k136;
         let k137: f64 = self.invariants.k137;
         let k138: f64 = self.invariants.k138;
         let k139: f64 = self.invariants.k139;
         let k140: f64 = self.invariants.k140;
-        let k141: f64 = self.invariants.k141;
+        let k141_hphi: f64 = self.invariants.k141_hphi;
         let k142: f64 = self.invariants.k142;
-        let k143: f64 = self.invariants.k143;
-        let k144: f64 = self.invariants.k144;
-        let k145: f64 = self.invariants.k145;
-        let k146: f64 = self.invariants.k146;
-        let k147: f64 = self.invariants.k147;
-        let k152: f64 = self.invariants.k152;
-        let k153: f64 = self.invariants.k153;
-        let k154: f64 = self.invariants.k154;
-        let k155: f64 = self.invariants.k155;
+        let k148: f64 = self.invariants.k148;
+        let k149: f64 = self.invariants.k149;
+        let k150_inv_ms: f64 = self.invariants.k150_inv_ms;
+        let k151: f64 = self.invariants.k151;
+        let k153_inv_ixx: f64 = self.invariants.k153_inv_ixx;
+        let k154_inv_iyy: f64 = self.invariants.k154_inv_iyy;
         let k156: f64 = self.invariants.k156;
         let k157: f64 = self.invariants.k157;
         let k158: f64 = self.invariants.k158;
         let k159: f64 = self.invariants.k159;
         let k160: f64 = self.invariants.k160;
         let k161: f64 = self.invariants.k161;
-        let k168: f64 = self.invariants.k168;
+        let k162: f64 = self.invariants.k162;
         let k169: f64 = self.invariants.k169;
         let k170: f64 = self.invariants.k170;
         let k171: f64 = self.invariants.k171;
@@ -8675,59 +7855,49 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k173: f64 = self.invariants.k173;
         let k174: f64 = self.invariants.k174;
         let k175: f64 = self.invariants.k175;
+        let k176: f64 = self.invariants.k176;
+        let k177: f64 = self.invariants.k177;
         let k178: f64 = self.invariants.k178;
         let k179: f64 = self.invariants.k179;
         let k180: f64 = self.invariants.k180;
-        let k181: f64 = self.invariants.k181;
-        let k182: f64 = self.invariants.k182;
         let k185: f64 = self.invariants.k185;
         let k186: f64 = self.invariants.k186;
         let k187: f64 = self.invariants.k187;
+        let k188: f64 = self.invariants.k188;
+        let k189: f64 = self.invariants.k189;
         let k190: f64 = self.invariants.k190;
         let k191: f64 = self.invariants.k191;
         let k192: f64 = self.invariants.k192;
         let k193: f64 = self.invariants.k193;
         let k194: f64 = self.invariants.k194;
-        let k197_inv_steering_ratio: f64 = self.invariants.k197_inv_steering_ratio;
-        let k201: f64 = self.invariants.k201;
-        let k202: f64 = self.invariants.k202;
+        let k195: f64 = self.invariants.k195;
+        let k196: f64 = self.invariants.k196;
         let k203: f64 = self.invariants.k203;
         let k204: f64 = self.invariants.k204;
         let k205: f64 = self.invariants.k205;
-        let k210: f64 = self.invariants.k210;
+        let k206: f64 = self.invariants.k206;
+        let k207: f64 = self.invariants.k207;
+        let k208: f64 = self.invariants.k208;
         let k211: f64 = self.invariants.k211;
-        let k212_inv_calspan_a2: f64 = self.invariants.k212_inv_calspan_a2;
+        let k212: f64 = self.invariants.k212;
         let k213: f64 = self.invariants.k213;
         let k214: f64 = self.invariants.k214;
         let k215: f64 = self.invariants.k215;
-        let k216_sq_mu0: f64 = self.invariants.k216_sq_mu0;
-        let k217: f64 = self.invariants.k217;
         let k218: f64 = self.invariants.k218;
         let k219: f64 = self.invariants.k219;
         let k220: f64 = self.invariants.k220;
-        let k221: f64 = self.invariants.k221;
-        let k222: f64 = self.invariants.k222;
         let k223: f64 = self.invariants.k223;
         let k224: f64 = self.invariants.k224;
         let k225: f64 = self.invariants.k225;
         let k226: f64 = self.invariants.k226;
         let k227: f64 = self.invariants.k227;
-        let k228: f64 = self.invariants.k228;
-        let k229: f64 = self.invariants.k229;
         let k230: f64 = self.invariants.k230;
         let k231: f64 = self.invariants.k231;
-        let k232: f64 = self.invariants.k232;
-        let k233: f64 = self.invariants.k233;
-        let k234: f64 = self.invariants.k234;
         let k235: f64 = self.invariants.k235;
         let k236: f64 = self.invariants.k236;
-        let k237_inv_mu0: f64 = self.invariants.k237_inv_mu0;
+        let k237: f64 = self.invariants.k237;
         let k238: f64 = self.invariants.k238;
         let k239: f64 = self.invariants.k239;
-        let k240: f64 = self.invariants.k240;
-        let k241: f64 = self.invariants.k241;
-        let k242: f64 = self.invariants.k242;
-        let k243: f64 = self.invariants.k243;
         let k244: f64 = self.invariants.k244;
         let k245: f64 = self.invariants.k245;
         let k246: f64 = self.invariants.k246;
@@ -8735,28 +7905,22 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let k248: f64 = self.invariants.k248;
         let k249: f64 = self.invariants.k249;
         let k250: f64 = self.invariants.k250;
-        let k251: f64 = self.invariants.k251;
-        let k252: f64 = self.invariants.k252;
-        let k253: f64 = self.invariants.k253;
-        let k254: f64 = self.invariants.k254;
-        let k255: f64 = self.invariants.k255;
-        let k256: f64 = self.invariants.k256;
-        let k257: f64 = self.invariants.k257;
-        let k258: f64 = self.invariants.k258;
-        let k259: f64 = self.invariants.k259;
-        let k260: f64 = self.invariants.k260;
         let k261: f64 = self.invariants.k261;
-        let k262: f64 = self.invariants.k262;
-        let k263: f64 = self.invariants.k263;
-        let k264: f64 = self.invariants.k264;
-        let k265: f64 = self.invariants.k265;
-        let k269: f64 = self.invariants.k269;
-        let k270_inv: f64 = self.invariants.k270_inv;
+        let k270: f64 = self.invariants.k270;
         let k271: f64 = self.invariants.k271;
         let k272: f64 = self.invariants.k272;
         let k273: f64 = self.invariants.k273;
         let k274: f64 = self.invariants.k274;
         let k275: f64 = self.invariants.k275;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
+        let k281: f64 = self.invariants.k281;
+        let k282_inv: f64 = self.invariants.k282_inv;
+        let k283: f64 = self.invariants.k283;
+        let k284: f64 = self.invariants.k284;
+        let k285: f64 = self.invariants.k285;
+        let k286: f64 = self.invariants.k286;
+        let k287: f64 = self.invariants.k287;
         let zs: f64 = x[0];
         let theta: f64 = x[1];
         let phi: f64 = x[2];
@@ -8817,2913 +7981,1847 @@ impl ::vehicle::Model<28, 13, 19> for Hmmwv14Published {
         let t31: f64 = csf * t19;
         let t32: f64 = (-2.0) * zs;
         let t33: f64 = (-2.0) * zs_dot;
-        let t34: f64 = 0.5 * t0_sin_phi;
-        let t35: f64 = (-0.5) * t0_sin_phi;
-        let t36_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t37_cos: f64 = ::vehicle::math::cos(t36_delta);
-        let t38_sin: f64 = ::vehicle::math::sin(t36_delta);
-        let t39: f64 = vx + (r * k2_y_fr);
-        let t40: f64 = t37_cos * t39;
-        let t41: f64 = t5 * t38_sin;
-        let t42_vwx_fl: f64 = t40 + t41;
-        let t43: f64 = vx + (r * k1_y_fl);
-        let t44: f64 = t37_cos * t43;
-        let t45_vwx_fr: f64 = t41 + t44;
-        let t46: f64 = r * k3_y_rl;
-        let t47: f64 = r * k4_y_rr;
-        let t48_vwx_rl: f64 = vx + t47;
-        let t49_vwx_rr: f64 = vx + t46;
-        let t50: f64 = -(t5 * t37_cos);
-        let t51: f64 = (t38_sin * t39) + t50;
-        let t52_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t42_vwx_fl * t42_vwx_fl) + k6_sq_speed_guard);
-        let t53: f64 = t40 - (re * omega_fl) + t41;
-        let t54: f64 = t52_rsqrt * t53;
-        let t55_slip_fl: f64 = ::vehicle::math::min(slip_max, t54);
-        let t56_sqrt: f64 = ::vehicle::math::sqrt(
+        let t34_cube: f64 = t10 * t10 * t10;
+        let t35: f64 = 0.5 * t0_sin_phi;
+        let t36: f64 = (-0.5) * t0_sin_phi;
+        let t37_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t38_cos: f64 = ::vehicle::math::cos(t37_delta);
+        let t39_sin: f64 = ::vehicle::math::sin(t37_delta);
+        let t40: f64 = vx + (r * k2_y_fr);
+        let t41: f64 = t38_cos * t40;
+        let t42: f64 = t5 * t39_sin;
+        let t43_vwx_fl: f64 = t41 + t42;
+        let t44: f64 = t5 * t38_cos;
+        let t45: f64 = t39_sin * t40;
+        let t46: f64 = vx + (r * k1_y_fl);
+        let t47: f64 = t38_cos * t46;
+        let t48_vwx_fr: f64 = t42 + t47;
+        let t49: f64 = t39_sin * t46;
+        let t50: f64 = r * k3_y_rl;
+        let t51: f64 = r * k4_y_rr;
+        let t52_vwx_rl: f64 = vx + t51;
+        let t53_vwx_rr: f64 = vx + t50;
+        let t54_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t43_vwx_fl * t43_vwx_fl) + k6_sq_speed_guard);
+        let t55: f64 = t41 - (re * omega_fl) + t42;
+        let t56: f64 = t54_rsqrt * t55;
+        let t57_slip_fl: f64 = ::vehicle::math::min(slip_max, t56);
+        let t58_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t6_sq_omega_fl * k7_sq_re),
         );
-        let t57_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t56_sqrt));
-        let t59_fz_raw_fl: f64 = (kt * t7) + k9_fz0_fl;
-        let t60_sqrt: f64 = ::vehicle::math::sqrt(
-            (t59_fz_raw_fl * t59_fz_raw_fl) + k10_sq_force_guard,
+        let t59_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t58_sqrt));
+        let t60_slip_theory_fl: f64 = t55 * t59_inv;
+        let t61_fz_raw_fl: f64 = (kt * t7) + k9_fz0_fl;
+        let t62_sqrt: f64 = ::vehicle::math::sqrt(
+            (t61_fz_raw_fl * t61_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t61: f64 = t7 * k11;
-        let t62: f64 = 0.5 * t60_sqrt;
-        let t63_fz_fl: f64 = t61 + t62 + k12;
-        let t65: f64 = calspan_a1 * t63_fz_fl;
-        let t66_sq: f64 = t63_fz_fl * t63_fz_fl;
-        let t67: f64 = -(t66_sq * k13);
-        let t68_cornering_stiffness: f64 = calspan_a0 + t65 + t67;
-        let t69_sq: f64 = t51 * t51;
-        let t70_inv: f64 = t52_rsqrt * t52_rsqrt;
-        let t71_sq: f64 = t68_cornering_stiffness * t68_cornering_stiffness;
-        let t73_inv: f64 = t57_inv * t57_inv;
-        let t75: f64 = t69_sq * t70_inv;
-        let t76_sq: f64 = t55_slip_fl * t55_slip_fl;
-        let t84: f64 = (t38_sin * t43) + t50;
-        let t85_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t45_vwx_fr * t45_vwx_fr));
-        let t86: f64 = t41 - (re * omega_fr) + t44;
-        let t87: f64 = t85_rsqrt * t86;
-        let t88_slip_fr: f64 = ::vehicle::math::min(slip_max, t87);
-        let t89_sqrt: f64 = ::vehicle::math::sqrt(
+        let t63: f64 = t7 * k11;
+        let t64: f64 = 0.5 * t62_sqrt;
+        let t65_fz_fl: f64 = t63 + t64 + k12;
+        let t66_c_slip: f64 = calspan_cs_fz * t65_fz_fl;
+        let t67: f64 = calspan_a1 * t65_fz_fl;
+        let t68_sq: f64 = t65_fz_fl * t65_fz_fl;
+        let t69: f64 = -(t68_sq * k13);
+        let t70_cornering_stiffness: f64 = calspan_a0 + t67 + t69;
+        let t71_inv: f64 = t54_rsqrt * t54_rsqrt;
+        let t72_sq: f64 = t70_cornering_stiffness * t70_cornering_stiffness;
+        let t73_sq: f64 = t55 * t55;
+        let t74_inv: f64 = t59_inv * t59_inv;
+        let t75_inv: f64 = 1.0 / t65_fz_fl;
+        let t76_sq: f64 = t57_slip_fl * t57_slip_fl;
+        let t77_inv: f64 = t75_inv * t75_inv * t75_inv;
+        let t78_inv: f64 = t75_inv * t75_inv;
+        let t79: f64 = 1.0 + t60_slip_theory_fl;
+        let t80_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t48_vwx_fr * t48_vwx_fr));
+        let t81: f64 = t42 - (re * omega_fr) + t47;
+        let t82: f64 = t80_rsqrt * t81;
+        let t83_slip_fr: f64 = ::vehicle::math::min(slip_max, t82);
+        let t84_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t8_sq_omega_fr * k7_sq_re),
         );
-        let t90_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t89_sqrt));
-        let t92_fz_raw_fr: f64 = (kt * t9) + k9_fz0_fl;
-        let t93_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t92_fz_raw_fr * t92_fz_raw_fr),
+        let t85_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t84_sqrt));
+        let t86_slip_theory_fr: f64 = t81 * t85_inv;
+        let t87_fz_raw_fr: f64 = (kt * t9) + k9_fz0_fl;
+        let t88_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t87_fz_raw_fr * t87_fz_raw_fr),
         );
-        let t94: f64 = t9 * k11;
-        let t95: f64 = 0.5 * t93_sqrt;
-        let t96_fz_fr: f64 = k12 + t94 + t95;
-        let t98: f64 = calspan_a1 * t96_fz_fr;
-        let t99_sq: f64 = t96_fz_fr * t96_fz_fr;
-        let t100: f64 = -(k13 * t99_sq);
-        let t101_cornering_stiffness: f64 = calspan_a0 + t98 + t100;
-        let t102_sq: f64 = t84 * t84;
-        let t103_inv: f64 = t85_rsqrt * t85_rsqrt;
-        let t104_sq: f64 = t101_cornering_stiffness * t101_cornering_stiffness;
-        let t106_inv: f64 = t90_inv * t90_inv;
-        let t108: f64 = t102_sq * t103_inv;
-        let t109_sq: f64 = t88_slip_fr * t88_slip_fr;
-        let t117_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t48_vwx_rl * t48_vwx_rl));
-        let t118: f64 = vx - (re * omega_rl) + t47;
-        let t119: f64 = t117_rsqrt * t118;
-        let t120_slip_rl: f64 = ::vehicle::math::min(slip_max, t119);
-        let t121_sqrt: f64 = ::vehicle::math::sqrt(
+        let t89: f64 = t9 * k11;
+        let t90: f64 = 0.5 * t88_sqrt;
+        let t91_fz_fr: f64 = k12 + t89 + t90;
+        let t92_c_slip: f64 = calspan_cs_fz * t91_fz_fr;
+        let t93: f64 = calspan_a1 * t91_fz_fr;
+        let t94_sq: f64 = t91_fz_fr * t91_fz_fr;
+        let t95: f64 = -(k13 * t94_sq);
+        let t96_cornering_stiffness: f64 = calspan_a0 + t93 + t95;
+        let t97_inv: f64 = t80_rsqrt * t80_rsqrt;
+        let t98_sq: f64 = t96_cornering_stiffness * t96_cornering_stiffness;
+        let t99_sq: f64 = t81 * t81;
+        let t100_inv: f64 = t85_inv * t85_inv;
+        let t101_inv: f64 = 1.0 / t91_fz_fr;
+        let t102_sq: f64 = t83_slip_fr * t83_slip_fr;
+        let t103_inv: f64 = t101_inv * t101_inv * t101_inv;
+        let t104_inv: f64 = t101_inv * t101_inv;
+        let t105: f64 = 1.0 + t86_slip_theory_fr;
+        let t106_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t52_vwx_rl * t52_vwx_rl));
+        let t107: f64 = vx - (re * omega_rl) + t51;
+        let t108: f64 = t106_rsqrt * t107;
+        let t109_slip_rl: f64 = ::vehicle::math::min(slip_max, t108);
+        let t110_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t11_sq_omega_rl * k7_sq_re),
         );
-        let t122_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t121_sqrt));
-        let t124_fz_raw_rl: f64 = (kt * t12) + k20_fz0_rl;
-        let t125_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t124_fz_raw_rl * t124_fz_raw_rl),
+        let t111_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t110_sqrt));
+        let t112_slip_theory_rl: f64 = t107 * t111_inv;
+        let t113_fz_raw_rl: f64 = (kt * t12) + k20_fz0_rl;
+        let t114_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
         );
-        let t126: f64 = t12 * k11;
-        let t127: f64 = 0.5 * t125_sqrt;
-        let t128_fz_rl: f64 = t126 + t127 + k21;
-        let t129_c_slip: f64 = calspan_cs_fz * t128_fz_rl;
-        let t130: f64 = calspan_a1 * t128_fz_rl;
-        let t131_sq: f64 = t128_fz_rl * t128_fz_rl;
-        let t132: f64 = -(k13 * t131_sq);
-        let t133_cornering_stiffness: f64 = calspan_a0 + t130 + t132;
-        let t134_inv: f64 = t117_rsqrt * t117_rsqrt;
-        let t135_sq: f64 = t133_cornering_stiffness * t133_cornering_stiffness;
-        let t137_inv: f64 = t122_inv * t122_inv;
-        let t139: f64 = t13_sq * t134_inv;
-        let t140_sq: f64 = t120_slip_rl * t120_slip_rl;
-        let t148_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t49_vwx_rr * t49_vwx_rr));
-        let t149: f64 = vx - (re * omega_rr) + t46;
-        let t150: f64 = t148_rsqrt * t149;
-        let t151_slip_rr: f64 = ::vehicle::math::min(slip_max, t150);
-        let t152_sqrt: f64 = ::vehicle::math::sqrt(
+        let t115: f64 = t12 * k11;
+        let t116: f64 = 0.5 * t114_sqrt;
+        let t117_fz_rl: f64 = t115 + t116 + k21;
+        let t118_c_slip: f64 = calspan_cs_fz * t117_fz_rl;
+        let t119: f64 = calspan_a1 * t117_fz_rl;
+        let t120_sq: f64 = t117_fz_rl * t117_fz_rl;
+        let t121: f64 = -(k13 * t120_sq);
+        let t122_cornering_stiffness: f64 = calspan_a0 + t119 + t121;
+        let t123_inv: f64 = t106_rsqrt * t106_rsqrt;
+        let t124_sq: f64 = t122_cornering_stiffness * t122_cornering_stiffness;
+        let t125_sq: f64 = t107 * t107;
+        let t126_inv: f64 = t111_inv * t111_inv;
+        let t127_inv: f64 = 1.0 / t117_fz_rl;
+        let t128: f64 = t13_sq * t123_inv;
+        let t129_sq: f64 = t109_slip_rl * t109_slip_rl;
+        let t130: f64 = t128 + t129_sq;
+        let t131_inv: f64 = 1.0 / (1.0 + t128);
+        let t132_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t130 * t131_inv));
+        let t133: f64 = 1.0 - (calspan_kmu * t132_total_slip);
+        let t134_inv: f64 = t127_inv * t127_inv * t127_inv;
+        let t135_inv: f64 = t127_inv * t127_inv;
+        let t136: f64 = 1.0 + t112_slip_theory_rl;
+        let t137_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t53_vwx_rr * t53_vwx_rr));
+        let t138: f64 = vx - (re * omega_rr) + t50;
+        let t139: f64 = t137_rsqrt * t138;
+        let t140_slip_rr: f64 = ::vehicle::math::min(slip_max, t139);
+        let t141_sqrt: f64 = ::vehicle::math::sqrt(
             k6_sq_speed_guard + (t14_sq_omega_rr * k7_sq_re),
         );
-        let t153_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t152_sqrt));
-        let t155_fz_raw_rr: f64 = (kt * t15) + k20_fz0_rl;
-        let t156_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t155_fz_raw_rr * t155_fz_raw_rr),
+        let t142_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t141_sqrt));
+        let t143_slip_theory_rr: f64 = t138 * t142_inv;
+        let t144_fz_raw_rr: f64 = (kt * t15) + k20_fz0_rl;
+        let t145_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t144_fz_raw_rr * t144_fz_raw_rr),
         );
-        let t157: f64 = t15 * k11;
-        let t158: f64 = 0.5 * t156_sqrt;
-        let t159_fz_rr: f64 = k21 + t157 + t158;
-        let t160_c_slip: f64 = calspan_cs_fz * t159_fz_rr;
-        let t161: f64 = calspan_a1 * t159_fz_rr;
-        let t162_sq: f64 = t159_fz_rr * t159_fz_rr;
-        let t163: f64 = -(k13 * t162_sq);
-        let t164_cornering_stiffness: f64 = calspan_a0 + t161 + t163;
-        let t165_inv: f64 = t148_rsqrt * t148_rsqrt;
-        let t166_sq: f64 = t164_cornering_stiffness * t164_cornering_stiffness;
-        let t168_inv: f64 = t153_inv * t153_inv;
-        let t170: f64 = t13_sq * t165_inv;
-        let t171_sq: f64 = t151_slip_rr * t151_slip_rr;
-        let t179_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
-        let t180_rsqrt: f64 = 1.0 / t60_sqrt;
-        let t181_rsqrt: f64 = 1.0 / t93_sqrt;
-        let t182_rsqrt: f64 = 1.0 / t125_sqrt;
-        let t183_rsqrt: f64 = 1.0 / t156_sqrt;
-        let t184_rsqrt: f64 = 1.0 / t56_sqrt;
-        let t187_cube: f64 = t63_fz_fl * t63_fz_fl * t63_fz_fl;
-        let t188_rsqrt: f64 = 1.0 / t89_sqrt;
-        let t191_cube: f64 = t96_fz_fr * t96_fz_fr * t96_fz_fr;
-        let t192_rsqrt: f64 = 1.0 / t121_sqrt;
-        let t195_cube: f64 = t128_fz_rl * t128_fz_rl * t128_fz_rl;
-        let t196_rsqrt: f64 = 1.0 / t152_sqrt;
-        let t199_cube: f64 = t159_fz_rr * t159_fz_rr * t159_fz_rr;
-        let t200_pow: f64 = t52_rsqrt * t52_rsqrt * t52_rsqrt;
-        let t201_pow: f64 = t85_rsqrt * t85_rsqrt * t85_rsqrt;
-        let t202_pow: f64 = t117_rsqrt * t117_rsqrt * t117_rsqrt;
-        let t203_inv: f64 = t134_inv * t134_inv;
-        let t204_pow: f64 = t148_rsqrt * t148_rsqrt * t148_rsqrt;
-        let t205_inv: f64 = t165_inv * t165_inv;
-        let t206: f64 = r * t117_rsqrt;
-        let t207: f64 = r * t148_rsqrt;
-        let t209: f64 = (0.5 * omega_fl) + (t6_sq_omega_fl * k8 * t184_rsqrt);
-        let t212: f64 = (0.5 * omega_fr) + (t8_sq_omega_fr * k8 * t188_rsqrt);
-        let (t214_select, t230_select, t930_select, t1446_select) = if slip_max <= t119 {
-            (0.0, 1.0, 0.0, 0.0)
+        let t146: f64 = t15 * k11;
+        let t147: f64 = 0.5 * t145_sqrt;
+        let t148_fz_rr: f64 = k21 + t146 + t147;
+        let t149_c_slip: f64 = calspan_cs_fz * t148_fz_rr;
+        let t150: f64 = calspan_a1 * t148_fz_rr;
+        let t151_sq: f64 = t148_fz_rr * t148_fz_rr;
+        let t152: f64 = -(k13 * t151_sq);
+        let t153_cornering_stiffness: f64 = calspan_a0 + t150 + t152;
+        let t154_inv: f64 = t137_rsqrt * t137_rsqrt;
+        let t155_sq: f64 = t153_cornering_stiffness * t153_cornering_stiffness;
+        let t156_sq: f64 = t138 * t138;
+        let t157_inv: f64 = t142_inv * t142_inv;
+        let t158_inv: f64 = 1.0 / t148_fz_rr;
+        let t159: f64 = t13_sq * t154_inv;
+        let t160_sq: f64 = t140_slip_rr * t140_slip_rr;
+        let t161: f64 = t159 + t160_sq;
+        let t162_inv: f64 = 1.0 / (1.0 + t159);
+        let t163_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t161 * t162_inv));
+        let t164: f64 = 1.0 - (calspan_kmu * t163_total_slip);
+        let t165_inv: f64 = t158_inv * t158_inv * t158_inv;
+        let t166_inv: f64 = t158_inv * t158_inv;
+        let t167: f64 = 1.0 + t143_slip_theory_rr;
+        let t168_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
+        let t169_rsqrt: f64 = 1.0 / t62_sqrt;
+        let t170_rsqrt: f64 = 1.0 / t88_sqrt;
+        let t171_rsqrt: f64 = 1.0 / t114_sqrt;
+        let t172_rsqrt: f64 = 1.0 / t145_sqrt;
+        let t173_rsqrt: f64 = 1.0 / t58_sqrt;
+        let t174_cube: f64 = t57_slip_fl * t57_slip_fl * t57_slip_fl;
+        let t175_cube: f64 = t65_fz_fl * t65_fz_fl * t65_fz_fl;
+        let t176_rsqrt: f64 = 1.0 / t84_sqrt;
+        let t177_cube: f64 = t83_slip_fr * t83_slip_fr * t83_slip_fr;
+        let t178_cube: f64 = t91_fz_fr * t91_fz_fr * t91_fz_fr;
+        let t179_rsqrt: f64 = 1.0 / t110_sqrt;
+        let t180_rsqrt: f64 = 1.0 / t132_total_slip;
+        let t181_cube: f64 = t109_slip_rl * t109_slip_rl * t109_slip_rl;
+        let t182_cube: f64 = t117_fz_rl * t117_fz_rl * t117_fz_rl;
+        let t183_rsqrt: f64 = 1.0 / t141_sqrt;
+        let t184_rsqrt: f64 = 1.0 / t163_total_slip;
+        let t185_cube: f64 = t140_slip_rr * t140_slip_rr * t140_slip_rr;
+        let t186_cube: f64 = t148_fz_rr * t148_fz_rr * t148_fz_rr;
+        let t187_pow: f64 = t54_rsqrt * t54_rsqrt * t54_rsqrt;
+        let t188_inv: f64 = t71_inv * t71_inv;
+        let t189_pow: f64 = t80_rsqrt * t80_rsqrt * t80_rsqrt;
+        let t190_inv: f64 = t97_inv * t97_inv;
+        let t191_pow: f64 = t106_rsqrt * t106_rsqrt * t106_rsqrt;
+        let t192_inv: f64 = t123_inv * t123_inv;
+        let t193_pow: f64 = t137_rsqrt * t137_rsqrt * t137_rsqrt;
+        let t194_inv: f64 = t154_inv * t154_inv;
+        let t195_select: f64 = if slip_max <= t56 { 1.0 } else { 0.0 };
+        let t196_select: f64 = if slip_max <= t56 { 0.0 } else { 1.0 };
+        let t197: f64 = (0.5 * omega_fl) + (t6_sq_omega_fl * k8 * t173_rsqrt);
+        let t198: f64 = t169_rsqrt * k109;
+        let t199: f64 = t68_sq * k110_inv_calspan_a2;
+        let t200: f64 = calspan_a1 + (t65_fz_fl * k64);
+        let t201_select: f64 = if slip_max <= t82 { 1.0 } else { 0.0 };
+        let t202_select: f64 = if slip_max <= t82 { 0.0 } else { 1.0 };
+        let t203: f64 = (0.5 * omega_fr) + (t8_sq_omega_fr * k8 * t176_rsqrt);
+        let t204: f64 = t170_rsqrt * k109;
+        let t205: f64 = t94_sq * k110_inv_calspan_a2;
+        let t206: f64 = calspan_a1 + (t91_fz_fr * k64);
+        let t207_select: f64 = if slip_max <= t108 { 1.0 } else { 0.0 };
+        let t208_select: f64 = if slip_max <= t108 { 0.0 } else { 1.0 };
+        let t209: f64 = (0.5 * omega_rl) + (t11_sq_omega_rl * k8 * t179_rsqrt);
+        let t210: f64 = t171_rsqrt * k109;
+        let t211: f64 = t120_sq * k110_inv_calspan_a2;
+        let t212: f64 = calspan_a1 + (t117_fz_rl * k64);
+        let t213: f64 = t131_inv * t180_rsqrt;
+        let t214: f64 = t117_fz_rl * t132_total_slip;
+        let t215_select: f64 = if slip_max <= t139 { 1.0 } else { 0.0 };
+        let t216_select: f64 = if slip_max <= t139 { 0.0 } else { 1.0 };
+        let t217: f64 = (0.5 * omega_rr) + (t14_sq_omega_rr * k8 * t183_rsqrt);
+        let t218: f64 = t172_rsqrt * k109;
+        let t219: f64 = t151_sq * k110_inv_calspan_a2;
+        let t220: f64 = calspan_a1 + (t148_fz_rr * k64);
+        let t221: f64 = t162_inv * t184_rsqrt;
+        let t222: f64 = t148_fz_rr * t163_total_slip;
+        let t223: f64 = omega_rr * t142_inv;
+        let t224: f64 = omega_rl * t111_inv;
+        let t225: f64 = t68_sq * k14_sq_calspan_cs_fz;
+        let t226: f64 = calspan_a0 + t67 + t69 - t66_c_slip;
+        let t227: f64 = mu0 * t65_fz_fl;
+        let t228_inv: f64 = 1.0 / (2.0 + (2.0 * t60_slip_theory_fl));
+        let t229: f64 = k14_sq_calspan_cs_fz * t94_sq;
+        let t230: f64 = calspan_a0 + t93 + t95 - t92_c_slip;
+        let t231: f64 = mu0 * t91_fz_fr;
+        let t232_inv: f64 = 1.0 / (2.0 + (2.0 * t86_slip_theory_fr));
+        let t233: f64 = calspan_a0 + t119 + t121 - t118_c_slip;
+        let t234_c_slip_mod: f64 = t118_c_slip + (t132_total_slip * t233);
+        let t235_sq: f64 = t234_c_slip_mod * t234_c_slip_mod;
+        let t236: f64 = mu0 * t117_fz_rl;
+        let t237_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
+        let t238: f64 = t10 * t106_rsqrt;
+        let t239: f64 = t122_cornering_stiffness * t238;
+        let t240: f64 = calspan_a0 + t150 + t152 - t149_c_slip;
+        let t241_c_slip_mod: f64 = t149_c_slip + (t163_total_slip * t240);
+        let t242_sq: f64 = t241_c_slip_mod * t241_c_slip_mod;
+        let t243: f64 = mu0 * t148_fz_rr;
+        let t244_inv: f64 = 1.0 / (2.0 + (2.0 * t143_slip_theory_rr));
+        let t245: f64 = t10 * t137_rsqrt;
+        let t246: f64 = t153_cornering_stiffness * t245;
+        let t247: f64 = t99_sq * t100_inv;
+        let t248: f64 = t123_inv * t124_sq;
+        let t249: f64 = t13_sq * t248;
+        let t250_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t249 + (t129_sq * t235_sq));
+        let t251: f64 = t154_inv * t155_sq;
+        let t252: f64 = t13_sq * t251;
+        let t253_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t252 + (t160_sq * t242_sq));
+        let t254: f64 = t129_sq * t234_c_slip_mod;
+        let t255_pow: f64 = t250_rsqrt * t250_rsqrt * t250_rsqrt;
+        let t256: f64 = t160_sq * t241_c_slip_mod;
+        let t257_pow: f64 = t253_rsqrt * t253_rsqrt * t253_rsqrt;
+        let t258: f64 = t55 * t74_inv;
+        let t259_inv: f64 = t228_inv * t228_inv;
+        let t260: f64 = t81 * t100_inv;
+        let t261_inv: f64 = t232_inv * t232_inv;
+        let t262: f64 = t107 * t126_inv;
+        let t263: f64 = t120_sq * t262;
+        let t264_inv: f64 = t237_inv * t237_inv;
+        let t265: f64 = t138 * t157_inv;
+        let t266: f64 = t151_sq * t265;
+        let t267_inv: f64 = t244_inv * t244_inv;
+        let t268: f64 = t43_vwx_fl * t187_pow;
+        let t269: f64 = t48_vwx_fr * t189_pow;
+        let t270: f64 = 2.0 * t4;
+        let t271: f64 = (-2.0) * t3;
+        let t272_vwy_fl: f64 = t44 - t45;
+        let t273_vwy_fr: f64 = t44 - t49;
+        let t274: f64 = t45 - t44;
+        let t275_sq: f64 = t274 * t274;
+        let t276: f64 = t71_inv * t275_sq;
+        let t277: f64 = t72_sq * t276;
+        let t278: f64 = t73_sq * t74_inv;
+        let t279: f64 = k10_sq_force_guard + t277 + (t225 * t278);
+        let t280_sqrt: f64 = ::vehicle::math::sqrt(t279);
+        let t281: f64 = t276 + t76_sq;
+        let t282_inv: f64 = 1.0 / (1.0 + t276);
+        let t283_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t281 * t282_inv));
+        let t284_c_slip_mod: f64 = t66_c_slip + (t226 * t283_total_slip);
+        let t285: f64 = 1.0 - (calspan_kmu * t283_total_slip);
+        let t286_pow: f64 = t279 * t280_sqrt;
+        let t287: f64 = t77_inv * t286_pow;
+        let t288: f64 = k15 * t287;
+        let t289: f64 = t78_inv * t279;
+        let t290: f64 = t75_inv * t280_sqrt;
+        let t291: f64 = t288 + (k16 * t289) + (k17_inv_mu0 * t290);
+        let t292_inv: f64 = 1.0 / (1.0 + t288 + (k18 * t289) + (k19 * t290));
+        let t293_sq: f64 = t284_c_slip_mod * t284_c_slip_mod;
+        let t294_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t277 + (t76_sq * t293_sq));
+        let t295: f64 = t65_fz_fl * t292_inv;
+        let t296: f64 = t285 * t291;
+        let t297: f64 = t57_slip_fl * t294_rsqrt;
+        let t298: f64 = t284_c_slip_mod * t297;
+        let t299: f64 = t296 * t298;
+        let t300_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t277 + (t76_sq * t225));
+        let t301: f64 = t228_inv * t300_rsqrt;
+        let t302_lambda: f64 = t227 * t301;
+        let t303: f64 = 2.0 - t302_lambda;
+        let t304_dugoff_saturation: f64 = if t302_lambda < 1.0 {
+            t302_lambda * t303
         } else {
-            let t383: f64 = t118 * t202_pow;
-            (
-                -(omega_rl * t117_rsqrt),
-                0.0,
-                (0.5 * r * t48_vwx_rl * t383) - (0.5 * t206),
-                -(speed_guard * t383),
-            )
+            1.0
         };
-        let t215: f64 = (0.5 * omega_rl) + (t11_sq_omega_rl * k8 * t192_rsqrt);
-        let (t217_select, t231_select, t950_select, t1460_select) = if slip_max <= t150 {
-            (0.0, 1.0, 0.0, 0.0)
+        let t305: f64 = t60_slip_theory_fl * t304_dugoff_saturation;
+        let t306: f64 = t54_rsqrt * t274;
+        let t307: f64 = t70_cornering_stiffness * t306;
+        let t308: f64 = t296 * t307;
+        let t309: f64 = t79 * t304_dugoff_saturation;
+        let t310: f64 = t49 - t44;
+        let t311_sq: f64 = t310 * t310;
+        let t312: f64 = t97_inv * t311_sq;
+        let t313: f64 = t98_sq * t312;
+        let t314: f64 = k10_sq_force_guard + t313 + (t229 * t247);
+        let t315_sqrt: f64 = ::vehicle::math::sqrt(t314);
+        let t316: f64 = t312 + t102_sq;
+        let t317_inv: f64 = 1.0 / (1.0 + t312);
+        let t318_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t316 * t317_inv));
+        let t319_c_slip_mod: f64 = t92_c_slip + (t230 * t318_total_slip);
+        let t320: f64 = 1.0 - (calspan_kmu * t318_total_slip);
+        let t321_pow: f64 = t314 * t315_sqrt;
+        let t322: f64 = t103_inv * t321_pow;
+        let t323: f64 = k15 * t322;
+        let t324: f64 = t104_inv * t314;
+        let t325: f64 = t101_inv * t315_sqrt;
+        let t326: f64 = t323 + (k16 * t324) + (k17_inv_mu0 * t325);
+        let t327_inv: f64 = 1.0 / (1.0 + t323 + (k18 * t324) + (k19 * t325));
+        let t328_sq: f64 = t319_c_slip_mod * t319_c_slip_mod;
+        let t329_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t313 + (t102_sq * t328_sq));
+        let t330: f64 = t91_fz_fr * t327_inv;
+        let t331: f64 = t320 * t326;
+        let t332: f64 = t83_slip_fr * t329_rsqrt;
+        let t333: f64 = t319_c_slip_mod * t332;
+        let t334: f64 = t331 * t333;
+        let t335_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t313 + (t102_sq * t229));
+        let t336: f64 = t232_inv * t335_rsqrt;
+        let t337_lambda: f64 = t231 * t336;
+        let t338: f64 = 2.0 - t337_lambda;
+        let t339_dugoff_saturation: f64 = if t337_lambda < 1.0 {
+            t337_lambda * t338
         } else {
-            let t385: f64 = t149 * t204_pow;
-            (
-                -(omega_rr * t148_rsqrt),
-                0.0,
-                (0.5 * t207) - (0.5 * r * t49_vwx_rr * t385),
-                -(speed_guard * t385),
-            )
+            1.0
         };
-        let t218: f64 = (0.5 * omega_rr) + (t14_sq_omega_rr * k8 * t196_rsqrt);
-        let t220: f64 = t61 + t62 + k12 - (t66_sq * k212_inv_calspan_a2);
-        let t221: f64 = k12 + t94 + t95 - (t99_sq * k212_inv_calspan_a2);
-        let t222: f64 = t126 + t127 + k21 - (t131_sq * k212_inv_calspan_a2);
-        let t223: f64 = k21 + t157 + t158 - (t162_sq * k212_inv_calspan_a2);
-        let t232: f64 = t180_rsqrt * k254;
-        let t233: f64 = -(t63_fz_fl * t180_rsqrt * k255);
-        let t234: f64 = t232 + t233;
-        let t235: f64 = t180_rsqrt * k258;
-        let t237: f64 = t181_rsqrt * k254;
-        let t238: f64 = -(t96_fz_fr * t181_rsqrt * k255);
-        let t239: f64 = t237 + t238;
-        let t240: f64 = t181_rsqrt * k258;
-        let t242: f64 = t182_rsqrt * k254;
-        let t243: f64 = -(t128_fz_rl * t182_rsqrt * k255);
-        let t244: f64 = t242 + t243;
-        let t245: f64 = t182_rsqrt * k258;
-        let t247: f64 = t183_rsqrt * k254;
-        let t248: f64 = -(t159_fz_rr * t183_rsqrt * k255);
-        let t249: f64 = t247 + t248;
-        let t250: f64 = t183_rsqrt * k258;
-        let t252: f64 = t71_sq * t75;
-        let t253: f64 = t66_sq * k14_sq_calspan_cs_fz;
-        let t261: f64 = t51 * t52_rsqrt;
-        let t262: f64 = t68_cornering_stiffness * t261;
-        let t263: f64 = t104_sq * t108;
-        let t264: f64 = k14_sq_calspan_cs_fz * t99_sq;
-        let t272: f64 = t84 * t85_rsqrt;
-        let t273: f64 = t101_cornering_stiffness * t272;
-        let t274: f64 = t135_sq * t139;
-        let t275: f64 = k14_sq_calspan_cs_fz * t131_sq;
-        let t283: f64 = t10 * t117_rsqrt;
-        let t284: f64 = t133_cornering_stiffness * t283;
-        let t285: f64 = t166_sq * t170;
-        let t286: f64 = k14_sq_calspan_cs_fz * t162_sq;
-        let t294: f64 = t10 * t148_rsqrt;
-        let t295: f64 = t164_cornering_stiffness * t294;
-        let t296: f64 = t16 + t18;
-        let t297: f64 = t20 + t22;
-        let t298: f64 = t17 + t19;
-        let t299: f64 = t21 + t23;
-        let t326: f64 = t51 * t68_cornering_stiffness;
-        let t340: f64 = t84 * t101_cornering_stiffness;
-        let t348: f64 = t53 * t73_inv;
-        let t352: f64 = t86 * t106_inv;
-        let t356: f64 = t118 * t137_inv;
-        let t359: f64 = t149 * t168_inv;
-        let t362: f64 = t42_vwx_fl * t200_pow;
-        let t364: f64 = t51 * t70_inv;
-        let t365: f64 = t71_sq * t364;
-        let t366: f64 = t66_sq * k65;
-        let t371: f64 = t45_vwx_fr * t201_pow;
-        let t373: f64 = t84 * t103_inv;
-        let t374: f64 = t104_sq * t373;
-        let t375: f64 = t99_sq * k65;
-        let t388: f64 = t52_rsqrt * t68_cornering_stiffness;
-        let t389: f64 = t326 * t362;
-        let t390: f64 = t85_rsqrt * t101_cornering_stiffness;
-        let t391: f64 = t340 * t371;
-        let t408: f64 = t69_sq * (t70_inv * t70_inv);
-        let t409: f64 = t102_sq * (t103_inv * t103_inv);
-        let t416: f64 = 2.0 * t4;
-        let t417: f64 = (-2.0) * t3;
-        let t489: f64 = vx * t179_sqrt;
-        let t496: f64 = t59_fz_raw_fl * t180_rsqrt;
-        let t497: f64 = k116 + (k116 * t496);
-        let t499: f64 = calspan_a1 * t497;
-        let t500: f64 = t63_fz_fl * k64;
-        let t501: f64 = t497 * t500;
-        let t502: f64 = t499 + t501;
-        let t503: f64 = t68_cornering_stiffness * t75;
-        let t504: f64 = 2.0 * t502 * t503;
-        let t505: f64 = t63_fz_fl * t73_inv;
-        let t543: f64 = t92_fz_raw_fr * t181_rsqrt;
-        let t544: f64 = k116 + (k116 * t543);
-        let t546: f64 = calspan_a1 * t544;
-        let t547: f64 = t96_fz_fr * k64;
-        let t548: f64 = t544 * t547;
-        let t549: f64 = t546 + t548;
-        let t550: f64 = t101_cornering_stiffness * t108;
-        let t551: f64 = 2.0 * t549 * t550;
-        let t552: f64 = t96_fz_fr * t106_inv;
-        let t583: f64 = t124_fz_raw_rl * t182_rsqrt;
-        let t584: f64 = k117 + (k117 * t583);
-        let t586: f64 = calspan_a1 * t584;
-        let t587: f64 = t128_fz_rl * k64;
-        let t588: f64 = t584 * t587;
-        let t589: f64 = t586 + t588;
-        let t590: f64 = t133_cornering_stiffness * t139;
-        let t591: f64 = 2.0 * t589 * t590;
-        let t592: f64 = t128_fz_rl * t137_inv;
-        let t627: f64 = t155_fz_raw_rr * t183_rsqrt;
-        let t628: f64 = k117 + (k117 * t627);
-        let t630: f64 = calspan_a1 * t628;
-        let t631: f64 = t159_fz_rr * k64;
-        let t632: f64 = t628 * t631;
-        let t633: f64 = t630 + t632;
-        let t634: f64 = t164_cornering_stiffness * t170;
-        let t635: f64 = 2.0 * t633 * t634;
-        let t636: f64 = t159_fz_rr * t168_inv;
-        let t701: f64 = k119 + (k119 * t496);
-        let t703: f64 = calspan_a1 * t701;
-        let t704: f64 = t500 * t701;
-        let t705: f64 = t703 + t704;
-        let t706: f64 = 2.0 * t503 * t705;
-        let t714: f64 = k119 + (k119 * t543);
-        let t716: f64 = calspan_a1 * t714;
-        let t717: f64 = t547 * t714;
-        let t718: f64 = t716 + t717;
-        let t719: f64 = 2.0 * t550 * t718;
-        let t727: f64 = k119 + (k119 * t583);
-        let t729: f64 = calspan_a1 * t727;
-        let t730: f64 = t587 * t727;
-        let t731: f64 = t729 + t730;
-        let t732: f64 = 2.0 * t590 * t731;
-        let t740: f64 = k119 + (k119 * t627);
-        let t742: f64 = calspan_a1 * t740;
-        let t743: f64 = t631 * t740;
-        let t744: f64 = t742 + t743;
-        let t745: f64 = 2.0 * t634 * t744;
-        let t753: f64 = r * t38_sin;
-        let t754: f64 = k138 - (k137 * t496);
-        let t756: f64 = calspan_a1 * t754;
-        let t757: f64 = t500 * t754;
-        let t758: f64 = t756 + t757;
-        let t759: f64 = r * t37_cos;
-        let t760: f64 = (-2.0) * t365 * t759;
-        let t761: f64 = t42_vwx_fl * t408;
-        let t762: f64 = t71_sq * t761;
-        let t763: f64 = (-2.0) * t753 * t762;
-        let t764: f64 = 2.0 * t503 * t758;
-        let t781: f64 = k138 - (k137 * t543);
-        let t783: f64 = calspan_a1 * t781;
-        let t784: f64 = t547 * t781;
-        let t785: f64 = t783 + t784;
-        let t786: f64 = (-2.0) * t374 * t759;
-        let t787: f64 = t45_vwx_fr * t409;
-        let t788: f64 = t104_sq * t787;
-        let t789: f64 = (-2.0) * t753 * t788;
-        let t790: f64 = 2.0 * t550 * t785;
-        let t803: f64 = (0.5 * k139 * t583) + k140;
-        let t805: f64 = calspan_a1 * t803;
-        let t806: f64 = t587 * t803;
-        let t807: f64 = t805 + t806;
-        let t808: f64 = 2.0 * t590 * t807;
-        let t816: f64 = k140 + (0.5 * k139 * t627);
-        let t818: f64 = calspan_a1 * t816;
-        let t819: f64 = t631 * t816;
-        let t820: f64 = t818 + t819;
-        let t821: f64 = 2.0 * t634 * t820;
-        let t841: f64 = (0.5 * k152 * t496) + k153;
-        let t843: f64 = calspan_a1 * t841;
-        let t844: f64 = t500 * t841;
-        let t845: f64 = t843 + t844;
-        let t846: f64 = 2.0 * t503 * t845;
-        let t854: f64 = k153 + (0.5 * k152 * t543);
-        let t856: f64 = calspan_a1 * t854;
-        let t857: f64 = t547 * t854;
-        let t858: f64 = t856 + t857;
-        let t859: f64 = 2.0 * t550 * t858;
-        let t867: f64 = k155 - (k154 * t583);
-        let t869: f64 = calspan_a1 * t867;
-        let t870: f64 = t587 * t867;
-        let t871: f64 = t869 + t870;
-        let t872: f64 = r * t10;
-        let t873: f64 = t134_inv * t872;
-        let t874: f64 = 2.0 * t135_sq * t873;
-        let t875: f64 = 2.0 * t590 * t871;
-        let t885: f64 = k155 - (k154 * t627);
-        let t887: f64 = calspan_a1 * t885;
-        let t888: f64 = t631 * t885;
-        let t889: f64 = t887 + t888;
-        let t890: f64 = t165_inv * t872;
-        let t891: f64 = 2.0 * t166_sq * t890;
-        let t892: f64 = 2.0 * t634 * t889;
-        let t902: f64 = t133_cornering_stiffness * t206;
-        let t905: f64 = t164_cornering_stiffness * t207;
-        let t908: f64 = -(t365 * t753);
-        let t909: f64 = t759 * t762;
-        let t919: f64 = t374 * t753;
-        let t920: f64 = -(t759 * t788);
-        let t931: f64 = r * t13_sq;
-        let t932: f64 = t931 * (t48_vwx_rl * t203_inv);
-        let t933: f64 = t135_sq * t932;
-        let t951: f64 = t931 * (t49_vwx_rr * t205_inv);
-        let t952: f64 = -(t166_sq * t951);
-        let t968: f64 = t48_vwx_rl * t872;
-        let t969: f64 = t133_cornering_stiffness * t202_pow;
-        let t973: f64 = t164_cornering_stiffness * t204_pow;
-        let t974: f64 = t49_vwx_rr * t872;
-        let t977: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t7 * t496);
-        let t979: f64 = calspan_a1 * t977;
-        let t980: f64 = t500 * t977;
-        let t981: f64 = t979 + t980;
-        let t982: f64 = 2.0 * t503 * t981;
-        let t990: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t9 * t543);
-        let t992: f64 = calspan_a1 * t990;
-        let t993: f64 = t547 * t990;
-        let t994: f64 = t992 + t993;
-        let t995: f64 = 2.0 * t550 * t994;
-        let t1003: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t12 * t583);
-        let t1005: f64 = calspan_a1 * t1003;
-        let t1006: f64 = t587 * t1003;
-        let t1007: f64 = t1005 + t1006;
-        let t1008: f64 = 2.0 * t590 * t1007;
-        let t1016: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t15 * t627);
-        let t1018: f64 = calspan_a1 * t1016;
-        let t1019: f64 = t631 * t1016;
-        let t1020: f64 = t1018 + t1019;
-        let t1021: f64 = 2.0 * t634 * t1020;
-        let t1101: f64 = handwheel * k197_inv_steering_ratio;
-        let t1102: f64 = t38_sin * t1101;
-        let t1103: f64 = t37_cos * t1101;
-        let t1104: f64 = -(t5 * t1103);
-        let t1105: f64 = (t39 * t1102) + t1104;
-        let t1106: f64 = -(t5 * t1102);
-        let t1107: f64 = t1106 - (t39 * t1103);
-        let t1108: f64 = 2.0 * t365 * t1107;
-        let t1109: f64 = (-2.0) * t762 * t1105;
-        let t1115: f64 = t1104 + (t43 * t1102);
-        let t1116: f64 = t1106 - (t43 * t1103);
-        let t1117: f64 = 2.0 * t374 * t1116;
-        let t1118: f64 = (-2.0) * t788 * t1115;
-        let t1124: f64 = (0.5 * k202 * t496) + k203;
-        let t1126: f64 = calspan_a1 * t1124;
-        let t1127: f64 = t500 * t1124;
-        let t1128: f64 = t1126 + t1127;
-        let t1129: f64 = 2.0 * t503 * t1128;
-        let t1137: f64 = k203 + (0.5 * k202 * t543);
-        let t1139: f64 = calspan_a1 * t1137;
-        let t1140: f64 = t547 * t1137;
-        let t1141: f64 = t1139 + t1140;
-        let t1142: f64 = 2.0 * t550 * t1141;
-        let t1150: f64 = (0.5 * k204 * t583) + k205;
-        let t1152: f64 = calspan_a1 * t1150;
-        let t1153: f64 = t587 * t1150;
-        let t1154: f64 = t1152 + t1153;
-        let t1155: f64 = 2.0 * t590 * t1154;
-        let t1163: f64 = k205 + (0.5 * k204 * t627);
-        let t1165: f64 = calspan_a1 * t1163;
-        let t1166: f64 = t631 * t1163;
-        let t1167: f64 = t1165 + t1166;
-        let t1168: f64 = 2.0 * t634 * t1167;
-        let t1176: f64 = t75 * ((t63_fz_fl * k210) + (t66_sq * k64) + k211);
-        let t1183: f64 = t108 * (k211 + (t96_fz_fr * k210) + (t99_sq * k64));
-        let t1190: f64 = t139 * (k211 + (t128_fz_rl * k210) + (t131_sq * k64));
-        let t1197: f64 = t170 * (k211 + (t159_fz_rr * k210) + (t162_sq * k64));
-        let t1204: f64 = t220 * t503;
-        let t1211: f64 = t221 * t550;
-        let t1218: f64 = t222 * t590;
-        let t1225: f64 = t223 * t634;
-        let t1412: f64 = t120_slip_rl * t230_select;
-        let t1416: f64 = t151_slip_rr * t231_select;
-        let t1422: f64 = speed_guard * t200_pow;
-        let (
-            t208_select,
-            t228_select,
-            t1423_select,
-            t1571_select,
-            t1631_select,
-            t1714_select,
-        ) = if slip_max <= t54 {
-            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        let t340: f64 = t86_slip_theory_fr * t339_dugoff_saturation;
+        let t341: f64 = t80_rsqrt * t310;
+        let t342: f64 = t96_cornering_stiffness * t341;
+        let t343: f64 = t331 * t342;
+        let t344: f64 = t105 * t339_dugoff_saturation;
+        let t345: f64 = t120_sq * t125_sq;
+        let t346: f64 = t126_inv * t345;
+        let t347: f64 = k10_sq_force_guard + t249 + (k14_sq_calspan_cs_fz * t346);
+        let t348_sqrt: f64 = ::vehicle::math::sqrt(t347);
+        let t349_pow: f64 = t347 * t348_sqrt;
+        let t350: f64 = t134_inv * t349_pow;
+        let t351: f64 = k15 * t350;
+        let t352: f64 = t135_inv * t347;
+        let t353: f64 = t127_inv * t348_sqrt;
+        let t354: f64 = t351 + (k16 * t352) + (k17_inv_mu0 * t353);
+        let t355_inv: f64 = 1.0 / (1.0 + t351 + (k18 * t352) + (k19 * t353));
+        let t356: f64 = t117_fz_rl * t355_inv;
+        let t357: f64 = t109_slip_rl * t250_rsqrt;
+        let t358: f64 = t133 * t354;
+        let t359: f64 = k14_sq_calspan_cs_fz * t129_sq;
+        let t360_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t249 + (t120_sq * t359));
+        let t361: f64 = t237_inv * t360_rsqrt;
+        let t362_lambda: f64 = t236 * t361;
+        let t363: f64 = 2.0 - t362_lambda;
+        let t364_dugoff_saturation: f64 = if t362_lambda < 1.0 {
+            t362_lambda * t363
         } else {
-            let t363: f64 = t53 * t362;
-            let t396: f64 = t52_rsqrt - t363;
-            (
-                -(omega_fl * t52_rsqrt),
-                0.0,
-                -(t53 * t1422),
-                t396 * t753,
-                t759 * ((0.5 * t363) - (0.5 * t52_rsqrt)),
-                t396 * t1105,
-            )
+            1.0
         };
-        let t1404: f64 = t55_slip_fl * t228_select;
-        let t1424: f64 = k245 * t408;
-        let t1425: f64 = t71_sq * t1424;
-        let t1434: f64 = speed_guard * t201_pow;
-        let (
-            t211_select,
-            t229_select,
-            t1435_select,
-            t1580_select,
-            t1640_select,
-            t1722_select,
-        ) = if slip_max <= t87 {
-            (0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+        let t365: f64 = t112_slip_theory_rl * t364_dugoff_saturation;
+        let t366: f64 = t239 * t250_rsqrt;
+        let t367: f64 = t136 * t364_dugoff_saturation;
+        let t368: f64 = t151_sq * t156_sq;
+        let t369: f64 = t157_inv * t368;
+        let t370: f64 = k10_sq_force_guard + t252 + (k14_sq_calspan_cs_fz * t369);
+        let t371_sqrt: f64 = ::vehicle::math::sqrt(t370);
+        let t372_pow: f64 = t370 * t371_sqrt;
+        let t373: f64 = t165_inv * t372_pow;
+        let t374: f64 = k15 * t373;
+        let t375: f64 = t166_inv * t370;
+        let t376: f64 = t158_inv * t371_sqrt;
+        let t377: f64 = t374 + (k16 * t375) + (k17_inv_mu0 * t376);
+        let t378_inv: f64 = 1.0 / (1.0 + t374 + (k18 * t375) + (k19 * t376));
+        let t379: f64 = t148_fz_rr * t378_inv;
+        let t380: f64 = t140_slip_rr * t253_rsqrt;
+        let t381: f64 = t164 * t377;
+        let t382: f64 = k14_sq_calspan_cs_fz * t160_sq;
+        let t383_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t252 + (t151_sq * t382));
+        let t384: f64 = t244_inv * t383_rsqrt;
+        let t385_lambda: f64 = t243 * t384;
+        let t386: f64 = 2.0 - t385_lambda;
+        let t387_dugoff_saturation: f64 = if t385_lambda < 1.0 {
+            t385_lambda * t386
         } else {
-            let t372: f64 = t86 * t371;
-            let t397: f64 = t85_rsqrt - t372;
-            (
-                -(omega_fr * t85_rsqrt),
-                0.0,
-                -(t86 * t1434),
-                t397 * t753,
-                t759 * ((0.5 * t85_rsqrt) - (0.5 * t372)),
-                t397 * t1115,
-            )
+            1.0
         };
-        let t1408: f64 = t88_slip_fr * t229_select;
-        let t1436: f64 = k245 * t409;
-        let t1437: f64 = t104_sq * t1436;
-        let t1447: f64 = t13_sq * k245;
-        let t1448: f64 = t203_inv * t1447;
-        let t1449: f64 = t135_sq * t1448;
-        let t1461: f64 = t205_inv * t1447;
-        let t1462: f64 = t166_sq * t1461;
-        let t1473: f64 = 2.0 * t234 * t503;
-        let t1474: f64 = t180_rsqrt * k256;
-        let t1485: f64 = 2.0 * t239 * t550;
-        let t1486: f64 = t181_rsqrt * k256;
-        let t1497: f64 = 2.0 * t244 * t590;
-        let t1498: f64 = t182_rsqrt * k256;
-        let t1509: f64 = 2.0 * t249 * t634;
-        let t1510: f64 = t183_rsqrt * k256;
-        let (
-            t437_fx_fl,
-            t439_fy_fl,
-            t451_fx_fr,
-            t452_fy_fr,
-            t468_fx_rl,
-            t470_fy_rl,
-            t486_fx_rr,
-            t488_fy_rr,
-            t1285_select,
-            t1291_select,
-            t1298_select,
-            t1305_select,
-            t1306_select,
-            t1307_select,
-            t1308_select,
-            t1309_select,
-            t1317_select,
-            t1325_select,
-            t1333_select,
-            t1341_select,
-            t1344_select,
-            t1347_select,
-            t1350_select,
-            t1353_select,
-            t1356_select,
-            t1359_select,
-            t1362_select,
-            t1365_select,
-            t1367_select,
-            t1369_select,
-            t1371_select,
-            t1373_select,
-            t1374_select,
-            t1375_select,
-            t1376_select,
-            t1377_select,
-            t1378_select,
-            t1379_select,
-            t1380_select,
-            t1381_select,
-            t1382_select,
-            t1383_select,
-            t1384_select,
-            t1385_select,
-            t1386_select,
-            t1387_select,
-            t1388_select,
-            t1389_select,
-            t1391_select,
-            t1393_select,
-            t1395_select,
-            t1397_select,
-            t1398_select,
-            t1399_select,
-            t1400_select,
-            t1401_select,
-            t1418_select,
-            t1419_select,
-            t1420_select,
-            t1421_select,
-            t1527_select,
-            t1532_select,
-            t1539_select,
-            t1546_select,
-            t1547_select,
-            t1548_select,
-            t1551_select,
-            t1552_select,
-            t1555_select,
-            t1558_select,
-            t1559_select,
-            t1560_select,
-            t1565_select,
-            t1568_select,
-            t1569_select,
-            t1570_select,
-            t1579_select,
-            t1588_select,
-            t1591_select,
-            t1594_select,
-            t1596_select,
-            t1598_select,
-            t1602_select,
-            t1603_select,
-            t1607_select,
-            t1610_select,
-            t1616_select,
-            t1622_select,
-            t1623_select,
-            t1624_select,
-            t1628_select,
-            t1629_select,
-            t1639_select,
-            t1648_select,
-            t1649_select,
-            t1650_select,
-            t1657_select,
-            t1661_select,
-            t1663_select,
-            t1664_select,
-            t1668_select,
-            t1671_select,
-            t1674_select,
-            t1677_select,
-            t1678_select,
-            t1679_select,
-            t1683_select,
-            t1684_select,
-            t1690_select,
-            t1695_select,
-            t1700_select,
-            t1705_select,
-            t1706_select,
-            t1707_select,
-            t1711_select,
-            t1712_select,
-            t1721_select,
-            t1729_select,
-            t1730_select,
-            t1731_select,
-            t1740_select,
-            t1743_select,
-            t1746_select,
-            t1749_select,
-            t1750_select,
-            t1751_select,
-            t1755_select,
-            t1756_select,
-            t1761_select,
-            t1765_select,
-            t1769_select,
-            t1773_select,
-            t1774_select,
-            t1775_select,
-            t1779_select,
-            t1780_select,
-            t1783_select,
-            t1785_select,
-            t1787_select,
-            t1789_select,
-            t1790_select,
-            t1791_select,
-            t1795_select,
-            t1796_select,
-            t1800_select,
-            t1803_select,
-            t1806_select,
-            t1809_select,
-            t1810_select,
-            t1811_select,
-            t1815_select,
-            t1816_select,
-            t1819_select,
-            t1821_select,
-            t1823_select,
-            t1825_select,
-            t1826_select,
-            t1827_select,
-            t1831_select,
-            t1832_select,
-            t1858_select,
-            t1859_select,
-            t1860_select,
-            t1861_select,
-            t1868_select,
-            t1871_select,
-            t1874_select,
-            t1877_select,
-            t1878_select,
-            t1879_select,
-            t1883_select,
-            t1884_select,
-            t1888_select,
-            t1891_select,
-            t1894_select,
-            t1897_select,
-            t1898_select,
-            t1899_select,
-            t1903_select,
-            t1904_select,
-        ) = if tire_law < 0.5 {
-            let t64_c_slip: f64 = calspan_cs_fz * t63_fz_fl;
-            let t72_sq: f64 = t53 * t53;
-            let t74_inv: f64 = 1.0 / t63_fz_fl;
-            let t77: f64 = t75 + t76_sq;
-            let t78_inv: f64 = 1.0 / (1.0 + t75);
-            let t79_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t77 * t78_inv));
-            let t80: f64 = 1.0 - (calspan_kmu * t79_total_slip);
-            let t81_inv: f64 = t74_inv * t74_inv * t74_inv;
-            let t82_inv: f64 = t74_inv * t74_inv;
-            let t97_c_slip: f64 = calspan_cs_fz * t96_fz_fr;
-            let t105_sq: f64 = t86 * t86;
-            let t107_inv: f64 = 1.0 / t96_fz_fr;
-            let t110: f64 = t108 + t109_sq;
-            let t111_inv: f64 = 1.0 / (1.0 + t108);
-            let t112_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t110 * t111_inv));
-            let t113: f64 = 1.0 - (calspan_kmu * t112_total_slip);
-            let t114_inv: f64 = t107_inv * t107_inv * t107_inv;
-            let t115_inv: f64 = t107_inv * t107_inv;
-            let t136_sq: f64 = t118 * t118;
-            let t138_inv: f64 = 1.0 / t128_fz_rl;
-            let t141: f64 = t139 + t140_sq;
-            let t142_inv: f64 = 1.0 / (1.0 + t139);
-            let t143_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t141 * t142_inv));
-            let t144: f64 = 1.0 - (calspan_kmu * t143_total_slip);
-            let t145_inv: f64 = t138_inv * t138_inv * t138_inv;
-            let t146_inv: f64 = t138_inv * t138_inv;
-            let t167_sq: f64 = t149 * t149;
-            let t169_inv: f64 = 1.0 / t159_fz_rr;
-            let t172: f64 = t170 + t171_sq;
-            let t173_inv: f64 = 1.0 / (1.0 + t170);
-            let t174_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t172 * t173_inv));
-            let t175: f64 = 1.0 - (calspan_kmu * t174_total_slip);
-            let t176_inv: f64 = t169_inv * t169_inv * t169_inv;
-            let t177_inv: f64 = t169_inv * t169_inv;
-            let t185_rsqrt: f64 = 1.0 / t79_total_slip;
-            let t186_cube: f64 = t55_slip_fl * t55_slip_fl * t55_slip_fl;
-            let t189_rsqrt: f64 = 1.0 / t112_total_slip;
-            let t190_cube: f64 = t88_slip_fr * t88_slip_fr * t88_slip_fr;
-            let t193_rsqrt: f64 = 1.0 / t143_total_slip;
-            let t194_cube: f64 = t120_slip_rl * t120_slip_rl * t120_slip_rl;
-            let t197_rsqrt: f64 = 1.0 / t174_total_slip;
-            let t198_cube: f64 = t151_slip_rr * t151_slip_rr * t151_slip_rr;
-            let t224: f64 = t61 + t62 + k12
-                + (t79_total_slip * ((t7 * k63) - (0.5 * t60_sqrt) + k226));
-            let t225: f64 = k12 + t94 + t95
-                + (t112_total_slip * (k226 + (t9 * k63) - (0.5 * t93_sqrt)));
-            let t226: f64 = t126 + t127 + k21
-                + (t143_total_slip * ((t12 * k63) - (0.5 * t125_sqrt) + k234));
-            let t227: f64 = k21 + t157 + t158
-                + (t174_total_slip * (k234 + (t15 * k63) - (0.5 * t156_sqrt)));
-            let t236: f64 = (t180_rsqrt * k253)
-                + (t79_total_slip * (t232 + t233 + t235));
-            let t241: f64 = (t181_rsqrt * k253)
-                + (t112_total_slip * (t237 + t238 + t240));
-            let t246: f64 = (t182_rsqrt * k253)
-                + (t143_total_slip * (t242 + t243 + t245));
-            let t251: f64 = (t183_rsqrt * k253)
-                + (t174_total_slip * (t247 + t248 + t250));
-            let t254: f64 = calspan_a0 + t65 + t67 - t64_c_slip;
-            let t255_c_slip_mod: f64 = t64_c_slip + (t79_total_slip * t254);
-            let t256_sq: f64 = t255_c_slip_mod * t255_c_slip_mod;
-            let t257_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t252 + (t76_sq * t256_sq));
-            let t265: f64 = calspan_a0 + t98 + t100 - t97_c_slip;
-            let t266_c_slip_mod: f64 = t97_c_slip + (t112_total_slip * t265);
-            let t267_sq: f64 = t266_c_slip_mod * t266_c_slip_mod;
-            let t268_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t263 + (t109_sq * t267_sq));
-            let t276: f64 = calspan_a0 + t130 + t132 - t129_c_slip;
-            let t277_c_slip_mod: f64 = t129_c_slip + (t143_total_slip * t276);
-            let t278_sq: f64 = t277_c_slip_mod * t277_c_slip_mod;
-            let t279_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t274 + (t140_sq * t278_sq));
-            let t287: f64 = calspan_a0 + t161 + t163 - t160_c_slip;
-            let t288_c_slip_mod: f64 = t160_c_slip + (t174_total_slip * t287);
-            let t289_sq: f64 = t288_c_slip_mod * t288_c_slip_mod;
-            let t290_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t285 + (t171_sq * t289_sq));
-            let t300: f64 = t82_inv * k16;
-            let t301: f64 = t82_inv * k18;
-            let t303: f64 = t105_sq * t106_inv;
-            let t304: f64 = k10_sq_force_guard + t263 + (t264 * t303);
-            let t305_sqrt: f64 = ::vehicle::math::sqrt(t304);
-            let t306_pow: f64 = t304 * t305_sqrt;
-            let t307: f64 = k16 * t115_inv;
-            let t308: f64 = k18 * t115_inv;
-            let t314: f64 = t136_sq * t137_inv;
-            let t315: f64 = k16 * t146_inv;
-            let t316: f64 = k18 * t146_inv;
-            let t318: f64 = t167_sq * t168_inv;
-            let t319: f64 = k16 * t177_inv;
-            let t320: f64 = k18 * t177_inv;
-            let t322: f64 = t76_sq * t255_c_slip_mod;
-            let t323: f64 = t55_slip_fl * t255_c_slip_mod;
-            let t324: f64 = t63_fz_fl * t80;
-            let t327_rsqrt: f64 = 1.0 / t305_sqrt;
-            let t328: f64 = t114_inv * t305_sqrt;
-            let t329: f64 = k66 * t328;
-            let t330: f64 = t114_inv * t304;
-            let t331: f64 = t107_inv * t327_rsqrt;
-            let t332: f64 = t109_sq * t266_c_slip_mod;
-            let t333: f64 = t88_slip_fr * t266_c_slip_mod;
-            let t334: f64 = t96_fz_fr * t113;
-            let t342: f64 = t140_sq * t277_c_slip_mod;
-            let t343: f64 = t120_slip_rl * t277_c_slip_mod;
-            let t344: f64 = t128_fz_rl * t144;
-            let t345: f64 = t171_sq * t288_c_slip_mod;
-            let t346: f64 = t151_slip_rr * t288_c_slip_mod;
-            let t347: f64 = t159_fz_rr * t175;
-            let t349: f64 = t55_slip_fl * t256_sq;
-            let t350: f64 = t185_rsqrt * t254;
-            let t353: f64 = t88_slip_fr * t267_sq;
-            let t354: f64 = t189_rsqrt * t265;
-            let t357: f64 = t193_rsqrt * t276;
-            let t360: f64 = t197_rsqrt * t287;
-            let t367: f64 = t348 * t366;
-            let t368: f64 = t77 * (t78_inv * t78_inv);
-            let t369: f64 = t322 * t350;
-            let t376: f64 = t352 * t375;
-            let t377: f64 = t110 * (t111_inv * t111_inv);
-            let t378: f64 = t332 * t354;
-            let t384: f64 = t141 * (t142_inv * t142_inv);
-            let t386: f64 = t172 * (t173_inv * t173_inv);
-            let t387: f64 = t345 * t360;
-            let t394: f64 = t307 + (k69 * t331);
-            let t395: f64 = t308 + (k71 * t331);
-            let t398: f64 = k10_sq_force_guard + t274 + (t275 * t314);
-            let t399_sqrt: f64 = ::vehicle::math::sqrt(t398);
-            let t400_pow: f64 = t398 * t399_sqrt;
-            let t401: f64 = k10_sq_force_guard + t285 + (t286 * t318);
-            let t402_sqrt: f64 = ::vehicle::math::sqrt(t401);
-            let t403_pow: f64 = t401 * t402_sqrt;
-            let t404_rsqrt: f64 = 1.0 / t399_sqrt;
-            let t406_rsqrt: f64 = 1.0 / t402_sqrt;
-            let t412: f64 = t145_inv * t398;
-            let t413: f64 = t138_inv * t404_rsqrt;
-            let t414: f64 = t176_inv * t401;
-            let t415: f64 = t169_inv * t406_rsqrt;
-            let t418: f64 = t72_sq * t73_inv;
-            let t419: f64 = k10_sq_force_guard + t252 + (t253 * t418);
-            let t420_sqrt: f64 = ::vehicle::math::sqrt(t419);
-            let t421_pow: f64 = t419 * t420_sqrt;
-            let t422: f64 = t81_inv * t421_pow;
-            let t423: f64 = k15 * t422;
-            let t424: f64 = t74_inv * t420_sqrt;
-            let t425: f64 = t423 + (t300 * t419) + (k17_inv_mu0 * t424);
-            let t426_inv: f64 = 1.0 / (1.0 + t423 + (t301 * t419) + (k19 * t424));
-            let t427: f64 = t324 * t425;
-            let t428: f64 = mu0 * t257_rsqrt;
-            let t429: f64 = t426_inv * t428;
-            let t430: f64 = t427 * t429;
-            let t440: f64 = t114_inv * t306_pow;
-            let t441: f64 = k15 * t440;
-            let t442: f64 = t107_inv * t305_sqrt;
-            let t443: f64 = t441 + (t304 * t307) + (k17_inv_mu0 * t442);
-            let t444_inv: f64 = 1.0 / (1.0 + t441 + (t304 * t308) + (k19 * t442));
-            let t445: f64 = t334 * t443;
-            let t446: f64 = mu0 * t268_rsqrt;
-            let t447: f64 = t444_inv * t446;
-            let t448: f64 = t445 * t447;
-            let t453: f64 = t145_inv * t400_pow;
-            let t454: f64 = k15 * t453;
-            let t455: f64 = t138_inv * t399_sqrt;
-            let t456: f64 = t454 + (t315 * t398) + (k17_inv_mu0 * t455);
-            let t457_inv: f64 = 1.0 / (1.0 + t454 + (t316 * t398) + (k19 * t455));
-            let t458: f64 = t344 * t456;
-            let t459: f64 = mu0 * t279_rsqrt;
-            let t460: f64 = t457_inv * t459;
-            let t461: f64 = t458 * t460;
-            let t471: f64 = t176_inv * t403_pow;
-            let t472: f64 = k15 * t471;
-            let t473: f64 = t169_inv * t402_sqrt;
-            let t474: f64 = t472 + (t319 * t401) + (k17_inv_mu0 * t473);
-            let t475_inv: f64 = 1.0 / (1.0 + t472 + (t320 * t401) + (k19 * t473));
-            let t476: f64 = t347 * t474;
-            let t477: f64 = mu0 * t290_rsqrt;
-            let t478: f64 = t475_inv * t477;
-            let t479: f64 = t476 * t478;
-            let t490_rsqrt: f64 = 1.0 / t420_sqrt;
-            let t491_inv: f64 = t426_inv * t426_inv;
-            let t493_inv: f64 = t444_inv * t444_inv;
-            let t494_inv: f64 = t457_inv * t457_inv;
-            let t495_inv: f64 = t475_inv * t475_inv;
-            let t498: f64 = calspan_cs_fz * t497;
-            let t506: f64 = t72_sq * t505;
-            let t507: f64 = k65 * t506;
-            let t508: f64 = t504 + (t497 * t507);
-            let t509: f64 = t498 + (t79_total_slip * (t499 + t501 - t498));
-            let t510: f64 = t81_inv * t420_sqrt;
-            let t511: f64 = k66 * t510;
-            let t512: f64 = t508 * t511;
-            let t513: f64 = (t74_inv * t74_inv * t74_inv * t74_inv) * t421_pow;
-            let t514: f64 = k67 * t513;
-            let t515: f64 = t497 * t514;
-            let t516: f64 = t81_inv * t419;
-            let t517: f64 = t74_inv * t490_rsqrt;
-            let t518: f64 = t82_inv * t420_sqrt;
-            let t519: f64 = t504 + (2.0 * t322 * t509);
-            let t520: f64 = t80 * t425;
-            let t521: f64 = t429 * t520;
-            let t522: f64 = t323 * t521;
-            let t523: f64 = t55_slip_fl * t430;
-            let t524: f64 = t324 * t429;
-            let t525: f64 = t323 * t524;
-            let t526: f64 = t427 * (t428 * t491_inv);
-            let t527: f64 = t323 * t526;
-            let t528: f64 = t426_inv * t427;
-            let t529: f64 = (t257_rsqrt * t257_rsqrt * t257_rsqrt) * t528;
-            let t530: f64 = (k73 * t323) * t529;
-            let t545: f64 = calspan_cs_fz * t544;
-            let t553: f64 = t105_sq * t552;
-            let t554: f64 = k65 * t553;
-            let t555: f64 = t551 + (t544 * t554);
-            let t556: f64 = t545 + (t112_total_slip * (t546 + t548 - t545));
-            let t557: f64 = t329 * t555;
-            let t558: f64 = (t107_inv * t107_inv * t107_inv * t107_inv) * t306_pow;
-            let t559: f64 = k67 * t558;
-            let t560: f64 = t544 * t559;
-            let t561: f64 = t115_inv * t305_sqrt;
-            let t562: f64 = t551 + (2.0 * t332 * t556);
-            let t563: f64 = t113 * t443;
-            let t564: f64 = t447 * t563;
-            let t565: f64 = t333 * t564;
-            let t566: f64 = t88_slip_fr * t448;
-            let t567: f64 = t334 * t447;
-            let t568: f64 = t333 * t567;
-            let t569: f64 = t445 * (t446 * t493_inv);
-            let t570: f64 = t333 * t569;
-            let t571: f64 = t444_inv * t445;
-            let t572: f64 = (t268_rsqrt * t268_rsqrt * t268_rsqrt) * t571;
-            let t573: f64 = (k73 * t333) * t572;
-            let t585: f64 = calspan_cs_fz * t584;
-            let t593: f64 = t136_sq * t592;
-            let t594: f64 = k65 * t593;
-            let t595: f64 = t591 + (t584 * t594);
-            let t596: f64 = t585 + (t143_total_slip * (t586 + t588 - t585));
-            let t597: f64 = t145_inv * t399_sqrt;
-            let t598: f64 = k66 * t597;
-            let t599: f64 = t595 * t598;
-            let t600: f64 = (t138_inv * t138_inv * t138_inv * t138_inv) * t400_pow;
-            let t601: f64 = k67 * t600;
-            let t602: f64 = t584 * t601;
-            let t603: f64 = t146_inv * t399_sqrt;
-            let t604: f64 = t591 + (2.0 * t342 * t596);
-            let t605: f64 = t144 * t456;
-            let t606: f64 = t460 * t605;
-            let t607: f64 = t343 * t606;
-            let t608: f64 = t120_slip_rl * t461;
-            let t609: f64 = t344 * t460;
-            let t610: f64 = t343 * t609;
-            let t611: f64 = t458 * (t459 * t494_inv);
-            let t612: f64 = t343 * t611;
-            let t613: f64 = t457_inv * t458;
-            let t614: f64 = (t279_rsqrt * t279_rsqrt * t279_rsqrt) * t613;
-            let t615: f64 = (k73 * t343) * t614;
-            let t629: f64 = calspan_cs_fz * t628;
-            let t637: f64 = t167_sq * t636;
-            let t638: f64 = k65 * t637;
-            let t639: f64 = t635 + (t628 * t638);
-            let t640: f64 = t629 + (t174_total_slip * (t630 + t632 - t629));
-            let t641: f64 = t176_inv * t402_sqrt;
-            let t642: f64 = k66 * t641;
-            let t643: f64 = t639 * t642;
-            let t644: f64 = (t169_inv * t169_inv * t169_inv * t169_inv) * t403_pow;
-            let t645: f64 = k67 * t644;
-            let t646: f64 = t628 * t645;
-            let t647: f64 = t177_inv * t402_sqrt;
-            let t648: f64 = t635 + (2.0 * t345 * t640);
-            let t649: f64 = t175 * t474;
-            let t650: f64 = t478 * t649;
-            let t651: f64 = t346 * t650;
-            let t652: f64 = t151_slip_rr * t479;
-            let t653: f64 = t347 * t478;
-            let t654: f64 = t346 * t653;
-            let t655: f64 = t476 * (t477 * t495_inv);
-            let t656: f64 = t346 * t655;
-            let t657: f64 = t475_inv * t476;
-            let t658: f64 = (t290_rsqrt * t290_rsqrt * t290_rsqrt) * t657;
-            let t659: f64 = (k73 * t346) * t658;
-            let t671: f64 = t262 * t521;
-            let t672: f64 = t261 * t430;
-            let t673: f64 = t262 * t524;
-            let t674: f64 = t262 * t526;
-            let t675: f64 = t262 * t529;
-            let t676: f64 = k74 * t675;
-            let t678: f64 = t273 * t564;
-            let t679: f64 = t272 * t448;
-            let t680: f64 = t273 * t567;
-            let t681: f64 = t273 * t569;
-            let t682: f64 = t273 * t572;
-            let t683: f64 = k74 * t682;
-            let t685: f64 = t284 * t606;
-            let t686: f64 = t283 * t461;
-            let t687: f64 = t284 * t609;
-            let t688: f64 = t284 * t611;
-            let t689: f64 = t284 * t614;
-            let t690: f64 = k74 * t689;
-            let t693: f64 = t295 * t650;
-            let t694: f64 = t294 * t479;
-            let t695: f64 = t295 * t653;
-            let t696: f64 = t295 * t655;
-            let t697: f64 = t295 * t658;
-            let t698: f64 = k74 * t697;
-            let t702: f64 = calspan_cs_fz * t701;
-            let t707: f64 = t706 + (t507 * t701);
-            let t708: f64 = t702 + (t79_total_slip * (t703 + t704 - t702));
-            let t709: f64 = t511 * t707;
-            let t710: f64 = t514 * t701;
-            let t711: f64 = t706 + (2.0 * t322 * t708);
-            let t715: f64 = calspan_cs_fz * t714;
-            let t720: f64 = t719 + (t554 * t714);
-            let t721: f64 = t715 + (t112_total_slip * (t716 + t717 - t715));
-            let t722: f64 = t329 * t720;
-            let t723: f64 = t559 * t714;
-            let t724: f64 = t719 + (2.0 * t332 * t721);
-            let t728: f64 = calspan_cs_fz * t727;
-            let t733: f64 = t732 + (t594 * t727);
-            let t734: f64 = t728 + (t143_total_slip * (t729 + t730 - t728));
-            let t735: f64 = t598 * t733;
-            let t736: f64 = t601 * t727;
-            let t737: f64 = t732 + (2.0 * t342 * t734);
-            let t741: f64 = calspan_cs_fz * t740;
-            let t746: f64 = t745 + (t638 * t740);
-            let t747: f64 = t741 + (t174_total_slip * (t742 + t743 - t741));
-            let t748: f64 = t642 * t746;
-            let t749: f64 = t645 * t740;
-            let t750: f64 = t745 + (2.0 * t345 * t747);
-            let t755: f64 = calspan_cs_fz * t754;
-            let t765: f64 = t760 + t763 + t764 + (t507 * t754) + (t367 * t753);
-            let t766: f64 = (-2.0) * t364 * t759;
-            let t767: f64 = (-2.0) * t753 * t761;
-            let t768: f64 = t511 * t765;
-            let t769: f64 = t514 * t754;
-            let t770: f64 = t255_c_slip_mod * t430;
-            let t771: f64 = t63_fz_fl * t425;
-            let t772: f64 = t257_rsqrt * t426_inv;
-            let t773: f64 = t771 * (t185_rsqrt * t772);
-            let t774: f64 = (k90 * t323) * t773;
-            let t782: f64 = calspan_cs_fz * t781;
-            let t791: f64 = t786 + t789 + t790 + (t554 * t781) + (t376 * t753);
-            let t792: f64 = (-2.0) * t373 * t759;
-            let t793: f64 = (-2.0) * t753 * t787;
-            let t794: f64 = t329 * t791;
-            let t795: f64 = t559 * t781;
-            let t796: f64 = t266_c_slip_mod * t448;
-            let t797: f64 = t96_fz_fr * t443;
-            let t798: f64 = t268_rsqrt * t444_inv;
-            let t799: f64 = t797 * (t189_rsqrt * t798);
-            let t800: f64 = (k90 * t333) * t799;
-            let t804: f64 = calspan_cs_fz * t803;
-            let t809: f64 = t808 + (t594 * t803);
-            let t810: f64 = t804 + (t143_total_slip * (t805 + t806 - t804));
-            let t811: f64 = t598 * t809;
-            let t812: f64 = t601 * t803;
-            let t813: f64 = t808 + (2.0 * t342 * t810);
-            let t817: f64 = calspan_cs_fz * t816;
-            let t822: f64 = t821 + (t638 * t816);
-            let t823: f64 = t817 + (t174_total_slip * (t818 + t819 - t817));
-            let t824: f64 = t642 * t822;
-            let t825: f64 = t645 * t816;
-            let t826: f64 = t821 + (2.0 * t345 * t823);
-            let t829: f64 = t388 * t430;
-            let t830: f64 = t389 * t430;
-            let t831: f64 = t262 * t773;
-            let t832: f64 = k93 * t831;
-            let t836: f64 = t390 * t448;
-            let t837: f64 = t391 * t448;
-            let t838: f64 = t273 * t799;
-            let t839: f64 = k93 * t838;
-            let t842: f64 = calspan_cs_fz * t841;
-            let t847: f64 = t846 + (t507 * t841);
-            let t848: f64 = t842 + (t79_total_slip * (t843 + t844 - t842));
-            let t849: f64 = t511 * t847;
-            let t850: f64 = t514 * t841;
-            let t851: f64 = t846 + (2.0 * t322 * t848);
-            let t855: f64 = calspan_cs_fz * t854;
-            let t860: f64 = t859 + (t554 * t854);
-            let t861: f64 = t855 + (t112_total_slip * (t856 + t857 - t855));
-            let t862: f64 = t329 * t860;
-            let t863: f64 = t559 * t854;
-            let t864: f64 = t859 + (2.0 * t332 * t861);
-            let t868: f64 = calspan_cs_fz * t867;
-            let t876: f64 = t874 + t875 + (t594 * t867);
-            let t877: f64 = t598 * t876;
-            let t878: f64 = t601 * t867;
-            let t879: f64 = t128_fz_rl * t456;
-            let t880: f64 = t279_rsqrt * t457_inv;
-            let t881: f64 = t879 * (t193_rsqrt * t880);
-            let t882: f64 = (k90 * t343) * t881;
-            let t886: f64 = calspan_cs_fz * t885;
-            let t893: f64 = t891 + t892 + (t638 * t885);
-            let t894: f64 = t642 * t893;
-            let t895: f64 = t645 * t885;
-            let t896: f64 = t159_fz_rr * t474;
-            let t897: f64 = t290_rsqrt * t475_inv;
-            let t898: f64 = t896 * (t197_rsqrt * t897);
-            let t899: f64 = (k90 * t346) * t898;
-            let t903: f64 = t284 * t881;
-            let t904: f64 = k93 * t903;
-            let t906: f64 = t295 * t898;
-            let t907: f64 = k93 * t906;
-            let t910: f64 = t908 + t909 - (t253 * t348 * t759);
-            let t911: f64 = -(t364 * t753);
-            let t912: f64 = t759 * t761;
-            let t913: f64 = t511 * t910;
-            let t914: f64 = t257_rsqrt * t528;
-            let t915: f64 = k74 * t914;
-            let t921: f64 = t919 + t920 + (t264 * t352 * t759);
-            let t922: f64 = t373 * t753;
-            let t923: f64 = -(t759 * t787);
-            let t924: f64 = t329 * t921;
-            let t925: f64 = t268_rsqrt * t571;
-            let t926: f64 = k74 * t925;
-            let t934: f64 = t933 - (r * t275 * t356);
-            let t935: f64 = (t142_inv * (t932 + (2.0 * t120_slip_rl * t930_select)))
-                - (t384 * t932);
-            let t936: f64 = t598 * t934;
-            let t937: f64 = t120_slip_rl * t278_sq;
-            let t938: f64 = t357 * t935;
-            let t939: f64 = t933 + (2.0 * t930_select * t937) + (t342 * t938);
-            let t940: f64 = t277_c_slip_mod * t461;
-            let t941: f64 = t279_rsqrt * t613;
-            let t942: f64 = t941 * (t120_slip_rl * k74);
-            let t953: f64 = t952 + (r * t286 * t359);
-            let t954: f64 = (t173_inv * ((2.0 * t151_slip_rr * t950_select) - t951))
-                + (t386 * t951);
-            let t955: f64 = t642 * t953;
-            let t956: f64 = t151_slip_rr * t289_sq;
-            let t957: f64 = t952 + (2.0 * t950_select * t956) + (t387 * t954);
-            let t958: f64 = t288_c_slip_mod * t479;
-            let t959: f64 = t290_rsqrt * t657;
-            let t960: f64 = k74 * t959;
-            let t970: f64 = t941 * t969;
-            let t978: f64 = calspan_cs_fz * t977;
-            let t983: f64 = t982 + (t507 * t977);
-            let t984: f64 = t978 + (t79_total_slip * (t979 + t980 - t978));
-            let t985: f64 = t511 * t983;
-            let t986: f64 = t514 * t977;
-            let t987: f64 = t982 + (2.0 * t322 * t984);
-            let t991: f64 = calspan_cs_fz * t990;
-            let t996: f64 = t995 + (t554 * t990);
-            let t997: f64 = t991 + (t112_total_slip * (t992 + t993 - t991));
-            let t998: f64 = t329 * t996;
-            let t999: f64 = t559 * t990;
-            let t1000: f64 = t995 + (2.0 * t332 * t997);
-            let t1004: f64 = calspan_cs_fz * t1003;
-            let t1009: f64 = t1008 + (t594 * t1003);
-            let t1010: f64 = t1004 + (t143_total_slip * (t1005 + t1006 - t1004));
-            let t1011: f64 = t598 * t1009;
-            let t1012: f64 = t601 * t1003;
-            let t1013: f64 = t1008 + (2.0 * t342 * t1010);
-            let t1017: f64 = calspan_cs_fz * t1016;
-            let t1022: f64 = t1021 + (t638 * t1016);
-            let t1023: f64 = t1017 + (t174_total_slip * (t1018 + t1019 - t1017));
-            let t1024: f64 = t642 * t1022;
-            let t1025: f64 = t645 * t1016;
-            let t1026: f64 = t1021 + (2.0 * t345 * t1023);
-            let t1029: f64 = (t57_inv * t57_inv * t57_inv) * (t66_sq * t72_sq);
-            let t1030: f64 = t186_cube * t255_c_slip_mod;
-            let t1031: f64 = t78_inv * t350;
-            let t1032: f64 = t208_select * t1031;
-            let t1033: f64 = (2.0 * t208_select * t349) + (2.0 * t1030 * t1032);
-            let t1034: f64 = t76_sq * t430;
-            let t1035: f64 = t78_inv * k83;
-            let t1036: f64 = t208_select * t1035;
-            let t1037: f64 = t322 * t773;
-            let t1046: f64 = (t90_inv * t90_inv * t90_inv) * (t99_sq * t105_sq);
-            let t1047: f64 = t190_cube * t266_c_slip_mod;
-            let t1048: f64 = t111_inv * t354;
-            let t1049: f64 = t211_select * t1048;
-            let t1050: f64 = (2.0 * t211_select * t353) + (2.0 * t1047 * t1049);
-            let t1051: f64 = t109_sq * t448;
-            let t1052: f64 = t111_inv * k83;
-            let t1053: f64 = t211_select * t1052;
-            let t1054: f64 = t332 * t799;
-            let t1063: f64 = (t122_inv * t122_inv * t122_inv) * (t131_sq * t136_sq);
-            let t1064: f64 = t194_cube * t277_c_slip_mod;
-            let t1065: f64 = t142_inv * t357;
-            let t1066: f64 = t214_select * t1065;
-            let t1067: f64 = (2.0 * t214_select * t937) + (2.0 * t1064 * t1066);
-            let t1068: f64 = t140_sq * t461;
-            let t1069: f64 = t142_inv * k83;
-            let t1070: f64 = t214_select * t1069;
-            let t1071: f64 = t342 * t881;
-            let t1081: f64 = (t153_inv * t153_inv * t153_inv) * (t162_sq * t167_sq);
-            let t1082: f64 = t198_cube * t288_c_slip_mod;
-            let t1083: f64 = t173_inv * t360;
-            let t1084: f64 = t217_select * t1083;
-            let t1085: f64 = (2.0 * t217_select * t956) + (2.0 * t1082 * t1084);
-            let t1086: f64 = t171_sq * t479;
-            let t1087: f64 = t173_inv * k83;
-            let t1088: f64 = t217_select * t1087;
-            let t1089: f64 = t345 * t898;
-            let t1110: f64 = t1108 + t1109 + (t367 * t1105);
-            let t1111: f64 = 2.0 * t364 * t1107;
-            let t1112: f64 = (-2.0) * t761 * t1105;
-            let t1113: f64 = t511 * t1110;
-            let t1119: f64 = t1117 + t1118 + (t376 * t1115);
-            let t1120: f64 = 2.0 * t373 * t1116;
-            let t1121: f64 = (-2.0) * t787 * t1115;
-            let t1122: f64 = t329 * t1119;
-            let t1125: f64 = calspan_cs_fz * t1124;
-            let t1130: f64 = t1129 + (t507 * t1124);
-            let t1131: f64 = t1125 + (t79_total_slip * (t1126 + t1127 - t1125));
-            let t1132: f64 = t511 * t1130;
-            let t1133: f64 = t514 * t1124;
-            let t1134: f64 = t1129 + (2.0 * t322 * t1131);
-            let t1138: f64 = calspan_cs_fz * t1137;
-            let t1143: f64 = t1142 + (t554 * t1137);
-            let t1144: f64 = t1138 + (t112_total_slip * (t1139 + t1140 - t1138));
-            let t1145: f64 = t329 * t1143;
-            let t1146: f64 = t559 * t1137;
-            let t1147: f64 = t1142 + (2.0 * t332 * t1144);
-            let t1151: f64 = calspan_cs_fz * t1150;
-            let t1156: f64 = t1155 + (t594 * t1150);
-            let t1157: f64 = t1151 + (t143_total_slip * (t1152 + t1153 - t1151));
-            let t1158: f64 = t598 * t1156;
-            let t1159: f64 = t601 * t1150;
-            let t1160: f64 = t1155 + (2.0 * t342 * t1157);
-            let t1164: f64 = calspan_cs_fz * t1163;
-            let t1169: f64 = t1168 + (t638 * t1163);
-            let t1170: f64 = t1164 + (t174_total_slip * (t1165 + t1166 - t1164));
-            let t1171: f64 = t642 * t1169;
-            let t1172: f64 = t645 * t1163;
-            let t1173: f64 = t1168 + (2.0 * t345 * t1170);
-            let t1177: f64 = t511 * t1176;
-            let t1178: f64 = t79_total_slip * t322;
-            let t1179: f64 = t1176 + (2.0 * t1178);
-            let t1180: f64 = t79_total_slip * t523;
-            let t1184: f64 = t329 * t1183;
-            let t1185: f64 = t112_total_slip * t332;
-            let t1186: f64 = t1183 + (2.0 * t1185);
-            let t1187: f64 = t112_total_slip * t566;
-            let t1191: f64 = t598 * t1190;
-            let t1192: f64 = t143_total_slip * t342;
-            let t1193: f64 = t1190 + (2.0 * t1192);
-            let t1194: f64 = t143_total_slip * t608;
-            let t1198: f64 = t642 * t1197;
-            let t1199: f64 = t174_total_slip * t345;
-            let t1200: f64 = t1197 + (2.0 * t1199);
-            let t1201: f64 = t174_total_slip * t652;
-            let t1205: f64 = k213 * t510 * t1204;
-            let t1206: f64 = t82_inv * t1204;
-            let t1207: f64 = t517 * t1204;
-            let t1208: f64 = t1205 + (k214 * t1206) + (k17_inv_mu0 * t1207);
-            let t1209: f64 = t1205 + (k215 * t1206) + (k19 * t1207);
-            let t1210: f64 = (2.0 * t1204) + (2.0 * t220 * t1178);
-            let t1212: f64 = k213 * t328 * t1211;
-            let t1213: f64 = t115_inv * t1211;
-            let t1214: f64 = t331 * t1211;
-            let t1215: f64 = t1212 + (k214 * t1213) + (k17_inv_mu0 * t1214);
-            let t1216: f64 = t1212 + (k215 * t1213) + (k19 * t1214);
-            let t1217: f64 = (2.0 * t1211) + (2.0 * t221 * t1185);
-            let t1219: f64 = k213 * t597 * t1218;
-            let t1220: f64 = t146_inv * t1218;
-            let t1221: f64 = t413 * t1218;
-            let t1222: f64 = t1219 + (k214 * t1220) + (k17_inv_mu0 * t1221);
-            let t1223: f64 = t1219 + (k215 * t1220) + (k19 * t1221);
-            let t1224: f64 = (2.0 * t1218) + (2.0 * t222 * t1192);
-            let t1226: f64 = k213 * t641 * t1225;
-            let t1227: f64 = t177_inv * t1225;
-            let t1228: f64 = t415 * t1225;
-            let t1229: f64 = t1226 + (k214 * t1227) + (k17_inv_mu0 * t1228);
-            let t1230: f64 = t1226 + (k215 * t1227) + (k19 * t1228);
-            let t1231: f64 = (2.0 * t1225) + (2.0 * t223 * t1199);
-            let t1232: f64 = k218 * t424 * t503;
-            let t1233: f64 = t503 * (t63_fz_fl * t490_rsqrt);
-            let t1234: f64 = t1232 + (k219 * t503) + (k220 * t1233);
-            let t1235: f64 = t1232 + (k221 * t503) + (k222 * t1233);
-            let t1236: f64 = t520 * t772;
-            let t1237: f64 = t1236 * (t187_cube * k223);
-            let t1239: f64 = k218 * t442 * t550;
-            let t1240: f64 = t550 * (t96_fz_fr * t327_rsqrt);
-            let t1241: f64 = t1239 + (k219 * t550) + (k220 * t1240);
-            let t1242: f64 = t1239 + (k221 * t550) + (k222 * t1240);
-            let t1243: f64 = t563 * t798;
-            let t1244: f64 = t1243 * (t191_cube * k223);
-            let t1246: f64 = k218 * t455 * t590;
-            let t1247: f64 = t590 * (t128_fz_rl * t404_rsqrt);
-            let t1248: f64 = t1246 + (k219 * t590) + (k220 * t1247);
-            let t1249: f64 = t1246 + (k221 * t590) + (k222 * t1247);
-            let t1250: f64 = t605 * t880;
-            let t1251: f64 = t1250 * (t195_cube * k223);
-            let t1253: f64 = k218 * t473 * t634;
-            let t1254: f64 = t634 * (t159_fz_rr * t406_rsqrt);
-            let t1255: f64 = t1253 + (k219 * t634) + (k220 * t1254);
-            let t1256: f64 = t1253 + (k221 * t634) + (k222 * t1254);
-            let t1257: f64 = t649 * t897;
-            let t1258: f64 = t1257 * (t199_cube * k223);
-            let t1260: f64 = k227 * t418 * t424;
-            let t1261: f64 = t490_rsqrt * t506;
-            let t1262: f64 = t1260 + (k228 * t418) + (k229 * t1261);
-            let t1263: f64 = t1260 + (k230 * t418) + (k231 * t1261);
-            let t1264: f64 = mu0 * t224;
-            let t1265: f64 = k227 * t303 * t442;
-            let t1266: f64 = t327_rsqrt * t553;
-            let t1267: f64 = t1265 + (k228 * t303) + (k229 * t1266);
-            let t1268: f64 = t1265 + (k230 * t303) + (k231 * t1266);
-            let t1269: f64 = mu0 * t225;
-            let t1270: f64 = k227 * t314 * t455;
-            let t1271: f64 = t404_rsqrt * t593;
-            let t1272: f64 = t1270 + (k228 * t314) + (k229 * t1271);
-            let t1273: f64 = t1270 + (k230 * t314) + (k231 * t1271);
-            let t1274: f64 = mu0 * t226;
-            let t1275: f64 = k227 * t318 * t473;
-            let t1276: f64 = t406_rsqrt * t637;
-            let t1277: f64 = t1275 + (k228 * t318) + (k229 * t1276);
-            let t1278: f64 = t1275 + (k230 * t318) + (k231 * t1276);
-            let t1279: f64 = mu0 * t227;
-            let t1280: f64 = k235 * t422;
-            let t1281: f64 = t82_inv * t419;
-            let t1282: f64 = t1280 + (k236 * t1281) - (k237_inv_mu0 * t424);
-            let t1283: f64 = t1280 + (k238 * t1281) + (k239 * t424);
-            let t1286: f64 = k235 * t440;
-            let t1287: f64 = t115_inv * t304;
-            let t1288: f64 = t1286 + (k236 * t1287) - (k237_inv_mu0 * t442);
-            let t1289: f64 = t1286 + (k238 * t1287) + (k239 * t442);
-            let t1292: f64 = k235 * t453;
-            let t1293: f64 = t146_inv * t398;
-            let t1294: f64 = t1292 + (k236 * t1293) - (k237_inv_mu0 * t455);
-            let t1295: f64 = t1292 + (k238 * t1293) + (k239 * t455);
-            let t1299: f64 = k235 * t471;
-            let t1300: f64 = t177_inv * t401;
-            let t1301: f64 = t1299 + (k236 * t1300) - (k237_inv_mu0 * t473);
-            let t1302: f64 = t1299 + (k238 * t1300) + (k239 * t473);
-            let t1310: f64 = t82_inv * t421_pow;
-            let t1311: f64 = k240 * t1310;
-            let t1312: f64 = t80 * t772;
-            let t1313: f64 = t323 * t1312;
-            let t1314: f64 = t520 * (t257_rsqrt * t491_inv);
-            let t1315: f64 = t323 * t1314;
-            let t1316: f64 = k241 * t1310;
-            let t1318: f64 = t115_inv * t306_pow;
-            let t1319: f64 = k240 * t1318;
-            let t1320: f64 = t113 * t798;
-            let t1321: f64 = t333 * t1320;
-            let t1322: f64 = t563 * (t268_rsqrt * t493_inv);
-            let t1323: f64 = t333 * t1322;
-            let t1324: f64 = k241 * t1318;
-            let t1326: f64 = t146_inv * t400_pow;
-            let t1327: f64 = k240 * t1326;
-            let t1328: f64 = t144 * t880;
-            let t1329: f64 = t343 * t1328;
-            let t1330: f64 = t605 * (t279_rsqrt * t494_inv);
-            let t1331: f64 = t343 * t1330;
-            let t1332: f64 = k241 * t1326;
-            let t1334: f64 = t177_inv * t403_pow;
-            let t1335: f64 = k240 * t1334;
-            let t1336: f64 = t175 * t897;
-            let t1337: f64 = t346 * t1336;
-            let t1338: f64 = t649 * (t290_rsqrt * t495_inv);
-            let t1339: f64 = t346 * t1338;
-            let t1340: f64 = k241 * t1334;
-            let t1342: f64 = t262 * t1312;
-            let t1343: f64 = t262 * t1314;
-            let t1345: f64 = t273 * t1320;
-            let t1346: f64 = t273 * t1322;
-            let t1348: f64 = t284 * t1328;
-            let t1349: f64 = t284 * t1330;
-            let t1351: f64 = t295 * t1336;
-            let t1352: f64 = t295 * t1338;
-            let t1354: f64 = t74_inv * t419;
-            let t1355: f64 = k242 * t1354;
-            let t1357: f64 = t107_inv * t304;
-            let t1358: f64 = k242 * t1357;
-            let t1360: f64 = t138_inv * t398;
-            let t1361: f64 = k242 * t1360;
-            let t1363: f64 = t169_inv * t401;
-            let t1364: f64 = k242 * t1363;
-            let t1366: f64 = k243 * t1354;
-            let t1368: f64 = k243 * t1357;
-            let t1370: f64 = k243 * t1360;
-            let t1372: f64 = k243 * t1363;
-            let t1390: f64 = t771 * (t79_total_slip * t429);
-            let t1392: f64 = t797 * (t112_total_slip * t447);
-            let t1394: f64 = t879 * (t143_total_slip * t460);
-            let t1396: f64 = t896 * (t174_total_slip * t478);
-            let t1402: f64 = t228_select * t1031;
-            let t1403: f64 = (2.0 * t228_select * t349) + (2.0 * t1030 * t1402);
-            let t1406: f64 = t229_select * t1048;
-            let t1407: f64 = (2.0 * t229_select * t353) + (2.0 * t1047 * t1406);
-            let t1410: f64 = t230_select * t1065;
-            let t1411: f64 = (2.0 * t230_select * t937) + (2.0 * t1064 * t1410);
-            let t1414: f64 = t231_select * t1083;
-            let t1415: f64 = (2.0 * t231_select * t956) + (2.0 * t1082 * t1414);
-            let t1426: f64 = t1425 - (t184_rsqrt * k246 * t1029);
-            let t1427: f64 = (t78_inv * (t1424 + (2.0 * t55_slip_fl * t1423_select)))
-                + (k247 * t368 * t408);
-            let t1428: f64 = t511 * t1426;
-            let t1429: f64 = t1425 + (2.0 * t349 * t1423_select) + (t369 * t1427);
-            let t1438: f64 = t1437 - (t188_rsqrt * k246 * t1046);
-            let t1439: f64 = (t111_inv * (t1436 + (2.0 * t88_slip_fr * t1435_select)))
-                + (k247 * t377 * t409);
-            let t1440: f64 = t329 * t1438;
-            let t1441: f64 = t1437 + (2.0 * t353 * t1435_select) + (t378 * t1439);
-            let t1450: f64 = t1449 - (t192_rsqrt * k246 * t1063);
-            let t1451: f64 = t13_sq * k247;
-            let t1452: f64 = (t142_inv * (t1448 + (2.0 * t120_slip_rl * t1446_select)))
-                + (t203_inv * t384 * t1451);
-            let t1453: f64 = t598 * t1450;
-            let t1454: f64 = t357 * t1452;
-            let t1455: f64 = t1449 + (2.0 * t937 * t1446_select) + (t342 * t1454);
-            let t1463: f64 = t1462 - (t196_rsqrt * k246 * t1081);
-            let t1464: f64 = (t173_inv * (t1461 + (2.0 * t151_slip_rr * t1460_select)))
-                + (t205_inv * t386 * t1451);
-            let t1465: f64 = t642 * t1463;
-            let t1466: f64 = t1462 + (2.0 * t956 * t1460_select) + (t387 * t1464);
-            let t1471: f64 = t10 * k248;
-            let t1475: f64 = t1473 + (t506 * t1474) + k257;
-            let t1476: f64 = t511 * t1475;
-            let t1477: f64 = t180_rsqrt * k259 * t513;
-            let t1478: f64 = t180_rsqrt * t516;
-            let t1479: f64 = t180_rsqrt * t518;
-            let t1480: f64 = t1473 + k257 + (2.0 * t236 * t322);
-            let t1481: f64 = t180_rsqrt * t1236;
-            let t1487: f64 = k257 + t1485 + (t553 * t1486);
-            let t1488: f64 = t329 * t1487;
-            let t1489: f64 = t181_rsqrt * k259 * t558;
-            let t1490: f64 = t181_rsqrt * t330;
-            let t1491: f64 = t181_rsqrt * t561;
-            let t1492: f64 = k257 + t1485 + (2.0 * t241 * t332);
-            let t1493: f64 = t181_rsqrt * t1243;
-            let t1499: f64 = k257 + t1497 + (t593 * t1498);
-            let t1500: f64 = t598 * t1499;
-            let t1501: f64 = t182_rsqrt * k259 * t600;
-            let t1502: f64 = t182_rsqrt * t412;
-            let t1503: f64 = t182_rsqrt * t603;
-            let t1504: f64 = k257 + t1497 + (2.0 * t246 * t342);
-            let t1505: f64 = t182_rsqrt * t1250;
-            let t1511: f64 = k257 + t1509 + (t637 * t1510);
-            let t1512: f64 = t642 * t1511;
-            let t1513: f64 = t183_rsqrt * k259 * t644;
-            let t1514: f64 = t183_rsqrt * t414;
-            let t1515: f64 = t183_rsqrt * t647;
-            let t1516: f64 = k257 + t1509 + (2.0 * t251 * t345);
-            let t1517: f64 = t183_rsqrt * t1257;
-            let t1521: f64 = (k68 * t516) - (k17_inv_mu0 * t518);
-            let t1522: f64 = t300 + (k69 * t517);
-            let t1523: f64 = t512 + t515 + (t508 * t1522) + (t497 * t1521);
-            let t1524: f64 = (k70 * t516) + (k72 * t518);
-            let t1525: f64 = t301 + (k71 * t517);
-            let t1526: f64 = t512 + t515 + (t508 * t1525) + (t497 * t1524);
-            let t1528: f64 = (k68 * t330) - (k17_inv_mu0 * t561);
-            let t1529: f64 = t557 + t560 + (t394 * t555) + (t544 * t1528);
-            let t1530: f64 = (k70 * t330) + (k72 * t561);
-            let t1531: f64 = t557 + t560 + (t395 * t555) + (t544 * t1530);
-            let t1533: f64 = (k68 * t412) - (k17_inv_mu0 * t603);
-            let t1534: f64 = t315 + (k69 * t413);
-            let t1535: f64 = t599 + t602 + (t595 * t1534) + (t584 * t1533);
-            let t1536: f64 = (k70 * t412) + (k72 * t603);
-            let t1537: f64 = t316 + (k71 * t413);
-            let t1538: f64 = t599 + t602 + (t595 * t1537) + (t584 * t1536);
-            let t1540: f64 = (k68 * t414) - (k17_inv_mu0 * t647);
-            let t1541: f64 = t319 + (k69 * t415);
-            let t1542: f64 = t643 + t646 + (t639 * t1541) + (t628 * t1540);
-            let t1543: f64 = (k70 * t414) + (k72 * t647);
-            let t1544: f64 = t320 + (k71 * t415);
-            let t1545: f64 = t643 + t646 + (t639 * t1544) + (t628 * t1543);
-            let t1553: f64 = t709 + t710 + (t707 * t1522) + (t701 * t1521);
-            let t1554: f64 = t709 + t710 + (t707 * t1525) + (t701 * t1524);
-            let t1556: f64 = t722 + t723 + (t394 * t720) + (t714 * t1528);
-            let t1557: f64 = t722 + t723 + (t395 * t720) + (t714 * t1530);
-            let t1563: f64 = t735 + t736 + (t733 * t1534) + (t727 * t1533);
-            let t1564: f64 = t735 + t736 + (t733 * t1537) + (t727 * t1536);
-            let t1566: f64 = t748 + t749 + (t746 * t1541) + (t740 * t1540);
-            let t1567: f64 = t748 + t749 + (t746 * t1544) + (t740 * t1543);
-            let t1572: f64 = (t78_inv
-                * (t766 + t767 + (2.0 * t55_slip_fl * t1571_select)))
-                - (t368 * (t766 + t767));
-            let t1573: f64 = t755 + (t79_total_slip * (t756 + t757 - t755))
-                + (0.5 * t350 * t1572);
-            let t1574: f64 = t768 + t769 + (t765 * t1522) + (t754 * t1521);
-            let t1575: f64 = t768 + t769 + (t765 * t1525) + (t754 * t1524);
-            let t1576: f64 = t760 + t763 + t764 + (2.0 * t349 * t1571_select)
-                + (2.0 * t322 * t1573);
-            let t1581: f64 = (t111_inv
-                * (t792 + t793 + (2.0 * t88_slip_fr * t1580_select)))
-                - (t377 * (t792 + t793));
-            let t1582: f64 = t782 + (t112_total_slip * (t783 + t784 - t782))
-                + (0.5 * t354 * t1581);
-            let t1583: f64 = t794 + t795 + (t394 * t791) + (t781 * t1528);
-            let t1584: f64 = t794 + t795 + (t395 * t791) + (t781 * t1530);
-            let t1585: f64 = t786 + t789 + t790 + (2.0 * t353 * t1580_select)
-                + (2.0 * t332 * t1582);
-            let t1589: f64 = t811 + t812 + (t809 * t1534) + (t803 * t1533);
-            let t1590: f64 = t811 + t812 + (t809 * t1537) + (t803 * t1536);
-            let t1592: f64 = t824 + t825 + (t822 * t1541) + (t816 * t1540);
-            let t1593: f64 = t824 + t825 + (t822 * t1544) + (t816 * t1543);
-            let t1605: f64 = t849 + t850 + (t847 * t1522) + (t841 * t1521);
-            let t1606: f64 = t849 + t850 + (t847 * t1525) + (t841 * t1524);
-            let t1608: f64 = t862 + t863 + (t394 * t860) + (t854 * t1528);
-            let t1609: f64 = t862 + t863 + (t395 * t860) + (t854 * t1530);
-            let t1611: f64 = t873 * ((2.0 * t142_inv) - (2.0 * t384));
-            let t1612: f64 = t868 + (t143_total_slip * (t869 + t870 - t868))
-                + (0.5 * t357 * t1611);
-            let t1613: f64 = t877 + t878 + (t876 * t1534) + (t867 * t1533);
-            let t1614: f64 = t877 + t878 + (t876 * t1537) + (t867 * t1536);
-            let t1615: f64 = t874 + t875 + (2.0 * t342 * t1612);
-            let t1617: f64 = t890 * ((2.0 * t173_inv) - (2.0 * t386));
-            let t1618: f64 = t886 + (t174_total_slip * (t887 + t888 - t886))
-                + (0.5 * t360 * t1617);
-            let t1619: f64 = t894 + t895 + (t893 * t1541) + (t885 * t1540);
-            let t1620: f64 = t894 + t895 + (t893 * t1544) + (t885 * t1543);
-            let t1621: f64 = t891 + t892 + (2.0 * t345 * t1618);
-            let t1632: f64 = (t78_inv
-                * (t911 + t912 + (2.0 * t55_slip_fl * t1631_select)))
-                - (t368 * (t911 + t912));
-            let t1633: f64 = t913 + (t910 * t1522);
-            let t1634: f64 = t913 + (t910 * t1525);
-            let t1635: f64 = t908 + t909 + (2.0 * t349 * t1631_select) + (t369 * t1632);
-            let t1636: f64 = (t915 * (t55_slip_fl * t350)) + t774;
-            let t1641: f64 = (t111_inv
-                * (t922 + t923 + (2.0 * t88_slip_fr * t1640_select)))
-                - (t377 * (t922 + t923));
-            let t1642: f64 = t924 + (t394 * t921);
-            let t1643: f64 = t924 + (t395 * t921);
-            let t1644: f64 = t919 + t920 + (2.0 * t353 * t1640_select) + (t378 * t1641);
-            let t1645: f64 = (t926 * (t88_slip_fr * t354)) + t800;
-            let t1655: f64 = t936 + (t934 * t1534);
-            let t1656: f64 = t936 + (t934 * t1537);
-            let t1658: f64 = t955 + (t953 * t1541);
-            let t1659: f64 = t955 + (t953 * t1544);
-            let t1660: f64 = (t960 * (t151_slip_rr * t360)) + t899;
-            let t1666: f64 = t985 + t986 + (t983 * t1522) + (t977 * t1521);
-            let t1667: f64 = t985 + t986 + (t983 * t1525) + (t977 * t1524);
-            let t1669: f64 = t998 + t999 + (t394 * t996) + (t990 * t1528);
-            let t1670: f64 = t998 + t999 + (t395 * t996) + (t990 * t1530);
-            let t1672: f64 = t1011 + t1012 + (t1009 * t1534) + (t1003 * t1533);
-            let t1673: f64 = t1011 + t1012 + (t1009 * t1537) + (t1003 * t1536);
-            let t1675: f64 = t1024 + t1025 + (t1022 * t1541) + (t1016 * t1540);
-            let t1676: f64 = t1024 + t1025 + (t1022 * t1544) + (t1016 * t1543);
-            let t1686: f64 = k82 * ((omega_fl * t66_sq * t348) + (t209 * t1029));
-            let t1687: f64 = t511 * t1686;
-            let t1688: f64 = t1687 + (t1522 * t1686);
-            let t1689: f64 = t1687 + (t1525 * t1686);
-            let t1691: f64 = k82 * ((omega_fr * t99_sq * t352) + (t212 * t1046));
-            let t1692: f64 = t329 * t1691;
-            let t1693: f64 = t1692 + (t394 * t1691);
-            let t1694: f64 = t1692 + (t395 * t1691);
-            let t1696: f64 = k82 * ((omega_rl * t131_sq * t356) + (t215 * t1063));
-            let t1697: f64 = t598 * t1696;
-            let t1698: f64 = t1697 + (t1534 * t1696);
-            let t1699: f64 = t1697 + (t1537 * t1696);
-            let t1701: f64 = k82 * ((omega_rr * t162_sq * t359) + (t218 * t1081));
-            let t1702: f64 = t642 * t1701;
-            let t1703: f64 = t1702 + (t1541 * t1701);
-            let t1704: f64 = t1702 + (t1544 * t1701);
-            let t1715: f64 = (t78_inv
-                * (t1111 + t1112 + (2.0 * t55_slip_fl * t1714_select)))
-                - (t368 * (t1111 + t1112));
-            let t1716: f64 = t1113 + (t1110 * t1522);
-            let t1717: f64 = t1113 + (t1110 * t1525);
-            let t1718: f64 = t1108 + t1109 + (2.0 * t349 * t1714_select)
-                + (t369 * t1715);
-            let t1723: f64 = (t111_inv
-                * (t1120 + t1121 + (2.0 * t88_slip_fr * t1722_select)))
-                - (t377 * (t1120 + t1121));
-            let t1724: f64 = t1122 + (t394 * t1119);
-            let t1725: f64 = t1122 + (t395 * t1119);
-            let t1726: f64 = t1117 + t1118 + (2.0 * t353 * t1722_select)
-                + (t378 * t1723);
-            let t1738: f64 = t1132 + t1133 + (t1130 * t1522) + (t1124 * t1521);
-            let t1739: f64 = t1132 + t1133 + (t1130 * t1525) + (t1124 * t1524);
-            let t1741: f64 = t1145 + t1146 + (t394 * t1143) + (t1137 * t1528);
-            let t1742: f64 = t1145 + t1146 + (t395 * t1143) + (t1137 * t1530);
-            let t1744: f64 = t1158 + t1159 + (t1156 * t1534) + (t1150 * t1533);
-            let t1745: f64 = t1158 + t1159 + (t1156 * t1537) + (t1150 * t1536);
-            let t1747: f64 = t1171 + t1172 + (t1169 * t1541) + (t1163 * t1540);
-            let t1748: f64 = t1171 + t1172 + (t1169 * t1544) + (t1163 * t1543);
-            let t1758: f64 = t1177 + (t1176 * t1522);
-            let t1759: f64 = t1177 + (t1176 * t1525);
-            let t1762: f64 = t1184 + (t394 * t1183);
-            let t1763: f64 = t1184 + (t395 * t1183);
-            let t1766: f64 = t1191 + (t1190 * t1534);
-            let t1767: f64 = t1191 + (t1190 * t1537);
-            let t1770: f64 = t1198 + (t1197 * t1541);
-            let t1771: f64 = t1198 + (t1197 * t1544);
-            let t1798: f64 = (t66_sq * k217) * (t503 + t1178);
-            let t1801: f64 = (t99_sq * k217) * (t550 + t1185);
-            let t1804: f64 = (t131_sq * k217) * (t590 + t1192);
-            let t1807: f64 = (t162_sq * k217) * (t634 + t1199);
-            let t1866: f64 = t1428 + (t1426 * t1522);
-            let t1867: f64 = t1428 + (t1426 * t1525);
-            let t1869: f64 = t1440 + (t394 * t1438);
-            let t1870: f64 = t1440 + (t395 * t1438);
-            let t1872: f64 = t1453 + (t1450 * t1534);
-            let t1873: f64 = t1453 + (t1450 * t1537);
-            let t1875: f64 = t1465 + (t1463 * t1541);
-            let t1876: f64 = t1465 + (t1463 * t1544);
-            let t1886: f64 = t1476 + t1477 + (t1475 * t1522) + (k260 * t1478)
-                + (k261 * t1479);
-            let t1887: f64 = t1476 + t1477 + (t1475 * t1525) + (k262 * t1478)
-                + (k263 * t1479);
-            let t1889: f64 = t1488 + t1489 + (t394 * t1487) + (k260 * t1490)
-                + (k261 * t1491);
-            let t1890: f64 = t1488 + t1489 + (t395 * t1487) + (k262 * t1490)
-                + (k263 * t1491);
-            let t1892: f64 = t1500 + t1501 + (t1499 * t1534) + (k260 * t1502)
-                + (k261 * t1503);
-            let t1893: f64 = t1500 + t1501 + (t1499 * t1537) + (k262 * t1502)
-                + (k263 * t1503);
-            let t1895: f64 = t1512 + t1513 + (t1511 * t1541) + (k260 * t1514)
-                + (k261 * t1515);
-            let t1896: f64 = t1512 + t1513 + (t1511 * t1544) + (k262 * t1514)
-                + (k263 * t1515);
-            (
-                -(t323 * t430),
-                t262 * t430,
-                -(t333 * t448),
-                t273 * t448,
-                -(t343 * t461),
-                t284 * t461,
-                -(t346 * t479),
-                t295 * t479,
-                -(t323 * t914) - (t525 * t1282) + (t527 * t1283),
-                -(t333 * t925) - (t568 * t1288) + (t570 * t1289),
-                -(t343 * t941) - (t610 * t1294) + (t612 * t1295),
-                -(t346 * t959) - (t654 * t1301) + (t656 * t1302),
-                (t262 * t914) + (t673 * t1282) - (t674 * t1283),
-                (t273 * t925) + (t680 * t1288) - (t681 * t1289),
-                (t284 * t941) + (t687 * t1294) - (t688 * t1295),
-                (t295 * t959) + (t695 * t1301) - (t696 * t1302),
-                (t1311 * t1313) + (t1315 * t1316),
-                (t1319 * t1321) + (t1323 * t1324),
-                (t1327 * t1329) + (t1331 * t1332),
-                (t1335 * t1337) + (t1339 * t1340),
-                (t1316 * t1342) + (t1311 * t1343),
-                (t1324 * t1345) + (t1319 * t1346),
-                (t1332 * t1348) + (t1327 * t1349),
-                (t1340 * t1351) + (t1335 * t1352),
-                t1313 * t1355,
-                t1321 * t1358,
-                t1329 * t1361,
-                t1337 * t1364,
-                t1342 * t1366,
-                t1345 * t1368,
-                t1348 * t1370,
-                t1351 * t1372,
-                t1315 * t1366,
-                t1323 * t1368,
-                t1331 * t1370,
-                t1339 * t1372,
-                t1343 * t1355,
-                t1346 * t1358,
-                t1349 * t1361,
-                t1352 * t1364,
-                0.7853981633974483 * t420_sqrt * t1315,
-                0.7853981633974483 * t305_sqrt * t1323,
-                0.7853981633974483 * t399_sqrt * t1331,
-                0.7853981633974483 * t402_sqrt * t1339,
-                (-0.7853981633974483) * t420_sqrt * t1343,
-                (-0.7853981633974483) * t305_sqrt * t1346,
-                (-0.7853981633974483) * t399_sqrt * t1349,
-                (-0.7853981633974483) * t402_sqrt * t1352,
-                t323 * t1390,
-                t333 * t1392,
-                t343 * t1394,
-                t346 * t1396,
-                -(t262 * t1390),
-                -(t273 * t1392),
-                -(t284 * t1394),
-                -(t295 * t1396),
-                (t676 * t1403) - (t831 * t1035 * t1404),
-                (t683 * t1407) - (t838 * t1052 * t1408),
-                (t690 * t1411) - (t903 * t1069 * t1412),
-                (t698 * t1415) - (t906 * t1087 * t1416),
-                -(t497 * t522) - (t509 * t523) - (t1523 * t525) + (t1526 * t527)
-                    + (t519 * t530),
-                -(t544 * t565) - (t556 * t566) - (t1529 * t568) + (t1531 * t570)
-                    + (t562 * t573),
-                -(t584 * t607) - (t596 * t608) - (t1535 * t610) + (t1538 * t612)
-                    + (t604 * t615),
-                -(t628 * t651) - (t640 * t652) - (t1542 * t654) + (t1545 * t656)
-                    + (t648 * t659),
-                (t497 * t671) + (t502 * t672) + (t1523 * t673) - (t1526 * t674)
-                    + (t519 * t676),
-                (t544 * t678) + (t549 * t679) + (t1529 * t680) - (t1531 * t681)
-                    + (t562 * t683),
-                (t584 * t685) + (t589 * t686) + (t1535 * t687) - (t1538 * t688)
-                    + (t604 * t690),
-                (t628 * t693) + (t633 * t694) + (t1542 * t695) - (t1545 * t696)
-                    + (t648 * t698),
-                -(t522 * t701) - (t523 * t708) - (t525 * t1553) + (t527 * t1554)
-                    + (t530 * t711),
-                -(t565 * t714) - (t566 * t721) - (t568 * t1556) + (t570 * t1557)
-                    + (t573 * t724),
-                (t671 * t701) + (t672 * t705) + (t673 * t1553) - (t674 * t1554)
-                    + (t676 * t711),
-                (t678 * t714) + (t679 * t718) + (t680 * t1556) - (t681 * t1557)
-                    + (t683 * t724),
-                -(t607 * t727) - (t608 * t734) - (t610 * t1563) + (t612 * t1564)
-                    + (t615 * t737),
-                -(t651 * t740) - (t652 * t747) - (t654 * t1566) + (t656 * t1567)
-                    + (t659 * t750),
-                (t685 * t727) + (t686 * t731) + (t687 * t1563) - (t688 * t1564)
-                    + (t690 * t737),
-                (t693 * t740) + (t694 * t744) + (t695 * t1566) - (t696 * t1567)
-                    + (t698 * t750),
-                -(t1571_select * t770) - (t522 * t754) - (t523 * t1573) + (t1572 * t774)
-                    - (t525 * t1574) + (t527 * t1575) + (t530 * t1576),
-                -(t1580_select * t796) - (t565 * t781) - (t566 * t1582) + (t1581 * t800)
-                    - (t568 * t1583) + (t570 * t1584) + (t573 * t1585),
-                -(t607 * t803) - (t608 * t810) - (t610 * t1589) + (t612 * t1590)
-                    + (t615 * t813),
-                -(t651 * t816) - (t652 * t823) - (t654 * t1592) + (t656 * t1593)
-                    + (t659 * t826),
-                -(t759 * t829) - (t753 * t830) + (t671 * t754) + (t672 * t758)
-                    + (t1572 * t832) + (t673 * t1574) - (t674 * t1575) + (t676 * t1576),
-                -(t759 * t836) - (t753 * t837) + (t678 * t781) + (t679 * t785)
-                    + (t1581 * t839) + (t680 * t1583) - (t681 * t1584) + (t683 * t1585),
-                (t685 * t803) + (t686 * t807) + (t687 * t1589) - (t688 * t1590)
-                    + (t690 * t813),
-                (t693 * t816) + (t694 * t820) + (t695 * t1592) - (t696 * t1593)
-                    + (t698 * t826),
-                -(t522 * t841) - (t523 * t848) - (t525 * t1605) + (t527 * t1606)
-                    + (t530 * t851),
-                -(t565 * t854) - (t566 * t861) - (t568 * t1608) + (t570 * t1609)
-                    + (t573 * t864),
-                -(t607 * t867) - (t608 * t1612) + (t1611 * t882) - (t610 * t1613)
-                    + (t612 * t1614) + (t615 * t1615),
-                -(t651 * t885) - (t652 * t1618) + (t1617 * t899) - (t654 * t1619)
-                    + (t656 * t1620) + (t659 * t1621),
-                (t671 * t841) + (t672 * t845) + (t673 * t1605) - (t674 * t1606)
-                    + (t676 * t851),
-                (t678 * t854) + (t679 * t858) + (t680 * t1608) - (t681 * t1609)
-                    + (t683 * t864),
-                (t461 * t902) + (t685 * t867) + (t686 * t871) + (t1611 * t904)
-                    + (t687 * t1613) - (t688 * t1614) + (t690 * t1615),
-                (t479 * t905) + (t693 * t885) + (t694 * t889) + (t1617 * t907)
-                    + (t695 * t1619) - (t696 * t1620) + (t698 * t1621),
-                (t1632 * t1636) - (t770 * t1631_select) - (t525 * t1633) + (t527 * t1634)
-                    + (t530 * t1635),
-                (t1641 * t1645) - (t796 * t1640_select) - (t568 * t1642) + (t570 * t1643)
-                    + (t573 * t1644),
-                (t388 * t753 * t915) + (k73 * t389 * t759 * t914) + (t832 * t1632)
-                    + (t673 * t1633) - (t674 * t1634) + (t676 * t1635),
-                (k73 * t390 * t753 * t925) + (t391 * t759 * t926) + (t839 * t1641)
-                    + (t680 * t1642) - (t681 * t1643) + (t683 * t1644),
-                (t938 * t942) - (t930_select * t940) + (t882 * t935) - (t610 * t1655)
-                    + (t612 * t1656) + (t615 * t939),
-                (t954 * t1660) - (t950_select * t958) - (t654 * t1658) + (t656 * t1659)
-                    + (t659 * t957),
-                (k73 * t968 * t970) + (t904 * t935) + (t687 * t1655) - (t688 * t1656)
-                    + (t690 * t939),
-                (t960 * t973 * t974) + (t907 * t954) + (t695 * t1658) - (t696 * t1659)
-                    + (t698 * t957),
-                -(t522 * t977) - (t523 * t984) - (t525 * t1666) + (t527 * t1667)
-                    + (t530 * t987),
-                -(t565 * t990) - (t566 * t997) - (t568 * t1669) + (t570 * t1670)
-                    + (t573 * t1000),
-                -(t607 * t1003) - (t608 * t1010) - (t610 * t1672) + (t612 * t1673)
-                    + (t615 * t1013),
-                -(t651 * t1016) - (t652 * t1023) - (t654 * t1675) + (t656 * t1676)
-                    + (t659 * t1026),
-                (t671 * t977) + (t672 * t981) + (t673 * t1666) - (t674 * t1667)
-                    + (t676 * t987),
-                (t678 * t990) + (t679 * t994) + (t680 * t1669) - (t681 * t1670)
-                    + (t683 * t1000),
-                (t685 * t1003) + (t686 * t1007) + (t687 * t1672) - (t688 * t1673)
-                    + (t690 * t1013),
-                (t693 * t1016) + (t694 * t1020) + (t695 * t1675) - (t696 * t1676)
-                    + (t698 * t1026),
-                -(t208_select * t770) - (t1032 * t1034) + (t1036 * t1037)
-                    - (t525 * t1688) + (t527 * t1689) + (t530 * t1033),
-                -(t211_select * t796) - (t1049 * t1051) + (t1053 * t1054)
-                    - (t568 * t1693) + (t570 * t1694) + (t573 * t1050),
-                -(t214_select * t940) - (t1066 * t1068) + (t1070 * t1071)
-                    - (t610 * t1698) + (t612 * t1699) + (t615 * t1067),
-                -(t217_select * t958) - (t1084 * t1086) + (t1088 * t1089)
-                    - (t654 * t1703) + (t656 * t1704) + (t659 * t1085),
-                (t673 * t1688) - (t55_slip_fl * t831 * t1036) - (t674 * t1689)
-                    + (t676 * t1033),
-                (t680 * t1693) - (t88_slip_fr * t838 * t1053) - (t681 * t1694)
-                    + (t683 * t1050),
-                (t687 * t1698) - (t120_slip_rl * t903 * t1070) - (t688 * t1699)
-                    + (t690 * t1067),
-                (t695 * t1703) - (t151_slip_rr * t906 * t1088) - (t696 * t1704)
-                    + (t698 * t1085),
-                (t1636 * t1715) - (t770 * t1714_select) - (t525 * t1716) + (t527 * t1717)
-                    + (t530 * t1718),
-                (t1645 * t1723) - (t796 * t1722_select) - (t568 * t1724) + (t570 * t1725)
-                    + (t573 * t1726),
-                (t829 * t1107) - (t830 * t1105) + (t832 * t1715) + (t673 * t1716)
-                    - (t674 * t1717) + (t676 * t1718),
-                (t836 * t1116) - (t837 * t1115) + (t839 * t1723) + (t680 * t1724)
-                    - (t681 * t1725) + (t683 * t1726),
-                -(t522 * t1124) - (t523 * t1131) - (t525 * t1738) + (t527 * t1739)
-                    + (t530 * t1134),
-                -(t565 * t1137) - (t566 * t1144) - (t568 * t1741) + (t570 * t1742)
-                    + (t573 * t1147),
-                -(t607 * t1150) - (t608 * t1157) - (t610 * t1744) + (t612 * t1745)
-                    + (t615 * t1160),
-                -(t651 * t1163) - (t652 * t1170) - (t654 * t1747) + (t656 * t1748)
-                    + (t659 * t1173),
-                (t671 * t1124) + (t672 * t1128) + (t673 * t1738) - (t674 * t1739)
-                    + (t676 * t1134),
-                (t678 * t1137) + (t679 * t1141) + (t680 * t1741) - (t681 * t1742)
-                    + (t683 * t1147),
-                (t685 * t1150) + (t686 * t1154) + (t687 * t1744) - (t688 * t1745)
-                    + (t690 * t1160),
-                (t693 * t1163) + (t694 * t1167) + (t695 * t1747) - (t696 * t1748)
-                    + (t698 * t1173),
-                -t1180 - (t525 * t1758) + (t527 * t1759) + (t530 * t1179),
-                -t1187 - (t568 * t1762) + (t570 * t1763) + (t573 * t1186),
-                -t1194 - (t610 * t1766) + (t612 * t1767) + (t615 * t1193),
-                -t1201 - (t654 * t1770) + (t656 * t1771) + (t659 * t1200),
-                t672 + (t673 * t1758) - (t674 * t1759) + (t676 * t1179),
-                t679 + (t680 * t1762) - (t681 * t1763) + (t683 * t1186),
-                t686 + (t687 * t1766) - (t688 * t1767) + (t690 * t1193),
-                t694 + (t695 * t1770) - (t696 * t1771) + (t698 * t1200),
-                -(t220 * t1180) - (t525 * t1208) + (t527 * t1209) + (t530 * t1210),
-                -(t221 * t1187) - (t568 * t1215) + (t570 * t1216) + (t573 * t1217),
-                -(t222 * t1194) - (t610 * t1222) + (t612 * t1223) + (t615 * t1224),
-                -(t223 * t1201) - (t654 * t1229) + (t656 * t1230) + (t659 * t1231),
-                (t220 * t672) + (t673 * t1208) - (t674 * t1209) + (t676 * t1210),
-                (t221 * t679) + (t680 * t1215) - (t681 * t1216) + (t683 * t1217),
-                (t222 * t686) + (t687 * t1222) - (t688 * t1223) + (t690 * t1224),
-                (t223 * t694) + (t695 * t1229) - (t696 * t1230) + (t698 * t1231),
-                -(t55_slip_fl * t79_total_slip * t1237) - (t525 * t1234) + (t527 * t1235)
-                    + (t530 * t1798),
-                -(t88_slip_fr * t112_total_slip * t1244) - (t568 * t1241)
-                    + (t570 * t1242) + (t573 * t1801),
-                -(t120_slip_rl * t143_total_slip * t1251) - (t610 * t1248)
-                    + (t612 * t1249) + (t615 * t1804),
-                -(t151_slip_rr * t174_total_slip * t1258) - (t654 * t1255)
-                    + (t656 * t1256) + (t659 * t1807),
-                (t261 * t1237) + (t673 * t1234) - (t674 * t1235) + (t676 * t1798),
-                (t272 * t1244) + (t680 * t1241) - (t681 * t1242) + (t683 * t1801),
-                (t283 * t1251) + (t687 * t1248) - (t688 * t1249) + (t690 * t1804),
-                (t294 * t1258) + (t695 * t1255) - (t696 * t1256) + (t698 * t1807),
-                -(t224 * t523) - (t525 * t1262) + (t527 * t1263)
-                    + (t186_cube * t256_sq * t529 * t1264),
-                -(t225 * t566) - (t568 * t1267) + (t570 * t1268)
-                    + (t190_cube * t267_sq * t572 * t1269),
-                -(t226 * t608) - (t610 * t1272) + (t612 * t1273)
-                    + (t194_cube * t278_sq * t614 * t1274),
-                -(t227 * t652) - (t654 * t1277) + (t656 * t1278)
-                    + (t198_cube * t289_sq * t658 * t1279),
-                (t673 * t1262) - (t674 * t1263) - (t322 * t675 * t1264),
-                (t680 * t1267) - (t681 * t1268) - (t332 * t682 * t1269),
-                (t687 * t1272) - (t688 * t1273) - (t342 * t689 * t1274),
-                (t695 * t1277) - (t696 * t1278) - (t345 * t697 * t1279),
-                (t228_select * ((t1035 * t1037) - t770)) - (t1034 * t1402)
-                    + (t530 * t1403),
-                (t229_select * ((t1052 * t1054) - t796)) - (t1051 * t1406)
-                    + (t573 * t1407),
-                (t230_select * ((t1069 * t1071) - t940)) - (t1068 * t1410)
-                    + (t615 * t1411),
-                (t231_select * ((t1087 * t1089) - t958)) - (t1086 * t1414)
-                    + (t659 * t1415),
-                (t1427 * t1636) - (t770 * t1423_select) - (t525 * t1866) + (t527 * t1867)
-                    + (t530 * t1429),
-                (t1439 * t1645) - (t796 * t1435_select) - (t568 * t1869) + (t570 * t1870)
-                    + (t573 * t1441),
-                (t942 * t1454) - (t940 * t1446_select) + (t882 * t1452) - (t610 * t1872)
-                    + (t612 * t1873) + (t615 * t1455),
-                (t1464 * t1660) - (t958 * t1460_select) - (t654 * t1875) + (t656 * t1876)
-                    + (t659 * t1466),
-                (t832 * t1427) - (t200_pow * k248 * t326 * t914) + (t673 * t1866)
-                    - (t674 * t1867) + (t676 * t1429),
-                (t839 * t1439) - (t201_pow * k248 * t340 * t925) + (t680 * t1869)
-                    - (t681 * t1870) + (t683 * t1441),
-                (t904 * t1452) - (t970 * t1471) + (t687 * t1872) - (t688 * t1873)
-                    + (t690 * t1455),
-                (t907 * t1464) - (t959 * t973 * t1471) + (t695 * t1875) - (t696 * t1876)
-                    + (t698 * t1466),
-                (k264 * t323 * t1481) - (t236 * t523) - (t525 * t1886) + (t527 * t1887)
-                    + (t530 * t1480),
-                (k264 * t333 * t1493) - (t241 * t566) - (t568 * t1889) + (t570 * t1890)
-                    + (t573 * t1492),
-                (k264 * t343 * t1505) - (t246 * t608) - (t610 * t1892) + (t612 * t1893)
-                    + (t615 * t1504),
-                (k264 * t346 * t1517) - (t251 * t652) - (t654 * t1895) + (t656 * t1896)
-                    + (t659 * t1516),
-                (k265 * t262 * t1481) + (t234 * t672) + (t673 * t1886) - (t674 * t1887)
-                    + (t676 * t1480),
-                (k265 * t273 * t1493) + (t239 * t679) + (t680 * t1889) - (t681 * t1890)
-                    + (t683 * t1492),
-                (k265 * t284 * t1505) + (t244 * t686) + (t687 * t1892) - (t688 * t1893)
-                    + (t690 * t1504),
-                (k265 * t295 * t1517) + (t249 * t694) + (t695 * t1895) - (t696 * t1896)
-                    + (t698 * t1516),
-            )
+        let t388: f64 = t143_slip_theory_rr * t387_dugoff_saturation;
+        let t389: f64 = t246 * t253_rsqrt;
+        let t390: f64 = t167 * t387_dugoff_saturation;
+        let t391: f64 = vx * t168_sqrt;
+        let t392_rsqrt: f64 = 1.0 / t280_sqrt;
+        let t393_inv: f64 = t292_inv * t292_inv;
+        let t394_pow: f64 = t294_rsqrt * t294_rsqrt * t294_rsqrt;
+        let t395_rsqrt: f64 = 1.0 / t315_sqrt;
+        let t396_inv: f64 = t327_inv * t327_inv;
+        let t397_pow: f64 = t329_rsqrt * t329_rsqrt * t329_rsqrt;
+        let t398_rsqrt: f64 = 1.0 / t348_sqrt;
+        let t399_rsqrt: f64 = 1.0 / t371_sqrt;
+        let t400_rsqrt: f64 = 1.0 / t283_total_slip;
+        let t401_rsqrt: f64 = 1.0 / t318_total_slip;
+        let t402: f64 = r * t39_sin;
+        let t403: f64 = t54_rsqrt * t196_select;
+        let t404: f64 = r * t38_cos;
+        let t405: f64 = t63 + t64 + k12 - t199;
+        let t406: f64 = t282_inv * t400_rsqrt;
+        let t407: f64 = (0.5 * t406) - (0.5 * t281 * t400_rsqrt * (t282_inv * t282_inv));
+        let t408: f64 = t188_inv * t275_sq;
+        let t409: f64 = k111 * t408;
+        let t410: f64 = t71_inv * t274;
+        let t411: f64 = t407 * t410;
+        let t412: f64 = t65_fz_fl * t283_total_slip;
+        let t413: f64 = t412 - (t199 * t283_total_slip);
+        let t414_select: f64 = if t302_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t415: f64 = t303 * t414_select;
+        let t416: f64 = t301 * t415;
+        let t417: f64 = t227 * t415;
+        let t418_inv: f64 = t300_rsqrt * t300_rsqrt;
+        let t419: f64 = t68_sq * t414_select;
+        let t420: f64 = t259_inv * t418_inv;
+        let t421: f64 = k112_sq_mu0 * t419;
+        let t422: f64 = (t300_rsqrt * t300_rsqrt * t300_rsqrt)
+            * ((t228_inv * t417) - (t259_inv * t300_rsqrt * t421));
+        let t423: f64 = t76_sq * t422;
+        let t424: f64 = t259_inv * ((t300_rsqrt * t417) - (t228_inv * t418_inv * t421));
+        let t425: f64 = t59_inv * t424;
+        let t426: f64 = t72_sq * t422;
+        let t427: f64 = t410 * t426;
+        let t428: f64 = (t65_fz_fl * t416) - (mu0 * t419 * t420);
+        let t429: f64 = t65_fz_fl * k114;
+        let t430: f64 = t304_dugoff_saturation * t429;
+        let t431: f64 = t295 * t296;
+        let t432: f64 = t294_rsqrt * t431;
+        let t433: f64 = t394_pow * t431;
+        let t434: f64 = k116 * t433;
+        let t435: f64 = t299 * t393_inv;
+        let t436: f64 = t280_sqrt * t435;
+        let t437: f64 = k120 * t435;
+        let t438: f64 = t75_inv * t437;
+        let t439: f64 = t75_inv * t279;
+        let t440: f64 = t435 * t439;
+        let t441: f64 = t65_fz_fl * t279;
+        let t442: f64 = t285 * t292_inv;
+        let t443: f64 = t298 * t442;
+        let t444: f64 = t75_inv * k122 * t443;
+        let t445: f64 = k67 * ((t75_inv * t75_inv * t75_inv * t75_inv) * t286_pow);
+        let t446: f64 = k66 * (t77_inv * t280_sqrt);
+        let t447: f64 = 0.5 * t392_rsqrt * ((k118 * t435) - (k115_select * t443));
+        let t448: f64 = t73_sq * (t59_inv * t59_inv * t59_inv);
+        let t449: f64 = k65 * t258;
+        let t450: f64 = k127 * t278;
+        let t451: f64 = t70_cornering_stiffness * t71_inv;
+        let t452: f64 = t275_sq * t451;
+        let t453: f64 = t278 * (t65_fz_fl * k65);
+        let t454: f64 = (t174_cube * t293_sq * t434) - (k116 * t297 * t431);
+        let t455: f64 = t294_rsqrt * t307;
+        let t456: f64 = t308 * t394_pow;
+        let t457: f64 = t442 * t455;
+        let t458: f64 = t75_inv * k133 * t457;
+        let t459: f64 = t70_cornering_stiffness * t274;
+        let t460: f64 = t306 * t309;
+        let t461: f64 = t70_cornering_stiffness * t309;
+        let t462: f64 = t274 * t461;
+        let t463: f64 = speed_guard * t187_pow;
+        let t464: f64 = t54_rsqrt * t461;
+        let t465: f64 = t80_rsqrt * t202_select;
+        let t466: f64 = k12 + t89 + t90 - t205;
+        let t467: f64 = t317_inv * t401_rsqrt;
+        let t468: f64 = (0.5 * t467) - (0.5 * t316 * t401_rsqrt * (t317_inv * t317_inv));
+        let t469: f64 = t190_inv * t311_sq;
+        let t470: f64 = k111 * t469;
+        let t471: f64 = t97_inv * t310;
+        let t472: f64 = t468 * t471;
+        let t473: f64 = t91_fz_fr * t318_total_slip;
+        let t474: f64 = t473 - (t205 * t318_total_slip);
+        let t475_select: f64 = if t337_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t476: f64 = t338 * t475_select;
+        let t477: f64 = t336 * t476;
+        let t478: f64 = t231 * t476;
+        let t479_inv: f64 = t335_rsqrt * t335_rsqrt;
+        let t480: f64 = t94_sq * t475_select;
+        let t481: f64 = t479_inv * t480;
+        let t482: f64 = k112_sq_mu0 * t261_inv;
+        let t483: f64 = (t335_rsqrt * t335_rsqrt * t335_rsqrt)
+            * ((t232_inv * t478) - (t335_rsqrt * t480 * t482));
+        let t484: f64 = t102_sq * t483;
+        let t485: f64 = t261_inv
+            * ((t335_rsqrt * t478) - (k112_sq_mu0 * t232_inv * t481));
+        let t486: f64 = t85_inv * t485;
+        let t487: f64 = t98_sq * t483;
+        let t488: f64 = t471 * t487;
+        let t489: f64 = (t91_fz_fr * t477) - (mu0 * t261_inv * t481);
+        let t490: f64 = t91_fz_fr * k114;
+        let t491: f64 = t339_dugoff_saturation * t490;
+        let t492: f64 = t330 * t331;
+        let t493: f64 = t329_rsqrt * t492;
+        let t494: f64 = t397_pow * t492;
+        let t495: f64 = k116 * t494;
+        let t496: f64 = t334 * t396_inv;
+        let t497: f64 = t315_sqrt * t496;
+        let t498: f64 = t101_inv * t314;
+        let t499: f64 = t496 * t498;
+        let t500: f64 = k120 * t496;
+        let t501: f64 = t101_inv * t500;
+        let t502: f64 = t91_fz_fr * t314;
+        let t503: f64 = t320 * t327_inv;
+        let t504: f64 = t333 * t503;
+        let t505: f64 = t101_inv * k122 * t504;
+        let t506: f64 = (t101_inv * t101_inv * t101_inv * t101_inv) * (k67 * t321_pow);
+        let t507: f64 = k66 * (t103_inv * t315_sqrt);
+        let t508: f64 = 0.5 * t395_rsqrt * ((k118 * t496) - (k115_select * t504));
+        let t509: f64 = t99_sq * (t85_inv * t85_inv * t85_inv);
+        let t510: f64 = k65 * t260;
+        let t511: f64 = t96_cornering_stiffness * t97_inv;
+        let t512: f64 = t311_sq * t511;
+        let t513: f64 = t247 * (t91_fz_fr * k65);
+        let t514: f64 = k127 * t247;
+        let t515: f64 = (t177_cube * t328_sq * t495) - (k116 * t332 * t492);
+        let t516: f64 = t329_rsqrt * t342;
+        let t517: f64 = t343 * t397_pow;
+        let t518: f64 = t503 * t516;
+        let t519: f64 = t101_inv * k133 * t518;
+        let t520: f64 = t96_cornering_stiffness * t310;
+        let t521: f64 = t341 * t344;
+        let t522: f64 = t96_cornering_stiffness * t344;
+        let t523: f64 = t310 * t522;
+        let t524: f64 = speed_guard * t189_pow;
+        let t525: f64 = t80_rsqrt * t522;
+        let t526: f64 = r * t106_rsqrt;
+        let t527: f64 = t115 + t116 + k21 - t211;
+        let t528: f64 = (0.5 * t213) - (0.5 * t130 * t180_rsqrt * (t131_inv * t131_inv));
+        let t529: f64 = t13_sq * k111;
+        let t530: f64 = t192_inv * t528;
+        let t531: f64 = t214 - (t132_total_slip * t211);
+        let t532_select: f64 = if t362_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t533: f64 = t363 * t532_select;
+        let t534: f64 = t361 * t533;
+        let t535: f64 = t236 * t533;
+        let t536_inv: f64 = t360_rsqrt * t360_rsqrt;
+        let t537: f64 = t120_sq * t532_select;
+        let t538: f64 = t536_inv * t537;
+        let t539: f64 = k112_sq_mu0 * t264_inv;
+        let t540: f64 = (t360_rsqrt * t360_rsqrt * t360_rsqrt)
+            * ((t237_inv * t535) - (t360_rsqrt * t537 * t539));
+        let t541: f64 = t264_inv
+            * ((t360_rsqrt * t535) - (k112_sq_mu0 * t237_inv * t538));
+        let t542: f64 = speed_guard * t13_sq;
+        let t543: f64 = t124_sq * t192_inv;
+        let t544: f64 = t540 * t543;
+        let t545: f64 = r * t10;
+        let t546: f64 = t248 * t545;
+        let t547: f64 = r * t111_inv;
+        let t548: f64 = (t117_fz_rl * t534) - (mu0 * t264_inv * t538);
+        let t549: f64 = t117_fz_rl * k114;
+        let t550: f64 = t364_dugoff_saturation * t549;
+        let t551: f64 = t356 * t358;
+        let t552: f64 = t234_c_slip_mod * t357;
+        let t553: f64 = t133 * t356;
+        let t554: f64 = t127_inv * t347;
+        let t555: f64 = t133 * t355_inv;
+        let t556: f64 = t552 * t555;
+        let t557: f64 = t127_inv * k122 * t556;
+        let t558: f64 = (t127_inv * t127_inv * t127_inv * t127_inv) * (k67 * t349_pow);
+        let t559: f64 = k66 * (t134_inv * t348_sqrt);
+        let t560: f64 = t354 * t356;
+        let t561: f64 = (t111_inv * t111_inv * t111_inv) * t345;
+        let t562: f64 = t122_cornering_stiffness * t123_inv;
+        let t563: f64 = t13_sq * t562;
+        let t564: f64 = (t117_fz_rl * t125_sq) * (t126_inv * k65);
+        let t565: f64 = k127 * t346;
+        let t566: f64 = t366 * t555;
+        let t567: f64 = t366 * t553;
+        let t568: f64 = t127_inv * k133 * t566;
+        let t569: f64 = t122_cornering_stiffness * t191_pow;
+        let t570: f64 = t10 * k74;
+        let t571: f64 = r * k14_sq_calspan_cs_fz;
+        let t572: f64 = t238 * t367;
+        let t573: f64 = speed_guard * t10;
+        let t574: f64 = t367 * t569;
+        let t575: f64 = r * t137_rsqrt;
+        let t576: f64 = k21 + t146 + t147 - t219;
+        let t577: f64 = (0.5 * t221) - (0.5 * t161 * t184_rsqrt * (t162_inv * t162_inv));
+        let t578: f64 = t194_inv * t577;
+        let t579: f64 = t222 - (t163_total_slip * t219);
+        let t580_select: f64 = if t385_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t581: f64 = t386 * t580_select;
+        let t582: f64 = t384 * t581;
+        let t583: f64 = t243 * t581;
+        let t584_inv: f64 = t383_rsqrt * t383_rsqrt;
+        let t585: f64 = t151_sq * t580_select;
+        let t586: f64 = t584_inv * t585;
+        let t587: f64 = k112_sq_mu0 * t267_inv;
+        let t588: f64 = (t383_rsqrt * t383_rsqrt * t383_rsqrt)
+            * ((t244_inv * t583) - (t383_rsqrt * t585 * t587));
+        let t589: f64 = t267_inv
+            * ((t383_rsqrt * t583) - (k112_sq_mu0 * t244_inv * t586));
+        let t590: f64 = t155_sq * t194_inv;
+        let t591: f64 = t588 * t590;
+        let t592: f64 = t251 * t545;
+        let t593: f64 = r * t142_inv;
+        let t594: f64 = (t148_fz_rr * t582) - (mu0 * t267_inv * t586);
+        let t595: f64 = t148_fz_rr * k114;
+        let t596: f64 = t387_dugoff_saturation * t595;
+        let t597: f64 = t379 * t381;
+        let t598: f64 = t241_c_slip_mod * t380;
+        let t599: f64 = t164 * t379;
+        let t600: f64 = t158_inv * t370;
+        let t601: f64 = t164 * t378_inv;
+        let t602: f64 = t598 * t601;
+        let t603: f64 = t158_inv * k122 * t602;
+        let t604: f64 = (t158_inv * t158_inv * t158_inv * t158_inv) * (k67 * t372_pow);
+        let t605: f64 = k66 * (t165_inv * t371_sqrt);
+        let t606: f64 = t377 * t379;
+        let t607: f64 = (t142_inv * t142_inv * t142_inv) * t368;
+        let t608: f64 = t153_cornering_stiffness * t154_inv;
+        let t609: f64 = t13_sq * t608;
+        let t610: f64 = (t148_fz_rr * t156_sq) * (t157_inv * k65);
+        let t611: f64 = k127 * t369;
+        let t612: f64 = t389 * t601;
+        let t613: f64 = t389 * t599;
+        let t614: f64 = t158_inv * k133 * t612;
+        let t615: f64 = t153_cornering_stiffness * t193_pow;
+        let t616: f64 = t245 * t390;
+        let t617: f64 = t390 * t615;
+        let t618: f64 = t61_fz_raw_fl * t169_rsqrt;
+        let t619: f64 = k148 + (k148 * t618);
+        let t620: f64 = t200 * t452;
+        let t621: f64 = t422 * t620;
+        let t622: f64 = t60_slip_theory_fl * t429;
+        let t623: f64 = t87_fz_raw_fr * t170_rsqrt;
+        let t624: f64 = k148 + (k148 * t623);
+        let t625: f64 = t206 * t512;
+        let t626: f64 = t483 * t625;
+        let t627: f64 = t86_slip_theory_fr * t490;
+        let t628: f64 = t113_fz_raw_rl * t171_rsqrt;
+        let t629: f64 = k149 + (k149 * t628);
+        let t630: f64 = t212 * t563;
+        let t631: f64 = t540 * t630;
+        let t632: f64 = t112_slip_theory_rl * t549;
+        let t633: f64 = t144_fz_raw_rr * t172_rsqrt;
+        let t634: f64 = k149 + (k149 * t633);
+        let t635: f64 = t220 * t609;
+        let t636: f64 = t588 * t635;
+        let t637: f64 = t143_slip_theory_rr * t595;
+        let t638: f64 = t206 * t521;
+        let t639: f64 = t105 * t342;
+        let t640: f64 = t200 * t460;
+        let t641: f64 = t79 * t307;
+        let t642: f64 = t220 * t616;
+        let t643: f64 = t167 * t246;
+        let t644: f64 = t212 * t572;
+        let t645: f64 = t136 * t239;
+        let t646: f64 = k151 + (k151 * t618);
+        let t647: f64 = k151 + (k151 * t623);
+        let t648: f64 = k151 + (k151 * t628);
+        let t649: f64 = k151 + (k151 * t633);
+        let t650: f64 = k170 - (k169 * t618);
+        let t651: f64 = t55 * t196_select;
+        let t652: f64 = t268 * t651;
+        let t653: f64 = t43_vwx_fl * t408;
+        let t654: f64 = t426 * t653;
+        let t655: f64 = t57_slip_fl * t422;
+        let t656: f64 = t225 * t655;
+        let t657: f64 = t407 * t653;
+        let t658: f64 = t57_slip_fl * t406;
+        let t659: f64 = k170 - (k169 * t623);
+        let t660: f64 = t81 * t202_select;
+        let t661: f64 = t269 * t660;
+        let t662: f64 = t48_vwx_fr * t469;
+        let t663: f64 = t487 * t662;
+        let t664: f64 = t83_slip_fr * t483;
+        let t665: f64 = t229 * t664;
+        let t666: f64 = t468 * t662;
+        let t667: f64 = t83_slip_fr * t467;
+        let t668: f64 = (0.5 * k172 * t628) + k173;
+        let t669: f64 = k173 + (0.5 * k172 * t633);
+        let t670: f64 = t269 * t523;
+        let t671: f64 = t339_dugoff_saturation * t342;
+        let t672: f64 = t85_inv * t671;
+        let t673: f64 = t83_slip_fr * t328_sq;
+        let t674: f64 = t268 * t462;
+        let t675: f64 = t304_dugoff_saturation * t307;
+        let t676: f64 = t59_inv * t675;
+        let t677: f64 = t57_slip_fl * t293_sq;
+        let t678: f64 = (0.5 * k185 * t618) + k186;
+        let t679: f64 = k186 + (0.5 * k185 * t623);
+        let t680: f64 = k188 - (k187 * t628);
+        let t681: f64 = t123_inv * t528;
+        let t682: f64 = k188 - (k187 * t633);
+        let t683: f64 = t154_inv * t577;
+        let t684: f64 = r * t13_sq;
+        let t685: f64 = k190 * t684;
+        let t686: f64 = t226 * t454;
+        let t687: f64 = t230 * t515;
+        let t688: f64 = t107 * t208_select;
+        let t689: f64 = t191_pow * t688;
+        let t690: f64 = r * t52_vwx_rl;
+        let t691: f64 = (0.5 * t689 * t690) - (0.5 * t208_select * t526);
+        let t692: f64 = t52_vwx_rl * t684;
+        let t693: f64 = t120_sq * t540;
+        let t694: f64 = t109_slip_rl * t693;
+        let t695: f64 = k14_sq_calspan_cs_fz * t694;
+        let t696: f64 = (t541 * t547) - (0.5 * t544 * t692) - (t691 * t695);
+        let t697: f64 = t109_slip_rl * t213;
+        let t698: f64 = (t530 * t692) + (t691 * t697);
+        let t699: f64 = t138 * t216_select;
+        let t700: f64 = t193_pow * t699;
+        let t701: f64 = r * t53_vwx_rr;
+        let t702: f64 = (0.5 * t216_select * t575) - (0.5 * t700 * t701);
+        let t703: f64 = t53_vwx_rr * t684;
+        let t704: f64 = t151_sq * t588;
+        let t705: f64 = t140_slip_rr * t704;
+        let t706: f64 = k14_sq_calspan_cs_fz * t705;
+        let t707: f64 = (0.5 * t591 * t703) - (t589 * t593) - (t702 * t706);
+        let t708: f64 = t140_slip_rr * t221;
+        let t709: f64 = (t702 * t708) - (t578 * t703);
+        let t710: f64 = t246 * t387_dugoff_saturation;
+        let t711: f64 = t140_slip_rr * t242_sq;
+        let t712: f64 = k83 * t606;
+        let t713: f64 = t239 * t364_dugoff_saturation;
+        let t714: f64 = t109_slip_rl * t235_sq;
+        let t715: f64 = k83 * t560;
+        let t716: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t7 * t618);
+        let t717: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t9 * t623);
+        let t718: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t12 * t628);
+        let t719: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t15 * t633);
+        let t720: f64 = omega_fl * t403;
+        let t721: f64 = t197 * t258;
+        let t722: f64 = (2.0 * omega_fl * t425) + (t656 * t720) + (2.0 * t424 * t721);
+        let t723: f64 = t658 * t686;
+        let t724: f64 = omega_fr * t465;
+        let t725: f64 = t203 * t260;
+        let t726: f64 = (2.0 * omega_fr * t486) + (t665 * t724) + (2.0 * t485 * t725);
+        let t727: f64 = t667 * t687;
+        let t728: f64 = omega_rl * t208_select;
+        let t729: f64 = t106_rsqrt * t728;
+        let t730: f64 = t209 * t262;
+        let t731: f64 = omega_rr * t216_select;
+        let t732: f64 = t137_rsqrt * t731;
+        let t733: f64 = t217 * t265;
+        let t734: f64 = (omega_fr * t310) * (t202_select * t511);
+        let t735: f64 = (omega_fl * t274) * (t196_select * t451);
+        let t736: f64 = t380 * t712;
+        let t737: f64 = t357 * t715;
+        let t738: f64 = handwheel * k108_inv_steering_ratio;
+        let t739: f64 = t272_vwy_fl * t738;
+        let t740: f64 = handwheel * k230;
+        let t741: f64 = t272_vwy_fl * t740;
+        let t742: f64 = t273_vwy_fr * t738;
+        let t743: f64 = t273_vwy_fr * t740;
+        let t744: f64 = handwheel * k231;
+        let t745: f64 = t38_cos * t738;
+        let t746: f64 = t39_sin * t738;
+        let t747: f64 = (0.5 * k236 * t618) + k237;
+        let t748: f64 = k237 + (0.5 * k236 * t623);
+        let t749: f64 = (0.5 * k238 * t628) + k239;
+        let t750: f64 = k239 + (0.5 * k238 * t633);
+        let t751: f64 = t283_total_slip * t454;
+        let t752: f64 = t422 * t452;
+        let t753: f64 = t622 * t752;
+        let t754: f64 = t318_total_slip * t515;
+        let t755: f64 = t483 * t512;
+        let t756: f64 = t627 * t755;
+        let t757: f64 = t563 * t632;
+        let t758: f64 = t609 * t637;
+        let t759: f64 = t521 - ((t105 * t189_pow) * (t487 * (t310 * t310 * t310)));
+        let t760: f64 = t460 - ((t79 * t187_pow) * (t426 * (t274 * t274 * t274)));
+        let t761: f64 = (t34_cube * t155_sq) * (t167 * t193_pow);
+        let t762: f64 = (t34_cube * t124_sq) * (t136 * t191_pow);
+        let t763: f64 = t527 * t540;
+        let t764: f64 = t576 * t588;
+        let t765: f64 = t68_sq * k245;
+        let t766: f64 = t60_slip_theory_fl * t175_cube;
+        let t767: f64 = t94_sq * k245;
+        let t768: f64 = t86_slip_theory_fr * t178_cube;
+        let t769: f64 = t120_sq * k245;
+        let t770: f64 = t112_slip_theory_rl * (t182_cube * t540);
+        let t771: f64 = t151_sq * k245;
+        let t772: f64 = t143_slip_theory_rr * (t186_cube * t588);
+        let t773: f64 = t63 + t64 + k12 - t412;
+        let t774: f64 = k12 + t89 + t90 - t473;
+        let t775: f64 = t115 + t116 + k21 - t214;
+        let t776: f64 = k21 + t146 + t147 - t222;
+        let t777: f64 = t94_sq * t639;
+        let t778: f64 = t68_sq * t641;
+        let t779: f64 = t39_sin * k138;
+        let t780: f64 = t38_cos * k138;
+        let t781: f64 = t38_cos * k137;
+        let t782: f64 = t39_sin * k137;
+        let t783: f64 = t39_sin * k136;
+        let t784: f64 = t195_select * t655;
+        let t785: f64 = t201_select * t664;
+        let t786: f64 = t207_select * t213;
+        let t787: f64 = t215_select * t221;
+        let t788: f64 = t173_rsqrt * t258;
+        let t789: f64 = t463 * t651;
+        let t790: f64 = (t407 * t409) - (t658 * t789);
+        let t791: f64 = t176_rsqrt * t260;
+        let t792: f64 = t524 * t660;
+        let t793: f64 = (t468 * t470) - (t667 * t792);
+        let t794: f64 = t179_rsqrt * t262;
+        let t795: f64 = (t542 * t544) + (k271 * t689 * t694)
+            + (speed_guard * t541 * t794);
+        let t796: f64 = speed_guard * t689;
+        let t797: f64 = (t529 * t530) - (t697 * t796);
+        let t798: f64 = t183_rsqrt * t265;
+        let t799: f64 = (t542 * t591) + (k271 * t700 * t705)
+            + (speed_guard * t589 * t798);
+        let t800: f64 = speed_guard * t700;
+        let t801: f64 = (t529 * t578) - (t708 * t800);
+        let t802: f64 = t44 - t45;
+        let t803: f64 = 2.0 * t42;
+        let t804: f64 = calspan_a1 - calspan_cs_fz;
+        let t805: f64 = (t283_total_slip * t804) + (k64 * t412);
+        let t806: f64 = (mu0 * t416)
+            - (t65_fz_fl
+                * ((k112_sq_mu0 * t414_select * t420) + (k14_sq_calspan_cs_fz * t423)));
+        let t807: f64 = (t318_total_slip * t804) + (k64 * t473);
+        let t808: f64 = (mu0 * t477)
+            - (t91_fz_fr
+                * ((t475_select * t479_inv * t482) + (k14_sq_calspan_cs_fz * t484)));
+        let t809: f64 = (t132_total_slip * t804) + (k64 * t214);
+        let t810: f64 = (mu0 * t534)
+            - (t117_fz_rl * ((t532_select * t536_inv * t539) + (t359 * t540)));
+        let t811: f64 = (t163_total_slip * t804) + (k64 * t222);
+        let t812: f64 = (mu0 * t582)
+            - (t148_fz_rr * ((t580_select * t584_inv * t587) + (t382 * t588)));
+        let t813: f64 = t806 - t621;
+        let t814: f64 = t619 * t813;
+        let t815: f64 = calspan_cs_fz + t805;
+        let t816: f64 = t619 * t815;
+        let t817: f64 = t808 - t626;
+        let t818: f64 = t624 * t817;
+        let t819: f64 = calspan_cs_fz + t807;
+        let t820: f64 = t624 * t819;
+        let t821: f64 = t810 - t631;
+        let t822: f64 = t629 * t821;
+        let t823: f64 = calspan_cs_fz + t809;
+        let t824: f64 = t629 * t823;
+        let t825: f64 = t812 - t636;
+        let t826: f64 = t634 * t825;
+        let t827: f64 = calspan_cs_fz + t811;
+        let t828: f64 = t634 * t827;
+        let t829: f64 = t646 * t813;
+        let t830: f64 = t646 * t815;
+        let t831: f64 = t647 * t817;
+        let t832: f64 = t647 * t819;
+        let t833: f64 = t648 * t821;
+        let t834: f64 = t648 * t823;
+        let t835: f64 = t649 * t825;
+        let t836: f64 = t649 * t827;
+        let t837: f64 = t402 * (t403 - t652);
+        let t838: f64 = (r * ((t38_cos * t427) - (2.0 * t39_sin * t425))) + (t402 * t654)
+            - (t837 * t656) + (t650 * t813);
+        let t839: f64 = -(2.0 * t404 * t411) - (2.0 * t402 * t657) + (t837 * t658);
+        let t840: f64 = (t650 * t815) + (t226 * t839);
+        let t841: f64 = t402 * (t465 - t661);
+        let t842: f64 = (r * ((t38_cos * t488) - (2.0 * t39_sin * t486))) + (t402 * t663)
+            - (t841 * t665) + (t659 * t817);
+        let t843: f64 = -(2.0 * t404 * t472) - (2.0 * t402 * t666) + (t841 * t667);
+        let t844: f64 = (t659 * t819) + (t230 * t843);
+        let t845: f64 = t668 * t821;
+        let t846: f64 = t668 * t823;
+        let t847: f64 = t669 * t825;
+        let t848: f64 = t669 * t827;
+        let t849: f64 = t678 * t813;
+        let t850: f64 = t678 * t815;
+        let t851: f64 = t679 * t817;
+        let t852: f64 = t679 * t819;
+        let t853: f64 = (t680 * t821) - (t540 * t546);
+        let t854: f64 = (t680 * t823) + (2.0 * t233 * t545 * t681);
+        let t855: f64 = (t682 * t825) - (t588 * t592);
+        let t856: f64 = (t682 * t827) + (2.0 * t240 * t545 * t683);
+        let t857: f64 = t404 * ((0.5 * t652) - (0.5 * t403));
+        let t858: f64 = -(0.5 * r * (-(t39_sin * t427) - (2.0 * t38_cos * t425)))
+            - (0.5 * t404 * t654) - (t656 * t857);
+        let t859: f64 = (t404 * t657) - (t402 * t411) + (t658 * t857);
+        let t860: f64 = t404 * ((0.5 * t465) - (0.5 * t661));
+        let t861: f64 = (0.5 * r * (-(t39_sin * t488) - (2.0 * t38_cos * t486)))
+            + (0.5 * t404 * t663) - (t665 * t860);
+        let t862: f64 = (t402 * t472) - (t404 * t666) + (t667 * t860);
+        let t863: f64 = t716 * t813;
+        let t864: f64 = t716 * t815;
+        let t865: f64 = t717 * t817;
+        let t866: f64 = t717 * t819;
+        let t867: f64 = t718 * t821;
+        let t868: f64 = t718 * t823;
+        let t869: f64 = t719 * t825;
+        let t870: f64 = t719 * t827;
+        let t871: f64 = (t541 * ((2.0 * t224) + (2.0 * t730))) + (t695 * t729);
+        let t872: f64 = (t589 * ((2.0 * t223) + (2.0 * t733))) + (t706 * t732);
+        let t873: f64 = (t652 * t739) - ((t403 * t802) * t738);
+        let t874: f64 = -(((t38_cos * (-(t40 * t427) - (2.0 * t5 * t425)))
+            - (t39_sin * ((t5 * t427) - (2.0 * t40 * t425)))) * t738) - (t654 * t739)
+            - (t656 * t873);
+        let t875: f64 = (t657 * t741) - ((t411 * ((2.0 * t41) + t803)) * t738)
+            + (t658 * t873);
+        let t876: f64 = (t661 * t742) - ((t273_vwy_fr * t465) * t738);
+        let t877: f64 = -(((t38_cos * (-(t46 * t488) - (2.0 * t5 * t486)))
+            - (t39_sin * ((t5 * t488) - (2.0 * t46 * t486)))) * t738) - (t663 * t742)
+            - (t665 * t876);
+        let t878: f64 = (t666 * t743) - ((t472 * ((2.0 * t47) + t803)) * t738)
+            + (t667 * t876);
+        let t879: f64 = t747 * t813;
+        let t880: f64 = t747 * t815;
+        let t881: f64 = t748 * t817;
+        let t882: f64 = t748 * t819;
+        let t883: f64 = t749 * t821;
+        let t884: f64 = t749 * t823;
+        let t885: f64 = t750 * t825;
+        let t886: f64 = t750 * t827;
+        let t887: f64 = t499 + t440;
+        let t888: f64 = t497 + t436;
+        let t889: f64 = (speed_guard * ((t408 * t426) + (t424 * t788)))
+            + (t68_sq * t187_pow * k271 * t651 * t655);
+        let t890: f64 = (speed_guard * ((t469 * t487) + (t485 * t791)))
+            + (t94_sq * t189_pow * k271 * t660 * t664);
+        let t891: f64 = (t198 * t806) - (force_guard * t422)
+            + (t169_rsqrt * k277 * t621);
+        let t892: f64 = (t169_rsqrt * k278) + (t198 * t805);
+        let t893: f64 = (t204 * t808) - (force_guard * t483)
+            + (t170_rsqrt * k277 * t626);
+        let t894: f64 = (t170_rsqrt * k278) + (t204 * t807);
+        let t895: f64 = (t210 * t810) - (force_guard * t540)
+            + (t171_rsqrt * k277 * t631);
+        let t896: f64 = (t171_rsqrt * k278) + (t210 * t809);
+        let t897: f64 = (t218 * t812) - (force_guard * t588)
+            + (t172_rsqrt * k277 * t636);
+        let t898: f64 = (t172_rsqrt * k278) + (t218 * t811);
+        let t899: f64 = t284_c_slip_mod * t295;
+        let t900: f64 = t297 * t899;
+        let t901: f64 = t296 * t900;
+        let t902_fx_fl: f64 = if tire_law < 0.5 {
+            -(mu0 * t901)
         } else {
-            let t58_slip_theory_fl: f64 = t53 * t57_inv;
-            let t83: f64 = 1.0 + t58_slip_theory_fl;
-            let t91_slip_theory_fr: f64 = t86 * t90_inv;
-            let t116: f64 = 1.0 + t91_slip_theory_fr;
-            let t123_slip_theory_rl: f64 = t118 * t122_inv;
-            let t147: f64 = 1.0 + t123_slip_theory_rl;
-            let t154_slip_theory_rr: f64 = t149 * t153_inv;
-            let t178: f64 = 1.0 + t154_slip_theory_rr;
-            let t210: f64 = omega_fl * t57_inv;
-            let t213: f64 = omega_fr * t90_inv;
-            let t216: f64 = omega_rl * t122_inv;
-            let t219: f64 = omega_rr * t153_inv;
-            let t258: f64 = k10_sq_force_guard + t252 + (t76_sq * t253);
-            let t259_inv: f64 = 1.0 / (2.0 + (2.0 * t58_slip_theory_fl));
-            let t260_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t258);
-            let t269: f64 = k10_sq_force_guard + t263 + (t109_sq * t264);
-            let t270_inv: f64 = 1.0 / (2.0 + (2.0 * t91_slip_theory_fr));
-            let t271_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t269);
-            let t280: f64 = k10_sq_force_guard + t274 + (t140_sq * t275);
-            let t281_inv: f64 = 1.0 / (2.0 + (2.0 * t123_slip_theory_rl));
-            let t282_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t280);
-            let t291: f64 = k10_sq_force_guard + t285 + (t171_sq * t286);
-            let t292_inv: f64 = 1.0 / (2.0 + (2.0 * t154_slip_theory_rr));
-            let t293_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t291);
-            let t302: f64 = t63_fz_fl * t259_inv;
-            let t309: f64 = t96_fz_fr * t270_inv;
-            let t310: f64 = mu0 * t271_rsqrt;
-            let t311_lambda: f64 = t309 * t310;
-            let t317: f64 = t128_fz_rl * t281_inv;
-            let t321: f64 = t159_fz_rr * t292_inv;
-            let t325: f64 = t57_inv * t63_fz_fl;
-            let t339: f64 = t90_inv * t96_fz_fr;
-            let t410: f64 = t83 * t262;
-            let t411: f64 = t116 * t273;
-            let t431: f64 = mu0 * t260_rsqrt;
-            let t432_lambda: f64 = t302 * t431;
-            let t435: f64 = calspan_cs_fz * t53;
-            let t436: f64 = t325 * t435;
-            let t449: f64 = calspan_cs_fz * t86;
-            let t450: f64 = t339 * t449;
-            let t462: f64 = mu0 * t282_rsqrt;
-            let t463_lambda: f64 = t317 * t462;
-            let t466: f64 = calspan_cs_fz * t123_slip_theory_rl;
-            let t467: f64 = t128_fz_rl * t466;
-            let t469: f64 = t147 * t284;
-            let t480: f64 = mu0 * t293_rsqrt;
-            let t481_lambda: f64 = t321 * t480;
-            let t484: f64 = calspan_cs_fz * t154_slip_theory_rr;
-            let t485: f64 = t159_fz_rr * t484;
-            let t487: f64 = t178 * t295;
-            let t777: f64 = k91 * t753;
-            let t945: f64 = r * t122_inv;
-            let t963: f64 = r * t153_inv;
-            let t1038: f64 = t209 * t348;
-            let t1055: f64 = t212 * t352;
-            let t1072: f64 = t215 * t356;
-            let t1080: f64 = t118 * t592;
-            let t1090: f64 = t218 * t359;
-            let t1098: f64 = t149 * t636;
-            let t1431: f64 = t505 * (t53 * t184_rsqrt);
-            let (
-                t434_dugoff_saturation,
-                t540_select,
-                t713_select,
-                t853_select,
-                t989_select,
-                t1045_select,
-                t1136_select,
-                t1284_select,
-                t1405_select,
-                t1433_select,
-                t1484_select,
-                t1578_select,
-                t1638_select,
-                t1720_select,
-                t1760_select,
-                t1782_select,
-                t1799_select,
-                t1818_select,
-            ) = if t432_lambda < 1.0 {
-                let t351_inv: f64 = t259_inv * t259_inv;
-                let t370: f64 = t55_slip_fl * t366;
-                let t433: f64 = 2.0 - t432_lambda;
-                let t492_pow: f64 = t260_rsqrt * t260_rsqrt * t260_rsqrt;
-                let t531: f64 = t63_fz_fl * t76_sq;
-                let t532: f64 = k65 * t531;
-                let t533: f64 = t504 + (t497 * t532);
-                let t534: f64 = t259_inv * t431;
-                let t535: f64 = t302 * t492_pow;
-                let t536: f64 = k73 * t535;
-                let t537: f64 = t433 * t534;
-                let t538: f64 = t433 * t535;
-                let t539: f64 = k74 * t538;
-                let t712: f64 = t706 + (t532 * t701);
-                let t775: f64 = t260_rsqrt * t351_inv;
-                let t776: f64 = t325 * t775;
-                let t778: f64 = k92 * t433;
-                let t852: f64 = t846 + (t532 * t841);
-                let t916: f64 = t351_inv * t431;
-                let t917: f64 = t325 * t759;
-                let t918: f64 = t433 * t916;
-                let t988: f64 = t982 + (t532 * t977);
-                let t1039: f64 = t63_fz_fl * (-(2.0 * t210) - (2.0 * t1038));
-                let t1040: f64 = t187_cube * t492_pow;
-                let t1041: f64 = t55_slip_fl * k85;
-                let t1042: f64 = t208_select * t1041;
-                let t1043: f64 = t259_inv * t433;
-                let t1044: f64 = t1040 * t1043;
-                let t1114: f64 = t776 * t1105;
-                let t1135: f64 = t1129 + (t532 * t1124);
-                let t1181: f64 = t351_inv * (1.0 / (t258 * t258));
-                let t1182: f64 = t66_sq * t1181;
-                let t1238: f64 = ::vehicle::math::powi(t63_fz_fl, 4) * t1181;
-                let t1430: f64 = t1425 + (t370 * t1423_select);
-                let t1432: f64 = t1431 * (k248 * t775);
-                let t1482: f64 = t1473 + k257 + (t531 * t1474);
-                let t1483: f64 = t180_rsqrt * t260_rsqrt;
-                let t1577: f64 = t760 + t763 + t764 + (t532 * t754)
-                    + (t370 * t1571_select);
-                let t1637: f64 = t908 + t909 + (t370 * t1631_select);
-                let t1719: f64 = t1108 + t1109 + (t370 * t1714_select);
-                (
-                    t432_lambda * t433,
-                    (t497 * t537) + (t533 * t539)
-                        + (t432_lambda * ((t533 * t536) - (t497 * t534))),
-                    (t537 * t701) + (t539 * t712)
-                        + (t432_lambda * ((t536 * t712) - (t534 * t701))),
-                    (t537 * t841) + (t539 * t852)
-                        + (t432_lambda * ((t536 * t852) - (t534 * t841))),
-                    (t537 * t977) + (t539 * t988)
-                        + (t432_lambda * ((t536 * t988) - (t534 * t977))),
-                    -(t918 * t1039) - (t1042 * t1044)
-                        + (t432_lambda * ((t916 * t1039) + (t259_inv * t1040 * t1042))),
-                    (t537 * t1124) + (t539 * t1135)
-                        + (t432_lambda * ((t536 * t1135) - (t534 * t1124))),
-                    (t260_rsqrt * t302 * t433)
-                        - (mu0 * t66_sq * t351_inv * (t260_rsqrt * t260_rsqrt)),
-                    (k244 * t1238 * t1404) - (t228_select * t1041 * t1044),
-                    (t433 * t1432) + (t539 * t1430)
-                        + (t432_lambda * ((t536 * t1430) - t1432)),
-                    (k265 * t1043 * t1483) + (t539 * t1482)
-                        + (t432_lambda * ((k264 * t259_inv * t1483) + (t536 * t1482))),
-                    (t537 * t754) + (t753 * t776 * t778) + (t539 * t1577)
-                        + (t432_lambda
-                            * ((t776 * t777) - (t534 * t754) + (t536 * t1577))),
-                    (t917 * t918) + (t539 * t1637)
-                        + (t432_lambda * ((t536 * t1637) - (t916 * t917))),
-                    (t778 * t1114) + (t539 * t1719)
-                        + (t432_lambda * ((k91 * t1114) + (t536 * t1719))),
-                    t1176 * (t539 + (k96 * t1182)),
-                    t1204 * ((k216_sq_mu0 * t1182) - (mu0 * t538)),
-                    t503 * ((k224 * t1238) - (k223 * t1044)),
-                    t76_sq * ((k233 * t1238) - (k232 * t1044)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t438: f64 = t83 * t434_dugoff_saturation;
-            let t541: f64 = t57_inv * t434_dugoff_saturation;
-            let t542: f64 = t435 * t541;
-            let t677: f64 = t261 * t438;
-            let t779: f64 = t325 * t434_dugoff_saturation;
-            let t780: f64 = calspan_cs_fz * t779;
-            let t833: f64 = t388 * t438;
-            let t834: f64 = t389 * t438;
-            let t835: f64 = t262 * t541;
-            let t1099: f64 = t262 * t434_dugoff_saturation;
-            let t1443: f64 = t552 * (t86 * t188_rsqrt);
-            let (
-                t313_dugoff_saturation,
-                t581_select,
-                t726_select,
-                t866_select,
-                t1002_select,
-                t1062_select,
-                t1149_select,
-                t1290_select,
-                t1409_select,
-                t1445_select,
-                t1496_select,
-                t1587_select,
-                t1647_select,
-                t1728_select,
-                t1764_select,
-                t1784_select,
-                t1802_select,
-                t1820_select,
-            ) = if t311_lambda < 1.0 {
-                let t312: f64 = 2.0 - t311_lambda;
-                let t335_pow: f64 = t271_rsqrt * t271_rsqrt * t271_rsqrt;
-                let t336: f64 = t309 * t335_pow;
-                let t337: f64 = k73 * t336;
-                let t355_inv: f64 = t270_inv * t270_inv;
-                let t379: f64 = t88_slip_fr * t375;
-                let t380: f64 = t271_rsqrt * t355_inv;
-                let t381: f64 = t339 * t380;
-                let t382: f64 = k92 * t312;
-                let t574: f64 = t96_fz_fr * t109_sq;
-                let t575: f64 = k65 * t574;
-                let t576: f64 = t551 + (t544 * t575);
-                let t577: f64 = t270_inv * t310;
-                let t578: f64 = t312 * t577;
-                let t579: f64 = t312 * t336;
-                let t580: f64 = k74 * t579;
-                let t725: f64 = t719 + (t575 * t714);
-                let t865: f64 = t859 + (t575 * t854);
-                let t927: f64 = t310 * t355_inv;
-                let t928: f64 = t339 * t759;
-                let t929: f64 = t312 * t927;
-                let t1001: f64 = t995 + (t575 * t990);
-                let t1056: f64 = t96_fz_fr * (-(2.0 * t213) - (2.0 * t1055));
-                let t1057: f64 = t191_cube * t335_pow;
-                let t1058: f64 = t88_slip_fr * k85;
-                let t1059: f64 = t211_select * t1058;
-                let t1060: f64 = t270_inv * t312;
-                let t1061: f64 = t1057 * t1060;
-                let t1123: f64 = t381 * t1115;
-                let t1148: f64 = t1142 + (t575 * t1137);
-                let t1188: f64 = t355_inv * (1.0 / (t269 * t269));
-                let t1189: f64 = t99_sq * t1188;
-                let t1245: f64 = ::vehicle::math::powi(t96_fz_fr, 4) * t1188;
-                let t1442: f64 = t1437 + (t379 * t1435_select);
-                let t1444: f64 = t1443 * (k248 * t380);
-                let t1494: f64 = k257 + t1485 + (t574 * t1486);
-                let t1495: f64 = t181_rsqrt * t271_rsqrt;
-                let t1586: f64 = t786 + t789 + t790 + (t575 * t781)
-                    + (t379 * t1580_select);
-                let t1646: f64 = t919 + t920 + (t379 * t1640_select);
-                let t1727: f64 = t1117 + t1118 + (t379 * t1722_select);
-                (
-                    t311_lambda * t312,
-                    (t544 * t578) + (t576 * t580)
-                        + (t311_lambda * ((t337 * t576) - (t544 * t577))),
-                    (t578 * t714) + (t580 * t725)
-                        + (t311_lambda * ((t337 * t725) - (t577 * t714))),
-                    (t578 * t854) + (t580 * t865)
-                        + (t311_lambda * ((t337 * t865) - (t577 * t854))),
-                    (t578 * t990) + (t580 * t1001)
-                        + (t311_lambda * ((t337 * t1001) - (t577 * t990))),
-                    -(t929 * t1056) - (t1059 * t1061)
-                        + (t311_lambda * ((t927 * t1056) + (t270_inv * t1057 * t1059))),
-                    (t578 * t1137) + (t580 * t1148)
-                        + (t311_lambda * ((t337 * t1148) - (t577 * t1137))),
-                    (t271_rsqrt * t309 * t312)
-                        - (mu0 * t99_sq * t355_inv * (t271_rsqrt * t271_rsqrt)),
-                    (k244 * t1245 * t1408) - (t229_select * t1058 * t1061),
-                    (t312 * t1444) + (t580 * t1442)
-                        + (t311_lambda * ((t337 * t1442) - t1444)),
-                    (k265 * t1060 * t1495) + (t580 * t1494)
-                        + (t311_lambda * ((k264 * t270_inv * t1495) + (t337 * t1494))),
-                    (t578 * t781) + (t381 * t382 * t753) + (t580 * t1586)
-                        + (t311_lambda
-                            * ((t381 * t777) - (t577 * t781) + (t337 * t1586))),
-                    (t580 * t1646) - (t928 * t929)
-                        + (t311_lambda * ((t927 * t928) + (t337 * t1646))),
-                    (t382 * t1123) + (t580 * t1727)
-                        + (t311_lambda * ((k91 * t1123) + (t337 * t1727))),
-                    t1183 * (t580 + (k96 * t1189)),
-                    t1211 * ((k216_sq_mu0 * t1189) - (mu0 * t579)),
-                    t550 * ((k224 * t1245) - (k223 * t1061)),
-                    t109_sq * ((k233 * t1245) - (k232 * t1061)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t338: f64 = t90_inv * t313_dugoff_saturation;
-            let t341: f64 = t116 * t313_dugoff_saturation;
-            let t392: f64 = t341 * t390;
-            let t393: f64 = t341 * t391;
-            let t582: f64 = t338 * t449;
-            let t684: f64 = t272 * t341;
-            let t801: f64 = t313_dugoff_saturation * t339;
-            let t802: f64 = calspan_cs_fz * t801;
-            let t840: f64 = t273 * t338;
-            let t1100: f64 = t273 * t313_dugoff_saturation;
-            let t1457: f64 = t192_rsqrt * t1080;
-            let (
-                t465_dugoff_saturation,
-                t625_select,
-                t739_select,
-                t815_select,
-                t884_select,
-                t948_select,
-                t1015_select,
-                t1079_select,
-                t1162_select,
-                t1297_select,
-                t1413_select,
-                t1459_select,
-                t1508_select,
-                t1768_select,
-                t1786_select,
-                t1805_select,
-                t1822_select,
-            ) = if t463_lambda < 1.0 {
-                let t358_inv: f64 = t281_inv * t281_inv;
-                let t405_pow: f64 = t282_rsqrt * t282_rsqrt * t282_rsqrt;
-                let t464: f64 = 2.0 - t463_lambda;
-                let t616: f64 = t128_fz_rl * t140_sq;
-                let t617: f64 = k65 * t616;
-                let t618: f64 = t591 + (t584 * t617);
-                let t619: f64 = t281_inv * t462;
-                let t620: f64 = t317 * t405_pow;
-                let t621: f64 = k73 * t620;
-                let t622: f64 = t464 * t619;
-                let t623: f64 = t464 * t620;
-                let t624: f64 = k74 * t623;
-                let t738: f64 = t732 + (t617 * t727);
-                let t814: f64 = t808 + (t617 * t803);
-                let t883: f64 = t874 + t875 + (t617 * t867);
-                let t943: f64 = k65 * (t120_slip_rl * t131_sq);
-                let t944: f64 = t933 + (t930_select * t943);
-                let t946: f64 = t462 * (t128_fz_rl * t358_inv);
-                let t947: f64 = t464 * t946;
-                let t1014: f64 = t1008 + (t617 * t1003);
-                let t1073: f64 = -(2.0 * t216) - (2.0 * t1072);
-                let t1074: f64 = t195_cube * t405_pow;
-                let t1075: f64 = t120_slip_rl * k85;
-                let t1076: f64 = t214_select * t1075;
-                let t1077: f64 = t281_inv * t464;
-                let t1078: f64 = t1074 * t1077;
-                let t1161: f64 = t1155 + (t617 * t1150);
-                let t1195: f64 = t358_inv * (1.0 / (t280 * t280));
-                let t1196: f64 = t131_sq * t1195;
-                let t1252: f64 = ::vehicle::math::powi(t128_fz_rl, 4) * t1195;
-                let t1296: f64 = t282_rsqrt * t464;
-                let t1456: f64 = t1449 + (t943 * t1446_select);
-                let t1458: f64 = t1457 * (k248 * t358_inv);
-                let t1506: f64 = k257 + t1497 + (t616 * t1498);
-                let t1507: f64 = t182_rsqrt * t282_rsqrt;
-                (
-                    t463_lambda * t464,
-                    (t584 * t622) + (t618 * t624)
-                        + (t463_lambda * ((t618 * t621) - (t584 * t619))),
-                    (t622 * t727) + (t624 * t738)
-                        + (t463_lambda * ((t621 * t738) - (t619 * t727))),
-                    (t622 * t803) + (t624 * t814)
-                        + (t463_lambda * ((t621 * t814) - (t619 * t803))),
-                    (t622 * t867) + (t624 * t883)
-                        + (t463_lambda * ((t621 * t883) - (t619 * t867))),
-                    (t945 * t947) + (t624 * t944)
-                        + (t463_lambda * ((t621 * t944) - (t945 * t946))),
-                    (t622 * t1003) + (t624 * t1014)
-                        + (t463_lambda * ((t621 * t1014) - (t619 * t1003))),
-                    -(t947 * t1073) - (t1076 * t1078)
-                        + (t463_lambda * ((t946 * t1073) + (t281_inv * t1074 * t1076))),
-                    (t622 * t1150) + (t624 * t1161)
-                        + (t463_lambda * ((t621 * t1161) - (t619 * t1150))),
-                    (t317 * t1296)
-                        - (mu0 * t131_sq * t358_inv * (t282_rsqrt * t282_rsqrt)),
-                    (k244 * t1252 * t1412) - (t230_select * t1075 * t1078),
-                    (t1296 * t1458) + (t624 * t1456)
-                        + (t463_lambda * ((t621 * t1456) - (t282_rsqrt * t1458))),
-                    (k265 * t1077 * t1507) + (t624 * t1506)
-                        + (t463_lambda * ((k264 * t281_inv * t1507) + (t621 * t1506))),
-                    t1190 * (t624 + (k96 * t1196)),
-                    t1218 * ((k216_sq_mu0 * t1196) - (mu0 * t623)),
-                    t590 * ((k224 * t1252) - (k223 * t1078)),
-                    t140_sq * ((k233 * t1252) - (k232 * t1078)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t626: f64 = t465_dugoff_saturation * t466;
-            let t691: f64 = t147 * t465_dugoff_saturation;
-            let t692: f64 = t283 * t691;
-            let t949: f64 = t128_fz_rl * t465_dugoff_saturation;
-            let t971: f64 = t691 * t969;
-            let t972: f64 = t284 * t465_dugoff_saturation;
-            let t1468: f64 = t196_rsqrt * t1098;
-            let (
-                t483_dugoff_saturation,
-                t669_select,
-                t752_select,
-                t828_select,
-                t901_select,
-                t966_select,
-                t1028_select,
-                t1097_select,
-                t1175_select,
-                t1304_select,
-                t1417_select,
-                t1470_select,
-                t1520_select,
-                t1772_select,
-                t1788_select,
-                t1808_select,
-                t1824_select,
-            ) = if t481_lambda < 1.0 {
-                let t361_inv: f64 = t292_inv * t292_inv;
-                let t407_pow: f64 = t293_rsqrt * t293_rsqrt * t293_rsqrt;
-                let t482: f64 = 2.0 - t481_lambda;
-                let t660: f64 = t159_fz_rr * t171_sq;
-                let t661: f64 = k65 * t660;
-                let t662: f64 = t635 + (t628 * t661);
-                let t663: f64 = t292_inv * t480;
-                let t664: f64 = t321 * t407_pow;
-                let t665: f64 = k73 * t664;
-                let t666: f64 = t482 * t663;
-                let t667: f64 = t482 * t664;
-                let t668: f64 = k74 * t667;
-                let t751: f64 = t745 + (t661 * t740);
-                let t827: f64 = t821 + (t661 * t816);
-                let t900: f64 = t891 + t892 + (t661 * t885);
-                let t961: f64 = k65 * (t151_slip_rr * t162_sq);
-                let t962: f64 = t952 + (t950_select * t961);
-                let t964: f64 = t480 * (t159_fz_rr * t361_inv);
-                let t965: f64 = t482 * t964;
-                let t1027: f64 = t1021 + (t661 * t1016);
-                let t1091: f64 = -(2.0 * t219) - (2.0 * t1090);
-                let t1092: f64 = t199_cube * t407_pow;
-                let t1093: f64 = t151_slip_rr * k85;
-                let t1094: f64 = t217_select * t1093;
-                let t1095: f64 = t292_inv * t482;
-                let t1096: f64 = t1092 * t1095;
-                let t1174: f64 = t1168 + (t661 * t1163);
-                let t1202: f64 = t361_inv * (1.0 / (t291 * t291));
-                let t1203: f64 = t162_sq * t1202;
-                let t1259: f64 = ::vehicle::math::powi(t159_fz_rr, 4) * t1202;
-                let t1303: f64 = t293_rsqrt * t482;
-                let t1467: f64 = t1462 + (t961 * t1460_select);
-                let t1469: f64 = t1468 * (k248 * t361_inv);
-                let t1518: f64 = k257 + t1509 + (t660 * t1510);
-                let t1519: f64 = t183_rsqrt * t293_rsqrt;
-                (
-                    t481_lambda * t482,
-                    (t628 * t666) + (t662 * t668)
-                        + (t481_lambda * ((t662 * t665) - (t628 * t663))),
-                    (t666 * t740) + (t668 * t751)
-                        + (t481_lambda * ((t665 * t751) - (t663 * t740))),
-                    (t666 * t816) + (t668 * t827)
-                        + (t481_lambda * ((t665 * t827) - (t663 * t816))),
-                    (t666 * t885) + (t668 * t900)
-                        + (t481_lambda * ((t665 * t900) - (t663 * t885))),
-                    (t668 * t962) - (t963 * t965)
-                        + (t481_lambda * ((t963 * t964) + (t665 * t962))),
-                    (t666 * t1016) + (t668 * t1027)
-                        + (t481_lambda * ((t665 * t1027) - (t663 * t1016))),
-                    -(t965 * t1091) - (t1094 * t1096)
-                        + (t481_lambda * ((t964 * t1091) + (t292_inv * t1092 * t1094))),
-                    (t666 * t1163) + (t668 * t1174)
-                        + (t481_lambda * ((t665 * t1174) - (t663 * t1163))),
-                    (t321 * t1303)
-                        - (mu0 * t162_sq * t361_inv * (t293_rsqrt * t293_rsqrt)),
-                    (k244 * t1259 * t1416) - (t231_select * t1093 * t1096),
-                    (t1303 * t1469) + (t668 * t1467)
-                        + (t481_lambda * ((t665 * t1467) - (t293_rsqrt * t1469))),
-                    (k265 * t1095 * t1519) + (t668 * t1518)
-                        + (t481_lambda * ((k264 * t292_inv * t1519) + (t665 * t1518))),
-                    t1197 * (t668 + (k96 * t1203)),
-                    t1225 * ((k216_sq_mu0 * t1203) - (mu0 * t667)),
-                    t634 * ((k224 * t1259) - (k223 * t1096)),
-                    t171_sq * ((k233 * t1259) - (k232 * t1096)),
-                )
-            } else {
-                (
-                    1.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                    0.0,
-                )
-            };
-            let t670: f64 = t483_dugoff_saturation * t484;
-            let t699: f64 = t178 * t483_dugoff_saturation;
-            let t700: f64 = t294 * t699;
-            let t967: f64 = t159_fz_rr * t483_dugoff_saturation;
-            let t975: f64 = t699 * t973;
-            let t976: f64 = t295 * t483_dugoff_saturation;
-            let t1472: f64 = speed_guard * t10;
-            let t1595: f64 = t835 - t834;
-            let t1597: f64 = t840 - t393;
-            (
-                -(t434_dugoff_saturation * t436),
-                t262 * t438,
-                -(t313_dugoff_saturation * t450),
-                t273 * t341,
-                -(t465_dugoff_saturation * t467),
-                t465_dugoff_saturation * t469,
-                -(t483_dugoff_saturation * t485),
-                t483_dugoff_saturation * t487,
-                -(t436 * t1284_select),
-                -(t450 * t1290_select),
-                -(t467 * t1297_select),
-                -(t485 * t1304_select),
-                t410 * t1284_select,
-                t411 * t1290_select,
-                t469 * t1297_select,
-                t487 * t1304_select,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                t410 * t1405_select,
-                t411 * t1409_select,
-                t469 * t1413_select,
-                t487 * t1417_select,
-                -(t497 * t542) - (t436 * t540_select),
-                -(t544 * t582) - (t450 * t581_select),
-                -(t584 * t626) - (t467 * t625_select),
-                -(t628 * t670) - (t485 * t669_select),
-                (t502 * t677) + (t410 * t540_select),
-                (t549 * t684) + (t411 * t581_select),
-                (t589 * t692) + (t469 * t625_select),
-                (t633 * t700) + (t487 * t669_select),
-                -(t542 * t701) - (t436 * t713_select),
-                -(t582 * t714) - (t450 * t726_select),
-                (t677 * t705) + (t410 * t713_select),
-                (t684 * t718) + (t411 * t726_select),
-                -(t626 * t727) - (t467 * t739_select),
-                -(t670 * t740) - (t485 * t752_select),
-                (t692 * t731) + (t469 * t739_select),
-                (t700 * t744) + (t487 * t752_select),
-                -(t753 * t780) - (t542 * t754) - (t436 * t1578_select),
-                -(t753 * t802) - (t582 * t781) - (t450 * t1587_select),
-                -(t626 * t803) - (t467 * t815_select),
-                -(t670 * t816) - (t485 * t828_select),
-                (t753 * t1595) - (t759 * t833) + (t677 * t758) + (t410 * t1578_select),
-                (t753 * t1597) - (t392 * t759) + (t684 * t785) + (t411 * t1587_select),
-                (t692 * t807) + (t469 * t815_select),
-                (t700 * t820) + (t487 * t828_select),
-                -(t542 * t841) - (t436 * t853_select),
-                -(t582 * t854) - (t450 * t866_select),
-                -(t626 * t867) - (t467 * t884_select),
-                -(t670 * t885) - (t485 * t901_select),
-                (t677 * t845) + (t410 * t853_select),
-                (t684 * t858) + (t411 * t866_select),
-                (t691 * t902) + (t692 * t871) + (t469 * t884_select),
-                (t699 * t905) + (t700 * t889) + (t487 * t901_select),
-                (k168 * t759 * t779) - (t436 * t1638_select),
-                (k169 * t759 * t801) - (t450 * t1647_select),
-                (t759 * ((0.5 * t834) - (0.5 * t835))) - (0.5 * t753 * t833)
-                    + (t410 * t1638_select),
-                (0.5 * t392 * t753) + (t759 * ((0.5 * t840) - (0.5 * t393)))
-                    + (t411 * t1647_select),
-                (k168 * t945 * t949) - (t467 * t948_select),
-                (k169 * t963 * t967) - (t485 * t966_select),
-                (0.5 * t968 * t971) - (0.5 * t945 * t972) + (t469 * t948_select),
-                (0.5 * t963 * t976) - (0.5 * t974 * t975) + (t487 * t966_select),
-                -(t542 * t977) - (t436 * t989_select),
-                -(t582 * t990) - (t450 * t1002_select),
-                -(t626 * t1003) - (t467 * t1015_select),
-                -(t670 * t1016) - (t485 * t1028_select),
-                (t677 * t981) + (t410 * t989_select),
-                (t684 * t994) + (t411 * t1002_select),
-                (t692 * t1007) + (t469 * t1015_select),
-                (t700 * t1020) + (t487 * t1028_select),
-                (omega_fl * t780) + (t209 * t434_dugoff_saturation * t435 * t505)
-                    - (t436 * t1045_select),
-                (omega_fr * t802) + (t212 * t313_dugoff_saturation * t449 * t552)
-                    - (t450 * t1062_select),
-                (t465_dugoff_saturation
-                    * ((t129_c_slip * t216) + (calspan_cs_fz * t215 * t1080)))
-                    - (t467 * t1079_select),
-                (t483_dugoff_saturation
-                    * ((t160_c_slip * t219) + (calspan_cs_fz * t218 * t1098)))
-                    - (t485 * t1097_select),
-                ((-t210 - t1038) * t1099) + (t410 * t1045_select),
-                ((-t213 - t1055) * t1100) + (t411 * t1062_select),
-                (t972 * (-t216 - t1072)) + (t469 * t1079_select),
-                (t976 * (-t219 - t1090)) + (t487 * t1097_select),
-                -(t780 * t1105) - (t436 * t1720_select),
-                -(t802 * t1115) - (t450 * t1728_select),
-                (t833 * t1107) + (t1105 * t1595) + (t410 * t1720_select),
-                (t392 * t1116) + (t1115 * t1597) + (t411 * t1728_select),
-                -(t542 * t1124) - (t436 * t1136_select),
-                -(t582 * t1137) - (t450 * t1149_select),
-                -(t626 * t1150) - (t467 * t1162_select),
-                -(t670 * t1163) - (t485 * t1175_select),
-                (t677 * t1128) + (t410 * t1136_select),
-                (t684 * t1141) + (t411 * t1149_select),
-                (t692 * t1154) + (t469 * t1162_select),
-                (t700 * t1167) + (t487 * t1175_select),
-                -(t436 * t1760_select),
-                -(t450 * t1764_select),
-                -(t467 * t1768_select),
-                -(t485 * t1772_select),
-                t677 + (t410 * t1760_select),
-                t684 + (t411 * t1764_select),
-                t692 + (t469 * t1768_select),
-                t700 + (t487 * t1772_select),
-                -(t436 * t1782_select),
-                -(t450 * t1784_select),
-                -(t467 * t1786_select),
-                -(t485 * t1788_select),
-                (t220 * t677) + (t410 * t1782_select),
-                (t221 * t684) + (t411 * t1784_select),
-                (t222 * t692) + (t469 * t1786_select),
-                (t223 * t700) + (t487 * t1788_select),
-                -(t436 * t1799_select),
-                -(t450 * t1802_select),
-                -(t467 * t1805_select),
-                -(t485 * t1808_select),
-                (t66_sq * k225 * t677) + (t410 * t1799_select),
-                (t99_sq * k225 * t684) + (t411 * t1802_select),
-                (t131_sq * k225 * t692) + (t469 * t1805_select),
-                (t162_sq * k225 * t700) + (t487 * t1808_select),
-                -(t53 * t779) - (t436 * t1818_select),
-                -(t86 * t801) - (t450 * t1820_select),
-                -(t123_slip_theory_rl * t949) - (t467 * t1822_select),
-                -(t154_slip_theory_rr * t967) - (t485 * t1824_select),
-                t410 * t1818_select,
-                t411 * t1820_select,
-                t469 * t1822_select,
-                t487 * t1824_select,
-                -(t436 * t1405_select),
-                -(t450 * t1409_select),
-                -(t467 * t1413_select),
-                -(t485 * t1417_select),
-                (k249 * t434_dugoff_saturation * t1431) - (t436 * t1433_select),
-                (k249 * t313_dugoff_saturation * t1443) - (t450 * t1445_select),
-                (k249 * t465_dugoff_saturation * t1457) - (t467 * t1459_select),
-                (k249 * t483_dugoff_saturation * t1468) - (t485 * t1470_select),
-                (t184_rsqrt * k250 * t348 * t1099) - (t326 * t438 * t1422)
-                    + (t410 * t1433_select),
-                (t188_rsqrt * k250 * t352 * t1100) - (t340 * t341 * t1434)
-                    + (t411 * t1445_select),
-                (t192_rsqrt * k250 * t356 * t972) - (t971 * t1472)
-                    + (t469 * t1459_select),
-                (t196_rsqrt * k250 * t359 * t976) - (t975 * t1472)
-                    + (t487 * t1470_select),
-                (t53 * t235 * t541) - (t436 * t1484_select),
-                (t86 * t240 * t338) - (t450 * t1496_select),
-                (t123_slip_theory_rl * t245 * t465_dugoff_saturation)
-                    - (t467 * t1508_select),
-                (t154_slip_theory_rr * t250 * t483_dugoff_saturation)
-                    - (t485 * t1520_select),
-                (t234 * t677) + (t410 * t1484_select),
-                (t239 * t684) + (t411 * t1496_select),
-                (t244 * t692) + (t469 * t1508_select),
-                (t249 * t700) + (t487 * t1520_select),
-            )
+            -(t66_c_slip * t305)
         };
-        let t1549: f64 = t1527_select + t1532_select;
-        let t1550: f64 = t1547_select + t1548_select;
-        let t1561: f64 = t1555_select + t1558_select;
-        let t1562: f64 = t1559_select + t1560_select;
-        let t1599: f64 = t1579_select + t1588_select;
-        let t1600: f64 = t1596_select + t1598_select;
-        let t1601: f64 = t1591_select + t1594_select + (t37_cos * t1599)
-            - (t38_sin * t1600);
-        let t1604: f64 = t1602_select + t1603_select + (t38_sin * t1599)
-            + (t37_cos * t1600);
-        let t1625: f64 = t1607_select + t1610_select;
-        let t1626: f64 = t1623_select + t1624_select;
-        let t1627: f64 = t1616_select + t1622_select + (t37_cos * t1625)
-            - (t38_sin * t1626);
-        let t1630: f64 = t1628_select + t1629_select + (t38_sin * t1625)
-            + (t37_cos * t1626);
-        let t1651: f64 = t1639_select + t1648_select;
-        let t1652: f64 = t1649_select + t1650_select;
-        let t1653: f64 = (t37_cos * t1651) - (t38_sin * t1652);
-        let t1654: f64 = (t38_sin * t1651) + (t37_cos * t1652);
-        let t1662: f64 = t1657_select + t1661_select;
-        let t1665: f64 = t1663_select + t1664_select;
-        let t1680: f64 = t1668_select + t1671_select;
-        let t1681: f64 = t1678_select + t1679_select;
-        let t1682: f64 = t1674_select + t1677_select + (t37_cos * t1680)
-            - (t38_sin * t1681);
-        let t1685: f64 = t1683_select + t1684_select + (t38_sin * t1680)
-            + (t37_cos * t1681);
-        let t1708: f64 = t1690_select + t1695_select;
-        let t1709: f64 = t1706_select + t1707_select;
-        let t1710: f64 = t1700_select + t1705_select + (t37_cos * t1708)
-            - (t38_sin * t1709);
-        let t1713: f64 = t1711_select + t1712_select + (t38_sin * t1708)
-            + (t37_cos * t1709);
-        let t1732: f64 = t1721_select + t1729_select;
-        let t1733: f64 = t1730_select + t1731_select;
-        let t1734: f64 = t437_fx_fl + t451_fx_fr;
-        let t1735: f64 = t439_fy_fl + t452_fy_fr;
-        let t1736: f64 = (t1102 * t1734) + (t37_cos * t1732) + (t1103 * t1735)
-            - (t38_sin * t1733);
-        let t1737: f64 = (t38_sin * t1732) - (t1103 * t1734) + (t1102 * t1735)
-            + (t37_cos * t1733);
-        let t1752: f64 = t1740_select + t1743_select;
-        let t1753: f64 = t1750_select + t1751_select;
-        let t1754: f64 = t1746_select + t1749_select + (t37_cos * t1752)
-            - (t38_sin * t1753);
-        let t1757: f64 = t1755_select + t1756_select + (t38_sin * t1752)
-            + (t37_cos * t1753);
-        let t1776: f64 = t1761_select + t1765_select;
-        let t1777: f64 = t1774_select + t1775_select;
-        let t1778: f64 = t1769_select + t1773_select + (t37_cos * t1776)
-            - (t38_sin * t1777);
-        let t1781: f64 = t1779_select + t1780_select + (t38_sin * t1776)
-            + (t37_cos * t1777);
-        let t1792: f64 = t1783_select + t1785_select;
-        let t1793: f64 = t1790_select + t1791_select;
-        let t1794: f64 = t1787_select + t1789_select + (t37_cos * t1792)
-            - (t38_sin * t1793);
-        let t1797: f64 = t1795_select + t1796_select + (t38_sin * t1792)
-            + (t37_cos * t1793);
-        let t1812: f64 = t1800_select + t1803_select;
-        let t1813: f64 = t1810_select + t1811_select;
-        let t1814: f64 = t1806_select + t1809_select + (t37_cos * t1812)
-            - (t38_sin * t1813);
-        let t1817: f64 = t1815_select + t1816_select + (t38_sin * t1812)
-            + (t37_cos * t1813);
-        let t1828: f64 = t1819_select + t1821_select;
-        let t1829: f64 = t1826_select + t1827_select;
-        let t1830: f64 = t1823_select + t1825_select + (t37_cos * t1828)
-            - (t38_sin * t1829);
-        let t1833: f64 = t1831_select + t1832_select + (t38_sin * t1828)
-            + (t37_cos * t1829);
-        let t1834: f64 = t1285_select + t1291_select;
-        let t1835: f64 = t1306_select + t1307_select;
-        let t1836: f64 = t1298_select + t1305_select + (t37_cos * t1834)
-            - (t38_sin * t1835);
-        let t1837: f64 = t1308_select + t1309_select + (t38_sin * t1834)
-            + (t37_cos * t1835);
-        let t1838: f64 = t1317_select + t1325_select;
-        let t1839: f64 = t1344_select + t1347_select;
-        let t1840: f64 = t1333_select + t1341_select + (t37_cos * t1838)
-            - (t38_sin * t1839);
-        let t1841: f64 = t1350_select + t1353_select + (t38_sin * t1838)
-            + (t37_cos * t1839);
-        let t1842: f64 = t1356_select + t1359_select;
-        let t1843: f64 = t1367_select + t1369_select;
-        let t1844: f64 = t1362_select + t1365_select + (t37_cos * t1842)
-            - (t38_sin * t1843);
-        let t1845: f64 = t1371_select + t1373_select + (t38_sin * t1842)
-            + (t37_cos * t1843);
-        let t1846: f64 = t1374_select + t1375_select;
-        let t1847: f64 = t1378_select + t1379_select;
-        let t1848: f64 = t1376_select + t1377_select + (t37_cos * t1846)
-            - (t38_sin * t1847);
-        let t1849: f64 = t1380_select + t1381_select + (t38_sin * t1846)
-            + (t37_cos * t1847);
-        let t1850: f64 = t1382_select + t1383_select;
-        let t1851: f64 = t1386_select + t1387_select;
-        let t1852: f64 = t1384_select + t1385_select + (t37_cos * t1850)
-            - (t38_sin * t1851);
-        let t1853: f64 = t1388_select + t1389_select + (t38_sin * t1850)
-            + (t37_cos * t1851);
-        let t1854: f64 = t1391_select + t1393_select;
-        let t1855: f64 = t1398_select + t1399_select;
-        let t1856: f64 = t1395_select + t1397_select + (t37_cos * t1854)
-            - (t38_sin * t1855);
-        let t1857: f64 = t1400_select + t1401_select + (t38_sin * t1854)
-            + (t37_cos * t1855);
-        let t1862: f64 = t1858_select + t1859_select;
-        let t1863: f64 = t1418_select + t1419_select;
-        let t1864: f64 = t1860_select + t1861_select + (t37_cos * t1862)
-            - (t38_sin * t1863);
-        let t1865: f64 = t1420_select + t1421_select + (t38_sin * t1862)
-            + (t37_cos * t1863);
-        let t1880: f64 = t1868_select + t1871_select;
-        let t1881: f64 = t1878_select + t1879_select;
-        let t1882: f64 = t1874_select + t1877_select - (vx * (1.0 / t179_sqrt) * k251)
-            + (t37_cos * t1880) - (t38_sin * t1881);
-        let t1885: f64 = t1883_select + t1884_select + (t38_sin * t1880)
-            + (t37_cos * t1881);
-        let t1900: f64 = t1888_select + t1891_select;
-        let t1901: f64 = t1898_select + t1899_select;
-        let t1902: f64 = t1894_select + t1897_select + (t37_cos * t1900)
-            - (t38_sin * t1901);
-        let t1905: f64 = t1903_select + t1904_select + (t38_sin * t1900)
-            + (t37_cos * t1901);
-        let t1906: f64 = t470_fy_rl + t488_fy_rr + (t38_sin * t1734) + (t37_cos * t1735)
-            + (t3 * k50);
-        let t1907: f64 = t468_fx_rl + t486_fx_rr - (drag * t489) + (t37_cos * t1734)
-            - (t38_sin * t1735) - (t4 * k50);
-        let t1908: f64 = t4 + t1539_select + t1546_select + (t37_cos * t1549)
-            - (t38_sin * t1550);
-        let t1909: f64 = t1551_select - t3 + t1552_select + (t38_sin * t1549)
-            + (t37_cos * t1550);
-        let t1910: f64 = t416 + (t37_cos * t1561) - (t38_sin * t1562);
-        let t1911: f64 = t417 + (t38_sin * t1561) + (t37_cos * t1562);
-        let t1912: f64 = t416 + t1565_select + t1568_select;
-        let t1913: f64 = t417 + t1569_select + t1570_select;
-        let t1914: f64 = k271 * t1906;
-        let t1915: f64 = k271 * t1907;
-        let t1916: f64 = k273 * t1907;
-        let t1917: f64 = k275 * t1906;
-        let t1918: f64 = (-2.0) * t1917;
-        res[63] = -t1101;
-        res[84] = (k52_inv * t1909) - (k270_inv * t1906);
-        res[85] = (k52_inv * t1911) + t1914;
-        res[86] = t1914 + (k52_inv * t1913);
-        res[90] = k52_inv * t1604;
-        res[91] = k52_inv * t1630;
-        res[92] = k52_inv * t1654;
-        res[93] = k52_inv * t1665;
-        res[102] = k52_inv * t1685;
-        res[103] = k52_inv * t1713;
-        res[105] = k52_inv * t1737;
-        res[106] = k52_inv * t1757;
-        res[110] = k52_inv * t1781;
-        res[111] = k52_inv * t1797;
-        res[112] = k52_inv * t1817;
-        res[113] = k52_inv * t1833;
-        res[114] = k52_inv * t1837;
-        res[115] = k52_inv * t1841;
-        res[116] = k52_inv * t1845;
-        res[117] = k52_inv * t1849;
-        res[118] = k52_inv * t1853;
-        res[119] = k52_inv * t1857;
-        res[120] = k52_inv * t1865;
-        res[122] = k52_inv * t1885;
-        res[123] = k52_inv * t1905;
-        res[126] = (k52_inv * t1908) - (k270_inv * t1907);
-        res[127] = (k52_inv * t1910) + t1915;
-        res[128] = t1915 + (k52_inv * t1912);
-        res[132] = k52_inv * t1601;
-        res[133] = k52_inv * t1627;
-        res[134] = k52_inv * t1653;
-        res[135] = k52_inv * t1662;
-        res[144] = k52_inv * t1682;
-        res[145] = k52_inv * t1710;
-        res[147] = k52_inv * t1736;
-        res[148] = k52_inv * t1754;
-        res[151] = -(k52_inv * t489);
-        res[152] = k52_inv * t1778;
-        res[153] = k52_inv * t1794;
-        res[154] = k52_inv * t1814;
-        res[155] = k52_inv * t1830;
-        res[156] = k52_inv * t1836;
-        res[157] = k52_inv * t1840;
-        res[158] = k52_inv * t1844;
-        res[159] = k52_inv * t1848;
-        res[160] = k52_inv * t1852;
-        res[161] = k52_inv * t1856;
-        res[162] = k52_inv * t1864;
-        res[164] = k52_inv * t1882;
-        res[165] = k52_inv * t1902;
-        res[336] = t497;
-        res[337] = t701;
-        res[342] = t754;
-        res[343] = t841;
-        res[354] = t977;
-        res[358] = t1124;
-        res[375] = t180_rsqrt * k252;
-        res[378] = t544;
-        res[379] = t714;
-        res[384] = t781;
-        res[385] = t854;
-        res[396] = t990;
-        res[400] = t1137;
-        res[417] = t181_rsqrt * k252;
-        res[420] = t584;
-        res[422] = t727;
-        res[426] = t803;
-        res[427] = t867;
-        res[438] = t1003;
-        res[442] = t1150;
-        res[459] = t182_rsqrt * k252;
-        res[462] = t628;
-        res[464] = t740;
-        res[468] = t816;
-        res[469] = t885;
-        res[480] = t1016;
-        res[484] = t1163;
-        res[501] = t183_rsqrt * k252;
-        res[504] = -(k118_inv_ms
+        let t903: f64 = mu0 * t308;
+        let t904: f64 = t294_rsqrt * t295;
+        let t905_fy_fl: f64 = if tire_law < 0.5 { t903 * t904 } else { t307 * t309 };
+        let t906: f64 = t319_c_slip_mod * t330;
+        let t907: f64 = t332 * t906;
+        let t908: f64 = t331 * t907;
+        let t909_fx_fr: f64 = if tire_law < 0.5 {
+            -(mu0 * t908)
+        } else {
+            -(t92_c_slip * t340)
+        };
+        let t910: f64 = mu0 * t343;
+        let t911: f64 = t329_rsqrt * t330;
+        let t912_fy_fr: f64 = if tire_law < 0.5 { t910 * t911 } else { t342 * t344 };
+        let t913: f64 = mu0 * t551;
+        let t914: f64 = mu0 * t597;
+        let t915: f64 = t250_rsqrt * t913;
+        let t916: f64 = t253_rsqrt * t914;
+        let t917: f64 = t296 * t899;
+        let t918: f64 = t285 * t900;
+        let t919: f64 = t394_pow * t917;
+        let t920: f64 = t439 * t443;
+        let t921: f64 = (t76_sq * (t284_c_slip_mod * t284_c_slip_mod * t284_c_slip_mod)
+            * t434) - (k116 * t294_rsqrt * t917);
+        let t922: f64 = mu0 * t432;
+        let t923: f64 = t306 * t922;
+        let t924: f64 = t295 * t455;
+        let t925: f64 = t285 * t924;
+        let t926: f64 = t294_rsqrt * t393_inv;
+        let t927: f64 = t308 * t926;
+        let t928: f64 = t280_sqrt * t927;
+        let t929: f64 = k131 * t927;
+        let t930: f64 = t75_inv * t929;
+        let t931: f64 = t439 * t927;
+        let t932: f64 = t439 * t457;
+        let t933: f64 = (mu0 * t925) - (t65_fz_fl * t903 * t926);
+        let t934: f64 = t287 * t933;
+        let t935: f64 = t446 * t933;
+        let t936: f64 = 0.5 * t392_rsqrt * ((k129 * t927) + t457);
+        let t937: f64 = t930 + t458 + t935 + t936;
+        let t938: f64 = t68_sq * t937;
+        let t939: f64 = (k74 * t295 * t456) + t930 + t458 + t935 + t936;
+        let t940: f64 = 2.0 * t452 * t939;
+        let t941: f64 = t72_sq * t939;
+        let t942: f64 = (k74 * t187_pow * t432 * t459) - (t408 * t941);
+        let t943: f64 = (t54_rsqrt * t70_cornering_stiffness * t922)
+            + (2.0 * t410 * t941);
+        let t944: f64 = t449 * t938;
+        let t945: f64 = t923 + t940;
+        let t946: f64 = t331 * t906;
+        let t947: f64 = t320 * t907;
+        let t948: f64 = t397_pow * t946;
+        let t949: f64 = t498 * t504;
+        let t950: f64 = (t102_sq * (t319_c_slip_mod * t319_c_slip_mod * t319_c_slip_mod)
+            * t495) - (k116 * t329_rsqrt * t946);
+        let t951: f64 = mu0 * t493;
+        let t952: f64 = t341 * t951;
+        let t953: f64 = t330 * t516;
+        let t954: f64 = t320 * t953;
+        let t955: f64 = t329_rsqrt * t396_inv;
+        let t956: f64 = t343 * t955;
+        let t957: f64 = t315_sqrt * t956;
+        let t958: f64 = t498 * t956;
+        let t959: f64 = k131 * t956;
+        let t960: f64 = t101_inv * t959;
+        let t961: f64 = t498 * t518;
+        let t962: f64 = (mu0 * t954) - (t91_fz_fr * t910 * t955);
+        let t963: f64 = t507 * t962;
+        let t964: f64 = 0.5 * t395_rsqrt * ((k129 * t956) + t518);
+        let t965: f64 = t960 + t519 + t963 + t964;
+        let t966: f64 = (k74 * t330 * t517) + t960 + t519 + t963 + t964;
+        let t967: f64 = 2.0 * t512 * t966;
+        let t968: f64 = t98_sq * t966;
+        let t969: f64 = t94_sq * t965;
+        let t970: f64 = (k74 * t189_pow * t493 * t520) - (t469 * t968);
+        let t971: f64 = (t80_rsqrt * t96_cornering_stiffness * t951)
+            + (2.0 * t471 * t968);
+        let t972: f64 = t322 * t962;
+        let t973: f64 = t510 * t969;
+        let t974: f64 = t952 + t967;
+        let t975: f64 = k115_select * t552;
+        let t976: f64 = t250_rsqrt * t551;
+        let t977: f64 = t355_inv * t358;
+        let t978: f64 = k116 * t552;
+        let t979: f64 = t255_pow * t551;
+        let t980: f64 = k116 * t979;
+        let t981: f64 = t358 * (t355_inv * t355_inv);
+        let t982: f64 = t552 * t981;
+        let t983: f64 = t117_fz_rl * t982;
+        let t984: f64 = t348_sqrt * t982;
+        let t985: f64 = k137 * t554;
+        let t986: f64 = t127_inv * k120 * t982;
+        let t987: f64 = k138 * t554;
+        let t988: f64 = (k116 * t983) - (t553 * t978);
+        let t989: f64 = t559 * t988;
+        let t990: f64 = t132_total_slip * t560;
+        let t991: f64 = 0.5 * t398_rsqrt * ((k118 * t982) - (k115_select * t556));
+        let t992: f64 = t986 + t557 + t989 + t991;
+        let t993: f64 = (t109_slip_rl * k117 * t234_c_slip_mod * t979) + t986 + t557
+            + t989 + t991;
+        let t994: f64 = t563 * t993;
+        let t995: f64 = (k65 * t263 * t992) - (t111_inv * t550);
+        let t996: f64 = k125 * t350;
+        let t997: f64 = t543 * t993;
+        let t998: f64 = (t129_sq * (t234_c_slip_mod * t234_c_slip_mod * t234_c_slip_mod)
+            * t980) - (k116 * t234_c_slip_mod * t976);
+        let t999: f64 = (k82 * t561 * t992) + (t262 * t550);
+        let t1000: f64 = (t181_cube * t235_sq * t980) - (k116 * t357 * t551);
+        let t1001: f64 = t238 * t915;
+        let t1002: f64 = t366 * t981;
+        let t1003: f64 = t348_sqrt * t1002;
+        let t1004: f64 = k131 * t1002;
+        let t1005: f64 = t127_inv * t1004;
+        let t1006: f64 = (mu0 * t567) - (t236 * t1002);
+        let t1007: f64 = t559 * t1006;
+        let t1008: f64 = 0.5 * t398_rsqrt * ((k129 * t1002) + t566);
+        let t1009: f64 = t1005 + t568 + t1007 + t1008;
+        let t1010: f64 = (k74 * t239 * t979) + t1005 + t568 + t1007 + t1008;
+        let t1011: f64 = 2.0 * t563 * t1010;
+        let t1012: f64 = (t569 * t570 * t976) - (t13_sq * t543 * t1010);
+        let t1013: f64 = t1001 + t1011;
+        let t1014: f64 = k115_select * t598;
+        let t1015: f64 = t253_rsqrt * t597;
+        let t1016: f64 = t378_inv * t381;
+        let t1017: f64 = k116 * t598;
+        let t1018: f64 = t257_pow * t597;
+        let t1019: f64 = k116 * t1018;
+        let t1020: f64 = t381 * (t378_inv * t378_inv);
+        let t1021: f64 = t598 * t1020;
+        let t1022: f64 = t148_fz_rr * t1021;
+        let t1023: f64 = t371_sqrt * t1021;
+        let t1024: f64 = k137 * t600;
+        let t1025: f64 = t158_inv * k120 * t1021;
+        let t1026: f64 = k138 * t600;
+        let t1027: f64 = (k116 * t1022) - (t599 * t1017);
+        let t1028: f64 = t605 * t1027;
+        let t1029: f64 = t163_total_slip * t606;
+        let t1030: f64 = 0.5 * t399_rsqrt * ((k118 * t1021) - (k115_select * t602));
+        let t1031: f64 = t1025 + t603 + t1028 + t1030;
+        let t1032: f64 = (t140_slip_rr * k117 * t241_c_slip_mod * t1018) + t1025 + t603
+            + t1028 + t1030;
+        let t1033: f64 = t609 * t1032;
+        let t1034: f64 = (k65 * t266 * t1031) - (t142_inv * t596);
+        let t1035: f64 = k125 * t373;
+        let t1036: f64 = t590 * t1032;
+        let t1037: f64 = (t160_sq * (t241_c_slip_mod * t241_c_slip_mod * t241_c_slip_mod)
+            * t1019) - (k116 * t241_c_slip_mod * t1015);
+        let t1038: f64 = (k82 * t607 * t1031) + (t265 * t596);
+        let t1039: f64 = (t185_cube * t242_sq * t1019) - (k116 * t380 * t597);
+        let t1040: f64 = t245 * t916;
+        let t1041: f64 = t389 * t1020;
+        let t1042: f64 = t371_sqrt * t1041;
+        let t1043: f64 = k131 * t1041;
+        let t1044: f64 = t158_inv * t1043;
+        let t1045: f64 = (mu0 * t613) - (t243 * t1041);
+        let t1046: f64 = t605 * t1045;
+        let t1047: f64 = 0.5 * t399_rsqrt * ((k129 * t1041) + t612);
+        let t1048: f64 = t1044 + t614 + t1046 + t1047;
+        let t1049: f64 = (k74 * t246 * t1018) + t1044 + t614 + t1046 + t1047;
+        let t1050: f64 = 2.0 * t609 * t1049;
+        let t1051: f64 = (t570 * t615 * t1015) - (t13_sq * t590 * t1049);
+        let t1052: f64 = t1040 + t1050;
+        let t1053: f64 = t630 * t993;
+        let t1054: f64 = t635 * t1032;
+        let t1055: f64 = t397_pow * t910;
+        let t1056: f64 = t102_sq * t906;
+        let t1057: f64 = t1055 * t1056;
+        let t1058: f64 = t394_pow * t903;
+        let t1059: f64 = t76_sq * t899;
+        let t1060: f64 = t1058 * t1059;
+        let t1061: f64 = mu0 * t1018;
+        let t1062: f64 = t246 * t1061;
+        let t1063: f64 = t256 * t1062;
+        let t1064: f64 = mu0 * t979;
+        let t1065: f64 = t239 * t1064;
+        let t1066: f64 = t254 * t1065;
+        let t1067: f64 = k171 * t291;
+        let t1068: f64 = t900 * t1067;
+        let t1069: f64 = k171 * t326;
+        let t1070: f64 = t907 * t1069;
+        let t1071: f64 = t48_vwx_fr * t970;
+        let t1072: f64 = t673 * (t330 * t1055);
+        let t1073: f64 = k83 * t326;
+        let t1074: f64 = t953 * t1073;
+        let t1075: f64 = t43_vwx_fl * t942;
+        let t1076: f64 = t677 * (t295 * t1058);
+        let t1077: f64 = k83 * t291;
+        let t1078: f64 = t924 * t1077;
+        let t1079: f64 = k171 * t560;
+        let t1080: f64 = t233 * t1000;
+        let t1081: f64 = k171 * t606;
+        let t1082: f64 = t240 * t1039;
+        let t1083: f64 = t711 * t1062;
+        let t1084: f64 = t714 * t1065;
+        let t1085: f64 = t1067 * (t294_rsqrt * t1059);
+        let t1086: f64 = t1069 * (t329_rsqrt * t1056);
+        let t1087: f64 = t1079 * (t250_rsqrt * t254);
+        let t1088: f64 = t697 * t1080;
+        let t1089: f64 = t1081 * (t253_rsqrt * t256);
+        let t1090: f64 = t708 * t1082;
+        let t1091: f64 = mu0 * t734;
+        let t1092: f64 = t494 * t673;
+        let t1093: f64 = t1073 * (t330 * t332);
+        let t1094: f64 = t177_cube * t230;
+        let t1095: f64 = mu0 * t735;
+        let t1096: f64 = t433 * t677;
+        let t1097: f64 = t1077 * (t295 * t297);
+        let t1098: f64 = t174_cube * t226;
+        let t1099: f64 = t731 * (t10 * t608);
+        let t1100: f64 = t1061 * t1099;
+        let t1101: f64 = t185_cube * (t240 * t241_c_slip_mod);
+        let t1102: f64 = t728 * (t10 * t562);
+        let t1103: f64 = t1064 * t1102;
+        let t1104: f64 = t181_cube * (t233 * t234_c_slip_mod);
+        let t1105: f64 = t132_total_slip * t1000;
+        let t1106: f64 = t163_total_slip * t1039;
+        let t1107: f64 = t39_sin * k116;
+        let t1108: f64 = t318_total_slip * t326;
+        let t1109: f64 = t38_cos * k116;
+        let t1110: f64 = t283_total_slip * t291;
+        let t1111: f64 = t195_select * t406;
+        let t1112: f64 = t201_select * t467;
+        let t1113: f64 = t10 * k274;
+        let t1114: f64 = t902_fx_fl + t909_fx_fr;
+        let t1115: f64 = t905_fy_fl + t912_fy_fr;
+        let t1116: f64 = (if tire_law < 0.5 {
+            -(t552 * t913)
+        } else {
+            -(t118_c_slip * t365)
+        }) + (if tire_law < 0.5 { -(t598 * t914) } else { -(t149_c_slip * t388) })
+            - (drag * t391) + (t38_cos * t1114) - (t39_sin * t1115) - (t4 * k50);
+        let t1117: f64 = (if tire_law < 0.5 { t366 * t913 } else { t239 * t367 })
+            + (if tire_law < 0.5 { t389 * t914 } else { t246 * t390 })
+            + (t39_sin * t1114) + (t38_cos * t1115) + (t3 * k50);
+        let t1118: f64 = k116 * ((t65_fz_fl * t435) - t918);
+        let t1119: f64 = t287 * t1118;
+        let t1120: f64 = t446 * t1118;
+        let t1121: f64 = t438 + t444 + t1120 + t447;
+        let t1122: f64 = t68_sq * t1121;
+        let t1123: f64 = (t57_slip_fl * k117 * t919) + t438 + t444 + t1120 + t447;
+        let t1124: f64 = t452 * t1123;
+        let t1125: f64 = 2.0 * t1124;
+        let t1126: f64 = (t449 * t1122) - (t59_inv * t430);
+        let t1127: f64 = t72_sq * t1123;
+        let t1128: f64 = t410 * t1127;
+        let t1129: f64 = (k82 * t448 * t1122) + (t258 * t430);
+        let t1130: f64 = -(k114 * t305) - (k116 * t292_inv * t299)
+            - (2.0 * t77_inv * ((t437 * t441) + (k122 * t279 * t918))) + (t445 * t1118)
+            - (t78_inv * ((t65_fz_fl * k118 * t436) - (k115_select * t280_sqrt * t918)))
+            + (t453 * t1121);
+        let t1131: f64 = k116 * ((t91_fz_fr * t496) - t947);
+        let t1132: f64 = t507 * t1131;
+        let t1133: f64 = t501 + t505 + t1132 + t508;
+        let t1134: f64 = t94_sq * t1133;
+        let t1135: f64 = (t83_slip_fr * k117 * t948) + t501 + t505 + t1132 + t508;
+        let t1136: f64 = t512 * t1135;
+        let t1137: f64 = 2.0 * t1136;
+        let t1138: f64 = (t510 * t1134) - (t85_inv * t491);
+        let t1139: f64 = t322 * t1131;
+        let t1140: f64 = t98_sq * t1135;
+        let t1141: f64 = t471 * t1140;
+        let t1142: f64 = (k82 * t509 * t1134) + (t260 * t491);
+        let t1143: f64 = -(k114 * t340) - (k116 * t327_inv * t334)
+            - (2.0 * t103_inv * ((t500 * t502) + (k122 * t314 * t947))) + (t506 * t1131)
+            - (t104_inv * ((t91_fz_fr * k118 * t497) - (k115_select * t315_sqrt * t947)))
+            + (t513 * t1133);
+        let t1144: f64 = -(k114 * t365) - (t977 * t978)
+            - (2.0 * t134_inv * (t347 * ((k120 * t983) + (k122 * t552 * t553))))
+            + (t558 * t988) - (t135_inv * (t348_sqrt * ((k118 * t983) - (t553 * t975))))
+            + (t564 * t992);
+        let t1145: f64 = -(k114 * t388) - (t1016 * t1017)
+            - (2.0 * t165_inv * (t370 * ((k120 * t1022) + (k122 * t598 * t599))))
+            + (t604 * t1027)
+            - (t166_inv * (t371_sqrt * ((k118 * t1022) - (t599 * t1014))))
+            + (t610 * t1031);
+        let t1146: f64 = t620 * t1123;
+        let t1147: f64 = t1130 + (2.0 * t1146);
+        let t1148: f64 = t625 * t1135;
+        let t1149: f64 = t1143 + (2.0 * t1148);
+        let t1150: f64 = ((t327_inv * t329_rsqrt * t910)
+            - (2.0 * t103_inv * ((t502 * t959) + (k133 * t314 * t954))) + (t506 * t962)
+            - (t104_inv * ((t91_fz_fr * k129 * t957) + (t315_sqrt * t954)))
+            + (t513 * t965)) + (t206 * t974);
+        let t1151: f64 = ((t292_inv * t294_rsqrt * t903)
+            - (2.0 * t77_inv * ((t441 * t929) + (k133 * t279 * t925))) + (t445 * t933)
+            - (t78_inv * ((t65_fz_fl * k129 * t928) + (t280_sqrt * t925)))
+            + (t453 * t937)) + (t200 * t945);
+        let t1152: f64 = ((t624 * t1149) + (t515 * t820) - (t818 * t627))
+            + ((t619 * t1147) + (t454 * t816) - (t814 * t622));
+        let t1153: f64 = ((k115_select * ((t624 * t1150) - (t820 * t1057)))
+            + (k113_select * ((t624 * t638) + (t818 * t639))))
+            + ((k115_select * ((t619 * t1151) - (t816 * t1060)))
+                + (k113_select * ((t619 * t640) + (t814 * t641))));
+        let t1154: f64 = t1144 + (2.0 * t1053);
+        let t1155: f64 = t1145 + (2.0 * t1054);
+        let t1156: f64 = t4 + (t629 * t1154) + (t824 * t1000) - (t822 * t632)
+            + (t634 * t1155) + (t828 * t1039) - (t826 * t637) - (t39_sin * t1153)
+            + (t38_cos * t1152);
+        let t1157: f64 = ((mu0 * t389 * t1016)
+            - (2.0 * t165_inv * (t370 * ((t148_fz_rr * t1043) + (k133 * t613))))
+            + (t604 * t1045)
+            - (t166_inv * ((t148_fz_rr * k129 * t1042) + (t371_sqrt * t613)))
+            + (t610 * t1048)) + (t220 * t1052);
+        let t1158: f64 = ((mu0 * t366 * t977)
+            - (2.0 * t134_inv * (t347 * ((t117_fz_rl * t1004) + (k133 * t567))))
+            + (t558 * t1006)
+            - (t135_inv * ((t117_fz_rl * k129 * t1003) + (t348_sqrt * t567)))
+            + (t564 * t1009)) + (t212 * t1013);
+        let t1159: f64 = (t38_cos * t1153) - t3 + (t39_sin * t1152)
+            + (k115_select
+                * (((t634 * t1157) - (t828 * t1063))
+                    + ((t629 * t1158) - (t824 * t1066))))
+            + (k113_select
+                * (((t634 * t642) + (t826 * t643)) + ((t629 * t644) + (t822 * t645))));
+        let t1160: f64 = ((t647 * t1149) + (t515 * t832) - (t627 * t831))
+            + ((t646 * t1147) + (t454 * t830) - (t622 * t829));
+        let t1161: f64 = ((k115_select * ((t647 * t1150) - (t832 * t1057)))
+            + (k113_select * ((t638 * t647) + (t639 * t831))))
+            + ((k115_select * ((t646 * t1151) - (t830 * t1060)))
+                + (k113_select * ((t640 * t646) + (t641 * t829))));
+        let t1162: f64 = t270 - (t39_sin * t1161) + (t38_cos * t1160);
+        let t1163: f64 = t271 + (t38_cos * t1161) + (t39_sin * t1160);
+        let t1164: f64 = t270 + (t648 * t1154) + (t834 * t1000) - (t632 * t833)
+            + (t649 * t1155) + (t836 * t1039) - (t637 * t835);
+        let t1165: f64 = t271
+            + (k115_select
+                * (((t649 * t1157) - (t836 * t1063))
+                    + ((t648 * t1158) - (t834 * t1066))))
+            + (k113_select
+                * (((t642 * t649) + (t643 * t835)) + ((t644 * t648) + (t645 * t833))));
+        let t1166: f64 = t653 * t1127;
+        let t1167: f64 = t662 * t1140;
+        let t1168: f64 = ((r * ((t39_sin * t1138) - (2.0 * t38_cos * t1141)))
+            - (2.0 * t402 * t1167) + (t841 * t950) + (t659 * t1149) + (t843 * t1070)
+            + (t515 * t844) - (t627 * t842))
+            + ((r * ((t39_sin * t1126) - (2.0 * t38_cos * t1128))) - (2.0 * t402 * t1166)
+                + (t837 * t921) + (t650 * t1147) + (t839 * t1068) + (t454 * t840)
+                - (t622 * t838));
+        let t1169: f64 = ((k115_select
+            * ((r * ((t39_sin * t973) - (t38_cos * t971))) + (2.0 * t402 * t1071)
+                - (t841 * t1072) + (t659 * t1150) - (t843 * t1074) - (t844 * t1057)))
+            + (k113_select
+                * ((t402 * (t672 - t670)) - (t404 * t525) + (t638 * t659)
+                    + (t639 * t842))))
+            + ((k115_select
+                * ((r * ((t39_sin * t944) - (t38_cos * t943))) + (2.0 * t402 * t1075)
+                    - (t837 * t1076) + (t650 * t1151) - (t839 * t1078) - (t840 * t1060)))
+                + (k113_select
+                    * ((t402 * (t676 - t674)) - (t404 * t464) + (t640 * t650)
+                        + (t641 * t838))));
+        let t1170: f64 = (t668 * t1154) + (t846 * t1000) - (t632 * t845) + (t669 * t1155)
+            + (t848 * t1039) - (t637 * t847) - (t39_sin * t1169) + (t38_cos * t1168);
+        let t1171: f64 = (t38_cos * t1169) + (t39_sin * t1168)
+            + (k115_select
+                * (((t669 * t1157) - (t848 * t1063))
+                    + ((t668 * t1158) - (t846 * t1066))))
+            + (k113_select
+                * (((t642 * t669) + (t643 * t847)) + ((t644 * t668) + (t645 * t845))));
+        let t1172: f64 = ((t679 * t1149) + (t515 * t852) - (t627 * t851))
+            + ((t678 * t1147) + (t454 * t850) - (t622 * t849));
+        let t1173: f64 = ((k115_select * ((t679 * t1150) - (t852 * t1057)))
+            + (k113_select * ((t638 * t679) + (t639 * t851))))
+            + ((k115_select * ((t678 * t1151) - (t850 * t1060)))
+                + (k113_select * ((t640 * t678) + (t641 * t849))));
+        let t1174: f64 = (2.0 * t546 * t993) + (2.0 * t592 * t1032) + (t680 * t1154)
+            + ((k189 * t545) * ((t552 * t560 * t681) + (t598 * t606 * t683)))
+            + (t854 * t1000) - (t632 * t853) + (t682 * t1155) + (t856 * t1039)
+            - (t637 * t855) - (t39_sin * t1173) + (t38_cos * t1172);
+        let t1175: f64 = (t38_cos * t1173) + (t39_sin * t1172)
+            + (k115_select
+                * (((r
+                    * ((t137_rsqrt * t153_cornering_stiffness * t916)
+                        + (2.0 * t10 * t251 * t1049))) + (t682 * t1157)
+                    + (t253_rsqrt * t577 * t606 * t615 * t685) - (t856 * t1063))
+                    + ((r
+                        * ((t106_rsqrt * t122_cornering_stiffness * t915)
+                            + (2.0 * t10 * t248 * t1010))) + (t680 * t1158)
+                        + (t250_rsqrt * t528 * t560 * t569 * t685) - (t854 * t1066))))
+            + (k113_select
+                * (((t153_cornering_stiffness * t390 * t575) + (t642 * t682)
+                    + (t643 * t855))
+                    + ((t122_cornering_stiffness * t367 * t526) + (t644 * t680)
+                        + (t645 * t853))));
+        let t1176: f64 = t1068 + t686;
+        let t1177: f64 = t1070 + t687;
+        let t1178: f64 = t1074 + (t230 * t1057);
+        let t1179: f64 = t1078 + (t226 * t1060);
+        let t1180: f64 = ((0.5 * r * ((2.0 * t39_sin * t1141) + (t38_cos * t1138)))
+            - (t404 * t1167) + (t860 * t950) + (t862 * t1177) - (t627 * t861))
+            + ((t404 * t1166) - (0.5 * r * ((2.0 * t39_sin * t1128) + (t38_cos * t1126)))
+                + (t857 * t921) + (t859 * t1176) - (t622 * t858));
+        let t1181: f64 = ((k115_select
+            * ((0.5 * r * ((t39_sin * t971) + (t38_cos * t973))) + (t404 * t1071)
+                - (t860 * t1072) - (t862 * t1178)))
+            + (k113_select
+                * ((0.5 * t402 * t525) + (t404 * ((0.5 * t672) - (0.5 * t670)))
+                    + (t639 * t861))))
+            + ((k115_select
+                * (-(0.5 * r * ((t39_sin * t943) + (t38_cos * t944))) - (t404 * t1075)
+                    - (t857 * t1076) - (t859 * t1179)))
+                + (k113_select
+                    * ((t404 * ((0.5 * t674) - (0.5 * t676))) - (0.5 * t402 * t464)
+                        + (t641 * t858))));
+        let t1182: f64 = (t38_cos * t1180) - (t39_sin * t1181);
+        let t1183: f64 = (t38_cos * t1181) + (t39_sin * t1180);
+        let t1184: f64 = (t552 * t1079) + t1080;
+        let t1185: f64 = (t598 * t1081) + t1082;
+        let t1186: f64 = (r * ((0.5 * t1034) - (0.5 * t995))) + (t692 * t997)
+            + (t691 * t998) + (t698 * t1184) - (t632 * t696) - (t703 * t1036)
+            + (t702 * t1037) + (t709 * t1185) - (t637 * t707);
+        let t1187: f64 = (t389 * t712) + (t240 * t1063);
+        let t1188: f64 = (t366 * t715) + (t233 * t1066);
+        let t1189: f64 = (k115_select
+            * (((t266 * t571 * t1048) + (t701 * t1051) - (t702 * t1083) - (t709 * t1187))
+                + (-(t263 * t571 * t1009) - (t690 * t1012) - (t691 * t1084)
+                    - (t698 * t1188))))
+            + (k113_select
+                * (((0.5 * t593 * t710) - (0.5 * t53_vwx_rr * t545 * t617)
+                    + (t643 * t707))
+                    + ((0.5 * t52_vwx_rl * t545 * t574) - (0.5 * t547 * t713)
+                        + (t645 * t696))));
+        let t1190: f64 = ((t717 * t1149) + (t515 * t866) - (t627 * t865))
+            + ((t716 * t1147) + (t454 * t864) - (t622 * t863));
+        let t1191: f64 = ((k115_select * ((t717 * t1150) - (t866 * t1057)))
+            + (k113_select * ((t638 * t717) + (t639 * t865))))
+            + ((k115_select * ((t716 * t1151) - (t864 * t1060)))
+                + (k113_select * ((t640 * t716) + (t641 * t863))));
+        let t1192: f64 = (t718 * t1154) + (t868 * t1000) - (t632 * t867) + (t719 * t1155)
+            + (t870 * t1039) - (t637 * t869) - (t39_sin * t1191) + (t38_cos * t1190);
+        let t1193: f64 = (t38_cos * t1191) + (t39_sin * t1190)
+            + (k115_select
+                * (((t719 * t1157) - (t870 * t1063))
+                    + ((t718 * t1158) - (t868 * t1066))))
+            + (k113_select
+                * (((t642 * t719) + (t643 * t869)) + ((t644 * t718) + (t645 * t867))));
+        let t1194: f64 = (-(omega_fr * t1138) - (t724 * (t950 + (t467 * t1086) + t727))
+            + (t203 * t1142) - (t627 * t726))
+            + (-(omega_fl * t1126) - (t720 * (t921 + (t406 * t1085) + t723))
+                + (t197 * t1129) - (t622 * t722));
+        let t1195: f64 = ((k115_select
+            * ((((omega_fr * t260) + (t203 * t509)) * (k82 * t969)) + (t1091 * t1092)
+                + (t467 * ((t734 * t1093) + (t948 * t1091 * t1094)))))
+            + (k113_select * ((t671 * (-(omega_fr * t85_inv) - t725)) + (t639 * t726))))
+            + ((k115_select
+                * ((((omega_fl * t258) + (t197 * t448)) * (k82 * t938)) + (t1095 * t1096)
+                    + (t406 * ((t735 * t1097) + (t919 * t1095 * t1098)))))
+                + (k113_select
+                    * ((t675 * (-(omega_fl * t59_inv) - t721)) + (t641 * t722))));
+        let t1196: f64 = -(omega_rl * t995) - (omega_rr * t1034)
+            - (t729 * (t998 + (t213 * t1087) + t1088)) + (t209 * t999) - (t632 * t871)
+            - (t732 * (t1037 + (t221 * t1089) + t1090)) + (t217 * t1038) - (t637 * t872)
+            - (t39_sin * t1195) + (t38_cos * t1194);
+        let t1197: f64 = (t38_cos * t1195) + (t39_sin * t1194)
+            + (k115_select
+                * (((((omega_rr * t266) + (t217 * t607)) * (k82 * t1048))
+                    + (t711 * t1100) + (t221 * ((t736 * t1099) + (t1100 * t1101))))
+                    + ((((omega_rl * t263) + (t209 * t561)) * (k82 * t1009))
+                        + (t714 * t1103) + (t213 * ((t737 * t1102) + (t1103 * t1104))))))
+            + (k113_select
+                * (((t710 * (-t223 - t733)) + (t643 * t872))
+                    + ((t713 * (-t224 - t730)) + (t645 * t871))));
+        let t1198: f64 = ((t743 * t1167)
+            - (t738
+                * ((t38_cos * ((2.0 * t46 * t1141) + (t5 * t1138)))
+                    - (t39_sin * ((t46 * t1138) - (2.0 * t5 * t1141))))) + (t876 * t950)
+            + (t878 * t1177) - (t627 * t877))
+            + ((t741 * t1166)
+                - (t738
+                    * ((t38_cos * ((2.0 * t40 * t1128) + (t5 * t1126)))
+                        - (t39_sin * ((t40 * t1126) - (2.0 * t5 * t1128)))))
+                + (t873 * t921) + (t875 * t1176) - (t622 * t874));
+        let t1199: f64 = ((k115_select
+            * ((t273_vwy_fr * t744 * t1071)
+                - (t738
+                    * ((t38_cos * ((t46 * t971) + (t5 * t973)))
+                        - (t39_sin * ((t46 * t973) - (t5 * t971))))) - (t876 * t1072)
+                - (t878 * t1178)))
+            + (k113_select
+                * ((t670 * t742)
+                    - (t738 * ((t525 * (t47 + t42)) + (t671 * (t85_inv * t273_vwy_fr))))
+                    + (t639 * t877))))
+            + ((k115_select
+                * ((t272_vwy_fl * t744 * t1075)
+                    - (t738
+                        * ((t38_cos * ((t40 * t943) + (t5 * t944)))
+                            - (t39_sin * ((t40 * t944) - (t5 * t943))))) - (t873 * t1076)
+                    - (t875 * t1179)))
+                + (k113_select
+                    * ((t674 * t739)
+                        - (t738 * ((t43_vwx_fl * t464) + (t675 * (t59_inv * t802))))
+                        + (t641 * t874))));
+        let t1200: f64 = t912_fy_fr + t905_fy_fl;
+        let t1201: f64 = t909_fx_fr + t902_fx_fl;
+        let t1202: f64 = (t745 * t1200) - (t39_sin * t1199) + (t746 * t1201)
+            + (t38_cos * t1198);
+        let t1203: f64 = (t746 * t1200) + (t38_cos * t1199) - (t745 * t1201)
+            + (t39_sin * t1198);
+        let t1204: f64 = ((t748 * t1149) + (t515 * t882) - (t627 * t881))
+            + ((t747 * t1147) + (t454 * t880) - (t622 * t879));
+        let t1205: f64 = ((k115_select * ((t748 * t1150) - (t882 * t1057)))
+            + (k113_select * ((t638 * t748) + (t639 * t881))))
+            + ((k115_select * ((t747 * t1151) - (t880 * t1060)))
+                + (k113_select * ((t640 * t747) + (t641 * t879))));
+        let t1206: f64 = (t749 * t1154) + (t884 * t1000) - (t632 * t883) + (t750 * t1155)
+            + (t886 * t1039) - (t637 * t885) - (t39_sin * t1205) + (t38_cos * t1204);
+        let t1207: f64 = (t38_cos * t1205) + (t39_sin * t1204)
+            + (k115_select
+                * (((t750 * t1157) - (t886 * t1063))
+                    + ((t749 * t1158) - (t884 * t1066))))
+            + (k113_select
+                * (((t642 * t750) + (t643 * t885)) + ((t644 * t749) + (t645 * t883))));
+        let t1208: f64 = (t1137 + t754 + t756) + (t1125 + t751 + t753);
+        let t1209: f64 = ((k115_select * (t952 + t967 - (t318_total_slip * t1057)))
+            + (k113_select * t759))
+            + ((k115_select * (t923 + t940 - (t283_total_slip * t1060)))
+                + (k113_select * t760));
+        let t1210: f64 = (2.0 * t994) + (2.0 * t1033) + t1105 + (t540 * t757) + t1106
+            + (t588 * t758) - (t39_sin * t1209) + (t38_cos * t1208);
+        let t1211: f64 = (t38_cos * t1209) + (t39_sin * t1208)
+            + (k115_select
+                * ((t1040 + t1050 - (t163_total_slip * t1063))
+                    + (t1001 + t1011 - (t132_total_slip * t1066))))
+            + (k113_select * ((t616 - (t588 * t761)) + (t572 - (t540 * t762))));
+        let t1212: f64 = ((t466 * (t1137 + t756)) + (t474 * t515))
+            + ((t405 * (t1125 + t753)) + (t413 * t454));
+        let t1213: f64 = ((k115_select * ((t466 * t974) - (t474 * t1057)))
+            + (k113_select * (t466 * t759)))
+            + ((k115_select * ((t405 * t945) - (t413 * t1060)))
+                + (k113_select * (t405 * t760)));
+        let t1214: f64 = (2.0 * t527 * t994) + (t531 * t1000) + (t757 * t763)
+            + (2.0 * t576 * t1033) + (t579 * t1039) + (t758 * t764) - (t39_sin * t1213)
+            + (t38_cos * t1212);
+        let t1215: f64 = (t38_cos * t1213) + (t39_sin * t1212)
+            + (k115_select
+                * (((t576 * t1052) - (t579 * t1063))
+                    + ((t527 * t1013) - (t531 * t1066))))
+            + (k113_select
+                * (((t576 * t616) - (t761 * t764)) + ((t527 * t572) - (t762 * t763))));
+        let t1216: f64 = ((t94_sq * k244 * t1136) + (t754 * t767) + (k246 * t755 * t768))
+            + ((t68_sq * k244 * t1124) + (t751 * t765) + (k246 * t752 * t766));
+        let t1217: f64 = ((k115_select
+            * ((t767 * t974)
+                - (t102_sq * t178_cube * k247 * t318_total_slip * t319_c_slip_mod
+                    * t327_inv * t517))) + (k113_select * (t759 * t767)))
+            + ((k115_select
+                * ((t765 * t945)
+                    - (t76_sq * t175_cube * k247 * t283_total_slip * t284_c_slip_mod
+                        * t292_inv * t456))) + (k113_select * (t760 * t765)));
+        let t1218: f64 = (k244 * ((t120_sq * t994) + (t151_sq * t1033))) + (t769 * t1105)
+            + (k246 * ((t563 * t770) + (t609 * t772))) + (t771 * t1106)
+            - (t39_sin * t1217) + (t38_cos * t1216);
+        let t1219: f64 = (t38_cos * t1217) + (t39_sin * t1216)
+            + (k115_select
+                * (((t771 * t1052)
+                    - (t163_total_slip * t186_cube * k247 * t246 * t256 * t257_pow
+                        * t1016))
+                    + ((t769 * t1013)
+                        - (t132_total_slip * t182_cube * k247 * t239 * t254 * t255_pow
+                            * t977))))
+            + (k113_select
+                * (((t616 * t771) - (k245 * t704 * t761))
+                    + ((t572 * t769) - (k245 * t693 * t762))));
+        let t1220: f64 = ((t514 * t1134) - (t91_fz_fr * k113_select * t340)
+            + (t515 * t774) + (k248 * t484 * t768))
+            + ((t450 * t1122) - (t65_fz_fl * k113_select * t305) + (t454 * t773)
+                + (k248 * t423 * t766));
+        let t1221: f64 = ((k115_select * ((t514 * t969) - (t774 * t1057)))
+            - (k114 * t484 * t777))
+            + ((k115_select * ((t450 * t938) - (t773 * t1060))) - (k114 * t423 * t778));
+        let t1222: f64 = (t565 * t992)
+            - (k113_select * ((t117_fz_rl * t365) + (t148_fz_rr * t388)))
+            + (t611 * t1031) + (t775 * t1000)
+            + (k248 * ((t129_sq * t770) + (t160_sq * t772))) + (t776 * t1039)
+            - (t39_sin * t1221) + (t38_cos * t1220);
+        let t1223: f64 = (t38_cos * t1221) + (t39_sin * t1220)
+            + (k115_select
+                * (((t611 * t1048) - (t776 * t1063))
+                    + ((t565 * t1009) - (t775 * t1066))))
+            - (k114 * ((t160_sq * t643 * t704) + (t129_sq * t645 * t693)));
+        let t1224: f64 = ((k124 * ((k121 * t499) + (k123 * t949))) - (k115_select * t908)
+            + (k125 * t1139)
+            - (k126_inv_mu0 * ((k119 * t497) - (k116 * t315_sqrt * t504)))
+            - (t489 * t627))
+            + ((k124 * ((k121 * t440) + (k123 * t920))) - (k115_select * t901)
+                + (k125 * t1119)
+                - (k126_inv_mu0 * ((k119 * t436) - (k116 * t280_sqrt * t443)))
+                - (t428 * t622));
+        let t1225: f64 = ((k115_select
+            * ((t343 * t911) + (k124 * ((k132 * t958) + (k134 * t961))) + (k125 * t972)
+                - (k126_inv_mu0 * ((k130 * t957) + (mu0 * t315_sqrt * t518)))))
+            + (k113_select * t489 * t639))
+            + ((k115_select
+                * ((t308 * t904) + (k124 * ((k132 * t931) + (k134 * t932)))
+                    + (k125 * t934)
+                    - (k126_inv_mu0 * ((k130 * t928) + (mu0 * t280_sqrt * t457)))))
+                + (k113_select * t428 * t641));
+        let t1226: f64 = (k124
+            * ((t554 * ((k121 * t982) + (k123 * t556)))
+                + (t600 * ((k121 * t1021) + (k123 * t602))))) - (t551 * t975)
+            + (t988 * t996)
+            - (k126_inv_mu0
+                * (((k119 * t984) - (k116 * t348_sqrt * t556))
+                    + ((k119 * t1023) - (k116 * t371_sqrt * t602)))) - (t597 * t1014)
+            + (t1027 * t1035) - (t548 * t632) - (t594 * t637) - (t39_sin * t1225)
+            + (t38_cos * t1224);
+        let t1227: f64 = (t38_cos * t1225) + (t39_sin * t1224)
+            + (k115_select
+                * (((t389 * t597) + (k124 * (t600 * ((k132 * t1041) + (k134 * t612))))
+                    + (t1035 * t1045)
+                    - (k126_inv_mu0 * ((k130 * t1042) + (mu0 * t371_sqrt * t612))))
+                    + ((t366 * t551) + (k124 * (t554 * ((k132 * t1002) + (k134 * t566))))
+                        + (t996 * t1006)
+                        - (k126_inv_mu0 * ((k130 * t1003) + (mu0 * t348_sqrt * t566))))))
+            + (k113_select * ((t594 * t643) + (t548 * t645)));
+        let t1228: f64 = t972 + t934;
+        let t1229: f64 = t1139 + t1119;
+        let t1230: f64 = (k139 * ((t350 * t988) + (t373 * t1027)))
+            + ((t39_sin * k249) * t1228) + ((t38_cos * k139) * t1229);
+        let t1231: f64 = ((t38_cos * k250) * t1228) + ((t39_sin * k139) * t1229)
+            + (k250 * ((t373 * t1045) + (t350 * t1006)));
+        let t1232: f64 = t961 + t932;
+        let t1233: f64 = t949 + t920;
+        let t1234: f64 = (t556 * t987) + (t602 * t1026) + (t779 * t1232)
+            + (t780 * t1233);
+        let t1235: f64 = (t781 * t1232) + (t779 * t1233) + (t612 * t1024)
+            + (t566 * t985);
+        let t1236: f64 = t958 + t931;
+        let t1237: f64 = (t982 * t985) + (t1021 * t1024) + (t782 * t1236)
+            + (t781 * t887);
+        let t1238: f64 = (t780 * t1236) + (t782 * t887) + (t1026 * t1041)
+            + (t987 * t1002);
+        let t1239: f64 = t957 + t928;
+        let t1240: f64 = (k136 * (t984 + t1023)) + (t783 * t1239)
+            + ((t38_cos * k136) * t888);
+        let t1241: f64 = ((t38_cos * k261) * t1239) + (t783 * t888)
+            + (k261 * (t1042 + t1003));
+        let t1242: f64 = (t953 * t1108) + (t924 * t1110);
+        let t1243: f64 = (t907 * t1108) + (t900 * t1110);
+        let t1244: f64 = (t978 * t990) + (t1017 * t1029) + (t1107 * t1242)
+            + (t1109 * t1243);
+        let t1245: f64 = (t1107 * t1243) - (t1109 * t1242)
+            - (k116 * ((t389 * t1029) + (t366 * t990)));
+        let t1246: f64 = ((t201_select * (t950 + t727)) + (t1086 * t1112)
+            + (k270 * t768 * t785))
+            + ((t195_select * (t921 + t723)) + (t1085 * t1111) + (k270 * t766 * t784));
+        let t1247: f64 = ((k115_select
+            * (-(t201_select * t1072)
+                - (t1112 * ((t342 * t1093) + (t906 * t1055 * t1094)))))
+            - (k248 * t777 * t785))
+            + ((k115_select
+                * (-(t195_select * t1076)
+                    - (t1111 * ((t307 * t1097) + (t899 * t1058 * t1098)))))
+                - (k248 * t778 * t784));
+        let t1248: f64 = (t207_select * (t998 + t1088 + (t109_slip_rl * k270 * t770)))
+            + (t786 * t1087)
+            + (t215_select * (t1037 + t1090 + (t140_slip_rr * k270 * t772)))
+            + (t787 * t1089) - (t39_sin * t1247) + (t38_cos * t1246);
+        let t1249: f64 = (t38_cos * t1247) + (t39_sin * t1246)
+            + (k115_select
+                * ((-(t215_select * t1083) - (t787 * ((t246 * t736) + (t1062 * t1101))))
+                    + (-(t207_select * t1084)
+                        - (t786 * ((t239 * t737) + (t1065 * t1104))))))
+            - (k248 * ((t215_select * t643 * t705) + (t207_select * t645 * t694)));
+        let t1250: f64 = ((t470 * t1140) - (t792 * t950) + (t176_rsqrt * k272 * t1142)
+            + (t793 * t1177) - (t627 * t890))
+            + ((t409 * t1127) - (t789 * t921) + (t173_rsqrt * k272 * t1129)
+                + (t790 * t1176) - (t622 * t889));
+        let t1251: f64 = ((k115_select
+            * ((k135 * t970) + (t190_inv * k274 * t520 * t660 * t1092)
+                - (t176_rsqrt * k271 * t509 * t969) - (t793 * t1178)))
+            + (k113_select * ((k273 * t671 * t791) - (t523 * t524) + (t639 * t890))))
+            + ((k115_select
+                * ((k135 * t942) + (t188_inv * k274 * t459 * t651 * t1096)
+                    - (t173_rsqrt * k271 * t448 * t938) - (t790 * t1179)))
+                + (k113_select
+                    * ((k273 * t675 * t788) - (t462 * t463) + (t641 * t889))));
+        let t1252: f64 = (t529 * (t997 + t1036)) - (t796 * t998)
+            + (k272 * ((t179_rsqrt * t999) + (t183_rsqrt * t1038))) + (t797 * t1184)
+            - (t632 * t795) - (t800 * t1037) + (t801 * t1185) - (t637 * t799)
+            - (t39_sin * t1251) + (t38_cos * t1250) - (vx * (1.0 / t168_sqrt) * k275);
+        let t1253: f64 = (t38_cos * t1251) + (t39_sin * t1250)
+            + (k115_select
+                * (((k135 * t1051)
+                    + (t153_cornering_stiffness * t194_inv * t699 * t711 * t1018 * t1113)
+                    - (t183_rsqrt * k271 * t607 * t1048) - (t801 * t1187))
+                    + ((k135 * t1012)
+                        + (t122_cornering_stiffness * t192_inv * t688 * t714 * t979
+                            * t1113) - (t179_rsqrt * k271 * t561 * t1009)
+                        - (t797 * t1188))))
+            + (k113_select
+                * (((k273 * t710 * t798) - (t573 * t617) + (t643 * t799))
+                    + ((k273 * t713 * t794) - (t573 * t574) + (t645 * t795))));
+        let t1254: f64 = ((k128 * t1135) + (t204 * t1143)
+            + (force_guard * t170_rsqrt * t1148) + (t515 * t894) - (t627 * t893))
+            + ((k128 * t1123) + (t198 * t1130) + (force_guard * t169_rsqrt * t1146)
+                + (t454 * t892) - (t622 * t891));
+        let t1255: f64 = ((k115_select
+            * ((k128 * t966) + (t204 * t1150) - (t894 * t1057)))
+            + (k113_select * ((t204 * t638) + (t639 * t893))))
+            + ((k115_select * ((k128 * t939) + (t198 * t1151) - (t892 * t1060)))
+                + (k113_select * ((t198 * t640) + (t641 * t891))));
+        let t1256: f64 = (k128 * (t993 + t1032)) + (t210 * t1144)
+            + (force_guard * ((t171_rsqrt * t1053) + (t172_rsqrt * t1054)))
+            + (t896 * t1000) - (t632 * t895) + (t218 * t1145) + (t898 * t1039)
+            - (t637 * t897) - (t39_sin * t1255) + (t38_cos * t1254);
+        let t1257: f64 = (t38_cos * t1255) + (t39_sin * t1254)
+            + (k115_select
+                * (((k128 * t1049) + (t218 * t1157) - (t898 * t1063))
+                    + ((k128 * t1010) + (t210 * t1158) - (t896 * t1066))))
+            + (k113_select
+                * (((t218 * t642) + (t643 * t897)) + ((t210 * t644) + (t645 * t895))));
+        let t1258: f64 = k283 * t1117;
+        let t1259: f64 = k283 * t1116;
+        let t1260: f64 = k285 * t1116;
+        let t1261: f64 = k287 * t1117;
+        let t1262: f64 = (-2.0) * t1261;
+        res[63] = -t738;
+        res[84] = (k52_inv * t1159) - (k282_inv * t1117);
+        res[85] = (k52_inv * t1163) + t1258;
+        res[86] = t1258 + (k52_inv * t1165);
+        res[90] = k52_inv * t1171;
+        res[91] = k52_inv * t1175;
+        res[92] = k52_inv * t1183;
+        res[93] = k52_inv * t1189;
+        res[102] = k52_inv * t1193;
+        res[103] = k52_inv * t1197;
+        res[105] = k52_inv * t1203;
+        res[106] = k52_inv * t1207;
+        res[110] = k52_inv * t1211;
+        res[111] = k52_inv * t1215;
+        res[112] = k52_inv * t1219;
+        res[113] = k52_inv * t1223;
+        res[114] = k52_inv * t1227;
+        res[115] = k52_inv * t1231;
+        res[116] = k52_inv * t1235;
+        res[117] = k52_inv * t1238;
+        res[118] = k52_inv * t1241;
+        res[119] = k52_inv * t1245;
+        res[120] = k52_inv * t1249;
+        res[122] = k52_inv * t1253;
+        res[123] = k52_inv * t1257;
+        res[126] = (k52_inv * t1156) - (k282_inv * t1116);
+        res[127] = (k52_inv * t1162) + t1259;
+        res[128] = t1259 + (k52_inv * t1164);
+        res[132] = k52_inv * t1170;
+        res[133] = k52_inv * t1174;
+        res[134] = k52_inv * t1182;
+        res[135] = k52_inv * t1186;
+        res[144] = k52_inv * t1192;
+        res[145] = k52_inv * t1196;
+        res[147] = k52_inv * t1202;
+        res[148] = k52_inv * t1206;
+        res[151] = -(k52_inv * t391);
+        res[152] = k52_inv * t1210;
+        res[153] = k52_inv * t1214;
+        res[154] = k52_inv * t1218;
+        res[155] = k52_inv * t1222;
+        res[156] = k52_inv * t1226;
+        res[157] = k52_inv * t1230;
+        res[158] = k52_inv * t1234;
+        res[159] = k52_inv * t1237;
+        res[160] = k52_inv * t1240;
+        res[161] = k52_inv * t1244;
+        res[162] = k52_inv * t1248;
+        res[164] = k52_inv * t1252;
+        res[165] = k52_inv * t1256;
+        res[336] = t619;
+        res[337] = t646;
+        res[342] = t650;
+        res[343] = t678;
+        res[354] = t716;
+        res[358] = t747;
+        res[375] = t198;
+        res[378] = t624;
+        res[379] = t647;
+        res[384] = t659;
+        res[385] = t679;
+        res[396] = t717;
+        res[400] = t748;
+        res[417] = t204;
+        res[420] = t629;
+        res[422] = t648;
+        res[426] = t668;
+        res[427] = t680;
+        res[438] = t718;
+        res[442] = t749;
+        res[459] = t210;
+        res[462] = t634;
+        res[464] = t649;
+        res[468] = t669;
+        res[469] = t682;
+        res[480] = t719;
+        res[484] = t750;
+        res[501] = t218;
+        res[504] = -(k150_inv_ms
             * (-t28 - t29 + t24 + t25 - t30 - t31 + t26 + t27 + (theta * k24)
                 + (theta_dot * k25)));
-        res[510] = k51_inv_ms * ((theta * k124) + (theta_dot * k125));
-        res[511] = k51_inv_ms * ((theta * k141) + (theta_dot * k142));
-        res[517] = k51_inv_ms * (zu_fl + zu_fr + t32 + (theta * k190));
+        res[510] = k51_inv_ms * ((theta_dot * k156) + (theta * k157));
+        res[511] = k51_inv_ms * ((theta_dot * k174) + (theta * k175));
+        res[517] = k51_inv_ms * (zu_fl + zu_fr + t32 + (theta * k223));
         res[518] = k51_inv_ms * (zu_rl + zu_rr + t32 + (theta * k95));
-        res[519] = k51_inv_ms * (zu_fl_dot + zu_fr_dot + t33 + (theta_dot * k190));
+        res[519] = k51_inv_ms * (zu_fl_dot + zu_fr_dot + t33 + (theta_dot * k223));
         res[520] = k51_inv_ms * (zu_rl_dot + zu_rr_dot + t33 + (theta_dot * k95));
-        res[546] = k54_inv_iyy * ((hs * t4) + (t1907 * (k272 - k108)) - (k53 * t1908));
-        res[547] = k54_inv_iyy * (t1916 - (k53 * t1910));
-        res[548] = k54_inv_iyy * (t1916 - (k53 * t1912));
-        res[550] = -(k122_inv_iyy
-            * ((k26 * t296) - (k27 * t297) + (k28 * t298) - (k29 * t299) + (theta * k30)
-                + (theta_dot * k31) + (t4 * k46) - (k53 * t1907)));
+        res[546] = k54_inv_iyy * ((hs * t4) + (t1116 * (k284 - k140)) - (k53 * t1156));
+        res[547] = k54_inv_iyy * (t1260 - (k53 * t1162));
+        res[548] = k54_inv_iyy * (t1260 - (k53 * t1164));
+        res[550] = -(k154_inv_iyy
+            * ((k26 * (t16 + t18)) - (k27 * (t20 + t22)) + (k28 * (t17 + t19))
+                - (k29 * (t21 + t23)) + (theta * k30) + (theta_dot * k31) + (t4 * k46)
+                - (k53 * t1116)));
         res[552] = k54_inv_iyy
-            * (t28 + t29 + t30 + t31 + (theta * k126) + (theta_dot * k127)
-                - (k53 * t1601));
+            * (t28 + t29 + t30 + t31 + (theta_dot * k158) + (theta * k159)
+                - (k53 * t1170));
         res[553] = k54_inv_iyy
-            * (t24 + t25 + t26 + t27 + (theta * k143) + (theta_dot * k144)
-                - (k53 * t1627));
-        res[554] = -(k88 * t1653);
-        res[555] = -(k88 * t1662);
-        res[556] = k54_inv_iyy * ((ms * t4) - (k178 * t1907));
-        res[559] = k54_inv_iyy * ((a * t296) + (theta * k191));
-        res[560] = k54_inv_iyy * ((theta * k193) - (b * t297));
-        res[561] = k54_inv_iyy * ((a * t298) + (theta_dot * k191));
-        res[562] = k54_inv_iyy * ((theta_dot * k193) - (b * t299));
-        res[564] = -(k88 * t1682);
-        res[565] = -(k88 * t1710);
-        res[567] = -(k88 * t1736);
-        res[568] = -(k88 * t1754);
-        res[571] = k88 * t489;
-        res[572] = -(k88 * t1778);
-        res[573] = -(k88 * t1794);
-        res[574] = -(k88 * t1814);
-        res[575] = -(k88 * t1830);
-        res[576] = -(k88 * t1836);
-        res[577] = -(k88 * t1840);
-        res[578] = -(k88 * t1844);
-        res[579] = -(k88 * t1848);
-        res[580] = -(k88 * t1852);
-        res[581] = -(k88 * t1856);
-        res[582] = -(k88 * t1864);
-        res[584] = -(k88 * t1882);
-        res[585] = -(k88 * t1902);
+            * (t24 + t25 + t26 + t27 + (theta_dot * k176) + (theta * k177)
+                - (k53 * t1174));
+        res[554] = -(k88 * t1182);
+        res[555] = -(k88 * t1186);
+        res[556] = k54_inv_iyy * ((ms * t4) - (k211 * t1116));
+        res[559] = k54_inv_iyy * ((a * (t18 + t16)) + (theta * k224));
+        res[560] = k54_inv_iyy * ((theta * k226) - (b * (t22 + t20)));
+        res[561] = k54_inv_iyy * ((a * (t19 + t17)) + (theta_dot * k224));
+        res[562] = k54_inv_iyy * ((theta_dot * k226) - (b * (t23 + t21)));
+        res[564] = -(k88 * t1192);
+        res[565] = -(k88 * t1196);
+        res[567] = -(k88 * t1202);
+        res[568] = -(k88 * t1206);
+        res[571] = k88 * t391;
+        res[572] = -(k88 * t1210);
+        res[573] = -(k88 * t1214);
+        res[574] = -(k88 * t1218);
+        res[575] = -(k88 * t1222);
+        res[576] = -(k88 * t1226);
+        res[577] = -(k88 * t1230);
+        res[578] = -(k88 * t1234);
+        res[579] = -(k88 * t1237);
+        res[580] = -(k88 * t1240);
+        res[581] = -(k88 * t1244);
+        res[582] = -(k88 * t1248);
+        res[584] = -(k88 * t1252);
+        res[585] = -(k88 * t1256);
         res[588] = k60_inv_ixx
-            * ((phi * k109) + (t3 * k110_hphi) + (k274 * t1906) + (k59 * t1909) - t1917);
-        res[589] = k60_inv_ixx * ((k59 * t1911) + t1918);
-        res[590] = k60_inv_ixx * (t1918 + (k59 * t1913));
-        res[591] = -(k121_inv_ixx
+            * ((t3 * k141_hphi) + (phi * k142) + (k286 * t1117) + (k59 * t1159) - t1261);
+        res[589] = k60_inv_ixx * ((k59 * t1163) + t1262);
+        res[590] = k60_inv_ixx * (t1262 + (k59 * t1165));
+        res[591] = -(k153_inv_ixx
             * ((t16 * k32) + (t18 * k33) + (t20 * k34) + (t22 * k35) + (t17 * k36)
                 + (t19 * k37) + (t21 * k38) + (t23 * k39) + (t2 * k40) + (phi * k41)
-                + (phi_dot * k42) + (t3 * k47) + (k59 * t1906)));
+                + (phi_dot * k42) + (t3 * k47) + (k59 * t1117)));
         res[594] = k60_inv_ixx
-            * ((phi * k128) + (t3 * k129) + (k130 * t1906) + (k59 * t1604));
+            * ((t3 * k160) + (phi * k161) + (k162 * t1117) + (k59 * t1171));
         res[595] = k60_inv_ixx
-            * ((phi * k145) + (t3 * k146) + (k147 * t1906) + (k59 * t1630));
+            * ((t3 * k178) + (phi * k179) + (k180 * t1117) + (k59 * t1175));
         res[596] = k60_inv_ixx
-            * ((t16 * k156) - (t2 * k43) + (t18 * k157) + (t17 * k158) + (t19 * k159)
-                - (phi * k160) - (phi_dot * k161) + (k59 * t1654));
+            * (-(t2 * k43) - (phi_dot * k191) - (phi * k192) + (t19 * k193)
+                + (t17 * k194) + (t18 * k195) + (t16 * k196) + (k59 * t1183));
         res[597] = k60_inv_ixx
-            * ((t20 * k170) + (t22 * k171) + (t21 * k172) + (t23 * k173) - (phi * k174)
-                - (phi_dot * k175) + (k59 * t1665));
-        res[598] = k60_inv_ixx * ((ms * t3) + (phi * k179) + (k178 * t1906));
-        res[599] = k60_inv_ixx * (-(phi * k180) - (t3 * k181) - (k182 * t1906));
-        res[600] = k60_inv_ixx * (-(phi * k185) - (t3 * k186) - (k187 * t1906));
-        res[601] = k60_inv_ixx * ((t16 * k2_y_fr) + (t18 * k1_y_fl) + (phi * k192));
-        res[602] = k60_inv_ixx * ((t20 * k4_y_rr) + (t22 * k3_y_rl) + (phi * k194));
-        res[603] = k60_inv_ixx * ((t17 * k2_y_fr) + (t19 * k1_y_fl) + (phi_dot * k192));
-        res[604] = k60_inv_ixx * ((t21 * k4_y_rr) + (t23 * k3_y_rl) + (phi_dot * k194));
+            * (-(phi_dot * k203) - (phi * k204) + (t23 * k205) + (t21 * k206)
+                + (t22 * k207) + (t20 * k208) + (k59 * t1189));
+        res[598] = k60_inv_ixx * ((ms * t3) + (phi * k212) + (k211 * t1117));
+        res[599] = k60_inv_ixx * (-(t3 * k213) - (phi * k214) - (k215 * t1117));
+        res[600] = k60_inv_ixx * (-(t3 * k218) - (phi * k219) - (k220 * t1117));
+        res[601] = k60_inv_ixx * ((phi * k225) + (t18 * k1_y_fl) + (t16 * k2_y_fr));
+        res[602] = k60_inv_ixx * ((phi * k227) + (t22 * k3_y_rl) + (t20 * k4_y_rr));
+        res[603] = k60_inv_ixx * ((phi_dot * k225) + (t19 * k1_y_fl) + (t17 * k2_y_fr));
+        res[604] = k60_inv_ixx * ((phi_dot * k227) + (t23 * k3_y_rl) + (t21 * k4_y_rr));
         res[605] = k60_inv_ixx * ((t2 * k5_inv_tf) - phi);
-        res[606] = k89 * t1685;
-        res[607] = k89 * t1713;
-        res[609] = k89 * t1737;
-        res[610] = k60_inv_ixx * ((phi * k201) + (k59 * t1757));
-        res[614] = k89 * t1781;
-        res[615] = k89 * t1797;
-        res[616] = k89 * t1817;
-        res[617] = k89 * t1833;
-        res[618] = k89 * t1837;
-        res[619] = k89 * t1841;
-        res[620] = k89 * t1845;
-        res[621] = k89 * t1849;
-        res[622] = k89 * t1853;
-        res[623] = k89 * t1857;
-        res[624] = k89 * t1865;
-        res[626] = k89 * t1885;
-        res[627] = k89 * t1905;
-        res[629] = phi * k269;
+        res[606] = k89 * t1193;
+        res[607] = k89 * t1197;
+        res[609] = k89 * t1203;
+        res[610] = k60_inv_ixx * ((phi * k235) + (k59 * t1207));
+        res[614] = k89 * t1211;
+        res[615] = k89 * t1215;
+        res[616] = k89 * t1219;
+        res[617] = k89 * t1223;
+        res[618] = k89 * t1227;
+        res[619] = k89 * t1231;
+        res[620] = k89 * t1235;
+        res[621] = k89 * t1238;
+        res[622] = k89 * t1241;
+        res[623] = k89 * t1245;
+        res[624] = k89 * t1249;
+        res[626] = k89 * t1253;
+        res[627] = k89 * t1257;
+        res[629] = phi * k281;
         res[636] = -t1;
-        res[638] = t34;
+        res[638] = t35;
         res[678] = -t1;
-        res[680] = t35;
+        res[680] = t36;
         res[721] = t1;
-        res[723] = t34;
+        res[723] = t35;
         res[763] = t1;
-        res[765] = t35;
+        res[765] = t36;
         Ok(())
     }
 }
@@ -11842,18 +9940,6 @@ impl Hmmwv14Published {
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
         let k104: f64 = self.invariants.k104;
-        let k276: f64 = self.invariants.k276;
-        let k277: f64 = self.invariants.k277;
-        let k278: f64 = self.invariants.k278;
-        let k279: f64 = self.invariants.k279;
-        let k280: f64 = self.invariants.k280;
-        let k281: f64 = self.invariants.k281;
-        let k282: f64 = self.invariants.k282;
-        let k283: f64 = self.invariants.k283;
-        let k284: f64 = self.invariants.k284;
-        let k285: f64 = self.invariants.k285;
-        let k286: f64 = self.invariants.k286;
-        let k287: f64 = self.invariants.k287;
         let k288: f64 = self.invariants.k288;
         let k289: f64 = self.invariants.k289;
         let k290: f64 = self.invariants.k290;
@@ -11880,6 +9966,18 @@ impl Hmmwv14Published {
         let k311: f64 = self.invariants.k311;
         let k312: f64 = self.invariants.k312;
         let k313: f64 = self.invariants.k313;
+        let k314: f64 = self.invariants.k314;
+        let k315: f64 = self.invariants.k315;
+        let k316: f64 = self.invariants.k316;
+        let k317: f64 = self.invariants.k317;
+        let k318: f64 = self.invariants.k318;
+        let k319: f64 = self.invariants.k319;
+        let k320: f64 = self.invariants.k320;
+        let k321: f64 = self.invariants.k321;
+        let k322: f64 = self.invariants.k322;
+        let k323: f64 = self.invariants.k323;
+        let k324: f64 = self.invariants.k324;
+        let k325: f64 = self.invariants.k325;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -13103,30 +11201,30 @@ impl Hmmwv14Published {
         values[15] = t1_sin_psi;
         values[16] = t0_cos_psi;
         values[17] = 1.0;
-        values[18] = k276;
-        values[19] = k277;
-        values[20] = k278;
-        values[21] = k278;
-        values[22] = k279;
-        values[23] = k279;
-        values[24] = k280;
-        values[25] = k281;
-        values[26] = k282;
-        values[27] = k282;
-        values[28] = k283;
-        values[29] = k283;
-        values[30] = k284;
-        values[31] = k285;
+        values[18] = k288;
+        values[19] = k289;
+        values[20] = k290;
+        values[21] = k290;
+        values[22] = k291;
+        values[23] = k291;
+        values[24] = k292;
+        values[25] = k293;
+        values[26] = k294;
+        values[27] = k294;
+        values[28] = k295;
+        values[29] = k295;
+        values[30] = k296;
+        values[31] = k297;
         values[32] = k54_inv_iyy * (k75 - (k53 * t716));
         values[33] = k54_inv_iyy * (k75 - (k53 * t726));
         values[34] = k54_inv_iyy * (k27 - (k53 * t734_select));
         values[35] = k54_inv_iyy * (k27 - (k53 * t741_select));
-        values[36] = k286;
-        values[37] = k287;
-        values[38] = k288;
-        values[39] = k288;
-        values[40] = k289;
-        values[41] = k289;
+        values[36] = k298;
+        values[37] = k299;
+        values[38] = k300;
+        values[39] = k300;
+        values[40] = k301;
+        values[41] = k301;
         values[42] = -(k88 * t748);
         values[43] = -(k88 * t758);
         values[44] = -(k88 * t764_select);
@@ -13134,16 +11232,16 @@ impl Hmmwv14Published {
         values[46] = -(k88 * t808);
         values[47] = k54_inv_iyy * ((r * k46) - (k53 * t846));
         values[48] = k54_inv_iyy * ((vy * k46) - (k53 * t878));
-        values[49] = k290;
+        values[49] = k302;
         values[50] = k60_inv_ixx * (k44 + (k59 * t717));
         values[51] = k60_inv_ixx * (k45 + (k59 * t727));
         values[52] = k60_inv_ixx * (k35 + (k59 * t735_select));
         values[53] = k60_inv_ixx * (k34 + (k59 * t742_select));
-        values[54] = k291;
-        values[55] = k292;
-        values[56] = k293;
-        values[57] = k294;
-        values[58] = k295;
+        values[54] = k303;
+        values[55] = k304;
+        values[56] = k305;
+        values[57] = k306;
+        values[58] = k307;
         values[59] = k89 * t749;
         values[60] = k89 * t759;
         values[61] = k89 * t765_select;
@@ -13151,17 +11249,17 @@ impl Hmmwv14Published {
         values[63] = k60_inv_ixx * ((r * k47) + (k59 * t811));
         values[64] = k89 * t849;
         values[65] = k60_inv_ixx * ((vx * k47) + (k59 * t881));
-        values[66] = k296;
-        values[67] = k297;
-        values[68] = k298;
+        values[66] = k308;
+        values[67] = k309;
+        values[68] = k310;
         values[69] = k58_inv_muf * (t719 + k77);
         values[70] = k58_inv_muf * (k43 + t729);
         values[71] = t736;
         values[72] = t743;
-        values[73] = k299;
-        values[74] = k300;
-        values[75] = k301;
-        values[76] = k302;
+        values[73] = k311;
+        values[74] = k312;
+        values[75] = k313;
+        values[76] = k314;
         values[77] = t751;
         values[78] = t761;
         values[79] = t767;
@@ -13169,17 +11267,17 @@ impl Hmmwv14Published {
         values[81] = k58_inv_muf * (t185 + t813);
         values[82] = t851;
         values[83] = k58_inv_muf * (t191 + t883);
-        values[84] = k296;
-        values[85] = k297;
-        values[86] = k303;
+        values[84] = k308;
+        values[85] = k309;
+        values[86] = k315;
         values[87] = k58_inv_muf * (k43 - t719);
         values[88] = k58_inv_muf * (k77 - t729);
         values[89] = -t736;
         values[90] = -t743;
-        values[91] = k299;
-        values[92] = k300;
-        values[93] = k304;
-        values[94] = k302;
+        values[91] = k311;
+        values[92] = k312;
+        values[93] = k316;
+        values[94] = k314;
         values[95] = -t751;
         values[96] = -t761;
         values[97] = -t767;
@@ -13187,17 +11285,17 @@ impl Hmmwv14Published {
         values[99] = k58_inv_muf * (-t185 - t813);
         values[100] = -t851;
         values[101] = k58_inv_muf * (-t191 - t883);
-        values[102] = k305;
-        values[103] = k306;
-        values[104] = k307;
+        values[102] = k317;
+        values[103] = k318;
+        values[104] = k319;
         values[105] = t718;
         values[106] = t728;
         values[107] = k56_inv_mur * ((k55 * t735_select) + k78);
         values[108] = k76 * t742_select;
-        values[109] = k308;
-        values[110] = k309;
-        values[111] = k310;
-        values[112] = k311;
+        values[109] = k320;
+        values[110] = k321;
+        values[111] = k322;
+        values[112] = k323;
         values[113] = t750;
         values[114] = t760;
         values[115] = t766;
@@ -13205,17 +11303,17 @@ impl Hmmwv14Published {
         values[117] = k56_inv_mur * (t186 + t812);
         values[118] = t850;
         values[119] = k56_inv_mur * (t192 + t882);
-        values[120] = k305;
-        values[121] = k306;
-        values[122] = k312;
+        values[120] = k317;
+        values[121] = k318;
+        values[122] = k324;
         values[123] = -t718;
         values[124] = -t728;
         values[125] = -(k76 * t735_select);
         values[126] = k56_inv_mur * (k78 - (k55 * t742_select));
-        values[127] = k308;
-        values[128] = k309;
-        values[129] = k313;
-        values[130] = k311;
+        values[127] = k320;
+        values[128] = k321;
+        values[129] = k325;
+        values[130] = k323;
         values[131] = -t750;
         values[132] = -t760;
         values[133] = -t766;
@@ -13408,18 +11506,6 @@ impl Hmmwv14Published {
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
         let k104: f64 = self.invariants.k104;
-        let k276: f64 = self.invariants.k276;
-        let k277: f64 = self.invariants.k277;
-        let k278: f64 = self.invariants.k278;
-        let k279: f64 = self.invariants.k279;
-        let k280: f64 = self.invariants.k280;
-        let k281: f64 = self.invariants.k281;
-        let k282: f64 = self.invariants.k282;
-        let k283: f64 = self.invariants.k283;
-        let k284: f64 = self.invariants.k284;
-        let k285: f64 = self.invariants.k285;
-        let k286: f64 = self.invariants.k286;
-        let k287: f64 = self.invariants.k287;
         let k288: f64 = self.invariants.k288;
         let k289: f64 = self.invariants.k289;
         let k290: f64 = self.invariants.k290;
@@ -13446,6 +11532,18 @@ impl Hmmwv14Published {
         let k311: f64 = self.invariants.k311;
         let k312: f64 = self.invariants.k312;
         let k313: f64 = self.invariants.k313;
+        let k314: f64 = self.invariants.k314;
+        let k315: f64 = self.invariants.k315;
+        let k316: f64 = self.invariants.k316;
+        let k317: f64 = self.invariants.k317;
+        let k318: f64 = self.invariants.k318;
+        let k319: f64 = self.invariants.k319;
+        let k320: f64 = self.invariants.k320;
+        let k321: f64 = self.invariants.k321;
+        let k322: f64 = self.invariants.k322;
+        let k323: f64 = self.invariants.k323;
+        let k324: f64 = self.invariants.k324;
+        let k325: f64 = self.invariants.k325;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -14669,30 +12767,30 @@ impl Hmmwv14Published {
         res[(12, 25)] = t1_sin_psi;
         res[(12, 26)] = t0_cos_psi;
         res[(13, 27)] = 1.0;
-        res[(14, 0)] = k276;
-        res[(14, 1)] = k277;
-        res[(14, 3)] = k278;
-        res[(14, 4)] = k278;
-        res[(14, 5)] = k279;
-        res[(14, 6)] = k279;
-        res[(14, 14)] = k280;
-        res[(14, 15)] = k281;
-        res[(14, 17)] = k282;
-        res[(14, 18)] = k282;
-        res[(14, 19)] = k283;
-        res[(14, 20)] = k283;
-        res[(15, 0)] = k284;
-        res[(15, 1)] = k285;
+        res[(14, 0)] = k288;
+        res[(14, 1)] = k289;
+        res[(14, 3)] = k290;
+        res[(14, 4)] = k290;
+        res[(14, 5)] = k291;
+        res[(14, 6)] = k291;
+        res[(14, 14)] = k292;
+        res[(14, 15)] = k293;
+        res[(14, 17)] = k294;
+        res[(14, 18)] = k294;
+        res[(14, 19)] = k295;
+        res[(14, 20)] = k295;
+        res[(15, 0)] = k296;
+        res[(15, 1)] = k297;
         res[(15, 3)] = k54_inv_iyy * (k75 - (k53 * t716));
         res[(15, 4)] = k54_inv_iyy * (k75 - (k53 * t726));
         res[(15, 5)] = k54_inv_iyy * (k27 - (k53 * t734_select));
         res[(15, 6)] = k54_inv_iyy * (k27 - (k53 * t741_select));
-        res[(15, 14)] = k286;
-        res[(15, 15)] = k287;
-        res[(15, 17)] = k288;
-        res[(15, 18)] = k288;
-        res[(15, 19)] = k289;
-        res[(15, 20)] = k289;
+        res[(15, 14)] = k298;
+        res[(15, 15)] = k299;
+        res[(15, 17)] = k300;
+        res[(15, 18)] = k300;
+        res[(15, 19)] = k301;
+        res[(15, 20)] = k301;
         res[(15, 21)] = -(k88 * t748);
         res[(15, 22)] = -(k88 * t758);
         res[(15, 23)] = -(k88 * t764_select);
@@ -14700,16 +12798,16 @@ impl Hmmwv14Published {
         res[(15, 25)] = -(k88 * t808);
         res[(15, 26)] = k54_inv_iyy * ((r * k46) - (k53 * t846));
         res[(15, 27)] = k54_inv_iyy * ((vy * k46) - (k53 * t878));
-        res[(16, 2)] = k290;
+        res[(16, 2)] = k302;
         res[(16, 3)] = k60_inv_ixx * (k44 + (k59 * t717));
         res[(16, 4)] = k60_inv_ixx * (k45 + (k59 * t727));
         res[(16, 5)] = k60_inv_ixx * (k35 + (k59 * t735_select));
         res[(16, 6)] = k60_inv_ixx * (k34 + (k59 * t742_select));
-        res[(16, 16)] = k291;
-        res[(16, 17)] = k292;
-        res[(16, 18)] = k293;
-        res[(16, 19)] = k294;
-        res[(16, 20)] = k295;
+        res[(16, 16)] = k303;
+        res[(16, 17)] = k304;
+        res[(16, 18)] = k305;
+        res[(16, 19)] = k306;
+        res[(16, 20)] = k307;
         res[(16, 21)] = k89 * t749;
         res[(16, 22)] = k89 * t759;
         res[(16, 23)] = k89 * t765_select;
@@ -14717,17 +12815,17 @@ impl Hmmwv14Published {
         res[(16, 25)] = k60_inv_ixx * ((r * k47) + (k59 * t811));
         res[(16, 26)] = k89 * t849;
         res[(16, 27)] = k60_inv_ixx * ((vx * k47) + (k59 * t881));
-        res[(17, 0)] = k296;
-        res[(17, 1)] = k297;
-        res[(17, 2)] = k298;
+        res[(17, 0)] = k308;
+        res[(17, 1)] = k309;
+        res[(17, 2)] = k310;
         res[(17, 3)] = k58_inv_muf * (t719 + k77);
         res[(17, 4)] = k58_inv_muf * (k43 + t729);
         res[(17, 5)] = t736;
         res[(17, 6)] = t743;
-        res[(17, 14)] = k299;
-        res[(17, 15)] = k300;
-        res[(17, 16)] = k301;
-        res[(17, 17)] = k302;
+        res[(17, 14)] = k311;
+        res[(17, 15)] = k312;
+        res[(17, 16)] = k313;
+        res[(17, 17)] = k314;
         res[(17, 21)] = t751;
         res[(17, 22)] = t761;
         res[(17, 23)] = t767;
@@ -14735,17 +12833,17 @@ impl Hmmwv14Published {
         res[(17, 25)] = k58_inv_muf * (t185 + t813);
         res[(17, 26)] = t851;
         res[(17, 27)] = k58_inv_muf * (t191 + t883);
-        res[(18, 0)] = k296;
-        res[(18, 1)] = k297;
-        res[(18, 2)] = k303;
+        res[(18, 0)] = k308;
+        res[(18, 1)] = k309;
+        res[(18, 2)] = k315;
         res[(18, 3)] = k58_inv_muf * (k43 - t719);
         res[(18, 4)] = k58_inv_muf * (k77 - t729);
         res[(18, 5)] = -t736;
         res[(18, 6)] = -t743;
-        res[(18, 14)] = k299;
-        res[(18, 15)] = k300;
-        res[(18, 16)] = k304;
-        res[(18, 18)] = k302;
+        res[(18, 14)] = k311;
+        res[(18, 15)] = k312;
+        res[(18, 16)] = k316;
+        res[(18, 18)] = k314;
         res[(18, 21)] = -t751;
         res[(18, 22)] = -t761;
         res[(18, 23)] = -t767;
@@ -14753,17 +12851,17 @@ impl Hmmwv14Published {
         res[(18, 25)] = k58_inv_muf * (-t185 - t813);
         res[(18, 26)] = -t851;
         res[(18, 27)] = k58_inv_muf * (-t191 - t883);
-        res[(19, 0)] = k305;
-        res[(19, 1)] = k306;
-        res[(19, 2)] = k307;
+        res[(19, 0)] = k317;
+        res[(19, 1)] = k318;
+        res[(19, 2)] = k319;
         res[(19, 3)] = t718;
         res[(19, 4)] = t728;
         res[(19, 5)] = k56_inv_mur * ((k55 * t735_select) + k78);
         res[(19, 6)] = k76 * t742_select;
-        res[(19, 14)] = k308;
-        res[(19, 15)] = k309;
-        res[(19, 16)] = k310;
-        res[(19, 19)] = k311;
+        res[(19, 14)] = k320;
+        res[(19, 15)] = k321;
+        res[(19, 16)] = k322;
+        res[(19, 19)] = k323;
         res[(19, 21)] = t750;
         res[(19, 22)] = t760;
         res[(19, 23)] = t766;
@@ -14771,17 +12869,17 @@ impl Hmmwv14Published {
         res[(19, 25)] = k56_inv_mur * (t186 + t812);
         res[(19, 26)] = t850;
         res[(19, 27)] = k56_inv_mur * (t192 + t882);
-        res[(20, 0)] = k305;
-        res[(20, 1)] = k306;
-        res[(20, 2)] = k312;
+        res[(20, 0)] = k317;
+        res[(20, 1)] = k318;
+        res[(20, 2)] = k324;
         res[(20, 3)] = -t718;
         res[(20, 4)] = -t728;
         res[(20, 5)] = -(k76 * t735_select);
         res[(20, 6)] = k56_inv_mur * (k78 - (k55 * t742_select));
-        res[(20, 14)] = k308;
-        res[(20, 15)] = k309;
-        res[(20, 16)] = k313;
-        res[(20, 20)] = k311;
+        res[(20, 14)] = k320;
+        res[(20, 15)] = k321;
+        res[(20, 16)] = k325;
+        res[(20, 20)] = k323;
         res[(20, 21)] = -t750;
         res[(20, 22)] = -t760;
         res[(20, 23)] = -t766;
@@ -15767,18 +13865,6 @@ impl Hmmwv14Published {
         let k102: f64 = self.invariants.k102;
         let k103: f64 = self.invariants.k103;
         let k104: f64 = self.invariants.k104;
-        let k276: f64 = self.invariants.k276;
-        let k277: f64 = self.invariants.k277;
-        let k278: f64 = self.invariants.k278;
-        let k279: f64 = self.invariants.k279;
-        let k280: f64 = self.invariants.k280;
-        let k281: f64 = self.invariants.k281;
-        let k282: f64 = self.invariants.k282;
-        let k283: f64 = self.invariants.k283;
-        let k284: f64 = self.invariants.k284;
-        let k285: f64 = self.invariants.k285;
-        let k286: f64 = self.invariants.k286;
-        let k287: f64 = self.invariants.k287;
         let k288: f64 = self.invariants.k288;
         let k289: f64 = self.invariants.k289;
         let k290: f64 = self.invariants.k290;
@@ -15787,6 +13873,18 @@ impl Hmmwv14Published {
         let k293: f64 = self.invariants.k293;
         let k294: f64 = self.invariants.k294;
         let k295: f64 = self.invariants.k295;
+        let k296: f64 = self.invariants.k296;
+        let k297: f64 = self.invariants.k297;
+        let k298: f64 = self.invariants.k298;
+        let k299: f64 = self.invariants.k299;
+        let k300: f64 = self.invariants.k300;
+        let k301: f64 = self.invariants.k301;
+        let k302: f64 = self.invariants.k302;
+        let k303: f64 = self.invariants.k303;
+        let k304: f64 = self.invariants.k304;
+        let k305: f64 = self.invariants.k305;
+        let k306: f64 = self.invariants.k306;
+        let k307: f64 = self.invariants.k307;
         let theta: f64 = x[1];
         let phi: f64 = x[2];
         let zu_fl: f64 = x[3];
@@ -16994,30 +15092,30 @@ impl Hmmwv14Published {
         res[(9, 4)] = t157;
         res[(10, 5)] = t160;
         res[(11, 6)] = t163;
-        res[(12, 0)] = k276;
-        res[(12, 1)] = k277;
-        res[(12, 3)] = k278;
-        res[(12, 4)] = k278;
-        res[(12, 5)] = k279;
-        res[(12, 6)] = k279;
-        res[(12, 14)] = k280;
-        res[(12, 15)] = k281;
-        res[(12, 17)] = k282;
-        res[(12, 18)] = k282;
-        res[(12, 19)] = k283;
-        res[(12, 20)] = k283;
-        res[(13, 0)] = k284;
-        res[(13, 1)] = k285;
+        res[(12, 0)] = k288;
+        res[(12, 1)] = k289;
+        res[(12, 3)] = k290;
+        res[(12, 4)] = k290;
+        res[(12, 5)] = k291;
+        res[(12, 6)] = k291;
+        res[(12, 14)] = k292;
+        res[(12, 15)] = k293;
+        res[(12, 17)] = k294;
+        res[(12, 18)] = k294;
+        res[(12, 19)] = k295;
+        res[(12, 20)] = k295;
+        res[(13, 0)] = k296;
+        res[(13, 1)] = k297;
         res[(13, 3)] = k54_inv_iyy * (k75 - (k53 * t698));
         res[(13, 4)] = k54_inv_iyy * (k75 - (k53 * t706));
         res[(13, 5)] = k54_inv_iyy * (k27 - (k53 * t712_select));
         res[(13, 6)] = k54_inv_iyy * (k27 - (k53 * t718_select));
-        res[(13, 14)] = k286;
-        res[(13, 15)] = k287;
-        res[(13, 17)] = k288;
-        res[(13, 18)] = k288;
-        res[(13, 19)] = k289;
-        res[(13, 20)] = k289;
+        res[(13, 14)] = k298;
+        res[(13, 15)] = k299;
+        res[(13, 17)] = k300;
+        res[(13, 18)] = k300;
+        res[(13, 19)] = k301;
+        res[(13, 20)] = k301;
         res[(13, 21)] = -(k88 * t724);
         res[(13, 22)] = -(k88 * t732);
         res[(13, 23)] = -(k88 * t736_select);
@@ -17025,16 +15123,16 @@ impl Hmmwv14Published {
         res[(13, 25)] = -(k88 * t776);
         res[(13, 26)] = k54_inv_iyy * ((r * k46) - (k53 * t812));
         res[(13, 27)] = k54_inv_iyy * ((vy * k46) - (k53 * t856));
-        res[(14, 2)] = k290;
+        res[(14, 2)] = k302;
         res[(14, 3)] = k60_inv_ixx * (k44 + (k59 * t699));
         res[(14, 4)] = k60_inv_ixx * (k45 + (k59 * t707));
         res[(14, 5)] = k60_inv_ixx * (k35 + (k59 * t713_select));
         res[(14, 6)] = k60_inv_ixx * (k34 + (k59 * t719_select));
-        res[(14, 16)] = k291;
-        res[(14, 17)] = k292;
-        res[(14, 18)] = k293;
-        res[(14, 19)] = k294;
-        res[(14, 20)] = k295;
+        res[(14, 16)] = k303;
+        res[(14, 17)] = k304;
+        res[(14, 18)] = k305;
+        res[(14, 19)] = k306;
+        res[(14, 20)] = k307;
         res[(14, 21)] = k89 * t725;
         res[(14, 22)] = k89 * t733;
         res[(14, 23)] = k89 * t737_select;
