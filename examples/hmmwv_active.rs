@@ -27,9 +27,9 @@ vehicle::hmmwv_published_model! {
     }
 }
 
-const NX: usize = 28;
-const NU: usize = 17;
-const NY: usize = 19;
+const NX: usize = HmmwvActive::NX;
+const NU: usize = HmmwvActive::NU;
+const NY: usize = HmmwvActive::NY;
 /// Speed of the runs, m/s.
 const SPEED_MPS: f64 = 50.0 / 3.6;
 /// Handwheel angle of the steady turn (about 0.4 g at 50 km/h), rad.
@@ -209,7 +209,7 @@ mod tests {
         x[HmmwvActive::IDX_VY] = 0.3;
         let mut u = SVector::<f64, NU>::zeros();
         u[HmmwvActive::IN_HANDWHEEL] = 0.4;
-        let shared = SVector::<f64, 13>::from_fn(|k, _| u[k]);
+        let shared = SVector::<f64, { vehicle::hmmwv::Hmmwv14Published::NU }>::from_fn(|k, _| u[k]);
         let (a, b) = (active.rhs(0.0, &x, &u), published.rhs(0.0, &x, &shared));
         assert!((a - b).norm() < 1e-12 * b.norm(), "{a} vs {b}");
     }

@@ -18,12 +18,14 @@ use std::process::Command;
 mod setting;
 
 /// Committed upper bounds of the instructions per call, a little above the counts reached
-/// (rustc 1.95.0, valgrind 3.19): rhs 1,407 and jacobian_x 5,593 (the dense matrix
-/// returned by value). The targets are rhs ≤ 980 and jacobian_x ≤ 2,850.
-const RHS_BOUND: u64 = 1_420;
-const JACOBIAN_X_BOUND: u64 = 5_650;
-/// `jacobian_x_values`: the 191 non-zero entries only, no matrix cleared (reached 3,981).
-const JACOBIAN_X_VALUES_BOUND: u64 = 4_000;
+/// (rustc 1.95.0, valgrind 3.19, the published form with the road-friction inputs: rhs
+/// 762 operations): rhs 1,483 and jacobian_x 5,951 (the dense matrix returned by value:
+/// cleared, filled, copied). The targets are rhs ≤ 980 and jacobian_x ≤ 2,850.
+const RHS_BOUND: u64 = 1_500;
+const JACOBIAN_X_BOUND: u64 = 6_000;
+/// `jacobian_x_values`: the non-zero entries only, no matrix cleared or copied (reached
+/// 3,979).
+const JACOBIAN_X_VALUES_BOUND: u64 = 4_020;
 
 /// Calls per run: the smaller of the two runs (the other makes twice as many).
 const CALLS: u64 = 200;

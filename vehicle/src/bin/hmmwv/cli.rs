@@ -47,6 +47,44 @@ pub enum Command {
     /// A standard handling test: metrics printed and written to CSV/TOML beside a PNG
     /// (`--model`, `--params`, `--tire`, `--set` go before the test's name).
     Test(TestArgs),
+    /// Overlays signals of runs' CSVs (this program's, the generic CSV, or measured
+    /// data) read by column name, and prints each run's NRMSE, peak and phase error
+    /// against the first; e.g. `hmmwv plot a.csv b.csv --signals yaw_rate,roll`.
+    Plot(vehicle::cli::CompareArgs),
+    /// Runs one manoeuvre over parameter values (a grid, or random sets from a seed)
+    /// on every core: a CSV, manifest and PNG per run, a summary of each run's peaks,
+    /// and one overlay plot; e.g. `hmmwv sweep double-lane-change --sweep
+    /// ms=1800:2400:4 --sweep hs=0.9:1.3:3`.
+    Sweep(SweepArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// The manoeuvre and its options, as for `run` (except --out).
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// A swept parameter (repeatable; several make a full-factorial grid):
+    /// NAME=FROM:TO:COUNT gives COUNT evenly spaced values, ends included; NAME=FROM:TO
+    /// with --random draws uniformly. Both ends must be in the parameter's range.
+    #[arg(
+        long = "sweep",
+        required = true,
+        value_name = "NAME=FROM:TO[:COUNT]",
+        allow_hyphen_values = true
+    )]
+    pub sweeps: Vec<String>,
+    /// Draws this many random parameter sets instead of a grid, 1 to 10000.
+    #[arg(long, value_name = "N")]
+    pub random: Option<usize>,
+    /// Seed of --random.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Directory for run_NNNN.csv (with manifest and PNG), summary.csv and overlay.png.
+    #[arg(long, value_name = "DIR", default_value = "out/sweep")]
+    pub out_dir: PathBuf,
+    /// Threads to run on, 1 to 256 [default: every core].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=256))]
+    pub threads: Option<u16>,
 }
 
 #[derive(Debug, Args)]
@@ -124,6 +162,10 @@ pub const PREVIEW_S: OptionRange = OptionRange::new(0.01, 2.0, "s");
 pub const PREDICTION_S: OptionRange = OptionRange::new(0.0, 2.0, "s");
 /// Factor on the ISO course's section lengths.
 pub const COURSE_SCALE: OptionRange = OptionRange::new(0.5, 4.0, "");
+/// Brake torque per wheel, N·m (reference §4: 4000 N·m per wheel at most).
+pub const BRAKE_TORQUE_NM: OptionRange = OptionRange::new(0.0, 4000.0, "N·m");
+/// Time of the brake application, s.
+pub const BRAKE_AT_S: OptionRange = OptionRange::new(0.0, 3600.0, "s");
 /// Sideslip limit of the divergence test, degrees.
 pub const MAX_SIDESLIP_DEG: OptionRange = OptionRange::new(0.1, 90.0, "deg");
 
@@ -159,6 +201,13 @@ pub enum Manoeuvre {
     /// The ISO 3888-1 double-lane-change course (cones 50 m ahead), driven by a
     /// pure-pursuit driver; reports how far the vehicle left each lane.
     IsoLaneChange,
+    /// Straight-line braking: the handwheel held straight, the brakes applied at
+    /// --brake-at; reports stopping distance and time, deceleration, yaw rate and drift
+    /// (split-μ with --road-mu LEFT:RIGHT).
+    StraightBraking,
+    /// Braking in a turn: a step steer at 1 s, the speed held until --brake-at, then the
+    /// brakes; reports yaw rate, lateral acceleration and path deviation 1 s later.
+    BrakeInTurn,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -218,9 +267,10 @@ pub struct RunArgs {
     /// Time between CSV rows, s, 1e-4 to 1.
     #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = |s: &str| SAMPLE_S.parse(s), allow_negative_numbers = true)]
     pub sample: f64,
-    /// Integrator.
-    #[arg(long, value_enum, default_value_t = IntegratorChoice::Rk4)]
-    pub integrator: IntegratorChoice,
+    /// Integrator [default: rk4; dp54 for the braking manoeuvres, whose slow end is
+    /// stiffer than a fixed step chosen at their speed].
+    #[arg(long, value_enum)]
+    pub integrator: Option<IntegratorChoice>,
     /// Speed control.
     #[arg(long, value_enum, default_value_t = SpeedControlChoice::Hold)]
     pub speed_control: SpeedControlChoice,
@@ -232,6 +282,22 @@ pub struct RunArgs {
     /// (NAME.run.toml) and the PNG (NAME.png) go beside it.
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
+    /// When the brakes are applied in `straight-braking` and `brake-in-turn`, s
+    /// [default: 1 s, brake in turn 4 s].
+    #[arg(long, value_name = "S", value_parser = |s: &str| BRAKE_AT_S.parse(s), allow_negative_numbers = true)]
+    pub brake_at: Option<f64>,
+    /// Brake torque per front wheel, N·m, 0 to 4000, reached 0.2 s after --brake-at
+    /// [default: 4000, brake in turn 1000].
+    #[arg(long, value_name = "NM", value_parser = |s: &str| BRAKE_TORQUE_NM.parse(s), allow_negative_numbers = true)]
+    pub brake_torque_front: Option<f64>,
+    /// Brake torque per rear wheel, N·m, 0 to 4000 [default: 4000, brake in turn 500].
+    #[arg(long, value_name = "NM", value_parser = |s: &str| BRAKE_TORQUE_NM.parse(s), allow_negative_numbers = true)]
+    pub brake_torque_rear: Option<f64>,
+    /// The road's friction for any manoeuvre: MU (uniform), LEFT:RIGHT (split-μ), or a
+    /// CSV file `distance_m,mu_left,mu_right` along X; each μ within the range of the
+    /// model's `mu0` [default: the nominal road, μ = mu0].
+    #[arg(long, value_name = "MU|LEFT:RIGHT|FILE.csv")]
+    pub road_mu: Option<String>,
     /// Largest |sideslip| before the run counts as diverged, degrees, 0.1 to 90.
     #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = |s: &str| MAX_SIDESLIP_DEG.parse(s), allow_negative_numbers = true)]
     pub max_sideslip_deg: f64,
