@@ -1,5 +1,5 @@
-//! The exact Jacobians of the generated model against the two ways to get them without
-//! symbolic differentiation: central finite differences of the generated `rhs` (two
+//! The exact Jacobians of the generated model (dense, and `∂f/∂x` also as its non-zero
+//! values only) against the two ways to get them without symbolic differentiation: central finite differences of the generated `rhs` (two
 //! evaluations per column) and forward-mode dual numbers through the hand-written
 //! reference (one evaluation per column), all at the same state and input.
 
@@ -89,6 +89,13 @@ pub fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("jacobian");
     group.bench_function("jacobian_x generated", |b| {
         b.iter(|| model.jacobian_x(0.0, black_box(&x), black_box(&u)))
+    });
+    group.bench_function("jacobian_x_values generated", |b| {
+        let mut values = [0.0; Hmmwv::JACOBIAN_X_NNZ];
+        b.iter(|| {
+            model.jacobian_x_values(0.0, black_box(&x), black_box(&u), &mut values);
+            black_box(&values);
+        })
     });
     group.bench_function("jacobian_x central differences", |b| {
         b.iter(|| central_difference::<NX>(&model, black_box(&x), black_box(&u), By::States))

@@ -85,7 +85,11 @@ pub fn random_state_and_input(rng: &mut Rng, re: f64) -> (State, Input) {
     // that a relative difference step is not lost in rounding.
     for k in 13..17 {
         let change = rng.uniform(0.1, 0.4);
-        reference_u[k] = if rng.uniform(0.0, 1.0) < 0.5 { -change } else { change };
+        reference_u[k] = if rng.uniform(0.0, 1.0) < 0.5 {
+            -change
+        } else {
+            change
+        };
     }
     (to_model_state(&reference_x), to_model_input(&reference_u))
 }
