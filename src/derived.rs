@@ -122,6 +122,11 @@ impl Derived {
             .collect()
     }
 
+    /// A matrix of expressions of this derivation at a state, row-major.
+    pub fn eval_matrix(&self, matrix: &[Vec<ExprId>], x: &[f64], inputs: &[f64]) -> Vec<Vec<f64>> {
+        matrix.iter().map(|row| self.eval(row, x, inputs)).collect()
+    }
+
     /// `∂ẋ/∂p` at a state, row-major (columns in parameter order).
     pub fn jacobian_p(&self, x: &[f64], inputs: &[f64]) -> Vec<Vec<f64>> {
         self.state_space

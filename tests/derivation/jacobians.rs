@@ -152,6 +152,55 @@ fn check_parameters(d: &Derived, seed: u64) {
     }
 }
 
+/// `∂y/∂x` and `∂y/∂u` against dual numbers and central differences of the outputs.
+fn check_outputs(d: &Derived, seed: u64) {
+    let mut rng = Rng::new(seed);
+    let ss = &d.state_space;
+    let variables: Vec<(SymId, bool, usize)> = (0..ss.states.len())
+        .map(|j| (ss.states[j], true, j))
+        .chain((0..ss.inputs.len()).map(|k| (ss.inputs[k], false, k)))
+        .collect();
+    for _ in 0..5 {
+        let x = d.random_state(&mut rng, 0.3);
+        let u = d.random_inputs(&mut rng, 0.05);
+        let yx = d.eval_matrix(&ss.output_jacobian_x, &x, &u);
+        let yu = d.eval_matrix(&ss.output_jacobian_u, &x, &u);
+        let scale = d.outputs(&x, &u).iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        for &(sym, of_state, index) in &variables {
+            let dual = dual_column_of(d, &ss.outputs, &x, &u, sym);
+            let base = if of_state { x[index] } else { u[index] };
+            let h = f64::EPSILON.cbrt() * base.abs().max(1.0);
+            let shifted = |delta: f64| {
+                let (mut x, mut u) = (x.clone(), u.clone());
+                if of_state {
+                    x[index] += delta;
+                } else {
+                    u[index] += delta;
+                }
+                d.outputs(&x, &u)
+            };
+            let (plus, minus) = (shifted(h), shifted(-h));
+            for i in 0..ss.outputs.len() {
+                let exact = if of_state { yx[i][index] } else { yu[i][index] };
+                let fd = (plus[i] - minus[i]) / (2.0 * h);
+                assert!(
+                    (exact - dual[i]).abs() <= 1e-9 * (1.0 + dual[i].abs()),
+                    "{}: dy[{i}]/d{} {exact} vs dual {}",
+                    d.system.name,
+                    d.system.graph.symbol_info(sym).name,
+                    dual[i]
+                );
+                assert!(
+                    (exact - fd).abs() <= 1e-6 * (scale + fd.abs()),
+                    "{}: dy[{i}]/d{} {exact} vs fd {fd}",
+                    d.system.name,
+                    d.system.graph.symbol_info(sym).name
+                );
+            }
+        }
+    }
+}
+
 /// Typical size of the Jacobian's entries, for the absolute part of the tolerance.
 fn rhs_scale(d: &Derived) -> f64 {
     let n = d.state_space.states.len();
@@ -177,5 +226,6 @@ fn jacobians_match_finite_differences_and_dual_numbers() {
         let derived = Derived::new(model, Method::Kane);
         check_model(&derived, seed as u64 + 1);
         check_parameters(&derived, seed as u64 + 11);
+        check_outputs(&derived, seed as u64 + 21);
     }
 }

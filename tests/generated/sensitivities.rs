@@ -1,4 +1,6 @@
-//! The generated HMMWV's exact parameter sensitivities `∂f/∂p` and `∂y/∂p` against
+//! The generated HMMWV's exact output Jacobians `∂y/∂x`, `∂y/∂u` against dual numbers
+//! through the run-time derivation (their differences are `metadata`'s), and its exact
+//! parameter sensitivities `∂f/∂p` and `∂y/∂p` against
 //! forward-mode dual numbers through the run-time derivation of its declaration (each
 //! parameter seeded in turn: no symbolic differentiation on the reference side) and
 //! against central differences of that derivation's `rhs` and outputs with the parameter
@@ -114,4 +116,46 @@ fn parameter_sensitivities_agree_with_dual_numbers_and_differences() {
         short.iter().all(|v| *v == 1.0),
         "nothing written on refusal"
     );
+}
+
+#[test]
+fn output_jacobians_agree_with_dual_numbers() {
+    let model = Hmmwv::default();
+    let (x, u) = point(&model);
+    let yx = model.output_jacobian_x(0.0, &x, &u);
+    let yu = model.output_jacobian_u(0.0, &x, &u);
+    let d = Derived::from_derivation(derivation().clone());
+    let ss = &d.state_space;
+    let values = d.assignment(x.as_slice(), u.as_slice());
+    let columns = ss
+        .states
+        .iter()
+        .enumerate()
+        .map(|(j, &s)| (s, yx.column(j).iter().copied().collect::<Vec<f64>>()))
+        .chain(
+            ss.inputs
+                .iter()
+                .enumerate()
+                .map(|(k, &s)| (s, yu.column(k).iter().copied().collect())),
+        );
+    let mut non_zero = 0;
+    for (sym, exact) in columns {
+        let dual = eval_dual(&d.system.graph, &ss.outputs, |s| {
+            if s == sym {
+                Dual::variable(values[&s])
+            } else {
+                Dual::constant(values[&s])
+            }
+        });
+        for (i, (e, dual)) in exact.iter().zip(&dual).enumerate() {
+            assert!(
+                (e - dual.eps).abs() <= 1e-9 * (1.0 + dual.eps.abs()),
+                "dy[{i}]/d{}: {e} against dual {}",
+                d.system.graph.symbol_info(sym).name,
+                dual.eps
+            );
+            non_zero += usize::from(*e != 0.0);
+        }
+    }
+    assert!(non_zero > NY, "non-zero entries compared: {non_zero}");
 }
