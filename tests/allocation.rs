@@ -54,7 +54,8 @@ static GLOBAL: Counting = Counting;
 
 include!("models/quarter_car.rs");
 
-/// Allocations made by the four functions of `model` at a fixed state.
+/// Allocations made by the four functions and the two parameter sensitivities of `model`
+/// at a fixed state (the sensitivities into a buffer on the stack).
 fn allocations_of<M, const NX: usize, const NU: usize, const NY: usize>(model: &M) -> usize
 where
     M: Model<NX, NU, NY>,
@@ -66,6 +67,16 @@ where
     black_box(model.jacobian_x(0.0, black_box(&x), black_box(&u)));
     black_box(model.jacobian_u(0.0, black_box(&x), black_box(&u)));
     black_box(model.outputs(0.0, black_box(&x), black_box(&u)));
+    let mut sensitivities = [0.0; 64 * 64];
+    let n = M::PARAMS.len();
+    assert!(
+        NX.max(NY) * n <= sensitivities.len(),
+        "the buffer holds the sensitivities"
+    );
+    let res = &mut sensitivities[..NX * n];
+    black_box(model.jacobian_p(0.0, black_box(&x), black_box(&u), res)).expect("NX × NP");
+    let res = &mut sensitivities[..NY * n];
+    black_box(model.output_jacobian_p(0.0, black_box(&x), black_box(&u), res)).expect("NY × NP");
     allocations() - before
 }
 
@@ -79,4 +90,10 @@ fn generated_models_do_not_allocate() {
     assert!(allocations() > before);
     assert_eq!(allocations_of(&quarter_car), 0, "quarter car");
     assert_eq!(allocations_of(&hmmwv), 0, "HMMWV");
+    let mut values = [0.0; Hmmwv14Published::JACOBIAN_X_NNZ];
+    let (x, u) = (SVector::from_element(0.1), SVector::from_element(0.01));
+    let before = allocations();
+    hmmwv.jacobian_x_values(0.0, &x, &u, &mut values);
+    black_box(&values);
+    assert_eq!(allocations() - before, 0, "HMMWV jacobian_x_values");
 }
