@@ -5,11 +5,13 @@
 
 use std::path::{Path, PathBuf};
 
+use clap::ValueEnum;
+
 use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
-    brake_in_turn, default_rk4_step, lane_excursions, plot_course_png, straight_braking,
-    BrakeApplication, RunSettings, Trajectory, VehicleModel, NX, SPEED_HOLD_PERIOD_S,
-    TURN_READING_S,
+    brake_in_turn, default_rk4_step, lane_excursions, lane_verdict, plot_course_png,
+    straight_braking, BrakeApplication, LaneExcursion, RunSettings, Trajectory, VehicleModel, NX,
+    SPEED_HOLD_PERIOD_S, TURN_READING_S,
 };
 use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
@@ -322,6 +324,9 @@ pub struct Prepared {
     pub speed_kmh: f64,
     /// The manoeuvre's command-line name.
     pub name: &'static str,
+    /// What the plots' titles add to the model and manoeuvre: tire, integrator and
+    /// parameter file.
+    conditions: String,
     hold_speed: bool,
 }
 
@@ -354,10 +359,40 @@ pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, F
         settings,
         speed_kmh,
         name: manoeuvre_name(args.manoeuvre),
+        conditions: conditions(args, &settings.method),
         hold_speed: args.speed_control == SpeedControlChoice::Hold,
         braking,
         friction,
     })
+}
+
+/// The tire set, integrator and parameter file of a run, as its plot's title says them.
+fn conditions(args: &RunArgs, method: &Method) -> String {
+    let tire = args
+        .params
+        .tire
+        .and_then(|tire| tire.to_possible_value())
+        .map_or_else(|| "calspan-hmmwv".to_owned(), |v| v.get_name().to_owned());
+    let integrator = match method {
+        Method::Rk4 { dt } => format!("RK4 {} ms", value_text(dt * 1e3)),
+        _ => integrator_name(integrator(args)).to_owned(),
+    };
+    let params = args
+        .params
+        .file
+        .params
+        .as_ref()
+        .and_then(|path| path.file_name())
+        .map_or_else(
+            || "default parameters".to_owned(),
+            |name| name.to_string_lossy().into_owned(),
+        );
+    let set = if args.params.file.set.is_empty() {
+        ""
+    } else {
+        " + --set"
+    };
+    format!("{tire} tire, {integrator}, {params}{set}")
 }
 
 /// The brakes of a braking manoeuvre (refusing the brake options elsewhere).
@@ -442,7 +477,13 @@ fn road_friction<M: VehicleModel>(
 impl Prepared {
     /// The plots' title for model `M`.
     pub fn title<M: VehicleModel>(&self) -> String {
-        format!("{} {}, {} km/h", M::NAME, self.name, self.speed_kmh)
+        format!(
+            "{} {}, {} km/h; {}",
+            M::NAME,
+            self.name,
+            self.speed_kmh,
+            self.conditions
+        )
     }
 
     /// Runs it on `loaded`'s model, writing the CSV, manifest and PNG of `paths`.
@@ -494,6 +535,7 @@ impl Prepared {
             settings,
             paths,
             &self.title::<M>(),
+            &[],
             manifest,
         )
     }
@@ -531,13 +573,21 @@ fn run_model<M: VehicleModel>(args: &RunArgs) -> Result<(), Failure> {
     if let Steering::Course(driver) = &prepared.steering {
         let title = prepared.title::<M>();
         let plan_path = paths.plot_named("course");
-        plot_course_png(&written.trajectory, &driver.path, &title, &plan_path)
-            .map_err(|error| Failure::Io(format!("`{}`: {error}", plan_path.display())))?;
+        let excursions = lane_excursions(model, &driver.path, &written.trajectory);
+        plot_course_png(
+            model,
+            &written.trajectory,
+            &driver.path,
+            &excursions,
+            &title,
+            &plan_path,
+        )
+        .map_err(|error| Failure::Io(format!("`{}`: {error}", plan_path.display())))?;
         println(format_args!(
             "  plan view of the course: {}",
             plan_path.display()
         ))?;
-        print_lane_excursions(model, &driver.path, &written.trajectory)?;
+        print_lane_excursions(&excursions)?;
     }
     if let Some(braking) = &prepared.braking {
         print_braking(args.manoeuvre, braking, &written.trajectory)?;
@@ -589,22 +639,16 @@ fn print_braking(
     ))
 }
 
-/// Prints how far the vehicle's footprint left each lane of `course`.
-fn print_lane_excursions<M: VehicleModel>(
-    model: &M,
-    course: &IsoLaneChangeCourse,
-    trajectory: &Trajectory,
-) -> Result<(), Failure> {
+/// Prints how far the vehicle's footprint left each lane.
+fn print_lane_excursions(excursions: &[LaneExcursion; 3]) -> Result<(), Failure> {
     let names = ["entry", "offset", "exit"];
-    for (name, lane) in names.iter().zip(lane_excursions(model, course, trajectory)) {
-        let verdict = match (lane.reached, lane.max_excursion_m > 0.0) {
-            (false, _) => "not reached".to_owned(),
-            (true, false) => "clean".to_owned(),
-            (true, true) => format!("cones struck, {:.2} m outside", lane.max_excursion_m),
-        };
+    for (name, lane) in names.iter().zip(excursions) {
         println(format_args!(
-            "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {verdict}",
-            lane.lane.start_m, lane.lane.end_m, lane.lane.width_m
+            "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {}",
+            lane.lane.start_m,
+            lane.lane.end_m,
+            lane.lane.width_m,
+            lane_verdict(lane)
         ))?;
     }
     Ok(())
