@@ -1069,7 +1069,7 @@ impl ::core::default::Default for Hmmwv14Published {
         Self::new(::core::default::Default::default())
     }
 }
-/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 306 ops: 27 add/sub, 250 mul, 15 div, 14 neg, 0 select, 0 calls.
+/// The parameter-only subexpressions of [`Hmmwv14Published`]'s functions, computed once per parameter set: 692 ops: 45 add/sub, 613 mul, 15 div, 17 neg, 2 select, 0 calls.
 #[derive(Clone, Debug, PartialEq)]
 #[allow(non_snake_case)]
 struct Hmmwv14PublishedInvariants {
@@ -1083,260 +1083,590 @@ struct Hmmwv14PublishedInvariants {
     k3_y_rl: f64,
     /// `-tr / 2`
     k4_y_rr: f64,
+    /// `1 / tf`
+    k5_inv_tf: f64,
     /// `speed_guard^2`
-    k5_sq_speed_guard: f64,
+    k6_sq_speed_guard: f64,
     /// `re^2`
-    k6_sq_re: f64,
+    k7_sq_re: f64,
     /// `re / 2`
-    k7: f64,
+    k8: f64,
     /// `ms * b * g / (2 * a + 2 * b) + muf * g`
-    k8_fz0_fl: f64,
+    k9_fz0_fl: f64,
     /// `force_guard^2`
-    k9_sq_force_guard: f64,
+    k10_sq_force_guard: f64,
     /// `kt / 2`
-    k10: f64,
-    /// `ms * b * g / (2 * (2 * a + 2 * b)) + muf * g / 2`
     k11: f64,
-    /// `calspan_a1 / calspan_a2`
+    /// `ms * b * g / (2 * (2 * a + 2 * b)) + muf * g / 2`
     k12: f64,
+    /// `calspan_a1 / calspan_a2`
+    k13: f64,
     /// `calspan_cs_fz^2`
-    k13_sq_calspan_cs_fz: f64,
+    k14_sq_calspan_cs_fz: f64,
     /// `0.48447307312968463 * calspan_c1`
-    k14: f64,
-    /// `0.6168502750680849 * calspan_c2`
     k15: f64,
-    /// `0.6168502750680849 * calspan_c3`
+    /// `0.6168502750680849 * calspan_c2`
     k16: f64,
-    /// `0.7853981633974483 * calspan_c4`
+    /// `0.6168502750680849 * calspan_c3`
     k17: f64,
+    /// `0.7853981633974483 * calspan_c4`
+    k18: f64,
     /// `ms * a * g / (2 * a + 2 * b) + mur * g`
-    k18_fz0_rl: f64,
+    k19_fz0_rl: f64,
     /// `ms * a * g / (2 * (2 * a + 2 * b)) + mur * g / 2`
-    k19: f64,
+    k20: f64,
     /// `1 / spin_guard`
-    k20_inv_spin_guard: f64,
+    k21_inv_spin_guard: f64,
     /// `re * frr`
-    k21: f64,
-    /// `2 * a * ksf - 2 * b * ksr`
     k22: f64,
-    /// `2 * a * csf - 2 * b * csr`
+    /// `2 * a * ksf - 2 * b * ksr`
     k23: f64,
-    /// `a * ksf`
+    /// `2 * a * csf - 2 * b * csr`
     k24: f64,
-    /// `b * ksr`
+    /// `a * ksf`
     k25: f64,
-    /// `a * csf`
+    /// `b * ksr`
     k26: f64,
-    /// `b * csr`
+    /// `a * csf`
     k27: f64,
-    /// `-2 * ksf * a^2 - 2 * ksr * b^2`
+    /// `b * csr`
     k28: f64,
-    /// `-2 * csf * a^2 - 2 * csr * b^2`
+    /// `-2 * ksf * a^2 - 2 * ksr * b^2`
     k29: f64,
-    /// `-tf * ksf / 2`
+    /// `-2 * csf * a^2 - 2 * csr * b^2`
     k30: f64,
-    /// `tf * ksf / 2`
+    /// `-tf * ksf / 2`
     k31: f64,
-    /// `-tr * ksr / 2`
+    /// `tf * ksf / 2`
     k32: f64,
-    /// `tr * ksr / 2`
+    /// `-tr * ksr / 2`
     k33: f64,
-    /// `-tf * csf / 2`
+    /// `tr * ksr / 2`
     k34: f64,
-    /// `tf * csf / 2`
+    /// `-tf * csf / 2`
     k35: f64,
-    /// `-tr * csr / 2`
+    /// `tf * csf / 2`
     k36: f64,
-    /// `tr * csr / 2`
+    /// `-tr * csr / 2`
     k37: f64,
-    /// `karb / tf`
+    /// `tr * csr / 2`
     k38: f64,
-    /// `ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2`
+    /// `karb / tf`
     k39: f64,
-    /// `-csf * tf^2 / 2 - csr * tr^2 / 2`
+    /// `ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2`
     k40: f64,
-    /// `karb / tf^2`
+    /// `-csf * tf^2 / 2 - csr * tr^2 / 2`
     k41: f64,
-    /// `tf * ksf / 2 + karb / tf`
+    /// `karb / tf^2`
     k42: f64,
-    /// `-tf * ksf / 2 - karb / tf`
+    /// `tf * ksf / 2 + karb / tf`
     k43: f64,
-    /// `ms * hs`
+    /// `-tf * ksf / 2 - karb / tf`
     k44: f64,
-    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b))`
+    /// `ms * hs`
     k45: f64,
-    /// `ms * b * hrcf * link_forces / (tf * (a + b))`
+    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b))`
     k46: f64,
-    /// `ms * a * hrcr * link_forces / ((a + b) * tr)`
+    /// `ms * b * hrcf * link_forces / (tf * (a + b))`
     k47: f64,
-    /// `-ms - 2 * muf - 2 * mur`
+    /// `ms * a * hrcr * link_forces / ((a + b) * tr)`
     k48: f64,
+    /// `-ms - 2 * muf - 2 * mur`
+    k49: f64,
     /// `1 / ms`
-    k49_inv_ms: f64,
+    k50_inv_ms: f64,
     /// `1 / (ms + 2 * muf + 2 * mur)`
-    k50_inv: f64,
+    k51_inv: f64,
     /// `ms * hs / (ms + 2 * muf + 2 * mur)`
-    k51: f64,
+    k52: f64,
     /// `1 / iyy`
-    k52_inv_iyy: f64,
+    k53_inv_iyy: f64,
     /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
-    k53: f64,
+    k54: f64,
     /// `1 / mur`
-    k54_inv_mur: f64,
+    k55_inv_mur: f64,
     /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
-    k55: f64,
+    k56: f64,
     /// `1 / muf`
-    k56_inv_muf: f64,
+    k57_inv_muf: f64,
     /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)`
-    k57: f64,
+    k58: f64,
     /// `1 / ixx`
-    k58_inv_ixx: f64,
+    k59_inv_ixx: f64,
     /// `1 / iw`
-    k59_inv_iw: f64,
+    k60_inv_iw: f64,
     /// `1 / izz`
-    k60_inv_izz: f64,
+    k61_inv_izz: f64,
     /// `-kt / 2`
-    k61: f64,
-    /// `-2 * calspan_a1 / calspan_a2`
     k62: f64,
-    /// `2 * calspan_cs_fz^2`
+    /// `-2 * calspan_a1 / calspan_a2`
     k63: f64,
-    /// `0.7267096096945269 * calspan_c1`
+    /// `2 * calspan_cs_fz^2`
     k64: f64,
-    /// `-1.4534192193890538 * calspan_c1`
+    /// `0.7267096096945269 * calspan_c1`
     k65: f64,
-    /// `-1.2337005501361697 * calspan_c2`
+    /// `-1.4534192193890538 * calspan_c1`
     k66: f64,
-    /// `-1.2337005501361697 * calspan_c3`
+    /// `-1.2337005501361697 * calspan_c2`
     k67: f64,
-    /// `0.39269908169872414 * calspan_c4`
+    /// `-1.2337005501361697 * calspan_c3`
     k68: f64,
-    /// `-0.7853981633974483 * calspan_c4`
+    /// `0.39269908169872414 * calspan_c4`
     k69: f64,
-    /// `-a * ksf`
+    /// `-0.7853981633974483 * calspan_c4`
     k70: f64,
-    /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur) * mur)`
+    /// `-a * ksf`
     k71: f64,
-    /// `-ksf - kt - karb / tf^2`
+    /// `ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur) * mur)`
     k72: f64,
-    /// `-ksr - kt`
+    /// `-ksf - kt - karb / tf^2`
     k73: f64,
-    /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur) * muf)`
+    /// `-ksr - kt`
     k74: f64,
-    /// `re^2 / 2`
+    /// `ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur) * muf)`
     k75: f64,
-    /// `-2 * re * calspan_cs_fz^2`
+    /// `re^2 / 2`
     k76: f64,
-    /// `-2 * calspan_cs_fz^2`
+    /// `-2 * re * calspan_cs_fz^2`
     k77: f64,
-    /// `-2 * re`
+    /// `-2 * calspan_cs_fz^2`
     k78: f64,
-    /// `re * calspan_cs_fz`
+    /// `-2 * re`
     k79: f64,
-    /// `re * frr / spin_guard`
+    /// `re * calspan_cs_fz`
     k80: f64,
-    /// `ms * hs / ((ms + 2 * muf + 2 * mur) * iyy)`
+    /// `re * frr / spin_guard`
     k81: f64,
-    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / ((ms + 2 * muf + 2 * mur) * ixx)`
+    /// `ms * hs / ((ms + 2 * muf + 2 * mur) * iyy)`
     k82: f64,
-    /// `calspan_kmu / 2`
+    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / ((ms + 2 * muf + 2 * mur) * ixx)`
     k83: f64,
-    /// `-calspan_kmu / 2`
+    /// `calspan_kmu / 2`
     k84: f64,
-    /// `re / iw`
+    /// `-calspan_kmu / 2`
     k85: f64,
-    /// `-2 * b`
+    /// `re / iw`
     k86: f64,
-    /// `2 * b`
+    /// `-2 * b`
     k87: f64,
-    /// `tr * calspan_cs_fz^2`
+    /// `2 * b`
     k88: f64,
-    /// `tr * calspan_cs_fz / 2`
+    /// `tr * calspan_cs_fz^2`
     k89: f64,
-    /// `-tr * calspan_cs_fz / 2`
+    /// `tr * calspan_cs_fz / 2`
     k90: f64,
-    /// `tf / (2 * steering_ratio)`
+    /// `-tr * calspan_cs_fz / 2`
     k91: f64,
-    /// `a / steering_ratio`
+    /// `tf / (2 * steering_ratio)`
     k92: f64,
-    /// `-tf / (2 * steering_ratio)`
+    /// `a / steering_ratio`
     k93: f64,
-    /// `(-2 * ksf - 2 * ksr) / ms`
+    /// `-tf / (2 * steering_ratio)`
     k94: f64,
-    /// `(2 * a * ksf - 2 * b * ksr) / ms`
-    k95: f64,
-    /// `ksf / ms`
+    /// `1 / steering_ratio^2`
+    k95_inv_steering_ratio: f64,
+    /// `force_guard / 2`
     k96: f64,
-    /// `ksr / ms`
-    k97: f64,
-    /// `(-2 * csf - 2 * csr) / ms`
+    /// `1 / calspan_a2`
+    k97_inv_calspan_a2: f64,
+    /// `-2 * speed_guard`
     k98: f64,
-    /// `(2 * a * csf - 2 * b * csr) / ms`
-    k99: f64,
-    /// `csf / ms`
+    /// `if tire_law < 0.5 { 0 } else { 1 }`
+    k99_select: f64,
+    /// `calspan_cs_fz * (if tire_law < 0.5 { 0 } else { 1 })`
     k100: f64,
-    /// `csr / ms`
-    k101: f64,
-    /// `(2 * a * ksf - 2 * b * ksr) / iyy`
+    /// `if tire_law < 0.5 { 1 } else { 0 }`
+    k101_select: f64,
+    /// `(if tire_law < 0.5 { 1 } else { 0 }) / 2`
     k102: f64,
-    /// `(-2 * ksf * a^2 - 2 * ksr * b^2) / iyy`
+    /// `0.7853981633974483 * (if tire_law < 0.5 { 1 } else { 0 })`
     k103: f64,
-    /// `(2 * a * csf - 2 * b * csr) / iyy`
+    /// `0.7853981633974483 * calspan_c4 * (if tire_law < 0.5 { 1 } else { 0 })`
     k104: f64,
-    /// `(-2 * csf * a^2 - 2 * csr * b^2) / iyy`
+    /// `0.6168502750680849 * (if tire_law < 0.5 { 1 } else { 0 })`
     k105: f64,
-    /// `-a * csf / iyy`
+    /// `0.6168502750680849 * calspan_c3 * (if tire_law < 0.5 { 1 } else { 0 })`
     k106: f64,
-    /// `b * csr / iyy`
+    /// `-0.6168502750680849 * (if tire_law < 0.5 { 1 } else { 0 })`
     k107: f64,
-    /// `(ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx`
+    /// `-0.6168502750680849 * calspan_c2 * (if tire_law < 0.5 { 1 } else { 0 })`
     k108: f64,
-    /// `(-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx`
+    /// `2 * calspan_cs_fz`
     k109: f64,
-    /// `tf * csf / (2 * ixx)`
+    /// `2 * force_guard`
     k110: f64,
-    /// `-tf * csf / (2 * ixx)`
+    /// `-0.6168502750680849 * calspan_c3`
     k111: f64,
-    /// `tr * csr / (2 * ixx)`
+    /// `2 * speed_guard`
     k112: f64,
-    /// `-tr * csr / (2 * ixx)`
+    /// `hs / (ms + 2 * muf + 2 * mur)`
     k113: f64,
-    /// `ksf / muf`
-    k114: f64,
-    /// `-a * ksf / muf`
+    /// `hs - (b * hrcf + a * hrcr) / (a + b)`
+    k114_hphi: f64,
+    /// `g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
     k115: f64,
-    /// `(tf * ksf / 2 + karb / tf) / muf`
+    /// `((b * hrcf + a * hrcr) / (a + b) - hs) / (ms + 2 * muf + 2 * mur)`
     k116: f64,
-    /// `csf / muf`
+    /// `b * hrcf * link_forces / (tf * (a + b))`
     k117: f64,
-    /// `-a * csf / muf`
+    /// `b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
     k118: f64,
-    /// `tf * csf / (2 * muf)`
+    /// `a * hrcr * link_forces / ((a + b) * tr)`
     k119: f64,
-    /// `-csf / muf`
+    /// `a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
     k120: f64,
-    /// `(-tf * ksf / 2 - karb / tf) / muf`
+    /// `b * g / (2 * (2 * a + 2 * b))`
     k121: f64,
-    /// `-tf * csf / (2 * muf)`
+    /// `a * g / (2 * (2 * a + 2 * b))`
     k122: f64,
-    /// `ksr / mur`
-    k123: f64,
-    /// `b * ksr / mur`
+    /// `1 / ms^2`
+    k123_inv_ms: f64,
+    /// `g / 2`
     k124: f64,
-    /// `tr * ksr / (2 * mur)`
+    /// `-2 / (ms + 2 * muf + 2 * mur)`
     k125: f64,
-    /// `csr / mur`
-    k126: f64,
-    /// `b * csr / mur`
-    k127: f64,
-    /// `tr * csr / (2 * mur)`
-    k128: f64,
-    /// `-csr / mur`
+    /// `1 / ixx^2`
+    k126_inv_ixx: f64,
+    /// `1 / iyy^2`
+    k127_inv_iyy: f64,
+    /// `1 / izz^2`
+    k128_inv_izz: f64,
+    /// `2 * csf`
     k129: f64,
-    /// `-tr * ksr / (2 * mur)`
+    /// `2 * ksf`
     k130: f64,
-    /// `-tr * csr / (2 * mur)`
+    /// `-4 * a * csf`
     k131: f64,
+    /// `-4 * a * ksf`
+    k132: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b))`
+    k133: f64,
+    /// `ms * g * roll_gravity * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b))`
+    k134: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    k135: f64,
+    /// `ms * b * hrcf * link_forces / (tf * (a + b)^2)`
+    k136: f64,
+    /// `ms * b * hrcf * link_forces / (tf * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
+    k137: f64,
+    /// `ms * hrcr * link_forces / ((a + b) * tr)`
+    k138: f64,
+    /// `ms * a * hrcr * link_forces / (tr * (a + b)^2)`
+    k139: f64,
+    /// `(ms * a * hrcr * link_forces / (tr * (a + b)^2) - ms * hrcr * link_forces / ((a + b) * tr)) / (ms + 2 * muf + 2 * mur)`
+    k140: f64,
+    /// `(ms * hrcr * link_forces / ((a + b) * tr) - ms * a * hrcr * link_forces / (tr * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
+    k141: f64,
+    /// `ms * b * g / (2 * a + 2 * b)^2`
+    k142: f64,
+    /// `-ms * b * g / (2 * a + 2 * b)^2`
+    k143: f64,
+    /// `calspan_kmu * (if tire_law < 0.5 { 1 } else { 0 })`
+    k144: f64,
+    /// `ms * g / (2 * a + 2 * b) - 2 * ms * a * g / (2 * a + 2 * b)^2`
+    k145: f64,
+    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * a * g / (2 * a + 2 * b)^2`
+    k146: f64,
+    /// `-2 * csr`
+    k147: f64,
+    /// `-2 * ksr`
+    k148: f64,
+    /// `-4 * b * csr`
+    k149: f64,
+    /// `-4 * b * ksr`
+    k150: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b))`
+    k151: f64,
+    /// `ms * g * roll_gravity * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b))`
+    k152: f64,
+    /// `ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    k153: f64,
+    /// `ms * hrcf * link_forces / (tf * (a + b))`
+    k154: f64,
+    /// `(ms * b * hrcf * link_forces / (tf * (a + b)^2) - ms * hrcf * link_forces / (tf * (a + b))) / (ms + 2 * muf + 2 * mur)`
+    k155: f64,
+    /// `(ms * hrcf * link_forces / (tf * (a + b)) - ms * b * hrcf * link_forces / (tf * (a + b)^2)) / (ms + 2 * muf + 2 * mur)`
+    k156: f64,
+    /// `ms * a * hrcr * link_forces / (tr * (ms + 2 * muf + 2 * mur) * (a + b)^2)`
+    k157: f64,
+    /// `ms * g / (2 * a + 2 * b) - 2 * ms * b * g / (2 * a + 2 * b)^2`
+    k158: f64,
+    /// `ms * g / (2 * (2 * a + 2 * b)) - ms * b * g / (2 * a + 2 * b)^2`
+    k159: f64,
+    /// `ms * a * g / (2 * a + 2 * b)^2`
+    k160: f64,
+    /// `-ms * a * g / (2 * a + 2 * b)^2`
+    k161: f64,
+    /// `2 * calspan_kmu * (if tire_law < 0.5 { 1 } else { 0 })`
+    k162: f64,
+    /// `-2 * calspan_kmu`
+    k163: f64,
+    /// `tf * csf`
+    k164: f64,
+    /// `tf * ksf`
+    k165: f64,
+    /// `csf / 2`
+    k166: f64,
+    /// `-csf / 2`
+    k167: f64,
+    /// `ksf / 2`
+    k168: f64,
+    /// `-ksf / 2`
+    k169: f64,
+    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2)`
+    k170: f64,
+    /// `ksf / 2 - karb / tf^2`
+    k171: f64,
+    /// `2 * karb / tf^3`
+    k172: f64,
+    /// `ms * b * hrcf * link_forces / ((a + b) * tf^2 * (ms + 2 * muf + 2 * mur))`
+    k173: f64,
+    /// `karb / tf^2 - ksf / 2`
+    k174: f64,
+    /// `-2 * karb / tf^3`
+    k175: f64,
+    /// `tr * csr`
+    k176: f64,
+    /// `tr * ksr`
+    k177: f64,
+    /// `csr / 2`
+    k178: f64,
+    /// `-csr / 2`
+    k179: f64,
+    /// `ksr / 2`
+    k180: f64,
+    /// `-ksr / 2`
+    k181: f64,
+    /// `ms * a * hrcr * link_forces / ((a + b) * tr^2)`
+    k182: f64,
+    /// `ms * a * hrcr * link_forces / ((a + b) * (ms + 2 * muf + 2 * mur) * tr^2)`
+    k183: f64,
+    /// `ms / (ms + 2 * muf + 2 * mur)`
+    k184: f64,
+    /// `ms * g * roll_gravity`
+    k185: f64,
+    /// `ms * b / (a + b)`
+    k186: f64,
+    /// `ms * b * g * roll_gravity / (a + b)`
+    k187: f64,
+    /// `ms * b / ((a + b) * (ms + 2 * muf + 2 * mur))`
+    k188: f64,
+    /// `ms * b * link_forces / (tf * (a + b))`
+    k189: f64,
+    /// `ms * b * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
+    k190: f64,
+    /// `ms * a / (a + b)`
+    k191: f64,
+    /// `ms * a * g * roll_gravity / (a + b)`
+    k192: f64,
+    /// `ms * a / ((a + b) * (ms + 2 * muf + 2 * mur))`
+    k193: f64,
+    /// `ms * a * link_forces / ((a + b) * tr)`
+    k194: f64,
+    /// `ms * a * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
+    k195: f64,
+    /// `2 * a`
+    k196: f64,
+    /// `-2 * a^2`
+    k197: f64,
+    /// `-tf^2 / 2`
+    k198: f64,
+    /// `-2 * b^2`
+    k199: f64,
+    /// `-tr^2 / 2`
+    k200: f64,
+    /// `1 / tf^2`
+    k201_inv_tf: f64,
+    /// `1 / iw^2`
+    k202_inv_iw: f64,
+    /// `2 / steering_ratio^2`
+    k203: f64,
+    /// `-2 / steering_ratio^2`
+    k204: f64,
+    /// `tf / (2 * steering_ratio^2)`
+    k205: f64,
+    /// `a / steering_ratio^2`
+    k206: f64,
+    /// `-tf / (2 * steering_ratio^2)`
+    k207: f64,
+    /// `ms * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b))`
+    k208: f64,
+    /// `muf + ms * b / (2 * a + 2 * b)`
+    k209: f64,
+    /// `muf / 2 + ms * b / (2 * (2 * a + 2 * b))`
+    k210: f64,
+    /// `mur + ms * a / (2 * a + 2 * b)`
+    k211: f64,
+    /// `mur / 2 + ms * a / (2 * (2 * a + 2 * b))`
+    k212: f64,
+    /// `ms * b * hrcf / (tf * (a + b))`
+    k213: f64,
+    /// `ms * b * hrcf / (tf * (a + b) * (ms + 2 * muf + 2 * mur))`
+    k214: f64,
+    /// `ms * a * hrcr / ((a + b) * tr)`
+    k215: f64,
+    /// `ms * a * hrcr / ((a + b) * tr * (ms + 2 * muf + 2 * mur))`
+    k216: f64,
+    /// `2 * calspan_a1 / calspan_a2^2`
+    k217: f64,
+    /// `calspan_a1 / calspan_a2^2`
+    k218: f64,
+    /// `calspan_a1 * calspan_cs_fz * (if tire_law < 0.5 { 0 } else { 1 }) / calspan_a2^2`
+    k219: f64,
+    /// `calspan_cs_fz^2 * (if tire_law < 0.5 { 0 } else { 1 })`
+    k220: f64,
+    /// `0.48447307312968463 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k221: f64,
+    /// `-0.48447307312968463 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k222: f64,
+    /// `-0.48447307312968463 * b * (if tire_law < 0.5 { 1 } else { 0 })`
+    k223: f64,
+    /// `0.24223653656484231 * tr`
+    k224: f64,
+    /// `-0.24223653656484231 * tr`
+    k225: f64,
+    /// `-0.48447307312968463 * re / iw`
+    k226: f64,
+    /// `-0.6168502750680849 * b * (if tire_law < 0.5 { 1 } else { 0 })`
+    k227: f64,
+    /// `-0.30842513753404244 * tr * (if tire_law < 0.5 { 1 } else { 0 })`
+    k228: f64,
+    /// `0.30842513753404244 * tr * (if tire_law < 0.5 { 1 } else { 0 })`
+    k229: f64,
+    /// `0.6168502750680849 * re * (if tire_law < 0.5 { 1 } else { 0 }) / iw`
+    k230: f64,
+    /// `0.6168502750680849 * b * (if tire_law < 0.5 { 1 } else { 0 })`
+    k231: f64,
+    /// `-0.6168502750680849 * re * (if tire_law < 0.5 { 1 } else { 0 }) / iw`
+    k232: f64,
+    /// `-0.7853981633974483 * (if tire_law < 0.5 { 1 } else { 0 })`
+    k233: f64,
+    /// `0.7853981633974483 * b * (if tire_law < 0.5 { 1 } else { 0 })`
+    k234: f64,
+    /// `0.39269908169872414 * tr * (if tire_law < 0.5 { 1 } else { 0 })`
+    k235: f64,
+    /// `-0.39269908169872414 * tr * (if tire_law < 0.5 { 1 } else { 0 })`
+    k236: f64,
+    /// `-0.7853981633974483 * re * (if tire_law < 0.5 { 1 } else { 0 }) / iw`
+    k237: f64,
+    /// `b * (if tire_law < 0.5 { 1 } else { 0 })`
+    k238: f64,
+    /// `tr * (if tire_law < 0.5 { 1 } else { 0 }) / 2`
+    k239: f64,
+    /// `-tr * (if tire_law < 0.5 { 1 } else { 0 }) / 2`
+    k240: f64,
+    /// `re * (if tire_law < 0.5 { 1 } else { 0 }) / iw`
+    k241: f64,
+    /// `(if tire_law < 0.5 { 0 } else { 1 }) * calspan_cs_fz^3`
+    k242: f64,
+    /// `speed_guard * calspan_cs_fz^2`
+    k243: f64,
+    /// `speed_guard / 2`
+    k244: f64,
+    /// `-speed_guard / 2`
+    k245: f64,
+    /// `drag * speed_guard`
+    k246: f64,
+    /// `-re * frr * force_guard / 2`
+    k247: f64,
+    /// `-force_guard / 2`
+    k248: f64,
+    /// `calspan_cs_fz * force_guard / 2`
+    k249: f64,
+    /// `re * frr / spin_guard^2`
+    k250: f64,
+    /// `1 / spin_guard^2`
+    k251_inv_spin_guard: f64,
+    /// `ms * g * (hs - (b * hrcf + a * hrcr) / (a + b)) / ixx`
+    k252: f64,
+    /// `1 / (ms + 2 * muf + 2 * mur)^2`
+    k253_inv: f64,
+    /// `-2 / (ms + 2 * muf + 2 * mur)^2`
+    k254: f64,
+    /// `ms * hs / (ms + 2 * muf + 2 * mur)^2`
+    k255: f64,
+    /// `2 * ms * hs / (ms + 2 * muf + 2 * mur)^2`
+    k256: f64,
+    /// `(hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)`
+    k257: f64,
+    /// `ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)^2`
+    k258: f64,
+    /// `(-2 * ksf - 2 * ksr) / ms`
+    k259: f64,
+    /// `(2 * a * ksf - 2 * b * ksr) / ms`
+    k260: f64,
+    /// `ksf / ms`
+    k261: f64,
+    /// `ksr / ms`
+    k262: f64,
+    /// `(-2 * csf - 2 * csr) / ms`
+    k263: f64,
+    /// `(2 * a * csf - 2 * b * csr) / ms`
+    k264: f64,
+    /// `csf / ms`
+    k265: f64,
+    /// `csr / ms`
+    k266: f64,
+    /// `(2 * a * ksf - 2 * b * ksr) / iyy`
+    k267: f64,
+    /// `(-2 * ksf * a^2 - 2 * ksr * b^2) / iyy`
+    k268: f64,
+    /// `(2 * a * csf - 2 * b * csr) / iyy`
+    k269: f64,
+    /// `(-2 * csf * a^2 - 2 * csr * b^2) / iyy`
+    k270: f64,
+    /// `-a * csf / iyy`
+    k271: f64,
+    /// `b * csr / iyy`
+    k272: f64,
+    /// `(ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx`
+    k273: f64,
+    /// `(-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx`
+    k274: f64,
+    /// `tf * csf / (2 * ixx)`
+    k275: f64,
+    /// `-tf * csf / (2 * ixx)`
+    k276: f64,
+    /// `tr * csr / (2 * ixx)`
+    k277: f64,
+    /// `-tr * csr / (2 * ixx)`
+    k278: f64,
+    /// `ksf / muf`
+    k279: f64,
+    /// `-a * ksf / muf`
+    k280: f64,
+    /// `(tf * ksf / 2 + karb / tf) / muf`
+    k281: f64,
+    /// `csf / muf`
+    k282: f64,
+    /// `-a * csf / muf`
+    k283: f64,
+    /// `tf * csf / (2 * muf)`
+    k284: f64,
+    /// `-csf / muf`
+    k285: f64,
+    /// `(-tf * ksf / 2 - karb / tf) / muf`
+    k286: f64,
+    /// `-tf * csf / (2 * muf)`
+    k287: f64,
+    /// `ksr / mur`
+    k288: f64,
+    /// `b * ksr / mur`
+    k289: f64,
+    /// `tr * ksr / (2 * mur)`
+    k290: f64,
+    /// `csr / mur`
+    k291: f64,
+    /// `b * csr / mur`
+    k292: f64,
+    /// `tr * csr / (2 * mur)`
+    k293: f64,
+    /// `-csr / mur`
+    k294: f64,
+    /// `-tr * ksr / (2 * mur)`
+    k295: f64,
+    /// `-tr * csr / (2 * mur)`
+    k296: f64,
 }
 #[allow(non_snake_case, unused_parens, unused_variables, clippy::all)]
 impl Hmmwv14PublishedInvariants {
@@ -1367,6 +1697,7 @@ impl Hmmwv14PublishedInvariants {
         let g: f64 = params.g;
         let link_forces: f64 = params.link_forces;
         let frr: f64 = params.frr;
+        let drag: f64 = params.drag;
         let calspan_a1: f64 = params.calspan_a1;
         let calspan_a2: f64 = params.calspan_a2;
         let calspan_cs_fz: f64 = params.calspan_cs_fz;
@@ -1375,202 +1706,400 @@ impl Hmmwv14PublishedInvariants {
         let calspan_c3: f64 = params.calspan_c3;
         let calspan_c4: f64 = params.calspan_c4;
         let calspan_kmu: f64 = params.calspan_kmu;
+        let tire_law: f64 = params.tire_law;
         let speed_guard: f64 = params.speed_guard;
         let force_guard: f64 = params.force_guard;
         let spin_guard: f64 = params.spin_guard;
         let roll_gravity: f64 = params.roll_gravity;
         let t0_inv_steering_ratio: f64 = 1.0 / steering_ratio;
         let t1_inv_tf: f64 = 1.0 / tf;
-        let t2_inv: f64 = 1.0 / (a + b);
-        let t3_hphi: f64 = hs - (((b * hrcf) + (a * hrcr)) * t2_inv);
-        let t4_inv_tr: f64 = 1.0 / tr;
-        let t5_sq_re: f64 = re * re;
-        let t6: f64 = 2.0 * b;
-        let t7_inv: f64 = 1.0 / ((2.0 * a) + t6);
-        let t8_inv_calspan_a2: f64 = 1.0 / calspan_a2;
-        let t9_sq_calspan_cs_fz: f64 = calspan_cs_fz * calspan_cs_fz;
-        let t10_inv_spin_guard: f64 = 1.0 / spin_guard;
-        let t11: f64 = (a * ksf * 2.0) - (b * ksr * 2.0);
-        let t12: f64 = (a * csf * 2.0) - (b * csr * 2.0);
-        let t13: f64 = tf * ksf * (-0.5);
-        let t14: f64 = tf * ksf * 0.5;
-        let t15_sq_a: f64 = a * a;
-        let t16_sq_b: f64 = b * b;
-        let t17: f64 = -(2.0 * ksf * t15_sq_a) - (2.0 * ksr * t16_sq_b);
-        let t18: f64 = -(2.0 * csf * t15_sq_a) - (2.0 * csr * t16_sq_b);
-        let t19_sq_tf: f64 = tf * tf;
-        let t20_sq_tr: f64 = tr * tr;
-        let t21: f64 = (ms * g * roll_gravity * t3_hphi) - karb - (0.5 * ksf * t19_sq_tf)
-            - (0.5 * ksr * t20_sq_tr);
-        let t22: f64 = -(0.5 * csf * t19_sq_tf) - (0.5 * csr * t20_sq_tr);
-        let t23_inv_tf: f64 = t1_inv_tf * t1_inv_tf;
-        let t24: f64 = karb * t1_inv_tf;
-        let t25: f64 = t14 + t24;
-        let t26: f64 = t13 - (karb * t1_inv_tf);
-        let t27_inv_ms: f64 = 1.0 / ms;
-        let t28_inv: f64 = 1.0 / (ms + (2.0 * muf) + (2.0 * mur));
-        let t29_inv_iyy: f64 = 1.0 / iyy;
-        let t30_inv_mur: f64 = 1.0 / mur;
-        let t31_inv_muf: f64 = 1.0 / muf;
-        let t32_inv_ixx: f64 = 1.0 / ixx;
-        let t33_inv_iw: f64 = 1.0 / iw;
+        let t2: f64 = (b * hrcf) + (a * hrcr);
+        let t3_inv: f64 = 1.0 / (a + b);
+        let t4_hphi: f64 = hs - (t2 * t3_inv);
+        let t5_inv_tr: f64 = 1.0 / tr;
+        let t6_sq_re: f64 = re * re;
+        let t7: f64 = 2.0 * a;
+        let t8: f64 = 2.0 * b;
+        let t9_inv: f64 = 1.0 / (t7 + t8);
+        let t10_inv_calspan_a2: f64 = 1.0 / calspan_a2;
+        let t11_sq_calspan_cs_fz: f64 = calspan_cs_fz * calspan_cs_fz;
+        let t12_inv_spin_guard: f64 = 1.0 / spin_guard;
+        let t13: f64 = (a * ksf * 2.0) - (b * ksr * 2.0);
+        let t14: f64 = (a * csf * 2.0) - (b * csr * 2.0);
+        let t15: f64 = tf * ksf * (-0.5);
+        let t16: f64 = tf * ksf * 0.5;
+        let t17_sq_a: f64 = a * a;
+        let t18_sq_b: f64 = b * b;
+        let t19: f64 = -(2.0 * ksf * t17_sq_a) - (2.0 * ksr * t18_sq_b);
+        let t20: f64 = -(2.0 * csf * t17_sq_a) - (2.0 * csr * t18_sq_b);
+        let t21_sq_tf: f64 = tf * tf;
+        let t22_sq_tr: f64 = tr * tr;
+        let t23: f64 = (ms * g * roll_gravity * t4_hphi) - karb - (0.5 * ksf * t21_sq_tf)
+            - (0.5 * ksr * t22_sq_tr);
+        let t24: f64 = -(0.5 * csf * t21_sq_tf) - (0.5 * csr * t22_sq_tr);
+        let t25_inv_tf: f64 = t1_inv_tf * t1_inv_tf;
+        let t26: f64 = karb * t1_inv_tf;
+        let t27: f64 = t16 + t26;
+        let t28: f64 = t15 - (karb * t1_inv_tf);
+        let t29_inv_ms: f64 = 1.0 / ms;
+        let t30_inv: f64 = 1.0 / (ms + (2.0 * muf) + (2.0 * mur));
+        let t31_inv_iyy: f64 = 1.0 / iyy;
+        let t32_inv_mur: f64 = 1.0 / mur;
+        let t33_inv_muf: f64 = 1.0 / muf;
+        let t34_inv_ixx: f64 = 1.0 / ixx;
+        let t35_inv_iw: f64 = 1.0 / iw;
+        let t36_inv_izz: f64 = 1.0 / izz;
+        let t37: f64 = (-2.0) * ksr;
+        let t38: f64 = -(karb * t25_inv_tf);
+        let t39: f64 = karb * t25_inv_tf;
+        let t40: f64 = (-2.0) * csr;
+        let t41_inv_steering_ratio: f64 = t0_inv_steering_ratio * t0_inv_steering_ratio;
+        let t42_inv: f64 = t3_inv * t3_inv;
+        let t43: f64 = -((-(b * hrcf) - (a * hrcr)) * t42_inv);
+        let t44_inv_tr: f64 = t5_inv_tr * t5_inv_tr;
+        let t45: f64 = ms * g * t9_inv;
+        let t46_inv: f64 = t9_inv * t9_inv;
+        let t47: f64 = -(ms * b * g * t46_inv);
+        let t48: f64 = ms * g * 0.5 * t9_inv;
+        let t49_inv_calspan_a2: f64 = t10_inv_calspan_a2 * t10_inv_calspan_a2;
+        let t50_select: f64 = if tire_law < 0.5 { 1.0 } else { 0.0 };
+        let t51_select: f64 = if tire_law < 0.5 { 0.0 } else { 1.0 };
+        let t52: f64 = -(ms * a * g * t46_inv);
+        let t53: f64 = t43 - (hrcr * t3_inv);
+        let t54: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t42_inv;
+        let t55: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t42_inv;
+        let t56: f64 = ms * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let t57: f64 = t43 - (hrcf * t3_inv);
+        let t58: f64 = ms * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let t59: f64 = 0.5 * ksf;
+        let t60_inv_tf: f64 = t1_inv_tf * t1_inv_tf * t1_inv_tf;
+        let t61: f64 = (-0.5) * ksf;
+        let t62_inv_spin_guard: f64 = t12_inv_spin_guard * t12_inv_spin_guard;
+        let t63_inv: f64 = t30_inv * t30_inv;
         let k0_inv_steering_ratio: f64 = t0_inv_steering_ratio;
         let k1_y_fl: f64 = 0.5 * tf;
         let k2_y_fr: f64 = (-0.5) * tf;
         let k3_y_rl: f64 = 0.5 * tr;
         let k4_y_rr: f64 = (-0.5) * tr;
-        let k5_sq_speed_guard: f64 = speed_guard * speed_guard;
-        let k6_sq_re: f64 = t5_sq_re;
-        let k7: f64 = 0.5 * re;
-        let k8_fz0_fl: f64 = (ms * b * g * t7_inv) + (muf * g);
-        let k9_sq_force_guard: f64 = force_guard * force_guard;
-        let k10: f64 = 0.5 * kt;
-        let k11: f64 = (ms * b * g * 0.5 * t7_inv) + (muf * g * 0.5);
-        let k12: f64 = calspan_a1 * t8_inv_calspan_a2;
-        let k13_sq_calspan_cs_fz: f64 = t9_sq_calspan_cs_fz;
-        let k14: f64 = 0.48447307312968463 * calspan_c1;
-        let k15: f64 = 0.6168502750680849 * calspan_c2;
-        let k16: f64 = 0.6168502750680849 * calspan_c3;
-        let k17: f64 = 0.7853981633974483 * calspan_c4;
-        let k18_fz0_rl: f64 = (ms * a * g * t7_inv) + (mur * g);
-        let k19: f64 = (ms * a * g * 0.5 * t7_inv) + (mur * g * 0.5);
-        let k20_inv_spin_guard: f64 = t10_inv_spin_guard;
-        let k21: f64 = re * frr;
-        let k22: f64 = t11;
-        let k23: f64 = t12;
-        let k24: f64 = a * ksf;
-        let k25: f64 = b * ksr;
-        let k26: f64 = a * csf;
-        let k27: f64 = b * csr;
-        let k28: f64 = t17;
-        let k29: f64 = t18;
-        let k30: f64 = t13;
-        let k31: f64 = t14;
-        let k32: f64 = tr * ksr * (-0.5);
-        let k33: f64 = tr * ksr * 0.5;
-        let k34: f64 = tf * csf * (-0.5);
-        let k35: f64 = tf * csf * 0.5;
-        let k36: f64 = tr * csr * (-0.5);
-        let k37: f64 = tr * csr * 0.5;
-        let k38: f64 = t24;
-        let k39: f64 = t21;
-        let k40: f64 = t22;
-        let k41: f64 = karb * t23_inv_tf;
-        let k42: f64 = t25;
-        let k43: f64 = t26;
-        let k44: f64 = ms * hs;
-        let k45: f64 = ms * t3_hphi;
-        let k46: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv;
-        let k47: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr;
-        let k48: f64 = -ms - (2.0 * muf) - (2.0 * mur);
-        let k49_inv_ms: f64 = t27_inv_ms;
-        let k50_inv: f64 = t28_inv;
-        let k51: f64 = ms * hs * t28_inv;
-        let k52_inv_iyy: f64 = t29_inv_iyy;
-        let k53: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t28_inv;
-        let k54_inv_mur: f64 = t30_inv_mur;
-        let k55: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t28_inv;
-        let k56_inv_muf: f64 = t31_inv_muf;
-        let k57: f64 = ms * t3_hphi * t28_inv;
-        let k58_inv_ixx: f64 = t32_inv_ixx;
-        let k59_inv_iw: f64 = t33_inv_iw;
-        let k60_inv_izz: f64 = 1.0 / izz;
-        let k61: f64 = (-0.5) * kt;
-        let k62: f64 = calspan_a1 * t8_inv_calspan_a2 * (-2.0);
-        let k63: f64 = 2.0 * t9_sq_calspan_cs_fz;
-        let k64: f64 = 0.7267096096945269 * calspan_c1;
-        let k65: f64 = (-1.4534192193890538) * calspan_c1;
-        let k66: f64 = (-1.2337005501361697) * calspan_c2;
-        let k67: f64 = (-1.2337005501361697) * calspan_c3;
-        let k68: f64 = 0.39269908169872414 * calspan_c4;
-        let k69: f64 = (-0.7853981633974483) * calspan_c4;
-        let k70: f64 = -(a * ksf);
-        let k71: f64 = ms * a * hrcr * link_forces * t2_inv * t4_inv_tr * t28_inv
-            * t30_inv_mur;
-        let k72: f64 = -ksf - kt - (karb * t23_inv_tf);
-        let k73: f64 = -ksr - kt;
-        let k74: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t2_inv * t28_inv
-            * t31_inv_muf;
-        let k75: f64 = 0.5 * t5_sq_re;
-        let k76: f64 = re * t9_sq_calspan_cs_fz * (-2.0);
-        let k77: f64 = (-2.0) * t9_sq_calspan_cs_fz;
-        let k78: f64 = (-2.0) * re;
-        let k79: f64 = re * calspan_cs_fz;
-        let k80: f64 = re * frr * t10_inv_spin_guard;
-        let k81: f64 = ms * hs * t28_inv * t29_inv_iyy;
-        let k82: f64 = ms * t3_hphi * t28_inv * t32_inv_ixx;
-        let k83: f64 = 0.5 * calspan_kmu;
-        let k84: f64 = (-0.5) * calspan_kmu;
-        let k85: f64 = re * t33_inv_iw;
-        let k86: f64 = (-2.0) * b;
-        let k87: f64 = t6;
-        let k88: f64 = tr * t9_sq_calspan_cs_fz;
-        let k89: f64 = tr * calspan_cs_fz * 0.5;
-        let k90: f64 = tr * calspan_cs_fz * (-0.5);
-        let k91: f64 = 0.5 * tf * t0_inv_steering_ratio;
-        let k92: f64 = a * t0_inv_steering_ratio;
-        let k93: f64 = tf * t0_inv_steering_ratio * (-0.5);
-        let k94: f64 = t27_inv_ms * (-(2.0 * ksf) - (2.0 * ksr));
-        let k95: f64 = t11 * t27_inv_ms;
-        let k96: f64 = ksf * t27_inv_ms;
-        let k97: f64 = ksr * t27_inv_ms;
-        let k98: f64 = t27_inv_ms * (-(2.0 * csf) - (2.0 * csr));
-        let k99: f64 = t12 * t27_inv_ms;
-        let k100: f64 = csf * t27_inv_ms;
-        let k101: f64 = csr * t27_inv_ms;
-        let k102: f64 = t11 * t29_inv_iyy;
-        let k103: f64 = t17 * t29_inv_iyy;
-        let k104: f64 = t12 * t29_inv_iyy;
-        let k105: f64 = t18 * t29_inv_iyy;
-        let k106: f64 = -(a * csf * t29_inv_iyy);
-        let k107: f64 = b * csr * t29_inv_iyy;
-        let k108: f64 = t21 * t32_inv_ixx;
-        let k109: f64 = t22 * t32_inv_ixx;
-        let k110: f64 = tf * csf * 0.5 * t32_inv_ixx;
-        let k111: f64 = tf * csf * (-0.5) * t32_inv_ixx;
-        let k112: f64 = tr * csr * 0.5 * t32_inv_ixx;
-        let k113: f64 = tr * csr * (-0.5) * t32_inv_ixx;
-        let k114: f64 = ksf * t31_inv_muf;
-        let k115: f64 = -(a * ksf * t31_inv_muf);
-        let k116: f64 = t25 * t31_inv_muf;
-        let k117: f64 = csf * t31_inv_muf;
-        let k118: f64 = -(a * csf * t31_inv_muf);
-        let k119: f64 = tf * csf * 0.5 * t31_inv_muf;
-        let k120: f64 = -(csf * t31_inv_muf);
-        let k121: f64 = t26 * t31_inv_muf;
-        let k122: f64 = tf * csf * (-0.5) * t31_inv_muf;
-        let k123: f64 = ksr * t30_inv_mur;
-        let k124: f64 = b * ksr * t30_inv_mur;
-        let k125: f64 = tr * ksr * 0.5 * t30_inv_mur;
-        let k126: f64 = csr * t30_inv_mur;
-        let k127: f64 = b * csr * t30_inv_mur;
-        let k128: f64 = tr * csr * 0.5 * t30_inv_mur;
-        let k129: f64 = -(csr * t30_inv_mur);
-        let k130: f64 = tr * ksr * (-0.5) * t30_inv_mur;
-        let k131: f64 = tr * csr * (-0.5) * t30_inv_mur;
+        let k5_inv_tf: f64 = t1_inv_tf;
+        let k6_sq_speed_guard: f64 = speed_guard * speed_guard;
+        let k7_sq_re: f64 = t6_sq_re;
+        let k8: f64 = 0.5 * re;
+        let k9_fz0_fl: f64 = (ms * b * g * t9_inv) + (muf * g);
+        let k10_sq_force_guard: f64 = force_guard * force_guard;
+        let k11: f64 = 0.5 * kt;
+        let k12: f64 = (ms * b * g * 0.5 * t9_inv) + (muf * g * 0.5);
+        let k13: f64 = calspan_a1 * t10_inv_calspan_a2;
+        let k14_sq_calspan_cs_fz: f64 = t11_sq_calspan_cs_fz;
+        let k15: f64 = 0.48447307312968463 * calspan_c1;
+        let k16: f64 = 0.6168502750680849 * calspan_c2;
+        let k17: f64 = 0.6168502750680849 * calspan_c3;
+        let k18: f64 = 0.7853981633974483 * calspan_c4;
+        let k19_fz0_rl: f64 = (ms * a * g * t9_inv) + (mur * g);
+        let k20: f64 = (ms * a * g * 0.5 * t9_inv) + (mur * g * 0.5);
+        let k21_inv_spin_guard: f64 = t12_inv_spin_guard;
+        let k22: f64 = re * frr;
+        let k23: f64 = t13;
+        let k24: f64 = t14;
+        let k25: f64 = a * ksf;
+        let k26: f64 = b * ksr;
+        let k27: f64 = a * csf;
+        let k28: f64 = b * csr;
+        let k29: f64 = t19;
+        let k30: f64 = t20;
+        let k31: f64 = t15;
+        let k32: f64 = t16;
+        let k33: f64 = tr * ksr * (-0.5);
+        let k34: f64 = tr * ksr * 0.5;
+        let k35: f64 = tf * csf * (-0.5);
+        let k36: f64 = tf * csf * 0.5;
+        let k37: f64 = tr * csr * (-0.5);
+        let k38: f64 = tr * csr * 0.5;
+        let k39: f64 = t26;
+        let k40: f64 = t23;
+        let k41: f64 = t24;
+        let k42: f64 = t39;
+        let k43: f64 = t27;
+        let k44: f64 = t28;
+        let k45: f64 = ms * hs;
+        let k46: f64 = ms * t4_hphi;
+        let k47: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let k48: f64 = ms * a * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let k49: f64 = -ms - (2.0 * muf) - (2.0 * mur);
+        let k50_inv_ms: f64 = t29_inv_ms;
+        let k51_inv: f64 = t30_inv;
+        let k52: f64 = ms * hs * t30_inv;
+        let k53_inv_iyy: f64 = t31_inv_iyy;
+        let k54: f64 = ms * a * hrcr * link_forces * t3_inv * t5_inv_tr * t30_inv;
+        let k55_inv_mur: f64 = t32_inv_mur;
+        let k56: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t3_inv * t30_inv;
+        let k57_inv_muf: f64 = t33_inv_muf;
+        let k58: f64 = ms * t4_hphi * t30_inv;
+        let k59_inv_ixx: f64 = t34_inv_ixx;
+        let k60_inv_iw: f64 = t35_inv_iw;
+        let k61_inv_izz: f64 = t36_inv_izz;
+        let k62: f64 = (-0.5) * kt;
+        let k63: f64 = calspan_a1 * t10_inv_calspan_a2 * (-2.0);
+        let k64: f64 = 2.0 * t11_sq_calspan_cs_fz;
+        let k65: f64 = 0.7267096096945269 * calspan_c1;
+        let k66: f64 = (-1.4534192193890538) * calspan_c1;
+        let k67: f64 = (-1.2337005501361697) * calspan_c2;
+        let k68: f64 = (-1.2337005501361697) * calspan_c3;
+        let k69: f64 = 0.39269908169872414 * calspan_c4;
+        let k70: f64 = (-0.7853981633974483) * calspan_c4;
+        let k71: f64 = -(a * ksf);
+        let k72: f64 = ms * a * hrcr * link_forces * t3_inv * t5_inv_tr * t30_inv
+            * t32_inv_mur;
+        let k73: f64 = -ksf - kt + t38;
+        let k74: f64 = -ksr - kt;
+        let k75: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t3_inv * t30_inv
+            * t33_inv_muf;
+        let k76: f64 = 0.5 * t6_sq_re;
+        let k77: f64 = re * t11_sq_calspan_cs_fz * (-2.0);
+        let k78: f64 = (-2.0) * t11_sq_calspan_cs_fz;
+        let k79: f64 = (-2.0) * re;
+        let k80: f64 = re * calspan_cs_fz;
+        let k81: f64 = re * frr * t12_inv_spin_guard;
+        let k82: f64 = ms * hs * t30_inv * t31_inv_iyy;
+        let k83: f64 = ms * t4_hphi * t30_inv * t34_inv_ixx;
+        let k84: f64 = 0.5 * calspan_kmu;
+        let k85: f64 = (-0.5) * calspan_kmu;
+        let k86: f64 = re * t35_inv_iw;
+        let k87: f64 = (-2.0) * b;
+        let k88: f64 = t8;
+        let k89: f64 = tr * t11_sq_calspan_cs_fz;
+        let k90: f64 = tr * calspan_cs_fz * 0.5;
+        let k91: f64 = tr * calspan_cs_fz * (-0.5);
+        let k92: f64 = 0.5 * tf * t0_inv_steering_ratio;
+        let k93: f64 = a * t0_inv_steering_ratio;
+        let k94: f64 = tf * t0_inv_steering_ratio * (-0.5);
+        let k95_inv_steering_ratio: f64 = t41_inv_steering_ratio;
+        let k96: f64 = 0.5 * force_guard;
+        let k97_inv_calspan_a2: f64 = t10_inv_calspan_a2;
+        let k98: f64 = (-2.0) * speed_guard;
+        let k99_select: f64 = t51_select;
+        let k100: f64 = calspan_cs_fz * t51_select;
+        let k101_select: f64 = t50_select;
+        let k102: f64 = 0.5 * t50_select;
+        let k103: f64 = 0.7853981633974483 * t50_select;
+        let k104: f64 = 0.7853981633974483 * calspan_c4 * t50_select;
+        let k105: f64 = 0.6168502750680849 * t50_select;
+        let k106: f64 = 0.6168502750680849 * calspan_c3 * t50_select;
+        let k107: f64 = (-0.6168502750680849) * t50_select;
+        let k108: f64 = (-0.6168502750680849) * calspan_c2 * t50_select;
+        let k109: f64 = 2.0 * calspan_cs_fz;
+        let k110: f64 = 2.0 * force_guard;
+        let k111: f64 = (-0.6168502750680849) * calspan_c3;
+        let k112: f64 = 2.0 * speed_guard;
+        let k113: f64 = hs * t30_inv;
+        let k114_hphi: f64 = t4_hphi;
+        let k115: f64 = g * roll_gravity * t4_hphi;
+        let k116: f64 = t30_inv * ((t2 * t3_inv) - hs);
+        let k117: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv;
+        let k118: f64 = b * hrcf * link_forces * t1_inv_tf * t3_inv * t30_inv;
+        let k119: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr;
+        let k120: f64 = a * hrcr * link_forces * t3_inv * t5_inv_tr * t30_inv;
+        let k121: f64 = b * g * 0.5 * t9_inv;
+        let k122: f64 = a * g * 0.5 * t9_inv;
+        let k123_inv_ms: f64 = t29_inv_ms * t29_inv_ms;
+        let k124: f64 = 0.5 * g;
+        let k125: f64 = (-2.0) * t30_inv;
+        let k126_inv_ixx: f64 = t34_inv_ixx * t34_inv_ixx;
+        let k127_inv_iyy: f64 = t31_inv_iyy * t31_inv_iyy;
+        let k128_inv_izz: f64 = t36_inv_izz * t36_inv_izz;
+        let k129: f64 = 2.0 * csf;
+        let k130: f64 = 2.0 * ksf;
+        let k131: f64 = a * csf * (-4.0);
+        let k132: f64 = a * ksf * (-4.0);
+        let k133: f64 = ms * t53;
+        let k134: f64 = ms * g * roll_gravity * t53;
+        let k135: f64 = ms * t30_inv * t53;
+        let k136: f64 = t54;
+        let k137: f64 = ms * b * hrcf * link_forces * t1_inv_tf * t30_inv * t42_inv;
+        let k138: f64 = t56;
+        let k139: f64 = t55;
+        let k140: f64 = t30_inv * (t55 - (ms * hrcr * link_forces * t3_inv * t5_inv_tr));
+        let k141: f64 = t30_inv
+            * (t56 - (ms * a * hrcr * link_forces * t5_inv_tr * t42_inv));
+        let k142: f64 = ms * b * g * t46_inv;
+        let k143: f64 = t47;
+        let k144: f64 = calspan_kmu * t50_select;
+        let k145: f64 = t45 - (ms * a * g * 2.0 * t46_inv);
+        let k146: f64 = t48 + t52;
+        let k147: f64 = t40;
+        let k148: f64 = t37;
+        let k149: f64 = b * csr * (-4.0);
+        let k150: f64 = b * ksr * (-4.0);
+        let k151: f64 = ms * t57;
+        let k152: f64 = ms * g * roll_gravity * t57;
+        let k153: f64 = ms * t30_inv * t57;
+        let k154: f64 = t58;
+        let k155: f64 = t30_inv * (t54 - (ms * hrcf * link_forces * t1_inv_tf * t3_inv));
+        let k156: f64 = t30_inv
+            * (t58 - (ms * b * hrcf * link_forces * t1_inv_tf * t42_inv));
+        let k157: f64 = ms * a * hrcr * link_forces * t5_inv_tr * t30_inv * t42_inv;
+        let k158: f64 = t45 - (ms * b * g * 2.0 * t46_inv);
+        let k159: f64 = t47 + t48;
+        let k160: f64 = ms * a * g * t46_inv;
+        let k161: f64 = t52;
+        let k162: f64 = 2.0 * calspan_kmu * t50_select;
+        let k163: f64 = (-2.0) * calspan_kmu;
+        let k164: f64 = tf * csf;
+        let k165: f64 = tf * ksf;
+        let k166: f64 = 0.5 * csf;
+        let k167: f64 = (-0.5) * csf;
+        let k168: f64 = t59;
+        let k169: f64 = t61;
+        let k170: f64 = ms * b * hrcf * link_forces * t3_inv * t25_inv_tf;
+        let k171: f64 = t38 + t59;
+        let k172: f64 = 2.0 * karb * t60_inv_tf;
+        let k173: f64 = ms * b * hrcf * link_forces * t3_inv * t25_inv_tf * t30_inv;
+        let k174: f64 = t39 + t61;
+        let k175: f64 = (-2.0) * karb * t60_inv_tf;
+        let k176: f64 = tr * csr;
+        let k177: f64 = tr * ksr;
+        let k178: f64 = 0.5 * csr;
+        let k179: f64 = (-0.5) * csr;
+        let k180: f64 = 0.5 * ksr;
+        let k181: f64 = (-0.5) * ksr;
+        let k182: f64 = ms * a * hrcr * link_forces * t3_inv * t44_inv_tr;
+        let k183: f64 = ms * a * hrcr * link_forces * t3_inv * t30_inv * t44_inv_tr;
+        let k184: f64 = ms * t30_inv;
+        let k185: f64 = ms * g * roll_gravity;
+        let k186: f64 = ms * b * t3_inv;
+        let k187: f64 = ms * b * g * roll_gravity * t3_inv;
+        let k188: f64 = ms * b * t3_inv * t30_inv;
+        let k189: f64 = ms * b * link_forces * t1_inv_tf * t3_inv;
+        let k190: f64 = ms * b * link_forces * t1_inv_tf * t3_inv * t30_inv;
+        let k191: f64 = ms * a * t3_inv;
+        let k192: f64 = ms * a * g * roll_gravity * t3_inv;
+        let k193: f64 = ms * a * t3_inv * t30_inv;
+        let k194: f64 = ms * a * link_forces * t3_inv * t5_inv_tr;
+        let k195: f64 = ms * a * link_forces * t3_inv * t5_inv_tr * t30_inv;
+        let k196: f64 = t7;
+        let k197: f64 = (-2.0) * t17_sq_a;
+        let k198: f64 = (-0.5) * t21_sq_tf;
+        let k199: f64 = (-2.0) * t18_sq_b;
+        let k200: f64 = (-0.5) * t22_sq_tr;
+        let k201_inv_tf: f64 = t25_inv_tf;
+        let k202_inv_iw: f64 = t35_inv_iw * t35_inv_iw;
+        let k203: f64 = 2.0 * t41_inv_steering_ratio;
+        let k204: f64 = (-2.0) * t41_inv_steering_ratio;
+        let k205: f64 = 0.5 * tf * t41_inv_steering_ratio;
+        let k206: f64 = a * t41_inv_steering_ratio;
+        let k207: f64 = (-0.5) * tf * t41_inv_steering_ratio;
+        let k208: f64 = ms * roll_gravity * t4_hphi;
+        let k209: f64 = muf + (ms * b * t9_inv);
+        let k210: f64 = (0.5 * muf) + (ms * b * 0.5 * t9_inv);
+        let k211: f64 = mur + (ms * a * t9_inv);
+        let k212: f64 = (0.5 * mur) + (ms * a * 0.5 * t9_inv);
+        let k213: f64 = ms * b * hrcf * t1_inv_tf * t3_inv;
+        let k214: f64 = ms * b * hrcf * t1_inv_tf * t3_inv * t30_inv;
+        let k215: f64 = ms * a * hrcr * t3_inv * t5_inv_tr;
+        let k216: f64 = ms * a * hrcr * t3_inv * t5_inv_tr * t30_inv;
+        let k217: f64 = 2.0 * calspan_a1 * t49_inv_calspan_a2;
+        let k218: f64 = calspan_a1 * t49_inv_calspan_a2;
+        let k219: f64 = calspan_a1 * calspan_cs_fz * t49_inv_calspan_a2 * t51_select;
+        let k220: f64 = t11_sq_calspan_cs_fz * t51_select;
+        let k221: f64 = 0.48447307312968463 * t50_select;
+        let k222: f64 = (-0.48447307312968463) * t50_select;
+        let k223: f64 = b * t50_select * (-0.48447307312968463);
+        let k224: f64 = 0.24223653656484231 * tr;
+        let k225: f64 = (-0.24223653656484231) * tr;
+        let k226: f64 = re * t35_inv_iw * (-0.48447307312968463);
+        let k227: f64 = (-0.6168502750680849) * b * t50_select;
+        let k228: f64 = tr * t50_select * (-0.30842513753404244);
+        let k229: f64 = tr * t50_select * 0.30842513753404244;
+        let k230: f64 = 0.6168502750680849 * re * t35_inv_iw * t50_select;
+        let k231: f64 = 0.6168502750680849 * b * t50_select;
+        let k232: f64 = re * t35_inv_iw * (-0.6168502750680849) * t50_select;
+        let k233: f64 = (-0.7853981633974483) * t50_select;
+        let k234: f64 = 0.7853981633974483 * b * t50_select;
+        let k235: f64 = 0.39269908169872414 * tr * t50_select;
+        let k236: f64 = (-0.39269908169872414) * tr * t50_select;
+        let k237: f64 = re * t35_inv_iw * (-0.7853981633974483) * t50_select;
+        let k238: f64 = b * t50_select;
+        let k239: f64 = 0.5 * tr * t50_select;
+        let k240: f64 = (-0.5) * tr * t50_select;
+        let k241: f64 = re * t35_inv_iw * t50_select;
+        let k242: f64 = t51_select * (calspan_cs_fz * calspan_cs_fz * calspan_cs_fz);
+        let k243: f64 = speed_guard * t11_sq_calspan_cs_fz;
+        let k244: f64 = 0.5 * speed_guard;
+        let k245: f64 = (-0.5) * speed_guard;
+        let k246: f64 = drag * speed_guard;
+        let k247: f64 = re * frr * force_guard * (-0.5);
+        let k248: f64 = (-0.5) * force_guard;
+        let k249: f64 = calspan_cs_fz * force_guard * 0.5;
+        let k250: f64 = re * frr * t62_inv_spin_guard;
+        let k251_inv_spin_guard: f64 = t62_inv_spin_guard;
+        let k252: f64 = ms * g * t4_hphi * t34_inv_ixx;
+        let k253_inv: f64 = t63_inv;
+        let k254: f64 = (-2.0) * t63_inv;
+        let k255: f64 = ms * hs * t63_inv;
+        let k256: f64 = ms * hs * 2.0 * t63_inv;
+        let k257: f64 = t4_hphi * t30_inv;
+        let k258: f64 = ms * t4_hphi * t63_inv;
+        let k259: f64 = t29_inv_ms * (t37 - (2.0 * ksf));
+        let k260: f64 = t13 * t29_inv_ms;
+        let k261: f64 = ksf * t29_inv_ms;
+        let k262: f64 = ksr * t29_inv_ms;
+        let k263: f64 = t29_inv_ms * (t40 - (2.0 * csf));
+        let k264: f64 = t14 * t29_inv_ms;
+        let k265: f64 = csf * t29_inv_ms;
+        let k266: f64 = csr * t29_inv_ms;
+        let k267: f64 = t13 * t31_inv_iyy;
+        let k268: f64 = t19 * t31_inv_iyy;
+        let k269: f64 = t14 * t31_inv_iyy;
+        let k270: f64 = t20 * t31_inv_iyy;
+        let k271: f64 = -(a * csf * t31_inv_iyy);
+        let k272: f64 = b * csr * t31_inv_iyy;
+        let k273: f64 = t23 * t34_inv_ixx;
+        let k274: f64 = t24 * t34_inv_ixx;
+        let k275: f64 = tf * csf * 0.5 * t34_inv_ixx;
+        let k276: f64 = tf * csf * (-0.5) * t34_inv_ixx;
+        let k277: f64 = tr * csr * 0.5 * t34_inv_ixx;
+        let k278: f64 = tr * csr * (-0.5) * t34_inv_ixx;
+        let k279: f64 = ksf * t33_inv_muf;
+        let k280: f64 = -(a * ksf * t33_inv_muf);
+        let k281: f64 = t27 * t33_inv_muf;
+        let k282: f64 = csf * t33_inv_muf;
+        let k283: f64 = -(a * csf * t33_inv_muf);
+        let k284: f64 = tf * csf * 0.5 * t33_inv_muf;
+        let k285: f64 = -(csf * t33_inv_muf);
+        let k286: f64 = t28 * t33_inv_muf;
+        let k287: f64 = tf * csf * (-0.5) * t33_inv_muf;
+        let k288: f64 = ksr * t32_inv_mur;
+        let k289: f64 = b * ksr * t32_inv_mur;
+        let k290: f64 = tr * ksr * 0.5 * t32_inv_mur;
+        let k291: f64 = csr * t32_inv_mur;
+        let k292: f64 = b * csr * t32_inv_mur;
+        let k293: f64 = tr * csr * 0.5 * t32_inv_mur;
+        let k294: f64 = -(csr * t32_inv_mur);
+        let k295: f64 = tr * ksr * (-0.5) * t32_inv_mur;
+        let k296: f64 = tr * csr * (-0.5) * t32_inv_mur;
         Self {
             k0_inv_steering_ratio,
             k1_y_fl,
             k2_y_fr,
             k3_y_rl,
             k4_y_rr,
-            k5_sq_speed_guard,
-            k6_sq_re,
-            k7,
-            k8_fz0_fl,
-            k9_sq_force_guard,
-            k10,
+            k5_inv_tf,
+            k6_sq_speed_guard,
+            k7_sq_re,
+            k8,
+            k9_fz0_fl,
+            k10_sq_force_guard,
             k11,
             k12,
-            k13_sq_calspan_cs_fz,
-            k14,
+            k13,
+            k14_sq_calspan_cs_fz,
             k15,
             k16,
             k17,
-            k18_fz0_rl,
-            k19,
-            k20_inv_spin_guard,
-            k21,
+            k18,
+            k19_fz0_rl,
+            k20,
+            k21_inv_spin_guard,
             k22,
             k23,
             k24,
@@ -1598,19 +2127,19 @@ impl Hmmwv14PublishedInvariants {
             k46,
             k47,
             k48,
-            k49_inv_ms,
-            k50_inv,
-            k51,
-            k52_inv_iyy,
-            k53,
-            k54_inv_mur,
-            k55,
-            k56_inv_muf,
-            k57,
-            k58_inv_ixx,
-            k59_inv_iw,
-            k60_inv_izz,
-            k61,
+            k49,
+            k50_inv_ms,
+            k51_inv,
+            k52,
+            k53_inv_iyy,
+            k54,
+            k55_inv_mur,
+            k56,
+            k57_inv_muf,
+            k58,
+            k59_inv_ixx,
+            k60_inv_iw,
+            k61_inv_izz,
             k62,
             k63,
             k64,
@@ -1644,13 +2173,13 @@ impl Hmmwv14PublishedInvariants {
             k92,
             k93,
             k94,
-            k95,
+            k95_inv_steering_ratio,
             k96,
-            k97,
+            k97_inv_calspan_a2,
             k98,
-            k99,
+            k99_select,
             k100,
-            k101,
+            k101_select,
             k102,
             k103,
             k104,
@@ -1663,7 +2192,7 @@ impl Hmmwv14PublishedInvariants {
             k111,
             k112,
             k113,
-            k114,
+            k114_hphi,
             k115,
             k116,
             k117,
@@ -1672,15 +2201,180 @@ impl Hmmwv14PublishedInvariants {
             k120,
             k121,
             k122,
-            k123,
+            k123_inv_ms,
             k124,
             k125,
-            k126,
-            k127,
-            k128,
+            k126_inv_ixx,
+            k127_inv_iyy,
+            k128_inv_izz,
             k129,
             k130,
             k131,
+            k132,
+            k133,
+            k134,
+            k135,
+            k136,
+            k137,
+            k138,
+            k139,
+            k140,
+            k141,
+            k142,
+            k143,
+            k144,
+            k145,
+            k146,
+            k147,
+            k148,
+            k149,
+            k150,
+            k151,
+            k152,
+            k153,
+            k154,
+            k155,
+            k156,
+            k157,
+            k158,
+            k159,
+            k160,
+            k161,
+            k162,
+            k163,
+            k164,
+            k165,
+            k166,
+            k167,
+            k168,
+            k169,
+            k170,
+            k171,
+            k172,
+            k173,
+            k174,
+            k175,
+            k176,
+            k177,
+            k178,
+            k179,
+            k180,
+            k181,
+            k182,
+            k183,
+            k184,
+            k185,
+            k186,
+            k187,
+            k188,
+            k189,
+            k190,
+            k191,
+            k192,
+            k193,
+            k194,
+            k195,
+            k196,
+            k197,
+            k198,
+            k199,
+            k200,
+            k201_inv_tf,
+            k202_inv_iw,
+            k203,
+            k204,
+            k205,
+            k206,
+            k207,
+            k208,
+            k209,
+            k210,
+            k211,
+            k212,
+            k213,
+            k214,
+            k215,
+            k216,
+            k217,
+            k218,
+            k219,
+            k220,
+            k221,
+            k222,
+            k223,
+            k224,
+            k225,
+            k226,
+            k227,
+            k228,
+            k229,
+            k230,
+            k231,
+            k232,
+            k233,
+            k234,
+            k235,
+            k236,
+            k237,
+            k238,
+            k239,
+            k240,
+            k241,
+            k242,
+            k243,
+            k244,
+            k245,
+            k246,
+            k247,
+            k248,
+            k249,
+            k250,
+            k251_inv_spin_guard,
+            k252,
+            k253_inv,
+            k254,
+            k255,
+            k256,
+            k257,
+            k258,
+            k259,
+            k260,
+            k261,
+            k262,
+            k263,
+            k264,
+            k265,
+            k266,
+            k267,
+            k268,
+            k269,
+            k270,
+            k271,
+            k272,
+            k273,
+            k274,
+            k275,
+            k276,
+            k277,
+            k278,
+            k279,
+            k280,
+            k281,
+            k282,
+            k283,
+            k284,
+            k285,
+            k286,
+            k287,
+            k288,
+            k289,
+            k290,
+            k291,
+            k292,
+            k293,
+            k294,
+            k295,
+            k296,
         }
     }
 }
@@ -1889,7 +2583,7 @@ impl Hmmwv14Published {
     /// Operation counts of the generated functions after common-subexpression
     /// elimination: the operations written, and where the code branches, how
     /// many every call performs and how many the most expensive call does.
-    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 306 ops: 27 add/sub, 250 mul, 15 div, 14 neg, 0 select, 0 calls\nrhs: 762 ops: 266 add/sub, 394 mul, 36 div, 16 neg, 5 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 446 unconditional, 682 on the longest path\njacobian_x: 2816 ops: 789 add/sub, 1819 mul, 55 div, 99 neg, 9 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 822 unconditional, 2198 on the longest path\njacobian_u: 1672 ops: 423 add/sub, 1081 mul, 46 div, 69 neg, 11 select, 42 calls (cos 1, max 4, min 4, sin 1, sqrt 28, tanh 4); 584 unconditional, 1388 on the longest path\noutputs: 650 ops: 213 add/sub, 334 mul, 36 div, 15 neg, 5 select, 47 calls (atan 4, atan2 1, cos 2, max 4, min 4, sin 3, sqrt 29); 334 unconditional, 570 on the longest path";
+    pub const OPERATION_COUNTS: &'static str = "parameter invariants (once per parameter set): 692 ops: 45 add/sub, 613 mul, 15 div, 17 neg, 2 select, 0 calls\nrhs: 762 ops: 266 add/sub, 394 mul, 36 div, 16 neg, 5 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 446 unconditional, 682 on the longest path\njacobian_x: 2816 ops: 789 add/sub, 1819 mul, 55 div, 99 neg, 9 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 822 unconditional, 2198 on the longest path\njacobian_u: 1672 ops: 423 add/sub, 1081 mul, 46 div, 69 neg, 11 select, 42 calls (cos 1, max 4, min 4, sin 1, sqrt 28, tanh 4); 584 unconditional, 1388 on the longest path\noutputs: 650 ops: 213 add/sub, 334 mul, 36 div, 15 neg, 5 select, 47 calls (atan 4, atan2 1, cos 2, max 4, min 4, sin 3, sqrt 29); 334 unconditional, 570 on the longest path";
     /// The model with the given parameters.
     pub fn new(params: Hmmwv14PublishedParams) -> Self {
         let invariants = Hmmwv14PublishedInvariants::of(&params);
@@ -2715,6 +3409,732 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         (34, 12),
         (34, 16),
     ];
+    const JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[
+        (14, 0),
+        (14, 6),
+        (14, 7),
+        (14, 13),
+        (14, 14),
+        (14, 15),
+        (14, 16),
+        (15, 0),
+        (15, 1),
+        (15, 2),
+        (15, 4),
+        (15, 6),
+        (15, 7),
+        (15, 8),
+        (15, 9),
+        (15, 10),
+        (15, 13),
+        (15, 14),
+        (15, 15),
+        (15, 16),
+        (15, 18),
+        (15, 19),
+        (15, 21),
+        (15, 22),
+        (15, 25),
+        (15, 26),
+        (15, 27),
+        (15, 28),
+        (15, 29),
+        (15, 30),
+        (15, 31),
+        (15, 32),
+        (15, 33),
+        (15, 34),
+        (15, 35),
+        (15, 36),
+        (15, 38),
+        (15, 39),
+        (16, 0),
+        (16, 1),
+        (16, 2),
+        (16, 3),
+        (16, 6),
+        (16, 7),
+        (16, 8),
+        (16, 9),
+        (16, 10),
+        (16, 11),
+        (16, 12),
+        (16, 13),
+        (16, 14),
+        (16, 15),
+        (16, 16),
+        (16, 17),
+        (16, 18),
+        (16, 19),
+        (16, 21),
+        (16, 22),
+        (16, 26),
+        (16, 27),
+        (16, 28),
+        (16, 29),
+        (16, 30),
+        (16, 31),
+        (16, 32),
+        (16, 33),
+        (16, 34),
+        (16, 35),
+        (16, 36),
+        (16, 38),
+        (16, 39),
+        (16, 41),
+        (17, 0),
+        (17, 1),
+        (17, 2),
+        (17, 6),
+        (17, 7),
+        (17, 8),
+        (17, 9),
+        (17, 11),
+        (17, 13),
+        (17, 15),
+        (17, 17),
+        (17, 18),
+        (17, 19),
+        (17, 21),
+        (17, 22),
+        (17, 23),
+        (17, 26),
+        (17, 27),
+        (17, 28),
+        (17, 29),
+        (17, 30),
+        (17, 31),
+        (17, 32),
+        (17, 33),
+        (17, 34),
+        (17, 35),
+        (17, 36),
+        (17, 38),
+        (17, 39),
+        (18, 0),
+        (18, 1),
+        (18, 2),
+        (18, 6),
+        (18, 7),
+        (18, 8),
+        (18, 9),
+        (18, 11),
+        (18, 13),
+        (18, 15),
+        (18, 17),
+        (18, 18),
+        (18, 19),
+        (18, 21),
+        (18, 22),
+        (18, 23),
+        (18, 26),
+        (18, 27),
+        (18, 28),
+        (18, 29),
+        (18, 30),
+        (18, 31),
+        (18, 32),
+        (18, 33),
+        (18, 34),
+        (18, 35),
+        (18, 36),
+        (18, 38),
+        (18, 39),
+        (19, 0),
+        (19, 1),
+        (19, 2),
+        (19, 6),
+        (19, 7),
+        (19, 8),
+        (19, 9),
+        (19, 12),
+        (19, 14),
+        (19, 16),
+        (19, 18),
+        (19, 19),
+        (19, 21),
+        (19, 22),
+        (19, 23),
+        (19, 26),
+        (19, 27),
+        (19, 28),
+        (19, 29),
+        (19, 30),
+        (19, 31),
+        (19, 32),
+        (19, 33),
+        (19, 34),
+        (19, 35),
+        (19, 36),
+        (19, 38),
+        (19, 39),
+        (20, 0),
+        (20, 1),
+        (20, 2),
+        (20, 6),
+        (20, 7),
+        (20, 8),
+        (20, 9),
+        (20, 12),
+        (20, 14),
+        (20, 16),
+        (20, 18),
+        (20, 19),
+        (20, 21),
+        (20, 22),
+        (20, 23),
+        (20, 26),
+        (20, 27),
+        (20, 28),
+        (20, 29),
+        (20, 30),
+        (20, 31),
+        (20, 32),
+        (20, 33),
+        (20, 34),
+        (20, 35),
+        (20, 36),
+        (20, 38),
+        (20, 39),
+        (21, 0),
+        (21, 1),
+        (21, 6),
+        (21, 7),
+        (21, 8),
+        (21, 18),
+        (21, 19),
+        (21, 20),
+        (21, 21),
+        (21, 22),
+        (21, 24),
+        (21, 26),
+        (21, 27),
+        (21, 28),
+        (21, 29),
+        (21, 30),
+        (21, 31),
+        (21, 32),
+        (21, 33),
+        (21, 34),
+        (21, 35),
+        (21, 36),
+        (21, 38),
+        (21, 39),
+        (21, 40),
+        (22, 0),
+        (22, 1),
+        (22, 6),
+        (22, 7),
+        (22, 8),
+        (22, 18),
+        (22, 19),
+        (22, 20),
+        (22, 21),
+        (22, 22),
+        (22, 24),
+        (22, 26),
+        (22, 27),
+        (22, 28),
+        (22, 29),
+        (22, 30),
+        (22, 31),
+        (22, 32),
+        (22, 33),
+        (22, 34),
+        (22, 35),
+        (22, 36),
+        (22, 38),
+        (22, 39),
+        (22, 40),
+        (23, 0),
+        (23, 2),
+        (23, 6),
+        (23, 7),
+        (23, 9),
+        (23, 18),
+        (23, 19),
+        (23, 20),
+        (23, 22),
+        (23, 24),
+        (23, 26),
+        (23, 27),
+        (23, 28),
+        (23, 29),
+        (23, 30),
+        (23, 31),
+        (23, 32),
+        (23, 33),
+        (23, 34),
+        (23, 35),
+        (23, 36),
+        (23, 38),
+        (23, 39),
+        (23, 40),
+        (24, 0),
+        (24, 2),
+        (24, 6),
+        (24, 7),
+        (24, 9),
+        (24, 18),
+        (24, 19),
+        (24, 20),
+        (24, 22),
+        (24, 24),
+        (24, 26),
+        (24, 27),
+        (24, 28),
+        (24, 29),
+        (24, 30),
+        (24, 31),
+        (24, 32),
+        (24, 33),
+        (24, 34),
+        (24, 35),
+        (24, 36),
+        (24, 38),
+        (24, 39),
+        (24, 40),
+        (25, 0),
+        (25, 1),
+        (25, 2),
+        (25, 6),
+        (25, 7),
+        (25, 8),
+        (25, 9),
+        (25, 18),
+        (25, 19),
+        (25, 21),
+        (25, 22),
+        (25, 25),
+        (25, 26),
+        (25, 27),
+        (25, 28),
+        (25, 29),
+        (25, 30),
+        (25, 31),
+        (25, 32),
+        (25, 33),
+        (25, 34),
+        (25, 35),
+        (25, 36),
+        (25, 38),
+        (25, 39),
+        (26, 0),
+        (26, 1),
+        (26, 2),
+        (26, 6),
+        (26, 7),
+        (26, 8),
+        (26, 9),
+        (26, 18),
+        (26, 19),
+        (26, 21),
+        (26, 22),
+        (26, 26),
+        (26, 27),
+        (26, 28),
+        (26, 29),
+        (26, 30),
+        (26, 31),
+        (26, 32),
+        (26, 33),
+        (26, 34),
+        (26, 35),
+        (26, 36),
+        (26, 38),
+        (26, 39),
+        (27, 0),
+        (27, 1),
+        (27, 2),
+        (27, 5),
+        (27, 6),
+        (27, 7),
+        (27, 8),
+        (27, 9),
+        (27, 18),
+        (27, 19),
+        (27, 21),
+        (27, 22),
+        (27, 26),
+        (27, 27),
+        (27, 28),
+        (27, 29),
+        (27, 30),
+        (27, 31),
+        (27, 32),
+        (27, 33),
+        (27, 34),
+        (27, 35),
+        (27, 36),
+        (27, 38),
+        (27, 39),
+    ];
+    const OUTPUT_JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[
+        (1, 21),
+        (2, 0),
+        (2, 1),
+        (2, 2),
+        (2, 6),
+        (2, 7),
+        (2, 8),
+        (2, 9),
+        (2, 18),
+        (2, 19),
+        (2, 21),
+        (2, 22),
+        (2, 26),
+        (2, 27),
+        (2, 28),
+        (2, 29),
+        (2, 30),
+        (2, 31),
+        (2, 32),
+        (2, 33),
+        (2, 34),
+        (2, 35),
+        (2, 36),
+        (2, 38),
+        (2, 39),
+        (3, 0),
+        (3, 1),
+        (3, 2),
+        (3, 6),
+        (3, 7),
+        (3, 8),
+        (3, 9),
+        (3, 18),
+        (3, 19),
+        (3, 21),
+        (3, 22),
+        (3, 25),
+        (3, 26),
+        (3, 27),
+        (3, 28),
+        (3, 29),
+        (3, 30),
+        (3, 31),
+        (3, 32),
+        (3, 33),
+        (3, 34),
+        (3, 35),
+        (3, 36),
+        (3, 38),
+        (3, 39),
+        (8, 0),
+        (8, 1),
+        (8, 6),
+        (8, 7),
+        (8, 18),
+        (8, 22),
+        (8, 39),
+        (9, 0),
+        (9, 1),
+        (9, 6),
+        (9, 7),
+        (9, 18),
+        (9, 22),
+        (9, 39),
+        (10, 0),
+        (10, 2),
+        (10, 6),
+        (10, 7),
+        (10, 18),
+        (10, 22),
+        (10, 39),
+        (11, 0),
+        (11, 2),
+        (11, 6),
+        (11, 7),
+        (11, 18),
+        (11, 22),
+        (11, 39),
+        (12, 0),
+        (12, 6),
+        (12, 7),
+        (12, 13),
+        (12, 14),
+        (12, 15),
+        (12, 16),
+        (13, 0),
+        (13, 1),
+        (13, 2),
+        (13, 4),
+        (13, 6),
+        (13, 7),
+        (13, 8),
+        (13, 9),
+        (13, 10),
+        (13, 13),
+        (13, 14),
+        (13, 15),
+        (13, 16),
+        (13, 18),
+        (13, 19),
+        (13, 21),
+        (13, 22),
+        (13, 25),
+        (13, 26),
+        (13, 27),
+        (13, 28),
+        (13, 29),
+        (13, 30),
+        (13, 31),
+        (13, 32),
+        (13, 33),
+        (13, 34),
+        (13, 35),
+        (13, 36),
+        (13, 38),
+        (13, 39),
+        (14, 0),
+        (14, 1),
+        (14, 2),
+        (14, 3),
+        (14, 6),
+        (14, 7),
+        (14, 8),
+        (14, 9),
+        (14, 10),
+        (14, 11),
+        (14, 12),
+        (14, 13),
+        (14, 14),
+        (14, 15),
+        (14, 16),
+        (14, 17),
+        (14, 18),
+        (14, 19),
+        (14, 21),
+        (14, 22),
+        (14, 26),
+        (14, 27),
+        (14, 28),
+        (14, 29),
+        (14, 30),
+        (14, 31),
+        (14, 32),
+        (14, 33),
+        (14, 34),
+        (14, 35),
+        (14, 36),
+        (14, 38),
+        (14, 39),
+        (14, 41),
+        (15, 6),
+        (15, 8),
+        (16, 6),
+        (16, 8),
+        (17, 7),
+        (17, 9),
+        (18, 7),
+        (18, 9),
+        (19, 6),
+        (19, 8),
+        (19, 21),
+        (19, 38),
+        (20, 6),
+        (20, 8),
+        (20, 21),
+        (20, 38),
+        (21, 7),
+        (21, 9),
+        (21, 38),
+        (22, 7),
+        (22, 9),
+        (22, 38),
+        (23, 6),
+        (23, 8),
+        (23, 19),
+        (23, 21),
+        (23, 36),
+        (23, 38),
+        (24, 6),
+        (24, 8),
+        (24, 19),
+        (24, 21),
+        (24, 36),
+        (24, 38),
+        (25, 9),
+        (25, 19),
+        (25, 36),
+        (25, 38),
+        (26, 9),
+        (26, 19),
+        (26, 36),
+        (26, 38),
+        (27, 0),
+        (27, 1),
+        (27, 6),
+        (27, 7),
+        (27, 8),
+        (27, 18),
+        (27, 19),
+        (27, 21),
+        (27, 22),
+        (27, 26),
+        (27, 27),
+        (27, 28),
+        (27, 29),
+        (27, 30),
+        (27, 31),
+        (27, 32),
+        (27, 33),
+        (27, 34),
+        (27, 35),
+        (27, 36),
+        (27, 38),
+        (27, 39),
+        (28, 0),
+        (28, 1),
+        (28, 6),
+        (28, 7),
+        (28, 8),
+        (28, 18),
+        (28, 19),
+        (28, 21),
+        (28, 22),
+        (28, 26),
+        (28, 27),
+        (28, 28),
+        (28, 29),
+        (28, 30),
+        (28, 31),
+        (28, 32),
+        (28, 33),
+        (28, 34),
+        (28, 35),
+        (28, 36),
+        (28, 38),
+        (28, 39),
+        (29, 0),
+        (29, 2),
+        (29, 6),
+        (29, 7),
+        (29, 9),
+        (29, 18),
+        (29, 19),
+        (29, 22),
+        (29, 26),
+        (29, 27),
+        (29, 28),
+        (29, 29),
+        (29, 30),
+        (29, 31),
+        (29, 32),
+        (29, 33),
+        (29, 34),
+        (29, 35),
+        (29, 36),
+        (29, 38),
+        (29, 39),
+        (30, 0),
+        (30, 2),
+        (30, 6),
+        (30, 7),
+        (30, 9),
+        (30, 18),
+        (30, 19),
+        (30, 22),
+        (30, 26),
+        (30, 27),
+        (30, 28),
+        (30, 29),
+        (30, 30),
+        (30, 31),
+        (30, 32),
+        (30, 33),
+        (30, 34),
+        (30, 35),
+        (30, 36),
+        (30, 38),
+        (30, 39),
+        (31, 0),
+        (31, 1),
+        (31, 6),
+        (31, 7),
+        (31, 8),
+        (31, 18),
+        (31, 19),
+        (31, 21),
+        (31, 22),
+        (31, 26),
+        (31, 27),
+        (31, 28),
+        (31, 29),
+        (31, 30),
+        (31, 31),
+        (31, 32),
+        (31, 33),
+        (31, 34),
+        (31, 35),
+        (31, 36),
+        (31, 38),
+        (31, 39),
+        (32, 0),
+        (32, 1),
+        (32, 6),
+        (32, 7),
+        (32, 8),
+        (32, 18),
+        (32, 19),
+        (32, 21),
+        (32, 22),
+        (32, 26),
+        (32, 27),
+        (32, 28),
+        (32, 29),
+        (32, 30),
+        (32, 31),
+        (32, 32),
+        (32, 33),
+        (32, 34),
+        (32, 35),
+        (32, 36),
+        (32, 38),
+        (32, 39),
+        (33, 0),
+        (33, 2),
+        (33, 6),
+        (33, 7),
+        (33, 9),
+        (33, 18),
+        (33, 19),
+        (33, 22),
+        (33, 26),
+        (33, 27),
+        (33, 28),
+        (33, 29),
+        (33, 30),
+        (33, 31),
+        (33, 32),
+        (33, 33),
+        (33, 34),
+        (33, 35),
+        (33, 36),
+        (33, 38),
+        (33, 39),
+        (34, 0),
+        (34, 2),
+        (34, 6),
+        (34, 7),
+        (34, 9),
+        (34, 18),
+        (34, 19),
+        (34, 22),
+        (34, 26),
+        (34, 27),
+        (34, 28),
+        (34, 29),
+        (34, 30),
+        (34, 31),
+        (34, 32),
+        (34, 33),
+        (34, 34),
+        (34, 35),
+        (34, 36),
+        (34, 38),
+        (34, 39),
+    ];
     #[inline]
     fn params(&self) -> &Hmmwv14PublishedParams {
         &self.params
@@ -2733,11 +4153,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
     #[inline]
     fn rhs(
         &self,
-        _t: f64,
+        t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 17>,
     ) -> ::vehicle::nalgebra::SVector<f64, 28> {
         let mut res = ::vehicle::nalgebra::SVector::<f64, 28>::zeros();
+        <Self as ::vehicle::Model<28, 17, 35>>::rhs_into(self, t, x, u, &mut res);
+        res
+    }
+    /// Right-hand side `ẋ = f(t, x, u)` of [`Hmmwv14Published`]: 192 temporaries, 762 ops: 266 add/sub, 394 mul, 36 div, 16 neg, 5 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 446 unconditional, 682 on the longest path.
+    #[inline]
+    fn rhs_into(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut ::vehicle::nalgebra::SVector<f64, 28>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let ksf: f64 = self.params.ksf;
@@ -2759,23 +4191,22 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
         let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
-        let k19: f64 = self.invariants.k19;
-        let k20_inv_spin_guard: f64 = self.invariants.k20_inv_spin_guard;
-        let k21: f64 = self.invariants.k21;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
         let k22: f64 = self.invariants.k22;
         let k23: f64 = self.invariants.k23;
         let k24: f64 = self.invariants.k24;
@@ -2803,18 +4234,19 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k46: f64 = self.invariants.k46;
         let k47: f64 = self.invariants.k47;
         let k48: f64 = self.invariants.k48;
-        let k49_inv_ms: f64 = self.invariants.k49_inv_ms;
-        let k50_inv: f64 = self.invariants.k50_inv;
-        let k51: f64 = self.invariants.k51;
-        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
-        let k53: f64 = self.invariants.k53;
-        let k54_inv_mur: f64 = self.invariants.k54_inv_mur;
-        let k55: f64 = self.invariants.k55;
-        let k56_inv_muf: f64 = self.invariants.k56_inv_muf;
-        let k57: f64 = self.invariants.k57;
-        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
-        let k59_inv_iw: f64 = self.invariants.k59_inv_iw;
-        let k60_inv_izz: f64 = self.invariants.k60_inv_izz;
+        let k49: f64 = self.invariants.k49;
+        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k54: f64 = self.invariants.k54;
+        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
+        let k56: f64 = self.invariants.k56;
+        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
+        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
         let zs: f64 = x[0];
         let theta: f64 = x[1];
         let phi: f64 = x[2];
@@ -2903,119 +4335,119 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t50: f64 = -(t5 * t37_cos);
         let t51: f64 = (t38_sin * t39) + t50;
         let t52_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t42_vwx_fl * t42_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t42_vwx_fl * t42_vwx_fl) + k6_sq_speed_guard);
         let t53: f64 = t40 - (re * omega_fl) + t41;
         let t54_slip_fl: f64 = ::vehicle::math::min(slip_max, t52_rsqrt * t53);
         let t55_inv: f64 = 1.0
-            / ((omega_fl * k7)
+            / ((omega_fl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
                     )));
-        let t57_fz_raw_fl: f64 = (kt * t6) + k8_fz0_fl;
-        let t58_fz_fl: f64 = (t6 * k10)
+        let t57_fz_raw_fl: f64 = (kt * t6) + k9_fz0_fl;
+        let t58_fz_fl: f64 = (t6 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    (t57_fz_raw_fl * t57_fz_raw_fl) + k9_sq_force_guard,
-                )) + k11;
+                    (t57_fz_raw_fl * t57_fz_raw_fl) + k10_sq_force_guard,
+                )) + k12;
         let t59_c_slip: f64 = calspan_cs_fz * t58_fz_fl;
         let t60: f64 = calspan_a1 * t58_fz_fl;
         let t61_sq: f64 = t58_fz_fl * t58_fz_fl;
-        let t62: f64 = -(t61_sq * k12);
+        let t62: f64 = -(t61_sq * k13);
         let t63_cornering_stiffness: f64 = calspan_a0 + t60 + t62;
         let t65: f64 = (t51 * t51) * (t52_rsqrt * t52_rsqrt);
         let t66_sq: f64 = t54_slip_fl * t54_slip_fl;
         let t68: f64 = (t38_sin * t43) + t50;
         let t69_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t45_vwx_fr * t45_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t45_vwx_fr * t45_vwx_fr));
         let t70: f64 = t41 - (re * omega_fr) + t44;
         let t71_slip_fr: f64 = ::vehicle::math::min(slip_max, t69_rsqrt * t70);
         let t72_inv: f64 = 1.0
-            / ((omega_fr * k7)
+            / ((omega_fr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
                     )));
-        let t74_fz_raw_fr: f64 = (kt * t9) + k8_fz0_fl;
-        let t75_fz_fr: f64 = k11 + (t9 * k10)
+        let t74_fz_raw_fr: f64 = (kt * t9) + k9_fz0_fl;
+        let t75_fz_fr: f64 = k12 + (t9 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t74_fz_raw_fr * t74_fz_raw_fr),
+                    k10_sq_force_guard + (t74_fz_raw_fr * t74_fz_raw_fr),
                 ));
         let t76_c_slip: f64 = calspan_cs_fz * t75_fz_fr;
         let t77: f64 = calspan_a1 * t75_fz_fr;
         let t78_sq: f64 = t75_fz_fr * t75_fz_fr;
-        let t79: f64 = -(k12 * t78_sq);
+        let t79: f64 = -(k13 * t78_sq);
         let t80_cornering_stiffness: f64 = calspan_a0 + t77 + t79;
         let t82: f64 = (t68 * t68) * (t69_rsqrt * t69_rsqrt);
         let t83_sq: f64 = t71_slip_fr * t71_slip_fr;
         let t85_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t48_vwx_rl * t48_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t48_vwx_rl * t48_vwx_rl));
         let t86: f64 = vx - (re * omega_rl) + t47;
         let t87_slip_rl: f64 = ::vehicle::math::min(slip_max, t85_rsqrt * t86);
         let t88_inv: f64 = 1.0
-            / ((omega_rl * k7)
+            / ((omega_rl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
                     )));
-        let t90_fz_raw_rl: f64 = (kt * t13) + k18_fz0_rl;
-        let t91_fz_rl: f64 = (t13 * k10)
+        let t90_fz_raw_rl: f64 = (kt * t13) + k19_fz0_rl;
+        let t91_fz_rl: f64 = (t13 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t90_fz_raw_rl * t90_fz_raw_rl),
-                )) + k19;
+                    k10_sq_force_guard + (t90_fz_raw_rl * t90_fz_raw_rl),
+                )) + k20;
         let t92_c_slip: f64 = calspan_cs_fz * t91_fz_rl;
         let t93: f64 = calspan_a1 * t91_fz_rl;
         let t94_sq: f64 = t91_fz_rl * t91_fz_rl;
-        let t95: f64 = -(k12 * t94_sq);
+        let t95: f64 = -(k13 * t94_sq);
         let t96_cornering_stiffness: f64 = calspan_a0 + t93 + t95;
         let t98: f64 = t15_sq * (t85_rsqrt * t85_rsqrt);
         let t99_sq: f64 = t87_slip_rl * t87_slip_rl;
         let t101_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t49_vwx_rr * t49_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t49_vwx_rr * t49_vwx_rr));
         let t102: f64 = vx - (re * omega_rr) + t46;
         let t103_slip_rr: f64 = ::vehicle::math::min(slip_max, t101_rsqrt * t102);
         let t104_inv: f64 = 1.0
-            / ((omega_rr * k7)
+            / ((omega_rr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
                     )));
-        let t106_fz_raw_rr: f64 = (kt * t17) + k18_fz0_rl;
-        let t107_fz_rr: f64 = k19 + (t17 * k10)
+        let t106_fz_raw_rr: f64 = (kt * t17) + k19_fz0_rl;
+        let t107_fz_rr: f64 = k20 + (t17 * k11)
             + (0.5
                 * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
+                    k10_sq_force_guard + (t106_fz_raw_rr * t106_fz_raw_rr),
                 ));
         let t108_c_slip: f64 = calspan_cs_fz * t107_fz_rr;
         let t109: f64 = calspan_a1 * t107_fz_rr;
         let t110_sq: f64 = t107_fz_rr * t107_fz_rr;
-        let t111: f64 = -(k12 * t110_sq);
+        let t111: f64 = -(k13 * t110_sq);
         let t112_cornering_stiffness: f64 = calspan_a0 + t109 + t111;
         let t114: f64 = t15_sq * (t101_rsqrt * t101_rsqrt);
         let t115_sq: f64 = t103_slip_rr * t103_slip_rr;
         let t117: f64 = a * t38_sin;
         let t118: f64 = a * t37_cos;
-        let t119: f64 = t2 * k41;
-        let t120: f64 = -(theta * k24);
-        let t121: f64 = -(theta_dot * k26);
-        let t122: f64 = theta * k25;
-        let t123: f64 = theta_dot * k27;
+        let t119: f64 = t2 * k42;
+        let t120: f64 = -(theta * k25);
+        let t121: f64 = -(theta_dot * k27);
+        let t122: f64 = theta * k26;
+        let t123: f64 = theta_dot * k28;
         let t124: f64 = (t63_cornering_stiffness * t63_cornering_stiffness) * t65;
-        let t125: f64 = t61_sq * k13_sq_calspan_cs_fz;
+        let t125: f64 = t61_sq * k14_sq_calspan_cs_fz;
         let t132: f64 = t7_mu_road_fl * t58_fz_fl;
         let t137: f64 = (t51 * t52_rsqrt) * t63_cornering_stiffness;
         let t139: f64 = (t80_cornering_stiffness * t80_cornering_stiffness) * t82;
-        let t140: f64 = k13_sq_calspan_cs_fz * t78_sq;
+        let t140: f64 = k14_sq_calspan_cs_fz * t78_sq;
         let t147: f64 = t10_mu_road_fr * t75_fz_fr;
         let t152: f64 = (t68 * t69_rsqrt) * t80_cornering_stiffness;
         let t154: f64 = (t96_cornering_stiffness * t96_cornering_stiffness) * t98;
-        let t155: f64 = k13_sq_calspan_cs_fz * t94_sq;
+        let t155: f64 = k14_sq_calspan_cs_fz * t94_sq;
         let t162: f64 = t14_mu_road_rl * t91_fz_rl;
         let t167: f64 = (t12 * t85_rsqrt) * t96_cornering_stiffness;
         let t169: f64 = (t112_cornering_stiffness * t112_cornering_stiffness) * t114;
-        let t170: f64 = k13_sq_calspan_cs_fz * t110_sq;
+        let t170: f64 = k14_sq_calspan_cs_fz * t110_sq;
         let t177: f64 = t18_mu_road_rr * t107_fz_rr;
         let t182: f64 = (t12 * t101_rsqrt) * t112_cornering_stiffness;
         let (
@@ -3048,78 +4480,78 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t116_total_slip: f64 = ::vehicle::math::sqrt(
                 1e-6 + ((t114 + t115_sq) * (1.0 / (1.0 + t114))),
             );
-            let t126: f64 = k9_sq_force_guard + t124
+            let t126: f64 = k10_sq_force_guard + t124
                 + ((t53 * t53) * (t55_inv * t55_inv) * t125);
             let t127_sqrt: f64 = ::vehicle::math::sqrt(t126);
             let t128_c_slip_mod: f64 = t59_c_slip
                 + (t67_total_slip * (calspan_a0 + t60 + t62 - t59_c_slip));
             let t129: f64 = (t8_inv * t8_inv * t8_inv) * (t64_inv * t64_inv * t64_inv)
-                * k14 * (t126 * t127_sqrt);
+                * k15 * (t126 * t127_sqrt);
             let t130: f64 = (t64_inv * t64_inv) * ((t8_inv * t8_inv) * t126);
             let t131: f64 = t64_inv * (t8_inv * t127_sqrt);
-            let t133: f64 = ((1.0 / (1.0 + t129 + (k16 * t130) + (k17 * t131)))
+            let t133: f64 = ((1.0 / (1.0 + t129 + (k17 * t130) + (k18 * t131)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t124
+                        k10_sq_force_guard + t124
                             + (t66_sq * (t128_c_slip_mod * t128_c_slip_mod)),
                     )))
                 * (t132
                     * ((1.0 - (calspan_kmu * t67_total_slip))
-                        * (t129 + (k15 * t130) + t131)));
-            let t141: f64 = k9_sq_force_guard + t139
+                        * (t129 + (k16 * t130) + t131)));
+            let t141: f64 = k10_sq_force_guard + t139
                 + ((t70 * t70) * (t72_inv * t72_inv) * t140);
             let t142_sqrt: f64 = ::vehicle::math::sqrt(t141);
             let t143_c_slip_mod: f64 = t76_c_slip
                 + (t84_total_slip * (calspan_a0 + t77 + t79 - t76_c_slip));
-            let t144: f64 = (t11_inv * t11_inv * t11_inv) * k14
+            let t144: f64 = (t11_inv * t11_inv * t11_inv) * k15
                 * (t81_inv * t81_inv * t81_inv) * (t141 * t142_sqrt);
             let t145: f64 = (t81_inv * t81_inv) * ((t11_inv * t11_inv) * t141);
             let t146: f64 = t81_inv * (t11_inv * t142_sqrt);
-            let t148: f64 = ((1.0 / (1.0 + t144 + (k16 * t145) + (k17 * t146)))
+            let t148: f64 = ((1.0 / (1.0 + t144 + (k17 * t145) + (k18 * t146)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t139
+                        k10_sq_force_guard + t139
                             + (t83_sq * (t143_c_slip_mod * t143_c_slip_mod)),
                     )))
                 * (t147
                     * ((1.0 - (calspan_kmu * t84_total_slip))
-                        * (t144 + (k15 * t145) + t146)));
-            let t156: f64 = k9_sq_force_guard + t154
+                        * (t144 + (k16 * t145) + t146)));
+            let t156: f64 = k10_sq_force_guard + t154
                 + ((t86 * t86) * (t88_inv * t88_inv) * t155);
             let t157_sqrt: f64 = ::vehicle::math::sqrt(t156);
             let t158_c_slip_mod: f64 = t92_c_slip
                 + (t100_total_slip * (calspan_a0 + t93 + t95 - t92_c_slip));
-            let t159: f64 = (t16_inv * t16_inv * t16_inv) * k14
+            let t159: f64 = (t16_inv * t16_inv * t16_inv) * k15
                 * (t97_inv * t97_inv * t97_inv) * (t156 * t157_sqrt);
             let t160: f64 = (t97_inv * t97_inv) * ((t16_inv * t16_inv) * t156);
             let t161: f64 = t97_inv * (t16_inv * t157_sqrt);
-            let t163: f64 = ((1.0 / (1.0 + t159 + (k16 * t160) + (k17 * t161)))
+            let t163: f64 = ((1.0 / (1.0 + t159 + (k17 * t160) + (k18 * t161)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t154
+                        k10_sq_force_guard + t154
                             + (t99_sq * (t158_c_slip_mod * t158_c_slip_mod)),
                     )))
                 * (t162
                     * ((1.0 - (calspan_kmu * t100_total_slip))
-                        * (t159 + (k15 * t160) + t161)));
-            let t171: f64 = k9_sq_force_guard + t169
+                        * (t159 + (k16 * t160) + t161)));
+            let t171: f64 = k10_sq_force_guard + t169
                 + ((t102 * t102) * (t104_inv * t104_inv) * t170);
             let t172_sqrt: f64 = ::vehicle::math::sqrt(t171);
             let t173_c_slip_mod: f64 = t108_c_slip
                 + (t116_total_slip * (calspan_a0 + t109 + t111 - t108_c_slip));
-            let t174: f64 = (t19_inv * t19_inv * t19_inv) * k14
+            let t174: f64 = (t19_inv * t19_inv * t19_inv) * k15
                 * (t113_inv * t113_inv * t113_inv) * (t171 * t172_sqrt);
             let t175: f64 = (t113_inv * t113_inv) * ((t19_inv * t19_inv) * t171);
             let t176: f64 = t113_inv * (t19_inv * t172_sqrt);
-            let t178: f64 = ((1.0 / (1.0 + t174 + (k16 * t175) + (k17 * t176)))
+            let t178: f64 = ((1.0 / (1.0 + t174 + (k17 * t175) + (k18 * t176)))
                 * (1.0
                     / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t169
+                        k10_sq_force_guard + t169
                             + (t115_sq * (t173_c_slip_mod * t173_c_slip_mod)),
                     )))
                 * (t177
                     * ((1.0 - (calspan_kmu * t116_total_slip))
-                        * (t174 + (k15 * t175) + t176)));
+                        * (t174 + (k16 * t175) + t176)));
             (
                 -(t54_slip_fl * t128_c_slip_mod * t133),
                 t133 * t137,
@@ -3139,7 +4571,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t56_slip_theory_fl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t124 + (t66_sq * t125),
+                            k10_sq_force_guard + t124 + (t66_sq * t125),
                         )));
             let t135_dugoff_saturation: f64 = if t134_lambda < 1.0 {
                 t134_lambda * (2.0 - t134_lambda)
@@ -3150,7 +4582,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t73_slip_theory_fr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t139 + (t83_sq * t140),
+                            k10_sq_force_guard + t139 + (t83_sq * t140),
                         )));
             let t150_dugoff_saturation: f64 = if t149_lambda < 1.0 {
                 t149_lambda * (2.0 - t149_lambda)
@@ -3161,7 +4593,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t89_slip_theory_rl)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t154 + (t99_sq * t155),
+                            k10_sq_force_guard + t154 + (t99_sq * t155),
                         )));
             let t165_dugoff_saturation: f64 = if t164_lambda < 1.0 {
                 t164_lambda * (2.0 - t164_lambda)
@@ -3172,7 +4604,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 * ((1.0 / (2.0 + (2.0 * t105_slip_theory_rr)))
                     * (1.0
                         / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t169 + (t115_sq * t170),
+                            k10_sq_force_guard + t169 + (t115_sq * t170),
                         )));
             let t180_dugoff_saturation: f64 = if t179_lambda < 1.0 {
                 t179_lambda * (2.0 - t179_lambda)
@@ -3190,17 +4622,17 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 (1.0 + t105_slip_theory_rr) * t180_dugoff_saturation * t182,
             )
         };
-        let t184: f64 = t3 * k46;
-        let t185: f64 = t3 * k47;
+        let t184: f64 = t3 * k47;
+        let t185: f64 = t3 * k48;
         let t186: f64 = t136_fx_fl + t151_fx_fr;
         let t187: f64 = t138_fy_fl + t153_fy_fr;
         let t188: f64 = t166_fx_rl + t181_fx_rr
-            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t37_cos * t186) - (t38_sin * t187) - (t4 * k48);
+            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard))
+            + (t37_cos * t186) - (t38_sin * t187) - (t4 * k49);
         let t189: f64 = t168_fy_rl + t183_fy_rr + (t38_sin * t186) + (t37_cos * t187)
-            + (t3 * k48);
-        let t190: f64 = k53 * t189;
-        let t191: f64 = k55 * t189;
+            + (t3 * k49);
+        let t190: f64 = k54 * t189;
+        let t191: f64 = k56 * t189;
         res[0] = zs_dot;
         res[1] = theta_dot;
         res[2] = phi_dot;
@@ -3215,64 +4647,6043 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[11] = (vx * t0_cos_psi) - (vy * t1_sin_psi);
         res[12] = (vx * t1_sin_psi) + (vy * t0_cos_psi);
         res[13] = r;
-        res[14] = k49_inv_ms
-            * (-t28 - t29 - t30 - t31 - t32 - t33 - t34 - t35 + (theta * k22)
-                + (theta_dot * k23));
-        res[15] = k52_inv_iyy
-            * ((k24 * (t20 + t22)) - (k25 * (t24 + t26)) + (k26 * (t21 + t23))
-                - (k27 * (t25 + t27)) + (theta * k28) + (theta_dot * k29) + (t4 * k44)
-                - (k51 * t188));
-        res[16] = k58_inv_ixx
-            * ((t20 * k30) + (t22 * k31) + (t24 * k32) + (t26 * k33) + (t21 * k34)
-                + (t23 * k35) + (t25 * k36) + (t27 * k37) + (t2 * k38) + (phi * k39)
-                + (phi_dot * k40) + (t3 * k45) + (k57 * t189));
-        res[17] = k56_inv_muf
-            * (t28 - (kt * (zu_fl - road_fl)) + t32 - t119 + t120 + t121 + (phi * k42)
-                + (phi_dot * k35) + t184 + t191);
-        res[18] = k56_inv_muf
-            * (t29 - (kt * (zu_fr - road_fr)) + t33 + t119 + t120 + t121 + (phi * k43)
-                + (phi_dot * k34) - t184 - t191);
-        res[19] = k54_inv_mur
-            * (t30 - (kt * (zu_rl - road_rl)) + t34 + t122 + t123 + (phi * k33)
-                + (phi_dot * k37) + t185 + t190);
-        res[20] = k54_inv_mur
-            * (t31 - (kt * (zu_rr - road_rr)) + t35 + t122 + t123 + (phi * k32)
-                + (phi_dot * k36) - t185 - t190);
-        res[21] = k59_inv_iw
+        res[14] = k50_inv_ms
+            * (-t28 - t29 - t30 - t31 - t32 - t33 - t34 - t35 + (theta * k23)
+                + (theta_dot * k24));
+        res[15] = k53_inv_iyy
+            * ((k25 * (t20 + t22)) - (k26 * (t24 + t26)) + (k27 * (t21 + t23))
+                - (k28 * (t25 + t27)) + (theta * k29) + (theta_dot * k30) + (t4 * k45)
+                - (k52 * t188));
+        res[16] = k59_inv_ixx
+            * ((t20 * k31) + (t22 * k32) + (t24 * k33) + (t26 * k34) + (t21 * k35)
+                + (t23 * k36) + (t25 * k37) + (t27 * k38) + (t2 * k39) + (phi * k40)
+                + (phi_dot * k41) + (t3 * k46) + (k58 * t189));
+        res[17] = k57_inv_muf
+            * (t28 - (kt * (zu_fl - road_fl)) + t32 - t119 + t120 + t121 + (phi * k43)
+                + (phi_dot * k36) + t184 + t191);
+        res[18] = k57_inv_muf
+            * (t29 - (kt * (zu_fr - road_fr)) + t33 + t119 + t120 + t121 + (phi * k44)
+                + (phi_dot * k35) - t184 - t191);
+        res[19] = k55_inv_mur
+            * (t30 - (kt * (zu_rl - road_rl)) + t34 + t122 + t123 + (phi * k34)
+                + (phi_dot * k38) + t185 + t190);
+        res[20] = k55_inv_mur
+            * (t31 - (kt * (zu_rr - road_rr)) + t35 + t122 + t123 + (phi * k33)
+                + (phi_dot * k37) - t185 - t190);
+        res[21] = k60_inv_iw
             * (drive_fl
-                - (::vehicle::math::tanh(omega_fl * k20_inv_spin_guard)
-                    * (brake_fl + (t58_fz_fl * k21))) - (re * t136_fx_fl));
-        res[22] = k59_inv_iw
+                - (::vehicle::math::tanh(omega_fl * k21_inv_spin_guard)
+                    * (brake_fl + (t58_fz_fl * k22))) - (re * t136_fx_fl));
+        res[22] = k60_inv_iw
             * (drive_fr
-                - (::vehicle::math::tanh(omega_fr * k20_inv_spin_guard)
-                    * (brake_fr + (t75_fz_fr * k21))) - (re * t151_fx_fr));
-        res[23] = k59_inv_iw
+                - (::vehicle::math::tanh(omega_fr * k21_inv_spin_guard)
+                    * (brake_fr + (t75_fz_fr * k22))) - (re * t151_fx_fr));
+        res[23] = k60_inv_iw
             * (drive_rl
-                - (::vehicle::math::tanh(omega_rl * k20_inv_spin_guard)
-                    * (brake_rl + (t91_fz_rl * k21))) - (re * t166_fx_rl));
-        res[24] = k59_inv_iw
+                - (::vehicle::math::tanh(omega_rl * k21_inv_spin_guard)
+                    * (brake_rl + (t91_fz_rl * k22))) - (re * t166_fx_rl));
+        res[24] = k60_inv_iw
             * (drive_rr
-                - (::vehicle::math::tanh(omega_rr * k20_inv_spin_guard)
-                    * (brake_rr + (t107_fz_rr * k21))) - (re * t181_fx_rr));
-        res[25] = k50_inv * t188;
-        res[26] = k50_inv * t189;
-        res[27] = k60_inv_izz
+                - (::vehicle::math::tanh(omega_rr * k21_inv_spin_guard)
+                    * (brake_rr + (t107_fz_rr * k22))) - (re * t181_fx_rr));
+        res[25] = k51_inv * t188;
+        res[26] = k51_inv * t189;
+        res[27] = k61_inv_izz
             * ((((t37_cos * k2_y_fr) + t117) * t136_fx_fl)
                 + (((t38_sin * k1_y_fl) + t118) * t138_fy_fl)
                 + ((t117 + (t37_cos * k1_y_fl)) * t151_fx_fr)
                 + ((t118 + (t38_sin * k2_y_fr)) * t153_fy_fr) + (k4_y_rr * t166_fx_rl)
                 - (b * (t168_fy_rl + t183_fy_rr)) + (k3_y_rl * t181_fx_rr));
-        res
     }
     /// Exact Jacobian `∂f/∂x` of [`Hmmwv14Published`]: 902 temporaries, 2816 ops: 789 add/sub, 1819 mul, 55 div, 99 neg, 9 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 822 unconditional, 2198 on the longest path.
     #[inline]
     fn jacobian_x(
         &self,
-        _t: f64,
+        t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 17>,
     ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 28> {
         let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 28>::zeros();
+        self.jacobian_x_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact Jacobian `∂f/∂x` of [`Hmmwv14Published`]: 902 temporaries, 2816 ops: 789 add/sub, 1819 mul, 55 div, 99 neg, 9 select, 45 calls (cos 2, max 4, min 4, sin 2, sqrt 29, tanh 4); 822 unconditional, 2198 on the longest path.
+    #[inline]
+    fn jacobian_x_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 28>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.jacobian_x_pattern(t, x, u, res);
+    }
+    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 577 temporaries, 1672 ops: 423 add/sub, 1081 mul, 46 div, 69 neg, 11 select, 42 calls (cos 1, max 4, min 4, sin 1, sqrt 28, tanh 4); 584 unconditional, 1388 on the longest path.
+    #[inline]
+    fn jacobian_u(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 17> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 17>::zeros();
+        self.jacobian_u_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 577 temporaries, 1672 ops: 423 add/sub, 1081 mul, 46 div, 69 neg, 11 select, 42 calls (cos 1, max 4, min 4, sin 1, sqrt 28, tanh 4); 584 unconditional, 1388 on the longest path.
+    #[inline]
+    fn jacobian_u_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 17>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.jacobian_u_pattern(t, x, u, res);
+    }
+    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 182 temporaries, 650 ops: 213 add/sub, 334 mul, 36 div, 15 neg, 5 select, 47 calls (atan 4, atan2 1, cos 2, max 4, min 4, sin 3, sqrt 29); 334 unconditional, 570 on the longest path.
+    #[inline]
+    fn outputs(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+    ) -> ::vehicle::nalgebra::SVector<f64, 35> {
+        let mut res = ::vehicle::nalgebra::SVector::<f64, 35>::zeros();
+        <Self as ::vehicle::Model<28, 17, 35>>::outputs_into(self, t, x, u, &mut res);
+        res
+    }
+    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 182 temporaries, 650 ops: 213 add/sub, 334 mul, 36 div, 15 neg, 5 select, 47 calls (atan 4, atan2 1, cos 2, max 4, min 4, sin 3, sqrt 29); 334 unconditional, 570 on the longest path.
+    #[inline]
+    fn outputs_into(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut ::vehicle::nalgebra::SVector<f64, 35>,
+    ) {
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let ksf: f64 = self.params.ksf;
+        let ksr: f64 = self.params.ksr;
+        let csf: f64 = self.params.csf;
+        let csr: f64 = self.params.csr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
+        let k15: f64 = self.invariants.k15;
+        let k16: f64 = self.invariants.k16;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k23: f64 = self.invariants.k23;
+        let k24: f64 = self.invariants.k24;
+        let k25: f64 = self.invariants.k25;
+        let k26: f64 = self.invariants.k26;
+        let k27: f64 = self.invariants.k27;
+        let k28: f64 = self.invariants.k28;
+        let k29: f64 = self.invariants.k29;
+        let k30: f64 = self.invariants.k30;
+        let k31: f64 = self.invariants.k31;
+        let k32: f64 = self.invariants.k32;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k35: f64 = self.invariants.k35;
+        let k36: f64 = self.invariants.k36;
+        let k37: f64 = self.invariants.k37;
+        let k38: f64 = self.invariants.k38;
+        let k39: f64 = self.invariants.k39;
+        let k40: f64 = self.invariants.k40;
+        let k41: f64 = self.invariants.k41;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k49: f64 = self.invariants.k49;
+        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let zs: f64 = x[0];
+        let theta: f64 = x[1];
+        let phi: f64 = x[2];
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let zs_dot: f64 = x[14];
+        let theta_dot: f64 = x[15];
+        let phi_dot: f64 = x[16];
+        let zu_fl_dot: f64 = x[17];
+        let zu_fr_dot: f64 = x[18];
+        let zu_rl_dot: f64 = x[19];
+        let zu_rr_dot: f64 = x[20];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
+        let t0_sin_phi: f64 = ::vehicle::math::sin(phi);
+        let t1: f64 = ::vehicle::math::cos(phi) * ::vehicle::math::sin(theta);
+        let t2: f64 = vx * r;
+        let t3: f64 = vy * r;
+        let t4: f64 = vy + (a * r);
+        let t5: f64 = road_fl - zu_fl;
+        let t6_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
+        let t8: f64 = road_fr - zu_fr;
+        let t9_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
+        let t11: f64 = (b * r) - vy;
+        let t12: f64 = road_rl - zu_rl;
+        let t13_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
+        let t14_sq: f64 = t11 * t11;
+        let t16: f64 = road_rr - zu_rr;
+        let t17_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
+        let t19: f64 = zs - zu_fl;
+        let t20: f64 = zs_dot - zu_fl_dot;
+        let t21: f64 = zs - zu_fr;
+        let t22: f64 = zs_dot - zu_fr_dot;
+        let t23: f64 = zs - zu_rl;
+        let t24: f64 = zs_dot - zu_rl_dot;
+        let t25: f64 = zs - zu_rr;
+        let t26: f64 = zs_dot - zu_rr_dot;
+        let t27_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t28_cos: f64 = ::vehicle::math::cos(t27_delta);
+        let t29_sin: f64 = ::vehicle::math::sin(t27_delta);
+        let t30: f64 = vx + (r * k2_y_fr);
+        let t31: f64 = t28_cos * t30;
+        let t32: f64 = t4 * t29_sin;
+        let t33_vwx_fl: f64 = t31 + t32;
+        let t34: f64 = vx + (r * k1_y_fl);
+        let t35: f64 = t28_cos * t34;
+        let t36_vwx_fr: f64 = t32 + t35;
+        let t37: f64 = r * k3_y_rl;
+        let t38: f64 = r * k4_y_rr;
+        let t39_vwx_rl: f64 = vx + t38;
+        let t40_vwx_rr: f64 = vx + t37;
+        let t41: f64 = -(t4 * t28_cos);
+        let t42: f64 = (t29_sin * t30) + t41;
+        let t43_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t33_vwx_fl * t33_vwx_fl) + k6_sq_speed_guard);
+        let t44_tan_alpha_fl: f64 = t42 * t43_rsqrt;
+        let t45: f64 = t31 - (re * omega_fl) + t32;
+        let t46_slip_fl: f64 = ::vehicle::math::min(slip_max, t43_rsqrt * t45);
+        let t47_inv: f64 = 1.0
+            / ((omega_fl * k8)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
+                    )));
+        let t49_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
+        let t50_fz_fl: f64 = (t5 * k11)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    (t49_fz_raw_fl * t49_fz_raw_fl) + k10_sq_force_guard,
+                )) + k12;
+        let t51_c_slip: f64 = calspan_cs_fz * t50_fz_fl;
+        let t52: f64 = calspan_a1 * t50_fz_fl;
+        let t53_sq: f64 = t50_fz_fl * t50_fz_fl;
+        let t54: f64 = -(t53_sq * k13);
+        let t55_cornering_stiffness: f64 = calspan_a0 + t52 + t54;
+        let t57: f64 = (t42 * t42) * (t43_rsqrt * t43_rsqrt);
+        let t58_sq: f64 = t46_slip_fl * t46_slip_fl;
+        let t60: f64 = (t29_sin * t34) + t41;
+        let t61_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t36_vwx_fr * t36_vwx_fr));
+        let t62_tan_alpha_fr: f64 = t60 * t61_rsqrt;
+        let t63: f64 = t32 - (re * omega_fr) + t35;
+        let t64_slip_fr: f64 = ::vehicle::math::min(slip_max, t61_rsqrt * t63);
+        let t65_inv: f64 = 1.0
+            / ((omega_fr * k8)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
+                    )));
+        let t67_fz_raw_fr: f64 = (kt * t8) + k9_fz0_fl;
+        let t68_fz_fr: f64 = k12 + (t8 * k11)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    k10_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
+                ));
+        let t69_c_slip: f64 = calspan_cs_fz * t68_fz_fr;
+        let t70: f64 = calspan_a1 * t68_fz_fr;
+        let t71_sq: f64 = t68_fz_fr * t68_fz_fr;
+        let t72: f64 = -(k13 * t71_sq);
+        let t73_cornering_stiffness: f64 = calspan_a0 + t70 + t72;
+        let t75: f64 = (t60 * t60) * (t61_rsqrt * t61_rsqrt);
+        let t76_sq: f64 = t64_slip_fr * t64_slip_fr;
+        let t78_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t39_vwx_rl * t39_vwx_rl));
+        let t79_tan_alpha_rl: f64 = t11 * t78_rsqrt;
+        let t80: f64 = vx - (re * omega_rl) + t38;
+        let t81_slip_rl: f64 = ::vehicle::math::min(slip_max, t78_rsqrt * t80);
+        let t82_inv: f64 = 1.0
+            / ((omega_rl * k8)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
+                    )));
+        let t84_fz_raw_rl: f64 = (kt * t12) + k19_fz0_rl;
+        let t85_fz_rl: f64 = (t12 * k11)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    k10_sq_force_guard + (t84_fz_raw_rl * t84_fz_raw_rl),
+                )) + k20;
+        let t86_c_slip: f64 = calspan_cs_fz * t85_fz_rl;
+        let t87: f64 = calspan_a1 * t85_fz_rl;
+        let t88_sq: f64 = t85_fz_rl * t85_fz_rl;
+        let t89: f64 = -(k13 * t88_sq);
+        let t90_cornering_stiffness: f64 = calspan_a0 + t87 + t89;
+        let t92: f64 = t14_sq * (t78_rsqrt * t78_rsqrt);
+        let t93_sq: f64 = t81_slip_rl * t81_slip_rl;
+        let t95_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t40_vwx_rr * t40_vwx_rr));
+        let t96_tan_alpha_rr: f64 = t11 * t95_rsqrt;
+        let t97: f64 = vx - (re * omega_rr) + t37;
+        let t98_slip_rr: f64 = ::vehicle::math::min(slip_max, t95_rsqrt * t97);
+        let t99_inv: f64 = 1.0
+            / ((omega_rr * k8)
+                + (0.5
+                    * ::vehicle::math::sqrt(
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
+                    )));
+        let t101_fz_raw_rr: f64 = (kt * t16) + k19_fz0_rl;
+        let t102_fz_rr: f64 = k20 + (t16 * k11)
+            + (0.5
+                * ::vehicle::math::sqrt(
+                    k10_sq_force_guard + (t101_fz_raw_rr * t101_fz_raw_rr),
+                ));
+        let t103_c_slip: f64 = calspan_cs_fz * t102_fz_rr;
+        let t104: f64 = calspan_a1 * t102_fz_rr;
+        let t105_sq: f64 = t102_fz_rr * t102_fz_rr;
+        let t106: f64 = -(k13 * t105_sq);
+        let t107_cornering_stiffness: f64 = calspan_a0 + t104 + t106;
+        let t109: f64 = t14_sq * (t95_rsqrt * t95_rsqrt);
+        let t110_sq: f64 = t98_slip_rr * t98_slip_rr;
+        let t112: f64 = (t55_cornering_stiffness * t55_cornering_stiffness) * t57;
+        let t113: f64 = t53_sq * k14_sq_calspan_cs_fz;
+        let t120: f64 = t6_mu_road_fl * t50_fz_fl;
+        let t125: f64 = t44_tan_alpha_fl * t55_cornering_stiffness;
+        let t127: f64 = (t73_cornering_stiffness * t73_cornering_stiffness) * t75;
+        let t128: f64 = k14_sq_calspan_cs_fz * t71_sq;
+        let t135: f64 = t9_mu_road_fr * t68_fz_fr;
+        let t140: f64 = t62_tan_alpha_fr * t73_cornering_stiffness;
+        let t142: f64 = (t90_cornering_stiffness * t90_cornering_stiffness) * t92;
+        let t143: f64 = k14_sq_calspan_cs_fz * t88_sq;
+        let t150: f64 = t13_mu_road_rl * t85_fz_rl;
+        let t155: f64 = t79_tan_alpha_rl * t90_cornering_stiffness;
+        let t157: f64 = (t107_cornering_stiffness * t107_cornering_stiffness) * t109;
+        let t158: f64 = k14_sq_calspan_cs_fz * t105_sq;
+        let t165: f64 = t17_mu_road_rr * t102_fz_rr;
+        let t170: f64 = t96_tan_alpha_rr * t107_cornering_stiffness;
+        let (
+            t124_fx_fl,
+            t126_fy_fl,
+            t139_fx_fr,
+            t141_fy_fr,
+            t154_fx_rl,
+            t156_fy_rl,
+            t169_fx_rr,
+            t171_fy_rr,
+        ) = if tire_law < 0.5 {
+            let t7_inv: f64 = 1.0 / t6_mu_road_fl;
+            let t10_inv: f64 = 1.0 / t9_mu_road_fr;
+            let t15_inv: f64 = 1.0 / t13_mu_road_rl;
+            let t18_inv: f64 = 1.0 / t17_mu_road_rr;
+            let t56_inv: f64 = 1.0 / t50_fz_fl;
+            let t59_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t57 + t58_sq) * (1.0 / (1.0 + t57))),
+            );
+            let t74_inv: f64 = 1.0 / t68_fz_fr;
+            let t77_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t75 + t76_sq) * (1.0 / (1.0 + t75))),
+            );
+            let t91_inv: f64 = 1.0 / t85_fz_rl;
+            let t94_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t92 + t93_sq) * (1.0 / (1.0 + t92))),
+            );
+            let t108_inv: f64 = 1.0 / t102_fz_rr;
+            let t111_total_slip: f64 = ::vehicle::math::sqrt(
+                1e-6 + ((t109 + t110_sq) * (1.0 / (1.0 + t109))),
+            );
+            let t114: f64 = k10_sq_force_guard + t112
+                + ((t45 * t45) * (t47_inv * t47_inv) * t113);
+            let t115_sqrt: f64 = ::vehicle::math::sqrt(t114);
+            let t116_c_slip_mod: f64 = t51_c_slip
+                + (t59_total_slip * (calspan_a0 + t52 + t54 - t51_c_slip));
+            let t117: f64 = (t7_inv * t7_inv * t7_inv) * (t56_inv * t56_inv * t56_inv)
+                * k15 * (t114 * t115_sqrt);
+            let t118: f64 = (t56_inv * t56_inv) * ((t7_inv * t7_inv) * t114);
+            let t119: f64 = t56_inv * (t7_inv * t115_sqrt);
+            let t121: f64 = ((1.0 / (1.0 + t117 + (k17 * t118) + (k18 * t119)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k10_sq_force_guard + t112
+                            + (t58_sq * (t116_c_slip_mod * t116_c_slip_mod)),
+                    )))
+                * (t120
+                    * ((1.0 - (calspan_kmu * t59_total_slip))
+                        * (t117 + (k16 * t118) + t119)));
+            let t129: f64 = k10_sq_force_guard + t127
+                + ((t63 * t63) * (t65_inv * t65_inv) * t128);
+            let t130_sqrt: f64 = ::vehicle::math::sqrt(t129);
+            let t131_c_slip_mod: f64 = t69_c_slip
+                + (t77_total_slip * (calspan_a0 + t70 + t72 - t69_c_slip));
+            let t132: f64 = (t10_inv * t10_inv * t10_inv) * k15
+                * (t74_inv * t74_inv * t74_inv) * (t129 * t130_sqrt);
+            let t133: f64 = (t74_inv * t74_inv) * ((t10_inv * t10_inv) * t129);
+            let t134: f64 = t74_inv * (t10_inv * t130_sqrt);
+            let t136: f64 = ((1.0 / (1.0 + t132 + (k17 * t133) + (k18 * t134)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k10_sq_force_guard + t127
+                            + (t76_sq * (t131_c_slip_mod * t131_c_slip_mod)),
+                    )))
+                * (t135
+                    * ((1.0 - (calspan_kmu * t77_total_slip))
+                        * (t132 + (k16 * t133) + t134)));
+            let t144: f64 = k10_sq_force_guard + t142
+                + ((t80 * t80) * (t82_inv * t82_inv) * t143);
+            let t145_sqrt: f64 = ::vehicle::math::sqrt(t144);
+            let t146_c_slip_mod: f64 = t86_c_slip
+                + (t94_total_slip * (calspan_a0 + t87 + t89 - t86_c_slip));
+            let t147: f64 = (t15_inv * t15_inv * t15_inv) * k15
+                * (t91_inv * t91_inv * t91_inv) * (t144 * t145_sqrt);
+            let t148: f64 = (t91_inv * t91_inv) * ((t15_inv * t15_inv) * t144);
+            let t149: f64 = t91_inv * (t15_inv * t145_sqrt);
+            let t151: f64 = ((1.0 / (1.0 + t147 + (k17 * t148) + (k18 * t149)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k10_sq_force_guard + t142
+                            + (t93_sq * (t146_c_slip_mod * t146_c_slip_mod)),
+                    )))
+                * (t150
+                    * ((1.0 - (calspan_kmu * t94_total_slip))
+                        * (t147 + (k16 * t148) + t149)));
+            let t159: f64 = k10_sq_force_guard + t157
+                + ((t97 * t97) * (t99_inv * t99_inv) * t158);
+            let t160_sqrt: f64 = ::vehicle::math::sqrt(t159);
+            let t161_c_slip_mod: f64 = t103_c_slip
+                + (t111_total_slip * (calspan_a0 + t104 + t106 - t103_c_slip));
+            let t162: f64 = (t18_inv * t18_inv * t18_inv) * k15
+                * (t108_inv * t108_inv * t108_inv) * (t159 * t160_sqrt);
+            let t163: f64 = (t108_inv * t108_inv) * ((t18_inv * t18_inv) * t159);
+            let t164: f64 = t108_inv * (t18_inv * t160_sqrt);
+            let t166: f64 = ((1.0 / (1.0 + t162 + (k17 * t163) + (k18 * t164)))
+                * (1.0
+                    / ::vehicle::math::sqrt(
+                        k10_sq_force_guard + t157
+                            + (t110_sq * (t161_c_slip_mod * t161_c_slip_mod)),
+                    )))
+                * (t165
+                    * ((1.0 - (calspan_kmu * t111_total_slip))
+                        * (t162 + (k16 * t163) + t164)));
+            (
+                -(t46_slip_fl * t116_c_slip_mod * t121),
+                t121 * t125,
+                -(t64_slip_fr * t131_c_slip_mod * t136),
+                t136 * t140,
+                -(t81_slip_rl * t146_c_slip_mod * t151),
+                t151 * t155,
+                -(t98_slip_rr * t161_c_slip_mod * t166),
+                t166 * t170,
+            )
+        } else {
+            let t48_slip_theory_fl: f64 = t45 * t47_inv;
+            let t66_slip_theory_fr: f64 = t63 * t65_inv;
+            let t83_slip_theory_rl: f64 = t80 * t82_inv;
+            let t100_slip_theory_rr: f64 = t97 * t99_inv;
+            let t122_lambda: f64 = t120
+                * ((1.0 / (2.0 + (2.0 * t48_slip_theory_fl)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k10_sq_force_guard + t112 + (t58_sq * t113),
+                        )));
+            let t123_dugoff_saturation: f64 = if t122_lambda < 1.0 {
+                t122_lambda * (2.0 - t122_lambda)
+            } else {
+                1.0
+            };
+            let t137_lambda: f64 = t135
+                * ((1.0 / (2.0 + (2.0 * t66_slip_theory_fr)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k10_sq_force_guard + t127 + (t76_sq * t128),
+                        )));
+            let t138_dugoff_saturation: f64 = if t137_lambda < 1.0 {
+                t137_lambda * (2.0 - t137_lambda)
+            } else {
+                1.0
+            };
+            let t152_lambda: f64 = t150
+                * ((1.0 / (2.0 + (2.0 * t83_slip_theory_rl)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k10_sq_force_guard + t142 + (t93_sq * t143),
+                        )));
+            let t153_dugoff_saturation: f64 = if t152_lambda < 1.0 {
+                t152_lambda * (2.0 - t152_lambda)
+            } else {
+                1.0
+            };
+            let t167_lambda: f64 = t165
+                * ((1.0 / (2.0 + (2.0 * t100_slip_theory_rr)))
+                    * (1.0
+                        / ::vehicle::math::sqrt(
+                            k10_sq_force_guard + t157 + (t110_sq * t158),
+                        )));
+            let t168_dugoff_saturation: f64 = if t167_lambda < 1.0 {
+                t167_lambda * (2.0 - t167_lambda)
+            } else {
+                1.0
+            };
+            (
+                -(t48_slip_theory_fl * t51_c_slip * t123_dugoff_saturation),
+                (1.0 + t48_slip_theory_fl) * t123_dugoff_saturation * t125,
+                -(t66_slip_theory_fr * t69_c_slip * t138_dugoff_saturation),
+                (1.0 + t66_slip_theory_fr) * t138_dugoff_saturation * t140,
+                -(t83_slip_theory_rl * t86_c_slip * t153_dugoff_saturation),
+                (1.0 + t83_slip_theory_rl) * t153_dugoff_saturation * t155,
+                -(t100_slip_theory_rr * t103_c_slip * t168_dugoff_saturation),
+                (1.0 + t100_slip_theory_rr) * t168_dugoff_saturation * t170,
+            )
+        };
+        let t172: f64 = t124_fx_fl + t139_fx_fr;
+        let t173: f64 = t126_fy_fl + t141_fy_fr;
+        let t174: f64 = t154_fx_rl + t169_fx_rr
+            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard))
+            + (t28_cos * t172) - (t29_sin * t173) - (t3 * k49);
+        let t175: f64 = t156_fy_rl + t171_fy_rr + (t29_sin * t172) + (t28_cos * t173)
+            + (t2 * k49);
+        let t176: f64 = t19 + t21;
+        let t177: f64 = t23 + t25;
+        let t178: f64 = t20 + t22;
+        let t179: f64 = t24 + t26;
+        let t180: f64 = -(a * t1);
+        let t181: f64 = b * t1;
+        res[0] = handwheel;
+        res[1] = t27_delta;
+        res[2] = t2 + (k51_inv * t175);
+        res[3] = (k51_inv * t174) - t3;
+        res[4] = r;
+        res[5] = phi;
+        res[6] = theta;
+        res[7] = ::vehicle::math::atan2(vy, vx);
+        res[8] = t50_fz_fl;
+        res[9] = t68_fz_fr;
+        res[10] = t85_fz_rl;
+        res[11] = t102_fz_rr;
+        res[12] = (-(ksf * t176) - (ksr * t177) - (csf * t178) - (csr * t179)
+            + (theta * k23) + (theta_dot * k24)) * k50_inv_ms;
+        res[13] = k53_inv_iyy
+            * ((k25 * t176) - (k26 * t177) + (k27 * t178) - (k28 * t179) + (theta * k29)
+                + (theta_dot * k30) + (t3 * k45) - (k52 * t174));
+        res[14] = k59_inv_ixx
+            * ((t19 * k31) + (t21 * k32) + (t23 * k33) + (t25 * k34) + (t20 * k35)
+                + (t22 * k36) + (t24 * k37) + (t26 * k38) + ((zu_fl - zu_fr) * k39)
+                + (phi * k40) + (phi_dot * k41) + (t2 * k46) + (k58 * t175));
+        res[15] = zs + t180 - zu_fl + (t0_sin_phi * k1_y_fl);
+        res[16] = zs + t180 - zu_fr + (t0_sin_phi * k2_y_fr);
+        res[17] = zs + t181 - zu_rl + (t0_sin_phi * k3_y_rl);
+        res[18] = zs + t181 - zu_rr + (t0_sin_phi * k4_y_rr);
+        res[19] = ::vehicle::math::atan(t44_tan_alpha_fl);
+        res[20] = ::vehicle::math::atan(t62_tan_alpha_fr);
+        res[21] = ::vehicle::math::atan(t79_tan_alpha_rl);
+        res[22] = ::vehicle::math::atan(t96_tan_alpha_rr);
+        res[23] = t46_slip_fl;
+        res[24] = t64_slip_fr;
+        res[25] = t81_slip_rl;
+        res[26] = t98_slip_rr;
+        res[27] = t124_fx_fl;
+        res[28] = t139_fx_fr;
+        res[29] = t154_fx_rl;
+        res[30] = t169_fx_rr;
+        res[31] = t126_fy_fl;
+        res[32] = t141_fy_fr;
+        res[33] = t156_fy_rl;
+        res[34] = t171_fy_rr;
+    }
+    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 882 temporaries, 2647 ops: 749 add/sub, 1720 mul, 56 div, 66 neg, 13 select, 43 calls (cos 3, max 4, min 4, sin 3, sqrt 29); 647 unconditional, 2023 on the longest path.
+    fn output_jacobian_x(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 28> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 28>::zeros();
+        self.output_jacobian_x_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 882 temporaries, 2647 ops: 749 add/sub, 1720 mul, 56 div, 66 neg, 13 select, 43 calls (cos 3, max 4, min 4, sin 3, sqrt 29); 647 unconditional, 2023 on the longest path.
+    fn output_jacobian_x_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 35, 28>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.output_jacobian_x_pattern(t, x, u, res);
+    }
+    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 551 temporaries, 1507 ops: 392 add/sub, 982 mul, 46 div, 38 neg, 11 select, 38 calls (cos 1, max 4, min 4, sin 1, sqrt 28); 419 unconditional, 1221 on the longest path.
+    fn output_jacobian_u(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 17> {
+        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 17>::zeros();
+        self.output_jacobian_u_pattern(t, x, u, &mut res);
+        res
+    }
+    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 551 temporaries, 1507 ops: 392 add/sub, 982 mul, 46 div, 38 neg, 11 select, 38 calls (cos 1, max 4, min 4, sin 1, sqrt 28); 419 unconditional, 1221 on the longest path.
+    fn output_jacobian_u_into(
+        &self,
+        t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 35, 17>,
+    ) {
+        res.as_mut_slice().fill(0.0);
+        self.output_jacobian_u_pattern(t, x, u, res);
+    }
+    /// Exact parameter sensitivities `∂f/∂p` of [`Hmmwv14Published`]: 1745 temporaries, 5813 ops: 1848 add/sub, 3599 mul, 53 div, 242 neg, 28 select, 43 calls (cos 1, max 4, min 4, sin 1, sqrt 29, tanh 4); 5785 unconditional, 5801 on the longest path.
+    ///
+    /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+    /// unless `res` has `NX × PARAMS.len()` values.
+    fn jacobian_p(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut [f64],
+    ) -> ::core::result::Result<(), ::vehicle::SizeError> {
+        ::vehicle::dyn_model::check_len("res", res, 1176)?;
+        res.fill(0.0);
+        let ms: f64 = self.params.ms;
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let hs: f64 = self.params.hs;
+        let ksf: f64 = self.params.ksf;
+        let ksr: f64 = self.params.ksr;
+        let csf: f64 = self.params.csf;
+        let csr: f64 = self.params.csr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let frr: f64 = self.params.frr;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let speed_guard: f64 = self.params.speed_guard;
+        let force_guard: f64 = self.params.force_guard;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_inv_tf: f64 = self.invariants.k5_inv_tf;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
+        let k15: f64 = self.invariants.k15;
+        let k16: f64 = self.invariants.k16;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
+        let k22: f64 = self.invariants.k22;
+        let k23: f64 = self.invariants.k23;
+        let k24: f64 = self.invariants.k24;
+        let k25: f64 = self.invariants.k25;
+        let k26: f64 = self.invariants.k26;
+        let k27: f64 = self.invariants.k27;
+        let k28: f64 = self.invariants.k28;
+        let k29: f64 = self.invariants.k29;
+        let k30: f64 = self.invariants.k30;
+        let k31: f64 = self.invariants.k31;
+        let k32: f64 = self.invariants.k32;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k35: f64 = self.invariants.k35;
+        let k36: f64 = self.invariants.k36;
+        let k37: f64 = self.invariants.k37;
+        let k38: f64 = self.invariants.k38;
+        let k39: f64 = self.invariants.k39;
+        let k40: f64 = self.invariants.k40;
+        let k41: f64 = self.invariants.k41;
+        let k42: f64 = self.invariants.k42;
+        let k43: f64 = self.invariants.k43;
+        let k44: f64 = self.invariants.k44;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k47: f64 = self.invariants.k47;
+        let k48: f64 = self.invariants.k48;
+        let k49: f64 = self.invariants.k49;
+        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k54: f64 = self.invariants.k54;
+        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
+        let k56: f64 = self.invariants.k56;
+        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
+        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k70: f64 = self.invariants.k70;
+        let k72: f64 = self.invariants.k72;
+        let k75: f64 = self.invariants.k75;
+        let k78: f64 = self.invariants.k78;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k86: f64 = self.invariants.k86;
+        let k87: f64 = self.invariants.k87;
+        let k95_inv_steering_ratio: f64 = self.invariants.k95_inv_steering_ratio;
+        let k96: f64 = self.invariants.k96;
+        let k97_inv_calspan_a2: f64 = self.invariants.k97_inv_calspan_a2;
+        let k98: f64 = self.invariants.k98;
+        let k99_select: f64 = self.invariants.k99_select;
+        let k100: f64 = self.invariants.k100;
+        let k101_select: f64 = self.invariants.k101_select;
+        let k102: f64 = self.invariants.k102;
+        let k103: f64 = self.invariants.k103;
+        let k104: f64 = self.invariants.k104;
+        let k105: f64 = self.invariants.k105;
+        let k106: f64 = self.invariants.k106;
+        let k107: f64 = self.invariants.k107;
+        let k108: f64 = self.invariants.k108;
+        let k109: f64 = self.invariants.k109;
+        let k110: f64 = self.invariants.k110;
+        let k111: f64 = self.invariants.k111;
+        let k112: f64 = self.invariants.k112;
+        let k113: f64 = self.invariants.k113;
+        let k114_hphi: f64 = self.invariants.k114_hphi;
+        let k115: f64 = self.invariants.k115;
+        let k116: f64 = self.invariants.k116;
+        let k117: f64 = self.invariants.k117;
+        let k118: f64 = self.invariants.k118;
+        let k119: f64 = self.invariants.k119;
+        let k120: f64 = self.invariants.k120;
+        let k121: f64 = self.invariants.k121;
+        let k122: f64 = self.invariants.k122;
+        let k123_inv_ms: f64 = self.invariants.k123_inv_ms;
+        let k124: f64 = self.invariants.k124;
+        let k125: f64 = self.invariants.k125;
+        let k126_inv_ixx: f64 = self.invariants.k126_inv_ixx;
+        let k127_inv_iyy: f64 = self.invariants.k127_inv_iyy;
+        let k128_inv_izz: f64 = self.invariants.k128_inv_izz;
+        let k129: f64 = self.invariants.k129;
+        let k130: f64 = self.invariants.k130;
+        let k131: f64 = self.invariants.k131;
+        let k132: f64 = self.invariants.k132;
+        let k133: f64 = self.invariants.k133;
+        let k134: f64 = self.invariants.k134;
+        let k135: f64 = self.invariants.k135;
+        let k136: f64 = self.invariants.k136;
+        let k137: f64 = self.invariants.k137;
+        let k138: f64 = self.invariants.k138;
+        let k139: f64 = self.invariants.k139;
+        let k140: f64 = self.invariants.k140;
+        let k141: f64 = self.invariants.k141;
+        let k142: f64 = self.invariants.k142;
+        let k143: f64 = self.invariants.k143;
+        let k144: f64 = self.invariants.k144;
+        let k145: f64 = self.invariants.k145;
+        let k146: f64 = self.invariants.k146;
+        let k147: f64 = self.invariants.k147;
+        let k148: f64 = self.invariants.k148;
+        let k149: f64 = self.invariants.k149;
+        let k150: f64 = self.invariants.k150;
+        let k151: f64 = self.invariants.k151;
+        let k152: f64 = self.invariants.k152;
+        let k153: f64 = self.invariants.k153;
+        let k154: f64 = self.invariants.k154;
+        let k155: f64 = self.invariants.k155;
+        let k156: f64 = self.invariants.k156;
+        let k157: f64 = self.invariants.k157;
+        let k158: f64 = self.invariants.k158;
+        let k159: f64 = self.invariants.k159;
+        let k160: f64 = self.invariants.k160;
+        let k161: f64 = self.invariants.k161;
+        let k162: f64 = self.invariants.k162;
+        let k163: f64 = self.invariants.k163;
+        let k164: f64 = self.invariants.k164;
+        let k165: f64 = self.invariants.k165;
+        let k166: f64 = self.invariants.k166;
+        let k167: f64 = self.invariants.k167;
+        let k168: f64 = self.invariants.k168;
+        let k169: f64 = self.invariants.k169;
+        let k170: f64 = self.invariants.k170;
+        let k171: f64 = self.invariants.k171;
+        let k172: f64 = self.invariants.k172;
+        let k173: f64 = self.invariants.k173;
+        let k174: f64 = self.invariants.k174;
+        let k175: f64 = self.invariants.k175;
+        let k176: f64 = self.invariants.k176;
+        let k177: f64 = self.invariants.k177;
+        let k178: f64 = self.invariants.k178;
+        let k179: f64 = self.invariants.k179;
+        let k180: f64 = self.invariants.k180;
+        let k181: f64 = self.invariants.k181;
+        let k182: f64 = self.invariants.k182;
+        let k183: f64 = self.invariants.k183;
+        let k184: f64 = self.invariants.k184;
+        let k185: f64 = self.invariants.k185;
+        let k186: f64 = self.invariants.k186;
+        let k187: f64 = self.invariants.k187;
+        let k188: f64 = self.invariants.k188;
+        let k189: f64 = self.invariants.k189;
+        let k190: f64 = self.invariants.k190;
+        let k191: f64 = self.invariants.k191;
+        let k192: f64 = self.invariants.k192;
+        let k193: f64 = self.invariants.k193;
+        let k194: f64 = self.invariants.k194;
+        let k195: f64 = self.invariants.k195;
+        let k196: f64 = self.invariants.k196;
+        let k197: f64 = self.invariants.k197;
+        let k198: f64 = self.invariants.k198;
+        let k199: f64 = self.invariants.k199;
+        let k200: f64 = self.invariants.k200;
+        let k201_inv_tf: f64 = self.invariants.k201_inv_tf;
+        let k202_inv_iw: f64 = self.invariants.k202_inv_iw;
+        let k203: f64 = self.invariants.k203;
+        let k204: f64 = self.invariants.k204;
+        let k205: f64 = self.invariants.k205;
+        let k206: f64 = self.invariants.k206;
+        let k207: f64 = self.invariants.k207;
+        let k208: f64 = self.invariants.k208;
+        let k209: f64 = self.invariants.k209;
+        let k210: f64 = self.invariants.k210;
+        let k211: f64 = self.invariants.k211;
+        let k212: f64 = self.invariants.k212;
+        let k213: f64 = self.invariants.k213;
+        let k214: f64 = self.invariants.k214;
+        let k215: f64 = self.invariants.k215;
+        let k216: f64 = self.invariants.k216;
+        let k217: f64 = self.invariants.k217;
+        let k218: f64 = self.invariants.k218;
+        let k219: f64 = self.invariants.k219;
+        let k220: f64 = self.invariants.k220;
+        let k221: f64 = self.invariants.k221;
+        let k222: f64 = self.invariants.k222;
+        let k223: f64 = self.invariants.k223;
+        let k224: f64 = self.invariants.k224;
+        let k225: f64 = self.invariants.k225;
+        let k226: f64 = self.invariants.k226;
+        let k227: f64 = self.invariants.k227;
+        let k228: f64 = self.invariants.k228;
+        let k229: f64 = self.invariants.k229;
+        let k230: f64 = self.invariants.k230;
+        let k231: f64 = self.invariants.k231;
+        let k232: f64 = self.invariants.k232;
+        let k233: f64 = self.invariants.k233;
+        let k234: f64 = self.invariants.k234;
+        let k235: f64 = self.invariants.k235;
+        let k236: f64 = self.invariants.k236;
+        let k237: f64 = self.invariants.k237;
+        let k238: f64 = self.invariants.k238;
+        let k239: f64 = self.invariants.k239;
+        let k240: f64 = self.invariants.k240;
+        let k241: f64 = self.invariants.k241;
+        let k242: f64 = self.invariants.k242;
+        let k243: f64 = self.invariants.k243;
+        let k244: f64 = self.invariants.k244;
+        let k245: f64 = self.invariants.k245;
+        let k246: f64 = self.invariants.k246;
+        let k247: f64 = self.invariants.k247;
+        let k248: f64 = self.invariants.k248;
+        let k249: f64 = self.invariants.k249;
+        let k250: f64 = self.invariants.k250;
+        let k251_inv_spin_guard: f64 = self.invariants.k251_inv_spin_guard;
+        let k252: f64 = self.invariants.k252;
+        let zs: f64 = x[0];
+        let theta: f64 = x[1];
+        let phi: f64 = x[2];
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let zs_dot: f64 = x[14];
+        let theta_dot: f64 = x[15];
+        let phi_dot: f64 = x[16];
+        let zu_fl_dot: f64 = x[17];
+        let zu_fr_dot: f64 = x[18];
+        let zu_rl_dot: f64 = x[19];
+        let zu_rr_dot: f64 = x[20];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let drive_fl: f64 = u[1];
+        let drive_fr: f64 = u[2];
+        let drive_rl: f64 = u[3];
+        let drive_rr: f64 = u[4];
+        let brake_fl: f64 = u[5];
+        let brake_fr: f64 = u[6];
+        let brake_rl: f64 = u[7];
+        let brake_rr: f64 = u[8];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
+        let t0: f64 = zu_fl - zu_fr;
+        let t1: f64 = vx * r;
+        let t2: f64 = vy * r;
+        let t3: f64 = vy + (a * r);
+        let t4_sq_omega_fl: f64 = omega_fl * omega_fl;
+        let t5: f64 = road_fl - zu_fl;
+        let t6: f64 = mu0 + mu_change_fl;
+        let t7_mu_road_fl: f64 = ::vehicle::math::max(t6, 0.01);
+        let t8_inv: f64 = 1.0 / t7_mu_road_fl;
+        let t9_inv: f64 = t8_inv * t8_inv * t8_inv;
+        let t10_inv: f64 = t8_inv * t8_inv;
+        let t11_sq_omega_fr: f64 = omega_fr * omega_fr;
+        let t12: f64 = road_fr - zu_fr;
+        let t13: f64 = mu0 + mu_change_fr;
+        let t14_mu_road_fr: f64 = ::vehicle::math::max(0.01, t13);
+        let t15_inv: f64 = 1.0 / t14_mu_road_fr;
+        let t16_inv: f64 = t15_inv * t15_inv * t15_inv;
+        let t17_inv: f64 = t15_inv * t15_inv;
+        let t18: f64 = (b * r) - vy;
+        let t19_sq_omega_rl: f64 = omega_rl * omega_rl;
+        let t20: f64 = road_rl - zu_rl;
+        let t21: f64 = mu0 + mu_change_rl;
+        let t22_mu_road_rl: f64 = ::vehicle::math::max(0.01, t21);
+        let t23_sq: f64 = t18 * t18;
+        let t24_inv: f64 = 1.0 / t22_mu_road_rl;
+        let t25_inv: f64 = t24_inv * t24_inv * t24_inv;
+        let t26_inv: f64 = t24_inv * t24_inv;
+        let t27_sq_omega_rr: f64 = omega_rr * omega_rr;
+        let t28: f64 = road_rr - zu_rr;
+        let t29: f64 = mu0 + mu_change_rr;
+        let t30_mu_road_rr: f64 = ::vehicle::math::max(0.01, t29);
+        let t31_inv: f64 = 1.0 / t30_mu_road_rr;
+        let t32_inv: f64 = t31_inv * t31_inv * t31_inv;
+        let t33_inv: f64 = t31_inv * t31_inv;
+        let t34: f64 = zs - zu_fl;
+        let t35: f64 = zs_dot - zu_fl_dot;
+        let t36: f64 = zs - zu_fr;
+        let t37: f64 = zs_dot - zu_fr_dot;
+        let t38: f64 = zs - zu_rl;
+        let t39: f64 = zs_dot - zu_rl_dot;
+        let t40: f64 = zs - zu_rr;
+        let t41: f64 = zs_dot - zu_rr_dot;
+        let t42: f64 = ksf * t34;
+        let t43: f64 = ksf * t36;
+        let t44: f64 = ksr * t38;
+        let t45: f64 = ksr * t40;
+        let t46: f64 = csf * t35;
+        let t47: f64 = csf * t37;
+        let t48: f64 = csr * t39;
+        let t49: f64 = csr * t41;
+        let t50_select: f64 = if t6 >= 0.01 { 1.0 } else { 0.0 };
+        let t51_select: f64 = if 0.01 >= t13 { 0.0 } else { 1.0 };
+        let t52_select: f64 = if 0.01 >= t21 { 0.0 } else { 1.0 };
+        let t53_select: f64 = if 0.01 >= t29 { 0.0 } else { 1.0 };
+        let t54: f64 = -(csf * theta_dot);
+        let t55: f64 = -(ksf * theta);
+        let t56: f64 = csr * theta_dot;
+        let t57: f64 = ksr * theta;
+        let t58: f64 = (-2.0) * zs;
+        let t59: f64 = -(a * theta);
+        let t60: f64 = b * theta;
+        let t61: f64 = (-2.0) * zs_dot;
+        let t62: f64 = -(a * theta_dot);
+        let t63: f64 = b * theta_dot;
+        let t64_cube: f64 = t18 * t18 * t18;
+        let t65_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t66_cos: f64 = ::vehicle::math::cos(t65_delta);
+        let t67_sin: f64 = ::vehicle::math::sin(t65_delta);
+        let t68: f64 = vx + (r * k2_y_fr);
+        let t69: f64 = t66_cos * t68;
+        let t70: f64 = t3 * t67_sin;
+        let t71_vwx_fl: f64 = t69 + t70;
+        let t72: f64 = t3 * t66_cos;
+        let t73: f64 = t67_sin * t68;
+        let t74: f64 = vx + (r * k1_y_fl);
+        let t75: f64 = t66_cos * t74;
+        let t76_vwx_fr: f64 = t70 + t75;
+        let t77: f64 = t67_sin * t74;
+        let t78: f64 = r * k3_y_rl;
+        let t79: f64 = r * k4_y_rr;
+        let t80_vwx_rl: f64 = vx + t79;
+        let t81_vwx_rr: f64 = vx + t78;
+        let t82_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t71_vwx_fl * t71_vwx_fl) + k6_sq_speed_guard);
+        let t83: f64 = t69 - (re * omega_fl) + t70;
+        let t84: f64 = t82_rsqrt * t83;
+        let t85_slip_fl: f64 = ::vehicle::math::min(slip_max, t84);
+        let t86_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t4_sq_omega_fl * k7_sq_re),
+        );
+        let t87_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t86_sqrt));
+        let t88_slip_theory_fl: f64 = t83 * t87_inv;
+        let t89_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
+        let t90_sqrt: f64 = ::vehicle::math::sqrt(
+            (t89_fz_raw_fl * t89_fz_raw_fl) + k10_sq_force_guard,
+        );
+        let t91: f64 = t5 * k11;
+        let t92: f64 = 0.5 * t90_sqrt;
+        let t93_fz_fl: f64 = t91 + t92 + k12;
+        let t94_c_slip: f64 = calspan_cs_fz * t93_fz_fl;
+        let t95: f64 = calspan_a1 * t93_fz_fl;
+        let t96_sq: f64 = t93_fz_fl * t93_fz_fl;
+        let t97: f64 = -(t96_sq * k13);
+        let t98_cornering_stiffness: f64 = calspan_a0 + t95 + t97;
+        let t99_inv: f64 = t82_rsqrt * t82_rsqrt;
+        let t100_sq: f64 = t98_cornering_stiffness * t98_cornering_stiffness;
+        let t101_sq: f64 = t83 * t83;
+        let t102_inv: f64 = t87_inv * t87_inv;
+        let t103_inv: f64 = 1.0 / t93_fz_fl;
+        let t104_sq: f64 = t85_slip_fl * t85_slip_fl;
+        let t105_inv: f64 = t103_inv * t103_inv * t103_inv;
+        let t106_inv: f64 = t103_inv * t103_inv;
+        let t107: f64 = 1.0 + t88_slip_theory_fl;
+        let t108_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t76_vwx_fr * t76_vwx_fr));
+        let t109: f64 = t70 - (re * omega_fr) + t75;
+        let t110: f64 = t108_rsqrt * t109;
+        let t111_slip_fr: f64 = ::vehicle::math::min(slip_max, t110);
+        let t112_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t11_sq_omega_fr * k7_sq_re),
+        );
+        let t113_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t112_sqrt));
+        let t114_slip_theory_fr: f64 = t109 * t113_inv;
+        let t115_fz_raw_fr: f64 = (kt * t12) + k9_fz0_fl;
+        let t116_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t115_fz_raw_fr * t115_fz_raw_fr),
+        );
+        let t117: f64 = t12 * k11;
+        let t118: f64 = 0.5 * t116_sqrt;
+        let t119_fz_fr: f64 = k12 + t117 + t118;
+        let t120_c_slip: f64 = calspan_cs_fz * t119_fz_fr;
+        let t121: f64 = calspan_a1 * t119_fz_fr;
+        let t122_sq: f64 = t119_fz_fr * t119_fz_fr;
+        let t123: f64 = -(k13 * t122_sq);
+        let t124_cornering_stiffness: f64 = calspan_a0 + t121 + t123;
+        let t125_inv: f64 = t108_rsqrt * t108_rsqrt;
+        let t126_sq: f64 = t124_cornering_stiffness * t124_cornering_stiffness;
+        let t127_sq: f64 = t109 * t109;
+        let t128_inv: f64 = t113_inv * t113_inv;
+        let t129_inv: f64 = 1.0 / t119_fz_fr;
+        let t130_sq: f64 = t111_slip_fr * t111_slip_fr;
+        let t131_inv: f64 = t129_inv * t129_inv * t129_inv;
+        let t132_inv: f64 = t129_inv * t129_inv;
+        let t133: f64 = 1.0 + t114_slip_theory_fr;
+        let t134_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t80_vwx_rl * t80_vwx_rl));
+        let t135_tan_alpha_rl: f64 = t18 * t134_rsqrt;
+        let t136: f64 = vx - (re * omega_rl) + t79;
+        let t137: f64 = t134_rsqrt * t136;
+        let t138_slip_rl: f64 = ::vehicle::math::min(slip_max, t137);
+        let t139_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t19_sq_omega_rl * k7_sq_re),
+        );
+        let t140_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t139_sqrt));
+        let t141_slip_theory_rl: f64 = t136 * t140_inv;
+        let t142_fz_raw_rl: f64 = (kt * t20) + k19_fz0_rl;
+        let t143_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t142_fz_raw_rl * t142_fz_raw_rl),
+        );
+        let t144: f64 = t20 * k11;
+        let t145: f64 = 0.5 * t143_sqrt;
+        let t146_fz_rl: f64 = t144 + t145 + k20;
+        let t147_c_slip: f64 = calspan_cs_fz * t146_fz_rl;
+        let t148: f64 = calspan_a1 * t146_fz_rl;
+        let t149_sq: f64 = t146_fz_rl * t146_fz_rl;
+        let t150: f64 = -(k13 * t149_sq);
+        let t151_cornering_stiffness: f64 = calspan_a0 + t148 + t150;
+        let t152_inv: f64 = t134_rsqrt * t134_rsqrt;
+        let t153_sq: f64 = t151_cornering_stiffness * t151_cornering_stiffness;
+        let t154_sq: f64 = t136 * t136;
+        let t155_inv: f64 = t140_inv * t140_inv;
+        let t156_inv: f64 = 1.0 / t146_fz_rl;
+        let t157: f64 = t23_sq * t152_inv;
+        let t158_sq: f64 = t138_slip_rl * t138_slip_rl;
+        let t159: f64 = t157 + t158_sq;
+        let t160_inv: f64 = 1.0 / (1.0 + t157);
+        let t161_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t159 * t160_inv));
+        let t162: f64 = 1.0 - (calspan_kmu * t161_total_slip);
+        let t163_inv: f64 = t156_inv * t156_inv * t156_inv;
+        let t164_inv: f64 = t156_inv * t156_inv;
+        let t165: f64 = 1.0 + t141_slip_theory_rl;
+        let t166_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t81_vwx_rr * t81_vwx_rr));
+        let t167_tan_alpha_rr: f64 = t18 * t166_rsqrt;
+        let t168: f64 = vx - (re * omega_rr) + t78;
+        let t169: f64 = t166_rsqrt * t168;
+        let t170_slip_rr: f64 = ::vehicle::math::min(slip_max, t169);
+        let t171_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t27_sq_omega_rr * k7_sq_re),
+        );
+        let t172_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t171_sqrt));
+        let t173_slip_theory_rr: f64 = t168 * t172_inv;
+        let t174_fz_raw_rr: f64 = (kt * t28) + k19_fz0_rl;
+        let t175_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t174_fz_raw_rr * t174_fz_raw_rr),
+        );
+        let t176: f64 = t28 * k11;
+        let t177: f64 = 0.5 * t175_sqrt;
+        let t178_fz_rr: f64 = k20 + t176 + t177;
+        let t179_c_slip: f64 = calspan_cs_fz * t178_fz_rr;
+        let t180: f64 = calspan_a1 * t178_fz_rr;
+        let t181_sq: f64 = t178_fz_rr * t178_fz_rr;
+        let t182: f64 = -(k13 * t181_sq);
+        let t183_cornering_stiffness: f64 = calspan_a0 + t180 + t182;
+        let t184_inv: f64 = t166_rsqrt * t166_rsqrt;
+        let t185_sq: f64 = t183_cornering_stiffness * t183_cornering_stiffness;
+        let t186_sq: f64 = t168 * t168;
+        let t187_inv: f64 = t172_inv * t172_inv;
+        let t188_inv: f64 = 1.0 / t178_fz_rr;
+        let t189: f64 = t23_sq * t184_inv;
+        let t190_sq: f64 = t170_slip_rr * t170_slip_rr;
+        let t191: f64 = t189 + t190_sq;
+        let t192_inv: f64 = 1.0 / (1.0 + t189);
+        let t193_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t191 * t192_inv));
+        let t194: f64 = 1.0 - (calspan_kmu * t193_total_slip);
+        let t195_inv: f64 = t188_inv * t188_inv * t188_inv;
+        let t196_inv: f64 = t188_inv * t188_inv;
+        let t197: f64 = 1.0 + t173_slip_theory_rr;
+        let t198_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
+        let t199_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
+        let t200_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
+        let t201_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
+        let t202_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
+        let t203: f64 = a * t67_sin;
+        let t204: f64 = (t66_cos * k2_y_fr) + t203;
+        let t205: f64 = a * t66_cos;
+        let t206: f64 = (t67_sin * k1_y_fl) + t205;
+        let t207: f64 = t203 + (t66_cos * k1_y_fl);
+        let t208: f64 = t205 + (t67_sin * k2_y_fr);
+        let t209: f64 = t0 * k42;
+        let t210: f64 = -(theta * k25);
+        let t211: f64 = -(theta_dot * k27);
+        let t212: f64 = theta * k26;
+        let t213: f64 = theta_dot * k28;
+        let t214_rsqrt: f64 = 1.0 / t90_sqrt;
+        let t215_rsqrt: f64 = 1.0 / t116_sqrt;
+        let t216_rsqrt: f64 = 1.0 / t143_sqrt;
+        let t217_rsqrt: f64 = 1.0 / t175_sqrt;
+        let t218_rsqrt: f64 = 1.0 / t86_sqrt;
+        let t219_cube: f64 = t85_slip_fl * t85_slip_fl * t85_slip_fl;
+        let t220_cube: f64 = t93_fz_fl * t93_fz_fl * t93_fz_fl;
+        let t221_rsqrt: f64 = 1.0 / t112_sqrt;
+        let t222_cube: f64 = t111_slip_fr * t111_slip_fr * t111_slip_fr;
+        let t223_cube: f64 = t119_fz_fr * t119_fz_fr * t119_fz_fr;
+        let t224_rsqrt: f64 = 1.0 / t139_sqrt;
+        let t225_rsqrt: f64 = 1.0 / t161_total_slip;
+        let t226_cube: f64 = t138_slip_rl * t138_slip_rl * t138_slip_rl;
+        let t227_cube: f64 = t146_fz_rl * t146_fz_rl * t146_fz_rl;
+        let t228_rsqrt: f64 = 1.0 / t171_sqrt;
+        let t229_rsqrt: f64 = 1.0 / t193_total_slip;
+        let t230_cube: f64 = t170_slip_rr * t170_slip_rr * t170_slip_rr;
+        let t231_cube: f64 = t178_fz_rr * t178_fz_rr * t178_fz_rr;
+        let t232_pow: f64 = t82_rsqrt * t82_rsqrt * t82_rsqrt;
+        let t233_inv: f64 = t99_inv * t99_inv;
+        let t234_pow: f64 = t108_rsqrt * t108_rsqrt * t108_rsqrt;
+        let t235_inv: f64 = t125_inv * t125_inv;
+        let t236_pow: f64 = t134_rsqrt * t134_rsqrt * t134_rsqrt;
+        let t237_inv: f64 = t152_inv * t152_inv;
+        let t238_pow: f64 = t166_rsqrt * t166_rsqrt * t166_rsqrt;
+        let t239_inv: f64 = t184_inv * t184_inv;
+        let t240_select: f64 = if slip_max <= t84 { 1.0 } else { 0.0 };
+        let t241_select: f64 = if slip_max <= t84 { 0.0 } else { 1.0 };
+        let t242: f64 = (0.5 * omega_fl) + (t4_sq_omega_fl * k8 * t218_rsqrt);
+        let t243: f64 = t214_rsqrt * k96;
+        let t244: f64 = t96_sq * k97_inv_calspan_a2;
+        let t245: f64 = calspan_a1 + (t93_fz_fl * k63);
+        let t246_select: f64 = if slip_max <= t110 { 1.0 } else { 0.0 };
+        let t247_select: f64 = if slip_max <= t110 { 0.0 } else { 1.0 };
+        let t248: f64 = (0.5 * omega_fr) + (t11_sq_omega_fr * k8 * t221_rsqrt);
+        let t249: f64 = t215_rsqrt * k96;
+        let t250: f64 = t122_sq * k97_inv_calspan_a2;
+        let t251: f64 = calspan_a1 + (t119_fz_fr * k63);
+        let t252_select: f64 = if slip_max <= t137 { 1.0 } else { 0.0 };
+        let t253_select: f64 = if slip_max <= t137 { 0.0 } else { 1.0 };
+        let t254: f64 = (0.5 * omega_rl) + (t19_sq_omega_rl * k8 * t224_rsqrt);
+        let t255: f64 = t216_rsqrt * k96;
+        let t256: f64 = t149_sq * k97_inv_calspan_a2;
+        let t257: f64 = calspan_a1 + (t146_fz_rl * k63);
+        let t258: f64 = t160_inv * t225_rsqrt;
+        let t259: f64 = t146_fz_rl * t161_total_slip;
+        let t260_select: f64 = if slip_max <= t169 { 1.0 } else { 0.0 };
+        let t261_select: f64 = if slip_max <= t169 { 0.0 } else { 1.0 };
+        let t262: f64 = (0.5 * omega_rr) + (t27_sq_omega_rr * k8 * t228_rsqrt);
+        let t263: f64 = t217_rsqrt * k96;
+        let t264: f64 = t181_sq * k97_inv_calspan_a2;
+        let t265: f64 = calspan_a1 + (t178_fz_rr * k63);
+        let t266: f64 = t192_inv * t229_rsqrt;
+        let t267: f64 = t178_fz_rr * t193_total_slip;
+        let t268: f64 = phi * k5_inv_tf;
+        let t269: f64 = t0 * k201_inv_tf;
+        let t270: f64 = omega_rr * t172_inv;
+        let t271: f64 = omega_rl * t140_inv;
+        let t272: f64 = t96_sq * k14_sq_calspan_cs_fz;
+        let t273: f64 = calspan_a0 + t95 + t97 - t94_c_slip;
+        let t274: f64 = t7_mu_road_fl * t93_fz_fl;
+        let t275_inv: f64 = 1.0 / (2.0 + (2.0 * t88_slip_theory_fl));
+        let t276: f64 = k14_sq_calspan_cs_fz * t122_sq;
+        let t277: f64 = calspan_a0 + t121 + t123 - t120_c_slip;
+        let t278: f64 = t14_mu_road_fr * t119_fz_fr;
+        let t279_inv: f64 = 1.0 / (2.0 + (2.0 * t114_slip_theory_fr));
+        let t280: f64 = calspan_a0 + t148 + t150 - t147_c_slip;
+        let t281_c_slip_mod: f64 = t147_c_slip + (t161_total_slip * t280);
+        let t282_sq: f64 = t281_c_slip_mod * t281_c_slip_mod;
+        let t283: f64 = t22_mu_road_rl * t146_fz_rl;
+        let t284_inv: f64 = 1.0 / (2.0 + (2.0 * t141_slip_theory_rl));
+        let t285: f64 = t135_tan_alpha_rl * t151_cornering_stiffness;
+        let t286: f64 = calspan_a0 + t180 + t182 - t179_c_slip;
+        let t287_c_slip_mod: f64 = t179_c_slip + (t193_total_slip * t286);
+        let t288_sq: f64 = t287_c_slip_mod * t287_c_slip_mod;
+        let t289: f64 = t30_mu_road_rr * t178_fz_rr;
+        let t290_inv: f64 = 1.0 / (2.0 + (2.0 * t173_slip_theory_rr));
+        let t291: f64 = t167_tan_alpha_rr * t183_cornering_stiffness;
+        let t292: f64 = t1 * k47;
+        let t293: f64 = t1 * k48;
+        let t294: f64 = t8_inv * t103_inv;
+        let t295: f64 = t127_sq * t128_inv;
+        let t296: f64 = t15_inv * t129_inv;
+        let t297: f64 = t152_inv * t153_sq;
+        let t298: f64 = t23_sq * t297;
+        let t299: f64 = t24_inv * t156_inv;
+        let t300_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t298 + (t158_sq * t282_sq));
+        let t301: f64 = t184_inv * t185_sq;
+        let t302: f64 = t23_sq * t301;
+        let t303: f64 = t31_inv * t188_inv;
+        let t304_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t302 + (t190_sq * t288_sq));
+        let t305_pow: f64 = t300_rsqrt * t300_rsqrt * t300_rsqrt;
+        let t306_pow: f64 = t304_rsqrt * t304_rsqrt * t304_rsqrt;
+        let t307: f64 = t83 * t102_inv;
+        let t308_inv: f64 = t275_inv * t275_inv;
+        let t309: f64 = t109 * t128_inv;
+        let t310_inv: f64 = t279_inv * t279_inv;
+        let t311: f64 = t136 * t155_inv;
+        let t312: f64 = t149_sq * t311;
+        let t313_inv: f64 = t284_inv * t284_inv;
+        let t314: f64 = t168 * t187_inv;
+        let t315: f64 = t181_sq * t314;
+        let t316_inv: f64 = t290_inv * t290_inv;
+        let t317: f64 = t71_vwx_fl * t232_pow;
+        let t318: f64 = t76_vwx_fr * t234_pow;
+        let t319: f64 = t165 * t285;
+        let t320: f64 = t197 * t291;
+        let t321: f64 = 2.0 * t2;
+        let t322: f64 = (-2.0) * t1;
+        let t323_vwy_fl: f64 = t72 - t73;
+        let t324_vwy_fr: f64 = t72 - t77;
+        let t325: f64 = t73 - t72;
+        let t326_sq: f64 = t325 * t325;
+        let t327: f64 = t99_inv * t326_sq;
+        let t328: f64 = t100_sq * t327;
+        let t329: f64 = t101_sq * t102_inv;
+        let t330: f64 = k10_sq_force_guard + t328 + (t272 * t329);
+        let t331_sqrt: f64 = ::vehicle::math::sqrt(t330);
+        let t332: f64 = t327 + t104_sq;
+        let t333_inv: f64 = 1.0 / (1.0 + t327);
+        let t334_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t332 * t333_inv));
+        let t335_c_slip_mod: f64 = t94_c_slip + (t273 * t334_total_slip);
+        let t336: f64 = 1.0 - (calspan_kmu * t334_total_slip);
+        let t337_pow: f64 = t330 * t331_sqrt;
+        let t338: f64 = t9_inv * t337_pow;
+        let t339: f64 = t105_inv * t338;
+        let t340: f64 = k15 * t339;
+        let t341: f64 = t106_inv * (t10_inv * t330);
+        let t342: f64 = t294 * t331_sqrt;
+        let t343: f64 = t340 + (k16 * t341) + t342;
+        let t344_inv: f64 = 1.0 / (1.0 + t340 + (k17 * t341) + (k18 * t342));
+        let t345_sq: f64 = t335_c_slip_mod * t335_c_slip_mod;
+        let t346_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t328 + (t104_sq * t345_sq));
+        let t347: f64 = t274 * t344_inv;
+        let t348: f64 = t336 * t343;
+        let t349: f64 = t85_slip_fl * t346_rsqrt;
+        let t350: f64 = t335_c_slip_mod * t349;
+        let t351: f64 = t348 * t350;
+        let t352_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t328 + (t104_sq * t272));
+        let t353: f64 = t275_inv * t352_rsqrt;
+        let t354_lambda: f64 = t274 * t353;
+        let t355: f64 = 2.0 - t354_lambda;
+        let t356_dugoff_saturation: f64 = if t354_lambda < 1.0 {
+            t354_lambda * t355
+        } else {
+            1.0
+        };
+        let t357: f64 = t88_slip_theory_fl * t356_dugoff_saturation;
+        let t358_fx_fl: f64 = if tire_law < 0.5 {
+            -(t347 * t351)
+        } else {
+            -(t94_c_slip * t357)
+        };
+        let t359: f64 = t82_rsqrt * t325;
+        let t360: f64 = t98_cornering_stiffness * t359;
+        let t361: f64 = t348 * t360;
+        let t362: f64 = t346_rsqrt * t361;
+        let t363: f64 = t107 * t356_dugoff_saturation;
+        let t364_fy_fl: f64 = if tire_law < 0.5 { t347 * t362 } else { t360 * t363 };
+        let t365: f64 = t77 - t72;
+        let t366_sq: f64 = t365 * t365;
+        let t367: f64 = t125_inv * t366_sq;
+        let t368: f64 = t126_sq * t367;
+        let t369: f64 = k10_sq_force_guard + t368 + (t276 * t295);
+        let t370_sqrt: f64 = ::vehicle::math::sqrt(t369);
+        let t371: f64 = t367 + t130_sq;
+        let t372_inv: f64 = 1.0 / (1.0 + t367);
+        let t373_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t371 * t372_inv));
+        let t374_c_slip_mod: f64 = t120_c_slip + (t277 * t373_total_slip);
+        let t375: f64 = 1.0 - (calspan_kmu * t373_total_slip);
+        let t376_pow: f64 = t369 * t370_sqrt;
+        let t377: f64 = t16_inv * t376_pow;
+        let t378: f64 = t131_inv * t377;
+        let t379: f64 = k15 * t378;
+        let t380: f64 = t132_inv * (t17_inv * t369);
+        let t381: f64 = t296 * t370_sqrt;
+        let t382: f64 = t379 + (k16 * t380) + t381;
+        let t383_inv: f64 = 1.0 / (1.0 + t379 + (k17 * t380) + (k18 * t381));
+        let t384_sq: f64 = t374_c_slip_mod * t374_c_slip_mod;
+        let t385_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t368 + (t130_sq * t384_sq));
+        let t386: f64 = t278 * t383_inv;
+        let t387: f64 = t375 * t382;
+        let t388: f64 = t111_slip_fr * t385_rsqrt;
+        let t389: f64 = t374_c_slip_mod * t388;
+        let t390: f64 = t387 * t389;
+        let t391_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t368 + (t130_sq * t276));
+        let t392: f64 = t279_inv * t391_rsqrt;
+        let t393_lambda: f64 = t278 * t392;
+        let t394: f64 = 2.0 - t393_lambda;
+        let t395_dugoff_saturation: f64 = if t393_lambda < 1.0 {
+            t393_lambda * t394
+        } else {
+            1.0
+        };
+        let t396: f64 = t114_slip_theory_fr * t395_dugoff_saturation;
+        let t397_fx_fr: f64 = if tire_law < 0.5 {
+            -(t386 * t390)
+        } else {
+            -(t120_c_slip * t396)
+        };
+        let t398: f64 = t108_rsqrt * t365;
+        let t399: f64 = t124_cornering_stiffness * t398;
+        let t400: f64 = t387 * t399;
+        let t401: f64 = t385_rsqrt * t400;
+        let t402: f64 = t133 * t395_dugoff_saturation;
+        let t403_fy_fr: f64 = if tire_law < 0.5 { t386 * t401 } else { t399 * t402 };
+        let t404: f64 = t149_sq * t154_sq;
+        let t405: f64 = t155_inv * t404;
+        let t406: f64 = k10_sq_force_guard + t298 + (k14_sq_calspan_cs_fz * t405);
+        let t407_sqrt: f64 = ::vehicle::math::sqrt(t406);
+        let t408_pow: f64 = t406 * t407_sqrt;
+        let t409: f64 = t25_inv * t408_pow;
+        let t410: f64 = t163_inv * t409;
+        let t411: f64 = k15 * t410;
+        let t412: f64 = t164_inv * (t26_inv * t406);
+        let t413: f64 = t299 * t407_sqrt;
+        let t414: f64 = t411 + (k16 * t412) + t413;
+        let t415_inv: f64 = 1.0 / (1.0 + t411 + (k17 * t412) + (k18 * t413));
+        let t416: f64 = t283 * t415_inv;
+        let t417: f64 = t138_slip_rl * t300_rsqrt;
+        let t418: f64 = t162 * t414;
+        let t419: f64 = t281_c_slip_mod * t418;
+        let t420: f64 = t417 * t419;
+        let t421: f64 = k14_sq_calspan_cs_fz * t158_sq;
+        let t422_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t298 + (t149_sq * t421));
+        let t423: f64 = t284_inv * t422_rsqrt;
+        let t424_lambda: f64 = t283 * t423;
+        let t425: f64 = 2.0 - t424_lambda;
+        let t426_dugoff_saturation: f64 = if t424_lambda < 1.0 {
+            t424_lambda * t425
+        } else {
+            1.0
+        };
+        let t427: f64 = t141_slip_theory_rl * t426_dugoff_saturation;
+        let t428_fx_rl: f64 = if tire_law < 0.5 {
+            -(t416 * t420)
+        } else {
+            -(t147_c_slip * t427)
+        };
+        let t429: f64 = t285 * t300_rsqrt;
+        let t430: f64 = t418 * t429;
+        let t431: f64 = t165 * t426_dugoff_saturation;
+        let t432_fy_rl: f64 = if tire_law < 0.5 { t416 * t430 } else { t285 * t431 };
+        let t433: f64 = t181_sq * t186_sq;
+        let t434: f64 = t187_inv * t433;
+        let t435: f64 = k10_sq_force_guard + t302 + (k14_sq_calspan_cs_fz * t434);
+        let t436_sqrt: f64 = ::vehicle::math::sqrt(t435);
+        let t437_pow: f64 = t435 * t436_sqrt;
+        let t438: f64 = t32_inv * t437_pow;
+        let t439: f64 = t195_inv * t438;
+        let t440: f64 = k15 * t439;
+        let t441: f64 = t196_inv * (t33_inv * t435);
+        let t442: f64 = t303 * t436_sqrt;
+        let t443: f64 = t440 + (k16 * t441) + t442;
+        let t444_inv: f64 = 1.0 / (1.0 + t440 + (k17 * t441) + (k18 * t442));
+        let t445: f64 = t289 * t444_inv;
+        let t446: f64 = t170_slip_rr * t304_rsqrt;
+        let t447: f64 = t194 * t443;
+        let t448: f64 = t287_c_slip_mod * t447;
+        let t449: f64 = t446 * t448;
+        let t450: f64 = k14_sq_calspan_cs_fz * t190_sq;
+        let t451_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t302 + (t181_sq * t450));
+        let t452: f64 = t290_inv * t451_rsqrt;
+        let t453_lambda: f64 = t289 * t452;
+        let t454: f64 = 2.0 - t453_lambda;
+        let t455_dugoff_saturation: f64 = if t453_lambda < 1.0 {
+            t453_lambda * t454
+        } else {
+            1.0
+        };
+        let t456: f64 = t173_slip_theory_rr * t455_dugoff_saturation;
+        let t457_fx_rr: f64 = if tire_law < 0.5 {
+            -(t445 * t449)
+        } else {
+            -(t179_c_slip * t456)
+        };
+        let t458: f64 = t291 * t304_rsqrt;
+        let t459: f64 = t447 * t458;
+        let t460: f64 = t197 * t455_dugoff_saturation;
+        let t461_fy_rr: f64 = if tire_law < 0.5 { t445 * t459 } else { t291 * t460 };
+        let t462: f64 = t198_tanh * k22;
+        let t463: f64 = k22 * t199_tanh;
+        let t464: f64 = k22 * t200_tanh;
+        let t465: f64 = k22 * t201_tanh;
+        let t466: f64 = vx * t202_sqrt;
+        let t467: f64 = t66_cos * t358_fx_fl;
+        let t468: f64 = t67_sin * t364_fy_fl;
+        let t469: f64 = t67_sin * t358_fx_fl;
+        let t470: f64 = t66_cos * t364_fy_fl;
+        let t471: f64 = t66_cos * t397_fx_fr;
+        let t472: f64 = t67_sin * t403_fy_fr;
+        let t473: f64 = t67_sin * t397_fx_fr;
+        let t474: f64 = t66_cos * t403_fy_fr;
+        let t475: f64 = t428_fx_rl + t457_fx_rr - (drag * t466) + t467 - t468 + t471
+            - t472 - (t2 * k49);
+        let t476: f64 = t432_fy_rl + t461_fy_rr + t469 + t470 + t473 + t474 + (t1 * k49);
+        let t477: f64 = k54 * t476;
+        let t478: f64 = k56 * t476;
+        let t479_rsqrt: f64 = 1.0 / t331_sqrt;
+        let t480_inv: f64 = t344_inv * t344_inv;
+        let t481_pow: f64 = t346_rsqrt * t346_rsqrt * t346_rsqrt;
+        let t482_rsqrt: f64 = 1.0 / t370_sqrt;
+        let t483_inv: f64 = t383_inv * t383_inv;
+        let t484_pow: f64 = t385_rsqrt * t385_rsqrt * t385_rsqrt;
+        let t485_rsqrt: f64 = 1.0 / t407_sqrt;
+        let t486_inv: f64 = t415_inv * t415_inv;
+        let t487_rsqrt: f64 = 1.0 / t436_sqrt;
+        let t488_inv: f64 = t444_inv * t444_inv;
+        let t489_rsqrt: f64 = 1.0 / t334_total_slip;
+        let t490_rsqrt: f64 = 1.0 / t373_total_slip;
+        let t491: f64 = t300_rsqrt * t416;
+        let t492: f64 = t418 * t491;
+        let t493: f64 = t304_rsqrt * t445;
+        let t494: f64 = t447 * t493;
+        let t495_inv: f64 = t352_rsqrt * t352_rsqrt;
+        let t496_inv: f64 = t391_rsqrt * t391_rsqrt;
+        let t497_inv: f64 = t422_rsqrt * t422_rsqrt;
+        let t498_inv: f64 = t451_rsqrt * t451_rsqrt;
+        let t499: f64 = r * t67_sin;
+        let t500: f64 = t82_rsqrt * t241_select;
+        let t501: f64 = r * t66_cos;
+        let t502: f64 = t91 + t92 + k12 - t244;
+        let t503: f64 = t333_inv * t489_rsqrt;
+        let t504: f64 = (0.5 * t503) - (0.5 * t332 * t489_rsqrt * (t333_inv * t333_inv));
+        let t505: f64 = t233_inv * t326_sq;
+        let t506: f64 = k98 * t505;
+        let t507: f64 = t99_inv * t325;
+        let t508: f64 = t504 * t507;
+        let t509: f64 = t93_fz_fl * t334_total_slip;
+        let t510: f64 = t509 - (t244 * t334_total_slip);
+        let t511_select: f64 = if t354_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t512: f64 = t355 * t511_select;
+        let t513: f64 = t353 * t512;
+        let t514: f64 = t274 * t512;
+        let t515: f64 = (t7_mu_road_fl * t7_mu_road_fl) * t511_select;
+        let t516: f64 = t495_inv * t515;
+        let t517: f64 = t96_sq * t308_inv;
+        let t518: f64 = (t352_rsqrt * t352_rsqrt * t352_rsqrt)
+            * ((t275_inv * t514) - (t352_rsqrt * t515 * t517));
+        let t519: f64 = t104_sq * t518;
+        let t520: f64 = t308_inv * ((t352_rsqrt * t514) - (t96_sq * t275_inv * t516));
+        let t521: f64 = t87_inv * t520;
+        let t522: f64 = t100_sq * t518;
+        let t523: f64 = t507 * t522;
+        let t524: f64 = t93_fz_fl * k100;
+        let t525: f64 = t356_dugoff_saturation * t524;
+        let t526: f64 = t347 * t348;
+        let t527: f64 = t346_rsqrt * t526;
+        let t528: f64 = t7_mu_road_fl * t344_inv;
+        let t529: f64 = k101_select * t351;
+        let t530: f64 = t93_fz_fl * t344_inv;
+        let t531: f64 = t336 * t347;
+        let t532: f64 = t347 * t481_pow;
+        let t533: f64 = t348 * t532;
+        let t534: f64 = k101_select * t533;
+        let t535: f64 = t351 * t480_inv;
+        let t536: f64 = t331_sqrt * t535;
+        let t537: f64 = k104 * t536;
+        let t538: f64 = k106 * t535;
+        let t539: f64 = t294 * t538;
+        let t540: f64 = t330 * (t8_inv * t93_fz_fl);
+        let t541: f64 = t103_inv * (t7_mu_road_fl * t330);
+        let t542: f64 = t336 * t344_inv;
+        let t543: f64 = t350 * t542;
+        let t544: f64 = k101_select * t543;
+        let t545: f64 = t93_fz_fl * t331_sqrt;
+        let t546: f64 = t7_mu_road_fl * t331_sqrt;
+        let t547: f64 = k108 * t543;
+        let t548: f64 = t294 * t547;
+        let t549: f64 = ((t8_inv * t8_inv * t8_inv * t8_inv) * t337_pow)
+            * (t105_inv * k66);
+        let t550: f64 = t338 * ((t103_inv * t103_inv * t103_inv * t103_inv) * k66);
+        let t551: f64 = (t9_inv * t331_sqrt) * (t105_inv * k65);
+        let t552: f64 = 0.5 * t479_rsqrt * ((k104 * t535) - t544);
+        let t553: f64 = t101_sq * (t87_inv * t87_inv * t87_inv);
+        let t554: f64 = k64 * t307;
+        let t555: f64 = k109 * t329;
+        let t556: f64 = t98_cornering_stiffness * t99_inv;
+        let t557: f64 = t326_sq * t556;
+        let t558: f64 = t329 * (t93_fz_fl * k64);
+        let t559: f64 = (t104_sq * (t335_c_slip_mod * t335_c_slip_mod * t335_c_slip_mod)
+            * t534) - (k101_select * t335_c_slip_mod * t527);
+        let t560: f64 = (t219_cube * t345_sq * t534) - (k101_select * t349 * t526);
+        let t561: f64 = t359 * t527;
+        let t562: f64 = t346_rsqrt * t360;
+        let t563: f64 = t361 * t532;
+        let t564: f64 = t362 * t480_inv;
+        let t565: f64 = t331_sqrt * t564;
+        let t566: f64 = k70 * t565;
+        let t567: f64 = k111 * t564;
+        let t568: f64 = t294 * t567;
+        let t569: f64 = t542 * t562;
+        let t570: f64 = k16 * t569;
+        let t571: f64 = t294 * t570;
+        let t572: f64 = (t531 * t562) - (t274 * t564);
+        let t573: f64 = t551 * t572;
+        let t574: f64 = 0.5 * t479_rsqrt * ((k70 * t564) + t569);
+        let t575: f64 = t568 + t571 + t573 + t574;
+        let t576: f64 = t96_sq * t575;
+        let t577: f64 = t568 - (0.5 * t563) + t571 + t573 + t574;
+        let t578: f64 = 2.0 * t557 * t577;
+        let t579: f64 = t100_sq * t577;
+        let t580: f64 = t98_cornering_stiffness * t325;
+        let t581: f64 = -(t505 * t579) - (0.5 * t232_pow * t527 * t580);
+        let t582: f64 = (t82_rsqrt * t98_cornering_stiffness * t527)
+            + (2.0 * t507 * t579);
+        let t583: f64 = t554 * t576;
+        let t584: f64 = t561 + t578;
+        let t585: f64 = t359 * t363;
+        let t586: f64 = t98_cornering_stiffness * t363;
+        let t587: f64 = t325 * t586;
+        let t588: f64 = speed_guard * t232_pow;
+        let t589: f64 = t82_rsqrt * t586;
+        let t590: f64 = t108_rsqrt * t247_select;
+        let t591: f64 = k12 + t117 + t118 - t250;
+        let t592: f64 = t372_inv * t490_rsqrt;
+        let t593: f64 = (0.5 * t592) - (0.5 * t371 * t490_rsqrt * (t372_inv * t372_inv));
+        let t594: f64 = t235_inv * t366_sq;
+        let t595: f64 = k98 * t594;
+        let t596: f64 = t125_inv * t365;
+        let t597: f64 = t593 * t596;
+        let t598: f64 = t119_fz_fr * t373_total_slip;
+        let t599: f64 = t598 - (t250 * t373_total_slip);
+        let t600_select: f64 = if t393_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t601: f64 = t394 * t600_select;
+        let t602: f64 = t392 * t601;
+        let t603: f64 = t278 * t601;
+        let t604: f64 = (t14_mu_road_fr * t14_mu_road_fr) * t600_select;
+        let t605: f64 = t496_inv * t604;
+        let t606: f64 = t122_sq * t310_inv;
+        let t607: f64 = (t391_rsqrt * t391_rsqrt * t391_rsqrt)
+            * ((t279_inv * t603) - (t391_rsqrt * t604 * t606));
+        let t608: f64 = t130_sq * t607;
+        let t609: f64 = t310_inv * ((t391_rsqrt * t603) - (t122_sq * t279_inv * t605));
+        let t610: f64 = t113_inv * t609;
+        let t611: f64 = t126_sq * t607;
+        let t612: f64 = t596 * t611;
+        let t613: f64 = t119_fz_fr * k100;
+        let t614: f64 = t395_dugoff_saturation * t613;
+        let t615: f64 = t386 * t387;
+        let t616: f64 = t385_rsqrt * t615;
+        let t617: f64 = t14_mu_road_fr * t383_inv;
+        let t618: f64 = k101_select * t390;
+        let t619: f64 = t119_fz_fr * t383_inv;
+        let t620: f64 = t375 * t386;
+        let t621: f64 = t386 * t484_pow;
+        let t622: f64 = t387 * t621;
+        let t623: f64 = k101_select * t622;
+        let t624: f64 = t390 * t483_inv;
+        let t625: f64 = t370_sqrt * t624;
+        let t626: f64 = k104 * t625;
+        let t627: f64 = k106 * t624;
+        let t628: f64 = t296 * t627;
+        let t629: f64 = t369 * (t15_inv * t119_fz_fr);
+        let t630: f64 = t129_inv * (t14_mu_road_fr * t369);
+        let t631: f64 = t375 * t383_inv;
+        let t632: f64 = t389 * t631;
+        let t633: f64 = k101_select * t632;
+        let t634: f64 = t119_fz_fr * t370_sqrt;
+        let t635: f64 = t14_mu_road_fr * t370_sqrt;
+        let t636: f64 = k108 * t632;
+        let t637: f64 = t296 * t636;
+        let t638: f64 = ((t15_inv * t15_inv * t15_inv * t15_inv) * t376_pow)
+            * (t131_inv * k66);
+        let t639: f64 = t377 * (k66 * (t129_inv * t129_inv * t129_inv * t129_inv));
+        let t640: f64 = (t16_inv * t370_sqrt) * (t131_inv * k65);
+        let t641: f64 = 0.5 * t482_rsqrt * ((k104 * t624) - t633);
+        let t642: f64 = t127_sq * (t113_inv * t113_inv * t113_inv);
+        let t643: f64 = k64 * t309;
+        let t644: f64 = t124_cornering_stiffness * t125_inv;
+        let t645: f64 = t366_sq * t644;
+        let t646: f64 = t295 * (t119_fz_fr * k64);
+        let t647: f64 = k109 * t295;
+        let t648: f64 = (t130_sq * (t374_c_slip_mod * t374_c_slip_mod * t374_c_slip_mod)
+            * t623) - (k101_select * t374_c_slip_mod * t616);
+        let t649: f64 = (t222_cube * t384_sq * t623) - (k101_select * t388 * t615);
+        let t650: f64 = t398 * t616;
+        let t651: f64 = t385_rsqrt * t399;
+        let t652: f64 = t400 * t621;
+        let t653: f64 = t401 * t483_inv;
+        let t654: f64 = t370_sqrt * t653;
+        let t655: f64 = k70 * t654;
+        let t656: f64 = k111 * t653;
+        let t657: f64 = t296 * t656;
+        let t658: f64 = t631 * t651;
+        let t659: f64 = k16 * t658;
+        let t660: f64 = t296 * t659;
+        let t661: f64 = (t620 * t651) - (t278 * t653);
+        let t662: f64 = t640 * t661;
+        let t663: f64 = 0.5 * t482_rsqrt * ((k70 * t653) + t658);
+        let t664: f64 = t657 + t660 + t662 + t663;
+        let t665: f64 = t657 - (0.5 * t652) + t660 + t662 + t663;
+        let t666: f64 = 2.0 * t645 * t665;
+        let t667: f64 = t126_sq * t665;
+        let t668: f64 = t122_sq * t664;
+        let t669: f64 = t124_cornering_stiffness * t365;
+        let t670: f64 = -(t594 * t667) - (0.5 * t234_pow * t616 * t669);
+        let t671: f64 = (t108_rsqrt * t124_cornering_stiffness * t616)
+            + (2.0 * t596 * t667);
+        let t672: f64 = t643 * t668;
+        let t673: f64 = t650 + t666;
+        let t674: f64 = t398 * t402;
+        let t675: f64 = t124_cornering_stiffness * t402;
+        let t676: f64 = t365 * t675;
+        let t677: f64 = speed_guard * t234_pow;
+        let t678: f64 = t108_rsqrt * t675;
+        let t679: f64 = r * t134_rsqrt;
+        let t680: f64 = t144 + t145 + k20 - t256;
+        let t681: f64 = (0.5 * t258) - (0.5 * t159 * t225_rsqrt * (t160_inv * t160_inv));
+        let t682: f64 = t23_sq * k98;
+        let t683: f64 = t237_inv * t681;
+        let t684: f64 = t259 - (t161_total_slip * t256);
+        let t685_select: f64 = if t424_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t686: f64 = t425 * t685_select;
+        let t687: f64 = t423 * t686;
+        let t688: f64 = t283 * t686;
+        let t689: f64 = (t22_mu_road_rl * t22_mu_road_rl) * t685_select;
+        let t690: f64 = t497_inv * t689;
+        let t691: f64 = t149_sq * t313_inv;
+        let t692: f64 = (t422_rsqrt * t422_rsqrt * t422_rsqrt)
+            * ((t284_inv * t688) - (t422_rsqrt * t689 * t691));
+        let t693: f64 = t313_inv * ((t422_rsqrt * t688) - (t149_sq * t284_inv * t690));
+        let t694: f64 = speed_guard * t23_sq;
+        let t695: f64 = t153_sq * t237_inv;
+        let t696: f64 = t692 * t695;
+        let t697: f64 = r * t18;
+        let t698: f64 = t297 * t697;
+        let t699: f64 = r * t140_inv;
+        let t700: f64 = -(t146_fz_rl * k99_select * t427);
+        let t701: f64 = t146_fz_rl * k100;
+        let t702: f64 = t426_dugoff_saturation * t701;
+        let t703: f64 = t22_mu_road_rl * t415_inv;
+        let t704: f64 = k101_select * t420;
+        let t705: f64 = t146_fz_rl * t415_inv;
+        let t706: f64 = k101_select * t418;
+        let t707: f64 = t281_c_slip_mod * t417;
+        let t708: f64 = t162 * t416;
+        let t709: f64 = t305_pow * t416;
+        let t710: f64 = t138_slip_rl * t709;
+        let t711: f64 = t282_sq * t418;
+        let t712: f64 = t420 * t486_inv;
+        let t713: f64 = t407_sqrt * t712;
+        let t714: f64 = k104 * t713;
+        let t715: f64 = t299 * t406;
+        let t716: f64 = t712 * t715;
+        let t717: f64 = k106 * t712;
+        let t718: f64 = t299 * t717;
+        let t719: f64 = t406 * (t24_inv * t146_fz_rl);
+        let t720: f64 = t156_inv * (t22_mu_road_rl * t406);
+        let t721: f64 = t162 * t415_inv;
+        let t722: f64 = t707 * t721;
+        let t723: f64 = k101_select * t722;
+        let t724: f64 = t146_fz_rl * t407_sqrt;
+        let t725: f64 = t22_mu_road_rl * t407_sqrt;
+        let t726: f64 = t715 * t722;
+        let t727: f64 = k108 * t722;
+        let t728: f64 = t299 * t727;
+        let t729: f64 = ((t24_inv * t24_inv * t24_inv * t24_inv) * t408_pow)
+            * (t163_inv * k66);
+        let t730: f64 = t409 * (k66 * (t156_inv * t156_inv * t156_inv * t156_inv));
+        let t731: f64 = (t25_inv * t407_sqrt) * (t163_inv * k65);
+        let t732: f64 = t414 * t416;
+        let t733: f64 = t707 * t732;
+        let t734: f64 = t161_total_slip * t733;
+        let t735: f64 = 0.5 * t485_rsqrt * ((k104 * t712) - t723);
+        let t736: f64 = (t140_inv * t140_inv * t140_inv) * t404;
+        let t737: f64 = t151_cornering_stiffness * t152_inv;
+        let t738: f64 = t23_sq * t737;
+        let t739: f64 = (t146_fz_rl * t154_sq) * (t155_inv * k64);
+        let t740: f64 = k109 * t405;
+        let t741: f64 = (t158_sq * (t281_c_slip_mod * t281_c_slip_mod * t281_c_slip_mod)
+            * t706 * t709) - (k101_select * t419 * t491);
+        let t742: f64 = (t226_cube * k101_select * t709 * t711) - (t416 * t417 * t706);
+        let t743: f64 = t135_tan_alpha_rl * t492;
+        let t744: f64 = t285 * t709;
+        let t745: f64 = t430 * t486_inv;
+        let t746: f64 = t407_sqrt * t745;
+        let t747: f64 = k70 * t746;
+        let t748: f64 = k111 * t745;
+        let t749: f64 = t299 * t748;
+        let t750: f64 = t429 * t721;
+        let t751: f64 = k16 * t750;
+        let t752: f64 = t299 * t751;
+        let t753: f64 = (t429 * t708) - (t283 * t745);
+        let t754: f64 = t731 * t753;
+        let t755: f64 = 0.5 * t485_rsqrt * ((k70 * t745) + t750);
+        let t756: f64 = t749 + t752 + t754 + t755;
+        let t757: f64 = t749 - (0.5 * t418 * t744) + t752 + t754 + t755;
+        let t758: f64 = 2.0 * t738 * t757;
+        let t759: f64 = t151_cornering_stiffness * t236_pow;
+        let t760: f64 = -(t23_sq * t695 * t757) - (0.5 * t18 * t492 * t759);
+        let t761: f64 = r * k14_sq_calspan_cs_fz;
+        let t762: f64 = t743 + t758;
+        let t763: f64 = t135_tan_alpha_rl * t431;
+        let t764: f64 = speed_guard * t18;
+        let t765: f64 = t431 * t759;
+        let t766: f64 = r * t166_rsqrt;
+        let t767: f64 = k20 + t176 + t177 - t264;
+        let t768: f64 = (0.5 * t266) - (0.5 * t191 * t229_rsqrt * (t192_inv * t192_inv));
+        let t769: f64 = t239_inv * t768;
+        let t770: f64 = t267 - (t193_total_slip * t264);
+        let t771_select: f64 = if t453_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t772: f64 = t454 * t771_select;
+        let t773: f64 = t452 * t772;
+        let t774: f64 = t289 * t772;
+        let t775: f64 = (t30_mu_road_rr * t30_mu_road_rr) * t771_select;
+        let t776: f64 = t498_inv * t775;
+        let t777: f64 = t181_sq * t316_inv;
+        let t778: f64 = (t451_rsqrt * t451_rsqrt * t451_rsqrt)
+            * ((t290_inv * t774) - (t451_rsqrt * t775 * t777));
+        let t779: f64 = t316_inv * ((t451_rsqrt * t774) - (t181_sq * t290_inv * t776));
+        let t780: f64 = t185_sq * t239_inv;
+        let t781: f64 = t778 * t780;
+        let t782: f64 = t301 * t697;
+        let t783: f64 = r * t172_inv;
+        let t784: f64 = -(t178_fz_rr * k99_select * t456);
+        let t785: f64 = t178_fz_rr * k100;
+        let t786: f64 = t455_dugoff_saturation * t785;
+        let t787: f64 = t30_mu_road_rr * t444_inv;
+        let t788: f64 = k101_select * t449;
+        let t789: f64 = t178_fz_rr * t444_inv;
+        let t790: f64 = k101_select * t447;
+        let t791: f64 = t287_c_slip_mod * t446;
+        let t792: f64 = t194 * t445;
+        let t793: f64 = t306_pow * t445;
+        let t794: f64 = t170_slip_rr * t793;
+        let t795: f64 = t288_sq * t447;
+        let t796: f64 = t449 * t488_inv;
+        let t797: f64 = t436_sqrt * t796;
+        let t798: f64 = k104 * t797;
+        let t799: f64 = t303 * t435;
+        let t800: f64 = t796 * t799;
+        let t801: f64 = k106 * t796;
+        let t802: f64 = t303 * t801;
+        let t803: f64 = t435 * (t31_inv * t178_fz_rr);
+        let t804: f64 = t188_inv * (t30_mu_road_rr * t435);
+        let t805: f64 = t194 * t444_inv;
+        let t806: f64 = t791 * t805;
+        let t807: f64 = k101_select * t806;
+        let t808: f64 = t178_fz_rr * t436_sqrt;
+        let t809: f64 = t30_mu_road_rr * t436_sqrt;
+        let t810: f64 = t799 * t806;
+        let t811: f64 = k108 * t806;
+        let t812: f64 = t303 * t811;
+        let t813: f64 = ((t31_inv * t31_inv * t31_inv * t31_inv) * t437_pow)
+            * (t195_inv * k66);
+        let t814: f64 = t438 * (k66 * (t188_inv * t188_inv * t188_inv * t188_inv));
+        let t815: f64 = (t32_inv * t436_sqrt) * (t195_inv * k65);
+        let t816: f64 = t443 * t445;
+        let t817: f64 = t791 * t816;
+        let t818: f64 = t193_total_slip * t817;
+        let t819: f64 = 0.5 * t487_rsqrt * ((k104 * t796) - t807);
+        let t820: f64 = (t172_inv * t172_inv * t172_inv) * t433;
+        let t821: f64 = t183_cornering_stiffness * t184_inv;
+        let t822: f64 = t23_sq * t821;
+        let t823: f64 = (t178_fz_rr * t186_sq) * (t187_inv * k64);
+        let t824: f64 = k109 * t434;
+        let t825: f64 = (t190_sq * (t287_c_slip_mod * t287_c_slip_mod * t287_c_slip_mod)
+            * t790 * t793) - (k101_select * t448 * t493);
+        let t826: f64 = (t230_cube * k101_select * t793 * t795) - (t445 * t446 * t790);
+        let t827: f64 = t167_tan_alpha_rr * t494;
+        let t828: f64 = t291 * t793;
+        let t829: f64 = t459 * t488_inv;
+        let t830: f64 = t436_sqrt * t829;
+        let t831: f64 = k70 * t830;
+        let t832: f64 = k111 * t829;
+        let t833: f64 = t303 * t832;
+        let t834: f64 = t458 * t805;
+        let t835: f64 = k16 * t834;
+        let t836: f64 = t303 * t835;
+        let t837: f64 = (t458 * t792) - (t289 * t829);
+        let t838: f64 = t815 * t837;
+        let t839: f64 = 0.5 * t487_rsqrt * ((k70 * t829) + t834);
+        let t840: f64 = t833 + t836 + t838 + t839;
+        let t841: f64 = t833 - (0.5 * t447 * t828) + t836 + t838 + t839;
+        let t842: f64 = 2.0 * t822 * t841;
+        let t843: f64 = t183_cornering_stiffness * t238_pow;
+        let t844: f64 = -(t23_sq * t780 * t841) - (0.5 * t18 * t494 * t843);
+        let t845: f64 = t827 + t842;
+        let t846: f64 = t167_tan_alpha_rr * t460;
+        let t847: f64 = t460 * t843;
+        let t848: f64 = t1 * k117;
+        let t849: f64 = k118 * t476;
+        let t850: f64 = t1 * k119;
+        let t851: f64 = k120 * t476;
+        let t852: f64 = t89_fz_raw_fl * t214_rsqrt;
+        let t853: f64 = k121 + (k121 * t852);
+        let t854: f64 = t245 * t557;
+        let t855: f64 = t518 * t854;
+        let t856: f64 = t88_slip_theory_fl * t524;
+        let t857: f64 = t115_fz_raw_fr * t215_rsqrt;
+        let t858: f64 = k121 + (k121 * t857);
+        let t859: f64 = t251 * t645;
+        let t860: f64 = t607 * t859;
+        let t861: f64 = t114_slip_theory_fr * t613;
+        let t862: f64 = t142_fz_raw_rl * t216_rsqrt;
+        let t863: f64 = k122 + (k122 * t862);
+        let t864: f64 = t257 * t738;
+        let t865: f64 = t692 * t864;
+        let t866: f64 = t141_slip_theory_rl * t701;
+        let t867: f64 = t174_fz_raw_rr * t217_rsqrt;
+        let t868: f64 = k122 + (k122 * t867);
+        let t869: f64 = t265 * t822;
+        let t870: f64 = t778 * t869;
+        let t871: f64 = t173_slip_theory_rr * t785;
+        let t872: f64 = t251 * t674;
+        let t873: f64 = t133 * t399;
+        let t874: f64 = t130_sq * t374_c_slip_mod;
+        let t875: f64 = t652 * t874;
+        let t876: f64 = t245 * t585;
+        let t877: f64 = t107 * t360;
+        let t878: f64 = t104_sq * t335_c_slip_mod;
+        let t879: f64 = t563 * t878;
+        let t880: f64 = t265 * t846;
+        let t881: f64 = t190_sq * t448;
+        let t882: f64 = t828 * t881;
+        let t883: f64 = t257 * t763;
+        let t884: f64 = t158_sq * t419;
+        let t885: f64 = t744 * t884;
+        let t886: f64 = k124 + (k124 * t852);
+        let t887: f64 = k124 + (k124 * t857);
+        let t888: f64 = k125 * t475;
+        let t889: f64 = k125 * t476;
+        let t890: f64 = k124 + (k124 * t862);
+        let t891: f64 = k124 + (k124 * t867);
+        let t892: f64 = t1 * k136;
+        let t893: f64 = k137 * t476;
+        let t894: f64 = t1 * k138;
+        let t895: f64 = t1 * k139;
+        let t896: f64 = k143 - (k142 * t852);
+        let t897: f64 = t83 * t241_select;
+        let t898: f64 = t317 * t897;
+        let t899: f64 = t71_vwx_fl * t505;
+        let t900: f64 = t522 * t899;
+        let t901: f64 = t85_slip_fl * t518;
+        let t902: f64 = t272 * t901;
+        let t903: f64 = t504 * t899;
+        let t904: f64 = t85_slip_fl * t503;
+        let t905: f64 = t343 * t347;
+        let t906: f64 = t350 * t905;
+        let t907: f64 = k144 * t906;
+        let t908: f64 = k143 - (k142 * t857);
+        let t909: f64 = t109 * t247_select;
+        let t910: f64 = t318 * t909;
+        let t911: f64 = t76_vwx_fr * t594;
+        let t912: f64 = t611 * t911;
+        let t913: f64 = t111_slip_fr * t607;
+        let t914: f64 = t276 * t913;
+        let t915: f64 = t593 * t911;
+        let t916: f64 = t111_slip_fr * t592;
+        let t917: f64 = t382 * t386;
+        let t918: f64 = t389 * t917;
+        let t919: f64 = k144 * t918;
+        let t920: f64 = (0.5 * k145 * t862) + k146;
+        let t921: f64 = k146 + (0.5 * k145 * t867);
+        let t922: f64 = t318 * t676;
+        let t923: f64 = t395_dugoff_saturation * t399;
+        let t924: f64 = t113_inv * t923;
+        let t925: f64 = t76_vwx_fr * t670;
+        let t926: f64 = t111_slip_fr * t384_sq;
+        let t927: f64 = t652 * t926;
+        let t928: f64 = t651 * t917;
+        let t929: f64 = calspan_kmu * t928;
+        let t930: f64 = t317 * t587;
+        let t931: f64 = t356_dugoff_saturation * t360;
+        let t932: f64 = t87_inv * t931;
+        let t933: f64 = t71_vwx_fl * t581;
+        let t934: f64 = t85_slip_fl * t345_sq;
+        let t935: f64 = t563 * t934;
+        let t936: f64 = t562 * t905;
+        let t937: f64 = calspan_kmu * t936;
+        let t938: f64 = t1 * k154;
+        let t939: f64 = k157 * t476;
+        let t940: f64 = (0.5 * k158 * t852) + k159;
+        let t941: f64 = k159 + (0.5 * k158 * t857);
+        let t942: f64 = k161 - (k160 * t862);
+        let t943: f64 = t152_inv * t681;
+        let t944: f64 = k162 * t697;
+        let t945: f64 = t733 * t943 * t944;
+        let t946: f64 = k161 - (k160 * t867);
+        let t947: f64 = t184_inv * t768;
+        let t948: f64 = t817 * t944 * t947;
+        let t949: f64 = t304_rsqrt * t816;
+        let t950: f64 = r * t23_sq;
+        let t951: f64 = k163 * t950;
+        let t952: f64 = t300_rsqrt * t732;
+        let t953: f64 = t1 * k170;
+        let t954: f64 = k173 * t476;
+        let t955: f64 = t273 * t560;
+        let t956: f64 = t277 * t649;
+        let t957: f64 = t1 * k182;
+        let t958: f64 = k183 * t476;
+        let t959: f64 = t136 * t253_select;
+        let t960: f64 = t236_pow * t959;
+        let t961: f64 = r * t80_vwx_rl;
+        let t962: f64 = (0.5 * t960 * t961) - (0.5 * t253_select * t679);
+        let t963: f64 = t80_vwx_rl * t950;
+        let t964: f64 = t138_slip_rl * t962;
+        let t965: f64 = t149_sq * t692;
+        let t966: f64 = k14_sq_calspan_cs_fz * t965;
+        let t967: f64 = (t693 * t699) - (0.5 * t696 * t963) - (t964 * t966);
+        let t968: f64 = (t683 * t963) + (t258 * t964);
+        let t969: f64 = t741 * t962;
+        let t970: f64 = k144 * t733;
+        let t971: f64 = t968 * t970;
+        let t972: f64 = t280 * t742;
+        let t973: f64 = t968 * t972;
+        let t974: f64 = -(t866 * t967);
+        let t975: f64 = t168 * t261_select;
+        let t976: f64 = t238_pow * t975;
+        let t977: f64 = r * t81_vwx_rr;
+        let t978: f64 = (0.5 * t261_select * t766) - (0.5 * t976 * t977);
+        let t979: f64 = t81_vwx_rr * t950;
+        let t980: f64 = t170_slip_rr * t978;
+        let t981: f64 = t181_sq * t778;
+        let t982: f64 = k14_sq_calspan_cs_fz * t981;
+        let t983: f64 = (0.5 * t781 * t979) - (t779 * t783) - (t980 * t982);
+        let t984: f64 = (t266 * t980) - (t769 * t979);
+        let t985: f64 = t825 * t978;
+        let t986: f64 = k144 * t817;
+        let t987: f64 = t984 * t986;
+        let t988: f64 = t286 * t826;
+        let t989: f64 = t984 * t988;
+        let t990: f64 = -(t871 * t983);
+        let t991: f64 = t291 * t455_dugoff_saturation;
+        let t992: f64 = t795 * t828;
+        let t993: f64 = calspan_kmu * t816;
+        let t994: f64 = k99_select
+            * ((0.5 * t783 * t991) - (0.5 * t81_vwx_rr * t697 * t847) + (t320 * t983));
+        let t995: f64 = t285 * t426_dugoff_saturation;
+        let t996: f64 = t711 * t744;
+        let t997: f64 = calspan_kmu * t732;
+        let t998: f64 = k99_select
+            * ((0.5 * t80_vwx_rl * t697 * t765) - (0.5 * t699 * t995) + (t319 * t967));
+        let t999: f64 = t1 * k189;
+        let t1000: f64 = k190 * t476;
+        let t1001: f64 = t1 * k194;
+        let t1002: f64 = k195 * t476;
+        let t1003: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t5 * t852);
+        let t1004: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t12 * t857);
+        let t1005: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t20 * t862);
+        let t1006: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t28 * t867);
+        let t1007: f64 = t93_fz_fl * t198_tanh;
+        let t1008: f64 = omega_fl * t500;
+        let t1009: f64 = t242 * t307;
+        let t1010: f64 = (2.0 * omega_fl * t521) + (t902 * t1008) + (2.0 * t520 * t1009);
+        let t1011: f64 = t503 * t905;
+        let t1012: f64 = t878 * (k144 * t346_rsqrt);
+        let t1013: f64 = t904 * t955;
+        let t1014: f64 = t119_fz_fr * t199_tanh;
+        let t1015: f64 = omega_fr * t590;
+        let t1016: f64 = t248 * t309;
+        let t1017: f64 = (2.0 * omega_fr * t610) + (t914 * t1015) + (2.0 * t609 * t1016);
+        let t1018: f64 = t592 * t917;
+        let t1019: f64 = t874 * (k144 * t385_rsqrt);
+        let t1020: f64 = t916 * t956;
+        let t1021: f64 = t146_fz_rl * t200_tanh;
+        let t1022: f64 = omega_rl * t253_select;
+        let t1023: f64 = t134_rsqrt * t1022;
+        let t1024: f64 = t254 * t311;
+        let t1025: f64 = -(t741 * t1023);
+        let t1026: f64 = (t158_sq * t281_c_slip_mod) * (k144 * t952);
+        let t1027: f64 = -(t258 * t1023 * t1026);
+        let t1028: f64 = t138_slip_rl * t258;
+        let t1029: f64 = -(t972 * t1023 * t1028);
+        let t1030: f64 = t178_fz_rr * t201_tanh;
+        let t1031: f64 = omega_rr * t261_select;
+        let t1032: f64 = t166_rsqrt * t1031;
+        let t1033: f64 = t262 * t314;
+        let t1034: f64 = -(t825 * t1032);
+        let t1035: f64 = (t190_sq * t287_c_slip_mod) * (k144 * t949);
+        let t1036: f64 = -(t266 * t1032 * t1035);
+        let t1037: f64 = t170_slip_rr * t266;
+        let t1038: f64 = -(t988 * t1032 * t1037);
+        let t1039: f64 = t622 * t926;
+        let t1040: f64 = calspan_kmu * t388;
+        let t1041: f64 = (t277 * t374_c_slip_mod) * (t222_cube * t592);
+        let t1042: f64 = t533 * t934;
+        let t1043: f64 = calspan_kmu * t349;
+        let t1044: f64 = (t273 * t335_c_slip_mod) * (t219_cube * t503);
+        let t1045: f64 = t1031 * (t18 * t821);
+        let t1046: f64 = t794 * t795;
+        let t1047: f64 = t446 * t993;
+        let t1048: f64 = t448 * (t230_cube * t286);
+        let t1049: f64 = t1022 * (t18 * t737);
+        let t1050: f64 = t710 * t711;
+        let t1051: f64 = t417 * t997;
+        let t1052: f64 = t419 * (t226_cube * t280);
+        let t1053: f64 = handwheel * k95_inv_steering_ratio;
+        let t1054: f64 = t323_vwy_fl * t1053;
+        let t1055: f64 = handwheel * k203;
+        let t1056: f64 = t323_vwy_fl * t1055;
+        let t1057: f64 = t324_vwy_fr * t1053;
+        let t1058: f64 = t324_vwy_fr * t1055;
+        let t1059: f64 = handwheel * k204;
+        let t1060: f64 = t66_cos * t1053;
+        let t1061: f64 = t67_sin * t1053;
+        let t1062: f64 = handwheel * t66_cos;
+        let t1063: f64 = handwheel * t67_sin;
+        let t1064: f64 = k206 * t1063;
+        let t1065: f64 = -(k206 * t1062);
+        let t1066: f64 = (0.5 * k209 * t852) + k210;
+        let t1067: f64 = k210 + (0.5 * k209 * t857);
+        let t1068: f64 = (0.5 * k211 * t862) + k212;
+        let t1069: f64 = k212 + (0.5 * k211 * t867);
+        let t1070: f64 = t1 * k213;
+        let t1071: f64 = k214 * t476;
+        let t1072: f64 = t1 * k215;
+        let t1073: f64 = k216 * t476;
+        let t1074: f64 = t334_total_slip * t560;
+        let t1075: f64 = t518 * t557;
+        let t1076: f64 = t856 * t1075;
+        let t1077: f64 = t373_total_slip * t649;
+        let t1078: f64 = t607 * t645;
+        let t1079: f64 = t861 * t1078;
+        let t1080: f64 = t161_total_slip * t742;
+        let t1081: f64 = t738 * t866;
+        let t1082: f64 = t692 * t1081;
+        let t1083: f64 = t193_total_slip * t826;
+        let t1084: f64 = t822 * t871;
+        let t1085: f64 = t778 * t1084;
+        let t1086: f64 = t674 - ((t133 * t234_pow) * (t611 * (t365 * t365 * t365)));
+        let t1087: f64 = (k101_select * (t650 + t666 - (t373_total_slip * t875)))
+            + (k99_select * t1086);
+        let t1088: f64 = t585 - ((t107 * t232_pow) * (t522 * (t325 * t325 * t325)));
+        let t1089: f64 = (k101_select * (t561 + t578 - (t334_total_slip * t879)))
+            + (k99_select * t1088);
+        let t1090: f64 = (t64_cube * t185_sq) * (t197 * t238_pow);
+        let t1091: f64 = k101_select * (t827 + t842 - (t193_total_slip * t882));
+        let t1092: f64 = k99_select * (t846 - (t778 * t1090));
+        let t1093: f64 = (t64_cube * t153_sq) * (t165 * t236_pow);
+        let t1094: f64 = k101_select * (t743 + t758 - (t161_total_slip * t885));
+        let t1095: f64 = k99_select * (t763 - (t692 * t1093));
+        let t1096: f64 = t684 * t742;
+        let t1097: f64 = t680 * t692;
+        let t1098: f64 = t1081 * t1097;
+        let t1099: f64 = t770 * t826;
+        let t1100: f64 = t767 * t778;
+        let t1101: f64 = t1084 * t1100;
+        let t1102: f64 = k101_select * ((t767 * t845) - (t770 * t882));
+        let t1103: f64 = k99_select * ((t767 * t846) - (t1090 * t1100));
+        let t1104: f64 = k101_select * ((t680 * t762) - (t684 * t885));
+        let t1105: f64 = k99_select * ((t680 * t763) - (t1093 * t1097));
+        let t1106: f64 = t96_sq * k218;
+        let t1107: f64 = t88_slip_theory_fl * t220_cube;
+        let t1108: f64 = t122_sq * k218;
+        let t1109: f64 = t114_slip_theory_fr * t223_cube;
+        let t1110: f64 = t149_sq * k218;
+        let t1111: f64 = t1080 * t1110;
+        let t1112: f64 = t141_slip_theory_rl * (t227_cube * t692);
+        let t1113: f64 = k219 * t738 * t1112;
+        let t1114: f64 = t181_sq * k218;
+        let t1115: f64 = t1083 * t1114;
+        let t1116: f64 = t173_slip_theory_rr * (t231_cube * t778);
+        let t1117: f64 = k219 * t822 * t1116;
+        let t1118: f64 = k101_select
+            * ((t845 * t1114)
+                - (t193_total_slip * t231_cube * k218 * t291 * t306_pow * t787 * t881));
+        let t1119: f64 = k99_select * ((t846 * t1114) - (k218 * t981 * t1090));
+        let t1120: f64 = k101_select
+            * ((t762 * t1110)
+                - (t161_total_slip * t227_cube * k218 * t285 * t305_pow * t703 * t884));
+        let t1121: f64 = k99_select * ((t763 * t1110) - (k218 * t965 * t1093));
+        let t1122: f64 = t91 + t92 + k12 - t509;
+        let t1123: f64 = k12 + t117 + t118 - t598;
+        let t1124: f64 = t144 + t145 + k20 - t259;
+        let t1125: f64 = t742 * t1124;
+        let t1126: f64 = t158_sq * k220 * t1112;
+        let t1127: f64 = k20 + t176 + t177 - t267;
+        let t1128: f64 = t826 * t1127;
+        let t1129: f64 = t190_sq * k220 * t1116;
+        let t1130: f64 = t122_sq * t873;
+        let t1131: f64 = (k101_select * ((t647 * t668) - (t875 * t1123)))
+            - (k100 * t608 * t1130);
+        let t1132: f64 = t96_sq * t877;
+        let t1133: f64 = (k101_select * ((t555 * t576) - (t879 * t1122)))
+            - (k100 * t519 * t1132);
+        let t1134: f64 = k101_select * ((t824 * t840) - (t882 * t1127));
+        let t1135: f64 = t320 * t981;
+        let t1136: f64 = -(t190_sq * k100 * t1135);
+        let t1137: f64 = k101_select * ((t740 * t756) - (t885 * t1124));
+        let t1138: f64 = t319 * t965;
+        let t1139: f64 = -(t158_sq * k100 * t1138);
+        let t1140: f64 = t50_select
+            * ((t93_fz_fl * t513) - (t7_mu_road_fl * t495_inv * t511_select * t517));
+        let t1141: f64 = t51_select
+            * ((t119_fz_fr * t602) - (t14_mu_road_fr * t496_inv * t600_select * t606));
+        let t1142: f64 = t52_select
+            * ((t146_fz_rl * t687) - (t22_mu_road_rl * t497_inv * t685_select * t691));
+        let t1143: f64 = -(t866 * t1142);
+        let t1144: f64 = t53_select
+            * ((t178_fz_rr * t773) - (t30_mu_road_rr * t498_inv * t771_select * t777));
+        let t1145: f64 = -(t871 * t1144);
+        let t1146: f64 = k99_select * t320 * t1144;
+        let t1147: f64 = k99_select * t319 * t1142;
+        let t1148: f64 = t378 * t661;
+        let t1149: f64 = t339 * t572;
+        let t1150: f64 = t296 * t369;
+        let t1151: f64 = k107 * t1150;
+        let t1152: f64 = t632 * t1151;
+        let t1153: f64 = t294 * t330;
+        let t1154: f64 = k107 * t1153;
+        let t1155: f64 = t543 * t1154;
+        let t1156: f64 = k105 * t1150;
+        let t1157: f64 = t658 * t1156;
+        let t1158: f64 = k105 * t1153;
+        let t1159: f64 = t569 * t1158;
+        let t1160: f64 = t624 * t1156;
+        let t1161: f64 = t535 * t1158;
+        let t1162: f64 = t653 * t1151;
+        let t1163: f64 = t564 * t1154;
+        let t1164: f64 = t67_sin * k103;
+        let t1165: f64 = k101_select * t373_total_slip;
+        let t1166: f64 = t928 * t1165;
+        let t1167: f64 = t918 * t1165;
+        let t1168: f64 = k101_select * t334_total_slip;
+        let t1169: f64 = t936 * t1168;
+        let t1170: f64 = t906 * t1168;
+        let t1171: f64 = t240_select * t1011;
+        let t1172: f64 = t240_select * t901;
+        let t1173: f64 = t246_select * t1018;
+        let t1174: f64 = t246_select * t913;
+        let t1175: f64 = t252_select * t741;
+        let t1176: f64 = t252_select * t258;
+        let t1177: f64 = t1026 * t1176;
+        let t1178: f64 = t138_slip_rl * t252_select;
+        let t1179: f64 = t258 * t972 * t1178;
+        let t1180: f64 = k242 * t1112 * t1178;
+        let t1181: f64 = t1175 + t1177 + t1179 + t1180;
+        let t1182: f64 = t260_select * t825;
+        let t1183: f64 = t260_select * t266;
+        let t1184: f64 = t1035 * t1183;
+        let t1185: f64 = t170_slip_rr * t260_select;
+        let t1186: f64 = t266 * t988 * t1185;
+        let t1187: f64 = k242 * t1116 * t1185;
+        let t1188: f64 = t1182 + t1184 + t1186 + t1187;
+        let t1189: f64 = -(k220 * t1135 * t1185);
+        let t1190: f64 = -(k220 * t1138 * t1178);
+        let t1191: f64 = t218_rsqrt * t307;
+        let t1192: f64 = t588 * t897;
+        let t1193: f64 = (t504 * t506) - (t904 * t1192);
+        let t1194: f64 = t221_rsqrt * t309;
+        let t1195: f64 = t677 * t909;
+        let t1196: f64 = (t593 * t595) - (t916 * t1195);
+        let t1197: f64 = t224_rsqrt * t311;
+        let t1198: f64 = (t694 * t696) + (t138_slip_rl * k243 * t960 * t965)
+            + (speed_guard * t693 * t1197);
+        let t1199: f64 = speed_guard * t960;
+        let t1200: f64 = (t682 * t683) - (t1028 * t1199);
+        let t1201: f64 = -(t741 * t1199);
+        let t1202: f64 = t970 * t1200;
+        let t1203: f64 = t972 * t1200;
+        let t1204: f64 = -(t866 * t1198);
+        let t1205: f64 = t228_rsqrt * t314;
+        let t1206: f64 = (t694 * t781) + (t170_slip_rr * k243 * t976 * t981)
+            + (speed_guard * t779 * t1205);
+        let t1207: f64 = speed_guard * t976;
+        let t1208: f64 = (t682 * t769) - (t1037 * t1207);
+        let t1209: f64 = -(t825 * t1207);
+        let t1210: f64 = t986 * t1208;
+        let t1211: f64 = t988 * t1208;
+        let t1212: f64 = -(t871 * t1206);
+        let t1213: f64 = k99_select
+            * ((k245 * t991 * t1205) - (t764 * t847) + (t320 * t1206));
+        let t1214: f64 = k99_select
+            * ((k245 * t995 * t1197) - (t764 * t765) + (t319 * t1198));
+        let t1215: f64 = t72 - t73;
+        let t1216: f64 = 2.0 * t70;
+        let t1217: f64 = calspan_a1 - calspan_cs_fz;
+        let t1218: f64 = (t334_total_slip * t1217) + (k63 * t509);
+        let t1219: f64 = (t7_mu_road_fl * t513)
+            - (t93_fz_fl * ((t308_inv * t516) + (k14_sq_calspan_cs_fz * t519)));
+        let t1220: f64 = t538 + t547;
+        let t1221: f64 = k101_select * ((t274 * t535) - (t350 * t531));
+        let t1222: f64 = t1221 * t551;
+        let t1223: f64 = t539 + t548 + t1222 + t552;
+        let t1224: f64 = t96_sq * t1223;
+        let t1225: f64 = (t85_slip_fl * k102 * t335_c_slip_mod * t533) + t539 + t548
+            + t1222 + t552;
+        let t1226: f64 = t1225 * t557;
+        let t1227: f64 = 2.0 * t1226;
+        let t1228: f64 = (t1224 * t554) - (t87_inv * t525);
+        let t1229: f64 = t100_sq * t1225;
+        let t1230: f64 = t507 * t1229;
+        let t1231: f64 = (k78 * t1224 * t553) + (t307 * t525);
+        let t1232: f64 = -(k100 * t357) - (t528 * t529)
+            - (2.0 * t105_inv * (t540 * t1220)) + (t1221 * t550)
+            - (t106_inv * ((t93_fz_fl * t537) - (t544 * t545))) + (t1223 * t558);
+        let t1233: f64 = t567 + t570;
+        let t1234: f64 = (t373_total_slip * t1217) + (k63 * t598);
+        let t1235: f64 = (t14_mu_road_fr * t602)
+            - (t119_fz_fr * ((t310_inv * t605) + (k14_sq_calspan_cs_fz * t608)));
+        let t1236: f64 = t627 + t636;
+        let t1237: f64 = k101_select * ((t278 * t624) - (t389 * t620));
+        let t1238: f64 = t1237 * t640;
+        let t1239: f64 = t628 + t637 + t1238 + t641;
+        let t1240: f64 = t122_sq * t1239;
+        let t1241: f64 = (t111_slip_fr * k102 * t374_c_slip_mod * t622) + t628 + t637
+            + t1238 + t641;
+        let t1242: f64 = t1241 * t645;
+        let t1243: f64 = 2.0 * t1242;
+        let t1244: f64 = (t1240 * t643) - (t113_inv * t614);
+        let t1245: f64 = t126_sq * t1241;
+        let t1246: f64 = t596 * t1245;
+        let t1247: f64 = (k78 * t1240 * t642) + (t309 * t614);
+        let t1248: f64 = -(k100 * t396) - (t617 * t618)
+            - (2.0 * t131_inv * (t629 * t1236)) + (t1237 * t639)
+            - (t132_inv * ((t119_fz_fr * t626) - (t633 * t634))) + (t1239 * t646);
+        let t1249: f64 = t656 + t659;
+        let t1250: f64 = (t161_total_slip * t1217) + (k63 * t259);
+        let t1251: f64 = (t22_mu_road_rl * t687)
+            - (t146_fz_rl * ((t313_inv * t690) + (t421 * t692)));
+        let t1252: f64 = t717 + t727;
+        let t1253: f64 = k101_select * ((t283 * t712) - (t707 * t708));
+        let t1254: f64 = t410 * t1253;
+        let t1255: f64 = t1253 * t731;
+        let t1256: f64 = t718 + t728 + t1255 + t735;
+        let t1257: f64 = (k102 * t419 * t710) + t718 + t728 + t1255 + t735;
+        let t1258: f64 = t1257 * t738;
+        let t1259: f64 = 2.0 * t1258;
+        let t1260: f64 = (k64 * t312 * t1256) - (t140_inv * t702);
+        let t1261: f64 = -(omega_rl * t1260);
+        let t1262: f64 = t1256 * t740;
+        let t1263: f64 = k110 * t1257;
+        let t1264: f64 = t695 * t1257;
+        let t1265: f64 = t682 * t1264;
+        let t1266: f64 = 2.0 * t698 * t1257;
+        let t1267: f64 = (-0.5) * r * t1260;
+        let t1268: f64 = (k78 * t1256 * t736) + (t311 * t702);
+        let t1269: f64 = -(k100 * t427) - (t703 * t704)
+            - (2.0 * t163_inv * (t719 * t1252)) + (t1253 * t730)
+            - (t164_inv * ((t146_fz_rl * t714) - (t723 * t724))) + (t1256 * t739);
+        let t1270: f64 = t748 + t751;
+        let t1271: f64 = (t193_total_slip * t1217) + (k63 * t267);
+        let t1272: f64 = (t30_mu_road_rr * t773)
+            - (t178_fz_rr * ((t316_inv * t776) + (t450 * t778)));
+        let t1273: f64 = t801 + t811;
+        let t1274: f64 = k101_select * ((t289 * t796) - (t791 * t792));
+        let t1275: f64 = t439 * t1274;
+        let t1276: f64 = t1274 * t815;
+        let t1277: f64 = t802 + t812 + t1276 + t819;
+        let t1278: f64 = (k102 * t448 * t794) + t802 + t812 + t1276 + t819;
+        let t1279: f64 = t1278 * t822;
+        let t1280: f64 = 2.0 * t1279;
+        let t1281: f64 = (k64 * t315 * t1277) - (t172_inv * t786);
+        let t1282: f64 = -(omega_rr * t1281);
+        let t1283: f64 = t1277 * t824;
+        let t1284: f64 = k110 * t1278;
+        let t1285: f64 = t780 * t1278;
+        let t1286: f64 = t682 * t1285;
+        let t1287: f64 = 2.0 * t782 * t1278;
+        let t1288: f64 = 0.5 * r * t1281;
+        let t1289: f64 = (k78 * t1277 * t820) + (t314 * t786);
+        let t1290: f64 = -(k100 * t456) - (t787 * t788)
+            - (2.0 * t195_inv * (t803 * t1273)) + (t1274 * t814)
+            - (t196_inv * ((t178_fz_rr * t798) - (t807 * t808))) + (t1277 * t823);
+        let t1291: f64 = t832 + t835;
+        let t1292: f64 = t1219 - t855;
+        let t1293: f64 = t853 * t1292;
+        let t1294: f64 = calspan_cs_fz + t1218;
+        let t1295: f64 = t853 * t1294;
+        let t1296: f64 = t1225 * t854;
+        let t1297: f64 = t1232 + (2.0 * t1296);
+        let t1298: f64 = (t853 * t1297) + (t560 * t1295) - (t1293 * t856);
+        let t1299: f64 = t1235 - t860;
+        let t1300: f64 = t858 * t1299;
+        let t1301: f64 = calspan_cs_fz + t1234;
+        let t1302: f64 = t858 * t1301;
+        let t1303: f64 = t1241 * t859;
+        let t1304: f64 = t1248 + (2.0 * t1303);
+        let t1305: f64 = (t858 * t1304) + (t649 * t1302) - (t1300 * t861);
+        let t1306: f64 = t1251 - t865;
+        let t1307: f64 = t863 * t1306;
+        let t1308: f64 = calspan_cs_fz + t1250;
+        let t1309: f64 = t863 * t1308;
+        let t1310: f64 = t1269 * t863;
+        let t1311: f64 = t1257 * t864;
+        let t1312: f64 = 2.0 * t863 * t1311;
+        let t1313: f64 = t742 * t1309;
+        let t1314: f64 = -(t1307 * t866);
+        let t1315: f64 = t1310 + t1312 + t1313 + t1314;
+        let t1316: f64 = t1272 - t870;
+        let t1317: f64 = t868 * t1316;
+        let t1318: f64 = calspan_cs_fz + t1271;
+        let t1319: f64 = t868 * t1318;
+        let t1320: f64 = t1290 * t868;
+        let t1321: f64 = t1278 * t869;
+        let t1322: f64 = 2.0 * t868 * t1321;
+        let t1323: f64 = t826 * t1319;
+        let t1324: f64 = -(t1317 * t871);
+        let t1325: f64 = t1320 + t1322 + t1323 + t1324;
+        let t1326: f64 = ((t401 * t617) - (2.0 * t131_inv * (t629 * t1249))
+            + (t639 * t661) - (t132_inv * ((t119_fz_fr * t655) + (t634 * t658)))
+            + (t646 * t664)) + (t251 * t673);
+        let t1327: f64 = (k101_select * ((t858 * t1326) - (t1302 * t875)))
+            + (k99_select * ((t858 * t872) + (t1300 * t873)));
+        let t1328: f64 = ((t362 * t528) - (2.0 * t105_inv * (t540 * t1233))
+            + (t550 * t572) - (t106_inv * ((t93_fz_fl * t566) + (t545 * t569)))
+            + (t558 * t575)) + (t245 * t584);
+        let t1329: f64 = (k101_select * ((t853 * t1328) - (t1295 * t879)))
+            + (k99_select * ((t853 * t876) + (t1293 * t877)));
+        let t1330: f64 = t1305 + t1298;
+        let t1331: f64 = t1327 + t1329;
+        let t1332: f64 = t2 + t1310 + t1312 + t1313 + t1314 + t1320 + t1322 + t1323
+            + t1324 - (t67_sin * t1331) + (t66_cos * t1330) - (k51_inv * t475);
+        let t1333: f64 = ((t459 * t787) - (2.0 * t195_inv * (t803 * t1291))
+            + (t814 * t837) - (t196_inv * ((t178_fz_rr * t831) + (t808 * t834)))
+            + (t823 * t840)) + (t265 * t845);
+        let t1334: f64 = k101_select * ((t868 * t1333) - (t1319 * t882));
+        let t1335: f64 = k99_select * ((t868 * t880) + (t320 * t1317));
+        let t1336: f64 = ((t430 * t703) - (2.0 * t163_inv * (t719 * t1270))
+            + (t730 * t753) - (t164_inv * ((t146_fz_rl * t747) + (t724 * t750)))
+            + (t739 * t756)) + (t257 * t762);
+        let t1337: f64 = k101_select * ((t863 * t1336) - (t1309 * t885));
+        let t1338: f64 = k99_select * ((t863 * t883) + (t319 * t1307));
+        let t1339: f64 = (t66_cos * t1331) - t1 + (t67_sin * t1330) + t1334 + t1335
+            + t1337 + t1338 - (k51_inv * t476);
+        let t1340: f64 = k54 * t1339;
+        let t1341: f64 = k56 * t1339;
+        let t1342: f64 = t886 * t1292;
+        let t1343: f64 = t886 * t1294;
+        let t1344: f64 = (t886 * t1297) + (t560 * t1343) - (t856 * t1342);
+        let t1345: f64 = t887 * t1299;
+        let t1346: f64 = t887 * t1301;
+        let t1347: f64 = (t887 * t1304) + (t649 * t1346) - (t861 * t1345);
+        let t1348: f64 = (k101_select * ((t887 * t1326) - (t875 * t1346)))
+            + (k99_select * ((t872 * t887) + (t873 * t1345)));
+        let t1349: f64 = (k101_select * ((t886 * t1328) - (t879 * t1343)))
+            + (k99_select * ((t876 * t886) + (t877 * t1342)));
+        let t1350: f64 = t1347 + t1344;
+        let t1351: f64 = t1348 + t1349;
+        let t1352: f64 = t321 - (t67_sin * t1351) + (t66_cos * t1350) + t888;
+        let t1353: f64 = t322 + (t66_cos * t1351) + (t67_sin * t1350) + t889;
+        let t1354: f64 = k72 * t1353;
+        let t1355: f64 = k56 * t1353;
+        let t1356: f64 = t890 * t1306;
+        let t1357: f64 = t890 * t1308;
+        let t1358: f64 = t1269 * t890;
+        let t1359: f64 = 2.0 * t1311 * t890;
+        let t1360: f64 = t742 * t1357;
+        let t1361: f64 = -(t866 * t1356);
+        let t1362: f64 = t1358 + t1359 + t1360 + t1361;
+        let t1363: f64 = t891 * t1316;
+        let t1364: f64 = t891 * t1318;
+        let t1365: f64 = t1290 * t891;
+        let t1366: f64 = 2.0 * t1321 * t891;
+        let t1367: f64 = t826 * t1364;
+        let t1368: f64 = -(t871 * t1363);
+        let t1369: f64 = t1365 + t1366 + t1367 + t1368;
+        let t1370: f64 = t321 + t888 + t1358 + t1359 + t1360 + t1361 + t1365 + t1366
+            + t1367 + t1368;
+        let t1371: f64 = k101_select * ((t891 * t1333) - (t882 * t1364));
+        let t1372: f64 = k99_select * ((t880 * t891) + (t320 * t1363));
+        let t1373: f64 = k101_select * ((t890 * t1336) - (t885 * t1357));
+        let t1374: f64 = k99_select * ((t883 * t890) + (t319 * t1356));
+        let t1375: f64 = t322 + t889 + t1371 + t1372 + t1373 + t1374;
+        let t1376: f64 = k54 * t1375;
+        let t1377: f64 = k75 * t1375;
+        let t1378: f64 = t499 * (t500 - t898);
+        let t1379: f64 = (r * ((t66_cos * t523) - (2.0 * t67_sin * t521)))
+            + (t499 * t900) - (t1378 * t902) + (t896 * t1292);
+        let t1380: f64 = -(2.0 * t501 * t508) - (2.0 * t499 * t903) + (t1378 * t904);
+        let t1381: f64 = (t896 * t1294) + (t273 * t1380);
+        let t1382: f64 = t1229 * t899;
+        let t1383: f64 = (r * ((t67_sin * t1228) - (2.0 * t66_cos * t1230)))
+            - (2.0 * t499 * t1382) + (t559 * t1378) + (t896 * t1297) + (t1380 * t907)
+            + (t560 * t1381) - (t856 * t1379);
+        let t1384: f64 = t499 * (t590 - t910);
+        let t1385: f64 = (r * ((t66_cos * t612) - (2.0 * t67_sin * t610)))
+            + (t499 * t912) - (t1384 * t914) + (t908 * t1299);
+        let t1386: f64 = -(2.0 * t501 * t597) - (2.0 * t499 * t915) + (t1384 * t916);
+        let t1387: f64 = (t908 * t1301) + (t277 * t1386);
+        let t1388: f64 = t1245 * t911;
+        let t1389: f64 = (r * ((t67_sin * t1244) - (2.0 * t66_cos * t1246)))
+            - (2.0 * t499 * t1388) + (t648 * t1384) + (t908 * t1304) + (t1386 * t919)
+            + (t649 * t1387) - (t861 * t1385);
+        let t1390: f64 = t920 * t1306;
+        let t1391: f64 = t920 * t1308;
+        let t1392: f64 = t1269 * t920;
+        let t1393: f64 = 2.0 * t1311 * t920;
+        let t1394: f64 = t742 * t1391;
+        let t1395: f64 = -(t866 * t1390);
+        let t1396: f64 = t1392 + t1393 + t1394 + t1395;
+        let t1397: f64 = t921 * t1316;
+        let t1398: f64 = t921 * t1318;
+        let t1399: f64 = t1290 * t921;
+        let t1400: f64 = 2.0 * t1321 * t921;
+        let t1401: f64 = t826 * t1398;
+        let t1402: f64 = -(t871 * t1397);
+        let t1403: f64 = t1399 + t1400 + t1401 + t1402;
+        let t1404: f64 = (k101_select
+            * ((r * ((t67_sin * t672) - (t66_cos * t671))) + (2.0 * t499 * t925)
+                - (t1384 * t927) + (t908 * t1326) - (t1386 * t929) - (t875 * t1387)))
+            + (k99_select
+                * ((t499 * (t924 - t922)) - (t501 * t678) + (t872 * t908)
+                    + (t873 * t1385)));
+        let t1405: f64 = (k101_select
+            * ((r * ((t67_sin * t583) - (t66_cos * t582))) + (2.0 * t499 * t933)
+                - (t1378 * t935) + (t896 * t1328) - (t1380 * t937) - (t879 * t1381)))
+            + (k99_select
+                * ((t499 * (t932 - t930)) - (t501 * t589) + (t876 * t896)
+                    + (t877 * t1379)));
+        let t1406: f64 = t1389 + t1383;
+        let t1407: f64 = t1404 + t1405;
+        let t1408: f64 = t1392 + t1393 + t1394 + t1395 + t1399 + t1400 + t1401 + t1402
+            - (t67_sin * t1407) + (t66_cos * t1406);
+        let t1409: f64 = k101_select * ((t921 * t1333) - (t882 * t1398));
+        let t1410: f64 = k99_select * ((t880 * t921) + (t320 * t1397));
+        let t1411: f64 = k101_select * ((t920 * t1336) - (t885 * t1391));
+        let t1412: f64 = k99_select * ((t883 * t920) + (t319 * t1390));
+        let t1413: f64 = (t66_cos * t1407) + (t67_sin * t1406) + t1409 + t1410 + t1411
+            + t1412;
+        let t1414: f64 = k54 * t1413;
+        let t1415: f64 = k56 * t1413;
+        let t1416: f64 = t940 * t1292;
+        let t1417: f64 = t940 * t1294;
+        let t1418: f64 = (t940 * t1297) + (t560 * t1417) - (t856 * t1416);
+        let t1419: f64 = t941 * t1299;
+        let t1420: f64 = t941 * t1301;
+        let t1421: f64 = (t941 * t1304) + (t649 * t1420) - (t861 * t1419);
+        let t1422: f64 = (t942 * t1306) - (t692 * t698);
+        let t1423: f64 = (t942 * t1308) + (2.0 * t280 * t697 * t943);
+        let t1424: f64 = t1269 * t942;
+        let t1425: f64 = 2.0 * t1311 * t942;
+        let t1426: f64 = t742 * t1423;
+        let t1427: f64 = -(t866 * t1422);
+        let t1428: f64 = t1266 + t1424 + t1425 + t945 + t1426 + t1427;
+        let t1429: f64 = (t946 * t1316) - (t778 * t782);
+        let t1430: f64 = (t946 * t1318) + (2.0 * t286 * t697 * t947);
+        let t1431: f64 = t1290 * t946;
+        let t1432: f64 = 2.0 * t1321 * t946;
+        let t1433: f64 = t826 * t1430;
+        let t1434: f64 = -(t871 * t1429);
+        let t1435: f64 = t1287 + t1431 + t1432 + t948 + t1433 + t1434;
+        let t1436: f64 = (k101_select * ((t941 * t1326) - (t875 * t1420)))
+            + (k99_select * ((t872 * t941) + (t873 * t1419)));
+        let t1437: f64 = (k101_select * ((t940 * t1328) - (t879 * t1417)))
+            + (k99_select * ((t876 * t940) + (t877 * t1416)));
+        let t1438: f64 = t1421 + t1418;
+        let t1439: f64 = t1436 + t1437;
+        let t1440: f64 = t1266 + t1287 + t1424 + t1425 + t945 + t1426 + t1427 + t1431
+            + t1432 + t948 + t1433 + t1434 - (t67_sin * t1439) + (t66_cos * t1438);
+        let t1441: f64 = k101_select
+            * ((r
+                * ((t166_rsqrt * t183_cornering_stiffness * t494)
+                    + (2.0 * t18 * t301 * t841))) + (t946 * t1333)
+                + (t768 * t843 * t949 * t951) - (t882 * t1430));
+        let t1442: f64 = k99_select
+            * ((t183_cornering_stiffness * t460 * t766) + (t880 * t946)
+                + (t320 * t1429));
+        let t1443: f64 = k101_select
+            * ((r
+                * ((t134_rsqrt * t151_cornering_stiffness * t492)
+                    + (2.0 * t18 * t297 * t757))) + (t942 * t1336)
+                + (t681 * t759 * t951 * t952) - (t885 * t1423));
+        let t1444: f64 = k99_select
+            * ((t151_cornering_stiffness * t431 * t679) + (t883 * t942)
+                + (t319 * t1422));
+        let t1445: f64 = (t66_cos * t1439) + (t67_sin * t1438) + t1441 + t1442 + t1443
+            + t1444;
+        let t1446: f64 = k54 * t1445;
+        let t1447: f64 = k56 * t1445;
+        let t1448: f64 = t501 * ((0.5 * t898) - (0.5 * t500));
+        let t1449: f64 = -(0.5 * r * (-(t67_sin * t523) - (2.0 * t66_cos * t521)))
+            - (0.5 * t501 * t900) - (t902 * t1448);
+        let t1450: f64 = (t501 * t903) - (t499 * t508) + (t904 * t1448);
+        let t1451: f64 = t907 + t955;
+        let t1452: f64 = (t501 * t1382)
+            - (0.5 * r * ((2.0 * t67_sin * t1230) + (t66_cos * t1228))) + (t559 * t1448)
+            + (t1450 * t1451) - (t856 * t1449);
+        let t1453: f64 = t501 * ((0.5 * t590) - (0.5 * t910));
+        let t1454: f64 = (0.5 * r * (-(t67_sin * t612) - (2.0 * t66_cos * t610)))
+            + (0.5 * t501 * t912) - (t914 * t1453);
+        let t1455: f64 = (t499 * t597) - (t501 * t915) + (t916 * t1453);
+        let t1456: f64 = t919 + t956;
+        let t1457: f64 = (0.5 * r * ((2.0 * t67_sin * t1246) + (t66_cos * t1244)))
+            - (t501 * t1388) + (t648 * t1453) + (t1455 * t1456) - (t861 * t1454);
+        let t1458: f64 = t929 + (t277 * t875);
+        let t1459: f64 = (k101_select
+            * ((0.5 * r * ((t67_sin * t671) + (t66_cos * t672))) + (t501 * t925)
+                - (t927 * t1453) - (t1455 * t1458)))
+            + (k99_select
+                * ((0.5 * t499 * t678) + (t501 * ((0.5 * t924) - (0.5 * t922)))
+                    + (t873 * t1454)));
+        let t1460: f64 = t937 + (t273 * t879);
+        let t1461: f64 = (k101_select
+            * (-(0.5 * r * ((t67_sin * t582) + (t66_cos * t583))) - (t501 * t933)
+                - (t935 * t1448) - (t1450 * t1460)))
+            + (k99_select
+                * ((t501 * ((0.5 * t930) - (0.5 * t932))) - (0.5 * t499 * t589)
+                    + (t877 * t1449)));
+        let t1462: f64 = t1457 + t1452;
+        let t1463: f64 = t1459 + t1461;
+        let t1464: f64 = (t66_cos * t1462) - (t67_sin * t1463);
+        let t1465: f64 = (t66_cos * t1463) + (t67_sin * t1462);
+        let t1466: f64 = k72 * t1465;
+        let t1467: f64 = k56 * t1465;
+        let t1468: f64 = t1264 * t963;
+        let t1469: f64 = t1267 + t1468 + t969 + t971 + t973 + t974;
+        let t1470: f64 = -(t1285 * t979);
+        let t1471: f64 = t1288 + t1470 + t985 + t987 + t989 + t990;
+        let t1472: f64 = t1267 + t1288 + t1468 + t969 + t971 + t973 + t974 + t1470 + t985
+            + t987 + t989 + t990;
+        let t1473: f64 = (t458 * t993) + (t286 * t882);
+        let t1474: f64 = k101_select
+            * ((t315 * t761 * t840) + (t844 * t977) - (t980 * t992) - (t984 * t1473));
+        let t1475: f64 = (t429 * t997) + (t280 * t885);
+        let t1476: f64 = k101_select
+            * (-(t312 * t756 * t761) - (t760 * t961) - (t964 * t996) - (t968 * t1475));
+        let t1477: f64 = t1474 + t994 + t1476 + t998;
+        let t1478: f64 = k54 * t1477;
+        let t1479: f64 = k75 * t1477;
+        let t1480: f64 = t1003 * t1292;
+        let t1481: f64 = t1003 * t1294;
+        let t1482: f64 = (t1003 * t1297) + (t560 * t1481) - (t856 * t1480);
+        let t1483: f64 = t1004 * t1299;
+        let t1484: f64 = t1004 * t1301;
+        let t1485: f64 = (t1004 * t1304) + (t649 * t1484) - (t861 * t1483);
+        let t1486: f64 = t1005 * t1306;
+        let t1487: f64 = t1005 * t1308;
+        let t1488: f64 = t1269 * t1005;
+        let t1489: f64 = 2.0 * t1311 * t1005;
+        let t1490: f64 = t742 * t1487;
+        let t1491: f64 = -(t866 * t1486);
+        let t1492: f64 = t1488 + t1489 + t1490 + t1491;
+        let t1493: f64 = t1006 * t1316;
+        let t1494: f64 = t1006 * t1318;
+        let t1495: f64 = t1290 * t1006;
+        let t1496: f64 = 2.0 * t1321 * t1006;
+        let t1497: f64 = t826 * t1494;
+        let t1498: f64 = -(t871 * t1493);
+        let t1499: f64 = t1495 + t1496 + t1497 + t1498;
+        let t1500: f64 = (k101_select * ((t1004 * t1326) - (t875 * t1484)))
+            + (k99_select * ((t872 * t1004) + (t873 * t1483)));
+        let t1501: f64 = (k101_select * ((t1003 * t1328) - (t879 * t1481)))
+            + (k99_select * ((t876 * t1003) + (t877 * t1480)));
+        let t1502: f64 = t1485 + t1482;
+        let t1503: f64 = t1500 + t1501;
+        let t1504: f64 = t1488 + t1489 + t1490 + t1491 + t1495 + t1496 + t1497 + t1498
+            - (t67_sin * t1503) + (t66_cos * t1502);
+        let t1505: f64 = k101_select * ((t1006 * t1333) - (t882 * t1494));
+        let t1506: f64 = k99_select * ((t880 * t1006) + (t320 * t1493));
+        let t1507: f64 = k101_select * ((t1005 * t1336) - (t885 * t1487));
+        let t1508: f64 = k99_select * ((t883 * t1005) + (t319 * t1486));
+        let t1509: f64 = (t66_cos * t1503) + (t67_sin * t1502) + t1505 + t1506 + t1507
+            + t1508;
+        let t1510: f64 = k54 * t1509;
+        let t1511: f64 = k56 * t1509;
+        let t1512: f64 = -(omega_fl * t1228) - (t1008 * (t559 + (t1011 * t1012) + t1013))
+            + (t242 * t1231) - (t856 * t1010);
+        let t1513: f64 = -(omega_fr * t1244) - (t1015 * (t648 + (t1018 * t1019) + t1020))
+            + (t248 * t1247) - (t861 * t1017);
+        let t1514: f64 = (t693 * ((2.0 * t271) + (2.0 * t1024)))
+            + (t138_slip_rl * t966 * t1023);
+        let t1515: f64 = t254 * t1268;
+        let t1516: f64 = -(t866 * t1514);
+        let t1517: f64 = t1261 + t1025 + t1515 + t1027 + t1029 + t1516;
+        let t1518: f64 = (t779 * ((2.0 * t270) + (2.0 * t1033)))
+            + (t170_slip_rr * t982 * t1032);
+        let t1519: f64 = t262 * t1289;
+        let t1520: f64 = -(t871 * t1518);
+        let t1521: f64 = t1282 + t1034 + t1519 + t1036 + t1038 + t1520;
+        let t1522: f64 = (k101_select
+            * (((k78 * t668) * ((omega_fr * t309) + (t248 * t642)))
+                + (((omega_fr * t365) * (t247_select * t644))
+                    * (t1039 + (t1018 * t1040) + (t622 * t1041)))))
+            + (k99_select
+                * ((t923 * (-(omega_fr * t113_inv) - t1016)) + (t873 * t1017)));
+        let t1523: f64 = (k101_select
+            * (((k78 * t576) * ((omega_fl * t307) + (t242 * t553)))
+                + (((omega_fl * t325) * (t241_select * t556))
+                    * (t1042 + (t1011 * t1043) + (t533 * t1044)))))
+            + (k99_select * ((t931 * (-(omega_fl * t87_inv) - t1009)) + (t877 * t1010)));
+        let t1524: f64 = t1513 + t1512;
+        let t1525: f64 = t1522 + t1523;
+        let t1526: f64 = t1261 + t1282 + t1025 + t1515 + t1027 + t1029 + t1516 + t1034
+            + t1519 + t1036 + t1038 + t1520 - (t67_sin * t1525) + (t66_cos * t1524);
+        let t1527: f64 = k101_select
+            * (((k78 * t840) * ((omega_rr * t315) + (t262 * t820))) + (t1045 * t1046)
+                + ((t266 * t1045) * (t1047 + (t793 * t1048))));
+        let t1528: f64 = k99_select * ((t991 * (-t270 - t1033)) + (t320 * t1518));
+        let t1529: f64 = k101_select
+            * (((k78 * t756) * ((omega_rl * t312) + (t254 * t736))) + (t1049 * t1050)
+                + ((t258 * t1049) * (t1051 + (t709 * t1052))));
+        let t1530: f64 = k99_select * ((t995 * (-t271 - t1024)) + (t319 * t1514));
+        let t1531: f64 = (t66_cos * t1525) + (t67_sin * t1524) + t1527 + t1528 + t1529
+            + t1530;
+        let t1532: f64 = k72 * t1531;
+        let t1533: f64 = k75 * t1531;
+        let t1534: f64 = (t898 * t1054) - ((t500 * t1215) * t1053);
+        let t1535: f64 = -(((t66_cos * (-(t68 * t523) - (2.0 * t3 * t521)))
+            - (t67_sin * ((t3 * t523) - (2.0 * t68 * t521)))) * t1053) - (t900 * t1054)
+            - (t902 * t1534);
+        let t1536: f64 = (t903 * t1056) - ((t508 * ((2.0 * t69) + t1216)) * t1053)
+            + (t904 * t1534);
+        let t1537: f64 = (t1382 * t1056)
+            - (((t66_cos * ((2.0 * t68 * t1230) + (t3 * t1228)))
+                - (t67_sin * ((t68 * t1228) - (2.0 * t3 * t1230)))) * t1053)
+            + (t559 * t1534) + (t1451 * t1536) - (t856 * t1535);
+        let t1538: f64 = (t910 * t1057) - ((t324_vwy_fr * t590) * t1053);
+        let t1539: f64 = -(((t66_cos * (-(t74 * t612) - (2.0 * t3 * t610)))
+            - (t67_sin * ((t3 * t612) - (2.0 * t74 * t610)))) * t1053) - (t912 * t1057)
+            - (t914 * t1538);
+        let t1540: f64 = (t915 * t1058) - ((t597 * ((2.0 * t75) + t1216)) * t1053)
+            + (t916 * t1538);
+        let t1541: f64 = (t1388 * t1058)
+            - (((t66_cos * ((2.0 * t74 * t1246) + (t3 * t1244)))
+                - (t67_sin * ((t74 * t1244) - (2.0 * t3 * t1246)))) * t1053)
+            + (t648 * t1538) + (t1456 * t1540) - (t861 * t1539);
+        let t1542: f64 = (k101_select
+            * ((t324_vwy_fr * t925 * t1059)
+                - (((t66_cos * ((t74 * t671) + (t3 * t672)))
+                    - (t67_sin * ((t74 * t672) - (t3 * t671)))) * t1053) - (t927 * t1538)
+                - (t1458 * t1540)))
+            + (k99_select
+                * ((t922 * t1057)
+                    - (t1053
+                        * ((t678 * (t75 + t70)) + (t923 * (t113_inv * t324_vwy_fr))))
+                    + (t873 * t1539)));
+        let t1543: f64 = (k101_select
+            * ((t323_vwy_fl * t933 * t1059)
+                - (((t66_cos * ((t68 * t582) + (t3 * t583)))
+                    - (t67_sin * ((t68 * t583) - (t3 * t582)))) * t1053) - (t935 * t1534)
+                - (t1460 * t1536)))
+            + (k99_select
+                * ((t930 * t1054)
+                    - (t1053 * ((t71_vwx_fl * t589) + (t931 * (t87_inv * t1215))))
+                    + (t877 * t1535)));
+        let t1544: f64 = t1541 + t1537;
+        let t1545: f64 = t1542 + t1543;
+        let t1546: f64 = t403_fy_fr + t364_fy_fl;
+        let t1547: f64 = t397_fx_fr + t358_fx_fl;
+        let t1548: f64 = (t1060 * t1546) - (t67_sin * t1545) + (t1061 * t1547)
+            + (t66_cos * t1544);
+        let t1549: f64 = (t1061 * t1546) + (t66_cos * t1545) - (t1060 * t1547)
+            + (t67_sin * t1544);
+        let t1550: f64 = k72 * t1549;
+        let t1551: f64 = k75 * t1549;
+        let t1552: f64 = t1066 * t1292;
+        let t1553: f64 = t1066 * t1294;
+        let t1554: f64 = (t1066 * t1297) + (t560 * t1553) - (t856 * t1552);
+        let t1555: f64 = t1067 * t1299;
+        let t1556: f64 = t1067 * t1301;
+        let t1557: f64 = (t1067 * t1304) + (t649 * t1556) - (t861 * t1555);
+        let t1558: f64 = t1068 * t1306;
+        let t1559: f64 = t1068 * t1308;
+        let t1560: f64 = t1269 * t1068;
+        let t1561: f64 = 2.0 * t1311 * t1068;
+        let t1562: f64 = t742 * t1559;
+        let t1563: f64 = -(t866 * t1558);
+        let t1564: f64 = t1560 + t1561 + t1562 + t1563;
+        let t1565: f64 = t1069 * t1316;
+        let t1566: f64 = t1069 * t1318;
+        let t1567: f64 = t1290 * t1069;
+        let t1568: f64 = 2.0 * t1321 * t1069;
+        let t1569: f64 = t826 * t1566;
+        let t1570: f64 = -(t871 * t1565);
+        let t1571: f64 = t1567 + t1568 + t1569 + t1570;
+        let t1572: f64 = (k101_select * ((t1067 * t1326) - (t875 * t1556)))
+            + (k99_select * ((t872 * t1067) + (t873 * t1555)));
+        let t1573: f64 = (k101_select * ((t1066 * t1328) - (t879 * t1553)))
+            + (k99_select * ((t876 * t1066) + (t877 * t1552)));
+        let t1574: f64 = t1557 + t1554;
+        let t1575: f64 = t1572 + t1573;
+        let t1576: f64 = t1560 + t1561 + t1562 + t1563 + t1567 + t1568 + t1569 + t1570
+            - (t67_sin * t1575) + (t66_cos * t1574);
+        let t1577: f64 = k101_select * ((t1069 * t1333) - (t882 * t1566));
+        let t1578: f64 = k99_select * ((t880 * t1069) + (t320 * t1565));
+        let t1579: f64 = k101_select * ((t1068 * t1336) - (t885 * t1559));
+        let t1580: f64 = k99_select * ((t883 * t1068) + (t319 * t1558));
+        let t1581: f64 = (t66_cos * t1575) + (t67_sin * t1574) + t1577 + t1578 + t1579
+            + t1580;
+        let t1582: f64 = k72 * t1581;
+        let t1583: f64 = k75 * t1581;
+        let t1584: f64 = t1227 + t1074 + t1076;
+        let t1585: f64 = t1243 + t1077 + t1079;
+        let t1586: f64 = t1259 + t1080 + t1082;
+        let t1587: f64 = t1280 + t1083 + t1085;
+        let t1588: f64 = t1585 + t1584;
+        let t1589: f64 = t1087 + t1089;
+        let t1590: f64 = t1259 + t1280 + t1080 + t1082 + t1083 + t1085
+            - (t67_sin * t1589) + (t66_cos * t1588);
+        let t1591: f64 = (t66_cos * t1589) + (t67_sin * t1588) + t1091 + t1092 + t1094
+            + t1095;
+        let t1592: f64 = k72 * t1591;
+        let t1593: f64 = k75 * t1591;
+        let t1594: f64 = (t502 * (t1227 + t1076)) + (t510 * t560);
+        let t1595: f64 = (t591 * (t1243 + t1079)) + (t599 * t649);
+        let t1596: f64 = 2.0 * t680 * t1258;
+        let t1597: f64 = t1596 + t1096 + t1098;
+        let t1598: f64 = 2.0 * t767 * t1279;
+        let t1599: f64 = t1598 + t1099 + t1101;
+        let t1600: f64 = (k101_select * ((t591 * t673) - (t599 * t875)))
+            + (k99_select * (t591 * t1086));
+        let t1601: f64 = (k101_select * ((t502 * t584) - (t510 * t879)))
+            + (k99_select * (t502 * t1088));
+        let t1602: f64 = t1595 + t1594;
+        let t1603: f64 = t1600 + t1601;
+        let t1604: f64 = t1596 + t1096 + t1098 + t1598 + t1099 + t1101
+            - (t67_sin * t1603) + (t66_cos * t1602);
+        let t1605: f64 = (t66_cos * t1603) + (t67_sin * t1602) + t1102 + t1103 + t1104
+            + t1105;
+        let t1606: f64 = k72 * t1605;
+        let t1607: f64 = k75 * t1605;
+        let t1608: f64 = (t96_sq * k217 * t1226) + (t1074 * t1106)
+            + (k219 * t1075 * t1107);
+        let t1609: f64 = (t122_sq * k217 * t1242) + (t1077 * t1108)
+            + (k219 * t1078 * t1109);
+        let t1610: f64 = t149_sq * k217 * t1258;
+        let t1611: f64 = t1610 + t1111 + t1113;
+        let t1612: f64 = t181_sq * k217 * t1279;
+        let t1613: f64 = t1612 + t1115 + t1117;
+        let t1614: f64 = (k101_select
+            * ((t673 * t1108)
+                - (t223_cube * k218 * t373_total_slip * t400 * t484_pow * t617 * t874)))
+            + (k99_select * (t1086 * t1108));
+        let t1615: f64 = (k101_select
+            * ((t584 * t1106)
+                - (t220_cube * k218 * t334_total_slip * t361 * t481_pow * t528 * t878)))
+            + (k99_select * (t1088 * t1106));
+        let t1616: f64 = t1609 + t1608;
+        let t1617: f64 = t1614 + t1615;
+        let t1618: f64 = t1610 + t1111 + t1113 + t1612 + t1115 + t1117
+            - (t67_sin * t1617) + (t66_cos * t1616);
+        let t1619: f64 = (t66_cos * t1617) + (t67_sin * t1616) + t1118 + t1119 + t1120
+            + t1121;
+        let t1620: f64 = k72 * t1619;
+        let t1621: f64 = k75 * t1619;
+        let t1622: f64 = (t1224 * t555) - (t93_fz_fl * k99_select * t357)
+            + (t560 * t1122) + (k220 * t519 * t1107);
+        let t1623: f64 = (t1240 * t647) - (t119_fz_fr * k99_select * t396)
+            + (t649 * t1123) + (k220 * t608 * t1109);
+        let t1624: f64 = t700 + t1262 + t1125 + t1126;
+        let t1625: f64 = t784 + t1283 + t1128 + t1129;
+        let t1626: f64 = t1623 + t1622;
+        let t1627: f64 = t1131 + t1133;
+        let t1628: f64 = t700 + t1262 + t784 + t1283 + t1125 + t1126 + t1128 + t1129
+            - (t67_sin * t1627) + (t66_cos * t1626);
+        let t1629: f64 = (t66_cos * t1627) + (t67_sin * t1626) + t1134 + t1136 + t1137
+            + t1139;
+        let t1630: f64 = k72 * t1629;
+        let t1631: f64 = k75 * t1629;
+        let t1632: f64 = (t50_select
+            * (-(t529 * t530) - (2.0 * t9_inv * (t541 * t1220)) + (t1221 * t549)
+                - (t10_inv * ((t7_mu_road_fl * t537) - (t544 * t546)))))
+            - (t856 * t1140);
+        let t1633: f64 = (t51_select
+            * (-(t618 * t619) - (2.0 * t16_inv * (t630 * t1236)) + (t1237 * t638)
+                - (t17_inv * ((t14_mu_road_fr * t626) - (t633 * t635)))))
+            - (t861 * t1141);
+        let t1634: f64 = t52_select
+            * (-(t704 * t705) - (2.0 * t25_inv * (t720 * t1252)) + (t1253 * t729)
+                - (t26_inv * ((t22_mu_road_rl * t714) - (t723 * t725))));
+        let t1635: f64 = t1634 + t1143;
+        let t1636: f64 = t53_select
+            * (-(t788 * t789) - (2.0 * t32_inv * (t804 * t1273)) + (t1274 * t813)
+                - (t33_inv * ((t30_mu_road_rr * t798) - (t807 * t809))));
+        let t1637: f64 = t1636 + t1145;
+        let t1638: f64 = (t51_select * k101_select
+            * ((t401 * t619) - (2.0 * t16_inv * (t630 * t1249)) + (t638 * t661)
+                - (t17_inv * ((t14_mu_road_fr * t655) + (t635 * t658)))))
+            + (k99_select * t873 * t1141);
+        let t1639: f64 = (t50_select * k101_select
+            * ((t362 * t530) - (2.0 * t9_inv * (t541 * t1233)) + (t549 * t572)
+                - (t10_inv * ((t7_mu_road_fl * t566) + (t546 * t569)))))
+            + (k99_select * t877 * t1140);
+        let t1640: f64 = t1633 + t1632;
+        let t1641: f64 = t1638 + t1639;
+        let t1642: f64 = t1634 + t1143 + t1636 + t1145 - (t67_sin * t1641)
+            + (t66_cos * t1640);
+        let t1643: f64 = t53_select * k101_select
+            * ((t459 * t789) - (2.0 * t32_inv * (t804 * t1291)) + (t813 * t837)
+                - (t33_inv * ((t30_mu_road_rr * t831) + (t809 * t834))));
+        let t1644: f64 = t52_select * k101_select
+            * ((t430 * t705) - (2.0 * t25_inv * (t720 * t1270)) + (t729 * t753)
+                - (t26_inv * ((t22_mu_road_rl * t747) + (t725 * t750))));
+        let t1645: f64 = (t66_cos * t1641) + (t67_sin * t1640) + t1643 + t1146 + t1644
+            + t1147;
+        let t1646: f64 = k72 * t1645;
+        let t1647: f64 = k75 * t1645;
+        let t1648: f64 = t378 * t1237;
+        let t1649: f64 = t339 * t1221;
+        let t1650: f64 = (0.48447307312968463 * t1648) + (0.48447307312968463 * t1649);
+        let t1651: f64 = t1148 + t1149;
+        let t1652: f64 = (0.48447307312968463 * t1254) + (0.48447307312968463 * t1275)
+            + ((t67_sin * k222) * t1651) + (t66_cos * t1650);
+        let t1653: f64 = (t439 * t837) + (t410 * t753);
+        let t1654: f64 = ((t66_cos * k221) * t1651) + (t67_sin * t1650) + (k221 * t1653);
+        let t1655: f64 = k72 * t1654;
+        let t1656: f64 = k75 * t1654;
+        let t1657: f64 = t1152 + t1155;
+        let t1658: f64 = (k107 * (t726 + t810))
+            + (t67_sin * ((t658 * t1151) + (t569 * t1154))) + (t66_cos * t1657);
+        let t1659: f64 = (t799 * t834) + (t715 * t750);
+        let t1660: f64 = (t66_cos * (t1157 + t1159)) + (t67_sin * t1657)
+            + (k105 * t1659);
+        let t1661: f64 = k72 * t1660;
+        let t1662: f64 = k75 * t1660;
+        let t1663: f64 = t1160 + t1161;
+        let t1664: f64 = (k105 * (t716 + t800))
+            + (t67_sin * ((t653 * t1156) + (t564 * t1158))) + (t66_cos * t1663);
+        let t1665: f64 = (t799 * t829) + (t715 * t745);
+        let t1666: f64 = (t66_cos * (t1162 + t1163)) + (t67_sin * t1663)
+            + (k107 * t1665);
+        let t1667: f64 = k72 * t1666;
+        let t1668: f64 = k75 * t1666;
+        let t1669: f64 = t654 + t565;
+        let t1670: f64 = t625 + t536;
+        let t1671: f64 = (k103 * (t713 + t797)) + (t1164 * t1669)
+            + ((t66_cos * k103) * t1670);
+        let t1672: f64 = t830 + t746;
+        let t1673: f64 = ((t66_cos * k233) * t1669) + (t1164 * t1670) + (k233 * t1672);
+        let t1674: f64 = k72 * t1673;
+        let t1675: f64 = k75 * t1673;
+        let t1676: f64 = t1167 + t1170;
+        let t1677: f64 = t1166 + t1169;
+        let t1678: f64 = (k101_select * (t734 + t818)) + (t67_sin * t1677)
+            + (t66_cos * t1676);
+        let t1679: f64 = (t816 * (t193_total_slip * t458))
+            + (t732 * (t161_total_slip * t429));
+        let t1680: f64 = (t67_sin * t1676) - (t66_cos * t1677) - (k101_select * t1679);
+        let t1681: f64 = k72 * t1680;
+        let t1682: f64 = k75 * t1680;
+        let t1683: f64 = (t240_select * (t559 + t1013)) + (t1012 * t1171)
+            + (k242 * t1107 * t1172);
+        let t1684: f64 = (t246_select * (t648 + t1020)) + (t1019 * t1173)
+            + (k242 * t1109 * t1174);
+        let t1685: f64 = (k101_select
+            * (-(t246_select * (t927 + (t652 * t1041))) - (t399 * t1040 * t1173)))
+            - (k220 * t1130 * t1174);
+        let t1686: f64 = (k101_select
+            * (-(t240_select * (t935 + (t563 * t1044))) - (t360 * t1043 * t1171)))
+            - (k220 * t1132 * t1172);
+        let t1687: f64 = t1684 + t1683;
+        let t1688: f64 = t1685 + t1686;
+        let t1689: f64 = t1175 + t1177 + t1179 + t1180 + t1182 + t1184 + t1186 + t1187
+            - (t67_sin * t1688) + (t66_cos * t1687);
+        let t1690: f64 = k101_select
+            * (-(t992 * t1185) - (t1183 * ((t291 * t1047) + (t828 * t1048))));
+        let t1691: f64 = k101_select
+            * (-(t996 * t1178) - (t1176 * ((t285 * t1051) + (t744 * t1052))));
+        let t1692: f64 = (t66_cos * t1688) + (t67_sin * t1687) + t1690 + t1189 + t1691
+            + t1190;
+        let t1693: f64 = k72 * t1692;
+        let t1694: f64 = k75 * t1692;
+        let t1695: f64 = (speed_guard * ((t505 * t522) + (t520 * t1191)))
+            + (t96_sq * t232_pow * k243 * t897 * t901);
+        let t1696: f64 = (t506 * t1229) - (t559 * t1192) + (t218_rsqrt * k244 * t1231)
+            + (t1193 * t1451) - (t856 * t1695);
+        let t1697: f64 = (speed_guard * ((t594 * t611) + (t609 * t1194)))
+            + (t122_sq * t234_pow * k243 * t909 * t913);
+        let t1698: f64 = (t595 * t1245) - (t648 * t1195) + (t221_rsqrt * k244 * t1247)
+            + (t1196 * t1456) - (t861 * t1697);
+        let t1699: f64 = t224_rsqrt * k244 * t1268;
+        let t1700: f64 = t1265 + t1201 + t1699 + t1202 + t1203 + t1204;
+        let t1701: f64 = t228_rsqrt * k244 * t1289;
+        let t1702: f64 = t1286 + t1209 + t1701 + t1210 + t1211 + t1212;
+        let t1703: f64 = (k101_select
+            * ((k112 * t670) + (speed_guard * t235_inv * t669 * t909 * t1039)
+                - (t221_rsqrt * k243 * t642 * t668) - (t1196 * t1458)))
+            + (k99_select * ((k245 * t923 * t1194) - (t676 * t677) + (t873 * t1697)));
+        let t1704: f64 = (k101_select
+            * ((k112 * t581) + (speed_guard * t233_inv * t580 * t897 * t1042)
+                - (t218_rsqrt * k243 * t553 * t576) - (t1193 * t1460)))
+            + (k99_select * ((k245 * t931 * t1191) - (t587 * t588) + (t877 * t1695)));
+        let t1705: f64 = t1698 + t1696;
+        let t1706: f64 = t1703 + t1704;
+        let t1707: f64 = t1265 + t1286 + t1201 + t1699 + t1202 + t1203 + t1204 + t1209
+            + t1701 + t1210 + t1211 + t1212 - (t67_sin * t1706) + (t66_cos * t1705)
+            - (vx * (1.0 / t202_sqrt) * k246);
+        let t1708: f64 = k101_select
+            * ((k112 * t844)
+                + (t183_cornering_stiffness * t239_inv * t764 * t975 * t1046)
+                - (t228_rsqrt * k243 * t820 * t840) - (t1208 * t1473));
+        let t1709: f64 = k101_select
+            * ((k112 * t760)
+                + (t151_cornering_stiffness * t237_inv * t764 * t959 * t1050)
+                - (t224_rsqrt * k243 * t736 * t756) - (t1200 * t1475));
+        let t1710: f64 = (t66_cos * t1706) + (t67_sin * t1705) + t1708 + t1213 + t1709
+            + t1214;
+        let t1711: f64 = k72 * t1710;
+        let t1712: f64 = k75 * t1710;
+        let t1713: f64 = (t243 * t1219) - (force_guard * t518)
+            + (t214_rsqrt * k248 * t855);
+        let t1714: f64 = (t214_rsqrt * k249) + (t243 * t1218);
+        let t1715: f64 = (k110 * t1225) + (t243 * t1232)
+            + (force_guard * t214_rsqrt * t1296) + (t560 * t1714) - (t856 * t1713);
+        let t1716: f64 = (t249 * t1235) - (force_guard * t607)
+            + (t215_rsqrt * k248 * t860);
+        let t1717: f64 = (t215_rsqrt * k249) + (t249 * t1234);
+        let t1718: f64 = (k110 * t1241) + (t249 * t1248)
+            + (force_guard * t215_rsqrt * t1303) + (t649 * t1717) - (t861 * t1716);
+        let t1719: f64 = (t255 * t1251) - (force_guard * t692)
+            + (t216_rsqrt * k248 * t865);
+        let t1720: f64 = (t216_rsqrt * k249) + (t255 * t1250);
+        let t1721: f64 = t255 * t1269;
+        let t1722: f64 = force_guard * t216_rsqrt * t1311;
+        let t1723: f64 = t742 * t1720;
+        let t1724: f64 = -(t866 * t1719);
+        let t1725: f64 = t1263 + t1721 + t1722 + t1723 + t1724;
+        let t1726: f64 = (t263 * t1272) - (force_guard * t778)
+            + (t217_rsqrt * k248 * t870);
+        let t1727: f64 = (t217_rsqrt * k249) + (t263 * t1271);
+        let t1728: f64 = t263 * t1290;
+        let t1729: f64 = force_guard * t217_rsqrt * t1321;
+        let t1730: f64 = t826 * t1727;
+        let t1731: f64 = -(t871 * t1726);
+        let t1732: f64 = t1284 + t1728 + t1729 + t1730 + t1731;
+        let t1733: f64 = (k101_select
+            * ((k110 * t665) + (t249 * t1326) - (t875 * t1717)))
+            + (k99_select * ((t249 * t872) + (t873 * t1716)));
+        let t1734: f64 = (k101_select
+            * ((k110 * t577) + (t243 * t1328) - (t879 * t1714)))
+            + (k99_select * ((t243 * t876) + (t877 * t1713)));
+        let t1735: f64 = t1718 + t1715;
+        let t1736: f64 = t1733 + t1734;
+        let t1737: f64 = t1263 + t1284 + t1721 + t1722 + t1723 + t1724 + t1728 + t1729
+            + t1730 + t1731 - (t67_sin * t1736) + (t66_cos * t1735);
+        let t1738: f64 = k101_select * ((k110 * t841) + (t263 * t1333) - (t882 * t1727));
+        let t1739: f64 = k99_select * ((t263 * t880) + (t320 * t1726));
+        let t1740: f64 = k101_select * ((k110 * t757) + (t255 * t1336) - (t885 * t1720));
+        let t1741: f64 = k99_select * ((t255 * t883) + (t319 * t1719));
+        let t1742: f64 = (t66_cos * t1736) + (t67_sin * t1735) + t1738 + t1739 + t1740
+            + t1741;
+        let t1743: f64 = k72 * t1742;
+        let t1744: f64 = k75 * t1742;
+        res[588] = -(k123_inv_ms
+            * (-t42 - t43 - t44 - t45 - t46 - t47 - t48 - t49 + (theta * k23)
+                + (theta_dot * k24)));
+        res[594] = k50_inv_ms * ((theta_dot * k129) + (theta * k130));
+        res[595] = k50_inv_ms * ((theta_dot * k147) + (theta * k148));
+        res[601] = k50_inv_ms * (zu_fl + zu_fr + t58 + (theta * k196));
+        res[602] = k50_inv_ms * (zu_rl + zu_rr + t58 + (theta * k87));
+        res[603] = k50_inv_ms * (zu_fl_dot + zu_fr_dot + t61 + (theta_dot * k196));
+        res[604] = k50_inv_ms * (zu_rl_dot + zu_rr_dot + t61 + (theta_dot * k87));
+        res[630] = k53_inv_iyy * ((hs * t2) - (k113 * t475) - (k52 * t1332));
+        res[631] = -(k82 * t1352);
+        res[632] = -(k82 * t1370);
+        res[634] = -(k127_inv_iyy
+            * ((k25 * (t34 + t36)) - (k26 * (t38 + t40)) + (k27 * (t35 + t37))
+                - (k28 * (t39 + t41)) + (theta * k29) + (theta_dot * k30) + (t2 * k45)
+                - (k52 * t475)));
+        res[636] = k53_inv_iyy
+            * (t42 + t43 + t46 + t47 + (theta_dot * k131) + (theta * k132)
+                - (k52 * t1408));
+        res[637] = k53_inv_iyy
+            * (-t44 - t45 - t48 - t49 + (theta_dot * k149) + (theta * k150)
+                - (k52 * t1440));
+        res[638] = -(k82 * t1464);
+        res[639] = -(k82 * t1472);
+        res[640] = k53_inv_iyy * ((ms * t2) - (k184 * t475));
+        res[643] = k53_inv_iyy * ((a * (t36 + t34)) + (theta * k197));
+        res[644] = k53_inv_iyy * ((theta * k199) - (b * (t40 + t38)));
+        res[645] = k53_inv_iyy * ((a * (t37 + t35)) + (theta_dot * k197));
+        res[646] = k53_inv_iyy * ((theta_dot * k199) - (b * (t41 + t39)));
+        res[648] = -(k82 * t1504);
+        res[649] = -(k82 * t1526);
+        res[651] = -(k82 * t1548);
+        res[652] = -(k82 * t1576);
+        res[655] = k82 * t466;
+        res[656] = -(k82 * t1590);
+        res[657] = -(k82 * t1604);
+        res[658] = -(k82 * t1618);
+        res[659] = -(k82 * t1628);
+        res[660] = -(k82 * t1642);
+        res[661] = -(k82 * t1652);
+        res[662] = -(k82 * t1658);
+        res[663] = -(k82 * t1664);
+        res[664] = -(k82 * t1671);
+        res[665] = -(k82 * t1678);
+        res[666] = -(k82 * t1689);
+        res[668] = -(k82 * t1707);
+        res[669] = -(k82 * t1737);
+        res[672] = k59_inv_ixx
+            * ((t1 * k114_hphi) + (phi * k115) - (k116 * t476) + (k58 * t1339));
+        res[673] = k83 * t1353;
+        res[674] = k83 * t1375;
+        res[675] = -(k126_inv_ixx
+            * ((t34 * k31) + (t36 * k32) + (t38 * k33) + (t40 * k34) + (t35 * k35)
+                + (t37 * k36) + (t39 * k37) + (t41 * k38) + (t0 * k39) + (phi * k40)
+                + (phi_dot * k41) + (t1 * k46) + (k58 * t476)));
+        res[678] = k59_inv_ixx
+            * ((t1 * k133) + (phi * k134) + (k135 * t476) + (k58 * t1413));
+        res[679] = k59_inv_ixx
+            * ((t1 * k151) + (phi * k152) + (k153 * t476) + (k58 * t1445));
+        res[680] = k59_inv_ixx
+            * (-t209 - (phi_dot * k164) - (phi * k165) + (t37 * k166) + (t35 * k167)
+                + (t36 * k168) + (t34 * k169) + (k58 * t1465));
+        res[681] = k59_inv_ixx
+            * (-(phi_dot * k176) - (phi * k177) + (t41 * k178) + (t39 * k179)
+                + (t40 * k180) + (t38 * k181) + (k58 * t1477));
+        res[682] = k59_inv_ixx * ((ms * t1) + (phi * k185) + (k184 * t476));
+        res[683] = k59_inv_ixx * (-(t1 * k186) - (phi * k187) - (k188 * t476));
+        res[684] = k59_inv_ixx * (-(t1 * k191) - (phi * k192) - (k193 * t476));
+        res[685] = k59_inv_ixx * ((phi * k198) + (t36 * k1_y_fl) + (t34 * k2_y_fr));
+        res[686] = k59_inv_ixx * ((phi * k200) + (t40 * k3_y_rl) + (t38 * k4_y_rr));
+        res[687] = k59_inv_ixx * ((phi_dot * k198) + (t37 * k1_y_fl) + (t35 * k2_y_fr));
+        res[688] = k59_inv_ixx * ((phi_dot * k200) + (t41 * k3_y_rl) + (t39 * k4_y_rr));
+        res[689] = k59_inv_ixx * ((t0 * k5_inv_tf) - phi);
+        res[690] = k83 * t1509;
+        res[691] = k83 * t1531;
+        res[693] = k83 * t1549;
+        res[694] = k59_inv_ixx * ((phi * k208) + (k58 * t1581));
+        res[698] = k83 * t1591;
+        res[699] = k83 * t1605;
+        res[700] = k83 * t1619;
+        res[701] = k83 * t1629;
+        res[702] = k83 * t1645;
+        res[703] = k83 * t1654;
+        res[704] = k83 * t1660;
+        res[705] = k83 * t1666;
+        res[706] = k83 * t1673;
+        res[707] = k83 * t1680;
+        res[708] = k83 * t1692;
+        res[710] = k83 * t1710;
+        res[711] = k83 * t1742;
+        res[713] = phi * k252;
+        res[714] = k57_inv_muf * (t848 + t849 + t1341);
+        res[715] = k57_inv_muf
+            * (t1355
+                - (k57_inv_muf
+                    * (t42 - (kt * (zu_fl - road_fl)) + t46 - t209 + t210 + t211
+                        + (phi * k43) + (phi_dot * k36) + t292 + t478)));
+        res[716] = t1377;
+        res[720] = k57_inv_muf * (t54 + t55 - t892 - t893 + t1415);
+        res[721] = k57_inv_muf * (t938 - t892 - (k155 * t476) + t1447);
+        res[722] = k57_inv_muf
+            * ((phi_dot * k166) - t953 + (phi * k171) + (t0 * k172) - t954 + t1467);
+        res[723] = t1479;
+        res[725] = k57_inv_muf * (t999 + t1000);
+        res[727] = k57_inv_muf * (zs - zu_fl + t59 + (phi * k1_y_fl));
+        res[729] = k57_inv_muf * (zs_dot - zu_fl_dot + t62 + (phi_dot * k1_y_fl));
+        res[731] = k57_inv_muf * (t268 - t269);
+        res[732] = k57_inv_muf * (road_fl - zu_fl + t1511);
+        res[733] = t1533;
+        res[735] = t1551;
+        res[736] = t1583;
+        res[737] = k57_inv_muf * (t1070 + t1071);
+        res[740] = t1593;
+        res[741] = t1607;
+        res[742] = t1621;
+        res[743] = t1631;
+        res[744] = t1647;
+        res[745] = t1656;
+        res[746] = t1662;
+        res[747] = t1668;
+        res[748] = t1675;
+        res[749] = t1682;
+        res[750] = t1694;
+        res[752] = t1712;
+        res[753] = t1744;
+        res[756] = k57_inv_muf * (-t849 - t848 - t1341);
+        res[757] = k57_inv_muf
+            * (-(k57_inv_muf
+                * (t43 - (kt * (zu_fr - road_fr)) + t47 + t209 + t210 + t211
+                    + (phi * k44) + (phi_dot * k35) - t292 - t478)) - t1355);
+        res[758] = -t1377;
+        res[762] = k57_inv_muf * (t54 + t55 + t892 + t893 - t1415);
+        res[763] = k57_inv_muf * (t892 - t938 - (k156 * t476) - t1447);
+        res[764] = k57_inv_muf
+            * (t953 + t954 + (phi_dot * k167) + (phi * k174) + (t0 * k175) - t1467);
+        res[765] = -t1479;
+        res[767] = k57_inv_muf * (-t1000 - t999);
+        res[769] = k57_inv_muf * (zs - zu_fr + t59 + (phi * k2_y_fr));
+        res[771] = k57_inv_muf * (zs_dot - zu_fr_dot + t62 + (phi_dot * k2_y_fr));
+        res[773] = k57_inv_muf * (t269 - t268);
+        res[774] = k57_inv_muf * (road_fr - zu_fr - t1511);
+        res[775] = -t1533;
+        res[777] = -t1551;
+        res[778] = -t1583;
+        res[779] = k57_inv_muf * (-t1071 - t1070);
+        res[782] = -t1593;
+        res[783] = -t1607;
+        res[784] = -t1621;
+        res[785] = -t1631;
+        res[786] = -t1647;
+        res[787] = -t1656;
+        res[788] = -t1662;
+        res[789] = -t1668;
+        res[790] = -t1675;
+        res[791] = -t1682;
+        res[792] = -t1694;
+        res[794] = -t1712;
+        res[795] = -t1744;
+        res[798] = k55_inv_mur * (t850 + t851 + t1340);
+        res[799] = t1354;
+        res[800] = k55_inv_mur
+            * (t1376
+                - (k55_inv_mur
+                    * (t44 - (kt * (zu_rl - road_rl)) + t48 + t212 + t213 + (phi * k34)
+                        + (phi_dot * k38) + t293 + t477)));
+        res[804] = k55_inv_mur * (t894 - t895 - (k140 * t476) + t1414);
+        res[805] = k55_inv_mur * (t56 + t57 - t895 - t939 + t1446);
+        res[806] = t1466;
+        res[807] = k55_inv_mur * ((phi_dot * k178) - t957 + (phi * k180) - t958 + t1478);
+        res[810] = k55_inv_mur * (t1001 + t1002);
+        res[812] = k55_inv_mur * (zs - zu_rl + t60 + (phi * k3_y_rl));
+        res[814] = k55_inv_mur * (zs_dot - zu_rl_dot + t63 + (phi_dot * k3_y_rl));
+        res[816] = k55_inv_mur * (road_rl - zu_rl + t1510);
+        res[817] = t1532;
+        res[819] = t1550;
+        res[820] = t1582;
+        res[821] = k55_inv_mur * (t1072 + t1073);
+        res[824] = t1592;
+        res[825] = t1606;
+        res[826] = t1620;
+        res[827] = t1630;
+        res[828] = t1646;
+        res[829] = t1655;
+        res[830] = t1661;
+        res[831] = t1667;
+        res[832] = t1674;
+        res[833] = t1681;
+        res[834] = t1693;
+        res[836] = t1711;
+        res[837] = t1743;
+        res[840] = k55_inv_mur * (-t851 - t850 - t1340);
+        res[841] = -t1354;
+        res[842] = k55_inv_mur
+            * (-(k55_inv_mur
+                * (t45 - (kt * (zu_rr - road_rr)) + t49 + t212 + t213 + (phi * k33)
+                    + (phi_dot * k37) - t293 - t477)) - t1376);
+        res[846] = k55_inv_mur * (t895 - t894 - (k141 * t476) - t1414);
+        res[847] = k55_inv_mur * (t56 + t57 + t895 + t939 - t1446);
+        res[848] = -t1466;
+        res[849] = k55_inv_mur * (t957 + t958 + (phi_dot * k179) + (phi * k181) - t1478);
+        res[852] = k55_inv_mur * (-t1002 - t1001);
+        res[854] = k55_inv_mur * (zs - zu_rr + t60 + (phi * k4_y_rr));
+        res[856] = k55_inv_mur * (zs_dot - zu_rr_dot + t63 + (phi_dot * k4_y_rr));
+        res[858] = k55_inv_mur * (road_rr - zu_rr - t1510);
+        res[859] = -t1532;
+        res[861] = -t1550;
+        res[862] = -t1582;
+        res[863] = k55_inv_mur * (-t1073 - t1072);
+        res[866] = -t1592;
+        res[867] = -t1606;
+        res[868] = -t1620;
+        res[869] = -t1630;
+        res[870] = -t1646;
+        res[871] = -t1655;
+        res[872] = -t1661;
+        res[873] = -t1667;
+        res[874] = -t1674;
+        res[875] = -t1681;
+        res[876] = -t1693;
+        res[878] = -t1711;
+        res[879] = -t1743;
+        res[882] = k60_inv_iw * (-(t462 * t853) - (re * t1298));
+        res[883] = k60_inv_iw * (-(t462 * t886) - (re * t1344));
+        res[888] = k60_inv_iw * (-(t462 * t896) - (re * t1383));
+        res[889] = k60_inv_iw * (-(t462 * t940) - (re * t1418));
+        res[890] = -(k86 * t1452);
+        res[900] = k60_inv_iw * (-(t462 * t1003) - (re * t1482));
+        res[901] = k60_inv_iw * (-(frr * t1007) - t358_fx_fl - (re * t1512));
+        res[902] = -(k202_inv_iw
+            * (drive_fl - (brake_fl * t198_tanh) - (re * t358_fx_fl)
+                - (t93_fz_fl * t462)));
+        res[903] = -(k86 * t1537);
+        res[904] = k60_inv_iw * (-(t462 * t1066) - (re * t1554));
+        res[906] = -(k86 * t1007);
+        res[908] = -(k86 * t1584);
+        res[909] = -(k86 * t1594);
+        res[910] = -(k86 * t1608);
+        res[911] = -(k86 * t1622);
+        res[912] = -(k86 * t1632);
+        res[913] = k226 * t1649;
+        res[914] = k230 * t543 * t1153;
+        res[915] = k232 * t535 * t1153;
+        res[916] = k237 * t536;
+        res[917] = -(k241 * t334_total_slip * t906);
+        res[918] = -(k86 * t1683);
+        res[920] = -(k86 * t1696);
+        res[921] = k60_inv_iw * ((t198_tanh * t214_rsqrt * k247) - (re * t1715));
+        res[922] = k60_inv_iw
+            * ((omega_fl * (1.0 - (t198_tanh * t198_tanh)))
+                * ((t93_fz_fl * k250) + (brake_fl * k251_inv_spin_guard)));
+        res[924] = k60_inv_iw * (-(t463 * t858) - (re * t1305));
+        res[925] = k60_inv_iw * (-(t463 * t887) - (re * t1347));
+        res[930] = k60_inv_iw * (-(t463 * t908) - (re * t1389));
+        res[931] = k60_inv_iw * (-(t463 * t941) - (re * t1421));
+        res[932] = -(k86 * t1457);
+        res[942] = k60_inv_iw * (-(t463 * t1004) - (re * t1485));
+        res[943] = k60_inv_iw * (-(frr * t1014) - t397_fx_fr - (re * t1513));
+        res[944] = -(k202_inv_iw
+            * (drive_fr - (brake_fr * t199_tanh) - (re * t397_fx_fr)
+                - (t119_fz_fr * t463)));
+        res[945] = -(k86 * t1541);
+        res[946] = k60_inv_iw * (-(t463 * t1067) - (re * t1557));
+        res[948] = -(k86 * t1014);
+        res[950] = -(k86 * t1585);
+        res[951] = -(k86 * t1595);
+        res[952] = -(k86 * t1609);
+        res[953] = -(k86 * t1623);
+        res[954] = -(k86 * t1633);
+        res[955] = k226 * t1648;
+        res[956] = k230 * t632 * t1150;
+        res[957] = k232 * t624 * t1150;
+        res[958] = k237 * t625;
+        res[959] = -(k241 * t373_total_slip * t918);
+        res[960] = -(k86 * t1684);
+        res[962] = -(k86 * t1698);
+        res[963] = k60_inv_iw * ((t199_tanh * t215_rsqrt * k247) - (re * t1718));
+        res[964] = k60_inv_iw
+            * ((omega_fr * (1.0 - (t199_tanh * t199_tanh)))
+                * ((t119_fz_fr * k250) + (brake_fr * k251_inv_spin_guard)));
+        res[966] = k60_inv_iw * (-(t464 * t863) - (re * t1315));
+        res[968] = k60_inv_iw * (-(t464 * t890) - (re * t1362));
+        res[972] = k60_inv_iw * (-(t464 * t920) - (re * t1396));
+        res[973] = k60_inv_iw * (-(t464 * t942) - (re * t1428));
+        res[975] = -(k86 * t1469);
+        res[984] = k60_inv_iw * (-(t464 * t1005) - (re * t1492));
+        res[985] = k60_inv_iw * (-(frr * t1021) - t428_fx_rl - (re * t1517));
+        res[986] = -(k202_inv_iw
+            * (drive_rl - (brake_rl * t200_tanh) - (re * t428_fx_rl)
+                - (t146_fz_rl * t464)));
+        res[988] = k60_inv_iw * (-(t464 * t1068) - (re * t1564));
+        res[990] = -(k86 * t1021);
+        res[992] = -(k86 * t1586);
+        res[993] = -(k86 * t1597);
+        res[994] = -(k86 * t1611);
+        res[995] = -(k86 * t1624);
+        res[996] = -(k86 * t1635);
+        res[997] = k226 * t1254;
+        res[998] = k230 * t726;
+        res[999] = k232 * t716;
+        res[1000] = k237 * t713;
+        res[1001] = -(k241 * t734);
+        res[1002] = -(k86 * t1181);
+        res[1004] = -(k86 * t1700);
+        res[1005] = k60_inv_iw * ((t200_tanh * t216_rsqrt * k247) - (re * t1725));
+        res[1006] = k60_inv_iw
+            * ((omega_rl * (1.0 - (t200_tanh * t200_tanh)))
+                * ((t146_fz_rl * k250) + (brake_rl * k251_inv_spin_guard)));
+        res[1008] = k60_inv_iw * (-(t465 * t868) - (re * t1325));
+        res[1010] = k60_inv_iw * (-(t465 * t891) - (re * t1369));
+        res[1014] = k60_inv_iw * (-(t465 * t921) - (re * t1403));
+        res[1015] = k60_inv_iw * (-(t465 * t946) - (re * t1435));
+        res[1017] = -(k86 * t1471);
+        res[1026] = k60_inv_iw * (-(t465 * t1006) - (re * t1499));
+        res[1027] = k60_inv_iw * (-(frr * t1030) - t457_fx_rr - (re * t1521));
+        res[1028] = -(k202_inv_iw
+            * (drive_rr - (brake_rr * t201_tanh) - (re * t457_fx_rr)
+                - (t178_fz_rr * t465)));
+        res[1030] = k60_inv_iw * (-(t465 * t1069) - (re * t1571));
+        res[1032] = -(k86 * t1030);
+        res[1034] = -(k86 * t1587);
+        res[1035] = -(k86 * t1599);
+        res[1036] = -(k86 * t1613);
+        res[1037] = -(k86 * t1625);
+        res[1038] = -(k86 * t1637);
+        res[1039] = k226 * t1275;
+        res[1040] = k230 * t810;
+        res[1041] = k232 * t800;
+        res[1042] = k237 * t797;
+        res[1043] = -(k241 * t818);
+        res[1044] = -(k86 * t1188);
+        res[1046] = -(k86 * t1702);
+        res[1047] = k60_inv_iw * ((t201_tanh * t217_rsqrt * k247) - (re * t1732));
+        res[1048] = k60_inv_iw
+            * ((omega_rr * (1.0 - (t201_tanh * t201_tanh)))
+                * ((t178_fz_rr * k250) + (brake_rr * k251_inv_spin_guard)));
+        res[1050] = k51_inv * t1332;
+        res[1051] = k51_inv * t1352;
+        res[1052] = k51_inv * t1370;
+        res[1056] = k51_inv * t1408;
+        res[1057] = k51_inv * t1440;
+        res[1058] = k51_inv * t1464;
+        res[1059] = k51_inv * t1472;
+        res[1068] = k51_inv * t1504;
+        res[1069] = k51_inv * t1526;
+        res[1071] = k51_inv * t1548;
+        res[1072] = k51_inv * t1576;
+        res[1075] = -(k51_inv * t466);
+        res[1076] = k51_inv * t1590;
+        res[1077] = k51_inv * t1604;
+        res[1078] = k51_inv * t1618;
+        res[1079] = k51_inv * t1628;
+        res[1080] = k51_inv * t1642;
+        res[1081] = k51_inv * t1652;
+        res[1082] = k51_inv * t1658;
+        res[1083] = k51_inv * t1664;
+        res[1084] = k51_inv * t1671;
+        res[1085] = k51_inv * t1678;
+        res[1086] = k51_inv * t1689;
+        res[1088] = k51_inv * t1707;
+        res[1089] = k51_inv * t1737;
+        res[1092] = k51_inv * t1339;
+        res[1093] = k51_inv * t1353;
+        res[1094] = k51_inv * t1375;
+        res[1098] = k51_inv * t1413;
+        res[1099] = k51_inv * t1445;
+        res[1100] = k51_inv * t1465;
+        res[1101] = k51_inv * t1477;
+        res[1110] = k51_inv * t1509;
+        res[1111] = k51_inv * t1531;
+        res[1113] = k51_inv * t1549;
+        res[1114] = k51_inv * t1581;
+        res[1118] = k51_inv * t1591;
+        res[1119] = k51_inv * t1605;
+        res[1120] = k51_inv * t1619;
+        res[1121] = k51_inv * t1629;
+        res[1122] = k51_inv * t1645;
+        res[1123] = k51_inv * t1654;
+        res[1124] = k51_inv * t1660;
+        res[1125] = k51_inv * t1666;
+        res[1126] = k51_inv * t1673;
+        res[1127] = k51_inv * t1680;
+        res[1128] = k51_inv * t1692;
+        res[1130] = k51_inv * t1710;
+        res[1131] = k51_inv * t1742;
+        res[1134] = k61_inv_izz
+            * ((k3_y_rl * t1325) - (b * ((t1334 + t1335) + (t1337 + t1338)))
+                + (k4_y_rr * t1315) + (t208 * t1327) + (t207 * t1305) + (t206 * t1329)
+                + (t204 * t1298));
+        res[1135] = k61_inv_izz
+            * ((t208 * t1348) + (t207 * t1347) + (t206 * t1349) + (t204 * t1344));
+        res[1136] = k61_inv_izz
+            * ((k3_y_rl * t1369) - (b * ((t1371 + t1372) + (t1373 + t1374)))
+                + (k4_y_rr * t1362));
+        res[1139] = -(k128_inv_izz
+            * ((t204 * t358_fx_fl) + (t206 * t364_fy_fl) + (t207 * t397_fx_fr)
+                + (t208 * t403_fy_fr) + (k4_y_rr * t428_fx_rl)
+                - (b * (t432_fy_rl + t461_fy_rr)) + (k3_y_rl * t457_fx_rr)));
+        res[1140] = k61_inv_izz
+            * (t469 + t470 + t473 + t474 - (b * ((t1409 + t1410) + (t1411 + t1412)))
+                + (k3_y_rl * t1403) + (k4_y_rr * t1396) + (t208 * t1404) + (t207 * t1389)
+                + (t206 * t1405) + (t204 * t1383));
+        res[1141] = k61_inv_izz
+            * (-t461_fy_rr - (b * ((t1441 + t1442) + (t1443 + t1444)))
+                + (k3_y_rl * t1435) - t432_fy_rl + (k4_y_rr * t1428) + (t208 * t1436)
+                + (t207 * t1421) + (t206 * t1437) + (t204 * t1418));
+        res[1142] = k61_inv_izz
+            * ((t208 * t1459) - (0.5 * t472) + (t207 * t1457) + (0.5 * t471)
+                + (t206 * t1461) + (0.5 * t468) + (t204 * t1452) - (0.5 * t467));
+        res[1143] = k61_inv_izz
+            * ((0.5 * t457_fx_rr) - (b * ((t1474 + t994) + (t1476 + t998)))
+                + (k3_y_rl * t1471) - (0.5 * t428_fx_rl) + (k4_y_rr * t1469));
+        res[1152] = k61_inv_izz
+            * ((k3_y_rl * t1499) - (b * ((t1505 + t1506) + (t1507 + t1508)))
+                + (k4_y_rr * t1492) + (t208 * t1500) + (t207 * t1485) + (t206 * t1501)
+                + (t204 * t1482));
+        res[1153] = k61_inv_izz
+            * ((k3_y_rl * t1521) - (b * ((t1527 + t1528) + (t1529 + t1530)))
+                + (k4_y_rr * t1517) + (t208 * t1522) + (t207 * t1513) + (t206 * t1523)
+                + (t204 * t1512));
+        res[1155] = k61_inv_izz
+            * ((t208 * t1542) + (t403_fy_fr * ((k205 * t1062) + t1064)) + (t207 * t1541)
+                + (t397_fx_fr * ((k205 * t1063) + t1065)) + (t206 * t1543)
+                + (t364_fy_fl * (t1064 + (k207 * t1062))) + (t204 * t1537)
+                + (t358_fx_fl * (t1065 + (k207 * t1063))));
+        res[1156] = k61_inv_izz
+            * ((k3_y_rl * t1571) - (b * ((t1577 + t1578) + (t1579 + t1580)))
+                + (k4_y_rr * t1564) + (t208 * t1572) + (t207 * t1557) + (t206 * t1573)
+                + (t204 * t1554));
+        res[1160] = k61_inv_izz
+            * ((k3_y_rl * t1587) - (b * ((t1091 + t1092) + (t1094 + t1095)))
+                + (k4_y_rr * t1586) + (t208 * t1087) + (t207 * t1585) + (t206 * t1089)
+                + (t204 * t1584));
+        res[1161] = k61_inv_izz
+            * ((k3_y_rl * t1599) - (b * ((t1102 + t1103) + (t1104 + t1105)))
+                + (k4_y_rr * t1597) + (t208 * t1600) + (t207 * t1595) + (t206 * t1601)
+                + (t204 * t1594));
+        res[1162] = k61_inv_izz
+            * ((k3_y_rl * t1613) - (b * ((t1118 + t1119) + (t1120 + t1121)))
+                + (k4_y_rr * t1611) + (t208 * t1614) + (t207 * t1609) + (t206 * t1615)
+                + (t204 * t1608));
+        res[1163] = k61_inv_izz
+            * ((k3_y_rl * t1625) - (b * ((t1134 + t1136) + (t1137 + t1139)))
+                + (k4_y_rr * t1624) + (t208 * t1131) + (t207 * t1623) + (t206 * t1133)
+                + (t204 * t1622));
+        res[1164] = k61_inv_izz
+            * ((k3_y_rl * t1637) - (b * ((t1643 + t1146) + (t1644 + t1147)))
+                + (k4_y_rr * t1635) + (t208 * t1638) + (t207 * t1633) + (t206 * t1639)
+                + (t204 * t1632));
+        res[1165] = k61_inv_izz
+            * ((k223 * t1653) + (k224 * t1275) + (k225 * t1254)
+                + (k221 * ((t208 * t1148) + (t206 * t1149)))
+                + (0.48447307312968463 * t207 * t1648)
+                + (0.48447307312968463 * t204 * t1649));
+        res[1166] = k61_inv_izz
+            * ((k227 * t1659) + (k228 * t810) + (k229 * t726) + (t208 * t1157)
+                + (t207 * t1152) + (t206 * t1159) + (t204 * t1155));
+        res[1167] = k61_inv_izz
+            * ((k231 * t1665) + (k229 * t800) + (k228 * t716) + (t208 * t1162)
+                + (t207 * t1160) + (t206 * t1163) + (t204 * t1161));
+        res[1168] = k61_inv_izz
+            * ((k234 * t1672) + (k235 * t797) + (k236 * t713)
+                + (k233 * ((t208 * t654) + (t206 * t565)))
+                + (k103 * ((t207 * t625) + (t204 * t536))));
+        res[1169] = k61_inv_izz
+            * ((k238 * t1679) + (k239 * t818) + (k240 * t734) - (t208 * t1166)
+                + (t207 * t1167) - (t206 * t1169) + (t204 * t1170));
+        res[1170] = k61_inv_izz
+            * ((k3_y_rl * t1188) - (b * ((t1690 + t1189) + (t1691 + t1190)))
+                + (k4_y_rr * t1181) + (t208 * t1685) + (t207 * t1684) + (t206 * t1686)
+                + (t204 * t1683));
+        res[1172] = k61_inv_izz
+            * ((k3_y_rl * t1702) - (b * ((t1708 + t1213) + (t1709 + t1214)))
+                + (k4_y_rr * t1700) + (t208 * t1703) + (t207 * t1698) + (t206 * t1704)
+                + (t204 * t1696));
+        res[1173] = k61_inv_izz
+            * ((k3_y_rl * t1732) - (b * ((t1738 + t1739) + (t1740 + t1741)))
+                + (k4_y_rr * t1725) + (t208 * t1733) + (t207 * t1718) + (t206 * t1734)
+                + (t204 * t1715));
+        Ok(())
+    }
+    /// Exact output sensitivities `∂g/∂p` of [`Hmmwv14Published`]: 1607 temporaries, 4786 ops: 1482 add/sub, 3044 mul, 53 div, 137 neg, 28 select, 42 calls (cos 2, max 4, min 4, sin 3, sqrt 29); 4758 unconditional, 4774 on the longest path.
+    ///
+    /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+    /// unless `res` has `NY × PARAMS.len()` values.
+    fn output_jacobian_p(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut [f64],
+    ) -> ::core::result::Result<(), ::vehicle::SizeError> {
+        ::vehicle::dyn_model::check_len("res", res, 1470)?;
+        res.fill(0.0);
+        let ms: f64 = self.params.ms;
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let hs: f64 = self.params.hs;
+        let ksf: f64 = self.params.ksf;
+        let ksr: f64 = self.params.ksr;
+        let csf: f64 = self.params.csf;
+        let csr: f64 = self.params.csr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let speed_guard: f64 = self.params.speed_guard;
+        let force_guard: f64 = self.params.force_guard;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k5_inv_tf: f64 = self.invariants.k5_inv_tf;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
+        let k15: f64 = self.invariants.k15;
+        let k16: f64 = self.invariants.k16;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k23: f64 = self.invariants.k23;
+        let k24: f64 = self.invariants.k24;
+        let k25: f64 = self.invariants.k25;
+        let k26: f64 = self.invariants.k26;
+        let k27: f64 = self.invariants.k27;
+        let k28: f64 = self.invariants.k28;
+        let k29: f64 = self.invariants.k29;
+        let k30: f64 = self.invariants.k30;
+        let k31: f64 = self.invariants.k31;
+        let k32: f64 = self.invariants.k32;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k35: f64 = self.invariants.k35;
+        let k36: f64 = self.invariants.k36;
+        let k37: f64 = self.invariants.k37;
+        let k38: f64 = self.invariants.k38;
+        let k39: f64 = self.invariants.k39;
+        let k40: f64 = self.invariants.k40;
+        let k41: f64 = self.invariants.k41;
+        let k42: f64 = self.invariants.k42;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k49: f64 = self.invariants.k49;
+        let k50_inv_ms: f64 = self.invariants.k50_inv_ms;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k70: f64 = self.invariants.k70;
+        let k78: f64 = self.invariants.k78;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k87: f64 = self.invariants.k87;
+        let k95_inv_steering_ratio: f64 = self.invariants.k95_inv_steering_ratio;
+        let k96: f64 = self.invariants.k96;
+        let k97_inv_calspan_a2: f64 = self.invariants.k97_inv_calspan_a2;
+        let k98: f64 = self.invariants.k98;
+        let k99_select: f64 = self.invariants.k99_select;
+        let k100: f64 = self.invariants.k100;
+        let k101_select: f64 = self.invariants.k101_select;
+        let k102: f64 = self.invariants.k102;
+        let k103: f64 = self.invariants.k103;
+        let k104: f64 = self.invariants.k104;
+        let k105: f64 = self.invariants.k105;
+        let k106: f64 = self.invariants.k106;
+        let k107: f64 = self.invariants.k107;
+        let k108: f64 = self.invariants.k108;
+        let k109: f64 = self.invariants.k109;
+        let k110: f64 = self.invariants.k110;
+        let k111: f64 = self.invariants.k111;
+        let k112: f64 = self.invariants.k112;
+        let k113: f64 = self.invariants.k113;
+        let k114_hphi: f64 = self.invariants.k114_hphi;
+        let k115: f64 = self.invariants.k115;
+        let k121: f64 = self.invariants.k121;
+        let k122: f64 = self.invariants.k122;
+        let k123_inv_ms: f64 = self.invariants.k123_inv_ms;
+        let k124: f64 = self.invariants.k124;
+        let k126_inv_ixx: f64 = self.invariants.k126_inv_ixx;
+        let k127_inv_iyy: f64 = self.invariants.k127_inv_iyy;
+        let k129: f64 = self.invariants.k129;
+        let k130: f64 = self.invariants.k130;
+        let k131: f64 = self.invariants.k131;
+        let k132: f64 = self.invariants.k132;
+        let k133: f64 = self.invariants.k133;
+        let k134: f64 = self.invariants.k134;
+        let k135: f64 = self.invariants.k135;
+        let k142: f64 = self.invariants.k142;
+        let k143: f64 = self.invariants.k143;
+        let k144: f64 = self.invariants.k144;
+        let k145: f64 = self.invariants.k145;
+        let k146: f64 = self.invariants.k146;
+        let k147: f64 = self.invariants.k147;
+        let k148: f64 = self.invariants.k148;
+        let k149: f64 = self.invariants.k149;
+        let k150: f64 = self.invariants.k150;
+        let k151: f64 = self.invariants.k151;
+        let k152: f64 = self.invariants.k152;
+        let k153: f64 = self.invariants.k153;
+        let k158: f64 = self.invariants.k158;
+        let k159: f64 = self.invariants.k159;
+        let k160: f64 = self.invariants.k160;
+        let k161: f64 = self.invariants.k161;
+        let k162: f64 = self.invariants.k162;
+        let k163: f64 = self.invariants.k163;
+        let k164: f64 = self.invariants.k164;
+        let k165: f64 = self.invariants.k165;
+        let k166: f64 = self.invariants.k166;
+        let k167: f64 = self.invariants.k167;
+        let k168: f64 = self.invariants.k168;
+        let k169: f64 = self.invariants.k169;
+        let k176: f64 = self.invariants.k176;
+        let k177: f64 = self.invariants.k177;
+        let k178: f64 = self.invariants.k178;
+        let k179: f64 = self.invariants.k179;
+        let k180: f64 = self.invariants.k180;
+        let k181: f64 = self.invariants.k181;
+        let k184: f64 = self.invariants.k184;
+        let k185: f64 = self.invariants.k185;
+        let k186: f64 = self.invariants.k186;
+        let k187: f64 = self.invariants.k187;
+        let k188: f64 = self.invariants.k188;
+        let k191: f64 = self.invariants.k191;
+        let k192: f64 = self.invariants.k192;
+        let k193: f64 = self.invariants.k193;
+        let k196: f64 = self.invariants.k196;
+        let k197: f64 = self.invariants.k197;
+        let k198: f64 = self.invariants.k198;
+        let k199: f64 = self.invariants.k199;
+        let k200: f64 = self.invariants.k200;
+        let k203: f64 = self.invariants.k203;
+        let k204: f64 = self.invariants.k204;
+        let k208: f64 = self.invariants.k208;
+        let k209: f64 = self.invariants.k209;
+        let k210: f64 = self.invariants.k210;
+        let k211: f64 = self.invariants.k211;
+        let k212: f64 = self.invariants.k212;
+        let k217: f64 = self.invariants.k217;
+        let k218: f64 = self.invariants.k218;
+        let k219: f64 = self.invariants.k219;
+        let k220: f64 = self.invariants.k220;
+        let k221: f64 = self.invariants.k221;
+        let k222: f64 = self.invariants.k222;
+        let k233: f64 = self.invariants.k233;
+        let k242: f64 = self.invariants.k242;
+        let k243: f64 = self.invariants.k243;
+        let k244: f64 = self.invariants.k244;
+        let k245: f64 = self.invariants.k245;
+        let k246: f64 = self.invariants.k246;
+        let k248: f64 = self.invariants.k248;
+        let k249: f64 = self.invariants.k249;
+        let k252: f64 = self.invariants.k252;
+        let k253_inv: f64 = self.invariants.k253_inv;
+        let k254: f64 = self.invariants.k254;
+        let k255: f64 = self.invariants.k255;
+        let k256: f64 = self.invariants.k256;
+        let k257: f64 = self.invariants.k257;
+        let k258: f64 = self.invariants.k258;
+        let zs: f64 = x[0];
+        let theta: f64 = x[1];
+        let phi: f64 = x[2];
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let zs_dot: f64 = x[14];
+        let theta_dot: f64 = x[15];
+        let phi_dot: f64 = x[16];
+        let zu_fl_dot: f64 = x[17];
+        let zu_fr_dot: f64 = x[18];
+        let zu_rl_dot: f64 = x[19];
+        let zu_rr_dot: f64 = x[20];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
+        let t0_sin_phi: f64 = ::vehicle::math::sin(phi);
+        let t1: f64 = ::vehicle::math::cos(phi) * ::vehicle::math::sin(theta);
+        let t2: f64 = zu_fl - zu_fr;
+        let t3: f64 = vx * r;
+        let t4: f64 = vy * r;
+        let t5: f64 = vy + (a * r);
+        let t6_sq_omega_fl: f64 = omega_fl * omega_fl;
+        let t7: f64 = road_fl - zu_fl;
+        let t8: f64 = mu0 + mu_change_fl;
+        let t9_mu_road_fl: f64 = ::vehicle::math::max(t8, 0.01);
+        let t10_inv: f64 = 1.0 / t9_mu_road_fl;
+        let t11_inv: f64 = t10_inv * t10_inv * t10_inv;
+        let t12_inv: f64 = t10_inv * t10_inv;
+        let t13_sq_omega_fr: f64 = omega_fr * omega_fr;
+        let t14: f64 = road_fr - zu_fr;
+        let t15: f64 = mu0 + mu_change_fr;
+        let t16_mu_road_fr: f64 = ::vehicle::math::max(0.01, t15);
+        let t17_inv: f64 = 1.0 / t16_mu_road_fr;
+        let t18_inv: f64 = t17_inv * t17_inv * t17_inv;
+        let t19_inv: f64 = t17_inv * t17_inv;
+        let t20: f64 = (b * r) - vy;
+        let t21_sq_omega_rl: f64 = omega_rl * omega_rl;
+        let t22: f64 = road_rl - zu_rl;
+        let t23: f64 = mu0 + mu_change_rl;
+        let t24_mu_road_rl: f64 = ::vehicle::math::max(0.01, t23);
+        let t25_sq: f64 = t20 * t20;
+        let t26_inv: f64 = 1.0 / t24_mu_road_rl;
+        let t27_inv: f64 = t26_inv * t26_inv * t26_inv;
+        let t28_inv: f64 = t26_inv * t26_inv;
+        let t29_sq_omega_rr: f64 = omega_rr * omega_rr;
+        let t30: f64 = road_rr - zu_rr;
+        let t31: f64 = mu0 + mu_change_rr;
+        let t32_mu_road_rr: f64 = ::vehicle::math::max(0.01, t31);
+        let t33_inv: f64 = 1.0 / t32_mu_road_rr;
+        let t34_inv: f64 = t33_inv * t33_inv * t33_inv;
+        let t35_inv: f64 = t33_inv * t33_inv;
+        let t36: f64 = zs - zu_fl;
+        let t37: f64 = zs_dot - zu_fl_dot;
+        let t38: f64 = zs - zu_fr;
+        let t39: f64 = zs_dot - zu_fr_dot;
+        let t40: f64 = zs - zu_rl;
+        let t41: f64 = zs_dot - zu_rl_dot;
+        let t42: f64 = zs - zu_rr;
+        let t43: f64 = zs_dot - zu_rr_dot;
+        let t44: f64 = -(ksr * t40);
+        let t45: f64 = -(ksr * t42);
+        let t46: f64 = -(csr * t41);
+        let t47: f64 = -(csr * t43);
+        let t48: f64 = ksf * t36;
+        let t49: f64 = ksf * t38;
+        let t50: f64 = csf * t37;
+        let t51: f64 = csf * t39;
+        let t52_select: f64 = if t8 >= 0.01 { 1.0 } else { 0.0 };
+        let t53_select: f64 = if 0.01 >= t15 { 0.0 } else { 1.0 };
+        let t54_select: f64 = if 0.01 >= t23 { 0.0 } else { 1.0 };
+        let t55_select: f64 = if 0.01 >= t31 { 0.0 } else { 1.0 };
+        let t56: f64 = (-2.0) * zs;
+        let t57: f64 = (-2.0) * zs_dot;
+        let t58_cube: f64 = t20 * t20 * t20;
+        let t59: f64 = 0.5 * t0_sin_phi;
+        let t60: f64 = (-0.5) * t0_sin_phi;
+        let t61_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t62_cos: f64 = ::vehicle::math::cos(t61_delta);
+        let t63_sin: f64 = ::vehicle::math::sin(t61_delta);
+        let t64: f64 = vx + (r * k2_y_fr);
+        let t65: f64 = t62_cos * t64;
+        let t66: f64 = t5 * t63_sin;
+        let t67_vwx_fl: f64 = t65 + t66;
+        let t68: f64 = t5 * t62_cos;
+        let t69: f64 = t63_sin * t64;
+        let t70: f64 = vx + (r * k1_y_fl);
+        let t71: f64 = t62_cos * t70;
+        let t72_vwx_fr: f64 = t66 + t71;
+        let t73: f64 = t63_sin * t70;
+        let t74: f64 = r * k3_y_rl;
+        let t75: f64 = r * k4_y_rr;
+        let t76_vwx_rl: f64 = vx + t75;
+        let t77_vwx_rr: f64 = vx + t74;
+        let t78_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t67_vwx_fl * t67_vwx_fl) + k6_sq_speed_guard);
+        let t79: f64 = t65 - (re * omega_fl) + t66;
+        let t80: f64 = t78_rsqrt * t79;
+        let t81_slip_fl: f64 = ::vehicle::math::min(slip_max, t80);
+        let t82_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t6_sq_omega_fl * k7_sq_re),
+        );
+        let t83_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t82_sqrt));
+        let t84_slip_theory_fl: f64 = t79 * t83_inv;
+        let t85_fz_raw_fl: f64 = (kt * t7) + k9_fz0_fl;
+        let t86_sqrt: f64 = ::vehicle::math::sqrt(
+            (t85_fz_raw_fl * t85_fz_raw_fl) + k10_sq_force_guard,
+        );
+        let t87: f64 = t7 * k11;
+        let t88: f64 = 0.5 * t86_sqrt;
+        let t89_fz_fl: f64 = t87 + t88 + k12;
+        let t90_c_slip: f64 = calspan_cs_fz * t89_fz_fl;
+        let t91: f64 = calspan_a1 * t89_fz_fl;
+        let t92_sq: f64 = t89_fz_fl * t89_fz_fl;
+        let t93: f64 = -(t92_sq * k13);
+        let t94_cornering_stiffness: f64 = calspan_a0 + t91 + t93;
+        let t95_inv: f64 = t78_rsqrt * t78_rsqrt;
+        let t96_sq: f64 = t94_cornering_stiffness * t94_cornering_stiffness;
+        let t97_sq: f64 = t79 * t79;
+        let t98_inv: f64 = t83_inv * t83_inv;
+        let t99_inv: f64 = 1.0 / t89_fz_fl;
+        let t100_sq: f64 = t81_slip_fl * t81_slip_fl;
+        let t101_inv: f64 = t99_inv * t99_inv * t99_inv;
+        let t102_inv: f64 = t99_inv * t99_inv;
+        let t103: f64 = 1.0 + t84_slip_theory_fl;
+        let t104_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t72_vwx_fr * t72_vwx_fr));
+        let t105: f64 = t66 - (re * omega_fr) + t71;
+        let t106: f64 = t104_rsqrt * t105;
+        let t107_slip_fr: f64 = ::vehicle::math::min(slip_max, t106);
+        let t108_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t13_sq_omega_fr * k7_sq_re),
+        );
+        let t109_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t108_sqrt));
+        let t110_slip_theory_fr: f64 = t105 * t109_inv;
+        let t111_fz_raw_fr: f64 = (kt * t14) + k9_fz0_fl;
+        let t112_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t111_fz_raw_fr * t111_fz_raw_fr),
+        );
+        let t113: f64 = t14 * k11;
+        let t114: f64 = 0.5 * t112_sqrt;
+        let t115_fz_fr: f64 = k12 + t113 + t114;
+        let t116_c_slip: f64 = calspan_cs_fz * t115_fz_fr;
+        let t117: f64 = calspan_a1 * t115_fz_fr;
+        let t118_sq: f64 = t115_fz_fr * t115_fz_fr;
+        let t119: f64 = -(k13 * t118_sq);
+        let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
+        let t121_inv: f64 = t104_rsqrt * t104_rsqrt;
+        let t122_sq: f64 = t120_cornering_stiffness * t120_cornering_stiffness;
+        let t123_sq: f64 = t105 * t105;
+        let t124_inv: f64 = t109_inv * t109_inv;
+        let t125_inv: f64 = 1.0 / t115_fz_fr;
+        let t126_sq: f64 = t107_slip_fr * t107_slip_fr;
+        let t127_inv: f64 = t125_inv * t125_inv * t125_inv;
+        let t128_inv: f64 = t125_inv * t125_inv;
+        let t129: f64 = 1.0 + t110_slip_theory_fr;
+        let t130_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t76_vwx_rl * t76_vwx_rl));
+        let t131_tan_alpha_rl: f64 = t20 * t130_rsqrt;
+        let t132: f64 = vx - (re * omega_rl) + t75;
+        let t133: f64 = t130_rsqrt * t132;
+        let t134_slip_rl: f64 = ::vehicle::math::min(slip_max, t133);
+        let t135_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t21_sq_omega_rl * k7_sq_re),
+        );
+        let t136_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t135_sqrt));
+        let t137_slip_theory_rl: f64 = t132 * t136_inv;
+        let t138_fz_raw_rl: f64 = (kt * t22) + k19_fz0_rl;
+        let t139_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t138_fz_raw_rl * t138_fz_raw_rl),
+        );
+        let t140: f64 = t22 * k11;
+        let t141: f64 = 0.5 * t139_sqrt;
+        let t142_fz_rl: f64 = t140 + t141 + k20;
+        let t143_c_slip: f64 = calspan_cs_fz * t142_fz_rl;
+        let t144: f64 = calspan_a1 * t142_fz_rl;
+        let t145_sq: f64 = t142_fz_rl * t142_fz_rl;
+        let t146: f64 = -(k13 * t145_sq);
+        let t147_cornering_stiffness: f64 = calspan_a0 + t144 + t146;
+        let t148_inv: f64 = t130_rsqrt * t130_rsqrt;
+        let t149_sq: f64 = t147_cornering_stiffness * t147_cornering_stiffness;
+        let t150_sq: f64 = t132 * t132;
+        let t151_inv: f64 = t136_inv * t136_inv;
+        let t152_inv: f64 = 1.0 / t142_fz_rl;
+        let t153: f64 = t25_sq * t148_inv;
+        let t154_sq: f64 = t134_slip_rl * t134_slip_rl;
+        let t155: f64 = t153 + t154_sq;
+        let t156_inv: f64 = 1.0 / (1.0 + t153);
+        let t157_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t155 * t156_inv));
+        let t158: f64 = 1.0 - (calspan_kmu * t157_total_slip);
+        let t159_inv: f64 = t152_inv * t152_inv * t152_inv;
+        let t160_inv: f64 = t152_inv * t152_inv;
+        let t161: f64 = 1.0 + t137_slip_theory_rl;
+        let t162_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t77_vwx_rr * t77_vwx_rr));
+        let t163_tan_alpha_rr: f64 = t20 * t162_rsqrt;
+        let t164: f64 = vx - (re * omega_rr) + t74;
+        let t165: f64 = t162_rsqrt * t164;
+        let t166_slip_rr: f64 = ::vehicle::math::min(slip_max, t165);
+        let t167_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + (t29_sq_omega_rr * k7_sq_re),
+        );
+        let t168_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t167_sqrt));
+        let t169_slip_theory_rr: f64 = t164 * t168_inv;
+        let t170_fz_raw_rr: f64 = (kt * t30) + k19_fz0_rl;
+        let t171_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t170_fz_raw_rr * t170_fz_raw_rr),
+        );
+        let t172: f64 = t30 * k11;
+        let t173: f64 = 0.5 * t171_sqrt;
+        let t174_fz_rr: f64 = k20 + t172 + t173;
+        let t175_c_slip: f64 = calspan_cs_fz * t174_fz_rr;
+        let t176: f64 = calspan_a1 * t174_fz_rr;
+        let t177_sq: f64 = t174_fz_rr * t174_fz_rr;
+        let t178: f64 = -(k13 * t177_sq);
+        let t179_cornering_stiffness: f64 = calspan_a0 + t176 + t178;
+        let t180_inv: f64 = t162_rsqrt * t162_rsqrt;
+        let t181_sq: f64 = t179_cornering_stiffness * t179_cornering_stiffness;
+        let t182_sq: f64 = t164 * t164;
+        let t183_inv: f64 = t168_inv * t168_inv;
+        let t184_inv: f64 = 1.0 / t174_fz_rr;
+        let t185: f64 = t25_sq * t180_inv;
+        let t186_sq: f64 = t166_slip_rr * t166_slip_rr;
+        let t187: f64 = t185 + t186_sq;
+        let t188_inv: f64 = 1.0 / (1.0 + t185);
+        let t189_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t187 * t188_inv));
+        let t190: f64 = 1.0 - (calspan_kmu * t189_total_slip);
+        let t191_inv: f64 = t184_inv * t184_inv * t184_inv;
+        let t192_inv: f64 = t184_inv * t184_inv;
+        let t193: f64 = 1.0 + t169_slip_theory_rr;
+        let t194_sqrt: f64 = ::vehicle::math::sqrt((vx * vx) + k6_sq_speed_guard);
+        let t195_rsqrt: f64 = 1.0 / t86_sqrt;
+        let t196_rsqrt: f64 = 1.0 / t112_sqrt;
+        let t197_rsqrt: f64 = 1.0 / t139_sqrt;
+        let t198_rsqrt: f64 = 1.0 / t171_sqrt;
+        let t199_rsqrt: f64 = 1.0 / t82_sqrt;
+        let t200_cube: f64 = t81_slip_fl * t81_slip_fl * t81_slip_fl;
+        let t201_cube: f64 = t89_fz_fl * t89_fz_fl * t89_fz_fl;
+        let t202_rsqrt: f64 = 1.0 / t108_sqrt;
+        let t203_cube: f64 = t107_slip_fr * t107_slip_fr * t107_slip_fr;
+        let t204_cube: f64 = t115_fz_fr * t115_fz_fr * t115_fz_fr;
+        let t205_rsqrt: f64 = 1.0 / t135_sqrt;
+        let t206_rsqrt: f64 = 1.0 / t157_total_slip;
+        let t207_cube: f64 = t134_slip_rl * t134_slip_rl * t134_slip_rl;
+        let t208_cube: f64 = t142_fz_rl * t142_fz_rl * t142_fz_rl;
+        let t209_rsqrt: f64 = 1.0 / t167_sqrt;
+        let t210_rsqrt: f64 = 1.0 / t189_total_slip;
+        let t211_cube: f64 = t166_slip_rr * t166_slip_rr * t166_slip_rr;
+        let t212_cube: f64 = t174_fz_rr * t174_fz_rr * t174_fz_rr;
+        let t213_pow: f64 = t78_rsqrt * t78_rsqrt * t78_rsqrt;
+        let t214_inv: f64 = t95_inv * t95_inv;
+        let t215_pow: f64 = t104_rsqrt * t104_rsqrt * t104_rsqrt;
+        let t216_inv: f64 = t121_inv * t121_inv;
+        let t217_pow: f64 = t130_rsqrt * t130_rsqrt * t130_rsqrt;
+        let t218_inv: f64 = t148_inv * t148_inv;
+        let t219_pow: f64 = t162_rsqrt * t162_rsqrt * t162_rsqrt;
+        let t220_inv: f64 = t180_inv * t180_inv;
+        let t221_select: f64 = if slip_max <= t80 { 1.0 } else { 0.0 };
+        let t222_select: f64 = if slip_max <= t80 { 0.0 } else { 1.0 };
+        let t223: f64 = (0.5 * omega_fl) + (t6_sq_omega_fl * k8 * t199_rsqrt);
+        let t224: f64 = t195_rsqrt * k96;
+        let t225: f64 = t92_sq * k97_inv_calspan_a2;
+        let t226: f64 = calspan_a1 + (t89_fz_fl * k63);
+        let t227_select: f64 = if slip_max <= t106 { 1.0 } else { 0.0 };
+        let t228_select: f64 = if slip_max <= t106 { 0.0 } else { 1.0 };
+        let t229: f64 = (0.5 * omega_fr) + (t13_sq_omega_fr * k8 * t202_rsqrt);
+        let t230: f64 = t196_rsqrt * k96;
+        let t231: f64 = t118_sq * k97_inv_calspan_a2;
+        let t232: f64 = calspan_a1 + (t115_fz_fr * k63);
+        let t233_select: f64 = if slip_max <= t133 { 1.0 } else { 0.0 };
+        let t234_select: f64 = if slip_max <= t133 { 0.0 } else { 1.0 };
+        let t235: f64 = (0.5 * omega_rl) + (t21_sq_omega_rl * k8 * t205_rsqrt);
+        let t236: f64 = t197_rsqrt * k96;
+        let t237: f64 = t145_sq * k97_inv_calspan_a2;
+        let t238: f64 = calspan_a1 + (t142_fz_rl * k63);
+        let t239: f64 = t156_inv * t206_rsqrt;
+        let t240: f64 = t142_fz_rl * t157_total_slip;
+        let t241_select: f64 = if slip_max <= t165 { 1.0 } else { 0.0 };
+        let t242_select: f64 = if slip_max <= t165 { 0.0 } else { 1.0 };
+        let t243: f64 = (0.5 * omega_rr) + (t29_sq_omega_rr * k8 * t209_rsqrt);
+        let t244: f64 = t198_rsqrt * k96;
+        let t245: f64 = t177_sq * k97_inv_calspan_a2;
+        let t246: f64 = calspan_a1 + (t174_fz_rr * k63);
+        let t247: f64 = t188_inv * t210_rsqrt;
+        let t248: f64 = t174_fz_rr * t189_total_slip;
+        let t249: f64 = omega_rr * t168_inv;
+        let t250: f64 = omega_rl * t136_inv;
+        let t251: f64 = t92_sq * k14_sq_calspan_cs_fz;
+        let t252: f64 = calspan_a0 + t91 + t93 - t90_c_slip;
+        let t253: f64 = t9_mu_road_fl * t89_fz_fl;
+        let t254_inv: f64 = 1.0 / (2.0 + (2.0 * t84_slip_theory_fl));
+        let t255: f64 = k14_sq_calspan_cs_fz * t118_sq;
+        let t256: f64 = calspan_a0 + t117 + t119 - t116_c_slip;
+        let t257: f64 = t16_mu_road_fr * t115_fz_fr;
+        let t258_inv: f64 = 1.0 / (2.0 + (2.0 * t110_slip_theory_fr));
+        let t259: f64 = calspan_a0 + t144 + t146 - t143_c_slip;
+        let t260_c_slip_mod: f64 = t143_c_slip + (t157_total_slip * t259);
+        let t261_sq: f64 = t260_c_slip_mod * t260_c_slip_mod;
+        let t262: f64 = t24_mu_road_rl * t142_fz_rl;
+        let t263_inv: f64 = 1.0 / (2.0 + (2.0 * t137_slip_theory_rl));
+        let t264: f64 = t131_tan_alpha_rl * t147_cornering_stiffness;
+        let t265: f64 = calspan_a0 + t176 + t178 - t175_c_slip;
+        let t266_c_slip_mod: f64 = t175_c_slip + (t189_total_slip * t265);
+        let t267_sq: f64 = t266_c_slip_mod * t266_c_slip_mod;
+        let t268: f64 = t32_mu_road_rr * t174_fz_rr;
+        let t269_inv: f64 = 1.0 / (2.0 + (2.0 * t169_slip_theory_rr));
+        let t270: f64 = t163_tan_alpha_rr * t179_cornering_stiffness;
+        let t271: f64 = t10_inv * t99_inv;
+        let t272: f64 = t123_sq * t124_inv;
+        let t273: f64 = t17_inv * t125_inv;
+        let t274: f64 = t148_inv * t149_sq;
+        let t275: f64 = t25_sq * t274;
+        let t276: f64 = t26_inv * t152_inv;
+        let t277_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t275 + (t154_sq * t261_sq));
+        let t278: f64 = t180_inv * t181_sq;
+        let t279: f64 = t25_sq * t278;
+        let t280: f64 = t33_inv * t184_inv;
+        let t281_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t279 + (t186_sq * t267_sq));
+        let t282_pow: f64 = t277_rsqrt * t277_rsqrt * t277_rsqrt;
+        let t283_pow: f64 = t281_rsqrt * t281_rsqrt * t281_rsqrt;
+        let t284: f64 = t79 * t98_inv;
+        let t285_inv: f64 = t254_inv * t254_inv;
+        let t286: f64 = t105 * t124_inv;
+        let t287_inv: f64 = t258_inv * t258_inv;
+        let t288: f64 = t132 * t151_inv;
+        let t289: f64 = t145_sq * t288;
+        let t290_inv: f64 = t263_inv * t263_inv;
+        let t291: f64 = t164 * t183_inv;
+        let t292: f64 = t177_sq * t291;
+        let t293_inv: f64 = t269_inv * t269_inv;
+        let t294: f64 = t67_vwx_fl * t213_pow;
+        let t295: f64 = t72_vwx_fr * t215_pow;
+        let t296: f64 = t161 * t264;
+        let t297: f64 = t193 * t270;
+        let t298: f64 = 2.0 * t4;
+        let t299: f64 = (-2.0) * t3;
+        let t300_vwy_fl: f64 = t68 - t69;
+        let t301_vwy_fr: f64 = t68 - t73;
+        let t302: f64 = t69 - t68;
+        let t303_sq: f64 = t302 * t302;
+        let t304: f64 = t95_inv * t303_sq;
+        let t305: f64 = t96_sq * t304;
+        let t306: f64 = t97_sq * t98_inv;
+        let t307: f64 = k10_sq_force_guard + t305 + (t251 * t306);
+        let t308_sqrt: f64 = ::vehicle::math::sqrt(t307);
+        let t309: f64 = t304 + t100_sq;
+        let t310_inv: f64 = 1.0 / (1.0 + t304);
+        let t311_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t309 * t310_inv));
+        let t312_c_slip_mod: f64 = t90_c_slip + (t252 * t311_total_slip);
+        let t313: f64 = 1.0 - (calspan_kmu * t311_total_slip);
+        let t314_pow: f64 = t307 * t308_sqrt;
+        let t315: f64 = t11_inv * t314_pow;
+        let t316: f64 = t101_inv * t315;
+        let t317: f64 = k15 * t316;
+        let t318: f64 = t102_inv * (t12_inv * t307);
+        let t319: f64 = t271 * t308_sqrt;
+        let t320: f64 = t317 + (k16 * t318) + t319;
+        let t321_inv: f64 = 1.0 / (1.0 + t317 + (k17 * t318) + (k18 * t319));
+        let t322_sq: f64 = t312_c_slip_mod * t312_c_slip_mod;
+        let t323_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t305 + (t100_sq * t322_sq));
+        let t324: f64 = t253 * t321_inv;
+        let t325: f64 = t313 * t320;
+        let t326_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t305 + (t100_sq * t251));
+        let t327: f64 = t254_inv * t326_rsqrt;
+        let t328_lambda: f64 = t253 * t327;
+        let t329: f64 = 2.0 - t328_lambda;
+        let t330_dugoff_saturation: f64 = if t328_lambda < 1.0 {
+            t328_lambda * t329
+        } else {
+            1.0
+        };
+        let t331: f64 = t84_slip_theory_fl * t330_dugoff_saturation;
+        let t332: f64 = t78_rsqrt * t302;
+        let t333: f64 = t94_cornering_stiffness * t332;
+        let t334: f64 = t103 * t330_dugoff_saturation;
+        let t335: f64 = t73 - t68;
+        let t336_sq: f64 = t335 * t335;
+        let t337: f64 = t121_inv * t336_sq;
+        let t338: f64 = t122_sq * t337;
+        let t339: f64 = k10_sq_force_guard + t338 + (t255 * t272);
+        let t340_sqrt: f64 = ::vehicle::math::sqrt(t339);
+        let t341: f64 = t337 + t126_sq;
+        let t342_inv: f64 = 1.0 / (1.0 + t337);
+        let t343_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t341 * t342_inv));
+        let t344_c_slip_mod: f64 = t116_c_slip + (t256 * t343_total_slip);
+        let t345: f64 = 1.0 - (calspan_kmu * t343_total_slip);
+        let t346_pow: f64 = t339 * t340_sqrt;
+        let t347: f64 = t18_inv * t346_pow;
+        let t348: f64 = t127_inv * t347;
+        let t349: f64 = k15 * t348;
+        let t350: f64 = t128_inv * (t19_inv * t339);
+        let t351: f64 = t273 * t340_sqrt;
+        let t352: f64 = t349 + (k16 * t350) + t351;
+        let t353_inv: f64 = 1.0 / (1.0 + t349 + (k17 * t350) + (k18 * t351));
+        let t354_sq: f64 = t344_c_slip_mod * t344_c_slip_mod;
+        let t355_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t338 + (t126_sq * t354_sq));
+        let t356: f64 = t257 * t353_inv;
+        let t357: f64 = t345 * t352;
+        let t358_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t338 + (t126_sq * t255));
+        let t359: f64 = t258_inv * t358_rsqrt;
+        let t360_lambda: f64 = t257 * t359;
+        let t361: f64 = 2.0 - t360_lambda;
+        let t362_dugoff_saturation: f64 = if t360_lambda < 1.0 {
+            t360_lambda * t361
+        } else {
+            1.0
+        };
+        let t363: f64 = t110_slip_theory_fr * t362_dugoff_saturation;
+        let t364: f64 = t104_rsqrt * t335;
+        let t365: f64 = t120_cornering_stiffness * t364;
+        let t366: f64 = t129 * t362_dugoff_saturation;
+        let t367: f64 = t145_sq * t150_sq;
+        let t368: f64 = t151_inv * t367;
+        let t369: f64 = k10_sq_force_guard + t275 + (k14_sq_calspan_cs_fz * t368);
+        let t370_sqrt: f64 = ::vehicle::math::sqrt(t369);
+        let t371_pow: f64 = t369 * t370_sqrt;
+        let t372: f64 = t27_inv * t371_pow;
+        let t373: f64 = t160_inv * (t28_inv * t369);
+        let t374: f64 = t276 * t370_sqrt;
+        let t375: f64 = t134_slip_rl * t277_rsqrt;
+        let t376: f64 = k14_sq_calspan_cs_fz * t154_sq;
+        let t377_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t275 + (t145_sq * t376));
+        let t378: f64 = t263_inv * t377_rsqrt;
+        let t379_lambda: f64 = t262 * t378;
+        let t380: f64 = 2.0 - t379_lambda;
+        let t381_dugoff_saturation: f64 = if t379_lambda < 1.0 {
+            t379_lambda * t380
+        } else {
+            1.0
+        };
+        let t382: f64 = t137_slip_theory_rl * t381_dugoff_saturation;
+        let t383: f64 = t264 * t277_rsqrt;
+        let t384: f64 = t161 * t381_dugoff_saturation;
+        let t385: f64 = t177_sq * t182_sq;
+        let t386: f64 = t183_inv * t385;
+        let t387: f64 = k10_sq_force_guard + t279 + (k14_sq_calspan_cs_fz * t386);
+        let t388_sqrt: f64 = ::vehicle::math::sqrt(t387);
+        let t389_pow: f64 = t387 * t388_sqrt;
+        let t390: f64 = t34_inv * t389_pow;
+        let t391: f64 = t192_inv * (t35_inv * t387);
+        let t392: f64 = t280 * t388_sqrt;
+        let t393: f64 = t166_slip_rr * t281_rsqrt;
+        let t394: f64 = k14_sq_calspan_cs_fz * t186_sq;
+        let t395_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k10_sq_force_guard + t279 + (t177_sq * t394));
+        let t396: f64 = t269_inv * t395_rsqrt;
+        let t397_lambda: f64 = t268 * t396;
+        let t398: f64 = 2.0 - t397_lambda;
+        let t399_dugoff_saturation: f64 = if t397_lambda < 1.0 {
+            t397_lambda * t398
+        } else {
+            1.0
+        };
+        let t400: f64 = t169_slip_theory_rr * t399_dugoff_saturation;
+        let t401: f64 = t270 * t281_rsqrt;
+        let t402: f64 = t193 * t399_dugoff_saturation;
+        let t403: f64 = vx * t194_sqrt;
+        let t404_rsqrt: f64 = 1.0 / t308_sqrt;
+        let t405_rsqrt: f64 = 1.0 / t340_sqrt;
+        let t406_rsqrt: f64 = 1.0 / t370_sqrt;
+        let t407_rsqrt: f64 = 1.0 / t388_sqrt;
+        let t408_rsqrt: f64 = 1.0 / t311_total_slip;
+        let t409_rsqrt: f64 = 1.0 / t343_total_slip;
+        let t410_inv: f64 = t326_rsqrt * t326_rsqrt;
+        let t411_inv: f64 = t358_rsqrt * t358_rsqrt;
+        let t412_inv: f64 = t377_rsqrt * t377_rsqrt;
+        let t413_inv: f64 = t395_rsqrt * t395_rsqrt;
+        let t414: f64 = r * t63_sin;
+        let t415: f64 = t78_rsqrt * t222_select;
+        let t416: f64 = r * t62_cos;
+        let t417: f64 = t87 + t88 + k12 - t225;
+        let t418: f64 = t310_inv * t408_rsqrt;
+        let t419: f64 = (0.5 * t418) - (0.5 * t309 * t408_rsqrt * (t310_inv * t310_inv));
+        let t420: f64 = t214_inv * t303_sq;
+        let t421: f64 = k98 * t420;
+        let t422: f64 = t95_inv * t302;
+        let t423: f64 = t419 * t422;
+        let t424: f64 = t89_fz_fl * t311_total_slip;
+        let t425: f64 = t424 - (t225 * t311_total_slip);
+        let t426_select: f64 = if t328_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t427: f64 = t329 * t426_select;
+        let t428: f64 = t327 * t427;
+        let t429: f64 = t253 * t427;
+        let t430: f64 = (t9_mu_road_fl * t9_mu_road_fl) * t426_select;
+        let t431: f64 = t410_inv * t430;
+        let t432: f64 = t92_sq * t285_inv;
+        let t433: f64 = (t326_rsqrt * t326_rsqrt * t326_rsqrt)
+            * ((t254_inv * t429) - (t326_rsqrt * t430 * t432));
+        let t434: f64 = t100_sq * t433;
+        let t435: f64 = t285_inv * ((t326_rsqrt * t429) - (t92_sq * t254_inv * t431));
+        let t436: f64 = t83_inv * t435;
+        let t437: f64 = t96_sq * t433;
+        let t438: f64 = t422 * t437;
+        let t439: f64 = t89_fz_fl * k100;
+        let t440: f64 = t330_dugoff_saturation * t439;
+        let t441: f64 = t307 * (t10_inv * t89_fz_fl);
+        let t442: f64 = t99_inv * (t9_mu_road_fl * t307);
+        let t443: f64 = t89_fz_fl * t308_sqrt;
+        let t444: f64 = t9_mu_road_fl * t308_sqrt;
+        let t445: f64 = ((t10_inv * t10_inv * t10_inv * t10_inv) * t314_pow)
+            * (t101_inv * k66);
+        let t446: f64 = t315 * ((t99_inv * t99_inv * t99_inv * t99_inv) * k66);
+        let t447: f64 = (t11_inv * t308_sqrt) * (t101_inv * k65);
+        let t448: f64 = t97_sq * (t83_inv * t83_inv * t83_inv);
+        let t449: f64 = k64 * t284;
+        let t450: f64 = k109 * t306;
+        let t451: f64 = t94_cornering_stiffness * t95_inv;
+        let t452: f64 = t303_sq * t451;
+        let t453: f64 = t306 * (t89_fz_fl * k64);
+        let t454: f64 = t332 * t334;
+        let t455: f64 = t94_cornering_stiffness * t334;
+        let t456: f64 = speed_guard * t213_pow;
+        let t457: f64 = t78_rsqrt * t455;
+        let t458: f64 = t104_rsqrt * t228_select;
+        let t459: f64 = k12 + t113 + t114 - t231;
+        let t460: f64 = t342_inv * t409_rsqrt;
+        let t461: f64 = (0.5 * t460) - (0.5 * t341 * t409_rsqrt * (t342_inv * t342_inv));
+        let t462: f64 = t216_inv * t336_sq;
+        let t463: f64 = k98 * t462;
+        let t464: f64 = t121_inv * t335;
+        let t465: f64 = t461 * t464;
+        let t466: f64 = t115_fz_fr * t343_total_slip;
+        let t467: f64 = t466 - (t231 * t343_total_slip);
+        let t468_select: f64 = if t360_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t469: f64 = t361 * t468_select;
+        let t470: f64 = t359 * t469;
+        let t471: f64 = t257 * t469;
+        let t472: f64 = (t16_mu_road_fr * t16_mu_road_fr) * t468_select;
+        let t473: f64 = t411_inv * t472;
+        let t474: f64 = t118_sq * t287_inv;
+        let t475: f64 = (t358_rsqrt * t358_rsqrt * t358_rsqrt)
+            * ((t258_inv * t471) - (t358_rsqrt * t472 * t474));
+        let t476: f64 = t126_sq * t475;
+        let t477: f64 = t287_inv * ((t358_rsqrt * t471) - (t118_sq * t258_inv * t473));
+        let t478: f64 = t109_inv * t477;
+        let t479: f64 = t122_sq * t475;
+        let t480: f64 = t464 * t479;
+        let t481: f64 = t115_fz_fr * k100;
+        let t482: f64 = t362_dugoff_saturation * t481;
+        let t483: f64 = t339 * (t17_inv * t115_fz_fr);
+        let t484: f64 = t125_inv * (t16_mu_road_fr * t339);
+        let t485: f64 = t115_fz_fr * t340_sqrt;
+        let t486: f64 = t16_mu_road_fr * t340_sqrt;
+        let t487: f64 = ((t17_inv * t17_inv * t17_inv * t17_inv) * t346_pow)
+            * (t127_inv * k66);
+        let t488: f64 = t347 * (k66 * (t125_inv * t125_inv * t125_inv * t125_inv));
+        let t489: f64 = (t18_inv * t340_sqrt) * (t127_inv * k65);
+        let t490: f64 = t123_sq * (t109_inv * t109_inv * t109_inv);
+        let t491: f64 = k64 * t286;
+        let t492: f64 = t120_cornering_stiffness * t121_inv;
+        let t493: f64 = t336_sq * t492;
+        let t494: f64 = t272 * (t115_fz_fr * k64);
+        let t495: f64 = k109 * t272;
+        let t496: f64 = t364 * t366;
+        let t497: f64 = t120_cornering_stiffness * t366;
+        let t498: f64 = speed_guard * t215_pow;
+        let t499: f64 = t104_rsqrt * t497;
+        let t500: f64 = r * t130_rsqrt;
+        let t501: f64 = t140 + t141 + k20 - t237;
+        let t502: f64 = (0.5 * t239) - (0.5 * t155 * t206_rsqrt * (t156_inv * t156_inv));
+        let t503: f64 = t25_sq * k98;
+        let t504: f64 = t218_inv * t502;
+        let t505: f64 = t240 - (t157_total_slip * t237);
+        let t506_select: f64 = if t379_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t507: f64 = t380 * t506_select;
+        let t508: f64 = t378 * t507;
+        let t509: f64 = t262 * t507;
+        let t510: f64 = (t24_mu_road_rl * t24_mu_road_rl) * t506_select;
+        let t511: f64 = t412_inv * t510;
+        let t512: f64 = t145_sq * t290_inv;
+        let t513: f64 = (t377_rsqrt * t377_rsqrt * t377_rsqrt)
+            * ((t263_inv * t509) - (t377_rsqrt * t510 * t512));
+        let t514: f64 = t290_inv * ((t377_rsqrt * t509) - (t145_sq * t263_inv * t511));
+        let t515: f64 = speed_guard * t25_sq;
+        let t516: f64 = t149_sq * t218_inv;
+        let t517: f64 = t513 * t516;
+        let t518: f64 = r * t20;
+        let t519: f64 = t274 * t518;
+        let t520: f64 = r * t136_inv;
+        let t521: f64 = -(t142_fz_rl * k99_select * t382);
+        let t522: f64 = t142_fz_rl * k100;
+        let t523: f64 = t381_dugoff_saturation * t522;
+        let t524: f64 = t260_c_slip_mod * t375;
+        let t525: f64 = t276 * t369;
+        let t526: f64 = t369 * (t26_inv * t142_fz_rl);
+        let t527: f64 = t152_inv * (t24_mu_road_rl * t369);
+        let t528: f64 = t142_fz_rl * t370_sqrt;
+        let t529: f64 = t24_mu_road_rl * t370_sqrt;
+        let t530: f64 = t372 * (k66 * (t152_inv * t152_inv * t152_inv * t152_inv));
+        let t531: f64 = (t136_inv * t136_inv * t136_inv) * t367;
+        let t532: f64 = t147_cornering_stiffness * t148_inv;
+        let t533: f64 = t25_sq * t532;
+        let t534: f64 = (t142_fz_rl * t150_sq) * (t151_inv * k64);
+        let t535: f64 = k109 * t368;
+        let t536: f64 = t147_cornering_stiffness * t217_pow;
+        let t537: f64 = r * k14_sq_calspan_cs_fz;
+        let t538: f64 = t131_tan_alpha_rl * t384;
+        let t539: f64 = speed_guard * t20;
+        let t540: f64 = t384 * t536;
+        let t541: f64 = r * t162_rsqrt;
+        let t542: f64 = k20 + t172 + t173 - t245;
+        let t543: f64 = (0.5 * t247) - (0.5 * t187 * t210_rsqrt * (t188_inv * t188_inv));
+        let t544: f64 = t220_inv * t543;
+        let t545: f64 = t248 - (t189_total_slip * t245);
+        let t546_select: f64 = if t397_lambda < 1.0 { 1.0 } else { 0.0 };
+        let t547: f64 = t398 * t546_select;
+        let t548: f64 = t396 * t547;
+        let t549: f64 = t268 * t547;
+        let t550: f64 = (t32_mu_road_rr * t32_mu_road_rr) * t546_select;
+        let t551: f64 = t413_inv * t550;
+        let t552: f64 = t177_sq * t293_inv;
+        let t553: f64 = (t395_rsqrt * t395_rsqrt * t395_rsqrt)
+            * ((t269_inv * t549) - (t395_rsqrt * t550 * t552));
+        let t554: f64 = t293_inv * ((t395_rsqrt * t549) - (t177_sq * t269_inv * t551));
+        let t555: f64 = t181_sq * t220_inv;
+        let t556: f64 = t553 * t555;
+        let t557: f64 = t278 * t518;
+        let t558: f64 = r * t168_inv;
+        let t559: f64 = -(t174_fz_rr * k99_select * t400);
+        let t560: f64 = t174_fz_rr * k100;
+        let t561: f64 = t399_dugoff_saturation * t560;
+        let t562: f64 = t266_c_slip_mod * t393;
+        let t563: f64 = t280 * t387;
+        let t564: f64 = t387 * (t33_inv * t174_fz_rr);
+        let t565: f64 = t184_inv * (t32_mu_road_rr * t387);
+        let t566: f64 = t174_fz_rr * t388_sqrt;
+        let t567: f64 = t32_mu_road_rr * t388_sqrt;
+        let t568: f64 = t390 * (k66 * (t184_inv * t184_inv * t184_inv * t184_inv));
+        let t569: f64 = (t168_inv * t168_inv * t168_inv) * t385;
+        let t570: f64 = t179_cornering_stiffness * t180_inv;
+        let t571: f64 = t25_sq * t570;
+        let t572: f64 = (t174_fz_rr * t182_sq) * (t183_inv * k64);
+        let t573: f64 = k109 * t386;
+        let t574: f64 = t179_cornering_stiffness * t219_pow;
+        let t575: f64 = t163_tan_alpha_rr * t402;
+        let t576: f64 = t402 * t574;
+        let t577: f64 = t85_fz_raw_fl * t195_rsqrt;
+        let t578: f64 = k121 + (k121 * t577);
+        let t579: f64 = t226 * t452;
+        let t580: f64 = t433 * t579;
+        let t581: f64 = t84_slip_theory_fl * t439;
+        let t582: f64 = t111_fz_raw_fr * t196_rsqrt;
+        let t583: f64 = k121 + (k121 * t582);
+        let t584: f64 = t232 * t493;
+        let t585: f64 = t475 * t584;
+        let t586: f64 = t110_slip_theory_fr * t481;
+        let t587: f64 = t138_fz_raw_rl * t197_rsqrt;
+        let t588: f64 = k122 + (k122 * t587);
+        let t589: f64 = t238 * t533;
+        let t590: f64 = t513 * t589;
+        let t591: f64 = t137_slip_theory_rl * t522;
+        let t592: f64 = t170_fz_raw_rr * t198_rsqrt;
+        let t593: f64 = k122 + (k122 * t592);
+        let t594: f64 = t246 * t571;
+        let t595: f64 = t553 * t594;
+        let t596: f64 = t169_slip_theory_rr * t560;
+        let t597: f64 = t232 * t496;
+        let t598: f64 = t129 * t365;
+        let t599: f64 = t126_sq * t344_c_slip_mod;
+        let t600: f64 = t226 * t454;
+        let t601: f64 = t103 * t333;
+        let t602: f64 = t100_sq * t312_c_slip_mod;
+        let t603: f64 = t246 * t575;
+        let t604: f64 = t238 * t538;
+        let t605: f64 = k124 + (k124 * t577);
+        let t606: f64 = k124 + (k124 * t582);
+        let t607: f64 = k124 + (k124 * t587);
+        let t608: f64 = k124 + (k124 * t592);
+        let t609: f64 = k143 - (k142 * t577);
+        let t610: f64 = t79 * t222_select;
+        let t611: f64 = t294 * t610;
+        let t612: f64 = t67_vwx_fl * t420;
+        let t613: f64 = t437 * t612;
+        let t614: f64 = t81_slip_fl * t433;
+        let t615: f64 = t251 * t614;
+        let t616: f64 = t419 * t612;
+        let t617: f64 = t81_slip_fl * t418;
+        let t618: f64 = k143 - (k142 * t582);
+        let t619: f64 = t105 * t228_select;
+        let t620: f64 = t295 * t619;
+        let t621: f64 = t72_vwx_fr * t462;
+        let t622: f64 = t479 * t621;
+        let t623: f64 = t107_slip_fr * t475;
+        let t624: f64 = t255 * t623;
+        let t625: f64 = t461 * t621;
+        let t626: f64 = t107_slip_fr * t460;
+        let t627: f64 = (0.5 * k145 * t587) + k146;
+        let t628: f64 = k146 + (0.5 * k145 * t592);
+        let t629: f64 = t362_dugoff_saturation * t365;
+        let t630: f64 = t109_inv * t629;
+        let t631: f64 = t107_slip_fr * t354_sq;
+        let t632: f64 = t330_dugoff_saturation * t333;
+        let t633: f64 = t83_inv * t632;
+        let t634: f64 = t81_slip_fl * t322_sq;
+        let t635: f64 = (0.5 * k158 * t577) + k159;
+        let t636: f64 = k159 + (0.5 * k158 * t582);
+        let t637: f64 = k161 - (k160 * t587);
+        let t638: f64 = t148_inv * t502;
+        let t639: f64 = k162 * t518;
+        let t640: f64 = k161 - (k160 * t592);
+        let t641: f64 = t180_inv * t543;
+        let t642: f64 = r * t25_sq;
+        let t643: f64 = k163 * t642;
+        let t644: f64 = t132 * t234_select;
+        let t645: f64 = t217_pow * t644;
+        let t646: f64 = r * t76_vwx_rl;
+        let t647: f64 = (0.5 * t645 * t646) - (0.5 * t234_select * t500);
+        let t648: f64 = t76_vwx_rl * t642;
+        let t649: f64 = t134_slip_rl * t647;
+        let t650: f64 = t145_sq * t513;
+        let t651: f64 = k14_sq_calspan_cs_fz * t650;
+        let t652: f64 = (t514 * t520) - (0.5 * t517 * t648) - (t649 * t651);
+        let t653: f64 = (t504 * t648) + (t239 * t649);
+        let t654: f64 = -(t591 * t652);
+        let t655: f64 = t164 * t242_select;
+        let t656: f64 = t219_pow * t655;
+        let t657: f64 = r * t77_vwx_rr;
+        let t658: f64 = (0.5 * t242_select * t541) - (0.5 * t656 * t657);
+        let t659: f64 = t77_vwx_rr * t642;
+        let t660: f64 = t166_slip_rr * t658;
+        let t661: f64 = t177_sq * t553;
+        let t662: f64 = k14_sq_calspan_cs_fz * t661;
+        let t663: f64 = (0.5 * t556 * t659) - (t554 * t558) - (t660 * t662);
+        let t664: f64 = (t247 * t660) - (t544 * t659);
+        let t665: f64 = -(t596 * t663);
+        let t666: f64 = t270 * t399_dugoff_saturation;
+        let t667: f64 = t264 * t381_dugoff_saturation;
+        let t668: f64 = (0.5 * road_fl) - (0.5 * zu_fl) + (0.5 * t7 * t577);
+        let t669: f64 = (0.5 * road_fr) - (0.5 * zu_fr) + (0.5 * t14 * t582);
+        let t670: f64 = (0.5 * road_rl) - (0.5 * zu_rl) + (0.5 * t22 * t587);
+        let t671: f64 = (0.5 * road_rr) - (0.5 * zu_rr) + (0.5 * t30 * t592);
+        let t672: f64 = omega_fl * t415;
+        let t673: f64 = t223 * t284;
+        let t674: f64 = (2.0 * omega_fl * t436) + (t615 * t672) + (2.0 * t435 * t673);
+        let t675: f64 = omega_fr * t458;
+        let t676: f64 = t229 * t286;
+        let t677: f64 = (2.0 * omega_fr * t478) + (t624 * t675) + (2.0 * t477 * t676);
+        let t678: f64 = omega_rl * t234_select;
+        let t679: f64 = t130_rsqrt * t678;
+        let t680: f64 = t235 * t288;
+        let t681: f64 = t134_slip_rl * t239;
+        let t682: f64 = omega_rr * t242_select;
+        let t683: f64 = t162_rsqrt * t682;
+        let t684: f64 = t243 * t291;
+        let t685: f64 = t166_slip_rr * t247;
+        let t686: f64 = (t256 * t344_c_slip_mod) * (t203_cube * t460);
+        let t687: f64 = (t252 * t312_c_slip_mod) * (t200_cube * t418);
+        let t688: f64 = t682 * (t20 * t570);
+        let t689: f64 = t678 * (t20 * t532);
+        let t690: f64 = handwheel * k95_inv_steering_ratio;
+        let t691: f64 = t300_vwy_fl * t690;
+        let t692: f64 = handwheel * k203;
+        let t693: f64 = t300_vwy_fl * t692;
+        let t694: f64 = t301_vwy_fr * t690;
+        let t695: f64 = t301_vwy_fr * t692;
+        let t696: f64 = handwheel * k204;
+        let t697: f64 = t62_cos * t690;
+        let t698: f64 = t63_sin * t690;
+        let t699: f64 = (0.5 * k209 * t577) + k210;
+        let t700: f64 = k210 + (0.5 * k209 * t582);
+        let t701: f64 = (0.5 * k211 * t587) + k212;
+        let t702: f64 = k212 + (0.5 * k211 * t592);
+        let t703: f64 = t433 * t452;
+        let t704: f64 = t581 * t703;
+        let t705: f64 = t475 * t493;
+        let t706: f64 = t586 * t705;
+        let t707: f64 = t533 * t591;
+        let t708: f64 = t513 * t707;
+        let t709: f64 = t571 * t596;
+        let t710: f64 = t553 * t709;
+        let t711: f64 = t496 - ((t129 * t215_pow) * (t479 * (t335 * t335 * t335)));
+        let t712: f64 = t454 - ((t103 * t213_pow) * (t437 * (t302 * t302 * t302)));
+        let t713: f64 = (t58_cube * t181_sq) * (t193 * t219_pow);
+        let t714: f64 = k99_select * (t575 - (t553 * t713));
+        let t715: f64 = (t58_cube * t149_sq) * (t161 * t217_pow);
+        let t716: f64 = k99_select * (t538 - (t513 * t715));
+        let t717: f64 = t501 * t513;
+        let t718: f64 = t707 * t717;
+        let t719: f64 = t542 * t553;
+        let t720: f64 = t709 * t719;
+        let t721: f64 = k99_select * ((t542 * t575) - (t713 * t719));
+        let t722: f64 = k99_select * ((t501 * t538) - (t715 * t717));
+        let t723: f64 = t92_sq * k218;
+        let t724: f64 = t84_slip_theory_fl * t201_cube;
+        let t725: f64 = t118_sq * k218;
+        let t726: f64 = t110_slip_theory_fr * t204_cube;
+        let t727: f64 = t145_sq * k218;
+        let t728: f64 = t137_slip_theory_rl * (t208_cube * t513);
+        let t729: f64 = k219 * t533 * t728;
+        let t730: f64 = t177_sq * k218;
+        let t731: f64 = t169_slip_theory_rr * (t212_cube * t553);
+        let t732: f64 = k219 * t571 * t731;
+        let t733: f64 = k99_select * ((t575 * t730) - (k218 * t661 * t713));
+        let t734: f64 = k99_select * ((t538 * t727) - (k218 * t650 * t715));
+        let t735: f64 = t87 + t88 + k12 - t424;
+        let t736: f64 = k12 + t113 + t114 - t466;
+        let t737: f64 = t140 + t141 + k20 - t240;
+        let t738: f64 = t154_sq * k220 * t728;
+        let t739: f64 = k20 + t172 + t173 - t248;
+        let t740: f64 = t186_sq * k220 * t731;
+        let t741: f64 = t118_sq * t598;
+        let t742: f64 = t92_sq * t601;
+        let t743: f64 = t297 * t661;
+        let t744: f64 = -(t186_sq * k100 * t743);
+        let t745: f64 = t296 * t650;
+        let t746: f64 = -(t154_sq * k100 * t745);
+        let t747: f64 = t52_select
+            * ((t89_fz_fl * t428) - (t9_mu_road_fl * t410_inv * t426_select * t432));
+        let t748: f64 = t53_select
+            * ((t115_fz_fr * t470) - (t16_mu_road_fr * t411_inv * t468_select * t474));
+        let t749: f64 = t54_select
+            * ((t142_fz_rl * t508) - (t24_mu_road_rl * t412_inv * t506_select * t512));
+        let t750: f64 = -(t591 * t749);
+        let t751: f64 = t55_select
+            * ((t174_fz_rr * t548) - (t32_mu_road_rr * t413_inv * t546_select * t552));
+        let t752: f64 = -(t596 * t751);
+        let t753: f64 = k99_select * t297 * t751;
+        let t754: f64 = k99_select * t296 * t749;
+        let t755: f64 = t273 * t339;
+        let t756: f64 = k107 * t755;
+        let t757: f64 = t271 * t307;
+        let t758: f64 = k107 * t757;
+        let t759: f64 = k105 * t755;
+        let t760: f64 = k105 * t757;
+        let t761: f64 = t63_sin * k103;
+        let t762: f64 = k101_select * t343_total_slip;
+        let t763: f64 = k101_select * t311_total_slip;
+        let t764: f64 = t221_select * t614;
+        let t765: f64 = t227_select * t623;
+        let t766: f64 = t233_select * t239;
+        let t767: f64 = t134_slip_rl * t233_select;
+        let t768: f64 = k242 * t728 * t767;
+        let t769: f64 = t241_select * t247;
+        let t770: f64 = t166_slip_rr * t241_select;
+        let t771: f64 = k242 * t731 * t770;
+        let t772: f64 = -(k220 * t743 * t770);
+        let t773: f64 = -(k220 * t745 * t767);
+        let t774: f64 = t199_rsqrt * t284;
+        let t775: f64 = t456 * t610;
+        let t776: f64 = (t419 * t421) - (t617 * t775);
+        let t777: f64 = t202_rsqrt * t286;
+        let t778: f64 = t498 * t619;
+        let t779: f64 = (t461 * t463) - (t626 * t778);
+        let t780: f64 = t205_rsqrt * t288;
+        let t781: f64 = (t515 * t517) + (t134_slip_rl * k243 * t645 * t650)
+            + (speed_guard * t514 * t780);
+        let t782: f64 = speed_guard * t645;
+        let t783: f64 = (t503 * t504) - (t681 * t782);
+        let t784: f64 = -(t591 * t781);
+        let t785: f64 = t209_rsqrt * t291;
+        let t786: f64 = (t515 * t556) + (t166_slip_rr * k243 * t656 * t661)
+            + (speed_guard * t554 * t785);
+        let t787: f64 = speed_guard * t656;
+        let t788: f64 = (t503 * t544) - (t685 * t787);
+        let t789: f64 = -(t596 * t786);
+        let t790: f64 = k99_select
+            * ((k245 * t666 * t785) - (t539 * t576) + (t297 * t786));
+        let t791: f64 = k99_select
+            * ((k245 * t667 * t780) - (t539 * t540) + (t296 * t781));
+        let t792: f64 = t68 - t69;
+        let t793: f64 = 2.0 * t66;
+        let t794: f64 = calspan_a1 - calspan_cs_fz;
+        let t795: f64 = (t311_total_slip * t794) + (k63 * t424);
+        let t796: f64 = (t9_mu_road_fl * t428)
+            - (t89_fz_fl * ((t285_inv * t431) + (k14_sq_calspan_cs_fz * t434)));
+        let t797: f64 = (t343_total_slip * t794) + (k63 * t466);
+        let t798: f64 = (t16_mu_road_fr * t470)
+            - (t115_fz_fr * ((t287_inv * t473) + (k14_sq_calspan_cs_fz * t476)));
+        let t799: f64 = t71 + t66;
+        let t800: f64 = (t157_total_slip * t794) + (k63 * t240);
+        let t801: f64 = (t24_mu_road_rl * t508)
+            - (t142_fz_rl * ((t290_inv * t511) + (t376 * t513)));
+        let t802: f64 = (t189_total_slip * t794) + (k63 * t248);
+        let t803: f64 = (t32_mu_road_rr * t548)
+            - (t174_fz_rr * ((t293_inv * t551) + (t394 * t553)));
+        let t804: f64 = t796 - t580;
+        let t805: f64 = t578 * t804;
+        let t806: f64 = calspan_cs_fz + t795;
+        let t807: f64 = t578 * t806;
+        let t808: f64 = t798 - t585;
+        let t809: f64 = t583 * t808;
+        let t810: f64 = calspan_cs_fz + t797;
+        let t811: f64 = t583 * t810;
+        let t812: f64 = t801 - t590;
+        let t813: f64 = t588 * t812;
+        let t814: f64 = calspan_cs_fz + t800;
+        let t815: f64 = t588 * t814;
+        let t816: f64 = -(t813 * t591);
+        let t817: f64 = t803 - t595;
+        let t818: f64 = t593 * t817;
+        let t819: f64 = calspan_cs_fz + t802;
+        let t820: f64 = t593 * t819;
+        let t821: f64 = -(t818 * t596);
+        let t822: f64 = k99_select * ((t593 * t603) + (t297 * t818));
+        let t823: f64 = k99_select * ((t588 * t604) + (t296 * t813));
+        let t824: f64 = t605 * t804;
+        let t825: f64 = t605 * t806;
+        let t826: f64 = t606 * t808;
+        let t827: f64 = t606 * t810;
+        let t828: f64 = t607 * t812;
+        let t829: f64 = t607 * t814;
+        let t830: f64 = -(t591 * t828);
+        let t831: f64 = t608 * t817;
+        let t832: f64 = t608 * t819;
+        let t833: f64 = -(t596 * t831);
+        let t834: f64 = k99_select * ((t603 * t608) + (t297 * t831));
+        let t835: f64 = k99_select * ((t604 * t607) + (t296 * t828));
+        let t836: f64 = t414 * (t415 - t611);
+        let t837: f64 = (r * ((t62_cos * t438) - (2.0 * t63_sin * t436))) + (t414 * t613)
+            - (t836 * t615) + (t609 * t804);
+        let t838: f64 = -(2.0 * t416 * t423) - (2.0 * t414 * t616) + (t836 * t617);
+        let t839: f64 = (t609 * t806) + (t252 * t838);
+        let t840: f64 = t414 * (t458 - t620);
+        let t841: f64 = (r * ((t62_cos * t480) - (2.0 * t63_sin * t478))) + (t414 * t622)
+            - (t840 * t624) + (t618 * t808);
+        let t842: f64 = -(2.0 * t416 * t465) - (2.0 * t414 * t625) + (t840 * t626);
+        let t843: f64 = (t618 * t810) + (t256 * t842);
+        let t844: f64 = t627 * t812;
+        let t845: f64 = t627 * t814;
+        let t846: f64 = -(t591 * t844);
+        let t847: f64 = t628 * t817;
+        let t848: f64 = t628 * t819;
+        let t849: f64 = -(t596 * t847);
+        let t850: f64 = k99_select * ((t603 * t628) + (t297 * t847));
+        let t851: f64 = k99_select * ((t604 * t627) + (t296 * t844));
+        let t852: f64 = t635 * t804;
+        let t853: f64 = t635 * t806;
+        let t854: f64 = t636 * t808;
+        let t855: f64 = t636 * t810;
+        let t856: f64 = (t637 * t812) - (t513 * t519);
+        let t857: f64 = (t637 * t814) + (2.0 * t259 * t518 * t638);
+        let t858: f64 = -(t591 * t856);
+        let t859: f64 = (t640 * t817) - (t553 * t557);
+        let t860: f64 = (t640 * t819) + (2.0 * t265 * t518 * t641);
+        let t861: f64 = -(t596 * t859);
+        let t862: f64 = k99_select
+            * ((t179_cornering_stiffness * t402 * t541) + (t603 * t640) + (t297 * t859));
+        let t863: f64 = k99_select
+            * ((t147_cornering_stiffness * t384 * t500) + (t604 * t637) + (t296 * t856));
+        let t864: f64 = t416 * ((0.5 * t611) - (0.5 * t415));
+        let t865: f64 = -(0.5 * r * (-(t63_sin * t438) - (2.0 * t62_cos * t436)))
+            - (0.5 * t416 * t613) - (t615 * t864);
+        let t866: f64 = (t416 * t616) - (t414 * t423) + (t617 * t864);
+        let t867: f64 = t416 * ((0.5 * t458) - (0.5 * t620));
+        let t868: f64 = (0.5 * r * (-(t63_sin * t480) - (2.0 * t62_cos * t478)))
+            + (0.5 * t416 * t622) - (t624 * t867);
+        let t869: f64 = (t414 * t465) - (t416 * t625) + (t626 * t867);
+        let t870: f64 = t668 * t804;
+        let t871: f64 = t668 * t806;
+        let t872: f64 = t669 * t808;
+        let t873: f64 = t669 * t810;
+        let t874: f64 = t670 * t812;
+        let t875: f64 = t670 * t814;
+        let t876: f64 = -(t591 * t874);
+        let t877: f64 = t671 * t817;
+        let t878: f64 = t671 * t819;
+        let t879: f64 = -(t596 * t877);
+        let t880: f64 = k99_select * ((t603 * t671) + (t297 * t877));
+        let t881: f64 = k99_select * ((t604 * t670) + (t296 * t874));
+        let t882: f64 = (t514 * ((2.0 * t250) + (2.0 * t680)))
+            + (t134_slip_rl * t651 * t679);
+        let t883: f64 = -(t591 * t882);
+        let t884: f64 = (t554 * ((2.0 * t249) + (2.0 * t684)))
+            + (t166_slip_rr * t662 * t683);
+        let t885: f64 = -(t596 * t884);
+        let t886: f64 = k99_select * ((t666 * (-t249 - t684)) + (t297 * t884));
+        let t887: f64 = k99_select * ((t667 * (-t250 - t680)) + (t296 * t882));
+        let t888: f64 = (t611 * t691) - ((t415 * t792) * t690);
+        let t889: f64 = -(((t62_cos * (-(t64 * t438) - (2.0 * t5 * t436)))
+            - (t63_sin * ((t5 * t438) - (2.0 * t64 * t436)))) * t690) - (t613 * t691)
+            - (t615 * t888);
+        let t890: f64 = (t616 * t693) - ((t423 * ((2.0 * t65) + t793)) * t690)
+            + (t617 * t888);
+        let t891: f64 = (t620 * t694) - ((t301_vwy_fr * t458) * t690);
+        let t892: f64 = -(((t62_cos * (-(t70 * t480) - (2.0 * t5 * t478)))
+            - (t63_sin * ((t5 * t480) - (2.0 * t70 * t478)))) * t690) - (t622 * t694)
+            - (t624 * t891);
+        let t893: f64 = (t625 * t695) - ((t465 * ((2.0 * t71) + t793)) * t690)
+            + (t626 * t891);
+        let t894: f64 = t699 * t804;
+        let t895: f64 = t699 * t806;
+        let t896: f64 = t700 * t808;
+        let t897: f64 = t700 * t810;
+        let t898: f64 = t701 * t812;
+        let t899: f64 = t701 * t814;
+        let t900: f64 = -(t591 * t898);
+        let t901: f64 = t702 * t817;
+        let t902: f64 = t702 * t819;
+        let t903: f64 = -(t596 * t901);
+        let t904: f64 = k99_select * ((t603 * t702) + (t297 * t901));
+        let t905: f64 = k99_select * ((t604 * t701) + (t296 * t898));
+        let t906: f64 = (speed_guard * ((t420 * t437) + (t435 * t774)))
+            + (t92_sq * t213_pow * k243 * t610 * t614);
+        let t907: f64 = (speed_guard * ((t462 * t479) + (t477 * t777)))
+            + (t118_sq * t215_pow * k243 * t619 * t623);
+        let t908: f64 = (t224 * t796) - (force_guard * t433)
+            + (t195_rsqrt * k248 * t580);
+        let t909: f64 = (t195_rsqrt * k249) + (t224 * t795);
+        let t910: f64 = (t230 * t798) - (force_guard * t475)
+            + (t196_rsqrt * k248 * t585);
+        let t911: f64 = (t196_rsqrt * k249) + (t230 * t797);
+        let t912: f64 = (t236 * t801) - (force_guard * t513)
+            + (t197_rsqrt * k248 * t590);
+        let t913: f64 = (t197_rsqrt * k249) + (t236 * t800);
+        let t914: f64 = -(t591 * t912);
+        let t915: f64 = (t244 * t803) - (force_guard * t553)
+            + (t198_rsqrt * k248 * t595);
+        let t916: f64 = (t198_rsqrt * k249) + (t244 * t802);
+        let t917: f64 = -(t596 * t915);
+        let t918: f64 = k99_select * ((t244 * t603) + (t297 * t915));
+        let t919: f64 = k99_select * ((t236 * t604) + (t296 * t912));
+        let t920: f64 = t323_rsqrt * t325;
+        let t921: f64 = t81_slip_fl * t312_c_slip_mod;
+        let t922: f64 = t324 * t921;
+        let t923_fx_fl: f64 = if tire_law < 0.5 {
+            -(t920 * t922)
+        } else {
+            -(t90_c_slip * t331)
+        };
+        let t924: f64 = t324 * t333;
+        let t925_fy_fl: f64 = if tire_law < 0.5 { t920 * t924 } else { t333 * t334 };
+        let t926: f64 = t355_rsqrt * t357;
+        let t927: f64 = t107_slip_fr * t344_c_slip_mod;
+        let t928: f64 = t356 * t927;
+        let t929_fx_fr: f64 = if tire_law < 0.5 {
+            -(t926 * t928)
+        } else {
+            -(t116_c_slip * t363)
+        };
+        let t930: f64 = t356 * t365;
+        let t931_fy_fr: f64 = if tire_law < 0.5 { t926 * t930 } else { t365 * t366 };
+        let t932: f64 = k15 * t159_inv * t372;
+        let t933: f64 = t932 + (k16 * t373) + t374;
+        let t934_inv: f64 = 1.0 / (1.0 + t932 + (k17 * t373) + (k18 * t374));
+        let t935: f64 = t262 * t934_inv;
+        let t936: f64 = t158 * t933;
+        let t937: f64 = t260_c_slip_mod * t936;
+        let t938: f64 = t375 * t937;
+        let t939: f64 = t383 * t936;
+        let t940: f64 = k15 * t191_inv * t390;
+        let t941: f64 = t940 + (k16 * t391) + t392;
+        let t942_inv: f64 = 1.0 / (1.0 + t940 + (k17 * t391) + (k18 * t392));
+        let t943: f64 = t268 * t942_inv;
+        let t944: f64 = t190 * t941;
+        let t945: f64 = t266_c_slip_mod * t944;
+        let t946: f64 = t393 * t945;
+        let t947: f64 = t401 * t944;
+        let t948_inv: f64 = t934_inv * t934_inv;
+        let t949_inv: f64 = t942_inv * t942_inv;
+        let t950: f64 = t277_rsqrt * t935;
+        let t951: f64 = t936 * t950;
+        let t952: f64 = t281_rsqrt * t943;
+        let t953: f64 = t944 * t952;
+        let t954: f64 = k101_select * t324;
+        let t955: f64 = t920 * t954;
+        let t956: f64 = t321_inv * t920;
+        let t957: f64 = k101_select * t921;
+        let t958: f64 = t89_fz_fl * t956;
+        let t959: f64 = t313 * t323_rsqrt;
+        let t960: f64 = t325 * (t323_rsqrt * t323_rsqrt * t323_rsqrt);
+        let t961: f64 = t954 * t960;
+        let t962: f64 = (t321_inv * t321_inv) * t920;
+        let t963: f64 = t921 * t962;
+        let t964: f64 = t308_sqrt * t963;
+        let t965: f64 = k104 * t964;
+        let t966: f64 = t760 * t963;
+        let t967: f64 = k106 * t963;
+        let t968: f64 = t271 * t967;
+        let t969: f64 = t321_inv * t959;
+        let t970: f64 = t921 * t969;
+        let t971: f64 = k101_select * t970;
+        let t972: f64 = t758 * t970;
+        let t973: f64 = k108 * t970;
+        let t974: f64 = t271 * t973;
+        let t975: f64 = t320 * t323_rsqrt;
+        let t976: f64 = t922 * t975;
+        let t977: f64 = t763 * t976;
+        let t978: f64 = 0.5 * t404_rsqrt * ((k104 * t963) - t971);
+        let t979: f64 = (t100_sq * (t312_c_slip_mod * t312_c_slip_mod * t312_c_slip_mod)
+            * t961) - (t312_c_slip_mod * t955);
+        let t980: f64 = (t200_cube * t322_sq * t961) - (t81_slip_fl * t955);
+        let t981: f64 = t94_cornering_stiffness * t920;
+        let t982: f64 = t9_mu_road_fl * t333;
+        let t983: f64 = t324 * t332 * t920;
+        let t984: f64 = t924 * t960;
+        let t985: f64 = t333 * t962;
+        let t986: f64 = t308_sqrt * t985;
+        let t987: f64 = k70 * t986;
+        let t988: f64 = k111 * t985;
+        let t989: f64 = t271 * t988;
+        let t990: f64 = t333 * t969;
+        let t991: f64 = k16 * t990;
+        let t992: f64 = t271 * t991;
+        let t993: f64 = (t924 * t959) - (t253 * t985);
+        let t994: f64 = t447 * t993;
+        let t995: f64 = 0.5 * t404_rsqrt * ((k70 * t985) + t990);
+        let t996: f64 = t989 + t992 + t994 + t995;
+        let t997: f64 = t92_sq * t996;
+        let t998: f64 = t989 - (0.5 * t984) + t992 + t994 + t995;
+        let t999: f64 = 2.0 * t452 * t998;
+        let t1000: f64 = t96_sq * t998;
+        let t1001: f64 = t302 * t324;
+        let t1002: f64 = -(t420 * t1000) - (0.5 * t213_pow * t981 * t1001);
+        let t1003: f64 = (t78_rsqrt * t324 * t981) + (2.0 * t422 * t1000);
+        let t1004: f64 = t449 * t997;
+        let t1005: f64 = t983 + t999;
+        let t1006: f64 = t302 * t456;
+        let t1007: f64 = k101_select * t356;
+        let t1008: f64 = t926 * t1007;
+        let t1009: f64 = t353_inv * t926;
+        let t1010: f64 = k101_select * t927;
+        let t1011: f64 = t115_fz_fr * t1009;
+        let t1012: f64 = t345 * t355_rsqrt;
+        let t1013: f64 = t357 * (t355_rsqrt * t355_rsqrt * t355_rsqrt);
+        let t1014: f64 = t1007 * t1013;
+        let t1015: f64 = (t353_inv * t353_inv) * t926;
+        let t1016: f64 = t927 * t1015;
+        let t1017: f64 = t340_sqrt * t1016;
+        let t1018: f64 = k104 * t1017;
+        let t1019: f64 = t759 * t1016;
+        let t1020: f64 = k106 * t1016;
+        let t1021: f64 = t273 * t1020;
+        let t1022: f64 = t353_inv * t1012;
+        let t1023: f64 = t927 * t1022;
+        let t1024: f64 = k101_select * t1023;
+        let t1025: f64 = t756 * t1023;
+        let t1026: f64 = k108 * t1023;
+        let t1027: f64 = t273 * t1026;
+        let t1028: f64 = t352 * t355_rsqrt;
+        let t1029: f64 = t928 * t1028;
+        let t1030: f64 = t762 * t1029;
+        let t1031: f64 = 0.5 * t405_rsqrt * ((k104 * t1016) - t1024);
+        let t1032: f64 = (t126_sq * (t344_c_slip_mod * t344_c_slip_mod * t344_c_slip_mod)
+            * t1014) - (t344_c_slip_mod * t1008);
+        let t1033: f64 = (t203_cube * t354_sq * t1014) - (t107_slip_fr * t1008);
+        let t1034: f64 = t120_cornering_stiffness * t926;
+        let t1035: f64 = t16_mu_road_fr * t365;
+        let t1036: f64 = t356 * t364 * t926;
+        let t1037: f64 = t930 * t1013;
+        let t1038: f64 = t365 * t1015;
+        let t1039: f64 = t340_sqrt * t1038;
+        let t1040: f64 = k70 * t1039;
+        let t1041: f64 = k111 * t1038;
+        let t1042: f64 = t273 * t1041;
+        let t1043: f64 = t365 * t1022;
+        let t1044: f64 = k16 * t1043;
+        let t1045: f64 = t273 * t1044;
+        let t1046: f64 = (t930 * t1012) - (t257 * t1038);
+        let t1047: f64 = t489 * t1046;
+        let t1048: f64 = 0.5 * t405_rsqrt * ((k70 * t1038) + t1043);
+        let t1049: f64 = t1042 + t1045 + t1047 + t1048;
+        let t1050: f64 = t1042 - (0.5 * t1037) + t1045 + t1047 + t1048;
+        let t1051: f64 = 2.0 * t493 * t1050;
+        let t1052: f64 = t122_sq * t1050;
+        let t1053: f64 = t118_sq * t1049;
+        let t1054: f64 = t335 * t356;
+        let t1055: f64 = -(t462 * t1052) - (0.5 * t215_pow * t1034 * t1054);
+        let t1056: f64 = (t104_rsqrt * t356 * t1034) + (2.0 * t464 * t1052);
+        let t1057: f64 = t491 * t1053;
+        let t1058: f64 = t1036 + t1051;
+        let t1059: f64 = t335 * t498;
+        let t1060: f64 = t24_mu_road_rl * t934_inv;
+        let t1061: f64 = k101_select * t938;
+        let t1062: f64 = t142_fz_rl * t934_inv;
+        let t1063: f64 = k101_select * t936;
+        let t1064: f64 = t158 * t935;
+        let t1065: f64 = t282_pow * t935;
+        let t1066: f64 = t134_slip_rl * t1065;
+        let t1067: f64 = t261_sq * t936;
+        let t1068: f64 = t938 * t948_inv;
+        let t1069: f64 = k103 * t370_sqrt * t1068;
+        let t1070: f64 = k105 * t525;
+        let t1071: f64 = t1068 * t1070;
+        let t1072: f64 = k106 * t1068;
+        let t1073: f64 = t276 * t1072;
+        let t1074: f64 = t158 * t934_inv;
+        let t1075: f64 = t524 * t1074;
+        let t1076: f64 = k107 * t525;
+        let t1077: f64 = t1075 * t1076;
+        let t1078: f64 = k108 * t1075;
+        let t1079: f64 = t276 * t1078;
+        let t1080: f64 = k66 * ((t26_inv * t26_inv * t26_inv * t26_inv) * t371_pow);
+        let t1081: f64 = k65 * (t27_inv * t370_sqrt);
+        let t1082: f64 = t157_total_slip * k101_select;
+        let t1083: f64 = t933 * t935;
+        let t1084: f64 = t524 * t1083;
+        let t1085: f64 = t1082 * t1084;
+        let t1086: f64 = (k104 * t1068) - (k101_select * t1075);
+        let t1087: f64 = 0.5 * t406_rsqrt * t1086;
+        let t1088: f64 = (t154_sq * (t260_c_slip_mod * t260_c_slip_mod * t260_c_slip_mod)
+            * t1063 * t1065) - (k101_select * t937 * t950);
+        let t1089: f64 = (t207_cube * k101_select * t1065 * t1067)
+            - (t375 * t935 * t1063);
+        let t1090: f64 = t131_tan_alpha_rl * t951;
+        let t1091: f64 = t264 * t1065;
+        let t1092: f64 = t939 * t948_inv;
+        let t1093: f64 = k111 * t1092;
+        let t1094: f64 = t276 * t1093;
+        let t1095: f64 = t383 * t1074;
+        let t1096: f64 = k16 * t1095;
+        let t1097: f64 = t276 * t1096;
+        let t1098: f64 = (t383 * t1064) - (t262 * t1092);
+        let t1099: f64 = t159_inv * t1098;
+        let t1100: f64 = t1081 * t1099;
+        let t1101: f64 = (k70 * t1092) + t1095;
+        let t1102: f64 = 0.5 * t406_rsqrt * t1101;
+        let t1103: f64 = t1094 + t1097 + t1100 + t1102;
+        let t1104: f64 = t1094 - (0.5 * t936 * t1091) + t1097 + t1100 + t1102;
+        let t1105: f64 = 2.0 * t533 * t1104;
+        let t1106: f64 = -(t25_sq * t516 * t1104) - (0.5 * t20 * t536 * t951);
+        let t1107: f64 = t1090 + t1105;
+        let t1108: f64 = t32_mu_road_rr * t942_inv;
+        let t1109: f64 = k101_select * t946;
+        let t1110: f64 = t174_fz_rr * t942_inv;
+        let t1111: f64 = k101_select * t944;
+        let t1112: f64 = t190 * t943;
+        let t1113: f64 = t283_pow * t943;
+        let t1114: f64 = t166_slip_rr * t1113;
+        let t1115: f64 = t267_sq * t944;
+        let t1116: f64 = t946 * t949_inv;
+        let t1117: f64 = k103 * t388_sqrt * t1116;
+        let t1118: f64 = k105 * t563;
+        let t1119: f64 = t1116 * t1118;
+        let t1120: f64 = k106 * t1116;
+        let t1121: f64 = t280 * t1120;
+        let t1122: f64 = t190 * t942_inv;
+        let t1123: f64 = t562 * t1122;
+        let t1124: f64 = k107 * t563;
+        let t1125: f64 = t1123 * t1124;
+        let t1126: f64 = k108 * t1123;
+        let t1127: f64 = t280 * t1126;
+        let t1128: f64 = k66 * ((t33_inv * t33_inv * t33_inv * t33_inv) * t389_pow);
+        let t1129: f64 = k65 * (t34_inv * t388_sqrt);
+        let t1130: f64 = t189_total_slip * k101_select;
+        let t1131: f64 = t941 * t943;
+        let t1132: f64 = t562 * t1131;
+        let t1133: f64 = t1130 * t1132;
+        let t1134: f64 = (k104 * t1116) - (k101_select * t1123);
+        let t1135: f64 = 0.5 * t407_rsqrt * t1134;
+        let t1136: f64 = (t186_sq * (t266_c_slip_mod * t266_c_slip_mod * t266_c_slip_mod)
+            * t1111 * t1113) - (k101_select * t945 * t952);
+        let t1137: f64 = (t211_cube * k101_select * t1113 * t1115)
+            - (t393 * t943 * t1111);
+        let t1138: f64 = t163_tan_alpha_rr * t953;
+        let t1139: f64 = t270 * t1113;
+        let t1140: f64 = t947 * t949_inv;
+        let t1141: f64 = k111 * t1140;
+        let t1142: f64 = t280 * t1141;
+        let t1143: f64 = t401 * t1122;
+        let t1144: f64 = k16 * t1143;
+        let t1145: f64 = t280 * t1144;
+        let t1146: f64 = (t401 * t1112) - (t268 * t1140);
+        let t1147: f64 = t191_inv * t1146;
+        let t1148: f64 = t1129 * t1147;
+        let t1149: f64 = (k70 * t1140) + t1143;
+        let t1150: f64 = 0.5 * t407_rsqrt * t1149;
+        let t1151: f64 = t1142 + t1145 + t1148 + t1150;
+        let t1152: f64 = t1142 - (0.5 * t944 * t1139) + t1145 + t1148 + t1150;
+        let t1153: f64 = 2.0 * t571 * t1152;
+        let t1154: f64 = -(t25_sq * t555 * t1152) - (0.5 * t20 * t574 * t953);
+        let t1155: f64 = t1138 + t1153;
+        let t1156: f64 = t599 * t1037;
+        let t1157: f64 = t602 * t984;
+        let t1158: f64 = t186_sq * t945;
+        let t1159: f64 = t1139 * t1158;
+        let t1160: f64 = t154_sq * t937;
+        let t1161: f64 = t1091 * t1160;
+        let t1162: f64 = k144 * t976;
+        let t1163: f64 = k144 * t1029;
+        let t1164: f64 = t295 * t335;
+        let t1165: f64 = t497 * t1164;
+        let t1166: f64 = t72_vwx_fr * t1055;
+        let t1167: f64 = t631 * t1037;
+        let t1168: f64 = t930 * t1028;
+        let t1169: f64 = calspan_kmu * t1168;
+        let t1170: f64 = t294 * t302;
+        let t1171: f64 = t455 * t1170;
+        let t1172: f64 = t67_vwx_fl * t1002;
+        let t1173: f64 = t634 * t984;
+        let t1174: f64 = t924 * t975;
+        let t1175: f64 = calspan_kmu * t1174;
+        let t1176: f64 = t638 * t639 * t1084;
+        let t1177: f64 = t639 * t641 * t1132;
+        let t1178: f64 = t252 * t980;
+        let t1179: f64 = t256 * t1033;
+        let t1180: f64 = t647 * t1088;
+        let t1181: f64 = k144 * t1083;
+        let t1182: f64 = t524 * t1181;
+        let t1183: f64 = t653 * t1182;
+        let t1184: f64 = t259 * t1089;
+        let t1185: f64 = t653 * t1184;
+        let t1186: f64 = t658 * t1136;
+        let t1187: f64 = k144 * t1131;
+        let t1188: f64 = t562 * t1187;
+        let t1189: f64 = t664 * t1188;
+        let t1190: f64 = t265 * t1137;
+        let t1191: f64 = t664 * t1190;
+        let t1192: f64 = t77_vwx_rr * t518;
+        let t1193: f64 = t1115 * t1139;
+        let t1194: f64 = calspan_kmu * t1131;
+        let t1195: f64 = k99_select
+            * ((0.5 * t558 * t666) - (0.5 * t576 * t1192) + (t297 * t663));
+        let t1196: f64 = t76_vwx_rl * t518;
+        let t1197: f64 = t1067 * t1091;
+        let t1198: f64 = calspan_kmu * t1083;
+        let t1199: f64 = k99_select
+            * ((0.5 * t540 * t1196) - (0.5 * t520 * t667) + (t296 * t652));
+        let t1200: f64 = (t602 * t975) * (t418 * (k144 * t324));
+        let t1201: f64 = (t599 * t1028) * (t460 * (k144 * t356));
+        let t1202: f64 = -(t679 * t1088);
+        let t1203: f64 = (t154_sq * t260_c_slip_mod) * (t277_rsqrt * t1181);
+        let t1204: f64 = -(t239 * t679 * t1203);
+        let t1205: f64 = -(t679 * t681 * t1184);
+        let t1206: f64 = -(t683 * t1136);
+        let t1207: f64 = (t186_sq * t266_c_slip_mod) * (t281_rsqrt * t1187);
+        let t1208: f64 = -(t247 * t683 * t1207);
+        let t1209: f64 = -(t683 * t685 * t1190);
+        let t1210: f64 = t1013 * t1054;
+        let t1211: f64 = t631 * t1210;
+        let t1212: f64 = t960 * t1001;
+        let t1213: f64 = t634 * t1212;
+        let t1214: f64 = t1114 * t1115;
+        let t1215: f64 = t393 * t1194;
+        let t1216: f64 = (t211_cube * t265) * t945;
+        let t1217: f64 = t1066 * t1067;
+        let t1218: f64 = t375 * t1198;
+        let t1219: f64 = (t207_cube * t259) * t937;
+        let t1220: f64 = t311_total_slip * t980;
+        let t1221: f64 = t343_total_slip * t1033;
+        let t1222: f64 = t157_total_slip * t1089;
+        let t1223: f64 = t189_total_slip * t1137;
+        let t1224: f64 = (k101_select * (t1036 + t1051 - (t343_total_slip * t1156)))
+            + (k99_select * t711);
+        let t1225: f64 = (k101_select * (t983 + t999 - (t311_total_slip * t1157)))
+            + (k99_select * t712);
+        let t1226: f64 = k101_select * (t1138 + t1153 - (t189_total_slip * t1159));
+        let t1227: f64 = k101_select * (t1090 + t1105 - (t157_total_slip * t1161));
+        let t1228: f64 = t505 * t1089;
+        let t1229: f64 = t545 * t1137;
+        let t1230: f64 = k101_select * ((t542 * t1155) - (t545 * t1159));
+        let t1231: f64 = k101_select * ((t501 * t1107) - (t505 * t1161));
+        let t1232: f64 = t727 * t1222;
+        let t1233: f64 = t730 * t1223;
+        let t1234: f64 = k101_select
+            * ((t730 * t1155)
+                - (t189_total_slip * t212_cube * k218 * t270 * t283_pow * t1108
+                    * t1158));
+        let t1235: f64 = k101_select
+            * ((t727 * t1107)
+                - (t157_total_slip * t208_cube * k218 * t264 * t282_pow * t1060
+                    * t1160));
+        let t1236: f64 = t737 * t1089;
+        let t1237: f64 = t739 * t1137;
+        let t1238: f64 = (k101_select * ((t495 * t1053) - (t736 * t1156)))
+            - (k100 * t476 * t741);
+        let t1239: f64 = (k101_select * ((t450 * t997) - (t735 * t1157)))
+            - (k100 * t434 * t742);
+        let t1240: f64 = k101_select * ((t573 * t1151) - (t739 * t1159));
+        let t1241: f64 = k101_select * ((t535 * t1103) - (t737 * t1161));
+        let t1242: f64 = t348 * t1046;
+        let t1243: f64 = t316 * t993;
+        let t1244: f64 = k221 * t390 * t1147;
+        let t1245: f64 = k221 * t372 * t1099;
+        let t1246: f64 = t759 * t1043;
+        let t1247: f64 = t760 * t990;
+        let t1248: f64 = t1118 * t1143;
+        let t1249: f64 = t1070 * t1095;
+        let t1250: f64 = t756 * t1038;
+        let t1251: f64 = t758 * t985;
+        let t1252: f64 = t1124 * t1140;
+        let t1253: f64 = t1076 * t1092;
+        let t1254: f64 = k233 * t388_sqrt * t1140;
+        let t1255: f64 = k233 * t370_sqrt * t1092;
+        let t1256: f64 = t762 * t1168;
+        let t1257: f64 = t763 * t1174;
+        let t1258: f64 = -(t401 * t1130 * t1131);
+        let t1259: f64 = -(t383 * t1082 * t1083);
+        let t1260: f64 = t221_select * t617;
+        let t1261: f64 = t227_select * t626;
+        let t1262: f64 = t233_select * t1088;
+        let t1263: f64 = t766 * t1203;
+        let t1264: f64 = t239 * t767 * t1184;
+        let t1265: f64 = t241_select * t1136;
+        let t1266: f64 = t769 * t1207;
+        let t1267: f64 = t247 * t770 * t1190;
+        let t1268: f64 = -(t782 * t1088);
+        let t1269: f64 = t783 * t1182;
+        let t1270: f64 = t783 * t1184;
+        let t1271: f64 = -(t787 * t1136);
+        let t1272: f64 = t788 * t1188;
+        let t1273: f64 = t788 * t1190;
+        let t1274: f64 = t156_inv * t217_pow;
+        let t1275: f64 = t188_inv * t219_pow;
+        let t1276: f64 = t923_fx_fl + t929_fx_fr;
+        let t1277: f64 = t925_fy_fl + t931_fy_fr;
+        let t1278: f64 = (if tire_law < 0.5 {
+            -(t935 * t938)
+        } else {
+            -(t143_c_slip * t382)
+        }) + (if tire_law < 0.5 { -(t943 * t946) } else { -(t175_c_slip * t400) })
+            - (drag * t403) + (t62_cos * t1276) - (t63_sin * t1277) - (t4 * k49);
+        let t1279: f64 = (if tire_law < 0.5 { t935 * t939 } else { t264 * t384 })
+            + (if tire_law < 0.5 { t943 * t947 } else { t270 * t402 })
+            + (t63_sin * t1276) + (t62_cos * t1277) + (t3 * k49);
+        let t1280: f64 = t967 + t973;
+        let t1281: f64 = k101_select * ((t253 * t963) - (t922 * t959));
+        let t1282: f64 = 0.48447307312968463 * (t316 * t1281);
+        let t1283: f64 = t447 * t1281;
+        let t1284: f64 = t968 + t974 + t1283 + t978;
+        let t1285: f64 = t92_sq * t1284;
+        let t1286: f64 = (k102 * t922 * t960) + t968 + t974 + t1283 + t978;
+        let t1287: f64 = t452 * t1286;
+        let t1288: f64 = 2.0 * t1287;
+        let t1289: f64 = (t449 * t1285) - (t83_inv * t440);
+        let t1290: f64 = t96_sq * t1286;
+        let t1291: f64 = t422 * t1290;
+        let t1292: f64 = (k78 * t448 * t1285) + (t284 * t440);
+        let t1293: f64 = -(k100 * t331) - (t9_mu_road_fl * t956 * t957)
+            - (2.0 * t101_inv * (t441 * t1280)) + (t446 * t1281)
+            - (t102_inv * ((t89_fz_fl * t965) - (t443 * t971))) + (t453 * t1284);
+        let t1294: f64 = t988 + t991;
+        let t1295: f64 = t1020 + t1026;
+        let t1296: f64 = k101_select * ((t257 * t1016) - (t928 * t1012));
+        let t1297: f64 = 0.48447307312968463 * (t348 * t1296);
+        let t1298: f64 = t489 * t1296;
+        let t1299: f64 = t1021 + t1027 + t1298 + t1031;
+        let t1300: f64 = t118_sq * t1299;
+        let t1301: f64 = (k102 * t928 * t1013) + t1021 + t1027 + t1298 + t1031;
+        let t1302: f64 = t493 * t1301;
+        let t1303: f64 = 2.0 * t1302;
+        let t1304: f64 = (t491 * t1300) - (t109_inv * t482);
+        let t1305: f64 = t122_sq * t1301;
+        let t1306: f64 = t464 * t1305;
+        let t1307: f64 = (k78 * t490 * t1300) + (t286 * t482);
+        let t1308: f64 = -(k100 * t363) - (t16_mu_road_fr * t1009 * t1010)
+            - (2.0 * t127_inv * (t483 * t1295)) + (t488 * t1296)
+            - (t128_inv * ((t115_fz_fr * t1018) - (t485 * t1024))) + (t494 * t1299);
+        let t1309: f64 = t1041 + t1044;
+        let t1310: f64 = t1072 + t1078;
+        let t1311: f64 = k101_select * ((t262 * t1068) - (t524 * t1064));
+        let t1312: f64 = t159_inv * t1311;
+        let t1313: f64 = 0.48447307312968463 * t372 * t1312;
+        let t1314: f64 = t1312 * t1081;
+        let t1315: f64 = t1073 + t1079 + t1314 + t1087;
+        let t1316: f64 = (k102 * t937 * t1066) + t1073 + t1079 + t1314 + t1087;
+        let t1317: f64 = t533 * t1316;
+        let t1318: f64 = 2.0 * t1317;
+        let t1319: f64 = (k64 * t289 * t1315) - (t136_inv * t523);
+        let t1320: f64 = -(omega_rl * t1319);
+        let t1321: f64 = t535 * t1315;
+        let t1322: f64 = k110 * t1316;
+        let t1323: f64 = t516 * t1316;
+        let t1324: f64 = t503 * t1323;
+        let t1325: f64 = 2.0 * t519 * t1316;
+        let t1326: f64 = (-0.5) * r * t1319;
+        let t1327: f64 = (k78 * t531 * t1315) + (t288 * t523);
+        let t1328: f64 = -(k100 * t382) - (t1060 * t1061)
+            - (2.0 * t159_inv * (t526 * t1310)) + (t530 * t1311)
+            - (t160_inv * (t528 * t1086)) + (t534 * t1315);
+        let t1329: f64 = t1093 + t1096;
+        let t1330: f64 = t1120 + t1126;
+        let t1331: f64 = k101_select * ((t268 * t1116) - (t562 * t1112));
+        let t1332: f64 = t191_inv * t1331;
+        let t1333: f64 = 0.48447307312968463 * t390 * t1332;
+        let t1334: f64 = t1332 * t1129;
+        let t1335: f64 = t1121 + t1127 + t1334 + t1135;
+        let t1336: f64 = (k102 * t945 * t1114) + t1121 + t1127 + t1334 + t1135;
+        let t1337: f64 = t571 * t1336;
+        let t1338: f64 = 2.0 * t1337;
+        let t1339: f64 = (k64 * t292 * t1335) - (t168_inv * t561);
+        let t1340: f64 = -(omega_rr * t1339);
+        let t1341: f64 = t573 * t1335;
+        let t1342: f64 = k110 * t1336;
+        let t1343: f64 = t555 * t1336;
+        let t1344: f64 = t503 * t1343;
+        let t1345: f64 = 2.0 * t557 * t1336;
+        let t1346: f64 = 0.5 * r * t1339;
+        let t1347: f64 = (k78 * t569 * t1335) + (t291 * t561);
+        let t1348: f64 = -(k100 * t400) - (t1108 * t1109)
+            - (2.0 * t191_inv * (t564 * t1330)) + (t568 * t1331)
+            - (t192_inv * (t566 * t1134)) + (t572 * t1335);
+        let t1349: f64 = t1141 + t1144;
+        let t1350: f64 = t579 * t1286;
+        let t1351: f64 = t1293 + (2.0 * t1350);
+        let t1352: f64 = (t578 * t1351) + (t807 * t980) - (t805 * t581);
+        let t1353: f64 = t584 * t1301;
+        let t1354: f64 = t1308 + (2.0 * t1353);
+        let t1355: f64 = (t583 * t1354) + (t811 * t1033) - (t809 * t586);
+        let t1356: f64 = t588 * t1328;
+        let t1357: f64 = t589 * t1316;
+        let t1358: f64 = 2.0 * t588 * t1357;
+        let t1359: f64 = t815 * t1089;
+        let t1360: f64 = t593 * t1348;
+        let t1361: f64 = t594 * t1336;
+        let t1362: f64 = 2.0 * t593 * t1361;
+        let t1363: f64 = t820 * t1137;
+        let t1364: f64 = ((t1009 * t1035) - (2.0 * t127_inv * (t483 * t1309))
+            + (t488 * t1046) - (t128_inv * ((t115_fz_fr * t1040) + (t485 * t1043)))
+            + (t494 * t1049)) + (t232 * t1058);
+        let t1365: f64 = (k101_select * ((t583 * t1364) - (t811 * t1156)))
+            + (k99_select * ((t583 * t597) + (t809 * t598)));
+        let t1366: f64 = ((t956 * t982) - (2.0 * t101_inv * (t441 * t1294))
+            + (t446 * t993) - (t102_inv * ((t89_fz_fl * t987) + (t443 * t990)))
+            + (t453 * t996)) + (t226 * t1005);
+        let t1367: f64 = (k101_select * ((t578 * t1366) - (t807 * t1157)))
+            + (k99_select * ((t578 * t600) + (t805 * t601)));
+        let t1368: f64 = t1355 + t1352;
+        let t1369: f64 = t1365 + t1367;
+        let t1370: f64 = t4 + t1356 + t1358 + t1359 + t816 + t1360 + t1362 + t1363 + t821
+            - (t63_sin * t1369) + (t62_cos * t1368);
+        let t1371: f64 = ((t947 * t1108) - (2.0 * t191_inv * (t564 * t1349))
+            + (t568 * t1146) - (t192_inv * (t566 * t1149)) + (t572 * t1151))
+            + (t246 * t1155);
+        let t1372: f64 = k101_select * ((t593 * t1371) - (t820 * t1159));
+        let t1373: f64 = ((t939 * t1060) - (2.0 * t159_inv * (t526 * t1329))
+            + (t530 * t1098) - (t160_inv * (t528 * t1101)) + (t534 * t1103))
+            + (t238 * t1107);
+        let t1374: f64 = k101_select * ((t588 * t1373) - (t815 * t1161));
+        let t1375: f64 = (t62_cos * t1369) - t3 + (t63_sin * t1368) + t1372 + t822
+            + t1374 + t823;
+        let t1376: f64 = (t605 * t1351) + (t825 * t980) - (t581 * t824);
+        let t1377: f64 = (t606 * t1354) + (t827 * t1033) - (t586 * t826);
+        let t1378: f64 = (k101_select * ((t606 * t1364) - (t827 * t1156)))
+            + (k99_select * ((t597 * t606) + (t598 * t826)));
+        let t1379: f64 = (k101_select * ((t605 * t1366) - (t825 * t1157)))
+            + (k99_select * ((t600 * t605) + (t601 * t824)));
+        let t1380: f64 = t1377 + t1376;
+        let t1381: f64 = t1378 + t1379;
+        let t1382: f64 = t298 - (t63_sin * t1381) + (t62_cos * t1380);
+        let t1383: f64 = t299 + (t62_cos * t1381) + (t63_sin * t1380);
+        let t1384: f64 = t607 * t1328;
+        let t1385: f64 = 2.0 * t607 * t1357;
+        let t1386: f64 = t829 * t1089;
+        let t1387: f64 = t608 * t1348;
+        let t1388: f64 = 2.0 * t608 * t1361;
+        let t1389: f64 = t832 * t1137;
+        let t1390: f64 = t298 + t1384 + t1385 + t1386 + t830 + t1387 + t1388 + t1389
+            + t833;
+        let t1391: f64 = k101_select * ((t608 * t1371) - (t832 * t1159));
+        let t1392: f64 = k101_select * ((t607 * t1373) - (t829 * t1161));
+        let t1393: f64 = t299 + t1391 + t834 + t1392 + t835;
+        let t1394: f64 = t612 * t1290;
+        let t1395: f64 = (r * ((t63_sin * t1289) - (2.0 * t62_cos * t1291)))
+            - (2.0 * t414 * t1394) + (t836 * t979) + (t609 * t1351) + (t838 * t1162)
+            + (t839 * t980) - (t581 * t837);
+        let t1396: f64 = t621 * t1305;
+        let t1397: f64 = (r * ((t63_sin * t1304) - (2.0 * t62_cos * t1306)))
+            - (2.0 * t414 * t1396) + (t840 * t1032) + (t618 * t1354) + (t842 * t1163)
+            + (t843 * t1033) - (t586 * t841);
+        let t1398: f64 = t627 * t1328;
+        let t1399: f64 = 2.0 * t627 * t1357;
+        let t1400: f64 = t845 * t1089;
+        let t1401: f64 = t628 * t1348;
+        let t1402: f64 = 2.0 * t628 * t1361;
+        let t1403: f64 = t848 * t1137;
+        let t1404: f64 = (k101_select
+            * ((r * ((t63_sin * t1057) - (t62_cos * t1056))) + (2.0 * t414 * t1166)
+                - (t840 * t1167) + (t618 * t1364) - (t842 * t1169) - (t843 * t1156)))
+            + (k99_select
+                * ((t414 * (t630 - t1165)) - (t416 * t499) + (t597 * t618)
+                    + (t598 * t841)));
+        let t1405: f64 = (k101_select
+            * ((r * ((t63_sin * t1004) - (t62_cos * t1003))) + (2.0 * t414 * t1172)
+                - (t836 * t1173) + (t609 * t1366) - (t838 * t1175) - (t839 * t1157)))
+            + (k99_select
+                * ((t414 * (t633 - t1171)) - (t416 * t457) + (t600 * t609)
+                    + (t601 * t837)));
+        let t1406: f64 = t1397 + t1395;
+        let t1407: f64 = t1404 + t1405;
+        let t1408: f64 = t1398 + t1399 + t1400 + t846 + t1401 + t1402 + t1403 + t849
+            - (t63_sin * t1407) + (t62_cos * t1406);
+        let t1409: f64 = k101_select * ((t628 * t1371) - (t848 * t1159));
+        let t1410: f64 = k101_select * ((t627 * t1373) - (t845 * t1161));
+        let t1411: f64 = (t62_cos * t1407) + (t63_sin * t1406) + t1409 + t850 + t1410
+            + t851;
+        let t1412: f64 = (t635 * t1351) + (t853 * t980) - (t581 * t852);
+        let t1413: f64 = (t636 * t1354) + (t855 * t1033) - (t586 * t854);
+        let t1414: f64 = t637 * t1328;
+        let t1415: f64 = 2.0 * t637 * t1357;
+        let t1416: f64 = t857 * t1089;
+        let t1417: f64 = t640 * t1348;
+        let t1418: f64 = 2.0 * t640 * t1361;
+        let t1419: f64 = t860 * t1137;
+        let t1420: f64 = (k101_select * ((t636 * t1364) - (t855 * t1156)))
+            + (k99_select * ((t597 * t636) + (t598 * t854)));
+        let t1421: f64 = (k101_select * ((t635 * t1366) - (t853 * t1157)))
+            + (k99_select * ((t600 * t635) + (t601 * t852)));
+        let t1422: f64 = t1413 + t1412;
+        let t1423: f64 = t1420 + t1421;
+        let t1424: f64 = t1325 + t1345 + t1414 + t1415 + t1176 + t1416 + t858 + t1417
+            + t1418 + t1177 + t1419 + t861 - (t63_sin * t1423) + (t62_cos * t1422);
+        let t1425: f64 = k101_select
+            * ((r
+                * ((t162_rsqrt * t179_cornering_stiffness * t953)
+                    + (2.0 * t20 * t278 * t1152))) + (t640 * t1371)
+                + (t281_rsqrt * t543 * t574 * t643 * t1131) - (t860 * t1159));
+        let t1426: f64 = k101_select
+            * ((r
+                * ((t130_rsqrt * t147_cornering_stiffness * t951)
+                    + (2.0 * t20 * t274 * t1104))) + (t637 * t1373)
+                + (t277_rsqrt * t502 * t536 * t643 * t1083) - (t857 * t1161));
+        let t1427: f64 = (t62_cos * t1423) + (t63_sin * t1422) + t1425 + t862 + t1426
+            + t863;
+        let t1428: f64 = t1162 + t1178;
+        let t1429: f64 = (t416 * t1394)
+            - (0.5 * r * ((2.0 * t63_sin * t1291) + (t62_cos * t1289))) + (t864 * t979)
+            + (t866 * t1428) - (t581 * t865);
+        let t1430: f64 = t1163 + t1179;
+        let t1431: f64 = (0.5 * r * ((2.0 * t63_sin * t1306) + (t62_cos * t1304)))
+            - (t416 * t1396) + (t867 * t1032) + (t869 * t1430) - (t586 * t868);
+        let t1432: f64 = t1169 + (t256 * t1156);
+        let t1433: f64 = (k101_select
+            * ((0.5 * r * ((t63_sin * t1056) + (t62_cos * t1057))) + (t416 * t1166)
+                - (t867 * t1167) - (t869 * t1432)))
+            + (k99_select
+                * ((0.5 * t414 * t499) + (t416 * ((0.5 * t630) - (0.5 * t1165)))
+                    + (t598 * t868)));
+        let t1434: f64 = t1175 + (t252 * t1157);
+        let t1435: f64 = (k101_select
+            * (-(0.5 * r * ((t63_sin * t1003) + (t62_cos * t1004))) - (t416 * t1172)
+                - (t864 * t1173) - (t866 * t1434)))
+            + (k99_select
+                * ((t416 * ((0.5 * t1171) - (0.5 * t633))) - (0.5 * t414 * t457)
+                    + (t601 * t865)));
+        let t1436: f64 = t1431 + t1429;
+        let t1437: f64 = t1433 + t1435;
+        let t1438: f64 = (t62_cos * t1436) - (t63_sin * t1437);
+        let t1439: f64 = (t62_cos * t1437) + (t63_sin * t1436);
+        let t1440: f64 = t648 * t1323;
+        let t1441: f64 = -(t659 * t1343);
+        let t1442: f64 = t1326 + t1346 + t1440 + t1180 + t1183 + t1185 + t654 + t1441
+            + t1186 + t1189 + t1191 + t665;
+        let t1443: f64 = (t401 * t1194) + (t265 * t1159);
+        let t1444: f64 = k101_select
+            * ((t292 * t537 * t1151) + (t657 * t1154) - (t660 * t1193) - (t664 * t1443));
+        let t1445: f64 = (t383 * t1198) + (t259 * t1161);
+        let t1446: f64 = k101_select
+            * (-(t289 * t537 * t1103) - (t646 * t1106) - (t649 * t1197)
+                - (t653 * t1445));
+        let t1447: f64 = t1444 + t1195 + t1446 + t1199;
+        let t1448: f64 = (t668 * t1351) + (t871 * t980) - (t581 * t870);
+        let t1449: f64 = (t669 * t1354) + (t873 * t1033) - (t586 * t872);
+        let t1450: f64 = t670 * t1328;
+        let t1451: f64 = 2.0 * t670 * t1357;
+        let t1452: f64 = t875 * t1089;
+        let t1453: f64 = t671 * t1348;
+        let t1454: f64 = 2.0 * t671 * t1361;
+        let t1455: f64 = t878 * t1137;
+        let t1456: f64 = (k101_select * ((t669 * t1364) - (t873 * t1156)))
+            + (k99_select * ((t597 * t669) + (t598 * t872)));
+        let t1457: f64 = (k101_select * ((t668 * t1366) - (t871 * t1157)))
+            + (k99_select * ((t600 * t668) + (t601 * t870)));
+        let t1458: f64 = t1449 + t1448;
+        let t1459: f64 = t1456 + t1457;
+        let t1460: f64 = t1450 + t1451 + t1452 + t876 + t1453 + t1454 + t1455 + t879
+            - (t63_sin * t1459) + (t62_cos * t1458);
+        let t1461: f64 = k101_select * ((t671 * t1371) - (t878 * t1159));
+        let t1462: f64 = k101_select * ((t670 * t1373) - (t875 * t1161));
+        let t1463: f64 = (t62_cos * t1459) + (t63_sin * t1458) + t1461 + t880 + t1462
+            + t881;
+        let t1464: f64 = -(omega_fl * t1289) - (t672 * (t979 + t1200 + (t617 * t1178)))
+            + (t223 * t1292) - (t581 * t674);
+        let t1465: f64 = -(omega_fr * t1304) - (t675 * (t1032 + t1201 + (t626 * t1179)))
+            + (t229 * t1307) - (t586 * t677);
+        let t1466: f64 = t235 * t1327;
+        let t1467: f64 = t243 * t1347;
+        let t1468: f64 = (k101_select
+            * ((((omega_fr * t286) + (t229 * t490)) * (k78 * t1053))
+                + ((t492 * (omega_fr * t228_select))
+                    * (t1211 + (calspan_kmu * t626 * t1028 * t1054) + (t686 * t1210)))))
+            + (k99_select * ((t629 * (-(omega_fr * t109_inv) - t676)) + (t598 * t677)));
+        let t1469: f64 = (k101_select
+            * ((((omega_fl * t284) + (t223 * t448)) * (k78 * t997))
+                + ((t451 * (omega_fl * t222_select))
+                    * (t1213 + (calspan_kmu * t617 * t975 * t1001) + (t687 * t1212)))))
+            + (k99_select * ((t632 * (-(omega_fl * t83_inv) - t673)) + (t601 * t674)));
+        let t1470: f64 = t1465 + t1464;
+        let t1471: f64 = t1468 + t1469;
+        let t1472: f64 = t1320 + t1340 + t1202 + t1466 + t1204 + t1205 + t883 + t1206
+            + t1467 + t1208 + t1209 + t885 - (t63_sin * t1471) + (t62_cos * t1470);
+        let t1473: f64 = k101_select
+            * ((((omega_rr * t292) + (t243 * t569)) * (k78 * t1151)) + (t688 * t1214)
+                + ((t247 * t688) * (t1215 + (t1113 * t1216))));
+        let t1474: f64 = k101_select
+            * ((((omega_rl * t289) + (t235 * t531)) * (k78 * t1103)) + (t689 * t1217)
+                + ((t239 * t689) * (t1218 + (t1065 * t1219))));
+        let t1475: f64 = (t62_cos * t1471) + (t63_sin * t1470) + t1473 + t886 + t1474
+            + t887;
+        let t1476: f64 = (t693 * t1394)
+            - (t690
+                * ((t62_cos * ((2.0 * t64 * t1291) + (t5 * t1289)))
+                    - (t63_sin * ((t64 * t1289) - (2.0 * t5 * t1291))))) + (t888 * t979)
+            + (t890 * t1428) - (t581 * t889);
+        let t1477: f64 = (t695 * t1396)
+            - (t690
+                * ((t62_cos * ((2.0 * t70 * t1306) + (t5 * t1304)))
+                    - (t63_sin * ((t70 * t1304) - (2.0 * t5 * t1306))))) + (t891 * t1032)
+            + (t893 * t1430) - (t586 * t892);
+        let t1478: f64 = (k101_select
+            * ((t301_vwy_fr * t696 * t1166)
+                - (t690
+                    * ((t62_cos * ((t70 * t1056) + (t5 * t1057)))
+                        - (t63_sin * ((t70 * t1057) - (t5 * t1056))))) - (t891 * t1167)
+                - (t893 * t1432)))
+            + (k99_select
+                * ((t694 * t1165)
+                    - (t690 * ((t499 * t799) + (t629 * (t109_inv * t301_vwy_fr))))
+                    + (t598 * t892)));
+        let t1479: f64 = (k101_select
+            * ((t300_vwy_fl * t696 * t1172)
+                - (t690
+                    * ((t62_cos * ((t64 * t1003) + (t5 * t1004)))
+                        - (t63_sin * ((t64 * t1004) - (t5 * t1003))))) - (t888 * t1173)
+                - (t890 * t1434)))
+            + (k99_select
+                * ((t691 * t1171)
+                    - (t690 * ((t67_vwx_fl * t457) + (t632 * (t83_inv * t792))))
+                    + (t601 * t889)));
+        let t1480: f64 = t1477 + t1476;
+        let t1481: f64 = t1478 + t1479;
+        let t1482: f64 = t931_fy_fr + t925_fy_fl;
+        let t1483: f64 = t929_fx_fr + t923_fx_fl;
+        let t1484: f64 = (t697 * t1482) - (t63_sin * t1481) + (t698 * t1483)
+            + (t62_cos * t1480);
+        let t1485: f64 = (t698 * t1482) + (t62_cos * t1481) - (t697 * t1483)
+            + (t63_sin * t1480);
+        let t1486: f64 = (t699 * t1351) + (t895 * t980) - (t581 * t894);
+        let t1487: f64 = (t700 * t1354) + (t897 * t1033) - (t586 * t896);
+        let t1488: f64 = t701 * t1328;
+        let t1489: f64 = 2.0 * t701 * t1357;
+        let t1490: f64 = t899 * t1089;
+        let t1491: f64 = t702 * t1348;
+        let t1492: f64 = 2.0 * t702 * t1361;
+        let t1493: f64 = t902 * t1137;
+        let t1494: f64 = (k101_select * ((t700 * t1364) - (t897 * t1156)))
+            + (k99_select * ((t597 * t700) + (t598 * t896)));
+        let t1495: f64 = (k101_select * ((t699 * t1366) - (t895 * t1157)))
+            + (k99_select * ((t600 * t699) + (t601 * t894)));
+        let t1496: f64 = t1487 + t1486;
+        let t1497: f64 = t1494 + t1495;
+        let t1498: f64 = t1488 + t1489 + t1490 + t900 + t1491 + t1492 + t1493 + t903
+            - (t63_sin * t1497) + (t62_cos * t1496);
+        let t1499: f64 = k101_select * ((t702 * t1371) - (t902 * t1159));
+        let t1500: f64 = k101_select * ((t701 * t1373) - (t899 * t1161));
+        let t1501: f64 = (t62_cos * t1497) + (t63_sin * t1496) + t1499 + t904 + t1500
+            + t905;
+        let t1502: f64 = t1288 + t1220 + t704;
+        let t1503: f64 = t1303 + t1221 + t706;
+        let t1504: f64 = t1503 + t1502;
+        let t1505: f64 = t1224 + t1225;
+        let t1506: f64 = t1318 + t1338 + t1222 + t708 + t1223 + t710 - (t63_sin * t1505)
+            + (t62_cos * t1504);
+        let t1507: f64 = (t62_cos * t1505) + (t63_sin * t1504) + t1226 + t714 + t1227
+            + t716;
+        let t1508: f64 = (t417 * (t1288 + t704)) + (t425 * t980);
+        let t1509: f64 = (t459 * (t1303 + t706)) + (t467 * t1033);
+        let t1510: f64 = 2.0 * t501 * t1317;
+        let t1511: f64 = 2.0 * t542 * t1337;
+        let t1512: f64 = (k101_select * ((t459 * t1058) - (t467 * t1156)))
+            + (k99_select * (t459 * t711));
+        let t1513: f64 = (k101_select * ((t417 * t1005) - (t425 * t1157)))
+            + (k99_select * (t417 * t712));
+        let t1514: f64 = t1509 + t1508;
+        let t1515: f64 = t1512 + t1513;
+        let t1516: f64 = t1510 + t1228 + t718 + t1511 + t1229 + t720 - (t63_sin * t1515)
+            + (t62_cos * t1514);
+        let t1517: f64 = (t62_cos * t1515) + (t63_sin * t1514) + t1230 + t721 + t1231
+            + t722;
+        let t1518: f64 = (t92_sq * k217 * t1287) + (t723 * t1220) + (k219 * t703 * t724);
+        let t1519: f64 = (t118_sq * k217 * t1302) + (t725 * t1221)
+            + (k219 * t705 * t726);
+        let t1520: f64 = t145_sq * k217 * t1317;
+        let t1521: f64 = t177_sq * k217 * t1337;
+        let t1522: f64 = (k101_select
+            * ((t725 * t1058)
+                - (t204_cube * k218 * t343_total_slip * t353_inv * t599 * t1013
+                    * t1035))) + (k99_select * (t711 * t725));
+        let t1523: f64 = (k101_select
+            * ((t723 * t1005)
+                - (t201_cube * k218 * t311_total_slip * t321_inv * t602 * t960 * t982)))
+            + (k99_select * (t712 * t723));
+        let t1524: f64 = t1519 + t1518;
+        let t1525: f64 = t1522 + t1523;
+        let t1526: f64 = t1520 + t1232 + t729 + t1521 + t1233 + t732 - (t63_sin * t1525)
+            + (t62_cos * t1524);
+        let t1527: f64 = (t62_cos * t1525) + (t63_sin * t1524) + t1234 + t733 + t1235
+            + t734;
+        let t1528: f64 = (t450 * t1285) - (t89_fz_fl * k99_select * t331) + (t735 * t980)
+            + (k220 * t434 * t724);
+        let t1529: f64 = (t495 * t1300) - (t115_fz_fr * k99_select * t363)
+            + (t736 * t1033) + (k220 * t476 * t726);
+        let t1530: f64 = t1529 + t1528;
+        let t1531: f64 = t1238 + t1239;
+        let t1532: f64 = t521 + t1321 + t559 + t1341 + t1236 + t738 + t1237 + t740
+            - (t63_sin * t1531) + (t62_cos * t1530);
+        let t1533: f64 = (t62_cos * t1531) + (t63_sin * t1530) + t1240 + t744 + t1241
+            + t746;
+        let t1534: f64 = (t52_select
+            * (-(t957 * t958) - (2.0 * t11_inv * (t442 * t1280)) + (t445 * t1281)
+                - (t12_inv * ((t9_mu_road_fl * t965) - (t444 * t971))))) - (t581 * t747);
+        let t1535: f64 = (t53_select
+            * (-(t1010 * t1011) - (2.0 * t18_inv * (t484 * t1295)) + (t487 * t1296)
+                - (t19_inv * ((t16_mu_road_fr * t1018) - (t486 * t1024)))))
+            - (t586 * t748);
+        let t1536: f64 = t54_select
+            * (-(t1061 * t1062) - (2.0 * t27_inv * (t527 * t1310)) + (t1312 * t1080)
+                - (t28_inv * (t529 * t1086)));
+        let t1537: f64 = t55_select
+            * (-(t1109 * t1110) - (2.0 * t34_inv * (t565 * t1330)) + (t1332 * t1128)
+                - (t35_inv * (t567 * t1134)));
+        let t1538: f64 = (t53_select * k101_select
+            * ((t365 * t1011) - (2.0 * t18_inv * (t484 * t1309)) + (t487 * t1046)
+                - (t19_inv * ((t16_mu_road_fr * t1040) + (t486 * t1043)))))
+            + (k99_select * t598 * t748);
+        let t1539: f64 = (t52_select * k101_select
+            * ((t333 * t958) - (2.0 * t11_inv * (t442 * t1294)) + (t445 * t993)
+                - (t12_inv * ((t9_mu_road_fl * t987) + (t444 * t990)))))
+            + (k99_select * t601 * t747);
+        let t1540: f64 = t1535 + t1534;
+        let t1541: f64 = t1538 + t1539;
+        let t1542: f64 = t1536 + t750 + t1537 + t752 - (t63_sin * t1541)
+            + (t62_cos * t1540);
+        let t1543: f64 = t55_select * k101_select
+            * ((t947 * t1110) - (2.0 * t34_inv * (t565 * t1349)) + (t1128 * t1147)
+                - (t35_inv * (t567 * t1149)));
+        let t1544: f64 = t54_select * k101_select
+            * ((t939 * t1062) - (2.0 * t27_inv * (t527 * t1329)) + (t1080 * t1099)
+                - (t28_inv * (t529 * t1101)));
+        let t1545: f64 = (t62_cos * t1541) + (t63_sin * t1540) + t1543 + t753 + t1544
+            + t754;
+        let t1546: f64 = t1297 + t1282;
+        let t1547: f64 = t1242 + t1243;
+        let t1548: f64 = t1313 + t1333 + ((t63_sin * k222) * t1547) + (t62_cos * t1546);
+        let t1549: f64 = ((t62_cos * k221) * t1547) + (t63_sin * t1546) + t1244 + t1245;
+        let t1550: f64 = t1025 + t972;
+        let t1551: f64 = t1077 + t1125 + (t63_sin * ((t756 * t1043) + (t758 * t990)))
+            + (t62_cos * t1550);
+        let t1552: f64 = (t62_cos * (t1246 + t1247)) + (t63_sin * t1550) + t1248 + t1249;
+        let t1553: f64 = t1019 + t966;
+        let t1554: f64 = t1071 + t1119 + (t63_sin * ((t759 * t1038) + (t760 * t985)))
+            + (t62_cos * t1553);
+        let t1555: f64 = (t62_cos * (t1250 + t1251)) + (t63_sin * t1553) + t1252 + t1253;
+        let t1556: f64 = t1039 + t986;
+        let t1557: f64 = t1017 + t964;
+        let t1558: f64 = t1069 + t1117 + (t761 * t1556) + ((t62_cos * k103) * t1557);
+        let t1559: f64 = ((t62_cos * k233) * t1556) + (t761 * t1557) + t1254 + t1255;
+        let t1560: f64 = t1030 + t977;
+        let t1561: f64 = t1256 + t1257;
+        let t1562: f64 = t1085 + t1133 + (t63_sin * t1561) + (t62_cos * t1560);
+        let t1563: f64 = (t63_sin * t1560) - (t62_cos * t1561) + t1258 + t1259;
+        let t1564: f64 = (t221_select * (t979 + t1200)) + (t1178 * t1260)
+            + (k242 * t724 * t764);
+        let t1565: f64 = (t227_select * (t1032 + t1201)) + (t1179 * t1261)
+            + (k242 * t726 * t765);
+        let t1566: f64 = (k101_select
+            * (-(t227_select * (t1167 + (t686 * t1037))) - (t1169 * t1261)))
+            - (k220 * t741 * t765);
+        let t1567: f64 = (k101_select
+            * (-(t221_select * (t1173 + (t687 * t984))) - (t1175 * t1260)))
+            - (k220 * t742 * t764);
+        let t1568: f64 = t1565 + t1564;
+        let t1569: f64 = t1566 + t1567;
+        let t1570: f64 = t1262 + t1263 + t1264 + t768 + t1265 + t1266 + t1267 + t771
+            - (t63_sin * t1569) + (t62_cos * t1568);
+        let t1571: f64 = k101_select
+            * (-(t770 * t1193) - (t769 * ((t270 * t1215) + (t1139 * t1216))));
+        let t1572: f64 = k101_select
+            * (-(t767 * t1197) - (t766 * ((t264 * t1218) + (t1091 * t1219))));
+        let t1573: f64 = (t62_cos * t1569) + (t63_sin * t1568) + t1571 + t772 + t1572
+            + t773;
+        let t1574: f64 = (t421 * t1290) - (t775 * t979) + (t199_rsqrt * k244 * t1292)
+            + (t776 * t1428) - (t581 * t906);
+        let t1575: f64 = (t463 * t1305) - (t778 * t1032) + (t202_rsqrt * k244 * t1307)
+            + (t779 * t1430) - (t586 * t907);
+        let t1576: f64 = t205_rsqrt * k244 * t1327;
+        let t1577: f64 = t209_rsqrt * k244 * t1347;
+        let t1578: f64 = (k101_select
+            * ((k112 * t1055)
+                + (speed_guard * t120_cornering_stiffness * t216_inv * t619 * t1211)
+                - (t202_rsqrt * k243 * t490 * t1053) - (t779 * t1432)))
+            + (k99_select * ((k245 * t629 * t777) - (t497 * t1059) + (t598 * t907)));
+        let t1579: f64 = (k101_select
+            * ((k112 * t1002)
+                + (speed_guard * t94_cornering_stiffness * t214_inv * t610 * t1213)
+                - (t199_rsqrt * k243 * t448 * t997) - (t776 * t1434)))
+            + (k99_select * ((k245 * t632 * t774) - (t455 * t1006) + (t601 * t906)));
+        let t1580: f64 = t1575 + t1574;
+        let t1581: f64 = t1578 + t1579;
+        let t1582: f64 = t1324 + t1344 + t1268 + t1576 + t1269 + t1270 + t784 + t1271
+            + t1577 + t1272 + t1273 + t789 - (t63_sin * t1581) + (t62_cos * t1580)
+            - (vx * (1.0 / t194_sqrt) * k246);
+        let t1583: f64 = k101_select
+            * ((k112 * t1154)
+                + (t179_cornering_stiffness * t220_inv * t539 * t655 * t1214)
+                - (t209_rsqrt * k243 * t569 * t1151) - (t788 * t1443));
+        let t1584: f64 = k101_select
+            * ((k112 * t1106)
+                + (t147_cornering_stiffness * t218_inv * t539 * t644 * t1217)
+                - (t205_rsqrt * k243 * t531 * t1103) - (t783 * t1445));
+        let t1585: f64 = (t62_cos * t1581) + (t63_sin * t1580) + t1583 + t790 + t1584
+            + t791;
+        let t1586: f64 = (k110 * t1286) + (t224 * t1293)
+            + (force_guard * t195_rsqrt * t1350) + (t909 * t980) - (t581 * t908);
+        let t1587: f64 = (k110 * t1301) + (t230 * t1308)
+            + (force_guard * t196_rsqrt * t1353) + (t911 * t1033) - (t586 * t910);
+        let t1588: f64 = t236 * t1328;
+        let t1589: f64 = force_guard * t197_rsqrt * t1357;
+        let t1590: f64 = t913 * t1089;
+        let t1591: f64 = t244 * t1348;
+        let t1592: f64 = force_guard * t198_rsqrt * t1361;
+        let t1593: f64 = t916 * t1137;
+        let t1594: f64 = (k101_select
+            * ((k110 * t1050) + (t230 * t1364) - (t911 * t1156)))
+            + (k99_select * ((t230 * t597) + (t598 * t910)));
+        let t1595: f64 = (k101_select
+            * ((k110 * t998) + (t224 * t1366) - (t909 * t1157)))
+            + (k99_select * ((t224 * t600) + (t601 * t908)));
+        let t1596: f64 = t1587 + t1586;
+        let t1597: f64 = t1594 + t1595;
+        let t1598: f64 = t1322 + t1342 + t1588 + t1589 + t1590 + t914 + t1591 + t1592
+            + t1593 + t917 - (t63_sin * t1597) + (t62_cos * t1596);
+        let t1599: f64 = k101_select
+            * ((k110 * t1152) + (t244 * t1371) - (t916 * t1159));
+        let t1600: f64 = k101_select
+            * ((k110 * t1104) + (t236 * t1373) - (t913 * t1161));
+        let t1601: f64 = (t62_cos * t1597) + (t63_sin * t1596) + t1599 + t918 + t1600
+            + t919;
+        let t1602: f64 = k254 * t1279;
+        let t1603: f64 = k254 * t1278;
+        let t1604: f64 = k256 * t1278;
+        let t1605: f64 = k258 * t1279;
+        let t1606: f64 = (-2.0) * t1605;
+        res[63] = -t690;
+        res[84] = (k51_inv * t1375) - (k253_inv * t1279);
+        res[85] = (k51_inv * t1383) + t1602;
+        res[86] = t1602 + (k51_inv * t1393);
+        res[90] = k51_inv * t1411;
+        res[91] = k51_inv * t1427;
+        res[92] = k51_inv * t1439;
+        res[93] = k51_inv * t1447;
+        res[102] = k51_inv * t1463;
+        res[103] = k51_inv * t1475;
+        res[105] = k51_inv * t1485;
+        res[106] = k51_inv * t1501;
+        res[110] = k51_inv * t1507;
+        res[111] = k51_inv * t1517;
+        res[112] = k51_inv * t1527;
+        res[113] = k51_inv * t1533;
+        res[114] = k51_inv * t1545;
+        res[115] = k51_inv * t1549;
+        res[116] = k51_inv * t1552;
+        res[117] = k51_inv * t1555;
+        res[118] = k51_inv * t1559;
+        res[119] = k51_inv * t1563;
+        res[120] = k51_inv * t1573;
+        res[122] = k51_inv * t1585;
+        res[123] = k51_inv * t1601;
+        res[126] = (k51_inv * t1370) - (k253_inv * t1278);
+        res[127] = (k51_inv * t1382) + t1603;
+        res[128] = t1603 + (k51_inv * t1390);
+        res[132] = k51_inv * t1408;
+        res[133] = k51_inv * t1424;
+        res[134] = k51_inv * t1438;
+        res[135] = k51_inv * t1442;
+        res[144] = k51_inv * t1460;
+        res[145] = k51_inv * t1472;
+        res[147] = k51_inv * t1484;
+        res[148] = k51_inv * t1498;
+        res[151] = -(k51_inv * t403);
+        res[152] = k51_inv * t1506;
+        res[153] = k51_inv * t1516;
+        res[154] = k51_inv * t1526;
+        res[155] = k51_inv * t1532;
+        res[156] = k51_inv * t1542;
+        res[157] = k51_inv * t1548;
+        res[158] = k51_inv * t1551;
+        res[159] = k51_inv * t1554;
+        res[160] = k51_inv * t1558;
+        res[161] = k51_inv * t1562;
+        res[162] = k51_inv * t1570;
+        res[164] = k51_inv * t1582;
+        res[165] = k51_inv * t1598;
+        res[336] = t578;
+        res[337] = t605;
+        res[342] = t609;
+        res[343] = t635;
+        res[354] = t668;
+        res[358] = t699;
+        res[375] = t224;
+        res[378] = t583;
+        res[379] = t606;
+        res[384] = t618;
+        res[385] = t636;
+        res[396] = t669;
+        res[400] = t700;
+        res[417] = t230;
+        res[420] = t588;
+        res[422] = t607;
+        res[426] = t627;
+        res[427] = t637;
+        res[438] = t670;
+        res[442] = t701;
+        res[459] = t236;
+        res[462] = t593;
+        res[464] = t608;
+        res[468] = t628;
+        res[469] = t640;
+        res[480] = t671;
+        res[484] = t702;
+        res[501] = t244;
+        res[504] = -(k123_inv_ms
+            * (-t48 - t49 + t44 + t45 - t50 - t51 + t46 + t47 + (theta * k23)
+                + (theta_dot * k24)));
+        res[510] = k50_inv_ms * ((theta_dot * k129) + (theta * k130));
+        res[511] = k50_inv_ms * ((theta_dot * k147) + (theta * k148));
+        res[517] = k50_inv_ms * (zu_fl + zu_fr + t56 + (theta * k196));
+        res[518] = k50_inv_ms * (zu_rl + zu_rr + t56 + (theta * k87));
+        res[519] = k50_inv_ms * (zu_fl_dot + zu_fr_dot + t57 + (theta_dot * k196));
+        res[520] = k50_inv_ms * (zu_rl_dot + zu_rr_dot + t57 + (theta_dot * k87));
+        res[546] = k53_inv_iyy * ((hs * t4) + (t1278 * (k255 - k113)) - (k52 * t1370));
+        res[547] = k53_inv_iyy * (t1604 - (k52 * t1382));
+        res[548] = k53_inv_iyy * (t1604 - (k52 * t1390));
+        res[550] = -(k127_inv_iyy
+            * ((k25 * (t36 + t38)) - (k26 * (t40 + t42)) + (k27 * (t37 + t39))
+                - (k28 * (t41 + t43)) + (theta * k29) + (theta_dot * k30) + (t4 * k45)
+                - (k52 * t1278)));
+        res[552] = k53_inv_iyy
+            * (t48 + t49 + t50 + t51 + (theta_dot * k131) + (theta * k132)
+                - (k52 * t1408));
+        res[553] = k53_inv_iyy
+            * (t44 + t45 + t46 + t47 + (theta_dot * k149) + (theta * k150)
+                - (k52 * t1424));
+        res[554] = -(k82 * t1438);
+        res[555] = -(k82 * t1442);
+        res[556] = k53_inv_iyy * ((ms * t4) - (k184 * t1278));
+        res[559] = k53_inv_iyy * ((a * (t38 + t36)) + (theta * k197));
+        res[560] = k53_inv_iyy * ((theta * k199) - (b * (t42 + t40)));
+        res[561] = k53_inv_iyy * ((a * (t39 + t37)) + (theta_dot * k197));
+        res[562] = k53_inv_iyy * ((theta_dot * k199) - (b * (t43 + t41)));
+        res[564] = -(k82 * t1460);
+        res[565] = -(k82 * t1472);
+        res[567] = -(k82 * t1484);
+        res[568] = -(k82 * t1498);
+        res[571] = k82 * t403;
+        res[572] = -(k82 * t1506);
+        res[573] = -(k82 * t1516);
+        res[574] = -(k82 * t1526);
+        res[575] = -(k82 * t1532);
+        res[576] = -(k82 * t1542);
+        res[577] = -(k82 * t1548);
+        res[578] = -(k82 * t1551);
+        res[579] = -(k82 * t1554);
+        res[580] = -(k82 * t1558);
+        res[581] = -(k82 * t1562);
+        res[582] = -(k82 * t1570);
+        res[584] = -(k82 * t1582);
+        res[585] = -(k82 * t1598);
+        res[588] = k59_inv_ixx
+            * ((t3 * k114_hphi) + (phi * k115) + (k257 * t1279) + (k58 * t1375) - t1605);
+        res[589] = k59_inv_ixx * ((k58 * t1383) + t1606);
+        res[590] = k59_inv_ixx * (t1606 + (k58 * t1393));
+        res[591] = -(k126_inv_ixx
+            * ((t36 * k31) + (t38 * k32) + (t40 * k33) + (t42 * k34) + (t37 * k35)
+                + (t39 * k36) + (t41 * k37) + (t43 * k38) + (t2 * k39) + (phi * k40)
+                + (phi_dot * k41) + (t3 * k46) + (k58 * t1279)));
+        res[594] = k59_inv_ixx
+            * ((t3 * k133) + (phi * k134) + (k135 * t1279) + (k58 * t1411));
+        res[595] = k59_inv_ixx
+            * ((t3 * k151) + (phi * k152) + (k153 * t1279) + (k58 * t1427));
+        res[596] = k59_inv_ixx
+            * (-(t2 * k42) - (phi_dot * k164) - (phi * k165) + (t39 * k166)
+                + (t37 * k167) + (t38 * k168) + (t36 * k169) + (k58 * t1439));
+        res[597] = k59_inv_ixx
+            * (-(phi_dot * k176) - (phi * k177) + (t43 * k178) + (t41 * k179)
+                + (t42 * k180) + (t40 * k181) + (k58 * t1447));
+        res[598] = k59_inv_ixx * ((ms * t3) + (phi * k185) + (k184 * t1279));
+        res[599] = k59_inv_ixx * (-(t3 * k186) - (phi * k187) - (k188 * t1279));
+        res[600] = k59_inv_ixx * (-(t3 * k191) - (phi * k192) - (k193 * t1279));
+        res[601] = k59_inv_ixx * ((phi * k198) + (t38 * k1_y_fl) + (t36 * k2_y_fr));
+        res[602] = k59_inv_ixx * ((phi * k200) + (t42 * k3_y_rl) + (t40 * k4_y_rr));
+        res[603] = k59_inv_ixx * ((phi_dot * k198) + (t39 * k1_y_fl) + (t37 * k2_y_fr));
+        res[604] = k59_inv_ixx * ((phi_dot * k200) + (t43 * k3_y_rl) + (t41 * k4_y_rr));
+        res[605] = k59_inv_ixx * ((t2 * k5_inv_tf) - phi);
+        res[606] = k83 * t1463;
+        res[607] = k83 * t1475;
+        res[609] = k83 * t1485;
+        res[610] = k59_inv_ixx * ((phi * k208) + (k58 * t1501));
+        res[614] = k83 * t1507;
+        res[615] = k83 * t1517;
+        res[616] = k83 * t1527;
+        res[617] = k83 * t1533;
+        res[618] = k83 * t1545;
+        res[619] = k83 * t1549;
+        res[620] = k83 * t1552;
+        res[621] = k83 * t1555;
+        res[622] = k83 * t1559;
+        res[623] = k83 * t1563;
+        res[624] = k83 * t1573;
+        res[626] = k83 * t1585;
+        res[627] = k83 * t1601;
+        res[629] = phi * k252;
+        res[636] = -t1;
+        res[638] = t59;
+        res[678] = -t1;
+        res[680] = t60;
+        res[721] = t1;
+        res[723] = t59;
+        res[763] = t1;
+        res[765] = t60;
+        res[804] = t310_inv * (-(t78_rsqrt * t416) - (t414 * t1170));
+        res[806] = t310_inv * ((0.5 * t416 * t1170) - (0.5 * t78_rsqrt * t414));
+        res[819] = t310_inv * ((t691 * t1170) - (t690 * (t67_vwx_fl * t78_rsqrt)));
+        res[836] = -(t310_inv * t1006);
+        res[846] = t342_inv * (-(t104_rsqrt * t416) - (t414 * t1164));
+        res[848] = t342_inv * ((0.5 * t104_rsqrt * t414) - (0.5 * t416 * t1164));
+        res[861] = t342_inv * ((t694 * t1164) - (t690 * (t104_rsqrt * t799)));
+        res[878] = -(t342_inv * t1059);
+        res[889] = t156_inv * t500;
+        res[891] = 0.5 * t1196 * t1274;
+        res[920] = -(t539 * t1274);
+        res[931] = t188_inv * t541;
+        res[933] = (-0.5) * t1192 * t1275;
+        res[962] = -(t539 * t1275);
+        res[972] = t836;
+        res[974] = t864;
+        res[985] = -t672;
+        res[987] = t888;
+        res[1002] = t221_select;
+        res[1004] = -t775;
+        res[1014] = t840;
+        res[1016] = t867;
+        res[1027] = -t675;
+        res[1029] = t891;
+        res[1044] = t227_select;
+        res[1046] = -t778;
+        res[1059] = t647;
+        res[1069] = -t679;
+        res[1086] = t233_select;
+        res[1088] = -t782;
+        res[1101] = t658;
+        res[1111] = -t683;
+        res[1128] = t241_select;
+        res[1130] = -t787;
+        res[1134] = t1352;
+        res[1135] = t1376;
+        res[1140] = t1395;
+        res[1141] = t1412;
+        res[1142] = t1429;
+        res[1152] = t1448;
+        res[1153] = t1464;
+        res[1155] = t1476;
+        res[1156] = t1486;
+        res[1160] = t1502;
+        res[1161] = t1508;
+        res[1162] = t1518;
+        res[1163] = t1528;
+        res[1164] = t1534;
+        res[1165] = t1282;
+        res[1166] = t972;
+        res[1167] = t966;
+        res[1168] = k103 * t964;
+        res[1169] = t977;
+        res[1170] = t1564;
+        res[1172] = t1574;
+        res[1173] = t1586;
+        res[1176] = t1355;
+        res[1177] = t1377;
+        res[1182] = t1397;
+        res[1183] = t1413;
+        res[1184] = t1431;
+        res[1194] = t1449;
+        res[1195] = t1465;
+        res[1197] = t1477;
+        res[1198] = t1487;
+        res[1202] = t1503;
+        res[1203] = t1509;
+        res[1204] = t1519;
+        res[1205] = t1529;
+        res[1206] = t1535;
+        res[1207] = t1297;
+        res[1208] = t1025;
+        res[1209] = t1019;
+        res[1210] = k103 * t1017;
+        res[1211] = t1030;
+        res[1212] = t1565;
+        res[1214] = t1575;
+        res[1215] = t1587;
+        res[1218] = t1356 + t1358 + t1359 + t816;
+        res[1220] = t1384 + t1385 + t1386 + t830;
+        res[1224] = t1398 + t1399 + t1400 + t846;
+        res[1225] = t1325 + t1414 + t1415 + t1176 + t1416 + t858;
+        res[1227] = t1326 + t1440 + t1180 + t1183 + t1185 + t654;
+        res[1236] = t1450 + t1451 + t1452 + t876;
+        res[1237] = t1320 + t1202 + t1466 + t1204 + t1205 + t883;
+        res[1240] = t1488 + t1489 + t1490 + t900;
+        res[1244] = t1318 + t1222 + t708;
+        res[1245] = t1510 + t1228 + t718;
+        res[1246] = t1520 + t1232 + t729;
+        res[1247] = t521 + t1321 + t1236 + t738;
+        res[1248] = t1536 + t750;
+        res[1249] = t1313;
+        res[1250] = t1077;
+        res[1251] = t1071;
+        res[1252] = t1069;
+        res[1253] = t1085;
+        res[1254] = t1262 + t1263 + t1264 + t768;
+        res[1256] = t1324 + t1268 + t1576 + t1269 + t1270 + t784;
+        res[1257] = t1322 + t1588 + t1589 + t1590 + t914;
+        res[1260] = t1360 + t1362 + t1363 + t821;
+        res[1262] = t1387 + t1388 + t1389 + t833;
+        res[1266] = t1401 + t1402 + t1403 + t849;
+        res[1267] = t1345 + t1417 + t1418 + t1177 + t1419 + t861;
+        res[1269] = t1346 + t1441 + t1186 + t1189 + t1191 + t665;
+        res[1278] = t1453 + t1454 + t1455 + t879;
+        res[1279] = t1340 + t1206 + t1467 + t1208 + t1209 + t885;
+        res[1282] = t1491 + t1492 + t1493 + t903;
+        res[1286] = t1338 + t1223 + t710;
+        res[1287] = t1511 + t1229 + t720;
+        res[1288] = t1521 + t1233 + t732;
+        res[1289] = t559 + t1341 + t1237 + t740;
+        res[1290] = t1537 + t752;
+        res[1291] = t1333;
+        res[1292] = t1125;
+        res[1293] = t1119;
+        res[1294] = t1117;
+        res[1295] = t1133;
+        res[1296] = t1265 + t1266 + t1267 + t771;
+        res[1298] = t1344 + t1271 + t1577 + t1272 + t1273 + t789;
+        res[1299] = t1342 + t1591 + t1592 + t1593 + t917;
+        res[1302] = t1367;
+        res[1303] = t1379;
+        res[1308] = t1405;
+        res[1309] = t1421;
+        res[1310] = t1435;
+        res[1320] = t1457;
+        res[1321] = t1469;
+        res[1323] = t1479;
+        res[1324] = t1495;
+        res[1328] = t1225;
+        res[1329] = t1513;
+        res[1330] = t1523;
+        res[1331] = t1239;
+        res[1332] = t1539;
+        res[1333] = k221 * t1243;
+        res[1334] = t1247;
+        res[1335] = t1251;
+        res[1336] = k233 * t986;
+        res[1337] = -t1257;
+        res[1338] = t1567;
+        res[1340] = t1579;
+        res[1341] = t1595;
+        res[1344] = t1365;
+        res[1345] = t1378;
+        res[1350] = t1404;
+        res[1351] = t1420;
+        res[1352] = t1433;
+        res[1362] = t1456;
+        res[1363] = t1468;
+        res[1365] = t1478;
+        res[1366] = t1494;
+        res[1370] = t1224;
+        res[1371] = t1512;
+        res[1372] = t1522;
+        res[1373] = t1238;
+        res[1374] = t1538;
+        res[1375] = k221 * t1242;
+        res[1376] = t1246;
+        res[1377] = t1250;
+        res[1378] = k233 * t1039;
+        res[1379] = -t1256;
+        res[1380] = t1566;
+        res[1382] = t1578;
+        res[1383] = t1594;
+        res[1386] = t1374 + t823;
+        res[1388] = t1392 + t835;
+        res[1392] = t1410 + t851;
+        res[1393] = t1426 + t863;
+        res[1395] = t1446 + t1199;
+        res[1404] = t1462 + t881;
+        res[1405] = t1474 + t887;
+        res[1408] = t1500 + t905;
+        res[1412] = t1227 + t716;
+        res[1413] = t1231 + t722;
+        res[1414] = t1235 + t734;
+        res[1415] = t1241 + t746;
+        res[1416] = t1544 + t754;
+        res[1417] = t1245;
+        res[1418] = t1249;
+        res[1419] = t1253;
+        res[1420] = t1255;
+        res[1421] = t1259;
+        res[1422] = t1572 + t773;
+        res[1424] = t1584 + t791;
+        res[1425] = t1600 + t919;
+        res[1428] = t1372 + t822;
+        res[1430] = t1391 + t834;
+        res[1434] = t1409 + t850;
+        res[1435] = t1425 + t862;
+        res[1437] = t1444 + t1195;
+        res[1446] = t1461 + t880;
+        res[1447] = t1473 + t886;
+        res[1450] = t1499 + t904;
+        res[1454] = t1226 + t714;
+        res[1455] = t1230 + t721;
+        res[1456] = t1234 + t733;
+        res[1457] = t1240 + t744;
+        res[1458] = t1543 + t753;
+        res[1459] = t1244;
+        res[1460] = t1248;
+        res[1461] = t1252;
+        res[1462] = t1254;
+        res[1463] = t1258;
+        res[1464] = t1571 + t772;
+        res[1466] = t1583 + t790;
+        res[1467] = t1599 + t918;
+        Ok(())
+    }
+}
+#[automatically_derived]
+#[allow(non_snake_case, unused_parens, clippy::all)]
+impl Hmmwv14Published {
+    /// The number of non-zero entries of `∂f/∂x`: the length of
+    /// `JACOBIAN_X_SPARSITY` and of [`Self::jacobian_x_values`]' result.
+    pub const JACOBIAN_X_NNZ: usize = 191;
+    /// The non-zero entries of `∂f/∂x` in the order of `JACOBIAN_X_SPARSITY` (row-major), without writing the 593 structural zeros of the dense matrix.
+    #[inline]
+    pub fn jacobian_x_values(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        values: &mut [f64; 191],
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let tr: f64 = self.params.tr;
@@ -3291,27 +10702,26 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
         let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
-        let k19: f64 = self.invariants.k19;
-        let k20_inv_spin_guard: f64 = self.invariants.k20_inv_spin_guard;
-        let k21: f64 = self.invariants.k21;
-        let k25: f64 = self.invariants.k25;
-        let k32: f64 = self.invariants.k32;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
+        let k22: f64 = self.invariants.k22;
+        let k26: f64 = self.invariants.k26;
         let k33: f64 = self.invariants.k33;
-        let k41: f64 = self.invariants.k41;
+        let k34: f64 = self.invariants.k34;
         let k42: f64 = self.invariants.k42;
         let k43: f64 = self.invariants.k43;
         let k44: f64 = self.invariants.k44;
@@ -3319,18 +10729,18 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k46: f64 = self.invariants.k46;
         let k47: f64 = self.invariants.k47;
         let k48: f64 = self.invariants.k48;
-        let k50_inv: f64 = self.invariants.k50_inv;
-        let k51: f64 = self.invariants.k51;
-        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
-        let k53: f64 = self.invariants.k53;
-        let k54_inv_mur: f64 = self.invariants.k54_inv_mur;
-        let k55: f64 = self.invariants.k55;
-        let k56_inv_muf: f64 = self.invariants.k56_inv_muf;
-        let k57: f64 = self.invariants.k57;
-        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
-        let k59_inv_iw: f64 = self.invariants.k59_inv_iw;
-        let k60_inv_izz: f64 = self.invariants.k60_inv_izz;
-        let k61: f64 = self.invariants.k61;
+        let k49: f64 = self.invariants.k49;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k54: f64 = self.invariants.k54;
+        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
+        let k56: f64 = self.invariants.k56;
+        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
+        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
         let k62: f64 = self.invariants.k62;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
@@ -3360,44 +10770,45 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
         let k90: f64 = self.invariants.k90;
-        let k94: f64 = self.invariants.k94;
-        let k95: f64 = self.invariants.k95;
-        let k96: f64 = self.invariants.k96;
-        let k97: f64 = self.invariants.k97;
-        let k98: f64 = self.invariants.k98;
-        let k99: f64 = self.invariants.k99;
-        let k100: f64 = self.invariants.k100;
-        let k101: f64 = self.invariants.k101;
-        let k102: f64 = self.invariants.k102;
-        let k103: f64 = self.invariants.k103;
-        let k104: f64 = self.invariants.k104;
-        let k105: f64 = self.invariants.k105;
-        let k106: f64 = self.invariants.k106;
-        let k107: f64 = self.invariants.k107;
-        let k108: f64 = self.invariants.k108;
-        let k109: f64 = self.invariants.k109;
-        let k110: f64 = self.invariants.k110;
-        let k111: f64 = self.invariants.k111;
-        let k112: f64 = self.invariants.k112;
-        let k113: f64 = self.invariants.k113;
-        let k114: f64 = self.invariants.k114;
-        let k115: f64 = self.invariants.k115;
-        let k116: f64 = self.invariants.k116;
-        let k117: f64 = self.invariants.k117;
-        let k118: f64 = self.invariants.k118;
-        let k119: f64 = self.invariants.k119;
-        let k120: f64 = self.invariants.k120;
-        let k121: f64 = self.invariants.k121;
-        let k122: f64 = self.invariants.k122;
-        let k123: f64 = self.invariants.k123;
-        let k124: f64 = self.invariants.k124;
-        let k125: f64 = self.invariants.k125;
-        let k126: f64 = self.invariants.k126;
-        let k127: f64 = self.invariants.k127;
-        let k128: f64 = self.invariants.k128;
-        let k129: f64 = self.invariants.k129;
-        let k130: f64 = self.invariants.k130;
-        let k131: f64 = self.invariants.k131;
+        let k91: f64 = self.invariants.k91;
+        let k259: f64 = self.invariants.k259;
+        let k260: f64 = self.invariants.k260;
+        let k261: f64 = self.invariants.k261;
+        let k262: f64 = self.invariants.k262;
+        let k263: f64 = self.invariants.k263;
+        let k264: f64 = self.invariants.k264;
+        let k265: f64 = self.invariants.k265;
+        let k266: f64 = self.invariants.k266;
+        let k267: f64 = self.invariants.k267;
+        let k268: f64 = self.invariants.k268;
+        let k269: f64 = self.invariants.k269;
+        let k270: f64 = self.invariants.k270;
+        let k271: f64 = self.invariants.k271;
+        let k272: f64 = self.invariants.k272;
+        let k273: f64 = self.invariants.k273;
+        let k274: f64 = self.invariants.k274;
+        let k275: f64 = self.invariants.k275;
+        let k276: f64 = self.invariants.k276;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
+        let k279: f64 = self.invariants.k279;
+        let k280: f64 = self.invariants.k280;
+        let k281: f64 = self.invariants.k281;
+        let k282: f64 = self.invariants.k282;
+        let k283: f64 = self.invariants.k283;
+        let k284: f64 = self.invariants.k284;
+        let k285: f64 = self.invariants.k285;
+        let k286: f64 = self.invariants.k286;
+        let k287: f64 = self.invariants.k287;
+        let k288: f64 = self.invariants.k288;
+        let k289: f64 = self.invariants.k289;
+        let k290: f64 = self.invariants.k290;
+        let k291: f64 = self.invariants.k291;
+        let k292: f64 = self.invariants.k292;
+        let k293: f64 = self.invariants.k293;
+        let k294: f64 = self.invariants.k294;
+        let k295: f64 = self.invariants.k295;
+        let k296: f64 = self.invariants.k296;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -3457,23 +10868,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t43: f64 = -(t2 * t30_cos);
         let t44: f64 = (t31_sin * t32) + t43;
         let t45_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t35_vwx_fl * t35_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t35_vwx_fl * t35_vwx_fl) + k6_sq_speed_guard);
         let t46: f64 = t33 - (re * omega_fl) + t34;
         let t47: f64 = t45_rsqrt * t46;
         let t48_slip_fl: f64 = ::vehicle::math::min(slip_max, t47);
         let t49_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
         );
-        let t50_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t49_sqrt));
-        let t52_fz_raw_fl: f64 = (kt * t4) + k8_fz0_fl;
+        let t50_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t49_sqrt));
+        let t52_fz_raw_fl: f64 = (kt * t4) + k9_fz0_fl;
         let t53_sqrt: f64 = ::vehicle::math::sqrt(
-            (t52_fz_raw_fl * t52_fz_raw_fl) + k9_sq_force_guard,
+            (t52_fz_raw_fl * t52_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t54_fz_fl: f64 = (t4 * k10) + (0.5 * t53_sqrt) + k11;
+        let t54_fz_fl: f64 = (t4 * k11) + (0.5 * t53_sqrt) + k12;
         let t55_c_slip: f64 = calspan_cs_fz * t54_fz_fl;
         let t56: f64 = calspan_a1 * t54_fz_fl;
         let t57_sq: f64 = t54_fz_fl * t54_fz_fl;
-        let t58: f64 = -(t57_sq * k12);
+        let t58: f64 = -(t57_sq * k13);
         let t59_cornering_stiffness: f64 = calspan_a0 + t56 + t58;
         let t60_sq: f64 = t44 * t44;
         let t61_inv: f64 = t45_rsqrt * t45_rsqrt;
@@ -3483,23 +10894,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t67_sq: f64 = t48_slip_fl * t48_slip_fl;
         let t75: f64 = (t31_sin * t36) + t43;
         let t76_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t38_vwx_fr * t38_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t38_vwx_fr * t38_vwx_fr));
         let t77: f64 = t34 - (re * omega_fr) + t37;
         let t78: f64 = t76_rsqrt * t77;
         let t79_slip_fr: f64 = ::vehicle::math::min(slip_max, t78);
         let t80_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
         );
-        let t81_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t80_sqrt));
-        let t83_fz_raw_fr: f64 = (kt * t9) + k8_fz0_fl;
+        let t81_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t80_sqrt));
+        let t83_fz_raw_fr: f64 = (kt * t9) + k9_fz0_fl;
         let t84_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t83_fz_raw_fr * t83_fz_raw_fr),
+            k10_sq_force_guard + (t83_fz_raw_fr * t83_fz_raw_fr),
         );
-        let t85_fz_fr: f64 = k11 + (t9 * k10) + (0.5 * t84_sqrt);
+        let t85_fz_fr: f64 = k12 + (t9 * k11) + (0.5 * t84_sqrt);
         let t86_c_slip: f64 = calspan_cs_fz * t85_fz_fr;
         let t87: f64 = calspan_a1 * t85_fz_fr;
         let t88_sq: f64 = t85_fz_fr * t85_fz_fr;
-        let t89: f64 = -(k12 * t88_sq);
+        let t89: f64 = -(k13 * t88_sq);
         let t90_cornering_stiffness: f64 = calspan_a0 + t87 + t89;
         let t91_sq: f64 = t75 * t75;
         let t92_inv: f64 = t76_rsqrt * t76_rsqrt;
@@ -3508,23 +10919,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t97: f64 = t91_sq * t92_inv;
         let t98_sq: f64 = t79_slip_fr * t79_slip_fr;
         let t106_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t41_vwx_rl * t41_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t41_vwx_rl * t41_vwx_rl));
         let t107: f64 = vx - (re * omega_rl) + t40;
         let t108: f64 = t106_rsqrt * t107;
         let t109_slip_rl: f64 = ::vehicle::math::min(slip_max, t108);
         let t110_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
         );
-        let t111_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t110_sqrt));
-        let t113_fz_raw_rl: f64 = (kt * t15) + k18_fz0_rl;
+        let t111_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t110_sqrt));
+        let t113_fz_raw_rl: f64 = (kt * t15) + k19_fz0_rl;
         let t114_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
+            k10_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
         );
-        let t115_fz_rl: f64 = (t15 * k10) + (0.5 * t114_sqrt) + k19;
+        let t115_fz_rl: f64 = (t15 * k11) + (0.5 * t114_sqrt) + k20;
         let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
         let t117: f64 = calspan_a1 * t115_fz_rl;
         let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
-        let t119: f64 = -(k12 * t118_sq);
+        let t119: f64 = -(k13 * t118_sq);
         let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
         let t121_inv: f64 = t106_rsqrt * t106_rsqrt;
         let t122_sq: f64 = t120_cornering_stiffness * t120_cornering_stiffness;
@@ -3532,34 +10943,34 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t126: f64 = t17_sq * t121_inv;
         let t127_sq: f64 = t109_slip_rl * t109_slip_rl;
         let t135_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t42_vwx_rr * t42_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t42_vwx_rr * t42_vwx_rr));
         let t136: f64 = vx - (re * omega_rr) + t39;
         let t137: f64 = t135_rsqrt * t136;
         let t138_slip_rr: f64 = ::vehicle::math::min(slip_max, t137);
         let t139_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
         );
-        let t140_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t139_sqrt));
-        let t142_fz_raw_rr: f64 = (kt * t21) + k18_fz0_rl;
+        let t140_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t139_sqrt));
+        let t142_fz_raw_rr: f64 = (kt * t21) + k19_fz0_rl;
         let t143_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t142_fz_raw_rr * t142_fz_raw_rr),
+            k10_sq_force_guard + (t142_fz_raw_rr * t142_fz_raw_rr),
         );
-        let t144_fz_rr: f64 = k19 + (t21 * k10) + (0.5 * t143_sqrt);
+        let t144_fz_rr: f64 = k20 + (t21 * k11) + (0.5 * t143_sqrt);
         let t145_c_slip: f64 = calspan_cs_fz * t144_fz_rr;
         let t146: f64 = calspan_a1 * t144_fz_rr;
         let t147_sq: f64 = t144_fz_rr * t144_fz_rr;
-        let t148: f64 = -(k12 * t147_sq);
+        let t148: f64 = -(k13 * t147_sq);
         let t149_cornering_stiffness: f64 = calspan_a0 + t146 + t148;
         let t150_inv: f64 = t135_rsqrt * t135_rsqrt;
         let t151_sq: f64 = t149_cornering_stiffness * t149_cornering_stiffness;
         let t153_inv: f64 = t140_inv * t140_inv;
         let t155: f64 = t17_sq * t150_inv;
         let t156_sq: f64 = t138_slip_rr * t138_slip_rr;
-        let t164_tanh: f64 = ::vehicle::math::tanh(omega_fl * k20_inv_spin_guard);
-        let t165_tanh: f64 = ::vehicle::math::tanh(omega_fr * k20_inv_spin_guard);
-        let t166_tanh: f64 = ::vehicle::math::tanh(omega_rl * k20_inv_spin_guard);
-        let t167_tanh: f64 = ::vehicle::math::tanh(omega_rr * k20_inv_spin_guard);
-        let t168_sqrt: f64 = ::vehicle::math::sqrt(t26_sq_vx + k5_sq_speed_guard);
+        let t164_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
+        let t165_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
+        let t166_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
+        let t167_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
+        let t168_sqrt: f64 = ::vehicle::math::sqrt(t26_sq_vx + k6_sq_speed_guard);
         let t169: f64 = a * t31_sin;
         let t170: f64 = (t30_cos * k2_y_fr) + t169;
         let t171: f64 = t31_sin * k1_y_fl;
@@ -3568,38 +10979,38 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t174: f64 = t169 + (t30_cos * k1_y_fl);
         let t175: f64 = t31_sin * k2_y_fr;
         let t176: f64 = t172 + t175;
-        let t177: f64 = k61 + (t52_fz_raw_fl * (1.0 / t53_sqrt) * k61);
+        let t177: f64 = k62 + (t52_fz_raw_fl * (1.0 / t53_sqrt) * k62);
         let t178: f64 = calspan_cs_fz * t177;
         let t179: f64 = calspan_a1 * t177;
-        let t180: f64 = k61 + (t83_fz_raw_fr * k61 * (1.0 / t84_sqrt));
+        let t180: f64 = k62 + (t83_fz_raw_fr * k62 * (1.0 / t84_sqrt));
         let t181: f64 = calspan_cs_fz * t180;
         let t182: f64 = calspan_a1 * t180;
-        let t183: f64 = k61 + (t113_fz_raw_rl * k61 * (1.0 / t114_sqrt));
+        let t183: f64 = k62 + (t113_fz_raw_rl * k62 * (1.0 / t114_sqrt));
         let t184: f64 = calspan_cs_fz * t183;
         let t185: f64 = calspan_a1 * t183;
-        let t186: f64 = k61 + (t142_fz_raw_rr * k61 * (1.0 / t143_sqrt));
+        let t186: f64 = k62 + (t142_fz_raw_rr * k62 * (1.0 / t143_sqrt));
         let t187: f64 = calspan_cs_fz * t186;
         let t188: f64 = calspan_a1 * t186;
-        let t190: f64 = k7 + (omega_fl * (1.0 / t49_sqrt) * k75);
-        let t193: f64 = k7 + (omega_fr * k75 * (1.0 / t80_sqrt));
-        let t196: f64 = k7 + (omega_rl * k75 * (1.0 / t110_sqrt));
-        let t199: f64 = k7 + (omega_rr * k75 * (1.0 / t139_sqrt));
-        let t201: f64 = r * k46;
-        let t202: f64 = r * k47;
+        let t190: f64 = k8 + (omega_fl * (1.0 / t49_sqrt) * k76);
+        let t193: f64 = k8 + (omega_fr * k76 * (1.0 / t80_sqrt));
+        let t196: f64 = k8 + (omega_rl * k76 * (1.0 / t110_sqrt));
+        let t199: f64 = k8 + (omega_rr * k76 * (1.0 / t139_sqrt));
+        let t201: f64 = r * k47;
+        let t202: f64 = r * k48;
         let t203_pow: f64 = t106_rsqrt * t106_rsqrt * t106_rsqrt;
         let t204_pow: f64 = t135_rsqrt * t135_rsqrt * t135_rsqrt;
-        let t205: f64 = r * k48;
-        let t206: f64 = (2.0 * vy) + (r * k86);
-        let t207: f64 = vx * k46;
-        let t208: f64 = vx * k47;
+        let t205: f64 = r * k49;
+        let t206: f64 = (2.0 * vy) + (r * k87);
+        let t207: f64 = vx * k47;
+        let t208: f64 = vx * k48;
         let t209: f64 = t62_sq * t66;
         let t214: f64 = t5_mu_road_fl * t54_fz_fl;
         let t216: f64 = t93_sq * t97;
-        let t217: f64 = k13_sq_calspan_cs_fz * t88_sq;
+        let t217: f64 = k14_sq_calspan_cs_fz * t88_sq;
         let t222: f64 = t10_mu_road_fr * t85_fz_fr;
-        let t225: f64 = k13_sq_calspan_cs_fz * t118_sq;
+        let t225: f64 = k14_sq_calspan_cs_fz * t118_sq;
         let t229: f64 = t16_mu_road_rl * t115_fz_rl;
-        let t231: f64 = k13_sq_calspan_cs_fz * t147_sq;
+        let t231: f64 = k14_sq_calspan_cs_fz * t147_sq;
         let t235: f64 = t22_mu_road_rr * t144_fz_rr;
         let t237: f64 = t27 - t3;
         let t273: f64 = t121_inv * t122_sq;
@@ -3607,34 +11018,34 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t295: f64 = t150_inv * t151_sq;
         let t296: f64 = t17_sq * t295;
         let t317: f64 = t54_fz_fl * t177;
-        let t318: f64 = k62 * t317;
+        let t318: f64 = k63 * t317;
         let t319: f64 = t179 + t318;
         let t320: f64 = 2.0 * t59_cornering_stiffness * t66 * t319;
-        let t321: f64 = k63 * t317;
+        let t321: f64 = k64 * t317;
         let t355: f64 = t44 * t59_cornering_stiffness;
         let t356: f64 = t45_rsqrt * t355;
         let t357: f64 = (t44 * t45_rsqrt) * t319;
         let t363: f64 = t85_fz_fr * t180;
-        let t364: f64 = k62 * t363;
+        let t364: f64 = k63 * t363;
         let t365: f64 = t182 + t364;
         let t366: f64 = 2.0 * t90_cornering_stiffness * t97 * t365;
-        let t367: f64 = k63 * t363;
+        let t367: f64 = k64 * t363;
         let t401: f64 = t75 * t90_cornering_stiffness;
         let t402: f64 = t76_rsqrt * t401;
         let t403: f64 = (t75 * t76_rsqrt) * t365;
         let t409: f64 = t115_fz_rl * t183;
-        let t410: f64 = k62 * t409;
+        let t410: f64 = k63 * t409;
         let t411: f64 = t185 + t410;
         let t412: f64 = 2.0 * t120_cornering_stiffness * t126 * t411;
-        let t413: f64 = k63 * t409;
+        let t413: f64 = k64 * t409;
         let t447: f64 = t14 * t120_cornering_stiffness;
         let t448: f64 = t106_rsqrt * t447;
         let t449: f64 = (t14 * t106_rsqrt) * t411;
         let t455: f64 = t144_fz_rr * t186;
-        let t456: f64 = k62 * t455;
+        let t456: f64 = k63 * t455;
         let t457: f64 = t188 + t456;
         let t458: f64 = 2.0 * t149_cornering_stiffness * t155 * t457;
-        let t459: f64 = k63 * t455;
+        let t459: f64 = k64 * t455;
         let t493: f64 = t14 * t149_cornering_stiffness;
         let t494: f64 = t135_rsqrt * t493;
         let t495: f64 = (t14 * t135_rsqrt) * t457;
@@ -3655,7 +11066,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t579: f64 = (t61_inv * t61_inv) * (t35_vwx_fl * t60_sq);
         let t580: f64 = t62_sq * t579;
         let t581: f64 = (-2.0) * t30_cos * t580;
-        let t582: f64 = t57_sq * k63;
+        let t582: f64 = t57_sq * k64;
         let t594: f64 = t38_vwx_fr * (t76_rsqrt * t76_rsqrt * t76_rsqrt);
         let (t192_select, t801_select, t838_select, t876_select) = if slip_max <= t78 {
             (0.0, 0.0, 0.0, 0.0)
@@ -3669,7 +11080,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t598: f64 = (t92_inv * t92_inv) * (t38_vwx_fr * t91_sq);
         let t599: f64 = t93_sq * t598;
         let t600: f64 = (-2.0) * t30_cos * t599;
-        let t601: f64 = t88_sq * k63;
+        let t601: f64 = t88_sq * k64;
         let t615: f64 = t17_sq * (t121_inv * t121_inv);
         let t616: f64 = t237 * t615;
         let t617: f64 = -(t122_sq * t616);
@@ -3711,7 +11122,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         };
         let t539: f64 = t109_slip_rl * t195_select;
         let t619: f64 = t109_slip_rl * t614_select;
-        let t699: f64 = t14 * k87;
+        let t699: f64 = t14 * k88;
         let t700: f64 = t273 * t699;
         let t701: f64 = t615 * (tr * t41_vwx_rl);
         let t702: f64 = t122_sq * t701;
@@ -3829,12 +11240,12 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t211_c_slip_mod: f64 = t55_c_slip + (t70_total_slip * t210);
             let t212_sq: f64 = t211_c_slip_mod * t211_c_slip_mod;
             let t213_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t209 + (t67_sq * t212_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t209 + (t67_sq * t212_sq));
             let t218: f64 = calspan_a0 + t87 + t89 - t86_c_slip;
             let t219_c_slip_mod: f64 = t86_c_slip + (t101_total_slip * t218);
             let t220_sq: f64 = t219_c_slip_mod * t219_c_slip_mod;
             let t221_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t216 + (t98_sq * t220_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t216 + (t98_sq * t220_sq));
             let t226: f64 = calspan_a0 + t117 + t119 - t116_c_slip;
             let t227_c_slip_mod: f64 = t116_c_slip + (t130_total_slip * t226);
             let t228_sq: f64 = t227_c_slip_mod * t227_c_slip_mod;
@@ -3842,67 +11253,67 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t233_c_slip_mod: f64 = t145_c_slip + (t159_total_slip * t232);
             let t234_sq: f64 = t233_c_slip_mod * t233_c_slip_mod;
             let t238: f64 = t57_sq * t63_sq;
-            let t239: f64 = k9_sq_force_guard + t209
-                + (t64_inv * k13_sq_calspan_cs_fz * t238);
+            let t239: f64 = k10_sq_force_guard + t209
+                + (t64_inv * k14_sq_calspan_cs_fz * t238);
             let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
             let t241_pow: f64 = t239 * t240_sqrt;
             let t242: f64 = t7_inv * t72_inv;
-            let t243: f64 = k14 * t241_pow * t242;
+            let t243: f64 = k15 * t241_pow * t242;
             let t244: f64 = t8_inv * t73_inv;
-            let t245: f64 = k15 * t244;
+            let t245: f64 = k16 * t244;
             let t246: f64 = t6_inv * t65_inv;
             let t247: f64 = t240_sqrt * t246;
             let t248: f64 = t243 + (t239 * t245) + t247;
-            let t249: f64 = k16 * t244;
-            let t250_inv: f64 = 1.0 / (1.0 + t243 + (t239 * t249) + (k17 * t247));
+            let t249: f64 = k17 * t244;
+            let t250_inv: f64 = 1.0 / (1.0 + t243 + (t239 * t249) + (k18 * t247));
             let t256: f64 = t94_sq * t95_inv;
-            let t257: f64 = k9_sq_force_guard + t216 + (t217 * t256);
+            let t257: f64 = k10_sq_force_guard + t216 + (t217 * t256);
             let t258_sqrt: f64 = ::vehicle::math::sqrt(t257);
             let t259_pow: f64 = t257 * t258_sqrt;
             let t260: f64 = t12_inv * t103_inv;
-            let t261: f64 = k14 * t259_pow * t260;
+            let t261: f64 = k15 * t259_pow * t260;
             let t262: f64 = t13_inv * t104_inv;
-            let t263: f64 = k15 * t262;
+            let t263: f64 = k16 * t262;
             let t264: f64 = t11_inv * t96_inv;
             let t265: f64 = t258_sqrt * t264;
             let t266: f64 = t261 + (t257 * t263) + t265;
-            let t267: f64 = k16 * t262;
-            let t268_inv: f64 = 1.0 / (1.0 + t261 + (t257 * t267) + (k17 * t265));
+            let t267: f64 = k17 * t262;
+            let t268_inv: f64 = 1.0 / (1.0 + t261 + (t257 * t267) + (k18 * t265));
             let t275: f64 = t123_sq * t124_inv;
-            let t276: f64 = k9_sq_force_guard + t274 + (t225 * t275);
+            let t276: f64 = k10_sq_force_guard + t274 + (t225 * t275);
             let t277_sqrt: f64 = ::vehicle::math::sqrt(t276);
             let t278_pow: f64 = t276 * t277_sqrt;
             let t279: f64 = t19_inv * t132_inv;
-            let t280: f64 = k14 * t278_pow * t279;
+            let t280: f64 = k15 * t278_pow * t279;
             let t281: f64 = t20_inv * t133_inv;
-            let t282: f64 = k15 * t281;
+            let t282: f64 = k16 * t281;
             let t283: f64 = t18_inv * t125_inv;
             let t284: f64 = t277_sqrt * t283;
             let t285: f64 = t280 + (t276 * t282) + t284;
-            let t286: f64 = k16 * t281;
-            let t287_inv: f64 = 1.0 / (1.0 + t280 + (t276 * t286) + (k17 * t284));
+            let t286: f64 = k17 * t281;
+            let t287_inv: f64 = 1.0 / (1.0 + t280 + (t276 * t286) + (k18 * t284));
             let t288_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t274 + (t127_sq * t228_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t274 + (t127_sq * t228_sq));
             let t297: f64 = t152_sq * t153_inv;
-            let t298: f64 = k9_sq_force_guard + t296 + (t231 * t297);
+            let t298: f64 = k10_sq_force_guard + t296 + (t231 * t297);
             let t299_sqrt: f64 = ::vehicle::math::sqrt(t298);
             let t300_pow: f64 = t298 * t299_sqrt;
             let t301: f64 = t24_inv * t161_inv;
-            let t302: f64 = k14 * t300_pow * t301;
+            let t302: f64 = k15 * t300_pow * t301;
             let t303: f64 = t25_inv * t162_inv;
-            let t304: f64 = k15 * t303;
+            let t304: f64 = k16 * t303;
             let t305: f64 = t23_inv * t154_inv;
             let t306: f64 = t299_sqrt * t305;
             let t307: f64 = t302 + (t298 * t304) + t306;
-            let t308: f64 = k16 * t303;
-            let t309_inv: f64 = 1.0 / (1.0 + t302 + (t298 * t308) + (k17 * t306));
+            let t308: f64 = k17 * t303;
+            let t309_inv: f64 = 1.0 / (1.0 + t302 + (t298 * t308) + (k18 * t306));
             let t310_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t296 + (t156_sq * t234_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t296 + (t156_sq * t234_sq));
             let t322: f64 = t320 + (t63_sq * t64_inv * t321);
             let t323: f64 = t178 + (t70_total_slip * (t179 + t318 - t178));
-            let t324: f64 = t242 * (k64 * t240_sqrt);
+            let t324: f64 = t242 * (k65 * t240_sqrt);
             let t325: f64 = t322 * t324;
-            let t326: f64 = t7_inv * t177 * (t65_inv * t65_inv * t65_inv * t65_inv) * k65
+            let t326: f64 = t7_inv * t177 * (t65_inv * t65_inv * t65_inv * t65_inv) * k66
                 * t241_pow;
             let t327: f64 = (t8_inv * t239) * (t72_inv * t177);
             let t328: f64 = t246 * (1.0 / t240_sqrt);
@@ -3928,9 +11339,9 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t360: f64 = t344 * t356;
             let t368: f64 = t366 + (t256 * t367);
             let t369: f64 = t181 + (t101_total_slip * (t182 + t364 - t181));
-            let t370: f64 = t260 * (k64 * t258_sqrt);
+            let t370: f64 = t260 * (k65 * t258_sqrt);
             let t371: f64 = t368 * t370;
-            let t372: f64 = t12_inv * k65 * t180
+            let t372: f64 = t12_inv * k66 * t180
                 * (t96_inv * t96_inv * t96_inv * t96_inv) * t259_pow;
             let t373: f64 = (t13_inv * t257) * (t103_inv * t180);
             let t374: f64 = t264 * (1.0 / t258_sqrt);
@@ -3956,9 +11367,9 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t406: f64 = t390 * t402;
             let t414: f64 = t412 + (t275 * t413);
             let t415: f64 = t184 + (t130_total_slip * (t185 + t410 - t184));
-            let t416: f64 = t279 * (k64 * t277_sqrt);
+            let t416: f64 = t279 * (k65 * t277_sqrt);
             let t417: f64 = t414 * t416;
-            let t418: f64 = t19_inv * k65 * t183
+            let t418: f64 = t19_inv * k66 * t183
                 * (t125_inv * t125_inv * t125_inv * t125_inv) * t278_pow;
             let t419: f64 = (t20_inv * t276) * (t132_inv * t183);
             let t420: f64 = t283 * (1.0 / t277_sqrt);
@@ -3984,9 +11395,9 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t452: f64 = t436 * t448;
             let t460: f64 = t458 + (t297 * t459);
             let t461: f64 = t187 + (t159_total_slip * (t188 + t456 - t187));
-            let t462: f64 = t301 * (k64 * t299_sqrt);
+            let t462: f64 = t301 * (k65 * t299_sqrt);
             let t463: f64 = t460 * t462;
-            let t464: f64 = t24_inv * k65 * t186
+            let t464: f64 = t24_inv * k66 * t186
                 * (t154_inv * t154_inv * t154_inv * t154_inv) * t300_pow;
             let t465: f64 = (t25_inv * t298) * (t161_inv * t186);
             let t466: f64 = t305 * (1.0 / t299_sqrt);
@@ -4010,8 +11421,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t496: f64 = t478 * t494;
             let t497: f64 = t480 * t494;
             let t498: f64 = t482 * t494;
-            let t502: f64 = (t57_sq * k76 * t501)
-                + (t190 * (t50_inv * t50_inv * t50_inv) * k77 * t238);
+            let t502: f64 = (t57_sq * k77 * t501)
+                + (t190 * (t50_inv * t50_inv * t50_inv) * k78 * t238);
             let t503: f64 = t324 * t502;
             let t504: f64 = t48_slip_fl * t212_sq;
             let t505: f64 = t191_rsqrt * t210;
@@ -4036,8 +11447,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t527: f64 = calspan_kmu * t522;
             let t534: f64 = t402 * t526;
             let t536: f64 = t118_sq * t535;
-            let t537: f64 = (k76 * t536)
-                + (t118_sq * t123_sq * k77 * t196 * (t111_inv * t111_inv * t111_inv));
+            let t537: f64 = (k77 * t536)
+                + (t118_sq * t123_sq * k78 * t196 * (t111_inv * t111_inv * t111_inv));
             let t538: f64 = t416 * t537;
             let t540: f64 = t197_rsqrt * t226;
             let t541: f64 = t129_inv * t195_select;
@@ -4049,8 +11460,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t545: f64 = t426 * (t197_rsqrt * t229);
             let t554: f64 = t448 * t545;
             let t556: f64 = t147_sq * t555;
-            let t557: f64 = (k76 * t556)
-                + (t147_sq * t152_sq * k77 * t199 * (t140_inv * t140_inv * t140_inv));
+            let t557: f64 = (k77 * t556)
+                + (t147_sq * t152_sq * k78 * t199 * (t140_inv * t140_inv * t140_inv));
             let t558: f64 = t462 * t557;
             let t560: f64 = t200_rsqrt * t232;
             let t561: f64 = t158_inv * t198_select;
@@ -4075,13 +11486,13 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t606: f64 = t99 * (t100_inv * t100_inv);
             let t607: f64 = t370 * t603;
             let t608: f64 = t376 * t521;
-            let t618: f64 = t617 + (t124_inv * t225 * (t27 - t3 + (omega_rl * k78)));
+            let t618: f64 = t617 + (t124_inv * t225 * (t27 - t3 + (omega_rl * k79)));
             let t620: f64 = t128 * (t129_inv * t129_inv);
             let t621: f64 = (t129_inv * ((2.0 * t619) - t616)) + (t616 * t620);
             let t622: f64 = t416 * t618;
             let t623: f64 = t422 * t540;
             let t624: f64 = t617 + (2.0 * t228_sq * t619) + (t621 * t623);
-            let t634: f64 = t633 + (t153_inv * (t3 + t27 + (omega_rr * k78)) * t231);
+            let t634: f64 = t633 + (t153_inv * (t3 + t27 + (omega_rr * k79)) * t231);
             let t636: f64 = t157 * (t158_inv * t158_inv);
             let t637: f64 = (t158_inv * ((2.0 * t635) - t632)) + (t632 * t636);
             let t638: f64 = t462 * t634;
@@ -4089,12 +11500,12 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t640: f64 = t633 + (2.0 * t234_sq * t635) + (t637 * t639);
             let t646: f64 = t338 * t645;
             let t648: f64 = t338 * t647;
-            let t649: f64 = k84 * t518;
+            let t649: f64 = k85 * t518;
             let t652: f64 = t384 * t651;
             let t654: f64 = t384 * t653;
-            let t655: f64 = k84 * t534;
-            let t659: f64 = k84 * t554;
-            let t663: f64 = k84 * t574;
+            let t655: f64 = k85 * t534;
+            let t659: f64 = k85 * t554;
+            let t663: f64 = k85 * t574;
             let t667: f64 = t665 + t666 + (t31_sin * t583);
             let t668: f64 = (-2.0) * t30_cos * t576;
             let t669: f64 = (-2.0) * t31_sin * t579;
@@ -4113,38 +11524,38 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t694: f64 = 2.0 * t595 * t690;
             let t695: f64 = (-2.0) * t174 * t598;
             let t696: f64 = t370 * t693;
-            let t703: f64 = t700 + t702 - (k88 * t536);
+            let t703: f64 = t700 + t702 - (k89 * t536);
             let t704: f64 = t121_inv * t699;
             let t706: f64 = (t129_inv * (t704 + t701 + (2.0 * t705)))
                 - (t620 * (t704 + t701));
             let t707: f64 = t416 * t703;
             let t708: f64 = t700 + t702 + (2.0 * t228_sq * t705) + (t623 * t706);
-            let t717: f64 = t714 + t716 + (k88 * t556);
+            let t717: f64 = t714 + t716 + (k89 * t556);
             let t718: f64 = t150_inv * t699;
             let t720: f64 = (t158_inv * (t718 - t715 + (2.0 * t719)))
                 - (t636 * (t718 - t715));
             let t721: f64 = t462 * t717;
             let t722: f64 = t714 + t716 + (2.0 * t234_sq * t719) + (t639 * t720);
             let t726: f64 = t245 + (0.5 * t328);
-            let t727: f64 = t325 + t326 + (t322 * t726) + (k66 * t327) - t329;
-            let t728: f64 = t249 + (k68 * t328);
-            let t729: f64 = t325 + t326 + (t322 * t728) + (k67 * t327) + (k69 * t329);
+            let t727: f64 = t325 + t326 + (t322 * t726) + (k67 * t327) - t329;
+            let t728: f64 = t249 + (k69 * t328);
+            let t729: f64 = t325 + t326 + (t322 * t728) + (k68 * t327) + (k70 * t329);
             let t736: f64 = t263 + (0.5 * t374);
-            let t737: f64 = t371 + t372 + (t368 * t736) + (k66 * t373) - t375;
-            let t738: f64 = t267 + (k68 * t374);
-            let t739: f64 = t371 + t372 + (t368 * t738) + (k67 * t373) + (k69 * t375);
+            let t737: f64 = t371 + t372 + (t368 * t736) + (k67 * t373) - t375;
+            let t738: f64 = t267 + (k69 * t374);
+            let t739: f64 = t371 + t372 + (t368 * t738) + (k68 * t373) + (k70 * t375);
             let t746: f64 = t282 + (0.5 * t420);
-            let t747: f64 = t417 + t418 + (t414 * t746) + (k66 * t419) - t421;
-            let t748: f64 = t286 + (k68 * t420);
-            let t749: f64 = t417 + t418 + (t414 * t748) + (k67 * t419) + (k69 * t421);
+            let t747: f64 = t417 + t418 + (t414 * t746) + (k67 * t419) - t421;
+            let t748: f64 = t286 + (k69 * t420);
+            let t749: f64 = t417 + t418 + (t414 * t748) + (k68 * t419) + (k70 * t421);
             let t753: f64 = t304 + (0.5 * t466);
-            let t754: f64 = t463 + t464 + (t460 * t753) + (k66 * t465) - t467;
-            let t755: f64 = t308 + (k68 * t466);
-            let t756: f64 = t463 + t464 + (t460 * t755) + (k67 * t465) + (k69 * t467);
+            let t754: f64 = t463 + t464 + (t460 * t753) + (k67 * t465) - t467;
+            let t755: f64 = t308 + (k69 * t466);
+            let t756: f64 = t463 + t464 + (t460 * t755) + (k68 * t465) + (k70 * t467);
             let t760: f64 = t503 + (t502 * t726);
             let t761: f64 = t503 + (t502 * t728);
             let t768: f64 = t88_sq
-                * ((k76 * t519) + (t94_sq * k77 * t193 * (t81_inv * t81_inv * t81_inv)));
+                * ((k77 * t519) + (t94_sq * k78 * t193 * (t81_inv * t81_inv * t81_inv)));
             let t769: f64 = t370 * t768;
             let t770: f64 = t769 + (t736 * t768);
             let t771: f64 = t769 + (t738 * t768);
@@ -4157,20 +11568,20 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t793: f64 = t588 + (t584 * t726);
             let t794: f64 = t588 + (t584 * t728);
             let t795: f64 = t578 + t581 + (2.0 * t504 * t791_select) + (t792 * t589);
-            let t796: f64 = (t510 * (k83 * t332)) - (0.5 * (t339 * t505));
+            let t796: f64 = (t510 * (k84 * t332)) - (0.5 * (t339 * t505));
             let t802: f64 = (t100_inv
                 * (t604 + t605 + (2.0 * t79_slip_fr * t801_select)))
                 - ((t604 + t605) * t606);
             let t803: f64 = t607 + (t603 * t736);
             let t804: f64 = t607 + (t603 * t738);
             let t805: f64 = t597 + t600 + (2.0 * t520 * t801_select) + (t802 * t608);
-            let t806: f64 = (t526 * (k83 * t378)) - (0.5 * (t385 * t521));
+            let t806: f64 = (t526 * (k84 * t378)) - (0.5 * (t385 * t521));
             let t810: f64 = t622 + (t618 * t746);
             let t811: f64 = t622 + (t618 * t748);
-            let t812: f64 = (t545 * (k83 * t424)) - (0.5 * (t431 * t540));
+            let t812: f64 = (t545 * (k84 * t424)) - (0.5 * (t431 * t540));
             let t814: f64 = t638 + (t634 * t753);
             let t815: f64 = t638 + (t634 * t755);
-            let t816: f64 = (t565 * (k83 * t470)) - (0.5 * (t477 * t560));
+            let t816: f64 = (t565 * (k84 * t470)) - (0.5 * (t477 * t560));
             let t831: f64 = (t69_inv * (t668 + t669 + (2.0 * t48_slip_fl * t830_select)))
                 - (t587 * (t668 + t669));
             let t832: f64 = t670 + (t667 * t726);
@@ -4299,22 +11710,22 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t215_inv: f64 = 1.0 / (2.0 + (2.0 * t51_slip_theory_fl));
             let t223_inv: f64 = 1.0 / (2.0 + (2.0 * t82_slip_theory_fr));
             let t224_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t216 + (t98_sq * t217));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t216 + (t98_sq * t217));
             let t230_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
             let t236_inv: f64 = 1.0 / (2.0 + (2.0 * t141_slip_theory_rr));
             let t251_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t209 + (t57_sq * k13_sq_calspan_cs_fz * t67_sq),
+                    k10_sq_force_guard + t209 + (t57_sq * k14_sq_calspan_cs_fz * t67_sq),
                 );
             let t252: f64 = t214 * t215_inv;
             let t253_lambda: f64 = t251_rsqrt * t252;
             let t269: f64 = t222 * t223_inv;
             let t270_lambda: f64 = t224_rsqrt * t269;
-            let t289: f64 = k9_sq_force_guard + t274 + (t127_sq * t225);
+            let t289: f64 = k10_sq_force_guard + t274 + (t127_sq * t225);
             let t290_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t289);
             let t291: f64 = t229 * t230_inv;
             let t292_lambda: f64 = t290_rsqrt * t291;
-            let t311: f64 = k9_sq_force_guard + t296 + (t156_sq * t231);
+            let t311: f64 = k10_sq_force_guard + t296 + (t156_sq * t231);
             let t312_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t311);
             let t313: f64 = t235 * t236_inv;
             let t314_lambda: f64 = t312_rsqrt * t313;
@@ -4344,10 +11755,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t351: f64 = t254 * t348;
                 let t352: f64 = t254 * t350;
                 let t513: f64 = t214 * (t251_rsqrt * (t215_inv * t215_inv));
-                let t514: f64 = ((t50_inv * k78) - (2.0 * t512)) * t513;
+                let t514: f64 = ((t50_inv * k79) - (2.0 * t512)) * t513;
                 let t515: f64 = (t189_select * t347_pow)
                     * ((t54_fz_fl * t54_fz_fl * t54_fz_fl)
-                        * (t48_slip_fl * k13_sq_calspan_cs_fz));
+                        * (t48_slip_fl * k14_sq_calspan_cs_fz));
                 let t590: f64 = t48_slip_fl * t582;
                 let t591: f64 = t50_inv * t513;
                 let t592: f64 = t254 * t591;
@@ -4390,10 +11801,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t397: f64 = t271 * t394;
                 let t398: f64 = t271 * t396;
                 let t529: f64 = t222 * (t224_rsqrt * (t223_inv * t223_inv));
-                let t530: f64 = ((t81_inv * k78) - (2.0 * t528)) * t529;
+                let t530: f64 = ((t81_inv * k79) - (2.0 * t528)) * t529;
                 let t531: f64 = (t192_select * t393_pow)
                     * ((t85_fz_fr * t85_fz_fr * t85_fz_fr)
-                        * (k13_sq_calspan_cs_fz * t79_slip_fr));
+                        * (k14_sq_calspan_cs_fz * t79_slip_fr));
                 let t609: f64 = t79_slip_fr * t601;
                 let t610: f64 = t81_inv * t529;
                 let t611: f64 = t271 * t610;
@@ -4437,10 +11848,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t444: f64 = t293 * t442;
                 let t547_inv: f64 = t230_inv * t230_inv;
                 let t548: f64 = t229 * (t290_rsqrt * t547_inv);
-                let t549: f64 = ((t111_inv * k78) - (2.0 * t546)) * t548;
-                let t550: f64 = (k13_sq_calspan_cs_fz * t439_pow)
+                let t549: f64 = ((t111_inv * k79) - (2.0 * t546)) * t548;
+                let t550: f64 = (k14_sq_calspan_cs_fz * t439_pow)
                     * ((t115_fz_rl * t115_fz_rl * t115_fz_rl) * t539);
-                let t625: f64 = t118_sq * k63;
+                let t625: f64 = t118_sq * k64;
                 let t626: f64 = t617 + (t619 * t625);
                 let t627: f64 = t111_inv * t548;
                 let t709: f64 = t700 + t702 + (t625 * t705);
@@ -4484,10 +11895,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t490: f64 = t315 * t488;
                 let t567_inv: f64 = t236_inv * t236_inv;
                 let t568: f64 = t235 * (t312_rsqrt * t567_inv);
-                let t569: f64 = ((t140_inv * k78) - (2.0 * t566)) * t568;
-                let t570: f64 = (k13_sq_calspan_cs_fz * t485_pow)
+                let t569: f64 = ((t140_inv * k79) - (2.0 * t566)) * t568;
+                let t570: f64 = (k14_sq_calspan_cs_fz * t485_pow)
                     * ((t144_fz_rr * t144_fz_rr * t144_fz_rr) * t559);
-                let t641: f64 = t147_sq * k63;
+                let t641: f64 = t147_sq * k64;
                 let t642: f64 = t633 + (t635 * t641);
                 let t643: f64 = t140_inv * t568;
                 let t723: f64 = t714 + t716 + (t641 * t719);
@@ -4533,19 +11944,19 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 -(t141_slip_theory_rr * t187 * t316_dugoff_saturation)
                     - (t491_select * t492),
                 (t495 * t499) + (t491_select * t500),
-                (t54_fz_fl * k79 * t517) + (t55_c_slip * t255_dugoff_saturation * t512)
+                (t54_fz_fl * k80 * t517) + (t55_c_slip * t255_dugoff_saturation * t512)
                     - (t354 * t516_select),
                 (t255_dugoff_saturation * t356 * (-(re * t50_inv) - t512))
                     + (t362 * t516_select),
-                (t85_fz_fr * k79 * t533) + (t86_c_slip * t272_dugoff_saturation * t528)
+                (t85_fz_fr * k80 * t533) + (t86_c_slip * t272_dugoff_saturation * t528)
                     - (t400 * t532_select),
                 (t272_dugoff_saturation * t402 * (-(re * t81_inv) - t528))
                     + (t408 * t532_select),
-                (k79 * t553) + (t116_c_slip * t294_dugoff_saturation * t546)
+                (k80 * t553) + (t116_c_slip * t294_dugoff_saturation * t546)
                     - (t446 * t551_select),
                 (t294_dugoff_saturation * t448 * (-(re * t111_inv) - t546))
                     + (t454 * t551_select),
-                (k79 * t573) + (t145_c_slip * t316_dugoff_saturation * t566)
+                (k80 * t573) + (t145_c_slip * t316_dugoff_saturation * t566)
                     - (t492 * t571_select),
                 (t316_dugoff_saturation * t494 * (-(re * t140_inv) - t566))
                     + (t500 * t571_select),
@@ -4567,8 +11978,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 (t500 * t856_select) - (t499 * t682),
                 -(t170 * t593) - (t354 * t874_select),
                 -(t174 * t612) - (t400 * t882_select),
-                (k89 * t553) - (t446 * t711_select),
-                (k90 * t573) - (t492 * t725_select),
+                (k90 * t553) - (t446 * t711_select),
+                (k91 * t573) - (t492 * t725_select),
                 (t650 * t683) + (t170 * t818) + (t362 * t874_select),
                 (t656 * t690) + (t174 * t820) + (t408 * t882_select),
                 (t453 * t895) + (k4_y_rr * t660) + (t454 * t711_select),
@@ -4577,26 +11988,26 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         };
         let t732: f64 = (t30_cos * t730_select) - (t31_sin * t731_select);
         let t733: f64 = (t31_sin * t730_select) + (t30_cos * t731_select);
-        let t734: f64 = k71 * t733;
-        let t735: f64 = k55 * t733;
+        let t734: f64 = k72 * t733;
+        let t735: f64 = k56 * t733;
         let t742: f64 = (t30_cos * t740_select) - (t31_sin * t741_select);
         let t743: f64 = (t31_sin * t740_select) + (t30_cos * t741_select);
-        let t744: f64 = k71 * t743;
-        let t745: f64 = k55 * t743;
-        let t752: f64 = k74 * t751_select;
-        let t759: f64 = k74 * t758_select;
+        let t744: f64 = k72 * t743;
+        let t745: f64 = k56 * t743;
+        let t752: f64 = k75 * t751_select;
+        let t759: f64 = k75 * t758_select;
         let t764: f64 = (t30_cos * t762_select) - (t31_sin * t763_select);
         let t765: f64 = (t31_sin * t762_select) + (t30_cos * t763_select);
-        let t766: f64 = k71 * t765;
-        let t767: f64 = k74 * t765;
+        let t766: f64 = k72 * t765;
+        let t767: f64 = k75 * t765;
         let t774: f64 = (t30_cos * t772_select) - (t31_sin * t773_select);
         let t775: f64 = (t31_sin * t772_select) + (t30_cos * t773_select);
-        let t776: f64 = k71 * t775;
-        let t777: f64 = k74 * t775;
-        let t782: f64 = k71 * t781_select;
-        let t783: f64 = k74 * t781_select;
-        let t788: f64 = k71 * t787_select;
-        let t789: f64 = k74 * t787_select;
+        let t776: f64 = k72 * t775;
+        let t777: f64 = k75 * t775;
+        let t782: f64 = k72 * t781_select;
+        let t783: f64 = k75 * t781_select;
+        let t788: f64 = k72 * t787_select;
+        let t789: f64 = k75 * t787_select;
         let t822: f64 = t799_select + t809_select;
         let t823: f64 = t819_select + t821_select;
         let t824: f64 = t813_select + t817_select
@@ -4604,23 +12015,1594 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             - (t31_sin * t823);
         let t827: f64 = t825_select + t826_select + (t31_sin * t822) + (t30_cos * t823)
             + t205;
-        let t828: f64 = k53 * t827;
-        let t829: f64 = k55 * t827;
+        let t828: f64 = k54 * t827;
+        let t829: f64 = k56 * t827;
         let t860: f64 = t837_select + t845_select;
         let t861: f64 = t858_select + t859_select;
         let t862: f64 = t851_select + t857_select + (t30_cos * t860) - (t31_sin * t861)
             - t205;
         let t865: f64 = t863_select + t864_select + (t31_sin * t860) + (t30_cos * t861);
-        let t866: f64 = k71 * t865;
-        let t867: f64 = k74 * t865;
+        let t866: f64 = k72 * t865;
+        let t867: f64 = k75 * t865;
         let t892: f64 = t875_select + t883_select;
         let t893: f64 = t890_select + t891_select;
         let t894: f64 = t886_select + t889_select + (t30_cos * t892) - (t31_sin * t893)
-            - (vy * k48);
+            - (vy * k49);
         let t899: f64 = t896_select + t898_select + (t31_sin * t892) + (t30_cos * t893)
-            + (vx * k48);
-        let t900: f64 = k53 * t899;
-        let t901: f64 = k55 * t899;
+            + (vx * k49);
+        let t900: f64 = k54 * t899;
+        let t901: f64 = k56 * t899;
+        values[0] = 1.0;
+        values[1] = 1.0;
+        values[2] = 1.0;
+        values[3] = 1.0;
+        values[4] = 1.0;
+        values[5] = 1.0;
+        values[6] = 1.0;
+        values[7] = 1.0;
+        values[8] = 1.0;
+        values[9] = 1.0;
+        values[10] = 1.0;
+        values[11] = -(vx * t1_sin_psi) - (vy * t0_cos_psi);
+        values[12] = t0_cos_psi;
+        values[13] = -t1_sin_psi;
+        values[14] = (vx * t0_cos_psi) - (vy * t1_sin_psi);
+        values[15] = t1_sin_psi;
+        values[16] = t0_cos_psi;
+        values[17] = 1.0;
+        values[18] = k259;
+        values[19] = k260;
+        values[20] = k261;
+        values[21] = k261;
+        values[22] = k262;
+        values[23] = k262;
+        values[24] = k263;
+        values[25] = k264;
+        values[26] = k265;
+        values[27] = k265;
+        values[28] = k266;
+        values[29] = k266;
+        values[30] = k267;
+        values[31] = k268;
+        values[32] = k53_inv_iyy * (k71 - (k52 * t732));
+        values[33] = k53_inv_iyy * (k71 - (k52 * t742));
+        values[34] = k53_inv_iyy * (k26 - (k52 * t750_select));
+        values[35] = k53_inv_iyy * (k26 - (k52 * t757_select));
+        values[36] = k269;
+        values[37] = k270;
+        values[38] = k271;
+        values[39] = k271;
+        values[40] = k272;
+        values[41] = k272;
+        values[42] = -(k82 * t764);
+        values[43] = -(k82 * t774);
+        values[44] = -(k82 * t780_select);
+        values[45] = -(k82 * t786_select);
+        values[46] = -(k82 * t824);
+        values[47] = k53_inv_iyy * ((r * k45) - (k52 * t862));
+        values[48] = k53_inv_iyy * ((vy * k45) - (k52 * t894));
+        values[49] = k273;
+        values[50] = k59_inv_ixx * (k43 + (k58 * t733));
+        values[51] = k59_inv_ixx * (k44 + (k58 * t743));
+        values[52] = k59_inv_ixx * (k34 + (k58 * t751_select));
+        values[53] = k59_inv_ixx * (k33 + (k58 * t758_select));
+        values[54] = k274;
+        values[55] = k275;
+        values[56] = k276;
+        values[57] = k277;
+        values[58] = k278;
+        values[59] = k83 * t765;
+        values[60] = k83 * t775;
+        values[61] = k83 * t781_select;
+        values[62] = k83 * t787_select;
+        values[63] = k59_inv_ixx * ((r * k46) + (k58 * t827));
+        values[64] = k83 * t865;
+        values[65] = k59_inv_ixx * ((vx * k46) + (k58 * t899));
+        values[66] = k279;
+        values[67] = k280;
+        values[68] = k281;
+        values[69] = k57_inv_muf * (t735 + k73);
+        values[70] = k57_inv_muf * (k42 + t745);
+        values[71] = t752;
+        values[72] = t759;
+        values[73] = k282;
+        values[74] = k283;
+        values[75] = k284;
+        values[76] = k285;
+        values[77] = t767;
+        values[78] = t777;
+        values[79] = t783;
+        values[80] = t789;
+        values[81] = k57_inv_muf * (t201 + t829);
+        values[82] = t867;
+        values[83] = k57_inv_muf * (t207 + t901);
+        values[84] = k279;
+        values[85] = k280;
+        values[86] = k286;
+        values[87] = k57_inv_muf * (k42 - t735);
+        values[88] = k57_inv_muf * (k73 - t745);
+        values[89] = -t752;
+        values[90] = -t759;
+        values[91] = k282;
+        values[92] = k283;
+        values[93] = k287;
+        values[94] = k285;
+        values[95] = -t767;
+        values[96] = -t777;
+        values[97] = -t783;
+        values[98] = -t789;
+        values[99] = k57_inv_muf * (-t201 - t829);
+        values[100] = -t867;
+        values[101] = k57_inv_muf * (-t207 - t901);
+        values[102] = k288;
+        values[103] = k289;
+        values[104] = k290;
+        values[105] = t734;
+        values[106] = t744;
+        values[107] = k55_inv_mur * ((k54 * t751_select) + k74);
+        values[108] = k72 * t758_select;
+        values[109] = k291;
+        values[110] = k292;
+        values[111] = k293;
+        values[112] = k294;
+        values[113] = t766;
+        values[114] = t776;
+        values[115] = t782;
+        values[116] = t788;
+        values[117] = k55_inv_mur * (t202 + t828);
+        values[118] = t866;
+        values[119] = k55_inv_mur * (t208 + t900);
+        values[120] = k288;
+        values[121] = k289;
+        values[122] = k295;
+        values[123] = -t734;
+        values[124] = -t744;
+        values[125] = -(k72 * t751_select);
+        values[126] = k55_inv_mur * (k74 - (k54 * t758_select));
+        values[127] = k291;
+        values[128] = k292;
+        values[129] = k296;
+        values[130] = k294;
+        values[131] = -t766;
+        values[132] = -t776;
+        values[133] = -t782;
+        values[134] = -t788;
+        values[135] = k55_inv_mur * (-t202 - t828);
+        values[136] = -t866;
+        values[137] = k55_inv_mur * (-t208 - t900);
+        values[138] = k60_inv_iw * (-(re * t730_select) - (t164_tanh * k22 * t177));
+        values[139] = k60_inv_iw
+            * (-((1.0 - (t164_tanh * t164_tanh))
+                * ((brake_fl * k21_inv_spin_guard) + (t54_fz_fl * k81)))
+                - (re * t762_select));
+        values[140] = -(k86 * t799_select);
+        values[141] = -(k86 * t837_select);
+        values[142] = -(k86 * t875_select);
+        values[143] = k60_inv_iw * (-(re * t740_select) - (k22 * t165_tanh * t180));
+        values[144] = k60_inv_iw
+            * (-((1.0 - (t165_tanh * t165_tanh))
+                * ((brake_fr * k21_inv_spin_guard) + (t85_fz_fr * k81)))
+                - (re * t772_select));
+        values[145] = -(k86 * t809_select);
+        values[146] = -(k86 * t845_select);
+        values[147] = -(k86 * t883_select);
+        values[148] = k60_inv_iw * (-(re * t750_select) - (k22 * t166_tanh * t183));
+        values[149] = k60_inv_iw
+            * (-((1.0 - (t166_tanh * t166_tanh))
+                * ((brake_rl * k21_inv_spin_guard) + (t115_fz_rl * k81)))
+                - (re * t780_select));
+        values[150] = -(k86 * t813_select);
+        values[151] = -(k86 * t851_select);
+        values[152] = -(k86 * t886_select);
+        values[153] = k60_inv_iw * (-(re * t757_select) - (k22 * t167_tanh * t186));
+        values[154] = k60_inv_iw
+            * (-((1.0 - (t167_tanh * t167_tanh))
+                * ((brake_rr * k21_inv_spin_guard) + (t144_fz_rr * k81)))
+                - (re * t786_select));
+        values[155] = -(k86 * t817_select);
+        values[156] = -(k86 * t857_select);
+        values[157] = -(k86 * t889_select);
+        values[158] = k51_inv * t732;
+        values[159] = k51_inv * t742;
+        values[160] = k51_inv * t750_select;
+        values[161] = k51_inv * t757_select;
+        values[162] = k51_inv * t764;
+        values[163] = k51_inv * t774;
+        values[164] = k51_inv * t780_select;
+        values[165] = k51_inv * t786_select;
+        values[166] = k51_inv * t824;
+        values[167] = k51_inv * t862;
+        values[168] = k51_inv * t894;
+        values[169] = k51_inv * t733;
+        values[170] = k51_inv * t743;
+        values[171] = k51_inv * t751_select;
+        values[172] = k51_inv * t758_select;
+        values[173] = k51_inv * t765;
+        values[174] = k51_inv * t775;
+        values[175] = k51_inv * t781_select;
+        values[176] = k51_inv * t787_select;
+        values[177] = k51_inv * t827;
+        values[178] = k51_inv * t865;
+        values[179] = k51_inv * t899;
+        values[180] = k61_inv_izz * ((t170 * t730_select) + (t173 * t731_select));
+        values[181] = k61_inv_izz * ((t174 * t740_select) + (t176 * t741_select));
+        values[182] = k61_inv_izz * ((k4_y_rr * t750_select) - (b * t751_select));
+        values[183] = k61_inv_izz * ((k3_y_rl * t757_select) - (b * t758_select));
+        values[184] = k61_inv_izz * ((t170 * t762_select) + (t173 * t763_select));
+        values[185] = k61_inv_izz * ((t174 * t772_select) + (t176 * t773_select));
+        values[186] = k61_inv_izz * ((k4_y_rr * t780_select) - (b * t781_select));
+        values[187] = k61_inv_izz * ((k3_y_rl * t786_select) - (b * t787_select));
+        values[188] = k61_inv_izz
+            * ((t170 * t799_select) + (t173 * t819_select) + (t174 * t809_select)
+                + (t176 * t821_select) + (k4_y_rr * t813_select)
+                - (b * (t825_select + t826_select)) + (k3_y_rl * t817_select));
+        values[189] = k61_inv_izz
+            * ((t170 * t837_select) + (t173 * t858_select) + (t174 * t845_select)
+                + (t176 * t859_select) + (k4_y_rr * t851_select)
+                - (b * (t863_select + t864_select)) + (k3_y_rl * t857_select));
+        values[190] = k61_inv_izz
+            * ((t170 * t875_select) + (t173 * t890_select) + (t174 * t883_select)
+                + (t176 * t891_select) + (k4_y_rr * t886_select)
+                - (b * (t896_select + t898_select)) + (k3_y_rl * t889_select));
+    }
+    /// The entries of [`Model::jacobian_x`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
+    #[inline]
+    fn jacobian_x_pattern(
+        &self,
+        _t: f64,
+        x: &::vehicle::nalgebra::SVector<f64, 28>,
+        u: &::vehicle::nalgebra::SVector<f64, 17>,
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 28>,
+    ) {
+        let a: f64 = self.params.a;
+        let b: f64 = self.params.b;
+        let tr: f64 = self.params.tr;
+        let kt: f64 = self.params.kt;
+        let re: f64 = self.params.re;
+        let drag: f64 = self.params.drag;
+        let calspan_a0: f64 = self.params.calspan_a0;
+        let calspan_a1: f64 = self.params.calspan_a1;
+        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
+        let mu0: f64 = self.params.mu0;
+        let calspan_kmu: f64 = self.params.calspan_kmu;
+        let slip_max: f64 = self.params.slip_max;
+        let tire_law: f64 = self.params.tire_law;
+        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
+        let k1_y_fl: f64 = self.invariants.k1_y_fl;
+        let k2_y_fr: f64 = self.invariants.k2_y_fr;
+        let k3_y_rl: f64 = self.invariants.k3_y_rl;
+        let k4_y_rr: f64 = self.invariants.k4_y_rr;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
+        let k11: f64 = self.invariants.k11;
+        let k12: f64 = self.invariants.k12;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
+        let k15: f64 = self.invariants.k15;
+        let k16: f64 = self.invariants.k16;
+        let k17: f64 = self.invariants.k17;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
+        let k22: f64 = self.invariants.k22;
+        let k26: f64 = self.invariants.k26;
+        let k33: f64 = self.invariants.k33;
+        let k34: f64 = self.invariants.k34;
+        let k42: f64 = self.invariants.k42;
+        let k43: f64 = self.invariants.k43;
+        let k44: f64 = self.invariants.k44;
+        let k45: f64 = self.invariants.k45;
+        let k46: f64 = self.invariants.k46;
+        let k47: f64 = self.invariants.k47;
+        let k48: f64 = self.invariants.k48;
+        let k49: f64 = self.invariants.k49;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k54: f64 = self.invariants.k54;
+        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
+        let k56: f64 = self.invariants.k56;
+        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
+        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
+        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
+        let k62: f64 = self.invariants.k62;
+        let k63: f64 = self.invariants.k63;
+        let k64: f64 = self.invariants.k64;
+        let k65: f64 = self.invariants.k65;
+        let k66: f64 = self.invariants.k66;
+        let k67: f64 = self.invariants.k67;
+        let k68: f64 = self.invariants.k68;
+        let k69: f64 = self.invariants.k69;
+        let k70: f64 = self.invariants.k70;
+        let k71: f64 = self.invariants.k71;
+        let k72: f64 = self.invariants.k72;
+        let k73: f64 = self.invariants.k73;
+        let k74: f64 = self.invariants.k74;
+        let k75: f64 = self.invariants.k75;
+        let k76: f64 = self.invariants.k76;
+        let k77: f64 = self.invariants.k77;
+        let k78: f64 = self.invariants.k78;
+        let k79: f64 = self.invariants.k79;
+        let k80: f64 = self.invariants.k80;
+        let k81: f64 = self.invariants.k81;
+        let k82: f64 = self.invariants.k82;
+        let k83: f64 = self.invariants.k83;
+        let k84: f64 = self.invariants.k84;
+        let k85: f64 = self.invariants.k85;
+        let k86: f64 = self.invariants.k86;
+        let k87: f64 = self.invariants.k87;
+        let k88: f64 = self.invariants.k88;
+        let k89: f64 = self.invariants.k89;
+        let k90: f64 = self.invariants.k90;
+        let k91: f64 = self.invariants.k91;
+        let k259: f64 = self.invariants.k259;
+        let k260: f64 = self.invariants.k260;
+        let k261: f64 = self.invariants.k261;
+        let k262: f64 = self.invariants.k262;
+        let k263: f64 = self.invariants.k263;
+        let k264: f64 = self.invariants.k264;
+        let k265: f64 = self.invariants.k265;
+        let k266: f64 = self.invariants.k266;
+        let k267: f64 = self.invariants.k267;
+        let k268: f64 = self.invariants.k268;
+        let k269: f64 = self.invariants.k269;
+        let k270: f64 = self.invariants.k270;
+        let k271: f64 = self.invariants.k271;
+        let k272: f64 = self.invariants.k272;
+        let k273: f64 = self.invariants.k273;
+        let k274: f64 = self.invariants.k274;
+        let k275: f64 = self.invariants.k275;
+        let k276: f64 = self.invariants.k276;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
+        let k279: f64 = self.invariants.k279;
+        let k280: f64 = self.invariants.k280;
+        let k281: f64 = self.invariants.k281;
+        let k282: f64 = self.invariants.k282;
+        let k283: f64 = self.invariants.k283;
+        let k284: f64 = self.invariants.k284;
+        let k285: f64 = self.invariants.k285;
+        let k286: f64 = self.invariants.k286;
+        let k287: f64 = self.invariants.k287;
+        let k288: f64 = self.invariants.k288;
+        let k289: f64 = self.invariants.k289;
+        let k290: f64 = self.invariants.k290;
+        let k291: f64 = self.invariants.k291;
+        let k292: f64 = self.invariants.k292;
+        let k293: f64 = self.invariants.k293;
+        let k294: f64 = self.invariants.k294;
+        let k295: f64 = self.invariants.k295;
+        let k296: f64 = self.invariants.k296;
+        let zu_fl: f64 = x[3];
+        let zu_fr: f64 = x[4];
+        let zu_rl: f64 = x[5];
+        let zu_rr: f64 = x[6];
+        let psi: f64 = x[13];
+        let omega_fl: f64 = x[21];
+        let omega_fr: f64 = x[22];
+        let omega_rl: f64 = x[23];
+        let omega_rr: f64 = x[24];
+        let vx: f64 = x[25];
+        let vy: f64 = x[26];
+        let r: f64 = x[27];
+        let handwheel: f64 = u[0];
+        let brake_fl: f64 = u[5];
+        let brake_fr: f64 = u[6];
+        let brake_rl: f64 = u[7];
+        let brake_rr: f64 = u[8];
+        let road_fl: f64 = u[9];
+        let road_fr: f64 = u[10];
+        let road_rl: f64 = u[11];
+        let road_rr: f64 = u[12];
+        let mu_change_fl: f64 = u[13];
+        let mu_change_fr: f64 = u[14];
+        let mu_change_rl: f64 = u[15];
+        let mu_change_rr: f64 = u[16];
+        let t0_cos_psi: f64 = ::vehicle::math::cos(psi);
+        let t1_sin_psi: f64 = ::vehicle::math::sin(psi);
+        let t2: f64 = vy + (a * r);
+        let t3: f64 = tr * r;
+        let t4: f64 = road_fl - zu_fl;
+        let t5_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
+        let t9: f64 = road_fr - zu_fr;
+        let t10_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
+        let t14: f64 = (b * r) - vy;
+        let t15: f64 = road_rl - zu_rl;
+        let t16_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
+        let t17_sq: f64 = t14 * t14;
+        let t21: f64 = road_rr - zu_rr;
+        let t22_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
+        let t26_sq_vx: f64 = vx * vx;
+        let t27: f64 = 2.0 * vx;
+        let t28: f64 = t3 + t27;
+        let t29_delta: f64 = handwheel * k0_inv_steering_ratio;
+        let t30_cos: f64 = ::vehicle::math::cos(t29_delta);
+        let t31_sin: f64 = ::vehicle::math::sin(t29_delta);
+        let t32: f64 = vx + (r * k2_y_fr);
+        let t33: f64 = t30_cos * t32;
+        let t34: f64 = t2 * t31_sin;
+        let t35_vwx_fl: f64 = t33 + t34;
+        let t36: f64 = vx + (r * k1_y_fl);
+        let t37: f64 = t30_cos * t36;
+        let t38_vwx_fr: f64 = t34 + t37;
+        let t39: f64 = r * k3_y_rl;
+        let t40: f64 = r * k4_y_rr;
+        let t41_vwx_rl: f64 = vx + t40;
+        let t42_vwx_rr: f64 = vx + t39;
+        let t43: f64 = -(t2 * t30_cos);
+        let t44: f64 = (t31_sin * t32) + t43;
+        let t45_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt((t35_vwx_fl * t35_vwx_fl) + k6_sq_speed_guard);
+        let t46: f64 = t33 - (re * omega_fl) + t34;
+        let t47: f64 = t45_rsqrt * t46;
+        let t48_slip_fl: f64 = ::vehicle::math::min(slip_max, t47);
+        let t49_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
+        );
+        let t50_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t49_sqrt));
+        let t52_fz_raw_fl: f64 = (kt * t4) + k9_fz0_fl;
+        let t53_sqrt: f64 = ::vehicle::math::sqrt(
+            (t52_fz_raw_fl * t52_fz_raw_fl) + k10_sq_force_guard,
+        );
+        let t54_fz_fl: f64 = (t4 * k11) + (0.5 * t53_sqrt) + k12;
+        let t55_c_slip: f64 = calspan_cs_fz * t54_fz_fl;
+        let t56: f64 = calspan_a1 * t54_fz_fl;
+        let t57_sq: f64 = t54_fz_fl * t54_fz_fl;
+        let t58: f64 = -(t57_sq * k13);
+        let t59_cornering_stiffness: f64 = calspan_a0 + t56 + t58;
+        let t60_sq: f64 = t44 * t44;
+        let t61_inv: f64 = t45_rsqrt * t45_rsqrt;
+        let t62_sq: f64 = t59_cornering_stiffness * t59_cornering_stiffness;
+        let t64_inv: f64 = t50_inv * t50_inv;
+        let t66: f64 = t60_sq * t61_inv;
+        let t67_sq: f64 = t48_slip_fl * t48_slip_fl;
+        let t75: f64 = (t31_sin * t36) + t43;
+        let t76_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t38_vwx_fr * t38_vwx_fr));
+        let t77: f64 = t34 - (re * omega_fr) + t37;
+        let t78: f64 = t76_rsqrt * t77;
+        let t79_slip_fr: f64 = ::vehicle::math::min(slip_max, t78);
+        let t80_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
+        );
+        let t81_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t80_sqrt));
+        let t83_fz_raw_fr: f64 = (kt * t9) + k9_fz0_fl;
+        let t84_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t83_fz_raw_fr * t83_fz_raw_fr),
+        );
+        let t85_fz_fr: f64 = k12 + (t9 * k11) + (0.5 * t84_sqrt);
+        let t86_c_slip: f64 = calspan_cs_fz * t85_fz_fr;
+        let t87: f64 = calspan_a1 * t85_fz_fr;
+        let t88_sq: f64 = t85_fz_fr * t85_fz_fr;
+        let t89: f64 = -(k13 * t88_sq);
+        let t90_cornering_stiffness: f64 = calspan_a0 + t87 + t89;
+        let t91_sq: f64 = t75 * t75;
+        let t92_inv: f64 = t76_rsqrt * t76_rsqrt;
+        let t93_sq: f64 = t90_cornering_stiffness * t90_cornering_stiffness;
+        let t95_inv: f64 = t81_inv * t81_inv;
+        let t97: f64 = t91_sq * t92_inv;
+        let t98_sq: f64 = t79_slip_fr * t79_slip_fr;
+        let t106_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t41_vwx_rl * t41_vwx_rl));
+        let t107: f64 = vx - (re * omega_rl) + t40;
+        let t108: f64 = t106_rsqrt * t107;
+        let t109_slip_rl: f64 = ::vehicle::math::min(slip_max, t108);
+        let t110_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
+        );
+        let t111_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t110_sqrt));
+        let t113_fz_raw_rl: f64 = (kt * t15) + k19_fz0_rl;
+        let t114_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
+        );
+        let t115_fz_rl: f64 = (t15 * k11) + (0.5 * t114_sqrt) + k20;
+        let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
+        let t117: f64 = calspan_a1 * t115_fz_rl;
+        let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
+        let t119: f64 = -(k13 * t118_sq);
+        let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
+        let t121_inv: f64 = t106_rsqrt * t106_rsqrt;
+        let t122_sq: f64 = t120_cornering_stiffness * t120_cornering_stiffness;
+        let t124_inv: f64 = t111_inv * t111_inv;
+        let t126: f64 = t17_sq * t121_inv;
+        let t127_sq: f64 = t109_slip_rl * t109_slip_rl;
+        let t135_rsqrt: f64 = 1.0
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t42_vwx_rr * t42_vwx_rr));
+        let t136: f64 = vx - (re * omega_rr) + t39;
+        let t137: f64 = t135_rsqrt * t136;
+        let t138_slip_rr: f64 = ::vehicle::math::min(slip_max, t137);
+        let t139_sqrt: f64 = ::vehicle::math::sqrt(
+            k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
+        );
+        let t140_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t139_sqrt));
+        let t142_fz_raw_rr: f64 = (kt * t21) + k19_fz0_rl;
+        let t143_sqrt: f64 = ::vehicle::math::sqrt(
+            k10_sq_force_guard + (t142_fz_raw_rr * t142_fz_raw_rr),
+        );
+        let t144_fz_rr: f64 = k20 + (t21 * k11) + (0.5 * t143_sqrt);
+        let t145_c_slip: f64 = calspan_cs_fz * t144_fz_rr;
+        let t146: f64 = calspan_a1 * t144_fz_rr;
+        let t147_sq: f64 = t144_fz_rr * t144_fz_rr;
+        let t148: f64 = -(k13 * t147_sq);
+        let t149_cornering_stiffness: f64 = calspan_a0 + t146 + t148;
+        let t150_inv: f64 = t135_rsqrt * t135_rsqrt;
+        let t151_sq: f64 = t149_cornering_stiffness * t149_cornering_stiffness;
+        let t153_inv: f64 = t140_inv * t140_inv;
+        let t155: f64 = t17_sq * t150_inv;
+        let t156_sq: f64 = t138_slip_rr * t138_slip_rr;
+        let t164_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
+        let t165_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
+        let t166_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
+        let t167_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
+        let t168_sqrt: f64 = ::vehicle::math::sqrt(t26_sq_vx + k6_sq_speed_guard);
+        let t169: f64 = a * t31_sin;
+        let t170: f64 = (t30_cos * k2_y_fr) + t169;
+        let t171: f64 = t31_sin * k1_y_fl;
+        let t172: f64 = a * t30_cos;
+        let t173: f64 = t171 + t172;
+        let t174: f64 = t169 + (t30_cos * k1_y_fl);
+        let t175: f64 = t31_sin * k2_y_fr;
+        let t176: f64 = t172 + t175;
+        let t177: f64 = k62 + (t52_fz_raw_fl * (1.0 / t53_sqrt) * k62);
+        let t178: f64 = calspan_cs_fz * t177;
+        let t179: f64 = calspan_a1 * t177;
+        let t180: f64 = k62 + (t83_fz_raw_fr * k62 * (1.0 / t84_sqrt));
+        let t181: f64 = calspan_cs_fz * t180;
+        let t182: f64 = calspan_a1 * t180;
+        let t183: f64 = k62 + (t113_fz_raw_rl * k62 * (1.0 / t114_sqrt));
+        let t184: f64 = calspan_cs_fz * t183;
+        let t185: f64 = calspan_a1 * t183;
+        let t186: f64 = k62 + (t142_fz_raw_rr * k62 * (1.0 / t143_sqrt));
+        let t187: f64 = calspan_cs_fz * t186;
+        let t188: f64 = calspan_a1 * t186;
+        let t190: f64 = k8 + (omega_fl * (1.0 / t49_sqrt) * k76);
+        let t193: f64 = k8 + (omega_fr * k76 * (1.0 / t80_sqrt));
+        let t196: f64 = k8 + (omega_rl * k76 * (1.0 / t110_sqrt));
+        let t199: f64 = k8 + (omega_rr * k76 * (1.0 / t139_sqrt));
+        let t201: f64 = r * k47;
+        let t202: f64 = r * k48;
+        let t203_pow: f64 = t106_rsqrt * t106_rsqrt * t106_rsqrt;
+        let t204_pow: f64 = t135_rsqrt * t135_rsqrt * t135_rsqrt;
+        let t205: f64 = r * k49;
+        let t206: f64 = (2.0 * vy) + (r * k87);
+        let t207: f64 = vx * k47;
+        let t208: f64 = vx * k48;
+        let t209: f64 = t62_sq * t66;
+        let t214: f64 = t5_mu_road_fl * t54_fz_fl;
+        let t216: f64 = t93_sq * t97;
+        let t217: f64 = k14_sq_calspan_cs_fz * t88_sq;
+        let t222: f64 = t10_mu_road_fr * t85_fz_fr;
+        let t225: f64 = k14_sq_calspan_cs_fz * t118_sq;
+        let t229: f64 = t16_mu_road_rl * t115_fz_rl;
+        let t231: f64 = k14_sq_calspan_cs_fz * t147_sq;
+        let t235: f64 = t22_mu_road_rr * t144_fz_rr;
+        let t237: f64 = t27 - t3;
+        let t273: f64 = t121_inv * t122_sq;
+        let t274: f64 = t17_sq * t273;
+        let t295: f64 = t150_inv * t151_sq;
+        let t296: f64 = t17_sq * t295;
+        let t317: f64 = t54_fz_fl * t177;
+        let t318: f64 = k63 * t317;
+        let t319: f64 = t179 + t318;
+        let t320: f64 = 2.0 * t59_cornering_stiffness * t66 * t319;
+        let t321: f64 = k64 * t317;
+        let t355: f64 = t44 * t59_cornering_stiffness;
+        let t356: f64 = t45_rsqrt * t355;
+        let t357: f64 = (t44 * t45_rsqrt) * t319;
+        let t363: f64 = t85_fz_fr * t180;
+        let t364: f64 = k63 * t363;
+        let t365: f64 = t182 + t364;
+        let t366: f64 = 2.0 * t90_cornering_stiffness * t97 * t365;
+        let t367: f64 = k64 * t363;
+        let t401: f64 = t75 * t90_cornering_stiffness;
+        let t402: f64 = t76_rsqrt * t401;
+        let t403: f64 = (t75 * t76_rsqrt) * t365;
+        let t409: f64 = t115_fz_rl * t183;
+        let t410: f64 = k63 * t409;
+        let t411: f64 = t185 + t410;
+        let t412: f64 = 2.0 * t120_cornering_stiffness * t126 * t411;
+        let t413: f64 = k64 * t409;
+        let t447: f64 = t14 * t120_cornering_stiffness;
+        let t448: f64 = t106_rsqrt * t447;
+        let t449: f64 = (t14 * t106_rsqrt) * t411;
+        let t455: f64 = t144_fz_rr * t186;
+        let t456: f64 = k63 * t455;
+        let t457: f64 = t188 + t456;
+        let t458: f64 = 2.0 * t149_cornering_stiffness * t155 * t457;
+        let t459: f64 = k64 * t455;
+        let t493: f64 = t14 * t149_cornering_stiffness;
+        let t494: f64 = t135_rsqrt * t493;
+        let t495: f64 = (t14 * t135_rsqrt) * t457;
+        let t501: f64 = t46 * t64_inv;
+        let t519: f64 = t77 * t95_inv;
+        let t535: f64 = t107 * t124_inv;
+        let t555: f64 = t136 * t153_inv;
+        let t575: f64 = t35_vwx_fl * (t45_rsqrt * t45_rsqrt * t45_rsqrt);
+        let (t189_select, t791_select, t830_select, t868_select) = if slip_max <= t47 {
+            (0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t790: f64 = t45_rsqrt - (t46 * t575);
+            (-(re * t45_rsqrt), t30_cos * t790, t31_sin * t790, t170 * t790)
+        };
+        let t576: f64 = t44 * t61_inv;
+        let t577: f64 = t62_sq * t576;
+        let t578: f64 = 2.0 * t31_sin * t577;
+        let t579: f64 = (t61_inv * t61_inv) * (t35_vwx_fl * t60_sq);
+        let t580: f64 = t62_sq * t579;
+        let t581: f64 = (-2.0) * t30_cos * t580;
+        let t582: f64 = t57_sq * k64;
+        let t594: f64 = t38_vwx_fr * (t76_rsqrt * t76_rsqrt * t76_rsqrt);
+        let (t192_select, t801_select, t838_select, t876_select) = if slip_max <= t78 {
+            (0.0, 0.0, 0.0, 0.0)
+        } else {
+            let t800: f64 = t76_rsqrt - (t77 * t594);
+            (-(re * t76_rsqrt), t30_cos * t800, t31_sin * t800, t174 * t800)
+        };
+        let t595: f64 = t75 * t92_inv;
+        let t596: f64 = t93_sq * t595;
+        let t597: f64 = 2.0 * t31_sin * t596;
+        let t598: f64 = (t92_inv * t92_inv) * (t38_vwx_fr * t91_sq);
+        let t599: f64 = t93_sq * t598;
+        let t600: f64 = (-2.0) * t30_cos * t599;
+        let t601: f64 = t88_sq * k64;
+        let t615: f64 = t17_sq * (t121_inv * t121_inv);
+        let t616: f64 = t237 * t615;
+        let t617: f64 = -(t122_sq * t616);
+        let t631: f64 = t17_sq * (t150_inv * t150_inv);
+        let t632: f64 = t28 * t631;
+        let t633: f64 = -(t151_sq * t632);
+        let t645: f64 = t45_rsqrt * t59_cornering_stiffness;
+        let t647: f64 = t355 * t575;
+        let t651: f64 = t76_rsqrt * t90_cornering_stiffness;
+        let t653: f64 = t401 * t594;
+        let t657: f64 = t203_pow * t447;
+        let t658: f64 = t237 * t657;
+        let t661: f64 = t204_pow * t493;
+        let t662: f64 = t28 * t661;
+        let t665: f64 = (-2.0) * t30_cos * t577;
+        let t666: f64 = (-2.0) * t31_sin * t580;
+        let t671: f64 = (-2.0) * t30_cos * t596;
+        let t672: f64 = (-2.0) * t31_sin * t599;
+        let t677: f64 = t206 * t273;
+        let t679: f64 = t206 * t295;
+        let t681: f64 = t106_rsqrt * t120_cornering_stiffness;
+        let t682: f64 = t135_rsqrt * t149_cornering_stiffness;
+        let t683: f64 = t175 - t172;
+        let t684: f64 = 2.0 * t577 * t683;
+        let t685: f64 = (-2.0) * t170 * t580;
+        let t690: f64 = t171 - t172;
+        let t691: f64 = 2.0 * t596 * t690;
+        let t692: f64 = (-2.0) * t174 * t599;
+        let t697: f64 = k3_y_rl * t41_vwx_rl;
+        let (t195_select, t614_select, t698_select) = if slip_max <= t108 {
+            (0.0, 0.0, 0.0)
+        } else {
+            let t613: f64 = t107 * t203_pow;
+            (
+                -(re * t106_rsqrt),
+                t106_rsqrt - (0.5 * t237 * t613),
+                (t613 * t697) + (k4_y_rr * t106_rsqrt),
+            )
+        };
+        let t539: f64 = t109_slip_rl * t195_select;
+        let t619: f64 = t109_slip_rl * t614_select;
+        let t699: f64 = t14 * k88;
+        let t700: f64 = t273 * t699;
+        let t701: f64 = t615 * (tr * t41_vwx_rl);
+        let t702: f64 = t122_sq * t701;
+        let t705: f64 = t109_slip_rl * t698_select;
+        let t712: f64 = k4_y_rr * t42_vwx_rr;
+        let (t198_select, t630_select, t713_select) = if slip_max <= t137 {
+            (0.0, 0.0, 0.0)
+        } else {
+            let t629: f64 = t136 * t204_pow;
+            (
+                -(re * t135_rsqrt),
+                t135_rsqrt - (0.5 * t28 * t629),
+                (t629 * t712) + (k3_y_rl * t135_rsqrt),
+            )
+        };
+        let t559: f64 = t138_slip_rr * t198_select;
+        let t635: f64 = t138_slip_rr * t630_select;
+        let t714: f64 = t295 * t699;
+        let t715: f64 = t631 * (tr * t42_vwx_rr);
+        let t716: f64 = -(t151_sq * t715);
+        let t719: f64 = t138_slip_rr * t713_select;
+        let t895: f64 = (b * t681) + (t657 * t697);
+        let t897: f64 = (b * t682) + (t661 * t712);
+        let (
+            t730_select,
+            t731_select,
+            t740_select,
+            t741_select,
+            t750_select,
+            t751_select,
+            t757_select,
+            t758_select,
+            t762_select,
+            t763_select,
+            t772_select,
+            t773_select,
+            t780_select,
+            t781_select,
+            t786_select,
+            t787_select,
+            t799_select,
+            t809_select,
+            t813_select,
+            t817_select,
+            t819_select,
+            t821_select,
+            t825_select,
+            t826_select,
+            t837_select,
+            t845_select,
+            t851_select,
+            t857_select,
+            t858_select,
+            t859_select,
+            t863_select,
+            t864_select,
+            t875_select,
+            t883_select,
+            t886_select,
+            t889_select,
+            t890_select,
+            t891_select,
+            t896_select,
+            t898_select,
+        ) = if tire_law < 0.5 {
+            let t6_inv: f64 = 1.0 / t5_mu_road_fl;
+            let t7_inv: f64 = t6_inv * t6_inv * t6_inv;
+            let t8_inv: f64 = t6_inv * t6_inv;
+            let t11_inv: f64 = 1.0 / t10_mu_road_fr;
+            let t12_inv: f64 = t11_inv * t11_inv * t11_inv;
+            let t13_inv: f64 = t11_inv * t11_inv;
+            let t18_inv: f64 = 1.0 / t16_mu_road_rl;
+            let t19_inv: f64 = t18_inv * t18_inv * t18_inv;
+            let t20_inv: f64 = t18_inv * t18_inv;
+            let t23_inv: f64 = 1.0 / t22_mu_road_rr;
+            let t24_inv: f64 = t23_inv * t23_inv * t23_inv;
+            let t25_inv: f64 = t23_inv * t23_inv;
+            let t63_sq: f64 = t46 * t46;
+            let t65_inv: f64 = 1.0 / t54_fz_fl;
+            let t68: f64 = t66 + t67_sq;
+            let t69_inv: f64 = 1.0 / (1.0 + t66);
+            let t70_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t68 * t69_inv));
+            let t71: f64 = 1.0 - (calspan_kmu * t70_total_slip);
+            let t72_inv: f64 = t65_inv * t65_inv * t65_inv;
+            let t73_inv: f64 = t65_inv * t65_inv;
+            let t94_sq: f64 = t77 * t77;
+            let t96_inv: f64 = 1.0 / t85_fz_fr;
+            let t99: f64 = t97 + t98_sq;
+            let t100_inv: f64 = 1.0 / (1.0 + t97);
+            let t101_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t99 * t100_inv));
+            let t102: f64 = 1.0 - (calspan_kmu * t101_total_slip);
+            let t103_inv: f64 = t96_inv * t96_inv * t96_inv;
+            let t104_inv: f64 = t96_inv * t96_inv;
+            let t123_sq: f64 = t107 * t107;
+            let t125_inv: f64 = 1.0 / t115_fz_rl;
+            let t128: f64 = t126 + t127_sq;
+            let t129_inv: f64 = 1.0 / (1.0 + t126);
+            let t130_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t128 * t129_inv));
+            let t131: f64 = 1.0 - (calspan_kmu * t130_total_slip);
+            let t132_inv: f64 = t125_inv * t125_inv * t125_inv;
+            let t133_inv: f64 = t125_inv * t125_inv;
+            let t152_sq: f64 = t136 * t136;
+            let t154_inv: f64 = 1.0 / t144_fz_rr;
+            let t157: f64 = t155 + t156_sq;
+            let t158_inv: f64 = 1.0 / (1.0 + t155);
+            let t159_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t157 * t158_inv));
+            let t160: f64 = 1.0 - (calspan_kmu * t159_total_slip);
+            let t161_inv: f64 = t154_inv * t154_inv * t154_inv;
+            let t162_inv: f64 = t154_inv * t154_inv;
+            let t191_rsqrt: f64 = 1.0 / t70_total_slip;
+            let t194_rsqrt: f64 = 1.0 / t101_total_slip;
+            let t197_rsqrt: f64 = 1.0 / t130_total_slip;
+            let t200_rsqrt: f64 = 1.0 / t159_total_slip;
+            let t210: f64 = calspan_a0 + t56 + t58 - t55_c_slip;
+            let t211_c_slip_mod: f64 = t55_c_slip + (t70_total_slip * t210);
+            let t212_sq: f64 = t211_c_slip_mod * t211_c_slip_mod;
+            let t213_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t209 + (t67_sq * t212_sq));
+            let t218: f64 = calspan_a0 + t87 + t89 - t86_c_slip;
+            let t219_c_slip_mod: f64 = t86_c_slip + (t101_total_slip * t218);
+            let t220_sq: f64 = t219_c_slip_mod * t219_c_slip_mod;
+            let t221_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t216 + (t98_sq * t220_sq));
+            let t226: f64 = calspan_a0 + t117 + t119 - t116_c_slip;
+            let t227_c_slip_mod: f64 = t116_c_slip + (t130_total_slip * t226);
+            let t228_sq: f64 = t227_c_slip_mod * t227_c_slip_mod;
+            let t232: f64 = calspan_a0 + t146 + t148 - t145_c_slip;
+            let t233_c_slip_mod: f64 = t145_c_slip + (t159_total_slip * t232);
+            let t234_sq: f64 = t233_c_slip_mod * t233_c_slip_mod;
+            let t238: f64 = t57_sq * t63_sq;
+            let t239: f64 = k10_sq_force_guard + t209
+                + (t64_inv * k14_sq_calspan_cs_fz * t238);
+            let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
+            let t241_pow: f64 = t239 * t240_sqrt;
+            let t242: f64 = t7_inv * t72_inv;
+            let t243: f64 = k15 * t241_pow * t242;
+            let t244: f64 = t8_inv * t73_inv;
+            let t245: f64 = k16 * t244;
+            let t246: f64 = t6_inv * t65_inv;
+            let t247: f64 = t240_sqrt * t246;
+            let t248: f64 = t243 + (t239 * t245) + t247;
+            let t249: f64 = k17 * t244;
+            let t250_inv: f64 = 1.0 / (1.0 + t243 + (t239 * t249) + (k18 * t247));
+            let t256: f64 = t94_sq * t95_inv;
+            let t257: f64 = k10_sq_force_guard + t216 + (t217 * t256);
+            let t258_sqrt: f64 = ::vehicle::math::sqrt(t257);
+            let t259_pow: f64 = t257 * t258_sqrt;
+            let t260: f64 = t12_inv * t103_inv;
+            let t261: f64 = k15 * t259_pow * t260;
+            let t262: f64 = t13_inv * t104_inv;
+            let t263: f64 = k16 * t262;
+            let t264: f64 = t11_inv * t96_inv;
+            let t265: f64 = t258_sqrt * t264;
+            let t266: f64 = t261 + (t257 * t263) + t265;
+            let t267: f64 = k17 * t262;
+            let t268_inv: f64 = 1.0 / (1.0 + t261 + (t257 * t267) + (k18 * t265));
+            let t275: f64 = t123_sq * t124_inv;
+            let t276: f64 = k10_sq_force_guard + t274 + (t225 * t275);
+            let t277_sqrt: f64 = ::vehicle::math::sqrt(t276);
+            let t278_pow: f64 = t276 * t277_sqrt;
+            let t279: f64 = t19_inv * t132_inv;
+            let t280: f64 = k15 * t278_pow * t279;
+            let t281: f64 = t20_inv * t133_inv;
+            let t282: f64 = k16 * t281;
+            let t283: f64 = t18_inv * t125_inv;
+            let t284: f64 = t277_sqrt * t283;
+            let t285: f64 = t280 + (t276 * t282) + t284;
+            let t286: f64 = k17 * t281;
+            let t287_inv: f64 = 1.0 / (1.0 + t280 + (t276 * t286) + (k18 * t284));
+            let t288_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t274 + (t127_sq * t228_sq));
+            let t297: f64 = t152_sq * t153_inv;
+            let t298: f64 = k10_sq_force_guard + t296 + (t231 * t297);
+            let t299_sqrt: f64 = ::vehicle::math::sqrt(t298);
+            let t300_pow: f64 = t298 * t299_sqrt;
+            let t301: f64 = t24_inv * t161_inv;
+            let t302: f64 = k15 * t300_pow * t301;
+            let t303: f64 = t25_inv * t162_inv;
+            let t304: f64 = k16 * t303;
+            let t305: f64 = t23_inv * t154_inv;
+            let t306: f64 = t299_sqrt * t305;
+            let t307: f64 = t302 + (t298 * t304) + t306;
+            let t308: f64 = k17 * t303;
+            let t309_inv: f64 = 1.0 / (1.0 + t302 + (t298 * t308) + (k18 * t306));
+            let t310_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t296 + (t156_sq * t234_sq));
+            let t322: f64 = t320 + (t63_sq * t64_inv * t321);
+            let t323: f64 = t178 + (t70_total_slip * (t179 + t318 - t178));
+            let t324: f64 = t242 * (k65 * t240_sqrt);
+            let t325: f64 = t322 * t324;
+            let t326: f64 = t7_inv * t177 * (t65_inv * t65_inv * t65_inv * t65_inv) * k66
+                * t241_pow;
+            let t327: f64 = (t8_inv * t239) * (t72_inv * t177);
+            let t328: f64 = t246 * (1.0 / t240_sqrt);
+            let t329: f64 = (t6_inv * t240_sqrt) * (t73_inv * t177);
+            let t330: f64 = t67_sq * t211_c_slip_mod;
+            let t331: f64 = t320 + (2.0 * t323 * t330);
+            let t332: f64 = t48_slip_fl * t211_c_slip_mod;
+            let t333: f64 = t248 * t250_inv;
+            let t334: f64 = t213_rsqrt * t333;
+            let t335: f64 = (t5_mu_road_fl * t71) * (t177 * t334);
+            let t336: f64 = t71 * t214;
+            let t337: f64 = t213_rsqrt * t336;
+            let t338: f64 = t333 * t337;
+            let t339: f64 = t48_slip_fl * t338;
+            let t340: f64 = t250_inv * t337;
+            let t341: f64 = t332 * t340;
+            let t342: f64 = t337 * (t248 * (t250_inv * t250_inv));
+            let t343: f64 = t332 * t342;
+            let t344: f64 = t333 * ((t213_rsqrt * t213_rsqrt * t213_rsqrt) * t336);
+            let t345: f64 = t332 * t344;
+            let t358: f64 = t340 * t356;
+            let t359: f64 = t342 * t356;
+            let t360: f64 = t344 * t356;
+            let t368: f64 = t366 + (t256 * t367);
+            let t369: f64 = t181 + (t101_total_slip * (t182 + t364 - t181));
+            let t370: f64 = t260 * (k65 * t258_sqrt);
+            let t371: f64 = t368 * t370;
+            let t372: f64 = t12_inv * k66 * t180
+                * (t96_inv * t96_inv * t96_inv * t96_inv) * t259_pow;
+            let t373: f64 = (t13_inv * t257) * (t103_inv * t180);
+            let t374: f64 = t264 * (1.0 / t258_sqrt);
+            let t375: f64 = (t11_inv * t258_sqrt) * (t104_inv * t180);
+            let t376: f64 = t98_sq * t219_c_slip_mod;
+            let t377: f64 = t366 + (2.0 * t369 * t376);
+            let t378: f64 = t79_slip_fr * t219_c_slip_mod;
+            let t379: f64 = t266 * t268_inv;
+            let t380: f64 = t221_rsqrt * t379;
+            let t381: f64 = (t10_mu_road_fr * t102) * (t180 * t380);
+            let t382: f64 = t102 * t222;
+            let t383: f64 = t221_rsqrt * t382;
+            let t384: f64 = t379 * t383;
+            let t385: f64 = t79_slip_fr * t384;
+            let t386: f64 = t268_inv * t383;
+            let t387: f64 = t378 * t386;
+            let t388: f64 = t383 * (t266 * (t268_inv * t268_inv));
+            let t389: f64 = t378 * t388;
+            let t390: f64 = t379 * ((t221_rsqrt * t221_rsqrt * t221_rsqrt) * t382);
+            let t391: f64 = t378 * t390;
+            let t404: f64 = t386 * t402;
+            let t405: f64 = t388 * t402;
+            let t406: f64 = t390 * t402;
+            let t414: f64 = t412 + (t275 * t413);
+            let t415: f64 = t184 + (t130_total_slip * (t185 + t410 - t184));
+            let t416: f64 = t279 * (k65 * t277_sqrt);
+            let t417: f64 = t414 * t416;
+            let t418: f64 = t19_inv * k66 * t183
+                * (t125_inv * t125_inv * t125_inv * t125_inv) * t278_pow;
+            let t419: f64 = (t20_inv * t276) * (t132_inv * t183);
+            let t420: f64 = t283 * (1.0 / t277_sqrt);
+            let t421: f64 = (t18_inv * t277_sqrt) * (t133_inv * t183);
+            let t422: f64 = t127_sq * t227_c_slip_mod;
+            let t423: f64 = t412 + (2.0 * t415 * t422);
+            let t424: f64 = t109_slip_rl * t227_c_slip_mod;
+            let t425: f64 = t285 * t287_inv;
+            let t426: f64 = t288_rsqrt * t425;
+            let t427: f64 = (t16_mu_road_rl * t131) * (t183 * t426);
+            let t428: f64 = t131 * t229;
+            let t429: f64 = t288_rsqrt * t428;
+            let t430: f64 = t425 * t429;
+            let t431: f64 = t109_slip_rl * t430;
+            let t432: f64 = t287_inv * t429;
+            let t433: f64 = t424 * t432;
+            let t434: f64 = t429 * (t285 * (t287_inv * t287_inv));
+            let t435: f64 = t424 * t434;
+            let t436: f64 = t425 * ((t288_rsqrt * t288_rsqrt * t288_rsqrt) * t428);
+            let t437: f64 = t424 * t436;
+            let t450: f64 = t432 * t448;
+            let t451: f64 = t434 * t448;
+            let t452: f64 = t436 * t448;
+            let t460: f64 = t458 + (t297 * t459);
+            let t461: f64 = t187 + (t159_total_slip * (t188 + t456 - t187));
+            let t462: f64 = t301 * (k65 * t299_sqrt);
+            let t463: f64 = t460 * t462;
+            let t464: f64 = t24_inv * k66 * t186
+                * (t154_inv * t154_inv * t154_inv * t154_inv) * t300_pow;
+            let t465: f64 = (t25_inv * t298) * (t161_inv * t186);
+            let t466: f64 = t305 * (1.0 / t299_sqrt);
+            let t467: f64 = (t23_inv * t299_sqrt) * (t162_inv * t186);
+            let t468: f64 = t156_sq * t233_c_slip_mod;
+            let t469: f64 = t458 + (2.0 * t461 * t468);
+            let t470: f64 = t138_slip_rr * t233_c_slip_mod;
+            let t471: f64 = t307 * t309_inv;
+            let t472: f64 = t310_rsqrt * t471;
+            let t473: f64 = (t22_mu_road_rr * t160) * (t186 * t472);
+            let t474: f64 = t160 * t235;
+            let t475: f64 = t310_rsqrt * t474;
+            let t476: f64 = t471 * t475;
+            let t477: f64 = t138_slip_rr * t476;
+            let t478: f64 = t309_inv * t475;
+            let t479: f64 = t470 * t478;
+            let t480: f64 = t475 * (t307 * (t309_inv * t309_inv));
+            let t481: f64 = t470 * t480;
+            let t482: f64 = t471 * ((t310_rsqrt * t310_rsqrt * t310_rsqrt) * t474);
+            let t483: f64 = t470 * t482;
+            let t496: f64 = t478 * t494;
+            let t497: f64 = t480 * t494;
+            let t498: f64 = t482 * t494;
+            let t502: f64 = (t57_sq * k77 * t501)
+                + (t190 * (t50_inv * t50_inv * t50_inv) * k78 * t238);
+            let t503: f64 = t324 * t502;
+            let t504: f64 = t48_slip_fl * t212_sq;
+            let t505: f64 = t191_rsqrt * t210;
+            let t506: f64 = t69_inv * t189_select;
+            let t507: f64 = t505 * t506;
+            let t508: f64 = (2.0 * t189_select * t504)
+                + (2.0 * (t48_slip_fl * t48_slip_fl * t48_slip_fl) * t211_c_slip_mod
+                    * t507);
+            let t509: f64 = t211_c_slip_mod * t338;
+            let t510: f64 = t334 * (t191_rsqrt * t214);
+            let t511: f64 = calspan_kmu * t506;
+            let t518: f64 = t356 * t510;
+            let t520: f64 = t79_slip_fr * t220_sq;
+            let t521: f64 = t194_rsqrt * t218;
+            let t522: f64 = t100_inv * t192_select;
+            let t523: f64 = t521 * t522;
+            let t524: f64 = (2.0 * t192_select * t520)
+                + (2.0 * (t79_slip_fr * t79_slip_fr * t79_slip_fr) * t219_c_slip_mod
+                    * t523);
+            let t525: f64 = t219_c_slip_mod * t384;
+            let t526: f64 = t380 * (t194_rsqrt * t222);
+            let t527: f64 = calspan_kmu * t522;
+            let t534: f64 = t402 * t526;
+            let t536: f64 = t118_sq * t535;
+            let t537: f64 = (k77 * t536)
+                + (t118_sq * t123_sq * k78 * t196 * (t111_inv * t111_inv * t111_inv));
+            let t538: f64 = t416 * t537;
+            let t540: f64 = t197_rsqrt * t226;
+            let t541: f64 = t129_inv * t195_select;
+            let t542: f64 = t540 * t541;
+            let t543: f64 = (2.0 * t228_sq * t539)
+                + (2.0 * (t109_slip_rl * t109_slip_rl * t109_slip_rl) * t227_c_slip_mod
+                    * t542);
+            let t544: f64 = t227_c_slip_mod * t430;
+            let t545: f64 = t426 * (t197_rsqrt * t229);
+            let t554: f64 = t448 * t545;
+            let t556: f64 = t147_sq * t555;
+            let t557: f64 = (k77 * t556)
+                + (t147_sq * t152_sq * k78 * t199 * (t140_inv * t140_inv * t140_inv));
+            let t558: f64 = t462 * t557;
+            let t560: f64 = t200_rsqrt * t232;
+            let t561: f64 = t158_inv * t198_select;
+            let t562: f64 = t560 * t561;
+            let t563: f64 = (2.0 * t234_sq * t559)
+                + (2.0 * (t138_slip_rr * t138_slip_rr * t138_slip_rr) * t233_c_slip_mod
+                    * t562);
+            let t564: f64 = t233_c_slip_mod * t476;
+            let t565: f64 = t472 * (t200_rsqrt * t235);
+            let t574: f64 = t494 * t565;
+            let t583: f64 = t501 * t582;
+            let t584: f64 = t578 + t581 + (t30_cos * t583);
+            let t585: f64 = 2.0 * t31_sin * t576;
+            let t586: f64 = (-2.0) * t30_cos * t579;
+            let t587: f64 = t68 * (t69_inv * t69_inv);
+            let t588: f64 = t324 * t584;
+            let t589: f64 = t330 * t505;
+            let t602: f64 = t519 * t601;
+            let t603: f64 = t597 + t600 + (t30_cos * t602);
+            let t604: f64 = 2.0 * t31_sin * t595;
+            let t605: f64 = (-2.0) * t30_cos * t598;
+            let t606: f64 = t99 * (t100_inv * t100_inv);
+            let t607: f64 = t370 * t603;
+            let t608: f64 = t376 * t521;
+            let t618: f64 = t617 + (t124_inv * t225 * (t27 - t3 + (omega_rl * k79)));
+            let t620: f64 = t128 * (t129_inv * t129_inv);
+            let t621: f64 = (t129_inv * ((2.0 * t619) - t616)) + (t616 * t620);
+            let t622: f64 = t416 * t618;
+            let t623: f64 = t422 * t540;
+            let t624: f64 = t617 + (2.0 * t228_sq * t619) + (t621 * t623);
+            let t634: f64 = t633 + (t153_inv * (t3 + t27 + (omega_rr * k79)) * t231);
+            let t636: f64 = t157 * (t158_inv * t158_inv);
+            let t637: f64 = (t158_inv * ((2.0 * t635) - t632)) + (t632 * t636);
+            let t638: f64 = t462 * t634;
+            let t639: f64 = t468 * t560;
+            let t640: f64 = t633 + (2.0 * t234_sq * t635) + (t637 * t639);
+            let t646: f64 = t338 * t645;
+            let t648: f64 = t338 * t647;
+            let t649: f64 = k85 * t518;
+            let t652: f64 = t384 * t651;
+            let t654: f64 = t384 * t653;
+            let t655: f64 = k85 * t534;
+            let t659: f64 = k85 * t554;
+            let t663: f64 = k85 * t574;
+            let t667: f64 = t665 + t666 + (t31_sin * t583);
+            let t668: f64 = (-2.0) * t30_cos * t576;
+            let t669: f64 = (-2.0) * t31_sin * t579;
+            let t670: f64 = t324 * t667;
+            let t673: f64 = t671 + t672 + (t31_sin * t602);
+            let t674: f64 = (-2.0) * t30_cos * t595;
+            let t675: f64 = (-2.0) * t31_sin * t598;
+            let t676: f64 = t370 * t673;
+            let t678: f64 = t416 * t677;
+            let t680: f64 = t462 * t679;
+            let t686: f64 = t684 + t685 + (t170 * t583);
+            let t687: f64 = 2.0 * t576 * t683;
+            let t688: f64 = (-2.0) * t170 * t579;
+            let t689: f64 = t324 * t686;
+            let t693: f64 = t691 + t692 + (t174 * t602);
+            let t694: f64 = 2.0 * t595 * t690;
+            let t695: f64 = (-2.0) * t174 * t598;
+            let t696: f64 = t370 * t693;
+            let t703: f64 = t700 + t702 - (k89 * t536);
+            let t704: f64 = t121_inv * t699;
+            let t706: f64 = (t129_inv * (t704 + t701 + (2.0 * t705)))
+                - (t620 * (t704 + t701));
+            let t707: f64 = t416 * t703;
+            let t708: f64 = t700 + t702 + (2.0 * t228_sq * t705) + (t623 * t706);
+            let t717: f64 = t714 + t716 + (k89 * t556);
+            let t718: f64 = t150_inv * t699;
+            let t720: f64 = (t158_inv * (t718 - t715 + (2.0 * t719)))
+                - (t636 * (t718 - t715));
+            let t721: f64 = t462 * t717;
+            let t722: f64 = t714 + t716 + (2.0 * t234_sq * t719) + (t639 * t720);
+            let t726: f64 = t245 + (0.5 * t328);
+            let t727: f64 = t325 + t326 + (t322 * t726) + (k67 * t327) - t329;
+            let t728: f64 = t249 + (k69 * t328);
+            let t729: f64 = t325 + t326 + (t322 * t728) + (k68 * t327) + (k70 * t329);
+            let t736: f64 = t263 + (0.5 * t374);
+            let t737: f64 = t371 + t372 + (t368 * t736) + (k67 * t373) - t375;
+            let t738: f64 = t267 + (k69 * t374);
+            let t739: f64 = t371 + t372 + (t368 * t738) + (k68 * t373) + (k70 * t375);
+            let t746: f64 = t282 + (0.5 * t420);
+            let t747: f64 = t417 + t418 + (t414 * t746) + (k67 * t419) - t421;
+            let t748: f64 = t286 + (k69 * t420);
+            let t749: f64 = t417 + t418 + (t414 * t748) + (k68 * t419) + (k70 * t421);
+            let t753: f64 = t304 + (0.5 * t466);
+            let t754: f64 = t463 + t464 + (t460 * t753) + (k67 * t465) - t467;
+            let t755: f64 = t308 + (k69 * t466);
+            let t756: f64 = t463 + t464 + (t460 * t755) + (k68 * t465) + (k70 * t467);
+            let t760: f64 = t503 + (t502 * t726);
+            let t761: f64 = t503 + (t502 * t728);
+            let t768: f64 = t88_sq
+                * ((k77 * t519) + (t94_sq * k78 * t193 * (t81_inv * t81_inv * t81_inv)));
+            let t769: f64 = t370 * t768;
+            let t770: f64 = t769 + (t736 * t768);
+            let t771: f64 = t769 + (t738 * t768);
+            let t778: f64 = t538 + (t537 * t746);
+            let t779: f64 = t538 + (t537 * t748);
+            let t784: f64 = t558 + (t557 * t753);
+            let t785: f64 = t558 + (t557 * t755);
+            let t792: f64 = (t69_inv * (t585 + t586 + (2.0 * t48_slip_fl * t791_select)))
+                - ((t585 + t586) * t587);
+            let t793: f64 = t588 + (t584 * t726);
+            let t794: f64 = t588 + (t584 * t728);
+            let t795: f64 = t578 + t581 + (2.0 * t504 * t791_select) + (t792 * t589);
+            let t796: f64 = (t510 * (k84 * t332)) - (0.5 * (t339 * t505));
+            let t802: f64 = (t100_inv
+                * (t604 + t605 + (2.0 * t79_slip_fr * t801_select)))
+                - ((t604 + t605) * t606);
+            let t803: f64 = t607 + (t603 * t736);
+            let t804: f64 = t607 + (t603 * t738);
+            let t805: f64 = t597 + t600 + (2.0 * t520 * t801_select) + (t802 * t608);
+            let t806: f64 = (t526 * (k84 * t378)) - (0.5 * (t385 * t521));
+            let t810: f64 = t622 + (t618 * t746);
+            let t811: f64 = t622 + (t618 * t748);
+            let t812: f64 = (t545 * (k84 * t424)) - (0.5 * (t431 * t540));
+            let t814: f64 = t638 + (t634 * t753);
+            let t815: f64 = t638 + (t634 * t755);
+            let t816: f64 = (t565 * (k84 * t470)) - (0.5 * (t477 * t560));
+            let t831: f64 = (t69_inv * (t668 + t669 + (2.0 * t48_slip_fl * t830_select)))
+                - (t587 * (t668 + t669));
+            let t832: f64 = t670 + (t667 * t726);
+            let t833: f64 = t670 + (t667 * t728);
+            let t834: f64 = t665 + t666 + (2.0 * t504 * t830_select) + (t589 * t831);
+            let t839: f64 = (t100_inv
+                * (t674 + t675 + (2.0 * t79_slip_fr * t838_select)))
+                - (t606 * (t674 + t675));
+            let t840: f64 = t676 + (t673 * t736);
+            let t841: f64 = t676 + (t673 * t738);
+            let t842: f64 = t671 + t672 + (2.0 * t520 * t838_select) + (t608 * t839);
+            let t846: f64 = (t121_inv * t206) * (t129_inv - t620);
+            let t847: f64 = t678 + (t677 * t746);
+            let t848: f64 = t678 + (t677 * t748);
+            let t849: f64 = t677 + (t623 * t846);
+            let t852: f64 = (t150_inv * t206) * (t158_inv - t636);
+            let t853: f64 = t680 + (t679 * t753);
+            let t854: f64 = t680 + (t679 * t755);
+            let t855: f64 = t679 + (t639 * t852);
+            let t869: f64 = (t69_inv * (t687 + t688 + (2.0 * t48_slip_fl * t868_select)))
+                - (t587 * (t687 + t688));
+            let t870: f64 = t689 + (t686 * t726);
+            let t871: f64 = t689 + (t686 * t728);
+            let t872: f64 = t684 + t685 + (2.0 * t504 * t868_select) + (t589 * t869);
+            let t877: f64 = (t100_inv
+                * (t694 + t695 + (2.0 * t79_slip_fr * t876_select)))
+                - (t606 * (t694 + t695));
+            let t878: f64 = t696 + (t693 * t736);
+            let t879: f64 = t696 + (t693 * t738);
+            let t880: f64 = t691 + t692 + (2.0 * t520 * t876_select) + (t608 * t877);
+            let t884: f64 = t707 + (t703 * t746);
+            let t885: f64 = t707 + (t703 * t748);
+            let t887: f64 = t721 + (t717 * t753);
+            let t888: f64 = t721 + (t717 * t755);
+            (
+                -(t332 * t335) - (t323 * t339) - (t727 * t341) + (t729 * t343)
+                    + (0.5 * t331 * t345),
+                (t335 * t356) + (t338 * t357) + (t727 * t358) - (t729 * t359)
+                    - (0.5 * t331 * t360),
+                -(t378 * t381) - (t369 * t385) - (t737 * t387) + (t739 * t389)
+                    + (0.5 * t377 * t391),
+                (t381 * t402) + (t384 * t403) + (t737 * t404) - (t739 * t405)
+                    - (0.5 * t377 * t406),
+                -(t424 * t427) - (t415 * t431) - (t747 * t433) + (t749 * t435)
+                    + (0.5 * t423 * t437),
+                (t427 * t448) + (t430 * t449) + (t747 * t450) - (t749 * t451)
+                    - (0.5 * t423 * t452),
+                -(t470 * t473) - (t461 * t477) - (t754 * t479) + (t756 * t481)
+                    + (0.5 * t469 * t483),
+                (t473 * t494) + (t476 * t495) + (t754 * t496) - (t756 * t497)
+                    - (0.5 * t469 * t498),
+                -(t189_select * t509) - (t67_sq * t338 * t507) + (t330 * t510 * t511)
+                    - (t341 * t760) + (t343 * t761) + (0.5 * t345 * t508),
+                (t358 * t760) - (t48_slip_fl * t511 * t518) - (t359 * t761)
+                    - (0.5 * t360 * t508),
+                -(t192_select * t525) - (t98_sq * t384 * t523) + (t376 * t526 * t527)
+                    - (t387 * t770) + (t389 * t771) + (0.5 * t391 * t524),
+                (t404 * t770) - (t79_slip_fr * t527 * t534) - (t405 * t771)
+                    - (0.5 * t406 * t524),
+                -(t195_select * t544) - (t127_sq * t430 * t542)
+                    + (calspan_kmu * t422 * t541 * t545) - (t433 * t778) + (t435 * t779)
+                    + (0.5 * t437 * t543),
+                (t450 * t778) - (calspan_kmu * t129_inv * t539 * t554) - (t451 * t779)
+                    - (0.5 * t452 * t543),
+                -(t198_select * t564) - (t156_sq * t476 * t562)
+                    + (calspan_kmu * t468 * t561 * t565) - (t479 * t784) + (t481 * t785)
+                    + (0.5 * t483 * t563),
+                (t496 * t784) - (calspan_kmu * t158_inv * t559 * t574) - (t497 * t785)
+                    - (0.5 * t498 * t563),
+                (t792 * t796) - (t509 * t791_select) - (t341 * t793) + (t343 * t794)
+                    + (0.5 * t345 * t795),
+                (t802 * t806) - (t525 * t801_select) - (t387 * t803) + (t389 * t804)
+                    + (0.5 * t391 * t805),
+                (t621 * t812) - (t544 * t614_select) - (t433 * t810) + (t435 * t811)
+                    + (0.5 * t437 * t624),
+                (t637 * t816) - (t564 * t630_select) - (t479 * t814) + (t481 * t815)
+                    + (0.5 * t483 * t640),
+                (t31_sin * t646) - (t30_cos * t648) + (t792 * t649) + (t358 * t793)
+                    - (t359 * t794) - (0.5 * t360 * t795),
+                (t31_sin * t652) - (t30_cos * t654) + (t802 * t655) + (t404 * t803)
+                    - (t405 * t804) - (0.5 * t406 * t805),
+                (t621 * t659) - (0.5 * t430 * t658) + (t450 * t810) - (t451 * t811)
+                    - (0.5 * t452 * t624),
+                (t637 * t663) - (0.5 * t476 * t662) + (t496 * t814) - (t497 * t815)
+                    - (0.5 * t498 * t640),
+                (t796 * t831) - (t509 * t830_select) - (t341 * t832) + (t343 * t833)
+                    + (0.5 * t345 * t834),
+                (t806 * t839) - (t525 * t838_select) - (t387 * t840) + (t389 * t841)
+                    + (0.5 * t391 * t842),
+                (t812 * t846) - (t433 * t847) + (t435 * t848) + (0.5 * t437 * t849),
+                (t816 * t852) - (t479 * t853) + (t481 * t854) + (0.5 * t483 * t855),
+                -(t30_cos * t646) - (t31_sin * t648) + (t649 * t831) + (t358 * t832)
+                    - (t359 * t833) - (0.5 * t360 * t834),
+                -(t30_cos * t652) - (t31_sin * t654) + (t655 * t839) + (t404 * t840)
+                    - (t405 * t841) - (0.5 * t406 * t842),
+                (t659 * t846) - (t430 * t681) + (t450 * t847) - (t451 * t848)
+                    - (0.5 * t452 * t849),
+                (t663 * t852) - (t476 * t682) + (t496 * t853) - (t497 * t854)
+                    - (0.5 * t498 * t855),
+                (t796 * t869) - (t509 * t868_select) - (t341 * t870) + (t343 * t871)
+                    + (0.5 * t345 * t872),
+                (t806 * t877) - (t525 * t876_select) - (t387 * t878) + (t389 * t879)
+                    + (0.5 * t391 * t880),
+                (t706 * t812) - (t544 * t698_select) - (t433 * t884) + (t435 * t885)
+                    + (0.5 * t437 * t708),
+                (t720 * t816) - (t564 * t713_select) - (t479 * t887) + (t481 * t888)
+                    + (0.5 * t483 * t722),
+                (t646 * t683) - (t170 * t648) + (t649 * t869) + (t358 * t870)
+                    - (t359 * t871) - (0.5 * t360 * t872),
+                (t652 * t690) - (t174 * t654) + (t655 * t877) + (t404 * t878)
+                    - (t405 * t879) - (0.5 * t406 * t880),
+                (t430 * t895) + (t659 * t706) + (t450 * t884) - (t451 * t885)
+                    - (0.5 * t452 * t708),
+                (t476 * t897) + (t663 * t720) + (t496 * t887) - (t497 * t888)
+                    - (0.5 * t498 * t722),
+            )
+        } else {
+            let t51_slip_theory_fl: f64 = t46 * t50_inv;
+            let t74: f64 = 1.0 + t51_slip_theory_fl;
+            let t82_slip_theory_fr: f64 = t77 * t81_inv;
+            let t105: f64 = 1.0 + t82_slip_theory_fr;
+            let t112_slip_theory_rl: f64 = t107 * t111_inv;
+            let t134: f64 = 1.0 + t112_slip_theory_rl;
+            let t141_slip_theory_rr: f64 = t136 * t140_inv;
+            let t163: f64 = 1.0 + t141_slip_theory_rr;
+            let t215_inv: f64 = 1.0 / (2.0 + (2.0 * t51_slip_theory_fl));
+            let t223_inv: f64 = 1.0 / (2.0 + (2.0 * t82_slip_theory_fr));
+            let t224_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t216 + (t98_sq * t217));
+            let t230_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
+            let t236_inv: f64 = 1.0 / (2.0 + (2.0 * t141_slip_theory_rr));
+            let t251_rsqrt: f64 = 1.0
+                / ::vehicle::math::sqrt(
+                    k10_sq_force_guard + t209 + (t57_sq * k14_sq_calspan_cs_fz * t67_sq),
+                );
+            let t252: f64 = t214 * t215_inv;
+            let t253_lambda: f64 = t251_rsqrt * t252;
+            let t269: f64 = t222 * t223_inv;
+            let t270_lambda: f64 = t224_rsqrt * t269;
+            let t289: f64 = k10_sq_force_guard + t274 + (t127_sq * t225);
+            let t290_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t289);
+            let t291: f64 = t229 * t230_inv;
+            let t292_lambda: f64 = t290_rsqrt * t291;
+            let t311: f64 = k10_sq_force_guard + t296 + (t156_sq * t231);
+            let t312_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t311);
+            let t313: f64 = t235 * t236_inv;
+            let t314_lambda: f64 = t312_rsqrt * t313;
+            let t354: f64 = t51_slip_theory_fl * t55_c_slip;
+            let t362: f64 = t74 * t356;
+            let t400: f64 = t82_slip_theory_fr * t86_c_slip;
+            let t408: f64 = t105 * t402;
+            let t446: f64 = t112_slip_theory_rl * t116_c_slip;
+            let t454: f64 = t134 * t448;
+            let t492: f64 = t141_slip_theory_rr * t145_c_slip;
+            let t500: f64 = t163 * t494;
+            let t512: f64 = t190 * t501;
+            let (
+                t255_dugoff_saturation,
+                t353_select,
+                t516_select,
+                t798_select,
+                t836_select,
+                t874_select,
+            ) = if t253_lambda < 1.0 {
+                let t254: f64 = 2.0 - t253_lambda;
+                let t346: f64 = t320 + (t67_sq * t321);
+                let t347_pow: f64 = t251_rsqrt * t251_rsqrt * t251_rsqrt;
+                let t348: f64 = t5_mu_road_fl * t215_inv;
+                let t349: f64 = t177 * t251_rsqrt;
+                let t350: f64 = t252 * t347_pow;
+                let t351: f64 = t254 * t348;
+                let t352: f64 = t254 * t350;
+                let t513: f64 = t214 * (t251_rsqrt * (t215_inv * t215_inv));
+                let t514: f64 = ((t50_inv * k79) - (2.0 * t512)) * t513;
+                let t515: f64 = (t189_select * t347_pow)
+                    * ((t54_fz_fl * t54_fz_fl * t54_fz_fl)
+                        * (t48_slip_fl * k14_sq_calspan_cs_fz));
+                let t590: f64 = t48_slip_fl * t582;
+                let t591: f64 = t50_inv * t513;
+                let t592: f64 = t254 * t591;
+                let t797: f64 = t578 + t581 + (t791_select * t590);
+                let t835: f64 = t665 + t666 + (t590 * t830_select);
+                let t873: f64 = t684 + t685 + (t590 * t868_select);
+                (
+                    t253_lambda * t254,
+                    (t349 * t351) - (0.5 * t346 * t352)
+                        + (t253_lambda * ((0.5 * t346 * t350) - (t348 * t349))),
+                    -(t254 * t514) - (t351 * t515)
+                        + (t253_lambda * (t514 + (t348 * t515))),
+                    -(2.0 * t30_cos * t592) - (0.5 * t352 * t797)
+                        + (t253_lambda * ((2.0 * t30_cos * t591) + (0.5 * t350 * t797))),
+                    -(2.0 * t31_sin * t592) - (0.5 * t352 * t835)
+                        + (t253_lambda * ((2.0 * t31_sin * t591) + (0.5 * t350 * t835))),
+                    -(2.0 * t170 * t592) - (0.5 * t352 * t873)
+                        + (t253_lambda * ((2.0 * t170 * t591) + (0.5 * t350 * t873))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t361: f64 = t74 * t255_dugoff_saturation;
+            let t517: f64 = t50_inv * t255_dugoff_saturation;
+            let t528: f64 = t193 * t519;
+            let (
+                t272_dugoff_saturation,
+                t399_select,
+                t532_select,
+                t808_select,
+                t844_select,
+                t882_select,
+            ) = if t270_lambda < 1.0 {
+                let t271: f64 = 2.0 - t270_lambda;
+                let t392: f64 = t366 + (t98_sq * t367);
+                let t393_pow: f64 = t224_rsqrt * t224_rsqrt * t224_rsqrt;
+                let t394: f64 = t10_mu_road_fr * t223_inv;
+                let t395: f64 = t180 * t224_rsqrt;
+                let t396: f64 = t269 * t393_pow;
+                let t397: f64 = t271 * t394;
+                let t398: f64 = t271 * t396;
+                let t529: f64 = t222 * (t224_rsqrt * (t223_inv * t223_inv));
+                let t530: f64 = ((t81_inv * k79) - (2.0 * t528)) * t529;
+                let t531: f64 = (t192_select * t393_pow)
+                    * ((t85_fz_fr * t85_fz_fr * t85_fz_fr)
+                        * (k14_sq_calspan_cs_fz * t79_slip_fr));
+                let t609: f64 = t79_slip_fr * t601;
+                let t610: f64 = t81_inv * t529;
+                let t611: f64 = t271 * t610;
+                let t807: f64 = t597 + t600 + (t801_select * t609);
+                let t843: f64 = t671 + t672 + (t609 * t838_select);
+                let t881: f64 = t691 + t692 + (t609 * t876_select);
+                (
+                    t270_lambda * t271,
+                    (t395 * t397) - (0.5 * t392 * t398)
+                        + (t270_lambda * ((0.5 * t392 * t396) - (t394 * t395))),
+                    -(t271 * t530) - (t397 * t531)
+                        + (t270_lambda * (t530 + (t394 * t531))),
+                    -(2.0 * t30_cos * t611) - (0.5 * t398 * t807)
+                        + (t270_lambda * ((2.0 * t30_cos * t610) + (0.5 * t396 * t807))),
+                    -(2.0 * t31_sin * t611) - (0.5 * t398 * t843)
+                        + (t270_lambda * ((2.0 * t31_sin * t610) + (0.5 * t396 * t843))),
+                    -(2.0 * t174 * t611) - (0.5 * t398 * t881)
+                        + (t270_lambda * ((2.0 * t174 * t610) + (0.5 * t396 * t881))),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t407: f64 = t105 * t272_dugoff_saturation;
+            let t533: f64 = t81_inv * t272_dugoff_saturation;
+            let t546: f64 = t196 * t535;
+            let (
+                t294_dugoff_saturation,
+                t445_select,
+                t551_select,
+                t628_select,
+                t711_select,
+                t850_select,
+            ) = if t292_lambda < 1.0 {
+                let t293: f64 = 2.0 - t292_lambda;
+                let t438: f64 = t412 + (t127_sq * t413);
+                let t439_pow: f64 = t290_rsqrt * t290_rsqrt * t290_rsqrt;
+                let t440: f64 = t16_mu_road_rl * t230_inv;
+                let t441: f64 = t183 * t290_rsqrt;
+                let t442: f64 = t291 * t439_pow;
+                let t443: f64 = t293 * t440;
+                let t444: f64 = t293 * t442;
+                let t547_inv: f64 = t230_inv * t230_inv;
+                let t548: f64 = t229 * (t290_rsqrt * t547_inv);
+                let t549: f64 = ((t111_inv * k79) - (2.0 * t546)) * t548;
+                let t550: f64 = (k14_sq_calspan_cs_fz * t439_pow)
+                    * ((t115_fz_rl * t115_fz_rl * t115_fz_rl) * t539);
+                let t625: f64 = t118_sq * k64;
+                let t626: f64 = t617 + (t619 * t625);
+                let t627: f64 = t111_inv * t548;
+                let t709: f64 = t700 + t702 + (t625 * t705);
+                let t710: f64 = tr * t627;
+                (
+                    t292_lambda * t293,
+                    (t441 * t443) - (0.5 * t438 * t444)
+                        + (t292_lambda * ((0.5 * t438 * t442) - (t440 * t441))),
+                    -(t293 * t549) - (t443 * t550)
+                        + (t292_lambda * (t549 + (t440 * t550))),
+                    -(2.0 * t293 * t627) - (0.5 * t444 * t626)
+                        + (t292_lambda * ((2.0 * t627) + (0.5 * t442 * t626))),
+                    (t293 * t710) - (0.5 * t444 * t709)
+                        + (t292_lambda * ((0.5 * t442 * t709) - t710)),
+                    t677
+                        * ((0.5 * (t16_mu_road_rl * t16_mu_road_rl) * t118_sq * t547_inv
+                            * (1.0 / (t289 * t289))) - (0.5 * t444)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t453: f64 = t134 * t294_dugoff_saturation;
+            let t552: f64 = t111_inv * t294_dugoff_saturation;
+            let t553: f64 = t115_fz_rl * t552;
+            let t566: f64 = t199 * t555;
+            let (
+                t316_dugoff_saturation,
+                t491_select,
+                t571_select,
+                t644_select,
+                t725_select,
+                t856_select,
+            ) = if t314_lambda < 1.0 {
+                let t315: f64 = 2.0 - t314_lambda;
+                let t484: f64 = t458 + (t156_sq * t459);
+                let t485_pow: f64 = t312_rsqrt * t312_rsqrt * t312_rsqrt;
+                let t486: f64 = t22_mu_road_rr * t236_inv;
+                let t487: f64 = t186 * t312_rsqrt;
+                let t488: f64 = t313 * t485_pow;
+                let t489: f64 = t315 * t486;
+                let t490: f64 = t315 * t488;
+                let t567_inv: f64 = t236_inv * t236_inv;
+                let t568: f64 = t235 * (t312_rsqrt * t567_inv);
+                let t569: f64 = ((t140_inv * k79) - (2.0 * t566)) * t568;
+                let t570: f64 = (k14_sq_calspan_cs_fz * t485_pow)
+                    * ((t144_fz_rr * t144_fz_rr * t144_fz_rr) * t559);
+                let t641: f64 = t147_sq * k64;
+                let t642: f64 = t633 + (t635 * t641);
+                let t643: f64 = t140_inv * t568;
+                let t723: f64 = t714 + t716 + (t641 * t719);
+                let t724: f64 = tr * t643;
+                (
+                    t314_lambda * t315,
+                    (t487 * t489) - (0.5 * t484 * t490)
+                        + (t314_lambda * ((0.5 * t484 * t488) - (t486 * t487))),
+                    -(t315 * t569) - (t489 * t570)
+                        + (t314_lambda * (t569 + (t486 * t570))),
+                    -(2.0 * t315 * t643) - (0.5 * t490 * t642)
+                        + (t314_lambda * ((2.0 * t643) + (0.5 * t488 * t642))),
+                    -(t315 * t724) - (0.5 * t490 * t723)
+                        + (t314_lambda * (t724 + (0.5 * t488 * t723))),
+                    t679
+                        * ((0.5 * (t22_mu_road_rr * t22_mu_road_rr) * t147_sq * t567_inv
+                            * (1.0 / (t311 * t311))) - (0.5 * t490)),
+                )
+            } else {
+                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            };
+            let t499: f64 = t163 * t316_dugoff_saturation;
+            let t572: f64 = t140_inv * t316_dugoff_saturation;
+            let t573: f64 = t144_fz_rr * t572;
+            let t593: f64 = t55_c_slip * t517;
+            let t612: f64 = t86_c_slip * t533;
+            let t650: f64 = t361 * t645;
+            let t656: f64 = t407 * t651;
+            let t660: f64 = t448 * t552;
+            let t664: f64 = t494 * t572;
+            let t818: f64 = (t356 * t517) - (t361 * t647);
+            let t820: f64 = (t402 * t533) - (t407 * t653);
+            (
+                -(t51_slip_theory_fl * t178 * t255_dugoff_saturation)
+                    - (t353_select * t354),
+                (t357 * t361) + (t353_select * t362),
+                -(t82_slip_theory_fr * t181 * t272_dugoff_saturation)
+                    - (t399_select * t400),
+                (t403 * t407) + (t399_select * t408),
+                -(t112_slip_theory_rl * t184 * t294_dugoff_saturation)
+                    - (t445_select * t446),
+                (t449 * t453) + (t445_select * t454),
+                -(t141_slip_theory_rr * t187 * t316_dugoff_saturation)
+                    - (t491_select * t492),
+                (t495 * t499) + (t491_select * t500),
+                (t54_fz_fl * k80 * t517) + (t55_c_slip * t255_dugoff_saturation * t512)
+                    - (t354 * t516_select),
+                (t255_dugoff_saturation * t356 * (-(re * t50_inv) - t512))
+                    + (t362 * t516_select),
+                (t85_fz_fr * k80 * t533) + (t86_c_slip * t272_dugoff_saturation * t528)
+                    - (t400 * t532_select),
+                (t272_dugoff_saturation * t402 * (-(re * t81_inv) - t528))
+                    + (t408 * t532_select),
+                (k80 * t553) + (t116_c_slip * t294_dugoff_saturation * t546)
+                    - (t446 * t551_select),
+                (t294_dugoff_saturation * t448 * (-(re * t111_inv) - t546))
+                    + (t454 * t551_select),
+                (k80 * t573) + (t145_c_slip * t316_dugoff_saturation * t566)
+                    - (t492 * t571_select),
+                (t316_dugoff_saturation * t494 * (-(re * t140_inv) - t566))
+                    + (t500 * t571_select),
+                -(t30_cos * t593) - (t354 * t798_select),
+                -(t30_cos * t612) - (t400 * t808_select),
+                -(t116_c_slip * t552) - (t446 * t628_select),
+                -(t145_c_slip * t572) - (t492 * t644_select),
+                (t31_sin * t650) + (t30_cos * t818) + (t362 * t798_select),
+                (t31_sin * t656) + (t30_cos * t820) + (t408 * t808_select),
+                t660 - (0.5 * t453 * t658) + (t454 * t628_select),
+                t664 - (0.5 * t499 * t662) + (t500 * t644_select),
+                -(t31_sin * t593) - (t354 * t836_select),
+                -(t31_sin * t612) - (t400 * t844_select),
+                -(t446 * t850_select),
+                -(t492 * t856_select),
+                (t31_sin * t818) - (t30_cos * t650) + (t362 * t836_select),
+                (t31_sin * t820) - (t30_cos * t656) + (t408 * t844_select),
+                (t454 * t850_select) - (t453 * t681),
+                (t500 * t856_select) - (t499 * t682),
+                -(t170 * t593) - (t354 * t874_select),
+                -(t174 * t612) - (t400 * t882_select),
+                (k90 * t553) - (t446 * t711_select),
+                (k91 * t573) - (t492 * t725_select),
+                (t650 * t683) + (t170 * t818) + (t362 * t874_select),
+                (t656 * t690) + (t174 * t820) + (t408 * t882_select),
+                (t453 * t895) + (k4_y_rr * t660) + (t454 * t711_select),
+                (t499 * t897) + (k3_y_rl * t664) + (t500 * t725_select),
+            )
+        };
+        let t732: f64 = (t30_cos * t730_select) - (t31_sin * t731_select);
+        let t733: f64 = (t31_sin * t730_select) + (t30_cos * t731_select);
+        let t734: f64 = k72 * t733;
+        let t735: f64 = k56 * t733;
+        let t742: f64 = (t30_cos * t740_select) - (t31_sin * t741_select);
+        let t743: f64 = (t31_sin * t740_select) + (t30_cos * t741_select);
+        let t744: f64 = k72 * t743;
+        let t745: f64 = k56 * t743;
+        let t752: f64 = k75 * t751_select;
+        let t759: f64 = k75 * t758_select;
+        let t764: f64 = (t30_cos * t762_select) - (t31_sin * t763_select);
+        let t765: f64 = (t31_sin * t762_select) + (t30_cos * t763_select);
+        let t766: f64 = k72 * t765;
+        let t767: f64 = k75 * t765;
+        let t774: f64 = (t30_cos * t772_select) - (t31_sin * t773_select);
+        let t775: f64 = (t31_sin * t772_select) + (t30_cos * t773_select);
+        let t776: f64 = k72 * t775;
+        let t777: f64 = k75 * t775;
+        let t782: f64 = k72 * t781_select;
+        let t783: f64 = k75 * t781_select;
+        let t788: f64 = k72 * t787_select;
+        let t789: f64 = k75 * t787_select;
+        let t822: f64 = t799_select + t809_select;
+        let t823: f64 = t819_select + t821_select;
+        let t824: f64 = t813_select + t817_select
+            - (drag * (t168_sqrt + (t26_sq_vx * (1.0 / t168_sqrt)))) + (t30_cos * t822)
+            - (t31_sin * t823);
+        let t827: f64 = t825_select + t826_select + (t31_sin * t822) + (t30_cos * t823)
+            + t205;
+        let t828: f64 = k54 * t827;
+        let t829: f64 = k56 * t827;
+        let t860: f64 = t837_select + t845_select;
+        let t861: f64 = t858_select + t859_select;
+        let t862: f64 = t851_select + t857_select + (t30_cos * t860) - (t31_sin * t861)
+            - t205;
+        let t865: f64 = t863_select + t864_select + (t31_sin * t860) + (t30_cos * t861);
+        let t866: f64 = k72 * t865;
+        let t867: f64 = k75 * t865;
+        let t892: f64 = t875_select + t883_select;
+        let t893: f64 = t890_select + t891_select;
+        let t894: f64 = t886_select + t889_select + (t30_cos * t892) - (t31_sin * t893)
+            - (vy * k49);
+        let t899: f64 = t896_select + t898_select + (t31_sin * t892) + (t30_cos * t893)
+            + (vx * k49);
+        let t900: f64 = k54 * t899;
+        let t901: f64 = k56 * t899;
         res[(0, 14)] = 1.0;
         res[(1, 15)] = 1.0;
         res[(2, 16)] = 1.0;
@@ -4639,211 +13621,211 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[(12, 25)] = t1_sin_psi;
         res[(12, 26)] = t0_cos_psi;
         res[(13, 27)] = 1.0;
-        res[(14, 0)] = k94;
-        res[(14, 1)] = k95;
-        res[(14, 3)] = k96;
-        res[(14, 4)] = k96;
-        res[(14, 5)] = k97;
-        res[(14, 6)] = k97;
-        res[(14, 14)] = k98;
-        res[(14, 15)] = k99;
-        res[(14, 17)] = k100;
-        res[(14, 18)] = k100;
-        res[(14, 19)] = k101;
-        res[(14, 20)] = k101;
-        res[(15, 0)] = k102;
-        res[(15, 1)] = k103;
-        res[(15, 3)] = k52_inv_iyy * (k70 - (k51 * t732));
-        res[(15, 4)] = k52_inv_iyy * (k70 - (k51 * t742));
-        res[(15, 5)] = k52_inv_iyy * (k25 - (k51 * t750_select));
-        res[(15, 6)] = k52_inv_iyy * (k25 - (k51 * t757_select));
-        res[(15, 14)] = k104;
-        res[(15, 15)] = k105;
-        res[(15, 17)] = k106;
-        res[(15, 18)] = k106;
-        res[(15, 19)] = k107;
-        res[(15, 20)] = k107;
-        res[(15, 21)] = -(k81 * t764);
-        res[(15, 22)] = -(k81 * t774);
-        res[(15, 23)] = -(k81 * t780_select);
-        res[(15, 24)] = -(k81 * t786_select);
-        res[(15, 25)] = -(k81 * t824);
-        res[(15, 26)] = k52_inv_iyy * ((r * k44) - (k51 * t862));
-        res[(15, 27)] = k52_inv_iyy * ((vy * k44) - (k51 * t894));
-        res[(16, 2)] = k108;
-        res[(16, 3)] = k58_inv_ixx * (k42 + (k57 * t733));
-        res[(16, 4)] = k58_inv_ixx * (k43 + (k57 * t743));
-        res[(16, 5)] = k58_inv_ixx * (k33 + (k57 * t751_select));
-        res[(16, 6)] = k58_inv_ixx * (k32 + (k57 * t758_select));
-        res[(16, 16)] = k109;
-        res[(16, 17)] = k110;
-        res[(16, 18)] = k111;
-        res[(16, 19)] = k112;
-        res[(16, 20)] = k113;
-        res[(16, 21)] = k82 * t765;
-        res[(16, 22)] = k82 * t775;
-        res[(16, 23)] = k82 * t781_select;
-        res[(16, 24)] = k82 * t787_select;
-        res[(16, 25)] = k58_inv_ixx * ((r * k45) + (k57 * t827));
-        res[(16, 26)] = k82 * t865;
-        res[(16, 27)] = k58_inv_ixx * ((vx * k45) + (k57 * t899));
-        res[(17, 0)] = k114;
-        res[(17, 1)] = k115;
-        res[(17, 2)] = k116;
-        res[(17, 3)] = k56_inv_muf * (t735 + k72);
-        res[(17, 4)] = k56_inv_muf * (k41 + t745);
+        res[(14, 0)] = k259;
+        res[(14, 1)] = k260;
+        res[(14, 3)] = k261;
+        res[(14, 4)] = k261;
+        res[(14, 5)] = k262;
+        res[(14, 6)] = k262;
+        res[(14, 14)] = k263;
+        res[(14, 15)] = k264;
+        res[(14, 17)] = k265;
+        res[(14, 18)] = k265;
+        res[(14, 19)] = k266;
+        res[(14, 20)] = k266;
+        res[(15, 0)] = k267;
+        res[(15, 1)] = k268;
+        res[(15, 3)] = k53_inv_iyy * (k71 - (k52 * t732));
+        res[(15, 4)] = k53_inv_iyy * (k71 - (k52 * t742));
+        res[(15, 5)] = k53_inv_iyy * (k26 - (k52 * t750_select));
+        res[(15, 6)] = k53_inv_iyy * (k26 - (k52 * t757_select));
+        res[(15, 14)] = k269;
+        res[(15, 15)] = k270;
+        res[(15, 17)] = k271;
+        res[(15, 18)] = k271;
+        res[(15, 19)] = k272;
+        res[(15, 20)] = k272;
+        res[(15, 21)] = -(k82 * t764);
+        res[(15, 22)] = -(k82 * t774);
+        res[(15, 23)] = -(k82 * t780_select);
+        res[(15, 24)] = -(k82 * t786_select);
+        res[(15, 25)] = -(k82 * t824);
+        res[(15, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t862));
+        res[(15, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t894));
+        res[(16, 2)] = k273;
+        res[(16, 3)] = k59_inv_ixx * (k43 + (k58 * t733));
+        res[(16, 4)] = k59_inv_ixx * (k44 + (k58 * t743));
+        res[(16, 5)] = k59_inv_ixx * (k34 + (k58 * t751_select));
+        res[(16, 6)] = k59_inv_ixx * (k33 + (k58 * t758_select));
+        res[(16, 16)] = k274;
+        res[(16, 17)] = k275;
+        res[(16, 18)] = k276;
+        res[(16, 19)] = k277;
+        res[(16, 20)] = k278;
+        res[(16, 21)] = k83 * t765;
+        res[(16, 22)] = k83 * t775;
+        res[(16, 23)] = k83 * t781_select;
+        res[(16, 24)] = k83 * t787_select;
+        res[(16, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t827));
+        res[(16, 26)] = k83 * t865;
+        res[(16, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t899));
+        res[(17, 0)] = k279;
+        res[(17, 1)] = k280;
+        res[(17, 2)] = k281;
+        res[(17, 3)] = k57_inv_muf * (t735 + k73);
+        res[(17, 4)] = k57_inv_muf * (k42 + t745);
         res[(17, 5)] = t752;
         res[(17, 6)] = t759;
-        res[(17, 14)] = k117;
-        res[(17, 15)] = k118;
-        res[(17, 16)] = k119;
-        res[(17, 17)] = k120;
+        res[(17, 14)] = k282;
+        res[(17, 15)] = k283;
+        res[(17, 16)] = k284;
+        res[(17, 17)] = k285;
         res[(17, 21)] = t767;
         res[(17, 22)] = t777;
         res[(17, 23)] = t783;
         res[(17, 24)] = t789;
-        res[(17, 25)] = k56_inv_muf * (t201 + t829);
+        res[(17, 25)] = k57_inv_muf * (t201 + t829);
         res[(17, 26)] = t867;
-        res[(17, 27)] = k56_inv_muf * (t207 + t901);
-        res[(18, 0)] = k114;
-        res[(18, 1)] = k115;
-        res[(18, 2)] = k121;
-        res[(18, 3)] = k56_inv_muf * (k41 - t735);
-        res[(18, 4)] = k56_inv_muf * (k72 - t745);
+        res[(17, 27)] = k57_inv_muf * (t207 + t901);
+        res[(18, 0)] = k279;
+        res[(18, 1)] = k280;
+        res[(18, 2)] = k286;
+        res[(18, 3)] = k57_inv_muf * (k42 - t735);
+        res[(18, 4)] = k57_inv_muf * (k73 - t745);
         res[(18, 5)] = -t752;
         res[(18, 6)] = -t759;
-        res[(18, 14)] = k117;
-        res[(18, 15)] = k118;
-        res[(18, 16)] = k122;
-        res[(18, 18)] = k120;
+        res[(18, 14)] = k282;
+        res[(18, 15)] = k283;
+        res[(18, 16)] = k287;
+        res[(18, 18)] = k285;
         res[(18, 21)] = -t767;
         res[(18, 22)] = -t777;
         res[(18, 23)] = -t783;
         res[(18, 24)] = -t789;
-        res[(18, 25)] = k56_inv_muf * (-t201 - t829);
+        res[(18, 25)] = k57_inv_muf * (-t201 - t829);
         res[(18, 26)] = -t867;
-        res[(18, 27)] = k56_inv_muf * (-t207 - t901);
-        res[(19, 0)] = k123;
-        res[(19, 1)] = k124;
-        res[(19, 2)] = k125;
+        res[(18, 27)] = k57_inv_muf * (-t207 - t901);
+        res[(19, 0)] = k288;
+        res[(19, 1)] = k289;
+        res[(19, 2)] = k290;
         res[(19, 3)] = t734;
         res[(19, 4)] = t744;
-        res[(19, 5)] = k54_inv_mur * ((k53 * t751_select) + k73);
-        res[(19, 6)] = k71 * t758_select;
-        res[(19, 14)] = k126;
-        res[(19, 15)] = k127;
-        res[(19, 16)] = k128;
-        res[(19, 19)] = k129;
+        res[(19, 5)] = k55_inv_mur * ((k54 * t751_select) + k74);
+        res[(19, 6)] = k72 * t758_select;
+        res[(19, 14)] = k291;
+        res[(19, 15)] = k292;
+        res[(19, 16)] = k293;
+        res[(19, 19)] = k294;
         res[(19, 21)] = t766;
         res[(19, 22)] = t776;
         res[(19, 23)] = t782;
         res[(19, 24)] = t788;
-        res[(19, 25)] = k54_inv_mur * (t202 + t828);
+        res[(19, 25)] = k55_inv_mur * (t202 + t828);
         res[(19, 26)] = t866;
-        res[(19, 27)] = k54_inv_mur * (t208 + t900);
-        res[(20, 0)] = k123;
-        res[(20, 1)] = k124;
-        res[(20, 2)] = k130;
+        res[(19, 27)] = k55_inv_mur * (t208 + t900);
+        res[(20, 0)] = k288;
+        res[(20, 1)] = k289;
+        res[(20, 2)] = k295;
         res[(20, 3)] = -t734;
         res[(20, 4)] = -t744;
-        res[(20, 5)] = -(k71 * t751_select);
-        res[(20, 6)] = k54_inv_mur * (k73 - (k53 * t758_select));
-        res[(20, 14)] = k126;
-        res[(20, 15)] = k127;
-        res[(20, 16)] = k131;
-        res[(20, 20)] = k129;
+        res[(20, 5)] = -(k72 * t751_select);
+        res[(20, 6)] = k55_inv_mur * (k74 - (k54 * t758_select));
+        res[(20, 14)] = k291;
+        res[(20, 15)] = k292;
+        res[(20, 16)] = k296;
+        res[(20, 20)] = k294;
         res[(20, 21)] = -t766;
         res[(20, 22)] = -t776;
         res[(20, 23)] = -t782;
         res[(20, 24)] = -t788;
-        res[(20, 25)] = k54_inv_mur * (-t202 - t828);
+        res[(20, 25)] = k55_inv_mur * (-t202 - t828);
         res[(20, 26)] = -t866;
-        res[(20, 27)] = k54_inv_mur * (-t208 - t900);
-        res[(21, 3)] = k59_inv_iw * (-(re * t730_select) - (t164_tanh * k21 * t177));
-        res[(21, 21)] = k59_inv_iw
+        res[(20, 27)] = k55_inv_mur * (-t208 - t900);
+        res[(21, 3)] = k60_inv_iw * (-(re * t730_select) - (t164_tanh * k22 * t177));
+        res[(21, 21)] = k60_inv_iw
             * (-((1.0 - (t164_tanh * t164_tanh))
-                * ((brake_fl * k20_inv_spin_guard) + (t54_fz_fl * k80)))
+                * ((brake_fl * k21_inv_spin_guard) + (t54_fz_fl * k81)))
                 - (re * t762_select));
-        res[(21, 25)] = -(k85 * t799_select);
-        res[(21, 26)] = -(k85 * t837_select);
-        res[(21, 27)] = -(k85 * t875_select);
-        res[(22, 4)] = k59_inv_iw * (-(re * t740_select) - (k21 * t165_tanh * t180));
-        res[(22, 22)] = k59_inv_iw
+        res[(21, 25)] = -(k86 * t799_select);
+        res[(21, 26)] = -(k86 * t837_select);
+        res[(21, 27)] = -(k86 * t875_select);
+        res[(22, 4)] = k60_inv_iw * (-(re * t740_select) - (k22 * t165_tanh * t180));
+        res[(22, 22)] = k60_inv_iw
             * (-((1.0 - (t165_tanh * t165_tanh))
-                * ((brake_fr * k20_inv_spin_guard) + (t85_fz_fr * k80)))
+                * ((brake_fr * k21_inv_spin_guard) + (t85_fz_fr * k81)))
                 - (re * t772_select));
-        res[(22, 25)] = -(k85 * t809_select);
-        res[(22, 26)] = -(k85 * t845_select);
-        res[(22, 27)] = -(k85 * t883_select);
-        res[(23, 5)] = k59_inv_iw * (-(re * t750_select) - (k21 * t166_tanh * t183));
-        res[(23, 23)] = k59_inv_iw
+        res[(22, 25)] = -(k86 * t809_select);
+        res[(22, 26)] = -(k86 * t845_select);
+        res[(22, 27)] = -(k86 * t883_select);
+        res[(23, 5)] = k60_inv_iw * (-(re * t750_select) - (k22 * t166_tanh * t183));
+        res[(23, 23)] = k60_inv_iw
             * (-((1.0 - (t166_tanh * t166_tanh))
-                * ((brake_rl * k20_inv_spin_guard) + (t115_fz_rl * k80)))
+                * ((brake_rl * k21_inv_spin_guard) + (t115_fz_rl * k81)))
                 - (re * t780_select));
-        res[(23, 25)] = -(k85 * t813_select);
-        res[(23, 26)] = -(k85 * t851_select);
-        res[(23, 27)] = -(k85 * t886_select);
-        res[(24, 6)] = k59_inv_iw * (-(re * t757_select) - (k21 * t167_tanh * t186));
-        res[(24, 24)] = k59_inv_iw
+        res[(23, 25)] = -(k86 * t813_select);
+        res[(23, 26)] = -(k86 * t851_select);
+        res[(23, 27)] = -(k86 * t886_select);
+        res[(24, 6)] = k60_inv_iw * (-(re * t757_select) - (k22 * t167_tanh * t186));
+        res[(24, 24)] = k60_inv_iw
             * (-((1.0 - (t167_tanh * t167_tanh))
-                * ((brake_rr * k20_inv_spin_guard) + (t144_fz_rr * k80)))
+                * ((brake_rr * k21_inv_spin_guard) + (t144_fz_rr * k81)))
                 - (re * t786_select));
-        res[(24, 25)] = -(k85 * t817_select);
-        res[(24, 26)] = -(k85 * t857_select);
-        res[(24, 27)] = -(k85 * t889_select);
-        res[(25, 3)] = k50_inv * t732;
-        res[(25, 4)] = k50_inv * t742;
-        res[(25, 5)] = k50_inv * t750_select;
-        res[(25, 6)] = k50_inv * t757_select;
-        res[(25, 21)] = k50_inv * t764;
-        res[(25, 22)] = k50_inv * t774;
-        res[(25, 23)] = k50_inv * t780_select;
-        res[(25, 24)] = k50_inv * t786_select;
-        res[(25, 25)] = k50_inv * t824;
-        res[(25, 26)] = k50_inv * t862;
-        res[(25, 27)] = k50_inv * t894;
-        res[(26, 3)] = k50_inv * t733;
-        res[(26, 4)] = k50_inv * t743;
-        res[(26, 5)] = k50_inv * t751_select;
-        res[(26, 6)] = k50_inv * t758_select;
-        res[(26, 21)] = k50_inv * t765;
-        res[(26, 22)] = k50_inv * t775;
-        res[(26, 23)] = k50_inv * t781_select;
-        res[(26, 24)] = k50_inv * t787_select;
-        res[(26, 25)] = k50_inv * t827;
-        res[(26, 26)] = k50_inv * t865;
-        res[(26, 27)] = k50_inv * t899;
-        res[(27, 3)] = k60_inv_izz * ((t170 * t730_select) + (t173 * t731_select));
-        res[(27, 4)] = k60_inv_izz * ((t174 * t740_select) + (t176 * t741_select));
-        res[(27, 5)] = k60_inv_izz * ((k4_y_rr * t750_select) - (b * t751_select));
-        res[(27, 6)] = k60_inv_izz * ((k3_y_rl * t757_select) - (b * t758_select));
-        res[(27, 21)] = k60_inv_izz * ((t170 * t762_select) + (t173 * t763_select));
-        res[(27, 22)] = k60_inv_izz * ((t174 * t772_select) + (t176 * t773_select));
-        res[(27, 23)] = k60_inv_izz * ((k4_y_rr * t780_select) - (b * t781_select));
-        res[(27, 24)] = k60_inv_izz * ((k3_y_rl * t786_select) - (b * t787_select));
-        res[(27, 25)] = k60_inv_izz
+        res[(24, 25)] = -(k86 * t817_select);
+        res[(24, 26)] = -(k86 * t857_select);
+        res[(24, 27)] = -(k86 * t889_select);
+        res[(25, 3)] = k51_inv * t732;
+        res[(25, 4)] = k51_inv * t742;
+        res[(25, 5)] = k51_inv * t750_select;
+        res[(25, 6)] = k51_inv * t757_select;
+        res[(25, 21)] = k51_inv * t764;
+        res[(25, 22)] = k51_inv * t774;
+        res[(25, 23)] = k51_inv * t780_select;
+        res[(25, 24)] = k51_inv * t786_select;
+        res[(25, 25)] = k51_inv * t824;
+        res[(25, 26)] = k51_inv * t862;
+        res[(25, 27)] = k51_inv * t894;
+        res[(26, 3)] = k51_inv * t733;
+        res[(26, 4)] = k51_inv * t743;
+        res[(26, 5)] = k51_inv * t751_select;
+        res[(26, 6)] = k51_inv * t758_select;
+        res[(26, 21)] = k51_inv * t765;
+        res[(26, 22)] = k51_inv * t775;
+        res[(26, 23)] = k51_inv * t781_select;
+        res[(26, 24)] = k51_inv * t787_select;
+        res[(26, 25)] = k51_inv * t827;
+        res[(26, 26)] = k51_inv * t865;
+        res[(26, 27)] = k51_inv * t899;
+        res[(27, 3)] = k61_inv_izz * ((t170 * t730_select) + (t173 * t731_select));
+        res[(27, 4)] = k61_inv_izz * ((t174 * t740_select) + (t176 * t741_select));
+        res[(27, 5)] = k61_inv_izz * ((k4_y_rr * t750_select) - (b * t751_select));
+        res[(27, 6)] = k61_inv_izz * ((k3_y_rl * t757_select) - (b * t758_select));
+        res[(27, 21)] = k61_inv_izz * ((t170 * t762_select) + (t173 * t763_select));
+        res[(27, 22)] = k61_inv_izz * ((t174 * t772_select) + (t176 * t773_select));
+        res[(27, 23)] = k61_inv_izz * ((k4_y_rr * t780_select) - (b * t781_select));
+        res[(27, 24)] = k61_inv_izz * ((k3_y_rl * t786_select) - (b * t787_select));
+        res[(27, 25)] = k61_inv_izz
             * ((t170 * t799_select) + (t173 * t819_select) + (t174 * t809_select)
                 + (t176 * t821_select) + (k4_y_rr * t813_select)
                 - (b * (t825_select + t826_select)) + (k3_y_rl * t817_select));
-        res[(27, 26)] = k60_inv_izz
+        res[(27, 26)] = k61_inv_izz
             * ((t170 * t837_select) + (t173 * t858_select) + (t174 * t845_select)
                 + (t176 * t859_select) + (k4_y_rr * t851_select)
                 - (b * (t863_select + t864_select)) + (k3_y_rl * t857_select));
-        res[(27, 27)] = k60_inv_izz
+        res[(27, 27)] = k61_inv_izz
             * ((t170 * t875_select) + (t173 * t890_select) + (t174 * t883_select)
                 + (t176 * t891_select) + (k4_y_rr * t886_select)
                 - (b * (t896_select + t898_select)) + (k3_y_rl * t889_select));
-        res
     }
-    /// Exact Jacobian `∂f/∂u` of [`Hmmwv14Published`]: 577 temporaries, 1672 ops: 423 add/sub, 1081 mul, 46 div, 69 neg, 11 select, 42 calls (cos 1, max 4, min 4, sin 1, sqrt 28, tanh 4); 584 unconditional, 1388 on the longest path.
+    /// The entries of [`Model::jacobian_u`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
     #[inline]
-    fn jacobian_u(
+    fn jacobian_u_pattern(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 17>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 28, 17> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 28, 17>::zeros();
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 17>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let kt: f64 = self.params.kt;
@@ -4860,31 +13842,30 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
         let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
-        let k19: f64 = self.invariants.k19;
-        let k20_inv_spin_guard: f64 = self.invariants.k20_inv_spin_guard;
-        let k21: f64 = self.invariants.k21;
-        let k50_inv: f64 = self.invariants.k50_inv;
-        let k53: f64 = self.invariants.k53;
-        let k54_inv_mur: f64 = self.invariants.k54_inv_mur;
-        let k55: f64 = self.invariants.k55;
-        let k56_inv_muf: f64 = self.invariants.k56_inv_muf;
-        let k59_inv_iw: f64 = self.invariants.k59_inv_iw;
-        let k60_inv_izz: f64 = self.invariants.k60_inv_izz;
-        let k62: f64 = self.invariants.k62;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
+        let k22: f64 = self.invariants.k22;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k54: f64 = self.invariants.k54;
+        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
+        let k56: f64 = self.invariants.k56;
+        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
+        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
+        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
@@ -4892,16 +13873,17 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k67: f64 = self.invariants.k67;
         let k68: f64 = self.invariants.k68;
         let k69: f64 = self.invariants.k69;
-        let k71: f64 = self.invariants.k71;
-        let k74: f64 = self.invariants.k74;
-        let k81: f64 = self.invariants.k81;
+        let k70: f64 = self.invariants.k70;
+        let k72: f64 = self.invariants.k72;
+        let k75: f64 = self.invariants.k75;
         let k82: f64 = self.invariants.k82;
         let k83: f64 = self.invariants.k83;
         let k84: f64 = self.invariants.k84;
         let k85: f64 = self.invariants.k85;
-        let k91: f64 = self.invariants.k91;
+        let k86: f64 = self.invariants.k86;
         let k92: f64 = self.invariants.k92;
         let k93: f64 = self.invariants.k93;
+        let k94: f64 = self.invariants.k94;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -4958,26 +13940,26 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t45: f64 = -(t0 * t32_cos);
         let t46: f64 = (t33_sin * t34) + t45;
         let t47_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k6_sq_speed_guard);
         let t48_tan_alpha_fl: f64 = t46 * t47_rsqrt;
         let t49: f64 = t35 - (re * omega_fl) + t36;
         let t50: f64 = t47_rsqrt * t49;
         let t51_slip_fl: f64 = ::vehicle::math::min(slip_max, t50);
         let t52_inv: f64 = 1.0
-            / ((omega_fl * k7)
+            / ((omega_fl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
                     )));
-        let t54_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t54_fz_raw_fl: f64 = (kt * t1) + k9_fz0_fl;
         let t55_sqrt: f64 = ::vehicle::math::sqrt(
-            (t54_fz_raw_fl * t54_fz_raw_fl) + k9_sq_force_guard,
+            (t54_fz_raw_fl * t54_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t56_fz_fl: f64 = (t1 * k10) + (0.5 * t55_sqrt) + k11;
+        let t56_fz_fl: f64 = (t1 * k11) + (0.5 * t55_sqrt) + k12;
         let t57_c_slip: f64 = calspan_cs_fz * t56_fz_fl;
         let t58: f64 = calspan_a1 * t56_fz_fl;
         let t59_sq: f64 = t56_fz_fl * t56_fz_fl;
-        let t60: f64 = -(t59_sq * k12);
+        let t60: f64 = -(t59_sq * k13);
         let t61_cornering_stiffness: f64 = calspan_a0 + t58 + t60;
         let t62_sq: f64 = t46 * t46;
         let t63_inv: f64 = t47_rsqrt * t47_rsqrt;
@@ -4986,26 +13968,26 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t69_sq: f64 = t51_slip_fl * t51_slip_fl;
         let t77: f64 = (t33_sin * t38) + t45;
         let t78_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
         let t79_tan_alpha_fr: f64 = t77 * t78_rsqrt;
         let t80: f64 = t36 - (re * omega_fr) + t39;
         let t81: f64 = t78_rsqrt * t80;
         let t82_slip_fr: f64 = ::vehicle::math::min(slip_max, t81);
         let t83_inv: f64 = 1.0
-            / ((omega_fr * k7)
+            / ((omega_fr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
                     )));
-        let t85_fz_raw_fr: f64 = (kt * t7) + k8_fz0_fl;
+        let t85_fz_raw_fr: f64 = (kt * t7) + k9_fz0_fl;
         let t86_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
+            k10_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
         );
-        let t87_fz_fr: f64 = k11 + (t7 * k10) + (0.5 * t86_sqrt);
+        let t87_fz_fr: f64 = k12 + (t7 * k11) + (0.5 * t86_sqrt);
         let t88_c_slip: f64 = calspan_cs_fz * t87_fz_fr;
         let t89: f64 = calspan_a1 * t87_fz_fr;
         let t90_sq: f64 = t87_fz_fr * t87_fz_fr;
-        let t91: f64 = -(k12 * t90_sq);
+        let t91: f64 = -(k13 * t90_sq);
         let t92_cornering_stiffness: f64 = calspan_a0 + t89 + t91;
         let t93_sq: f64 = t77 * t77;
         let t94_inv: f64 = t78_rsqrt * t78_rsqrt;
@@ -5013,91 +13995,91 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t98: f64 = t93_sq * t94_inv;
         let t99_sq: f64 = t82_slip_fr * t82_slip_fr;
         let t107_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
         let t108_tan_alpha_rl: f64 = t13 * t107_rsqrt;
         let t109: f64 = vx - (re * omega_rl) + t42;
         let t110_slip_rl: f64 = ::vehicle::math::min(slip_max, t107_rsqrt * t109);
         let t111_inv: f64 = 1.0
-            / ((omega_rl * k7)
+            / ((omega_rl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
                     )));
-        let t113_fz_raw_rl: f64 = (kt * t14) + k18_fz0_rl;
+        let t113_fz_raw_rl: f64 = (kt * t14) + k19_fz0_rl;
         let t114_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
+            k10_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
         );
-        let t115_fz_rl: f64 = (t14 * k10) + (0.5 * t114_sqrt) + k19;
+        let t115_fz_rl: f64 = (t14 * k11) + (0.5 * t114_sqrt) + k20;
         let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
         let t117: f64 = calspan_a1 * t115_fz_rl;
         let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
-        let t119: f64 = -(k12 * t118_sq);
+        let t119: f64 = -(k13 * t118_sq);
         let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
         let t122: f64 = t17_sq * (t107_rsqrt * t107_rsqrt);
         let t123_sq: f64 = t110_slip_rl * t110_slip_rl;
         let t129_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
         let t130_tan_alpha_rr: f64 = t13 * t129_rsqrt;
         let t131: f64 = vx - (re * omega_rr) + t41;
         let t132_slip_rr: f64 = ::vehicle::math::min(slip_max, t129_rsqrt * t131);
         let t133_inv: f64 = 1.0
-            / ((omega_rr * k7)
+            / ((omega_rr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
                     )));
-        let t135_fz_raw_rr: f64 = (kt * t21) + k18_fz0_rl;
+        let t135_fz_raw_rr: f64 = (kt * t21) + k19_fz0_rl;
         let t136_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t135_fz_raw_rr * t135_fz_raw_rr),
+            k10_sq_force_guard + (t135_fz_raw_rr * t135_fz_raw_rr),
         );
-        let t137_fz_rr: f64 = k19 + (t21 * k10) + (0.5 * t136_sqrt);
+        let t137_fz_rr: f64 = k20 + (t21 * k11) + (0.5 * t136_sqrt);
         let t138_c_slip: f64 = calspan_cs_fz * t137_fz_rr;
         let t139: f64 = calspan_a1 * t137_fz_rr;
         let t140_sq: f64 = t137_fz_rr * t137_fz_rr;
-        let t141: f64 = -(k12 * t140_sq);
+        let t141: f64 = -(k13 * t140_sq);
         let t142_cornering_stiffness: f64 = calspan_a0 + t139 + t141;
         let t144: f64 = t17_sq * (t129_rsqrt * t129_rsqrt);
         let t145_sq: f64 = t132_slip_rr * t132_slip_rr;
-        let t151_tanh: f64 = ::vehicle::math::tanh(omega_fl * k20_inv_spin_guard);
-        let t152_tanh: f64 = ::vehicle::math::tanh(omega_fr * k20_inv_spin_guard);
-        let t153_tanh: f64 = ::vehicle::math::tanh(omega_rl * k20_inv_spin_guard);
-        let t154_tanh: f64 = ::vehicle::math::tanh(omega_rr * k20_inv_spin_guard);
+        let t151_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
+        let t152_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
+        let t153_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
+        let t154_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
         let t155: f64 = a * t33_sin;
         let t156: f64 = (t32_cos * k2_y_fr) + t155;
         let t157: f64 = a * t32_cos;
         let t158: f64 = (t33_sin * k1_y_fl) + t157;
         let t159: f64 = t155 + (t32_cos * k1_y_fl);
         let t160: f64 = t157 + (t33_sin * k2_y_fr);
-        let t161: f64 = t32_cos * k92;
-        let t162: f64 = -(t33_sin * k92);
-        let t163: f64 = k10 + (t54_fz_raw_fl * k10 * (1.0 / t55_sqrt));
+        let t161: f64 = t32_cos * k93;
+        let t162: f64 = -(t33_sin * k93);
+        let t163: f64 = k11 + (t54_fz_raw_fl * k11 * (1.0 / t55_sqrt));
         let t164: f64 = calspan_cs_fz * t163;
         let t165: f64 = calspan_a1 * t163;
-        let t166: f64 = k10 + (k10 * t85_fz_raw_fr * (1.0 / t86_sqrt));
+        let t166: f64 = k11 + (k11 * t85_fz_raw_fr * (1.0 / t86_sqrt));
         let t167: f64 = calspan_cs_fz * t166;
         let t168: f64 = calspan_a1 * t166;
-        let t169: f64 = k10 + (k10 * t113_fz_raw_rl * (1.0 / t114_sqrt));
+        let t169: f64 = k11 + (k11 * t113_fz_raw_rl * (1.0 / t114_sqrt));
         let t170: f64 = calspan_cs_fz * t169;
         let t171: f64 = calspan_a1 * t169;
-        let t172: f64 = k10 + (k10 * t135_fz_raw_rr * (1.0 / t136_sqrt));
+        let t172: f64 = k11 + (k11 * t135_fz_raw_rr * (1.0 / t136_sqrt));
         let t173: f64 = calspan_cs_fz * t172;
         let t174: f64 = calspan_a1 * t172;
         let t175: f64 = t64_sq * t68;
         let t180: f64 = t3_mu_road_fl * t56_fz_fl;
         let t182: f64 = t48_tan_alpha_fl * t61_cornering_stiffness;
         let t183: f64 = t95_sq * t98;
-        let t184: f64 = k13_sq_calspan_cs_fz * t90_sq;
+        let t184: f64 = k14_sq_calspan_cs_fz * t90_sq;
         let t189: f64 = t9_mu_road_fr * t87_fz_fr;
         let t193: f64 = t79_tan_alpha_fr * t92_cornering_stiffness;
         let t194: f64 = (t120_cornering_stiffness * t120_cornering_stiffness) * t122;
-        let t195: f64 = k13_sq_calspan_cs_fz * t118_sq;
+        let t195: f64 = k14_sq_calspan_cs_fz * t118_sq;
         let t198: f64 = t16_mu_road_rl * t115_fz_rl;
         let t205: f64 = t108_tan_alpha_rl * t120_cornering_stiffness;
         let t206: f64 = (t142_cornering_stiffness * t142_cornering_stiffness) * t144;
-        let t207: f64 = k13_sq_calspan_cs_fz * t140_sq;
+        let t207: f64 = k14_sq_calspan_cs_fz * t140_sq;
         let t210: f64 = t23_mu_road_rr * t137_fz_rr;
         let t217: f64 = t130_tan_alpha_rr * t142_cornering_stiffness;
-        let t267: f64 = t90_sq * k63;
+        let t267: f64 = t90_sq * k64;
         let t312: f64 = k0_inv_steering_ratio * t33_sin;
         let t313: f64 = k0_inv_steering_ratio * t32_cos;
         let t314: f64 = t0 * t313;
@@ -5131,31 +14113,31 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t356: f64 = (-2.0) * t95_sq * t355;
         let t360: f64 = t82_slip_fr * t352_select;
         let t384: f64 = t56_fz_fl * t163;
-        let t385: f64 = k62 * t384;
+        let t385: f64 = k63 * t384;
         let t386: f64 = t165 + t385;
         let t387: f64 = 2.0 * t61_cornering_stiffness * t68 * t386;
-        let t388: f64 = k63 * t384;
+        let t388: f64 = k64 * t384;
         let t396: f64 = t3_mu_road_fl * t163;
         let t405: f64 = t48_tan_alpha_fl * t386;
         let t406: f64 = t87_fz_fr * t166;
-        let t407: f64 = k62 * t406;
+        let t407: f64 = k63 * t406;
         let t408: f64 = t168 + t407;
         let t409: f64 = 2.0 * t92_cornering_stiffness * t98 * t408;
-        let t410: f64 = k63 * t406;
+        let t410: f64 = k64 * t406;
         let t418: f64 = t9_mu_road_fr * t166;
         let t426: f64 = t79_tan_alpha_fr * t408;
         let t427: f64 = t115_fz_rl * t169;
-        let t428: f64 = k62 * t427;
+        let t428: f64 = k63 * t427;
         let t429: f64 = t171 + t428;
         let t430: f64 = 2.0 * t120_cornering_stiffness * t122 * t429;
-        let t431: f64 = k63 * t427;
+        let t431: f64 = k64 * t427;
         let t440: f64 = t16_mu_road_rl * t169;
         let t456: f64 = t108_tan_alpha_rl * t429;
         let t458: f64 = t137_fz_rr * t172;
-        let t459: f64 = k62 * t458;
+        let t459: f64 = k63 * t458;
         let t460: f64 = t174 + t459;
         let t461: f64 = 2.0 * t142_cornering_stiffness * t144 * t460;
-        let t462: f64 = k63 * t458;
+        let t462: f64 = k64 * t458;
         let t471: f64 = t23_mu_road_rr * t172;
         let t487: f64 = t130_tan_alpha_rr * t460;
         let t494: f64 = t27_select * t56_fz_fl;
@@ -5239,65 +14221,65 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t177_c_slip_mod: f64 = t57_c_slip + (t72_total_slip * t176);
             let t178_sq: f64 = t177_c_slip_mod * t177_c_slip_mod;
             let t179_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t175 + (t69_sq * t178_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t175 + (t69_sq * t178_sq));
             let t185: f64 = calspan_a0 + t89 + t91 - t88_c_slip;
             let t186_c_slip_mod: f64 = t88_c_slip + (t102_total_slip * t185);
             let t187_sq: f64 = t186_c_slip_mod * t186_c_slip_mod;
             let t188_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t183 + (t99_sq * t187_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t183 + (t99_sq * t187_sq));
             let t196_c_slip_mod: f64 = t116_c_slip
                 + (t124_total_slip * (calspan_a0 + t117 + t119 - t116_c_slip));
             let t197_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t194
+                    k10_sq_force_guard + t194
                         + (t123_sq * (t196_c_slip_mod * t196_c_slip_mod)),
                 );
             let t208_c_slip_mod: f64 = t138_c_slip
                 + (t146_total_slip * (calspan_a0 + t139 + t141 - t138_c_slip));
             let t209_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t206
+                    k10_sq_force_guard + t206
                         + (t145_sq * (t208_c_slip_mod * t208_c_slip_mod)),
                 );
             let t218: f64 = t5_inv * t74_inv;
             let t219: f64 = t6_inv * t75_inv;
-            let t220: f64 = k15 * t219;
+            let t220: f64 = k16 * t219;
             let t221: f64 = t4_inv * t67_inv;
-            let t222: f64 = k16 * t219;
+            let t222: f64 = k17 * t219;
             let t228: f64 = (t80 * t80) * t96_inv;
-            let t229: f64 = k9_sq_force_guard + t183 + (t184 * t228);
+            let t229: f64 = k10_sq_force_guard + t183 + (t184 * t228);
             let t230_sqrt: f64 = ::vehicle::math::sqrt(t229);
             let t231_pow: f64 = t229 * t230_sqrt;
             let t232: f64 = t11_inv * t104_inv;
-            let t233: f64 = k14 * t231_pow * t232;
+            let t233: f64 = k15 * t231_pow * t232;
             let t234: f64 = t12_inv * t105_inv;
-            let t235: f64 = k15 * t234;
+            let t235: f64 = k16 * t234;
             let t236: f64 = t10_inv * t97_inv;
             let t237: f64 = t230_sqrt * t236;
             let t238: f64 = t233 + (t229 * t235) + t237;
-            let t239: f64 = k16 * t234;
-            let t240_inv: f64 = 1.0 / (1.0 + t233 + (t229 * t239) + (k17 * t237));
+            let t239: f64 = k17 * t234;
+            let t240_inv: f64 = 1.0 / (1.0 + t233 + (t229 * t239) + (k18 * t237));
             let t245: f64 = (t109 * t109) * (t111_inv * t111_inv);
             let t246: f64 = (t131 * t131) * (t133_inv * t133_inv);
             let t247: f64 = t69_sq * t177_c_slip_mod;
             let t248: f64 = t51_slip_fl * t177_c_slip_mod;
-            let t253: f64 = t232 * (k64 * t230_sqrt);
+            let t253: f64 = t232 * (k65 * t230_sqrt);
             let t254: f64 = t236 * (1.0 / t230_sqrt);
             let t255: f64 = t99_sq * t186_c_slip_mod;
             let t256: f64 = t82_slip_fr * t186_c_slip_mod;
             let t261: f64 = t110_slip_rl * t196_c_slip_mod;
             let t263: f64 = t132_slip_rr * t208_c_slip_mod;
             let t268: f64 = t235 + (0.5 * t254);
-            let t269: f64 = t239 + (k68 * t254);
+            let t269: f64 = t239 + (k69 * t254);
             let t270: f64 = t59_sq * t66_inv;
-            let t271: f64 = k9_sq_force_guard + t175
-                + (t65_sq * k13_sq_calspan_cs_fz * t270);
+            let t271: f64 = k10_sq_force_guard + t175
+                + (t65_sq * k14_sq_calspan_cs_fz * t270);
             let t272_sqrt: f64 = ::vehicle::math::sqrt(t271);
             let t273_pow: f64 = t271 * t272_sqrt;
-            let t274: f64 = k14 * t218 * t273_pow;
+            let t274: f64 = k15 * t218 * t273_pow;
             let t275: f64 = t221 * t272_sqrt;
             let t276: f64 = t274 + (t220 * t271) + t275;
-            let t277_inv: f64 = 1.0 / (1.0 + t274 + (t222 * t271) + (k17 * t275));
+            let t277_inv: f64 = 1.0 / (1.0 + t274 + (t222 * t271) + (k18 * t275));
             let t278: f64 = t180 * t276;
             let t279: f64 = t73 * t179_rsqrt;
             let t280: f64 = t277_inv * t279;
@@ -5306,32 +14288,32 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t285: f64 = t103 * t188_rsqrt;
             let t286: f64 = t240_inv * t285;
             let t287: f64 = t284 * t286;
-            let t290: f64 = k9_sq_force_guard + t194 + (t195 * t245);
+            let t290: f64 = k10_sq_force_guard + t194 + (t195 * t245);
             let t291_sqrt: f64 = ::vehicle::math::sqrt(t290);
             let t292_pow: f64 = t290 * t291_sqrt;
             let t293: f64 = t19_inv * t292_pow;
-            let t294: f64 = k14 * t126_inv * t293;
+            let t294: f64 = k15 * t126_inv * t293;
             let t295: f64 = t20_inv * t290;
             let t296: f64 = t127_inv * t295;
             let t297: f64 = t18_inv * t291_sqrt;
             let t298: f64 = t121_inv * t297;
-            let t299: f64 = t294 + (k15 * t296) + t298;
-            let t300_inv: f64 = 1.0 / (1.0 + t294 + (k16 * t296) + (k17 * t298));
-            let t301: f64 = k9_sq_force_guard + t206 + (t207 * t246);
+            let t299: f64 = t294 + (k16 * t296) + t298;
+            let t300_inv: f64 = 1.0 / (1.0 + t294 + (k17 * t296) + (k18 * t298));
+            let t301: f64 = k10_sq_force_guard + t206 + (t207 * t246);
             let t302_sqrt: f64 = ::vehicle::math::sqrt(t301);
             let t303_pow: f64 = t301 * t302_sqrt;
             let t304: f64 = t25_inv * t303_pow;
-            let t305: f64 = k14 * t148_inv * t304;
+            let t305: f64 = k15 * t148_inv * t304;
             let t306: f64 = t26_inv * t301;
             let t307: f64 = t149_inv * t306;
             let t308: f64 = t24_inv * t302_sqrt;
             let t309: f64 = t143_inv * t308;
-            let t310: f64 = t305 + (k15 * t307) + t309;
-            let t311_inv: f64 = 1.0 / (1.0 + t305 + (k16 * t307) + (k17 * t309));
-            let t325: f64 = t322 + t324 + (t49 * k63 * t270 * t315);
+            let t310: f64 = t305 + (k16 * t307) + t309;
+            let t311_inv: f64 = 1.0 / (1.0 + t305 + (k17 * t307) + (k18 * t309));
+            let t325: f64 = t322 + t324 + (t49 * k64 * t270 * t315);
             let t326: f64 = 2.0 * t321;
             let t327: f64 = (-2.0) * t323;
-            let t329: f64 = t218 * (k64 * t272_sqrt);
+            let t329: f64 = t218 * (k65 * t272_sqrt);
             let t330: f64 = t325 * t329;
             let t331: f64 = t221 * (1.0 / t272_sqrt);
             let t332: f64 = (1.0 / t72_total_slip)
@@ -5373,7 +14355,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t389: f64 = t387 + (t65_sq * t66_inv * t388);
             let t390: f64 = t164 + (t72_total_slip * (t165 + t385 - t164));
             let t391: f64 = t329 * t389;
-            let t392: f64 = k65 * t273_pow;
+            let t392: f64 = k66 * t273_pow;
             let t393: f64 = t5_inv * (t67_inv * t67_inv * t67_inv * t67_inv) * t163
                 * t392;
             let t394: f64 = (t6_inv * t271) * (t74_inv * t163);
@@ -5385,7 +14367,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t411: f64 = t409 + (t228 * t410);
             let t412: f64 = t167 + (t102_total_slip * (t168 + t407 - t167));
             let t413: f64 = t253 * t411;
-            let t414: f64 = k65 * t231_pow;
+            let t414: f64 = k66 * t231_pow;
             let t415: f64 = t11_inv * (t97_inv * t97_inv * t97_inv * t97_inv) * t166
                 * t414;
             let t416: f64 = (t12_inv * t229) * (t104_inv * t166);
@@ -5396,8 +14378,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t425: f64 = t193 * t419;
             let t432: f64 = t430 + (t245 * t431);
             let t433: f64 = t170 + (t124_total_slip * (t171 + t428 - t170));
-            let t434: f64 = t19_inv * t126_inv * k64 * t291_sqrt * t432;
-            let t435: f64 = k65 * (t121_inv * t121_inv * t121_inv * t121_inv) * t169
+            let t434: f64 = t19_inv * t126_inv * k65 * t291_sqrt * t432;
+            let t435: f64 = k66 * (t121_inv * t121_inv * t121_inv * t121_inv) * t169
                 * t293;
             let t436: f64 = (t20_inv * t127_inv) * t432;
             let t437: f64 = t295 * (t126_inv * t169);
@@ -5410,19 +14392,19 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t445: f64 = t198 * t300_inv;
             let t446: f64 = t442 * t445;
             let t447: f64 = t441 * t445;
-            let t448: f64 = (t434 + t435 + (k15 * t436) + (k66 * t437) + (0.5 * t438)
+            let t448: f64 = (t434 + t435 + (k16 * t436) + (k67 * t437) + (0.5 * t438)
                 - t439) * t447;
             let t449: f64 = t442 * (t198 * (t300_inv * t300_inv));
-            let t450: f64 = (t434 + t435 + (k16 * t436) + (k67 * t437) + (k68 * t438)
-                + (k69 * t439)) * t449;
+            let t450: f64 = (t434 + t435 + (k17 * t436) + (k68 * t437) + (k69 * t438)
+                + (k70 * t439)) * t449;
             let t451: f64 = ((t197_rsqrt * t197_rsqrt * t197_rsqrt)
                 * (t430 + (2.0 * t123_sq * t196_c_slip_mod * t433)))
                 * (t445 * (t125 * t299));
             let t455: f64 = t205 * t443;
             let t463: f64 = t461 + (t246 * t462);
             let t464: f64 = t173 + (t146_total_slip * (t174 + t459 - t173));
-            let t465: f64 = t25_inv * t148_inv * k64 * t302_sqrt * t463;
-            let t466: f64 = k65 * (t143_inv * t143_inv * t143_inv * t143_inv) * t172
+            let t465: f64 = t25_inv * t148_inv * k65 * t302_sqrt * t463;
+            let t466: f64 = k66 * (t143_inv * t143_inv * t143_inv * t143_inv) * t172
                 * t304;
             let t467: f64 = (t26_inv * t149_inv) * t463;
             let t468: f64 = t306 * (t148_inv * t172);
@@ -5435,11 +14417,11 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t476: f64 = t210 * t311_inv;
             let t477: f64 = t473 * t476;
             let t478: f64 = t472 * t476;
-            let t479: f64 = (t465 + t466 + (k15 * t467) + (k66 * t468) + (0.5 * t469)
+            let t479: f64 = (t465 + t466 + (k16 * t467) + (k67 * t468) + (0.5 * t469)
                 - t470) * t478;
             let t480: f64 = t473 * (t210 * (t311_inv * t311_inv));
-            let t481: f64 = (t465 + t466 + (k16 * t467) + (k67 * t468) + (k68 * t469)
-                + (k69 * t470)) * t480;
+            let t481: f64 = (t465 + t466 + (k17 * t467) + (k68 * t468) + (k69 * t469)
+                + (k70 * t470)) * t480;
             let t482: f64 = ((t209_rsqrt * t209_rsqrt * t209_rsqrt)
                 * (t461 + (2.0 * t145_sq * t208_c_slip_mod * t464)))
                 * (t476 * (t147 * t310));
@@ -5448,36 +14430,36 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 * t392;
             let t490: f64 = (t5_inv * t27_select) * (t75_inv * t271);
             let t491: f64 = (t6_inv * t27_select) * (t67_inv * t272_sqrt);
-            let t492: f64 = t489 + (k66 * t490) - t491;
-            let t493: f64 = t489 + (k67 * t490) + (k69 * t491);
+            let t492: f64 = t489 + (k67 * t490) - t491;
+            let t493: f64 = t489 + (k68 * t490) + (k70 * t491);
             let t502: f64 = t28_select * (t10_inv * t10_inv * t10_inv * t10_inv)
                 * t104_inv * t414;
             let t503: f64 = (t11_inv * t28_select) * (t105_inv * t229);
             let t504: f64 = (t12_inv * t28_select) * (t97_inv * t230_sqrt);
-            let t505: f64 = t502 + (k66 * t503) - t504;
-            let t506: f64 = t502 + (k67 * t503) + (k69 * t504);
+            let t505: f64 = t502 + (k67 * t503) - t504;
+            let t506: f64 = t502 + (k68 * t503) + (k70 * t504);
             let t515: f64 = t29_select * (t18_inv * t18_inv * t18_inv * t18_inv)
-                * t126_inv * k65 * t292_pow;
+                * t126_inv * k66 * t292_pow;
             let t516: f64 = (t19_inv * t29_select) * (t127_inv * t290);
             let t517: f64 = (t20_inv * t29_select) * (t121_inv * t291_sqrt);
-            let t519: f64 = t447 * (t515 + (k66 * t516) - t517);
-            let t520: f64 = t449 * (t515 + (k67 * t516) + (k69 * t517));
+            let t519: f64 = t447 * (t515 + (k67 * t516) - t517);
+            let t520: f64 = t449 * (t515 + (k68 * t516) + (k70 * t517));
             let t522: f64 = t30_select * (t24_inv * t24_inv * t24_inv * t24_inv)
-                * t148_inv * k65 * t303_pow;
+                * t148_inv * k66 * t303_pow;
             let t523: f64 = (t25_inv * t30_select) * (t149_inv * t301);
             let t524: f64 = (t26_inv * t30_select) * (t143_inv * t302_sqrt);
-            let t526: f64 = t478 * (t522 + (k66 * t523) - t524);
-            let t527: f64 = t480 * (t522 + (k67 * t523) + (k69 * t524));
+            let t526: f64 = t478 * (t522 + (k67 * t523) - t524);
+            let t527: f64 = t480 * (t522 + (k68 * t523) + (k70 * t524));
             let t529: f64 = t220 + (0.5 * t331);
             let t530: f64 = t330 + (t325 * t529);
-            let t531: f64 = t222 + (k68 * t331);
+            let t531: f64 = t222 + (k69 * t331);
             let t532: f64 = t330 + (t325 * t531);
             let t534: f64 = t361 + (t268 * t357);
             let t535: f64 = t361 + (t269 * t357);
-            let t549: f64 = t391 + t393 + (t389 * t529) + (k66 * t394) - t395;
-            let t550: f64 = t391 + t393 + (t389 * t531) + (k67 * t394) + (k69 * t395);
-            let t556: f64 = t413 + t415 + (t268 * t411) + (k66 * t416) - t417;
-            let t557: f64 = t413 + t415 + (t269 * t411) + (k67 * t416) + (k69 * t417);
+            let t549: f64 = t391 + t393 + (t389 * t529) + (k67 * t394) - t395;
+            let t550: f64 = t391 + t393 + (t389 * t531) + (k68 * t394) + (k70 * t395);
+            let t556: f64 = t413 + t415 + (t268 * t411) + (k67 * t416) - t417;
+            let t557: f64 = t413 + t415 + (t269 * t411) + (k68 * t416) + (k70 * t417);
             (
                 -(t248 * t281),
                 t182 * t281,
@@ -5488,14 +14470,14 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 -(t420 * t507) - (t368 * t505) + (t370 * t506),
                 (t425 * t507) + (t381 * t505) - (t382 * t506),
                 -(t177_c_slip_mod * t281 * t320_select) - (0.5 * t333 * t334)
-                    + (t248 * ((k83 * t336) + (0.5 * t342))) - (t530 * t338)
+                    + (t248 * ((k84 * t336) + (0.5 * t342))) - (t530 * t338)
                     + (t532 * t340),
                 -(t186_c_slip_mod * t287 * t352_select) - (0.5 * t363 * t364)
-                    + (t256 * ((k83 * t366) + (0.5 * t372))) - (t534 * t368)
+                    + (t256 * ((k84 * t366) + (0.5 * t372))) - (t534 * t368)
                     + (t535 * t370),
-                (t281 * t537) + (t182 * ((k84 * t336) - (0.5 * t342))) + (t530 * t378)
+                (t281 * t537) + (t182 * ((k85 * t336) - (0.5 * t342))) + (t530 * t378)
                     - (t532 * t379),
-                (t287 * t539) + (t193 * ((k84 * t366) - (0.5 * t372))) + (t534 * t381)
+                (t287 * t539) + (t193 * ((k85 * t366) - (0.5 * t372))) + (t534 * t381)
                     - (t535 * t382),
                 -(t396 * t398) - (t334 * t390) - (t338 * t549) + (t340 * t550)
                     + (0.5 * t248 * t399),
@@ -5528,10 +14510,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t181_inv: f64 = 1.0 / (2.0 + (2.0 * t53_slip_theory_fl));
             let t190_inv: f64 = 1.0 / (2.0 + (2.0 * t84_slip_theory_fr));
             let t191_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t183 + (t99_sq * t184));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t183 + (t99_sq * t184));
             let t199_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
             let t200_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t194 + (t123_sq * t195));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t194 + (t123_sq * t195));
             let t201: f64 = t199_inv * t200_rsqrt;
             let t202_lambda: f64 = t198 * t201;
             let (t204_dugoff_saturation, t454_select, t521_select) = if t202_lambda < 1.0
@@ -5553,7 +14535,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             };
             let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t134_slip_theory_rr));
             let t212_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t206 + (t145_sq * t207));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t206 + (t145_sq * t207));
             let t213: f64 = t211_inv * t212_rsqrt;
             let t214_lambda: f64 = t210 * t213;
             let (t216_dugoff_saturation, t485_select, t528_select) = if t214_lambda < 1.0
@@ -5575,7 +14557,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             };
             let t223_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t175 + (t59_sq * k13_sq_calspan_cs_fz * t69_sq),
+                    k10_sq_force_guard + t175 + (t59_sq * k14_sq_calspan_cs_fz * t69_sq),
                 );
             let t224: f64 = t180 * t181_inv;
             let t225_lambda: f64 = t223_rsqrt * t224;
@@ -5593,7 +14575,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t249: f64 = t224 * (t223_rsqrt * t223_rsqrt * t223_rsqrt);
                 let t250: f64 = t226 * t249;
                 let t265_inv: f64 = t181_inv * t181_inv;
-                let t343: f64 = t322 + t324 + (t59_sq * k63 * t328);
+                let t343: f64 = t322 + t324 + (t59_sq * k64 * t328);
                 let t345: f64 = (t223_rsqrt * t265_inv) * (t180 * t344);
                 let t400: f64 = t387 + (t69_sq * t388);
                 let t401: f64 = t181_inv * t223_rsqrt;
@@ -5678,12 +14660,12 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         };
         let t498: f64 = (t32_cos * t496_select) - (t33_sin * t497_select);
         let t499: f64 = (t33_sin * t496_select) + (t32_cos * t497_select);
-        let t500: f64 = k71 * t499;
-        let t501: f64 = k74 * t499;
+        let t500: f64 = k72 * t499;
+        let t501: f64 = k75 * t499;
         let t511: f64 = (t32_cos * t509_select) - (t33_sin * t510_select);
         let t512: f64 = (t33_sin * t509_select) + (t32_cos * t510_select);
-        let t513: f64 = k71 * t512;
-        let t514: f64 = k74 * t512;
+        let t513: f64 = k72 * t512;
+        let t514: f64 = k75 * t512;
         let t541: f64 = t533_select + t536_select;
         let t542: f64 = t538_select + t540_select;
         let t543: f64 = t282_fx_fl + t288_fx_fr;
@@ -5692,41 +14674,41 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             - (t33_sin * t542);
         let t546: f64 = (t313 * t543) + (t33_sin * t541) - (t312 * t544)
             + (t32_cos * t542);
-        let t547: f64 = k71 * t546;
-        let t548: f64 = k74 * t546;
+        let t547: f64 = k72 * t546;
+        let t548: f64 = k75 * t546;
         let t553: f64 = (t32_cos * t551_select) - (t33_sin * t552_select);
         let t554: f64 = (t33_sin * t551_select) + (t32_cos * t552_select);
-        let t555: f64 = k71 * t554;
+        let t555: f64 = k72 * t554;
         let t560: f64 = (t32_cos * t558_select) - (t33_sin * t559_select);
         let t561: f64 = (t33_sin * t558_select) + (t32_cos * t559_select);
-        let t562: f64 = k71 * t561;
-        let t565: f64 = k74 * t564_select;
-        let t568: f64 = k74 * t567_select;
-        let t571: f64 = k71 * t570_select;
-        let t572: f64 = k74 * t570_select;
-        let t575: f64 = k71 * t574_select;
-        let t576: f64 = k74 * t574_select;
-        res[(15, 0)] = -(k81 * t545);
-        res[(15, 9)] = -(k81 * t553);
-        res[(15, 10)] = -(k81 * t560);
-        res[(15, 11)] = -(k81 * t563_select);
-        res[(15, 12)] = -(k81 * t566_select);
-        res[(15, 13)] = -(k81 * t498);
-        res[(15, 14)] = -(k81 * t511);
-        res[(15, 15)] = -(k81 * t569_select);
-        res[(15, 16)] = -(k81 * t573_select);
-        res[(16, 0)] = k82 * t546;
-        res[(16, 9)] = k82 * t554;
-        res[(16, 10)] = k82 * t561;
-        res[(16, 11)] = k82 * t564_select;
-        res[(16, 12)] = k82 * t567_select;
-        res[(16, 13)] = k82 * t499;
-        res[(16, 14)] = k82 * t512;
-        res[(16, 15)] = k82 * t570_select;
-        res[(16, 16)] = k82 * t574_select;
+        let t562: f64 = k72 * t561;
+        let t565: f64 = k75 * t564_select;
+        let t568: f64 = k75 * t567_select;
+        let t571: f64 = k72 * t570_select;
+        let t572: f64 = k75 * t570_select;
+        let t575: f64 = k72 * t574_select;
+        let t576: f64 = k75 * t574_select;
+        res[(15, 0)] = -(k82 * t545);
+        res[(15, 9)] = -(k82 * t553);
+        res[(15, 10)] = -(k82 * t560);
+        res[(15, 11)] = -(k82 * t563_select);
+        res[(15, 12)] = -(k82 * t566_select);
+        res[(15, 13)] = -(k82 * t498);
+        res[(15, 14)] = -(k82 * t511);
+        res[(15, 15)] = -(k82 * t569_select);
+        res[(15, 16)] = -(k82 * t573_select);
+        res[(16, 0)] = k83 * t546;
+        res[(16, 9)] = k83 * t554;
+        res[(16, 10)] = k83 * t561;
+        res[(16, 11)] = k83 * t564_select;
+        res[(16, 12)] = k83 * t567_select;
+        res[(16, 13)] = k83 * t499;
+        res[(16, 14)] = k83 * t512;
+        res[(16, 15)] = k83 * t570_select;
+        res[(16, 16)] = k83 * t574_select;
         res[(17, 0)] = t548;
-        res[(17, 9)] = k56_inv_muf * (kt + (k55 * t554));
-        res[(17, 10)] = k74 * t561;
+        res[(17, 9)] = k57_inv_muf * (kt + (k56 * t554));
+        res[(17, 10)] = k75 * t561;
         res[(17, 11)] = t565;
         res[(17, 12)] = t568;
         res[(17, 13)] = t501;
@@ -5734,8 +14716,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[(17, 15)] = t572;
         res[(17, 16)] = t576;
         res[(18, 0)] = -t548;
-        res[(18, 9)] = -(k74 * t554);
-        res[(18, 10)] = k56_inv_muf * (kt - (k55 * t561));
+        res[(18, 9)] = -(k75 * t554);
+        res[(18, 10)] = k57_inv_muf * (kt - (k56 * t561));
         res[(18, 11)] = -t565;
         res[(18, 12)] = -t568;
         res[(18, 13)] = -t501;
@@ -5745,8 +14727,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[(19, 0)] = t547;
         res[(19, 9)] = t555;
         res[(19, 10)] = t562;
-        res[(19, 11)] = k54_inv_mur * (kt + (k53 * t564_select));
-        res[(19, 12)] = k71 * t567_select;
+        res[(19, 11)] = k55_inv_mur * (kt + (k54 * t564_select));
+        res[(19, 12)] = k72 * t567_select;
         res[(19, 13)] = t500;
         res[(19, 14)] = t513;
         res[(19, 15)] = t571;
@@ -5754,554 +14736,72 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[(20, 0)] = -t547;
         res[(20, 9)] = -t555;
         res[(20, 10)] = -t562;
-        res[(20, 11)] = -(k71 * t564_select);
-        res[(20, 12)] = k54_inv_mur * (kt - (k53 * t567_select));
+        res[(20, 11)] = -(k72 * t564_select);
+        res[(20, 12)] = k55_inv_mur * (kt - (k54 * t567_select));
         res[(20, 13)] = -t500;
         res[(20, 14)] = -t513;
         res[(20, 15)] = -t571;
         res[(20, 16)] = -t575;
-        res[(21, 0)] = -(k85 * t533_select);
-        res[(21, 1)] = k59_inv_iw;
-        res[(21, 5)] = -(t151_tanh * k59_inv_iw);
-        res[(21, 9)] = k59_inv_iw * (-(re * t551_select) - (t151_tanh * k21 * t163));
-        res[(21, 13)] = -(k85 * t496_select);
-        res[(22, 0)] = -(k85 * t536_select);
-        res[(22, 2)] = k59_inv_iw;
-        res[(22, 6)] = -(t152_tanh * k59_inv_iw);
-        res[(22, 10)] = k59_inv_iw * (-(re * t558_select) - (k21 * t152_tanh * t166));
-        res[(22, 14)] = -(k85 * t509_select);
-        res[(23, 3)] = k59_inv_iw;
-        res[(23, 7)] = -(t153_tanh * k59_inv_iw);
-        res[(23, 11)] = k59_inv_iw * (-(re * t563_select) - (k21 * t153_tanh * t169));
-        res[(23, 15)] = -(k85 * t569_select);
-        res[(24, 4)] = k59_inv_iw;
-        res[(24, 8)] = -(t154_tanh * k59_inv_iw);
-        res[(24, 12)] = k59_inv_iw * (-(re * t566_select) - (k21 * t154_tanh * t172));
-        res[(24, 16)] = -(k85 * t573_select);
-        res[(25, 0)] = k50_inv * t545;
-        res[(25, 9)] = k50_inv * t553;
-        res[(25, 10)] = k50_inv * t560;
-        res[(25, 11)] = k50_inv * t563_select;
-        res[(25, 12)] = k50_inv * t566_select;
-        res[(25, 13)] = k50_inv * t498;
-        res[(25, 14)] = k50_inv * t511;
-        res[(25, 15)] = k50_inv * t569_select;
-        res[(25, 16)] = k50_inv * t573_select;
-        res[(26, 0)] = k50_inv * t546;
-        res[(26, 9)] = k50_inv * t554;
-        res[(26, 10)] = k50_inv * t561;
-        res[(26, 11)] = k50_inv * t564_select;
-        res[(26, 12)] = k50_inv * t567_select;
-        res[(26, 13)] = k50_inv * t499;
-        res[(26, 14)] = k50_inv * t512;
-        res[(26, 15)] = k50_inv * t570_select;
-        res[(26, 16)] = k50_inv * t574_select;
-        res[(27, 0)] = k60_inv_izz
-            * ((t156 * t533_select) + (((t33_sin * k91) + t161) * t282_fx_fl)
-                + (t158 * t538_select) + (((t32_cos * k91) + t162) * t283_fy_fl)
-                + (t159 * t536_select) + ((t161 + (t33_sin * k93)) * t288_fx_fr)
-                + (t160 * t540_select) + ((t162 + (t32_cos * k93)) * t289_fy_fr));
-        res[(27, 9)] = k60_inv_izz * ((t156 * t551_select) + (t158 * t552_select));
-        res[(27, 10)] = k60_inv_izz * ((t159 * t558_select) + (t160 * t559_select));
-        res[(27, 11)] = k60_inv_izz * ((k4_y_rr * t563_select) - (b * t564_select));
-        res[(27, 12)] = k60_inv_izz * ((k3_y_rl * t566_select) - (b * t567_select));
-        res[(27, 13)] = k60_inv_izz * ((t156 * t496_select) + (t158 * t497_select));
-        res[(27, 14)] = k60_inv_izz * ((t159 * t509_select) + (t160 * t510_select));
-        res[(27, 15)] = k60_inv_izz * ((k4_y_rr * t569_select) - (b * t570_select));
-        res[(27, 16)] = k60_inv_izz * ((k3_y_rl * t573_select) - (b * t574_select));
-        res
+        res[(21, 0)] = -(k86 * t533_select);
+        res[(21, 1)] = k60_inv_iw;
+        res[(21, 5)] = -(t151_tanh * k60_inv_iw);
+        res[(21, 9)] = k60_inv_iw * (-(re * t551_select) - (t151_tanh * k22 * t163));
+        res[(21, 13)] = -(k86 * t496_select);
+        res[(22, 0)] = -(k86 * t536_select);
+        res[(22, 2)] = k60_inv_iw;
+        res[(22, 6)] = -(t152_tanh * k60_inv_iw);
+        res[(22, 10)] = k60_inv_iw * (-(re * t558_select) - (k22 * t152_tanh * t166));
+        res[(22, 14)] = -(k86 * t509_select);
+        res[(23, 3)] = k60_inv_iw;
+        res[(23, 7)] = -(t153_tanh * k60_inv_iw);
+        res[(23, 11)] = k60_inv_iw * (-(re * t563_select) - (k22 * t153_tanh * t169));
+        res[(23, 15)] = -(k86 * t569_select);
+        res[(24, 4)] = k60_inv_iw;
+        res[(24, 8)] = -(t154_tanh * k60_inv_iw);
+        res[(24, 12)] = k60_inv_iw * (-(re * t566_select) - (k22 * t154_tanh * t172));
+        res[(24, 16)] = -(k86 * t573_select);
+        res[(25, 0)] = k51_inv * t545;
+        res[(25, 9)] = k51_inv * t553;
+        res[(25, 10)] = k51_inv * t560;
+        res[(25, 11)] = k51_inv * t563_select;
+        res[(25, 12)] = k51_inv * t566_select;
+        res[(25, 13)] = k51_inv * t498;
+        res[(25, 14)] = k51_inv * t511;
+        res[(25, 15)] = k51_inv * t569_select;
+        res[(25, 16)] = k51_inv * t573_select;
+        res[(26, 0)] = k51_inv * t546;
+        res[(26, 9)] = k51_inv * t554;
+        res[(26, 10)] = k51_inv * t561;
+        res[(26, 11)] = k51_inv * t564_select;
+        res[(26, 12)] = k51_inv * t567_select;
+        res[(26, 13)] = k51_inv * t499;
+        res[(26, 14)] = k51_inv * t512;
+        res[(26, 15)] = k51_inv * t570_select;
+        res[(26, 16)] = k51_inv * t574_select;
+        res[(27, 0)] = k61_inv_izz
+            * ((t156 * t533_select) + (((t33_sin * k92) + t161) * t282_fx_fl)
+                + (t158 * t538_select) + (((t32_cos * k92) + t162) * t283_fy_fl)
+                + (t159 * t536_select) + ((t161 + (t33_sin * k94)) * t288_fx_fr)
+                + (t160 * t540_select) + ((t162 + (t32_cos * k94)) * t289_fy_fr));
+        res[(27, 9)] = k61_inv_izz * ((t156 * t551_select) + (t158 * t552_select));
+        res[(27, 10)] = k61_inv_izz * ((t159 * t558_select) + (t160 * t559_select));
+        res[(27, 11)] = k61_inv_izz * ((k4_y_rr * t563_select) - (b * t564_select));
+        res[(27, 12)] = k61_inv_izz * ((k3_y_rl * t566_select) - (b * t567_select));
+        res[(27, 13)] = k61_inv_izz * ((t156 * t496_select) + (t158 * t497_select));
+        res[(27, 14)] = k61_inv_izz * ((t159 * t509_select) + (t160 * t510_select));
+        res[(27, 15)] = k61_inv_izz * ((k4_y_rr * t569_select) - (b * t570_select));
+        res[(27, 16)] = k61_inv_izz * ((k3_y_rl * t573_select) - (b * t574_select));
     }
-    /// Outputs `y = g(t, x, u)` of [`Hmmwv14Published`]: 182 temporaries, 650 ops: 213 add/sub, 334 mul, 36 div, 15 neg, 5 select, 47 calls (atan 4, atan2 1, cos 2, max 4, min 4, sin 3, sqrt 29); 334 unconditional, 570 on the longest path.
+    /// The entries of [`Model::output_jacobian_x`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
     #[inline]
-    fn outputs(
+    fn output_jacobian_x_pattern(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 17>,
-    ) -> ::vehicle::nalgebra::SVector<f64, 35> {
-        let mut res = ::vehicle::nalgebra::SVector::<f64, 35>::zeros();
-        let a: f64 = self.params.a;
-        let b: f64 = self.params.b;
-        let ksf: f64 = self.params.ksf;
-        let ksr: f64 = self.params.ksr;
-        let csf: f64 = self.params.csf;
-        let csr: f64 = self.params.csr;
-        let kt: f64 = self.params.kt;
-        let re: f64 = self.params.re;
-        let drag: f64 = self.params.drag;
-        let calspan_a0: f64 = self.params.calspan_a0;
-        let calspan_a1: f64 = self.params.calspan_a1;
-        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
-        let mu0: f64 = self.params.mu0;
-        let calspan_kmu: f64 = self.params.calspan_kmu;
-        let slip_max: f64 = self.params.slip_max;
-        let tire_law: f64 = self.params.tire_law;
-        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
-        let k1_y_fl: f64 = self.invariants.k1_y_fl;
-        let k2_y_fr: f64 = self.invariants.k2_y_fr;
-        let k3_y_rl: f64 = self.invariants.k3_y_rl;
-        let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
-        let k11: f64 = self.invariants.k11;
-        let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
-        let k15: f64 = self.invariants.k15;
-        let k16: f64 = self.invariants.k16;
-        let k17: f64 = self.invariants.k17;
-        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
-        let k19: f64 = self.invariants.k19;
-        let k22: f64 = self.invariants.k22;
-        let k23: f64 = self.invariants.k23;
-        let k24: f64 = self.invariants.k24;
-        let k25: f64 = self.invariants.k25;
-        let k26: f64 = self.invariants.k26;
-        let k27: f64 = self.invariants.k27;
-        let k28: f64 = self.invariants.k28;
-        let k29: f64 = self.invariants.k29;
-        let k30: f64 = self.invariants.k30;
-        let k31: f64 = self.invariants.k31;
-        let k32: f64 = self.invariants.k32;
-        let k33: f64 = self.invariants.k33;
-        let k34: f64 = self.invariants.k34;
-        let k35: f64 = self.invariants.k35;
-        let k36: f64 = self.invariants.k36;
-        let k37: f64 = self.invariants.k37;
-        let k38: f64 = self.invariants.k38;
-        let k39: f64 = self.invariants.k39;
-        let k40: f64 = self.invariants.k40;
-        let k44: f64 = self.invariants.k44;
-        let k45: f64 = self.invariants.k45;
-        let k48: f64 = self.invariants.k48;
-        let k49_inv_ms: f64 = self.invariants.k49_inv_ms;
-        let k50_inv: f64 = self.invariants.k50_inv;
-        let k51: f64 = self.invariants.k51;
-        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
-        let k57: f64 = self.invariants.k57;
-        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
-        let zs: f64 = x[0];
-        let theta: f64 = x[1];
-        let phi: f64 = x[2];
-        let zu_fl: f64 = x[3];
-        let zu_fr: f64 = x[4];
-        let zu_rl: f64 = x[5];
-        let zu_rr: f64 = x[6];
-        let zs_dot: f64 = x[14];
-        let theta_dot: f64 = x[15];
-        let phi_dot: f64 = x[16];
-        let zu_fl_dot: f64 = x[17];
-        let zu_fr_dot: f64 = x[18];
-        let zu_rl_dot: f64 = x[19];
-        let zu_rr_dot: f64 = x[20];
-        let omega_fl: f64 = x[21];
-        let omega_fr: f64 = x[22];
-        let omega_rl: f64 = x[23];
-        let omega_rr: f64 = x[24];
-        let vx: f64 = x[25];
-        let vy: f64 = x[26];
-        let r: f64 = x[27];
-        let handwheel: f64 = u[0];
-        let road_fl: f64 = u[9];
-        let road_fr: f64 = u[10];
-        let road_rl: f64 = u[11];
-        let road_rr: f64 = u[12];
-        let mu_change_fl: f64 = u[13];
-        let mu_change_fr: f64 = u[14];
-        let mu_change_rl: f64 = u[15];
-        let mu_change_rr: f64 = u[16];
-        let t0_sin_phi: f64 = ::vehicle::math::sin(phi);
-        let t1: f64 = ::vehicle::math::cos(phi) * ::vehicle::math::sin(theta);
-        let t2: f64 = vx * r;
-        let t3: f64 = vy * r;
-        let t4: f64 = vy + (a * r);
-        let t5: f64 = road_fl - zu_fl;
-        let t6_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
-        let t8: f64 = road_fr - zu_fr;
-        let t9_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
-        let t11: f64 = (b * r) - vy;
-        let t12: f64 = road_rl - zu_rl;
-        let t13_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
-        let t14_sq: f64 = t11 * t11;
-        let t16: f64 = road_rr - zu_rr;
-        let t17_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
-        let t19: f64 = zs - zu_fl;
-        let t20: f64 = zs_dot - zu_fl_dot;
-        let t21: f64 = zs - zu_fr;
-        let t22: f64 = zs_dot - zu_fr_dot;
-        let t23: f64 = zs - zu_rl;
-        let t24: f64 = zs_dot - zu_rl_dot;
-        let t25: f64 = zs - zu_rr;
-        let t26: f64 = zs_dot - zu_rr_dot;
-        let t27_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t28_cos: f64 = ::vehicle::math::cos(t27_delta);
-        let t29_sin: f64 = ::vehicle::math::sin(t27_delta);
-        let t30: f64 = vx + (r * k2_y_fr);
-        let t31: f64 = t28_cos * t30;
-        let t32: f64 = t4 * t29_sin;
-        let t33_vwx_fl: f64 = t31 + t32;
-        let t34: f64 = vx + (r * k1_y_fl);
-        let t35: f64 = t28_cos * t34;
-        let t36_vwx_fr: f64 = t32 + t35;
-        let t37: f64 = r * k3_y_rl;
-        let t38: f64 = r * k4_y_rr;
-        let t39_vwx_rl: f64 = vx + t38;
-        let t40_vwx_rr: f64 = vx + t37;
-        let t41: f64 = -(t4 * t28_cos);
-        let t42: f64 = (t29_sin * t30) + t41;
-        let t43_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t33_vwx_fl * t33_vwx_fl) + k5_sq_speed_guard);
-        let t44_tan_alpha_fl: f64 = t42 * t43_rsqrt;
-        let t45: f64 = t31 - (re * omega_fl) + t32;
-        let t46_slip_fl: f64 = ::vehicle::math::min(slip_max, t43_rsqrt * t45);
-        let t47_inv: f64 = 1.0
-            / ((omega_fl * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
-                    )));
-        let t49_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
-        let t50_fz_fl: f64 = (t5 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    (t49_fz_raw_fl * t49_fz_raw_fl) + k9_sq_force_guard,
-                )) + k11;
-        let t51_c_slip: f64 = calspan_cs_fz * t50_fz_fl;
-        let t52: f64 = calspan_a1 * t50_fz_fl;
-        let t53_sq: f64 = t50_fz_fl * t50_fz_fl;
-        let t54: f64 = -(t53_sq * k12);
-        let t55_cornering_stiffness: f64 = calspan_a0 + t52 + t54;
-        let t57: f64 = (t42 * t42) * (t43_rsqrt * t43_rsqrt);
-        let t58_sq: f64 = t46_slip_fl * t46_slip_fl;
-        let t60: f64 = (t29_sin * t34) + t41;
-        let t61_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t36_vwx_fr * t36_vwx_fr));
-        let t62_tan_alpha_fr: f64 = t60 * t61_rsqrt;
-        let t63: f64 = t32 - (re * omega_fr) + t35;
-        let t64_slip_fr: f64 = ::vehicle::math::min(slip_max, t61_rsqrt * t63);
-        let t65_inv: f64 = 1.0
-            / ((omega_fr * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
-                    )));
-        let t67_fz_raw_fr: f64 = (kt * t8) + k8_fz0_fl;
-        let t68_fz_fr: f64 = k11 + (t8 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t67_fz_raw_fr * t67_fz_raw_fr),
-                ));
-        let t69_c_slip: f64 = calspan_cs_fz * t68_fz_fr;
-        let t70: f64 = calspan_a1 * t68_fz_fr;
-        let t71_sq: f64 = t68_fz_fr * t68_fz_fr;
-        let t72: f64 = -(k12 * t71_sq);
-        let t73_cornering_stiffness: f64 = calspan_a0 + t70 + t72;
-        let t75: f64 = (t60 * t60) * (t61_rsqrt * t61_rsqrt);
-        let t76_sq: f64 = t64_slip_fr * t64_slip_fr;
-        let t78_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t39_vwx_rl * t39_vwx_rl));
-        let t79_tan_alpha_rl: f64 = t11 * t78_rsqrt;
-        let t80: f64 = vx - (re * omega_rl) + t38;
-        let t81_slip_rl: f64 = ::vehicle::math::min(slip_max, t78_rsqrt * t80);
-        let t82_inv: f64 = 1.0
-            / ((omega_rl * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
-                    )));
-        let t84_fz_raw_rl: f64 = (kt * t12) + k18_fz0_rl;
-        let t85_fz_rl: f64 = (t12 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t84_fz_raw_rl * t84_fz_raw_rl),
-                )) + k19;
-        let t86_c_slip: f64 = calspan_cs_fz * t85_fz_rl;
-        let t87: f64 = calspan_a1 * t85_fz_rl;
-        let t88_sq: f64 = t85_fz_rl * t85_fz_rl;
-        let t89: f64 = -(k12 * t88_sq);
-        let t90_cornering_stiffness: f64 = calspan_a0 + t87 + t89;
-        let t92: f64 = t14_sq * (t78_rsqrt * t78_rsqrt);
-        let t93_sq: f64 = t81_slip_rl * t81_slip_rl;
-        let t95_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_rr * t40_vwx_rr));
-        let t96_tan_alpha_rr: f64 = t11 * t95_rsqrt;
-        let t97: f64 = vx - (re * omega_rr) + t37;
-        let t98_slip_rr: f64 = ::vehicle::math::min(slip_max, t95_rsqrt * t97);
-        let t99_inv: f64 = 1.0
-            / ((omega_rr * k7)
-                + (0.5
-                    * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
-                    )));
-        let t101_fz_raw_rr: f64 = (kt * t16) + k18_fz0_rl;
-        let t102_fz_rr: f64 = k19 + (t16 * k10)
-            + (0.5
-                * ::vehicle::math::sqrt(
-                    k9_sq_force_guard + (t101_fz_raw_rr * t101_fz_raw_rr),
-                ));
-        let t103_c_slip: f64 = calspan_cs_fz * t102_fz_rr;
-        let t104: f64 = calspan_a1 * t102_fz_rr;
-        let t105_sq: f64 = t102_fz_rr * t102_fz_rr;
-        let t106: f64 = -(k12 * t105_sq);
-        let t107_cornering_stiffness: f64 = calspan_a0 + t104 + t106;
-        let t109: f64 = t14_sq * (t95_rsqrt * t95_rsqrt);
-        let t110_sq: f64 = t98_slip_rr * t98_slip_rr;
-        let t112: f64 = (t55_cornering_stiffness * t55_cornering_stiffness) * t57;
-        let t113: f64 = t53_sq * k13_sq_calspan_cs_fz;
-        let t120: f64 = t6_mu_road_fl * t50_fz_fl;
-        let t125: f64 = t44_tan_alpha_fl * t55_cornering_stiffness;
-        let t127: f64 = (t73_cornering_stiffness * t73_cornering_stiffness) * t75;
-        let t128: f64 = k13_sq_calspan_cs_fz * t71_sq;
-        let t135: f64 = t9_mu_road_fr * t68_fz_fr;
-        let t140: f64 = t62_tan_alpha_fr * t73_cornering_stiffness;
-        let t142: f64 = (t90_cornering_stiffness * t90_cornering_stiffness) * t92;
-        let t143: f64 = k13_sq_calspan_cs_fz * t88_sq;
-        let t150: f64 = t13_mu_road_rl * t85_fz_rl;
-        let t155: f64 = t79_tan_alpha_rl * t90_cornering_stiffness;
-        let t157: f64 = (t107_cornering_stiffness * t107_cornering_stiffness) * t109;
-        let t158: f64 = k13_sq_calspan_cs_fz * t105_sq;
-        let t165: f64 = t17_mu_road_rr * t102_fz_rr;
-        let t170: f64 = t96_tan_alpha_rr * t107_cornering_stiffness;
-        let (
-            t124_fx_fl,
-            t126_fy_fl,
-            t139_fx_fr,
-            t141_fy_fr,
-            t154_fx_rl,
-            t156_fy_rl,
-            t169_fx_rr,
-            t171_fy_rr,
-        ) = if tire_law < 0.5 {
-            let t7_inv: f64 = 1.0 / t6_mu_road_fl;
-            let t10_inv: f64 = 1.0 / t9_mu_road_fr;
-            let t15_inv: f64 = 1.0 / t13_mu_road_rl;
-            let t18_inv: f64 = 1.0 / t17_mu_road_rr;
-            let t56_inv: f64 = 1.0 / t50_fz_fl;
-            let t59_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t57 + t58_sq) * (1.0 / (1.0 + t57))),
-            );
-            let t74_inv: f64 = 1.0 / t68_fz_fr;
-            let t77_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t75 + t76_sq) * (1.0 / (1.0 + t75))),
-            );
-            let t91_inv: f64 = 1.0 / t85_fz_rl;
-            let t94_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t92 + t93_sq) * (1.0 / (1.0 + t92))),
-            );
-            let t108_inv: f64 = 1.0 / t102_fz_rr;
-            let t111_total_slip: f64 = ::vehicle::math::sqrt(
-                1e-6 + ((t109 + t110_sq) * (1.0 / (1.0 + t109))),
-            );
-            let t114: f64 = k9_sq_force_guard + t112
-                + ((t45 * t45) * (t47_inv * t47_inv) * t113);
-            let t115_sqrt: f64 = ::vehicle::math::sqrt(t114);
-            let t116_c_slip_mod: f64 = t51_c_slip
-                + (t59_total_slip * (calspan_a0 + t52 + t54 - t51_c_slip));
-            let t117: f64 = (t7_inv * t7_inv * t7_inv) * (t56_inv * t56_inv * t56_inv)
-                * k14 * (t114 * t115_sqrt);
-            let t118: f64 = (t56_inv * t56_inv) * ((t7_inv * t7_inv) * t114);
-            let t119: f64 = t56_inv * (t7_inv * t115_sqrt);
-            let t121: f64 = ((1.0 / (1.0 + t117 + (k16 * t118) + (k17 * t119)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t112
-                            + (t58_sq * (t116_c_slip_mod * t116_c_slip_mod)),
-                    )))
-                * (t120
-                    * ((1.0 - (calspan_kmu * t59_total_slip))
-                        * (t117 + (k15 * t118) + t119)));
-            let t129: f64 = k9_sq_force_guard + t127
-                + ((t63 * t63) * (t65_inv * t65_inv) * t128);
-            let t130_sqrt: f64 = ::vehicle::math::sqrt(t129);
-            let t131_c_slip_mod: f64 = t69_c_slip
-                + (t77_total_slip * (calspan_a0 + t70 + t72 - t69_c_slip));
-            let t132: f64 = (t10_inv * t10_inv * t10_inv) * k14
-                * (t74_inv * t74_inv * t74_inv) * (t129 * t130_sqrt);
-            let t133: f64 = (t74_inv * t74_inv) * ((t10_inv * t10_inv) * t129);
-            let t134: f64 = t74_inv * (t10_inv * t130_sqrt);
-            let t136: f64 = ((1.0 / (1.0 + t132 + (k16 * t133) + (k17 * t134)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t127
-                            + (t76_sq * (t131_c_slip_mod * t131_c_slip_mod)),
-                    )))
-                * (t135
-                    * ((1.0 - (calspan_kmu * t77_total_slip))
-                        * (t132 + (k15 * t133) + t134)));
-            let t144: f64 = k9_sq_force_guard + t142
-                + ((t80 * t80) * (t82_inv * t82_inv) * t143);
-            let t145_sqrt: f64 = ::vehicle::math::sqrt(t144);
-            let t146_c_slip_mod: f64 = t86_c_slip
-                + (t94_total_slip * (calspan_a0 + t87 + t89 - t86_c_slip));
-            let t147: f64 = (t15_inv * t15_inv * t15_inv) * k14
-                * (t91_inv * t91_inv * t91_inv) * (t144 * t145_sqrt);
-            let t148: f64 = (t91_inv * t91_inv) * ((t15_inv * t15_inv) * t144);
-            let t149: f64 = t91_inv * (t15_inv * t145_sqrt);
-            let t151: f64 = ((1.0 / (1.0 + t147 + (k16 * t148) + (k17 * t149)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t142
-                            + (t93_sq * (t146_c_slip_mod * t146_c_slip_mod)),
-                    )))
-                * (t150
-                    * ((1.0 - (calspan_kmu * t94_total_slip))
-                        * (t147 + (k15 * t148) + t149)));
-            let t159: f64 = k9_sq_force_guard + t157
-                + ((t97 * t97) * (t99_inv * t99_inv) * t158);
-            let t160_sqrt: f64 = ::vehicle::math::sqrt(t159);
-            let t161_c_slip_mod: f64 = t103_c_slip
-                + (t111_total_slip * (calspan_a0 + t104 + t106 - t103_c_slip));
-            let t162: f64 = (t18_inv * t18_inv * t18_inv) * k14
-                * (t108_inv * t108_inv * t108_inv) * (t159 * t160_sqrt);
-            let t163: f64 = (t108_inv * t108_inv) * ((t18_inv * t18_inv) * t159);
-            let t164: f64 = t108_inv * (t18_inv * t160_sqrt);
-            let t166: f64 = ((1.0 / (1.0 + t162 + (k16 * t163) + (k17 * t164)))
-                * (1.0
-                    / ::vehicle::math::sqrt(
-                        k9_sq_force_guard + t157
-                            + (t110_sq * (t161_c_slip_mod * t161_c_slip_mod)),
-                    )))
-                * (t165
-                    * ((1.0 - (calspan_kmu * t111_total_slip))
-                        * (t162 + (k15 * t163) + t164)));
-            (
-                -(t46_slip_fl * t116_c_slip_mod * t121),
-                t121 * t125,
-                -(t64_slip_fr * t131_c_slip_mod * t136),
-                t136 * t140,
-                -(t81_slip_rl * t146_c_slip_mod * t151),
-                t151 * t155,
-                -(t98_slip_rr * t161_c_slip_mod * t166),
-                t166 * t170,
-            )
-        } else {
-            let t48_slip_theory_fl: f64 = t45 * t47_inv;
-            let t66_slip_theory_fr: f64 = t63 * t65_inv;
-            let t83_slip_theory_rl: f64 = t80 * t82_inv;
-            let t100_slip_theory_rr: f64 = t97 * t99_inv;
-            let t122_lambda: f64 = t120
-                * ((1.0 / (2.0 + (2.0 * t48_slip_theory_fl)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t112 + (t58_sq * t113),
-                        )));
-            let t123_dugoff_saturation: f64 = if t122_lambda < 1.0 {
-                t122_lambda * (2.0 - t122_lambda)
-            } else {
-                1.0
-            };
-            let t137_lambda: f64 = t135
-                * ((1.0 / (2.0 + (2.0 * t66_slip_theory_fr)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t127 + (t76_sq * t128),
-                        )));
-            let t138_dugoff_saturation: f64 = if t137_lambda < 1.0 {
-                t137_lambda * (2.0 - t137_lambda)
-            } else {
-                1.0
-            };
-            let t152_lambda: f64 = t150
-                * ((1.0 / (2.0 + (2.0 * t83_slip_theory_rl)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t142 + (t93_sq * t143),
-                        )));
-            let t153_dugoff_saturation: f64 = if t152_lambda < 1.0 {
-                t152_lambda * (2.0 - t152_lambda)
-            } else {
-                1.0
-            };
-            let t167_lambda: f64 = t165
-                * ((1.0 / (2.0 + (2.0 * t100_slip_theory_rr)))
-                    * (1.0
-                        / ::vehicle::math::sqrt(
-                            k9_sq_force_guard + t157 + (t110_sq * t158),
-                        )));
-            let t168_dugoff_saturation: f64 = if t167_lambda < 1.0 {
-                t167_lambda * (2.0 - t167_lambda)
-            } else {
-                1.0
-            };
-            (
-                -(t48_slip_theory_fl * t51_c_slip * t123_dugoff_saturation),
-                (1.0 + t48_slip_theory_fl) * t123_dugoff_saturation * t125,
-                -(t66_slip_theory_fr * t69_c_slip * t138_dugoff_saturation),
-                (1.0 + t66_slip_theory_fr) * t138_dugoff_saturation * t140,
-                -(t83_slip_theory_rl * t86_c_slip * t153_dugoff_saturation),
-                (1.0 + t83_slip_theory_rl) * t153_dugoff_saturation * t155,
-                -(t100_slip_theory_rr * t103_c_slip * t168_dugoff_saturation),
-                (1.0 + t100_slip_theory_rr) * t168_dugoff_saturation * t170,
-            )
-        };
-        let t172: f64 = t124_fx_fl + t139_fx_fr;
-        let t173: f64 = t126_fy_fl + t141_fy_fr;
-        let t174: f64 = t154_fx_rl + t169_fx_rr
-            - (drag * vx * ::vehicle::math::sqrt((vx * vx) + k5_sq_speed_guard))
-            + (t28_cos * t172) - (t29_sin * t173) - (t3 * k48);
-        let t175: f64 = t156_fy_rl + t171_fy_rr + (t29_sin * t172) + (t28_cos * t173)
-            + (t2 * k48);
-        let t176: f64 = t19 + t21;
-        let t177: f64 = t23 + t25;
-        let t178: f64 = t20 + t22;
-        let t179: f64 = t24 + t26;
-        let t180: f64 = -(a * t1);
-        let t181: f64 = b * t1;
-        res[0] = handwheel;
-        res[1] = t27_delta;
-        res[2] = t2 + (k50_inv * t175);
-        res[3] = (k50_inv * t174) - t3;
-        res[4] = r;
-        res[5] = phi;
-        res[6] = theta;
-        res[7] = ::vehicle::math::atan2(vy, vx);
-        res[8] = t50_fz_fl;
-        res[9] = t68_fz_fr;
-        res[10] = t85_fz_rl;
-        res[11] = t102_fz_rr;
-        res[12] = (-(ksf * t176) - (ksr * t177) - (csf * t178) - (csr * t179)
-            + (theta * k22) + (theta_dot * k23)) * k49_inv_ms;
-        res[13] = k52_inv_iyy
-            * ((k24 * t176) - (k25 * t177) + (k26 * t178) - (k27 * t179) + (theta * k28)
-                + (theta_dot * k29) + (t3 * k44) - (k51 * t174));
-        res[14] = k58_inv_ixx
-            * ((t19 * k30) + (t21 * k31) + (t23 * k32) + (t25 * k33) + (t20 * k34)
-                + (t22 * k35) + (t24 * k36) + (t26 * k37) + ((zu_fl - zu_fr) * k38)
-                + (phi * k39) + (phi_dot * k40) + (t2 * k45) + (k57 * t175));
-        res[15] = zs + t180 - zu_fl + (t0_sin_phi * k1_y_fl);
-        res[16] = zs + t180 - zu_fr + (t0_sin_phi * k2_y_fr);
-        res[17] = zs + t181 - zu_rl + (t0_sin_phi * k3_y_rl);
-        res[18] = zs + t181 - zu_rr + (t0_sin_phi * k4_y_rr);
-        res[19] = ::vehicle::math::atan(t44_tan_alpha_fl);
-        res[20] = ::vehicle::math::atan(t62_tan_alpha_fr);
-        res[21] = ::vehicle::math::atan(t79_tan_alpha_rl);
-        res[22] = ::vehicle::math::atan(t96_tan_alpha_rr);
-        res[23] = t46_slip_fl;
-        res[24] = t64_slip_fr;
-        res[25] = t81_slip_rl;
-        res[26] = t98_slip_rr;
-        res[27] = t124_fx_fl;
-        res[28] = t139_fx_fr;
-        res[29] = t154_fx_rl;
-        res[30] = t169_fx_rr;
-        res[31] = t126_fy_fl;
-        res[32] = t141_fy_fr;
-        res[33] = t156_fy_rl;
-        res[34] = t171_fy_rr;
-        res
-    }
-    /// Exact output Jacobian `∂g/∂x` of [`Hmmwv14Published`]: 882 temporaries, 2647 ops: 749 add/sub, 1720 mul, 56 div, 66 neg, 13 select, 43 calls (cos 3, max 4, min 4, sin 3, sqrt 29); 647 unconditional, 2023 on the longest path.
-    fn output_jacobian_x(
-        &self,
-        _t: f64,
-        x: &::vehicle::nalgebra::SVector<f64, 28>,
-        u: &::vehicle::nalgebra::SVector<f64, 17>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 28> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 28>::zeros();
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 35, 28>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let tr: f64 = self.params.tr;
@@ -6320,35 +14820,34 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
         let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
-        let k19: f64 = self.invariants.k19;
-        let k25: f64 = self.invariants.k25;
-        let k32: f64 = self.invariants.k32;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k26: f64 = self.invariants.k26;
         let k33: f64 = self.invariants.k33;
-        let k42: f64 = self.invariants.k42;
+        let k34: f64 = self.invariants.k34;
         let k43: f64 = self.invariants.k43;
         let k44: f64 = self.invariants.k44;
         let k45: f64 = self.invariants.k45;
-        let k48: f64 = self.invariants.k48;
-        let k50_inv: f64 = self.invariants.k50_inv;
-        let k51: f64 = self.invariants.k51;
-        let k52_inv_iyy: f64 = self.invariants.k52_inv_iyy;
-        let k57: f64 = self.invariants.k57;
-        let k58_inv_ixx: f64 = self.invariants.k58_inv_ixx;
-        let k61: f64 = self.invariants.k61;
+        let k46: f64 = self.invariants.k46;
+        let k49: f64 = self.invariants.k49;
+        let k51_inv: f64 = self.invariants.k51_inv;
+        let k52: f64 = self.invariants.k52;
+        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
+        let k58: f64 = self.invariants.k58;
+        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
         let k62: f64 = self.invariants.k62;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
@@ -6358,40 +14857,41 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k68: f64 = self.invariants.k68;
         let k69: f64 = self.invariants.k69;
         let k70: f64 = self.invariants.k70;
-        let k75: f64 = self.invariants.k75;
+        let k71: f64 = self.invariants.k71;
         let k76: f64 = self.invariants.k76;
         let k77: f64 = self.invariants.k77;
         let k78: f64 = self.invariants.k78;
         let k79: f64 = self.invariants.k79;
-        let k81: f64 = self.invariants.k81;
+        let k80: f64 = self.invariants.k80;
         let k82: f64 = self.invariants.k82;
         let k83: f64 = self.invariants.k83;
         let k84: f64 = self.invariants.k84;
-        let k86: f64 = self.invariants.k86;
+        let k85: f64 = self.invariants.k85;
         let k87: f64 = self.invariants.k87;
         let k88: f64 = self.invariants.k88;
         let k89: f64 = self.invariants.k89;
         let k90: f64 = self.invariants.k90;
-        let k94: f64 = self.invariants.k94;
-        let k95: f64 = self.invariants.k95;
-        let k96: f64 = self.invariants.k96;
-        let k97: f64 = self.invariants.k97;
-        let k98: f64 = self.invariants.k98;
-        let k99: f64 = self.invariants.k99;
-        let k100: f64 = self.invariants.k100;
-        let k101: f64 = self.invariants.k101;
-        let k102: f64 = self.invariants.k102;
-        let k103: f64 = self.invariants.k103;
-        let k104: f64 = self.invariants.k104;
-        let k105: f64 = self.invariants.k105;
-        let k106: f64 = self.invariants.k106;
-        let k107: f64 = self.invariants.k107;
-        let k108: f64 = self.invariants.k108;
-        let k109: f64 = self.invariants.k109;
-        let k110: f64 = self.invariants.k110;
-        let k111: f64 = self.invariants.k111;
-        let k112: f64 = self.invariants.k112;
-        let k113: f64 = self.invariants.k113;
+        let k91: f64 = self.invariants.k91;
+        let k259: f64 = self.invariants.k259;
+        let k260: f64 = self.invariants.k260;
+        let k261: f64 = self.invariants.k261;
+        let k262: f64 = self.invariants.k262;
+        let k263: f64 = self.invariants.k263;
+        let k264: f64 = self.invariants.k264;
+        let k265: f64 = self.invariants.k265;
+        let k266: f64 = self.invariants.k266;
+        let k267: f64 = self.invariants.k267;
+        let k268: f64 = self.invariants.k268;
+        let k269: f64 = self.invariants.k269;
+        let k270: f64 = self.invariants.k270;
+        let k271: f64 = self.invariants.k271;
+        let k272: f64 = self.invariants.k272;
+        let k273: f64 = self.invariants.k273;
+        let k274: f64 = self.invariants.k274;
+        let k275: f64 = self.invariants.k275;
+        let k276: f64 = self.invariants.k276;
+        let k277: f64 = self.invariants.k277;
+        let k278: f64 = self.invariants.k278;
         let theta: f64 = x[1];
         let phi: f64 = x[2];
         let zu_fl: f64 = x[3];
@@ -6450,23 +14950,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t45: f64 = -(t3 * t32_cos);
         let t46: f64 = (t33_sin * t34) + t45;
         let t47_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k6_sq_speed_guard);
         let t48: f64 = t35 - (re * omega_fl) + t36;
         let t49: f64 = t47_rsqrt * t48;
         let t50_slip_fl: f64 = ::vehicle::math::min(slip_max, t49);
         let t51_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
         );
-        let t52_inv: f64 = 1.0 / ((omega_fl * k7) + (0.5 * t51_sqrt));
-        let t54_fz_raw_fl: f64 = (kt * t5) + k8_fz0_fl;
+        let t52_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t51_sqrt));
+        let t54_fz_raw_fl: f64 = (kt * t5) + k9_fz0_fl;
         let t55_sqrt: f64 = ::vehicle::math::sqrt(
-            (t54_fz_raw_fl * t54_fz_raw_fl) + k9_sq_force_guard,
+            (t54_fz_raw_fl * t54_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t56_fz_fl: f64 = (t5 * k10) + (0.5 * t55_sqrt) + k11;
+        let t56_fz_fl: f64 = (t5 * k11) + (0.5 * t55_sqrt) + k12;
         let t57_c_slip: f64 = calspan_cs_fz * t56_fz_fl;
         let t58: f64 = calspan_a1 * t56_fz_fl;
         let t59_sq: f64 = t56_fz_fl * t56_fz_fl;
-        let t60: f64 = -(t59_sq * k12);
+        let t60: f64 = -(t59_sq * k13);
         let t61_cornering_stiffness: f64 = calspan_a0 + t58 + t60;
         let t62_sq: f64 = t46 * t46;
         let t63_inv: f64 = t47_rsqrt * t47_rsqrt;
@@ -6477,23 +14977,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t71_inv: f64 = 1.0 / (1.0 + t68);
         let t77: f64 = (t33_sin * t38) + t45;
         let t78_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
         let t79: f64 = t36 - (re * omega_fr) + t39;
         let t80: f64 = t78_rsqrt * t79;
         let t81_slip_fr: f64 = ::vehicle::math::min(slip_max, t80);
         let t82_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
         );
-        let t83_inv: f64 = 1.0 / ((omega_fr * k7) + (0.5 * t82_sqrt));
-        let t85_fz_raw_fr: f64 = (kt * t10) + k8_fz0_fl;
+        let t83_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t82_sqrt));
+        let t85_fz_raw_fr: f64 = (kt * t10) + k9_fz0_fl;
         let t86_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
+            k10_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
         );
-        let t87_fz_fr: f64 = k11 + (t10 * k10) + (0.5 * t86_sqrt);
+        let t87_fz_fr: f64 = k12 + (t10 * k11) + (0.5 * t86_sqrt);
         let t88_c_slip: f64 = calspan_cs_fz * t87_fz_fr;
         let t89: f64 = calspan_a1 * t87_fz_fr;
         let t90_sq: f64 = t87_fz_fr * t87_fz_fr;
-        let t91: f64 = -(k12 * t90_sq);
+        let t91: f64 = -(k13 * t90_sq);
         let t92_cornering_stiffness: f64 = calspan_a0 + t89 + t91;
         let t93_sq: f64 = t77 * t77;
         let t94_inv: f64 = t78_rsqrt * t78_rsqrt;
@@ -6503,23 +15003,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t100_sq: f64 = t81_slip_fr * t81_slip_fr;
         let t102_inv: f64 = 1.0 / (1.0 + t99);
         let t108_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
         let t109: f64 = vx - (re * omega_rl) + t42;
         let t110: f64 = t108_rsqrt * t109;
         let t111_slip_rl: f64 = ::vehicle::math::min(slip_max, t110);
         let t112_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
         );
-        let t113_inv: f64 = 1.0 / ((omega_rl * k7) + (0.5 * t112_sqrt));
-        let t115_fz_raw_rl: f64 = (kt * t16) + k18_fz0_rl;
+        let t113_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t112_sqrt));
+        let t115_fz_raw_rl: f64 = (kt * t16) + k19_fz0_rl;
         let t116_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t115_fz_raw_rl * t115_fz_raw_rl),
+            k10_sq_force_guard + (t115_fz_raw_rl * t115_fz_raw_rl),
         );
-        let t117_fz_rl: f64 = (t16 * k10) + (0.5 * t116_sqrt) + k19;
+        let t117_fz_rl: f64 = (t16 * k11) + (0.5 * t116_sqrt) + k20;
         let t118_c_slip: f64 = calspan_cs_fz * t117_fz_rl;
         let t119: f64 = calspan_a1 * t117_fz_rl;
         let t120_sq: f64 = t117_fz_rl * t117_fz_rl;
-        let t121: f64 = -(k12 * t120_sq);
+        let t121: f64 = -(k13 * t120_sq);
         let t122_cornering_stiffness: f64 = calspan_a0 + t119 + t121;
         let t123_inv: f64 = t108_rsqrt * t108_rsqrt;
         let t124_sq: f64 = t122_cornering_stiffness * t122_cornering_stiffness;
@@ -6528,23 +15028,23 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t129_sq: f64 = t111_slip_rl * t111_slip_rl;
         let t131_inv: f64 = 1.0 / (1.0 + t128);
         let t137_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
         let t138: f64 = vx - (re * omega_rr) + t41;
         let t139: f64 = t137_rsqrt * t138;
         let t140_slip_rr: f64 = ::vehicle::math::min(slip_max, t139);
         let t141_sqrt: f64 = ::vehicle::math::sqrt(
-            k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+            k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
         );
-        let t142_inv: f64 = 1.0 / ((omega_rr * k7) + (0.5 * t141_sqrt));
-        let t144_fz_raw_rr: f64 = (kt * t22) + k18_fz0_rl;
+        let t142_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t141_sqrt));
+        let t144_fz_raw_rr: f64 = (kt * t22) + k19_fz0_rl;
         let t145_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t144_fz_raw_rr * t144_fz_raw_rr),
+            k10_sq_force_guard + (t144_fz_raw_rr * t144_fz_raw_rr),
         );
-        let t146_fz_rr: f64 = k19 + (t22 * k10) + (0.5 * t145_sqrt);
+        let t146_fz_rr: f64 = k20 + (t22 * k11) + (0.5 * t145_sqrt);
         let t147_c_slip: f64 = calspan_cs_fz * t146_fz_rr;
         let t148: f64 = calspan_a1 * t146_fz_rr;
         let t149_sq: f64 = t146_fz_rr * t146_fz_rr;
-        let t150: f64 = -(k12 * t149_sq);
+        let t150: f64 = -(k13 * t149_sq);
         let t151_cornering_stiffness: f64 = calspan_a0 + t148 + t150;
         let t152_inv: f64 = t137_rsqrt * t137_rsqrt;
         let t153_sq: f64 = t151_cornering_stiffness * t151_cornering_stiffness;
@@ -6552,47 +15052,47 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t157: f64 = t18_sq * t152_inv;
         let t158_sq: f64 = t140_slip_rr * t140_slip_rr;
         let t160_inv: f64 = 1.0 / (1.0 + t157);
-        let t166_sqrt: f64 = ::vehicle::math::sqrt(t27_sq_vx + k5_sq_speed_guard);
+        let t166_sqrt: f64 = ::vehicle::math::sqrt(t27_sq_vx + k6_sq_speed_guard);
         let t167: f64 = a * t33_sin;
         let t168: f64 = (t32_cos * k2_y_fr) + t167;
         let t169: f64 = t167 + (t32_cos * k1_y_fl);
-        let t170: f64 = k61 + (t54_fz_raw_fl * (1.0 / t55_sqrt) * k61);
+        let t170: f64 = k62 + (t54_fz_raw_fl * (1.0 / t55_sqrt) * k62);
         let t171: f64 = calspan_cs_fz * t170;
         let t172: f64 = calspan_a1 * t170;
-        let t173: f64 = k61 + (t85_fz_raw_fr * k61 * (1.0 / t86_sqrt));
+        let t173: f64 = k62 + (t85_fz_raw_fr * k62 * (1.0 / t86_sqrt));
         let t174: f64 = calspan_cs_fz * t173;
         let t175: f64 = calspan_a1 * t173;
-        let t176: f64 = k61 + (t115_fz_raw_rl * k61 * (1.0 / t116_sqrt));
+        let t176: f64 = k62 + (t115_fz_raw_rl * k62 * (1.0 / t116_sqrt));
         let t177: f64 = calspan_cs_fz * t176;
         let t178: f64 = calspan_a1 * t176;
-        let t179: f64 = k61 + (t144_fz_raw_rr * k61 * (1.0 / t145_sqrt));
+        let t179: f64 = k62 + (t144_fz_raw_rr * k62 * (1.0 / t145_sqrt));
         let t180: f64 = calspan_cs_fz * t179;
         let t181: f64 = calspan_a1 * t179;
-        let t183: f64 = k7 + (omega_fl * (1.0 / t51_sqrt) * k75);
-        let t186: f64 = k7 + (omega_fr * k75 * (1.0 / t82_sqrt));
+        let t183: f64 = k8 + (omega_fl * (1.0 / t51_sqrt) * k76);
+        let t186: f64 = k8 + (omega_fr * k76 * (1.0 / t82_sqrt));
         let t188_select: f64 = if slip_max <= t110 { 0.0 } else { -(re * t108_rsqrt) };
-        let t189: f64 = k7 + (omega_rl * k75 * (1.0 / t112_sqrt));
+        let t189: f64 = k8 + (omega_rl * k76 * (1.0 / t112_sqrt));
         let t191_select: f64 = if slip_max <= t139 { 0.0 } else { -(re * t137_rsqrt) };
-        let t192: f64 = k7 + (omega_rr * k75 * (1.0 / t141_sqrt));
+        let t192: f64 = k8 + (omega_rr * k76 * (1.0 / t141_sqrt));
         let t194: f64 = t32_cos * t47_rsqrt;
         let t195: f64 = t32_cos * t78_rsqrt;
         let t196_pow: f64 = t108_rsqrt * t108_rsqrt * t108_rsqrt;
         let t197_pow: f64 = t137_rsqrt * t137_rsqrt * t137_rsqrt;
-        let t198: f64 = r * k48;
+        let t198: f64 = r * k49;
         let t199: f64 = t33_sin * t47_rsqrt;
         let t200: f64 = t33_sin * t78_rsqrt;
-        let t201: f64 = (2.0 * vy) + (r * k86);
+        let t201: f64 = (2.0 * vy) + (r * k87);
         let t202: f64 = -(a * t32_cos);
         let t203: f64 = (t33_sin * k2_y_fr) + t202;
         let t204: f64 = (t33_sin * k1_y_fl) + t202;
         let t205: f64 = t64_sq * t68;
         let t210: f64 = t6_mu_road_fl * t56_fz_fl;
         let t212: f64 = t95_sq * t99;
-        let t213: f64 = k13_sq_calspan_cs_fz * t90_sq;
+        let t213: f64 = k14_sq_calspan_cs_fz * t90_sq;
         let t218: f64 = t11_mu_road_fr * t87_fz_fr;
-        let t221: f64 = k13_sq_calspan_cs_fz * t120_sq;
+        let t221: f64 = k14_sq_calspan_cs_fz * t120_sq;
         let t225: f64 = t17_mu_road_rl * t117_fz_rl;
-        let t227: f64 = k13_sq_calspan_cs_fz * t149_sq;
+        let t227: f64 = k14_sq_calspan_cs_fz * t149_sq;
         let t231: f64 = t23_mu_road_rr * t146_fz_rr;
         let t233: f64 = t28 - t4;
         let t269: f64 = t123_inv * t124_sq;
@@ -6600,34 +15100,34 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t291: f64 = t152_inv * t153_sq;
         let t292: f64 = t18_sq * t291;
         let t313: f64 = t56_fz_fl * t170;
-        let t314: f64 = k62 * t313;
+        let t314: f64 = k63 * t313;
         let t315: f64 = t172 + t314;
         let t316: f64 = 2.0 * t61_cornering_stiffness * t68 * t315;
-        let t317: f64 = k63 * t313;
+        let t317: f64 = k64 * t313;
         let t351: f64 = t46 * t61_cornering_stiffness;
         let t352: f64 = t47_rsqrt * t351;
         let t353: f64 = (t46 * t47_rsqrt) * t315;
         let t359: f64 = t87_fz_fr * t173;
-        let t360: f64 = k62 * t359;
+        let t360: f64 = k63 * t359;
         let t361: f64 = t175 + t360;
         let t362: f64 = 2.0 * t92_cornering_stiffness * t99 * t361;
-        let t363: f64 = k63 * t359;
+        let t363: f64 = k64 * t359;
         let t397: f64 = t77 * t92_cornering_stiffness;
         let t398: f64 = t78_rsqrt * t397;
         let t399: f64 = (t77 * t78_rsqrt) * t361;
         let t405: f64 = t117_fz_rl * t176;
-        let t406: f64 = k62 * t405;
+        let t406: f64 = k63 * t405;
         let t407: f64 = t178 + t406;
         let t408: f64 = 2.0 * t122_cornering_stiffness * t128 * t407;
-        let t409: f64 = k63 * t405;
+        let t409: f64 = k64 * t405;
         let t443: f64 = t15 * t122_cornering_stiffness;
         let t444: f64 = t108_rsqrt * t443;
         let t445: f64 = (t15 * t108_rsqrt) * t407;
         let t451: f64 = t146_fz_rr * t179;
-        let t452: f64 = k62 * t451;
+        let t452: f64 = k63 * t451;
         let t453: f64 = t181 + t452;
         let t454: f64 = 2.0 * t151_cornering_stiffness * t157 * t453;
-        let t455: f64 = k63 * t451;
+        let t455: f64 = k64 * t451;
         let t489: f64 = t15 * t151_cornering_stiffness;
         let t490: f64 = t137_rsqrt * t489;
         let t491: f64 = (t15 * t137_rsqrt) * t453;
@@ -6655,7 +15155,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t577: f64 = (t63_inv * t63_inv) * (t37_vwx_fl * t62_sq);
         let t578: f64 = t64_sq * t577;
         let t579: f64 = (-2.0) * t32_cos * t578;
-        let t580: f64 = t59_sq * k63;
+        let t580: f64 = t59_sq * k64;
         let t596: f64 = t40_vwx_fr * (t78_rsqrt * t78_rsqrt * t78_rsqrt);
         let (t185_select, t598_select, t666_select, t787_select) = if slip_max <= t80 {
             (0.0, 0.0, 0.0, 0.0)
@@ -6674,7 +15174,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t602: f64 = (t94_inv * t94_inv) * (t40_vwx_fr * t93_sq);
         let t603: f64 = t95_sq * t602;
         let t604: f64 = (-2.0) * t32_cos * t603;
-        let t605: f64 = t90_sq * k63;
+        let t605: f64 = t90_sq * k64;
         let t621: f64 = t18_sq * (t123_inv * t123_inv);
         let t622: f64 = t233 * t621;
         let t623: f64 = -(t124_sq * t622);
@@ -6695,7 +15195,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t682: f64 = t137_rsqrt * t151_cornering_stiffness;
         let t683: f64 = (-2.0) * t168 * t578;
         let t685: f64 = (-2.0) * t169 * t603;
-        let t687: f64 = t15 * k87;
+        let t687: f64 = t15 * k88;
         let t688: f64 = t269 * t687;
         let t689: f64 = t621 * (tr * t43_vwx_rl);
         let t690: f64 = t124_sq * t689;
@@ -6828,12 +15328,12 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t207_c_slip_mod: f64 = t57_c_slip + (t72_total_slip * t206);
             let t208_sq: f64 = t207_c_slip_mod * t207_c_slip_mod;
             let t209_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t205 + (t69_sq * t208_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t205 + (t69_sq * t208_sq));
             let t214: f64 = calspan_a0 + t89 + t91 - t88_c_slip;
             let t215_c_slip_mod: f64 = t88_c_slip + (t103_total_slip * t214);
             let t216_sq: f64 = t215_c_slip_mod * t215_c_slip_mod;
             let t217_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t212 + (t100_sq * t216_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t212 + (t100_sq * t216_sq));
             let t222: f64 = calspan_a0 + t119 + t121 - t118_c_slip;
             let t223_c_slip_mod: f64 = t118_c_slip + (t132_total_slip * t222);
             let t224_sq: f64 = t223_c_slip_mod * t223_c_slip_mod;
@@ -6841,67 +15341,67 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t229_c_slip_mod: f64 = t147_c_slip + (t161_total_slip * t228);
             let t230_sq: f64 = t229_c_slip_mod * t229_c_slip_mod;
             let t234: f64 = t59_sq * t65_sq;
-            let t235: f64 = k9_sq_force_guard + t205
-                + (t66_inv * k13_sq_calspan_cs_fz * t234);
+            let t235: f64 = k10_sq_force_guard + t205
+                + (t66_inv * k14_sq_calspan_cs_fz * t234);
             let t236_sqrt: f64 = ::vehicle::math::sqrt(t235);
             let t237_pow: f64 = t235 * t236_sqrt;
             let t238: f64 = t8_inv * t74_inv;
-            let t239: f64 = k14 * t237_pow * t238;
+            let t239: f64 = k15 * t237_pow * t238;
             let t240: f64 = t9_inv * t75_inv;
-            let t241: f64 = k15 * t240;
+            let t241: f64 = k16 * t240;
             let t242: f64 = t7_inv * t67_inv;
             let t243: f64 = t236_sqrt * t242;
             let t244: f64 = t239 + (t235 * t241) + t243;
-            let t245: f64 = k16 * t240;
-            let t246_inv: f64 = 1.0 / (1.0 + t239 + (t235 * t245) + (k17 * t243));
+            let t245: f64 = k17 * t240;
+            let t246_inv: f64 = 1.0 / (1.0 + t239 + (t235 * t245) + (k18 * t243));
             let t252: f64 = t96_sq * t97_inv;
-            let t253: f64 = k9_sq_force_guard + t212 + (t213 * t252);
+            let t253: f64 = k10_sq_force_guard + t212 + (t213 * t252);
             let t254_sqrt: f64 = ::vehicle::math::sqrt(t253);
             let t255_pow: f64 = t253 * t254_sqrt;
             let t256: f64 = t13_inv * t105_inv;
-            let t257: f64 = k14 * t255_pow * t256;
+            let t257: f64 = k15 * t255_pow * t256;
             let t258: f64 = t14_inv * t106_inv;
-            let t259: f64 = k15 * t258;
+            let t259: f64 = k16 * t258;
             let t260: f64 = t12_inv * t98_inv;
             let t261: f64 = t254_sqrt * t260;
             let t262: f64 = t257 + (t253 * t259) + t261;
-            let t263: f64 = k16 * t258;
-            let t264_inv: f64 = 1.0 / (1.0 + t257 + (t253 * t263) + (k17 * t261));
+            let t263: f64 = k17 * t258;
+            let t264_inv: f64 = 1.0 / (1.0 + t257 + (t253 * t263) + (k18 * t261));
             let t271: f64 = t125_sq * t126_inv;
-            let t272: f64 = k9_sq_force_guard + t270 + (t221 * t271);
+            let t272: f64 = k10_sq_force_guard + t270 + (t221 * t271);
             let t273_sqrt: f64 = ::vehicle::math::sqrt(t272);
             let t274_pow: f64 = t272 * t273_sqrt;
             let t275: f64 = t20_inv * t134_inv;
-            let t276: f64 = k14 * t274_pow * t275;
+            let t276: f64 = k15 * t274_pow * t275;
             let t277: f64 = t21_inv * t135_inv;
-            let t278: f64 = k15 * t277;
+            let t278: f64 = k16 * t277;
             let t279: f64 = t19_inv * t127_inv;
             let t280: f64 = t273_sqrt * t279;
             let t281: f64 = t276 + (t272 * t278) + t280;
-            let t282: f64 = k16 * t277;
-            let t283_inv: f64 = 1.0 / (1.0 + t276 + (t272 * t282) + (k17 * t280));
+            let t282: f64 = k17 * t277;
+            let t283_inv: f64 = 1.0 / (1.0 + t276 + (t272 * t282) + (k18 * t280));
             let t284_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t270 + (t129_sq * t224_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t270 + (t129_sq * t224_sq));
             let t293: f64 = t154_sq * t155_inv;
-            let t294: f64 = k9_sq_force_guard + t292 + (t227 * t293);
+            let t294: f64 = k10_sq_force_guard + t292 + (t227 * t293);
             let t295_sqrt: f64 = ::vehicle::math::sqrt(t294);
             let t296_pow: f64 = t294 * t295_sqrt;
             let t297: f64 = t25_inv * t163_inv;
-            let t298: f64 = k14 * t296_pow * t297;
+            let t298: f64 = k15 * t296_pow * t297;
             let t299: f64 = t26_inv * t164_inv;
-            let t300: f64 = k15 * t299;
+            let t300: f64 = k16 * t299;
             let t301: f64 = t24_inv * t156_inv;
             let t302: f64 = t295_sqrt * t301;
             let t303: f64 = t298 + (t294 * t300) + t302;
-            let t304: f64 = k16 * t299;
-            let t305_inv: f64 = 1.0 / (1.0 + t298 + (t294 * t304) + (k17 * t302));
+            let t304: f64 = k17 * t299;
+            let t305_inv: f64 = 1.0 / (1.0 + t298 + (t294 * t304) + (k18 * t302));
             let t306_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t292 + (t158_sq * t230_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t292 + (t158_sq * t230_sq));
             let t318: f64 = t316 + (t65_sq * t66_inv * t317);
             let t319: f64 = t171 + (t72_total_slip * (t172 + t314 - t171));
-            let t320: f64 = t238 * (k64 * t236_sqrt);
+            let t320: f64 = t238 * (k65 * t236_sqrt);
             let t321: f64 = t318 * t320;
-            let t322: f64 = t8_inv * t170 * (t67_inv * t67_inv * t67_inv * t67_inv) * k65
+            let t322: f64 = t8_inv * t170 * (t67_inv * t67_inv * t67_inv * t67_inv) * k66
                 * t237_pow;
             let t323: f64 = (t9_inv * t235) * (t74_inv * t170);
             let t324: f64 = t242 * (1.0 / t236_sqrt);
@@ -6927,9 +15427,9 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t356: f64 = t340 * t352;
             let t364: f64 = t362 + (t252 * t363);
             let t365: f64 = t174 + (t103_total_slip * (t175 + t360 - t174));
-            let t366: f64 = t256 * (k64 * t254_sqrt);
+            let t366: f64 = t256 * (k65 * t254_sqrt);
             let t367: f64 = t364 * t366;
-            let t368: f64 = t13_inv * k65 * t173
+            let t368: f64 = t13_inv * k66 * t173
                 * (t98_inv * t98_inv * t98_inv * t98_inv) * t255_pow;
             let t369: f64 = (t14_inv * t253) * (t105_inv * t173);
             let t370: f64 = t260 * (1.0 / t254_sqrt);
@@ -6955,9 +15455,9 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t402: f64 = t386 * t398;
             let t410: f64 = t408 + (t271 * t409);
             let t411: f64 = t177 + (t132_total_slip * (t178 + t406 - t177));
-            let t412: f64 = t275 * (k64 * t273_sqrt);
+            let t412: f64 = t275 * (k65 * t273_sqrt);
             let t413: f64 = t410 * t412;
-            let t414: f64 = t20_inv * k65 * t176
+            let t414: f64 = t20_inv * k66 * t176
                 * (t127_inv * t127_inv * t127_inv * t127_inv) * t274_pow;
             let t415: f64 = (t21_inv * t272) * (t134_inv * t176);
             let t416: f64 = t279 * (1.0 / t273_sqrt);
@@ -6983,9 +15483,9 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t448: f64 = t432 * t444;
             let t456: f64 = t454 + (t293 * t455);
             let t457: f64 = t180 + (t161_total_slip * (t181 + t452 - t180));
-            let t458: f64 = t297 * (k64 * t295_sqrt);
+            let t458: f64 = t297 * (k65 * t295_sqrt);
             let t459: f64 = t456 * t458;
-            let t460: f64 = t25_inv * k65 * t179
+            let t460: f64 = t25_inv * k66 * t179
                 * (t156_inv * t156_inv * t156_inv * t156_inv) * t296_pow;
             let t461: f64 = (t26_inv * t294) * (t163_inv * t179);
             let t462: f64 = t301 * (1.0 / t295_sqrt);
@@ -7009,8 +15509,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t492: f64 = t474 * t490;
             let t493: f64 = t476 * t490;
             let t494: f64 = t478 * t490;
-            let t498: f64 = (t59_sq * k76 * t497)
-                + (t183 * (t52_inv * t52_inv * t52_inv) * k77 * t234);
+            let t498: f64 = (t59_sq * k77 * t497)
+                + (t183 * (t52_inv * t52_inv * t52_inv) * k78 * t234);
             let t499: f64 = t320 * t498;
             let t500: f64 = t50_slip_fl * t208_sq;
             let t501: f64 = t184_rsqrt * t206;
@@ -7035,8 +15535,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t523: f64 = calspan_kmu * t518;
             let t530: f64 = t398 * t522;
             let t532: f64 = t120_sq * t531;
-            let t533: f64 = (k76 * t532)
-                + (t120_sq * t125_sq * k77 * t189 * (t113_inv * t113_inv * t113_inv));
+            let t533: f64 = (k77 * t532)
+                + (t120_sq * t125_sq * k78 * t189 * (t113_inv * t113_inv * t113_inv));
             let t534: f64 = t412 * t533;
             let t536: f64 = t190_rsqrt * t222;
             let t537: f64 = t131_inv * t188_select;
@@ -7048,8 +15548,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t541: f64 = t422 * (t190_rsqrt * t225);
             let t550: f64 = t444 * t541;
             let t552: f64 = t149_sq * t551;
-            let t553: f64 = (k76 * t552)
-                + (t149_sq * t154_sq * k77 * t192 * (t142_inv * t142_inv * t142_inv));
+            let t553: f64 = (k77 * t552)
+                + (t149_sq * t154_sq * k78 * t192 * (t142_inv * t142_inv * t142_inv));
             let t554: f64 = t458 * t553;
             let t556: f64 = t193_rsqrt * t228;
             let t557: f64 = t160_inv * t191_select;
@@ -7081,22 +15581,22 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t612: f64 = t366 * t607;
             let t613: f64 = t372 * t517;
             let t614: f64 = t601 + t604 + (2.0 * t516 * t598_select) + (t611 * t613);
-            let t624: f64 = t623 + (t126_inv * t221 * (t28 - t4 + (omega_rl * k78)));
+            let t624: f64 = t623 + (t126_inv * t221 * (t28 - t4 + (omega_rl * k79)));
             let t625: f64 = t130 * (t131_inv * t131_inv);
             let t626: f64 = t412 * t624;
             let t627: f64 = t418 * t536;
-            let t633: f64 = t632 + (t155_inv * (t4 + t28 + (omega_rr * k78)) * t227);
+            let t633: f64 = t632 + (t155_inv * (t4 + t28 + (omega_rr * k79)) * t227);
             let t634: f64 = t159 * (t160_inv * t160_inv);
             let t635: f64 = t458 * t633;
             let t636: f64 = t464 * t556;
             let t640: f64 = t334 * t639;
             let t642: f64 = t334 * t641;
-            let t643: f64 = k84 * t514;
+            let t643: f64 = k85 * t514;
             let t646: f64 = t380 * t645;
             let t648: f64 = t380 * t647;
-            let t649: f64 = k84 * t530;
-            let t651: f64 = k84 * t550;
-            let t653: f64 = k84 * t570;
+            let t649: f64 = k85 * t530;
+            let t651: f64 = k85 * t550;
+            let t653: f64 = k85 * t570;
             let t658: f64 = t656 + t657 + (t33_sin * t581);
             let t659: f64 = (-2.0) * t32_cos * t574;
             let t660: f64 = (-2.0) * t33_sin * t577;
@@ -7116,32 +15616,32 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t680: f64 = t458 * t679;
             let t684: f64 = (-2.0) * t168 * t577;
             let t686: f64 = (-2.0) * t169 * t602;
-            let t691: f64 = t688 + t690 - (k88 * t532);
+            let t691: f64 = t688 + t690 - (k89 * t532);
             let t692: f64 = t123_inv * t687;
             let t693: f64 = t412 * t691;
-            let t698: f64 = t695 + t697 + (k88 * t552);
+            let t698: f64 = t695 + t697 + (k89 * t552);
             let t699: f64 = t152_inv * t687;
             let t700: f64 = t458 * t698;
             let t704: f64 = t241 + (0.5 * t324);
-            let t705: f64 = t321 + t322 + (t318 * t704) + (k66 * t323) - t325;
-            let t706: f64 = t245 + (k68 * t324);
-            let t707: f64 = t321 + t322 + (t318 * t706) + (k67 * t323) + (k69 * t325);
+            let t705: f64 = t321 + t322 + (t318 * t704) + (k67 * t323) - t325;
+            let t706: f64 = t245 + (k69 * t324);
+            let t707: f64 = t321 + t322 + (t318 * t706) + (k68 * t323) + (k70 * t325);
             let t712: f64 = t259 + (0.5 * t370);
-            let t713: f64 = t367 + t368 + (t364 * t712) + (k66 * t369) - t371;
-            let t714: f64 = t263 + (k68 * t370);
-            let t715: f64 = t367 + t368 + (t364 * t714) + (k67 * t369) + (k69 * t371);
+            let t713: f64 = t367 + t368 + (t364 * t712) + (k67 * t369) - t371;
+            let t714: f64 = t263 + (k69 * t370);
+            let t715: f64 = t367 + t368 + (t364 * t714) + (k68 * t369) + (k70 * t371);
             let t720: f64 = t278 + (0.5 * t416);
-            let t721: f64 = t413 + t414 + (t410 * t720) + (k66 * t415) - t417;
-            let t722: f64 = t282 + (k68 * t416);
-            let t723: f64 = t413 + t414 + (t410 * t722) + (k67 * t415) + (k69 * t417);
+            let t721: f64 = t413 + t414 + (t410 * t720) + (k67 * t415) - t417;
+            let t722: f64 = t282 + (k69 * t416);
+            let t723: f64 = t413 + t414 + (t410 * t722) + (k68 * t415) + (k70 * t417);
             let t726: f64 = t300 + (0.5 * t462);
-            let t727: f64 = t459 + t460 + (t456 * t726) + (k66 * t461) - t463;
-            let t728: f64 = t304 + (k68 * t462);
-            let t729: f64 = t459 + t460 + (t456 * t728) + (k67 * t461) + (k69 * t463);
+            let t727: f64 = t459 + t460 + (t456 * t726) + (k67 * t461) - t463;
+            let t728: f64 = t304 + (k69 * t462);
+            let t729: f64 = t459 + t460 + (t456 * t728) + (k68 * t461) + (k70 * t463);
             let t732: f64 = t499 + (t498 * t704);
             let t733: f64 = t499 + (t498 * t706);
             let t738: f64 = t90_sq
-                * ((k76 * t515) + (t96_sq * k77 * t186 * (t83_inv * t83_inv * t83_inv)));
+                * ((k77 * t515) + (t96_sq * k78 * t186 * (t83_inv * t83_inv * t83_inv)));
             let t739: f64 = t366 * t738;
             let t740: f64 = t739 + (t712 * t738);
             let t741: f64 = t739 + (t714 * t738);
@@ -7151,16 +15651,16 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t751: f64 = t554 + (t553 * t728);
             let t754: f64 = t587 + (t582 * t704);
             let t755: f64 = t587 + (t582 * t706);
-            let t756: f64 = (t506 * (k83 * t328)) - (0.5 * (t335 * t501));
+            let t756: f64 = (t506 * (k84 * t328)) - (0.5 * (t335 * t501));
             let t757: f64 = t612 + (t607 * t712);
             let t758: f64 = t612 + (t607 * t714);
-            let t759: f64 = (t522 * (k83 * t374)) - (0.5 * (t381 * t517));
+            let t759: f64 = (t522 * (k84 * t374)) - (0.5 * (t381 * t517));
             let t760: f64 = t626 + (t624 * t720);
             let t761: f64 = t626 + (t624 * t722);
-            let t762: f64 = (t541 * (k83 * t420)) - (0.5 * (t427 * t536));
+            let t762: f64 = (t541 * (k84 * t420)) - (0.5 * (t427 * t536));
             let t763: f64 = t635 + (t633 * t726);
             let t764: f64 = t635 + (t633 * t728);
-            let t765: f64 = (t561 * (k83 * t466)) - (0.5 * (t473 * t556));
+            let t765: f64 = (t561 * (k84 * t466)) - (0.5 * (t473 * t556));
             let t768: f64 = t662 + (t658 * t704);
             let t769: f64 = t662 + (t658 * t706);
             let t770: f64 = t673 + (t669 * t712);
@@ -7300,22 +15800,22 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t211_inv: f64 = 1.0 / (2.0 + (2.0 * t53_slip_theory_fl));
             let t219_inv: f64 = 1.0 / (2.0 + (2.0 * t84_slip_theory_fr));
             let t220_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t212 + (t100_sq * t213));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t212 + (t100_sq * t213));
             let t226_inv: f64 = 1.0 / (2.0 + (2.0 * t114_slip_theory_rl));
             let t232_inv: f64 = 1.0 / (2.0 + (2.0 * t143_slip_theory_rr));
             let t247_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t205 + (t59_sq * k13_sq_calspan_cs_fz * t69_sq),
+                    k10_sq_force_guard + t205 + (t59_sq * k14_sq_calspan_cs_fz * t69_sq),
                 );
             let t248: f64 = t210 * t211_inv;
             let t249_lambda: f64 = t247_rsqrt * t248;
             let t265: f64 = t218 * t219_inv;
             let t266_lambda: f64 = t220_rsqrt * t265;
-            let t285: f64 = k9_sq_force_guard + t270 + (t129_sq * t221);
+            let t285: f64 = k10_sq_force_guard + t270 + (t129_sq * t221);
             let t286_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t285);
             let t287: f64 = t225 * t226_inv;
             let t288_lambda: f64 = t286_rsqrt * t287;
-            let t307: f64 = k9_sq_force_guard + t292 + (t158_sq * t227);
+            let t307: f64 = k10_sq_force_guard + t292 + (t158_sq * t227);
             let t308_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t307);
             let t309: f64 = t231 * t232_inv;
             let t310_lambda: f64 = t308_rsqrt * t309;
@@ -7345,10 +15845,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t347: f64 = t250 * t344;
                 let t348: f64 = t250 * t346;
                 let t509: f64 = t210 * (t247_rsqrt * (t211_inv * t211_inv));
-                let t510: f64 = ((t52_inv * k78) - (2.0 * t508)) * t509;
+                let t510: f64 = ((t52_inv * k79) - (2.0 * t508)) * t509;
                 let t511: f64 = (t182_select * t343_pow)
                     * ((t56_fz_fl * t56_fz_fl * t56_fz_fl)
-                        * (t50_slip_fl * k13_sq_calspan_cs_fz));
+                        * (t50_slip_fl * k14_sq_calspan_cs_fz));
                 let t590: f64 = t50_slip_fl * t580;
                 let t591: f64 = t576 + t579 + (t573_select * t590);
                 let t592: f64 = t52_inv * t509;
@@ -7391,10 +15891,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t393: f64 = t267 * t390;
                 let t394: f64 = t267 * t392;
                 let t525: f64 = t218 * (t220_rsqrt * (t219_inv * t219_inv));
-                let t526: f64 = ((t83_inv * k78) - (2.0 * t524)) * t525;
+                let t526: f64 = ((t83_inv * k79) - (2.0 * t524)) * t525;
                 let t527: f64 = (t185_select * t389_pow)
                     * ((t87_fz_fr * t87_fz_fr * t87_fz_fr)
-                        * (k13_sq_calspan_cs_fz * t81_slip_fr));
+                        * (k14_sq_calspan_cs_fz * t81_slip_fr));
                 let t615: f64 = t81_slip_fr * t605;
                 let t616: f64 = t601 + t604 + (t598_select * t615);
                 let t617: f64 = t83_inv * t525;
@@ -7438,10 +15938,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t440: f64 = t289 * t438;
                 let t543_inv: f64 = t226_inv * t226_inv;
                 let t544: f64 = t225 * (t286_rsqrt * t543_inv);
-                let t545: f64 = ((t113_inv * k78) - (2.0 * t542)) * t544;
-                let t546: f64 = (k13_sq_calspan_cs_fz * t435_pow)
+                let t545: f64 = ((t113_inv * k79) - (2.0 * t542)) * t544;
+                let t546: f64 = (k14_sq_calspan_cs_fz * t435_pow)
                     * ((t117_fz_rl * t117_fz_rl * t117_fz_rl) * t535);
-                let t628: f64 = t120_sq * k63;
+                let t628: f64 = t120_sq * k64;
                 let t629: f64 = t113_inv * t544;
                 let t694: f64 = tr * t629;
                 let t801: f64 = t623 + (t628 * t798);
@@ -7485,10 +15985,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t486: f64 = t311 * t484;
                 let t563_inv: f64 = t232_inv * t232_inv;
                 let t564: f64 = t231 * (t308_rsqrt * t563_inv);
-                let t565: f64 = ((t142_inv * k78) - (2.0 * t562)) * t564;
-                let t566: f64 = (k13_sq_calspan_cs_fz * t481_pow)
+                let t565: f64 = ((t142_inv * k79) - (2.0 * t562)) * t564;
+                let t566: f64 = (k14_sq_calspan_cs_fz * t481_pow)
                     * ((t146_fz_rr * t146_fz_rr * t146_fz_rr) * t555);
-                let t637: f64 = t149_sq * k63;
+                let t637: f64 = t149_sq * k64;
                 let t638: f64 = t142_inv * t564;
                 let t701: f64 = tr * t638;
                 let t808: f64 = t632 + (t637 * t805);
@@ -7536,19 +16036,19 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 -(t143_slip_theory_rr * t180 * t312_dugoff_saturation)
                     - (t487_select * t488),
                 (t491 * t495) + (t487_select * t496),
-                (t56_fz_fl * k79 * t513) + (t57_c_slip * t251_dugoff_saturation * t508)
+                (t56_fz_fl * k80 * t513) + (t57_c_slip * t251_dugoff_saturation * t508)
                     - (t350 * t512_select),
                 (t251_dugoff_saturation * t352 * (-(re * t52_inv) - t508))
                     + (t358 * t512_select),
-                (t87_fz_fr * k79 * t529) + (t88_c_slip * t268_dugoff_saturation * t524)
+                (t87_fz_fr * k80 * t529) + (t88_c_slip * t268_dugoff_saturation * t524)
                     - (t396 * t528_select),
                 (t268_dugoff_saturation * t398 * (-(re * t83_inv) - t524))
                     + (t404 * t528_select),
-                (k79 * t549) + (t118_c_slip * t290_dugoff_saturation * t542)
+                (k80 * t549) + (t118_c_slip * t290_dugoff_saturation * t542)
                     - (t442 * t547_select),
                 (t290_dugoff_saturation * t444 * (-(re * t113_inv) - t542))
                     + (t450 * t547_select),
-                (k79 * t569) + (t147_c_slip * t312_dugoff_saturation * t562)
+                (k80 * t569) + (t147_c_slip * t312_dugoff_saturation * t562)
                     - (t488 * t567_select),
                 (t312_dugoff_saturation * t490 * (-(re * t142_inv) - t562))
                     + (t496 * t567_select),
@@ -7570,8 +16070,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 t654 - (0.5 * t803 * t813) + (t496 * t809_select),
                 -(t168 * t595) - (t350 * t863_select),
                 -(t169 * t620) - (t396 * t870_select),
-                (k89 * t549) - (t442 * t828_select),
-                (k90 * t569) - (t488 * t835_select),
+                (k90 * t549) - (t442 * t828_select),
+                (k91 * t569) - (t488 * t835_select),
                 (t203 * t644) + (t168 * t766) + (t358 * t863_select),
                 (t204 * t650) + (t169 * t767) + (t404 * t870_select),
                 (t449 * t702) + (t811 * t822) + (k4_y_rr * t652) + (t450 * t828_select),
@@ -7603,31 +16103,31 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t876: f64 = t864_select + t871_select;
         let t877: f64 = t874_select + t875_select;
         let t878: f64 = t872_select + t873_select + (t32_cos * t876) - (t33_sin * t877)
-            - (vy * k48);
+            - (vy * k49);
         let t881: f64 = t879_select + t880_select + (t33_sin * t876) + (t32_cos * t877)
-            + (vx * k48);
-        res[(2, 3)] = k50_inv * t711;
-        res[(2, 4)] = k50_inv * t719;
-        res[(2, 5)] = k50_inv * t725_select;
-        res[(2, 6)] = k50_inv * t731_select;
-        res[(2, 21)] = k50_inv * t737;
-        res[(2, 22)] = k50_inv * t745;
-        res[(2, 23)] = k50_inv * t749_select;
-        res[(2, 24)] = k50_inv * t753_select;
-        res[(2, 25)] = r + (k50_inv * t857);
-        res[(2, 26)] = k50_inv * t849;
-        res[(2, 27)] = vx + (k50_inv * t881);
-        res[(3, 3)] = k50_inv * t710;
-        res[(3, 4)] = k50_inv * t718;
-        res[(3, 5)] = k50_inv * t724_select;
-        res[(3, 6)] = k50_inv * t730_select;
-        res[(3, 21)] = k50_inv * t736;
-        res[(3, 22)] = k50_inv * t744;
-        res[(3, 23)] = k50_inv * t748_select;
-        res[(3, 24)] = k50_inv * t752_select;
-        res[(3, 25)] = k50_inv * t854;
-        res[(3, 26)] = (k50_inv * t848) - r;
-        res[(3, 27)] = (k50_inv * t878) - vy;
+            + (vx * k49);
+        res[(2, 3)] = k51_inv * t711;
+        res[(2, 4)] = k51_inv * t719;
+        res[(2, 5)] = k51_inv * t725_select;
+        res[(2, 6)] = k51_inv * t731_select;
+        res[(2, 21)] = k51_inv * t737;
+        res[(2, 22)] = k51_inv * t745;
+        res[(2, 23)] = k51_inv * t749_select;
+        res[(2, 24)] = k51_inv * t753_select;
+        res[(2, 25)] = r + (k51_inv * t857);
+        res[(2, 26)] = k51_inv * t849;
+        res[(2, 27)] = vx + (k51_inv * t881);
+        res[(3, 3)] = k51_inv * t710;
+        res[(3, 4)] = k51_inv * t718;
+        res[(3, 5)] = k51_inv * t724_select;
+        res[(3, 6)] = k51_inv * t730_select;
+        res[(3, 21)] = k51_inv * t736;
+        res[(3, 22)] = k51_inv * t744;
+        res[(3, 23)] = k51_inv * t748_select;
+        res[(3, 24)] = k51_inv * t752_select;
+        res[(3, 25)] = k51_inv * t854;
+        res[(3, 26)] = (k51_inv * t848) - r;
+        res[(3, 27)] = (k51_inv * t878) - vy;
         res[(4, 27)] = 1.0;
         res[(5, 2)] = 1.0;
         res[(6, 1)] = 1.0;
@@ -7637,54 +16137,54 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[(9, 4)] = t173;
         res[(10, 5)] = t176;
         res[(11, 6)] = t179;
-        res[(12, 0)] = k94;
-        res[(12, 1)] = k95;
-        res[(12, 3)] = k96;
-        res[(12, 4)] = k96;
-        res[(12, 5)] = k97;
-        res[(12, 6)] = k97;
-        res[(12, 14)] = k98;
-        res[(12, 15)] = k99;
-        res[(12, 17)] = k100;
-        res[(12, 18)] = k100;
-        res[(12, 19)] = k101;
-        res[(12, 20)] = k101;
-        res[(13, 0)] = k102;
-        res[(13, 1)] = k103;
-        res[(13, 3)] = k52_inv_iyy * (k70 - (k51 * t710));
-        res[(13, 4)] = k52_inv_iyy * (k70 - (k51 * t718));
-        res[(13, 5)] = k52_inv_iyy * (k25 - (k51 * t724_select));
-        res[(13, 6)] = k52_inv_iyy * (k25 - (k51 * t730_select));
-        res[(13, 14)] = k104;
-        res[(13, 15)] = k105;
-        res[(13, 17)] = k106;
-        res[(13, 18)] = k106;
-        res[(13, 19)] = k107;
-        res[(13, 20)] = k107;
-        res[(13, 21)] = -(k81 * t736);
-        res[(13, 22)] = -(k81 * t744);
-        res[(13, 23)] = -(k81 * t748_select);
-        res[(13, 24)] = -(k81 * t752_select);
-        res[(13, 25)] = -(k81 * t854);
-        res[(13, 26)] = k52_inv_iyy * ((r * k44) - (k51 * t848));
-        res[(13, 27)] = k52_inv_iyy * ((vy * k44) - (k51 * t878));
-        res[(14, 2)] = k108;
-        res[(14, 3)] = k58_inv_ixx * (k42 + (k57 * t711));
-        res[(14, 4)] = k58_inv_ixx * (k43 + (k57 * t719));
-        res[(14, 5)] = k58_inv_ixx * (k33 + (k57 * t725_select));
-        res[(14, 6)] = k58_inv_ixx * (k32 + (k57 * t731_select));
-        res[(14, 16)] = k109;
-        res[(14, 17)] = k110;
-        res[(14, 18)] = k111;
-        res[(14, 19)] = k112;
-        res[(14, 20)] = k113;
-        res[(14, 21)] = k82 * t737;
-        res[(14, 22)] = k82 * t745;
-        res[(14, 23)] = k82 * t749_select;
-        res[(14, 24)] = k82 * t753_select;
-        res[(14, 25)] = k58_inv_ixx * ((r * k45) + (k57 * t857));
-        res[(14, 26)] = k82 * t849;
-        res[(14, 27)] = k58_inv_ixx * ((vx * k45) + (k57 * t881));
+        res[(12, 0)] = k259;
+        res[(12, 1)] = k260;
+        res[(12, 3)] = k261;
+        res[(12, 4)] = k261;
+        res[(12, 5)] = k262;
+        res[(12, 6)] = k262;
+        res[(12, 14)] = k263;
+        res[(12, 15)] = k264;
+        res[(12, 17)] = k265;
+        res[(12, 18)] = k265;
+        res[(12, 19)] = k266;
+        res[(12, 20)] = k266;
+        res[(13, 0)] = k267;
+        res[(13, 1)] = k268;
+        res[(13, 3)] = k53_inv_iyy * (k71 - (k52 * t710));
+        res[(13, 4)] = k53_inv_iyy * (k71 - (k52 * t718));
+        res[(13, 5)] = k53_inv_iyy * (k26 - (k52 * t724_select));
+        res[(13, 6)] = k53_inv_iyy * (k26 - (k52 * t730_select));
+        res[(13, 14)] = k269;
+        res[(13, 15)] = k270;
+        res[(13, 17)] = k271;
+        res[(13, 18)] = k271;
+        res[(13, 19)] = k272;
+        res[(13, 20)] = k272;
+        res[(13, 21)] = -(k82 * t736);
+        res[(13, 22)] = -(k82 * t744);
+        res[(13, 23)] = -(k82 * t748_select);
+        res[(13, 24)] = -(k82 * t752_select);
+        res[(13, 25)] = -(k82 * t854);
+        res[(13, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t848));
+        res[(13, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t878));
+        res[(14, 2)] = k273;
+        res[(14, 3)] = k59_inv_ixx * (k43 + (k58 * t711));
+        res[(14, 4)] = k59_inv_ixx * (k44 + (k58 * t719));
+        res[(14, 5)] = k59_inv_ixx * (k34 + (k58 * t725_select));
+        res[(14, 6)] = k59_inv_ixx * (k33 + (k58 * t731_select));
+        res[(14, 16)] = k274;
+        res[(14, 17)] = k275;
+        res[(14, 18)] = k276;
+        res[(14, 19)] = k277;
+        res[(14, 20)] = k278;
+        res[(14, 21)] = k83 * t737;
+        res[(14, 22)] = k83 * t745;
+        res[(14, 23)] = k83 * t749_select;
+        res[(14, 24)] = k83 * t753_select;
+        res[(14, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t857));
+        res[(14, 26)] = k83 * t849;
+        res[(14, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t881));
         res[(15, 0)] = 1.0;
         res[(15, 1)] = t793;
         res[(15, 2)] = t792 + (t0_cos_phi * k1_y_fl);
@@ -7767,16 +16267,17 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[(34, 25)] = t856_select;
         res[(34, 26)] = t785_select;
         res[(34, 27)] = t880_select;
-        res
     }
-    /// Exact output Jacobian `∂g/∂u` of [`Hmmwv14Published`]: 551 temporaries, 1507 ops: 392 add/sub, 982 mul, 46 div, 38 neg, 11 select, 38 calls (cos 1, max 4, min 4, sin 1, sqrt 28); 419 unconditional, 1221 on the longest path.
-    fn output_jacobian_u(
+    /// The entries of [`Model::output_jacobian_u`]'s sparsity pattern written into `res`,
+    /// the others left as they are.
+    #[inline]
+    fn output_jacobian_u_pattern(
         &self,
         _t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 17>,
-    ) -> ::vehicle::nalgebra::SMatrix<f64, 35, 17> {
-        let mut res = ::vehicle::nalgebra::SMatrix::<f64, 35, 17>::zeros();
+        res: &mut ::vehicle::nalgebra::SMatrix<f64, 35, 17>,
+    ) {
         let a: f64 = self.params.a;
         let b: f64 = self.params.b;
         let kt: f64 = self.params.kt;
@@ -7793,23 +16294,22 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k2_y_fr: f64 = self.invariants.k2_y_fr;
         let k3_y_rl: f64 = self.invariants.k3_y_rl;
         let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k5_sq_speed_guard: f64 = self.invariants.k5_sq_speed_guard;
-        let k6_sq_re: f64 = self.invariants.k6_sq_re;
-        let k7: f64 = self.invariants.k7;
-        let k8_fz0_fl: f64 = self.invariants.k8_fz0_fl;
-        let k9_sq_force_guard: f64 = self.invariants.k9_sq_force_guard;
-        let k10: f64 = self.invariants.k10;
+        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
+        let k7_sq_re: f64 = self.invariants.k7_sq_re;
+        let k8: f64 = self.invariants.k8;
+        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
+        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
         let k11: f64 = self.invariants.k11;
         let k12: f64 = self.invariants.k12;
-        let k13_sq_calspan_cs_fz: f64 = self.invariants.k13_sq_calspan_cs_fz;
-        let k14: f64 = self.invariants.k14;
+        let k13: f64 = self.invariants.k13;
+        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
         let k15: f64 = self.invariants.k15;
         let k16: f64 = self.invariants.k16;
         let k17: f64 = self.invariants.k17;
-        let k18_fz0_rl: f64 = self.invariants.k18_fz0_rl;
-        let k19: f64 = self.invariants.k19;
-        let k50_inv: f64 = self.invariants.k50_inv;
-        let k62: f64 = self.invariants.k62;
+        let k18: f64 = self.invariants.k18;
+        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
+        let k20: f64 = self.invariants.k20;
+        let k51_inv: f64 = self.invariants.k51_inv;
         let k63: f64 = self.invariants.k63;
         let k64: f64 = self.invariants.k64;
         let k65: f64 = self.invariants.k65;
@@ -7817,10 +16317,11 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let k67: f64 = self.invariants.k67;
         let k68: f64 = self.invariants.k68;
         let k69: f64 = self.invariants.k69;
-        let k81: f64 = self.invariants.k81;
+        let k70: f64 = self.invariants.k70;
         let k82: f64 = self.invariants.k82;
         let k83: f64 = self.invariants.k83;
         let k84: f64 = self.invariants.k84;
+        let k85: f64 = self.invariants.k85;
         let zu_fl: f64 = x[3];
         let zu_fr: f64 = x[4];
         let zu_rl: f64 = x[5];
@@ -7877,26 +16378,26 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t45: f64 = -(t0 * t32_cos);
         let t46: f64 = (t33_sin * t34) + t45;
         let t47_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k5_sq_speed_guard);
+            / ::vehicle::math::sqrt((t37_vwx_fl * t37_vwx_fl) + k6_sq_speed_guard);
         let t48_tan_alpha_fl: f64 = t46 * t47_rsqrt;
         let t49: f64 = t35 - (re * omega_fl) + t36;
         let t50: f64 = t47_rsqrt * t49;
         let t51_slip_fl: f64 = ::vehicle::math::min(slip_max, t50);
         let t52_inv: f64 = 1.0
-            / ((omega_fl * k7)
+            / ((omega_fl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fl * omega_fl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
                     )));
-        let t54_fz_raw_fl: f64 = (kt * t1) + k8_fz0_fl;
+        let t54_fz_raw_fl: f64 = (kt * t1) + k9_fz0_fl;
         let t55_sqrt: f64 = ::vehicle::math::sqrt(
-            (t54_fz_raw_fl * t54_fz_raw_fl) + k9_sq_force_guard,
+            (t54_fz_raw_fl * t54_fz_raw_fl) + k10_sq_force_guard,
         );
-        let t56_fz_fl: f64 = (t1 * k10) + (0.5 * t55_sqrt) + k11;
+        let t56_fz_fl: f64 = (t1 * k11) + (0.5 * t55_sqrt) + k12;
         let t57_c_slip: f64 = calspan_cs_fz * t56_fz_fl;
         let t58: f64 = calspan_a1 * t56_fz_fl;
         let t59_sq: f64 = t56_fz_fl * t56_fz_fl;
-        let t60: f64 = -(t59_sq * k12);
+        let t60: f64 = -(t59_sq * k13);
         let t61_cornering_stiffness: f64 = calspan_a0 + t58 + t60;
         let t62_sq: f64 = t46 * t46;
         let t63_inv: f64 = t47_rsqrt * t47_rsqrt;
@@ -7906,26 +16407,26 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t71_inv: f64 = 1.0 / (1.0 + t68);
         let t77: f64 = (t33_sin * t38) + t45;
         let t78_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t40_vwx_fr * t40_vwx_fr));
         let t79_tan_alpha_fr: f64 = t77 * t78_rsqrt;
         let t80: f64 = t36 - (re * omega_fr) + t39;
         let t81: f64 = t78_rsqrt * t80;
         let t82_slip_fr: f64 = ::vehicle::math::min(slip_max, t81);
         let t83_inv: f64 = 1.0
-            / ((omega_fr * k7)
+            / ((omega_fr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_fr * omega_fr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
                     )));
-        let t85_fz_raw_fr: f64 = (kt * t7) + k8_fz0_fl;
+        let t85_fz_raw_fr: f64 = (kt * t7) + k9_fz0_fl;
         let t86_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
+            k10_sq_force_guard + (t85_fz_raw_fr * t85_fz_raw_fr),
         );
-        let t87_fz_fr: f64 = k11 + (t7 * k10) + (0.5 * t86_sqrt);
+        let t87_fz_fr: f64 = k12 + (t7 * k11) + (0.5 * t86_sqrt);
         let t88_c_slip: f64 = calspan_cs_fz * t87_fz_fr;
         let t89: f64 = calspan_a1 * t87_fz_fr;
         let t90_sq: f64 = t87_fz_fr * t87_fz_fr;
-        let t91: f64 = -(k12 * t90_sq);
+        let t91: f64 = -(k13 * t90_sq);
         let t92_cornering_stiffness: f64 = calspan_a0 + t89 + t91;
         let t93_sq: f64 = t77 * t77;
         let t94_inv: f64 = t78_rsqrt * t78_rsqrt;
@@ -7934,79 +16435,79 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t99_sq: f64 = t82_slip_fr * t82_slip_fr;
         let t101_inv: f64 = 1.0 / (1.0 + t98);
         let t107_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t43_vwx_rl * t43_vwx_rl));
         let t108_tan_alpha_rl: f64 = t13 * t107_rsqrt;
         let t109: f64 = vx - (re * omega_rl) + t42;
         let t110_slip_rl: f64 = ::vehicle::math::min(slip_max, t107_rsqrt * t109);
         let t111_inv: f64 = 1.0
-            / ((omega_rl * k7)
+            / ((omega_rl * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rl * omega_rl) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
                     )));
-        let t113_fz_raw_rl: f64 = (kt * t14) + k18_fz0_rl;
+        let t113_fz_raw_rl: f64 = (kt * t14) + k19_fz0_rl;
         let t114_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
+            k10_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
         );
-        let t115_fz_rl: f64 = (t14 * k10) + (0.5 * t114_sqrt) + k19;
+        let t115_fz_rl: f64 = (t14 * k11) + (0.5 * t114_sqrt) + k20;
         let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
         let t117: f64 = calspan_a1 * t115_fz_rl;
         let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
-        let t119: f64 = -(k12 * t118_sq);
+        let t119: f64 = -(k13 * t118_sq);
         let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
         let t122: f64 = t17_sq * (t107_rsqrt * t107_rsqrt);
         let t123_sq: f64 = t110_slip_rl * t110_slip_rl;
         let t129_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k5_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
+            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t44_vwx_rr * t44_vwx_rr));
         let t130_tan_alpha_rr: f64 = t13 * t129_rsqrt;
         let t131: f64 = vx - (re * omega_rr) + t41;
         let t132_slip_rr: f64 = ::vehicle::math::min(slip_max, t129_rsqrt * t131);
         let t133_inv: f64 = 1.0
-            / ((omega_rr * k7)
+            / ((omega_rr * k8)
                 + (0.5
                     * ::vehicle::math::sqrt(
-                        k5_sq_speed_guard + ((omega_rr * omega_rr) * k6_sq_re),
+                        k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
                     )));
-        let t135_fz_raw_rr: f64 = (kt * t21) + k18_fz0_rl;
+        let t135_fz_raw_rr: f64 = (kt * t21) + k19_fz0_rl;
         let t136_sqrt: f64 = ::vehicle::math::sqrt(
-            k9_sq_force_guard + (t135_fz_raw_rr * t135_fz_raw_rr),
+            k10_sq_force_guard + (t135_fz_raw_rr * t135_fz_raw_rr),
         );
-        let t137_fz_rr: f64 = k19 + (t21 * k10) + (0.5 * t136_sqrt);
+        let t137_fz_rr: f64 = k20 + (t21 * k11) + (0.5 * t136_sqrt);
         let t138_c_slip: f64 = calspan_cs_fz * t137_fz_rr;
         let t139: f64 = calspan_a1 * t137_fz_rr;
         let t140_sq: f64 = t137_fz_rr * t137_fz_rr;
-        let t141: f64 = -(k12 * t140_sq);
+        let t141: f64 = -(k13 * t140_sq);
         let t142_cornering_stiffness: f64 = calspan_a0 + t139 + t141;
         let t144: f64 = t17_sq * (t129_rsqrt * t129_rsqrt);
         let t145_sq: f64 = t132_slip_rr * t132_slip_rr;
-        let t151: f64 = k10 + (t54_fz_raw_fl * k10 * (1.0 / t55_sqrt));
+        let t151: f64 = k11 + (t54_fz_raw_fl * k11 * (1.0 / t55_sqrt));
         let t152: f64 = calspan_cs_fz * t151;
         let t153: f64 = calspan_a1 * t151;
-        let t154: f64 = k10 + (k10 * t85_fz_raw_fr * (1.0 / t86_sqrt));
+        let t154: f64 = k11 + (k11 * t85_fz_raw_fr * (1.0 / t86_sqrt));
         let t155: f64 = calspan_cs_fz * t154;
         let t156: f64 = calspan_a1 * t154;
-        let t157: f64 = k10 + (k10 * t113_fz_raw_rl * (1.0 / t114_sqrt));
+        let t157: f64 = k11 + (k11 * t113_fz_raw_rl * (1.0 / t114_sqrt));
         let t158: f64 = calspan_cs_fz * t157;
         let t159: f64 = calspan_a1 * t157;
-        let t160: f64 = k10 + (k10 * t135_fz_raw_rr * (1.0 / t136_sqrt));
+        let t160: f64 = k11 + (k11 * t135_fz_raw_rr * (1.0 / t136_sqrt));
         let t161: f64 = calspan_cs_fz * t160;
         let t162: f64 = calspan_a1 * t160;
         let t163: f64 = t64_sq * t68;
         let t168: f64 = t3_mu_road_fl * t56_fz_fl;
         let t170: f64 = t48_tan_alpha_fl * t61_cornering_stiffness;
         let t171: f64 = t95_sq * t98;
-        let t172: f64 = k13_sq_calspan_cs_fz * t90_sq;
+        let t172: f64 = k14_sq_calspan_cs_fz * t90_sq;
         let t177: f64 = t9_mu_road_fr * t87_fz_fr;
         let t181: f64 = t79_tan_alpha_fr * t92_cornering_stiffness;
         let t182: f64 = (t120_cornering_stiffness * t120_cornering_stiffness) * t122;
-        let t183: f64 = k13_sq_calspan_cs_fz * t118_sq;
+        let t183: f64 = k14_sq_calspan_cs_fz * t118_sq;
         let t186: f64 = t16_mu_road_rl * t115_fz_rl;
         let t193: f64 = t108_tan_alpha_rl * t120_cornering_stiffness;
         let t194: f64 = (t142_cornering_stiffness * t142_cornering_stiffness) * t144;
-        let t195: f64 = k13_sq_calspan_cs_fz * t140_sq;
+        let t195: f64 = k14_sq_calspan_cs_fz * t140_sq;
         let t198: f64 = t23_mu_road_rr * t137_fz_rr;
         let t205: f64 = t130_tan_alpha_rr * t142_cornering_stiffness;
-        let t255: f64 = t90_sq * k63;
+        let t255: f64 = t90_sq * k64;
         let t300: f64 = k0_inv_steering_ratio * t33_sin;
         let t301: f64 = k0_inv_steering_ratio * t32_cos;
         let t302: f64 = t0 * t301;
@@ -8040,31 +16541,31 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         let t344: f64 = (-2.0) * t95_sq * t343;
         let t348: f64 = t82_slip_fr * t340_select;
         let t372: f64 = t56_fz_fl * t151;
-        let t373: f64 = k62 * t372;
+        let t373: f64 = k63 * t372;
         let t374: f64 = t153 + t373;
         let t375: f64 = 2.0 * t61_cornering_stiffness * t68 * t374;
-        let t376: f64 = k63 * t372;
+        let t376: f64 = k64 * t372;
         let t384: f64 = t3_mu_road_fl * t151;
         let t393: f64 = t48_tan_alpha_fl * t374;
         let t394: f64 = t87_fz_fr * t154;
-        let t395: f64 = k62 * t394;
+        let t395: f64 = k63 * t394;
         let t396: f64 = t156 + t395;
         let t397: f64 = 2.0 * t92_cornering_stiffness * t98 * t396;
-        let t398: f64 = k63 * t394;
+        let t398: f64 = k64 * t394;
         let t406: f64 = t9_mu_road_fr * t154;
         let t414: f64 = t79_tan_alpha_fr * t396;
         let t415: f64 = t115_fz_rl * t157;
-        let t416: f64 = k62 * t415;
+        let t416: f64 = k63 * t415;
         let t417: f64 = t159 + t416;
         let t418: f64 = 2.0 * t120_cornering_stiffness * t122 * t417;
-        let t419: f64 = k63 * t415;
+        let t419: f64 = k64 * t415;
         let t428: f64 = t16_mu_road_rl * t157;
         let t444: f64 = t108_tan_alpha_rl * t417;
         let t446: f64 = t137_fz_rr * t160;
-        let t447: f64 = k62 * t446;
+        let t447: f64 = k63 * t446;
         let t448: f64 = t162 + t447;
         let t449: f64 = 2.0 * t142_cornering_stiffness * t144 * t448;
-        let t450: f64 = k63 * t446;
+        let t450: f64 = k64 * t446;
         let t459: f64 = t23_mu_road_rr * t160;
         let t475: f64 = t130_tan_alpha_rr * t448;
         let t482: f64 = t27_select * t56_fz_fl;
@@ -8144,65 +16645,65 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t165_c_slip_mod: f64 = t57_c_slip + (t72_total_slip * t164);
             let t166_sq: f64 = t165_c_slip_mod * t165_c_slip_mod;
             let t167_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t163 + (t69_sq * t166_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t163 + (t69_sq * t166_sq));
             let t173: f64 = calspan_a0 + t89 + t91 - t88_c_slip;
             let t174_c_slip_mod: f64 = t88_c_slip + (t102_total_slip * t173);
             let t175_sq: f64 = t174_c_slip_mod * t174_c_slip_mod;
             let t176_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t99_sq * t175_sq));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t171 + (t99_sq * t175_sq));
             let t184_c_slip_mod: f64 = t116_c_slip
                 + (t124_total_slip * (calspan_a0 + t117 + t119 - t116_c_slip));
             let t185_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t182
+                    k10_sq_force_guard + t182
                         + (t123_sq * (t184_c_slip_mod * t184_c_slip_mod)),
                 );
             let t196_c_slip_mod: f64 = t138_c_slip
                 + (t146_total_slip * (calspan_a0 + t139 + t141 - t138_c_slip));
             let t197_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t194
+                    k10_sq_force_guard + t194
                         + (t145_sq * (t196_c_slip_mod * t196_c_slip_mod)),
                 );
             let t206: f64 = t5_inv * t74_inv;
             let t207: f64 = t6_inv * t75_inv;
-            let t208: f64 = k15 * t207;
+            let t208: f64 = k16 * t207;
             let t209: f64 = t4_inv * t67_inv;
-            let t210: f64 = k16 * t207;
+            let t210: f64 = k17 * t207;
             let t216: f64 = (t80 * t80) * t96_inv;
-            let t217: f64 = k9_sq_force_guard + t171 + (t172 * t216);
+            let t217: f64 = k10_sq_force_guard + t171 + (t172 * t216);
             let t218_sqrt: f64 = ::vehicle::math::sqrt(t217);
             let t219_pow: f64 = t217 * t218_sqrt;
             let t220: f64 = t11_inv * t104_inv;
-            let t221: f64 = k14 * t219_pow * t220;
+            let t221: f64 = k15 * t219_pow * t220;
             let t222: f64 = t12_inv * t105_inv;
-            let t223: f64 = k15 * t222;
+            let t223: f64 = k16 * t222;
             let t224: f64 = t10_inv * t97_inv;
             let t225: f64 = t218_sqrt * t224;
             let t226: f64 = t221 + (t217 * t223) + t225;
-            let t227: f64 = k16 * t222;
-            let t228_inv: f64 = 1.0 / (1.0 + t221 + (t217 * t227) + (k17 * t225));
+            let t227: f64 = k17 * t222;
+            let t228_inv: f64 = 1.0 / (1.0 + t221 + (t217 * t227) + (k18 * t225));
             let t233: f64 = (t109 * t109) * (t111_inv * t111_inv);
             let t234: f64 = (t131 * t131) * (t133_inv * t133_inv);
             let t235: f64 = t69_sq * t165_c_slip_mod;
             let t236: f64 = t51_slip_fl * t165_c_slip_mod;
-            let t241: f64 = t220 * (k64 * t218_sqrt);
+            let t241: f64 = t220 * (k65 * t218_sqrt);
             let t242: f64 = t224 * (1.0 / t218_sqrt);
             let t243: f64 = t99_sq * t174_c_slip_mod;
             let t244: f64 = t82_slip_fr * t174_c_slip_mod;
             let t249: f64 = t110_slip_rl * t184_c_slip_mod;
             let t251: f64 = t132_slip_rr * t196_c_slip_mod;
             let t256: f64 = t223 + (0.5 * t242);
-            let t257: f64 = t227 + (k68 * t242);
+            let t257: f64 = t227 + (k69 * t242);
             let t258: f64 = t59_sq * t66_inv;
-            let t259: f64 = k9_sq_force_guard + t163
-                + (t65_sq * k13_sq_calspan_cs_fz * t258);
+            let t259: f64 = k10_sq_force_guard + t163
+                + (t65_sq * k14_sq_calspan_cs_fz * t258);
             let t260_sqrt: f64 = ::vehicle::math::sqrt(t259);
             let t261_pow: f64 = t259 * t260_sqrt;
-            let t262: f64 = k14 * t206 * t261_pow;
+            let t262: f64 = k15 * t206 * t261_pow;
             let t263: f64 = t209 * t260_sqrt;
             let t264: f64 = t262 + (t208 * t259) + t263;
-            let t265_inv: f64 = 1.0 / (1.0 + t262 + (t210 * t259) + (k17 * t263));
+            let t265_inv: f64 = 1.0 / (1.0 + t262 + (t210 * t259) + (k18 * t263));
             let t266: f64 = t168 * t264;
             let t267: f64 = t73 * t167_rsqrt;
             let t268: f64 = t265_inv * t267;
@@ -8211,32 +16712,32 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t273: f64 = t103 * t176_rsqrt;
             let t274: f64 = t228_inv * t273;
             let t275: f64 = t272 * t274;
-            let t278: f64 = k9_sq_force_guard + t182 + (t183 * t233);
+            let t278: f64 = k10_sq_force_guard + t182 + (t183 * t233);
             let t279_sqrt: f64 = ::vehicle::math::sqrt(t278);
             let t280_pow: f64 = t278 * t279_sqrt;
             let t281: f64 = t19_inv * t280_pow;
-            let t282: f64 = k14 * t126_inv * t281;
+            let t282: f64 = k15 * t126_inv * t281;
             let t283: f64 = t20_inv * t278;
             let t284: f64 = t127_inv * t283;
             let t285: f64 = t18_inv * t279_sqrt;
             let t286: f64 = t121_inv * t285;
-            let t287: f64 = t282 + (k15 * t284) + t286;
-            let t288_inv: f64 = 1.0 / (1.0 + t282 + (k16 * t284) + (k17 * t286));
-            let t289: f64 = k9_sq_force_guard + t194 + (t195 * t234);
+            let t287: f64 = t282 + (k16 * t284) + t286;
+            let t288_inv: f64 = 1.0 / (1.0 + t282 + (k17 * t284) + (k18 * t286));
+            let t289: f64 = k10_sq_force_guard + t194 + (t195 * t234);
             let t290_sqrt: f64 = ::vehicle::math::sqrt(t289);
             let t291_pow: f64 = t289 * t290_sqrt;
             let t292: f64 = t25_inv * t291_pow;
-            let t293: f64 = k14 * t148_inv * t292;
+            let t293: f64 = k15 * t148_inv * t292;
             let t294: f64 = t26_inv * t289;
             let t295: f64 = t149_inv * t294;
             let t296: f64 = t24_inv * t290_sqrt;
             let t297: f64 = t143_inv * t296;
-            let t298: f64 = t293 + (k15 * t295) + t297;
-            let t299_inv: f64 = 1.0 / (1.0 + t293 + (k16 * t295) + (k17 * t297));
-            let t313: f64 = t310 + t312 + (t49 * k63 * t258 * t303);
+            let t298: f64 = t293 + (k16 * t295) + t297;
+            let t299_inv: f64 = 1.0 / (1.0 + t293 + (k17 * t295) + (k18 * t297));
+            let t313: f64 = t310 + t312 + (t49 * k64 * t258 * t303);
             let t314: f64 = 2.0 * t309;
             let t315: f64 = (-2.0) * t311;
-            let t317: f64 = t206 * (k64 * t260_sqrt);
+            let t317: f64 = t206 * (k65 * t260_sqrt);
             let t318: f64 = t313 * t317;
             let t319: f64 = t209 * (1.0 / t260_sqrt);
             let t320: f64 = (1.0 / t72_total_slip)
@@ -8278,7 +16779,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t377: f64 = t375 + (t65_sq * t66_inv * t376);
             let t378: f64 = t152 + (t72_total_slip * (t153 + t373 - t152));
             let t379: f64 = t317 * t377;
-            let t380: f64 = k65 * t261_pow;
+            let t380: f64 = k66 * t261_pow;
             let t381: f64 = t5_inv * (t67_inv * t67_inv * t67_inv * t67_inv) * t151
                 * t380;
             let t382: f64 = (t6_inv * t259) * (t74_inv * t151);
@@ -8290,7 +16791,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t399: f64 = t397 + (t216 * t398);
             let t400: f64 = t155 + (t102_total_slip * (t156 + t395 - t155));
             let t401: f64 = t241 * t399;
-            let t402: f64 = k65 * t219_pow;
+            let t402: f64 = k66 * t219_pow;
             let t403: f64 = t11_inv * (t97_inv * t97_inv * t97_inv * t97_inv) * t154
                 * t402;
             let t404: f64 = (t12_inv * t217) * (t104_inv * t154);
@@ -8301,8 +16802,8 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t413: f64 = t181 * t407;
             let t420: f64 = t418 + (t233 * t419);
             let t421: f64 = t158 + (t124_total_slip * (t159 + t416 - t158));
-            let t422: f64 = t19_inv * t126_inv * k64 * t279_sqrt * t420;
-            let t423: f64 = k65 * (t121_inv * t121_inv * t121_inv * t121_inv) * t157
+            let t422: f64 = t19_inv * t126_inv * k65 * t279_sqrt * t420;
+            let t423: f64 = k66 * (t121_inv * t121_inv * t121_inv * t121_inv) * t157
                 * t281;
             let t424: f64 = (t20_inv * t127_inv) * t420;
             let t425: f64 = t283 * (t126_inv * t157);
@@ -8315,19 +16816,19 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t433: f64 = t186 * t288_inv;
             let t434: f64 = t430 * t433;
             let t435: f64 = t429 * t433;
-            let t436: f64 = (t422 + t423 + (k15 * t424) + (k66 * t425) + (0.5 * t426)
+            let t436: f64 = (t422 + t423 + (k16 * t424) + (k67 * t425) + (0.5 * t426)
                 - t427) * t435;
             let t437: f64 = t430 * (t186 * (t288_inv * t288_inv));
-            let t438: f64 = (t422 + t423 + (k16 * t424) + (k67 * t425) + (k68 * t426)
-                + (k69 * t427)) * t437;
+            let t438: f64 = (t422 + t423 + (k17 * t424) + (k68 * t425) + (k69 * t426)
+                + (k70 * t427)) * t437;
             let t439: f64 = ((t185_rsqrt * t185_rsqrt * t185_rsqrt)
                 * (t418 + (2.0 * t123_sq * t184_c_slip_mod * t421)))
                 * (t433 * (t125 * t287));
             let t443: f64 = t193 * t431;
             let t451: f64 = t449 + (t234 * t450);
             let t452: f64 = t161 + (t146_total_slip * (t162 + t447 - t161));
-            let t453: f64 = t25_inv * t148_inv * k64 * t290_sqrt * t451;
-            let t454: f64 = k65 * (t143_inv * t143_inv * t143_inv * t143_inv) * t160
+            let t453: f64 = t25_inv * t148_inv * k65 * t290_sqrt * t451;
+            let t454: f64 = k66 * (t143_inv * t143_inv * t143_inv * t143_inv) * t160
                 * t292;
             let t455: f64 = (t26_inv * t149_inv) * t451;
             let t456: f64 = t294 * (t148_inv * t160);
@@ -8340,11 +16841,11 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t464: f64 = t198 * t299_inv;
             let t465: f64 = t461 * t464;
             let t466: f64 = t460 * t464;
-            let t467: f64 = (t453 + t454 + (k15 * t455) + (k66 * t456) + (0.5 * t457)
+            let t467: f64 = (t453 + t454 + (k16 * t455) + (k67 * t456) + (0.5 * t457)
                 - t458) * t466;
             let t468: f64 = t461 * (t198 * (t299_inv * t299_inv));
-            let t469: f64 = (t453 + t454 + (k16 * t455) + (k67 * t456) + (k68 * t457)
-                + (k69 * t458)) * t468;
+            let t469: f64 = (t453 + t454 + (k17 * t455) + (k68 * t456) + (k69 * t457)
+                + (k70 * t458)) * t468;
             let t470: f64 = ((t197_rsqrt * t197_rsqrt * t197_rsqrt)
                 * (t449 + (2.0 * t145_sq * t196_c_slip_mod * t452)))
                 * (t464 * (t147 * t298));
@@ -8353,36 +16854,36 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 * t380;
             let t478: f64 = (t5_inv * t27_select) * (t75_inv * t259);
             let t479: f64 = (t6_inv * t27_select) * (t67_inv * t260_sqrt);
-            let t480: f64 = t477 + (k66 * t478) - t479;
-            let t481: f64 = t477 + (k67 * t478) + (k69 * t479);
+            let t480: f64 = t477 + (k67 * t478) - t479;
+            let t481: f64 = t477 + (k68 * t478) + (k70 * t479);
             let t488: f64 = t28_select * (t10_inv * t10_inv * t10_inv * t10_inv)
                 * t104_inv * t402;
             let t489: f64 = (t11_inv * t28_select) * (t105_inv * t217);
             let t490: f64 = (t12_inv * t28_select) * (t97_inv * t218_sqrt);
-            let t491: f64 = t488 + (k66 * t489) - t490;
-            let t492: f64 = t488 + (k67 * t489) + (k69 * t490);
+            let t491: f64 = t488 + (k67 * t489) - t490;
+            let t492: f64 = t488 + (k68 * t489) + (k70 * t490);
             let t499: f64 = t29_select * (t18_inv * t18_inv * t18_inv * t18_inv)
-                * t126_inv * k65 * t280_pow;
+                * t126_inv * k66 * t280_pow;
             let t500: f64 = (t19_inv * t29_select) * (t127_inv * t278);
             let t501: f64 = (t20_inv * t29_select) * (t121_inv * t279_sqrt);
-            let t503: f64 = t435 * (t499 + (k66 * t500) - t501);
-            let t504: f64 = t437 * (t499 + (k67 * t500) + (k69 * t501));
+            let t503: f64 = t435 * (t499 + (k67 * t500) - t501);
+            let t504: f64 = t437 * (t499 + (k68 * t500) + (k70 * t501));
             let t506: f64 = t30_select * (t24_inv * t24_inv * t24_inv * t24_inv)
-                * t148_inv * k65 * t291_pow;
+                * t148_inv * k66 * t291_pow;
             let t507: f64 = (t25_inv * t30_select) * (t149_inv * t289);
             let t508: f64 = (t26_inv * t30_select) * (t143_inv * t290_sqrt);
-            let t510: f64 = t466 * (t506 + (k66 * t507) - t508);
-            let t511: f64 = t468 * (t506 + (k67 * t507) + (k69 * t508));
+            let t510: f64 = t466 * (t506 + (k67 * t507) - t508);
+            let t511: f64 = t468 * (t506 + (k68 * t507) + (k70 * t508));
             let t513: f64 = t208 + (0.5 * t319);
             let t514: f64 = t318 + (t313 * t513);
-            let t515: f64 = t210 + (k68 * t319);
+            let t515: f64 = t210 + (k69 * t319);
             let t516: f64 = t318 + (t313 * t515);
             let t518: f64 = t349 + (t256 * t345);
             let t519: f64 = t349 + (t257 * t345);
-            let t524: f64 = t379 + t381 + (t377 * t513) + (k66 * t382) - t383;
-            let t525: f64 = t379 + t381 + (t377 * t515) + (k67 * t382) + (k69 * t383);
-            let t530: f64 = t401 + t403 + (t256 * t399) + (k66 * t404) - t405;
-            let t531: f64 = t401 + t403 + (t257 * t399) + (k67 * t404) + (k69 * t405);
+            let t524: f64 = t379 + t381 + (t377 * t513) + (k67 * t382) - t383;
+            let t525: f64 = t379 + t381 + (t377 * t515) + (k68 * t382) + (k70 * t383);
+            let t530: f64 = t401 + t403 + (t256 * t399) + (k67 * t404) - t405;
+            let t531: f64 = t401 + t403 + (t257 * t399) + (k68 * t404) + (k70 * t405);
             (
                 -(t236 * t269),
                 t170 * t269,
@@ -8393,10 +16894,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 -(t408 * t493) - (t356 * t491) + (t358 * t492),
                 (t413 * t493) + (t369 * t491) - (t370 * t492),
                 -(t165_c_slip_mod * t269 * t308_select) - (0.5 * t321 * t322)
-                    + (t236 * ((k83 * t324) + (0.5 * t330))) - (t514 * t326)
+                    + (t236 * ((k84 * t324) + (0.5 * t330))) - (t514 * t326)
                     + (t516 * t328),
                 -(t174_c_slip_mod * t275 * t340_select) - (0.5 * t351 * t352)
-                    + (t244 * ((k83 * t354) + (0.5 * t360))) - (t518 * t356)
+                    + (t244 * ((k84 * t354) + (0.5 * t360))) - (t518 * t356)
                     + (t519 * t358),
                 -(t384 * t386) - (t322 * t378) - (t326 * t524) + (t328 * t525)
                     + (0.5 * t236 * t387),
@@ -8417,10 +16918,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 (t251 * (t511 - t510)) - (t463 * t509),
                 (t474 * t509) + (t205 * (t510 - t511)),
                 ((t61_cornering_stiffness * t269) * t544)
-                    + (t170 * ((k84 * t324) - (0.5 * t330))) + (t514 * t366)
+                    + (t170 * ((k85 * t324) - (0.5 * t330))) + (t514 * t366)
                     - (t516 * t367),
                 ((t92_cornering_stiffness * t275) * t545)
-                    + (t181 * ((k84 * t354) - (0.5 * t360))) + (t518 * t369)
+                    + (t181 * ((k85 * t354) - (0.5 * t360))) + (t518 * t369)
                     - (t519 * t370),
             )
         } else {
@@ -8435,10 +16936,10 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             let t169_inv: f64 = 1.0 / (2.0 + (2.0 * t53_slip_theory_fl));
             let t178_inv: f64 = 1.0 / (2.0 + (2.0 * t84_slip_theory_fr));
             let t179_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t171 + (t99_sq * t172));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t171 + (t99_sq * t172));
             let t187_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
             let t188_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t182 + (t123_sq * t183));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t182 + (t123_sq * t183));
             let t189: f64 = t187_inv * t188_rsqrt;
             let t190_lambda: f64 = t186 * t189;
             let (t192_dugoff_saturation, t442_select, t505_select) = if t190_lambda < 1.0
@@ -8460,7 +16961,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             };
             let t199_inv: f64 = 1.0 / (2.0 + (2.0 * t134_slip_theory_rr));
             let t200_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k9_sq_force_guard + t194 + (t145_sq * t195));
+                / ::vehicle::math::sqrt(k10_sq_force_guard + t194 + (t145_sq * t195));
             let t201: f64 = t199_inv * t200_rsqrt;
             let t202_lambda: f64 = t198 * t201;
             let (t204_dugoff_saturation, t473_select, t512_select) = if t202_lambda < 1.0
@@ -8482,7 +16983,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             };
             let t211_rsqrt: f64 = 1.0
                 / ::vehicle::math::sqrt(
-                    k9_sq_force_guard + t163 + (t59_sq * k13_sq_calspan_cs_fz * t69_sq),
+                    k10_sq_force_guard + t163 + (t59_sq * k14_sq_calspan_cs_fz * t69_sq),
                 );
             let t212: f64 = t168 * t169_inv;
             let t213_lambda: f64 = t211_rsqrt * t212;
@@ -8500,7 +17001,7 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
                 let t237: f64 = t212 * (t211_rsqrt * t211_rsqrt * t211_rsqrt);
                 let t238: f64 = t214 * t237;
                 let t253_inv: f64 = t169_inv * t169_inv;
-                let t331: f64 = t310 + t312 + (t59_sq * k63 * t316);
+                let t331: f64 = t310 + t312 + (t59_sq * k64 * t316);
                 let t333: f64 = (t211_rsqrt * t253_inv) * (t168 * t332);
                 let t388: f64 = t375 + (t69_sq * t376);
                 let t389: f64 = t169_inv * t211_rsqrt;
@@ -8603,46 +17104,46 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
             + (t32_cos * t548);
         res[(0, 0)] = 1.0;
         res[(1, 0)] = k0_inv_steering_ratio;
-        res[(2, 0)] = k50_inv * t550;
-        res[(2, 9)] = k50_inv * t529;
-        res[(2, 10)] = k50_inv * t535;
-        res[(2, 11)] = k50_inv * t537_select;
-        res[(2, 12)] = k50_inv * t539_select;
-        res[(2, 13)] = k50_inv * t487;
-        res[(2, 14)] = k50_inv * t498;
-        res[(2, 15)] = k50_inv * t541_select;
-        res[(2, 16)] = k50_inv * t543_select;
-        res[(3, 0)] = k50_inv * t549;
-        res[(3, 9)] = k50_inv * t528;
-        res[(3, 10)] = k50_inv * t534;
-        res[(3, 11)] = k50_inv * t536_select;
-        res[(3, 12)] = k50_inv * t538_select;
-        res[(3, 13)] = k50_inv * t486;
-        res[(3, 14)] = k50_inv * t497;
-        res[(3, 15)] = k50_inv * t540_select;
-        res[(3, 16)] = k50_inv * t542_select;
+        res[(2, 0)] = k51_inv * t550;
+        res[(2, 9)] = k51_inv * t529;
+        res[(2, 10)] = k51_inv * t535;
+        res[(2, 11)] = k51_inv * t537_select;
+        res[(2, 12)] = k51_inv * t539_select;
+        res[(2, 13)] = k51_inv * t487;
+        res[(2, 14)] = k51_inv * t498;
+        res[(2, 15)] = k51_inv * t541_select;
+        res[(2, 16)] = k51_inv * t543_select;
+        res[(3, 0)] = k51_inv * t549;
+        res[(3, 9)] = k51_inv * t528;
+        res[(3, 10)] = k51_inv * t534;
+        res[(3, 11)] = k51_inv * t536_select;
+        res[(3, 12)] = k51_inv * t538_select;
+        res[(3, 13)] = k51_inv * t486;
+        res[(3, 14)] = k51_inv * t497;
+        res[(3, 15)] = k51_inv * t540_select;
+        res[(3, 16)] = k51_inv * t542_select;
         res[(8, 9)] = t151;
         res[(9, 10)] = t154;
         res[(10, 11)] = t157;
         res[(11, 12)] = t160;
-        res[(13, 0)] = -(k81 * t549);
-        res[(13, 9)] = -(k81 * t528);
-        res[(13, 10)] = -(k81 * t534);
-        res[(13, 11)] = -(k81 * t536_select);
-        res[(13, 12)] = -(k81 * t538_select);
-        res[(13, 13)] = -(k81 * t486);
-        res[(13, 14)] = -(k81 * t497);
-        res[(13, 15)] = -(k81 * t540_select);
-        res[(13, 16)] = -(k81 * t542_select);
-        res[(14, 0)] = k82 * t550;
-        res[(14, 9)] = k82 * t529;
-        res[(14, 10)] = k82 * t535;
-        res[(14, 11)] = k82 * t537_select;
-        res[(14, 12)] = k82 * t539_select;
-        res[(14, 13)] = k82 * t487;
-        res[(14, 14)] = k82 * t498;
-        res[(14, 15)] = k82 * t541_select;
-        res[(14, 16)] = k82 * t543_select;
+        res[(13, 0)] = -(k82 * t549);
+        res[(13, 9)] = -(k82 * t528);
+        res[(13, 10)] = -(k82 * t534);
+        res[(13, 11)] = -(k82 * t536_select);
+        res[(13, 12)] = -(k82 * t538_select);
+        res[(13, 13)] = -(k82 * t486);
+        res[(13, 14)] = -(k82 * t497);
+        res[(13, 15)] = -(k82 * t540_select);
+        res[(13, 16)] = -(k82 * t542_select);
+        res[(14, 0)] = k83 * t550;
+        res[(14, 9)] = k83 * t529;
+        res[(14, 10)] = k83 * t535;
+        res[(14, 11)] = k83 * t537_select;
+        res[(14, 12)] = k83 * t539_select;
+        res[(14, 13)] = k83 * t487;
+        res[(14, 14)] = k83 * t498;
+        res[(14, 15)] = k83 * t541_select;
+        res[(14, 16)] = k83 * t543_select;
         res[(19, 0)] = t71_inv * t544;
         res[(20, 0)] = t101_inv * t545;
         res[(23, 0)] = t308_select;
@@ -8667,7 +17168,6 @@ impl ::vehicle::Model<28, 17, 35> for Hmmwv14Published {
         res[(33, 15)] = t541_select;
         res[(34, 12)] = t539_select;
         res[(34, 16)] = t543_select;
-        res
     }
 }
 ::vehicle::__dyn_model!(Hmmwv14Published, 28, 17, 35);
