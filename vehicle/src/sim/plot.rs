@@ -136,10 +136,53 @@ where
     Y: Ranged + ValueFormatter<Y::ValueType>,
     DB: DrawingBackend,
 {
+    described_at(mesh, x_desc, y_desc, 1)
+}
+
+/// [`described`] for a picture drawn `scale` times its final size.
+fn described_at<'m, 'a, 'b, X, Y, DB>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    x_desc: &str,
+    y_desc: &str,
+    scale: u32,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged + ValueFormatter<X::ValueType>,
+    Y: Ranged + ValueFormatter<Y::ValueType>,
+    DB: DrawingBackend,
+{
     mesh.x_desc(x_desc)
         .y_desc(y_desc)
-        .label_style((FONT_NAME, 14))
-        .axis_desc_style((FONT_NAME, 16))
+        .label_style((FONT_NAME, 14 * scale))
+        .axis_desc_style((FONT_NAME, 16 * scale))
+}
+
+/// How many times larger [`plot_overlay`] draws its picture before averaging each
+/// block of pixels into one: plotters' bitmap backend draws lines without
+/// anti-aliasing, and the average of a 2 × 2 block smooths their edges.
+const SUPERSAMPLE: u32 = 2;
+
+/// `pixels` (RGB, `width × height` at `scale` times the final size) averaged over each
+/// `scale × scale` block.
+fn downsampled(pixels: &[u8], (width, height): (u32, u32), scale: u32) -> Vec<u8> {
+    let (w, h, k) = (width as usize, height as usize, scale as usize);
+    let big_w = w * k;
+    let mut small = vec![0_u8; w * h * 3];
+    for y in 0..h {
+        for x in 0..w {
+            for c in 0..3 {
+                let mut sum = 0_u32;
+                for dy in 0..k {
+                    let row = (y * k + dy) * big_w;
+                    for dx in 0..k {
+                        sum += u32::from(pixels[(row + x * k + dx) * 3 + c]);
+                    }
+                }
+                small[(y * w + x) * 3 + c] = ((sum + (k * k / 2) as u32) / (k * k) as u32) as u8;
+            }
+        }
+    }
+    small
 }
 
 /// Tick labels for an axis spanning `span`: enough decimals for a tenth of the span,
@@ -217,10 +260,47 @@ pub fn plot_overlay(
     };
     let x_end = xs().fold(1e-3, f64::max);
     let x_start = xs().fold(0.0, f64::min);
-    let height = SIZE.1.max(220 * panels.len() as u32);
-    let root = BitMapBackend::new(path, (SIZE.0, height)).into_drawing_area();
+    let size = (SIZE.0, SIZE.1.max(220 * panels.len() as u32));
+    let k = SUPERSAMPLE;
+    let mut pixels = vec![0_u8; (size.0 * k * size.1 * k * 3) as usize];
+    draw_overlay(
+        &mut pixels,
+        (size.0 * k, size.1 * k),
+        panels,
+        markers,
+        x_label,
+        title,
+        (x_start, x_end),
+    )?;
+    image::save_buffer(
+        path,
+        &downsampled(&pixels, size, k),
+        size.0,
+        size.1,
+        image::ColorType::Rgb8,
+    )
+    .map_err(plot_error)
+}
+
+/// Draws [`plot_overlay`]'s picture at [`SUPERSAMPLE`] times its size into `pixels`.
+fn draw_overlay(
+    pixels: &mut [u8],
+    size: (u32, u32),
+    panels: &[Panel],
+    markers: &[Marker],
+    x_label: &str,
+    title: &str,
+    (x_start, x_end): (f64, f64),
+) -> Result<(), PlotError> {
+    let k = SUPERSAMPLE;
+    let root = BitMapBackend::with_buffer(pixels, size).into_drawing_area();
     root.fill(&WHITE).map_err(plot_error)?;
-    let root = root.titled(title, (FONT_NAME, 24)).map_err(plot_error)?;
+    // A long title is set smaller so that it fits the width (glyphs average about
+    // 0.55 of the font size).
+    let fitting = (0.95 * f64::from(size.0) / (0.55 * title.chars().count().max(1) as f64)) as u32;
+    let root = root
+        .titled(title, (FONT_NAME, (24 * k).min(fitting)))
+        .map_err(plot_error)?;
     let areas = root.split_evenly((panels.len().max(1), 1));
     for (index, (panel, area)) in panels.iter().zip(&areas).enumerate() {
         let (low, high) = panel
@@ -232,16 +312,16 @@ pub fn plot_overlay(
             .fold((0.0_f64, 0.0_f64), |(lo, hi), v| (lo.min(v), hi.max(v)));
         let margin = 0.05 * (high - low).max(1e-3);
         let mut chart = ChartBuilder::on(area)
-            .margin(10)
-            .margin_right(30)
-            .x_label_area_size(35)
-            .y_label_area_size(70)
+            .margin(10 * k)
+            .margin_right(30 * k)
+            .x_label_area_size(35 * k)
+            .y_label_area_size(70 * k)
             .build_cartesian_2d(x_start..x_end, (low - margin)..(high + margin))
             .map_err(plot_error)?;
         let ticks = tick_text(high - low);
         let mut mesh = chart.configure_mesh();
         mesh.y_label_formatter(&ticks);
-        described(&mut mesh, x_label, &panel.label)
+        described_at(&mut mesh, x_label, &panel.label, k)
             .draw()
             .map_err(plot_error)?;
         chart
@@ -257,7 +337,7 @@ pub fn plot_overlay(
             chart
                 .draw_series(LineSeries::new(
                     [(marker.x, y_span.0), (marker.x, y_span.1)],
-                    BLACK.stroke_width(1),
+                    BLACK.stroke_width(k),
                 ))
                 .map_err(plot_error)?;
             if index > 0 {
@@ -267,7 +347,7 @@ pub fn plot_overlay(
                 .draw_series([Text::new(
                     marker.note.clone(),
                     (marker.x, y_span.1),
-                    (FONT_NAME, 13).into_font().color(&BLACK).pos(
+                    (FONT_NAME, 13 * k).into_font().color(&BLACK).pos(
                         plotters::style::text_anchor::Pos::new(
                             plotters::style::text_anchor::HPos::Right,
                             plotters::style::text_anchor::VPos::Top,
@@ -287,19 +367,20 @@ pub fn plot_overlay(
             let series = chart
                 .draw_series(LineSeries::new(
                     decimated(&finite, x_start, x_end),
-                    colour.stroke_width(2),
+                    colour.stroke_width(2 * k),
                 ))
                 .map_err(plot_error)?;
             if !line.name.is_empty() {
                 series.label(line.name.clone()).legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+                    PathElement::new([(x, y), (x + 20 * k as i32, y)], colour.stroke_width(2 * k))
                 });
             }
         }
         if panel.lines.iter().any(|line| !line.name.is_empty()) {
             chart
                 .configure_series_labels()
-                .label_font((FONT_NAME, 13))
+                .label_font((FONT_NAME, 13 * k))
+                .legend_area_size(30 * k)
                 .background_style(WHITE.mix(0.8))
                 .border_style(BLACK)
                 .draw()
@@ -311,7 +392,18 @@ pub fn plot_overlay(
 
 #[cfg(test)]
 mod tests {
-    use super::{decimated, tick_text, DRAWN_COLUMNS};
+    use super::{decimated, downsampled, tick_text, DRAWN_COLUMNS};
+
+    #[test]
+    fn supersampled_pixels_average_into_one() {
+        // 4 × 2 pixels at twice the size: two blocks, one half black (so mid grey),
+        // one white.
+        let mut big = vec![255_u8; 4 * 2 * 3];
+        for pixel in [0, 4] {
+            big[pixel * 3..pixel * 3 + 3].copy_from_slice(&[0, 0, 0]);
+        }
+        assert_eq!(downsampled(&big, (2, 1), 2), [128, 128, 128, 255, 255, 255]);
+    }
 
     #[test]
     fn long_lines_keep_every_column_s_extremes_in_order() {
