@@ -72,11 +72,16 @@ pub struct FunctionRoots {
     pub output_jacobian_x: Vec<((usize, usize), ExprId)>,
     /// Same for `∂y/∂u`.
     pub output_jacobian_u: Vec<((usize, usize), ExprId)>,
+    /// Same for `∂ẋ/∂p` (columns in parameter order).
+    pub jacobian_p: Vec<((usize, usize), ExprId)>,
+    /// Same for `∂y/∂p`.
+    pub output_jacobian_p: Vec<((usize, usize), ExprId)>,
 }
 
 impl FunctionRoots {
     /// Every root: rhs, `jacobian_x`, `jacobian_u`, outputs, `output_jacobian_x`,
-    /// `output_jacobian_u`, in that order (the order [`Self::map`] visits them).
+    /// `output_jacobian_u`, `jacobian_p`, `output_jacobian_p`, in that order (the order
+    /// [`Self::map`] visits them).
     fn all(&self) -> Vec<ExprId> {
         let entries =
             |e: &[((usize, usize), ExprId)]| e.iter().map(|&(_, r)| r).collect::<Vec<_>>();
@@ -87,6 +92,8 @@ impl FunctionRoots {
             self.outputs.clone(),
             entries(&self.output_jacobian_x),
             entries(&self.output_jacobian_u),
+            entries(&self.jacobian_p),
+            entries(&self.output_jacobian_p),
         ]
         .concat()
     }
@@ -100,6 +107,8 @@ impl FunctionRoots {
         let outputs = rewrite(&self.outputs);
         let output_jacobian_x = map_entries(&self.output_jacobian_x, &mut rewrite);
         let output_jacobian_u = map_entries(&self.output_jacobian_u, &mut rewrite);
+        let jacobian_p = map_entries(&self.jacobian_p, &mut rewrite);
+        let output_jacobian_p = map_entries(&self.output_jacobian_p, &mut rewrite);
         FunctionRoots {
             rhs,
             jacobian_x,
@@ -107,6 +116,8 @@ impl FunctionRoots {
             outputs,
             output_jacobian_x,
             output_jacobian_u,
+            jacobian_p,
+            output_jacobian_p,
         }
     }
 }
@@ -126,7 +137,8 @@ fn map_entries(
 
 /// The expressions the generated functions evaluate, in a graph of their own: the
 /// derivation's with the parameter invariants hoisted ([`crate::invariants`]), then
-/// with shared factors ([`crate::factor_sharing`]). Tests check both steps: putting
+/// with `cos(atan y)` and `sin(atan y)` algebraic ([`Graph::rewrite_trig_of_atan`]) and
+/// shared factors ([`crate::factor_sharing`]). Tests check both steps: putting
 /// the invariants' definitions back into [`Emitted::hoisted`] gives the derivation's
 /// expressions node for node, and the generated code evaluates [`Emitted::shared`].
 #[derive(Clone, Debug)]
@@ -137,9 +149,10 @@ pub struct Emitted {
     pub invariants: Vec<(SymId, ExprId)>,
     /// The derivation's expressions with the invariants hoisted.
     pub hoisted: FunctionRoots,
-    /// [`Self::hoisted`] with the frequent factor pairs of products and the common
-    /// factors of sums computed once, per function: what the code evaluates. Equal to
-    /// the hoisted expressions up to the rounding of the regrouping.
+    /// [`Self::hoisted`] with the trigonometry of arctangents rewritten, the frequent
+    /// factor pairs of products and the common factors of sums computed once, per
+    /// function: what the code evaluates. Equal to the hoisted expressions up to the
+    /// rounding of the rewrites and the regrouping.
     pub shared: FunctionRoots,
     /// The DSL's name of each node that is a `let` value or a `fn` result
     /// ([`crate::mechanics::System::names`]; the first name of a node wins), and of
@@ -160,6 +173,8 @@ pub fn emitted(d: &Derivation) -> Emitted {
         outputs: ss.outputs.clone(),
         output_jacobian_x: non_zero_entries(&graph, &ss.output_jacobian_x),
         output_jacobian_u: non_zero_entries(&graph, &ss.output_jacobian_u),
+        jacobian_p: non_zero_entries(&graph, &ss.jacobian_p),
+        output_jacobian_p: non_zero_entries(&graph, &ss.output_jacobian_p),
     };
     // one hoisting for all functions, so that they read one cache
     let params: BTreeSet<SymId> = d.system.params.iter().map(|p| p.scalar.sym).collect();
@@ -181,7 +196,9 @@ pub fn emitted(d: &Derivation) -> Emitted {
         these.to_vec()
     });
     let shared = hoisted.map(|roots| {
-        let products = share_products_traced(&mut graph, roots);
+        let (roots, trig) = graph.rewrite_trig_of_atan(roots);
+        carry_names(&mut names, trig.into_iter());
+        let products = share_products_traced(&mut graph, &roots);
         let sums = share_sum_factors_traced(&mut graph, &products.roots);
         for image in [&products.image, &sums.image] {
             let moved = image
@@ -226,11 +243,16 @@ pub struct Schedules {
     pub outputs: Schedule,
     pub output_jacobian_x: Schedule,
     pub output_jacobian_u: Schedule,
+    /// `∂ẋ/∂p`, the parameter sensitivities.
+    pub jacobian_p: Schedule,
+    pub output_jacobian_p: Schedule,
     /// `(row, column)` of each scheduled `jacobian_x` output.
     pub jacobian_x_entries: Vec<(usize, usize)>,
     pub jacobian_u_entries: Vec<(usize, usize)>,
     pub output_jacobian_x_entries: Vec<(usize, usize)>,
     pub output_jacobian_u_entries: Vec<(usize, usize)>,
+    pub jacobian_p_entries: Vec<(usize, usize)>,
+    pub output_jacobian_p_entries: Vec<(usize, usize)>,
 }
 
 impl Schedules {
@@ -286,6 +308,15 @@ impl Schedules {
                 "dy_du",
                 &dsl_names,
             ),
+            jacobian_p: entry_schedule(&graph, &shared.jacobian_p, "dp", &dsl_names),
+            output_jacobian_p: entry_schedule(
+                &graph,
+                &shared.output_jacobian_p,
+                "dy_dp",
+                &dsl_names,
+            ),
+            jacobian_p_entries: shared.jacobian_p.iter().map(|&(ij, _)| ij).collect(),
+            output_jacobian_p_entries: shared.output_jacobian_p.iter().map(|&(ij, _)| ij).collect(),
             jacobian_x_entries: shared.jacobian_x.iter().map(|&(ij, _)| ij).collect(),
             jacobian_u_entries: shared.jacobian_u.iter().map(|&(ij, _)| ij).collect(),
             output_jacobian_x_entries: shared.output_jacobian_x.iter().map(|&(ij, _)| ij).collect(),

@@ -118,11 +118,13 @@ impl<'a> Generator<'a> {
             &schedules.outputs,
             &schedules.output_jacobian_x,
             &schedules.output_jacobian_u,
+            &schedules.jacobian_p,
+            &schedules.output_jacobian_p,
         ]
         .iter()
         .flat_map(|s| s.temporaries().iter().map(|t| t.name.as_str()))
         .collect();
-        let reserved = ["p", "x", "u", "t", "res", "jac", "self"];
+        let reserved = ["p", "x", "u", "t", "res", "values", "jac", "self"];
         let locals = schedules
             .graph
             .symbols()
@@ -357,9 +359,9 @@ impl<'a> Generator<'a> {
             .outputs()
             .iter()
             .map(|o| format!(" `{}`", to_text(&self.schedules.graph, o.root)));
-        let body = self.body_reading(schedule, &quote! { params }, |i| {
+        let body = self.body_reading(schedule, &quote! { params }, |i, value| {
             let field = &fields[i];
-            quote! { let #field: f64 }
+            quote! { let #field: f64 = #value; }
         });
         quote! {
             #[doc = #doc]
@@ -562,9 +564,16 @@ impl<'a> Generator<'a> {
     fn model_impl(&self) -> TokenStream {
         let rt = &self.runtime.path;
         let name = &self.surface.ident;
+        let model_name = name.to_string();
+        let doc_of = |what: &str, s: &Schedule| {
+            format!(
+                " {what} of [`{model_name}`]: {} temporaries, {}.",
+                s.temporaries().len(),
+                s.costs()
+            )
+        };
         let params = self.params_ident();
         let (nx, nu, ny) = self.sizes();
-        let model_name = name.to_string();
         let source = &self.surface.source;
         let state_names = string_array(&state_names(self.d));
         let state_units = string_array(&state_units(self.d));
@@ -623,43 +632,97 @@ impl<'a> Generator<'a> {
         let sparsity_u = sparsity_of(&self.schedules.jacobian_u_entries);
         let sparsity_yx = sparsity_of(&self.schedules.output_jacobian_x_entries);
         let sparsity_yu = sparsity_of(&self.schedules.output_jacobian_u_entries);
+        let sparsity_p = sparsity_of(&self.schedules.jacobian_p_entries);
+        let sparsity_yp = sparsity_of(&self.schedules.output_jacobian_p_entries);
+        let n_params = self.d.system.params.len();
+        // a row-major slice of `columns` columns
+        fn slice_entry(
+            entries: &[(usize, usize)],
+            columns: usize,
+        ) -> impl Fn(usize, TokenStream) -> TokenStream + '_ {
+            move |k, value| {
+                let (i, j) = entries[k];
+                let index = Literal::usize_unsuffixed(i * columns + j);
+                quote! { res[#index] = #value; }
+            }
+        }
+        let jacobian_p = self.function_body(
+            &self.schedules.jacobian_p,
+            slice_entry(&self.schedules.jacobian_p_entries, n_params),
+        );
+        let output_jacobian_p = self.function_body(
+            &self.schedules.output_jacobian_p,
+            slice_entry(&self.schedules.output_jacobian_p_entries, n_params),
+        );
+        let (t_jp, x_jp, u_jp) = self.argument_names(&self.schedules.jacobian_p);
+        let (t_yp, x_yp, u_yp) = self.argument_names(&self.schedules.output_jacobian_p);
+        let jp_doc = doc_of(
+            "Exact parameter sensitivities `∂f/∂p`",
+            &self.schedules.jacobian_p,
+        );
+        let yp_doc = doc_of(
+            "Exact output sensitivities `∂g/∂p`",
+            &self.schedules.output_jacobian_p,
+        );
+        let jp_len = Literal::usize_unsuffixed(self.n_states * n_params);
+        let yp_len = Literal::usize_unsuffixed(self.n_outputs * n_params);
         let vector = quote! { #rt::nalgebra::SVector };
         let matrix = quote! { #rt::nalgebra::SMatrix };
-        let rhs = self.function_body(&self.schedules.rhs, |i| {
+        // Every function's body is written into its `_into` form, which the by-value
+        // function wraps; `jacobian_x`'s schedule is also written into `jacobian_x_values`,
+        // with the entries stored in the pattern's order.
+        let vector_entry = |i: usize, value: TokenStream| {
             let i = Literal::usize_unsuffixed(i);
-            quote! { res[#i] }
-        });
-        let jacobian_x = self.function_body(&self.schedules.jacobian_x, |k| {
-            let (i, j) = self.schedules.jacobian_x_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
-        let jacobian_u = self.function_body(&self.schedules.jacobian_u, |k| {
-            let (i, j) = self.schedules.jacobian_u_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
-        let outputs = self.function_body(&self.schedules.outputs, |i| {
-            let i = Literal::usize_unsuffixed(i);
-            quote! { res[#i] }
-        });
-        let output_jacobian_x = self.function_body(&self.schedules.output_jacobian_x, |k| {
-            let (i, j) = self.schedules.output_jacobian_x_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
-        let output_jacobian_u = self.function_body(&self.schedules.output_jacobian_u, |k| {
-            let (i, j) = self.schedules.output_jacobian_u_entries[k];
-            let index = matrix_index(i, j);
-            quote! { res[#index] }
-        });
-        let doc = |what: &str, s: &Schedule| {
-            format!(
-                " {what} of [`{model_name}`]: {} temporaries, {}.",
-                s.temporaries().len(),
-                s.costs()
-            )
+            quote! { res[#i] = #value; }
         };
+        fn matrix_entry(
+            entries: &[(usize, usize)],
+        ) -> impl Fn(usize, TokenStream) -> TokenStream + '_ {
+            move |k, value| {
+                let (i, j) = entries[k];
+                let index = matrix_index(i, j);
+                quote! { res[#index] = #value; }
+            }
+        }
+        let rhs = self.function_body(&self.schedules.rhs, vector_entry);
+        let jacobian_x = self.function_body(
+            &self.schedules.jacobian_x,
+            matrix_entry(&self.schedules.jacobian_x_entries),
+        );
+        let jacobian_x_values = self.function_body(&self.schedules.jacobian_x, |k, value| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { values[#k] = #value; }
+        });
+        let jacobian_u = self.function_body(
+            &self.schedules.jacobian_u,
+            matrix_entry(&self.schedules.jacobian_u_entries),
+        );
+        let outputs = self.function_body(&self.schedules.outputs, vector_entry);
+        let output_jacobian_x = self.function_body(
+            &self.schedules.output_jacobian_x,
+            matrix_entry(&self.schedules.output_jacobian_x_entries),
+        );
+        let output_jacobian_u = self.function_body(
+            &self.schedules.output_jacobian_u,
+            matrix_entry(&self.schedules.output_jacobian_u_entries),
+        );
+        // a vector is cleared first only where the schedule leaves an entry out
+        let clear_unless_full = |schedule: &Schedule, len: usize| {
+            if schedule.outputs().len() == len {
+                quote! {}
+            } else {
+                quote! { res.as_mut_slice().fill(0.0); }
+            }
+        };
+        let rhs_clear = clear_unless_full(&self.schedules.rhs, self.n_states);
+        let outputs_clear = clear_unless_full(&self.schedules.outputs, self.n_outputs);
+        let nnz = Literal::usize_unsuffixed(self.schedules.jacobian_x_entries.len());
+        let values_doc = format!(
+            " The non-zero entries of `∂f/∂x` in the order of `JACOBIAN_X_SPARSITY` \
+             (row-major), without writing the {} structural zeros of the dense matrix.",
+            self.n_states * self.n_states - self.schedules.jacobian_x_entries.len()
+        );
+        let doc = doc_of;
         let rhs_doc = doc("Right-hand side `ẋ = f(t, x, u)`", &self.schedules.rhs);
         let jx_doc = doc("Exact Jacobian `∂f/∂x`", &self.schedules.jacobian_x);
         let ju_doc = doc("Exact Jacobian `∂f/∂u`", &self.schedules.jacobian_u);
@@ -700,6 +763,8 @@ impl<'a> Generator<'a> {
                 const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_u),*];
                 const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yx),*];
                 const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yu),*];
+                const JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_p),*];
+                const OUTPUT_JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yp),*];
 
                 #[inline]
                 fn params(&self) -> &#params {
@@ -716,49 +781,155 @@ impl<'a> Generator<'a> {
 
                 #[doc = #rhs_doc]
                 #[inline]
-                fn rhs(&self, #t_rhs: f64, #x_rhs: &#vector<f64, #nx>, #u_rhs: &#vector<f64, #nu>) -> #vector<f64, #nx> {
+                fn rhs(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #vector<f64, #nx> {
                     let mut res = #vector::<f64, #nx>::zeros();
+                    <Self as #rt::Model<#nx, #nu, #ny>>::rhs_into(self, t, x, u, &mut res);
+                    res
+                }
+
+                #[doc = #rhs_doc]
+                #[inline]
+                fn rhs_into(&self, #t_rhs: f64, #x_rhs: &#vector<f64, #nx>, #u_rhs: &#vector<f64, #nu>, res: &mut #vector<f64, #nx>) {
+                    #rhs_clear
                     #rhs
+                }
+
+                #[doc = #jx_doc]
+                #[inline]
+                fn jacobian_x(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nx> {
+                    let mut res = #matrix::<f64, #nx, #nx>::zeros();
+                    self.jacobian_x_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #jx_doc]
                 #[inline]
-                fn jacobian_x(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nx> {
-                    let mut res = #matrix::<f64, #nx, #nx>::zeros();
-                    #jacobian_x
+                fn jacobian_x_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nx>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.jacobian_x_pattern(t, x, u, res);
+                }
+
+                #[doc = #ju_doc]
+                #[inline]
+                fn jacobian_u(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nu> {
+                    let mut res = #matrix::<f64, #nx, #nu>::zeros();
+                    self.jacobian_u_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #ju_doc]
                 #[inline]
-                fn jacobian_u(&self, #t_ju: f64, #x_ju: &#vector<f64, #nx>, #u_ju: &#vector<f64, #nu>) -> #matrix<f64, #nx, #nu> {
-                    let mut res = #matrix::<f64, #nx, #nu>::zeros();
-                    #jacobian_u
+                fn jacobian_u_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nu>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.jacobian_u_pattern(t, x, u, res);
+                }
+
+                #[doc = #out_doc]
+                #[inline]
+                fn outputs(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #vector<f64, #ny> {
+                    let mut res = #vector::<f64, #ny>::zeros();
+                    <Self as #rt::Model<#nx, #nu, #ny>>::outputs_into(self, t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #out_doc]
                 #[inline]
-                fn outputs(&self, #t_out: f64, #x_out: &#vector<f64, #nx>, #u_out: &#vector<f64, #nu>) -> #vector<f64, #ny> {
-                    let mut res = #vector::<f64, #ny>::zeros();
+                fn outputs_into(&self, #t_out: f64, #x_out: &#vector<f64, #nx>, #u_out: &#vector<f64, #nu>, res: &mut #vector<f64, #ny>) {
+                    #outputs_clear
                     #outputs
+                }
+
+                #[doc = #yx_doc]
+                fn output_jacobian_x(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nx> {
+                    let mut res = #matrix::<f64, #ny, #nx>::zeros();
+                    self.output_jacobian_x_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #yx_doc]
-                fn output_jacobian_x(&self, #t_yx: f64, #x_yx: &#vector<f64, #nx>, #u_yx: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nx> {
-                    let mut res = #matrix::<f64, #ny, #nx>::zeros();
-                    #output_jacobian_x
+                fn output_jacobian_x_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nx>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.output_jacobian_x_pattern(t, x, u, res);
+                }
+
+                #[doc = #yu_doc]
+                fn output_jacobian_u(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nu> {
+                    let mut res = #matrix::<f64, #ny, #nu>::zeros();
+                    self.output_jacobian_u_pattern(t, x, u, &mut res);
                     res
                 }
 
                 #[doc = #yu_doc]
-                fn output_jacobian_u(&self, #t_yu: f64, #x_yu: &#vector<f64, #nx>, #u_yu: &#vector<f64, #nu>) -> #matrix<f64, #ny, #nu> {
-                    let mut res = #matrix::<f64, #ny, #nu>::zeros();
-                    #output_jacobian_u
-                    res
+                fn output_jacobian_u_into(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nu>) {
+                    res.as_mut_slice().fill(0.0);
+                    self.output_jacobian_u_pattern(t, x, u, res);
                 }
+
+                #[doc = #jp_doc]
+                ///
+                /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+                /// unless `res` has `NX × PARAMS.len()` values.
+                fn jacobian_p(&self, #t_jp: f64, #x_jp: &#vector<f64, #nx>, #u_jp: &#vector<f64, #nu>, res: &mut [f64]) -> ::core::result::Result<(), #rt::SizeError> {
+                    #rt::dyn_model::check_len("res", res, #jp_len)?;
+                    res.fill(0.0);
+                    #jacobian_p
+                    Ok(())
+                }
+
+                #[doc = #yp_doc]
+                ///
+                /// Row-major, one column per entry of `PARAMS`; refused with nothing written
+                /// unless `res` has `NY × PARAMS.len()` values.
+                fn output_jacobian_p(&self, #t_yp: f64, #x_yp: &#vector<f64, #nx>, #u_yp: &#vector<f64, #nu>, res: &mut [f64]) -> ::core::result::Result<(), #rt::SizeError> {
+                    #rt::dyn_model::check_len("res", res, #yp_len)?;
+                    res.fill(0.0);
+                    #output_jacobian_p
+                    Ok(())
+                }
+
+            }
+
+            #[automatically_derived]
+            #[allow(non_snake_case, unused_parens, clippy::all)]
+            impl #name {
+                /// The number of non-zero entries of `∂f/∂x`: the length of
+                /// `JACOBIAN_X_SPARSITY` and of [`Self::jacobian_x_values`]' result.
+                pub const JACOBIAN_X_NNZ: usize = #nnz;
+
+                #[doc = #values_doc]
+                #[inline]
+                pub fn jacobian_x_values(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>, values: &mut [f64; #nnz]) {
+                    #jacobian_x_values
+                }
+
+                /// The entries of [`Model::jacobian_x`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn jacobian_x_pattern(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nx>) {
+                    #jacobian_x
+                }
+
+                /// The entries of [`Model::jacobian_u`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn jacobian_u_pattern(&self, #t_ju: f64, #x_ju: &#vector<f64, #nx>, #u_ju: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nu>) {
+                    #jacobian_u
+                }
+
+                /// The entries of [`Model::output_jacobian_x`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn output_jacobian_x_pattern(&self, #t_yx: f64, #x_yx: &#vector<f64, #nx>, #u_yx: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nx>) {
+                    #output_jacobian_x
+                }
+
+                /// The entries of [`Model::output_jacobian_u`]'s sparsity pattern written into `res`,
+                /// the others left as they are.
+                #[inline]
+                fn output_jacobian_u_pattern(&self, #t_yu: f64, #x_yu: &#vector<f64, #nx>, #u_yu: &#vector<f64, #nu>, res: &mut #matrix<f64, #ny, #nu>) {
+                    #output_jacobian_u
+                }
+
             }
 
             #rt::__dyn_model!(#name, #nx, #nu, #ny);
@@ -808,14 +979,15 @@ impl<'a> Generator<'a> {
             .collect()
     }
 
-    /// Named locals for the symbols a schedule reads, then the schedule writing `target`.
+    /// Named locals for the symbols a schedule reads, then the schedule, each output written by
+    /// the statement `store` makes of its index and value.
     /// Parameters are read from `self.params`, invariants from `self.invariants`.
     fn function_body(
         &self,
         schedule: &Schedule,
-        target: impl Fn(usize) -> TokenStream,
+        store: impl Fn(usize, TokenStream) -> TokenStream,
     ) -> TokenStream {
-        self.body_reading(schedule, &quote! { self.params }, target)
+        self.body_reading(schedule, &quote! { self.params }, store)
     }
 
     /// [`Self::function_body`] with the parameters read from `params`.
@@ -823,7 +995,7 @@ impl<'a> Generator<'a> {
         &self,
         schedule: &Schedule,
         params: &TokenStream,
-        target: impl Fn(usize) -> TokenStream,
+        store: impl Fn(usize, TokenStream) -> TokenStream,
     ) -> TokenStream {
         let rt = &self.runtime.path;
         let math = quote! { #rt::math };
@@ -870,10 +1042,7 @@ impl<'a> Generator<'a> {
                 let local = &self.locals[&s];
                 quote! { #local }
             },
-            |i, _, value| {
-                let target = target(i);
-                quote! { #target = #value; }
-            },
+            |i, _, value| store(i, value),
         );
         quote! { #reads #body }
     }

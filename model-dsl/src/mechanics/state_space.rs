@@ -1,16 +1,19 @@
 //! The state-space form `ẋ = f(x, inputs, p)` with `x = (q, u)`, outputs
-//! `y = g(x, ẋ, inputs, p)`, and exact Jacobians `∂f/∂x`, `∂f/∂inputs`, `∂g/∂x`.
+//! `y = g(x, ẋ, inputs, p)`, and exact Jacobians `∂f/∂x`, `∂f/∂inputs`, `∂f/∂p`, `∂g/∂x`,
+//! `∂g/∂inputs`, `∂g/∂p`.
 //!
 //! The mass matrix is split into its coupled blocks (speeds that share an off-diagonal
 //! entry); wheel spins and other decoupled speeds become 1×1 blocks, i.e. a division.
 //! Each block is factorised symbolically by Gaussian elimination without pivoting — safe
 //! because a mass matrix is symmetric positive definite — so the factors are shared
 //! nodes and no symbolic inverse is formed. The Jacobian of the accelerations is
-//! `M⁻¹ (∂F/∂x − (∂M/∂x) u̇)`, each column a solve with the same shared factors.
+//! `M⁻¹ (∂F/∂x − (∂M/∂x) u̇)`, each column a solve with the same shared factors; the
+//! parameter sensitivities `∂f/∂p` are the same columns for the parameters.
 
 use std::collections::HashMap;
 
 use super::{Equations, System};
+use crate::chain_rule::ChainRule;
 use crate::diag::Diagnostic;
 use crate::expr::{ExprId, Graph, SymId};
 
@@ -31,18 +34,24 @@ pub struct StateSpace {
     /// `x = (q, u)`.
     pub states: Vec<SymId>,
     pub inputs: Vec<SymId>,
+    /// The parameters, in declaration order.
+    pub params: Vec<SymId>,
     /// `ẋ`, one entry per state.
     pub rhs: Vec<ExprId>,
     /// `∂ẋ_i/∂x_j`.
     pub jacobian_x: Vec<Vec<ExprId>>,
     /// `∂ẋ_i/∂input_k`.
     pub jacobian_u: Vec<Vec<ExprId>>,
+    /// `∂ẋ_i/∂p_k`: the parameter sensitivities.
+    pub jacobian_p: Vec<Vec<ExprId>>,
     /// Outputs with `u̇` replaced by the accelerations.
     pub outputs: Vec<ExprId>,
     /// `∂y_i/∂x_j`.
     pub output_jacobian_x: Vec<Vec<ExprId>>,
     /// `∂y_i/∂input_k`: the direct feedthrough.
     pub output_jacobian_u: Vec<Vec<ExprId>>,
+    /// `∂y_i/∂p_k`, through `ẋ`.
+    pub output_jacobian_p: Vec<Vec<ExprId>>,
     /// The coupled blocks of the mass matrix.
     pub blocks: Vec<MassBlock>,
 }
@@ -68,20 +77,22 @@ impl StateSpace {
             .chain(sys.speeds.iter().map(|s| s.scalar.sym))
             .collect();
         let inputs: Vec<SymId> = sys.inputs.iter().map(|i| i.sym).collect();
+        let params: Vec<SymId> = sys.params.iter().map(|p| p.scalar.sym).collect();
+        let named: Vec<ExprId> = sys.names.iter().map(|&(_, e)| e).collect();
         let mut rhs = eq.kinematics.clone();
         rhs.extend(&accelerations);
-        let column = |g: &mut Graph, wrt: SymId| -> Vec<ExprId> {
-            let mut res: Vec<ExprId> = eq
-                .kinematics
-                .iter()
-                .map(|&w| g.derivative(w, wrt))
-                .collect();
+        let column = |g: &mut Graph, chain: Option<&ChainRule>, wrt: SymId| -> Vec<ExprId> {
+            let derivative = |g: &mut Graph, e: ExprId| match chain {
+                Some(chain) => chain.derivative(g, e, wrt),
+                None => g.derivative(e, wrt),
+            };
+            let mut res: Vec<ExprId> = eq.kinematics.iter().map(|&w| derivative(g, w)).collect();
             let load: Vec<ExprId> = (0..n_speeds)
                 .map(|r| {
-                    let df = g.derivative(eq.forcing[r], wrt);
+                    let df = derivative(g, eq.forcing[r]);
                     let mut terms = vec![df];
                     for (s, &acc) in accelerations.iter().enumerate() {
-                        let dm = g.derivative(eq.mass_matrix[r][s], wrt);
+                        let dm = derivative(g, eq.mass_matrix[r][s]);
                         if !g.is_zero(dm) {
                             let product = g.mul2(dm, acc);
                             terms.push(g.neg(product));
@@ -93,21 +104,30 @@ impl StateSpace {
             res.extend(solve(g, &blocks, &load, n_speeds));
             res
         };
-        let columns_x: Vec<Vec<ExprId>> = states.iter().map(|&x| column(g, x)).collect();
-        let columns_u: Vec<Vec<ExprId>> = inputs.iter().map(|&u| column(g, u)).collect();
+        let columns_x: Vec<Vec<ExprId>> = states.iter().map(|&x| column(g, None, x)).collect();
+        let columns_u: Vec<Vec<ExprId>> = inputs.iter().map(|&u| column(g, None, u)).collect();
+        // the parameters, many, are differentiated through the named subexpressions'
+        // local gradients; states and inputs node by node (`chain_rule` has the counts)
+        let chain = ChainRule::new(g, &named);
+        let columns_p: Vec<Vec<ExprId>> =
+            params.iter().map(|&p| column(g, Some(&chain), p)).collect();
         let outputs: Vec<ExprId> = sys.outputs.iter().map(|o| o.value).collect();
         let outputs = g.substitute(&outputs, &rates);
         let output_jacobian_x = g.jacobian(&outputs, &states);
         let output_jacobian_u = g.jacobian(&outputs, &inputs);
+        let output_jacobian_p = chain.jacobian(g, &outputs, &params);
         Ok(StateSpace {
             jacobian_x: transpose(&columns_x, rhs.len()),
             jacobian_u: transpose(&columns_u, rhs.len()),
+            jacobian_p: transpose(&columns_p, rhs.len()),
             states,
             inputs,
+            params,
             rhs,
             outputs,
             output_jacobian_x,
             output_jacobian_u,
+            output_jacobian_p,
             blocks,
         })
     }

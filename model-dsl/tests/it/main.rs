@@ -1,6 +1,7 @@
 //! Integration tests of the symbolic engine.
 
 mod canonical;
+mod chain_rule;
 mod codegen_compiled;
 mod codegen_snapshots;
 mod derivative_rules;
@@ -11,3 +12,4 @@ mod properties;
 mod schedule_branches;
 mod schedule_properties;
 mod schedule_sharing;
+mod trig_rewrites;

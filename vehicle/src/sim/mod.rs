@@ -41,7 +41,7 @@ mod run_dyn;
 
 pub use frequency_response::StateSpace;
 pub use method::Method;
-pub use road_feed::RoadFeed;
+pub use road_feed::{FrictionFeed, RoadFeed};
 
 #[cfg(feature = "std")]
 pub use columns::{Column, ColumnsError, RunColumns};
@@ -67,7 +67,7 @@ pub use params_file::{
     params_from_toml, params_to_toml, parse_params_toml, ParamProblem, ParamsError,
 };
 #[cfg(feature = "std")]
-pub use plot::{plot_overlay, plot_panels, plot_signals, Line, Panel, PlotError};
+pub use plot::{plot_overlay, plot_panels, plot_signals, Line, Marker, Panel, PlotError};
 #[cfg(feature = "std")]
 pub use record::{csv_header, CsvRecorder, MemoryRecorder, Recorded, Recorder, SampleRef, Thinned};
 #[cfg(feature = "std")]
