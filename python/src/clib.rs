@@ -8,7 +8,7 @@
 //! `_param_range` and the defaults of a new model, the name and declaration hash from
 //! its header, the sparsity of `∂f/∂x` from `_jacobian_x_sparsity`. The C interface
 //! carries no doc comments and no choice names (choices are set by index), and gives
-//! the sparsity of `∂f/∂x` only: the other three patterns are reported dense.
+//! the sparsity of `∂f/∂x` only: the other patterns are reported dense.
 //! Evaluations go through the library's exact functions; a call the library refuses
 //! (a non-finite result) leaves NaN in the output, which the callers report.
 
@@ -46,6 +46,8 @@ struct Api {
     jacobian_u: Evaluate,
     output_jacobian_x: Evaluate,
     output_jacobian_u: Evaluate,
+    jacobian_p: Evaluate,
+    output_jacobian_p: Evaluate,
     outputs: Evaluate,
     meta: Meta,
 }
@@ -57,7 +59,8 @@ struct Meta {
     params: &'static [ParamInfo],
     param_names: Vec<CString>,
     jacobian_x_sparsity: &'static [(usize, usize)],
-    dense: [&'static [(usize, usize)]; 3],
+    /// Dense patterns of `∂f/∂u`, `∂g/∂x`, `∂g/∂u`, `∂f/∂p`, `∂g/∂p`.
+    dense: [&'static [(usize, usize)]; 5],
 }
 
 /// The C name tables, in the order of `model_capi::names::TABLES`.
@@ -284,6 +287,8 @@ fn open(path: &Path, prefix: &str) -> Result<Api, String> {
         jacobian_u: symbol!("jacobian_u", Evaluate),
         output_jacobian_x: symbol!("output_jacobian_x", Evaluate),
         output_jacobian_u: symbol!("output_jacobian_u", Evaluate),
+        jacobian_p: symbol!("jacobian_p", Evaluate),
+        output_jacobian_p: symbol!("output_jacobian_p", Evaluate),
         outputs: symbol!("outputs", Evaluate),
         meta: Meta {
             name: leak_str(model_name),
@@ -292,7 +297,7 @@ fn open(path: &Path, prefix: &str) -> Result<Api, String> {
             params: &[],
             param_names: Vec::new(),
             jacobian_x_sparsity: &[],
-            dense: [&[]; 3],
+            dense: [&[]; 5],
         },
         _library: library,
     };
@@ -340,10 +345,17 @@ fn open(path: &Path, prefix: &str) -> Result<Api, String> {
     let dense =
         |r: usize, c: usize| leak((0..r).flat_map(|i| (0..c).map(move |j| (i, j))).collect());
     api.meta.tables = tables.try_into().unwrap_or([&[]; 8]);
+    let np = params.len();
     api.meta.params = leak(params);
     api.meta.param_names = param_names;
     api.meta.jacobian_x_sparsity = leak(rows.into_iter().zip(cols).collect());
-    api.meta.dense = [dense(nx, nu), dense(ny, nx), dense(ny, nu)];
+    api.meta.dense = [
+        dense(nx, nu),
+        dense(ny, nx),
+        dense(ny, nu),
+        dense(nx, np),
+        dense(ny, np),
+    ];
     Ok(api)
 }
 
@@ -410,6 +422,49 @@ impl DynModel for CLibModel {
     }
     fn output_jacobian_u_sparsity(&self) -> &'static [(usize, usize)] {
         self.api.meta.dense[2]
+    }
+    fn jacobian_p_sparsity(&self) -> &'static [(usize, usize)] {
+        self.api.meta.dense[3]
+    }
+    fn output_jacobian_p_sparsity(&self) -> &'static [(usize, usize)] {
+        self.api.meta.dense[4]
+    }
+    fn jacobian_p_into(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SizeError> {
+        let np = self.api.meta.params.len();
+        self.evaluate(self.api.jacobian_p, t, x, u, out, self.nx() * np)
+    }
+    fn output_jacobian_p_into(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SizeError> {
+        let np = self.api.meta.params.len();
+        self.evaluate(self.api.output_jacobian_p, t, x, u, out, self.ny() * np)
+    }
+    fn jacobian_x_values_into(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SizeError> {
+        let pattern = self.api.meta.jacobian_x_sparsity;
+        vehicle::dyn_model::check_len("out", out, pattern.len())?;
+        let nx = self.nx();
+        let mut dense = vec![0.0; nx * nx];
+        self.jacobian_x_into(t, x, u, &mut dense)?;
+        for (slot, &(row, col)) in out.iter_mut().zip(pattern) {
+            *slot = dense[row * nx + col];
+        }
+        Ok(())
     }
     fn param_value(&self, name: &str) -> Option<f64> {
         let cname = self.param_cname(name)?;

@@ -318,6 +318,42 @@ impl PyModel {
         })
     }
 
+    /// `∂f/∂p` (`nx × np`, a column per parameter in the order of `param_names`), exact.
+    #[pyo3(signature = (x, u=None, t=0.0))]
+    fn jacobian_p<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        u: Option<&Bound<'py, PyAny>>,
+        t: f64,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+        guarded(|| {
+            let (nx, np) = (self.model().nx(), self.model().param_table().len());
+            let out = self.evaluate(x, u, nx * np, |m, x, u, out| {
+                m.jacobian_p_into(t, x, u, out)
+            })?;
+            Ok(array2(py, nx, np, out))
+        })
+    }
+
+    /// `∂g/∂p` (`ny × np`), exact.
+    #[pyo3(signature = (x, u=None, t=0.0))]
+    fn output_jacobian_p<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        u: Option<&Bound<'py, PyAny>>,
+        t: f64,
+    ) -> PyResult<Bound<'py, numpy::PyArray2<f64>>> {
+        guarded(|| {
+            let (ny, np) = (self.model().ny(), self.model().param_table().len());
+            let out = self.evaluate(x, u, ny * np, |m, x, u, out| {
+                m.output_jacobian_p_into(t, x, u, out)
+            })?;
+            Ok(array2(py, ny, np, out))
+        })
+    }
+
     /// `y = g(t, x, u)`.
     #[pyo3(signature = (x, u=None, t=0.0))]
     fn outputs<'py>(

@@ -97,7 +97,8 @@ def test_a_loaded_library_equals_the_built_in_model(bicycle_library):
         model.set_params({"m": 1650.0, "cr": 90000.0})
     x = np.array([1.0, 2.0, 0.1, 18.0, 0.3, 0.05])
     u = np.array([0.02, 150.0])
-    for function in ("rhs", "jacobian_x", "jacobian_u", "outputs"):
+    for function in ("rhs", "jacobian_x", "jacobian_u", "outputs", "jacobian_p",
+                     "output_jacobian_p"):
         assert_close(getattr(loaded, function)(x, u), getattr(builtin, function)(x, u),
                      name=function)
     for key, matrix in builtin.linearize(x, u).items():

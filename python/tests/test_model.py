@@ -197,3 +197,28 @@ def test_equilibrium_is_a_root_and_refusals():
         bicycle.equilibrium(tolerance=-1.0)
     with pytest.raises(ValueError, match="`guess`"):
         bicycle.equilibrium(guess=[0.0])
+
+
+@pytest.mark.parametrize("make", [vd.hmmwv, vd.bicycle])
+def test_parameter_sensitivities_match_central_differences(make):
+    model = make()
+    x = moving_state(model)
+    u = np.full(model.nu, 0.01)
+    jp, gp = model.jacobian_p(x, u), model.output_jacobian_p(x, u)
+    names = model.param_names
+    assert jp.shape == (model.nx, len(names)) and gp.shape == (model.ny, len(names))
+    table = {row["name"]: row for row in model.param_table()}
+    for k, name in enumerate(names):
+        if table[name]["choices"]:
+            continue
+        p = model.param(name)
+        h = 1e-6 * max(1.0, abs(p))
+        if not (table[name]["min"] <= p - h and p + h <= table[name]["max"]):
+            continue
+        plus, minus = model.copy(), model.copy()
+        plus.set_param(name, p + h)
+        minus.set_param(name, p - h)
+        column = (plus.rhs(x, u) - minus.rhs(x, u)) / (2 * h)
+        assert np.allclose(jp[:, k], column, rtol=1e-5, atol=1e-6 * max(1.0, np.abs(column).max())), name
+        column = (plus.outputs(x, u) - minus.outputs(x, u)) / (2 * h)
+        assert np.allclose(gp[:, k], column, rtol=1e-5, atol=1e-6 * max(1.0, np.abs(column).max())), name

@@ -99,6 +99,12 @@ HmmwvStatus hmmwv_output_jacobian_x(const HmmwvModel *model, double t, const dou
 /** Writes `dg/du` (`HMMWV_NY * NU` values), row-major: entry `(i, j)` at `jac[i * NU + j]`. */
 HmmwvStatus hmmwv_output_jacobian_u(const HmmwvModel *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac);
 
+/** Writes the parameter sensitivities `df/dp` (`HMMWV_NX * NP` values, a column per parameter in the order of `HMMWV_PARAM_NAMES`), row-major. */
+HmmwvStatus hmmwv_jacobian_p(const HmmwvModel *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac);
+
+/** Writes `dg/dp` (`HMMWV_NY * NP` values), row-major. */
+HmmwvStatus hmmwv_output_jacobian_p(const HmmwvModel *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac);
+
 /** The number of structurally non-zero entries of `df/dx`. */
 size_t hmmwv_jacobian_x_nonzeros(void);
 

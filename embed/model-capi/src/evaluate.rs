@@ -1,5 +1,6 @@
 //! The model's functions for C: `ẋ = f(t, x, u)`, the exact `∂f/∂x` (dense, row-major)
-//! and its sparsity pattern, the exact `∂f/∂u`, `∂g/∂x` and `∂g/∂u`, the outputs, and
+//! and its sparsity pattern, the exact `∂f/∂u`, `∂g/∂x`, `∂g/∂u` and the parameter
+//! sensitivities `∂f/∂p`, `∂g/∂p`, the outputs, and
 //! one RK4 step with the inputs held.
 //!
 //! Each refuses a non-finite `t`, `x` or `u` (`NOT_FINITE`) and a result that is not
@@ -213,6 +214,66 @@ pub unsafe fn output_jacobian_u(
         njac,
         |m| m.ny() * m.nu(),
         |m, x, u, out| m.output_jacobian_u_into(t, x, u, out).map_err(internal),
+    )
+}
+
+/// `<prefix>_jacobian_p`: writes `∂f/∂p` to `jac` (`NX * NP` values, one column per
+/// parameter of the table), row-major.
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn jacobian_p(
+    model: *const Handle,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    jac: *mut f64,
+    njac: usize,
+) -> Status {
+    evaluate_into(
+        model,
+        t,
+        x,
+        nx,
+        u,
+        nu,
+        jac,
+        njac,
+        |m| m.nx() * m.param_table().len(),
+        |m, x, u, out| m.jacobian_p_into(t, x, u, out).map_err(internal),
+    )
+}
+
+/// `<prefix>_output_jacobian_p`: writes `∂g/∂p` to `jac` (`NY * NP` values),
+/// row-major.
+///
+/// # Safety
+/// Each pointer must be null or point to the number of `double`s its length says.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn output_jacobian_p(
+    model: *const Handle,
+    t: f64,
+    x: *const f64,
+    nx: usize,
+    u: *const f64,
+    nu: usize,
+    jac: *mut f64,
+    njac: usize,
+) -> Status {
+    evaluate_into(
+        model,
+        t,
+        x,
+        nx,
+        u,
+        nu,
+        jac,
+        njac,
+        |m| m.ny() * m.param_table().len(),
+        |m, x, u, out| m.output_jacobian_p_into(t, x, u, out).map_err(internal),
     )
 }
 

@@ -14,7 +14,7 @@ use crate::status::Status;
 
 /// The functions of the library after `<prefix>_`: C return type, name, parameters
 /// and what it does.
-pub const FUNCTIONS: [(&str, &str, &str, &str); 17] = [
+pub const FUNCTIONS: [(&str, &str, &str, &str); 19] = [
     ("Status", "new", "Model **out", "Creates a model with the default parameters and stores it in `*out`; free it with `<prefix>_free`."),
     ("void", "free", "Model *model", "Releases a model made by `<prefix>_new`; null is ignored."),
     ("Status", "set_param", "Model *model, const char *name, double value", "Sets parameter `name` (as declared) to `value` if the model's parameter table allows it: `NOT_FINITE` for NaN or infinity, `OUT_OF_RANGE` outside the declared range (or not a choice's index)."),
@@ -25,6 +25,8 @@ pub const FUNCTIONS: [(&str, &str, &str, &str); 17] = [
     ("Status", "jacobian_u", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac", "Writes `df/du` (`NX * NU` values), row-major: entry `(i, j)` at `jac[i * NU + j]`."),
     ("Status", "output_jacobian_x", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac", "Writes `dg/dx` (`NY * NX` values), row-major: entry `(i, j)` at `jac[i * NX + j]`."),
     ("Status", "output_jacobian_u", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac", "Writes `dg/du` (`NY * NU` values), row-major: entry `(i, j)` at `jac[i * NU + j]`."),
+    ("Status", "jacobian_p", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac", "Writes the parameter sensitivities `df/dp` (`NX * NP` values, a column per parameter in the order of `<PREFIX>_PARAM_NAMES`), row-major."),
+    ("Status", "output_jacobian_p", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *jac, size_t njac", "Writes `dg/dp` (`NY * NP` values), row-major."),
     ("size_t", "jacobian_x_nonzeros", "void", "The number of structurally non-zero entries of `df/dx`."),
     ("Status", "jacobian_x_sparsity", "size_t *rows, size_t *cols, size_t n", "Writes the row and column of every structurally non-zero entry of `df/dx`, row-major order (`<prefix>_jacobian_x_nonzeros()` values each)."),
     ("Status", "outputs", "const Model *model, double t, const double *x, size_t nx, const double *u, size_t nu, double *y, size_t ny", "Writes the outputs `y = g(t, x, u)` (`NY` values)."),

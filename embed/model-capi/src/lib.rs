@@ -198,6 +198,40 @@ macro_rules! export {
                 $crate::evaluate::output_jacobian_u(model, t, x, nx, u, nu, jac, njac)
             }
 
+            /// # Safety
+            /// See the header.
+            #[export_name = concat!($prefix, "_jacobian_p")]
+            #[allow(clippy::too_many_arguments)]
+            pub unsafe extern "C" fn jacobian_p(
+                model: *const Handle,
+                t: f64,
+                x: *const f64,
+                nx: usize,
+                u: *const f64,
+                nu: usize,
+                jac: *mut f64,
+                njac: usize,
+            ) -> Status {
+                $crate::evaluate::jacobian_p(model, t, x, nx, u, nu, jac, njac)
+            }
+
+            /// # Safety
+            /// See the header.
+            #[export_name = concat!($prefix, "_output_jacobian_p")]
+            #[allow(clippy::too_many_arguments)]
+            pub unsafe extern "C" fn output_jacobian_p(
+                model: *const Handle,
+                t: f64,
+                x: *const f64,
+                nx: usize,
+                u: *const f64,
+                nu: usize,
+                jac: *mut f64,
+                njac: usize,
+            ) -> Status {
+                $crate::evaluate::output_jacobian_p(model, t, x, nx, u, nu, jac, njac)
+            }
+
             #[export_name = concat!($prefix, "_jacobian_x_nonzeros")]
             pub extern "C" fn jacobian_x_nonzeros() -> usize {
                 $crate::evaluate::jacobian_x_nonzeros(model())
