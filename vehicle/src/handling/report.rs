@@ -91,18 +91,30 @@ impl Report {
             .plot_y
             .iter()
             .map(|(column, label)| {
+                let (label, factor) = in_degrees(label);
                 let points = self
                     .rows
                     .iter()
-                    .map(|row| (row[self.plot_x.0], row[*column]))
+                    .map(|row| (row[self.plot_x.0], factor * row[*column]))
                     .collect();
-                (label.clone(), points)
+                (label, points)
             })
             .collect();
         plot_panels(&panels, &self.plot_x.1, &self.title, &png)
             .map_err(|e| WriteError::io(&png, e))?;
         Ok([csv.to_path_buf(), toml, png])
     }
+}
+
+/// A plot label in SI radians relabelled in degrees, with the factor that converts its
+/// values (the table and metrics stay in SI; angles read better in degrees).
+fn in_degrees(label: &str) -> (String, f64) {
+    for (si, shown) in [("[rad]", "[deg]"), ("[rad/s]", "[deg/s]")] {
+        if let Some(stem) = label.strip_suffix(si) {
+            return (format!("{stem}{shown}"), 180.0 / core::f64::consts::PI);
+        }
+    }
+    (label.to_owned(), 1.0)
 }
 
 impl fmt::Display for Report {
@@ -153,4 +165,20 @@ impl std::error::Error for WriteError {}
 
 fn toml_string(text: &str) -> String {
     toml::Value::String(text.to_owned()).to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::in_degrees;
+
+    #[test]
+    fn radian_labels_are_shown_in_degrees() {
+        assert_eq!(in_degrees("roll [rad]").0, "roll [deg]");
+        assert_eq!(in_degrees("yaw rate [rad/s]").0, "yaw rate [deg/s]");
+        assert!((in_degrees("steer [rad]").1 - 57.295_779_513_082_32).abs() < 1e-12);
+        assert_eq!(
+            in_degrees("load transfer, axle 1"),
+            ("load transfer, axle 1".to_owned(), 1.0)
+        );
+    }
 }

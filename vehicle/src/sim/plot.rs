@@ -299,6 +299,7 @@ fn draw_overlay(
     // 0.55 of the font size).
     let fitting = (0.95 * f64::from(size.0) / (0.55 * title.chars().count().max(1) as f64)) as u32;
     let root = root
+        .margin(6 * k, 0, 0, 0)
         .titled(title, (FONT_NAME, (24 * k).min(fitting)))
         .map_err(plot_error)?;
     let areas = root.split_evenly((panels.len().max(1), 1));
