@@ -184,6 +184,9 @@ impl ExprLowering<'_> {
         method_arity(call, builtin.arity.0 - 1)?;
         if builtin.kind == Kind::Pow {
             let exponent = args.remove(0);
+            if method == "powi" {
+                check_powi_exponent(&exponent, &call.args)?;
+            }
             return Ok(self.power(receiver, exponent, span));
         }
         args.insert(0, receiver);
@@ -399,4 +402,33 @@ fn unsupported_at(span: Span) -> Error {
         span,
         format!("this is not part of the expression language of a model; {LANGUAGE}"),
     )
+}
+
+/// The largest |n| of `x.powi(n)`: integer powers are lowered to products, and a power
+/// beyond it of a physical quantity is a mistake (`powf` takes any exponent).
+const MAX_POWI: f64 = 64.0;
+
+/// Refuses a literal `powi` exponent beyond ±[`MAX_POWI`], at the exponent.
+fn check_powi_exponent(
+    exponent: &Expr,
+    tokens: &syn::punctuated::Punctuated<syn::Expr, syn::token::Comma>,
+) -> Result<()> {
+    let value = match &exponent.kind {
+        ExprKind::Num(n) => Some(*n),
+        ExprKind::Neg(inner) => match inner.kind {
+            ExprKind::Num(n) => Some(-n),
+            _ => None,
+        },
+        _ => None,
+    };
+    match value {
+        Some(n) if n.abs() > MAX_POWI => Err(Error::new_spanned(
+            tokens,
+            format!(
+                "`powi` exponent {n} is beyond ±{MAX_POWI}: integer powers become products; \
+                 write `powf` for a large exponent"
+            ),
+        )),
+        _ => Ok(()),
+    }
 }

@@ -871,6 +871,14 @@ impl<'m> Resolver<'m> {
                 self.graph.neg(x)
             }
             ExprKind::Binary(op, a, b) => {
+                if *op == BinOp::Div && matches!(b.kind, ExprKind::Num(n) if n == 0.0) {
+                    self.error(
+                        "division by the literal 0; the expression is infinite or undefined \
+                         everywhere"
+                            .to_owned(),
+                        b.span.or(e.span),
+                    );
+                }
                 let (a, b) = (self.lower_in(a, locals), self.lower_in(b, locals));
                 match op {
                     BinOp::Add => self.graph.add2(a, b),
@@ -1085,11 +1093,35 @@ impl<'m> Resolver<'m> {
                 return self.graph.sym(s.rate_sym);
             }
         }
-        self.error(
-            "`der` takes the name of a coordinate or a speed".to_owned(),
-            arg.span,
-        );
+        let message = match &arg.kind {
+            ExprKind::Name(name) if self.model.inputs.iter().any(|i| &i.decl.name == name) => {
+                format!(
+                    "`{name}` is an input, and inputs have no derivative in the model; give \
+                     its rate as an input of its own"
+                )
+            }
+            ExprKind::Name(name) => {
+                let hint = self
+                    .closest_state(name)
+                    .map_or(String::new(), |c| format!("; did you mean `{c}`?"));
+                format!("`der` takes the name of a coordinate or a speed, not `{name}`{hint}")
+            }
+            _ => "`der` takes the name of a coordinate or a speed".to_owned(),
+        };
+        self.error(message, arg.span);
         self.graph.int(0)
+    }
+
+    /// The coordinate or speed closest to `name`.
+    fn closest_state(&self, name: &str) -> Option<String> {
+        self.coords
+            .iter()
+            .map(|c| &c.scalar.name)
+            .chain(self.speeds.iter().map(|s| &s.scalar.name))
+            .map(|c| (edit_distance(name, c), c))
+            .filter(|&(d, c)| d <= 2 && d < c.len())
+            .min()
+            .map(|(_, c)| c.clone())
     }
 
     /// `pos_z(point)` (ground coordinates) or `pos_z(point, frame)`.
