@@ -85,6 +85,19 @@ impl UnitsRule {
     }
 }
 
+/// What generated C source calls for a builtin.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CCall {
+    /// The `<math.h>` function of this name (`log` for `ln`, `fabs` for `abs`).
+    Math(&'static str),
+    /// A `static` function of this name the generated source defines (with the model's
+    /// prefix), where `<math.h>` has none with the Rust code's behaviour: `sign`, and
+    /// `min`/`max` (as `f64::min`/`f64::max`, inline where `fmin` would be a call).
+    Helper(&'static str),
+    /// Not a call (the builtin becomes other expressions before code is generated).
+    None,
+}
+
 /// One builtin function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Builtin {
@@ -101,6 +114,8 @@ pub struct Builtin {
     pub derivative: &'static str,
     /// What generated code computes for it.
     pub lowering: &'static str,
+    /// What generated C calls for it ([`crate::emit_c`]).
+    pub c: CCall,
     /// Its line in the language reference.
     pub doc: &'static str,
 }
@@ -187,6 +202,7 @@ pub const BUILTINS: &[Builtin] = &[
         units: UnitsRule::HalfExponents,
         derivative: "1 / (2 sqrt(x))",
         lowering: "`sqrt` (shared by the half powers of `x`)",
+        c: CCall::Math("sqrt"),
         doc: "square root, the power `x^(1/2)`",
     },
     fn2(
@@ -218,6 +234,7 @@ pub const BUILTINS: &[Builtin] = &[
         units: UnitsRule::Power,
         derivative: "y x^(y-1) (+ x^y ln(x) dy)",
         lowering: "products, `sqrt`, shared reciprocals, `powi` or `pow` (`cse` lowering)",
+        c: CCall::Math("pow"),
         doc: "power `x^y`",
     },
     Builtin {
@@ -228,6 +245,7 @@ pub const BUILTINS: &[Builtin] = &[
         units: UnitsRule::Rate,
         derivative: "the rate's own",
         lowering: "the coordinate's rate `W(q) u`, or the speed's rate",
+        c: CCall::None,
         doc: "`der(q)`: the time derivative of a coordinate or a speed",
     },
     position("pos_x", 0),
@@ -244,6 +262,7 @@ pub const BUILTINS: &[Builtin] = &[
         units: UnitsRule::Terms,
         derivative: "the sum of the terms'",
         lowering: "the terms, unrolled",
+        c: CCall::None,
         doc: "`sum(set, expr)`: `expr` added over the members of an index set",
     },
 ];
@@ -264,6 +283,12 @@ const fn fn1(
         units,
         derivative,
         lowering: "the math module's function of that name",
+        c: match func {
+            Func1::Ln => CCall::Math("log"),
+            Func1::Abs => CCall::Math("fabs"),
+            Func1::Sign => CCall::Helper("sign"),
+            _ => CCall::Math(name),
+        },
         doc,
     }
 }
@@ -287,6 +312,11 @@ const fn fn2(
         units,
         derivative,
         lowering: "the math module's function of that name",
+        c: match func {
+            Func2::Atan2 => CCall::Math("atan2"),
+            Func2::Min => CCall::Helper("min"),
+            Func2::Max => CCall::Helper("max"),
+        },
         doc,
     }
 }
@@ -300,6 +330,7 @@ const fn position(name: &'static str, axis: usize) -> Builtin {
         units: UnitsRule::Length,
         derivative: "through the kinematics",
         lowering: "the position's expression",
+        c: CCall::None,
         doc: "`(point)` or `(point, frame)`: the `x`, `y` or `z` coordinate (by the suffix) of a point's position in the ground frame or in `frame`",
     }
 }
@@ -313,6 +344,7 @@ const fn velocity(name: &'static str, axis: usize) -> Builtin {
         units: UnitsRule::Speed,
         derivative: "through the kinematics",
         lowering: "the velocity's expression",
+        c: CCall::None,
         doc: "`(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes",
     }
 }

@@ -74,7 +74,7 @@ fn state_units(d: &Derivation) -> Vec<String> {
 }
 
 /// `IDX_ZS_DOT`-style constant names, made unique when two names differ only in case.
-fn constant_names(prefix: &str, names: &[String]) -> Vec<Ident> {
+pub(crate) fn constant_names(prefix: &str, names: &[String]) -> Vec<Ident> {
     let mut seen = BTreeSet::new();
     names
         .iter()
@@ -678,6 +678,8 @@ impl<'a> Generator<'a> {
         let (t_jx, x_jx, u_jx) = self.argument_names(&self.schedules.jacobian_x);
         let (t_ju, x_ju, u_ju) = self.argument_names(&self.schedules.jacobian_u);
         let (t_out, x_out, u_out) = self.argument_names(&self.schedules.outputs);
+        let c = crate::emit_c::c_source(self.d, &self.schedules, &model_name);
+        let (c_stem, c_header, c_source) = (&c.stem, &c.header, &c.source);
         quote! {
             #[automatically_derived]
             #[allow(non_snake_case, unused_parens, clippy::all)]
@@ -700,6 +702,11 @@ impl<'a> Generator<'a> {
                 const JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_u),*];
                 const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yx),*];
                 const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)] = &[#(#sparsity_yu),*];
+                const C_SOURCE: ::core::option::Option<#rt::CSource> = ::core::option::Option::Some(#rt::CSource {
+                    stem: #c_stem,
+                    header: #c_header,
+                    source: #c_source,
+                });
 
                 #[inline]
                 fn params(&self) -> &#params {
@@ -919,7 +926,7 @@ fn index_groups(
 }
 
 /// `name` as a Rust identifier: `vx'` → `vx_rate`, `f::arg` → `f__arg`.
-fn identifier(name: &str) -> String {
+pub(crate) fn identifier(name: &str) -> String {
     let replaced = name.replace('\'', "_rate");
     let mut res: String = replaced
         .chars()

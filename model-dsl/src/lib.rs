@@ -13,6 +13,7 @@
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
 //! - [`emitted`]: the roots and schedules of the generated functions, their counts;
 //! - [`codegen`]: Rust tokens of a schedule;
+//! - [`emit_c`]: the C99 header and source of a model, from the same schedules;
 //! - [`print`]: text, LaTeX and Markdown for people;
 //! - [`num`]: exact rational / float constants;
 //! - [`diag`]: diagnostics (errors are values, never panics).
@@ -25,6 +26,7 @@ pub mod cse;
 pub mod derive;
 pub mod diag;
 pub mod diff;
+pub mod emit_c;
 pub mod emitted;
 pub mod eval;
 pub mod expr;

@@ -5,6 +5,7 @@
 //! operation counts).
 
 mod agreement;
+mod c_source;
 mod expansion;
 mod metadata;
 mod models;

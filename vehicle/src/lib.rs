@@ -14,6 +14,7 @@ extern crate self as vehicle;
 
 #[cfg(feature = "std")]
 pub mod batch;
+pub mod c_source;
 #[cfg(feature = "std")]
 pub mod cli;
 pub mod dyn_model;
@@ -30,6 +31,7 @@ pub mod road;
 pub mod signal;
 pub mod sim;
 
+pub use c_source::CSource;
 pub use dyn_model::{DynModel, SizeError};
 pub use model::Model;
 pub use model_macros::model;

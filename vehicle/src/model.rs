@@ -61,6 +61,9 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
     const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)];
     /// Non-zero entries of `∂y/∂u`, row-major.
     const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)];
+    /// The model's C99 header and source, printed from the same schedules as these
+    /// functions; `None` for a model written by hand.
+    const C_SOURCE: Option<crate::CSource> = None;
 
     /// The parameters in use.
     fn params(&self) -> &Self::Params;

@@ -27,6 +27,19 @@ impl MathFn {
             MathFn::Pow => "pow",
         }
     }
+
+    /// What generated C calls for it: the C column of its row of the builtins table.
+    pub fn c_call(self) -> builtins::CCall {
+        match self {
+            MathFn::Fn1(f) => builtins::of_fn1(f).c,
+            MathFn::Fn2(f) => builtins::of_fn2(f).c,
+            MathFn::Sqrt | MathFn::Pow => {
+                builtins::find(self.name())
+                    .expect("sqrt and pow are builtins")
+                    .c
+            }
+        }
+    }
 }
 
 /// One term of an emitted sum: `+ value` or `- value`.

@@ -40,6 +40,14 @@ pub enum GenericCommand {
     /// Prints the parameter file (TOML) of every parameter with unit, doc and allowed
     /// values: the defaults, or those of --params/--set.
     Params(ParamArgs),
+    /// Writes the model's C99 header and source, DIR/<name>.h and DIR/<name>.c
+    /// (<name> is the model's name in snake case), printed from the same derivation as
+    /// its Rust functions.
+    ExportC {
+        /// Directory to write into (created if needed).
+        #[arg(value_name = "DIR")]
+        dir: PathBuf,
+    },
 }
 
 /// Constant inputs, `name=value` in the model's units (repeatable); the others are 0.

@@ -43,6 +43,7 @@ where
         GenericCommand::Equilibrium(args) => equilibrium_command(&load(&args.params)?.model, args),
         GenericCommand::Eom => eom_command(model),
         GenericCommand::Params(args) => println(params_to_toml(&load(args)?.model).trim_end()),
+        GenericCommand::ExportC { dir } => super::export_c::export_c::<M, NX, NU, NY>(dir),
     }
 }
 

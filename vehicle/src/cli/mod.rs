@@ -1,5 +1,5 @@
 //! The command line of any model: [`main`] gives a user's binary `run`, `linearize`,
-//! `equilibrium`, `params` and `eom` (each with `--params FILE` and `--set NAME=VALUE`
+//! `equilibrium`, `params`, `eom` and `export-c` (each with `--params FILE` and `--set NAME=VALUE`
 //! where they use parameters) in one line:
 //!
 //! ```ignore
@@ -17,6 +17,7 @@
 
 mod args;
 mod commands;
+mod export_c;
 mod failure;
 pub mod handling;
 mod interrupt;
@@ -25,6 +26,7 @@ mod params;
 mod ranges;
 mod run_files;
 
+pub use export_c::write_c_source;
 pub use failure::{eprint_line, print, println, Failure};
 pub use handling::{TestCommand, TrimOptions};
 pub use interrupt::ctrl_c_flag;
