@@ -157,16 +157,20 @@ fn check<M: Model<NX, NU, NY> + Clone, const NX: usize, const NU: usize, const N
     let mut rng = Rng::new(seed);
     let mut input = format!("{CASES}\n");
     let mut expected = Vec::new();
-    for _ in 0..CASES {
+    for index in 0..CASES {
         let case = random_model(&base, &mut rng);
+        // every fourth case at rest in what is not offset, with zero inputs: the ties
+        // of selects, `sign`, `min` and `max` at zero
+        let at_rest = index % 4 == 3;
         let x = SVector::<f64, NX>::from_fn(|i, _| {
             let offset = offsets
                 .iter()
                 .find(|(name, _)| *name == M::STATE_NAMES[i])
                 .map_or(0.0, |(_, offset)| *offset);
-            offset + rng.uniform(-1.0, 1.0)
+            offset + if at_rest { 0.0 } else { rng.uniform(-1.0, 1.0) }
         });
-        let u = SVector::<f64, NU>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let u =
+            SVector::<f64, NU>::from_fn(|_, _| if at_rest { 0.0 } else { rng.uniform(-1.0, 1.0) });
         let words: Vec<String> = case
             .params
             .iter()

@@ -69,6 +69,8 @@ pub trait DynModel {
     fn source(&self) -> &'static str;
     /// The generator's version.
     fn generator_version(&self) -> &'static str;
+    /// The C99 header and source ([`Model::C_SOURCE`](crate::Model::C_SOURCE)).
+    fn c_source(&self) -> Option<crate::CSource>;
     /// Non-zero entries of `∂f/∂x`.
     fn jacobian_x_sparsity(&self) -> &'static [(usize, usize)];
     /// Non-zero entries of `∂f/∂u`.
@@ -190,6 +192,9 @@ macro_rules! __dyn_model {
             }
             fn generator_version(&self) -> &'static str {
                 <Self as $crate::Model<$nx, $nu, $ny>>::GENERATOR_VERSION
+            }
+            fn c_source(&self) -> ::core::option::Option<$crate::CSource> {
+                <Self as $crate::Model<$nx, $nu, $ny>>::C_SOURCE
             }
             fn jacobian_x_sparsity(&self) -> &'static [(usize, usize)] {
                 <Self as $crate::Model<$nx, $nu, $ny>>::JACOBIAN_X_SPARSITY

@@ -61,11 +61,29 @@ fn variable_unit(model: &dyn DynModel, variable: Variable) -> Option<&'static st
     (!unit.is_empty()).then_some(unit)
 }
 
-/// The description as XML text.
+/// The description of the binary FMU as XML text.
 ///
 /// # Errors
 /// When two variables would have the same name.
 pub fn model_description(model: &dyn DynModel) -> Result<String, String> {
+    description_of(model, &[])
+}
+
+/// The description of the source-code FMU, whose `sources/` directory holds
+/// `source_files` (listed under `SourceFiles` of both interfaces; the instance's memory
+/// comes from the importer's callbacks there).
+///
+/// # Errors
+/// When two variables would have the same name.
+pub fn source_model_description(
+    model: &dyn DynModel,
+    source_files: &[&str],
+) -> Result<String, String> {
+    description_of(model, source_files)
+}
+
+/// The description, of the source-code FMU if `source_files` are given.
+fn description_of(model: &dyn DynModel, source_files: &[&str]) -> Result<String, String> {
     let layout = Layout::of(model);
     let mut names = BTreeSet::new();
     for variable in layout.all() {
@@ -75,11 +93,17 @@ pub fn model_description(model: &dyn DynModel) -> Result<String, String> {
         }
     }
     let mut xml = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_document(&mut xml, model, layout).map_err(|error| format!("writing XML: {error}"))?;
+    write_document(&mut xml, model, layout, source_files)
+        .map_err(|error| format!("writing XML: {error}"))?;
     String::from_utf8(xml.into_inner()).map_err(|error| error.to_string())
 }
 
-fn write_document(xml: &mut Xml, model: &dyn DynModel, layout: Layout) -> io::Result<()> {
+fn write_document(
+    xml: &mut Xml,
+    model: &dyn DynModel,
+    layout: Layout,
+    source_files: &[&str],
+) -> io::Result<()> {
     xml.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let guid = guid(model);
     let tool = format!(
@@ -106,7 +130,7 @@ fn write_document(xml: &mut Xml, model: &dyn DynModel, layout: Layout) -> io::Re
             ("numberOfEventIndicators", "0"),
         ])
         .write_inner_content(|xml| {
-            write_interfaces(xml, model.name())?;
+            write_interfaces(xml, model.name(), source_files)?;
             write_units(xml, model, layout)?;
             write_types(xml, model)?;
             write_log_categories(xml)?;
@@ -123,22 +147,52 @@ fn write_document(xml: &mut Xml, model: &dyn DynModel, layout: Layout) -> io::Re
     Ok(())
 }
 
-fn write_interfaces(xml: &mut Xml, identifier: &str) -> io::Result<()> {
+fn write_interfaces(xml: &mut Xml, identifier: &str, source_files: &[&str]) -> io::Result<()> {
+    // the binary allocates with Rust's allocator, the source with the importer's
+    let own_memory = if source_files.is_empty() {
+        "true"
+    } else {
+        "false"
+    };
     let common = [
         ("modelIdentifier", identifier),
         ("providesDirectionalDerivative", "true"),
         ("canGetAndSetFMUstate", "false"),
         ("canSerializeFMUstate", "false"),
-        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canNotUseMemoryManagementFunctions", own_memory),
     ];
-    xml.create_element("ModelExchange")
-        .with_attributes(common)
-        .with_attribute(("completedIntegratorStepNotNeeded", "true"))
-        .write_empty()?;
-    xml.create_element("CoSimulation")
-        .with_attributes(common)
-        .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
-        .write_empty()?;
+    let interfaces = [
+        (
+            "ModelExchange",
+            ("completedIntegratorStepNotNeeded", "true"),
+        ),
+        (
+            "CoSimulation",
+            ("canHandleVariableCommunicationStepSize", "true"),
+        ),
+    ];
+    for (interface, attribute) in interfaces {
+        let element = xml
+            .create_element(interface)
+            .with_attributes(common)
+            .with_attribute(attribute);
+        if source_files.is_empty() {
+            element.write_empty()?;
+        } else {
+            element.write_inner_content(|xml| {
+                xml.create_element("SourceFiles")
+                    .write_inner_content(|xml| {
+                        for file in source_files {
+                            xml.create_element("File")
+                                .with_attribute(("name", *file))
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                Ok(())
+            })?;
+        }
+    }
     Ok(())
 }
 

@@ -9,11 +9,15 @@
 //! both, so a library and its description cannot disagree; it refuses a file that is
 //! not a shared library exporting those functions ([`library`]).
 //!
+//! The same library also returns the files of the model's source-code FMU ([`source`]:
+//! the C source `model!` printed for the model and the FMI functions in C), which
+//! `fmu-package --source` zips.
+//!
 //! Modules: [`model`] (how an instance makes its model, the GUID, Co-Simulation's
 //! internal step), [`layout`] (value references of parameters, states, derivatives,
 //! inputs, outputs), [`description`], [`library`], [`package`], [`instance`] (one FMU
 //! instance: FMI state machine, values, evaluation), [`fmi2`] (the bodies of the C
-//! functions, logging).
+//! functions, logging), [`source`] (the source-code FMU's files).
 
 pub mod description;
 pub mod fmi2;
@@ -22,6 +26,7 @@ pub mod layout;
 pub mod library;
 pub mod model;
 pub mod package;
+pub mod source;
 
 use std::ffi::{c_char, CString};
 use std::sync::OnceLock;
@@ -69,6 +74,16 @@ macro_rules! export {
             #[no_mangle]
             pub extern "C" fn model_fmu_description() -> *const ::core::ffi::c_char {
                 $crate::description_text(__new_model)
+            }
+
+            /// The files of the model's source-code FMU
+            /// ([`SOURCE_FILE_FUNCTION`]($crate::source::SOURCE_FILE_FUNCTION)).
+            #[no_mangle]
+            pub extern "C" fn model_fmu_source_file(
+                index: u32,
+                part: u32,
+            ) -> *const ::core::ffi::c_char {
+                $crate::source::source_file_text(__new_model, index, part)
             }
 
             #[no_mangle]

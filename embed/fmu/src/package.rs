@@ -1,7 +1,8 @@
 //! Writes the `.fmu` of a built FMU library: a zip archive with the
 //! `modelDescription.xml` the library itself returns ([`DESCRIPTION_FUNCTION`]) and the
 //! library as `binaries/linux64/<modelIdentifier>.so`, both deflated, once the library
-//! has passed [`check_fmu_library`].
+//! has passed [`check_fmu_library`]; or the source-code FMU, with the description and
+//! `sources/` the library returns ([`SOURCE_FILE_FUNCTION`]) and no binary.
 //!
 //! The description is asked of the library by loading it (`libloading`, a `dlopen`):
 //! the description cannot be written without running the model's code, and asking the
@@ -18,6 +19,7 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
 use crate::library::check_fmu_library;
+use crate::source::SOURCE_FILE_FUNCTION;
 use crate::DESCRIPTION_FUNCTION;
 
 /// Why no `.fmu` was written.
@@ -95,6 +97,74 @@ pub fn model_identifier(description: &str) -> Result<String, String> {
     }
 }
 
+/// The files of the source-code FMU the library at `library` returns
+/// ([`SOURCE_FILE_FUNCTION`]): `(path in the FMU, text)`.
+///
+/// # Errors
+/// When it cannot be loaded, lacks the function or returns no files.
+pub fn library_source_files(library: &Path) -> Result<Vec<(String, String)>, PackageError> {
+    let refuse = |reason: String| {
+        PackageError::NotAnFmuLibrary(format!("--library {}: {reason}", library.display()))
+    };
+    // SAFETY: as in `library_description`
+    let loaded = unsafe { libloading::Library::new(library) }
+        .map_err(|error| refuse(format!("cannot be loaded: {error}")))?;
+    let mut files = Vec::new();
+    // SAFETY: `export!` defines the function with exactly this signature; it returns
+    // null or NUL-terminated strings the library keeps
+    unsafe {
+        let file = loaded
+            .get::<unsafe extern "C" fn(u32, u32) -> *const c_char>(SOURCE_FILE_FUNCTION.as_bytes())
+            .map_err(|error| refuse(format!("no {SOURCE_FILE_FUNCTION}: {error}")))?;
+        for index in 0.. {
+            let (path, text) = (file(index, 0), file(index, 1));
+            if path.is_null() || text.is_null() {
+                break;
+            }
+            let read = |pointer| {
+                CStr::from_ptr(pointer)
+                    .to_str()
+                    .map(str::to_owned)
+                    .map_err(|error| refuse(format!("a source file is not UTF-8: {error}")))
+            };
+            files.push((read(path)?, read(text)?));
+        }
+    }
+    if files.is_empty() {
+        return Err(refuse(
+            "it returns no source files (its model has no C source)".to_owned(),
+        ));
+    }
+    Ok(files)
+}
+
+/// Writes `<out_dir>/<modelIdentifier>.source.fmu`, the source-code FMU of the model of
+/// the FMU library at `library` (no binary: the importer compiles `sources/`); returns
+/// the path written.
+///
+/// # Errors
+/// As [`write_fmu`].
+pub fn write_source_fmu(out_dir: &Path, library: &Path) -> Result<PathBuf, PackageError> {
+    let binary = std::fs::read(library).map_err(|error| {
+        PackageError::Io(format!(
+            "cannot read the FMU library {}: {error}",
+            library.display()
+        ))
+    })?;
+    check_fmu_library(&binary).map_err(|reason| {
+        PackageError::NotAnFmuLibrary(format!("--library {}: {reason}", library.display()))
+    })?;
+    let files = library_source_files(library)?;
+    let identifier = model_identifier(&files[0].1).map_err(|reason| {
+        PackageError::NotAnFmuLibrary(format!("--library {}: {reason}", library.display()))
+    })?;
+    let entries = files
+        .into_iter()
+        .map(|(path, text)| (path, text.into_bytes()))
+        .collect();
+    write_archive(out_dir, &format!("{identifier}.source.fmu"), entries)
+}
+
 /// Writes `<out_dir>/<modelIdentifier>.fmu` with the shared library at `library`;
 /// returns the path written.
 ///
@@ -116,10 +186,24 @@ pub fn write_fmu(out_dir: &Path, library: &Path) -> Result<PathBuf, PackageError
     let identifier = model_identifier(&description).map_err(|reason| {
         PackageError::NotAnFmuLibrary(format!("--library {}: {reason}", library.display()))
     })?;
+    let entries = vec![
+        ("modelDescription.xml".to_owned(), description.into_bytes()),
+        (format!("binaries/{PLATFORM}/{identifier}.so"), binary),
+    ];
+    write_archive(out_dir, &format!("{identifier}.fmu"), entries)
+}
+
+/// Writes the zip `<out_dir>/<name>` of `entries` (path in the archive, bytes), each
+/// deflated; returns its path.
+fn write_archive(
+    out_dir: &Path,
+    name: &str,
+    entries: Vec<(String, Vec<u8>)>,
+) -> Result<PathBuf, PackageError> {
     std::fs::create_dir_all(out_dir).map_err(|error| {
         PackageError::Io(format!("cannot create {}: {error}", out_dir.display()))
     })?;
-    let path = out_dir.join(format!("{identifier}.fmu"));
+    let path = out_dir.join(name);
     let file = File::create(&path)
         .map_err(|error| PackageError::Io(format!("cannot create {}: {error}", path.display())))?;
     let write_error = |error: &dyn std::fmt::Display| {
@@ -127,10 +211,6 @@ pub fn write_fmu(out_dir: &Path, library: &Path) -> Result<PathBuf, PackageError
     };
     let mut archive = ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
-    let entries = [
-        ("modelDescription.xml".to_owned(), description.into_bytes()),
-        (format!("binaries/{PLATFORM}/{identifier}.so"), binary),
-    ];
     for (name, bytes) in entries {
         archive
             .start_file(name, options)

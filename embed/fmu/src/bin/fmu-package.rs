@@ -1,6 +1,7 @@
 //! `fmu-package --library target/release/libmy_vehicle.so --out DIR`: writes
 //! `DIR/<modelIdentifier>.fmu` from an FMU library built from a crate that invokes
-//! `model_fmu::export!`, with the description the library itself returns.
+//! `model_fmu::export!`, with the description the library itself returns; with
+//! `--source`, the model's source-code FMU `DIR/<modelIdentifier>.source.fmu`.
 //!
 //! The library must be an x86-64 ELF shared object exporting the FMI 2.0 functions and
 //! the description function ([`model_fmu::library`]); anything else is refused before a
@@ -26,11 +27,21 @@ struct Cli {
     /// Directory for the .fmu.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
+    /// Write the source-code FMU instead, `<modelIdentifier>.source.fmu`: the model's
+    /// generated C source and the FMI functions in C under `sources/`, no binary (the
+    /// importer compiles it for its platform).
+    #[arg(long)]
+    source: bool,
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match model_fmu::package::write_fmu(&cli.out, &cli.library) {
+    let written = if cli.source {
+        model_fmu::package::write_source_fmu(&cli.out, &cli.library)
+    } else {
+        model_fmu::package::write_fmu(&cli.out, &cli.library)
+    };
+    match written {
         Ok(path) => {
             println!("{}", path.display());
             ExitCode::SUCCESS
