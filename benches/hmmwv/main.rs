@@ -8,12 +8,14 @@
 //!   Dormand–Prince and implicit ROS34PW2 (real-time factor, work per step, accuracy);
 //! - [`batch`]: 1,000 step-steer parameter variants through `vehicle::batch` on 1 and 2
 //!   threads;
-//! - [`derive`]: what the macro's derivation of the model costs, and its operation counts.
+//! - [`derive`]: what the macro's derivation of the model costs, and its operation counts;
+//! - [`c_source`]: the generated C's `rhs` and `jacobian_x` beside the generated Rust's.
 //!
 //! One bench binary for all of them: each bench binary costs a thin-LTO link in CI's
 //! `cargo bench --no-run`.
 
 mod batch;
+mod c_source;
 mod derive;
 mod jacobian;
 mod maneuver;
@@ -34,7 +36,7 @@ fn config() -> Criterion {
 criterion_group! {
     name = evaluation;
     config = config();
-    targets = rhs::bench, jacobian::bench
+    targets = rhs::bench, jacobian::bench, c_source::bench
 }
 criterion_group! {
     name = simulation;

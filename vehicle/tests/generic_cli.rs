@@ -265,3 +265,21 @@ fn linearize_equilibrium_and_eom_run() {
     cli(&["eom"]).expect("eom");
     cli(&["--help"]).expect("help is not an error");
 }
+
+#[test]
+fn export_c_writes_the_models_header_and_source_and_refuses_a_file_as_directory() {
+    let dir = scratch("export-c").join("c");
+    cli(&["export-c", dir.to_str().unwrap()]).expect("export-c");
+    let c = <QuarterCar as vehicle::Model<4, 1, 1>>::C_SOURCE.expect("C source");
+    assert_eq!(c.stem, "quarter_car");
+    let header = fs::read_to_string(dir.join("quarter_car.h")).expect("the header");
+    let source = fs::read_to_string(dir.join("quarter_car.c")).expect("the source");
+    assert_eq!((header.as_str(), source.as_str()), (c.header, c.source));
+    assert!(header.contains("void quarter_car_rhs(const QuarterCarModel *model"));
+    assert!(source.contains("#include \"quarter_car.h\""));
+    let file = dir.join("quarter_car.h");
+    bad_input(
+        &["export-c", file.to_str().unwrap()],
+        &["export-c", "not a directory"],
+    );
+}

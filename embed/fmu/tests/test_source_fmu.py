@@ -12,11 +12,14 @@ after test_fmu.py has checked the binary FMUs. For each model:
 2. Model Exchange (CVode) and Co-Simulation (RK4 at the step chosen from the stiffest
    mode) match the reference as the binary's do, and the binary FMU's runs to
    AGREEMENT_ME / AGREEMENT_CS (the two differ only in the math library).
-3. Directional derivatives equal the binary FMU's at the reference's final state.
+3. Co-Simulation's stiffest mode, estimated by power iteration, is within 0.2 % of the
+   eigenvalues' and gives the reference's substeps; directional derivatives equal the
+   binary FMU's at the reference's final state.
 4. A parameter outside its range, an unknown value reference, setting an output and a
    wrong GUID return fmi2Error with a logged reason.
 """
 
+import math
 import os
 import shutil
 import subprocess
@@ -27,10 +30,10 @@ from ctypes import c_double
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Model, defaultCallbacks
+from fmpy.fmi2 import FMU2Model, FMU2Slave, defaultCallbacks
 
 from test_fmu import (ABSOLUTE, TOLERANCE_CS, TOLERANCE_ME, Log, Model, Reference, compare,
-                      expect_error, simulate)
+                      expect_error, simulate, start_values)
 
 # Source against binary FMU, as a fraction of each signal's largest magnitude. The C calls
 # the platform's <math.h>, the binary FMU's Rust the libm crate (the FMU crates build
@@ -104,6 +107,34 @@ def directional_derivatives(model, unzipped, state):
     return fmu, log, np.array(columns)
 
 
+def check_internal_step(model, unzipped):
+    """The stiffest mode the C estimates at the reference's start, against the binary's
+    eigenvalues (the reference records them), and the substeps that follow."""
+    log = importer_log()
+    slave = FMU2Slave(guid=model.md.guid, unzipDirectory=unzipped,
+                      modelIdentifier=model.md.coSimulation.modelIdentifier, instanceName="step")
+    slave.instantiate(callbacks=log.callbacks, loggingOn=True)
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    starts = start_values(model)
+    first = model.reference.rows[0]
+    slave.setReal([model.ref(n) for n in starts], list(starts.values()))
+    slave.setReal([model.ref(n) for n in model.inputs], [float(first[n]) for n in model.inputs])
+    slave.exitInitializationMode()
+    chosen = [text for _, text in log.messages if "Co-Simulation steps with RK4 at" in text]
+    assert chosen, log.messages
+    step = float(chosen[0].split("RK4 at ")[1].split(" s")[0])
+    mode = float(chosen[0].split("stiffest mode ")[1].split(" ")[0])
+    exact = model.reference.info["stiffest_mode"]
+    assert abs(mode - exact) <= 2e-3 * exact, f"{model.name}: stiffest mode {mode} estimated, {exact} exact"
+    interval = model.reference.info["interval"]
+    assert abs(interval / math.ceil(interval / step - 1e-9) - model.reference.info["internal_step"]) < 1e-15
+    slave.terminate()
+    slave.freeInstance()
+    print(f"{model.name}: source FMU's stiffest mode {mode:.6g} 1/s (eigenvalues: {exact:.6g}), "
+          f"the same substeps")
+
+
 def check_hostile(model, fmu, log):
     real_params = [v for v in model.params if v.type == "Real" and v.min is not None]
     if real_params:
@@ -154,6 +185,7 @@ def main(reference_dir, cases):
         state = {n: float(last[n]) for n in compiled.states + compiled.inputs}
         unzipped = [extract(compiled.fmu), extract(binary_fmu)]
         try:
+            check_internal_step(compiled, unzipped[0])
             fmu, log, ours = directional_derivatives(compiled, unzipped[0], state)
             check_hostile(compiled, fmu, log)
             fmu.terminate()

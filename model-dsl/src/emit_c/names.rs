@@ -23,7 +23,8 @@ pub(crate) fn snake_case(name: &str) -> String {
 }
 
 /// Words a C99 identifier must not be: the keywords, and the object-like macros of
-/// `<math.h>` (and `errno.h`'s, which `<math.h>` may pull in).
+/// `<math.h>` (with POSIX's `M_PI` and kin, and `errno.h`'s, which `<math.h>` may pull
+/// in).
 const RESERVED: &[&str] = &[
     "auto",
     "break",
@@ -79,6 +80,19 @@ const RESERVED: &[&str] = &[
     "ERANGE",
     "EILSEQ",
     "errno",
+    "M_E",
+    "M_LOG2E",
+    "M_LOG10E",
+    "M_LN2",
+    "M_LN10",
+    "M_PI",
+    "M_PI_2",
+    "M_PI_4",
+    "M_1_PI",
+    "M_2_PI",
+    "M_2_SQRTPI",
+    "M_SQRT2",
+    "M_SQRT1_2",
 ];
 
 /// `name` (already a Rust identifier) as a C identifier: a keyword or macro name gets a
@@ -86,7 +100,7 @@ const RESERVED: &[&str] = &[
 /// temporaries).
 pub(crate) fn c_identifier(name: &str, taken: impl Fn(&str) -> bool) -> String {
     let mut name = name.to_owned();
-    while RESERVED.contains(&name.as_str()) || name.starts_with("M_") || taken(&name) {
+    while RESERVED.contains(&name.as_str()) || taken(&name) {
         name.push('_');
     }
     name

@@ -1,0 +1,121 @@
+//! The generated C (`Model::C_SOURCE`) beside the generated Rust, in the same run:
+//! `rhs` and `jacobian_x` of the published HMMWV at the evaluation point. The C is
+//! compiled here by `cc -std=c99 -O2 -ffp-contract=off` into a shared library and
+//! called through a function pointer (libloading); the Rust is the inlined `Model`
+//! call. Both return bitwise the same values (checked before timing), so the ratio is
+//! the cost of the same operations in the two compilers.
+
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use criterion::Criterion;
+use libloading::{Library, Symbol};
+use vehicle::Model;
+use vehicle_dynamics::reference::model_order::{Hmmwv, NX};
+
+use crate::setting::evaluation_point;
+
+/// `<stem>_rhs`, `<stem>_jacobian_x`: model, t, x, u, result.
+type Evaluate = unsafe extern "C" fn(*const u8, f64, *const f64, *const f64, *mut f64);
+
+/// Compiles the model's C source with a shim that initialises one model with the
+/// declared parameters; the shared library's path.
+fn compile(dir: &Path) -> PathBuf {
+    let c = Hmmwv::C_SOURCE.expect("a model! model has C source");
+    std::fs::create_dir_all(dir).unwrap();
+    std::fs::write(dir.join(format!("{}.h", c.stem)), c.header).unwrap();
+    std::fs::write(dir.join(format!("{}.c", c.stem)), c.source).unwrap();
+    let shim = format!(
+        "#include \"{0}.h\"\nstatic {1}Model model;\nconst void *bench_model(void) {{\n    (void){0}_init(&model, &{0}_default_params);\n    return &model;\n}}\n",
+        c.stem,
+        Hmmwv::NAME
+    );
+    std::fs::write(dir.join("shim.c"), shim).unwrap();
+    let library = dir.join("libmodel.so");
+    let status = Command::new("cc")
+        .args([
+            "-std=c99",
+            "-O2",
+            "-ffp-contract=off",
+            "-fPIC",
+            "-shared",
+            "-o",
+        ])
+        .arg(&library)
+        .arg(dir.join(format!("{}.c", c.stem)))
+        .arg(dir.join("shim.c"))
+        .arg("-lm")
+        .status()
+        .expect("cc runs");
+    assert!(status.success(), "cc failed");
+    library
+}
+
+pub fn bench(c: &mut Criterion) {
+    let stem = Hmmwv::C_SOURCE.expect("C source").stem;
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("bench-c-source");
+    // SAFETY: the library was just compiled from the generated source and the shim; its
+    // functions have the signatures the header declares
+    let library = unsafe { Library::new(compile(&dir)) }.expect("the C model loads");
+    let (model_ptr, rhs, jacobian_x) = unsafe {
+        let model: Symbol<unsafe extern "C" fn() -> *const u8> =
+            library.get(b"bench_model").unwrap();
+        let rhs: Symbol<Evaluate> = library.get(format!("{stem}_rhs").as_bytes()).unwrap();
+        let jacobian_x: Symbol<Evaluate> = library
+            .get(format!("{stem}_jacobian_x").as_bytes())
+            .unwrap();
+        (model(), *rhs, *jacobian_x)
+    };
+    let model = Hmmwv::default();
+    let (x, u) = evaluation_point();
+    let call = |f: Evaluate, out: &mut [f64], x: &[f64], u: &[f64]| {
+        // SAFETY: the lengths are the model's NX, NU and NX (or NX · NX)
+        unsafe { f(model_ptr, 0.0, x.as_ptr(), u.as_ptr(), out.as_mut_ptr()) }
+    };
+    let mut dx = [0.0; NX];
+    let mut jac = vec![0.0; NX * NX];
+    call(rhs, &mut dx, x.as_slice(), u.as_slice());
+    call(jacobian_x, &mut jac, x.as_slice(), u.as_slice());
+    let rust_rhs = model.rhs(0.0, &x, &u);
+    let rust_jac = model.jacobian_x(0.0, &x, &u);
+    assert!(dx
+        .iter()
+        .zip(rust_rhs.iter())
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
+    let row_major = (0..NX).flat_map(|i| (0..NX).map(move |j| (i, j)));
+    assert!(row_major
+        .zip(&jac)
+        .all(|((i, j), v)| v.to_bits() == rust_jac[(i, j)].to_bits()));
+
+    let mut group = c.benchmark_group("c-source");
+    group.bench_function("rhs/Rust", |b| {
+        b.iter(|| model.rhs(0.0, black_box(&x), black_box(&u)))
+    });
+    group.bench_function("rhs/C", |b| {
+        b.iter(|| {
+            call(
+                rhs,
+                black_box(&mut dx),
+                black_box(x.as_slice()),
+                black_box(u.as_slice()),
+            );
+            dx[0]
+        })
+    });
+    group.bench_function("jacobian_x/Rust", |b| {
+        b.iter(|| model.jacobian_x(0.0, black_box(&x), black_box(&u)))
+    });
+    group.bench_function("jacobian_x/C", |b| {
+        b.iter(|| {
+            call(
+                jacobian_x,
+                black_box(&mut jac),
+                black_box(x.as_slice()),
+                black_box(u.as_slice()),
+            );
+            jac[0]
+        })
+    });
+    group.finish();
+}
