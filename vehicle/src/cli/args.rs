@@ -48,6 +48,9 @@ pub enum GenericCommand {
         #[arg(value_name = "DIR")]
         dir: PathBuf,
     },
+    /// Overlays signals of runs' CSVs (any model's, or measured data) read by column
+    /// name, and prints each run's NRMSE, peak and phase error against the first.
+    Plot(super::CompareArgs),
 }
 
 /// Constant inputs, `name=value` in the model's units (repeatable); the others are 0.
