@@ -23,6 +23,18 @@ mod template {
 mod bicycle {
     include!("../models/bicycle.rs");
 }
+mod oscillator {
+    vehicle::model! {
+        /// A mass on a spring without inputs or outputs: the C's empty arrays.
+        pub Oscillator {
+            param m: kg = 1.0 in 0.1..10.0;
+            param k: N/m = 100.0;
+            coord z: m;
+            body mass in ground { mass: m, at: [0, 0, z] }
+            spring s { k: k, stretch: z }
+        }
+    }
+}
 
 /// Random cases per model.
 const CASES: usize = 40;
@@ -263,6 +275,11 @@ fn bicycle_c_equals_rust_bitwise() {
 #[test]
 fn ride7_c_equals_rust_bitwise() {
     check(super::models::Ride7::default(), &[], 4);
+}
+
+#[test]
+fn a_model_without_inputs_and_outputs_compiles_and_equals_rust_bitwise() {
+    check(oscillator::Oscillator::default(), &[], 6);
 }
 
 #[test]

@@ -525,6 +525,10 @@ impl<'a> Files<'a> {
                 let _ = writeln!(text, "    (void){arg};");
             }
         }
+        if f.zeros.is_none() && f.schedule.outputs().is_empty() {
+            // nothing to write (no outputs, or a matrix with no entries)
+            let _ = writeln!(text, "    (void){};", f.result);
+        }
         if let Some(n) = f.zeros {
             let _ = writeln!(
                 text,
