@@ -2,12 +2,16 @@
 //! `rhs` and `jacobian_x` of the published HMMWV at the evaluation point. The C is
 //! compiled here by `cc -std=c99 -O2 -ffp-contract=off` into a shared library and
 //! called through a function pointer (libloading); the Rust is the inlined `Model`
-//! call. Both return bitwise the same values (checked before timing), so the ratio is
-//! the cost of the same operations in the two compilers.
+//! call on a model behind `black_box` (as the C's is behind a pointer, so that neither
+//! reads its parameters once for all calls). Both return bitwise the same values
+//! (checked before timing), so the ratio is the cost of the same operations in the two
+//! compilers. Besides criterion's figures, the fastest of alternating batches of each
+//! is printed: on a shared machine the least disturbed comparison.
 
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::time::Instant;
 
 use criterion::Criterion;
 use libloading::{Library, Symbol};
@@ -52,6 +56,29 @@ fn compile(dir: &Path) -> PathBuf {
     library
 }
 
+/// Calls per timed batch of [`paired_ratio`], and batches of each.
+const BATCH: u32 = 2_000;
+const ROUNDS: u32 = 300;
+
+/// The fastest batch of `c` over the fastest batch of `rust`, the two alternating batch
+/// by batch: on a shared machine the minimum is the least disturbed estimate, and
+/// alternating exposes both to the same load.
+fn paired_ratio(mut rust: impl FnMut(), mut c: impl FnMut()) -> (f64, f64) {
+    let time = |f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        for _ in 0..BATCH {
+            f();
+        }
+        start.elapsed().as_secs_f64() / f64::from(BATCH)
+    };
+    let (mut best_rust, mut best_c) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..ROUNDS {
+        best_rust = best_rust.min(time(&mut rust));
+        best_c = best_c.min(time(&mut c));
+    }
+    (best_rust, best_c)
+}
+
 pub fn bench(c: &mut Criterion) {
     let stem = Hmmwv::C_SOURCE.expect("C source").stem;
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("bench-c-source");
@@ -88,9 +115,48 @@ pub fn bench(c: &mut Criterion) {
         .zip(&jac)
         .all(|((i, j), v)| v.to_bits() == rust_jac[(i, j)].to_bits()));
 
+    let (rust, c_time) = paired_ratio(
+        || {
+            black_box(black_box(&model).rhs(0.0, black_box(&x), black_box(&u)));
+        },
+        || {
+            call(
+                rhs,
+                black_box(&mut dx),
+                black_box(x.as_slice()),
+                black_box(u.as_slice()),
+            )
+        },
+    );
+    eprintln!(
+        "rhs, fastest of {ROUNDS} alternating batches: Rust {:.1} ns, C {:.1} ns, C/Rust {:.3}",
+        rust * 1e9,
+        c_time * 1e9,
+        c_time / rust
+    );
+    let (rust, c_time) = paired_ratio(
+        || {
+            black_box(black_box(&model).jacobian_x(0.0, black_box(&x), black_box(&u)));
+        },
+        || {
+            call(
+                jacobian_x,
+                black_box(&mut jac),
+                black_box(x.as_slice()),
+                black_box(u.as_slice()),
+            )
+        },
+    );
+    eprintln!(
+        "jacobian_x, fastest of {ROUNDS} alternating batches: Rust {:.1} ns, C {:.1} ns, C/Rust {:.3}",
+        rust * 1e9,
+        c_time * 1e9,
+        c_time / rust
+    );
+
     let mut group = c.benchmark_group("c-source");
     group.bench_function("rhs/Rust", |b| {
-        b.iter(|| model.rhs(0.0, black_box(&x), black_box(&u)))
+        b.iter(|| black_box(&model).rhs(0.0, black_box(&x), black_box(&u)))
     });
     group.bench_function("rhs/C", |b| {
         b.iter(|| {
@@ -104,7 +170,7 @@ pub fn bench(c: &mut Criterion) {
         })
     });
     group.bench_function("jacobian_x/Rust", |b| {
-        b.iter(|| model.jacobian_x(0.0, black_box(&x), black_box(&u)))
+        b.iter(|| black_box(&model).jacobian_x(0.0, black_box(&x), black_box(&u)))
     });
     group.bench_function("jacobian_x/C", |b| {
         b.iter(|| {
