@@ -1,6 +1,7 @@
 //! The generated C (`Model::C_SOURCE`) beside the generated Rust, in the same run:
 //! `rhs` and `jacobian_x` of the published HMMWV at the evaluation point. The C is
-//! compiled here by `cc -std=c99 -O2 -ffp-contract=off` into a shared library and
+//! compiled here by `$CC` (default `cc`) `-std=c99 -O2 -ffp-contract=off
+//! -fno-math-errno` into a shared library and
 //! called through a function pointer (libloading); the Rust is the inlined `Model`
 //! call on a model behind `black_box` (as the C's is behind a pointer, so that neither
 //! reads its parameters once for all calls). Both return bitwise the same values
@@ -37,22 +38,19 @@ fn compile(dir: &Path) -> PathBuf {
     );
     std::fs::write(dir.join("shim.c"), shim).unwrap();
     let library = dir.join("libmodel.so");
-    let status = Command::new("cc")
-        .args([
-            "-std=c99",
-            "-O2",
-            "-ffp-contract=off",
-            "-fPIC",
-            "-shared",
-            "-o",
-        ])
+    let compiler = std::env::var("CC").unwrap_or_else(|_| "cc".to_owned());
+    // -fno-math-errno: sqrt of a negative number need not set errno, so the compiler
+    // need not guard each sqrt with a call for that case (the values are the same)
+    let status = Command::new(&compiler)
+        .args(["-std=c99", "-O2", "-ffp-contract=off", "-fno-math-errno"])
+        .args(["-fPIC", "-shared", "-o"])
         .arg(&library)
         .arg(dir.join(format!("{}.c", c.stem)))
         .arg(dir.join("shim.c"))
         .arg("-lm")
         .status()
-        .expect("cc runs");
-    assert!(status.success(), "cc failed");
+        .expect("the C compiler runs");
+    assert!(status.success(), "{compiler} failed");
     library
 }
 
