@@ -4,11 +4,13 @@
 //! Jacobians and outputs on fixed-size nalgebra types, with the names and units of
 //! states, inputs and outputs as constants. The state, input and output counts are const
 //! generic parameters of the trait, so integrators are monomorphised for each model and
-//! need no heap.
+//! need no heap. Each function also has an `_into` form writing into the caller's
+//! vector or matrix.
 
 use nalgebra::{SMatrix, SVector};
 
 use crate::meta::{ParamError, ParamInfo};
+use crate::SizeError;
 
 /// A model `ẋ = f(t, x, u)`, `y = g(t, x, u)` with exact Jacobians.
 ///
@@ -61,6 +63,11 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
     const OUTPUT_JACOBIAN_X_SPARSITY: &'static [(usize, usize)];
     /// Non-zero entries of `∂y/∂u`, row-major.
     const OUTPUT_JACOBIAN_U_SPARSITY: &'static [(usize, usize)];
+    /// Non-zero entries `(state, parameter)` of `∂ẋ/∂p`, row-major, the parameter an
+    /// index into [`Self::PARAMS`] (empty for a model without named parameters).
+    const JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[];
+    /// Non-zero entries `(output, parameter)` of `∂y/∂p`, row-major.
+    const OUTPUT_JACOBIAN_P_SPARSITY: &'static [(usize, usize)] = &[];
     /// The model's C99 header and source, printed from the same schedules as these
     /// functions; `None` for a model written by hand.
     const C_SOURCE: Option<crate::CSource> = None;
@@ -120,4 +127,115 @@ pub trait Model<const NX: usize, const NU: usize, const NY: usize> {
         x: &SVector<f64, NX>,
         u: &SVector<f64, NU>,
     ) -> SMatrix<f64, NY, NU>;
+
+    /// `ẋ = f(t, x, u)` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `rhs` wraps it;
+    /// the default calls `rhs`.
+    fn rhs_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SVector<f64, NX>,
+    ) {
+        *res = self.rhs(t, x, u);
+    }
+
+    /// `∂f/∂x` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `jacobian_x` wraps it;
+    /// the default calls `jacobian_x`.
+    fn jacobian_x_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NX, NX>,
+    ) {
+        *res = self.jacobian_x(t, x, u);
+    }
+
+    /// `∂f/∂u` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `jacobian_u` wraps it;
+    /// the default calls `jacobian_u`.
+    fn jacobian_u_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NX, NU>,
+    ) {
+        *res = self.jacobian_u(t, x, u);
+    }
+
+    /// `y = g(t, x, u)` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `outputs` wraps it;
+    /// the default calls `outputs`.
+    fn outputs_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SVector<f64, NY>,
+    ) {
+        *res = self.outputs(t, x, u);
+    }
+
+    /// `∂g/∂x` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `output_jacobian_x` wraps it;
+    /// the default calls `output_jacobian_x`.
+    fn output_jacobian_x_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NY, NX>,
+    ) {
+        *res = self.output_jacobian_x(t, x, u);
+    }
+
+    /// `∂g/∂u` written into `res`, every entry (zeros included) overwritten, so that no
+    /// result is returned by value. Generated models compute here and `output_jacobian_u` wraps it;
+    /// the default calls `output_jacobian_u`.
+    fn output_jacobian_u_into(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut SMatrix<f64, NY, NU>,
+    ) {
+        *res = self.output_jacobian_u(t, x, u);
+    }
+
+    /// `∂f/∂p`, exact: the sensitivities of `ẋ` to the parameters, row-major into `res`
+    /// (`NX` rows, one column per entry of [`Self::PARAMS`]), every entry overwritten;
+    /// refused with nothing written unless `res` has `NX × PARAMS.len()` values.
+    /// Generated models compute it; the default is that of a model without named
+    /// parameters (an empty `PARAMS`, so nothing to write).
+    fn jacobian_p(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut [f64],
+    ) -> Result<(), SizeError> {
+        let _ = (t, x, u);
+        crate::dyn_model::check_len("res", res, NX * Self::PARAMS.len())?;
+        res.fill(0.0);
+        Ok(())
+    }
+
+    /// `∂g/∂p`, exact (through `ẋ` where an output uses it), row-major into `res`
+    /// (`NY` rows, one column per entry of [`Self::PARAMS`]); as [`Self::jacobian_p`].
+    fn output_jacobian_p(
+        &self,
+        t: f64,
+        x: &SVector<f64, NX>,
+        u: &SVector<f64, NU>,
+        res: &mut [f64],
+    ) -> Result<(), SizeError> {
+        let _ = (t, x, u);
+        crate::dyn_model::check_len("res", res, NY * Self::PARAMS.len())?;
+        res.fill(0.0);
+        Ok(())
+    }
 }

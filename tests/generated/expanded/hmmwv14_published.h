@@ -13,11 +13,11 @@ extern "C" {
 
 /* Sizes. */
 #define HMMWV14_PUBLISHED_NX 28 /* states */
-#define HMMWV14_PUBLISHED_NU 13 /* inputs */
+#define HMMWV14_PUBLISHED_NU 17 /* inputs */
 #define HMMWV14_PUBLISHED_NY 35 /* outputs */
 #define HMMWV14_PUBLISHED_NP 42 /* parameters */
 #define HMMWV14_PUBLISHED_JACOBIAN_X_NNZ 191 /* non-zero entries of d(dx/dt)/dx */
-#define HMMWV14_PUBLISHED_JACOBIAN_U_NNZ 59 /* non-zero entries of d(dx/dt)/du */
+#define HMMWV14_PUBLISHED_JACOBIAN_U_NNZ 99 /* non-zero entries of d(dx/dt)/du */
 
 /* Index of each state. */
 #define HMMWV14_PUBLISHED_IDX_ZS 0 /* zs */
@@ -63,6 +63,10 @@ extern "C" {
 #define HMMWV14_PUBLISHED_IN_ROAD_FR 10 /* road_fr */
 #define HMMWV14_PUBLISHED_IN_ROAD_RL 11 /* road_rl */
 #define HMMWV14_PUBLISHED_IN_ROAD_RR 12 /* road_rr */
+#define HMMWV14_PUBLISHED_IN_MU_CHANGE_FL 13 /* mu_change_fl */
+#define HMMWV14_PUBLISHED_IN_MU_CHANGE_FR 14 /* mu_change_fr */
+#define HMMWV14_PUBLISHED_IN_MU_CHANGE_RL 15 /* mu_change_rl */
+#define HMMWV14_PUBLISHED_IN_MU_CHANGE_RR 16 /* mu_change_rr */
 
 /* Index of each output. */
 #define HMMWV14_PUBLISHED_OUT_HANDWHEEL_ANGLE 0 /* handwheel_angle */
@@ -197,20 +201,20 @@ typedef struct {
     double k2_y_fr; /* -tf / 2 */
     double k3_y_rl; /* tr / 2 */
     double k4_y_rr; /* -tr / 2 */
-    double k5_sq_speed_guard; /* speed_guard^2 */
-    double k6_sq_re; /* re^2 */
-    double k7; /* re / 2 */
-    double k8_fz0_fl; /* ms * b * g / (2 * a + 2 * b) + muf * g */
-    double k9_sq_force_guard; /* force_guard^2 */
-    double k10; /* kt / 2 */
-    double k11; /* ms * b * g / (2 * (2 * a + 2 * b)) + muf * g / 2 */
-    double k12; /* calspan_a1 / calspan_a2 */
-    double k13_sq_calspan_cs_fz; /* calspan_cs_fz^2 */
-    double k14; /* 0.48447307312968463 * calspan_c1 / mu0^3 */
-    double k15; /* 0.6168502750680849 * calspan_c2 / mu0^2 */
-    double k16_inv_mu0; /* 1 / mu0 */
-    double k17; /* 0.6168502750680849 * calspan_c3 / mu0^2 */
-    double k18; /* 0.7853981633974483 * calspan_c4 / mu0 */
+    double k5_inv_tf; /* 1 / tf */
+    double k6_sq_speed_guard; /* speed_guard^2 */
+    double k7_sq_re; /* re^2 */
+    double k8; /* re / 2 */
+    double k9_fz0_fl; /* ms * b * g / (2 * a + 2 * b) + muf * g */
+    double k10_sq_force_guard; /* force_guard^2 */
+    double k11; /* kt / 2 */
+    double k12; /* ms * b * g / (2 * (2 * a + 2 * b)) + muf * g / 2 */
+    double k13; /* calspan_a1 / calspan_a2 */
+    double k14_sq_calspan_cs_fz; /* calspan_cs_fz^2 */
+    double k15; /* 0.48447307312968463 * calspan_c1 */
+    double k16; /* 0.6168502750680849 * calspan_c2 */
+    double k17; /* 0.6168502750680849 * calspan_c3 */
+    double k18; /* 0.7853981633974483 * calspan_c4 */
     double k19_fz0_rl; /* ms * a * g / (2 * a + 2 * b) + mur * g */
     double k20; /* ms * a * g / (2 * (2 * a + 2 * b)) + mur * g / 2 */
     double k21_inv_spin_guard; /* 1 / spin_guard */
@@ -257,86 +261,238 @@ typedef struct {
     double k62; /* -kt / 2 */
     double k63; /* -2 * calspan_a1 / calspan_a2 */
     double k64; /* 2 * calspan_cs_fz^2 */
-    double k65; /* 0.7267096096945269 * calspan_c1 / mu0^3 */
-    double k66; /* -1.4534192193890538 * calspan_c1 / mu0^3 */
-    double k67; /* -1.2337005501361697 * calspan_c2 / mu0^2 */
-    double k68; /* 1 / (2 * mu0) */
-    double k69; /* -1.2337005501361697 * calspan_c3 / mu0^2 */
-    double k70; /* 0.39269908169872414 * calspan_c4 / mu0 */
-    double k71; /* -0.7853981633974483 * calspan_c4 / mu0 */
-    double k72; /* mu0 / 2 */
-    double k73; /* -mu0 / 2 */
-    double k74; /* -a * ksf */
-    double k75; /* ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur) * mur) */
-    double k76; /* -ksf - kt - karb / tf^2 */
-    double k77; /* -ksr - kt */
-    double k78; /* ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur) * muf) */
-    double k79; /* re^2 / 2 */
-    double k80; /* -2 * re * calspan_cs_fz^2 */
-    double k81; /* -2 * calspan_cs_fz^2 */
-    double k82; /* mu0 * calspan_kmu */
-    double k83; /* -2 * re */
-    double k84; /* mu0 * calspan_cs_fz^2 */
-    double k85; /* re * calspan_cs_fz */
-    double k86; /* re * frr / spin_guard */
-    double k87; /* ms * hs / ((ms + 2 * muf + 2 * mur) * iyy) */
-    double k88; /* ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / ((ms + 2 * muf + 2 * mur) * ixx) */
-    double k89; /* mu0 * calspan_kmu / 2 */
-    double k90; /* 2 * mu0 */
-    double k91; /* -2 * mu0 */
-    double k92; /* -mu0 * calspan_kmu / 2 */
-    double k93; /* re / iw */
-    double k94; /* -2 * b */
-    double k95; /* mu0^2 / 2 */
-    double k96; /* 2 * b */
-    double k97; /* tr * calspan_cs_fz^2 */
-    double k98; /* tr * mu0 */
-    double k99; /* tr * calspan_cs_fz / 2 */
-    double k100; /* -tr * calspan_cs_fz / 2 */
-    double k101; /* b * mu0 */
-    double k102; /* tr * mu0 / 2 */
-    double k103; /* -tr * mu0 / 2 */
-    double k104; /* tf / (2 * steering_ratio) */
-    double k105; /* a / steering_ratio */
-    double k106; /* -tf / (2 * steering_ratio) */
-    double k107; /* (-2 * ksf - 2 * ksr) / ms */
-    double k108; /* (2 * a * ksf - 2 * b * ksr) / ms */
-    double k109; /* ksf / ms */
-    double k110; /* ksr / ms */
-    double k111; /* (-2 * csf - 2 * csr) / ms */
-    double k112; /* (2 * a * csf - 2 * b * csr) / ms */
-    double k113; /* csf / ms */
-    double k114; /* csr / ms */
-    double k115; /* (2 * a * ksf - 2 * b * ksr) / iyy */
-    double k116; /* (-2 * ksf * a^2 - 2 * ksr * b^2) / iyy */
-    double k117; /* (2 * a * csf - 2 * b * csr) / iyy */
-    double k118; /* (-2 * csf * a^2 - 2 * csr * b^2) / iyy */
-    double k119; /* -a * csf / iyy */
-    double k120; /* b * csr / iyy */
-    double k121; /* (ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx */
-    double k122; /* (-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx */
-    double k123; /* tf * csf / (2 * ixx) */
-    double k124; /* -tf * csf / (2 * ixx) */
-    double k125; /* tr * csr / (2 * ixx) */
-    double k126; /* -tr * csr / (2 * ixx) */
-    double k127; /* ksf / muf */
-    double k128; /* -a * ksf / muf */
-    double k129; /* (tf * ksf / 2 + karb / tf) / muf */
-    double k130; /* csf / muf */
-    double k131; /* -a * csf / muf */
-    double k132; /* tf * csf / (2 * muf) */
-    double k133; /* -csf / muf */
-    double k134; /* (-tf * ksf / 2 - karb / tf) / muf */
-    double k135; /* -tf * csf / (2 * muf) */
-    double k136; /* ksr / mur */
-    double k137; /* b * ksr / mur */
-    double k138; /* tr * ksr / (2 * mur) */
-    double k139; /* csr / mur */
-    double k140; /* b * csr / mur */
-    double k141; /* tr * csr / (2 * mur) */
-    double k142; /* -csr / mur */
-    double k143; /* -tr * ksr / (2 * mur) */
-    double k144; /* -tr * csr / (2 * mur) */
+    double k65; /* 0.7267096096945269 * calspan_c1 */
+    double k66; /* -1.4534192193890538 * calspan_c1 */
+    double k67; /* -1.2337005501361697 * calspan_c2 */
+    double k68; /* -1.2337005501361697 * calspan_c3 */
+    double k69; /* 0.39269908169872414 * calspan_c4 */
+    double k70; /* -0.7853981633974483 * calspan_c4 */
+    double k71; /* -a * ksf */
+    double k72; /* ms * a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur) * mur) */
+    double k73; /* -ksf - kt - karb / tf^2 */
+    double k74; /* -ksr - kt */
+    double k75; /* ms * b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur) * muf) */
+    double k76; /* re^2 / 2 */
+    double k77; /* -2 * re * calspan_cs_fz^2 */
+    double k78; /* -2 * calspan_cs_fz^2 */
+    double k79; /* -2 * re */
+    double k80; /* re * calspan_cs_fz */
+    double k81; /* re * frr / spin_guard */
+    double k82; /* ms * hs / ((ms + 2 * muf + 2 * mur) * iyy) */
+    double k83; /* ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / ((ms + 2 * muf + 2 * mur) * ixx) */
+    double k84; /* calspan_kmu / 2 */
+    double k85; /* -calspan_kmu / 2 */
+    double k86; /* re / iw */
+    double k87; /* -2 * b */
+    double k88; /* 2 * b */
+    double k89; /* tr * calspan_cs_fz^2 */
+    double k90; /* tr * calspan_cs_fz / 2 */
+    double k91; /* -tr * calspan_cs_fz / 2 */
+    double k92; /* tf / (2 * steering_ratio) */
+    double k93; /* a / steering_ratio */
+    double k94; /* -tf / (2 * steering_ratio) */
+    double k95_inv_steering_ratio; /* 1 / steering_ratio^2 */
+    double k96; /* force_guard / 2 */
+    double k97_inv_calspan_a2; /* 1 / calspan_a2 */
+    double k98; /* -2 * speed_guard */
+    double k99_select; /* if tire_law < 0.5 { 0 } else { 1 } */
+    double k100; /* calspan_cs_fz * (if tire_law < 0.5 { 0 } else { 1 }) */
+    double k101_select; /* if tire_law < 0.5 { 1 } else { 0 } */
+    double k102; /* (if tire_law < 0.5 { 1 } else { 0 }) / 2 */
+    double k103; /* 0.7853981633974483 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k104; /* 0.7853981633974483 * calspan_c4 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k105; /* 0.6168502750680849 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k106; /* 0.6168502750680849 * calspan_c3 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k107; /* -0.6168502750680849 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k108; /* -0.6168502750680849 * calspan_c2 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k109; /* 2 * calspan_cs_fz */
+    double k110; /* 2 * force_guard */
+    double k111; /* -0.6168502750680849 * calspan_c3 */
+    double k112; /* 2 * speed_guard */
+    double k113; /* hs / (ms + 2 * muf + 2 * mur) */
+    double k114_hphi; /* hs - (b * hrcf + a * hrcr) / (a + b) */
+    double k115; /* g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) */
+    double k116; /* ((b * hrcf + a * hrcr) / (a + b) - hs) / (ms + 2 * muf + 2 * mur) */
+    double k117; /* b * hrcf * link_forces / (tf * (a + b)) */
+    double k118; /* b * hrcf * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur)) */
+    double k119; /* a * hrcr * link_forces / ((a + b) * tr) */
+    double k120; /* a * hrcr * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur)) */
+    double k121; /* b * g / (2 * (2 * a + 2 * b)) */
+    double k122; /* a * g / (2 * (2 * a + 2 * b)) */
+    double k123_inv_ms; /* 1 / ms^2 */
+    double k124; /* g / 2 */
+    double k125; /* -2 / (ms + 2 * muf + 2 * mur) */
+    double k126_inv_ixx; /* 1 / ixx^2 */
+    double k127_inv_iyy; /* 1 / iyy^2 */
+    double k128_inv_izz; /* 1 / izz^2 */
+    double k129; /* 2 * csf */
+    double k130; /* 2 * ksf */
+    double k131; /* -4 * a * csf */
+    double k132; /* -4 * a * ksf */
+    double k133; /* ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b)) */
+    double k134; /* ms * g * roll_gravity * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b)) */
+    double k135; /* ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcr / (a + b)) / (ms + 2 * muf + 2 * mur) */
+    double k136; /* ms * b * hrcf * link_forces / (tf * (a + b)^2) */
+    double k137; /* ms * b * hrcf * link_forces / (tf * (ms + 2 * muf + 2 * mur) * (a + b)^2) */
+    double k138; /* ms * hrcr * link_forces / ((a + b) * tr) */
+    double k139; /* ms * a * hrcr * link_forces / (tr * (a + b)^2) */
+    double k140; /* (ms * a * hrcr * link_forces / (tr * (a + b)^2) - ms * hrcr * link_forces / ((a + b) * tr)) / (ms + 2 * muf + 2 * mur) */
+    double k141; /* (ms * hrcr * link_forces / ((a + b) * tr) - ms * a * hrcr * link_forces / (tr * (a + b)^2)) / (ms + 2 * muf + 2 * mur) */
+    double k142; /* ms * b * g / (2 * a + 2 * b)^2 */
+    double k143; /* -ms * b * g / (2 * a + 2 * b)^2 */
+    double k144; /* calspan_kmu * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k145; /* ms * g / (2 * a + 2 * b) - 2 * ms * a * g / (2 * a + 2 * b)^2 */
+    double k146; /* ms * g / (2 * (2 * a + 2 * b)) - ms * a * g / (2 * a + 2 * b)^2 */
+    double k147; /* -2 * csr */
+    double k148; /* -2 * ksr */
+    double k149; /* -4 * b * csr */
+    double k150; /* -4 * b * ksr */
+    double k151; /* ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b)) */
+    double k152; /* ms * g * roll_gravity * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b)) */
+    double k153; /* ms * (-(-b * hrcf - a * hrcr) / (a + b)^2 - hrcf / (a + b)) / (ms + 2 * muf + 2 * mur) */
+    double k154; /* ms * hrcf * link_forces / (tf * (a + b)) */
+    double k155; /* (ms * b * hrcf * link_forces / (tf * (a + b)^2) - ms * hrcf * link_forces / (tf * (a + b))) / (ms + 2 * muf + 2 * mur) */
+    double k156; /* (ms * hrcf * link_forces / (tf * (a + b)) - ms * b * hrcf * link_forces / (tf * (a + b)^2)) / (ms + 2 * muf + 2 * mur) */
+    double k157; /* ms * a * hrcr * link_forces / (tr * (ms + 2 * muf + 2 * mur) * (a + b)^2) */
+    double k158; /* ms * g / (2 * a + 2 * b) - 2 * ms * b * g / (2 * a + 2 * b)^2 */
+    double k159; /* ms * g / (2 * (2 * a + 2 * b)) - ms * b * g / (2 * a + 2 * b)^2 */
+    double k160; /* ms * a * g / (2 * a + 2 * b)^2 */
+    double k161; /* -ms * a * g / (2 * a + 2 * b)^2 */
+    double k162; /* 2 * calspan_kmu * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k163; /* -2 * calspan_kmu */
+    double k164; /* tf * csf */
+    double k165; /* tf * ksf */
+    double k166; /* csf / 2 */
+    double k167; /* -csf / 2 */
+    double k168; /* ksf / 2 */
+    double k169; /* -ksf / 2 */
+    double k170; /* ms * b * hrcf * link_forces / ((a + b) * tf^2) */
+    double k171; /* ksf / 2 - karb / tf^2 */
+    double k172; /* 2 * karb / tf^3 */
+    double k173; /* ms * b * hrcf * link_forces / ((a + b) * tf^2 * (ms + 2 * muf + 2 * mur)) */
+    double k174; /* karb / tf^2 - ksf / 2 */
+    double k175; /* -2 * karb / tf^3 */
+    double k176; /* tr * csr */
+    double k177; /* tr * ksr */
+    double k178; /* csr / 2 */
+    double k179; /* -csr / 2 */
+    double k180; /* ksr / 2 */
+    double k181; /* -ksr / 2 */
+    double k182; /* ms * a * hrcr * link_forces / ((a + b) * tr^2) */
+    double k183; /* ms * a * hrcr * link_forces / ((a + b) * (ms + 2 * muf + 2 * mur) * tr^2) */
+    double k184; /* ms / (ms + 2 * muf + 2 * mur) */
+    double k185; /* ms * g * roll_gravity */
+    double k186; /* ms * b / (a + b) */
+    double k187; /* ms * b * g * roll_gravity / (a + b) */
+    double k188; /* ms * b / ((a + b) * (ms + 2 * muf + 2 * mur)) */
+    double k189; /* ms * b * link_forces / (tf * (a + b)) */
+    double k190; /* ms * b * link_forces / (tf * (a + b) * (ms + 2 * muf + 2 * mur)) */
+    double k191; /* ms * a / (a + b) */
+    double k192; /* ms * a * g * roll_gravity / (a + b) */
+    double k193; /* ms * a / ((a + b) * (ms + 2 * muf + 2 * mur)) */
+    double k194; /* ms * a * link_forces / ((a + b) * tr) */
+    double k195; /* ms * a * link_forces / ((a + b) * tr * (ms + 2 * muf + 2 * mur)) */
+    double k196; /* 2 * a */
+    double k197; /* -2 * a^2 */
+    double k198; /* -tf^2 / 2 */
+    double k199; /* -2 * b^2 */
+    double k200; /* -tr^2 / 2 */
+    double k201_inv_tf; /* 1 / tf^2 */
+    double k202_inv_iw; /* 1 / iw^2 */
+    double k203; /* 2 / steering_ratio^2 */
+    double k204; /* -2 / steering_ratio^2 */
+    double k205; /* tf / (2 * steering_ratio^2) */
+    double k206; /* a / steering_ratio^2 */
+    double k207; /* -tf / (2 * steering_ratio^2) */
+    double k208; /* ms * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) */
+    double k209; /* muf + ms * b / (2 * a + 2 * b) */
+    double k210; /* muf / 2 + ms * b / (2 * (2 * a + 2 * b)) */
+    double k211; /* mur + ms * a / (2 * a + 2 * b) */
+    double k212; /* mur / 2 + ms * a / (2 * (2 * a + 2 * b)) */
+    double k213; /* ms * b * hrcf / (tf * (a + b)) */
+    double k214; /* ms * b * hrcf / (tf * (a + b) * (ms + 2 * muf + 2 * mur)) */
+    double k215; /* ms * a * hrcr / ((a + b) * tr) */
+    double k216; /* ms * a * hrcr / ((a + b) * tr * (ms + 2 * muf + 2 * mur)) */
+    double k217; /* 2 * calspan_a1 / calspan_a2^2 */
+    double k218; /* calspan_a1 / calspan_a2^2 */
+    double k219; /* calspan_a1 * calspan_cs_fz * (if tire_law < 0.5 { 0 } else { 1 }) / calspan_a2^2 */
+    double k220; /* calspan_cs_fz^2 * (if tire_law < 0.5 { 0 } else { 1 }) */
+    double k221; /* 0.48447307312968463 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k222; /* -0.48447307312968463 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k223; /* -0.48447307312968463 * b * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k224; /* 0.24223653656484231 * tr */
+    double k225; /* -0.24223653656484231 * tr */
+    double k226; /* -0.48447307312968463 * re / iw */
+    double k227; /* -0.6168502750680849 * b * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k228; /* -0.30842513753404244 * tr * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k229; /* 0.30842513753404244 * tr * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k230; /* 0.6168502750680849 * re * (if tire_law < 0.5 { 1 } else { 0 }) / iw */
+    double k231; /* 0.6168502750680849 * b * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k232; /* -0.6168502750680849 * re * (if tire_law < 0.5 { 1 } else { 0 }) / iw */
+    double k233; /* -0.7853981633974483 * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k234; /* 0.7853981633974483 * b * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k235; /* 0.39269908169872414 * tr * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k236; /* -0.39269908169872414 * tr * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k237; /* -0.7853981633974483 * re * (if tire_law < 0.5 { 1 } else { 0 }) / iw */
+    double k238; /* b * (if tire_law < 0.5 { 1 } else { 0 }) */
+    double k239; /* tr * (if tire_law < 0.5 { 1 } else { 0 }) / 2 */
+    double k240; /* -tr * (if tire_law < 0.5 { 1 } else { 0 }) / 2 */
+    double k241; /* re * (if tire_law < 0.5 { 1 } else { 0 }) / iw */
+    double k242; /* (if tire_law < 0.5 { 0 } else { 1 }) * calspan_cs_fz^3 */
+    double k243; /* speed_guard * calspan_cs_fz^2 */
+    double k244; /* speed_guard / 2 */
+    double k245; /* -speed_guard / 2 */
+    double k246; /* drag * speed_guard */
+    double k247; /* -re * frr * force_guard / 2 */
+    double k248; /* -force_guard / 2 */
+    double k249; /* calspan_cs_fz * force_guard / 2 */
+    double k250; /* re * frr / spin_guard^2 */
+    double k251_inv_spin_guard; /* 1 / spin_guard^2 */
+    double k252; /* ms * g * (hs - (b * hrcf + a * hrcr) / (a + b)) / ixx */
+    double k253_inv; /* 1 / (ms + 2 * muf + 2 * mur)^2 */
+    double k254; /* -2 / (ms + 2 * muf + 2 * mur)^2 */
+    double k255; /* ms * hs / (ms + 2 * muf + 2 * mur)^2 */
+    double k256; /* 2 * ms * hs / (ms + 2 * muf + 2 * mur)^2 */
+    double k257; /* (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur) */
+    double k258; /* ms * (hs - (b * hrcf + a * hrcr) / (a + b)) / (ms + 2 * muf + 2 * mur)^2 */
+    double k259; /* (-2 * ksf - 2 * ksr) / ms */
+    double k260; /* (2 * a * ksf - 2 * b * ksr) / ms */
+    double k261; /* ksf / ms */
+    double k262; /* ksr / ms */
+    double k263; /* (-2 * csf - 2 * csr) / ms */
+    double k264; /* (2 * a * csf - 2 * b * csr) / ms */
+    double k265; /* csf / ms */
+    double k266; /* csr / ms */
+    double k267; /* (2 * a * ksf - 2 * b * ksr) / iyy */
+    double k268; /* (-2 * ksf * a^2 - 2 * ksr * b^2) / iyy */
+    double k269; /* (2 * a * csf - 2 * b * csr) / iyy */
+    double k270; /* (-2 * csf * a^2 - 2 * csr * b^2) / iyy */
+    double k271; /* -a * csf / iyy */
+    double k272; /* b * csr / iyy */
+    double k273; /* (ms * g * roll_gravity * (hs - (b * hrcf + a * hrcr) / (a + b)) - karb - ksf * tf^2 / 2 - ksr * tr^2 / 2) / ixx */
+    double k274; /* (-csf * tf^2 / 2 - csr * tr^2 / 2) / ixx */
+    double k275; /* tf * csf / (2 * ixx) */
+    double k276; /* -tf * csf / (2 * ixx) */
+    double k277; /* tr * csr / (2 * ixx) */
+    double k278; /* -tr * csr / (2 * ixx) */
+    double k279; /* ksf / muf */
+    double k280; /* -a * ksf / muf */
+    double k281; /* (tf * ksf / 2 + karb / tf) / muf */
+    double k282; /* csf / muf */
+    double k283; /* -a * csf / muf */
+    double k284; /* tf * csf / (2 * muf) */
+    double k285; /* -csf / muf */
+    double k286; /* (-tf * ksf / 2 - karb / tf) / muf */
+    double k287; /* -tf * csf / (2 * muf) */
+    double k288; /* ksr / mur */
+    double k289; /* b * ksr / mur */
+    double k290; /* tr * ksr / (2 * mur) */
+    double k291; /* csr / mur */
+    double k292; /* b * csr / mur */
+    double k293; /* tr * csr / (2 * mur) */
+    double k294; /* -csr / mur */
+    double k295; /* -tr * ksr / (2 * mur) */
+    double k296; /* -tr * csr / (2 * mur) */
 } Hmmwv14PublishedInvariants;
 
 /* A model: its parameters with their invariants, kept together by hmmwv14_published_init. */
@@ -356,8 +512,8 @@ extern const char *const hmmwv14_published_param_names[42];
 extern const char *const hmmwv14_published_param_units[42];
 extern const char *const hmmwv14_published_state_names[28];
 extern const char *const hmmwv14_published_state_units[28];
-extern const char *const hmmwv14_published_input_names[13];
-extern const char *const hmmwv14_published_input_units[13];
+extern const char *const hmmwv14_published_input_names[17];
+extern const char *const hmmwv14_published_input_units[17];
 extern const char *const hmmwv14_published_output_names[35];
 extern const char *const hmmwv14_published_output_units[35];
 
@@ -367,7 +523,7 @@ extern const char *const hmmwv14_published_output_units[35];
 extern const int hmmwv14_published_jacobian_x_row_start[29];
 extern const int hmmwv14_published_jacobian_x_columns[191];
 extern const int hmmwv14_published_jacobian_u_row_start[29];
-extern const int hmmwv14_published_jacobian_u_columns[59];
+extern const int hmmwv14_published_jacobian_u_columns[99];
 
 /* -1 if every value of params is allowed (finite, inside its range, a choice's
  * index), else the index of the first that is not. */

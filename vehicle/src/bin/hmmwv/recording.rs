@@ -8,12 +8,13 @@ use std::io;
 
 use vehicle::cli::{run_to_files, Finished, OutputPaths};
 use vehicle::hmmwv::study::{
-    plot_png, sideslip_exceeded, straight_running_state, DriverInputs, HmmwvCsvRecorder,
-    RunSettings, Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder, VehicleModel, NU,
-    NX, NY,
+    plot_png, sideslip_exceeded, straight_running_state, Band, BrakeApplication, DriverInputs,
+    HmmwvCsvRecorder, RunSettings, Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder,
+    VehicleModel, NU, NX, NY, STOPPED_MPS,
 };
 use vehicle::nalgebra::SVector;
-use vehicle::sim::{Manifest, Recorder, RunEnd, SampleRef};
+use vehicle::road::RoadFriction;
+use vehicle::sim::{FrictionFeed, Manifest, Marker, Recorder, RunEnd, SampleRef, Stops};
 
 use crate::failure::Failure;
 use crate::output::stop_summary;
@@ -29,6 +30,10 @@ pub struct Setup<'a> {
     pub speed_mps: f64,
     /// Whether the speed is held (else coasting).
     pub hold_speed: bool,
+    /// The brakes, if the manoeuvre brakes.
+    pub braking: Option<BrakeApplication>,
+    /// The road's friction, if not the nominal road.
+    pub friction: Option<&'a (dyn RoadFriction + Sync)>,
 }
 
 /// The largest magnitudes over every sample of a run, signed, and the last speed.
@@ -85,7 +90,7 @@ pub struct Written {
 }
 
 /// Runs `setup` on `model`, streaming the CSV to `paths.csv` with `manifest` beside it
-/// (`vehicle::cli::run_to_files`), then draws the PNG. A divergence or an interruption
+/// (`vehicle::cli::run_to_files`), then draws the PNG (with `bands` shaded). A divergence or an interruption
 /// is in the result, not an error, since the files are written either way; an output
 /// that cannot be written is an error (exit 3).
 pub fn run_and_write<M: VehicleModel>(
@@ -94,6 +99,7 @@ pub fn run_and_write<M: VehicleModel>(
     settings: &RunSettings,
     paths: &OutputPaths,
     title: &str,
+    bands: &[Band],
     mut manifest: Manifest,
 ) -> Result<Written, Failure> {
     let speed = if setup.hold_speed {
@@ -102,6 +108,17 @@ pub fn run_and_write<M: VehicleModel>(
         SpeedControl::Coast
     };
     let mut driver = DriverInputs::<M>::with_steering(setup.steering, speed);
+    if let Some(braking) = setup.braking {
+        driver = driver.with_braking(braking);
+    }
+    if let Some(friction) = setup.friction {
+        let nominal = model.param("mu0").unwrap_or(0.0);
+        driver = driver.with_friction(FrictionFeed::new(
+            friction,
+            model.corner_offsets_m(),
+            nominal,
+        ));
+    }
     let x0 = straight_running_state(model, setup.speed_mps);
     let mut kept = (
         TrajectoryRecorder::<M>::with_capacity(KEPT_SAMPLES),
@@ -117,12 +134,24 @@ pub fn run_and_write<M: VehicleModel>(
     );
     let diverged =
         |_t: f64, x: &SVector<f64, NX>| sideslip_exceeded::<M>(settings.max_sideslip_rad, x);
+    // A braked run ends when the vehicle has stopped (below it the sideslip is no
+    // measure of anything), at half the speed that counts as stopped so that the
+    // samples recorded include the stop.
+    let stopped = |t: f64, x: &SVector<f64, NX>| {
+        setup
+            .braking
+            .is_some_and(|b| t > b.start_s && x[M::IDX_VX] <= 0.5 * STOPPED_MPS)
+    };
     let finished = run_to_files(
         model,
         &mut driver,
         x0,
         &settings.spec(),
-        Some(&diverged),
+        Stops {
+            diverged: Some(&diverged),
+            finished: Some(&stopped),
+            cancel: None,
+        },
         paths,
         &mut manifest,
         |file| HmmwvCsvRecorder::<_, M>::new(file, settings.sample_s),
@@ -132,7 +161,18 @@ pub fn run_and_write<M: VehicleModel>(
     let (trajectory, peaks) = kept;
     let trajectory = trajectory.into_trajectory();
     if !matches!(finished.report.end, RunEnd::RecorderFailed(_)) {
-        plot_png(&trajectory, title, &paths.plot).map_err(|error| {
+        // Where a run stopped early, the plot says so at its last sample.
+        let markers: Vec<Marker> = match (&finished.report.end, &finished.stop_reason) {
+            (RunEnd::Completed { .. }, _) | (_, None) => Vec::new(),
+            (_, Some(reason)) => vec![Marker {
+                x: finished.report.last_sample_s,
+                note: format!(
+                    "stopped: {}",
+                    reason.split("; state").next().unwrap_or(reason)
+                ),
+            }],
+        };
+        plot_png(&trajectory, title, &markers, bands, &paths.plot).map_err(|error| {
             Failure::Io(format!("cannot write `{}`: {error}", paths.plot.display()))
         })?;
     }
