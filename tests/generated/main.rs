@@ -5,6 +5,7 @@
 //! operation counts, and instructions per call under callgrind).
 
 mod agreement;
+mod c_source;
 mod expansion;
 mod instructions;
 mod into_forms;
