@@ -38,7 +38,8 @@ pub enum Command {
     Ride(crate::ride_command::RideArgs),
     /// The generic command line of the chosen model (`vehicle::cli`): `run` with
     /// constant or table inputs and every state, input and output in SI, `linearize`,
-    /// `equilibrium`, `params`, `eom`; e.g. `hmmwv generic run --input handwheel=0.1`.
+    /// `equilibrium`, `params`, `eom`, `plot`, `export-c` (the model's C99 source); e.g.
+    /// `hmmwv generic run --input handwheel=0.1`.
     Generic(GenericArgs),
     /// Steady cornering trim at a speed and a lateral acceleration or radius (Newton on
     /// the exact Jacobians): steer, drive torque, sideslip, roll, wheel loads. The
