@@ -411,6 +411,10 @@ impl DynModel for CLibModel {
     fn generator_version(&self) -> &'static str {
         ""
     }
+    /// A compiled library does not carry the C it was generated from.
+    fn c_source(&self) -> Option<vehicle::CSource> {
+        None
+    }
     fn jacobian_x_sparsity(&self) -> &'static [(usize, usize)] {
         self.api.meta.jacobian_x_sparsity
     }
