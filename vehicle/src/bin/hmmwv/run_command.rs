@@ -10,8 +10,8 @@ use clap::ValueEnum;
 use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
     brake_in_turn, default_rk4_step, lane_excursions, lane_verdict, plot_course_png,
-    straight_braking, BrakeApplication, LaneExcursion, RunSettings, Trajectory, VehicleModel, NX,
-    SPEED_HOLD_PERIOD_S, TURN_READING_S,
+    straight_braking, BrakeApplication, LaneExcursion, RunSettings, Trajectory, VehicleModel,
+    LANE_NAMES, NX, SPEED_HOLD_PERIOD_S, TURN_READING_S,
 };
 use vehicle::maneuver::{
     DoubleLaneChange, HandwheelTable, IsoLaneChangeCourse, PurePursuit, Slalom, StepSteer,
@@ -641,8 +641,7 @@ fn print_braking(
 
 /// Prints how far the vehicle's footprint left each lane.
 fn print_lane_excursions(excursions: &[LaneExcursion; 3]) -> Result<(), Failure> {
-    let names = ["entry", "offset", "exit"];
-    for (name, lane) in names.iter().zip(excursions) {
+    for (name, lane) in LANE_NAMES.iter().zip(excursions) {
         println(format_args!(
             "  {name} lane (X {:.1}-{:.1} m, width {:.2} m): {}",
             lane.lane.start_m,

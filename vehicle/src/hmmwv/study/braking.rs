@@ -52,7 +52,7 @@ pub struct BrakeInTurn {
 fn from(trajectory: &Trajectory, start_s: f64) -> &[Sample] {
     let samples = trajectory.samples();
     let first = samples.partition_point(|s| s.time_s < start_s);
-    &samples[first.min(samples.len())..]
+    &samples[first..]
 }
 
 /// The straight-braking figures of `trajectory` with the brakes at `start_s`; `None`

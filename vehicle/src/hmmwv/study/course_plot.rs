@@ -136,7 +136,7 @@ pub fn plot_course_png<M: VehicleModel>(
 }
 
 /// The lanes' names, in the course's order.
-const LANE_NAMES: [&str; 3] = ["entry", "offset", "exit"];
+pub const LANE_NAMES: [&str; 3] = ["entry", "offset", "exit"];
 /// Colours of the plan view.
 const GREY: RGBColor = RGBColor(150, 150, 150);
 const CONES: RGBColor = RGBColor(230, 120, 0);

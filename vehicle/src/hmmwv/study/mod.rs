@@ -64,7 +64,7 @@ pub use comfort::{
 #[cfg(feature = "std")]
 pub use course_check::{footprint_corners, lane_excursions, LaneExcursion};
 #[cfg(feature = "std")]
-pub use course_plot::{lane_verdict, plot_course_png};
+pub use course_plot::{lane_verdict, plot_course_png, LANE_NAMES};
 #[cfg(feature = "std")]
 pub use csv_out::{HmmwvCsvRecorder, CSV_HEADER};
 #[cfg(feature = "std")]
