@@ -4,8 +4,13 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use vehicle::cli::OptionRange;
-use vehicle::hmmwv::study::TireChoice;
+// the options' choices and ranges are the library's plan's (`vehicle::hmmwv::study`)
+pub use vehicle::hmmwv::study::{IntegratorChoice, Manoeuvre, SpeedControlChoice};
+use vehicle::hmmwv::study::{
+    TireChoice, BRAKE_AT_S, BRAKE_TORQUE_NM, COURSE_SCALE, DEFAULT_MAX_SIDESLIP_DEG,
+    DEFAULT_SAMPLE_S, DT_S, DURATION_S, HANDWHEEL_DEG, MAX_SIDESLIP_DEG, PREDICTION_S, PREVIEW_S,
+    SAMPLE_S, SPEED_KMH,
+};
 
 use crate::models::ModelChoice;
 
@@ -147,29 +152,6 @@ pub struct ParamsFileArgs {
     pub tire: Option<TireChoice>,
 }
 
-/// Speeds of `run` and `linearize`, km/h.
-pub const SPEED_KMH: OptionRange = OptionRange::new(1.0, 200.0, "km/h");
-/// Handwheel amplitudes, degrees (the HMMWV's steering has 3.5 turns lock to lock).
-pub const HANDWHEEL_DEG: OptionRange = OptionRange::new(-720.0, 720.0, "deg");
-/// Simulated times, s.
-pub const DURATION_S: OptionRange = OptionRange::new(0.01, 3600.0, "s");
-/// RK4 steps, s.
-pub const DT_S: OptionRange = OptionRange::new(1e-5, 0.01, "s");
-/// Times between CSV rows, s.
-pub const SAMPLE_S: OptionRange = OptionRange::new(1e-4, 1.0, "s");
-/// Preview time of the path-following driver, s.
-pub const PREVIEW_S: OptionRange = OptionRange::new(0.01, 2.0, "s");
-/// Prediction time of the path-following driver, s.
-pub const PREDICTION_S: OptionRange = OptionRange::new(0.0, 2.0, "s");
-/// Factor on the ISO course's section lengths.
-pub const COURSE_SCALE: OptionRange = OptionRange::new(0.5, 4.0, "");
-/// Brake torque per wheel, N·m (reference §4: 4000 N·m per wheel at most).
-pub const BRAKE_TORQUE_NM: OptionRange = OptionRange::new(0.0, 4000.0, "N·m");
-/// Time of the brake application, s.
-pub const BRAKE_AT_S: OptionRange = OptionRange::new(0.0, 3600.0, "s");
-/// Sideslip limit of the divergence test, degrees.
-pub const MAX_SIDESLIP_DEG: OptionRange = OptionRange::new(0.1, 90.0, "deg");
-
 #[derive(Debug, Args)]
 pub struct ValidateArgs {
     #[command(flatten)]
@@ -186,47 +168,6 @@ pub struct ValidateArgs {
     /// bands; the known misses are explained in the README).
     #[arg(long)]
     pub strict: bool,
-}
-
-/// The manoeuvres `run` knows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Manoeuvre {
-    /// Ramp to a held handwheel angle from t = 1 s over 0.2 s (§5.1).
-    StepSteer,
-    /// Open-loop double lane change, T = 2.5 s, 1 s dwell (§5.2).
-    DoubleLaneChange,
-    /// Sinusoidal slalom through cones 18 m apart, 5 cycles (§5.3).
-    Slalom,
-    /// Handwheel angle from a CSV file `time_s,handwheel_deg`.
-    SteerFile,
-    /// The ISO 3888-1 double-lane-change course (cones 50 m ahead), driven by a
-    /// pure-pursuit driver; reports how far the vehicle left each lane.
-    IsoLaneChange,
-    /// Straight-line braking: the handwheel held straight, the brakes applied at
-    /// --brake-at; reports stopping distance and time, deceleration, yaw rate and drift
-    /// (split-μ with --road-mu LEFT:RIGHT).
-    StraightBraking,
-    /// Braking in a turn: a step steer at 1 s, the speed held until --brake-at, then the
-    /// brakes; reports yaw rate, lateral acceleration and path deviation 1 s later.
-    BrakeInTurn,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum IntegratorChoice {
-    /// Fixed-step RK4.
-    Rk4,
-    /// Adaptive Dormand-Prince 5(4), rtol 1e-6.
-    Dp54,
-    /// Adaptive implicit ROS34PW2, rtol 1e-5.
-    Implicit,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum SpeedControlChoice {
-    /// PI speed hold on the drive torque.
-    Hold,
-    /// No drive torque.
-    Coast,
 }
 
 #[derive(Debug, Args)]
@@ -266,7 +207,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "S", value_parser = |s: &str| DT_S.parse(s), allow_negative_numbers = true)]
     pub dt: Option<f64>,
     /// Time between CSV rows, s, 1e-4 to 1.
-    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = |s: &str| SAMPLE_S.parse(s), allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", default_value_t = DEFAULT_SAMPLE_S, value_parser = |s: &str| SAMPLE_S.parse(s), allow_negative_numbers = true)]
     pub sample: f64,
     /// Integrator [default: rk4; dp54 for the braking manoeuvres, whose slow end is
     /// stiffer than a fixed step chosen at their speed].
@@ -300,7 +241,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "MU|LEFT:RIGHT|FILE.csv")]
     pub road_mu: Option<String>,
     /// Largest |sideslip| before the run counts as diverged, degrees, 0.1 to 90.
-    #[arg(long, value_name = "DEG", default_value_t = 30.0, value_parser = |s: &str| MAX_SIDESLIP_DEG.parse(s), allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", default_value_t = DEFAULT_MAX_SIDESLIP_DEG, value_parser = |s: &str| MAX_SIDESLIP_DEG.parse(s), allow_negative_numbers = true)]
     pub max_sideslip_deg: f64,
 }
 
@@ -332,4 +273,23 @@ pub struct LinearizeArgs {
     /// per corner) into this PNG.
     #[arg(long, value_name = "FILE.png")]
     pub plot: Option<PathBuf>,
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// The plan's messages name the options by the flags `run` really has.
+    #[test]
+    fn every_option_of_the_plan_is_a_flag_of_run() {
+        let cli = super::Cli::command();
+        let run = cli.find_subcommand("run").expect("`run` is a command");
+        for (_, flag, _, _) in vehicle::hmmwv::study::OPTIONS {
+            let long = flag.trim_start_matches("--");
+            assert!(
+                run.get_arguments().any(|arg| arg.get_long() == Some(long)),
+                "{flag}"
+            );
+        }
+    }
 }

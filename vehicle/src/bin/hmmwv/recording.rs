@@ -8,33 +8,17 @@ use std::io;
 
 use vehicle::cli::{run_to_files, Finished, OutputPaths};
 use vehicle::hmmwv::study::{
-    plot_png, sideslip_exceeded, straight_running_state, Band, BrakeApplication, DriverInputs,
-    HmmwvCsvRecorder, RunSettings, Sample, SpeedControl, Steering, Trajectory, TrajectoryRecorder,
-    VehicleModel, NU, NX, NY, STOPPED_MPS,
+    plot_png, sideslip_exceeded, Band, HmmwvCsvRecorder, RunSettings, RunSetup, Sample, Trajectory,
+    TrajectoryRecorder, VehicleModel, NU, NX, NY,
 };
 use vehicle::nalgebra::SVector;
-use vehicle::road::RoadFriction;
-use vehicle::sim::{FrictionFeed, Manifest, Marker, Recorder, RunEnd, SampleRef, Stops};
+use vehicle::sim::{Manifest, Marker, Recorder, RunEnd, SampleRef, Stops};
 
 use crate::failure::Failure;
 use crate::output::stop_summary;
 
 /// Samples kept in memory for the plots and the course check (thinned evenly beyond).
 const KEPT_SAMPLES: usize = 20_000;
-
-/// What to run: steering, speed and speed control.
-pub struct Setup<'a> {
-    /// How the handwheel is steered.
-    pub steering: Steering<'a>,
-    /// Initial (and held) speed, m/s.
-    pub speed_mps: f64,
-    /// Whether the speed is held (else coasting).
-    pub hold_speed: bool,
-    /// The brakes, if the manoeuvre brakes.
-    pub braking: Option<BrakeApplication>,
-    /// The road's friction, if not the nominal road.
-    pub friction: Option<&'a (dyn RoadFriction + Sync)>,
-}
 
 /// The largest magnitudes over every sample of a run, signed, and the last speed.
 #[derive(Clone, Copy, Debug)]
@@ -95,31 +79,15 @@ pub struct Written {
 /// that cannot be written is an error (exit 3).
 pub fn run_and_write<M: VehicleModel>(
     model: &M,
-    setup: &Setup<'_>,
+    setup: &RunSetup<'_>,
     settings: &RunSettings,
     paths: &OutputPaths,
     title: &str,
     bands: &[Band],
     mut manifest: Manifest,
 ) -> Result<Written, Failure> {
-    let speed = if setup.hold_speed {
-        SpeedControl::hold(setup.speed_mps, 0.0)
-    } else {
-        SpeedControl::Coast
-    };
-    let mut driver = DriverInputs::<M>::with_steering(setup.steering, speed);
-    if let Some(braking) = setup.braking {
-        driver = driver.with_braking(braking);
-    }
-    if let Some(friction) = setup.friction {
-        let nominal = model.param("mu0").unwrap_or(0.0);
-        driver = driver.with_friction(FrictionFeed::new(
-            friction,
-            model.corner_offsets_m(),
-            nominal,
-        ));
-    }
-    let x0 = straight_running_state(model, setup.speed_mps);
+    let mut driver = setup.driver(model);
+    let x0 = setup.x0(model);
     let mut kept = (
         TrajectoryRecorder::<M>::with_capacity(KEPT_SAMPLES),
         PeakRecorder::<M> {
@@ -134,14 +102,7 @@ pub fn run_and_write<M: VehicleModel>(
     );
     let diverged =
         |_t: f64, x: &SVector<f64, NX>| sideslip_exceeded::<M>(settings.max_sideslip_rad, x);
-    // A braked run ends when the vehicle has stopped (below it the sideslip is no
-    // measure of anything), at half the speed that counts as stopped so that the
-    // samples recorded include the stop.
-    let stopped = |t: f64, x: &SVector<f64, NX>| {
-        setup
-            .braking
-            .is_some_and(|b| t > b.start_s && x[M::IDX_VX] <= 0.5 * STOPPED_MPS)
-    };
+    let stopped = |t: f64, x: &SVector<f64, NX>| setup.stopped::<M>(t, x);
     let finished = run_to_files(
         model,
         &mut driver,

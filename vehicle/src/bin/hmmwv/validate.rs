@@ -4,7 +4,8 @@
 use std::time::Instant;
 
 use vehicle::hmmwv::study::{
-    evaluate, BandResult, RunSettings, Steering, VehicleModel, STUDY_BANDS, STUDY_RUNS,
+    evaluate, method, BandResult, RunSettings, RunSetup, Steering, VehicleModel, STUDY_BANDS,
+    STUDY_RUNS,
 };
 
 use vehicle::cli::OutputPaths;
@@ -14,8 +15,7 @@ use crate::cli::ValidateArgs;
 use crate::failure::Failure;
 use crate::models::{load_model, with_model};
 use crate::output::{outln, output_dir};
-use crate::recording::{run_and_write, Setup};
-use crate::run_command::method;
+use crate::recording::run_and_write;
 
 /// RK4 step of the study, s.
 const STUDY_DT_S: f64 = 1e-3;
@@ -42,7 +42,7 @@ fn validate_model<M: VehicleModel>(args: &ValidateArgs) -> Result<(), Failure> {
             sample_s: SAMPLE_S,
             max_sideslip_rad: MAX_SIDESLIP_DEG.to_radians(),
         };
-        let setup = Setup {
+        let setup = RunSetup {
             steering: Steering::Profile(study_run.steering.profile()),
             speed_mps: study_run.speed_mps(),
             hold_speed: true,

@@ -2,7 +2,8 @@
 //! the driver (a handwheel profile plus speed control), the recorded trajectory, the
 //! study's runs and their expected bands, the tire choices, and (behind `std`) the
 //! HMMWV CSV in degrees and g, PNG plots, the course check, the linearisation at
-//! straight running and ride runs with their comfort metrics.
+//! straight running and ride runs with their comfort metrics, and the plan of a
+//! manoeuvre run from its options (`hmmwv run`, `hmmwv sweep`, Python's `manoeuvre`).
 //!
 //! Everything is generic over [`VehicleModel`], the few index constants a 28-state,
 //! 17-input HMMWV model must name, so a second HMMWV variant needs one `impl`.
@@ -27,6 +28,10 @@ mod csv_out;
 #[cfg(feature = "std")]
 mod linearize;
 #[cfg(feature = "std")]
+mod options;
+#[cfg(feature = "std")]
+mod plan;
+#[cfg(feature = "std")]
 mod plot;
 #[cfg(feature = "std")]
 mod ride;
@@ -35,7 +40,11 @@ mod ride_csv;
 #[cfg(feature = "std")]
 mod ride_plot;
 #[cfg(feature = "std")]
+mod road_mu;
+#[cfg(feature = "std")]
 mod run;
+#[cfg(feature = "std")]
+mod setup;
 #[cfg(feature = "std")]
 mod step_choice;
 #[cfg(feature = "std")]
@@ -70,6 +79,15 @@ pub use csv_out::{HmmwvCsvRecorder, CSV_HEADER};
 #[cfg(feature = "std")]
 pub use linearize::{linearize, mode_label};
 #[cfg(feature = "std")]
+pub use options::{
+    choice_name, choice_names, parse_choice, IntegratorChoice, Manoeuvre, ManoeuvreOptions,
+    OptionName, SpeedControlChoice, Spelling, BRAKE_AT_S, BRAKE_TORQUE_NM, COURSE_SCALE,
+    DEFAULT_MAX_SIDESLIP_DEG, DEFAULT_SAMPLE_S, DT_S, DURATION_S, HANDWHEEL_DEG, MAX_SIDESLIP_DEG,
+    OPTIONS, PREDICTION_S, PREVIEW_S, SAMPLE_S, SPEED_KMH,
+};
+#[cfg(feature = "std")]
+pub use plan::{method, Plan, MAX_ROWS};
+#[cfg(feature = "std")]
 pub use plot::plot_png;
 #[cfg(feature = "std")]
 pub use ride::{ride, ride_recorded, RideSettings};
@@ -78,7 +96,11 @@ pub use ride_csv::{RideCsvRecorder, RIDE_CSV_HEADER};
 #[cfg(feature = "std")]
 pub use ride_plot::{plot_psd_png, plot_ride_png, plot_transmissibility_png};
 #[cfg(feature = "std")]
+pub use road_mu::{road_friction, SharedFriction};
+#[cfg(feature = "std")]
 pub use run::{run, run_recorded, sideslip_exceeded, RunOutcome, RunSettings};
+#[cfg(feature = "std")]
+pub use setup::RunSetup;
 #[cfg(feature = "std")]
 pub use step_choice::{default_rk4_step, RK4_STABILITY_MARGIN};
 #[cfg(feature = "std")]
