@@ -2,7 +2,7 @@
 //! One class, [`model::PyModel`], for every model: the built-in HMMWV forms and bicycle
 //! ([`backend`]) and models loaded at run time from their C library ([`clib`]);
 //! parameters, evaluation, equilibrium and linearisation ([`model`]), runs and batches
-//! ([`runs`]), the HMMWV manoeuvres of `hmmwv run` ([`manoeuvres`]); conversions, errors
+//! ([`runs`]; the adaptive methods on a built-in model's own type, [`static_run`]), the HMMWV manoeuvres of `hmmwv run` ([`manoeuvres`]); conversions, errors
 //! and the panic guard ([`convert`]).
 
 mod backend;
@@ -11,6 +11,7 @@ mod convert;
 mod manoeuvres;
 mod model;
 mod runs;
+mod static_run;
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyRuntimeError;
@@ -65,87 +66,34 @@ fn load(path: std::path::PathBuf, prefix: Option<String>) -> PyResult<PyModel> {
     })
 }
 
-/// Runs a manoeuvre of `hmmwv run` on an HMMWV model with the same options and
-/// defaults; returns the columns of the CSV `hmmwv run` writes.
+/// Runs a manoeuvre of `hmmwv run` on an HMMWV model with the same options (as
+/// keywords: `speed_kmh`, `handwheel_deg`, ..., `road_mu`, `tire`), defaults and
+/// ranges; returns the columns of the CSV `hmmwv run` writes.
 #[pyfunction]
-#[pyo3(signature = (model, name, speed_kmh=None, handwheel_deg=None, duration=None, dt=None, sample=0.01, integrator="rk4", speed_control="hold", max_sideslip_deg=30.0, steer_file=None, preview_s=None, prediction_s=None, course_scale=None, frame=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (model, name, *, frame=None, **options))]
 fn manoeuvre<'py>(
     py: Python<'py>,
     model: &PyModel,
-    name: String,
-    speed_kmh: Option<f64>,
-    handwheel_deg: Option<f64>,
-    duration: Option<f64>,
-    dt: Option<f64>,
-    sample: f64,
-    integrator: &str,
-    speed_control: &str,
-    max_sideslip_deg: f64,
-    steer_file: Option<std::path::PathBuf>,
-    preview_s: Option<f64>,
-    prediction_s: Option<f64>,
-    course_scale: Option<f64>,
+    name: &str,
     frame: Option<bool>,
+    options: Option<&Bound<'py, pyo3::types::PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let options = manoeuvres::Options {
-        name,
-        speed_kmh,
-        handwheel_deg,
-        steer_file,
-        preview_s,
-        prediction_s,
-        course_scale,
-        duration,
-        dt,
-        sample,
-        integrator: integrator.to_owned(),
-        speed_control: speed_control.to_owned(),
-        max_sideslip_deg,
-    };
-    manoeuvres::manoeuvre(py, model, &options, frame)
+    manoeuvres::manoeuvre(py, model, name, options, frame)
 }
 
 /// `manoeuvre` over many parameter sets (a list of dicts) through `vehicle::batch`
 /// with the GIL released: every CSV column stacked to (runs, samples).
 #[pyfunction]
-#[pyo3(signature = (model, name, params, speed_kmh=None, handwheel_deg=None, duration=None, dt=None, sample=0.01, integrator="rk4", speed_control="hold", max_sideslip_deg=30.0, steer_file=None, preview_s=None, prediction_s=None, course_scale=None, threads=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (model, name, params, *, threads=None, **options))]
 fn manoeuvre_batch<'py>(
     py: Python<'py>,
     model: &PyModel,
-    name: String,
+    name: &str,
     params: &Bound<'py, pyo3::types::PyList>,
-    speed_kmh: Option<f64>,
-    handwheel_deg: Option<f64>,
-    duration: Option<f64>,
-    dt: Option<f64>,
-    sample: f64,
-    integrator: &str,
-    speed_control: &str,
-    max_sideslip_deg: f64,
-    steer_file: Option<std::path::PathBuf>,
-    preview_s: Option<f64>,
-    prediction_s: Option<f64>,
-    course_scale: Option<f64>,
     threads: Option<usize>,
+    options: Option<&Bound<'py, pyo3::types::PyDict>>,
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
-    let options = manoeuvres::Options {
-        name,
-        speed_kmh,
-        handwheel_deg,
-        steer_file,
-        preview_s,
-        prediction_s,
-        course_scale,
-        duration,
-        dt,
-        sample,
-        integrator: integrator.to_owned(),
-        speed_control: speed_control.to_owned(),
-        max_sideslip_deg,
-    };
-    manoeuvres::manoeuvre_batch(py, model, &options, params, threads)
+    manoeuvres::manoeuvre_batch(py, model, name, params, threads, options)
 }
 
 #[pymodule]

@@ -433,29 +433,33 @@ impl PyModel {
     }
 
     /// Integrates the model from `x0` (array or dict of states; zeros by default) for
-    /// `duration` s with RK4 at step `dt`, sampled every `sample` s (`dt` by default).
+    /// `duration` s with `integrator`: `"rk4"` at step `dt` (1 ms by default), or the
+    /// adaptive `"dp54"` / `"implicit"` (built-in models), sampled every `sample` s
+    /// (`dt`, or 1 ms, by default).
     /// `inputs` maps input names to constants or to arrays sampled at `time` (linear
     /// between samples, held outside). Returns the columns `time`, states, inputs and
     /// outputs by name: a pandas DataFrame when pandas is installed (or `frame=True`),
     /// else a dict of arrays. Raises `DivergedError` (with `t` and `state`) when the
     /// state becomes non-finite or some |state| exceeds `max_abs_state`.
-    #[pyo3(signature = (duration, dt=0.001, sample=None, x0=None, inputs=None, time=None, max_abs_state=None, frame=None))]
+    #[pyo3(signature = (duration, dt=None, sample=None, x0=None, inputs=None, time=None, max_abs_state=None, frame=None, integrator="rk4"))]
     #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
         py: Python<'py>,
         duration: f64,
-        dt: f64,
+        dt: Option<f64>,
         sample: Option<f64>,
         x0: Option<&Bound<'py, PyAny>>,
         inputs: Option<&Bound<'py, PyDict>>,
         time: Option<&Bound<'py, PyAny>>,
         max_abs_state: Option<f64>,
         frame: Option<bool>,
+        integrator: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         self.run_simulate(
             py,
             duration,
+            integrator,
             dt,
             sample,
             x0,
@@ -474,14 +478,14 @@ impl PyModel {
     /// `time` (one array), every signal as an array of shape (runs, samples) and
     /// `diverged_at` (NaN for a completed run); a run that stops early raises
     /// `DivergedError` naming it (`on_diverged="raise"`) or is NaN from there on
-    /// (`on_diverged="nan"`).
-    #[pyo3(signature = (duration, dt=0.001, sample=None, params=None, inputs=None, time=None, x0=None, max_abs_state=None, threads=None, on_diverged="raise"))]
+    /// (`on_diverged="nan"`). `integrator` and `dt` as for `simulate`.
+    #[pyo3(signature = (duration, dt=None, sample=None, params=None, inputs=None, time=None, x0=None, max_abs_state=None, threads=None, on_diverged="raise", integrator="rk4"))]
     #[allow(clippy::too_many_arguments)]
     fn simulate_batch<'py>(
         &self,
         py: Python<'py>,
         duration: f64,
-        dt: f64,
+        dt: Option<f64>,
         sample: Option<f64>,
         params: Option<&Bound<'py, PyList>>,
         inputs: Option<&Bound<'py, PyAny>>,
@@ -490,10 +494,12 @@ impl PyModel {
         max_abs_state: Option<f64>,
         threads: Option<usize>,
         on_diverged: &str,
+        integrator: &str,
     ) -> PyResult<Bound<'py, PyDict>> {
         self.run_simulate_batch(
             py,
             duration,
+            integrator,
             dt,
             sample,
             params,

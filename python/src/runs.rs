@@ -1,5 +1,6 @@
-//! `Model.simulate` and `Model.simulate_batch`: runs on the run path of run-time-sized
-//! models ([`vehicle::sim::run_dyn`], RK4), inputs given as sampled arrays (linear
+//! `Model.simulate` and `Model.simulate_batch`: RK4 runs on the run path of
+//! run-time-sized models ([`vehicle::sim::run_dyn`]), the adaptive methods on a
+//! built-in model's own type ([`crate::static_run`]), inputs given as sampled arrays (linear
 //! between samples, held outside, as the CLI's input tables) or constants, the result
 //! as named columns; a batch is every parameter set × every input set, run through
 //! [`vehicle::batch::Batch`] with the GIL released, stacked arrays back.
@@ -8,6 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use vehicle::batch::Batch;
+use vehicle::hmmwv::study::{method as study_method, parse_choice, IntegratorChoice};
 use vehicle::integrate::Span;
 use vehicle::sim::{interpolate_rows, run_dyn, DynDivergenceTest, DynStop, Method, RunSpec};
 use vehicle::DynModel;
@@ -15,12 +17,13 @@ use vehicle::DynModel;
 use crate::backend::Backend;
 use crate::convert::{array1, array2, guarded, samples, value_error, vector};
 use crate::model::{set_params_from, PyModel};
+use crate::static_run::{is_builtin, run_builtin};
 use crate::DivergedError;
 
 /// Most samples one run may keep (as the CLI's CSV rows).
 const MAX_SAMPLES: f64 = 2e6;
 /// Most RK4 steps one run may take, so that no call runs unboundedly long.
-pub const MAX_STEPS: f64 = 1e9;
+const MAX_STEPS: f64 = 1e9;
 
 /// Inputs of one run: constants, and columns sampled at common times.
 pub struct SampledInputs {
@@ -112,6 +115,32 @@ impl SampledInputs {
     }
 }
 
+/// The RK4 step and, for the adaptive methods, the sample interval when not given, s.
+const DEFAULT_DT_S: f64 = 1e-3;
+
+/// The method of `integrator` (`"rk4"` at step `dt`, `"dp54"`, `"implicit"` with the
+/// tolerances of `hmmwv run`'s choices), refused where `backend` cannot run it.
+fn method(backend: &dyn Backend, integrator: &str, dt: Option<f64>) -> PyResult<Method> {
+    let choice: IntegratorChoice = parse_choice("integrator", integrator).map_err(value_error)?;
+    if choice == IntegratorChoice::Rk4 {
+        return Ok(Method::Rk4 {
+            dt: dt.unwrap_or(DEFAULT_DT_S),
+        });
+    }
+    if dt.is_some() {
+        return Err(value_error(format!(
+            "`dt` applies to integrator=\"rk4\" only; `{integrator}` chooses its own steps from its tolerances"
+        )));
+    }
+    if !is_builtin(backend) {
+        return Err(value_error(format!(
+            "integrator=\"{integrator}\" needs the model's sizes at compile time: a model \
+             loaded from a C library runs with integrator=\"rk4\""
+        )));
+    }
+    Ok(study_method(choice, DEFAULT_DT_S))
+}
+
 /// How long, how finely and from where a run goes.
 pub struct RunPlan {
     pub spec: RunSpec,
@@ -124,17 +153,25 @@ pub struct RunPlan {
 }
 
 impl RunPlan {
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
-        model: &dyn DynModel,
+        backend: &dyn Backend,
         duration: f64,
-        dt: f64,
+        integrator: &str,
+        dt: Option<f64>,
         sample: Option<f64>,
         x0: Option<&Bound<'_, PyAny>>,
         max_abs_state: Option<f64>,
     ) -> PyResult<Self> {
+        let model: &dyn DynModel = backend;
+        let method = method(backend, integrator, dt)?;
+        let dt = match method {
+            Method::Rk4 { dt } => dt,
+            _ => DEFAULT_DT_S,
+        };
         let sample = sample.unwrap_or(dt);
         let spec = RunSpec {
-            method: Method::Rk4 { dt },
+            method,
             duration_s: duration,
             sample_s: sample,
         };
@@ -157,8 +194,9 @@ impl RunPlan {
                 "`duration` {duration} s at `sample` {sample} s would keep {rows:.3e} samples; at most {MAX_SAMPLES:e} (raise `sample`)"
             )));
         }
+        // the adaptive methods' steps end on no sample; RK4's on every one
         let steps = duration / dt.min(sample);
-        if steps > MAX_STEPS {
+        if matches!(method, Method::Rk4 { .. }) && steps > MAX_STEPS {
             return Err(value_error(format!(
                 "`duration` {duration} s at `dt` {dt} s would take {steps:.3e} steps; at most {MAX_STEPS:e}"
             )));
@@ -212,22 +250,66 @@ fn state_from(model: &dyn DynModel, value: &Bound<'_, PyAny>) -> PyResult<Vec<f6
     Ok(x)
 }
 
+/// Why a run stopped early: time, state and the message naming the states.
+pub struct Stop {
+    pub t: f64,
+    pub state: Vec<f64>,
+    pub message: String,
+}
+
+impl Stop {
+    /// The stop of a run of `model` on the run-time-sized path.
+    fn of_dyn(model: &dyn DynModel, stop: DynStop) -> Self {
+        let (t, state) = stop.time_and_state();
+        let named: Vec<String> = model
+            .state_names()
+            .iter()
+            .zip(state)
+            .map(|(name, value)| format!("{name}={value:.6}"))
+            .collect();
+        Self {
+            t,
+            state: state.to_vec(),
+            message: format!("{stop}; state: {}", named.join(" ")),
+        }
+    }
+}
+
 /// One run's samples: time, then states, inputs and outputs, column by column.
 pub struct Columns {
     pub time: Vec<f64>,
     /// `nx + nu + ny` columns.
     pub signals: Vec<Vec<f64>>,
     /// How the run stopped early, if it did.
-    pub stop: Option<DynStop>,
+    pub stop: Option<Stop>,
 }
 
-/// Runs `model` as `plan` says with `inputs`.
-pub fn run_columns(model: &dyn DynModel, inputs: &SampledInputs, plan: &RunPlan) -> Columns {
+impl Columns {
+    /// `width` empty columns with room for `samples`.
+    pub fn with_capacity(width: usize, samples: usize) -> Self {
+        Self {
+            time: Vec::with_capacity(samples),
+            signals: (0..width).map(|_| Vec::with_capacity(samples)).collect(),
+            stop: None,
+        }
+    }
+}
+
+/// Runs `backend` as `plan` says with `inputs`: RK4 on the run-time-sized path, the
+/// adaptive methods on a built-in model's own type (checked in [`RunPlan::new`]).
+pub fn run_columns(backend: &dyn Backend, inputs: &SampledInputs, plan: &RunPlan) -> Columns {
+    if !matches!(plan.spec.method, Method::Rk4 { .. }) {
+        if let Some(columns) = run_builtin(backend, inputs, plan) {
+            return columns;
+        }
+    }
+    let model: &dyn DynModel = backend;
     let width = model.nx() + model.nu() + model.ny();
-    let mut time = Vec::with_capacity(plan.samples);
-    let mut signals: Vec<Vec<f64>> = (0..width)
-        .map(|_| Vec::with_capacity(plan.samples))
-        .collect();
+    let Columns {
+        mut time,
+        mut signals,
+        ..
+    } = Columns::with_capacity(width, plan.samples);
     let input_fn = |t: f64, _x: &[f64], u: &mut [f64]| inputs.at(t, u);
     let limit = plan.max_abs_state;
     let diverged = move |_t: f64, x: &[f64]| limit.is_some_and(|l| x.iter().any(|v| v.abs() > l));
@@ -256,7 +338,7 @@ pub fn run_columns(model: &dyn DynModel, inputs: &SampledInputs, plan: &RunPlan)
     );
     let stop = match result {
         Ok(Ok(_)) => None,
-        Ok(Err(stop)) => Some(stop),
+        Ok(Err(stop)) => Some(Stop::of_dyn(model, stop)),
         // the plan was checked and x0 has nx values
         Err(error) => unreachable!("{error}"),
     };
@@ -277,24 +359,12 @@ pub fn column_names(model: &dyn DynModel) -> Vec<&'static str> {
 }
 
 /// The `DivergedError` of a stopped run.
-pub fn diverged_error(
-    py: Python<'_>,
-    model: &dyn DynModel,
-    stop: &DynStop,
-    run: Option<usize>,
-) -> PyErr {
-    let (t, state) = stop.time_and_state();
-    let named: Vec<String> = model
-        .state_names()
-        .iter()
-        .zip(state)
-        .map(|(name, value)| format!("{name}={value:.6}"))
-        .collect();
+pub fn diverged_error(py: Python<'_>, stop: &Stop, run: Option<usize>) -> PyErr {
     let which = run.map_or(String::new(), |k| format!("run {k}: "));
-    let error = DivergedError::new_err(format!("{which}{stop}; state: {}", named.join(" ")));
+    let error = DivergedError::new_err(format!("{which}{}", stop.message));
     let value = error.value(py);
-    let _ = value.setattr("t", t);
-    let _ = value.setattr("state", array1(py, state.to_vec()));
+    let _ = value.setattr("t", stop.t);
+    let _ = value.setattr("state", array1(py, stop.state.clone()));
     let _ = value.setattr("run", run);
     error
 }
@@ -323,7 +393,9 @@ pub fn table<'py>(
 
 impl PyModel {
     /// Integrates the model from `x0` (array or dict of states; zeros by default) for
-    /// `duration` s with RK4 at step `dt`, sampled every `sample` s (`dt` by default).
+    /// `duration` s with `integrator`: `"rk4"` at step `dt` (1 ms by default), or the
+    /// adaptive `"dp54"` / `"implicit"` (built-in models), sampled every `sample` s
+    /// (`dt`, or 1 ms, by default).
     /// `inputs` maps input names to constants or to arrays sampled at `time` (linear
     /// between samples, held outside). Returns the columns `time`, states, inputs and
     /// outputs by name: a pandas DataFrame when pandas is installed (or `frame=True`),
@@ -334,7 +406,8 @@ impl PyModel {
         &self,
         py: Python<'py>,
         duration: f64,
-        dt: f64,
+        integrator: &str,
+        dt: Option<f64>,
         sample: Option<f64>,
         x0: Option<&Bound<'py, PyAny>>,
         inputs: Option<&Bound<'py, PyDict>>,
@@ -344,12 +417,20 @@ impl PyModel {
     ) -> PyResult<Bound<'py, PyAny>> {
         guarded(|| {
             let model: &dyn DynModel = &*self.backend;
-            let plan = RunPlan::new(model, duration, dt, sample, x0, max_abs_state)?;
+            let plan = RunPlan::new(
+                &*self.backend,
+                duration,
+                integrator,
+                dt,
+                sample,
+                x0,
+                max_abs_state,
+            )?;
             let inputs = SampledInputs::new(model, inputs, time)?;
             let backend = &self.backend;
             let columns = py.detach(|| run_columns(&**backend, &inputs, &plan));
             if let Some(stop) = &columns.stop {
-                return Err(diverged_error(py, model, stop, None));
+                return Err(diverged_error(py, stop, None));
             }
             let names = column_names(model);
             let mut out = vec![(names[0], array1(py, columns.time).into_any())];
@@ -374,7 +455,8 @@ impl PyModel {
         &self,
         py: Python<'py>,
         duration: f64,
-        dt: f64,
+        integrator: &str,
+        dt: Option<f64>,
         sample: Option<f64>,
         params: Option<&Bound<'py, PyList>>,
         inputs: Option<&Bound<'py, PyAny>>,
@@ -395,7 +477,15 @@ impl PyModel {
                 }
             };
             let model: &dyn DynModel = &*self.backend;
-            let plan = RunPlan::new(model, duration, dt, sample, x0, max_abs_state)?;
+            let plan = RunPlan::new(
+                &*self.backend,
+                duration,
+                integrator,
+                dt,
+                sample,
+                x0,
+                max_abs_state,
+            )?;
             let models = variants(&*self.backend, params)?;
             let input_sets = input_sets(model, inputs, time)?;
             let batch = match threads {
@@ -480,7 +570,7 @@ pub fn stack<'py>(
             .enumerate()
             .find_map(|(k, run)| run.stop.as_ref().map(|stop| (k, stop)))
         {
-            return Err(diverged_error(py, model, stop, Some(k)));
+            return Err(diverged_error(py, stop, Some(k)));
         }
     }
     let runs = results.len();
@@ -499,11 +589,7 @@ pub fn stack<'py>(
     out.set_item("time", array1(py, time))?;
     let diverged_at: Vec<f64> = results
         .iter()
-        .map(|run| {
-            run.stop
-                .as_ref()
-                .map_or(f64::NAN, |stop| stop.time_and_state().0)
-        })
+        .map(|run| run.stop.as_ref().map_or(f64::NAN, |stop| stop.t))
         .collect();
     for (c, name) in names[1..].iter().enumerate() {
         let mut values = Vec::with_capacity(runs * samples);
