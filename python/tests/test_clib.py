@@ -109,3 +109,7 @@ def test_a_loaded_library_equals_the_built_in_model(bicycle_library):
         assert_close(runs[0][name], values, name=name)
     assert_close(loaded.equilibrium(u=[0.0, 0.0], guess=[0, 0, 0, 5.0, 0, 0]),
                  builtin.equilibrium(u=[0.0, 0.0], guess=[0, 0, 0, 5.0, 0, 0]))
+    # the adaptive methods need the model's own type: a C library runs with RK4
+    with pytest.raises(ValueError, match='C library runs with integrator="rk4"'):
+        loaded.simulate(1.0, x0={"vx": 15.0}, integrator="dp54")
+    builtin.simulate(1.0, x0={"vx": 15.0}, integrator="dp54")

@@ -37,3 +37,19 @@ def test_public_names():
         assert "bicycle" in str(error)
     else:
         raise AssertionError("builtin('truck') did not raise")
+
+
+def test_manoeuvre_stubs_name_every_option():
+    """The stubs' keywords of `manoeuvre` are the options the module takes (the
+    library's option table, which a refused keyword lists)."""
+    stub = ast.parse((PACKAGE / "_native.pyi").read_text())
+    functions = {node.name: node for node in stub.body if isinstance(node, ast.FunctionDef)}
+    try:
+        vd.manoeuvre(vd.hmmwv(), "slalom", no_such_option=1.0)
+    except TypeError as error:
+        taken = set(str(error).split("the options are ")[1].split(", "))
+    else:
+        raise AssertionError("an unknown keyword did not raise")
+    for name, extra in (("manoeuvre", "frame"), ("manoeuvre_batch", "threads")):
+        keywords = {arg.arg for arg in functions[name].args.kwonlyargs}
+        assert keywords == taken | {extra}, name

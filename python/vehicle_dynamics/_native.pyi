@@ -70,20 +70,22 @@ class Model:
     def simulate(
         self,
         duration: float,
-        dt: float = 0.001,
+        dt: Optional[float] = None,
         sample: Optional[float] = None,
         x0: Optional[StateLike] = None,
         inputs: Optional[Inputs] = None,
         time: Optional[ArrayLike] = None,
         max_abs_state: Optional[float] = None,
         frame: Optional[bool] = None,
+        integrator: str = "rk4",
     ) -> Any:
         """Columns by name: a pandas DataFrame when pandas is installed (or frame=True),
-        else ``dict[str, ndarray]``."""
+        else ``dict[str, ndarray]``. ``integrator``: ``"rk4"`` (step ``dt``, 1 ms by
+        default), ``"dp54"`` or ``"implicit"`` (built-in models)."""
     def simulate_batch(
         self,
         duration: float,
-        dt: float = 0.001,
+        dt: Optional[float] = None,
         sample: Optional[float] = None,
         params: Optional[list[Mapping[str, Union[float, str]]]] = None,
         inputs: Optional[Union[Inputs, list[Inputs]]] = None,
@@ -92,42 +94,62 @@ class Model:
         max_abs_state: Optional[float] = None,
         threads: Optional[int] = None,
         on_diverged: str = "raise",
+        integrator: str = "rk4",
     ) -> dict[str, npt.NDArray[np.float64]]: ...
 
 def builtin(name: str) -> Model: ...
 def load(path: Path, prefix: Optional[str] = None) -> Model: ...
+RoadMu = Union[float, tuple[float, float], str, "PathLike[str]"]
+
 def manoeuvre(
     model: Model,
     name: str,
+    *,
+    frame: Optional[bool] = None,
     speed_kmh: Optional[float] = None,
     handwheel_deg: Optional[float] = None,
-    duration: Optional[float] = None,
-    dt: Optional[float] = None,
-    sample: float = 0.01,
-    integrator: str = "rk4",
-    speed_control: str = "hold",
-    max_sideslip_deg: float = 30.0,
     steer_file: Optional[Path] = None,
     preview_s: Optional[float] = None,
     prediction_s: Optional[float] = None,
     course_scale: Optional[float] = None,
-    frame: Optional[bool] = None,
-) -> Any: ...
+    duration: Optional[float] = None,
+    dt: Optional[float] = None,
+    sample: Optional[float] = None,
+    integrator: Optional[str] = None,
+    speed_control: Optional[str] = None,
+    brake_at: Optional[float] = None,
+    brake_torque_front: Optional[float] = None,
+    brake_torque_rear: Optional[float] = None,
+    road_mu: Optional[RoadMu] = None,
+    max_sideslip_deg: Optional[float] = None,
+    tire: Optional[str] = None,
+) -> Any:
+    """A manoeuvre of ``hmmwv run`` (``step-steer``, ``double-lane-change``, ``slalom``,
+    ``steer-file``, ``iso-lane-change``, ``straight-braking``, ``brake-in-turn``) with
+    its options, defaults and ranges (``None``: the manoeuvre's default); the columns of
+    the CSV ``hmmwv run`` writes. ``ValueError`` names an option outside its range."""
+
 def manoeuvre_batch(
     model: Model,
     name: str,
     params: list[Mapping[str, Union[float, str]]],
+    *,
+    threads: Optional[int] = None,
     speed_kmh: Optional[float] = None,
     handwheel_deg: Optional[float] = None,
-    duration: Optional[float] = None,
-    dt: Optional[float] = None,
-    sample: float = 0.01,
-    integrator: str = "rk4",
-    speed_control: str = "hold",
-    max_sideslip_deg: float = 30.0,
     steer_file: Optional[Path] = None,
     preview_s: Optional[float] = None,
     prediction_s: Optional[float] = None,
     course_scale: Optional[float] = None,
-    threads: Optional[int] = None,
+    duration: Optional[float] = None,
+    dt: Optional[float] = None,
+    sample: Optional[float] = None,
+    integrator: Optional[str] = None,
+    speed_control: Optional[str] = None,
+    brake_at: Optional[float] = None,
+    brake_torque_front: Optional[float] = None,
+    brake_torque_rear: Optional[float] = None,
+    road_mu: Optional[RoadMu] = None,
+    max_sideslip_deg: Optional[float] = None,
+    tire: Optional[str] = None,
 ) -> dict[str, npt.NDArray[np.float64]]: ...

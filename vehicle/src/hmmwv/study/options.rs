@@ -224,7 +224,8 @@ pub enum OptionName {
     MaxSideslipDeg,
 }
 
-/// Every option: the command-line flag, the Python keyword, the range of a number.
+/// Every option, in the order of [`OptionName`]: the command-line flag, the Python
+/// keyword, the range of a number.
 pub const OPTIONS: [(OptionName, &str, &str, Option<OptionRange>); 16] = {
     use OptionName as O;
     [
@@ -278,12 +279,9 @@ pub const OPTIONS: [(OptionName, &str, &str, Option<OptionRange>); 16] = {
 };
 
 impl OptionName {
+    /// Its row of [`OPTIONS`] (which lists the options in their order here).
     fn row(self) -> &'static (OptionName, &'static str, &'static str, Option<OptionRange>) {
-        // every option has its row
-        OPTIONS
-            .iter()
-            .find(|row| row.0 == self)
-            .unwrap_or(&OPTIONS[0])
+        &OPTIONS[self as usize]
     }
 
     /// The range of a numeric option.
@@ -331,5 +329,54 @@ impl Spelling {
     /// The option whose Python keyword is `keyword`.
     pub fn option_of_keyword(keyword: &str) -> Option<OptionName> {
         OPTIONS.iter().find(|row| row.2 == keyword).map(|row| row.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_lists_each_option_at_its_own_place() {
+        for (index, row) in OPTIONS.iter().enumerate() {
+            assert_eq!(row.0 as usize, index, "{}", row.1);
+            // the keywords are the flags, but for the speed's unit
+            let keyword = row.1.trim_start_matches("--").replace('-', "_");
+            let expected = if row.0 == OptionName::Speed {
+                "speed"
+            } else {
+                row.2
+            };
+            assert_eq!(keyword, expected);
+        }
+    }
+
+    #[test]
+    fn a_number_outside_its_range_is_named_as_its_user_wrote_it() {
+        let options = ManoeuvreOptions {
+            dt_s: Some(0.5),
+            ..ManoeuvreOptions::new(Manoeuvre::Slalom)
+        };
+        let range = DT_S.to_string();
+        assert_eq!(
+            options.check_ranges(Spelling::Flags),
+            Err(format!("--dt: 0.5 is outside the allowed range {range}"))
+        );
+        assert_eq!(
+            options.check_ranges(Spelling::Keywords),
+            Err(format!("dt: 0.5 is outside the allowed range {range}"))
+        );
+        assert_eq!(
+            Spelling::Keywords.with_value(OptionName::Integrator, "rk4"),
+            "integrator=\"rk4\""
+        );
+        assert_eq!(
+            Spelling::Flags.with_value(OptionName::Dt, "0.5"),
+            "--dt 0.5"
+        );
+        assert_eq!(
+            ManoeuvreOptions::new(Manoeuvre::StepSteer).check_ranges(Spelling::Flags),
+            Ok(())
+        );
     }
 }
