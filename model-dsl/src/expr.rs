@@ -181,6 +181,9 @@ pub struct Graph {
     symbols: Vec<Symbol>,
     symbol_index: HashMap<String, SymId>,
     pub(crate) derivative_memo: HashMap<(ExprId, SymId), ExprId>,
+    /// The definition of each [`SymKind::Invariant`] symbol, for questions about its
+    /// value (such as its sign) that its symbol alone cannot answer.
+    invariant_definitions: HashMap<SymId, ExprId>,
 }
 
 impl Graph {
@@ -298,6 +301,16 @@ impl Graph {
     /// Symbol metadata.
     pub fn symbol_info(&self, sym: SymId) -> &Symbol {
         &self.symbols[sym.index()]
+    }
+
+    /// Records that invariant symbol `sym` stands for `definition`.
+    pub(crate) fn define_invariant(&mut self, sym: SymId, definition: ExprId) {
+        self.invariant_definitions.insert(sym, definition);
+    }
+
+    /// What invariant symbol `sym` stands for, if it is one.
+    pub(crate) fn invariant_definition(&self, sym: SymId) -> Option<ExprId> {
+        self.invariant_definitions.get(&sym).copied()
     }
 
     /// All symbols, in declaration order.

@@ -146,6 +146,7 @@ impl Hoisting<'_> {
             n += 1;
         };
         let sym = self.graph.symbol_id(&name, SymKind::Invariant);
+        self.graph.define_invariant(sym, id);
         let expr = self.graph.sym(sym);
         self.invariants.definitions.push((sym, id));
         self.symbol_of.insert(id, expr);

@@ -11,15 +11,16 @@
 //!   reusing a scheduled `x^(1/2)`;
 //! - other integer exponents up to 64 through `powi`, the rest through `pow`;
 //! - from a shared reciprocal ([`shared_reciprocal_power`]): `x^-2`..`x^-4` as products
-//!   of a scheduled `1/x`, and `x^-1`, `x^-(k+1/2)` as products of a scheduled
-//!   `1/sqrt(x)`.
+//!   of a scheduled `1/x`, `x^-(k+1/2)` as products of a scheduled `1/sqrt(x)`, and
+//!   `x^-1` as the square of a scheduled `1/sqrt(x)` only where `x` cannot be negative
+//!   ([`never_negative`]: below zero the square root is NaN while `1/x` is not).
 //!
 //! Sums subtract their negative terms (a leading negative term swaps with a positive
 //! second one); products drop coefficients of `±1` (`-1` as a negation) and put a
 //! coefficient in second place first. These only reorder or re-sign operations where
 //! IEEE arithmetic gives bitwise the same result.
 
-use crate::expr::{ExprId, Graph, Node};
+use crate::expr::{ExprId, Func1, Graph, Node};
 use crate::num::Num;
 
 use super::{Lowered, MathFn, SignedTerm};
@@ -126,7 +127,8 @@ fn shared_reciprocal_power(
     };
     let exponent = graph.as_const(*exponent)?;
     let (factor, count) = match exponent.as_int() {
-        Some(-1) => (Num::rational(-1, 2), 2),
+        Some(-1) if never_negative(graph, *base, NEVER_NEGATIVE_DEPTH) => (Num::rational(-1, 2), 2),
+        Some(-1) => return None,
         Some(n @ -4..=-2) => (Num::int(-1), n.unsigned_abs() as u32),
         Some(_) => return None,
         None => {
@@ -137,6 +139,28 @@ fn shared_reciprocal_power(
     };
     let reciprocal = earlier_power(graph, *base, factor, id)?;
     live(reciprocal).then_some((reciprocal, count))
+}
+
+/// How deep [`never_negative`] looks below a node before it answers "unknown".
+const NEVER_NEGATIVE_DEPTH: u32 = 8;
+
+/// Whether `id` is `+0.0`, positive or NaN for every value of its symbols (never
+/// `-0.0`, so that its square root is never negative either), by its structure:
+/// non-negative constants, even integer powers, `exp`, `abs`, constant powers, sums and
+/// products of such (`1 + x²`, `1/sqrt(1 + x²)`), and invariants whose definitions are
+/// such. `false` means "not known", looking at most `depth` levels down.
+fn never_negative(graph: &Graph, id: ExprId, depth: u32) -> bool {
+    let below = |child: ExprId| depth > 0 && never_negative(graph, child, depth - 1);
+    match graph.node(id) {
+        Node::Const(c) => c.to_f64().is_sign_positive(),
+        Node::Pow(base, exponent) => graph
+            .as_const(*exponent)
+            .is_some_and(|e| e.as_int().is_some_and(|n| n % 2 == 0) || below(*base)),
+        Node::Fn1(Func1::Exp | Func1::Abs, _) => true,
+        Node::Sym(sym) => graph.invariant_definition(*sym).is_some_and(&below),
+        Node::Add(children) | Node::Mul(children) => children.iter().all(|&c| below(c)),
+        _ => false,
+    }
 }
 
 /// The graph's `base^(1/2)` when it exists with an id below `before` (so it is computed

@@ -278,3 +278,26 @@ proptest! {
         );
     }
 }
+
+/// `x / z` computed beside `x / sqrt(z)` and its derivatives stays `x / z` where `z` is
+/// negative: the square of the reciprocal root would be NaN there (the shrunk case of a
+/// saved failure).
+#[test]
+fn a_reciprocal_beside_the_root_of_a_negative_base_is_finite() {
+    use Tree::{Div, Sqrt, Sym};
+    let trees = [
+        Div(Box::new(Sym(0)), Box::new(Sqrt(Box::new(Sym(2))))),
+        Div(Box::new(Sym(0)), Box::new(Sym(2))),
+    ];
+    let mut g = Graph::new();
+    let roots = outputs(&mut g, &trees);
+    let values = [2.0, 0.0, -0.5, 0.0];
+    let schedule = schedule_agreeing_with_the_graph(&g, &roots, &values).unwrap();
+    let value_of = |s: SymId| {
+        let name = &g.symbol_info(s).name;
+        values[SYMBOLS.iter().position(|n| n == name).unwrap()]
+    };
+    let scheduled = schedule.eval(value_of);
+    assert!(scheduled[0].is_nan());
+    assert_eq!(scheduled[1], -4.0);
+}
