@@ -669,8 +669,8 @@ impl<'a> Generator<'a> {
         let vector = quote! { #rt::nalgebra::SVector };
         let matrix = quote! { #rt::nalgebra::SMatrix };
         // Every function's body is written into its `_into` form, which the by-value
-        // function wraps; `jacobian_x`'s schedule is also written into `jacobian_x_values`,
-        // with the entries stored in the pattern's order.
+        // function wraps; `jacobian_x`'s schedule is written into `jacobian_x_values`,
+        // with the entries stored in the pattern's order, and the dense forms scatter it.
         let vector_entry = |i: usize, value: TokenStream| {
             let i = Literal::usize_unsuffixed(i);
             quote! { res[#i] = #value; }
@@ -685,10 +685,17 @@ impl<'a> Generator<'a> {
             }
         }
         let rhs = self.function_body(&self.schedules.rhs, vector_entry);
-        let jacobian_x = self.function_body(
-            &self.schedules.jacobian_x,
-            matrix_entry(&self.schedules.jacobian_x_entries),
-        );
+        // the dense `jacobian_x` scatters the values form's entries (one body for both)
+        let jacobian_x = self
+            .schedules
+            .jacobian_x_entries
+            .iter()
+            .enumerate()
+            .map(|(k, &(i, j))| {
+                let (k, index) = (Literal::usize_unsuffixed(k), matrix_index(i, j));
+                quote! { res[#index] = values[#k]; }
+            })
+            .collect::<TokenStream>();
         let jacobian_x_values = self.function_body(&self.schedules.jacobian_x, |k, value| {
             let k = Literal::usize_unsuffixed(k);
             quote! { values[#k] = #value; }
@@ -912,7 +919,9 @@ impl<'a> Generator<'a> {
                 /// The entries of [`Model::jacobian_x`]'s sparsity pattern written into `res`,
                 /// the others left as they are.
                 #[inline]
-                fn jacobian_x_pattern(&self, #t_jx: f64, #x_jx: &#vector<f64, #nx>, #u_jx: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nx>) {
+                fn jacobian_x_pattern(&self, t: f64, x: &#vector<f64, #nx>, u: &#vector<f64, #nu>, res: &mut #matrix<f64, #nx, #nx>) {
+                    let mut values = [0.0; #nnz];
+                    self.jacobian_x_values(t, x, u, &mut values);
                     #jacobian_x
                 }
 

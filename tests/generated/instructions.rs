@@ -19,12 +19,13 @@ mod setting;
 
 /// Committed upper bounds of the instructions per call, a little above the counts reached
 /// (rustc 1.95.0, valgrind 3.19, the published form with the road-friction inputs: rhs
-/// 762 operations): rhs 1,483 and jacobian_x 5,951 (the dense matrix returned by value:
-/// cleared, filled, copied). The targets are rhs ≤ 980 and jacobian_x ≤ 2,850.
+/// 762 operations): rhs 1,483 and jacobian_x 5,816 (the values form scattered into a
+/// dense matrix returned by value: cleared, filled, copied). The targets are
+/// rhs ≤ 980 and jacobian_x ≤ 2,850.
 const RHS_BOUND: u64 = 1_500;
-const JACOBIAN_X_BOUND: u64 = 6_000;
+const JACOBIAN_X_BOUND: u64 = 5_880;
 /// `jacobian_x_values`: the non-zero entries only, no matrix cleared or copied (reached
-/// 3,979).
+/// 3,979 to 3,999 as the code around it changes).
 const JACOBIAN_X_VALUES_BOUND: u64 = 4_020;
 
 /// Calls per run: the smaller of the two runs (the other makes twice as many).

@@ -12256,1571 +12256,204 @@ impl Hmmwv14Published {
     #[inline]
     fn jacobian_x_pattern(
         &self,
-        _t: f64,
+        t: f64,
         x: &::vehicle::nalgebra::SVector<f64, 28>,
         u: &::vehicle::nalgebra::SVector<f64, 17>,
         res: &mut ::vehicle::nalgebra::SMatrix<f64, 28, 28>,
     ) {
-        let a: f64 = self.params.a;
-        let b: f64 = self.params.b;
-        let tr: f64 = self.params.tr;
-        let kt: f64 = self.params.kt;
-        let re: f64 = self.params.re;
-        let drag: f64 = self.params.drag;
-        let calspan_a0: f64 = self.params.calspan_a0;
-        let calspan_a1: f64 = self.params.calspan_a1;
-        let calspan_cs_fz: f64 = self.params.calspan_cs_fz;
-        let mu0: f64 = self.params.mu0;
-        let calspan_kmu: f64 = self.params.calspan_kmu;
-        let slip_max: f64 = self.params.slip_max;
-        let tire_law: f64 = self.params.tire_law;
-        let k0_inv_steering_ratio: f64 = self.invariants.k0_inv_steering_ratio;
-        let k1_y_fl: f64 = self.invariants.k1_y_fl;
-        let k2_y_fr: f64 = self.invariants.k2_y_fr;
-        let k3_y_rl: f64 = self.invariants.k3_y_rl;
-        let k4_y_rr: f64 = self.invariants.k4_y_rr;
-        let k6_sq_speed_guard: f64 = self.invariants.k6_sq_speed_guard;
-        let k7_sq_re: f64 = self.invariants.k7_sq_re;
-        let k8: f64 = self.invariants.k8;
-        let k9_fz0_fl: f64 = self.invariants.k9_fz0_fl;
-        let k10_sq_force_guard: f64 = self.invariants.k10_sq_force_guard;
-        let k11: f64 = self.invariants.k11;
-        let k12: f64 = self.invariants.k12;
-        let k13: f64 = self.invariants.k13;
-        let k14_sq_calspan_cs_fz: f64 = self.invariants.k14_sq_calspan_cs_fz;
-        let k15: f64 = self.invariants.k15;
-        let k16: f64 = self.invariants.k16;
-        let k17: f64 = self.invariants.k17;
-        let k18: f64 = self.invariants.k18;
-        let k19_fz0_rl: f64 = self.invariants.k19_fz0_rl;
-        let k20: f64 = self.invariants.k20;
-        let k21_inv_spin_guard: f64 = self.invariants.k21_inv_spin_guard;
-        let k22: f64 = self.invariants.k22;
-        let k26: f64 = self.invariants.k26;
-        let k33: f64 = self.invariants.k33;
-        let k34: f64 = self.invariants.k34;
-        let k42: f64 = self.invariants.k42;
-        let k43: f64 = self.invariants.k43;
-        let k44: f64 = self.invariants.k44;
-        let k45: f64 = self.invariants.k45;
-        let k46: f64 = self.invariants.k46;
-        let k47: f64 = self.invariants.k47;
-        let k48: f64 = self.invariants.k48;
-        let k49: f64 = self.invariants.k49;
-        let k51_inv: f64 = self.invariants.k51_inv;
-        let k52: f64 = self.invariants.k52;
-        let k53_inv_iyy: f64 = self.invariants.k53_inv_iyy;
-        let k54: f64 = self.invariants.k54;
-        let k55_inv_mur: f64 = self.invariants.k55_inv_mur;
-        let k56: f64 = self.invariants.k56;
-        let k57_inv_muf: f64 = self.invariants.k57_inv_muf;
-        let k58: f64 = self.invariants.k58;
-        let k59_inv_ixx: f64 = self.invariants.k59_inv_ixx;
-        let k60_inv_iw: f64 = self.invariants.k60_inv_iw;
-        let k61_inv_izz: f64 = self.invariants.k61_inv_izz;
-        let k62: f64 = self.invariants.k62;
-        let k63: f64 = self.invariants.k63;
-        let k64: f64 = self.invariants.k64;
-        let k65: f64 = self.invariants.k65;
-        let k66: f64 = self.invariants.k66;
-        let k67: f64 = self.invariants.k67;
-        let k68: f64 = self.invariants.k68;
-        let k69: f64 = self.invariants.k69;
-        let k70: f64 = self.invariants.k70;
-        let k71: f64 = self.invariants.k71;
-        let k72: f64 = self.invariants.k72;
-        let k73: f64 = self.invariants.k73;
-        let k74: f64 = self.invariants.k74;
-        let k75: f64 = self.invariants.k75;
-        let k76: f64 = self.invariants.k76;
-        let k77: f64 = self.invariants.k77;
-        let k78: f64 = self.invariants.k78;
-        let k79: f64 = self.invariants.k79;
-        let k80: f64 = self.invariants.k80;
-        let k81: f64 = self.invariants.k81;
-        let k82: f64 = self.invariants.k82;
-        let k83: f64 = self.invariants.k83;
-        let k84: f64 = self.invariants.k84;
-        let k85: f64 = self.invariants.k85;
-        let k86: f64 = self.invariants.k86;
-        let k87: f64 = self.invariants.k87;
-        let k88: f64 = self.invariants.k88;
-        let k89: f64 = self.invariants.k89;
-        let k90: f64 = self.invariants.k90;
-        let k91: f64 = self.invariants.k91;
-        let k259: f64 = self.invariants.k259;
-        let k260: f64 = self.invariants.k260;
-        let k261: f64 = self.invariants.k261;
-        let k262: f64 = self.invariants.k262;
-        let k263: f64 = self.invariants.k263;
-        let k264: f64 = self.invariants.k264;
-        let k265: f64 = self.invariants.k265;
-        let k266: f64 = self.invariants.k266;
-        let k267: f64 = self.invariants.k267;
-        let k268: f64 = self.invariants.k268;
-        let k269: f64 = self.invariants.k269;
-        let k270: f64 = self.invariants.k270;
-        let k271: f64 = self.invariants.k271;
-        let k272: f64 = self.invariants.k272;
-        let k273: f64 = self.invariants.k273;
-        let k274: f64 = self.invariants.k274;
-        let k275: f64 = self.invariants.k275;
-        let k276: f64 = self.invariants.k276;
-        let k277: f64 = self.invariants.k277;
-        let k278: f64 = self.invariants.k278;
-        let k279: f64 = self.invariants.k279;
-        let k280: f64 = self.invariants.k280;
-        let k281: f64 = self.invariants.k281;
-        let k282: f64 = self.invariants.k282;
-        let k283: f64 = self.invariants.k283;
-        let k284: f64 = self.invariants.k284;
-        let k285: f64 = self.invariants.k285;
-        let k286: f64 = self.invariants.k286;
-        let k287: f64 = self.invariants.k287;
-        let k288: f64 = self.invariants.k288;
-        let k289: f64 = self.invariants.k289;
-        let k290: f64 = self.invariants.k290;
-        let k291: f64 = self.invariants.k291;
-        let k292: f64 = self.invariants.k292;
-        let k293: f64 = self.invariants.k293;
-        let k294: f64 = self.invariants.k294;
-        let k295: f64 = self.invariants.k295;
-        let k296: f64 = self.invariants.k296;
-        let zu_fl: f64 = x[3];
-        let zu_fr: f64 = x[4];
-        let zu_rl: f64 = x[5];
-        let zu_rr: f64 = x[6];
-        let psi: f64 = x[13];
-        let omega_fl: f64 = x[21];
-        let omega_fr: f64 = x[22];
-        let omega_rl: f64 = x[23];
-        let omega_rr: f64 = x[24];
-        let vx: f64 = x[25];
-        let vy: f64 = x[26];
-        let r: f64 = x[27];
-        let handwheel: f64 = u[0];
-        let brake_fl: f64 = u[5];
-        let brake_fr: f64 = u[6];
-        let brake_rl: f64 = u[7];
-        let brake_rr: f64 = u[8];
-        let road_fl: f64 = u[9];
-        let road_fr: f64 = u[10];
-        let road_rl: f64 = u[11];
-        let road_rr: f64 = u[12];
-        let mu_change_fl: f64 = u[13];
-        let mu_change_fr: f64 = u[14];
-        let mu_change_rl: f64 = u[15];
-        let mu_change_rr: f64 = u[16];
-        let t0_cos_psi: f64 = ::vehicle::math::cos(psi);
-        let t1_sin_psi: f64 = ::vehicle::math::sin(psi);
-        let t2: f64 = vy + (a * r);
-        let t3: f64 = tr * r;
-        let t4: f64 = road_fl - zu_fl;
-        let t5_mu_road_fl: f64 = ::vehicle::math::max(mu0 + mu_change_fl, 0.01);
-        let t9: f64 = road_fr - zu_fr;
-        let t10_mu_road_fr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_fr);
-        let t14: f64 = (b * r) - vy;
-        let t15: f64 = road_rl - zu_rl;
-        let t16_mu_road_rl: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rl);
-        let t17_sq: f64 = t14 * t14;
-        let t21: f64 = road_rr - zu_rr;
-        let t22_mu_road_rr: f64 = ::vehicle::math::max(0.01, mu0 + mu_change_rr);
-        let t26_sq_vx: f64 = vx * vx;
-        let t27: f64 = 2.0 * vx;
-        let t28: f64 = t3 + t27;
-        let t29_delta: f64 = handwheel * k0_inv_steering_ratio;
-        let t30_cos: f64 = ::vehicle::math::cos(t29_delta);
-        let t31_sin: f64 = ::vehicle::math::sin(t29_delta);
-        let t32: f64 = vx + (r * k2_y_fr);
-        let t33: f64 = t30_cos * t32;
-        let t34: f64 = t2 * t31_sin;
-        let t35_vwx_fl: f64 = t33 + t34;
-        let t36: f64 = vx + (r * k1_y_fl);
-        let t37: f64 = t30_cos * t36;
-        let t38_vwx_fr: f64 = t34 + t37;
-        let t39: f64 = r * k3_y_rl;
-        let t40: f64 = r * k4_y_rr;
-        let t41_vwx_rl: f64 = vx + t40;
-        let t42_vwx_rr: f64 = vx + t39;
-        let t43: f64 = -(t2 * t30_cos);
-        let t44: f64 = (t31_sin * t32) + t43;
-        let t45_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt((t35_vwx_fl * t35_vwx_fl) + k6_sq_speed_guard);
-        let t46: f64 = t33 - (re * omega_fl) + t34;
-        let t47: f64 = t45_rsqrt * t46;
-        let t48_slip_fl: f64 = ::vehicle::math::min(slip_max, t47);
-        let t49_sqrt: f64 = ::vehicle::math::sqrt(
-            k6_sq_speed_guard + ((omega_fl * omega_fl) * k7_sq_re),
-        );
-        let t50_inv: f64 = 1.0 / ((omega_fl * k8) + (0.5 * t49_sqrt));
-        let t52_fz_raw_fl: f64 = (kt * t4) + k9_fz0_fl;
-        let t53_sqrt: f64 = ::vehicle::math::sqrt(
-            (t52_fz_raw_fl * t52_fz_raw_fl) + k10_sq_force_guard,
-        );
-        let t54_fz_fl: f64 = (t4 * k11) + (0.5 * t53_sqrt) + k12;
-        let t55_c_slip: f64 = calspan_cs_fz * t54_fz_fl;
-        let t56: f64 = calspan_a1 * t54_fz_fl;
-        let t57_sq: f64 = t54_fz_fl * t54_fz_fl;
-        let t58: f64 = -(t57_sq * k13);
-        let t59_cornering_stiffness: f64 = calspan_a0 + t56 + t58;
-        let t60_sq: f64 = t44 * t44;
-        let t61_inv: f64 = t45_rsqrt * t45_rsqrt;
-        let t62_sq: f64 = t59_cornering_stiffness * t59_cornering_stiffness;
-        let t64_inv: f64 = t50_inv * t50_inv;
-        let t66: f64 = t60_sq * t61_inv;
-        let t67_sq: f64 = t48_slip_fl * t48_slip_fl;
-        let t75: f64 = (t31_sin * t36) + t43;
-        let t76_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t38_vwx_fr * t38_vwx_fr));
-        let t77: f64 = t34 - (re * omega_fr) + t37;
-        let t78: f64 = t76_rsqrt * t77;
-        let t79_slip_fr: f64 = ::vehicle::math::min(slip_max, t78);
-        let t80_sqrt: f64 = ::vehicle::math::sqrt(
-            k6_sq_speed_guard + ((omega_fr * omega_fr) * k7_sq_re),
-        );
-        let t81_inv: f64 = 1.0 / ((omega_fr * k8) + (0.5 * t80_sqrt));
-        let t83_fz_raw_fr: f64 = (kt * t9) + k9_fz0_fl;
-        let t84_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t83_fz_raw_fr * t83_fz_raw_fr),
-        );
-        let t85_fz_fr: f64 = k12 + (t9 * k11) + (0.5 * t84_sqrt);
-        let t86_c_slip: f64 = calspan_cs_fz * t85_fz_fr;
-        let t87: f64 = calspan_a1 * t85_fz_fr;
-        let t88_sq: f64 = t85_fz_fr * t85_fz_fr;
-        let t89: f64 = -(k13 * t88_sq);
-        let t90_cornering_stiffness: f64 = calspan_a0 + t87 + t89;
-        let t91_sq: f64 = t75 * t75;
-        let t92_inv: f64 = t76_rsqrt * t76_rsqrt;
-        let t93_sq: f64 = t90_cornering_stiffness * t90_cornering_stiffness;
-        let t95_inv: f64 = t81_inv * t81_inv;
-        let t97: f64 = t91_sq * t92_inv;
-        let t98_sq: f64 = t79_slip_fr * t79_slip_fr;
-        let t106_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t41_vwx_rl * t41_vwx_rl));
-        let t107: f64 = vx - (re * omega_rl) + t40;
-        let t108: f64 = t106_rsqrt * t107;
-        let t109_slip_rl: f64 = ::vehicle::math::min(slip_max, t108);
-        let t110_sqrt: f64 = ::vehicle::math::sqrt(
-            k6_sq_speed_guard + ((omega_rl * omega_rl) * k7_sq_re),
-        );
-        let t111_inv: f64 = 1.0 / ((omega_rl * k8) + (0.5 * t110_sqrt));
-        let t113_fz_raw_rl: f64 = (kt * t15) + k19_fz0_rl;
-        let t114_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t113_fz_raw_rl * t113_fz_raw_rl),
-        );
-        let t115_fz_rl: f64 = (t15 * k11) + (0.5 * t114_sqrt) + k20;
-        let t116_c_slip: f64 = calspan_cs_fz * t115_fz_rl;
-        let t117: f64 = calspan_a1 * t115_fz_rl;
-        let t118_sq: f64 = t115_fz_rl * t115_fz_rl;
-        let t119: f64 = -(k13 * t118_sq);
-        let t120_cornering_stiffness: f64 = calspan_a0 + t117 + t119;
-        let t121_inv: f64 = t106_rsqrt * t106_rsqrt;
-        let t122_sq: f64 = t120_cornering_stiffness * t120_cornering_stiffness;
-        let t124_inv: f64 = t111_inv * t111_inv;
-        let t126: f64 = t17_sq * t121_inv;
-        let t127_sq: f64 = t109_slip_rl * t109_slip_rl;
-        let t135_rsqrt: f64 = 1.0
-            / ::vehicle::math::sqrt(k6_sq_speed_guard + (t42_vwx_rr * t42_vwx_rr));
-        let t136: f64 = vx - (re * omega_rr) + t39;
-        let t137: f64 = t135_rsqrt * t136;
-        let t138_slip_rr: f64 = ::vehicle::math::min(slip_max, t137);
-        let t139_sqrt: f64 = ::vehicle::math::sqrt(
-            k6_sq_speed_guard + ((omega_rr * omega_rr) * k7_sq_re),
-        );
-        let t140_inv: f64 = 1.0 / ((omega_rr * k8) + (0.5 * t139_sqrt));
-        let t142_fz_raw_rr: f64 = (kt * t21) + k19_fz0_rl;
-        let t143_sqrt: f64 = ::vehicle::math::sqrt(
-            k10_sq_force_guard + (t142_fz_raw_rr * t142_fz_raw_rr),
-        );
-        let t144_fz_rr: f64 = k20 + (t21 * k11) + (0.5 * t143_sqrt);
-        let t145_c_slip: f64 = calspan_cs_fz * t144_fz_rr;
-        let t146: f64 = calspan_a1 * t144_fz_rr;
-        let t147_sq: f64 = t144_fz_rr * t144_fz_rr;
-        let t148: f64 = -(k13 * t147_sq);
-        let t149_cornering_stiffness: f64 = calspan_a0 + t146 + t148;
-        let t150_inv: f64 = t135_rsqrt * t135_rsqrt;
-        let t151_sq: f64 = t149_cornering_stiffness * t149_cornering_stiffness;
-        let t153_inv: f64 = t140_inv * t140_inv;
-        let t155: f64 = t17_sq * t150_inv;
-        let t156_sq: f64 = t138_slip_rr * t138_slip_rr;
-        let t164_tanh: f64 = ::vehicle::math::tanh(omega_fl * k21_inv_spin_guard);
-        let t165_tanh: f64 = ::vehicle::math::tanh(omega_fr * k21_inv_spin_guard);
-        let t166_tanh: f64 = ::vehicle::math::tanh(omega_rl * k21_inv_spin_guard);
-        let t167_tanh: f64 = ::vehicle::math::tanh(omega_rr * k21_inv_spin_guard);
-        let t168_sqrt: f64 = ::vehicle::math::sqrt(t26_sq_vx + k6_sq_speed_guard);
-        let t169: f64 = a * t31_sin;
-        let t170: f64 = (t30_cos * k2_y_fr) + t169;
-        let t171: f64 = t31_sin * k1_y_fl;
-        let t172: f64 = a * t30_cos;
-        let t173: f64 = t171 + t172;
-        let t174: f64 = t169 + (t30_cos * k1_y_fl);
-        let t175: f64 = t31_sin * k2_y_fr;
-        let t176: f64 = t172 + t175;
-        let t177: f64 = k62 + (t52_fz_raw_fl * (1.0 / t53_sqrt) * k62);
-        let t178: f64 = calspan_cs_fz * t177;
-        let t179: f64 = calspan_a1 * t177;
-        let t180: f64 = k62 + (t83_fz_raw_fr * k62 * (1.0 / t84_sqrt));
-        let t181: f64 = calspan_cs_fz * t180;
-        let t182: f64 = calspan_a1 * t180;
-        let t183: f64 = k62 + (t113_fz_raw_rl * k62 * (1.0 / t114_sqrt));
-        let t184: f64 = calspan_cs_fz * t183;
-        let t185: f64 = calspan_a1 * t183;
-        let t186: f64 = k62 + (t142_fz_raw_rr * k62 * (1.0 / t143_sqrt));
-        let t187: f64 = calspan_cs_fz * t186;
-        let t188: f64 = calspan_a1 * t186;
-        let t190: f64 = k8 + (omega_fl * (1.0 / t49_sqrt) * k76);
-        let t193: f64 = k8 + (omega_fr * k76 * (1.0 / t80_sqrt));
-        let t196: f64 = k8 + (omega_rl * k76 * (1.0 / t110_sqrt));
-        let t199: f64 = k8 + (omega_rr * k76 * (1.0 / t139_sqrt));
-        let t201: f64 = r * k47;
-        let t202: f64 = r * k48;
-        let t203_pow: f64 = t106_rsqrt * t106_rsqrt * t106_rsqrt;
-        let t204_pow: f64 = t135_rsqrt * t135_rsqrt * t135_rsqrt;
-        let t205: f64 = r * k49;
-        let t206: f64 = (2.0 * vy) + (r * k87);
-        let t207: f64 = vx * k47;
-        let t208: f64 = vx * k48;
-        let t209: f64 = t62_sq * t66;
-        let t214: f64 = t5_mu_road_fl * t54_fz_fl;
-        let t216: f64 = t93_sq * t97;
-        let t217: f64 = k14_sq_calspan_cs_fz * t88_sq;
-        let t222: f64 = t10_mu_road_fr * t85_fz_fr;
-        let t225: f64 = k14_sq_calspan_cs_fz * t118_sq;
-        let t229: f64 = t16_mu_road_rl * t115_fz_rl;
-        let t231: f64 = k14_sq_calspan_cs_fz * t147_sq;
-        let t235: f64 = t22_mu_road_rr * t144_fz_rr;
-        let t237: f64 = t27 - t3;
-        let t273: f64 = t121_inv * t122_sq;
-        let t274: f64 = t17_sq * t273;
-        let t295: f64 = t150_inv * t151_sq;
-        let t296: f64 = t17_sq * t295;
-        let t317: f64 = t54_fz_fl * t177;
-        let t318: f64 = k63 * t317;
-        let t319: f64 = t179 + t318;
-        let t320: f64 = 2.0 * t59_cornering_stiffness * t66 * t319;
-        let t321: f64 = k64 * t317;
-        let t355: f64 = t44 * t59_cornering_stiffness;
-        let t356: f64 = t45_rsqrt * t355;
-        let t357: f64 = (t44 * t45_rsqrt) * t319;
-        let t363: f64 = t85_fz_fr * t180;
-        let t364: f64 = k63 * t363;
-        let t365: f64 = t182 + t364;
-        let t366: f64 = 2.0 * t90_cornering_stiffness * t97 * t365;
-        let t367: f64 = k64 * t363;
-        let t401: f64 = t75 * t90_cornering_stiffness;
-        let t402: f64 = t76_rsqrt * t401;
-        let t403: f64 = (t75 * t76_rsqrt) * t365;
-        let t409: f64 = t115_fz_rl * t183;
-        let t410: f64 = k63 * t409;
-        let t411: f64 = t185 + t410;
-        let t412: f64 = 2.0 * t120_cornering_stiffness * t126 * t411;
-        let t413: f64 = k64 * t409;
-        let t447: f64 = t14 * t120_cornering_stiffness;
-        let t448: f64 = t106_rsqrt * t447;
-        let t449: f64 = (t14 * t106_rsqrt) * t411;
-        let t455: f64 = t144_fz_rr * t186;
-        let t456: f64 = k63 * t455;
-        let t457: f64 = t188 + t456;
-        let t458: f64 = 2.0 * t149_cornering_stiffness * t155 * t457;
-        let t459: f64 = k64 * t455;
-        let t493: f64 = t14 * t149_cornering_stiffness;
-        let t494: f64 = t135_rsqrt * t493;
-        let t495: f64 = (t14 * t135_rsqrt) * t457;
-        let t501: f64 = t46 * t64_inv;
-        let t519: f64 = t77 * t95_inv;
-        let t535: f64 = t107 * t124_inv;
-        let t555: f64 = t136 * t153_inv;
-        let t575: f64 = t35_vwx_fl * (t45_rsqrt * t45_rsqrt * t45_rsqrt);
-        let (t189_select, t791_select, t830_select, t868_select) = if slip_max <= t47 {
-            (0.0, 0.0, 0.0, 0.0)
-        } else {
-            let t790: f64 = t45_rsqrt - (t46 * t575);
-            (-(re * t45_rsqrt), t30_cos * t790, t31_sin * t790, t170 * t790)
-        };
-        let t576: f64 = t44 * t61_inv;
-        let t577: f64 = t62_sq * t576;
-        let t578: f64 = 2.0 * t31_sin * t577;
-        let t579: f64 = (t61_inv * t61_inv) * (t35_vwx_fl * t60_sq);
-        let t580: f64 = t62_sq * t579;
-        let t581: f64 = (-2.0) * t30_cos * t580;
-        let t582: f64 = t57_sq * k64;
-        let t594: f64 = t38_vwx_fr * (t76_rsqrt * t76_rsqrt * t76_rsqrt);
-        let (t192_select, t801_select, t838_select, t876_select) = if slip_max <= t78 {
-            (0.0, 0.0, 0.0, 0.0)
-        } else {
-            let t800: f64 = t76_rsqrt - (t77 * t594);
-            (-(re * t76_rsqrt), t30_cos * t800, t31_sin * t800, t174 * t800)
-        };
-        let t595: f64 = t75 * t92_inv;
-        let t596: f64 = t93_sq * t595;
-        let t597: f64 = 2.0 * t31_sin * t596;
-        let t598: f64 = (t92_inv * t92_inv) * (t38_vwx_fr * t91_sq);
-        let t599: f64 = t93_sq * t598;
-        let t600: f64 = (-2.0) * t30_cos * t599;
-        let t601: f64 = t88_sq * k64;
-        let t615: f64 = t17_sq * (t121_inv * t121_inv);
-        let t616: f64 = t237 * t615;
-        let t617: f64 = -(t122_sq * t616);
-        let t631: f64 = t17_sq * (t150_inv * t150_inv);
-        let t632: f64 = t28 * t631;
-        let t633: f64 = -(t151_sq * t632);
-        let t645: f64 = t45_rsqrt * t59_cornering_stiffness;
-        let t647: f64 = t355 * t575;
-        let t651: f64 = t76_rsqrt * t90_cornering_stiffness;
-        let t653: f64 = t401 * t594;
-        let t657: f64 = t203_pow * t447;
-        let t658: f64 = t237 * t657;
-        let t661: f64 = t204_pow * t493;
-        let t662: f64 = t28 * t661;
-        let t665: f64 = (-2.0) * t30_cos * t577;
-        let t666: f64 = (-2.0) * t31_sin * t580;
-        let t671: f64 = (-2.0) * t30_cos * t596;
-        let t672: f64 = (-2.0) * t31_sin * t599;
-        let t677: f64 = t206 * t273;
-        let t679: f64 = t206 * t295;
-        let t681: f64 = t106_rsqrt * t120_cornering_stiffness;
-        let t682: f64 = t135_rsqrt * t149_cornering_stiffness;
-        let t683: f64 = t175 - t172;
-        let t684: f64 = 2.0 * t577 * t683;
-        let t685: f64 = (-2.0) * t170 * t580;
-        let t690: f64 = t171 - t172;
-        let t691: f64 = 2.0 * t596 * t690;
-        let t692: f64 = (-2.0) * t174 * t599;
-        let t697: f64 = k3_y_rl * t41_vwx_rl;
-        let (t195_select, t614_select, t698_select) = if slip_max <= t108 {
-            (0.0, 0.0, 0.0)
-        } else {
-            let t613: f64 = t107 * t203_pow;
-            (
-                -(re * t106_rsqrt),
-                t106_rsqrt - (0.5 * t237 * t613),
-                (t613 * t697) + (k4_y_rr * t106_rsqrt),
-            )
-        };
-        let t539: f64 = t109_slip_rl * t195_select;
-        let t619: f64 = t109_slip_rl * t614_select;
-        let t699: f64 = t14 * k88;
-        let t700: f64 = t273 * t699;
-        let t701: f64 = t615 * (tr * t41_vwx_rl);
-        let t702: f64 = t122_sq * t701;
-        let t705: f64 = t109_slip_rl * t698_select;
-        let t712: f64 = k4_y_rr * t42_vwx_rr;
-        let (t198_select, t630_select, t713_select) = if slip_max <= t137 {
-            (0.0, 0.0, 0.0)
-        } else {
-            let t629: f64 = t136 * t204_pow;
-            (
-                -(re * t135_rsqrt),
-                t135_rsqrt - (0.5 * t28 * t629),
-                (t629 * t712) + (k3_y_rl * t135_rsqrt),
-            )
-        };
-        let t559: f64 = t138_slip_rr * t198_select;
-        let t635: f64 = t138_slip_rr * t630_select;
-        let t714: f64 = t295 * t699;
-        let t715: f64 = t631 * (tr * t42_vwx_rr);
-        let t716: f64 = -(t151_sq * t715);
-        let t719: f64 = t138_slip_rr * t713_select;
-        let t895: f64 = (b * t681) + (t657 * t697);
-        let t897: f64 = (b * t682) + (t661 * t712);
-        let (
-            t730_select,
-            t731_select,
-            t740_select,
-            t741_select,
-            t750_select,
-            t751_select,
-            t757_select,
-            t758_select,
-            t762_select,
-            t763_select,
-            t772_select,
-            t773_select,
-            t780_select,
-            t781_select,
-            t786_select,
-            t787_select,
-            t799_select,
-            t809_select,
-            t813_select,
-            t817_select,
-            t819_select,
-            t821_select,
-            t825_select,
-            t826_select,
-            t837_select,
-            t845_select,
-            t851_select,
-            t857_select,
-            t858_select,
-            t859_select,
-            t863_select,
-            t864_select,
-            t875_select,
-            t883_select,
-            t886_select,
-            t889_select,
-            t890_select,
-            t891_select,
-            t896_select,
-            t898_select,
-        ) = if tire_law < 0.5 {
-            let t6_inv: f64 = 1.0 / t5_mu_road_fl;
-            let t7_inv: f64 = t6_inv * t6_inv * t6_inv;
-            let t8_inv: f64 = t6_inv * t6_inv;
-            let t11_inv: f64 = 1.0 / t10_mu_road_fr;
-            let t12_inv: f64 = t11_inv * t11_inv * t11_inv;
-            let t13_inv: f64 = t11_inv * t11_inv;
-            let t18_inv: f64 = 1.0 / t16_mu_road_rl;
-            let t19_inv: f64 = t18_inv * t18_inv * t18_inv;
-            let t20_inv: f64 = t18_inv * t18_inv;
-            let t23_inv: f64 = 1.0 / t22_mu_road_rr;
-            let t24_inv: f64 = t23_inv * t23_inv * t23_inv;
-            let t25_inv: f64 = t23_inv * t23_inv;
-            let t63_sq: f64 = t46 * t46;
-            let t65_inv: f64 = 1.0 / t54_fz_fl;
-            let t68: f64 = t66 + t67_sq;
-            let t69_inv: f64 = 1.0 / (1.0 + t66);
-            let t70_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t68 * t69_inv));
-            let t71: f64 = 1.0 - (calspan_kmu * t70_total_slip);
-            let t72_inv: f64 = t65_inv * t65_inv * t65_inv;
-            let t73_inv: f64 = t65_inv * t65_inv;
-            let t94_sq: f64 = t77 * t77;
-            let t96_inv: f64 = 1.0 / t85_fz_fr;
-            let t99: f64 = t97 + t98_sq;
-            let t100_inv: f64 = 1.0 / (1.0 + t97);
-            let t101_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t99 * t100_inv));
-            let t102: f64 = 1.0 - (calspan_kmu * t101_total_slip);
-            let t103_inv: f64 = t96_inv * t96_inv * t96_inv;
-            let t104_inv: f64 = t96_inv * t96_inv;
-            let t123_sq: f64 = t107 * t107;
-            let t125_inv: f64 = 1.0 / t115_fz_rl;
-            let t128: f64 = t126 + t127_sq;
-            let t129_inv: f64 = 1.0 / (1.0 + t126);
-            let t130_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t128 * t129_inv));
-            let t131: f64 = 1.0 - (calspan_kmu * t130_total_slip);
-            let t132_inv: f64 = t125_inv * t125_inv * t125_inv;
-            let t133_inv: f64 = t125_inv * t125_inv;
-            let t152_sq: f64 = t136 * t136;
-            let t154_inv: f64 = 1.0 / t144_fz_rr;
-            let t157: f64 = t155 + t156_sq;
-            let t158_inv: f64 = 1.0 / (1.0 + t155);
-            let t159_total_slip: f64 = ::vehicle::math::sqrt(1e-6 + (t157 * t158_inv));
-            let t160: f64 = 1.0 - (calspan_kmu * t159_total_slip);
-            let t161_inv: f64 = t154_inv * t154_inv * t154_inv;
-            let t162_inv: f64 = t154_inv * t154_inv;
-            let t191_rsqrt: f64 = 1.0 / t70_total_slip;
-            let t194_rsqrt: f64 = 1.0 / t101_total_slip;
-            let t197_rsqrt: f64 = 1.0 / t130_total_slip;
-            let t200_rsqrt: f64 = 1.0 / t159_total_slip;
-            let t210: f64 = calspan_a0 + t56 + t58 - t55_c_slip;
-            let t211_c_slip_mod: f64 = t55_c_slip + (t70_total_slip * t210);
-            let t212_sq: f64 = t211_c_slip_mod * t211_c_slip_mod;
-            let t213_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t209 + (t67_sq * t212_sq));
-            let t218: f64 = calspan_a0 + t87 + t89 - t86_c_slip;
-            let t219_c_slip_mod: f64 = t86_c_slip + (t101_total_slip * t218);
-            let t220_sq: f64 = t219_c_slip_mod * t219_c_slip_mod;
-            let t221_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t216 + (t98_sq * t220_sq));
-            let t226: f64 = calspan_a0 + t117 + t119 - t116_c_slip;
-            let t227_c_slip_mod: f64 = t116_c_slip + (t130_total_slip * t226);
-            let t228_sq: f64 = t227_c_slip_mod * t227_c_slip_mod;
-            let t232: f64 = calspan_a0 + t146 + t148 - t145_c_slip;
-            let t233_c_slip_mod: f64 = t145_c_slip + (t159_total_slip * t232);
-            let t234_sq: f64 = t233_c_slip_mod * t233_c_slip_mod;
-            let t238: f64 = t57_sq * t63_sq;
-            let t239: f64 = k10_sq_force_guard + t209
-                + (t64_inv * k14_sq_calspan_cs_fz * t238);
-            let t240_sqrt: f64 = ::vehicle::math::sqrt(t239);
-            let t241_pow: f64 = t239 * t240_sqrt;
-            let t242: f64 = t7_inv * t72_inv;
-            let t243: f64 = k15 * t241_pow * t242;
-            let t244: f64 = t8_inv * t73_inv;
-            let t245: f64 = k16 * t244;
-            let t246: f64 = t6_inv * t65_inv;
-            let t247: f64 = t240_sqrt * t246;
-            let t248: f64 = t243 + (t239 * t245) + t247;
-            let t249: f64 = k17 * t244;
-            let t250_inv: f64 = 1.0 / (1.0 + t243 + (t239 * t249) + (k18 * t247));
-            let t256: f64 = t94_sq * t95_inv;
-            let t257: f64 = k10_sq_force_guard + t216 + (t217 * t256);
-            let t258_sqrt: f64 = ::vehicle::math::sqrt(t257);
-            let t259_pow: f64 = t257 * t258_sqrt;
-            let t260: f64 = t12_inv * t103_inv;
-            let t261: f64 = k15 * t259_pow * t260;
-            let t262: f64 = t13_inv * t104_inv;
-            let t263: f64 = k16 * t262;
-            let t264: f64 = t11_inv * t96_inv;
-            let t265: f64 = t258_sqrt * t264;
-            let t266: f64 = t261 + (t257 * t263) + t265;
-            let t267: f64 = k17 * t262;
-            let t268_inv: f64 = 1.0 / (1.0 + t261 + (t257 * t267) + (k18 * t265));
-            let t275: f64 = t123_sq * t124_inv;
-            let t276: f64 = k10_sq_force_guard + t274 + (t225 * t275);
-            let t277_sqrt: f64 = ::vehicle::math::sqrt(t276);
-            let t278_pow: f64 = t276 * t277_sqrt;
-            let t279: f64 = t19_inv * t132_inv;
-            let t280: f64 = k15 * t278_pow * t279;
-            let t281: f64 = t20_inv * t133_inv;
-            let t282: f64 = k16 * t281;
-            let t283: f64 = t18_inv * t125_inv;
-            let t284: f64 = t277_sqrt * t283;
-            let t285: f64 = t280 + (t276 * t282) + t284;
-            let t286: f64 = k17 * t281;
-            let t287_inv: f64 = 1.0 / (1.0 + t280 + (t276 * t286) + (k18 * t284));
-            let t288_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t274 + (t127_sq * t228_sq));
-            let t297: f64 = t152_sq * t153_inv;
-            let t298: f64 = k10_sq_force_guard + t296 + (t231 * t297);
-            let t299_sqrt: f64 = ::vehicle::math::sqrt(t298);
-            let t300_pow: f64 = t298 * t299_sqrt;
-            let t301: f64 = t24_inv * t161_inv;
-            let t302: f64 = k15 * t300_pow * t301;
-            let t303: f64 = t25_inv * t162_inv;
-            let t304: f64 = k16 * t303;
-            let t305: f64 = t23_inv * t154_inv;
-            let t306: f64 = t299_sqrt * t305;
-            let t307: f64 = t302 + (t298 * t304) + t306;
-            let t308: f64 = k17 * t303;
-            let t309_inv: f64 = 1.0 / (1.0 + t302 + (t298 * t308) + (k18 * t306));
-            let t310_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t296 + (t156_sq * t234_sq));
-            let t322: f64 = t320 + (t63_sq * t64_inv * t321);
-            let t323: f64 = t178 + (t70_total_slip * (t179 + t318 - t178));
-            let t324: f64 = t242 * (k65 * t240_sqrt);
-            let t325: f64 = t322 * t324;
-            let t326: f64 = t7_inv * t177 * (t65_inv * t65_inv * t65_inv * t65_inv) * k66
-                * t241_pow;
-            let t327: f64 = (t8_inv * t239) * (t72_inv * t177);
-            let t328: f64 = t246 * (1.0 / t240_sqrt);
-            let t329: f64 = (t6_inv * t240_sqrt) * (t73_inv * t177);
-            let t330: f64 = t67_sq * t211_c_slip_mod;
-            let t331: f64 = t320 + (2.0 * t323 * t330);
-            let t332: f64 = t48_slip_fl * t211_c_slip_mod;
-            let t333: f64 = t248 * t250_inv;
-            let t334: f64 = t213_rsqrt * t333;
-            let t335: f64 = (t5_mu_road_fl * t71) * (t177 * t334);
-            let t336: f64 = t71 * t214;
-            let t337: f64 = t213_rsqrt * t336;
-            let t338: f64 = t333 * t337;
-            let t339: f64 = t48_slip_fl * t338;
-            let t340: f64 = t250_inv * t337;
-            let t341: f64 = t332 * t340;
-            let t342: f64 = t337 * (t248 * (t250_inv * t250_inv));
-            let t343: f64 = t332 * t342;
-            let t344: f64 = t333 * ((t213_rsqrt * t213_rsqrt * t213_rsqrt) * t336);
-            let t345: f64 = t332 * t344;
-            let t358: f64 = t340 * t356;
-            let t359: f64 = t342 * t356;
-            let t360: f64 = t344 * t356;
-            let t368: f64 = t366 + (t256 * t367);
-            let t369: f64 = t181 + (t101_total_slip * (t182 + t364 - t181));
-            let t370: f64 = t260 * (k65 * t258_sqrt);
-            let t371: f64 = t368 * t370;
-            let t372: f64 = t12_inv * k66 * t180
-                * (t96_inv * t96_inv * t96_inv * t96_inv) * t259_pow;
-            let t373: f64 = (t13_inv * t257) * (t103_inv * t180);
-            let t374: f64 = t264 * (1.0 / t258_sqrt);
-            let t375: f64 = (t11_inv * t258_sqrt) * (t104_inv * t180);
-            let t376: f64 = t98_sq * t219_c_slip_mod;
-            let t377: f64 = t366 + (2.0 * t369 * t376);
-            let t378: f64 = t79_slip_fr * t219_c_slip_mod;
-            let t379: f64 = t266 * t268_inv;
-            let t380: f64 = t221_rsqrt * t379;
-            let t381: f64 = (t10_mu_road_fr * t102) * (t180 * t380);
-            let t382: f64 = t102 * t222;
-            let t383: f64 = t221_rsqrt * t382;
-            let t384: f64 = t379 * t383;
-            let t385: f64 = t79_slip_fr * t384;
-            let t386: f64 = t268_inv * t383;
-            let t387: f64 = t378 * t386;
-            let t388: f64 = t383 * (t266 * (t268_inv * t268_inv));
-            let t389: f64 = t378 * t388;
-            let t390: f64 = t379 * ((t221_rsqrt * t221_rsqrt * t221_rsqrt) * t382);
-            let t391: f64 = t378 * t390;
-            let t404: f64 = t386 * t402;
-            let t405: f64 = t388 * t402;
-            let t406: f64 = t390 * t402;
-            let t414: f64 = t412 + (t275 * t413);
-            let t415: f64 = t184 + (t130_total_slip * (t185 + t410 - t184));
-            let t416: f64 = t279 * (k65 * t277_sqrt);
-            let t417: f64 = t414 * t416;
-            let t418: f64 = t19_inv * k66 * t183
-                * (t125_inv * t125_inv * t125_inv * t125_inv) * t278_pow;
-            let t419: f64 = (t20_inv * t276) * (t132_inv * t183);
-            let t420: f64 = t283 * (1.0 / t277_sqrt);
-            let t421: f64 = (t18_inv * t277_sqrt) * (t133_inv * t183);
-            let t422: f64 = t127_sq * t227_c_slip_mod;
-            let t423: f64 = t412 + (2.0 * t415 * t422);
-            let t424: f64 = t109_slip_rl * t227_c_slip_mod;
-            let t425: f64 = t285 * t287_inv;
-            let t426: f64 = t288_rsqrt * t425;
-            let t427: f64 = (t16_mu_road_rl * t131) * (t183 * t426);
-            let t428: f64 = t131 * t229;
-            let t429: f64 = t288_rsqrt * t428;
-            let t430: f64 = t425 * t429;
-            let t431: f64 = t109_slip_rl * t430;
-            let t432: f64 = t287_inv * t429;
-            let t433: f64 = t424 * t432;
-            let t434: f64 = t429 * (t285 * (t287_inv * t287_inv));
-            let t435: f64 = t424 * t434;
-            let t436: f64 = t425 * ((t288_rsqrt * t288_rsqrt * t288_rsqrt) * t428);
-            let t437: f64 = t424 * t436;
-            let t450: f64 = t432 * t448;
-            let t451: f64 = t434 * t448;
-            let t452: f64 = t436 * t448;
-            let t460: f64 = t458 + (t297 * t459);
-            let t461: f64 = t187 + (t159_total_slip * (t188 + t456 - t187));
-            let t462: f64 = t301 * (k65 * t299_sqrt);
-            let t463: f64 = t460 * t462;
-            let t464: f64 = t24_inv * k66 * t186
-                * (t154_inv * t154_inv * t154_inv * t154_inv) * t300_pow;
-            let t465: f64 = (t25_inv * t298) * (t161_inv * t186);
-            let t466: f64 = t305 * (1.0 / t299_sqrt);
-            let t467: f64 = (t23_inv * t299_sqrt) * (t162_inv * t186);
-            let t468: f64 = t156_sq * t233_c_slip_mod;
-            let t469: f64 = t458 + (2.0 * t461 * t468);
-            let t470: f64 = t138_slip_rr * t233_c_slip_mod;
-            let t471: f64 = t307 * t309_inv;
-            let t472: f64 = t310_rsqrt * t471;
-            let t473: f64 = (t22_mu_road_rr * t160) * (t186 * t472);
-            let t474: f64 = t160 * t235;
-            let t475: f64 = t310_rsqrt * t474;
-            let t476: f64 = t471 * t475;
-            let t477: f64 = t138_slip_rr * t476;
-            let t478: f64 = t309_inv * t475;
-            let t479: f64 = t470 * t478;
-            let t480: f64 = t475 * (t307 * (t309_inv * t309_inv));
-            let t481: f64 = t470 * t480;
-            let t482: f64 = t471 * ((t310_rsqrt * t310_rsqrt * t310_rsqrt) * t474);
-            let t483: f64 = t470 * t482;
-            let t496: f64 = t478 * t494;
-            let t497: f64 = t480 * t494;
-            let t498: f64 = t482 * t494;
-            let t502: f64 = (t57_sq * k77 * t501)
-                + (t190 * (t50_inv * t50_inv * t50_inv) * k78 * t238);
-            let t503: f64 = t324 * t502;
-            let t504: f64 = t48_slip_fl * t212_sq;
-            let t505: f64 = t191_rsqrt * t210;
-            let t506: f64 = t69_inv * t189_select;
-            let t507: f64 = t505 * t506;
-            let t508: f64 = (2.0 * t189_select * t504)
-                + (2.0 * (t48_slip_fl * t48_slip_fl * t48_slip_fl) * t211_c_slip_mod
-                    * t507);
-            let t509: f64 = t211_c_slip_mod * t338;
-            let t510: f64 = t334 * (t191_rsqrt * t214);
-            let t511: f64 = calspan_kmu * t506;
-            let t518: f64 = t356 * t510;
-            let t520: f64 = t79_slip_fr * t220_sq;
-            let t521: f64 = t194_rsqrt * t218;
-            let t522: f64 = t100_inv * t192_select;
-            let t523: f64 = t521 * t522;
-            let t524: f64 = (2.0 * t192_select * t520)
-                + (2.0 * (t79_slip_fr * t79_slip_fr * t79_slip_fr) * t219_c_slip_mod
-                    * t523);
-            let t525: f64 = t219_c_slip_mod * t384;
-            let t526: f64 = t380 * (t194_rsqrt * t222);
-            let t527: f64 = calspan_kmu * t522;
-            let t534: f64 = t402 * t526;
-            let t536: f64 = t118_sq * t535;
-            let t537: f64 = (k77 * t536)
-                + (t118_sq * t123_sq * k78 * t196 * (t111_inv * t111_inv * t111_inv));
-            let t538: f64 = t416 * t537;
-            let t540: f64 = t197_rsqrt * t226;
-            let t541: f64 = t129_inv * t195_select;
-            let t542: f64 = t540 * t541;
-            let t543: f64 = (2.0 * t228_sq * t539)
-                + (2.0 * (t109_slip_rl * t109_slip_rl * t109_slip_rl) * t227_c_slip_mod
-                    * t542);
-            let t544: f64 = t227_c_slip_mod * t430;
-            let t545: f64 = t426 * (t197_rsqrt * t229);
-            let t554: f64 = t448 * t545;
-            let t556: f64 = t147_sq * t555;
-            let t557: f64 = (k77 * t556)
-                + (t147_sq * t152_sq * k78 * t199 * (t140_inv * t140_inv * t140_inv));
-            let t558: f64 = t462 * t557;
-            let t560: f64 = t200_rsqrt * t232;
-            let t561: f64 = t158_inv * t198_select;
-            let t562: f64 = t560 * t561;
-            let t563: f64 = (2.0 * t234_sq * t559)
-                + (2.0 * (t138_slip_rr * t138_slip_rr * t138_slip_rr) * t233_c_slip_mod
-                    * t562);
-            let t564: f64 = t233_c_slip_mod * t476;
-            let t565: f64 = t472 * (t200_rsqrt * t235);
-            let t574: f64 = t494 * t565;
-            let t583: f64 = t501 * t582;
-            let t584: f64 = t578 + t581 + (t30_cos * t583);
-            let t585: f64 = 2.0 * t31_sin * t576;
-            let t586: f64 = (-2.0) * t30_cos * t579;
-            let t587: f64 = t68 * (t69_inv * t69_inv);
-            let t588: f64 = t324 * t584;
-            let t589: f64 = t330 * t505;
-            let t602: f64 = t519 * t601;
-            let t603: f64 = t597 + t600 + (t30_cos * t602);
-            let t604: f64 = 2.0 * t31_sin * t595;
-            let t605: f64 = (-2.0) * t30_cos * t598;
-            let t606: f64 = t99 * (t100_inv * t100_inv);
-            let t607: f64 = t370 * t603;
-            let t608: f64 = t376 * t521;
-            let t618: f64 = t617 + (t124_inv * t225 * (t27 - t3 + (omega_rl * k79)));
-            let t620: f64 = t128 * (t129_inv * t129_inv);
-            let t621: f64 = (t129_inv * ((2.0 * t619) - t616)) + (t616 * t620);
-            let t622: f64 = t416 * t618;
-            let t623: f64 = t422 * t540;
-            let t624: f64 = t617 + (2.0 * t228_sq * t619) + (t621 * t623);
-            let t634: f64 = t633 + (t153_inv * (t3 + t27 + (omega_rr * k79)) * t231);
-            let t636: f64 = t157 * (t158_inv * t158_inv);
-            let t637: f64 = (t158_inv * ((2.0 * t635) - t632)) + (t632 * t636);
-            let t638: f64 = t462 * t634;
-            let t639: f64 = t468 * t560;
-            let t640: f64 = t633 + (2.0 * t234_sq * t635) + (t637 * t639);
-            let t646: f64 = t338 * t645;
-            let t648: f64 = t338 * t647;
-            let t649: f64 = k85 * t518;
-            let t652: f64 = t384 * t651;
-            let t654: f64 = t384 * t653;
-            let t655: f64 = k85 * t534;
-            let t659: f64 = k85 * t554;
-            let t663: f64 = k85 * t574;
-            let t667: f64 = t665 + t666 + (t31_sin * t583);
-            let t668: f64 = (-2.0) * t30_cos * t576;
-            let t669: f64 = (-2.0) * t31_sin * t579;
-            let t670: f64 = t324 * t667;
-            let t673: f64 = t671 + t672 + (t31_sin * t602);
-            let t674: f64 = (-2.0) * t30_cos * t595;
-            let t675: f64 = (-2.0) * t31_sin * t598;
-            let t676: f64 = t370 * t673;
-            let t678: f64 = t416 * t677;
-            let t680: f64 = t462 * t679;
-            let t686: f64 = t684 + t685 + (t170 * t583);
-            let t687: f64 = 2.0 * t576 * t683;
-            let t688: f64 = (-2.0) * t170 * t579;
-            let t689: f64 = t324 * t686;
-            let t693: f64 = t691 + t692 + (t174 * t602);
-            let t694: f64 = 2.0 * t595 * t690;
-            let t695: f64 = (-2.0) * t174 * t598;
-            let t696: f64 = t370 * t693;
-            let t703: f64 = t700 + t702 - (k89 * t536);
-            let t704: f64 = t121_inv * t699;
-            let t706: f64 = (t129_inv * (t704 + t701 + (2.0 * t705)))
-                - (t620 * (t704 + t701));
-            let t707: f64 = t416 * t703;
-            let t708: f64 = t700 + t702 + (2.0 * t228_sq * t705) + (t623 * t706);
-            let t717: f64 = t714 + t716 + (k89 * t556);
-            let t718: f64 = t150_inv * t699;
-            let t720: f64 = (t158_inv * (t718 - t715 + (2.0 * t719)))
-                - (t636 * (t718 - t715));
-            let t721: f64 = t462 * t717;
-            let t722: f64 = t714 + t716 + (2.0 * t234_sq * t719) + (t639 * t720);
-            let t726: f64 = t245 + (0.5 * t328);
-            let t727: f64 = t325 + t326 + (t322 * t726) + (k67 * t327) - t329;
-            let t728: f64 = t249 + (k69 * t328);
-            let t729: f64 = t325 + t326 + (t322 * t728) + (k68 * t327) + (k70 * t329);
-            let t736: f64 = t263 + (0.5 * t374);
-            let t737: f64 = t371 + t372 + (t368 * t736) + (k67 * t373) - t375;
-            let t738: f64 = t267 + (k69 * t374);
-            let t739: f64 = t371 + t372 + (t368 * t738) + (k68 * t373) + (k70 * t375);
-            let t746: f64 = t282 + (0.5 * t420);
-            let t747: f64 = t417 + t418 + (t414 * t746) + (k67 * t419) - t421;
-            let t748: f64 = t286 + (k69 * t420);
-            let t749: f64 = t417 + t418 + (t414 * t748) + (k68 * t419) + (k70 * t421);
-            let t753: f64 = t304 + (0.5 * t466);
-            let t754: f64 = t463 + t464 + (t460 * t753) + (k67 * t465) - t467;
-            let t755: f64 = t308 + (k69 * t466);
-            let t756: f64 = t463 + t464 + (t460 * t755) + (k68 * t465) + (k70 * t467);
-            let t760: f64 = t503 + (t502 * t726);
-            let t761: f64 = t503 + (t502 * t728);
-            let t768: f64 = t88_sq
-                * ((k77 * t519) + (t94_sq * k78 * t193 * (t81_inv * t81_inv * t81_inv)));
-            let t769: f64 = t370 * t768;
-            let t770: f64 = t769 + (t736 * t768);
-            let t771: f64 = t769 + (t738 * t768);
-            let t778: f64 = t538 + (t537 * t746);
-            let t779: f64 = t538 + (t537 * t748);
-            let t784: f64 = t558 + (t557 * t753);
-            let t785: f64 = t558 + (t557 * t755);
-            let t792: f64 = (t69_inv * (t585 + t586 + (2.0 * t48_slip_fl * t791_select)))
-                - ((t585 + t586) * t587);
-            let t793: f64 = t588 + (t584 * t726);
-            let t794: f64 = t588 + (t584 * t728);
-            let t795: f64 = t578 + t581 + (2.0 * t504 * t791_select) + (t792 * t589);
-            let t796: f64 = (t510 * (k84 * t332)) - (0.5 * (t339 * t505));
-            let t802: f64 = (t100_inv
-                * (t604 + t605 + (2.0 * t79_slip_fr * t801_select)))
-                - ((t604 + t605) * t606);
-            let t803: f64 = t607 + (t603 * t736);
-            let t804: f64 = t607 + (t603 * t738);
-            let t805: f64 = t597 + t600 + (2.0 * t520 * t801_select) + (t802 * t608);
-            let t806: f64 = (t526 * (k84 * t378)) - (0.5 * (t385 * t521));
-            let t810: f64 = t622 + (t618 * t746);
-            let t811: f64 = t622 + (t618 * t748);
-            let t812: f64 = (t545 * (k84 * t424)) - (0.5 * (t431 * t540));
-            let t814: f64 = t638 + (t634 * t753);
-            let t815: f64 = t638 + (t634 * t755);
-            let t816: f64 = (t565 * (k84 * t470)) - (0.5 * (t477 * t560));
-            let t831: f64 = (t69_inv * (t668 + t669 + (2.0 * t48_slip_fl * t830_select)))
-                - (t587 * (t668 + t669));
-            let t832: f64 = t670 + (t667 * t726);
-            let t833: f64 = t670 + (t667 * t728);
-            let t834: f64 = t665 + t666 + (2.0 * t504 * t830_select) + (t589 * t831);
-            let t839: f64 = (t100_inv
-                * (t674 + t675 + (2.0 * t79_slip_fr * t838_select)))
-                - (t606 * (t674 + t675));
-            let t840: f64 = t676 + (t673 * t736);
-            let t841: f64 = t676 + (t673 * t738);
-            let t842: f64 = t671 + t672 + (2.0 * t520 * t838_select) + (t608 * t839);
-            let t846: f64 = (t121_inv * t206) * (t129_inv - t620);
-            let t847: f64 = t678 + (t677 * t746);
-            let t848: f64 = t678 + (t677 * t748);
-            let t849: f64 = t677 + (t623 * t846);
-            let t852: f64 = (t150_inv * t206) * (t158_inv - t636);
-            let t853: f64 = t680 + (t679 * t753);
-            let t854: f64 = t680 + (t679 * t755);
-            let t855: f64 = t679 + (t639 * t852);
-            let t869: f64 = (t69_inv * (t687 + t688 + (2.0 * t48_slip_fl * t868_select)))
-                - (t587 * (t687 + t688));
-            let t870: f64 = t689 + (t686 * t726);
-            let t871: f64 = t689 + (t686 * t728);
-            let t872: f64 = t684 + t685 + (2.0 * t504 * t868_select) + (t589 * t869);
-            let t877: f64 = (t100_inv
-                * (t694 + t695 + (2.0 * t79_slip_fr * t876_select)))
-                - (t606 * (t694 + t695));
-            let t878: f64 = t696 + (t693 * t736);
-            let t879: f64 = t696 + (t693 * t738);
-            let t880: f64 = t691 + t692 + (2.0 * t520 * t876_select) + (t608 * t877);
-            let t884: f64 = t707 + (t703 * t746);
-            let t885: f64 = t707 + (t703 * t748);
-            let t887: f64 = t721 + (t717 * t753);
-            let t888: f64 = t721 + (t717 * t755);
-            (
-                -(t332 * t335) - (t323 * t339) - (t727 * t341) + (t729 * t343)
-                    + (0.5 * t331 * t345),
-                (t335 * t356) + (t338 * t357) + (t727 * t358) - (t729 * t359)
-                    - (0.5 * t331 * t360),
-                -(t378 * t381) - (t369 * t385) - (t737 * t387) + (t739 * t389)
-                    + (0.5 * t377 * t391),
-                (t381 * t402) + (t384 * t403) + (t737 * t404) - (t739 * t405)
-                    - (0.5 * t377 * t406),
-                -(t424 * t427) - (t415 * t431) - (t747 * t433) + (t749 * t435)
-                    + (0.5 * t423 * t437),
-                (t427 * t448) + (t430 * t449) + (t747 * t450) - (t749 * t451)
-                    - (0.5 * t423 * t452),
-                -(t470 * t473) - (t461 * t477) - (t754 * t479) + (t756 * t481)
-                    + (0.5 * t469 * t483),
-                (t473 * t494) + (t476 * t495) + (t754 * t496) - (t756 * t497)
-                    - (0.5 * t469 * t498),
-                -(t189_select * t509) - (t67_sq * t338 * t507) + (t330 * t510 * t511)
-                    - (t341 * t760) + (t343 * t761) + (0.5 * t345 * t508),
-                (t358 * t760) - (t48_slip_fl * t511 * t518) - (t359 * t761)
-                    - (0.5 * t360 * t508),
-                -(t192_select * t525) - (t98_sq * t384 * t523) + (t376 * t526 * t527)
-                    - (t387 * t770) + (t389 * t771) + (0.5 * t391 * t524),
-                (t404 * t770) - (t79_slip_fr * t527 * t534) - (t405 * t771)
-                    - (0.5 * t406 * t524),
-                -(t195_select * t544) - (t127_sq * t430 * t542)
-                    + (calspan_kmu * t422 * t541 * t545) - (t433 * t778) + (t435 * t779)
-                    + (0.5 * t437 * t543),
-                (t450 * t778) - (calspan_kmu * t129_inv * t539 * t554) - (t451 * t779)
-                    - (0.5 * t452 * t543),
-                -(t198_select * t564) - (t156_sq * t476 * t562)
-                    + (calspan_kmu * t468 * t561 * t565) - (t479 * t784) + (t481 * t785)
-                    + (0.5 * t483 * t563),
-                (t496 * t784) - (calspan_kmu * t158_inv * t559 * t574) - (t497 * t785)
-                    - (0.5 * t498 * t563),
-                (t792 * t796) - (t509 * t791_select) - (t341 * t793) + (t343 * t794)
-                    + (0.5 * t345 * t795),
-                (t802 * t806) - (t525 * t801_select) - (t387 * t803) + (t389 * t804)
-                    + (0.5 * t391 * t805),
-                (t621 * t812) - (t544 * t614_select) - (t433 * t810) + (t435 * t811)
-                    + (0.5 * t437 * t624),
-                (t637 * t816) - (t564 * t630_select) - (t479 * t814) + (t481 * t815)
-                    + (0.5 * t483 * t640),
-                (t31_sin * t646) - (t30_cos * t648) + (t792 * t649) + (t358 * t793)
-                    - (t359 * t794) - (0.5 * t360 * t795),
-                (t31_sin * t652) - (t30_cos * t654) + (t802 * t655) + (t404 * t803)
-                    - (t405 * t804) - (0.5 * t406 * t805),
-                (t621 * t659) - (0.5 * t430 * t658) + (t450 * t810) - (t451 * t811)
-                    - (0.5 * t452 * t624),
-                (t637 * t663) - (0.5 * t476 * t662) + (t496 * t814) - (t497 * t815)
-                    - (0.5 * t498 * t640),
-                (t796 * t831) - (t509 * t830_select) - (t341 * t832) + (t343 * t833)
-                    + (0.5 * t345 * t834),
-                (t806 * t839) - (t525 * t838_select) - (t387 * t840) + (t389 * t841)
-                    + (0.5 * t391 * t842),
-                (t812 * t846) - (t433 * t847) + (t435 * t848) + (0.5 * t437 * t849),
-                (t816 * t852) - (t479 * t853) + (t481 * t854) + (0.5 * t483 * t855),
-                -(t30_cos * t646) - (t31_sin * t648) + (t649 * t831) + (t358 * t832)
-                    - (t359 * t833) - (0.5 * t360 * t834),
-                -(t30_cos * t652) - (t31_sin * t654) + (t655 * t839) + (t404 * t840)
-                    - (t405 * t841) - (0.5 * t406 * t842),
-                (t659 * t846) - (t430 * t681) + (t450 * t847) - (t451 * t848)
-                    - (0.5 * t452 * t849),
-                (t663 * t852) - (t476 * t682) + (t496 * t853) - (t497 * t854)
-                    - (0.5 * t498 * t855),
-                (t796 * t869) - (t509 * t868_select) - (t341 * t870) + (t343 * t871)
-                    + (0.5 * t345 * t872),
-                (t806 * t877) - (t525 * t876_select) - (t387 * t878) + (t389 * t879)
-                    + (0.5 * t391 * t880),
-                (t706 * t812) - (t544 * t698_select) - (t433 * t884) + (t435 * t885)
-                    + (0.5 * t437 * t708),
-                (t720 * t816) - (t564 * t713_select) - (t479 * t887) + (t481 * t888)
-                    + (0.5 * t483 * t722),
-                (t646 * t683) - (t170 * t648) + (t649 * t869) + (t358 * t870)
-                    - (t359 * t871) - (0.5 * t360 * t872),
-                (t652 * t690) - (t174 * t654) + (t655 * t877) + (t404 * t878)
-                    - (t405 * t879) - (0.5 * t406 * t880),
-                (t430 * t895) + (t659 * t706) + (t450 * t884) - (t451 * t885)
-                    - (0.5 * t452 * t708),
-                (t476 * t897) + (t663 * t720) + (t496 * t887) - (t497 * t888)
-                    - (0.5 * t498 * t722),
-            )
-        } else {
-            let t51_slip_theory_fl: f64 = t46 * t50_inv;
-            let t74: f64 = 1.0 + t51_slip_theory_fl;
-            let t82_slip_theory_fr: f64 = t77 * t81_inv;
-            let t105: f64 = 1.0 + t82_slip_theory_fr;
-            let t112_slip_theory_rl: f64 = t107 * t111_inv;
-            let t134: f64 = 1.0 + t112_slip_theory_rl;
-            let t141_slip_theory_rr: f64 = t136 * t140_inv;
-            let t163: f64 = 1.0 + t141_slip_theory_rr;
-            let t215_inv: f64 = 1.0 / (2.0 + (2.0 * t51_slip_theory_fl));
-            let t223_inv: f64 = 1.0 / (2.0 + (2.0 * t82_slip_theory_fr));
-            let t224_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(k10_sq_force_guard + t216 + (t98_sq * t217));
-            let t230_inv: f64 = 1.0 / (2.0 + (2.0 * t112_slip_theory_rl));
-            let t236_inv: f64 = 1.0 / (2.0 + (2.0 * t141_slip_theory_rr));
-            let t251_rsqrt: f64 = 1.0
-                / ::vehicle::math::sqrt(
-                    k10_sq_force_guard + t209 + (t57_sq * k14_sq_calspan_cs_fz * t67_sq),
-                );
-            let t252: f64 = t214 * t215_inv;
-            let t253_lambda: f64 = t251_rsqrt * t252;
-            let t269: f64 = t222 * t223_inv;
-            let t270_lambda: f64 = t224_rsqrt * t269;
-            let t289: f64 = k10_sq_force_guard + t274 + (t127_sq * t225);
-            let t290_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t289);
-            let t291: f64 = t229 * t230_inv;
-            let t292_lambda: f64 = t290_rsqrt * t291;
-            let t311: f64 = k10_sq_force_guard + t296 + (t156_sq * t231);
-            let t312_rsqrt: f64 = 1.0 / ::vehicle::math::sqrt(t311);
-            let t313: f64 = t235 * t236_inv;
-            let t314_lambda: f64 = t312_rsqrt * t313;
-            let t354: f64 = t51_slip_theory_fl * t55_c_slip;
-            let t362: f64 = t74 * t356;
-            let t400: f64 = t82_slip_theory_fr * t86_c_slip;
-            let t408: f64 = t105 * t402;
-            let t446: f64 = t112_slip_theory_rl * t116_c_slip;
-            let t454: f64 = t134 * t448;
-            let t492: f64 = t141_slip_theory_rr * t145_c_slip;
-            let t500: f64 = t163 * t494;
-            let t512: f64 = t190 * t501;
-            let (
-                t255_dugoff_saturation,
-                t353_select,
-                t516_select,
-                t798_select,
-                t836_select,
-                t874_select,
-            ) = if t253_lambda < 1.0 {
-                let t254: f64 = 2.0 - t253_lambda;
-                let t346: f64 = t320 + (t67_sq * t321);
-                let t347_pow: f64 = t251_rsqrt * t251_rsqrt * t251_rsqrt;
-                let t348: f64 = t5_mu_road_fl * t215_inv;
-                let t349: f64 = t177 * t251_rsqrt;
-                let t350: f64 = t252 * t347_pow;
-                let t351: f64 = t254 * t348;
-                let t352: f64 = t254 * t350;
-                let t513: f64 = t214 * (t251_rsqrt * (t215_inv * t215_inv));
-                let t514: f64 = ((t50_inv * k79) - (2.0 * t512)) * t513;
-                let t515: f64 = (t189_select * t347_pow)
-                    * ((t54_fz_fl * t54_fz_fl * t54_fz_fl)
-                        * (t48_slip_fl * k14_sq_calspan_cs_fz));
-                let t590: f64 = t48_slip_fl * t582;
-                let t591: f64 = t50_inv * t513;
-                let t592: f64 = t254 * t591;
-                let t797: f64 = t578 + t581 + (t791_select * t590);
-                let t835: f64 = t665 + t666 + (t590 * t830_select);
-                let t873: f64 = t684 + t685 + (t590 * t868_select);
-                (
-                    t253_lambda * t254,
-                    (t349 * t351) - (0.5 * t346 * t352)
-                        + (t253_lambda * ((0.5 * t346 * t350) - (t348 * t349))),
-                    -(t254 * t514) - (t351 * t515)
-                        + (t253_lambda * (t514 + (t348 * t515))),
-                    -(2.0 * t30_cos * t592) - (0.5 * t352 * t797)
-                        + (t253_lambda * ((2.0 * t30_cos * t591) + (0.5 * t350 * t797))),
-                    -(2.0 * t31_sin * t592) - (0.5 * t352 * t835)
-                        + (t253_lambda * ((2.0 * t31_sin * t591) + (0.5 * t350 * t835))),
-                    -(2.0 * t170 * t592) - (0.5 * t352 * t873)
-                        + (t253_lambda * ((2.0 * t170 * t591) + (0.5 * t350 * t873))),
-                )
-            } else {
-                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-            };
-            let t361: f64 = t74 * t255_dugoff_saturation;
-            let t517: f64 = t50_inv * t255_dugoff_saturation;
-            let t528: f64 = t193 * t519;
-            let (
-                t272_dugoff_saturation,
-                t399_select,
-                t532_select,
-                t808_select,
-                t844_select,
-                t882_select,
-            ) = if t270_lambda < 1.0 {
-                let t271: f64 = 2.0 - t270_lambda;
-                let t392: f64 = t366 + (t98_sq * t367);
-                let t393_pow: f64 = t224_rsqrt * t224_rsqrt * t224_rsqrt;
-                let t394: f64 = t10_mu_road_fr * t223_inv;
-                let t395: f64 = t180 * t224_rsqrt;
-                let t396: f64 = t269 * t393_pow;
-                let t397: f64 = t271 * t394;
-                let t398: f64 = t271 * t396;
-                let t529: f64 = t222 * (t224_rsqrt * (t223_inv * t223_inv));
-                let t530: f64 = ((t81_inv * k79) - (2.0 * t528)) * t529;
-                let t531: f64 = (t192_select * t393_pow)
-                    * ((t85_fz_fr * t85_fz_fr * t85_fz_fr)
-                        * (k14_sq_calspan_cs_fz * t79_slip_fr));
-                let t609: f64 = t79_slip_fr * t601;
-                let t610: f64 = t81_inv * t529;
-                let t611: f64 = t271 * t610;
-                let t807: f64 = t597 + t600 + (t801_select * t609);
-                let t843: f64 = t671 + t672 + (t609 * t838_select);
-                let t881: f64 = t691 + t692 + (t609 * t876_select);
-                (
-                    t270_lambda * t271,
-                    (t395 * t397) - (0.5 * t392 * t398)
-                        + (t270_lambda * ((0.5 * t392 * t396) - (t394 * t395))),
-                    -(t271 * t530) - (t397 * t531)
-                        + (t270_lambda * (t530 + (t394 * t531))),
-                    -(2.0 * t30_cos * t611) - (0.5 * t398 * t807)
-                        + (t270_lambda * ((2.0 * t30_cos * t610) + (0.5 * t396 * t807))),
-                    -(2.0 * t31_sin * t611) - (0.5 * t398 * t843)
-                        + (t270_lambda * ((2.0 * t31_sin * t610) + (0.5 * t396 * t843))),
-                    -(2.0 * t174 * t611) - (0.5 * t398 * t881)
-                        + (t270_lambda * ((2.0 * t174 * t610) + (0.5 * t396 * t881))),
-                )
-            } else {
-                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-            };
-            let t407: f64 = t105 * t272_dugoff_saturation;
-            let t533: f64 = t81_inv * t272_dugoff_saturation;
-            let t546: f64 = t196 * t535;
-            let (
-                t294_dugoff_saturation,
-                t445_select,
-                t551_select,
-                t628_select,
-                t711_select,
-                t850_select,
-            ) = if t292_lambda < 1.0 {
-                let t293: f64 = 2.0 - t292_lambda;
-                let t438: f64 = t412 + (t127_sq * t413);
-                let t439_pow: f64 = t290_rsqrt * t290_rsqrt * t290_rsqrt;
-                let t440: f64 = t16_mu_road_rl * t230_inv;
-                let t441: f64 = t183 * t290_rsqrt;
-                let t442: f64 = t291 * t439_pow;
-                let t443: f64 = t293 * t440;
-                let t444: f64 = t293 * t442;
-                let t547_inv: f64 = t230_inv * t230_inv;
-                let t548: f64 = t229 * (t290_rsqrt * t547_inv);
-                let t549: f64 = ((t111_inv * k79) - (2.0 * t546)) * t548;
-                let t550: f64 = (k14_sq_calspan_cs_fz * t439_pow)
-                    * ((t115_fz_rl * t115_fz_rl * t115_fz_rl) * t539);
-                let t625: f64 = t118_sq * k64;
-                let t626: f64 = t617 + (t619 * t625);
-                let t627: f64 = t111_inv * t548;
-                let t709: f64 = t700 + t702 + (t625 * t705);
-                let t710: f64 = tr * t627;
-                (
-                    t292_lambda * t293,
-                    (t441 * t443) - (0.5 * t438 * t444)
-                        + (t292_lambda * ((0.5 * t438 * t442) - (t440 * t441))),
-                    -(t293 * t549) - (t443 * t550)
-                        + (t292_lambda * (t549 + (t440 * t550))),
-                    -(2.0 * t293 * t627) - (0.5 * t444 * t626)
-                        + (t292_lambda * ((2.0 * t627) + (0.5 * t442 * t626))),
-                    (t293 * t710) - (0.5 * t444 * t709)
-                        + (t292_lambda * ((0.5 * t442 * t709) - t710)),
-                    t677
-                        * ((0.5 * (t16_mu_road_rl * t16_mu_road_rl) * t118_sq * t547_inv
-                            * (1.0 / (t289 * t289))) - (0.5 * t444)),
-                )
-            } else {
-                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-            };
-            let t453: f64 = t134 * t294_dugoff_saturation;
-            let t552: f64 = t111_inv * t294_dugoff_saturation;
-            let t553: f64 = t115_fz_rl * t552;
-            let t566: f64 = t199 * t555;
-            let (
-                t316_dugoff_saturation,
-                t491_select,
-                t571_select,
-                t644_select,
-                t725_select,
-                t856_select,
-            ) = if t314_lambda < 1.0 {
-                let t315: f64 = 2.0 - t314_lambda;
-                let t484: f64 = t458 + (t156_sq * t459);
-                let t485_pow: f64 = t312_rsqrt * t312_rsqrt * t312_rsqrt;
-                let t486: f64 = t22_mu_road_rr * t236_inv;
-                let t487: f64 = t186 * t312_rsqrt;
-                let t488: f64 = t313 * t485_pow;
-                let t489: f64 = t315 * t486;
-                let t490: f64 = t315 * t488;
-                let t567_inv: f64 = t236_inv * t236_inv;
-                let t568: f64 = t235 * (t312_rsqrt * t567_inv);
-                let t569: f64 = ((t140_inv * k79) - (2.0 * t566)) * t568;
-                let t570: f64 = (k14_sq_calspan_cs_fz * t485_pow)
-                    * ((t144_fz_rr * t144_fz_rr * t144_fz_rr) * t559);
-                let t641: f64 = t147_sq * k64;
-                let t642: f64 = t633 + (t635 * t641);
-                let t643: f64 = t140_inv * t568;
-                let t723: f64 = t714 + t716 + (t641 * t719);
-                let t724: f64 = tr * t643;
-                (
-                    t314_lambda * t315,
-                    (t487 * t489) - (0.5 * t484 * t490)
-                        + (t314_lambda * ((0.5 * t484 * t488) - (t486 * t487))),
-                    -(t315 * t569) - (t489 * t570)
-                        + (t314_lambda * (t569 + (t486 * t570))),
-                    -(2.0 * t315 * t643) - (0.5 * t490 * t642)
-                        + (t314_lambda * ((2.0 * t643) + (0.5 * t488 * t642))),
-                    -(t315 * t724) - (0.5 * t490 * t723)
-                        + (t314_lambda * (t724 + (0.5 * t488 * t723))),
-                    t679
-                        * ((0.5 * (t22_mu_road_rr * t22_mu_road_rr) * t147_sq * t567_inv
-                            * (1.0 / (t311 * t311))) - (0.5 * t490)),
-                )
-            } else {
-                (1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
-            };
-            let t499: f64 = t163 * t316_dugoff_saturation;
-            let t572: f64 = t140_inv * t316_dugoff_saturation;
-            let t573: f64 = t144_fz_rr * t572;
-            let t593: f64 = t55_c_slip * t517;
-            let t612: f64 = t86_c_slip * t533;
-            let t650: f64 = t361 * t645;
-            let t656: f64 = t407 * t651;
-            let t660: f64 = t448 * t552;
-            let t664: f64 = t494 * t572;
-            let t818: f64 = (t356 * t517) - (t361 * t647);
-            let t820: f64 = (t402 * t533) - (t407 * t653);
-            (
-                -(t51_slip_theory_fl * t178 * t255_dugoff_saturation)
-                    - (t353_select * t354),
-                (t357 * t361) + (t353_select * t362),
-                -(t82_slip_theory_fr * t181 * t272_dugoff_saturation)
-                    - (t399_select * t400),
-                (t403 * t407) + (t399_select * t408),
-                -(t112_slip_theory_rl * t184 * t294_dugoff_saturation)
-                    - (t445_select * t446),
-                (t449 * t453) + (t445_select * t454),
-                -(t141_slip_theory_rr * t187 * t316_dugoff_saturation)
-                    - (t491_select * t492),
-                (t495 * t499) + (t491_select * t500),
-                (t54_fz_fl * k80 * t517) + (t55_c_slip * t255_dugoff_saturation * t512)
-                    - (t354 * t516_select),
-                (t255_dugoff_saturation * t356 * (-(re * t50_inv) - t512))
-                    + (t362 * t516_select),
-                (t85_fz_fr * k80 * t533) + (t86_c_slip * t272_dugoff_saturation * t528)
-                    - (t400 * t532_select),
-                (t272_dugoff_saturation * t402 * (-(re * t81_inv) - t528))
-                    + (t408 * t532_select),
-                (k80 * t553) + (t116_c_slip * t294_dugoff_saturation * t546)
-                    - (t446 * t551_select),
-                (t294_dugoff_saturation * t448 * (-(re * t111_inv) - t546))
-                    + (t454 * t551_select),
-                (k80 * t573) + (t145_c_slip * t316_dugoff_saturation * t566)
-                    - (t492 * t571_select),
-                (t316_dugoff_saturation * t494 * (-(re * t140_inv) - t566))
-                    + (t500 * t571_select),
-                -(t30_cos * t593) - (t354 * t798_select),
-                -(t30_cos * t612) - (t400 * t808_select),
-                -(t116_c_slip * t552) - (t446 * t628_select),
-                -(t145_c_slip * t572) - (t492 * t644_select),
-                (t31_sin * t650) + (t30_cos * t818) + (t362 * t798_select),
-                (t31_sin * t656) + (t30_cos * t820) + (t408 * t808_select),
-                t660 - (0.5 * t453 * t658) + (t454 * t628_select),
-                t664 - (0.5 * t499 * t662) + (t500 * t644_select),
-                -(t31_sin * t593) - (t354 * t836_select),
-                -(t31_sin * t612) - (t400 * t844_select),
-                -(t446 * t850_select),
-                -(t492 * t856_select),
-                (t31_sin * t818) - (t30_cos * t650) + (t362 * t836_select),
-                (t31_sin * t820) - (t30_cos * t656) + (t408 * t844_select),
-                (t454 * t850_select) - (t453 * t681),
-                (t500 * t856_select) - (t499 * t682),
-                -(t170 * t593) - (t354 * t874_select),
-                -(t174 * t612) - (t400 * t882_select),
-                (k90 * t553) - (t446 * t711_select),
-                (k91 * t573) - (t492 * t725_select),
-                (t650 * t683) + (t170 * t818) + (t362 * t874_select),
-                (t656 * t690) + (t174 * t820) + (t408 * t882_select),
-                (t453 * t895) + (k4_y_rr * t660) + (t454 * t711_select),
-                (t499 * t897) + (k3_y_rl * t664) + (t500 * t725_select),
-            )
-        };
-        let t732: f64 = (t30_cos * t730_select) - (t31_sin * t731_select);
-        let t733: f64 = (t31_sin * t730_select) + (t30_cos * t731_select);
-        let t734: f64 = k72 * t733;
-        let t735: f64 = k56 * t733;
-        let t742: f64 = (t30_cos * t740_select) - (t31_sin * t741_select);
-        let t743: f64 = (t31_sin * t740_select) + (t30_cos * t741_select);
-        let t744: f64 = k72 * t743;
-        let t745: f64 = k56 * t743;
-        let t752: f64 = k75 * t751_select;
-        let t759: f64 = k75 * t758_select;
-        let t764: f64 = (t30_cos * t762_select) - (t31_sin * t763_select);
-        let t765: f64 = (t31_sin * t762_select) + (t30_cos * t763_select);
-        let t766: f64 = k72 * t765;
-        let t767: f64 = k75 * t765;
-        let t774: f64 = (t30_cos * t772_select) - (t31_sin * t773_select);
-        let t775: f64 = (t31_sin * t772_select) + (t30_cos * t773_select);
-        let t776: f64 = k72 * t775;
-        let t777: f64 = k75 * t775;
-        let t782: f64 = k72 * t781_select;
-        let t783: f64 = k75 * t781_select;
-        let t788: f64 = k72 * t787_select;
-        let t789: f64 = k75 * t787_select;
-        let t822: f64 = t799_select + t809_select;
-        let t823: f64 = t819_select + t821_select;
-        let t824: f64 = t813_select + t817_select
-            - (drag * (t168_sqrt + (t26_sq_vx * (1.0 / t168_sqrt)))) + (t30_cos * t822)
-            - (t31_sin * t823);
-        let t827: f64 = t825_select + t826_select + (t31_sin * t822) + (t30_cos * t823)
-            + t205;
-        let t828: f64 = k54 * t827;
-        let t829: f64 = k56 * t827;
-        let t860: f64 = t837_select + t845_select;
-        let t861: f64 = t858_select + t859_select;
-        let t862: f64 = t851_select + t857_select + (t30_cos * t860) - (t31_sin * t861)
-            - t205;
-        let t865: f64 = t863_select + t864_select + (t31_sin * t860) + (t30_cos * t861);
-        let t866: f64 = k72 * t865;
-        let t867: f64 = k75 * t865;
-        let t892: f64 = t875_select + t883_select;
-        let t893: f64 = t890_select + t891_select;
-        let t894: f64 = t886_select + t889_select + (t30_cos * t892) - (t31_sin * t893)
-            - (vy * k49);
-        let t899: f64 = t896_select + t898_select + (t31_sin * t892) + (t30_cos * t893)
-            + (vx * k49);
-        let t900: f64 = k54 * t899;
-        let t901: f64 = k56 * t899;
-        res[(0, 14)] = 1.0;
-        res[(1, 15)] = 1.0;
-        res[(2, 16)] = 1.0;
-        res[(3, 17)] = 1.0;
-        res[(4, 18)] = 1.0;
-        res[(5, 19)] = 1.0;
-        res[(6, 20)] = 1.0;
-        res[(7, 21)] = 1.0;
-        res[(8, 22)] = 1.0;
-        res[(9, 23)] = 1.0;
-        res[(10, 24)] = 1.0;
-        res[(11, 13)] = -(vx * t1_sin_psi) - (vy * t0_cos_psi);
-        res[(11, 25)] = t0_cos_psi;
-        res[(11, 26)] = -t1_sin_psi;
-        res[(12, 13)] = (vx * t0_cos_psi) - (vy * t1_sin_psi);
-        res[(12, 25)] = t1_sin_psi;
-        res[(12, 26)] = t0_cos_psi;
-        res[(13, 27)] = 1.0;
-        res[(14, 0)] = k259;
-        res[(14, 1)] = k260;
-        res[(14, 3)] = k261;
-        res[(14, 4)] = k261;
-        res[(14, 5)] = k262;
-        res[(14, 6)] = k262;
-        res[(14, 14)] = k263;
-        res[(14, 15)] = k264;
-        res[(14, 17)] = k265;
-        res[(14, 18)] = k265;
-        res[(14, 19)] = k266;
-        res[(14, 20)] = k266;
-        res[(15, 0)] = k267;
-        res[(15, 1)] = k268;
-        res[(15, 3)] = k53_inv_iyy * (k71 - (k52 * t732));
-        res[(15, 4)] = k53_inv_iyy * (k71 - (k52 * t742));
-        res[(15, 5)] = k53_inv_iyy * (k26 - (k52 * t750_select));
-        res[(15, 6)] = k53_inv_iyy * (k26 - (k52 * t757_select));
-        res[(15, 14)] = k269;
-        res[(15, 15)] = k270;
-        res[(15, 17)] = k271;
-        res[(15, 18)] = k271;
-        res[(15, 19)] = k272;
-        res[(15, 20)] = k272;
-        res[(15, 21)] = -(k82 * t764);
-        res[(15, 22)] = -(k82 * t774);
-        res[(15, 23)] = -(k82 * t780_select);
-        res[(15, 24)] = -(k82 * t786_select);
-        res[(15, 25)] = -(k82 * t824);
-        res[(15, 26)] = k53_inv_iyy * ((r * k45) - (k52 * t862));
-        res[(15, 27)] = k53_inv_iyy * ((vy * k45) - (k52 * t894));
-        res[(16, 2)] = k273;
-        res[(16, 3)] = k59_inv_ixx * (k43 + (k58 * t733));
-        res[(16, 4)] = k59_inv_ixx * (k44 + (k58 * t743));
-        res[(16, 5)] = k59_inv_ixx * (k34 + (k58 * t751_select));
-        res[(16, 6)] = k59_inv_ixx * (k33 + (k58 * t758_select));
-        res[(16, 16)] = k274;
-        res[(16, 17)] = k275;
-        res[(16, 18)] = k276;
-        res[(16, 19)] = k277;
-        res[(16, 20)] = k278;
-        res[(16, 21)] = k83 * t765;
-        res[(16, 22)] = k83 * t775;
-        res[(16, 23)] = k83 * t781_select;
-        res[(16, 24)] = k83 * t787_select;
-        res[(16, 25)] = k59_inv_ixx * ((r * k46) + (k58 * t827));
-        res[(16, 26)] = k83 * t865;
-        res[(16, 27)] = k59_inv_ixx * ((vx * k46) + (k58 * t899));
-        res[(17, 0)] = k279;
-        res[(17, 1)] = k280;
-        res[(17, 2)] = k281;
-        res[(17, 3)] = k57_inv_muf * (t735 + k73);
-        res[(17, 4)] = k57_inv_muf * (k42 + t745);
-        res[(17, 5)] = t752;
-        res[(17, 6)] = t759;
-        res[(17, 14)] = k282;
-        res[(17, 15)] = k283;
-        res[(17, 16)] = k284;
-        res[(17, 17)] = k285;
-        res[(17, 21)] = t767;
-        res[(17, 22)] = t777;
-        res[(17, 23)] = t783;
-        res[(17, 24)] = t789;
-        res[(17, 25)] = k57_inv_muf * (t201 + t829);
-        res[(17, 26)] = t867;
-        res[(17, 27)] = k57_inv_muf * (t207 + t901);
-        res[(18, 0)] = k279;
-        res[(18, 1)] = k280;
-        res[(18, 2)] = k286;
-        res[(18, 3)] = k57_inv_muf * (k42 - t735);
-        res[(18, 4)] = k57_inv_muf * (k73 - t745);
-        res[(18, 5)] = -t752;
-        res[(18, 6)] = -t759;
-        res[(18, 14)] = k282;
-        res[(18, 15)] = k283;
-        res[(18, 16)] = k287;
-        res[(18, 18)] = k285;
-        res[(18, 21)] = -t767;
-        res[(18, 22)] = -t777;
-        res[(18, 23)] = -t783;
-        res[(18, 24)] = -t789;
-        res[(18, 25)] = k57_inv_muf * (-t201 - t829);
-        res[(18, 26)] = -t867;
-        res[(18, 27)] = k57_inv_muf * (-t207 - t901);
-        res[(19, 0)] = k288;
-        res[(19, 1)] = k289;
-        res[(19, 2)] = k290;
-        res[(19, 3)] = t734;
-        res[(19, 4)] = t744;
-        res[(19, 5)] = k55_inv_mur * ((k54 * t751_select) + k74);
-        res[(19, 6)] = k72 * t758_select;
-        res[(19, 14)] = k291;
-        res[(19, 15)] = k292;
-        res[(19, 16)] = k293;
-        res[(19, 19)] = k294;
-        res[(19, 21)] = t766;
-        res[(19, 22)] = t776;
-        res[(19, 23)] = t782;
-        res[(19, 24)] = t788;
-        res[(19, 25)] = k55_inv_mur * (t202 + t828);
-        res[(19, 26)] = t866;
-        res[(19, 27)] = k55_inv_mur * (t208 + t900);
-        res[(20, 0)] = k288;
-        res[(20, 1)] = k289;
-        res[(20, 2)] = k295;
-        res[(20, 3)] = -t734;
-        res[(20, 4)] = -t744;
-        res[(20, 5)] = -(k72 * t751_select);
-        res[(20, 6)] = k55_inv_mur * (k74 - (k54 * t758_select));
-        res[(20, 14)] = k291;
-        res[(20, 15)] = k292;
-        res[(20, 16)] = k296;
-        res[(20, 20)] = k294;
-        res[(20, 21)] = -t766;
-        res[(20, 22)] = -t776;
-        res[(20, 23)] = -t782;
-        res[(20, 24)] = -t788;
-        res[(20, 25)] = k55_inv_mur * (-t202 - t828);
-        res[(20, 26)] = -t866;
-        res[(20, 27)] = k55_inv_mur * (-t208 - t900);
-        res[(21, 3)] = k60_inv_iw * (-(re * t730_select) - (t164_tanh * k22 * t177));
-        res[(21, 21)] = k60_inv_iw
-            * (-((1.0 - (t164_tanh * t164_tanh))
-                * ((brake_fl * k21_inv_spin_guard) + (t54_fz_fl * k81)))
-                - (re * t762_select));
-        res[(21, 25)] = -(k86 * t799_select);
-        res[(21, 26)] = -(k86 * t837_select);
-        res[(21, 27)] = -(k86 * t875_select);
-        res[(22, 4)] = k60_inv_iw * (-(re * t740_select) - (k22 * t165_tanh * t180));
-        res[(22, 22)] = k60_inv_iw
-            * (-((1.0 - (t165_tanh * t165_tanh))
-                * ((brake_fr * k21_inv_spin_guard) + (t85_fz_fr * k81)))
-                - (re * t772_select));
-        res[(22, 25)] = -(k86 * t809_select);
-        res[(22, 26)] = -(k86 * t845_select);
-        res[(22, 27)] = -(k86 * t883_select);
-        res[(23, 5)] = k60_inv_iw * (-(re * t750_select) - (k22 * t166_tanh * t183));
-        res[(23, 23)] = k60_inv_iw
-            * (-((1.0 - (t166_tanh * t166_tanh))
-                * ((brake_rl * k21_inv_spin_guard) + (t115_fz_rl * k81)))
-                - (re * t780_select));
-        res[(23, 25)] = -(k86 * t813_select);
-        res[(23, 26)] = -(k86 * t851_select);
-        res[(23, 27)] = -(k86 * t886_select);
-        res[(24, 6)] = k60_inv_iw * (-(re * t757_select) - (k22 * t167_tanh * t186));
-        res[(24, 24)] = k60_inv_iw
-            * (-((1.0 - (t167_tanh * t167_tanh))
-                * ((brake_rr * k21_inv_spin_guard) + (t144_fz_rr * k81)))
-                - (re * t786_select));
-        res[(24, 25)] = -(k86 * t817_select);
-        res[(24, 26)] = -(k86 * t857_select);
-        res[(24, 27)] = -(k86 * t889_select);
-        res[(25, 3)] = k51_inv * t732;
-        res[(25, 4)] = k51_inv * t742;
-        res[(25, 5)] = k51_inv * t750_select;
-        res[(25, 6)] = k51_inv * t757_select;
-        res[(25, 21)] = k51_inv * t764;
-        res[(25, 22)] = k51_inv * t774;
-        res[(25, 23)] = k51_inv * t780_select;
-        res[(25, 24)] = k51_inv * t786_select;
-        res[(25, 25)] = k51_inv * t824;
-        res[(25, 26)] = k51_inv * t862;
-        res[(25, 27)] = k51_inv * t894;
-        res[(26, 3)] = k51_inv * t733;
-        res[(26, 4)] = k51_inv * t743;
-        res[(26, 5)] = k51_inv * t751_select;
-        res[(26, 6)] = k51_inv * t758_select;
-        res[(26, 21)] = k51_inv * t765;
-        res[(26, 22)] = k51_inv * t775;
-        res[(26, 23)] = k51_inv * t781_select;
-        res[(26, 24)] = k51_inv * t787_select;
-        res[(26, 25)] = k51_inv * t827;
-        res[(26, 26)] = k51_inv * t865;
-        res[(26, 27)] = k51_inv * t899;
-        res[(27, 3)] = k61_inv_izz * ((t170 * t730_select) + (t173 * t731_select));
-        res[(27, 4)] = k61_inv_izz * ((t174 * t740_select) + (t176 * t741_select));
-        res[(27, 5)] = k61_inv_izz * ((k4_y_rr * t750_select) - (b * t751_select));
-        res[(27, 6)] = k61_inv_izz * ((k3_y_rl * t757_select) - (b * t758_select));
-        res[(27, 21)] = k61_inv_izz * ((t170 * t762_select) + (t173 * t763_select));
-        res[(27, 22)] = k61_inv_izz * ((t174 * t772_select) + (t176 * t773_select));
-        res[(27, 23)] = k61_inv_izz * ((k4_y_rr * t780_select) - (b * t781_select));
-        res[(27, 24)] = k61_inv_izz * ((k3_y_rl * t786_select) - (b * t787_select));
-        res[(27, 25)] = k61_inv_izz
-            * ((t170 * t799_select) + (t173 * t819_select) + (t174 * t809_select)
-                + (t176 * t821_select) + (k4_y_rr * t813_select)
-                - (b * (t825_select + t826_select)) + (k3_y_rl * t817_select));
-        res[(27, 26)] = k61_inv_izz
-            * ((t170 * t837_select) + (t173 * t858_select) + (t174 * t845_select)
-                + (t176 * t859_select) + (k4_y_rr * t851_select)
-                - (b * (t863_select + t864_select)) + (k3_y_rl * t857_select));
-        res[(27, 27)] = k61_inv_izz
-            * ((t170 * t875_select) + (t173 * t890_select) + (t174 * t883_select)
-                + (t176 * t891_select) + (k4_y_rr * t886_select)
-                - (b * (t896_select + t898_select)) + (k3_y_rl * t889_select));
+        let mut values = [0.0; 191];
+        self.jacobian_x_values(t, x, u, &mut values);
+        res[(0, 14)] = values[0];
+        res[(1, 15)] = values[1];
+        res[(2, 16)] = values[2];
+        res[(3, 17)] = values[3];
+        res[(4, 18)] = values[4];
+        res[(5, 19)] = values[5];
+        res[(6, 20)] = values[6];
+        res[(7, 21)] = values[7];
+        res[(8, 22)] = values[8];
+        res[(9, 23)] = values[9];
+        res[(10, 24)] = values[10];
+        res[(11, 13)] = values[11];
+        res[(11, 25)] = values[12];
+        res[(11, 26)] = values[13];
+        res[(12, 13)] = values[14];
+        res[(12, 25)] = values[15];
+        res[(12, 26)] = values[16];
+        res[(13, 27)] = values[17];
+        res[(14, 0)] = values[18];
+        res[(14, 1)] = values[19];
+        res[(14, 3)] = values[20];
+        res[(14, 4)] = values[21];
+        res[(14, 5)] = values[22];
+        res[(14, 6)] = values[23];
+        res[(14, 14)] = values[24];
+        res[(14, 15)] = values[25];
+        res[(14, 17)] = values[26];
+        res[(14, 18)] = values[27];
+        res[(14, 19)] = values[28];
+        res[(14, 20)] = values[29];
+        res[(15, 0)] = values[30];
+        res[(15, 1)] = values[31];
+        res[(15, 3)] = values[32];
+        res[(15, 4)] = values[33];
+        res[(15, 5)] = values[34];
+        res[(15, 6)] = values[35];
+        res[(15, 14)] = values[36];
+        res[(15, 15)] = values[37];
+        res[(15, 17)] = values[38];
+        res[(15, 18)] = values[39];
+        res[(15, 19)] = values[40];
+        res[(15, 20)] = values[41];
+        res[(15, 21)] = values[42];
+        res[(15, 22)] = values[43];
+        res[(15, 23)] = values[44];
+        res[(15, 24)] = values[45];
+        res[(15, 25)] = values[46];
+        res[(15, 26)] = values[47];
+        res[(15, 27)] = values[48];
+        res[(16, 2)] = values[49];
+        res[(16, 3)] = values[50];
+        res[(16, 4)] = values[51];
+        res[(16, 5)] = values[52];
+        res[(16, 6)] = values[53];
+        res[(16, 16)] = values[54];
+        res[(16, 17)] = values[55];
+        res[(16, 18)] = values[56];
+        res[(16, 19)] = values[57];
+        res[(16, 20)] = values[58];
+        res[(16, 21)] = values[59];
+        res[(16, 22)] = values[60];
+        res[(16, 23)] = values[61];
+        res[(16, 24)] = values[62];
+        res[(16, 25)] = values[63];
+        res[(16, 26)] = values[64];
+        res[(16, 27)] = values[65];
+        res[(17, 0)] = values[66];
+        res[(17, 1)] = values[67];
+        res[(17, 2)] = values[68];
+        res[(17, 3)] = values[69];
+        res[(17, 4)] = values[70];
+        res[(17, 5)] = values[71];
+        res[(17, 6)] = values[72];
+        res[(17, 14)] = values[73];
+        res[(17, 15)] = values[74];
+        res[(17, 16)] = values[75];
+        res[(17, 17)] = values[76];
+        res[(17, 21)] = values[77];
+        res[(17, 22)] = values[78];
+        res[(17, 23)] = values[79];
+        res[(17, 24)] = values[80];
+        res[(17, 25)] = values[81];
+        res[(17, 26)] = values[82];
+        res[(17, 27)] = values[83];
+        res[(18, 0)] = values[84];
+        res[(18, 1)] = values[85];
+        res[(18, 2)] = values[86];
+        res[(18, 3)] = values[87];
+        res[(18, 4)] = values[88];
+        res[(18, 5)] = values[89];
+        res[(18, 6)] = values[90];
+        res[(18, 14)] = values[91];
+        res[(18, 15)] = values[92];
+        res[(18, 16)] = values[93];
+        res[(18, 18)] = values[94];
+        res[(18, 21)] = values[95];
+        res[(18, 22)] = values[96];
+        res[(18, 23)] = values[97];
+        res[(18, 24)] = values[98];
+        res[(18, 25)] = values[99];
+        res[(18, 26)] = values[100];
+        res[(18, 27)] = values[101];
+        res[(19, 0)] = values[102];
+        res[(19, 1)] = values[103];
+        res[(19, 2)] = values[104];
+        res[(19, 3)] = values[105];
+        res[(19, 4)] = values[106];
+        res[(19, 5)] = values[107];
+        res[(19, 6)] = values[108];
+        res[(19, 14)] = values[109];
+        res[(19, 15)] = values[110];
+        res[(19, 16)] = values[111];
+        res[(19, 19)] = values[112];
+        res[(19, 21)] = values[113];
+        res[(19, 22)] = values[114];
+        res[(19, 23)] = values[115];
+        res[(19, 24)] = values[116];
+        res[(19, 25)] = values[117];
+        res[(19, 26)] = values[118];
+        res[(19, 27)] = values[119];
+        res[(20, 0)] = values[120];
+        res[(20, 1)] = values[121];
+        res[(20, 2)] = values[122];
+        res[(20, 3)] = values[123];
+        res[(20, 4)] = values[124];
+        res[(20, 5)] = values[125];
+        res[(20, 6)] = values[126];
+        res[(20, 14)] = values[127];
+        res[(20, 15)] = values[128];
+        res[(20, 16)] = values[129];
+        res[(20, 20)] = values[130];
+        res[(20, 21)] = values[131];
+        res[(20, 22)] = values[132];
+        res[(20, 23)] = values[133];
+        res[(20, 24)] = values[134];
+        res[(20, 25)] = values[135];
+        res[(20, 26)] = values[136];
+        res[(20, 27)] = values[137];
+        res[(21, 3)] = values[138];
+        res[(21, 21)] = values[139];
+        res[(21, 25)] = values[140];
+        res[(21, 26)] = values[141];
+        res[(21, 27)] = values[142];
+        res[(22, 4)] = values[143];
+        res[(22, 22)] = values[144];
+        res[(22, 25)] = values[145];
+        res[(22, 26)] = values[146];
+        res[(22, 27)] = values[147];
+        res[(23, 5)] = values[148];
+        res[(23, 23)] = values[149];
+        res[(23, 25)] = values[150];
+        res[(23, 26)] = values[151];
+        res[(23, 27)] = values[152];
+        res[(24, 6)] = values[153];
+        res[(24, 24)] = values[154];
+        res[(24, 25)] = values[155];
+        res[(24, 26)] = values[156];
+        res[(24, 27)] = values[157];
+        res[(25, 3)] = values[158];
+        res[(25, 4)] = values[159];
+        res[(25, 5)] = values[160];
+        res[(25, 6)] = values[161];
+        res[(25, 21)] = values[162];
+        res[(25, 22)] = values[163];
+        res[(25, 23)] = values[164];
+        res[(25, 24)] = values[165];
+        res[(25, 25)] = values[166];
+        res[(25, 26)] = values[167];
+        res[(25, 27)] = values[168];
+        res[(26, 3)] = values[169];
+        res[(26, 4)] = values[170];
+        res[(26, 5)] = values[171];
+        res[(26, 6)] = values[172];
+        res[(26, 21)] = values[173];
+        res[(26, 22)] = values[174];
+        res[(26, 23)] = values[175];
+        res[(26, 24)] = values[176];
+        res[(26, 25)] = values[177];
+        res[(26, 26)] = values[178];
+        res[(26, 27)] = values[179];
+        res[(27, 3)] = values[180];
+        res[(27, 4)] = values[181];
+        res[(27, 5)] = values[182];
+        res[(27, 6)] = values[183];
+        res[(27, 21)] = values[184];
+        res[(27, 22)] = values[185];
+        res[(27, 23)] = values[186];
+        res[(27, 24)] = values[187];
+        res[(27, 25)] = values[188];
+        res[(27, 26)] = values[189];
+        res[(27, 27)] = values[190];
     }
     /// The entries of [`Model::jacobian_u`]'s sparsity pattern written into `res`,
     /// the others left as they are.
