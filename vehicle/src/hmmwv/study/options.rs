@@ -62,6 +62,7 @@ pub enum Manoeuvre {
     BrakeInTurn,
 }
 
+/// The integrators a run can choose (with their study settings: [`super::method`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum IntegratorChoice {
     /// Fixed-step RK4.
@@ -72,6 +73,7 @@ pub enum IntegratorChoice {
     Implicit,
 }
 
+/// How the drive torques are chosen.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum SpeedControlChoice {
     /// PI speed hold on the drive torque.
