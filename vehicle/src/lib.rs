@@ -30,6 +30,7 @@ mod params_macro;
 pub mod road;
 pub mod signal;
 pub mod sim;
+pub mod tire;
 
 pub use c_source::CSource;
 pub use dyn_model::{DynModel, SizeError};

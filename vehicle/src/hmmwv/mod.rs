@@ -13,9 +13,18 @@
 /// `frame hub[corner]` and the suspension's upper mounts `point top[corner]` on the
 /// sprung body. Exported so that variants can be declared outside this crate (most
 /// easily through [`hmmwv_published_model!`](crate::hmmwv_published_model)).
+///
+/// The tire law is the Calspan/Dugoff choice unless a leading
+/// `@tire { params { .. } laws { .. } }` gives another: its parameters (in place of the
+/// Calspan coefficients, `mu0`, `slip_max` and `tire_law`) and its laws, which must
+/// define `fx[corner]` and `fy[corner]` in the wheel frames from the shared slips and
+/// loads (`tan_alpha`, `slip`, `slip_theory`, `fz`, `mu_road`, ...).
 #[macro_export]
 macro_rules! hmmwv_model {
-    ($(#[$attr:meta])* $name:ident { $($structure:tt)* }) => {
+    (
+        @tire { params { $($tire_params:tt)* } laws { $($tire_laws:tt)* } }
+        $(#[$attr:meta])* $name:ident { $($structure:tt)* }
+    ) => {
         $crate::model! {
             $(#[$attr])*
             pub $name {
@@ -73,30 +82,7 @@ macro_rules! hmmwv_model {
                 param frr: 1 = 0.0 in 0.0..0.1;
                 /// Aerodynamic drag ½ ρ C_d A [E]; 0 (off) by default.
                 param drag: kg/m = 0.0 in 0.0..10.0;
-                /// Calspan cornering-stiffness constant A0 [D] HMMWV set.
-                param calspan_a0: N/rad = 0.0 in 0.0..100000.0;
-                /// Calspan cornering-stiffness slope A1 [D] HMMWV set.
-                param calspan_a1: 1/rad = 6.39 in 0.0..100.0;
-                /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.
-                param calspan_a2: N = 123800.0 in 1000.0..1000000.0;
-                /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.
-                param calspan_cs_fz: 1 = 18.6 in 0.1..100.0;
-                /// Nominal road friction μ0 [P] Ahmad.
-                param mu0: 1 = 0.85 in 0.05..1.5;
-                /// Calspan saturation shape C1 [P].
-                param calspan_c1: 1 = 1.0 in 0.0..10.0;
-                /// Calspan saturation shape C2 [P].
-                param calspan_c2: 1 = 0.34 in 0.0..10.0;
-                /// Calspan saturation shape C3 [P].
-                param calspan_c3: 1 = 0.57 in 0.0..10.0;
-                /// Calspan saturation shape C4 [P].
-                param calspan_c4: 1 = 0.32 in 0.0..10.0;
-                /// Friction reduction with slip K_μ [P].
-                param calspan_kmu: 1 = 0.124 in 0.0..1.0;
-                /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.
-                param slip_max: 1 = 0.99 in 0.5..0.999;
-                /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).
-                param tire_law: choice { calspan, dugoff } = calspan;
+                $($tire_params)*
                 /// Speed scale of the smooth guards at standstill [E].
                 param speed_guard: m/s = 0.1 in 0.001..1.0;
                 /// Force scale of the smooth guards at zero slip and lift-off [E].
@@ -159,74 +145,7 @@ macro_rules! hmmwv_model {
                 let fz_raw[corner] = fz0[corner] + kt * (road[corner] - zu[corner]);
                 /// Tire normal load, smoothly clipped at lift-off.
                 let fz[corner] = 0.5 * (fz_raw[corner] + (fz_raw[corner].powi(2) + force_guard.powi(2)).sqrt());
-                /// Longitudinal tire force, traction positive (the laws give braking force).
-                let fx[corner] = if tire_law < 0.5 {
-                    -calspan_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
-                } else {
-                    -dugoff_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
-                };
-                /// Lateral tire force.
-                let fy[corner] = if tire_law < 0.5 {
-                    calspan_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
-                } else {
-                    dugoff_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
-                };
-
-                /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))
-                /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.
-                fn dugoff_saturation(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> 1 {
-                    let lambda = friction * fz
-                        / (2.0 * (1.0 + slip_theory)
-                            * ((calspan_cs_fz * fz * slip).powi(2)
-                                + (cornering_stiffness(fz) * tan_alpha).powi(2)
-                                + force_guard.powi(2))
-                                .sqrt());
-                    if lambda < 1.0 { lambda * (2.0 - lambda) } else { 1.0 }
-                }
-                /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).
-                fn dugoff_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
-                    calspan_cs_fz * fz * slip_theory * dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)
-                }
-                /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).
-                fn dugoff_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
-                    cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory)
-                        * dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)
-                }
-                /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).
-                fn cornering_stiffness(fz: N) -> N/rad {
-                    calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2)
-                }
-                /// Calspan saturation function f(σ) (§3.1 eq. 10).
-                fn saturation(sigma: 1) -> 1 {
-                    (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 / 3.141592653589793 * sigma)
-                        / (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4 * sigma + 1.0)
-                }
-                /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).
-                fn total_slip(tan_alpha: 1, slip: 1) -> 1 {
-                    ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) + 0.000001).sqrt()
-                }
-                /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.
-                fn calspan_scale(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> 1 {
-                    let c_alpha = cornering_stiffness(fz);
-                    let c_slip = calspan_cs_fz * fz;
-                    let sigma = 3.141592653589793 / 4.0
-                        * ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) + force_guard.powi(2)).sqrt()
-                        / (friction * fz);
-                    let c_slip_mod = c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip);
-                    let mu_slip = friction * (1.0 - calspan_kmu * total_slip(tan_alpha, slip));
-                    mu_slip * fz * saturation(sigma)
-                        / ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) + force_guard.powi(2)).sqrt()
-                }
-                /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).
-                fn calspan_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
-                    calspan_scale(tan_alpha, slip, slip_theory, fz, friction) * cornering_stiffness(fz) * tan_alpha
-                }
-                /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).
-                fn calspan_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
-                    let c_slip = calspan_cs_fz * fz;
-                    let c_alpha = cornering_stiffness(fz);
-                    calspan_scale(tan_alpha, slip, slip_theory, fz, friction) * (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip
-                }
+                $($tire_laws)*
 
                 /// Tire forces at the contact patches, in the (steered) wheel frames.
                 force tire[corner] at contact[corner] in wheel[corner] = [fx[corner], fy[corner], 0.0];
@@ -275,13 +194,118 @@ macro_rules! hmmwv_model {
             }
         }
     };
+    ($(#[$attr:meta])* $name:ident { $($structure:tt)* }) => {
+        $crate::hmmwv_model! {
+            @tire {
+                params {
+                    /// Calspan cornering-stiffness constant A0 [D] HMMWV set.
+                    param calspan_a0: N/rad = 0.0 in 0.0..100000.0;
+                    /// Calspan cornering-stiffness slope A1 [D] HMMWV set.
+                    param calspan_a1: 1/rad = 6.39 in 0.0..100.0;
+                    /// Calspan cornering-stiffness curvature A2 [D] HMMWV set.
+                    param calspan_a2: N = 123800.0 in 1000.0..1000000.0;
+                    /// Calspan longitudinal stiffness per load CS/FZ [D] HMMWV set.
+                    param calspan_cs_fz: 1 = 18.6 in 0.1..100.0;
+                    /// Nominal road friction μ0 [P] Ahmad.
+                    param mu0: 1 = 0.85 in 0.05..1.5;
+                    /// Calspan saturation shape C1 [P].
+                    param calspan_c1: 1 = 1.0 in 0.0..10.0;
+                    /// Calspan saturation shape C2 [P].
+                    param calspan_c2: 1 = 0.34 in 0.0..10.0;
+                    /// Calspan saturation shape C3 [P].
+                    param calspan_c3: 1 = 0.57 in 0.0..10.0;
+                    /// Calspan saturation shape C4 [P].
+                    param calspan_c4: 1 = 0.32 in 0.0..10.0;
+                    /// Friction reduction with slip K_μ [P].
+                    param calspan_kmu: 1 = 0.124 in 0.0..1.0;
+                    /// Largest braking slip ratio (locked-wheel clip) [P] 0.99.
+                    param slip_max: 1 = 0.99 in 0.5..0.999;
+                    /// Tire law: Calspan (§3.1, default) or Dugoff (§3.2, same C_α(F_z), C_s(F_z)).
+                    param tire_law: choice { calspan, dugoff } = calspan;
+                }
+                laws {
+                    /// Longitudinal tire force, traction positive (the laws give braking force).
+                    let fx[corner] = if tire_law < 0.5 {
+                        -calspan_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
+                    } else {
+                        -dugoff_fx(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
+                    };
+                    /// Lateral tire force.
+                    let fy[corner] = if tire_law < 0.5 {
+                        calspan_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
+                    } else {
+                        dugoff_fy(tan_alpha[corner], slip[corner], slip_theory[corner], fz[corner], mu_road[corner])
+                    };
+
+                    /// Dugoff's saturation f(λ) with λ = μ F_z (1 − S) / (2 sqrt(C_s² S² + C_α² tan²α))
+                    /// (§3.2), `1 − S` as `1 / (1 + S/(1 − S))` so that traction is safe.
+                    fn dugoff_saturation(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> 1 {
+                        let lambda = friction * fz
+                            / (2.0 * (1.0 + slip_theory)
+                                * ((calspan_cs_fz * fz * slip).powi(2)
+                                    + (cornering_stiffness(fz) * tan_alpha).powi(2)
+                                    + force_guard.powi(2))
+                                    .sqrt());
+                        if lambda < 1.0 { lambda * (2.0 - lambda) } else { 1.0 }
+                    }
+                    /// Dugoff longitudinal force F_x = C_s S/(1 − S) f(λ), braking positive (§3.2).
+                    fn dugoff_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
+                        calspan_cs_fz * fz * slip_theory * dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)
+                    }
+                    /// Dugoff lateral force F_y = C_α tan α /(1 − S) f(λ) (§3.2).
+                    fn dugoff_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
+                        cornering_stiffness(fz) * tan_alpha * (1.0 + slip_theory)
+                            * dugoff_saturation(tan_alpha, slip, slip_theory, fz, friction)
+                    }
+                    /// Cornering stiffness C_α(F_z) of the Calspan polynomial (§3.1 eq. 13).
+                    fn cornering_stiffness(fz: N) -> N/rad {
+                        calspan_a0 + calspan_a1 * fz - calspan_a1 / calspan_a2 * fz.powi(2)
+                    }
+                    /// Calspan saturation function f(σ) (§3.1 eq. 10).
+                    fn saturation(sigma: 1) -> 1 {
+                        (calspan_c1 * sigma.powi(3) + calspan_c2 * sigma.powi(2) + 4.0 / 3.141592653589793 * sigma)
+                            / (calspan_c1 * sigma.powi(3) + calspan_c3 * sigma.powi(2) + calspan_c4 * sigma + 1.0)
+                    }
+                    /// Composite slip measure sqrt(sin²α + S² cos²α) (§3.1 eqs. 18–19).
+                    fn total_slip(tan_alpha: 1, slip: 1) -> 1 {
+                        ((tan_alpha.powi(2) + slip.powi(2)) / (1.0 + tan_alpha.powi(2)) + 0.000001).sqrt()
+                    }
+                    /// μ F_z f(σ) / sqrt(C_α² tan²α + C_s'² S²): the force per unit of direction.
+                    fn calspan_scale(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> 1 {
+                        let c_alpha = cornering_stiffness(fz);
+                        let c_slip = calspan_cs_fz * fz;
+                        let sigma = 3.141592653589793 / 4.0
+                            * ((c_alpha * tan_alpha).powi(2) + (c_slip * slip_theory).powi(2) + force_guard.powi(2)).sqrt()
+                            / (friction * fz);
+                        let c_slip_mod = c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip);
+                        let mu_slip = friction * (1.0 - calspan_kmu * total_slip(tan_alpha, slip));
+                        mu_slip * fz * saturation(sigma)
+                            / ((c_alpha * tan_alpha).powi(2) + (c_slip_mod * slip).powi(2) + force_guard.powi(2)).sqrt()
+                    }
+                    /// Calspan lateral force F_y (§3.1 eq. 16, camber 0).
+                    fn calspan_fy(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
+                        calspan_scale(tan_alpha, slip, slip_theory, fz, friction) * cornering_stiffness(fz) * tan_alpha
+                    }
+                    /// Calspan longitudinal force F_x, braking positive (§3.1 eq. 17).
+                    fn calspan_fx(tan_alpha: 1, slip: 1, slip_theory: 1, fz: N, friction: 1) -> N {
+                        let c_slip = calspan_cs_fz * fz;
+                        let c_alpha = cornering_stiffness(fz);
+                        calspan_scale(tan_alpha, slip, slip_theory, fz, friction) * (c_slip + (c_alpha - c_slip) * total_slip(tan_alpha, slip)) * slip
+                    }
+                }
+            }
+            $(#[$attr])* $name { $($structure)* }
+        }
+    };
 }
 
 mod coupled;
+mod mf;
 mod published;
 #[cfg(feature = "std")]
 mod roles;
 pub mod study;
 
 pub use coupled::{Hmmwv14, Hmmwv14Params};
+pub use mf::{Hmmwv14Mf, Hmmwv14MfParams};
 pub use published::{Hmmwv14Published, Hmmwv14PublishedParams};

@@ -13,11 +13,14 @@
 /// bodies, suspension, tire springs, front anti-roll bar, the published coupling loads)
 /// plus the variant's own declarations `$extra` (more parameters, inputs, elements or
 /// loads), on the shared declarations of [`hmmwv_model!`](crate::hmmwv_model). The
-/// active-suspension example (`examples/hmmwv_active.rs`) is declared this way.
+/// active-suspension example (`examples/hmmwv_active.rs`) is declared this way; a
+/// leading `@tire { params { .. } laws { .. } }` replaces the Calspan/Dugoff tire laws
+/// (as [`magic_formula_tire!`](crate::magic_formula_tire) does).
 #[macro_export]
 macro_rules! hmmwv_published_model {
-    ($(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
+    ($(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
         $crate::hmmwv_model! {
+            $(@tire $tire)?
             $(#[$attr])*
             $name {
                 /// 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).
