@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use vehicle::cli::OptionRange;
-use vehicle::hmmwv::study::TireChoice;
 
 use crate::models::ModelChoice;
 
@@ -142,9 +141,11 @@ pub struct ParamsArgs {
 pub struct ParamsFileArgs {
     #[command(flatten)]
     pub file: vehicle::cli::ParamArgs,
-    /// Tire law and coefficient set (applied over the parameter file, before --set).
-    #[arg(long, value_enum)]
-    pub tire: Option<TireChoice>,
+    /// Tire law and coefficient set: calspan-hmmwv, calspan-thesis, dugoff, or
+    /// mf:FILE.tir, a Magic Formula property file for --model mf (applied over the
+    /// parameter file, before --set).
+    #[arg(long, value_name = "TIRE", value_parser = crate::tire_arg::parse_tire)]
+    pub tire: Option<crate::tire_arg::TireArg>,
 }
 
 /// Speeds of `run` and `linearize`, km/h.

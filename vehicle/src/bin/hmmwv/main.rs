@@ -28,6 +28,7 @@ mod ride_command;
 mod road_spec;
 mod run_command;
 mod sweep_command;
+mod tire_arg;
 mod validate;
 
 use std::process::ExitCode;

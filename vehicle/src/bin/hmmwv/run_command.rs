@@ -5,8 +5,6 @@
 
 use std::path::{Path, PathBuf};
 
-use clap::ValueEnum;
-
 use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
     brake_in_turn, default_rk4_step, lane_excursions, lane_verdict, plot_course_png,
@@ -368,11 +366,7 @@ pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, F
 
 /// The tire set, integrator and parameter file of a run, as its plot's title says them.
 fn conditions(args: &RunArgs, method: &Method) -> String {
-    let tire = args
-        .params
-        .tire
-        .and_then(|tire| tire.to_possible_value())
-        .map_or_else(|| "calspan-hmmwv".to_owned(), |v| v.get_name().to_owned());
+    let tire = crate::tire_arg::title_of(args.params.tire.as_ref());
     let integrator = match method {
         Method::Rk4 { dt } => format!("RK4 {} ms", value_text(dt * 1e3)),
         _ => integrator_name(integrator(args)).to_owned(),

@@ -14,7 +14,7 @@ use std::io;
 use nalgebra::SVector;
 
 use super::{Trajectory, VehicleModel, NU, NX, NY};
-use crate::hmmwv::{Hmmwv14, Hmmwv14Published};
+use crate::hmmwv::{Hmmwv14, Hmmwv14Mf, Hmmwv14Published};
 use crate::signal::{Weighting, WeightingFilter};
 use crate::sim::{Recorder, SampleRef};
 
@@ -54,6 +54,12 @@ impl RideChannels for Hmmwv14Published {
 /// The consistent derivation: the body's pitch and roll move the CG fore, aft and
 /// sideways.
 impl RideChannels for Hmmwv14 {
+    const HORIZONTAL_ACCEL: bool = true;
+}
+
+/// The published form with the Magic Formula tire: the tire's shifts give forces at zero
+/// slip that change with the load, so the ride motion reaches the horizontal accelerations.
+impl RideChannels for Hmmwv14Mf {
     const HORIZONTAL_ACCEL: bool = true;
 }
 
