@@ -156,6 +156,12 @@
 //! required, `else if` allowed). `^` is rejected: in Rust it is XOR and binds weaker
 //! than `*`.
 //!
+//! A model's `fn`s are inlined where they are called, so the derivation differentiates
+//! them exactly; they make libraries of laws. `vehicle::hmmwv` declares the Calspan and
+//! Dugoff tires this way, and `vehicle::tire::magic_formula` the Magic Formula (PAC2002
+//! and MF 6.1, pure and combined slip `F_x`, `F_y`, `M_z`), whose coefficients are
+//! parameters that a `.tir` property file fills at run time (`vehicle::tire::tir`).
+//!
 //! Builtins ("plain" is a number without unit; radians count as plain):
 //!
 //! | builtin | method | arguments | units | derivative | meaning |
