@@ -120,6 +120,7 @@ pub fn entries(text: &str) -> Result<Vec<Entry>, TirError> {
     }
     let mut section = String::new();
     let mut out: Vec<Entry> = Vec::new();
+    let mut seen: BTreeMap<(String, String), usize> = BTreeMap::new();
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
         let content = strip_comment(raw).trim();
@@ -152,13 +153,10 @@ pub fn entries(text: &str) -> Result<Vec<Entry>, TirError> {
         }
         let key = key.to_ascii_uppercase();
         let value = parse_value(value.trim(), line)?;
-        if let Some(first) = out.iter().find(|e| e.section == section && e.key == key) {
+        if let Some(first) = seen.insert((section.clone(), key.clone()), line) {
             return Err(error(
                 line,
-                format!(
-                    "{key} is given twice in [{section}] (first on line {})",
-                    first.line
-                ),
+                format!("{key} is given twice in [{section}] (first on line {first})"),
             ));
         }
         out.push(Entry {
