@@ -5,7 +5,8 @@
 //! (MF 5.2) forms where that formula differs (see the DSL module's documentation).
 //! F_x, F_y and M_z, pure and combined, at 0.5, 1 and 1.5 F_z0 and camber 0 and 3°, agree
 //! to 1e-9 relative (absolute below 1 N or N·m): the two differ only in the order of
-//! floating-point operations.
+//! floating-point operations. Also: USE_MODE, low speed and standstill, and the HMMWV
+//! variant's mirroring of the side opposite TYRESIDE.
 
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -528,4 +529,31 @@ fn finite_at_zero_speed() {
         (y[2] - arm * fx).abs() < 1e-9,
         "no trail or residual torque at standstill: {y:?}"
     );
+}
+
+/// The HMMWV's tires on the side opposite TYRESIDE are mirrored: at straight running the
+/// shifts' lateral forces are equal and opposite across each axle, so the vehicle neither
+/// yaws nor drifts, whichever side the file is for.
+#[test]
+fn the_mirrored_side_keeps_straight_running_straight() {
+    use vehicle::hmmwv::study::straight_running_state;
+    use vehicle::hmmwv::Hmmwv14Mf;
+    for side in [0.0, 1.0] {
+        let mut model = Hmmwv14Mf::default();
+        model.set_param("tyreside", side).unwrap();
+        let x = straight_running_state(&model, 20.0);
+        let u = SVector::<f64, { Hmmwv14Mf::NU }>::zeros();
+        let y = model.outputs(0.0, &x, &u);
+        let fy = Hmmwv14Mf::OUT_TIRE_FY.map(|i| y[i]);
+        assert!(
+            fy[0].abs() > 10.0,
+            "the shifts give a lateral force: {fy:?}"
+        );
+        assert!(
+            (fy[0] + fy[1]).abs() < 1e-9 && (fy[2] + fy[3]).abs() < 1e-9,
+            "{fy:?}"
+        );
+        let rates = model.rhs(0.0, &x, &u);
+        assert!(rates[Hmmwv14Mf::IDX_R].abs() < 1e-9 && rates[Hmmwv14Mf::IDX_VY].abs() < 1e-9);
+    }
 }
