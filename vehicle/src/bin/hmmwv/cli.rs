@@ -7,9 +7,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 // the options' choices and ranges are the library's plan's (`vehicle::hmmwv::study`)
 pub use vehicle::hmmwv::study::{IntegratorChoice, Manoeuvre, SpeedControlChoice};
 use vehicle::hmmwv::study::{
-    TireChoice, BRAKE_AT_S, BRAKE_TORQUE_NM, COURSE_SCALE, DEFAULT_MAX_SIDESLIP_DEG,
-    DEFAULT_SAMPLE_S, DT_S, DURATION_S, HANDWHEEL_DEG, MAX_SIDESLIP_DEG, PREDICTION_S, PREVIEW_S,
-    SAMPLE_S, SPEED_KMH,
+    BRAKE_AT_S, BRAKE_TORQUE_NM, COURSE_SCALE, DEFAULT_MAX_SIDESLIP_DEG, DEFAULT_SAMPLE_S, DT_S,
+    DURATION_S, HANDWHEEL_DEG, MAX_SIDESLIP_DEG, PREDICTION_S, PREVIEW_S, SAMPLE_S, SPEED_KMH,
 };
 
 use crate::models::ModelChoice;
@@ -147,9 +146,11 @@ pub struct ParamsArgs {
 pub struct ParamsFileArgs {
     #[command(flatten)]
     pub file: vehicle::cli::ParamArgs,
-    /// Tire law and coefficient set (applied over the parameter file, before --set).
-    #[arg(long, value_enum)]
-    pub tire: Option<TireChoice>,
+    /// Tire law and coefficient set: calspan-hmmwv, calspan-thesis, dugoff, or
+    /// mf:FILE.tir, a Magic Formula property file for --model mf (applied over the
+    /// parameter file, before --set).
+    #[arg(long, value_name = "TIRE", value_parser = crate::tire_arg::parse_tire)]
+    pub tire: Option<crate::tire_arg::TireArg>,
 }
 
 #[derive(Debug, Args)]

@@ -5,8 +5,6 @@
 
 use std::path::PathBuf;
 
-use clap::ValueEnum;
-
 use vehicle::cli::{println, Loaded, OutputPaths};
 use vehicle::hmmwv::study::{
     brake_in_turn, lane_excursions, lane_verdict, plot_course_png, straight_braking,
@@ -89,11 +87,7 @@ pub fn prepare<M: VehicleModel>(args: &RunArgs, model: &M) -> Result<Prepared, F
 
 /// The tire set, integrator and parameter file of a run, as its plot's title says them.
 fn conditions(args: &RunArgs, plan: &Plan) -> String {
-    let tire = args
-        .params
-        .tire
-        .and_then(|tire| tire.to_possible_value())
-        .map_or_else(|| "calspan-hmmwv".to_owned(), |v| v.get_name().to_owned());
+    let tire = crate::tire_arg::title_of(args.params.tire.as_ref());
     let integrator = plan.integrator_text();
     let params = args
         .params
