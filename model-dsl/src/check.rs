@@ -9,7 +9,7 @@ use std::collections::HashMap;
 use crate::diag::{Diagnostic, SpanId};
 use crate::expr::{ExprId, SymId, SymKind};
 use crate::mechanics::{ElementData, ElementLaw, Equations, LoadTarget, System};
-use crate::units::{dimension, display, Dim};
+use crate::units::{dimension_with, display, Dim};
 
 /// Every check that needs only the resolved model.
 pub fn check_system(sys: &System) -> Vec<Diagnostic> {
@@ -17,6 +17,7 @@ pub fn check_system(sys: &System) -> Vec<Diagnostic> {
     res.extend(check_unused(sys));
     res.extend(check_small_angles(sys));
     res.extend(check_kinematics(sys));
+    res.extend(check_states_outside_geometry(sys));
     res.extend(check_damper_inputs(sys));
     res.extend(check_units(sys));
     res
@@ -27,10 +28,11 @@ pub fn check_system(sys: &System) -> Vec<Diagnostic> {
 pub fn output_units(sys: &System) -> Vec<String> {
     let mut errors = Vec::new();
     let dims = symbol_dims(sys, &mut errors);
+    let fixed = table_units(sys);
     sys.outputs
         .iter()
         .map(|o| {
-            dimension(&sys.graph, o.value, |s| dims.get(&s).copied())
+            dimension_with(&sys.graph, o.value, |s| dims.get(&s).copied(), &fixed)
                 .map_or_else(|_| "1".to_owned(), |d| d.to_string())
         })
         .collect()
@@ -74,6 +76,7 @@ fn check_small_angles(sys: &System) -> Vec<Diagnostic> {
 fn check_kinematics(sys: &System) -> Vec<Diagnostic> {
     sys.coords
         .iter()
+        .filter(|c| !c.first_order)
         .filter(|c| {
             let free = sys.graph.free_symbols(&[c.rate]);
             !free
@@ -88,6 +91,53 @@ fn check_kinematics(sys: &System) -> Vec<Diagnostic> {
             .at(c.scalar.span)
         })
         .collect()
+}
+
+/// A first-order `state` has no speed: velocities, built from the coordinates' rates
+/// `W(q) u`, would miss its rate, and Kane's partial velocities would be wrong. It may
+/// drive forces and torques, not positions, orientations, masses or inertias.
+fn check_states_outside_geometry(sys: &System) -> Vec<Diagnostic> {
+    let states: Vec<(SymId, &str)> = sys
+        .coords
+        .iter()
+        .filter(|c| c.first_order)
+        .map(|c| (c.scalar.sym, c.scalar.name.as_str()))
+        .collect();
+    if states.is_empty() {
+        return Vec::new();
+    }
+    let mut items: Vec<(String, Vec<ExprId>, Option<SpanId>)> = Vec::new();
+    for f in sys.frames.iter().skip(1) {
+        let mut exprs = f.origin.to_vec();
+        exprs.extend(f.rotation.iter().flatten());
+        items.push((format!("frame `{}`", f.name), exprs, f.span));
+    }
+    for p in &sys.points {
+        items.push((format!("point `{}`", p.name), p.position.to_vec(), p.span));
+    }
+    for b in &sys.bodies {
+        let mut exprs = vec![b.mass];
+        exprs.extend(b.at);
+        exprs.extend(b.inertia.iter().flatten());
+        items.push((format!("body `{}`", b.name), exprs, b.span));
+    }
+    let mut res = Vec::new();
+    for (what, exprs, span) in items {
+        let free = sys.graph.free_symbols(&exprs);
+        for (sym, name) in &states {
+            if free.contains(sym) {
+                res.push(
+                    Diagnostic::error(format!(
+                        "{what} depends on state `{name}`; a first-order state may drive \
+                         forces and torques but not the geometry or the masses (declare a \
+                         `coord` for a position)"
+                    ))
+                    .at(span),
+                );
+            }
+        }
+    }
+    res
 }
 
 /// A damper's force needs the rate of its stretch; inputs have no known rate.
@@ -123,6 +173,14 @@ fn check_inertia(sys: &System, eq: &Equations) -> Vec<Diagnostic> {
             ))
             .at(s.scalar.span)
         })
+        .collect()
+}
+
+/// The unit of each table call's value (the table's declared unit).
+fn table_units(sys: &System) -> HashMap<ExprId, Dim> {
+    sys.table_calls
+        .iter()
+        .filter_map(|c| Dim::parse(&c.unit).ok().map(|d| (c.value, d)))
         .collect()
 }
 
@@ -196,13 +254,33 @@ fn check_units(sys: &System) -> Vec<Diagnostic> {
     if !errors.is_empty() {
         return errors;
     }
-    let mut units = Units { sys, dims, errors };
+    let fixed = table_units(sys);
+    let mut units = Units {
+        sys,
+        dims,
+        fixed,
+        errors,
+    };
+    // the arguments of `fn`s and tables are checked where they are written (swapped
+    // arguments of different units are caught at the call, not inside the body)
+    for arg in &sys.call_args {
+        units.expect(
+            arg.value,
+            &arg.unit,
+            &format!("argument `{}` of {}", arg.name, arg.callee),
+            arg.span,
+        );
+    }
     for c in &sys.coords {
         let expected = format!("{}/s", c.scalar.unit);
         units.expect(
             c.rate,
             &expected,
-            &format!("the rate of coordinate `{}`", c.scalar.name),
+            &format!(
+                "the rate of {} `{}`",
+                if c.first_order { "state" } else { "coordinate" },
+                c.scalar.name
+            ),
             c.scalar.span,
         );
     }
@@ -257,19 +335,32 @@ fn check_units(sys: &System) -> Vec<Diagnostic> {
             f.span,
         );
     }
+    // a call inside a `fn` body is resolved with the body and again at each call
+    let mut seen = Vec::new();
+    units.errors.retain(|e| {
+        let new = !seen.contains(e);
+        seen.push(e.clone());
+        new
+    });
     units.errors
 }
 
 struct Units<'s> {
     sys: &'s System,
     dims: HashMap<SymId, Dim>,
+    fixed: HashMap<ExprId, Dim>,
     errors: Vec<Diagnostic>,
 }
 
 impl Units<'_> {
     /// The dimension of `expr`, or an error about `what`.
     fn dim(&mut self, expr: ExprId, what: &str, span: Option<SpanId>) -> Option<Dim> {
-        match dimension(&self.sys.graph, expr, |s| self.dims.get(&s).copied()) {
+        match dimension_with(
+            &self.sys.graph,
+            expr,
+            |s| self.dims.get(&s).copied(),
+            &self.fixed,
+        ) {
             Ok(d) => Some(d),
             Err(e) => {
                 self.errors
@@ -309,6 +400,21 @@ impl Units<'_> {
         else {
             return;
         };
+        // the tension acts along the stretch by virtual work (`δW = -tension δs`): a
+        // stretch that is a velocity is a damper written as a spring
+        let velocity = Dim::M.checked_div(Dim::S).unwrap_or(Dim::M);
+        if stretch_dim.is_compatible(velocity) || stretch_dim.is_compatible(Dim::HZ) {
+            self.errors.push(
+                Diagnostic::error(format!(
+                    "the stretch of `{name}` is a velocity ({stretch_dim}), but a stretch is \
+                     a length or an angle that the force acts along; for a force of a \
+                     velocity declare a `damper` whose stretch is the length (its `c` \
+                     multiplies the stretch's rate, and `force:` may use `stretch_rate`)"
+                ))
+                .at(e.stretch_span),
+            );
+            return;
+        }
         // a force along a length or a torque about an angle does work in N·m
         let work = Dim::N.checked_mul(Dim::M).unwrap_or(Dim::N);
         let expected = work.checked_div(stretch_dim).unwrap_or(Dim::N);
@@ -326,7 +432,7 @@ impl Units<'_> {
         }
         let message = match coefficient {
             Some(k) => {
-                let k_dim = dimension(graph, k, |s| self.dims.get(&s).copied()).map(|d| d.to_string()).unwrap_or_default();
+                let k_dim = dimension_with(graph, k, |s| self.dims.get(&s).copied(), &self.fixed).map(|d| d.to_string()).unwrap_or_default();
                 format!(
                     "{word} `{}` of `{name}` has unit {k_dim} but the stretch{rate} `{}` is in {stretch_dim}{}: their product must be {expected}",
                     display(graph, k),

@@ -8,6 +8,7 @@
 //! - [`simplify`]: canonicalising constructors (`add`, `mul`, `pow`, `sin`, ...);
 //! - [`diff`]: memoised symbolic derivatives and Jacobians;
 //! - [`eval`]: numeric evaluation;
+//! - [`table`]: `table` lookups as piecewise expressions with exact slopes;
 //! - [`invariants`]: parameter-only subexpressions hoisted into a per-parameter-set cache;
 //! - [`factor_sharing`]: products sharing their common factor pairs, for scheduling;
 //! - [`cse`]: scheduling of shared subexpressions into a straight-line program;
@@ -39,6 +40,7 @@ pub mod mechanics;
 pub mod num;
 pub mod print;
 pub mod simplify;
+pub mod table;
 pub mod units;
 
 pub use codegen::{emit, to_pretty_string};

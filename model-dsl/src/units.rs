@@ -20,6 +20,7 @@
 //! - constants are plain numbers, except that the constant 0 fits every unit, so that
 //!   `select(v < 0, 0, f)` and `max(x, 0)` check.
 
+use std::collections::HashMap;
 use std::fmt;
 use std::str::FromStr;
 
@@ -346,7 +347,26 @@ pub fn dimension(
     expr: ExprId,
     dim_of: impl Fn(SymId) -> Option<Dim>,
 ) -> Result<Dim, Diagnostic> {
-    let seen = graph.reachable(&[expr]);
+    dimension_with(graph, expr, dim_of, &HashMap::new())
+}
+
+/// [`dimension`], with the nodes of `fixed` taken to be in their given unit without
+/// looking inside them (a table lookup, whose nodes are built in the table's units).
+pub fn dimension_with(
+    graph: &Graph,
+    expr: ExprId,
+    dim_of: impl Fn(SymId) -> Option<Dim>,
+    fixed: &HashMap<ExprId, Dim>,
+) -> Result<Dim, Diagnostic> {
+    // the nodes reachable from `expr` without entering a fixed node
+    let mut seen = vec![false; expr.index() + 1];
+    let mut stack = vec![expr];
+    while let Some(id) = stack.pop() {
+        if std::mem::replace(&mut seen[id.index()], true) || fixed.contains_key(&id) {
+            continue;
+        }
+        graph.for_each_child(id, |c| stack.push(c));
+    }
     // Entries of unreachable nodes stay at the placeholder and are never read.
     let mut checker = Checker {
         graph,
@@ -354,7 +374,10 @@ pub fn dimension(
     };
     for index in (0..=expr.index()).filter(|&i| seen[i]) {
         let id = ExprId(index as u32);
-        checker.units[index] = checker.node_unit(id, &dim_of)?;
+        checker.units[index] = match fixed.get(&id) {
+            Some(&dim) => Unit::Of(dim),
+            None => checker.node_unit(id, &dim_of)?,
+        };
     }
     Ok(checker.units[expr.index()].dim())
 }

@@ -91,9 +91,9 @@
 //!
 //! ```text
 //! model     := outer-attr* visibility IDENT '{' item* '}'
-//! item      := '///'* ( index | param | input | coord | speed | assume | frame | point
+//! item      := '///'* ( index | param | input | coord | state | speed | assume | frame | point
 //!                     | body | spring | damper | force | torque | gravity | let | fn
-//!                     | output )
+//!                     | table | output )
 //!
 //! index     := 'index' IDENT 'in' '[' IDENT,* ']' ';'
 //! param     := 'param'  decl ':' unit '=' value ('in' range)? ';'
@@ -101,6 +101,7 @@
 //! range     := number '..' number | number '..' | '..' number     both ends included
 //! input     := 'input'  decl ':' unit ';'
 //! coord     := 'coord'  decl ':' unit (',' 'rate' ':' expr)? ';'
+//! state     := 'state'  decl ':' unit ',' 'rate' ':' expr ';'
 //! speed     := 'speed'  decl ':' unit ';'
 //! assume    := 'assume' 'small' '(' IDENT,* ')' ';'
 //! frame     := 'frame'  decl 'in' ref '{' field,* '}'
@@ -122,6 +123,12 @@
 //! let       := 'let' decl '=' value ';'
 //! fn        := 'fn' IDENT '(' (IDENT ':' unit),* ')' '->' unit
 //!                  '{' ('let' IDENT '=' expr ';')* expr '}'
+//! table     := 'table' IDENT '(' (IDENT ':' unit),+ ')' '->' unit '=' method
+//!                  '{' axis,+ ',' 'values' ':' values '}'
+//! method    := 'linear' | 'pchip' | 'bilinear'
+//! axis      := IDENT ':' '[' number,+ ']' '(' end ',' end ')'   one per argument
+//! end       := 'hold' | 'linear'            below the first breakpoint, above the last
+//! values    := '[' number,+ ']' | '[' ('[' number,+ ']'),+ ']'
 //! output    := 'output' decl '=' expr ';'
 //!
 //! decl      := IDENT ('[' IDENT ']')?       the index names the item's index set
@@ -141,6 +148,114 @@
 //! read it as that number (`if law < 0.5 { .. } else { .. }`), and only whole indices of
 //! its names are accepted. An indexed coordinate `x[set]` has the speeds `x_dot[set]`
 //! (`x_dot[front]` is the state `x_front_dot`).
+//!
+//! # Frames, points and bodies
+//!
+//! - A frame names its parent, which must be declared before it (`ground` always
+//!   exists); points may be declared anywhere, and a frame's origin may use `pos_*` of a
+//!   point of an earlier frame.
+//! - `rotate: [z(a), x(b)]` is a body-fixed (intrinsic) sequence applied in the order
+//!   written: first about the parent's `z` by `a`, then about the rotated `x` by `b`, so
+//!   that `v_parent = R_z(a) R_x(b) v_frame` (after `at`, the origin in parent
+//!   coordinates). `rotate: [z(psi), y(theta), x(phi)]` is the yaw–pitch–roll sequence.
+//! - A body's `inertia` is about its `at` point (its mass centre), along the axes of the
+//!   frame it is declared in: `[ixx, iyy, izz]` are the principal moments when those
+//!   axes are principal, `[[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]` the full
+//!   tensor (products of inertia with their sign, `ixy = -∫xy dm`).
+//!
+//! # Springs, dampers and elements
+//!
+//! A `spring` or `damper` acts along its scalar `stretch` by virtual work: its tension
+//! (positive pulls the stretch shorter) is `k · stretch`, `c · stretch_rate`, or any
+//! `force:` expression, which may use the names `stretch` and `stretch_rate`
+//! (`d(stretch)/dt` through the kinematics, linear in the speeds) besides the model's
+//! names: `force: if stretch < 0.0 { kt * stretch } else { 0.0 }`,
+//! `force: damper_curve(stretch_rate)`.
+//!
+//! # Constraints
+//!
+//! The language has no constraints: no kinematic loops (a four-bar linkage, a closed
+//! suspension linkage), no non-holonomic joints (rolling without slip), no prescribed
+//! motion. Every coordinate is independent and every speed free. The usual ways around:
+//! - a loop or a joint: a stiff `spring` and `damper` across the cut (a penalty
+//!   constraint), or one coordinate for the loop's one degree of freedom with the
+//!   linkage's geometry written as `let`s of it (a suspension by its wheel travel and
+//!   motion ratio, as the HMMWV's wheel-rate springs are);
+//! - rolling: a tire force law of slip (`vel_x`/`vel_y` of the contact point against
+//!   the wheel's rolling speed) with a large slip stiffness, not a velocity constraint;
+//! - a prescribed motion: an `input` that the road or actuator gives, acting through an
+//!   element (a tire spring on the road height), or a frame placed by an input's value
+//!   when nothing with mass moves with it.
+//!
+//! # First-order states
+//!
+//! A `state` is a state of the model that is not a coordinate: a tire's relaxation, an
+//! actuator or steering lag, a driver model, a controller's integral. It has its own
+//! rate, any expression in the state's unit per second, which may use the kinematic
+//! builtins `pos_*` and `vel_*`, `der` of coordinates, speeds and earlier states, and
+//! the state itself:
+//!
+//! ```text
+//! /// Lateral slip with relaxation length sigma: σ dα/dt + |v_x| α = -v_y.
+//! state alpha: rad, rate: (-vel_y(contact, wheel) - vel_x(contact, wheel).abs() * alpha) / sigma;
+//! /// First-order steering actuator.
+//! state delta: rad, rate: (steer - delta) / tau;
+//! force tire at contact in wheel = [0.0, cy * alpha, 0.0];
+//! ```
+//!
+//! States come after the coordinates in the state vector (`x = [q, states, u]`) and
+//! have `IDX_` constants like them. A state drives forces, torques, outputs and other
+//! states; it may not place a frame, point or body or give a mass or inertia (it has no
+//! speed, so velocities would miss its rate): that is an error at the item. A
+//! coordinate's `rate:` is a kinematic equation `q̇ = W(q) u` of speeds and cannot use
+//! `pos_*` or `vel_*` (the geometry's velocities are built from it); a rate that needs
+//! them is a `state`.
+//!
+//! # Tables
+//!
+//! A `table` is a function given by numbers, called like a `fn`:
+//!
+//! ```text
+//! /// Damper force against stretch rate, rebound positive.
+//! table damper_curve(v: m/s) -> N = pchip {
+//!     v: [-1.0, -0.3, 0.0, 0.3, 1.0] (linear, linear),
+//!     values: [-2400.0, -1200.0, 0.0, 1800.0, 3600.0],
+//! }
+//! /// Engine torque over speed (rows) and throttle (columns).
+//! table engine(w: rad/s, throttle: 1) -> N*m = bilinear {
+//!     w: [100.0, 300.0, 500.0] (hold, hold),
+//!     throttle: [0.0, 1.0] (hold, hold),
+//!     values: [[-20.0, 300.0], [-30.0, 420.0], [-50.0, 380.0]],
+//! }
+//! damper shock { stretch: zs - zu, force: damper_curve(stretch_rate) }
+//! ```
+//!
+//! - `linear` (one argument) joins the breakpoints by straight lines; `pchip` (one
+//!   argument) is the monotone cubic of Fritsch and Carlson as SciPy's
+//!   `PchipInterpolator` computes it: C¹, no overshoot between breakpoints, flat where
+//!   the data turn (a 2-breakpoint `pchip` table is linear); `bilinear` (two arguments)
+//!   is bilinear in each cell, its values one row per breakpoint of the first argument.
+//! - Each argument lists its breakpoints, strictly ascending numbers, then what the
+//!   table does below the first and above the last: `hold` keeps the end value (slope
+//!   0), `linear` continues the end segment with its slope at the end (for `pchip` the
+//!   end slope of the cubic, so the curve stays C¹).
+//! - A breakpoint belongs to the segment on its right: there the value is continuous
+//!   and the derivative is the right segment's (for `linear` ends, the continued end
+//!   segment's; for `hold`, 0). The Jacobians are exact: the derivative of a lookup is
+//!   the slope of the segment (cell) it is in.
+//! - Arguments are checked against their axes' units at each call, and the lookup has
+//!   the unit after `->`. Errors: breakpoints not ascending, fewer than 2 per axis, the
+//!   wrong number of values, an interpolation with the wrong number of arguments, and a
+//!   table that is one segment continued both ways on every axis (a polynomial: write it
+//!   as an expression).
+//! - The breakpoints are part of the declaration. The values become parameters named
+//!   after the table and the grid index, `damper_curve_0` … `damper_curve_4`,
+//!   `engine_1_0` (row 1, column 0), with the table's unit and the declared values as
+//!   defaults: `set_param` (and the CLI, C ABI and FMU through it) replaces them at run
+//!   time, and a name beyond the table's size is refused, so a table keeps its size.
+//!   Coefficients of the segments are computed once per parameter set, so a lookup
+//!   costs its comparisons (a balanced tree, `log2` of the breakpoints) and one
+//!   polynomial.
 //!
 //! Items ending in `}` may be followed by a `;`. Fields are separated by commas and may
 //! come in any order; `at` of a frame and a body defaults to `[0, 0, 0]`, `rotate` to no

@@ -9,6 +9,7 @@ syn::custom_keyword!(index);
 syn::custom_keyword!(param);
 syn::custom_keyword!(input);
 syn::custom_keyword!(coord);
+syn::custom_keyword!(state);
 syn::custom_keyword!(speed);
 syn::custom_keyword!(assume);
 syn::custom_keyword!(frame);
@@ -20,6 +21,7 @@ syn::custom_keyword!(force);
 syn::custom_keyword!(torque);
 syn::custom_keyword!(gravity);
 syn::custom_keyword!(output);
+syn::custom_keyword!(table);
 
 // Words inside items.
 syn::custom_keyword!(small);

@@ -7,7 +7,7 @@ use model_dsl::diag::SpanId;
 use model_dsl::ir::{
     Body, Coord, CoordRate, Decl, Element, Expr, Frame, FrameMotion, Function, Gravity, IndexSet,
     Input, Law, Let, Load, LoadKind, Model, Output, Param, ParamRange, Point, Rotation, Speed,
-    Value, Vec3,
+    State, Table, TableAxis, Value, Vec3,
 };
 use proc_macro2::{Span, TokenStream};
 use syn::spanned::Spanned;
@@ -15,7 +15,7 @@ use syn::spanned::Spanned;
 use crate::ast::{
     doc_line, BodyDef, CoordDef, ElementDef, FnDef, FrameDef, FrameMotionDef, GravityDef, IndexDef,
     IndexedName, InertiaDef, InputDef, ItemKind, LawDef, LetDef, LoadDef, LoadTargetDef, ModelDef,
-    OutputDef, ParamDef, ParamKind, PointDef, SpeedDef, ValueDef, Vec3Def,
+    OutputDef, ParamDef, ParamKind, PointDef, SpeedDef, StateDef, TableDef, ValueDef, Vec3Def,
 };
 use crate::expr::lower_expr;
 use crate::spans::SpanTable;
@@ -75,6 +75,7 @@ impl Lowering {
             ItemKind::Param(def) => model.params.push(self.param(def, doc)),
             ItemKind::Input(def) => model.inputs.push(self.input(def, doc)),
             ItemKind::Coord(def) => model.coords.push(self.coord(def, doc)),
+            ItemKind::State(def) => model.states.push(self.state(def, doc)),
             ItemKind::Speed(def) => model.speeds.push(self.speed(def, doc)),
             ItemKind::Assume(def) => {
                 for name in &def.small {
@@ -97,6 +98,7 @@ impl Lowering {
             }
             ItemKind::Let(def) => model.lets.push(self.let_item(def, doc)),
             ItemKind::Fn(def) => model.functions.push(self.function(def, doc)),
+            ItemKind::Table(def) => model.tables.push(self.table(def, doc)),
             ItemKind::Output(def) => model.outputs.push(self.output(def, doc)),
         }
     }
@@ -294,6 +296,14 @@ impl Lowering {
         }
     }
 
+    fn state(&mut self, def: StateDef, doc: String) -> State {
+        State {
+            decl: self.decl(&def.name, doc),
+            unit: def.unit.text,
+            rate: self.expr(&def.rate),
+        }
+    }
+
     fn speed(&mut self, def: SpeedDef, doc: String) -> Speed {
         Speed {
             decl: self.decl(&def.name, doc),
@@ -450,6 +460,53 @@ impl Lowering {
                 .map(|l| (l.name.to_string(), self.expr(&l.value)))
                 .collect(),
             body: self.expr(&def.body),
+        }
+    }
+
+    fn table(&mut self, def: TableDef, doc: String) -> Table {
+        use model_dsl::ir::{Extrapolation, Interpolation};
+        let (name, span) = self.located(&def.name);
+        let method = match def.method.to_string().as_str() {
+            "pchip" => Interpolation::Pchip,
+            "bilinear" => Interpolation::Bilinear,
+            _ => Interpolation::Linear,
+        };
+        let end = |e: &syn::Ident| {
+            if e == "hold" {
+                Extrapolation::Hold
+            } else {
+                Extrapolation::Linear
+            }
+        };
+        let axes = def
+            .args
+            .iter()
+            .zip(&def.axes)
+            .map(|(arg, axis)| TableAxis {
+                name: arg.name.to_string(),
+                unit: arg.unit.text.clone(),
+                breakpoints: axis.breakpoints.iter().map(|b| self.expr(b)).collect(),
+                ends: [end(&axis.ends[0]), end(&axis.ends[1])],
+                span: self.span(axis.name.span()),
+            })
+            .collect();
+        Table {
+            decl: Decl {
+                name,
+                doc,
+                span,
+                over: None,
+                refs: Vec::new(),
+            },
+            method,
+            axes,
+            result_unit: def.result_unit.text,
+            values: def
+                .values
+                .iter()
+                .map(|row| row.iter().map(|v| self.expr(v)).collect())
+                .collect(),
+            values_span: self.span(def.values_span),
         }
     }
 

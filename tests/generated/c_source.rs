@@ -286,3 +286,13 @@ fn a_model_without_inputs_and_outputs_compiles_and_equals_rust_bitwise() {
 fn template_c_equals_rust_bitwise() {
     check(template::MyQuarterCar::default(), &[], 5);
 }
+
+#[test]
+fn table_car_c_equals_rust_bitwise() {
+    check(super::models::TableCar::default(), &[], 7);
+}
+
+#[test]
+fn first_order_states_c_equals_rust_bitwise() {
+    check(super::models::LagCar::default(), &[], 8);
+}

@@ -13,4 +13,6 @@ mod metadata;
 mod models;
 mod ride;
 mod sensitivities;
+mod states;
 mod structure;
+mod tables;

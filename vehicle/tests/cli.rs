@@ -447,3 +447,70 @@ fn linearize_prints_the_transmissibility_table_and_draws_its_plot() {
     assert_eq!(rows, 19, "one-third octaves 0.5 to 31.5 Hz:\n{printed}");
     assert!(png.exists());
 }
+
+/// The rows of a study CSV as numbers.
+fn csv_rows(path: &std::path::Path) -> Vec<Vec<f64>> {
+    fs::read_to_string(path)
+        .expect("CSV written")
+        .lines()
+        .skip(1)
+        .map(|line| {
+            line.split(',')
+                .map(|v| v.parse().expect("number"))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn the_damper_table_model_runs_and_with_linear_curves_is_the_published_run() {
+    let dir = scratch("damper_table");
+    let params = stdout(&hmmwv(&["params", "--model", "damper-table"]));
+    for name in ["front_damper_0", "front_damper_2", "rear_damper_1"] {
+        assert!(params.contains(name), "{name} in\n{params}");
+    }
+    let run = |name: &str, model: &str, set: &[&str]| {
+        let csv = dir.join(format!("{name}.csv"));
+        let mut args = vec![
+            "run",
+            "step-steer",
+            "--duration",
+            "1.5",
+            "--model",
+            model,
+            "--out",
+            path_str(&csv),
+        ];
+        for s in set {
+            args.extend(["--set", s]);
+        }
+        let output = hmmwv(&args);
+        assert!(output.status.success(), "{name}: {}", stderr(&output));
+        csv_rows(&csv)
+    };
+    let published = run("published", "published", &[]);
+    let linear = run(
+        "linear",
+        "damper-table",
+        &[
+            "front_damper_0=-1",
+            "front_damper_2=1",
+            "rear_damper_0=-1",
+            "rear_damper_2=1",
+        ],
+    );
+    let asymmetric = run("asymmetric", "damper-table", &[]);
+    assert_eq!(published.len(), linear.len());
+    let roll = HEADER.split(',').position(|h| h == "roll_deg").unwrap();
+    let mut largest_difference: f64 = 0.0;
+    for ((p, l), a) in published.iter().zip(&linear).zip(&asymmetric) {
+        for (x, y) in p.iter().zip(l) {
+            assert!((x - y).abs() <= 1e-6 * (1.0 + x.abs()), "{x} vs {y}");
+        }
+        largest_difference = largest_difference.max((a[roll] - p[roll]).abs());
+    }
+    assert!(
+        largest_difference > 1e-4,
+        "the asymmetric dampers change the roll response"
+    );
+}

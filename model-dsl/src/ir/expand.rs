@@ -6,7 +6,7 @@ use std::collections::HashMap;
 
 use super::{
     Body, Coord, CoordRate, Decl, Element, Expr, ExprKind, Frame, FrameMotion, Input, Law, Let,
-    Load, LoadKind, Model, Output, Param, Point, Rotation, Speed, Value,
+    Load, LoadKind, Model, Output, Param, Point, Rotation, Speed, State, Value,
 };
 use crate::diag::Diagnostic;
 
@@ -37,8 +37,27 @@ impl Model {
             own_speeds: HashMap::new(),
             errors: Vec::new(),
         };
+        for set in self.index_sets.iter().filter(|s| s.members.is_empty()) {
+            ex.errors.push(
+                Diagnostic::error(format!(
+                    "index set `{}` has no members; list them (`index {} in [a, b]`) or \
+                     remove it",
+                    set.name, set.name
+                ))
+                .at(set.span),
+            );
+        }
         ex.collect_indexed(self);
-        let res = Model {
+        // a table's values are numbers over no index set: their parameters need no expansion
+        let mut table_params = Vec::new();
+        for table in &self.tables {
+            let errors = table.check();
+            if errors.is_empty() {
+                table_params.extend(table.value_params());
+            }
+            ex.errors.extend(errors);
+        }
+        let mut res = Model {
             name: self.name.clone(),
             doc: self.doc.clone(),
             index_sets: Vec::new(),
@@ -60,6 +79,11 @@ impl Model {
                     CoordRate::OwnSpeed => CoordRate::OwnSpeed,
                     CoordRate::Expr(e) => CoordRate::Expr(ex.expr(e, b)),
                 },
+            }),
+            states: ex.each(&self.states, |ex, s, b| State {
+                decl: ex.decl(&s.decl, b),
+                unit: s.unit.clone(),
+                rate: ex.expr(&s.rate, b),
             }),
             speeds: ex.each(&self.speeds, |ex, s, b| Speed {
                 decl: ex.decl(&s.decl, b),
@@ -142,6 +166,7 @@ impl Model {
                 value: Value::One(ex.value(&l.value, &l.decl, b)),
             }),
             functions: self.functions.clone(),
+            tables: self.tables.clone(),
             outputs: ex.each(&self.outputs, |ex, o, b| Output {
                 decl: ex.decl(&o.decl, b),
                 value: ex.expr(&o.value, b),
@@ -152,6 +177,7 @@ impl Model {
                 .flat_map(|(name, span)| ex.small_names(name).into_iter().map(move |n| (n, *span)))
                 .collect(),
         };
+        res.params.extend(table_params);
         if ex.errors.is_empty() {
             Ok(res)
         } else {
@@ -168,7 +194,7 @@ trait Declared {
 macro_rules! declared {
     ($($ty:ty),*) => {$(impl Declared for $ty { fn decl(&self) -> &Decl { &self.decl } })*};
 }
-declared!(Param, Input, Coord, Speed, Frame, Point, Body, Element, Load, Let, Output);
+declared!(Param, Input, Coord, State, Speed, Frame, Point, Body, Element, Load, Let, Output);
 
 impl<'m> Expander<'m> {
     fn collect_indexed(&mut self, model: &'m Model) {
@@ -180,6 +206,7 @@ impl<'m> Expander<'m> {
         model.params.iter().for_each(|x| add(&x.decl));
         model.inputs.iter().for_each(|x| add(&x.decl));
         model.coords.iter().for_each(|x| add(&x.decl));
+        model.states.iter().for_each(|x| add(&x.decl));
         model.speeds.iter().for_each(|x| add(&x.decl));
         model.frames.iter().for_each(|x| add(&x.decl));
         model.points.iter().for_each(|x| add(&x.decl));

@@ -11,6 +11,7 @@
 mod build;
 mod expand;
 mod parse;
+mod table;
 
 pub use parse::parse_expr;
 
@@ -226,6 +227,16 @@ pub struct Coord {
     pub rate: CoordRate,
 }
 
+/// `state alpha: rad, rate: (vy_contact - vx * alpha) / sigma;`: a first-order state that
+/// is not a coordinate (a tire's relaxation, an actuator lag, a controller's integral),
+/// with its own rate, which may use the kinematic builtins.
+#[derive(Clone, Debug, PartialEq)]
+pub struct State {
+    pub decl: Decl,
+    pub unit: String,
+    pub rate: Expr,
+}
+
 /// `speed vx: m/s;` (a generalized speed that is not simply a coordinate's rate).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Speed {
@@ -350,6 +361,74 @@ pub struct Function {
     pub body: Expr,
 }
 
+/// How a [`Table`] interpolates between its breakpoints.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interpolation {
+    /// 1-D, straight lines between the breakpoints (C⁰).
+    Linear,
+    /// 1-D, monotone piecewise cubic (Fritsch–Carlson PCHIP, C¹): no overshoot between
+    /// breakpoints, flat where the data turn.
+    Pchip,
+    /// 2-D, bilinear in each cell of the grid.
+    Bilinear,
+}
+
+impl Interpolation {
+    /// The keyword that declares it.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Interpolation::Linear => "linear",
+            Interpolation::Pchip => "pchip",
+            Interpolation::Bilinear => "bilinear",
+        }
+    }
+
+    /// How many arguments (axes) a table of this kind has.
+    pub fn axes(self) -> usize {
+        match self {
+            Interpolation::Linear | Interpolation::Pchip => 1,
+            Interpolation::Bilinear => 2,
+        }
+    }
+}
+
+/// What a [`Table`] gives beyond one end of an axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Extrapolation {
+    /// The value at the end breakpoint (slope 0).
+    Hold,
+    /// The end segment continued with its slope at the end breakpoint.
+    Linear,
+}
+
+/// One argument of a [`Table`]: `v: m/s` with its breakpoints `v: [..] (hold, linear)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TableAxis {
+    pub name: String,
+    pub unit: String,
+    /// The breakpoints, strictly ascending numbers (checked by [`Model::expand`]).
+    pub breakpoints: Vec<Expr>,
+    /// Below the first breakpoint, above the last.
+    pub ends: [Extrapolation; 2],
+    pub span: Option<SpanId>,
+}
+
+/// `table damper(v: m/s) -> N = pchip { v: [..] (linear, linear), values: [..] }`: a
+/// function given by numbers. Its breakpoints are part of the declaration; its values
+/// become parameters (`damper_0`, `damper_1`, ... or `map_0_1` for row 0, column 1 of a
+/// 2-D table), so they are replaced at run time like any parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    pub decl: Decl,
+    pub method: Interpolation,
+    pub axes: Vec<TableAxis>,
+    pub result_unit: String,
+    /// The values: one row for a 1-D table; for a 2-D table one row per breakpoint of
+    /// the first axis, each with one value per breakpoint of the second.
+    pub values: Vec<Vec<Expr>>,
+    pub values_span: Option<SpanId>,
+}
+
 /// An output `y = g(x, ẋ, inputs, p)`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Output {
@@ -373,6 +452,7 @@ pub struct Model {
     pub params: Vec<Param>,
     pub inputs: Vec<Input>,
     pub coords: Vec<Coord>,
+    pub states: Vec<State>,
     pub speeds: Vec<Speed>,
     pub frames: Vec<Frame>,
     pub points: Vec<Point>,
@@ -382,6 +462,7 @@ pub struct Model {
     pub gravity: Option<Gravity>,
     pub lets: Vec<Let>,
     pub functions: Vec<Function>,
+    pub tables: Vec<Table>,
     pub outputs: Vec<Output>,
     /// `assume small(phi, theta)`: names with their spans.
     pub small: Vec<(String, Option<SpanId>)>,

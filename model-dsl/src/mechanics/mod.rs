@@ -16,6 +16,7 @@ pub mod small_angle;
 pub mod state_space;
 pub mod vector;
 
+pub(crate) use resolve::constant_value;
 pub use state_space::StateSpace;
 
 use crate::diag::SpanId;
@@ -53,11 +54,15 @@ pub struct Parameter {
     pub choices: Vec<String>,
 }
 
-/// A generalized coordinate with its kinematic equation `q̇ = W(q) u`.
+/// A generalized coordinate with its kinematic equation `q̇ = W(q) u`, or a first-order
+/// `state` with its own rate (`first_order`), which is a state of the model like a
+/// coordinate but no part of the geometry.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Coordinate {
     pub scalar: Scalar,
     pub rate: ExprId,
+    /// A `state` item: its rate is any expression, not one of speeds.
+    pub first_order: bool,
     /// Declared small by `assume small(...)`.
     pub small: bool,
     /// Where it was named in `assume small(...)`.
@@ -181,6 +186,29 @@ pub struct FunctionData {
     pub span: Option<SpanId>,
 }
 
+/// One call of a `table`: the lookup's nodes are built by [`crate::table`] and correct
+/// by construction, so the unit check takes `value` to be in the table's unit without
+/// looking inside.
+#[derive(Clone, Debug)]
+pub struct TableCall {
+    pub table: String,
+    pub value: ExprId,
+    pub unit: String,
+}
+
+/// An argument of a call of a `fn` or `table`, and the unit it is declared with: checked
+/// where the call is written.
+#[derive(Clone, Debug)]
+pub struct CallArg {
+    /// What is called, for messages: ``table `curve` `` or ``fn `lateral` ``.
+    pub callee: String,
+    /// The declared argument's name.
+    pub name: String,
+    pub value: ExprId,
+    pub unit: String,
+    pub span: Option<SpanId>,
+}
+
 /// A resolved model: everything is an expression in one [`Graph`].
 #[derive(Clone, Debug)]
 pub struct System {
@@ -203,6 +231,10 @@ pub struct System {
     pub gravity: Option<ExprId>,
     pub outputs: Vec<OutputData>,
     pub functions: Vec<FunctionData>,
+    /// Every call of a `table`, for the unit check.
+    pub table_calls: Vec<TableCall>,
+    /// The arguments of every call of a `fn` or `table`, for the unit check.
+    pub call_args: Vec<CallArg>,
     /// Declarations that were resolved but never used (for warnings).
     pub unused: Vec<(String, Option<SpanId>)>,
     /// The DSL's names of subexpressions, preferred first: each model `let`'s value

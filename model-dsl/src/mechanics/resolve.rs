@@ -6,8 +6,8 @@ use std::collections::{BTreeSet, HashMap};
 
 use super::vector::{Mat3, Vec3, VectorOps};
 use super::{
-    BodyData, Coordinate, ElementData, ElementLaw, FrameData, FrameId, FunctionData, GenSpeed,
-    LoadData, LoadTarget, OutputData, Parameter, PointData, Scalar, System,
+    BodyData, CallArg, Coordinate, ElementData, ElementLaw, FrameData, FrameId, FunctionData,
+    GenSpeed, LoadData, LoadTarget, OutputData, Parameter, PointData, Scalar, System, TableCall,
 };
 use crate::builtins::{self, Kind, BUILTINS};
 use crate::diag::{Diagnostic, SpanId};
@@ -38,6 +38,11 @@ struct Resolver<'m> {
     globals: HashMap<String, Binding>,
     lets: Vec<LetState>,
     functions: HashMap<&'m str, &'m ir::Function>,
+    tables: HashMap<&'m str, &'m ir::Table>,
+    /// Every table call resolved so far, for the unit check.
+    table_calls: Vec<TableCall>,
+    /// The arguments of every `fn` and `table` call so far, for the unit check.
+    call_args: Vec<CallArg>,
     /// The functions being expanded, to report recursion instead of overflowing the stack.
     calling: Vec<String>,
     frames: Vec<FrameData>,
@@ -59,6 +64,10 @@ struct Resolver<'m> {
     kinematics: Option<super::kinematics::Kinematics>,
     /// Whether every frame is resolved (velocities need the whole frame tree).
     frames_resolved: bool,
+    /// Whether a coordinate's rate is being lowered (before any geometry exists).
+    in_coordinate_rate: bool,
+    /// The `state`s whose rates are not resolved yet.
+    pending_states: BTreeSet<String>,
     /// Span of the innermost located expression or declaration being lowered, for
     /// errors in subexpressions that carry no span of their own.
     context: Option<SpanId>,
@@ -87,6 +96,9 @@ impl<'m> Resolver<'m> {
             globals: HashMap::new(),
             lets: vec![LetState::Pending; model.lets.len()],
             functions: HashMap::new(),
+            tables: HashMap::new(),
+            table_calls: Vec::new(),
+            call_args: Vec::new(),
             calling: Vec::new(),
             frames: Vec::new(),
             frame_index: HashMap::new(),
@@ -102,6 +114,8 @@ impl<'m> Resolver<'m> {
             context: None,
             kinematics: None,
             frames_resolved: false,
+            in_coordinate_rate: false,
+            pending_states: BTreeSet::new(),
         }
     }
 
@@ -124,6 +138,7 @@ impl<'m> Resolver<'m> {
         self.resolve_frames();
         self.frames_resolved = true;
         self.resolve_points();
+        self.resolve_state_rates();
         self.mark_small();
         let bodies = self.resolve_bodies();
         self.check_element_names();
@@ -145,12 +160,26 @@ impl<'m> Resolver<'m> {
             });
             return Err(self.errors);
         }
+        // a table's values are used with the table: an unused table is reported once
+        let table_values: BTreeSet<String> = self
+            .model
+            .tables
+            .iter()
+            .flat_map(|t| t.grid().into_iter().map(|(i, _)| t.value_name(&i)))
+            .collect();
         let unused = params
             .iter()
             .map(|p| &p.scalar)
             .chain(inputs.iter())
-            .filter(|s| !self.used.contains(&s.name))
+            .filter(|s| !self.used.contains(&s.name) && !table_values.contains(&s.name))
             .map(|s| (s.name.clone(), s.span))
+            .chain(
+                self.model
+                    .tables
+                    .iter()
+                    .filter(|t| !self.used.contains(&t.decl.name))
+                    .map(|t| (t.decl.name.clone(), t.decl.span)),
+            )
             .collect();
         Ok(System {
             name: self.model.name.clone(),
@@ -170,6 +199,8 @@ impl<'m> Resolver<'m> {
             gravity,
             outputs,
             functions,
+            table_calls: self.table_calls,
+            call_args: self.call_args,
             unused,
             names: self.names.into_iter().chain(self.function_names).collect(),
         })
@@ -309,6 +340,7 @@ impl<'m> Resolver<'m> {
             self.coords.push(Coordinate {
                 scalar,
                 rate: placeholder,
+                first_order: false,
                 small: false,
                 small_span: None,
             });
@@ -338,6 +370,7 @@ impl<'m> Resolver<'m> {
                     self.coords.push(Coordinate {
                         scalar,
                         rate: placeholder,
+                        first_order: false,
                         small: false,
                         small_span: None,
                     });
@@ -347,6 +380,32 @@ impl<'m> Resolver<'m> {
                 }
             }
         }
+        // first-order states follow the coordinates; their rates are resolved after the
+        // geometry ([`Resolver::resolve_state_rates`])
+        for st in &self.model.states {
+            let scalar = self.declare(&st.decl, &st.unit, SymKind::Coord);
+            self.pending_states.insert(st.decl.name.clone());
+            self.coords.push(Coordinate {
+                scalar,
+                rate: placeholder,
+                first_order: true,
+                small: false,
+                small_span: None,
+            });
+        }
+    }
+
+    /// The rates of the `state` items, in declaration order, once frames and points are
+    /// known (so that they may use `pos_*` and `vel_*`).
+    fn resolve_state_rates(&mut self) {
+        let first = self.coords.len() - self.model.states.len();
+        for (k, st) in self.model.states.iter().enumerate() {
+            self.context = st.decl.span;
+            let rate = self.lower(&st.rate);
+            self.coords[first + k].rate = rate;
+            self.pending_states.remove(&st.decl.name);
+        }
+        self.context = None;
     }
 
     fn declare_lets_and_functions(&mut self) {
@@ -363,6 +422,20 @@ impl<'m> Resolver<'m> {
                         f.decl.name
                     ))
                     .at(f.decl.span),
+                );
+            }
+        }
+        for t in &self.model.tables {
+            if builtins::find(&t.decl.name).is_some()
+                || self.functions.contains_key(t.decl.name.as_str())
+                || self.tables.insert(&t.decl.name, t).is_some()
+            {
+                self.errors.push(
+                    Diagnostic::error(format!(
+                        "table `{}` has the name of another table, a `fn` or a builtin",
+                        t.decl.name
+                    ))
+                    .at(t.decl.span),
                 );
             }
         }
@@ -385,7 +458,12 @@ impl<'m> Resolver<'m> {
                         None => self.graph.int(0),
                     }
                 }
-                CoordRate::Expr(e) => self.lower(e),
+                CoordRate::Expr(e) => {
+                    self.in_coordinate_rate = true;
+                    let rate = self.lower(e);
+                    self.in_coordinate_rate = false;
+                    rate
+                }
             };
             self.coords[index].rate = expr;
         }
@@ -1023,6 +1101,9 @@ impl<'m> Resolver<'m> {
                 }
             };
         }
+        if let Some(table) = self.tables.get(f).copied() {
+            return self.table(table, args, span, locals);
+        }
         let Some(function) = self.functions.get(f).copied() else {
             let hint = match self.closest_function(f) {
                 Some(c) => format!("did you mean `{c}`?"),
@@ -1052,9 +1133,16 @@ impl<'m> Resolver<'m> {
             return self.graph.int(0);
         }
         let mut inner: HashMap<String, ExprId> = HashMap::new();
-        for ((name, _unit), a) in function.args.iter().zip(args) {
+        for ((name, unit), a) in function.args.iter().zip(args) {
             let value = self.lower_in(a, locals);
             inner.insert(name.clone(), value);
+            self.call_args.push(CallArg {
+                callee: format!("fn `{f}`"),
+                name: name.clone(),
+                value,
+                unit: unit.clone(),
+                span: a.span.or(span),
+            });
         }
         self.calling.push(f.to_owned());
         self.used.insert(f.to_owned());
@@ -1066,6 +1154,68 @@ impl<'m> Resolver<'m> {
         let value = self.lower_in(&function.body, &inner);
         self.function_names.push((f.to_owned(), value));
         self.calling.pop();
+        value
+    }
+
+    /// A call of a `table`: its arguments lowered, its values read from their
+    /// parameters, the lookup built by [`crate::table::lookup`].
+    fn table(
+        &mut self,
+        table: &'m ir::Table,
+        args: &[Expr],
+        span: Option<SpanId>,
+        locals: &HashMap<String, ExprId>,
+    ) -> ExprId {
+        let name = &table.decl.name;
+        if table.axes.len() != args.len() {
+            self.error(
+                format!(
+                    "table `{name}` takes {}, found {}",
+                    describe_arity(table.axes.len()..=table.axes.len()),
+                    args.len()
+                ),
+                span,
+            );
+            return self.graph.int(0);
+        }
+        let lowered: Vec<ExprId> = args.iter().map(|a| self.lower_in(a, locals)).collect();
+        let mut values = Vec::new();
+        for (index, _) in table.grid() {
+            let value_name = table.value_name(&index);
+            match self.globals.get(&value_name) {
+                Some(Binding::Symbol(x)) => values.push(*x),
+                _ => return self.graph.int(0),
+            }
+        }
+        self.used.insert(name.clone());
+        let breakpoints: Vec<Vec<f64>> = (0..table.axes.len())
+            .map(|a| table.breakpoint_values(a))
+            .collect();
+        let axes: Vec<crate::table::Axis<'_>> = table
+            .axes
+            .iter()
+            .zip(&breakpoints)
+            .map(|(a, b)| crate::table::Axis {
+                breakpoints: b,
+                ends: a.ends,
+            })
+            .collect();
+        let value = crate::table::lookup(&mut self.graph, table.method, &axes, &lowered, &values);
+        self.function_names.push((name.clone(), value));
+        self.table_calls.push(TableCall {
+            table: name.clone(),
+            value,
+            unit: table.result_unit.clone(),
+        });
+        for ((axis, &value), arg) in table.axes.iter().zip(&lowered).zip(args) {
+            self.call_args.push(CallArg {
+                callee: format!("table `{name}`"),
+                name: axis.name.clone(),
+                value,
+                unit: axis.unit.clone(),
+                span: arg.span.or(span),
+            });
+        }
         value
     }
 
@@ -1084,6 +1234,16 @@ impl<'m> Resolver<'m> {
     /// `der(q)` is the coordinate's rate `W(q) u`; `der(u)` is the speed's rate symbol.
     fn der(&mut self, arg: &Expr) -> ExprId {
         if let ExprKind::Name(name) = &arg.kind {
+            if self.pending_states.contains(name) {
+                self.error(
+                    format!(
+                        "`der({name})` is used before the rate of state `{name}` is known: a \
+                         state's rate may take `der` of the states declared before it only"
+                    ),
+                    arg.span,
+                );
+                return self.graph.int(0);
+            }
             if let Some(c) = self.coords.iter().find(|c| &c.scalar.name == name) {
                 self.used.insert(name.clone());
                 return c.rate;
@@ -1126,6 +1286,9 @@ impl<'m> Resolver<'m> {
 
     /// `pos_z(point)` (ground coordinates) or `pos_z(point, frame)`.
     fn position(&mut self, f: &str, axis: usize, args: &[Expr], span: Option<SpanId>) -> ExprId {
+        if self.in_coordinate_rate {
+            return self.not_in_coordinate_rate(f, span);
+        }
         let Some((point, frame)) = self.point_and_frame(f, args, span) else {
             return self.graph.int(0);
         };
@@ -1142,6 +1305,9 @@ impl<'m> Resolver<'m> {
     /// `vel_x(point, frame)`: velocity of a point (relative to the ground) in the
     /// coordinates of `frame`, linear in the speeds.
     fn velocity(&mut self, f: &str, axis: usize, args: &[Expr], span: Option<SpanId>) -> ExprId {
+        if self.in_coordinate_rate {
+            return self.not_in_coordinate_rate(f, span);
+        }
         let Some((point, frame)) = self.point_and_frame(f, args, span) else {
             return self.graph.int(0);
         };
@@ -1167,6 +1333,21 @@ impl<'m> Resolver<'m> {
         let in_own_frame = kin.point_velocity(g, point.frame, &point.position);
         let rotation = super::kinematics::rotation_between(g, &self.frames, point.frame, frame);
         g.mat_vec(&rotation, &in_own_frame)[axis]
+    }
+
+    /// `pos_*` and `vel_*` in a coordinate's rate: the kinematic equations come before
+    /// the geometry (which the velocities are built from).
+    fn not_in_coordinate_rate(&mut self, f: &str, span: Option<SpanId>) -> ExprId {
+        self.error(
+            format!(
+                "`{f}` cannot be used in a coordinate's rate: the kinematic equations \
+                 `q̇ = W(q) u` come before the geometry, whose velocities are built from \
+                 them; write the rate with speeds, or declare a first-order `state` \
+                 (`state x: m, rate: ...;`), whose rate may use `{f}`"
+            ),
+            span,
+        );
+        self.graph.int(0)
     }
 
     /// The point (first argument) and frame (second argument, ground by default) of a

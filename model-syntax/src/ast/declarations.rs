@@ -1,5 +1,5 @@
 //! The items that declare scalars, values and functions: `index`, `param`, `input`,
-//! `coord`, `speed`, `assume`, `gravity`, `let`, `fn` and `output`.
+//! `coord`, `state`, `speed`, `assume`, `gravity`, `let`, `fn` and `output`.
 
 use proc_macro2::Span;
 use syn::parse::{Parse, ParseStream};
@@ -185,6 +185,29 @@ impl Parse for CoordDef {
         };
         end_item(input, "coord")?;
         Ok(CoordDef { name, unit, rate })
+    }
+}
+
+/// `state alpha: rad, rate: (vy - vx * alpha) / sigma;`
+pub(crate) struct StateDef {
+    pub name: IndexedName,
+    pub unit: Unit,
+    pub rate: Expr,
+}
+
+impl Parse for StateDef {
+    fn parse(input: ParseStream) -> Result<Self> {
+        const HINT: &str =
+            "give the state its rate: `state alpha: rad, rate: (vy - vx * alpha) / sigma;`";
+        input.parse::<kw::state>()?;
+        let name = input.parse()?;
+        let unit = unit_annotation(input, "state")?;
+        expect::<Token![,]>(input, HINT)?;
+        expect::<kw::rate>(input, HINT)?;
+        expect::<Token![:]>(input, "write `rate: expression`")?;
+        let rate = input.parse()?;
+        end_item(input, "state")?;
+        Ok(StateDef { name, unit, rate })
     }
 }
 

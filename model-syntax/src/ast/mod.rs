@@ -7,6 +7,7 @@ mod declarations;
 mod mechanics;
 mod parts;
 mod syntax;
+mod table;
 
 use syn::parse::{Parse, ParseStream};
 use syn::spanned::Spanned;
@@ -14,7 +15,7 @@ use syn::{braced, token, Attribute, Error, Expr, Ident, Result, Token, Visibilit
 
 pub(crate) use declarations::{
     AssumeDef, CoordDef, FnDef, GravityDef, IndexDef, InputDef, LetDef, OutputDef, ParamDef,
-    ParamKind, SpeedDef,
+    ParamKind, SpeedDef, StateDef,
 };
 pub(crate) use mechanics::{
     BodyDef, ElementDef, FrameDef, FrameMotionDef, InertiaDef, LawDef, LoadDef, LoadTargetDef,
@@ -22,12 +23,13 @@ pub(crate) use mechanics::{
 };
 pub(crate) use parts::{IndexedName, ValueDef, Vec3Def};
 use syntax::expect;
+pub(crate) use table::TableDef;
 
 use crate::kw;
 
 /// The item keywords, for error messages.
-const ITEM_KEYWORDS: &str = "`index`, `param`, `input`, `coord`, `speed`, `assume`, `frame`, \
-    `point`, `body`, `spring`, `damper`, `force`, `torque`, `gravity`, `let`, `fn` or `output`";
+const ITEM_KEYWORDS: &str = "`index`, `param`, `input`, `coord`, `state`, `speed`, `assume`, `frame`, \
+    `point`, `body`, `spring`, `damper`, `force`, `torque`, `gravity`, `let`, `fn`, `table` or `output`";
 
 /// `#[doc] vis Name { item* }`: the whole input of `model!`.
 pub(crate) struct ModelDef {
@@ -127,6 +129,7 @@ pub(crate) enum ItemKind {
     Param(ParamDef),
     Input(InputDef),
     Coord(CoordDef),
+    State(StateDef),
     Speed(SpeedDef),
     Assume(AssumeDef),
     Frame(FrameDef),
@@ -137,6 +140,7 @@ pub(crate) enum ItemKind {
     Gravity(GravityDef),
     Let(LetDef),
     Fn(FnDef),
+    Table(TableDef),
     Output(OutputDef),
 }
 
@@ -160,6 +164,8 @@ impl Parse for ItemKind {
             ItemKind::Input(input.parse()?)
         } else if input.peek(kw::coord) {
             ItemKind::Coord(input.parse()?)
+        } else if input.peek(kw::state) {
+            ItemKind::State(input.parse()?)
         } else if input.peek(kw::speed) {
             ItemKind::Speed(input.parse()?)
         } else if input.peek(kw::assume) {
@@ -180,6 +186,8 @@ impl Parse for ItemKind {
             ItemKind::Let(input.parse()?)
         } else if input.peek(Token![fn]) {
             ItemKind::Fn(input.parse()?)
+        } else if input.peek(kw::table) {
+            ItemKind::Table(input.parse()?)
         } else if input.peek(kw::output) {
             ItemKind::Output(input.parse()?)
         } else {

@@ -68,7 +68,7 @@ fn unknown_item_lists_the_items() {
     assert_error(
         "M { parameter ms: kg = 1.0; }",
         "parameter",
-        "unknown item `parameter`; start each item with `index`, `param`, `input`, `coord`, `speed`, `assume`, `frame`, `point`, `body`, `spring`, `damper`, `force`, `torque`, `gravity`, `let`, `fn` or `output`",
+        "unknown item `parameter`; start each item with `index`, `param`, `input`, `coord`, `state`, `speed`, `assume`, `frame`, `point`, `body`, `spring`, `damper`, `force`, `torque`, `gravity`, `let`, `fn`, `table` or `output`",
     );
     assert_error(
         "M { + }",

@@ -278,10 +278,12 @@ macro_rules! hmmwv_model {
 }
 
 mod coupled;
+mod damper_table;
 mod published;
 #[cfg(feature = "std")]
 mod roles;
 pub mod study;
 
 pub use coupled::{Hmmwv14, Hmmwv14Params};
+pub use damper_table::{Hmmwv14DamperTable, Hmmwv14DamperTableParams};
 pub use published::{Hmmwv14Published, Hmmwv14PublishedParams};

@@ -14,9 +14,29 @@
 /// plus the variant's own declarations `$extra` (more parameters, inputs, elements or
 /// loads), on the shared declarations of [`hmmwv_model!`](crate::hmmwv_model). The
 /// active-suspension example (`examples/hmmwv_active.rs`) is declared this way.
+///
+/// The dampers `shock[corner]` are linear (`c: cs[corner]`) unless the variant begins
+/// with `shock { law }`, the law of its own dampers (`c: ...` or `force: ...` of the
+/// stretch rate, no trailing comma), as the damper-table variant does
+/// ([`Hmmwv14DamperTable`](crate::hmmwv::Hmmwv14DamperTable)).
 #[macro_export]
 macro_rules! hmmwv_published_model {
     ($(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
+        $crate::hmmwv_published_model! {
+            @shock { c: cs[corner] } $(#[$attr])* $name { $($extra)* }
+        }
+    };
+    (@shock { $($default:tt)* } $(#[$attr:meta])* $name:ident { shock { $($shock:tt)* } $($extra:tt)* }) => {
+        $crate::hmmwv_published_model! {
+            @structure { $($shock)* } $(#[$attr])* $name { $($extra)* }
+        }
+    };
+    (@shock { $($default:tt)* } $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
+        $crate::hmmwv_published_model! {
+            @structure { $($default)* } $(#[$attr])* $name { $($extra)* }
+        }
+    };
+    (@structure { $($shock:tt)* } $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
         $crate::hmmwv_model! {
             $(#[$attr])*
             $name {
@@ -39,7 +59,7 @@ macro_rules! hmmwv_published_model {
                 point axle[corner] in ground at [x[corner], y[corner], zu[corner]];
                 body unsprung[corner] in ground { mass: mu[corner], at: [x[corner], y[corner], zu[corner]] }
                 spring suspension[corner] { k: ks[corner], stretch: pos_z(top[corner]) - zu[corner] }
-                damper shock[corner] { c: cs[corner], stretch: pos_z(top[corner]) - zu[corner] }
+                damper shock[corner] { $($shock)*, stretch: pos_z(top[corner]) - zu[corner] }
                 spring tire_spring[corner] { k: kt, stretch: zu[corner] - road[corner] }
                 spring anti_roll_bar { k: karb, stretch: phi - (zu_fl - zu_fr) / tf }
 

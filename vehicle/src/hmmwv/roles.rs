@@ -6,7 +6,7 @@
 use nalgebra::SVector;
 
 use super::study::{straight_running_state, NU, NX, NY};
-use super::{Hmmwv14, Hmmwv14Published};
+use super::{Hmmwv14, Hmmwv14DamperTable, Hmmwv14Published};
 use crate::handling::{Handling, Roles, Signal, Steer, SteerRatio};
 
 macro_rules! hmmwv_roles {
@@ -59,3 +59,4 @@ macro_rules! hmmwv_roles {
 
 hmmwv_roles!(Hmmwv14Published);
 hmmwv_roles!(Hmmwv14);
+hmmwv_roles!(Hmmwv14DamperTable);

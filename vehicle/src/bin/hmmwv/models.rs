@@ -19,6 +19,9 @@ pub enum ModelChoice {
     /// The consistent derivation from the bodies, with the couplings the published
     /// form drops.
     Coupled,
+    /// The published form with compression/rebound damper curves as tables
+    /// (`vehicle::hmmwv::Hmmwv14DamperTable`).
+    DamperTable,
 }
 
 /// Evaluates `$body` with the type alias `$model` naming the chosen model type.
@@ -31,6 +34,10 @@ macro_rules! with_model {
             }
             $crate::models::ModelChoice::Coupled => {
                 type $model = ::vehicle::hmmwv::Hmmwv14;
+                $body
+            }
+            $crate::models::ModelChoice::DamperTable => {
+                type $model = ::vehicle::hmmwv::Hmmwv14DamperTable;
                 $body
             }
         }

@@ -51,6 +51,11 @@ impl RideChannels for Hmmwv14Published {
     const HORIZONTAL_ACCEL: bool = false;
 }
 
+/// The damper-table variant has the published structure.
+impl RideChannels for crate::hmmwv::Hmmwv14DamperTable {
+    const HORIZONTAL_ACCEL: bool = false;
+}
+
 /// The consistent derivation: the body's pitch and roll move the CG fore, aft and
 /// sideways.
 impl RideChannels for Hmmwv14 {

@@ -3,7 +3,10 @@
 //! set (names, units, docs, get/set). Both 14-DOF variants have the same 28 states,
 //! 17 inputs and 35 outputs, so the sizes are fixed here.
 
-use crate::hmmwv::{Hmmwv14, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams};
+use crate::hmmwv::{
+    Hmmwv14, Hmmwv14DamperTable, Hmmwv14DamperTableParams, Hmmwv14Params, Hmmwv14Published,
+    Hmmwv14PublishedParams,
+};
 use crate::maneuver::SteeringGeometry;
 use crate::meta::{ParamError, ParamInfo};
 use crate::Model;
@@ -203,3 +206,4 @@ macro_rules! hmmwv_vehicle_model {
 
 hmmwv_vehicle_model!(Hmmwv14Published, Hmmwv14PublishedParams);
 hmmwv_vehicle_model!(Hmmwv14, Hmmwv14Params);
+hmmwv_vehicle_model!(Hmmwv14DamperTable, Hmmwv14DamperTableParams);
