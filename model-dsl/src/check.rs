@@ -26,6 +26,9 @@ pub fn check_system(sys: &System) -> Vec<Diagnostic> {
 /// The unit of each output, from the dimension of its expression (`1` where it cannot
 /// be found, which [`check_system`] reports as an error).
 pub fn output_units(sys: &System) -> Vec<String> {
+    if let Some(units) = &sys.output_units {
+        return units.clone();
+    }
     let mut errors = Vec::new();
     let dims = symbol_dims(sys, &mut errors);
     let fixed = table_units(sys);
@@ -239,6 +242,9 @@ fn symbol_dims(sys: &System, errors: &mut Vec<Diagnostic>) -> HashMap<SymId, Dim
         for (sym, unit) in &f.args {
             declare(*sym, unit, &f.name, f.span, errors);
         }
+    }
+    for (sym, unit, span) in &sys.literal_units {
+        declare(*sym, unit, &format!("[{unit}]"), *span, errors);
     }
     dims.insert(sys.time, Dim::S);
     dims

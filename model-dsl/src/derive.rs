@@ -25,11 +25,19 @@ pub struct Derivation {
 
 /// Derives `model`; on failure every error found is returned (warnings included).
 pub fn derive(model: &Model, method: Method) -> Result<Derivation, Vec<Diagnostic>> {
-    let mut system = System::from_model(model)?;
-    let mut diagnostics = check::check_system(&system);
+    // numbers with units are checked with their units as factors, then derived without
+    let checked = System::for_checks(model)?;
+    let mut diagnostics = check::check_system(&checked);
     if diagnostics.iter().any(Diagnostic::is_error) {
         return Err(diagnostics);
     }
+    let output_units = check::output_units(&checked);
+    let mut system = if checked.literal_units.is_empty() {
+        checked
+    } else {
+        System::from_model(model)?
+    };
+    system.output_units = Some(output_units);
     let equations = match method {
         Method::Kane => kane::kane(&mut system),
         Method::Lagrange => lagrange::lagrange(&mut system),

@@ -264,12 +264,25 @@
 //! IR has no place for them). Units are kept as written without spaces (`N*s/m`,
 //! `kg*m^2`); their names are not checked here.
 //!
-//! Expressions (`expr`) are Rust expressions restricted to numbers, names, `name[index]`,
+//! Expressions (`expr`) are Rust expressions restricted to numbers (with or without a
+//! unit, below), names, `name[index]`,
 //! unary `-`, `+ - * /`, parentheses, calls `f(args)` of the builtins below and of the
 //! model's `fn`s, the builtins' methods (the receiver is the first argument: `y.atan2(x)`,
 //! `x.powi(n)`), and `if a < b { e1 } else { e2 }` (with `<`, `<=`, `>`, `>=`; `else`
 //! required, `else if` allowed). `^` is rejected: in Rust it is XOR and binds weaker
 //! than `*`.
+//!
+//! A number written without a unit (`0.05` in `stretch - 0.05`) adopts the unit of what
+//! it is added to, compared with or selected against; in a product it is a plain
+//! number. A number may carry its unit in brackets after it, `1500.0 [N]`,
+//! `2.0e4 [N/m]`, `9.81 [m/s^2]` (the unit grammar above): it is then checked like a
+//! quantity of that unit, so `z - 0.1 [s]` for a length `z` is an error, and a force
+//! curve needs no `param newton: N = 1` helper:
+//!
+//! ```text
+//! force preload at nose in ground = [1500.0 [N], 0, 0];
+//! output preload_accel = 1500.0 [N] / m;
+//! ```
 //!
 //! Builtins ("plain" is a number without unit; radians count as plain):
 //!

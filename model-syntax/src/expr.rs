@@ -88,14 +88,30 @@ impl ExprLowering<'_> {
         Ok(self.node(ExprKind::Num(value), lit.span()))
     }
 
-    /// `zu[corner]` or `zu[fl]`.
+    /// `zu[corner]` or `zu[fl]`, or a number with a unit: `1500.0 [N]`.
     fn index(&mut self, index: &syn::ExprIndex) -> Result<Expr> {
+        if let syn::Expr::Lit(lit) = &*index.expr {
+            let Expr {
+                kind: ExprKind::Num(value),
+                ..
+            } = self.literal(&lit.lit)?
+            else {
+                return Err(unsupported(&index.expr));
+            };
+            let unit: String = quote::ToTokens::to_token_stream(&*index.index)
+                .to_string()
+                .chars()
+                .filter(|c| !c.is_whitespace())
+                .collect();
+            return Ok(self.node(ExprKind::Quantity(value, unit), index.span()));
+        }
         let name = match &*index.expr {
             syn::Expr::Path(path) => single_name(path)?,
             other => {
                 return Err(Error::new(
                     other.span(),
-                    "only a declared name can be indexed: `zu[corner]`",
+                    "only a declared name can be indexed (`zu[corner]`), and only a number \
+                     takes a unit in brackets (`1500.0 [N]`)",
                 ))
             }
         };

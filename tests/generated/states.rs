@@ -1,6 +1,7 @@
 //! First-order `state` items in generated code: a lag of an input follows its analytic
 //! solution, and a state whose rate reads the kinematics (`vel_x`) and drives a force
-//! gives the equations written by hand, with their exact Jacobian.
+//! gives the equations written by hand, with their exact Jacobian; a number with a unit
+//! is the number.
 
 use vehicle::integrate::{rk4_step, Driven};
 use vehicle::nalgebra::SVector;
@@ -16,6 +17,15 @@ const NU: usize = LagCar::NU;
 fn states_follow_the_coordinates_and_speeds_in_the_state_vector() {
     assert_eq!(LagCar::STATE_NAMES, ["x", "v_lag", "y", "x_dot"]);
     assert_eq!(LagCar::STATE_UNITS, ["m", "m/s", "m", "m/s"]);
+}
+
+#[test]
+fn a_number_with_a_unit_is_that_number_with_the_unit_checked() {
+    let model = LagCar::default();
+    let (x, u) = (SVector::<f64, NX>::zeros(), SVector::<f64, NU>::zeros());
+    let y = model.outputs(0.0, &x, &u);
+    assert_eq!(y[LagCar::OUT_PRELOAD_ACCEL], 20.0 / model.params().m);
+    assert_eq!(LagCar::OUTPUT_UNITS[LagCar::OUT_PRELOAD_ACCEL], "m/s^2");
 }
 
 #[test]
@@ -57,12 +67,12 @@ fn a_state_of_the_kinematics_gives_the_hand_written_equations() {
             x[LagCar::IDX_Y],
             x[LagCar::IDX_X_DOT],
         );
-        // m v̇ = -k x - c v_lag, v̇_lag = (v - v_lag)/τ, ẏ = (target - y)/τ_y
+        // m v̇ = -k x - c v_lag + 20 N, v̇_lag = (v - v_lag)/τ, ẏ = (target - y)/τ_y
         let expected = [
             (LagCar::IDX_X, v),
             (LagCar::IDX_V_LAG, (v - v_lag) / p.tau),
             (LagCar::IDX_Y, (u[LagCar::IN_TARGET] - y) / p.tau_y),
-            (LagCar::IDX_X_DOT, (-p.k * q - p.c * v_lag) / p.m),
+            (LagCar::IDX_X_DOT, (-p.k * q - p.c * v_lag + 20.0) / p.m),
         ];
         let rhs = model.rhs(0.0, &x, &u);
         for (i, e) in expected {

@@ -1,7 +1,7 @@
 // First-order `state`s, declared once for the generated-code tests (states, C source)
 // and the compile-pass suite: a first-order lag of an input, and a cart whose damper
 // acts through a lag of the cart's velocity (read with `vel_x`), the form of a tire's
-// relaxation length.
+// relaxation length; and numbers with units.
 
 vehicle::model! {
     /// A cart on a spring with a lagged damper, and a first-order lag of an input.
@@ -25,7 +25,10 @@ vehicle::model! {
         /// A first-order lag of `target`.
         state y: m, rate: (target - y) / tau_y;
         force lagged_damper at nose in ground = [-c * v_lag, 0, 0];
+        /// A constant push, written as a number with its unit.
+        force preload at nose in ground = [20.0 [N], 0, 0];
         output y_rate = der(y);
         output damper_force = -c * v_lag;
+        output preload_accel = 20.0 [N] / m;
     }
 }

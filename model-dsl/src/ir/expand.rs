@@ -317,7 +317,7 @@ impl<'m> Expander<'m> {
 
     fn expr(&mut self, e: &Expr, binding: &Binding<'_>) -> Expr {
         let kind = match &e.kind {
-            ExprKind::Num(_) | ExprKind::Name(_) => e.kind.clone(),
+            ExprKind::Num(_) | ExprKind::Quantity(..) | ExprKind::Name(_) => e.kind.clone(),
             ExprKind::Index(name, index) => {
                 let member = binding.get(index.as_str()).copied().or_else(|| {
                     let literal = self.sets.values().any(|ms| ms.iter().any(|m| m == index));

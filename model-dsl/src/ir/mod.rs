@@ -39,6 +39,8 @@ pub struct Expr {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ExprKind {
     Num(f64),
+    /// A number with a unit, `1500.0 [N]`: the unit as written, without spaces.
+    Quantity(f64, String),
     /// A parameter, input, coordinate, speed, `let`, function argument, or `t`.
     Name(String),
     /// `name[index]`: a member of an indexed item; `index` is an index-set variable
@@ -82,7 +84,8 @@ impl Expr {
     pub fn walk(&self, visit: &mut impl FnMut(&Expr)) {
         visit(self);
         match &self.kind {
-            ExprKind::Num(_) | ExprKind::Name(_) | ExprKind::Index(..) => {}
+            ExprKind::Num(_) | ExprKind::Quantity(..) | ExprKind::Name(_) | ExprKind::Index(..) => {
+            }
             ExprKind::Neg(x) => x.walk(visit),
             ExprKind::Binary(_, a, b) => {
                 a.walk(visit);

@@ -235,6 +235,12 @@ pub struct System {
     pub table_calls: Vec<TableCall>,
     /// The arguments of every call of a `fn` or `table`, for the unit check.
     pub call_args: Vec<CallArg>,
+    /// The unit factors of numbers with units (`[N]` of `1500.0 [N]`), with the unit
+    /// text and where it is written; only in [`System::for_checks`].
+    pub literal_units: Vec<(SymId, String, Option<SpanId>)>,
+    /// The outputs' units as the checks found them (with the units of numbers), set by
+    /// [`crate::derive`]; [`crate::check::output_units`] computes them where unset.
+    pub output_units: Option<Vec<String>>,
     /// Declarations that were resolved but never used (for warnings).
     pub unused: Vec<(String, Option<SpanId>)>,
     /// The DSL's names of subexpressions, preferred first: each model `let`'s value

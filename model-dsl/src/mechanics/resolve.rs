@@ -64,6 +64,10 @@ struct Resolver<'m> {
     kinematics: Option<super::kinematics::Kinematics>,
     /// Whether every frame is resolved (velocities need the whole frame tree).
     frames_resolved: bool,
+    /// Whether a number's unit (`1500.0 [N]`) becomes a factor `[N]` for the unit
+    /// check ([`System::for_checks`]) or is dropped (the system that is derived).
+    literal_units: bool,
+    literal_unit_syms: Vec<(SymId, String, Option<SpanId>)>,
     /// Whether a coordinate's rate is being lowered (before any geometry exists).
     in_coordinate_rate: bool,
     /// The `state`s whose rates are not resolved yet.
@@ -77,8 +81,22 @@ impl System {
     /// Resolves a model (index sets are expanded first). Errors are returned together;
     /// unused parameters and inputs are listed in [`System::unused`].
     pub fn from_model(model: &ir::Model) -> Result<System, Vec<Diagnostic>> {
+        System::resolve(model, false)
+    }
+
+    /// The model resolved for the checks: as [`System::from_model`], with each number's
+    /// unit (`1500.0 [N]`) a factor `[N]` (a symbol of that unit, listed in
+    /// [`System::literal_units`]), so that the unit check sees it. Not for deriving:
+    /// the factors are no quantity of the model.
+    pub fn for_checks(model: &ir::Model) -> Result<System, Vec<Diagnostic>> {
+        System::resolve(model, true)
+    }
+
+    fn resolve(model: &ir::Model, literal_units: bool) -> Result<System, Vec<Diagnostic>> {
         let expanded = model.expand()?;
-        let mut system = Resolver::new(&expanded).run()?;
+        let mut resolver = Resolver::new(&expanded);
+        resolver.literal_units = literal_units;
+        let mut system = resolver.run()?;
         system.index_sets = model
             .index_sets
             .iter()
@@ -115,6 +133,8 @@ impl<'m> Resolver<'m> {
             kinematics: None,
             frames_resolved: false,
             in_coordinate_rate: false,
+            literal_units: false,
+            literal_unit_syms: Vec::new(),
             pending_states: BTreeSet::new(),
         }
     }
@@ -201,6 +221,8 @@ impl<'m> Resolver<'m> {
             functions,
             table_calls: self.table_calls,
             call_args: self.call_args,
+            literal_units: self.literal_unit_syms,
+            output_units: None,
             unused,
             names: self.names.into_iter().chain(self.function_names).collect(),
         })
@@ -936,6 +958,21 @@ impl<'m> Resolver<'m> {
     fn lower_kind(&mut self, e: &Expr, locals: &HashMap<String, ExprId>) -> ExprId {
         match &e.kind {
             ExprKind::Num(x) => self.graph.constant(*x),
+            ExprKind::Quantity(x, unit) => {
+                let value = self.graph.constant(*x);
+                if !self.literal_units {
+                    return value;
+                }
+                // the unit as a symbol `[N]` of that unit, for the unit check only
+                let name = format!("[{unit}]");
+                let sym = self.graph.symbol_id(&name, SymKind::Intermediate);
+                if !self.literal_unit_syms.iter().any(|(s, _, _)| *s == sym) {
+                    self.literal_unit_syms
+                        .push((sym, unit.clone(), e.span.or(self.context)));
+                }
+                let unit = self.graph.sym(sym);
+                self.graph.mul2(value, unit)
+            }
             ExprKind::Name(name) => self.name(name, e.span, locals),
             ExprKind::Index(name, index) => {
                 self.error(

@@ -114,7 +114,7 @@ impl<'m> Parts<'m> {
 fn each_node(expr: &mut Expr, visit: &mut impl FnMut(&mut Expr)) {
     visit(expr);
     match &mut expr.kind {
-        ExprKind::Num(_) | ExprKind::Name(_) | ExprKind::Index(..) => {}
+        ExprKind::Num(_) | ExprKind::Quantity(..) | ExprKind::Name(_) | ExprKind::Index(..) => {}
         ExprKind::Neg(x) => each_node(x, visit),
         ExprKind::Binary(_, a, b) => {
             each_node(a, visit);
