@@ -13,31 +13,19 @@
 /// bodies, suspension, tire springs, front anti-roll bar, the published coupling loads)
 /// plus the variant's own declarations `$extra` (more parameters, inputs, elements or
 /// loads), on the shared declarations of [`hmmwv_model!`](crate::hmmwv_model). The
-/// active-suspension example (`examples/hmmwv_active.rs`) is declared this way.
+/// active-suspension example (`examples/hmmwv_active.rs`) is declared this way; a
+/// leading `@tire { params { .. } laws { .. } }` replaces the Calspan/Dugoff tire laws
+/// (as [`magic_formula_tire!`](crate::magic_formula_tire) does).
 ///
-/// The dampers `shock[corner]` are linear (`c: cs[corner]`) unless the variant begins
-/// with `shock { law }`, the law of its own dampers (`c: ...` or `force: ...` of the
-/// stretch rate, no trailing comma), as the damper-table variant does
-/// ([`Hmmwv14DamperTable`](crate::hmmwv::Hmmwv14DamperTable)).
+/// The dampers `shock[corner]` are linear (`c: cs[corner]`) unless the variant's
+/// declarations begin with `shock { law }`, the law of its own dampers (`c: ...` or
+/// `force: ...` of the stretch rate, no trailing comma), as the damper-table variant
+/// does ([`Hmmwv14DamperTable`](crate::hmmwv::Hmmwv14DamperTable)).
 #[macro_export]
 macro_rules! hmmwv_published_model {
-    ($(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
-        $crate::hmmwv_published_model! {
-            @shock { c: cs[corner] } $(#[$attr])* $name { $($extra)* }
-        }
-    };
-    (@shock { $($default:tt)* } $(#[$attr:meta])* $name:ident { shock { $($shock:tt)* } $($extra:tt)* }) => {
-        $crate::hmmwv_published_model! {
-            @structure { $($shock)* } $(#[$attr])* $name { $($extra)* }
-        }
-    };
-    (@shock { $($default:tt)* } $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
-        $crate::hmmwv_published_model! {
-            @structure { $($default)* } $(#[$attr])* $name { $($extra)* }
-        }
-    };
-    (@structure { $($shock:tt)* } $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
+    (@structure { $($shock:tt)* } $(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
         $crate::hmmwv_model! {
+            $(@tire $tire)?
             $(#[$attr])*
             $name {
                 /// 1 keeps the destabilising roll moment m_s g h_φ φ, 0 drops it (§2.1).
@@ -80,6 +68,16 @@ macro_rules! hmmwv_published_model {
 
                 $($extra)*
             }
+        }
+    };
+    ($(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { shock { $($shock:tt)* } $($extra:tt)* }) => {
+        $crate::hmmwv_published_model! {
+            @structure { $($shock)* } $(@tire $tire)? $(#[$attr])* $name { $($extra)* }
+        }
+    };
+    ($(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
+        $crate::hmmwv_published_model! {
+            @structure { c: cs[corner] } $(@tire $tire)? $(#[$attr])* $name { $($extra)* }
         }
     };
 }
