@@ -1,6 +1,7 @@
 //! One model using every feature of the language: index sets, per-member values, a
 //! planar frame, rotations, points, `pos_`/`vel_` builtins, a general force law with
-//! `if`, a torque, gravity, `let`, `fn`, `assume small` and outputs with `der()`.
+//! `if`, a torque, gravity, `let`, `fn`, a table, first-order states, numbers with units,
+//! `assume small` and outputs with `der()`.
 
 vehicle::model! {
     /// A four-wheel vehicle: planar motion with body-fixed speeds, heave, pitch and
@@ -23,6 +24,8 @@ vehicle::model! {
         param fz0[corner]: N = [4000.0, 4000.0, 3500.0, 3500.0];
         param cy: N/rad = 6.0e4;
         param g: m/s^2 = 9.81;
+        /// Relaxation length of the tyres.
+        param sigma: m = 0.5;
 
         /// Road height under each wheel.
         input zr[corner]: m;
@@ -54,13 +57,23 @@ vehicle::model! {
         let fz[corner] = fz0[corner] + kt * (zr[corner] - zu[corner]);
         let delta[corner] = [steer, steer, 0.0, 0.0];
         let alpha[corner] = delta[corner] - vel_y(contact[corner], vehicle) / vx;
+        /// The slip angle the tyre builds up over its relaxation length.
+        state slip[corner]: rad, rate: (alpha[corner] - slip[corner]) * vx / sigma;
+        /// Rebound stop: nothing below 5 cm of extension, then 10 kN/m.
+        table bump(s: m) -> N = linear {
+            s: [0.05, 0.1] (hold, linear),
+            values: [0.0, 500.0],
+        }
+        spring stop[corner] { stretch: pos_z(top[corner], vehicle) - zu[corner], force: bump(stretch) }
+        point cg in vehicle at [0, 0, 0];
+        force drag at cg in vehicle = [-2.0 [N*s/m] * vx, 0, 0];
         /// Lateral tyre force, saturating at 0.9 times the load.
         fn lateral(alpha: rad, fz: N) -> N {
             let peak = 0.9 * fz;
             peak * (cy * alpha / peak).tanh()
         }
         force tyre[corner] at contact[corner] in vehicle =
-            [fx[corner], lateral(alpha[corner], fz[corner]), 0];
+            [fx[corner], lateral(slip[corner], fz[corner]), 0];
         torque yaw_moment on vehicle in vehicle = [0, 0, mz];
         gravity g;
 
