@@ -4,7 +4,8 @@
 //! 17 inputs and 35 outputs, so the sizes are fixed here.
 
 use crate::hmmwv::{
-    Hmmwv14, Hmmwv14Mf, Hmmwv14MfParams, Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams,
+    Hmmwv14, Hmmwv14DamperTable, Hmmwv14DamperTableParams, Hmmwv14Mf, Hmmwv14MfParams,
+    Hmmwv14Params, Hmmwv14Published, Hmmwv14PublishedParams,
 };
 use crate::maneuver::SteeringGeometry;
 use crate::meta::{ParamError, ParamInfo};
@@ -205,4 +206,5 @@ macro_rules! hmmwv_vehicle_model {
 
 hmmwv_vehicle_model!(Hmmwv14Published, Hmmwv14PublishedParams);
 hmmwv_vehicle_model!(Hmmwv14, Hmmwv14Params);
+hmmwv_vehicle_model!(Hmmwv14DamperTable, Hmmwv14DamperTableParams);
 hmmwv_vehicle_model!(Hmmwv14Mf, Hmmwv14MfParams);
