@@ -300,6 +300,7 @@ macro_rules! hmmwv_model {
 }
 
 mod coupled;
+mod damper_table;
 mod mf;
 mod published;
 #[cfg(feature = "std")]
@@ -307,5 +308,6 @@ mod roles;
 pub mod study;
 
 pub use coupled::{Hmmwv14, Hmmwv14Params};
+pub use damper_table::{Hmmwv14DamperTable, Hmmwv14DamperTableParams};
 pub use mf::{Hmmwv14Mf, Hmmwv14MfParams};
 pub use published::{Hmmwv14Published, Hmmwv14PublishedParams};

@@ -19,6 +19,9 @@ pub enum ModelChoice {
     /// The consistent derivation from the bodies, with the couplings the published
     /// form drops.
     Coupled,
+    /// The published form with compression/rebound damper curves as tables
+    /// (`vehicle::hmmwv::Hmmwv14DamperTable`).
+    DamperTable,
     /// The published form with the Magic Formula tire (`--tire mf:FILE.tir`; default
     /// the sample PAC2002 file, `vehicle/assets/HMMWV_Pac02Tire.tir`).
     Mf,
@@ -34,6 +37,10 @@ macro_rules! with_model {
             }
             $crate::models::ModelChoice::Coupled => {
                 type $model = ::vehicle::hmmwv::Hmmwv14;
+                $body
+            }
+            $crate::models::ModelChoice::DamperTable => {
+                type $model = ::vehicle::hmmwv::Hmmwv14DamperTable;
                 $body
             }
             $crate::models::ModelChoice::Mf => {
