@@ -1,5 +1,5 @@
 /* C interface of the model Hmmwv14Published (28 states, 17 inputs, 35 outputs, 42 parameters;
- * declaration hash d61d0ad61b0ef812), written by model_capi::export!: do not edit. */
+ * declaration hash d8563b0a891e45b0), written by model_capi::export!: do not edit. */
 #ifndef HMMWV_H
 #define HMMWV_H
 
