@@ -4,7 +4,7 @@
 
 use std::any::Any;
 
-use vehicle::hmmwv::{Hmmwv14, Hmmwv14Published};
+use vehicle::hmmwv::{Hmmwv14, Hmmwv14DamperTable, Hmmwv14Mf, Hmmwv14Published};
 use vehicle::DynModel;
 
 include!("../../tests/models/bicycle.rs");
@@ -32,6 +32,8 @@ pub fn builtin(name: &str) -> Option<Box<dyn Backend>> {
     Some(match name {
         "hmmwv" | "published" => Box::new(Hmmwv14Published::default()),
         "coupled" => Box::new(Hmmwv14::default()),
+        "mf" => Box::new(Hmmwv14Mf::default()),
+        "damper-table" => Box::new(Hmmwv14DamperTable::default()),
         "bicycle" => Box::new(Bicycle::default()),
         _ => return None,
     })

@@ -28,7 +28,9 @@ create_exception!(
 );
 
 /// A built-in model: `"published"` (or `"hmmwv"`: the published 14-DOF HMMWV),
-/// `"coupled"` (the consistent HMMWV derivation) or `"bicycle"`.
+/// `"coupled"` (the consistent HMMWV derivation), `"mf"` (the published form with the
+/// Magic Formula tire), `"damper-table"` (the published form with tabulated dampers) or
+/// `"bicycle"`.
 #[pyfunction]
 fn builtin(name: &str) -> PyResult<PyModel> {
     guarded(|| {
@@ -36,7 +38,7 @@ fn builtin(name: &str) -> PyResult<PyModel> {
             .map(|backend| PyModel { backend })
             .ok_or_else(|| {
                 value_error(format!(
-                    "no built-in model `{name}`; the models are published, coupled, bicycle"
+                    "no built-in model `{name}`; the models are published, coupled, mf, damper-table, bicycle"
                 ))
             })
     })
@@ -96,6 +98,23 @@ fn manoeuvre_batch<'py>(
     manoeuvres::manoeuvre_batch(py, model, name, params, threads, options)
 }
 
+/// The model parameters of a Magic Formula tire property file (`.tir`: PAC2002 or MF
+/// 6.1), by the names of `hmmwv("mf")`'s parameters, converted to SI as the file's
+/// `[UNITS]` say: `model.set_params(read_tir(path))` applies them as `hmmwv run --tire
+/// mf:FILE.tir` does. `OSError` for a file that cannot be read, `ValueError` (naming the
+/// line) for one that is not such a file or is larger than 1 MiB.
+#[pyfunction]
+fn read_tir(path: std::path::PathBuf) -> PyResult<std::collections::BTreeMap<String, f64>> {
+    use vehicle::tire::tir;
+    guarded(|| match tir::read_file(&path) {
+        Ok(tire) => Ok(tire.parameters().into_iter().collect()),
+        Err(error @ tir::ReadFileError::Unreadable(_)) => Err(
+            pyo3::exceptions::PyOSError::new_err(format!("{}: {error}", path.display())),
+        ),
+        Err(error) => Err(value_error(format!("{}: {error}", path.display()))),
+    })
+}
+
 #[pymodule]
 fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<PyModel>()?;
@@ -103,6 +122,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(load, module)?)?;
     module.add_function(wrap_pyfunction!(manoeuvre, module)?)?;
     module.add_function(wrap_pyfunction!(manoeuvre_batch, module)?)?;
+    module.add_function(wrap_pyfunction!(read_tir, module)?)?;
     module.add("DivergedError", module.py().get_type::<DivergedError>())?;
     Ok(())
 }

@@ -8,7 +8,7 @@
 //! parameter sets through `vehicle::batch` with the GIL released, each run planned on
 //! its own parameters as each run of `hmmwv sweep` is.
 
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyOSError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 
@@ -17,9 +17,10 @@ use vehicle::hmmwv::study::{
     choice_names, parse_choice, HmmwvCsvRecorder, Manoeuvre, ManoeuvreOptions, OptionName, Plan,
     Spelling, TireChoice, VehicleModel, CSV_HEADER, NU, NX, NY, OPTIONS,
 };
-use vehicle::hmmwv::{Hmmwv14, Hmmwv14Published};
+use vehicle::hmmwv::{Hmmwv14, Hmmwv14DamperTable, Hmmwv14Mf, Hmmwv14Published};
 use vehicle::nalgebra::SVector;
 use vehicle::sim::RunEnd;
+use vehicle::tire::tir;
 use vehicle::Model;
 
 use crate::convert::{array1, array2, guarded, value_error};
@@ -28,12 +29,36 @@ use crate::runs::table;
 use crate::static_run::error_state;
 use crate::DivergedError;
 
+/// The tire of `tire=`: one of the study's tire sets, or the Magic Formula coefficients
+/// of a property file (`"mf:FILE.tir"`, for `hmmwv("mf")`), as `hmmwv run --tire` takes.
+pub enum Tire {
+    Set(TireChoice),
+    MagicFormula(Vec<(String, f64)>),
+}
+
+/// Reads `tire=`'s text: `OSError` for a file that cannot be read, `ValueError` for
+/// one that is not a property file (naming the line) or an unknown set.
+fn parse_tire(text: &str) -> PyResult<Tire> {
+    let Some(path) = text.strip_prefix("mf:") else {
+        return parse_choice::<TireChoice>("tire", text)
+            .map(Tire::Set)
+            .map_err(|error| value_error(format!("{error} or mf:FILE.tir")));
+    };
+    match tir::read_file(std::path::Path::new(path)) {
+        Ok(tire) => Ok(Tire::MagicFormula(tire.parameters())),
+        Err(error @ tir::ReadFileError::Unreadable(_)) => {
+            Err(PyOSError::new_err(format!("`tire`: {text}: {error}")))
+        }
+        Err(error) => Err(value_error(format!("`tire`: {text}: {error}"))),
+    }
+}
+
 /// The manoeuvre `name` with the options of `kwargs` (Python keywords; `None` is the
-/// default), and the tire choice of `tire=`.
+/// default), and the tire of `tire=`.
 pub fn options(
     name: &str,
     kwargs: Option<&Bound<'_, PyDict>>,
-) -> PyResult<(ManoeuvreOptions, Option<TireChoice>)> {
+) -> PyResult<(ManoeuvreOptions, Option<Tire>)> {
     let manoeuvre = parse_choice::<Manoeuvre>("name", name).map_err(|_| {
         value_error(format!(
             "no manoeuvre `{name}`; the manoeuvres are {}",
@@ -50,8 +75,8 @@ pub fn options(
         if keyword == "tire" {
             let text: String = value
                 .extract()
-                .map_err(|_| value_error("`tire` must be a tire choice's name"))?;
-            tire = Some(parse_choice::<TireChoice>("tire", &text).map_err(value_error)?);
+                .map_err(|_| value_error("`tire` must be a tire set's name or mf:FILE.tir"))?;
+            tire = Some(parse_tire(&text)?);
             continue;
         }
         let option = Spelling::option_of_keyword(&keyword).ok_or_else(|| {
@@ -175,8 +200,7 @@ fn columns(csv: &[u8]) -> Vec<Vec<f64>> {
     columns
 }
 
-/// The model of a `PyModel` as an HMMWV (a copy with the tire choice applied), for
-/// `body`.
+/// The model of a `PyModel` as an HMMWV (a copy with the tire applied), for `body`.
 macro_rules! with_hmmwv {
     ($model:expr, $tire:expr, $m:ident => $body:expr) => {{
         let any = $model.backend.as_any();
@@ -184,6 +208,12 @@ macro_rules! with_hmmwv {
             let $m = &with_tire(m, $tire)?;
             $body
         } else if let Some(m) = any.downcast_ref::<Hmmwv14>() {
+            let $m = &with_tire(m, $tire)?;
+            $body
+        } else if let Some(m) = any.downcast_ref::<Hmmwv14Mf>() {
+            let $m = &with_tire(m, $tire)?;
+            $body
+        } else if let Some(m) = any.downcast_ref::<Hmmwv14DamperTable>() {
             let $m = &with_tire(m, $tire)?;
             $body
         } else {
@@ -195,15 +225,33 @@ macro_rules! with_hmmwv {
     }};
 }
 
-/// `model` with the tire law and coefficients of `tire`, as `hmmwv run --tire` sets
-/// them.
-fn with_tire<M: VehicleModel>(model: &M, tire: Option<TireChoice>) -> PyResult<M> {
+/// `model` with the tire of `tire` applied, as `hmmwv run --tire` applies it: a set's
+/// law and coefficients, or every Magic Formula coefficient of a property file (refused
+/// on a model without them).
+fn with_tire<M: VehicleModel>(model: &M, tire: &Option<Tire>) -> PyResult<M> {
     let mut model = model.clone();
-    if let Some(tire) = tire {
-        for (name, value) in tire.values() {
-            Model::set_param(&mut model, name, value)
-                .map_err(|error| value_error(format!("`tire`: {name}: {error}")))?;
+    let values: Vec<(&str, f64)> = match tire {
+        None => Vec::new(),
+        Some(Tire::Set(choice)) => choice.values().to_vec(),
+        Some(Tire::MagicFormula(values)) => {
+            if let Some((name, _)) = values
+                .iter()
+                .find(|(name, _)| !M::PARAMS.iter().any(|info| info.name == name))
+            {
+                return Err(value_error(format!(
+                    "`tire`: the `{}` model has no Magic Formula parameters (no `{name}`); use hmmwv(\"mf\")",
+                    M::NAME
+                )));
+            }
+            values
+                .iter()
+                .map(|(name, value)| (name.as_str(), *value))
+                .collect()
         }
+    };
+    for (name, value) in values {
+        Model::set_param(&mut model, name, value)
+            .map_err(|error| value_error(format!("`tire`: {name}: {error}")))?;
     }
     Ok(model)
 }
@@ -228,7 +276,7 @@ pub fn manoeuvre<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     guarded(|| {
         let (options, tire) = options(name, kwargs)?;
-        with_hmmwv!(model, tire, m => {
+        with_hmmwv!(model, &tire, m => {
             let plan = Plan::new(&options, m, Spelling::Keywords).map_err(value_error)?;
             let outcome = py.detach(|| run_one(m, &plan));
             let data: Vec<(&str, Bound<'py, PyAny>)> = CSV_HEADER
@@ -290,7 +338,7 @@ pub fn manoeuvre_batch<'py>(
                 Batch::with_threads(threads).map_err(|error| value_error(error.to_string()))?
             }
         };
-        with_hmmwv!(model, tire, m => {
+        with_hmmwv!(model, &tire, m => {
             // every option is checked on the base model before anything runs
             let base = Plan::new(&options, m, Spelling::Keywords).map_err(value_error)?;
             let models = variants(m, &sets).map_err(|error| value_error(error.to_string()))?;

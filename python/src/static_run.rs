@@ -7,7 +7,7 @@
 
 use std::io;
 
-use vehicle::hmmwv::{Hmmwv14, Hmmwv14Published};
+use vehicle::hmmwv::{Hmmwv14, Hmmwv14DamperTable, Hmmwv14Mf, Hmmwv14Published};
 use vehicle::integrate::IntegrationError;
 use vehicle::nalgebra::{Const, DimMin, SVector};
 use vehicle::sim::{describe_stop, error_time, run, Recorder, RunEnd, SampleRef, Stops};
@@ -112,6 +112,10 @@ pub fn run_builtin(
         Some(run_typed(m, inputs, plan))
     } else if let Some(m) = any.downcast_ref::<Hmmwv14>() {
         Some(run_typed(m, inputs, plan))
+    } else if let Some(m) = any.downcast_ref::<Hmmwv14Mf>() {
+        Some(run_typed(m, inputs, plan))
+    } else if let Some(m) = any.downcast_ref::<Hmmwv14DamperTable>() {
+        Some(run_typed(m, inputs, plan))
     } else {
         any.downcast_ref::<Bicycle>()
             .map(|m| run_typed(m, inputs, plan))
@@ -121,5 +125,9 @@ pub fn run_builtin(
 /// Whether `backend` is a built-in model (which runs with every method).
 pub fn is_builtin(backend: &dyn Backend) -> bool {
     let any = backend.as_any();
-    any.is::<Hmmwv14Published>() || any.is::<Hmmwv14>() || any.is::<Bicycle>()
+    any.is::<Hmmwv14Published>()
+        || any.is::<Hmmwv14>()
+        || any.is::<Hmmwv14Mf>()
+        || any.is::<Hmmwv14DamperTable>()
+        || any.is::<Bicycle>()
 }

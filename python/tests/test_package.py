@@ -14,7 +14,7 @@ def test_stubs_and_marker_are_installed():
     stub = ast.parse((PACKAGE / "_native.pyi").read_text())
     functions = {node.name for node in stub.body if isinstance(node, ast.FunctionDef)}
     classes = {node.name: node for node in stub.body if isinstance(node, ast.ClassDef)}
-    assert functions == {"builtin", "load", "manoeuvre", "manoeuvre_batch"}
+    assert functions == {"builtin", "load", "manoeuvre", "manoeuvre_batch", "read_tir"}
     methods = {node.name for node in classes["Model"].body if isinstance(node, ast.FunctionDef)}
     native = {name for name in dir(vd.Model) if not name.startswith("_")}
     assert methods == native
@@ -22,7 +22,7 @@ def test_stubs_and_marker_are_installed():
 
 def test_public_names():
     assert set(vd.__all__) == {"DivergedError", "Model", "bicycle", "hmmwv", "load",
-                               "manoeuvre", "manoeuvre_batch"}
+                               "manoeuvre", "manoeuvre_batch", "read_tir"}
     assert issubclass(vd.DivergedError, RuntimeError)
     assert isinstance(vd.hmmwv(), vd.Model)
     try:

@@ -187,8 +187,8 @@ def assert_equals_hmmwv_run(tmp_path, hmmwv_cli, args, kwargs):
     subprocess.run([hmmwv_cli, "run", *args, "--out", str(out)], check=True,
                    capture_output=True)
     expected = read_csv(out)
-    model = vd.hmmwv("coupled" if "coupled" in args else "published")
-    run = vd.manoeuvre(model, args[0], frame=False, **kwargs)
+    form = args[args.index("--model") + 1] if "--model" in args else "published"
+    run = vd.manoeuvre(vd.hmmwv(form), args[0], frame=False, **kwargs)
     assert [name.split("[")[0] for name in run] == list(expected)
     for name, values in expected.items():
         assert_close(run[name], values, name=name)
@@ -223,6 +223,44 @@ def test_braking_and_road_friction_equal_hmmwv_run_csv(tmp_path, hmmwv_cli, args
     if args[0] != "double-lane-change":
         # the brakes act
         assert run["vx_mps"][-1] < run["vx_mps"][0] - 1.0
+
+
+TIR = ROOT / "vehicle" / "assets" / "HMMWV_Pac02Tire.tir"
+
+
+@pytest.mark.parametrize("args,kwargs", [
+    (["step-steer", "--model", "mf", "--tire", f"mf:{TIR}", "--duration", "3"],
+     {"tire": f"mf:{TIR}", "duration": 3.0}),
+    (["slalom", "--model", "damper-table", "--duration", "4"], {"duration": 4.0}),
+])
+def test_mf_and_damper_table_models_equal_hmmwv_run_csv(tmp_path, hmmwv_cli, args, kwargs):
+    run = assert_equals_hmmwv_run(tmp_path, hmmwv_cli, args, kwargs)
+    assert np.ptp(run["yaw_rate_deg_s"]) > 1.0
+
+
+def test_read_tir_gives_the_mf_models_parameters(tmp_path):
+    values = vd.read_tir(TIR)
+    model = vd.hmmwv("mf")
+    assert set(values) <= set(model.param_names)
+    assert values["fnomin"] > 0.0 and values["unloaded_radius"] > 0.0
+    # applied by hand, the file's coefficients run as `tire="mf:FILE"` runs
+    model.set_params(values)
+    by_hand = vd.manoeuvre(model, "step-steer", frame=False, duration=2.0)
+    by_option = vd.manoeuvre(vd.hmmwv("mf"), "step-steer", frame=False, duration=2.0,
+                             tire=f"mf:{TIR}")
+    for name, column in by_option.items():
+        assert_close(by_hand[name], column, name=name)
+    # refusals: not a property file (the line named), missing, a model without the tire
+    bad = tmp_path / "bad.tir"
+    bad.write_text("[MODEL]\nPROPERTY_FILE_FORMAT = 'FTIRE'\n")
+    with pytest.raises(ValueError, match="line 2"):
+        vd.read_tir(bad)
+    with pytest.raises(ValueError, match="line 2"):
+        vd.manoeuvre(vd.hmmwv("mf"), "step-steer", tire=f"mf:{bad}")
+    with pytest.raises(OSError):
+        vd.read_tir(tmp_path / "missing.tir")
+    with pytest.raises(ValueError, match="no Magic Formula parameters"):
+        vd.manoeuvre(vd.hmmwv(), "step-steer", tire=f"mf:{TIR}")
 
 
 # (CLI arguments, Python keyword and value): each outside the range `hmmwv run` states

@@ -593,6 +593,43 @@ impl TireProperties {
     }
 }
 
+/// Why a property file on disk could not be read.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ReadFileError {
+    /// The file could not be opened or read.
+    Unreadable(String),
+    /// It has this many bytes, more than [`MAX_FILE_BYTES`] (checked before it is read,
+    /// so that no size of file is read into memory).
+    TooLarge(u64),
+    /// Its text is not a property file this reader takes.
+    Format(TirError),
+}
+
+impl fmt::Display for ReadFileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ReadFileError::Unreadable(why) => write!(f, "cannot read it: {why}"),
+            ReadFileError::TooLarge(size) => write!(
+                f,
+                "{size} bytes, more than the {MAX_FILE_BYTES} a tire property file may have"
+            ),
+            ReadFileError::Format(error) => write!(f, "{error}"),
+        }
+    }
+}
+
+/// Reads the property file at `path` ([`read`]), refusing one over [`MAX_FILE_BYTES`]
+/// before reading it.
+pub fn read_file(path: &std::path::Path) -> Result<TireProperties, ReadFileError> {
+    let unreadable = |error: std::io::Error| ReadFileError::Unreadable(error.to_string());
+    let size = std::fs::metadata(path).map_err(unreadable)?.len();
+    if size > MAX_FILE_BYTES as u64 {
+        return Err(ReadFileError::TooLarge(size));
+    }
+    let text = std::fs::read_to_string(path).map_err(unreadable)?;
+    read(&text).map_err(ReadFileError::Format)
+}
+
 /// Reads a Magic Formula property file; see the module documentation.
 pub fn read(text: &str) -> Result<TireProperties, TirError> {
     let entries = entries(text)?;

@@ -2,7 +2,6 @@
 //! `calspan-thesis`, `dugoff`), or `mf:FILE.tir`, the Magic Formula coefficients of a
 //! tire property file for the `mf` model (`vehicle::tire::tir` reads it).
 
-use std::fs;
 use std::path::PathBuf;
 
 use clap::ValueEnum;
@@ -80,19 +79,10 @@ impl TireArg {
             TireArg::MagicFormula(path) => path,
         };
         let option = format!("--tire mf:{}", path.display());
-        let size = fs::metadata(path)
-            .map_err(|error| Failure::Io(format!("{option}: cannot read it: {error}")))?
-            .len();
-        if size > tir::MAX_FILE_BYTES as u64 {
-            return Err(Failure::BadInput(format!(
-                "{option}: {size} bytes, more than the {} a tire property file may have",
-                tir::MAX_FILE_BYTES
-            )));
-        }
-        let text = fs::read_to_string(path)
-            .map_err(|error| Failure::Io(format!("{option}: cannot read it: {error}")))?;
-        let tire =
-            tir::read(&text).map_err(|error| Failure::BadInput(format!("{option}: {error}")))?;
+        let tire = tir::read_file(path).map_err(|error| match error {
+            tir::ReadFileError::Unreadable(_) => Failure::Io(format!("{option}: {error}")),
+            error => Failure::BadInput(format!("{option}: {error}")),
+        })?;
         tire.parameters()
             .into_iter()
             .map(|(name, value)| {
