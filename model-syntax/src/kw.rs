@@ -29,6 +29,7 @@ syn::custom_keyword!(at);
 syn::custom_keyword!(on);
 syn::custom_keyword!(rotate);
 syn::custom_keyword!(planar);
+syn::custom_keyword!(free);
 syn::custom_keyword!(speeds);
 syn::custom_keyword!(mass);
 syn::custom_keyword!(inertia);

@@ -330,6 +330,10 @@ impl Lowering {
                     yaw_rate: self.plain_decl(yaw_rate),
                 }
             }
+            FrameMotionDef::Free { coords, speeds } => FrameMotion::Free {
+                coords: coords.each_ref().map(|name| self.plain_decl(name)),
+                speeds: speeds.each_ref().map(|name| self.plain_decl(name)),
+            },
         };
         Frame {
             decl,

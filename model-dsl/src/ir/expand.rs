@@ -94,6 +94,10 @@ impl Model {
                         vy: ex.decl(vy, b),
                         yaw_rate: ex.decl(yaw_rate, b),
                     },
+                    FrameMotion::Free { coords, speeds } => FrameMotion::Free {
+                        coords: coords.each_ref().map(|d| ex.decl(d, b)),
+                        speeds: speeds.each_ref().map(|d| ex.decl(d, b)),
+                    },
                 },
             }),
             points: ex.each(&self.points, |ex, p, b| Point {

@@ -264,6 +264,16 @@ pub enum FrameMotion {
         vy: Decl,
         yaw_rate: Decl,
     },
+    /// A free (6-DOF) frame with body-fixed speeds: declares the coordinates
+    /// `[x, y, z, roll, pitch, yaw]` (m, m, m, rad, rad, rad) and the speeds
+    /// `[u, v, w, p, q, r]` (m/s, m/s, m/s, rad/s, rad/s, rad/s): the origin velocity
+    /// and the angular velocity in the frame's own axes. The rotation is Z-Y-X,
+    /// `R = Rz(yaw) Ry(pitch) Rx(roll)`; the kinematic equations are singular at
+    /// `pitch = ±90°` (see `mechanics::resolve::free_frame`).
+    Free {
+        coords: [Decl; 6],
+        speeds: [Decl; 6],
+    },
 }
 
 /// `frame body in vehicle { ... }`. The ground frame is called `ground` and is implicit.

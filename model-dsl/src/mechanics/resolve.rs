@@ -14,6 +14,8 @@ use crate::diag::{Diagnostic, SpanId};
 use crate::expr::{ExprId, Graph, SymId, SymKind};
 use crate::ir::{self, BinOp, CoordRate, Decl, Expr, ExprKind, FrameMotion, Law, LoadKind, Value};
 
+mod free_frame;
+
 /// Names generated code and the resolver reserve.
 const RESERVED: [&str; 4] = ["t", "ground", "stretch", "stretch_rate"];
 
@@ -299,7 +301,8 @@ impl<'m> Resolver<'m> {
         });
     }
 
-    /// Coordinates, their own speeds, explicit speeds and the planar frames' coordinates.
+    /// Coordinates, their own speeds, explicit speeds and the planar and free frames'
+    /// coordinates and speeds.
     /// Rates written as expressions are resolved later, once every name is known.
     fn declare_coordinates(&mut self) {
         let placeholder = self.graph.int(0);
@@ -345,6 +348,8 @@ impl<'m> Resolver<'m> {
                 for (decl, unit) in [(vx, "m/s"), (vy, "m/s"), (yaw_rate, "rad/s")] {
                     self.declare_speed(decl, unit, None);
                 }
+            } else if let FrameMotion::Free { coords, speeds } = &f.motion {
+                self.declare_free_frame(coords, speeds);
             }
         }
     }
@@ -406,6 +411,10 @@ impl<'m> Resolver<'m> {
                 self.coords[coord_index + 2].rate = r;
                 coord_index += 3;
                 speed_index += 3;
+            } else if let FrameMotion::Free { .. } = f.motion {
+                self.resolve_free_frame_rates(coord_index, speed_index);
+                coord_index += 6;
+                speed_index += 6;
             }
         }
     }
@@ -467,7 +476,7 @@ impl<'m> Resolver<'m> {
         self.frame_index
             .insert("ground".to_owned(), FrameId::GROUND);
         let mut planar_coord = self.model.coords.len();
-        let mut planar_speed = self.speeds.len() - 3 * self.planar_count();
+        let mut planar_speed = self.speeds.len() - self.frame_speed_count();
         for f in &self.model.frames {
             self.context = f.decl.span;
             let parent = self.frame_ref(&f.parent, f.decl.ref_span(&f.parent));
@@ -517,6 +526,12 @@ impl<'m> Resolver<'m> {
                         span: f.decl.span,
                     }
                 }
+                FrameMotion::Free { .. } => {
+                    let data = self.free_frame_data(f, parent, planar_coord, planar_speed);
+                    planar_coord += 6;
+                    planar_speed += 6;
+                    data
+                }
             };
             if self
                 .frame_index
@@ -535,12 +550,17 @@ impl<'m> Resolver<'m> {
         }
     }
 
-    fn planar_count(&self) -> usize {
+    /// The speeds the planar and free frames declare (after every other speed).
+    fn frame_speed_count(&self) -> usize {
         self.model
             .frames
             .iter()
-            .filter(|f| matches!(f.motion, FrameMotion::Planar { .. }))
-            .count()
+            .map(|f| match f.motion {
+                FrameMotion::Relative { .. } => 0,
+                FrameMotion::Planar { .. } => 3,
+                FrameMotion::Free { .. } => 6,
+            })
+            .sum()
     }
 
     fn declare_points(&mut self) {

@@ -7,6 +7,7 @@ use syn::punctuated::Punctuated;
 use syn::spanned::Spanned;
 use syn::{bracketed, parenthesized, token, Error, Expr, Ident, Result, Token};
 
+use super::free_frame::{free_motion, NameList};
 use super::parts::{IndexedName, Vec3Def};
 use super::syntax::{
     end_braced_item, end_item, end_of_group, expect, field, fields_group, parse_fields, three,
@@ -14,7 +15,8 @@ use super::syntax::{
 use crate::kw;
 
 /// `frame body in ground { at: [0, 0, zs], rotate: [x(phi), y(theta)] }` or
-/// `frame vehicle in ground { planar: [x, y, psi], speeds: [vx, vy, r] }`.
+/// `frame vehicle in ground { planar: [x, y, psi], speeds: [vx, vy, r] }` or
+/// `frame chassis in ground { free: [x, y, z, roll, pitch, yaw], speeds: [u, v, w, p, q, r] }`.
 pub(crate) struct FrameDef {
     pub name: IndexedName,
     pub parent: IndexedName,
@@ -32,6 +34,11 @@ pub(crate) enum FrameMotionDef {
         coords: [Ident; 3],
         speeds: [Ident; 3],
     },
+    /// `free: [x, y, z, roll, pitch, yaw], speeds: [u, v, w, p, q, r]`.
+    Free {
+        coords: [Ident; 6],
+        speeds: [Ident; 6],
+    },
 }
 
 impl Parse for FrameDef {
@@ -45,10 +52,11 @@ impl Parse for FrameDef {
         let parent = input.parse()?;
         let content = fields_group(input, "frame")?;
         let (mut at, mut rotate, mut planar, mut speeds) = (None, None, None, None);
+        let mut free = None;
         parse_fields(
             &content,
             "frame",
-            "`at`, `rotate`, `planar` or `speeds`",
+            "`at`, `rotate`, `planar`, `free` or `speeds`",
             |input| {
                 if let Some(key) = input.parse::<Option<kw::at>>()? {
                     field(input, key, &mut at, Vec3Def::parse)
@@ -56,14 +64,30 @@ impl Parse for FrameDef {
                     field(input, key, &mut rotate, parse_rotations)
                 } else if let Some(key) = input.parse::<Option<kw::planar>>()? {
                     field(input, key, &mut planar, parse_three_idents)
+                } else if let Some(key) = input.parse::<Option<kw::free>>()? {
+                    field(input, key, &mut free, NameList::parse)
                 } else if let Some(key) = input.parse::<Option<kw::speeds>>()? {
-                    field(input, key, &mut speeds, parse_three_idents)
+                    field(input, key, &mut speeds, NameList::parse)
                 } else {
                     Ok(false)
                 }
             },
         )?;
         end_braced_item(input)?;
+        if let Some(coords) = free {
+            let motion = free_motion(
+                &name.ident,
+                coords,
+                speeds,
+                &[at.is_some(), rotate.is_some(), planar.is_some()],
+            )?;
+            return Ok(FrameDef {
+                name,
+                parent,
+                motion,
+            });
+        }
+        let speeds = speeds.map(NameList::three).transpose()?;
         let motion = match (planar, speeds) {
             (None, None) => FrameMotionDef::Relative {
                 at,

@@ -4,6 +4,7 @@
 //! a model are reported together.
 
 mod declarations;
+mod free_frame;
 mod mechanics;
 mod parts;
 mod syntax;
