@@ -7,6 +7,7 @@
 mod agreement;
 mod c_source;
 mod expansion;
+mod free_body;
 mod instructions;
 mod into_forms;
 mod metadata;

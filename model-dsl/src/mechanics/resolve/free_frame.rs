@@ -14,15 +14,22 @@
 //! ```
 //!
 //! They are singular at `pitch = ±90°` (gimbal lock: roll and yaw turn about the same
-//! axis there): the rates of roll and yaw grow without bound as pitch approaches it, and
-//! a run that reaches it stops as diverged with pitch in the state it prints.
+//! axis there): the rates of roll and yaw grow as `1 / cos pitch`. A motion that passes
+//! near it is still represented (roll and yaw swing by up to 180° while it passes), but
+//! within [`SINGULAR_COS`] of it (`|cos pitch| < 1e-6`, 1e-6 rad from ±90°) the Euler
+//! angles have lost six digits, and the equations divide by zero there instead: the
+//! rates of roll and yaw become non-finite, so any integrator stops the run as
+//! diverged, with the time and the state, pitch ±1.570796 in it.
 
 use super::super::vector::{Mat3, VectorOps};
 use super::super::{Coordinate, FrameData, FrameId};
 use super::Resolver;
 use crate::diag::Diagnostic;
-use crate::expr::{ExprId, SymKind};
+use crate::expr::{Cmp, ExprId, SymKind};
 use crate::ir::{self, Axis, Decl};
+
+/// `|cos pitch|` below which the kinematic equations are refused (divide by zero).
+const SINGULAR_COS: f64 = 1e-6;
 
 /// Units of the coordinates `[x, y, z, roll, pitch, yaw]`.
 const COORD_UNITS: [&str; 6] = ["m", "m", "m", "rad", "rad", "rad"];
@@ -62,7 +69,12 @@ impl Resolver<'_> {
         // q sin roll + r cos roll: the angular velocity about the yaw axis projected
         // onto the plane normal to the pitch axis
         let lateral = g.add2(q_sin, r_cos);
-        let yaw_rate = g.div(lateral, cos_pitch);
+        // 1 / cos pitch, and a division by zero within SINGULAR_COS of the singularity
+        let abs_cos = g.abs(cos_pitch);
+        let threshold = g.constant(SINGULAR_COS);
+        let zero = g.int(0);
+        let divisor = g.select(Cmp::Lt, abs_cos, threshold, zero, cos_pitch);
+        let yaw_rate = g.div(lateral, divisor);
         let roll_extra = g.mul2(yaw_rate, sin_pitch);
         let roll_rate = g.add2(p, roll_extra);
         let q_cos = g.mul2(q, cos_roll);
