@@ -3,6 +3,7 @@
 //! against finite differences and dual numbers.
 
 mod checks;
+mod free_body;
 mod generated_code;
 mod jacobians;
 mod models;

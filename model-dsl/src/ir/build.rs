@@ -136,26 +136,6 @@ impl Model {
         self
     }
 
-    /// A free frame with coordinates `[x, y, z, roll, pitch, yaw]` and speeds
-    /// `[u, v, w, p, q, r]`.
-    pub fn free_frame(
-        &mut self,
-        name: &str,
-        parent: &str,
-        coords: [&str; 6],
-        speeds: [&str; 6],
-    ) -> &mut Model {
-        self.frames.push(Frame {
-            decl: Decl::new(name),
-            parent: parent.to_owned(),
-            motion: FrameMotion::Free {
-                coords: coords.map(Decl::new),
-                speeds: speeds.map(Decl::new),
-            },
-        });
-        self
-    }
-
     pub fn point(&mut self, name: &str, frame: &str, position: Vec3) -> &mut Model {
         self.points.push(Point {
             decl: Decl::new(name),
