@@ -8,7 +8,7 @@ use super::{parse, parse_ok};
 use crate::spans::to_syn_error;
 
 /// Where `needle`, which occurs once in `source`, starts.
-fn position_of(source: &str, needle: &str) -> LineColumn {
+pub(super) fn position_of(source: &str, needle: &str) -> LineColumn {
     assert_eq!(
         source.matches(needle).count(),
         1,
@@ -24,7 +24,7 @@ fn position_of(source: &str, needle: &str) -> LineColumn {
 }
 
 /// The messages and positions of the errors of `error`.
-fn located(error: syn::Error) -> Vec<(String, LineColumn)> {
+pub(super) fn located(error: syn::Error) -> Vec<(String, LineColumn)> {
     error
         .into_iter()
         .map(|e| (e.to_string(), e.span().start()))
@@ -34,7 +34,7 @@ fn located(error: syn::Error) -> Vec<(String, LineColumn)> {
 /// Asserts that parsing `source` fails with one error that starts at `at` and whose
 /// message contains `message`.
 #[track_caller]
-fn assert_error(source: &str, at: &str, message: &str) {
+pub(super) fn assert_error(source: &str, at: &str, message: &str) {
     let Err(error) = parse(source) else {
         panic!("parsed: {source}")
     };

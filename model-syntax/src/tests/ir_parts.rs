@@ -106,6 +106,9 @@ impl<'m> Parts<'m> {
                 vy,
                 yaw_rate,
             } => self.decls.extend([x, y, yaw, vx, vy, yaw_rate]),
+            FrameMotion::Free { coords, speeds } => self
+                .decls
+                .extend(coords.iter_mut().chain(speeds.iter_mut())),
         }
     }
 }

@@ -8,6 +8,7 @@
 mod builder_models;
 mod errors;
 mod examples;
+mod free_frame;
 mod ir_parts;
 mod no_panic;
 mod sources;
