@@ -16,9 +16,14 @@
 /// active-suspension example (`examples/hmmwv_active.rs`) is declared this way; a
 /// leading `@tire { params { .. } laws { .. } }` replaces the Calspan/Dugoff tire laws
 /// (as [`magic_formula_tire!`](crate::magic_formula_tire) does).
+///
+/// The dampers `shock[corner]` are linear (`c: cs[corner]`) unless the variant's
+/// declarations begin with `shock { law }`, the law of its own dampers (`c: ...` or
+/// `force: ...` of the stretch rate, no trailing comma), as the damper-table variant
+/// does ([`Hmmwv14DamperTable`](crate::hmmwv::Hmmwv14DamperTable)).
 #[macro_export]
 macro_rules! hmmwv_published_model {
-    ($(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
+    (@structure { $($shock:tt)* } $(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
         $crate::hmmwv_model! {
             $(@tire $tire)?
             $(#[$attr])*
@@ -42,7 +47,7 @@ macro_rules! hmmwv_published_model {
                 point axle[corner] in ground at [x[corner], y[corner], zu[corner]];
                 body unsprung[corner] in ground { mass: mu[corner], at: [x[corner], y[corner], zu[corner]] }
                 spring suspension[corner] { k: ks[corner], stretch: pos_z(top[corner]) - zu[corner] }
-                damper shock[corner] { c: cs[corner], stretch: pos_z(top[corner]) - zu[corner] }
+                damper shock[corner] { $($shock)*, stretch: pos_z(top[corner]) - zu[corner] }
                 spring tire_spring[corner] { k: kt, stretch: zu[corner] - road[corner] }
                 spring anti_roll_bar { k: karb, stretch: phi - (zu_fl - zu_fr) / tf }
 
@@ -63,6 +68,16 @@ macro_rules! hmmwv_published_model {
 
                 $($extra)*
             }
+        }
+    };
+    ($(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { shock { $($shock:tt)* } $($extra:tt)* }) => {
+        $crate::hmmwv_published_model! {
+            @structure { $($shock)* } $(@tire $tire)? $(#[$attr])* $name { $($extra)* }
+        }
+    };
+    ($(@tire $tire:tt)? $(#[$attr:meta])* $name:ident { $($extra:tt)* }) => {
+        $crate::hmmwv_published_model! {
+            @structure { c: cs[corner] } $(@tire $tire)? $(#[$attr])* $name { $($extra)* }
         }
     };
 }
