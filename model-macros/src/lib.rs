@@ -165,6 +165,50 @@
 //!   axes are principal, `[[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]` the full
 //!   tensor (products of inertia with their sign, `ixy = -∫xy dm`).
 //!
+//! # Frames with body-fixed speeds
+//!
+//! A frame moves relative to its parent by `at` and `rotate` (expressions of the
+//! coordinates; the speeds are the coordinates' rates), or declares coordinates and
+//! body-fixed speeds of its own:
+//!
+//! - `planar: [x, y, yaw], speeds: [vx, vy, yaw_rate]` moves in the parent's x-y plane:
+//!   `ẋ = vx cos yaw − vy sin yaw`, `ẏ = vx sin yaw + vy cos yaw`, `yaw' = yaw_rate`.
+//! - `free: [x, y, z, roll, pitch, yaw], speeds: [u, v, w, p, q, r]` is a rigid body's
+//!   six degrees of freedom, in `ground` only (its speeds are absolute). Axes as ISO 8855
+//!   (x forward, y left, z up; roll about x, pitch about y, yaw about z, right-handed).
+//!   The coordinates (m, m, m, rad, rad, rad) are the origin in ground and Z-Y-X Euler
+//!   angles, `R = Rz(yaw) Ry(pitch) Rx(roll)` (`v_ground = R v_frame`, the same matrix as
+//!   `rotate: [z(yaw), y(pitch), x(roll)]`). The speeds (m/s, rad/s) are the origin's
+//!   velocity `[u, v, w]` and the angular velocity `[p, q, r]`, both in the frame's own
+//!   axes, and the kinematic equations are
+//!   `[ẋ, ẏ, ż] = R [u, v, w]`,
+//!   `roll' = p + (q sin roll + r cos roll) tan pitch`,
+//!   `pitch' = q cos roll − r sin roll`,
+//!   `yaw' = (q sin roll + r cos roll) / cos pitch`.
+//!   No `assume small` is needed: the rotation is exact. The equations are singular at
+//!   `pitch = ±90°` (roll and yaw then turn about one axis): passing near it is fine
+//!   (roll and yaw swing quickly), but within 1e-6 rad of it they divide by zero, so a
+//!   run that reaches it stops as diverged with the time and the state (pitch
+//!   ±1.570796 in it; a fixed-step run stops one step later with the state non-finite).
+//!   Lagrange's method refuses body-fixed speeds; Kane's derives them.
+//!
+//! ```rust,ignore
+//! vehicle::model! {
+//!     /// A torque-free box spinning in 3-D.
+//!     pub Box3 {
+//!         param m: kg = 3.0;
+//!         frame block in ground {
+//!             free: [x, y, z, roll, pitch, yaw],
+//!             speeds: [u, v, w, p, q, r],
+//!         }
+//!         body box_body in block {
+//!             mass: m,
+//!             inertia: [[0.52, -0.11, -0.06], [-0.11, 0.81, -0.09], [-0.06, -0.09, 1.13]],
+//!         }
+//!     }
+//! }
+//! ```
+//!
 //! # Springs, dampers and elements
 //!
 //! A `spring` or `damper` acts along its scalar `stretch` by virtual work: its tension
@@ -318,50 +362,6 @@
 //! | `vel_y` |  | 2 | m/s | through the kinematics | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
 //! | `vel_z` |  | 2 | m/s | through the kinematics | `(point, frame)`: the `x`, `y` or `z` component (by the suffix) of a point's velocity relative to the ground, along `frame`'s axes |
 //! | `sum` |  | 2 | common unit of the terms | the sum of the terms' | `sum(set, expr)`: `expr` added over the members of an index set |
-//!
-//! # Frames with body-fixed speeds
-//!
-//! A frame moves relative to its parent by `at` and `rotate` (expressions of the
-//! coordinates; the speeds are the coordinates' rates), or declares coordinates and
-//! body-fixed speeds of its own:
-//!
-//! - `planar: [x, y, yaw], speeds: [vx, vy, yaw_rate]` moves in the parent's x-y plane:
-//!   `ẋ = vx cos yaw − vy sin yaw`, `ẏ = vx sin yaw + vy cos yaw`, `yaw' = yaw_rate`.
-//! - `free: [x, y, z, roll, pitch, yaw], speeds: [u, v, w, p, q, r]` is a rigid body's
-//!   six degrees of freedom, in `ground` only (its speeds are absolute). Axes as ISO 8855
-//!   (x forward, y left, z up; roll about x, pitch about y, yaw about z, right-handed).
-//!   The coordinates (m, m, m, rad, rad, rad) are the origin in ground and Z-Y-X Euler
-//!   angles, `R = Rz(yaw) Ry(pitch) Rx(roll)` (`v_ground = R v_frame`, the same matrix as
-//!   `rotate: [z(yaw), y(pitch), x(roll)]`). The speeds (m/s, rad/s) are the origin's
-//!   velocity `[u, v, w]` and the angular velocity `[p, q, r]`, both in the frame's own
-//!   axes, and the kinematic equations are
-//!   `[ẋ, ẏ, ż] = R [u, v, w]`,
-//!   `roll' = p + (q sin roll + r cos roll) tan pitch`,
-//!   `pitch' = q cos roll − r sin roll`,
-//!   `yaw' = (q sin roll + r cos roll) / cos pitch`.
-//!   No `assume small` is needed: the rotation is exact. The equations are singular at
-//!   `pitch = ±90°` (roll and yaw then turn about one axis): passing near it is fine
-//!   (roll and yaw swing quickly), but within 1e-6 rad of it they divide by zero, so a
-//!   run that reaches it stops as diverged with the time and the state (pitch
-//!   ±1.570796 in it; a fixed-step run stops one step later with the state non-finite).
-//!   Lagrange's method refuses body-fixed speeds; Kane's derives them.
-//!
-//! ```rust,ignore
-//! vehicle::model! {
-//!     /// A torque-free box spinning in 3-D.
-//!     pub Box3 {
-//!         param m: kg = 3.0;
-//!         frame block in ground {
-//!             free: [x, y, z, roll, pitch, yaw],
-//!             speeds: [u, v, w, p, q, r],
-//!         }
-//!         body box_body in block {
-//!             mass: m,
-//!             inertia: [[0.52, -0.11, -0.06], [-0.11, 0.81, -0.09], [-0.06, -0.09, 1.13]],
-//!         }
-//!     }
-//! }
-//! ```
 
 mod expand;
 
