@@ -45,6 +45,7 @@ impl Resolver<'_> {
             self.coords.push(Coordinate {
                 scalar,
                 rate: placeholder,
+                first_order: false,
                 small: false,
                 small_span: None,
             });
