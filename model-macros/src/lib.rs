@@ -189,7 +189,8 @@
 //!   `pitch = ±90°` (roll and yaw then turn about one axis): passing near it is fine
 //!   (roll and yaw swing quickly), but within 1e-6 rad of it they divide by zero, so a
 //!   run that reaches it stops as diverged with the time and the state (pitch
-//!   ±1.570796 in it; a fixed-step run stops one step later with the state non-finite).
+//!   ±1.570796 in it; a fixed-step run stops one step later, naming the last finite
+//!   state, with that pitch).
 //!   Lagrange's method refuses body-fixed speeds; Kane's derives them.
 //!
 //! ```rust,ignore

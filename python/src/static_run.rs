@@ -75,11 +75,12 @@ where
     columns
 }
 
-/// The state an integration error carries (zeros for a span that never started).
+/// The state an integration error carries: the last finite one for a state that became
+/// non-finite (zeros for a span that never started).
 pub fn error_state<const NX: usize>(error: &IntegrationError<NX>) -> SVector<f64, NX> {
     match error {
-        IntegrationError::NonFiniteState { state, .. }
-        | IntegrationError::Diverged { state, .. }
+        IntegrationError::NonFiniteState { last_state, .. } => *last_state,
+        IntegrationError::Diverged { state, .. }
         | IntegrationError::StepSizeTooSmall { state, .. }
         | IntegrationError::SingularIterationMatrix { state, .. } => *state,
         IntegrationError::InvalidSpan { .. } => SVector::zeros(),

@@ -395,12 +395,19 @@ fn a_run_at_the_pitch_singularity_stops_as_diverged() {
         let expected = format!("pitch={:.6}", pitch);
         assert!(message.contains(&expected), "{message}");
         assert!(message.contains("at t = 0 s"), "{message}");
-        // the fixed step stops after one step, its state non-finite
+        // the fixed step stops after one step, its state non-finite; the stop names
+        // the last finite state, pitch ±90° at t = 0
         let end = run_box_from_pitch(pitch, 1.0, 0.5, Method::Rk4 { dt: 1e-3 });
+        let RunEnd::Diverged(error @ IntegrationError::NonFiniteState { t, .. }) = end else {
+            panic!("RK4 at pitch {pitch}: {end:?}");
+        };
+        assert!(t <= 1e-3, "RK4 at pitch {pitch} stopped at {t}");
+        let message = describe_stop::<FreeBox, 12, 0, 0>(&error);
         assert!(
-            matches!(end, RunEnd::Diverged(IntegrationError::NonFiniteState { t, .. }) if t <= 1e-3),
-            "RK4 at pitch {pitch}: {end:?}"
+            message.contains("the last finite state, at t = 0 s"),
+            "{message}"
         );
+        assert!(message.contains(&expected), "{message}");
     }
     // Passing near it is motion like any other: released at 86° pitching up, with some
     // yaw rate, the box passes near 90° and the run completes.

@@ -8,8 +8,15 @@ use nalgebra::SVector;
 /// An integration that could not reach its end time.
 #[derive(Clone, Debug, PartialEq)]
 pub enum IntegrationError<const NX: usize> {
-    /// A step produced a NaN or infinite state component at `t`.
-    NonFiniteState { t: f64, state: SVector<f64, NX> },
+    /// A step produced a NaN or infinite state component at `t` (`state`); the step
+    /// began at `last_t` from `last_state`, the last finite state (for a non-finite
+    /// initial state, `t` and that state).
+    NonFiniteState {
+        t: f64,
+        state: SVector<f64, NX>,
+        last_t: f64,
+        last_state: SVector<f64, NX>,
+    },
     /// The caller's divergence test flagged the state at `t`.
     Diverged { t: f64, state: SVector<f64, NX> },
     /// The adaptive step size fell below what the time resolution at `t` allows; the
@@ -36,9 +43,19 @@ pub enum IntegrationError<const NX: usize> {
 impl<const NX: usize> fmt::Display for IntegrationError<NX> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::NonFiniteState { t, state } => {
+            Self::NonFiniteState {
+                t,
+                state,
+                last_t,
+                last_state,
+            } => {
                 write!(f, "the state became non-finite at t = {t} s: ")?;
-                write_state(f, state)
+                write_state(f, state)?;
+                if last_t != t {
+                    write!(f, "; the last finite state, at t = {last_t} s: ")?;
+                    write_state(f, last_state)?;
+                }
+                Ok(())
             }
             Self::Diverged { t, state } => {
                 write!(f, "the divergence test fired at t = {t} s: ")?;

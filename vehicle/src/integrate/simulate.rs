@@ -89,7 +89,7 @@ where
     }
     let slack = span.slack();
     let (mut t, mut x) = (span.t0, x0);
-    check_state(t, &x, &diverged)?;
+    check_state(t, &x, (t, &x), &diverged)?;
     integrator.restart();
     update_if_due(inputs, t, &x, slack);
     on_sample(t, &x, &inputs.at(t, &x));
@@ -103,7 +103,7 @@ where
             G::DENSE_OUTPUT,
         );
         let (t_end, x_end) = integrator.step(&Driven::new(model, &*inputs), t, &x, stop)?;
-        check_state(t_end, &x_end, &diverged)?;
+        check_state(t_end, &x_end, (t, &x), &diverged)?;
         while span.sample_time(next_sample) < t_end - slack {
             let t_sample = span.sample_time(next_sample);
             let x_sample = integrator
@@ -140,14 +140,21 @@ fn step_stop(span: &Span, next_update: f64, t: f64, next_sample: f64, dense_outp
     }
 }
 
-/// The error for a state that is not finite or that `diverged` flags.
+/// The error for a state `x` at `t` that is not finite or that `diverged` flags; `last`
+/// is the time and state the step to it began from.
 fn check_state<const NX: usize>(
     t: f64,
     x: &SVector<f64, NX>,
+    last: (f64, &SVector<f64, NX>),
     diverged: impl Fn(f64, &SVector<f64, NX>) -> bool,
 ) -> Result<(), IntegrationError<NX>> {
     if !x.iter().all(|value| value.is_finite()) {
-        Err(IntegrationError::NonFiniteState { t, state: *x })
+        Err(IntegrationError::NonFiniteState {
+            t,
+            state: *x,
+            last_t: last.0,
+            last_state: *last.1,
+        })
     } else if diverged(t, x) {
         Err(IntegrationError::Diverged { t, state: *x })
     } else {

@@ -354,8 +354,8 @@ impl<G: Integrator<NX>, const NX: usize> Integrator<NX> for Measured<G> {
     }
 }
 
-/// Why a run stopped early, with the time and the named states: which state became
-/// non-finite first, and the whole state by name.
+/// Why a run stopped early, with the time and the named states: which states became
+/// non-finite, and the last finite state by name (the whole state for the other stops).
 pub fn describe_stop<M, const NX: usize, const NU: usize, const NY: usize>(
     error: &IntegrationError<NX>,
 ) -> String
@@ -363,20 +363,34 @@ where
     M: Model<NX, NU, NY>,
 {
     let (t, state) = match error {
-        IntegrationError::NonFiniteState { t, state }
-        | IntegrationError::Diverged { t, state }
+        IntegrationError::NonFiniteState {
+            t,
+            state,
+            last_t,
+            last_state,
+        } => {
+            let bad: Vec<&str> = M::STATE_NAMES
+                .iter()
+                .zip(state.iter())
+                .filter(|(_, value)| !value.is_finite())
+                .map(|(name, _)| *name)
+                .collect();
+            let which = match bad.len() {
+                n if n == NX => "every state".to_owned(),
+                1..=3 => format!("state `{}`", bad.join("`, `")),
+                n => format!("state `{}` and {} more", bad[0], n - 1),
+            };
+            return format!(
+                "{which} became non-finite at t = {t} s; the last finite state, at t = {last_t} s: {}",
+                NamedState::<M, NX, NU, NY>::new(last_state)
+            );
+        }
+        IntegrationError::Diverged { t, state }
         | IntegrationError::StepSizeTooSmall { t, state, .. }
         | IntegrationError::SingularIterationMatrix { t, state, .. } => (*t, state),
         IntegrationError::InvalidSpan { .. } => return error.to_string(),
     };
     let reason = match error {
-        IntegrationError::NonFiniteState { .. } => {
-            let first = state
-                .iter()
-                .position(|value| !value.is_finite())
-                .unwrap_or(0);
-            format!("state `{}` became non-finite", M::STATE_NAMES[first])
-        }
         IntegrationError::Diverged { .. } => "the divergence test fired".to_owned(),
         IntegrationError::StepSizeTooSmall { step, .. } => {
             format!("the step size collapsed to {step:e} s")

@@ -221,10 +221,12 @@ fn errors_say_when_and_in_which_state_the_run_stopped() {
     let error = IntegrationError::NonFiniteState {
         t: 1.25,
         state: Vector2::new(0.5, f64::NAN),
+        last_t: 1.0,
+        last_state: Vector2::new(0.25, 2.0),
     };
     assert_eq!(
         error.to_string(),
-        "the state became non-finite at t = 1.25 s: x = [0.5, NaN]"
+        "the state became non-finite at t = 1.25 s: x = [0.5, NaN]; the last finite state, at t = 1 s: x = [0.25, 2]"
     );
     let error: Box<dyn std::error::Error> = Box::new(IntegrationError::<1>::InvalidSpan {
         t0: 1.0,

@@ -81,9 +81,17 @@ fn rk4_blows_up_and_the_driver_stops_at_the_first_non_finite_step() {
         dt * StiffLinear::FAST_EIGENVALUE,
         StiffLinear::FAST_EIGENVALUE,
     );
-    let Err(IntegrationError::NonFiniteState { t, state }) = end else {
+    let Err(IntegrationError::NonFiniteState {
+        t,
+        state,
+        last_t,
+        last_state,
+    }) = end
+    else {
         panic!("expected a blow-up, got {end:?}")
     };
+    assert!(last_t < t && t - last_t <= dt + 1e-12);
+    assert!(last_state.iter().all(|v| v.is_finite()));
     assert!(
         (t - f64::from(expected_step) * dt).abs() < 1e-9,
         "stopped at {t}, expected step {expected_step}"
@@ -110,11 +118,20 @@ fn rk4_stops_at_the_step_whose_stages_leave_the_domain() {
         Vector2::new(1.05, 0.0),
         span,
     );
-    let Err(IntegrationError::NonFiniteState { t, state }) = end else {
+    let Err(IntegrationError::NonFiniteState {
+        t,
+        state,
+        last_t,
+        last_state,
+    }) = end
+    else {
         panic!("expected NaN, got {end:?}")
     };
     assert!((t - 1.1).abs() < 1e-12, "stopped at {t}");
     assert!(state[1].is_nan());
+    // the step began at 1.0 from the last finite state, s = 0.05
+    assert!((last_t - 1.0).abs() < 1e-12);
+    assert!((last_state[0] - 0.05).abs() < 1e-12);
     assert_eq!(samples.len(), 11);
     assert!((samples[10].0 - 1.0).abs() < 1e-12);
 }

@@ -42,20 +42,30 @@ pub fn output_dir(option: &str, dir: &Path) -> Result<(), Failure> {
         .map_err(|error| Failure::Io(format!("cannot create `{}`: {error}", dir.display())))
 }
 
-/// Why a run stopped, with the time and the named states.
+/// Why a run stopped, with the time and the named states (for a state that became
+/// non-finite, the last finite one and its time).
 pub fn stop_summary<M: VehicleModel>(error: &IntegrationError<NX>) -> String {
-    let (t, state) = match error {
-        IntegrationError::NonFiniteState { t, state }
-        | IntegrationError::Diverged { t, state }
-        | IntegrationError::StepSizeTooSmall { t, state, .. }
-        | IntegrationError::SingularIterationMatrix { t, state, .. } => (*t, state),
+    let (reason, t, state) = match error {
+        IntegrationError::NonFiniteState {
+            t,
+            last_t,
+            last_state,
+            ..
+        } => (
+            format!("the state became non-finite at t = {t:.4} s; the last finite state was"),
+            *last_t,
+            last_state,
+        ),
+        IntegrationError::Diverged { t, state } => {
+            ("the sideslip exceeded its limit".to_owned(), *t, state)
+        }
+        IntegrationError::StepSizeTooSmall { t, state, .. } => {
+            ("the step size collapsed".to_owned(), *t, state)
+        }
+        IntegrationError::SingularIterationMatrix { t, state, .. } => {
+            ("the iteration matrix became singular".to_owned(), *t, state)
+        }
         IntegrationError::InvalidSpan { .. } => return error.to_string(),
-    };
-    let reason = match error {
-        IntegrationError::NonFiniteState { .. } => "the state became non-finite",
-        IntegrationError::Diverged { .. } => "the sideslip exceeded its limit",
-        IntegrationError::StepSizeTooSmall { .. } => "the step size collapsed",
-        _ => "the iteration matrix became singular",
     };
     let states: Vec<String> = M::STATE_NAMES
         .iter()
